@@ -1,0 +1,227 @@
+"""The bus: Zenoh sessions in peer mode, and the key expressions teachbus uses.
+
+Keys:  teachbus/<session>/in/<kind>      inputs to the engine
+       teachbus/<session>/out/<kind>     effects: ack, action, observe, cancel, say
+       teachbus/<session>/events         every journaled record
+       teachbus/<session>/alive/<name>   liveliness tokens of adapters (and the engine)
+       teachbus/<session>/knowledge      queryable: the engine's learned actions
+
+Multicast scouting is off by default: peers find each other through the endpoints given
+(loopback by default). `LocalBus` offers the same calls in one process, for tests.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+from dataclasses import dataclass, field
+from typing import Callable, Protocol
+
+PREFIX = "teachbus"
+DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
+
+
+def in_key(session: str, kind: str) -> str:
+    return f"{PREFIX}/{session}/in/{kind}"
+
+
+def out_key(session: str, kind: str) -> str:
+    return f"{PREFIX}/{session}/out/{kind}"
+
+
+def events_key(session: str) -> str:
+    return f"{PREFIX}/{session}/events"
+
+
+def alive_key(session: str, name: str) -> str:
+    return f"{PREFIX}/{session}/alive/{name}"
+
+
+def knowledge_key(session: str) -> str:
+    return f"{PREFIX}/{session}/knowledge"
+
+
+@dataclass(frozen=True)
+class BusConfig:
+    """Where a peer listens and whom it connects to; `config_file` is a Zenoh JSON5 file."""
+
+    listen: tuple[str, ...] = ()
+    connect: tuple[str, ...] = ()
+    config_file: str | None = None
+    multicast: bool = False
+    extra: dict[str, str] = field(default_factory=dict)  # json5 path -> json5 value
+
+
+class Bus(Protocol):
+    def put(self, key: str, payload: bytes) -> None: ...
+    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object: ...
+    def token(self, key: str) -> object: ...
+    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
+    def serve(self, key: str, answer: Callable[[], bytes]) -> object: ...
+    def query(self, key: str, timeout_s: float) -> list[bytes]: ...
+    def close(self) -> None: ...
+
+
+def zenoh_config(config: BusConfig):
+    import zenoh
+
+    conf = zenoh.Config.from_file(config.config_file) if config.config_file else zenoh.Config()
+    conf.insert_json5("mode", '"peer"')
+    conf.insert_json5("scouting/multicast/enabled", "true" if config.multicast else "false")
+    if config.listen:
+        conf.insert_json5("listen/endpoints", json.dumps(list(config.listen)))
+    if config.connect:
+        conf.insert_json5("connect/endpoints", json.dumps(list(config.connect)))
+    for path, value in sorted(config.extra.items()):
+        conf.insert_json5(path, value)
+    return conf
+
+
+class ZenohBus:
+    """One Zenoh session; callbacks get (key, payload bytes) and must not block."""
+
+    def __init__(self, config: BusConfig) -> None:
+        import zenoh
+
+        self._zenoh = zenoh
+        self.session = zenoh.open(zenoh_config(config))
+        self._declared: list[object] = []
+
+    def put(self, key: str, payload: bytes) -> None:
+        self.session.put(key, payload)
+
+    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object:
+        sub = self.session.declare_subscriber(key_expr, lambda s: callback(str(s.key_expr), s.payload.to_bytes()))
+        self._declared.append(sub)
+        return sub
+
+    def token(self, key: str) -> object:
+        tok = self.session.liveliness().declare_token(key)
+        self._declared.append(tok)
+        return tok
+
+    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object:
+        put = self._zenoh.SampleKind.PUT
+        sub = self.session.liveliness().declare_subscriber(
+            key_expr, lambda s: callback(str(s.key_expr), s.kind == put), history=True
+        )
+        self._declared.append(sub)
+        return sub
+
+    def serve(self, key: str, answer: Callable[[], bytes]) -> object:
+        def reply(query) -> None:
+            query.reply(key, answer())
+
+        q = self.session.declare_queryable(key, reply)
+        self._declared.append(q)
+        return q
+
+    def query(self, key: str, timeout_s: float) -> list[bytes]:
+        replies = self.session.get(key, timeout=timeout_s)
+        return [r.ok.payload.to_bytes() for r in replies if r.ok is not None]
+
+    def close(self) -> None:
+        for d in reversed(self._declared):
+            undeclare = getattr(d, "undeclare", None)
+            if undeclare is not None:
+                try:
+                    undeclare()
+                except Exception:  # noqa: BLE001 - the session may already be closing
+                    pass
+        self._declared.clear()
+        self.session.close()
+
+    def __enter__(self) -> "ZenohBus":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def _matches(key_expr: str, key: str) -> bool:
+    """Zenoh-style matching for the patterns teachbus uses: '*' one chunk, '**' any chunks."""
+    pattern, parts = key_expr.split("/"), key.split("/")
+
+    def walk(i: int, j: int) -> bool:
+        if i == len(pattern):
+            return j == len(parts)
+        if pattern[i] == "**":
+            return any(walk(i + 1, k) for k in range(j, len(parts) + 1))
+        if j == len(parts):
+            return False
+        return (pattern[i] == "*" or pattern[i] == parts[j]) and walk(i + 1, j + 1)
+
+    return walk(0, 0)
+
+
+class LocalHub:
+    """What several LocalBus peers share: subscriptions, tokens, queryables."""
+
+    def __init__(self) -> None:
+        self.lock = threading.Lock()
+        self.subs: list[tuple[str, Callable[[str, bytes], None]]] = []
+        self.tokens: dict[str, int] = {}
+        self.watchers: list[tuple[str, Callable[[str, bool], None]]] = []
+        self.queryables: dict[str, Callable[[], bytes]] = {}
+
+
+class LocalBus:
+    """The Bus calls within one process; delivery is synchronous, in the caller's thread."""
+
+    def __init__(self, hub: LocalHub) -> None:
+        self.hub = hub
+        self._tokens: list[str] = []
+
+    def put(self, key: str, payload: bytes) -> None:
+        with self.hub.lock:
+            targets = [cb for expr, cb in self.hub.subs if _matches(expr, key)]
+        for cb in targets:
+            cb(key, payload)
+
+    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object:
+        with self.hub.lock:
+            self.hub.subs.append((key_expr, callback))
+        return callback
+
+    def token(self, key: str) -> object:
+        with self.hub.lock:
+            self.hub.tokens[key] = self.hub.tokens.get(key, 0) + 1
+            watchers = [cb for expr, cb in self.hub.watchers if _matches(expr, key)]
+        self._tokens.append(key)
+        for cb in watchers:
+            cb(key, True)
+        return key
+
+    def drop_token(self, key: str) -> None:
+        with self.hub.lock:
+            self.hub.tokens[key] -= 1
+            gone = self.hub.tokens[key] == 0
+            if gone:
+                del self.hub.tokens[key]
+            watchers = [cb for expr, cb in self.hub.watchers if _matches(expr, key)]
+        self._tokens.remove(key)
+        if gone:
+            for cb in watchers:
+                cb(key, False)
+
+    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object:
+        with self.hub.lock:
+            self.hub.watchers.append((key_expr, callback))
+            present = sorted(k for k in self.hub.tokens if _matches(key_expr, k))
+        for key in present:
+            callback(key, True)
+        return callback
+
+    def serve(self, key: str, answer: Callable[[], bytes]) -> object:
+        with self.hub.lock:
+            self.hub.queryables[key] = answer
+        return answer
+
+    def query(self, key: str, timeout_s: float) -> list[bytes]:
+        with self.hub.lock:
+            answers = [a for k, a in sorted(self.hub.queryables.items()) if _matches(key, k)]
+        return [a() for a in answers]
+
+    def close(self) -> None:
+        for key in list(self._tokens):
+            self.drop_token(key)

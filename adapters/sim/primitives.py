@@ -1,0 +1,551 @@
+"""Primitive actions for any agent, as step generators: the world advances each one per time step.
+
+A primitive is begun by `begin`, which validates the request at once (returning a failed
+ActionResult) or returns a generator; the generator sets drive/kinematic targets, yields once per
+step and finally returns its ActionResult.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Generator
+from typing import TYPE_CHECKING
+
+import numpy as np
+import sapien
+
+from . import observers
+from .geometry import (
+    box_extent_along,
+    direction_in_world,
+    parse_point,
+    pose_from_axes,
+    rotation_matrix,
+)
+from .hand import HAND_HALF, HumanHand
+from .panda import FINGER_OPEN, MAX_GRASP_WIDTH
+from .states import ActionResult, PrimitiveSpec
+
+if TYPE_CHECKING:
+    from .world import World
+
+Steps = Generator[None, None, ActionResult]
+
+MOVE_DISTANCE = 0.15  # metres per moveObject
+LOOK_TIME = 0.3  # seconds to turn the gaze
+HAND_SPEED, HAND_APPROACH_SPEED = 0.35, 0.08  # m/s
+ARM_LINE_SPEED, ARM_APPROACH_SPEED = 0.15, 0.08  # m/s
+UP = np.array([0.0, 0.0, 1.0])
+
+ARITY = {
+    "findObject": 1,
+    "graspObject": 1,
+    "moveObject": 2,
+    "releaseObject": 1,
+    "look": 1,
+    "pointTo": 1,
+}
+
+SPECS: tuple[PrimitiveSpec, ...] = (
+    PrimitiveSpec("findObject", (("?actor", "agent"), ("?object", "object")), (), ("visible(?actor,?object)",)),
+    PrimitiveSpec(
+        "graspObject",
+        (("?actor", "agent"), ("?object", "object")),
+        ("reachable(?actor,?object)",),
+        ("touching(?actor,?object)", "holding(?actor,?object)"),
+    ),
+    PrimitiveSpec(
+        "moveObject",
+        (("?actor", "agent"), ("?object", "object"), ("?direction", "direction")),
+        ("holding(?actor,?object)",),
+        ("moved(?object,?direction)",),
+    ),
+    PrimitiveSpec(
+        "releaseObject",
+        (("?actor", "agent"), ("?object", "object")),
+        ("holding(?actor,?object)",),
+        ("not(holding(?actor,?object))",),
+    ),
+    PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
+    PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
+)
+
+# Gaze words: (yaw offset, pitch) in degrees in the agent's frame.
+GAZE_WORDS = {
+    "forward": (0.0, -40.0),
+    "up": (0.0, 15.0),
+    "down": (0.0, -75.0),
+    "left": (60.0, -40.0),
+    "right": (-60.0, -40.0),
+}
+
+
+def begin(w: "World", actor: str, primitive: str, args: list[str]) -> ActionResult | Steps:
+    """Validate a request and return its step generator, or a failed result at once."""
+    kind = w.agent_specs[actor].kind
+    if primitive in ("graspObject", "moveObject", "releaseObject", "pointTo"):
+        w.pointing.pop(actor, None)
+    if primitive == "findObject":
+        return _find(w, actor, args[0])
+    if primitive == "look":
+        return _look(w, actor, args[0])
+    if primitive == "pointTo":
+        return _point_robot(w, actor, args[0]) if kind == "robot" else _point_hand(w, actor, args[0])
+    if primitive == "graspObject":
+        return _grasp_robot(w, actor, args[0]) if kind == "robot" else _grasp_hand(w, actor, args[0])
+    if primitive == "moveObject":
+        return _move_robot(w, actor, *args) if kind == "robot" else _move_hand(w, actor, *args)
+    if primitive == "releaseObject":
+        return _release_robot(w, actor, args[0]) if kind == "robot" else _release_hand(w, actor, args[0])
+    return ActionResult(False, f"unknown primitive {primitive}")
+
+
+# --- gaze ------------------------------------------------------------------------------------
+
+
+def gaze_for_word(w: "World", agent: str, word: str) -> np.ndarray:
+    """Unit gaze vector for a direction word in the agent's frame."""
+    dyaw, pitch = GAZE_WORDS[word]
+    yaw = w.agent_yaw(agent) + math.radians(dyaw)
+    p = math.radians(pitch)
+    return np.array([math.cos(p) * math.cos(yaw), math.cos(p) * math.sin(yaw), math.sin(p)])
+
+
+def _location(w: "World", text: str) -> np.ndarray | None:
+    """An object id or "x,y,z" as a world point."""
+    if text in w.entities:
+        return np.array(w.entities[text].pose.p, dtype=np.float64)
+    if text in w.agent_specs:
+        return np.array(w.agent_specs[text].eye, dtype=np.float64)
+    return parse_point(text)
+
+
+def _toward(w: "World", agent: str, point: np.ndarray) -> np.ndarray:
+    v = point - np.array(w.agent_specs[agent].eye)
+    n = float(np.linalg.norm(v))
+    return v / n if n > 1e-9 else w.gaze[agent]
+
+
+def _wait(w: "World", seconds: float) -> Generator[None, None, None]:
+    for _ in range(max(int(round(seconds / w.dt)), 1)):
+        yield
+
+
+def _find(w: "World", actor: str, obj: str) -> ActionResult | Steps:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+
+    def run() -> Steps:
+        yield from _wait(w, LOOK_TIME)
+        w.gaze[actor] = _toward(w, actor, np.array(w.entities[obj].pose.p, dtype=np.float64))
+        if observers.visible_to(w, actor, obj):
+            return ActionResult(True)
+        return ActionResult(False, f"I could not find the {w.spoken(obj)}.")
+
+    return run()
+
+
+def gaze_target(w: "World", actor: str, direction: str) -> np.ndarray | None:
+    """The gaze for a direction word, an object or agent id, or "x,y,z"; None if unknown."""
+    if direction in GAZE_WORDS:
+        return gaze_for_word(w, actor, direction)
+    point = _location(w, direction)
+    return None if point is None else _toward(w, actor, point)
+
+
+def _look(w: "World", actor: str, direction: str) -> ActionResult | Steps:
+    gaze = gaze_target(w, actor, direction)
+    if gaze is None:
+        return ActionResult(False, f"I do not know where {direction} is")
+
+    def run() -> Steps:
+        yield from _wait(w, LOOK_TIME)
+        w.gaze[actor] = gaze
+        return ActionResult(True)
+
+    return run()
+
+
+# --- robot -----------------------------------------------------------------------------------
+
+
+def _arm(w: "World", traj: list[np.ndarray], finger_to: float | None = None) -> Generator[None, None, None]:
+    """Follow per-step arm targets, optionally ramping the fingers toward finger_to meanwhile."""
+    r = w.robot
+    f0 = r.finger_target
+    for k, q in enumerate(traj):
+        r.arm_target = q
+        if finger_to is not None:
+            r.finger_target = f0 + (finger_to - f0) * (k + 1) / len(traj)
+        r.apply_targets()
+        yield
+
+
+def _fingers(w: "World", to: float, seconds: float) -> Generator[None, None, None]:
+    """Ramp the finger targets linearly (a gentle close, not a slam)."""
+    r = w.robot
+    f0 = r.finger_target
+    n = max(int(round(seconds / w.dt)), 1)
+    for k in range(n):
+        r.finger_target = f0 + (to - f0) * (k + 1) / n
+        r.apply_targets()
+        yield
+
+
+def _guard(w: "World", body: Steps) -> Steps:
+    """Run a body; if the action is cancelled, stop the robot where it is."""
+    try:
+        return (yield from body)
+    except GeneratorExit:
+        w.robot.hold_here()
+        raise
+
+
+def grasp_plan(w: "World", obj: str):
+    """Pre-grasp and grasp TCP poses with their joint solutions, or a failure reason."""
+    r = w.robot
+    e = w.entities[obj]
+    pose = e.pose
+    c = np.array(pose.p, dtype=np.float64)
+    half = np.array(w.object_specs[obj].size) / 2
+    if float(np.linalg.norm(c - r.shoulder())) > w.agent_specs[w.robot_id].reach:
+        return f"the {w.spoken(obj)} is out of my reach"
+    rot = rotation_matrix(pose.q)
+    axes = []
+    for i in range(3):
+        a = rot[:, i].copy()
+        a[2] = 0.0
+        n = float(np.linalg.norm(a))
+        if n > 0.5:
+            a /= n
+            axes.append((2 * box_extent_along(pose.q, half, a), i, a))
+    if not axes:
+        return f"I cannot grasp the {w.spoken(obj)} the way it lies"
+    fits = [t for t in axes if t[0] <= MAX_GRASP_WIDTH]
+    if not fits:
+        return f"the {w.spoken(obj)} is too wide for my gripper"
+    # Prefer closing the fingers sideways (across the robot's forward axis), which leaves the
+    # object's front and back faces free for another agent's hand; then the narrower side.
+    yaw = w.agent_yaw(w.robot_id)
+    fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    fits.sort(key=lambda t: (round(abs(float(t[2] @ fwd)), 1), t[0], t[1]))
+    _, _, close_axis = fits[0]
+    ez = box_extent_along(pose.q, half, UP)
+    top, bottom = c[2] + ez, c[2] - ez
+    support = w.support_top(c[0], c[1])
+    tcp_z = max(top - 0.018, c[2])
+    if bottom - support < 0.01:  # resting on a table: keep the finger pads off its surface
+        tcp_z = max(tcp_z, support + 0.011)
+    point = np.array([c[0], c[1], tcp_z])
+    cur_y = rotation_matrix(r.tcp_pose().q)[:, 1]
+    signs = (1.0, -1.0) if float(close_axis @ cur_y) >= 0 else (-1.0, 1.0)
+    down = np.array([0.0, 0.0, -1.0])
+    for s in signs:
+        y = close_axis * s
+        x = np.cross(y, down)
+        grasp = pose_from_axes(point, x, y, down)
+        pre = pose_from_axes(point + UP * 0.10, x, y, down)
+        q_pre = r.ik(pre, r.arm_target)
+        if q_pre is None:
+            continue
+        line = r.plan_line(grasp, w.dt, ARM_APPROACH_SPEED, start=pre, q_start=q_pre)
+        if line is None:
+            continue
+        return q_pre, line
+    return f"the {w.spoken(obj)} is out of my reach"
+
+
+def _grasp_robot(w: "World", actor: str, obj: str) -> ActionResult | Steps:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    if w.robot_grip is not None:
+        if w.robot_grip == obj and w.robot_holding(obj):
+            return ActionResult(True)  # already done: its effects hold
+        if w.robot_holding(w.robot_grip):
+            return ActionResult(False, f"I am already holding the {w.spoken(w.robot_grip)}")
+        w.robot_grip = None
+    plan = grasp_plan(w, obj)
+    if isinstance(plan, str):
+        return ActionResult(False, plan)
+    q_pre, line = plan
+    r = w.robot
+
+    tcp = r.tcp_pose()
+    safe_z = w.support_top(float(tcp.p[0]), float(tcp.p[1])) + 0.15
+    lift = None
+    if float(tcp.p[2]) < safe_z:  # clear the table top before a joint-space swing
+        up = sapien.Pose([float(tcp.p[0]), float(tcp.p[1]), safe_z], list(tcp.q))
+        lift = r.plan_line(up, w.dt, ARM_LINE_SPEED)
+
+    def run() -> Steps:
+        w.bodies[obj].wake_up()
+        q_from = None
+        if lift is not None:
+            yield from _arm(w, lift, finger_to=FINGER_OPEN)
+            q_from = lift[-1]
+        yield from _arm(w, r.plan_joint(q_pre, w.dt, q_from=q_from), finger_to=FINGER_OPEN)
+        yield from _arm(w, line)
+        yield from _fingers(w, 0.0, 0.45)
+        yield from _wait(w, 0.15)
+        width = r.finger_width()
+        if width > 0.003 and w.fingers_on(obj) == 2:
+            w.robot_grip = obj
+            return ActionResult(True)
+        yield from _fingers(w, FINGER_OPEN, 0.3)
+        if width <= 0.003:
+            return ActionResult(False, "my gripper closed on nothing")
+        return ActionResult(False, f"my gripper closed on something other than the {w.spoken(obj)}")
+
+    return _guard(w, run())
+
+
+def _held_check(w: "World", actor: str, obj: str) -> ActionResult | None:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    holding = w.robot_holding(obj) if actor == w.robot_id else w.hands[actor].held == obj
+    if not holding:
+        return ActionResult(False, f"I am not holding the {w.spoken(obj)}")
+    return None
+
+
+def _move_vector(w: "World", actor: str, obj: str, direction: str) -> np.ndarray | ActionResult:
+    """World displacement for a moveObject, shortened so the object stops on the table going down."""
+    d = direction_in_world(direction, w.agent_yaw(actor))
+    if d is None:
+        return ActionResult(False, f"I do not know the direction {direction}")
+    dist = MOVE_DISTANCE
+    if d[2] < -0.5:
+        pose = w.entities[obj].pose
+        c = np.array(pose.p)
+        bottom = c[2] - box_extent_along(pose.q, np.array(w.object_specs[obj].size) / 2, UP)
+        dist = min(dist, max(bottom - w.support_top(c[0], c[1]) - 0.003, 0.0))
+    return d * dist
+
+
+def _move_robot(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
+    bad = _held_check(w, actor, obj)
+    if bad is not None:
+        return bad
+    v = _move_vector(w, actor, obj, direction)
+    if isinstance(v, ActionResult):
+        return v
+    r = w.robot
+    tcp = r.tcp_pose()
+    line = r.plan_line(sapien.Pose(list(np.array(tcp.p) + v), list(tcp.q)), w.dt, ARM_LINE_SPEED)
+    if line is None:
+        return ActionResult(False, f"I cannot move the {w.spoken(obj)} {direction} from here")
+    w.mark_reference(obj, actor)
+
+    def run() -> Steps:
+        yield from _arm(w, line)
+        yield from _wait(w, 0.1)
+        if not w.robot_holding(obj):
+            return ActionResult(False, f"I dropped the {w.spoken(obj)}")
+        return ActionResult(True)
+
+    return _guard(w, run())
+
+
+def _release_robot(w: "World", actor: str, obj: str) -> ActionResult | Steps:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    if w.robot_grip != obj:
+        return ActionResult(False, f"I am not holding the {w.spoken(obj)}")
+    r = w.robot
+
+    def run() -> Steps:
+        yield from _fingers(w, FINGER_OPEN, 0.3)
+        w.robot_grip = None
+        w.bodies[obj].wake_up()
+        tcp = r.tcp_pose()
+        back = r.plan_line(sapien.Pose(list(np.array(tcp.p) + UP * 0.06), list(tcp.q)), w.dt, ARM_LINE_SPEED)
+        if back is not None:
+            yield from _arm(w, back)
+        yield from _wait(w, 0.05)
+        return ActionResult(True)
+
+    return _guard(w, run())
+
+
+def _point_robot(w: "World", actor: str, location: str) -> ActionResult | Steps:
+    point = _location(w, location)
+    if point is None:
+        return ActionResult(False, f"I do not know where {location} is")
+    r = w.robot
+    s = r.shoulder()
+    u = point - s
+    if float(np.linalg.norm(u)) < 1e-6:
+        return ActionResult(False, f"I cannot point at {location}")
+    u = u / np.linalg.norm(u)
+    q = None
+    # The Panda's wrist limits rarely allow the gripper axis exactly along the line of sight,
+    # so the pointing axis is tilted toward straight down until a solution exists.
+    for blend in (0.0, 0.3, 0.6, 0.8):
+        z = (1 - blend) * u + blend * np.array([0.0, 0.0, -1.0])
+        z = z / np.linalg.norm(z)
+        side = np.cross(z, UP)
+        side = side / np.linalg.norm(side) if float(np.linalg.norm(side)) > 1e-6 else np.array([0.0, 1.0, 0.0])
+        for radius in (0.55, 0.45, 0.35):
+            for y in (side, -side):
+                q = r.ik(pose_from_axes(s + u * radius, np.cross(y, z), y, z), r.arm_target)
+                if q is not None:
+                    break
+            if q is not None:
+                break
+        if q is not None:
+            break
+    if q is None:
+        return ActionResult(False, f"I cannot point at {location}")
+    traj = r.plan_joint(q, w.dt)
+
+    def run() -> Steps:
+        w.gaze[actor] = _toward(w, actor, point)
+        yield from _arm(w, traj)
+        yield from _wait(w, 0.1)
+        w.pointing[actor] = location
+        return ActionResult(True)
+
+    return _guard(w, run())
+
+
+# --- human hand --------------------------------------------------------------------------------
+
+
+def _hand_path(w: "World", hand: HumanHand, poses: list[sapien.Pose], stop=None) -> Generator[None, None, bool]:
+    """Drive the kinematic hand along poses; True as soon as stop() holds (checked after each step)."""
+    for p in poses:
+        hand.set_target(p)
+        yield
+        if stop is not None and stop():
+            return True
+    return False
+
+
+def _hand_guard(hand: HumanHand, body: Steps) -> Steps:
+    try:
+        return (yield from body)
+    except GeneratorExit:
+        hand.hold_here()
+        raise
+
+
+def _toward_agent(w: "World", actor: str, c: np.ndarray) -> np.ndarray:
+    """Horizontal unit vector from point c toward the agent's base."""
+    b = np.array(w.agent_specs[actor].base[:3])
+    d = b - c
+    d[2] = 0.0
+    n = float(np.linalg.norm(d))
+    if n < 1e-6:
+        yaw = w.agent_yaw(actor)
+        return -np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    return d / n
+
+
+def _grasp_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    hand = w.hands[actor]
+    if hand.held == obj:
+        return ActionResult(True)
+    if hand.held is not None:
+        return ActionResult(False, f"I am already holding the {w.spoken(hand.held)}")
+    pose = w.entities[obj].pose
+    c = np.array(pose.p, dtype=np.float64)
+    if float(np.linalg.norm(c - np.array(w.agent_specs[actor].eye))) > w.agent_specs[actor].reach:
+        return ActionResult(False, f"the {w.spoken(obj)} is out of my reach")
+    half = np.array(w.object_specs[obj].size) / 2
+    d = _toward_agent(w, actor, c)
+    holder = w.holder_of(obj)
+    support = w.support_top(c[0], c[1])
+    if holder is not None and holder != actor:
+        # Held by someone else (from above): take its near end from the side.
+        yaw = math.atan2(-d[1], -d[0])
+        target = c + d * (box_extent_along(pose.q, half, d) + HAND_HALF[0])
+        approach = -d
+    else:
+        yaw = w.agent_yaw(actor)
+        offset = max(box_extent_along(pose.q, half, d) - HAND_HALF[0], 0.0)
+        target = c + d * offset + UP * (box_extent_along(pose.q, half, UP) + HAND_HALF[2])
+        approach = -UP
+    pre = target - approach * 0.08
+    pre[2] = max(pre[2], support + HAND_HALF[2] + 0.01)
+    cur = np.array(hand.target.p, dtype=np.float64)
+    lift_z = max(cur[2], pre[2])
+    end = target + approach * 0.006  # a little past the surface, so contact is certain
+
+    def run() -> Steps:
+        w.bodies[obj].wake_up()
+        for via, spd in (((cur[0], cur[1], lift_z), HAND_SPEED), ((pre[0], pre[1], lift_z), HAND_SPEED), (pre, HAND_SPEED)):
+            yield from _hand_path(w, hand, hand.plan_line(via, yaw, w.dt, spd))
+        touched = yield from _hand_path(
+            w, hand, hand.plan_line(end, yaw, w.dt, HAND_APPROACH_SPEED), stop=lambda: w.touching(actor, obj)
+        )
+        if not touched and not w.touching(actor, obj):
+            return ActionResult(False, "my hand closed on nothing")
+        hand.hold_here()
+        hand.grip(w.scene, obj, w.entities[obj])
+        yield from _wait(w, 0.05)
+        return ActionResult(True)
+
+    return _hand_guard(hand, run())
+
+
+def _move_hand(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
+    bad = _held_check(w, actor, obj)
+    if bad is not None:
+        return bad
+    v = _move_vector(w, actor, obj, direction)
+    if isinstance(v, ActionResult):
+        return v
+    hand = w.hands[actor]
+    goal = np.array(hand.target.p, dtype=np.float64) + v
+    if float(np.linalg.norm(goal - np.array(w.agent_specs[actor].eye))) > w.agent_specs[actor].reach + 0.1:
+        return ActionResult(False, f"I cannot move the {w.spoken(obj)} {direction} from here")
+    w.mark_reference(obj, actor)
+
+    def run() -> Steps:
+        yield from _hand_path(w, hand, hand.plan_line(goal, None, w.dt, HAND_SPEED * 0.6))
+        yield from _wait(w, 0.1)
+        return ActionResult(True)
+
+    return _hand_guard(hand, run())
+
+
+def _release_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    hand = w.hands[actor]
+    if hand.held != obj:
+        return ActionResult(False, f"I am not holding the {w.spoken(obj)}")
+    c = np.array(w.entities[obj].pose.p, dtype=np.float64)
+    away = _toward_agent(w, actor, c) * 0.05 + UP * 0.04
+    goal = np.array(hand.target.p, dtype=np.float64) + away
+
+    def run() -> Steps:
+        hand.let_go()
+        yield from _hand_path(w, hand, hand.plan_line(goal, None, w.dt, HAND_SPEED))
+        return ActionResult(True)
+
+    return _hand_guard(hand, run())
+
+
+def _point_hand(w: "World", actor: str, location: str) -> ActionResult | Steps:
+    point = _location(w, location)
+    if point is None:
+        return ActionResult(False, f"I do not know where {location} is")
+    hand = w.hands[actor]
+    eye = np.array(w.agent_specs[actor].eye)
+    u = point - eye
+    if float(np.linalg.norm(u)) < 1e-6:
+        return ActionResult(False, f"I cannot point at {location}")
+    goal = eye + u / np.linalg.norm(u) * min(0.45, float(np.linalg.norm(u)))
+    goal[2] = max(goal[2], w.support_top(goal[0], goal[1]) + 0.05)
+    yaw = math.atan2(u[1], u[0])
+
+    def run() -> Steps:
+        w.gaze[actor] = _toward(w, actor, point)
+        yield from _hand_path(w, hand, hand.plan_line(goal, yaw, w.dt, HAND_SPEED))
+        w.pointing[actor] = location
+        return ActionResult(True)
+
+    return _hand_guard(hand, run())

@@ -1,0 +1,1 @@
+"""Scene data files (TOML); a package only so that installs ship the .toml files."""

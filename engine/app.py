@@ -1,0 +1,67 @@
+"""Building engines: fresh, resumed from a journal, or seeded with an earlier session's actions."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import msgspec
+
+from engine import subsystems
+from engine.core import Engine
+from engine.journal import Entry, Journal, MemoryJournal
+from engine.settings import Settings
+from schemas import SCHEMA_VERSION, inputs
+
+METADATA_SETTINGS = "settings"
+
+
+def settings_metadata(settings: Settings, extra: dict[str, str] | None = None) -> dict[str, str]:
+    meta = {METADATA_SETTINGS: msgspec.json.encode(settings).decode(), "schema_version": str(SCHEMA_VERSION)}
+    meta.update(extra or {})
+    return meta
+
+
+def settings_from_metadata(metadata: dict[str, str]) -> Settings:
+    raw = metadata.get(METADATA_SETTINGS)
+    if not raw:
+        return Settings()
+    try:
+        return msgspec.json.decode(raw.encode(), type=Settings)
+    except (msgspec.ValidationError, msgspec.DecodeError):
+        return Settings()
+
+
+def fresh_engine(settings: Settings, journal: Journal | None = None) -> Engine:
+    return Engine(subsystems.build(settings), journal if journal is not None else MemoryJournal(), settings)
+
+
+def resumed_engine(settings: Settings, journal: Journal, entries: list[Entry]) -> Engine:
+    """An engine whose state is the fold of `entries`, writing on after the last one."""
+    registry = subsystems.build(settings)
+    state = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in entries))
+    next_seq = entries[-1].seq + 1 if entries else 1
+    return Engine(registry, journal, settings, state=state, next_seq=next_seq)
+
+
+def fold_entries(settings: Settings, entries: list[Entry], upto: int | None = None):
+    registry = subsystems.build(settings)
+    chosen = (e for e in entries if upto is None or e.seq <= upto)
+    return registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in chosen))
+
+
+def learned_scripts(state) -> tuple[str, ...]:
+    from engine.goals import manager
+    from engine.goals.scripts import to_text
+
+    goals: manager.Goals = state[manager.NAME]
+    return tuple(to_text(s) for _, s in sorted(goals.scripts.items()))
+
+
+def knowledge_input(origin: str, scripts: tuple[str, ...], input_id: int) -> inputs.Input:
+    return inputs.Input(source="engine", input_id=input_id, body=inputs.Knowledge(origin=origin, scripts=scripts))
+
+
+def knowledge_answer(engine: Engine) -> bytes:
+    """What the engine serves on its knowledge queryable: its learned scripts."""
+    return json.dumps({"scripts": list(learned_scripts(engine.state))}).encode()

@@ -1,0 +1,148 @@
+"""`teachbus replay`, `log` and `state`: reading journals, never a traceback for the user."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from engine import app, views
+from engine.journal import Entry
+from schemas import events, inputs
+
+HIGHLIGHT = {"input_rejected", "goal_failed", "step_failed"}
+
+
+class UserError(Exception):
+    """A problem the user can fix (a missing file, a bad argument); printed without a traceback."""
+
+
+def _read(path: Path):
+    from replay.reader import JournalNotFound, read_journal
+
+    try:
+        read = read_journal(path)
+    except JournalNotFound as err:
+        raise UserError(str(err)) from None
+    except OSError as err:
+        raise UserError(f"cannot read {path}: {err.strerror or err}") from None
+    for damage in read.damage:
+        dropped = f" ({damage.dropped_bytes} bytes dropped)" if damage.dropped_bytes else ""
+        print(f"teachbus: {damage.path}: {damage.what}{dropped}", file=sys.stderr)
+    return read
+
+
+def kind_of(entry: Entry) -> str:
+    return entry.record.kind if entry.is_input else events.kind_of(entry.record)
+
+
+def source_of(entry: Entry) -> str:
+    return entry.record.source if entry.is_input else "engine"
+
+
+def summary(entry: Entry) -> str:
+    """One line saying what the record was."""
+    r = entry.record
+    if isinstance(r, inputs.Input):
+        b = r.body
+        if isinstance(b, inputs.Utterance):
+            return f'{b.speaker}: "{b.text}"'
+        if isinstance(b, inputs.Percepts):
+            return f"{len(b.objects)} objects, {len(b.agents)} agents"
+        if isinstance(b, inputs.ActionResult):
+            return f"request {b.request_id} {'succeeded' if b.ok else 'failed: ' + b.reason}"
+        if isinstance(b, inputs.ObservationResult):
+            return f"request {b.request_id}: {'holds' if b.holds else 'does not hold'}"
+        if isinstance(b, inputs.Capabilities):
+            return f"{b.adapter} offers {', '.join(p.name for p in b.primitives)}"
+        if isinstance(b, inputs.AdapterLeft):
+            return f"{b.adapter} left"
+        if isinstance(b, inputs.Knowledge):
+            return f"{len(b.scripts)} scripts from {b.origin}"
+        return b.__struct_config__.tag
+    fields = {k: v for k, v in ((f, getattr(r, f)) for f in r.__struct_fields__) if k != "cause" and v not in ("", (), {}, None)}
+    return " ".join(f"{k}={v}" for k, v in fields.items())
+
+
+def _select(entries: list[Entry], args: argparse.Namespace) -> list[Entry]:
+    kinds, sources = set(args.kind), set(args.source)
+    return [
+        e for e in entries
+        if (not kinds or kind_of(e) in kinds)
+        and (not sources or source_of(e) in sources)
+        and (args.first is None or e.seq >= args.first)
+        and (args.last is None or e.seq <= args.last)
+    ]
+
+
+def log(args: argparse.Namespace) -> int:
+    read = _read(args.log)
+    chosen = _select(read.entries, args)
+    if args.json:
+        for e in chosen:
+            print(json.dumps({"seq": e.seq, "time_ns": e.time_ns, "source": source_of(e), "kind": kind_of(e),
+                              "summary": summary(e), "record": json.loads(e.data)}))
+        return 0
+    color = sys.stdout.isatty()
+    for e in chosen:
+        line = f"{e.seq:>7} {e.time_ns / 1e9:>10.3f}s {source_of(e):<8} {kind_of(e):<22} {summary(e)}"
+        if kind_of(e) in HIGHLIGHT:
+            line = f"\x1b[1;31m{line}\x1b[0m" if color else f"! {line}"
+        print(line)
+    return 0
+
+
+def state(args: argparse.Namespace) -> int:
+    read = _read(args.log)
+    settings = app.settings_from_metadata(read.metadata)
+    folded = app.fold_entries(settings, read.entries, args.at)
+    view = views.state_json(folded)
+    if args.json:
+        print(json.dumps(view, sort_keys=True))
+        return 0
+    for key in ("facts", "goals", "learning"):
+        print(f"{key}:")
+        for item in view[key]:
+            print(f"  {item}")
+    print("actions:")
+    for action in view["actions"]:
+        print("  " + action["script"].replace("\n", "\n  ").rstrip())
+    return 0
+
+
+def replay(args: argparse.Namespace) -> int:
+    from replay.check import check
+
+    read = _read(args.log)
+    settings = app.settings_from_metadata(read.metadata)
+    folded = app.fold_entries(settings, read.entries)
+    view = views.state_json(folded)
+    report = {
+        "records": len(read.entries),
+        "inputs": sum(1 for e in read.entries if e.is_input),
+        "damage": [d._asdict() for d in read.damage],
+        "actions": [a["name"] for a in view["actions"]],
+        "goals": {s: sum(1 for g in view["goals"] if g["status"] == s) for s in ("active", "succeeded", "failed")},
+        "facts": len(view["facts"]),
+    }
+    status = 0
+    if args.check:
+        result = check(read.entries, read.metadata)
+        report["check"] = "identical" if result.divergence is None else "diverged"
+        if result.divergence is not None:
+            report["divergence"] = result.divergence._asdict()
+            status = 1
+    if args.json:
+        print(json.dumps(report, sort_keys=True))
+        return status
+    print(f"{report['records']} records, {report['inputs']} inputs; "
+          f"goals: {report['goals']['succeeded']} succeeded, {report['goals']['failed']} failed, {report['goals']['active']} active")
+    print(f"learned actions: {', '.join(report['actions']) or 'none'}")
+    if args.check:
+        if result.divergence is None:
+            print(f"check: every one of {result.records} records decided again identically")
+        else:
+            d = result.divergence
+            print(f"check: diverged at sequence number {d.seq}\n  journal:  {d.original}\n  replayed: {d.replayed}")
+    return status

@@ -1,0 +1,163 @@
+"""`teachbus`: run sessions, and look into their journals.
+
+Examples:
+    teachbus run --scene handover --script tests/sessions/handover.txt
+    teachbus replay runs/handover-0 --check
+    teachbus log runs/handover-0 --kind said
+    teachbus state runs/handover-0 --json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from engine.cli import inspect as inspecting
+from engine.settings import Settings
+
+DEMO_SCRIPT = Path(__file__).resolve().parents[2] / "tests" / "sessions" / "handover.txt"
+
+
+def _bus_flags(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on, e.g. tcp/127.0.0.1:7447")
+    p.add_argument("--connect", action="append", default=[], help="Zenoh endpoint of a peer to connect to")
+    p.add_argument("--config", help="a Zenoh JSON5 configuration file (authentication, TLS, access control)")
+    p.add_argument("--session", default="default", help="the session name in every key: teachbus/<session>/...")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="teachbus", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    def command(name: str, help_text: str, example: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=help_text, description=f"{help_text}\n\nexample:\n  {example}",
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
+
+    run = command("run", "run the engine, the simulation and a session script (or the keyboard)",
+                  "teachbus run --scene handover --script tests/sessions/handover.txt --log runs/mine")
+    run.add_argument("--scene", default="handover")
+    run.add_argument("--script", type=Path, help="session script; without it the keyboard is the human")
+    run.add_argument("--log", type=Path, help="journal directory (default: a new one under runs/)")
+    run.add_argument("--resume", type=Path, help="continue this journal after a crash")
+    run.add_argument("--knowledge", type=Path, help="start with the actions learned in this journal")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--local", action="store_true", help="one process, in-process bus (no Zenoh)")
+    run.add_argument("--json", action="store_true", help="print the outcome as JSON")
+    run.add_argument("--session", default="default")
+
+    demo = command("demo", "the knife-handover session of seed 000, in simulation", "teachbus demo")
+    demo.add_argument("--log", type=Path)
+
+    eng = command("engine", "the engine alone on the bus", "teachbus engine --log runs/x --listen tcp/127.0.0.1:7447")
+    _bus_flags(eng)
+    eng.add_argument("--log", type=Path, required=True)
+    eng.add_argument("--resume", action="store_true")
+    eng.add_argument("--knowledge", type=Path)
+    eng.add_argument("--scene", default="")
+    eng.add_argument("--seed", type=int, default=0)
+
+    rep = command("replay", "rebuild the projections from a journal; --check re-decides and compares",
+                  "teachbus replay runs/handover-0 --check")
+    rep.add_argument("log", type=Path)
+    rep.add_argument("--check", action="store_true")
+    rep.add_argument("--json", action="store_true")
+
+    log = command("log", "the timeline of a journal", "teachbus log runs/handover-0 --kind said --from 10 --to 90")
+    log.add_argument("log", type=Path)
+    log.add_argument("--json", action="store_true")
+    log.add_argument("--kind", action="append", default=[], help="only these kinds (utterance, said, goal_failed, ...)")
+    log.add_argument("--source", action="append", default=[], help="only inputs from these sources")
+    log.add_argument("--from", dest="first", type=int, default=None)
+    log.add_argument("--to", dest="last", type=int, default=None)
+
+    state = command("state", "the projections at the end of a journal, or at a sequence number",
+                    "teachbus state runs/handover-0 --at 120 --json")
+    state.add_argument("log", type=Path)
+    state.add_argument("--at", type=int, default=None)
+    state.add_argument("--json", action="store_true")
+
+    command("schemas", "print the JSON Schema of every input and event", "teachbus schemas > schemas.json")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        return _dispatch(args)
+    except inspecting.UserError as err:
+        print(f"teachbus: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:  # `teachbus log ... | head` closed the pipe: not an error
+        sys.stderr.close()
+        return 0
+
+
+def _dispatch(args: argparse.Namespace) -> int:
+    if args.command in ("replay", "log", "state"):
+        return getattr(inspecting, args.command)(args)
+    if args.command == "schemas":
+        from schemas import export
+
+        export.main()
+        return 0
+    if args.command == "engine":
+        from adapters.bus import BusConfig
+        from engine.cli import session
+
+        config = BusConfig(listen=tuple(args.listen), connect=tuple(args.connect), config_file=args.config)
+        extra = {"scene": args.scene, "seed": str(args.seed)}
+        return session.serve_engine(Settings(session=args.session), args.log, config, args.resume, args.knowledge, extra)
+    if args.command == "demo":
+        return _run_script("handover", DEMO_SCRIPT, args.log, None, None, 0, False, False, "default")
+    if args.command == "run":
+        if args.script is None:
+            from engine.cli import console
+
+            return console.interactive(args)
+        return _run_script(args.scene, args.script, args.log, args.resume, args.knowledge, args.seed, args.local, args.json, args.session)
+    raise inspecting.UserError(f"unknown command {args.command}")
+
+
+def _new_log_dir(scene: str) -> Path:
+    from engine.cli.session import default_log_dir
+
+    base = default_log_dir()
+    n = 0
+    while (base / f"{scene}-{n}").exists():
+        n += 1
+    return base / f"{scene}-{n}"
+
+
+def _run_script(scene: str, script: Path, log: Path | None, resume: Path | None, knowledge: Path | None,
+                seed: int, local: bool, as_json: bool, session_name: str) -> int:
+    from adapters.session_script import ScriptError, load_script
+    from engine.cli import session
+
+    try:
+        lines = load_script(script)
+    except (OSError, ScriptError) as err:
+        raise inspecting.UserError(str(err)) from None
+    log = resume or log or _new_log_dir(scene)
+    settings = Settings(session=session_name)
+    echo = None if as_json else print
+    if local:
+        outcome = session.run_local(scene, lines, log, settings, echo=echo, knowledge=knowledge, seed=seed)
+    else:
+        outcome = session.run_zenoh(scene, lines, log, settings, echo=echo, resume=resume is not None,
+                                    knowledge=knowledge, seed=seed)
+    if as_json:
+        print(json.dumps({"transcript": outcome.result.transcript, "completed": outcome.result.completed,
+                          "problem": outcome.result.problem, "log": str(log)}))
+    else:
+        if outcome.result.problem:
+            print(f"(session stopped: {outcome.result.problem})")
+        print(f"journal: {log}")
+    return 0 if outcome.result.completed else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,102 @@
+"""Carrying out a goal: run its contexts in order, each through its action and primitive."""
+
+from __future__ import annotations
+
+import math
+
+import msgspec
+
+from engine.contexts.actions import ACTIONS, GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
+from engine.contexts.learning import Context, LearningState
+from engine.contexts.network import Network
+
+STROLL_LEG_M = 3.0
+
+
+class Execution(msgspec.Struct, frozen=True):
+    """Progress through a goal: remaining contexts, the object of attention, the stroll when nothing fits."""
+
+    goal: str
+    remaining: tuple[str, ...]
+    attention: str | None = None
+    stroll_anchor: tuple[float, float] | None = None
+    stroll_index: int = 0
+    log: tuple[str, ...] = ()
+
+    @property
+    def done(self) -> bool:
+        """All contexts of the goal have run."""
+        return not self.remaining
+
+
+def start(goal: str, remaining: tuple[str, ...]) -> Execution:
+    """Begin carrying out `goal` from the given contexts."""
+    return Execution(goal=goal, remaining=remaining, log=(f"goal {goal}: {' -> '.join(remaining) or 'nothing to do'}",))
+
+
+def relevance(net: Network, context: Context, node: str) -> float:
+    """How strongly a perceived object's node and its concepts are linked to the context."""
+    kept = dict(context.kept)
+    return kept.get(node, 0.0) + sum(kept.get(a, 0.0) for a in net.ancestors(node))
+
+
+def stroll_waypoint(anchor: tuple[float, float], index: int) -> tuple[float, float]:
+    """Square spiral around `anchor` (legs 1, 1, 2, 2, 3, 3, ... times STROLL_LEG_M)."""
+    x, y = anchor
+    dirs = ((1, 0), (0, 1), (-1, 0), (0, -1))
+    for k in range(index + 1):
+        length = (k // 2 + 1) * STROLL_LEG_M
+        dx, dy = dirs[k % 4]
+        x, y = x + dx * length, y + dy * length
+    return x, y
+
+
+def choose_attention(net: Network, context: Context, situation: Situation) -> Seen | None:
+    """The perceived object of the context's attention category that the action can work on."""
+    action = ACTIONS[context.action]
+    cands = [
+        o for o in situation.seen
+        if (context.attention is None or context.attention in net.ancestors(o.name))
+        and action.applicable(net, situation, o)
+    ]
+    if not cands:
+        return None
+    return max(cands, key=lambda o: (relevance(net, context, o.name), -situation.distance(o), o.name))
+
+
+def step(net: Network, state: LearningState, ex: Execution, situation: Situation) -> tuple[Execution, PrimitiveCall | None]:
+    """One control step: finish satisfied contexts, then drive the current context's primitive."""
+    ctx = {c.name: c for c in state.contexts}
+    while ex.remaining:
+        c = ctx[ex.remaining[0]]
+        action = ACTIONS[c.action]
+        if action.satisfied(net, situation, c.attention):
+            ex = msgspec.structs.replace(ex, remaining=ex.remaining[1:], attention=None, stroll_anchor=None,
+                                         stroll_index=0, log=ex.log + (f"{c.name} done",))
+            continue
+        if c.action == "Move to Safe Location" and situation.holding is not None:
+            # Arrived at the safe place: the action ends by opening the gripper.
+            targets = [o for o in situation.seen if (c.attention is None or c.attention in net.ancestors(o.name))
+                       and net.has_feature(o.name, action.feature) and o.name != situation.holding]
+            if ex.attention is not None:
+                targets = [o for o in targets if o.name == ex.attention]  # the place it was heading for
+            best = max(targets, key=lambda o: (relevance(net, c, o.name), o.name), default=None)
+            if best is not None and situation.distance(best) <= NEAR_M:
+                return (msgspec.structs.replace(ex, log=ex.log + (f"{c.name}: release at {best.name}",)),
+                        PrimitiveCall(primitive=GRIP, obj=situation.holding, close=False))
+        obj = choose_attention(net, c, situation)
+        if obj is not None:
+            if obj.name != ex.attention:
+                ex = msgspec.structs.replace(ex, attention=obj.name, stroll_anchor=None, stroll_index=0,
+                                             log=ex.log + (f"{c.name}: {c.action} -> {obj.name}",))
+            return ex, action.call(obj)
+        # Nothing to attend to: stroll around until the context's objects are perceived.
+        anchor = ex.stroll_anchor or (situation.x, situation.y)
+        idx = ex.stroll_index
+        wx, wy = stroll_waypoint(anchor, idx)
+        if math.hypot(wx - situation.x, wy - situation.y) <= 0.2:
+            idx += 1
+            wx, wy = stroll_waypoint(anchor, idx)
+        ex = msgspec.structs.replace(ex, stroll_anchor=anchor, stroll_index=idx, attention=None)
+        return ex, PrimitiveCall(primitive=GO_TO, x=wx, y=wy, stop_m=0.0)
+    return ex, None

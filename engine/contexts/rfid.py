@@ -1,0 +1,60 @@
+"""Identity percepts from an RFID reader: tags within range are read, with seeded noise and dropouts."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Iterable
+
+import msgspec
+import numpy as np
+
+
+class TagRead(msgspec.Struct, frozen=True):
+    """One tag read-out: which tag, the distance estimate (metres) and signal strength in (0, 1]."""
+
+    tag: str
+    distance_m: float
+    strength: float
+
+
+@dataclass(frozen=True)
+class ReaderModel:
+    """Range and noise of the reader; a tag beyond `range_m` (jittered per read) is never read."""
+
+    range_m: float = 4.0
+    range_jitter_m: float = 0.3  # standard deviation of the effective range of one read
+    dropout: float = 0.08  # chance that a tag well within range is missed on one read
+    edge_fraction: float = 0.8  # beyond edge_fraction * range the read probability falls to 0
+    distance_noise_m: float = 0.1
+    strength_noise: float = 0.05  # standard deviation of the (fading) signal strength
+    strength_falloff: float = 0.5  # strength is 1 - falloff * (d / range)^2 before noise
+
+
+def read(
+    robot_xy: tuple[float, float],
+    tags: Iterable[tuple[str, tuple[float, float]]],
+    rng: np.random.Generator,
+    model: ReaderModel = ReaderModel(),
+) -> tuple[TagRead, ...]:
+    """Read the tags (tag id, position) around the robot; random draws come only from `rng`.
+
+    Tags are visited in sorted order so the draws, and hence the reads, depend only on the seed.
+    """
+    out: list[TagRead] = []
+    for tag, (x, y) in sorted(tags):
+        d = math.hypot(x - robot_xy[0], y - robot_xy[1])
+        effective = model.range_m + model.range_jitter_m * float(rng.standard_normal())
+        u = float(rng.random())
+        noise = model.distance_noise_m * float(rng.standard_normal())
+        fading = model.strength_noise * float(rng.standard_normal())
+        if d > effective:
+            continue
+        edge = model.edge_fraction * effective
+        p = 1.0 - model.dropout
+        if d > edge:
+            p *= max(0.0, (effective - d) / (effective - edge))
+        if u < p:
+            strength = 1.0 - model.strength_falloff * (d / model.range_m) ** 2 + fading
+            out.append(TagRead(tag=tag, distance_m=max(0.0, d + noise), strength=min(1.0, max(0.05, strength))))
+    return tuple(out)

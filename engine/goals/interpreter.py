@@ -1,0 +1,451 @@
+"""The goal manager's interpreter: select an action for a goal, check its conditions, run its
+steps with their actors, verify its effects (seed 000, sections 3.1-3.2).
+
+Pure: `start`, `on_action_result`, `on_observation`, `on_tick` and `on_adapter_left` take an
+`Active` goal and a `Context` and return the goal's next value (or None when it ended) with
+the events that transition implies. A step whose actor is not the robot is not dispatched:
+its effects are observed, with a deadline in simulated time.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, NamedTuple
+
+import msgspec
+
+from engine.goals import phrases
+from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
+from schemas import events
+from schemas.terms import Predicate, Term, atom, match, parse_term, substitute, try_parse_term
+
+OTHER_AGENT_EFFECTS = "until"  # another agent's effect: wait until it holds or the deadline
+OWN_EFFECTS = "now"  # the robot's own action has finished: its effects hold now or never
+
+
+class Wait(msgspec.Struct, frozen=True):
+    kind: str  # action | observe
+    request_id: int
+    adapter: str
+    deadline_ns: int
+    condition: str = ""  # the grounded predicate being observed
+    other_agent: bool = False  # waiting on another agent to act: the engine is quiescent
+    on_false: str = ""  # what the robot says if the observation fails
+
+
+class Frame(msgspec.Struct, frozen=True):
+    kind: str  # primitive | script | block
+    name: str
+    actor: str
+    args: tuple[str, ...]
+    bindings: dict[str, str] = {}
+    nodes: tuple[Node, ...] = ()
+    pc: int = 0
+    phase: str = "pre"  # pre | overall | run | effects | done
+    index: int = 0  # which condition or effect is being checked
+    until: str = ""  # a repeat block's condition
+    watches: tuple[int, ...] = ()  # request ids of concurrent overall-condition observers
+    pre: tuple[str, ...] = ()
+    overall: tuple[str, ...] = ()
+    effects: tuple[str, ...] = ()
+    adapter: str = ""
+
+    @property
+    def step_text(self) -> str:
+        return f"{self.actor}.{self.name}({','.join(self.args)})"
+
+
+class Active(msgspec.Struct, frozen=True):
+    goal_id: int
+    goal: str
+    by: str
+    stack: tuple[Frame, ...] = ()
+    wait: Wait | None = None
+
+
+class Context(NamedTuple):
+    """What the interpreter may read of the rest of the state; all of it plain values."""
+
+    robot: str
+    now_ns: int
+    scripts: dict[str, Script]
+    primitive: Callable[[str], tuple[str, object] | None]  # name -> (adapter, PrimitiveSpec)
+    observer: Callable[[str, int], str | None]  # predicate, arity -> adapter
+    facts: dict[str, str]
+    ground: Callable[[str], str | None]  # a value (reference id, agent, constant) -> entity id
+    describe: Callable[[str], str]  # a value -> "the knife"
+    action_timeout_ns: int
+    observation_timeout_ns: int
+    own_effect_timeout_ns: int = 5_000_000_000
+    teaching: bool = False  # while learning, the seed's robot says "I do not know"
+
+
+class Step_(NamedTuple):
+    """The interpreter's output for one transition."""
+
+    active: Active | None
+    events: list
+    next_request: int
+
+
+class _Run:
+    """Accumulates events and request ids while one transition is computed."""
+
+    def __init__(self, seq: int, ctx: Context, goal_id: int, next_request: int) -> None:
+        self.seq = seq
+        self.ctx = ctx
+        self.goal_id = goal_id
+        self.next_request = next_request
+        self.out: list = []
+
+    def emit(self, event_type: type, **fields) -> None:
+        self.out.append(event_type(cause=self.seq, **fields))
+
+    def request_id(self) -> int:
+        rid = self.next_request
+        self.next_request += 1
+        return rid
+
+
+# --- selection ---------------------------------------------------------------------------
+def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Frame | None:
+    """The frame that performs name(actor, *args): a learned script first, else a primitive."""
+    script = ctx.scripts.get(name)
+    if script is not None and len(script.params) == len(args) + 1:
+        bindings = dict(zip(script.params, (actor,) + args))
+        return Frame(kind="script", name=name, actor=actor, args=args, bindings=bindings, nodes=script.body,
+                     pre=script.pre, overall=script.overall, effects=script.effects)
+    found = ctx.primitive(name)
+    if found is not None:
+        adapter, spec = found
+        if len(spec.args) == len(args) + 1:
+            bindings = dict(zip(spec.args, (actor,) + args))
+            return Frame(kind="primitive", name=name, actor=actor, args=args, bindings=bindings,
+                         pre=spec.preconditions, effects=spec.effects, adapter=adapter)
+    return None
+
+
+def _select_by_effect(ctx: Context, goal: Predicate) -> Frame | None:
+    """For a desired state (not an action): an action one of whose effects gives it."""
+    for name in sorted(ctx.scripts):
+        script = ctx.scripts[name]
+        for effect in script.effects:
+            b = match(parse_term(effect), goal)
+            if b is not None and all(p in b for p in script.params):
+                values = tuple(str(b[p]) for p in script.params)
+                return _frame_for(ctx, values[0], name, values[1:])
+    return None
+
+
+def start(seq: int, ctx: Context, goal_id: int, goal: str, by: str, next_request: int) -> Step_:
+    run = _Run(seq, ctx, goal_id, next_request)
+    term = try_parse_term(goal)
+    if not isinstance(term, Predicate) or not term.args:
+        run.emit(events.GoalFailed, goal_id=goal_id, reason=f"I cannot act on {goal}.", code="not_an_action")
+        return Step_(None, run.out, run.next_request)
+    values = tuple(str(a) for a in term.args)
+    frame = _frame_for(ctx, values[0], term.name, values[1:]) or _select_by_effect(ctx, term)
+    if frame is None:
+        run.emit(events.GoalFailed, goal_id=goal_id, reason=phrases.unknown_action(
+            term.name, "do not" if ctx.teaching else "don't"), code="unknown_action")
+        return Step_(None, run.out, run.next_request)
+    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=frame.step_text,
+             script=frame.name if frame.kind == "script" else "")
+    active = Active(goal_id=goal_id, goal=goal, by=by, stack=(frame,))
+    return _advance(run, active)
+
+
+# --- the machine -------------------------------------------------------------------------
+def _bind(frame: Frame, text: str) -> str:
+    """A condition or step argument with the frame's variables replaced by their values."""
+    term = parse_term(text)
+    return str(substitute(term, {k: atom(v) for k, v in frame.bindings.items()}))
+
+
+def _grounded(ctx: Context, text: str) -> str | None:
+    """The predicate with every reference replaced by the entity it denotes, or None."""
+    term = parse_term(text)
+
+    def walk(t: Term) -> Term | None:
+        if isinstance(t, Predicate):
+            args = [walk(a) for a in t.args]
+            return None if any(a is None for a in args) else Predicate(t.name, tuple(args))
+        entity = ctx.ground(t.name)
+        return None if entity is None else atom(entity)
+
+    out = walk(term)
+    return None if out is None else str(out)
+
+
+def _replace_top(active: Active, frame: Frame) -> Active:
+    return msgspec.structs.replace(active, stack=active.stack[:-1] + (frame,))
+
+
+def _observable(ctx: Context, condition: str) -> str | None:
+    term = parse_term(condition)
+    if not isinstance(term, Predicate):
+        return None
+    inner = term.args[0] if term.name == "not" and term.arity == 1 else term
+    if not isinstance(inner, Predicate):
+        return None
+    return ctx.observer(inner.name, inner.arity)
+
+
+def _recorded(ctx: Context, condition: str) -> bool | None:
+    """True/False when the recorded facts settle it, None when they say nothing."""
+    term = parse_term(condition)
+    if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
+        return False if str(term.args[0]) in ctx.facts else None
+    return True if condition in ctx.facts else None
+
+
+def _advance(run: _Run, active: Active) -> Step_:
+    """Run the goal until it must wait on the world, succeeds, or fails."""
+    ctx = run.ctx
+    for _ in range(10_000):  # a script that loops without waiting is stopped, not hung
+        if not active.stack:
+            run.emit(events.GoalSucceeded, goal_id=active.goal_id)
+            return Step_(None, run.out, run.next_request)
+        frame = active.stack[-1]
+        if frame.phase == "pre":
+            if frame.index < len(frame.pre):
+                outcome = _check(run, active, frame, frame.pre[frame.index], "pre")
+                if isinstance(outcome, Step_):
+                    return outcome
+                if outcome is False:
+                    return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, _bind(frame, frame.pre[frame.index])), "precondition")
+                active = _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1))
+                continue
+            active = _replace_top(active, msgspec.structs.replace(frame, phase="overall", index=0))
+            continue
+        if frame.phase == "overall":
+            active = _start_watches(run, active, frame)
+            if isinstance(active, Step_):
+                return active
+            continue
+        if frame.phase == "run":
+            result = _run_phase(run, active, frame)
+            if isinstance(result, Step_):
+                return result
+            active = result
+            continue
+        if frame.phase == "effects":
+            if frame.index < len(frame.effects):
+                outcome = _verify_effect(run, active, frame, frame.effects[frame.index])
+                if isinstance(outcome, Step_):
+                    return outcome
+                active = _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1))
+                continue
+            active = _finish_frame(run, active, frame)
+            continue
+    return _fail(run, active, "I stopped because the action kept going without end.", "runaway")
+
+
+def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: str):
+    """A condition: observed if an observer exists, else from the record, else assumed."""
+    ctx = run.ctx
+    bound = _bind(frame, condition_text)
+    grounded = _grounded(ctx, bound)
+    adapter = _observable(ctx, bound) if grounded is not None else None
+    if adapter is not None:
+        rid = run.request_id()
+        run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
+                 predicate=grounded, mode="now", deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns)
+        wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns,
+                    condition=grounded, on_false=role)
+        return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
+    recorded = _recorded(ctx, grounded or bound)
+    holds = recorded is not False
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role, holds=holds,
+             how="recorded" if recorded is not None else "assumed")
+    return holds
+
+
+def _start_watches(run: _Run, active: Active, frame: Frame):
+    ctx = run.ctx
+    watches: list[int] = []
+    for condition in frame.overall:
+        bound = _bind(frame, condition)
+        grounded = _grounded(ctx, bound)
+        adapter = _observable(ctx, bound) if grounded is not None else None
+        if adapter is None:
+            recorded = _recorded(ctx, grounded or bound)
+            run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role="overall",
+                     holds=recorded is not False, how="recorded" if recorded is not None else "assumed")
+            if recorded is False:
+                return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, bound), "overall_violated")
+            continue
+        rid = run.request_id()
+        watches.append(rid)
+        run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
+                 predicate=grounded, mode="while", deadline_ns=0)
+    return _replace_top(active, msgspec.structs.replace(frame, phase="run", index=0, watches=tuple(watches)))
+
+
+def _run_phase(run: _Run, active: Active, frame: Frame):
+    ctx = run.ctx
+    if frame.kind == "primitive":
+        if frame.actor != ctx.robot:
+            return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
+        args = []
+        for value in frame.args:
+            entity = ctx.ground(value)
+            if entity is None:
+                return _fail(run, active, phrases.cannot_find(ctx.describe(value)), "unknown_reference")
+            args.append(entity)
+        rid = run.request_id()
+        run.emit(events.ActionRequested, request_id=rid, goal_id=active.goal_id, adapter=frame.adapter,
+                 actor=ctx.robot, name=frame.name, args=tuple(args))
+        wait = Wait(kind="action", request_id=rid, adapter=frame.adapter, deadline_ns=ctx.now_ns + ctx.action_timeout_ns)
+        return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
+    if frame.pc >= len(frame.nodes):
+        if frame.kind == "block" and frame.until:
+            outcome = _check(run, active, frame, frame.until, "until")
+            if isinstance(outcome, Step_):
+                return outcome
+            if outcome is False:
+                return _replace_top(active, msgspec.structs.replace(frame, pc=0))
+        return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
+    node = frame.nodes[frame.pc]
+    active = _replace_top(active, msgspec.structs.replace(frame, pc=frame.pc + 1))
+    if isinstance(node, Step):
+        actor = _bind(frame, node.actor)
+        args = tuple(_bind(frame, a) for a in node.args)
+        child = _frame_for(ctx, actor, node.name, args)
+        if child is None:
+            return _fail(run, active, phrases.unknown_step(node.name), "unknown_action")
+        return msgspec.structs.replace(active, stack=active.stack + (child,))
+    if isinstance(node, IfElse):
+        outcome = _check(run, active, frame, node.condition, "if")
+        if isinstance(outcome, Step_):
+            # the observation's answer picks the branch; remember which node asked
+            waiting = outcome.active
+            block = Frame(kind="block", name="if", actor=frame.actor, args=(), bindings=frame.bindings,
+                          nodes=(node,), phase="branch")
+            return Step_(msgspec.structs.replace(waiting, stack=waiting.stack + (block,)), outcome.events, outcome.next_request)
+        branch = node.then if outcome else node.otherwise
+        block = Frame(kind="block", name="if", actor=frame.actor, args=(), bindings=frame.bindings, nodes=branch, phase="run")
+        return msgspec.structs.replace(active, stack=active.stack + (block,))
+    assert isinstance(node, RepeatUntil)
+    block = Frame(kind="block", name="repeat", actor=frame.actor, args=(), bindings=frame.bindings,
+                  nodes=node.body, phase="run", until=node.until)
+    return msgspec.structs.replace(active, stack=active.stack + (block,))
+
+
+def _verify_effect(run: _Run, active: Active, frame: Frame, effect_text: str):
+    ctx = run.ctx
+    bound = _bind(frame, effect_text)
+    grounded = _grounded(ctx, bound)
+    other = frame.actor != ctx.robot
+    adapter = _observable(ctx, bound) if grounded is not None else None
+    if adapter is not None:
+        rid = run.request_id()
+        timeout = ctx.observation_timeout_ns if other else ctx.own_effect_timeout_ns
+        run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
+                 predicate=grounded, mode=OTHER_AGENT_EFFECTS if other else OWN_EFFECTS, deadline_ns=ctx.now_ns + timeout)
+        wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + timeout,
+                    condition=grounded, other_agent=other, on_false="effect")
+        return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
+    fact = grounded or bound
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=fact, role="effect", holds=True, how="assumed")
+    _record_fact(run, fact, "assumed")
+    return True
+
+
+def _record_fact(run: _Run, fact: str, how: str) -> None:
+    term = parse_term(fact)
+    if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
+        run.emit(events.FactsChanged, removed=(str(term.args[0]),), how=how)
+    else:
+        run.emit(events.FactsChanged, added=(fact,), how=how)
+
+
+def _finish_frame(run: _Run, active: Active, frame: Frame) -> Active:
+    for rid in frame.watches:
+        run.emit(events.ObservationCancelled, request_id=rid, reason="the action it guarded has ended")
+    if frame.kind != "block":
+        run.emit(events.StepSucceeded, goal_id=active.goal_id, step=frame.step_text, observed=frame.kind == "primitive")
+    return msgspec.structs.replace(active, stack=active.stack[:-1], wait=None)
+
+
+def _fail(run: _Run, active: Active, reason: str, code: str) -> Step_:
+    """End the goal: cancel what it left running, say why."""
+    wait = active.wait
+    if wait is not None and wait.kind == "observe":
+        run.emit(events.ObservationCancelled, request_id=wait.request_id, reason="the goal failed")
+    if wait is not None and wait.kind == "action":
+        run.emit(events.ActionCancelled, request_id=wait.request_id, reason="the goal failed")
+    for frame in reversed(active.stack):
+        for rid in frame.watches:
+            run.emit(events.ObservationCancelled, request_id=rid, reason="the goal failed")
+    if active.stack:
+        run.emit(events.StepFailed, goal_id=active.goal_id, step=active.stack[-1].step_text, reason=reason)
+    run.emit(events.GoalFailed, goal_id=active.goal_id, reason=reason, code=code)
+    return Step_(None, run.out, run.next_request)
+
+
+# --- reacting to the world ---------------------------------------------------------------
+def on_action_result(seq: int, ctx: Context, active: Active, request_id: int, ok: bool, reason: str,
+                     next_request: int) -> Step_ | None:
+    wait = active.wait
+    if wait is None or wait.kind != "action" or wait.request_id != request_id:
+        return None
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    active = msgspec.structs.replace(active, wait=None)
+    frame = active.stack[-1]
+    if not ok:
+        return _fail(run, active, reason or phrases.action_failed(ctx.describe, frame.name, frame.args), "action_failed")
+    return _advance(run, _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0)))
+
+
+def on_observation(seq: int, ctx: Context, active: Active, request_id: int, holds: bool,
+                   next_request: int) -> Step_ | None:
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    for frame in active.stack:
+        if request_id in frame.watches:
+            if holds:
+                return None
+            return _fail(run, active, phrases.overall_violated(ctx.describe, frame.name, "a condition"), "overall_violated")
+    wait = active.wait
+    if wait is None or wait.kind != "observe" or wait.request_id != request_id:
+        return None
+    active = msgspec.structs.replace(active, wait=None)
+    frame = active.stack[-1]
+    if frame.phase == "branch":
+        node = frame.nodes[0]
+        block = msgspec.structs.replace(frame, nodes=node.then if holds else node.otherwise, phase="run")
+        return _advance(run, _replace_top(active, block))
+    role = wait.on_false
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=wait.condition, role=role, holds=holds, how="observed")
+    if role == "effect":
+        if not holds:
+            return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "effect_not_observed")
+        _record_fact(run, wait.condition, "observed")
+        return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
+    if role == "pre":
+        if not holds:
+            return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, wait.condition), "precondition")
+        return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
+    # 'until' of a repeat block
+    if holds:
+        return _advance(run, _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0)))
+    return _advance(run, _replace_top(active, msgspec.structs.replace(frame, pc=0)))
+
+
+def on_tick(seq: int, ctx: Context, active: Active, next_request: int) -> Step_ | None:
+    wait = active.wait
+    if wait is None or wait.deadline_ns == 0 or ctx.now_ns < wait.deadline_ns:
+        return None
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    frame = active.stack[-1]
+    if wait.kind == "action":
+        return _fail(run, active, phrases.action_timed_out(ctx.describe, frame.name, frame.args), "timeout")
+    return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "timeout")
+
+
+def on_adapter_left(seq: int, ctx: Context, active: Active, adapter: str, next_request: int) -> Step_ | None:
+    uses = (active.wait is not None and active.wait.adapter == adapter) or any(f.adapter == adapter for f in active.stack)
+    if not uses:
+        return None
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    frame = active.stack[-1]
+    return _fail(run, active, phrases.adapter_gone(ctx.describe, adapter, frame.name, frame.args), "adapter_gone")

@@ -1,0 +1,94 @@
+"""Learning states and the seed's Tables 1-3: one-shot learning of actions with actors.
+
+A learning state is opened by `startActionLearning(goal)`; every action done while it is open
+becomes a step whose arguments are generalised (Table 3): a value already named keeps its
+name; the actor is `?actor`; a value equal to an input argument is named after the step's
+parameter, or, if that name is taken by another value, gets a fresh `?var_N`; a different
+agent always becomes a variable; anything else stays a constant.
+"""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine.goals.scripts import Script, Step
+
+ACTOR = "?actor"
+
+
+class LearningState(msgspec.Struct, frozen=True):
+    name: str
+    inputs: tuple[str, ...]  # the goal's argument values, e.g. ("self", "human", "object_0")
+    names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
+    steps: tuple[Step, ...] = ()
+    depth: int = 0
+
+    def name_of(self, value: str) -> str | None:
+        return next((n for n, v in self.names if v == value), None)
+
+    def value_of(self, name: str) -> str | None:
+        return next((v for n, v in self.names if n == name), None)
+
+    @property
+    def arg_names(self) -> tuple[str, ...]:
+        return tuple(n for n, _ in self.names)
+
+
+def open_state(name: str, inputs: tuple[str, ...], depth: int) -> LearningState:
+    """Table 1, lines 3-4; the first input is the actor, named ?actor from the start."""
+    names = ((ACTOR, inputs[0]),) if inputs else ()
+    return LearningState(name=name, inputs=inputs, names=names, depth=depth)
+
+
+def _fresh_variable(ls: LearningState, names: list[tuple[str, str]]) -> str:
+    taken = {n for n, _ in names}
+    i = 0
+    while f"?var_{i}" in taken:
+        i += 1
+    return f"?var_{i}"
+
+
+def generalise(ls: LearningState, actor: str, name: str, args: tuple[str, ...],
+               params: tuple[str, ...], agents: frozenset[str]) -> tuple[LearningState, Step]:
+    """Tables 2 and 3: the step for an action done while learning, and the state after it."""
+    names = list(ls.names)
+    values = (actor,) + args
+    params = params if len(params) == len(values) else (ACTOR,) + tuple(f"?arg_{i}" for i in range(len(args)))
+    written: list[str] = []
+    for param, value in zip(params, values):
+        existing = next((n for n, v in names if v == value), None)
+        if existing is not None:
+            written.append(existing)
+            continue
+        holder = next((v for n, v in names if n == param), None)
+        if value in agents:
+            new = param if holder is None else _fresh_variable(ls, names)
+        elif value in ls.inputs:
+            new = param if holder is None else _fresh_variable(ls, names)
+        else:
+            written.append(value)
+            continue
+        names.append((new, value))
+        written.append(new)
+    step = Step(actor=written[0], name=name, args=tuple(written[1:]))
+    return msgspec.structs.replace(ls, names=tuple(names), steps=ls.steps + (step,)), step
+
+
+def to_script(ls: LearningState) -> Script:
+    """Table 1, line 10: the learned action; its effect is did(name(params))."""
+    names = list(ls.names)
+    params: list[str] = []
+    for i, value in enumerate(ls.inputs):
+        name = next((n for n, v in names if v == value), None)
+        if name is None or name in params:
+            name = f"?arg_{i}"
+            names.append((name, value))
+        params.append(name)
+    effect = f"did({ls.name}({','.join(params)}))"
+    return Script(
+        name=ls.name,
+        params=tuple(params),
+        args=tuple(n for n, _ in names),
+        effects=(effect,),
+        body=ls.steps,
+    )

@@ -1,0 +1,234 @@
+"""Action scripts: steps that each name their actor, conditions, effects, control elements.
+
+Text form, in the spirit of DIARC's action script language (round-trips exactly):
+
+    action pickUp(?actor,?object)
+      args ?actor ?object
+      effect did(pickUp(?actor,?object))
+      ?actor.findObject(?object)
+      ?actor.graspObject(?object)
+      ?actor.moveObject(?object,up)
+      if touching(?actor,?object)
+        ?actor.look(up)
+      else
+        ?actor.look(down)
+      end
+      repeat
+        ?actor.moveObject(?object,up)
+      until moved(?object,up)
+    end
+
+`params` is the signature (the order a goal gives its arguments); `args` the order in which
+learning met them (the seed's Learning State). Conditions: `pre`, `overall`; `effect`.
+"""
+
+from __future__ import annotations
+
+from typing import Union
+
+import msgspec
+
+from schemas.terms import Predicate, TermSyntaxError, parse_term
+
+
+class Step(msgspec.Struct, frozen=True, tag="step"):
+    actor: str
+    name: str
+    args: tuple[str, ...] = ()
+
+    def text(self) -> str:
+        return f"{self.actor}.{self.name}({','.join(self.args)})"
+
+    def seed_form(self) -> str:
+        """'graspObject ?var_0 ?object': the seed's Learning State notation."""
+        return " ".join((self.name, self.actor) + self.args)
+
+
+class IfElse(msgspec.Struct, frozen=True, tag="if"):
+    condition: str
+    then: tuple["Node", ...] = ()
+    otherwise: tuple["Node", ...] = ()
+
+
+class RepeatUntil(msgspec.Struct, frozen=True, tag="repeat"):
+    body: tuple["Node", ...]
+    until: str
+
+
+Node = Union[Step, IfElse, RepeatUntil]
+
+
+class Script(msgspec.Struct, frozen=True):
+    name: str
+    params: tuple[str, ...]
+    args: tuple[str, ...] = ()
+    pre: tuple[str, ...] = ()
+    overall: tuple[str, ...] = ()
+    effects: tuple[str, ...] = ()
+    body: tuple[Node, ...] = ()
+
+    def signature(self) -> str:
+        return f"{self.name}({','.join(self.params)})"
+
+
+class ScriptSyntaxError(ValueError):
+    """Raised when a script's text is not well formed; the message names the line."""
+
+
+# --- printing ----------------------------------------------------------------------------
+def to_text(script: Script) -> str:
+    lines = [f"action {script.signature()}"]
+    if script.args:
+        lines.append("  args " + " ".join(script.args))
+    lines += [f"  pre {c}" for c in script.pre]
+    lines += [f"  overall {c}" for c in script.overall]
+    lines += [f"  effect {e}" for e in script.effects]
+    lines += _nodes_text(script.body, 1)
+    lines.append("end")
+    return "\n".join(lines) + "\n"
+
+
+def _nodes_text(nodes: tuple[Node, ...], depth: int) -> list[str]:
+    pad = "  " * depth
+    out: list[str] = []
+    for node in nodes:
+        if isinstance(node, Step):
+            out.append(pad + node.text())
+        elif isinstance(node, IfElse):
+            out.append(f"{pad}if {node.condition}")
+            out += _nodes_text(node.then, depth + 1)
+            if node.otherwise:
+                out.append(f"{pad}else")
+                out += _nodes_text(node.otherwise, depth + 1)
+            out.append(f"{pad}end")
+        else:
+            out.append(f"{pad}repeat")
+            out += _nodes_text(node.body, depth + 1)
+            out.append(f"{pad}until {node.until}")
+    return out
+
+
+def steps_seed_form(nodes: tuple[Node, ...]) -> list[str]:
+    """Steps as the seed prints them; control elements as 'if C' / 'else' / 'end' lines."""
+    out: list[str] = []
+    for node in nodes:
+        if isinstance(node, Step):
+            out.append(node.seed_form())
+        elif isinstance(node, IfElse):
+            out.append(f"if {node.condition}")
+            out += ["  " + s for s in steps_seed_form(node.then)]
+            if node.otherwise:
+                out.append("else")
+                out += ["  " + s for s in steps_seed_form(node.otherwise)]
+            out.append("end")
+        else:
+            out.append("repeat")
+            out += ["  " + s for s in steps_seed_form(node.body)]
+            out.append(f"until {node.until}")
+    return out
+
+
+# --- parsing -----------------------------------------------------------------------------
+def parse_scripts(text: str) -> list[Script]:
+    """All scripts in a text (a file may hold several)."""
+    lines = [(n + 1, line.strip()) for n, line in enumerate(text.splitlines())]
+    lines = [(n, line) for n, line in lines if line and not line.startswith("#")]
+    scripts: list[Script] = []
+    i = 0
+    while i < len(lines):
+        script, i = _parse_script(lines, i)
+        scripts.append(script)
+    return scripts
+
+
+def parse_script(text: str) -> Script:
+    scripts = parse_scripts(text)
+    if len(scripts) != 1:
+        raise ScriptSyntaxError(f"expected one script, found {len(scripts)}")
+    return scripts[0]
+
+
+def _term(text: str, line: int) -> str:
+    try:
+        return str(parse_term(text))
+    except TermSyntaxError as err:
+        raise ScriptSyntaxError(f"line {line}: {err}") from None
+
+
+def _parse_script(lines: list[tuple[int, str]], i: int) -> tuple[Script, int]:
+    n, head = lines[i]
+    if not head.startswith("action "):
+        raise ScriptSyntaxError(f"line {n}: expected 'action name(args)', got {head!r}")
+    signature = parse_term(head[len("action "):]) if _ok_term(head[7:]) else None
+    if not isinstance(signature, Predicate):
+        raise ScriptSyntaxError(f"line {n}: the signature {head[7:]!r} is not name(args)")
+    fields: dict[str, list[str]] = {"args": [], "pre": [], "overall": [], "effect": []}
+    i += 1
+    while i < len(lines):
+        n, line = lines[i]
+        word, _, rest = line.partition(" ")
+        if word == "args":
+            fields["args"] = rest.split()
+        elif word in ("pre", "overall", "effect"):
+            fields[word].append(_term(rest, n))
+        else:
+            break
+        i += 1
+    body, i, closer = _parse_nodes(lines, i, ("end",))
+    if closer != "end":
+        raise ScriptSyntaxError(f"script {signature.name} has no closing 'end'")
+    script = Script(
+        name=signature.name,
+        params=tuple(str(a) for a in signature.args),
+        args=tuple(fields["args"]),
+        pre=tuple(fields["pre"]),
+        overall=tuple(fields["overall"]),
+        effects=tuple(fields["effect"]),
+        body=tuple(body),
+    )
+    return script, i + 1
+
+
+def _ok_term(text: str) -> bool:
+    try:
+        parse_term(text)
+        return True
+    except TermSyntaxError:
+        return False
+
+
+def _parse_nodes(lines: list[tuple[int, str]], i: int, closers: tuple[str, ...]) -> tuple[list[Node], int, str]:
+    """Nodes up to one of the closer keywords; returns them, the closer's index and its word."""
+    nodes: list[Node] = []
+    while i < len(lines):
+        n, line = lines[i]
+        word = line.split(" ", 1)[0]
+        if word in closers:
+            return nodes, i, word
+        if word == "if":
+            then, i, closer = _parse_nodes(lines, i + 1, ("else", "end"))
+            otherwise: list[Node] = []
+            if closer == "else":
+                otherwise, i, closer = _parse_nodes(lines, i + 1, ("end",))
+            nodes.append(IfElse(_term(line[3:], n), tuple(then), tuple(otherwise)))
+            i += 1
+        elif word == "repeat":
+            body, i, closer = _parse_nodes(lines, i + 1, ("until",))
+            if closer != "until":
+                raise ScriptSyntaxError(f"line {n}: 'repeat' without 'until'")
+            nodes.append(RepeatUntil(tuple(body), _term(lines[i][1][len("until "):], lines[i][0])))
+            i += 1
+        else:
+            nodes.append(_parse_step(line, n))
+            i += 1
+    return nodes, i, ""
+
+
+def _parse_step(line: str, n: int) -> Step:
+    actor, dot, call = line.partition(".")
+    if not dot or not actor:
+        raise ScriptSyntaxError(f"line {n}: a step is written actor.name(args), got {line!r}")
+    term = parse_term(call) if _ok_term(call) else None
+    if not isinstance(term, Predicate):
+        raise ScriptSyntaxError(f"line {n}: {call!r} is not name(args)")
+    return Step(actor=actor, name=term.name, args=tuple(str(a) for a in term.args))

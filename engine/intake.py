@@ -1,0 +1,60 @@
+"""Acceptance: the engine's clock and, per source, which input ids it has taken.
+
+The rule for ids: each source numbers its inputs 1, 2, 3, ... An id at or below the highest
+accepted one is a duplicate (acknowledged again, not applied) unless it is one the engine
+skipped, in which case it arrived out of order and is rejected, so the sender knows it was
+not applied. Memory stays bounded: only the last `GAP_MEMORY` skipped ids are remembered.
+"""
+
+from __future__ import annotations
+
+import msgspec
+
+from schemas import inputs
+
+NAME = "intake"
+GAP_MEMORY = 64
+
+
+class SourceMark(msgspec.Struct, frozen=True):
+    high: int = 0
+    skipped: tuple[int, ...] = ()
+
+
+class Intake(msgspec.Struct, frozen=True):
+    clock_ns: int = 0
+    sources: dict[str, SourceMark] = {}
+
+
+def initial() -> Intake:
+    return Intake()
+
+
+def classify(intake: Intake, source: str, input_id: int) -> str:
+    """'new', 'duplicate' or 'out_of_order' for an input id from a source."""
+    mark = intake.sources.get(source)
+    if mark is None or input_id > mark.high:
+        return "new"
+    return "out_of_order" if input_id in mark.skipped else "duplicate"
+
+
+def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
+    mark = intake.sources.get(record.source, SourceMark())
+    skipped = mark.skipped
+    if record.input_id > mark.high + 1:
+        gap = range(max(mark.high + 1, record.input_id - GAP_MEMORY), record.input_id)
+        skipped = (skipped + tuple(gap))[-GAP_MEMORY:]
+    sources = dict(intake.sources)
+    sources[record.source] = SourceMark(record.input_id, skipped)
+    return Intake(max(intake.clock_ns, time_ns), sources)
+
+
+def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
+    """A restarted adapter numbers its inputs from 1 again, so forget where it was."""
+    taken = _taken(intake, seq, time_ns, record)
+    sources = {k: v for k, v in taken.sources.items() if k != record.body.adapter}
+    return Intake(taken.clock_ns, sources)
+
+
+FOLDS = {t: _taken for t in inputs.InputBody.__args__}
+FOLDS[inputs.AdapterLeft] = _adapter_left

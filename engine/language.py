@@ -1,0 +1,125 @@
+"""Language as a subsystem: utterance -> parse -> resolved references -> goal or command.
+
+Each step is an event, so a replay shows how an utterance was understood. Outbox pattern:
+the fold of an utterance parses and resolves (both pure) and keeps the events that follow.
+"""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine import nlu, world
+from engine.dialogue import generate
+from engine.fold import outbox_decider
+from engine.nlu.references import ReferenceState
+from schemas import events, inputs
+from schemas.terms import Predicate, Term
+
+NAME = "language"
+LEARNING_GOALS = ("startActionLearning", "endActionLearning")
+
+
+class Language(msgspec.Struct, frozen=True):
+    refs: ReferenceState = ReferenceState()
+    outbox: tuple[events.Event, ...] = ()
+    outbox_seq: int = 0
+
+
+def initial() -> Language:
+    return Language()
+
+
+def groundings(language: Language) -> dict[str, str]:
+    """Reference id -> the entity (object id) it is bound to, for the bound ones."""
+    return {e.ref_id: e.percept for e in language.refs.entities if e.percept is not None}
+
+
+def descriptions(language: Language) -> dict[str, tuple[str, ...]]:
+    """Reference id -> the words that describe it ("red", "block"), for every object reference."""
+    return {e.ref_id: tuple(e.properties) for e in language.refs.entities}
+
+
+def _with_percepts(refs: ReferenceState, state) -> ReferenceState:
+    """The vision and agents consultants, brought up to date from the world model."""
+    w: world.World = state[world.NAME]
+    objects = [(o.id, o.type, o.colour, tuple(o.pose[:3])) for _, o in sorted(w.objects.items())]
+    refs = nlu.observe_objects(refs, objects)
+    for agent_id in sorted(w.agents):
+        a = w.agents[agent_id]
+        if all(x.id != agent_id for x in refs.agents):
+            refs = nlu.add_agent(refs, agent_id, (a.kind, "agent", a.name.lower()))
+    return refs
+
+
+# --- folds -------------------------------------------------------------------------------
+def _utterance(language: Language, seq: int, time_ns: int, record: inputs.Input, state) -> Language:
+    body: inputs.Utterance = record.body
+    settings = state.get("settings")
+    robot_name = getattr(settings, "robot_name", "Simon")
+    out: list = []
+    parsed = nlu.parse(body.text, body.speaker, robot_name)
+    out.append(events.UtteranceParsed(cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok,
+                                      semantics=parsed.text_form, error=parsed.error,
+                                      inferred_verbs=tuple(parsed.inferred_verbs)))
+    refs = language.refs
+    if not parsed.ok or parsed.semantics is None:
+        word = parsed.unknown_words[0] if parsed.unknown_words else ""
+        out.append(events.Said(cause=seq, text=generate.not_understood(word) if word else f"Sorry, I did not understand that. ({parsed.error})", to=body.speaker))
+        return Language(refs, tuple(out), seq)
+    refs = _with_percepts(refs, state)
+    if _is_reply(parsed.semantics) and refs.pending is not None:
+        refs, resolution = nlu.answer(refs, parsed)
+    else:
+        refs, resolution = nlu.resolve(refs, parsed.semantics, body.speaker)
+    out.append(events.ReferencesResolved(
+        cause=seq, status=resolution.status,
+        semantics=str(resolution.semantics) if resolution.semantics is not None else "",
+        bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
+        question=resolution.question, reason=resolution.reason))
+    if resolution.status == "ambiguous":
+        out.append(events.Said(cause=seq, text=resolution.question, to=body.speaker))
+    elif resolution.status == "failed":
+        out.append(events.Said(cause=seq, text=f"Sorry, I do not know what you mean: {resolution.reason}.", to=body.speaker))
+    else:
+        out.extend(_act(seq, body.speaker, resolution.semantics))
+    return Language(refs, tuple(out), seq)
+
+
+def _is_reply(term: Term) -> bool:
+    return isinstance(term, Predicate) and term.name == "REPLY"
+
+
+def _act(seq: int, speaker: str, semantics: Term) -> list:
+    """What a resolved speech act asks of the robot: a goal, or a command for a subsystem."""
+    if not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+    act, content = semantics.name, semantics.args[2]
+    if not isinstance(content, Predicate):
+        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+    if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
+        return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
+    if act == "REPLY":
+        return [events.Said(cause=seq, text="I did not ask anything.", to=speaker)]
+    if act == "INSTRUCT" and (content.name in LEARNING_GOALS or not _is_command(content)):
+        return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
+    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
+
+
+COMMANDS: set[str] = set()  # dialogue commands that subsystems (tasks, contexts) take
+
+
+def _is_command(content: Predicate) -> bool:
+    return content.name in COMMANDS
+
+
+def _grounded(language: Language, seq: int, time_ns: int, event: events.ReferenceGrounded, state) -> Language:
+    return msgspec.structs.replace(language, refs=nlu.bind(language.refs, event.ref, event.entity))
+
+
+FOLDS = {inputs.Utterance: _utterance, events.ReferenceGrounded: _grounded}
+DECIDERS = {inputs.Utterance: outbox_decider(NAME)}
+
+
+def state_view(language: Language) -> dict:
+    return {"references": {e.ref_id: {"properties": list(e.properties), "entity": e.percept}
+                           for e in language.refs.entities}}

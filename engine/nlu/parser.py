@@ -1,0 +1,173 @@
+"""Parsing an utterance with the CCG lexicon into semantics; never raises."""
+
+from __future__ import annotations
+
+import functools
+
+import msgspec
+from nltk.ccg import chart as ccg
+from nltk.ccg.combinator import BackwardCombinator
+from nltk.ccg.lexicon import Token
+from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
+
+from engine.nlu.lexicon import Lexicon, load
+from engine.nlu.semantics import SemanticsError, to_term
+from engine.nlu.utterances import UtteranceError, tokenize
+from schemas.terms import Term
+
+#: A chart with more edges than this is abandoned (a bound on time that needs no clock).
+MAX_EDGES = 5000
+_RULES = ccg.ApplicationRuleSet
+# Full-span categories a sentence may have, in order of preference, and how each becomes an act.
+_IMPERATIVE = Expression.fromstring(r"\V.INSTRUCT(SPEAKER,self,V(self))")
+_REPLY = Expression.fromstring(r"\Q.REPLY(SPEAKER,self,Q(\y.y))")
+_SELF_NP = Expression.fromstring(r"\P.P(self)")
+_SPEAKER_NP = Expression.fromstring(r"\P.P(SPEAKER)")
+
+
+class ParseResult(msgspec.Struct, frozen=True):
+    ok: bool
+    semantics: Term | None = None
+    text_form: str = ""
+    unknown_words: list[str] = []
+    inferred_verbs: list[str] = []
+    error: str = ""
+
+
+def parse(text: str, speaker: str, robot_name: str = "Simon") -> ParseResult:
+    """Parse an utterance from `speaker`; failures come back as ok=False with a clear error."""
+    try:
+        if not isinstance(text, str):
+            return ParseResult(ok=False, error="the utterance is not text")
+        r = _parse_cached(text, speaker, robot_name)
+        # a copy, so that a caller mutating its lists cannot change the cached result
+        return msgspec.structs.replace(r, unknown_words=list(r.unknown_words), inferred_verbs=list(r.inferred_verbs))
+    except Exception as exc:  # the parser must never take the engine down
+        return ParseResult(ok=False, error=f"internal parser error: {type(exc).__name__}: {exc}")
+
+
+@functools.lru_cache(maxsize=1024)
+def _parse_cached(text: str, speaker: str, robot_name: str) -> ParseResult:
+    return parse_with(load(), text, speaker, robot_name)
+
+
+def clear_cache() -> None:
+    """Forget cached parses (benchmarks measure cold parses)."""
+    _parse_cached.cache_clear()
+
+
+def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str) -> ParseResult:
+    """Parse with a given lexicon (tests and user lexicons); may raise on a broken lexicon."""
+    try:
+        toks = tokenize(text, lexicon, robot_name, speaker)
+    except UtteranceError as exc:
+        return ParseResult(ok=False, error=str(exc))
+    unknown = sorted(set(toks.unknown), key=toks.unknown.index)
+    if len(unknown) > lexicon.settings.max_unknown:
+        return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
+    extra: dict[str, list[Token]] = {}
+    for word in unknown:
+        if word.isalpha() and word.isascii() and len(word) >= 2:
+            extra[word] = lexicon.frame_tokens(word)
+    for word in toks.robot_mentions:
+        extra[word] = [Token(word, lexicon.category("NP"), _SELF_NP)]
+    for word in toks.speaker_mentions:
+        extra[word] = [Token(word, lexicon.category("NP"), _SPEAKER_NP)]
+    if toks.task:
+        extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
+    keys = toks.keys
+    sub = lexicon.sub_lexicon(keys, extra)
+    chart = _chart(sub, keys)
+    if chart is None:
+        return ParseResult(ok=False, unknown_words=unknown, error=f"'{text.strip()}' is too ambiguous to parse")
+    found = _best(chart, len(keys))
+    if found is None:
+        if unknown:
+            return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
+        return ParseResult(ok=False, error=_no_sentence(chart, keys))
+    kind, edge = found
+    leaves: list[tuple[str, Token]] = []
+    sem = _derive(chart, edge, leaves)
+    if kind == "VP":
+        sem = ApplicationExpression(_IMPERATIVE, sem)
+    elif kind == "NP":
+        sem = ApplicationExpression(_REPLY, sem)
+    try:
+        term = to_term(sem, speaker, lexicon.settings.vacuous_properties)
+    except SemanticsError as exc:
+        return ParseResult(ok=False, unknown_words=unknown, error=f"could not interpret '{text.strip()}': {exc}")
+    inferred = _inferred_verbs(leaves, unknown)
+    return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown, inferred_verbs=inferred)
+
+
+def _chart(lex, keys: list[str]) -> ccg.CCGChart | None:
+    """Fill a CCG chart by application only; None when it grows past MAX_EDGES."""
+    chart = ccg.CCGChart(list(keys))
+    n = chart.num_leaves()
+    for i in range(n):
+        for token in lex.categories(keys[i]):
+            chart.insert(ccg.CCGLeafEdge(i, token, keys[i]), ())
+    for span in range(2, n + 1):
+        for start in range(0, n - span + 1):
+            for mid in range(start + 1, start + span):
+                for left in list(chart.select(span=(start, mid))):
+                    for right in list(chart.select(span=(mid, start + span))):
+                        for rule in _RULES:
+                            for _ in rule.apply(chart, lex, left, right):
+                                pass
+            if chart.num_edges() > MAX_EDGES:
+                return None
+    return chart
+
+
+def _best(chart: ccg.CCGChart, n: int):
+    """The preferred full-span edge: a sentence, else an imperative VP, else an answer NP."""
+    by_kind: dict[str, object] = {}
+    for edge in chart.select(span=(0, n)):
+        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP"}.get(str(edge.categ()))
+        if kind and kind not in by_kind:
+            by_kind[kind] = edge
+    for kind in ("S", "VP", "NP"):
+        if kind in by_kind:
+            return kind, by_kind[kind]
+    return None
+
+
+def _derive(chart: ccg.CCGChart, edge, leaves: list[tuple[str, Token]]) -> Expression:
+    """The first derivation's semantics, unreduced (one simplify at the end is much cheaper
+    than NLTK's normalisation at every step); collects the leaf tokens used."""
+    if isinstance(edge, ccg.CCGLeafEdge):
+        leaves.append((edge.leaf(), edge.token()))
+        return edge.token().semantics()
+    left, right = next(iter(chart.child_pointer_lists(edge)))
+    a = _derive(chart, left, leaves)
+    b = _derive(chart, right, leaves)
+    if isinstance(edge.rule(), BackwardCombinator):
+        return ApplicationExpression(b, a)
+    return ApplicationExpression(a, b)
+
+
+def _inferred_verbs(leaves: list[tuple[str, Token]], unknown: list[str]) -> list[str]:
+    """Unknown words that the derivation used as verbs."""
+    out = []
+    for word, token in leaves:
+        if word in unknown and str(token.categ()) != "N" and word not in out:
+            out.append(word)
+    return out
+
+
+def _not_understood(words: list[str]) -> str:
+    quoted = ", ".join(f"'{w}'" for w in words)
+    return f"I did not understand {quoted}."
+
+
+def _no_sentence(chart: ccg.CCGChart, keys: list[str]) -> str:
+    """Name the longest part that was understood, to say where the sentence broke."""
+    best = (0, 0)
+    for edge in chart.edges():
+        s, e = edge.span()
+        if e - s > best[1] - best[0]:
+            best = (s, e)
+    words = " ".join(k.replace("_", " ") for k in keys)
+    part = " ".join(k.replace("_", " ") for k in keys[best[0] : best[1]])
+    return f"could not understand '{words}' as a sentence; the longest part understood is '{part}'"

@@ -1,0 +1,365 @@
+"""GH-POWER reference resolution as pure state transitions over a plain `ReferenceState`.
+
+Givenness (Gundel et al.) decides where a referring expression is looked for:
+
+=================  =====================  ==============================================
+marker             written as             searched
+=================  =====================  ==============================================
+inFocus            "it"                   focus, then activated (short-term memory)
+activated          "this", "that", "this  focus, activated; "this N" then as definite
+                   N"
+familiar           "that N"               focus, activated, long-term memory, then as
+                                          definite
+definite           "the N"                focus, activated, long-term memory, then the
+                                          consultants; none seen: a hypothesised entity
+indefinite         "a N"                  always a new (hypothesised) entity
+=================  =====================  ==============================================
+
+Consultants: the agents consultant knows agent ids and their types ("the human" ->
+``human``); the vision consultant holds percepts and advertises object types and colours
+(``vision_types`` empty means an open vocabulary). A new vision entity is named
+``object_<n>``. Binding: when a new entity is created from a description that exactly one
+unbound percept matches, it is bound to it at once; otherwise it stays hypothesised until
+`bind` is called (the goal manager does, when findObject grounds it). Left and right are
+in the robot's frame: +y is left, +x forward.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+import msgspec
+
+from engine.nlu.semantics import GIVENNESS, split_content
+from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substitute, variables
+
+SPATIAL = ("left", "right", "middle")
+ACTS = ("INSTRUCT", "STATEMENT", "REPLY")
+STM_SIZE = 8
+
+
+class Percept(msgspec.Struct, frozen=True):
+    id: str
+    type: str
+    colour: str
+    position: tuple[float, float, float]
+
+
+class Entity(msgspec.Struct, frozen=True):
+    ref_id: str
+    consultant: str
+    properties: tuple[str, ...]
+    percept: str | None = None
+
+
+class Agent(msgspec.Struct, frozen=True):
+    id: str
+    types: tuple[str, ...]
+
+
+class Pending(msgspec.Struct, frozen=True):
+    """A resolution stopped on an ambiguous reference, waiting for the answer."""
+
+    semantics: Term
+    speaker: str
+    variable: str
+    properties: tuple[str, ...]
+    candidates: tuple[str, ...]
+    bindings: tuple[tuple[str, str], ...] = ()
+
+
+DEFAULT_AGENTS = (Agent("human", ("human", "person", "agent")), Agent("self", ("robot", "agent")))
+
+
+class ReferenceState(msgspec.Struct, frozen=True):
+    entities: tuple[Entity, ...] = ()
+    percepts: tuple[Percept, ...] = ()
+    agents: tuple[Agent, ...] = DEFAULT_AGENTS
+    focus: tuple[str, ...] = ()
+    activated: tuple[str, ...] = ()
+    next_object: int = 0
+    vision_types: tuple[str, ...] = ()
+    pending: Pending | None = None
+
+
+class Resolution(msgspec.Struct, frozen=True):
+    status: str  # "resolved" | "ambiguous" | "failed"
+    semantics: Term | None = None
+    bindings: dict[str, str] = msgspec.field(default_factory=dict)
+    hypothesised: list[str] = msgspec.field(default_factory=list)
+    question: str = ""
+    reason: str = ""
+
+
+# ---- consultants: percepts and agents ---------------------------------------------
+
+
+def observe_objects(state: ReferenceState, objects: list[tuple[str, str, str, tuple[float, float, float]]]) -> ReferenceState:
+    """Replace the vision consultant's percepts by these (id, type, colour, (x, y, z))."""
+    percepts = tuple(Percept(i, t, c, tuple(float(v) for v in p)) for i, t, c, p in sorted(objects, key=lambda o: o[0]))
+    return msgspec.structs.replace(state, percepts=percepts)
+
+
+def add_agent(state: ReferenceState, agent_id: str, types: tuple[str, ...] = ("agent",)) -> ReferenceState:
+    """Let the agents consultant know an agent (replacing one with the same id)."""
+    others = tuple(a for a in state.agents if a.id != agent_id)
+    return msgspec.structs.replace(state, agents=others + (Agent(agent_id, tuple(types)),))
+
+
+def advertise_vision(state: ReferenceState, types: list[str]) -> ReferenceState:
+    """Restrict the vision consultant to the types and properties it says it can perceive."""
+    return msgspec.structs.replace(state, vision_types=tuple(sorted(set(types))))
+
+
+def bind(state: ReferenceState, ref_id: str, percept_id: str) -> ReferenceState:
+    """Ground a reference id in a percept (e.g. after findObject found it)."""
+    entities = tuple(
+        msgspec.structs.replace(e, percept=percept_id) if e.ref_id == ref_id else e for e in state.entities
+    )
+    return msgspec.structs.replace(state, entities=entities)
+
+
+def grounding(state: ReferenceState, ref_id: str) -> str | None:
+    """The percept a reference id is bound to, if any."""
+    for e in state.entities:
+        if e.ref_id == ref_id:
+            return e.percept
+    return None
+
+
+def entity(state: ReferenceState, ref_id: str) -> Entity | None:
+    for e in state.entities:
+        if e.ref_id == ref_id:
+            return e
+    return None
+
+
+def _percept(state: ReferenceState, pid: str | None) -> Percept | None:
+    for p in state.percepts:
+        if p.id == pid:
+            return p
+    return None
+
+
+def _percept_props(p: Percept) -> set[str]:
+    props = {p.type, p.colour, f"{p.colour}_{p.type}"} if p.colour else {p.type}
+    if "_" in p.type:
+        props.add(p.type.rsplit("_", 1)[-1])  # a "red_block" is also a "block"
+    props.add("object")
+    return props
+
+
+def _entity_props(state: ReferenceState, e: Entity) -> set[str]:
+    props = set(e.properties) | {"object"}
+    p = _percept(state, e.percept)
+    if p is not None:
+        props |= _percept_props(p)
+    return props
+
+
+# ---- resolution ---------------------------------------------------------------------
+
+
+def _descriptions(refs: list[Predicate], order: list[str]) -> list[tuple[str, str, tuple[str, ...]]]:
+    """Per reference variable, in order: (variable, givenness, properties)."""
+    out = []
+    for var in order:
+        props = [r.name for r in refs if r.args[0] == Variable(var)]
+        given = next((p for p in props if p in GIVENNESS), "definite")
+        out.append((var, given, tuple(p for p in props if p not in GIVENNESS)))
+    return out
+
+
+def _spatial_pick(state: ReferenceState, ids: list[str], spatial: list[str]) -> list[str]:
+    """Keep the candidates (percept ids) that fit left/right/middle in the robot's frame."""
+    for word in spatial:
+        located = [(p.position[1], p.id) for i in ids if (p := _percept(state, i)) is not None]
+        if len(located) < 2:
+            continue
+        located.sort()
+        if word == "left":
+            top = located[-1][0]
+            ids = [i for y, i in located if y == top]
+        elif word == "right":
+            low = located[0][0]
+            ids = [i for y, i in located if y == low]
+        elif word == "middle" and len(located) % 2 == 1:
+            ids = [located[len(located) // 2][1]]
+    return ids
+
+
+def _kind(props: tuple[str, ...]) -> tuple[str, ...]:
+    return tuple(p for p in props if p not in SPATIAL)
+
+
+def _memory_match(state: ReferenceState, pool: tuple[str, ...], props: tuple[str, ...]) -> list[str]:
+    out = []
+    for rid in pool:
+        e = entity(state, rid)
+        if e is not None and set(_kind(props)) <= _entity_props(state, e) and rid not in out:
+            out.append(rid)
+    return out
+
+
+def _long_term(state: ReferenceState) -> tuple[str, ...]:
+    return tuple(e.ref_id for e in reversed(state.entities))
+
+
+def _new_entity(state: ReferenceState, props: tuple[str, ...], percept: str | None) -> tuple[ReferenceState, str]:
+    rid = f"object_{state.next_object}"
+    e = Entity(rid, "vision", _kind(props), percept)
+    return msgspec.structs.replace(state, entities=state.entities + (e,), next_object=state.next_object + 1), rid
+
+
+def _can_perceive(state: ReferenceState, props: tuple[str, ...]) -> bool:
+    return not state.vision_types or set(_kind(props)) <= set(state.vision_types)
+
+
+class _Outcome(msgspec.Struct, frozen=True):
+    status: str
+    ref_id: str = ""
+    candidates: tuple[str, ...] = ()
+    reason: str = ""
+    hypothesised: bool = False
+
+
+def _consult(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+    """Ask the consultants about a description not found in memory."""
+    kind = _kind(props)
+    agents = [a.id for a in state.agents if kind and set(kind) <= set(a.types) | {a.id}]
+    if agents:
+        if len(agents) == 1:
+            return state, _Outcome("resolved", agents[0])
+        return state, _Outcome("failed", reason=f"more than one agent is a {' '.join(kind)}")
+    if not _can_perceive(state, props):
+        return state, _Outcome("failed", reason=f"no consultant can perceive a {' '.join(kind)}")
+    bound = {e.percept for e in state.entities if e.percept is not None}
+    seen = [p.id for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
+    seen = _spatial_pick(state, seen, [p for p in props if p in SPATIAL])
+    if len(seen) == 1:
+        state, rid = _new_entity(state, props, seen[0])
+        return state, _Outcome("resolved", rid)
+    if len(seen) > 1:
+        return state, _Outcome("ambiguous", candidates=tuple(seen))
+    state, rid = _new_entity(state, props, None)
+    return state, _Outcome("resolved", rid, hypothesised=True)
+
+
+def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+    if given == "inFocus":
+        pool = state.focus + state.activated
+        if not pool:
+            return state, _Outcome("failed", reason="nothing is in focus for 'it' to refer to")
+        return state, _Outcome("resolved", pool[0])
+    if given == "indefinite":
+        state, rid = _new_entity(state, props, None)
+        return state, _Outcome("resolved", rid, hypothesised=True)
+    tiers = [state.focus, state.activated]
+    if given in ("familiar", "definite"):
+        tiers.append(_long_term(state))
+    for tier in tiers:
+        found = _memory_match(state, tier, props)
+        spatial = [p for p in props if p in SPATIAL]
+        if found and spatial:
+            grounded = [g for r in found if (g := grounding(state, r)) is not None]
+            picked = _spatial_pick(state, grounded, spatial)
+            found = [r for r in found if grounding(state, r) in picked] or found
+        if found:
+            return state, _Outcome("resolved", found[0])
+    if given == "activated" and not _kind(props):
+        return state, _Outcome("failed", reason="nothing has been mentioned for 'this' or 'that' to refer to")
+    return _consult(state, props)
+
+
+def _ordered_variables(core: Term, refs: list[Predicate]) -> list[str]:
+    names = [v.name for v in variables(core)]
+    for r in refs:
+        n = r.args[0].name  # type: ignore[union-attr]
+        if n not in names:
+            names.append(n)
+    return names
+
+
+def _run(
+    state: ReferenceState, semantics: Term, speaker: str, prebound: dict[str, str], question: Callable[[ReferenceState, tuple[str, ...], list[str]], str]
+) -> tuple[ReferenceState, Resolution]:
+    act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
+    content = act.args[2] if act else semantics
+    core, refs = split_content(content)
+    bindings = dict(prebound)
+    hypothesised: list[str] = []
+    described = {r.args[0].name for r in refs}  # type: ignore[union-attr]
+    for var, given, props in _descriptions(refs, _ordered_variables(core, refs)):
+        if var in bindings:
+            continue
+        if var not in described:
+            return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
+        state, out = _resolve_one(state, given, props)
+        if out.status == "ambiguous":
+            pending = Pending(semantics, speaker, var, props, out.candidates, tuple(sorted(bindings.items())))
+            state = msgspec.structs.replace(state, pending=pending)
+            return state, Resolution(
+                "ambiguous", bindings=bindings, hypothesised=hypothesised, question=question(state, props, list(out.candidates)),
+                reason=f"{len(out.candidates)} things match '{' '.join(props)}'",
+            )
+        if out.status == "failed":
+            return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=out.reason)
+        bindings[var] = out.ref_id
+        if out.hypothesised:
+            hypothesised.append(out.ref_id)
+    resolved_core = substitute(core, {v: Constant(i) for v, i in bindings.items()})
+    resolved = Predicate(act.name, (act.args[0], act.args[1], resolved_core)) if act else resolved_core
+    state = _attend(state, [bindings[v] for v in _ordered_variables(core, refs) if v in bindings])
+    return msgspec.structs.replace(state, pending=None), Resolution(
+        "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised
+    )
+
+
+def _attend(state: ReferenceState, ids: list[str]) -> ReferenceState:
+    """Update focus and short-term memory with the objects just mentioned (agents excluded)."""
+    objects = [i for i in ids if entity(state, i) is not None]
+    if not objects:
+        return state
+    focus = tuple(dict.fromkeys(objects))
+    activated = tuple(dict.fromkeys(objects + list(state.activated)))[:STM_SIZE]
+    return msgspec.structs.replace(state, focus=focus, activated=activated)
+
+
+def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[str]) -> str:
+    from engine.dialogue.generate import ambiguity_question
+
+    ps = [p for c in candidates if (p := _percept(state, c)) is not None]
+    return ambiguity_question(" ".join(_kind(props)).replace("_", " ") or "one", [(p.colour, p.position) for p in ps])
+
+
+def resolve(state: ReferenceState, semantics: Term, speaker: str) -> tuple[ReferenceState, Resolution]:
+    """Resolve the reference variables of parsed semantics to reference ids."""
+    try:
+        return _run(state, semantics, speaker, {}, _question)
+    except Exception as exc:  # resolution reports, never crashes the engine
+        return state, Resolution("failed", reason=f"internal resolution error: {type(exc).__name__}: {exc}")
+
+
+def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolution]:
+    """Use an answer ("the one on the left", "the red one") to finish a pending ambiguous resolution."""
+    pending = state.pending
+    if pending is None:
+        return state, Resolution("failed", reason="no question about a reference is waiting for an answer")
+    term = getattr(reply, "semantics", reply)
+    if not isinstance(term, (Predicate, Constant, Variable)):
+        return state, Resolution("ambiguous", question=_question(state, pending.properties, list(pending.candidates)),
+                                 reason="the answer was not understood")
+    content = term.args[2] if isinstance(term, Predicate) and term.name in ACTS and term.arity == 3 else term
+    described = [p.name for p in conjuncts(content)[1:] if isinstance(p, Predicate) and p.arity == 1 and p.name not in GIVENNESS]
+    kind = set(_kind(tuple(described)))
+    ids = [c for c in pending.candidates if (p := _percept(state, c)) is not None and kind <= _percept_props(p)]
+    ids = _spatial_pick(state, ids, [d for d in described if d in SPATIAL])
+    if len(ids) != 1:
+        why = "none of them fits" if not ids else "more than one still fits"
+        return state, Resolution("ambiguous", question=_question(state, pending.properties, ids or list(pending.candidates)),
+                                 reason=f"the answer did not single one out: {why}")
+    state, rid = _new_entity(state, pending.properties, ids[0])
+    prebound = dict(pending.bindings)
+    prebound[pending.variable] = rid
+    state = msgspec.structs.replace(state, pending=None)
+    return _run(state, pending.semantics, pending.speaker, prebound, _question)

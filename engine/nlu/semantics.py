@@ -1,0 +1,98 @@
+"""From NLTK logic expressions to `schemas.terms`, in the canonical form of parsed semantics.
+
+Canonical form: ``ACT(speaker, self, core ∧ r1 ∧ r2 ...)`` where ``core`` is the single
+first conjunct (the action, command or answer) and ``r1 ...`` are the reference
+conjuncts: unary predicates over reference variables X, Y, Z, X2 ... (one per referring
+expression, numbered in order of appearance) giving the referent's properties and one
+givenness marker (inFocus, activated, familiar, definite, indefinite). Agents (I, me,
+you) are not referring expressions here: they are the speaker's id and ``self``.
+"""
+
+from __future__ import annotations
+
+from nltk.sem import logic as L
+
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
+
+SPEAKER = "SPEAKER"
+ACTS = ("INSTRUCT", "STATEMENT", "REPLY")
+GIVENNESS = ("inFocus", "activated", "familiar", "definite", "indefinite")
+_LETTERS = "XYZ"
+
+
+class SemanticsError(ValueError):
+    """The expression is not a complete proposition (an unapplied lambda, a stray variable)."""
+
+
+def reference_variable(index: int) -> str:
+    """The index-th reference variable name: X, Y, Z, X2, Y2, Z2, X3 ..."""
+    letter, round_ = _LETTERS[index % 3], index // 3
+    return letter if round_ == 0 else f"{letter}{round_ + 1}"
+
+
+class _Converter:
+    def __init__(self, speaker: str, vacuous: tuple[str, ...]) -> None:
+        self.speaker = speaker
+        self.vacuous = vacuous
+        self.env: dict[str, str] = {}
+        self.refs: list[Term] = []
+
+    def term(self, e: L.Expression) -> Term:
+        if isinstance(e, L.ExistsExpression):
+            name = reference_variable(len(self.env))
+            self.env[e.variable.name] = name
+            body = e.term
+            if isinstance(body, L.AndExpression):
+                for c in _flatten(body.first):
+                    ref = self.term(c)
+                    if not (isinstance(ref, Predicate) and ref.name in self.vacuous):
+                        self.refs.append(ref)
+                return self.term(body.second)
+            return self.term(body)
+        if isinstance(e, L.AndExpression):
+            return conj([self.term(c) for c in _flatten(e)])
+        if isinstance(e, L.ApplicationExpression):
+            fn, args = e.uncurry()
+            if not isinstance(fn, L.ConstantExpression):
+                raise SemanticsError(f"'{e}' applies a variable, not a predicate")
+            return Predicate(fn.variable.name, tuple(self.term(a) for a in args))
+        if isinstance(e, L.AbstractVariableExpression):
+            name = e.variable.name
+            if name in self.env:
+                return Variable(self.env[name])
+            if isinstance(e, L.ConstantExpression):
+                return Constant(self.speaker if name == SPEAKER else name)
+            raise SemanticsError(f"'{name}' is left unbound in '{e}'")
+        if isinstance(e, L.LambdaExpression):
+            raise SemanticsError(f"'{e}' still expects an argument")
+        raise SemanticsError(f"'{e}' is not a form the engine uses")
+
+
+def _flatten(e: L.Expression) -> list[L.Expression]:
+    if isinstance(e, L.AndExpression):
+        return _flatten(e.first) + _flatten(e.second)
+    return [e]
+
+
+def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> Term:
+    """Convert a sentence's NLTK semantics to a term with reference conjuncts after the core."""
+    c = _Converter(speaker, vacuous)
+    top = c.term(expr.simplify())
+    if isinstance(top, Predicate) and top.name in ACTS and top.arity == 3:
+        return Predicate(top.name, (top.args[0], top.args[1], conj([top.args[2], *c.refs])))
+    if c.refs:
+        return conj([top, *c.refs])
+    return top
+
+
+def split_content(content: Term) -> tuple[Term, list[Predicate]]:
+    """The core of an act's content and its reference conjuncts."""
+    parts = conjuncts(content)
+    core, refs = parts[0], []
+    rest: list[Term] = []
+    for p in parts[1:]:
+        if isinstance(p, Predicate) and p.arity == 1 and isinstance(p.args[0], Variable):
+            refs.append(p)
+        else:
+            rest.append(p)
+    return (conj([core, *rest]) if rest else core), refs

@@ -1,0 +1,105 @@
+"""From an utterance's text to lexicon entry keys: normalising, vocatives, phrases, task names."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from engine.nlu.lexicon import Lexicon
+
+_WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
+_DROPPED_PUNCT = frozenset(".!?;:\"()[]{}")
+_NAME = re.compile(r"^[a-z][a-z0-9_]*$")
+
+
+class UtteranceError(ValueError):
+    """The utterance cannot be tokenised; the message says why."""
+
+
+@dataclass
+class Tokens:
+    keys: list[str]
+    unknown: list[str] = field(default_factory=list)
+    task: str | None = None
+    robot_mentions: list[str] = field(default_factory=list)
+    speaker_mentions: list[str] = field(default_factory=list)
+
+
+def words(text: str, lexicon: Lexicon) -> list[str]:
+    """Lower-cased words and commas, contractions expanded, other punctuation dropped."""
+    text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
+    out: list[str] = []
+    for w in _WORD.findall(text):
+        if w in _DROPPED_PUNCT:
+            continue
+        out.extend(lexicon.contractions.get(w, (w,)))
+    return out
+
+
+def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str) -> list[str]:
+    """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse markers."""
+    name = robot_name.lower()
+    polite = set(lexicon.settings.politeness)
+    ws = [w for w in ws if w not in polite]
+    out: list[str] = []
+    for i, w in enumerate(ws):
+        if w == name:
+            before = ws[i - 1] if i > 0 else ","
+            after = ws[i + 1] if i + 1 < len(ws) else ","
+            if before in (",", "hey", "okay", "ok") or after == ",":
+                continue
+        out.append(w)
+    markers = set(lexicon.settings.discourse_markers)
+    while out and (out[0] in markers or out[0] == "," or out[0] == name):
+        out.pop(0)
+    while out and out[-1] in (",", name):
+        out.pop()
+    return [w for w in out if w != ","]
+
+
+def task_name(ws: list[str]) -> str:
+    """A task constant from its words: 'clean up' -> clean_up."""
+    name = "_".join(re.sub(r"[^a-z0-9_]", "", w) for w in ws)
+    return re.sub(r"_+", "_", name).strip("_")
+
+
+def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str) -> Tokens:
+    """Entry keys for the parser; multi-word phrases are matched longest first."""
+    s = lexicon.settings
+    if len(text) > s.max_chars:
+        raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
+    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    if not ws:
+        raise UtteranceError("there is nothing to understand in the utterance")
+    if len(ws) > s.max_tokens:
+        raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
+    out = Tokens(keys=[])
+    i = 0
+    name, spk = robot_name.lower(), speaker.lower()
+    while i < len(ws):
+        for n in range(min(lexicon.max_phrase, len(ws) - i), 0, -1):
+            key = lexicon.phrases.get(tuple(ws[i : i + n]))
+            if key is not None:
+                break
+        else:
+            key, n = ws[i], 1
+        out.keys.append(key)
+        i += n
+        if key in lexicon.tails:
+            rest = ws[i:]
+            if not rest:
+                raise UtteranceError(f"'{' '.join(ws)}' names no task after '{key.replace('_', ' ')}'")
+            task = task_name(rest)
+            if not _NAME.match(task) or len(task) < 2:
+                raise UtteranceError(f"'{' '.join(rest)}' is not a task name I can use")
+            out.task = task
+            out.keys.append(task)
+            break
+        if not lexicon.knows(key):
+            if key == name:
+                out.robot_mentions.append(key)
+            elif key == spk:
+                out.speaker_mentions.append(key)
+            else:
+                out.unknown.append(key)
+    return out

@@ -1,0 +1,21 @@
+"""Engine settings with sane defaults; every limit is a setting."""
+
+from __future__ import annotations
+
+import msgspec
+
+
+class Limits(msgspec.Struct, frozen=True):
+    max_input_bytes: int = 256 * 1024  # checked before decoding
+    max_sources: int = 1024
+    dedupe_window: int = 1024  # accepted ids remembered per source, for re-acknowledging duplicates
+    max_events_per_input: int = 10_000
+
+
+class Settings(msgspec.Struct, frozen=True):
+    session: str = "default"
+    robot: str = "self"
+    robot_name: str = "Simon"
+    observation_timeout_ns: int = 30_000_000_000  # waiting on another agent's effect, simulated
+    action_timeout_ns: int = 60_000_000_000  # waiting on an adapter's action result, simulated
+    limits: Limits = Limits()

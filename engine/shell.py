@@ -1,0 +1,128 @@
+"""The engine on the bus: the imperative shell around `core.Engine`.
+
+Bus callbacks only enqueue; one thread takes inputs in batches, accepts each, flushes the
+journal once per batch, and only then publishes the acknowledgements, the journaled
+records and the effects. So nothing is acknowledged or acted on before it is on disk.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from typing import Callable, Iterable
+
+import msgspec
+
+from engine import intake
+from engine.core import Engine
+from engine.journal import Entry
+from schemas import codec, events, inputs
+
+OUT_KIND = {
+    events.ActionRequested: "action",
+    events.ObservationRequested: "observe",
+    events.ObservationCancelled: "cancel",
+    events.ActionCancelled: "cancel",
+    events.Said: "say",
+}
+ENGINE_SOURCE = "engine"
+_LEFT = "left"
+_STOP = "stop"
+
+
+def entry_message(entry: Entry) -> bytes:
+    """A journaled record as published on `events`: its place in the journal and its JSON."""
+    head = f'{{"seq":{entry.seq},"time_ns":{entry.time_ns},"topic":"{entry.topic}","record":'
+    return head.encode() + entry.data + b"}"
+
+
+class EngineShell:
+    def __init__(self, engine: Engine, bus, knowledge: Callable[[], bytes] | None = None,
+                 on_entries: Callable[[list[Entry]], None] | None = None, max_batch: int = 256) -> None:
+        self.engine = engine
+        self.bus = bus
+        self.session = engine.settings.session
+        self.inbox: queue.Queue = queue.Queue()
+        self.on_entries = on_entries
+        self.max_batch = max_batch
+        self.knowledge = knowledge
+        self.stopped = threading.Event()
+        self.largest_backlog = 0
+
+    def start(self, synchronous: bool = False) -> None:
+        """Declare on the bus; `synchronous` processes each input in the publisher's thread
+        (for an in-process bus), otherwise inputs wait in the inbox for `run`."""
+        from adapters import bus as keys  # key layout only; the engine never imports a transport
+
+        s = self.session
+        deliver = (lambda item: self.process([item])) if synchronous else self.inbox.put
+        self._deliver = deliver
+        self.bus.subscribe(f"teachbus/{s}/in/**", lambda key, payload: deliver((key, payload)))
+        self.bus.watch_liveliness(keys.alive_key(s, "*"), self._liveliness)
+        if self.knowledge is not None:
+            self.bus.serve(keys.knowledge_key(s), self.knowledge)
+        self.bus.token(keys.alive_key(s, ENGINE_SOURCE))
+
+    def _liveliness(self, key: str, alive: bool) -> None:
+        name = key.rsplit("/", 1)[-1]
+        if not alive and name != ENGINE_SOURCE:
+            self._deliver((_LEFT, name))
+
+    def stop(self) -> None:
+        self.inbox.put((_STOP, None))
+
+    def run(self, idle: Callable[[], bool] | None = None, poll_s: float = 0.05) -> None:
+        """Process inputs until `stop()`; `idle()` is asked whenever the inbox is empty."""
+        while True:
+            try:
+                first = self.inbox.get(timeout=poll_s)
+            except queue.Empty:
+                if idle is not None and idle():
+                    break
+                continue
+            batch = [first]
+            while len(batch) < self.max_batch:
+                try:
+                    batch.append(self.inbox.get_nowait())
+                except queue.Empty:
+                    break
+            self.largest_backlog = max(self.largest_backlog, len(batch) + self.inbox.qsize())
+            if not self.process(batch):
+                break
+        self.stopped.set()
+
+    def process(self, batch: Iterable[tuple[str, object]]) -> bool:
+        """Accept a batch; returns False when a stop request was in it."""
+        acks: list[inputs.Ack] = []
+        entries: list[Entry] = []
+        keep_going = True
+        for key, payload in batch:
+            if key == _STOP:
+                keep_going = False
+                break
+            outcome = self.engine.accept_input(self._left_input(payload)) if key == _LEFT else self.engine.accept(key, payload)
+            if outcome.ack is not None:
+                acks.append(outcome.ack)
+            entries.extend(outcome.entries)
+        self.engine.journal.flush()
+        registry, state = self.engine.registry, self.engine.state
+        self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
+        if self.on_entries is not None and entries:
+            self.on_entries(entries)
+        return keep_going
+
+    def _left_input(self, adapter: object) -> inputs.Input:
+        mark = self.engine.state[intake.NAME].sources.get(ENGINE_SOURCE)
+        next_id = (mark.high if mark else 0) + 1
+        return inputs.Input(source=ENGINE_SOURCE, input_id=next_id, body=inputs.AdapterLeft(adapter=str(adapter)))
+
+    def _publish(self, acks: list[inputs.Ack], entries: list[Entry], quiescent: bool, idle: bool) -> None:
+        s = self.session
+        put = self.bus.put
+        for entry in entries:
+            put(f"teachbus/{s}/events", entry_message(entry))
+            out = OUT_KIND.get(type(entry.record))
+            if out is not None:
+                put(f"teachbus/{s}/out/{out}", entry.data)
+        for ack in acks:
+            put(f"teachbus/{s}/out/ack", codec.encode(msgspec.structs.replace(ack, quiescent=quiescent, idle=idle)))

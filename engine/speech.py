@@ -1,0 +1,43 @@
+"""What the robot says about its goals: "Ok." when done (or, for another agent's action,
+when it understood), and the reason when a goal fails."""
+
+from __future__ import annotations
+
+from engine.goals import manager
+from schemas import events
+
+NAME = "speech"
+OK = "Ok."
+
+
+def initial() -> None:
+    return None
+
+
+def _record(state, goal_id: int) -> manager.GoalRecord | None:
+    return state[manager.NAME].records.get(goal_id)
+
+
+def _submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
+    return [events.Said(cause=seq, text=OK, to=event.by)] if event.announce == "now" else []
+
+
+def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
+    record = _record(state, event.goal_id)
+    if record is None or record.announce != "on_success":
+        return []
+    return [events.Said(cause=seq, text=OK, to=record.by)]
+
+
+def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
+    record = _record(state, event.goal_id)
+    if record is not None and record.announce == "never":
+        return []
+    return [events.Said(cause=seq, text=event.reason, to=record.by if record else "")]
+
+
+DECIDERS = {
+    events.GoalSubmitted: _submitted,
+    events.GoalSucceeded: _succeeded,
+    events.GoalFailed: _failed,
+}

@@ -1,0 +1,9 @@
+"""Task transparency in learning by demonstration (seed 002): a pure library.
+
+Spatial relations grounded as Gaussians (`relations`), beliefs (`beliefs`), move-action
+segmentation (`demonstration`), consistent goals (`goals`, Algorithm 4.1), partial-order
+plans (`plans`, Algorithms 5.1-5.3), Nelder-Mead placement (`placement`), the
+clarification dialogue (`clarify`), the task-learning state and its transitions
+(`learning`), the goal distance (`distance`) and the simulated-teacher experiment
+(`experiment`). No I/O except loading data files; randomness only through seeds.
+"""

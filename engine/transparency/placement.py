@@ -1,0 +1,93 @@
+"""Where to put the object of an action: Nelder-Mead on the joint density of its relations (5.3).
+
+The objective is the joint probability P(R1|pos)·P(R2|pos)·… of the action's relations that
+involve the object (others cannot change by moving it), maximised over the object's
+position on the table plane, its height kept. The start is the average of the positions
+the means of the first two relations imply. When the joint maximum leaves a relation
+false, a second Nelder-Mead run from it minimises the total excess over two deviations;
+if some relation is still false the set is reported unsatisfiable, with the best
+compromise found.
+"""
+
+from __future__ import annotations
+
+import msgspec
+import numpy as np
+from scipy import optimize
+
+from engine.transparency import beliefs as beliefs_
+from engine.transparency import relations as rel
+from engine.transparency.plans import PlanAction
+from engine.transparency.relations import Relation
+
+_MARGIN = 0.1  # aim a little inside the two-deviation boundary when repairing
+
+
+class Placement(msgspec.Struct, frozen=True):
+    """The position chosen for an action's object and which of its relations hold there."""
+
+    object: str
+    position: tuple[float, float, float]
+    satisfied: tuple[Relation, ...]
+    unsatisfied: tuple[Relation, ...]
+    log_probability: float
+
+    @property
+    def satisfiable(self) -> bool:
+        return not self.unsatisfied
+
+
+def _implied_position(r: Relation, obj: str, pos: dict, model: rel.RelationModel) -> np.ndarray:
+    other = r.b if r.a == obj else r.a
+    sign = 1.0 if r.a == obj else -1.0
+    p_other = np.asarray(pos[other], float)
+    if model.feature == rel.POSITION:
+        return p_other + sign * np.asarray(model.mean)
+    away = np.asarray(pos[obj], float) - p_other
+    norm = np.linalg.norm(away[:2])
+    unit = np.array([1.0, 0.0, 0.0]) if norm < 1e-9 else np.array([away[0], away[1], 0.0]) / norm
+    return p_other + model.mean[0] * unit
+
+
+def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.RelationModels) -> Placement:
+    """Best position for `action.object` given its objectives and the current beliefs."""
+    obj = action.object
+    pos = beliefs.positions()
+    if obj not in pos:
+        raise KeyError(f"no belief about {obj!r}")
+    terms = [r for r in action.objectives if obj in (r.a, r.b) and r.a != r.b
+             and r.a in pos and r.b in pos]
+    here = np.asarray(pos[obj], float)
+    if not terms:
+        return Placement(obj, tuple(map(float, here)), (), (), 0.0)
+    z = here[2]
+    others = [np.asarray(pos[r.b if r.a == obj else r.a], float) for r in terms]
+    signs = [1.0 if r.a == obj else -1.0 for r in terms]
+    ms = [models.get(r.name) for r in terms]
+
+    def rel_positions(xy: np.ndarray) -> list[np.ndarray]:
+        p = np.array([xy[0], xy[1], z])
+        return [s * (p - o) for s, o in zip(signs, others)]
+
+    def neg_log_joint(xy: np.ndarray) -> float:
+        return -float(sum(rel.log_density(m, v) for m, v in zip(ms, rel_positions(xy))))
+
+    def excess(xy: np.ndarray) -> float:
+        d = [float(rel.mahalanobis(m, v)) for m, v in zip(ms, rel_positions(xy))]
+        return sum(max(0.0, di - (models.threshold - _MARGIN)) ** 2 for di in d)
+
+    seeds = [_implied_position(r, obj, pos, m) for r, m in zip(terms[:2], ms[:2])]
+    start = np.mean(seeds, axis=0)[:2]
+    opts = {"xatol": 1e-5, "fatol": 1e-9, "maxiter": 2000}
+    best = optimize.minimize(neg_log_joint, start, method="Nelder-Mead", options=opts).x
+    if excess(best) > 0.0:
+        repaired = optimize.minimize(
+            lambda xy: excess(xy) + 1e-6 * neg_log_joint(xy), best, method="Nelder-Mead", options=opts
+        ).x
+        if excess(repaired) < excess(best):
+            best = repaired
+    final = np.array([best[0], best[1], z])
+    dists = [float(rel.mahalanobis(m, v)) for m, v in zip(ms, rel_positions(best))]
+    ok = tuple(sorted(r for r, d in zip(terms, dists) if d <= models.threshold))
+    bad = tuple(sorted(r for r, d in zip(terms, dists) if d > models.threshold))
+    return Placement(obj, tuple(float(v) for v in final), ok, bad, -neg_log_joint(best))

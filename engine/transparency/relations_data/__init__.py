@@ -1,0 +1,1 @@
+"""Relation training examples, their seeded generator and the trained models."""

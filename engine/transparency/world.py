@@ -1,0 +1,72 @@
+"""Task definitions (tasks/*.toml) and the kinematic tabletop of the experiment."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import msgspec
+
+from engine.transparency import beliefs as beliefs_
+from engine.transparency import relations
+from engine.transparency.relations import Relation
+
+TASKS_DIR = Path(__file__).parent / "tasks"
+
+
+class ObjectSpec(msgspec.Struct, frozen=True):
+    """One tagged object of a task's table."""
+
+    id: str
+    type: str
+    position: tuple[float, float, float]
+    colour: str = ""
+    shape: str = ""
+    fixed: bool = False  # an immutable table fiducial
+
+
+class Step(msgspec.Struct, frozen=True):
+    """How a teacher carries out one move: to an absolute target, or next to another object."""
+
+    object: str
+    target: tuple[float, float] | None = None
+    near: str = ""
+    distance: float = 0.10
+    sides: tuple[str, ...] = ()
+
+
+class TaskSpec(msgspec.Struct, frozen=True):
+    """A task of section 7.3: its table, the expert goal (table 3) and the teacher's steps."""
+
+    name: str
+    phrase: str
+    goal: tuple[str, ...]
+    objects: tuple[ObjectSpec, ...]
+    steps: tuple[Step, ...]
+
+    def expert_goal(self) -> tuple[Relation, ...]:
+        """The expert goal as relations, sorted."""
+        return tuple(sorted(relations.parse_relation(g) for g in self.goal))
+
+    def initial_positions(self) -> dict[str, tuple[float, float, float]]:
+        """Object id → the expert's starting arrangement."""
+        return {o.id: o.position for o in sorted(self.objects, key=lambda o: o.id)}
+
+    def beliefs(self, positions: dict[str, tuple[float, float, float]]) -> beliefs_.Beliefs:
+        """Beliefs for the table with objects at `positions`."""
+        kinds = {o.id: {"type": o.type, "colour": o.colour, "shape": o.shape} for o in self.objects}
+        return beliefs_.from_positions(positions, kinds)
+
+    def movable(self) -> tuple[str, ...]:
+        """Ids a teacher can pick up, sorted."""
+        return tuple(sorted(o.id for o in self.objects if not o.fixed))
+
+    def names(self) -> dict[str, str]:
+        """Id → spoken name."""
+        return {o.id: beliefs_.describe(beliefs_.Belief(o.id, o.type, o.colour, o.shape)) for o in self.objects}
+
+
+def load_task(name: str, directory: str | Path = TASKS_DIR) -> TaskSpec:
+    """Read tasks/<name>.toml."""
+    data = tomllib.loads((Path(directory) / f"{name}.toml").read_text())
+    return msgspec.convert(data, TaskSpec)

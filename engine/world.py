@@ -1,0 +1,115 @@
+"""What the robot believes about the world: objects and agents from percepts, facts, and
+which adapters offer which primitives, observers and consultants."""
+
+from __future__ import annotations
+
+import msgspec
+
+from schemas import events, inputs
+
+NAME = "world"
+
+
+class World(msgspec.Struct, frozen=True):
+    objects: dict[str, inputs.ObjectPercept] = {}
+    agents: dict[str, inputs.AgentPercept] = {}
+    adapters: dict[str, inputs.Capabilities] = {}
+    facts: dict[str, str] = {}  # believed predicate text -> how it came to be believed
+
+
+def initial() -> World:
+    return World()
+
+
+# --- folds -------------------------------------------------------------------------------
+def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
+    body: inputs.Percepts = record.body
+    objects = dict(world.objects)
+    for o in body.objects:
+        objects[o.id] = o
+    agents = world.agents
+    if body.agents:
+        agents = dict(agents)
+        for a in body.agents:
+            agents[a.id] = a
+    return World(objects, agents, world.adapters, world.facts)
+
+
+def _capabilities(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
+    body: inputs.Capabilities = record.body
+    adapters = dict(world.adapters)
+    adapters[body.adapter] = body
+    agents = dict(world.agents)
+    for a in body.agents:
+        agents[a.id] = a
+    return World(world.objects, agents, adapters, world.facts)
+
+
+def _withdrawal(world: World, seq: int, time_ns: int, event: events.AdapterWithdrawn, state) -> World:
+    name = event.adapter
+    if name not in world.adapters:
+        return world
+    adapters = {k: v for k, v in world.adapters.items() if k != name}
+    return World(world.objects, world.agents, adapters, world.facts)
+
+
+def _facts_changed(world: World, seq: int, time_ns: int, event: events.FactsChanged, state) -> World:
+    facts = {k: v for k, v in world.facts.items() if k not in event.removed}
+    for fact in event.added:
+        facts[fact] = event.how
+    return World(world.objects, world.agents, world.adapters, facts)
+
+
+FOLDS = {
+    inputs.Percepts: _percepts,
+    inputs.Capabilities: _capabilities,
+    events.AdapterWithdrawn: _withdrawal,
+    events.FactsChanged: _facts_changed,
+}
+
+
+# --- deciders ----------------------------------------------------------------------------
+def _advertised(world: World, name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    caps = world.adapters.get(name)
+    if caps is None:
+        return (), ()
+    return tuple(p.name for p in caps.primitives), tuple(o.predicate for o in caps.observers)
+
+
+def _joined(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+    primitives, observers = _advertised(state[NAME], record.body.adapter)
+    return [events.AdapterJoined(cause=seq, adapter=record.body.adapter, primitives=primitives, observers=observers)]
+
+
+def _withdrawn(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+    primitives, observers = _advertised(state[NAME], record.body.adapter)
+    return [events.AdapterWithdrawn(cause=seq, adapter=record.body.adapter, primitives=primitives, observers=observers)]
+
+
+DECIDERS = {inputs.Capabilities: _joined, inputs.AdapterLeft: _withdrawn}
+
+
+# --- queries -----------------------------------------------------------------------------
+def primitive(world: World, name: str) -> tuple[str, inputs.PrimitiveSpec] | None:
+    """The adapter offering a primitive of that name, and its spec (adapters in name order)."""
+    for adapter in sorted(world.adapters):
+        for spec in world.adapters[adapter].primitives:
+            if spec.name == name:
+                return adapter, spec
+    return None
+
+
+def observer(world: World, predicate: str, arity: int) -> str | None:
+    """The adapter that can observe `predicate` with that many arguments, if any."""
+    from schemas.terms import Predicate, try_parse_term
+
+    for adapter in sorted(world.adapters):
+        for spec in world.adapters[adapter].observers:
+            term = try_parse_term(spec.predicate)
+            if isinstance(term, Predicate) and term.name == predicate and term.arity == arity:
+                return adapter
+    return None
+
+
+def agent_ids(world: World) -> tuple[str, ...]:
+    return tuple(sorted(world.agents))

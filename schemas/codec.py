@@ -1,0 +1,29 @@
+"""Encoders and decoders, built once: deterministic JSON for the journal and the bus."""
+
+from __future__ import annotations
+
+import msgspec
+
+from schemas import events, inputs
+
+_encoder = msgspec.json.Encoder(order="deterministic")
+_input_decoder = msgspec.json.Decoder(inputs.Input)
+_event_decoder = msgspec.json.Decoder(events.Event)
+_ack_decoder = msgspec.json.Decoder(inputs.Ack)
+
+
+def encode(value: object) -> bytes:
+    return _encoder.encode(value)
+
+
+def decode_input(data: bytes) -> inputs.Input:
+    """Decode and validate an input envelope; raises msgspec.ValidationError/DecodeError."""
+    return _input_decoder.decode(data)
+
+
+def decode_event(data: bytes) -> events.Base:
+    return _event_decoder.decode(data)
+
+
+def decode_ack(data: bytes) -> inputs.Ack:
+    return _ack_decoder.decode(data)

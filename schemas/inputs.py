@@ -1,0 +1,142 @@
+"""Inputs: facts from outside the engine, each in an `Input` envelope.
+
+An input's `kind` (its tag) is also the last part of its bus key `teachbus/<session>/in/<kind>`.
+`input_id` is a positive integer that rises per source; the engine accepts each once.
+`time_ns` is the sender's simulated time (0: the sender has no clock; the engine's clock applies).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Union
+
+import msgspec
+
+from schemas import SCHEMA_VERSION
+
+Name = Annotated[str, msgspec.Meta(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9_.\-?]+$")]
+TermText = Annotated[str, msgspec.Meta(min_length=1, max_length=512)]
+Text = Annotated[str, msgspec.Meta(max_length=4096)]
+Coordinate = Annotated[float, msgspec.Meta(ge=-1.0e4, le=1.0e4)]  # rejects NaN and infinities too
+Pose = tuple[Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate]
+Size = tuple[Coordinate, Coordinate, Coordinate]
+
+
+class Body(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True):
+    """Base of every input body; the tag names its kind."""
+
+
+class Utterance(Body, tag="utterance"):
+    speaker: Name
+    text: Text
+
+
+class ObjectPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    id: Name
+    type: Name
+    colour: Name
+    size: Size
+    pose: Pose  # x, y, z, qw, qx, qy, qz in the scene frame
+
+
+class AgentPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    id: Name
+    kind: Name  # robot | human
+    name: Name
+    pose: Pose  # of the agent's hand or gripper
+
+
+class Percepts(Body, tag="percepts"):
+    objects: Annotated[tuple[ObjectPercept, ...], msgspec.Meta(max_length=1024)] = ()
+    agents: Annotated[tuple[AgentPercept, ...], msgspec.Meta(max_length=64)] = ()
+
+
+class ActionResult(Body, tag="action_result"):
+    request_id: Annotated[int, msgspec.Meta(ge=0)]
+    ok: bool
+    reason: Text = ""
+
+
+class ObservationResult(Body, tag="observation_result"):
+    request_id: Annotated[int, msgspec.Meta(ge=0)]
+    holds: bool
+
+
+class PrimitiveSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    name: Name
+    args: tuple[Name, ...]  # "?actor", "?object", "?direction"
+    preconditions: tuple[TermText, ...] = ()
+    effects: tuple[TermText, ...] = ()
+
+
+class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    predicate: TermText  # a predicate description, e.g. "touching(?x,?y)"
+
+
+class ConsultantSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    name: Name  # e.g. "object" (vision), "agent"
+    types: tuple[Name, ...] = ()
+    properties: tuple[Name, ...] = ()
+
+
+class Capabilities(Body, tag="capabilities"):
+    """An adapter announces what it offers; a new advert from the same adapter replaces the old."""
+
+    adapter: Name
+    primitives: Annotated[tuple[PrimitiveSpec, ...], msgspec.Meta(max_length=256)] = ()
+    observers: Annotated[tuple[ObserverSpec, ...], msgspec.Meta(max_length=256)] = ()
+    consultants: Annotated[tuple[ConsultantSpec, ...], msgspec.Meta(max_length=16)] = ()
+    agents: Annotated[tuple[AgentPercept, ...], msgspec.Meta(max_length=64)] = ()
+
+
+class AdapterLeft(Body, tag="adapter_left"):
+    """The engine's shell records that an adapter's liveliness token disappeared."""
+
+    adapter: Name
+
+
+class Tick(Body, tag="tick"):
+    """The simulation clock advanced to the envelope's time_ns."""
+
+
+class TutorCommand(Body, tag="tutor_command"):
+    """A tele-operation command from a tutor driving the robot (seed 001)."""
+
+    command: Name
+    args: Annotated[tuple[Name, ...], msgspec.Meta(max_length=16)] = ()
+
+
+class Knowledge(Body, tag="knowledge"):
+    """Action scripts learned elsewhere: an earlier session's journal, or another robot."""
+
+    origin: Text
+    scripts: Annotated[tuple[Annotated[str, msgspec.Meta(max_length=16384)], ...], msgspec.Meta(max_length=256)] = ()
+
+
+InputBody = Union[
+    Utterance, Percepts, ActionResult, ObservationResult, Capabilities, AdapterLeft, Tick, TutorCommand, Knowledge
+]
+INPUT_KINDS: tuple[str, ...] = tuple(sorted(t.__struct_config__.tag for t in InputBody.__args__))
+
+
+class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    source: Name
+    input_id: Annotated[int, msgspec.Meta(ge=1)]
+    body: InputBody
+    time_ns: Annotated[int, msgspec.Meta(ge=0)] = 0
+    v: int = SCHEMA_VERSION
+
+    @property
+    def kind(self) -> str:
+        return self.body.__struct_config__.tag
+
+
+class Ack(msgspec.Struct, frozen=True):
+    """Published on `out/ack` once an input is journaled and flushed (or was already)."""
+
+    source: str
+    input_id: int
+    seq: int  # 0 when the input was rejected
+    accepted: bool
+    reason: str = ""
+    quiescent: bool = True  # after this input the engine waits on nothing but other agents
+    idle: bool = True  # after this input no goal is running at all

@@ -1,0 +1,223 @@
+"""Logic terms: constants, variables and predicates, with a text form that round-trips.
+
+Text form:
+    pass(self,human,object_0)        a predicate over constants
+    did(pickUp(?actor,?object))      nested predicates, script variables start with '?'
+    grab(self,X) ∧ knife(X)          a conjunction; single capitals (X, Y2) are reference variables
+
+`parse_term(str(t)) == t` for every term `t`. Conjunctions are predicates named `and`
+printed infix with ` ∧ ` (the ASCII `&` is accepted when parsing).
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Iterable, Iterator, Mapping, Union
+
+import msgspec
+
+AND = "and"
+
+
+class Constant(msgspec.Struct, frozen=True, tag="const"):
+    name: str
+
+    def __str__(self) -> str:
+        return self.name
+
+
+class Variable(msgspec.Struct, frozen=True, tag="var"):
+    """A variable; `name` keeps its written form: '?actor' or 'X'."""
+
+    name: str
+
+    def __str__(self) -> str:
+        return self.name
+
+
+class Predicate(msgspec.Struct, frozen=True, tag="pred"):
+    name: str
+    args: tuple["Term", ...] = ()
+
+    def __str__(self) -> str:
+        if self.name == AND:
+            return " ∧ ".join(_arg_text(a) for a in self.args)
+        return f"{self.name}({','.join(str(a) for a in self.args)})"
+
+    @property
+    def arity(self) -> int:
+        return len(self.args)
+
+
+Term = Union[Constant, Variable, Predicate]
+
+
+class TermSyntaxError(ValueError):
+    """Raised when a text is not a well-formed term; the message names the position."""
+
+
+def _arg_text(term: Term) -> str:
+    return str(term)
+
+
+_TOKEN = re.compile(r"\s*(?:(?P<name>\??[A-Za-z0-9_][A-Za-z0-9_.\-]*)|(?P<punct>[(),∧&]))")
+_REFERENCE_VARIABLE = re.compile(r"^[A-Z][0-9]*$")
+
+
+def is_variable_name(name: str) -> bool:
+    return name.startswith("?") or bool(_REFERENCE_VARIABLE.match(name))
+
+
+def atom(name: str) -> Term:
+    """A constant or a variable, by the written form of its name."""
+    return Variable(name) if is_variable_name(name) else Constant(name)
+
+
+def pred(name: str, *args: Term | str) -> Predicate:
+    """Build a predicate; string arguments become atoms."""
+    return Predicate(name, tuple(atom(a) if isinstance(a, str) else a for a in args))
+
+
+def conj(terms: Iterable[Term]) -> Term:
+    """The conjunction of terms, flattened; one term stands alone."""
+    flat: list[Term] = []
+    for t in terms:
+        flat.extend(conjuncts(t))
+    return flat[0] if len(flat) == 1 else Predicate(AND, tuple(flat))
+
+
+def conjuncts(term: Term) -> tuple[Term, ...]:
+    if isinstance(term, Predicate) and term.name == AND:
+        return term.args
+    return (term,)
+
+
+def parse_term(text: str) -> Term:
+    """Parse the text form of a term; raises TermSyntaxError with the position on bad input."""
+    parser = _Parser(text)
+    term = parser.conjunction()
+    parser.expect_end()
+    return term
+
+
+def try_parse_term(text: str) -> Term | None:
+    try:
+        return parse_term(text)
+    except TermSyntaxError:
+        return None
+
+
+class _Parser:
+    def __init__(self, text: str) -> None:
+        self.text = text
+        self.tokens = list(self._tokenize(text))
+        self.i = 0
+
+    def _tokenize(self, text: str) -> Iterator[tuple[str, str, int]]:
+        pos = 0
+        while pos < len(text):
+            if text[pos].isspace():
+                pos += 1
+                continue
+            m = _TOKEN.match(text, pos)
+            if not m:
+                raise TermSyntaxError(f"unexpected {text[pos]!r} at position {pos} in {text!r}")
+            kind = "name" if m.group("name") else "punct"
+            value = m.group(kind)
+            yield kind, "∧" if value == "&" else value, m.start(kind)
+            pos = m.end()
+
+    def peek(self) -> tuple[str, str, int] | None:
+        return self.tokens[self.i] if self.i < len(self.tokens) else None
+
+    def take(self) -> tuple[str, str, int]:
+        tok = self.peek()
+        if tok is None:
+            raise TermSyntaxError(f"unexpected end of {self.text!r}")
+        self.i += 1
+        return tok
+
+    def expect(self, value: str) -> None:
+        kind, got, pos = self.take()
+        if got != value:
+            raise TermSyntaxError(f"expected {value!r} at position {pos} in {self.text!r}, got {got!r}")
+
+    def expect_end(self) -> None:
+        tok = self.peek()
+        if tok is not None:
+            raise TermSyntaxError(f"unexpected {tok[1]!r} at position {tok[2]} in {self.text!r}")
+
+    def conjunction(self) -> Term:
+        parts = [self.term()]
+        while (tok := self.peek()) is not None and tok[1] == "∧":
+            self.take()
+            parts.append(self.term())
+        return parts[0] if len(parts) == 1 else Predicate(AND, tuple(parts))
+
+    def term(self) -> Term:
+        kind, value, pos = self.take()
+        if kind != "name":
+            raise TermSyntaxError(f"expected a name at position {pos} in {self.text!r}, got {value!r}")
+        tok = self.peek()
+        if tok is None or tok[1] != "(":
+            return atom(value)
+        if value.startswith("?"):
+            raise TermSyntaxError(f"a variable cannot take arguments at position {pos} in {self.text!r}")
+        self.take()
+        args: list[Term] = []
+        if (tok := self.peek()) is not None and tok[1] == ")":
+            self.take()
+            return Predicate(value, ())
+        while True:
+            args.append(self.conjunction())
+            _, sep, sep_pos = self.take()
+            if sep == ")":
+                return Predicate(value, tuple(args))
+            if sep != ",":
+                raise TermSyntaxError(f"expected ',' or ')' at position {sep_pos} in {self.text!r}")
+
+
+def substitute(term: Term, bindings: Mapping[str, Term]) -> Term:
+    """Replace variables (by name) and constants (by name) found in `bindings`."""
+    if isinstance(term, Predicate):
+        return Predicate(term.name, tuple(substitute(a, bindings) for a in term.args))
+    return bindings.get(term.name, term)
+
+
+def atoms(term: Term) -> Iterator[Term]:
+    """Constants and variables of a term, left to right, with repeats."""
+    if isinstance(term, Predicate):
+        for a in term.args:
+            yield from atoms(a)
+    else:
+        yield term
+
+
+def variables(term: Term) -> list[Variable]:
+    """Distinct variables in order of first appearance."""
+    seen: dict[str, Variable] = {}
+    for a in atoms(term):
+        if isinstance(a, Variable) and a.name not in seen:
+            seen[a.name] = a
+    return list(seen.values())
+
+
+def match(pattern: Term, term: Term, bindings: Mapping[str, Term] | None = None) -> dict[str, Term] | None:
+    """One-way unification: bind the pattern's variables so it equals `term`, or None."""
+    out = dict(bindings or {})
+    if isinstance(pattern, Variable):
+        bound = out.get(pattern.name)
+        if bound is None:
+            out[pattern.name] = term
+            return out
+        return out if bound == term else None
+    if isinstance(pattern, Constant):
+        return out if pattern == term else None
+    if not isinstance(term, Predicate) or term.name != pattern.name or term.arity != pattern.arity:
+        return None
+    for p, t in zip(pattern.args, term.args):
+        result = match(p, t, out)
+        if result is None:
+            return None
+        out = result
+    return out
