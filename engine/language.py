@@ -105,7 +105,11 @@ def _act(seq: int, speaker: str, semantics: Term) -> list:
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
 
 
-COMMANDS: set[str] = set()  # dialogue commands that subsystems (tasks, contexts) take
+# Dialogue commands that subsystems other than the goal manager take (seed 002 tasks, seed 001 goals).
+COMMANDS = frozenset({
+    "startTaskLearning", "endTaskLearning", "performTask", "beginAction", "endAction", "repeatDemonstration",
+    "moveOn", "forget", "alsoConsider", "onlyConsider", "pursueGoal",
+})
 
 
 def _is_command(content: Predicate) -> bool:

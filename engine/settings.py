@@ -18,4 +18,5 @@ class Settings(msgspec.Struct, frozen=True):
     robot_name: str = "Simon"
     observation_timeout_ns: int = 30_000_000_000  # waiting on another agent's effect, simulated
     action_timeout_ns: int = 60_000_000_000  # waiting on an adapter's action result, simulated
+    transparent: bool = True  # seed 002: the robot shows and tells what it learned (False: repeat demonstrations only)
     limits: Limits = Limits()

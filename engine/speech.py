@@ -15,7 +15,7 @@ def initial() -> None:
 
 
 def _record(state, goal_id: int) -> manager.GoalRecord | None:
-    return state[manager.NAME].records.get(goal_id)
+    return state[manager.NAME].records.get(str(goal_id))
 
 
 def _submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:

@@ -79,6 +79,31 @@ def _parser() -> argparse.ArgumentParser:
     state.add_argument("--json", action="store_true")
 
     command("schemas", "print the JSON Schema of every input and event", "teachbus schemas > schemas.json")
+
+    exp = command("experiment", "the seeds' studies, in simulation",
+                  "teachbus experiment transparency --task cleanup --teachers 18 --seed 1 --json")
+    exp_sub = exp.add_subparsers(dest="study", required=True)
+    tt = exp_sub.add_parser("transparency", help="seed 002: transparent against non-transparent teaching")
+    tt.add_argument("--task", choices=("cleanup", "door"), default="cleanup")
+    tt.add_argument("--teachers", type=int, default=18)
+    tt.add_argument("--seed", type=int, default=0)
+    tt.add_argument("--json", action="store_true")
+    rb = exp_sub.add_parser("rubble", help="seed 001: learn 'Take the Rubble from Human' from demonstrations")
+    rb.add_argument("--demos", type=int, default=4)
+    rb.add_argument("--seed", type=int, default=0)
+    rb.add_argument("--json", action="store_true")
+
+    ex = command("explain", "why the robot learned what it did", "teachbus explain runs/handover-0 pass")
+    ex.add_argument("log", type=Path)
+    ex.add_argument("action", nargs="?")
+    ex.add_argument("--json", action="store_true")
+
+    pl = command("plot", "pictures of a journal: scene, plan, network, relations",
+                 "teachbus plot runs/handover-0 --what scene --out scene.png")
+    pl.add_argument("log", type=Path)
+    pl.add_argument("--what", choices=("scene", "plan", "network", "relations"), default="scene")
+    pl.add_argument("--out", type=Path, required=True)
+    pl.add_argument("--at", type=int, default=None)
     return parser
 
 
@@ -99,6 +124,18 @@ def main(argv: list[str] | None = None) -> int:
 def _dispatch(args: argparse.Namespace) -> int:
     if args.command in ("replay", "log", "state"):
         return getattr(inspecting, args.command)(args)
+    if args.command == "experiment":
+        from engine.cli import experiments
+
+        return experiments.run(args)
+    if args.command == "explain":
+        from engine.cli import explain
+
+        return explain.run(args)
+    if args.command == "plot":
+        from engine.cli import plot
+
+        return plot.run(args)
     if args.command == "schemas":
         from schemas import export
 

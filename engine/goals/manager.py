@@ -37,7 +37,7 @@ class GoalRecord(msgspec.Struct, frozen=True):
 
 class Goals(msgspec.Struct, frozen=True):
     scripts: dict[str, Script] = {}
-    records: dict[int, GoalRecord] = {}
+    records: dict[str, GoalRecord] = {}  # by str(goal_id): JSON keys are strings
     active: Active | None = None
     queued: tuple[int, ...] = ()
     learning: tuple[LearningState, ...] = ()
@@ -136,7 +136,7 @@ class _Change:
 
     def record(self, goal_id: int, **fields) -> None:
         records = dict(self.goals.records)
-        records[goal_id] = msgspec.structs.replace(records[goal_id], **fields)
+        records[str(goal_id)] = msgspec.structs.replace(records[str(goal_id)], **fields)
         self.set(records=records)
 
     def done(self) -> Goals:
@@ -173,7 +173,7 @@ def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -
 
 
 def _start(change: _Change, state, time_ns: int, goal_id: int) -> None:
-    record = change.goals.records[goal_id]
+    record = change.goals.records[str(goal_id)]
     term = try_parse_term(record.goal)
     if isinstance(term, Predicate) and term.name in (START_LEARNING, END_LEARNING):
         _learning_goal(change, state, goal_id, term)
@@ -199,7 +199,7 @@ def _params_of(change: _Change, state, name: str, arity: int) -> tuple[str, ...]
 
 def _learn_from(change: _Change, state, goal_id: int) -> None:
     """Table 1, line 16: an action done while learning becomes a step (Tables 2-3)."""
-    record = change.goals.records[goal_id]
+    record = change.goals.records[str(goal_id)]
     if not change.goals.learning or record.by == "engine":
         return
     actor, _, call = record.action.partition(".")
@@ -259,7 +259,7 @@ def _end_goal(change: _Change, goal_id: int, failed: str = "") -> None:
 def _goal_submitted(goals: Goals, seq: int, time_ns: int, event: events.GoalSubmitted, state) -> Goals:
     change = _Change(goals, seq)
     records = dict(goals.records)
-    records[seq] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce)
+    records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce)
     change.set(records=records)
     if goals.active is not None or goals.queued:
         change.set(queued=goals.queued + (seq,))
@@ -345,7 +345,7 @@ def actions_view(goals: Goals) -> list[dict]:
 def goals_view(goals: Goals) -> list[dict]:
     return [
         {"id": r.goal_id, "goal": r.goal, "by": r.by, "status": r.status, "reason": r.reason, "action": r.action}
-        for _, r in sorted(goals.records.items())
+        for r in sorted(goals.records.values(), key=lambda r: r.goal_id)
     ]
 
 

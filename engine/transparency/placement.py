@@ -49,14 +49,28 @@ def _implied_position(r: Relation, obj: str, pos: dict, model: rel.RelationModel
     return p_other + model.mean[0] * unit
 
 
+def _terms(action: PlanAction, pos: dict) -> list[Relation]:
+    obj = action.object
+    return [r for r in action.objectives if obj in (r.a, r.b) and r.a != r.b and r.a in pos and r.b in pos]
+
+
+def start_position(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.RelationModels) -> np.ndarray:
+    """The Nelder-Mead start of 5.3: the average of the positions the first two relations' means imply."""
+    pos = beliefs.positions()
+    terms = _terms(action, pos)
+    if not terms:
+        return np.asarray(pos[action.object], float)
+    implied = [_implied_position(r, action.object, pos, models.get(r.name)) for r in terms[:2]]
+    return np.mean(implied, axis=0)
+
+
 def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.RelationModels) -> Placement:
     """Best position for `action.object` given its objectives and the current beliefs."""
     obj = action.object
     pos = beliefs.positions()
     if obj not in pos:
         raise KeyError(f"no belief about {obj!r}")
-    terms = [r for r in action.objectives if obj in (r.a, r.b) and r.a != r.b
-             and r.a in pos and r.b in pos]
+    terms = _terms(action, pos)
     here = np.asarray(pos[obj], float)
     if not terms:
         return Placement(obj, tuple(map(float, here)), (), (), 0.0)
@@ -76,8 +90,7 @@ def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.Relatio
         d = [float(rel.mahalanobis(m, v)) for m, v in zip(ms, rel_positions(xy))]
         return sum(max(0.0, di - (models.threshold - _MARGIN)) ** 2 for di in d)
 
-    seeds = [_implied_position(r, obj, pos, m) for r, m in zip(terms[:2], ms[:2])]
-    start = np.mean(seeds, axis=0)[:2]
+    start = start_position(PlanAction(obj, tuple(terms)), beliefs, models)[:2]
     opts = {"xatol": 1e-5, "fatol": 1e-9, "maxiter": 2000}
     best = optimize.minimize(neg_log_joint, start, method="Nelder-Mead", options=opts).x
     if excess(best) > 0.0:

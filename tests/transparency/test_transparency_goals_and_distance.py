@@ -50,3 +50,20 @@ def test_distance_counts_the_symmetric_difference():
     expert = {Relation("Next_To", "yb", "ya"), Relation("Next_To", "bb", "bk")}
     learned = {Relation("Next_To", "ya", "yb"), Relation("Right_Of", "yb", "ya"), Relation("Left_Of", "ya", "yb")}
     assert goal_distance(expert, learned) == 2  # one extra (counted once), one missing
+
+
+@given(goals, objects)
+def test_forget_and_only_consider_split_the_objectives_by_referent(g, o):
+    from engine.transparency import clarify
+
+    forgot = clarify.edit_objectives(tuple(g), clarify.Forget(o))
+    only = clarify.edit_objectives(tuple(g), clarify.OnlyConsider(o))
+    assert set(forgot) | set(only) == set(g) and not set(forgot) & set(only)
+    assert all(o not in (r.a, r.b) for r in forgot) and all(o in (r.a, r.b) for r in only)
+
+
+@given(goals, relations)
+def test_also_consider_adds_exactly_the_relation(g, r):
+    from engine.transparency import clarify
+
+    assert set(clarify.edit_objectives(tuple(g), clarify.AlsoConsider(r))) == set(g) | {r}

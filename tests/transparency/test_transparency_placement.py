@@ -1,3 +1,5 @@
+import numpy as np
+
 from engine.transparency import placement, relations as rel
 from engine.transparency.beliefs import from_positions
 from engine.transparency.plans import PlanAction
@@ -27,3 +29,11 @@ def test_relations_not_involving_the_object_are_ignored():
     action = PlanAction("o", (rel.Relation("Left_Of", "c", "b"),))
     where = placement.placement(action, TABLE, MODELS)
     assert where.position == (0.5, 0.4, 0.0) and where.satisfiable
+
+
+def test_the_search_starts_at_the_average_of_the_first_two_relations_means():
+    left, top = MODELS.get("Left_Of"), MODELS.get("Top_Of")
+    action = PlanAction("o", (rel.Relation("Left_Of", "o", "b"), rel.Relation("Top_Of", "o", "c"),
+                              rel.Relation("Right_Of", "o", "c")))
+    expected = ((np.array(left.mean) + (0.0, 0.0, 0.0)) + (np.array(top.mean) + (-0.3, -0.2, 0.0))) / 2
+    assert np.allclose(placement.start_position(action, TABLE, MODELS), expected)
