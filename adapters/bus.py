@@ -54,6 +54,7 @@ class BusConfig:
 
 class Bus(Protocol):
     def put(self, key: str, payload: bytes) -> None: ...
+    def has_subscribers(self, key: str) -> bool: ...
     def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object: ...
     def token(self, key: str) -> object: ...
     def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
@@ -86,9 +87,21 @@ class ZenohBus:
         self._zenoh = zenoh
         self.session = zenoh.open(zenoh_config(config))
         self._declared: list[object] = []
+        self._publishers: dict[str, object] = {}
+
+    def _publisher(self, key: str):
+        pub = self._publishers.get(key)
+        if pub is None:
+            pub = self._publishers[key] = self.session.declare_publisher(key)
+            self._declared.append(pub)
+        return pub
 
     def put(self, key: str, payload: bytes) -> None:
-        self.session.put(key, payload)
+        self._publisher(key).put(payload)
+
+    def has_subscribers(self, key: str) -> bool:
+        """Whether anyone listens on `key` now, so a publisher may skip encoding for nobody."""
+        return self._publisher(key).matching_status.matching
 
     def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object:
         sub = self.session.declare_subscriber(key_expr, lambda s: callback(str(s.key_expr), s.payload.to_bytes()))
@@ -171,6 +184,10 @@ class LocalBus:
     def __init__(self, hub: LocalHub) -> None:
         self.hub = hub
         self._tokens: list[str] = []
+
+    def has_subscribers(self, key: str) -> bool:
+        with self.hub.lock:
+            return any(_matches(expr, key) for expr, _ in self.hub.subs)
 
     def put(self, key: str, payload: bytes) -> None:
         with self.hub.lock:

@@ -1,16 +1,29 @@
 """An adapter's side of the bus: announce yourself, send inputs, wait for their acks.
 
-Delivery is at least once: `send_and_wait` publishes, waits for the ack with a bound, and
-publishes the same input again if none came. The engine applies each input id once.
+Delivery is at least once: every input sent stays "unacknowledged" until the engine's ack
+for it arrives. `send_and_wait` publishes, waits for the ack with a bound, and publishes
+again, in id order, every input still unacknowledged up to it (so a lost percept or action
+result is never skipped, which the engine would reject as out of order). The engine applies
+each input id once and acknowledges a duplicate again.
+
+When the engine's liveliness token disappears (a crash), `send_and_wait` waits, bounded by
+`engine_wait_s`, for a restarted engine's token, then republishes at once. Effects the
+engine publishes may likewise come twice (a resumed engine republishes the requests still
+outstanding): `on` drops a payload identical to one already delivered on that kind.
 """
 
 from __future__ import annotations
 
 import threading
+from collections import OrderedDict
 from typing import Callable
 
 from adapters import bus as keys
 from schemas import codec, inputs
+
+ENGINE = "engine"
+SEEN_EFFECTS = 4096  # effect payloads remembered per kind, to drop a republished one
+MAX_UNACKED = 65536  # inputs kept for resending; past this the oldest are given up
 
 
 class AckTimeout(TimeoutError):
@@ -18,36 +31,70 @@ class AckTimeout(TimeoutError):
 
 
 class AdapterClient:
-    def __init__(self, bus, session: str, name: str, first_id: int = 1) -> None:
+    def __init__(self, bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0) -> None:
         self.bus = bus
         self.session = session
         self.name = name
+        self.engine_wait_s = engine_wait_s
         self._next_id = first_id
         self._lock = threading.Lock()
         self._acks: dict[int, inputs.Ack] = {}
+        self._waiting: set[int] = set()
+        self._unacked: OrderedDict[int, inputs.Input] = OrderedDict()
         self._arrived = threading.Condition(self._lock)
+        self._engine_alive = False
+        self._engine_epoch = 0  # bumped whenever the engine's token appears or disappears
+        self._watching = False
         self.last_quiescent = True
         self.last_idle = True
+        self.resent = 0  # inputs published again (for tests and benchmarks)
 
     def start(self) -> "AdapterClient":
         self.bus.subscribe(keys.out_key(self.session, "ack"), self._on_ack)
+        self.bus.watch_liveliness(keys.alive_key(self.session, ENGINE), self._on_engine)
+        self._watching = True
         self.bus.token(keys.alive_key(self.session, self.name))
         return self
 
+    def _on_engine(self, key: str, alive: bool) -> None:
+        with self._arrived:
+            self._engine_alive = alive
+            self._engine_epoch += 1
+            self._arrived.notify_all()
+
+    @property
+    def engine_alive(self) -> bool:
+        return self._engine_alive
+
     def _on_ack(self, key: str, payload: bytes) -> None:
         try:
-            ack = codec.decode_ack(payload)
+            acks = codec.decode_acks(payload)  # one message per engine batch: a list of acks
         except Exception:  # noqa: BLE001 - a malformed ack is ignored, the send will retry
             return
-        if ack.source != self.name:
+        mine = [ack for ack in acks if ack.source == self.name]
+        if not mine:
             return
         with self._arrived:
-            self._acks[ack.input_id] = ack
+            for ack in mine:
+                self._unacked.pop(ack.input_id, None)
+                self._acks[ack.input_id] = ack
             self._arrived.notify_all()
 
     def on(self, kind: str, callback: Callable[[bytes], None]) -> None:
-        """Call `callback(payload)` for each effect published on out/<kind>."""
-        self.bus.subscribe(keys.out_key(self.session, kind), lambda key, payload: callback(payload))
+        """Call `callback(payload)` for each effect published on out/<kind>, once per payload."""
+        seen: OrderedDict[bytes, None] = OrderedDict()
+        guard = threading.Lock()
+
+        def deliver(key: str, payload: bytes) -> None:
+            with guard:
+                if payload in seen:
+                    return
+                seen[payload] = None
+                if len(seen) > SEEN_EFFECTS:
+                    seen.popitem(last=False)
+            callback(payload)
+
+        self.bus.subscribe(keys.out_key(self.session, kind), deliver)
 
     def next_input(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
         with self._lock:
@@ -60,26 +107,62 @@ class AdapterClient:
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
         record = self.next_input(body, time_ns)
+        with self._lock:
+            self._unacked[record.input_id] = record
+            while len(self._unacked) > MAX_UNACKED:
+                self._unacked.popitem(last=False)
         self.publish(record)
         return record
 
-    def wait_ack(self, input_id: int, timeout_s: float) -> inputs.Ack | None:
+    def unacknowledged(self) -> list[inputs.Input]:
+        with self._lock:
+            return list(self._unacked.values())
+
+    def republish(self, upto: int) -> int:
+        """Publish again, in id order, every unacknowledged input with an id up to `upto`."""
+        with self._lock:
+            pending = [r for i, r in self._unacked.items() if i <= upto]
+        for record in pending:
+            self.publish(record)
+        self.resent += len(pending)
+        return len(pending)
+
+    def wait_ack(self, input_id: int, timeout_s: float, wake_on_engine: bool = False) -> inputs.Ack | None:
         with self._arrived:
-            self._arrived.wait_for(lambda: input_id in self._acks, timeout=timeout_s)
+            epoch = self._engine_epoch
+            self._waiting.add(input_id)
+            try:
+                self._arrived.wait_for(
+                    lambda: input_id in self._acks or (wake_on_engine and self._engine_epoch != epoch), timeout=timeout_s)
+            finally:
+                self._waiting.discard(input_id)
             ack = self._acks.pop(input_id, None)
+            # acks of inputs nobody waits for (percepts, results) are kept only until a later wait
+            for stale in [i for i in self._acks if i < input_id and i not in self._waiting]:
+                del self._acks[stale]
         if ack is not None:
             self.last_quiescent = ack.quiescent
             self.last_idle = ack.idle
         return ack
 
+    def _wait_for_engine(self, timeout_s: float) -> bool:
+        with self._arrived:
+            return self._arrived.wait_for(lambda: self._engine_alive, timeout=timeout_s)
+
     def send_and_wait(self, body: inputs.Body, time_ns: int = 0, timeout_s: float = 2.0, retries: int = 5) -> inputs.Ack:
         record = self.send(body, time_ns)
-        for _ in range(retries):
-            ack = self.wait_ack(record.input_id, timeout_s)
+        attempts = 0
+        while True:
+            ack = self.wait_ack(record.input_id, timeout_s, wake_on_engine=self._watching)
             if ack is not None:
                 return ack
-            self.publish(record)
-        ack = self.wait_ack(record.input_id, timeout_s)
-        if ack is None:
-            raise AckTimeout(f"the engine did not acknowledge {record.kind} input {record.input_id} from {self.name}")
-        return ack
+            if self._watching and not self._engine_alive:
+                # The engine is gone (crashed, restarting): wait for it, bounded, then resend at once.
+                if not self._wait_for_engine(self.engine_wait_s):
+                    raise AckTimeout(f"the engine did not come back within {self.engine_wait_s:.0f} s to acknowledge "
+                                     f"{record.kind} input {record.input_id} from {self.name}")
+            else:
+                attempts += 1
+                if attempts > retries:
+                    raise AckTimeout(f"the engine did not acknowledge {record.kind} input {record.input_id} from {self.name}")
+            self.republish(record.input_id)

@@ -3,13 +3,19 @@
 A line is taken only when the engine is quiescent (idle, or waiting on another agent) and
 no body action of the script is still under way, so a script gives the same journal every
 time. Each wait is bounded in simulated time.
+
+Lines come from a list (a script) or from a `LineQueue` another thread fills (a person at
+the keyboard, `engine.cli.console`): then, when the engine is idle, the runner waits for the
+next line without advancing the world, and while the engine waits on another agent it
+advances one control period per `poll_s` of waiting, until the queue is closed.
 """
 
 from __future__ import annotations
 
+import queue
 import threading
 from collections import deque
-from typing import Callable, NamedTuple
+from typing import Callable, NamedTuple, Union
 
 from adapters.client import AdapterClient
 from adapters.session_script import Line
@@ -25,13 +31,40 @@ class RunResult(NamedTuple):
     problem: str = ""
 
 
+END_OF_LINES = "end of lines"
+
+
+class LineQueue:
+    """Lines arriving from another thread, in order; `close()` ends the session."""
+
+    def __init__(self) -> None:
+        self._queue: queue.Queue = queue.Queue()
+
+    def put(self, line: Line) -> None:
+        self._queue.put(line)
+
+    def close(self) -> None:
+        self._queue.put(END_OF_LINES)
+
+    def take(self, timeout_s: float) -> Line | str | None:
+        """The next line, `END_OF_LINES`, or None if nothing came within `timeout_s`."""
+        try:
+            return self._queue.get(timeout=timeout_s)
+        except queue.Empty:
+            return None
+
+
 class SessionRunner:
-    def __init__(self, sim: SimAdapter, teacher: AdapterClient, lines: list[Line],
+    def __init__(self, sim: SimAdapter, teacher: AdapterClient, lines: Union[list[Line], LineQueue],
                  echo: Callable[[str], None] | None = None, robot_label: str = "robot",
-                 line_budget_ns: int = 120 * SECOND_NS, tutors: tuple[str, ...] = ("tutor",)) -> None:
+                 line_budget_ns: int = 120 * SECOND_NS, tutors: tuple[str, ...] = ("tutor",),
+                 poll_s: float = 0.05) -> None:
         self.sim = sim
         self.teacher = teacher
-        self.pending = deque(lines)
+        self.source = lines if isinstance(lines, LineQueue) else None
+        self.pending = deque() if self.source is not None else deque(lines)
+        self.poll_s = poll_s
+        self._source_open = self.source is not None
         self.echo = echo
         self.robot_label = robot_label
         self.line_budget_ns = line_budget_ns
@@ -65,8 +98,11 @@ class SessionRunner:
             self._check_body_action()
             now = world.time_ns
             if ack.quiescent and self._body_action is None:
+                if not self.pending and self._source_open:
+                    self._fetch(wait=ack.idle)
+                    since = now  # waiting for a person to type is not a stalled session
                 if not self.pending:
-                    if ack.idle:
+                    if ack.idle and not self._source_open:
                         return RunResult(list(self.transcript), True)
                 elif self._take(self.pending.popleft()):
                     since = now
@@ -75,6 +111,20 @@ class SessionRunner:
                 waiting = "the end of the session" if not self.pending else f"line {self.pending[0].number}"
                 return RunResult(list(self.transcript), False,
                                  f"gave up after {self.line_budget_ns // SECOND_NS} simulated seconds waiting to reach {waiting}")
+
+    def _fetch(self, wait: bool) -> None:
+        """Move the next typed line into `pending`: waiting for one when `wait` (the engine is
+        idle, so the world may stand still), else only for one `poll_s`."""
+        while True:
+            got = self.source.take(self.poll_s)
+            if got == END_OF_LINES:
+                self._source_open = False
+                return
+            if got is not None:
+                self.pending.append(got)
+                return
+            if not wait:
+                return
 
     def _take(self, line: Line) -> bool:
         self._say(line.transcript())

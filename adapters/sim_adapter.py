@@ -12,6 +12,8 @@ import math
 import threading
 from typing import NamedTuple
 
+import msgspec
+
 from adapters.client import AdapterClient
 from schemas import codec, events, inputs
 from schemas.terms import Predicate, parse_term
@@ -218,7 +220,20 @@ class SimAdapter:
             inputs.ObjectPercept(id=o.id, type=o.type, colour=o.colour, size=tuple(float(x) for x in o.size), pose=_pose7(o.pose))
             for o in self.world.objects()
         )
-        return inputs.Percepts(objects=objects, agents=tuple(self._agent_percepts()))
+        return inputs.Percepts(objects=objects, agents=tuple(self._with_links(a) for a in self._agent_percepts()))
+
+    def _with_links(self, agent: inputs.AgentPercept) -> inputs.AgentPercept:
+        """The robot's percept with its links' poses, where the world has an articulated robot
+        (the SAPIEN world does; the kinematic tabletop has none)."""
+        robot = getattr(self.world, "robot", None)
+        if agent.kind != "robot" or robot is None or getattr(self.world, "robot_id", agent.id) != agent.id:
+            return agent
+        articulation = getattr(robot, "robot", None)
+        links = tuple(
+            inputs.LinkPose(name=link.name, pose=_pose7(tuple(link.entity_pose.p) + tuple(link.entity_pose.q)))
+            for link in getattr(articulation, "links", ())
+        )
+        return msgspec.structs.replace(agent, links=links) if links else agent
 
 
 def _pose7(pose) -> tuple[float, ...]:

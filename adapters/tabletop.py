@@ -40,6 +40,7 @@ class TabletopWorld:
         self._holding: dict[str, str] = {}  # object -> agent holding it (the latest grasp)
         self._also: dict[str, str] = {}  # object -> a second agent holding it during a handover
         self._actions: dict[int, tuple[int, ActionResult]] = {}  # handle -> (finish time, result)
+        self._pointing: dict[str, str] = {}  # agent -> location of its last pointTo
         self._next = 1
 
     @classmethod
@@ -163,6 +164,25 @@ class TabletopWorld:
         return ActionResult(True)
 
     def _pointTo(self, actor: str, location: str) -> ActionResult:
+        self._pointing[actor] = location
+        return ActionResult(True)
+
+    def _placeObject(self, actor: str, oid: str, location: str) -> ActionResult:
+        """A person sets an object down at a place: "x,y", "x,y,z", an xyz_ atom or "pointed"."""
+        if self._agents[actor].kind == "robot":
+            return ActionResult(False, "I ask a person to place objects")
+        if location == "pointed":
+            location = sim_primitives.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
+        point = None
+        if location in self._positions:
+            point = self._positions[location]
+        elif location:
+            point = sim_primitives.parse_location(location)
+        if point is None:
+            return ActionResult(False, f"I do not know where {location or 'that'} is")
+        if self._holding.get(oid) is not None:
+            return ActionResult(False, f"the {self._noun(oid)} is held")
+        self._positions[oid] = (float(point[0]), float(point[1]), self._rest_z(oid))
         return ActionResult(True)
 
     def _holds(self, agent: str, oid: str) -> bool:

@@ -42,8 +42,12 @@ FoldFn = Callable[[Any, int, int, Record, "State"], Any]
 DecideFn = Callable[[State, int, int, Record], list]
 
 
+_INPUT = inputs.Input
+
+
 def record_type(record: Record) -> type:
-    return type(record.body) if isinstance(record, inputs.Input) else type(record)
+    t = type(record)
+    return type(record.body) if t is _INPUT else t
 
 
 class Registry:
@@ -95,10 +99,17 @@ class Registry:
         return state if changed is None else MappingProxyType(changed)
 
     def fold(self, state: State, entries: Iterable[tuple[int, int, Record]]) -> State:
-        evolve = self.evolve
+        """Fold many records. Equal to repeated `evolve`, but the intermediate mappings are
+        never seen by anyone, so one working dict is updated in place and frozen at the end."""
+        parts = dict(state)
+        folds = self.folds
         for seq, time_ns, record in entries:
-            state = evolve(state, seq, time_ns, record)
-        return state
+            t = type(record)
+            handlers = folds.get(type(record.body) if t is _INPUT else t)
+            if handlers:
+                for name, fn in handlers:
+                    parts[name] = fn(parts[name], seq, time_ns, record, parts)
+        return MappingProxyType(parts)
 
     def quiescent(self, state: State) -> bool:
         """True when no subsystem waits on the robot's own doing (see each `busy`)."""

@@ -38,15 +38,19 @@ def classify(intake: Intake, source: str, input_id: int) -> str:
     return "out_of_order" if input_id in mark.skipped else "duplicate"
 
 
+_NO_MARK = SourceMark()
+
+
 def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
-    mark = intake.sources.get(record.source, SourceMark())
+    source, input_id = record.source, record.input_id
+    mark = intake.sources.get(source, _NO_MARK)
     skipped = mark.skipped
-    if record.input_id > mark.high + 1:
-        gap = range(max(mark.high + 1, record.input_id - GAP_MEMORY), record.input_id)
+    if input_id > mark.high + 1:
+        gap = range(max(mark.high + 1, input_id - GAP_MEMORY), input_id)
         skipped = (skipped + tuple(gap))[-GAP_MEMORY:]
-    sources = dict(intake.sources)
-    sources[record.source] = SourceMark(record.input_id, skipped)
-    return Intake(max(intake.clock_ns, time_ns), sources)
+    sources = intake.sources.copy()
+    sources[source] = SourceMark(input_id, skipped)
+    return Intake(time_ns if time_ns > intake.clock_ns else intake.clock_ns, sources)
 
 
 def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:

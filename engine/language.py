@@ -13,7 +13,7 @@ from engine.dialogue import generate
 from engine.fold import outbox_decider
 from engine.nlu.references import ReferenceState
 from schemas import events, inputs
-from schemas.terms import Predicate, Term
+from schemas.terms import Constant, Predicate, Term
 
 NAME = "language"
 LEARNING_GOALS = ("startActionLearning", "endActionLearning")
@@ -94,6 +94,8 @@ def _act(seq: int, speaker: str, semantics: Term) -> list:
     if not isinstance(semantics, Predicate) or semantics.arity != 3:
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
     act, content = semantics.name, semantics.args[2]
+    if isinstance(content, Constant) and content.name in COMMANDS:  # commands without arguments
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
     if not isinstance(content, Predicate):
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
     if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):

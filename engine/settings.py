@@ -10,6 +10,7 @@ class Limits(msgspec.Struct, frozen=True):
     max_sources: int = 1024
     dedupe_window: int = 1024  # accepted ids remembered per source, for re-acknowledging duplicates
     max_events_per_input: int = 10_000
+    max_id_jump: int = 1_000_000  # an input id this far above its source's highest is refused (one forged id must not lock a source out)
 
 
 class Settings(msgspec.Struct, frozen=True):

@@ -48,6 +48,16 @@ class EngineShell:
         self.knowledge = knowledge
         self.stopped = threading.Event()
         self.largest_backlog = 0
+        self._republish: dict[str, list[Entry]] = {}
+
+    def republish_when_heard(self, entries: Iterable[Entry]) -> None:
+        """Publish these journaled requests again once their adapter is heard from (a resumed
+        engine: the crash may have come between journaling a request and publishing it). An
+        adapter's subscriptions reach us before its inputs do, so it then gets them."""
+        for entry in entries:
+            adapter = getattr(entry.record, "adapter", "")
+            if adapter:
+                self._republish.setdefault(adapter, []).append(entry)
 
     def start(self, synchronous: bool = False) -> None:
         """Declare on the bus; `synchronous` processes each input in the publisher's thread
@@ -107,6 +117,10 @@ class EngineShell:
         self.engine.journal.flush()
         registry, state = self.engine.registry, self.engine.state
         self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
+        if self._republish:
+            for source in sorted({a.source for a in acks} & self._republish.keys()):
+                for entry in self._republish.pop(source):
+                    self.bus.put(f"teachbus/{self.session}/out/{OUT_KIND[type(entry.record)]}", entry.data)
         if self.on_entries is not None and entries:
             self.on_entries(entries)
         return keep_going
@@ -119,10 +133,14 @@ class EngineShell:
     def _publish(self, acks: list[inputs.Ack], entries: list[Entry], quiescent: bool, idle: bool) -> None:
         s = self.session
         put = self.bus.put
+        events_key = f"teachbus/{s}/events"
+        watched = self.bus.has_subscribers(events_key)
         for entry in entries:
-            put(f"teachbus/{s}/events", entry_message(entry))
+            if watched:
+                put(events_key, entry_message(entry))
             out = OUT_KIND.get(type(entry.record))
             if out is not None:
                 put(f"teachbus/{s}/out/{out}", entry.data)
-        for ack in acks:
-            put(f"teachbus/{s}/out/ack", codec.encode(msgspec.structs.replace(ack, quiescent=quiescent, idle=idle)))
+        if acks:  # one message for the whole batch: a list of acks
+            stamped = [msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
+            put(f"teachbus/{s}/out/ack", codec.encode(stamped))

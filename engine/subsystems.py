@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from engine import fold, intake, language, speech, world
 from engine.goals import manager
+from engine.transparency import subsystem as tasks
 from engine.settings import Settings
 
 
@@ -12,7 +13,7 @@ def core_subsystems() -> list:
 
 
 def default_subsystems() -> list:
-    return core_subsystems() + [language, manager, speech]
+    return core_subsystems() + [language, manager, speech, tasks]
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:

@@ -29,7 +29,8 @@ def state_json(state) -> dict:
 def _subsystem_module(name: str):
     import importlib
 
-    for candidate in (f"engine.{name}", f"engine.{name}.subsystem"):
+    aliases = {"tasks": "engine.transparency.subsystem", "contexts": "engine.contexts.subsystem"}
+    for candidate in ([aliases[name]] if name in aliases else []) + [f"engine.{name}", f"engine.{name}.subsystem"]:
         try:
             return importlib.import_module(candidate)
         except ImportError:

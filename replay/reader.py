@@ -78,11 +78,136 @@ def iter_raw(path: Path | str) -> Iterator[Message]:
                     yield record
 
 
+MAGIC = b"\x89MCAP0\r\n"
+_RECORD_HEAD = struct.Struct("<BQ")
+_MESSAGE_HEAD = struct.Struct("<HIQQ")
+_U16 = struct.Struct("<H")
+_U32 = struct.Struct("<I")
+OP_FOOTER, OP_CHANNEL, OP_MESSAGE, OP_CHUNK, OP_METADATA = 0x02, 0x04, 0x05, 0x06, 0x0C
+
+
 def _read_segment(file: Path, entries: list[Entry], damage: list[Damage], metadata: dict[str, str]) -> None:
     size = os.path.getsize(file)
     if size == 0:
         damage.append(Damage(str(file), "the file is empty (the engine stopped before writing anything)"))
         return
+    if not _read_unchunked(file, entries, damage, metadata):
+        _read_with_stream_reader(file, entries, damage, metadata)
+
+
+def _string(data: bytes, pos: int) -> tuple[str, int]:
+    (n,) = _U32.unpack_from(data, pos)
+    return data[pos + 4:pos + 4 + n].decode(), pos + 4 + n
+
+
+def _string_map(data: bytes, pos: int) -> dict[str, str]:
+    (n,) = _U32.unpack_from(data, pos)
+    end, pos = pos + 4 + n, pos + 4
+    out: dict[str, str] = {}
+    while pos < end:
+        key, pos = _string(data, pos)
+        out[key], pos = _string(data, pos)
+    return out
+
+
+def _read_unchunked(file: Path, entries: list[Entry], damage: list[Damage], metadata: dict[str, str]) -> bool:
+    """Our own journals: unchunked records, read from memory. False for files of other kinds
+    (chunked, compressed), which `_read_with_stream_reader` reads instead.
+
+    A damaged stretch in the middle (a record whose head or body does not read) is skipped:
+    reading carries on at the next intact message, and the stretch is reported."""
+    data = file.read_bytes()
+    if data[:8] != MAGIC:
+        damage.append(Damage(str(file), "this is not an MCAP file (its first bytes are not the MCAP magic)", len(data)))
+        return True
+    channels: dict[int, str] = {}
+    pos, size, complete = 8, len(data), False
+    found: list[Entry] = []
+    while pos + 9 <= size:
+        opcode, length = _RECORD_HEAD.unpack_from(data, pos)
+        start, end = pos + 9, pos + 9 + length
+        problem = None
+        if opcode not in _OPCODES or (opcode == OP_MESSAGE and length < 22):
+            problem = f"a record head at byte {pos} is damaged"
+        elif end > size:
+            problem = ""  # the file stops inside this record (a crash), unless an intact one follows
+        else:
+            try:
+                if _one_record(file, data, opcode, start, end, channels, metadata, found, damage) == _CHUNKED:
+                    return False
+                complete = complete or opcode == OP_FOOTER
+                pos = end
+                continue
+            except (struct.error, UnicodeDecodeError, ValueError, IndexError) as err:
+                problem = f"the record at byte {pos} is damaged ({err})"
+        again = _resync(data, pos + 1, channels)
+        if again is None:
+            if problem:
+                damage.append(Damage(str(file), f"{problem}; nothing readable follows it", size - pos))
+                pos = size
+            break
+        damage.append(Damage(str(file), f"{problem or f'a record at byte {pos} runs past the end of the file'}; "
+                                        f"skipped {again - pos} bytes, reading on from byte {again}", again - pos))
+        pos = again
+    entries.extend(found)
+    if not complete:
+        dropped = size - pos
+        why = "the file ends without its summary (the engine stopped without closing it)"
+        if dropped:
+            why += f"; its last record is cut short at byte {pos}"
+        damage.append(Damage(str(file), why, dropped))
+    return True
+
+
+_OPCODES = frozenset(range(0x01, 0x11))
+_CHUNKED = "chunked"
+
+
+def _resync(data: bytes, pos: int, channels: dict[int, str]) -> int | None:
+    """The offset of the next intact message after `pos` (a known channel, a length that ends
+    at the end of the file or at another record's opcode), or None."""
+    size = len(data)
+    while True:
+        pos = data.find(b"\x05", pos)
+        if pos < 0 or pos + 9 + 22 > size:
+            return None
+        (length,) = struct.unpack_from("<Q", data, pos + 1)
+        end = pos + 9 + length
+        if length >= 22 and end <= size and (end == size or data[end] in _OPCODES):
+            (channel,) = _U16.unpack_from(data, pos + 9)
+            if channel in channels:
+                return pos
+        pos += 1
+
+
+def _one_record(file: Path, data: bytes, opcode: int, start: int, end: int, channels: dict[int, str],
+                metadata: dict[str, str], found: list[Entry], damage: list[Damage]) -> str | None:
+    if opcode == OP_MESSAGE:
+        channel, sequence, log_time, _ = _MESSAGE_HEAD.unpack_from(data, start)
+        payload = data[start + 22:end]
+        topic = channels.get(channel, "")
+        if not topic.startswith(("in/", "events/")):
+            return None  # derived channels (the Foxglove scene) are not engine records
+        try:
+            record = codec.decode_input(payload) if topic.startswith("in/") else codec.decode_event(payload)
+        except (msgspec.ValidationError, msgspec.DecodeError) as err:
+            damage.append(Damage(str(file), f"record {sequence} on {topic or '?'} does not decode ({err}); skipped", len(payload)))
+        else:
+            found.append(Entry(sequence, log_time, record, payload))
+    elif opcode == OP_CHANNEL:
+        (channel,) = _U16.unpack_from(data, start)
+        channels[channel], _ = _string(data, start + 4)
+    elif opcode == OP_METADATA:
+        name, after = _string(data, start)
+        if name == "teachbus":
+            metadata.update(_string_map(data, after))
+    elif opcode == OP_CHUNK:
+        return _CHUNKED
+    return None
+
+
+def _read_with_stream_reader(file: Path, entries: list[Entry], damage: list[Damage], metadata: dict[str, str]) -> None:
+    size = os.path.getsize(file)
     channels: dict[int, str] = {}
     complete = False
     with open(file, "rb") as raw:
@@ -110,6 +235,8 @@ def _read_segment(file: Path, entries: list[Entry], damage: list[Damage], metada
 
 def _add_message(file: Path, message: Message, channels: dict[int, str], entries: list[Entry], damage: list[Damage]) -> None:
     topic = channels.get(message.channel_id, "")
+    if topic and not topic.startswith(("in/", "events/")):
+        return  # not an engine record (e.g. the Foxglove scene channels the writer derives)
     try:
         record = codec.decode_input(message.data) if topic.startswith("in/") else codec.decode_event(message.data)
     except (msgspec.ValidationError, msgspec.DecodeError) as err:

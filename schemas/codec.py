@@ -9,7 +9,7 @@ from schemas import events, inputs
 _encoder = msgspec.json.Encoder(order="deterministic")
 _input_decoder = msgspec.json.Decoder(inputs.Input)
 _event_decoder = msgspec.json.Decoder(events.Event)
-_ack_decoder = msgspec.json.Decoder(inputs.Ack)
+_ack_decoder = msgspec.json.Decoder(list[inputs.Ack])
 
 
 def encode(value: object) -> bytes:
@@ -25,5 +25,6 @@ def decode_event(data: bytes) -> events.Base:
     return _event_decoder.decode(data)
 
 
-def decode_ack(data: bytes) -> inputs.Ack:
+def decode_acks(data: bytes) -> list[inputs.Ack]:
+    """The acks of one batch, as the engine publishes them on out/ack."""
     return _ack_decoder.decode(data)

@@ -188,6 +188,60 @@ class SubsystemChanged(Base, tag="subsystem_changed"):
     payload: str = "{}"
 
 
+# --- contexts (seed 001): demonstrations, context learning, goal selection ------------------
+# Numbers travel inside JSON text (`tables`, `scores`), so events keep no float fields.
+class DemonstrationStarted(Base, tag="demonstration_started"):
+    """The tutor began tele-operating a demonstration of a goal (its `number`-th)."""
+
+    goal: str = ""
+    number: int = 0
+    by: str = ""
+
+
+class ContextDemonstrated(Base, tag="context_demonstrated"):
+    """A tele-operation command was recognised as a new action: a context of the demonstration began."""
+
+    goal: str = ""
+    context: str = ""
+    action: str = ""
+    primitive: str = ""
+
+
+class DemonstrationRecorded(Base, tag="demonstration_recorded"):
+    """A demonstration ended; its contexts in order, with the number of sensor samples of each."""
+
+    goal: str = ""
+    number: int = 0
+    contexts: tuple[str, ...] = ()
+    samples: tuple[int, ...] = ()
+
+
+class ContextsLearned(Base, tag="contexts_learned"):
+    """Contexts learned by one-way ANOVA over the demonstrations (seed 001, equations 1-12).
+
+    `tables` is JSON text: per context its goal, action, object of attention, samples per
+    demonstration, critical F and one row per node (BG, WG, T, BDF, WDF, TDF, F, F_crit, kept,
+    weight; an F of "inf" means no spread within demonstrations)."""
+
+    goals: tuple[str, ...] = ()
+    contexts: tuple[str, ...] = ()
+    disconnected: tuple[str, ...] = ()  # "context: node" for every node the F test disconnected
+    tables: str = "[]"
+
+
+class GoalSelected(Base, tag="goal_selected"):
+    """A learned goal was selected, explicitly (asked for) or implicitly (by activation); the
+    contexts still to run, and the leading ones skipped because their conditions already hold."""
+
+    goal: str = ""
+    explicit: bool = True
+    by: str = ""
+    contexts: tuple[str, ...] = ()
+    pending: tuple[str, ...] = ()
+    skipped: tuple[str, ...] = ()
+    scores: str = "{}"  # JSON text: goal -> score (implicit selection)
+
+
 Event = Union[
     InputRejected,
     AdapterJoined,
@@ -214,6 +268,11 @@ Event = Union[
     ActionLearned,
     LearningAbandoned,
     SubsystemChanged,
+    DemonstrationStarted,
+    ContextDemonstrated,
+    DemonstrationRecorded,
+    ContextsLearned,
+    GoalSelected,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

@@ -7,13 +7,18 @@ An input's `kind` (its tag) is also the last part of its bus key `teachbus/<sess
 
 from __future__ import annotations
 
-from typing import Annotated, Union
+import re
+from typing import Annotated, Iterator, Union
 
 import msgspec
 
 from schemas import SCHEMA_VERSION
 
-Name = Annotated[str, msgspec.Meta(min_length=1, max_length=128, pattern=r"^[A-Za-z0-9_.\-?]+$")]
+# Names (sources, ids, types, colours, primitives) become atoms of logic terms, so they must
+# match NAME_PATTERN; `first_bad_name` checks that after decoding (a schema pattern would make
+# every decode, replay included, four times slower).
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_.\-?]+")
+Name = Annotated[str, msgspec.Meta(min_length=1, max_length=128)]
 TermText = Annotated[str, msgspec.Meta(min_length=1, max_length=512)]
 Text = Annotated[str, msgspec.Meta(max_length=4096)]
 Coordinate = Annotated[float, msgspec.Meta(ge=-1.0e4, le=1.0e4)]  # rejects NaN and infinities too
@@ -38,11 +43,19 @@ class ObjectPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     pose: Pose  # x, y, z, qw, qx, qy, qz in the scene frame
 
 
-class AgentPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class LinkPose(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    name: Name  # e.g. panda_link3
+    pose: Pose  # in the scene frame
+
+
+class AgentPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True):
     id: Name
     kind: Name  # robot | human
     name: Name
     pose: Pose  # of the agent's hand or gripper
+    # The robot's links, when the simulation exposes them (for Foxglove's transforms); empty
+    # links are left out of the encoding, so records without them encode as before.
+    links: Annotated[tuple[LinkPose, ...], msgspec.Meta(max_length=64)] = ()
 
 
 class Percepts(Body, tag="percepts"):
@@ -140,3 +153,38 @@ class Ack(msgspec.Struct, frozen=True):
     reason: str = ""
     quiescent: bool = True  # after this input the engine waits on nothing but other agents
     idle: bool = True  # after this input no goal is running at all
+
+
+def _names(record: Input) -> Iterator[str]:
+    yield record.source
+    b = record.body
+    if isinstance(b, Utterance):
+        yield b.speaker
+    elif isinstance(b, Percepts):
+        for o in b.objects:
+            yield o.id
+            yield o.type
+            yield o.colour
+        for a in b.agents:
+            yield a.id
+    elif isinstance(b, Capabilities):
+        yield b.adapter
+        for p in b.primitives:
+            yield p.name
+            yield from p.args
+        for a in b.agents:
+            yield a.id
+    elif isinstance(b, AdapterLeft):
+        yield b.adapter
+    elif isinstance(b, TutorCommand):
+        yield b.command
+        yield from b.args
+
+
+def first_bad_name(record: Input) -> str | None:
+    """The first name in an input that could not stand in a logic term, if any."""
+    match = NAME_PATTERN.fullmatch
+    for name in _names(record):
+        if match(name) is None:
+            return name
+    return None

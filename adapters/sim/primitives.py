@@ -44,6 +44,7 @@ ARITY = {
     "releaseObject": 1,
     "look": 1,
     "pointTo": 1,
+    "placeObject": 2,
 }
 
 SPECS: tuple[PrimitiveSpec, ...] = (
@@ -68,6 +69,10 @@ SPECS: tuple[PrimitiveSpec, ...] = (
     ),
     PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
     PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
+    # A person puts an object down at an exact place (seed 002: the teacher places what the
+    # robot points at); the location is "x,y", "x,y,z", an xyz_ atom, or "pointed" (where the
+    # robot last pointed). Only human hands do it.
+    PrimitiveSpec("placeObject", (("?actor", "agent"), ("?object", "object"), ("?location", "location")), (), ()),
 )
 
 # Gaze words: (yaw offset, pitch) in degrees in the agent's frame.
@@ -97,6 +102,8 @@ def begin(w: "World", actor: str, primitive: str, args: list[str]) -> ActionResu
         return _move_robot(w, actor, *args) if kind == "robot" else _move_hand(w, actor, *args)
     if primitive == "releaseObject":
         return _release_robot(w, actor, args[0]) if kind == "robot" else _release_hand(w, actor, args[0])
+    if primitive == "placeObject":
+        return ActionResult(False, "I ask a person to place objects") if kind == "robot" else _place_hand(w, actor, *args)
     return ActionResult(False, f"unknown primitive {primitive}")
 
 
@@ -111,13 +118,29 @@ def gaze_for_word(w: "World", agent: str, word: str) -> np.ndarray:
     return np.array([math.cos(p) * math.cos(yaw), math.cos(p) * math.sin(yaw), math.sin(p)])
 
 
+def parse_location(text: str) -> np.ndarray | None:
+    """ "x,y,z", "x,y" (z = 0) or a term-safe atom "xyz_<x>_<y>_<z>" ('m' marks a minus) as a point."""
+    if text.startswith("xyz_"):
+        parts = text[4:].split("_")
+        if len(parts) != 3:
+            return None
+        try:
+            return np.array([-float(v[1:]) if v.startswith("m") else float(v) for v in parts])
+        except ValueError:
+            return None
+    point = parse_point(text)
+    if point is None and text.count(",") == 1:
+        point = parse_point(text + ",0")
+    return point
+
+
 def _location(w: "World", text: str) -> np.ndarray | None:
-    """An object id or "x,y,z" as a world point."""
+    """An object id, an agent id, "x,y,z" or an xyz_ atom as a world point."""
     if text in w.entities:
         return np.array(w.entities[text].pose.p, dtype=np.float64)
     if text in w.agent_specs:
         return np.array(w.agent_specs[text].eye, dtype=np.float64)
-    return parse_point(text)
+    return parse_location(text)
 
 
 def _toward(w: "World", agent: str, point: np.ndarray) -> np.ndarray:
@@ -546,6 +569,69 @@ def _point_hand(w: "World", actor: str, location: str) -> ActionResult | Steps:
         w.gaze[actor] = _toward(w, actor, point)
         yield from _hand_path(w, hand, hand.plan_line(goal, yaw, w.dt, HAND_SPEED))
         w.pointing[actor] = location
+        return ActionResult(True)
+
+    return _hand_guard(hand, run())
+
+
+def pointed_location(pointing: dict[str, str]) -> str | None:
+    """Where some agent last pointed (agents in id order), for placeObject ... pointed."""
+    for agent in sorted(pointing):
+        return pointing[agent]
+    return None
+
+
+PLACE_LIFT = 0.06  # metres above the table an object is carried at
+PLACE_SPEED = 0.35  # m/s
+
+
+def _place_hand(w: "World", actor: str, obj: str, location: str) -> ActionResult | Steps:
+    """Carry obj (held kinematically above the hand's path) to a place on the table and set it down."""
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    hand = w.hands[actor]
+    if hand.held is not None:
+        return ActionResult(False, f"I am already holding the {w.spoken(hand.held)}")
+    if location == "pointed":
+        location = pointed_location({a: v for a, v in w.pointing.items() if a != actor}) or ""
+    point = _location(w, location) if location else None
+    if point is None:
+        return ActionResult(False, f"I do not know where {location or 'that'} is")
+    entity, body = w.entities[obj], w.bodies[obj]
+    pose = entity.pose
+    q = list(pose.q)
+    half = np.array(w.object_specs[obj].size) / 2
+    ez = box_extent_along(pose.q, half, UP)
+    start = np.array(pose.p, dtype=np.float64)
+    support = w.support_top(float(point[0]), float(point[1]))
+    if support == -math.inf:
+        return ActionResult(False, f"there is no table at {location}")
+    end = np.array([float(point[0]), float(point[1]), support + ez + 0.0005])
+    lift = max(start[2], end[2]) + PLACE_LIFT
+    path = [np.array([start[0], start[1], lift]), np.array([end[0], end[1], lift]), end]
+    grip_offset = UP * (ez + HAND_HALF[2] + 0.002)
+
+    def carry(a: np.ndarray, b: np.ndarray) -> Generator[None, None, None]:
+        n = max(int(math.ceil(float(np.linalg.norm(b - a)) / PLACE_SPEED / w.dt)), 1)
+        for k in range(n):
+            p = a + (b - a) * ((k + 1) / n)
+            entity.set_pose(sapien.Pose(list(p), q))
+            body.set_linear_velocity([0.0, 0.0, 0.0])
+            body.set_angular_velocity([0.0, 0.0, 0.0])
+            hand.set_target(sapien.Pose(list(p + grip_offset), list(hand.target.q)))
+            yield
+
+    def run() -> Steps:
+        body.wake_up()
+        yield from _hand_path(w, hand, hand.plan_line(start + grip_offset + UP * 0.05, None, w.dt, HAND_SPEED))
+        a = start
+        for b in path:
+            yield from carry(a, b)
+            a = b
+        body.wake_up()
+        away = np.array(hand.target.p, dtype=np.float64) + UP * 0.08
+        yield from _hand_path(w, hand, hand.plan_line(away, None, w.dt, HAND_SPEED))
+        yield from _wait(w, 0.2)
         return ActionResult(True)
 
     return _hand_guard(hand, run())

@@ -18,6 +18,23 @@ class UserError(Exception):
     """A problem the user can fix (a missing file, a bad argument); printed without a traceback."""
 
 
+def _no_traceback(command):
+    """A journal too damaged for a command gives a message, never a traceback."""
+    import functools
+
+    @functools.wraps(command)
+    def guarded(args: argparse.Namespace) -> int:
+        try:
+            return command(args)
+        except (UserError, KeyboardInterrupt, BrokenPipeError):
+            raise
+        except Exception as err:  # noqa: BLE001 - the user gets one clear line instead
+            raise UserError(f"cannot {command.__name__} {getattr(args, 'log', '')}: the journal is damaged in a way "
+                            f"this command cannot work around ({type(err).__name__}: {err})") from None
+
+    return guarded
+
+
 def _read(path: Path):
     from replay.reader import JournalNotFound, read_journal
 
@@ -27,6 +44,8 @@ def _read(path: Path):
         raise UserError(str(err)) from None
     except OSError as err:
         raise UserError(f"cannot read {path}: {err.strerror or err}") from None
+    except Exception as err:  # noqa: BLE001 - damage the reader did not foresee: still a message
+        raise UserError(f"cannot read {path}: {type(err).__name__}: {err}") from None
     for damage in read.damage:
         dropped = f" ({damage.dropped_bytes} bytes dropped)" if damage.dropped_bytes else ""
         print(f"teachbus: {damage.path}: {damage.what}{dropped}", file=sys.stderr)
@@ -76,6 +95,7 @@ def _select(entries: list[Entry], args: argparse.Namespace) -> list[Entry]:
     ]
 
 
+@_no_traceback
 def log(args: argparse.Namespace) -> int:
     read = _read(args.log)
     chosen = _select(read.entries, args)
@@ -93,6 +113,7 @@ def log(args: argparse.Namespace) -> int:
     return 0
 
 
+@_no_traceback
 def state(args: argparse.Namespace) -> int:
     read = _read(args.log)
     settings = app.settings_from_metadata(read.metadata)
@@ -111,6 +132,7 @@ def state(args: argparse.Namespace) -> int:
     return 0
 
 
+@_no_traceback
 def replay(args: argparse.Namespace) -> int:
     from replay.check import check
 

@@ -50,34 +50,115 @@ def load_world(scene: str, seed: int = 0, physics: bool = True):
     return TabletopWorld.from_scene_file(scene, seed=seed)
 
 
-def open_journal(log: Path, settings: Settings, extra: dict[str, str]):
+def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: Path | None = None):
+    """A new journal segment that explains itself: its metadata names the scene, the seed, the
+    lexicon's version and the project's git revision; the scene file and the session script
+    travel with it as attachments (see `engine.cli.explain.provenance`)."""
+    from engine.cli import explain
     from replay.mcap_journal import McapJournal
 
-    return McapJournal(log, metadata=app.settings_metadata(settings, extra))
+    metadata = {**explain.provenance(extra.get("scene", ""), script), **extra}
+    journal = McapJournal(log, metadata=app.settings_metadata(settings, metadata))
+    for name, media_type, data in explain.attachments(extra.get("scene", ""), script):
+        journal.attach(name, media_type, data)
+    journal.flush()
+    return journal
 
 
-def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path | None, extra: dict[str, str]):
+def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path | None, extra: dict[str, str],
+                   script: Path | None = None):
     """The engine that writes `log`: continuing it when resuming, seeded from `knowledge`."""
-    from replay.reader import read_journal
+    from replay.reader import JournalNotFound, read_journal
 
     entries = []
     if resume and log.exists():
-        entries = read_journal(log).entries
-    journal = open_journal(log, settings, extra)
-    engine = app.resumed_engine(settings, journal, entries) if entries else app.fresh_engine(settings, journal)
+        try:
+            read = read_journal(log)
+        except JournalNotFound:
+            read = None
+        if read is not None:
+            entries = read.entries
+            for damage in read.damage:
+                print(f"teachbus engine: resuming {damage.path}: {damage.what}", file=sys.stderr)
+    journal = open_journal(log, settings, extra, script)
+    engine = resume_engine(settings, journal, entries) if entries else app.fresh_engine(settings, journal)
     if knowledge is not None and not entries:
         read = read_journal(knowledge)
         scripts = app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
         engine.accept_input(app.knowledge_input(str(knowledge), scripts, input_id=1))
         journal.flush()
+    engine.outstanding = outstanding_requests(entries) if entries else []
     return engine
 
 
+def _is_boundary(entry) -> bool:
+    """An input, or a rejection made at acceptance: where one acceptance's records begin."""
+    from schemas import events
+
+    return entry.is_input or (isinstance(entry.record, events.InputRejected) and entry.record.cause == 0)
+
+
+def resume_engine(settings: Settings, journal, entries: list):
+    """An engine continuing `entries`, a journal read back after a crash.
+
+    A killed engine can leave the last input's cascade cut short: the bytes of a batch not
+    yet flushed reach the file in pieces, and never with an ack. Deciding is pure, so the
+    last input is decided again on the state before it; when the journal holds a prefix of
+    what it decides, the rest is written now, and the journal equals what a whole run writes.
+    """
+    from engine.journal import MemoryJournal
+
+    last = max((i for i, e in enumerate(entries) if _is_boundary(e)), default=None)
+    if last is not None and entries[last].is_input:
+        probe = app.resumed_engine(settings, MemoryJournal(), entries[:last])
+        decided = probe.accept_input(entries[last].record).entries
+        tail = entries[last:]
+        if len(decided) >= len(tail) and all(a.seq == b.seq and a.data == b.data for a, b in zip(decided, tail)):
+            for entry in decided[len(tail):]:
+                journal.append(entry)
+            journal.flush()
+            if len(decided) > len(tail):
+                print(f"teachbus engine: completed the cascade of record {entries[last].seq} "
+                      f"({len(decided) - len(tail)} records were cut short by the crash)", file=sys.stderr)
+            probe.journal = journal
+            return probe
+        print(f"teachbus engine: the journal's last records (from {entries[last].seq}) differ from a fresh decision; "
+              "continuing from them as they are", file=sys.stderr)
+    return app.resumed_engine(settings, journal, entries)
+
+
+def outstanding_requests(entries: list) -> list:
+    """Action and observation requests journaled and not answered or cancelled yet, in order.
+
+    A resumed engine publishes these again (an adapter drops a request it already has), since
+    the crash may have come between journaling a request and publishing it."""
+    from schemas import events, inputs
+
+    actions: dict[int, object] = {}
+    observations: dict[int, object] = {}
+    for e in entries:
+        r = e.record
+        if isinstance(r, events.ActionRequested):
+            actions[r.request_id] = e
+        elif isinstance(r, events.ObservationRequested):
+            observations[r.request_id] = e
+        elif isinstance(r, events.ActionCancelled):
+            actions.pop(r.request_id, None)
+        elif isinstance(r, events.ObservationCancelled):
+            observations.pop(r.request_id, None)
+        elif isinstance(r, inputs.Input) and isinstance(r.body, inputs.ActionResult):
+            actions.pop(r.body.request_id, None)
+        elif isinstance(r, inputs.Input) and isinstance(r.body, inputs.ObservationResult):
+            observations.pop(r.body.request_id, None)
+    return sorted(list(actions.values()) + list(observations.values()), key=lambda e: e.seq)
+
+
 def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
-              knowledge: Path | None = None, seed: int = 0, physics: bool = True) -> SessionOutcome:
-    """Engine, simulation and script in one thread, on an in-process bus."""
+              knowledge: Path | None = None, seed: int = 0, physics: bool = True, script: Path | None = None) -> SessionOutcome:
+    """Engine, simulation and script in one thread, on an in-process bus (`script`, the file
+    the lines came from, is attached to the journal)."""
     hub = buses.LocalHub()
-    engine = engine_for_log(settings, log, False, knowledge, {"scene": scene, "seed": str(seed)})
+    engine = engine_for_log(settings, log, False, knowledge, {"scene": scene, "seed": str(seed)}, script)
     shell = EngineShell(engine, buses.LocalBus(hub))
     shell.start(synchronous=True)
     try:
@@ -87,24 +168,32 @@ def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo
     return SessionOutcome(result, Path(engine.journal.path))
 
 
-def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: int, physics: bool = True) -> RunResult:
+def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: int, physics: bool = True,
+           engine_wait_s: float = ENGINE_READY_TIMEOUT_S) -> RunResult:
     world = load_world(scene, seed, physics)
-    sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim").start())
-    teacher = AdapterClient(bus, settings.session, "teacher").start()
+    sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", engine_wait_s=engine_wait_s).start())
+    teacher = AdapterClient(bus, settings.session, "teacher", engine_wait_s=engine_wait_s).start()
     runner = SessionRunner(sim, teacher, lines, echo=echo)
     runner.start()
     return runner.run()
 
 
 def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resume: bool = False,
-                 knowledge: Path | None = None, seed: int = 0) -> subprocess.Popen:
+                 knowledge: Path | None = None, seed: int = 0, config: Path | None = None,
+                 connect: bool = False, script: Path | None = None, **popen) -> subprocess.Popen:
+    """`teachbus engine` in a subprocess, listening on `endpoint` (or connecting to it)."""
     cmd = [sys.executable, "-m", "engine.cli.main", "engine", "--session", settings.session, "--log", str(log),
-           "--listen", endpoint, "--scene", scene, "--seed", str(seed)]
+           "--connect" if connect else "--listen", endpoint, "--scene", scene, "--seed", str(seed)]
+    if config is not None:
+        cmd += ["--config", str(config)]
     if resume:
         cmd.append("--resume")
     if knowledge is not None:
         cmd += ["--knowledge", str(knowledge)]
-    return subprocess.Popen(cmd, stdin=subprocess.DEVNULL)
+    if script is not None:  # attached to the journal; needs `teachbus engine --script` in main.py
+        cmd += ["--script", str(script)]
+    popen.setdefault("stdin", subprocess.DEVNULL)
+    return subprocess.Popen(cmd, **popen)
 
 
 def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S) -> bool:
@@ -114,15 +203,20 @@ def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S
 
 
 def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
-              resume: bool = False, knowledge: Path | None = None, seed: int = 0, endpoint: str | None = None) -> SessionOutcome:
-    """The engine in its own process; the simulation and the script here, over Zenoh."""
+              resume: bool = False, knowledge: Path | None = None, seed: int = 0, endpoint: str | None = None,
+              physics: bool = True, engine_wait_s: float = ENGINE_READY_TIMEOUT_S, script: Path | None = None) -> SessionOutcome:
+    """The engine in its own process; the simulation and the script here, over Zenoh.
+
+    If the engine's liveliness token disappears mid-session (a crash), the adapters wait up to
+    `engine_wait_s` for a restarted engine (`teachbus engine --resume`) and resend whatever it
+    did not acknowledge."""
     endpoint = endpoint or free_endpoint()
-    proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed)
+    proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script)
     try:
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
             if not wait_for_engine(bus, settings.session):
                 raise RuntimeError(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
-            result = _drive(bus, settings, scene, lines, echo, seed)
+            result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s)
     finally:
         stop_engine(proc)
     return SessionOutcome(result, latest_segment(log))
@@ -146,11 +240,25 @@ def latest_segment(log: Path) -> Path:
 
 
 def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume: bool, knowledge: Path | None,
-                 extra: dict[str, str]) -> int:
-    """`teachbus engine`: the engine alone on the bus until SIGTERM or SIGINT."""
-    engine = engine_for_log(settings, log, resume, knowledge, extra)
+                 extra: dict[str, str], script: Path | None = None, access_file: Path | None = None) -> int:
+    """`teachbus engine`: the engine alone on the bus until SIGTERM or SIGINT.
+
+    Who may send which input is `access_file`'s policy (`engine.access`; also taken from the
+    environment variable TEACHBUS_ACCESS), or else the default: teachers speak, simulations
+    report, and nothing from the bus may claim to be the engine."""
+    from engine import access
+
+    access_file = access_file or (Path(os.environ["TEACHBUS_ACCESS"]) if os.environ.get("TEACHBUS_ACCESS") else None)
+    try:
+        policy = access.load(access_file).policy() if access_file else access.DEFAULT_POLICY
+    except access.AccessError as err:
+        print(f"teachbus engine: {err}", file=sys.stderr)
+        return 2
+    engine = engine_for_log(settings, log, resume, knowledge, extra, script)
+    engine.source_policy = policy
     with buses.ZenohBus(config) as bus:
         shell = EngineShell(engine, bus, knowledge=lambda: app.knowledge_answer(engine))
+        shell.republish_when_heard(getattr(engine, "outstanding", []))
         for sig in (signal.SIGTERM, signal.SIGINT):
             signal.signal(sig, lambda *_: shell.stop())
         shell.start()

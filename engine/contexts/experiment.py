@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Protocol
 
 import numpy as np
 
@@ -16,7 +16,7 @@ from engine.contexts.learning import (
 )
 from engine.contexts.network import Network, NetworkState, activate, activation_of, initial_state, load_network
 from engine.contexts.rfid import ReaderModel, read
-from engine.contexts.world import TICK_NS, World, make_world, tag_positions, tick
+from engine.contexts.world import TICK_NS, World, make_world, tick
 
 GOAL = "Take the Rubble from Human"
 OTHER_GOAL = "Inspect Red Sign"
@@ -69,9 +69,89 @@ def plan_demos(rng: np.random.Generator, demos: int) -> list[DemoSetup]:
     return plans
 
 
-def _percepts(net: Network, world: World, rng: np.random.Generator, reader: ReaderModel) -> tuple[tuple[str, float], ...]:
+class Stage(Protocol):
+    """A world the robot acts in, one control tick (TICK_NS) at a time: the kinematic 2-D world
+    (`KinematicStage`) or the SAPIEN rubble world (`adapters.sim.rubble.RubbleWorld`, which has
+    these members too; the engine does not import it: the CLI hands in a factory)."""
+
+    kind: str
+
+    @property
+    def time_ns(self) -> int: ...
+
+    @property
+    def robot_xy(self) -> tuple[float, float]: ...
+
+    @property
+    def holding_name(self) -> str | None: ...
+
+    def bodies(self) -> dict[str, tuple[float, float]]: ...  # network name -> ground position
+
+    def act(self, call: PrimitiveCall | None) -> None: ...  # one control tick
+
+    def settle(self, max_s: float = 5.0) -> bool: ...  # stand still until loose things rest
+
+    def snapshot(self) -> dict[str, Any]: ...
+
+
+StageFactory = Callable[["DemoSetup", int], Stage]  # (scene setup, start time) -> stage
+
+
+class KinematicStage:
+    """The pure kinematic world (`engine.contexts.world`) behind the Stage interface."""
+
+    kind = "kinematic 2-D"
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+
+    @property
+    def time_ns(self) -> int:
+        return self.world.time_ns
+
+    @property
+    def robot_xy(self) -> tuple[float, float]:
+        return (self.world.x, self.world.y)
+
+    @property
+    def holding_name(self) -> str | None:
+        return self.world.holding
+
+    def bodies(self) -> dict[str, tuple[float, float]]:
+        return {b.name: (b.x, b.y) for b in self.world.bodies}
+
+    def act(self, call: PrimitiveCall | None) -> None:
+        self.world = tick(self.world, call)
+
+    def settle(self, max_s: float = 5.0) -> bool:
+        return True  # nothing falls in the kinematic world
+
+    def snapshot(self) -> dict[str, Any]:
+        return _world_json(self.world)
+
+
+def kinematic_stage(setup: "DemoSetup", time_ns: int) -> KinematicStage:
+    """The default StageFactory: the kinematic world laid out for `setup`."""
+    return KinematicStage(_world_for(setup, time_ns))
+
+
+kinematic_stage.kind = KinematicStage.kind  # type: ignore[attr-defined]
+
+
+def _as_stage(world: World | Stage) -> Stage:
+    return KinematicStage(world) if isinstance(world, World) else world
+
+
+def _distance(stage: Stage, name: str) -> float:
+    x, y = stage.bodies()[name]
+    rx, ry = stage.robot_xy
+    return math.hypot(x - rx, y - ry)
+
+
+def _percepts(net: Network, stage: Stage, rng: np.random.Generator, reader: ReaderModel) -> tuple[tuple[str, float], ...]:
     tags_of = {v: k for k, v in net.tags.items()}
-    reads = read((world.x, world.y), tag_positions(world, tags_of), rng, reader)
+    tags = tuple(sorted((tags_of[n], xy) for n, xy in stage.bodies().items() if n in tags_of))
+    reads = read(stage.robot_xy, tags, rng, reader)
     return tuple(sorted((net.tags[r.tag], r.strength) for r in reads))
 
 
@@ -83,101 +163,105 @@ def _world_for(setup: DemoSetup, time_ns: int) -> World:
 
 
 def demonstrate_goal(net: Network, state: LearningState, setup: DemoSetup, rng: np.random.Generator,
-                     reader: ReaderModel, time_ns: int) -> tuple[LearningState, World]:
+                     reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage) -> tuple[LearningState, Stage]:
     """The tutor tele-operates one demonstration: Find Human, Get Rubble, Move Rubble, release."""
-    world = _world_for(setup, time_ns)
-    state = begin_demonstration(net, state, GOAL, world.time_ns)
+    stage = stage_factory(setup, time_ns)
+    state = begin_demonstration(net, state, GOAL, stage.time_ns)
 
-    def run(state: LearningState, world: World, label: str, call_of: Callable[[World], PrimitiveCall],
-            done: Callable[[World], bool]) -> tuple[LearningState, World]:
+    def run(state: LearningState, label: str, call_of: Callable[[], PrimitiveCall], done: Callable[[], bool]) -> LearningState:
         for _ in range(MAX_PHASE_TICKS):
-            if done(world):
-                return state, world
-            call = call_of(world)
-            state = record_command(state, Command(call=call, time_ns=world.time_ns, holding=world.holding is not None, context=label))
-            world = tick(world, call)
-            state = observe(net, state, dict(_percepts(net, world, rng, reader)), world.time_ns)
+            if done():
+                return state
+            call = call_of()
+            state = record_command(state, Command(call=call, time_ns=stage.time_ns, holding=stage.holding_name is not None, context=label))
+            stage.act(call)
+            state = observe(net, state, dict(_percepts(net, stage, rng, reader)), stage.time_ns)
         raise RuntimeError(f"demonstration phase {label!r} did not finish")
 
     human, rubble = setup.human, setup.rubble
-    state, world = run(state, world, "Find Human",
-                       lambda w: PrimitiveCall(GO_TO, *_xy(w, human)), lambda w: w.distance(human) <= NEAR_M)
-    state, world = run(state, world, "Get Rubble",
-                       lambda w: PrimitiveCall(GRIP, obj=rubble, close=True), lambda w: w.holding == rubble)
-    state, world = run(state, world, "Move Rubble",
-                       lambda w: PrimitiveCall(GO_TO, *_xy(w, "Safe Sign")), lambda w: w.distance("Safe Sign") <= NEAR_M)
+    state = run(state, "Find Human", lambda: PrimitiveCall(GO_TO, *stage.bodies()[human]), lambda: _distance(stage, human) <= NEAR_M)
+    state = run(state, "Get Rubble", lambda: PrimitiveCall(GRIP, obj=rubble, close=True), lambda: stage.holding_name == rubble)
+    state = run(state, "Move Rubble", lambda: PrimitiveCall(GO_TO, *stage.bodies()["Safe Sign"]),
+                lambda: _distance(stage, "Safe Sign") <= NEAR_M)
     release = PrimitiveCall(GRIP, obj=rubble, close=False)
-    state = record_command(state, Command(call=release, time_ns=world.time_ns, holding=True))
-    world = tick(world, release)
-    return end_demonstration(state, world.time_ns), world
+    state = record_command(state, Command(call=release, time_ns=stage.time_ns, holding=True))
+    stage.act(release)
+    return end_demonstration(state, stage.time_ns), stage
 
 
 def demonstrate_red_sign(net: Network, state: LearningState, setup: DemoSetup, rng: np.random.Generator,
-                         reader: ReaderModel, time_ns: int) -> tuple[LearningState, World]:
+                         reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage) -> tuple[LearningState, Stage]:
     """A second, competing goal: drive to the red sign (one context, Explore and Reach)."""
-    world = _world_for(setup, time_ns)
-    state = begin_demonstration(net, state, OTHER_GOAL, world.time_ns)
+    stage = stage_factory(setup, time_ns)
+    state = begin_demonstration(net, state, OTHER_GOAL, stage.time_ns)
     for _ in range(MAX_PHASE_TICKS):
-        if world.distance("Red Sign") <= NEAR_M:
+        if _distance(stage, "Red Sign") <= NEAR_M:
             break
-        call = PrimitiveCall(GO_TO, *_xy(world, "Red Sign"))
-        state = record_command(state, Command(call=call, time_ns=world.time_ns, holding=False, context="Find Red Sign"))
-        world = tick(world, call)
-        state = observe(net, state, dict(_percepts(net, world, rng, reader)), world.time_ns)
-    return end_demonstration(state, world.time_ns), world
+        call = PrimitiveCall(GO_TO, *stage.bodies()["Red Sign"])
+        state = record_command(state, Command(call=call, time_ns=stage.time_ns, holding=False, context="Find Red Sign"))
+        stage.act(call)
+        state = observe(net, state, dict(_percepts(net, stage, rng, reader)), stage.time_ns)
+    return end_demonstration(state, stage.time_ns), stage
 
 
-def _xy(world: World, name: str) -> tuple[float, float]:
-    b = world.body(name)
-    return b.x, b.y
-
-
-def situation_of(world: World, memory: dict[str, tuple[float, float, int]], delay_ns: int) -> Situation:
+def situation_of(stage: Stage, memory: dict[str, tuple[float, float, int]], delay_ns: int) -> Situation:
     """What the robot believes: objects read within the last `delay_ns` (one missed reading is bridged)."""
-    seen = tuple(Seen(n, x, y) for n, (x, y, t) in sorted(memory.items()) if world.time_ns - t <= delay_ns)
-    return Situation(x=world.x, y=world.y, holding=world.holding, seen=seen)
+    now = stage.time_ns
+    seen = tuple(Seen(n, x, y) for n, (x, y, t) in sorted(memory.items()) if now - t <= delay_ns)
+    x, y = stage.robot_xy
+    return Situation(x=x, y=y, holding=stage.holding_name, seen=seen)
 
 
-def reproduce(net: Network, state: LearningState, goal: str, world: World, network: NetworkState,
+def reproduce(net: Network, state: LearningState, goal: str, world: World | Stage, network: NetworkState,
               rng: np.random.Generator, reader: ReaderModel, explicit: bool = False,
               max_ticks: int = MAX_RUN_TICKS) -> dict[str, Any]:
-    """Carry out `goal` in the world until its contexts are done; returns the outcome."""
+    """Carry out `goal` in the world (kinematic or SAPIEN) until its contexts are done; returns the outcome."""
+    stage = _as_stage(world)
     memory: dict[str, tuple[float, float, int]] = {}
 
-    def sense(world: World, network: NetworkState) -> NetworkState:
-        reads = _percepts(net, world, rng, reader)
+    def sense(network: NetworkState) -> NetworkState:
+        reads = _percepts(net, stage, rng, reader)
+        where = stage.bodies()
         for name, _ in reads:
-            b = world.body(name)
-            memory[name] = (b.x, b.y, world.time_ns)
-        return activate(net, network, dict(reads), world.time_ns)
+            x, y = where[name]
+            memory[name] = (x, y, stage.time_ns)
+        return activate(net, network, dict(reads), stage.time_ns)
 
-    network = sense(world, network)
-    first = situation_of(world, memory, net.delay_ns)
+    network = sense(network)
+    first = situation_of(stage, memory, net.delay_ns)
     remaining = inference.pending_contexts(net, state, goal, first)
     g = next(x for x in state.goals if x.name == goal)
     skipped = [c for c in g.contexts if c not in remaining]
     ex = execution.start(goal, remaining)
     ticks = 0
-    path = [(round(world.x, 3), round(world.y, 3))]
+
+    def here() -> tuple[float, float]:
+        x, y = stage.robot_xy
+        return (round(x, 3), round(y, 3))
+
+    path = [here()]
     while not ex.done and ticks < max_ticks:
-        ex, call = execution.step(net, state, ex, situation_of(world, memory, net.delay_ns))
+        ex, call = execution.step(net, state, ex, situation_of(stage, memory, net.delay_ns))
         if ex.done:
             break
-        world = tick(world, call)
-        network = sense(world, network)
+        stage.act(call)
+        network = sense(network)
         ticks += 1
         if ticks % 10 == 0:
-            path.append((round(world.x, 3), round(world.y, 3)))
+            path.append(here())
+    settled = stage.settle()
     return {
         "goal": goal,
         "explicit": explicit,
+        "simulation": stage.kind,
         "skipped": skipped,
         "completed": ex.done,
         "ticks": ticks,
         "time_s": ticks * TICK_NS / 1e9,
+        "settled": settled,
         "log": list(ex.log),
         "path": path,
-        "final_world": _world_json(world),
+        "final_world": stage.snapshot(),
     }
 
 
@@ -201,10 +285,17 @@ class Taught:
     time_ns: int
 
 
+Advance = Callable[[int, int], None] | None  # (steps done, steps in all): demonstrations, then the reproduction
+
+
 def teach_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
                  setups: list[DemoSetup] | None = None, reader: ReaderModel = ReaderModel(),
-                 ontology: str | None = None, other_goal: bool = True) -> Taught:
-    """Demonstrate the rubble goal `demos` times (and two demonstrations of a competing goal), then learn."""
+                 ontology: str | None = None, other_goal: bool = True,
+                 stage_factory: StageFactory = kinematic_stage, advance: Advance = None,
+                 total_steps: int | None = None) -> Taught:
+    """Demonstrate the rubble goal `demos` times (and two demonstrations of a competing goal), then learn.
+
+    The demonstrations run in the world `stage_factory` builds (kinematic 2-D by default)."""
     say = progress or (lambda _msg: None)
     net = load_network(ontology)
     rng = np.random.default_rng(seed)
@@ -214,16 +305,25 @@ def teach_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
     sensor_rng = np.random.default_rng([seed, 1])
     state = initial_learning_state(net)
     t = 0
+    others = 2 if other_goal else 0
+    total = total_steps or (len(plans) + others)
+    done = 0
     for k, setup in enumerate(plans):
-        state, world = demonstrate_goal(net, state, setup, sensor_rng, reader, t)
-        t = world.time_ns + 1_000_000_000
+        state, stage = demonstrate_goal(net, state, setup, sensor_rng, reader, t, stage_factory)
+        t = stage.time_ns + 1_000_000_000
         say(f"demonstration {k + 1}/{len(plans)}: {setup.human} hands over {setup.rubble}"
             + (f", {setup.bystander} in view throughout" if setup.bystander else ""))
-    for k in range(2 if other_goal else 0):
+        done += 1
+        if advance is not None:
+            advance(done, total)
+    for k in range(others):
         setup = plan_demos(rng, 1)[0]
-        state, world = demonstrate_red_sign(net, state, setup, sensor_rng, reader, t)
-        t = world.time_ns + 1_000_000_000
+        state, stage = demonstrate_red_sign(net, state, setup, sensor_rng, reader, t, stage_factory)
+        t = stage.time_ns + 1_000_000_000
         say(f"demonstration {k + 1}/2 of {OTHER_GOAL!r}")
+        done += 1
+        if advance is not None:
+            advance(done, total)
     state, tables = learn_contexts(net, state)
     tables = [tb for tb in tables if tb["goal"] == GOAL] + [tb for tb in tables if tb["goal"] != GOAL]
     say("learned contexts: " + ", ".join(c.name for c in state.contexts))
@@ -236,22 +336,30 @@ def rubble_outcome(run: dict[str, Any], rubble: str) -> dict[str, Any]:
     cx, cy = final[rubble]
     sx, sy = final["Safe Sign"]
     dist = round(math.hypot(cx - sx, cy - sy), 4)
-    at_sign = bool(run["completed"] and dist <= NEAR_M + 0.5 and run["final_world"]["holding"] is None)
+    at_sign = bool(run["completed"] and dist <= NEAR_M + 0.5 and run["final_world"]["holding"] is None
+                   and run.get("settled", True))
     return {**run, "rubble": rubble, "rubble_to_safe_sign_m": dist, "rubble_at_safe_sign": at_sign}
 
 
 def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
                setups: list[DemoSetup] | None = None, reader: ReaderModel = ReaderModel(),
-               ontology: str | None = None) -> dict[str, Any]:
-    """Teach the rubble goal from `demos` seeded demonstrations, then, primed with concrete, carry it out."""
+               ontology: str | None = None, learning_stage: StageFactory = kinematic_stage,
+               reproduction_stage: StageFactory = kinematic_stage, advance: Advance = None) -> dict[str, Any]:
+    """Teach the rubble goal from `demos` seeded demonstrations, then, primed with concrete, carry it out.
+
+    `learning_stage` builds the world of each demonstration and `reproduction_stage` the world the
+    selected goal is carried out in (both kinematic 2-D by default; the CLI passes the SAPIEN
+    rubble world for the reproduction). `advance(done, total)` is told after each demonstration
+    and after the reproduction."""
     say = progress or (lambda _msg: None)
-    taught = teach_rubble(demos, seed, progress, setups=setups, reader=reader, ontology=ontology)
+    total = (len(setups) if setups is not None else demos) + 2 + 1
+    taught = teach_rubble(demos, seed, progress, setups=setups, reader=reader, ontology=ontology,
+                          stage_factory=learning_stage, advance=advance, total_steps=total)
     net, state, rng, t = taught.net, taught.state, taught.rng, taught.time_ns
 
     # Reproduction: a person (maybe never met) hands over a piece of concrete, never used in teaching.
     human = HUMANS[int(rng.integers(len(HUMANS)))]
     scene = DemoSetup(human=human, rubble="Concrete", positions=layout(rng, human, "Concrete"))
-    world = _world_for(scene, t)
     fresh = initial_state(net, t)
     unprimed = inference.select_goal(net, state, fresh, t)
     primed_net = inference.prime(net, fresh, ["Concrete"], t)
@@ -260,12 +368,17 @@ def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
     say(f"primed with Concrete: selected {primed.goal!r}")
     outcome: dict[str, Any] = {"selected": primed.goal, "human": human, "rubble": "Concrete"}
     if primed.goal is not None:
-        run = reproduce(net, state, primed.goal, world, primed_net, np.random.default_rng([seed, 2]), reader)
+        stage = reproduction_stage(scene, t)
+        run = reproduce(net, state, primed.goal, stage, primed_net, np.random.default_rng([seed, 2]), reader)
         outcome.update(rubble_outcome(run, "Concrete"))
-        say(f"reproduction: {'rubble at the safe sign' if outcome['rubble_at_safe_sign'] else 'NOT completed'}"
+        say(f"reproduction ({stage.kind}): {'rubble at the safe sign' if outcome['rubble_at_safe_sign'] else 'NOT completed'}"
             f" after {outcome['time_s']:.1f} s")
+    if advance is not None:
+        advance(total, total)
     return _json_safe({
         "seed": seed,
+        "simulation": {"learning": _stage_kind(learning_stage, taught.setups[0], 0),
+                       "reproduction": outcome.get("simulation", _stage_kind(reproduction_stage, scene, t))},
         "demos": [{"human": s.human, "rubble": s.rubble, "bystander": s.bystander,
                    "positions": {k: [round(v[0], 3), round(v[1], 3)] for k, v in sorted(s.positions.items())}}
                   for s in taught.setups],
@@ -279,6 +392,11 @@ def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
         "primed_activation": {k: round(v, 4) for k, v in activation_of(net, primed_net).items() if v > 0},
         "outcome": outcome,
     })
+
+
+def _stage_kind(factory: StageFactory, setup: DemoSetup, t: int) -> str:
+    kind = getattr(factory, "kind", None)
+    return kind if isinstance(kind, str) else factory(setup, t).kind
 
 
 def _json_safe(value: Any) -> Any:
@@ -336,7 +454,8 @@ def format_tables(result: dict[str, Any]) -> str:
     if o.get("selected") is None:
         out.append("OUTCOME  no goal selected")
     else:
-        out.append(f"OUTCOME  {o['goal']}: {'completed' if o['completed'] else 'not completed'} in {o['time_s']:.1f} s; "
+        where = f" in the {o['simulation']} world" if o.get("simulation") else ""
+        out.append(f"OUTCOME  {o['goal']}: {'completed' if o['completed'] else 'not completed'}{where} in {o['time_s']:.1f} s; "
                    f"{o['human']} handed over {o['rubble']}; rubble {o['rubble_to_safe_sign_m']:.2f} m from the safe sign"
                    f" -> {'AT the safe sign' if o['rubble_at_safe_sign'] else 'NOT at the safe sign'}")
         out.extend(f"  {line}" for line in o["log"])

@@ -31,6 +31,17 @@ class ReaderModel:
     strength_falloff: float = 0.5  # strength is 1 - falloff * (d / range)^2 before noise
 
 
+def nominal_strength(distance_m: float, model: ReaderModel = ReaderModel()) -> float:
+    """Signal strength of a tag read at `distance_m`, before fading noise (not clipped)."""
+    return 1.0 - model.strength_falloff * (distance_m / model.range_m) ** 2
+
+
+def strength_from_distance(distance_m: float, model: ReaderModel = ReaderModel()) -> float:
+    """What the engine makes of a read whose only measurement is its distance estimate: the
+    nominal strength at that distance, clipped as reads are (used for `percepts` inputs)."""
+    return min(1.0, max(0.05, nominal_strength(max(0.0, distance_m), model)))
+
+
 def read(
     robot_xy: tuple[float, float],
     tags: Iterable[tuple[str, tuple[float, float]]],
@@ -55,6 +66,19 @@ def read(
         if d > edge:
             p *= max(0.0, (effective - d) / (effective - edge))
         if u < p:
-            strength = 1.0 - model.strength_falloff * (d / model.range_m) ** 2 + fading
+            strength = nominal_strength(d, model) + fading
             out.append(TagRead(tag=tag, distance_m=max(0.0, d + noise), strength=min(1.0, max(0.05, strength))))
     return tuple(out)
+
+
+def distance_from_strength(strength: float, model: ReaderModel = ReaderModel()) -> float:
+    """The range a signal strength implies (the inverse of `nominal_strength`): how a reader
+    that ranges tags by their signal strength estimates their distance."""
+    return model.range_m * math.sqrt(max(0.0, 1.0 - float(strength)) / model.strength_falloff)
+
+
+def ranged(reads: Iterable[TagRead], model: ReaderModel = ReaderModel()) -> tuple[TagRead, ...]:
+    """Reads whose distance is the one their signal strength implies, so that a consumer who gets
+    only positions (a `percepts` input) recovers the strength, noise included, with
+    `strength_from_distance`."""
+    return tuple(TagRead(tag=r.tag, distance_m=distance_from_strength(r.strength, model), strength=r.strength) for r in reads)

@@ -11,6 +11,8 @@ compromise found.
 
 from __future__ import annotations
 
+import math
+
 import msgspec
 import numpy as np
 from scipy import optimize
@@ -75,20 +77,38 @@ def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.Relatio
     if not terms:
         return Placement(obj, tuple(map(float, here)), (), (), 0.0)
     z = here[2]
-    others = [np.asarray(pos[r.b if r.a == obj else r.a], float) for r in terms]
-    signs = [1.0 if r.a == obj else -1.0 for r in terms]
+    others = np.asarray([pos[r.b if r.a == obj else r.a] for r in terms], float)
+    signs = np.asarray([1.0 if r.a == obj else -1.0 for r in terms])[:, None]
     ms = [models.get(r.name) for r in terms]
+    # The models' constants once, not per evaluation: position terms (3-d feature) and
+    # distance terms (1-d) are evaluated as two stacked arrays.
+    is_pos = np.asarray([m.feature == rel.POSITION for m in ms])
+    means_p = np.asarray([m.mean for m, p in zip(ms, is_pos) if p], float).reshape(-1, 3)
+    inv_p = np.asarray([np.linalg.inv(np.asarray(m.cov)) for m, p in zip(ms, is_pos) if p], float).reshape(-1, 3, 3)
+    means_d = np.asarray([m.mean[0] for m, p in zip(ms, is_pos) if not p], float)
+    inv_d = np.asarray([1.0 / m.cov[0][0] for m, p in zip(ms, is_pos) if not p], float)
+    const = sum(-0.5 * (np.linalg.slogdet(np.asarray(m.cov))[1] + len(m.mean) * math.log(2 * math.pi)) for m in ms)
+
+    def squared(xy: np.ndarray) -> np.ndarray:
+        """Squared Mahalanobis distance of every term, in the order of `terms`."""
+        v = signs * (np.array([xy[0], xy[1], z]) - others)
+        out = np.empty(len(ms))
+        x = v[is_pos] - means_p
+        out[is_pos] = np.einsum("ni,nij,nj->n", x, inv_p, x)
+        d = np.linalg.norm(v[~is_pos], axis=1) - means_d
+        out[~is_pos] = d * d * inv_d
+        return np.maximum(out, 0.0)
 
     def rel_positions(xy: np.ndarray) -> list[np.ndarray]:
         p = np.array([xy[0], xy[1], z])
-        return [s * (p - o) for s, o in zip(signs, others)]
+        return [s * (p - o) for s, o in zip(signs[:, 0], others)]
 
     def neg_log_joint(xy: np.ndarray) -> float:
-        return -float(sum(rel.log_density(m, v) for m, v in zip(ms, rel_positions(xy))))
+        return -(const - 0.5 * float(squared(xy).sum()))
 
     def excess(xy: np.ndarray) -> float:
-        d = [float(rel.mahalanobis(m, v)) for m, v in zip(ms, rel_positions(xy))]
-        return sum(max(0.0, di - (models.threshold - _MARGIN)) ** 2 for di in d)
+        d = np.sqrt(squared(xy))
+        return float(np.sum(np.maximum(0.0, d - (models.threshold - _MARGIN)) ** 2))
 
     start = start_position(PlanAction(obj, tuple(terms)), beliefs, models)[:2]
     opts = {"xatol": 1e-5, "fatol": 1e-9, "maxiter": 2000}

@@ -1,0 +1,753 @@
+"""The rubble scenario of seed 001 in SAPIEN (headless CPU PhysX, collision shapes only).
+
+A mobile robot (a kinematically driven base box with a gripper held out in front; gripping is a
+stiff 6-DoF drive made when the gripper closes, as the human hand of `hand.py` does), people
+wearing RFID bracelets, tagged rubble that falls and rests as rigid boxes, and two signs. People
+who are to hand over rubble bend down for it when the robot comes close and hold it out towards
+the robot's gripper; a bystander keeps next to the robot. The handover world (`world.py`) is
+untouched; this module is independent of it.
+
+```python
+from adapters.sim.rubble import RubbleWorld
+w = RubbleWorld.from_scene_file("rubble")
+w.go_to_location(*w.bodies()["John"], stop_m=0.8)   # primitive "Go to Location"
+w.grip("Stone1")                                     # primitive "Grip" (close)
+w.go_to_location(*w.bodies()["Safe Sign"]); w.release(); w.settle()
+```
+
+Primitives are the seed's "Go to Location" (x, y, stop distance) and "Grip" (object, close or
+open). `act(call)` runs one control tick of any object with the fields `primitive`, `x`, `y`,
+`stop_m`, `obj` and `close` (the engine's `PrimitiveCall`), so the engine's experiment can drive
+this world without the adapter knowing the engine. Objects are named by their network node
+(`name`, e.g. "Safe Sign") or id. Identity percepts: `tag_positions()` gives every tag where it
+is; an RFID reader model (`engine.contexts.rfid.read`) turns them into reads, and
+`percepts_body(reads)` makes the `percepts` input a sensor adapter sends. Time is simulated and
+integer (`time_ns`); the same scene, placement and calls give bit-identical states.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import numpy as np
+
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    import sapien
+
+from schemas import inputs
+
+from .geometry import to_pose7, yaw_quat
+from .scene import SCENES_DIR, SceneError
+
+GO_TO = "Go to Location"
+GRIP = "Grip"
+PRIMITIVES = (GO_TO, GRIP)
+NO_COLLISION = [0, 0, 0, 0]  # robot and people are driven bodies: they push nothing
+REST_LINEAR_M_S = 0.01
+REST_ANGULAR_RAD_S = 0.05
+GRIP_STIFFNESS, GRIP_DAMPING = 1.0e4, 200.0  # acceleration mode: independent of the object's mass
+
+
+# --- the scene data file ----------------------------------------------------------------------
+@dataclass(frozen=True)
+class ThingSpec:
+    """A person, a piece of rubble or a sign: id, network node name, tag, box size, ground pose."""
+
+    id: str
+    name: str
+    kind: str  # person | object | sign
+    type: str
+    colour: str
+    size: tuple[float, float, float]
+    pose: tuple[float, float, float]  # x, y, yaw (radians)
+    tag: str = ""
+    density: float = 1000.0
+    drop: float = 0.0
+
+
+@dataclass(frozen=True)
+class RobotSpec:
+    """The driven base and its gripper."""
+
+    id: str = "self"
+    name: str = "Simon"
+    pose: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    base_size: tuple[float, float, float] = (0.6, 0.45, 0.4)
+    gripper_size: tuple[float, float, float] = (0.08, 0.12, 0.06)
+    gripper_ahead: float = 0.4
+    gripper_height: float = 0.75
+    speed_m_s: float = 0.8
+    turn_rad_s: float = 3.0
+    reach_m: float = 0.55
+    grip_s: float = 2.0
+
+
+@dataclass(frozen=True)
+class PeopleSpec:
+    """How people look and behave when they hand over rubble."""
+
+    size: tuple[float, float, float] = (0.35, 0.4, 1.7)
+    hand_size: tuple[float, float, float] = (0.08, 0.08, 0.08)
+    hand_rest: tuple[float, float, float] = (0.0, -0.3, 0.9)
+    offer_m: float = 1.5
+    pickup_s: float = 1.5
+    hold_height: float = 0.75
+    offer_speed_m_s: float = 0.3
+    offer_at_m: float = 0.4
+    bystander_offset: tuple[float, float] = (-1.2, 1.0)
+
+
+@dataclass(frozen=True)
+class RubblePhysics:
+    timestep_ns: int = 5_000_000
+    control_tick_ns: int = 200_000_000
+    static_friction: float = 1.0
+    dynamic_friction: float = 0.8
+    restitution: float = 0.0
+    solver_position_iterations: int = 8
+    solver_velocity_iterations: int = 1
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
+
+
+@dataclass(frozen=True)
+class RubbleScene:
+    """The whole rubble scene as read from its data file."""
+
+    name: str
+    description: str
+    physics: RubblePhysics
+    ground_size: tuple[float, float, float]
+    robot: RobotSpec
+    people_behaviour: PeopleSpec
+    people: tuple[ThingSpec, ...]
+    objects: tuple[ThingSpec, ...]
+    signs: tuple[ThingSpec, ...]
+    offers: tuple[tuple[str, str], ...] = field(default_factory=tuple)  # (person id, object id)
+
+    def things(self) -> tuple[ThingSpec, ...]:
+        return self.people + self.objects + self.signs
+
+
+def _vec(v: Any, n: int, where: str) -> tuple[float, ...]:
+    if not isinstance(v, (list, tuple)) or len(v) != n:
+        raise SceneError(f"{where}: expected {n} numbers, got {v!r}")
+    return tuple(float(x) for x in v)
+
+
+def _ground_pose(v: Any, where: str) -> tuple[float, float, float]:
+    if not isinstance(v, (list, tuple)) or len(v) not in (2, 3):
+        raise SceneError(f"{where}: a pose is [x, y] or [x, y, yaw_degrees], got {v!r}")
+    yaw = math.radians(float(v[2])) if len(v) == 3 else 0.0
+    return (float(v[0]), float(v[1]), yaw)
+
+
+def _thing(d: dict, kind: str, default_size: tuple[float, float, float], where: str) -> ThingSpec:
+    if "id" not in d:
+        raise SceneError(f"{where}: an entry of [[{kind}]] lacks 'id'")
+    oid = str(d["id"])
+    size = _vec(d.get("size", default_size), 3, f"{where}: size of {oid}")
+    if min(size) <= 0:
+        raise SceneError(f"{where}: size of {oid} must be positive")
+    return ThingSpec(
+        id=oid, name=str(d.get("name", oid)), kind=kind, type=str(d.get("type", {"person": "human", "sign": "sign"}.get(kind, "rubble"))),
+        colour=str(d.get("colour", d.get("color", "grey"))), size=size,  # type: ignore[arg-type]
+        pose=_ground_pose(d.get("pose", [0.0, 0.0]), f"{where}: pose of {oid}"), tag=str(d.get("tag", "")),
+        density=float(d.get("density", 1000.0)), drop=float(d.get("drop", 0.0)),
+    )
+
+
+def resolve_rubble_path(path_or_name: str | Path) -> Path:
+    p = Path(path_or_name)
+    if p.suffix == ".toml" or p.exists():
+        return p
+    return SCENES_DIR / f"{path_or_name}.toml"
+
+
+def load_rubble_scene(path_or_name: str | Path = "rubble") -> RubbleScene:
+    """Read and validate a rubble scene data file (see scenes/rubble.toml)."""
+    path = resolve_rubble_path(path_or_name)
+    if not path.is_file():
+        raise SceneError(f"scene file not found: {path}")
+    with path.open("rb") as fh:
+        try:
+            data = tomllib.load(fh)
+        except tomllib.TOMLDecodeError as e:
+            raise SceneError(f"{path}: {e}") from e
+    where = str(path)
+    meta = data.get("scene", {})
+    phys = RubblePhysics(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("physics", {}).items()})
+    if phys.timestep_ns <= 0 or phys.control_tick_ns % phys.timestep_ns:
+        raise SceneError(f"{where}: control_tick_ns must be a positive multiple of timestep_ns")
+    r = dict(data.get("robot", {}))
+    robot = RobotSpec(**{k: (tuple(float(x) for x in v) if isinstance(v, list) else v) for k, v in r.items() if k != "pose"},
+                      pose=_ground_pose(r.get("pose", [0.0, 0.0]), f"{where}: robot pose"))
+    behaviour = data.get("people_behaviour", {})
+    entries = data.get("people", [])
+    pb = PeopleSpec(**{k: (tuple(float(x) for x in v) if isinstance(v, list) else float(v)) for k, v in behaviour.items()})
+    people = tuple(_thing(d, "person", pb.size, where) for d in entries)
+    objects = tuple(_thing(d, "object", (0.15, 0.15, 0.1), where) for d in data.get("objects", []))
+    signs = tuple(_thing(d, "sign", (0.08, 0.6, 1.4), where) for d in data.get("signs", []))
+    ids = [t.id for t in people + objects + signs] + [robot.id]
+    dup = sorted({i for i in ids if ids.count(i) > 1})
+    if dup:
+        raise SceneError(f"{where}: duplicate ids {dup}")
+    names = [t.name for t in people + objects + signs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise SceneError(f"{where}: duplicate names {dup}")
+    tags = [t.tag for t in people + objects + signs if t.tag]
+    if len(set(tags)) != len(tags):
+        raise SceneError(f"{where}: a tag is used twice")
+    by_id = {t.id: t for t in people + objects + signs}
+    offers = []
+    for o in data.get("offers", []):
+        person, obj = str(o.get("person", "")), str(o.get("object", ""))
+        if by_id.get(person) is None or by_id[person].kind != "person" or by_id.get(obj) is None or by_id[obj].kind != "object":
+            raise SceneError(f"{where}: an offer names person {person!r} and object {obj!r}, which the scene lacks")
+        offers.append((person, obj))
+    return RubbleScene(
+        name=str(meta.get("name", path.stem)), description=str(meta.get("description", "")), physics=phys,
+        ground_size=_vec(data.get("ground", {}).get("size", [140.0, 140.0, 0.1]), 3, f"{where}: ground size"),  # type: ignore[arg-type]
+        robot=robot, people_behaviour=pb, people=people, objects=objects, signs=signs, offers=tuple(sorted(offers)),
+    )
+
+
+# --- plain states handed out ------------------------------------------------------------------
+@dataclass(frozen=True)
+class ThingState:
+    """A person, object or sign as it is now: its spec fields and the pose of its body."""
+
+    id: str
+    name: str
+    kind: str
+    type: str
+    colour: str
+    tag: str
+    size: tuple[float, float, float]
+    pose: tuple[float, float, float, float, float, float, float]
+
+
+@dataclass
+class _Offer:
+    person: str
+    obj: str
+    phase: str = "waiting"  # waiting | bending | holding_out | done
+    since_ns: int = 0
+    hand_from: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+def _yaw_step(yaw: float, target: float, max_step: float) -> float:
+    d = math.atan2(math.sin(target - yaw), math.cos(target - yaw))
+    return yaw + max(-max_step, min(max_step, d))
+
+
+class RubbleWorld:
+    """A headless, deterministic SAPIEN simulation of the rubble scene; time advances only in step()."""
+
+    kind = "SAPIEN 3 (PhysX CPU)"
+
+    def __init__(self, spec: RubbleScene, seed: int = 0, *, placement: Mapping[str, tuple[float, float]] | None = None,
+                 offers: Iterable[tuple[str, str]] | None = None, bystander: str | None = None,
+                 robot: tuple[float, float] | None = None, start_ns: int = 0) -> None:
+        self.spec = spec
+        self.seed = seed  # nothing in the physics is random; kept for callers' sensor models
+        ph = spec.physics
+        self.dt_ns, self.dt = ph.timestep_ns, ph.timestep_ns / 1e9
+        self.control_steps = ph.control_tick_ns // ph.timestep_ns
+        self.start_ns = int(start_ns)
+        self._steps = 0
+        self._things: dict[str, ThingSpec] = {t.id: t for t in spec.things()}
+        self._by_name: dict[str, str] = {t.name: t.id for t in spec.things()}
+        placed = {self._id(k): v for k, v in (placement or {}).items()}
+        unknown = sorted(k for k in placed if k not in self._things)
+        if unknown:
+            raise SceneError(f"placement names things the scene lacks: {unknown}")
+
+        sapien.physx.set_scene_config(gravity=np.array(ph.gravity, dtype=np.float32), cpu_workers=0)
+        sapien.physx.set_body_config(solver_position_iterations=ph.solver_position_iterations,
+                                     solver_velocity_iterations=ph.solver_velocity_iterations)
+        self.scene = sapien.Scene([sapien.physx.PhysxCpuSystem()])
+        self.scene.set_timestep(self.dt)
+        self.material = sapien.physx.PhysxMaterial(ph.static_friction, ph.dynamic_friction, ph.restitution)
+
+        g = spec.ground_size
+        b = self.scene.create_actor_builder()
+        b.add_box_collision(half_size=[g[0] / 2, g[1] / 2, g[2] / 2], material=self.material)
+        b.set_initial_pose(sapien.Pose([0.0, 0.0, -g[2] / 2]))
+        b.build_static(name="ground")
+
+        self._pose2: dict[str, tuple[float, float, float]] = {}
+        for t in spec.things():
+            x, y, yaw = t.pose
+            if t.id in placed:
+                x, y = (float(v) for v in placed[t.id])
+            self._pose2[t.id] = (x, y, yaw)
+
+        self.entities: dict[str, sapien.Entity] = {}
+        self.bodies_: dict[str, sapien.physx.PhysxRigidDynamicComponent] = {}
+        for t in spec.signs:
+            x, y, yaw = self._pose2[t.id]
+            b = self.scene.create_actor_builder()
+            b.add_box_collision(half_size=[s / 2 for s in t.size], material=self.material)
+            b.set_initial_pose(sapien.Pose([x, y, t.size[2] / 2], yaw_quat(yaw)))
+            self.entities[t.id] = b.build_static(name=t.id)
+        for t in spec.objects:
+            x, y, yaw = self._pose2[t.id]
+            b = self.scene.create_actor_builder()
+            b.add_box_collision(half_size=[s / 2 for s in t.size], material=self.material, density=t.density)
+            b.set_initial_pose(sapien.Pose([x, y, t.size[2] / 2 + t.drop], yaw_quat(yaw)))
+            e = b.build(name=t.id)
+            self.entities[t.id] = e
+            self.bodies_[t.id] = e.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent)
+
+        pb = spec.people_behaviour
+        self.hands: dict[str, sapien.Entity] = {}
+        self._hand_pos: dict[str, tuple[float, float, float]] = {}
+        for t in spec.people:
+            x, y, yaw = self._pose2[t.id]
+            self.entities[t.id] = self._kinematic(t.id, t.size, sapien.Pose([x, y, t.size[2] / 2], yaw_quat(yaw)))
+            hp = self._rest_hand(t.id)
+            self._hand_pos[t.id] = hp
+            self.hands[t.id] = self._kinematic(f"{t.id}/hand", pb.hand_size, sapien.Pose(list(hp), yaw_quat(yaw)))
+
+        r = spec.robot
+        rx, ry, ryaw = r.pose
+        if robot is not None:
+            rx, ry = float(robot[0]), float(robot[1])
+        self.x, self.y, self.yaw = rx, ry, ryaw
+        self.base = self._kinematic(f"{r.id}/base", r.base_size, self._base_pose())
+        self.gripper = self._kinematic(f"{r.id}/gripper", r.gripper_size, self._gripper_pose())
+
+        self.holding: str | None = None  # id of the object in the gripper
+        self.grip_progress = 0.0
+        self._grip_drive: sapien.physx.PhysxDriveComponent | None = None
+        self._hand_drive: dict[str, sapien.physx.PhysxDriveComponent] = {}
+        self._hand_holds: dict[str, str] = {}
+        chosen = spec.offers if offers is None else tuple(sorted((self._id(p), self._id(o)) for p, o in offers))
+        self._offers = [_Offer(p, o) for p, o in chosen]
+        self.bystander = self._id(bystander) if bystander is not None else None
+        self._command: tuple[str, dict[str, Any]] | None = None
+        self._follow_bystander()
+
+    @classmethod
+    def from_scene_file(cls, path_or_name: str | Path = "rubble", seed: int = 0, **kwargs: Any) -> "RubbleWorld":
+        """Build the world from a scene data file; a bare name resolves under adapters/sim/scenes/."""
+        return cls(load_rubble_scene(path_or_name), seed=seed, **kwargs)
+
+    # --- construction helpers ----------------------------------------------------------------
+    def _id(self, key: str) -> str:
+        return key if key in self._things else self._by_name.get(key, key)
+
+    def _kinematic(self, name: str, size, pose: sapien.Pose) -> sapien.Entity:
+        b = self.scene.create_actor_builder()
+        b.add_box_collision(half_size=[s / 2 for s in size], material=self.material)
+        b.set_initial_pose(pose)
+        e = b.build_kinematic(name=name)
+        for shape in e.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent).collision_shapes:
+            shape.set_collision_groups(NO_COLLISION)
+        return e
+
+    def _rest_hand(self, person: str) -> tuple[float, float, float]:
+        x, y, yaw = self._pose2[person]
+        hx, hy, hz = self.spec.people_behaviour.hand_rest
+        c, s = math.cos(yaw), math.sin(yaw)
+        return (x + c * hx - s * hy, y + s * hx + c * hy, hz)
+
+    def _base_pose(self) -> sapien.Pose:
+        return sapien.Pose([self.x, self.y, self.spec.robot.base_size[2] / 2], yaw_quat(self.yaw))
+
+    def _gripper_point(self) -> tuple[float, float, float]:
+        r = self.spec.robot
+        return (self.x + math.cos(self.yaw) * r.gripper_ahead, self.y + math.sin(self.yaw) * r.gripper_ahead, r.gripper_height)
+
+    def _gripper_pose(self) -> sapien.Pose:
+        return sapien.Pose(list(self._gripper_point()), yaw_quat(self.yaw))
+
+    # --- time --------------------------------------------------------------------------------
+    @property
+    def time_ns(self) -> int:
+        """Simulated time in integer nanoseconds (from `start_ns`)."""
+        return self.start_ns + self._steps * self.dt_ns
+
+    def step(self, n: int = 1) -> None:
+        """Advance n physics steps, driving the robot by its current command and the people by theirs."""
+        for _ in range(max(int(n), 0)):
+            self._control()
+            self.scene.step()
+            self._steps += 1
+
+    def tick(self) -> None:
+        """One control tick (`control_tick_ns`, 0.2 s in rubble.toml)."""
+        self.step(self.control_steps)
+
+    # --- primitives --------------------------------------------------------------------------
+    def set_command(self, primitive: str | None, *, x: float | None = None, y: float | None = None, stop_m: float = 0.8,
+                    obj: str | None = None, close: bool = True) -> None:
+        """Make a primitive the robot's current command (None: stand still)."""
+        if primitive is None:
+            self._command = None
+            return
+        if primitive not in PRIMITIVES:
+            raise ValueError(f"unknown primitive {primitive!r}; this world offers {PRIMITIVES}")
+        if primitive == GO_TO and (x is None or y is None):
+            raise ValueError("Go to Location needs x and y")
+        self._command = (primitive, {"x": x, "y": y, "stop_m": float(stop_m), "obj": self._id(obj) if obj else None,
+                                     "close": bool(close)})
+
+    def act(self, call: Any | None) -> None:
+        """One control tick of a primitive call (anything with primitive, x, y, stop_m, obj, close), or none."""
+        if call is None:
+            self.set_command(None)
+        else:
+            self.set_command(call.primitive, x=call.x, y=call.y, stop_m=call.stop_m, obj=call.obj, close=call.close)
+        self.tick()
+
+    def go_to_location(self, x: float, y: float, stop_m: float = 0.8, max_s: float = 120.0) -> bool:
+        """Blocking "Go to Location": drive until within stop_m of (x, y); False if max_s ran out."""
+        self.set_command(GO_TO, x=x, y=y, stop_m=stop_m)
+        for _ in range(int(max_s * 1e9 / self.dt_ns)):
+            if math.hypot(x - self.x, y - self.y) <= stop_m + 1e-6:
+                self.set_command(None)
+                return True
+            self.step()
+        self.set_command(None)
+        return False
+
+    def grip(self, obj: str, max_s: float = 30.0) -> bool:
+        """Blocking "Grip" (close) on an object: True once it is in the gripper."""
+        oid = self._id(obj)
+        self.set_command(GRIP, obj=oid, close=True)
+        for _ in range(int(max_s * 1e9 / self.dt_ns)):
+            if self.holding == oid:
+                break
+            self.step()
+        self.set_command(None)
+        return self.holding == oid
+
+    def release(self) -> bool:
+        """"Grip" (open): let go of what the gripper holds; True if it held something."""
+        held = self.holding is not None
+        self.set_command(GRIP, obj=self.holding, close=False)
+        self.step()
+        self.set_command(None)
+        return held
+
+    def settle(self, max_s: float = 5.0) -> bool:
+        """Stand still until every loose body has rested for 0.1 s (or max_s passes); True if all rest."""
+        self.set_command(None)
+        calm, need = 0, max(1, int(0.1e9 / self.dt_ns))
+        for _ in range(int(max_s * 1e9 / self.dt_ns)):
+            self.step()
+            calm = calm + 1 if all(self.at_rest(o) for o in sorted(self.bodies_)) else 0
+            if calm >= need:
+                return True
+        return False
+
+    # --- percepts ----------------------------------------------------------------------------
+    @property
+    def robot_xy(self) -> tuple[float, float]:
+        return (self.x, self.y)
+
+    @property
+    def holding_name(self) -> str | None:
+        """The network name of what the gripper holds."""
+        return self._things[self.holding].name if self.holding is not None else None
+
+    def at_rest(self, obj: str) -> bool:
+        """A loose body lies still (the gripper or a hand holding it counts as not at rest)."""
+        oid = self._id(obj)
+        if oid == self.holding or oid in self._hand_holds.values():
+            return False
+        body = self.bodies_[oid]
+        return float(np.linalg.norm(body.linear_velocity)) < REST_LINEAR_M_S and \
+            float(np.linalg.norm(body.angular_velocity)) < REST_ANGULAR_RAD_S
+
+    def position(self, obj: str) -> tuple[float, float, float]:
+        e = self.entities[self._id(obj)]
+        return tuple(float(v) for v in e.pose.p)  # type: ignore[return-value]
+
+    def objects(self) -> list[ThingState]:
+        """Every person, piece of rubble and sign with its current pose, sorted by id."""
+        out = []
+        for oid in sorted(self._things):
+            t = self._things[oid]
+            out.append(ThingState(t.id, t.name, t.kind, t.type, t.colour, t.tag, t.size, to_pose7(self.entities[oid].pose)))
+        return out
+
+    def bodies(self) -> dict[str, tuple[float, float]]:
+        """Network name -> ground position of every tagged thing, in name order."""
+        return {t.name: (float(self.entities[t.id].pose.p[0]), float(self.entities[t.id].pose.p[1]))
+                for t in sorted(self._things.values(), key=lambda t: t.name) if t.tag}
+
+    def tag_positions(self) -> tuple[tuple[str, tuple[float, float]], ...]:
+        """(tag, ground position) of every tag, sorted by tag: what an RFID reader can pick up."""
+        return tuple(sorted((t.tag, (float(self.entities[t.id].pose.p[0]), float(self.entities[t.id].pose.p[1])))
+                            for t in self._things.values() if t.tag))
+
+    def thing_by_tag(self, tag: str) -> ThingSpec | None:
+        return next((t for t in self._things.values() if t.tag == tag), None)
+
+    def percepts_body(self, reads: Iterable[Any]):
+        """The `percepts` input body of one RFID read-out (reads: objects with `tag` and `distance_m`).
+
+        Each read becomes an object percept whose id is the tag, with the thing's type, colour and
+        size and, as its position, the robot's position plus the read distance along the bearing
+        to the tag (so the distance estimate, noise included, travels in the pose). The robot's
+        base pose is included as an agent percept.
+        """
+        objs = []
+        for r in sorted(reads, key=lambda r: r.tag):
+            t = self.thing_by_tag(r.tag)
+            if t is None:
+                continue
+            px, py, pz = self.position(t.id)
+            d = math.hypot(px - self.x, py - self.y)
+            ux, uy = ((px - self.x) / d, (py - self.y) / d) if d > 1e-9 else (1.0, 0.0)
+            est = (self.x + ux * float(r.distance_m), self.y + uy * float(r.distance_m), pz)
+            objs.append(inputs.ObjectPercept(id=t.tag, type=t.type, colour=t.colour, size=t.size,
+                                             pose=(*(round(v, 6) for v in est), 1.0, 0.0, 0.0, 0.0)))
+        r = self.spec.robot
+        base = (round(self.x, 6), round(self.y, 6), 0.0, *(round(v, 9) for v in yaw_quat(self.yaw)))
+        return inputs.Percepts(objects=tuple(objs), agents=(inputs.AgentPercept(id=r.id, kind="robot", name=r.name, pose=base),))
+
+    def snapshot(self) -> dict[str, Any]:
+        """The robot, what it holds and where every tagged thing is (JSON-ready, rounded)."""
+        return {
+            "robot": [round(self.x, 4), round(self.y, 4)],
+            "holding": self.holding_name,
+            "bodies": {n: [round(x, 4), round(y, 4)] for n, (x, y) in self.bodies().items()},
+            "heights": {self._things[o].name: round(self.position(o)[2], 4) for o in sorted(self.bodies_)},
+        }
+
+    # --- the per-step controller -------------------------------------------------------------
+    def _control(self) -> None:
+        r = self.spec.robot
+        cmd = self._command
+        heading: float | None = None
+        if cmd is not None and cmd[0] == GO_TO:
+            tx, ty, stop = cmd[1]["x"], cmd[1]["y"], cmd[1]["stop_m"]
+            dx, dy = tx - self.x, ty - self.y
+            d = math.hypot(dx, dy)
+            if d > stop and d > 1e-9:
+                step = min(r.speed_m_s * self.dt, d - stop)
+                self.x, self.y = self.x + dx / d * step, self.y + dy / d * step
+                heading = math.atan2(dy, dx)
+        elif cmd is not None and cmd[0] == GRIP:
+            oid = cmd[1]["obj"]
+            if cmd[1]["close"] and self.holding is None and oid in self.bodies_:
+                px, py, _ = self.position(oid)
+                d = math.hypot(px - self.x, py - self.y)
+                if d > 1e-6:
+                    heading = math.atan2(py - self.y, px - self.x)  # face what is to be gripped
+                if d <= r.reach_m + 0.05 and self._held_out(oid):
+                    self.grip_progress += self.dt / r.grip_s
+                    if self.grip_progress >= 1.0 - 1e-9:
+                        self._attach(oid)
+            elif not cmd[1]["close"] and self.holding is not None:
+                self._detach()
+        if heading is not None:
+            self.yaw = _yaw_step(self.yaw, heading, r.turn_rad_s * self.dt)
+        self.base.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent).set_kinematic_target(self._base_pose())
+        self.gripper.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent).set_kinematic_target(self._gripper_pose())
+        self._people()
+        self._follow_bystander()
+
+    def _held_out(self, oid: str) -> bool:
+        """Rubble someone is handing over can be gripped only once they hold it out."""
+        for offer in self._offers:
+            if offer.obj == oid and offer.phase != "done":
+                return offer.phase == "holding_out" and self._hand_holds.get(offer.person) == oid
+        return True
+
+    def _attach(self, oid: str) -> None:
+        obj = self.entities[oid]
+        rel = self.gripper.pose.inv() * obj.pose
+        drive = self.scene.create_drive(self.gripper, rel, obj, sapien.Pose())
+        for set_axis in (drive.set_drive_property_x, drive.set_drive_property_y, drive.set_drive_property_z):
+            set_axis(GRIP_STIFFNESS, GRIP_DAMPING, mode="acceleration")
+        drive.set_drive_property_slerp(GRIP_STIFFNESS, GRIP_DAMPING, mode="acceleration")
+        self._grip_drive, self.holding, self.grip_progress = drive, oid, 0.0
+        for person in sorted(self._hand_holds):
+            if self._hand_holds[person] == oid:
+                self._let_go(person)
+        for offer in self._offers:
+            if offer.obj == oid:
+                offer.phase = "done"
+
+    def _detach(self) -> None:
+        if self._grip_drive is not None and self.holding is not None:
+            self.entities[self.holding].remove_component(self._grip_drive)
+            self.bodies_[self.holding].wake_up()
+        self._grip_drive, self.holding, self.grip_progress = None, None, 0.0
+
+    def _hand_grip(self, person: str, oid: str) -> None:
+        hand, obj = self.hands[person], self.entities[oid]
+        drive = self.scene.create_drive(hand, hand.pose.inv() * obj.pose, obj, sapien.Pose())
+        for set_axis in (drive.set_drive_property_x, drive.set_drive_property_y, drive.set_drive_property_z):
+            set_axis(GRIP_STIFFNESS, GRIP_DAMPING, mode="acceleration")
+        drive.set_drive_property_slerp(GRIP_STIFFNESS, GRIP_DAMPING, mode="acceleration")
+        self._hand_drive[person], self._hand_holds[person] = drive, oid
+
+    def _let_go(self, person: str) -> None:
+        oid = self._hand_holds.pop(person, None)
+        drive = self._hand_drive.pop(person, None)
+        if oid is not None and drive is not None:
+            self.entities[oid].remove_component(drive)
+            self.bodies_[oid].wake_up()
+
+    def _move_hand(self, person: str, target: tuple[float, float, float], speed: float) -> None:
+        p = np.array(self._hand_pos[person])
+        t = np.array(target)
+        d = float(np.linalg.norm(t - p))
+        step = speed * self.dt
+        p = t if d <= step else p + (t - p) / d * step
+        self._hand_pos[person] = (float(p[0]), float(p[1]), float(p[2]))
+        yaw = self._pose2[person][2]
+        self.hands[person].find_component_by_type(sapien.physx.PhysxRigidDynamicComponent).set_kinematic_target(
+            sapien.Pose(list(self._hand_pos[person]), yaw_quat(yaw)))
+
+    def _people(self) -> None:
+        pb = self.spec.people_behaviour
+        now = self.time_ns
+        busy = set()
+        for offer in self._offers:
+            person = offer.person
+            busy.add(person)
+            px, py, _ = self._pose2[person]
+            d = math.hypot(px - self.x, py - self.y)
+            if offer.phase == "done":
+                self._move_hand(person, self._rest_hand(person), pb.offer_speed_m_s)
+                continue
+            if offer.phase == "waiting":
+                if d <= pb.offer_m:
+                    offer.phase, offer.since_ns, offer.hand_from = "bending", now, self._hand_pos[person]
+                continue
+            if offer.phase == "bending":
+                ox, oy, oz = self.position(offer.obj)
+                top = (ox, oy, oz + self._things[offer.obj].size[2] / 2 + pb.hand_size[2] / 2)
+                s = min(1.0, (now - offer.since_ns) / (pb.pickup_s * 1e9))
+                a = np.array(offer.hand_from)
+                p = a + (np.array(top) - a) * s
+                self._hand_pos[person] = (float(p[0]), float(p[1]), float(p[2]))
+                self._move_hand(person, self._hand_pos[person], 0.0)
+                if s >= 1.0:
+                    self._hand_grip(person, offer.obj)
+                    offer.phase = "holding_out"
+                continue
+            # holding out: towards a point in front of the robot, on the person's side, within arm's length
+            ux, uy = ((px - self.x) / d, (py - self.y) / d) if d > 1e-9 else (1.0, 0.0)
+            gx, gy = self.x + ux * pb.offer_at_m, self.y + uy * pb.offer_at_m
+            reach = 0.9
+            if math.hypot(gx - px, gy - py) > reach:
+                k = reach / math.hypot(gx - px, gy - py)
+                gx, gy = px + (gx - px) * k, py + (gy - py) * k
+            self._move_hand(person, (gx, gy, pb.hold_height), pb.offer_speed_m_s)
+        for person in sorted(self.hands):
+            if person not in busy and person != self.bystander:
+                self._move_hand(person, self._rest_hand(person), pb.offer_speed_m_s)
+
+    def _follow_bystander(self) -> None:
+        if self.bystander is None:
+            return
+        t = self._things[self.bystander]
+        ox, oy = self.spec.people_behaviour.bystander_offset
+        yaw = self._pose2[self.bystander][2]
+        self._pose2[self.bystander] = (self.x + ox, self.y + oy, yaw)
+        pose = sapien.Pose([self.x + ox, self.y + oy, t.size[2] / 2], yaw_quat(yaw))
+        body = self.entities[self.bystander].find_component_by_type(sapien.physx.PhysxRigidDynamicComponent)
+        if self._steps == 0:
+            self.entities[self.bystander].set_pose(pose)
+        body.set_kinematic_target(pose)
+        hp = self._rest_hand(self.bystander)
+        self._hand_pos[self.bystander] = hp
+        hand = self.hands[self.bystander]
+        if self._steps == 0:
+            hand.set_pose(sapien.Pose(list(hp), yaw_quat(yaw)))
+        hand.find_component_by_type(sapien.physx.PhysxRigidDynamicComponent).set_kinematic_target(
+            sapien.Pose(list(hp), yaw_quat(yaw)))
+
+
+class RubbleStages:
+    """Builds a RubbleWorld per demonstration or reproduction from a scene setup (anything with
+    `positions` by network name, `human`, `rubble` and `bystander`), for the engine's experiment."""
+
+    kind = RubbleWorld.kind
+
+    def __init__(self, scene: str | Path = "rubble", seed: int = 0) -> None:
+        self.spec = load_rubble_scene(scene)
+        self.seed = seed
+
+    def __call__(self, setup: Any, time_ns: int) -> RubbleWorld:
+        return RubbleWorld(self.spec, self.seed, placement=dict(setup.positions), offers=((setup.human, setup.rubble),),
+                           bystander=setup.bystander, start_ns=time_ns)
+
+
+class RubbleTeleop:
+    """The rubble world as the adapters of a tele-operated session: an RFID reader that sends one
+    `percepts` input per control tick, a tutor whose tele-operation commands are `tutor_command`
+    inputs (and are carried out in the world), and people who speak (`utterance` inputs).
+
+    `send(input)` hands an `schemas.inputs.Input` to the engine (e.g. `Engine.accept_input`);
+    `read(robot_xy, tag_positions)` is the reader model, returning objects with `tag` and
+    `distance_m` (e.g. `engine.contexts.rfid.read` with a seeded generator bound). `world` may
+    be replaced between demonstrations (a fresh scene); input ids keep rising per source."""
+
+    def __init__(self, world: RubbleWorld, send: Any, read: Any, *, reader_source: str = "rfid",
+                 tutor_source: str = "tutor") -> None:
+        self.world, self.send, self.read = world, send, read
+        self.reader_source, self.tutor_source = reader_source, tutor_source
+        self._ids: dict[str, int] = {}
+
+    def _input(self, source: str, body: Any):
+        self._ids[source] = self._ids.get(source, 0) + 1
+        return self.send(inputs.Input(source=source, input_id=self._ids[source], body=body, time_ns=self.world.time_ns))
+
+    def sense(self):
+        """One RFID read-out, sent as a percepts input."""
+        reads = self.read(self.world.robot_xy, self.world.tag_positions())
+        return self._input(self.reader_source, self.world.percepts_body(reads))
+
+    def say(self, speaker: str, text: str):
+        return self._input(speaker, inputs.Utterance(speaker=speaker, text=text))
+
+    def tutor(self, command: str, *args: str):
+        """A tele-operation (or teaching) command, as the script line `@tutor command args`."""
+        return self._input(self.tutor_source, inputs.TutorCommand(command=command, args=tuple(args)))
+
+    def _run(self, done: Any, max_s: float) -> bool:
+        for _ in range(int(max_s * 1e9 / self.world.spec.physics.control_tick_ns)):
+            if done():
+                return True
+            self.world.tick()
+            self.sense()
+        return bool(done())
+
+    def go_to(self, name: str, stop_m: float = 0.8, near_m: float = 1.0, max_s: float = 120.0) -> bool:
+        """Tutor: `go_to <name>`; the robot drives until within near_m of it, reading tags every tick."""
+        self.tutor("go_to", name.replace(" ", "_"))
+        x, y = self.world.bodies()[name]
+        self.world.set_command(GO_TO, x=x, y=y, stop_m=stop_m)
+        ok = self._run(lambda: math.hypot(x - self.world.x, y - self.world.y) <= near_m, max_s)
+        self.world.set_command(None)
+        return ok
+
+    def grip(self, name: str, max_s: float = 30.0) -> bool:
+        """Tutor: `grip <name>`; the gripper closes once the object is in reach (held out)."""
+        self.tutor("grip", name.replace(" ", "_"))
+        self.world.set_command(GRIP, obj=name, close=True)
+        ok = self._run(lambda: self.world.holding_name == name, max_s)
+        self.world.set_command(None)
+        return ok
+
+    def release(self) -> None:
+        """Tutor: `release`; the gripper opens and whatever it held falls."""
+        self.tutor("release")
+        self.world.release()
+        self.world.tick()
+        self.sense()

@@ -1,0 +1,313 @@
+"""Who may speak: the sources allowed per input kind, admission checks, and Zenoh access files.
+
+Three layers, from the wire inwards:
+
+1. Zenoh authentication and access control (`zenoh_files`): each identity (a Zenoh user
+   with a password, or a TLS certificate's common name) may publish only on its `in/<kind>`
+   keys; only the identities given `read_journal` may subscribe to `events`. Zenoh enforces
+   this in the engine's own session, so an unauthorised put never reaches the engine.
+2. The envelope's `source` cross-checked against the key and the identity (`SourcePolicy`):
+   a teacher's source may send utterances but not action results, the simulation's the
+   reverse, and a payload naming the `engine` source never comes from the bus. Where the
+   transport tells the identity that published, it must be one allowed that source.
+3. Admission (`admit`): a well-formed input that makes no sense in the current state (a
+   result for a request no goal is waiting on) is answered only by a rejection with the
+   reason, so it cannot disturb what follows. (An adapter advertising in another's name is
+   refused by the source policy.)
+
+The access file (TOML, see `config/access.example.toml`) names the session and identities:
+
+    [[identity]]
+    name = "teacher"          # the Zenoh user name (or the certificate's common name)
+    password = "..."          # or password_file = "..."
+    sources = ["teacher"]     # envelope sources this identity may use
+    kinds = ["utterance", "tutor_command"]
+    read_journal = false      # may it subscribe to teachbus/<session>/events?
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import hashlib
+import json
+import os
+import sys
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable
+
+from schemas import inputs
+
+ENGINE_SOURCE = "engine"
+TEACHER_KINDS = ("utterance", "tutor_command")
+SIM_KINDS = ("action_result", "capabilities", "observation_result", "percepts", "tick")
+INTERNAL_KINDS = ("adapter_left", "knowledge")  # made by the engine itself, never taken from the bus
+
+
+# --- 2. sources per kind -------------------------------------------------------------------
+@dataclass(frozen=True)
+class SourcePolicy:
+    """Which envelope sources may send which kinds, and which identities may use a source.
+
+    `roles` maps a source pattern (fnmatch: "teacher*", "sim") to the kinds it may send.
+    `identities` maps an identity to the source patterns it may use; empty: not checked."""
+
+    roles: dict[str, tuple[str, ...]]
+    identities: dict[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def check(self, kind: str, source: str, identity: str | None = None, record: inputs.Input | None = None) -> str | None:
+        """None when `source` may send `kind` (as `identity`), else the reason it may not."""
+        body = record.body if record is not None else None
+        if isinstance(body, inputs.Capabilities) and body.adapter != source:
+            return f"source {source!r} may not advertise capabilities for adapter {body.adapter!r}"
+        if source == ENGINE_SOURCE or kind in INTERNAL_KINDS:
+            return f"{kind} inputs from source {source!r} are made by the engine itself, not taken from the bus"
+        allowed = [p for p, kinds in sorted(self.roles.items()) if fnmatch.fnmatchcase(source, p) and kind in kinds]
+        if not allowed:
+            return f"source {source!r} may not send {kind} inputs"
+        if identity is not None and self.identities:
+            patterns = self.identities.get(identity)
+            if patterns is None:
+                return f"identity {identity!r} may not send inputs"
+            if not any(fnmatch.fnmatchcase(source, p) for p in patterns):
+                return f"identity {identity!r} may not speak as source {source!r}"
+        return None
+
+
+# The served engine's rule without an access file: teachers speak, simulations report.
+DEFAULT_POLICY = SourcePolicy(roles={
+    "teacher*": TEACHER_KINDS,
+    "console*": TEACHER_KINDS,
+    "tutor*": ("tutor_command",),
+    "sim*": SIM_KINDS,
+    "robot*": SIM_KINDS,
+})
+
+
+# --- 3. admission --------------------------------------------------------------------------
+def _waiting_requests(state) -> tuple[set[int], set[int]]:
+    """Request ids the goal manager waits on: (actions, observations)."""
+    from engine.goals import manager
+
+    goals = state.get(manager.NAME) if hasattr(state, "get") else None
+    active = getattr(goals, "active", None)
+    actions: set[int] = set()
+    observations: set[int] = set()
+    if active is None:
+        return actions, observations
+    if active.wait is not None:
+        (actions if active.wait.kind == "action" else observations).add(active.wait.request_id)
+    for frame in active.stack:
+        observations.update(getattr(frame, "watches", ()))
+    return actions, observations
+
+
+def admit(state, record: inputs.Input) -> str | None:
+    """None when a well-formed input means something in `state`, else why it is pointless.
+
+    The engine journals a pointless input (so a resend is a duplicate) and decides only an
+    `InputRejected` with this reason for it (`Engine._apply`)."""
+    body = record.body
+    if isinstance(body, inputs.ActionResult):
+        if body.request_id not in _waiting_requests(state)[0]:
+            return f"no action request {body.request_id} is waiting for a result (unknown, already answered or cancelled)"
+    elif isinstance(body, inputs.ObservationResult):
+        if body.request_id not in _waiting_requests(state)[1]:
+            return f"no observation request {body.request_id} is waiting for a result (unknown, already answered or cancelled)"
+    return None
+
+
+# --- 1. the access file and the Zenoh configurations made from it ----------------------------
+@dataclass(frozen=True)
+class Identity:
+    name: str
+    password: str = ""
+    sources: tuple[str, ...] = ()
+    kinds: tuple[str, ...] = ()
+    read_journal: bool = False
+    cert_common_name: str = ""
+
+
+@dataclass(frozen=True)
+class Access:
+    session: str
+    identities: tuple[Identity, ...]
+    engine_user: str = "engine"
+    engine_password: str = ""
+    tls: dict[str, str] = field(default_factory=dict)  # root_ca_certificate, listen_certificate, listen_private_key, ...
+
+    def policy(self) -> SourcePolicy:
+        roles: dict[str, tuple[str, ...]] = {}
+        for ident in self.identities:
+            for source in ident.sources:
+                roles[source] = tuple(sorted(set(roles.get(source, ())) | set(ident.kinds)))
+        ids = {i.name: i.sources for i in self.identities}
+        ids.update({i.cert_common_name: i.sources for i in self.identities if i.cert_common_name})
+        return SourcePolicy(roles=roles, identities=ids)
+
+
+class AccessError(ValueError):
+    """The access file is missing something or names something unknown."""
+
+
+def _password(entry: dict, base: Path, what: str) -> str:
+    if "password" in entry:
+        return str(entry["password"])
+    if "password_file" in entry:
+        return (base / entry["password_file"]).read_text().strip()
+    if "password_env" in entry:
+        value = os.environ.get(entry["password_env"])
+        if value is None:
+            raise AccessError(f"{what}: the environment variable {entry['password_env']} is not set")
+        return value
+    return ""
+
+
+def load(path: Path | str) -> Access:
+    """Read an access file (TOML)."""
+    path = Path(path)
+    try:
+        raw = tomllib.loads(path.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as err:
+        raise AccessError(f"cannot read the access file {path}: {err}") from None
+    base = path.parent
+    idents = []
+    for n, entry in enumerate(raw.get("identity", [])):
+        if "name" not in entry:
+            raise AccessError(f"{path}: identity {n + 1} has no name")
+        kinds = tuple(entry.get("kinds", ()))
+        unknown = sorted(set(kinds) - set(inputs.INPUT_KINDS))
+        if unknown or set(kinds) & set(INTERNAL_KINDS):
+            raise AccessError(f"{path}: identity {entry['name']!r} names kinds it cannot be given: {', '.join(unknown or sorted(set(kinds) & set(INTERNAL_KINDS)))}")
+        idents.append(Identity(name=entry["name"], password=_password(entry, base, entry["name"]),
+                               sources=tuple(entry.get("sources", (entry["name"],))), kinds=kinds,
+                               read_journal=bool(entry.get("read_journal", False)),
+                               cert_common_name=entry.get("cert_common_name", "")))
+    engine = raw.get("engine", {})
+    tls = {k: str(base / v) for k, v in raw.get("tls", {}).items()}
+    return Access(session=raw.get("session", "default"), identities=tuple(idents),
+                  engine_user=engine.get("user", "engine"), engine_password=_password(engine, base, "engine"), tls=tls)
+
+
+def _rule(rule_id: str, messages: Iterable[str], flows: Iterable[str], keys: Iterable[str]) -> dict:
+    return {"id": rule_id, "permission": "allow", "messages": sorted(messages), "flows": sorted(flows),
+            "key_exprs": sorted(keys)}
+
+
+def engine_acl(access: Access) -> dict:
+    """The engine session's `access_control` section: default deny, then per identity."""
+    s = access.session
+    p = f"teachbus/{s}"
+    rules = [
+        # every identity: its liveliness token, watching tokens, the engine's acks and effects
+        _rule("adapters-common-in", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query",
+                                     "liveliness_token"], ["ingress"], [f"{p}/out/**", f"{p}/alive/**"]),
+        _rule("adapters-common-out", ["put", "liveliness_token", "declare_liveliness_subscriber", "declare_subscriber"],
+              ["egress"], [f"{p}/out/**", f"{p}/alive/**", f"{p}/in/**"]),
+        _rule("knowledge", ["query", "reply", "declare_queryable"], ["ingress", "egress"], [f"{p}/knowledge"]),
+        _rule("journal", ["declare_subscriber", "put"], ["ingress", "egress"], [f"{p}/events"]),
+    ]
+    subjects = []
+    policies = []
+    for ident in access.identities:
+        sid = f"id-{ident.name}"
+        subject = {"id": sid, "usernames": [ident.name]}
+        if ident.cert_common_name:
+            subject = {"id": sid, "cert_common_names": [ident.cert_common_name]}
+        subjects.append(subject)
+        mine = [f"{sid}-in"]
+        rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [f"{p}/in/{k}" for k in ident.kinds] or [f"{p}/in/none"]))
+        granted = ["adapters-common-in", "adapters-common-out", "knowledge"] + mine
+        if ident.read_journal:
+            granted.append("journal")
+        policies.append({"id": f"policy-{ident.name}", "subjects": [sid], "rules": granted})
+    return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}
+
+
+def _sha256(password: str) -> str:
+    return hashlib.sha256(password.encode()).hexdigest()
+
+
+def zenoh_files(access: Access, out: Path | str, engine_listen: Iterable[str] = (),
+                connect: Iterable[str] = ()) -> dict[str, Path]:
+    """Write the engine's Zenoh configuration (credentials dictionary, ACL, TLS) and one
+    configuration per identity into `out`; returns {"engine": path, <identity>: path, ...}."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    dictionary = out / "credentials.txt"
+    dictionary.write_text("".join(f"{i.name}:{i.password}\n" for i in access.identities if i.password))
+    os.chmod(dictionary, 0o600)
+    tls = _tls_section(access.tls, listen=True)
+    engine = {
+        "mode": "peer",
+        "transport": {"auth": {"usrpwd": {"user": access.engine_user, "password": access.engine_password,
+                                          "dictionary_file": str(dictionary)}}},
+        "access_control": engine_acl(access),
+    }
+    if tls:
+        engine["transport"]["link"] = {"tls": tls}
+    if engine_listen:
+        engine["listen"] = {"endpoints": list(engine_listen)}
+    written = {"engine": out / "engine.json5"}
+    written["engine"].write_text(json.dumps(engine, indent=2, sort_keys=True))
+    os.chmod(written["engine"], 0o600)
+    for ident in access.identities:
+        conf = {"mode": "peer", "transport": {"auth": {"usrpwd": {"user": ident.name, "password": ident.password}}}}
+        client_tls = _tls_section(access.tls, listen=False, name=ident.name)
+        if client_tls:
+            conf["transport"]["link"] = {"tls": client_tls}
+        if connect:
+            conf["connect"] = {"endpoints": list(connect)}
+        path = out / f"{ident.name}.json5"
+        path.write_text(json.dumps(conf, indent=2, sort_keys=True))
+        os.chmod(path, 0o600)
+        written[ident.name] = path
+    return written
+
+
+def _tls_section(tls: dict[str, str], listen: bool, name: str = "") -> dict:
+    """Zenoh's transport/link/tls keys from the access file's [tls] paths (empty: no TLS)."""
+    if not tls:
+        return {}
+    section: dict[str, object] = {}
+    if "root_ca_certificate" in tls:
+        section["root_ca_certificate"] = tls["root_ca_certificate"]
+    if listen:
+        for key in ("listen_certificate", "listen_private_key"):
+            if key in tls:
+                section[key] = tls[key]
+        if "connect_certificate" in tls or tls.get("enable_mtls") == "true":
+            section["enable_mtls"] = True
+    else:
+        for key in ("connect_certificate", "connect_private_key"):
+            specific = tls.get(f"{name}_{key}")
+            if specific or key in tls:
+                section[key] = specific or tls[key]
+        if "connect_certificate" in section:
+            section["enable_mtls"] = True
+    return section
+
+
+def main(argv: list[str] | None = None) -> int:
+    """python -m engine.access ACCESS.toml OUT_DIR [--listen EP] [--connect EP]"""
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m engine.access", description="write Zenoh configurations from an access file")
+    p.add_argument("access", type=Path)
+    p.add_argument("out", type=Path)
+    p.add_argument("--listen", action="append", default=[])
+    p.add_argument("--connect", action="append", default=[])
+    args = p.parse_args(argv)
+    try:
+        written = zenoh_files(load(args.access), args.out, args.listen, args.connect)
+    except AccessError as err:
+        print(f"teachbus: {err}", file=sys.stderr)
+        return 2
+    for name, path in written.items():
+        print(f"{name}: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,121 @@
+"""`teachbus sim`: the simulation adapter (and optionally a session script) as its own process.
+
+    teachbus sim --scene handover --connect tcp/10.0.0.1:7447 --tabletop
+    teachbus sim --scene handover --script tests/sessions/handover.txt --connect tcp/127.0.0.1:7447
+
+The simulation is the clock, so the script runner lives with it: with `--script` the process
+runs the script to its end and exits 0 when the session completed (1 when it stopped early);
+without it the simulation steps until SIGTERM (or `--seconds` of simulated time), answering
+the engine's requests. The process declares the liveliness tokens `alive/sim` (and
+`alive/teacher` with a script); when it dies they vanish and the engine fails a goal that was
+using it. Started again, it advertises its capabilities again and numbers its inputs from 1.
+
+`--crash-at-request N` is fault injection for tests: the process SIGKILLs itself right after
+starting the N-th action the engine requested of it, so the action is under way when it dies.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import signal
+import sys
+import threading
+from pathlib import Path
+
+from adapters import bus as buses
+from adapters.client import AdapterClient
+from adapters.sim_adapter import SimAdapter
+
+ENGINE_WAIT_S = 30.0
+
+
+class _CrashingSimAdapter(SimAdapter):
+    """Dies (SIGKILL, no clean-up) right after starting the `crash_at`-th requested action."""
+
+    def __init__(self, *args, crash_at: int = 0, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self.crash_at = crash_at
+        self.started = 0
+
+    def _start_action(self, request) -> None:
+        super()._start_action(request)
+        self.started += 1
+        if self.crash_at and self.started >= self.crash_at:
+            print(f"teachbus sim: crashing on purpose during action request {request.request_id} "
+                  f"({request.name} {' '.join(request.args)})", file=sys.stderr, flush=True)
+            os.kill(os.getpid(), signal.SIGKILL)
+
+
+def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
+    """The `teachbus sim` arguments (also used when run as `python -m engine.cli.sim`)."""
+    p = p or argparse.ArgumentParser(prog="teachbus sim", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scene", default="handover", help="scene name or .toml file")
+    p.add_argument("--script", type=Path, help="session script to run (the sim is the clock, so it runs here)")
+    p.add_argument("--connect", action="append", default=[], help="Zenoh endpoint of the engine (or a router)")
+    p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on")
+    p.add_argument("--config", help="a Zenoh JSON5 file: credentials, TLS (see config/ and engine/access.py)")
+    p.add_argument("--session", default="default")
+    p.add_argument("--seed", type=int, default=0)
+    world = p.add_mutually_exclusive_group()
+    world.add_argument("--physics", dest="physics", action="store_true", default=True, help="SAPIEN world (default)")
+    world.add_argument("--tabletop", dest="physics", action="store_false", help="the kinematic tabletop world")
+    p.add_argument("--seconds", type=float, default=0.0, help="without a script: stop after this much simulated time")
+    p.add_argument("--engine-wait", type=float, default=ENGINE_WAIT_S, help="seconds to wait for the engine (at start, after a crash)")
+    p.add_argument("--crash-at-request", type=int, default=0, help=argparse.SUPPRESS)
+    p.add_argument("--json", action="store_true", help="print the outcome as JSON")
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    from adapters.runner import SessionRunner
+    from adapters.session_script import ScriptError, load_script
+    from engine.cli.session import load_world, wait_for_engine
+
+    lines = None
+    if args.script is not None:
+        try:
+            lines = load_script(args.script)
+        except (OSError, ScriptError) as err:
+            print(f"teachbus sim: {err}", file=sys.stderr)
+            return 2
+    config = buses.BusConfig(listen=tuple(args.listen), connect=tuple(args.connect), config_file=args.config,
+                             extra={"connect/retry": '{"period_init_ms": 200, "period_max_ms": 1000, "period_increase_factor": 2}'})
+    stop = threading.Event()
+    if lines is None:  # the clock alone stops cleanly; with a script, a signal ends the process
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            signal.signal(sig, lambda *_: stop.set())
+    with buses.ZenohBus(config) as bus:
+        if not wait_for_engine(bus, args.session, args.engine_wait):
+            print(f"teachbus sim: no engine answered on {', '.join(args.connect) or 'the network'} "
+                  f"within {args.engine_wait:.0f} s", file=sys.stderr)
+            return 3
+        world = load_world(args.scene, args.seed, args.physics)
+        client = AdapterClient(bus, args.session, "sim", engine_wait_s=args.engine_wait).start()
+        sim = _CrashingSimAdapter(world, client, crash_at=args.crash_at_request)
+        if lines is None:
+            sim.start()
+            limit_ns = int(args.seconds * 1e9)
+            while not stop.is_set() and not (limit_ns and world.time_ns >= limit_ns):
+                sim.period()
+            return 0
+        teacher = AdapterClient(bus, args.session, "teacher", engine_wait_s=args.engine_wait).start()
+        echo = None if args.json else (lambda text: print(text, flush=True))
+        runner = SessionRunner(sim, teacher, lines, echo=echo)
+        runner.start()
+        result = runner.run()
+    if args.json:
+        print(json.dumps({"transcript": result.transcript, "completed": result.completed, "problem": result.problem}))
+    elif result.problem:
+        print(f"(session stopped: {result.problem})")
+    return 0 if result.completed else 1
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run(parser().parse_args(argv))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,391 @@
+"""Task transparency as an engine subsystem (seed 002): the teaching dialogue of its table 1.
+
+Commands come from the language subsystem as `command_understood` events (see `COMMANDS`
+in `engine/language.py`): startTaskLearning, beginAction, endAction, endTaskLearning,
+repeatDemonstration, performTask, moveOn, forget, alsoConsider, onlyConsider. Beliefs are
+the world projection's objects (the fold of the `percepts` inputs: id, type, colour, pose),
+read at the moment a command is folded, so a snapshot is exactly what the robot saw then.
+
+Outbox pattern (`engine.fold.outbox_decider`): the fold of a command runs the pure
+transitions of `engine.transparency.learning` and keeps the events that follow: a
+`subsystem_changed` event (subsystem "tasks") describing the transition with its data,
+what the robot says (`said`), and what its body does, as goals for the goal manager
+(`look(self,<object>)`, `pointTo(self,xyz_<x>_<y>_<z>)`, announce "never"). The subsystem
+folds none of those. Clarifications are kept in order in the task and applied on top of
+the demonstrations; none deletes anything. Sampling (the objectives stated, the
+linearisation) is seeded with the sequence number of the command, never a clock.
+
+Frame: positions are taken as they come from the world, which must be the task frame of
+`tasks/*.toml` (metres, x to the teacher's right, y away from the teacher); the scenes
+`adapters/sim/scenes/cleanup.toml` and `door.toml` are laid out in that frame.
+
+Setting: `transparent` (default True). Non-transparent: no gaze, no belief sentences, no
+clarifications (the teacher demonstrates again instead); pointing and speech stay.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import msgspec
+
+from engine import language, world
+from engine.fold import outbox_decider
+from engine.transparency import beliefs as beliefs_
+from engine.transparency import clarify, learning, placement, plans, relations
+from engine.transparency.learning import LearningState, TransparencyError
+from engine.transparency.relations import Relation
+from schemas import events
+from schemas.terms import Predicate, try_parse_term
+
+NAME = "tasks"
+MODELS = relations.load_models()
+REPOINT_M = 0.01  # a clarification that moves the chosen place further than this points again
+COMMAND_NAMES = (
+    "startTaskLearning", "endTaskLearning", "performTask", "beginAction", "endAction",
+    "repeatDemonstration", "moveOn", "forget", "alsoConsider", "onlyConsider",
+)
+
+
+class Tasks(msgspec.Struct, frozen=True):
+    learning: LearningState = LearningState()
+    pointed: tuple[float, float, float] | None = None  # where the robot last pointed in this action
+    outbox: tuple[events.Event, ...] = ()
+    outbox_seq: int = 0
+
+
+def initial() -> Tasks:
+    return Tasks()
+
+
+# --- reading the rest of the state -------------------------------------------------------
+def _yaw(q) -> float:
+    w, x, y, z = (float(v) for v in q)
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def beliefs_of(state) -> beliefs_.Beliefs:
+    """The belief set B from the world projection's objects (sorted by id)."""
+    w: world.World = state[world.NAME]
+    percepts = [
+        beliefs_.Percept(id=o.id, type=o.type, colour=o.colour, position=tuple(float(v) for v in o.pose[:3]),
+                         orientation=_yaw(o.pose[3:7]) if len(o.pose) >= 7 else 0.0)
+        for _, o in sorted(w.objects.items())
+    ]
+    return beliefs_.merge(beliefs_.Beliefs(), percepts)
+
+
+def _fits(obj, words: tuple[str, ...]) -> bool:
+    own = {obj.id, obj.type, obj.colour, f"{obj.colour}_{obj.type}", obj.type.split("_")[-1]}
+    return all(w in own for w in words)
+
+
+def ground(state, ref: str) -> str | None:
+    """The object id a reference id (object_N) denotes: bound by language, else a unique fit."""
+    objects = state[world.NAME].objects
+    if ref in objects:
+        return ref
+    words = state[language.NAME]
+    known = language.groundings(words)
+    goals = state.get("goals")
+    if goals is not None:
+        known = {**getattr(goals, "groundings", {}), **known}
+    if ref in known:
+        return known[ref]
+    description = language.descriptions(words).get(ref)
+    if not description:
+        return None
+    found = [oid for oid in sorted(objects) if _fits(objects[oid], description)]
+    return found[0] if len(found) == 1 else None
+
+
+def location_atom(p) -> str:
+    """A point as a term constant the sim's pointTo reads: xyz_<x>_<y>_<z>, 'm' for minus, mm."""
+    def num(v: float) -> str:
+        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
+
+    return "xyz_" + "_".join(num(v) for v in p)
+
+
+def phrase(task: str) -> str:
+    return task.replace("_", " ")
+
+
+# --- one command -------------------------------------------------------------------------
+class _Turn:
+    """A command being handled: the state before it, and what follows from it."""
+
+    def __init__(self, tasks: Tasks, seq: int, event: events.CommandUnderstood, state, args: tuple) -> None:
+        self.tasks = tasks
+        self.seq = seq
+        self.state = state
+        self.speaker = event.speaker
+        self.command = event.command
+        self.args = args
+        settings = state.get("settings")
+        self.robot = getattr(settings, "robot", "self")
+        self.transparent = bool(getattr(settings, "transparent", True))
+        self.out: list = []
+        self._beliefs: beliefs_.Beliefs | None = None
+
+    @property
+    def beliefs(self) -> beliefs_.Beliefs:
+        if self._beliefs is None:
+            self._beliefs = beliefs_of(self.state)
+        return self._beliefs
+
+    def names(self) -> dict[str, str]:
+        return {b.id: b.label for b in self.beliefs.objects}
+
+    def name(self, oid: str) -> str:
+        b = self.beliefs.get(oid)
+        return b.label if b is not None else clarify.object_name(oid)
+
+    def say(self, text: str) -> None:
+        self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
+
+    def changed(self, change: str, **payload) -> None:
+        text = msgspec.json.encode(payload, order="deterministic").decode()
+        self.out.append(events.SubsystemChanged(cause=self.seq, subsystem=NAME, change=change, payload=text))
+
+    def act(self, name: str, *args: str) -> None:
+        goal = f"{name}({','.join((self.robot,) + args)})"
+        self.out.append(events.GoalSubmitted(cause=self.seq, goal=goal, by="engine", announce="never"))
+
+
+def _rels(rs) -> list[str]:
+    return [str(r) for r in rs]
+
+
+def _start(turn: _Turn, ls: LearningState) -> LearningState:
+    if not turn.args:
+        raise learning.InvalidTransition("I need to know which task you will teach me")
+    name = str(turn.args[0])
+    new = learning.start_task(ls, name, turn.beliefs)
+    turn.changed("task_started", task=name, objects=list(turn.beliefs.ids))
+    turn.say(f"Okay, I will learn how to {phrase(name)}.")
+    return new
+
+
+def _begin(turn: _Turn, ls: LearningState) -> LearningState:
+    new = learning.begin_move(ls, turn.beliefs)
+    turn.changed("move_begun", task=ls.current, move=len(ls.moves) + 1)
+    turn.say("Okay.")
+    return new
+
+
+def _end(turn: _Turn, ls: LearningState) -> LearningState:
+    new, seen = learning.end_move(ls, turn.beliefs, MODELS)
+    turn.changed("move_observed", task=ls.current, object=seen.object, objectives=_rels(seen.objectives),
+                 displacement=round(seen.displacement, 6), moved=list(seen.moved))
+    if not seen.object:
+        turn.say("I did not see anything move.")
+        return new
+    if turn.transparent:
+        turn.act("look", seen.object)
+    turn.say("Yes, I saw that.")
+    return new
+
+
+def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
+    name = str(turn.args[0]) if turn.args else ls.current
+    if name != ls.current:
+        raise learning.InvalidTransition(f"I am learning how to {phrase(ls.current)}" if ls.current else "I am not learning a task")
+    new = learning.end_demonstration(ls, turn.beliefs, MODELS)
+    t = learning.task(new)
+    turn.changed("demonstration_ended", task=name, demonstrations=len(t.demonstrations),
+                 changed=_rels(t.demonstrations[-1].changed), goal=_rels(learning.learned_goal(new)),
+                 plan=plans.plan_text(learning.plan(new)))
+    n = len(t.demonstrations)
+    turn.say(f"Okay, I learned how to {phrase(name)} from {n} demonstration{'s' if n != 1 else ''}.")
+    return new
+
+
+def _again(turn: _Turn, ls: LearningState) -> LearningState:
+    new = learning.show_again(ls, turn.beliefs)
+    turn.changed("demonstration_repeated", task=ls.current,
+                 demonstration=len(learning.task(new).demonstrations) + 1)
+    turn.say("Okay, show me again.")
+    return new
+
+
+def _show_pickup(turn: _Turn, ls: LearningState) -> None:
+    action = learning.current_action(ls)
+    if action is None:
+        return
+    turn.changed("action_shown", task=ls.execution.task, index=ls.execution.index, object=action.object,
+                 objectives=_rels(action.objectives))
+    if turn.transparent:
+        turn.act("look", action.object)
+    turn.say(f"Pick up {turn.name(action.object)}.")
+
+
+def _perform(turn: _Turn, ls: LearningState) -> LearningState:
+    name = str(turn.args[0]) if turn.args else ls.current
+    learning.task(ls, name)
+    new = learning.start_execution(ls, turn.seq, name)
+    order = new.execution.order if new.execution else ()
+    turn.changed("execution_started", task=name, order=list(order), goal=_rels(learning.learned_goal(new, name)))
+    if not order:
+        turn.say(f"I did not learn anything to do to {phrase(name)}.")
+        return new
+    _show_pickup(turn, new)
+    return new
+
+
+def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, float, float] | None:
+    action = learning.current_action(ls)
+    if action is None or turn.beliefs.get(action.object) is None:
+        return None
+    chosen = placement.placement(action, turn.beliefs, MODELS)
+    position = tuple(round(v, 4) for v in chosen.position)
+    if again and turn.tasks.pointed is not None and math.dist(position, turn.tasks.pointed) <= REPOINT_M:
+        return turn.tasks.pointed
+    turn.changed("placement_chosen", task=ls.execution.task, object=action.object, position=list(position),
+                 satisfied=_rels(chosen.satisfied), unsatisfied=_rels(chosen.unsatisfied))
+    turn.say("Put it here instead." if again else "Put it here.")
+    turn.act("pointTo", location_atom(position))
+    return position
+
+
+def _explain(turn: _Turn, ls: LearningState) -> None:
+    if turn.transparent:
+        turn.say(learning.explain_current(ls, turn.seq, turn.names()))
+
+
+def _move_on(turn: _Turn, ls: LearningState) -> tuple[LearningState, object]:
+    if ls.mode != learning.EXECUTING or ls.execution is None:
+        raise learning.InvalidTransition("I am not showing you a task")
+    ex = ls.execution
+    if ex.phase == "pickup":  # "Okay Simon, I did that."
+        new = learning.apply_clarification(ls, clarify.DidThat())
+        pointed = _point(turn, new)
+        _explain(turn, new)
+        return new, pointed
+    new = learning.apply_clarification(ls, clarify.MoveOn())  # "Okay Simon, let's move on."
+    turn.changed("action_done", task=ex.task, index=ex.index, object=ex.order[ex.index])
+    if new.mode == learning.EXECUTING:
+        _show_pickup(turn, new)
+    else:
+        turn.changed("execution_finished", task=ex.task, goal=_rels(learning.learned_goal(new, ex.task)))
+        turn.say(f"That is how you {phrase(ex.task)}.")
+    return new, None
+
+
+def _edit(turn: _Turn, ls: LearningState, name: str) -> clarify.GoalEdit:
+    if not turn.args:
+        raise learning.InvalidTransition("I need to know what to change")
+    if name in ("forget", "onlyConsider"):
+        oid = ground(turn.state, str(turn.args[0]))
+        if oid is None:
+            raise learning.InvalidTransition("I do not know which object you mean")
+        return clarify.Forget(oid) if name == "forget" else clarify.OnlyConsider(oid)
+    term = turn.args[0]
+    if not isinstance(term, Predicate) or term.arity != 2 or term.name not in MODELS.names:
+        raise learning.InvalidTransition(f"I do not know the relation {term}")
+    a, b = (ground(turn.state, str(x)) for x in term.args)
+    if a is None or b is None or a == b:
+        raise learning.InvalidTransition("I do not know which objects you mean")
+    return clarify.AlsoConsider(Relation(term.name, a, b))
+
+
+def _clarify_with(name: str) -> Callable:
+    def handle(turn: _Turn, ls: LearningState):
+        if not turn.transparent:
+            raise learning.InvalidTransition("I can only learn from your demonstrations; show me again")
+        if ls.mode != learning.EXECUTING or ls.execution is None:
+            raise learning.InvalidTransition("I am not showing you a task")
+        edit = _edit(turn, ls, name)
+        before = learning.current_action(ls)
+        new = learning.apply_clarification(ls, edit)
+        after = learning.current_action(new)
+        turn.changed("goal_clarified", task=new.execution.task, object=before.object,
+                     edit=msgspec.to_builtins(edit), clarification=len(learning.task(new, new.execution.task).clarifications),
+                     before=_rels(before.objectives), after=_rels(after.objectives),
+                     goal=_rels(learning.learned_goal(new, new.execution.task)))
+        _explain(turn, new)
+        pointed = turn.tasks.pointed
+        if new.execution.phase == "place":
+            pointed = _point(turn, new, again=True)
+        return new, pointed
+
+    return handle
+
+
+_PLAIN = {
+    "startTaskLearning": _start,
+    "beginAction": _begin,
+    "endAction": _end,
+    "endTaskLearning": _end_task,
+    "repeatDemonstration": _again,
+    "performTask": _perform,
+}
+_WITH_POINT = {
+    "moveOn": _move_on,
+    "forget": _clarify_with("forget"),
+    "alsoConsider": _clarify_with("alsoConsider"),
+    "onlyConsider": _clarify_with("onlyConsider"),
+}
+
+
+def _split(command: str) -> tuple[str, tuple]:
+    term = try_parse_term(command)
+    if isinstance(term, Predicate):
+        return term.name, tuple(term.args)
+    return (str(term) if term is not None else command.strip()), ()
+
+
+# --- folds -------------------------------------------------------------------------------
+def _command(tasks: Tasks, seq: int, time_ns: int, event: events.CommandUnderstood, state) -> Tasks:
+    name, args = _split(event.command)
+    if name not in _PLAIN and name not in _WITH_POINT:
+        return tasks  # another subsystem's command (seed 001's pursueGoal, ...)
+    turn = _Turn(tasks, seq, event, state, args)
+    ls = tasks.learning
+    pointed = tasks.pointed
+    try:
+        if name in _PLAIN:
+            ls = _PLAIN[name](turn, ls)
+            if name == "performTask":
+                pointed = None
+        else:
+            ls, pointed = _WITH_POINT[name](turn, ls)
+    except Exception as err:  # noqa: BLE001 - a fold never raises; the refusal says why
+        reason = str(err).strip("'\"") or type(err).__name__
+        if not isinstance(err, TransparencyError):
+            reason = f"{type(err).__name__}: {reason}"
+        turn.out = []
+        turn.changed("command_refused", command=event.command, reason=reason, mode=tasks.learning.mode)
+        turn.say(f"Sorry, I cannot do that now: {reason}.")
+        return msgspec.structs.replace(tasks, outbox=tuple(turn.out), outbox_seq=seq)
+    return Tasks(learning=ls, pointed=pointed, outbox=tuple(turn.out), outbox_seq=seq)
+
+
+FOLDS = {events.CommandUnderstood: _command}
+DECIDERS = {events.CommandUnderstood: outbox_decider(NAME)}
+
+
+# --- queries and views ---------------------------------------------------------------------
+def learned_goal(tasks: Tasks, name: str = "") -> tuple[Relation, ...]:
+    """The learned goal of a task (the current one by default), after its clarifications."""
+    return learning.learned_goal(tasks.learning, name)
+
+
+def state_view(tasks: Tasks) -> dict:
+    ls = tasks.learning
+    out: dict = {"mode": ls.mode, "current": ls.current, "tasks": {}}
+    if ls.execution is not None:
+        ex = ls.execution
+        out["execution"] = {"task": ex.task, "order": list(ex.order), "index": ex.index, "phase": ex.phase}
+    for t in ls.tasks:
+        entry = {
+            "demonstrations": [{"order": list(d.order), "changed": _rels(d.changed)} for d in t.demonstrations],
+            "clarifications": [{"object": o, "edit": msgspec.to_builtins(e)} for o, e in t.clarifications],
+        }
+        if t.demonstrations:
+            p = learning.plan(ls, t.name)
+            entry["goal"] = _rels(p.goal())
+            entry["plan"] = plans.plan_text(p)
+        out["tasks"][t.name] = entry
+    return {"tasks": out}

@@ -1,0 +1,463 @@
+"""Foxglove views of a journal: schemas Foxglove accepts, and the scene as Foxglove messages.
+
+Two things live here, both used by the journal writer (`replay.mcap_journal`) and by the
+live server (`engine.cli.foxglove_live`):
+
+* `foxglove_schema(schema)`: a msgspec JSON Schema rewritten so that Foxglove's JSON Schema
+  reader accepts it: the root and every object are `"type": "object"` with `properties`,
+  every field has one concrete `type` (Foxglove reads no `$ref`, no bare `enum`, no
+  `prefixItems`), and a tagged union is one object listing every variant's fields, with the
+  exact variants kept under `anyOf`, so a validator still checks the same data as before.
+* `SceneView`: derives from the journal's percepts the scene as `foxglove.SceneUpdate`
+  (objects as boxes labelled with their ids, the agents' hands and the robot's gripper as
+  spheres) and the hands' poses as `foxglove.FrameTransforms`, written only when something
+  moved. These derived messages are not engine records: they take no sequence number of
+  their own (their MCAP `sequence` is that of the percepts they come from), and the
+  journal reader ignores their topics.
+
+The Foxglove schemas themselves come from the `foxglove-sdk` package: it ships them as
+protobuf file descriptors (`foxglove.messages.SceneUpdate().get_schema()`), which
+`sdk_json_schema` turns into the JSON Schema Foxglove publishes for the same message.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+from functools import lru_cache
+from typing import Iterable, NamedTuple
+
+SCENE_TOPIC = "foxglove/scene"
+TRANSFORMS_TOPIC = "foxglove/tf"
+DERIVED_TOPICS = (SCENE_TOPIC, TRANSFORMS_TOPIC)
+FRAME = "scene"  # the scene frame of the scene files: x forward from the robot, y left, z up
+SCENE_SCHEMA = "foxglove.SceneUpdate"
+TRANSFORMS_SCHEMA = "foxglove.FrameTransforms"
+
+# --- Foxglove-compatible schemas ---------------------------------------------------------
+
+
+def foxglove_schema(schema: dict) -> dict:
+    """`schema` (as `msgspec.json.schema` writes it) in the form Foxglove's reader accepts."""
+    defs = schema.get("$defs", {})
+    root = _normalise(schema, defs, ())
+    title = schema.get("title") or _resolve(schema, defs).get("title")
+    if title:
+        root["title"] = title
+    return root
+
+
+def _resolve(node: dict, defs: dict) -> dict:
+    seen = set()
+    while "$ref" in node:
+        ref = node["$ref"]
+        if not ref.startswith("#/$defs/") or ref in seen:
+            raise ValueError(f"unsupported $ref {ref!r}: only internal references are allowed")
+        seen.add(ref)
+        extra = {k: v for k, v in node.items() if k != "$ref"}
+        node = {**defs[ref[len("#/$defs/"):]], **extra}
+    return node
+
+
+def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
+    node = _resolve(node, defs)
+    if path.count(node.get("title", "")) > 1 and node.get("title"):
+        raise ValueError(f"recursive schema at {'.'.join(path)}")
+    path = path + (node.get("title", ""),)
+    out = {k: copy.deepcopy(v) for k, v in node.items() if k not in ("$defs", "discriminator")}
+    for key in ("anyOf", "oneOf"):
+        if key in node:
+            variants = [_normalise(v, defs, path) for v in node[key]]
+            out[key] = variants
+            if all(v.get("type") == "object" for v in variants):
+                merged: dict[str, dict] = {}
+                for v in variants:
+                    for name, prop in v.get("properties", {}).items():
+                        if name in merged and merged[name] != prop:
+                            merged[name] = _loosest(merged[name], prop)
+                        else:
+                            merged.setdefault(name, prop)
+                out["type"] = "object"
+                out["properties"] = merged
+            elif all("const" in v and isinstance(v["const"], (int, float)) for v in variants):
+                pass  # Foxglove reads a oneOf of numeric constants as an enum
+            else:
+                types = {v.get("type") for v in variants}
+                if len(types) == 1 and None not in types:
+                    out["type"] = types.pop()
+    if "enum" in node and "type" not in out:
+        kinds = {type(v) for v in node["enum"]}
+        if kinds == {str}:
+            out["type"] = "string"
+        elif kinds <= {int}:
+            out["type"] = "integer"
+        elif kinds <= {int, float}:
+            out["type"] = "number"
+        elif kinds == {bool}:
+            out["type"] = "boolean"
+    if "const" in node and "type" not in out and isinstance(node["const"], str):
+        out["type"] = "string"
+    if out.get("type") == "object":
+        if "properties" in node:
+            out["properties"] = {k: _normalise(v, defs, path) for k, v in node["properties"].items()}
+        else:
+            out.setdefault("properties", {})  # a dict field: Foxglove still needs `properties`
+        if isinstance(node.get("additionalProperties"), dict):
+            out["additionalProperties"] = _normalise(node["additionalProperties"], defs, path)
+    if out.get("type") == "array":
+        if "prefixItems" in node:
+            items = [_normalise(v, defs, path) for v in node["prefixItems"]]
+            if all(i == items[0] for i in items) and node.get("items") is False:
+                del out["prefixItems"]
+                out["items"] = items[0]
+                out.setdefault("minItems", len(items))
+                out.setdefault("maxItems", len(items))
+            else:
+                out["prefixItems"] = items
+                out["items"] = _loosest(*items)
+        elif isinstance(node.get("items"), dict):
+            out["items"] = _normalise(node["items"], defs, path)
+    return out
+
+
+def _loosest(*schemas: dict) -> dict:
+    """A schema admitting every one of `schemas`, with the one type Foxglove needs."""
+    types = {s.get("type") for s in schemas}
+    if types == {"integer", "number"}:
+        return {"type": "number"}
+    if len(types) == 1 and None not in types:
+        kind = types.pop()
+        if kind == "object":
+            return {"type": "object", "properties": {}}
+        if kind == "array":
+            return {"type": "array", "items": _loosest(*(s.get("items", {}) for s in schemas))}
+        return {"type": kind}
+    return {"type": "string"} if types <= {"string", None} else {"type": sorted(t for t in types if t)[0]}
+
+
+def schema_bytes(schema: dict) -> bytes:
+    return json.dumps(schema, sort_keys=True).encode()
+
+
+# --- the official Foxglove schemas, from the SDK's protobuf descriptors ------------------
+
+_SCALARS = {
+    1: "number", 2: "number", 3: "integer", 4: "integer", 5: "integer", 6: "integer", 7: "integer",
+    8: "boolean", 9: "string", 13: "integer", 15: "integer", 16: "integer", 17: "integer", 18: "integer",
+}
+_TIME = {"type": "object", "title": "time", "properties": {
+    "sec": {"type": "integer", "minimum": 0}, "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}}
+_DURATION = {"type": "object", "title": "duration", "properties": {
+    "sec": {"type": "integer"}, "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}}
+
+
+def _varint(data: bytes, i: int) -> tuple[int, int]:
+    shift = value = 0
+    while True:
+        b = data[i]
+        i += 1
+        value |= (b & 0x7F) << shift
+        if b < 0x80:
+            return value, i
+        shift += 7
+
+
+def _fields(data: bytes) -> Iterable[tuple[int, object]]:
+    """The (field number, value) pairs of one protobuf message; length-delimited values as bytes."""
+    i = 0
+    while i < len(data):
+        key, i = _varint(data, i)
+        number, wire = key >> 3, key & 7
+        if wire == 0:
+            value, i = _varint(data, i)
+        elif wire == 2:
+            n, i = _varint(data, i)
+            value, i = data[i:i + n], i + n
+        elif wire == 1:
+            value, i = data[i:i + 8], i + 8
+        elif wire == 5:
+            value, i = data[i:i + 4], i + 4
+        else:
+            raise ValueError(f"unsupported protobuf wire type {wire}")
+        yield number, value
+
+
+def _descriptors(file_set: bytes) -> tuple[dict[str, list[dict]], dict[str, list[tuple[str, int]]]]:
+    """Message fields and enum values by full name, from a `FileDescriptorSet`."""
+    messages: dict[str, list[dict]] = {}
+    enums: dict[str, list[tuple[str, int]]] = {}
+
+    def enum(prefix: str, data: bytes) -> None:
+        name, values = "", []
+        for n, v in _fields(data):
+            if n == 1:
+                name = v.decode()
+            elif n == 2:
+                vf = dict(_fields(v))
+                values.append((vf.get(1, b"").decode(), int(vf.get(2, 0))))
+        enums[f"{prefix}.{name}"] = values
+
+    def message(prefix: str, data: bytes) -> None:
+        items = list(_fields(data))
+        name = next(v.decode() for n, v in items if n == 1)
+        full = f"{prefix}.{name}"
+        fields = []
+        for n, v in items:
+            if n == 2:
+                f = {}
+                for fn, fv in _fields(v):
+                    f[fn] = fv
+                fields.append({"name": f[1].decode(), "label": f.get(4, 1), "type": f.get(5, 0),
+                               "type_name": f.get(6, b"").decode(), "optional": bool(f.get(17, 0))})
+            elif n == 3:
+                message(full, v)
+            elif n == 4:
+                enum(full, v)
+        messages[full] = fields
+
+    for n, file in _fields(file_set):
+        if n != 1:
+            continue
+        items = list(_fields(file))
+        package = next((v.decode() for fn, v in items if fn == 2), "")
+        for fn, v in items:
+            if fn == 4:
+                message(f".{package}", v)
+            elif fn == 5:
+                enum(f".{package}", v)
+    return messages, enums
+
+
+def _field_schema(field: dict, messages, enums) -> dict:
+    t = field["type"]
+    if t == 11:
+        if field["type_name"] == ".google.protobuf.Timestamp":
+            item = copy.deepcopy(_TIME)
+        elif field["type_name"] == ".google.protobuf.Duration":
+            item = copy.deepcopy(_DURATION)
+        else:
+            item = _message_schema(field["type_name"], messages, enums)
+    elif t == 14:
+        item = {"title": field["type_name"].lstrip("."),
+                "oneOf": [{"title": n, "const": v} for n, v in enums[field["type_name"]]]}
+    elif t == 12:
+        item = {"type": "string", "contentEncoding": "base64"}
+    else:
+        item = {"type": _SCALARS[t]}
+    if field["label"] == 3:
+        return {"type": "array", "items": item}
+    return item
+
+
+def _message_schema(full_name: str, messages, enums) -> dict:
+    fields = messages[full_name]
+    return {
+        "title": full_name.lstrip("."),
+        "type": "object",
+        "properties": {f["name"]: _field_schema(f, messages, enums) for f in fields},
+        "required": [f["name"] for f in fields if not f["optional"]],
+    }
+
+
+@lru_cache(maxsize=None)
+def _sdk_schema_text(name: str) -> str:
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        from foxglove import messages as fox
+
+    message_type = getattr(fox, name.split(".")[-1])
+    schema = message_type().get_schema()
+    if schema.encoding != "protobuf":
+        raise ValueError(f"{name}: the SDK ships a {schema.encoding} schema, not protobuf")
+    messages, enums = _descriptors(bytes(schema.data))
+    return json.dumps(_message_schema(f".{name}", messages, enums), sort_keys=True)
+
+
+def sdk_json_schema(name: str) -> dict:
+    """The JSON Schema of a Foxglove message (`foxglove.SceneUpdate`, ...), from the SDK."""
+    return json.loads(_sdk_schema_text(name))
+
+
+# --- the scene as Foxglove messages ------------------------------------------------------
+
+COLOURS = {
+    "red": (0.85, 0.1, 0.1), "green": (0.1, 0.7, 0.2), "blue": (0.15, 0.3, 0.9), "yellow": (0.95, 0.85, 0.1),
+    "white": (0.95, 0.95, 0.95), "black": (0.1, 0.1, 0.1), "silver": (0.75, 0.75, 0.8), "grey": (0.5, 0.5, 0.5),
+    "gray": (0.5, 0.5, 0.5), "brown": (0.55, 0.35, 0.2), "orange": (1.0, 0.55, 0.0), "purple": (0.55, 0.2, 0.7),
+    "pink": (1.0, 0.6, 0.75),
+}
+AGENT_COLOURS = {"robot": (1.0, 0.55, 0.0), "human": (0.9, 0.7, 0.55)}
+HAND_RADIUS_M = 0.05
+
+
+class Derived(NamedTuple):
+    """One Foxglove message derived from a journal record."""
+
+    topic: str
+    schema_name: str
+    time_ns: int
+    seq: int  # the record it comes from
+    message: dict
+
+    @property
+    def data(self) -> bytes:
+        return json.dumps(self.message, sort_keys=True, separators=(",", ":")).encode()
+
+
+def colour(name: str, alpha: float = 1.0) -> dict:
+    r, g, b = COLOURS.get(name.lower(), (0.6, 0.6, 0.6))
+    return {"r": r, "g": g, "b": b, "a": alpha}
+
+
+def _time(time_ns: int) -> dict:
+    return {"sec": time_ns // 1_000_000_000, "nsec": time_ns % 1_000_000_000}
+
+
+def _pose(pose) -> dict:
+    x, y, z, qw, qx, qy, qz = (float(v) for v in pose)
+    return {"position": {"x": x, "y": y, "z": z}, "orientation": {"x": qx, "y": qy, "z": qz, "w": qw}}
+
+
+def _vec(x: float, y: float, z: float) -> dict:
+    return {"x": float(x), "y": float(y), "z": float(z)}
+
+
+def _text(pose, text: str, lift: float) -> dict:
+    x, y, z = (float(v) for v in pose[:3])
+    return {"pose": _pose((x, y, z + lift, 1.0, 0.0, 0.0, 0.0)), "billboard": True, "font_size": 14.0,
+            "scale_invariant": True, "color": {"r": 1.0, "g": 1.0, "b": 1.0, "a": 1.0}, "text": text}
+
+
+def _entity(time_ns: int, entity_id: str, cubes=(), spheres=(), texts=(), metadata=()) -> dict:
+    return {
+        "timestamp": _time(time_ns), "frame_id": FRAME, "id": entity_id,
+        "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False,
+        "metadata": [{"key": k, "value": v} for k, v in metadata],
+        "arrows": [], "cubes": list(cubes), "spheres": list(spheres), "cylinders": [], "lines": [],
+        "triangles": [], "texts": list(texts), "models": [],
+    }
+
+
+def hand_frame(agent_id: str, kind: str) -> str:
+    return f"{agent_id}_gripper" if kind == "robot" else f"{agent_id}_hand"
+
+
+def scene_update(time_ns: int, objects, agents) -> dict:
+    """A `foxglove.SceneUpdate` of objects (`ObjectPercept`s) and agents (`AgentPercept`s)."""
+    entities = []
+    for o in sorted(objects, key=lambda o: o.id):
+        cube = {"pose": _pose(o.pose), "size": _vec(*o.size), "color": colour(o.colour)}
+        entities.append(_entity(time_ns, f"object/{o.id}", cubes=[cube], texts=[_text(o.pose, o.id, float(o.size[2]) / 2 + 0.04)],
+                                metadata=(("id", o.id), ("type", o.type), ("colour", o.colour))))
+    for a in sorted(agents, key=lambda a: a.id):
+        r, g, b = AGENT_COLOURS.get(a.kind, (0.6, 0.6, 0.6))
+        d = 2 * HAND_RADIUS_M
+        sphere = {"pose": _pose(a.pose), "size": _vec(d, d, d), "color": {"r": r, "g": g, "b": b, "a": 0.8}}
+        label = f"{a.name} ({a.id}) {'gripper' if a.kind == 'robot' else 'hand'}"
+        entities.append(_entity(time_ns, f"agent/{a.id}", spheres=[sphere], texts=[_text(a.pose, label, HAND_RADIUS_M + 0.04)],
+                                metadata=(("id", a.id), ("kind", a.kind), ("name", a.name))))
+    return {"deletions": [], "entities": entities}
+
+
+def frame_transforms(time_ns: int, agents) -> dict:
+    """`foxglove.FrameTransforms` from the scene frame to each agent's hand or gripper."""
+    transforms = []
+    for a in sorted(agents, key=lambda a: a.id):
+        x, y, z, qw, qx, qy, qz = (float(v) for v in a.pose)
+        transforms.append({"timestamp": _time(time_ns), "parent_frame_id": FRAME, "child_frame_id": hand_frame(a.id, a.kind),
+                           "translation": _vec(x, y, z), "rotation": {"x": qx, "y": qy, "z": qz, "w": qw}})
+        for link in getattr(a, "links", ()) or ():
+            lx, ly, lz, lqw, lqx, lqy, lqz = (float(v) for v in link.pose)
+            transforms.append({"timestamp": _time(time_ns), "parent_frame_id": FRAME, "child_frame_id": f"{a.id}/{link.name}",
+                               "translation": _vec(lx, ly, lz), "rotation": {"x": lqx, "y": lqy, "z": lqz, "w": lqw}})
+    return {"transforms": transforms}
+
+
+QUANTUM = 1e-3  # poses that differ by less (m, or quaternion components) count as unchanged
+MIN_INTERVAL_NS = 100_000_000  # at most ten scene messages per simulated second
+
+
+def _pose_key(pose) -> tuple[int, ...]:
+    return tuple(round(float(v) / QUANTUM) for v in pose)
+
+
+def _object_key(o) -> tuple:
+    return (o.id, o.type, o.colour, tuple(o.size), _pose_key(o.pose))
+
+
+def _agent_key(a) -> tuple:
+    return (a.id, a.kind, a.name, _pose_key(a.pose))
+
+
+def _links_key(a) -> tuple:
+    return tuple((link.name, _pose_key(link.pose)) for link in getattr(a, "links", ()) or ())
+
+
+class SceneView:
+    """Follows a journal's records; `derive(entry)` gives the Foxglove messages it implies.
+
+    Only percepts inputs (and capability adverts, which carry the agents) produce messages:
+    on a topic, when something moved by a millimetre or more since its last message, and at
+    most once per `min_interval_ns` of simulated time; a change held back by that limit is
+    written with a later percepts, or by `flush()` (the journal calls it when it closes)."""
+
+    def __init__(self, min_interval_ns: int = MIN_INTERVAL_NS) -> None:
+        self.min_interval_ns = min_interval_ns
+        self._objects: dict[str, object] = {}
+        self._agents: dict[str, object] = {}
+        self._sent: dict[str, tuple] = {}  # topic -> key of what was last written
+        self._sent_ns: dict[str, int] = {}
+        self._last: tuple[int, int] | None = None  # (time_ns, seq) of the latest percepts
+
+    def derive(self, entry) -> list[Derived]:
+        from schemas import inputs
+
+        record = entry.record
+        if not isinstance(record, inputs.Input):
+            return []
+        body = record.body
+        if isinstance(body, inputs.Percepts):
+            for o in body.objects:
+                self._objects[o.id] = o
+            for a in body.agents:
+                self._agents[a.id] = a
+        elif isinstance(body, inputs.Capabilities):
+            for a in body.agents:
+                self._agents.setdefault(a.id, a)
+        else:
+            return []
+        self._last = (entry.time_ns, entry.seq)
+        return self._due(entry.time_ns, entry.seq, force=False)
+
+    def flush(self) -> list[Derived]:
+        """Whatever changed but was held back by the rate limit."""
+        if self._last is None:
+            return []
+        return self._due(*self._last, force=True)
+
+    def _due(self, time_ns: int, seq: int, force: bool) -> list[Derived]:
+        objects = [self._objects[k] for k in sorted(self._objects)]
+        agents = [self._agents[k] for k in sorted(self._agents)]
+        wanted = {
+            SCENE_TOPIC: (tuple(_object_key(o) for o in objects), tuple(_agent_key(a) for a in agents)) if objects or agents else None,
+            TRANSFORMS_TOPIC: tuple((_agent_key(a), _links_key(a)) for a in agents) if agents else None,
+        }
+        out: list[Derived] = []
+        for topic, key in wanted.items():
+            if key is None or key == self._sent.get(topic):
+                continue
+            last = self._sent_ns.get(topic)
+            if not force and last is not None and time_ns - last < self.min_interval_ns:
+                continue
+            self._sent[topic], self._sent_ns[topic] = key, time_ns
+            if topic == SCENE_TOPIC:
+                out.append(Derived(topic, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
+            else:
+                out.append(Derived(topic, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
+        return out
+
+
+def derived_schema(schema_name: str) -> dict:
+    return sdk_json_schema(schema_name)

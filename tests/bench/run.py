@@ -1,0 +1,325 @@
+"""`make bench`: one JSON line per figure, each with a baseline measured in the same run.
+
+These machines are shared and noisy, so figures are reported as ratios against a baseline
+taken here, now, on the same data. `--quick` runs smaller sizes (a smoke test of the bench).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+from engine import app, subsystems
+from engine.core import input_key
+from engine.journal import MemoryJournal
+from engine.settings import Settings
+from schemas import codec, inputs
+
+SETTINGS = Settings(session="bench")
+
+
+def emit(figure: dict) -> None:
+    print(json.dumps(figure, sort_keys=True), flush=True)
+
+
+def _objects(n: int = 30) -> list[inputs.ObjectPercept]:
+    return [inputs.ObjectPercept(f"o{i}", "block", "red", (0.05, 0.05, 0.05), (0.02 * i, 0.0, 0.025, 1, 0, 0, 0)) for i in range(n)]
+
+
+def _percept_inputs(n: int, per_event: int = 1, source: str = "sim") -> list[inputs.Input]:
+    objs = _objects()
+    return [inputs.Input(source=source, input_id=i + 1, time_ns=i * 33_000_000,
+                         body=inputs.Percepts(objects=tuple(objs[(i + k) % 30] for k in range(per_event))))
+            for i in range(n)]
+
+
+def rss_bytes() -> int:
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+# --- fold ----------------------------------------------------------------------------------
+def bench_fold(n: int) -> None:
+    registry = subsystems.build(SETTINGS)
+    records = [(i + 1, r.time_ns, r) for i, r in enumerate(_percept_inputs(n))]
+    start = time.perf_counter()
+    registry.fold(registry.initial(), records)
+    ours = n / (time.perf_counter() - start)
+    start = time.perf_counter()
+    latest: dict[str, object] = {}
+    for _, _, r in records:  # the least a fold of percepts can do: keep the latest per object
+        for o in r.body.objects:
+            latest[o.id] = o
+    baseline = n / (time.perf_counter() - start)
+    emit({"figure": "fold_events_per_s", "events": n, "value": round(ours), "baseline": "dict of latest percepts",
+          "baseline_value": round(baseline), "ratio": round(ours / baseline, 3), "target": ">= 1000000 events/s"})
+
+
+# --- replay --------------------------------------------------------------------------------
+def _write_journal(path: Path, n: int) -> None:
+    from replay.mcap_journal import McapJournal
+
+    journal = McapJournal(path, metadata=app.settings_metadata(SETTINGS))
+    engine = app.fresh_engine(SETTINGS, journal)
+    for i, record in enumerate(_percept_inputs(n)):
+        engine.accept_input(record)
+        if i % 64 == 0:
+            journal.flush()
+    journal.close()
+
+
+def bench_replay(n: int) -> None:
+    from replay.reader import iter_raw, read_journal
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "journal"
+        _write_journal(path, n)
+        start = time.perf_counter()
+        count = sum(1 for _ in iter_raw(path))
+        raw = count / (time.perf_counter() - start)
+        start = time.perf_counter()
+        read = read_journal(path)
+        registry = subsystems.build(SETTINGS)
+        registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
+        ours = len(read.entries) / (time.perf_counter() - start)
+    emit({"figure": "replay_records_per_s", "records": count, "value": round(ours), "baseline": "mcap StreamReader, same file",
+          "baseline_value": round(raw), "ratio": round(ours / raw, 3), "target": ">= 0.70 of raw"})
+
+
+# --- bus ingest and latency ----------------------------------------------------------------
+def _raw_zenoh_rate(n: int, payload: bytes) -> float:
+    from adapters.bus import BusConfig, ZenohBus
+    from engine.cli.session import free_endpoint
+
+    endpoint = free_endpoint()
+    done = threading.Event()
+    got = [0]
+
+    def on_message(key: str, data: bytes) -> None:
+        got[0] += 1
+        if got[0] == n:
+            done.set()
+
+    with ZenohBus(BusConfig(listen=(endpoint,))) as a, ZenohBus(BusConfig(connect=(endpoint,))) as b:
+        a.subscribe("bench/raw", on_message)
+        ready = threading.Event()
+        a.subscribe("bench/ready", lambda k, d: ready.set())
+        while not ready.is_set():
+            b.put("bench/ready", b"")
+            ready.wait(0.05)
+        start = time.perf_counter()
+        for _ in range(n):
+            b.put("bench/raw", payload)
+        done.wait(60)
+        return got[0] / (time.perf_counter() - start)
+
+
+def _engine_on_zenoh(tmp: Path):
+    from adapters.bus import BusConfig, ZenohBus
+    from engine.cli.session import free_endpoint
+    from engine.shell import EngineShell
+    from replay.mcap_journal import McapJournal
+
+    endpoint = free_endpoint()
+    bus = ZenohBus(BusConfig(listen=(endpoint,)))
+    engine = app.fresh_engine(SETTINGS, McapJournal(tmp / "journal", metadata=app.settings_metadata(SETTINGS)))
+    shell = EngineShell(engine, bus)
+    shell.start()
+    thread = threading.Thread(target=shell.run, daemon=True)
+    thread.start()
+    return endpoint, bus, engine, shell, thread
+
+
+def _client(endpoint: str, name: str):
+    from adapters.bus import BusConfig, ZenohBus
+    from adapters.client import AdapterClient
+
+    bus = ZenohBus(BusConfig(connect=(endpoint,)))
+    client = AdapterClient(bus, SETTINGS.session, name).start()
+    client.send_and_wait(inputs.Tick(), timeout_s=5)  # the link is up and the engine answers
+    return bus, client
+
+
+def bench_ingest(n: int) -> None:
+    records = _percept_inputs(n, source="sim")
+    sample = codec.encode(records[0])
+    raw = _raw_zenoh_rate(n, sample)
+    with tempfile.TemporaryDirectory() as tmp:
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+        bus, client = _client(endpoint, "sim")
+        payloads = [codec.encode(inputs.Input(source="sim", input_id=i + 2, time_ns=r.time_ns, body=r.body)) for i, r in enumerate(records)]
+        key = input_key(SETTINGS.session, "percepts")
+        start = time.perf_counter()
+        for p in payloads:
+            bus.put(key, p)
+        ack = client.wait_ack(n + 1, timeout_s=120)
+        ours = n / (time.perf_counter() - start)
+        backlog = shell.largest_backlog
+        shell.stop()
+        thread.join(30)
+        bus.close()
+        engine_bus.close()
+        engine.journal.close()
+    emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "value": round(ours), "baseline": "raw zenoh pub/sub, two sessions",
+          "baseline_value": round(raw), "ratio": round(ours / raw, 3), "target": ">= 0.50 of raw",
+          "acknowledged": ack is not None, "largest_backlog": backlog})
+
+
+def bench_latency(n: int) -> None:
+    """Utterance published -> its first effect on the bus (the robot's action request)."""
+    from tests.core.sessions import SIM_CAPABILITIES
+
+    with tempfile.TemporaryDirectory() as tmp:
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+        bus, sim = _client(endpoint, "sim")
+        teacher_bus, teacher = _client(endpoint, "teacher")
+        sim.send_and_wait(SIM_CAPABILITIES, timeout_s=5)
+        first = threading.Event()
+        requests: list[int] = []
+        sim.on("action", lambda payload: (requests.append(codec.decode_event(payload).request_id), first.set()))
+        samples = []
+        for i in range(n):
+            first.clear()
+            start = time.perf_counter()
+            teacher.send(inputs.Utterance(speaker="human", text="Look up."))
+            if not first.wait(10):
+                break
+            samples.append((time.perf_counter() - start) * 1000)
+            sim.send_and_wait(inputs.ActionResult(request_id=requests[-1], ok=True), timeout_s=5)
+        shell.stop()
+        thread.join(30)
+        for b in (bus, teacher_bus, engine_bus):
+            b.close()
+        engine.journal.close()
+    samples.sort()
+    p = lambda q: samples[min(len(samples) - 1, int(q * len(samples)))] if samples else None
+    emit({"figure": "utterance_to_first_effect_ms", "samples": len(samples), "p50": round(p(0.5), 3), "p99": round(p(0.99), 3),
+          "baseline": "raw zenoh round trip", "baseline_p50": round(_raw_round_trip_ms(200), 3),
+          "target": "p50 <= 1 ms, p99 <= 5 ms"})
+
+
+def _raw_round_trip_ms(n: int) -> float:
+    from adapters.bus import BusConfig, ZenohBus
+    from engine.cli.session import free_endpoint
+
+    endpoint = free_endpoint()
+    with ZenohBus(BusConfig(listen=(endpoint,))) as a, ZenohBus(BusConfig(connect=(endpoint,))) as b:
+        a.subscribe("bench/ping", lambda k, d: a.put("bench/pong", d))
+        pong = threading.Event()
+        b.subscribe("bench/pong", lambda k, d: pong.set())
+        while not pong.is_set():
+            b.put("bench/ping", b"x")
+            pong.wait(0.05)
+        samples = []
+        for _ in range(n):
+            pong.clear()
+            start = time.perf_counter()
+            b.put("bench/ping", b"x")
+            pong.wait(5)
+            samples.append((time.perf_counter() - start) * 1000)
+    samples.sort()
+    return samples[len(samples) // 2]
+
+
+# --- memory --------------------------------------------------------------------------------
+def bench_memory(n: int) -> None:
+    from replay.mcap_journal import McapJournal
+
+    with tempfile.TemporaryDirectory() as tmp:
+        journal = McapJournal(Path(tmp) / "journal", metadata=app.settings_metadata(SETTINGS))
+        engine = app.fresh_engine(SETTINGS, journal)
+        key = input_key(SETTINGS.session, "percepts")
+        objs = _objects()
+        warm = 10_000
+        before = 0
+        for i in range(n):
+            record = inputs.Input(source="sim", input_id=i + 1, time_ns=i * 33_000_000, body=inputs.Percepts(objects=(objs[i % 30],)))
+            engine.accept(key, codec.encode(record))
+            if i % 256 == 0:
+                journal.flush()
+            if i == warm:
+                before = rss_bytes()
+        after = rss_bytes()
+        size = journal.path.stat().st_size
+        journal.close()
+    growth = (after - before) / 1e6
+    emit({"figure": "memory_growth_mb", "percepts": n, "objects": 30, "value": round(growth, 1),
+          "baseline": f"resident memory after {warm} percepts", "baseline_value_mb": round(before / 1e6, 1),
+          "journal_mb": round(size / 1e6, 1), "target": "<= 50 MB"})
+
+
+# --- the seeds' own figures ----------------------------------------------------------------
+def bench_parse() -> None:
+    from engine.nlu.bench import bench_figures
+
+    for figure in bench_figures():
+        emit(dict(figure, figure=f"nlu_{figure.get('name', figure.get('figure', 'parse'))}"))
+
+
+def bench_contexts(quick: bool) -> None:
+    from engine.contexts.bench import bench_figures
+
+    for figure in bench_figures(small=quick):
+        emit(dict(figure, figure=f"contexts_{figure.get('name', figure.get('figure', ''))}"))
+
+
+def bench_simulation() -> None:
+    from adapters.session_script import load_script
+    from engine.cli.session import run_local
+
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        outcome = run_local("handover", load_script("tests/sessions/handover.txt"), Path(tmp) / "j", SETTINGS, physics=True)
+        wall = time.perf_counter() - start
+        from replay.reader import read_journal
+
+        simulated = read_journal(outcome.log).entries[-1].time_ns / 1e9
+    emit({"figure": "simulation_speed_x_real_time", "session": "handover", "simulated_s": round(simulated, 2),
+          "wall_s": round(wall, 2), "value": round(simulated / wall, 2), "baseline": "real time", "baseline_value": 1.0,
+          "ratio": round(simulated / wall, 2), "completed": outcome.result.completed, "target": ">= 10x"})
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
+    parser.add_argument("--only", action="append", default=[], help="fold, replay, ingest, latency, memory, parse, contexts, sim, soak")
+    args = parser.parse_args(argv)
+    q = args.quick
+    benches = {
+        "fold": lambda: bench_fold(20_000 if q else 500_000),
+        "replay": lambda: bench_replay(5_000 if q else 100_000),
+        "ingest": lambda: bench_ingest(2_000 if q else 50_000),
+        "latency": lambda: bench_latency(30 if q else 500),
+        "memory": lambda: bench_memory(20_000 if q else 1_000_000),
+        "parse": bench_parse,
+        "contexts": lambda: bench_contexts(q),
+        "sim": bench_simulation,
+        "soak": lambda: bench_soak(60.0 if q else 3600.0),
+    }
+    for name, bench in benches.items():
+        if args.only and name not in args.only:
+            continue
+        try:
+            bench()
+        except Exception as err:  # noqa: BLE001 - one broken figure must not hide the others
+            emit({"figure": name, "error": f"{type(err).__name__}: {err}"})
+    return 0
+
+
+def bench_soak(simulated_s: float) -> None:
+    try:
+        from tests.bench.soak import soak_figures
+    except ImportError:
+        emit({"figure": "soak", "error": "tests/bench/soak.py is not there"})
+        return
+    emit(dict(soak_figures(simulated_s), figure="soak"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

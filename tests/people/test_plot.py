@@ -1,0 +1,97 @@
+"""`teachbus plot`: valid PNGs of the expected size, and a scene that puts objects where
+the journal says."""
+
+from __future__ import annotations
+
+import struct
+from types import SimpleNamespace
+
+import matplotlib.colors
+import matplotlib.image
+import numpy as np
+import pytest
+
+from engine.cli import plot
+from engine.cli.main import main
+
+
+def _png_size(path) -> tuple[int, int]:
+    data = path.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    return struct.unpack(">II", data[16:24])
+
+
+def _colour_at(path, pixel) -> np.ndarray:
+    image = matplotlib.image.imread(path)
+    col, row = pixel
+    return image[row, col, :3]
+
+
+@pytest.mark.parametrize("at", [100, None])
+def test_the_scene_plot_puts_every_object_where_the_journal_says(handover_log, handover_read, tmp_path, at):
+    out = tmp_path / "scene.png"
+    picture = plot.plot_scene(handover_read.entries, handover_read.metadata, out, at)
+    assert _png_size(out) == plot.SIZE_PX
+    world = plot.scene_at(handover_read.entries, handover_read.metadata, at)
+    pixels = picture.pixels()
+    assert set(pixels) == set(world.objects) and len(world.objects) == 6
+    for oid, obj in world.objects.items():
+        assert pixels[oid] == picture.pixel(*obj.pose[:2])
+        expected = np.array(matplotlib.colors.to_rgb(plot.object_colour(obj.colour)))
+        assert np.abs(_colour_at(out, pixels[oid]) - expected).max() < 0.06, oid
+
+
+def test_the_scene_moves_with_the_sequence_number(handover_read, tmp_path):
+    before = plot.scene_at(handover_read.entries, handover_read.metadata, 100).objects["knife"].pose
+    after = plot.scene_at(handover_read.entries, handover_read.metadata, None).objects["knife"].pose
+    assert after[0] > before[0] + 0.1  # the knife was moved forward after seq 100
+
+
+def test_the_command_writes_the_scene_and_refuses_a_plan_the_journal_lacks(handover_log, tmp_path, capsys):
+    out = tmp_path / "cli-scene.png"
+    assert main(["plot", str(handover_log), "--what", "scene", "--at", "50", "--out", str(out)]) == 0
+    assert _png_size(out) == plot.SIZE_PX
+    assert main(["plot", str(handover_log), "--what", "plan", "--out", str(tmp_path / "p.png")]) == 2
+    assert "no learned plan" in capsys.readouterr().err
+
+
+def test_a_hand_made_plan_is_drawn_as_a_graph(tmp_path):
+    from engine.transparency.plans import learn_plan
+    from engine.transparency.relations import Relation
+
+    learned = learn_plan([["yellow_block", "blue_keystone"], ["yellow_block", "blue_keystone"]],
+                         {"yellow_block": [Relation("Next_To", "yellow_block", "yellow_arch")],
+                          "blue_keystone": [Relation("Next_To", "blue_keystone", "blue_block")]})
+    graph = plot.plan_graph(learned)
+    assert ["yellow_block", "blue_keystone"] in graph["edges"]
+    fig, pos = plot.draw_plan(graph)
+    assert pos["yellow_block"][0] < pos["blue_keystone"][0] < pos["done"][0]  # precedence left to right
+    out = plot._save(fig, tmp_path / "plan.png")
+    assert _png_size(out) == plot.SIZE_PX
+    by_hand = {"nodes": [{"id": "a", "label": "Move(a)"}, {"id": "b"}, {"id": "done"}],
+               "edges": [["a", "done"], ["b", "done"]]}
+    fig, pos = plot.draw_plan(by_hand)
+    assert pos["a"][0] == pos["b"][0] < pos["done"][0]
+    plot._save(fig, tmp_path / "plan2.png")
+
+
+def test_a_plan_journaled_by_a_task_learner_is_found(handover_read):
+    from engine.journal import entry_for
+    from schemas import events
+
+    entries = list(handover_read.entries)
+    payload = '{"plan": {"nodes": [{"id": "x"}, {"id": "done"}], "edges": [["x", "done"]]}}'
+    entries.append(entry_for(entries[-1].seq + 1, 0, events.SubsystemChanged(cause=1, subsystem="tasks",
+                                                                             change="plan_learned", payload=payload)))
+    assert plot.plan_from_journal(entries)["edges"] == [["x", "done"]]
+    assert plot.plan_from_journal(handover_read.entries) is None
+
+
+def test_the_network_and_relation_pictures(handover_log, tmp_path):
+    series = plot.network_series_from_experiment()
+    assert "Human" in series["nodes"] and len(series["demonstrations"]) == 3
+    assert np.asarray(series["activation"]).max() > 0.5
+    args = SimpleNamespace(log=handover_log, what="network", out=tmp_path / "net.png", at=None)
+    assert plot.run(args) == 0 and _png_size(args.out) == plot.SIZE_PX
+    args = SimpleNamespace(log=handover_log, what="relations", out=tmp_path / "rel.png", at=None)
+    assert plot.run(args) == 0 and _png_size(args.out) == plot.SIZE_PX

@@ -1,0 +1,85 @@
+"""At-least-once delivery never applies an input twice; out-of-order ids follow intake's rule.
+
+The rule (`engine/intake.py`): each source numbers its inputs 1, 2, 3, ...; an id above the
+highest accepted is new (ids it skips are remembered as gaps); an id at or below it is a
+duplicate, acknowledged again and not applied, unless it is a remembered gap, in which case
+it arrived out of order and is rejected with a reason, so the sender knows it was not applied.
+"""
+
+from __future__ import annotations
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from adapters import bus as buses
+from adapters.client import AdapterClient
+from engine import app, intake
+from engine.core import input_key
+from engine.journal import MemoryJournal
+from engine.settings import Settings
+from engine.shell import EngineShell
+from schemas import codec, events, inputs
+
+SETTINGS = Settings()
+
+
+def tick(source: str, i: int) -> inputs.Input:
+    return inputs.Input(source=source, input_id=i, body=inputs.Tick(), time_ns=i * 1000)
+
+
+@given(st.lists(st.tuples(st.sampled_from(["sim", "teacher"]), st.integers(1, 30)), max_size=120))
+def test_any_delivery_order_applies_each_id_at_most_once_and_follows_the_rule(deliveries):
+    journal = MemoryJournal()
+    engine = app.fresh_engine(SETTINGS, journal)
+    high: dict[str, int] = {}
+    gaps: dict[str, set[int]] = {}
+    applied: set[tuple[str, int]] = set()
+    for source, i in deliveries:
+        outcome = engine.accept(input_key(SETTINGS.session, "tick"), codec.encode(tick(source, i)))
+        h = high.get(source, 0)
+        if i > h:  # new
+            assert outcome.ack.accepted and outcome.ack.seq > 0
+            gaps.setdefault(source, set()).update(range(h + 1, i))
+            high[source] = i
+            applied.add((source, i))
+        elif i in gaps.get(source, set()):  # a skipped id arriving late: rejected, with the reason
+            assert not outcome.ack.accepted
+            rejection = outcome.entries[0].record
+            assert isinstance(rejection, events.InputRejected) and "out of order" in rejection.reason
+        else:  # duplicate: acknowledged again, nothing journaled
+            assert outcome.ack.accepted and outcome.ack.reason == "duplicate" and outcome.entries == []
+    journaled = [(e.record.source, e.record.input_id) for e in journal.entries if e.is_input]
+    assert len(journaled) == len(set(journaled)) and set(journaled) == applied
+
+
+def test_gap_memory_is_bounded():
+    engine = app.fresh_engine(SETTINGS, MemoryJournal())
+    key = input_key(SETTINGS.session, "tick")
+    engine.accept(key, codec.encode(tick("sim", 1)))
+    engine.accept(key, codec.encode(tick("sim", 10_000)))
+    mark = engine.state[intake.NAME].sources["sim"]
+    assert len(mark.skipped) == intake.GAP_MEMORY
+    # an id older than the remembered gaps is a duplicate: acknowledged, not applied
+    old = engine.accept(key, codec.encode(tick("sim", 2)))
+    assert old.ack.accepted and old.entries == []
+    late = engine.accept(key, codec.encode(tick("sim", 9_999)))
+    assert not late.ack.accepted
+
+
+def test_a_retrying_adapter_over_a_bus_is_applied_once():
+    """An adapter that publishes every input three times (at-least-once), over the in-process
+    bus with the real shell: the journal holds each input once and every send is acknowledged."""
+    hub = buses.LocalHub()
+    journal = MemoryJournal()
+    engine = app.fresh_engine(SETTINGS, journal)
+    EngineShell(engine, buses.LocalBus(hub)).start(synchronous=True)
+    client = AdapterClient(buses.LocalBus(hub), SETTINGS.session, "sim").start()
+    for n in range(50):
+        record = client.next_input(inputs.Tick(), time_ns=n * 1000)
+        for _ in range(3):
+            client.publish(record)
+        assert client.wait_ack(record.input_id, 1.0).accepted
+    acked_again = client.send_and_wait(inputs.Tick(), time_ns=10**6)
+    assert acked_again.accepted
+    ids = [e.record.input_id for e in journal.entries if e.is_input and e.record.source == "sim"]
+    assert ids == list(range(1, 52))

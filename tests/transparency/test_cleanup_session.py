@@ -1,0 +1,143 @@
+"""Issue 6 end to end: teach "clean up" by demonstration, then "Will you show me how to clean up?".
+
+The session script `tests/sessions/cleanup.txt` gives two demonstrations (the teacher's
+hand places objects with `@human placeObject`), resets the table, asks the robot to show
+the task, puts each object where the robot points (`placeObject ... pointed`) and, in the
+transparent dialogue, tells it to forget the yellow block for the keystone's move. The
+final table must satisfy the expert goal G1 (table 3) by the grounded relation models,
+the learned goal must be at distance 0 from it, and replaying the journal's inputs must
+reproduce every event.
+
+The tabletop run takes about a second; the SAPIEN run (physics=True) about 10 s.
+"""
+
+from __future__ import annotations
+
+import msgspec
+import pytest
+
+from adapters.session_script import load_script
+from engine import app, world
+from engine.cli.session import run_local
+from engine.settings import Settings
+from engine.transparency import distance, relations
+from engine.transparency import subsystem as tasks
+from engine.transparency import world as task_world
+from replay.check import check
+from replay.reader import read_journal
+from schemas import events
+
+SCRIPT = "tests/sessions/cleanup.txt"
+
+
+def _run(tmp_path, physics: bool):
+    lines = load_script(SCRIPT)
+    outcome = run_local("cleanup", lines, tmp_path / "cleanup.mcap", Settings(), physics=physics)
+    assert outcome.result.completed, outcome.result.problem
+    read = read_journal(outcome.log)
+    return outcome, read
+
+
+def _changes(entries, change: str) -> list[dict]:
+    out = []
+    for e in entries:
+        r = e.record
+        if isinstance(r, events.SubsystemChanged) and r.subsystem == tasks.NAME and r.change == change:
+            out.append(msgspec.json.decode(r.payload))
+    return out
+
+
+def _assert_session(outcome, read) -> None:
+    entries = read.entries
+    transcript = outcome.result.transcript
+    assert "robot: Pick up the yellow block." in transcript
+    assert "robot: Pick up the blue keystone." in transcript
+    assert transcript.count("robot: Put it here.") == 2
+    assert "robot: Put it here instead." in transcript
+    assert transcript[-1] == "robot: That is how you clean up."
+    assert any(t.startswith("robot: I believe the objective is for") for t in transcript)
+    assert not any("Sorry" in t for t in transcript), transcript
+    assert not [e for e in entries if isinstance(e.record, (events.GoalFailed, events.InputRejected))]
+
+    # Two demonstrations of two moves each, segmented on the object that changed most.
+    observed = _changes(entries, "move_observed")
+    assert [m["object"] for m in observed] == ["yellow_block", "blue_keystone"] * 2
+    assert len(_changes(entries, "demonstration_ended")) == 2
+    # The robot pointed with its arm (pointTo goals that succeeded), and looked at objects.
+    requested = [e.record for e in entries if isinstance(e.record, events.ActionRequested)]
+    assert [r.name for r in requested].count("pointTo") == 3
+    assert {r.args[0] for r in requested if r.name == "look"} == {"yellow_block", "blue_keystone"}
+    # The clarification is an event; the learned goal before and after it is in the journal.
+    clarified = _changes(entries, "goal_clarified")
+    assert len(clarified) == 1 and clarified[0]["edit"] == {"type": "forget", "object": "yellow_block"}
+    assert "Top_Of(blue_keystone,yellow_block)" in clarified[0]["before"]
+
+    # The final scene satisfies every relation of the expert goal, by the grounded models.
+    settings = app.settings_from_metadata(read.metadata)
+    state = app.fold_entries(settings, entries)
+    positions = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
+    spec = task_world.load_task("cleanup")
+    models = relations.load_models()
+    for r in spec.expert_goal():
+        assert relations.holds(models, r, positions), (r, positions)
+    # The learned goal is the expert's (after normalising Next_To's symmetry).
+    learned = tasks.learned_goal(state[tasks.NAME], "clean_up")
+    assert distance.goal_distance(spec.expert_goal(), learned) == 0, learned
+    view = tasks.state_view(state[tasks.NAME])["tasks"]
+    assert view["mode"] == "idle" and len(view["tasks"]["clean_up"]["demonstrations"]) == 2
+
+    result = check(entries, read.metadata)
+    assert result.divergence is None, result.divergence
+    assert result.inputs > 0
+
+
+def test_cleanup_session_tabletop(tmp_path, tasks_registered):
+    outcome, read = _run(tmp_path, physics=False)
+    _assert_session(outcome, read)
+
+
+def test_cleanup_session_sapien_physics(tmp_path, tasks_registered):
+    """The same session in the SAPIEN world (about 10 s): the Panda points, the hand places."""
+    pytest.importorskip("sapien")
+    outcome, read = _run(tmp_path, physics=True)
+    _assert_session(outcome, read)
+
+
+DOOR = """
+human: I want to teach you to build a door
+human: I am moving an object
+@human placeObject panel 0.0,-0.12
+human: Did you see that, Simon?
+human: I am moving an object
+@human placeObject window 0.0,0.12
+human: Did you see that, Simon?
+human: That's it Simon, that's how you build a door
+@human placeObject panel -0.62,-0.22
+@human placeObject window -0.62,0.22
+human: Will you show me how to build a door?
+human: Okay Simon, I did that.
+human: Forget about the blue panel
+@human placeObject panel pointed
+human: Okay Simon, let's move on.
+human: Okay Simon, I did that.
+@human placeObject window pointed
+human: Okay Simon, let's move on.
+"""
+
+
+def test_door_session_tabletop(tmp_path, tasks_registered):
+    """The door task on the 21-tag table: the learned goal holds G2, and so does the final table."""
+    from adapters.session_script import parse_script
+
+    outcome = run_local("door", parse_script(DOOR), tmp_path / "door.mcap", Settings(), physics=False)
+    assert outcome.result.completed, outcome.result.problem
+    assert outcome.result.transcript[-1] == "robot: That is how you build a door."
+    read = read_journal(outcome.log)
+    state = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)
+    spec = task_world.load_task("door")
+    learned = set(distance.normalised(tasks.learned_goal(state[tasks.NAME], "build_a_door")))
+    assert distance.normalised(spec.expert_goal()) <= learned  # one demonstration: over-specific
+    positions = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
+    models = relations.load_models()
+    assert all(relations.holds(models, r, positions) for r in spec.expert_goal())
+    assert check(read.entries, read.metadata).divergence is None
