@@ -97,7 +97,7 @@ class SessionRunner:
             ack = self.sim.period()
             self._check_body_action()
             now = world.time_ns
-            if ack.quiescent and self._body_action is None:
+            if ack.quiescent and self._body_action is None and self.sim.settled():
                 if not self.pending and self._source_open:
                     self._fetch(wait=ack.idle)
                     since = now  # waiting for a person to type is not a stalled session

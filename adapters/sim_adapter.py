@@ -101,7 +101,7 @@ class SimAdapter:
     # --- one control period --------------------------------------------------------------
     def period(self) -> inputs.Ack:
         """Apply requests, step, report; returns the engine's ack of this period's tick."""
-        self._apply_requests()
+        self.apply_requests()
         self.world.step(self.steps_per_period)
         now = self.world.time_ns
         for body in self._finished_actions() + self._answered_watches(now):
@@ -109,7 +109,9 @@ class SimAdapter:
         self.client.send(self.percepts(), time_ns=now)
         return self.client.send_and_wait(inputs.Tick(), time_ns=now)
 
-    def _apply_requests(self) -> None:
+    def apply_requests(self) -> None:
+        """Take the requests that arrived: start actions, register observers (with the poses
+        they count from), drop what was cancelled."""
         with self._lock:
             requests, self._requests = self._requests, []
         for kind, payload in requests:
@@ -128,6 +130,13 @@ class SimAdapter:
                     if rid == event.request_id:
                         self.world.cancel(handle)
                         del self._running[handle]
+
+    def settled(self) -> bool:
+        """No observation is about to be answered: every request that arrived is registered and
+        none of the waiting observers already holds. A script's next line waits for this, so the
+        engine sees the effects of one line before the next one changes the world again."""
+        self.apply_requests()
+        return all(w.mode == "while" or not self._holds(w) for w in self._watches.values())
 
     def start_body_action(self, actor: str, primitive: str, args: tuple[str, ...]) -> int:
         """An agent's body acts (a script's '@human ...' line); returns the world's handle."""
@@ -229,10 +238,12 @@ class SimAdapter:
         if agent.kind != "robot" or robot is None or getattr(self.world, "robot_id", agent.id) != agent.id:
             return agent
         articulation = getattr(robot, "robot", None)
-        links = tuple(
-            inputs.LinkPose(name=link.name, pose=_pose7(tuple(link.entity_pose.p) + tuple(link.entity_pose.q)))
-            for link in getattr(articulation, "links", ())
-        )
+        links = []
+        for link in getattr(articulation, "links", ()):
+            pose = getattr(link, "entity_pose", None)
+            if pose is not None:
+                links.append(inputs.LinkPose(name=link.name, pose=_pose7(tuple(pose.p) + tuple(pose.q))))
+        links = tuple(links)
         return msgspec.structs.replace(agent, links=links) if links else agent
 
 

@@ -63,8 +63,7 @@ def _utterance(language: Language, seq: int, time_ns: int, record: inputs.Input,
                                       inferred_verbs=tuple(parsed.inferred_verbs)))
     refs = language.refs
     if not parsed.ok or parsed.semantics is None:
-        word = parsed.unknown_words[0] if parsed.unknown_words else ""
-        out.append(events.Said(cause=seq, text=generate.not_understood(word) if word else f"Sorry, I did not understand that. ({parsed.error})", to=body.speaker))
+        out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
         return Language(refs, tuple(out), seq)
     refs = _with_percepts(refs, state)
     if _is_reply(parsed.semantics) and refs.pending is not None:
@@ -83,6 +82,15 @@ def _utterance(language: Language, seq: int, time_ns: int, record: inputs.Input,
     else:
         out.extend(_act(seq, body.speaker, resolution.semantics))
     return Language(refs, tuple(out), seq)
+
+
+def _not_understood(parsed) -> str:
+    """The parser's own sentence names what it did not understand; internal errors are not for the user."""
+    if parsed.error and not parsed.error.startswith("internal"):
+        return parsed.error
+    if parsed.unknown_words:
+        return generate.not_understood(parsed.unknown_words[0])
+    return "Sorry, I did not understand that."
 
 
 def _is_reply(term: Term) -> bool:

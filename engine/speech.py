@@ -3,7 +3,7 @@ when it understood), and the reason when a goal fails."""
 
 from __future__ import annotations
 
-from engine.goals import manager
+from engine.goals import manager, phrases
 from schemas import events
 
 NAME = "speech"
@@ -33,7 +33,12 @@ def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     record = _record(state, event.goal_id)
     if record is not None and record.announce == "never":
         return []
-    return [events.Said(cause=seq, text=event.reason, to=record.by if record else "")]
+    to = record.by if record else ""
+    said = [events.Said(cause=seq, text=event.reason, to=to)]
+    learning = state[manager.NAME].learning
+    if learning and event.code not in ("unknown_action", "learning"):
+        said.append(events.Said(cause=seq, text=f"I did not add that step to {phrases.verb(learning[-1].name)}.", to=to))
+    return said
 
 
 DECIDERS = {

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from engine import fold, intake, language, speech, world
+from engine.contexts import subsystem as contexts
 from engine.goals import manager
 from engine.transparency import subsystem as tasks
 from engine.settings import Settings
@@ -13,7 +14,7 @@ def core_subsystems() -> list:
 
 
 def default_subsystems() -> list:
-    return core_subsystems() + [language, manager, speech, tasks]
+    return core_subsystems() + [language, manager, speech, tasks, contexts]
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:

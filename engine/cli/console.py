@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 from adapters.runner import LineQueue, RunResult
-from adapters.session_script import Line, ScriptError, parse_line
+from adapters.session_script import ScriptError, parse_line
 from engine.journal import Entry
 from engine.settings import Settings
 from schemas import events, inputs

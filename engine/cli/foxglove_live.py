@@ -13,6 +13,11 @@ Use it from the session runner as the engine shell's `on_entries` hook:
     ...
     live.stop()
 
+or, in a process that only sees the bus (the engine in its own process, `run_zenoh`), fed
+from the records the shell publishes on `teachbus/<session>/events`:
+
+    bus.subscribe(events_key(session), lambda key, payload: live.publish_bus_message(payload))
+
 Then open Foxglove, "Open connection", `ws://127.0.0.1:8765`.
 """
 
@@ -113,6 +118,12 @@ class FoxgloveLive:
                 for derived in self._scene.derive(entry):
                     self._channels[derived.topic].log(derived.data, log_time=derived.time_ns)
 
+    def publish_bus_message(self, payload: bytes) -> None:
+        """Stream one record as `EngineShell` publishes it on `events` (`shell.entry_message`)."""
+        entry = entry_from_bus_message(payload)
+        if entry is not None:
+            self.publish([entry])
+
     def stop(self) -> None:
         server, self._server = self._server, None
         if server is not None:
@@ -126,3 +137,24 @@ class FoxgloveLive:
 
     def __exit__(self, *exc) -> None:
         self.stop()
+
+
+def entry_from_bus_message(payload: bytes) -> Entry | None:
+    """The journal entry inside an `events` message, or None if it is not one."""
+    import json
+
+    import msgspec
+
+    from schemas import codec
+
+    marker = payload.find(b'"record":')
+    if not payload.startswith(b"{") or marker < 0 or not payload.endswith(b"}"):
+        return None
+    try:
+        head = json.loads(payload[:marker].rstrip(b",") + b"}")
+        data = payload[marker + len(b'"record":'):-1]
+        topic = head["topic"]
+        record = codec.decode_input(data) if topic.startswith("in/") else codec.decode_event(data)
+        return Entry(int(head["seq"]), int(head["time_ns"]), record, bytes(data))
+    except (ValueError, KeyError, TypeError, msgspec.ValidationError, msgspec.DecodeError):
+        return None

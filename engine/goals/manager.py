@@ -163,9 +163,6 @@ def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -
             _learn_from(change, state, ev.goal_id)
         elif isinstance(ev, events.GoalFailed):
             change.record(ev.goal_id, status="failed", reason=ev.reason)
-            if change.goals.learning and ev.code != "unknown_action":
-                name = change.goals.learning[-1].name
-                change.out.append(events.Said(cause=change.seq, text=f"I did not add that step to {phrases.verb(name)}."))
     if change.goals.active is None and change.goals.queued:
         next_id, rest = change.goals.queued[0], change.goals.queued[1:]
         change.set(queued=rest)

@@ -9,7 +9,6 @@ import select
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 from adapters.runner import END_OF_LINES, LineQueue
 from adapters.session_script import Line

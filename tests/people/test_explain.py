@@ -5,11 +5,9 @@ from __future__ import annotations
 
 import json
 
-import pytest
-
 from engine.cli import explain
 from engine.cli.main import main
-from engine.journal import Entry, entry_for
+from engine.journal import entry_for
 from schemas import events
 
 

@@ -102,3 +102,15 @@ def test_a_running_session_streams_through_the_engine_shells_hook(tmp_path):
             assert learned == ["pickUp", "pass"]
         finally:
             client.close()
+
+
+def test_records_published_on_the_bus_become_journal_entries_again(handover_read):
+    from engine.cli.foxglove_live import entry_from_bus_message
+    from engine.shell import entry_message
+
+    for entry in handover_read.entries[:40]:
+        again = entry_from_bus_message(entry_message(entry))
+        assert (again.seq, again.time_ns, again.data, again.record) == (entry.seq, entry.time_ns, entry.data, entry.record)
+    assert entry_from_bus_message(b"not a record") is None
+    with FoxgloveLive(port=0) as live:
+        live.publish_bus_message(entry_message(handover_read.entries[0]))

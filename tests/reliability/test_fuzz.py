@@ -130,12 +130,21 @@ def test_bad_payloads_over_zenoh_then_a_session(tmp_path):
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
             journaled = Journaled(bus)
             assert session.wait_for_engine(bus, SETTINGS.session)
-            for key, payload, _ in sent:
-                bus.put(key, payload)
-            # the engine answered every one (a rejection, or a reply to an utterance)
-            assert journaled.wait_for(lambda ms: sum(
-                1 for m in ms if m["record"].get("kind") == "input_rejected" or
-                (m["record"].get("body", {}).get("kind") == "utterance")) >= len(sent), timeout_s=120), len(journaled.records)
+            import zenoh
+
+            answered = lambda ms: sum(1 for m in ms if m["record"].get("kind") == "input_rejected"
+                                      or m["record"].get("body", {}).get("kind") == "utterance")
+            refused = 0
+            for start in range(0, len(sent), 50):  # in chunks, each answered before the next
+                for key, payload, _ in sent[start:start + 50]:
+                    try:
+                        bus.session.put(key, payload, congestion_control=zenoh.CongestionControl.BLOCK)
+                    except zenoh.ZError as err:  # Zenoh itself refuses keys like 'in/' or 'in/tick/**'
+                        assert "Key Expr" in str(err)
+                        refused += 1
+                due = min(start + 50, len(sent)) - refused
+                assert journaled.wait_for(lambda ms: answered(ms) >= due), (due, answered(journaled.records))
+            assert refused < len(sent) // 10
             result = session._drive(bus, SETTINGS, "handover", lines, None, 0, physics=False)
     finally:
         stop(engine)

@@ -1,0 +1,90 @@
+"""One-shot learning beyond the seed's session: roles, nesting, pronouns, failures, knowledge."""
+
+from pathlib import Path
+
+HANDOVER = Path("tests/sessions/handover.txt").read_text()
+TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
+
+
+def test_the_human_can_take_the_first_role_and_the_robot_ends_holding_the_plate(run_session):
+    taught = run_session(TEACH_PASS)
+    s = run_session(Path("tests/sessions/role_swap.txt").read_text(), knowledge=taught.log)
+    assert s.result.completed, s.result.problem
+    goal = s.state["goals"][-1]
+    assert goal["goal"].startswith("pass(human,self,") and goal["status"] == "succeeded", goal
+    robot_steps = [(e.record.name, e.record.args) for e in s.events("action_requested")]
+    assert robot_steps == [("graspObject", ("plate",))]  # the robot's own role: grasp what the human holds out
+    assert "holding(self,plate)" in s.state["facts"] and "holding(human,plate)" not in s.state["facts"]
+    observed = [e.record.predicate for e in s.events("observation_requested") if e.record.mode == "until"]
+    assert "touching(human,plate)" in observed and "not(holding(human,plate))" in observed
+    assert s.replays_exactly()
+
+
+def test_learning_nests_three_levels_deep_and_the_result_runs_on_another_object(run_session):
+    s = run_session("""
+human: I will teach you how to pass me the cup.
+human: I will teach you how to pick up the cup.
+human: I will teach you how to raise the cup.
+human: Grasp the cup.
+human: Move it up.
+human: That is how you raise the cup.
+human: That is how you pick up the cup.
+human: Move the cup forward.
+human: I will grab the cup.
+@human graspObject cup
+human: Release the cup.
+human: That is how you pass me the cup.
+@human releaseObject cup
+human: Pass me the knife
+@human graspObject knife
+""")
+    assert s.result.completed, s.result.problem
+    assert s.action("raise")["steps"] == ["graspObject ?actor ?object", "moveObject ?actor ?object up"]
+    assert s.action("pickUp")["steps"] == ["raise ?actor ?object"]
+    assert s.action("pass")["steps"][0] == "pickUp ?actor ?object"
+    assert [d.record.depth for d in s.events("learning_started")] == [0, 1, 2]
+    last = s.state["goals"][-1]
+    assert last["goal"].startswith("pass(self,human,") and last["status"] == "succeeded"
+    assert "holding(human,knife)" in s.state["facts"]
+    assert s.replays_exactly()
+
+
+def test_a_step_that_fails_while_teaching_is_not_learned_and_the_robot_says_so(run_session):
+    s = run_session("""
+human: I will teach you how to pick up the spoon.
+human: Grasp the spoon.
+human: That is how you pick up the spoon.
+""")
+    assert "the spoon is out of my reach" in s.replies[1]
+    assert s.replies[2] == "I did not add that step to pick up."
+    assert s.action("pickUp")["steps"] == []
+
+
+def test_pronouns_follow_the_object_across_utterances(run_session):
+    s = run_session("""
+human: Find the cup.
+human: Grasp it.
+human: Move it up.
+""")
+    goals = [g["goal"] for g in s.state["goals"]]
+    ref = goals[0].split(",")[1].rstrip(")")
+    assert goals == [f"findObject(self,{ref})", f"graspObject(self,{ref})", f"moveObject(self,{ref},up)"]
+    assert "holding(self,cup)" in s.state["facts"]
+
+
+def test_an_unknown_word_gets_a_clear_reply_and_the_engine_goes_on(run_session):
+    s = run_session("""
+human: the of zibble wop
+human: Grasp the cup.
+""")
+    assert s.replies[0] == "I did not understand 'of', 'zibble', 'wop'."
+    assert s.replies[1] == "Ok."
+
+
+def test_a_later_session_starts_with_what_an_earlier_one_learned(run_session):
+    taught = run_session(TEACH_PASS)
+    s = run_session("human: Pass me the plate\n@human graspObject plate\n", knowledge=taught.log)
+    assert s.replies == ["Ok."]
+    assert s.state["goals"][-1]["status"] == "succeeded"
+    assert {a["name"] for a in s.state["actions"]} == {"pass", "pickUp"}
+    assert s.replays_exactly()
