@@ -48,9 +48,13 @@ class AdapterClient:
         self.last_quiescent = True
         self.last_idle = True
         self.resent = 0  # inputs published again (for tests and benchmarks)
+        self._handlers: dict[str, tuple[Callable[[str, bytes], None], ...]] = {}
 
     def start(self) -> "AdapterClient":
-        self.bus.subscribe(keys.out_key(self.session, "ack"), self._on_ack)
+        # One subscription for every effect and ack: its callbacks run one at a time, in the
+        # order the engine published, so an effect is always handled before the ack that
+        # follows it (two subscriptions' callbacks could run in either order).
+        self.bus.subscribe(keys.out_key(self.session, "*"), self._on_out)
         self.bus.watch_liveliness(keys.alive_key(self.session, ENGINE), self._on_engine)
         self._watching = True
         self.bus.token(keys.alive_key(self.session, self.name))
@@ -77,8 +81,18 @@ class AdapterClient:
         with self._arrived:
             for ack in mine:
                 self._unacked.pop(ack.input_id, None)
-                self._acks[ack.input_id] = ack
+                first = self._acks.get(ack.input_id)
+                if first is None or ack.reason != "duplicate":  # a resend's ack never hides the first one's seq
+                    self._acks[ack.input_id] = ack
             self._arrived.notify_all()
+
+    def _on_out(self, key: str, payload: bytes) -> None:
+        kind = key.rsplit("/", 1)[-1]
+        if kind == "ack":
+            self._on_ack(key, payload)
+            return
+        for handler in self._handlers.get(kind, ()):
+            handler(key, payload)
 
     def on(self, kind: str, callback: Callable[[bytes], None]) -> None:
         """Call `callback(payload)` for each effect published on out/<kind>, once per payload."""
@@ -94,7 +108,8 @@ class AdapterClient:
                     seen.popitem(last=False)
             callback(payload)
 
-        self.bus.subscribe(keys.out_key(self.session, kind), deliver)
+        with self._lock:
+            self._handlers = {**self._handlers, kind: self._handlers.get(kind, ()) + (deliver,)}
 
     def next_input(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
         with self._lock:

@@ -87,7 +87,9 @@ class SessionRunner:
         self._say(f"{self.robot_label}: {said.text}")
 
     def start(self) -> None:
-        self.teacher.on("say", self._on_said)
+        # through the simulation's subscription, the one its tick acks arrive on, so every
+        # reply is printed before the line the next tick lets in
+        self.sim.client.on("say", self._on_said)
         self.sim.start()
 
     def run(self) -> RunResult:

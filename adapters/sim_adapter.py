@@ -100,14 +100,19 @@ class SimAdapter:
 
     # --- one control period --------------------------------------------------------------
     def period(self) -> inputs.Ack:
-        """Apply requests, step, report; returns the engine's ack of this period's tick."""
-        self.apply_requests()
+        """Step, report, tick; then take the requests that came before the tick's ack.
+
+        Requests are taken after the ack, not before the step: everything the engine decided
+        up to this tick (on any adapter's input, a teacher's utterance too) was published
+        before this ack, on the subscription the ack came by, so it has all arrived."""
         self.world.step(self.steps_per_period)
         now = self.world.time_ns
         for body in self._finished_actions() + self._answered_watches(now):
             self.client.send(body, time_ns=now)
         self.client.send(self.percepts(), time_ns=now)
-        return self.client.send_and_wait(inputs.Tick(), time_ns=now)
+        ack = self.client.send_and_wait(inputs.Tick(), time_ns=now)
+        self.apply_requests()
+        return ack
 
     def apply_requests(self) -> None:
         """Take the requests that arrived: start actions, register observers (with the poses

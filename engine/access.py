@@ -28,7 +28,6 @@ The access file (TOML, see `config/access.example.toml`) names the session and i
 from __future__ import annotations
 
 import fnmatch
-import hashlib
 import json
 import os
 import sys
@@ -216,17 +215,14 @@ def engine_acl(access: Access) -> dict:
         if ident.cert_common_name:
             subject = {"id": sid, "cert_common_names": [ident.cert_common_name]}
         subjects.append(subject)
-        mine = [f"{sid}-in"]
-        rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [f"{p}/in/{k}" for k in ident.kinds] or [f"{p}/in/none"]))
-        granted = ["adapters-common-in", "adapters-common-out", "knowledge"] + mine
+        granted = ["adapters-common-in", "adapters-common-out", "knowledge"]
+        if ident.kinds:  # the only inputs this identity may publish
+            rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [f"{p}/in/{k}" for k in ident.kinds]))
+            granted.append(f"{sid}-in")
         if ident.read_journal:
             granted.append("journal")
         policies.append({"id": f"policy-{ident.name}", "subjects": [sid], "rules": granted})
     return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}
-
-
-def _sha256(password: str) -> str:
-    return hashlib.sha256(password.encode()).hexdigest()
 
 
 def zenoh_files(access: Access, out: Path | str, engine_listen: Iterable[str] = (),

@@ -65,3 +65,26 @@ def knowledge_input(origin: str, scripts: tuple[str, ...], input_id: int) -> inp
 def knowledge_answer(engine: Engine) -> bytes:
     """What the engine serves on its knowledge queryable: its learned scripts."""
     return json.dumps({"scripts": list(learned_scripts(engine.state))}).encode()
+
+
+def load_knowledge(path: Path) -> tuple[str, ...]:
+    """Learned scripts from a file: action scripts in their text form (.asl), or a journal."""
+    from engine.goals.scripts import parse_scripts, to_text
+    from replay.reader import read_journal
+
+    path = Path(path)
+    if path.suffix == ".asl":
+        return tuple(to_text(s) for s in parse_scripts(path.read_text()))
+    read = read_journal(path)
+    return learned_scripts(fold_entries(settings_from_metadata(read.metadata), read.entries))
+
+
+def scripts_from_answers(answers: list[bytes]) -> tuple[str, ...]:
+    """The scripts in the answers of another engine's knowledge queryable."""
+    scripts: list[str] = []
+    for answer in answers:
+        try:
+            scripts.extend(str(s) for s in json.loads(answer).get("scripts", []))
+        except (ValueError, AttributeError):
+            continue
+    return tuple(scripts)

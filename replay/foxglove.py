@@ -265,7 +265,10 @@ def _sdk_schema_text(name: str) -> str:
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DeprecationWarning)
-        from foxglove import messages as fox
+        try:
+            from foxglove import messages as fox
+        except ImportError:  # foxglove-sdk before `messages` existed
+            from foxglove import schemas as fox
 
     message_type = getattr(fox, name.split(".")[-1])
     schema = message_type().get_schema()

@@ -117,7 +117,9 @@ def log(args: argparse.Namespace) -> int:
 def state(args: argparse.Namespace) -> int:
     read = _read(args.log)
     settings = app.settings_from_metadata(read.metadata)
-    folded = app.fold_entries(settings, read.entries, args.at)
+    from engine.cli.explain import tracked
+
+    folded = app.fold_entries(settings, list(tracked(read.entries, "replaying")), args.at)
     view = views.state_json(folded)
     if args.json:
         print(json.dumps(view, sort_keys=True))
@@ -150,7 +152,9 @@ def replay(args: argparse.Namespace) -> int:
     }
     status = 0
     if args.check:
-        result = check(read.entries, read.metadata)
+        from engine.cli.explain import tracked
+
+        result = check(list(tracked(read.entries, "checking")), read.metadata)
         report["check"] = "identical" if result.divergence is None else "diverged"
         if result.divergence is not None:
             report["divergence"] = result.divergence._asdict()
@@ -168,3 +172,18 @@ def replay(args: argparse.Namespace) -> int:
             d = result.divergence
             print(f"check: diverged at sequence number {d.seq}\n  journal:  {d.original}\n  replayed: {d.replayed}")
     return status
+
+
+def actions(args: argparse.Namespace) -> int:
+    read = _read(args.log)
+    scripts = app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
+    text = "\n".join(scripts)
+    if args.out is None:
+        print(text, end="")
+        return 0
+    try:
+        args.out.write_text(text)
+    except OSError as err:
+        raise UserError(f"cannot write {args.out}: {err.strerror or err}") from None
+    print(f"{len(scripts)} actions written to {args.out}")
+    return 0

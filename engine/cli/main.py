@@ -46,6 +46,12 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--local", action="store_true", help="one process, in-process bus (no Zenoh)")
     run.add_argument("--json", action="store_true", help="print the outcome as JSON")
     run.add_argument("--session", default="default")
+    run.add_argument("--world", choices=("sapien", "tabletop"), default="sapien",
+                     help="sapien: the physical simulation; tabletop: the kinematic one (fast, no physics)")
+    run.add_argument("--non-transparent", action="store_true",
+                     help="seed 002's non-transparent mode: no gaze, no dialogue, repeat demonstrations only")
+    run.add_argument("--foxglove", nargs="?", type=int, const=8765, default=None, metavar="PORT",
+                     help="stream the session live to Foxglove on ws://127.0.0.1:PORT (default 8765)")
 
     demo = command("demo", "the knife-handover session of seed 000, in simulation", "teachbus demo")
     demo.add_argument("--log", type=Path)
@@ -54,9 +60,12 @@ def _parser() -> argparse.ArgumentParser:
     _bus_flags(eng)
     eng.add_argument("--log", type=Path, required=True)
     eng.add_argument("--resume", action="store_true")
-    eng.add_argument("--knowledge", type=Path)
+    eng.add_argument("--knowledge", type=Path, help="start with the actions in this journal or .asl file")
+    eng.add_argument("--import-from", help="start with what the engine of this session (another robot) learned")
     eng.add_argument("--scene", default="")
     eng.add_argument("--seed", type=int, default=0)
+    eng.add_argument("--script", type=Path, help="the session script, attached to the journal")
+    eng.add_argument("--non-transparent", action="store_true", help="seed 002's non-transparent mode")
 
     rep = command("replay", "rebuild the projections from a journal; --check re-decides and compares",
                   "teachbus replay runs/handover-0 --check")
@@ -79,6 +88,11 @@ def _parser() -> argparse.ArgumentParser:
     state.add_argument("--json", action="store_true")
 
     command("schemas", "print the JSON Schema of every input and event", "teachbus schemas > schemas.json")
+
+    acts = command("actions", "the actions learned in a journal, as action scripts (.asl)",
+                   "teachbus actions runs/handover-0 --out taught.asl")
+    acts.add_argument("log", type=Path)
+    acts.add_argument("--out", type=Path, help="write them to this file (read back with --knowledge FILE.asl)")
 
     exp = command("experiment", "the seeds' studies, in simulation",
                   "teachbus experiment transparency --task cleanup --teachers 18 --seed 1 --json")
@@ -136,6 +150,8 @@ def _dispatch(args: argparse.Namespace) -> int:
         from engine.cli import plot
 
         return plot.run(args)
+    if args.command == "actions":
+        return inspecting.actions(args)
     if args.command == "schemas":
         from schemas import export
 
@@ -147,15 +163,19 @@ def _dispatch(args: argparse.Namespace) -> int:
 
         config = BusConfig(listen=tuple(args.listen), connect=tuple(args.connect), config_file=args.config)
         extra = {"scene": args.scene, "seed": str(args.seed)}
-        return session.serve_engine(Settings(session=args.session), args.log, config, args.resume, args.knowledge, extra)
+        settings = Settings(session=args.session, transparent=not args.non_transparent)
+        return session.serve_engine(settings, args.log, config, args.resume, args.knowledge, extra,
+                                    script=args.script, import_from=args.import_from)
     if args.command == "demo":
-        return _run_script("handover", DEMO_SCRIPT, args.log, None, None, 0, False, False, "default")
+        demo_args = _parser().parse_args(["run", "--scene", "handover", "--script", str(DEMO_SCRIPT)]
+                                         + (["--log", str(args.log)] if args.log else []))
+        return _run_script(demo_args)
     if args.command == "run":
         if args.script is None:
             from engine.cli import console
 
             return console.interactive(args)
-        return _run_script(args.scene, args.script, args.log, args.resume, args.knowledge, args.seed, args.local, args.json, args.session)
+        return _run_script(args)
     raise inspecting.UserError(f"unknown command {args.command}")
 
 
@@ -169,24 +189,36 @@ def _new_log_dir(scene: str) -> Path:
     return base / f"{scene}-{n}"
 
 
-def _run_script(scene: str, script: Path, log: Path | None, resume: Path | None, knowledge: Path | None,
-                seed: int, local: bool, as_json: bool, session_name: str) -> int:
+def _run_script(args: argparse.Namespace) -> int:
     from adapters.session_script import ScriptError, load_script
     from engine.cli import session
 
     try:
-        lines = load_script(script)
+        lines = load_script(args.script)
     except (OSError, ScriptError) as err:
         raise inspecting.UserError(str(err)) from None
-    log = resume or log or _new_log_dir(scene)
-    settings = Settings(session=session_name)
-    echo = None if as_json else print
-    if local:
-        outcome = session.run_local(scene, lines, log, settings, echo=echo, knowledge=knowledge, seed=seed)
-    else:
-        outcome = session.run_zenoh(scene, lines, log, settings, echo=echo, resume=resume is not None,
-                                    knowledge=knowledge, seed=seed)
-    if as_json:
+    log = args.resume or args.log or _new_log_dir(args.scene)
+    settings = Settings(session=args.session, transparent=not args.non_transparent)
+    echo = None if args.json else print
+    live = None
+    if args.foxglove is not None:
+        from engine.cli.foxglove_live import FoxgloveLive
+
+        live = FoxgloveLive(port=args.foxglove).start()
+        print(f"foxglove: open {live.url} in Foxglove (Open connection, Foxglove WebSocket)", file=sys.stderr)
+    physics = args.world == "sapien"
+    try:
+        if args.local:
+            outcome = session.run_local(args.scene, lines, log, settings, echo=echo, knowledge=args.knowledge, seed=args.seed,
+                                        physics=physics, script=args.script, on_entries=live.publish if live else None)
+        else:
+            outcome = session.run_zenoh(args.scene, lines, log, settings, echo=echo, resume=args.resume is not None,
+                                        knowledge=args.knowledge, seed=args.seed, physics=physics, script=args.script,
+                                        on_event=live.publish_bus_message if live else None)
+    finally:
+        if live is not None:
+            live.stop()
+    if args.json:
         print(json.dumps({"transcript": outcome.result.transcript, "completed": outcome.result.completed,
                           "problem": outcome.result.problem, "log": str(log)}))
     else:

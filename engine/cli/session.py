@@ -83,9 +83,7 @@ def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path 
     journal = open_journal(log, settings, extra, script)
     engine = resume_engine(settings, journal, entries) if entries else app.fresh_engine(settings, journal)
     if knowledge is not None and not entries:
-        read = read_journal(knowledge)
-        scripts = app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
-        engine.accept_input(app.knowledge_input(str(knowledge), scripts, input_id=1))
+        engine.accept_input(app.knowledge_input(str(knowledge), app.load_knowledge(knowledge), input_id=1))
         journal.flush()
     engine.outstanding = outstanding_requests(entries) if entries else []
     return engine
@@ -127,6 +125,22 @@ def resume_engine(settings: Settings, journal, entries: list):
     return app.resumed_engine(settings, journal, entries)
 
 
+def next_input_ids(log: Path) -> dict[str, int]:
+    """For adapters started anew on a resumed journal: each source's next unused input id, so
+    their first inputs are not taken for duplicates of the old adapters' ones."""
+    from replay.reader import JournalNotFound, read_journal
+
+    try:
+        entries = read_journal(log).entries
+    except (JournalNotFound, OSError):
+        return {}
+    high: dict[str, int] = {}
+    for e in entries:
+        if e.is_input:
+            high[e.record.source] = max(high.get(e.record.source, 0), e.record.input_id)
+    return {source: n + 1 for source, n in high.items()}
+
+
 def outstanding_requests(entries: list) -> list:
     """Action and observation requests journaled and not answered or cancelled yet, in order.
 
@@ -154,12 +168,13 @@ def outstanding_requests(entries: list) -> list:
 
 
 def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
-              knowledge: Path | None = None, seed: int = 0, physics: bool = True, script: Path | None = None) -> SessionOutcome:
+              knowledge: Path | None = None, seed: int = 0, physics: bool = True, script: Path | None = None,
+              on_entries: Callable | None = None) -> SessionOutcome:
     """Engine, simulation and script in one thread, on an in-process bus (`script`, the file
     the lines came from, is attached to the journal)."""
     hub = buses.LocalHub()
     engine = engine_for_log(settings, log, False, knowledge, {"scene": scene, "seed": str(seed)}, script)
-    shell = EngineShell(engine, buses.LocalBus(hub))
+    shell = EngineShell(engine, buses.LocalBus(hub), on_entries=on_entries)
     shell.start(synchronous=True)
     try:
         result = _drive(buses.LocalBus(hub), settings, scene, lines, echo, seed, physics)
@@ -169,10 +184,13 @@ def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo
 
 
 def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: int, physics: bool = True,
-           engine_wait_s: float = ENGINE_READY_TIMEOUT_S) -> RunResult:
+           engine_wait_s: float = ENGINE_READY_TIMEOUT_S, first_ids: dict[str, int] | None = None) -> RunResult:
+    first_ids = first_ids or {}
     world = load_world(scene, seed, physics)
-    sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", engine_wait_s=engine_wait_s).start())
-    teacher = AdapterClient(bus, settings.session, "teacher", engine_wait_s=engine_wait_s).start()
+    sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", first_id=first_ids.get("sim", 1),
+                                          engine_wait_s=engine_wait_s).start())
+    teacher = AdapterClient(bus, settings.session, "teacher", first_id=first_ids.get("teacher", 1),
+                            engine_wait_s=engine_wait_s).start()
     runner = SessionRunner(sim, teacher, lines, echo=echo)
     runner.start()
     return runner.run()
@@ -192,6 +210,8 @@ def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resum
         cmd += ["--knowledge", str(knowledge)]
     if script is not None:  # attached to the journal; needs `teachbus engine --script` in main.py
         cmd += ["--script", str(script)]
+    if not settings.transparent:
+        cmd.append("--non-transparent")
     popen.setdefault("stdin", subprocess.DEVNULL)
     return subprocess.Popen(cmd, **popen)
 
@@ -204,7 +224,8 @@ def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S
 
 def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
               resume: bool = False, knowledge: Path | None = None, seed: int = 0, endpoint: str | None = None,
-              physics: bool = True, engine_wait_s: float = ENGINE_READY_TIMEOUT_S, script: Path | None = None) -> SessionOutcome:
+              physics: bool = True, engine_wait_s: float = ENGINE_READY_TIMEOUT_S, script: Path | None = None,
+              on_event: Callable[[bytes], None] | None = None) -> SessionOutcome:
     """The engine in its own process; the simulation and the script here, over Zenoh.
 
     If the engine's liveliness token disappears mid-session (a crash), the adapters wait up to
@@ -216,7 +237,11 @@ def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
             if not wait_for_engine(bus, settings.session):
                 raise RuntimeError(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
-            result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s)
+            if on_event is not None:
+                bus.subscribe(buses.events_key(settings.session), lambda key, payload: on_event(payload))
+            result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s,
+                            first_ids=next_input_ids(log) if resume else None)
+            stop_engine(proc)  # before the adapters leave, so the journal ends with the session
     finally:
         stop_engine(proc)
     return SessionOutcome(result, latest_segment(log))
@@ -240,7 +265,8 @@ def latest_segment(log: Path) -> Path:
 
 
 def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume: bool, knowledge: Path | None,
-                 extra: dict[str, str], script: Path | None = None, access_file: Path | None = None) -> int:
+                 extra: dict[str, str], script: Path | None = None, access_file: Path | None = None,
+                 import_from: str | None = None) -> int:
     """`teachbus engine`: the engine alone on the bus until SIGTERM or SIGINT.
 
     Who may send which input is `access_file`'s policy (`engine.access`; also taken from the
@@ -262,9 +288,20 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         for sig in (signal.SIGTERM, signal.SIGINT):
             signal.signal(sig, lambda *_: shell.stop())
         shell.start()
+        if import_from:
+            import_knowledge(engine, bus, import_from)
         shell.run()
         engine.journal.close()
     return 0
+
+
+def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
+    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts."""
+    scripts = app.scripts_from_answers(bus.query(buses.knowledge_key(session), timeout_s))
+    mark = engine.state["intake"].sources.get("engine")
+    engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
+    engine.journal.flush()
+    return len(scripts)
 
 
 def default_log_dir() -> Path:

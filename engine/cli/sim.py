@@ -10,8 +10,9 @@ the engine's requests. The process declares the liveliness tokens `alive/sim` (a
 `alive/teacher` with a script); when it dies they vanish and the engine fails a goal that was
 using it. Started again, it advertises its capabilities again and numbers its inputs from 1.
 
-`--crash-at-request N` is fault injection for tests: the process SIGKILLs itself right after
-starting the N-th action the engine requested of it, so the action is under way when it dies.
+`--crash-at-request N` and `--crash-at-observation N` are fault injection for tests: the
+process SIGKILLs itself right after starting the N-th action (or observation) the engine
+requested of it, so that action or observer is under way when it dies.
 """
 
 from __future__ import annotations
@@ -34,10 +35,20 @@ ENGINE_WAIT_S = 30.0
 class _CrashingSimAdapter(SimAdapter):
     """Dies (SIGKILL, no clean-up) right after starting the `crash_at`-th requested action."""
 
-    def __init__(self, *args, crash_at: int = 0, **kwargs) -> None:
+    def __init__(self, *args, crash_at: int = 0, crash_at_watch: int = 0, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.crash_at = crash_at
+        self.crash_at_watch = crash_at_watch
         self.started = 0
+        self.watched = 0
+
+    def _watch(self, request) -> None:
+        super()._watch(request)
+        self.watched += 1
+        if self.crash_at_watch and self.watched >= self.crash_at_watch:
+            print(f"teachbus sim: crashing on purpose while observing request {request.request_id} "
+                  f"({request.predicate})", file=sys.stderr, flush=True)
+            os.kill(os.getpid(), signal.SIGKILL)
 
     def _start_action(self, request) -> None:
         super()._start_action(request)
@@ -65,6 +76,7 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
     p.add_argument("--seconds", type=float, default=0.0, help="without a script: stop after this much simulated time")
     p.add_argument("--engine-wait", type=float, default=ENGINE_WAIT_S, help="seconds to wait for the engine (at start, after a crash)")
     p.add_argument("--crash-at-request", type=int, default=0, help=argparse.SUPPRESS)
+    p.add_argument("--crash-at-observation", type=int, default=0, help=argparse.SUPPRESS)
     p.add_argument("--json", action="store_true", help="print the outcome as JSON")
     return p
 
@@ -94,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
             return 3
         world = load_world(args.scene, args.seed, args.physics)
         client = AdapterClient(bus, args.session, "sim", engine_wait_s=args.engine_wait).start()
-        sim = _CrashingSimAdapter(world, client, crash_at=args.crash_at_request)
+        sim = _CrashingSimAdapter(world, client, crash_at=args.crash_at_request, crash_at_watch=args.crash_at_observation)
         if lines is None:
             sim.start()
             limit_ns = int(args.seconds * 1e9)

@@ -15,7 +15,7 @@ from adapters.session_script import Line
 from engine.cli import console
 from replay.check import check
 from replay.reader import read_journal
-from conftest import HANDOVER, ROOT
+from tests.people.conftest import HANDOVER, ROOT
 
 WAIT_S = 60.0
 

@@ -9,7 +9,7 @@ import pytest
 
 from engine.cli.foxglove_live import FoxgloveLive
 from replay import foxglove as fox
-from ws_client import WsClient
+from tests.people.ws_client import WsClient
 
 WAIT_S = 10.0
 

@@ -43,8 +43,10 @@ class Killer:
         self.thread = threading.Thread(target=self._run, daemon=True)
 
     def _spawn(self, resume: bool) -> subprocess.Popen:
-        return session.spawn_engine(self.settings, self.log, self.endpoint, "handover", resume=resume,
-                                    env=env(), stderr=subprocess.PIPE, text=True)
+        n = len(self.kills)
+        with open(self.log.parent / f"engine-{n:02d}.stderr", "w") as err:  # what each engine said, for a failing run
+            return session.spawn_engine(self.settings, self.log, self.endpoint, "handover", resume=resume,
+                                        env=env(), stderr=err)
 
     def _run(self) -> None:
         try:
@@ -56,7 +58,6 @@ class Killer:
                     return
                 self.proc.send_signal(signal.SIGKILL)
                 self.proc.wait(10)
-                self.proc.stderr.close()
                 self.kills.append(self.journaled.high)
                 self.proc = self._spawn(resume=True)
         except BaseException as err:  # noqa: BLE001 - reported by the test
@@ -70,7 +71,7 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
     assert reference.result.completed, reference.result.problem
     ref = read_journal(reference.log)
     last_seq = ref.entries[-1].seq
-    points = sorted(random.Random(8).sample(range(3, last_seq - 3), KILLS))
+    points = sorted(random.Random(8).sample(range(3, last_seq - 40), KILLS))  # all before the session's end
 
     log = tmp_path / "crashed"
     endpoint = session.free_endpoint()
@@ -93,14 +94,15 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
             killer.done.set()
             killer.thread.join(30)
             assert killer.error is None, killer.error
+            assert session.wait_for_engine(bus, settings.session)  # the last restart is up
             answer = bus.query(buses.knowledge_key(settings.session), 10.0)
         finally:
             killer.done.set()
             stop(killer.proc)
-            if killer.proc.stderr:
-                killer.proc.stderr.close()
     elapsed = time.monotonic() - started
     print(f"{len(killer.kills)} kills at journal positions {killer.kills}; {elapsed:.1f} s")
+    completed = sum("completed the cascade" in p.read_text() for p in tmp_path.glob("engine-*.stderr"))
+    print(f"{completed} restarts completed a cascade the kill had cut short")
 
     assert result.completed, result.problem
     assert len(killer.kills) == KILLS and len(set(killer.kills)) == KILLS

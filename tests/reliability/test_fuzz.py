@@ -81,7 +81,7 @@ def test_ten_thousand_bad_payloads_then_a_session_behaves_as_on_a_fresh_engine()
     assert check(entries, app.settings_metadata(SETTINGS)).divergence is None
     rejections = [e.record for e in entries if isinstance(e.record, events.InputRejected)]
     assert len(rejections) >= categories["rejected"]
-    assert app.subsystems.build(SETTINGS).idle(engine.state) if hasattr(app, "subsystems") else True
+    assert engine.registry.idle(engine.state), "the bad input left a goal running"
     # the session afterwards: the same words, the same learned actions, as on a fresh engine
     after = run_session_on(engine)
     fresh = run_session_on(fuzzed_engine())

@@ -1,4 +1,5 @@
-"""The simulation adapter, a process of its own, dies mid-action; a restarted one carries on.
+"""The simulation adapter, a process of its own, dies mid-action (or while observing); a
+restarted one carries on.
 
 `python -m engine.cli.sim` (= `teachbus sim`) runs the tabletop world and a one-line script
 against a `teachbus engine` subprocess. The first run SIGKILLs itself right after starting
@@ -12,6 +13,8 @@ request then succeeds.
 from __future__ import annotations
 
 import subprocess
+
+import pytest
 
 from adapters import bus as buses
 from engine.cli import session
@@ -35,7 +38,11 @@ def kind(m: dict) -> str:
     return record.get("kind") or record.get("body", {}).get("kind", "")
 
 
-def test_sim_killed_mid_action_fails_the_goal_and_a_restarted_sim_works(tmp_path):
+@pytest.mark.parametrize("crash, cancelled, requested_type", [
+    ("--crash-at-request", events.ActionCancelled, events.ActionRequested),  # mid-action
+    ("--crash-at-observation", events.ObservationCancelled, events.ObservationRequested),  # an observer waiting
+])
+def test_sim_killed_mid_action_fails_the_goal_and_a_restarted_sim_works(tmp_path, crash, cancelled, requested_type):
     script = tmp_path / "grasp.txt"
     script.write_text("human: Grasp the knife.\n")
     settings = Settings()
@@ -46,10 +53,10 @@ def test_sim_killed_mid_action_fails_the_goal_and_a_restarted_sim_works(tmp_path
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
             journaled = Journaled(bus)
             assert session.wait_for_engine(bus, settings.session)
-            first = sim_process(endpoint, script, "--crash-at-request", "1")
+            first = sim_process(endpoint, script, crash, "1")
             out, err = first.communicate(timeout=SIM_TIMEOUT_S)
             assert first.returncode == -9, (first.returncode, out, err)
-            assert "crashing on purpose during action request" in err
+            assert "crashing on purpose" in err
 
             # the goal fails on the adapter_left input, and the robot says why
             assert journaled.wait_for(lambda ms: any(kind(m) == "goal_failed" for m in ms)), journaled.kinds()
@@ -71,9 +78,13 @@ def test_sim_killed_mid_action_fails_the_goal_and_a_restarted_sim_works(tmp_path
     # it failed on the adapter_left input itself: within no further simulated time
     assert failed[0].time_ns == left[0].time_ns and failed[0].seq > left_seq
     assert all(e.seq > left_seq for e in failed)
-    requested = [e.record for e in entries if isinstance(e.record, events.ActionRequested) and e.seq < left_seq]
-    answered = {e.record.body.request_id for e in entries if e.is_input and isinstance(e.record.body, inputs.ActionResult) and e.seq < left_seq}
-    assert requested and requested[0].request_id not in answered, "the action was not under way when the sim died"
+    requested = [e.record for e in entries if isinstance(e.record, requested_type) and e.seq < left_seq]
+    answered = {e.record.body.request_id for e in entries if e.is_input and e.seq < left_seq
+                and isinstance(e.record.body, (inputs.ActionResult, inputs.ObservationResult))}
+    assert requested and requested[-1].request_id not in answered, "the request was not under way when the sim died"
+    # what was under way is cancelled, on the same input
+    assert [e.record.request_id for e in entries if isinstance(e.record, cancelled) and e.record.cause == left_seq] \
+        == [requested[-1].request_id]
     said = [e.record.text for e in entries if isinstance(e.record, events.Said) and e.seq > left_seq]
     print("robot said:", said)
     assert any(failed[0].record.reason in text or text in failed[0].record.reason for text in said)

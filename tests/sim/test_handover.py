@@ -3,7 +3,7 @@
 import numpy as np
 
 from adapters.sim import World
-from sim_helpers import ok, pose_of
+from tests.sim.sim_helpers import ok, pose_of
 
 
 def test_robot_hands_the_plate_to_the_human():

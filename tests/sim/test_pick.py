@@ -1,7 +1,7 @@
 """The robot finds, grasps and lifts the knife: a physical grasp, the knife follows the gripper."""
 
 from adapters.sim import World
-from sim_helpers import ok, pose_of
+from tests.sim.sim_helpers import ok, pose_of
 
 
 def test_robot_picks_up_the_knife():

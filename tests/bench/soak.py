@@ -1,0 +1,129 @@
+"""Soak benchmark: an hour of simulated time at the handover table with 30 objects at 30 Hz.
+
+    python -m tests.bench.soak                 # one simulated hour
+    python -m tests.bench.soak --seconds 120   # shorter
+
+The engine runs as `teachbus engine` does (its shell taking inputs from a queue in its own
+thread, writing an MCAP journal on disk), the tabletop world and the handover script on an
+in-process bus in this process; after the script the simulation keeps reporting percepts of
+its 30 objects every control period (30 Hz) until `simulated_s`. Reported: wall time,
+resident memory at start and end (target: growth <= 50 MB), the journal's size, and the
+largest backlog the engine's input queue reached (`EngineShell.largest_backlog`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import json
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+SCENE = "soak"
+SCRIPT = Path(__file__).resolve().parents[1] / "sessions" / "handover.txt"
+GROWTH_TARGET_MB = 50.0
+
+
+def rss_mb() -> float:
+    """This process's resident memory, from /proc (Linux)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def soak_figures(simulated_s: float, log_dir: Path | None = None, progress=None) -> dict:
+    """Run the soak for `simulated_s` seconds of simulated time; returns the figures."""
+    from adapters import bus as buses
+    from adapters.client import AdapterClient
+    from adapters.runner import SessionRunner
+    from adapters.session_script import load_script
+    from adapters.sim_adapter import SimAdapter
+    from engine.cli import session
+    from engine.settings import Settings
+    from engine.shell import EngineShell
+
+    settings = Settings()
+    own_dir = None
+    if log_dir is None:
+        own_dir = tempfile.TemporaryDirectory(prefix="teachbus-soak-")
+        log_dir = Path(own_dir.name)
+    log = Path(log_dir) / "journal"
+    try:
+        hub = buses.LocalHub()
+        engine = session.engine_for_log(settings, log, False, None, {"scene": SCENE, "seed": "0"})
+        shell = EngineShell(engine, buses.LocalBus(hub))
+        shell.start()  # inputs wait in the shell's queue, as in `teachbus engine`
+        engine_thread = threading.Thread(target=shell.run, name="engine", daemon=True)
+        engine_thread.start()
+
+        bus = buses.LocalBus(hub)
+        world = session.load_world(SCENE, 0, physics=False)
+        sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim").start())
+        teacher = AdapterClient(bus, settings.session, "teacher").start()
+        runner = SessionRunner(sim, teacher, load_script(SCRIPT))
+        gc.collect()
+        rss_start = rss_mb()
+        started = time.perf_counter()
+        runner.start()
+        result = runner.run()
+        end_ns = int(simulated_s * 1e9)
+        periods = 0
+        next_report = time.perf_counter() + 10
+        while world.time_ns < end_ns:
+            sim.period()
+            periods += 1
+            if progress is not None and time.perf_counter() >= next_report:
+                progress(world.time_ns / 1e9, rss_mb())
+                next_report += 10
+        wall = time.perf_counter() - started
+        shell.stop()
+        engine_thread.join(60)
+        engine.journal.close()
+        gc.collect()
+        rss_end = rss_mb()
+        journal_bytes = sum(p.stat().st_size for p in log.glob("segment-*.mcap"))
+        return {
+            "simulated_s": round(world.time_ns / 1e9, 3),
+            "objects": len(world.objects()),
+            "percept_hz": round(1e9 / (world.dt_ns * sim.steps_per_period), 2),
+            "session_completed": result.completed,
+            "periods_after_session": periods,
+            "records": engine.next_seq - 1,
+            "wall_s": round(wall, 2),
+            "simulated_per_wall": round(world.time_ns / 1e9 / wall, 2) if wall > 0 else None,
+            "rss_start_mb": round(rss_start, 1),
+            "rss_end_mb": round(rss_end, 1),
+            "rss_growth_mb": round(rss_end - rss_start, 1),
+            "rss_growth_within_target": rss_end - rss_start <= GROWTH_TARGET_MB,
+            "journal_bytes": journal_bytes,
+            "journal_mb_per_simulated_hour": round(journal_bytes / 1e6 * 3600 / max(world.time_ns / 1e9, 1e-9), 1),
+            "largest_backlog": shell.largest_backlog,
+        }
+    finally:
+        if own_dir is not None:
+            own_dir.cleanup()
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m tests.bench.soak", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--seconds", type=float, default=3600.0, help="simulated seconds (default: one hour)")
+    p.add_argument("--log", type=Path, help="keep the journal here (default: a temporary directory)")
+    args = p.parse_args(argv)
+    figures = soak_figures(args.seconds, args.log,
+                           progress=lambda t, m: print(f"  {t:8.1f} simulated s, {m:7.1f} MB", file=sys.stderr))
+    print(json.dumps(figures, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
