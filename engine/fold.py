@@ -14,6 +14,8 @@ mapping and never changes the old one, so a state taken at any sequence number i
 
 from __future__ import annotations
 
+import contextlib
+import gc
 from types import MappingProxyType
 
 import msgspec
@@ -43,6 +45,19 @@ DecideFn = Callable[[State, int, int, Record], list]
 
 
 _INPUT = inputs.Input
+
+
+@contextlib.contextmanager
+def gc_paused():
+    """No cyclic garbage collection while a long fold or read runs: it makes only acyclic
+    values, and a collection would walk every record already in memory, again and again."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 def record_type(record: Record) -> type:
@@ -103,12 +118,13 @@ class Registry:
         never seen by anyone, so one working dict is updated in place and frozen at the end."""
         parts = dict(state)
         folds = self.folds
-        for seq, time_ns, record in entries:
-            t = type(record)
-            handlers = folds.get(type(record.body) if t is _INPUT else t)
-            if handlers:
-                for name, fn in handlers:
-                    parts[name] = fn(parts[name], seq, time_ns, record, parts)
+        with gc_paused():
+            for seq, time_ns, record in entries:
+                t = type(record)
+                handlers = folds.get(type(record.body) if t is _INPUT else t)
+                if handlers:
+                    for name, fn in handlers:
+                        parts[name] = fn(parts[name], seq, time_ns, record, parts)
         return MappingProxyType(parts)
 
     def quiescent(self, state: State) -> bool:

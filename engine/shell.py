@@ -7,6 +7,7 @@ records and the effects. So nothing is acknowledged or acted on before it is on 
 
 from __future__ import annotations
 
+import logging
 import queue
 import threading
 from typing import Callable, Iterable
@@ -28,6 +29,8 @@ OUT_KIND = {
 ENGINE_SOURCE = "engine"
 _LEFT = "left"
 _STOP = "stop"
+LOG_REJECTIONS = 100  # the first hundred rejections are logged, then one in a hundred
+_log = logging.getLogger("teachbus.engine")
 
 
 def entry_message(entry: Entry) -> bytes:
@@ -49,6 +52,7 @@ class EngineShell:
         self.stopped = threading.Event()
         self.largest_backlog = 0
         self._republish: dict[str, list[Entry]] = {}
+        self.rejections = 0
 
     def republish_when_heard(self, entries: Iterable[Entry]) -> None:
         """Publish these journaled requests again once their adapter is heard from (a resumed
@@ -114,6 +118,8 @@ class EngineShell:
             if outcome.ack is not None:
                 acks.append(outcome.ack)
             entries.extend(outcome.entries)
+            if outcome.ack is None or not outcome.ack.accepted:
+                self._log_rejections(outcome.entries)
         self.engine.journal.flush()
         registry, state = self.engine.registry, self.engine.state
         self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
@@ -124,6 +130,17 @@ class EngineShell:
         if self.on_entries is not None and entries:
             self.on_entries(entries)
         return keep_going
+
+    def _log_rejections(self, entries: list[Entry]) -> None:
+        """One line per rejection on stderr (DESIGN rule 5), thinned out under a flood."""
+        for entry in entries:
+            if isinstance(entry.record, events.InputRejected):
+                self.rejections += 1
+                n = self.rejections
+                if n <= LOG_REJECTIONS or n % LOG_REJECTIONS == 0:
+                    r = entry.record
+                    more = f" ({n} rejections so far; logging one in {LOG_REJECTIONS})" if n > LOG_REJECTIONS else ""
+                    _log.warning("rejected input on %s from %r: %s%s", r.key or "?", r.source, r.reason, more)
 
     def _left_input(self, adapter: object) -> inputs.Input:
         mark = self.engine.state[intake.NAME].sources.get(ENGINE_SOURCE)

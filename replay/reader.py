@@ -17,6 +17,7 @@ from mcap.exceptions import EndOfFile, McapError
 from mcap.records import Channel, Footer, Message, Metadata
 from mcap.stream_reader import StreamReader
 
+from engine.fold import gc_paused
 from engine.journal import Entry
 from replay.mcap_journal import segment_paths
 from schemas import codec
@@ -64,8 +65,9 @@ def read_journal(path: Path | str) -> JournalRead:
     entries: list[Entry] = []
     damage: list[Damage] = []
     metadata: dict[str, str] = {}
-    for file in files:
-        _read_segment(file, entries, damage, metadata)
+    with gc_paused():
+        for file in files:
+            _read_segment(file, entries, damage, metadata)
     return JournalRead(entries, damage, metadata)
 
 

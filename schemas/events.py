@@ -11,7 +11,7 @@ from typing import Union
 import msgspec
 
 
-class Base(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True):
+class Base(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, gc=False):
     cause: int  # sequence number of the input or event this one answers
 
 

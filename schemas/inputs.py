@@ -26,7 +26,7 @@ Pose = tuple[Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordin
 Size = tuple[Coordinate, Coordinate, Coordinate]
 
 
-class Body(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True):
+class Body(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, gc=False):
     """Base of every input body; the tag names its kind."""
 
 
@@ -35,7 +35,7 @@ class Utterance(Body, tag="utterance"):
     text: Text
 
 
-class ObjectPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class ObjectPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     id: Name
     type: Name
     colour: Name
@@ -48,7 +48,7 @@ class LinkPose(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     pose: Pose  # in the scene frame
 
 
-class AgentPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True):
+class AgentPercept(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True, gc=False):
     id: Name
     kind: Name  # robot | human
     name: Name
@@ -74,18 +74,18 @@ class ObservationResult(Body, tag="observation_result"):
     holds: bool
 
 
-class PrimitiveSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class PrimitiveSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     name: Name
     args: tuple[Name, ...]  # "?actor", "?object", "?direction"
     preconditions: tuple[TermText, ...] = ()
     effects: tuple[TermText, ...] = ()
 
 
-class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     predicate: TermText  # a predicate description, e.g. "touching(?x,?y)"
 
 
-class ConsultantSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class ConsultantSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     name: Name  # e.g. "object" (vision), "agent"
     types: tuple[Name, ...] = ()
     properties: tuple[Name, ...] = ()
@@ -131,7 +131,7 @@ InputBody = Union[
 INPUT_KINDS: tuple[str, ...] = tuple(sorted(t.__struct_config__.tag for t in InputBody.__args__))
 
 
-class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     source: Name
     input_id: Annotated[int, msgspec.Meta(ge=1)]
     body: InputBody
@@ -143,7 +143,7 @@ class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
         return self.body.__struct_config__.tag
 
 
-class Ack(msgspec.Struct, frozen=True):
+class Ack(msgspec.Struct, frozen=True, gc=False):
     """Published on `out/ack` once an input is journaled and flushed (or was already)."""
 
     source: str

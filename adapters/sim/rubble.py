@@ -52,6 +52,32 @@ NO_COLLISION = [0, 0, 0, 0]  # robot and people are driven bodies: they push not
 REST_LINEAR_M_S = 0.01
 REST_ANGULAR_RAD_S = 0.05
 GRIP_STIFFNESS, GRIP_DAMPING = 1.0e4, 200.0  # acceleration mode: independent of the object's mass
+STOP_M = 0.8  # goToLocation stops this far from a thing (a point it reaches)
+AT_M = 1.0  # at(robot, place): this close
+GRIP_REACH_M = 2.0  # grip refuses what is further away than this
+GO_TIMEOUT_NS = 45_000_000_000
+GRIP_TIMEOUT_NS = 20_000_000_000
+RELEASE_TIMEOUT_NS = 3_000_000_000
+RESET_NS = 1_000_000_000  # a reset takes this long: what was read in the old scene is forgotten meanwhile
+
+
+def point_atom(x: float, y: float) -> str:
+    """A ground point as a term constant: xy_<x>_<y>, millimetres, 'm' for minus."""
+    def num(v: float) -> str:
+        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
+
+    return f"xy_{num(x)}_{num(y)}"
+
+
+def parse_point(word: str) -> tuple[float, float] | None:
+    """The point of an `xy_<x>_<y>` constant, or None."""
+    parts = word.split("_")
+    if len(parts) != 3 or parts[0] != "xy":
+        return None
+    try:
+        return tuple(-float(p[1:]) if p.startswith("m") else float(p) for p in parts[1:])  # type: ignore[return-value]
+    except ValueError:
+        return None
 
 
 # --- the scene data file ----------------------------------------------------------------------
@@ -233,6 +259,27 @@ class ThingState:
     pose: tuple[float, float, float, float, float, float, float]
 
 
+@dataclass(frozen=True)
+class ActionOutcome:
+    """How an action started with `RubbleWorld.start` ended; `reason` is a sentence to say."""
+
+    ok: bool
+    reason: str = ""
+
+
+@dataclass
+class _Job:
+    """An action started with `start`: the primitive, its target and when it gives up."""
+
+    primitive: str
+    target: str | None  # thing id (None: a point, or nothing)
+    xy: tuple[float, float] | None
+    stop_m: float
+    deadline_ns: int
+    result: ActionOutcome | None = None
+    calm_steps: int = 0  # release: steps the dropped thing has lain still
+
+
 @dataclass
 class _Offer:
     person: str
@@ -257,6 +304,11 @@ class RubbleWorld:
                  robot: tuple[float, float] | None = None, start_ns: int = 0) -> None:
         self.spec = spec
         self.seed = seed  # nothing in the physics is random; kept for callers' sensor models
+        self._made = {"placement": placement, "offers": offers, "bystander": bystander, "robot": robot}
+        self._jobs: dict[int, _Job] = {}  # the actions started through `start`, by handle
+        self._next_job = 1
+        self._running: int | None = None  # the job the robot is doing
+        self._resetting: int | None = None  # the scene's reset, while it takes its time
         ph = spec.physics
         self.dt_ns, self.dt = ph.timestep_ns, ph.timestep_ns / 1e9
         self.control_steps = ph.control_tick_ns // ph.timestep_ns
@@ -376,11 +428,16 @@ class RubbleWorld:
         return self.start_ns + self._steps * self.dt_ns
 
     def step(self, n: int = 1) -> None:
-        """Advance n physics steps, driving the robot by its current command and the people by theirs."""
+        """Advance n physics steps, driving the robot by its current command and the people by theirs
+        (and finishing the action started with `start`, when it is done)."""
         for _ in range(max(int(n), 0)):
             self._control()
             self.scene.step()
             self._steps += 1
+            if self._running is not None:
+                self._progress()
+            if self._resetting is not None and self.time_ns >= self._jobs[self._resetting].deadline_ns:
+                self._jobs[self._resetting].result, self._resetting = ActionOutcome(True), None
 
     def tick(self) -> None:
         """One control tick (`control_tick_ns`, 0.2 s in rubble.toml)."""
@@ -448,6 +505,180 @@ class RubbleWorld:
             if calm >= need:
                 return True
         return False
+
+
+    # --- the primitives as actions (what the bus adapter runs) --------------------------------
+    def start(self, actor: str, primitive: str, args: Iterable[str]) -> int:
+        """Start an action without blocking and return its handle; `result(handle)` is None until
+        it ends. Never raises: a bad request ends at once, failed, with the reason.
+
+        The robot's (`actor` = the robot's id): `goToLocation <place>` (a thing by id, name or tag,
+        or a point `xy_<x>_<y>`, 'm' for minus), `grip <object>`, `release [<object>]`. The
+        scene's (`actor` "scene" or "world"): `reset`, the scene built afresh as it was first
+        built (the same placement and offers), time going on: the next demonstration's fresh scene
+        (it ends `RESET_NS` later, so what the reader read in the old scene is forgotten)."""
+        handle = self._next_job
+        self._next_job += 1
+        args = [str(a) for a in args]
+        try:
+            job = self._begin(str(actor), str(primitive), args)
+        except Exception as e:  # noqa: BLE001 - a bug must not take the adapter down; it is reported
+            job = _Job(primitive, None, None, 0.0, 0, ActionOutcome(False, f"internal error in {primitive}: {e}"))
+        self._jobs[handle] = job
+        if job.result is None and job.primitive == "reset":
+            self._resetting = handle
+        elif job.result is None:
+            self._running = handle
+        return handle
+
+    def result(self, handle: int) -> ActionOutcome | None:
+        job = self._jobs.get(handle)
+        if job is None:
+            return ActionOutcome(False, f"unknown action {handle}")
+        return job.result
+
+    def cancel(self, handle: int) -> None:
+        """Stop an action where it is: the robot stands still; its result is a failure "cancelled"."""
+        job = self._jobs.get(handle)
+        if job is not None and job.result is None:
+            self._end(handle, ActionOutcome(False, "cancelled"))
+
+    def observe(self, predicate: str, args: Iterable[str]) -> bool:
+        """at(agent, place): within `AT_M` of it; holding(agent, object): the robot's gripper (or a
+        person's hand) holds it. Anything else, or a name the scene lacks, is False."""
+        args = [str(a) for a in args]
+        if predicate == "at" and len(args) == 2:
+            where = self._place(args[1])
+            if where is None or self._id(args[0]) != self.spec.robot.id:
+                return False
+            return math.hypot(where[0] - self.x, where[1] - self.y) <= AT_M
+        if predicate == "holding" and len(args) == 2:
+            agent, obj = self._id(args[0]), self.resolve(args[1])
+            if obj is None:
+                return False
+            if agent == self.spec.robot.id:
+                return self.holding == obj
+            return self._hand_holds.get(agent) == obj
+        return False
+
+    def resolve(self, word: str) -> str | None:
+        """The id of the thing a word names: its id, its network name, its tag, or its name
+        written in lower case with '_' for spaces ("safe_sign")."""
+        if word in self._things:
+            return word
+        if word in self._by_name:
+            return self._by_name[word]
+        for t in sorted(self._things.values(), key=lambda t: t.id):
+            if word == t.tag or word.lower() == t.name.lower().replace(" ", "_"):
+                return t.id
+        return None
+
+    def name_of(self, thing: str) -> str:
+        return self._things[thing].name if thing in self._things else thing
+
+    def reset(self) -> None:
+        """The scene built afresh as it was first built; time goes on, running actions fail."""
+        jobs, next_job, now = self._jobs, self._next_job, self.time_ns
+        for h in sorted(jobs):
+            if jobs[h].result is None:
+                jobs[h].result = ActionOutcome(False, "the scene was reset")
+        self.__init__(self.spec, self.seed, **self._made, start_ns=now)  # type: ignore[misc]
+        self._jobs, self._next_job = jobs, next_job
+
+    def _place(self, word: str) -> tuple[float, float] | None:
+        point = parse_point(word)
+        if point is not None:
+            return point
+        thing = self.resolve(word)
+        if thing is None:
+            return None
+        p = self.entities[thing].pose.p
+        return (float(p[0]), float(p[1]))
+
+    def _begin(self, actor: str, primitive: str, args: list[str]) -> _Job:
+        def failed(reason: str) -> _Job:
+            return _Job(primitive, None, None, 0.0, 0, ActionOutcome(False, reason))
+
+        if actor in ("scene", "world"):
+            if primitive != "reset":
+                return failed(f"the scene cannot {primitive}; it can reset")
+            self.reset()
+            return _Job(primitive, None, None, 0.0, self.time_ns + RESET_NS)
+        if self._id(actor) != self.spec.robot.id:
+            return failed(f"{actor} takes no commands here")
+        if args and self._id(args[0]) == self.spec.robot.id:
+            args = args[1:]  # the actor repeated as the first argument
+        if self._running is not None:
+            return failed(f"I am still doing {self._jobs[self._running].primitive}")
+        now = self.time_ns
+        if primitive == "goToLocation":
+            if len(args) != 1:
+                return failed("goToLocation needs a place")
+            point = parse_point(args[0])
+            thing = None if point is not None else self.resolve(args[0])
+            if point is None and thing is None:
+                return failed(f"I do not know where {args[0]} is")
+            xy = point or self._place(thing)  # type: ignore[arg-type]
+            stop = 0.0 if point is not None else STOP_M
+            self.set_command(GO_TO, x=xy[0], y=xy[1], stop_m=stop)
+            return _Job(primitive, thing, xy, stop, now + GO_TIMEOUT_NS)
+        if primitive == "grip":
+            if len(args) != 1:
+                return failed("grip needs an object")
+            thing = self.resolve(args[0])
+            if thing is None or thing not in self.bodies_:
+                return failed(f"I cannot grip {args[0]}")
+            if self.holding is not None:
+                return failed(f"I am already holding {self.name_of(self.holding)}")
+            px, py, _ = self.position(thing)
+            if math.hypot(px - self.x, py - self.y) > GRIP_REACH_M:
+                return failed(f"{self.name_of(thing)} is out of my reach")
+            self.set_command(GRIP, obj=thing, close=True)
+            return _Job(primitive, thing, None, 0.0, now + GRIP_TIMEOUT_NS)
+        if primitive == "release":
+            thing = self.resolve(args[0]) if args else self.holding
+            if self.holding is None:
+                return failed("I am not holding anything")
+            if thing != self.holding:
+                return failed(f"I am not holding {self.name_of(args[0]) if thing is None else self.name_of(thing)}")
+            self.set_command(GRIP, obj=thing, close=False)
+            return _Job(primitive, thing, None, 0.0, now + RELEASE_TIMEOUT_NS)
+        return failed(f"I do not know how to {primitive}")
+
+    def _end(self, handle: int, outcome: ActionOutcome) -> None:
+        self._jobs[handle].result = outcome
+        if self._running == handle:
+            self._running = None
+            self.set_command(None)
+
+    def _progress(self) -> None:
+        """After a physics step: is the running action done, or past its deadline?"""
+        handle = self._running
+        job = self._jobs[handle]  # type: ignore[index]
+        if job.primitive == "goToLocation":
+            tx, ty = job.xy  # type: ignore[misc]
+            if math.hypot(tx - self.x, ty - self.y) <= job.stop_m + 1e-6:
+                self._end(handle, ActionOutcome(True))  # type: ignore[arg-type]
+                return
+            where = self.name_of(job.target) if job.target else "there"
+            reason = f"I could not get to {where} in time"
+        elif job.primitive == "grip":
+            if self.holding == job.target:
+                self._end(handle, ActionOutcome(True))  # type: ignore[arg-type]
+                return
+            reason = f"I could not get hold of {self.name_of(job.target)}"  # type: ignore[arg-type]
+        else:  # release: done once what was dropped lies still (or the time is up: it is dropped)
+            if self.holding is None:
+                self.set_command(None)
+                job.calm_steps = job.calm_steps + 1 if self.at_rest(job.target) else 0  # type: ignore[arg-type]
+                if job.calm_steps >= max(1, int(0.1e9 / self.dt_ns)):
+                    self._end(handle, ActionOutcome(True))  # type: ignore[arg-type]
+                    return
+            if self.time_ns >= job.deadline_ns:
+                self._end(handle, ActionOutcome(self.holding is None, "" if self.holding is None else "my gripper did not open"))  # type: ignore[arg-type]
+            return
+        if self.time_ns >= job.deadline_ns:
+            self._end(handle, ActionOutcome(False, reason))  # type: ignore[arg-type]
 
     # --- percepts ----------------------------------------------------------------------------
     @property

@@ -65,7 +65,13 @@ def _parser() -> argparse.ArgumentParser:
     eng.add_argument("--scene", default="")
     eng.add_argument("--seed", type=int, default=0)
     eng.add_argument("--script", type=Path, help="the session script, attached to the journal")
+    eng.add_argument("--access", type=Path, help="access file (TOML): who may send which input (engine/access.py)")
     eng.add_argument("--non-transparent", action="store_true", help="seed 002's non-transparent mode")
+
+    from engine.cli import sim as sim_command
+
+    sim_command.parser(command("sim", "the simulation (and a session script) alone, against an engine on the bus",
+                               "teachbus sim --scene handover --connect tcp/127.0.0.1:7447 --script tests/sessions/handover.txt"))
 
     rep = command("replay", "rebuild the projections from a journal; --check re-decides and compares",
                   "teachbus replay runs/handover-0 --check")
@@ -138,6 +144,10 @@ def main(argv: list[str] | None = None) -> int:
 def _dispatch(args: argparse.Namespace) -> int:
     if args.command in ("replay", "log", "state"):
         return getattr(inspecting, args.command)(args)
+    if args.command == "sim":
+        from engine.cli import sim as sim_command
+
+        return sim_command.run(args)
     if args.command == "experiment":
         from engine.cli import experiments
 
@@ -165,7 +175,7 @@ def _dispatch(args: argparse.Namespace) -> int:
         extra = {"scene": args.scene, "seed": str(args.seed)}
         settings = Settings(session=args.session, transparent=not args.non_transparent)
         return session.serve_engine(settings, args.log, config, args.resume, args.knowledge, extra,
-                                    script=args.script, import_from=args.import_from)
+                                    script=args.script, access_file=args.access, import_from=args.import_from)
     if args.command == "demo":
         demo_args = _parser().parse_args(["run", "--scene", "handover", "--script", str(DEMO_SCRIPT)]
                                          + (["--log", str(args.log)] if args.log else []))

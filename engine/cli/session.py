@@ -26,6 +26,8 @@ from engine.settings import Settings
 from engine.shell import EngineShell
 
 ENGINE_READY_TIMEOUT_S = 30.0
+# how soon a peer tries again to reach an engine that went away (a crash, a restart)
+RECONNECT = '{"period_init_ms": 100, "period_max_ms": 1000, "period_increase_factor": 2}'
 
 
 class SessionOutcome(NamedTuple):
@@ -40,7 +42,14 @@ def free_endpoint() -> str:
 
 
 def load_world(scene: str, seed: int = 0, physics: bool = True):
-    """The SAPIEN world, or with `physics=False` the kinematic tabletop on the same scene."""
+    """The SAPIEN world, or with `physics=False` the kinematic tabletop on the same scene. A rubble
+    scene (seed 001) is always the SAPIEN rubble world (`adapters.sim.rubble`)."""
+    from adapters.rubble_adapter import is_rubble_scene
+
+    if is_rubble_scene(scene):
+        from adapters.sim.rubble import RubbleWorld
+
+        return RubbleWorld.from_scene_file(scene, seed=seed)
     if physics:
         from adapters.sim.world import World
 
@@ -187,8 +196,17 @@ def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: i
            engine_wait_s: float = ENGINE_READY_TIMEOUT_S, first_ids: dict[str, int] | None = None) -> RunResult:
     first_ids = first_ids or {}
     world = load_world(scene, seed, physics)
-    sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", first_id=first_ids.get("sim", 1),
-                                          engine_wait_s=engine_wait_s).start())
+    from adapters import rubble_adapter
+
+    if rubble_adapter.is_rubble_scene(scene):  # the rubble world, with a seeded RFID reader
+        from engine.contexts.rfid import seeded_reader
+
+        name = rubble_adapter.ADAPTER
+        sim = rubble_adapter.RubbleAdapter(world, AdapterClient(bus, settings.session, name, first_id=first_ids.get(name, 1),
+                                                                engine_wait_s=engine_wait_s).start(), read=seeded_reader(seed))
+    else:
+        sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", first_id=first_ids.get("sim", 1),
+                                              engine_wait_s=engine_wait_s).start())
     teacher = AdapterClient(bus, settings.session, "teacher", first_id=first_ids.get("teacher", 1),
                             engine_wait_s=engine_wait_s).start()
     runner = SessionRunner(sim, teacher, lines, echo=echo)
@@ -234,7 +252,7 @@ def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo
     endpoint = endpoint or free_endpoint()
     proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script)
     try:
-        with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": RECONNECT})) as bus:
             if not wait_for_engine(bus, settings.session):
                 raise RuntimeError(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
             if on_event is not None:

@@ -82,3 +82,11 @@ def ranged(reads: Iterable[TagRead], model: ReaderModel = ReaderModel()) -> tupl
     only positions (a `percepts` input) recovers the strength, noise included, with
     `strength_from_distance`."""
     return tuple(TagRead(tag=r.tag, distance_m=distance_from_strength(r.strength, model), strength=r.strength) for r in reads)
+
+
+def seeded_reader(seed: int, model: ReaderModel = ReaderModel()):
+    """The reader of a simulated session: `read(robot_xy, tags)` with draws from a generator seeded
+    with `seed`, its distances the ones the signal strengths imply (`ranged`), so the engine
+    recovers the strengths from the positions of the `percepts` inputs."""
+    rng = np.random.default_rng([seed, 11])
+    return lambda robot_xy, tags: ranged(read(robot_xy, tags, rng, model), model)

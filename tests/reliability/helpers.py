@@ -28,11 +28,6 @@ def learned(entries: list[Entry], metadata: dict[str, str]) -> tuple[str, ...]:
     return app.learned_scripts(app.fold_entries(app.settings_from_metadata(metadata), entries))
 
 
-def decided(entries: list[Entry]) -> list[bytes]:
-    """The events of a journal, without acceptance rejections (which depend on the network)."""
-    return [e.data for e in entries if not e.is_input and not isinstance(e.record, events.InputRejected)]
-
-
 def spoken(entries: list[Entry]) -> list[str]:
     """What the robot said, in order."""
     return [e.record.text for e in entries if isinstance(e.record, events.Said)]

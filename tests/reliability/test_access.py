@@ -12,7 +12,6 @@ key the envelope's source is cross-checked too.
 
 from __future__ import annotations
 
-import os
 import shutil
 import subprocess
 import threading

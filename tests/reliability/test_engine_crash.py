@@ -23,7 +23,7 @@ from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import codec
+from schemas import codec, events
 from tests.reliability.helpers import Journaled, env, goals, spoken, handover_lines, learned, stop
 
 KILLS = 20
@@ -112,6 +112,8 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
     assert len(inputs_journaled) == len(set(inputs_journaled)), "an input was applied twice"
     assert set(acked) <= set(inputs_journaled), "an acknowledged input is missing from the journal"
     assert [e.seq for e in read.entries] == list(range(1, len(read.entries) + 1))
+    # resending in id order never made an input arrive out of order (nor anything else rejected)
+    assert not [e.record.reason for e in read.entries if isinstance(e.record, events.InputRejected)]
     assert check(read.entries, read.metadata).divergence is None
     # the live engine's projections equal a full replay of the journal
     assert answer and json.loads(answer[0])["scripts"] == list(learned(read.entries, read.metadata))

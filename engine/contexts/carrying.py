@@ -1,0 +1,201 @@
+"""Carrying out a selected goal through the goal manager (seed 001, section V).
+
+A goal is a sequence of contexts; each context maps to one action and each action to one
+primitive. Here each context's action becomes goals for the primitives an adapter offers,
+submitted to the goal manager one at a time, the next chosen when the previous succeeded:
+
+    Explore and Reach       goToLocation(<robot>,<object of attention>)   e.g. a person
+    Grab                    grip(<robot>,<object of attention>)            e.g. the rubble held out
+    Move to Safe Location   goToLocation(<robot>,<safe place>), then release(<robot>,<what it holds>)
+
+The object of attention is the perceived object (read by RFID within `ATTENTION_MEMORY_NS`)
+of the context's attention category that has the action's feature, preferring one the
+action's conditions apply to, then the most relevant to the context (its learned weights),
+then the nearest. When nothing fits, the robot strolls (a square spiral of waypoints, goals
+`goToLocation(<robot>,xy_<x>_<y>)`) until something does, at most `MAX_STROLLS` legs. A
+context is done when its last goal succeeded; a failed goal ends the goal, with its reason.
+
+Pure: every function takes values and returns values; iteration is in sorted order.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import msgspec
+
+from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
+from engine.contexts.execution import relevance, stroll_waypoint
+from engine.contexts.learning import Context, LearningState
+from engine.contexts.network import Network
+
+GO = "goToLocation"
+TAKE = "grip"
+RELEASE = "release"
+PRIMITIVES_NEEDED = (GO, RELEASE, TAKE)
+MAX_STROLLS = 8
+ATTENTION_MEMORY_NS = 2_000_000_000  # a thing read this recently can be the object of attention
+
+
+class Carrying(msgspec.Struct, frozen=True):
+    """A goal being carried out: the contexts still to run (the first is running), those done,
+    and the goal-manager goal in progress (`goal_id` 0 until its goal_submitted is folded)."""
+
+    goal: str
+    remaining: tuple[str, ...]
+    done: tuple[str, ...] = ()
+    phase: str = ""  # stroll | reach | grab | carry | release
+    attention: str = ""  # the network node of the object of attention ("" while strolling)
+    step: str = ""  # the goal-manager goal in progress
+    goal_id: int = 0
+    stroll_anchor: tuple[float, float] | None = None
+    stroll_index: int = 0
+    strolls: int = 0
+
+
+class Plan(NamedTuple):
+    """What follows: the next value (None: the goal ended), the goal to submit (""), the
+    transitions to record as (change, payload), and what to say ("")."""
+
+    carrying: Carrying | None
+    step: str
+    notes: tuple[tuple[str, dict], ...]
+    said: str
+
+
+def entity(node: str) -> str:
+    """A network node as a term constant the rubble adapter resolves: "Safe Sign" -> safe_sign."""
+    return node.lower().replace(" ", "_")
+
+
+def point_atom(x: float, y: float) -> str:
+    """A ground point as a term constant: xy_<x>_<y>, millimetres, 'm' for minus (the rubble
+    adapter's `parse_point` reads it back)."""
+    def num(v: float) -> str:
+        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
+
+    return f"xy_{num(x)}_{num(y)}"
+
+
+def _sentence(text: str) -> str:
+    text = text.strip().rstrip(".")
+    return text + "." if text else ""
+
+
+def attention_of(net: Network, context: Context, situation: Situation) -> Seen | None:
+    """The object of attention for the context's action among the perceived objects, or None."""
+    action = ACTIONS[context.action]
+    cands = [
+        o for o in situation.seen
+        if o.name != situation.holding
+        and (context.attention is None or o.name == context.attention or context.attention in net.ancestors(o.name))
+        and net.has_feature(o.name, action.feature)
+    ]
+    if not cands:
+        return None
+    return max(cands, key=lambda o: (action.applicable(net, situation, o), relevance(net, context, o.name),
+                                     -situation.distance(o), o.name))
+
+
+def begin(net: Network, learning: LearningState, goal: str, pending: tuple[str, ...], situation: Situation,
+          robot: str) -> Plan:
+    """Start carrying out `goal` from its pending contexts."""
+    c = Carrying(goal=goal, remaining=pending)
+    if not pending:
+        return Plan(None, "", (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
+    return _context_start(net, learning, c, situation, robot, ())
+
+
+def _contexts(learning: LearningState) -> dict[str, Context]:
+    return {c.name: c for c in learning.contexts}
+
+
+def _context_start(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
+                   notes: tuple[tuple[str, dict], ...]) -> Plan:
+    ctx = _contexts(learning)[c.remaining[0]]
+    notes = notes + (("context_started", {"goal": c.goal, "context": ctx.name, "action": ctx.action,
+                                          "attention": ctx.attention}),)
+    c = msgspec.structs.replace(c, phase="", attention="", step="", goal_id=0, stroll_anchor=None, stroll_index=0, strolls=0)
+    return _next_step(net, learning, c, situation, robot, notes)
+
+
+def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
+               notes: tuple[tuple[str, dict], ...]) -> Plan:
+    """The next goal for the running context: its action on the object of attention, or a stroll."""
+    ctx = _contexts(learning)[c.remaining[0]]
+    action = ACTIONS[ctx.action]
+    if action.holding and situation.holding is None:
+        return _abandon(c, "I am not holding anything to move", notes)
+    if action.primitive == GRIP and situation.holding is not None:
+        # Already holding: the Grab's effect holds, the context is done.
+        return _context_done(net, learning, c, situation, robot, notes)
+    obj = attention_of(net, ctx, situation)
+    if obj is not None:
+        phase = "grab" if action.primitive == GRIP else ("carry" if action.holding else "reach")
+        name = TAKE if action.primitive == GRIP else GO
+        step = f"{name}({robot},{entity(obj.name)})"
+        c = msgspec.structs.replace(c, phase=phase, attention=obj.name, step=step, goal_id=0)
+        return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": phase,
+                                                       "object": obj.name, "step": step}),), "")
+    if c.strolls >= MAX_STROLLS:
+        what = (ctx.attention or "anything").lower()
+        return _abandon(c, f"I strolled around and found no {what} for {ctx.name}", notes)
+    anchor = c.stroll_anchor or (round(situation.x, 3), round(situation.y, 3))
+    index = c.stroll_index
+    wx, wy = stroll_waypoint(anchor, index)
+    if math.hypot(wx - situation.x, wy - situation.y) <= 0.2:
+        index += 1
+        wx, wy = stroll_waypoint(anchor, index)
+    step = f"{GO}({robot},{point_atom(wx, wy)})"
+    c = msgspec.structs.replace(c, phase="stroll", attention="", step=step, goal_id=0, stroll_anchor=anchor,
+                                stroll_index=index, strolls=c.strolls + 1)
+    return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": "stroll",
+                                                   "object": "", "step": step}),), "")
+
+
+def _context_done(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
+                  notes: tuple[tuple[str, dict], ...]) -> Plan:
+    name = c.remaining[0]
+    c = msgspec.structs.replace(c, remaining=c.remaining[1:], done=c.done + (name,))
+    notes = notes + (("context_done", {"goal": c.goal, "context": name}),)
+    if not c.remaining:
+        return Plan(None, "", notes + (("goal_done", {"goal": c.goal, "done": list(c.done)}),), f"{c.goal}: done.")
+    return _context_start(net, learning, c, situation, robot, notes)
+
+
+def _abandon(c: Carrying, reason: str, notes: tuple[tuple[str, dict], ...]) -> Plan:
+    context = c.remaining[0] if c.remaining else ""
+    said = _sentence(f"I could not carry out {context}: {reason.strip().rstrip('.')}" if context else reason)
+    return Plan(None, "", notes + (("goal_abandoned", {"goal": c.goal, "context": context, "reason": reason}),), said)
+
+
+def on_succeeded(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str) -> Plan:
+    """The goal-manager goal in progress succeeded: go on with the context, or the next one."""
+    if c.phase == "stroll":
+        return _next_step(net, learning, msgspec.structs.replace(c, stroll_index=c.stroll_index + 1), situation, robot, ())
+    if c.phase == "carry":
+        if situation.holding is None:
+            return _abandon(c, "I dropped what I was carrying on the way", ())
+        step = f"{RELEASE}({robot},{entity(situation.holding)})"
+        c = msgspec.structs.replace(c, phase="release", step=step, goal_id=0)
+        return Plan(c, step, (("step_chosen", {"goal": c.goal, "context": c.remaining[0], "phase": "release",
+                                                "object": situation.holding, "step": step}),), "")
+    return _context_done(net, learning, c, situation, robot, ())
+
+
+def on_failed(c: Carrying, reason: str) -> Plan:
+    """The goal-manager goal in progress failed: the goal ends, and the robot says why."""
+    return _abandon(c, reason or "the action failed", ())
+
+
+def missing_primitives(offered) -> tuple[str, ...]:
+    """The primitives carrying out needs that no adapter offers (`offered(name) -> bool`)."""
+    return tuple(p for p in PRIMITIVES_NEEDED if not offered(p))
+
+
+def primitive_of(call_primitive: str, close: bool) -> str:
+    """The bus primitive a tele-operated seed-001 primitive is."""
+    if call_primitive == GO_TO:
+        return GO
+    return TAKE if close else RELEASE

@@ -1,0 +1,205 @@
+"""`teachbus run --scene rubble --script tests/sessions/rubble.txt`, in one process: the tutor
+tele-operates four demonstrations through the engine (the goal manager carries each command out
+in the SAPIEN rubble world over the bus adapter), the contexts are learned, and "Take the rubble
+from the human" is carried out, context by context, as goal-manager goals, until the rubble lies
+at the safe sign. The journal replays exactly."""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+import pytest
+
+from adapters import rubble_adapter
+from adapters.session_script import load_script
+from engine import app, subsystems
+from engine.cli import session
+from engine.contexts import carrying
+from engine.contexts.actions import NEAR_M
+from engine.settings import Settings
+from replay.check import check
+from replay.reader import read_journal
+from schemas import events, inputs
+
+SCRIPT = Path(__file__).resolve().parents[1] / "sessions" / "rubble.txt"
+GOAL = "Take the Rubble from Human"
+CONTEXTS = ("Find Human", "Get Rubble", "Move Rubble")
+STONE1, SAFE_SIGN = "E200-0101", "E200-0201"  # the tags of Stone1 and of the safe sign
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    worlds = []
+    load = session.load_world
+    with pytest.MonkeyPatch.context() as mp:  # keep the world, to check it too
+        mp.setattr(session, "load_world", lambda *a, **k: worlds.append(load(*a, **k)) or worlds[-1])
+        started = time.monotonic()
+        outcome = session.run_local("rubble", load_script(SCRIPT), tmp_path_factory.mktemp("rubble") / "journal",
+                                    Settings(), physics=True, script=SCRIPT)
+        wall_s = time.monotonic() - started
+    read = read_journal(outcome.log)
+    registry = subsystems.build(app.settings_from_metadata(read.metadata))
+    state = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
+    return outcome, read, state, worlds[0], wall_s
+
+
+def _events(read, kind):
+    return [e for e in read.entries if isinstance(e.record, kind)]
+
+
+def _changes(read, change=None):
+    return [(e.seq, e.record.change, json.loads(e.record.payload)) for e in _events(read, events.SubsystemChanged)
+            if e.record.subsystem == "contexts" and (change is None or e.record.change == change)]
+
+
+def test_the_session_completes_quickly(run):
+    outcome, _, _, world, wall_s = run
+    assert outcome.result.completed, outcome.result.problem
+    assert world.kind == "SAPIEN 3 (PhysX CPU)"
+    assert wall_s < 60.0
+    said = [line for line in outcome.result.transcript if line.startswith("robot: ")]
+    assert said == ["robot: Ok.", f"robot: {GOAL}: done."]
+
+
+def test_demonstrations_are_carried_out_through_the_goal_manager(run):
+    _, read, state, _, _ = run
+    recorded = [e.record for e in _events(read, events.DemonstrationRecorded)]
+    assert [(d.number, d.contexts) for d in recorded] == [(n, CONTEXTS) for n in (1, 2, 3, 4)]
+    assert all(min(d.samples) >= 5 for d in recorded)
+    learned = _events(read, events.ContextsLearned)
+    assert len(learned) == 1 and learned[0].record.contexts == CONTEXTS
+    teleop = [e for e in _events(read, events.GoalSubmitted) if e.seq < learned[0].seq]
+    assert [e.record.goal for e in teleop] == ["goToLocation(self,john)", "grip(self,stone1)",
+                                               "goToLocation(self,safe_sign)", "release(self,stone1)"] * 4
+    succeeded = {e.record.goal_id for e in _events(read, events.GoalSucceeded)}
+    assert {e.seq for e in teleop} <= succeeded
+    view = state["contexts"]
+    assert [(c.name, c.action, c.attention) for c in view.learning.contexts] == [
+        ("Find Human", "Explore and Reach", "Human"), ("Get Rubble", "Grab", "Rubble"),
+        ("Move Rubble", "Move to Safe Location", view.learning.contexts[2].attention)]
+    assert view.learning.goals[0].contexts == CONTEXTS
+
+
+def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
+    _, read, state, _, _ = run
+    selected = _events(read, events.GoalSelected)
+    assert len(selected) == 1 and selected[0].record.goal == GOAL and selected[0].record.explicit
+    assert selected[0].record.pending == CONTEXTS  # nobody in view at the start: nothing skipped
+    started = [p["context"] for _, _, p in _changes(read, "context_started")]
+    done = [p["context"] for _, _, p in _changes(read, "context_done")]
+    assert started == list(CONTEXTS) and done == list(CONTEXTS)
+    assert _changes(read, "goal_done")[-1][2] == {"goal": GOAL, "done": list(CONTEXTS)}
+    # Every step chosen is a goal_submitted right after it, which the goal manager carried out.
+    submitted = {(e.record.cause, e.record.goal): e.seq for e in _events(read, events.GoalSubmitted)}
+    by_cause = {e.seq: e.record.cause for e in _events(read, events.SubsystemChanged)}
+    outcome = {e.record.goal_id: "succeeded" for e in _events(read, events.GoalSucceeded)}
+    requested = {e.record.goal_id: e.record for e in _events(read, events.ActionRequested)}
+    steps = []
+    for seq, _, p in _changes(read, "step_chosen"):
+        goal_id = submitted[(by_cause[seq], p["step"])]
+        assert outcome.get(goal_id) == "succeeded", p
+        action = requested[goal_id]
+        assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == p["step"]
+        steps.append((goal_id, p["context"], p["phase"], p["step"]))
+    assert [s[0] for s in steps] == sorted(s[0] for s in steps)  # one after the other
+    by_context = {c: [(phase, step) for _, ctx, phase, step in steps if ctx == c] for c in CONTEXTS}
+    assert by_context["Find Human"][-1] == ("reach", "goToLocation(self,john)")
+    assert by_context["Get Rubble"] == [("grab", "grip(self,stone1)")]
+    assert by_context["Move Rubble"][-2:] == [("carry", "goToLocation(self,safe_sign)"), ("release", "release(self,stone1)")]
+    for context in CONTEXTS:
+        assert all(phase == "stroll" for phase, _ in by_context[context][:-2 if context == "Move Rubble" else -1])
+    assert state["contexts"].carrying is None and state["contexts"].holding is None
+    assert not _events(read, events.GoalFailed)
+
+
+def test_the_rubble_ends_at_the_safe_sign(run):
+    _, read, state, world, _ = run
+    objects = state["world"].objects  # the world projection: each tag where it was last read
+    stone, sign = objects[STONE1].pose, objects[SAFE_SIGN].pose
+    assert math.hypot(stone[0] - sign[0], stone[1] - sign[1]) <= NEAR_M + 0.5
+    assert "holding(self,stone1)" not in state["world"].facts
+    # ... and in the SAPIEN world itself: lying on the ground by the sign, in nobody's hand
+    final = world.snapshot()
+    (sx, sy), (gx, gy) = final["bodies"]["Stone1"], final["bodies"]["Safe Sign"]
+    assert math.hypot(sx - gx, sy - gy) <= NEAR_M
+    assert final["holding"] is None and final["heights"]["Stone1"] == pytest.approx(0.06, abs=0.01)
+    assert world.at_rest("Stone1")
+
+
+def test_replay_check_finds_no_divergence(run):
+    _, read, _, _, _ = run
+    result = check(read.entries, read.metadata)
+    assert result.divergence is None, result.divergence
+    assert result.inputs > 500
+
+
+def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path):
+    """The same session with `@tutor prime Concrete` for the request: concrete was never shown,
+    but generalisation activates the rubble contexts, so the goal is selected and carried out;
+    up to that line the journal is the first run's, record for record."""
+    from adapters.session_script import parse_line
+
+    lines = load_script(SCRIPT)
+    lines = lines[:-1] + [parse_line(lines[-1].number, "@tutor prime Concrete")]
+    outcome = session.run_local("rubble", lines, tmp_path / "journal", Settings(), physics=True, script=SCRIPT)
+    assert outcome.result.completed, outcome.result.problem
+    read = read_journal(outcome.log)
+    selected = [e.record for e in _events(read, events.GoalSelected)]
+    assert [(g.goal, g.explicit, g.pending) for g in selected] == [(GOAL, False, CONTEXTS)]
+    assert json.loads(selected[0].scores)[GOAL] > 0
+    assert _changes(read, "goal_done")[-1][2] == {"goal": GOAL, "done": list(CONTEXTS)}
+    assert outcome.result.transcript[-1] == f"robot: {GOAL}: done."
+    first = run[1].entries
+    learned = _events(read, events.ContextsLearned)[0].seq
+    assert [(e.seq, e.data) for e in read.entries[:learned + 1]] == [(e.seq, e.data) for e in first[:learned + 1]]
+
+
+# --- pieces ------------------------------------------------------------------------------
+def test_the_rubble_scene_is_recognised_and_its_world_acts():
+    assert rubble_adapter.is_rubble_scene("rubble") and not rubble_adapter.is_rubble_scene("handover")
+    world = session.load_world("rubble", physics=False)  # the rubble world has no kinematic twin
+    from adapters.sim.rubble import parse_point, point_atom
+
+    assert parse_point(point_atom(-1.25, 3.0)) == (-1.25, 3.0) == parse_point(carrying.point_atom(-1.25, 3.0))
+    bad = world.start("self", "grip", ["safe_sign"])
+    assert world.result(bad).ok is False and "cannot grip" in world.result(bad).reason
+    h = world.start("self", "goToLocation", ["xy_2.000_m1.000"])
+    assert world.result(world.start("self", "grip", ["stone1"])).reason == "I am still doing goToLocation"
+    while world.result(h) is None:
+        world.tick()
+    assert world.result(h).ok and world.observe("at", ["self", "xy_2.000_m1.000"])
+    far = world.start("self", "grip", ["stone1"])
+    assert world.result(far) == type(world.result(far))(False, "Stone1 is out of my reach")
+    assert world.result(world.start("self", "release", [])).reason == "I am not holding anything"
+    reset = world.start("scene", "reset", [])
+    assert world.result(reset) is None and world.robot_xy == (0.0, 0.0)
+    for _ in range(5):
+        world.tick()
+    assert world.result(reset).ok
+
+
+def test_a_failed_tele_operation_is_said_with_its_reason():
+    engine = app.fresh_engine(Settings())
+    caps = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES,
+                               observers=tuple(inputs.ObserverSpec(predicate=o) for o in rubble_adapter.OBSERVERS))
+    engine.accept_input(inputs.Input(source=rubble_adapter.ADAPTER, input_id=1, body=caps))
+    engine.accept_input(inputs.Input(source="tutor", input_id=1, body=inputs.TutorCommand(command="go_to", args=("John",))))
+    asked = [e.record for e in engine.journal.entries if isinstance(e.record, events.ActionRequested)]
+    assert [(a.name, a.args) for a in asked] == [("goToLocation", ("john",))]
+    engine.accept_input(inputs.Input(source=rubble_adapter.ADAPTER, input_id=2, body=inputs.ActionResult(
+        request_id=asked[0].request_id, ok=False, reason="I could not get to John in time")))
+    said = [e.record.text for e in engine.journal.entries if isinstance(e.record, events.Said)]
+    assert said == ["I could not do that: I could not get to John in time."]
+    assert engine.state["contexts"].teleop == ()
+
+
+def test_a_failed_step_ends_the_goal_with_its_reason():
+    c = carrying.Carrying(goal=GOAL, remaining=("Get Rubble", "Move Rubble"), done=("Find Human",), phase="grab",
+                          step="grip(self,stone1)", goal_id=7)
+    plan = carrying.on_failed(c, "I could not get hold of Stone1")
+    assert plan.carrying is None and plan.step == ""
+    assert plan.said == "I could not carry out Get Rubble: I could not get hold of Stone1."
+    assert plan.notes == (("goal_abandoned", {"goal": GOAL, "context": "Get Rubble", "reason": "I could not get hold of Stone1"}),)
