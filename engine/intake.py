@@ -43,13 +43,13 @@ _NO_MARK = SourceMark()
 
 def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
     source, input_id = record.source, record.input_id
-    mark = intake.sources.get(source, _NO_MARK)
+    sources = intake.sources
+    mark = sources.get(source, _NO_MARK)
     skipped = mark.skipped
     if input_id > mark.high + 1:
         gap = range(max(mark.high + 1, input_id - GAP_MEMORY), input_id)
         skipped = (skipped + tuple(gap))[-GAP_MEMORY:]
-    sources = intake.sources.copy()
-    sources[source] = SourceMark(input_id, skipped)
+    sources = {**sources, source: SourceMark(input_id, skipped)}
     return Intake(time_ns if time_ns > intake.clock_ns else intake.clock_ns, sources)
 
 

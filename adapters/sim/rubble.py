@@ -23,6 +23,11 @@ this world without the adapter knowing the engine. Objects are named by their ne
 is; an RFID reader model (`engine.contexts.rfid.read`) turns them into reads, and
 `percepts_body(reads)` makes the `percepts` input a sensor adapter sends. Time is simulated and
 integer (`time_ns`); the same scene, placement and calls give bit-identical states.
+
+For the bus adapter (`adapters.rubble_adapter`) the primitives are also actions that run while
+the world steps: `start(actor, "goToLocation" | "grip" | "release", args) -> handle`,
+`result(handle)` (None until it ends, then `ActionOutcome(ok, reason)`), `cancel(handle)`,
+`observe("at" | "holding", args)`, and the scene's `start("scene", "reset", [])`.
 """
 
 from __future__ import annotations
@@ -58,7 +63,7 @@ GRIP_REACH_M = 2.0  # grip refuses what is further away than this
 GO_TIMEOUT_NS = 45_000_000_000
 GRIP_TIMEOUT_NS = 20_000_000_000
 RELEASE_TIMEOUT_NS = 3_000_000_000
-RESET_NS = 1_000_000_000  # a reset takes this long: what was read in the old scene is forgotten meanwhile
+RESET_NS = 2_000_000_000  # a reset takes this long: what was read in the old scene is forgotten meanwhile
 
 
 def point_atom(x: float, y: float) -> str:

@@ -35,7 +35,7 @@ TAKE = "grip"
 RELEASE = "release"
 PRIMITIVES_NEEDED = (GO, RELEASE, TAKE)
 MAX_STROLLS = 8
-ATTENTION_MEMORY_NS = 2_000_000_000  # a thing read this recently can be the object of attention
+ATTENTION_MEMORY_NS = 1_000_000_000  # a thing read this recently (5 read-outs) can be the object of attention
 
 
 class Carrying(msgspec.Struct, frozen=True):

@@ -15,7 +15,7 @@ Records it takes (all folds pure; the events they imply go to the outbox, see `e
     pursue <Goal_Name>           select a goal explicitly (as the utterance below does)
   A tele-operation command is matched to a predefined action by its primitive and whether the
   gripper holds something; a new action (or a new context name) starts the next context.
-* `percepts` inputs from the RFID reader (source `rfid`, or any percepts naming a known tag):
+* `percepts` inputs from the RFID reader (source `rfid` or `sim_rubble`, or any percepts naming a known tag):
   each is one sensor read-out. Object percepts whose id is a tag of the network are the tags
   read; their position is where the reader places the tag (robot position plus the read
   distance), so the distance estimate, and from it the signal strength, travel in the pose. The
@@ -374,9 +374,10 @@ def _tutor(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state)
 
 def _percepts(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state) -> Contexts:
     body: inputs.Percepts = record.body
-    tagged = sorted((o for o in body.objects if o.id in NET.tags), key=lambda o: o.id)
-    if record.source not in READER_SOURCES and not tagged:
-        return value
+    tags = NET.tags
+    if record.source not in READER_SOURCES and not any(o.id in tags for o in body.objects):
+        return value  # the hot path: most percepts carry no identity tags
+    tagged = sorted((o for o in body.objects if o.id in tags), key=lambda o: o.id)
     settings = state.get("settings") if state is not None else None
     robot_id = getattr(settings, "robot", "self")
     robot = value.robot

@@ -176,7 +176,7 @@ def test_the_rubble_scene_is_recognised_and_its_world_acts():
     assert world.result(world.start("self", "release", [])).reason == "I am not holding anything"
     reset = world.start("scene", "reset", [])
     assert world.result(reset) is None and world.robot_xy == (0.0, 0.0)
-    for _ in range(5):
+    for _ in range(10):
         world.tick()
     assert world.result(reset).ok
 
