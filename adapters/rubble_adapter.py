@@ -39,7 +39,7 @@ from typing import Any, Callable, NamedTuple
 
 from adapters.client import AdapterClient
 from schemas import codec, events, inputs
-from schemas.terms import Predicate, parse_term
+from schemas.terms import Predicate, try_parse_term
 
 ADAPTER = "sim_rubble"
 READ_RANGE_M = 4.0
@@ -122,12 +122,14 @@ class RubbleAdapter:
     def capabilities(self) -> inputs.Capabilities:
         r = self.world.spec.robot
         robot = inputs.AgentPercept(id=r.id, kind="robot", name=r.name, pose=self._robot_pose())
+        tagged = [t for t in self.world.spec.things() if t.tag]
+        reader = inputs.ConsultantSpec(name="rfid", types=tuple(sorted({t.type for t in tagged})),
+                                       properties=tuple(sorted({t.colour for t in tagged})))
         return inputs.Capabilities(
             adapter=ADAPTER,
             primitives=PRIMITIVES,
             observers=tuple(inputs.ObserverSpec(predicate=o) for o in OBSERVERS),
-            consultants=(inputs.ConsultantSpec(name="rfid", types=tuple(sorted({t.type for t in self.world.spec.things() if t.tag})),
-                                               properties=tuple(sorted({t.colour for t in self.world.spec.things() if t.tag}))),),
+            consultants=(reader,),
             agents=(robot,),
         )
 
@@ -187,7 +189,7 @@ class RubbleAdapter:
 
     # --- observers -----------------------------------------------------------------------
     def _watch(self, request: events.ObservationRequested) -> None:
-        term = parse_term(request.predicate)
+        term = try_parse_term(request.predicate)
         negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
         inner = term.args[0] if negated else term
         if not isinstance(inner, Predicate):

@@ -20,6 +20,7 @@ from schemas.terms import Predicate, parse_term
 
 ADAPTER = "sim"
 MOVE_THRESHOLD_M = 0.04  # an object counts as moved in a direction past 4 cm
+REST_M = 0.002  # ... once it moves less than this in a control period
 
 # What each primitive brings about, as the goal manager will check it through our observers.
 EFFECTS = {
@@ -67,6 +68,7 @@ class SimAdapter:
         self._running: dict[int, int] = {}  # world handle -> request id
         self._watches: dict[int, Watch] = {}
         self._move_start: dict[str, tuple[float, float, float]] = {}
+        self._last_positions: dict[str, tuple[float, float, float]] = {}  # at the end of the last period
         self.facing = self._facings()
 
     # --- bus -----------------------------------------------------------------------------
@@ -107,7 +109,9 @@ class SimAdapter:
         before this ack, on the subscription the ack came by, so it has all arrived."""
         self.world.step(self.steps_per_period)
         now = self.world.time_ns
-        for body in self._finished_actions() + self._answered_watches(now):
+        reports = self._finished_actions() + self._answered_watches(now)
+        self._last_positions = {o.id: tuple(o.pose[:3]) for o in self.world.objects()}
+        for body in reports:
             self.client.send(body, time_ns=now)
         self.client.send(self.percepts(), time_ns=now)
         ack = self.client.send_and_wait(inputs.Tick(), time_ns=now)
@@ -213,7 +217,9 @@ class SimAdapter:
         if now is None or reference is None or vector is None:
             return False
         shift = sum((n - r) * v for n, r, v in zip(now, reference, vector))
-        return shift >= MOVE_THRESHOLD_M
+        before = self._last_positions.get(obj, now)
+        at_rest = sum((n - b) ** 2 for n, b in zip(now, before)) < REST_M ** 2
+        return shift >= MOVE_THRESHOLD_M and at_rest  # moved, and the move is over
 
     # --- percepts ------------------------------------------------------------------------
     def _position(self, object_id: str) -> tuple[float, float, float] | None:

@@ -16,6 +16,7 @@ from adapters.sim.scene import SceneSpec, load_scene
 from adapters.sim.states import ActionResult, AgentState, Capabilities, ObjectState
 
 MOVE_M = 0.12
+PANDA_SHOULDER_M = 0.333  # the Panda's second joint above its base
 ACTION_STEPS = 3  # an action takes a few control steps, so results arrive a tick later
 
 
@@ -95,10 +96,11 @@ class TabletopWorld:
         return (o.name or o.type) if o is not None else oid
 
     def _reachable(self, actor: str, oid: str) -> bool:
+        """As the SAPIEN world judges it: within `reach` of the robot's shoulder or a human's eye."""
         agent = self._agents[actor]
-        x, y, z = self._positions[oid]
-        bx, by, _ = agent.base[:3]
-        return math.hypot(x - bx, y - by) <= agent.reach + 0.05
+        bx, by, bz = agent.base[:3]
+        origin = (bx, by, bz + PANDA_SHOULDER_M) if agent.kind == "robot" else tuple(agent.eye)
+        return math.dist(self._positions[oid], origin) <= agent.reach
 
     def _do(self, actor: str, primitive: str, args: list[str]) -> ActionResult:
         if actor not in self._agents:

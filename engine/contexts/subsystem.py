@@ -104,8 +104,8 @@ class Contexts(msgspec.Struct, frozen=True):
     tables: str = "[]"  # the last contexts_learned tables (JSON text)
     selected: Selected | None = None
     carrying: carrying.Carrying | None = None  # the selected goal being carried out
-    teleop: tuple[tuple[int, str], ...] = ()  # (goal id, goal) of tele-operation goals still running
-    awaiting: tuple[str, ...] = ()  # purpose (carry | teleop) of each goal_submitted in the outbox
+    teleop: tuple[tuple[int, str, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
+    awaiting: tuple[str, ...] = ()  # purpose ("carry", "teleop <tutor>") of each goal_submitted in the outbox
     outbox: tuple[events.Event, ...] = ()
     outbox_seq: int = 0
 
@@ -194,7 +194,8 @@ def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> str:
     return f"{name}({robot},{carrying.entity(thing)})" if thing else ""
 
 
-def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=None) -> tuple[Contexts, list]:
+def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=None,
+            by: str = "tutor") -> tuple[Contexts, list]:
     """A tele-operation command: recorded in the demonstration in progress (a new action starts a
     context) and, when an adapter offers its primitive, carried out as a goal-manager goal."""
     out: list = []
@@ -217,7 +218,7 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=
         holding = call.obj if call.close else None
     value = msgspec.structs.replace(value, learning=learning, holding=holding, label=None)
     if submit:
-        value = _submit(value, out, seq, goal, "teleop")
+        value = _submit(value, out, seq, goal, f"teleop {by}")
     return value, out
 
 
@@ -335,13 +336,13 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
             raise Refusal("Which context?")
         return msgspec.structs.replace(value, label=name), []
     if command in GO_WORDS:
-        return _teleop(value, seq, time_ns, _go_call(value, args), state)
+        return _teleop(value, seq, time_ns, _go_call(value, args), state, by)
     if command in GRIP_WORDS:
         if not args:
             raise Refusal("Grip what?")
-        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=_node("_".join(args)), close=True), state)
+        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=_node("_".join(args)), close=True), state, by)
     if command in RELEASE_WORDS:
-        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=value.holding, close=False), state)
+        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=value.holding, close=False), state, by)
     if command in ("end", "end_demonstration", "stop_demonstration", "done"):
         demo = learning.current
         if demo is None:
@@ -413,8 +414,9 @@ def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalS
     purpose, awaiting = value.awaiting[0], value.awaiting[1:]
     if purpose == "carry" and value.carrying is not None and value.carrying.step == event.goal:
         return msgspec.structs.replace(value, awaiting=awaiting, carrying=msgspec.structs.replace(value.carrying, goal_id=seq))
-    if purpose == "teleop":
-        return msgspec.structs.replace(value, awaiting=awaiting, teleop=value.teleop + ((seq, event.goal),))
+    if purpose.startswith("teleop "):
+        tutor = purpose.partition(" ")[2]
+        return msgspec.structs.replace(value, awaiting=awaiting, teleop=value.teleop + ((seq, event.goal, tutor),))
     return msgspec.structs.replace(value, awaiting=awaiting)
 
 
@@ -426,16 +428,16 @@ def _who(value: Contexts) -> str:
 def _goal_ended(value: Contexts, seq: int, time_ns: int, event, state) -> Contexts:
     """A goal-manager goal ended: a tele-operation's (a failure is said), or the carrying out's next step."""
     ok = isinstance(event, events.GoalSucceeded)
-    teleop = dict(value.teleop)
-    if event.goal_id in teleop:
-        goal = teleop.pop(event.goal_id)
-        value = msgspec.structs.replace(value, teleop=tuple(sorted(teleop.items())))
+    ongoing = {goal_id: (goal, tutor) for goal_id, goal, tutor in value.teleop}
+    if event.goal_id in ongoing:
+        goal, tutor = ongoing.pop(event.goal_id)
+        value = msgspec.structs.replace(value, teleop=tuple((k, *ongoing[k]) for k in sorted(ongoing)))
         if ok:
             return value
         if goal.startswith(carrying.TAKE + "("):
             value = msgspec.structs.replace(value, holding=None)  # the grip did not close on it
         text = f"I could not do that: {event.reason.strip().rstrip('.')}."
-        return msgspec.structs.replace(value, outbox=(events.Said(cause=seq, text=text, to="tutor"),), outbox_seq=seq)
+        return msgspec.structs.replace(value, outbox=(events.Said(cause=seq, text=text, to=tutor),), outbox_seq=seq)
     c = value.carrying
     if c is None or c.goal_id != event.goal_id or c.goal_id == 0:
         return value

@@ -157,6 +157,32 @@ def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path
     assert [(e.seq, e.data) for e in read.entries[:learned + 1]] == [(e.seq, e.data) for e in first[:learned + 1]]
 
 
+def test_a_failed_step_is_said_with_its_reason_and_ends_the_goal(run):
+    """The session's inputs up to the learning, again through a fresh engine; then the request,
+    and the first step's action fails in the world."""
+    _, read, _, _, _ = run
+    engine = app.fresh_engine(app.settings_from_metadata(read.metadata))
+    learned = _events(read, events.ContextsLearned)[0].seq
+    for e in read.entries[:learned]:
+        if e.is_input:
+            engine.accept_input(e.record)
+    now = engine.state["intake"].clock_ns
+    ids = {e.record.source: e.record.input_id for e in read.entries[:learned] if e.is_input}
+    engine.accept_input(inputs.Input(source="teacher", input_id=ids["teacher"] + 1, time_ns=now,
+                                     body=inputs.Utterance(speaker="human", text="Take the rubble from the human")))
+    asked = [e.record for e in engine.journal.entries if isinstance(e.record, events.ActionRequested)][-1]
+    assert asked.name == "goToLocation" and engine.state["contexts"].carrying.goal_id == asked.goal_id
+    engine.accept_input(inputs.Input(source=rubble_adapter.ADAPTER, input_id=ids[rubble_adapter.ADAPTER] + 1, time_ns=now,
+                                     body=inputs.ActionResult(request_id=asked.request_id, ok=False,
+                                                              reason="I could not get to there in time")))
+    tail = [e.record for e in engine.journal.entries if e.seq > learned]
+    said = [r.text for r in tail if isinstance(r, events.Said)]
+    assert said == ["Ok.", "I could not carry out Find Human: I could not get to there in time."]
+    abandoned = [json.loads(r.payload) for r in tail if isinstance(r, events.SubsystemChanged) and r.change == "goal_abandoned"]
+    assert abandoned == [{"goal": GOAL, "context": "Find Human", "reason": "I could not get to there in time"}]
+    assert engine.state["contexts"].carrying is None and engine.registry.idle(engine.state)
+
+
 # --- pieces ------------------------------------------------------------------------------
 def test_the_rubble_scene_is_recognised_and_its_world_acts():
     assert rubble_adapter.is_rubble_scene("rubble") and not rubble_adapter.is_rubble_scene("handover")
@@ -203,3 +229,46 @@ def test_a_failed_step_ends_the_goal_with_its_reason():
     assert plan.carrying is None and plan.step == ""
     assert plan.said == "I could not carry out Get Rubble: I could not get hold of Stone1."
     assert plan.notes == (("goal_abandoned", {"goal": GOAL, "context": "Get Rubble", "reason": "I could not get hold of Stone1"}),)
+
+
+def test_the_adapter_answers_observations_in_each_mode():
+    from schemas import codec
+
+    class Client:  # stands in for the bus: what the adapter sends
+        def __init__(self):
+            self.sent = []
+
+        def send(self, body, time_ns=0):
+            self.sent.append(body)
+
+    world = session.load_world("rubble")
+    adapter = rubble_adapter.RubbleAdapter(world, Client())
+    caps = adapter.capabilities()
+    assert [p.name for p in caps.primitives] == ["goToLocation", "grip", "release"] and caps.adapter == "sim_rubble"
+
+    def ask(event):
+        adapter._queue(codec.encode(event))
+
+    ask(events.ObservationRequested(cause=1, request_id=1, goal_id=1, adapter="sim_rubble", predicate="at(self,john)",
+                                    mode="now", deadline_ns=0))
+    ask(events.ObservationRequested(cause=1, request_id=2, goal_id=1, adapter="sim_rubble", predicate="at(self,john)",
+                                    mode="until", deadline_ns=30_000_000_000))
+    ask(events.ObservationRequested(cause=1, request_id=3, goal_id=1, adapter="sim_rubble",
+                                    predicate="not(holding(self,stone1))", mode="while", deadline_ns=0))
+    ask(events.ObservationRequested(cause=1, request_id=4, goal_id=1, adapter="sim", predicate="at(self,john)",
+                                    mode="now", deadline_ns=0))  # another adapter's
+    ask(events.ActionRequested(cause=1, request_id=5, goal_id=1, adapter="sim_rubble", actor="self",
+                               name="goToLocation", args=("john",)))
+    adapter.apply_requests()
+    assert sorted(adapter._watches) == [1, 2, 3]
+    assert adapter._answered_watches(world.time_ns) == [inputs.ObservationResult(request_id=1, holds=False)]
+    answers = []
+    for _ in range(100):
+        world.tick()
+        answers += adapter._finished_actions() + adapter._answered_watches(world.time_ns)
+        if len(answers) == 2:
+            break
+    # within a metre of John (until) before the drive stops 0.8 m short of him
+    assert answers == [inputs.ObservationResult(request_id=2, holds=True), inputs.ActionResult(request_id=5, ok=True)]
+    assert sorted(adapter._watches) == [3]  # still not holding the stone
+    assert adapter.percepts().agents[0].id == "self"

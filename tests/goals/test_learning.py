@@ -2,22 +2,36 @@
 
 from pathlib import Path
 
+import pytest
+
 HANDOVER = Path("tests/sessions/handover.txt").read_text()
 TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
+ROLE_SWAP = Path("tests/sessions/role_swap.txt").read_text()
 
 
-def test_the_human_can_take_the_first_role_and_the_robot_ends_holding_the_plate(run_session):
-    taught = run_session(TEACH_PASS)
-    s = run_session(Path("tests/sessions/role_swap.txt").read_text(), knowledge=taught.log)
+def check_the_robot_took_the_second_role(s) -> None:
     assert s.result.completed, s.result.problem
     goal = s.state["goals"][-1]
     assert goal["goal"].startswith("pass(human,self,") and goal["status"] == "succeeded", goal
     robot_steps = [(e.record.name, e.record.args) for e in s.events("action_requested")]
-    assert robot_steps == [("graspObject", ("plate",))]  # the robot's own role: grasp what the human holds out
-    assert "holding(self,plate)" in s.state["facts"] and "holding(human,plate)" not in s.state["facts"]
+    assert robot_steps == [("graspObject", ("spoon",))]  # the robot's own role: grasp what the human holds out
+    assert "holding(self,spoon)" in s.state["facts"] and "holding(human,spoon)" not in s.state["facts"]
     observed = [e.record.predicate for e in s.events("observation_requested") if e.record.mode == "until"]
-    assert "touching(human,plate)" in observed and "not(holding(human,plate))" in observed
+    assert "touching(human,spoon)" in observed and "not(holding(human,spoon))" in observed
     assert s.replays_exactly()
+
+
+def test_the_human_can_take_the_first_role_and_the_robot_ends_holding_the_spoon(run_session):
+    taught = run_session(TEACH_PASS)
+    check_the_robot_took_the_second_role(run_session(ROLE_SWAP, knowledge=taught.log))
+
+
+@pytest.mark.slow
+def test_the_role_swap_works_in_the_physical_simulation(run_session):
+    taught = run_session(TEACH_PASS, physics=True)
+    s = run_session(ROLE_SWAP, knowledge=taught.log, physics=True)
+    check_the_robot_took_the_second_role(s)
+    assert s.state["objects"]["spoon"]["position"][2] > 0.1  # in the robot's gripper, in the air
 
 
 def test_learning_nests_three_levels_deep_and_the_result_runs_on_another_object(run_session):
