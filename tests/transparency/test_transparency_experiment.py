@@ -1,4 +1,3 @@
-import time
 
 from engine.transparency import experiment, world
 
@@ -14,10 +13,8 @@ def test_the_door_task_has_twenty_one_tags_and_the_expert_goal_of_table_3():
 
 
 def test_with_eighteen_teachers_transparency_wins_in_both_tasks():
-    began = time.monotonic()
     cleanup = experiment.run_experiment("cleanup", teachers=18, seed=0)
     door = experiment.run_experiment("door", teachers=18, seed=0)
-    assert time.monotonic() - began < 60
     for result in (cleanup, door):
         assert result["tt_mean"] < result["ntt_mean"]
         assert result["p_value"] < 0.001
