@@ -32,14 +32,13 @@ it was first built, with time going on: a fresh scene for the next demonstration
 from __future__ import annotations
 
 import math
-import threading
 import tomllib
 from pathlib import Path
 from typing import Any, Callable, NamedTuple
 
 from adapters.client import AdapterClient
-from schemas import codec, events, inputs
-from schemas.terms import Predicate, try_parse_term
+from adapters.lockstep import LockstepAdapter
+from schemas import inputs
 
 ADAPTER = "sim_rubble"
 READ_RANGE_M = 4.0
@@ -87,37 +86,15 @@ def is_rubble_scene(scene: str | Path) -> bool:
     return (isinstance(meta, dict) and meta.get("kind") == "rubble") or ("people" in data and "robot" in data)
 
 
-class Watch(NamedTuple):
-    request_id: int
-    predicate: Predicate
-    negated: bool
-    mode: str  # now | until | while
-    deadline_ns: int
+class RubbleAdapter(LockstepAdapter):
+    """Wraps an `adapters.sim.rubble.RubbleWorld`."""
 
-
-class RubbleAdapter:
-    """Wraps an `adapters.sim.rubble.RubbleWorld`; all bus traffic goes through `client`."""
+    name = ADAPTER
 
     def __init__(self, world, client: AdapterClient, read: Callable | None = None,
                  steps_per_period: int | None = None) -> None:
-        self.world = world
-        self.client = client
+        super().__init__(world, client, steps_per_period or world.control_steps)
         self.read = read or exact_reader()
-        self.steps_per_period = steps_per_period or world.control_steps
-        self._lock = threading.Lock()
-        self._requests: list[bytes] = []
-        self._running: dict[int, int] = {}  # world handle -> request id
-        self._watches: dict[int, Watch] = {}
-
-    # --- bus -----------------------------------------------------------------------------
-    def start(self) -> None:
-        for kind in ("action", "observe", "cancel"):
-            self.client.on(kind, self._queue)
-        self.client.send_and_wait(self.capabilities(), time_ns=self.world.time_ns)
-
-    def _queue(self, payload: bytes) -> None:
-        with self._lock:
-            self._requests.append(payload)
 
     def capabilities(self) -> inputs.Capabilities:
         r = self.world.spec.robot
@@ -132,90 +109,6 @@ class RubbleAdapter:
             consultants=(reader,),
             agents=(robot,),
         )
-
-    # --- one control period --------------------------------------------------------------
-    def period(self) -> inputs.Ack:
-        """Step, report, read the tags, tick; then take the requests that came before the tick's ack."""
-        self.world.step(self.steps_per_period)
-        now = self.world.time_ns
-        for body in self._finished_actions() + self._answered_watches(now):
-            self.client.send(body, time_ns=now)
-        self.client.send(self.percepts(), time_ns=now)
-        ack = self.client.send_and_wait(inputs.Tick(), time_ns=now)
-        self.apply_requests()
-        return ack
-
-    def apply_requests(self) -> None:
-        """Take the requests that arrived, in order: start actions, register observers, drop what
-        was cancelled."""
-        with self._lock:
-            requests, self._requests = self._requests, []
-        for payload in requests:
-            try:
-                event = codec.decode_event(payload)
-            except Exception:  # noqa: BLE001 - an effect we cannot read is dropped, the engine times out
-                continue
-            if isinstance(event, events.ActionRequested) and event.adapter == ADAPTER:
-                if event.request_id not in self._running.values():
-                    handle = self.world.start(event.actor, event.name, list(event.args))
-                    self._running[handle] = event.request_id
-            elif isinstance(event, events.ObservationRequested) and event.adapter == ADAPTER:
-                self._watch(event)
-            elif isinstance(event, events.ObservationCancelled):
-                self._watches.pop(event.request_id, None)
-            elif isinstance(event, events.ActionCancelled):
-                for handle, rid in sorted(self._running.items()):
-                    if rid == event.request_id:
-                        self.world.cancel(handle)
-                        del self._running[handle]
-
-    def settled(self) -> bool:
-        """Every request that arrived is registered and no waiting observer already holds (the
-        runner takes a script's next line only then)."""
-        self.apply_requests()
-        return all(w.mode == "while" or not self._holds(w) for w in self._watches.values())
-
-    def start_body_action(self, actor: str, primitive: str, args: tuple[str, ...]) -> int:
-        """A script's '@<agent> ...' line: `@scene reset`, or a body action of the robot."""
-        return self.world.start(actor, primitive, list(args))
-
-    def _finished_actions(self) -> list[inputs.Body]:
-        out: list[inputs.Body] = []
-        for handle in sorted(self._running):
-            result = self.world.result(handle)
-            if result is not None:
-                out.append(inputs.ActionResult(request_id=self._running.pop(handle), ok=result.ok, reason=result.reason))
-        return out
-
-    # --- observers -----------------------------------------------------------------------
-    def _watch(self, request: events.ObservationRequested) -> None:
-        term = try_parse_term(request.predicate)
-        negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
-        inner = term.args[0] if negated else term
-        if not isinstance(inner, Predicate):
-            self.client.send(inputs.ObservationResult(request_id=request.request_id, holds=False), time_ns=self.world.time_ns)
-            return
-        self._watches[request.request_id] = Watch(request.request_id, inner, negated, request.mode, request.deadline_ns)
-
-    def _answered_watches(self, now: int) -> list[inputs.Body]:
-        out: list[inputs.Body] = []
-        for rid in sorted(self._watches):
-            w = self._watches[rid]
-            holds = self._holds(w)
-            answer: bool | None = None
-            if w.mode == "now":
-                answer = holds
-            elif w.mode == "until":
-                answer = True if holds else (False if w.deadline_ns and now >= w.deadline_ns else None)
-            elif w.mode == "while" and not holds:
-                answer = False
-            if answer is not None:
-                del self._watches[rid]
-                out.append(inputs.ObservationResult(request_id=rid, holds=answer))
-        return out
-
-    def _holds(self, w: Watch) -> bool:
-        return bool(self.world.observe(w.predicate.name, [str(a) for a in w.predicate.args])) != w.negated
 
     # --- percepts ------------------------------------------------------------------------
     def _robot_pose(self) -> tuple[float, ...]:

@@ -1,22 +1,21 @@
-"""The simulation on the bus: the robot's primitives and observers, percepts, and the clock.
+"""The tabletop simulation on the bus: the robot's primitives and observers, percepts, and the clock.
 
-The simulation is the clock and runs in lockstep with the engine (DESIGN.md, rule 4): each
-control period it applies the requests that arrived, steps the world, reports what finished,
-what it observed and what it sees, then sends a tick and waits until the engine has
-acknowledged it. So the journal's order never depends on the network.
+A `LockstepAdapter` (see `adapters.lockstep`) around the SAPIEN world (`adapters.sim.world`)
+or the kinematic tabletop (`adapters.tabletop`): both answer the same primitives. What this
+adds to the world's own observers is `moved(actor, object, direction)`, in the actor's frame,
+counted from where a move began and true once the move is over.
 """
 
 from __future__ import annotations
 
 import math
-import threading
-from typing import NamedTuple
 
 import msgspec
 
 from adapters.client import AdapterClient
-from schemas import codec, events, inputs
-from schemas.terms import Predicate, parse_term
+from adapters.lockstep import LockstepAdapter, Watch
+from schemas import events, inputs
+from schemas.terms import Predicate
 
 ADAPTER = "sim"
 MOVE_THRESHOLD_M = 0.04  # an object counts as moved in a direction past 4 cm
@@ -34,15 +33,6 @@ EFFECTS = {
 OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)")
 
 
-class Watch(NamedTuple):
-    request_id: int
-    predicate: Predicate
-    negated: bool
-    mode: str
-    deadline_ns: int
-    reference: tuple[float, float, float] | None  # pose an until-mode 'moved' counts from
-
-
 def _direction_vector(direction: str, facing: float) -> tuple[float, float, float] | None:
     """A unit vector for 'up', 'forward', ... for an agent whose forward is at yaw `facing`."""
     if direction == "up":
@@ -56,30 +46,16 @@ def _direction_vector(direction: str, facing: float) -> tuple[float, float, floa
     return (math.cos(yaw), math.sin(yaw), 0.0)
 
 
-class SimAdapter:
-    """Wraps an `adapters.sim.world.World`; all bus traffic goes through `client`."""
+class SimAdapter(LockstepAdapter):
+    """Wraps an `adapters.sim.world.World` or an `adapters.tabletop.TabletopWorld`."""
+
+    name = ADAPTER
 
     def __init__(self, world, client: AdapterClient, steps_per_period: int = 8) -> None:
-        self.world = world
-        self.client = client
-        self.steps_per_period = steps_per_period
-        self._lock = threading.Lock()
-        self._requests: list[tuple[str, bytes]] = []
-        self._running: dict[int, int] = {}  # world handle -> request id
-        self._watches: dict[int, Watch] = {}
+        super().__init__(world, client, steps_per_period)
         self._move_start: dict[str, tuple[float, float, float]] = {}
         self._last_positions: dict[str, tuple[float, float, float]] = {}  # at the end of the last period
         self.facing = self._facings()
-
-    # --- bus -----------------------------------------------------------------------------
-    def start(self) -> None:
-        for kind in ("action", "observe", "cancel"):
-            self.client.on(kind, lambda payload, kind=kind: self._queue(kind, payload))
-        self.client.send_and_wait(self.capabilities(), time_ns=self.world.time_ns)
-
-    def _queue(self, kind: str, payload: bytes) -> None:
-        with self._lock:
-            self._requests.append((kind, payload))
 
     def capabilities(self) -> inputs.Capabilities:
         caps = self.world.capabilities()
@@ -100,62 +76,14 @@ class SimAdapter:
             agents=agents,
         )
 
-    # --- one control period --------------------------------------------------------------
-    def period(self) -> inputs.Ack:
-        """Step, report, tick; then take the requests that came before the tick's ack.
-
-        Requests are taken after the ack, not before the step: everything the engine decided
-        up to this tick (on any adapter's input, a teacher's utterance too) was published
-        before this ack, on the subscription the ack came by, so it has all arrived."""
-        self.world.step(self.steps_per_period)
-        now = self.world.time_ns
-        reports = self._finished_actions() + self._answered_watches(now)
-        self._last_positions = {o.id: tuple(o.pose[:3]) for o in self.world.objects()}
-        for body in reports:
-            self.client.send(body, time_ns=now)
-        self.client.send(self.percepts(), time_ns=now)
-        ack = self.client.send_and_wait(inputs.Tick(), time_ns=now)
-        self.apply_requests()
-        return ack
-
-    def apply_requests(self) -> None:
-        """Take the requests that arrived: start actions, register observers (with the poses
-        they count from), drop what was cancelled."""
-        with self._lock:
-            requests, self._requests = self._requests, []
-        for kind, payload in requests:
-            try:
-                event = codec.decode_event(payload)
-            except Exception:  # noqa: BLE001 - an effect we cannot read is dropped, the engine times out
-                continue
-            if event.__struct_config__.tag == "action_requested" and event.adapter == ADAPTER:
-                self._start_action(event)
-            elif event.__struct_config__.tag == "observation_requested" and event.adapter == ADAPTER:
-                self._watch(event)
-            elif isinstance(event, events.ObservationCancelled):
-                self._watches.pop(event.request_id, None)
-            elif isinstance(event, events.ActionCancelled):
-                for handle, rid in list(self._running.items()):
-                    if rid == event.request_id:
-                        self.world.cancel(handle)
-                        del self._running[handle]
-
-    def settled(self) -> bool:
-        """No observation is about to be answered: every request that arrived is registered and
-        none of the waiting observers already holds. A script's next line waits for this, so the
-        engine sees the effects of one line before the next one changes the world again."""
-        self.apply_requests()
-        return all(w.mode == "while" or not self._holds(w) for w in self._watches.values())
-
+    # --- moves ----------------------------------------------------------------------------
     def start_body_action(self, actor: str, primitive: str, args: tuple[str, ...]) -> int:
-        """An agent's body acts (a script's '@human ...' line); returns the world's handle."""
         self._note_move(primitive, args)
-        return self.world.start(actor, primitive, list(args))
+        return super().start_body_action(actor, primitive, args)
 
     def _start_action(self, request: events.ActionRequested) -> None:
         self._note_move(request.name, request.args)
-        handle = self.world.start(request.actor, request.name, list(request.args))
-        self._running[handle] = request.request_id
+        super()._start_action(request)
 
     def _note_move(self, primitive: str, args: tuple[str, ...]) -> None:
         if primitive == "moveObject" and args:
@@ -163,52 +91,20 @@ class SimAdapter:
             if position is not None:
                 self._move_start[args[0]] = position
 
-    def _finished_actions(self) -> list[inputs.Body]:
-        out: list[inputs.Body] = []
-        for handle in sorted(self._running):
-            result = self.world.result(handle)
-            if result is not None:
-                out.append(inputs.ActionResult(request_id=self._running.pop(handle), ok=result.ok, reason=result.reason))
-        return out
+    def _reference(self, predicate: Predicate, mode: str) -> tuple[float, float, float] | None:
+        """A 'moved' asked before the move counts from now; asked after it, from where it began."""
+        if predicate.name != "moved" or predicate.arity != 3:
+            return None
+        obj = str(predicate.args[1])
+        return self._position(obj) if mode == "until" else self._move_start.get(obj)
 
-    # --- observers -----------------------------------------------------------------------
-    def _watch(self, request: events.ObservationRequested) -> None:
-        term = parse_term(request.predicate)
-        negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
-        inner = term.args[0] if negated else term
-        if not isinstance(inner, Predicate):
-            self.client.send(inputs.ObservationResult(request_id=request.request_id, holds=False), time_ns=self.world.time_ns)
-            return
-        reference = None
-        if inner.name == "moved" and inner.arity == 3:
-            obj = str(inner.args[1])
-            reference = self._position(obj) if request.mode == "until" else self._move_start.get(obj)
-        self._watches[request.request_id] = Watch(request.request_id, inner, negated, request.mode, request.deadline_ns, reference)
-
-    def _answered_watches(self, now: int) -> list[inputs.Body]:
-        out: list[inputs.Body] = []
-        for rid in sorted(self._watches):
-            w = self._watches[rid]
-            holds = self._holds(w)
-            answer: bool | None = None
-            if w.mode == "now":
-                answer = holds
-            elif w.mode == "until":
-                answer = True if holds else (False if w.deadline_ns and now >= w.deadline_ns else None)
-            elif w.mode == "while" and not holds:
-                answer = False
-            if answer is not None:
-                del self._watches[rid]
-                out.append(inputs.ObservationResult(request_id=rid, holds=answer))
-        return out
+    def _after_reports(self) -> None:
+        self._last_positions = {o.id: tuple(o.pose[:3]) for o in self.world.objects()}
 
     def _holds(self, w: Watch) -> bool:
-        args = [str(a) for a in w.predicate.args]
         if w.predicate.name == "moved":
-            value = self._moved(args, w.reference)
-        else:
-            value = bool(self.world.observe(w.predicate.name, args))
-        return value != w.negated
+            return self._moved([str(a) for a in w.predicate.args], w.reference) != w.negated
+        return super()._holds(w)
 
     def _moved(self, args: list[str], reference: tuple[float, float, float] | None) -> bool:
         actor, obj, direction = args

@@ -192,21 +192,28 @@ def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo
     return SessionOutcome(result, Path(engine.journal.path))
 
 
-def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: int, physics: bool = True,
-           engine_wait_s: float = ENGINE_READY_TIMEOUT_S, first_ids: dict[str, int] | None = None) -> RunResult:
-    first_ids = first_ids or {}
-    world = load_world(scene, seed, physics)
+def simulation_adapter(bus, session: str, scene: str, seed: int, physics: bool, engine_wait_s: float,
+                       first_ids: dict[str, int] | None = None, handover_adapter: type = SimAdapter, **options):
+    """The scene's world on the bus: the rubble world (seed 001, with a seeded RFID reader) or a
+    tabletop scene's world (SAPIEN, or kinematic with `physics=False`) in `handover_adapter`."""
     from adapters import rubble_adapter
 
-    if rubble_adapter.is_rubble_scene(scene):  # the rubble world, with a seeded RFID reader
+    first_ids = first_ids or {}
+    world = load_world(scene, seed, physics)
+    if rubble_adapter.is_rubble_scene(scene):
         from engine.contexts.rfid import seeded_reader
 
         name = rubble_adapter.ADAPTER
-        sim = rubble_adapter.RubbleAdapter(world, AdapterClient(bus, settings.session, name, first_id=first_ids.get(name, 1),
-                                                                engine_wait_s=engine_wait_s).start(), read=seeded_reader(seed))
-    else:
-        sim = SimAdapter(world, AdapterClient(bus, settings.session, "sim", first_id=first_ids.get("sim", 1),
-                                              engine_wait_s=engine_wait_s).start())
+        client = AdapterClient(bus, session, name, first_id=first_ids.get(name, 1), engine_wait_s=engine_wait_s).start()
+        return rubble_adapter.RubbleAdapter(world, client, read=seeded_reader(seed))
+    client = AdapterClient(bus, session, "sim", first_id=first_ids.get("sim", 1), engine_wait_s=engine_wait_s).start()
+    return handover_adapter(world, client, **options)
+
+
+def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: int, physics: bool = True,
+           engine_wait_s: float = ENGINE_READY_TIMEOUT_S, first_ids: dict[str, int] | None = None) -> RunResult:
+    first_ids = first_ids or {}
+    sim = simulation_adapter(bus, settings.session, scene, seed, physics, engine_wait_s, first_ids)
     teacher = AdapterClient(bus, settings.session, "teacher", first_id=first_ids.get("teacher", 1),
                             engine_wait_s=engine_wait_s).start()
     runner = SessionRunner(sim, teacher, lines, echo=echo)

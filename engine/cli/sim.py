@@ -84,7 +84,7 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
 def run(args: argparse.Namespace) -> int:
     from adapters.runner import SessionRunner
     from adapters.session_script import ScriptError, load_script
-    from engine.cli.session import load_world, wait_for_engine
+    from engine.cli.session import simulation_adapter, wait_for_engine
 
     lines = None
     if args.script is not None:
@@ -104,9 +104,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"teachbus sim: no engine answered on {', '.join(args.connect) or 'the network'} "
                   f"within {args.engine_wait:.0f} s", file=sys.stderr)
             return 3
-        world = load_world(args.scene, args.seed, args.physics)
-        client = AdapterClient(bus, args.session, "sim", engine_wait_s=args.engine_wait).start()
-        sim = _CrashingSimAdapter(world, client, crash_at=args.crash_at_request, crash_at_watch=args.crash_at_observation)
+        sim = simulation_adapter(bus, args.session, args.scene, args.seed, args.physics, args.engine_wait,
+                                 handover_adapter=_CrashingSimAdapter, crash_at=args.crash_at_request,
+                                 crash_at_watch=args.crash_at_observation)
+        world = sim.world
         if lines is None:
             sim.start()
             limit_ns = int(args.seconds * 1e9)

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import signal
 import subprocess
 import sys
 import threading
@@ -12,6 +11,7 @@ from pathlib import Path
 
 from adapters.session_script import load_script
 from engine import app
+from engine.cli.session import stop_engine
 from engine.journal import Entry
 from schemas import events
 
@@ -46,13 +46,7 @@ def env() -> dict[str, str]:
 
 
 def stop(proc: subprocess.Popen, timeout_s: float = 20.0) -> None:
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGTERM)
-        try:
-            proc.wait(timeout_s)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+    stop_engine(proc, timeout_s)  # SIGTERM, then SIGKILL after the bound
 
 
 class Journaled:
