@@ -3,6 +3,7 @@
     human: Pass me the knife          an agent of the scene says it
     @human graspObject plate          the agent's body does it in the world
     @tutor explore_and_reach stone1   a tutor's tele-operation command (seed 001)
+    @scene reset                      the world itself acts (the rubble world: a fresh scene)
     # a comment; blank lines are ignored
 """
 

@@ -102,3 +102,20 @@ def test_a_later_session_starts_with_what_an_earlier_one_learned(run_session):
     assert s.state["goals"][-1]["status"] == "succeeded"
     assert {a["name"] for a in s.state["actions"]} == {"pass", "pickUp"}
     assert s.replays_exactly()
+
+
+def test_with_two_knives_in_view_the_robot_asks_which_and_the_answer_settles_it(tmp_path):
+    from adapters.session_script import parse_script
+    from engine.cli import session
+    from engine.settings import Settings
+    from tests.goals.conftest import Session
+
+    outcome = session.run_local("tests/scenes/two_knives.toml", parse_script("""
+human: Grasp the knife.
+human: the one on the right
+"""), tmp_path / "j", Settings(), physics=False)
+    s = Session(outcome)
+    assert s.replies == ["Which knife do you mean, the one on the left or the one on the right?", "Ok."]
+    assert "holding(self,knife_2)" in s.state["facts"] and "holding(self,knife)" not in s.state["facts"]
+    assert [e.record.status for e in s.events("references_resolved")] == ["ambiguous", "resolved"]
+    assert s.replays_exactly()
