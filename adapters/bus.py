@@ -92,7 +92,10 @@ class ZenohBus:
     def _publisher(self, key: str):
         pub = self._publishers.get(key)
         if pub is None:
-            pub = self._publishers[key] = self.session.declare_publisher(key)
+            # BLOCK: a burst waits for room instead of being dropped (zenoh's default), so no
+            # input, ack or effect is lost on a busy link
+            pub = self._publishers[key] = self.session.declare_publisher(
+                key, congestion_control=self._zenoh.CongestionControl.BLOCK)
             self._declared.append(pub)
         return pub
 

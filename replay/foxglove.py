@@ -382,20 +382,17 @@ QUANTUM = 1e-3  # poses that differ by less (m, or quaternion components) count 
 MIN_INTERVAL_NS = 100_000_000  # at most ten scene messages per simulated second
 
 
-def _pose_key(pose) -> tuple[int, ...]:
-    return tuple(round(float(v) / QUANTUM) for v in pose)
-
-
-def _object_key(o) -> tuple:
-    return (o.id, o.type, o.colour, tuple(o.size), _pose_key(o.pose))
-
-
-def _agent_key(a) -> tuple:
-    return (a.id, a.kind, a.name, _pose_key(a.pose))
-
-
-def _links_key(a) -> tuple:
-    return tuple((link.name, _pose_key(link.pose)) for link in getattr(a, "links", ()) or ())
+def _differs(a, b) -> bool:
+    """Whether two percepts of one thing differ enough to be shown again (a millimetre)."""
+    if a is None or (a.id, getattr(a, "type", None), getattr(a, "colour", None)) != (b.id, getattr(b, "type", None), getattr(b, "colour", None)):
+        return True
+    if any(abs(x - y) >= QUANTUM for x, y in zip(a.pose, b.pose)):
+        return True
+    links_a, links_b = getattr(a, "links", ()) or (), getattr(b, "links", ()) or ()
+    if len(links_a) != len(links_b):
+        return True
+    return any(la.name != lb.name or any(abs(x - y) >= QUANTUM for x, y in zip(la.pose, lb.pose))
+               for la, lb in zip(links_a, links_b))
 
 
 class SceneView:
@@ -404,15 +401,28 @@ class SceneView:
     Only percepts inputs (and capability adverts, which carry the agents) produce messages:
     on a topic, when something moved by a millimetre or more since its last message, and at
     most once per `min_interval_ns` of simulated time; a change held back by that limit is
-    written with a later percepts, or by `flush()` (the journal calls it when it closes)."""
+    written with a later percepts, or by `flush()` (the journal calls it when it closes).
+    Changes are noted as percepts arrive, so a percepts that changes nothing costs little."""
 
     def __init__(self, min_interval_ns: int = MIN_INTERVAL_NS) -> None:
         self.min_interval_ns = min_interval_ns
         self._objects: dict[str, object] = {}
         self._agents: dict[str, object] = {}
-        self._sent: dict[str, tuple] = {}  # topic -> key of what was last written
+        self._shown_objects: dict[str, object] = {}  # as in the last scene message
+        self._shown_agents: dict[str, object] = {}  # as in the last scene and transforms messages
+        self._dirty = {SCENE_TOPIC: False, TRANSFORMS_TOPIC: False}
         self._sent_ns: dict[str, int] = {}
         self._last: tuple[int, int] | None = None  # (time_ns, seq) of the latest percepts
+
+    def _note_object(self, o) -> None:
+        self._objects[o.id] = o
+        if not self._dirty[SCENE_TOPIC] and _differs(self._shown_objects.get(o.id), o):
+            self._dirty[SCENE_TOPIC] = True
+
+    def _note_agent(self, a) -> None:
+        self._agents[a.id] = a
+        if not (self._dirty[SCENE_TOPIC] and self._dirty[TRANSFORMS_TOPIC]) and _differs(self._shown_agents.get(a.id), a):
+            self._dirty[SCENE_TOPIC] = self._dirty[TRANSFORMS_TOPIC] = True
 
     def derive(self, entry) -> list[Derived]:
         from schemas import inputs
@@ -423,12 +433,13 @@ class SceneView:
         body = record.body
         if isinstance(body, inputs.Percepts):
             for o in body.objects:
-                self._objects[o.id] = o
+                self._note_object(o)
             for a in body.agents:
-                self._agents[a.id] = a
+                self._note_agent(a)
         elif isinstance(body, inputs.Capabilities):
             for a in body.agents:
-                self._agents.setdefault(a.id, a)
+                if a.id not in self._agents:
+                    self._note_agent(a)
         else:
             return []
         self._last = (entry.time_ns, entry.seq)
@@ -441,24 +452,22 @@ class SceneView:
         return self._due(*self._last, force=True)
 
     def _due(self, time_ns: int, seq: int, force: bool) -> list[Derived]:
-        objects = [self._objects[k] for k in sorted(self._objects)]
-        agents = [self._agents[k] for k in sorted(self._agents)]
-        wanted = {
-            SCENE_TOPIC: (tuple(_object_key(o) for o in objects), tuple(_agent_key(a) for a in agents)) if objects or agents else None,
-            TRANSFORMS_TOPIC: tuple((_agent_key(a), _links_key(a)) for a in agents) if agents else None,
-        }
         out: list[Derived] = []
-        for topic, key in wanted.items():
-            if key is None or key == self._sent.get(topic):
+        for topic in (SCENE_TOPIC, TRANSFORMS_TOPIC):
+            if not self._dirty[topic] or (topic == TRANSFORMS_TOPIC and not self._agents):
                 continue
             last = self._sent_ns.get(topic)
             if not force and last is not None and time_ns - last < self.min_interval_ns:
                 continue
-            self._sent[topic], self._sent_ns[topic] = key, time_ns
+            objects = [self._objects[k] for k in sorted(self._objects)]
+            agents = [self._agents[k] for k in sorted(self._agents)]
+            self._dirty[topic], self._sent_ns[topic] = False, time_ns
             if topic == SCENE_TOPIC:
+                self._shown_objects = dict(self._objects)
                 out.append(Derived(topic, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
             else:
                 out.append(Derived(topic, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
+            self._shown_agents = dict(self._agents)
         return out
 
 

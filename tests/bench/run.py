@@ -170,6 +170,7 @@ def bench_ingest(n: int) -> None:
             bus.put(key, p)
         ack = client.wait_ack(n + 1, timeout_s=120)
         ours = n / (time.perf_counter() - start)
+        accepted = engine.state["intake"].sources["sim"].high - 1 - len(engine.state["intake"].sources["sim"].skipped)
         backlog = shell.largest_backlog
         shell.stop()
         thread.join(30)
@@ -178,7 +179,7 @@ def bench_ingest(n: int) -> None:
         engine.journal.close()
     emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "value": round(ours), "baseline": "raw zenoh pub/sub, two sessions",
           "baseline_value": round(raw), "ratio": round(ours / raw, 3), "target": ">= 0.50 of raw",
-          "acknowledged": ack is not None, "largest_backlog": backlog})
+          "acknowledged": ack is not None, "accepted": accepted, "largest_backlog": backlog})
 
 
 def bench_latency(n: int) -> None:
