@@ -375,10 +375,14 @@ def _tutor(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state)
 
 def _percepts(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state) -> Contexts:
     body: inputs.Percepts = record.body
-    tags = NET.tags
-    if record.source not in READER_SOURCES and not any(o.id in tags for o in body.objects):
-        return value  # the hot path: most percepts carry no identity tags
-    tagged = sorted((o for o in body.objects if o.id in tags), key=lambda o: o.id)
+    if record.source not in READER_SOURCES:
+        tags = NET.tags
+        for o in body.objects:
+            if o.id in tags:
+                break
+        else:
+            return value  # the hot path: percepts that carry no identity tags
+    tagged = sorted((o for o in body.objects if o.id in NET.tags), key=lambda o: o.id)
     settings = state.get("settings") if state is not None else None
     robot_id = getattr(settings, "robot", "self")
     robot = value.robot

@@ -186,7 +186,7 @@ def _agents(state) -> frozenset[str]:
     return frozenset(w.agents) | {getattr(settings, "robot", "self")}
 
 
-def _params_of(change: _Change, state, name: str, arity: int) -> tuple[str, ...]:
+def _params_of(change: _Change, state, name: str) -> tuple[str, ...]:
     script = change.goals.scripts.get(name)
     if script is not None:
         return script.params
@@ -208,7 +208,7 @@ def _learn_from(change: _Change, state, goal_id: int) -> None:
 
 def _add_step(change: _Change, state, actor: str, name: str, args: tuple[str, ...]) -> None:
     top = change.goals.learning[-1]
-    params = _params_of(change, state, name, len(args) + 1)
+    params = _params_of(change, state, name)
     new_top, step = learning.generalise(top, actor, name, args, params, _agents(state))
     change.set(learning=change.goals.learning[:-1] + (new_top,))
     change.out.append(events.StepLearned(cause=change.seq, name=top.name, step=step.text(),

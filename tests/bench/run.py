@@ -17,7 +17,6 @@ from pathlib import Path
 
 from engine import app, subsystems
 from engine.core import input_key
-from engine.journal import MemoryJournal
 from engine.settings import Settings
 from schemas import codec, inputs
 
