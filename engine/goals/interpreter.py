@@ -107,8 +107,15 @@ class _Run:
 
 
 # --- selection ---------------------------------------------------------------------------
+# Operators the engine performs itself, with no adapter: say(words), wait(seconds).
+OPERATORS = {"say": 1, "wait": 1}
+# Conditions the engine computes itself, with no observer: on the values, as grounded.
+COMPARISONS = {"equal": lambda a, b: a == b, "different": lambda a, b: a != b}
+
+
 def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Frame | None:
-    """The frame that performs name(actor, *args): a learned script first, else a primitive."""
+    """The frame that performs name(actor, *args): a learned script first, else a primitive,
+    else one of the engine's own operators."""
     script = ctx.scripts.get(name)
     if script is not None and len(script.params) == len(args) + 1:
         bindings = dict(zip(script.params, (actor,) + args))
@@ -121,6 +128,8 @@ def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Fr
             bindings = dict(zip(spec.args, (actor,) + args))
             return Frame(kind="primitive", name=name, actor=actor, args=args, bindings=bindings,
                          pre=spec.preconditions, effects=spec.effects, adapter=adapter)
+    if OPERATORS.get(name) == len(args):
+        return Frame(kind="operator", name=name, actor=actor, args=args)
     return None
 
 
@@ -245,6 +254,11 @@ def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: s
     ctx = run.ctx
     bound = _bind(frame, condition_text)
     grounded = _grounded(ctx, bound)
+    computed = _compare(grounded or bound)
+    if computed is not None:
+        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role,
+                 holds=computed, how="computed")
+        return computed
     adapter = _observable(ctx, bound) if grounded is not None else None
     if adapter is not None:
         rid = run.request_id()
@@ -258,6 +272,14 @@ def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: s
     run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role, holds=holds,
              how="recorded" if recorded is not None else "assumed")
     return holds
+
+
+def _compare(condition: str) -> bool | None:
+    """The value of a comparison the engine computes itself, or None for any other condition."""
+    term = parse_term(condition)
+    if isinstance(term, Predicate) and term.name in COMPARISONS and term.arity == 2:
+        return COMPARISONS[term.name](str(term.args[0]), str(term.args[1]))
+    return None
 
 
 def _start_watches(run: _Run, active: Active, frame: Frame):
@@ -283,6 +305,8 @@ def _start_watches(run: _Run, active: Active, frame: Frame):
 
 def _run_phase(run: _Run, active: Active, frame: Frame):
     ctx = run.ctx
+    if frame.kind == "operator":
+        return _operate(run, active, frame)
     if frame.kind == "primitive":
         if frame.actor != ctx.robot:
             return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
@@ -329,6 +353,21 @@ def _run_phase(run: _Run, active: Active, frame: Frame):
     block = Frame(kind="block", name="repeat", actor=frame.actor, args=(), bindings=frame.bindings,
                   nodes=node.body, phase="run", until=node.until)
     return msgspec.structs.replace(active, stack=active.stack + (block,))
+
+
+def _operate(run: _Run, active: Active, frame: Frame):
+    """say: the robot says the words (underscores are spaces); wait: simulated seconds pass."""
+    done = msgspec.structs.replace(frame, phase="effects", index=0)
+    if frame.name == "say":
+        run.emit(events.Said, text=frame.args[0].replace("_", " "))
+        return _replace_top(active, done)
+    try:
+        seconds = float(frame.args[0])
+    except ValueError:
+        return _fail(run, active, f"I cannot wait {frame.args[0]} seconds.", "bad_operator")
+    deadline = run.ctx.now_ns + int(seconds * 1e9)
+    wait = Wait(kind="timer", request_id=0, adapter="", deadline_ns=deadline, other_agent=True)
+    return Step_(msgspec.structs.replace(_replace_top(active, done), wait=wait), run.out, run.next_request)
 
 
 def _verify_effect(run: _Run, active: Active, frame: Frame, effect_text: str):
@@ -411,6 +450,7 @@ def on_observation(seq: int, ctx: Context, active: Active, request_id: int, hold
     active = msgspec.structs.replace(active, wait=None)
     frame = active.stack[-1]
     if frame.phase == "branch":
+        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=wait.condition, role="if", holds=holds, how="observed")
         node = frame.nodes[0]
         block = msgspec.structs.replace(frame, nodes=node.then if holds else node.otherwise, phase="run")
         return _advance(run, _replace_top(active, block))
@@ -437,6 +477,8 @@ def on_tick(seq: int, ctx: Context, active: Active, next_request: int) -> Step_ 
         return None
     run = _Run(seq, ctx, active.goal_id, next_request)
     frame = active.stack[-1]
+    if wait.kind == "timer":
+        return _advance(run, msgspec.structs.replace(active, wait=None))
     if wait.kind == "action":
         return _fail(run, active, phrases.action_timed_out(ctx.describe, frame.name, frame.args), "timeout")
     return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "timeout")
