@@ -240,6 +240,9 @@ def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, 
         return None
     chosen = placement.placement(action, turn.beliefs, MODELS)
     position = tuple(round(v, 4) for v in chosen.position)
+    if chosen.unsatisfied:  # no place satisfies everything: the best compromise, said as such
+        missed = clarify.explain_goal(tuple(chosen.unsatisfied), turn.names()).replace("I believe the objective is for ", "")
+        turn.say(f"I cannot find a place where everything holds; this is the closest, but not for {missed}")
     if again and turn.tasks.pointed is not None and math.dist(position, turn.tasks.pointed) <= REPOINT_M:
         return turn.tasks.pointed
     turn.changed("placement_chosen", task=ls.execution.task, object=action.object, position=list(position),

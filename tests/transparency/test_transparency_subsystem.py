@@ -221,3 +221,17 @@ def test_any_sequence_of_commands_folds_and_replays(tasks_registered):
 
     run()
     assert len(seen) >= 10 and max(seen) > 3
+
+
+def test_when_no_place_satisfies_every_objective_the_robot_says_it_points_to_the_closest(tasks_registered):
+    s = _Session(tasks_registered)
+    _teach(s)
+    s.say("Will you show me how to clean up?")
+    s.say("Okay Simon, I did that.")
+    s.move("yellow_block", *s.value.pointed[:2])
+    s.say("Okay Simon, let's move on.")
+    s.say("Okay Simon, I did that.")
+    s.say("Also consider the blue keystone to the left of the blue block")
+    out = s.say("Also consider the blue keystone to the right of the blue block")
+    said = _said(out)
+    assert any(t.startswith("I cannot find a place where everything holds; this is the closest, but not for") for t in said), said
