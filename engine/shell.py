@@ -51,6 +51,8 @@ class EngineShell:
         self.knowledge = knowledge
         self.stopped = threading.Event()
         self.largest_backlog = 0
+        self._fifo = None  # the bus's own queue of inputs, where the bus has one
+        self._wake_key = f"teachbus/{self.session}/in/_wake"  # never an input: only wakes the loop
         self._republish: dict[str, list[Entry]] = {}
         self.rejections = 0
 
@@ -69,9 +71,13 @@ class EngineShell:
         from adapters import bus as keys  # key layout only; the engine never imports a transport
 
         s = self.session
-        deliver = (lambda item: self.process([item])) if synchronous else self.inbox.put
+        deliver = (lambda item: self.process([item])) if synchronous else self._to_inbox
         self._deliver = deliver
-        self.bus.subscribe(f"teachbus/{s}/in/**", lambda key, payload: deliver((key, payload)))
+        fifo = None if synchronous else getattr(self.bus, "subscribe_fifo", None)
+        if fifo is not None:
+            self._fifo = fifo(f"teachbus/{s}/in/**")
+        else:
+            self.bus.subscribe(f"teachbus/{s}/in/**", lambda key, payload: deliver((key, payload)))
         self.bus.watch_liveliness(keys.alive_key(s, "*"), self._liveliness)
         if self.knowledge is not None:
             self.bus.serve(keys.knowledge_key(s), self.knowledge)
@@ -82,11 +88,19 @@ class EngineShell:
         if not alive and name != ENGINE_SOURCE:
             self._deliver((_LEFT, name))
 
+    def _to_inbox(self, item: tuple[str, object]) -> None:
+        self.inbox.put(item)
+        if self._fifo is not None:  # the engine thread may be waiting on the bus: wake it
+            self.bus.put(self._wake_key, b"")
+
     def stop(self) -> None:
-        self.inbox.put((_STOP, None))
+        self._to_inbox((_STOP, None))
 
     def run(self, idle: Callable[[], bool] | None = None, poll_s: float = 0.05) -> None:
         """Process inputs until `stop()`; `idle()` is asked whenever the inbox is empty."""
+        if self._fifo is not None:
+            self._run_fifo()
+            return
         while True:
             try:
                 first = self.inbox.get(timeout=poll_s)
@@ -102,6 +116,24 @@ class EngineShell:
                     break
             self.largest_backlog = max(self.largest_backlog, len(batch) + self.inbox.qsize())
             if not self.process(batch):
+                break
+        self.stopped.set()
+
+    def _run_fifo(self) -> None:
+        """Take inputs straight from the bus's queue, with whatever waits in the inbox
+        (adapters that left, a stop request), in batches."""
+        while True:
+            batch = [self._fifo.recv()]
+            while len(batch) < self.max_batch and (item := self._fifo.try_recv()) is not None:
+                batch.append(item)
+            batch = [item for item in batch if item[0] != self._wake_key]
+            while True:
+                try:
+                    batch.append(self.inbox.get_nowait())
+                except queue.Empty:
+                    break
+            self.largest_backlog = max(self.largest_backlog, len(batch))
+            if batch and not self.process(batch):
                 break
         self.stopped.set()
 
