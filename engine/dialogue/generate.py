@@ -6,6 +6,7 @@ caller decides how referents are named (from beliefs, percepts or reference stat
 
 from __future__ import annotations
 
+import re
 from typing import Callable, Iterable, Sequence
 
 from schemas.terms import Predicate, Term
@@ -71,9 +72,11 @@ def verb(action: str) -> str:
     try:
         from engine.nlu.lexicon import load
 
-        return load().base_verb(action)
+        known = load().base_verb(action)
     except Exception:
-        return action
+        known = action
+    # a name the lexicon does not know is read as its words: goToLocation -> 'go to location'
+    return re.sub(r"(?<!^)([A-Z])", r" \1", known).lower() if known == action else known
 
 
 def ing(phrase: str) -> str:

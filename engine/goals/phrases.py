@@ -2,26 +2,16 @@
 
 from __future__ import annotations
 
-import re
 from typing import Callable, Sequence
+
+from engine.dialogue import generate
 
 Describe = Callable[[str], str]
 
-_VERBS = {
-    "findObject": "find",
-    "graspObject": "grasp",
-    "moveObject": "move",
-    "releaseObject": "release",
-    "look": "look",
-    "pointTo": "point to",
-}
-_GERUNDS = {"find": "finding", "grasp": "grasping", "move": "moving", "release": "releasing", "look": "looking",
-            "point to": "pointing to", "pick up": "picking up", "pass": "passing"}
-
 
 def verb(name: str) -> str:
-    """'graspObject' -> 'grasp', 'pickUp' -> 'pick up'."""
-    return _VERBS.get(name) or re.sub(r"(?<!^)([A-Z])", r" \1", name).lower()
+    """'graspObject' -> 'grasp', 'pickUp' -> 'pick up': the replies' own verbs (`engine.dialogue.generate`)."""
+    return generate.verb(name)
 
 
 def verb_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
@@ -32,9 +22,7 @@ def verb_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
 
 
 def gerund_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
-    v = verb(name)
-    g = _GERUNDS.get(v) or (v + "ing")
-    return " ".join([g] + [describe(a) for a in args])
+    return " ".join([generate.ing(verb(name))] + [describe(a) for a in args])
 
 
 def unknown_action(name: str, variant: str = "don't") -> str:
