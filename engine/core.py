@@ -82,14 +82,16 @@ class Engine:
             why = self.source_policy.check(record.kind, record.source, identity, record)
             if why is not None:
                 return self._reject(key, payload, why, record)
-        return self.accept_input(record, key=key, payload=payload)
+        return self.accept_input(record, key=key, payload=payload, key_kind=kind)
 
-    def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"") -> Outcome:
-        """Apply an already decoded input (the engine's own, or a replayed one)."""
+    def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"",
+                     key_kind: str | None = None) -> Outcome:
+        """Apply an already decoded input (the engine's own, or a replayed one); `key_kind` is
+        the kind `accept` already read from the key."""
         key = key or input_key(self.settings.session, record.kind)
         if record.v != SCHEMA_VERSION:
             return self._reject(key, payload, f"schema version {record.v} is not supported (this engine reads {SCHEMA_VERSION})", record)
-        if kind_from_key(self.settings.session, key) != record.kind:
+        if (key_kind or kind_from_key(self.settings.session, key)) != record.kind:
             return self._reject(key, payload, f"a {record.kind} input does not belong on {key!r}", record)
         bad = inputs.first_bad_name(record)
         if bad is not None:
