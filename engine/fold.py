@@ -6,7 +6,13 @@ A subsystem is a module-like object with:
     FOLDS: {record type: fn(value, seq, time_ns, record, state) -> value}  pure, never raise;
                                              `state` is the whole state before the record
     DECIDERS: {record type: fn(state, seq, time_ns, record) -> [event]} pure, may be absent
+    RUN_FOLDS: {record type: fn(value, run, state) -> value}  optional: folds a run of
+                                             consecutive records of that type, `run` a list of
+                                             (seq, time_ns, record); must equal folding each in
+                                             turn, and may read from `state` only what no fold
+                                             of that type changes (the settings)
 For an input, the record type is the type of its body; the function receives the Input.
+A type has run folds only if every subsystem that folds it has one (`Registry` checks).
 
 State is an immutable mapping from subsystem name to its value: `evolve` returns a new
 mapping and never changes the old one, so a state taken at any sequence number is a snapshot.
@@ -42,6 +48,8 @@ def outbox_decider(name: str) -> DecideFn:
 State = Mapping[str, Any]
 FoldFn = Callable[[Any, int, int, Record, "State"], Any]
 DecideFn = Callable[[State, int, int, Record], list]
+Run = list[tuple[int, int, Record]]
+RunFoldFn = Callable[[Any, Run, "State"], Any]
 
 
 _INPUT = inputs.Input
@@ -82,6 +90,16 @@ class Registry:
                 decide_lists.setdefault(rtype, []).append(fn)
         self.folds = {t: tuple(v) for t, v in fold_lists.items()}
         self.deciders = {t: tuple(v) for t, v in decide_lists.items()}
+        self.run_folds = self._run_folds()
+
+    def _run_folds(self) -> dict[type, tuple[tuple[str, RunFoldFn], ...]]:
+        """For each record type that every subsystem folding it can fold as a run."""
+        runs: dict[type, tuple[tuple[str, RunFoldFn], ...]] = {}
+        for rtype, handlers in self.folds.items():
+            by_name = {sub.NAME: getattr(sub, "RUN_FOLDS", {}).get(rtype) for sub in self.subsystems}
+            if all(by_name[name] is not None for name, _ in handlers):
+                runs[rtype] = tuple((name, by_name[name]) for name, _ in handlers)
+        return runs
 
     def initial(self) -> State:
         parts = {sub.NAME: sub.initial() for sub in self.subsystems}
@@ -115,16 +133,36 @@ class Registry:
 
     def fold(self, state: State, entries: Iterable[tuple[int, int, Record]]) -> State:
         """Fold many records. Equal to repeated `evolve`, but the intermediate mappings are
-        never seen by anyone, so one working dict is updated in place and frozen at the end."""
+        never seen by anyone, so one working dict is updated in place and frozen at the end;
+        consecutive records of a type with run folds (percepts) are folded as one run."""
         parts = dict(state)
-        folds = self.folds
+        folds, run_folds = self.folds, self.run_folds
+        run: Run = []
+        run_type: type | None = None
         with gc_paused():
-            for seq, time_ns, record in entries:
+            for entry in entries:
+                record = entry[2]
                 t = type(record)
-                handlers = folds.get(type(record.body) if t is _INPUT else t)
+                if t is _INPUT:
+                    t = type(record.body)
+                if t is run_type:
+                    run.append(entry)
+                    continue
+                if run:
+                    _fold_run(parts, run_folds[run_type], run)
+                    run = []
+                if t in run_folds:
+                    run_type = t
+                    run.append(entry)
+                    continue
+                run_type = None
+                handlers = folds.get(t)
                 if handlers:
+                    seq, time_ns = entry[0], entry[1]
                     for name, fn in handlers:
                         parts[name] = fn(parts[name], seq, time_ns, record, parts)
+            if run:
+                _fold_run(parts, run_folds[run_type], run)
         return MappingProxyType(parts)
 
     def quiescent(self, state: State) -> bool:
@@ -137,3 +175,20 @@ class Registry:
 
     def deciders_for(self, record: Record) -> tuple[DecideFn, ...]:
         return self.deciders.get(record_type(record), ())
+
+
+def _fold_run(parts: dict, handlers: tuple[tuple[str, RunFoldFn], ...], run: Run) -> None:
+    for name, fn in handlers:
+        parts[name] = fn(parts[name], run, parts)
+
+
+def each_in_turn(fn: FoldFn) -> RunFoldFn:
+    """A run fold that folds each record of the run with `fn`: for a subsystem whose fold of
+    that type is already cheap or rarely does anything."""
+
+    def fold_run(value: Any, run: Run, state: State) -> Any:
+        for seq, time_ns, record in run:
+            value = fn(value, seq, time_ns, record, state)
+        return value
+
+    return fold_run

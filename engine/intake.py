@@ -41,16 +41,40 @@ def classify(intake: Intake, source: str, input_id: int) -> str:
 _NO_MARK = SourceMark()
 
 
+def _skipped_after(mark: SourceMark, input_id: int) -> tuple[int, ...]:
+    """The skipped ids remembered once `input_id` is taken after `mark`."""
+    if input_id <= mark.high + 1:
+        return mark.skipped
+    gap = range(max(mark.high + 1, input_id - GAP_MEMORY), input_id)
+    return (mark.skipped + tuple(gap))[-GAP_MEMORY:]
+
+
 def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
     source, input_id = record.source, record.input_id
-    sources = intake.sources
-    mark = sources.get(source, _NO_MARK)
-    skipped = mark.skipped
-    if input_id > mark.high + 1:
-        gap = range(max(mark.high + 1, input_id - GAP_MEMORY), input_id)
-        skipped = (skipped + tuple(gap))[-GAP_MEMORY:]
-    sources = {**sources, source: SourceMark(input_id, skipped)}
+    mark = intake.sources.get(source, _NO_MARK)
+    sources = {**intake.sources, source: SourceMark(input_id, _skipped_after(mark, input_id))}
     return Intake(time_ns if time_ns > intake.clock_ns else intake.clock_ns, sources)
+
+
+def _taken_run(intake: Intake, run, state=None) -> Intake:
+    """`_taken` for each input of a run, making one new mark per source instead of one per input."""
+    marks = dict(intake.sources)
+    highs: dict[str, int] = {}  # the run's highest id per source so far, marks not yet made
+    clock = intake.clock_ns
+    for _, time_ns, record in run:
+        source, input_id = record.source, record.input_id
+        high = highs.get(source)
+        if high is None or input_id != high + 1:
+            if high is not None:
+                marks[source] = SourceMark(high, marks[source].skipped)
+            mark = marks.get(source, _NO_MARK)
+            marks[source] = SourceMark(mark.high, _skipped_after(mark, input_id))
+        highs[source] = input_id
+        if time_ns > clock:
+            clock = time_ns
+    for source, high in highs.items():
+        marks[source] = SourceMark(high, marks[source].skipped)
+    return Intake(clock, marks)
 
 
 def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
@@ -62,3 +86,4 @@ def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, 
 
 FOLDS = {t: _taken for t in inputs.InputBody.__args__}
 FOLDS[inputs.AdapterLeft] = _adapter_left
+RUN_FOLDS = {inputs.Percepts: _taken_run}

@@ -35,6 +35,22 @@ def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input, state)
     return World(objects, agents, world.adapters, world.facts)
 
 
+def _percepts_run(world: World, run, state) -> World:
+    """`_percepts` for each percepts of a run, copying the belief once for the whole run."""
+    objects = dict(world.objects)
+    agents = None
+    for _, _, record in run:
+        body: inputs.Percepts = record.body
+        for o in body.objects:
+            objects[o.id] = o
+        if body.agents:
+            if agents is None:
+                agents = dict(world.agents)
+            for a in body.agents:
+                agents[a.id] = a
+    return World(objects, world.agents if agents is None else agents, world.adapters, world.facts)
+
+
 def _capabilities(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
     body: inputs.Capabilities = record.body
     adapters = dict(world.adapters)
@@ -66,6 +82,7 @@ FOLDS = {
     events.AdapterWithdrawn: _withdrawal,
     events.FactsChanged: _facts_changed,
 }
+RUN_FOLDS = {inputs.Percepts: _percepts_run}
 
 
 # --- deciders ----------------------------------------------------------------------------

@@ -403,6 +403,30 @@ def _percepts(value: Contexts, seq: int, time_ns: int, record: inputs.Input, sta
     return msgspec.structs.replace(value, learning=learning, robot=robot, sightings=tuple(seen[k] for k in sorted(seen)))
 
 
+def _percepts_run(value: Contexts, run, state) -> Contexts:
+    """`_percepts` for each percepts of a run; a run with no reader and no tag changes nothing."""
+    first = _first_read(run)
+    if first is None:
+        return value
+    for seq, time_ns, record in run[first:]:
+        value = _percepts(value, seq, time_ns, record, state)
+    return value
+
+
+def _first_read(run) -> int | None:
+    """The index of the first percepts in the run from a reader or with a tagged object."""
+    tags, readers = NET.tags, frozenset(READER_SOURCES)
+    i = 0
+    for _, _, record in run:
+        if record.source in readers:
+            return i
+        for o in record.body.objects:
+            if o.id in tags:
+                return i
+        i += 1
+    return None
+
+
 def _understood(value: Contexts, seq: int, time_ns: int, event: events.CommandUnderstood, state) -> Contexts:
     term = try_parse_term(event.command)
     if not isinstance(term, Predicate) or term.name != "pursueGoal" or term.arity != 1:
@@ -505,6 +529,7 @@ FOLDS = {
     events.GoalFailed: _goal_ended,
     events.FactsChanged: _facts,
 }
+RUN_FOLDS = {inputs.Percepts: _percepts_run}
 DECIDERS = {t: outbox_decider(NAME) for t in (inputs.TutorCommand, events.CommandUnderstood, events.GoalSucceeded,
                                                events.GoalFailed)}
 

@@ -1,0 +1,65 @@
+"""Runs of percepts are folded as one run (`RUN_FOLDS`): that must equal folding each in turn."""
+
+from __future__ import annotations
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from engine import subsystems
+from engine.settings import Settings
+from schemas import inputs
+from tests.core.sessions import OBJECTS, SIM_CAPABILITIES, sessions
+
+REGISTRY = subsystems.build(Settings())
+TAGGED = (  # identity tags of the seed-001 network, seen by the RFID reader
+    inputs.ObjectPercept("E200-0001", "person", "none", (0.3, 0.3, 1.7), (1.0, 0.5, 0.0, 1, 0, 0, 0)),
+    inputs.ObjectPercept("E200-0101", "stone", "grey", (0.2, 0.2, 0.2), (2.0, -0.5, 0.0, 1, 0, 0, 0)),
+)
+AGENTS = SIM_CAPABILITIES.agents
+
+_percepts = st.tuples(
+    st.sampled_from(["sim", "rfid", "sim_rubble", "camera"]),
+    st.lists(st.sampled_from(OBJECTS + TAGGED), max_size=3, unique=True),
+    st.lists(st.sampled_from(AGENTS), max_size=2, unique=True),
+    st.integers(0, 3),  # how far the id jumps: 0 repeats the last id, 1 is the next, more skips
+)
+
+
+@st.composite
+def percept_heavy_streams(draw) -> list[tuple[int, int, inputs.Input]]:
+    """Sessions with long runs of percepts from several sources, gaps and repeats in the ids."""
+    records = list(draw(sessions(max_size=12)))
+    ids = {r.source: r.input_id for r in records}
+    time_ns = records[-1].time_ns
+    for _ in range(draw(st.integers(1, 4))):
+        for source, objects, agents, jump in draw(st.lists(_percepts, min_size=1, max_size=30)):
+            ids[source] = max(1, ids.get(source, 0) + jump)
+            time_ns = max(0, time_ns + draw(st.integers(-1, 2)) * 10_000_000)
+            records.append(inputs.Input(source=source, input_id=ids[source], time_ns=time_ns,
+                                        body=inputs.Percepts(objects=tuple(objects), agents=tuple(agents))))
+        records.append(inputs.Input(source="sim", input_id=ids.setdefault("sim", 0) + 1, time_ns=time_ns, body=inputs.Tick()))
+        ids["sim"] += 1
+    return [(seq, r.time_ns, r) for seq, r in enumerate(records, start=1)]
+
+
+def one_by_one(entries):
+    state = REGISTRY.initial()
+    for seq, time_ns, record in entries:
+        state = REGISTRY.evolve(state, seq, time_ns, record)
+    return state
+
+
+def test_percepts_are_folded_as_runs_by_every_subsystem_that_folds_them():
+    assert [name for name, _ in REGISTRY.run_folds[inputs.Percepts]] == ["intake", "world", "contexts"]
+
+
+@given(percept_heavy_streams())
+def test_folding_runs_of_percepts_equals_folding_each_in_turn(entries):
+    assert REGISTRY.snapshot(REGISTRY.fold(REGISTRY.initial(), entries)) == REGISTRY.snapshot(one_by_one(entries))
+
+
+@given(percept_heavy_streams(), st.data())
+def test_a_run_split_anywhere_folds_to_the_same_state(entries, data):
+    cut = data.draw(st.integers(0, len(entries)))
+    head = REGISTRY.fold(REGISTRY.initial(), entries[:cut])
+    assert REGISTRY.snapshot(REGISTRY.fold(head, entries[cut:])) == REGISTRY.snapshot(one_by_one(entries))
