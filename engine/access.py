@@ -102,6 +102,9 @@ def _waiting_requests(state) -> tuple[set[int], set[int]]:
     return actions, observations
 
 
+ADMITTED_BY_STATE = (inputs.ActionResult, inputs.ObservationResult)  # the bodies `admit` looks at
+
+
 def admit(state, record: inputs.Input) -> str | None:
     """None when a well-formed input means something in `state`, else why it is pointless.
 

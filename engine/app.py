@@ -63,8 +63,9 @@ def knowledge_input(origin: str, scripts: tuple[str, ...], input_id: int) -> inp
 
 
 def knowledge_answer(engine: Engine) -> bytes:
-    """What the engine serves on its knowledge queryable: its learned scripts."""
-    return json.dumps({"scripts": list(learned_scripts(engine.state))}).encode()
+    """What the engine serves on its knowledge queryable: its learned scripts (asked from the
+    bus's thread, so from the state as last folded)."""
+    return json.dumps({"scripts": list(learned_scripts(engine.last_folded))}).encode()
 
 
 def load_knowledge(path: Path) -> tuple[str, ...]:

@@ -13,7 +13,7 @@ from typing import Iterable, NamedTuple
 import msgspec
 
 from engine import access, fold, intake
-from engine.journal import Entry, Journal, entry_for
+from engine.journal import Entry, Journal
 from engine.settings import Settings
 from schemas import SCHEMA_VERSION, codec, events, inputs
 
@@ -37,12 +37,25 @@ def kind_from_key(session: str, key: str) -> str | None:
     return kind if kind in inputs.INPUT_KINDS else None
 
 
+def input_keys(session: str) -> dict[str, str]:
+    """Each input key of a session and the kind it carries."""
+    return {input_key(session, kind): kind for kind in inputs.INPUT_KINDS}
+
+
 def _preview(payload: bytes, limit: int = 96) -> str:
     return payload[:limit].decode("utf-8", "backslashreplace")
 
 
+UNFOLDED_LIMIT = 4096  # records journaled but not yet folded, at most (see `Engine.state`)
+
+
 class Engine:
-    """Holds the current state and the next sequence number; owns the journal it writes."""
+    """Holds the current state and the next sequence number; owns the journal it writes.
+
+    Inputs that no decider reads (percepts) are journaled at once but folded later, as one
+    run, when anything next reads `state`: runs fold several times faster than records one
+    by one (see `fold.Registry.fold`), and the journal and every state anyone sees are the same.
+    """
 
     def __init__(
         self,
@@ -55,9 +68,33 @@ class Engine:
         self.registry = registry
         self.journal = journal
         self.settings = settings
-        self.state = registry.initial() if state is None else state
+        self._state = registry.initial() if state is None else state
         self.next_seq = next_seq
         self.source_policy = None  # an `engine.access.SourcePolicy`: who may send which kind (None: anyone)
+        self._input_keys = input_keys(settings.session)
+        self._max_id_jump = settings.limits.max_id_jump
+        self._foldable_later = frozenset(
+            t for t in registry.run_folds if not registry.deciders.get(t) and t not in access.ADMITTED_BY_STATE)
+        self._unfolded: list[tuple[int, int, inputs.Input]] = []
+        self._unfolded_high: dict[str, int] = {}  # per source, the highest input id among them
+        self._unfolded_clock = 0  # the time stamped on the last of them
+
+    @property
+    def state(self) -> fold.State:
+        if self._unfolded:
+            self._fold_unfolded()
+        return self._state
+
+    @property
+    def last_folded(self) -> fold.State:
+        """The state as last folded, folding nothing: safe to read from another thread (the
+        bus's) while the engine's runs; all it lacks is the percepts waiting to be folded."""
+        return self._state
+
+    def _fold_unfolded(self) -> None:
+        self._state = self.registry.fold(self._state, self._unfolded)
+        self._unfolded = []
+        self._unfolded_high = {}
 
     # --- entry points --------------------------------------------------------------------
     def accept(self, key: str, payload: bytes, identity: str | None = None) -> Outcome:
@@ -69,7 +106,7 @@ class Engine:
         if len(payload) > limits.max_input_bytes:
             return self._reject(key, payload, f"message of {len(payload)} bytes is over the limit of {limits.max_input_bytes}",
                                 hint=False)
-        kind = kind_from_key(self.settings.session, key)
+        kind = self._input_keys.get(key)
         if kind is None:
             return self._reject(key, payload, f"unknown input key {key!r}")
         try:
@@ -84,19 +121,73 @@ class Engine:
                 return self._reject(key, payload, why, record)
         return self.accept_input(record, key=key, payload=payload, key_kind=kind)
 
+    def accept_batch(self, items: Iterable[tuple[str, bytes]]) -> tuple[list[inputs.Ack], list[Entry]]:
+        """`accept` each (key, payload) in turn: the same journal, acks and state, in less time.
+
+        Percepts from a source whose earlier percepts wait to be folded take a shorter path:
+        decoded, checked for all that could make `accept` treat them otherwise (version,
+        names, an id that follows), journaled and acknowledged. Everything else is `accept`ed."""
+        acks: list[inputs.Ack] = []
+        entries: list[Entry] = []
+        percepts_key, max_bytes = input_key(self.settings.session, "percepts"), self.settings.limits.max_input_bytes
+        decode, encode_ack, version, jump = codec.decode_input, inputs.Ack, SCHEMA_VERSION, self._max_id_jump
+        streamed, names_known = inputs.Percepts, inputs.names_known
+        append = self.journal.append
+        for key, payload in items:
+            record = None
+            if key == percepts_key and self.source_policy is None and len(payload) <= max_bytes:
+                try:
+                    record = decode(payload)
+                except (msgspec.ValidationError, msgspec.DecodeError, RecursionError):
+                    record = None
+            high = self._unfolded_high.get(record.source) if record is not None else None
+            if (high is not None and high < record.input_id <= high + jump and record.v == version
+                    and type(record.body) is streamed and names_known(record)):
+                clock = self._unfolded_clock
+                time_ns = record.time_ns if record.time_ns > clock else clock
+                entry = Entry(self.next_seq, time_ns, record, payload)
+                self.next_seq += 1
+                append(entry)
+                self._unfolded.append((entry.seq, time_ns, record))
+                self._unfolded_high[record.source] = record.input_id
+                self._unfolded_clock = time_ns
+                entries.append(entry)
+                acks.append(encode_ack(record.source, record.input_id, entry.seq, True))
+                if len(self._unfolded) >= UNFOLDED_LIMIT:
+                    self._fold_unfolded()
+                continue
+            outcome = self.accept(key, payload) if record is None else self.accept_input(record, key, payload, "percepts")
+            if outcome.ack is not None:
+                acks.append(outcome.ack)
+            entries.extend(outcome.entries)
+        return acks, entries
+
     def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"",
                      key_kind: str | None = None) -> Outcome:
-        """Apply an already decoded input (the engine's own, or a replayed one); `key_kind` is
-        the kind `accept` already read from the key."""
+        """Apply an already decoded input (the engine's own, or a replayed one).
+
+        `payload` is the JSON it was decoded from, if any: the journal keeps an input as the
+        bytes it arrived as (the shell moves bytes), and an input made here is encoded.
+        `key_kind` is the kind `accept` already read from the key."""
         key = key or input_key(self.settings.session, record.kind)
         if record.v != SCHEMA_VERSION:
             return self._reject(key, payload, f"schema version {record.v} is not supported (this engine reads {SCHEMA_VERSION})", record)
-        if (key_kind or kind_from_key(self.settings.session, key)) != record.kind:
+        if (key_kind or self._input_keys.get(key)) != record.kind:
             return self._reject(key, payload, f"a {record.kind} input does not belong on {key!r}", record)
         bad = inputs.first_bad_name(record)
         if bad is not None:
             return self._reject(key, payload, f"the name {bad[:64]!r} has characters other than letters, digits and _ . - ?", record)
-        state_intake: intake.Intake = self.state[intake.NAME]
+        foldable_later = type(record.body) in self._foldable_later
+        if foldable_later:
+            high = self._unfolded_high.get(record.source)
+            if high is not None and high < record.input_id <= high + self._max_id_jump:
+                return self._fold_later(record, payload)  # new, as the checks below would find once it is folded
+        if foldable_later and record.source not in self._unfolded_high:
+            # nothing of this source waits to be folded, so the folded state knows all of it
+            state_intake: intake.Intake = self._state[intake.NAME]
+            waiting_sources = sum(1 for s in self._unfolded_high if s not in state_intake.sources)
+        else:
+            state_intake, waiting_sources = self.state[intake.NAME], 0
         status = intake.classify(state_intake, record.source, record.input_id)
         if status == "duplicate":
             return Outcome(inputs.Ack(record.source, record.input_id, 0, True, "duplicate"), [])
@@ -106,9 +197,11 @@ class Engine:
         if record.input_id - (mark.high if mark else 0) > self.settings.limits.max_id_jump:
             return self._reject(key, payload, f"input id {record.input_id} from {record.source} jumps more than "
                                               f"{self.settings.limits.max_id_jump} past its last ({mark.high if mark else 0})", record)
-        if record.source not in state_intake.sources and len(state_intake.sources) >= self.settings.limits.max_sources:
+        if record.source not in state_intake.sources and len(state_intake.sources) + waiting_sources >= self.settings.limits.max_sources:
             return self._reject(key, payload, f"too many sources (limit {self.settings.limits.max_sources})", record)
-        return self._apply(record)
+        if foldable_later:
+            return self._fold_later(record, payload)
+        return self._apply(record, payload)
 
     def replay_entry(self, entry: Entry) -> Entry:
         """Journal and fold a record as it was first written (acceptance rejections on replay)."""
@@ -119,17 +212,31 @@ class Engine:
     def _clock_for(self, record: inputs.Input) -> int:
         return max(self.state[intake.NAME].clock_ns, record.time_ns)
 
-    def _append(self, time_ns: int, record: fold.Record) -> Entry:
-        entry = entry_for(self.next_seq, time_ns, record)
+    def _fold_later(self, record: inputs.Input, payload: bytes) -> Outcome:
+        """Journal an accepted input that no decider reads; fold it with the next run."""
+        clock = self._unfolded_clock if self._unfolded else self._state[intake.NAME].clock_ns
+        time_ns = record.time_ns if record.time_ns > clock else clock
+        entry = Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
         self.next_seq += 1
         self.journal.append(entry)
-        self.state = self.registry.evolve(self.state, entry.seq, time_ns, record)
+        self._unfolded.append((entry.seq, time_ns, record))
+        self._unfolded_high[record.source] = record.input_id
+        self._unfolded_clock = time_ns
+        if len(self._unfolded) >= UNFOLDED_LIMIT:
+            self._fold_unfolded()
+        return Outcome(inputs.Ack(record.source, record.input_id, entry.seq, True), [entry])
+
+    def _append(self, time_ns: int, record: fold.Record, data: bytes = b"") -> Entry:
+        entry = Entry(self.next_seq, time_ns, record, data or codec.encode(record))
+        self.next_seq += 1
+        self.journal.append(entry)
+        self._state = self.registry.evolve(self.state, entry.seq, time_ns, record)
         return entry
 
-    def _apply(self, record: inputs.Input) -> Outcome:
+    def _apply(self, record: inputs.Input, payload: bytes) -> Outcome:
         time_ns = self._clock_for(record)
         pointless = access.admit(self.state, record)  # e.g. a result nobody waits for
-        first = self._append(time_ns, record)
+        first = self._append(time_ns, record, payload)
         entries = [first]
         if pointless is not None:
             # journaled (so a resend is a duplicate) but answered only by the rejection

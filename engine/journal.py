@@ -15,7 +15,7 @@ class Entry(NamedTuple):
     seq: int
     time_ns: int
     record: inputs.Input | events.Base
-    data: bytes  # the record's deterministic JSON encoding
+    data: bytes  # the record's JSON: an input as it arrived, an event in its deterministic encoding
 
     @property
     def is_input(self) -> bool:

@@ -142,16 +142,20 @@ class EngineShell:
         acks: list[inputs.Ack] = []
         entries: list[Entry] = []
         keep_going = True
+        inputs_run: list[tuple[str, bytes]] = []  # payloads from the bus, accepted together
         for key, payload in batch:
+            if key != _STOP and key != _LEFT:
+                inputs_run.append((key, payload))
+                continue
+            self._accept_run(inputs_run, acks, entries)
+            inputs_run = []
             if key == _STOP:
                 keep_going = False
                 break
-            outcome = self.engine.accept_input(self._left_input(payload)) if key == _LEFT else self.engine.accept(key, payload)
-            if outcome.ack is not None:
-                acks.append(outcome.ack)
+            outcome = self.engine.accept_input(self._left_input(payload))
+            acks.extend([outcome.ack] if outcome.ack is not None else [])
             entries.extend(outcome.entries)
-            if outcome.ack is None or not outcome.ack.accepted:
-                self._log_rejections(outcome.entries)
+        self._accept_run(inputs_run, acks, entries)
         self.engine.journal.flush()
         registry, state = self.engine.registry, self.engine.state
         self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
@@ -162,6 +166,15 @@ class EngineShell:
         if self.on_entries is not None and entries:
             self.on_entries(entries)
         return keep_going
+
+    def _accept_run(self, run: list[tuple[str, bytes]], acks: list[inputs.Ack], entries: list[Entry]) -> None:
+        if not run:
+            return
+        run_acks, run_entries = self.engine.accept_batch(run)
+        acks.extend(run_acks)
+        entries.extend(run_entries)
+        if len(run_entries) != len(run_acks) or not all(a.accepted for a in run_acks):
+            self._log_rejections(run_entries)
 
     def _log_rejections(self, entries: list[Entry]) -> None:
         """One line per rejection on stderr (DESIGN rule 5), thinned out under a flood."""
@@ -191,5 +204,6 @@ class EngineShell:
             if out is not None:
                 put(f"teachbus/{s}/out/{out}", entry.data)
         if acks:  # one message for the whole batch: a list of acks
-            stamped = [msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
+            stamped = acks if quiescent and idle else [  # the acks' own flags say True
+                msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
             put(f"teachbus/{s}/out/ack", codec.encode(stamped))

@@ -37,7 +37,7 @@ def check(entries: list[Entry], metadata: dict[str, str]) -> CheckResult:
     fed = 0
     for entry in entries:
         if entry.is_input:
-            engine.accept_input(entry.record)
+            engine.accept_input(entry.record, payload=entry.data)
             fed += 1
         elif _is_acceptance_rejection(entry):
             engine.replay_entry(entry)

@@ -27,6 +27,8 @@ import json
 from functools import lru_cache
 from typing import Iterable, NamedTuple
 
+from schemas import inputs as _inputs
+
 SCENE_TOPIC = "foxglove/scene"
 TRANSFORMS_TOPIC = "foxglove/tf"
 DERIVED_TOPICS = (SCENE_TOPIC, TRANSFORMS_TOPIC)
@@ -384,6 +386,8 @@ MIN_INTERVAL_NS = 100_000_000  # at most ten scene messages per simulated second
 
 def _differs(a, b) -> bool:
     """Whether two percepts of one thing differ enough to be shown again (a millimetre)."""
+    if a == b:
+        return False
     if a is None or (a.id, getattr(a, "type", None), getattr(a, "colour", None)) != (b.id, getattr(b, "type", None), getattr(b, "colour", None)):
         return True
     if any(abs(x - y) >= QUANTUM for x, y in zip(a.pose, b.pose)):
@@ -395,14 +399,22 @@ def _differs(a, b) -> bool:
                for la, lb in zip(links_a, links_b))
 
 
+def _any_differs(ids, shown: dict, latest: dict) -> bool:
+    for k in ids:
+        if _differs(shown.get(k), latest[k]):
+            return True
+    return False
+
+
 class SceneView:
     """Follows a journal's records; `derive(entry)` gives the Foxglove messages it implies.
 
     Only percepts inputs (and capability adverts, which carry the agents) produce messages:
-    on a topic, when something moved by a millimetre or more since its last message, and at
-    most once per `min_interval_ns` of simulated time; a change held back by that limit is
-    written with a later percepts, or by `flush()` (the journal calls it when it closes).
-    Changes are noted as percepts arrive, so a percepts that changes nothing costs little."""
+    on a topic, when something moved by a millimetre or more since its last message. A
+    percepts only notes what it saw; what moved is looked for at most once per
+    `min_interval_ns` of simulated time, among the things noted since the last look, so a
+    stream of percepts costs a dict store each. A change noted after the last look is
+    written with a later percepts, or by `flush()` (the journal calls it when it closes)."""
 
     def __init__(self, min_interval_ns: int = MIN_INTERVAL_NS) -> None:
         self.min_interval_ns = min_interval_ns
@@ -410,40 +422,37 @@ class SceneView:
         self._agents: dict[str, object] = {}
         self._shown_objects: dict[str, object] = {}  # as in the last scene message
         self._shown_agents: dict[str, object] = {}  # as in the last scene and transforms messages
+        self._noted_objects: dict[str, None] = {}  # ids seen since changes were last looked for
+        self._noted_agents: dict[str, None] = {}
         self._dirty = {SCENE_TOPIC: False, TRANSFORMS_TOPIC: False}
-        self._sent_ns: dict[str, int] = {}
+        self._looked_ns: int | None = None  # the simulated time changes were last looked for
         self._last: tuple[int, int] | None = None  # (time_ns, seq) of the latest percepts
 
-    def _note_object(self, o) -> None:
-        self._objects[o.id] = o
-        if not self._dirty[SCENE_TOPIC] and _differs(self._shown_objects.get(o.id), o):
-            self._dirty[SCENE_TOPIC] = True
-
-    def _note_agent(self, a) -> None:
-        self._agents[a.id] = a
-        if not (self._dirty[SCENE_TOPIC] and self._dirty[TRANSFORMS_TOPIC]) and _differs(self._shown_agents.get(a.id), a):
-            self._dirty[SCENE_TOPIC] = self._dirty[TRANSFORMS_TOPIC] = True
-
     def derive(self, entry) -> list[Derived]:
-        from schemas import inputs
-
         record = entry.record
-        if not isinstance(record, inputs.Input):
+        if type(record) is not _inputs.Input:
             return []
         body = record.body
-        if isinstance(body, inputs.Percepts):
+        if type(body) is _inputs.Percepts:
+            objects, noted = self._objects, self._noted_objects
             for o in body.objects:
-                self._note_object(o)
+                objects[o.id] = o
+                noted[o.id] = None
             for a in body.agents:
-                self._note_agent(a)
-        elif isinstance(body, inputs.Capabilities):
+                self._agents[a.id] = a
+                self._noted_agents[a.id] = None
+        elif type(body) is _inputs.Capabilities:
             for a in body.agents:
                 if a.id not in self._agents:
-                    self._note_agent(a)
+                    self._agents[a.id] = a
+                    self._noted_agents[a.id] = None
         else:
             return []
-        self._last = (entry.time_ns, entry.seq)
-        return self._due(entry.time_ns, entry.seq, force=False)
+        time_ns = entry.time_ns
+        self._last = (time_ns, entry.seq)
+        if self._looked_ns is not None and time_ns - self._looked_ns < self.min_interval_ns:
+            return []  # looked for changes not long ago (the rate limit; also checked in `_due`)
+        return self._due(time_ns, entry.seq, force=False)
 
     def flush(self) -> list[Derived]:
         """Whatever changed but was held back by the rate limit."""
@@ -451,23 +460,33 @@ class SceneView:
             return []
         return self._due(*self._last, force=True)
 
+    def _look_for_changes(self) -> None:
+        """Mark the topics that what was noted since the last look changes."""
+        dirty = self._dirty
+        if not dirty[SCENE_TOPIC]:
+            dirty[SCENE_TOPIC] = _any_differs(self._noted_objects, self._shown_objects, self._objects)
+        if not (dirty[SCENE_TOPIC] and dirty[TRANSFORMS_TOPIC]):
+            if _any_differs(self._noted_agents, self._shown_agents, self._agents):
+                dirty[SCENE_TOPIC] = dirty[TRANSFORMS_TOPIC] = True
+        self._noted_objects, self._noted_agents = {}, {}
+
     def _due(self, time_ns: int, seq: int, force: bool) -> list[Derived]:
+        if not force and self._looked_ns is not None and time_ns - self._looked_ns < self.min_interval_ns:
+            return []
+        self._looked_ns = time_ns
+        self._look_for_changes()
         out: list[Derived] = []
-        for topic in (SCENE_TOPIC, TRANSFORMS_TOPIC):
-            if not self._dirty[topic] or (topic == TRANSFORMS_TOPIC and not self._agents):
-                continue
-            last = self._sent_ns.get(topic)
-            if not force and last is not None and time_ns - last < self.min_interval_ns:
-                continue
+        if self._dirty[SCENE_TOPIC]:
             objects = [self._objects[k] for k in sorted(self._objects)]
             agents = [self._agents[k] for k in sorted(self._agents)]
-            self._dirty[topic], self._sent_ns[topic] = False, time_ns
-            if topic == SCENE_TOPIC:
-                self._shown_objects = dict(self._objects)
-                out.append(Derived(topic, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
-            else:
-                out.append(Derived(topic, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
+            out.append(Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
+            self._shown_objects = dict(self._objects)
+        if self._dirty[TRANSFORMS_TOPIC] and self._agents:
+            agents = [self._agents[k] for k in sorted(self._agents)]
+            out.append(Derived(TRANSFORMS_TOPIC, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
+        if out:
             self._shown_agents = dict(self._agents)
+        self._dirty = {SCENE_TOPIC: False, TRANSFORMS_TOPIC: False}
         return out
 
 

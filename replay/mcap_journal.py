@@ -21,7 +21,7 @@ from mcap.writer import CompressionType, Writer
 
 from engine.journal import Entry
 from replay import foxglove
-from schemas import events, export
+from schemas import events, export, inputs
 
 SEGMENT_GLOB = "segment-*.mcap"
 _MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, log_time, publish_time
@@ -74,6 +74,7 @@ class McapJournal:
             self._writer.add_metadata("teachbus", dict(sorted(metadata.items())))
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, int] = {}
+        self._channel_by_type: dict[type, int] = {}  # a record's channel by its (body) type, found once
         self._closed = False
         self._scene = foxglove.SceneView() if scene else None
         self.flush()
@@ -95,9 +96,16 @@ class McapJournal:
         return channel
 
     def append(self, entry: Entry) -> None:
-        self._write_message(self._channel(entry.topic), entry.seq, entry.time_ns, entry.data)
+        record = entry.record
+        key = type(record.body) if type(record) is inputs.Input else type(record)
+        channel = self._channel_by_type.get(key)
+        if channel is None:
+            channel = self._channel_by_type[key] = self._channel(entry.topic)
+        self._write_message(channel, entry.seq, entry.time_ns, entry.data)
         if self._scene is not None:
-            self._write_derived(self._scene.derive(entry))
+            derived = self._scene.derive(entry)
+            if derived:
+                self._write_derived(derived)
 
     def _write_derived(self, derived_messages) -> None:
         for derived in derived_messages:
@@ -105,14 +113,14 @@ class McapJournal:
             self._write_message(channel, derived.seq, derived.time_ns, derived.data)
 
     def _write_message(self, channel: int, seq: int, t: int, data: bytes) -> None:
-        self._file.write(_MESSAGE_HEAD.pack(_MESSAGE_OPCODE, 22 + len(data), channel, seq & 0xFFFFFFFF, t, t))
-        self._file.write(data)
+        self._file.write(_MESSAGE_HEAD.pack(_MESSAGE_OPCODE, 22 + len(data), channel, seq & 0xFFFFFFFF, t, t) + data)
         stats = self._statistics
         if stats.message_count == 0:
+            stats.message_start_time = stats.message_end_time = t
+        elif t < stats.message_start_time:
             stats.message_start_time = t
-        else:
-            stats.message_start_time = min(stats.message_start_time, t)
-        stats.message_end_time = max(stats.message_end_time, t)
+        elif t > stats.message_end_time:
+            stats.message_end_time = t
         stats.channel_message_counts[channel] += 1
         stats.message_count += 1
 

@@ -66,6 +66,7 @@ NAME = "contexts"
 READER_SOURCE = "rfid"
 READER_SOURCES = (READER_SOURCE, "sim_rubble")  # read-outs even when no tag was read
 READER = ReaderModel()
+_READERS = frozenset(READER_SOURCES)
 NET = load_network()  # the predefined semantic network: a data file shipped with the package
 
 GO_WORDS = ("go_to", "go_to_location", "goto", "explore_and_reach", "move_to_safe_location", "drive_to")
@@ -415,15 +416,13 @@ def _percepts_run(value: Contexts, run, state) -> Contexts:
 
 def _first_read(run) -> int | None:
     """The index of the first percepts in the run from a reader or with a tagged object."""
-    tags, readers = NET.tags, frozenset(READER_SOURCES)
-    i = 0
-    for _, _, record in run:
-        if record.source in readers:
+    tags = NET.tags
+    if _READERS.isdisjoint({r.source for _, _, r in run}) and tags.keys().isdisjoint(
+            {o.id for _, _, r in run for o in r.body.objects}):
+        return None  # the common run: nothing for the network
+    for i, (_, _, record) in enumerate(run):
+        if record.source in _READERS or any(o.id in tags for o in record.body.objects):
             return i
-        for o in record.body.objects:
-            if o.id in tags:
-                return i
-        i += 1
     return None
 
 

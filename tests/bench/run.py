@@ -15,6 +15,8 @@ import threading
 import time
 from pathlib import Path
 
+import msgspec
+
 from engine import app, subsystems
 from engine.core import input_key
 from engine.settings import Settings
@@ -68,6 +70,15 @@ def bench_fold(n: int) -> None:
     baseline = _best_rate(n, latest_only)
     emit({"figure": "fold_events_per_s", "events": n, "value": round(ours), "baseline": "dict of latest percepts",
           "baseline_value": round(baseline), "ratio": round(ours / baseline, 3), "target": ">= 1000000 events/s"})
+    # as a lockstep simulation sends them: each percepts followed by a tick, so no runs to fold
+    stream = []
+    for _, time_ns, r in records:
+        stream.append(msgspec.structs.replace(r, input_id=len(stream) + 1))
+        stream.append(inputs.Input(source="sim", input_id=len(stream) + 1, time_ns=time_ns, body=inputs.Tick()))
+    alternating = [(seq, r.time_ns, r) for seq, r in enumerate(stream, start=1)]
+    mixed = _best_rate(len(alternating), lambda: registry.fold(registry.initial(), alternating))
+    emit({"figure": "fold_percepts_and_ticks_alternating_events_per_s", "events": len(alternating), "value": round(mixed),
+          "baseline": "fold of percepts alone (above)", "baseline_value": round(ours), "ratio": round(mixed / ours, 3)})
 
 
 # --- replay --------------------------------------------------------------------------------
