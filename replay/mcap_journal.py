@@ -27,6 +27,9 @@ SEGMENT_GLOB = "segment-*.mcap"
 _MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, log_time, publish_time
 _MESSAGE_OPCODE = 0x05
 PROFILE = "teachbus"
+# A batch of records reaches the file in one write at its flush: each write lets go of the
+# GIL, and a thread that gets it may keep it for a switch interval (5 ms) before handing back.
+WRITE_BUFFER_BYTES = 1 << 20
 
 
 def segment_paths(path: Path) -> list[Path]:
@@ -63,7 +66,7 @@ class McapJournal:
             path.mkdir(parents=True, exist_ok=True)
             self.path = next_segment(path)
         self._fsync = fsync
-        self._file = open(self.path, "wb")
+        self._file = open(self.path, "wb", buffering=WRITE_BUFFER_BYTES)
         self._writer = Writer(self._file, use_chunking=False, compression=CompressionType.NONE)
         # mcap's add_message costs tens of microseconds in Python; a Message record is one
         # struct.pack. We write messages ourselves and keep the writer's statistics true, so

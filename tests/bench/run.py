@@ -140,6 +140,34 @@ def _raw_zenoh_rate(n: int, payload: bytes) -> float:
         return got[0] / (time.perf_counter() - start)
 
 
+def _drain_and_decode_rate(n: int, payloads: list[bytes]) -> float:
+    """The least an engine must do per input: take it from Zenoh's queue and decode it, validated."""
+    from adapters.bus import BusConfig, ZenohBus
+    from engine.cli.session import free_endpoint
+
+    endpoint = free_endpoint()
+    done = threading.Event()
+    with ZenohBus(BusConfig(listen=(endpoint,))) as a, ZenohBus(BusConfig(connect=(endpoint,))) as b:
+        fifo = a.subscribe_fifo("bench/in")
+
+        def drain() -> None:
+            for _ in range(n):
+                codec.decode_input(fifo.recv()[1])
+            done.set()
+
+        ready = threading.Event()
+        a.subscribe("bench/ready", lambda k, d: ready.set())
+        while not ready.is_set():
+            b.put("bench/ready", b"")
+            ready.wait(0.05)
+        threading.Thread(target=drain, daemon=True).start()
+        start = time.perf_counter()
+        for p in payloads:
+            b.put("bench/in", p)
+        done.wait(60)
+        return n / (time.perf_counter() - start)
+
+
 def _engine_on_zenoh(tmp: Path):
     from adapters.bus import BusConfig, ZenohBus
     from engine.cli.session import free_endpoint
@@ -166,10 +194,9 @@ def _client(endpoint: str, name: str):
     return bus, client
 
 
-def bench_ingest(n: int) -> None:
-    records = _percept_inputs(n, source="sim")
-    sample = codec.encode(records[0])
-    raw = _raw_zenoh_rate(n, sample)
+def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> tuple[float, bool, int, int]:
+    """Inputs per second from the first put to the last ack; whether it came, how many were
+    accepted, and the largest batch the engine took."""
     with tempfile.TemporaryDirectory() as tmp:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
         bus, client = _client(endpoint, "sim")
@@ -179,17 +206,34 @@ def bench_ingest(n: int) -> None:
         for p in payloads:
             bus.put(key, p)
         ack = client.wait_ack(n + 1, timeout_s=120)
-        ours = n / (time.perf_counter() - start)
-        accepted = engine.state["intake"].sources["sim"].high - 1 - len(engine.state["intake"].sources["sim"].skipped)
-        backlog = shell.largest_backlog
+        rate = n / (time.perf_counter() - start)
         shell.stop()
         thread.join(30)
+        mark = engine.state["intake"].sources["sim"]
+        accepted = mark.high - 1 - len(mark.skipped)
         bus.close()
         engine_bus.close()
         engine.journal.close()
-    emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "value": round(ours), "baseline": "raw zenoh pub/sub, two sessions",
-          "baseline_value": round(raw), "ratio": round(ours / raw, 3), "target": ">= 0.50 of raw",
-          "acknowledged": ack is not None, "accepted": accepted, "largest_backlog": backlog})
+    return rate, ack is not None, accepted, shell.largest_backlog
+
+
+def bench_ingest(n: int, rounds: int = 3) -> None:
+    """Best of `rounds` of each, taken in turns: a neighbour's burst slows one round, not all."""
+    records = _percept_inputs(n, source="sim")
+    sample = codec.encode(records[0])
+    payloads = [codec.encode(r) for r in records]
+    raw, floor, ours = [], [], []
+    for _ in range(rounds):
+        raw.append(_raw_zenoh_rate(n, sample))
+        floor.append(_drain_and_decode_rate(n, payloads))
+        ours.append(_engine_ingest_rate(n, records))
+    rate, acknowledged, accepted, backlog = max(ours)
+    emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(rate),
+          "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(max(raw)), "ratio": round(rate / max(raw), 3),
+          "ratio_each_round": [round(o[0] / r, 3) for o, r in zip(ours, raw)], "target": ">= 0.50 of raw",
+          "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(max(floor)),
+          "floor_ratio_to_raw": round(max(floor) / max(raw), 3), "ratio_to_floor": round(rate / max(floor), 3),
+          "acknowledged": acknowledged, "accepted": accepted, "largest_backlog": backlog})
 
 
 def bench_latency(n: int) -> None:
