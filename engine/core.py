@@ -130,9 +130,8 @@ class Engine:
         acks: list[inputs.Ack] = []
         entries: list[Entry] = []
         percepts_key, max_bytes = input_key(self.settings.session, "percepts"), self.settings.limits.max_input_bytes
-        decode, encode_ack, version, jump = codec.decode_input, inputs.Ack, SCHEMA_VERSION, self._max_id_jump
+        decode, version, jump = codec.decode_input, SCHEMA_VERSION, self._max_id_jump
         streamed, names_known = inputs.Percepts, inputs.names_known
-        append = self.journal.append
         for key, payload in items:
             record = None
             if key == percepts_key and self.source_policy is None and len(payload) <= max_bytes:
@@ -143,18 +142,9 @@ class Engine:
             high = self._unfolded_high.get(record.source) if record is not None else None
             if (high is not None and high < record.input_id <= high + jump and record.v == version
                     and type(record.body) is streamed and names_known(record)):
-                clock = self._unfolded_clock
-                time_ns = record.time_ns if record.time_ns > clock else clock
-                entry = Entry(self.next_seq, time_ns, record, payload)
-                self.next_seq += 1
-                append(entry)
-                self._unfolded.append((entry.seq, time_ns, record))
-                self._unfolded_high[record.source] = record.input_id
-                self._unfolded_clock = time_ns
+                entry, ack = self._take_unfolded(record, payload)
                 entries.append(entry)
-                acks.append(encode_ack(record.source, record.input_id, entry.seq, True))
-                if len(self._unfolded) >= UNFOLDED_LIMIT:
-                    self._fold_unfolded()
+                acks.append(ack)
                 continue
             outcome = self.accept(key, payload) if record is None else self.accept_input(record, key, payload, "percepts")
             if outcome.ack is not None:
@@ -213,7 +203,11 @@ class Engine:
         return max(self.state[intake.NAME].clock_ns, record.time_ns)
 
     def _fold_later(self, record: inputs.Input, payload: bytes) -> Outcome:
-        """Journal an accepted input that no decider reads; fold it with the next run."""
+        entry, ack = self._take_unfolded(record, payload)
+        return Outcome(ack, [entry])
+
+    def _take_unfolded(self, record: inputs.Input, payload: bytes) -> tuple[Entry, inputs.Ack]:
+        """Journal an accepted input that no decider reads; it is folded with the next run."""
         clock = self._unfolded_clock if self._unfolded else self._state[intake.NAME].clock_ns
         time_ns = record.time_ns if record.time_ns > clock else clock
         entry = Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
@@ -224,7 +218,7 @@ class Engine:
         self._unfolded_clock = time_ns
         if len(self._unfolded) >= UNFOLDED_LIMIT:
             self._fold_unfolded()
-        return Outcome(inputs.Ack(record.source, record.input_id, entry.seq, True), [entry])
+        return entry, inputs.Ack(record.source, record.input_id, entry.seq, True)
 
     def _append(self, time_ns: int, record: fold.Record, data: bytes = b"") -> Entry:
         entry = Entry(self.next_seq, time_ns, record, data or codec.encode(record))

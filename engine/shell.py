@@ -153,9 +153,11 @@ class EngineShell:
                 keep_going = False
                 break
             outcome = self.engine.accept_input(self._left_input(payload))
-            acks.extend([outcome.ack] if outcome.ack is not None else [])
+            if outcome.ack is not None:
+                acks.append(outcome.ack)
             entries.extend(outcome.entries)
         self._accept_run(inputs_run, acks, entries)
+        self._log_rejections(entries)
         self.engine.journal.flush()
         registry, state = self.engine.registry, self.engine.state
         self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
@@ -173,13 +175,12 @@ class EngineShell:
         run_acks, run_entries = self.engine.accept_batch(run)
         acks.extend(run_acks)
         entries.extend(run_entries)
-        if len(run_entries) != len(run_acks) or not all(a.accepted for a in run_acks):
-            self._log_rejections(run_entries)
 
     def _log_rejections(self, entries: list[Entry]) -> None:
         """One line per rejection on stderr (DESIGN rule 5), thinned out under a flood."""
+        rejected = events.InputRejected
         for entry in entries:
-            if isinstance(entry.record, events.InputRejected):
+            if type(entry.record) is rejected:
                 self.rejections += 1
                 n = self.rejections
                 if n <= LOG_REJECTIONS or n % LOG_REJECTIONS == 0:

@@ -83,3 +83,22 @@ def test_a_retrying_adapter_over_a_bus_is_applied_once():
     assert acked_again.accepted
     ids = [e.record.input_id for e in journal.entries if e.is_input and e.record.source == "sim"]
     assert ids == list(range(1, 52))
+
+
+def test_a_bad_payload_in_a_stream_of_percepts_is_logged_and_refused_and_the_stream_goes_on(caplog):
+    journal = MemoryJournal()
+    engine = app.fresh_engine(SETTINGS, journal)
+    shell = EngineShell(engine, buses.LocalBus(buses.LocalHub()))
+    key = input_key(SETTINGS.session, "percepts")
+    knife = inputs.ObjectPercept("knife", "knife", "silver", (0.2, 0.02, 0.02), (0.4, 0.2, 0.01, 1, 0, 0, 0))
+    percepts = [codec.encode(inputs.Input(source="sim", input_id=i, time_ns=i, body=inputs.Percepts(objects=(knife,))))
+                for i in range(1, 5)]
+    with caplog.at_level("WARNING", logger="teachbus.engine"):
+        bad = b'{"source":"sim","input_id":0,"body":{"kind":"percepts"}}'  # ids start at 1
+        shell.process([(key, percepts[0]), (key, percepts[1]), (key, bad), (key, percepts[1]), (key, percepts[2]),
+                       (key, percepts[3])])
+    assert [e.record.input_id for e in journal.entries if e.is_input] == [1, 2, 3, 4]  # the repeat applied once
+    rejected = [e.record for e in journal.entries if isinstance(e.record, events.InputRejected)]
+    assert len(rejected) == 1 and "invalid percepts input" in rejected[0].reason and rejected[0].source == "sim"
+    assert "rejected input on" in caplog.text and "invalid percepts input" in caplog.text
+    assert engine.state[intake.NAME].sources["sim"].high == 4
