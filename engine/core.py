@@ -29,14 +29,6 @@ def input_key(session: str, kind: str) -> str:
     return f"{KEY_PREFIX}/{session}/in/{kind}"
 
 
-def kind_from_key(session: str, key: str) -> str | None:
-    prefix = f"{KEY_PREFIX}/{session}/in/"
-    if not key.startswith(prefix):
-        return None
-    kind = key[len(prefix):]
-    return kind if kind in inputs.INPUT_KINDS else None
-
-
 def input_keys(session: str) -> dict[str, str]:
     """Each input key of a session and the kind it carries."""
     return {input_key(session, kind): kind for kind in inputs.INPUT_KINDS}

@@ -23,20 +23,12 @@ def initial() -> World:
 
 # --- folds -------------------------------------------------------------------------------
 def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
-    body: inputs.Percepts = record.body
-    objects = dict(world.objects)
-    for o in body.objects:
-        objects[o.id] = o
-    agents = world.agents
-    if body.agents:
-        agents = dict(agents)
-        for a in body.agents:
-            agents[a.id] = a
-    return World(objects, agents, world.adapters, world.facts)
+    return _percepts_run(world, [(seq, time_ns, record)], state)
 
 
 def _percepts_run(world: World, run, state) -> World:
-    """`_percepts` for each percepts of a run, copying the belief once for the whole run."""
+    """The latest percept of each object and agent seen in a run of percepts, copying the
+    belief once for the whole run."""
     objects = dict(world.objects)
     agents = None
     for _, _, record in run:

@@ -476,13 +476,12 @@ class SceneView:
         self._looked_ns = time_ns
         self._look_for_changes()
         out: list[Derived] = []
+        agents = [self._agents[k] for k in sorted(self._agents)]
         if self._dirty[SCENE_TOPIC]:
             objects = [self._objects[k] for k in sorted(self._objects)]
-            agents = [self._agents[k] for k in sorted(self._agents)]
             out.append(Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
             self._shown_objects = dict(self._objects)
-        if self._dirty[TRANSFORMS_TOPIC] and self._agents:
-            agents = [self._agents[k] for k in sorted(self._agents)]
+        if self._dirty[TRANSFORMS_TOPIC] and agents:
             out.append(Derived(TRANSFORMS_TOPIC, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
         if out:
             self._shown_agents = dict(self._agents)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import sapien
 
-Pose7 = tuple[float, float, float, float, float, float, float]
+from adapters.sim.states import Pose7
 
 # Unit vectors in an agent's own frame (x forward, y left, z up).
 AGENT_DIRECTIONS: dict[str, tuple[float, float, float]] = {

@@ -7,8 +7,9 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from adapters.sim.states import Pose7
+
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
-Pose7 = tuple[float, float, float, float, float, float, float]
 
 
 class SceneError(ValueError):

@@ -46,17 +46,18 @@ class _CrashingSimAdapter(SimAdapter):
         super()._watch(request)
         self.watched += 1
         if self.crash_at_watch and self.watched >= self.crash_at_watch:
-            print(f"teachbus sim: crashing on purpose while observing request {request.request_id} "
-                  f"({request.predicate})", file=sys.stderr, flush=True)
-            os.kill(os.getpid(), signal.SIGKILL)
+            _crash(f"while observing request {request.request_id} ({request.predicate})")
 
     def _start_action(self, request) -> None:
         super()._start_action(request)
         self.started += 1
         if self.crash_at and self.started >= self.crash_at:
-            print(f"teachbus sim: crashing on purpose during action request {request.request_id} "
-                  f"({request.name} {' '.join(request.args)})", file=sys.stderr, flush=True)
-            os.kill(os.getpid(), signal.SIGKILL)
+            _crash(f"during action request {request.request_id} ({request.name} {' '.join(request.args)})")
+
+
+def _crash(when: str) -> None:
+    print(f"teachbus sim: crashing on purpose {when}", file=sys.stderr, flush=True)
+    os.kill(os.getpid(), signal.SIGKILL)
 
 
 def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
