@@ -162,18 +162,25 @@ class ZenohBus:
 
 
 class FifoSubscription:
-    """Samples as (key, payload); `recv` blocks until one arrives, `try_recv` does not."""
+    """Samples as (key, payload), taken in batches."""
 
     def __init__(self, subscriber) -> None:
         self._subscriber = subscriber
 
-    def recv(self) -> tuple[str, bytes]:
-        sample = self._subscriber.recv()
-        return str(sample.key_expr), sample.payload.to_bytes()
-
-    def try_recv(self) -> tuple[str, bytes] | None:
-        sample = self._subscriber.try_recv()
-        return None if sample is None else (str(sample.key_expr), sample.payload.to_bytes())
+    def take(self, limit: int, leave_out: str = "") -> list[tuple[str, bytes]]:
+        """Block for one sample, then take what else waits, up to `limit` samples in all;
+        samples on the key `leave_out` are taken but not returned (they only wake the taker)."""
+        taken: list[tuple[str, bytes]] = []
+        subscriber = self._subscriber
+        sample, try_recv, count = subscriber.recv(), subscriber.try_recv, 1
+        while True:
+            key = str(sample.key_expr)
+            if key != leave_out:
+                taken.append((key, sample.payload.to_bytes()))
+            if count == limit or (sample := try_recv()) is None:
+                break
+            count += 1
+        return taken
 
 
 def _matches(key_expr: str, key: str) -> bool:

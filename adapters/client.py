@@ -39,6 +39,7 @@ class AdapterClient:
         self._next_id = first_id
         self._lock = threading.Lock()
         self._acks: dict[int, inputs.Ack] = {}
+        self._ranges: list[inputs.Ack] = []  # acks of several inputs each (see `inputs.Ack`)
         self._waiting: set[int] = set()
         self._unacked: OrderedDict[int, inputs.Input] = OrderedDict()
         self._arrived = threading.Condition(self._lock)
@@ -80,11 +81,23 @@ class AdapterClient:
             return
         with self._arrived:
             for ack in mine:
-                self._unacked.pop(ack.input_id, None)
-                first = self._acks.get(ack.input_id)
-                if first is None or ack.reason != "duplicate":  # a resend's ack never hides the first one's seq
-                    self._acks[ack.input_id] = ack
+                if self._unacked:
+                    for input_id in range(ack.input_id, ack.input_id + ack.count):
+                        self._unacked.pop(input_id, None)
+                if ack.count > 1:
+                    self._ranges.append(ack)
+                elif ack.reason != "duplicate" or self._find_ack(ack.input_id) is None:
+                    self._acks[ack.input_id] = ack  # a resend's ack never hides the first one's seq
             self._arrived.notify_all()
+
+    def _find_ack(self, input_id: int) -> inputs.Ack | None:
+        ack = self._acks.get(input_id)
+        if ack is not None:
+            return ack
+        for ack in reversed(self._ranges):
+            if ack.covers(input_id):
+                return ack.of(input_id)
+        return None
 
     def _on_out(self, key: str, payload: bytes) -> None:
         kind = key.rsplit("/", 1)[-1]
@@ -148,13 +161,17 @@ class AdapterClient:
             self._waiting.add(input_id)
             try:
                 self._arrived.wait_for(
-                    lambda: input_id in self._acks or (wake_on_engine and self._engine_epoch != epoch), timeout=timeout_s)
+                    lambda: self._find_ack(input_id) is not None or (wake_on_engine and self._engine_epoch != epoch),
+                    timeout=timeout_s)
             finally:
                 self._waiting.discard(input_id)
-            ack = self._acks.pop(input_id, None)
+            ack = self._find_ack(input_id)
+            self._acks.pop(input_id, None)
             # acks of inputs nobody waits for (percepts, results) are kept only until a later wait
             for stale in [i for i in self._acks if i < input_id and i not in self._waiting]:
                 del self._acks[stale]
+            self._ranges = [r for r in self._ranges
+                            if r.last_id > input_id or any(r.covers(i) for i in self._waiting)]
         if ack is not None:
             self.last_quiescent = ack.quiescent
             self.last_idle = ack.idle

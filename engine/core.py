@@ -85,8 +85,8 @@ class Engine:
 
     def _fold_unfolded(self) -> None:
         self._state = self.registry.fold(self._state, self._unfolded)
-        self._unfolded = []
-        self._unfolded_high = {}
+        self._unfolded.clear()  # in place, as the next: `accept_batch` holds them
+        self._unfolded_high.clear()
 
     # --- entry points --------------------------------------------------------------------
     def accept(self, key: str, payload: bytes, identity: str | None = None) -> Outcome:
@@ -114,35 +114,71 @@ class Engine:
         return self.accept_input(record, key=key, payload=payload, key_kind=kind)
 
     def accept_batch(self, items: Iterable[tuple[str, bytes]]) -> tuple[list[inputs.Ack], list[Entry]]:
-        """`accept` each (key, payload) in turn: the same journal, acks and state, in less time.
+        """`accept` each (key, payload) in turn: the same journal and state, in less time, and
+        the same acks, except that inputs of one source accepted in a row may share one.
 
         Percepts from a source whose earlier percepts wait to be folded take a shorter path:
         decoded, checked for all that could make `accept` treat them otherwise (version,
-        names, an id that follows), journaled and acknowledged. Everything else is `accept`ed."""
+        names, an id that follows), stamped, and journaled and acknowledged together as a
+        stream. Everything else is `accept`ed."""
         acks: list[inputs.Ack] = []
         entries: list[Entry] = []
+        stream: list[Entry] = []
+        seq = clock = 0
         percepts_key, max_bytes = input_key(self.settings.session, "percepts"), self.settings.limits.max_input_bytes
         decode, version, jump = codec.decode_input, SCHEMA_VERSION, self._max_id_jump
-        streamed, names_known = inputs.Percepts, inputs.names_known
+        streamed, names_known, highs, unfolded = inputs.Percepts, inputs.names_known, self._unfolded_high, self._unfolded
+        may_stream = self.source_policy is None  # with a policy, every input is checked against it
         for key, payload in items:
             record = None
-            if key == percepts_key and self.source_policy is None and len(payload) <= max_bytes:
+            if key == percepts_key and may_stream and len(payload) <= max_bytes:
                 try:
                     record = decode(payload)
                 except (msgspec.ValidationError, msgspec.DecodeError, RecursionError):
-                    record = None
-            high = self._unfolded_high.get(record.source) if record is not None else None
-            if (high is not None and high < record.input_id <= high + jump and record.v == version
-                    and type(record.body) is streamed and names_known(record)):
-                entry, ack = self._take_unfolded(record, payload)
-                entries.append(entry)
-                acks.append(ack)
-                continue
+                    pass
+                else:
+                    high = highs.get(record.source)
+                    if (high is not None and high < record.input_id <= high + jump and record.v == version
+                            and type(record.body) is streamed and names_known(record)):
+                        if not stream:
+                            seq, clock = self.next_seq, self._unfolded_clock
+                        t = record.time_ns if record.time_ns > clock else clock
+                        clock = t
+                        stream.append(Entry(seq, t, record, payload))
+                        unfolded.append((seq, t, record))
+                        highs[record.source] = record.input_id
+                        seq += 1
+                        continue
+            if stream:
+                self._journal_stream(stream, acks, entries)
+                stream = []
             outcome = self.accept(key, payload) if record is None else self.accept_input(record, key, payload, "percepts")
             if outcome.ack is not None:
                 acks.append(outcome.ack)
             entries.extend(outcome.entries)
+        if stream:
+            self._journal_stream(stream, acks, entries)
         return acks, entries
+
+    def _journal_stream(self, stream: list[Entry], acks: list[inputs.Ack], entries: list[Entry]) -> None:
+        """Journal the percepts `accept_batch` stamped and added to the unfolded ones; one ack
+        for each run of consecutive ids from one source."""
+        last = stream[-1]
+        self.next_seq = last.seq + 1
+        self._unfolded_clock = last.time_ns
+        self.journal.extend(stream)
+        entries.extend(stream)
+        first = stream[0]
+        source, first_id, first_seq, next_id = first.record.source, first.record.input_id, first.seq, first.record.input_id
+        for entry in stream:
+            record = entry.record
+            if record.source != source or record.input_id != next_id:
+                acks.append(inputs.Ack(source, first_id, first_seq, True, count=next_id - first_id))
+                source, first_id, first_seq = record.source, record.input_id, entry.seq
+            next_id = record.input_id + 1
+        acks.append(inputs.Ack(source, first_id, first_seq, True, count=next_id - first_id))
+        if len(self._unfolded) >= UNFOLDED_LIMIT:
+            self._fold_unfolded()
 
     def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"",
                      key_kind: str | None = None) -> Outcome:

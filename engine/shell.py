@@ -120,13 +120,10 @@ class EngineShell:
         self.stopped.set()
 
     def _run_fifo(self) -> None:
-        """Take inputs straight from the bus's queue, with whatever waits in the inbox
-        (adapters that left, a stop request), in batches."""
+        """Take inputs straight from the bus's queue in batches, then whatever waits in the
+        inbox (adapters that left, a stop request)."""
         while True:
-            batch = [self._fifo.recv()]
-            while len(batch) < self.max_batch and (item := self._fifo.try_recv()) is not None:
-                batch.append(item)
-            batch = [item for item in batch if item[0] != self._wake_key]
+            batch = self._fifo.take(self.max_batch, leave_out=self._wake_key)
             while True:
                 try:
                     batch.append(self.inbox.get_nowait())

@@ -25,7 +25,7 @@ from __future__ import annotations
 import copy
 import json
 from functools import lru_cache
-from typing import Iterable, NamedTuple
+from typing import Iterable, Iterator, NamedTuple
 
 from schemas import inputs as _inputs
 
@@ -401,7 +401,8 @@ def _differs(a, b) -> bool:
 
 def _any_differs(ids, shown: dict, latest: dict) -> bool:
     for k in ids:
-        if _differs(shown.get(k), latest[k]):
+        before, now = shown.get(k), latest[k]
+        if before != now and _differs(before, now):  # most things stand still: spare them the call
             return True
     return False
 
@@ -429,30 +430,44 @@ class SceneView:
         self._last: tuple[int, int] | None = None  # (time_ns, seq) of the latest percepts
 
     def derive(self, entry) -> list[Derived]:
-        record = entry.record
-        if type(record) is not _inputs.Input:
+        if type(entry.record) is not _inputs.Input:
             return []
-        body = record.body
-        if type(body) is _inputs.Percepts:
-            objects, noted = self._objects, self._noted_objects
-            for o in body.objects:
-                objects[o.id] = o
-                noted[o.id] = None
-            for a in body.agents:
-                self._agents[a.id] = a
-                self._noted_agents[a.id] = None
-        elif type(body) is _inputs.Capabilities:
-            for a in body.agents:
-                if a.id not in self._agents:
-                    self._agents[a.id] = a
-                    self._noted_agents[a.id] = None
-        else:
-            return []
-        time_ns = entry.time_ns
-        self._last = (time_ns, entry.seq)
-        if self._looked_ns is not None and time_ns - self._looked_ns < self.min_interval_ns:
-            return []  # looked for changes not long ago (the rate limit; also checked in `_due`)
-        return self._due(time_ns, entry.seq, force=False)
+        found = list(self.derive_each((entry,)))  # all of it: the generator's end notes the latest percepts
+        return found[0][1] if found else []
+
+    def derive_each(self, entries) -> Iterator[tuple[int, list[Derived]]]:
+        """`derive` of each entry in turn, as (index, messages) for those that gave any."""
+        objects, agents = self._objects, self._agents
+        noted_objects, noted_agents = self._noted_objects, self._noted_agents
+        interval, last, looked = self.min_interval_ns, None, self._looked_ns
+        for index, entry in enumerate(entries):
+            record = entry.record
+            if type(record) is not _inputs.Input:
+                continue
+            body = record.body
+            if type(body) is _inputs.Percepts:
+                for o in body.objects:
+                    objects[o.id] = o
+                    noted_objects[o.id] = None
+                for a in body.agents:
+                    agents[a.id] = a
+                    noted_agents[a.id] = None
+            elif type(body) is _inputs.Capabilities:
+                for a in body.agents:
+                    if a.id not in agents:
+                        agents[a.id] = a
+                        noted_agents[a.id] = None
+            else:
+                continue
+            last = entry
+            if looked is not None and entry.time_ns - looked < interval:
+                continue  # looked for changes not long ago (the rate limit; also checked in `_due`)
+            derived = self._due(entry.time_ns, entry.seq, force=False)
+            looked = self._looked_ns
+            if derived:
+                yield index, derived
+        if last is not None:
+            self._last = (last.time_ns, last.seq)
 
     def flush(self) -> list[Derived]:
         """Whatever changed but was held back by the rate limit."""
@@ -468,13 +483,16 @@ class SceneView:
         if not (dirty[SCENE_TOPIC] and dirty[TRANSFORMS_TOPIC]):
             if _any_differs(self._noted_agents, self._shown_agents, self._agents):
                 dirty[SCENE_TOPIC] = dirty[TRANSFORMS_TOPIC] = True
-        self._noted_objects, self._noted_agents = {}, {}
+        self._noted_objects.clear()  # in place: `derive_each` holds them
+        self._noted_agents.clear()
 
     def _due(self, time_ns: int, seq: int, force: bool) -> list[Derived]:
         if not force and self._looked_ns is not None and time_ns - self._looked_ns < self.min_interval_ns:
             return []
         self._looked_ns = time_ns
         self._look_for_changes()
+        if not (self._dirty[SCENE_TOPIC] or self._dirty[TRANSFORMS_TOPIC]):
+            return []  # the usual look: nothing moved
         out: list[Derived] = []
         agents = [self._agents[k] for k in sorted(self._agents)]
         if self._dirty[SCENE_TOPIC]:

@@ -98,17 +98,65 @@ class McapJournal:
             self._channels[topic] = channel
         return channel
 
-    def append(self, entry: Entry) -> None:
+    def _channel_of(self, entry: Entry) -> int:
         record = entry.record
         key = type(record.body) if type(record) is inputs.Input else type(record)
         channel = self._channel_by_type.get(key)
         if channel is None:
             channel = self._channel_by_type[key] = self._channel(entry.topic)
-        self._write_message(channel, entry.seq, entry.time_ns, entry.data)
+        return channel
+
+    def append(self, entry: Entry) -> None:
+        self._write_message(self._channel_of(entry), entry.seq, entry.time_ns, entry.data)
         if self._scene is not None:
             derived = self._scene.derive(entry)
             if derived:
                 self._write_derived(derived)
+
+    def extend(self, entries: list[Entry]) -> None:
+        """`append` each entry, in one write: a stream of percepts comes in runs of them."""
+        if len(entries) < 2:
+            for entry in entries:
+                self.append(entry)
+            return
+        pack, opcode = _MESSAGE_HEAD.pack, _MESSAGE_OPCODE
+        parts: list[bytes] = []
+        channels: list[tuple[int, int]] = []  # (channel, index of its first record) where it changes
+        last_type, channel = None, 0
+        for entry in entries:
+            record = entry.record
+            key = type(record.body) if type(record) is inputs.Input else type(record)
+            if key is not last_type:
+                channel, last_type = self._channel_of(entry), key
+                channels.append((channel, len(parts)))
+            t, data = entry.time_ns, entry.data
+            parts.append(pack(opcode, 22 + len(data), channel, entry.seq & 0xFFFFFFFF, t, t) + data)
+        counts: dict[int, int] = {}
+        for (channel, start), (_, end) in zip(channels, channels[1:] + [(0, len(parts))]):
+            counts[channel] = counts.get(channel, 0) + end - start
+        if self._scene is None:
+            self._file.write(b"".join(parts))
+        else:  # each scene message right after the record it comes from
+            written = 0
+            for index, derived in self._scene.derive_each(entries):
+                self._file.write(b"".join(parts[written:index + 1]))
+                written = index + 1
+                self._write_derived(derived)
+            self._file.write(b"".join(parts[written:]))
+        times = [entry.time_ns for entry in entries]
+        self._count_messages(counts, min(times), max(times))
+
+    def _count_messages(self, counts: dict[int, int], first_t: int, last_t: int) -> None:
+        """Keep the writer's statistics true for messages we wrote ourselves."""
+        stats = self._statistics
+        if stats.message_count == 0:
+            stats.message_start_time, stats.message_end_time = first_t, last_t
+        else:
+            stats.message_start_time = min(stats.message_start_time, first_t)
+            stats.message_end_time = max(stats.message_end_time, last_t)
+        for channel, n in counts.items():
+            stats.channel_message_counts[channel] += n
+            stats.message_count += n
 
     def _write_derived(self, derived_messages) -> None:
         for derived in derived_messages:
@@ -117,15 +165,7 @@ class McapJournal:
 
     def _write_message(self, channel: int, seq: int, t: int, data: bytes) -> None:
         self._file.write(_MESSAGE_HEAD.pack(_MESSAGE_OPCODE, 22 + len(data), channel, seq & 0xFFFFFFFF, t, t) + data)
-        stats = self._statistics
-        if stats.message_count == 0:
-            stats.message_start_time = stats.message_end_time = t
-        elif t < stats.message_start_time:
-            stats.message_start_time = t
-        elif t > stats.message_end_time:
-            stats.message_end_time = t
-        stats.channel_message_counts[channel] += 1
-        stats.message_count += 1
+        self._count_messages({channel: 1}, t, t)
 
     def attach(self, name: str, media_type: str, data: bytes, time_ns: int = 0) -> None:
         self._writer.add_attachment(create_time=time_ns, log_time=time_ns, name=name, media_type=media_type, data=data)

@@ -16,9 +16,9 @@ def encode(value: object) -> bytes:
     return _encoder.encode(value)
 
 
-def decode_input(data: bytes) -> inputs.Input:
-    """Decode and validate an input envelope; raises msgspec.ValidationError/DecodeError."""
-    return _input_decoder.decode(data)
+# decode_input(data) decodes and validates an input envelope, raising msgspec.ValidationError
+# or DecodeError; the decoder's own method, as a call per input through a function costs 10 %.
+decode_input = _input_decoder.decode
 
 
 def decode_event(data: bytes) -> events.Base:

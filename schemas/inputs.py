@@ -8,7 +8,7 @@ An input's `kind` (its tag) is also the last part of its bus key `teachbus/<sess
 from __future__ import annotations
 
 import re
-from typing import Annotated, Iterator, Union
+from typing import Annotated, Iterable, Iterator, Union
 
 import msgspec
 
@@ -144,7 +144,11 @@ class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
 
 
 class Ack(msgspec.Struct, frozen=True, gc=False):
-    """Published on `out/ack` once an input is journaled and flushed (or was already)."""
+    """Published on `out/ack` once an input is journaled and flushed (or was already).
+
+    One ack may stand for `count` inputs of one source accepted in a row: ids `input_id`
+    to `input_id + count - 1`, journaled at `seq` to `seq + count - 1` (a stream of percepts
+    is acknowledged a batch at a time). `each_ack` gives the acks one by one."""
 
     source: str
     input_id: int
@@ -153,6 +157,25 @@ class Ack(msgspec.Struct, frozen=True, gc=False):
     reason: str = ""
     quiescent: bool = True  # after this input the engine waits on nothing but other agents
     idle: bool = True  # after this input no goal is running at all
+    count: Annotated[int, msgspec.Meta(ge=1)] = 1
+
+    @property
+    def last_id(self) -> int:
+        return self.input_id + self.count - 1
+
+    def covers(self, input_id: int) -> bool:
+        return self.input_id <= input_id < self.input_id + self.count
+
+    def of(self, input_id: int) -> "Ack":
+        """The ack of one input this ack covers."""
+        if self.count == 1:
+            return self
+        return msgspec.structs.replace(self, input_id=input_id, seq=self.seq + input_id - self.input_id, count=1)
+
+
+def each_ack(acks: Iterable[Ack]) -> list[Ack]:
+    """Acks one input at a time, an ack of several inputs taken apart."""
+    return [ack.of(i) for ack in acks for i in range(ack.input_id, ack.input_id + ack.count)]
 
 
 def _names(record: Input) -> Iterator[str]:

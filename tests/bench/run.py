@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import subprocess
 import sys
 import tempfile
 import threading
@@ -151,8 +152,12 @@ def _drain_and_decode_rate(n: int, payloads: list[bytes]) -> float:
         fifo = a.subscribe_fifo("bench/in")
 
         def drain() -> None:
-            for _ in range(n):
-                codec.decode_input(fifo.recv()[1])
+            taken = 0
+            while taken < n:
+                batch = fifo.take(256)
+                for _, payload in batch:
+                    codec.decode_input(payload)
+                taken += len(batch)
             done.set()
 
         ready = threading.Event()
@@ -234,6 +239,57 @@ def bench_ingest(n: int, rounds: int = 3) -> None:
           "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(max(floor)),
           "floor_ratio_to_raw": round(max(floor) / max(raw), 3), "ratio_to_floor": round(rate / max(floor), 3),
           "acknowledged": acknowledged, "accepted": accepted, "largest_backlog": backlog})
+
+
+def _publisher_rate(mode: str, endpoint: str, n: int) -> float:
+    """Run `tests.bench.publisher` in its own process; its inputs per second."""
+    done = subprocess.run([sys.executable, "-m", "tests.bench.publisher", mode, endpoint, str(n)],
+                          capture_output=True, text=True, timeout=300, cwd=Path(__file__).resolve().parents[2])
+    if done.returncode != 0:
+        raise RuntimeError(f"the {mode} publisher failed: {done.stderr[-500:]}")
+    return float(done.stdout.split()[-1])
+
+
+def _raw_zenoh_rate_processes(n: int) -> float:
+    from adapters.bus import BusConfig, ZenohBus
+    from engine.cli.session import free_endpoint
+    from tests.bench import publisher
+
+    endpoint = free_endpoint()
+    with ZenohBus(BusConfig(listen=(endpoint,))) as bus:
+        got = [0]
+
+        def on_sample(key: str, data: bytes) -> None:
+            got[0] += 1
+            if got[0] == n:
+                bus.put(publisher.DONE_KEY, b"")
+
+        bus.subscribe(publisher.RAW_KEY, on_sample)
+        bus.subscribe(publisher.PING_KEY, lambda k, d: bus.put(publisher.PONG_KEY, b""))
+        return _publisher_rate("raw", endpoint, n)
+
+
+def _engine_ingest_rate_processes(n: int) -> float:
+    with tempfile.TemporaryDirectory() as tmp:
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+        try:
+            return _publisher_rate("engine", endpoint, n)
+        finally:
+            shell.stop()
+            thread.join(30)
+            engine_bus.close()
+            engine.journal.close()
+
+
+def bench_ingest_processes(n: int, rounds: int = 3) -> None:
+    """Bus ingest with the adapter in its own process, as `teachbus run` and `sim` have it."""
+    raw, ours = [], []
+    for _ in range(rounds):
+        raw.append(_raw_zenoh_rate_processes(n))
+        ours.append(_engine_ingest_rate_processes(n))
+    emit({"figure": "bus_ingest_adapter_in_own_process_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(max(ours)),
+          "baseline": "raw zenoh pub/sub, publisher in its own process", "baseline_value": round(max(raw)),
+          "ratio": round(max(ours) / max(raw), 3), "ratio_each_round": [round(o / r, 3) for o, r in zip(ours, raw)]})
 
 
 def bench_latency(n: int) -> None:
@@ -358,13 +414,14 @@ def bench_simulation() -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
-    parser.add_argument("--only", action="append", default=[], help="fold, replay, ingest, latency, memory, parse, contexts, sim, soak")
+    parser.add_argument("--only", action="append", default=[], help="fold, replay, ingest, ingest_processes, latency, memory, parse, contexts, sim, soak")
     args = parser.parse_args(argv)
     q = args.quick
     benches = {
         "fold": lambda: bench_fold(20_000 if q else 200_000),
         "replay": lambda: bench_replay(5_000 if q else 100_000),
         "ingest": lambda: bench_ingest(2_000 if q else 50_000),
+        "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 50_000),
         "latency": lambda: bench_latency(30 if q else 500),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
         "parse": bench_parse,

@@ -82,7 +82,7 @@ def test_accepting_in_batches_journals_acknowledges_and_folds_as_one_at_a_time(i
     single, single_entries, single_acks = one_at_a_time(items)
     batched, batched_entries, batched_acks = in_batches(items, cuts)
     assert [(e.seq, e.time_ns, e.data) for e in batched_entries] == [(e.seq, e.time_ns, e.data) for e in single_entries]
-    assert batched_acks == single_acks
+    assert inputs.each_ack(batched_acks) == single_acks
     assert batched.registry.snapshot(batched.state) == single.registry.snapshot(single.state)
 
 
@@ -93,7 +93,8 @@ def test_a_stream_of_percepts_is_journaled_before_it_is_folded_and_folded_when_t
     items = [(_key("percepts"), codec.encode(inputs.Input(source="sim", input_id=i, time_ns=i, body=inputs.Percepts(objects=(o,)))))
              for i, o in enumerate((knife, plate, knife), start=1)]
     acks, entries = engine.accept_batch(items)
-    assert [a.seq for a in acks] == [1, 2, 3] and all(a.accepted for a in acks)
+    assert [(a.input_id, a.seq) for a in inputs.each_ack(acks)] == [(1, 1), (2, 2), (3, 3)] and all(a.accepted for a in acks)
+    assert len(acks) == 2  # the first alone (nothing waited to be folded), the stream after it as one
     assert [e.seq for e in journal.entries] == [1, 2, 3]
     world = engine.state["world"]
     assert sorted(world.objects) == ["knife", "plate"] and engine.state["intake"].sources["sim"].high == 3

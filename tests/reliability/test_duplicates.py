@@ -102,3 +102,34 @@ def test_a_bad_payload_in_a_stream_of_percepts_is_logged_and_refused_and_the_str
     assert len(rejected) == 1 and "invalid percepts input" in rejected[0].reason and rejected[0].source == "sim"
     assert "rejected input on" in caplog.text and "invalid percepts input" in caplog.text
     assert engine.state[intake.NAME].sources["sim"].high == 4
+
+
+def test_a_stream_of_percepts_is_acknowledged_a_run_at_a_time_and_each_input_gets_its_own_seq():
+    """Inputs of one source accepted in a row share one ack on the bus; the adapter still
+    learns, for each input, that it was applied and where it was journaled."""
+    hub = buses.LocalHub()
+    journal = MemoryJournal()
+    shell = EngineShell(app.fresh_engine(SETTINGS, journal), buses.LocalBus(hub))
+    shell.start()  # inputs wait in the shell's inbox until `process`
+    client = AdapterClient(buses.LocalBus(hub), SETTINGS.session, "sim").start()
+    ack_messages: list[list[inputs.Ack]] = []
+    buses.LocalBus(hub).subscribe(f"teachbus/{SETTINGS.session}/out/ack", lambda k, p: ack_messages.append(codec.decode_acks(p)))
+    knife = inputs.ObjectPercept("knife", "knife", "silver", (0.2, 0.02, 0.02), (0.4, 0.2, 0.01, 1, 0, 0, 0))
+    sent = [client.send(inputs.Percepts(objects=(knife,)), time_ns=i) for i in range(1, 7)]
+
+    def process_inbox() -> None:
+        batch = []
+        while not shell.inbox.empty():
+            batch.append(shell.inbox.get_nowait())
+        shell.process(batch)
+
+    process_inbox()
+    assert len(ack_messages) == 1 and len(ack_messages[0]) < len(sent)  # runs, not one ack per input
+    seq_of = {e.record.input_id: e.seq for e in journal.entries if e.is_input}
+    assert client.unacknowledged() == []
+    client.publish(sent[2])  # a resend: acknowledged again as a duplicate
+    process_inbox()
+    assert ack_messages[-1][0].reason == "duplicate"
+    for record in sent:
+        ack = client.wait_ack(record.input_id, timeout_s=1.0)
+        assert ack.accepted and ack.seq == seq_of[record.input_id]  # the duplicate did not hide it

@@ -23,7 +23,7 @@ from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import codec, events
+from schemas import codec, events, inputs
 from tests.reliability.helpers import Journaled, env, goals, spoken, handover_lines, learned, stop
 
 KILLS = 20
@@ -81,7 +81,7 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
         journaled = Journaled(bus)
 
         def on_ack(key: str, payload: bytes) -> None:
-            for ack in codec.decode_acks(payload):
+            for ack in inputs.each_ack(codec.decode_acks(payload)):
                 if ack.accepted and ack.seq > 0:
                     acked.append((ack.source, ack.input_id))
 
