@@ -123,11 +123,12 @@ class Engine:
         stream. Everything else is `accept`ed."""
         acks: list[inputs.Ack] = []
         entries: list[Entry] = []
-        stream: list[Entry] = []
+        stream: list[Entry] = []  # emptied in place once journaled: the loop holds its `append`
         seq = clock = 0
         percepts_key, max_bytes = input_key(self.settings.session, "percepts"), self.settings.limits.max_input_bytes
         decode, version, jump = codec.decode_input, SCHEMA_VERSION, self._max_id_jump
-        streamed, names_known, highs, unfolded = inputs.Percepts, inputs.names_known, self._unfolded_high, self._unfolded
+        streamed, names_known, highs = inputs.Percepts, inputs.names_known, self._unfolded_high
+        add_to_stream, add_unfolded = stream.append, self._unfolded.append
         may_stream = self.source_policy is None  # with a policy, every input is checked against it
         for key, payload in items:
             record = None
@@ -137,21 +138,24 @@ class Engine:
                 except (msgspec.ValidationError, msgspec.DecodeError, RecursionError):
                     pass
                 else:
-                    high = highs.get(record.source)
-                    if (high is not None and high < record.input_id <= high + jump and record.v == version
+                    source, input_id = record.source, record.input_id
+                    high = highs.get(source)
+                    if (high is not None and high < input_id <= high + jump and record.v == version
                             and type(record.body) is streamed and names_known(record)):
                         if not stream:
                             seq, clock = self.next_seq, self._unfolded_clock
-                        t = record.time_ns if record.time_ns > clock else clock
+                        t = record.time_ns
+                        if t < clock:
+                            t = clock
                         clock = t
-                        stream.append(Entry(seq, t, record, payload))
-                        unfolded.append((seq, t, record))
-                        highs[record.source] = record.input_id
+                        add_to_stream(Entry(seq, t, record, payload))
+                        add_unfolded((seq, t, record))
+                        highs[source] = input_id
                         seq += 1
                         continue
             if stream:
                 self._journal_stream(stream, acks, entries)
-                stream = []
+                stream.clear()
             outcome = self.accept(key, payload) if record is None else self.accept_input(record, key, payload, "percepts")
             if outcome.ack is not None:
                 acks.append(outcome.ack)

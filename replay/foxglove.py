@@ -425,7 +425,6 @@ class SceneView:
         self._shown_agents: dict[str, object] = {}  # as in the last scene and transforms messages
         self._noted_objects: dict[str, None] = {}  # ids seen since changes were last looked for
         self._noted_agents: dict[str, None] = {}
-        self._dirty = {SCENE_TOPIC: False, TRANSFORMS_TOPIC: False}
         self._looked_ns: int | None = None  # the simulated time changes were last looked for
         self._last: tuple[int, int] | None = None  # (time_ns, seq) of the latest percepts
 
@@ -440,19 +439,20 @@ class SceneView:
         objects, agents = self._objects, self._agents
         noted_objects, noted_agents = self._noted_objects, self._noted_agents
         interval, last, looked = self.min_interval_ns, None, self._looked_ns
+        envelope, percepts, capabilities = _inputs.Input, _inputs.Percepts, _inputs.Capabilities
         for index, entry in enumerate(entries):
             record = entry.record
-            if type(record) is not _inputs.Input:
+            if type(record) is not envelope:
                 continue
             body = record.body
-            if type(body) is _inputs.Percepts:
+            if type(body) is percepts:
                 for o in body.objects:
                     objects[o.id] = o
                     noted_objects[o.id] = None
                 for a in body.agents:
                     agents[a.id] = a
                     noted_agents[a.id] = None
-            elif type(body) is _inputs.Capabilities:
+            elif type(body) is capabilities:
                 for a in body.agents:
                     if a.id not in agents:
                         agents[a.id] = a
@@ -461,8 +461,8 @@ class SceneView:
                 continue
             last = entry
             if looked is not None and entry.time_ns - looked < interval:
-                continue  # looked for changes not long ago (the rate limit; also checked in `_due`)
-            derived = self._due(entry.time_ns, entry.seq, force=False)
+                continue  # looked for changes not long ago (the rate limit)
+            derived = self._look(entry.time_ns, entry.seq)
             looked = self._looked_ns
             if derived:
                 yield index, derived
@@ -473,37 +473,24 @@ class SceneView:
         """Whatever changed but was held back by the rate limit."""
         if self._last is None:
             return []
-        return self._due(*self._last, force=True)
+        return self._look(*self._last)
 
-    def _look_for_changes(self) -> None:
-        """Mark the topics that what was noted since the last look changes."""
-        dirty = self._dirty
-        if not dirty[SCENE_TOPIC]:
-            dirty[SCENE_TOPIC] = _any_differs(self._noted_objects, self._shown_objects, self._objects)
-        if not (dirty[SCENE_TOPIC] and dirty[TRANSFORMS_TOPIC]):
-            if _any_differs(self._noted_agents, self._shown_agents, self._agents):
-                dirty[SCENE_TOPIC] = dirty[TRANSFORMS_TOPIC] = True
+    def _look(self, time_ns: int, seq: int) -> list[Derived]:
+        """Look for changes among what was noted since the last look: the messages they need."""
+        self._looked_ns = time_ns
+        objects_moved = _any_differs(self._noted_objects, self._shown_objects, self._objects)
+        agents_moved = _any_differs(self._noted_agents, self._shown_agents, self._agents)
         self._noted_objects.clear()  # in place: `derive_each` holds them
         self._noted_agents.clear()
-
-    def _due(self, time_ns: int, seq: int, force: bool) -> list[Derived]:
-        if not force and self._looked_ns is not None and time_ns - self._looked_ns < self.min_interval_ns:
-            return []
-        self._looked_ns = time_ns
-        self._look_for_changes()
-        if not (self._dirty[SCENE_TOPIC] or self._dirty[TRANSFORMS_TOPIC]):
+        if not (objects_moved or agents_moved):
             return []  # the usual look: nothing moved
-        out: list[Derived] = []
         agents = [self._agents[k] for k in sorted(self._agents)]
-        if self._dirty[SCENE_TOPIC]:
-            objects = [self._objects[k] for k in sorted(self._objects)]
-            out.append(Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents)))
-            self._shown_objects = dict(self._objects)
-        if self._dirty[TRANSFORMS_TOPIC] and agents:
+        objects = [self._objects[k] for k in sorted(self._objects)]
+        out = [Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents))]
+        if agents_moved and agents:
             out.append(Derived(TRANSFORMS_TOPIC, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
-        if out:
-            self._shown_agents = dict(self._agents)
-        self._dirty = {SCENE_TOPIC: False, TRANSFORMS_TOPIC: False}
+        self._shown_objects = dict(self._objects)
+        self._shown_agents = dict(self._agents)
         return out
 
 

@@ -119,18 +119,19 @@ class McapJournal:
             for entry in entries:
                 self.append(entry)
             return
-        pack, opcode = _MESSAGE_HEAD.pack, _MESSAGE_OPCODE
+        pack, opcode, envelope = _MESSAGE_HEAD.pack, _MESSAGE_OPCODE, inputs.Input
         parts: list[bytes] = []
+        add = parts.append
         channels: list[tuple[int, int]] = []  # (channel, index of its first record) where it changes
         last_type, channel = None, 0
         for entry in entries:
             record = entry.record
-            key = type(record.body) if type(record) is inputs.Input else type(record)
+            key = type(record.body) if type(record) is envelope else type(record)
             if key is not last_type:
                 channel, last_type = self._channel_of(entry), key
                 channels.append((channel, len(parts)))
             t, data = entry.time_ns, entry.data
-            parts.append(pack(opcode, 22 + len(data), channel, entry.seq & 0xFFFFFFFF, t, t) + data)
+            add(pack(opcode, 22 + len(data), channel, entry.seq & 0xFFFFFFFF, t, t) + data)
         counts: dict[int, int] = {}
         for (channel, start), (_, end) in zip(channels, channels[1:] + [(0, len(parts))]):
             counts[channel] = counts.get(channel, 0) + end - start

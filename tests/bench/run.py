@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -222,8 +223,16 @@ def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> tuple[float, boo
     return rate, ack is not None, accepted, shell.largest_backlog
 
 
-def bench_ingest(n: int, rounds: int = 3) -> None:
-    """Best of `rounds` of each, taken in turns: a neighbour's burst slows one round, not all."""
+def _paired(ours: list[float], baseline: list[float]) -> dict:
+    """Ratios of rounds taken side by side: the median of each round's own ratio (a burst of a
+    neighbour slows a round, both sides of it alike), and the ratio of the best of each."""
+    each = [o / b for o, b in zip(ours, baseline)]
+    return {"ratio": round(statistics.median(each), 3), "ratio_each_round": [round(r, 3) for r in each],
+            "ratio_of_best": round(max(ours) / max(baseline), 3)}
+
+
+def bench_ingest(n: int, rounds: int = 7) -> None:
+    """Rounds of raw, floor and ours, in turns."""
     records = _percept_inputs(n, source="sim")
     sample = codec.encode(records[0])
     payloads = [codec.encode(r) for r in records]
@@ -232,12 +241,13 @@ def bench_ingest(n: int, rounds: int = 3) -> None:
         raw.append(_raw_zenoh_rate(n, sample))
         floor.append(_drain_and_decode_rate(n, payloads))
         ours.append(_engine_ingest_rate(n, records))
-    rate, acknowledged, accepted, backlog = max(ours)
-    emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(rate),
-          "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(max(raw)), "ratio": round(rate / max(raw), 3),
-          "ratio_each_round": [round(o[0] / r, 3) for o, r in zip(ours, raw)], "target": ">= 0.50 of raw",
-          "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(max(floor)),
-          "floor_ratio_to_raw": round(max(floor) / max(raw), 3), "ratio_to_floor": round(rate / max(floor), 3),
+    rates = [o[0] for o in ours]
+    acknowledged, accepted, backlog = all(o[1] for o in ours), min(o[2] for o in ours), max(o[3] for o in ours)
+    emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(statistics.median(rates)),
+          "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(statistics.median(raw)),
+          **_paired(rates, raw), "target": ">= 0.50 of raw",
+          "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(statistics.median(floor)),
+          "floor_ratio_to_raw": _paired(floor, raw)["ratio"], "ratio_to_floor": _paired(rates, floor)["ratio"],
           "acknowledged": acknowledged, "accepted": accepted, "largest_backlog": backlog})
 
 
@@ -281,15 +291,15 @@ def _engine_ingest_rate_processes(n: int) -> float:
             engine.journal.close()
 
 
-def bench_ingest_processes(n: int, rounds: int = 3) -> None:
+def bench_ingest_processes(n: int, rounds: int = 5) -> None:
     """Bus ingest with the adapter in its own process, as `teachbus run` and `sim` have it."""
     raw, ours = [], []
     for _ in range(rounds):
         raw.append(_raw_zenoh_rate_processes(n))
         ours.append(_engine_ingest_rate_processes(n))
-    emit({"figure": "bus_ingest_adapter_in_own_process_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(max(ours)),
-          "baseline": "raw zenoh pub/sub, publisher in its own process", "baseline_value": round(max(raw)),
-          "ratio": round(max(ours) / max(raw), 3), "ratio_each_round": [round(o / r, 3) for o, r in zip(ours, raw)]})
+    emit({"figure": "bus_ingest_adapter_in_own_process_inputs_per_s", "inputs": n, "rounds": rounds,
+          "value": round(statistics.median(ours)), "baseline": "raw zenoh pub/sub, publisher in its own process",
+          "baseline_value": round(statistics.median(raw)), **_paired(ours, raw)})
 
 
 def bench_latency(n: int) -> None:
@@ -420,8 +430,8 @@ def main(argv: list[str] | None = None) -> int:
     benches = {
         "fold": lambda: bench_fold(20_000 if q else 200_000),
         "replay": lambda: bench_replay(5_000 if q else 100_000),
-        "ingest": lambda: bench_ingest(2_000 if q else 50_000),
-        "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 50_000),
+        "ingest": lambda: bench_ingest(2_000 if q else 30_000),
+        "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 30_000),
         "latency": lambda: bench_latency(30 if q else 500),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
         "parse": bench_parse,
