@@ -27,12 +27,16 @@ _percepts = st.tuples(
 
 @st.composite
 def percept_heavy_streams(draw) -> list[tuple[int, int, inputs.Input]]:
-    """Sessions with long runs of percepts from several sources, gaps and repeats in the ids."""
+    """Sessions with long runs of percepts from several sources, gaps and repeats in the ids,
+    and runs from one source whose ids follow one another."""
     records = list(draw(sessions(max_size=12)))
     ids = {r.source: r.input_id for r in records}
     time_ns = records[-1].time_ns
     for _ in range(draw(st.integers(1, 4))):
-        for source, objects, agents, jump in draw(st.lists(_percepts, min_size=1, max_size=30)):
+        run = draw(st.lists(_percepts, min_size=1, max_size=30))
+        if draw(st.booleans()):  # the usual stream: one source, its ids one after another
+            run = [(run[0][0], objects, agents, 1) for _, objects, agents, _ in run]
+        for source, objects, agents, jump in run:
             ids[source] = max(1, ids.get(source, 0) + jump)
             time_ns = max(0, time_ns + draw(st.integers(-1, 2)) * 10_000_000)
             records.append(inputs.Input(source=source, input_id=ids[source], time_ns=time_ns,
@@ -62,4 +66,5 @@ def test_folding_runs_of_percepts_equals_folding_each_in_turn(entries):
 def test_a_run_split_anywhere_folds_to_the_same_state(entries, data):
     cut = data.draw(st.integers(0, len(entries)))
     head = REGISTRY.fold(REGISTRY.initial(), entries[:cut])
+    assert REGISTRY.snapshot(head) == REGISTRY.snapshot(one_by_one(entries[:cut]))  # a state anyone may read
     assert REGISTRY.snapshot(REGISTRY.fold(head, entries[cut:])) == REGISTRY.snapshot(one_by_one(entries))
