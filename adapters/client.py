@@ -24,6 +24,7 @@ from schemas import codec, inputs
 ENGINE = "engine"
 SEEN_EFFECTS = 4096  # effect payloads remembered per kind, to drop a republished one
 MAX_UNACKED = 65536  # inputs kept for resending; past this the oldest are given up
+KEPT_ACKS = 4096  # acks kept for inputs nobody waits for yet (a streamer that never waits); then the oldest go
 
 
 class AckTimeout(TimeoutError):
@@ -31,8 +32,10 @@ class AckTimeout(TimeoutError):
 
 
 class AdapterClient:
-    def __init__(self, bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0) -> None:
+    def __init__(self, bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0,
+                 kept_acks: int = KEPT_ACKS) -> None:
         self.bus = bus
+        self.kept_acks = kept_acks
         self.session = session
         self.name = name
         self.engine_wait_s = engine_wait_s
@@ -88,7 +91,19 @@ class AdapterClient:
                     self._ranges.append(ack)
                 elif ack.reason != "duplicate" or self._find_ack(ack.input_id) is None:
                     self._acks[ack.input_id] = ack  # a resend's ack never hides the first one's seq
+            if len(self._acks) + len(self._ranges) > 2 * self.kept_acks:
+                self._forget_oldest_acks()
             self._arrived.notify_all()
+
+    def _forget_oldest_acks(self) -> None:
+        """Keep the newest `kept_acks` acks of each kind, and any a thread waits for."""
+        waited = self._waiting
+        singles = [i for i in self._acks if i not in waited]  # oldest first: acks arrive in id order
+        for input_id in singles[:max(0, len(singles) - self.kept_acks)]:
+            del self._acks[input_id]
+        if len(self._ranges) > self.kept_acks:
+            old, new = self._ranges[:-self.kept_acks], self._ranges[-self.kept_acks:]
+            self._ranges = [r for r in old if any(r.covers(i) for i in waited)] + new
 
     def _find_ack(self, input_id: int) -> inputs.Ack | None:
         ack = self._acks.get(input_id)

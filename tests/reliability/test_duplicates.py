@@ -133,3 +133,15 @@ def test_a_stream_of_percepts_is_acknowledged_a_run_at_a_time_and_each_input_get
     for record in sent:
         ack = client.wait_ack(record.input_id, timeout_s=1.0)
         assert ack.accepted and ack.seq == seq_of[record.input_id]  # the duplicate did not hide it
+
+
+def test_an_adapter_that_never_waits_keeps_only_its_latest_acks():
+    """A streamer that sends and never waits must not hoard acks: the newest are answered,
+    the oldest forgotten (a wait for one then times out and `send_and_wait` would resend)."""
+    hub = buses.LocalHub()
+    EngineShell(app.fresh_engine(SETTINGS, MemoryJournal()), buses.LocalBus(hub)).start(synchronous=True)
+    client = AdapterClient(buses.LocalBus(hub), SETTINGS.session, "sim", kept_acks=8).start()
+    sent = [client.send(inputs.Tick(), time_ns=i * 1000) for i in range(100)]
+    assert client.wait_ack(sent[0].input_id, timeout_s=0.05) is None
+    for record in sent[-8:]:
+        assert client.wait_ack(record.input_id, timeout_s=1.0).accepted
