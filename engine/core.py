@@ -165,8 +165,8 @@ class Engine:
         return acks, entries
 
     def _journal_stream(self, stream: list[Entry], acks: list[inputs.Ack], entries: list[Entry]) -> None:
-        """Journal the percepts `accept_batch` stamped and added to the unfolded ones; one ack
-        for each run of consecutive ids from one source."""
+        """Journal percepts already stamped and added to the unfolded ones (by `accept_batch` or
+        `_fold_later`); one ack for each run of consecutive ids from one source."""
         last = stream[-1]
         self.next_seq = last.seq + 1
         self._unfolded_clock = last.time_ns
@@ -235,22 +235,16 @@ class Engine:
         return max(self.state[intake.NAME].clock_ns, record.time_ns)
 
     def _fold_later(self, record: inputs.Input, payload: bytes) -> Outcome:
-        entry, ack = self._take_unfolded(record, payload)
-        return Outcome(ack, [entry])
-
-    def _take_unfolded(self, record: inputs.Input, payload: bytes) -> tuple[Entry, inputs.Ack]:
-        """Journal an accepted input that no decider reads; it is folded with the next run."""
+        """Stamp and journal an accepted input that no decider reads; it is folded with the next run."""
         clock = self._unfolded_clock if self._unfolded else self._state[intake.NAME].clock_ns
         time_ns = record.time_ns if record.time_ns > clock else clock
         entry = Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
-        self.next_seq += 1
-        self.journal.append(entry)
         self._unfolded.append((entry.seq, time_ns, record))
         self._unfolded_high[record.source] = record.input_id
-        self._unfolded_clock = time_ns
-        if len(self._unfolded) >= UNFOLDED_LIMIT:
-            self._fold_unfolded()
-        return entry, inputs.Ack(record.source, record.input_id, entry.seq, True)
+        acks: list[inputs.Ack] = []
+        entries: list[Entry] = []
+        self._journal_stream([entry], acks, entries)
+        return Outcome(acks[0], entries)
 
     def _append(self, time_ns: int, record: fold.Record, data: bytes = b"") -> Entry:
         entry = Entry(self.next_seq, time_ns, record, data or codec.encode(record))

@@ -181,14 +181,3 @@ def _fold_run(parts: dict, handlers: tuple[tuple[str, RunFoldFn], ...], run: Run
     for name, fn in handlers:
         parts[name] = fn(parts[name], run, parts)
 
-
-def each_in_turn(fn: FoldFn) -> RunFoldFn:
-    """A run fold that folds each record of the run with `fn`: for a subsystem whose fold of
-    that type is already cheap or rarely does anything."""
-
-    def fold_run(value: Any, run: Run, state: State) -> Any:
-        for seq, time_ns, record in run:
-            value = fn(value, seq, time_ns, record, state)
-        return value
-
-    return fold_run

@@ -19,9 +19,14 @@ SESSION = "bench"
 DONE_KEY, PING_KEY, PONG_KEY, RAW_KEY = "bench/done", "bench/ping", "bench/pong", "bench/raw"
 
 
+def bench_objects(n: int = 30) -> list[inputs.ObjectPercept]:
+    """The things every bench's percepts are about (`tests.bench.run` uses them too)."""
+    return [inputs.ObjectPercept(f"o{i}", "block", "red", (0.05, 0.05, 0.05), (0.02 * i, 0.0, 0.025, 1, 0, 0, 0))
+            for i in range(n)]
+
+
 def percepts(n: int, first_id: int) -> list[bytes]:
-    objects = [inputs.ObjectPercept(f"o{i}", "block", "red", (0.05, 0.05, 0.05), (0.02 * i, 0.0, 0.025, 1, 0, 0, 0))
-               for i in range(30)]
+    objects = bench_objects()
     return [codec.encode(inputs.Input(source="sim", input_id=first_id + i, time_ns=i * 33_000_000,
                                       body=inputs.Percepts(objects=(objects[i % 30],)))) for i in range(n)]
 

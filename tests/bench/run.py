@@ -23,6 +23,7 @@ from engine import app, subsystems
 from engine.core import input_key
 from engine.settings import Settings
 from schemas import codec, inputs
+from tests.bench.publisher import bench_objects
 
 SETTINGS = Settings(session="bench")
 
@@ -31,12 +32,8 @@ def emit(figure: dict) -> None:
     print(json.dumps(figure, sort_keys=True), flush=True)
 
 
-def _objects(n: int = 30) -> list[inputs.ObjectPercept]:
-    return [inputs.ObjectPercept(f"o{i}", "block", "red", (0.05, 0.05, 0.05), (0.02 * i, 0.0, 0.025, 1, 0, 0, 0)) for i in range(n)]
-
-
 def _percept_inputs(n: int, per_event: int = 1, source: str = "sim") -> list[inputs.Input]:
-    objs = _objects()
+    objs = bench_objects()
     return [inputs.Input(source=source, input_id=i + 1, time_ns=i * 33_000_000,
                          body=inputs.Percepts(objects=tuple(objs[(i + k) % 30] for k in range(per_event))))
             for i in range(n)]
@@ -366,7 +363,7 @@ def bench_memory(n: int) -> None:
         journal = McapJournal(Path(tmp) / "journal", metadata=app.settings_metadata(SETTINGS))
         engine = app.fresh_engine(SETTINGS, journal)
         key = input_key(SETTINGS.session, "percepts")
-        objs = _objects()
+        objs = bench_objects()
         warm = 10_000
         before = 0
         for i in range(n):
