@@ -16,6 +16,7 @@ import tempfile
 import threading
 import time
 from pathlib import Path
+from typing import NamedTuple
 
 import msgspec
 
@@ -197,19 +198,30 @@ def _client(endpoint: str, name: str):
     return bus, client
 
 
-def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> tuple[float, bool, int, int]:
-    """Inputs per second from the first put to the last ack; whether it came, how many were
-    accepted, and the largest batch the engine took."""
+class IngestRound(NamedTuple):
+    rate: float  # inputs per second, from the first put to the last ack
+    acknowledged: bool
+    accepted: int
+    largest_batch: int
+    engine_cpu_us: float  # CPU time of the engine's thread, per input
+    publisher_cpu_us: float  # CPU time of the publishing thread (its puts), per input
+
+
+def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> IngestRound:
     with tempfile.TemporaryDirectory() as tmp:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
         bus, client = _client(endpoint, "sim")
         payloads = [codec.encode(inputs.Input(source="sim", input_id=i + 2, time_ns=r.time_ns, body=r.body)) for i, r in enumerate(records)]
         key = input_key(SETTINGS.session, "percepts")
+        engine_clock = time.pthread_getcpuclockid(thread.ident)
+        engine_cpu, publisher_cpu = time.clock_gettime(engine_clock), time.thread_time()
         start = time.perf_counter()
         for p in payloads:
             bus.put(key, p)
+        publisher_cpu = time.thread_time() - publisher_cpu
         ack = client.wait_ack(n + 1, timeout_s=120)
         rate = n / (time.perf_counter() - start)
+        engine_cpu = time.clock_gettime(engine_clock) - engine_cpu
         shell.stop()
         thread.join(30)
         mark = engine.state["intake"].sources["sim"]
@@ -217,7 +229,7 @@ def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> tuple[float, boo
         bus.close()
         engine_bus.close()
         engine.journal.close()
-    return rate, ack is not None, accepted, shell.largest_backlog
+    return IngestRound(rate, ack is not None, accepted, shell.largest_backlog, engine_cpu / n * 1e6, publisher_cpu / n * 1e6)
 
 
 def _paired(ours: list[float], baseline: list[float]) -> dict:
@@ -238,14 +250,18 @@ def bench_ingest(n: int, rounds: int = 7) -> None:
         raw.append(_raw_zenoh_rate(n, sample))
         floor.append(_drain_and_decode_rate(n, payloads))
         ours.append(_engine_ingest_rate(n, records))
-    rates = [o[0] for o in ours]
-    acknowledged, accepted, backlog = all(o[1] for o in ours), min(o[2] for o in ours), max(o[3] for o in ours)
+    rates = [o.rate for o in ours]
     emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(statistics.median(rates)),
           "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(statistics.median(raw)),
           **_paired(rates, raw), "target": ">= 0.50 of raw",
           "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(statistics.median(floor)),
           "floor_ratio_to_raw": _paired(floor, raw)["ratio"], "ratio_to_floor": _paired(rates, floor)["ratio"],
-          "acknowledged": acknowledged, "accepted": accepted, "largest_backlog": backlog})
+          # where a round's time goes: the two threads share one GIL, so wall time per input is about their sum
+          "engine_thread_cpu_us_per_input": round(statistics.median(o.engine_cpu_us for o in ours), 2),
+          "publisher_cpu_us_per_input": round(statistics.median(o.publisher_cpu_us for o in ours), 2),
+          "wall_us_per_input": round(1e6 / statistics.median(rates), 2),
+          "acknowledged": all(o.acknowledged for o in ours), "accepted": min(o.accepted for o in ours),
+          "largest_backlog": max(o.largest_batch for o in ours)})
 
 
 def _publisher_rate(mode: str, endpoint: str, n: int) -> float:
