@@ -25,10 +25,16 @@ def bench_objects(n: int = 30) -> list[inputs.ObjectPercept]:
             for i in range(n)]
 
 
-def percepts(n: int, first_id: int) -> list[bytes]:
+def percept_inputs(n: int, first_id: int = 1, per_event: int = 1, source: str = "sim") -> list[inputs.Input]:
+    """n percepts inputs 33 ms apart, each about `per_event` of the bench objects in turn."""
     objects = bench_objects()
-    return [codec.encode(inputs.Input(source="sim", input_id=first_id + i, time_ns=i * 33_000_000,
-                                      body=inputs.Percepts(objects=(objects[i % 30],)))) for i in range(n)]
+    return [inputs.Input(source=source, input_id=first_id + i, time_ns=i * 33_000_000,
+                         body=inputs.Percepts(objects=tuple(objects[(i + k) % 30] for k in range(per_event))))
+            for i in range(n)]
+
+
+def percepts(n: int, first_id: int) -> list[bytes]:
+    return [codec.encode(r) for r in percept_inputs(n, first_id)]
 
 
 def _raw(bus: ZenohBus, n: int) -> float:

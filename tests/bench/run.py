@@ -24,20 +24,13 @@ from engine import app, subsystems
 from engine.core import input_key
 from engine.settings import Settings
 from schemas import codec, inputs
-from tests.bench.publisher import bench_objects
+from tests.bench.publisher import bench_objects, percept_inputs, percepts
 
 SETTINGS = Settings(session="bench")
 
 
 def emit(figure: dict) -> None:
     print(json.dumps(figure, sort_keys=True), flush=True)
-
-
-def _percept_inputs(n: int, per_event: int = 1, source: str = "sim") -> list[inputs.Input]:
-    objs = bench_objects()
-    return [inputs.Input(source=source, input_id=i + 1, time_ns=i * 33_000_000,
-                         body=inputs.Percepts(objects=tuple(objs[(i + k) % 30] for k in range(per_event))))
-            for i in range(n)]
 
 
 def rss_bytes() -> int:
@@ -58,7 +51,7 @@ def _best_rate(n: int, run, repeats: int = 5) -> float:
 
 def bench_fold(n: int) -> None:
     registry = subsystems.build(SETTINGS)
-    records = [(i + 1, r.time_ns, r) for i, r in enumerate(_percept_inputs(n))]
+    records = [(i + 1, r.time_ns, r) for i, r in enumerate(percept_inputs(n))]
     ours = _best_rate(n, lambda: registry.fold(registry.initial(), records))
 
     def latest_only() -> None:  # the least a fold of percepts can do: keep the latest per object
@@ -87,7 +80,7 @@ def _write_journal(path: Path, n: int) -> None:
 
     journal = McapJournal(path, metadata=app.settings_metadata(SETTINGS))
     engine = app.fresh_engine(SETTINGS, journal)
-    for i, record in enumerate(_percept_inputs(n)):
+    for i, record in enumerate(percept_inputs(n)):
         engine.accept_input(record)
         if i % 64 == 0:
             journal.flush()
@@ -113,6 +106,15 @@ def bench_replay(n: int) -> None:
 
 
 # --- bus ingest and latency ----------------------------------------------------------------
+def _wait_linked(a, b) -> None:
+    """Until what `b` publishes reaches `a`'s subscribers."""
+    ready = threading.Event()
+    a.subscribe("bench/ready", lambda k, d: ready.set())
+    while not ready.is_set():
+        b.put("bench/ready", b"")
+        ready.wait(0.05)
+
+
 def _raw_zenoh_rate(n: int, payload: bytes) -> float:
     from adapters.bus import BusConfig, ZenohBus
     from engine.cli.session import free_endpoint
@@ -128,11 +130,7 @@ def _raw_zenoh_rate(n: int, payload: bytes) -> float:
 
     with ZenohBus(BusConfig(listen=(endpoint,))) as a, ZenohBus(BusConfig(connect=(endpoint,))) as b:
         a.subscribe("bench/raw", on_message)
-        ready = threading.Event()
-        a.subscribe("bench/ready", lambda k, d: ready.set())
-        while not ready.is_set():
-            b.put("bench/ready", b"")
-            ready.wait(0.05)
+        _wait_linked(a, b)
         start = time.perf_counter()
         for _ in range(n):
             b.put("bench/raw", payload)
@@ -159,11 +157,7 @@ def _drain_and_decode_rate(n: int, payloads: list[bytes]) -> float:
                 taken += len(batch)
             done.set()
 
-        ready = threading.Event()
-        a.subscribe("bench/ready", lambda k, d: ready.set())
-        while not ready.is_set():
-            b.put("bench/ready", b"")
-            ready.wait(0.05)
+        _wait_linked(a, b)
         threading.Thread(target=drain, daemon=True).start()
         start = time.perf_counter()
         for p in payloads:
@@ -202,16 +196,17 @@ class IngestRound(NamedTuple):
     rate: float  # inputs per second, from the first put to the last ack
     acknowledged: bool
     accepted: int
-    largest_batch: int
+    largest_backlog: int
     engine_cpu_us: float  # CPU time of the engine's thread, per input
     publisher_cpu_us: float  # CPU time of the publishing thread (its puts), per input
 
 
-def _engine_ingest_rate(n: int, records: list[inputs.Input]) -> IngestRound:
+def _engine_ingest_rate(payloads: list[bytes]) -> IngestRound:
+    """`payloads`: percepts of source "sim" numbered from 2 (1 is the client's first tick)."""
+    n = len(payloads)
     with tempfile.TemporaryDirectory() as tmp:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
         bus, client = _client(endpoint, "sim")
-        payloads = [codec.encode(inputs.Input(source="sim", input_id=i + 2, time_ns=r.time_ns, body=r.body)) for i, r in enumerate(records)]
         key = input_key(SETTINGS.session, "percepts")
         engine_clock = time.pthread_getcpuclockid(thread.ident)
         engine_cpu, publisher_cpu = time.clock_gettime(engine_clock), time.thread_time()
@@ -242,14 +237,13 @@ def _paired(ours: list[float], baseline: list[float]) -> dict:
 
 def bench_ingest(n: int, rounds: int = 7) -> None:
     """Rounds of raw, floor and ours, in turns."""
-    records = _percept_inputs(n, source="sim")
-    sample = codec.encode(records[0])
-    payloads = [codec.encode(r) for r in records]
+    payloads = percepts(n, first_id=2)
+    sample = payloads[0]
     raw, floor, ours = [], [], []
     for _ in range(rounds):
         raw.append(_raw_zenoh_rate(n, sample))
         floor.append(_drain_and_decode_rate(n, payloads))
-        ours.append(_engine_ingest_rate(n, records))
+        ours.append(_engine_ingest_rate(payloads))
     rates = [o.rate for o in ours]
     emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(statistics.median(rates)),
           "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(statistics.median(raw)),
@@ -261,7 +255,7 @@ def bench_ingest(n: int, rounds: int = 7) -> None:
           "publisher_cpu_us_per_input": round(statistics.median(o.publisher_cpu_us for o in ours), 2),
           "wall_us_per_input": round(1e6 / statistics.median(rates), 2),
           "acknowledged": all(o.acknowledged for o in ours), "accepted": min(o.accepted for o in ours),
-          "largest_backlog": max(o.largest_batch for o in ours)})
+          "largest_backlog": max(o.largest_backlog for o in ours)})
 
 
 def _publisher_rate(mode: str, endpoint: str, n: int) -> float:
