@@ -231,11 +231,13 @@ def _paired(ours: list[float], baseline: list[float]) -> dict:
     """Ratios of rounds taken side by side: the median of each round's own ratio (a burst of a
     neighbour slows a round, both sides of it alike), and the ratio of the best of each."""
     each = [o / b for o, b in zip(ours, baseline)]
-    return {"ratio": round(statistics.median(each), 3), "ratio_each_round": [round(r, 3) for r in each],
+    quartiles = statistics.quantiles(each, n=4) if len(each) > 1 else each * 3
+    return {"ratio": round(statistics.median(each), 3), "ratio_quartiles": [round(q, 3) for q in quartiles],
+            "ratio_each_round": [round(r, 3) for r in each],
             "ratio_of_best": round(max(ours) / max(baseline), 3)}
 
 
-def bench_ingest(n: int, rounds: int = 7) -> None:
+def bench_ingest(n: int, rounds: int) -> None:
     """Rounds of raw, floor and ours, in turns."""
     payloads = percepts(n, first_id=2)
     sample = payloads[0]
@@ -437,7 +439,7 @@ def main(argv: list[str] | None = None) -> int:
     benches = {
         "fold": lambda: bench_fold(20_000 if q else 200_000),
         "replay": lambda: bench_replay(5_000 if q else 100_000),
-        "ingest": lambda: bench_ingest(2_000 if q else 30_000),
+        "ingest": lambda: bench_ingest(2_000 if q else 30_000, rounds=3 if q else 15),
         "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 30_000),
         "latency": lambda: bench_latency(30 if q else 500),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
