@@ -9,9 +9,8 @@ It runs itself under callgrind twice, with 5,000 and 15,000 percepts inputs thro
 Foxglove scene, a bus that sends nothing), and prints the difference per input: the steady
 state, without start-up and imports. `--without` leaves a part out; `--parts` prints what
 each part costs (the whole less the whole without it, and msgspec's decode counted alone).
-Needs valgrind; a count takes about a
-minute, and the counts run side by side, one per core. Taking samples from Zenoh's queue is
-not counted (Zenoh's own threads would be counted with it).
+Needs valgrind; a count takes about a minute, and the counts run side by side, one per core.
+Taking samples from Zenoh's queue is not counted (Zenoh's own threads would be counted too).
 """
 
 from __future__ import annotations
@@ -53,9 +52,10 @@ def _harness(payload_file: Path, n: int, mode: str, without: list[str]) -> None:
     from tests.bench.run import SETTINGS
 
     payloads = msgspec.msgpack.decode(payload_file.read_bytes())[:n + 1]
-    if mode != "engine":
-        for payload in payloads if mode == "decode" else ():
+    if mode == "decode":
+        for payload in payloads:
             codec.decode_input(payload)
+    if mode != "engine":
         return
     if "names" in without:
         inputs.names_known = lambda record: True
