@@ -6,8 +6,8 @@ valgrind's callgrind: the same count run after run, whatever else the machine is
 
 It runs itself under callgrind twice, with 5,000 and 15,000 percepts inputs through
 `EngineShell.process` (batches of 256 as the shell takes them, the MCAP journal with its
-Foxglove scene, a bus that sends nothing), and prints the difference per input: the steady
-state, without start-up and imports. `--without` leaves a part out; `--parts` prints what
+Foxglove scene, an in-process bus nobody listens on), and prints the difference per input: the
+steady state, without start-up and imports. `--without` leaves a part out; `--parts` prints what
 each part costs (the whole less the whole without it, and msgspec's decode counted alone).
 Needs valgrind; a count takes about a minute, and the counts run side by side, one per core.
 Taking samples from Zenoh's queue is not counted (Zenoh's own threads would be counted too).
@@ -32,17 +32,10 @@ SIZES = (5_000, 15_000)
 BATCH = 256
 
 
-class _QuietBus:
-    def put(self, key: str, payload: bytes) -> None:
-        pass
-
-    def has_subscribers(self, key: str) -> bool:
-        return False
-
-
 def _harness(payload_file: Path, n: int, mode: str, without: list[str]) -> None:
     """What callgrind counts: n percepts inputs through the shell, after one to start the stream
     (mode `engine`); or only each one decoded (`decode`), or only the payloads read (`load`)."""
+    from adapters.bus import LocalBus, LocalHub
     from engine import app
     from engine.core import input_key
     from engine.journal import MemoryJournal
@@ -66,7 +59,7 @@ def _harness(payload_file: Path, n: int, mode: str, without: list[str]) -> None:
         engine = app.fresh_engine(SETTINGS, journal)
         if "fold" in without:
             engine.registry.fold = lambda state, entries: state
-        shell = EngineShell(engine, _QuietBus())
+        shell = EngineShell(engine, LocalBus(LocalHub()))  # nobody listens
         if "publish" in without:
             shell._publish = lambda *args: None
         for i in range(0, len(items), BATCH):
