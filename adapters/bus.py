@@ -1,10 +1,4 @@
-"""The bus: Zenoh sessions in peer mode, and the key expressions teachbus uses.
-
-Keys:  teachbus/<session>/in/<kind>      inputs to the engine
-       teachbus/<session>/out/<kind>     effects: ack, action, observe, cancel, say
-       teachbus/<session>/events         every journaled record
-       teachbus/<session>/alive/<name>   liveliness tokens of adapters (and the engine)
-       teachbus/<session>/knowledge      queryable: the engine's learned actions
+"""The bus: Zenoh sessions in peer mode (the keys teachbus uses are built in `schemas.keys`).
 
 Multicast scouting is off by default: peers find each other through the endpoints given
 (loopback by default). `LocalBus` offers the same calls in one process, for tests.
@@ -17,28 +11,7 @@ import threading
 from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
-PREFIX = "teachbus"
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
-
-
-def in_key(session: str, kind: str) -> str:
-    return f"{PREFIX}/{session}/in/{kind}"
-
-
-def out_key(session: str, kind: str) -> str:
-    return f"{PREFIX}/{session}/out/{kind}"
-
-
-def events_key(session: str) -> str:
-    return f"{PREFIX}/{session}/events"
-
-
-def alive_key(session: str, name: str) -> str:
-    return f"{PREFIX}/{session}/alive/{name}"
-
-
-def knowledge_key(session: str) -> str:
-    return f"{PREFIX}/{session}/knowledge"
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,7 @@ import threading
 from collections import OrderedDict
 from typing import Callable
 
-from adapters import bus as keys
-from schemas import codec, inputs
+from schemas import codec, inputs, keys
 
 ENGINE = "engine"
 SEEN_EFFECTS = 4096  # effect payloads remembered per kind, to drop a republished one
@@ -146,7 +145,7 @@ class AdapterClient:
         return inputs.Input(source=self.name, input_id=input_id, body=body, time_ns=time_ns)
 
     def publish(self, record: inputs.Input) -> None:
-        self.bus.put(keys.in_key(self.session, record.kind), codec.encode(record))
+        self.bus.put(keys.input_key(self.session, record.kind), codec.encode(record))
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
         record = self.next_input(body, time_ns)

@@ -10,8 +10,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from adapters.sim import primitives as sim_primitives
-from adapters.sim import observers as sim_observers
+from adapters.sim import specs
 from adapters.sim.scene import SceneSpec, load_scene
 from adapters.sim.states import ActionResult, AgentState, Capabilities, ObjectState
 
@@ -70,7 +69,7 @@ class TabletopWorld:
         return _yaw(tuple(self._agents[agent].base))
 
     def capabilities(self) -> Capabilities:
-        return Capabilities(primitives=sim_primitives.SPECS, observers=sim_observers.SPECS)
+        return Capabilities(primitives=specs.PRIMITIVES, observers=specs.OBSERVERS)
 
     # --- actions ---------------------------------------------------------------------------
     def start(self, actor: str, primitive: str, args: list[str]) -> int:
@@ -174,12 +173,12 @@ class TabletopWorld:
         if self._agents[actor].kind == "robot":
             return ActionResult(False, "I ask a person to place objects")
         if location == "pointed":
-            location = sim_primitives.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
+            location = specs.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
         point = None
         if location in self._positions:
             point = self._positions[location]
         elif location:
-            point = sim_primitives.parse_location(location)
+            point = specs.parse_location(location)
         if point is None:
             return ActionResult(False, f"I do not know where {location or 'that'} is")
         if self._holding.get(oid) is not None:

@@ -1,6 +1,6 @@
 """Who may speak: the sources allowed per input kind, admission checks, and Zenoh access files.
 
-Three layers, from the wire inwards:
+Two layers, from the wire inwards:
 
 1. Zenoh authentication and access control (`zenoh_files`): each identity (a Zenoh user
    with a password, or a TLS certificate's common name) may publish only on its `in/<kind>`
@@ -10,10 +10,9 @@ Three layers, from the wire inwards:
    a teacher's source may send utterances but not action results, the simulation's the
    reverse, and a payload naming the `engine` source never comes from the bus. Where the
    transport tells the identity that published, it must be one allowed that source.
-3. Admission (`admit`): a well-formed input that makes no sense in the current state (a
-   result for a request no goal is waiting on) is answered only by a rejection with the
-   reason, so it cannot disturb what follows. (An adapter advertising in another's name is
-   refused by the source policy.)
+(Admission, a well-formed input that makes no sense in the current state, is each
+subsystem's own rule: see `fold.Subsystem.admit`. An adapter advertising in another's
+name is refused by the source policy.)
 
 The access file (TOML, see `config/access.example.toml`) names the session and identities:
 
@@ -36,7 +35,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable
 
-from schemas import inputs
+from schemas import inputs, keys
 
 ENGINE_SOURCE = "engine"
 TEACHER_KINDS = ("utterance", "tutor_command")
@@ -82,42 +81,6 @@ DEFAULT_POLICY = SourcePolicy(roles={
     "sim*": SIM_KINDS,
     "robot*": SIM_KINDS,
 })
-
-
-# --- 3. admission --------------------------------------------------------------------------
-def _waiting_requests(state) -> tuple[set[int], set[int]]:
-    """Request ids the goal manager waits on: (actions, observations)."""
-    from engine.goals import manager
-
-    goals = state.get(manager.NAME) if hasattr(state, "get") else None
-    active = getattr(goals, "active", None)
-    actions: set[int] = set()
-    observations: set[int] = set()
-    if active is None:
-        return actions, observations
-    if active.wait is not None:
-        (actions if active.wait.kind == "action" else observations).add(active.wait.request_id)
-    for frame in active.stack:
-        observations.update(getattr(frame, "watches", ()))
-    return actions, observations
-
-
-ADMITTED_BY_STATE = (inputs.ActionResult, inputs.ObservationResult)  # the bodies `admit` looks at
-
-
-def admit(state, record: inputs.Input) -> str | None:
-    """None when a well-formed input means something in `state`, else why it is pointless.
-
-    The engine journals a pointless input (so a resend is a duplicate) and decides only an
-    `InputRejected` with this reason for it (`Engine._apply`)."""
-    body = record.body
-    if isinstance(body, inputs.ActionResult):
-        if body.request_id not in _waiting_requests(state)[0]:
-            return f"no action request {body.request_id} is waiting for a result (unknown, already answered or cancelled)"
-    elif isinstance(body, inputs.ObservationResult):
-        if body.request_id not in _waiting_requests(state)[1]:
-            return f"no observation request {body.request_id} is waiting for a result (unknown, already answered or cancelled)"
-    return None
 
 
 # --- 1. the access file and the Zenoh configurations made from it ----------------------------
@@ -192,23 +155,22 @@ def load(path: Path | str) -> Access:
                   engine_user=engine.get("user", "engine"), engine_password=_password(engine, base, "engine"), tls=tls)
 
 
-def _rule(rule_id: str, messages: Iterable[str], flows: Iterable[str], keys: Iterable[str]) -> dict:
+def _rule(rule_id: str, messages: Iterable[str], flows: Iterable[str], key_exprs: Iterable[str]) -> dict:
     return {"id": rule_id, "permission": "allow", "messages": sorted(messages), "flows": sorted(flows),
-            "key_exprs": sorted(keys)}
+            "key_exprs": sorted(key_exprs)}
 
 
 def engine_acl(access: Access) -> dict:
     """The engine session's `access_control` section: default deny, then per identity."""
     s = access.session
-    p = f"teachbus/{s}"
     rules = [
         # every identity: its liveliness token, watching tokens, the engine's acks and effects
         _rule("adapters-common-in", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query",
-                                     "liveliness_token"], ["ingress"], [f"{p}/out/**", f"{p}/alive/**"]),
+                                     "liveliness_token"], ["ingress"], [keys.out_key(s, "**"), keys.alive_key(s, "**")]),
         _rule("adapters-common-out", ["put", "liveliness_token", "declare_liveliness_subscriber", "declare_subscriber"],
-              ["egress"], [f"{p}/out/**", f"{p}/alive/**", f"{p}/in/**"]),
-        _rule("knowledge", ["query", "reply", "declare_queryable"], ["ingress", "egress"], [f"{p}/knowledge"]),
-        _rule("journal", ["declare_subscriber", "put"], ["ingress", "egress"], [f"{p}/events"]),
+              ["egress"], [keys.out_key(s, "**"), keys.alive_key(s, "**"), keys.input_key(s, "**")]),
+        _rule("knowledge", ["query", "reply", "declare_queryable"], ["ingress", "egress"], [keys.knowledge_key(s)]),
+        _rule("journal", ["declare_subscriber", "put"], ["ingress", "egress"], [keys.events_key(s)]),
     ]
     subjects = []
     policies = []
@@ -220,7 +182,7 @@ def engine_acl(access: Access) -> dict:
         subjects.append(subject)
         granted = ["adapters-common-in", "adapters-common-out", "knowledge"]
         if ident.kinds:  # the only inputs this identity may publish
-            rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [f"{p}/in/{k}" for k in ident.kinds]))
+            rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [keys.input_key(s, k) for k in ident.kinds]))
             granted.append(f"{sid}-in")
         if ident.read_journal:
             granted.append("journal")

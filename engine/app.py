@@ -1,9 +1,9 @@
-"""Building engines: fresh, resumed from a journal, or seeded with an earlier session's actions."""
+"""Building engines: fresh, resumed from a journal's entries, or seeded with an earlier session's
+actions. Reading files (journals, `--knowledge`) is the CLI's: `engine.cli.session`."""
 
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import msgspec
 
@@ -66,18 +66,6 @@ def knowledge_answer(engine: Engine) -> bytes:
     """What the engine serves on its knowledge queryable: its learned scripts (asked from the
     bus's thread, so from the state as last folded)."""
     return json.dumps({"scripts": list(learned_scripts(engine.last_folded))}).encode()
-
-
-def load_knowledge(path: Path) -> tuple[str, ...]:
-    """Learned scripts from a file: action scripts in their text form (.asl), or a journal."""
-    from engine.goals.scripts import parse_scripts, to_text
-    from replay.reader import read_journal
-
-    path = Path(path)
-    if path.suffix == ".asl":
-        return tuple(to_text(s) for s in parse_scripts(path.read_text()))
-    read = read_journal(path)
-    return learned_scripts(fold_entries(settings_from_metadata(read.metadata), read.entries))
 
 
 def scripts_from_answers(answers: list[bytes]) -> tuple[str, ...]:

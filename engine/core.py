@@ -12,26 +12,17 @@ from typing import Iterable, NamedTuple
 
 import msgspec
 
-from engine import access, fold, intake
+from engine import fold, intake
 from engine.journal import Entry, Journal
+from engine.names import NameCache
 from engine.settings import Settings
 from schemas import SCHEMA_VERSION, codec, events, inputs
-
-KEY_PREFIX = "teachbus"
+from schemas.keys import input_key, input_keys  # re-exported: tests build keys with them
 
 
 class Outcome(NamedTuple):
     ack: inputs.Ack | None  # None: nothing to acknowledge (the payload named no source)
     entries: list[Entry]  # journaled in this call, in order
-
-
-def input_key(session: str, kind: str) -> str:
-    return f"{KEY_PREFIX}/{session}/in/{kind}"
-
-
-def input_keys(session: str) -> dict[str, str]:
-    """Each input key of a session and the kind it carries."""
-    return {input_key(session, kind): kind for kind in inputs.INPUT_KINDS}
 
 
 def _preview(payload: bytes, limit: int = 96) -> str:
@@ -40,13 +31,20 @@ def _preview(payload: bytes, limit: int = 96) -> str:
 
 UNFOLDED_LIMIT = 4096  # records journaled but not yet folded, at most (see `Engine.state`)
 
+_KIND_OF = {t: t.__struct_config__.tag for t in inputs.InputBody.__args__}  # `Input.kind`, without making a config each time
+
+# What `Engine._check` decides for an input, before anything is journaled
+_REFUSE, _REFUSE_UNREAD, _DUPLICATE, _APPLY, _LATER = "refuse", "refuse unread", "duplicate", "apply", "later"
+
 
 class Engine:
     """Holds the current state and the next sequence number; owns the journal it writes.
 
-    Inputs that no decider reads (percepts) are journaled at once but folded later, as one
+    Inputs that no decider looks at (percepts) are journaled at once but folded later, as one
     run, when anything next reads `state`: runs fold several times faster than records one
     by one (see `fold.Registry.fold`), and the journal and every state anyone sees are the same.
+    Whether an input is taken is decided by `intake.classify` alone, on the folded marks and
+    the marks of the inputs waiting to be folded (`_waiting`), so nothing need be folded first.
     """
 
     def __init__(
@@ -63,13 +61,14 @@ class Engine:
         self._state = registry.initial() if state is None else state
         self.next_seq = next_seq
         self.source_policy = None  # an `engine.access.SourcePolicy`: who may send which kind (None: anyone)
+        self.names = NameCache()  # names found good, in front of `inputs.first_bad_name`
         self._input_keys = input_keys(settings.session)
-        self._max_id_jump = settings.limits.max_id_jump
-        self._foldable_later = frozenset(
-            t for t in registry.run_folds if not registry.deciders.get(t) and t not in access.ADMITTED_BY_STATE)
+        filtered = registry.filtered_types()
+        # the body types an input of which may be folded later, if no decider looks at it
+        self._later_types = frozenset(t for t in registry.run_folds if t in filtered and t not in registry.admissions)
         self._unfolded: list[tuple[int, int, inputs.Input]] = []
-        self._unfolded_high: dict[str, int] = {}  # per source, the highest input id among them
-        self._unfolded_clock = 0  # the time stamped on the last of them
+        self._waiting: dict[str, intake.SourceMark] = {}  # per source, its mark once they are folded
+        self._waiting_clock = 0  # the time stamped on the last of them
 
     @property
     def state(self) -> fold.State:
@@ -85,8 +84,8 @@ class Engine:
 
     def _fold_unfolded(self) -> None:
         self._state = self.registry.fold(self._state, self._unfolded)
-        self._unfolded.clear()  # in place, as the next: `accept_batch` holds them
-        self._unfolded_high.clear()
+        self._unfolded.clear()
+        self._waiting.clear()
 
     # --- entry points --------------------------------------------------------------------
     def accept(self, key: str, payload: bytes, identity: str | None = None) -> Outcome:
@@ -94,69 +93,34 @@ class Engine:
 
         `identity` is who published it, where the transport says so; with a source policy the
         envelope's source must be one that identity may use, and may send this kind."""
-        limits = self.settings.limits
-        if len(payload) > limits.max_input_bytes:
-            return self._reject(key, payload, f"message of {len(payload)} bytes is over the limit of {limits.max_input_bytes}",
-                                hint=False)
-        kind = self._input_keys.get(key)
-        if kind is None:
-            return self._reject(key, payload, f"unknown input key {key!r}")
-        try:
-            record = codec.decode_input(payload)
-        except (msgspec.ValidationError, msgspec.DecodeError) as err:
-            return self._reject(key, payload, f"invalid {kind} input: {err}")
-        except RecursionError:
-            return self._reject(key, payload, f"invalid {kind} input: nested too deeply")
-        if self.source_policy is not None:
-            why = self.source_policy.check(record.kind, record.source, identity, record)
-            if why is not None:
-                return self._reject(key, payload, why, record)
-        return self.accept_input(record, key=key, payload=payload, key_kind=kind)
+        return self._act(key, payload, self._check(key, payload, identity))
+
+    def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"") -> Outcome:
+        """Apply an already decoded input (the engine's own, or a replayed one).
+
+        `payload` is the JSON it was decoded from, if any: the journal keeps an input as the
+        bytes it arrived as (the shell moves bytes), and an input made here is encoded."""
+        key = key or input_key(self.settings.session, record.kind)
+        return self._act(key, payload, self._check_input(record, key, self._input_keys.get(key)))
 
     def accept_batch(self, items: Iterable[tuple[str, bytes]]) -> tuple[list[inputs.Ack], list[Entry]]:
-        """`accept` each (key, payload) in turn: the same journal and state, in less time, and
-        the same acks, except that inputs of one source accepted in a row may share one.
+        """`accept` each (key, payload) in turn: the same journal and state, and the same acks,
+        except that inputs of one source accepted in a row may share one.
 
-        Percepts from a source whose earlier percepts wait to be folded take a shorter path:
-        decoded, checked for all that could make `accept` treat them otherwise (version,
-        names, an id that follows), stamped, and journaled and acknowledged together as a
-        stream. Everything else is `accept`ed."""
+        Each is checked as `accept` checks it; the inputs to be folded later that come in a row
+        are stamped as they come, then journaled in one write and acknowledged together."""
         acks: list[inputs.Ack] = []
         entries: list[Entry] = []
-        stream: list[Entry] = []  # emptied in place once journaled: the loop holds its `append`
-        seq = clock = 0
-        percepts_key, max_bytes = input_key(self.settings.session, "percepts"), self.settings.limits.max_input_bytes
-        decode, version, jump = codec.decode_input, SCHEMA_VERSION, self._max_id_jump
-        streamed, names_known, highs = inputs.Percepts, inputs.names_known, self._unfolded_high
-        add_to_stream, add_unfolded = stream.append, self._unfolded.append
-        may_stream = self.source_policy is None  # with a policy, every input is checked against it
+        stream: list[Entry] = []
         for key, payload in items:
-            record = None
-            if key == percepts_key and may_stream and len(payload) <= max_bytes:
-                try:
-                    record = decode(payload)
-                except (msgspec.ValidationError, msgspec.DecodeError, RecursionError):
-                    pass
-                else:
-                    source, input_id = record.source, record.input_id
-                    high = highs.get(source)
-                    if (high is not None and high < input_id <= high + jump and record.v == version
-                            and type(record.body) is streamed and names_known(record)):
-                        if not stream:
-                            seq, clock = self.next_seq, self._unfolded_clock
-                        t = record.time_ns
-                        if t < clock:
-                            t = clock
-                        clock = t
-                        add_to_stream(Entry(seq, t, record, payload))
-                        add_unfolded((seq, t, record))
-                        highs[source] = input_id
-                        seq += 1
-                        continue
+            judged = self._check(key, payload)
+            if judged[0] is _LATER:
+                stream.append(self._take_later(judged[1], payload))
+                continue
             if stream:
                 self._journal_stream(stream, acks, entries)
-                stream.clear()
-            outcome = self.accept(key, payload) if record is None else self.accept_input(record, key, payload, "percepts")
+                stream = []
+            outcome = self._act(key, payload, judged)
             if outcome.ack is not None:
                 acks.append(outcome.ack)
             entries.extend(outcome.entries)
@@ -164,12 +128,91 @@ class Engine:
             self._journal_stream(stream, acks, entries)
         return acks, entries
 
+    def replay_entry(self, entry: Entry) -> Entry:
+        """Journal and fold a record as it was first written (acceptance rejections on replay)."""
+        self.next_seq = entry.seq
+        return self._append(entry.time_ns, entry.record)
+
+    # --- acceptance: decide (nothing journaled), then act ----------------------------------
+    def _check(self, key: str, payload: bytes, identity: str | None = None) -> tuple[str, inputs.Input | None, str]:
+        """What to do with a payload that arrived on `key`: (what, the input if decoded, the
+        reason if refused). Changes nothing."""
+        limits = self.settings.limits
+        if len(payload) > limits.max_input_bytes:
+            return _REFUSE_UNREAD, None, f"message of {len(payload)} bytes is over the limit of {limits.max_input_bytes}"
+        kind = self._input_keys.get(key)
+        if kind is None:
+            return _REFUSE, None, f"unknown input key {key!r}"
+        try:
+            record = codec.decode_input(payload)
+        except (msgspec.ValidationError, msgspec.DecodeError) as err:
+            return _REFUSE, None, f"invalid {kind} input: {err}"
+        except RecursionError:
+            return _REFUSE, None, f"invalid {kind} input: nested too deeply"
+        if self.source_policy is not None:
+            why = self.source_policy.check(record.kind, record.source, identity, record)
+            if why is not None:
+                return _REFUSE, record, why
+        return self._check_input(record, key, kind)
+
+    def _check_input(self, record: inputs.Input, key: str, key_kind: str | None) -> tuple[str, inputs.Input, str]:
+        """`_check` for a decoded input; `key_kind` is the kind its key carries (None: unknown)."""
+        if record.v != SCHEMA_VERSION:
+            return _REFUSE, record, f"schema version {record.v} is not supported (this engine reads {SCHEMA_VERSION})"
+        kind = _KIND_OF[type(record.body)]
+        if key_kind != kind:
+            return _REFUSE, record, f"a {kind} input does not belong on {key!r}"
+        bad = self.names.first_bad_name(record)
+        if bad is not None:
+            return _REFUSE, record, f"the name {bad[:64]!r} has characters other than letters, digits and _ . - ?"
+        verdict = intake.classify(self._state[intake.NAME].sources, record.source, record.input_id,
+                                  self.settings.limits, self._waiting)
+        if verdict.status == intake.DUPLICATE:
+            return _DUPLICATE, record, ""
+        if verdict.status != intake.NEW:
+            return _REFUSE, record, verdict.reason
+        if type(record.body) in self._later_types and not self.registry.decides_on(record):
+            return _LATER, record, ""
+        return _APPLY, record, ""
+
+    def _act(self, key: str, payload: bytes, judged: tuple[str, inputs.Input | None, str]) -> Outcome:
+        what, record, reason = judged
+        if what is _APPLY:
+            return self._apply(record, payload)
+        if what is _LATER:
+            acks: list[inputs.Ack] = []
+            entries: list[Entry] = []
+            self._journal_stream([self._take_later(record, payload)], acks, entries)
+            return Outcome(acks[0], entries)
+        if what is _DUPLICATE:
+            return Outcome(inputs.Ack(record.source, record.input_id, 0, True, "duplicate"), [])
+        return self._reject(key, payload, reason, record, hint=what is not _REFUSE_UNREAD)
+
+    def _stamp(self, record: inputs.Input, payload: bytes) -> Entry:
+        """An accepted input's entry: the next sequence number, and its time, or the engine's
+        clock if that is later (time never runs back in the journal)."""
+        clock = self._waiting_clock if self._unfolded else self._state[intake.NAME].clock_ns
+        time_ns = record.time_ns if record.time_ns > clock else clock
+        return Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
+
+    def _take_later(self, record: inputs.Input, payload: bytes) -> Entry:
+        """Stamp an accepted input that no decider looks at and add it to those waiting to be
+        folded; the caller journals the entry (`_journal_stream`) before anything else."""
+        entry = self._stamp(record, payload)
+        self.next_seq += 1
+        self._unfolded.append((entry.seq, entry.time_ns, record))
+        self._waiting_clock = entry.time_ns
+        source = record.source
+        mark = self._waiting.get(source)
+        if mark is None:
+            mark = self._state[intake.NAME].sources.get(source)
+        # as intake's fold of the input will make it (a later input's intake fold is `_taken`)
+        self._waiting[source] = intake.taken(mark, record.input_id)
+        return entry
+
     def _journal_stream(self, stream: list[Entry], acks: list[inputs.Ack], entries: list[Entry]) -> None:
-        """Journal percepts already stamped and added to the unfolded ones (by `accept_batch` or
-        `_fold_later`); one ack for each run of consecutive ids from one source."""
-        last = stream[-1]
-        self.next_seq = last.seq + 1
-        self._unfolded_clock = last.time_ns
+        """Journal inputs stamped by `_take_later`, in one write; one ack for each run of
+        consecutive ids from one source (their sequence numbers are consecutive too)."""
         self.journal.extend(stream)
         entries.extend(stream)
         first = stream[0]
@@ -184,83 +227,25 @@ class Engine:
         if len(self._unfolded) >= UNFOLDED_LIMIT:
             self._fold_unfolded()
 
-    def accept_input(self, record: inputs.Input, key: str | None = None, payload: bytes = b"",
-                     key_kind: str | None = None) -> Outcome:
-        """Apply an already decoded input (the engine's own, or a replayed one).
-
-        `payload` is the JSON it was decoded from, if any: the journal keeps an input as the
-        bytes it arrived as (the shell moves bytes), and an input made here is encoded.
-        `key_kind` is the kind `accept` already read from the key."""
-        key = key or input_key(self.settings.session, record.kind)
-        if record.v != SCHEMA_VERSION:
-            return self._reject(key, payload, f"schema version {record.v} is not supported (this engine reads {SCHEMA_VERSION})", record)
-        if (key_kind or self._input_keys.get(key)) != record.kind:
-            return self._reject(key, payload, f"a {record.kind} input does not belong on {key!r}", record)
-        bad = inputs.first_bad_name(record)
-        if bad is not None:
-            return self._reject(key, payload, f"the name {bad[:64]!r} has characters other than letters, digits and _ . - ?", record)
-        foldable_later = type(record.body) in self._foldable_later
-        if foldable_later:
-            high = self._unfolded_high.get(record.source)
-            if high is not None and high < record.input_id <= high + self._max_id_jump:
-                return self._fold_later(record, payload)  # new, as the checks below would find once it is folded
-        if foldable_later and record.source not in self._unfolded_high:
-            # nothing of this source waits to be folded, so the folded state knows all of it
-            state_intake: intake.Intake = self._state[intake.NAME]
-            waiting_sources = sum(1 for s in self._unfolded_high if s not in state_intake.sources)
-        else:
-            state_intake, waiting_sources = self.state[intake.NAME], 0
-        status = intake.classify(state_intake, record.source, record.input_id)
-        if status == "duplicate":
-            return Outcome(inputs.Ack(record.source, record.input_id, 0, True, "duplicate"), [])
-        if status == "out_of_order":
-            return self._reject(key, payload, f"input {record.input_id} from {record.source} arrived out of order", record)
-        mark = state_intake.sources.get(record.source)
-        if record.input_id - (mark.high if mark else 0) > self.settings.limits.max_id_jump:
-            return self._reject(key, payload, f"input id {record.input_id} from {record.source} jumps more than "
-                                              f"{self.settings.limits.max_id_jump} past its last ({mark.high if mark else 0})", record)
-        if record.source not in state_intake.sources and len(state_intake.sources) + waiting_sources >= self.settings.limits.max_sources:
-            return self._reject(key, payload, f"too many sources (limit {self.settings.limits.max_sources})", record)
-        if foldable_later:
-            return self._fold_later(record, payload)
-        return self._apply(record, payload)
-
-    def replay_entry(self, entry: Entry) -> Entry:
-        """Journal and fold a record as it was first written (acceptance rejections on replay)."""
-        self.next_seq = entry.seq
-        return self._append(entry.time_ns, entry.record)
-
     # --- internals -----------------------------------------------------------------------
-    def _clock_for(self, record: inputs.Input) -> int:
-        return max(self.state[intake.NAME].clock_ns, record.time_ns)
-
-    def _fold_later(self, record: inputs.Input, payload: bytes) -> Outcome:
-        """Stamp and journal an accepted input that no decider reads; it is folded with the next run."""
-        clock = self._unfolded_clock if self._unfolded else self._state[intake.NAME].clock_ns
-        time_ns = record.time_ns if record.time_ns > clock else clock
-        entry = Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
-        self._unfolded.append((entry.seq, time_ns, record))
-        self._unfolded_high[record.source] = record.input_id
-        acks: list[inputs.Ack] = []
-        entries: list[Entry] = []
-        self._journal_stream([entry], acks, entries)
-        return Outcome(acks[0], entries)
-
     def _append(self, time_ns: int, record: fold.Record, data: bytes = b"") -> Entry:
-        entry = Entry(self.next_seq, time_ns, record, data or codec.encode(record))
-        self.next_seq += 1
+        return self._write(Entry(self.next_seq, time_ns, record, data or codec.encode(record)))
+
+    def _write(self, entry: Entry) -> Entry:
+        """Journal and fold an entry stamped with the next sequence number."""
+        self.next_seq = entry.seq + 1
         self.journal.append(entry)
-        self._state = self.registry.evolve(self.state, entry.seq, time_ns, record)
+        self._state = self.registry.evolve(self.state, entry.seq, entry.time_ns, entry.record)
         return entry
 
     def _apply(self, record: inputs.Input, payload: bytes) -> Outcome:
-        time_ns = self._clock_for(record)
-        pointless = access.admit(self.state, record)  # e.g. a result nobody waits for
-        first = self._append(time_ns, record, payload)
+        state = self.state  # folds what waits: the deciders and the admission read it
+        pointless = self.registry.admit(state, record)  # e.g. a result nobody waits for
+        first = self._write(self._stamp(record, payload))
         entries = [first]
         if pointless is not None:
             # journaled (so a resend is a duplicate) but answered only by the rejection
-            entries.append(self._append(time_ns, events.InputRejected(
+            entries.append(self._append(first.time_ns, events.InputRejected(
                 cause=first.seq, source=record.source, key=input_key(self.settings.session, record.kind), reason=pointless)))
             return Outcome(inputs.Ack(record.source, record.input_id, first.seq, False, pointless), entries)
         entries.extend(self._cascade(first))

@@ -1,18 +1,27 @@
 """Projections as pure folds, and the registry that dispatches records to them.
 
-A subsystem is a module-like object with:
-    NAME: str
-    initial() -> value                       the projection before any record
-    FOLDS: {record type: fn(value, seq, time_ns, record, state) -> value}  pure, never raise;
-                                             `state` is the whole state before the record
-    DECIDERS: {record type: fn(state, seq, time_ns, record) -> [event]} pure, may be absent
-    RUN_FOLDS: {record type: fn(value, run, state) -> value}  optional: folds a run of
-                                             consecutive records of that type, `run` a list of
-                                             (seq, time_ns, record); must equal folding each in
-                                             turn, and may read from `state` only what no fold
-                                             of that type changes (the settings)
-For an input, the record type is the type of its body; the function receives the Input.
+A subsystem is declared once, as a `Subsystem`: its name, initial value, folds, run folds,
+deciders, the dialogue commands it takes, its admission rule and its state view.
+
+    folds:     {record type: fn(value, seq, time_ns, record) -> value}
+               pure, never raise; a fold sees only its own value and the record. What needs
+               another projection is a decider's work, recorded in the event it emits.
+    run_folds: {record type: fn(value, run) -> value}
+               optional: fold a run of consecutive records of that type at once, `run` a list
+               of (seq, time_ns, record); must equal folding each in turn.
+    deciders:  {record type: fn(state, seq, time_ns, record) -> [event]}
+               pure; they read the whole state and do the work (parse, plan, learn) once.
+    decides_when: {record type: fn(record) -> bool}
+               optional filter: that type's decider runs only for records it accepts (so the
+               percepts no decider looks at can still be folded later, as runs).
+    admit:     {record type: fn(value, record) -> reason | None}
+               an input that means nothing in the current state (a result no goal waits on)
+               is journaled and answered only by a rejection with the reason.
+
+For an input, the record type is the type of its body; the functions receive the Input.
 A type has run folds only if every subsystem that folds it has one (`Registry` checks).
+Inputs fold only into the projections of outside facts (intake, world); every other
+subsystem folds events.
 
 State is an immutable mapping from subsystem name to its value: `evolve` returns a new
 mapping and never changes the old one, so a state taken at any sequence number is a snapshot.
@@ -22,34 +31,39 @@ from __future__ import annotations
 
 import contextlib
 import gc
+from dataclasses import dataclass, field
 from types import MappingProxyType
+from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import msgspec
-from typing import Any, Callable, Iterable, Mapping, Sequence
 
 from schemas import events, inputs
 
 Record = inputs.Input | events.Base
-
-
-def outbox_decider(name: str) -> DecideFn:
-    """A decider that hands out what the subsystem's fold put in its outbox for this record.
-
-    Some subsystems (the goal interpreter, language) compute their next state and the events
-    that state implies in one pure step; the fold keeps those events with the sequence number
-    of the record that caused them, and this decider returns them, so nothing runs twice.
-    """
-
-    def decide(state: "State", seq: int, time_ns: int, record: "Record") -> list:
-        value = state[name]
-        return list(value.outbox) if value.outbox_seq == seq else []
-
-    return decide
 State = Mapping[str, Any]
-FoldFn = Callable[[Any, int, int, Record, "State"], Any]
+FoldFn = Callable[[Any, int, int, Record], Any]
 DecideFn = Callable[[State, int, int, Record], list]
 Run = list[tuple[int, int, Record]]
-RunFoldFn = Callable[[Any, Run, "State"], Any]
+RunFoldFn = Callable[[Any, Run], Any]
+WhenFn = Callable[[Record], bool]
+AdmitFn = Callable[[Any, inputs.Input], "str | None"]
+
+
+@dataclass(frozen=True)
+class Subsystem:
+    """Everything the engine needs to know of one subsystem."""
+
+    name: str
+    initial: Callable[[], Any]
+    folds: Mapping[type, FoldFn] = field(default_factory=dict)
+    run_folds: Mapping[type, RunFoldFn] = field(default_factory=dict)
+    deciders: Mapping[type, DecideFn] = field(default_factory=dict)
+    decides_when: Mapping[type, WhenFn] = field(default_factory=dict)
+    commands: tuple[str, ...] = ()  # dialogue commands (`command_understood`) it takes
+    admit: Mapping[type, AdmitFn] = field(default_factory=dict)
+    busy: Callable[[Any], bool] | None = None  # waiting on the robot's own doing
+    running: Callable[[Any], bool] | None = None  # anything running at all
+    state_view: Callable[[Any], dict] | None = None  # merged into `teachbus state --json`
 
 
 _INPUT = inputs.Input
@@ -76,55 +90,60 @@ def record_type(record: Record) -> type:
 class Registry:
     """The subsystems of one engine, with dispatch tables built once."""
 
-    def __init__(self, subsystems: Sequence[Any], settings: Any = None) -> None:
+    def __init__(self, subsystems: Sequence[Subsystem], settings: Any = None) -> None:
         self.subsystems = tuple(subsystems)
         self.settings = settings
-        self.folds: dict[type, tuple[tuple[str, FoldFn], ...]] = {}
-        self.deciders: dict[type, tuple[DecideFn, ...]] = {}
         fold_lists: dict[type, list[tuple[str, FoldFn]]] = {}
-        decide_lists: dict[type, list[DecideFn]] = {}
+        decide_lists: dict[type, list[tuple[DecideFn, WhenFn | None]]] = {}
+        admit_lists: dict[type, list[tuple[str, AdmitFn]]] = {}
         for sub in self.subsystems:
-            for rtype, fn in getattr(sub, "FOLDS", {}).items():
-                fold_lists.setdefault(rtype, []).append((sub.NAME, fn))
-            for rtype, fn in getattr(sub, "DECIDERS", {}).items():
-                decide_lists.setdefault(rtype, []).append(fn)
+            for rtype, fn in sub.folds.items():
+                fold_lists.setdefault(rtype, []).append((sub.name, fn))
+            for rtype, fn in sub.deciders.items():
+                decide_lists.setdefault(rtype, []).append((fn, sub.decides_when.get(rtype)))
+            for rtype, fn in sub.admit.items():
+                admit_lists.setdefault(rtype, []).append((sub.name, fn))
         self.folds = {t: tuple(v) for t, v in fold_lists.items()}
         self.deciders = {t: tuple(v) for t, v in decide_lists.items()}
+        self.admissions = {t: tuple(v) for t, v in admit_lists.items()}
         self.run_folds = self._run_folds()
+        self.commands = tuple(sorted({c for sub in self.subsystems for c in sub.commands}))
 
     def _run_folds(self) -> dict[type, tuple[tuple[str, RunFoldFn], ...]]:
         """For each record type that every subsystem folding it can fold as a run."""
         runs: dict[type, tuple[tuple[str, RunFoldFn], ...]] = {}
+        by_name = {sub.name: sub.run_folds for sub in self.subsystems}
         for rtype, handlers in self.folds.items():
-            by_name = {sub.NAME: getattr(sub, "RUN_FOLDS", {}).get(rtype) for sub in self.subsystems}
-            if all(by_name[name] is not None for name, _ in handlers):
-                runs[rtype] = tuple((name, by_name[name]) for name, _ in handlers)
+            if all(rtype in by_name[name] for name, _ in handlers):
+                runs[rtype] = tuple((name, by_name[name][rtype]) for name, _ in handlers)
         return runs
 
+    # --- state -------------------------------------------------------------------------
     def initial(self) -> State:
-        parts = {sub.NAME: sub.initial() for sub in self.subsystems}
-        parts["settings"] = self.settings  # read-only: the robot's id and the timeouts
+        parts = {sub.name: sub.initial() for sub in self.subsystems}
+        parts["settings"] = self.settings  # read-only, for deciders: the robot's id and the timeouts
         return MappingProxyType(parts)
 
     def snapshot(self, state: State) -> bytes:
         """The state as deterministic JSON (without settings): a value that `restore` reads."""
-        parts = {sub.NAME: state[sub.NAME] for sub in self.subsystems}
+        parts = {sub.name: state[sub.name] for sub in self.subsystems}
         return msgspec.json.encode(parts, order="deterministic")
 
     def restore(self, data: bytes) -> State:
         raw = msgspec.json.decode(data, type=dict[str, msgspec.Raw])
-        parts = {sub.NAME: msgspec.json.decode(raw[sub.NAME], type=type(sub.initial())) for sub in self.subsystems}
+        parts = {sub.name: msgspec.json.decode(raw[sub.name], type=type(sub.initial())) for sub in self.subsystems}
         parts["settings"] = self.settings
         return MappingProxyType(parts)
 
     def evolve(self, state: State, seq: int, time_ns: int, record: Record) -> State:
+        """Fold one record."""
         handlers = self.folds.get(record_type(record))
         if not handlers:
             return state
         changed: dict[str, Any] | None = None
         for name, fn in handlers:
-            old = state[name] if changed is None else changed[name]
-            new = fn(old, seq, time_ns, record, state)
+            old = state[name]
+            new = fn(old, seq, time_ns, record)
             if new is not old:
                 if changed is None:
                     changed = dict(state)
@@ -132,9 +151,9 @@ class Registry:
         return state if changed is None else MappingProxyType(changed)
 
     def fold(self, state: State, entries: Iterable[tuple[int, int, Record]]) -> State:
-        """Fold many records. Equal to repeated `evolve`, but the intermediate mappings are
-        never seen by anyone, so one working dict is updated in place and frozen at the end;
-        consecutive records of a type with run folds (percepts) are folded as one run."""
+        """Fold many records. Equal to repeated `evolve` (a fold sees only its own value), but
+        one working dict is updated in place and frozen at the end; consecutive records of a
+        type with run folds (percepts) are folded as one run."""
         parts = dict(state)
         folds, run_folds = self.folds, self.run_folds
         run: Run = []
@@ -160,24 +179,48 @@ class Registry:
                 if handlers:
                     seq, time_ns = entry[0], entry[1]
                     for name, fn in handlers:
-                        parts[name] = fn(parts[name], seq, time_ns, record, parts)
+                        parts[name] = fn(parts[name], seq, time_ns, record)
             if run:
                 _fold_run(parts, run_folds[run_type], run)
         return MappingProxyType(parts)
 
+    # --- questions the engine asks ---------------------------------------------------
     def quiescent(self, state: State) -> bool:
         """True when no subsystem waits on the robot's own doing (see each `busy`)."""
-        return not any(sub.busy(state[sub.NAME]) for sub in self.subsystems if hasattr(sub, "busy"))
+        return not any(sub.busy(state[sub.name]) for sub in self.subsystems if sub.busy is not None)
 
     def idle(self, state: State) -> bool:
         """True when no subsystem has anything running (see each `running`)."""
-        return not any(sub.running(state[sub.NAME]) for sub in self.subsystems if hasattr(sub, "running"))
+        return not any(sub.running(state[sub.name]) for sub in self.subsystems if sub.running is not None)
 
     def deciders_for(self, record: Record) -> tuple[DecideFn, ...]:
-        return self.deciders.get(record_type(record), ())
+        return tuple(fn for fn, when in self.deciders.get(record_type(record), ()) if when is None or when(record))
+
+    def decides_on(self, record: Record) -> bool:
+        """Whether any decider looks at this record (if none does, it may be folded later)."""
+        return any(when is None or when(record) for _, when in self.deciders.get(record_type(record), ()))
+
+    def filtered_types(self) -> frozenset[type]:
+        """Types whose every decider has a `decides_when` filter (or that have none)."""
+        return frozenset(t for t in set(self.folds) | set(self.deciders)
+                         if all(when is not None for _, when in self.deciders.get(t, ())))
+
+    def admit(self, state: State, record: inputs.Input) -> str | None:
+        """None when the input means something in `state`, else why it is pointless."""
+        for name, fn in self.admissions.get(record_type(record), ()):
+            reason = fn(state[name], record)
+            if reason is not None:
+                return reason
+        return None
+
+    def views(self, state: State) -> dict:
+        out: dict = {}
+        for sub in self.subsystems:
+            if sub.state_view is not None:
+                out.update(sub.state_view(state[sub.name]))
+        return out
 
 
 def _fold_run(parts: dict, handlers: tuple[tuple[str, RunFoldFn], ...], run: Run) -> None:
     for name, fn in handlers:
-        parts[name] = fn(parts[name], run, parts)
-
+        parts[name] = fn(parts[name], run)

@@ -4,12 +4,20 @@ The rule for ids: each source numbers its inputs 1, 2, 3, ... An id at or below 
 accepted one is a duplicate (acknowledged again, not applied) unless it is one the engine
 skipped, in which case it arrived out of order and is rejected, so the sender knows it was
 not applied. Memory stays bounded: only the last `GAP_MEMORY` skipped ids are remembered.
+Two limits refuse an id outright: one more than `limits.max_id_jump` past its source's highest
+(a forged id must not lock a source out), and a new source beyond `limits.max_sources`.
+
+`classify` is the one place that rule is decided; the engine asks it of every input
+(`Engine.accept`, `Engine.accept_batch`), including while percepts wait to be folded.
 """
 
 from __future__ import annotations
 
+from typing import Mapping, NamedTuple
+
 import msgspec
 
+from engine.fold import Subsystem
 from schemas import inputs
 
 NAME = "intake"
@@ -30,15 +38,46 @@ def initial() -> Intake:
     return Intake()
 
 
-def classify(intake: Intake, source: str, input_id: int) -> str:
-    """'new', 'duplicate' or 'out_of_order' for an input id from a source."""
-    mark = intake.sources.get(source)
-    if mark is None or input_id > mark.high:
-        return "new"
-    return "out_of_order" if input_id in mark.skipped else "duplicate"
+class Verdict(NamedTuple):
+    """What `classify` found: `status` one of NEW, DUPLICATE (acknowledged again, not applied),
+    OUT_OF_ORDER, TOO_FAR, TOO_MANY_SOURCES (the last three rejected, with `reason`)."""
+
+    status: str
+    reason: str = ""
 
 
+NEW, DUPLICATE, OUT_OF_ORDER, TOO_FAR, TOO_MANY_SOURCES = "new", "duplicate", "out_of_order", "too_far", "too_many_sources"
+_NEW, _DUPLICATE = Verdict(NEW), Verdict(DUPLICATE)  # made once: most inputs get one of these
 _NO_MARK = SourceMark()
+_NOTHING_WAITS: Mapping[str, SourceMark] = {}
+
+
+def classify(marks: Mapping[str, SourceMark], source: str, input_id: int, limits,
+             waiting: Mapping[str, SourceMark] = _NOTHING_WAITS) -> Verdict:
+    """The verdict on input `input_id` from `source`: the one acceptance rule.
+
+    `marks` are the folded intake's (`Intake.sources`); `waiting` the marks of the sources with
+    inputs journaled but not yet folded, as folding them will make them (`taken`), which stand in
+    for their folded marks. `limits` has `max_id_jump` and `max_sources` (`Settings.limits`)."""
+    mark = waiting.get(source)
+    if mark is None:
+        mark = marks.get(source)
+    high = 0 if mark is None else mark.high
+    if input_id <= high:
+        if input_id in mark.skipped:
+            return Verdict(OUT_OF_ORDER, f"input {input_id} from {source} arrived out of order")
+        return _DUPLICATE
+    if input_id - high > limits.max_id_jump:
+        return Verdict(TOO_FAR, f"input id {input_id} from {source} jumps more than {limits.max_id_jump} past its last ({high})")
+    if mark is None and len(marks) + sum(1 for s in waiting if s not in marks) >= limits.max_sources:
+        return Verdict(TOO_MANY_SOURCES, f"too many sources (limit {limits.max_sources})")
+    return _NEW
+
+
+def taken(mark: SourceMark | None, input_id: int) -> SourceMark:
+    """A source's mark once the new id `input_id` is taken after `mark` (None: nothing yet)."""
+    mark = _NO_MARK if mark is None else mark
+    return SourceMark(input_id, _skipped_after(mark, input_id))
 
 
 def _skipped_after(mark: SourceMark, input_id: int) -> tuple[int, ...]:
@@ -49,14 +88,13 @@ def _skipped_after(mark: SourceMark, input_id: int) -> tuple[int, ...]:
     return (mark.skipped + tuple(gap))[-GAP_MEMORY:]
 
 
-def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
+def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input) -> Intake:
     source, input_id = record.source, record.input_id
-    mark = intake.sources.get(source, _NO_MARK)
-    sources = {**intake.sources, source: SourceMark(input_id, _skipped_after(mark, input_id))}
+    sources = {**intake.sources, source: taken(intake.sources.get(source), input_id)}
     return Intake(time_ns if time_ns > intake.clock_ns else intake.clock_ns, sources)
 
 
-def _taken_run(intake: Intake, run, state=None) -> Intake:
+def _taken_run(intake: Intake, run) -> Intake:
     """`_taken` for each input of a run, making one new mark per source instead of one per input."""
     marks = dict(intake.sources)
     highs: dict[str, int] = {}  # the run's highest id per source so far, marks not yet made
@@ -77,7 +115,7 @@ def _taken_run(intake: Intake, run, state=None) -> Intake:
     return Intake(clock, marks)
 
 
-def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, state=None) -> Intake:
+def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input) -> Intake:
     """A restarted adapter numbers its inputs from 1 again, so forget where it was."""
     taken = _taken(intake, seq, time_ns, record)
     sources = {k: v for k, v in taken.sources.items() if k != record.body.adapter}
@@ -87,3 +125,5 @@ def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input, 
 FOLDS = {t: _taken for t in inputs.InputBody.__args__}
 FOLDS[inputs.AdapterLeft] = _adapter_left
 RUN_FOLDS = {inputs.Percepts: _taken_run}
+
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS)

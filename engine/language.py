@@ -1,18 +1,20 @@
 """Language as a subsystem: utterance -> parse -> resolved references -> goal or command.
 
-Each step is an event, so a replay shows how an utterance was understood. Outbox pattern:
-the fold of an utterance parses and resolves (both pure) and keeps the events that follow.
+The decider parses and resolves (both pure) and records each step as an event, so the
+journal shows how an utterance was understood; the projection is the discourse memory that
+`references_resolved` carries, grounded further by `reference_grounded`. Reading a journal
+needs no parser: the NLU is imported by the decider only.
 """
 
 from __future__ import annotations
 
 import msgspec
 
-from engine import nlu, world
+from engine import world
 from engine.dialogue import generate
-from engine.fold import outbox_decider
-from engine.nlu.references import ReferenceState
+from engine.fold import Subsystem
 from schemas import events, inputs
+from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term
 
 NAME = "language"
@@ -21,8 +23,6 @@ LEARNING_GOALS = ("startActionLearning", "endActionLearning")
 
 class Language(msgspec.Struct, frozen=True):
     refs: ReferenceState = ReferenceState()
-    outbox: tuple[events.Event, ...] = ()
-    outbox_seq: int = 0
 
 
 def initial() -> Language:
@@ -39,7 +39,7 @@ def descriptions(language: Language) -> dict[str, tuple[str, ...]]:
     return {e.ref_id: tuple(e.properties) for e in language.refs.entities}
 
 
-def _with_percepts(refs: ReferenceState, state) -> ReferenceState:
+def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     """The vision and agents consultants, brought up to date from the world model."""
     w: world.World = state[world.NAME]
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3])) for _, o in sorted(w.objects.items())]
@@ -51,37 +51,42 @@ def _with_percepts(refs: ReferenceState, state) -> ReferenceState:
     return refs
 
 
-# --- folds -------------------------------------------------------------------------------
-def _utterance(language: Language, seq: int, time_ns: int, record: inputs.Input, state) -> Language:
-    body: inputs.Utterance = record.body
-    settings = state.get("settings")
-    robot_name = getattr(settings, "robot_name", "Simon")
-    out: list = []
-    parsed = nlu.parse(body.text, body.speaker, robot_name)
-    out.append(events.UtteranceParsed(cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok,
-                                      semantics=parsed.text_form, error=parsed.error,
-                                      inferred_verbs=tuple(parsed.inferred_verbs)))
-    refs = language.refs
-    if not parsed.ok or parsed.semantics is None:
-        out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
-        return Language(refs, tuple(out), seq)
-    refs = _with_percepts(refs, state)
-    if _is_reply(parsed.semantics) and refs.pending is not None:
-        refs, resolution = nlu.answer(refs, parsed)
-    else:
-        refs, resolution = nlu.resolve(refs, parsed.semantics, body.speaker)
-    out.append(events.ReferencesResolved(
-        cause=seq, status=resolution.status,
-        semantics=str(resolution.semantics) if resolution.semantics is not None else "",
-        bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
-        question=resolution.question, reason=resolution.reason))
-    if resolution.status == "ambiguous":
-        out.append(events.Said(cause=seq, text=resolution.question, to=body.speaker))
-    elif resolution.status == "failed":
-        out.append(events.Said(cause=seq, text=f"Sorry, I do not know what you mean: {resolution.reason}.", to=body.speaker))
-    else:
-        out.extend(_act(seq, body.speaker, resolution.semantics))
-    return Language(refs, tuple(out), seq)
+# --- the decider ---------------------------------------------------------------------------
+def decider(commands: frozenset[str]):
+    """The utterance decider, knowing the dialogue commands the other subsystems take."""
+
+    def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+        from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
+
+        body: inputs.Utterance = record.body
+        robot_name = getattr(state.get("settings"), "robot_name", "Simon")
+        parsed = nlu.parse(body.text, body.speaker, robot_name)
+        out: list = [events.UtteranceParsed(
+            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
+            error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
+        if not parsed.ok or parsed.semantics is None:
+            out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
+            return out
+        refs = _with_percepts(nlu, state[NAME].refs, state)
+        if _is_reply(parsed.semantics) and refs.pending is not None:
+            refs, resolution = nlu.answer(refs, parsed)
+        else:
+            refs, resolution = nlu.resolve(refs, parsed.semantics, body.speaker)
+        out.append(events.ReferencesResolved(
+            cause=seq, status=resolution.status,
+            semantics=str(resolution.semantics) if resolution.semantics is not None else "",
+            bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
+            question=resolution.question, reason=resolution.reason,
+            memory=msgspec.structs.replace(refs, percepts=())))
+        if resolution.status == "ambiguous":
+            out.append(events.Said(cause=seq, text=resolution.question, to=body.speaker))
+        elif resolution.status == "failed":
+            out.append(events.Said(cause=seq, text=f"Sorry, I do not know what you mean: {resolution.reason}.", to=body.speaker))
+        else:
+            out.extend(_act(seq, body.speaker, resolution.semantics, commands))
+        return out
+
+    return decide
 
 
 def _not_understood(parsed) -> str:
@@ -97,12 +102,12 @@ def _is_reply(term: Term) -> bool:
     return isinstance(term, Predicate) and term.name == "REPLY"
 
 
-def _act(seq: int, speaker: str, semantics: Term) -> list:
+def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str]) -> list:
     """What a resolved speech act asks of the robot: a goal, or a command for a subsystem."""
     if not isinstance(semantics, Predicate) or semantics.arity != 3:
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
     act, content = semantics.name, semantics.args[2]
-    if isinstance(content, Constant) and content.name in COMMANDS:  # commands without arguments
+    if isinstance(content, Constant) and content.name in commands:  # commands without arguments
         return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
     if not isinstance(content, Predicate):
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
@@ -110,30 +115,29 @@ def _act(seq: int, speaker: str, semantics: Term) -> list:
         return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
     if act == "REPLY":
         return [events.Said(cause=seq, text="I did not ask anything.", to=speaker)]
-    if act == "INSTRUCT" and (content.name in LEARNING_GOALS or not _is_command(content)):
+    if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
 
 
-# Dialogue commands that subsystems other than the goal manager take (seed 002 tasks, seed 001 goals).
-COMMANDS = frozenset({
-    "startTaskLearning", "endTaskLearning", "performTask", "beginAction", "endAction", "repeatDemonstration",
-    "moveOn", "forget", "alsoConsider", "onlyConsider", "pursueGoal",
-})
+# --- folds -------------------------------------------------------------------------------
+def _resolved(language: Language, seq: int, time_ns: int, event: events.ReferencesResolved) -> Language:
+    return Language(event.memory)
 
 
-def _is_command(content: Predicate) -> bool:
-    return content.name in COMMANDS
+def _grounded(language: Language, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Language:
+    return Language(language.refs.bound(event.ref, event.entity))
 
 
-def _grounded(language: Language, seq: int, time_ns: int, event: events.ReferenceGrounded, state) -> Language:
-    return msgspec.structs.replace(language, refs=nlu.bind(language.refs, event.ref, event.entity))
-
-
-FOLDS = {inputs.Utterance: _utterance, events.ReferenceGrounded: _grounded}
-DECIDERS = {inputs.Utterance: outbox_decider(NAME)}
+FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded}
 
 
 def state_view(language: Language) -> dict:
     return {"references": {e.ref_id: {"properties": list(e.properties), "entity": e.percept}
                            for e in language.refs.entities}}
+
+
+def subsystem(commands: frozenset[str]) -> Subsystem:
+    """The language subsystem, turning the given dialogue commands into `command_understood`."""
+    return Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders={inputs.Utterance: decider(commands)},
+                     state_view=state_view)

@@ -10,14 +10,14 @@ from __future__ import annotations
 import logging
 import queue
 import threading
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Protocol
 
 import msgspec
 
 from engine import intake
 from engine.core import Engine
 from engine.journal import Entry
-from schemas import codec, events, inputs
+from schemas import codec, events, inputs, keys
 
 OUT_KIND = {
     events.ActionRequested: "action",
@@ -33,6 +33,18 @@ LOG_REJECTIONS = 100  # the first hundred rejections are logged, then one in a h
 _log = logging.getLogger("teachbus.engine")
 
 
+class Bus(Protocol):
+    """What the shell needs of a bus (`adapters.bus.ZenohBus` and `LocalBus` have it). A bus may
+    also offer `subscribe_fifo(key_expr)`: a queue the engine thread takes batches from."""
+
+    def put(self, key: str, payload: bytes) -> None: ...
+    def has_subscribers(self, key: str) -> bool: ...
+    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object: ...
+    def token(self, key: str) -> object: ...
+    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
+    def serve(self, key: str, answer: Callable[[], bytes]) -> object: ...
+
+
 def entry_message(entry: Entry) -> bytes:
     """A journaled record as published on `events`: its place in the journal and its JSON."""
     head = f'{{"seq":{entry.seq},"time_ns":{entry.time_ns},"topic":"{entry.topic}","record":'
@@ -40,7 +52,7 @@ def entry_message(entry: Entry) -> bytes:
 
 
 class EngineShell:
-    def __init__(self, engine: Engine, bus, knowledge: Callable[[], bytes] | None = None,
+    def __init__(self, engine: Engine, bus: Bus, knowledge: Callable[[], bytes] | None = None,
                  on_entries: Callable[[list[Entry]], None] | None = None, max_batch: int = 256) -> None:
         self.engine = engine
         self.bus = bus
@@ -52,7 +64,7 @@ class EngineShell:
         self.stopped = threading.Event()
         self.largest_backlog = 0
         self._fifo = None  # the bus's own queue of inputs, where the bus has one
-        self._wake_key = f"teachbus/{self.session}/in/_wake"  # never an input: only wakes the loop
+        self._wake_key = keys.wake_key(self.session)  # never an input: only wakes the loop
         self._republish: dict[str, list[Entry]] = {}
         self.rejections = 0
 
@@ -68,16 +80,14 @@ class EngineShell:
     def start(self, synchronous: bool = False) -> None:
         """Declare on the bus; `synchronous` processes each input in the publisher's thread
         (for an in-process bus), otherwise inputs wait in the inbox for `run`."""
-        from adapters import bus as keys  # key layout only; the engine never imports a transport
-
         s = self.session
         deliver = (lambda item: self.process([item])) if synchronous else self._to_inbox
         self._deliver = deliver
         fifo = None if synchronous else getattr(self.bus, "subscribe_fifo", None)
         if fifo is not None:
-            self._fifo = fifo(f"teachbus/{s}/in/**")
+            self._fifo = fifo(keys.input_key(s, "**"))
         else:
-            self.bus.subscribe(f"teachbus/{s}/in/**", lambda key, payload: deliver((key, payload)))
+            self.bus.subscribe(keys.input_key(s, "**"), lambda key, payload: deliver((key, payload)))
         self.bus.watch_liveliness(keys.alive_key(s, "*"), self._liveliness)
         if self.knowledge is not None:
             self.bus.serve(keys.knowledge_key(s), self.knowledge)
@@ -161,7 +171,7 @@ class EngineShell:
         if self._republish:
             for source in sorted({a.source for a in acks} & self._republish.keys()):
                 for entry in self._republish.pop(source):
-                    self.bus.put(f"teachbus/{self.session}/out/{OUT_KIND[type(entry.record)]}", entry.data)
+                    self.bus.put(keys.out_key(self.session, OUT_KIND[type(entry.record)]), entry.data)
         if self.on_entries is not None and entries:
             self.on_entries(entries)
         return keep_going
@@ -193,15 +203,15 @@ class EngineShell:
     def _publish(self, acks: list[inputs.Ack], entries: list[Entry], quiescent: bool, idle: bool) -> None:
         s = self.session
         put = self.bus.put
-        events_key = f"teachbus/{s}/events"
+        events_key = keys.events_key(s)
         watched = self.bus.has_subscribers(events_key)
         for entry in entries:
             if watched:
                 put(events_key, entry_message(entry))
             out = OUT_KIND.get(type(entry.record))
             if out is not None:
-                put(f"teachbus/{s}/out/{out}", entry.data)
+                put(keys.out_key(s, out), entry.data)
         if acks:  # one message for the whole batch: a list of acks
             stamped = acks if quiescent and idle else [  # the acks' own flags say True
                 msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
-            put(f"teachbus/{s}/out/ack", codec.encode(stamped))
+            put(keys.out_key(s, "ack"), codec.encode(stamped))

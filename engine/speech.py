@@ -3,6 +3,7 @@ when it understood), and the reason when a goal fails."""
 
 from __future__ import annotations
 
+from engine.fold import Subsystem
 from engine.goals import manager, phrases
 from schemas import events
 
@@ -46,3 +47,4 @@ DECIDERS = {
     events.GoalSucceeded: _succeeded,
     events.GoalFailed: _failed,
 }
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, deciders=DECIDERS)

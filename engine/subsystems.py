@@ -5,16 +5,18 @@ from __future__ import annotations
 from engine import fold, intake, language, speech, world
 from engine.contexts import subsystem as contexts
 from engine.goals import manager
-from engine.transparency import subsystem as tasks
 from engine.settings import Settings
+from engine.transparency import subsystem as tasks
 
 
-def core_subsystems() -> list:
-    return [intake, world]
+def core_subsystems() -> list[fold.Subsystem]:
+    return [intake.SUBSYSTEM, world.SUBSYSTEM]
 
 
-def default_subsystems() -> list:
-    return core_subsystems() + [language, manager, speech, tasks, contexts]
+def default_subsystems() -> list[fold.Subsystem]:
+    takers = [manager.SUBSYSTEM, speech.SUBSYSTEM, tasks.SUBSYSTEM, contexts.SUBSYSTEM]
+    commands = frozenset(c for sub in takers for c in sub.commands)
+    return core_subsystems() + [language.subsystem(commands)] + takers
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:

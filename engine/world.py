@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import msgspec
 
+from engine.fold import Subsystem
 from schemas import events, inputs
 
 NAME = "world"
@@ -22,11 +23,11 @@ def initial() -> World:
 
 
 # --- folds -------------------------------------------------------------------------------
-def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
-    return _percepts_run(world, [(seq, time_ns, record)], state)
+def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input) -> World:
+    return _percepts_run(world, [(seq, time_ns, record)])
 
 
-def _percepts_run(world: World, run, state) -> World:
+def _percepts_run(world: World, run) -> World:
     """The latest percept of each object and agent seen in a run of percepts, copying the
     belief once for the whole run."""
     objects = dict(world.objects)
@@ -43,7 +44,7 @@ def _percepts_run(world: World, run, state) -> World:
     return World(objects, world.agents if agents is None else agents, world.adapters, world.facts)
 
 
-def _capabilities(world: World, seq: int, time_ns: int, record: inputs.Input, state) -> World:
+def _capabilities(world: World, seq: int, time_ns: int, record: inputs.Input) -> World:
     body: inputs.Capabilities = record.body
     adapters = dict(world.adapters)
     adapters[body.adapter] = body
@@ -53,7 +54,7 @@ def _capabilities(world: World, seq: int, time_ns: int, record: inputs.Input, st
     return World(world.objects, agents, adapters, world.facts)
 
 
-def _withdrawal(world: World, seq: int, time_ns: int, event: events.AdapterWithdrawn, state) -> World:
+def _withdrawal(world: World, seq: int, time_ns: int, event: events.AdapterWithdrawn) -> World:
     name = event.adapter
     if name not in world.adapters:
         return world
@@ -61,7 +62,7 @@ def _withdrawal(world: World, seq: int, time_ns: int, event: events.AdapterWithd
     return World(world.objects, world.agents, adapters, world.facts)
 
 
-def _facts_changed(world: World, seq: int, time_ns: int, event: events.FactsChanged, state) -> World:
+def _facts_changed(world: World, seq: int, time_ns: int, event: events.FactsChanged) -> World:
     facts = {k: v for k, v in world.facts.items() if k not in event.removed}
     for fact in event.added:
         facts[fact] = event.how
@@ -96,6 +97,7 @@ def _withdrawn(state, seq: int, time_ns: int, record: inputs.Input) -> list:
 
 
 DECIDERS = {inputs.Capabilities: _joined, inputs.AdapterLeft: _withdrawn}
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS, deciders=DECIDERS)
 
 
 # --- queries -----------------------------------------------------------------------------

@@ -1,19 +1,23 @@
 """Foxglove views of a journal: schemas Foxglove accepts, and the scene as Foxglove messages.
 
-Two things live here, both used by the journal writer (`replay.mcap_journal`) and by the
-live server (`engine.cli.foxglove_live`):
+Three things live here:
 
 * `foxglove_schema(schema)`: a msgspec JSON Schema rewritten so that Foxglove's JSON Schema
   reader accepts it: the root and every object are `"type": "object"` with `properties`,
   every field has one concrete `type` (Foxglove reads no `$ref`, no bare `enum`, no
   `prefixItems`), and a tagged union is one object listing every variant's fields, with the
   exact variants kept under `anyOf`, so a validator still checks the same data as before.
+  The journal writer (`replay.mcap_journal`) and the live server (`engine.cli.foxglove_live`)
+  use it for their channels' schemas.
 * `SceneView`: derives from the journal's percepts the scene as `foxglove.SceneUpdate`
   (objects as boxes labelled with their ids, the agents' hands and the robot's gripper as
   spheres) and the hands' poses as `foxglove.FrameTransforms`, written only when something
   moved. These derived messages are not engine records: they take no sequence number of
-  their own (their MCAP `sequence` is that of the percepts they come from), and the
-  journal reader ignores their topics.
+  their own (they carry that of the percepts they come from), and the journal reader
+  ignores their topics.
+* `SceneJournal`: a journal (`engine.journal.Journal`) that hands every entry to an MCAP
+  journal and writes the scene `SceneView` derives from them into the same file, through
+  the MCAP journal's `add_channel` and `write_extra`.
 
 The Foxglove schemas themselves come from the `foxglove-sdk` package: it ships them as
 protobuf file descriptors (`foxglove.messages.SceneUpdate().get_schema()`), which
@@ -61,14 +65,38 @@ def _resolve(node: dict, defs: dict) -> dict:
     return node
 
 
+def _is_nested_array(prop: dict) -> bool:
+    items = prop.get("items")
+    return prop.get("type") == "array" and isinstance(items, dict) and items.get("type") == "array"
+
+
+def _leave_out_nested_arrays(obj: dict) -> None:
+    """Foxglove reads no array of arrays (pairs of names, a learner's samples): such a field is
+    left out of the schema it reads, and still arrives in the message, which stays valid."""
+    nested = [k for k, v in obj["properties"].items() if _is_nested_array(v)]
+    if not nested:
+        return
+    obj["properties"] = {k: v for k, v in obj["properties"].items() if k not in nested}
+    if "required" in obj:
+        obj["required"] = [k for k in obj["required"] if k not in nested]
+    obj.pop("additionalProperties", None)
+
+
 def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
     node = _resolve(node, defs)
     if path.count(node.get("title", "")) > 1 and node.get("title"):
-        raise ValueError(f"recursive schema at {'.'.join(path)}")
+        # a recursive type (a term's arguments, a script's nested blocks, all objects): Foxglove
+        # takes no recursive schema, so below its second level an object of any fields is accepted
+        return {"title": node["title"], "type": "object", "properties": {}}
     path = path + (node.get("title", ""),)
     out = {k: copy.deepcopy(v) for k, v in node.items() if k not in ("$defs", "discriminator")}
     for key in ("anyOf", "oneOf"):
         if key in node:
+            present = [v for v in node[key] if _resolve(v, defs).get("type") != "null"]
+            if len(present) == 1 < len(node[key]):
+                # an optional value (X | None): Foxglove has no null type, so it is read as X
+                rest = {k: v for k, v in node.items() if k not in (key, "default")}
+                return _normalise({**rest, **_resolve(present[0], defs)}, defs, path[:-1])
             variants = [_normalise(v, defs, path) for v in node[key]]
             out[key] = variants
             if all(v.get("type") == "object" for v in variants):
@@ -102,6 +130,7 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
     if out.get("type") == "object":
         if "properties" in node:
             out["properties"] = {k: _normalise(v, defs, path) for k, v in node["properties"].items()}
+            _leave_out_nested_arrays(out)
         else:
             out.setdefault("properties", {})  # a dict field: Foxglove still needs `properties`
         if isinstance(node.get("additionalProperties"), dict):
@@ -496,3 +525,55 @@ class SceneView:
 
 def derived_schema(schema_name: str) -> dict:
     return sdk_json_schema(schema_name)
+
+
+class SceneJournal:
+    """Writes entries to `journal` (a `replay.mcap_journal.McapJournal`) and the Foxglove scene
+    derived from them into the same file.
+
+    Each scene message goes in right after the record it comes from, so the file does not
+    depend on how the entries were batched (a session over Zenoh writes what one process does).
+    The MCAP journal knows nothing of the scene: it gets its entries unchanged."""
+
+    def __init__(self, journal, view: SceneView | None = None) -> None:
+        self.journal = journal
+        self._view = view if view is not None else SceneView()
+        self._channels: dict[str, int] = {}
+        self._closed = False
+
+    @property
+    def path(self):
+        return self.journal.path
+
+    def append(self, entry) -> None:
+        self.journal.append(entry)
+        self._write(self._view.derive(entry))
+
+    def extend(self, entries) -> None:
+        written = 0
+        for index, derived in self._view.derive_each(entries):
+            self.journal.extend(entries[written:index + 1])
+            written = index + 1
+            self._write(derived)
+        self.journal.extend(entries if written == 0 else entries[written:])
+
+    def flush(self) -> None:
+        self.journal.flush()
+
+    def close(self) -> None:
+        if self._closed:
+            return
+        self._closed = True
+        self._write(self._view.flush())  # a last scene change held back by its rate limit
+        self.journal.close()
+
+    def _write(self, derived_messages: list[Derived]) -> None:
+        for derived in derived_messages:
+            self.journal.write_extra(self._channel(derived), derived.seq, derived.time_ns, derived.data)
+
+    def _channel(self, derived: Derived) -> int:
+        channel = self._channels.get(derived.topic)
+        if channel is None:
+            schema = schema_bytes(derived_schema(derived.schema_name))
+            channel = self._channels[derived.topic] = self.journal.add_channel(derived.topic, derived.schema_name, schema)
+        return channel

@@ -3,6 +3,11 @@
 A file whose footer and summary are missing (a crash) is read record by record up to the
 last complete one; a record that fails to decode is skipped and reported. Problems are
 returned as `Damage` notes, never raised, so `teachbus replay` can explain them plainly.
+A journal written with another schema version is refused (`JournalVersionMismatch`): its
+records mean something else than this code's.
+
+A record's sequence number is its message's `publish_time` (64 bits; the MCAP `sequence`
+field holds only its low 32 bits, see `replay.mcap_journal`).
 """
 
 from __future__ import annotations
@@ -19,8 +24,8 @@ from mcap.stream_reader import StreamReader
 
 from engine.fold import gc_paused
 from engine.journal import Entry
-from replay.mcap_journal import segment_paths
-from schemas import codec
+from replay.mcap_journal import METADATA_NAME, SCHEMA_VERSION_KEY, segment_paths
+from schemas import SCHEMA_VERSION, codec
 
 
 class Damage(NamedTuple):
@@ -37,6 +42,23 @@ class JournalRead(NamedTuple):
 
 class JournalNotFound(FileNotFoundError):
     """Raised when the journal path names nothing: no file, or a directory without segments."""
+
+
+class JournalVersionMismatch(Exception):
+    """Raised when the journal was written with a schema version other than this code's."""
+
+    def __init__(self, path: Path, found: str) -> None:
+        super().__init__(f"{path} was written with schema version {found}; this teachbus reads version "
+                         f"{SCHEMA_VERSION} (re-record the session, or use the teachbus version that wrote it)")
+        self.path, self.found = path, found
+
+
+def check_schema_version(path: Path, metadata: dict[str, str]) -> None:
+    """Refuse a segment whose metadata names another schema version (none named: accepted,
+    as a damaged segment may have lost its metadata)."""
+    found = metadata.get(SCHEMA_VERSION_KEY)
+    if found is not None and found.strip() != str(SCHEMA_VERSION):
+        raise JournalVersionMismatch(path, found)
 
 
 class _CountingFile:
@@ -67,8 +89,37 @@ def read_journal(path: Path | str) -> JournalRead:
     metadata: dict[str, str] = {}
     with gc_paused():
         for file in files:
-            _read_segment(file, entries, damage, metadata)
+            segment_metadata: dict[str, str] = {}
+            _read_segment(file, entries, damage, segment_metadata)
+            check_schema_version(path, segment_metadata)
+            metadata.update(segment_metadata)
     return JournalRead(entries, damage, metadata)
+
+
+def check_journal_version(path: Path | str) -> None:
+    """Raise `JournalVersionMismatch` if a segment of the journal at `path` was written with
+    another schema version; reads only each segment's metadata (before its first message)."""
+    path = Path(path)
+    for file in segment_paths(path) if path.exists() else []:
+        check_schema_version(path, _leading_metadata(file.read_bytes()))
+
+
+def _leading_metadata(data: bytes) -> dict[str, str]:
+    """The `teachbus` metadata of an unchunked segment, if it comes before the first message."""
+    pos = len(MAGIC) if data[:len(MAGIC)] == MAGIC else len(data)
+    try:
+        while pos + 9 <= len(data):
+            opcode, length = _RECORD_HEAD.unpack_from(data, pos)
+            if opcode in (OP_MESSAGE, OP_CHUNK):
+                break
+            if opcode == OP_METADATA:
+                name, after = _string(data, pos + 9)
+                if name == METADATA_NAME:
+                    return _string_map(data, after)
+            pos += 9 + length
+    except (struct.error, UnicodeDecodeError):
+        pass  # damaged: `read_journal` says how
+    return {}
 
 
 def iter_raw(path: Path | str) -> Iterator[Message]:
@@ -82,9 +133,9 @@ def iter_raw(path: Path | str) -> Iterator[Message]:
 
 MAGIC = b"\x89MCAP0\r\n"
 _RECORD_HEAD = struct.Struct("<BQ")
-_MESSAGE_HEAD = struct.Struct("<HIQQ")
+_MESSAGE_HEAD = struct.Struct("<HIQQ")  # channel, sequence (low 32 bits of the seq), log_time, publish_time (the seq)
 _U16 = struct.Struct("<H")
-_U32 = struct.Struct("<I")
+_U32 = struct.Struct("<I")  # MCAP's string and map length prefixes
 OP_FOOTER, OP_CHANNEL, OP_MESSAGE, OP_CHUNK, OP_METADATA = 0x02, 0x04, 0x05, 0x06, 0x0C
 
 
@@ -185,7 +236,7 @@ def _resync(data: bytes, pos: int, channels: dict[int, str]) -> int | None:
 def _one_record(file: Path, data: bytes, opcode: int, start: int, end: int, channels: dict[int, str],
                 metadata: dict[str, str], found: list[Entry], damage: list[Damage]) -> str | None:
     if opcode == OP_MESSAGE:
-        channel, sequence, log_time, _ = _MESSAGE_HEAD.unpack_from(data, start)
+        channel, _, log_time, seq = _MESSAGE_HEAD.unpack_from(data, start)
         payload = data[start + 22:end]
         topic = channels.get(channel, "")
         if not topic.startswith(("in/", "events/")):
@@ -193,15 +244,15 @@ def _one_record(file: Path, data: bytes, opcode: int, start: int, end: int, chan
         try:
             record = codec.decode_input(payload) if topic.startswith("in/") else codec.decode_event(payload)
         except (msgspec.ValidationError, msgspec.DecodeError) as err:
-            damage.append(Damage(str(file), f"record {sequence} on {topic or '?'} does not decode ({err}); skipped", len(payload)))
+            damage.append(Damage(str(file), f"record {seq} on {topic or '?'} does not decode ({err}); skipped", len(payload)))
         else:
-            found.append(Entry(sequence, log_time, record, payload))
+            found.append(Entry(seq, log_time, record, payload))
     elif opcode == OP_CHANNEL:
         (channel,) = _U16.unpack_from(data, start)
         channels[channel], _ = _string(data, start + 4)
     elif opcode == OP_METADATA:
         name, after = _string(data, start)
-        if name == "teachbus":
+        if name == METADATA_NAME:
             metadata.update(_string_map(data, after))
     elif opcode == OP_CHUNK:
         return _CHUNKED
@@ -222,7 +273,7 @@ def _read_with_stream_reader(file: Path, entries: list[Entry], damage: list[Dama
                     channels[record.id] = record.topic
                 elif isinstance(record, Message):
                     _add_message(file, record, channels, entries, damage)
-                elif isinstance(record, Metadata) and record.name == "teachbus":
+                elif isinstance(record, Metadata) and record.name == METADATA_NAME:
                     metadata.update(record.metadata)
                 elif isinstance(record, Footer):
                     complete = True
@@ -242,6 +293,6 @@ def _add_message(file: Path, message: Message, channels: dict[int, str], entries
     try:
         record = codec.decode_input(message.data) if topic.startswith("in/") else codec.decode_event(message.data)
     except (msgspec.ValidationError, msgspec.DecodeError) as err:
-        damage.append(Damage(str(file), f"record {message.sequence} on {topic or '?'} does not decode ({err}); skipped", len(message.data)))
+        damage.append(Damage(str(file), f"record {message.publish_time} on {topic or '?'} does not decode ({err}); skipped", len(message.data)))
         return
-    entries.append(Entry(message.sequence, message.log_time, record, bytes(message.data)))
+    entries.append(Entry(message.publish_time, message.log_time, record, bytes(message.data)))

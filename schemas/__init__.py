@@ -4,4 +4,4 @@ Schema evolution (msgspec Structs): a new field gets a default, a field's type n
 changes, a tag is never reused. `SCHEMA_VERSION` rises when an input's meaning changes.
 """
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2

@@ -1,17 +1,40 @@
 """Events: what the engine concluded, in the past tense. One tagged union, `Event`.
 
+The events are the state: every projection other than intake and world is a fold of them,
+so each carries the results its decider arrived at (a parse, the discourse memory after
+resolving, a goal's execution stack, a learned script and the rule that named each of its
+arguments, a task learner's state, a network's activation). Reading a journal needs no
+parser, planner or data file; whether today's code would decide the same is what
+`replay --check` tells.
+
 Terms travel in their text form (see `schemas.terms`), so a journal reads as it is.
 Every event names the sequence number of the record that caused it (`cause`).
 """
 
 from __future__ import annotations
 
-from typing import Union
+from typing import Literal, Union
 
 import msgspec
 
+from schemas.contexts import Carrying, Context, Goal, NetworkState, Sighting
+from schemas.execution import Active, ConditionRole
+from schemas.references import ReferenceState
+from schemas.scripts import Script, Step
+from schemas.tasks import LearningState as TaskLearning
 
-class Base(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, gc=False):
+ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
+Announce = Literal["on_success", "now", "never"]
+Settled = Literal["observed", "recorded", "assumed", "computed"]  # how a condition was settled
+ObservationMode = Literal["now", "until", "while"]
+FailureCode = Literal[
+    "", "not_an_action", "unknown_action", "unknown_reference", "precondition", "overall_violated",
+    "effect_not_observed", "action_failed", "timeout", "adapter_gone", "bad_operator", "runaway", "learning",
+]
+ArgumentRule = Literal["known", "agent", "input", "constant"]  # Table 3, for each argument of a learned step
+
+
+class Base(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, omit_defaults=True, gc=False):
     cause: int  # sequence number of the input or event this one answers
 
 
@@ -43,15 +66,20 @@ class UtteranceParsed(Base, tag="utterance_parsed"):
     semantics: str = ""
     error: str = ""
     inferred_verbs: tuple[str, ...] = ()
+    unknown_words: tuple[str, ...] = ()
 
 
 class ReferencesResolved(Base, tag="references_resolved"):
-    status: str  # resolved | ambiguous | failed
+    """The references of a parsed utterance resolved; `memory` is the discourse memory after
+    it (entities created, focus, a pending question), without the vision consultant's percepts."""
+
+    status: ResolutionStatus
     semantics: str = ""
     bindings: dict[str, str] = {}
     hypothesised: tuple[str, ...] = ()
     question: str = ""
     reason: str = ""
+    memory: ReferenceState = ReferenceState()
 
 
 class ReferenceGrounded(Base, tag="reference_grounded"):
@@ -78,7 +106,19 @@ class GoalSubmitted(Base, tag="goal_submitted"):
 
     goal: str
     by: str
-    announce: str = "on_success"  # when the robot says "Ok.": on_success | now | never
+    announce: Announce = "on_success"  # when the robot says "Ok."
+    requester: str = ""  # the subsystem that asked ("" for the dialogue), to follow its own goals
+    purpose: str = ""  # the requester's correlation tag, e.g. "carry", "teleop tutor"
+
+
+class GoalProgressed(Base, tag="goal_progressed"):
+    """The goal manager's execution after a transition: the running goal's stack of frames and
+    what it waits on (None once it ended), the goals queued behind it, the next request id."""
+
+    goal_id: int
+    active: Active | None = None
+    queued: tuple[int, ...] = ()
+    next_request: int = 1
 
 
 class ActionSelected(Base, tag="action_selected"):
@@ -91,9 +131,9 @@ class ActionSelected(Base, tag="action_selected"):
 class ConditionChecked(Base, tag="condition_checked"):
     goal_id: int
     condition: str
-    role: str  # pre | overall | effect
+    role: ConditionRole
     holds: bool
-    how: str  # observed | recorded | assumed
+    how: Settled
 
 
 class ActionRequested(Base, tag="action_requested"):
@@ -113,7 +153,7 @@ class ObservationRequested(Base, tag="observation_requested"):
     goal_id: int
     adapter: str
     predicate: str
-    mode: str
+    mode: ObservationMode
     deadline_ns: int
 
 
@@ -146,13 +186,13 @@ class GoalSucceeded(Base, tag="goal_succeeded"):
 class GoalFailed(Base, tag="goal_failed"):
     goal_id: int
     reason: str  # what the robot says
-    code: str = ""  # unknown_action | precondition | effect_not_observed | action_failed | timeout | adapter_gone | ...
+    code: FailureCode = ""
 
 
 class FactsChanged(Base, tag="facts_changed"):
     added: tuple[str, ...] = ()
     removed: tuple[str, ...] = ()
-    how: str = "observed"  # observed | assumed
+    how: Literal["observed", "assumed"] = "observed"
 
 
 # --- learning ----------------------------------------------------------------------------
@@ -162,16 +202,37 @@ class LearningStarted(Base, tag="learning_started"):
     depth: int
 
 
+class NamedArgument(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True, gc=False):
+    """How one argument of a learned step was written (Table 3): the value seen, the name it got."""
+
+    value: str
+    written: str
+    rule: ArgumentRule
+    fresh: bool = False  # the step's parameter name was taken by another value: a new ?var_N
+
+
 class StepLearned(Base, tag="step_learned"):
     name: str  # the action being learned
     step: str  # in script form: ?actor.graspObject(?object)
     args: tuple[str, ...]  # the learning state's argument names after this step
     bindings: dict[str, str] = {}  # argument name -> value seen while learning
+    definition: Step | None = None
+    names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
+    arguments: tuple[NamedArgument, ...] = ()  # actor first, then each argument
 
 
 class ActionLearned(Base, tag="action_learned"):
     name: str
     script: str  # the whole script in its text form
+    definition: Script | None = None
+    replaced: bool = False  # an action of that name was known and is replaced
+
+
+class ActionsLoaded(Base, tag="actions_loaded"):
+    """Learned actions taken from a knowledge input (a file, another robot)."""
+
+    origin: str
+    definitions: tuple[Script, ...] = ()
 
 
 class LearningAbandoned(Base, tag="learning_abandoned"):
@@ -179,17 +240,99 @@ class LearningAbandoned(Base, tag="learning_abandoned"):
     reason: str
 
 
-# --- task transparency, contexts: carried as data, decided in their subsystems -----------
-class SubsystemChanged(Base, tag="subsystem_changed"):
-    """A subsystem's own transition, with its payload as deterministic JSON text."""
+# --- task transparency (seed 002): the teaching dialogue of its table 1 -------------------
+class TaskStarted(Base, tag="task_started"):
+    task: str
+    objects: tuple[str, ...] = ()
 
-    subsystem: str
-    change: str
-    payload: str = "{}"
+
+class TaskMoveBegun(Base, tag="task_move_begun"):
+    task: str
+    move: int
+
+
+class TaskMoveObserved(Base, tag="task_move_observed"):
+    """A move action segmented: the object of attention and the relations it ended in."""
+
+    task: str
+    object: str
+    objectives: tuple[str, ...] = ()
+    displacement: float = 0.0
+    moved: tuple[str, ...] = ()
+
+
+class TaskDemonstrationEnded(Base, tag="task_demonstration_ended"):
+    task: str
+    demonstrations: int
+    changed: tuple[str, ...] = ()
+    goal: tuple[str, ...] = ()
+    plan: str = ""
+
+
+class TaskDemonstrationRepeated(Base, tag="task_demonstration_repeated"):
+    task: str
+    demonstration: int
+
+
+class TaskExecutionStarted(Base, tag="task_execution_started"):
+    task: str
+    order: tuple[str, ...] = ()
+    goal: tuple[str, ...] = ()
+
+
+class TaskActionShown(Base, tag="task_action_shown"):
+    task: str
+    index: int
+    object: str
+    objectives: tuple[str, ...] = ()
+
+
+class TaskPlacementChosen(Base, tag="task_placement_chosen"):
+    """Where the robot points: found by Nelder-Mead over the relation models."""
+
+    task: str
+    object: str
+    position: tuple[float, float, float]
+    satisfied: tuple[str, ...] = ()
+    unsatisfied: tuple[str, ...] = ()
+
+
+class TaskGoalClarified(Base, tag="task_goal_clarified"):
+    task: str
+    object: str
+    edit: str  # forget(o) | also_consider(rel(a,b)) | only_consider(o)
+    clarification: int
+    before: tuple[str, ...] = ()
+    after: tuple[str, ...] = ()
+    goal: tuple[str, ...] = ()
+
+
+class TaskActionDone(Base, tag="task_action_done"):
+    task: str
+    index: int
+    object: str
+
+
+class TaskExecutionFinished(Base, tag="task_execution_finished"):
+    task: str
+    goal: tuple[str, ...] = ()
+
+
+class TaskCommandRefused(Base, tag="task_command_refused"):
+    command: str
+    reason: str
+    mode: str
+
+
+class TaskLearnerUpdated(Base, tag="task_learner_updated"):
+    """The task learner's state after a command: what the `tasks` projection holds."""
+
+    learning: TaskLearning
+    pointed: tuple[float, float, float] | None = None
 
 
 # --- contexts (seed 001): demonstrations, context learning, goal selection ------------------
-# Numbers travel inside JSON text (`tables`, `scores`), so events keep no float fields.
+# The ANOVA tables and scores travel as JSON text: their F values may be infinite.
 class DemonstrationStarted(Base, tag="demonstration_started"):
     """The tutor began tele-operating a demonstration of a goal (its `number`-th)."""
 
@@ -227,6 +370,8 @@ class ContextsLearned(Base, tag="contexts_learned"):
     contexts: tuple[str, ...] = ()
     disconnected: tuple[str, ...] = ()  # "context: node" for every node the F test disconnected
     tables: str = "[]"
+    learned: tuple[Context, ...] = ()
+    sequences: tuple[Goal, ...] = ()  # each learned goal as its contexts in order
 
 
 class GoalSelected(Base, tag="goal_selected"):
@@ -240,6 +385,72 @@ class GoalSelected(Base, tag="goal_selected"):
     pending: tuple[str, ...] = ()
     skipped: tuple[str, ...] = ()
     scores: str = "{}"  # JSON text: goal -> score (implicit selection)
+    network: NetworkState | None = None  # the network after priming (implicit selection)
+
+
+class NetworkActivated(Base, tag="network_activated"):
+    """One RFID read-out spread through the semantic network; while a context is being
+    demonstrated, the activation is also one sample of it."""
+
+    network: NetworkState
+    robot: tuple[float, float] = (0.0, 0.0)
+    sightings: tuple[Sighting, ...] = ()
+
+
+class ContextNamed(Base, tag="context_named"):
+    """The tutor named the context the next tele-operation command starts."""
+
+    name: str
+
+
+class Teleoperated(Base, tag="teleoperated"):
+    """A tele-operation command taken: what the gripper holds after it."""
+
+    primitive: str
+    holding: str | None = None
+
+
+class HoldingBelieved(Base, tag="holding_believed"):
+    """What the seed 001 robot believes its gripper holds, after an observation."""
+
+    holding: str | None = None
+
+
+class ContextStarted(Base, tag="context_started"):
+    goal: str
+    context: str
+    action: str
+    attention: str | None = None
+
+
+class ContextStepChosen(Base, tag="context_step_chosen"):
+    goal: str
+    context: str
+    phase: str
+    object: str
+    step: str
+
+
+class ContextDone(Base, tag="context_done"):
+    goal: str
+    context: str
+
+
+class CarryingDone(Base, tag="carrying_done"):
+    goal: str
+    done: tuple[str, ...] = ()
+
+
+class CarryingAbandoned(Base, tag="carrying_abandoned"):
+    goal: str
+    context: str
+    reason: str
+
+
+class CarryingUpdated(Base, tag="carrying_updated"):
+    """The goal being carried out after a transition (None: it ended)."""
+
+    carrying: Carrying | None = None
 
 
 Event = Union[
@@ -252,6 +463,7 @@ Event = Union[
     CommandUnderstood,
     Said,
     GoalSubmitted,
+    GoalProgressed,
     ActionSelected,
     ConditionChecked,
     ActionRequested,
@@ -266,13 +478,36 @@ Event = Union[
     LearningStarted,
     StepLearned,
     ActionLearned,
+    ActionsLoaded,
     LearningAbandoned,
-    SubsystemChanged,
+    TaskStarted,
+    TaskMoveBegun,
+    TaskMoveObserved,
+    TaskDemonstrationEnded,
+    TaskDemonstrationRepeated,
+    TaskExecutionStarted,
+    TaskActionShown,
+    TaskPlacementChosen,
+    TaskGoalClarified,
+    TaskActionDone,
+    TaskExecutionFinished,
+    TaskCommandRefused,
+    TaskLearnerUpdated,
     DemonstrationStarted,
     ContextDemonstrated,
     DemonstrationRecorded,
     ContextsLearned,
     GoalSelected,
+    NetworkActivated,
+    ContextNamed,
+    Teleoperated,
+    HoldingBelieved,
+    ContextStarted,
+    ContextStepChosen,
+    ContextDone,
+    CarryingDone,
+    CarryingAbandoned,
+    CarryingUpdated,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

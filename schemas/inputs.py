@@ -204,36 +204,11 @@ def _names(record: Input) -> Iterator[str]:
         yield from b.args
 
 
-_GOOD_NAMES: set[str] = set()  # names already found good: a stream names the same things again
-_GOOD_NAMES_LIMIT = 65536
-
-
-def names_known(record: Input) -> bool:
-    """Whether every name in a percepts input was found good before (a quick `first_bad_name`)."""
-    good = _GOOD_NAMES
-    if record.source not in good:
-        return False
-    body = record.body
-    for o in body.objects:
-        if o.id not in good or o.type not in good or o.colour not in good:
-            return False
-    for a in body.agents:
-        if a.id not in good:
-            return False
-    return True
-
-
 def first_bad_name(record: Input) -> str | None:
-    """The first name in an input that could not stand in a logic term, if any."""
-    good = _GOOD_NAMES
-    if type(record.body) is Percepts and names_known(record):
-        return None
+    """The first name in an input that could not stand in a logic term, if any (pure; the
+    engine keeps the names it found good in a bounded cache, `engine.names`)."""
     match = NAME_PATTERN.fullmatch
     for name in _names(record):
-        if name in good:
-            continue
         if match(name) is None:
             return name
-        if len(good) < _GOOD_NAMES_LIMIT:
-            good.add(name)
     return None

@@ -13,4 +13,4 @@ settings.load_profile("ci")
 def handover_lines():
     from adapters.session_script import load_script
 
-    return load_script("tests/sessions/handover.txt")
+    return load_script("adapters/sessions/handover.txt")

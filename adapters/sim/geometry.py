@@ -72,17 +72,6 @@ def box_extent_along(q, half: np.ndarray, d: np.ndarray) -> float:
     return float(sum(abs(float(r[:, i] @ d)) * half[i] for i in range(3)))
 
 
-def parse_point(text: str) -> np.ndarray | None:
-    """Parse "x,y,z" in metres; None if it is not three numbers."""
-    parts = text.split(",")
-    if len(parts) != 3:
-        return None
-    try:
-        return np.array([float(v) for v in parts])
-    except ValueError:
-        return None
-
-
 def min_jerk(s: float) -> float:
     """Smooth 0→1 time scaling with zero velocity and acceleration at both ends."""
     s = min(max(s, 0.0), 1.0)

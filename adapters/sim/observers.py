@@ -7,9 +7,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import primitives
+from . import aim
 from .geometry import direction_in_world
-from .states import ObserverSpec
 
 if TYPE_CHECKING:
     from .world import World
@@ -18,21 +17,6 @@ MOVED_THRESHOLD = 0.05  # metres along the direction
 VIEW_HALF_ANGLE = math.radians(50.0)
 VIEW_RANGE = 3.0  # metres
 LOOK_TOLERANCE = math.radians(10.0)
-
-SPECS: tuple[ObserverSpec, ...] = (
-    ObserverSpec("touching(?x,?y)", "a body of agent/object/fixture ?x is in contact with one of ?y"),
-    ObserverSpec("holding(?actor,?object)", "?actor's gripper or hand holds ?object"),
-    ObserverSpec(
-        "moved(?object,?direction)",
-        "?object moved >= 5 cm in ?direction (frame of the agent that last moved it) since that "
-        "moveObject began or since its marked reference pose",
-    ),
-    ObserverSpec("visible(?object)", "?object is in the robot's view and not occluded"),
-    ObserverSpec("visible(?actor,?object)", "?object is in ?actor's view and not occluded"),
-    ObserverSpec("reachable(?actor,?object)", "?actor could grasp ?object from where it is"),
-    ObserverSpec("looking(?actor,?direction)", "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
-    ObserverSpec("pointing(?actor,?location)", "?actor's last pointTo was at ?location and it has not moved since"),
-)
 
 
 def evaluate(w: "World", predicate: str, args: list[str]) -> bool:
@@ -57,7 +41,7 @@ def evaluate(w: "World", predicate: str, args: list[str]) -> bool:
     if predicate == "looking" and len(args) == 2:
         if args[0] not in w.agent_specs:
             return False
-        gaze = primitives.gaze_target(w, args[0], args[1])
+        gaze = aim.gaze_target(w, args[0], args[1])
         return gaze is not None and float(gaze @ w.gaze[args[0]]) >= math.cos(LOOK_TOLERANCE)
     if predicate == "pointing" and len(args) == 2:
         return w.pointing.get(args[0]) == args[1]
@@ -69,7 +53,7 @@ def reachable(w: "World", actor: str, obj: str) -> bool:
     if obj not in w.entities or actor not in w.agent_specs:
         return False
     if actor == w.robot_id:
-        return not isinstance(primitives.grasp_plan(w, obj), str)
+        return not isinstance(aim.grasp_plan(w, obj), str)
     eye = np.array(w.agent_specs[actor].eye)
     return float(np.linalg.norm(np.array(w.entities[obj].pose.p) - eye)) <= w.agent_specs[actor].reach
 

@@ -15,16 +15,12 @@ import numpy as np
 import sapien
 
 from . import observers
-from .geometry import (
-    box_extent_along,
-    direction_in_world,
-    parse_point,
-    pose_from_axes,
-    rotation_matrix,
-)
+from .aim import UP, gaze_target, grasp_plan, point_of, toward
+from .geometry import box_extent_along, direction_in_world, pose_from_axes
 from .hand import HAND_HALF, HumanHand
-from .panda import FINGER_OPEN, MAX_GRASP_WIDTH
-from .states import ActionResult, PrimitiveSpec
+from .panda import FINGER_OPEN
+from .specs import pointed_location
+from .states import ActionResult
 
 if TYPE_CHECKING:
     from .world import World
@@ -34,55 +30,7 @@ Steps = Generator[None, None, ActionResult]
 MOVE_DISTANCE = 0.15  # metres per moveObject
 LOOK_TIME = 0.3  # seconds to turn the gaze
 HAND_SPEED, HAND_APPROACH_SPEED = 0.35, 0.08  # m/s
-ARM_LINE_SPEED, ARM_APPROACH_SPEED = 0.15, 0.08  # m/s
-UP = np.array([0.0, 0.0, 1.0])
-
-ARITY = {
-    "findObject": 1,
-    "graspObject": 1,
-    "moveObject": 2,
-    "releaseObject": 1,
-    "look": 1,
-    "pointTo": 1,
-    "placeObject": 2,
-}
-
-SPECS: tuple[PrimitiveSpec, ...] = (
-    PrimitiveSpec("findObject", (("?actor", "agent"), ("?object", "object")), (), ("visible(?actor,?object)",)),
-    PrimitiveSpec(
-        "graspObject",
-        (("?actor", "agent"), ("?object", "object")),
-        ("reachable(?actor,?object)",),
-        ("touching(?actor,?object)", "holding(?actor,?object)"),
-    ),
-    PrimitiveSpec(
-        "moveObject",
-        (("?actor", "agent"), ("?object", "object"), ("?direction", "direction")),
-        ("holding(?actor,?object)",),
-        ("moved(?object,?direction)",),
-    ),
-    PrimitiveSpec(
-        "releaseObject",
-        (("?actor", "agent"), ("?object", "object")),
-        ("holding(?actor,?object)",),
-        ("not(holding(?actor,?object))",),
-    ),
-    PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
-    PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
-    # A person puts an object down at an exact place (seed 002: the teacher places what the
-    # robot points at); the location is "x,y", "x,y,z", an xyz_ atom, or "pointed" (where the
-    # robot last pointed). Only human hands do it.
-    PrimitiveSpec("placeObject", (("?actor", "agent"), ("?object", "object"), ("?location", "location")), (), ()),
-)
-
-# Gaze words: (yaw offset, pitch) in degrees in the agent's frame.
-GAZE_WORDS = {
-    "forward": (0.0, -40.0),
-    "up": (0.0, 15.0),
-    "down": (0.0, -75.0),
-    "left": (60.0, -40.0),
-    "right": (-60.0, -40.0),
-}
+ARM_LINE_SPEED = 0.15  # m/s
 
 
 def begin(w: "World", actor: str, primitive: str, args: list[str]) -> ActionResult | Steps:
@@ -110,45 +58,6 @@ def begin(w: "World", actor: str, primitive: str, args: list[str]) -> ActionResu
 # --- gaze ------------------------------------------------------------------------------------
 
 
-def gaze_for_word(w: "World", agent: str, word: str) -> np.ndarray:
-    """Unit gaze vector for a direction word in the agent's frame."""
-    dyaw, pitch = GAZE_WORDS[word]
-    yaw = w.agent_yaw(agent) + math.radians(dyaw)
-    p = math.radians(pitch)
-    return np.array([math.cos(p) * math.cos(yaw), math.cos(p) * math.sin(yaw), math.sin(p)])
-
-
-def parse_location(text: str) -> np.ndarray | None:
-    """ "x,y,z", "x,y" (z = 0) or a term-safe atom "xyz_<x>_<y>_<z>" ('m' marks a minus) as a point."""
-    if text.startswith("xyz_"):
-        parts = text[4:].split("_")
-        if len(parts) != 3:
-            return None
-        try:
-            return np.array([-float(v[1:]) if v.startswith("m") else float(v) for v in parts])
-        except ValueError:
-            return None
-    point = parse_point(text)
-    if point is None and text.count(",") == 1:
-        point = parse_point(text + ",0")
-    return point
-
-
-def _location(w: "World", text: str) -> np.ndarray | None:
-    """An object id, an agent id, "x,y,z" or an xyz_ atom as a world point."""
-    if text in w.entities:
-        return np.array(w.entities[text].pose.p, dtype=np.float64)
-    if text in w.agent_specs:
-        return np.array(w.agent_specs[text].eye, dtype=np.float64)
-    return parse_location(text)
-
-
-def _toward(w: "World", agent: str, point: np.ndarray) -> np.ndarray:
-    v = point - np.array(w.agent_specs[agent].eye)
-    n = float(np.linalg.norm(v))
-    return v / n if n > 1e-9 else w.gaze[agent]
-
-
 def _wait(w: "World", seconds: float) -> Generator[None, None, None]:
     for _ in range(max(int(round(seconds / w.dt)), 1)):
         yield
@@ -160,20 +69,12 @@ def _find(w: "World", actor: str, obj: str) -> ActionResult | Steps:
 
     def run() -> Steps:
         yield from _wait(w, LOOK_TIME)
-        w.gaze[actor] = _toward(w, actor, np.array(w.entities[obj].pose.p, dtype=np.float64))
+        w.gaze[actor] = toward(w, actor, np.array(w.entities[obj].pose.p, dtype=np.float64))
         if observers.visible_to(w, actor, obj):
             return ActionResult(True)
         return ActionResult(False, f"I could not find the {w.spoken(obj)}.")
 
     return run()
-
-
-def gaze_target(w: "World", actor: str, direction: str) -> np.ndarray | None:
-    """The gaze for a direction word, an object or agent id, or "x,y,z"; None if unknown."""
-    if direction in GAZE_WORDS:
-        return gaze_for_word(w, actor, direction)
-    point = _location(w, direction)
-    return None if point is None else _toward(w, actor, point)
 
 
 def _look(w: "World", actor: str, direction: str) -> ActionResult | Steps:
@@ -222,60 +123,6 @@ def _guard(w: "World", body: Steps) -> Steps:
     except GeneratorExit:
         w.robot.hold_here()
         raise
-
-
-def grasp_plan(w: "World", obj: str):
-    """Pre-grasp and grasp TCP poses with their joint solutions, or a failure reason."""
-    r = w.robot
-    e = w.entities[obj]
-    pose = e.pose
-    c = np.array(pose.p, dtype=np.float64)
-    half = np.array(w.object_specs[obj].size) / 2
-    if float(np.linalg.norm(c - r.shoulder())) > w.agent_specs[w.robot_id].reach:
-        return f"the {w.spoken(obj)} is out of my reach"
-    rot = rotation_matrix(pose.q)
-    axes = []
-    for i in range(3):
-        a = rot[:, i].copy()
-        a[2] = 0.0
-        n = float(np.linalg.norm(a))
-        if n > 0.5:
-            a /= n
-            axes.append((2 * box_extent_along(pose.q, half, a), i, a))
-    if not axes:
-        return f"I cannot grasp the {w.spoken(obj)} the way it lies"
-    fits = [t for t in axes if t[0] <= MAX_GRASP_WIDTH]
-    if not fits:
-        return f"the {w.spoken(obj)} is too wide for my gripper"
-    # Prefer closing the fingers sideways (across the robot's forward axis), which leaves the
-    # object's front and back faces free for another agent's hand; then the narrower side.
-    yaw = w.agent_yaw(w.robot_id)
-    fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-    fits.sort(key=lambda t: (round(abs(float(t[2] @ fwd)), 1), t[0], t[1]))
-    _, _, close_axis = fits[0]
-    ez = box_extent_along(pose.q, half, UP)
-    top, bottom = c[2] + ez, c[2] - ez
-    support = w.support_top(c[0], c[1])
-    tcp_z = max(top - 0.018, c[2])
-    if bottom - support < 0.01:  # resting on a table: keep the finger pads off its surface
-        tcp_z = max(tcp_z, support + 0.011)
-    point = np.array([c[0], c[1], tcp_z])
-    cur_y = rotation_matrix(r.tcp_pose().q)[:, 1]
-    signs = (1.0, -1.0) if float(close_axis @ cur_y) >= 0 else (-1.0, 1.0)
-    down = np.array([0.0, 0.0, -1.0])
-    for s in signs:
-        y = close_axis * s
-        x = np.cross(y, down)
-        grasp = pose_from_axes(point, x, y, down)
-        pre = pose_from_axes(point + UP * 0.10, x, y, down)
-        q_pre = r.ik(pre, r.arm_target)
-        if q_pre is None:
-            continue
-        line = r.plan_line(grasp, w.dt, ARM_APPROACH_SPEED, start=pre, q_start=q_pre)
-        if line is None:
-            continue
-        return q_pre, line
-    return f"the {w.spoken(obj)} is out of my reach"
 
 
 def _grasp_robot(w: "World", actor: str, obj: str) -> ActionResult | Steps:
@@ -391,7 +238,7 @@ def _release_robot(w: "World", actor: str, obj: str) -> ActionResult | Steps:
 
 
 def _point_robot(w: "World", actor: str, location: str) -> ActionResult | Steps:
-    point = _location(w, location)
+    point = point_of(w, location)
     if point is None:
         return ActionResult(False, f"I do not know where {location} is")
     r = w.robot
@@ -422,7 +269,7 @@ def _point_robot(w: "World", actor: str, location: str) -> ActionResult | Steps:
     traj = r.plan_joint(q, w.dt)
 
     def run() -> Steps:
-        w.gaze[actor] = _toward(w, actor, point)
+        w.gaze[actor] = toward(w, actor, point)
         yield from _arm(w, traj)
         yield from _wait(w, 0.1)
         w.pointing[actor] = location
@@ -553,7 +400,7 @@ def _release_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
 
 
 def _point_hand(w: "World", actor: str, location: str) -> ActionResult | Steps:
-    point = _location(w, location)
+    point = point_of(w, location)
     if point is None:
         return ActionResult(False, f"I do not know where {location} is")
     hand = w.hands[actor]
@@ -566,19 +413,12 @@ def _point_hand(w: "World", actor: str, location: str) -> ActionResult | Steps:
     yaw = math.atan2(u[1], u[0])
 
     def run() -> Steps:
-        w.gaze[actor] = _toward(w, actor, point)
+        w.gaze[actor] = toward(w, actor, point)
         yield from _hand_path(w, hand, hand.plan_line(goal, yaw, w.dt, HAND_SPEED))
         w.pointing[actor] = location
         return ActionResult(True)
 
     return _hand_guard(hand, run())
-
-
-def pointed_location(pointing: dict[str, str]) -> str | None:
-    """Where some agent last pointed (agents in id order), for placeObject ... pointed."""
-    for agent in sorted(pointing):
-        return pointing[agent]
-    return None
 
 
 PLACE_LIFT = 0.06  # metres above the table an object is carried at
@@ -594,7 +434,7 @@ def _place_hand(w: "World", actor: str, obj: str, location: str) -> ActionResult
         return ActionResult(False, f"I am already holding the {w.spoken(hand.held)}")
     if location == "pointed":
         location = pointed_location({a: v for a, v in w.pointing.items() if a != actor}) or ""
-    point = _location(w, location) if location else None
+    point = point_of(w, location) if location else None
     if point is None:
         return ActionResult(False, f"I do not know where {location or 'that'} is")
     entity, body = w.entities[obj], w.bodies[obj]

@@ -15,7 +15,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore")
     import sapien
 
-from . import observers, primitives
+from . import aim, observers, primitives, specs
 from .geometry import to_pose7, to_sapien, yaw_of
 from .hand import HumanHand
 from .panda import Panda
@@ -88,7 +88,7 @@ class World:
             else:
                 pos = a.hand if a.hand is not None else (a.base[0], a.base[1], a.base[2] + 0.3)
                 self.hands[a.id] = HumanHand(self.scene, a.id, pos, yaw)
-            self.gaze[a.id] = primitives.gaze_for_word(self, a.id, "forward")
+            self.gaze[a.id] = aim.gaze_for_word(self, a.id, "forward")
 
         # Reference poses for moved(): position and the agent whose frame gives the direction.
         first = self.robot_id or (spec.agents[0].id if spec.agents else "")
@@ -160,7 +160,7 @@ class World:
 
     def capabilities(self) -> Capabilities:
         """The primitives and observers this world offers to every agent."""
-        return Capabilities(primitives=primitives.SPECS, observers=observers.SPECS)
+        return Capabilities(primitives=specs.PRIMITIVES, observers=specs.OBSERVERS)
 
     # --- actions -----------------------------------------------------------------------------
     def start(self, actor: str, primitive: str, args: list[str]) -> int:
@@ -208,14 +208,14 @@ class World:
             self.refs[obj] = (np.array(self.entities[obj].pose.p, dtype=np.float64), agent)
 
     def _begin(self, actor: str, primitive: str, args: list[str]) -> ActionResult | Iterator[None]:
-        if primitive not in primitives.ARITY:
+        if primitive not in specs.ARITY:
             return ActionResult(False, f"unknown primitive {primitive}")
         if actor not in self.agent_specs:
             return ActionResult(False, f"unknown agent {actor}")
-        if args and len(args) == primitives.ARITY[primitive] + 1 and args[0] == actor:
+        if args and len(args) == specs.ARITY[primitive] + 1 and args[0] == actor:
             args = args[1:]  # tolerate the actor repeated as the first argument
-        if len(args) != primitives.ARITY[primitive]:
-            return ActionResult(False, f"{primitive} needs {primitives.ARITY[primitive]} argument(s) after the actor")
+        if len(args) != specs.ARITY[primitive]:
+            return ActionResult(False, f"{primitive} needs {specs.ARITY[primitive]} argument(s) after the actor")
         if actor in self._busy:
             return ActionResult(False, f"I am still doing {self._actions[self._busy[actor]].primitive}")
         return primitives.begin(self, actor, primitive, args)

@@ -287,14 +287,14 @@ def _setup_readline(completer: Completer):
 def interactive(args: argparse.Namespace) -> int:
     """The keyboard session (`teachbus run --scene NAME`)."""
     from engine.cli import inspect as inspecting
-    from engine.cli.main import _new_log_dir
+    from engine.cli.session import new_log_dir
 
     try:
         objects, agents = scene_ids(args.scene)
     except Exception as err:  # noqa: BLE001 - a missing or bad scene file is the person's to fix
         raise inspecting.UserError(str(err)) from None
     human = next((a for a in agents if a == "human"), agents[-1] if agents else "human")
-    log = args.log or _new_log_dir(args.scene)
+    log = args.log or new_log_dir(args.scene)
     physics = os.environ.get("TEACHBUS_PHYSICS", "1") != "0"
     console = Console(args.scene, log, Settings(session=args.session), args.seed, physics,
                       getattr(args, "knowledge", None), human)

@@ -5,8 +5,13 @@
         2-D world, fast and deterministic), learn its contexts by ANOVA (tables I-VI), prime
         the robot with concrete and carry the selected goal out in the SAPIEN rubble scene
         (adapters/sim/scenes/rubble.toml) until the rubble lies at the safe sign.
-    teachbus experiment transparency --task cleanup --teachers 18 --seed 1 [--json]
-        seed 002: transparent against non-transparent teaching (engine.transparency.experiment).
+    teachbus experiment transparency --task cleanup|door|both --teachers 18 --seed 1
+            [--design seed|paired] [--rows] [--plot FIG17.png] [--json]
+        seed 002: transparent against non-transparent teaching (engine.transparency.experiment):
+        tables 4 and 5 beside the seed's, figure 17's curve, accuracy per demonstration.
+    teachbus experiment transparency --calibrate [--teachers 36] [--seed 1000] [--out docs/calibration.txt]
+        fit the teacher model's free parameters (engine/transparency/teachers.toml) to the
+        seed's clarification counts and re-demonstrations; prints the grid and the choice.
 
 A progress bar goes to stderr; with --json, stdout holds only the JSON document.
 """
@@ -14,9 +19,11 @@ A progress bar goes to stderr; with --json, stdout holds only the JSON document.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from contextlib import contextmanager
+from pathlib import Path
 from typing import Callable, Iterator
 
 
@@ -83,16 +90,56 @@ def rubble(args: argparse.Namespace) -> int:
     return 0 if outcome.get("rubble_at_safe_sign") else 1
 
 
+def transparency_arguments(p: argparse.ArgumentParser) -> None:
+    """The options of `teachbus experiment transparency`."""
+    p.add_argument("--task", choices=("cleanup", "door", "both"), default="cleanup")
+    p.add_argument("--teachers", type=int, default=None, help="18 for the study, 36 for --calibrate")
+    p.add_argument("--seed", type=int, default=None, help="0 for the study, 1000 for --calibrate")
+    p.add_argument("--design", choices=("seed", "paired"), default="seed",
+                   help="seed: groups of 8 and 10, one condition per task (default); paired: both conditions")
+    p.add_argument("--rows", action="store_true", help="also one row per teacher")
+    p.add_argument("--plot", type=Path, help="write figure 17 and the accuracy curves to this PNG")
+    p.add_argument("--calibrate", action="store_true", help="fit the free parameters of teachers.toml")
+    p.add_argument("--out", type=Path, help="with --calibrate: also write the table to this file")
+    p.add_argument("--json", action="store_true")
+
+
 def transparency(args: argparse.Namespace) -> int:
     try:
-        from engine.transparency.experiment import format_table, run_experiment
+        experiment = importlib.import_module("engine.transparency.experiment")
     except ImportError as err:
         print(f"teachbus: the transparency study (engine.transparency.experiment) is not available: {err}", file=sys.stderr)
         return 2
-    with _progress(f"transparency {args.task}: teachers", "teachers") as advance:
-        result = run_experiment(args.task, args.teachers, args.seed, progress=advance)
+    if getattr(args, "calibrate", False):
+        return _calibrate(experiment, args)
+    teachers = 18 if args.teachers is None else args.teachers
+    seed = 0 if args.seed is None else args.seed
+    tasks = ("cleanup", "door") if args.task == "both" else (args.task,)
+    design = getattr(args, "design", "seed")
+    options = {} if design == "seed" else {"design": design}  # the seed's design is the default
+    results = []
+    for task in tasks:
+        with _progress(f"transparency {task}: teachers", "teachers") as advance:
+            results.append(experiment.run_experiment(task, teachers, seed, progress=advance, **options))
     if args.json:
-        print(json.dumps(result, indent=2, allow_nan=False))
+        print(json.dumps(results[0] if len(results) == 1 else results, indent=2, allow_nan=False))
     else:
-        print(format_table(result))
+        rows = {"per_teacher": True} if getattr(args, "rows", False) else {}
+        print("\n\n".join(experiment.format_table(r, **rows) for r in results))
+    if getattr(args, "plot", None):
+        print(f"figure 17 and the accuracy curves: {experiment.plot(results, args.plot)}", file=sys.stderr)
+    return 0
+
+
+def _calibrate(experiment, args: argparse.Namespace) -> int:
+    teachers = 36 if args.teachers is None else args.teachers
+    seed = 1000 if args.seed is None else args.seed
+    with _progress("calibrating the teacher model", "runs") as advance:
+        result = experiment.calibrate(teachers, seed, progress=advance)
+    if args.json:
+        print(json.dumps({k: v for k, v in result.items() if k not in ("best_tt", "best_ntt")}, indent=2, allow_nan=False))
+    else:
+        print(experiment.format_calibration(result))
+    if args.out:
+        args.out.write_text(experiment.format_calibration(result) + "\n")
     return 0

@@ -2,15 +2,16 @@
 
 For a learned action: its script in the seed's Learning State form (name, args, steps,
 effects) and, for every step and argument, where it came from (the utterance and its
-sequence number) and why an argument became `?actor`, `?var_N`, a parameter name, or stayed
-a constant (seed 000, Table 3, as `engine.goals.learning.generalise` applies it). Everything
-is derived from the journal's events and their `cause` chains: `learning_started`,
-`step_learned` (it carries the bindings), `action_learned`, `goal_submitted`,
-`utterance_parsed`, `references_resolved`.
+sequence number) and the rule of seed 000's Table 3 that named each argument (known, agent,
+input, constant; and whether a fresh ?var_N was made), as `step_learned` records it: the
+rules are applied once, by `engine.goals.learning.generalise`, and only read here. Everything
+is read from the journal's events and their `cause` chains: `learning_started`, `step_learned`
+(its `arguments`), `action_learned` (its `definition`), `goal_submitted`, `utterance_parsed`, `references_resolved`.
 
 Learned tasks (seed 002) and learned goals (seed 001) are explained by one function per kind
-(`explain_tasks`, `explain_context_goals`): they read the `subsystem_changed` events those
-subsystems write, and say "no tasks learned" when there are none.
+(`explain_tasks`, `explain_context_goals`): they read the typed events those subsystems write
+(`task_demonstration_ended`, `task_goal_clarified`; `contexts_learned` and the carrying out of
+a goal), and say "no tasks learned" when there are none.
 
 This module also says what a journal is (`provenance`, `attachments`), which the session
 writes into every journal segment so that a log found on a disk explains itself.
@@ -24,14 +25,16 @@ import json
 from pathlib import Path
 from typing import Iterable
 
+import msgspec
+
+from engine.cli.reading import UserError, tracked
+from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
 from schemas.terms import Predicate, try_parse_term
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 LEXICON_PATH = PROJECT_ROOT / "engine" / "nlu" / "lexicon.toml"
-TASK_SUBSYSTEMS = ("tasks", "transparency")  # seed 002's subsystems, by the names they may take
-CONTEXT_SUBSYSTEMS = ("contexts",)  # seed 001's
 
 
 # --- provenance: what a journal is -------------------------------------------------------
@@ -106,50 +109,6 @@ def attachments(scene: str, script: Path | None = None) -> list[tuple[str, str, 
     return out
 
 
-# --- progress on large journals ----------------------------------------------------------
-PROGRESS_MIN_RECORDS = 20_000  # below this a replay is quick enough to need no bar
-PROGRESS_CHUNK = 1_000
-
-
-class Tracked(list):
-    """The entries of a journal, showing a `rich` progress bar on stderr the first time they
-    are iterated (folding, `replay --check`); later iterations are plain. A drop-in for the
-    list `app.fold_entries` and `replay.check.check` take."""
-
-    def __init__(self, entries, description: str, console=None) -> None:
-        super().__init__(entries)
-        self.description = description
-        self.console = console
-        self._shown = False
-
-    def __iter__(self):
-        if self._shown:
-            yield from super().__iter__()
-            return
-        self._shown = True
-        from rich.console import Console
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-        console = self.console or Console(stderr=True)
-        columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-        with Progress(*columns, console=console, transient=True) as bar:
-            task = bar.add_task(self.description, total=len(self))
-            for i, entry in enumerate(super().__iter__(), 1):
-                if i % PROGRESS_CHUNK == 0:
-                    bar.update(task, completed=i)
-                yield entry
-            bar.update(task, completed=len(self))
-
-
-def tracked(entries: list[Entry], description: str = "replaying", force: bool = False, console=None) -> list[Entry]:
-    """`entries` with a progress bar when the journal is large and stderr is a terminal."""
-    import sys
-
-    if force or (len(entries) >= PROGRESS_MIN_RECORDS and sys.stderr.isatty()):
-        return Tracked(entries, description, console)
-    return entries
-
-
 # --- reading the journal -----------------------------------------------------------------
 class Journal:
     """The entries of a journal, indexed by sequence number and by cause."""
@@ -158,7 +117,6 @@ class Journal:
         self.entries = entries
         self.by_seq = {e.seq: e for e in entries}
         self.position = {e.seq: i for i, e in enumerate(entries)}
-        self.agents: set[str] = set()
         self.refs: dict[str, str] = {}  # reference id -> entity (object_0 -> knife)
         self._index()
 
@@ -166,9 +124,7 @@ class Journal:
         selected: dict[int, events.ActionSelected] = {}
         for e in self.entries:
             r = e.record
-            if isinstance(r, inputs.Input) and isinstance(r.body, (inputs.Capabilities, inputs.Percepts)):
-                self.agents.update(a.id for a in r.body.agents)
-            elif isinstance(r, events.ReferenceGrounded):
+            if isinstance(r, events.ReferenceGrounded):
                 self.refs[r.ref] = r.entity
             elif isinstance(r, events.ActionSelected) and not r.script:
                 selected[r.goal_id] = r
@@ -260,8 +216,7 @@ def learned_actions(journal: Journal) -> list[dict]:
                 "name": r.name, "inputs": list(r.args), "depth": r.depth, "started_seq": e.seq,
                 "goal": str(term) if term is not None else "",
                 "taught_by": _where(journal, r.cause), "steps": [],
-                "names": {"?actor": r.args[0]} if r.args else {},
-                "named_at": {"?actor": {"seq": e.seq, "why": "the learning state's actor: the first argument of the goal"}},
+                "named_at": {"?actor": {"seq": e.seq, "step": None}} if r.args else {},
             })
         elif isinstance(r, events.StepLearned) and open_states:
             state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
@@ -277,19 +232,30 @@ def learned_actions(journal: Journal) -> list[dict]:
     return done
 
 
-def _finish(journal: Journal, state: dict, e: Entry) -> dict:
+def _script_of(r: events.ActionLearned):
+    """The learned script as the event carries it (its text form for events without one)."""
+    if r.definition is not None:
+        return r.definition
     from engine.goals import scripts
 
-    r: events.ActionLearned = e.record
     try:
-        script = scripts.parse_script(r.script)
-        args, effects, steps = list(script.args), list(script.effects), scripts.steps_seed_form(script.body)
-        params = list(script.params)
+        return scripts.parse_script(r.script)
     except (scripts.ScriptSyntaxError, ValueError):
+        return None
+
+
+def _finish(journal: Journal, state: dict, e: Entry) -> dict:
+    from engine.goals.scripts import steps_seed_form
+
+    r: events.ActionLearned = e.record
+    script = _script_of(r)
+    if script is not None:
+        args, effects, steps, params = list(script.args), list(script.effects), steps_seed_form(script.body), list(script.params)
+    else:
         args, effects, steps, params = [], [], [], []
     return {
         "name": r.name, "params": params, "args": args, "steps_seed_form": steps, "effects": effects,
-        "script": r.script, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
+        "script": r.script, "replaced": r.replaced, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
         "goal": state["goal"], "inputs": state["inputs"], "depth": state["depth"], "started_seq": state["started_seq"],
         "taught_by": state["taught_by"], "steps": state["steps"],
     }
@@ -297,7 +263,10 @@ def _finish(journal: Journal, state: dict, e: Entry) -> dict:
 
 def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     r: events.StepLearned = e.record
-    actor, name, args = _step_parts(r.step)
+    if r.definition is not None:
+        actor, name, args = r.definition.actor, r.definition.name, tuple(r.definition.args)
+    else:
+        actor, name, args = _step_parts(r.step)
     goal_id = journal.goal_of_step(e)
     cause = journal.record(r.cause)
     if goal_id is not None:
@@ -309,83 +278,85 @@ def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
                   "learned_seq": learned.seq if learned else None}
     else:
         source = {"kind": "other", **_where(journal, r.cause)}
-    before = dict(state["names"])
-    bindings = dict(r.bindings)
-    explained = []
-    for position, token in enumerate((actor,) + args):
-        explained.append(_explain_arg(journal, state, before, bindings, position, token, e.seq, source))
-    for token, value in bindings.items():
-        if token not in state["names"]:
-            state["names"][token] = value
-            state["named_at"][token] = {"seq": e.seq, "step": len(state["steps"]) + 1, "utterance": source.get("utterance")}
+    number = len(state["steps"]) + 1
+    explained = [_explain_arg(journal, state, position, argument, source)
+                 for position, argument in enumerate(r.arguments)]
+    for argument in r.arguments:  # where each name was first given, for the steps after this one
+        if argument.rule in ("agent", "input"):
+            state["named_at"].setdefault(argument.written, {"seq": e.seq, "step": number})
     return {"seq": e.seq, "step": r.step, "seed_form": " ".join((name, actor) + args), "source": source,
             "resolved": journal.resolution(source["utterance"]["seq"]) if source.get("utterance") else {},
-            "args": explained}
+            "args": explained, "rules": step_rules_text(r)}
 
 
-def _explain_arg(journal: Journal, state: dict, before: dict, bindings: dict, position: int, token: str,
-                 seq: int, source: dict) -> dict:
+def step_rules_text(r: events.StepLearned) -> str:
+    """'?actor.graspObject(?object): ?actor = self (known), ?object = object_0 (input)'."""
+    if not r.arguments:
+        return f"{r.step}: (the journal does not record how its arguments were named)"
+    return f"{r.step}: " + ", ".join(f"{a.written} = {a.value} ({rule_text(a)})" for a in r.arguments)
+
+
+def rule_text(a: events.NamedArgument) -> str:
+    """'input', or 'agent, fresh' when the step's parameter name was taken and a ?var_N was made."""
+    return f"{a.rule}, fresh" if a.fresh else a.rule
+
+
+def _explain_arg(journal: Journal, state: dict, position: int, argument: events.NamedArgument, source: dict) -> dict:
+    """One argument as `step_learned` recorded it; `why` only says what its recorded rule means."""
     role = "actor" if position == 0 else f"argument {position}"
     goal = state["goal"] or f"{state['name']}({','.join(state['inputs'])})"
-    if not token.startswith("?"):
-        return {"position": role, "name": token, "value": token, "kind": "constant",
-                "why": f"{token} is neither an agent nor one of the values {goal} was taught with "
-                       f"({', '.join(state['inputs'])}), so it stays a constant"}
-    value = bindings.get(token, before.get(token, ""))
+    name, value, rule = argument.written, argument.value, argument.rule
     shown = journal.entity(value)
-    if token in before:
-        named = state["named_at"].get(token, {})
-        if token == "?actor" and named.get("step") is None:
-            why = f"{shown} is the actor of the learning state: the first argument of {goal}, named ?actor when learning began"
+    out = {"position": role, "name": name, "value": value, "kind": rule, "fresh": bool(argument.fresh)}
+    if rule == "known":
+        named = state["named_at"].get(name, {})
+        out["named_at"] = named
+        if named and named.get("step") is None:
+            why = f"{shown} is the actor of the learning state: the first argument of {goal}, named {name} when learning began"
         else:
-            where = f" at step {named['step']} (seq {named['seq']})" if named.get("step") else ""
-            why = f"{shown} was already named {token}{where}, so the step uses that name"
-        return {"position": role, "name": token, "value": value, "kind": "known", "why": why, "named_at": named}
-    if value in journal.agents or position == 0:
-        if token.startswith("?var_"):
-            why = (f"{shown} is an agent other than {before.get('?actor', 'the actor')} (already ?actor), "
-                   f"so it becomes a new variable {token}")
-        else:
-            why = f"{shown} is an agent not yet named; it takes the step's parameter name {token}"
-        kind = "agent"
-    elif value in state["inputs"]:
-        k = state["inputs"].index(value) + 1
-        if token.startswith("?var_"):
-            why = (f"{shown} equals argument {k} of {goal}; the step's parameter name was already taken by "
-                   f"another value, so it gets a fresh variable {token}")
-        else:
-            why = f"{shown} equals argument {k} of {goal}, so it is named after the step's parameter, {token}"
-        kind = "input"
+            where = f" at step {named['step']} (seq {named['seq']})" if named else ""
+            why = f"{shown} was already named {name}{where}, so the step uses that name"
+    elif rule in ("agent", "input"):
+        what = "an agent" if rule == "agent" else f"one of the values {goal} was taught with"
+        named = (f"the step's parameter name was already taken, so it becomes a new variable {name}"
+                 if argument.fresh else f"it takes the step's parameter name {name}")
+        why = f"{shown} is {what}, not yet named; {named}"
     else:
-        why = f"{shown} is named {token}"
-        kind = "named"
-    return {"position": role, "name": token, "value": value, "kind": kind, "why": why,
-            "mentioned": source.get("utterance")}
-
-
-# --- hooks for the other learners --------------------------------------------------------
-def _subsystem_changes(journal: Journal, subsystems: Iterable[str], words: tuple[str, ...]) -> list[dict]:
-    out = []
-    for e in journal.entries:
-        r = e.record
-        if isinstance(r, events.SubsystemChanged) and r.subsystem in subsystems and any(w in r.change for w in words):
-            try:
-                payload = json.loads(r.payload)
-            except ValueError:
-                payload = r.payload
-            out.append({"seq": e.seq, "subsystem": r.subsystem, "change": r.change, "payload": payload,
-                        "source": _where(journal, r.cause)})
+        why = f"{shown} is neither an agent nor one of the values {goal} was taught with, so it stays a constant"
+    out["why"] = why
+    if rule != "known":
+        out["mentioned"] = source.get("utterance")
     return out
 
 
+# --- the other learners: seed 002's tasks, seed 001's contexts -----------------------------
+TASK_EVENTS = (events.TaskDemonstrationEnded, events.TaskGoalClarified)  # a task's learned goal and plan
+CONTEXT_EVENTS = (events.ContextsLearned, events.ContextStarted, events.ContextDone,
+                  events.CarryingDone, events.CarryingAbandoned)  # contexts learned, goals carried out
+LONG_FIELDS = ("tables",)  # in the text, said by their size only
+
+
+def _fields(r: events.Base) -> dict:
+    out = msgspec.json.decode(msgspec.json.encode(r))  # as the JSON report holds it: lists, not tuples
+    out.pop("cause", None)
+    out.pop("kind", None)
+    return out
+
+
+def _transitions(journal: Journal, subsystem: str, kinds: tuple[type, ...]) -> list[dict]:
+    return [{"seq": e.seq, "subsystem": subsystem, "change": events.kind_of(e.record), "payload": _fields(e.record),
+             "source": _where(journal, e.record.cause)}
+            for e in journal.entries if isinstance(e.record, kinds)]
+
+
 def explain_tasks(journal: Journal) -> list[dict]:
-    """Seed 002: tasks learned from demonstration (goals, plans), as their subsystem journals them."""
-    return _subsystem_changes(journal, TASK_SUBSYSTEMS, ("learned", "plan", "goal"))
+    """Seed 002: tasks learned from demonstration (their goals and plans, and the goals clarified)."""
+    return _transitions(journal, "tasks", TASK_EVENTS)
 
 
 def explain_context_goals(journal: Journal) -> list[dict]:
-    """Seed 001: goals learned as sequences of contexts, as their subsystem journals them."""
-    return _subsystem_changes(journal, CONTEXT_SUBSYSTEMS, ("learned", "goal", "context"))
+    """Seed 001: goals learned as sequences of contexts, and how they were carried out."""
+    return _transitions(journal, "contexts", CONTEXT_EVENTS)
 
 
 def explain(entries: list[Entry], action: str | None = None, metadata: dict[str, str] | None = None) -> dict:
@@ -421,7 +392,7 @@ def action_text(action: dict) -> list[str]:
         else:
             origin = f"{_said(src)} -> goal {src.get('goal', '?')}"
         resolved = ", ".join(f"{k} = {v}" for k, v in step["resolved"].items())
-        out.append(f"  step {i}: {step['seed_form']}   (step_learned seq {step['seq']})")
+        out.append(f"  step {i}: {step['rules']}   (step_learned seq {step['seq']})")
         out.append(f"    from {origin}" + (f"; resolved {resolved}" if resolved else ""))
         for arg in step["args"]:
             out.append(f"    {arg['name']:<10} {arg['position']}: {arg['why']}")
@@ -442,18 +413,18 @@ def text(report: dict) -> str:
         out.append(f"{title}:")
         for item in items:
             out.append(f"  seq {item['seq']} {item['subsystem']} {item['change']}, from {_said(item['source'])}")
-            out.append("    " + json.dumps(item["payload"], sort_keys=True))
+            shown = {k: (f"<{len(v)} characters>" if k in LONG_FIELDS and isinstance(v, str) else v)
+                     for k, v in item["payload"].items()}
+            out.append("    " + json.dumps(shown, sort_keys=True))
     return "\n".join(out).rstrip() + "\n"
 
 
 def run(args: argparse.Namespace) -> int:
-    from engine.cli import inspect as inspecting
-
-    read = inspecting._read(args.log)
+    read = read_journal(args.log)
     report = explain(tracked(read.entries, "explaining"), args.action, read.metadata)
     if args.action is not None and not report["actions"]:
         learned = sorted({a["name"] for a in learned_actions(Journal(read.entries))})
-        raise inspecting.UserError(f"no action {args.action!r} was learned in {args.log}"
+        raise UserError(f"no action {args.action!r} was learned in {args.log}"
                                    f" (learned: {', '.join(learned) or 'none'})")
     if args.json:
         print(json.dumps(report, sort_keys=True))

@@ -1,21 +1,24 @@
-"""`teachbus replay`, `log` and `state`: reading journals, never a traceback for the user."""
+"""`teachbus replay`, `log`, `state` and `actions`: reading journals, never a traceback for the user.
+
+`log`, `state` and `actions` read the journal as it is: the state is the fold of its records
+(`app.fold_entries`, the registry's folds), so no decider runs and no parser, planner or data
+file is needed. Only `replay --check` decides again, to tell whether today's code agrees."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import sys
-from pathlib import Path
+
+import msgspec
 
 from engine import app, views
+from engine.cli.reading import UserError, tracked
+from engine.cli.reading import read as _read
 from engine.journal import Entry
 from schemas import events, inputs
 
 HIGHLIGHT = {"input_rejected", "goal_failed", "step_failed"}
-
-
-class UserError(Exception):
-    """A problem the user can fix (a missing file, a bad argument); printed without a traceback."""
 
 
 def _no_traceback(command):
@@ -33,23 +36,6 @@ def _no_traceback(command):
                             f"this command cannot work around ({type(err).__name__}: {err})") from None
 
     return guarded
-
-
-def _read(path: Path):
-    from replay.reader import JournalNotFound, read_journal
-
-    try:
-        read = read_journal(path)
-    except JournalNotFound as err:
-        raise UserError(str(err)) from None
-    except OSError as err:
-        raise UserError(f"cannot read {path}: {err.strerror or err}") from None
-    except Exception as err:  # noqa: BLE001 - damage the reader did not foresee: still a message
-        raise UserError(f"cannot read {path}: {type(err).__name__}: {err}") from None
-    for damage in read.damage:
-        dropped = f" ({damage.dropped_bytes} bytes dropped)" if damage.dropped_bytes else ""
-        print(f"teachbus: {damage.path}: {damage.what}{dropped}", file=sys.stderr)
-    return read
 
 
 def kind_of(entry: Entry) -> str:
@@ -81,7 +67,21 @@ def summary(entry: Entry) -> str:
             return f"{len(b.scripts)} scripts from {b.origin}"
         return b.__struct_config__.tag
     fields = {k: v for k, v in ((f, getattr(r, f)) for f in r.__struct_fields__) if k != "cause" and v not in ("", (), {}, None)}
-    return " ".join(f"{k}={v}" for k, v in fields.items())
+    return " ".join(f"{k}={_brief(v)}" for k, v in fields.items())
+
+
+def _brief(value) -> str:
+    """A field for the timeline: the state an event carries (a goal's stack, the discourse
+    memory, a network) by its type only; `log --json` has it whole."""
+    if isinstance(value, events.NamedArgument):
+        return f"{value.written}={value.value}({value.rule}{', fresh' if value.fresh else ''})"
+    if isinstance(value, msgspec.Struct):
+        return f"{type(value).__name__}(…)"
+    if isinstance(value, tuple) and value and all(isinstance(v, msgspec.Struct) for v in value):
+        if all(isinstance(v, events.NamedArgument) for v in value):
+            return ",".join(_brief(v) for v in value)
+        return f"[{len(value)} × {type(value[0]).__name__}]"
+    return str(value)
 
 
 def _select(entries: list[Entry], args: argparse.Namespace) -> list[Entry]:
@@ -117,8 +117,6 @@ def log(args: argparse.Namespace) -> int:
 def state(args: argparse.Namespace) -> int:
     read = _read(args.log)
     settings = app.settings_from_metadata(read.metadata)
-    from engine.cli.explain import tracked
-
     folded = app.fold_entries(settings, list(tracked(read.entries, "replaying")), args.at)
     view = views.state_json(folded)
     if args.json:
@@ -136,7 +134,7 @@ def state(args: argparse.Namespace) -> int:
 
 @_no_traceback
 def replay(args: argparse.Namespace) -> int:
-    from replay.check import check
+    from replay.check import check, describe
 
     read = _read(args.log)
     settings = app.settings_from_metadata(read.metadata)
@@ -152,8 +150,6 @@ def replay(args: argparse.Namespace) -> int:
     }
     status = 0
     if args.check:
-        from engine.cli.explain import tracked
-
         result = check(list(tracked(read.entries, "checking")), read.metadata)
         report["check"] = "identical" if result.divergence is None else "diverged"
         if result.divergence is not None:
@@ -169,8 +165,7 @@ def replay(args: argparse.Namespace) -> int:
         if result.divergence is None:
             print(f"check: every one of {result.records} records decided again identically")
         else:
-            d = result.divergence
-            print(f"check: diverged at sequence number {d.seq}\n  journal:  {d.original}\n  replayed: {d.replayed}")
+            print(describe(result.divergence))
     return status
 
 

@@ -1,7 +1,7 @@
 """`teachbus`: run sessions, and look into their journals.
 
 Examples:
-    teachbus run --scene handover --script tests/sessions/handover.txt
+    teachbus run --scene handover --script adapters/sessions/handover.txt
     teachbus replay runs/handover-0 --check
     teachbus log runs/handover-0 --kind said
     teachbus state runs/handover-0 --json
@@ -12,12 +12,13 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from importlib import resources
 from pathlib import Path
 
 from engine.cli import inspect as inspecting
 from engine.settings import Settings
 
-DEMO_SCRIPT = Path(__file__).resolve().parents[2] / "tests" / "sessions" / "handover.txt"
+DEMO_SCRIPT = resources.files("adapters") / "sessions" / "handover.txt"  # package data
 
 
 def _bus_flags(p: argparse.ArgumentParser) -> None:
@@ -36,7 +37,7 @@ def _parser() -> argparse.ArgumentParser:
                               formatter_class=argparse.RawDescriptionHelpFormatter)
 
     run = command("run", "run the engine, the simulation and a session script (or the keyboard)",
-                  "teachbus run --scene handover --script tests/sessions/handover.txt --log runs/mine")
+                  "teachbus run --scene handover --script adapters/sessions/handover.txt --log runs/mine")
     run.add_argument("--scene", default="handover")
     run.add_argument("--script", type=Path, help="session script; without it the keyboard is the human")
     run.add_argument("--log", type=Path, help="journal directory (default: a new one under runs/)")
@@ -71,7 +72,7 @@ def _parser() -> argparse.ArgumentParser:
     from engine.cli import sim as sim_command
 
     sim_command.parser(command("sim", "the simulation (and a session script) alone, against an engine on the bus",
-                               "teachbus sim --scene handover --connect tcp/127.0.0.1:7447 --script tests/sessions/handover.txt"))
+                               "teachbus sim --scene handover --connect tcp/127.0.0.1:7447 --script adapters/sessions/handover.txt"))
 
     rep = command("replay", "rebuild the projections from a journal; --check re-decides and compares",
                   "teachbus replay runs/handover-0 --check")
@@ -104,10 +105,9 @@ def _parser() -> argparse.ArgumentParser:
                   "teachbus experiment transparency --task cleanup --teachers 18 --seed 1 --json")
     exp_sub = exp.add_subparsers(dest="study", required=True)
     tt = exp_sub.add_parser("transparency", help="seed 002: transparent against non-transparent teaching")
-    tt.add_argument("--task", choices=("cleanup", "door"), default="cleanup")
-    tt.add_argument("--teachers", type=int, default=18)
-    tt.add_argument("--seed", type=int, default=0)
-    tt.add_argument("--json", action="store_true")
+    from engine.cli.experiments import transparency_arguments
+
+    transparency_arguments(tt)
     rb = exp_sub.add_parser("rubble", help="seed 001: learn 'Take the Rubble from Human' from demonstrations")
     rb.add_argument("--demos", type=int, default=4)
     rb.add_argument("--seed", type=int, default=0)
@@ -128,10 +128,12 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from replay.reader import JournalVersionMismatch
+
     args = _parser().parse_args(argv)
     try:
         return _dispatch(args)
-    except inspecting.UserError as err:
+    except (inspecting.UserError, JournalVersionMismatch) as err:  # a journal of another version: `run --resume`, `engine --resume`, `--knowledge`
         print(f"teachbus: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
@@ -177,26 +179,21 @@ def _dispatch(args: argparse.Namespace) -> int:
         return session.serve_engine(settings, args.log, config, args.resume, args.knowledge, extra,
                                     script=args.script, access_file=args.access, import_from=args.import_from)
     if args.command == "demo":
-        demo_args = _parser().parse_args(["run", "--scene", "handover", "--script", str(DEMO_SCRIPT)]
-                                         + (["--log", str(args.log)] if args.log else []))
-        return _run_script(demo_args)
+        with resources.as_file(DEMO_SCRIPT) as script:
+            demo_args = _parser().parse_args(["run", "--scene", "handover", "--script", str(script)]
+                                             + (["--log", str(args.log)] if args.log else []))
+            return _run_script(demo_args)
     if args.command == "run":
+        if args.resume is not None:  # before an engine starts on it, as a subprocess or in this one
+            from replay.reader import check_journal_version
+
+            check_journal_version(args.resume)
         if args.script is None:
             from engine.cli import console
 
             return console.interactive(args)
         return _run_script(args)
     raise inspecting.UserError(f"unknown command {args.command}")
-
-
-def _new_log_dir(scene: str) -> Path:
-    from engine.cli.session import default_log_dir
-
-    base = default_log_dir()
-    n = 0
-    while (base / f"{scene}-{n}").exists():
-        n += 1
-    return base / f"{scene}-{n}"
 
 
 def _run_script(args: argparse.Namespace) -> int:
@@ -207,7 +204,7 @@ def _run_script(args: argparse.Namespace) -> int:
         lines = load_script(args.script)
     except (OSError, ScriptError) as err:
         raise inspecting.UserError(str(err)) from None
-    log = args.resume or args.log or _new_log_dir(args.scene)
+    log = args.resume or args.log or session.new_log_dir(args.scene)
     settings = Settings(session=args.session, transparent=not args.non_transparent)
     echo = None if args.json else print
     live = None

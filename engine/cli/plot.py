@@ -4,11 +4,11 @@
   objects as boxes in their colours with their ids, the agents' hands and the robot's
   gripper as rings.
 * plan: a learned partial-order plan (seed 002) as a graph, its ordering constraints as
-  arrows towards "done". Drawn from a plan given as nodes and edges (`plan_graph`), which
-  the journal provides once the plan learner writes one (`plan_from_journal`).
+  arrows towards "done". Drawn from a plan given as nodes and edges (`plan_graph`); the
+  journal's is the plan of its last `task_demonstration_ended` (`plan_from_journal`).
 * network: the semantic network's node activations over the demonstrations of a context,
-  as seed 001's figure 5 shows; from the journal when the contexts subsystem journals
-  activations, otherwise from `engine.contexts.experiment`'s rubble demonstrations.
+  as seed 001's figure 5 shows; from the journal's `network_activated` events when it has
+  any, otherwise from `engine.contexts.experiment`'s rubble demonstrations.
 * relations: a relation model's Gaussian with the samples it was fitted to, as seed 002's
   figure 9 shows `Left_Of` (`engine/transparency/relations_data`).
 
@@ -115,7 +115,7 @@ def draw_scene(world, title: str = "") -> ScenePicture:
 
 def scene_at(entries, metadata: Mapping[str, str], at: int | None):
     from engine import app, world
-    from engine.cli.explain import tracked
+    from engine.cli.reading import tracked
 
     state = app.fold_entries(app.settings_from_metadata(dict(metadata)), tracked(entries, "folding"), at)
     return state[world.NAME]
@@ -142,31 +142,65 @@ def plan_graph(plan) -> dict[str, Any]:
 
 
 def plan_from_journal(entries) -> dict[str, Any] | None:
-    """The last plan a task learner journaled (a `subsystem_changed` whose payload holds a
-    plan as nodes+edges, or as a `Plan`'s actions/constraints/tree); None if there is none."""
+    """The last plan a task learner journaled (the `plan` of the last `task_demonstration_ended`),
+    as nodes and edges; None if there is none."""
     from schemas import events
 
     found = None
     for e in entries:
         r = e.record
-        if isinstance(r, events.SubsystemChanged) and "plan" in r.change:
-            try:
-                payload = json.loads(r.payload)
-            except ValueError:
-                continue
-            plan = payload.get("plan", payload) if isinstance(payload, dict) else None
-            if isinstance(plan, dict) and "nodes" in plan and "edges" in plan:
-                found = plan
-            elif isinstance(plan, dict) and "actions" in plan:
-                import msgspec
-
-                from engine.transparency.plans import Plan
-
-                try:
-                    found = plan_graph(msgspec.convert(plan, Plan))
-                except msgspec.ValidationError:
-                    continue
+        if isinstance(r, events.TaskDemonstrationEnded) and r.plan.strip():
+            found = plan_from_text(r.plan) or found
     return found
+
+
+def plan_from_text(text: str) -> dict[str, Any] | None:
+    """A plan in its journaled text form (`engine.transparency.plans.plan_text`: the sink, and
+    under each node, indented, the actions that precede it, each followed by its objectives as
+    "· relation" lines; then "order: a < b, ..." for the ordering constraints) as the graph
+    `plan_graph` makes of the `Plan` itself; None if the text holds no plan. A plan given as JSON
+    nodes and edges is taken as it is."""
+    from engine.transparency.plans import SINK
+
+    try:
+        given = json.loads(text)
+    except ValueError:
+        given = None
+    if isinstance(given, dict) and "nodes" in given and "edges" in given:
+        return given
+    order: list[str] = []
+    objectives: dict[str, list[str]] = {}
+    edges: set[tuple[str, str]] = set()
+    parents: list[tuple[int, str]] = []  # (depth, node) of the nodes above the current line
+    for line in text.splitlines():
+        body = line.strip()
+        if not body:
+            continue
+        if body.startswith("order:"):
+            for pair in body[len("order:"):].split(","):
+                before, sep, after = pair.partition("<")
+                if sep and before.strip() and after.strip():
+                    edges.add((before.strip(), after.strip()))
+            continue
+        if body.startswith("·"):
+            if parents:
+                objectives.setdefault(parents[-1][1], []).append(body[1:].strip())
+            continue
+        depth = (len(line) - len(line.lstrip(" "))) // 2
+        node = body[len("Move("):-1] if body.startswith("Move(") and body.endswith(")") else body
+        while parents and parents[-1][0] >= depth:
+            parents.pop()
+        if parents:
+            edges.add((node, parents[-1][1]))  # a child precedes its parent
+        parents.append((depth, node))
+        if node not in order:
+            order.append(node)
+    actions = [n for n in order if n != SINK]
+    if not actions:
+        return None
+    nodes = [{"id": n, "label": f"Move({n})" + "".join(f"\n{o}" for o in objectives.get(n, []))} for n in actions]
+    nodes.append({"id": SINK, "label": SINK})
+    return {"nodes": nodes, "edges": sorted([list(e) for e in edges])}
 
 
 def _layers(nodes: Sequence[str], edges: Sequence[Sequence[str]]) -> dict[str, int]:
@@ -249,27 +283,27 @@ def network_series_from_experiment(context: str = "Find Human", demos: int = 4, 
 
 
 def network_series_from_journal(entries) -> dict[str, Any] | None:
-    """Activations journaled by the contexts subsystem (`subsystem_changed` with `nodes` and
-    `activation` in its payload), as one series; None if the journal has none."""
+    """The activations journaled by the contexts subsystem (`network_activated`: the activated
+    nodes as positions in the network's sorted node names), as one series over the nodes ever
+    activated; None if the journal has none."""
+    from engine.contexts import subsystem as contexts
     from schemas import events
 
-    nodes: list[str] = []
+    names: tuple[str, ...] | None = None
+    seen: set[str] = set()
     rows: list[dict[str, float]] = []
     for e in entries:
         r = e.record
-        if isinstance(r, events.SubsystemChanged) and r.subsystem == "contexts":
-            try:
-                payload = json.loads(r.payload)
-            except ValueError:
-                continue
-            if isinstance(payload, dict) and "activation" in payload:
-                act = payload["activation"]
-                if isinstance(act, dict):
-                    rows.append({str(k): float(v) for k, v in act.items()})
-                    nodes += [k for k in act if k not in nodes]
+        if isinstance(r, events.NetworkActivated):
+            if names is None:
+                names = contexts.initial().learning.names
+            net = r.network
+            row = {names[i]: float(a) for i, a in zip(net.nodes, net.activation) if 0 <= i < len(names)}
+            rows.append(row)
+            seen.update(row)
     if not rows:
         return None
-    nodes = sorted(nodes)
+    nodes = sorted(seen)
     return {"context": "", "nodes": nodes, "activation": [[row.get(n, 0.0) for n in nodes] for row in rows],
             "demonstrations": [], "source": "journal"}
 
@@ -337,28 +371,28 @@ def draw_relation(name: str = "Left_Of") -> plt.Figure:
 
 # --- command -----------------------------------------------------------------------------
 def run(args: argparse.Namespace) -> int:
-    from engine.cli import inspect as inspecting
+    from engine.cli import reading
 
     what = args.what
     if what == "relations":
         _save(draw_relation(getattr(args, "relation", None) or "Left_Of"), args.out)
     elif what == "network":
-        read = inspecting._read(args.log) if args.log is not None and Path(args.log).exists() else None
+        read = reading.read(args.log) if args.log is not None and Path(args.log).exists() else None
         series = network_series_from_journal(read.entries) if read is not None else None
         _save(draw_network(series or network_series_from_experiment()), args.out)
     else:
-        read = inspecting._read(args.log)
+        read = reading.read(args.log)
         if what == "scene":
             if not any(e.is_input for e in read.entries):
-                raise inspecting.UserError(f"{args.log} holds no inputs, so there is no scene to draw")
+                raise reading.UserError(f"{args.log} holds no inputs, so there is no scene to draw")
             plot_scene(read.entries, read.metadata, args.out, args.at)
         elif what == "plan":
             graph = plan_from_journal(read.entries)
             if graph is None:
-                raise inspecting.UserError(f"{args.log} holds no learned plan (a seed 002 task learner journals one)")
+                raise reading.UserError(f"{args.log} holds no learned plan (a seed 002 task learner journals one)")
             fig, _ = draw_plan(graph)
             _save(fig, args.out)
         else:
-            raise inspecting.UserError(f"unknown picture {what!r}")
+            raise reading.UserError(f"unknown picture {what!r}")
     print(f"wrote {args.out}")
     return 0

@@ -24,6 +24,7 @@ from adapters.sim_adapter import SimAdapter
 from engine import app
 from engine.settings import Settings
 from engine.shell import EngineShell
+from schemas import keys
 
 ENGINE_READY_TIMEOUT_S = 30.0
 # how soon a peer tries again to reach an engine that went away (a crash, a restart)
@@ -62,8 +63,10 @@ def load_world(scene: str, seed: int = 0, physics: bool = True):
 def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: Path | None = None):
     """A new journal segment that explains itself: its metadata names the scene, the seed, the
     lexicon's version and the project's git revision; the scene file and the session script
-    travel with it as attachments (see `engine.cli.explain.provenance`)."""
+    travel with it as attachments (see `engine.cli.explain.provenance`). The Foxglove scene is
+    written into the same file by a `SceneJournal` around it."""
     from engine.cli import explain
+    from replay.foxglove import SceneJournal
     from replay.mcap_journal import McapJournal
 
     metadata = {**explain.provenance(extra.get("scene", ""), script), **extra}
@@ -71,7 +74,7 @@ def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: P
     for name, media_type, data in explain.attachments(extra.get("scene", ""), script):
         journal.attach(name, media_type, data)
     journal.flush()
-    return journal
+    return SceneJournal(journal)
 
 
 def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path | None, extra: dict[str, str],
@@ -92,10 +95,22 @@ def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path 
     journal = open_journal(log, settings, extra, script)
     engine = resume_engine(settings, journal, entries) if entries else app.fresh_engine(settings, journal)
     if knowledge is not None and not entries:
-        engine.accept_input(app.knowledge_input(str(knowledge), app.load_knowledge(knowledge), input_id=1))
+        engine.accept_input(app.knowledge_input(str(knowledge), load_knowledge(knowledge), input_id=1))
         journal.flush()
     engine.outstanding = outstanding_requests(entries) if entries else []
     return engine
+
+
+def load_knowledge(path: Path) -> tuple[str, ...]:
+    """Learned scripts from a file: action scripts in their text form (.asl), or a journal."""
+    from engine.goals.scripts import parse_scripts, to_text
+    from replay.reader import read_journal
+
+    path = Path(path)
+    if path.suffix == ".asl":
+        return tuple(to_text(s) for s in parse_scripts(path.read_text()))
+    read = read_journal(path)
+    return app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
 
 
 def _is_boundary(entry) -> bool:
@@ -243,7 +258,7 @@ def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resum
 
 def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S) -> bool:
     ready = threading.Event()
-    bus.watch_liveliness(buses.alive_key(session, "engine"), lambda key, alive: ready.set() if alive else None)
+    bus.watch_liveliness(keys.alive_key(session, "engine"), lambda key, alive: ready.set() if alive else None)
     return ready.wait(timeout_s)
 
 
@@ -263,7 +278,7 @@ def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo
             if not wait_for_engine(bus, settings.session):
                 raise RuntimeError(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
             if on_event is not None:
-                bus.subscribe(buses.events_key(settings.session), lambda key, payload: on_event(payload))
+                bus.subscribe(keys.events_key(settings.session), lambda key, payload: on_event(payload))
             result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s,
                             first_ids=next_input_ids(log) if resume else None)
             stop_engine(proc)  # before the adapters leave, so the journal ends with the session
@@ -322,7 +337,7 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
 
 def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
     """Ask another robot's engine (session `session`) for what it learned; returns how many scripts."""
-    scripts = app.scripts_from_answers(bus.query(buses.knowledge_key(session), timeout_s))
+    scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
     mark = engine.state["intake"].sources.get("engine")
     engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
     engine.journal.flush()
@@ -331,3 +346,12 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
 
 def default_log_dir() -> Path:
     return Path(os.environ.get("TEACHBUS_RUNS", "runs"))
+
+
+def new_log_dir(scene: str) -> Path:
+    """A journal directory not used yet: `<runs>/<scene>-<n>`."""
+    base = default_log_dir()
+    n = 0
+    while (base / f"{scene}-{n}").exists():
+        n += 1
+    return base / f"{scene}-{n}"

@@ -1,7 +1,7 @@
 """`teachbus sim`: the simulation adapter (and optionally a session script) as its own process.
 
     teachbus sim --scene handover --connect tcp/10.0.0.1:7447 --tabletop
-    teachbus sim --scene handover --script tests/sessions/handover.txt --connect tcp/127.0.0.1:7447
+    teachbus sim --scene handover --script adapters/sessions/handover.txt --connect tcp/127.0.0.1:7447
 
 The simulation is the clock, so the script runner lives with it: with `--script` the process
 runs the script to its end and exits 0 when the session completed (1 when it stopped early);

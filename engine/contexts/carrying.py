@@ -29,6 +29,7 @@ from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
 from engine.contexts.execution import relevance, stroll_waypoint
 from engine.contexts.learning import Context, LearningState
 from engine.contexts.network import Network
+from schemas.contexts import Carrying
 
 GO = "goToLocation"
 TAKE = "grip"
@@ -36,22 +37,6 @@ RELEASE = "release"
 PRIMITIVES_NEEDED = (GO, RELEASE, TAKE)
 MAX_STROLLS = 8
 ATTENTION_MEMORY_NS = 1_000_000_000  # a thing read this recently (5 read-outs) can be the object of attention
-
-
-class Carrying(msgspec.Struct, frozen=True):
-    """A goal being carried out: the contexts still to run (the first is running), those done,
-    and the goal-manager goal in progress (`goal_id` 0 until its goal_submitted is folded)."""
-
-    goal: str
-    remaining: tuple[str, ...]
-    done: tuple[str, ...] = ()
-    phase: str = ""  # stroll | reach | grab | carry | release
-    attention: str = ""  # the network node of the object of attention ("" while strolling)
-    step: str = ""  # the goal-manager goal in progress
-    goal_id: int = 0
-    stroll_anchor: tuple[float, float] | None = None
-    stroll_index: int = 0
-    strolls: int = 0
 
 
 class Plan(NamedTuple):

@@ -10,6 +10,7 @@ import numpy as np
 from engine.contexts.actions import ACTIONS, PrimitiveCall, recognise_action
 from engine.contexts.anova import AnovaRow, critical_f, one_way
 from engine.contexts.network import Network, NetworkState, Percepts, activate, initial_state
+from schemas.contexts import Context, Demonstration, Goal, LearningState, Segment
 
 
 class Command(msgspec.Struct, frozen=True):
@@ -21,54 +22,6 @@ class Command(msgspec.Struct, frozen=True):
     context: str | None = None  # the tutor may name the context being taught
 
 
-class Segment(msgspec.Struct, frozen=True):
-    """One context within one demonstration: its action and the activation samples taken
-    (each sample: the activated nodes' positions and activations, as in NetworkState)."""
-
-    context: str
-    action: str
-    start_ns: int
-    samples: tuple[tuple[tuple[int, ...], tuple[float, ...]], ...] = ()
-    end_ns: int | None = None
-
-
-class Demonstration(msgspec.Struct, frozen=True):
-    """One demonstration of a goal: its contexts in the order they were taught."""
-
-    goal: str
-    segments: tuple[Segment, ...] = ()
-    end_ns: int | None = None
-
-
-class Context(msgspec.Struct, frozen=True):
-    """A learned context: action, object-of-attention category, kept nodes with weights, disconnected nodes."""
-
-    name: str
-    action: str
-    attention: str | None
-    kept: tuple[tuple[str, float], ...]
-    disconnected: tuple[str, ...]
-    demonstrations: int
-
-
-class Goal(msgspec.Struct, frozen=True):
-    """A learned goal: a sequence of context names."""
-
-    name: str
-    contexts: tuple[str, ...]
-
-
-class LearningState(msgspec.Struct, frozen=True):
-    """All learning state: the live network, demonstrations, learned contexts and goals."""
-
-    names: tuple[str, ...]
-    network: NetworkState
-    demonstrations: tuple[Demonstration, ...] = ()
-    current: Demonstration | None = None
-    contexts: tuple[Context, ...] = ()
-    goals: tuple[Goal, ...] = ()
-
-
 def initial_learning_state(net: Network, time_ns: int = 0) -> LearningState:
     """Nothing demonstrated, nothing learned."""
     return LearningState(names=net.names, network=initial_state(net, time_ns))
@@ -78,7 +31,12 @@ def begin_demonstration(net: Network, state: LearningState, goal: str, time_ns: 
     """Start a demonstration of `goal`; a fresh network is used for each demonstration."""
     if state.current is not None:
         raise ValueError("a demonstration is already in progress")
-    return msgspec.structs.replace(state, network=initial_state(net, time_ns), current=Demonstration(goal=goal))
+    return demonstration_started(state, goal, time_ns)
+
+
+def demonstration_started(state: LearningState, goal: str, time_ns: int) -> LearningState:
+    """What a demonstration's start records: a fresh network (nothing activated) and an empty demonstration."""
+    return msgspec.structs.replace(state, network=NetworkState(time_ns=time_ns), current=Demonstration(goal=goal))
 
 
 def _close_segment(seg: Segment, time_ns: int) -> Segment:
@@ -98,15 +56,30 @@ def record_command(state: LearningState, command: Command) -> LearningState:
     label = command.context or f"{ACTIONS[action].context_label} #{len(segs) + 1}"
     if last is not None and last.action == action and (command.context is None or command.context == last.context):
         return state
-    if last is not None:
-        segs = segs[:-1] + (_close_segment(last, command.time_ns),)
-    segs = segs + (Segment(context=label, action=action, start_ns=command.time_ns),)
+    return context_begun(state, label, action, command.time_ns)
+
+
+def context_begun(state: LearningState, context: str, action: str, time_ns: int) -> LearningState:
+    """A new context of the demonstration in progress: the open one closes at `time_ns` and the
+    new one starts there (no demonstration in progress: nothing changes)."""
+    demo = state.current
+    if demo is None:
+        return state
+    segs = demo.segments
+    if segs:
+        segs = segs[:-1] + (_close_segment(segs[-1], time_ns),)
+    segs = segs + (Segment(context=context, action=action, start_ns=time_ns),)
     return msgspec.structs.replace(state, current=msgspec.structs.replace(demo, segments=segs))
 
 
 def observe(net: Network, state: LearningState, percepts: Percepts, time_ns: int) -> LearningState:
     """One sensor read-out: update activations and, while a context is being taught, record a sample."""
-    network = activate(net, state.network, percepts, time_ns)
+    return activated(state, activate(net, state.network, percepts, time_ns))
+
+
+def activated(state: LearningState, network: NetworkState) -> LearningState:
+    """The network after a read-out and, while a context is being taught (the demonstration's
+    last segment open), its activation as one sample of that context."""
     demo = state.current
     if demo is None or not demo.segments or demo.segments[-1].end_ns is not None:
         return msgspec.structs.replace(state, network=network)

@@ -11,6 +11,7 @@ from typing import Iterable, Mapping, Sequence
 import msgspec
 import numpy as np
 import scipy.sparse as sp
+from schemas.contexts import NetworkState
 
 Percepts = Mapping[str, float] | Iterable[str]
 
@@ -47,15 +48,6 @@ class Network:
     def has_feature(self, node: str, feature: str) -> bool:
         """Whether `node` is, or inherits, `feature` (e.g. Stone1 -> Graspable)."""
         return node == feature or feature in self.ancestors(node)
-
-
-class NetworkState(msgspec.Struct, frozen=True):
-    """The activated nodes at `time_ns` (sparse, in network order): position, activation, last refresh."""
-
-    time_ns: int
-    nodes: tuple[int, ...] = ()
-    activation: tuple[float, ...] = ()
-    refreshed_ns: tuple[int, ...] = ()
 
 
 def default_ontology_path() -> Path:

@@ -1,45 +1,55 @@
 """Seed 001 as an engine subsystem: demonstrations by tele-operation, context learning by ANOVA,
 explicit and implicit goal selection.
 
-Records it takes (all folds pure; the events they imply go to the outbox, see `engine.fold`):
+Deciders (they do the work: spreading activation, ANOVA, goal inference, carrying-out plans)
+take these records and return events:
 
 * `tutor_command` inputs (session scripts: `@tutor <command> <args>`), words joined by `_`:
-    demonstrate <Goal_Name>      begin a demonstration of a goal (a fresh network)
-    context <Context_Name>       name the context the next tele-operation command starts (optional)
+    demonstrate <Goal_Name>      begin a demonstration of a goal (a fresh network): demonstration_started
+    context <Context_Name>       name the context the next tele-operation command starts (optional): context_named
     go_to <thing> | go_to <x> <y> tele-operate "Go to Location" (also explore_and_reach,
-                                 move_to_safe_location)
-    grip <thing> | release       tele-operate "Grip" (close / open; also grab, open)
-    end                          end the demonstration
-    learn                        learn every demonstrated goal's contexts (one-way ANOVA)
-    prime <thing> ...            pre-activate nodes and select a goal implicitly
+                                 move_to_safe_location): context_demonstrated (when a new
+                                 context began), teleoperated, and the goal_submitted below
+    grip <thing> | release       tele-operate "Grip" (close / open; also grab, open): the same
+    end                          end the demonstration: demonstration_recorded
+    learn                        learn every demonstrated goal's contexts (one-way ANOVA): contexts_learned,
+                                 with the learned contexts and goals, so folding it needs no ANOVA
+    prime <thing> ...            pre-activate nodes and select a goal implicitly: goal_selected with
+                                 the network after priming, and the carrying out (below)
     pursue <Goal_Name>           select a goal explicitly (as the utterance below does)
   A tele-operation command is matched to a predefined action by its primitive and whether the
-  gripper holds something; a new action (or a new context name) starts the next context.
-* `percepts` inputs from the RFID reader (source `rfid` or `sim_rubble`, or any percepts naming a known tag):
-  each is one sensor read-out. Object percepts whose id is a tag of the network are the tags
-  read; their position is where the reader places the tag (robot position plus the read
-  distance), so the distance estimate, and from it the signal strength, travel in the pose. The
-  robot's position comes from its agent percept. Every read-out activates the network and,
-  during a demonstration, is one sample of the context being taught.
+  gripper holds something; a new action (or a new context name) starts the next context. A
+  command that cannot be taken is refused with a `said`.
+* `percepts` inputs from the RFID reader (source `rfid` or `sim_rubble`): each is one sensor
+  read-out, answered by network_activated (the network after spreading activation, the robot's
+  position, the sightings). Object percepts whose id is a tag of the network are the tags read;
+  their position is where the reader places the tag (robot position plus the read distance), so
+  the distance estimate, and from it the signal strength, travel in the pose. The robot's
+  position comes from its agent percept. During a demonstration, every activation is also one
+  sample of the context being taught (the fold records it). Percepts from other sources are not
+  the reader's and change nothing here.
 * `command_understood` events with command `pursueGoal(<goal>)` ("Take the rubble from the
   human"): explicit goal selection. The goal's contexts are checked top-down and leading ones
-  whose conditions already hold are skipped. (The language subsystem emits this event only when
-  "pursueGoal" is in `engine.language.COMMANDS`.)
-
-Events: demonstration_started, context_demonstrated, demonstration_recorded, contexts_learned,
-goal_selected, and said for a refusal or an acknowledgement.
+  whose conditions already hold are skipped.
+* `goal_succeeded` / `goal_failed` of its own goals: the next step of carrying out, or a
+  tele-operation's failure said with its reason.
+* `facts_changed` for `holding(<robot>,X)`: holding_believed, when it changes what the robot
+  believes its gripper holds.
 
 Through the engine (when an adapter offers the primitives `goToLocation`, `grip` and `release`,
 as `adapters.rubble_adapter` does): a tele-operation command is also a goal for the goal
 manager (`goToLocation(self,john)`, `grip(self,stone1)`, `release(self,stone1)`; by "engine",
-announce "never"), so the output unit carries it out; and a selected goal is carried out, its
-pending contexts one at a time, each context's action as goal-manager goals (see
-`engine.contexts.carrying`), the next when the previous succeeded. The subsystem learns a goal's
-id by folding the `goal_submitted` event it put in its outbox (the id is that event's sequence
-number) and follows `goal_succeeded` / `goal_failed` for it; `facts_changed` for
-`holding(<robot>,X)` keeps its belief about the gripper. Its transitions are recorded as
-`subsystem_changed` events (subsystem "contexts": context_started, step_chosen, context_done,
-goal_done, goal_abandoned); a failure is said with its reason.
+announce "never", requester "contexts", purpose "teleop <tutor>"), so the output unit carries it
+out; and a selected goal is carried out, its pending contexts one at a time, each context's
+action as goal-manager goals (see `engine.contexts.carrying`; purpose "carry"), the next when
+the previous succeeded. Its transitions are context_started, context_step_chosen, context_done,
+carrying_done and carrying_abandoned, each followed by carrying_updated when the goal being
+carried out changed; a failure is said with its reason.
+
+Folds take only events and record what they say (see `engine.fold`): the `contexts` value
+folded from a journal's events alone is the live engine's, and folding runs no ANOVA, no
+spreading activation and reads no data file. A goal's id is the sequence number of the
+goal_submitted that names this subsystem as its requester.
 """
 
 from __future__ import annotations
@@ -49,17 +59,15 @@ from typing import Any
 
 import msgspec
 
+from engine import fold
 from engine import world as world_
-from engine.contexts import carrying, inference
+from engine.contexts import carrying, inference, learning as learning_
 from engine.contexts.actions import GO_TO, GRIP, PrimitiveCall, Seen, Situation
-from engine.contexts.learning import (
-    Command, LearningState, begin_demonstration, end_demonstration, initial_learning_state, learn_contexts,
-    observe, record_command,
-)
-from engine.contexts.network import activation_of, load_network
+from engine.contexts.learning import Command, LearningState, initial_learning_state, learn_contexts, record_command
+from engine.contexts.network import activate, activation_of, load_network
 from engine.contexts.rfid import ReaderModel, strength_from_distance
-from engine.fold import outbox_decider
 from schemas import events, inputs
+from schemas.contexts import Selected, Sighting
 from schemas.terms import Constant, Predicate, try_parse_term
 
 NAME = "contexts"
@@ -67,31 +75,14 @@ READER_SOURCE = "rfid"
 READER_SOURCES = (READER_SOURCE, "sim_rubble")  # read-outs even when no tag was read
 READER = ReaderModel()
 _READERS = frozenset(READER_SOURCES)
-NET = load_network()  # the predefined semantic network: a data file shipped with the package
+NET = load_network()  # the predefined semantic network: a data file shipped with the package (deciders only)
 
 GO_WORDS = ("go_to", "go_to_location", "goto", "explore_and_reach", "move_to_safe_location", "drive_to")
 GRIP_WORDS = ("grip", "grab", "grasp", "close")
 RELEASE_WORDS = ("release", "open", "let_go", "drop")
 
-
-class Sighting(msgspec.Struct, frozen=True):
-    """Where a tagged thing was last read, and when."""
-
-    node: str
-    x: float
-    y: float
-    time_ns: int
-
-
-class Selected(msgspec.Struct, frozen=True):
-    """The goal selected last: how, by whom, what is still to run and what was skipped."""
-
-    goal: str
-    explicit: bool
-    by: str
-    pending: tuple[str, ...]
-    skipped: tuple[str, ...]
-    seq: int
+CARRY = "carry"  # purpose of a goal-manager goal of carrying out
+TELEOP = "teleop "  # purpose of a tele-operation's goal: "teleop <tutor>"
 
 
 class Contexts(msgspec.Struct, frozen=True):
@@ -106,9 +97,9 @@ class Contexts(msgspec.Struct, frozen=True):
     selected: Selected | None = None
     carrying: carrying.Carrying | None = None  # the selected goal being carried out
     teleop: tuple[tuple[int, str, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
-    awaiting: tuple[str, ...] = ()  # purpose ("carry", "teleop <tutor>") of each goal_submitted in the outbox
-    outbox: tuple[events.Event, ...] = ()
-    outbox_seq: int = 0
+    # The tele-operation goal whose end was folded last (goal id, goal, tutor): the deciders on
+    # that goal_succeeded / goal_failed run after its fold took it out of `teleop`.
+    teleop_ended: tuple[int, str, str] | None = None
 
 
 def initial() -> Contexts:
@@ -161,7 +152,6 @@ def _demos_of(learning: LearningState, goal: str) -> int:
     return sum(1 for d in learning.demonstrations if d.goal == goal)
 
 
-# --- tutor commands --------------------------------------------------------------------------
 def _robot(state) -> str:
     return getattr(state.get("settings") if state is not None else None, "robot", "self")
 
@@ -172,16 +162,12 @@ def _offered(state):
     return lambda name: w is not None and world_.primitive(w, name) is not None
 
 
-def _submit(value: Contexts, out: list, seq: int, goal: str, purpose: str) -> Contexts:
-    """A goal for the goal manager; its id is learned when its goal_submitted is folded."""
-    out.append(events.GoalSubmitted(cause=seq, goal=goal, by="engine", announce="never"))
-    return msgspec.structs.replace(value, awaiting=value.awaiting + (purpose,))
+def _submit(seq: int, goal: str, purpose: str) -> events.GoalSubmitted:
+    """A goal for the goal manager; its id is learned when this goal_submitted is folded."""
+    return events.GoalSubmitted(cause=seq, goal=goal, by="engine", announce="never", requester=NAME, purpose=purpose)
 
 
-def _changed(seq: int, change: str, payload: dict) -> events.SubsystemChanged:
-    return events.SubsystemChanged(cause=seq, subsystem=NAME, change=change, payload=_json_text(payload))
-
-
+# --- tutor commands --------------------------------------------------------------------------
 def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> str:
     """The goal-manager goal that carries out a tele-operation command ("" for none)."""
     name = carrying.primitive_of(call.primitive, call.close)
@@ -195,8 +181,7 @@ def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> str:
     return f"{name}({robot},{carrying.entity(thing)})" if thing else ""
 
 
-def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=None,
-            by: str = "tutor") -> tuple[Contexts, list]:
+def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=None, by: str = "tutor") -> list:
     """A tele-operation command: recorded in the demonstration in progress (a new action starts a
     context) and, when an adapter offers its primitive, carried out as a goal-manager goal."""
     out: list = []
@@ -205,11 +190,11 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=
     if submit and value.carrying is not None:
         raise Refusal(f"I am carrying out {value.carrying.goal}; tele-operate me when I am done.")
     learning = value.learning
-    holding_before = value.holding is not None
     if learning.current is not None:
         before = len(learning.current.segments)
-        learning = record_command(learning, Command(call=call, time_ns=time_ns, holding=holding_before, context=value.label))
-        segs = learning.current.segments if learning.current is not None else ()
+        learning = record_command(learning, Command(call=call, time_ns=time_ns, holding=value.holding is not None,
+                                                    context=value.label))
+        segs = learning.current.segments
         if len(segs) > before:
             last = segs[-1]
             out.append(events.ContextDemonstrated(cause=seq, goal=learning.current.goal, context=last.context,
@@ -217,10 +202,10 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=
     holding = value.holding
     if call.primitive == GRIP:
         holding = call.obj if call.close else None
-    value = msgspec.structs.replace(value, learning=learning, holding=holding, label=None)
+    out.append(events.Teleoperated(cause=seq, primitive=call.primitive, holding=holding))
     if submit:
-        value = _submit(value, out, seq, goal, f"teleop {by}")
-    return value, out
+        out.append(_submit(seq, goal, TELEOP + by))
+    return out
 
 
 def _go_call(value: Contexts, args: tuple[str, ...]) -> PrimitiveCall:
@@ -237,72 +222,88 @@ def _go_call(value: Contexts, args: tuple[str, ...]) -> PrimitiveCall:
     return PrimitiveCall(GO_TO, x=s.x if s else None, y=s.y if s else None, obj=node)
 
 
+def _note(seq: int, change: str, payload: dict) -> events.Event:
+    """A carrying-out transition (`carrying.Plan.notes`) as its typed event."""
+    if change == "context_started":
+        return events.ContextStarted(cause=seq, goal=payload["goal"], context=payload["context"],
+                                     action=payload["action"], attention=payload.get("attention"))
+    if change == "step_chosen":
+        return events.ContextStepChosen(cause=seq, goal=payload["goal"], context=payload["context"],
+                                        phase=payload["phase"], object=payload["object"], step=payload["step"])
+    if change == "context_done":
+        return events.ContextDone(cause=seq, goal=payload["goal"], context=payload["context"])
+    if change == "goal_done":
+        return events.CarryingDone(cause=seq, goal=payload["goal"], done=tuple(payload["done"]))
+    if change == "goal_abandoned":
+        return events.CarryingAbandoned(cause=seq, goal=payload["goal"], context=payload["context"],
+                                        reason=payload["reason"])
+    raise ValueError(f"unknown carrying-out transition {change!r}")
+
+
+def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) -> None:
+    """A carrying-out plan's transitions, the goal being carried out if it changed, its goal to
+    submit, and what it says."""
+    out.extend(_note(seq, change, payload) for change, payload in plan.notes)
+    if plan.carrying != value.carrying:
+        out.append(events.CarryingUpdated(cause=seq, carrying=plan.carrying))
+    if plan.step:
+        out.append(_submit(seq, plan.step, CARRY))
+    if plan.said:
+        out.append(events.Said(cause=seq, text=plan.said, to=by))
+
+
 def _carry_out(value: Contexts, seq: int, time_ns: int, goal: str, pending: tuple[str, ...], by: str,
-               state, out: list) -> Contexts:
+               state, out: list) -> None:
     """Begin carrying out a selected goal through the goal manager (see `engine.contexts.carrying`)."""
     missing = carrying.missing_primitives(_offered(state))
     if pending and missing:
         out.append(events.Said(cause=seq, text=f"I cannot carry out {goal}: nothing here offers {', '.join(missing)}.", to=by))
-        return value
+        return
     plan = carrying.begin(NET, value.learning, goal, pending, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), _robot(state))
-    return _follow(value, seq, plan, by, out)
+    _follow(value, seq, plan, by, out)
 
 
-def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) -> Contexts:
-    """Record a carrying-out plan's transitions, submit its goal, say what it says."""
-    for change, payload in plan.notes:
-        out.append(_changed(seq, change, payload))
-    value = msgspec.structs.replace(value, carrying=plan.carrying)
-    if plan.step:
-        value = _submit(value, out, seq, plan.step, "carry")
-    if plan.said:
-        out.append(events.Said(cause=seq, text=plan.said, to=by))
-    return value
-
-
-def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: str, state=None) -> tuple[Contexts, list]:
+def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: str, state=None) -> list:
     """Explicit goal determination: only the named goal's contexts, leading satisfied ones skipped."""
     learning = value.learning
     goal = inference.goal_from_request(learning, request)
     if goal is None:
         known = ", ".join(g.name for g in learning.goals) or "nothing yet"
-        return value, [events.Said(cause=seq, text=f"I have not learned to {request}. I know: {known}.", to=by)]
+        return [events.Said(cause=seq, text=f"I have not learned to {request}. I know: {known}.", to=by)]
     if value.carrying is not None:
-        return value, [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
+        return [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
     contexts = next(g.contexts for g in learning.goals if g.name == goal)
     pending = inference.pending_contexts(NET, learning, goal, situation(value, time_ns))
     skipped = tuple(c for c in contexts if c not in pending)
-    chosen = Selected(goal=goal, explicit=True, by=by, pending=pending, skipped=skipped, seq=seq)
     out = [events.GoalSelected(cause=seq, goal=goal, explicit=True, by=by, contexts=contexts, pending=pending, skipped=skipped),
            events.Said(cause=seq, text="Ok.", to=by)]
-    value = _carry_out(msgspec.structs.replace(value, selected=chosen), seq, time_ns, goal, pending, by, state, out)
-    return value, out
+    _carry_out(value, seq, time_ns, goal, pending, by, state, out)
+    return out
 
 
-def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state=None) -> tuple[Contexts, list]:
+def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state=None) -> list:
     """Implicit goal determination after priming: the goal of the most activated context."""
     learning = value.learning
     if value.carrying is not None:
-        return value, [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
+        return [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
     network = inference.prime(NET, learning.network, nodes, max(time_ns, learning.network.time_ns))
     learning = msgspec.structs.replace(learning, network=network)
     sel = inference.select_goal(NET, learning, network, network.time_ns)
     value = msgspec.structs.replace(value, learning=learning)
     scores = _json_text({g: round(s, 9) for g, s in sel.goal_scores})
     if sel.goal is None:
-        return value, [events.GoalSelected(cause=seq, goal="", explicit=False, by=by, scores=scores),
-                       events.Said(cause=seq, text="Nothing I have learned comes to mind.", to=by)]
+        return [events.GoalSelected(cause=seq, goal="", explicit=False, by=by, scores=scores, network=network),
+                events.Said(cause=seq, text="Nothing I have learned comes to mind.", to=by)]
     contexts = next(g.contexts for g in learning.goals if g.name == sel.goal)
     pending = inference.pending_contexts(NET, learning, sel.goal, situation(value, time_ns))
     skipped = tuple(c for c in contexts if c not in pending)
-    chosen = Selected(goal=sel.goal, explicit=False, by=by, pending=pending, skipped=skipped, seq=seq)
     out = [events.GoalSelected(cause=seq, goal=sel.goal, explicit=False, by=by, contexts=contexts, pending=pending,
-                               skipped=skipped, scores=scores)]
-    value = _carry_out(msgspec.structs.replace(value, selected=chosen), seq, time_ns, sel.goal, pending, by, state, out)
-    return value, out
+                               skipped=skipped, scores=scores, network=network)]
+    _carry_out(value, seq, time_ns, sel.goal, pending, by, state, out)
+    return out
 
 
-def _learn(value: Contexts, seq: int) -> tuple[Contexts, list]:
+def _learn(value: Contexts, seq: int) -> list:
     if value.learning.current is not None:
         raise Refusal("I am still recording a demonstration; end it first.")
     if not value.learning.demonstrations:
@@ -314,13 +315,13 @@ def _learn(value: Contexts, seq: int) -> tuple[Contexts, list]:
     names = tuple(tb["context"] for tb in tables)
     goals = tuple(sorted({tb["goal"] for tb in tables}))
     cut = tuple(f"{tb['context']}: {r['node']}" for tb in tables for r in tb["rows"] if not r["kept"])
-    text = _json_text(tables)
-    return (msgspec.structs.replace(value, learning=learning, tables=text),
-            [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=text)])
+    by_name = {c.name: c for c in learning.contexts}
+    return [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_json_text(tables),
+                                   learned=tuple(by_name[n] for n in names),
+                                   sequences=tuple(g for g in learning.goals if g.name in goals))]
 
 
-def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[str, ...], by: str,
-             state=None) -> tuple[Contexts, list]:
+def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[str, ...], by: str, state=None) -> list:
     learning = value.learning
     if command in ("demonstrate", "begin_demonstration", "start_demonstration", "begin"):
         goal = _words(args)
@@ -328,14 +329,12 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
             raise Refusal("Which goal do you demonstrate?")
         if learning.current is not None:
             raise Refusal(f"I am already recording a demonstration of {learning.current.goal}.")
-        learning = begin_demonstration(NET, learning, goal, time_ns)
-        return (msgspec.structs.replace(value, learning=learning, label=None),
-                [events.DemonstrationStarted(cause=seq, goal=goal, number=_demos_of(learning, goal) + 1, by=by)])
+        return [events.DemonstrationStarted(cause=seq, goal=goal, number=_demos_of(learning, goal) + 1, by=by)]
     if command in ("context", "label"):
         name = _words(args)
         if not name:
             raise Refusal("Which context?")
-        return msgspec.structs.replace(value, label=name), []
+        return [events.ContextNamed(cause=seq, name=name)]
     if command in GO_WORDS:
         return _teleop(value, seq, time_ns, _go_call(value, args), state, by)
     if command in GRIP_WORDS:
@@ -348,11 +347,9 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
         demo = learning.current
         if demo is None:
             raise Refusal("I am not recording a demonstration.")
-        learning = end_demonstration(learning, time_ns)
-        return (msgspec.structs.replace(value, learning=learning, label=None),
-                [events.DemonstrationRecorded(cause=seq, goal=demo.goal, number=_demos_of(learning, demo.goal),
-                                              contexts=tuple(s.context for s in demo.segments),
-                                              samples=tuple(len(s.samples) for s in demo.segments))])
+        return [events.DemonstrationRecorded(cause=seq, goal=demo.goal, number=_demos_of(learning, demo.goal) + 1,
+                                             contexts=tuple(s.context for s in demo.segments),
+                                             samples=tuple(len(s.samples) for s in demo.segments))]
     if command in ("learn", "learn_contexts"):
         return _learn(value, seq)
     if command == "prime":
@@ -364,28 +361,22 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
     raise Refusal(f"I do not know the tele-operation command {command!r}.")
 
 
-# --- folds -----------------------------------------------------------------------------------
-def _tutor(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state) -> Contexts:
+# --- deciders --------------------------------------------------------------------------------
+def _decide_tutor(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     body: inputs.TutorCommand = record.body
     try:
-        value, out = _command(value, seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
+        return _command(state[NAME], seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
     except ValueError as err:  # a Refusal, or a command the learning state cannot take: said, never raised
-        out = [events.Said(cause=seq, text=str(err), to=record.source)]
-    return msgspec.structs.replace(value, outbox=tuple(out), outbox_seq=seq)
+        return [events.Said(cause=seq, text=str(err), to=record.source)]
 
 
-def _percepts(value: Contexts, seq: int, time_ns: int, record: inputs.Input, state) -> Contexts:
+def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+    """One read-out of the RFID reader: where the robot is, what it read, and the network's activation."""
+    value: Contexts = state[NAME]
     body: inputs.Percepts = record.body
-    if record.source not in READER_SOURCES:
-        tags = NET.tags
-        for o in body.objects:
-            if o.id in tags:
-                break
-        else:
-            return value  # the hot path: percepts that carry no identity tags
-    tagged = sorted((o for o in body.objects if o.id in NET.tags), key=lambda o: o.id)
-    settings = state.get("settings") if state is not None else None
-    robot_id = getattr(settings, "robot", "self")
+    tags = NET.tags
+    tagged = sorted((o for o in body.objects if o.id in tags), key=lambda o: o.id)
+    robot_id = _robot(state)
     robot = value.robot
     mine = [a for a in body.agents if a.id == robot_id] or sorted((a for a in body.agents if a.kind == "robot"), key=lambda a: a.id)
     if mine:
@@ -393,58 +384,34 @@ def _percepts(value: Contexts, seq: int, time_ns: int, record: inputs.Input, sta
     reads: dict[str, float] = {}
     seen = {s.node: s for s in value.sightings}
     for o in tagged:
-        node = NET.tags[o.id]
+        node = tags[o.id]
         x, y = float(o.pose[0]), float(o.pose[1])
         strength = strength_from_distance(math.hypot(x - robot[0], y - robot[1]), READER)
         reads[node] = max(reads.get(node, 0.0), strength)
         seen[node] = Sighting(node, x, y, time_ns)
-    learning = value.learning
-    if time_ns >= learning.network.time_ns:
-        learning = observe(NET, learning, dict(sorted(reads.items())), time_ns)
-    return msgspec.structs.replace(value, learning=learning, robot=robot, sightings=tuple(seen[k] for k in sorted(seen)))
+    network = value.learning.network
+    if time_ns >= network.time_ns:  # always, with the engine's clock; the network never runs backwards
+        network = activate(NET, network, dict(sorted(reads.items())), time_ns)
+    return [events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=tuple(seen[k] for k in sorted(seen)))]
 
 
-def _percepts_run(value: Contexts, run, state) -> Contexts:
-    """`_percepts` for each percepts of a run; a run with no reader and no tag changes nothing."""
-    first = _first_read(run)
-    if first is None:
-        return value
-    for seq, time_ns, record in run[first:]:
-        value = _percepts(value, seq, time_ns, record, state)
-    return value
+def _from_reader(record: inputs.Input) -> bool:
+    return record.source in _READERS
 
 
-def _first_read(run) -> int | None:
-    """The index of the first percepts in the run from a reader or with a tagged object."""
-    tags = NET.tags
-    if _READERS.isdisjoint({r.source for _, _, r in run}) and tags.keys().isdisjoint(
-            {o.id for _, _, r in run for o in r.body.objects}):
-        return None  # the common run: nothing for the network
-    for i, (_, _, record) in enumerate(run):
-        if record.source in _READERS or any(o.id in tags for o in record.body.objects):
-            return i
-    return None
-
-
-def _understood(value: Contexts, seq: int, time_ns: int, event: events.CommandUnderstood, state) -> Contexts:
+def _pursued(event: events.CommandUnderstood) -> str | None:
+    """The goal a `pursueGoal(<goal>)` command asks for, or None (a command for another subsystem)."""
     term = try_parse_term(event.command)
     if not isinstance(term, Predicate) or term.name != "pursueGoal" or term.arity != 1:
-        return value  # a command for another subsystem
-    value, out = select_explicit(value, seq, time_ns, str(term.args[0]).replace("_", " "), event.speaker, state)
-    return msgspec.structs.replace(value, outbox=tuple(out), outbox_seq=seq)
+        return None
+    return str(term.args[0]).replace("_", " ")
 
 
-def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalSubmitted, state) -> Contexts:
-    """One of our goals reached the goal manager: its id is this event's sequence number."""
-    if not value.awaiting or event.cause != value.outbox_seq or event not in value.outbox:
-        return value
-    purpose, awaiting = value.awaiting[0], value.awaiting[1:]
-    if purpose == "carry" and value.carrying is not None and value.carrying.step == event.goal:
-        return msgspec.structs.replace(value, awaiting=awaiting, carrying=msgspec.structs.replace(value.carrying, goal_id=seq))
-    if purpose.startswith("teleop "):
-        tutor = purpose.partition(" ")[2]
-        return msgspec.structs.replace(value, awaiting=awaiting, teleop=value.teleop + ((seq, event.goal, tutor),))
-    return msgspec.structs.replace(value, awaiting=awaiting)
+def _decide_understood(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+    request = _pursued(event)
+    if request is None:
+        return []
+    return select_explicit(state[NAME], seq, time_ns, request, event.speaker, state)
 
 
 def _who(value: Contexts) -> str:
@@ -452,29 +419,30 @@ def _who(value: Contexts) -> str:
     return sel.by if sel is not None else ""
 
 
-def _goal_ended(value: Contexts, seq: int, time_ns: int, event, state) -> Contexts:
+def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
     """A goal-manager goal ended: a tele-operation's (a failure is said), or the carrying out's next step."""
+    value: Contexts = state[NAME]
     ok = isinstance(event, events.GoalSucceeded)
-    ongoing = {goal_id: (goal, tutor) for goal_id, goal, tutor in value.teleop}
-    if event.goal_id in ongoing:
-        goal, tutor = ongoing.pop(event.goal_id)
-        value = msgspec.structs.replace(value, teleop=tuple((k, *ongoing[k]) for k in sorted(ongoing)))
+    ended = value.teleop_ended
+    if ended is not None and ended[0] == event.goal_id:
         if ok:
-            return value
-        if goal.startswith(carrying.TAKE + "("):
-            value = msgspec.structs.replace(value, holding=None)  # the grip did not close on it
-        text = f"I could not do that: {event.reason.strip().rstrip('.')}."
-        return msgspec.structs.replace(value, outbox=(events.Said(cause=seq, text=text, to=tutor),), outbox_seq=seq)
+            return []
+        _, goal, tutor = ended
+        out: list = []
+        if goal.startswith(carrying.TAKE + "(") and value.holding is not None:
+            out.append(events.HoldingBelieved(cause=seq, holding=None))  # the grip did not close on it
+        out.append(events.Said(cause=seq, text=f"I could not do that: {event.reason.strip().rstrip('.')}.", to=tutor))
+        return out
     c = value.carrying
     if c is None or c.goal_id != event.goal_id or c.goal_id == 0:
-        return value
+        return []
     if ok:
         plan = carrying.on_succeeded(NET, value.learning, c, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), _robot(state))
     else:
         plan = carrying.on_failed(c, event.reason)
-    out: list = []
-    value = _follow(value, seq, plan, _who(value), out)
-    return msgspec.structs.replace(value, outbox=tuple(out), outbox_seq=seq)
+    out = []
+    _follow(value, seq, plan, _who(value), out)
+    return out
 
 
 def _node_of(entity: str) -> str | None:
@@ -495,8 +463,13 @@ def _held(fact: str, robot: str) -> str | None:
     return None
 
 
-def _facts(value: Contexts, seq: int, time_ns: int, event: events.FactsChanged, state) -> Contexts:
+def _mentions_holding(event: events.FactsChanged) -> bool:
+    return any(f.startswith("holding(") for f in event.added) or any(f.startswith("holding(") for f in event.removed)
+
+
+def _decide_facts(state, seq: int, time_ns: int, event: events.FactsChanged) -> list:
     """What the simulation observed of the gripper: holding(<robot>, X) added or removed."""
+    value: Contexts = state[NAME]
     robot = _robot(state)
     holding = value.holding
     for fact in event.removed:  # things the network does not know (a knife on a table) are not its business
@@ -507,9 +480,127 @@ def _facts(value: Contexts, seq: int, time_ns: int, event: events.FactsChanged, 
         thing = _held(fact, robot)
         if thing is not None and _node_of(thing) is not None:
             holding = _node_of(thing)
-    return value if holding == value.holding else msgspec.structs.replace(value, holding=holding)
+    return [] if holding == value.holding else [events.HoldingBelieved(cause=seq, holding=holding)]
 
 
+DECIDERS = {
+    inputs.TutorCommand: _decide_tutor,
+    inputs.Percepts: _decide_percepts,
+    events.CommandUnderstood: _decide_understood,
+    events.GoalSucceeded: _decide_goal_ended,
+    events.GoalFailed: _decide_goal_ended,
+    events.FactsChanged: _decide_facts,
+}
+DECIDES_WHEN = {
+    inputs.Percepts: _from_reader,
+    events.CommandUnderstood: lambda event: event.command.startswith("pursueGoal("),
+    events.FactsChanged: _mentions_holding,
+}
+
+
+# --- folds: each records what its event says -------------------------------------------------
+def _with_learning(value: Contexts, learning: LearningState, **changes) -> Contexts:
+    return msgspec.structs.replace(value, learning=learning, **changes)
+
+
+def _demonstration_started(value: Contexts, seq: int, time_ns: int, event: events.DemonstrationStarted) -> Contexts:
+    return _with_learning(value, learning_.demonstration_started(value.learning, event.goal, time_ns), label=None)
+
+
+def _context_demonstrated(value: Contexts, seq: int, time_ns: int, event: events.ContextDemonstrated) -> Contexts:
+    return _with_learning(value, learning_.context_begun(value.learning, event.context, event.action, time_ns))
+
+
+def _network_activated(value: Contexts, seq: int, time_ns: int, event: events.NetworkActivated) -> Contexts:
+    return _with_learning(value, learning_.activated(value.learning, event.network), robot=tuple(event.robot),
+                          sightings=event.sightings)
+
+
+def _demonstration_recorded(value: Contexts, seq: int, time_ns: int, event: events.DemonstrationRecorded) -> Contexts:
+    if value.learning.current is None:
+        return value
+    return _with_learning(value, learning_.end_demonstration(value.learning, time_ns), label=None)
+
+
+def _contexts_learned(value: Contexts, seq: int, time_ns: int, event: events.ContextsLearned) -> Contexts:
+    """The contexts and goals learned, in place of those of the same names (in name order)."""
+    contexts = {c.name: c for c in value.learning.contexts}
+    contexts.update((c.name, c) for c in event.learned)
+    goals = {g.name: g for g in value.learning.goals}
+    goals.update((g.name, g) for g in event.sequences)
+    learning = msgspec.structs.replace(value.learning, contexts=tuple(contexts[n] for n in sorted(contexts)),
+                                       goals=tuple(goals[n] for n in sorted(goals)))
+    return _with_learning(value, learning, tables=event.tables)
+
+
+def _goal_selected(value: Contexts, seq: int, time_ns: int, event: events.GoalSelected) -> Contexts:
+    if event.network is not None:
+        value = _with_learning(value, msgspec.structs.replace(value.learning, network=event.network))
+    if not event.goal:
+        return value  # nothing came to mind
+    chosen = Selected(goal=event.goal, explicit=event.explicit, by=event.by, pending=event.pending,
+                      skipped=event.skipped, seq=event.cause)
+    return msgspec.structs.replace(value, selected=chosen)
+
+
+def _context_named(value: Contexts, seq: int, time_ns: int, event: events.ContextNamed) -> Contexts:
+    return msgspec.structs.replace(value, label=event.name)
+
+
+def _teleoperated(value: Contexts, seq: int, time_ns: int, event: events.Teleoperated) -> Contexts:
+    return msgspec.structs.replace(value, holding=event.holding, label=None)
+
+
+def _holding_believed(value: Contexts, seq: int, time_ns: int, event: events.HoldingBelieved) -> Contexts:
+    return value if event.holding == value.holding else msgspec.structs.replace(value, holding=event.holding)
+
+
+def _carrying_updated(value: Contexts, seq: int, time_ns: int, event: events.CarryingUpdated) -> Contexts:
+    return msgspec.structs.replace(value, carrying=event.carrying)
+
+
+def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalSubmitted) -> Contexts:
+    """One of our goals reached the goal manager: its id is this event's sequence number."""
+    if event.requester != NAME:
+        return value
+    if event.purpose == CARRY:
+        c = value.carrying
+        if c is not None and c.step == event.goal:
+            return msgspec.structs.replace(value, carrying=msgspec.structs.replace(c, goal_id=seq))
+        return value
+    if event.purpose.startswith(TELEOP):
+        tutor = event.purpose[len(TELEOP):]
+        return msgspec.structs.replace(value, teleop=value.teleop + ((seq, event.goal, tutor),))
+    return value
+
+
+def _goal_ended(value: Contexts, seq: int, time_ns: int, event) -> Contexts:
+    """A tele-operation's goal ended: no longer running (kept as `teleop_ended` for the deciders)."""
+    for entry in value.teleop:
+        if entry[0] == event.goal_id:
+            return msgspec.structs.replace(value, teleop=tuple(t for t in value.teleop if t[0] != event.goal_id),
+                                           teleop_ended=entry)
+    return value
+
+
+FOLDS = {
+    events.DemonstrationStarted: _demonstration_started,
+    events.ContextDemonstrated: _context_demonstrated,
+    events.NetworkActivated: _network_activated,
+    events.DemonstrationRecorded: _demonstration_recorded,
+    events.ContextsLearned: _contexts_learned,
+    events.GoalSelected: _goal_selected,
+    events.ContextNamed: _context_named,
+    events.Teleoperated: _teleoperated,
+    events.HoldingBelieved: _holding_believed,
+    events.CarryingUpdated: _carrying_updated,
+    events.GoalSubmitted: _goal_submitted,
+    events.GoalSucceeded: _goal_ended,
+    events.GoalFailed: _goal_ended,
+}
+
+
+# --- questions and view ----------------------------------------------------------------------
 def busy(value: Contexts) -> bool:
     """Carrying out a goal (its goal-manager goals follow one another without a gap)."""
     return value.carrying is not None
@@ -519,21 +610,6 @@ def running(value: Contexts) -> bool:
     return value.carrying is not None
 
 
-FOLDS = {
-    inputs.TutorCommand: _tutor,
-    inputs.Percepts: _percepts,
-    events.CommandUnderstood: _understood,
-    events.GoalSubmitted: _goal_submitted,
-    events.GoalSucceeded: _goal_ended,
-    events.GoalFailed: _goal_ended,
-    events.FactsChanged: _facts,
-}
-RUN_FOLDS = {inputs.Percepts: _percepts_run}
-DECIDERS = {t: outbox_decider(NAME) for t in (inputs.TutorCommand, events.CommandUnderstood, events.GoalSucceeded,
-                                               events.GoalFailed)}
-
-
-# --- view ------------------------------------------------------------------------------------
 def state_view(value: Contexts) -> dict:
     """`teachbus state --json`: learned contexts (with their ANOVA rows) and seed-001 goals."""
     tables = {tb["context"]: tb for tb in msgspec.json.decode(value.tables.encode())}
@@ -573,3 +649,7 @@ def state_view(value: Contexts) -> dict:
             "activation": {k: round(v, 4) for k, v in activation_of(NET, value.learning.network).items()},
         },
     }
+
+
+SUBSYSTEM = fold.Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS, decides_when=DECIDES_WHEN,
+                           commands=("pursueGoal",), busy=busy, running=running, state_view=state_view)

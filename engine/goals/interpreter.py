@@ -17,49 +17,10 @@ from engine.goals import phrases
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, parse_term, substitute, try_parse_term
+from schemas.execution import Active, Frame, Wait
 
 OTHER_AGENT_EFFECTS = "until"  # another agent's effect: wait until it holds or the deadline
 OWN_EFFECTS = "now"  # the robot's own action has finished: its effects hold now or never
-
-
-class Wait(msgspec.Struct, frozen=True):
-    kind: str  # action | observe
-    request_id: int
-    adapter: str
-    deadline_ns: int
-    condition: str = ""  # the grounded predicate being observed
-    other_agent: bool = False  # waiting on another agent to act: the engine is quiescent
-    on_false: str = ""  # what the robot says if the observation fails
-
-
-class Frame(msgspec.Struct, frozen=True):
-    kind: str  # primitive | script | block
-    name: str
-    actor: str
-    args: tuple[str, ...]
-    bindings: dict[str, str] = {}
-    nodes: tuple[Node, ...] = ()
-    pc: int = 0
-    phase: str = "pre"  # pre | overall | run | effects | done
-    index: int = 0  # which condition or effect is being checked
-    until: str = ""  # a repeat block's condition
-    watches: tuple[int, ...] = ()  # request ids of concurrent overall-condition observers
-    pre: tuple[str, ...] = ()
-    overall: tuple[str, ...] = ()
-    effects: tuple[str, ...] = ()
-    adapter: str = ""
-
-    @property
-    def step_text(self) -> str:
-        return f"{self.actor}.{self.name}({','.join(self.args)})"
-
-
-class Active(msgspec.Struct, frozen=True):
-    goal_id: int
-    goal: str
-    by: str
-    stack: tuple[Frame, ...] = ()
-    wait: Wait | None = None
 
 
 class Context(NamedTuple):

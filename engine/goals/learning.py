@@ -9,6 +9,8 @@ agent always becomes a variable; anything else stays a constant.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import msgspec
 
 from engine.goals.scripts import Script, Step
@@ -48,30 +50,48 @@ def _fresh_variable(ls: LearningState, names: list[tuple[str, str]]) -> str:
     return f"?var_{i}"
 
 
+class Generalised(NamedTuple):
+    """A learned step, the learning state after it, and the Table 3 rule that wrote each value."""
+
+    state: LearningState
+    step: Step
+    rules: tuple[tuple[str, str, str, bool], ...]  # (value seen, as written, rule, fresh), actor first
+
+
 def generalise(ls: LearningState, actor: str, name: str, args: tuple[str, ...],
-               params: tuple[str, ...], agents: frozenset[str]) -> tuple[LearningState, Step]:
-    """Tables 2 and 3: the step for an action done while learning, and the state after it."""
+               params: tuple[str, ...], agents: frozenset[str]) -> Generalised:
+    """Tables 2 and 3: the step for an action done while learning, and the state after it.
+
+    Rules: known (the value already has a name), agent or input (named after the step's
+    parameter or, when another value has that name, fresh: a new ?var_N), constant (kept as
+    it is)."""
     names = list(ls.names)
     values = (actor,) + args
     params = params if len(params) == len(values) else (ACTOR,) + tuple(f"?arg_{i}" for i in range(len(args)))
     written: list[str] = []
+    rules: list[tuple[str, str, str, bool]] = []
     for param, value in zip(params, values):
         existing = next((n for n, v in names if v == value), None)
         if existing is not None:
             written.append(existing)
+            rules.append((value, existing, "known", False))
+            continue
+        if value not in agents and value not in ls.inputs:
+            written.append(value)
+            rules.append((value, value, "constant", False))
             continue
         holder = next((v for n, v in names if n == param), None)
-        if value in agents:
-            new = param if holder is None else _fresh_variable(ls, names)
-        elif value in ls.inputs:
-            new = param if holder is None else _fresh_variable(ls, names)
-        else:
-            written.append(value)
-            continue
+        new = param if holder is None else _fresh_variable(ls, names)
         names.append((new, value))
         written.append(new)
+        rules.append((value, new, "agent" if value in agents else "input", holder is not None))
     step = Step(actor=written[0], name=name, args=tuple(written[1:]))
-    return msgspec.structs.replace(ls, names=tuple(names), steps=ls.steps + (step,)), step
+    return Generalised(msgspec.structs.replace(ls, names=tuple(names), steps=ls.steps + (step,)), step, tuple(rules))
+
+
+def with_step(ls: LearningState, names: tuple[tuple[str, str], ...], step: Step) -> LearningState:
+    """The learning state as a `step_learned` event leaves it: its names, and the step added."""
+    return msgspec.structs.replace(ls, names=names, steps=ls.steps + (step,))
 
 
 def to_script(ls: LearningState) -> Script:

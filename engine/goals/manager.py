@@ -1,8 +1,10 @@
 """The goal manager as a subsystem: the action database, the goals, the learning stack.
 
-It follows the outbox pattern (see `engine.fold.outbox_decider`): its folds run the
-interpreter and the learning tables on the records that cause change (goal submissions,
-action results, observations, ticks, adapters leaving) and keep the events that follow.
+Its deciders run the interpreter and the learning tables on the records that cause change
+(goal submissions, action results, observations, ticks, adapters leaving, knowledge) and
+return the events that follow; each transition ends with `goal_progressed`, which carries
+the execution (the running goal's frames, the queue, the next request id). Its folds only
+record what those events say, so the projection is the fold of the journal's events.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ from typing import Callable
 import msgspec
 
 from engine import intake, language, world
-from engine.fold import outbox_decider
+from engine.fold import Subsystem
 from engine.goals import interpreter, learning, phrases
 from engine.goals.interpreter import Active, Context
 from engine.goals.learning import LearningState
@@ -42,9 +44,7 @@ class Goals(msgspec.Struct, frozen=True):
     queued: tuple[int, ...] = ()
     learning: tuple[LearningState, ...] = ()
     next_request: int = 1
-    groundings: dict[str, str] = {}  # references this subsystem grounded (reported as events)
-    outbox: tuple[events.Event, ...] = ()
-    outbox_seq: int = 0
+    groundings: dict[str, str] = {}  # references grounded while acting (`reference_grounded`)
 
 
 def initial() -> Goals:
@@ -121,11 +121,12 @@ def _fits(obj: inputs.ObjectPercept, description: tuple[str, ...]) -> bool:
     return all(d in words or d == obj.type.split("_")[-1] for d in description)
 
 
-# --- transitions -------------------------------------------------------------------------
+# --- transitions (the deciders' work) -------------------------------------------------------
 class _Change:
-    """The next Goals value being built, with the events that go with it."""
+    """The next Goals value being worked out, with the events that record it."""
 
     def __init__(self, goals: Goals, seq: int) -> None:
+        self.before = goals
         self.goals = goals
         self.seq = seq
         self.out: list = []
@@ -139,15 +140,17 @@ class _Change:
         records[str(goal_id)] = msgspec.structs.replace(records[str(goal_id)], **fields)
         self.set(records=records)
 
-    def done(self) -> Goals:
+    def events(self) -> list:
+        """What was decided: groundings first, then the transitions, then the execution."""
         out = list(self.out)
-        groundings = self.goals.groundings
-        if self.new_groundings:
-            groundings = dict(groundings)
-            for ref in sorted(self.new_groundings):
-                groundings[ref] = self.new_groundings[ref]
-                out.insert(0, events.ReferenceGrounded(cause=self.seq, ref=ref, entity=self.new_groundings[ref]))
-        return msgspec.structs.replace(self.goals, outbox=tuple(out), outbox_seq=self.seq, groundings=groundings)
+        for ref in sorted(self.new_groundings):
+            out.insert(0, events.ReferenceGrounded(cause=self.seq, ref=ref, entity=self.new_groundings[ref]))
+        g, before = self.goals, self.before
+        if (g.active, g.queued, g.next_request) != (before.active, before.queued, before.next_request):
+            goal_id = g.active.goal_id if g.active is not None else (before.active.goal_id if before.active else 0)
+            out.append(events.GoalProgressed(cause=self.seq, goal_id=goal_id, active=g.active, queued=g.queued,
+                                             next_request=g.next_request))
+        return out
 
 
 def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -> None:
@@ -209,10 +212,12 @@ def _learn_from(change: _Change, state, goal_id: int) -> None:
 def _add_step(change: _Change, state, actor: str, name: str, args: tuple[str, ...]) -> None:
     top = change.goals.learning[-1]
     params = _params_of(change, state, name)
-    new_top, step = learning.generalise(top, actor, name, args, params, _agents(state))
+    new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state))
     change.set(learning=change.goals.learning[:-1] + (new_top,))
-    change.out.append(events.StepLearned(cause=change.seq, name=top.name, step=step.text(),
-                                         args=new_top.arg_names, bindings=dict(new_top.names)))
+    change.out.append(events.StepLearned(
+        cause=change.seq, name=top.name, step=step.text(), args=new_top.arg_names, bindings=dict(new_top.names),
+        definition=step, names=new_top.names,
+        arguments=tuple(events.NamedArgument(value=v, written=w, rule=r, fresh=f) for v, w, r, f in rules)))
 
 
 def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> None:
@@ -234,10 +239,12 @@ def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> Non
         return
     learned = stack[-1]
     script = learning.to_script(learned)
+    replaced = script.name in change.goals.scripts
     scripts = dict(change.goals.scripts)
     scripts[script.name] = script
     change.set(scripts=scripts, learning=stack[:-1])
-    change.out.append(events.ActionLearned(cause=change.seq, name=script.name, script=to_text(script)))
+    change.out.append(events.ActionLearned(cause=change.seq, name=script.name, script=to_text(script),
+                                           definition=script, replaced=replaced))
     if change.goals.learning:
         _add_step(change, state, learned.inputs[0], learned.name, learned.inputs[1:])
     _end_goal(change, goal_id)
@@ -252,82 +259,179 @@ def _end_goal(change: _Change, goal_id: int, failed: str = "") -> None:
         change.record(goal_id, status="succeeded")
 
 
-# --- folds -------------------------------------------------------------------------------
-def _goal_submitted(goals: Goals, seq: int, time_ns: int, event: events.GoalSubmitted, state) -> Goals:
+# --- deciders -------------------------------------------------------------------------------
+def _decide_submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
+    """Start the goal (its record is already folded), or queue it behind the running one."""
+    goals: Goals = state[NAME]
     change = _Change(goals, seq)
-    records = dict(goals.records)
-    records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce)
-    change.set(records=records)
     if goals.active is not None or goals.queued:
         change.set(queued=goals.queued + (seq,))
     else:
         _start(change, state, time_ns, seq)
-    return change.done()
+    return change.events()
 
 
-def _with_active(handler: Callable) -> Callable:
-    """A fold that only matters while a goal runs; it gets the goal and a context."""
+def _while_active(handler: Callable) -> Callable:
+    """A decider that only matters while a goal runs; it gets the goal and a context."""
 
-    def fold(goals: Goals, seq: int, time_ns: int, record, state) -> Goals:
+    def decide(state, seq: int, time_ns: int, record) -> list:
+        goals: Goals = state[NAME]
         if goals.active is None:
-            return goals
+            return []
         change = _Change(goals, seq)
         ctx = _context(state, goals, _now(state, time_ns), change.new_groundings)
         step = handler(seq, ctx, goals.active, record, goals.next_request)
         if step is None:
-            return goals
+            return []
         _apply_step(change, step, state, time_ns)
-        return change.done()
+        return change.events()
 
-    return fold
+    return decide
 
 
 def _now(state, time_ns: int) -> int:
     return max(time_ns, state[intake.NAME].clock_ns)
 
 
-_action_result = _with_active(lambda seq, ctx, active, rec, nxt: interpreter.on_action_result(
+_decide_action_result = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_action_result(
     seq, ctx, active, rec.body.request_id, rec.body.ok, rec.body.reason, nxt))
-_observation = _with_active(lambda seq, ctx, active, rec, nxt: interpreter.on_observation(
+_decide_observation = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_observation(
     seq, ctx, active, rec.body.request_id, rec.body.holds, nxt))
-_tick = _with_active(lambda seq, ctx, active, rec, nxt: interpreter.on_tick(seq, ctx, active, nxt))
-_left = _with_active(lambda seq, ctx, active, rec, nxt: interpreter.on_adapter_left(seq, ctx, active, rec.body.adapter, nxt))
+_decide_tick = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_tick(seq, ctx, active, nxt))
+_decide_left = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_adapter_left(
+    seq, ctx, active, rec.body.adapter, nxt))
 
 
-def _knowledge(goals: Goals, seq: int, time_ns: int, record: inputs.Input, state) -> Goals:
-    scripts = dict(goals.scripts)
+def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+    """Parse the scripts of a knowledge input once: the ones that parse are loaded."""
+    out: list = []
+    loaded: list[Script] = []
     for text in record.body.scripts:
         try:
-            script = parse_script(text)
-        except ValueError:
-            continue  # the knowledge decider reports it; a bad script is not learned
+            loaded.append(parse_script(text))
+        except ValueError as err:
+            out.append(events.InputRejected(cause=seq, source=record.source, key="knowledge",
+                                            reason=f"a script from {record.body.origin} was not learned: {err}"))
+        except RecursionError:
+            out.append(events.InputRejected(cause=seq, source=record.source, key="knowledge",
+                                            reason=f"a script from {record.body.origin} was not learned: nested too deeply"))
+    if loaded:
+        out.insert(0, events.ActionsLoaded(cause=seq, origin=record.body.origin, definitions=tuple(loaded)))
+    return out
+
+
+# --- admission ------------------------------------------------------------------------------
+def _waiting_requests(goals: Goals) -> tuple[set[int], set[int]]:
+    """Request ids the running goal waits on: (actions, observations)."""
+    actions: set[int] = set()
+    observations: set[int] = set()
+    active = goals.active
+    if active is None:
+        return actions, observations
+    if active.wait is not None:
+        (actions if active.wait.kind == "action" else observations).add(active.wait.request_id)
+    for frame in active.stack:
+        observations.update(frame.watches)
+    return actions, observations
+
+
+def _admit_action_result(goals: Goals, record: inputs.Input) -> str | None:
+    if record.body.request_id not in _waiting_requests(goals)[0]:
+        return f"no action request {record.body.request_id} is waiting for a result (unknown, already answered or cancelled)"
+    return None
+
+
+def _admit_observation(goals: Goals, record: inputs.Input) -> str | None:
+    if record.body.request_id not in _waiting_requests(goals)[1]:
+        return f"no observation request {record.body.request_id} is waiting for a result (unknown, already answered or cancelled)"
+    return None
+
+
+# --- folds: each records what its event says -------------------------------------------------
+def _submitted(goals: Goals, seq: int, time_ns: int, event: events.GoalSubmitted) -> Goals:
+    records = dict(goals.records)
+    records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce)
+    return msgspec.structs.replace(goals, records=records)
+
+
+def _progressed(goals: Goals, seq: int, time_ns: int, event: events.GoalProgressed) -> Goals:
+    return msgspec.structs.replace(goals, active=event.active, queued=event.queued, next_request=event.next_request)
+
+
+def _with_record(goals: Goals, goal_id: int, **fields) -> Goals:
+    record = goals.records.get(str(goal_id))
+    if record is None:
+        return goals
+    return msgspec.structs.replace(goals, records={**goals.records, str(goal_id): msgspec.structs.replace(record, **fields)})
+
+
+def _selected(goals: Goals, seq: int, time_ns: int, event: events.ActionSelected) -> Goals:
+    return _with_record(goals, event.goal_id, action=event.action)
+
+
+def _succeeded(goals: Goals, seq: int, time_ns: int, event: events.GoalSucceeded) -> Goals:
+    return _with_record(goals, event.goal_id, status="succeeded")
+
+
+def _failed(goals: Goals, seq: int, time_ns: int, event: events.GoalFailed) -> Goals:
+    return _with_record(goals, event.goal_id, status="failed", reason=event.reason)
+
+
+def _grounded(goals: Goals, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Goals:
+    return msgspec.structs.replace(goals, groundings={**goals.groundings, event.ref: event.entity})
+
+
+def _learning_started(goals: Goals, seq: int, time_ns: int, event: events.LearningStarted) -> Goals:
+    return msgspec.structs.replace(goals, learning=goals.learning + (learning.open_state(event.name, event.args, event.depth),))
+
+
+def _step_learned(goals: Goals, seq: int, time_ns: int, event: events.StepLearned) -> Goals:
+    if not goals.learning or event.definition is None:
+        return goals
+    top = learning.with_step(goals.learning[-1], event.names, event.definition)
+    return msgspec.structs.replace(goals, learning=goals.learning[:-1] + (top,))
+
+
+def _action_learned(goals: Goals, seq: int, time_ns: int, event: events.ActionLearned) -> Goals:
+    if event.definition is None:
+        return goals
+    return msgspec.structs.replace(goals, scripts={**goals.scripts, event.name: event.definition},
+                                   learning=goals.learning[:-1])
+
+
+def _learning_abandoned(goals: Goals, seq: int, time_ns: int, event: events.LearningAbandoned) -> Goals:
+    return msgspec.structs.replace(goals, learning=goals.learning[:-1])
+
+
+def _actions_loaded(goals: Goals, seq: int, time_ns: int, event: events.ActionsLoaded) -> Goals:
+    scripts = dict(goals.scripts)
+    for script in event.definitions:
         scripts[script.name] = script
     return msgspec.structs.replace(goals, scripts=scripts)
 
 
-def _knowledge_checked(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-    out = []
-    for text in record.body.scripts:
-        try:
-            parse_script(text)
-        except ValueError as err:
-            out.append(events.InputRejected(cause=seq, source=record.source, key="knowledge",
-                                            reason=f"a script from {record.body.origin} was not learned: {err}"))
-    return out
-
-
 FOLDS = {
-    events.GoalSubmitted: _goal_submitted,
-    inputs.ActionResult: _action_result,
-    inputs.ObservationResult: _observation,
-    inputs.Tick: _tick,
-    inputs.AdapterLeft: _left,
-    inputs.Knowledge: _knowledge,
+    events.GoalSubmitted: _submitted,
+    events.GoalProgressed: _progressed,
+    events.ActionSelected: _selected,
+    events.GoalSucceeded: _succeeded,
+    events.GoalFailed: _failed,
+    events.ReferenceGrounded: _grounded,
+    events.LearningStarted: _learning_started,
+    events.StepLearned: _step_learned,
+    events.ActionLearned: _action_learned,
+    events.LearningAbandoned: _learning_abandoned,
+    events.ActionsLoaded: _actions_loaded,
 }
-_decide = outbox_decider(NAME)
-DECIDERS = {t: _decide for t in (events.GoalSubmitted, inputs.ActionResult, inputs.ObservationResult,
-                                 inputs.Tick, inputs.AdapterLeft)}
-DECIDERS[inputs.Knowledge] = _knowledge_checked
+DECIDERS = {
+    events.GoalSubmitted: _decide_submitted,
+    inputs.ActionResult: _decide_action_result,
+    inputs.ObservationResult: _decide_observation,
+    inputs.Tick: _decide_tick,
+    inputs.AdapterLeft: _decide_left,
+    inputs.Knowledge: _decide_knowledge,
+}
+ADMIT = {inputs.ActionResult: _admit_action_result, inputs.ObservationResult: _admit_observation}
 
 
 # --- views -------------------------------------------------------------------------------
@@ -352,3 +456,11 @@ def learning_view(goals: Goals) -> list[dict]:
          "steps": [s.seed_form() for s in ls.steps]}
         for ls in goals.learning
     ]
+
+
+def state_view(goals: Goals) -> dict:
+    return {"actions": actions_view(goals), "goals": goals_view(goals), "learning": learning_view(goals)}
+
+
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS, admit=ADMIT, busy=busy,
+                      running=running, state_view=state_view)

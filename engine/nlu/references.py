@@ -32,54 +32,11 @@ import msgspec
 
 from engine.nlu.semantics import GIVENNESS, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substitute, variables
+from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle")
 ACTS = ("INSTRUCT", "STATEMENT", "REPLY")
 STM_SIZE = 8
-
-
-class Percept(msgspec.Struct, frozen=True):
-    id: str
-    type: str
-    colour: str
-    position: tuple[float, float, float]
-
-
-class Entity(msgspec.Struct, frozen=True):
-    ref_id: str
-    consultant: str
-    properties: tuple[str, ...]
-    percept: str | None = None
-
-
-class Agent(msgspec.Struct, frozen=True):
-    id: str
-    types: tuple[str, ...]
-
-
-class Pending(msgspec.Struct, frozen=True):
-    """A resolution stopped on an ambiguous reference, waiting for the answer."""
-
-    semantics: Term
-    speaker: str
-    variable: str
-    properties: tuple[str, ...]
-    candidates: tuple[str, ...]
-    bindings: tuple[tuple[str, str], ...] = ()
-
-
-DEFAULT_AGENTS = (Agent("human", ("human", "person", "agent")), Agent("self", ("robot", "agent")))
-
-
-class ReferenceState(msgspec.Struct, frozen=True):
-    entities: tuple[Entity, ...] = ()
-    percepts: tuple[Percept, ...] = ()
-    agents: tuple[Agent, ...] = DEFAULT_AGENTS
-    focus: tuple[str, ...] = ()
-    activated: tuple[str, ...] = ()
-    next_object: int = 0
-    vision_types: tuple[str, ...] = ()
-    pending: Pending | None = None
 
 
 class Resolution(msgspec.Struct, frozen=True):
@@ -113,10 +70,7 @@ def advertise_vision(state: ReferenceState, types: list[str]) -> ReferenceState:
 
 def bind(state: ReferenceState, ref_id: str, percept_id: str) -> ReferenceState:
     """Ground a reference id in a percept (e.g. after findObject found it)."""
-    entities = tuple(
-        msgspec.structs.replace(e, percept=percept_id) if e.ref_id == ref_id else e for e in state.entities
-    )
-    return msgspec.structs.replace(state, entities=entities)
+    return state.bound(ref_id, percept_id)
 
 
 def grounding(state: ReferenceState, ref_id: str) -> str | None:

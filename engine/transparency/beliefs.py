@@ -6,6 +6,7 @@ import math
 from typing import Iterable, Mapping
 
 import msgspec
+from schemas.tasks import Belief, Beliefs, describe
 
 Position = tuple[float, float, float]
 
@@ -20,44 +21,6 @@ class Percept(msgspec.Struct, frozen=True):
     position: Position | None = None
     orientation: float | None = None
     time: float = 0.0
-
-
-class Belief(msgspec.Struct, frozen=True):
-    """What the robot believes about one object (one fiducial tag)."""
-
-    id: str
-    type: str = ""
-    colour: str = ""
-    shape: str = ""
-    position: Position = (0.0, 0.0, 0.0)
-    orientation: float = 0.0
-    time: float = 0.0
-
-    @property
-    def label(self) -> str:
-        """Spoken name: 'the blue block', 'tag 17'."""
-        return describe(self)
-
-
-class Beliefs(msgspec.Struct, frozen=True):
-    """The belief set B, sorted by object id."""
-
-    objects: tuple[Belief, ...] = ()
-
-    def get(self, object_id: str) -> Belief | None:
-        """The belief about `object_id`, if any."""
-        for b in self.objects:
-            if b.id == object_id:
-                return b
-        return None
-
-    def positions(self) -> dict[str, Position]:
-        """Object id → position, inserted in sorted id order."""
-        return {b.id: b.position for b in self.objects}
-
-    @property
-    def ids(self) -> tuple[str, ...]:
-        return tuple(b.id for b in self.objects)
 
 
 def _merge_one(old: Belief | None, p: Percept) -> Belief:
@@ -100,9 +63,3 @@ def displacement(before: Belief, after: Belief) -> float:
     return d + 0.05 * turn
 
 
-def describe(belief: Belief) -> str:
-    """The spoken noun phrase for an object."""
-    if belief.type == "tag" or not (belief.colour or belief.shape or belief.type):
-        return belief.id.replace("_", " ")
-    noun = belief.shape or belief.type
-    return f"the {belief.colour} {noun}".replace("  ", " ")

@@ -15,26 +15,9 @@ import numpy as np
 
 from engine.transparency import relations as rel
 from engine.transparency.relations import Relation
+from schemas.tasks import AlsoConsider, Forget, GoalEdit, OnlyConsider
 
 SAID_AT_MOST = 5
-
-
-class Forget(msgspec.Struct, frozen=True, tag="forget"):
-    """"Forget about <object>"."""
-
-    object: str
-
-
-class AlsoConsider(msgspec.Struct, frozen=True, tag="also_consider"):
-    """"Also consider <object1> <relation> <object2>"."""
-
-    relation: Relation
-
-
-class OnlyConsider(msgspec.Struct, frozen=True, tag="only_consider"):
-    """"Only consider <object>"."""
-
-    object: str
 
 
 class DidThat(msgspec.Struct, frozen=True, tag="did_that"):
@@ -46,7 +29,6 @@ class MoveOn(msgspec.Struct, frozen=True, tag="move_on"):
 
 
 Clarification = Union[Forget, AlsoConsider, OnlyConsider, DidThat, MoveOn]
-GoalEdit = Union[Forget, AlsoConsider, OnlyConsider]
 
 
 def edit_objectives(objectives: Sequence[Relation], edit: GoalEdit) -> tuple[Relation, ...]:

@@ -11,17 +11,9 @@ import msgspec
 
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import relations
+from schemas.tasks import MoveObserved
 
 MIN_DISPLACEMENT = 0.005  # metres; below this nothing is considered moved (tracker jitter)
-
-
-class MoveObserved(msgspec.Struct, frozen=True):
-    """One segmented primitive move action, Move(object)."""
-
-    object: str
-    objectives: tuple[relations.Relation, ...]
-    displacement: float
-    moved: tuple[str, ...] = ()
 
 
 def object_of_attention(before: beliefs_.Beliefs, after: beliefs_.Beliefs) -> tuple[str, float]:

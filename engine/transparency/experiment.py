@@ -1,32 +1,42 @@
 """The study of chapter 7 with simulated teachers on a kinematic tabletop.
 
-Each simulated teacher has their own placement noise, their own habit of bumping or
-moving objects other than the one they mean to move, their own patience, diligence and
-speech-recognition miss rate. Every teacher teaches each task's expert goal (table 3)
-once in each mode:
+The teachers' behaviour is a model with named parameters (teachers.toml: each with the
+seed's passage it comes from, the observation it is calibrated to, or why it is a guess).
 
-* non-transparent (NTT): demonstrate, ask "Will you show me how to <task>?", place the
-  objects where the robot points, and demonstrate again ("Let me show you again") when
-  the result on the table is not what they were asked to teach (up to their limit);
-* transparent (TT): demonstrate once, then during the robot's execution listen to the
-  (at most five, sampled) objectives it states for each action and clarify about what it
-  said: each wrong objective they hear they notice with their own diligence; they forget
-  an object that has nothing to do with that action's goal (the moved object itself when
-  the task never moves it), forget and re-add when a wrong relation is between goal
-  objects, sometimes only consider the moved object when a stated objective is between
-  other things, and also consider a goal relation missing from a statement short enough
-  to be complete (under five objectives); they move on when they hear nothing wrong or
-  their patience for new corrections ends (a forget-then-re-add begun is finished).
-  Each utterance may go unrecognised (their miss rate), and is then said again.
+* Demonstrating (both conditions): the teacher carries out the task's steps (tasks/*.toml)
+  with their own notion of "next to" (the distance they put things at), hand noise, bumps
+  of other objects and the odd extra move; the robot learns from what it sees.
+* Non-transparent (NTT): "Will you show me how to <task>?"; the teacher places each object
+  where the robot points and judges it with their own spatial model (not the robot's
+  relation models). They demonstrate again ("Let me show you again") with one chance
+  when it looked wrong and another when it looked right, at most twice in all.
+* Transparent (TT): one demonstration, then during the execution the robot states up to
+  five sampled objectives per action and the teacher clarifies (table 1): each wrong
+  objective heard is noticed with some chance; a correct one is sometimes misread as
+  wrong; "Forget about <object>" names the unrelated referent, or (a wrong forget) the
+  moved object itself; a wrong relation between two goal objects can only go with a
+  forget, after which the goal relations lost are put back ("Also consider") or not; a
+  goal relation missing from a short statement is added, sometimes as a relation the
+  robot has no model for; utterances go unrecognised and are repeated; after each
+  clarification the teacher may give up on the action.
 
-The learned goal is scored against the expert goal with the distance of section 7.2.
-Same task, teachers and seed → the same figures: one numpy Generator stream per teacher.
+Design ("seed", the default): groups of 8 and 10 (scaled to the number of teachers);
+group A does NTT door then TT clean up, group B NTT clean up then TT door (table 2), and
+each task is compared by a one-tailed independent Student's t-test (7.4). "paired": every
+teacher teaches each task in both conditions, one-tailed paired t-test. Simulated
+teachers do not learn from one session to the next, so the order is recorded, not used.
+
+Recorded, as in 7.1.1: the distance of section 7.2 after each demonstration and, per
+action, after each clarification (figure 17: change in specificity per clarification).
+Same task, teachers, design and seed → the same figures: one numpy Generator per session.
 """
 
 from __future__ import annotations
 
 import math
+import tomllib
 import warnings
+from pathlib import Path
 from typing import Callable, Literal
 
 import msgspec
@@ -38,52 +48,104 @@ from engine.transparency.distance import goal_distance, normalise, normalised
 from engine.transparency.relations import Relation
 
 Task = Literal["cleanup", "door"]
+Design = Literal["seed", "paired"]
+TASKS: tuple[Task, ...] = ("cleanup", "door")
+TEACHERS_PATH = Path(__file__).parent / "teachers.toml"
 _TASK_CODE = {"cleanup": 1, "door": 2}
 _SIDES = {"right": (1.0, 0.0), "left": (-1.0, 0.0), "above": (0.0, 1.0), "below": (0.0, -1.0)}
 
+# Tables 4 and 5, section 7.4.1 and 7.4.2 of the seed.
+SEED_RESULTS = {
+    "cleanup": {"ntt_mean": 1.8, "ntt_median": 2.0, "tt_mean": 0.63, "tt_median": 1.0, "p_value": "< .001",
+                "clarifications_mean": 1.13, "demonstrated_twice": "3 of the NTT group"},
+    "door": {"ntt_mean": 80.38, "ntt_median": 77.5, "tt_mean": 33.2, "tt_median": 27.0, "p_value": "< .001",
+             "clarifications_mean": 4.2, "demonstrated_twice": "0 of 8"},
+}
+
+
+# ---- the teacher model ---------------------------------------------------------------
+
+def load_model(path: str | Path = TEACHERS_PATH) -> dict:
+    """teachers.toml as {section: {parameter: value}} (numbers, or [low, high] ranges)."""
+    data = tomllib.loads(Path(path).read_text())
+    model = {"design": dict(data["design"])}
+    for section in ("demonstration", "ntt", "tt"):
+        model[section] = {name: entry["value"] for name, entry in data[section].items()}
+    return model
+
+
+def parameter_table(path: str | Path = TEACHERS_PATH) -> list[tuple[str, str, str, str]]:
+    """(parameter, value, kind, reason) rows: kind is source, calibrated or guess."""
+    data = tomllib.loads(Path(path).read_text())
+    rows = []
+    for section in ("demonstration", "ntt", "tt"):
+        for name, entry in data[section].items():
+            kind = next(k for k in ("source", "calibrated", "guess") if k in entry)
+            rows.append((f"{section}.{name}", str(entry["value"]), kind, " ".join(entry[kind].split())))
+    return rows
+
+
+def with_parameters(model: dict, **changes: float) -> dict:
+    """A copy of the model with some parameters replaced: with_parameters(m, tt__notice=1.0)."""
+    out = {section: dict(values) for section, values in model.items()}
+    for key, value in changes.items():
+        section, name = key.split("__")
+        if name not in out[section]:
+            raise KeyError(f"no parameter {section}.{name}")
+        out[section][name] = value
+    return out
+
+
+def _draw(value, rng: np.random.Generator) -> float:
+    """A teacher's own value of a parameter: the number, or a uniform draw from [low, high]."""
+    if isinstance(value, list):
+        return float(rng.uniform(value[0], value[1]))
+    return float(value)
+
 
 class Teacher(msgspec.Struct, frozen=True):
-    """One simulated participant."""
+    """One simulated participant (teachers.toml explains every trait)."""
 
     index: int
-    placement_noise: float  # metres, per coordinate
-    bump_rate: float  # chance a move also shifts another object
-    extra_move_rate: float  # chance of moving some other object as an action of its own
-    max_demonstrations: int  # NTT: how many times they will demonstrate at most
-    patience: int  # TT: clarifications they will attempt per action
-    diligence: float  # TT: chance they notice each wrong objective they hear
-    only_consider_bias: float  # TT: chance they say "only consider" for an unrelated objective
-    miss_rate: float  # chance an utterance of theirs is not recognised
+    next_to_distance: float
+    placement_noise: float
+    bump_rate: float
+    extra_move_rate: float
+    max_demonstrations: int
+    judge_next_to: float
+    judge_margin: float
+    again_if_wrong: float
+    again_if_right: float
+    notice: float
+    give_up: float
+    patience: int
+    misread: float
+    wrong_forget: float
+    re_add: float
+    add_missing: float
+    unknown_relation: float
+    only_consider: float
+    miss_rate: float
+    repeats: int
     sides: tuple[str, ...] = ()  # per "next to" step, the side they put the object on
 
 
-class TeacherRow(msgspec.Struct, frozen=True):
-    """One teacher's outcome in one task."""
-
-    teacher: int
-    ntt_distance: int
-    tt_distance: int
-    ntt_demonstrations: int
-    tt_clarifications: int
-    tt_attempts: int
-
-
-def make_teacher(index: int, spec: world.TaskSpec, rng: np.random.Generator) -> Teacher:
-    """Draw a teacher's traits."""
+def make_teacher(index: int, spec: world.TaskSpec, rng: np.random.Generator, model: dict | None = None) -> Teacher:
+    """Draw a teacher's traits from the model."""
+    model = model or load_model()
+    demo, ntt, tt = model["demonstration"], model["ntt"], model["tt"]
+    drawn = {name: _draw(value, rng) for part in (demo, ntt, tt) for name, value in part.items()}
+    hard = rng.random() < drawn.pop("hard_to_recognise")
+    hard_rate = drawn.pop("hard_miss_rate")
+    if hard:
+        drawn["miss_rate"] = hard_rate
+    for name in ("max_demonstrations", "patience", "repeats"):
+        drawn[name] = int(round(drawn[name]))
     sides = tuple(str(rng.choice(s.sides)) if s.sides else "" for s in spec.steps)
-    return Teacher(
-        index=index,
-        placement_noise=float(rng.uniform(0.005, 0.025)),
-        bump_rate=float(rng.uniform(0.05, 0.35)),
-        extra_move_rate=float(rng.uniform(0.0, 0.15)),
-        max_demonstrations=int(rng.integers(2, 4)),
-        patience=int(rng.integers(3, 9)),
-        diligence=float(rng.uniform(0.8, 1.0)),
-        only_consider_bias=float(rng.uniform(0.0, 0.6)),
-        miss_rate=float(rng.uniform(0.0, 0.15)),
-        sides=sides,
-    )
+    return Teacher(index=index, sides=sides, **drawn)
 
+
+# ---- the tabletop and demonstrating ----------------------------------------------------
 
 class _Table:
     """The kinematic tabletop: positions of the objects, heights kept."""
@@ -98,6 +160,9 @@ class _Table:
     def put(self, obj: str, x: float, y: float) -> None:
         z = self.positions[obj][2]
         self.positions[obj] = (float(np.clip(x, -0.9, 0.9)), float(np.clip(y, -0.6, 0.6)), z)
+
+    def put_by_hand(self, obj: str, xy, teacher: Teacher, rng: np.random.Generator) -> None:
+        self.put(obj, xy[0] + rng.normal(0, teacher.placement_noise), xy[1] + rng.normal(0, teacher.placement_noise))
 
     def nudge(self, obj: str, rng: np.random.Generator, lo: float, hi: float) -> None:
         r, theta = rng.uniform(lo, hi), rng.uniform(-math.pi, math.pi)
@@ -116,12 +181,13 @@ def _rearranged(spec: world.TaskSpec, rng: np.random.Generator, noise: float) ->
     return out
 
 
-def _intended(step: world.Step, side: str, table: _Table) -> tuple[float, float]:
+def _intended(step: world.Step, teacher: Teacher, side: str, table: _Table) -> tuple[float, float]:
+    """Where the teacher means to put the step's object: its target, or next to by their own notion."""
     if step.target is not None:
         return step.target
     nx, ny, _ = table.positions[step.near]
     dx, dy = _SIDES[side or "right"]
-    return nx + dx * step.distance, ny + dy * step.distance
+    return nx + dx * teacher.next_to_distance, ny + dy * teacher.next_to_distance
 
 
 def _demonstrate(
@@ -142,59 +208,96 @@ def _demonstrate(
             table.nudge(str(rng.choice(others)), rng, 0.05, 0.20)
             state, _ = learning.end_move(state, table.beliefs(), models)
         state = learning.begin_move(state, table.beliefs())
-        x, y = _intended(step, teacher.sides[i], table)
-        table.put(step.object, x + rng.normal(0, teacher.placement_noise), y + rng.normal(0, teacher.placement_noise))
+        table.put_by_hand(step.object, _intended(step, teacher, teacher.sides[i], table), teacher, rng)
         if others and rng.random() < teacher.bump_rate:
             table.nudge(str(rng.choice(others)), rng, 0.01, 0.06)
         state, _ = learning.end_move(state, table.beliefs(), models)
     return learning.end_demonstration(state, table.beliefs(), models)
 
 
-def _pointed_right(spec: world.TaskSpec, table: _Table, obj: str, where: placement.Placement,
-                   models: relations.RelationModels, to_come: set[str]) -> bool:
-    """The teacher's judgement of where the robot points: the goal's relations for `obj` hold there."""
+def _distance(spec: world.TaskSpec, state: learning.LearningState) -> int:
+    return goal_distance(spec.expert_goal(), learning.learned_goal(state))
+
+
+class Session(msgspec.Struct, frozen=True):
+    """One teacher teaching one task in one condition."""
+
+    condition: str  # "NTT" or "TT"
+    distance: int
+    demonstrations: int
+    after_demonstrations: tuple[int, ...]  # task distance after each demonstration
+    clarifications: int = 0  # recognised goal edits (TT)
+    attempts: int = 0  # goal-edit utterances, recognised or not (TT)
+    looked_wrong: bool = False  # NTT: the first execution looked wrong to the teacher
+    # TT, figure 17: per action, (objectives, action distance) before and after each clarification
+    curves: tuple[tuple[tuple[int, int], ...], ...] = ()
+
+
+# ---- non-transparent: the teacher's own judgement ------------------------------------------
+
+def looks_right(teacher: Teacher, r: Relation, positions: dict) -> bool:
+    """Whether relation r holds by the teacher's own spatial model."""
+    dx = positions[r.a][0] - positions[r.b][0]
+    dy = positions[r.a][1] - positions[r.b][1]
+    m = teacher.judge_margin
+    return {
+        relations.NEXT_TO: math.hypot(dx, dy) <= teacher.judge_next_to,
+        relations.LEFT_OF: dx < -m,
+        relations.RIGHT_OF: dx > m,
+        relations.TOP_OF: dy > m,
+        relations.BOTTOM_OF: dy < -m,
+    }[r.name]
+
+
+def _placement_looks_right(spec: world.TaskSpec, teacher: Teacher, table: _Table, obj: str,
+                           where: tuple[float, float, float], to_come: set[str]) -> bool:
+    """Does the robot's pointed place give obj its goal relations (those with objects already placed)?"""
     if obj not in {s.object for s in spec.steps}:
         return False  # the robot wants something moved that the task never moves
     seen = dict(table.positions)
-    seen[obj] = where.position
+    seen[obj] = where
     return all(
-        relations.holds(models, r, seen)
+        looks_right(teacher, r, seen)
         for r in spec.expert_goal()
         if obj in (r.a, r.b) and not ({r.a, r.b} - {obj}) & to_come
     )
 
 
 def _execute_ntt(state, spec, teacher, models, rng) -> tuple[learning.LearningState, bool]:
-    """'Will you show me how to <task>?' without transparency: pick up, place where pointed."""
+    """'Will you show me how to <task>?' without transparency: place where pointed, judge it."""
     table = _Table(spec, _rearranged(spec, rng, 0.01))
     state = learning.start_execution(state, seed=int(rng.integers(2**31)))
     to_come = {s.object for s in spec.steps}
     right = True
     while (action := learning.current_action(state)) is not None:
         state = learning.apply_clarification(state, clarify.DidThat())
-        where = placement.placement(action, table.beliefs(), models)
+        where = placement.placement(action, table.beliefs(), models).position
         to_come.discard(action.object)
-        right = right and _pointed_right(spec, table, action.object, where, models, to_come)
-        table.put(action.object, where.position[0] + rng.normal(0, teacher.placement_noise),
-                  where.position[1] + rng.normal(0, teacher.placement_noise))
+        right = right and _placement_looks_right(spec, teacher, table, action.object, where, to_come)
+        table.put_by_hand(action.object, where, teacher, rng)
         state = learning.apply_clarification(state, clarify.MoveOn())
     return state, right and not to_come
 
 
 def non_transparent(spec: world.TaskSpec, teacher: Teacher, models: relations.RelationModels,
-                    rng: np.random.Generator) -> tuple[int, int, learning.LearningState]:
-    """NTT session: (distance, demonstrations, final state)."""
+                    rng: np.random.Generator) -> Session:
+    """NTT session: demonstrate, watch the execution, perhaps demonstrate again."""
     state = learning.LearningState()
-    demos = 0
+    after: list[int] = []
+    looked_wrong = False
     while True:
-        state = _demonstrate(state, spec, teacher, _Table(spec, _rearranged(spec, rng, 0.01 if demos else 0.0)),
-                             models, rng, first=demos == 0)
-        demos += 1
+        table = _Table(spec, _rearranged(spec, rng, 0.01 if after else 0.0))
+        state = _demonstrate(state, spec, teacher, table, models, rng, first=not after)
+        after.append(_distance(spec, state))
         state, right = _execute_ntt(state, spec, teacher, models, rng)
-        if right or demos >= teacher.max_demonstrations:
+        looked_wrong = looked_wrong or (len(after) == 1 and not right)
+        again = teacher.again_if_right if right else teacher.again_if_wrong
+        if len(after) >= teacher.max_demonstrations or rng.random() >= again:
             break
-    return goal_distance(spec.expert_goal(), learning.learned_goal(state)), demos, state
+    return Session("NTT", after[-1], len(after), tuple(after), looked_wrong=looked_wrong)
 
+
+# ---- transparent: the dialogue -------------------------------------------------------------
 
 class _Listener:
     """A TT teacher's reaction to what the robot says about one action."""
@@ -205,140 +308,408 @@ class _Listener:
         self.mine = sorted(r for r in self.expert if obj in (r.a, r.b))  # the goal for this object
         self.relevant = {obj} | {x for r in self.mine for x in (r.a, r.b)}
         self.teacher = teacher
-        self.pending: list[clarify.GoalEdit] = []
+        self.pending: list[clarify.GoalEdit] = []  # what they have decided to say next
+
+    def _heard_as_wrong(self, said, rng) -> list[Relation]:
+        """Each wrong objective is noticed with `notice`; each right one misread with `misread`."""
+        return [r for r in said
+                if (rng.random() < self.teacher.notice if normalise(r) not in self.expert
+                    else rng.random() < self.teacher.misread)]
+
+    def _forget_for(self, w: Relation, rng) -> clarify.GoalEdit:
+        """The forget (and what follows it) that the teacher means to drop objective w with."""
+        if self.obj in (w.a, w.b) and rng.random() < self.teacher.wrong_forget:
+            return clarify.Forget(self.obj)  # a wrong forget: the action's own object, not the other
+        unrelated = [x for x in (w.a, w.b) if x not in self.relevant]
+        if unrelated:
+            return clarify.Forget(unrelated[0])
+        other = w.b if w.a == self.obj else w.a
+        # A wrong relation between goal objects goes only with a forget; the goal relations
+        # lost with it are put back (or not).
+        if rng.random() < self.teacher.re_add:
+            self.pending = [clarify.AlsoConsider(r) for r in self.mine
+                            if other in (r.a, r.b) and r != normalise(w)]
+        return clarify.Forget(other)
+
+    def _add_missing(self, said, rng) -> clarify.GoalEdit | None:
+        if len(said) >= clarify.SAID_AT_MOST or rng.random() >= self.teacher.add_missing:
+            return None  # a long statement may leave things out; or they do not notice
+        heard = normalised(said)
+        missing = [r for r in self.mine if r not in heard]
+        return clarify.AlsoConsider(missing[0]) if missing else None
 
     def respond(self, said: tuple[Relation, ...], rng: np.random.Generator) -> clarify.GoalEdit | None:
         """The next clarification, or None to move on."""
         if self.pending:
             return self.pending.pop(0)
-        wrong = [r for r in said if normalise(r) not in self.expert]
-        noticed = [r for r in wrong if rng.random() < self.teacher.diligence]  # each can slip by
-        if wrong and not noticed:
-            return None
-        if noticed:
-            if not self.mine:  # the robot moves something the task never needed moved
-                return clarify.Forget(self.obj)
-            w = noticed[0]
-            if self.obj not in (w.a, w.b) and rng.random() < self.teacher.only_consider_bias:
-                return clarify.OnlyConsider(self.obj)
-            unrelated = [x for x in (w.a, w.b) if x not in self.relevant]
-            if unrelated:
-                return clarify.Forget(unrelated[0])
-            other = w.b if w.a == self.obj else w.a
-            # The only way to drop a wrong relation between goal objects: forget, then re-add.
-            self.pending = [clarify.AlsoConsider(r) for r in self.mine if other in (r.a, r.b)]
-            return clarify.Forget(other)
-        if len(said) < clarify.SAID_AT_MOST:  # a short statement is the whole objective
-            heard = normalised(said)
-            missing = [r for r in self.mine if r not in heard]
-            if missing:
-                return clarify.AlsoConsider(missing[0])
-        return None
+        wrong = self._heard_as_wrong(said, rng)
+        if not wrong:
+            return self._add_missing(said, rng)
+        if not self.mine:  # the robot moves something the task never needed moved
+            return clarify.Forget(self.obj)
+        w = wrong[0]
+        if self.obj not in (w.a, w.b) and rng.random() < self.teacher.only_consider:
+            return clarify.OnlyConsider(self.obj)
+        return self._forget_for(w, rng)
+
+
+def _action_point(spec: world.TaskSpec, state: learning.LearningState, obj: str) -> tuple[int, int]:
+    """(number of objectives, distance to the expert's goal for obj) of the current action."""
+    action = learning.current_action(state)
+    expert = [r for r in spec.expert_goal() if obj in (r.a, r.b)]
+    return len(normalised(action.objectives)), goal_distance(expert, action.objectives)
+
+
+def _understood(reply: clarify.GoalEdit, teacher: Teacher, rng: np.random.Generator) -> bool:
+    """Recognised by the speech recogniser and within the robot's grammar, after repeats."""
+    if isinstance(reply, clarify.AlsoConsider) and rng.random() < teacher.unknown_relation:
+        return False  # a relation the robot has no model for: nothing can be added
+    return True
+
+
+def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, int, int, tuple]:
+    """The dialogue about the current action: (state, recognised, attempts, curve)."""
+    obj = learning.current_action(state).object
+    listener = _Listener(spec, teacher, obj)
+    curve = [_action_point(spec, state, obj)]
+    made = attempts = 0
+    while attempts < teacher.patience:
+        said = clarify.sample_objectives(learning.current_action(state).objectives, rng)
+        reply = listener.respond(said, rng)
+        if reply is None:
+            break
+        recognised = False
+        for _ in range(1 + teacher.repeats):
+            attempts += 1
+            if rng.random() >= teacher.miss_rate:
+                recognised = True
+                break
+        if not recognised or not _understood(reply, teacher, rng):
+            continue
+        state = learning.apply_clarification(state, reply)
+        made += 1
+        curve.append(_action_point(spec, state, obj))
+        if not listener.pending and rng.random() < teacher.give_up:
+            break
+    return state, made, attempts, tuple(curve)
 
 
 def transparent(spec: world.TaskSpec, teacher: Teacher, models: relations.RelationModels,
-                rng: np.random.Generator) -> tuple[int, int, int, learning.LearningState]:
-    """TT session: (distance, clarifications recognised, clarifications attempted, final state)."""
-    state = _demonstrate(learning.LearningState(), spec, teacher, _Table(spec, _rearranged(spec, rng, 0.0)),
-                         models, rng, first=True)
+                rng: np.random.Generator) -> Session:
+    """TT session: one demonstration, then the execution with the clarification dialogue."""
+    table = _Table(spec, _rearranged(spec, rng, 0.0))
+    state = _demonstrate(learning.LearningState(), spec, teacher, table, models, rng, first=True)
+    after_demo = _distance(spec, state)
     table = _Table(spec, _rearranged(spec, rng, 0.01))
     state = learning.start_execution(state, seed=int(rng.integers(2**31)))
     made = attempts = 0
-    while (action := learning.current_action(state)) is not None:
+    curves = []
+    while learning.current_action(state) is not None:
         state = learning.apply_clarification(state, clarify.DidThat())
-        listener = _Listener(spec, teacher, action.object)
-        tries = 0
-        while True:
-            action = learning.current_action(state)
-            said = clarify.sample_objectives(action.objectives, rng)
-            # Patience limits new corrections; a forget-then-re-add already begun is finished.
-            reply = listener.respond(said, rng) if tries < teacher.patience or listener.pending else None
-            if reply is None:
-                break
-            tries += 1
-            attempts += 1
-            if rng.random() < teacher.miss_rate:
-                listener.pending.insert(0, reply)  # not recognised: they will say it again
-                continue
-            state = learning.apply_clarification(state, reply)
-            made += 1
-        where = placement.placement(action, table.beliefs(), models)
-        table.put(action.object, where.position[0] + rng.normal(0, teacher.placement_noise),
-                  where.position[1] + rng.normal(0, teacher.placement_noise))
+        state, m, a, curve = _clarify_action(state, spec, teacher, rng)
+        made, attempts = made + m, attempts + a
+        curves.append(curve)
+        action = learning.current_action(state)
+        table.put_by_hand(action.object, placement.placement(action, table.beliefs(), models).position, teacher, rng)
         state = learning.apply_clarification(state, clarify.MoveOn())
-    return goal_distance(spec.expert_goal(), learning.learned_goal(state)), made, attempts, state
+    return Session("TT", _distance(spec, state), 1, (after_demo,), made, attempts, curves=tuple(curves))
 
 
-def _one_tailed_p(ntt: np.ndarray, tt: np.ndarray, paired: bool = True) -> float:
-    """One-tailed t-test that NTT distances exceed TT distances; paired: same teachers in both."""
-    diff = ntt - tt
-    spread = diff.std() if paired else ntt.std() + tt.std()
-    if len(ntt) < 2 or spread < 1e-12:  # no variance: the test is degenerate, decide by the means
+# ---- the study ---------------------------------------------------------------------------
+
+class TeacherRow(msgspec.Struct, frozen=True):
+    """One teacher in one task: their group and the sessions they did."""
+
+    teacher: int
+    group: str  # "A", "B", or "" in the paired design
+    ntt: Session | None
+    tt: Session | None
+
+
+def group_sizes(teachers: int, model: dict) -> tuple[int, int]:
+    """Groups A and B in the seed's proportion (8 : 10 of 18)."""
+    a, b = model["design"]["group_a"], model["design"]["group_b"]
+    size_a = int(round(teachers * a / (a + b)))
+    return size_a, teachers - size_a
+
+
+def conditions(task: Task, group: str) -> tuple[str, ...]:
+    """Table 2: group A teaches the door NTT and clean up TT; group B the other way round."""
+    if not group:
+        return ("NTT", "TT")
+    ntt_task = "door" if group == "A" else "cleanup"
+    return ("NTT",) if task == ntt_task else ("TT",)
+
+
+def _session_rng(seed: int, task: Task, teacher: int, condition: str) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([seed, _TASK_CODE[task], teacher, 1 if condition == "NTT" else 2]))
+
+
+def _teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
+    return np.random.default_rng(np.random.SeedSequence([seed, teacher, _TASK_CODE[task]]))
+
+
+def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", model: dict | None = None,
+             only: str = "", progress: Callable[[int, int], None] | None = None) -> list[TeacherRow]:
+    """Every teacher's sessions in one task (only="NTT"/"TT" skips the other condition)."""
+    model = model or load_model()
+    spec, models = world.load_task(task), relations.load_models()
+    size_a, _ = group_sizes(teachers, model)
+    rows = []
+    for i in range(teachers):
+        group = "" if design == "paired" else ("A" if i < size_a else "B")
+        teacher = make_teacher(i, spec, _teacher_rng(seed, task, i), model)
+        todo = [c for c in conditions(task, group) if not only or c == only]
+        sessions = {c: (non_transparent if c == "NTT" else transparent)(spec, teacher, models, _session_rng(seed, task, i, c))
+                    for c in todo}
+        rows.append(TeacherRow(i, group, sessions.get("NTT"), sessions.get("TT")))
+        if progress is not None:
+            progress(i + 1, teachers)
+    return rows
+
+
+def one_tailed_p(ntt: np.ndarray, tt: np.ndarray, paired: bool) -> float | None:
+    """One-tailed t-test that NTT distances exceed TT distances (None: too few teachers)."""
+    if paired and len(ntt) < 2 or not paired and (len(ntt) < 2 or len(tt) < 2):
+        return None
+    spread = (ntt - tt).std() if paired else ntt.std() + tt.std()
+    if spread < 1e-12:  # no variance: the test is degenerate, decide by the means
         return 0.0 if ntt.mean() > tt.mean() else 1.0
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # tiny samples: scipy warns on precision
         if paired:
             return float(stats.ttest_rel(ntt, tt, alternative="greater").pvalue)
-        return float(stats.ttest_ind(ntt, tt, alternative="greater").pvalue)
+        return float(stats.ttest_ind(ntt, tt, alternative="greater").pvalue)  # Student's: equal variances
 
 
-def run_experiment(task: Task, teachers: int = 18, seed: int = 0,
-                   progress: Callable[[int, int], None] | None = None) -> dict:
-    """Run the study for one task; figures of tables 4/5 plus one row per teacher."""
-    spec = world.load_task(task)
-    models = relations.load_models()
-    profiles = np.random.SeedSequence(seed).spawn(teachers)
-    rows: list[TeacherRow] = []
-    for i in range(teachers):
-        teacher = make_teacher(i, spec, np.random.default_rng(profiles[i]))
-        ntt_rng, tt_rng = (np.random.default_rng(s) for s in np.random.SeedSequence([seed, _TASK_CODE[task], i]).spawn(2))
-        d_ntt, demos, _ = non_transparent(spec, teacher, models, ntt_rng)
-        d_tt, made, tried, _ = transparent(spec, teacher, models, tt_rng)
-        rows.append(TeacherRow(i, d_ntt, d_tt, demos, made, tried))
-        if progress is not None:
-            progress(i + 1, teachers)
-    ntt = np.array([r.ntt_distance for r in rows], float)
-    tt = np.array([r.tt_distance for r in rows], float)
+def clarification_curve(sessions: list[Session]) -> list[dict]:
+    """Figure 17: per clarification k, the mean change in the action's specificity (objectives)
+    and its mean distance to the expert's action, over the actions with at least k."""
+    curves = [c for s in sessions for c in s.curves]
+    out = []
+    for k in range(max((len(c) for c in curves), default=0)):
+        reached = [c for c in curves if len(c) > k]
+        change = [c[k][0] - c[k - 1][0] for c in reached] if k else [0] * len(reached)
+        out.append({"clarification": k, "actions": len(reached),
+                    "specificity_change": float(np.mean(change)),
+                    "objectives": float(np.mean([c[k][0] for c in reached])),
+                    "action_distance": float(np.mean([c[k][1] for c in reached]))})
+    return out
+
+
+def demonstration_curve(sessions: list[Session]) -> list[dict]:
+    """Task distance after each demonstration, over the sessions with at least that many."""
+    out = []
+    for k in range(max((len(s.after_demonstrations) for s in sessions), default=0)):
+        reached = [s.after_demonstrations[k] for s in sessions if len(s.after_demonstrations) > k]
+        out.append({"demonstration": k + 1, "teachers": len(reached), "distance": float(np.mean(reached))})
+    return out
+
+
+def _summary(values: list[int]) -> dict:
+    a = np.asarray(values, float)
+    return {"n": len(values), "mean": float(a.mean()) if len(a) else None,
+            "median": float(np.median(a)) if len(a) else None, "distances": list(values)}
+
+
+def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> dict:
+    """Tables 4/5, the clarification counts, the curves and the rows of one task."""
+    ntt = [r.ntt for r in rows if r.ntt is not None]
+    tt = [r.tt for r in rows if r.tt is not None]
+    d_ntt = np.array([s.distance for s in ntt], float)
+    d_tt = np.array([s.distance for s in tt], float)
+    summary_ntt, summary_tt = _summary([s.distance for s in ntt]), _summary([s.distance for s in tt])
     return {
-        "task": task,
-        "teachers": teachers,
-        "seed": seed,
-        "ntt_mean": float(ntt.mean()),
-        "ntt_median": float(np.median(ntt)),
-        "tt_mean": float(tt.mean()),
-        "tt_median": float(np.median(tt)),
-        "p_value": _one_tailed_p(ntt, tt),
-        "p_value_independent": _one_tailed_p(ntt, tt, paired=False),
-        "clarifications_mean": float(np.mean([r.tt_clarifications for r in rows])),
-        "ntt_demonstrations_mean": float(np.mean([r.ntt_demonstrations for r in rows])),
+        "task": task, "design": design, "teachers": len(rows), "seed": seed,
+        "ntt": summary_ntt, "tt": summary_tt,
+        "ntt_mean": summary_ntt["mean"], "ntt_median": summary_ntt["median"],
+        "tt_mean": summary_tt["mean"], "tt_median": summary_tt["median"],
+        "test": "one-tailed paired t-test" if design == "paired" else "one-tailed independent Student's t-test",
+        "p_value": one_tailed_p(d_ntt, d_tt, paired=design == "paired"),
+        "clarifications_mean": float(np.mean([s.clarifications for s in tt])) if tt else None,
+        "clarifications": [s.clarifications for s in tt],
+        "attempts_mean": float(np.mean([s.attempts for s in tt])) if tt else None,
+        "ntt_demonstrations_mean": float(np.mean([s.demonstrations for s in ntt])) if ntt else None,
+        "demonstrated_twice": sum(s.demonstrations >= 2 for s in ntt),
+        "accuracy_after_demonstration": {"NTT": demonstration_curve(ntt), "TT": demonstration_curve(tt)},
+        "accuracy_after_clarification": clarification_curve(tt),
+        "seed_results": SEED_RESULTS[task],
         "rows": [msgspec.to_builtins(r) for r in rows],
     }
 
 
-def format_table(result: dict, per_teacher: bool = False) -> str:
-    """Tables 4 and 5 of the seed: mean and median distance per mode, p-value, clarifications."""
-    title = {"cleanup": "Clean Up Task Accuracy", "door": "Build a Door Task Accuracy"}.get(result["task"], result["task"])
-    p = result["p_value"]
-    p_text = "< .001" if p < 0.001 else f"{p:.3f}"
+def run_experiment(task: Task, teachers: int = 18, seed: int = 0, progress: Callable[[int, int], None] | None = None,
+                   design: Design = "seed", model: dict | None = None) -> dict:
+    """Run the study for one task (the seed's design by default)."""
+    return summarise(task, run_rows(task, teachers, seed, design, model, progress=progress), design, seed)
 
-    def num(v: float) -> str:
-        return f"{v:.2f}".rstrip("0").rstrip(".")
 
+# ---- calibration ----------------------------------------------------------------------
+
+NOTICE_GRID = (0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8, 0.95)
+GIVE_UP_GRID = (0.0, 0.15, 0.3, 0.45, 0.6, 0.75, 0.9)
+AGAIN_GRID = tuple(round(x * 0.05, 2) for x in range(21))
+TARGET_CLARIFICATIONS = {"cleanup": 1.13, "door": 4.2}  # 7.4.2
+TARGET_TWICE = {"cleanup": 3 / 10, "door": 0 / 8}  # 7.4.1: of the NTT groups (B: clean up, A: door)
+
+
+def calibrate(teachers: int = 36, seed: int = 1000, model: dict | None = None,
+              progress: Callable[[int, int], None] | None = None) -> dict:
+    """Fit (notice, give_up) to the clarifications per teacher and (again_if_wrong,
+    again_if_right) to the share demonstrating twice. A seed of its own, so the study's
+    teachers are not the ones the parameters were fitted on."""
+    model = model or load_model()
+    grid = [(n, g) for n in NOTICE_GRID for g in GIVE_UP_GRID]
+    total, done = len(grid) * len(TASKS) + len(TASKS), 0
+    tt_rows = []
+    for notice, give_up in grid:
+        m = with_parameters(model, tt__notice=notice, tt__give_up=give_up)
+        means = {}
+        for task in TASKS:
+            rows = run_rows(task, teachers, seed, "paired", m, only="TT")
+            means[task] = float(np.mean([r.tt.clarifications for r in rows]))
+            done += 1
+            if progress:
+                progress(done, total)
+        error = sum((means[t] / TARGET_CLARIFICATIONS[t] - 1) ** 2 for t in TASKS)
+        tt_rows.append({"notice": notice, "give_up": give_up, **{f"{t}_clarifications": means[t] for t in TASKS},
+                        "error": error})
+    # Demonstrating again is decided once, after the first execution: the share who do is
+    # P(looked wrong)·again_if_wrong + P(looked right)·again_if_right, exactly.
+    once = with_parameters(model, ntt__again_if_wrong=0.0, ntt__again_if_right=0.0)
+    looked_wrong = {}
+    for task in TASKS:
+        rows = run_rows(task, teachers, seed, "paired", once, only="NTT")
+        looked_wrong[task] = float(np.mean([r.ntt.looked_wrong for r in rows]))
+        done += 1
+        if progress:
+            progress(done, total)
+    ntt_rows = []
+    for wrong in AGAIN_GRID:
+        for right in AGAIN_GRID:
+            share = {t: looked_wrong[t] * wrong + (1 - looked_wrong[t]) * right for t in TASKS}
+            ntt_rows.append({"again_if_wrong": wrong, "again_if_right": right,
+                             **{f"{t}_twice": share[t] for t in TASKS},
+                             "error": sum((share[t] - TARGET_TWICE[t]) ** 2 for t in TASKS)})
+    best_tt = min(tt_rows, key=lambda r: r["error"])
+    best_ntt = min(ntt_rows, key=lambda r: (round(r["error"], 12), -r["again_if_wrong"]))
+    return {"teachers": teachers, "seed": seed, "tt_grid": tt_rows, "looked_wrong": looked_wrong,
+            "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"],
+                     "ntt.again_if_wrong": best_ntt["again_if_wrong"], "ntt.again_if_right": best_ntt["again_if_right"]},
+            "best_tt": best_tt, "best_ntt": best_ntt}
+
+
+def format_calibration(result: dict) -> str:
+    """The calibration as text (kept in docs/calibration.txt)."""
+    t = TARGET_CLARIFICATIONS
     lines = [
-        f"{title} ({result['teachers']} simulated teachers, seed {result['seed']})",
-        f"{'':28}{'Non-Task-Transparent':>22}{'Task-Transparent':>18}",
-        f"{'Mean Distance':28}{num(result['ntt_mean']):>22}{num(result['tt_mean']):>18}",
-        f"{'Median Distance':28}{num(result['ntt_median']):>22}{num(result['tt_median']):>18}",
-        f"{'p-value (one-tailed, paired)':28}{p_text + f'  ({p:.1e})':>40}",
-        f"{'Demonstrations per teacher':28}{num(result['ntt_demonstrations_mean']):>22}{'1':>18}",
-        f"{'Clarifications per teacher':28}{'-':>22}{num(result['clarifications_mean']):>18}",
+        f"Calibration of teachers.toml ({result['teachers']} simulated teachers per task and grid point, seed {result['seed']})",
+        "",
+        f"Clarifications per TT teacher; seed 002 (7.4.2): clean up {t['cleanup']}, door {t['door']}",
+        f"{'notice':>8}{'give_up':>9}{'clean up':>10}{'door':>8}{'error':>9}",
     ]
-    if per_teacher:
-        lines.append(f"{'teacher':>8}{'NTT distance':>14}{'demos':>7}{'TT distance':>13}{'clarifications':>16}")
-        for r in result["rows"]:
-            lines.append(f"{r['teacher']:>8}{r['ntt_distance']:>14}{r['ntt_demonstrations']:>7}"
-                         f"{r['tt_distance']:>13}{r['tt_clarifications']:>16}")
+    for r in result["tt_grid"]:
+        mark = "  <- chosen" if r is result["best_tt"] or r == result["best_tt"] else ""
+        lines.append(f"{r['notice']:>8.2f}{r['give_up']:>9.2f}{r['cleanup_clarifications']:>10.2f}"
+                     f"{r['door_clarifications']:>8.2f}{r['error']:>9.3f}{mark}")
+    w, b = result["looked_wrong"], result["best_ntt"]
+    lines += [
+        "",
+        "Demonstrating twice (NTT); seed 002 (7.4.1): clean up 3 of 10, door 0 of 8",
+        f"first execution looked wrong to the teacher (own spatial model): clean up {w['cleanup']:.2f}, door {w['door']:.2f}",
+        f"chosen: again_if_wrong {b['again_if_wrong']:.2f}, again_if_right {b['again_if_right']:.2f}"
+        f" -> expected share twice: clean up {b['cleanup_twice']:.2f}, door {b['door_twice']:.2f}",
+        "",
+        "chosen parameters: " + ", ".join(f"{k} = {v}" for k, v in result["best"].items()),
+    ]
     return "\n".join(lines)
+
+
+# ---- output ---------------------------------------------------------------------------
+
+_TITLES = {"cleanup": ("Table 4", "Clean Up Task Accuracy"), "door": ("Table 5", "Build a Door Task Accuracy")}
+
+
+def _num(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, str):
+        return v
+    return f"{v:.2f}".rstrip("0").rstrip(".")
+
+
+def _p_text(p: float | None) -> str:
+    if p is None:
+        return "-"
+    return "< .001" if p < 0.001 else f"{p:.3f}"
+
+
+def format_table(result: dict, per_teacher: bool = False) -> str:
+    """Table 4 or 5: the simulation's figures beside the seed's, then the curves."""
+    number, title = _TITLES.get(result["task"], ("", result["task"]))
+    seed = result["seed_results"]
+    ntt, tt = result["ntt"], result["tt"]
+    lines = [
+        f"{number}: {title} ({result['teachers']} simulated teachers, {result['design']} design, seed {result['seed']};"
+        f" NTT n={ntt['n']}, TT n={tt['n']})",
+        f"{'':30}{'NTT':>10}{'NTT seed':>10}{'TT':>10}{'TT seed':>10}",
+        f"{'Mean Distance':30}{_num(ntt['mean']):>10}{_num(seed['ntt_mean']):>10}{_num(tt['mean']):>10}{_num(seed['tt_mean']):>10}",
+        f"{'Median Distance':30}{_num(ntt['median']):>10}{_num(seed['ntt_median']):>10}"
+        f"{_num(tt['median']):>10}{_num(seed['tt_median']):>10}",
+        f"{'p-value (' + ('paired' if result['design'] == 'paired' else 'independent') + ')':30}"
+        f"{_p_text(result['p_value']):>20}{seed['p_value']:>20}"
+        + (f"   (p = {result['p_value']:.2g}, one-tailed)" if result["p_value"] is not None else ""),
+        f"{'Clarifications per teacher':30}{'':>20}{_num(result['clarifications_mean']):>10}{_num(seed['clarifications_mean']):>10}",
+        f"{'Demonstrated twice':30}{result['demonstrated_twice']:>10}{seed['demonstrated_twice']:>22}",
+        "",
+        "Accuracy after each demonstration (mean task distance): "
+        + "; ".join(f"{c} " + ", ".join(f"#{d['demonstration']} {_num(d['distance'])} (n={d['teachers']})"
+                                          for d in result["accuracy_after_demonstration"][c]) for c in ("NTT", "TT")),
+        "Figure 17, per clarification k: actions reaching k, mean change in specificity, mean action distance",
+    ]
+    for c in result["accuracy_after_clarification"]:
+        lines.append(f"  k={c['clarification']:<3}{c['actions']:>4} actions{c['specificity_change']:>+9.2f}{c['action_distance']:>9.2f}")
+    if per_teacher:
+        lines.append(f"{'teacher':>8}{'group':>6}{'NTT distance':>14}{'demos':>7}{'TT distance':>13}{'clarifications':>16}")
+        for r in result["rows"]:
+            n, t = r["ntt"] or {}, r["tt"] or {}
+            lines.append(f"{r['teacher']:>8}{r['group']:>6}{n.get('distance', '-'):>14}{n.get('demonstrations', '-'):>7}"
+                         f"{t.get('distance', '-'):>13}{t.get('clarifications', '-'):>16}")
+    return "\n".join(lines)
+
+
+def plot(results: list[dict], path: str | Path) -> Path:
+    """Figure 17 (change in specificity per clarification) and accuracy per clarification and
+    per demonstration, one column per task, to a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, len(results), figsize=(5 * len(results), 7), squeeze=False)
+    for col, result in enumerate(results):
+        curve = [c for c in result["accuracy_after_clarification"] if c["clarification"] > 0]
+        top, bottom = axes[0][col], axes[1][col]
+        ks = [c["clarification"] for c in curve]
+        top.bar(ks, [c["specificity_change"] for c in curve], color="tab:blue")
+        top.axhline(0, color="black", linewidth=0.5)
+        top.set_title(f"{_TITLES[result['task']][1]}: Fig. 17 (simulated)")
+        top.set_xlabel("clarification")
+        top.set_ylabel("mean change in specificity (objectives)")
+        full = result["accuracy_after_clarification"]
+        bottom.plot([c["clarification"] for c in full], [c["action_distance"] for c in full], "o-", label="TT: distance of the action to the expert's, per clarification")
+        demos = result["accuracy_after_demonstration"]["NTT"]
+        if demos:
+            bottom.plot([d["demonstration"] - 1 for d in demos], [d["distance"] for d in demos], "s--",
+                        label="NTT task distance, per demonstration (x = demonstration − 1)")
+        bottom.set_xlabel("clarification (TT) / demonstration − 1 (NTT)")
+        bottom.set_ylabel("distance to the expert")
+        bottom.legend(fontsize=7)
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
 
 
 if __name__ == "__main__":
@@ -346,6 +717,7 @@ if __name__ == "__main__":
 
     numbers = [int(a) for a in sys.argv[1:] if a.isdigit()]
     n, s = (numbers + [18, 0][len(numbers):])[:2]
-    for name in ("cleanup", "door"):
-        print(format_table(run_experiment(name, n, s), per_teacher="--rows" in sys.argv))
+    chosen: Design = "paired" if "--paired" in sys.argv else "seed"
+    for name in TASKS:
+        print(format_table(run_experiment(name, n, s, design=chosen), per_teacher="--rows" in sys.argv))
         print()

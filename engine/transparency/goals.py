@@ -8,7 +8,7 @@ from engine.transparency.relations import Relation
 
 # count/n must exceed this; just below 1 means "present in every one of n < 100 sets",
 # the thesis's "anything that is consistent in every action in every demonstration".
-DEFAULT_THRESHOLD = 0.99
+from schemas.tasks import DEFAULT_THRESHOLD  # noqa: E402 - the value lives with the state it defaults
 
 
 def consistent_goals(goal_sets: Sequence[Iterable[Relation]], threshold: float = DEFAULT_THRESHOLD) -> tuple[Relation, ...]:

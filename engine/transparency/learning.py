@@ -20,11 +20,7 @@ from engine.transparency import clarify, demonstration, goals, plans, relations
 from engine.transparency.beliefs import Beliefs
 from engine.transparency.demonstration import MoveObserved
 from engine.transparency.relations import Relation
-
-IDLE = "idle"
-DEMONSTRATING = "demonstrating"
-MOVING = "moving"
-EXECUTING = "executing"
+from schemas.tasks import DEMONSTRATING, EXECUTING, IDLE, MOVING, Demonstration, Execution, LearningState, Task
 
 
 class TransparencyError(Exception):
@@ -33,47 +29,6 @@ class TransparencyError(Exception):
 
 class InvalidTransition(TransparencyError):
     """Raised when a command arrives in a mode that cannot take it (the decider rejects it)."""
-
-
-class Demonstration(msgspec.Struct, frozen=True):
-    """One demonstration: its move actions in order and the relations the whole of it changed."""
-
-    moves: tuple[MoveObserved, ...] = ()
-    changed: tuple[Relation, ...] = ()
-
-    @property
-    def order(self) -> tuple[str, ...]:
-        return tuple(m.object for m in self.moves)
-
-
-class Task(msgspec.Struct, frozen=True):
-    """A task being learned: demonstrations and the clarifications (action object, edit)."""
-
-    name: str
-    demonstrations: tuple[Demonstration, ...] = ()
-    clarifications: tuple[tuple[str, clarify.GoalEdit], ...] = ()
-
-
-class Execution(msgspec.Struct, frozen=True):
-    """The robot showing a task: the linearised order and where it is in it."""
-
-    task: str
-    order: tuple[str, ...]
-    index: int = 0
-    phase: str = "pickup"  # "pickup" until "I did that", then "place" until "let's move on"
-
-
-class LearningState(msgspec.Struct, frozen=True):
-    """Everything task learning knows; a value folded from the dialogue."""
-
-    tasks: tuple[Task, ...] = ()
-    current: str = ""
-    mode: str = IDLE
-    moves: tuple[MoveObserved, ...] = ()
-    demo_start: Beliefs | None = None
-    move_start: Beliefs | None = None
-    execution: Execution | None = None
-    threshold: float = goals.DEFAULT_THRESHOLD
 
 
 def task(state: LearningState, name: str = "") -> Task:

@@ -22,6 +22,7 @@ from typing import Iterable, Mapping, Sequence
 
 import msgspec
 import numpy as np
+from schemas.tasks import Relation
 
 LEFT_OF = "Left_Of"
 RIGHT_OF = "Right_Of"
@@ -44,17 +45,6 @@ DATA_DIR = Path(__file__).parent / "relations_data"
 EXAMPLES_PATH = DATA_DIR / "examples.json"
 MODELS_PATH = DATA_DIR / "models.json"
 THRESHOLD = 2.0
-
-
-class Relation(msgspec.Struct, frozen=True, order=True):
-    """A grounded first-order relation name(a, b) between two object ids."""
-
-    name: str
-    a: str
-    b: str
-
-    def __str__(self) -> str:
-        return f"{self.name}({self.a},{self.b})"
 
 
 class RelationModel(msgspec.Struct, frozen=True):

@@ -1,17 +1,24 @@
 """Task transparency as an engine subsystem (seed 002): the teaching dialogue of its table 1.
 
-Commands come from the language subsystem as `command_understood` events (see `COMMANDS`
-in `engine/language.py`): startTaskLearning, beginAction, endAction, endTaskLearning,
-repeatDemonstration, performTask, moveOn, forget, alsoConsider, onlyConsider. Beliefs are
-the world projection's objects (the fold of the `percepts` inputs: id, type, colour, pose),
-read at the moment a command is folded, so a snapshot is exactly what the robot saw then.
+Commands come from the language subsystem as `command_understood` events (the dialogue
+commands in `COMMAND_NAMES`, declared as this subsystem's `commands`): startTaskLearning,
+beginAction, endAction, endTaskLearning, repeatDemonstration, performTask, moveOn, forget,
+alsoConsider, onlyConsider. Beliefs are the world projection's objects (the fold of the
+`percepts` inputs: id, type, colour, pose), read when the command is decided, so the journal
+records exactly what the robot saw then.
 
-Outbox pattern (`engine.fold.outbox_decider`): the fold of a command runs the pure
-transitions of `engine.transparency.learning` and keeps the events that follow: a
-`subsystem_changed` event (subsystem "tasks") describing the transition with its data,
-what the robot says (`said`), and what its body does, as goals for the goal manager
-(`look(self,<object>)`, `pointTo(self,xyz_<x>_<y>_<z>)`, announce "never"). The subsystem
-folds none of those. Clarifications are kept in order in the task and applied on top of
+The journal's events are the state. The decider on `command_understood` runs the pure
+transitions of `engine.transparency.learning` (segmentation, relation models, plans,
+placement) once, and returns what follows: one typed event per transition (`task_started`,
+`task_move_begun`, `task_move_observed`, `task_demonstration_ended`,
+`task_demonstration_repeated`, `task_execution_started`, `task_action_shown`,
+`task_placement_chosen`, `task_goal_clarified`, `task_action_done`,
+`task_execution_finished`, `task_command_refused`), what the robot says (`said`), what its
+body does, as goals for the goal manager (`look(self,<object>)`,
+`pointTo(self,xyz_<x>_<y>_<z>)`, by "engine", announce "never", requester "tasks", purpose
+"look" or "point"), and last, when the learner's state or where it pointed changed,
+`task_learner_updated` with the new state. The projection folds only that event, so reading
+a journal runs no learner. Clarifications are kept in order in the task and applied on top of
 the demonstrations; none deletes anything. Sampling (the objectives stated, the
 linearisation) is seeded with the sequence number of the command, never a clock.
 
@@ -30,13 +37,12 @@ from typing import Callable
 
 import msgspec
 
-from engine import language, world
-from engine.fold import outbox_decider
+from engine import fold, language, world
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, learning, placement, plans, relations
-from engine.transparency.learning import LearningState, TransparencyError
-from engine.transparency.relations import Relation
+from engine.transparency.learning import TransparencyError
 from schemas import events
+from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation
 from schemas.terms import Predicate, try_parse_term
 
 NAME = "tasks"
@@ -46,13 +52,12 @@ COMMAND_NAMES = (
     "startTaskLearning", "endTaskLearning", "performTask", "beginAction", "endAction",
     "repeatDemonstration", "moveOn", "forget", "alsoConsider", "onlyConsider",
 )
+PURPOSES = {"look": "look", "pointTo": "point"}  # the purpose tag of each body goal
 
 
 class Tasks(msgspec.Struct, frozen=True):
     learning: LearningState = LearningState()
     pointed: tuple[float, float, float] | None = None  # where the robot last pointed in this action
-    outbox: tuple[events.Event, ...] = ()
-    outbox_seq: int = 0
 
 
 def initial() -> Tasks:
@@ -113,8 +118,34 @@ def phrase(task: str) -> str:
 
 
 # --- one command -------------------------------------------------------------------------
+def _finite(v: float, digits: int | None = None) -> float:
+    """A float an event can carry: JSON has no inf or nan (msgspec writes them as null)."""
+    v = float(v)
+    if not math.isfinite(v):
+        return 0.0
+    return round(v, digits) if digits is not None else v
+
+
+def _point3(p) -> tuple[float, float, float]:
+    x, y, z = (_finite(v) for v in p)
+    return (x, y, z)
+
+
+def _rels(rs) -> tuple[str, ...]:
+    return tuple(str(r) for r in rs)
+
+
+def edit_text(edit: GoalEdit) -> str:
+    """A goal edit as text: forget(o), also_consider(Rel(a,b)), only_consider(o)."""
+    if isinstance(edit, Forget):
+        return f"forget({edit.object})"
+    if isinstance(edit, AlsoConsider):
+        return f"also_consider({edit.relation})"
+    return f"only_consider({edit.object})"
+
+
 class _Turn:
-    """A command being handled: the state before it, and what follows from it."""
+    """A command being decided: the state before it, and the events that follow from it."""
 
     def __init__(self, tasks: Tasks, seq: int, event: events.CommandUnderstood, state, args: tuple) -> None:
         self.tasks = tasks
@@ -145,17 +176,13 @@ class _Turn:
     def say(self, text: str) -> None:
         self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
 
-    def changed(self, change: str, **payload) -> None:
-        text = msgspec.json.encode(payload, order="deterministic").decode()
-        self.out.append(events.SubsystemChanged(cause=self.seq, subsystem=NAME, change=change, payload=text))
+    def emit(self, event_type: type, **fields) -> None:
+        self.out.append(event_type(cause=self.seq, **fields))
 
     def act(self, name: str, *args: str) -> None:
         goal = f"{name}({','.join((self.robot,) + args)})"
-        self.out.append(events.GoalSubmitted(cause=self.seq, goal=goal, by="engine", announce="never"))
-
-
-def _rels(rs) -> list[str]:
-    return [str(r) for r in rs]
+        self.out.append(events.GoalSubmitted(cause=self.seq, goal=goal, by="engine", announce="never",
+                                             requester=NAME, purpose=PURPOSES.get(name, name)))
 
 
 def _start(turn: _Turn, ls: LearningState) -> LearningState:
@@ -163,22 +190,22 @@ def _start(turn: _Turn, ls: LearningState) -> LearningState:
         raise learning.InvalidTransition("I need to know which task you will teach me")
     name = str(turn.args[0])
     new = learning.start_task(ls, name, turn.beliefs)
-    turn.changed("task_started", task=name, objects=list(turn.beliefs.ids))
+    turn.emit(events.TaskStarted, task=name, objects=tuple(turn.beliefs.ids))
     turn.say(f"Okay, I will learn how to {phrase(name)}.")
     return new
 
 
 def _begin(turn: _Turn, ls: LearningState) -> LearningState:
     new = learning.begin_move(ls, turn.beliefs)
-    turn.changed("move_begun", task=ls.current, move=len(ls.moves) + 1)
+    turn.emit(events.TaskMoveBegun, task=ls.current, move=len(ls.moves) + 1)
     turn.say("Okay.")
     return new
 
 
 def _end(turn: _Turn, ls: LearningState) -> LearningState:
     new, seen = learning.end_move(ls, turn.beliefs, MODELS)
-    turn.changed("move_observed", task=ls.current, object=seen.object, objectives=_rels(seen.objectives),
-                 displacement=round(seen.displacement, 6), moved=list(seen.moved))
+    turn.emit(events.TaskMoveObserved, task=ls.current, object=seen.object, objectives=_rels(seen.objectives),
+              displacement=_finite(seen.displacement, 6), moved=tuple(seen.moved))
     if not seen.object:
         turn.say("I did not see anything move.")
         return new
@@ -194,9 +221,9 @@ def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
         raise learning.InvalidTransition(f"I am learning how to {phrase(ls.current)}" if ls.current else "I am not learning a task")
     new = learning.end_demonstration(ls, turn.beliefs, MODELS)
     t = learning.task(new)
-    turn.changed("demonstration_ended", task=name, demonstrations=len(t.demonstrations),
-                 changed=_rels(t.demonstrations[-1].changed), goal=_rels(learning.learned_goal(new)),
-                 plan=plans.plan_text(learning.plan(new)))
+    turn.emit(events.TaskDemonstrationEnded, task=name, demonstrations=len(t.demonstrations),
+              changed=_rels(t.demonstrations[-1].changed), goal=_rels(learning.learned_goal(new)),
+              plan=plans.plan_text(learning.plan(new)))
     n = len(t.demonstrations)
     turn.say(f"Okay, I learned how to {phrase(name)} from {n} demonstration{'s' if n != 1 else ''}.")
     return new
@@ -204,8 +231,8 @@ def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
 
 def _again(turn: _Turn, ls: LearningState) -> LearningState:
     new = learning.show_again(ls, turn.beliefs)
-    turn.changed("demonstration_repeated", task=ls.current,
-                 demonstration=len(learning.task(new).demonstrations) + 1)
+    turn.emit(events.TaskDemonstrationRepeated, task=ls.current,
+              demonstration=len(learning.task(new).demonstrations) + 1)
     turn.say("Okay, show me again.")
     return new
 
@@ -214,8 +241,8 @@ def _show_pickup(turn: _Turn, ls: LearningState) -> None:
     action = learning.current_action(ls)
     if action is None:
         return
-    turn.changed("action_shown", task=ls.execution.task, index=ls.execution.index, object=action.object,
-                 objectives=_rels(action.objectives))
+    turn.emit(events.TaskActionShown, task=ls.execution.task, index=ls.execution.index, object=action.object,
+              objectives=_rels(action.objectives))
     if turn.transparent:
         turn.act("look", action.object)
     turn.say(f"Pick up {turn.name(action.object)}.")
@@ -226,7 +253,8 @@ def _perform(turn: _Turn, ls: LearningState) -> LearningState:
     learning.task(ls, name)
     new = learning.start_execution(ls, turn.seq, name)
     order = new.execution.order if new.execution else ()
-    turn.changed("execution_started", task=name, order=list(order), goal=_rels(learning.learned_goal(new, name)))
+    turn.emit(events.TaskExecutionStarted, task=name, order=tuple(order),
+              goal=_rels(learning.learned_goal(new, name)))
     if not order:
         turn.say(f"I did not learn anything to do to {phrase(name)}.")
         return new
@@ -239,14 +267,14 @@ def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, 
     if action is None or turn.beliefs.get(action.object) is None:
         return None
     chosen = placement.placement(action, turn.beliefs, MODELS)
-    position = tuple(round(v, 4) for v in chosen.position)
+    position = tuple(_finite(v, 4) for v in chosen.position)
     if chosen.unsatisfied:  # no place satisfies everything: the best compromise, said as such
         missed = clarify.explain_goal(tuple(chosen.unsatisfied), turn.names()).replace("I believe the objective is for ", "")
         turn.say(f"I cannot find a place where everything holds; this is the closest, but not for {missed}")
     if again and turn.tasks.pointed is not None and math.dist(position, turn.tasks.pointed) <= REPOINT_M:
         return turn.tasks.pointed
-    turn.changed("placement_chosen", task=ls.execution.task, object=action.object, position=list(position),
-                 satisfied=_rels(chosen.satisfied), unsatisfied=_rels(chosen.unsatisfied))
+    turn.emit(events.TaskPlacementChosen, task=ls.execution.task, object=action.object, position=position,
+              satisfied=_rels(chosen.satisfied), unsatisfied=_rels(chosen.unsatisfied))
     turn.say("Put it here instead." if again else "Put it here.")
     turn.act("pointTo", location_atom(position))
     return position
@@ -267,30 +295,30 @@ def _move_on(turn: _Turn, ls: LearningState) -> tuple[LearningState, object]:
         _explain(turn, new)
         return new, pointed
     new = learning.apply_clarification(ls, clarify.MoveOn())  # "Okay Simon, let's move on."
-    turn.changed("action_done", task=ex.task, index=ex.index, object=ex.order[ex.index])
+    turn.emit(events.TaskActionDone, task=ex.task, index=ex.index, object=ex.order[ex.index])
     if new.mode == learning.EXECUTING:
         _show_pickup(turn, new)
     else:
-        turn.changed("execution_finished", task=ex.task, goal=_rels(learning.learned_goal(new, ex.task)))
+        turn.emit(events.TaskExecutionFinished, task=ex.task, goal=_rels(learning.learned_goal(new, ex.task)))
         turn.say(f"That is how you {phrase(ex.task)}.")
     return new, None
 
 
-def _edit(turn: _Turn, ls: LearningState, name: str) -> clarify.GoalEdit:
+def _edit(turn: _Turn, ls: LearningState, name: str) -> GoalEdit:
     if not turn.args:
         raise learning.InvalidTransition("I need to know what to change")
     if name in ("forget", "onlyConsider"):
         oid = ground(turn.state, str(turn.args[0]))
         if oid is None:
             raise learning.InvalidTransition("I do not know which object you mean")
-        return clarify.Forget(oid) if name == "forget" else clarify.OnlyConsider(oid)
+        return Forget(oid) if name == "forget" else OnlyConsider(oid)
     term = turn.args[0]
     if not isinstance(term, Predicate) or term.arity != 2 or term.name not in MODELS.names:
         raise learning.InvalidTransition(f"I do not know the relation {term}")
     a, b = (ground(turn.state, str(x)) for x in term.args)
     if a is None or b is None or a == b:
         raise learning.InvalidTransition("I do not know which objects you mean")
-    return clarify.AlsoConsider(Relation(term.name, a, b))
+    return AlsoConsider(Relation(term.name, a, b))
 
 
 def _clarify_with(name: str) -> Callable:
@@ -303,10 +331,10 @@ def _clarify_with(name: str) -> Callable:
         before = learning.current_action(ls)
         new = learning.apply_clarification(ls, edit)
         after = learning.current_action(new)
-        turn.changed("goal_clarified", task=new.execution.task, object=before.object,
-                     edit=msgspec.to_builtins(edit), clarification=len(learning.task(new, new.execution.task).clarifications),
-                     before=_rels(before.objectives), after=_rels(after.objectives),
-                     goal=_rels(learning.learned_goal(new, new.execution.task)))
+        turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=edit_text(edit),
+                  clarification=len(learning.task(new, new.execution.task).clarifications),
+                  before=_rels(before.objectives), after=_rels(after.objectives),
+                  goal=_rels(learning.learned_goal(new, new.execution.task)))
         _explain(turn, new)
         pointed = turn.tasks.pointed
         if new.execution.phase == "place":
@@ -339,11 +367,18 @@ def _split(command: str) -> tuple[str, tuple]:
     return (str(term) if term is not None else command.strip()), ()
 
 
-# --- folds -------------------------------------------------------------------------------
-def _command(tasks: Tasks, seq: int, time_ns: int, event: events.CommandUnderstood, state) -> Tasks:
+def _ours(event: events.CommandUnderstood) -> bool:
+    name, _ = _split(event.command)
+    return name in _PLAIN or name in _WITH_POINT
+
+
+# --- decider -----------------------------------------------------------------------------
+def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+    """Decide a dialogue command: the transition's events, speech, body goals, and the learner after it."""
     name, args = _split(event.command)
     if name not in _PLAIN and name not in _WITH_POINT:
-        return tasks  # another subsystem's command (seed 001's pursueGoal, ...)
+        return []  # another subsystem's command (seed 001's pursueGoal, ...)
+    tasks: Tasks = state[NAME]
     turn = _Turn(tasks, seq, event, state, args)
     ls = tasks.learning
     pointed = tasks.pointed
@@ -354,19 +389,31 @@ def _command(tasks: Tasks, seq: int, time_ns: int, event: events.CommandUndersto
                 pointed = None
         else:
             ls, pointed = _WITH_POINT[name](turn, ls)
-    except Exception as err:  # noqa: BLE001 - a fold never raises; the refusal says why
+    except Exception as err:  # noqa: BLE001 - a refusal says why, the engine goes on
         reason = str(err).strip("'\"") or type(err).__name__
         if not isinstance(err, TransparencyError):
             reason = f"{type(err).__name__}: {reason}"
         turn.out = []
-        turn.changed("command_refused", command=event.command, reason=reason, mode=tasks.learning.mode)
+        turn.emit(events.TaskCommandRefused, command=event.command, reason=reason, mode=tasks.learning.mode)
         turn.say(f"Sorry, I cannot do that now: {reason}.")
-        return msgspec.structs.replace(tasks, outbox=tuple(turn.out), outbox_seq=seq)
-    return Tasks(learning=ls, pointed=pointed, outbox=tuple(turn.out), outbox_seq=seq)
+        return turn.out
+    if pointed is not None:
+        pointed = _point3(pointed)
+    if ls != tasks.learning or pointed != tasks.pointed:
+        turn.out.append(events.TaskLearnerUpdated(cause=seq, learning=ls, pointed=pointed))
+    return turn.out
 
 
-FOLDS = {events.CommandUnderstood: _command}
-DECIDERS = {events.CommandUnderstood: outbox_decider(NAME)}
+DECIDERS = {events.CommandUnderstood: _command}
+DECIDES_WHEN = {events.CommandUnderstood: _ours}
+
+
+# --- folds -------------------------------------------------------------------------------
+def _learner_updated(tasks: Tasks, seq: int, time_ns: int, event: events.TaskLearnerUpdated) -> Tasks:
+    return Tasks(learning=event.learning, pointed=event.pointed)
+
+
+FOLDS = {events.TaskLearnerUpdated: _learner_updated}
 
 
 # --- queries and views ---------------------------------------------------------------------
@@ -383,12 +430,16 @@ def state_view(tasks: Tasks) -> dict:
         out["execution"] = {"task": ex.task, "order": list(ex.order), "index": ex.index, "phase": ex.phase}
     for t in ls.tasks:
         entry = {
-            "demonstrations": [{"order": list(d.order), "changed": _rels(d.changed)} for d in t.demonstrations],
+            "demonstrations": [{"order": list(d.order), "changed": list(_rels(d.changed))} for d in t.demonstrations],
             "clarifications": [{"object": o, "edit": msgspec.to_builtins(e)} for o, e in t.clarifications],
         }
         if t.demonstrations:
             p = learning.plan(ls, t.name)
-            entry["goal"] = _rels(p.goal())
+            entry["goal"] = list(_rels(p.goal()))
             entry["plan"] = plans.plan_text(p)
         out["tasks"][t.name] = entry
     return {"tasks": out}
+
+
+SUBSYSTEM = fold.Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS, decides_when=DECIDES_WHEN,
+                           commands=COMMAND_NAMES, state_view=state_view)

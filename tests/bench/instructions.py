@@ -41,7 +41,7 @@ def _harness(payload_file: Path, n: int, mode: str, without: list[str]) -> None:
     from engine.journal import MemoryJournal
     from engine.shell import EngineShell
     from replay.mcap_journal import McapJournal
-    from schemas import codec, inputs
+    from schemas import codec
     from tests.bench.run import SETTINGS
 
     payloads = msgspec.msgpack.decode(payload_file.read_bytes())[:n + 1]
@@ -50,13 +50,13 @@ def _harness(payload_file: Path, n: int, mode: str, without: list[str]) -> None:
             codec.decode_input(payload)
     if mode != "engine":
         return
-    if "names" in without:
-        inputs.names_known = lambda record: True
     key = input_key(SETTINGS.session, "percepts")
     items = [(key, p) for p in payloads]
     with tempfile.TemporaryDirectory() as tmp:
         journal = MemoryJournal() if "journal" in without else McapJournal(Path(tmp) / "j", scene="scene" not in without)
         engine = app.fresh_engine(SETTINGS, journal)
+        if "names" in without:
+            engine.names.first_bad_name = lambda record: None
         if "fold" in without:
             engine.registry.fold = lambda state, entries: state
         shell = EngineShell(engine, LocalBus(LocalHub()))  # nobody listens

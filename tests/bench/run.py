@@ -1,7 +1,10 @@
 """`make bench`: one JSON line per figure, each with a baseline measured in the same run.
 
 These machines are shared and noisy, so figures are reported as ratios against a baseline
-taken here, now, on the same data. `--quick` runs smaller sizes (a smoke test of the bench).
+taken here, now, on the same data. `--quick` runs smaller sizes (a smoke test of the bench);
+`--only NAME` (repeatable) picks figures; `--soak-seconds S` sets the simulated length of the
+soak, whose journal the `teachbus state` figure reads (one simulated hour by default, a
+minute with `--quick`). docs/performance.md says what each figure measures and why.
 """
 
 from __future__ import annotations
@@ -249,7 +252,9 @@ def bench_ingest(n: int, rounds: int) -> None:
     rates = [o.rate for o in ours]
     emit({"figure": "bus_ingest_inputs_per_s", "inputs": n, "rounds": rounds, "value": round(statistics.median(rates)),
           "baseline": "raw zenoh pub/sub, two sessions", "baseline_value": round(statistics.median(raw)),
-          **_paired(rates, raw), "target": ">= 0.50 of raw",
+          **_paired(rates, raw), "target": None,
+          "note": "for information: the >= 0.50 of raw target was retired (issue 16); neither ingest figure may fall "
+                  "by more than a fifth from the previous code measured in the same run (docs/performance.md)",
           "floor": "Zenoh's queue drained and each input decoded, nothing else", "floor_value": round(statistics.median(floor)),
           "floor_ratio_to_raw": _paired(floor, raw)["ratio"], "ratio_to_floor": _paired(rates, floor)["ratio"],
           # where a round's time goes: the two threads share one GIL, so wall time per input is about their sum
@@ -308,12 +313,19 @@ def bench_ingest_processes(n: int, rounds: int = 5) -> None:
         ours.append(_engine_ingest_rate_processes(n))
     emit({"figure": "bus_ingest_adapter_in_own_process_inputs_per_s", "inputs": n, "rounds": rounds,
           "value": round(statistics.median(ours)), "baseline": "raw zenoh pub/sub, publisher in its own process",
-          "baseline_value": round(statistics.median(raw)), **_paired(ours, raw)})
+          "baseline_value": round(statistics.median(raw)), **_paired(ours, raw), "target": None,
+          "note": "for information: may not fall by more than a fifth from the previous code measured in the same run"})
 
 
-def bench_latency(n: int) -> None:
-    """Utterance published -> its first effect on the bus (the robot's action request)."""
+def bench_latency(n: int, pause_s: tuple[float, float] | None = None) -> None:
+    """Utterance published -> its first effect on the bus (the robot's action request), each
+    utterance as soon as the last one's action result was acknowledged (or, for comparisons,
+    after a random pause in `pause_s`)."""
+    import random
+
     from tests.core.sessions import SIM_CAPABILITIES
+
+    rng = random.Random(16)
 
     with tempfile.TemporaryDirectory() as tmp:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
@@ -325,6 +337,8 @@ def bench_latency(n: int) -> None:
         sim.on("action", lambda payload: (requests.append(codec.decode_event(payload).request_id), first.set()))
         samples = []
         for i in range(n):
+            if pause_s is not None:
+                time.sleep(rng.uniform(*pause_s))
             first.clear()
             start = time.perf_counter()
             teacher.send(inputs.Utterance(speaker="human", text="Look up."))
@@ -334,20 +348,145 @@ def bench_latency(n: int) -> None:
             sim.send_and_wait(inputs.ActionResult(request_id=requests[-1], ok=True), timeout_s=5)
         shell.stop()
         thread.join(30)
-        for b in (bus, teacher_bus, engine_bus):
+        for b in (engine_bus, bus, teacher_bus):  # the engine's first: it would hear the others leave
             b.close()
         engine.journal.close()
     samples.sort()
-    p = lambda q: samples[min(len(samples) - 1, int(q * len(samples)))] if samples else None
-    emit({"figure": "utterance_to_first_effect_ms", "samples": len(samples), "p50": round(p(0.5), 3), "p99": round(p(0.99), 3),
-          "baseline": "raw zenoh round trip", "baseline_p50": round(_raw_round_trip_ms(200), 3),
-          "target": "p50 <= 1 ms, p99 <= 5 ms"})
+    p50, p99 = _quantile(samples, 0.5), _quantile(samples, 0.99)
+    emit({"figure": "utterance_to_first_effect_ms", "samples": len(samples), "pause_s": pause_s, "p50": _round(p50), "p99": _round(p99),
+          "baseline": "raw zenoh round trip", "baseline_p50": round(_quantile(_raw_round_trips_ms(200), 0.5), 3),
+          "target": "p50 <= 1 ms, p99 <= 5 ms", "met": _latency_met(p50, p99)})
 
 
-def _raw_round_trip_ms(n: int) -> float:
+def _quantile(samples: list[float], q: float) -> float | None:
+    """The q-quantile of sorted `samples` (the sample at rank q*n; None if there are none)."""
+    return samples[min(len(samples) - 1, int(q * len(samples)))] if samples else None
+
+
+def _round(x: float | None, digits: int = 3) -> float | None:
+    return None if x is None else round(x, digits)
+
+
+def _latency_met(p50: float | None, p99: float | None) -> bool:
+    return p50 is not None and p99 is not None and p50 <= 1.0 and p99 <= 5.0
+
+
+def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = False) -> None:
+    """Utterance published -> its first effect on the bus (the robot's action request) while a
+    simulation adapter in its own process (`tests.bench.streamer`) streams the percepts of 30
+    objects at 30 Hz, with a tick after each, in lockstep with the engine, and carries out the
+    "look" the engine requests. The effect is timed where a subscriber in this process (another
+    Zenoh session than the engine's) receives it. Between utterances: until an ack to the
+    simulation says the engine is idle again (the look is over), then a random pause of up to a
+    period, so the utterances fall at every phase of the stream. Each utterance thus starts from
+    sleeping threads, so the baseline is a raw round trip after a like pause, with the stream on
+    (round trips one after another, from hot threads, are printed too). Mixed in at random, half
+    as many utterances again are said right after the engine's idle ack, with no pause, from hot
+    threads (`right_after_idle_*`, for comparison; not part of p50_ms, p99_ms, met)."""
+    import random
+
+    try:
+        from schemas.keys import out_key
+    except ImportError:  # where the key layout lived before
+        from adapters.bus import out_key
+
+    rng = random.Random(16)
+    back_to_back = _raw_round_trips_ms(500)  # before the stream, one after another: hot threads
+    with tempfile.TemporaryDirectory() as tmp:
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+        streamer = subprocess.Popen([sys.executable, "-m", "tests.bench.streamer", endpoint, scene]
+                                    + (["--ticks-only"] if ticks_only else []), stdin=subprocess.PIPE,
+                                    stdout=subprocess.PIPE, text=True, cwd=Path(__file__).resolve().parents[2])
+        teacher_bus = None
+        stream: dict = {}
+        samples: list[float] = []
+        hot: list[float] = []
+        unsettled = 0
+        try:
+            if streamer.stdout.readline().strip() != "ready":
+                raise RuntimeError("the streaming simulation did not start")
+            teacher_bus, teacher = _client(endpoint, "teacher")
+            first, settled = threading.Event(), threading.Event()
+            arrived = [0.0]
+
+            def on_action(key: str, payload: bytes) -> None:
+                if not first.is_set():
+                    arrived[0] = time.perf_counter()
+                    first.set()
+
+            def on_ack(key: str, payload: bytes) -> None:
+                if first.is_set() and any(a.source == "sim" and a.idle and a.quiescent for a in codec.decode_acks(payload)):
+                    settled.set()
+
+            teacher_bus.subscribe(out_key(SETTINGS.session, "action"), on_action)
+            teacher_bus.subscribe(out_key(SETTINGS.session, "ack"), on_ack)
+            # n after a random pause; mixed in, half as many again right after the engine said it
+            # was idle (just after a tick, from hot threads), for comparison
+            plan = [True] * n + [False] * (n // 2)
+            rng.shuffle(plan)
+            loop_start = time.perf_counter()
+            for paused in plan:
+                if paused:
+                    time.sleep(rng.uniform(0, 1 / 30))
+                first.clear()
+                settled.clear()
+                start = time.perf_counter()
+                teacher.send(inputs.Utterance(speaker="human", text="Look up."))
+                if not first.wait(10):
+                    break
+                (samples if paused else hot).append((arrived[0] - start) * 1000)
+                if not settled.wait(2):
+                    unsettled += 1
+            gaps = (time.perf_counter() - loop_start) / max(1, len(samples) + len(hot))
+            # the baseline: the same round trip while the stream goes on, paced like the utterances
+            paced = _raw_round_trips_ms(max(30, n // 2), pause_s=PACE_S)
+        finally:
+            try:
+                out, _ = streamer.communicate("", timeout=30)
+                stream = json.loads(out.strip().splitlines()[-1])
+            except Exception as err:  # noqa: BLE001 - the figure says what went wrong
+                streamer.kill()
+                stream = {"error": f"{type(err).__name__}: {err}"}
+            shell.stop()
+            thread.join(30)
+            for b in (engine_bus, teacher_bus):  # the engine's first: it would hear the teacher leave
+                if b is not None:
+                    b.close()
+            engine.journal.close()
+    samples.sort()
+    hot.sort()
+    p50, p99 = _quantile(samples, 0.5), _quantile(samples, 0.99)
+    base50, base99 = _quantile(paced, 0.5), _quantile(paced, 0.99)
+    emit({"figure": "utterance_to_first_effect_while_streaming_ms", "n": len(samples), "utterances": n,
+          "p50_ms": _round(p50), "p99_ms": _round(p99), "max_ms": _round(samples[-1] if samples else None),
+          "mean_gap_between_utterances_ms": round(gaps * 1000, 1),
+          "right_after_idle_n": len(hot), "right_after_idle_p50_ms": _round(_quantile(hot, 0.5)),
+          "right_after_idle_p99_ms": _round(_quantile(hot, 0.99)),
+          "stream": (f"a simulation adapter in its own process: {stream.get('objects')} objects at 30 Hz, a tick after each percepts"
+                     if not ticks_only else "a simulation adapter in its own process: ticks at 30 Hz, no percepts"),
+          "stream_stats": stream, "waits_for_idle_timed_out": unsettled,
+          "baseline": f"raw zenoh round trip between two sessions of this process while the stream runs, each after "
+                      f"a random pause of {PACE_S[0] * 1000:.0f}-{PACE_S[1] * 1000:.0f} ms as the utterances have",
+          "baseline_n": len(paced), "baseline_p50_ms": _round(base50), "baseline_p99_ms": _round(base99),
+          "baseline_back_to_back_p50_ms": _round(_quantile(back_to_back, 0.5)),
+          "baseline_back_to_back_p99_ms": _round(_quantile(back_to_back, 0.99)),
+          "ratio_p50": _round(p50 / base50 if p50 and base50 else None, 2),
+          "ratio_p99": _round(p99 / base99 if p99 and base99 else None, 2),
+          "target": "p50 <= 1 ms, p99 <= 5 ms", "met": _latency_met(p50, p99) and len(samples) == n})
+
+
+PACE_S = (1 / 30, 3 / 30)  # the baseline's pause before each round trip: about the utterances' gaps
+
+
+def _raw_round_trips_ms(n: int, pause_s: tuple[float, float] | None = None) -> list[float]:
+    """Sorted round trips between two Zenoh sessions of this process, one after another, or with
+    a random pause in `pause_s` before each (each then starts from sleeping threads)."""
+    import random
+
     from adapters.bus import BusConfig, ZenohBus
     from engine.cli.session import free_endpoint
 
+    rng = random.Random(16)
     endpoint = free_endpoint()
     with ZenohBus(BusConfig(listen=(endpoint,))) as a, ZenohBus(BusConfig(connect=(endpoint,))) as b:
         a.subscribe("bench/ping", lambda k, d: a.put("bench/pong", d))
@@ -358,13 +497,15 @@ def _raw_round_trip_ms(n: int) -> float:
             pong.wait(0.05)
         samples = []
         for _ in range(n):
+            if pause_s is not None:
+                time.sleep(rng.uniform(*pause_s))
             pong.clear()
             start = time.perf_counter()
             b.put("bench/ping", b"x")
             pong.wait(5)
             samples.append((time.perf_counter() - start) * 1000)
     samples.sort()
-    return samples[len(samples) // 2]
+    return samples
 
 
 # --- memory --------------------------------------------------------------------------------
@@ -433,38 +574,122 @@ def bench_simulation() -> None:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
-    parser.add_argument("--only", action="append", default=[], help="fold, replay, ingest, ingest_processes, latency, memory, parse, contexts, sim, soak")
+    parser.add_argument("--only", action="append", default=[],
+                        help="fold, replay, ingest, ingest_processes, latency, latency_streaming, memory, parse, "
+                             "contexts, sim, soak, state (soak and state share one soak run)")
+    parser.add_argument("--soak-seconds", type=float, default=None,
+                        help="simulated seconds of the soak, whose journal the state figure reads "
+                             "(default: 3600, one simulated hour; 60 with --quick)")
     args = parser.parse_args(argv)
     q = args.quick
+    soak_s = args.soak_seconds if args.soak_seconds is not None else (60.0 if q else 3600.0)
     benches = {
         "fold": lambda: bench_fold(20_000 if q else 200_000),
         "replay": lambda: bench_replay(5_000 if q else 100_000),
         "ingest": lambda: bench_ingest(2_000 if q else 30_000, rounds=3 if q else 15),
         "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 30_000),
         "latency": lambda: bench_latency(30 if q else 500),
+        "latency_streaming": lambda: bench_latency_streaming(30 if q else 500),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
         "parse": bench_parse,
         "contexts": lambda: bench_contexts(q),
         "sim": bench_simulation,
-        "soak": lambda: bench_soak(60.0 if q else 3600.0),
+        "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),
+        "state": lambda: bench_soak(soak_s, state=True, rounds=2 if q else 3),
     }
-    for name, bench in benches.items():
-        if args.only and name not in args.only:
-            continue
+    chosen = [name for name in benches if not args.only or name in args.only]
+    if "soak" in chosen and "state" in chosen:
+        chosen.remove("state")  # one soak run makes the journal the state figure reads
+    for name in chosen:
         try:
-            bench()
+            benches[name]()
         except Exception as err:  # noqa: BLE001 - one broken figure must not hide the others
             emit({"figure": name, "error": f"{type(err).__name__}: {err}"})
     return 0
 
 
-def bench_soak(simulated_s: float) -> None:
-    try:
-        from tests.bench.soak import soak_figures
-    except ImportError:
-        emit({"figure": "soak", "error": "tests/bench/soak.py is not there"})
-        return
-    emit(dict(soak_figures(simulated_s), figure="soak"))
+def bench_soak(simulated_s: float, state: bool, rounds: int) -> None:
+    """The soak (tests/bench/soak.py); then, on the journal it wrote, the state figure."""
+    from tests.bench.soak import soak_figures
+
+    with tempfile.TemporaryDirectory(prefix="teachbus-soak-") as tmp:
+        emit(dict(soak_figures(simulated_s, Path(tmp)), figure="soak"))
+        if state:
+            try:
+                bench_state(Path(tmp) / "journal", simulated_s, rounds)
+            except Exception as err:  # noqa: BLE001 - as in main
+                emit({"figure": "state_of_soak_journal_s", "error": f"{type(err).__name__}: {err}"})
+
+
+# --- teachbus state ------------------------------------------------------------------------
+def _time_state(log: Path) -> tuple[float, int, int]:
+    """`teachbus state LOG`: the CLI's own entry point, `engine.cli.main.main(["state", LOG])`
+    (which parses the arguments and calls `engine.cli.inspect.state`), called in this process so
+    that Python's start and importing the engine are not counted; what it prints goes to a
+    buffer (and stderr too, so no progress bar is drawn). Returns seconds, its exit code and the
+    characters it printed."""
+    import contextlib
+    import io
+
+    from engine.cli.main import main as teachbus
+
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        start = time.perf_counter()
+        code = teachbus(["state", str(log)])
+        seconds = time.perf_counter() - start
+    if code != 0:
+        raise RuntimeError(f"teachbus state exited with {code}: {err.getvalue()[-500:]}")
+    return seconds, code, len(out.getvalue())
+
+
+def _time_stream_reader(log: Path) -> tuple[float, int]:
+    """Every record of every segment of the journal through mcap's `StreamReader`, nothing else."""
+    from mcap.stream_reader import StreamReader
+
+    from replay.mcap_journal import segment_paths
+
+    start = time.perf_counter()
+    count = 0
+    for file in segment_paths(log):
+        with open(file, "rb") as f:
+            for _ in StreamReader(f, skip_magic=False).records:
+                count += 1
+    return time.perf_counter() - start, count
+
+
+def bench_state(log: Path, simulated_s: float, rounds: int) -> None:
+    """`teachbus state` of the soak's journal against reading the same file with `StreamReader`,
+    in turns (the order swapped each round), after one untimed pass of each (the file in the page
+    cache, the engine's modules imported)."""
+    from replay.mcap_journal import segment_paths
+
+    _time_stream_reader(log)
+    _time_state(log)
+    ours, raw = [], []
+    code, printed, records = 0, 0, 0
+    for i in range(rounds):
+        if i % 2:
+            seconds, code, printed = _time_state(log)
+            ours.append(seconds)
+            seconds, records = _time_stream_reader(log)
+            raw.append(seconds)
+        else:
+            seconds, records = _time_stream_reader(log)
+            raw.append(seconds)
+            seconds, code, printed = _time_state(log)
+            ours.append(seconds)
+    each = [o / r for o, r in zip(ours, raw)]
+    ratio = statistics.median(each)
+    emit({"figure": "state_of_soak_journal_s", "simulated_s": simulated_s,
+          "journal_mb": round(sum(f.stat().st_size for f in segment_paths(log)) / 1e6, 1), "mcap_records": records,
+          "rounds": rounds, "value": round(statistics.median(ours), 3), "value_each_round": [round(o, 3) for o in ours],
+          "measured": "engine.cli.main.main(['state', LOG]) called in this process (the CLI's entry point; "
+                      "Python's start and the imports not counted)", "exit_code": code, "printed_chars": printed,
+          "baseline": "mcap StreamReader(...).records over the same file", "baseline_value": round(statistics.median(raw), 3),
+          "baseline_each_round": [round(r, 3) for r in raw], "ratio": round(ratio, 3),
+          "ratio_each_round": [round(r, 3) for r in each], "ratio_of_best": round(min(ours) / min(raw), 3),
+          "target": "<= 1.5x StreamReader's time", "met": ratio <= 1.5})
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ from typing import Iterator
 import numpy as np
 import pytest
 
-from engine import app, language, subsystems
+from engine import app, subsystems
 from engine.contexts import subsystem as contexts
 from engine.contexts.experiment import GOAL, layout
 from engine.contexts.rfid import ReaderModel, ranged, read
@@ -20,13 +20,11 @@ GOAL_WORDS = GOAL.replace(" ", "_")
 
 @contextlib.contextmanager
 def contexts_in_engine() -> Iterator[None]:
-    """What the lead adds for real: the subsystem in the default list (and pursueGoal as a command)."""
+    """The contexts subsystem in the default list (it is, in `engine.subsystems`; kept for older trees)."""
     with pytest.MonkeyPatch.context() as mp:
         default = subsystems.default_subsystems
-        if contexts not in default():
-            mp.setattr(subsystems, "default_subsystems", lambda: default() + [contexts])
-        if "pursueGoal" not in language.COMMANDS:  # already in engine/language.py; kept for older trees
-            mp.setattr(language, "COMMANDS", frozenset(language.COMMANDS) | {"pursueGoal"})
+        if contexts.SUBSYSTEM not in default():
+            mp.setattr(subsystems, "default_subsystems", lambda: default() + [contexts.SUBSYSTEM])
         yield
 
 

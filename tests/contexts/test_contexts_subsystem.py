@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 
+import msgspec
 import numpy as np
 import pytest
 
@@ -140,3 +141,139 @@ def test_the_selected_goal_is_carried_out_in_the_sapien_scene(scenario):
     assert run["simulation"] == "SAPIEN 3 (PhysX CPU)"
     assert run["skipped"] == ["Find Human"]  # the same skip as the engine's selection
     assert run["completed"] and run["settled"] and run["rubble_at_safe_sign"]
+
+
+def test_the_journal_folds_to_the_engines_value_without_the_learner(scenario, monkeypatch):
+    engine, read, _, _, _ = scenario
+    from engine.contexts import anova, inference, learning, network
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("a fold ran the learner")
+
+    for module, name in ((anova, "one_way"), (learning, "one_way"), (network, "activate"), (learning, "activate"),
+                         (inference, "activate"), (contexts, "activate"), (network, "spread")):
+        monkeypatch.setattr(module, name, forbidden)
+    registry = engine.registry
+    folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
+    assert folded[contexts.NAME] == engine.state[contexts.NAME]
+    kinds = [type(e.record).__name__ for e in read.entries if not e.is_input]
+    readouts = [e for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Percepts)]
+    assert kinds.count("NetworkActivated") == len(readouts) and kinds.count("ContextNamed") == 12
+    assert kinds.count("Teleoperated") == 16  # go_to, grip, go_to, release in each demonstration
+    learned = next(e.record for e in read.entries if isinstance(e.record, events.ContextsLearned))
+    assert [c.name for c in learned.learned] == list(learned.contexts)
+    assert [(g.name, g.contexts) for g in learned.sequences] == [(GOAL, ("Find Human", "Get Rubble", "Move Rubble"))]
+
+
+# --- deciders on a hand-built state -----------------------------------------------------------
+def _state(value=None, offered: bool = True):
+    from adapters import rubble_adapter
+    from engine import world
+    from engine.settings import Settings
+
+    adapters = {}
+    if offered:
+        adapters[rubble_adapter.ADAPTER] = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
+    return {contexts.NAME: value if value is not None else contexts.initial(), world.NAME: world.World(adapters=adapters),
+            "settings": Settings()}
+
+
+def _tutor(state, seq, time_ns, command, *args):
+    record = inputs.Input(source="tutor", input_id=seq, time_ns=time_ns, body=inputs.TutorCommand(command=command, args=args))
+    return contexts.DECIDERS[inputs.TutorCommand](state, seq, time_ns, record)
+
+
+def _fold(value, seq, time_ns, event):
+    fn = contexts.FOLDS.get(type(event))
+    return value if fn is None else fn(value, seq, time_ns, event)
+
+
+def test_tele_operation_decides_events_and_the_folds_record_them():
+    state = _state()
+    out = _tutor(state, 1, 1_000, "demonstrate", GOAL_WORDS)
+    assert out == [events.DemonstrationStarted(cause=1, goal=GOAL, number=1, by="tutor")]
+    value = _fold(state[contexts.NAME], 2, 1_000, out[0])
+    assert value.learning.current.goal == GOAL and value.learning.network.time_ns == 1_000
+    out = _tutor(_state(value), 3, 2_000, "context", "Find_Human")
+    assert out == [events.ContextNamed(cause=3, name="Find Human")]
+    value = _fold(value, 4, 2_000, out[0])
+    assert value.label == "Find Human"
+    out = _tutor(_state(value), 5, 3_000, "go_to", "John")
+    assert out == [
+        events.ContextDemonstrated(cause=5, goal=GOAL, context="Find Human", action="Explore and Reach", primitive="Go to Location"),
+        events.Teleoperated(cause=5, primitive="Go to Location", holding=None),
+        events.GoalSubmitted(cause=5, goal="goToLocation(self,john)", by="engine", announce="never", requester="contexts",
+                             purpose="teleop tutor"),
+    ]
+    for seq, event in enumerate(out, start=6):
+        value = _fold(value, seq, 3_000, event)
+    assert value.label is None and value.teleop == ((8, "goToLocation(self,john)", "tutor"),)
+    seg = value.learning.current.segments
+    assert [(s.context, s.action, s.start_ns, s.end_ns) for s in seg] == [("Find Human", "Explore and Reach", 3_000, None)]
+    # The goal failed: the fold takes it out of the running ones, the decider says why.
+    failed = events.GoalFailed(cause=9, goal_id=8, reason="I could not get to John in time.")
+    value = _fold(value, 10, 4_000, failed)
+    assert value.teleop == ()
+    said = contexts.DECIDERS[events.GoalFailed](_state(value), 10, 4_000, failed)
+    assert said == [events.Said(cause=10, text="I could not do that: I could not get to John in time.", to="tutor")]
+    # Without an adapter offering the primitive, nothing is submitted.
+    out = _tutor(_state(value, offered=False), 11, 5_000, "grip", "Stone1")
+    assert [type(e) for e in out] == [events.ContextDemonstrated, events.Teleoperated]
+    assert out[1].holding == "Stone1"
+
+
+def test_read_outs_activate_the_network_and_are_samples_while_a_context_is_taught():
+    state = _state()
+    value = _fold(state[contexts.NAME], 1, 0, events.DemonstrationStarted(cause=0, goal=GOAL, number=1, by="tutor"))
+    value = _fold(value, 2, 0, events.ContextDemonstrated(cause=0, goal=GOAL, context="Find Human", action="Explore and Reach"))
+    tag = next(t for t, node in contexts.NET.tags.items() if node == "John")
+    pose = lambda x, y: (x, y, 0.0, 1.0, 0.0, 0.0, 0.0)  # noqa: E731
+    body = inputs.Percepts(objects=(inputs.ObjectPercept(id=tag, type="tag", colour="none", size=(0.05, 0.05, 0.01),
+                                                         pose=pose(1.0, 0.5)),),
+                           agents=(inputs.AgentPercept(id="self", kind="robot", name="Simon", pose=pose(0.5, 0.5)),))
+    record = inputs.Input(source=contexts.READER_SOURCE, input_id=1, time_ns=200_000_000, body=body)
+    assert contexts.SUBSYSTEM.decides_when[inputs.Percepts](record)
+    assert not contexts.SUBSYSTEM.decides_when[inputs.Percepts](msgspec.structs.replace(record, source="camera"))
+    (event,) = contexts.DECIDERS[inputs.Percepts](_state(value), 3, 200_000_000, record)
+    assert isinstance(event, events.NetworkActivated) and event.robot == (0.5, 0.5)
+    assert [(s.node, s.x, s.y) for s in event.sightings] == [("John", 1.0, 0.5)]
+    names = [contexts.NET.names[i] for i in event.network.nodes]
+    assert "John" in names and "Human" in names
+    value = _fold(value, 4, 200_000_000, event)
+    assert value.learning.network == event.network and value.robot == (0.5, 0.5)
+    assert value.learning.current.segments[-1].samples == ((event.network.nodes, event.network.activation),)
+
+
+def test_holding_is_believed_only_when_it_changes():
+    decide = contexts.DECIDERS[events.FactsChanged]
+    when = contexts.SUBSYSTEM.decides_when[events.FactsChanged]
+    got = events.FactsChanged(cause=1, added=("holding(self,stone1)",))
+    assert when(got) and not when(events.FactsChanged(cause=1, added=("at(self,john)",)))
+    assert decide(_state(), 2, 0, got) == [events.HoldingBelieved(cause=2, holding="Stone1")]
+    value = _fold(contexts.initial(), 3, 0, events.HoldingBelieved(cause=2, holding="Stone1"))
+    assert decide(_state(value), 4, 0, got) == []
+    assert decide(_state(value), 5, 0, events.FactsChanged(cause=1, added=("holding(self,knife)",))) == []
+    assert decide(_state(value), 6, 0, events.FactsChanged(cause=1, removed=("holding(self,stone1)",))) == [
+        events.HoldingBelieved(cause=6, holding=None)]
+
+
+def test_carrying_out_is_typed_events_and_the_goal_id_is_the_submission_seq():
+    from engine.contexts.experiment import teach_rubble
+
+    taught = teach_rubble(2, 0)
+    value = msgspec.structs.replace(contexts.initial(), learning=taught.state)
+    out = _tutor(_state(value), 1, 10, "pursue", GOAL_WORDS)
+    kinds = [type(e) for e in out]
+    assert kinds == [events.GoalSelected, events.Said, events.ContextStarted, events.ContextStepChosen,
+                     events.CarryingUpdated, events.GoalSubmitted]
+    assert out[1].text == "Ok." and out[2].context == "Find Human" and out[3].phase == "stroll"
+    assert (out[5].requester, out[5].purpose, out[5].goal) == ("contexts", "carry", out[3].step)
+    for seq, event in enumerate(out, start=2):
+        value = _fold(value, seq, 10, event)
+    assert value.selected.goal == GOAL and value.selected.seq == 1
+    assert value.carrying.step == out[3].step and value.carrying.goal_id == 7
+    failed = events.GoalFailed(cause=8, goal_id=7, reason="stuck")
+    out = contexts.DECIDERS[events.GoalFailed](_state(value), 9, 20, failed)
+    assert out == [events.CarryingAbandoned(cause=9, goal=GOAL, context="Find Human", reason="stuck"),
+                   events.CarryingUpdated(cause=9, carrying=None),
+                   events.Said(cause=9, text="I could not carry out Find Human: stuck.", to="tutor")]

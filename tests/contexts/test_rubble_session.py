@@ -32,10 +32,11 @@ STONE1, SAFE_SIGN = "E200-0101", "E200-0201"  # the tags of Stone1 and of the sa
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    worlds = []
-    load = session.load_world
-    with pytest.MonkeyPatch.context() as mp:  # keep the world, to check it too
+    worlds, engines = [], []
+    load, engine_for_log = session.load_world, session.engine_for_log
+    with pytest.MonkeyPatch.context() as mp:  # keep the world and the engine, to check them too
         mp.setattr(session, "load_world", lambda *a, **k: worlds.append(load(*a, **k)) or worlds[-1])
+        mp.setattr(session, "engine_for_log", lambda *a, **k: engines.append(engine_for_log(*a, **k)) or engines[-1])
         started = time.monotonic()
         outcome = session.run_local("rubble", load_script(SCRIPT), tmp_path_factory.mktemp("rubble") / "journal",
                                     Settings(), physics=True, script=SCRIPT)
@@ -43,20 +44,19 @@ def run(tmp_path_factory):
     read = read_journal(outcome.log)
     registry = subsystems.build(app.settings_from_metadata(read.metadata))
     state = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
-    return outcome, read, state, worlds[0], wall_s
+    return outcome, read, state, worlds[0], wall_s, engines[0]
 
 
 def _events(read, kind):
     return [e for e in read.entries if isinstance(e.record, kind)]
 
 
-def _changes(read, change=None):
-    return [(e.seq, e.record.change, json.loads(e.record.payload)) for e in _events(read, events.SubsystemChanged)
-            if e.record.subsystem == "contexts" and (change is None or e.record.change == change)]
+def _records(read, kind):
+    return [e.record for e in _events(read, kind)]
 
 
 def test_the_session_completes_in_the_physical_simulation(run):
-    outcome, _, _, world, wall_s = run
+    outcome, _, _, world, wall_s, _ = run
     assert outcome.result.completed, outcome.result.problem
     assert world.kind == "SAPIEN 3 (PhysX CPU)"
 
@@ -65,7 +65,7 @@ def test_the_session_completes_in_the_physical_simulation(run):
 
 
 def test_demonstrations_are_carried_out_through_the_goal_manager(run):
-    _, read, state, _, _ = run
+    _, read, state, _, _, _ = run
     recorded = [e.record for e in _events(read, events.DemonstrationRecorded)]
     assert [(d.number, d.contexts) for d in recorded] == [(n, CONTEXTS) for n in (1, 2, 3, 4)]
     assert all(min(d.samples) >= 5 for d in recorded)
@@ -84,26 +84,28 @@ def test_demonstrations_are_carried_out_through_the_goal_manager(run):
 
 
 def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
-    _, read, state, _, _ = run
+    _, read, state, _, _, _ = run
     selected = _events(read, events.GoalSelected)
     assert len(selected) == 1 and selected[0].record.goal == GOAL and selected[0].record.explicit
     assert selected[0].record.pending == CONTEXTS  # nobody in view at the start: nothing skipped
-    started = [p["context"] for _, _, p in _changes(read, "context_started")]
-    done = [p["context"] for _, _, p in _changes(read, "context_done")]
+    started = [r.context for r in _records(read, events.ContextStarted)]
+    done = [r.context for r in _records(read, events.ContextDone)]
     assert started == list(CONTEXTS) and done == list(CONTEXTS)
-    assert _changes(read, "goal_done")[-1][2] == {"goal": GOAL, "done": list(CONTEXTS)}
+    assert [(r.goal, r.done) for r in _records(read, events.CarryingDone)] == [(GOAL, CONTEXTS)]
     # Every step chosen is a goal_submitted right after it, which the goal manager carried out.
-    submitted = {(e.record.cause, e.record.goal): e.seq for e in _events(read, events.GoalSubmitted)}
-    by_cause = {e.seq: e.record.cause for e in _events(read, events.SubsystemChanged)}
+    submitted = {(e.record.cause, e.record.goal): e for e in _events(read, events.GoalSubmitted)}
     outcome = {e.record.goal_id: "succeeded" for e in _events(read, events.GoalSucceeded)}
     requested = {e.record.goal_id: e.record for e in _events(read, events.ActionRequested)}
     steps = []
-    for seq, _, p in _changes(read, "step_chosen"):
-        goal_id = submitted[(by_cause[seq], p["step"])]
+    for e in _events(read, events.ContextStepChosen):
+        p = e.record
+        goal = submitted[(p.cause, p.step)]
+        assert (goal.record.requester, goal.record.purpose) == ("contexts", "carry") and goal.seq > e.seq
+        goal_id = goal.seq
         assert outcome.get(goal_id) == "succeeded", p
         action = requested[goal_id]
-        assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == p["step"]
-        steps.append((goal_id, p["context"], p["phase"], p["step"]))
+        assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == p.step
+        steps.append((goal_id, p.context, p.phase, p.step))
     assert [s[0] for s in steps] == sorted(s[0] for s in steps)  # one after the other
     by_context = {c: [(phase, step) for _, ctx, phase, step in steps if ctx == c] for c in CONTEXTS}
     assert by_context["Find Human"][-1] == ("reach", "goToLocation(self,john)")
@@ -116,7 +118,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
 
 
 def test_the_rubble_ends_at_the_safe_sign(run):
-    _, read, state, world, _ = run
+    _, read, state, world, _, _ = run
     objects = state["world"].objects  # the world projection: each tag where it was last read
     stone, sign = objects[STONE1].pose, objects[SAFE_SIGN].pose
     assert math.hypot(stone[0] - sign[0], stone[1] - sign[1]) <= NEAR_M + 0.5
@@ -130,10 +132,34 @@ def test_the_rubble_ends_at_the_safe_sign(run):
 
 
 def test_replay_check_finds_no_divergence(run):
-    _, read, _, _, _ = run
+    _, read, _, _, _, _ = run
     result = check(read.entries, read.metadata)
     assert result.divergence is None, result.divergence
     assert result.inputs > 500
+
+
+def test_the_contexts_value_is_the_fold_of_the_journals_events(run, monkeypatch):
+    """The journal's events are the state: folding the journal's records alone gives the live
+    engine's `contexts` value, and folding runs no ANOVA and no spreading activation."""
+    _, read, _, _, _, engine = run
+    from engine.contexts import anova, inference, learning, network
+    from engine.contexts import subsystem as contexts
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("a fold ran the learner")
+
+    for module, name in ((anova, "one_way"), (learning, "one_way"), (network, "activate"), (learning, "activate"),
+                         (inference, "activate"), (contexts, "activate"), (learning, "learn_contexts"),
+                         (contexts, "learn_contexts"), (network, "spread")):
+        monkeypatch.setattr(module, name, forbidden)
+    registry = subsystems.build(app.settings_from_metadata(read.metadata))
+    folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
+    live = engine.state[contexts.NAME]
+    assert folded[contexts.NAME] == live
+    assert len(live.learning.demonstrations) == 4 and live.learning.contexts and live.selected is not None
+    kinds = {type(e.record) for e in read.entries}
+    assert events.NetworkActivated in kinds and events.CarryingUpdated in kinds
+    assert not any(type(e.record).__name__ == "SubsystemChanged" for e in read.entries)
 
 
 def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path):
@@ -150,7 +176,7 @@ def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path
     selected = [e.record for e in _events(read, events.GoalSelected)]
     assert [(g.goal, g.explicit, g.pending) for g in selected] == [(GOAL, False, CONTEXTS)]
     assert json.loads(selected[0].scores)[GOAL] > 0
-    assert _changes(read, "goal_done")[-1][2] == {"goal": GOAL, "done": list(CONTEXTS)}
+    assert [(r.goal, r.done) for r in _records(read, events.CarryingDone)] == [(GOAL, CONTEXTS)]
     assert outcome.result.transcript[-1] == f"robot: {GOAL}: done."
     first = run[1].entries
     learned = _events(read, events.ContextsLearned)[0].seq
@@ -160,7 +186,7 @@ def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path
 def test_a_failed_step_is_said_with_its_reason_and_ends_the_goal(run):
     """The session's inputs up to the learning, again through a fresh engine; then the request,
     and the first step's action fails in the world."""
-    _, read, _, _, _ = run
+    _, read, _, _, _, _ = run
     engine = app.fresh_engine(app.settings_from_metadata(read.metadata))
     learned = _events(read, events.ContextsLearned)[0].seq
     for e in read.entries[:learned]:
@@ -178,8 +204,10 @@ def test_a_failed_step_is_said_with_its_reason_and_ends_the_goal(run):
     tail = [e.record for e in engine.journal.entries if e.seq > learned]
     said = [r.text for r in tail if isinstance(r, events.Said)]
     assert said == ["Ok.", "I could not carry out Find Human: I could not get to there in time."]
-    abandoned = [json.loads(r.payload) for r in tail if isinstance(r, events.SubsystemChanged) and r.change == "goal_abandoned"]
-    assert abandoned == [{"goal": GOAL, "context": "Find Human", "reason": "I could not get to there in time"}]
+    abandoned = [(r.goal, r.context, r.reason) for r in tail if isinstance(r, events.CarryingAbandoned)]
+    assert abandoned == [(GOAL, "Find Human", "I could not get to there in time")]
+    updates = [r.carrying for r in tail if isinstance(r, events.CarryingUpdated)]
+    assert updates[-1] is None and all(c is not None for c in updates[:-1])
     assert engine.state["contexts"].carrying is None and engine.registry.idle(engine.state)
 
 

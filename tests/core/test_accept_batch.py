@@ -1,5 +1,6 @@
-"""`Engine.accept_batch` (the shell's path, with a shorter one for streams of percepts) must
-journal, acknowledge and fold exactly what `Engine.accept` one payload at a time does."""
+"""`Engine.accept_batch` (the shell's path: streams of percepts journaled in one write and
+acknowledged together) must journal, acknowledge and fold exactly what `Engine.accept` one
+payload at a time does."""
 
 from __future__ import annotations
 
@@ -94,7 +95,7 @@ def test_a_stream_of_percepts_is_journaled_before_it_is_folded_and_folded_when_t
              for i, o in enumerate((knife, plate, knife), start=1)]
     acks, entries = engine.accept_batch(items)
     assert [(a.input_id, a.seq) for a in inputs.each_ack(acks)] == [(1, 1), (2, 2), (3, 3)] and all(a.accepted for a in acks)
-    assert len(acks) == 2  # the first alone (nothing waited to be folded), the stream after it as one
+    assert len(acks) == 1  # consecutive ids of one source, journaled in a row: one ack
     assert [e.seq for e in journal.entries] == [1, 2, 3]
     world = engine.state["world"]
     assert sorted(world.objects) == ["knife", "plate"] and engine.state["intake"].sources["sim"].high == 3

@@ -53,8 +53,8 @@ def one_by_one(entries):
     return state
 
 
-def test_percepts_are_folded_as_runs_by_every_subsystem_that_folds_them():
-    assert [name for name, _ in REGISTRY.run_folds[inputs.Percepts]] == ["intake", "world", "contexts"]
+def test_percepts_are_folded_as_runs_by_the_projections_of_outside_facts():
+    assert [name for name, _ in REGISTRY.run_folds[inputs.Percepts]] == ["intake", "world"]  # inputs fold only into intake and world
 
 
 @given(percept_heavy_streams())

@@ -9,7 +9,7 @@ import pytest
 
 from replay.reader import read_journal
 
-HANDOVER = "tests/sessions/handover.txt"
+HANDOVER = "adapters/sessions/handover.txt"
 
 
 def teachbus(*args: str, **kw) -> subprocess.Popen:

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-HANDOVER = Path("tests/sessions/handover.txt").read_text()
+HANDOVER = Path("adapters/sessions/handover.txt").read_text()
 SEED_REPLIES = [
     "Sorry, I don't know how to do that.",  # Pass me the knife
     "Ok.",  # I will teach you how to pass me the knife.

@@ -5,12 +5,13 @@ import sys
 import threading
 from pathlib import Path
 
-from adapters.bus import BusConfig, ZenohBus, alive_key
+from adapters.bus import BusConfig, ZenohBus
+from schemas.keys import alive_key
 from engine.cli.session import free_endpoint, stop_engine
 from engine.goals.scripts import parse_scripts, to_text
 from replay.reader import read_journal
 
-HANDOVER = Path("tests/sessions/handover.txt").read_text()
+HANDOVER = Path("adapters/sessions/handover.txt").read_text()
 TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
 
 

@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-HANDOVER = Path("tests/sessions/handover.txt").read_text()
+HANDOVER = Path("adapters/sessions/handover.txt").read_text()
 TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
 ROLE_SWAP = Path("tests/sessions/role_swap.txt").read_text()
 

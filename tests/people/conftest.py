@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-HANDOVER = ROOT / "tests" / "sessions" / "handover.txt"
+HANDOVER = ROOT / "adapters" / "sessions" / "handover.txt"
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 

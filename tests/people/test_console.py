@@ -118,3 +118,18 @@ def test_teachbus_run_without_a_script_is_a_console_on_a_terminal(tmp_path):
     read = read_journal(tmp_path / "tty")
     assert [e.record.body.text for e in read.entries if e.is_input and e.record.kind == "utterance"] == ["Pass me the knife"]
     assert "Pass me the knife" in (tmp_path / "history").read_text().splitlines()[0]
+
+
+def test_the_console_reads_only_events_the_schema_has():
+    """The event types the status line (and the other journal readers) follow exist under
+    those names (issue 16 replaced `subsystem_changed` by typed events)."""
+    import importlib
+    import re
+    from pathlib import Path
+
+    from schemas import events
+
+    for name in ("engine.cli.console", "engine.cli.explain", "engine.cli.plot", "engine.cli.inspect"):
+        module = importlib.import_module(name)
+        used = set(re.findall(r"\bevents\.([A-Z]\w+)", Path(module.__file__).read_text()))
+        assert used and not [n for n in sorted(used) if not hasattr(events, n)], name

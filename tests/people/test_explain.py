@@ -42,26 +42,44 @@ def test_each_step_names_the_utterance_it_came_from_with_its_sequence_number(han
     assert pick["source"]["utterance"]["text"] == "That is how you pick up the knife."
 
 
-def test_why_an_argument_became_var_0_actor_or_stayed_a_constant(handover_read):
+def test_each_argument_shows_the_table_3_rule_that_step_learned_recorded(handover_read):
     steps = _action(handover_read, "pass")["steps"]
+    recorded = [e.record for e in handover_read.entries if isinstance(e.record, events.StepLearned) and e.record.name == "pass"]
+    for step, r in zip(steps, recorded, strict=True):
+        assert [(a["name"], a["value"], a["kind"], a["fresh"]) for a in step["args"]] == \
+            [(a.written, a.value, a.rule, a.fresh) for a in r.arguments]
     actor_of_grab = steps[3]["args"][0]
-    assert (actor_of_grab["name"], actor_of_grab["value"], actor_of_grab["kind"]) == ("?var_0", "human", "agent")
-    assert "other than self" in actor_of_grab["why"]
+    assert (actor_of_grab["name"], actor_of_grab["value"], actor_of_grab["kind"], actor_of_grab["fresh"]) == \
+        ("?var_0", "human", "agent", True)
+    assert "new variable ?var_0" in actor_of_grab["why"]
+    assert steps[3]["rules"] == "?var_0.graspObject(?object): ?var_0 = human (agent, fresh), ?object = object_0 (known)"
     forward = steps[1]["args"][2]
     assert (forward["name"], forward["kind"]) == ("forward", "constant")
     actor = steps[1]["args"][0]
-    assert actor["name"] == "?actor" and "first argument of pass(self,human,object_0)" in actor["why"]
-    first = _action(handover_read, "pickUp")["steps"][0]["args"][1]
-    assert (first["name"], first["kind"]) == ("?object", "input")
-    assert "object_0 (knife) equals argument 2 of pickUp(self,object_0)" in first["why"]
-    later = _action(handover_read, "pickUp")["steps"][1]["args"][1]
+    assert actor["name"] == "?actor" and actor["kind"] == "known"
+    assert "first argument of pass(self,human,object_0)" in actor["why"]
+    pick = _action(handover_read, "pickUp")["steps"]
+    assert pick[0]["rules"] == "?actor.findObject(?object): ?actor = self (known), ?object = object_0 (input)"
+    first = pick[0]["args"][1]
+    assert (first["name"], first["kind"]) == ("?object", "input") and "object_0 (knife)" in first["why"]
+    later = pick[1]["args"][1]
     assert later["kind"] == "known" and "already named ?object at step 1" in later["why"]
+
+
+def test_explain_holds_no_second_copy_of_table_3():
+    """The rules are applied once, by the learner; explain only reads what it recorded."""
+    import inspect
+
+    source = inspect.getsource(explain)
+    assert "agents" not in source and "state[\"inputs\"].index" not in source
+    assert "generalise(" not in source
 
 
 def test_the_command_prints_text_and_json_and_names_missing_actions(handover_log, capsys):
     assert main(["explain", str(handover_log)]) == 0
     out = capsys.readouterr().out
     assert "action pass: learned at seq" in out and "no tasks learned" in out
+    assert "step 1: ?actor.findObject(?object): ?actor = self (known), ?object = object_0 (input)" in out
     assert main(["explain", str(handover_log), "pickUp", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert [a["name"] for a in report["actions"]] == ["pickUp"]
@@ -70,19 +88,35 @@ def test_the_command_prints_text_and_json_and_names_missing_actions(handover_log
     assert "learned: pass, pickUp" in capsys.readouterr().err
 
 
-def test_learned_tasks_and_goals_are_explained_through_their_hooks(handover_read):
+def test_learned_tasks_and_goals_are_explained_from_their_typed_events(handover_read):
+    from schemas.contexts import Context, Goal
+
     entries = list(handover_read.entries)
     utterance = next(e for e in entries if e.is_input and e.record.kind == "utterance")
-    last = entries[-1].seq
-    entries.append(entry_for(last + 1, entries[-1].time_ns, events.SubsystemChanged(
-        cause=utterance.seq, subsystem="tasks", change="task_learned", payload='{"task":"cleanup"}')))
-    entries.append(entry_for(last + 2, entries[-1].time_ns, events.SubsystemChanged(
-        cause=utterance.seq, subsystem="contexts", change="goal_learned", payload='{"goal":"Take the Rubble"}')))
+    last, at = entries[-1].seq, entries[-1].time_ns
+    added = [
+        events.TaskDemonstrationEnded(cause=utterance.seq, task="cleanup", demonstrations=1,
+                                      goal=("Next_To(a,b)",), plan="done\n  Move(a)"),
+        events.TaskStarted(cause=utterance.seq, task="cleanup"),  # a transition, not something learned
+        events.ContextsLearned(cause=utterance.seq, goals=("Take the Rubble",), contexts=("Find Human",),
+                               tables="[" + "0," * 500 + "0]",
+                               learned=(Context(name="Find Human", action="Go to Location", attention="Human", kept=(("Human", 1.0),), disconnected=(), demonstrations=3),),
+                               sequences=(Goal("Take the Rubble", ("Find Human",)),)),
+        events.CarryingDone(cause=utterance.seq, goal="Take the Rubble", done=("Find Human",)),
+    ]
+    entries += [entry_for(last + i, at, r) for i, r in enumerate(added, 1)]
     report = explain.explain(entries)
-    assert report["tasks"][0]["payload"] == {"task": "cleanup"}
+    assert [t["change"] for t in report["tasks"]] == ["task_demonstration_ended"]
+    assert report["tasks"][0]["payload"]["task"] == "cleanup"
+    assert report["tasks"][0]["payload"]["goal"] == ["Next_To(a,b)"]
     assert report["tasks"][0]["source"]["utterance"]["seq"] == utterance.seq
-    assert report["context_goals"][0]["payload"]["goal"] == "Take the Rubble"
-    assert "no tasks learned" not in explain.text(report)
+    assert [g["change"] for g in report["context_goals"]] == ["contexts_learned", "carrying_done"]
+    assert report["context_goals"][0]["payload"]["sequences"] == [{"name": "Take the Rubble", "contexts": ["Find Human"]}]
+    json.dumps(report)  # the report is JSON
+    shown = explain.text(report)
+    assert "no tasks learned" not in shown and "no context goals learned" not in shown
+    assert "seq %d tasks task_demonstration_ended" % (last + 1) in shown
+    assert f"<{len(added[2].tables)} characters>" in shown  # the ANOVA tables are long: said by their size
     assert "no tasks learned" in explain.text(explain.explain(handover_read.entries))
 
 
@@ -92,16 +126,39 @@ def test_a_large_replay_shows_a_progress_bar_and_replays_the_same(handover_read)
     from rich.console import Console
 
     from engine import app, views
+    from engine.cli import reading
     from replay.check import check
 
     sink = io.StringIO()
     console = Console(file=sink, force_terminal=True, width=100)
-    entries = explain.tracked(handover_read.entries, "replaying", force=True, console=console)
-    assert isinstance(entries, explain.Tracked)
+    entries = reading.tracked(handover_read.entries, "replaying", force=True, console=console)
+    assert isinstance(entries, reading.Tracked)
     folded = app.fold_entries(app.settings_from_metadata(handover_read.metadata), entries)
     assert "replaying" in sink.getvalue()
     plain = app.fold_entries(app.settings_from_metadata(handover_read.metadata), handover_read.entries)
     assert views.state_json(folded) == views.state_json(plain)
-    again = explain.tracked(handover_read.entries, "checking", force=True, console=console)
+    again = reading.tracked(handover_read.entries, "checking", force=True, console=console)
     assert check(again, handover_read.metadata).divergence is None
-    assert explain.tracked(handover_read.entries) is handover_read.entries  # small: no bar
+    assert reading.tracked(handover_read.entries) is handover_read.entries  # small: no bar
+
+
+def test_explain_and_inspect_do_not_import_each_other():
+    """What both need (reading a journal for a person, the progress bar) is `engine.cli.reading`."""
+    import ast
+    import importlib
+    from pathlib import Path
+
+    def imports(name: str) -> set[str]:
+        tree = ast.parse(Path(importlib.import_module(name).__file__).read_text())
+        found = set()
+        for node in ast.walk(tree):  # at module level and inside functions alike
+            if isinstance(node, ast.Import):
+                found |= {a.name for a in node.names}
+            elif isinstance(node, ast.ImportFrom) and node.module:
+                found |= {node.module} | {f"{node.module}.{a.name}" for a in node.names}
+        return found
+
+    assert not imports("engine.cli.explain") & {"engine.cli.inspect"}
+    assert not imports("engine.cli.plot") & {"engine.cli.inspect", "engine.cli.explain"}
+    assert not imports("engine.cli.inspect") & {"engine.cli.explain"}
+    assert not imports("engine.cli.reading") & {"engine.cli.inspect", "engine.cli.explain", "engine.cli.plot"}

@@ -155,7 +155,7 @@ def test_the_log_explains_itself_with_metadata_and_attachments(handover_log, han
     assert meta["script"].endswith("handover.txt")
     root = Path(__file__).resolve().parents[2]
     assert attachments["scene/handover.toml"] == ("application/toml", (root / ROOT_SCENE).read_bytes())
-    assert attachments["script/handover.txt"][1] == (root / "tests/sessions/handover.txt").read_bytes()
+    assert attachments["script/handover.txt"][1] == (root / "adapters/sessions/handover.txt").read_bytes()
     assert handover_read.metadata["scene"] == "handover"  # the reader still finds its metadata
 
 

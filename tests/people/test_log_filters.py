@@ -40,3 +40,17 @@ def test_failures_are_marked_when_not_on_a_terminal(handover_log, capsys):
 def test_the_derived_foxglove_channels_do_not_appear_in_the_timeline(handover_log, capsys):
     assert main(["log", str(handover_log), "--json"]) == 0
     assert not any("foxglove" in json.loads(l)["kind"] for l in _lines(capsys))
+
+
+def test_the_timeline_names_the_state_an_event_carries_and_shows_the_rules_of_a_learned_step(handover_log, capsys):
+    """A goal's stack or the discourse memory stays in `log --json`; the timeline names it."""
+    assert main(["log", str(handover_log), "--kind", "goal_progressed", "--kind", "references_resolved",
+                 "--kind", "step_learned"]) == 0
+    lines = _lines(capsys)
+    progressed = [l for l in lines if "goal_progressed" in l]
+    assert progressed and all(len(l) < 200 for l in progressed)
+    assert any("active=Active(…)" in l for l in progressed)
+    assert any("memory=ReferenceState(…)" in l for l in lines if "references_resolved" in l)
+    assert any("arguments=?actor=self(known),?object=object_0(input)" in l for l in lines if "step_learned" in l)
+    assert main(["log", str(handover_log), "--kind", "goal_progressed", "--json"]) == 0
+    assert any(json.loads(l)["record"].get("active") for l in _lines(capsys))  # whole in the JSON

@@ -77,14 +77,42 @@ def test_a_hand_made_plan_is_drawn_as_a_graph(tmp_path):
 
 def test_a_plan_journaled_by_a_task_learner_is_found(handover_read):
     from engine.journal import entry_for
+    from engine.transparency.plans import learn_plan, plan_text
+    from engine.transparency.relations import Relation
     from schemas import events
 
+    learned = learn_plan([["yellow_block", "blue_keystone"], ["yellow_block", "blue_keystone"]],
+                         {"yellow_block": [Relation("Next_To", "yellow_block", "yellow_arch")],
+                          "blue_keystone": [Relation("Next_To", "blue_keystone", "blue_block")]})
     entries = list(handover_read.entries)
-    payload = '{"plan": {"nodes": [{"id": "x"}, {"id": "done"}], "edges": [["x", "done"]]}}'
-    entries.append(entry_for(entries[-1].seq + 1, 0, events.SubsystemChanged(cause=1, subsystem="tasks",
-                                                                             change="plan_learned", payload=payload)))
-    assert plot.plan_from_journal(entries)["edges"] == [["x", "done"]]
+    for i, plan in enumerate(("done\n  Move(x)", plan_text(learned))):  # the last one counts
+        entries.append(entry_for(entries[-1].seq + 1, 0, events.TaskDemonstrationEnded(
+            cause=1, task="stack", demonstrations=i + 1, plan=plan)))
+    found = plot.plan_from_journal(entries)
+    assert found["edges"] == plot.plan_graph(learned)["edges"]
+    assert sorted(found["nodes"], key=str) == sorted(plot.plan_graph(learned)["nodes"], key=str)
+    assert plot.plan_from_journal(entries[:-1])["edges"] == [["x", "done"]]
     assert plot.plan_from_journal(handover_read.entries) is None
+
+
+def test_the_network_plot_reads_the_journaled_activations(handover_read, tmp_path):
+    from engine.contexts import subsystem as contexts
+    from engine.journal import entry_for
+    from schemas import events
+    from schemas.contexts import NetworkState
+
+    names = contexts.initial().learning.names
+    entries = list(handover_read.entries)
+    for t, (nodes, activation) in enumerate((((0, 2), (0.5, 1.0)), ((2,), (0.25,)))):
+        entries.append(entry_for(entries[-1].seq + 1, t, events.NetworkActivated(
+            cause=1, network=NetworkState(time_ns=t, nodes=nodes, activation=activation, refreshed_ns=(t,) * len(nodes)))))
+    series = plot.network_series_from_journal(entries)
+    assert series["nodes"] == sorted([names[0], names[2]]) and series["source"] == "journal"
+    by_node = dict(zip(series["nodes"], np.asarray(series["activation"]).T.tolist()))
+    assert by_node[names[0]] == [0.5, 0.0] and by_node[names[2]] == [1.0, 0.25]
+    assert plot.network_series_from_journal(handover_read.entries) is None
+    plot._save(plot.draw_network(series), tmp_path / "net.png")
+    assert _png_size(tmp_path / "net.png") == plot.SIZE_PX
 
 
 def test_the_network_and_relation_pictures(handover_log, tmp_path):

@@ -13,10 +13,10 @@ from adapters.session_script import load_script
 from engine import app
 from engine.cli.session import stop_engine
 from engine.journal import Entry
-from schemas import events
+from schemas import events, keys
 
 ROOT = Path(__file__).resolve().parents[2]
-HANDOVER = ROOT / "tests" / "sessions" / "handover.txt"
+HANDOVER = ROOT / "adapters" / "sessions" / "handover.txt"
 EVENT_WAIT_S = 30.0
 
 
@@ -56,7 +56,7 @@ class Journaled:
         self.cond = threading.Condition()
         self.high = 0
         self.records: list[dict] = []
-        bus.subscribe(f"teachbus/{session}/events", self._on)
+        bus.subscribe(keys.events_key(session), self._on)
 
     def _on(self, key: str, payload: bytes) -> None:
         try:

@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 import random
 
-from schemas import SCHEMA_VERSION, inputs
+from schemas import SCHEMA_VERSION, inputs, keys
 
 SESSION = "default"
 KINDS = list(inputs.INPUT_KINDS)
@@ -21,7 +21,7 @@ UNKNOWN_OBJECTS = ["zorblax", "obj_99999", "the_thing", "flux-capacitor", "x" * 
 
 
 def key(kind: str) -> str:
-    return f"teachbus/{SESSION}/{kind}" if kind.startswith("in/") else f"teachbus/{SESSION}/in/{kind}"
+    return keys.input_key(SESSION, kind.removeprefix("in/"))
 
 
 def envelope(source, input_id, body, **extra) -> dict:
@@ -101,7 +101,7 @@ def _unknown_tag(rng, i, limit):
 def _wrong_version(rng, i, limit):
     kind = rng.choice(KINDS)
     return key(kind), _json(envelope("teacher" if kind == "utterance" else "sim", 1, _body(rng, kind),
-                                     v=rng.choice([0, 2, 99, -1, SCHEMA_VERSION + 1]))), "rejected"
+                                     v=rng.choice([0, SCHEMA_VERSION - 1, 99, -1, SCHEMA_VERSION + 1]))), "rejected"
 
 
 def _huge_string(rng, i, limit):

@@ -28,7 +28,7 @@ from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import codec, events, inputs
+from schemas import codec, events, inputs, keys
 from tests.reliability.helpers import Journaled, env, handover_lines, spoken, stop
 
 ACCESS = '''
@@ -91,8 +91,8 @@ def test_only_authorised_identities_reach_the_journal(tmp_path):
         with bus_as(files, "observer", endpoint) as observer, bus_as(files, "intruder", endpoint) as peeker:
             assert session.wait_for_engine(observer, settings.session, WAIT_S)
             assert session.wait_for_engine(peeker, settings.session, WAIT_S)
-            observer.subscribe("teachbus/default/events", count("observer"))
-            peeker.subscribe("teachbus/default/events", count("intruder"))  # tries to read the journal all along
+            observer.subscribe(keys.events_key("default"), count("observer"))
+            peeker.subscribe(keys.events_key("default"), count("intruder"))  # tries to read the journal all along
             journaled = Journaled(observer)
 
             # --- the unauthorised: an authenticated intruder, a wrong password, no credentials
@@ -102,25 +102,25 @@ def test_only_authorised_identities_reach_the_journal(tmp_path):
             with bus_as(files, "intruder", endpoint) as intruder:
                 assert session.wait_for_engine(intruder, settings.session, WAIT_S), "the intruder is authenticated, so it connects"
                 for kind, payload in bad_inputs:
-                    intruder.put(buses.in_key("default", kind), payload)
-                intruder.token(buses.alive_key("default", "intruder"))  # after its puts, on the same link
+                    intruder.put(keys.input_key("default", kind), payload)
+                intruder.token(keys.alive_key("default", "intruder"))  # after its puts, on the same link
             # its link carried traffic after the puts: the engine saw its token go
             assert journaled.wait_for(lambda ms: any(m["record"].get("body", {}).get("adapter") == "intruder" for m in ms))
             with bus_as(files, None, endpoint, wrong) as guesser, bus_as(files, None, endpoint) as anonymous:
                 for b in (guesser, anonymous):
                     assert not session.wait_for_engine(b, settings.session, 3.0), "an unauthenticated session connected"
                     for kind, payload in bad_inputs:
-                        b.put(buses.in_key("default", kind), payload)
+                        b.put(keys.input_key("default", kind), payload)
 
             # --- the authorised session, teacher and simulation each with its own identity
             with bus_as(files, "sim", endpoint) as sim_bus, bus_as(files, "teacher", endpoint) as teacher_bus:
                 assert session.wait_for_engine(sim_bus, settings.session, WAIT_S)
                 assert session.wait_for_engine(teacher_bus, settings.session, WAIT_S)
                 # within allowed keys: a key the identity may not use, and a source it may not claim
-                sim_bus.put(buses.in_key("default", "utterance"), forged("teacher", 900, inputs.Utterance(speaker="human", text="sim speaking intruder")))
-                teacher_bus.put(buses.in_key("default", "action_result"), forged("sim", 900, inputs.ActionResult(request_id=1, ok=True, reason="teacher claims a result")))
-                sim_bus.put(buses.in_key("default", "percepts"), forged("teacher", 901, inputs.Percepts()))
-                teacher_bus.put(buses.in_key("default", "utterance"), forged("sim", 902, inputs.Utterance(speaker="human", text="claims to be the sim")))
+                sim_bus.put(keys.input_key("default", "utterance"), forged("teacher", 900, inputs.Utterance(speaker="human", text="sim speaking intruder")))
+                teacher_bus.put(keys.input_key("default", "action_result"), forged("sim", 900, inputs.ActionResult(request_id=1, ok=True, reason="teacher claims a result")))
+                sim_bus.put(keys.input_key("default", "percepts"), forged("teacher", 901, inputs.Percepts()))
+                teacher_bus.put(keys.input_key("default", "utterance"), forged("sim", 902, inputs.Utterance(speaker="human", text="claims to be the sim")))
                 world = session.load_world("handover", 0, physics=False)
                 sim = SimAdapter(world, AdapterClient(sim_bus, "default", "sim").start())
                 teacher = AdapterClient(teacher_bus, "default", "teacher").start()

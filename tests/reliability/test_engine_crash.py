@@ -23,7 +23,7 @@ from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import codec, events, inputs
+from schemas import codec, events, inputs, keys
 from tests.reliability.helpers import Journaled, env, goals, spoken, handover_lines, learned, stop
 
 KILLS = 20
@@ -85,7 +85,7 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
                 if ack.accepted and ack.seq > 0:
                     acked.append((ack.source, ack.input_id))
 
-        bus.subscribe("teachbus/default/out/ack", on_ack)
+        bus.subscribe(keys.out_key("default", "ack"), on_ack)
         killer = Killer(settings, log, endpoint, points, journaled)
         try:
             assert session.wait_for_engine(bus, settings.session)
@@ -95,7 +95,7 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
             killer.thread.join(30)
             assert killer.error is None, killer.error
             assert session.wait_for_engine(bus, settings.session)  # the last restart is up
-            answer = bus.query(buses.knowledge_key(settings.session), 10.0)
+            answer = bus.query(keys.knowledge_key(settings.session), 10.0)
         finally:
             killer.done.set()
             stop(killer.proc)

@@ -13,7 +13,6 @@ The tabletop run takes about a second; the SAPIEN run (physics=True) about 10 s.
 
 from __future__ import annotations
 
-import msgspec
 import pytest
 
 from adapters.session_script import load_script
@@ -38,13 +37,9 @@ def _run(tmp_path, physics: bool):
     return outcome, read
 
 
-def _changes(entries, change: str) -> list[dict]:
-    out = []
-    for e in entries:
-        r = e.record
-        if isinstance(r, events.SubsystemChanged) and r.subsystem == tasks.NAME and r.change == change:
-            out.append(msgspec.json.decode(r.payload))
-    return out
+def _changes(entries, kind: type) -> list:
+    """The task transitions of one kind (events.TaskMoveObserved, ...) in the journal, in order."""
+    return [e.record for e in entries if isinstance(e.record, kind)]
 
 
 def _assert_session(outcome, read) -> None:
@@ -60,17 +55,17 @@ def _assert_session(outcome, read) -> None:
     assert not [e for e in entries if isinstance(e.record, (events.GoalFailed, events.InputRejected))]
 
     # Two demonstrations of two moves each, segmented on the object that changed most.
-    observed = _changes(entries, "move_observed")
-    assert [m["object"] for m in observed] == ["yellow_block", "blue_keystone"] * 2
-    assert len(_changes(entries, "demonstration_ended")) == 2
+    observed = _changes(entries, events.TaskMoveObserved)
+    assert [m.object for m in observed] == ["yellow_block", "blue_keystone"] * 2
+    assert len(_changes(entries, events.TaskDemonstrationEnded)) == 2
     # The robot pointed with its arm (pointTo goals that succeeded), and looked at objects.
     requested = [e.record for e in entries if isinstance(e.record, events.ActionRequested)]
     assert [r.name for r in requested].count("pointTo") == 3
     assert {r.args[0] for r in requested if r.name == "look"} == {"yellow_block", "blue_keystone"}
     # The clarification is an event; the learned goal before and after it is in the journal.
-    clarified = _changes(entries, "goal_clarified")
-    assert len(clarified) == 1 and clarified[0]["edit"] == {"type": "forget", "object": "yellow_block"}
-    assert "Top_Of(blue_keystone,yellow_block)" in clarified[0]["before"]
+    clarified = _changes(entries, events.TaskGoalClarified)
+    assert len(clarified) == 1 and clarified[0].edit == "forget(yellow_block)"
+    assert "Top_Of(blue_keystone,yellow_block)" in clarified[0].before
 
     # The final scene satisfies every relation of the expert goal, by the grounded models.
     settings = app.settings_from_metadata(read.metadata)
@@ -94,6 +89,34 @@ def _assert_session(outcome, read) -> None:
 def test_cleanup_session_tabletop(tmp_path, tasks_registered):
     outcome, read = _run(tmp_path, physics=False)
     _assert_session(outcome, read)
+
+
+def test_cleanup_session_tasks_value_is_the_fold_of_the_journal(tmp_path, tasks_registered, forbid_task_learner,
+                                                                 monkeypatch):
+    """The live engine's `tasks` value equals the fold of the journal's events by the tasks
+    subsystem alone (read back from the MCAP file), and that fold runs no task learner."""
+    from engine import fold
+    from engine.cli import session
+
+    engines = []
+    real = session.engine_for_log
+
+    def keep(*args, **kwargs):
+        engines.append(real(*args, **kwargs))
+        return engines[-1]
+
+    monkeypatch.setattr(session, "engine_for_log", keep)
+    outcome, read = _run(tmp_path, physics=False)
+    (engine,) = engines
+    live = engine.state[tasks.NAME]
+    assert live.learning.tasks and live.learning.mode == "idle"
+    updates = _changes(read.entries, events.TaskLearnerUpdated)
+    assert updates and updates[-1].learning == live.learning
+    forbid_task_learner()
+    registry = fold.Registry([tasks.SUBSYSTEM], app.settings_from_metadata(read.metadata))
+    folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
+    assert folded[tasks.NAME] == live
+    assert app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)[tasks.NAME] == live
 
 
 def test_cleanup_session_sapien_physics(tmp_path, tasks_registered):

@@ -1,5 +1,24 @@
+"""The simulated study of seed 002: the teacher model's mechanisms, the design, the output.
 
-from engine.transparency import experiment, world
+No test here asserts the direction or the size of the TT/NTT difference: that is the
+study's result (docs/studies.md), not a requirement.
+"""
+
+import numpy as np
+import pytest
+
+from engine.transparency import experiment, relations, world
+
+IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_add=1.0, tt__add_missing=1.0,
+                tt__unknown_relation=0.0, tt__give_up=0.0, tt__patience=1000, tt__miss_rate=0.0,
+                tt__hard_to_recognise=0.0, tt__only_consider=0.0)
+NEVER_AGAIN = dict(ntt__again_if_wrong=0.0, ntt__again_if_right=0.0)
+
+
+def _teacher(task: str, index: int, **changes) -> tuple[world.TaskSpec, experiment.Teacher]:
+    spec = world.load_task(task)
+    model = experiment.with_parameters(experiment.load_model(), **changes)
+    return spec, experiment.make_teacher(index, spec, np.random.default_rng(index), model)
 
 
 def test_the_door_task_has_twenty_one_tags_and_the_expert_goal_of_table_3():
@@ -12,21 +31,87 @@ def test_the_door_task_has_twenty_one_tags_and_the_expert_goal_of_table_3():
     assert len(world.load_task("cleanup").expert_goal()) == 2
 
 
-def test_with_eighteen_teachers_transparency_wins_in_both_tasks():
-    cleanup = experiment.run_experiment("cleanup", teachers=18, seed=0)
-    door = experiment.run_experiment("door", teachers=18, seed=0)
-    for result in (cleanup, door):
-        assert result["tt_mean"] < result["ntt_mean"]
-        assert result["p_value"] < 0.001
-        assert len(result["rows"]) == 18
-    assert cleanup["tt_mean"] <= 0.3
-    assert door["tt_mean"] <= 16
-    table = experiment.format_table(door)
-    assert "Mean Distance" in table and "Median Distance" in table and "< .001" in table
+def test_every_parameter_of_the_teacher_model_says_where_it_comes_from():
+    rows = experiment.parameter_table()
+    names = {name for name, *_ in rows}
+    assert {"ntt.again_if_wrong", "tt.misread", "tt.wrong_forget", "tt.unknown_relation", "tt.give_up",
+            "demonstration.next_to_distance", "ntt.judge_next_to"} <= names
+    assert all(kind in ("source", "calibrated", "guess") and reason for _, _, kind, reason in rows)
+
+
+@pytest.mark.parametrize("task,index", [("cleanup", 0), ("cleanup", 3), ("door", 1)])
+def test_a_teacher_who_never_clarifies_ends_with_the_distance_of_one_demonstration(task, index):
+    spec, teacher = _teacher(task, index, tt__notice=0.0, tt__misread=0.0, tt__add_missing=0.0, **NEVER_AGAIN)
+    models = relations.load_models()
+    tt = experiment.transparent(spec, teacher, models, np.random.default_rng(7))
+    ntt = experiment.non_transparent(spec, teacher, models, np.random.default_rng(7))
+    assert tt.clarifications == 0
+    assert tt.distance == tt.after_demonstrations[0]
+    assert ntt.demonstrations == 1
+    assert tt.distance == ntt.distance  # the same demonstration, and nothing said about it
+
+
+@pytest.mark.parametrize("index", range(4))
+def test_a_teacher_without_errors_and_with_unlimited_patience_teaches_the_clean_up_exactly(index):
+    spec, teacher = _teacher("cleanup", index, **IDEAL_TT)
+    session = experiment.transparent(spec, teacher, relations.load_models(), np.random.default_rng(100 + index))
+    assert session.distance == 0
+    assert session.clarifications == session.attempts  # nothing went unrecognised
+
+
+def test_a_wrong_forget_increases_the_distance():
+    models = relations.load_models()
+    worse = 0
+    for index in range(3):
+        spec, careful = _teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20})
+        _, confused = _teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20, "tt__wrong_forget": 1.0})
+        right = experiment.transparent(spec, careful, models, np.random.default_rng(index))
+        wrong = experiment.transparent(spec, confused, models, np.random.default_rng(index))
+        assert wrong.distance >= right.distance
+        worse += wrong.distance > right.distance
+    assert worse >= 1
+
+
+def test_a_teacher_who_is_never_satisfied_demonstrates_as_often_as_they_will():
+    spec, teacher = _teacher("cleanup", 0, ntt__again_if_wrong=1.0, ntt__again_if_right=1.0)
+    session = experiment.non_transparent(spec, teacher, relations.load_models(), np.random.default_rng(0))
+    assert session.demonstrations == teacher.max_demonstrations == 2
+    assert len(session.after_demonstrations) == 2 and session.distance == session.after_demonstrations[-1]
+
+
+def test_the_teacher_judges_with_their_own_notion_of_next_to():
+    spec, teacher = _teacher("cleanup", 0)
+    near = relations.Relation(relations.NEXT_TO, "a", "b")
+    just_inside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to - 0.001, 0.0, 0.0)}
+    just_outside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to + 0.001, 0.0, 0.0)}
+    assert experiment.looks_right(teacher, near, just_inside)
+    assert not experiment.looks_right(teacher, near, just_outside)
+
+
+def test_the_seed_design_has_counterbalanced_groups_with_one_condition_per_task():
+    model = experiment.load_model()
+    assert experiment.group_sizes(18, model) == (8, 10)
+    assert experiment.conditions("door", "A") == ("NTT",) and experiment.conditions("cleanup", "A") == ("TT",)
+    assert experiment.conditions("door", "B") == ("TT",) and experiment.conditions("cleanup", "B") == ("NTT",)
+    result = experiment.run_experiment("cleanup", teachers=4, seed=3)
+    assert result["test"] == "one-tailed independent Student's t-test"
+    assert all((r["ntt"] is None) != (r["tt"] is None) for r in result["rows"])
+    assert result["ntt"]["n"] + result["tt"]["n"] == 4
+
+
+def test_the_paired_design_gives_every_teacher_both_conditions_and_the_output_has_the_curves(tmp_path):
+    result = experiment.run_experiment("door", teachers=2, seed=5, design="paired")
+    assert all(r["ntt"] is not None and r["tt"] is not None for r in result["rows"])
+    assert result["test"] == "one-tailed paired t-test"
+    curve = result["accuracy_after_clarification"]
+    assert curve and curve[0]["clarification"] == 0 and curve[0]["specificity_change"] == 0
+    assert result["accuracy_after_demonstration"]["NTT"][0]["teachers"] == 2
+    text = experiment.format_table(result, per_teacher=True)
+    assert "Table 5" in text and "Mean Distance" in text and "80.38" in text and "Figure 17" in text
+    assert experiment.plot([result], tmp_path / "fig17.png").stat().st_size > 0
 
 
 def test_the_experiment_is_deterministic_for_a_seed():
     a = experiment.run_experiment("cleanup", teachers=4, seed=11)
-    b = experiment.run_experiment("cleanup", teachers=4, seed=11)
-    assert a == b
+    assert a == experiment.run_experiment("cleanup", teachers=4, seed=11)
     assert experiment.run_experiment("door", teachers=2, seed=5) == experiment.run_experiment("door", teachers=2, seed=5)

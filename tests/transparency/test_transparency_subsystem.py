@@ -60,8 +60,17 @@ def _goals(records) -> list[str]:
     return [r.goal for r in records if isinstance(r, events.GoalSubmitted)]
 
 
+TRANSITIONS = (
+    events.TaskStarted, events.TaskMoveBegun, events.TaskMoveObserved, events.TaskDemonstrationEnded,
+    events.TaskDemonstrationRepeated, events.TaskExecutionStarted, events.TaskActionShown,
+    events.TaskPlacementChosen, events.TaskGoalClarified, events.TaskActionDone, events.TaskExecutionFinished,
+    events.TaskCommandRefused,
+)
+
+
 def _changes(records) -> list[str]:
-    return [r.change for r in records if isinstance(r, events.SubsystemChanged)]
+    """The kinds of the task transitions among `records` (task_started, ...), in order."""
+    return [events.kind_of(r) for r in records if isinstance(r, TRANSITIONS)]
 
 
 def _teach(s: _Session) -> None:
@@ -77,7 +86,7 @@ def _teach(s: _Session) -> None:
             out = s.say("Did you see that, Simon?")
             assert "Yes, I saw that." in _said(out)
         out = s.say("That's it Simon, that's how you clean up")
-        assert "demonstration_ended" in _changes(out)
+        assert "task_demonstration_ended" in _changes(out)
     for oid in ("yellow_block", "blue_keystone"):
         s.move(oid, *SPEC.initial_positions()[oid][:2])
 
@@ -103,21 +112,21 @@ def test_transparent_dialogue(tasks_registered):
     before = learning.learned_goal(s.value.learning, "clean_up")
 
     out = s.say("Forget about the yellow block")
-    assert "goal_clarified" in _changes(out)
+    assert "task_goal_clarified" in _changes(out)
     after = learning.learned_goal(s.value.learning, "clean_up")
     assert set(after) < set(before)
     assert not any("yellow_block" in (r.a, r.b) for r in learning.current_action(s.value.learning).objectives)
     out = s.say("Also consider the blue keystone next to the blue block")
-    assert "goal_clarified" in _changes(out)
+    assert "task_goal_clarified" in _changes(out)
     out = s.say("Only consider the blue block")
-    assert "goal_clarified" in _changes(out)
+    assert "task_goal_clarified" in _changes(out)
     # None deletes history: the demonstrations stay and every clarification is kept, in order.
     t = learning.task(s.value.learning, "clean_up")
     assert len(t.demonstrations) == 2
     assert [type(e).__name__ for _, e in t.clarifications] == ["Forget", "AlsoConsider", "OnlyConsider"]
     out = s.say("Okay Simon, let's move on.")
     assert _said(out) == ["That is how you clean up."]
-    assert "execution_finished" in _changes(out)
+    assert "task_execution_finished" in _changes(out)
     assert s.value.learning.mode == learning.IDLE
 
     # The state survives a snapshot and a restore (the value is plain data).
@@ -147,7 +156,7 @@ def test_non_transparent_mode(tasks_registered):
     assert _said(out) == ["Put it here."]  # no belief sentence; pointing stays
     assert len([g for g in _goals(out) if g.startswith("pointTo(")]) == 1
     out = s.say("Forget about the blue block")
-    assert "command_refused" in _changes(out)
+    assert "task_command_refused" in _changes(out)
     assert learning.task(s.value.learning, "clean_up").clarifications == ()
     s.say("Okay Simon, let's move on.")
     s.say("Okay Simon, I did that.")
@@ -161,19 +170,19 @@ def test_commands_out_of_turn_are_refused(tasks_registered):
     for text in ("Did you see that, Simon?", "Okay Simon, I did that.", "Will you show me how to clean up?",
                  "Forget about the blue block"):
         out = s.say(text)
-        assert "command_refused" in _changes(out), text
+        assert "task_command_refused" in _changes(out), text
         assert any(t.startswith("Sorry, I cannot do that now") for t in _said(out))
     assert s.value.learning == learning.LearningState()
     s.say("I want to teach you to clean up")
     out = s.say("That's it Simon, that's how you build a door")
-    assert "command_refused" in _changes(out)
+    assert "task_command_refused" in _changes(out)
     s.say("I am moving an object")
     out = s.say("Did you see that, Simon?")
     assert _said(out) == ["I did not see anything move."]
 
 
 def test_location_atom_round_trip():
-    from adapters.sim.primitives import parse_location
+    from adapters.sim.specs import parse_location
 
     atom = tasks.location_atom((-0.1496, 0.1485, 0.02))
     assert atom == "xyz_m0.150_0.148_0.020"
@@ -211,12 +220,9 @@ def test_any_sequence_of_commands_folds_and_replays(tasks_registered):
         for x in steps:
             if isinstance(x, str):
                 out = s.say(x)
-                assert not any(isinstance(r, events.SubsystemChanged) and "Error" in r.payload for r in out), out
+                assert not any(isinstance(r, events.TaskCommandRefused) and "Error" in r.reason for r in out), out
             else:
                 s.move(*x)
-        import engine.subsystems as subsystems_
-
-        assert subsystems_.default_subsystems() == tasks_registered
         assert check(s.engine.journal.entries, {}).divergence is None
 
     run()
@@ -235,3 +241,205 @@ def test_when_no_place_satisfies_every_objective_the_robot_says_it_points_to_the
     out = s.say("Also consider the blue keystone to the right of the blue block")
     said = _said(out)
     assert any(t.startswith("I cannot find a place where everything holds; this is the closest, but not for") for t in said), said
+
+
+# --- the decider alone, on a hand-built state (no language subsystem needed) ---------------
+class _Direct:
+    """World and tasks only: percepts folded, commands decided by the tasks decider itself."""
+
+    def __init__(self, settings: Settings = Settings()) -> None:
+        from engine import intake, world
+
+        self.registry = fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM, tasks.SUBSYSTEM], settings)
+        self.state = self.registry.initial()
+        self.seq = 0
+        self.records: list = []
+        self.positions = dict(SPEC.initial_positions())
+        self.percepts()
+
+    def _fold(self, record) -> int:
+        self.seq += 1
+        self.records.append((self.seq, self.seq * 1000, record))
+        self.state = self.registry.evolve(self.state, self.seq, self.seq * 1000, record)
+        return self.seq
+
+    def percepts(self) -> None:
+        objs = tuple(
+            inputs.ObjectPercept(id=o.id, type=o.type, colour=o.colour, size=(0.04, 0.04, 0.04),
+                                 pose=tuple(self.positions[o.id]) + (1.0, 0.0, 0.0, 0.0))
+            for o in sorted(SPEC.objects, key=lambda o: o.id)
+        )
+        self._fold(inputs.Input(source="sim", input_id=self.seq + 1, body=inputs.Percepts(objects=objs)))
+
+    def move(self, obj: str, x: float, y: float) -> None:
+        self.positions[obj] = (x, y, self.positions[obj][2])
+        self.percepts()
+
+    def command(self, command: str) -> list:
+        cmd = events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker="human", command=command)
+        seq = self._fold(cmd)
+        out = [e for decide in self.registry.deciders_for(cmd) for e in decide(self.state, seq, seq * 1000, cmd)]
+        for e in out:
+            assert e.cause == seq
+            self._fold(e)
+        return out
+
+    @property
+    def value(self) -> tasks.Tasks:
+        return self.state[tasks.NAME]
+
+
+def _teach_direct(d: _Direct) -> list:
+    out = d.command("startTaskLearning(clean_up)")
+    for demo, (yb, bk) in enumerate((((-0.05, -0.05), (-0.15, 0.13)), ((-0.25, -0.05), (-0.25, 0.23)))):
+        if demo:
+            for oid in ("yellow_block", "blue_keystone"):
+                d.move(oid, *SPEC.initial_positions()[oid][:2])
+            out += d.command("repeatDemonstration")
+        for obj, where in (("yellow_block", yb), ("blue_keystone", bk)):
+            out += d.command("beginAction")
+            d.move(obj, *where)
+            out += d.command("endAction")
+        out += d.command("endTaskLearning(clean_up)")
+    for oid in ("yellow_block", "blue_keystone"):
+        d.move(oid, *SPEC.initial_positions()[oid][:2])
+    return out
+
+
+def _show_direct(d: _Direct) -> list:
+    out = d.command("performTask(clean_up)")
+    out += d.command("moveOn")  # I did that
+    d.move("yellow_block", *d.value.pointed[:2])
+    out += d.command("moveOn")  # let's move on
+    out += d.command("moveOn")  # I did that
+    out += d.command("forget(yellow_block)")
+    out += d.command("alsoConsider(Next_To(blue_keystone,blue_block))")
+    out += d.command("onlyConsider(blue_block)")
+    d.move("blue_keystone", *d.value.pointed[:2])
+    out += d.command("moveOn")  # let's move on
+    return out
+
+
+def test_the_decider_emits_one_typed_event_per_transition_then_the_learner():
+    d = _Direct()
+    out = _teach_direct(d)
+    assert _changes(out) == (
+        ["task_started"] + (["task_move_begun", "task_move_observed"] * 2 + ["task_demonstration_ended"])
+        + ["task_demonstration_repeated"] + ["task_move_begun", "task_move_observed"] * 2 + ["task_demonstration_ended"])
+    assert _said(out).count("Yes, I saw that.") == 4
+    observed = [e for e in out if isinstance(e, events.TaskMoveObserved)]
+    assert [e.object for e in observed] == ["yellow_block", "blue_keystone"] * 2
+    assert all(isinstance(e.objectives, tuple) and all(isinstance(r, str) for r in e.objectives) for e in observed)
+    ended = [e for e in out if isinstance(e, events.TaskDemonstrationEnded)]
+    assert [e.demonstrations for e in ended] == [1, 2] and ended[-1].goal and ended[-1].plan
+    looks = [e for e in out if isinstance(e, events.GoalSubmitted)]
+    assert [g.goal for g in looks] == ["look(self,yellow_block)", "look(self,blue_keystone)"] * 2
+    assert all((g.by, g.announce, g.requester, g.purpose) == ("engine", "never", tasks.NAME, "look") for g in looks)
+
+    out = _show_direct(d)
+    assert _changes(out) == [
+        "task_execution_started", "task_action_shown", "task_placement_chosen", "task_action_done",
+        "task_action_shown", "task_placement_chosen", "task_goal_clarified",
+        "task_placement_chosen",  # forgetting the yellow block moves the keystone's place: it points again
+        "task_goal_clarified", "task_goal_clarified", "task_action_done", "task_execution_finished",
+    ]
+    assert _said(out).count("Put it here instead.") == 1
+    clarified = [e for e in out if isinstance(e, events.TaskGoalClarified)]
+    assert [e.edit for e in clarified] == [
+        "forget(yellow_block)", "also_consider(Next_To(blue_keystone,blue_block))", "only_consider(blue_block)"]
+    assert [e.clarification for e in clarified] == [1, 2, 3]
+    points = [g for g in out if isinstance(g, events.GoalSubmitted) and g.purpose == "point"]
+    assert points and all(g.goal.startswith("pointTo(self,xyz_") and g.requester == tasks.NAME for g in points)
+    placed = [e for e in out if isinstance(e, events.TaskPlacementChosen)]
+    assert all(isinstance(e.position, tuple) and len(e.position) == 3 for e in placed)
+    assert _said(out)[-1] == "That is how you clean up."
+    assert d.value.learning.mode == learning.IDLE
+
+    # Every command that changed the learner (or where it pointed) ends with its new state,
+    # and only those; the projection is exactly the last one.
+    updates = [r for _, _, r in d.records if isinstance(r, events.TaskLearnerUpdated)]
+    assert updates[-1].learning == d.value.learning and updates[-1].pointed == d.value.pointed
+    assert len(updates) == sum(1 for _, _, r in d.records if isinstance(r, events.CommandUnderstood))
+
+
+def test_a_refusal_changes_nothing_and_updates_no_learner():
+    d = _Direct()
+    out = d.command("endAction")
+    assert _changes(out) == ["task_command_refused"]
+    (refused,) = [e for e in out if isinstance(e, events.TaskCommandRefused)]
+    assert refused.command == "endAction" and refused.mode == learning.IDLE
+    assert not any(isinstance(e, events.TaskLearnerUpdated) for e in out)
+    assert _said(out) == [f"Sorry, I cannot do that now: {refused.reason}."]
+    assert d.value == tasks.initial()
+    assert d.command("pursueGoal(rubble)") == []  # another subsystem's command
+
+
+def test_the_tasks_value_folds_from_the_events_alone(forbid_task_learner):
+    from schemas import codec
+
+    d = _Direct()
+    _teach_direct(d)
+    _show_direct(d)
+    live = d.value
+    # The records as a journal holds them (JSON and back), folded by the tasks subsystem only.
+    records = [(seq, t, codec.decode_event(codec.encode(r))) for seq, t, r in d.records if isinstance(r, events.Base)]
+    forbid_task_learner()
+    registry = fold.Registry([tasks.SUBSYSTEM])
+    folded = registry.fold(registry.initial(), records)[tasks.NAME]
+    assert folded == live
+    one_by_one = registry.initial()
+    for entry in records:
+        one_by_one = registry.evolve(one_by_one, *entry)
+    assert one_by_one[tasks.NAME] == live
+
+
+def test_floats_an_event_cannot_carry_are_guarded(monkeypatch):
+    from engine.transparency import placement
+    from schemas import codec
+
+    real = placement.placement
+
+    def nan_place(*args, **kwargs):
+        chosen = real(*args, **kwargs)
+        return msgspec.structs.replace(chosen, position=(float("nan"), float("inf"), chosen.position[2]))
+
+    d = _Direct()
+    _teach_direct(d)
+    d.command("performTask(clean_up)")
+    monkeypatch.setattr(placement, "placement", nan_place)
+    out = d.command("moveOn")
+    (placed,) = [e for e in out if isinstance(e, events.TaskPlacementChosen)]
+    assert placed.position[:2] == (0.0, 0.0)
+    (update,) = [e for e in out if isinstance(e, events.TaskLearnerUpdated)]
+    assert update.pointed[:2] == (0.0, 0.0)
+    for e in out:
+        assert codec.decode_event(codec.encode(e)) == e
+
+
+def test_the_subsystem_is_declared():
+    sub = tasks.SUBSYSTEM
+    assert sub.name == tasks.NAME and sub.commands == tasks.COMMAND_NAMES
+    assert set(sub.folds) == {events.TaskLearnerUpdated} and set(sub.deciders) == {events.CommandUnderstood}
+    assert sub.initial() == tasks.Tasks() and sub.state_view is tasks.state_view
+    assert [f.name for f in msgspec.structs.fields(tasks.Tasks)] == ["learning", "pointed"]
+
+
+# --- the whole engine: the live value is the fold of its journal ----------------------------
+def test_a_teaching_session_s_tasks_value_is_the_fold_of_its_journal(tasks_registered, forbid_task_learner):
+    from schemas import codec
+
+    s = _Session(tasks_registered)
+    _teach(s)
+    s.say("Will you show me how to clean up?")
+    s.say("Okay Simon, I did that.")
+    s.move("yellow_block", *s.value.pointed[:2])
+    s.say("Okay Simon, let's move on.")
+    s.say("Okay Simon, I did that.")
+    s.say("Forget about the yellow block")
+    live = s.value
+    assert learning.task(live.learning, "clean_up").clarifications
+    entries = [(e.seq, e.time_ns, codec.decode_event(e.data) if isinstance(e.record, events.Base) else e.record)
+               for e in s.engine.journal.entries]
+    forbid_task_learner()
+    registry = fold.Registry([tasks.SUBSYSTEM])
+    assert registry.fold(registry.initial(), entries)[tasks.NAME] == live

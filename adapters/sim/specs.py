@@ -1,0 +1,98 @@
+"""What every tabletop world answers, and how a location is written: the primitives (with their
+arities) and observers of `adapters.sim.world.World` and of the kinematic `adapters.tabletop`.
+
+No SAPIEN here (the tabletop world must not load it): geometry that needs bodies lives in `aim`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .states import ObserverSpec, PrimitiveSpec
+
+ARITY = {
+    "findObject": 1,
+    "graspObject": 1,
+    "moveObject": 2,
+    "releaseObject": 1,
+    "look": 1,
+    "pointTo": 1,
+    "placeObject": 2,
+}
+
+PRIMITIVES: tuple[PrimitiveSpec, ...] = (
+    PrimitiveSpec("findObject", (("?actor", "agent"), ("?object", "object")), (), ("visible(?actor,?object)",)),
+    PrimitiveSpec(
+        "graspObject",
+        (("?actor", "agent"), ("?object", "object")),
+        ("reachable(?actor,?object)",),
+        ("touching(?actor,?object)", "holding(?actor,?object)"),
+    ),
+    PrimitiveSpec(
+        "moveObject",
+        (("?actor", "agent"), ("?object", "object"), ("?direction", "direction")),
+        ("holding(?actor,?object)",),
+        ("moved(?object,?direction)",),
+    ),
+    PrimitiveSpec(
+        "releaseObject",
+        (("?actor", "agent"), ("?object", "object")),
+        ("holding(?actor,?object)",),
+        ("not(holding(?actor,?object))",),
+    ),
+    PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
+    PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
+    # A person puts an object down at an exact place (seed 002: the teacher places what the
+    # robot points at); the location is "x,y", "x,y,z", an xyz_ atom, or "pointed" (where the
+    # robot last pointed). Only human hands do it.
+    PrimitiveSpec("placeObject", (("?actor", "agent"), ("?object", "object"), ("?location", "location")), (), ()),
+)
+
+OBSERVERS: tuple[ObserverSpec, ...] = (
+    ObserverSpec("touching(?x,?y)", "a body of agent/object/fixture ?x is in contact with one of ?y"),
+    ObserverSpec("holding(?actor,?object)", "?actor's gripper or hand holds ?object"),
+    ObserverSpec(
+        "moved(?object,?direction)",
+        "?object moved >= 5 cm in ?direction (frame of the agent that last moved it) since that "
+        "moveObject began or since its marked reference pose",
+    ),
+    ObserverSpec("visible(?object)", "?object is in the robot's view and not occluded"),
+    ObserverSpec("visible(?actor,?object)", "?object is in ?actor's view and not occluded"),
+    ObserverSpec("reachable(?actor,?object)", "?actor could grasp ?object from where it is"),
+    ObserverSpec("looking(?actor,?direction)", "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
+    ObserverSpec("pointing(?actor,?location)", "?actor's last pointTo was at ?location and it has not moved since"),
+)
+
+
+def parse_point(text: str) -> np.ndarray | None:
+    """Parse "x,y,z" in metres; None if it is not three numbers."""
+    parts = text.split(",")
+    if len(parts) != 3:
+        return None
+    try:
+        return np.array([float(v) for v in parts])
+    except ValueError:
+        return None
+
+
+def parse_location(text: str) -> np.ndarray | None:
+    """ "x,y,z", "x,y" (z = 0) or a term-safe atom "xyz_<x>_<y>_<z>" ('m' marks a minus) as a point."""
+    if text.startswith("xyz_"):
+        parts = text[4:].split("_")
+        if len(parts) != 3:
+            return None
+        try:
+            return np.array([-float(v[1:]) if v.startswith("m") else float(v) for v in parts])
+        except ValueError:
+            return None
+    point = parse_point(text)
+    if point is None and text.count(",") == 1:
+        point = parse_point(text + ",0")
+    return point
+
+
+def pointed_location(pointing: dict[str, str]) -> str | None:
+    """Where some agent last pointed (agents in id order), for placeObject ... pointed."""
+    for agent in sorted(pointing):
+        return pointing[agent]
+    return None

@@ -1,0 +1,100 @@
+"""Seed 001's learning as values: network activation, demonstrations and their segments, learned contexts and goals, carrying out.
+
+The transitions are `engine.contexts.*`; these are what its events carry."""
+
+from __future__ import annotations
+
+import msgspec
+
+
+class NetworkState(msgspec.Struct, frozen=True, omit_defaults=True):
+    """The activated nodes at `time_ns` (sparse, in network order): position, activation, last refresh."""
+
+    time_ns: int
+    nodes: tuple[int, ...] = ()
+    activation: tuple[float, ...] = ()
+    refreshed_ns: tuple[int, ...] = ()
+
+
+class Segment(msgspec.Struct, frozen=True, omit_defaults=True):
+    """One context within one demonstration: its action and the activation samples taken
+    (each sample: the activated nodes' positions and activations, as in NetworkState)."""
+
+    context: str
+    action: str
+    start_ns: int
+    samples: tuple[tuple[tuple[int, ...], tuple[float, ...]], ...] = ()
+    end_ns: int | None = None
+
+
+class Demonstration(msgspec.Struct, frozen=True, omit_defaults=True):
+    """One demonstration of a goal: its contexts in the order they were taught."""
+
+    goal: str
+    segments: tuple[Segment, ...] = ()
+    end_ns: int | None = None
+
+
+class Context(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A learned context: action, object-of-attention category, kept nodes with weights, disconnected nodes."""
+
+    name: str
+    action: str
+    kept: tuple[tuple[str, float], ...]
+    disconnected: tuple[str, ...]
+    demonstrations: int
+    attention: str | None = None
+
+
+class Goal(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A learned goal: a sequence of context names."""
+
+    name: str
+    contexts: tuple[str, ...]
+
+
+class LearningState(msgspec.Struct, frozen=True, omit_defaults=True):
+    """All learning state: the live network, demonstrations, learned contexts and goals."""
+
+    names: tuple[str, ...]
+    network: NetworkState
+    demonstrations: tuple[Demonstration, ...] = ()
+    current: Demonstration | None = None
+    contexts: tuple[Context, ...] = ()
+    goals: tuple[Goal, ...] = ()
+
+
+class Carrying(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A goal being carried out: the contexts still to run (the first is running), those done,
+    and the goal-manager goal in progress (`goal_id` 0 until its goal_submitted is folded)."""
+
+    goal: str
+    remaining: tuple[str, ...]
+    done: tuple[str, ...] = ()
+    phase: str = ""  # stroll | reach | grab | carry | release
+    attention: str = ""  # the network node of the object of attention ("" while strolling)
+    step: str = ""  # the goal-manager goal in progress
+    goal_id: int = 0
+    stroll_anchor: tuple[float, float] | None = None
+    stroll_index: int = 0
+    strolls: int = 0
+
+
+class Sighting(msgspec.Struct, frozen=True, omit_defaults=True):
+    """Where a tagged thing was last read, and when."""
+
+    node: str
+    x: float
+    y: float
+    time_ns: int
+
+
+class Selected(msgspec.Struct, frozen=True, omit_defaults=True):
+    """The goal selected last: how, by whom, what is still to run and what was skipped."""
+
+    goal: str
+    explicit: bool
+    by: str
+    pending: tuple[str, ...]
+    skipped: tuple[str, ...]
+    seq: int

@@ -1,0 +1,48 @@
+"""Every bus key teachbus uses, built here only (schemas knows nothing above it, so the engine,
+the adapters and the access rules all build their keys with it).
+
+    teachbus/<session>/in/<kind>      inputs to the engine (kind = the input's tag)
+    teachbus/<session>/in/_wake       wakes the engine's loop; never an input
+    teachbus/<session>/out/<kind>     effects: ack, action, observe, cancel, say
+    teachbus/<session>/events         every journaled record
+    teachbus/<session>/alive/<name>   liveliness tokens of adapters (and the engine)
+    teachbus/<session>/knowledge      queryable: the engine's learned actions
+
+A kind or a name may be a wildcard (`*`, `**`): the result is then a key expression.
+"""
+
+from __future__ import annotations
+
+from schemas.inputs import INPUT_KINDS
+
+PREFIX = "teachbus"
+WAKE = "_wake"
+
+
+def input_key(session: str, kind: str) -> str:
+    return f"{PREFIX}/{session}/in/{kind}"
+
+
+def input_keys(session: str) -> dict[str, str]:
+    """Each input key of a session and the kind it carries."""
+    return {input_key(session, kind): kind for kind in INPUT_KINDS}
+
+
+def wake_key(session: str) -> str:
+    return input_key(session, WAKE)
+
+
+def out_key(session: str, kind: str) -> str:
+    return f"{PREFIX}/{session}/out/{kind}"
+
+
+def events_key(session: str) -> str:
+    return f"{PREFIX}/{session}/events"
+
+
+def alive_key(session: str, name: str) -> str:
+    return f"{PREFIX}/{session}/alive/{name}"
+
+
+def knowledge_key(session: str) -> str:
+    return f"{PREFIX}/{session}/knowledge"

@@ -1,0 +1,56 @@
+"""Discourse memory for GH-POWER reference resolution, as a value (see `engine.nlu.references`)."""
+
+from __future__ import annotations
+
+import msgspec
+
+from schemas.terms import Term
+
+
+class Percept(msgspec.Struct, frozen=True, omit_defaults=True):
+    id: str
+    type: str
+    colour: str
+    position: tuple[float, float, float]
+
+
+class Entity(msgspec.Struct, frozen=True, omit_defaults=True):
+    ref_id: str
+    consultant: str
+    properties: tuple[str, ...]
+    percept: str | None = None
+
+
+class Agent(msgspec.Struct, frozen=True, omit_defaults=True):
+    id: str
+    types: tuple[str, ...]
+
+
+class Pending(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A resolution stopped on an ambiguous reference, waiting for the answer."""
+
+    semantics: Term
+    speaker: str
+    variable: str
+    properties: tuple[str, ...]
+    candidates: tuple[str, ...]
+    bindings: tuple[tuple[str, str], ...] = ()
+
+
+DEFAULT_AGENTS = (Agent("human", ("human", "person", "agent")), Agent("self", ("robot", "agent")))
+
+
+class ReferenceState(msgspec.Struct, frozen=True, omit_defaults=True):
+    entities: tuple[Entity, ...] = ()
+    percepts: tuple[Percept, ...] = ()
+    agents: tuple[Agent, ...] = DEFAULT_AGENTS
+    focus: tuple[str, ...] = ()
+    activated: tuple[str, ...] = ()
+    next_object: int = 0
+    vision_types: tuple[str, ...] = ()
+    pending: Pending | None = None
+
+    def bound(self, ref_id: str, percept_id: str) -> "ReferenceState":
+        """This memory with a reference id grounded in a percept (e.g. after findObject found it)."""
+        entities = tuple(msgspec.structs.replace(e, percept=percept_id) if e.ref_id == ref_id else e for e in self.entities)
+        return msgspec.structs.replace(self, entities=entities)

@@ -1,0 +1,178 @@
+"""Layering (DESIGN.md, Layout): schemas <- engine <- adapters, replay; nothing points up.
+
+The modules are read with `ast`, never imported. The rules:
+
+- `schemas/` imports nothing from `engine`, `adapters` or `replay`;
+- `engine/` imports nothing from `adapters` or `replay`, except `engine/cli/`: the command line
+  is the composition root (it wires the engine to a bus, a world and a journal), so it may
+  import every layer;
+- `adapters/` imports nothing from `engine` or `replay` (they talk to the engine through the
+  bus only), and `replay/` nothing from `adapters`.
+These hold for imports at any level, inside functions too.
+
+- No import cycles among the project's modules, counting module-level imports only (class
+  bodies and `try` blocks included; imports inside functions and under `if TYPE_CHECKING:`
+  are not, since they run after every module has loaded). `from p import x` imports the module
+  `p.x` when there is one, else `p`; a module importing its own parent package is no cycle
+  (Python initialises parents first, whatever the module imports).
+
+And the kinematic tabletop world, which the engine's own tests use, never loads SAPIEN.
+"""
+
+from __future__ import annotations
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+PACKAGES = ("schemas", "engine", "adapters", "replay")
+FORBIDDEN = {  # layer -> layers it must not import
+    "schemas": {"engine", "adapters", "replay"},
+    "engine": {"adapters", "replay"},
+    "adapters": {"engine", "replay"},
+    "replay": {"adapters"},
+}
+COMPOSITION_ROOT = "engine.cli"
+
+
+def _modules() -> dict[str, Path]:
+    out = {}
+    for package in PACKAGES:
+        for path in sorted((ROOT / package).rglob("*.py")):
+            parts = path.relative_to(ROOT).with_suffix("").parts
+            out[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
+    return out
+
+
+MODULES = _modules()
+
+
+def _project_module(name: str) -> str | None:
+    while name and name not in MODULES:
+        name = name.rpartition(".")[0]
+    return name or None
+
+
+def _is_type_checking(node: ast.AST) -> bool:
+    test = getattr(node, "test", None)
+    return isinstance(node, ast.If) and (
+        (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING")
+        or (isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"))
+
+
+def imports(module: str) -> dict[str, tuple[int, bool]]:
+    """The project modules `module` imports: name -> (line, at module level)."""
+    path = MODULES[module]
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    found: dict[str, tuple[int, bool]] = {}
+
+    def add(name: str, line: int, top: bool) -> None:
+        target = _project_module(name)
+        if target and target != module and not module.startswith(target + "."):
+            old = found.get(target)
+            if old is None or (top and not old[1]):
+                found[target] = (line, top)
+
+    def visit(node: ast.AST, top: bool) -> None:
+        for child in ast.iter_child_nodes(node):
+            if _is_type_checking(child):
+                continue
+            if isinstance(child, ast.Import):
+                for alias in child.names:
+                    add(alias.name, child.lineno, top)
+            elif isinstance(child, ast.ImportFrom):
+                base = child.module or ""
+                if child.level:
+                    parts = package.split(".")
+                    parts = parts[: len(parts) - child.level + 1]
+                    base = ".".join(parts + ([child.module] if child.module else []))
+                for alias in child.names:
+                    sub = f"{base}.{alias.name}"
+                    add(sub if sub in MODULES else base, child.lineno, top)
+            visit(child, top and not isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)))
+
+    visit(ast.parse(path.read_text(), str(path)), True)
+    return found
+
+
+GRAPH = {module: imports(module) for module in MODULES}
+
+
+def test_no_layer_imports_one_above_it():
+    wrong = []
+    for module, targets in sorted(GRAPH.items()):
+        if module == COMPOSITION_ROOT or module.startswith(COMPOSITION_ROOT + "."):
+            continue
+        banned = FORBIDDEN[module.split(".")[0]]
+        for target, (line, _) in sorted(targets.items()):
+            if target.split(".")[0] in banned:
+                wrong.append(f"{MODULES[module].relative_to(ROOT)}:{line} imports {target}")
+    assert not wrong, "\n".join(wrong)
+
+
+def test_no_import_cycles_at_module_level():
+    edges = {m: sorted(t for t, (_, top) in targets.items() if top) for m, targets in GRAPH.items()}
+    cycles, state, path = [], {}, []  # state: 1 on the path, 2 done
+
+    def walk(module: str) -> None:
+        state[module] = 1
+        path.append(module)
+        for target in edges[module]:
+            if state.get(target) == 1:
+                cycles.append(" -> ".join(path[path.index(target):] + [target]))
+            elif target not in state:
+                walk(target)
+        path.pop()
+        state[module] = 2
+
+    for module in sorted(edges):
+        if module not in state:
+            walk(module)
+    assert not cycles, "\n".join(cycles)
+
+
+def test_the_walk_sees_imports():
+    """The rules above pass only if the walk finds imports: check it on known ones."""
+    assert GRAPH["engine.core"]["schemas.keys"][1]
+    assert GRAPH["adapters.sim.world"]["adapters.sim.primitives"][1]
+    assert not GRAPH["engine.cli.session"]["replay.reader"][1]  # inside a function
+
+
+@pytest.mark.parametrize("code", [
+    "import adapters.tabletop",
+    "from adapters.sim import load_scene, specs, states",
+    "from adapters.session_script import load_script; from adapters.runner import SessionRunner",
+])
+def test_the_tabletop_world_does_not_load_sapien(code):
+    check = f"{code}\nimport sys\nassert 'sapien' not in sys.modules, 'sapien was imported'"
+    done = subprocess.run([sys.executable, "-c", check], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_a_tabletop_session_in_one_process_does_not_load_sapien(tmp_path):
+    """`run_local(physics=False)`, the world of `teachbus run --world tabletop --local`."""
+    check = (
+        "import sys\nfrom pathlib import Path\n"
+        "from adapters.session_script import load_script\n"
+        "from engine.cli.main import DEMO_SCRIPT\nfrom engine.cli.session import run_local\n"
+        "from engine.settings import Settings\n"
+        "lines = load_script(str(DEMO_SCRIPT))[:3]\n"
+        f"run_local('handover', lines, Path({str(tmp_path / 'j')!r}), Settings(), physics=False)\n"
+        "assert 'sapien' not in sys.modules, 'sapien was imported'\n")
+    done = subprocess.run([sys.executable, "-c", check], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_the_demo_script_is_package_data():
+    from importlib import resources
+
+    from adapters.session_script import load_script
+
+    script = resources.files("adapters") / "sessions" / "handover.txt"
+    assert script.is_file() and load_script(str(script))
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    assert '"*.txt"' in pyproject  # [tool.setuptools.package-data] ships it
