@@ -7,10 +7,13 @@ STAMP := $(VENV)/.installed
 .PHONY: demo test bench clean
 
 $(STAMP): pyproject.toml
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	@test -x $(BIN)/python || { echo "make: creating the virtual environment $(VENV) with $(PYTHON)"; $(PYTHON) -m venv $(VENV); }
+	@echo "make: installing teachbus and its dependencies (SAPIEN, Zenoh, numpy, scipy, ...) into $(VENV):"
+	@echo "      a few hundred MB the first time, a couple of minutes; pip shows its progress below)"
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
-	touch $(STAMP)
+	$(BIN)/python -m pip install --progress-bar on -e '.[test]'
+	@touch $(STAMP)
+	@echo "make: installed; the command is $(BIN)/teachbus"
 
 demo: $(STAMP)
 	$(BIN)/teachbus demo

@@ -1,7 +1,13 @@
 """The bus: Zenoh sessions in peer mode (the keys teachbus uses are built in `schemas.keys`).
 
-Multicast scouting is off by default: peers find each other through the endpoints given
-(loopback by default). `LocalBus` offers the same calls in one process, for tests.
+Closed by default: multicast scouting and gossip are off (a peer talks only to the endpoints
+it was given, and is never told of peers that reached another one), and a session listens on
+loopback only (`tcp/127.0.0.1`, a free port) unless `listen` or the configuration file says
+otherwise. `LocalBus` offers the same calls in one process, for tests.
+
+Publications: the journal stream (`events`) is for observers, so it drops what a slow
+subscriber cannot take, at low priority; acks and effects block (never lost) at high priority,
+in their own queue, so they never wait behind `events`.
 """
 
 from __future__ import annotations
@@ -12,6 +18,10 @@ from dataclasses import dataclass, field
 from typing import Callable, Protocol
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
+LOOPBACK_LISTEN = "tcp/127.0.0.1:0"  # where a session listens when nothing says where
+DROP_WAIT = "transport/link/tx/queue/congestion_control/drop/wait_before_drop"
+DROP_WAIT_US = 100
+INPUT_QUEUE = 4096  # inputs waiting for the engine thread, at most; a full queue slows the publishers
 
 
 @dataclass(frozen=True)
@@ -22,6 +32,7 @@ class BusConfig:
     connect: tuple[str, ...] = ()
     config_file: str | None = None
     multicast: bool = False
+    gossip: bool = False  # tell peers of other peers (Zenoh's scouting/gossip), where a deployment needs it
     extra: dict[str, str] = field(default_factory=dict)  # json5 path -> json5 value
 
 
@@ -42,8 +53,17 @@ def zenoh_config(config: BusConfig):
     conf = zenoh.Config.from_file(config.config_file) if config.config_file else zenoh.Config()
     conf.insert_json5("mode", '"peer"')
     conf.insert_json5("scouting/multicast/enabled", "true" if config.multicast else "false")
+    if config.gossip or json.loads(conf.get_json("scouting/gossip/enabled")) is None:  # a file's own choice stands
+        conf.insert_json5("scouting/gossip/enabled", "true" if config.gossip else "false")
+    # a full queue of `events` (the only DROP publication) waits this long before dropping: a
+    # stopped reader then hardly slows the engine (Zenoh's default, 1 ms, cut a flood to a few
+    # thousand inputs a second); a reader slower than a flood loses some events either way
+    if conf.get_json(DROP_WAIT) == zenoh.Config().get_json(DROP_WAIT):  # a file's own choice stands
+        conf.insert_json5(DROP_WAIT, str(DROP_WAIT_US))
     if config.listen:
         conf.insert_json5("listen/endpoints", json.dumps(list(config.listen)))
+    elif conf.get_json("listen/endpoints") == zenoh.Config().get_json("listen/endpoints"):
+        conf.insert_json5("listen/endpoints", json.dumps([LOOPBACK_LISTEN]))
     if config.connect:
         conf.insert_json5("connect/endpoints", json.dumps(list(config.connect)))
     for path, value in sorted(config.extra.items()):
@@ -65,10 +85,9 @@ class ZenohBus:
     def _publisher(self, key: str):
         pub = self._publishers.get(key)
         if pub is None:
-            # BLOCK: a burst waits for room instead of being dropped (zenoh's default), so no
-            # input, ack or effect is lost on a busy link
+            congestion, priority = _publication(self._zenoh, key)
             pub = self._publishers[key] = self.session.declare_publisher(
-                key, congestion_control=self._zenoh.CongestionControl.BLOCK)
+                key, congestion_control=congestion, priority=priority)
             self._declared.append(pub)
         return pub
 
@@ -79,9 +98,10 @@ class ZenohBus:
         """Whether anyone listens on `key` now, so a publisher may skip encoding for nobody."""
         return self._publisher(key).matching_status.matching
 
-    def subscribe_fifo(self, key_expr: str, capacity: int = 65536) -> "FifoSubscription":
-        """A subscription whose samples wait in a queue inside Zenoh for a thread to take them:
-        three times the throughput of a Python callback per sample."""
+    def subscribe_fifo(self, key_expr: str, capacity: int = INPUT_QUEUE) -> "FifoSubscription":
+        """A subscription whose samples wait in a bounded queue inside Zenoh for a thread to take
+        them: three times the throughput of a Python callback per sample. A full queue holds up
+        Zenoh's receiving, and so (BLOCK) the publishers, instead of growing."""
         sub = self.session.declare_subscriber(key_expr, self._zenoh.handlers.FifoChannel(capacity))
         self._declared.append(sub)
         return FifoSubscription(sub)
@@ -132,6 +152,16 @@ class ZenohBus:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def _publication(zenoh, key: str):
+    """(congestion control, priority) of a publication on `key` (see the module's docstring)."""
+    if key.endswith("/events"):
+        return zenoh.CongestionControl.DROP, zenoh.Priority.DATA_LOW
+    if "/out/" in key:
+        return zenoh.CongestionControl.BLOCK, zenoh.Priority.INTERACTIVE_HIGH
+    # inputs: a burst waits for room instead of being dropped, so none is lost on a busy link
+    return zenoh.CongestionControl.BLOCK, zenoh.Priority.DATA
 
 
 class FifoSubscription:

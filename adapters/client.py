@@ -82,10 +82,10 @@ class AdapterClient:
         if not mine:
             return
         with self._arrived:
+            mine = [ack for ack in mine if self._believable(ack)]
             for ack in mine:
                 if self._unacked:
-                    for input_id in range(ack.input_id, ack.input_id + ack.count):
-                        self._unacked.pop(input_id, None)
+                    self._forget_acknowledged(ack)
                 if ack.count > 1:
                     self._ranges.append(ack)
                 elif ack.reason != "duplicate" or self._find_ack(ack.input_id) is None:
@@ -93,6 +93,22 @@ class AdapterClient:
             if len(self._acks) + len(self._ranges) > 2 * self.kept_acks:
                 self._forget_oldest_acks()
             self._arrived.notify_all()
+
+    def _believable(self, ack: inputs.Ack) -> bool:
+        """Whether `ack` could be the engine's (under the lock): it answers only ids this client
+        sent, and arrives while the engine is there. Any other was forged, and is ignored."""
+        if ack.last_id >= self._next_id:
+            return False
+        return not self._watching or self._engine_alive
+
+    def _forget_acknowledged(self, ack: inputs.Ack) -> None:
+        """Stop keeping for resending the inputs `ack` covers (walking the shorter of the two)."""
+        if ack.count <= len(self._unacked):
+            for input_id in range(ack.input_id, ack.input_id + ack.count):
+                self._unacked.pop(input_id, None)
+        else:
+            for input_id in [i for i in self._unacked if ack.covers(i)]:
+                del self._unacked[input_id]
 
     def _forget_oldest_acks(self) -> None:
         """Keep the newest `kept_acks` acks of each kind, and any a thread waits for."""
@@ -144,8 +160,15 @@ class AdapterClient:
             self._next_id += 1
         return inputs.Input(source=self.name, input_id=input_id, body=body, time_ns=time_ns)
 
+    def published(self, last_id: int) -> None:
+        """The caller published inputs of this source up to `last_id` itself, raw (a benchmark's
+        stream): their acks are believed. Acks of ids no one sent are otherwise ignored."""
+        with self._lock:
+            self._next_id = max(self._next_id, last_id + 1)
+
     def publish(self, record: inputs.Input) -> None:
-        self.bus.put(keys.input_key(self.session, record.kind), codec.encode(record))
+        # on the key that names the source: with an access file, only this adapter's identity may use it
+        self.bus.put(keys.source_input_key(self.session, record.kind, record.source), codec.encode(record))
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
         record = self.next_input(body, time_ns)

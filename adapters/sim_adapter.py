@@ -14,6 +14,7 @@ import msgspec
 
 from adapters.client import AdapterClient
 from adapters.lockstep import LockstepAdapter, Watch
+from adapters.sim import reports
 from schemas import events, inputs
 from schemas.terms import Predicate
 
@@ -23,14 +24,14 @@ REST_M = 0.002  # ... once it moves less than this in a control period
 
 # What each primitive brings about, as the goal manager will check it through our observers.
 EFFECTS = {
-    "findObject": ("visible(?object)",),
+    "findObject": ("visible(?actor,?object)",),  # seen by the finder, or in its hand
     "graspObject": ("touching(?actor,?object)", "holding(?actor,?object)"),
     "moveObject": ("moved(?actor,?object,?direction)",),
     "releaseObject": ("not(holding(?actor,?object))",),
     "look": (),
     "pointTo": (),
 }
-OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)")
+OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)", "visible(?x,?y)")
 
 
 def _direction_vector(direction: str, facing: float) -> tuple[float, float, float] | None:
@@ -55,6 +56,9 @@ class SimAdapter(LockstepAdapter):
         super().__init__(world, client, steps_per_period)
         self._move_start: dict[str, tuple[float, float, float]] = {}
         self._last_positions: dict[str, tuple[float, float, float]] = {}  # at the end of the last period
+        self._body_actions: dict[int, inputs.BodyAction] = {}  # world handle -> the action as it started
+        self._reported: tuple[str, ...] | None = None  # the facts last reported as observed
+        self._failed_grasps: set[tuple[str, str]] = set()  # (agent, object) whose last grasp attempt failed
         self.facing = self._facings()
 
     def capabilities(self) -> inputs.Capabilities:
@@ -78,8 +82,38 @@ class SimAdapter(LockstepAdapter):
 
     # --- moves ----------------------------------------------------------------------------
     def start_body_action(self, actor: str, primitive: str, args: tuple[str, ...]) -> int:
+        """An agent's own action (a script's '@human ...' line), journaled as it starts and ends."""
         self._note_move(primitive, args)
-        return super().start_body_action(actor, primitive, args)
+        started = inputs.BodyAction(agent=actor, primitive=primitive, args=tuple(args))
+        if primitive == "graspObject" and args:
+            self._failed_grasps.discard((actor, args[0]))  # a new attempt
+        self.client.send_and_wait(started, time_ns=self.world.time_ns)
+        handle = super().start_body_action(actor, primitive, args)
+        self._body_actions[handle] = started
+        return handle
+
+    def _finished_actions(self) -> list[inputs.Body]:
+        out = super()._finished_actions()
+        for handle in sorted(self._body_actions):
+            result = self.world.result(handle)
+            if result is not None:
+                started = self._body_actions.pop(handle)
+                out.append(msgspec.structs.replace(started, outcome="succeeded" if result.ok else "failed", reason=result.reason))
+                if not result.ok and started.primitive == "graspObject" and started.args:
+                    self._failed_grasps.add((started.agent, started.args[0]))
+        return out
+
+    def _answered_watches(self, now: int) -> list[inputs.Body]:
+        """A grasp awaited of another agent whose last attempt at it failed is answered now, not
+        at the deadline: the engine says so at once instead of waiting 30 s."""
+        out: list[inputs.Body] = []
+        for rid in sorted(self._watches):
+            w = self._watches[rid]
+            args = tuple(str(a) for a in w.predicate.args)
+            if w.mode == "until" and not w.negated and w.predicate.name in ("touching", "holding") and args in self._failed_grasps:
+                del self._watches[rid]
+                out.append(inputs.ObservationResult(request_id=rid, holds=False))
+        return out + super()._answered_watches(now)
 
     def _start_action(self, request: events.ActionRequested) -> None:
         self._note_move(request.name, request.args)
@@ -100,6 +134,11 @@ class SimAdapter(LockstepAdapter):
 
     def _after_reports(self) -> None:
         self._last_positions = {o.id: tuple(o.pose[:3]) for o in self.world.objects()}
+        facts = reports.observed_facts(self.world)
+        if facts != self._reported:  # beliefs follow the world: say what changed
+            self._reported = facts
+            self.client.send(inputs.Observed(predicates=reports.REPORTED, things=reports.things(self.world), facts=facts),
+                             time_ns=self.world.time_ns)
 
     def _holds(self, w: Watch) -> bool:
         if w.predicate.name == "moved":

@@ -1,6 +1,7 @@
 """A kinematic tabletop with the SAPIEN world's API: no physics, the same scene files.
 
-Grasps hold, moves shift by a fixed distance, releases drop to the table. It answers the same
+Grasps hold, moves shift by a fixed distance (forward: into the reach of the agent in front,
+`adapters.sim.handover`), releases drop to the table. It answers the same
 primitives and observers as `adapters.sim.world.World` in a few microseconds a step, so the
 engine's own tests (property tests over whole sessions) run without a physics engine.
 """
@@ -10,12 +11,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from adapters.sim import specs
+from adapters.sim import handover, specs
 from adapters.sim.scene import SceneSpec, load_scene
 from adapters.sim.states import ActionResult, AgentState, Capabilities, ObjectState
 
 MOVE_M = 0.12
-PANDA_SHOULDER_M = 0.333  # the Panda's second joint above its base
 ACTION_STEPS = 3  # an action takes a few control steps, so results arrive a tick later
 
 
@@ -96,10 +96,7 @@ class TabletopWorld:
 
     def _reachable(self, actor: str, oid: str) -> bool:
         """As the SAPIEN world judges it: within `reach` of the robot's shoulder or a human's eye."""
-        agent = self._agents[actor]
-        bx, by, bz = agent.base[:3]
-        origin = (bx, by, bz + PANDA_SHOULDER_M) if agent.kind == "robot" else tuple(agent.eye)
-        return math.dist(self._positions[oid], origin) <= agent.reach
+        return handover.within_reach(self._agents[actor], self._positions[oid])
 
     def _do(self, actor: str, primitive: str, args: list[str]) -> ActionResult:
         if actor not in self._agents:
@@ -142,7 +139,12 @@ class TabletopWorld:
         else:
             return ActionResult(False, f"I do not know the direction {direction}")
         x, y, z = self._positions[oid]
-        self._positions[oid] = (x + MOVE_M * dx, y + MOVE_M * dy, max(self._rest_z(oid), z + MOVE_M * dz))
+        end = (x + MOVE_M * dx, y + MOVE_M * dy, max(self._rest_z(oid), z + MOVE_M * dz))
+        if direction == "forward":  # held out to the agent in front, inside its reach
+            end = handover.forward_destination(self.spec, actor, self._noun(oid), (x, y, z), end)
+            if isinstance(end, str):
+                return ActionResult(False, end)
+        self._positions[oid] = tuple(float(v) for v in end)
         self._hands[actor] = self._positions[oid]
         return ActionResult(True)
 
@@ -199,4 +201,9 @@ class TabletopWorld:
             return self._holds(a, b) or self._holds(b, a)
         if predicate == "visible" and len(args) == 1:
             return args[0] in self._objects or args[0] in self._agents
+        if predicate == "visible" and len(args) == 2:  # nothing hides anything on this table
+            return args[0] in self._agents and (args[1] in self._objects or args[1] in self._agents)
+        if predicate == "reachable" and len(args) == 2:
+            return args[0] in self._agents and args[1] in self._objects and (
+                self._holding.get(args[1]) is not None or self._reachable(args[0], args[1]))
         return False

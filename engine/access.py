@@ -3,10 +3,13 @@
 Two layers, from the wire inwards:
 
 1. Zenoh authentication and access control (`zenoh_files`): each identity (a Zenoh user
-   with a password, or a TLS certificate's common name) may publish only on its `in/<kind>`
-   keys; only the identities given `read_journal` may subscribe to `events`. Zenoh enforces
-   this in the engine's own session, so an unauthorised put never reaches the engine.
-2. The envelope's `source` cross-checked against the key and the identity (`SourcePolicy`):
+   with a password, or a TLS certificate's common name) may publish only on the keys
+   `in/<kind>/<source>` of its kinds and its sources, and declare only the liveliness tokens
+   `alive/<source>` of its sources; no identity may publish on `out/**` (acks and effects are
+   the engine's); only the identities given `read_journal` may subscribe to `events`. Zenoh
+   enforces this in the engine's own session, so an unauthorised put never reaches the engine.
+2. The envelope's `source` cross-checked against the key (a key's source must be the
+   envelope's: with layer 1 that binds the identity to its sources) and the kind (`SourcePolicy`):
    a teacher's source may send utterances but not action results, the simulation's the
    reverse, and a payload naming the `engine` source never comes from the bus. Where the
    transport tells the identity that published, it must be one allowed that source.
@@ -33,13 +36,13 @@ import sys
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable
+from typing import Iterable, Mapping
 
 from schemas import inputs, keys
 
 ENGINE_SOURCE = "engine"
 TEACHER_KINDS = ("utterance", "tutor_command")
-SIM_KINDS = ("action_result", "capabilities", "observation_result", "percepts", "tick")
+SIM_KINDS = ("action_result", "body_action", "capabilities", "observation_result", "observed", "percepts", "tick")
 INTERNAL_KINDS = ("adapter_left", "knowledge")  # made by the engine itself, never taken from the bus
 
 
@@ -49,13 +52,19 @@ class SourcePolicy:
     """Which envelope sources may send which kinds, and which identities may use a source.
 
     `roles` maps a source pattern (fnmatch: "teacher*", "sim") to the kinds it may send.
-    `identities` maps an identity to the source patterns it may use; empty: not checked."""
+    `identities` maps an identity to the source patterns it may use; empty: not checked.
+    A pattern with a wildcard admits at most `sources_per_pattern` sources, and a source named
+    exactly is always admitted: one peer making up sources cannot lock out the named adapters
+    (the engine's `max_sources` counts every source, so the quotas keep room for them)."""
 
     roles: dict[str, tuple[str, ...]]
     identities: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    sources_per_pattern: int = 64
 
-    def check(self, kind: str, source: str, identity: str | None = None, record: inputs.Input | None = None) -> str | None:
-        """None when `source` may send `kind` (as `identity`), else the reason it may not."""
+    def check(self, kind: str, source: str, identity: str | None = None, record: inputs.Input | None = None,
+              known: Mapping[str, object] = {}, waiting: Mapping[str, object] = {}) -> str | None:
+        """None when `source` may send `kind` (as `identity`), else the reason it may not.
+        `known` and `waiting` hold the sources the engine has taken inputs from."""
         body = record.body if record is not None else None
         if isinstance(body, inputs.Capabilities) and body.adapter != source:
             return f"source {source!r} may not advertise capabilities for adapter {body.adapter!r}"
@@ -64,6 +73,10 @@ class SourcePolicy:
         allowed = [p for p, kinds in sorted(self.roles.items()) if fnmatch.fnmatchcase(source, p) and kind in kinds]
         if not allowed:
             return f"source {source!r} may not send {kind} inputs"
+        if source not in known and source not in waiting and source not in self.roles:
+            full = self._full_patterns(allowed, known, waiting)
+            if len(full) == len(allowed):
+                return f"too many sources match {full[0]!r} (at most {self.sources_per_pattern}); {source!r} is not taken"
         if identity is not None and self.identities:
             patterns = self.identities.get(identity)
             if patterns is None:
@@ -73,8 +86,19 @@ class SourcePolicy:
         return None
 
 
-# The served engine's rule without an access file: teachers speak, simulations report.
+    def _full_patterns(self, patterns: list[str], known: Mapping[str, object], waiting: Mapping[str, object]) -> list[str]:
+        """The patterns among `patterns` whose quota of sources is taken."""
+        sources = set(known) | set(waiting)
+        return [p for p in patterns
+                if sum(1 for s in sources if fnmatch.fnmatchcase(s, p)) >= self.sources_per_pattern]
+
+
+# The served engine's rule without an access file: teachers speak, simulations report. The
+# names our own adapters use are given exactly, so they are never crowded out.
 DEFAULT_POLICY = SourcePolicy(roles={
+    "teacher": TEACHER_KINDS,
+    "console": TEACHER_KINDS,
+    "sim": SIM_KINDS,
     "teacher*": TEACHER_KINDS,
     "console*": TEACHER_KINDS,
     "tutor*": ("tutor_command",),
@@ -164,9 +188,10 @@ def engine_acl(access: Access) -> dict:
     """The engine session's `access_control` section: default deny, then per identity."""
     s = access.session
     rules = [
-        # every identity: its liveliness token, watching tokens, the engine's acks and effects
-        _rule("adapters-common-in", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query",
-                                     "liveliness_token"], ["ingress"], [keys.out_key(s, "**"), keys.alive_key(s, "**")]),
+        # every identity: watching tokens, the engine's acks and effects (never publishing them:
+        # no identity is given `put` on out/**, so only the engine's session publishes there)
+        _rule("adapters-common-in", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"],
+              ["ingress"], [keys.out_key(s, "**"), keys.alive_key(s, "**")]),
         _rule("adapters-common-out", ["put", "liveliness_token", "declare_liveliness_subscriber", "declare_subscriber"],
               ["egress"], [keys.out_key(s, "**"), keys.alive_key(s, "**"), keys.input_key(s, "**")]),
         _rule("knowledge", ["query", "reply", "declare_queryable"], ["ingress", "egress"], [keys.knowledge_key(s)]),
@@ -181,13 +206,26 @@ def engine_acl(access: Access) -> dict:
             subject = {"id": sid, "cert_common_names": [ident.cert_common_name]}
         subjects.append(subject)
         granted = ["adapters-common-in", "adapters-common-out", "knowledge"]
-        if ident.kinds:  # the only inputs this identity may publish
-            rules.append(_rule(f"{sid}-in", ["put"], ["ingress"], [keys.input_key(s, k) for k in ident.kinds]))
+        sources = [_key_chunk(source) for source in ident.sources]
+        if ident.kinds and sources:  # the only inputs this identity may publish: its kinds, as its sources
+            rules.append(_rule(f"{sid}-in", ["put"], ["ingress"],
+                               [keys.source_input_key(s, k, source) for k in ident.kinds for source in sources]))
             granted.append(f"{sid}-in")
+        if sources:  # the liveliness tokens of the adapters it may be, and no others
+            rules.append(_rule(f"{sid}-alive", ["liveliness_token"], ["ingress"],
+                               [keys.alive_key(s, source) for source in sources]))
+            granted.append(f"{sid}-alive")
         if ident.read_journal:
             granted.append("journal")
         policies.append({"id": f"policy-{ident.name}", "subjects": [sid], "rules": granted})
     return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}
+
+
+def _key_chunk(pattern: str) -> str:
+    """A source pattern (fnmatch) as a Zenoh key chunk: `*` within a chunk is `$*`."""
+    if any(c in pattern for c in "?[]/#$"):
+        raise AccessError(f"the source pattern {pattern!r} may use only '*' as a wildcard")
+    return pattern.replace("*", "$*")
 
 
 def zenoh_files(access: Access, out: Path | str, engine_listen: Iterable[str] = (),

@@ -141,16 +141,25 @@ class Engine:
         if len(payload) > limits.max_input_bytes:
             return _REFUSE_UNREAD, None, f"message of {len(payload)} bytes is over the limit of {limits.max_input_bytes}"
         kind = self._input_keys.get(key)
+        key_source = None  # the source a key `in/<kind>/<source>` names (access control binds it to identities)
         if kind is None:
-            return _REFUSE, None, f"unknown input key {key!r}"
+            base, _, key_source = key.rpartition("/")
+            kind = self._input_keys.get(base)
+            if kind is None:
+                return _REFUSE, None, f"unknown input key {key!r}"
         try:
             record = codec.decode_input(payload)
         except (msgspec.ValidationError, msgspec.DecodeError) as err:
             return _REFUSE, None, f"invalid {kind} input: {err}"
         except RecursionError:
             return _REFUSE, None, f"invalid {kind} input: nested too deeply"
+        if key_source is not None:
+            if record.source != key_source:
+                return _REFUSE, record, f"source {record.source!r} may not send on {key!r}"
+            key = base
         if self.source_policy is not None:
-            why = self.source_policy.check(record.kind, record.source, identity, record)
+            why = self.source_policy.check(record.kind, record.source, identity, record,
+                                           self._state[intake.NAME].sources, self._waiting)
             if why is not None:
                 return _REFUSE, record, why
         return self._check_input(record, key, kind)
@@ -248,27 +257,42 @@ class Engine:
             entries.append(self._append(first.time_ns, events.InputRejected(
                 cause=first.seq, source=record.source, key=input_key(self.settings.session, record.kind), reason=pointless)))
             return Outcome(inputs.Ack(record.source, record.input_id, first.seq, False, pointless), entries)
-        entries.extend(self._cascade(first))
+        failure = self._cascade(first, entries)
+        if failure is not None:
+            return Outcome(inputs.Ack(record.source, record.input_id, first.seq, False, failure), entries)
         return Outcome(inputs.Ack(record.source, record.input_id, first.seq, True), entries)
 
-    def _cascade(self, first: Entry) -> Iterable[Entry]:
-        """Run deciders on the input and on every event they produce, breadth first."""
+    def _cascade(self, first: Entry, entries: list[Entry]) -> str | None:
+        """Run deciders on the input and on every event they produce, breadth first, appending
+        what they journal to `entries`. A decider that raises stops the cascade with a journaled
+        rejection of the input (deciding is pure, so a replay raises and rejects the same);
+        returns its reason, or None when the cascade ran to its end."""
         limit = self.settings.limits.max_events_per_input
         produced = 0
         pending: deque[Entry] = deque([first])
         while pending:
             entry = pending.popleft()
             for decide in self.registry.deciders_for(entry.record):
-                for event in decide(self.state, entry.seq, entry.time_ns, entry.record):
+                try:
+                    decided = [(event, codec.encode(event))
+                               for event in decide(self.state, entry.seq, entry.time_ns, entry.record)]
+                except Exception as err:  # noqa: BLE001 - a bug or a limit in a decider must not stop the engine
+                    reason = _decider_failure(entry.seq, err)
+                    entries.append(self._append(entry.time_ns, events.InputRejected(
+                        cause=first.seq, source=first.record.source, key=input_key(self.settings.session, first.record.kind),
+                        reason=reason)))
+                    return reason
+                for event, data in decided:
                     produced += 1
                     if produced > limit:
-                        yield self._append(entry.time_ns, events.InputRejected(
+                        entries.append(self._append(entry.time_ns, events.InputRejected(
                             cause=first.seq, source="engine", key="",
-                            reason=f"deciding on record {first.seq} produced over {limit} events; stopped"))
-                        return
-                    new = self._append(entry.time_ns, event)
+                            reason=f"deciding on record {first.seq} produced over {limit} events; stopped")))
+                        return None
+                    new = self._append(entry.time_ns, event, data)
                     pending.append(new)
-                    yield new
+                    entries.append(new)
+        return None
 
     def _reject(self, key: str, payload: bytes, reason: str, record: inputs.Input | None = None,
                 hint: bool = True) -> Outcome:
@@ -277,6 +301,16 @@ class Engine:
         entry = self._append(self.state[intake.NAME].clock_ns, event)
         ack = inputs.Ack(record.source, record.input_id, 0, False, reason) if record is not None else None
         return Outcome(ack, [entry])
+
+
+FAILURE_MESSAGE_CHARS = 512
+
+
+def _decider_failure(seq: int, err: Exception) -> str:
+    """The rejection's reason when deciding on record `seq` raised `err`: its type and message."""
+    message = str(err)[:FAILURE_MESSAGE_CHARS]
+    return f"deciding on record {seq} failed: {type(err).__name__}: {message}" if message else \
+        f"deciding on record {seq} failed: {type(err).__name__}"
 
 
 _SOURCE_FIELD = re.compile(rb'"source"\s*:\s*"([A-Za-z0-9_.\-?]{1,64})"')

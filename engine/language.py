@@ -14,8 +14,8 @@ from engine import world
 from engine.dialogue import generate
 from engine.fold import Subsystem
 from schemas import events, inputs
-from schemas.references import ReferenceState
-from schemas.terms import Constant, Predicate, Term
+from schemas.references import Pending, ReferenceState
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, try_parse_term
 
 NAME = "language"
 LEARNING_GOALS = ("startActionLearning", "endActionLearning")
@@ -23,6 +23,7 @@ LEARNING_GOALS = ("startActionLearning", "endActionLearning")
 
 class Language(msgspec.Struct, frozen=True):
     refs: ReferenceState = ReferenceState()
+    last_command: str = ""  # the last command as parsed, before resolution: what a correction re-targets
 
 
 def initial() -> Language:
@@ -60,7 +61,7 @@ def decider(commands: frozenset[str]):
 
         body: inputs.Utterance = record.body
         robot_name = getattr(state.get("settings"), "robot_name", "Simon")
-        parsed = nlu.parse(body.text, body.speaker, robot_name)
+        parsed = nlu.parse(body.text, body.speaker, robot_name, _agent_names(state))
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -68,31 +69,241 @@ def decider(commands: frozenset[str]):
             out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
             return out
         refs = _with_percepts(nlu, state[NAME].refs, state)
-        if _is_reply(parsed.semantics) and refs.pending is not None:
-            refs, resolution = nlu.answer(refs, parsed)
+        turn = _Turn(nlu, state, seq, body.speaker, commands, out)
+        if _is_reply(parsed.semantics):
+            turn.reply(refs, parsed, state[NAME])
         else:
-            refs, resolution = nlu.resolve(refs, parsed.semantics, body.speaker)
-        out.append(events.ReferencesResolved(
-            cause=seq, status=resolution.status,
-            semantics=str(resolution.semantics) if resolution.semantics is not None else "",
-            bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
-            question=resolution.question, reason=resolution.reason,
-            memory=msgspec.structs.replace(refs, percepts=())))
-        if resolution.status == "ambiguous":
-            out.append(events.Said(cause=seq, text=resolution.question, to=body.speaker))
-        elif resolution.status == "failed":
-            out.append(events.Said(cause=seq, text=f"Sorry, I do not know what you mean: {resolution.reason}.", to=body.speaker))
-        else:
-            out.extend(_act(seq, body.speaker, resolution.semantics, commands))
+            for part in parsed.parts or [parsed.semantics]:
+                refs, going_on = turn.command(refs, part)
+                if not going_on:
+                    break
         return out
 
     return decide
 
 
+def _agent_names(state) -> tuple[tuple[str, str], ...]:
+    """(name, id) of the agents one may name, other than the robot (whose name is a vocative)."""
+    w: world.World = state[world.NAME]
+    robot = getattr(state.get("settings"), "robot", "self")
+    return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
+
+
+class _Turn:
+    """One utterance's decisions: each command resolved, checked and acted on, in order."""
+
+    def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
+        self.nlu, self.state, self.seq, self.speaker, self.commands, self.out = nlu, state, seq, speaker, commands, out
+
+    def say(self, text: str) -> None:
+        self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
+
+    def record(self, refs: ReferenceState, resolution) -> None:
+        self.out.append(events.ReferencesResolved(
+            cause=self.seq, status=resolution.status,
+            semantics=str(resolution.semantics) if resolution.semantics is not None else "",
+            bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
+            question=resolution.question, reason=resolution.reason,
+            memory=msgspec.structs.replace(refs, percepts=())))
+
+    def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
+        """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
+        before = refs
+        refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        return self.resolved(before, refs, resolution)
+
+    def resolved(self, before: ReferenceState, refs: ReferenceState, resolution) -> tuple[ReferenceState, bool]:
+        if resolution.status == "ambiguous":
+            self.record(refs, resolution)
+            self.say(resolution.question)
+            return refs, False
+        if resolution.status == "failed":
+            self.record(refs, resolution)
+            self.say(generate.not_resolved(resolution.reason))
+            return refs, False
+        unseen = self._unseen(refs, resolution)
+        if unseen is not None:  # answered, then forgotten: it never becomes a referent
+            self.record(before, self.nlu.Resolution("failed", reason=f"nothing I see is {generate.indefinite(unseen)}"))
+            self.say(self._unseen_reply(resolution.semantics, unseen))
+            return before, False
+        missing = self._missing(refs, resolution.semantics)
+        if missing is not None:
+            pending, question = missing
+            refs = msgspec.structs.replace(refs, pending=pending)
+            self.record(refs, self.nlu.Resolution("ambiguous", semantics=resolution.semantics, bindings=resolution.bindings,
+                                                  question=question, reason="an argument is missing"))
+            self.say(question)
+            return refs, False
+        self.record(refs, resolution)
+        self.out.extend(_act(self.seq, self.speaker, resolution.semantics, self.commands))
+        return refs, True
+
+    # --- answers to the robot's questions, and corrections --------------------------------------
+    def reply(self, refs: ReferenceState, parsed, language: "Language") -> None:
+        content = parsed.semantics.args[2]
+        core = conjuncts(content)[0]
+        pending = refs.pending
+        if pending is not None and pending.properties == (DIRECTION,):
+            self._direction(refs, pending, content)
+            return
+        if pending is not None and not (isinstance(core, Constant) and core.name == "acknowledged"):
+            before = refs
+            refs, resolution = self.nlu.answer(refs, parsed)
+            self.resolved(before, refs, resolution)
+            return
+        if isinstance(core, Predicate) and core.name == "correction" and language.last_command:
+            corrected = _corrected(language.last_command, content)
+            if corrected is not None:
+                if self._taught_last():  # while teaching, the wrong step is taken back first
+                    self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                             command="undoStep"))
+                self.command(refs, corrected)
+                return
+        refs, resolution = self.nlu.resolve(refs, parsed.semantics, self.speaker)
+        self.record(refs, resolution)
+        if resolution.status == "ambiguous":
+            self.say(resolution.question)
+        elif resolution.status == "failed":
+            self.say(generate.not_resolved(resolution.reason))
+        else:
+            self.say(generate.nothing_asked())
+
+    def _taught_last(self) -> bool:
+        """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""
+        goals = self.state.get("goals")
+        learning = getattr(goals, "learning", ())
+        if not learning or not learning[-1].steps:
+            return False
+        mine = [r for r in getattr(goals, "records", {}).values() if r.by == self.speaker and r.announce != "now"]
+        last = max(mine, key=lambda r: r.goal_id, default=None)
+        return last is not None and last.status == "succeeded" and not last.goal.startswith(LEARNING_GOALS)
+
+    def _direction(self, refs: ReferenceState, pending, content: Term) -> None:
+        if not isinstance(content, Constant):
+            self.record(refs, self.nlu.Resolution("ambiguous", question=_direction_question(pending), reason="the answer is not a direction"))
+            self.say(_direction_question(pending))
+            return
+        semantics = substitute(pending.semantics, {pending.variable: content})
+        self.command(msgspec.structs.replace(refs, pending=None), semantics)
+
+    # --- checks before acting -------------------------------------------------------------------------
+    def _unseen(self, refs: ReferenceState, resolution) -> tuple[str, ...] | None:
+        """The description of a hypothesised object nothing in sight fits, for a robot's action or a question."""
+        w: world.World = self.state[world.NAME]
+        if not w.objects or not resolution.hypothesised or not _acts_or_asks(resolution.semantics, self.commands):
+            return None
+        if not self._known_or_asked(resolution.semantics):
+            return None  # "stack the blocks": that it cannot stack is the answer, not what it sees
+        for rid in resolution.hypothesised:
+            e = next((x for x in refs.entities if x.ref_id == rid), None)
+            if e is None or not e.properties:
+                continue
+            if not any(_fits(o, e.properties) for o in w.objects.values()):
+                return tuple(e.properties)
+        return None
+
+    def _known_or_asked(self, semantics: Term) -> bool:
+        content = semantics.args[2]
+        if semantics.name != "INSTRUCT" or not isinstance(content, Predicate) or content.name in LEARNING_GOALS:
+            return True
+        scripts = getattr(self.state.get("goals"), "scripts", {})
+        return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
+
+    def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
+        w: world.World = self.state[world.NAME]
+        similar = _similar(w, description)
+        if isinstance(semantics, Predicate) and semantics.name == "QUESTION":
+            return generate.not_seen(description, similar)
+        return generate.not_found(description, similar)
+
+    def _missing(self, refs: ReferenceState, semantics: Term):
+        """A robot's action named with fewer arguments than it takes: the pending question to ask."""
+        if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+            return None
+        content = semantics.args[2]
+        if not isinstance(content, Predicate) or content.name in self.commands or not content.args:
+            return None
+        w: world.World = self.state[world.NAME]
+        scripts = getattr(self.state.get("goals"), "scripts", {})
+        script = scripts.get(content.name)
+        found = world.primitive(w, content.name)
+        params = script.params if script is not None else (tuple(found[1].args) if found is not None else ())
+        if len(params) <= content.arity:
+            return None
+        param = params[content.arity]
+        variable = "X9" if param != "?direction" else "D9"
+        asked = Predicate(content.name, content.args + (Variable(variable),))
+        incomplete = Predicate(semantics.name, semantics.args[:2] + (asked,))
+        verb = generate.verb(content.name)
+        if param == "?direction":
+            pending = Pending(incomplete, self.speaker, variable, (DIRECTION,), ())
+            return pending, _direction_question(pending)
+        candidates = tuple(sorted(w.objects))
+        return Pending(incomplete, self.speaker, variable, (), candidates), generate.what_question(verb)
+
+
+DIRECTION = "direction"
+
+
+def _direction_question(pending) -> str:
+    action = pending.semantics.args[2] if isinstance(pending.semantics, Predicate) else None
+    name = action.name if isinstance(action, Predicate) else ""
+    return generate.which_way_question(generate.verb(name) if name else "move", name == "look")
+
+
+def _acts_or_asks(semantics: Term, commands: frozenset[str]) -> bool:
+    """A question, or an instruction that becomes a goal (not a task command such as 'forget')."""
+    if not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return False
+    if semantics.name == "QUESTION":
+        return True
+    content = semantics.args[2]
+    return semantics.name == "INSTRUCT" and isinstance(content, Predicate) and (
+        content.name in LEARNING_GOALS or content.name not in commands)
+
+
+def _fits(obj, description: tuple[str, ...]) -> bool:
+    words = {obj.type, obj.colour, obj.id, "object", "thing", "one", obj.type.split("_")[-1]}
+    if obj.colour:
+        words.add(f"{obj.colour}_{obj.type}")
+    return all(d in words for d in description)
+
+
+def _similar(w: world.World, description: tuple[str, ...]) -> list[tuple[str, str]]:
+    """(colour, type) of the objects of the described type, when the rest of the description does not fit."""
+    return [(o.colour, o.type) for _, o in sorted(w.objects.items()) if o.type in description or
+            any(d.endswith("_" + o.type) for d in description)]
+
+
+def _corrected(last: str, correction: Term) -> Term | None:
+    """The last command with its reference re-described: 'grab the block' + 'the blue one' ->
+    'grab the blue block' (the kind is kept, the other properties replaced)."""
+    term = try_parse_term(last)
+    if not isinstance(term, Predicate) or term.arity != 3:
+        return None
+    core, *refs = conjuncts(term.args[2])
+    said = [p for p in conjuncts(correction)[1:] if isinstance(p, Predicate) and p.arity == 1]
+    words = [p.name for p in said if p.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
+    variables_ = [r.args[0] for r in refs if isinstance(r, Predicate) and r.arity == 1]
+    if not variables_ or not words:
+        return None
+    target = variables_[-1]
+    kinds = [r for r in refs if isinstance(r, Predicate) and r.args[0] == target and r.name not in _ADJECTIVE_LIKE
+             and r.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
+    kept = [r for r in refs if not (isinstance(r, Predicate) and r.args[0] == target)]
+    new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
+        Predicate("definite", (target,))]
+    return Predicate(term.name, term.args[:2] + (conj([core, *new]),))
+
+
+_ADJECTIVE_LIKE = ("red", "blue", "green", "yellow", "white", "black", "orange", "purple", "grey", "brown", "silver",
+                   "left", "right", "middle", "big", "small", "large", "one", "thing")
+
+
 def _not_understood(parsed) -> str:
     """The parser's own sentence names what it did not understand; internal errors are not for the user."""
     if parsed.error and not parsed.error.startswith("internal"):
-        return parsed.error
+        return generate.sentence(parsed.error)
     if parsed.unknown_words:
         return generate.not_understood(parsed.unknown_words[0])
     return "Sorry, I did not understand that."
@@ -107,14 +318,20 @@ def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str]) -> l
     if not isinstance(semantics, Predicate) or semantics.arity != 3:
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
     act, content = semantics.name, semantics.args[2]
+    if act == "SOCIAL":
+        return [events.Said(cause=seq, text=generate.social(str(content)), to=speaker)]
+    if act == "QUESTION":
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
+    if act == "REPLY":
+        return [events.Said(cause=seq, text=generate.nothing_asked(), to=speaker)]
     if isinstance(content, Constant) and content.name in commands:  # commands without arguments
         return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
     if not isinstance(content, Predicate):
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+    if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
+        return [events.Said(cause=seq, text=generate.refuse_negation(content.args[0]), to=speaker)]
     if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
         return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
-    if act == "REPLY":
-        return [events.Said(cause=seq, text="I did not ask anything.", to=speaker)]
     if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
@@ -122,14 +339,22 @@ def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str]) -> l
 
 # --- folds -------------------------------------------------------------------------------
 def _resolved(language: Language, seq: int, time_ns: int, event: events.ReferencesResolved) -> Language:
-    return Language(event.memory)
+    return msgspec.structs.replace(language, refs=event.memory)
 
 
 def _grounded(language: Language, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Language:
-    return Language(language.refs.bound(event.ref, event.entity))
+    return msgspec.structs.replace(language, refs=language.refs.bound(event.ref, event.entity))
 
 
-FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded}
+def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceParsed) -> Language:
+    """An instruction's parse (the last command of a sequence) is what a later correction re-targets."""
+    last = event.semantics.rsplit(" ; ", 1)[-1]
+    if not event.ok or not last.startswith("INSTRUCT("):
+        return language
+    return msgspec.structs.replace(language, last_command=last)
+
+
+FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed}
 
 
 def state_view(language: Language) -> dict:

@@ -29,6 +29,7 @@ OUT_KIND = {
 ENGINE_SOURCE = "engine"
 _LEFT = "left"
 _STOP = "stop"
+NAME_MAX = inputs.Name.__metadata__[0].max_length
 LOG_REJECTIONS = 100  # the first hundred rejections are logged, then one in a hundred
 _log = logging.getLogger("teachbus.engine")
 
@@ -43,6 +44,11 @@ class Bus(Protocol):
     def token(self, key: str) -> object: ...
     def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
     def serve(self, key: str, answer: Callable[[], bytes]) -> object: ...
+
+
+def is_adapter_name(name: str) -> bool:
+    """Whether `name` (an `alive/<name>` token's) may name an adapter: what an input's name may be."""
+    return 0 < len(name) <= NAME_MAX and inputs.NAME_PATTERN.fullmatch(name) is not None
 
 
 def entry_message(entry: Entry) -> bytes:
@@ -95,8 +101,12 @@ class EngineShell:
 
     def _liveliness(self, key: str, alive: bool) -> None:
         name = key.rsplit("/", 1)[-1]
-        if not alive and name != ENGINE_SOURCE:
-            self._deliver((_LEFT, name))
+        if alive or name == ENGINE_SOURCE:
+            return
+        if not is_adapter_name(name):  # it could not be journaled as an input the reader takes back
+            _log.warning("ignored the liveliness token %r: not an adapter's name", key[:200])
+            return
+        self._deliver((_LEFT, name))
 
     def _to_inbox(self, item: tuple[str, object]) -> None:
         self.inbox.put(item)

@@ -32,12 +32,12 @@ def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> li
 
 def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     record = _record(state, event.goal_id)
-    if record is not None and record.announce == "never":
+    if record is not None and record.announce == "never" or not event.reason:
         return []
     to = record.by if record else ""
     said = [events.Said(cause=seq, text=event.reason, to=to)]
     learning = state[manager.NAME].learning
-    if learning and event.code not in ("unknown_action", "learning"):
+    if learning and event.code not in ("unknown_action", "learning", "cancelled"):
         said.append(events.Said(cause=seq, text=f"I did not add that step to {phrases.verb(learning[-1].name)}.", to=to))
     return said
 

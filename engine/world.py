@@ -7,6 +7,7 @@ import msgspec
 
 from engine.fold import Subsystem
 from schemas import events, inputs
+from schemas.terms import Predicate, try_parse_term
 
 NAME = "world"
 
@@ -96,7 +97,31 @@ def _withdrawn(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     return [events.AdapterWithdrawn(cause=seq, adapter=record.body.adapter, primitives=primitives, observers=observers)]
 
 
-DECIDERS = {inputs.Capabilities: _joined, inputs.AdapterLeft: _withdrawn}
+def _observed(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+    """Beliefs follow the world: a believed fact of a predicate the world reported on, over
+    things it reported on, that it no longer sees is retracted; what it sees is believed."""
+    return belief_changes(state[NAME], record.body, seq)
+
+
+def belief_changes(world: World, report: inputs.Observed, seq: int) -> list:
+    covered = frozenset(report.predicates)
+    seen = frozenset(report.facts)
+    known = frozenset(report.things)
+    removed = tuple(fact for fact in sorted(world.facts) if fact not in seen and _about(fact, covered, known))
+    added = tuple(fact for fact in sorted(seen) if fact not in world.facts and _about(fact, covered, known))
+    if not removed and not added:
+        return []
+    return [events.FactsChanged(cause=seq, added=added, removed=removed, how="observed")]
+
+
+def _about(fact: str, predicates: frozenset[str], things: frozenset[str]) -> bool:
+    """Whether a fact is one of `predicates` over `things` only (a report speaks for no other)."""
+    term = try_parse_term(fact)
+    return (isinstance(term, Predicate) and term.name in predicates and bool(term.args)
+            and all(not isinstance(a, Predicate) and str(a) in things for a in term.args))
+
+
+DECIDERS = {inputs.Capabilities: _joined, inputs.AdapterLeft: _withdrawn, inputs.Observed: _observed}
 SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS, deciders=DECIDERS)
 
 
@@ -112,8 +137,6 @@ def primitive(world: World, name: str) -> tuple[str, inputs.PrimitiveSpec] | Non
 
 def observer(world: World, predicate: str, arity: int) -> str | None:
     """The adapter that can observe `predicate` with that many arguments, if any."""
-    from schemas.terms import Predicate, try_parse_term
-
     for adapter in sorted(world.adapters):
         for spec in world.adapters[adapter].observers:
             term = try_parse_term(spec.predicate)

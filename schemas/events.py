@@ -30,6 +30,7 @@ ObservationMode = Literal["now", "until", "while"]
 FailureCode = Literal[
     "", "not_an_action", "unknown_action", "unknown_reference", "precondition", "overall_violated",
     "effect_not_observed", "action_failed", "timeout", "adapter_gone", "bad_operator", "runaway", "learning",
+    "cancelled",
 ]
 ArgumentRule = Literal["known", "agent", "input", "constant"]  # Table 3, for each argument of a learned step
 
@@ -238,6 +239,21 @@ class ActionsLoaded(Base, tag="actions_loaded"):
 class LearningAbandoned(Base, tag="learning_abandoned"):
     name: str
     reason: str
+
+
+class StepRetracted(Base, tag="step_retracted"):
+    """The teacher took back the last step taught ("undo that"); the learning state's names after it."""
+
+    name: str  # the action being learned
+    step: str  # the step taken back, in script form
+    names: tuple[tuple[str, str], ...] = ()  # (argument name, value) still in use
+
+
+class ActionForgotten(Base, tag="action_forgotten"):
+    """A learned action retracted ("forget how to wave"): it is no longer known."""
+
+    name: str
+    script: str = ""  # the script forgotten, in its text form (the journal keeps what was lost)
 
 
 # --- task transparency (seed 002): the teaching dialogue of its table 1 -------------------
@@ -453,6 +469,18 @@ class CarryingUpdated(Base, tag="carrying_updated"):
     carrying: Carrying | None = None
 
 
+class ContextChecked(Base, tag="context_checked"):
+    """The running context's conditions, re-checked at a read-out of the reader, came out
+    differently from the last check: whether its effect already holds (`satisfied`), whether the
+    gripper is as its action needs (`gripper_ok`), and the object of attention now ("" none)."""
+
+    goal: str
+    context: str
+    satisfied: bool = False
+    gripper_ok: bool = True
+    attention: str = ""
+
+
 Event = Union[
     InputRejected,
     AdapterJoined,
@@ -480,6 +508,8 @@ Event = Union[
     ActionLearned,
     ActionsLoaded,
     LearningAbandoned,
+    StepRetracted,
+    ActionForgotten,
     TaskStarted,
     TaskMoveBegun,
     TaskMoveObserved,
@@ -508,6 +538,7 @@ Event = Union[
     CarryingDone,
     CarryingAbandoned,
     CarryingUpdated,
+    ContextChecked,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

@@ -8,7 +8,7 @@ An input's `kind` (its tag) is also the last part of its bus key `teachbus/<sess
 from __future__ import annotations
 
 import re
-from typing import Annotated, Iterable, Iterator, Union
+from typing import Annotated, Iterable, Iterator, Literal, Union
 
 import msgspec
 
@@ -24,6 +24,12 @@ Text = Annotated[str, msgspec.Meta(max_length=4096)]
 Coordinate = Annotated[float, msgspec.Meta(ge=-1.0e4, le=1.0e4)]  # rejects NaN and infinities too
 Pose = tuple[Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate]
 Size = tuple[Coordinate, Coordinate, Coordinate]
+# Every integer fits the journal: MCAP's log_time and publish_time are unsigned 64 bits, and
+# the engine adds timeouts to times, so integers stay within a signed 64-bit range.
+INT_MAX = (1 << 63) - 1
+Count = Annotated[int, msgspec.Meta(ge=0, le=INT_MAX)]
+Names = Annotated[tuple[Name, ...], msgspec.Meta(max_length=64)]
+TermTexts = Annotated[tuple[TermText, ...], msgspec.Meta(max_length=64)]
 
 
 class Body(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, gc=False):
@@ -64,21 +70,21 @@ class Percepts(Body, tag="percepts"):
 
 
 class ActionResult(Body, tag="action_result"):
-    request_id: Annotated[int, msgspec.Meta(ge=0)]
+    request_id: Count
     ok: bool
     reason: Text = ""
 
 
 class ObservationResult(Body, tag="observation_result"):
-    request_id: Annotated[int, msgspec.Meta(ge=0)]
+    request_id: Count
     holds: bool
 
 
 class PrimitiveSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     name: Name
-    args: tuple[Name, ...]  # "?actor", "?object", "?direction"
-    preconditions: tuple[TermText, ...] = ()
-    effects: tuple[TermText, ...] = ()
+    args: Names  # "?actor", "?object", "?direction"
+    preconditions: TermTexts = ()
+    effects: TermTexts = ()
 
 
 class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
@@ -87,8 +93,8 @@ class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=F
 
 class ConsultantSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     name: Name  # e.g. "object" (vision), "agent"
-    types: tuple[Name, ...] = ()
-    properties: tuple[Name, ...] = ()
+    types: Names = ()
+    properties: Names = ()
 
 
 class Capabilities(Body, tag="capabilities"):
@@ -122,21 +128,45 @@ class Knowledge(Body, tag="knowledge"):
     """Action scripts learned elsewhere: an earlier session's journal, or another robot."""
 
     origin: Text
-    scripts: Annotated[tuple[Annotated[str, msgspec.Meta(max_length=16384)], ...], msgspec.Meta(max_length=256)] = ()
+    # made by the engine only (from a file or another engine's answer, never taken from the bus),
+    # so bounded by what a journal record holds well rather than by `max_input_bytes`
+    scripts: Annotated[tuple[Annotated[str, msgspec.Meta(max_length=1 << 18)], ...], msgspec.Meta(max_length=4096)] = ()
 
+
+
+class BodyAction(Body, tag="body_action"):
+    """An agent's body acting without the engine asking: a person's scripted or typed action (a
+    script's '@human graspObject cup' line), reported by the world that performs it when it
+    starts and again when it ends, with its result."""
+
+    agent: Name
+    primitive: Name
+    args: Annotated[tuple[Annotated[str, msgspec.Meta(max_length=128)], ...], msgspec.Meta(max_length=16)] = ()  # ids, "x,y"
+    outcome: Literal["started", "succeeded", "failed"] = "started"
+    reason: Text = ""
+
+
+class Observed(Body, tag="observed"):
+    """What the world sees hold now, for the predicates it names over the things it names (its
+    agents and objects): every such fact that holds is listed, any other is false. Sent when it changes."""
+
+    predicates: Annotated[tuple[Name, ...], msgspec.Meta(max_length=16)]
+    things: Annotated[tuple[Name, ...], msgspec.Meta(max_length=1024)] = ()
+    facts: Annotated[tuple[TermText, ...], msgspec.Meta(max_length=4096)] = ()
 
 InputBody = Union[
-    Utterance, Percepts, ActionResult, ObservationResult, Capabilities, AdapterLeft, Tick, TutorCommand, Knowledge
+    Utterance, Percepts, ActionResult, ObservationResult, Capabilities, AdapterLeft, Tick, TutorCommand, Knowledge,
+    BodyAction, Observed,
 ]
 INPUT_KINDS: tuple[str, ...] = tuple(sorted(t.__struct_config__.tag for t in InputBody.__args__))
 
 
 class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     source: Name
-    input_id: Annotated[int, msgspec.Meta(ge=1)]
+    input_id: Annotated[int, msgspec.Meta(ge=1, le=INT_MAX)]
     body: InputBody
-    time_ns: Annotated[int, msgspec.Meta(ge=0)] = 0
-    v: int = SCHEMA_VERSION
+    time_ns: Count = 0
+    v: Annotated[int, msgspec.Meta(ge=0, le=INT_MAX)] = SCHEMA_VERSION
 
     @property
     def kind(self) -> str:
@@ -151,13 +181,13 @@ class Ack(msgspec.Struct, frozen=True, gc=False):
     is acknowledged a batch at a time). `each_ack` gives the acks one by one."""
 
     source: str
-    input_id: int
-    seq: int  # 0 when the input was rejected
+    input_id: Annotated[int, msgspec.Meta(ge=1, le=INT_MAX)]
+    seq: Count  # 0 when the input was rejected
     accepted: bool
     reason: str = ""
     quiescent: bool = True  # after this input the engine waits on nothing but other agents
     idle: bool = True  # after this input no goal is running at all
-    count: Annotated[int, msgspec.Meta(ge=1)] = 1
+    count: Annotated[int, msgspec.Meta(ge=1, le=INT_MAX)] = 1
 
     @property
     def last_id(self) -> int:
@@ -202,6 +232,12 @@ def _names(record: Input) -> Iterator[str]:
     elif isinstance(b, TutorCommand):
         yield b.command
         yield from b.args
+    elif isinstance(b, BodyAction):  # its args are as the script wrote them, places too
+        yield b.agent
+        yield b.primitive
+    elif isinstance(b, Observed):
+        yield from b.predicates
+        yield from b.things
 
 
 def first_bad_name(record: Input) -> str | None:

@@ -2,6 +2,8 @@
 the adapters and the access rules all build their keys with it).
 
     teachbus/<session>/in/<kind>      inputs to the engine (kind = the input's tag)
+    teachbus/<session>/in/<kind>/<source>  the same, on a key that names the envelope's source
+                                      (so access control can bind an identity to its sources)
     teachbus/<session>/in/_wake       wakes the engine's loop; never an input
     teachbus/<session>/out/<kind>     effects: ack, action, observe, cancel, say
     teachbus/<session>/events         every journaled record
@@ -21,6 +23,10 @@ WAKE = "_wake"
 
 def input_key(session: str, kind: str) -> str:
     return f"{PREFIX}/{session}/in/{kind}"
+
+
+def source_input_key(session: str, kind: str, source: str) -> str:
+    return f"{PREFIX}/{session}/in/{kind}/{source}"
 
 
 def input_keys(session: str) -> dict[str, str]:

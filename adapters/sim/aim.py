@@ -87,6 +87,12 @@ def grasp_plan(w: "World", obj: str):
     # object's front and back faces free for another agent's hand; then the narrower side.
     yaw = w.agent_yaw(w.robot_id)
     fwd = np.array([math.cos(yaw), math.sin(yaw), 0.0])
+    holder = w.holder_of(obj)
+    if holder in w.hands:  # held out by a hand: close on the two faces beside the hand's
+        toward_hand = np.array(w.hands[holder].pose().p, dtype=np.float64) - c
+        toward_hand[2] = 0.0
+        if float(np.linalg.norm(toward_hand)) > 1e-6:
+            fwd = toward_hand / np.linalg.norm(toward_hand)
     fits.sort(key=lambda t: (round(abs(float(t[2] @ fwd)), 1), t[0], t[1]))
     _, _, close_axis = fits[0]
     ez = box_extent_along(pose.q, half, UP)

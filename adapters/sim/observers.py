@@ -35,7 +35,7 @@ def evaluate(w: "World", predicate: str, args: list[str]) -> bool:
         viewer = w.robot_id or next(iter(sorted(w.agent_specs)), None)
         return viewer is not None and visible_to(w, viewer, args[0])
     if predicate == "visible" and len(args) == 2:
-        return args[0] in w.agent_specs and visible_to(w, args[0], args[1])
+        return args[0] in w.agent_specs and found_by(w, args[0], args[1])
     if predicate == "reachable" and len(args) == 2:
         return reachable(w, args[0], args[1])
     if predicate == "looking" and len(args) == 2:
@@ -68,6 +68,14 @@ def moved(w: "World", obj: str, direction: str) -> bool:
         return False
     disp = np.array(w.entities[obj].pose.p, dtype=np.float64) - ref
     return float(disp @ d) >= MOVED_THRESHOLD
+
+
+def found_by(w: "World", agent: str, obj: str) -> bool:
+    """An agent has found obj: it is in the agent's view, or in its hand (a person who picks a
+    thing up has found it, whatever the robot's camera sees)."""
+    if obj in w.entities and (w.holder_of(obj) == agent or w.touching(agent, obj)):
+        return True
+    return visible_to(w, agent, obj)
 
 
 def visible_to(w: "World", agent: str, obj: str) -> bool:

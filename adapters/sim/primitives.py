@@ -14,9 +14,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 import sapien
 
-from . import observers
+from . import handover, observers
 from .aim import UP, gaze_target, grasp_plan, point_of, toward
-from .geometry import box_extent_along, direction_in_world, pose_from_axes
+from .geometry import box_extent_along, direction_in_world, pose_from_axes, rotation_matrix
 from .hand import HAND_HALF, HumanHand
 from .panda import FINGER_OPEN
 from .specs import pointed_location
@@ -30,6 +30,7 @@ Steps = Generator[None, None, ActionResult]
 MOVE_DISTANCE = 0.15  # metres per moveObject
 LOOK_TIME = 0.3  # seconds to turn the gaze
 HAND_SPEED, HAND_APPROACH_SPEED = 0.35, 0.08  # m/s
+SIDE_GRASP_HEIGHT = 0.04  # a hand takes objects at least this tall (a block, a cup) from the side, not from above
 ARM_LINE_SPEED = 0.15  # m/s
 
 
@@ -192,16 +193,43 @@ def _move_vector(w: "World", actor: str, obj: str, direction: str) -> np.ndarray
     return d * dist
 
 
+def _handed_vectors(w: "World", actor: str, obj: str, direction: str, v: np.ndarray) -> list[np.ndarray] | ActionResult:
+    """A move forward holds the object out inside the reach of the agent in front (the
+    handover pose; the ways there, best first); any other move keeps its fixed offset."""
+    if direction != "forward":
+        return [v]
+    c = np.array(w.entities[obj].pose.p, dtype=np.float64)
+    ends = handover.forward_destinations(w.spec, actor, c, c + v)
+    if not ends:
+        return ActionResult(False, handover.cannot_hold_out(w.spec, actor, w.spoken(obj)))
+    return [end - c for end in ends]
+
+
+def _arm_path(w: "World", vectors: list[np.ndarray]) -> list[np.ndarray] | None:
+    """Arm targets moving the gripper by the first of `vectors` it can: in a straight line,
+    else in joint space to the same pose."""
+    r = w.robot
+    tcp = r.tcp_pose()
+    for v in vectors:
+        goal = sapien.Pose(list(np.array(tcp.p) + v), list(tcp.q))
+        line = r.plan_line(goal, w.dt, ARM_LINE_SPEED)
+        if line is not None:
+            return line
+        q = r.ik(goal, r.arm_target)
+        if q is not None:
+            return r.plan_joint(q, w.dt)
+    return None
+
+
 def _move_robot(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
     bad = _held_check(w, actor, obj)
     if bad is not None:
         return bad
     v = _move_vector(w, actor, obj, direction)
-    if isinstance(v, ActionResult):
-        return v
-    r = w.robot
-    tcp = r.tcp_pose()
-    line = r.plan_line(sapien.Pose(list(np.array(tcp.p) + v), list(tcp.q)), w.dt, ARM_LINE_SPEED)
+    vectors = v if isinstance(v, ActionResult) else _handed_vectors(w, actor, obj, direction, v)
+    if isinstance(vectors, ActionResult):
+        return vectors
+    line = _arm_path(w, vectors)
     if line is None:
         return ActionResult(False, f"I cannot move the {w.spoken(obj)} {direction} from here")
     w.mark_reference(obj, actor)
@@ -311,6 +339,23 @@ def _toward_agent(w: "World", actor: str, c: np.ndarray) -> np.ndarray:
     return d / n
 
 
+def _face_toward(q, d: np.ndarray) -> np.ndarray:
+    """The outward normal of the box's upright face that looks most along d."""
+    rot = rotation_matrix(q)
+    best = d
+    score = -math.inf
+    for i in range(3):
+        a = rot[:, i].copy()
+        a[2] = 0.0
+        n = float(np.linalg.norm(a))
+        if n < 0.5:
+            continue
+        for s in (a / n, -a / n):
+            if float(s @ d) > score:
+                best, score = s, float(s @ d)
+    return best
+
+
 def _grasp_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
     if obj not in w.entities:
         return ActionResult(False, f"unknown object {obj}")
@@ -321,14 +366,19 @@ def _grasp_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
         return ActionResult(False, f"I am already holding the {w.spoken(hand.held)}")
     pose = w.entities[obj].pose
     c = np.array(pose.p, dtype=np.float64)
+    w.gaze[actor] = toward(w, actor, c)  # a person reaching for a thing looks at it
     if float(np.linalg.norm(c - np.array(w.agent_specs[actor].eye))) > w.agent_specs[actor].reach:
         return ActionResult(False, f"the {w.spoken(obj)} is out of my reach")
     half = np.array(w.object_specs[obj].size) / 2
     d = _toward_agent(w, actor, c)
     holder = w.holder_of(obj)
     support = w.support_top(c[0], c[1])
-    if holder is not None and holder != actor:
-        # Held by someone else (from above): take its near end from the side.
+    tall = 2 * box_extent_along(pose.q, half, UP) >= SIDE_GRASP_HEIGHT
+    if tall and holder is None:
+        d = _face_toward(pose.q, d)  # flush on a face, so another's fingers close on the two beside it
+    if (holder is not None and holder != actor) or tall:
+        # Held by someone else (from above), or tall (a cup): take its near side, leaving the
+        # top free for another agent's gripper.
         yaw = math.atan2(-d[1], -d[0])
         target = c + d * (box_extent_along(pose.q, half, d) + HAND_HALF[0])
         approach = -d
@@ -365,8 +415,10 @@ def _move_hand(w: "World", actor: str, obj: str, direction: str) -> ActionResult
     if bad is not None:
         return bad
     v = _move_vector(w, actor, obj, direction)
-    if isinstance(v, ActionResult):
-        return v
+    vectors = v if isinstance(v, ActionResult) else _handed_vectors(w, actor, obj, direction, v)
+    if isinstance(vectors, ActionResult):
+        return vectors
+    v = vectors[0]
     hand = w.hands[actor]
     goal = np.array(hand.target.p, dtype=np.float64) + v
     if float(np.linalg.norm(goal - np.array(w.agent_specs[actor].eye))) > w.agent_specs[actor].reach + 0.1:
@@ -388,12 +440,19 @@ def _release_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
     if hand.held != obj:
         return ActionResult(False, f"I am not holding the {w.spoken(obj)}")
     c = np.array(w.entities[obj].pose.p, dtype=np.float64)
-    away = _toward_agent(w, actor, c) * 0.05 + UP * 0.04
-    goal = np.array(hand.target.p, dtype=np.float64) + away
+    at = np.array(hand.target.p, dtype=np.float64)
+    off = at - c
+    off[2] = 0.0
+    # back off from the face the hand holds first, then up: lifting while still on a side face
+    # would drag the object along
+    away = off / np.linalg.norm(off) if float(np.linalg.norm(off)) > 0.01 else _toward_agent(w, actor, c)
+    back = at + away * 0.05
+    up = back + UP * 0.04
 
     def run() -> Steps:
         hand.let_go()
-        yield from _hand_path(w, hand, hand.plan_line(goal, None, w.dt, HAND_SPEED))
+        yield from _hand_path(w, hand, hand.plan_line(back, None, w.dt, HAND_SPEED))
+        yield from _hand_path(w, hand, hand.plan_line(up, None, w.dt, HAND_SPEED))
         return ActionResult(True)
 
     return _hand_guard(hand, run())

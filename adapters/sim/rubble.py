@@ -920,8 +920,11 @@ class RubbleStages:
         self.seed = seed
 
     def __call__(self, setup: Any, time_ns: int) -> RubbleWorld:
-        return RubbleWorld(self.spec, self.seed, placement=dict(setup.positions), offers=((setup.human, setup.rubble),),
-                           bystander=setup.bystander, start_ns=time_ns)
+        offers = ((setup.human, setup.rubble),) if getattr(setup, "offers", True) else ()
+        robot = getattr(setup, "robot", None)
+        return RubbleWorld(self.spec, self.seed, placement=dict(setup.positions), offers=offers,
+                           bystander=setup.bystander, robot=None if robot in (None, (0.0, 0.0)) else robot,
+                           start_ns=time_ns)
 
 
 class RubbleTeleop:

@@ -57,7 +57,7 @@ OBSERVERS: tuple[ObserverSpec, ...] = (
         "moveObject began or since its marked reference pose",
     ),
     ObserverSpec("visible(?object)", "?object is in the robot's view and not occluded"),
-    ObserverSpec("visible(?actor,?object)", "?object is in ?actor's view and not occluded"),
+    ObserverSpec("visible(?actor,?object)", "?object is in ?actor's view and not occluded, or in ?actor's hand"),
     ObserverSpec("reachable(?actor,?object)", "?actor could grasp ?object from where it is"),
     ObserverSpec("looking(?actor,?direction)", "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
     ObserverSpec("pointing(?actor,?location)", "?actor's last pointTo was at ?location and it has not moved since"),

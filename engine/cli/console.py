@@ -1,111 +1,51 @@
 """`teachbus run --scene NAME` without `--script`: the person at the keyboard is the human.
 
 Type what the human says (`Pass me the knife`), or what a body does (`@human graspObject
-knife`); `name: words` speaks as another agent. The robot's replies are printed as they
-come, and a status line says what it is doing, derived from the events it journals:
-executing a step, waiting to observe a condition, learning an action (and how deep).
-History (readline, kept in `~/.teachbus_history`) and tab completion of the lexicon's words,
-the scene's object and agent ids and the primitives. `:status` shows the status again,
-`:quit` (or end of input) ends the session.
+knife`); `name: words` speaks as another agent. The robot's replies are printed above the
+input line as they come (prompt_toolkit's `patch_stdout`, so a reply never garbles what is
+being typed), and a status line says in words what the robot is doing
+(`engine.cli.console_status`). History (kept in `~/.teachbus_history`) and tab completion of
+the lexicon's words, the actions learned so far, the objects seen (their ids, colours and
+types), the agents and the primitives. Commands start with a colon: `:actions`, `:objects`,
+`:words`, `:explain ACTION`, `:status`, `:help`, `:quit` (or end of input).
 
-The simulation stays the clock (`adapters.runner`): typed lines go into a thread-safe
-`LineQueue` that the session runner takes a line from when the engine is quiescent.
+The session is the one `teachbus run --script` runs, with the same options (`SessionOptions`):
+over Zenoh with the engine in its own process, or `--local`; SAPIEN or `--world tabletop`;
+`--resume`, `--knowledge`, `--non-transparent`, `--foxglove PORT`, `--json`. The simulation
+stays the clock (`adapters.runner`): typed lines go into a thread-safe `LineQueue` that the
+session runner takes a line from when the engine is quiescent.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import json
 import os
-import sys
 import threading
 import tomllib
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable
 
 from adapters.runner import LineQueue, RunResult
 from adapters.session_script import ScriptError, parse_line
+from engine.cli.console_status import LiveSession, Status, object_words
 from engine.journal import Entry
 from engine.settings import Settings
-from schemas import events, inputs
+from schemas import events
 
 HISTORY_FILE = Path(os.environ.get("TEACHBUS_HISTORY", Path.home() / ".teachbus_history"))
 LEXICON = Path(__file__).resolve().parents[1] / "nlu" / "lexicon.toml"
 PRIMITIVES = ("findObject", "graspObject", "moveObject", "releaseObject", "look", "pointTo")
-COMMANDS = (":status", ":quit", ":help")
+COMMANDS = (":actions", ":objects", ":words", ":explain", ":status", ":help", ":quit")
 HELP = """Type what you say to the robot, e.g.  Pass me the knife
   @human graspObject knife     your hand does it in the world
   ada: hello                   speak as another agent of the scene
-  :status   what the robot is doing      :quit   end the session (or Ctrl-D)"""
-
-
-# --- what the robot is doing -------------------------------------------------------------
-class Status:
-    """Follows the engine's records and says what the robot is doing; thread-safe."""
-
-    def __init__(self) -> None:
-        self._lock = threading.Lock()
-        self.executing: dict[int, str] = {}  # request id -> step being executed
-        self.waiting: dict[int, str] = {}  # request id -> condition awaited
-        self.learning: list[str] = []  # open learning states, outermost first
-        self.performing: dict[int, str] = {}  # goal id -> learned action being performed
-        self.notes: list[str] = []  # things worth printing once (failures, learned actions)
-
-    def update(self, records: Iterable) -> None:
-        with self._lock:
-            for r in records:
-                self._one(r)
-
-    def _one(self, r) -> None:
-        if isinstance(r, events.ActionSelected) and r.script:
-            self.performing.setdefault(r.goal_id, r.action)
-        elif isinstance(r, (events.GoalSucceeded, events.GoalFailed)) and r.goal_id in self.performing:
-            del self.performing[r.goal_id]
-            if isinstance(r, events.GoalFailed):
-                self.notes.append(f"(goal {r.goal_id} failed: {r.code or r.reason})")
-        elif isinstance(r, events.ActionRequested):
-            self.executing[r.request_id] = f"{r.actor}.{r.name}({','.join(r.args)})"
-        elif isinstance(r, events.ObservationRequested) and r.mode == "until":
-            self.waiting[r.request_id] = r.predicate
-        elif isinstance(r, (events.ObservationCancelled, events.ActionCancelled)):
-            self.executing.pop(r.request_id, None)
-            self.waiting.pop(r.request_id, None)
-        elif isinstance(r, inputs.Input) and isinstance(r.body, inputs.ActionResult):
-            self.executing.pop(r.body.request_id, None)
-        elif isinstance(r, inputs.Input) and isinstance(r.body, inputs.ObservationResult):
-            self.waiting.pop(r.body.request_id, None)
-        elif isinstance(r, events.LearningStarted):
-            self.learning.append(r.name)
-        elif isinstance(r, events.ActionLearned):
-            if r.name in self.learning:
-                self.learning.remove(r.name)
-            self.notes.append(f"(learned {r.name})")
-        elif isinstance(r, events.LearningAbandoned):
-            if r.name in self.learning:
-                self.learning.remove(r.name)
-            self.notes.append(f"(stopped learning {r.name}: {r.reason})")
-        elif isinstance(r, events.GoalFailed):
-            self.notes.append(f"(goal {r.goal_id} failed: {r.code or r.reason})")
-        elif isinstance(r, events.InputRejected):
-            self.notes.append(f"(rejected from {r.source}: {r.reason})")
-
-    def take_notes(self) -> list[str]:
-        with self._lock:
-            notes, self.notes = self.notes, []
-            return notes
-
-    def line(self) -> str:
-        with self._lock:
-            parts = []
-            if self.performing:
-                parts.append("performing " + ", ".join(self.performing[k] for k in sorted(self.performing)))
-            if self.executing:
-                parts.append("executing " + ", ".join(self.executing[k] for k in sorted(self.executing)))
-            if self.waiting:
-                parts.append("waiting to observe " + ", ".join(self.waiting[k] for k in sorted(self.waiting)))
-            if self.learning:
-                inside = f", inside {' > '.join(self.learning[:-1])}" if len(self.learning) > 1 else ""
-                parts.append(f"learning {self.learning[-1]} (depth {len(self.learning)}{inside})")
-            return "; ".join(parts) or "idle"
+  :actions         the actions learned so far     :objects   what the robot sees
+  :words           the words the robot knows      :explain ACTION   how ACTION was learned
+  :status          what the robot is doing        :quit      end the session (or Ctrl-D)
+Tab completes words, learned actions and objects; Up/Down go through the history."""
 
 
 # --- words to complete -------------------------------------------------------------------
@@ -141,85 +81,158 @@ def scene_ids(scene: str) -> tuple[list[str], list[str]]:
     return sorted(o.id for o in spec.objects), sorted(a.id for a in spec.agents)
 
 
-class Completer:
-    """Tab completion for readline: lexicon words, object ids, agent ids, primitives."""
 
-    def __init__(self, words: Iterable[str], objects: Iterable[str], agents: Iterable[str]) -> None:
+class Completer:
+    """Tab completion: lexicon words, object ids, agent ids, primitives, and, from the live
+    session when there is one, the actions learned so far and the objects' colours and types."""
+
+    def __init__(self, words: Iterable[str], objects: Iterable[str], agents: Iterable[str],
+                 live: LiveSession | None = None) -> None:
         self.words = sorted(set(words) | set(objects) | set(PRIMITIVES))
         self.agents = sorted(agents)
-        self._matches: list[str] = []
+        self.live = live
+
+    def session_words(self) -> list[str]:
+        """Learned verbs (and their words: pickUp -> pick, up) and object descriptions."""
+        if self.live is None:
+            return []
+        from engine.dialogue import generate
+
+        found: list[str] = []
+        for name in self.live.learned_actions():
+            found += [name, *generate.verb(name).split()]
+        for obj in self.live.objects().values():
+            said = object_words(obj)
+            found += [said, *said.split(), obj.id]
+        return found
 
     def candidates(self, text: str, line: str) -> list[str]:
         if line.lstrip().startswith("@") and " " not in line.lstrip():
             return [f"@{a}" for a in self.agents if f"@{a}".startswith(text)]
         if text.startswith(":"):
             return [c for c in COMMANDS if c.startswith(text)]
+        if line.lstrip().startswith(":explain ") and self.live is not None:
+            return [a for a in self.live.learned_actions() if a.startswith(text)]
         lower = text.lower()
-        pool = self.words + self.agents
-        out = [w for w in pool if w.lower().startswith(lower)]
+        out = [w for w in self.session_words() + self.words + self.agents if w.lower().startswith(lower)]
         if text[:1].isupper():
             out = [w[:1].upper() + w[1:] for w in out]
         return sorted(dict.fromkeys(out))
 
-    def complete(self, text: str, state: int) -> str | None:
-        if state == 0:
-            import readline
 
-            self._matches = self.candidates(text, readline.get_line_buffer())
-        return self._matches[state] if state < len(self._matches) else None
+def prompt_completer(completer: Completer):
+    """`completer` for prompt_toolkit: the word before the cursor (up to a space) is completed."""
+    from prompt_toolkit.completion import Completer as PromptCompleter
+    from prompt_toolkit.completion import Completion
+
+    class _Adapter(PromptCompleter):
+        def get_completions(self, document, complete_event):
+            word = document.get_word_before_cursor(WORD=True)
+            for candidate in completer.candidates(word, document.text_before_cursor):
+                yield Completion(candidate, start_position=-len(word))
+
+    return _Adapter()
+
+
+# --- the options of `teachbus run` ---------------------------------------------------------
+@dataclass(frozen=True)
+class SessionOptions:
+    """What `teachbus run` was asked for, the keyboard's session and the script's alike."""
+
+    scene: str = "handover"
+    log: Path = Path("runs/console")
+    settings: Settings = field(default_factory=Settings)
+    seed: int = 0
+    knowledge: Path | None = None
+    resume: bool = False
+    local: bool = False
+    physics: bool = True
+    foxglove: int | None = None  # a port to stream the session live to Foxglove on
+    as_json: bool = False
+
+    @classmethod
+    def from_args(cls, args: argparse.Namespace) -> "SessionOptions":
+        """As `teachbus run --script` reads them (`engine.cli.main._run_script`); `args.log` is
+        the journal directory `main._run` chose (the resumed one with `--resume`)."""
+        from engine.cli.session import new_log_dir
+
+        resume = getattr(args, "resume", None)
+        return cls(scene=args.scene, log=Path(args.log or resume or new_log_dir(args.scene)),
+                   settings=Settings(session=args.session, transparent=not getattr(args, "non_transparent", False)),
+                   seed=args.seed, knowledge=getattr(args, "knowledge", None), resume=resume is not None,
+                   local=bool(getattr(args, "local", False)), physics=getattr(args, "world", "sapien") == "sapien",
+                   foxglove=getattr(args, "foxglove", None), as_json=bool(getattr(args, "json", False)))
 
 
 # --- the session -------------------------------------------------------------------------
 class Console:
     """An interactive session: engine, simulation and a runner fed from `submit`."""
 
-    def __init__(self, scene: str, log: Path, settings: Settings = Settings(), seed: int = 0, physics: bool = True,
-                 knowledge: Path | None = None, human: str = "human", output: Callable[[str], None] = print) -> None:
-        self.scene, self.log, self.settings, self.seed = scene, Path(log), settings, seed
-        self.physics, self.knowledge, self.human, self.output = physics, knowledge, human, output
+    def __init__(self, options: SessionOptions, human: str = "human", output: Callable[[str], None] = print) -> None:
+        self.options, self.human, self.output = options, human, output
         self.lines = LineQueue()
-        self.status = Status()
+        self.live = LiveSession(options.settings, person=human)
+        self.status = Status(self.live)
         self.result: RunResult | None = None
         self.error: BaseException | None = None
         self.journal_path: Path | None = None
+        self.foxglove = None  # the live Foxglove server, while the session runs
         self._number = 0
         self._last_status = ""
         self._thread: threading.Thread | None = None
         self.finished = threading.Event()
 
     def start(self) -> "Console":
+        """Open the Foxglove port (if asked) here, so it is open when this returns, then run
+        the session in a thread."""
+        if self.options.foxglove is not None:
+            from engine.cli.foxglove_live import FoxgloveLive
+
+            self.foxglove = FoxgloveLive(port=self.options.foxglove).start()
+            self.output(f"foxglove: open {self.foxglove.url} in Foxglove (Open connection, Foxglove WebSocket)")
         self._thread = threading.Thread(target=self._run, name="teachbus-session", daemon=True)
         self._thread.start()
         return self
 
     def _run(self) -> None:
-        from adapters import bus as buses
         from engine.cli import session
-        from engine.shell import EngineShell
 
+        o = self.options
         try:
-            hub = buses.LocalHub()
-            engine = session.engine_for_log(self.settings, self.log, False, self.knowledge,
-                                            {"scene": self.scene, "seed": str(self.seed), "mode": "interactive"})
-            self.journal_path = Path(engine.journal.path)
-            shell = EngineShell(engine, buses.LocalBus(hub), on_entries=self._on_entries)
-            shell.start(synchronous=True)
-            try:
-                self.result = session._drive(buses.LocalBus(hub), self.settings, self.scene, self.lines,
-                                             self._echo, self.seed, self.physics)
-            finally:
-                engine.journal.close()
+            if o.local:
+                outcome = session.run_local(o.scene, self.lines, o.log, o.settings, echo=self._echo, knowledge=o.knowledge,
+                                            seed=o.seed, physics=o.physics, on_entries=self._on_entries,
+                                            resume=o.resume)
+            else:
+                outcome = session.run_zenoh(o.scene, self.lines, o.log, o.settings, echo=self._echo, resume=o.resume,
+                                            knowledge=o.knowledge, seed=o.seed, physics=o.physics,
+                                            on_event=self._on_bus_message)
+            self.result, self.journal_path = outcome.result, outcome.log
         except BaseException as err:  # noqa: BLE001 - reported to the person, not swallowed
             self.error = err
             self.output(f"(the session stopped: {type(err).__name__}: {err})")
         finally:
+            if self.foxglove is not None:
+                self.foxglove.stop()
             self.finished.set()
 
     def _echo(self, text: str) -> None:
         if text.startswith("robot:") or text.startswith("("):
             self.output(text)
 
+    def _on_bus_message(self, payload: bytes) -> None:
+        from engine.cli.foxglove_live import entry_from_bus_message
+
+        entry = entry_from_bus_message(payload)
+        if entry is not None:
+            self._on_entries([entry])
+
     def _on_entries(self, entries: list[Entry]) -> None:
+        if entries and entries[0].seq > self.live.last_seq + 1:
+            self.live.add(self._journaled_before(entries[0].seq))
+        self.live.add(entries)
+        if self.foxglove is not None:
+            self.foxglove.publish(entries)
         self.status.update(e.record for e in entries)
         for note in self.status.take_notes():
             self.output(note)
@@ -227,6 +240,16 @@ class Console:
         if now != self._last_status:
             self._last_status = now
             self.output(f"[robot is {now}]")
+
+    def _journaled_before(self, seq: int) -> list[Entry]:
+        """The records journaled before the console could follow them: a resumed journal's, and
+        the `--knowledge` input the engine takes before it starts (read from the file)."""
+        from replay.reader import JournalNotFound, read_journal
+
+        try:
+            return [e for e in read_journal(self.options.log).entries if e.seq < seq]
+        except (JournalNotFound, OSError):
+            return []
 
     def submit(self, text: str) -> str | None:
         """Queue a typed line; returns a message for the person if it is not a valid line."""
@@ -268,83 +291,155 @@ def run_lines(console: Console, typed: Iterable[str]) -> RunResult | None:
     return console.wait()
 
 
-def _setup_readline(completer: Completer):
-    try:
-        import readline
-    except ImportError:  # no readline (Windows): plain input()
-        return None
-    readline.set_completer(completer.complete)
-    readline.set_completer_delims(" \t")
-    readline.parse_and_bind("tab: complete")
-    try:
-        readline.read_history_file(HISTORY_FILE)
-    except OSError:
-        pass
-    readline.set_history_length(1000)
-    return readline
+# --- commands typed in the session ---------------------------------------------------------
+def actions_text(live: LiveSession) -> str:
+    from engine.goals import manager
+    from engine.goals.scripts import to_text
+
+    scripts = live.state[manager.NAME].scripts
+    if not scripts:
+        return "no actions learned yet"
+    return "\n".join(["actions learned:"] + ["  " + to_text(scripts[name]).replace("\n", "\n  ") for name in sorted(scripts)])
 
 
-def interactive(args: argparse.Namespace) -> int:
-    """The keyboard session (`teachbus run --scene NAME`)."""
+def objects_text(live: LiveSession) -> str:
+    objects = live.objects()
+    if not objects:
+        return "no objects seen yet"
+    from engine import world
+    from engine.cli.holding import holders
+
+    held_by = holders(live.state[world.NAME])
+    out = ["objects seen (id: what, where, held by):"]
+    for oid in sorted(objects):
+        o = objects[oid]
+        held = [live.describe(a) for a in held_by.get(oid, [])]
+        where = f"x {o.pose[0]:.2f} y {o.pose[1]:.2f} z {o.pose[2]:.2f}"
+        out.append(f"  {oid}: {object_words(o)}, {where}" + (f", held by {', '.join(held)}" if held else ""))
+    return "\n".join(out)
+
+
+def words_text(words: Iterable[str], width: int = 88) -> str:
+    out, line = [], ""
+    for w in sorted(set(words), key=str.lower):
+        if line and len(line) + 1 + len(w) > width:
+            out.append(line)
+            line = ""
+        line = f"{line} {w}".strip()
+    return "\n".join(["the words the robot knows:"] + ["  " + l for l in out + ([line] if line else [])])
+
+
+def explain_text(live: LiveSession, action: str) -> str:
+    """How `action` came to be known: taught in this session (`teachbus explain`'s account), or
+    loaded with `--knowledge` (its script, and where from)."""
+    from engine.cli import explain
+
+    entries, state = live.snapshot()
+    learned = [a for a in explain.learned_actions(explain.Journal(entries)) if a["name"] == action]
+    if learned:
+        return "\n".join(explain.action_text(learned[-1]))
+    loaded = [(e.seq, e.record.origin, d) for e in entries if isinstance(e.record, events.ActionsLoaded)
+              for d in e.record.definitions if d.name == action]
+    if loaded:
+        from engine.goals.scripts import steps_seed_form
+
+        seq, origin, script = loaded[-1]
+        form = {"name": script.name, "args": list(script.args), "steps_seed_form": steps_seed_form(script.body),
+                "effects": list(script.effects), "steps": []}
+        return "\n".join([f"action {action}: loaded at seq {seq} from {origin}, not taught in this session"]
+                         + ["  " + line for line in explain.learning_state_text(form)])
+    names = ", ".join(live.learned_actions()) or "none yet"
+    said = f"no action {action!r} was learned" if action else "explain which action?"
+    return f"{said} (learned: {names}); e.g. :explain {live.learned_actions()[0] if live.learned_actions() else 'pass'}"
+
+
+def command_reply(console: Console, text: str, words: Iterable[str]) -> str:
+    """The answer to a `:command` line (not `:quit`)."""
+    name, _, rest = text.strip().partition(" ")
+    if name == ":help":
+        return HELP
+    if name == ":status":
+        return f"[robot is {console.status.line()}]"
+    if name == ":actions":
+        return actions_text(console.live)
+    if name == ":objects":
+        return objects_text(console.live)
+    if name == ":words":
+        return words_text(words)
+    if name == ":explain":
+        return explain_text(console.live, rest.strip())
+    return f"? no command {name}; the commands are {' '.join(COMMANDS)}"
+
+
+QUIT = (":quit", ":q", ":exit")
+
+
+def interactive(args: argparse.Namespace, prompt_input=None, prompt_output=None,
+                say: Callable[[str], None] | None = None,
+                started: Callable[["Console", Completer], None] | None = None) -> int:
+    """The keyboard session (`teachbus run --scene NAME`). `prompt_input`/`prompt_output` and
+    `say` stand in for the terminal in tests (prompt_toolkit's pipe input and `DummyOutput`);
+    `started` is shown the console and its completer."""
+    from prompt_toolkit import PromptSession
+    from prompt_toolkit.shortcuts import CompleteStyle
+    from prompt_toolkit.history import FileHistory, InMemoryHistory
+    from prompt_toolkit.patch_stdout import patch_stdout
+
     from engine.cli import inspect as inspecting
-    from engine.cli.session import new_log_dir
 
     try:
         objects, agents = scene_ids(args.scene)
     except Exception as err:  # noqa: BLE001 - a missing or bad scene file is the person's to fix
         raise inspecting.UserError(str(err)) from None
     human = next((a for a in agents if a == "human"), agents[-1] if agents else "human")
-    log = args.log or new_log_dir(args.scene)
-    physics = os.environ.get("TEACHBUS_PHYSICS", "1") != "0"
-    console = Console(args.scene, log, Settings(session=args.session), args.seed, physics,
-                      getattr(args, "knowledge", None), human)
-    rl = _setup_readline(Completer(lexicon_words(), objects, agents))
-    print(f"teachbus: scene {args.scene}, you are {human}; journal {log}. {HELP.splitlines()[0]}  (:help for more)")
-    console.start()
+    options = SessionOptions.from_args(args)
+    say = say or print
+    console = Console(options, human, output=say)
+    words = lexicon_words()
+    completer = Completer(words, objects, agents, console.live)
     try:
-        while not console.finished.is_set():
-            try:
-                text = input("you> ")
-            except EOFError:
-                print()
-                break
-            if text.strip() in (":quit", ":q", ":exit"):
-                break
-            if text.strip() == ":help":
-                print(HELP)
-                continue
-            if text.strip() == ":status":
-                print(f"[robot is {console.status.line()}]")
-                continue
-            problem = console.submit(text)
-            if problem:
-                print(f"? {problem}")
-    except KeyboardInterrupt:
-        print()
-    finally:
-        if rl is not None:
-            try:
-                rl.write_history_file(HISTORY_FILE)
-            except OSError:
-                pass
-        console.close()
-    result = console.wait(60.0)
-    print(f"journal: {console.journal_path or log}")
-    if result is None:
-        return 1
-    if result.problem:
-        print(f"(session stopped: {result.problem})")
-    return 0 if result.completed else 1
+        history = FileHistory(str(HISTORY_FILE))
+        history.load_history_strings()
+    except OSError:
+        history = InMemoryHistory()
+    prompt = PromptSession("you> ", history=history, completer=prompt_completer(completer),
+                           complete_style=CompleteStyle.READLINE_LIKE, reserve_space_for_menu=0,
+                           input=prompt_input, output=prompt_output)
+    say(f"teachbus: scene {args.scene}, you are {human}; journal {options.log}. {HELP.splitlines()[0]}  (:help for more)")
+    with patch_stdout(raw=True) if say is print else contextlib.nullcontext():
+        console.start()
+        if started is not None:
+            started(console, completer)
+        try:
+            while not console.finished.is_set():
+                try:
+                    text = prompt.prompt()
+                except EOFError:
+                    break
+                if text.strip() in QUIT:
+                    break
+                if text.strip().startswith(":"):
+                    say(command_reply(console, text, words))
+                    continue
+                problem = console.submit(text)
+                if problem:
+                    say(f"? {problem}")
+        except KeyboardInterrupt:
+            pass
+        finally:
+            console.close()
+        result = console.wait(60.0)
+    return _report(console, result, options, say)
 
 
-def main(argv: list[str] | None = None) -> int:  # pragma: no cover - `teachbus run` is the entry
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--scene", default="handover")
-    parser.add_argument("--log", type=Path)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--session", default="default")
-    return interactive(parser.parse_args(argv))
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+def _report(console: Console, result: RunResult | None, options: SessionOptions, say: Callable[[str], None]) -> int:
+    """The end of the session, as `teachbus run --script` reports it (`--json` as JSON)."""
+    log = options.log  # the journal directory, as `run --script` says it
+    if options.as_json:
+        say(json.dumps({"transcript": result.transcript if result else [], "completed": bool(result and result.completed),
+                        "problem": result.problem if result else "the session did not end", "log": str(log)}))
+    else:
+        if result is not None and result.problem:
+            say(f"(session stopped: {result.problem})")
+        say(f"journal: {log}")
+    return 0 if result is not None and result.completed else 1

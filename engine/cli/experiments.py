@@ -1,10 +1,13 @@
 """`teachbus experiment`: the seeds' studies.
 
-    teachbus experiment rubble --demos 4 --seed 0 [--json]
+    teachbus experiment rubble --demos 4 --seed 0 [--protocol seed|varied] [--tutor explore|direct] [--json]
         seed 001: teach "Take the Rubble from Human" by tele-operated demonstrations (kinematic
-        2-D world, fast and deterministic), learn its contexts by ANOVA (tables I-VI), prime
-        the robot with concrete and carry the selected goal out in the SAPIEN rubble scene
-        (adapters/sim/scenes/rubble.toml) until the rubble lies at the safe sign.
+        2-D world, fast and deterministic; by default the seed's protocol, the same person and
+        objects every time, the tutor exploring until the person is in range), and the competing
+        goals "Inspect Red Sign" and "Report the Victim"; learn the contexts by ANOVA (tables I-VI
+        beside the seed's), prime the robot with concrete and carry the selected goal out in the
+        SAPIEN rubble scene (adapters/sim/scenes/rubble.toml) until the rubble lies at the safe
+        sign; then ask for the goal explicitly beside a person (Find Human skipped).
     teachbus experiment transparency --task cleanup|door|both --teachers 18 --seed 1
             [--design seed|paired] [--rows] [--plot FIG17.png] [--json]
         seed 002: transparent against non-transparent teaching (engine.transparency.experiment):
@@ -62,12 +65,14 @@ def run(args: argparse.Namespace) -> int:
     return 2
 
 
-def rubble_result(demos: int, seed: int, advance: Callable[[int, int], None] | None = None) -> dict:
-    """The rubble study: kinematic demonstrations, SAPIEN reproduction."""
+def rubble_result(demos: int, seed: int, advance: Callable[[int, int], None] | None = None, *,
+                  protocol: str = "seed", tutor: str = "explore") -> dict:
+    """The rubble study: kinematic demonstrations, SAPIEN reproduction (the explicit run kinematic)."""
     from adapters.sim.rubble import RubbleStages
     from engine.contexts.experiment import run_rubble
 
-    return run_rubble(demos=demos, seed=seed, reproduction_stage=RubbleStages("rubble", seed), advance=advance)
+    return run_rubble(demos=demos, seed=seed, protocol=protocol, tutor=tutor,
+                      reproduction_stage=RubbleStages("rubble", seed), advance=advance)
 
 
 def rubble(args: argparse.Namespace) -> int:
@@ -77,12 +82,14 @@ def rubble(args: argparse.Namespace) -> int:
         print(f"teachbus: context learning needs at least two demonstrations (got --demos {args.demos})", file=sys.stderr)
         return 2
     with _progress("rubble: demonstrations, then the reproduction", "steps") as advance:
-        result = rubble_result(args.demos, args.seed, advance)
+        result = rubble_result(args.demos, args.seed, advance, protocol=getattr(args, "protocol", "seed"),
+                               tutor=getattr(args, "tutor", "explore"))
     if args.json:
         print(json.dumps(result, indent=2, allow_nan=False))
     else:
         sim = result["simulation"]
-        print(f"seed 001, 'Take the Rubble from Human': {args.demos} demonstrations, seed {args.seed}")
+        print(f"seed 001, 'Take the Rubble from Human': {args.demos} demonstrations, seed {args.seed}, "
+              f"protocol {result['protocol']}, tutor {result['tutor']}")
         print(f"learning phase: {sim['learning']} world; reproduction: {sim['reproduction']} (scene 'rubble')")
         print()
         print(format_tables(result))
@@ -90,18 +97,53 @@ def rubble(args: argparse.Namespace) -> int:
     return 0 if outcome.get("rubble_at_safe_sign") else 1
 
 
+def positive_int(text: str) -> int:
+    """An argparse type: a whole number of at least 1 (`--teachers 0` would average nothing)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} is too few: give at least 1")
+    return value
+
+
+def at_least_two(text: str) -> int:
+    value = positive_int(text)
+    if value < 2:
+        raise argparse.ArgumentTypeError("context learning needs at least two demonstrations")
+    return value
+
+
+def rubble_arguments(p: argparse.ArgumentParser) -> None:
+    """The options of `teachbus experiment rubble`."""
+    p.add_argument("--demos", type=at_least_two, default=4, help="how many tele-operated demonstrations (at least 2)")
+    p.add_argument("--seed", type=int, default=0, help="the random seed of the demonstrations and the world")
+    p.add_argument("--protocol", choices=("seed", "varied"), default="seed",
+                   help="seed: the same person and objects in every demonstration; varied: a new scene each time")
+    p.add_argument("--tutor", choices=("explore", "direct"), default="explore",
+                   help="explore: the tutor explores until the target is in the reader's range; direct: straight to it")
+    p.add_argument("--json", action="store_true", help="print the result as JSON (stdout holds only the JSON)")
+
+
 def transparency_arguments(p: argparse.ArgumentParser) -> None:
     """The options of `teachbus experiment transparency`."""
-    p.add_argument("--task", choices=("cleanup", "door", "both"), default="cleanup")
-    p.add_argument("--teachers", type=int, default=None, help="18 for the study, 36 for --calibrate")
-    p.add_argument("--seed", type=int, default=None, help="0 for the study, 1000 for --calibrate")
+    p.add_argument("--task", default="cleanup", metavar="NAME|FILE.toml",
+                   help="which learning task: cleanup, door, both, another task of engine/transparency/tasks "
+                        "(door_seed, cleanup_seed: at the seed's scale) or a task file")
+    p.add_argument("--teachers", type=positive_int, default=None,
+                   help="how many simulated teachers (default: 18 for the study, 36 for --calibrate)")
+    p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study, 1000 for --calibrate)")
     p.add_argument("--design", choices=("seed", "paired"), default="seed",
-                   help="seed: groups of 8 and 10, one condition per task (default); paired: both conditions")
+                   help="seed: groups of 8 and 10, one condition per task; paired: both conditions")
     p.add_argument("--rows", action="store_true", help="also one row per teacher")
     p.add_argument("--plot", type=Path, help="write figure 17 and the accuracy curves to this PNG")
     p.add_argument("--calibrate", action="store_true", help="fit the free parameters of teachers.toml")
+    p.add_argument("--scale", choices=("today", "seed"), default="today",
+                   help="with --task both or --calibrate: today's tasks, or the tasks at the seed's scale "
+                        "(cleanup_seed, door_seed)")
     p.add_argument("--out", type=Path, help="with --calibrate: also write the table to this file")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print the result as JSON (stdout holds only the JSON)")
 
 
 def transparency(args: argparse.Namespace) -> int:
@@ -114,7 +156,17 @@ def transparency(args: argparse.Namespace) -> int:
         return _calibrate(experiment, args)
     teachers = 18 if args.teachers is None else args.teachers
     seed = 0 if args.seed is None else args.seed
-    tasks = ("cleanup", "door") if args.task == "both" else (args.task,)
+    scales = getattr(experiment, "SCALES", {"today": {"cleanup": "cleanup", "door": "door"}})
+    scale = scales.get(getattr(args, "scale", "today"), scales["today"])
+    tasks = (scale["cleanup"], scale["door"]) if args.task == "both" else (args.task,)
+    from engine.transparency import world as task_world
+
+    try:
+        for task in tasks:
+            task_world.load_task(task)
+    except ValueError as err:
+        print(f"teachbus: {err}", file=sys.stderr)
+        return 2
     design = getattr(args, "design", "seed")
     options = {} if design == "seed" else {"design": design}  # the seed's design is the default
     results = []
@@ -135,7 +187,8 @@ def _calibrate(experiment, args: argparse.Namespace) -> int:
     teachers = 36 if args.teachers is None else args.teachers
     seed = 1000 if args.seed is None else args.seed
     with _progress("calibrating the teacher model", "runs") as advance:
-        result = experiment.calibrate(teachers, seed, progress=advance)
+        result = experiment.calibrate(teachers, seed, progress=advance, **(
+            {} if getattr(args, "scale", "today") == "today" else {"scale": args.scale}))
     if args.json:
         print(json.dumps({k: v for k, v in result.items() if k not in ("best_tt", "best_ntt")}, indent=2, allow_nan=False))
     else:

@@ -65,6 +65,11 @@ def summary(entry: Entry) -> str:
             return f"{b.adapter} left"
         if isinstance(b, inputs.Knowledge):
             return f"{len(b.scripts)} scripts from {b.origin}"
+        if isinstance(b, inputs.BodyAction):
+            did = " ".join((b.agent, b.primitive) + b.args)
+            return f"{did}: {b.outcome}" + (f": {b.reason}" if b.reason else "")
+        if isinstance(b, inputs.Observed):
+            return f"{len(b.facts)} {'/'.join(b.predicates)} facts hold"
         return b.__struct_config__.tag
     fields = {k: v for k, v in ((f, getattr(r, f)) for f in r.__struct_fields__) if k != "cause" and v not in ("", (), {}, None)}
     return " ".join(f"{k}={_brief(v)}" for k, v in fields.items())
@@ -84,6 +89,26 @@ def _brief(value) -> str:
     return str(value)
 
 
+def check_kinds(kinds: list[str]) -> None:
+    """`log --kind`: every kind one a journal can hold, or a message listing them."""
+    known = set(events.EVENT_KINDS) | set(inputs.INPUT_KINDS)
+    unknown = [k for k in kinds if k not in known]
+    if unknown:
+        raise UserError(f"--kind {unknown[0]}: no record is of that kind; the kinds are "
+                        f"{', '.join(sorted(known))}")
+
+
+def check_at(entries: list[Entry], at: int | None) -> None:
+    """`state --at SEQ`: a sequence number inside the journal."""
+    if at is None:
+        return
+    last = entries[-1].seq if entries else 0
+    first = entries[0].seq if entries else 0
+    if at > last or at < first:
+        raise UserError(f"--at {at}: the journal ends at seq {last}" + (f" and begins at seq {first}" if at < first else "")
+                        + f": give a sequence number from {first} to {last}")
+
+
 def _select(entries: list[Entry], args: argparse.Namespace) -> list[Entry]:
     kinds, sources = set(args.kind), set(args.source)
     return [
@@ -97,6 +122,7 @@ def _select(entries: list[Entry], args: argparse.Namespace) -> list[Entry]:
 
 @_no_traceback
 def log(args: argparse.Namespace) -> int:
+    check_kinds(args.kind)
     read = _read(args.log)
     chosen = _select(read.entries, args)
     if args.json:
@@ -116,8 +142,9 @@ def log(args: argparse.Namespace) -> int:
 @_no_traceback
 def state(args: argparse.Namespace) -> int:
     read = _read(args.log)
+    check_at(read.entries, args.at)
     settings = app.settings_from_metadata(read.metadata)
-    folded = app.fold_entries(settings, list(tracked(read.entries, "replaying")), args.at)
+    folded = app.fold_entries(settings, tracked(read.entries, "replaying", force=getattr(args, "progress", False)), args.at)
     view = views.state_json(folded)
     if args.json:
         print(json.dumps(view, sort_keys=True))
@@ -138,7 +165,7 @@ def replay(args: argparse.Namespace) -> int:
 
     read = _read(args.log)
     settings = app.settings_from_metadata(read.metadata)
-    folded = app.fold_entries(settings, read.entries)
+    folded = app.fold_entries(settings, tracked(read.entries, "replaying", force=getattr(args, "progress", False)))
     view = views.state_json(folded)
     report = {
         "records": len(read.entries),
@@ -150,8 +177,12 @@ def replay(args: argparse.Namespace) -> int:
     }
     status = 0
     if args.check:
+        problem = _unchecked(read)
         result = check(list(tracked(read.entries, "checking")), read.metadata)
-        report["check"] = "identical" if result.divergence is None else "diverged"
+        report["check"] = "failed" if problem else "diverged" if result.divergence is not None else "identical"
+        if problem:
+            report["check_problem"] = problem
+            status = 1
         if result.divergence is not None:
             report["divergence"] = result.divergence._asdict()
             status = 1
@@ -162,11 +193,26 @@ def replay(args: argparse.Namespace) -> int:
           f"goals: {report['goals']['succeeded']} succeeded, {report['goals']['failed']} failed, {report['goals']['active']} active")
     print(f"learned actions: {', '.join(report['actions']) or 'none'}")
     if args.check:
-        if result.divergence is None:
-            print(f"check: every one of {result.records} records decided again identically")
-        else:
+        if problem is not None:  # what today decides differently follows from it: `--json` has both
+            print(f"check: failed: {problem}")
+        elif result.divergence is not None:
             print(describe(result.divergence))
+        else:
+            print(f"check: every one of {result.records} records decided again identically")
     return status
+
+
+def _unchecked(read) -> str | None:
+    """Why a check of this journal cannot pass whatever today's code decides: it holds no
+    records, or the reader skipped or could not trust some (a crash's cut end is no reason)."""
+    if not read.entries:
+        return "the journal holds no records that read, so there is nothing to check"
+    damaged = read.damaged
+    if damaged:
+        first = damaged[0]
+        more = f" (and {len(damaged) - 1} more, listed above)" if len(damaged) > 1 else ""
+        return f"the journal does not read whole: {first.path}: {first.what}{more}"
+    return None
 
 
 def actions(args: argparse.Namespace) -> int:

@@ -1,18 +1,17 @@
-"""`teachbus plot LOG --what scene|plan|network|relations --out FILE.png [--at SEQ]`.
+"""`teachbus plot LOG --what scene|plan|network|relations --out FILE.png [--at SEQ[,SEQ...] | --strip N]`.
 
-* scene: the table seen from above at a sequence number (the folded `world` projection):
-  objects as boxes in their colours with their ids, the agents' hands and the robot's
-  gripper as rings.
-* plan: a learned partial-order plan (seed 002) as a graph, its ordering constraints as
-  arrows towards "done". Drawn from a plan given as nodes and edges (`plan_graph`); the
-  journal's is the plan of its last `task_demonstration_ended` (`plan_from_journal`).
-* network: the semantic network's node activations over the demonstrations of a context,
-  as seed 001's figure 5 shows; from the journal's `network_activated` events when it has
-  any, otherwise from `engine.contexts.experiment`'s rubble demonstrations.
-* relations: a relation model's Gaussian with the samples it was fitted to, as seed 002's
-  figure 9 shows `Left_Of` (`engine/transparency/relations_data`).
+Every picture is drawn from the journal alone, and a session without what is asked says so:
+* scene (`engine.cli.plot_scene`): the table seen from above at a sequence number, or as a
+  time strip of several (`--at SEQ,SEQ,...`, `--strip N`); heights, who holds what, labels
+  that never overlap.
+* plan: the partial-order plan the session's task learner learned (seed 002) as a graph, its
+  ordering constraints as arrows towards "done" (`plan_from_journal`, `draw_plan`).
+* network (`engine.cli.plot_network`): the session's node activations and the contexts it
+  learned (seed 001).
+* relations (`engine.cli.plot_relations`): the relations the session's task learner observed,
+  against the relation models (seed 002).
 
-Matplotlib with the Agg backend; every picture is `SIZE_PX` pixels at `DPI`.
+Matplotlib with the Agg backend (`engine.cli.plot_base`); a single picture is `SIZE_PX` pixels at `DPI`.
 """
 
 from __future__ import annotations
@@ -22,111 +21,16 @@ import json
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg")
+from engine.cli.plot_base import DPI, SIZE_PX, figure, object_colour, save, single_axes, texts  # noqa: F401
+from engine.cli.plot_network import draw_network, network_series_from_journal  # noqa: F401
+from engine.cli.plot_scene import (STRIP_MAX, ScenePicture, draw_scene, draw_strip, plot_scene,  # noqa: F401
+                                   plot_strip, scene_at, strip_seqs, worlds_at)
+from engine.cli.reading import UserError
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Circle, Ellipse, Rectangle  # noqa: E402
-
-DPI = 100
-SIZE_PX = (1000, 800)  # width, height of every picture
-TABLE_COLOUR = "#d8c3a0"
-COLOURS = {
-    "red": "#d91a1a", "green": "#1ab333", "blue": "#264ce6", "yellow": "#f2d91a", "white": "#f7f7f7",
-    "black": "#1a1a1a", "silver": "#9aa0b4", "grey": "#808080", "gray": "#808080", "brown": "#8c5933",
-    "orange": "#ff8c00", "purple": "#8c33b3", "pink": "#ff99bf",
-}
-AGENT_COLOURS = {"robot": "#ff8c00", "human": "#b35900"}
-FALLBACK_COLOUR = "#999999"
-
-
-def _figure() -> tuple[plt.Figure, plt.Axes]:
-    fig = plt.figure(figsize=(SIZE_PX[0] / DPI, SIZE_PX[1] / DPI), dpi=DPI)
-    ax = fig.add_axes((0.08, 0.08, 0.88, 0.84))
-    return fig, ax
-
-
-def _save(fig: plt.Figure, out: Path) -> Path:
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=DPI, format="png")  # no tight bbox: the size and the projection stay fixed
-    plt.close(fig)
-    return out
-
-
-def object_colour(name: str) -> str:
-    return COLOURS.get(name.lower(), FALLBACK_COLOUR)
-
-
-# --- scene -------------------------------------------------------------------------------
-class ScenePicture:
-    """A drawn scene and where each object's centre landed in the image (x right, y down)."""
-
-    def __init__(self, fig: plt.Figure, ax: plt.Axes, centres: dict[str, tuple[float, float]]) -> None:
-        self.fig, self.ax, self._centres = fig, ax, centres
-
-    def pixel(self, x: float, y: float) -> tuple[int, int]:
-        """Image pixel (column, row) of scene point (x, y)."""
-        px, py = self.ax.transData.transform((x, y))
-        return int(round(px)), int(round(SIZE_PX[1] - py))
-
-    def pixels(self) -> dict[str, tuple[int, int]]:
-        return {oid: self.pixel(*xy) for oid, xy in self._centres.items()}
-
-
-def draw_scene(world, title: str = "") -> ScenePicture:
-    """Top-down view of an `engine.world.World` (scene frame: x forward from the robot, y left)."""
-    fig, ax = _figure()
-    ax.set_facecolor(TABLE_COLOUR)
-    points = [o.pose[:2] for o in world.objects.values()] + [a.pose[:2] for a in world.agents.values()]
-    xs = [p[0] for p in points] or [0.0, 1.0]
-    ys = [p[1] for p in points] or [-0.5, 0.5]
-    pad = 0.15
-    x0, x1, y0, y1 = min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
-    # equal scale on both axes, filling the axes box
-    box_w, box_h = 0.88 * SIZE_PX[0], 0.84 * SIZE_PX[1]
-    scale = min(box_w / (x1 - x0), box_h / (y1 - y0))
-    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-    ax.set_xlim(cx - box_w / scale / 2, cx + box_w / scale / 2)
-    ax.set_ylim(cy - box_h / scale / 2, cy + box_h / scale / 2)
-    ax.set_xlabel("x (m), forward from the robot")
-    ax.set_ylabel("y (m), to the robot's left")
-    for agent in sorted(world.agents.values(), key=lambda a: a.id):
-        x, y = agent.pose[:2]
-        ring = Circle((x, y), 0.06, fill=False, lw=3, edgecolor=AGENT_COLOURS.get(agent.kind, "k"), zorder=2)
-        ax.add_patch(ring)
-        what = "gripper" if agent.kind == "robot" else "hand"
-        ax.annotate(f"{agent.name} ({agent.id}) {what}", (x, y), xytext=(0, -30), textcoords="offset points",
-                    ha="center", fontsize=9, color="k", zorder=5)
-    centres = {}
-    for obj in sorted(world.objects.values(), key=lambda o: o.id):
-        x, y = obj.pose[:2]
-        sx, sy = max(obj.size[0], 0.02), max(obj.size[1], 0.02)
-        ax.add_patch(Rectangle((x - sx / 2, y - sy / 2), sx, sy, facecolor=object_colour(obj.colour),
-                               edgecolor="k", lw=0.8, zorder=3))
-        ax.annotate(obj.id, (x, y), xytext=(0, 14), textcoords="offset points", ha="center", fontsize=9, zorder=5)
-        centres[obj.id] = (float(x), float(y))
-    ax.set_title(title or "scene from above")
-    ax.set_aspect("equal", adjustable="box")
-    return ScenePicture(fig, ax, centres)
-
-
-def scene_at(entries, metadata: Mapping[str, str], at: int | None):
-    from engine import app, world
-    from engine.cli.reading import tracked
-
-    state = app.fold_entries(app.settings_from_metadata(dict(metadata)), tracked(entries, "folding"), at)
-    return state[world.NAME]
-
-
-def plot_scene(entries, metadata: Mapping[str, str], out: Path, at: int | None = None) -> ScenePicture:
-    w = scene_at(entries, metadata, at)
-    last = max((e.seq for e in entries if at is None or e.seq <= at), default=0)
-    picture = draw_scene(w, f"scene {metadata.get('scene', '')} at seq {last}".replace("  ", " "))
-    _save(picture.fig, out)
-    return picture
+_figure = single_axes
+_save = save
 
 
 # --- plan --------------------------------------------------------------------------------
@@ -142,15 +46,31 @@ def plan_graph(plan) -> dict[str, Any]:
 
 
 def plan_from_journal(entries) -> dict[str, Any] | None:
-    """The last plan a task learner journaled (the `plan` of the last `task_demonstration_ended`),
-    as nodes and edges; None if there is none."""
+    """The plan the session's task learner learned last (the `plan` of its last
+    `task_demonstration_ended`), as nodes and edges, with each action's objectives as the
+    clarifications after it left them (`task_goal_clarified`: the objectives of the edited
+    object's move `after` the edit); None if there is none. Its "title" says which task, from
+    how many demonstrations, and how many clarifications."""
     from schemas import events
 
-    found = None
+    found, task, demonstrations, clarified = None, "", 0, []
     for e in entries:
         r = e.record
         if isinstance(r, events.TaskDemonstrationEnded) and r.plan.strip():
-            found = plan_from_text(r.plan) or found
+            graph = plan_from_text(r.plan)
+            if graph is not None:
+                found, task, demonstrations, clarified = graph, r.task, r.demonstrations, []
+        elif isinstance(r, events.TaskGoalClarified) and found is not None and r.task == task:
+            clarified.append(r)
+    if found is None:
+        return None
+    for edit in clarified:
+        for node in found["nodes"]:
+            if isinstance(node, dict) and node.get("id") == edit.object:
+                node["label"] = f"Move({edit.object})" + "".join(f"\n{o}" for o in edit.after)
+    shown = f" after {len(clarified)} clarification{'s' if len(clarified) != 1 else ''}" if clarified else ""
+    plural = "s" if demonstrations != 1 else ""
+    found["title"] = f"plan learned for {task or 'the task'} from {demonstrations} demonstration{plural}{shown}"
     return found
 
 
@@ -258,141 +178,76 @@ def draw_plan(graph: Mapping[str, Any], title: str = "partial-order plan") -> tu
     return fig, pos
 
 
-# --- network -----------------------------------------------------------------------------
-def network_series_from_experiment(context: str = "Find Human", demos: int = 4, seed: int = 0) -> dict[str, Any]:
-    """Node activations sampled while `context` was demonstrated (seed 001's rubble goal)."""
-    from engine.contexts import experiment
-
-    taught = experiment.teach_rubble(demos, seed)
-    names = list(taught.net.names)
-    rows: list[np.ndarray] = []
-    boundaries: list[int] = []
-    for demo in taught.state.demonstrations:
-        for seg in demo.segments:
-            if seg.context != context:
-                continue
-            for nodes, values in seg.samples:
-                row = np.zeros(len(names))
-                row[list(nodes)] = values
-                rows.append(row)
-            boundaries.append(len(rows))
-    matrix = np.array(rows) if rows else np.zeros((0, len(names)))
-    keep = [i for i in range(len(names)) if matrix.shape[0] and matrix[:, i].max() > 0]
-    return {"context": context, "nodes": [names[i] for i in keep],
-            "activation": matrix[:, keep].tolist(), "demonstrations": boundaries[:-1], "source": f"experiment rubble (seed {seed})"}
-
-
-def network_series_from_journal(entries) -> dict[str, Any] | None:
-    """The activations journaled by the contexts subsystem (`network_activated`: the activated
-    nodes as positions in the network's sorted node names), as one series over the nodes ever
-    activated; None if the journal has none."""
-    from engine.contexts import subsystem as contexts
-    from schemas import events
-
-    names: tuple[str, ...] | None = None
-    seen: set[str] = set()
-    rows: list[dict[str, float]] = []
-    for e in entries:
-        r = e.record
-        if isinstance(r, events.NetworkActivated):
-            if names is None:
-                names = contexts.initial().learning.names
-            net = r.network
-            row = {names[i]: float(a) for i, a in zip(net.nodes, net.activation) if 0 <= i < len(names)}
-            rows.append(row)
-            seen.update(row)
-    if not rows:
-        return None
-    nodes = sorted(seen)
-    return {"context": "", "nodes": nodes, "activation": [[row.get(n, 0.0) for n in nodes] for row in rows],
-            "demonstrations": [], "source": "journal"}
-
-
-def draw_network(series: Mapping[str, Any]) -> plt.Figure:
-    fig, ax = _figure()
-    matrix = np.asarray(series["activation"], float)
-    cmap = plt.get_cmap("tab20")
-    for i, node in enumerate(series["nodes"]):
-        ax.plot(np.arange(matrix.shape[0]), matrix[:, i], lw=1.4, color=cmap(i % 20), label=node)
-    for b in series.get("demonstrations", []):
-        ax.axvline(b - 0.5, color="k", ls="--", lw=0.8)
-    ax.set_xlabel("sample (demonstrations separated by dashed lines)")
-    ax.set_ylabel("activation")
-    ax.set_ylim(0, max(1.05, float(matrix.max()) * 1.05 if matrix.size else 1.05))
-    ax.legend(loc="upper right", fontsize=7, ncol=2)
-    what = f'learning the "{series["context"]}" context' if series.get("context") else "the session"
-    ax.set_title(f"Node activation levels for {what} ({series['source']})")
-    return fig
-
-
-# --- relations ---------------------------------------------------------------------------
-def draw_relation(name: str = "Left_Of") -> plt.Figure:
-    from engine.transparency import relations
-
-    models = relations.load_models()
-    model = models.get(name)
-    examples = relations.load_examples()
-    samples = np.array([np.subtract(ex.a, ex.b) for ex in examples.examples
-                        if ex.relation == name and ex.label and ex.split == "train"])
-    fig, ax = _figure()
-    mean = np.asarray(model.mean)
-    cov = np.asarray(model.cov)
-    if model.feature == relations.DISTANCE:
-        d = np.linalg.norm(samples, axis=1) if len(samples) else np.zeros(0)
-        ax.hist(d, bins=30, density=True, color="#9ab", label=f"{len(d)} training samples")
-        sd = float(np.sqrt(cov[0, 0]))
-        xs = np.linspace(max(0.0, mean[0] - 4 * sd), mean[0] + 4 * sd, 200)
-        ax.plot(xs, np.exp(-0.5 * ((xs - mean[0]) / sd) ** 2) / (sd * np.sqrt(2 * np.pi)), "r-", label="Gaussian model")
-        ax.axvspan(mean[0] - models.threshold * sd, mean[0] + models.threshold * sd, color="r", alpha=0.1,
-                   label=f"holds within {models.threshold:g} deviations")
-        ax.set_xlabel("Relational_Distance |A - B| (m)")
-    else:
-        if len(samples):
-            ax.scatter(samples[:, 0], samples[:, 1], s=10, color="#2a6", alpha=0.7, label=f"{len(samples)} training samples")
-        c2 = cov[:2, :2]
-        values, vectors = np.linalg.eigh(c2)
-        angle = float(np.degrees(np.arctan2(vectors[1, 1], vectors[0, 1])))
-        for k, style in ((1.0, "-"), (models.threshold, "--")):
-            ax.add_patch(Ellipse(tuple(mean[:2]), 2 * k * np.sqrt(values[1]), 2 * k * np.sqrt(values[0]), angle=angle,
-                                 fill=False, lw=2, ls=style, edgecolor="r", label=f"{k:g} deviation{'s' if k != 1 else ''}"))
-        gx, gy = np.meshgrid(np.linspace(mean[0] - 0.4, mean[0] + 0.4, 120), np.linspace(mean[1] - 0.4, mean[1] + 0.4, 120))
-        inv = np.linalg.inv(c2)
-        d = np.stack([gx - mean[0], gy - mean[1]], axis=-1)
-        density = np.exp(-0.5 * np.einsum("...i,ij,...j->...", d, inv, d))
-        ax.contourf(gx, gy, density, levels=np.linspace(0.05, 1.0, 8), cmap="Reds", alpha=0.35)
-        ax.plot(*mean[:2], "r+", ms=14, mew=2, label="mean")
-        ax.set_xlabel("Relational_Position x: A - B (m)")
-        ax.set_ylabel("Relational_Position y: A - B (m)")
-        ax.set_aspect("equal", adjustable="datalim")
-    ax.legend(loc="upper right", fontsize=8)
-    ax.set_title(f"{name}: Gaussian over {model.feature} (n = {model.n})")
-    return fig
-
-
 # --- command -----------------------------------------------------------------------------
+def parse_moments(at) -> list[int] | None:
+    """`--at`: None, a sequence number, or several as "SEQ,SEQ,..." (a time strip)."""
+    if at is None:
+        return None
+    if isinstance(at, int):
+        return [at]
+    try:
+        seqs = [int(part) for part in str(at).split(",") if part.strip()]
+    except ValueError:
+        raise UserError(f"--at takes sequence numbers, one or several as SEQ,SEQ,...: not {at!r}") from None
+    if not seqs or any(s < 0 for s in seqs):
+        raise UserError(f"--at takes sequence numbers (0 or more): not {at!r}")
+    return seqs
+
+
 def run(args: argparse.Namespace) -> int:
     from engine.cli import reading
 
+    read = reading.read(args.log)
     what = args.what
-    if what == "relations":
-        _save(draw_relation(getattr(args, "relation", None) or "Left_Of"), args.out)
+    if what == "scene":
+        _plot_scene(args, read)
+    elif what == "plan":
+        graph = plan_from_journal(read.entries)
+        if graph is None:
+            raise UserError(f"{args.log} holds no learned plan: its session taught no task by demonstration "
+                            "(a seed 002 task learner journals one; see tests/sessions/cleanup.txt)")
+        fig, _ = draw_plan(graph, graph.get("title", "partial-order plan"))
+        save(fig, args.out)
     elif what == "network":
-        read = reading.read(args.log) if args.log is not None and Path(args.log).exists() else None
-        series = network_series_from_journal(read.entries) if read is not None else None
-        _save(draw_network(series or network_series_from_experiment()), args.out)
+        from engine.cli import plot_network
+
+        network = plot_network.network_from_journal(read.entries)
+        if network is None:
+            raise UserError(f"{args.log} holds no learned network: its session journaled no network activation "
+                            "and learned no contexts (a seed 001 session does; see tests/sessions/rubble.txt)")
+        save(plot_network.draw_network(network), args.out)
+    elif what == "relations":
+        from engine.cli import plot_relations
+
+        observed = plot_relations.relations_from_journal(read.entries, read.metadata)
+        if observed is None:
+            raise UserError(f"{args.log} holds no relations: its session has no task learning, so no relation "
+                            "was observed (a seed 002 task learner observes them; see tests/sessions/cleanup.txt)")
+        save(plot_relations.draw_relations(observed, f"relations observed in {Path(args.log).name}"), args.out)
     else:
-        read = reading.read(args.log)
-        if what == "scene":
-            if not any(e.is_input for e in read.entries):
-                raise reading.UserError(f"{args.log} holds no inputs, so there is no scene to draw")
-            plot_scene(read.entries, read.metadata, args.out, args.at)
-        elif what == "plan":
-            graph = plan_from_journal(read.entries)
-            if graph is None:
-                raise reading.UserError(f"{args.log} holds no learned plan (a seed 002 task learner journals one)")
-            fig, _ = draw_plan(graph)
-            _save(fig, args.out)
-        else:
-            raise reading.UserError(f"unknown picture {what!r}")
+        raise UserError(f"unknown picture {what!r}: scene, plan, network or relations")
     print(f"wrote {args.out}")
     return 0
+
+
+def _plot_scene(args: argparse.Namespace, read) -> None:
+    if not any(e.is_input for e in read.entries):
+        raise UserError(f"{args.log} holds no inputs, so there is no scene to draw")
+    last = read.entries[-1].seq
+    seqs = parse_moments(getattr(args, "at", None))
+    strip = getattr(args, "strip", None)
+    if strip is not None:
+        if seqs is not None:
+            raise UserError("give --at SEQ,SEQ,... or --strip N, not both")
+        if not 1 <= strip <= STRIP_MAX:
+            raise UserError(f"--strip takes 1 to {STRIP_MAX} moments, not {strip}")
+        seqs = strip_seqs(read.entries, strip)
+    past = [s for s in seqs or [] if s > last]
+    if past:
+        raise UserError(f"--at {past[0]} is past the end of {args.log}: its last sequence number is {last}")
+    if seqs is not None and len(seqs) > STRIP_MAX:
+        raise UserError(f"--at takes at most {STRIP_MAX} moments, not {len(seqs)}")
+    if seqs is None or len(seqs) == 1:
+        plot_scene(read.entries, read.metadata, args.out, seqs[0] if seqs else None)
+    else:
+        plot_strip(read.entries, read.metadata, args.out, seqs)

@@ -35,19 +35,21 @@ def read(path: Path):
 
 
 # --- progress on large journals ----------------------------------------------------------
-PROGRESS_MIN_RECORDS = 20_000  # below this a replay is quick enough to need no bar
-PROGRESS_CHUNK = 1_000
+PROGRESS_AFTER_S = 1.0  # a replay quicker than this needs no bar
+PROGRESS_CHUNK = 1_000  # entries between looks at the clock
 
 
 class Tracked(list):
     """The entries of a journal, showing a `rich` progress bar on stderr the first time they
-    are iterated (folding, `replay --check`); later iterations are plain. A drop-in for the
-    list `app.fold_entries` and `replay.check.check` take."""
+    are iterated (folding, `replay --check`) once that has taken `after_s` seconds (at once
+    when `after_s` is 0); later iterations are plain. A drop-in for the list
+    `app.fold_entries` and `replay.check.check` take."""
 
-    def __init__(self, entries, description: str, console=None) -> None:
+    def __init__(self, entries, description: str, console=None, after_s: float = PROGRESS_AFTER_S) -> None:
         super().__init__(entries)
         self.description = description
         self.console = console
+        self.after_s = after_s
         self._shown = False
 
     def __iter__(self):
@@ -55,22 +57,40 @@ class Tracked(list):
             yield from super().__iter__()
             return
         self._shown = True
+        import time
+
+        started = time.monotonic()
+        bar = task = None
+        try:
+            for i, entry in enumerate(super().__iter__(), 1):
+                if i % PROGRESS_CHUNK == 0 or i == 1:
+                    if bar is None and time.monotonic() - started >= self.after_s:
+                        bar, task = self._start_bar()
+                    if bar is not None:
+                        bar.update(task, completed=i)
+                yield entry
+            if bar is not None:
+                bar.update(task, completed=len(self))
+        finally:
+            if bar is not None:
+                bar.stop()
+
+    def _start_bar(self):
         from rich.console import Console
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
         console = self.console or Console(stderr=True)
         columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-        with Progress(*columns, console=console, transient=True) as bar:
-            task = bar.add_task(self.description, total=len(self))
-            for i, entry in enumerate(super().__iter__(), 1):
-                if i % PROGRESS_CHUNK == 0:
-                    bar.update(task, completed=i)
-                yield entry
-            bar.update(task, completed=len(self))
+        bar = Progress(*columns, console=console, transient=True)
+        bar.start()
+        return bar, bar.add_task(self.description, total=len(self))
 
 
 def tracked(entries: list[Entry], description: str = "replaying", force: bool = False, console=None) -> list[Entry]:
-    """`entries` with a progress bar when the journal is large and stderr is a terminal."""
-    if force or (len(entries) >= PROGRESS_MIN_RECORDS and sys.stderr.isatty()):
+    """`entries` with a progress bar on stderr when going through them takes more than a
+    second and stderr is a terminal; with `force`, at once and on any stderr (`--progress`)."""
+    if force:
+        return Tracked(entries, description, console, after_s=0.0)
+    if sys.stderr.isatty():
         return Tracked(entries, description, console)
     return entries

@@ -78,27 +78,76 @@ def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: P
 
 
 def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path | None, extra: dict[str, str],
-                   script: Path | None = None):
-    """The engine that writes `log`: continuing it when resuming, seeded from `knowledge`."""
-    from replay.reader import JournalNotFound, read_journal
-
-    entries = []
-    if resume and log.exists():
-        try:
-            read = read_journal(log)
-        except JournalNotFound:
-            read = None
-        if read is not None:
-            entries = read.entries
-            for damage in read.damage:
-                print(f"teachbus engine: resuming {damage.path}: {damage.what}", file=sys.stderr)
+                   script: Path | None = None, truncate_damaged: bool = False):
+    """The engine that writes `log`: continuing it when resuming, seeded from `knowledge`.
+    A journal damaged before its end is refused (`JournalDamaged`) unless `truncate_damaged`."""
+    entries, carried = journal_to_resume(log, truncate_damaged) if resume else ([], [])
     journal = open_journal(log, settings, extra, script)
+    if carried:  # the intact records of the segment set aside, written again ahead of the new ones
+        journal.extend(carried)
+        journal.flush()
     engine = resume_engine(settings, journal, entries) if entries else app.fresh_engine(settings, journal)
     if knowledge is not None and not entries:
-        engine.accept_input(app.knowledge_input(str(knowledge), load_knowledge(knowledge), input_id=1))
-        journal.flush()
+        scripts = knowledge_or_nothing(knowledge)
+        if scripts is not None:
+            engine.accept_input(app.knowledge_input(str(knowledge), scripts, input_id=1))
+            journal.flush()
     engine.outstanding = outstanding_requests(entries) if entries else []
     return engine
+
+
+def knowledge_or_nothing(path: Path) -> tuple[str, ...] | None:
+    """`load_knowledge`, or None with one line on stderr when the file cannot be read: a bad
+    knowledge file must not keep the engine from starting (nor print a traceback)."""
+    try:
+        return load_knowledge(path)
+    except Exception as err:  # noqa: BLE001 - missing, binary, garbage, nested too deeply: all the same to the user
+        cause = "nested too deeply" if isinstance(err, RecursionError) else (str(err).splitlines() or [type(err).__name__])[0]
+        print(f"teachbus engine: the knowledge file {path} was not read ({cause[:200]}); starting without it", file=sys.stderr)
+        return None
+
+
+def journal_to_resume(log: Path, truncate_damaged: bool = False) -> tuple[list, list]:
+    """The records a resumed engine continues from, and those of them it must write again.
+
+    A crash's truncation (the last segment stops mid-record) is the normal case: everything
+    before it is kept. Damage anywhere else (a failed CRC, records missing or repeated, bad
+    metadata, not an MCAP file) is refused with `JournalDamaged`, unless `truncate_damaged`:
+    then the records before the first damage are kept, the damaged segment and those after
+    it are renamed to `*.damaged` (kept for a look, no longer read), and the intact records
+    of the damaged segment are returned to be written again into the new segment."""
+    from replay.reader import JournalDamaged, JournalNotFound, describe_damage, read_journal
+
+    try:
+        read = read_journal(log)
+    except JournalNotFound:
+        return [], []
+    for damage in read.damage:
+        if damage.kind == "truncated":
+            print(f"teachbus engine: resuming {describe_damage(damage)}", file=sys.stderr)
+    damaged = read.damaged
+    if not damaged:
+        return read.entries, []
+    first = min(damaged, key=lambda d: d.entries_before)  # the earliest in the journal
+    if not truncate_damaged:
+        more = f" (and {len(damaged) - 1} more)" if len(damaged) > 1 else ""
+        raise JournalDamaged(
+            f"cannot resume {log}: it does not read to its end: {describe_damage(first)}{more}; "
+            f"`teachbus replay {log}` lists the damage; `teachbus engine --log {log} --resume --truncate-damaged` "
+            f"continues after record {read.entries[first.entries_before - 1].seq if first.entries_before else 0} "
+            "and sets the rest aside")
+    if not Path(log).is_dir():
+        raise JournalDamaged(f"cannot truncate {log}: only a journal directory can be resumed")
+    kept = read.entries[:first.entries_before]
+    starts = [start for path, start in read.segments if path == first.path]
+    carried = kept[starts[0]:] if starts else []
+    for path, _ in read.segments:
+        if path >= first.path:
+            Path(path).rename(f"{path}.damaged")
+    last = kept[-1].seq if kept else 0
+    print(f"teachbus engine: {describe_damage(first)}; continuing after record {last}, with the damaged segments "
+          f"set aside as *.damaged", file=sys.stderr)
+    return kept, carried
 
 
 def load_knowledge(path: Path) -> tuple[str, ...]:
@@ -133,9 +182,11 @@ def resume_engine(settings: Settings, journal, entries: list):
     last = max((i for i, e in enumerate(entries) if _is_boundary(e)), default=None)
     if last is not None and entries[last].is_input:
         probe = app.resumed_engine(settings, MemoryJournal(), entries[:last])
-        decided = probe.accept_input(entries[last].record).entries
+        decided = probe.accept_input(entries[last].record, payload=entries[last].data).entries
         tail = entries[last:]
-        if len(decided) >= len(tail) and all(a.seq == b.seq and a.data == b.data for a, b in zip(decided, tail)):
+        # records compared decoded: an input is journaled as the bytes it came in (any JSON
+        # formatting), a decision in the canonical encoding
+        if len(decided) >= len(tail) and all(a.seq == b.seq and a.record == b.record for a, b in zip(decided, tail)):
             for entry in decided[len(tail):]:
                 journal.append(entry)
             journal.flush()
@@ -193,15 +244,16 @@ def outstanding_requests(entries: list) -> list:
 
 def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
               knowledge: Path | None = None, seed: int = 0, physics: bool = True, script: Path | None = None,
-              on_entries: Callable | None = None) -> SessionOutcome:
+              on_entries: Callable | None = None, resume: bool = False) -> SessionOutcome:
     """Engine, simulation and script in one thread, on an in-process bus (`script`, the file
-    the lines came from, is attached to the journal)."""
+    the lines came from, is attached to the journal; `resume` continues the journal in `log`)."""
     hub = buses.LocalHub()
-    engine = engine_for_log(settings, log, False, knowledge, {"scene": scene, "seed": str(seed)}, script)
+    first_ids = next_input_ids(log) if resume else None
+    engine = engine_for_log(settings, log, resume, knowledge, {"scene": scene, "seed": str(seed)}, script)
     shell = EngineShell(engine, buses.LocalBus(hub), on_entries=on_entries)
     shell.start(synchronous=True)
     try:
-        result = _drive(buses.LocalBus(hub), settings, scene, lines, echo, seed, physics)
+        result = _drive(buses.LocalBus(hub), settings, scene, lines, echo, seed, physics, first_ids=first_ids)
     finally:
         engine.journal.close()
     return SessionOutcome(result, Path(engine.journal.path))
@@ -240,7 +292,7 @@ def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resum
                  knowledge: Path | None = None, seed: int = 0, config: Path | None = None,
                  connect: bool = False, script: Path | None = None, **popen) -> subprocess.Popen:
     """`teachbus engine` in a subprocess, listening on `endpoint` (or connecting to it)."""
-    cmd = [sys.executable, "-m", "engine.cli.main", "engine", "--session", settings.session, "--log", str(log),
+    cmd = [sys.executable, "-m", "engine.cli", "engine", "--session", settings.session, "--log", str(log),
            "--connect" if connect else "--listen", endpoint, "--scene", scene, "--seed", str(seed)]
     if config is not None:
         cmd += ["--config", str(config)]
@@ -256,10 +308,24 @@ def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resum
     return subprocess.Popen(cmd, **popen)
 
 
-def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S) -> bool:
+class EngineDidNotStart(RuntimeError):
+    """The engine process ended, or never answered, before the session could begin."""
+
+
+def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S,
+                    proc: subprocess.Popen | None = None) -> bool:
+    """Whether the engine's liveliness token appears within `timeout_s`; with `proc`, the
+    engine's process, the wait ends as soon as that process exits."""
     ready = threading.Event()
     bus.watch_liveliness(keys.alive_key(session, "engine"), lambda key, alive: ready.set() if alive else None)
-    return ready.wait(timeout_s)
+    if proc is None:
+        return ready.wait(timeout_s)
+    waited = 0.0
+    while not ready.wait(0.1):
+        waited += 0.1
+        if proc.poll() is not None or waited >= timeout_s:
+            return ready.is_set()
+    return True
 
 
 def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
@@ -275,8 +341,10 @@ def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo
     proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script)
     try:
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": RECONNECT})) as bus:
-            if not wait_for_engine(bus, settings.session):
-                raise RuntimeError(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
+            if not wait_for_engine(bus, settings.session, proc=proc):
+                if proc.poll() is not None:
+                    raise EngineDidNotStart("the engine stopped before the session began (its message is above)")
+                raise EngineDidNotStart(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
             if on_event is not None:
                 bus.subscribe(keys.events_key(settings.session), lambda key, payload: on_event(payload))
             result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s,
@@ -306,7 +374,7 @@ def latest_segment(log: Path) -> Path:
 
 def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume: bool, knowledge: Path | None,
                  extra: dict[str, str], script: Path | None = None, access_file: Path | None = None,
-                 import_from: str | None = None) -> int:
+                 import_from: str | None = None, truncate_damaged: bool = False) -> int:
     """`teachbus engine`: the engine alone on the bus until SIGTERM or SIGINT.
 
     Who may send which input is `access_file`'s policy (`engine.access`; also taken from the
@@ -320,7 +388,7 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
     except access.AccessError as err:
         print(f"teachbus engine: {err}", file=sys.stderr)
         return 2
-    engine = engine_for_log(settings, log, resume, knowledge, extra, script)
+    engine = engine_for_log(settings, log, resume, knowledge, extra, script, truncate_damaged=truncate_damaged)
     engine.source_policy = policy
     with buses.ZenohBus(config) as bus:
         shell = EngineShell(engine, bus, knowledge=lambda: app.knowledge_answer(engine))
@@ -336,8 +404,13 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
 
 
 def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
-    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts."""
-    scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
+    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts.
+    An answer that cannot be read is one line on stderr, and the engine goes on without it."""
+    try:
+        scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
+    except RecursionError:
+        print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
+        return 0
     mark = engine.state["intake"].sources.get("engine")
     engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
     engine.journal.flush()
@@ -345,13 +418,13 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
 
 
 def default_log_dir() -> Path:
-    return Path(os.environ.get("TEACHBUS_RUNS", "runs"))
+    from engine.cli.preflight import default_log_dir as runs
+
+    return runs()
 
 
 def new_log_dir(scene: str) -> Path:
-    """A journal directory not used yet: `<runs>/<scene>-<n>`."""
-    base = default_log_dir()
-    n = 0
-    while (base / f"{scene}-{n}").exists():
-        n += 1
-    return base / f"{scene}-{n}"
+    """A journal directory not used yet: `<runs>/<scene>-<n>` (`engine.cli.preflight`)."""
+    from engine.cli.preflight import new_log_dir as fresh
+
+    return fresh(scene)

@@ -19,45 +19,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import signal
 import sys
 import threading
 from pathlib import Path
 
-from adapters import bus as buses
-from adapters.client import AdapterClient
-from adapters.sim_adapter import SimAdapter
-
 ENGINE_WAIT_S = 30.0
-
-
-class _CrashingSimAdapter(SimAdapter):
-    """Dies (SIGKILL, no clean-up) right after starting the `crash_at`-th requested action."""
-
-    def __init__(self, *args, crash_at: int = 0, crash_at_watch: int = 0, **kwargs) -> None:
-        super().__init__(*args, **kwargs)
-        self.crash_at = crash_at
-        self.crash_at_watch = crash_at_watch
-        self.started = 0
-        self.watched = 0
-
-    def _watch(self, request) -> None:
-        super()._watch(request)
-        self.watched += 1
-        if self.crash_at_watch and self.watched >= self.crash_at_watch:
-            _crash(f"while observing request {request.request_id} ({request.predicate})")
-
-    def _start_action(self, request) -> None:
-        super()._start_action(request)
-        self.started += 1
-        if self.crash_at and self.started >= self.crash_at:
-            _crash(f"during action request {request.request_id} ({request.name} {' '.join(request.args)})")
-
-
-def _crash(when: str) -> None:
-    print(f"teachbus sim: crashing on purpose {when}", file=sys.stderr, flush=True)
-    os.kill(os.getpid(), signal.SIGKILL)
 
 
 def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
@@ -67,14 +34,14 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
     p.add_argument("--scene", default="handover", help="scene name or .toml file")
     p.add_argument("--script", type=Path, help="session script to run (the sim is the clock, so it runs here)")
     p.add_argument("--connect", action="append", default=[], help="Zenoh endpoint of the engine (or a router)")
-    p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on")
-    p.add_argument("--config", help="a Zenoh JSON5 file: credentials, TLS (see config/ and engine/access.py)")
-    p.add_argument("--session", default="default")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on (repeatable)")
+    p.add_argument("--config", type=Path, help="a Zenoh JSON5 file: credentials, TLS (see config/ and engine/access.py)")
+    p.add_argument("--session", default="default", help="the session name in every bus key: teachbus/<session>/...")
+    p.add_argument("--seed", type=int, default=0, help="the simulation's random seed")
     world = p.add_mutually_exclusive_group()
-    world.add_argument("--physics", dest="physics", action="store_true", default=True, help="SAPIEN world (default)")
-    world.add_argument("--tabletop", dest="physics", action="store_false", help="the kinematic tabletop world")
-    p.add_argument("--seconds", type=float, default=0.0, help="without a script: stop after this much simulated time")
+    world.add_argument("--physics", dest="physics", action="store_true", default=True, help="the SAPIEN world (default)")
+    world.add_argument("--tabletop", dest="physics", action="store_false", help="the kinematic tabletop world (default: the SAPIEN world)")
+    p.add_argument("--seconds", type=float, default=0.0, help="without a script: stop after this much simulated time (default: 0, no limit)")
     p.add_argument("--engine-wait", type=float, default=ENGINE_WAIT_S, help="seconds to wait for the engine (at start, after a crash)")
     p.add_argument("--crash-at-request", type=int, default=0, help=argparse.SUPPRESS)
     p.add_argument("--crash-at-observation", type=int, default=0, help=argparse.SUPPRESS)
@@ -83,18 +50,19 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
+    from adapters import bus as buses
+    from adapters.client import AdapterClient
     from adapters.runner import SessionRunner
-    from adapters.session_script import ScriptError, load_script
+    from engine.cli import preflight, scenes
+    from engine.cli.sim_faults import CrashingSimAdapter
     from engine.cli.session import simulation_adapter, wait_for_engine
 
-    lines = None
-    if args.script is not None:
-        try:
-            lines = load_script(args.script)
-        except (OSError, ScriptError) as err:
-            print(f"teachbus sim: {err}", file=sys.stderr)
-            return 2
-    config = buses.BusConfig(listen=tuple(args.listen), connect=tuple(args.connect), config_file=args.config,
+    preflight.check_session_name(args.session)
+    scenes.check_scene(args.scene)
+    preflight.check_bus(args.listen, args.connect, args.config)
+    lines = preflight.check_script(args.script) if args.script is not None else None
+    config = buses.BusConfig(listen=tuple(args.listen), connect=tuple(args.connect),
+                             config_file=str(args.config) if args.config else None,
                              extra={"connect/retry": '{"period_init_ms": 200, "period_max_ms": 1000, "period_increase_factor": 2}'})
     stop = threading.Event()
     if lines is None:  # the clock alone stops cleanly; with a script, a signal ends the process
@@ -106,7 +74,7 @@ def run(args: argparse.Namespace) -> int:
                   f"within {args.engine_wait:.0f} s", file=sys.stderr)
             return 3
         sim = simulation_adapter(bus, args.session, args.scene, args.seed, args.physics, args.engine_wait,
-                                 handover_adapter=_CrashingSimAdapter, crash_at=args.crash_at_request,
+                                 handover_adapter=CrashingSimAdapter, crash_at=args.crash_at_request,
                                  crash_at_watch=args.crash_at_observation)
         world = sim.world
         if lines is None:
@@ -128,7 +96,16 @@ def run(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return run(parser().parse_args(argv))
+    from engine.cli import errors
+
+    try:
+        return run(parser().parse_args(argv))
+    except Exception as err:  # noqa: BLE001 - as `teachbus sim` does (engine.cli.main)
+        message = errors.describe(err)
+        if message is None:
+            raise
+        print(f"teachbus sim: {message}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

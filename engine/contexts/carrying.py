@@ -105,16 +105,39 @@ def _context_start(net: Network, learning: LearningState, c: Carrying, situation
     return _next_step(net, learning, c, situation, robot, notes)
 
 
-def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
-               notes: tuple[tuple[str, dict], ...]) -> Plan:
-    """The next goal for the running context: its action on the object of attention, or a stroll."""
+class Check(NamedTuple):
+    """The running context's conditions at one read-out (see `check`)."""
+
+    context: str
+    satisfied: bool  # its action's effect holds: the context is done
+    gripper_ok: bool  # the gripper is as its action needs (holding for a move, empty otherwise)
+    attention: str  # the object of attention now ("" none)
+
+
+def check(net: Network, learning: LearningState, c: Carrying, situation: Situation) -> Check:
+    """Re-check the running context's conditions against what the robot believes now (done at
+    every read-out of the reader while a goal is carried out)."""
     ctx = _contexts(learning)[c.remaining[0]]
     action = ACTIONS[ctx.action]
-    if action.holding and situation.holding is None:
-        return _abandon(c, "I am not holding anything to move", notes)
+    obj = attention_of(net, ctx, situation)
+    return Check(context=ctx.name, satisfied=action.satisfied(net, situation, ctx.attention),
+                 gripper_ok=(situation.holding is not None) == action.holding, attention=obj.name if obj else "")
+
+
+def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
+               notes: tuple[tuple[str, dict], ...]) -> Plan:
+    """The next goal for the running context: none when its effect already holds (the context is
+    done), else its action on the object of attention, or a stroll."""
+    ctx = _contexts(learning)[c.remaining[0]]
+    action = ACTIONS[ctx.action]
     if action.primitive == GRIP and situation.holding is not None:
         # Already holding: the Grab's effect holds, the context is done.
         return _context_done(net, learning, c, situation, robot, notes)
+    if not action.holding and action.satisfied(net, situation, ctx.attention):
+        # Explore and Reach: the object of attention came near while strolling (a person walked up).
+        return _context_done(net, learning, c, situation, robot, notes)
+    if action.holding and situation.holding is None:
+        return _abandon(c, "I am not holding anything to move", notes)
     obj = attention_of(net, ctx, situation)
     if obj is not None:
         phase = "grab" if action.primitive == GRIP else ("carry" if action.holding else "reach")

@@ -1,15 +1,25 @@
-"""The rubble experiment: teach "Take the Rubble from Human" by demonstration, then reproduce it primed with concrete."""
+"""The rubble experiment (seed 001, IV-V): teach "Take the Rubble from Human" by tele-operated
+demonstrations, learn its contexts (tables I-VI, printed beside the seed's), reproduce it
+primed with concrete, then ask for it explicitly beside a person.
+
+The seed's protocol (the default) shows the same person and objects in every demonstration;
+the tutor tele-operates "Explore and Reach" by exploring until the target is in range. The
+competing goals "Inspect Red Sign" and "Report the Victim" are demonstrated twice each; the
+latter's "Report Victim" competes with "Get Rubble" once a person is found (seed Fig. 9)."""
 
 from __future__ import annotations
 
 import math
+import tomllib
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Protocol
 
 import numpy as np
 
 from engine.contexts import execution, inference
 from engine.contexts.actions import GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
+from engine.contexts.execution import stroll_waypoint
 from engine.contexts.learning import (
     Command, LearningState, begin_demonstration, end_demonstration, initial_learning_state,
     learn_contexts, observe, record_command, to_json_state,
@@ -20,10 +30,20 @@ from engine.contexts.world import TICK_NS, World, make_world, tick
 
 GOAL = "Take the Rubble from Human"
 OTHER_GOAL = "Inspect Red Sign"
+REPORT_GOAL = "Report the Victim"  # its second context, "Report Victim", competes with "Get Rubble" (seed Fig. 9)
 HUMANS = ("David", "John", "Kate", "Mary")
 TEACHING_RUBBLE = ("Brick", "Stone1", "Stone2")
 ALL_RUBBLE = ("Brick", "Concrete", "Stone1", "Stone2")
-MAX_PHASE_TICKS = 400
+MAX_PHASE_TICKS = 1500
+# seed: every demonstration "with the same person and objects" (John, Stone1), as the seed ran
+# it; varied: a seeded person and rubble per demonstration.
+PROTOCOLS = ("seed", "varied")
+# explore: the tutor explores until the target is read (seed 001, IV); direct: straight to it.
+TUTORS = ("explore", "direct")
+SEED_HUMAN, SEED_RUBBLE = "John", "Stone1"  # "John picks up a piece of stone (Stone1)" (seed 001, IV)
+SEED_VICTIM = "Kate"  # the victim of the competing goal's demonstrations (the seed names none)
+SEED_TABLES = Path(__file__).with_name("seed001_tables.toml")
+REQUEST = "Take the rubble from the human"  # the explicit request of the explicit run
 MAX_RUN_TICKS = 3000
 
 Progress = Callable[[str], None] | None
@@ -37,6 +57,8 @@ class DemoSetup:
     rubble: str
     positions: dict[str, tuple[float, float]] = field(default_factory=dict)
     bystander: str | None = None
+    offers: bool = True  # the person hands the rubble over (False: a victim, who lies still)
+    robot: tuple[float, float] = (0.0, 0.0)  # where the robot starts
 
 
 def layout(rng: np.random.Generator, human: str, rubble: str) -> dict[str, tuple[float, float]]:
@@ -59,14 +81,29 @@ def layout(rng: np.random.Generator, human: str, rubble: str) -> dict[str, tuple
     return pos
 
 
-def plan_demos(rng: np.random.Generator, demos: int) -> list[DemoSetup]:
-    """Vary which person, which (teaching) rubble and the positions, from the seeded generator."""
+def plan_demos(rng: np.random.Generator, demos: int, protocol: str = "varied") -> list[DemoSetup]:
+    """The demonstrations' scenes. "seed": one seeded scene, the same person (John), rubble
+    (Stone1) and places in every demonstration, only the reader's noise differing; "varied": a
+    seeded person, (teaching) rubble and layout per demonstration."""
+    if protocol not in PROTOCOLS:
+        raise ValueError(f"unknown protocol {protocol!r} (one of {', '.join(PROTOCOLS)})")
+    if protocol == "seed":
+        same = DemoSetup(human=SEED_HUMAN, rubble=SEED_RUBBLE, positions=layout(rng, SEED_HUMAN, SEED_RUBBLE))
+        return [same] * demos
     plans = []
     for _ in range(demos):
         human = HUMANS[int(rng.integers(len(HUMANS)))]
         rubble = TEACHING_RUBBLE[int(rng.integers(len(TEACHING_RUBBLE)))]
         plans.append(DemoSetup(human=human, rubble=rubble, positions=layout(rng, human, rubble)))
     return plans
+
+
+def victim_setup(rng: np.random.Generator, protocol: str = "varied") -> DemoSetup:
+    """A scene of the competing goal: a person lying still (no rubble near them, nothing offered)."""
+    victim = SEED_VICTIM if protocol == "seed" else HUMANS[int(rng.integers(len(HUMANS)))]
+    positions = layout(rng, victim, "Concrete")
+    positions["Concrete"] = (40.0 + 3.0 * len(positions), 40.0)  # out of the reader's range
+    return DemoSetup(human=victim, rubble="Concrete", positions=positions, offers=False)
 
 
 class Stage(Protocol):
@@ -159,49 +196,108 @@ def _world_for(setup: DemoSetup, time_ns: int) -> World:
     pos = dict(setup.positions)
     if setup.bystander is not None:
         pos.setdefault(setup.bystander, (0.0, 0.0))
-    return make_world(pos, offers=((setup.human, setup.rubble),), bystander=setup.bystander, time_ns=time_ns)
+    offers = ((setup.human, setup.rubble),) if setup.offers else ()
+    return make_world(pos, robot=setup.robot, offers=offers, bystander=setup.bystander, time_ns=time_ns)
+
+
+class Explorer:
+    """How the tutor tele-operates "Explore and Reach" (seed 001, IV: "by executing Explore and Reach
+    action frequently via tele-operation until detecting a human"): the robot's own square spiral
+    (`execution.stroll_waypoint`) from where the robot stands, until the target's tag has been
+    read or is within the reader's nominal range (the tutor watches the robot's camera: a tag
+    missed at the edge of the range does not send them round the spiral again); from then on
+    straight to the target."""
+
+    def __init__(self, stage: "Stage", target: str, direct: bool = False, sure_m: float = 4.0) -> None:
+        self.stage, self.target, self.sure_m = stage, target, sure_m
+        self.anchor = stage.robot_xy
+        self.index = 0
+        self.seen = direct  # a direct tutor drives straight to the target from the start
+
+    def call(self) -> PrimitiveCall:
+        if self.seen:
+            return PrimitiveCall(GO_TO, *self.stage.bodies()[self.target])
+        x, y = self.stage.robot_xy
+        wx, wy = stroll_waypoint(self.anchor, self.index)
+        if math.hypot(wx - x, wy - y) <= 0.2:
+            self.index += 1
+            wx, wy = stroll_waypoint(self.anchor, self.index)
+        return PrimitiveCall(GO_TO, x=wx, y=wy, stop_m=0.0)
+
+    def saw(self, reads: dict[str, float]) -> None:
+        self.seen = self.seen or self.target in reads or _distance(self.stage, self.target) <= self.sure_m
+
+
+class _Teleop:
+    """One demonstration being tele-operated: each phase's commands recorded, each tick's read-out observed."""
+
+    def __init__(self, net: Network, state: LearningState, stage: "Stage", rng: np.random.Generator,
+                 reader: ReaderModel, tutor: str = "explore") -> None:
+        if tutor not in TUTORS:
+            raise ValueError(f"unknown tutor {tutor!r} (one of {', '.join(TUTORS)})")
+        self.net, self.state, self.stage, self.rng, self.reader = net, state, stage, rng, reader
+        self.direct = tutor == "direct"
+
+    def phase(self, label: str, call_of: Callable[[], PrimitiveCall], done: Callable[[], bool],
+              saw: Callable[[dict[str, float]], None] = lambda _reads: None) -> None:
+        stage = self.stage
+        for _ in range(MAX_PHASE_TICKS):
+            if done():
+                return
+            call = call_of()
+            self.state = record_command(self.state, Command(call=call, time_ns=stage.time_ns,
+                                                            holding=stage.holding_name is not None, context=label))
+            stage.act(call)
+            reads = dict(_percepts(self.net, stage, self.rng, self.reader))
+            saw(reads)
+            self.state = observe(self.net, self.state, reads, stage.time_ns)
+        raise RuntimeError(f"demonstration phase {label!r} did not finish")
+
+    def explore_and_reach(self, label: str, target: str) -> None:
+        explorer = Explorer(self.stage, target, self.direct, self.reader.range_m)
+        self.phase(label, explorer.call, lambda: _distance(self.stage, target) <= NEAR_M, explorer.saw)
 
 
 def demonstrate_goal(net: Network, state: LearningState, setup: DemoSetup, rng: np.random.Generator,
-                     reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage) -> tuple[LearningState, Stage]:
-    """The tutor tele-operates one demonstration: Find Human, Get Rubble, Move Rubble, release."""
+                     reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage,
+                       tutor: str = "explore") -> tuple[LearningState, Stage]:
+    """The tutor tele-operates one demonstration: Find Human (exploring until the person is read),
+    Get Rubble, Move Rubble (exploring until the safe sign is read), release."""
     stage = stage_factory(setup, time_ns)
-    state = begin_demonstration(net, state, GOAL, stage.time_ns)
-
-    def run(state: LearningState, label: str, call_of: Callable[[], PrimitiveCall], done: Callable[[], bool]) -> LearningState:
-        for _ in range(MAX_PHASE_TICKS):
-            if done():
-                return state
-            call = call_of()
-            state = record_command(state, Command(call=call, time_ns=stage.time_ns, holding=stage.holding_name is not None, context=label))
-            stage.act(call)
-            state = observe(net, state, dict(_percepts(net, stage, rng, reader)), stage.time_ns)
-        raise RuntimeError(f"demonstration phase {label!r} did not finish")
-
-    human, rubble = setup.human, setup.rubble
-    state = run(state, "Find Human", lambda: PrimitiveCall(GO_TO, *stage.bodies()[human]), lambda: _distance(stage, human) <= NEAR_M)
-    state = run(state, "Get Rubble", lambda: PrimitiveCall(GRIP, obj=rubble, close=True), lambda: stage.holding_name == rubble)
-    state = run(state, "Move Rubble", lambda: PrimitiveCall(GO_TO, *stage.bodies()["Safe Sign"]),
-                lambda: _distance(stage, "Safe Sign") <= NEAR_M)
+    teleop = _Teleop(net, begin_demonstration(net, state, GOAL, stage.time_ns), stage, rng, reader, tutor)
+    rubble = setup.rubble
+    teleop.explore_and_reach("Find Human", setup.human)
+    teleop.phase("Get Rubble", lambda: PrimitiveCall(GRIP, obj=rubble, close=True), lambda: stage.holding_name == rubble)
+    teleop.explore_and_reach("Move Rubble", "Safe Sign")
     release = PrimitiveCall(GRIP, obj=rubble, close=False)
-    state = record_command(state, Command(call=release, time_ns=stage.time_ns, holding=True))
+    state = record_command(teleop.state, Command(call=release, time_ns=stage.time_ns, holding=True))
     stage.act(release)
     return end_demonstration(state, stage.time_ns), stage
 
 
 def demonstrate_red_sign(net: Network, state: LearningState, setup: DemoSetup, rng: np.random.Generator,
-                         reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage) -> tuple[LearningState, Stage]:
-    """A second, competing goal: drive to the red sign (one context, Explore and Reach)."""
+                         reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage,
+                       tutor: str = "explore") -> tuple[LearningState, Stage]:
+    """A second, competing goal: explore until the red sign is read, then drive to it (one context)."""
     stage = stage_factory(setup, time_ns)
-    state = begin_demonstration(net, state, OTHER_GOAL, stage.time_ns)
-    for _ in range(MAX_PHASE_TICKS):
-        if _distance(stage, "Red Sign") <= NEAR_M:
-            break
-        call = PrimitiveCall(GO_TO, *stage.bodies()["Red Sign"])
-        state = record_command(state, Command(call=call, time_ns=stage.time_ns, holding=False, context="Find Red Sign"))
-        stage.act(call)
-        state = observe(net, state, dict(_percepts(net, stage, rng, reader)), stage.time_ns)
-    return end_demonstration(state, stage.time_ns), stage
+    teleop = _Teleop(net, begin_demonstration(net, state, OTHER_GOAL, stage.time_ns), stage, rng, reader, tutor)
+    teleop.explore_and_reach("Find Red Sign", "Red Sign")
+    return end_demonstration(teleop.state, stage.time_ns), stage
+
+
+def demonstrate_report(net: Network, state: LearningState, setup: DemoSetup, rng: np.random.Generator,
+                       reader: ReaderModel, time_ns: int, stage_factory: StageFactory = kinematic_stage,
+                       tutor: str = "explore") -> tuple[LearningState, Stage]:
+    """The goal whose "Report Victim" context competes with "Get Rubble" once a person is found
+    (seed 001, V.A, Fig. 9): find the victim, then report at the red sign (named by the tutor, so a
+    second Explore and Reach context)."""
+    stage = stage_factory(setup, time_ns)
+    teleop = _Teleop(net, begin_demonstration(net, state, REPORT_GOAL, stage.time_ns), stage, rng, reader, tutor)
+    teleop.explore_and_reach("Find Victim", setup.human)
+    # The tutor knows where victims are reported: straight there.
+    teleop.phase("Report Victim", lambda: PrimitiveCall(GO_TO, *stage.bodies()["Red Sign"]),
+                 lambda: _distance(stage, "Red Sign") <= NEAR_M)
+    return end_demonstration(teleop.state, stage.time_ns), stage
 
 
 def situation_of(stage: Stage, memory: dict[str, tuple[float, float, int]], delay_ns: int) -> Situation:
@@ -214,8 +310,14 @@ def situation_of(stage: Stage, memory: dict[str, tuple[float, float, int]], dela
 
 def reproduce(net: Network, state: LearningState, goal: str, world: World | Stage, network: NetworkState,
               rng: np.random.Generator, reader: ReaderModel, explicit: bool = False,
-              max_ticks: int = MAX_RUN_TICKS) -> dict[str, Any]:
-    """Carry out `goal` in the world (kinematic or SAPIEN) until its contexts are done; returns the outcome."""
+              max_ticks: int = MAX_RUN_TICKS, look_ticks: int = 1) -> dict[str, Any]:
+    """Carry out `goal` in the world (kinematic or SAPIEN) until its contexts are done; returns the outcome.
+
+    The robot first reads `look_ticks` times standing still, then determines the goal's pending
+    contexts (leading ones whose effect already holds are skipped). Every tick it re-checks the
+    running context's conditions (`execution.step`); when a context ends, the contexts the
+    network activates then are recorded in `transitions`, competitors from other goals included
+    (seed 001, V.A: after Find Human, Get Rubble and Report Victim)."""
     stage = _as_stage(world)
     memory: dict[str, tuple[float, float, int]] = {}
 
@@ -227,13 +329,17 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
             memory[name] = (x, y, stage.time_ns)
         return activate(net, network, dict(reads), stage.time_ns)
 
-    network = sense(network)
+    for k in range(max(1, look_ticks)):
+        if k:
+            stage.act(None)
+        network = sense(network)
     first = situation_of(stage, memory, net.delay_ns)
     remaining = inference.pending_contexts(net, state, goal, first)
     g = next(x for x in state.goals if x.name == goal)
     skipped = [c for c in g.contexts if c not in remaining]
     ex = execution.start(goal, remaining)
     ticks = 0
+    transitions: list[dict[str, Any]] = []
 
     def here() -> tuple[float, float]:
         x, y = stage.robot_xy
@@ -241,7 +347,10 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
 
     path = [here()]
     while not ex.done and ticks < max_ticks:
+        before = ex.remaining
         ex, call = execution.step(net, state, ex, situation_of(stage, memory, net.delay_ns))
+        if ex.remaining != before:
+            transitions.append(_transition(net, state, g, before, ex.remaining, network, ticks))
         if ex.done:
             break
         stage.act(call)
@@ -254,14 +363,37 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
         "goal": goal,
         "explicit": explicit,
         "simulation": stage.kind,
+        "checked": list(g.contexts),
+        "pending": list(remaining),
         "skipped": skipped,
         "completed": ex.done,
         "ticks": ticks,
+        "condition_checks": ticks + 1,  # the running context's conditions, once per tick
         "time_s": ticks * TICK_NS / 1e9,
         "settled": settled,
+        "transitions": transitions,
         "log": list(ex.log),
         "path": path,
         "final_world": stage.snapshot(),
+    }
+
+
+def _transition(net: Network, state: LearningState, goal, before: tuple[str, ...], after: tuple[str, ...],
+                network: NetworkState, tick_no: int) -> dict[str, Any]:
+    """A context ended: which contexts the network activates now, and the one the goal takes next."""
+    scores = inference.context_activation(net, state.contexts, network)
+    ranked = sorted(scores.items(), key=lambda kv: (-kv[1], kv[0]))
+    owner = {c: x.name for x in state.goals for c in x.contexts}
+    done = before[: len(before) - len(after)]
+    nxt = after[0] if after else None
+    others = [c for c, v in ranked if v > 0.0 and c not in goal.contexts]
+    return {
+        "tick": tick_no,
+        "done": list(done),
+        "next": nxt,
+        "activation": {c: round(v, 4) for c, v in ranked if v > 0.0},
+        "goal_of": {c: owner.get(c) for c, v in ranked if v > 0.0},
+        "competitor": others[0] if others else None,  # the most activated context of another goal
     }
 
 
@@ -290,44 +422,59 @@ Advance = Callable[[int, int], None] | None  # (steps done, steps in all): demon
 
 def teach_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
                  setups: list[DemoSetup] | None = None, reader: ReaderModel = ReaderModel(),
-                 ontology: str | None = None, other_goal: bool = True,
-                 stage_factory: StageFactory = kinematic_stage, advance: Advance = None,
+                 ontology: str | None = None, other_goal: bool = True, protocol: str = "seed",
+                 tutor: str = "explore", stage_factory: StageFactory = kinematic_stage, advance: Advance = None,
                  total_steps: int | None = None) -> Taught:
-    """Demonstrate the rubble goal `demos` times (and two demonstrations of a competing goal), then learn.
+    """Demonstrate the rubble goal `demos` times (`protocol`: see PROTOCOLS; `tutor`: see TUTORS) and, with
+    `other_goal`, two demonstrations of each competing goal (Inspect Red Sign, Report the Victim),
+    then learn.
 
     The demonstrations run in the world `stage_factory` builds (kinematic 2-D by default)."""
     say = progress or (lambda _msg: None)
     net = load_network(ontology)
     rng = np.random.default_rng(seed)
-    plans = list(setups) if setups is not None else plan_demos(rng, demos)
+    plans = list(setups) if setups is not None else plan_demos(rng, demos, protocol)
     if len(plans) < 2:
         raise ValueError("context learning needs at least two demonstrations")
     sensor_rng = np.random.default_rng([seed, 1])
     state = initial_learning_state(net)
     t = 0
-    others = 2 if other_goal else 0
+    others = OTHER_DEMOS if other_goal else 0
     total = total_steps or (len(plans) + others)
     done = 0
+
+    def step(message: str) -> None:
+        nonlocal done
+        say(message)
+        done += 1
+        if advance is not None:
+            advance(done, total)
+
     for k, setup in enumerate(plans):
-        state, stage = demonstrate_goal(net, state, setup, sensor_rng, reader, t, stage_factory)
+        state, stage = demonstrate_goal(net, state, setup, sensor_rng, reader, t, stage_factory, tutor)
         t = stage.time_ns + 1_000_000_000
-        say(f"demonstration {k + 1}/{len(plans)}: {setup.human} hands over {setup.rubble}"
-            + (f", {setup.bystander} in view throughout" if setup.bystander else ""))
-        done += 1
-        if advance is not None:
-            advance(done, total)
-    for k in range(others):
-        setup = plan_demos(rng, 1)[0]
-        state, stage = demonstrate_red_sign(net, state, setup, sensor_rng, reader, t, stage_factory)
-        t = stage.time_ns + 1_000_000_000
-        say(f"demonstration {k + 1}/2 of {OTHER_GOAL!r}")
-        done += 1
-        if advance is not None:
-            advance(done, total)
+        step(f"demonstration {k + 1}/{len(plans)}: {setup.human} hands over {setup.rubble}"
+             + (f", {setup.bystander} in view throughout" if setup.bystander else ""))
+    if other_goal:
+        # The seed's protocol shows each goal twice in one scene; the varied one in two.
+        signs = plan_demos(rng, 2, protocol)
+        for k in range(2):
+            state, stage = demonstrate_red_sign(net, state, signs[k], sensor_rng, reader, t, stage_factory, tutor)
+            t = stage.time_ns + 1_000_000_000
+            step(f"demonstration {k + 1}/2 of {OTHER_GOAL!r}")
+        victim = victim_setup(rng, protocol)
+        for k in range(2):
+            setup = victim if protocol == "seed" else victim_setup(rng, protocol)
+            state, stage = demonstrate_report(net, state, setup, sensor_rng, reader, t, stage_factory, tutor)
+            t = stage.time_ns + 1_000_000_000
+            step(f"demonstration {k + 1}/2 of {REPORT_GOAL!r}: {setup.human} found, reported at the red sign")
     state, tables = learn_contexts(net, state)
     tables = [tb for tb in tables if tb["goal"] == GOAL] + [tb for tb in tables if tb["goal"] != GOAL]
     say("learned contexts: " + ", ".join(c.name for c in state.contexts))
     return Taught(net=net, state=state, tables=tables, setups=plans, rng=rng, time_ns=t)
+
+
+OTHER_DEMOS = 4  # two of Inspect Red Sign, two of Report the Victim
 
 
 def rubble_outcome(run: dict[str, Any], rubble: str) -> dict[str, Any]:
@@ -343,18 +490,21 @@ def rubble_outcome(run: dict[str, Any], rubble: str) -> dict[str, Any]:
 
 def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
                setups: list[DemoSetup] | None = None, reader: ReaderModel = ReaderModel(),
-               ontology: str | None = None, learning_stage: StageFactory = kinematic_stage,
+               ontology: str | None = None, protocol: str = "seed", tutor: str = "explore",
+               learning_stage: StageFactory = kinematic_stage,
                reproduction_stage: StageFactory = kinematic_stage, advance: Advance = None) -> dict[str, Any]:
-    """Teach the rubble goal from `demos` seeded demonstrations, then, primed with concrete, carry it out.
+    """Teach the rubble goal from `demos` seeded demonstrations, then, primed with concrete, carry it out;
+    then ask for it explicitly with the robot next to a person (Find Human is skipped).
 
-    `learning_stage` builds the world of each demonstration and `reproduction_stage` the world the
-    selected goal is carried out in (both kinematic 2-D by default; the CLI passes the SAPIEN
-    rubble world for the reproduction). `advance(done, total)` is told after each demonstration
-    and after the reproduction."""
+    `protocol` and `tutor`: see PROTOCOLS and TUTORS. `learning_stage` builds the world of each
+    demonstration and `reproduction_stage` the world the primed goal is carried out in (both
+    kinematic 2-D by default; the CLI passes the SAPIEN rubble world for the reproduction); the
+    explicit run is kinematic. `advance(done, total)` is told after each demonstration and after
+    the reproduction."""
     say = progress or (lambda _msg: None)
-    total = (len(setups) if setups is not None else demos) + 2 + 1
-    taught = teach_rubble(demos, seed, progress, setups=setups, reader=reader, ontology=ontology,
-                          stage_factory=learning_stage, advance=advance, total_steps=total)
+    total = (len(setups) if setups is not None else demos) + OTHER_DEMOS + 1
+    taught = teach_rubble(demos, seed, progress, setups=setups, reader=reader, ontology=ontology, protocol=protocol,
+                          tutor=tutor, stage_factory=learning_stage, advance=advance, total_steps=total)
     net, state, rng, t = taught.net, taught.state, taught.rng, taught.time_ns
 
     # Reproduction: a person (maybe never met) hands over a piece of concrete, never used in teaching.
@@ -373,16 +523,21 @@ def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
         outcome.update(rubble_outcome(run, "Concrete"))
         say(f"reproduction ({stage.kind}): {'rubble at the safe sign' if outcome['rubble_at_safe_sign'] else 'NOT completed'}"
             f" after {outcome['time_s']:.1f} s")
+    explicit = explicit_run(net, state, scene, t, np.random.default_rng([seed, 3]), reader)
+    say(f"explicit {REQUEST!r}: {explicit.get('goal')!r}, skipped {explicit.get('skipped')}")
     if advance is not None:
         advance(total, total)
     return _json_safe({
         "seed": seed,
+        "protocol": protocol,
+        "tutor": tutor,
         "simulation": {"learning": _stage_kind(learning_stage, taught.setups[0], 0),
                        "reproduction": outcome.get("simulation", _stage_kind(reproduction_stage, scene, t))},
         "demos": [{"human": s.human, "rubble": s.rubble, "bystander": s.bystander,
                    "positions": {k: [round(v[0], 3), round(v[1], 3)] for k, v in sorted(s.positions.items())}}
                   for s in taught.setups],
         "tables": taught.tables,
+        "seed_tables": seed_tables(),
         "state": to_json_state(state),
         "selection": {
             "unprimed": _selection_json(unprimed),
@@ -391,7 +546,36 @@ def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
         },
         "primed_activation": {k: round(v, 4) for k, v in activation_of(net, primed_net).items() if v > 0},
         "outcome": outcome,
+        "explicit": explicit,
     })
+
+
+def explicit_run(net: Network, state: LearningState, scene: DemoSetup, time_ns: int, rng: np.random.Generator,
+                 reader: ReaderModel) -> dict[str, Any]:
+    """Explicit goal determination (seed 001, V.B): the user asks for the goal (REQUEST) while the
+    robot stands next to the person of `scene`; the goal's contexts are checked top-down and
+    Find Human, already satisfied, is skipped. Carried out in the kinematic world."""
+    goal = inference.goal_from_request(state, REQUEST)
+    if goal is None:
+        return {"request": REQUEST, "goal": None}
+    hx, hy = scene.positions[scene.human]
+    d = math.hypot(hx, hy) or 1.0
+    robot = (hx - 0.8 * hx / d, hy - 0.8 * hy / d)  # 0.8 m short of the person, on the way from the start
+    near = DemoSetup(human=scene.human, rubble=scene.rubble, positions=scene.positions, robot=robot)
+    run = reproduce(net, state, goal, _world_for(near, time_ns), initial_state(net, time_ns), rng, reader,
+                    explicit=True, look_ticks=3)
+    return {"request": REQUEST, "robot_start": [round(robot[0], 3), round(robot[1], 3)],
+            **rubble_outcome(run, scene.rubble)}
+
+
+def seed_tables() -> list[dict[str, Any]]:
+    """Seed 001's tables I-VI (seed001_tables.toml), per context: F crit and per node
+    BG, WG, T, BDF, WDF, TDF, F and weight."""
+    data = tomllib.loads(SEED_TABLES.read_text())
+    keys = ("BG", "WG", "T", "BDF", "WDF", "TDF", "F", "weight")
+    return [{"context": tb["context"], "tables": tb["tables"], "F_crit": tb["F_crit"],
+             "rows": {node: dict(zip(keys, values)) for node, values in tb["rows"].items()}}
+            for tb in data["table"]]
 
 
 def _stage_kind(factory: StageFactory, setup: DemoSetup, t: int) -> str:
@@ -419,25 +603,55 @@ def _selection_json(sel: inference.Selection) -> dict[str, Any]:
 ROMAN = ("I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X", "XI", "XII")
 
 
+def _seed_columns(seed: dict[str, Any] | None, node: str, keys: tuple[str, ...], width: int = 9) -> str:
+    """The seed's values of `node` (blank when the seed's table has no such node)."""
+    row = (seed or {}).get("rows", {}).get(node)
+    if row is None:
+        return "".join(f"{'':>{width}}" for _ in keys) if seed else ""
+    return "".join(f"{row[k]:>{width}.4g}" for k in keys)
+
+
+def _context_table_lines(tb: dict[str, Any], seed: dict[str, Any] | None) -> tuple[list[str], list[str]]:
+    """One context's ANOVA table and weight table, with the seed's columns when it has this context."""
+    ours = [r["node"] for r in tb["rows"]]
+    extra = [n for n in (seed or {}).get("rows", {}) if n not in ours]  # nodes only the seed's table has
+    by_node = {r["node"]: r for r in tb["rows"]}
+    head_seed = f"  |{'seed BG':>9}{'WG':>9}{'Cal. F':>9}" if seed else ""
+    anova = [f"{'Node':<11}{'BG':>10}{'WG':>10}{'T':>10}{'BDF':>5}{'WDF':>5}{'TDF':>5}{'Cal. F':>11}{'F crit':>8}  kept{head_seed}"]
+    weights = [f"{'Node':<11}{'Weight':>8}" + (f"  |{'seed':>8}" if seed else "")]
+    for node in ours + extra:
+        r = by_node.get(node)
+        seed_anova = f"  |{_seed_columns(seed, node, ('BG', 'WG', 'F'))}" if seed else ""
+        seed_weight = f"  |{_seed_columns(seed, node, ('weight',), 8)}" if seed else ""
+        if r is None:
+            anova.append(f"{node:<11}{'(not in our network or never active)':<69}{seed_anova}")
+            weights.append(f"{node:<11}{'—':>8}{seed_weight}")
+            continue
+        f = r["F"] if isinstance(r["F"], str) else f"{r['F']:.4g}"
+        anova.append(f"{node:<11} {r['BG']:>9.4g} {r['WG']:>9.4g} {r['T']:>9.4g}{r['BDF']:>5}{r['WDF']:>5}{r['TDF']:>5}"
+                     f" {f:>10}{r['F_crit']:>8.4g}  {'yes' if r['kept'] else 'NO ':<4}{seed_anova}")
+        weights.append(f"{node:<11}{r['weight']:>8.4f}{seed_weight}" + ("" if r["kept"] else "  (disconnected)"))
+    return anova, weights
+
+
 def format_tables(result: dict[str, Any]) -> str:
-    """Plain-text tables I-VI (per context: ANOVA values, then weights), goals and the outcome."""
+    """Plain-text tables I-VI (per context: ANOVA values, then weights) beside the seed's, the
+    other goals' tables, goal selection (implicit and explicit) and the outcomes."""
     out: list[str] = []
+    seeds = {tb["context"]: tb for tb in result.get("seed_tables", [])}
     n = 0
     for tb in result["tables"]:
         title = tb["context"].upper()
+        seed = seeds.get(tb["context"]) if tb["goal"] == GOAL else None
+        anova, weights = _context_table_lines(tb, seed)
+        beside = f"; seed: F crit {seed['F_crit']}, its table {seed['tables'][0]}" if seed else ""
         out.append(f"TABLE {ROMAN[n] if n < len(ROMAN) else n + 1}  \"{title}\" CONTEXT LEARNING VALUES  "
-                   f"(goal {tb['goal']!r}, action {tb['action']!r}, samples {tb['samples']})")
-        out.append(f"{'Node':<11}{'BG':>10}{'WG':>10}{'T':>10}{'BDF':>5}{'WDF':>5}{'TDF':>5}{'Cal. F':>11}{'F crit':>8}  kept")
-        for r in tb["rows"]:
-            f = r["F"] if isinstance(r["F"], str) else f"{r['F']:.4g}"
-            out.append(f"{r['node']:<11} {r['BG']:>9.4g} {r['WG']:>9.4g} {r['T']:>9.4g}{r['BDF']:>5}{r['WDF']:>5}{r['TDF']:>5}"
-                       f" {f:>10}{r['F_crit']:>8.4g}  {'yes' if r['kept'] else 'NO'}")
+                   f"(goal {tb['goal']!r}, action {tb['action']!r}, samples {tb['samples']}{beside})")
+        out.extend(anova)
         out.append("")
         n += 1
         out.append(f"TABLE {ROMAN[n] if n < len(ROMAN) else n + 1}  \"{title}\" WEIGHT VALUES  (object of attention: {tb['attention']})")
-        out.append(f"{'Node':<11}{'Weight':>8}")
-        for r in tb["rows"]:
-            out.append(f"{r['node']:<11}{r['weight']:>8.4f}" + ("" if r["kept"] else "  (disconnected)"))
+        out.extend(weights)
         out.append("")
         n += 1
     out.append("GOALS")
@@ -445,8 +659,8 @@ def format_tables(result: dict[str, Any]) -> str:
         out.append(f"  {g}: {' -> '.join(seq)}")
     sel = result["selection"]
     out.append("")
-    out.append(f"GOAL SELECTION  unprimed: {sel['unprimed']['goal']}   primed with Concrete: {sel['primed_with_concrete']['goal']}"
-               f"   after observing Grab: {sel['facilitated_by_grab']['goal']}")
+    out.append(f"GOAL SELECTION (implicit)  unprimed: {sel['unprimed']['goal']}   primed with Concrete: "
+               f"{sel['primed_with_concrete']['goal']}   after observing Grab: {sel['facilitated_by_grab']['goal']}")
     for g, s in sel["primed_with_concrete"]["goal_scores"].items():
         out.append(f"  {g}: {s:.4f}")
     o = result["outcome"]
@@ -454,9 +668,31 @@ def format_tables(result: dict[str, Any]) -> str:
     if o.get("selected") is None:
         out.append("OUTCOME  no goal selected")
     else:
-        where = f" in the {o['simulation']} world" if o.get("simulation") else ""
-        out.append(f"OUTCOME  {o['goal']}: {'completed' if o['completed'] else 'not completed'}{where} in {o['time_s']:.1f} s; "
-                   f"{o['human']} handed over {o['rubble']}; rubble {o['rubble_to_safe_sign_m']:.2f} m from the safe sign"
-                   f" -> {'AT the safe sign' if o['rubble_at_safe_sign'] else 'NOT at the safe sign'}")
-        out.extend(f"  {line}" for line in o["log"])
+        out.extend(_run_lines("OUTCOME", o))
+    e = result.get("explicit")
+    if e:
+        out.append("")
+        if e.get("goal") is None:
+            out.append(f"EXPLICIT  {e['request']!r}: no learned goal")
+        else:
+            out.append(f"EXPLICIT  {e['request']!r} -> {e['goal']}, the robot starting at {e['robot_start']} "
+                       f"beside {o.get('human', 'the person')}: checked top-down {' -> '.join(e['checked'])}; "
+                       f"skipped (already satisfied): {', '.join(e['skipped']) or 'none'}; "
+                       f"pending: {' -> '.join(e['pending']) or 'none'}")
+            out.extend(_run_lines("  ", e))
     return "\n".join(out)
+
+
+def _run_lines(title: str, o: dict[str, Any]) -> list[str]:
+    """One carrying out: the result, each context's end with the contexts competing then, the log."""
+    where = f" in the {o['simulation']} world" if o.get("simulation") else ""
+    lines = [f"{title}  {o['goal']}: {'completed' if o['completed'] else 'not completed'}{where} in {o['time_s']:.1f} s "
+             f"(conditions re-checked every tick: {o.get('condition_checks', o['ticks'])} checks); "
+             f"{o.get('human', 'the person')} handed over {o['rubble']}; rubble {o['rubble_to_safe_sign_m']:.2f} m from "
+             f"the safe sign -> {'AT the safe sign' if o['rubble_at_safe_sign'] else 'NOT at the safe sign'}"]
+    for t in o.get("transitions", []):
+        top = ", ".join(f"{c} {v:.3f}" for c, v in list(t["activation"].items())[:4])
+        lines.append(f"    after {', '.join(t['done'])}: next {t['next'] or '(goal done)'}; competing from another goal: "
+                     f"{t['competitor'] or 'none'}; activation {top}")
+    lines.extend(f"    {line}" for line in o["log"])
+    return lines

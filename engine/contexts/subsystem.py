@@ -44,7 +44,11 @@ out; and a selected goal is carried out, its pending contexts one at a time, eac
 action as goal-manager goals (see `engine.contexts.carrying`; purpose "carry"), the next when
 the previous succeeded. Its transitions are context_started, context_step_chosen, context_done,
 carrying_done and carrying_abandoned, each followed by carrying_updated when the goal being
-carried out changed; a failure is said with its reason.
+carried out changed; a failure is said with its reason. At every read-out of the reader while
+a goal is carried out, the running context's conditions are checked again
+(`carrying.check`): a result unlike the last is a context_checked event; a move whose gripper
+came out empty is given up at once; a context whose effect came to hold ends when the step in
+progress ends (the goal manager cannot cut a goal short).
 
 Folds take only events and record what they say (see `engine.fold`): the `contexts` value
 folded from a journal's events alone is the live engine's, and folding runs no ANOVA, no
@@ -100,6 +104,9 @@ class Contexts(msgspec.Struct, frozen=True):
     # The tele-operation goal whose end was folded last (goal id, goal, tutor): the deciders on
     # that goal_succeeded / goal_failed run after its fold took it out of `teleop`.
     teleop_ended: tuple[int, str, str] | None = None
+    # The running context's conditions at the last check that came out differently
+    # (context_checked): (context, satisfied, gripper_ok, attention).
+    checked: tuple[str, bool, bool, str] | None = None
 
 
 def initial() -> Contexts:
@@ -392,7 +399,28 @@ def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> lis
     network = value.learning.network
     if time_ns >= network.time_ns:  # always, with the engine's clock; the network never runs backwards
         network = activate(NET, network, dict(sorted(reads.items())), time_ns)
-    return [events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=tuple(seen[k] for k in sorted(seen)))]
+    sightings = tuple(seen[k] for k in sorted(seen))
+    out: list = [events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=sightings)]
+    if value.carrying is not None and value.carrying.remaining:
+        now = msgspec.structs.replace(value, robot=robot, sightings=sightings)
+        out.extend(_recheck(now, seq, time_ns, state))
+    return out
+
+
+def _recheck(value: Contexts, seq: int, time_ns: int, state) -> list:
+    """Every read-out while a goal is carried out: the running context's conditions again. A
+    result unlike the last is a context_checked; a move whose gripper came out empty is given
+    up at once. (A context whose effect came to hold while a step runs ends when that step
+    ends: the goal manager has no way to cut a goal short.)"""
+    c = value.carrying
+    result = carrying.check(NET, value.learning, c, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS))
+    if value.checked == tuple(result):
+        return []
+    out: list = [events.ContextChecked(cause=seq, goal=c.goal, context=result.context, satisfied=result.satisfied,
+                                       gripper_ok=result.gripper_ok, attention=result.attention)]
+    if c.phase == "carry" and not result.gripper_ok:
+        _follow(value, seq, carrying.on_failed(c, "I dropped what I was carrying on the way"), _who(value), out)
+    return out
 
 
 def _from_reader(record: inputs.Input) -> bool:
@@ -556,7 +584,12 @@ def _holding_believed(value: Contexts, seq: int, time_ns: int, event: events.Hol
 
 
 def _carrying_updated(value: Contexts, seq: int, time_ns: int, event: events.CarryingUpdated) -> Contexts:
-    return msgspec.structs.replace(value, carrying=event.carrying)
+    checked = value.checked if event.carrying is not None else None  # nothing runs: nothing to re-check
+    return msgspec.structs.replace(value, carrying=event.carrying, checked=checked)
+
+
+def _context_checked(value: Contexts, seq: int, time_ns: int, event: events.ContextChecked) -> Contexts:
+    return msgspec.structs.replace(value, checked=(event.context, event.satisfied, event.gripper_ok, event.attention))
 
 
 def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalSubmitted) -> Contexts:
@@ -594,6 +627,7 @@ FOLDS = {
     events.Teleoperated: _teleoperated,
     events.HoldingBelieved: _holding_believed,
     events.CarryingUpdated: _carrying_updated,
+    events.ContextChecked: _context_checked,
     events.GoalSubmitted: _goal_submitted,
     events.GoalSucceeded: _goal_ended,
     events.GoalFailed: _goal_ended,

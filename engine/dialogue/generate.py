@@ -30,6 +30,8 @@ _VERBS = {
     "pointTo": "point to",
     "pickUp": "pick up",
     "look": "look",
+    "pass": "pass",
+    "placeObject": "place",
 }
 
 
@@ -148,16 +150,150 @@ def _one(colour_or_place: str) -> str:
         "the one in the middle" if colour_or_place == "middle" else f"the one on the {colour_or_place}")
 
 
-def ambiguity_question(noun: str, candidates: Sequence[tuple[str, tuple[float, float, float]]]) -> str:
-    """Ask which of several things is meant; candidates are (colour, (x, y, z)), +y is the robot's left."""
+def _side(place: str, whose: str) -> str:
+    return "the one in the middle" if place == "middle" else f"the one on {whose} {place}"
+
+
+def ambiguity_question(noun: str, candidates: Sequence[tuple]) -> str:
+    """Ask which of several things is meant, by the property that tells them apart: colour, then
+    type, then side (saying whose: the robot's). Candidates are (colour, (x, y, z)) or (colour,
+    (x, y, z), type); +y is the robot's left."""
     head = f"Which {noun} do you mean"
-    ys = sorted(c[1][1] for c in candidates)
     colours = [c[0] for c in candidates]
-    if len(candidates) in (2, 3) and len(set(ys)) == len(ys):
+    types = [c[2] if len(c) > 2 else "" for c in candidates]
+    ys = [c[1][1] for c in candidates]
+    if colours and all(colours) and len(set(colours)) == len(colours):
+        options = sorted(_one(c) for c in colours)
+    elif all(types) and len(set(types)) == len(types):
+        options = sorted(f"the {t.replace('_', ' ')}" for t in types)
+    elif len(candidates) in (2, 3) and len(set(ys)) == len(ys):
         places = ["left", "right"] if len(candidates) == 2 else ["left", "middle", "right"]
-    elif colours and all(colours) and len(set(colours)) == len(colours):
-        places = sorted(colours)
+        options = [_side(p, "my") for p in places]
     else:
         return f"{head}? I can see {len(candidates)} of them."
-    options = [_one(p) for p in places]
     return f"{head}, {', '.join(options[:-1])} or {options[-1]}?"
+
+
+# --- describing things ------------------------------------------------------------------------
+COLOURS = ("red", "blue", "green", "yellow", "white", "black", "orange", "purple", "grey", "brown", "silver")
+_MODIFIERS = COLOURS + ("big", "small", "large", "left", "right", "middle")
+
+
+def noun_phrase(properties: Sequence[str], article: str = "the") -> str:
+    """Words that describe a thing, modifiers before the noun: ('cup', 'red') -> 'the red cup'."""
+    words = [p.replace("_", " ") for p in properties if p not in ("one", "thing")]
+    modifiers = [w for w in words if w in _MODIFIERS]
+    nouns = [w for w in words if w not in _MODIFIERS] or ["thing"]
+    phrase = " ".join(modifiers + nouns)
+    if article == "a":
+        article = "an" if phrase[:1] in "aeio" else "a"
+    return f"{article} {phrase}"
+
+
+def indefinite(properties: Sequence[str]) -> str:
+    return noun_phrase(properties, "a")
+
+
+def _others(similar: Sequence[tuple[str, str]]) -> str:
+    things = [noun_phrase((c, t), "a") for c, t in similar]
+    return things[0] if len(things) == 1 else ", ".join(things[:-1]) + " and " + things[-1]
+
+
+def not_found(properties: Sequence[str], similar: Sequence[tuple[str, str]] = ()) -> str:
+    """A command named a thing nothing in sight fits."""
+    tail = f"; I can see {_others(similar)}" if similar else ""
+    return f"I could not find {indefinite(properties)}{tail}."
+
+
+def not_seen(properties: Sequence[str], similar: Sequence[tuple[str, str]] = ()) -> str:
+    """A question named a thing nothing in sight fits."""
+    tail = f", but I see {_others(similar)}" if similar else ""
+    return f"I do not see {indefinite(properties)}{tail}."
+
+
+def not_resolved(reason: str) -> str:
+    """A reference that could not be resolved ('it' with nothing in focus), as a sentence."""
+    return sentence(f"Sorry, I do not know what you mean: {reason}")
+
+
+def sentence(text: str) -> str:
+    """A parser's message as something said: 'could not understand ...' -> 'I did not understand ...'."""
+    text = text.strip()
+    if text.startswith("could not understand"):
+        text = "I did not understand" + text[len("could not understand"):]
+        text = text.replace("; the longest part understood is", "; I only understood")
+    elif not (text.startswith("I ") or text.startswith("Sorry")):
+        text = f"I did not understand that: {text}"
+    return text if text.endswith((".", "?", "!")) else text + "."
+
+
+def nothing_asked() -> str:
+    return "I did not ask anything."
+
+
+def what_question(verb_words: str) -> str:
+    """The question for a missing object: 'Grasp what?'."""
+    return f"{verb_words[:1].upper()}{verb_words[1:]} what?"
+
+
+def which_way_question(verb_words: str, looking: bool = False) -> str:
+    """The question for a missing direction."""
+    return "Which way should I look?" if looking else f"Which way should I {verb_words} it?"
+
+
+_SOCIAL = {
+    "greet": "Hello! I am ready.",
+    "thank": "You are welcome.",
+    "praise": "Thank you!",
+    "farewell": "Goodbye!",
+    "howAreYou": "Hello! I am fine and ready to help.",
+}
+
+
+def social(kind: str) -> str:
+    """The reply to a greeting, thanks or praise."""
+    return _SOCIAL.get(kind, "Hello!")
+
+
+def refuse_negation(action: Term) -> str:
+    """'Don't drop the knife': the robot takes no standing constraints yet, and says so."""
+    name = action.name if isinstance(action, Predicate) else str(action)
+    return (f"I cannot take an instruction not to {verb(name)}: I do not keep such rules yet. "
+            "Tell me what to do instead.")
+
+
+# --- conditions in words -----------------------------------------------------------------------
+_UNMET = {
+    "holding": ("I am not holding {1}", "{0} is not holding {1}"),
+    "touching": ("I am not touching {1}", "{0} is not touching {1}"),
+    "reachable": ("{1} is out of my reach", "{1} is out of {0}'s reach"),
+    "visible": ("I cannot see {1}", "{0} cannot see {1}"),
+}
+
+
+def condition_unmet(condition: str, describe: Describe = default_describe) -> str:
+    """A condition that does not hold, as words: holding(self,cup) -> 'I am not holding the cup'."""
+    from schemas.terms import try_parse_term
+
+    term = try_parse_term(condition)
+    negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
+    inner = term.args[0] if negated else term
+    if not isinstance(inner, Predicate):
+        return f"{condition} is not so"
+    args = [describe(str(a)) for a in inner.args]
+    if negated:
+        return f"{' and '.join(args) or 'it'} must not be {inner.name.replace('_', ' ')}"
+    forms = _UNMET.get(inner.name)
+    if forms and len(args) == 2:
+        mine = str(inner.args[0]) == "self" or args[0] == "me"
+        return (forms[0] if mine else forms[1]).format(*args)
+    if len(args) == 1:
+        return f"{args[0]} is not {inner.name.replace('_', ' ')}"
+    return f"the condition {inner.name.replace('_', ' ')} of {' and '.join(args)} is not met"
+
+
+def step_words(name: str, args: Sequence[str]) -> str:
+    """A learned step in words: graspObject(?object) -> 'grasp the object', moveObject(?object,up) -> 'move the object up'."""
+    words = [("the " + a[1:].replace("_", " ").rstrip("0123456789").strip()) if a.startswith("?") else a.replace("_", " ")
+             for a in args]
+    return " ".join([verb(name)] + words)

@@ -182,7 +182,9 @@ def _advance(run: _Run, active: Active) -> Step_:
                 if isinstance(outcome, Step_):
                     return outcome
                 if outcome is False:
-                    return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, _bind(frame, frame.pre[frame.index])), "precondition")
+                    condition = _bind(frame, frame.pre[frame.index])
+                    reason = phrases.precondition_failed(ctx.describe, frame.name, _grounded(ctx, condition) or condition, frame.args)
+                    return _fail(run, active, reason, "precondition")
                 active = _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1))
                 continue
             active = _replace_top(active, msgspec.structs.replace(frame, phase="overall", index=0))
@@ -255,7 +257,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame):
             run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role="overall",
                      holds=recorded is not False, how="recorded" if recorded is not None else "assumed")
             if recorded is False:
-                return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, bound), "overall_violated")
+                return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, grounded or bound, frame.args), "overall_violated")
             continue
         rid = run.request_id()
         watches.append(rid)
@@ -370,17 +372,26 @@ def _finish_frame(run: _Run, active: Active, frame: Frame) -> Active:
 def _fail(run: _Run, active: Active, reason: str, code: str) -> Step_:
     """End the goal: cancel what it left running, say why."""
     wait = active.wait
+    why = "the teacher stopped the goal" if code == "cancelled" else "the goal failed"
     if wait is not None and wait.kind == "observe":
-        run.emit(events.ObservationCancelled, request_id=wait.request_id, reason="the goal failed")
+        run.emit(events.ObservationCancelled, request_id=wait.request_id, reason=why)
     if wait is not None and wait.kind == "action":
-        run.emit(events.ActionCancelled, request_id=wait.request_id, reason="the goal failed")
+        run.emit(events.ActionCancelled, request_id=wait.request_id, reason=why)
     for frame in reversed(active.stack):
         for rid in frame.watches:
-            run.emit(events.ObservationCancelled, request_id=rid, reason="the goal failed")
+            run.emit(events.ObservationCancelled, request_id=rid, reason=why)
     if active.stack:
         run.emit(events.StepFailed, goal_id=active.goal_id, step=active.stack[-1].step_text, reason=reason)
     run.emit(events.GoalFailed, goal_id=active.goal_id, reason=reason, code=code)
     return Step_(None, run.out, run.next_request)
+
+
+def cancel(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
+    """The teacher stopped the goal: what it left running is cancelled (the adapter stops the
+    arm where it is at its next tick), and the goal ends as cancelled, not failed."""
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    return _fail(run, active, phrases.stopped(ctx.describe, active.stack[-1].name if active.stack else "",
+                                              active.stack[-1].args if active.stack else ()), "cancelled")
 
 
 # --- reacting to the world ---------------------------------------------------------------
@@ -393,7 +404,7 @@ def on_action_result(seq: int, ctx: Context, active: Active, request_id: int, ok
     active = msgspec.structs.replace(active, wait=None)
     frame = active.stack[-1]
     if not ok:
-        return _fail(run, active, reason or phrases.action_failed(ctx.describe, frame.name, frame.args), "action_failed")
+        return _fail(run, active, phrases.action_failed(ctx.describe, frame.name, frame.args, reason), "action_failed")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0)))
 
 
@@ -424,7 +435,7 @@ def on_observation(seq: int, ctx: Context, active: Active, request_id: int, hold
         return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
     if role == "pre":
         if not holds:
-            return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, wait.condition), "precondition")
+            return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, wait.condition, frame.args), "precondition")
         return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
     # 'until' of a repeat block
     if holds:

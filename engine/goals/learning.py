@@ -112,3 +112,12 @@ def to_script(ls: LearningState) -> Script:
         effects=(effect,),
         body=ls.steps,
     )
+
+
+def without_last_step(ls: LearningState) -> LearningState:
+    """The learning state with its last step taken back: the names no remaining step uses are
+    dropped too (the actor's and the inputs' names stay; they are named again when met)."""
+    steps = ls.steps[:-1]
+    used = {ACTOR} | {w for s in steps for w in (s.actor,) + tuple(s.args)}
+    names = tuple((n, v) for n, v in ls.names if n in used)
+    return msgspec.structs.replace(ls, steps=steps, names=names)

@@ -14,6 +14,7 @@ from typing import Callable
 import msgspec
 
 from engine import intake, language, world
+from engine.dialogue import generate
 from engine.fold import Subsystem
 from engine.goals import interpreter, learning, phrases
 from engine.goals.interpreter import Active, Context
@@ -31,7 +32,7 @@ class GoalRecord(msgspec.Struct, frozen=True):
     goal_id: int
     goal: str
     by: str
-    status: str = "active"  # active | succeeded | failed
+    status: str = "active"  # active | succeeded | failed | cancelled
     reason: str = ""
     announce: str = "on_success"
     action: str = ""  # the action selected for it, once selected
@@ -96,9 +97,9 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
             return f"the {value}" if value == "human" else value
         entity = known.get(value) or new_groundings.get(value) or value
         if entity in w.objects:
-            return f"the {w.objects[entity].type.replace('_', ' ')}"
+            return _object_phrase(w, entity)
         if value in descriptions:
-            return "the " + " ".join(descriptions[value])
+            return generate.noun_phrase(descriptions[value])
         return value
 
     return Context(
@@ -114,6 +115,13 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         observation_timeout_ns=getattr(settings, "observation_timeout_ns", 30_000_000_000),
         teaching=bool(goals.learning),
     )
+
+
+def _object_phrase(w: world.World, object_id: str) -> str:
+    """'the cup'; 'the red block' when another object is a block too."""
+    obj = w.objects[object_id]
+    shared = any(o.type == obj.type for oid, o in w.objects.items() if oid != object_id)
+    return generate.noun_phrase((obj.colour, obj.type) if shared and obj.colour else (obj.type,))
 
 
 def _fits(obj: inputs.ObjectPercept, description: tuple[str, ...]) -> bool:
@@ -165,7 +173,7 @@ def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -
             change.record(ev.goal_id, status="succeeded")
             _learn_from(change, state, ev.goal_id)
         elif isinstance(ev, events.GoalFailed):
-            change.record(ev.goal_id, status="failed", reason=ev.reason)
+            change.record(ev.goal_id, status="cancelled" if ev.code == "cancelled" else "failed", reason=ev.reason)
     if change.goals.active is None and change.goals.queued:
         next_id, rest = change.goals.queued[0], change.goals.queued[1:]
         change.set(queued=rest)
@@ -227,6 +235,9 @@ def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> Non
         return
     values = tuple(str(a) for a in target.args)
     if term.name == START_LEARNING:
+        if _known(change, state, target.name):
+            record = change.goals.records[str(goal_id)]
+            change.out.append(events.Said(cause=change.seq, text=phrases.will_replace(target.name), to=record.by))
         depth = len(change.goals.learning)
         change.set(learning=change.goals.learning + (learning.open_state(target.name, values, depth),))
         change.out.append(events.LearningStarted(cause=change.seq, name=target.name, args=values, depth=depth))
@@ -238,6 +249,9 @@ def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> Non
         _end_goal(change, goal_id, failed=f"I was not learning how to {phrases.verb(target.name)}.{doing}")
         return
     learned = stack[-1]
+    if not learned.steps:
+        _end_goal(change, goal_id, failed=phrases.no_steps(target.name))
+        return
     script = learning.to_script(learned)
     replaced = script.name in change.goals.scripts
     scripts = dict(change.goals.scripts)
@@ -248,6 +262,10 @@ def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> Non
     if change.goals.learning:
         _add_step(change, state, learned.inputs[0], learned.name, learned.inputs[1:])
     _end_goal(change, goal_id)
+
+
+def _known(change: _Change, state, name: str) -> bool:
+    return name in change.goals.scripts or world.primitive(state[world.NAME], name) is not None
 
 
 def _end_goal(change: _Change, goal_id: int, failed: str = "") -> None:
@@ -320,6 +338,144 @@ def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> li
     return out
 
 
+# --- dialogue commands: stop, cancel, start over, undo, continue, again, forget how to ----------
+COMMANDS = ("stopActing", "cancelActing", "restartLearning", "undoStep", "resumeActing", "doAgain", "forgetAction")
+
+
+def _ours(event: events.CommandUnderstood) -> bool:
+    return event.command.split("(", 1)[0] in COMMANDS
+
+
+def _decide_command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+    goals: Goals = state[NAME]
+    change = _Change(goals, seq)
+    name, _, rest = event.command.partition("(")
+    handler = _COMMAND_HANDLERS[name]
+    handler(change, state, _now(state, time_ns), event.speaker, rest.rstrip(")"))
+    return change.events()
+
+
+def _say(change: _Change, to: str, text: str) -> None:
+    change.out.append(events.Said(cause=change.seq, text=text, to=to))
+
+
+def _stop(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Pre-empt the running goal: cancelled at once (the adapter honours the cancel at its next
+    tick), and the goals queued behind it are dropped."""
+    goals = change.goals
+    if goals.active is None and not goals.queued:
+        _say(change, speaker, phrases.nothing_to_stop())
+        return
+    for goal_id in goals.queued:
+        change.out.append(events.GoalFailed(cause=change.seq, goal_id=goal_id, reason="", code="cancelled"))
+        change.record(goal_id, status="cancelled")
+    change.set(queued=())
+    if goals.active is not None:
+        ctx = _context(state, change.goals, time_ns, change.new_groundings)
+        _apply_step(change, interpreter.cancel(change.seq, ctx, change.goals.active, change.goals.next_request), state, time_ns)
+    else:
+        _say(change, speaker, phrases.stopped(str, "", ()))
+
+
+def _cancel(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Stop what runs; else abandon the action being taught."""
+    if change.goals.active is not None or change.goals.queued:
+        _stop(change, state, time_ns, speaker)
+        return
+    if not change.goals.learning:
+        _say(change, speaker, phrases.nothing_to_cancel())
+        return
+    top = change.goals.learning[-1]
+    change.out.append(events.LearningAbandoned(cause=change.seq, name=top.name, reason="the teacher cancelled it"))
+    change.set(learning=change.goals.learning[:-1])
+    _say(change, speaker, phrases.abandoned(top.name))
+
+
+def _restart(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Abandon the steps taught so far and learn the same action again from its first step."""
+    if not change.goals.learning:
+        _say(change, speaker, phrases.not_learning("start over"))
+        return
+    top = change.goals.learning[-1]
+    change.out.append(events.LearningAbandoned(cause=change.seq, name=top.name, reason="the teacher started over"))
+    change.out.append(events.LearningStarted(cause=change.seq, name=top.name, args=top.inputs, depth=top.depth))
+    change.set(learning=change.goals.learning[:-1] + (learning.open_state(top.name, top.inputs, top.depth),))
+    _say(change, speaker, phrases.starting_over(top.name))
+
+
+def _undo(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Take back the last step taught (the robot's doing is not undone: it is only not learned)."""
+    if not change.goals.learning:
+        _say(change, speaker, phrases.no_step_to_undo(""))
+        return
+    top = change.goals.learning[-1]
+    if not top.steps:
+        _say(change, speaker, phrases.no_step_to_undo(top.name))
+        return
+    new_top = learning.without_last_step(top)
+    step = top.steps[-1]
+    change.out.append(events.StepRetracted(cause=change.seq, name=top.name, step=step.text(), names=new_top.names))
+    change.set(learning=change.goals.learning[:-1] + (new_top,))
+    _say(change, speaker, phrases.step_undone(step, top.name))
+
+
+def _resume(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Continue: the goal last stopped, again, if nothing was asked since."""
+    last = _last_record(change.goals, speaker)
+    if last is None or last.status != "cancelled" or change.goals.active is not None:
+        _say(change, speaker, phrases.nothing_to_continue())
+        return
+    change.out.append(events.GoalSubmitted(cause=change.seq, goal=last.goal, by=speaker))
+
+
+def _again(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
+    """Do again what the speaker last asked for (not a teaching command)."""
+    last = _last_record(change.goals, speaker)
+    if last is None:
+        _say(change, speaker, phrases.nothing_to_repeat())
+        return
+    change.out.append(events.GoalSubmitted(cause=change.seq, goal=last.goal, by=speaker))
+
+
+def _last_record(goals: Goals, speaker: str) -> GoalRecord | None:
+    """The speaker's last goal for the robot (not a teaching goal, not another agent's action)."""
+    for record in sorted(goals.records.values(), key=lambda r: r.goal_id, reverse=True):
+        if record.by != speaker or record.announce == "now":
+            continue
+        term = try_parse_term(record.goal)
+        if isinstance(term, Predicate) and term.name not in (START_LEARNING, END_LEARNING):
+            return record
+    return None
+
+
+def _forget(change: _Change, state, time_ns: int, speaker: str, words: str) -> None:
+    """Retract a learned action, named by the words after 'forget how to' ('pick_up_things')."""
+    name = _named_action(change.goals, words)
+    if name is None:
+        _say(change, speaker, phrases.do_not_know(words.replace("_", " ") if words else "that"))
+        return
+    scripts = dict(change.goals.scripts)
+    script = scripts.pop(name)
+    change.set(scripts=scripts)
+    change.out.append(events.ActionForgotten(cause=change.seq, name=name, script=to_text(script)))
+    _say(change, speaker, phrases.forgotten(name))
+
+
+def _named_action(goals: Goals, words: str) -> str | None:
+    """The learned action whose verb begins the words: 'pick_up_the_cup' -> pickUp."""
+    said = words.split("_")
+    best = None
+    for name in sorted(goals.scripts):
+        verb = phrases.verb(name).split()
+        if said[: len(verb)] == verb and (best is None or len(verb) > len(phrases.verb(best).split())):
+            best = name
+    return best
+
+
+_COMMAND_HANDLERS = {"stopActing": _stop, "cancelActing": _cancel, "restartLearning": _restart, "undoStep": _undo,
+                     "resumeActing": _resume, "doAgain": _again, "forgetAction": _forget}
+
+
 # --- admission ------------------------------------------------------------------------------
 def _waiting_requests(goals: Goals) -> tuple[set[int], set[int]]:
     """Request ids the running goal waits on: (actions, observations)."""
@@ -374,7 +530,8 @@ def _succeeded(goals: Goals, seq: int, time_ns: int, event: events.GoalSucceeded
 
 
 def _failed(goals: Goals, seq: int, time_ns: int, event: events.GoalFailed) -> Goals:
-    return _with_record(goals, event.goal_id, status="failed", reason=event.reason)
+    status = "cancelled" if event.code == "cancelled" else "failed"
+    return _with_record(goals, event.goal_id, status=status, reason=event.reason)
 
 
 def _grounded(goals: Goals, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Goals:
@@ -403,6 +560,18 @@ def _learning_abandoned(goals: Goals, seq: int, time_ns: int, event: events.Lear
     return msgspec.structs.replace(goals, learning=goals.learning[:-1])
 
 
+def _step_retracted(goals: Goals, seq: int, time_ns: int, event: events.StepRetracted) -> Goals:
+    if not goals.learning or not goals.learning[-1].steps:
+        return goals
+    top = goals.learning[-1]
+    top = msgspec.structs.replace(top, steps=top.steps[:-1], names=event.names)
+    return msgspec.structs.replace(goals, learning=goals.learning[:-1] + (top,))
+
+
+def _action_forgotten(goals: Goals, seq: int, time_ns: int, event: events.ActionForgotten) -> Goals:
+    return msgspec.structs.replace(goals, scripts={k: v for k, v in goals.scripts.items() if k != event.name})
+
+
 def _actions_loaded(goals: Goals, seq: int, time_ns: int, event: events.ActionsLoaded) -> Goals:
     scripts = dict(goals.scripts)
     for script in event.definitions:
@@ -421,6 +590,8 @@ FOLDS = {
     events.StepLearned: _step_learned,
     events.ActionLearned: _action_learned,
     events.LearningAbandoned: _learning_abandoned,
+    events.StepRetracted: _step_retracted,
+    events.ActionForgotten: _action_forgotten,
     events.ActionsLoaded: _actions_loaded,
 }
 DECIDERS = {
@@ -430,6 +601,7 @@ DECIDERS = {
     inputs.Tick: _decide_tick,
     inputs.AdapterLeft: _decide_left,
     inputs.Knowledge: _decide_knowledge,
+    events.CommandUnderstood: _decide_command,
 }
 ADMIT = {inputs.ActionResult: _admit_action_result, inputs.ObservationResult: _admit_observation}
 
@@ -462,5 +634,5 @@ def state_view(goals: Goals) -> dict:
     return {"actions": actions_view(goals), "goals": goals_view(goals), "learning": learning_view(goals)}
 
 
-SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS, admit=ADMIT, busy=busy,
-                      running=running, state_view=state_view)
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS, decides_when={events.CommandUnderstood: _ours},
+                      commands=COMMANDS, admit=ADMIT, busy=busy, running=running, state_view=state_view)

@@ -37,12 +37,22 @@ def cannot_find(description: str) -> str:
     return f"I could not find {description}."
 
 
-def precondition_failed(describe: Describe, name: str, condition: str) -> str:
-    return f"I cannot {verb(name)} because {condition} does not hold."
+def precondition_failed(describe: Describe, name: str, condition: str, args: Sequence[str] = ()) -> str:
+    """'I cannot move the cup because I am not holding it.' (never the predicate's syntax)"""
+    return f"I cannot {verb_phrase(describe, name, args)} because {generate.condition_unmet(condition, describe)}."
 
 
-def action_failed(describe: Describe, name: str, args: Sequence[str]) -> str:
-    return f"I was not able to {verb_phrase(describe, name, args)}."
+def action_failed(describe: Describe, name: str, args: Sequence[str], reason: str = "") -> str:
+    """The adapter's reason, when it gave one, in the robot's sentence."""
+    if reason.startswith("I "):  # already the robot's own sentence
+        return reason
+    because = f": {reason.rstrip('.')}" if reason else ""
+    return f"I was not able to {verb_phrase(describe, name, args)}{because}."
+
+
+def stopped(describe: Describe, name: str, args: Sequence[str]) -> str:
+    """The goal was cancelled by the teacher."""
+    return "Ok, I stopped." if not name else f"Ok, I stopped {gerund_phrase(describe, name, args)}."
 
 
 def effect_not_observed(describe: Describe, actor: str, name: str, args: Sequence[str], robot: str) -> str:
@@ -62,3 +72,59 @@ def overall_violated(describe: Describe, name: str, condition: str) -> str:
 def adapter_gone(describe: Describe, adapter: str, name: str, args: Sequence[str]) -> str:
     who = "The simulation" if adapter == "sim" else f"The {adapter} adapter"
     return f"{who} went away while I was {gerund_phrase(describe, name, args)}."
+
+
+# --- teaching and control replies -----------------------------------------------------------------
+def will_replace(name: str) -> str:
+    return f"I already know how to {verb(name)}; what you show me now will replace it."
+
+
+def no_steps(name: str) -> str:
+    return f"You have not shown me any steps yet, so I have not learned how to {verb(name)}. Show me a step first."
+
+
+def nothing_to_stop() -> str:
+    return "Ok, I am not doing anything."
+
+
+def nothing_to_cancel() -> str:
+    return "There is nothing to cancel: I am not doing or learning anything."
+
+
+def abandoned(name: str) -> str:
+    return f"Ok, I will not learn how to {verb(name)}; I forgot the steps you showed me."
+
+
+def not_learning(what: str) -> str:
+    return f"I am not learning anything, so there is nothing to {what}."
+
+
+def starting_over(name: str) -> str:
+    return f"Ok, I forgot the steps so far. Show me again how to {verb(name)}."
+
+
+def no_step_to_undo(name: str) -> str:
+    if not name:
+        return "There is no step to undo: I am not learning anything."
+    return f"There is no step to undo: you have not shown me a step of how to {verb(name)} yet."
+
+
+def step_undone(step, name: str) -> str:
+    return f"Ok, I took back the last step ({generate.step_words(step.name, step.args)}) of how to {verb(name)}."
+
+
+def nothing_to_continue() -> str:
+    return "There is nothing to continue: nothing was stopped."
+
+
+def nothing_to_repeat() -> str:
+    return "There is nothing for me to do again yet."
+
+
+def do_not_know(words: str) -> str:
+    """'forget how to wave' when it does not know how."""
+    return f"I do not know how to {words}, so there is nothing to forget."
+
+
+def forgotten(name: str) -> str:
+    return f"Ok, I forgot how to {verb(name)}."

@@ -36,6 +36,12 @@ class ScriptSyntaxError(ValueError):
     """Raised when a script's text is not well formed; the message names the line."""
 
 
+# `if` and `repeat` nest at most this deep: deeper, a script is refused before the parser, the
+# printer or the encoder recurses past Python's limit (where that limit falls depends on the
+# caller's stack, so live and replay could differ).
+MAX_NESTING = 32
+
+
 # --- printing ----------------------------------------------------------------------------
 def to_text(script: Script) -> str:
     lines = [f"action {script.signature()}"]
@@ -158,8 +164,11 @@ def _ok_term(text: str) -> bool:
         return False
 
 
-def _parse_nodes(lines: list[tuple[int, str]], i: int, closers: tuple[str, ...]) -> tuple[list[Node], int, str]:
+def _parse_nodes(lines: list[tuple[int, str]], i: int, closers: tuple[str, ...],
+                 depth: int = 0) -> tuple[list[Node], int, str]:
     """Nodes up to one of the closer keywords; returns them, the closer's index and its word."""
+    if depth > MAX_NESTING:
+        raise ScriptSyntaxError(f"line {lines[i - 1][0]}: 'if' and 'repeat' nest more than {MAX_NESTING} deep")
     nodes: list[Node] = []
     while i < len(lines):
         n, line = lines[i]
@@ -167,14 +176,14 @@ def _parse_nodes(lines: list[tuple[int, str]], i: int, closers: tuple[str, ...])
         if word in closers:
             return nodes, i, word
         if word == "if":
-            then, i, closer = _parse_nodes(lines, i + 1, ("else", "end"))
+            then, i, closer = _parse_nodes(lines, i + 1, ("else", "end"), depth + 1)
             otherwise: list[Node] = []
             if closer == "else":
-                otherwise, i, closer = _parse_nodes(lines, i + 1, ("end",))
+                otherwise, i, closer = _parse_nodes(lines, i + 1, ("end",), depth + 1)
             nodes.append(IfElse(_term(line[3:], n), tuple(then), tuple(otherwise)))
             i += 1
         elif word == "repeat":
-            body, i, closer = _parse_nodes(lines, i + 1, ("until",))
+            body, i, closer = _parse_nodes(lines, i + 1, ("until",), depth + 1)
             if closer != "until":
                 raise ScriptSyntaxError(f"line {n}: 'repeat' without 'until'")
             nodes.append(RepeatUntil(tuple(body), _term(lines[i][1][len("until "):], lines[i][0])))

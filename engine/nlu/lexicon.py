@@ -29,6 +29,8 @@ class Settings:
     discourse_markers: tuple[str, ...]
     unknown_word_frames: tuple[str, ...]
     unknown_word_noun: bool
+    degree_modifiers: tuple[tuple[str, ...], ...] = ()  # word sequences dropped before parsing, longest first
+    conjunctions: tuple[str, ...] = ()  # entry keys that split an utterance into commands
 
 
 @dataclass
@@ -119,6 +121,8 @@ def _settings(raw: dict) -> Settings:
         discourse_markers=tuple(raw.get("discourse_markers", ())),
         unknown_word_frames=tuple(raw.get("unknown_word_frames", ())),
         unknown_word_noun=bool(raw.get("unknown_word_noun", True)),
+        degree_modifiers=tuple(sorted((tuple(d.split()) for d in raw.get("degree_modifiers", ())), key=len, reverse=True)),
+        conjunctions=tuple("_".join(c.split()) for c in raw.get("conjunctions", ())),
     )
 
 
@@ -157,7 +161,11 @@ def from_data(data: dict) -> Lexicon:
             lex.add(w, "Rel", f"\\x y.{relation}(x,y)")
     for phrase in data.get("phrase", []):
         for words in phrase["words"]:
-            lex.add(words, phrase["category"], phrase["semantics"], phrase.get("tail"))
+            semantics = phrase["semantics"].replace("COLOUR", words) if phrase.get("colour_np") else phrase["semantics"]
+            lex.add(words, phrase["category"], semantics, phrase.get("tail"))
+    for conjunction in lex.settings.conjunctions:
+        lex.phrases[tuple(conjunction.split("_"))] = conjunction
+        lex.max_phrase = max(lex.max_phrase, len(conjunction.split("_")))
     for goal in data.get("goal", []):
         for words in goal["words"]:
             lex.add(words, "S\\NP", f"\\a.pursueGoal({goal['name']})")

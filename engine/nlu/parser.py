@@ -21,6 +21,7 @@ _RULES = ccg.ApplicationRuleSet
 # Full-span categories a sentence may have, in order of preference, and how each becomes an act.
 _IMPERATIVE = Expression.fromstring(r"\V.INSTRUCT(SPEAKER,self,V(self))")
 _REPLY = Expression.fromstring(r"\Q.REPLY(SPEAKER,self,Q(\y.y))")
+_DIRECTION_REPLY = Expression.fromstring(r"\d.REPLY(SPEAKER,self,d)")
 _SELF_NP = Expression.fromstring(r"\P.P(self)")
 _SPEAKER_NP = Expression.fromstring(r"\P.P(SPEAKER)")
 
@@ -32,23 +33,26 @@ class ParseResult(msgspec.Struct, frozen=True):
     unknown_words: list[str] = []
     inferred_verbs: list[str] = []
     error: str = ""
+    parts: list[Term] = []  # a coordination ("grab the knife and look up"): every command, in order
 
 
-def parse(text: str, speaker: str, robot_name: str = "Simon") -> ParseResult:
-    """Parse an utterance from `speaker`; failures come back as ok=False with a clear error."""
+def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tuple[str, str], ...] = ()) -> ParseResult:
+    """Parse an utterance from `speaker`; failures come back as ok=False with a clear error.
+    `agents`: (name, id) of the agents the utterance may name."""
     try:
         if not isinstance(text, str):
             return ParseResult(ok=False, error="the utterance is not text")
-        r = _parse_cached(text, speaker, robot_name)
+        r = _parse_cached(text, speaker, robot_name, tuple(agents))
         # a copy, so that a caller mutating its lists cannot change the cached result
-        return msgspec.structs.replace(r, unknown_words=list(r.unknown_words), inferred_verbs=list(r.inferred_verbs))
+        return msgspec.structs.replace(r, unknown_words=list(r.unknown_words), inferred_verbs=list(r.inferred_verbs),
+                                       parts=list(r.parts))
     except Exception as exc:  # the parser must never take the engine down
         return ParseResult(ok=False, error=f"internal parser error: {type(exc).__name__}: {exc}")
 
 
 @functools.lru_cache(maxsize=1024)
-def _parse_cached(text: str, speaker: str, robot_name: str) -> ParseResult:
-    return parse_with(load(), text, speaker, robot_name)
+def _parse_cached(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...]) -> ParseResult:
+    return parse_with(load(), text, speaker, robot_name, agents)
 
 
 def clear_cache() -> None:
@@ -56,10 +60,11 @@ def clear_cache() -> None:
     _parse_cached.cache_clear()
 
 
-def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str) -> ParseResult:
+def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
+               agents: tuple[tuple[str, str], ...] = ()) -> ParseResult:
     """Parse with a given lexicon (tests and user lexicons); may raise on a broken lexicon."""
     try:
-        toks = tokenize(text, lexicon, robot_name, speaker)
+        toks = tokenize(text, lexicon, robot_name, speaker, agents)
     except UtteranceError as exc:
         return ParseResult(ok=False, error=str(exc))
     unknown = sorted(set(toks.unknown), key=toks.unknown.index)
@@ -73,9 +78,79 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str) -> Pa
         extra[word] = [Token(word, lexicon.category("NP"), _SELF_NP)]
     for word in toks.speaker_mentions:
         extra[word] = [Token(word, lexicon.category("NP"), _SPEAKER_NP)]
+    for word, agent in toks.agent_mentions.items():
+        extra[word] = [Token(word, lexicon.category("NP"), Expression.fromstring(rf"\P.P({agent})"))]
     if toks.task:
         extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
-    keys = toks.keys
+    segments = _segments(toks.keys, lexicon.settings.conjunctions)
+    if len(segments) == 1:
+        result = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker)
+    else:
+        result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker)
+    if not result.ok and "," in text:
+        # "grab the knife, move it up and release it": the commas may separate commands
+        commas = parse_with(lexicon, text.replace(",", " and "), speaker, robot_name, agents)
+        if commas.ok and not commas.inferred_verbs:
+            return commas
+    return result
+
+
+def _segments(keys: list[str], conjunctions: tuple[str, ...]) -> list[list[str]]:
+    """The keys split at the conjunctions: one list per command."""
+    out: list[list[str]] = [[]]
+    for key in keys:
+        if key in conjunctions:
+            out.append([])
+        else:
+            out[-1].append(key)
+    return out
+
+
+def _verb_prefix(lexicon: Lexicon, keys: list[str]) -> list[str]:
+    """The keys of a command before its first noun phrase: 'grab the knife' -> ['grab']."""
+    for i, key in enumerate(keys):
+        if any(str(t.categ()) in ("(NP/N)", "NP") for t in lexicon.entries.get(key, ())):
+            return keys[:i]
+    return keys
+
+
+def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extra, unknown: list[str],
+                    speaker: str) -> ParseResult:
+    """Commands in a row, each parsed alone; a bare noun phrase ("... and the cup") takes the verb
+    of the command before it."""
+    results: list[ParseResult] = []
+    previous: list[str] | None = None
+    for keys in segments:
+        if not keys:
+            return ParseResult(ok=False, unknown_words=unknown,
+                               error=f"could not understand '{text.strip()}': a command is missing before or after 'and' or 'then'")
+        r = _parse_keys(lexicon, text, keys, extra, unknown, speaker)
+        if r.ok and previous is not None and _is_act(r.semantics, "REPLY"):
+            keys = _verb_prefix(lexicon, previous) + keys
+            r = _parse_keys(lexicon, text, keys, extra, unknown, speaker)
+        if not r.ok:
+            part = " ".join(k.replace("_", " ") for k in keys)
+            return msgspec.structs.replace(r, error=r.error if r.unknown_words and r.error.startswith("I did not") else
+                                           f"could not understand '{part}' in '{text.strip()}'")
+        if not _is_act(r.semantics, "INSTRUCT"):
+            part = " ".join(k.replace("_", " ") for k in keys)
+            return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{part}' as a command in '{text.strip()}'")
+        results.append(r)
+        previous = keys
+    inferred = [v for r in results for v in r.inferred_verbs]
+    return ParseResult(ok=True, semantics=results[0].semantics, text_form=" ; ".join(r.text_form for r in results),
+                       unknown_words=unknown, inferred_verbs=list(dict.fromkeys(inferred)),
+                       parts=[r.semantics for r in results])
+
+
+def _is_act(term: Term | None, act: str) -> bool:
+    from schemas.terms import Predicate
+
+    return isinstance(term, Predicate) and term.name == act
+
+
+def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: list[str], speaker: str) -> ParseResult:
+    """Parse one command's keys."""
     sub = lexicon.sub_lexicon(keys, extra)
     chart = _chart(sub, keys)
     if chart is None:
@@ -92,11 +167,13 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str) -> Pa
         sem = ApplicationExpression(_IMPERATIVE, sem)
     elif kind == "NP":
         sem = ApplicationExpression(_REPLY, sem)
+    elif kind == "Dir":
+        sem = ApplicationExpression(_DIRECTION_REPLY, sem)
     try:
         term = to_term(sem, speaker, lexicon.settings.vacuous_properties)
     except SemanticsError as exc:
-        return ParseResult(ok=False, unknown_words=unknown, error=f"could not interpret '{text.strip()}': {exc}")
-    inferred = _inferred_verbs(leaves, unknown)
+        return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{text.strip()}' as a sentence ({exc})")
+    inferred = _inferred_verbs(leaves, [w for w in unknown if w in keys])
     return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown, inferred_verbs=inferred)
 
 
@@ -124,10 +201,10 @@ def _best(chart: ccg.CCGChart, n: int):
     """The preferred full-span edge: a sentence, else an imperative VP, else an answer NP."""
     by_kind: dict[str, object] = {}
     for edge in chart.select(span=(0, n)):
-        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP"}.get(str(edge.categ()))
+        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir"}.get(str(edge.categ()))
         if kind and kind not in by_kind:
             by_kind[kind] = edge
-    for kind in ("S", "VP", "NP"):
+    for kind in ("S", "VP", "NP", "Dir"):
         if kind in by_kind:
             return kind, by_kind[kind]
     return None

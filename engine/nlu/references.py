@@ -35,7 +35,7 @@ from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substi
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle")
-ACTS = ("INSTRUCT", "STATEMENT", "REPLY")
+ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
 STM_SIZE = 8
 
 
@@ -199,12 +199,19 @@ def _consult(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceSt
     return state, _Outcome("resolved", rid, hypothesised=True)
 
 
-def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], instruct: bool = False) -> tuple[ReferenceState, _Outcome]:
     if given == "inFocus":
         pool = state.focus + state.activated
         if not pool:
             return state, _Outcome("failed", reason="nothing is in focus for 'it' to refer to")
         return state, _Outcome("resolved", pool[0])
+    if given == "indefinite" and instruct:  # "find a block": any block in sight will do, the first
+        bound = {e.percept for e in state.entities if e.percept is not None}
+        seen = [p.id for p in state.percepts if p.id not in bound and set(_kind(props)) <= _percept_props(p)]
+        seen = _spatial_pick(state, seen, [p for p in props if p in SPATIAL])
+        if seen:
+            state, rid = _new_entity(state, props, seen[0])
+            return state, _Outcome("resolved", rid)
     if given == "indefinite":
         state, rid = _new_entity(state, props, None)
         return state, _Outcome("resolved", rid, hypothesised=True)
@@ -248,7 +255,7 @@ def _run(
             continue
         if var not in described:
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
-        state, out = _resolve_one(state, given, props)
+        state, out = _resolve_one(state, given, props, instruct=act is not None and act.name == "INSTRUCT")
         if out.status == "ambiguous":
             pending = Pending(semantics, speaker, var, props, out.candidates, tuple(sorted(bindings.items())))
             state = msgspec.structs.replace(state, pending=pending)
@@ -283,7 +290,9 @@ def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[st
     from engine.dialogue.generate import ambiguity_question
 
     ps = [p for c in candidates if (p := _percept(state, c)) is not None]
-    return ambiguity_question(" ".join(_kind(props)).replace("_", " ") or "one", [(p.colour, p.position) for p in ps])
+    colours = {p.colour for p in ps}
+    noun = " ".join(k for k in _kind(props) if k not in colours).replace("_", " ")
+    return ambiguity_question(noun or "one", [(p.colour, p.position, p.type) for p in ps])
 
 
 def resolve(state: ReferenceState, semantics: Term, speaker: str) -> tuple[ReferenceState, Resolution]:

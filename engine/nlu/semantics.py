@@ -15,7 +15,7 @@ from nltk.sem import logic as L
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 SPEAKER = "SPEAKER"
-ACTS = ("INSTRUCT", "STATEMENT", "REPLY")
+ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
 GIVENNESS = ("inFocus", "activated", "familiar", "definite", "indefinite")
 _LETTERS = "XYZ"
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from engine.nlu.lexicon import Lexicon
 
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
-_DROPPED_PUNCT = frozenset(".!?;:\"()[]{}")
+_DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
@@ -23,6 +23,7 @@ class Tokens:
     task: str | None = None
     robot_mentions: list[str] = field(default_factory=list)
     speaker_mentions: list[str] = field(default_factory=list)
+    agent_mentions: dict[str, str] = field(default_factory=dict)  # a named agent's word -> its id
 
 
 def words(text: str, lexicon: Lexicon) -> list[str]:
@@ -50,11 +51,31 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str) -> list[s
                 continue
         out.append(w)
     markers = set(lexicon.settings.discourse_markers)
+    addressed = [w for w in out if w not in (",", name)]
+    if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
+        return addressed
     while out and (out[0] in markers or out[0] == "," or out[0] == name):
         out.pop(0)
     while out and out[-1] in (",", name):
         out.pop()
+    if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
+        return addressed
     return [w for w in out if w != ","]
+
+
+def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
+    out: list[str] = []
+    i = 0
+    while i < len(ws):
+        for seq in lexicon.settings.degree_modifiers:
+            if tuple(ws[i : i + len(seq)]) == seq:
+                i += len(seq)
+                break
+        else:
+            out.append(ws[i])
+            i += 1
+    return out or ws
 
 
 def task_name(ws: list[str]) -> str:
@@ -63,17 +84,19 @@ def task_name(ws: list[str]) -> str:
     return re.sub(r"_+", "_", name).strip("_")
 
 
-def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str) -> Tokens:
-    """Entry keys for the parser; multi-word phrases are matched longest first."""
+def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...] = ()) -> Tokens:
+    """Entry keys for the parser; multi-word phrases are matched longest first. `agents`:
+    (name, id) of the agents that may be named ("give the cup to Ada")."""
     s = lexicon.settings
     if len(text) > s.max_chars:
         raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
-    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    ws = without_degree(strip_addressing(words(text, lexicon), lexicon, robot_name), lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:
         raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
     out = Tokens(keys=[])
+    names = {n.lower(): i for n, i in agents}
     i = 0
     name, spk = robot_name.lower(), speaker.lower()
     while i < len(ws):
@@ -95,11 +118,13 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str) -> Toke
             out.task = task
             out.keys.append(task)
             break
-        if not lexicon.knows(key):
+        if not lexicon.knows(key) and key not in s.conjunctions:
             if key == name:
                 out.robot_mentions.append(key)
             elif key == spk:
                 out.speaker_mentions.append(key)
+            elif key in names:
+                out.agent_mentions[key] = names[key]
             else:
                 out.unknown.append(key)
     return out

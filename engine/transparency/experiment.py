@@ -36,6 +36,7 @@ from __future__ import annotations
 import math
 import tomllib
 import warnings
+import zlib
 from pathlib import Path
 from typing import Callable, Literal
 
@@ -43,7 +44,7 @@ import msgspec
 import numpy as np
 from scipy import stats
 
-from engine.transparency import clarify, learning, placement, relations, world
+from engine.transparency import clarify, demonstration, learning, placement, relations, world
 from engine.transparency.distance import goal_distance, normalise, normalised
 from engine.transparency.relations import Relation
 
@@ -441,26 +442,62 @@ def conditions(task: Task, group: str) -> tuple[str, ...]:
     return ("NTT",) if task == ntt_task else ("TT",)
 
 
+def seed_task_of(spec: world.TaskSpec) -> str:
+    """The seed's task a task stands for (its seed values, its group in the seed's design and its
+    teachers' draws): `seed_task` in the task file, else its name. A task that is neither the
+    clean up nor the door is designed like the clean up."""
+    return spec.seed_task or spec.name
+
+
+def _task_code(task: str) -> int:
+    """The task's part of the random seeds: the seed task's (door_seed's teachers are the door's)."""
+    return _TASK_CODE.get(task, zlib.crc32(task.encode()) & 0xFFFF)
+
+
 def _session_rng(seed: int, task: Task, teacher: int, condition: str) -> np.random.Generator:
-    return np.random.default_rng(np.random.SeedSequence([seed, _TASK_CODE[task], teacher, 1 if condition == "NTT" else 2]))
+    return np.random.default_rng(np.random.SeedSequence([seed, _task_code(task), teacher, 1 if condition == "NTT" else 2]))
 
 
 def _teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
-    return np.random.default_rng(np.random.SeedSequence([seed, teacher, _TASK_CODE[task]]))
+    return np.random.default_rng(np.random.SeedSequence([seed, teacher, _task_code(task)]))
+
+
+def relations_per_action(task: str) -> list[int]:
+    """Raw relations per action: how many relations each of the task's steps changes when
+    carried out exactly (no hand noise, no bumps), with the task's relation models."""
+    spec = world.load_task(task)
+    models = spec.relation_models()
+    positions = dict(spec.initial_positions())
+    before = spec.beliefs(dict(positions))
+    counts = []
+    for step in spec.steps:
+        if step.target is not None:
+            x, y = step.target
+        else:
+            near = positions[step.near]
+            side = (step.sides or ("right",))[0]
+            dx, dy = {"right": (1, 0), "left": (-1, 0), "above": (0, 1), "below": (0, -1)}.get(side, (1, 0))
+            x, y = near[0] + dx * step.distance, near[1] + dy * step.distance
+        positions[step.object] = (x, y, positions[step.object][2])
+        after = spec.beliefs(dict(positions))
+        counts.append(len(demonstration.observe_move(before, after, models).objectives))
+        before = after
+    return counts
 
 
 def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", model: dict | None = None,
              only: str = "", progress: Callable[[int, int], None] | None = None) -> list[TeacherRow]:
     """Every teacher's sessions in one task (only="NTT"/"TT" skips the other condition)."""
     model = model or load_model()
-    spec, models = world.load_task(task), relations.load_models()
+    spec = world.load_task(task)
+    models, key = spec.relation_models(), seed_task_of(spec)
     size_a, _ = group_sizes(teachers, model)
     rows = []
     for i in range(teachers):
         group = "" if design == "paired" else ("A" if i < size_a else "B")
-        teacher = make_teacher(i, spec, _teacher_rng(seed, task, i), model)
-        todo = [c for c in conditions(task, group) if not only or c == only]
-        sessions = {c: (non_transparent if c == "NTT" else transparent)(spec, teacher, models, _session_rng(seed, task, i, c))
+        teacher = make_teacher(i, spec, _teacher_rng(seed, key, i), model)
+        todo = [c for c in conditions(key, group) if not only or c == only]
+        sessions = {c: (non_transparent if c == "NTT" else transparent)(spec, teacher, models, _session_rng(seed, key, i, c))
                     for c in todo}
         rows.append(TeacherRow(i, group, sessions.get("NTT"), sessions.get("TT")))
         if progress is not None:
@@ -533,7 +570,9 @@ def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> 
         "demonstrated_twice": sum(s.demonstrations >= 2 for s in ntt),
         "accuracy_after_demonstration": {"NTT": demonstration_curve(ntt), "TT": demonstration_curve(tt)},
         "accuracy_after_clarification": clarification_curve(tt),
-        "seed_results": SEED_RESULTS[task],
+        "seed_task": seed_task_of(world.load_task(task)),
+        "seed_results": SEED_RESULTS.get(seed_task_of(world.load_task(task))),
+        "raw_relations_per_action": relations_per_action(task),
         "rows": [msgspec.to_builtins(r) for r in rows],
     }
 
@@ -553,12 +592,17 @@ TARGET_CLARIFICATIONS = {"cleanup": 1.13, "door": 4.2}  # 7.4.2
 TARGET_TWICE = {"cleanup": 3 / 10, "door": 0 / 8}  # 7.4.1: of the NTT groups (B: clean up, A: door)
 
 
+# The task files of the two tasks, per scale: today's, or the seed's (point 3 of issue 19).
+SCALES = {"today": {"cleanup": "cleanup", "door": "door"}, "seed": {"cleanup": "cleanup_seed", "door": "door_seed"}}
+
+
 def calibrate(teachers: int = 36, seed: int = 1000, model: dict | None = None,
-              progress: Callable[[int, int], None] | None = None) -> dict:
+              progress: Callable[[int, int], None] | None = None, scale: str = "today") -> dict:
     """Fit (notice, give_up) to the clarifications per teacher and (again_if_wrong,
-    again_if_right) to the share demonstrating twice. A seed of its own, so the study's
-    teachers are not the ones the parameters were fitted on."""
+    again_if_right) to the share demonstrating twice, on the tasks of `scale` (SCALES). A
+    seed of its own, so the study's teachers are not the ones the parameters were fitted on."""
     model = model or load_model()
+    files = SCALES[scale]
     grid = [(n, g) for n in NOTICE_GRID for g in GIVE_UP_GRID]
     total, done = len(grid) * len(TASKS) + len(TASKS), 0
     tt_rows = []
@@ -566,7 +610,7 @@ def calibrate(teachers: int = 36, seed: int = 1000, model: dict | None = None,
         m = with_parameters(model, tt__notice=notice, tt__give_up=give_up)
         means = {}
         for task in TASKS:
-            rows = run_rows(task, teachers, seed, "paired", m, only="TT")
+            rows = run_rows(files[task], teachers, seed, "paired", m, only="TT")
             means[task] = float(np.mean([r.tt.clarifications for r in rows]))
             done += 1
             if progress:
@@ -579,7 +623,7 @@ def calibrate(teachers: int = 36, seed: int = 1000, model: dict | None = None,
     once = with_parameters(model, ntt__again_if_wrong=0.0, ntt__again_if_right=0.0)
     looked_wrong = {}
     for task in TASKS:
-        rows = run_rows(task, teachers, seed, "paired", once, only="NTT")
+        rows = run_rows(files[task], teachers, seed, "paired", once, only="NTT")
         looked_wrong[task] = float(np.mean([r.ntt.looked_wrong for r in rows]))
         done += 1
         if progress:
@@ -593,7 +637,8 @@ def calibrate(teachers: int = 36, seed: int = 1000, model: dict | None = None,
                              "error": sum((share[t] - TARGET_TWICE[t]) ** 2 for t in TASKS)})
     best_tt = min(tt_rows, key=lambda r: r["error"])
     best_ntt = min(ntt_rows, key=lambda r: (round(r["error"], 12), -r["again_if_wrong"]))
-    return {"teachers": teachers, "seed": seed, "tt_grid": tt_rows, "looked_wrong": looked_wrong,
+    return {"teachers": teachers, "seed": seed, "scale": scale, "tasks": dict(files), "tt_grid": tt_rows,
+            "looked_wrong": looked_wrong,
             "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"],
                      "ntt.again_if_wrong": best_ntt["again_if_wrong"], "ntt.again_if_right": best_ntt["again_if_right"]},
             "best_tt": best_tt, "best_ntt": best_ntt}
@@ -603,7 +648,9 @@ def format_calibration(result: dict) -> str:
     """The calibration as text (kept in docs/calibration.txt)."""
     t = TARGET_CLARIFICATIONS
     lines = [
-        f"Calibration of teachers.toml ({result['teachers']} simulated teachers per task and grid point, seed {result['seed']})",
+        f"Calibration of teachers.toml ({result['teachers']} simulated teachers per task and grid point, seed {result['seed']})"
+        + ("" if result.get("scale", "today") == "today" else
+           f"; the tasks at the seed's scale ({', '.join(result['tasks'].values())}); not applied to teachers.toml"),
         "",
         f"Clarifications per TT teacher; seed 002 (7.4.2): clean up {t['cleanup']}, door {t['door']}",
         f"{'notice':>8}{'give_up':>9}{'clean up':>10}{'door':>8}{'error':>9}",
@@ -630,6 +677,17 @@ def format_calibration(result: dict) -> str:
 _TITLES = {"cleanup": ("Table 4", "Clean Up Task Accuracy"), "door": ("Table 5", "Build a Door Task Accuracy")}
 
 
+_NO_SEED_RESULTS = {k: "-" for k in ("ntt_mean", "ntt_median", "tt_mean", "tt_median", "p_value",
+                                     "clarifications_mean", "demonstrated_twice")}
+
+
+def _title(result: dict) -> tuple[str, str]:
+    """Table 4 or 5 and its title, after the seed task a task stands for (its own name beside)."""
+    task, key = result["task"], result.get("seed_task") or result["task"]
+    number, title = _TITLES.get(key, ("", str(task)))
+    return number, title if key == task or key not in _TITLES else f"{title} ({task})"
+
+
 def _num(v) -> str:
     if v is None:
         return "-"
@@ -646,8 +704,8 @@ def _p_text(p: float | None) -> str:
 
 def format_table(result: dict, per_teacher: bool = False) -> str:
     """Table 4 or 5: the simulation's figures beside the seed's, then the curves."""
-    number, title = _TITLES.get(result["task"], ("", result["task"]))
-    seed = result["seed_results"]
+    number, title = _title(result)
+    seed = result.get("seed_results") or _NO_SEED_RESULTS
     ntt, tt = result["ntt"], result["tt"]
     lines = [
         f"{number}: {title} ({result['teachers']} simulated teachers, {result['design']} design, seed {result['seed']};"
@@ -661,6 +719,8 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
         + (f"   (p = {result['p_value']:.2g}, one-tailed)" if result["p_value"] is not None else ""),
         f"{'Clarifications per teacher':30}{'':>20}{_num(result['clarifications_mean']):>10}{_num(seed['clarifications_mean']):>10}",
         f"{'Demonstrated twice':30}{result['demonstrated_twice']:>10}{seed['demonstrated_twice']:>22}",
+        f"{'Raw relations per action':30}{' '.join(str(n) for n in result.get('raw_relations_per_action', [])):>10}"
+        + ("   (seed: \"more than 30\")" if result.get("seed_task") == "door" else ""),
         "",
         "Accuracy after each demonstration (mean task distance): "
         + "; ".join(f"{c} " + ", ".join(f"#{d['demonstration']} {_num(d['distance'])} (n={d['teachers']})"
@@ -693,7 +753,7 @@ def plot(results: list[dict], path: str | Path) -> Path:
         ks = [c["clarification"] for c in curve]
         top.bar(ks, [c["specificity_change"] for c in curve], color="tab:blue")
         top.axhline(0, color="black", linewidth=0.5)
-        top.set_title(f"{_TITLES[result['task']][1]}: Fig. 17 (simulated)")
+        top.set_title(f"{_title(result)[1]}: Fig. 17 (simulated)")
         top.set_xlabel("clarification")
         top.set_ylabel("mean change in specificity (objectives)")
         full = result["accuracy_after_clarification"]

@@ -37,7 +37,7 @@ def task(state: LearningState, name: str = "") -> Task:
     for t in state.tasks:
         if t.name == name:
             return t
-    raise InvalidTransition(f"no task {name!r}")
+    raise InvalidTransition(f"I have not been taught to {name.replace('_', ' ')}")  # no quotes: the refusal strips them
 
 
 def _put(state: LearningState, t: Task) -> tuple[Task, ...]:

@@ -43,6 +43,14 @@ class TaskSpec(msgspec.Struct, frozen=True):
     goal: tuple[str, ...]
     objects: tuple[ObjectSpec, ...]
     steps: tuple[Step, ...]
+    relations: str = ""  # the relation models, a file of relations_data/ without .json ("": models.json)
+    seed_task: str = ""  # the seed's task this one stands for (cleanup | door): its values, group and teachers
+
+    def relation_models(self) -> relations.RelationModels:
+        """The relation alphabet this task is learned and judged with."""
+        if not self.relations:
+            return relations.load_models()
+        return relations.load_models(relations.DATA_DIR / f"{self.relations}.json")
 
     def expert_goal(self) -> tuple[Relation, ...]:
         """The expert goal as relations, sorted."""
@@ -66,7 +74,23 @@ class TaskSpec(msgspec.Struct, frozen=True):
         return {o.id: beliefs_.describe(beliefs_.Belief(o.id, o.type, o.colour, o.shape)) for o in self.objects}
 
 
-def load_task(name: str, directory: str | Path = TASKS_DIR) -> TaskSpec:
-    """Read tasks/<name>.toml."""
-    data = tomllib.loads((Path(directory) / f"{name}.toml").read_text())
-    return msgspec.convert(data, TaskSpec)
+def task_path(name: str | Path, directory: str | Path = TASKS_DIR) -> Path:
+    """tasks/<name>.toml for a name, or the file itself for a path ending in .toml."""
+    text = str(name)
+    return Path(text) if text.endswith(".toml") else Path(directory) / f"{text}.toml"
+
+
+def load_task(name: str | Path, directory: str | Path = TASKS_DIR) -> TaskSpec:
+    """Read tasks/<name>.toml, or a task file (a path ending in .toml); a clear error for a bad one."""
+    path = task_path(name, directory)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        known = ", ".join(sorted(p.stem for p in Path(directory).glob("*.toml")))
+        raise ValueError(f"no task {str(name)!r} (tasks: {known}, or a FILE.toml)") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ValueError(f"{path}: {err}") from None
+    try:
+        return msgspec.convert(data, TaskSpec)
+    except msgspec.ValidationError as err:
+        raise ValueError(f"{path}: {err}") from None

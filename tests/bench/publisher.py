@@ -59,6 +59,7 @@ def _engine(bus: ZenohBus, n: int) -> float:
     client = AdapterClient(bus, SESSION, "sim").start()
     client.send_and_wait(inputs.Tick(), timeout_s=10)  # the link is up and the engine answers
     payloads, key = percepts(n, 2), input_key(SESSION, "percepts")
+    client.published(n + 1)
     start = time.perf_counter()
     for payload in payloads:
         bus.put(key, payload)

@@ -211,6 +211,7 @@ def _engine_ingest_rate(payloads: list[bytes]) -> IngestRound:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
         bus, client = _client(endpoint, "sim")
         key = input_key(SETTINGS.session, "percepts")
+        client.published(n + 1)
         engine_clock = time.pthread_getcpuclockid(thread.ident)
         engine_cpu, publisher_cpu = time.clock_gettime(engine_clock), time.thread_time()
         start = time.perf_counter()
@@ -224,8 +225,8 @@ def _engine_ingest_rate(payloads: list[bytes]) -> IngestRound:
         thread.join(30)
         mark = engine.state["intake"].sources["sim"]
         accepted = mark.high - 1 - len(mark.skipped)
+        engine_bus.close()  # first: it would hear the client leave, and answer on a closing session
         bus.close()
-        engine_bus.close()
         engine.journal.close()
     return IngestRound(rate, ack is not None, accepted, shell.largest_backlog, engine_cpu / n * 1e6, publisher_cpu / n * 1e6)
 
@@ -535,12 +536,26 @@ def bench_memory(n: int) -> None:
           "journal_mb": round(size / 1e6, 1), "target": "<= 50 MB"})
 
 
+def bench_flood_memory(n: int) -> None:
+    """The engine process's resident memory under an unpaced flood of n 3-object percepts, the
+    paced flood (window 1,000) as baseline (`tests/bench/flood.py`)."""
+    from tests.bench.flood import bench_flood
+
+    emit(bench_flood(n))
+
+
 # --- the seeds' own figures ----------------------------------------------------------------
 def bench_parse() -> None:
     from engine.nlu.bench import bench_figures
 
     for figure in bench_figures():
         emit(dict(figure, figure=f"nlu_{figure.get('name', figure.get('figure', 'parse'))}"))
+
+
+def bench_corpus() -> None:
+    from tests.nlu.corpus import bench_figure
+
+    emit(bench_figure())
 
 
 def bench_contexts(quick: bool) -> None:
@@ -571,12 +586,117 @@ def bench_simulation() -> None:
           "ratio": round(simulated / wall, 2), "completed": outcome.result.completed, "target": ">= 10x"})
 
 
+def bench_handover_trials(n: int, workers: int = 2) -> None:
+    """Generated handover trials (adapters/sim/generate.py) in SAPIEN, split over `workers`
+    processes: the success rate of the physically possible ones, the impossible ones refused
+    with the true reason, failures by reason. The baseline: the same trials on the kinematic
+    tabletop, in this run. 40 SAPIEN trials took 341 s on two busy cores; 200 (TEACHBUS_TRIALS=200)
+    would take about half an hour, so `make bench` runs 40 by default."""
+    from tests.sim.trials import Verdict, summary
+
+    def run(physics: bool) -> tuple[list[Verdict], float]:
+        start = time.perf_counter()
+        share = -(-n // workers)
+        cmds = [[sys.executable, "-m", "tests.sim.trials", "--first", str(1 + k * share), "--count",
+                 str(min(share, n - k * share))] + (["--physics"] if physics else []) for k in range(workers) if k * share < n]
+        procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) for cmd in cmds]
+        verdicts = [Verdict(**json.loads(line)) for p in procs for line in p.communicate()[0].splitlines() if line.startswith("{")]
+        return verdicts, time.perf_counter() - start
+
+    tabletop, _ = run(physics=False)
+    sapien, wall = run(physics=True)
+    ours, base = summary(sapien), summary(tabletop)
+    emit({"figure": "handover_trials_success_rate", "trials": ours["trials"], "value": ours["success_rate"],
+          "baseline": "the same trials on the kinematic tabletop", "baseline_value": base["success_rate"],
+          "possible": ours["possible"], "impossible": ours["impossible"], "refused_with_reason": ours["refused_with_reason"],
+          "failures_by_reason": ours["failures_by_reason"], "failed_trials": ours["failed_trials"],
+          "tabletop_failed_trials": base["failed_trials"], "wall_s": round(wall, 1), "target": ">= 0.95 of possible trials"})
+
+
+def bench_durability(n_latency: int, n_ingest: int, rounds: int) -> None:
+    """The cost of an fsync per batch (acks only after the journal is on stable storage): the
+    utterance -> first effect latency and the ingest rate with it, beside the same with the
+    journal's fsync off (`TEACHBUS_JOURNAL_FSYNC=0`, the baseline only), in turns."""
+    from replay.mcap_journal import FSYNC_ENV
+    from tests.core.sessions import SIM_CAPABILITIES
+
+    def latencies() -> list[float]:
+        with tempfile.TemporaryDirectory() as tmp:
+            endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+            bus, sim = _client(endpoint, "sim")
+            teacher_bus, teacher = _client(endpoint, "teacher")
+            sim.send_and_wait(SIM_CAPABILITIES, timeout_s=5)
+            first = threading.Event()
+            requests: list[int] = []
+            sim.on("action", lambda payload: (requests.append(codec.decode_event(payload).request_id), first.set()))
+            samples = []
+            for _ in range(n_latency):
+                first.clear()
+                start = time.perf_counter()
+                teacher.send(inputs.Utterance(speaker="human", text="Look up."))
+                if not first.wait(10):
+                    break
+                samples.append((time.perf_counter() - start) * 1000)
+                sim.send_and_wait(inputs.ActionResult(request_id=requests[-1], ok=True), timeout_s=5)
+            shell.stop()
+            thread.join(30)
+            for b in (engine_bus, bus, teacher_bus):
+                b.close()
+            engine.journal.close()
+        return sorted(samples)
+
+    def ingest_rate(payloads: list[bytes], batch: int = 256) -> float:
+        """Percepts through the shell in batches of the most it takes at once (a flood), on an
+        in-process bus nobody listens on: the journal's share of the work, fsync included."""
+        from adapters.bus import LocalBus, LocalHub
+        from engine.shell import EngineShell
+        from replay.mcap_journal import McapJournal
+
+        with tempfile.TemporaryDirectory() as tmp:
+            engine = app.fresh_engine(SETTINGS, McapJournal(Path(tmp) / "journal", metadata=app.settings_metadata(SETTINGS)))
+            shell = EngineShell(engine, LocalBus(LocalHub()))
+            key = input_key(SETTINGS.session, "percepts")
+            start = time.perf_counter()
+            for i in range(0, len(payloads), batch):
+                shell.process([(key, p) for p in payloads[i:i + batch]])
+            rate = len(payloads) / (time.perf_counter() - start)
+            engine.journal.close()
+        return rate
+
+    payloads = percepts(n_ingest, first_id=1)
+    measured: dict[str, dict[str, list]] = {"on": {"p50": [], "p99": [], "rate": []}, "off": {"p50": [], "p99": [], "rate": []}}
+    previous = os.environ.get(FSYNC_ENV)
+    try:
+        for _ in range(rounds):
+            for mode in ("off", "on"):
+                os.environ[FSYNC_ENV] = "1" if mode == "on" else "0"
+                samples = latencies()
+                measured[mode]["p50"].append(_quantile(samples, 0.5))
+                measured[mode]["p99"].append(_quantile(samples, 0.99))
+                measured[mode]["rate"].append(ingest_rate(payloads))
+    finally:
+        if previous is None:
+            os.environ.pop(FSYNC_ENV, None)
+        else:
+            os.environ[FSYNC_ENV] = previous
+    on, off = measured["on"], measured["off"]
+    p50, p99 = _round(statistics.median(on["p50"])), _round(statistics.median(on["p99"]))
+    emit({"figure": "durable_acks", "rounds": rounds, "utterances": n_latency, "percepts": n_ingest,
+          "p50_ms": p50, "p99_ms": p99, "ingest_inputs_per_s": round(statistics.median(on["rate"])),
+          "ingest": "percepts through EngineShell.process in batches of 256, in-process bus",
+          "baseline": "the same with the journal's fsync off (TEACHBUS_JOURNAL_FSYNC=0)",
+          "baseline_p50_ms": _round(statistics.median(off["p50"])), "baseline_p99_ms": _round(statistics.median(off["p99"])),
+          "baseline_ingest_inputs_per_s": round(statistics.median(off["rate"])),
+          "ingest_ratio": _paired(on["rate"], off["rate"])["ratio"],
+          "target": "p50 <= 1 ms, p99 <= 5 ms with fsync", "met": _latency_met(p50, p99)})
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
     parser.add_argument("--only", action="append", default=[],
                         help="fold, replay, ingest, ingest_processes, latency, latency_streaming, memory, parse, "
-                             "contexts, sim, soak, state (soak and state share one soak run)")
+                             "corpus, contexts, sim, handover_trials, soak, state (soak and state share one soak run)")
     parser.add_argument("--soak-seconds", type=float, default=None,
                         help="simulated seconds of the soak, whose journal the state figure reads "
                              "(default: 3600, one simulated hour; 60 with --quick)")
@@ -589,11 +709,15 @@ def main(argv: list[str] | None = None) -> int:
         "ingest": lambda: bench_ingest(2_000 if q else 30_000, rounds=3 if q else 15),
         "ingest_processes": lambda: bench_ingest_processes(2_000 if q else 30_000),
         "latency": lambda: bench_latency(30 if q else 500),
+        "durability": lambda: bench_durability(30 if q else 300, 2_000 if q else 20_000, rounds=1 if q else 3),
         "latency_streaming": lambda: bench_latency_streaming(30 if q else 500),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
+        "flood": lambda: bench_flood_memory(20_000 if q else 1_000_000),
         "parse": bench_parse,
+        "corpus": bench_corpus,
         "contexts": lambda: bench_contexts(q),
         "sim": bench_simulation,
+        "handover_trials": lambda: bench_handover_trials(10 if q else int(os.environ.get("TEACHBUS_TRIALS", "40"))),
         "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),
         "state": lambda: bench_soak(soak_s, state=True, rounds=2 if q else 3),
     }

@@ -17,10 +17,10 @@ NET = load_network()
 
 
 def _same_person_setups(bystander_in: int | None):
-    rng = np.random.default_rng(7)
+    """The seed's protocol: one scene, the same person and objects in all four demonstrations."""
+    positions = layout(np.random.default_rng(7), "John", "Stone1")
     return [
-        DemoSetup(human="John", rubble="Stone1", positions=layout(rng, "John", "Stone1"),
-                  bystander="Kate" if k == bystander_in else None)
+        DemoSetup(human="John", rubble="Stone1", positions=positions, bystander="Kate" if k == bystander_in else None)
         for k in range(4)
     ]
 
@@ -76,7 +76,7 @@ def test_goal_is_the_taught_sequence_and_attention_categories(without_bystander)
 
 
 def test_varying_people_generalises_to_the_concept():
-    taught = teach_rubble(seed=0)
+    taught = teach_rubble(seed=0, protocol="varied", tutor="direct")
     find = _context(taught, "Find Human")
     assert "Human" in dict(find.kept)
     people = {d.human for d in taught.setups}

@@ -50,7 +50,11 @@ def test_cli_experiment_rubble(capsys):
     for numeral in ("TABLE I ", "TABLE II ", "TABLE III ", "TABLE IV ", "TABLE V ", "TABLE VI "):
         assert numeral in text
     assert "learning phase: kinematic 2-D world; reproduction: SAPIEN 3 (PhysX CPU)" in text
-    assert teachbus(["experiment", "rubble", "--demos", "1"]) == 2
+    try:  # refused by the argument parser (exit status 2) or by the command itself
+        code = teachbus(["experiment", "rubble", "--demos", "1"])
+    except SystemExit as exit_:
+        code = exit_.code
+    assert code == 2
 
 
 def test_cli_transparency_dispatch_and_missing_module(monkeypatch, capsys):

@@ -29,7 +29,7 @@ def _value_types():
 
 
 # a task learner's or a goal's state is a deep value: fewer, larger examples
-LARGE_VALUES = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.data_too_large, HealthCheck.too_slow])
+LARGE_VALUES = settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.data_too_large, HealthCheck.too_slow, HealthCheck.filter_too_much])
 
 for _type in _value_types():  # nested values too, with every field drawn
     st.register_type_strategy(_type, st.deferred(lambda t=_type: every_field(t)))

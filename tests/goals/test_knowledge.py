@@ -7,7 +7,7 @@ from pathlib import Path
 
 from adapters.bus import BusConfig, ZenohBus
 from schemas.keys import alive_key
-from engine.cli.session import free_endpoint, stop_engine
+from engine.cli.session import RECONNECT, free_endpoint, stop_engine
 from engine.goals.scripts import parse_scripts, to_text
 from replay.reader import read_journal
 
@@ -41,10 +41,14 @@ def test_a_second_robot_imports_what_the_first_was_taught_over_zenoh(run_session
             up = threading.Event()
             bus.watch_liveliness(alive_key("first", "engine"), lambda k, alive: up.set() if alive else None)
             assert up.wait(30), "the first engine did not come up"
-            second = _engine(tmp_path, "second", endpoint, "--connect", endpoint, "--import-from", "first")
-            imported = threading.Event()
-            bus.watch_liveliness(alive_key("second", "engine"), lambda k, alive: imported.set() if alive else None)
-            assert imported.wait(30), "the second engine did not come up"
+            # peers are not introduced to each other (no gossip): reach the second engine at its own endpoint
+            second_endpoint = free_endpoint()
+            second = _engine(tmp_path, "second", endpoint, "--connect", endpoint, "--listen", second_endpoint,
+                             "--import-from", "first")
+            with ZenohBus(BusConfig(connect=(second_endpoint,), extra={"connect/retry": RECONNECT})) as second_bus:
+                imported = threading.Event()
+                second_bus.watch_liveliness(alive_key("second", "engine"), lambda k, alive: imported.set() if alive else None)
+                assert imported.wait(30), "the second engine did not come up"
     finally:
         for proc in (first, second):
             if proc is not None:

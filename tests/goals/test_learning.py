@@ -71,7 +71,8 @@ human: That is how you pick up the spoon.
 """)
     assert "the spoon is out of my reach" in s.replies[1]
     assert s.replies[2] == "I did not add that step to pick up."
-    assert s.action("pickUp")["steps"] == []
+    assert s.replies[3].startswith("You have not shown me any steps yet, so I have not learned how to pick up.")
+    assert "pickUp" not in {a["name"] for a in s.state["actions"]}
 
 
 def test_pronouns_follow_the_object_across_utterances(run_session):
@@ -115,7 +116,8 @@ human: Grasp the knife.
 human: the one on the right
 """), tmp_path / "j", Settings(), physics=False)
     s = Session(outcome)
-    assert s.replies == ["Which knife do you mean, the one on the left or the one on the right?", "Ok."]
+    # the knives differ in colour, so the question names the colours; the side still answers it
+    assert s.replies == ["Which knife do you mean, the black one or the silver one?", "Ok."]
     assert "holding(self,knife_2)" in s.state["facts"] and "holding(self,knife)" not in s.state["facts"]
     assert [e.record.status for e in s.events("references_resolved")] == ["ambiguous", "resolved"]
     assert s.replays_exactly()

@@ -49,15 +49,20 @@ def test_the_objective_sentence():
     )
 
 
-def test_the_ambiguity_question():
-    two = [("red", (0.5, 0.3, 0.8)), ("blue", (0.5, -0.3, 0.8))]
-    assert ambiguity_question("knife", two) == "Which knife do you mean, the one on the left or the one on the right?"
-    three = two + [("green", (0.5, 0.0, 0.8))]
+def test_the_ambiguity_question_names_what_tells_the_candidates_apart():
+    """Colour first, then type, then side, saying whose side it is (the robot's)."""
+    colours = [("red", (0.5, 0.3, 0.8)), ("blue", (0.5, -0.3, 0.8))]
+    assert ambiguity_question("block", colours) == "Which block do you mean, the blue one or the red one?"
+    types = [("silver", (0.5, 0.3, 0.8), "knife"), ("silver", (0.6, -0.3, 0.8), "spoon")]
+    assert ambiguity_question("one", types) == "Which one do you mean, the knife or the spoon?"
+    sides = [("silver", (0.5, 0.3, 0.8), "knife"), ("silver", (0.5, -0.3, 0.8), "knife")]
+    assert ambiguity_question("knife", sides) == "Which knife do you mean, the one on my left or the one on my right?"
+    three = sides + [("silver", (0.5, 0.0, 0.8), "knife")]
     assert ambiguity_question("knife", three) == (
-        "Which knife do you mean, the one on the left, the one in the middle or the one on the right?"
+        "Which knife do you mean, the one on my left, the one in the middle or the one on my right?"
     )
-    same_y = [("red", (0.5, 0.0, 0.8)), ("blue", (0.6, 0.0, 0.8))]
-    assert ambiguity_question("cup", same_y) == "Which cup do you mean, the blue one or the red one?"
+    alike = [("silver", (0.5, 0.0, 0.8), "knife"), ("silver", (0.6, 0.0, 0.8), "knife")]
+    assert ambiguity_question("knife", alike) == "Which knife do you mean? I can see 2 of them."
 
 
 def test_not_understood_and_agents():

@@ -122,7 +122,7 @@ def test_ambiguity_is_asked_about_and_the_answer_resolves_it(reply, percept):
     state = observe_objects(ReferenceState(), TWO_KNIVES)
     state, res = _say(state, "grab the knife")
     assert res.status == "ambiguous" and res.semantics is None
-    assert res.question == "Which knife do you mean, the one on the left or the one on the right?"
+    assert res.question == "Which knife do you mean, the blue one or the red one?"  # colour tells them apart
     assert state.pending is not None
     state, res = answer(state, parse(reply, "human"))
     assert res.status == "resolved", res.reason

@@ -13,11 +13,13 @@ import time
 from adapters.runner import END_OF_LINES, LineQueue
 from adapters.session_script import Line
 from engine.cli import console
+from engine.dialogue import generate
 from replay.check import check
 from replay.reader import read_journal
 from tests.people.conftest import HANDOVER, ROOT
 
 WAIT_S = 60.0
+PASSING = generate.ing(generate.verb("pass"))  # what the replies call passing
 
 
 def _typed() -> list[str]:
@@ -41,17 +43,23 @@ def test_a_line_queue_hands_lines_over_in_order_then_ends():
 
 def test_typed_lines_teach_the_robot_and_the_status_says_what_it_does(tmp_path):
     shown: list[str] = []
-    con = console.Console("handover", tmp_path / "typed", physics=False, output=shown.append).start()
+    options = console.SessionOptions(log=tmp_path / "typed", local=True, physics=False)
+    con = console.Console(options, output=shown.append).start()
     assert con.submit("this is not:") is None  # not "agent: words", so the human says it
     result = console.run_lines(con, _typed())
     assert con.finished.is_set() and con.error is None
     assert result.completed, result.problem
     text = "\n".join(shown)
     assert "robot: Sorry, I don't know how to do that." in text
-    assert "[robot is learning pickUp (depth 2, inside pass)]" in text
-    assert "waiting to observe touching(human,plate)" in text
-    assert "performing self.pass(human,object_1)" in text
-    assert "(learned pass)" in text
+    assert "[robot is learning how to pick up (while learning how to pass)]" in text
+    assert "waiting to see you touching the white plate" in text  # in words, not touching(human,plate)
+    assert f"[robot is {PASSING} you the white plate" in text  # not self.pass(human,object_1)
+    assert "grasping the white plate" in text
+    assert "(learned how to pass: the action pass)" in text
+    assert "object_1" not in text and "self." not in text
+    explained = console.explain_text(con.live, "pass")  # `:explain pass`, taught in this session
+    assert explained.startswith("action pass: learned at seq") and "Learning State" in explained
+    assert "pickUp" in console.actions_text(con.live) and "knife: silver knife" in console.objects_text(con.live)
     read = read_journal(con.journal_path)
     assert read.damage == [] and check(read.entries, read.metadata).divergence is None
     said = [e.record.body.text for e in read.entries if e.is_input and e.record.kind == "utterance"]
@@ -59,7 +67,7 @@ def test_typed_lines_teach_the_robot_and_the_status_says_what_it_does(tmp_path):
 
 
 def test_a_malformed_action_line_is_refused_with_a_reason(tmp_path):
-    con = console.Console("handover", tmp_path / "bad", physics=False, output=lambda s: None)
+    con = console.Console(console.SessionOptions(log=tmp_path / "bad", local=True, physics=False), output=lambda s: None)
     assert "neither" in con.submit("@human")
     assert con.submit("   ") is None
 
@@ -67,7 +75,7 @@ def test_a_malformed_action_line_is_refused_with_a_reason(tmp_path):
 def test_completion_offers_lexicon_words_object_ids_and_agents():
     objects, agents = console.scene_ids("handover")
     completer = console.Completer(console.lexicon_words(), objects, agents)
-    assert "knife" in completer.candidates("kn", "Pass me the kn")
+    assert "knife" in completer.candidates("kni", "Pass me the kni")
     assert "red_block" in completer.candidates("red_", "grasp the red_")
     assert completer.candidates("@hu", "@hu") == ["@human"]
     assert {"Grasp", "Grab"} <= set(completer.candidates("Gra", "Gra"))
@@ -96,20 +104,20 @@ def test_teachbus_run_without_a_script_is_a_console_on_a_terminal(tmp_path):
     """A real pseudo-terminal: prompt, a line completed with Tab, the robot's reply, history,
     the journal at the end."""
     main_fd, child_fd = pty.openpty()
-    env = {**os.environ, "TEACHBUS_PHYSICS": "0", "TEACHBUS_HISTORY": str(tmp_path / "history"),
-           "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen([sys.executable, "-m", "engine.cli.main", "run", "--scene", "handover",
+    env = {**os.environ, "TEACHBUS_HISTORY": str(tmp_path / "history"), "PYTHONPATH": str(ROOT),
+           "PROMPT_TOOLKIT_NO_CPR": "1", "TERM": "xterm"}
+    proc = subprocess.Popen([sys.executable, "-m", "engine.cli.main", "run", "--scene", "handover", "--world", "tabletop",
                              "--log", str(tmp_path / "tty")], stdin=child_fd, stdout=child_fd, stderr=child_fd,
                             cwd=ROOT, env=env, close_fds=True)
     os.close(child_fd)
     deadline = time.monotonic() + WAIT_S
     try:
-        _read_until(main_fd, b"you> ", deadline)
-        os.write(main_fd, b"Pass me the kn\t\n")  # Tab completes the lexicon's "knife"
+        _read_until(main_fd, b"you>", deadline)
+        os.write(main_fd, b"Pass me the kni\t\n")  # Tab completes the lexicon's "knife"
         out = _read_until(main_fd, b"robot: Sorry, I don't know how to do that.", deadline)
         os.write(main_fd, b":quit\n")
         out += _read_until(main_fd, b"journal:", deadline)
-        assert proc.wait(timeout=max(1.0, deadline - time.monotonic())) == 0
+        assert proc.wait(timeout=max(1.0, deadline - time.monotonic())) == 0, out.decode(errors="replace")[-3000:]
     finally:
         if proc.poll() is None:
             proc.kill()
@@ -117,7 +125,7 @@ def test_teachbus_run_without_a_script_is_a_console_on_a_terminal(tmp_path):
         os.close(main_fd)
     read = read_journal(tmp_path / "tty")
     assert [e.record.body.text for e in read.entries if e.is_input and e.record.kind == "utterance"] == ["Pass me the knife"]
-    assert "Pass me the knife" in (tmp_path / "history").read_text().splitlines()[0]
+    assert "+Pass me the knife" in (tmp_path / "history").read_text().splitlines()  # prompt_toolkit's history file
 
 
 def test_the_console_reads_only_events_the_schema_has():
@@ -129,7 +137,7 @@ def test_the_console_reads_only_events_the_schema_has():
 
     from schemas import events
 
-    for name in ("engine.cli.console", "engine.cli.explain", "engine.cli.plot", "engine.cli.inspect"):
+    for name in ("engine.cli.console_status", "engine.cli.plot_network", "engine.cli.plot_relations", "engine.cli.explain", "engine.cli.plot", "engine.cli.inspect"):
         module = importlib.import_module(name)
         used = set(re.findall(r"\bevents\.([A-Z]\w+)", Path(module.__file__).read_text()))
         assert used and not [n for n in sorted(used) if not hasattr(events, n)], name

@@ -79,3 +79,62 @@ class Journaled:
 
 def python() -> str:
     return sys.executable
+
+
+class Peer:
+    """A hostile peer in its own process (`tests/reliability/attacker.py`) running `steps`; its
+    `say` lines can be waited for, and closing its stdin ends a `wait_stdin` step."""
+
+    def __init__(self, steps: list, connect: tuple[str, ...] = (), listen: tuple[str, ...] = (),
+                 config: Path | None = None) -> None:
+        import tempfile
+
+        with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:  # steps may be over argv's limit
+            json.dump(steps, f)
+        self._steps = Path(f.name)
+        cmd = [python(), "-m", "tests.reliability.attacker", f"@{f.name}"]
+        cmd += [a for e in connect for a in ("--connect", e)] + [a for e in listen for a in ("--listen", e)]
+        if config is not None:
+            cmd += ["--config", str(config)]
+        self.proc = subprocess.Popen(cmd, env=env(), stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                     stderr=subprocess.PIPE, text=True)
+        self._lines: list[str] = []
+        self._cond = threading.Condition()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        for line in self.proc.stdout:
+            with self._cond:
+                self._lines.append(line.strip())
+                self._cond.notify_all()
+
+    def said(self, text: str, timeout_s: float = EVENT_WAIT_S) -> bool:
+        with self._cond:
+            return self._cond.wait_for(lambda: text in self._lines, timeout=timeout_s)
+
+    def close(self, timeout_s: float = 20.0) -> str:
+        """End the peer; what it wrote on stderr."""
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
+        try:
+            self.proc.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        self._steps.unlink(missing_ok=True)
+        return self.proc.stderr.read()
+
+    def __enter__(self) -> "Peer":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.close()
+
+
+def inputs_from(records: list[dict], source: str) -> list[dict]:
+    """The journaled inputs (as published on `events`) from `source`."""
+    return [m for m in records if m["topic"].startswith("in/") and m["record"].get("source") == source]

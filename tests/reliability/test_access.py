@@ -44,7 +44,7 @@ kinds = ["utterance", "tutor_command"]
 name = "sim"
 password = "sim-secret"
 sources = ["sim"]
-kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick"]
+kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick", "body_action", "observed"]
 [[identity]]
 name = "observer"
 password = "observer-secret"
@@ -53,7 +53,7 @@ read_journal = true
 [[identity]]
 name = "intruder"
 password = "intruder-secret"
-sources = []
+sources = ["intruder"]
 '''
 WAIT_S = 20.0
 
@@ -116,11 +116,13 @@ def test_only_authorised_identities_reach_the_journal(tmp_path):
             with bus_as(files, "sim", endpoint) as sim_bus, bus_as(files, "teacher", endpoint) as teacher_bus:
                 assert session.wait_for_engine(sim_bus, settings.session, WAIT_S)
                 assert session.wait_for_engine(teacher_bus, settings.session, WAIT_S)
-                # within allowed keys: a key the identity may not use, and a source it may not claim
-                sim_bus.put(keys.input_key("default", "utterance"), forged("teacher", 900, inputs.Utterance(speaker="human", text="sim speaking intruder")))
-                teacher_bus.put(keys.input_key("default", "action_result"), forged("sim", 900, inputs.ActionResult(request_id=1, ok=True, reason="teacher claims a result")))
-                sim_bus.put(keys.input_key("default", "percepts"), forged("teacher", 901, inputs.Percepts()))
-                teacher_bus.put(keys.input_key("default", "utterance"), forged("sim", 902, inputs.Utterance(speaker="human", text="claims to be the sim")))
+                # keys the identity may not use (another's source, a kind not its own, no source): denied by Zenoh
+                sim_bus.put(keys.source_input_key("default", "utterance", "teacher"), forged("teacher", 900, inputs.Utterance(speaker="human", text="sim speaking intruder")))
+                teacher_bus.put(keys.source_input_key("default", "action_result", "sim"), forged("sim", 900, inputs.ActionResult(request_id=1, ok=True, reason="teacher claims a result intruder")))
+                teacher_bus.put(keys.input_key("default", "utterance"), forged("teacher", 900, inputs.Utterance(speaker="human", text="no source in the key intruder")))
+                # its own key, another's source in the envelope: rejected by the engine
+                sim_bus.put(keys.source_input_key("default", "percepts", "sim"), forged("teacher", 901, inputs.Percepts()))
+                teacher_bus.put(keys.source_input_key("default", "utterance", "teacher"), forged("sim", 902, inputs.Utterance(speaker="human", text="claims to be the sim")))
                 world = session.load_world("handover", 0, physics=False)
                 sim = SimAdapter(world, AdapterClient(sim_bus, "default", "sim").start())
                 teacher = AdapterClient(teacher_bus, "default", "teacher").start()
@@ -141,8 +143,8 @@ def test_only_authorised_identities_reach_the_journal(tmp_path):
     # the authorised source cross-check: forged sources inside allowed keys are rejected by the engine
     rejections = [e.record for e in read.entries if isinstance(e.record, events.InputRejected)]
     reasons = " | ".join(r.reason for r in rejections)
-    assert "source 'teacher' may not send percepts inputs" in reasons
-    assert "source 'sim' may not send utterance inputs" in reasons
+    assert "source 'teacher' may not send on 'teachbus/default/in/percepts/sim'" in reasons
+    assert "source 'sim' may not send on 'teachbus/default/in/utterance/teacher'" in reasons
     assert len(rejections) == 2, reasons
     # the session went as it goes without any of this
     assert spoken(read.entries)[-1] == "Ok."

@@ -7,8 +7,10 @@ Each gives a clear message naming the damage, recovers every record that can be 
 
 from __future__ import annotations
 
+import json
 import struct
 import subprocess
+from typing import NamedTuple
 
 import pytest
 from hypothesis import given, settings
@@ -17,13 +19,18 @@ from hypothesis import strategies as st
 import importlib
 
 cli = importlib.import_module("engine.cli.main")
+import msgspec
+
+from engine import app
 from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
-from replay.reader import read_journal
+from replay.mcap_journal import McapJournal
+from replay.reader import JournalDamaged, read_journal
 from tests.reliability.helpers import env, handover_lines, python
 
-OP_MESSAGE, OP_CHANNEL = 0x05, 0x04
+OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x04, 0x05, 0x06
+CHUNK_RECORDS_AT = 9 + 8 + 8 + 8 + 4 + 4 + 8  # a chunk's records begin after its fields (no compression name)
 
 
 @pytest.fixture(scope="module")
@@ -38,27 +45,49 @@ def whole(tmp_path_factory):
     return segment.read_bytes(), read.entries
 
 
-def records(data: bytes):
-    """(offset, opcode, length, topic or '') of every record of an unchunked MCAP file."""
+class Chunk(NamedTuple):
+    offset: int
+    end: int
+    messages: list  # Message of each engine record in it
+
+
+class Message(NamedTuple):
+    offset: int  # of the record, in the file
+    length: int  # of the record after its opcode and length
+    topic: str
+    seq: int
+
+
+def chunks(data: bytes) -> list[Chunk]:
+    """Every chunk of a journal segment, with its engine records, by where they are in the file."""
     out, channels, pos = [], {}, 8
     while pos + 9 <= len(data):
         opcode, length = struct.unpack_from("<BQ", data, pos)
-        body = pos + 9
-        topic = ""
-        if opcode == OP_CHANNEL:
-            (cid,) = struct.unpack_from("<H", data, body)
-            (n,) = struct.unpack_from("<I", data, body + 4)
-            channels[cid] = data[body + 8:body + 8 + n].decode()
-        elif opcode == OP_MESSAGE:
-            (cid,) = struct.unpack_from("<H", data, body)
-            topic = channels.get(cid, "")
-        out.append((pos, opcode, length, topic))
-        pos = body + length
+        if opcode == OP_CHANNEL:  # channels are written outside chunks, ahead of the first that uses them
+            (cid,) = struct.unpack_from("<H", data, pos + 9)
+            (k,) = struct.unpack_from("<I", data, pos + 13)
+            channels[cid] = data[pos + 17:pos + 17 + k].decode()
+        if opcode == OP_CHUNK and pos + 9 + length <= len(data):
+            found, inner = [], pos + CHUNK_RECORDS_AT
+            while inner < pos + 9 + length:
+                op, n = struct.unpack_from("<BQ", data, inner)
+                body = inner + 9
+                if op == OP_CHANNEL:
+                    (cid,) = struct.unpack_from("<H", data, body)
+                    (k,) = struct.unpack_from("<I", data, body + 4)
+                    channels[cid] = data[body + 8:body + 8 + k].decode()
+                elif op == OP_MESSAGE:
+                    cid, _, _, seq = struct.unpack_from("<HIQQ", data, body)
+                    if channels.get(cid, "").startswith(("in/", "events/")):
+                        found.append(Message(inner, n, channels[cid], seq))
+                inner = body + n
+            out.append(Chunk(pos, pos + 9 + length, found))
+        pos += 9 + length
     return out
 
 
-def messages(data: bytes):
-    return [r for r in records(data) if r[1] == OP_MESSAGE and r[3].startswith(("in/", "events/"))]
+def messages(data: bytes) -> list[Message]:
+    return [m for c in chunks(data) for m in c.messages]
 
 
 def write(tmp_path, name: str, data: bytes):
@@ -79,54 +108,196 @@ def cli_outputs(path, capsys) -> tuple[int, str, str]:
     return max(codes), "".join(outs), "".join(errs)
 
 
+def replay_check(path, capsys) -> tuple[int, str, str]:
+    code = cli.main(["replay", str(path), "--check"])
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
 @settings(max_examples=25, deadline=None)
 @given(cut=st.floats(0.02, 0.999))
-def test_a_truncated_file_keeps_every_complete_record(whole, tmp_path_factory, cut):
+def test_a_truncated_file_keeps_every_record_of_every_whole_chunk(whole, tmp_path_factory, cut):
     data, entries = whole
-    path = write(tmp_path_factory.mktemp("cut"), "segment-00000.mcap", data[:int(len(data) * cut)])
+    at = int(len(data) * cut)
+    path = write(tmp_path_factory.mktemp("cut"), "segment-00000.mcap", data[:at])
     read = read_journal(path)
     assert [e.data for e in read.entries] == [e.data for e in entries[:len(read.entries)]]
-    whole_ones = sum(1 for off, _, length, _ in messages(data) if off + 9 + length <= len(data) * cut)
-    assert len(read.entries) == whole_ones
+    assert len(read.entries) == sum(len(c.messages) for c in chunks(data) if c.end <= at)
     assert any("ends without its summary" in d.what for d in read.damage)
+    assert read.damaged == []  # a crash's cut end: nothing in the middle is lost
 
 
 def test_truncated_journal_on_the_command_line(whole, tmp_path, capsys):
     data, entries = whole
-    path = write(tmp_path, "segment-00000.mcap", data[:len(data) // 2 + 7])
+    torn = next(c for c in chunks(data) if c.offset > len(data) // 2 and len(c.messages) > 1)
+    path = write(tmp_path, "segment-00000.mcap", data[:torn.offset + (torn.end - torn.offset) // 2])
     code, out, err = cli_outputs(path, capsys)
-    assert "ends without its summary" in err and "cut short at byte" in err
+    assert "ends without its summary" in err and f"last chunk (records {torn.messages[0].seq} to" in err
+    assert "before acknowledging anything in it, so it is dropped" in err
     assert "Traceback" not in out + err
-    assert "records" in out
+    code, out, err = replay_check(path, capsys)
+    assert code == 0 and "decided again identically" in out  # what the crash left is whole
 
 
-def test_a_corrupt_record_in_the_middle_is_skipped_and_named(whole, tmp_path, capsys):
+def _utterance_chunk(data: bytes) -> Chunk:
+    return next(c for c in chunks(data)[3:] if any(m.topic == "in/utterance" for m in c.messages))
+
+
+def _percepts_chunk(data: bytes) -> Chunk:
+    return next(c for c in chunks(data)[3:] if any(m.topic == "in/percepts" for m in c.messages))
+
+
+def _flip_channel(data: bytearray) -> Chunk:
+    chunk = _utterance_chunk(data)
+    m = chunk.messages[0]
+    data[m.offset + 9] ^= 0x01
+    return chunk
+
+
+def _flip_seq(data: bytearray) -> Chunk:
+    chunk = _utterance_chunk(data)
+    m = chunk.messages[-1]
+    data[m.offset + 9 + 2 + 4 + 8] ^= 0x04  # publish_time, the whole seq
+    return chunk
+
+
+def _pose_digit(data: bytearray) -> Chunk:
+    chunk = _percepts_chunk(data)
+    m = next(m for m in chunk.messages if m.topic == "in/percepts")
+    at = data.index(b'"pose":[0.', m.offset) + len(b'"pose":[0.')
+    data[at] = ord("9") if data[at] != ord("9") else ord("8")
+    return chunk
+
+
+def _copy_inside(data: bytearray) -> Chunk:
+    """A message written twice in its chunk, the chunk's lengths made to fit (a copied message)."""
+    chunk = _utterance_chunk(data)
+    m = chunk.messages[0]
+    copy = bytes(data[m.offset:m.offset + 9 + m.length])
+    data[m.offset:m.offset] = copy
+    for at in (chunk.offset + 1, chunk.offset + 9 + 16, chunk.offset + CHUNK_RECORDS_AT - 8):  # length, sizes
+        (n,) = struct.unpack_from("<Q", data, at)
+        struct.pack_into("<Q", data, at, n + len(copy))
+    return chunk
+
+
+@pytest.mark.parametrize("damage", [_flip_channel, _flip_seq, _pose_digit, _copy_inside],
+                         ids=["a flipped channel id", "a flipped seq", "one digit of a pose", "a copied message"])
+def test_a_changed_byte_in_a_chunk_is_named_and_fails_the_check(whole, tmp_path, capsys, damage):
     data, entries = whole
-    msgs = messages(data)
-    off, _, length, topic = msgs[len(msgs) // 2]
     damaged = bytearray(data)
-    damaged[off + 9 + 22:off + 9 + length] = b"\xff" * (length - 22)  # the JSON no longer decodes
+    chunk = damage(damaged)
     path = write(tmp_path, "segment-00000.mcap", bytes(damaged))
     read = read_journal(path)
-    assert len(read.entries) == len(entries) - 1
-    assert any("does not decode" in d.what and topic in d.what for d in read.damage)
+    lost = {m.seq for m in chunk.messages}
+    assert [e.seq for e in read.entries] == [e.seq for e in entries if e.seq not in lost]
+    first = read.damaged[0]
+    assert first.offset == chunk.offset and first.seq == chunk.messages[0].seq
+    assert f"the chunk at byte {chunk.offset} (records {chunk.messages[0].seq} to " in first.what
+    assert "fails its CRC check" in first.what
+    code, out, err = replay_check(path, capsys)
+    assert code == 1 and "check: failed: the journal does not read whole" in out
+    assert "fails its CRC check" in out + err and "Traceback" not in out + err
+
+
+def test_one_byte_of_a_topic_is_named_not_silent(whole, tmp_path, capsys):
+    """`in/utterance` -> `ix/utterance` (a channel record, outside every chunk): every
+    utterance is named as skipped, with where the channel is, never silently left out."""
+    data, entries = whole
+    damaged = bytearray(data)
+    at = damaged.index(b"in/utterance")
+    damaged[at + 1] = ord("x")
+    utterances = [e.seq for e in entries if e.is_input and e.record.kind == "utterance"]
+    path = write(tmp_path, "segment-00000.mcap", bytes(damaged))
+    read = read_journal(path)
+    named = [d for d in read.damaged if "'ix/utterance', which no journal holds" in d.what]
+    assert named and f"its {len(utterances)} records ({utterances[0]} to {utterances[-1]}) skipped" in named[0].what
+    assert named[0].offset < at < named[0].offset + 40
     code, out, err = cli_outputs(path, capsys)
-    assert "does not decode" in err and "Traceback" not in out + err
+    assert code == 1 and "ix/utterance" in err and "Traceback" not in out + err
+
+
+def test_a_chunk_cut_out_or_copied_is_named(whole, tmp_path, capsys):
+    data, entries = whole
+    chunk = _utterance_chunk(data)
+    first, last = chunk.messages[0].seq, chunk.messages[-1].seq
+    cut = data[:chunk.offset] + data[chunk.end:]
+    read = read_journal(write(tmp_path, "cut.mcap", cut))
+    assert any(f"records {first} to {last} missing before byte" in d.what for d in read.damaged)
+    copied = data[:chunk.end] + data[chunk.offset:chunk.end] + data[chunk.end:]
+    path = write(tmp_path, "copied.mcap", copied)
+    read = read_journal(path)
+    assert [e.seq for e in read.entries] == [e.seq for e in entries]  # the copy is skipped
+    repeated = [d.what for d in read.damaged]
+    assert repeated == [f"records {first} to {last} at byte {chunk.end + CHUNK_RECORDS_AT} come after record {last}: "
+                        "a copy, or out of order; skipped"]
+    code, out, err = replay_check(path, capsys)
+    assert code == 1 and "a copy" in out
+
+
+def test_damaged_settings_metadata_is_an_error_not_defaults(whole, tmp_path, capsys):
+    data, entries = whole
+    damaged = bytearray(data)
+    at = damaged.index(b'"transparent":true')
+    damaged[at + len(b'"transparent":')] = ord("!")  # `!rue`: no longer JSON
+    log = tmp_path / "journal"
+    log.mkdir()
+    path = write(log, "segment-00000.mcap", bytes(damaged))
+    whats = [d.what for d in read_journal(path).damaged]
+    assert any("checksum does not match" in w for w in whats) and any("settings" in w and "do not decode" in w for w in whats)
+    code, out, err = replay_check(log, capsys)
+    assert code == 1 and "check: failed" in out
+    with pytest.raises(JournalDamaged, match="cannot resume .* does not read to its end.*--truncate-damaged"):
+        session.engine_for_log(Settings(), log, True, None, {"scene": "handover", "seed": "0"})
+
+
+@pytest.mark.parametrize("content", [b"\x89MCAP0\r", b"\x89MCAX0\r\n" + b"\x00" * 64],
+                         ids=["a 7-byte file", "bad magic"])
+def test_a_journal_with_no_records_fails_the_check_and_is_not_resumed_from_scratch(tmp_path, capsys, content):
+    log = tmp_path / "journal"
+    log.mkdir()
+    write(log, "segment-00000.mcap", content)
+    code, out, err = replay_check(log, capsys)
+    assert code == 1 and "check: failed: the journal holds no records" in out
+    assert ("inside the MCAP magic" if len(content) < 8 else "not an MCAP file") in err
+    assert "every one of 0 records" not in out
+    code = cli.main(["engine", "--log", str(log), "--resume", "--listen", "tcp/127.0.0.1:0"])
+    err = capsys.readouterr().err
+    assert code == 2 and "cannot resume" in err and "--truncate-damaged" in err and "Traceback" not in err
+    assert sorted(p.name for p in log.iterdir()) == ["segment-00000.mcap"]  # nothing written
+
+
+def test_truncate_damaged_continues_after_the_last_good_record(whole, tmp_path):
+    data, entries = whole
+    damaged = bytearray(data)
+    chunk = _flip_seq(damaged)
+    log = tmp_path / "journal"
+    log.mkdir()
+    write(log, "segment-00000.mcap", bytes(damaged))
+    engine = session.engine_for_log(Settings(), log, True, None, {"scene": "handover", "seed": "0"},
+                                    truncate_damaged=True)
+    engine.journal.close()
+    assert sorted(p.name for p in log.iterdir()) == ["segment-00000.mcap", "segment-00000.mcap.damaged"]
+    read = read_journal(log)
+    assert read.damage == []
+    before = [e for e in entries if e.seq < chunk.messages[0].seq]
+    assert [e.data for e in read.entries] == [e.data for e in before]
+    assert check(read.entries, read.metadata).divergence is None
 
 
 def test_a_damaged_record_head_in_the_middle_is_skipped_and_reading_goes_on(whole, tmp_path, capsys):
     data, entries = whole
-    msgs = messages(data)
-    off = msgs[len(msgs) // 3][0]
+    chunk = chunks(data)[len(chunks(data)) // 3]
     damaged = bytearray(data)
-    damaged[off:off + 9] = b"\xee" * 9  # opcode and length destroyed
+    damaged[chunk.offset:chunk.offset + 9] = b"\xee" * 9  # opcode and length destroyed
     path = write(tmp_path, "segment-00000.mcap", bytes(damaged))
     read = read_journal(path)
-    assert len(read.entries) == len(entries) - 1
-    assert [e.seq for e in read.entries] == [e.seq for e in entries if e.seq != entries[len(msgs) // 3].seq]
-    assert any("damaged" in d.what and "reading on from byte" in d.what for d in read.damage)
+    lost = {m.seq for m in chunk.messages}
+    assert [e.seq for e in read.entries] == [e.seq for e in entries if e.seq not in lost]
+    assert any(f"a record head at byte {chunk.offset} is damaged" in d.what and "reading on from byte" in d.what
+               for d in read.damaged)
     code, out, err = cli_outputs(path, capsys)
-    assert "damaged" in err and "Traceback" not in out + err
+    assert code == 1 and "damaged" in err and "Traceback" not in out + err
 
 
 def test_an_empty_file_and_garbage_and_nothing(tmp_path, capsys):
@@ -134,10 +305,10 @@ def test_an_empty_file_and_garbage_and_nothing(tmp_path, capsys):
     read = read_journal(empty)
     assert read.entries == [] and "empty" in read.damage[0].what
     code, out, err = cli_outputs(empty, capsys)
-    assert "the file is empty" in err and "Traceback" not in out + err
+    assert code == 1 and "the file is empty" in err and "Traceback" not in out + err
     garbage = write(tmp_path, "garbage.mcap", b"not a journal at all\x00\x01" * 100)
     code, out, err = cli_outputs(garbage, capsys)
-    assert "not an MCAP file" in err and "Traceback" not in out + err
+    assert code == 1 and "not an MCAP file" in err and "Traceback" not in out + err
     nowhere = tmp_path / "nothing-here"
     assert cli.main(["replay", str(nowhere)]) == 2
     assert "no journal at" in capsys.readouterr().err
@@ -151,29 +322,59 @@ def test_the_real_command_prints_no_traceback(whole, tmp_path):
     path = write(tmp_path, "segment-00000.mcap", data[: len(data) // 3])
     done = subprocess.run([python(), "-m", "engine.cli.main", "replay", str(path), "--check"], env=env(),
                           capture_output=True, text=True, timeout=60)
-    assert done.returncode in (0, 1)
+    assert done.returncode == 0
     assert "Traceback" not in done.stderr and "ends without its summary" in done.stderr
 
 
-def test_resuming_a_journal_cut_inside_a_cascade_completes_it(whole, tmp_path):
+def _crashed_mid_cascade(log, entries, upto: int) -> None:
+    """A journal of `entries[:upto]` whose last batch was flushed in two chunks (a batch past
+    the chunk size) and whose engine then died: no summary, the cascade cut short."""
+    journal = McapJournal(log, metadata=app.settings_metadata(Settings(), {"scene": "handover", "seed": "0"}))
+    journal.extend(entries[:upto])
+    journal.flush()
+    journal._file.close()  # killed: no summary, no footer
+
+
+def test_resuming_a_journal_cut_inside_a_cascade_completes_it(whole, tmp_path, capsys):
     """A crash mid-batch leaves an input with only some of its decided events on disk; the
     resumed engine decides that input again and writes the rest, so the journal equals an
     uninterrupted one and replays identically."""
     data, entries = whole
-    msgs = messages(data)
-    by_seq = {e.seq: i for i, e in enumerate(entries)}
-    # an utterance whose cascade is long: cut after its second decided event
     k = next(i for i, e in enumerate(entries) if e.is_input and e.record.kind == "utterance" and i > 20
              and not entries[i + 3].is_input)
-    off, _, length, _ = msgs[k + 2]
     log = tmp_path / "journal"
-    log.mkdir()
-    write(log, "segment-00000.mcap", data[:off + 9 + length + 5])  # and a few bytes of the next record
+    _crashed_mid_cascade(log, entries, k + 3)
     assert len(read_journal(log).entries) == k + 3
     engine = session.engine_for_log(Settings(), log, True, None, {"scene": "handover", "seed": "0"})
     engine.journal.close()
+    assert "completed the cascade of record" in capsys.readouterr().err
     read = read_journal(log)
     end = next(i for i in range(k + 1, len(entries)) if entries[i].is_input)
     assert [e.data for e in read.entries] == [e.data for e in entries[:end]]
     assert check(read.entries, read.metadata).divergence is None
-    assert by_seq
+
+
+def test_a_cascade_whose_input_json_was_not_canonical_is_completed_too(tmp_path, capsys):
+    """A publisher using `json.dumps` (spaces after separators): the input is journaled as it
+    came, the fresh decision is compared record by record, not byte by byte."""
+    from engine.core import input_key
+    from engine.journal import MemoryJournal
+    from tests.replay.journals import pick_up_inputs
+
+    memory = MemoryJournal()
+    engine = app.fresh_engine(Settings(), memory)
+    for record in pick_up_inputs():
+        payload = json.dumps(msgspec.to_builtins(record)).encode()  # '{"source": "sim", ...}'
+        engine.accept(input_key("default", record.kind), payload)
+    entries = memory.entries
+    utterance = next(i for i, e in enumerate(entries) if e.is_input and e.record.kind == "utterance")
+    assert b'": "' in entries[utterance].data and len(entries) > utterance + 2
+    log = tmp_path / "journal"
+    _crashed_mid_cascade(log, entries, utterance + 2)
+    engine = session.engine_for_log(Settings(), log, True, None, {"scene": "handover", "seed": "0"})
+    engine.journal.close()
+    err = capsys.readouterr().err
+    assert "completed the cascade of record" in err and "differ from a fresh decision" not in err
+    read = read_journal(log)
+    assert [e.data for e in read.entries] == [e.data for e in entries]
+    assert check(read.entries, read.metadata).divergence is None

@@ -15,7 +15,7 @@ from mcap.writer import CompressionType, Writer
 
 from engine.journal import Entry, entry_for
 from replay.foxglove import SceneJournal
-from replay.mcap_journal import McapJournal, segment_paths
+from replay.mcap_journal import McapJournal
 from replay.reader import read_journal
 from schemas import events, inputs
 from tests.core.sessions import OBJECTS
@@ -35,15 +35,12 @@ def _record(i: int) -> inputs.Input | events.Base:
 
 @st.composite
 def entries_past_32_bits(draw) -> list[Entry]:
-    """Rising sequence numbers from anywhere up to 2**64 - 1, most of them past 2**32."""
-    start = draw(st.one_of(st.sampled_from([2**32 - 2, 2**32 + 5, 2**40, 2**63]), st.integers(1, U64_MAX - 200)))
-    gaps = draw(st.lists(st.one_of(st.just(1), st.integers(1, 2**33)), min_size=1, max_size=30))
-    seqs, seq = [], start
-    for gap in gaps:
-        if seq > U64_MAX:
-            break
-        seqs.append(seq)
-        seq += gap
+    """Consecutive sequence numbers (as the engine writes them) from anywhere up to 2**64 - 1,
+    most of them past 2**32 (a lone segment, which may begin anywhere)."""
+    start = draw(st.one_of(st.sampled_from([2**32 - 2, 2**32 + 5, 2**40, 2**63, U64_MAX - 3]),
+                           st.integers(1, U64_MAX - 200)))
+    count = draw(st.integers(1, 30))
+    seqs = range(start, min(start + count, U64_MAX + 1))
     return [entry_for(seq, i * 50_000_000, _record(i)) for i, seq in enumerate(seqs)]
 
 
@@ -61,8 +58,8 @@ def _write(journal, entries: list[Entry], cuts: list[int]) -> None:
 def test_sequence_numbers_past_32_bits_come_back_as_written(entries, data):
     cuts = sorted(set(data.draw(st.lists(st.integers(0, len(entries)), max_size=4))))
     with tempfile.TemporaryDirectory() as tmp:
-        _write(McapJournal(Path(tmp) / "journal"), entries, cuts)
-        read = read_journal(Path(tmp) / "journal")
+        _write(McapJournal(Path(tmp) / "journal.mcap"), entries, cuts)
+        read = read_journal(Path(tmp) / "journal.mcap")
     assert read.damage == []
     assert [e.seq for e in read.entries] == [e.seq for e in entries]
     assert read.entries == entries
@@ -72,9 +69,9 @@ def test_sequence_numbers_past_32_bits_come_back_as_written(entries, data):
 @given(entries_past_32_bits())
 def test_the_scene_messages_carry_the_whole_sequence_number_of_their_percepts(entries):
     with tempfile.TemporaryDirectory() as tmp:
-        _write(SceneJournal(McapJournal(Path(tmp) / "journal")), entries, [])
-        read = read_journal(Path(tmp) / "journal")
-        with open(segment_paths(Path(tmp) / "journal")[0], "rb") as f:
+        _write(SceneJournal(McapJournal(Path(tmp) / "journal.mcap")), entries, [])
+        read = read_journal(Path(tmp) / "journal.mcap")
+        with open(Path(tmp) / "journal.mcap", "rb") as f:
             scene_seqs = [m.publish_time for _, c, m in make_reader(f).iter_messages() if c.topic.startswith("foxglove/")]
     assert read.entries == entries
     percepts = {e.seq for e in entries if e.is_input and e.record.kind == "percepts"}
@@ -82,7 +79,7 @@ def test_the_scene_messages_carry_the_whole_sequence_number_of_their_percepts(en
 
 
 def test_a_chunked_copy_made_with_mcaps_writer_reads_back_the_same_sequence_numbers(tmp_path):
-    entries = [entry_for(seq, i, _record(i)) for i, seq in enumerate([2**32 + 5, 2**40, 2**40 + 1, U64_MAX])]
+    entries = [entry_for(seq, i, _record(i)) for i, seq in enumerate(range(U64_MAX - 3, U64_MAX + 1))]
     _write(McapJournal(tmp_path / "ours.mcap"), entries, [])
     with open(tmp_path / "ours.mcap", "rb") as source, open(tmp_path / "chunked.mcap", "wb") as out:
         writer = Writer(out, compression=CompressionType.NONE, use_chunking=True)

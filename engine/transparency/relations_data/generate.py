@@ -6,6 +6,14 @@ direction relation put A at distance r ~ U(0.06, 0.30) m from B at a bearing wit
 about 30 degrees of the direction; Next_To puts A within 0.05-0.15 m of B in any
 direction. Held-out ("test") examples include negatives: the opposite or a
 perpendicular direction, or too far away.
+
+The "seed" profile (`... generate --profile seed`, written to examples_seed.json; then
+`python -m engine.transparency.relations relations_data/examples_seed.json
+relations_data/models_seed.json`) is the relation alphabet at the seed's scale (chapter 7:
+the door "regularly produces more than 30 relations" per action, and removing one
+extraneous object "removed six relations"): a direction holds from r ~ U(0.22, 0.70) m,
+so its two-deviation ellipse reaches across the (larger) door of tasks/door_seed.toml but
+leaves out most Next_To placements (0.05-0.15 m); see docs/studies.md.
 """
 
 from __future__ import annotations
@@ -22,17 +30,23 @@ N_TEST = 60
 BEARING = {"Left_Of": np.pi, "Right_Of": 0.0, "Top_Of": np.pi / 2, "Bottom_Of": -np.pi / 2}
 SPREAD = np.radians(30.0)
 OUT = Path(__file__).parent / "examples.json"
+# The range of a direction's positives (metres) and where the file goes, per profile.
+PROFILES = {
+    "today": {"direction_m": (0.06, 0.30), "out": OUT},
+    "seed": {"direction_m": (0.22, 0.70), "out": Path(__file__).parent / "examples_seed.json"},
+}
 
 
 def _referent(rng: np.random.Generator) -> np.ndarray:
     return np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.35, 0.35), rng.uniform(0.0, 0.03)])
 
 
-def _offset(rng: np.random.Generator, bearing: float | None, near: bool) -> np.ndarray:
+def _offset(rng: np.random.Generator, bearing: float | None, near: bool,
+            direction_m: tuple[float, float] = PROFILES["today"]["direction_m"]) -> np.ndarray:
     if near:
         r, theta = rng.uniform(0.05, 0.15), rng.uniform(-np.pi, np.pi)
     else:
-        r, theta = rng.uniform(0.06, 0.30), rng.normal(bearing, SPREAD)
+        r, theta = rng.uniform(*direction_m), rng.normal(bearing, SPREAD)
     return np.array([r * np.cos(theta), r * np.sin(theta), rng.normal(0.0, 0.02)])
 
 
@@ -43,31 +57,39 @@ def _example(rng, name, offset, label, split) -> dict:
             "label": label, "split": split}
 
 
-def generate(seed: int = SEED) -> dict:
+def generate(seed: int = SEED, profile: str = "today") -> dict:
     """All examples, in a fixed order, from one seeded Generator."""
     rng = np.random.default_rng(seed)
+    direction_m = PROFILES[profile]["direction_m"]
+    far_m = (max(0.55, direction_m[1] + 0.25), max(0.9, direction_m[1] + 0.6))  # negatives: too far away
     out: list[dict] = []
     for name in ("Left_Of", "Right_Of", "Top_Of", "Bottom_Of", "Next_To"):
         near = name == "Next_To"
         bearing = BEARING.get(name)
         for split, n in (("train", N_TRAIN), ("test", N_TEST)):
             for _ in range(n):
-                out.append(_example(rng, name, _offset(rng, bearing, near), True, split))
+                out.append(_example(rng, name, _offset(rng, bearing, near, direction_m), True, split))
         for _ in range(N_TEST):
             if near:
                 r, theta = rng.uniform(0.30, 0.60), rng.uniform(-np.pi, np.pi)
                 offset = np.array([r * np.cos(theta), r * np.sin(theta), 0.0])
             elif rng.random() < 0.5:
                 turn = rng.choice([np.pi / 2, np.pi, -np.pi / 2])
-                offset = _offset(rng, bearing + turn, False)
+                offset = _offset(rng, bearing + turn, False, direction_m)
             else:
-                r, theta = rng.uniform(0.55, 0.9), rng.normal(bearing, SPREAD)
+                r, theta = rng.uniform(*far_m), rng.normal(bearing, SPREAD)
                 offset = np.array([r * np.cos(theta), r * np.sin(theta), 0.0])
             out.append(_example(rng, name, offset, False, "test"))
     return {"version": 1, "seed": seed, "examples": out}
 
 
 if __name__ == "__main__":
-    path = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
-    path.write_text(json.dumps(generate(), separators=(",", ":")) + "\n")
+    args = sys.argv[1:]
+    profile = "today"
+    if args[:1] == ["--profile"] and len(args) >= 2:
+        profile, args = args[1], args[2:]
+    if profile not in PROFILES:
+        sys.exit(f"unknown profile {profile!r} (one of {', '.join(PROFILES)})")
+    path = Path(args[0]) if args else PROFILES[profile]["out"]
+    path.write_text(json.dumps(generate(profile=profile), separators=(",", ":")) + "\n")
     print(f"wrote {path}")

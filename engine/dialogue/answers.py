@@ -1,0 +1,243 @@
+"""Answers to a person's questions, from the state (issue 17, point 1), in words.
+
+Each function takes the projections it reads (world, goals, language) and returns what the
+robot says; none of them shows a predicate's syntax. `answer(question, ...)` picks one by the
+question's name (askAbilities, askLearned, askAbout(o), ...), as `engine.nlu`'s lexicon writes
+it in `QUESTION(speaker, self, question)`.
+"""
+
+from __future__ import annotations
+
+from typing import Callable
+
+from engine.dialogue import generate
+from schemas.terms import Predicate, try_parse_term
+
+SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
+NEAR_M = 0.5  # nearer the robot than this is "close to me"
+FAR_M = 0.75  # further than this is "on your side of the table"
+
+
+class View:
+    """What the answers read, and how they name things for the person asking."""
+
+    def __init__(self, world, goals, language, speaker: str, robot: str, robot_name: str) -> None:
+        self.world, self.goals, self.language = world, goals, language
+        self.speaker, self.robot, self.robot_name = speaker, robot, robot_name
+        self.groundings = {e.ref_id: e.percept for e in language.refs.entities if e.percept is not None}
+        self.groundings.update(getattr(goals, "groundings", {}))
+
+    def entity(self, value: str) -> str | None:
+        """The object a reference id (or an object id) stands for, if it is in sight."""
+        oid = self.groundings.get(value, value)
+        return oid if oid in self.world.objects else None
+
+    def name(self, value: str) -> str:
+        """'the blue cup', 'you', 'me' (a value of a goal: a reference, an object, an agent, a word)."""
+        if value == self.robot:
+            return "me"
+        if value == self.speaker:
+            return "you"
+        if value in self.world.agents:
+            return self.world.agents[value].name or value
+        oid = self.entity(value)
+        if oid is not None:
+            o = self.world.objects[oid]
+            return generate.noun_phrase((o.colour, o.type) if o.colour else (o.type,))
+        return value.replace("_", " ")
+
+    def holder(self, oid: str) -> str | None:
+        for fact in sorted(self.world.facts):
+            term = try_parse_term(fact)
+            if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[1]) == oid:
+                return str(term.args[0])
+        return None
+
+    def held_by(self, agent: str) -> list[str]:
+        return [oid for oid in sorted(self.world.objects) if self.holder(oid) == agent]
+
+
+def _capitalised(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
+def _listing(items: list[str]) -> str:
+    if not items:
+        return ""
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def _primitives(view: View) -> list[str]:
+    names = []
+    for _, caps in sorted(view.world.adapters.items()):
+        for p in caps.primitives:
+            if p.name not in names and p.name != "placeObject":  # people place objects; the robot does not
+                names.append(p.name)
+    return names
+
+
+def _step_words(step, params: tuple[str, ...]) -> str:
+    """One learned step in words: ?actor.graspObject(?object) -> 'grasp the object'."""
+    who = "" if step.actor == "?actor" else ("you " if step.actor.startswith("?") else f"{step.actor} ")
+    return who + generate.step_words(step.name, step.args)
+
+
+def _script_words(script) -> str:
+    steps = [s for s in script.body if hasattr(s, "name")]
+    return _listing([_step_words(s, script.params) for s in steps]) or "nothing yet"
+
+
+# --- the answers -----------------------------------------------------------------------------------
+def abilities(view: View) -> str:
+    done = [generate.verb(n) for n in _primitives(view)]
+    learned = [generate.verb(n) for n in sorted(view.goals.scripts)]
+    can = f"I can {_listing(done)} things" if done else "I cannot act on anything: no simulation is connected"
+    taught = f", and you taught me how to {_listing(learned)}" if learned else ""
+    return f"{can}{taught}. You can teach me more: say 'I will teach you how to ...'."
+
+
+def learned(view: View) -> str:
+    parts = [f"how to {generate.verb(name)} ({_script_words(s)})" for name, s in sorted(view.goals.scripts.items())]
+    now = ""
+    if view.goals.learning:
+        top = view.goals.learning[-1]
+        shown = _listing([_step_words(s, ()) for s in top.steps]) or "no steps yet"
+        now = f" I am learning how to {generate.verb(top.name)}; so far: {shown}."
+    if not parts:
+        return "I have not learned any action yet." + now
+    return f"I have learned {_listing(parts)}." + now
+
+
+def about(view: View, value: str) -> str:
+    oid = view.entity(value)
+    if oid is None:
+        return f"I do not see {view.name(value)}."
+    holder = view.holder(oid)
+    if holder == view.robot:
+        held = "I am holding it"
+    elif holder == view.speaker:
+        held = "you are holding it"
+    elif holder:
+        held = f"{view.name(holder)} is holding it"
+    else:
+        held = "nobody is holding it"
+    return f"{_capitalised(view.name(value))} is {where_words(view, oid)}; {held}."
+
+
+def where_words(view: View, oid: str) -> str:
+    x, y = view.world.objects[oid].pose[0], view.world.objects[oid].pose[1]
+    side = "on my left" if y > SIDE_M else "on my right" if y < -SIDE_M else "straight in front of me"
+    reach = "close to me" if x < NEAR_M else "on your side of the table" if x > FAR_M else "in the middle of the table"
+    return f"{reach}, {side}"
+
+
+def where(view: View, value: str) -> str:
+    oid = view.entity(value)
+    if oid is None:
+        return f"I do not see {view.name(value)}."
+    holder = view.holder(oid)
+    if holder == view.robot:
+        return f"I am holding {view.name(value)}."
+    if holder == view.speaker:
+        return f"You are holding {view.name(value)}."
+    return f"{_capitalised(view.name(value))} is {where_words(view, oid)}."
+
+
+def colour(view: View, value: str) -> str:
+    oid = view.entity(value)
+    if oid is None:
+        return f"I do not see {view.name(value)}."
+    o = view.world.objects[oid]
+    return f"{_capitalised(generate.noun_phrase((o.type,)))} is {o.colour}." if o.colour else f"I cannot tell the colour of {view.name(value)}."
+
+
+def seeing(view: View, value: str) -> str:
+    oid = view.entity(value)
+    return f"Yes, I see {view.name(value)}, {where_words(view, oid)}." if oid else f"No, I do not see {view.name(value)}."
+
+
+def seen(view: View) -> str:
+    things = [generate.noun_phrase((o.colour, o.type) if o.colour else (o.type,), "a") for _, o in sorted(view.world.objects.items())]
+    people = [view.world.agents[a].name or a for a in sorted(view.world.agents) if a not in (view.robot,)]
+    if not things:
+        return "I do not see any objects."
+    you = f", and {'you' if view.speaker in view.world.agents else _listing(people)}" if people else ""
+    return f"I see {_listing(things)}{you}."
+
+
+def doing(view: View) -> str:
+    goals = view.goals
+    active = goals.active
+    if active is not None and active.stack:
+        frame = active.stack[-1]
+        words = " ".join([generate.ing(generate.verb(frame.name))] + [view.name(a) for a in frame.args])
+        if active.wait is not None and active.wait.other_agent and frame.actor != view.robot:
+            who = "you" if frame.actor == view.speaker else view.name(frame.actor)
+            return f"I am waiting for {who} to {' '.join([generate.verb(frame.name)] + [view.name(a) for a in frame.args])}."
+        return f"I am {words}."
+    if goals.learning:
+        return f"I am learning how to {generate.verb(goals.learning[-1].name)}, and waiting for the next step."
+    return "Nothing at the moment; I am waiting for your instructions."
+
+
+def holding(view: View) -> str:
+    held = [view.name(o) for o in view.held_by(view.robot)]
+    return f"I am holding {_listing(held)}." if held else "I am not holding anything."
+
+
+def name(view: View) -> str:
+    return f"I am {view.robot_name}, a robot. You can teach me new actions."
+
+
+def speaker(view: View) -> str:
+    agent = view.world.agents.get(view.speaker)
+    return f"You are {agent.name}." if agent is not None and agent.name else "I do not know your name."
+
+
+def where_self(view: View) -> str:
+    return "I am on my side of the table, across from you."
+
+
+def where_speaker(view: View) -> str:
+    return "You are across the table from me."
+
+
+def know_how(view: View, words: str) -> str:
+    """'Do you know how to pick up the cup?': the verb that begins the words, learned or a primitive."""
+    said = words.split("_")
+    for name in sorted(view.goals.scripts, key=lambda n: -len(generate.verb(n).split())):
+        verb = generate.verb(name).split()
+        if said[: len(verb)] == verb:
+            return f"Yes, I know how to {' '.join(verb)}: you taught me ({_script_words(view.goals.scripts[name])})."
+    for name in _primitives(view):
+        verb = generate.verb(name).split()
+        if said[: len(verb)] == verb or (said and _is_synonym(said[0], name)):
+            return f"Yes, I can {' '.join(verb)} things."
+    return f"No, I do not know how to {' '.join(said)} yet. You can teach me."
+
+
+def _is_synonym(word: str, action: str) -> bool:
+    try:
+        from engine.nlu.lexicon import load
+
+        return word in load().action_words.get(action, ())
+    except Exception:  # noqa: BLE001 - a broken lexicon must not stop an answer
+        return False
+
+
+ABOUT_OBJECT: dict[str, Callable[[View, str], str]] = {
+    "askAbout": about, "askWhere": where, "askColour": colour, "askSeeing": seeing, "askKnowHow": know_how}
+PLAIN: dict[str, Callable[[View], str]] = {
+    "askAbilities": abilities, "askLearned": learned, "askSeen": seen, "askDoing": doing, "askHolding": holding,
+    "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker}
+QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN))
+
+
+def answer(question: str, view: View) -> str:
+    term = try_parse_term(question)
+    if isinstance(term, Predicate) and term.name in ABOUT_OBJECT and term.arity == 1:
+        return ABOUT_OBJECT[term.name](view, str(term.args[0]))
+    name_ = term.name if isinstance(term, Predicate) else str(term)
+    if name_ in PLAIN:
+        return PLAIN[name_](view)
+    return "Sorry, I cannot answer that yet."

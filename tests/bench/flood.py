@@ -1,0 +1,114 @@
+"""The engine's memory under a flood: `teachbus engine` in its own process, and a publisher in
+another that sends 3-object percepts as fast as Zenoh lets it (unpaced), or waiting for the
+ack of every thousandth (paced, window 1,000: the baseline). The figure is the engine's
+resident memory before, at its peak and after; bounded intake means the unpaced flood slows
+the publisher (congestion control BLOCK on a bounded queue) instead of growing the engine.
+
+    python -m tests.bench.flood publish ENDPOINT N paced|unpaced   (the publisher's side)
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+from schemas import codec, inputs, keys
+
+SESSION = "default"
+WINDOW = 1000
+LIMIT_MB = 400
+
+
+def _payload_template() -> tuple[bytes, bytes]:
+    """A 3-object percepts input split where its id goes."""
+    objects = tuple(inputs.ObjectPercept(f"o{k}", "block", "red", (0.05, 0.05, 0.05), (0.02 * k, 0.0, 0.025, 1, 0, 0, 0))
+                    for k in range(3))
+    data = codec.encode(inputs.Input(source="sim", input_id=123456789, body=inputs.Percepts(objects=objects)))
+    head, tail = data.split(b"123456789")
+    return head, tail
+
+
+def publish(endpoint: str, n: int, paced: bool) -> int:
+    from adapters.bus import BusConfig, ZenohBus
+    from adapters.client import AdapterClient
+
+    with ZenohBus(BusConfig(connect=(endpoint,))) as bus:
+        client = AdapterClient(bus, SESSION, "sim").start()
+        client.send_and_wait(inputs.Tick(), timeout_s=10)  # the link is up: id 1
+        head, tail = _payload_template()
+        key, put = keys.source_input_key(SESSION, "percepts", "sim"), bus.put
+        client.published(n + 1)
+        for input_id in range(2, n + 2):
+            put(key, b"%s%d%s" % (head, input_id, tail))
+            if paced and input_id % WINDOW == 0 and client.wait_ack(input_id, 60) is None:
+                raise TimeoutError(f"no ack for input {input_id}")
+        if client.wait_ack(n + 1, 300) is None:
+            raise TimeoutError("the engine did not acknowledge the last input")
+    return 0
+
+
+def _rss_mb(pid: int) -> float:
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return 0.0
+
+
+def flood_round(n: int, paced: bool) -> dict:
+    """One engine, one flood: its RSS before, at the peak and after (MB), and the rate."""
+    from engine.cli import session
+    from engine.settings import Settings
+    from tests.reliability.helpers import env
+
+    with tempfile.TemporaryDirectory() as tmp:
+        endpoint = session.free_endpoint()
+        engine = session.spawn_engine(Settings(), Path(tmp) / "journal", endpoint, "handover", env=env(),
+                                      stderr=subprocess.DEVNULL)
+        try:
+            from adapters.bus import BusConfig, ZenohBus
+
+            with ZenohBus(BusConfig(connect=(endpoint,))) as bus:
+                if not session.wait_for_engine(bus, SESSION):
+                    raise TimeoutError("the engine did not start")
+            before = _rss_mb(engine.pid)
+            peak = [before]
+            done = threading.Event()
+
+            def sample() -> None:
+                while not done.wait(0.05):
+                    peak[0] = max(peak[0], _rss_mb(engine.pid))
+
+            sampler = threading.Thread(target=sample, daemon=True)
+            sampler.start()
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "tests.bench.flood", "publish", endpoint, str(n),
+                            "paced" if paced else "unpaced"], env=env(), check=True, timeout=1800)
+            elapsed = time.perf_counter() - start
+            done.set()
+            sampler.join()
+            after = _rss_mb(engine.pid)
+        finally:
+            session.stop_engine(engine)
+    return {"before_mb": round(before, 1), "peak_mb": round(max(peak[0], after), 1), "after_mb": round(after, 1),
+            "inputs_per_s": round(n / elapsed)}
+
+
+def bench_flood(n: int) -> dict:
+    """The figure: the unpaced flood's peak RSS, the paced one's as the baseline."""
+    unpaced, paced = flood_round(n, paced=False), flood_round(n, paced=True)
+    return {"figure": "flood_engine_rss_mb", "inputs": n, "objects": 3, "value": unpaced["peak_mb"],
+            "unpaced": unpaced, "baseline": f"paced, window {WINDOW}", "baseline_value": paced["peak_mb"],
+            "paced": paced, "limit_mb": LIMIT_MB, "met": unpaced["peak_mb"] < LIMIT_MB}
+
+
+if __name__ == "__main__":
+    if sys.argv[1:2] == ["publish"]:
+        sys.exit(publish(sys.argv[2], int(sys.argv[3]), sys.argv[4] == "paced"))
+    import json
+
+    print(json.dumps(bench_flood(int(sys.argv[1]) if len(sys.argv) > 1 else 20_000), sort_keys=True))

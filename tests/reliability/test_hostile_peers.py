@@ -1,0 +1,276 @@
+"""Peers that claim to be someone else, with the access file and without it.
+
+Each attacker is a program of its own (`tests/reliability/attacker.py`) on a real Zenoh bus on
+loopback, the engine `teachbus engine` in a subprocess. An attack ends with a step of its own
+that shows on the bus (an input or token allowed to it, on the same link): once that is seen,
+everything it sent before was handled.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+from pathlib import Path
+
+import pytest
+
+from adapters import bus as buses
+from adapters.client import AdapterClient
+from engine import access
+from engine.cli import session
+from engine.settings import Settings
+from replay.check import check
+from replay.reader import read_journal
+from schemas import codec, events, inputs, keys
+from tests.reliability.helpers import Journaled, Peer, env, inputs_from, stop
+
+SETTINGS = Settings()
+S = SETTINGS.session
+ACCESS = '''
+session = "default"
+[engine]
+password = "engine-secret"
+[[identity]]
+name = "alice"
+password = "alice-secret"
+sources = ["alice"]
+kinds = ["utterance"]
+[[identity]]
+name = "bob"
+password = "bob-secret"
+sources = ["bob"]
+kinds = ["utterance"]
+[[identity]]
+name = "sim"
+password = "sim-secret"
+sources = ["sim"]
+kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick", "body_action", "observed"]
+[[identity]]
+name = "observer"
+password = "observer-secret"
+sources = []
+read_journal = true
+'''
+
+
+def utterance(source: str, input_id: int, text: str = "Look up.") -> str:
+    return codec.encode(inputs.Input(source=source, input_id=input_id,
+                                     body=inputs.Utterance(speaker="human", text=text))).decode()
+
+
+def adapters_left(records: list[dict]) -> list[str]:
+    return [m["record"]["body"]["adapter"] for m in records
+            if m["topic"] == "in/adapter_left"]
+
+
+@pytest.fixture
+def guarded(tmp_path):
+    """An engine with the access file: (endpoint, the Zenoh files per identity, journal path)."""
+    toml = tmp_path / "access.toml"
+    toml.write_text(ACCESS)
+    files = access.zenoh_files(access.load(toml), tmp_path / "zenoh")
+    log, endpoint = tmp_path / "journal", session.free_endpoint()
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", config=files["engine"],
+                                  env={**env(), "TEACHBUS_ACCESS": str(toml)})
+    yield endpoint, files, log
+    stop(engine)
+
+
+def bus_as(files: dict[str, Path], name: str, endpoint: str) -> buses.ZenohBus:
+    return buses.ZenohBus(buses.BusConfig(connect=(endpoint,), config_file=str(files[name])))
+
+
+def test_an_identity_may_use_only_its_own_sources(guarded):
+    """alice sends as bob (id 1,000,000): on bob's key Zenoh refuses it, on hers the engine
+    does; bob's own first input is then taken, not acknowledged as a duplicate."""
+    endpoint, files, log = guarded
+    with bus_as(files, "observer", endpoint) as observer, bus_as(files, "bob", endpoint) as bob_bus:
+        assert session.wait_for_engine(observer, S) and session.wait_for_engine(bob_bus, S)
+        journaled = Journaled(observer)
+        steps = [["put", keys.source_input_key(S, "utterance", "bob"), utterance("bob", 1_000_000, "as bob, on his key")],
+                 ["put", keys.input_key(S, "utterance"), utterance("bob", 1_000_000, "as bob, on no one's key")],
+                 ["put", keys.source_input_key(S, "utterance", "alice"), utterance("bob", 1_000_000, "as bob, on her key")],
+                 ["put", keys.source_input_key(S, "utterance", "alice"), utterance("alice", 1)]]
+        with Peer(steps, connect=(endpoint,), config=files["alice"]):
+            assert journaled.wait_for(lambda ms: inputs_from(ms, "alice"))
+        bob = AdapterClient(bob_bus, S, "bob").start()
+        ack = bob.send_and_wait(inputs.Utterance(speaker="human", text="Look down."))
+        assert ack.accepted and ack.seq > 0 and ack.reason == ""
+    read = read_journal(log)
+    said = [(e.record.body.text, e.seq) for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Utterance)]
+    assert [text for text, _ in said] == ["Look up.", "Look down."]
+    reasons = [e.record.reason for e in read.entries if isinstance(e.record, events.InputRejected)]
+    assert reasons == ["source 'bob' may not send on 'teachbus/default/in/utterance/alice'"]
+
+
+def test_liveliness_tokens_only_from_the_identity_that_may_be_that_adapter(guarded):
+    """alice holds and drops `alive/bob` and holds `alive/sim`: the engine journals neither; bob's
+    inputs go on being taken once, and the real simulation's leaving is still seen."""
+    endpoint, files, log = guarded
+    with bus_as(files, "observer", endpoint) as observer, bus_as(files, "bob", endpoint) as bob_bus:
+        assert session.wait_for_engine(observer, S) and session.wait_for_engine(bob_bus, S)
+        journaled = Journaled(observer)
+        bob = AdapterClient(bob_bus, S, "bob").start()
+        assert bob.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
+        steps = [["token", keys.alive_key(S, "bob")], ["drop", keys.alive_key(S, "bob")],
+                 ["token", keys.alive_key(S, "sim")],
+                 ["token", keys.alive_key(S, "alice")], ["drop", keys.alive_key(S, "alice")],
+                 ["say", "done"], ["wait_stdin"]]
+        with Peer(steps, connect=(endpoint,), config=files["alice"]) as alice:
+            assert journaled.wait_for(lambda ms: "alice" in adapters_left(ms))
+            with bus_as(files, "sim", endpoint) as sim_bus:
+                assert session.wait_for_engine(sim_bus, S)
+                sim = AdapterClient(sim_bus, S, "sim").start()
+                assert sim.send_and_wait(inputs.Tick(), time_ns=1_000_000).seq > 0
+            assert journaled.wait_for(lambda ms: "sim" in adapters_left(ms)), "alice's token hid the simulation's leaving"
+            assert alice.said("done")
+        # bob's resent id 1 is still a duplicate: his mark was not forgotten
+        bob.republish(1)
+        assert bob.send_and_wait(inputs.Utterance(speaker="human", text="Look down.")).seq > 0
+    read = read_journal(log)
+    left = [e.record.body.adapter for e in read.entries if e.is_input and isinstance(e.record.body, inputs.AdapterLeft)]
+    assert left[:2] == ["alice", "sim"] and left[2:] in ([], ["bob"])  # bob's own leaving, as his bus closed
+    said = [(e.record.body.text, e.seq) for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Utterance)]
+    assert [text for text, _ in said] == ["Look up.", "Look down."]
+
+
+@pytest.fixture
+def open_engine(tmp_path):
+    """An engine with no access file: (endpoint, journal path)."""
+    log, endpoint = tmp_path / "journal", session.free_endpoint()
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
+    yield endpoint, log, engine
+    stop(engine)
+
+
+def test_a_token_that_is_no_adapter_name_is_ignored(open_engine):
+    endpoint, log, _ = open_engine
+    long_name = "x" * 200
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        journaled = Journaled(bus)
+        steps = [["token", keys.alive_key(S, long_name)], ["drop", keys.alive_key(S, long_name)],
+                 ["token", keys.alive_key(S, "marker")], ["drop", keys.alive_key(S, "marker")]]
+        with Peer(steps, connect=(endpoint,)):
+            assert journaled.wait_for(lambda ms: "marker" in adapters_left(ms))
+    read = read_journal(log)
+    left = [e.record.body.adapter for e in read.entries if e.is_input and isinstance(e.record.body, inputs.AdapterLeft)]
+    assert left == ["marker"]
+    assert check(read.entries, read.metadata).divergence is None
+
+
+def test_made_up_sources_do_not_lock_out_the_teacher(open_engine, tmp_path):
+    """1,100 forged teacher sources, then the real teacher: taken, and after `--resume` too."""
+    endpoint, log, engine = open_engine
+    forged = utterance("teacher{i}", 1).replace("Look up.", "forged")
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": session.RECONNECT})) as bus:
+        assert session.wait_for_engine(bus, S)
+        journaled = Journaled(bus)
+        steps = [["put_many", keys.input_key(S, "utterance"), forged, 1100],
+                 ["put", keys.input_key(S, "tutor_command"),
+                  codec.encode(inputs.Input(source="tutor1", input_id=1, body=inputs.TutorCommand(command="stop"))).decode()]]
+        with Peer(steps, connect=(endpoint,)):
+            assert journaled.wait_for(lambda ms: inputs_from(ms, "tutor1"))
+        teacher = AdapterClient(bus, S, "teacher").start()
+        assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
+        stop(engine)
+        resumed = session.spawn_engine(SETTINGS, log, endpoint, "handover", resume=True, env=env())
+        try:
+            assert session.wait_for_engine(bus, S)
+            assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look down.")).seq > 0
+            assert AdapterClient(bus, S, "sim").start().send_and_wait(inputs.Tick(), time_ns=1).seq > 0
+        finally:
+            stop(resumed)
+    read = read_journal(log)
+    sources = {e.record.source for e in read.entries if e.is_input}
+    assert len([s for s in sources if s.startswith("teacher")]) == access.DEFAULT_POLICY.sources_per_pattern + 1
+    assert {"teacher", "sim", "tutor1"} <= sources
+
+
+def test_the_default_bus_is_closed():
+    """With no configuration a session listens on loopback only and gossips to no one."""
+    conf = buses.zenoh_config(buses.BusConfig())
+    assert json.loads(conf.get_json("listen/endpoints")) == ["tcp/127.0.0.1:0"]
+    assert json.loads(conf.get_json("scouting/gossip/enabled")) is False
+    assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+
+
+def test_a_peer_of_the_engine_is_not_introduced_to_the_simulation(open_engine):
+    """The attacker connects to the engine only; the simulation's session never hears of it:
+    neither its token nor the forged action it keeps publishing reach the simulation."""
+    endpoint, _, _ = open_engine
+    forged = codec.encode(events.ActionRequested(cause=1, request_id=99, goal_id=1, adapter="sim", actor="self",
+                                                 name="graspObject", args=("knife",))).decode()
+    seen = Seen()
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as sim_bus:
+        assert session.wait_for_engine(sim_bus, S)
+        sim_bus.subscribe(keys.out_key(S, "action"), lambda key, payload: seen.add(key))
+        sim_bus.watch_liveliness(keys.alive_key(S, "attacker"), lambda key, alive: seen.add(key))
+        steps = [["token", keys.alive_key(S, "attacker")], ["say", "ready"]] + \
+                [["put", keys.out_key(S, "action"), forged]] * 100 + [["wait_stdin"]]
+        with Peer(steps, connect=(endpoint,)) as attacker:
+            assert attacker.said("ready")
+            # gossip introduced such a peer within 3 s
+            assert not seen.wait_any(GOSSIP_WINDOW_S), f"the simulation heard the attacker: {seen.keys}"
+
+
+GOSSIP_WINDOW_S = 4.0
+FORGED_SEQ = 999_999
+
+
+class Seen:
+    """Keys that arrived, and a bounded wait for the first."""
+
+    def __init__(self) -> None:
+        self.keys: list[str] = []
+        self._cond = threading.Condition()
+
+    def add(self, key: str) -> None:
+        with self._cond:
+            self.keys.append(key)
+            self._cond.notify_all()
+
+    def wait_for(self, key: str, timeout_s: float = 20.0) -> bool:
+        with self._cond:
+            return self._cond.wait_for(lambda: key in self.keys, timeout_s)
+
+    def wait_any(self, timeout_s: float) -> bool:
+        with self._cond:
+            return self._cond.wait_for(lambda: bool(self.keys), timeout_s)
+
+
+def test_an_adapter_ignores_acks_it_can_tell_are_forged(open_engine):
+    """A peer that reaches the teacher directly forges acks: one for 4,000,000,000 inputs, one
+    for ids never sent, and, while the engine is down, one for the input just sent."""
+    endpoint, log, engine = open_engine
+    teacher_endpoint = session.free_endpoint()
+    marker = keys.out_key(S, "marker")  # on the acks' own priority: it arrives after them
+
+    def ack(input_id: int, count: int = 1) -> str:
+        return codec.encode([inputs.Ack(source="teacher", input_id=input_id, seq=FORGED_SEQ, accepted=True, count=count)]).decode()
+
+    def forge(*acks: str, mark: str) -> None:
+        steps = [["wait_matching", keys.out_key(S, "ack")], ["wait_matching", marker]]
+        steps += [["put", keys.out_key(S, "ack"), a] for a in acks] + [["put", marker, mark]]
+        with Peer(steps, connect=(teacher_endpoint,)):
+            assert seen.wait_for(mark)
+
+    seen = Seen()
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), listen=(teacher_endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        bus.subscribe(marker, lambda key, payload: seen.add(payload.decode()))
+        teacher = AdapterClient(bus, S, "teacher", engine_wait_s=1.0).start()
+        first = teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up."))
+        assert first.seq > 0
+        forge(ack(1, 4_000_000_000), ack(2, 3), mark="counts")
+        second = teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look down."), timeout_s=5.0)
+        assert second.seq != FORGED_SEQ, "the forged ack for ids 2..4 was believed"
+        stop(engine)
+        with teacher._arrived:
+            assert teacher._arrived.wait_for(lambda: not teacher.engine_alive, 20)
+        third = teacher.send(inputs.Utterance(speaker="human", text="Pass me the knife."))
+        forge(ack(third.input_id), mark="engine down")
+        assert teacher.wait_ack(third.input_id, 0.5) is None, "a forged ack was believed while the engine was down"
+    read = read_journal(log)
+    said = [(e.record.body.text, e.seq) for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Utterance)]
+    assert said == [("Look up.", first.seq), ("Look down.", second.seq)]

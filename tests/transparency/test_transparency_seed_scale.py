@@ -1,0 +1,84 @@
+"""The tasks at the seed's scale (issue 19, point 3): the relation alphabet of the "seed"
+profile, the larger door, task files by name or path."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from engine.transparency import experiment, relations, world
+from engine.transparency.relations import Relation
+from engine.transparency.relations_data import generate
+
+SEED_MODELS = relations.DATA_DIR / "models_seed.json"
+SEED_EXAMPLES = relations.DATA_DIR / "examples_seed.json"
+
+
+def test_the_default_examples_are_what_the_generator_makes():
+    assert json.loads(relations.EXAMPLES_PATH.read_text()) == generate.generate()
+
+
+def test_the_seed_models_are_trained_from_the_seed_examples():
+    examples = generate.generate(profile="seed")
+    assert json.loads(SEED_EXAMPLES.read_text()) == examples
+    trained = relations.train_models(relations.load_examples(SEED_EXAMPLES).examples)
+    assert trained == relations.load_models(SEED_MODELS)
+
+
+def test_a_next_to_placement_is_not_also_a_direction_under_the_seed_models():
+    today, seed = relations.load_models(), relations.load_models(SEED_MODELS)
+    at = {"a": (0.10, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}  # a 10 cm to the right of b
+    assert relations.holds(today, Relation("Next_To", "a", "b"), at) and relations.holds(seed, Relation("Next_To", "a", "b"), at)
+    assert relations.holds(today, Relation("Right_Of", "a", "b"), at)
+    assert not relations.holds(seed, Relation("Right_Of", "a", "b"), at)
+    far = {"a": (0.45, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}
+    assert relations.holds(seed, Relation("Right_Of", "a", "b"), far) and not relations.holds(today, Relation("Right_Of", "a", "b"), far)
+
+
+def test_the_door_at_the_seeds_scale_changes_more_than_thirty_relations_per_action():
+    spec = world.load_task("door_seed")
+    assert spec.seed_task == "door" and spec.relations == "models_seed"
+    assert all(n > 30 for n in experiment.relations_per_action("door_seed"))
+    positions = dict(spec.initial_positions())
+    for step in spec.steps:
+        positions[step.object] = (*step.target, positions[step.object][2])
+    models = spec.relation_models()
+    assert all(relations.holds(models, g, positions) for g in spec.expert_goal())
+
+
+def test_tasks_load_by_name_or_file_and_a_bad_one_is_a_clear_error(tmp_path):
+    assert world.load_task("door_seed").name == "door_seed"
+    mine = tmp_path / "tidy.toml"
+    mine.write_text(world.task_path("cleanup").read_text().replace('name = "cleanup"', 'name = "tidy"'))
+    assert world.load_task(mine).name == "tidy"
+    with pytest.raises(ValueError, match="no task 'nosuch'.*door_seed"):
+        world.load_task("nosuch")
+    broken = tmp_path / "broken.toml"
+    broken.write_text("name = ")
+    with pytest.raises(ValueError, match="broken.toml"):
+        world.load_task(broken)
+
+
+def test_any_task_file_runs_the_study(tmp_path):
+    mine = tmp_path / "tidy.toml"
+    mine.write_text(world.task_path("cleanup").read_text().replace('name = "cleanup"', 'name = "tidy"'))
+    result = experiment.run_experiment(str(mine), teachers=2, seed=0)
+    assert result["seed_task"] == "tidy" and result["seed_results"] is None
+    assert result["ntt"]["n"] + result["tt"]["n"] == 2
+    assert "tidy" in experiment.format_table(result)
+    door = experiment.run_experiment("door_seed", teachers=2, seed=0)
+    assert door["seed_task"] == "door" and door["seed_results"]["ntt_mean"] == 80.38
+    assert "(door_seed)" in experiment.format_table(door) and "more than 30" in experiment.format_table(door)
+
+
+def test_the_cli_takes_a_task_name_and_refuses_an_unknown_one(capsys):
+    from engine.cli import main as teachbus
+
+    assert teachbus(["experiment", "transparency", "--task", "nosuch"]) == 2
+    assert "no task 'nosuch'" in capsys.readouterr().err
+    assert teachbus(["experiment", "transparency", "--task", "cleanup_seed", "--teachers", "2", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["task"] == "cleanup_seed" and out["seed_task"] == "cleanup"
+    assert np.isfinite(out["ntt"]["mean"] if out["ntt"]["n"] else 0.0)
