@@ -22,13 +22,29 @@ def settings_metadata(settings: Settings, extra: dict[str, str] | None = None) -
     return meta
 
 
-def settings_from_metadata(metadata: dict[str, str]) -> Settings:
+class SettingsUnreadable(ValueError):
+    """A journal's settings metadata is there but does not decode: folding it with defaults
+    would show another session than the one journaled. `cause` is msgspec's reason."""
+
+    def __init__(self, cause: str) -> None:
+        super().__init__(f"the journal's settings metadata does not decode ({cause})")
+        self.cause = cause
+
+
+def settings_from_metadata(metadata: dict[str, str], strict: bool = False) -> Settings:
+    """The settings a journal was made with; the defaults when it names none (an old or an
+    empty journal). Settings that are there and do not decode raise `SettingsUnreadable` when
+    `strict` (what the reading commands use, `engine.cli.reading.read`); without it they are
+    the defaults, for the callers that meet the reader's damage note anyway and refuse on it
+    (`replay --check`, `--resume`) or list it (`replay`)."""
     raw = metadata.get(METADATA_SETTINGS)
-    if not raw:
+    if raw is None:
         return Settings()
     try:
         return msgspec.json.decode(raw.encode(), type=Settings)
-    except (msgspec.ValidationError, msgspec.DecodeError):
+    except (msgspec.ValidationError, msgspec.DecodeError) as err:
+        if strict:
+            raise SettingsUnreadable(str(err)) from None
         return Settings()
 
 

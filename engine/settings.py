@@ -10,7 +10,10 @@ class Limits(msgspec.Struct, frozen=True):
     max_sources: int = 1024
     dedupe_window: int = 1024  # accepted ids remembered per source, for re-acknowledging duplicates
     max_events_per_input: int = 10_000
-    max_id_jump: int = 1_000_000  # an input id this far above its source's highest is refused (one forged id must not lock a source out)
+    # an input id this far above its source's highest is refused, so that one forged id cannot
+    # make the real sender's next inputs duplicates. Ids rise by 1 per input and start again
+    # from 1 after `adapter_left`: only lost inputs make a jump, and never thousands of them.
+    max_id_jump: int = 4_096
 
 
 class Settings(msgspec.Struct, frozen=True):

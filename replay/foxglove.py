@@ -11,7 +11,8 @@ Three things live here:
   use it for their channels' schemas.
 * `SceneView`: derives from the journal's percepts the scene as `foxglove.SceneUpdate`
   (objects as boxes labelled with their ids, the agents' hands and the robot's gripper as
-  spheres) and the hands' poses as `foxglove.FrameTransforms`, written only when something
+  spheres, the robot's links as spheres joined by lines, the scene file's fixtures, such as
+  the table, as boxes) and the hands' poses as `foxglove.FrameTransforms`, written only when something
   moved. These derived messages are not engine records: they take no sequence number of
   their own (they carry that of the percepts they come from), and the journal reader
   ignores their topics.
@@ -364,23 +365,71 @@ def _text(pose, text: str, lift: float) -> dict:
             "scale_invariant": True, "color": {"r": 1.0, "g": 1.0, "b": 1.0, "a": 1.0}, "text": text}
 
 
-def _entity(time_ns: int, entity_id: str, cubes=(), spheres=(), texts=(), metadata=()) -> dict:
+def _entity(time_ns: int, entity_id: str, cubes=(), spheres=(), texts=(), metadata=(), lines=()) -> dict:
     return {
         "timestamp": _time(time_ns), "frame_id": FRAME, "id": entity_id,
         "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False,
         "metadata": [{"key": k, "value": v} for k, v in metadata],
-        "arrows": [], "cubes": list(cubes), "spheres": list(spheres), "cylinders": [], "lines": [],
+        "arrows": [], "cubes": list(cubes), "spheres": list(spheres), "cylinders": [], "lines": list(lines),
         "triangles": [], "texts": list(texts), "models": [],
     }
+
+
+class Fixture(NamedTuple):
+    """A box the scene file fixes in place (the table): drawn, never perceived."""
+
+    id: str
+    type: str
+    colour: str
+    size: tuple[float, float, float]
+    pose: tuple[float, ...]  # x, y, z, qw, qx, qy, qz
+
+
+def fixtures_of(boxes) -> tuple[Fixture, ...]:
+    """`Fixture`s from a scene's fixture specs (anything with id, type, colour, size and a pose)."""
+    return tuple(Fixture(b.id, b.type, b.colour, tuple(float(x) for x in b.size), tuple(float(x) for x in b.pose))
+                 for b in boxes)
+
+
+LINK_RADIUS_M = 0.03
+LINK_COLOUR = {"r": 0.3, "g": 0.4, "b": 0.6, "a": 0.9}
+
+
+def _link_chain(links) -> list[list]:
+    """The robot's links as chains to join with lines: the arm in the order the simulation gives
+    its links, and each finger from the hand (the names say which links are fingers)."""
+    arm = [l for l in links if "finger" not in l.name]
+    fingers = [l for l in links if "finger" in l.name]
+    hand = next((l for l in arm if l.name.endswith("hand")), arm[-1] if arm else None)
+    return [arm] + [[hand, f] for f in fingers if hand is not None]
+
+
+def _robot_links(links) -> tuple[list, list]:
+    """Spheres at the link origins and lines joining them (a stick figure of the arm)."""
+    d = 2 * LINK_RADIUS_M
+    spheres = [{"pose": _pose(l.pose), "size": _vec(d, d, d), "color": LINK_COLOUR} for l in links]
+    lines = []
+    for chain in _link_chain(links):
+        if len(chain) < 2:
+            continue
+        lines.append({"type": 0, "pose": _pose((0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0)), "thickness": 0.04,
+                      "scale_invariant": False, "points": [_vec(*l.pose[:3]) for l in chain],
+                      "color": LINK_COLOUR, "colors": [], "indices": []})
+    return spheres, lines
 
 
 def hand_frame(agent_id: str, kind: str) -> str:
     return f"{agent_id}_gripper" if kind == "robot" else f"{agent_id}_hand"
 
 
-def scene_update(time_ns: int, objects, agents) -> dict:
-    """A `foxglove.SceneUpdate` of objects (`ObjectPercept`s) and agents (`AgentPercept`s)."""
+def scene_update(time_ns: int, objects, agents, fixtures=()) -> dict:
+    """A `foxglove.SceneUpdate` of objects (`ObjectPercept`s), agents (`AgentPercept`s: the hand
+    or gripper as a sphere, a robot's links as spheres joined by lines) and fixtures (`Fixture`s)."""
     entities = []
+    for f in sorted(fixtures, key=lambda f: f.id):
+        cube = {"pose": _pose(f.pose), "size": _vec(*f.size), "color": colour(f.colour, 0.6)}
+        entities.append(_entity(time_ns, f"fixture/{f.id}", cubes=[cube],
+                                metadata=(("id", f.id), ("type", f.type), ("colour", f.colour))))
     for o in sorted(objects, key=lambda o: o.id):
         cube = {"pose": _pose(o.pose), "size": _vec(*o.size), "color": colour(o.colour)}
         entities.append(_entity(time_ns, f"object/{o.id}", cubes=[cube], texts=[_text(o.pose, o.id, float(o.size[2]) / 2 + 0.04)],
@@ -392,6 +441,11 @@ def scene_update(time_ns: int, objects, agents) -> dict:
         label = f"{a.name} ({a.id}) {'gripper' if a.kind == 'robot' else 'hand'}"
         entities.append(_entity(time_ns, f"agent/{a.id}", spheres=[sphere], texts=[_text(a.pose, label, HAND_RADIUS_M + 0.04)],
                                 metadata=(("id", a.id), ("kind", a.kind), ("name", a.name))))
+        links = getattr(a, "links", ()) or ()
+        if links:
+            spheres, lines = _robot_links(links)
+            entities.append(_entity(time_ns, f"agent/{a.id}/links", spheres=spheres, lines=lines,
+                                    metadata=(("id", a.id), ("links", ",".join(l.name for l in links)))))
     return {"deletions": [], "entities": entities}
 
 
@@ -446,8 +500,9 @@ class SceneView:
     stream of percepts costs a dict store each. A change noted after the last look is
     written with a later percepts, or by `flush()` (the journal calls it when it closes)."""
 
-    def __init__(self, min_interval_ns: int = MIN_INTERVAL_NS) -> None:
+    def __init__(self, min_interval_ns: int = MIN_INTERVAL_NS, fixtures: tuple[Fixture, ...] = ()) -> None:
         self.min_interval_ns = min_interval_ns
+        self.fixtures = tuple(fixtures)  # drawn in every scene message: they never move
         self._objects: dict[str, object] = {}
         self._agents: dict[str, object] = {}
         self._shown_objects: dict[str, object] = {}  # as in the last scene message
@@ -515,7 +570,7 @@ class SceneView:
             return []  # the usual look: nothing moved
         agents = [self._agents[k] for k in sorted(self._agents)]
         objects = [self._objects[k] for k in sorted(self._objects)]
-        out = [Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents))]
+        out = [Derived(SCENE_TOPIC, SCENE_SCHEMA, time_ns, seq, scene_update(time_ns, objects, agents, self.fixtures))]
         if agents_moved and agents:
             out.append(Derived(TRANSFORMS_TOPIC, TRANSFORMS_SCHEMA, time_ns, seq, frame_transforms(time_ns, agents)))
         self._shown_objects = dict(self._objects)
@@ -535,9 +590,10 @@ class SceneJournal:
     depend on how the entries were batched (a session over Zenoh writes what one process does).
     The MCAP journal knows nothing of the scene: it gets its entries unchanged."""
 
-    def __init__(self, journal, view: SceneView | None = None) -> None:
+    def __init__(self, journal, view: SceneView | None = None, fixtures: tuple[Fixture, ...] = ()) -> None:
+        """`fixtures`: those of the scene the session runs (`fixtures_of`), drawn in every scene message."""
         self.journal = journal
-        self._view = view if view is not None else SceneView()
+        self._view = view if view is not None else SceneView(fixtures=fixtures)
         self._channels: dict[str, int] = {}
         self._closed = False
 

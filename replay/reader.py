@@ -125,6 +125,69 @@ def read_journal(path: Path | str) -> JournalRead:
     return JournalRead(entries, damage, metadata, tuple(segments))
 
 
+class JournalStream:
+    """A journal read record by record: iterate it (once) for its entries, in order, each
+    handed out as soon as the top-level record holding it (a chunk) has been read, none kept.
+    What `read_journal` returns, less the list of entries, fills in as the reading goes:
+    `damage` and `metadata` so far (a segment's metadata precedes its messages, so both are
+    there by the time its first entry is), and, once it has ended, `segments`, `count`,
+    `first_seq` and `last_seq`. Not-found is raised by `iter_entries`; a segment of another
+    schema version is refused (`JournalVersionMismatch`) before any of its entries is handed out."""
+
+    def __init__(self, path: Path, files: list[Path]) -> None:
+        self.path, self._files = path, files
+        self.damage: list[Damage] = []
+        self.metadata: dict[str, str] = {}
+        self.segments: tuple[tuple[str, int], ...] = ()
+        self.count = 0
+        self.first_seq: int | None = None
+        self.last_seq: int | None = None
+        self._started = False
+
+    @property
+    def damaged(self) -> list[Damage]:
+        return [d for d in self.damage if d.kind != TRUNCATED]
+
+    def __iter__(self) -> Iterator[Entry]:
+        if self._started:
+            raise RuntimeError("a JournalStream is read once")
+        self._started = True
+        last_seq = 0 if self.path.is_dir() else None
+        segments: list[tuple[str, int]] = []
+        for file in self._files:
+            segments.append((str(file), self.count))
+            segment = _Segment(file, [], self.damage, last_seq, handed_out=self.count)
+            check_schema_version(self.path, _leading_metadata(segment.load()))
+            for _ in segment.reading():
+                if segment.entries:
+                    self.metadata.update(segment.metadata)
+                    yield from self._handed_out(segment.hand_out())
+            check_schema_version(self.path, segment.metadata)
+            self.metadata.update(segment.metadata)
+            last_seq = segment.last_seq
+            segment.data = b""
+        self.segments = tuple(segments)
+
+    def _handed_out(self, batch: list[Entry]) -> list[Entry]:
+        if self.first_seq is None:
+            self.first_seq = batch[0].seq
+        self.last_seq = batch[-1].seq
+        self.count += len(batch)
+        return batch
+
+
+def iter_entries(path: Path | str) -> JournalStream:
+    """The journal at `path`, read as `read_journal` reads it (the same entries, the same
+    damage), without keeping its entries: see `JournalStream`."""
+    path = Path(path)
+    if not path.exists():
+        raise JournalNotFound(f"no journal at {path}")
+    files = segment_paths(path)
+    if not files:
+        raise JournalNotFound(f"{path} holds no journal segments (segment-*.mcap)")
+    return JournalStream(path, files)
+
+
 def check_journal_version(path: Path | str) -> None:
     """Raise `JournalVersionMismatch` if a segment of the journal at `path` was written with
     another schema version; reads only each segment's metadata (before its first message)."""
@@ -215,9 +278,11 @@ class _Unreadable(Exception):
 class _Segment:
     """One segment read from memory: its records go to `entries`, its damage to `damage`."""
 
-    def __init__(self, file: Path, entries: list[Entry], damage: list[Damage], last_seq: int | None) -> None:
+    def __init__(self, file: Path, entries: list[Entry], damage: list[Damage], last_seq: int | None,
+                 handed_out: int = 0) -> None:
         self.file, self.name = file, str(file)
         self.entries, self.damage = entries, damage
+        self.handed_out = handed_out  # entries of the journal taken out of `entries` already (streaming)
         self.last_seq = last_seq  # of the last engine record taken (None: any first seq will do)
         self.metadata: dict[str, str] = {}
         self.data = b""
@@ -232,13 +297,35 @@ class _Segment:
 
     def note(self, what: str, offset: int | None, dropped: int = 0, seq: int | None = None, kind: str = DAMAGED,
              entries_before: int | None = None) -> None:
-        before = len(self.entries) if entries_before is None else entries_before
+        before = self.entries_read() if entries_before is None else entries_before
         self.damage.append(Damage(self.name, what, dropped, offset, seq, kind, before))
+
+    def entries_read(self) -> int:
+        """How many of the journal's records have been read so far, this segment's included."""
+        return self.handed_out + len(self.entries)
+
+    def hand_out(self) -> list[Entry]:
+        """The entries read since the last call, taken out of `entries` (for `iter_entries`)."""
+        batch = self.entries[:]
+        self.handed_out += len(batch)
+        self.entries.clear()
+        return batch
 
     # -- the file ----------------------------------------------------------------------------
 
     def read(self) -> None:
-        data = self.data = self.file.read_bytes()
+        for _ in self.reading():
+            pass
+
+    def load(self) -> bytes:
+        if not self.data:
+            self.data = self.file.read_bytes()
+        return self.data
+
+    def reading(self) -> Iterator[None]:
+        """Read the segment, pausing after each top-level record (a chunk, or a message
+        outside one) so that a caller can take the entries read so far."""
+        data = self.load()
         if not data:
             self.note("the file is empty (the engine stopped before writing anything)", 0, kind=TRUNCATED)
             return
@@ -249,15 +336,15 @@ class _Segment:
             self.note(what, 0, len(data))
             return
         if self._has_compressed_chunk():
-            self._read_with_stream_reader()
+            yield from self._read_with_stream_reader()
         else:
-            self._read_records()
+            yield from self._read_records()
         self._name_skipped_channels()
         if self.chunks and not self.checksummed:
             self.note(f"the segment has no intact `{METADATA_NAME}` metadata with its checksum: its settings "
                       "and schema version cannot be trusted", None)
 
-    def _read_records(self) -> None:
+    def _read_records(self) -> Iterator[None]:
         data, size, pos, complete = self.data, len(self.data), 8, False
         while pos + 9 <= size:
             opcode, length = _RECORD_HEAD.unpack_from(data, pos)
@@ -272,6 +359,7 @@ class _Segment:
                     self._top_record(opcode, pos, end)
                     complete = complete or opcode == OP_FOOTER
                     pos = end
+                    yield
                     continue
                 except (struct.error, UnicodeDecodeError, ValueError, IndexError) as err:
                     problem = f"the record at byte {pos} is damaged ({err})"
@@ -461,7 +549,7 @@ class _Segment:
             return
         if kind is None:  # a topic no journal holds, or a channel never defined: named once per channel
             self.skipped_on.setdefault(channel, []).append(seq)
-            self.first_skipped_at.setdefault(channel, len(self.entries))
+            self.first_skipped_at.setdefault(channel, self.entries_read())
             if self.last_seq is not None and seq == self.last_seq + 1:
                 self.last_seq = seq  # named with its channel, not again as missing
             return
@@ -498,7 +586,7 @@ class _Segment:
         records = f"record {first}" if first == seq else f"records {first} to {seq}"
         what = (f"{records} at byte {offset} {'comes' if first == seq else 'come'} after record {self.last_seq}: "
                 "a copy, or out of order; skipped")
-        updated = Damage(self.name, what, dropped + size, offset, first, DAMAGED, len(self.entries))
+        updated = Damage(self.name, what, dropped + size, offset, first, DAMAGED, self.entries_read())
         if note is None:
             self.damage.append(updated)
         else:
@@ -529,7 +617,7 @@ class _Segment:
             pos += 9 + length
         return False
 
-    def _read_with_stream_reader(self) -> None:
+    def _read_with_stream_reader(self) -> Iterator[None]:
         size = len(self.data)
         complete = False
         with open(self.file, "rb") as raw:
@@ -543,6 +631,7 @@ class _Segment:
                         self.kinds[record.id] = _channel_kind(record.topic)
                     elif isinstance(record, Message):
                         self._stream_message(record)
+                        yield
                     elif isinstance(record, Metadata) and record.name == METADATA_NAME:
                         self.metadata.update({k: v for k, v in record.metadata.items() if k != CHECKSUM_KEY})
                     elif isinstance(record, Footer):

@@ -102,7 +102,10 @@ def load_scene(path_or_name: str | Path) -> SceneSpec:
 def parse_scene(data: dict, where: str = "<scene>") -> SceneSpec:
     """Validate a decoded TOML document into a SceneSpec."""
     meta = data.get("scene", {})
-    phys = PhysicsSpec(**data.get("physics", {}))
+    try:
+        phys = PhysicsSpec(**data.get("physics", {}))
+    except TypeError as e:  # a key this kind of scene does not know
+        raise SceneError(f"{where}: [physics]: {e}") from e
     if phys.timestep_ns <= 0:
         raise SceneError(f"{where}: physics.timestep_ns must be positive")
     fixtures = tuple(_box(d, where, "fixtures") for d in data.get("fixtures", []))

@@ -145,6 +145,7 @@ class SessionOptions:
     seed: int = 0
     knowledge: Path | None = None
     resume: bool = False
+    truncate_damaged: bool = False  # with `resume`: go on after the last record before any damage
     local: bool = False
     physics: bool = True
     foxglove: int | None = None  # a port to stream the session live to Foxglove on
@@ -160,6 +161,7 @@ class SessionOptions:
         return cls(scene=args.scene, log=Path(args.log or resume or new_log_dir(args.scene)),
                    settings=Settings(session=args.session, transparent=not getattr(args, "non_transparent", False)),
                    seed=args.seed, knowledge=getattr(args, "knowledge", None), resume=resume is not None,
+                   truncate_damaged=bool(getattr(args, "truncate_damaged", False)),
                    local=bool(getattr(args, "local", False)), physics=getattr(args, "world", "sapien") == "sapien",
                    foxglove=getattr(args, "foxglove", None), as_json=bool(getattr(args, "json", False)))
 
@@ -202,11 +204,11 @@ class Console:
             if o.local:
                 outcome = session.run_local(o.scene, self.lines, o.log, o.settings, echo=self._echo, knowledge=o.knowledge,
                                             seed=o.seed, physics=o.physics, on_entries=self._on_entries,
-                                            resume=o.resume)
+                                            resume=o.resume, truncate_damaged=o.truncate_damaged)
             else:
                 outcome = session.run_zenoh(o.scene, self.lines, o.log, o.settings, echo=self._echo, resume=o.resume,
                                             knowledge=o.knowledge, seed=o.seed, physics=o.physics,
-                                            on_event=self._on_bus_message)
+                                            on_event=self._on_bus_message, truncate_damaged=o.truncate_damaged)
             self.result, self.journal_path = outcome.result, outcome.log
         except BaseException as err:  # noqa: BLE001 - reported to the person, not swallowed
             self.error = err

@@ -10,6 +10,7 @@ import errno
 # (module, class name): how its message reads. `{}` is the error's own text.
 _KNOWN: dict[tuple[str, str], str] = {
     ("engine.cli.reading", "UserError"): "{}",
+    ("engine.app", "SettingsUnreadable"): "{}",
     ("replay.reader", "JournalVersionMismatch"): "{}",
     ("replay.reader", "JournalNotFound"): "{}",
     ("replay.reader", "JournalDamaged"): "{}",

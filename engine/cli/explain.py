@@ -215,12 +215,19 @@ def learned_actions(journal: Journal) -> list[dict]:
             open_states.append({
                 "name": r.name, "inputs": list(r.args), "depth": r.depth, "started_seq": e.seq,
                 "goal": str(term) if term is not None else "",
-                "taught_by": _where(journal, r.cause), "steps": [],
+                "taught_by": _where(journal, r.cause), "steps": [], "retracted": [],
                 "named_at": {"?actor": {"seq": e.seq, "step": None}} if r.args else {},
             })
         elif isinstance(r, events.StepLearned) and open_states:
             state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
             state["steps"].append(_explain_step(journal, state, e))
+        elif isinstance(r, events.StepRetracted) and open_states:
+            state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
+            _retract_step(journal, state, e)
+        elif isinstance(r, events.ActionForgotten):
+            for action in done:
+                if action["name"] == r.name and action["forgotten"] is None:
+                    action["forgotten"] = {"seq": e.seq, "by": _where(journal, r.cause)}
         elif isinstance(r, events.ActionLearned) and open_states:
             index = next((i for i in range(len(open_states) - 1, -1, -1) if open_states[i]["name"] == r.name), len(open_states) - 1)
             state = open_states.pop(index)
@@ -230,6 +237,17 @@ def learned_actions(journal: Journal) -> list[dict]:
             if index is not None:
                 open_states.pop(index)
     return done
+
+
+def _retract_step(journal: Journal, state: dict, e: Entry) -> None:
+    """"Undo that": the last step taught is no longer a step of the action; it is kept, with
+    the utterance that took it back, under `retracted`."""
+    r: events.StepRetracted = e.record
+    index = next((i for i in range(len(state["steps"]) - 1, -1, -1) if state["steps"][i]["step"] == r.step),
+                 len(state["steps"]) - 1)
+    step = state["steps"].pop(index) if state["steps"] else {"step": r.step}
+    state["retracted"].append({"step": r.step, "learned_seq": step.get("seq"), "seq": e.seq,
+                               "by": _where(journal, r.cause)})
 
 
 def _script_of(r: events.ActionLearned):
@@ -257,7 +275,8 @@ def _finish(journal: Journal, state: dict, e: Entry) -> dict:
         "name": r.name, "params": params, "args": args, "steps_seed_form": steps, "effects": effects,
         "script": r.script, "replaced": r.replaced, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
         "goal": state["goal"], "inputs": state["inputs"], "depth": state["depth"], "started_seq": state["started_seq"],
-        "taught_by": state["taught_by"], "steps": state["steps"],
+        "taught_by": state["taught_by"], "steps": state["steps"], "retracted": state["retracted"],
+        "forgotten": None,  # {"seq", "by"} once an `action_forgotten` says so
     }
 
 
@@ -323,6 +342,8 @@ def _explain_arg(journal: Journal, state: dict, position: int, argument: events.
         why = f"{shown} is {what}, not yet named; {named}"
     else:
         why = f"{shown} is neither an agent nor one of the values {goal} was taught with, so it stays a constant"
+        if name != value:
+            why += f", kept as its description {name} so that it means the same in another session"
     out["why"] = why
     if rule != "known":
         out["mentioned"] = source.get("utterance")
@@ -380,6 +401,9 @@ def learning_state_text(action: dict) -> list[str]:
 
 def action_text(action: dict) -> list[str]:
     out = [f"action {action['name']}: learned at seq {action['learned_seq']}, when {_said(action['ended_by'])}"]
+    if action.get("forgotten"):
+        forgotten = action["forgotten"]
+        out.append(f"  forgotten at seq {forgotten['seq']}, when {_said(forgotten['by'])}: it is no longer known")
     out += ["  " + line for line in learning_state_text(action)]
     out.append(f"  taught from {_said(action['taught_by'])}: goal {action['goal']}; "
                f"learning state opened at seq {action['started_seq']} (depth {action['depth']}) "
@@ -396,6 +420,9 @@ def action_text(action: dict) -> list[str]:
         out.append(f"    from {origin}" + (f"; resolved {resolved}" if resolved else ""))
         for arg in step["args"]:
             out.append(f"    {arg['name']:<10} {arg['position']}: {arg['why']}")
+    for taken in action.get("retracted", []):
+        out.append(f"  taken back: {taken['step']} (step_learned seq {taken['learned_seq']}), "
+                   f"at seq {taken['seq']}, when {_said(taken['by'])}")
     return out
 
 

@@ -7,13 +7,15 @@ file is needed. Only `replay --check` decides again, to tell whether today's cod
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import sys
 
 import msgspec
 
 from engine import app, views
-from engine.cli.reading import UserError, tracked
+from engine.cli import reading
+from engine.cli.reading import UserError, refuse_undecodable_settings, tracked, tracked_stream
 from engine.cli.reading import read as _read
 from engine.journal import Entry
 from schemas import events, inputs
@@ -98,12 +100,12 @@ def check_kinds(kinds: list[str]) -> None:
                         f"{', '.join(sorted(known))}")
 
 
-def check_at(entries: list[Entry], at: int | None) -> None:
-    """`state --at SEQ`: a sequence number inside the journal."""
+def check_at(first: int | None, last: int | None, at: int | None) -> None:
+    """`state --at SEQ`: a sequence number inside the journal, whose records run from `first`
+    to `last` (None: it has none)."""
     if at is None:
         return
-    last = entries[-1].seq if entries else 0
-    first = entries[0].seq if entries else 0
+    first, last = first or 0, last or 0
     if at > last or at < first:
         raise UserError(f"--at {at}: the journal ends at seq {last}" + (f" and begins at seq {first}" if at < first else "")
                         + f": give a sequence number from {first} to {last}")
@@ -141,10 +143,7 @@ def log(args: argparse.Namespace) -> int:
 
 @_no_traceback
 def state(args: argparse.Namespace) -> int:
-    read = _read(args.log)
-    check_at(read.entries, args.at)
-    settings = app.settings_from_metadata(read.metadata)
-    folded = app.fold_entries(settings, tracked(read.entries, "replaying", force=getattr(args, "progress", False)), args.at)
+    folded = _streamed_fold(args)
     view = views.state_json(folded)
     if args.json:
         print(json.dumps(view, sort_keys=True))
@@ -159,11 +158,32 @@ def state(args: argparse.Namespace) -> int:
     return 0
 
 
+def _streamed_fold(args: argparse.Namespace):
+    """The fold of the journal at `args.log` up to `args.at`, each record folded as soon as it
+    is read and then let go (a long journal's records never all in memory at once)."""
+    found = reading.stream(args.log)
+    entries = reading.entries(found, args.log)
+    first = next(entries, None)  # read after its segment's metadata: the settings are known now
+    refuse_undecodable_settings(found)
+    settings = app.settings_from_metadata(found.metadata)
+    chained = itertools.chain(() if first is None else (first,), entries)
+    folded = app.fold_entries(settings, tracked_stream(chained, "replaying", force=getattr(args, "progress", False)),
+                              args.at)
+    check_at(found.first_seq, found.last_seq, args.at)
+    refuse_undecodable_settings(found)  # those of a later segment, too
+    if app.settings_from_metadata(found.metadata) != settings:  # settings named again later (another segment)
+        from replay.reader import read_journal
+
+        read = read_journal(args.log)  # fold again, with them from the start (its damage is reported)
+        folded = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries, args.at)
+    return folded
+
+
 @_no_traceback
 def replay(args: argparse.Namespace) -> int:
     from replay.check import check, describe
 
-    read = _read(args.log)
+    read = _read(args.log, settings_must_decode=False)  # it lists the damage; --check fails on it
     settings = app.settings_from_metadata(read.metadata)
     folded = app.fold_entries(settings, tracked(read.entries, "replaying", force=getattr(args, "progress", False)))
     view = views.state_json(folded)

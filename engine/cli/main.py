@@ -72,6 +72,8 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--script", type=Path, help="session script; without it the keyboard is the human")
     run.add_argument("--log", type=Path, help="journal directory (default: a new one under runs/, e.g. runs/handover-0)")
     run.add_argument("--resume", type=Path, metavar="LOG", help="continue this journal (after a crash, or to go on teaching)")
+    run.add_argument("--truncate-damaged", action="store_true",
+                     help="with --resume: continue after the last record before any damage, setting the rest aside")
     _journal_flags(run)
     run.add_argument("--knowledge", type=Path, help="start with the actions learned in this journal or .asl file")
     run.add_argument("--seed", type=int, default=0, help="the simulation's random seed")
@@ -320,11 +322,12 @@ def _run_script(args: argparse.Namespace, lines: list) -> int:
         if args.local:
             outcome = session.run_local(args.scene, lines, log, settings, echo=echo, knowledge=args.knowledge, seed=args.seed,
                                         physics=physics, script=args.script, on_entries=live.publish if live else None,
-                                        resume=args.resume is not None)
+                                        resume=args.resume is not None, truncate_damaged=args.truncate_damaged)
         else:
             outcome = session.run_zenoh(args.scene, lines, log, settings, echo=echo, resume=args.resume is not None,
                                         knowledge=args.knowledge, seed=args.seed, physics=physics, script=args.script,
-                                        on_event=live.publish_bus_message if live else None)
+                                        on_event=live.publish_bus_message if live else None,
+                                        truncate_damaged=args.truncate_damaged)
     except BaseException:
         if fresh:
             from engine.cli import preflight

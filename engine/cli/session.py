@@ -74,7 +74,21 @@ def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: P
     for name, media_type, data in explain.attachments(extra.get("scene", ""), script):
         journal.attach(name, media_type, data)
     journal.flush()
-    return SceneJournal(journal)
+    return SceneJournal(journal, fixtures=_scene_fixtures(extra.get("scene", "")))
+
+
+def _scene_fixtures(scene: str):
+    """The fixtures (the table) of a tabletop scene file, for the journal's Foxglove scene; none
+    for a scene of another kind (the rubble field has its own format and no table)."""
+    from adapters.sim.scene import SceneError, load_scene
+    from replay.foxglove import fixtures_of
+
+    if not scene:
+        return ()
+    try:
+        return fixtures_of(load_scene(scene).fixtures)
+    except SceneError:
+        return ()
 
 
 def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path | None, extra: dict[str, str],
@@ -133,8 +147,8 @@ def journal_to_resume(log: Path, truncate_damaged: bool = False) -> tuple[list, 
         more = f" (and {len(damaged) - 1} more)" if len(damaged) > 1 else ""
         raise JournalDamaged(
             f"cannot resume {log}: it does not read to its end: {describe_damage(first)}{more}; "
-            f"`teachbus replay {log}` lists the damage; `teachbus engine --log {log} --resume --truncate-damaged` "
-            f"continues after record {read.entries[first.entries_before - 1].seq if first.entries_before else 0} "
+            f"`teachbus replay {log}` lists the damage; `teachbus run --resume {log} --truncate-damaged` "
+            f"(or `teachbus engine --log {log} --resume --truncate-damaged`) continues after record {read.entries[first.entries_before - 1].seq if first.entries_before else 0} "
             "and sets the rest aside")
     if not Path(log).is_dir():
         raise JournalDamaged(f"cannot truncate {log}: only a journal directory can be resumed")
@@ -244,12 +258,14 @@ def outstanding_requests(entries: list) -> list:
 
 def run_local(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
               knowledge: Path | None = None, seed: int = 0, physics: bool = True, script: Path | None = None,
-              on_entries: Callable | None = None, resume: bool = False) -> SessionOutcome:
+              on_entries: Callable | None = None, resume: bool = False, truncate_damaged: bool = False) -> SessionOutcome:
     """Engine, simulation and script in one thread, on an in-process bus (`script`, the file
-    the lines came from, is attached to the journal; `resume` continues the journal in `log`)."""
+    the lines came from, is attached to the journal; `resume` continues the journal in `log`,
+    and with `truncate_damaged` a damaged one after its last good record: `journal_to_resume`)."""
     hub = buses.LocalHub()
-    first_ids = next_input_ids(log) if resume else None
-    engine = engine_for_log(settings, log, resume, knowledge, {"scene": scene, "seed": str(seed)}, script)
+    engine = engine_for_log(settings, log, resume, knowledge, {"scene": scene, "seed": str(seed)}, script,
+                            truncate_damaged=truncate_damaged)
+    first_ids = next_input_ids(log) if resume else None  # after a truncation: of the records kept
     shell = EngineShell(engine, buses.LocalBus(hub), on_entries=on_entries)
     shell.start(synchronous=True)
     try:
@@ -290,7 +306,8 @@ def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: i
 
 def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resume: bool = False,
                  knowledge: Path | None = None, seed: int = 0, config: Path | None = None,
-                 connect: bool = False, script: Path | None = None, **popen) -> subprocess.Popen:
+                 connect: bool = False, script: Path | None = None, truncate_damaged: bool = False,
+                 **popen) -> subprocess.Popen:
     """`teachbus engine` in a subprocess, listening on `endpoint` (or connecting to it)."""
     cmd = [sys.executable, "-m", "engine.cli", "engine", "--session", settings.session, "--log", str(log),
            "--connect" if connect else "--listen", endpoint, "--scene", scene, "--seed", str(seed)]
@@ -298,6 +315,8 @@ def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resum
         cmd += ["--config", str(config)]
     if resume:
         cmd.append("--resume")
+        if truncate_damaged:
+            cmd.append("--truncate-damaged")
     if knowledge is not None:
         cmd += ["--knowledge", str(knowledge)]
     if script is not None:  # attached to the journal; needs `teachbus engine --script` in main.py
@@ -331,14 +350,15 @@ def wait_for_engine(bus, session: str, timeout_s: float = ENGINE_READY_TIMEOUT_S
 def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo: Callable[[str], None] | None = None,
               resume: bool = False, knowledge: Path | None = None, seed: int = 0, endpoint: str | None = None,
               physics: bool = True, engine_wait_s: float = ENGINE_READY_TIMEOUT_S, script: Path | None = None,
-              on_event: Callable[[bytes], None] | None = None) -> SessionOutcome:
+              on_event: Callable[[bytes], None] | None = None, truncate_damaged: bool = False) -> SessionOutcome:
     """The engine in its own process; the simulation and the script here, over Zenoh.
 
     If the engine's liveliness token disappears mid-session (a crash), the adapters wait up to
     `engine_wait_s` for a restarted engine (`teachbus engine --resume`) and resend whatever it
     did not acknowledge."""
     endpoint = endpoint or free_endpoint()
-    proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script)
+    proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script,
+                        truncate_damaged=truncate_damaged)
     try:
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": RECONNECT})) as bus:
             if not wait_for_engine(bus, settings.session, proc=proc):

@@ -38,6 +38,8 @@ class Context(NamedTuple):
     observation_timeout_ns: int
     own_effect_timeout_ns: int = 5_000_000_000
     teaching: bool = False  # while learning, the seed's robot says "I do not know"
+    # why a value does not ground, when more can be said than "I could not find it"
+    unfound: Callable[[str], str | None] = lambda value: None
 
 
 class Step_(NamedTuple):
@@ -277,7 +279,8 @@ def _run_phase(run: _Run, active: Active, frame: Frame):
         for value in frame.args:
             entity = ctx.ground(value)
             if entity is None:
-                return _fail(run, active, phrases.cannot_find(ctx.describe(value)), "unknown_reference")
+                reason = ctx.unfound(value) or phrases.cannot_find(ctx.describe(value))
+                return _fail(run, active, reason, "unknown_reference")
             args.append(entity)
         rid = run.request_id()
         run.emit(events.ActionRequested, request_id=rid, goal_id=active.goal_id, adapter=frame.adapter,

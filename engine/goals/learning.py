@@ -4,12 +4,13 @@ A learning state is opened by `startActionLearning(goal)`; every action done whi
 becomes a step whose arguments are generalised (Table 3): a value already named keeps its
 name; the actor is `?actor`; a value equal to an input argument is named after the step's
 parameter, or, if that name is taken by another value, gets a fresh `?var_N`; a different
-agent always becomes a variable; anything else stays a constant.
+agent always becomes a variable; anything else stays a constant, written as the decider
+says (a session's reference id as the object's description: `engine.goals.descriptions`).
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Callable, NamedTuple
 
 import msgspec
 
@@ -59,12 +60,13 @@ class Generalised(NamedTuple):
 
 
 def generalise(ls: LearningState, actor: str, name: str, args: tuple[str, ...],
-               params: tuple[str, ...], agents: frozenset[str]) -> Generalised:
+               params: tuple[str, ...], agents: frozenset[str],
+               constant: Callable[[str], str] = lambda value: value) -> Generalised:
     """Tables 2 and 3: the step for an action done while learning, and the state after it.
 
     Rules: known (the value already has a name), agent or input (named after the step's
-    parameter or, when another value has that name, fresh: a new ?var_N), constant (kept as
-    it is)."""
+    parameter or, when another value has that name, fresh: a new ?var_N), constant (kept,
+    written as `constant` gives it)."""
     names = list(ls.names)
     values = (actor,) + args
     params = params if len(params) == len(values) else (ACTOR,) + tuple(f"?arg_{i}" for i in range(len(args)))
@@ -77,8 +79,9 @@ def generalise(ls: LearningState, actor: str, name: str, args: tuple[str, ...],
             rules.append((value, existing, "known", False))
             continue
         if value not in agents and value not in ls.inputs:
-            written.append(value)
-            rules.append((value, value, "constant", False))
+            kept = constant(value)
+            written.append(kept)
+            rules.append((value, kept, "constant", False))
             continue
         holder = next((v for n, v in names if n == param), None)
         new = param if holder is None else _fresh_variable(ls, names)

@@ -16,7 +16,7 @@ import msgspec
 from engine import intake, language, world
 from engine.dialogue import generate
 from engine.fold import Subsystem
-from engine.goals import interpreter, learning, phrases
+from engine.goals import descriptions, interpreter, learning, phrases
 from engine.goals.interpreter import Active, Context
 from engine.goals.learning import LearningState
 from engine.goals.scripts import Script, parse_script, steps_seed_form, to_text
@@ -74,15 +74,17 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
     words = state[language.NAME]
     known = language.groundings(words)
     known.update(goals.groundings)
-    descriptions = language.descriptions(words)
+    described = language.descriptions(words)
 
     def ground(value: str) -> str | None:
         if value in known:
             return known[value]
         if value in new_groundings:
             return new_groundings[value]
-        description = descriptions.get(value)
+        description = described.get(value)
         if description is None:
+            if value not in w.objects and descriptions.is_description(value):
+                return _resolved(w, value)
             return value  # an agent, an object id, or a constant such as 'up'
         candidates = [oid for oid in sorted(w.objects) if _fits(w.objects[oid], description)]
         if len(candidates) != 1:
@@ -98,8 +100,10 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         entity = known.get(value) or new_groundings.get(value) or value
         if entity in w.objects:
             return _object_phrase(w, entity)
-        if value in descriptions:
-            return generate.noun_phrase(descriptions[value])
+        if value in described:
+            return generate.noun_phrase(described[value])
+        if descriptions.is_description(value):
+            return descriptions.phrase(value)
         return value
 
     return Context(
@@ -114,7 +118,46 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         action_timeout_ns=getattr(settings, "action_timeout_ns", 60_000_000_000),
         observation_timeout_ns=getattr(settings, "observation_timeout_ns", 30_000_000_000),
         teaching=bool(goals.learning),
+        unfound=lambda value: _ambiguity(w, value),
     )
+
+
+def _resolved(w: world.World, description: str) -> str | None:
+    """A learned step's description constant, in this scene: the one object it fits."""
+    candidates = descriptions.matches(w.objects, description)
+    return candidates[0] if len(candidates) == 1 else None
+
+
+def _ambiguity(w: world.World, value: str) -> str | None:
+    """'Which block do you mean: the blue block or the red block?' when a description
+    constant fits more than one object (None when it fits one or none)."""
+    if not descriptions.is_description(value) or value in w.objects:
+        return None
+    candidates = descriptions.matches(w.objects, value)
+    if len(candidates) < 2:
+        return None
+    noun = descriptions.phrase(value)[len("the "):]
+    named = [_object_phrase(w, oid) for oid in candidates]
+    return f"Which {noun} do you mean: {', '.join(named[:-1])} or {named[-1]}?"
+
+
+def _written_constant(state, goals: Goals) -> Callable[[str], str]:
+    """How a learned step keeps a constant: a reference id or a world object id as the
+    object's description (it means the same in another session), anything else as it is."""
+    w: world.World = state[world.NAME]
+    words = state[language.NAME]
+    known = {**language.groundings(words), **goals.groundings}
+    described = language.descriptions(words)
+
+    def written(value: str) -> str:
+        entity = known.get(value, value)
+        if entity in w.objects:
+            return descriptions.of_object(w.objects[entity])
+        if described.get(value):
+            return descriptions.from_words(described[value])
+        return value
+
+    return written
 
 
 def _object_phrase(w: world.World, object_id: str) -> str:
@@ -220,7 +263,8 @@ def _learn_from(change: _Change, state, goal_id: int) -> None:
 def _add_step(change: _Change, state, actor: str, name: str, args: tuple[str, ...]) -> None:
     top = change.goals.learning[-1]
     params = _params_of(change, state, name)
-    new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state))
+    new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state),
+                                               constant=_written_constant(state, change.goals))
     change.set(learning=change.goals.learning[:-1] + (new_top,))
     change.out.append(events.StepLearned(
         cause=change.seq, name=top.name, step=step.text(), args=new_top.arg_names, bindings=dict(new_top.names),

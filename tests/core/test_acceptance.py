@@ -224,3 +224,20 @@ def test_a_batch_of_percepts_is_one_journal_write_and_one_ack_per_run_of_ids():
     assert [(a.source, a.input_id, a.seq, a.count) for a in acks] == [("camera", 1, 1, 5), ("lidar", 1, 6, 3)]
     assert engine.last_folded[intake.NAME].sources == {}  # journaled, not yet folded
     assert engine.state[intake.NAME].sources == {"camera": intake.SourceMark(5), "lidar": intake.SourceMark(3)}
+
+
+def test_a_forged_far_id_does_not_make_the_teachers_next_inputs_duplicates():
+    """Default limits: a local peer sending as the teacher with a huge id is refused, and the
+    teacher's own next inputs are still taken; a jump as large as lost inputs make is taken."""
+    settings = Settings()
+    engine = Engine(fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM], settings), MemoryJournal(), settings)
+
+    def send(input_id: int):
+        record = inputs.Input(source="teacher", input_id=input_id, time_ns=1, body=inputs.Tick())
+        return engine.accept(input_key(settings.session, "tick"), codec.encode(record))
+
+    assert send(1).ack.accepted
+    forged = send(1 + 1_000_000).ack
+    assert not forged.accepted and "jumps more than" in forged.reason
+    assert send(2).ack.accepted and send(3).ack.accepted
+    assert send(3 + 100).ack.accepted  # a hundred inputs lost on the way: still taken

@@ -95,7 +95,9 @@ def test_every_run_option_reaches_the_keyboard_session(tmp_path):
     assert (o.local, o.physics, o.settings.transparent, o.as_json, o.foxglove, o.seed, o.settings.session) == \
         (True, False, False, True, 8799, 4, "mine")
     resumed = console.SessionOptions.from_args(_args(tmp_path, "--resume", str(tmp_path / "old")))
-    assert resumed.resume and not resumed.local and resumed.physics
+    assert resumed.resume and not resumed.local and resumed.physics and not resumed.truncate_damaged
+    truncating = console.SessionOptions.from_args(_args(tmp_path, "--resume", str(tmp_path / "old"), "--truncate-damaged"))
+    assert truncating.resume and truncating.truncate_damaged
 
 
 def _free_port() -> int:

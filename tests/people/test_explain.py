@@ -162,3 +162,34 @@ def test_explain_and_inspect_do_not_import_each_other():
     assert not imports("engine.cli.plot") & {"engine.cli.inspect", "engine.cli.explain"}
     assert not imports("engine.cli.inspect") & {"engine.cli.explain"}
     assert not imports("engine.cli.reading") & {"engine.cli.inspect", "engine.cli.explain", "engine.cli.plot"}
+
+
+UNDO_AND_FORGET = """\
+human: I will teach you how to pick up the knife.
+human: Find the knife.
+human: Grasp the knife.
+human: Undo that.
+human: Grasp the knife.
+human: That is how you pick up the knife.
+human: Forget how to pick up the knife.
+"""
+
+
+def test_a_step_taken_back_is_no_step_and_a_forgotten_action_is_said_forgotten(tmp_path, capsys):
+    from adapters.session_script import parse_script
+    from engine.cli import session
+    from engine.settings import Settings
+
+    outcome = session.run_local("handover", parse_script(UNDO_AND_FORGET), tmp_path / "log", Settings(), physics=False)
+    assert outcome.result.completed
+    assert main(["explain", str(tmp_path / "log"), "pickUp", "--json"]) == 0
+    action = json.loads(capsys.readouterr().out)["actions"][0]
+    steps = [s["source"]["utterance"]["text"] for s in action["steps"]]
+    assert steps == ["Find the knife.", "Grasp the knife."]  # the first grasp was taken back
+    assert [(t["by"]["utterance"]["text"], t["step"].split(".")[1].split("(")[0]) for t in action["retracted"]] \
+        == [("Undo that.", "graspObject")]
+    assert action["forgotten"]["by"]["utterance"]["text"] == "Forget how to pick up the knife."
+    assert main(["explain", str(tmp_path / "log"), "pickUp"]) == 0
+    text = capsys.readouterr().out
+    assert 'taken back: ' in text and '"Undo that."' in text
+    assert 'forgotten at seq' in text and '"Forget how to pick up the knife."' in text

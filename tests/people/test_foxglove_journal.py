@@ -178,3 +178,72 @@ def test_the_sapien_world_gives_the_robots_links_as_frame_transforms():
     assert {f"self/{n}" for n in names} <= {t["child_frame_id"] for t in message["transforms"]}
     human = next(a for a in percepts.agents if a.kind == "human")
     assert b'"links"' not in codec.encode(human)  # no links: encoded exactly as before the field existed
+
+
+def _scene_updates(log):
+    return [json.loads(m.data) for _, channel, m in _messages(log) if channel.topic == fox.SCENE_TOPIC]
+
+
+def test_the_scene_draws_the_table_from_the_scene_file(handover_log):
+    from adapters.sim.scene import load_scene
+
+    table = next(f for f in load_scene("handover").fixtures if f.id == "table")
+    for update in _scene_updates(handover_log):
+        cube = {e["id"]: e for e in update["entities"]}["fixture/table"]["cubes"][0]
+        assert [cube["size"][k] for k in "xyz"] == pytest.approx(list(table.size))
+        assert [cube["pose"]["position"][k] for k in "xyz"] == pytest.approx(list(table.pose[:3]))
+
+
+@pytest.fixture(scope="module")
+def sapien_handover_log(tmp_path_factory):
+    """A SAPIEN handover session's journal (about 6 s): the robot has links there."""
+    from adapters.session_script import load_script
+    from engine.cli import session
+    from engine.settings import Settings
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[2] / "adapters/sessions/handover.txt"
+    log = tmp_path_factory.mktemp("sapien") / "handover"
+    outcome = session.run_local("handover", load_script(script), log, Settings(), physics=True, script=script)
+    assert outcome.result.completed, outcome.result.problem
+    return log
+
+
+def test_a_sapien_session_draws_the_table_the_robots_links_and_the_hand_and_every_message_validates(sapien_handover_log):
+    from replay.reader import read_journal
+
+    official = jsonschema.Draft202012Validator(fox.sdk_json_schema(fox.SCENE_SCHEMA))
+    updates = _scene_updates(sapien_handover_log)
+    for update in updates:
+        official.validate(update)
+    entities = {e["id"]: e for e in updates[-1]["entities"]}
+    assert {"fixture/table", "agent/human", "agent/self", "agent/self/links"} <= set(entities)
+    robot = next(a for e in read_journal(sapien_handover_log).entries
+                 if e.is_input and e.record.kind == "percepts" for a in e.record.body.agents if a.kind == "robot")
+    links = entities["agent/self/links"]
+    assert len(links["spheres"]) == len(robot.links) >= 10  # a sphere at every link's origin
+    assert links["lines"] and all(len(line["points"]) >= 2 for line in links["lines"])
+    tcp = [link.name for link in robot.links].index("panda_hand_tcp")
+    drawn_tcp = {tuple(round(e["spheres"][tcp]["pose"]["position"][k], 3) for k in "xyz")
+                 for u in updates for e in u["entities"] if e["id"] == "agent/self/links"}
+    assert len(drawn_tcp) > 1  # the arm moves in the session, and its drawn links with it
+
+
+def test_the_shipped_layout_shows_channels_a_session_journal_has(sapien_handover_log):
+    from pathlib import Path
+
+    layout = json.loads((Path(__file__).resolve().parents[2] / "docs/foxglove-layout.json").read_text())
+    topics = {channel.topic for _, channel, _ in _messages(sapien_handover_log)}
+    panels = layout["configById"]
+    shown = {t for p in panels.values() for t in p.get("topics", {})} | {p["topicPath"] for p in panels.values() if "topicPath" in p}
+    assert {fox.SCENE_TOPIC, "events/said"} <= shown <= topics
+    placed = json.dumps(layout["layout"])
+    assert all(f'"{panel}"' in placed for panel in panels)  # every configured panel is on screen
+
+
+def test_the_guides_picture_renders_from_a_journal(sapien_handover_log, tmp_path):
+    import render_foxglove_scene
+
+    out = tmp_path / "scene.png"
+    assert render_foxglove_scene.main([str(sapien_handover_log), str(out), "--at", "0.35"]) == 0
+    assert out.read_bytes().startswith(b"\x89PNG")

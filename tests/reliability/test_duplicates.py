@@ -56,13 +56,14 @@ def test_gap_memory_is_bounded():
     engine = app.fresh_engine(SETTINGS, MemoryJournal())
     key = input_key(SETTINGS.session, "tick")
     engine.accept(key, codec.encode(tick("sim", 1)))
-    engine.accept(key, codec.encode(tick("sim", 10_000)))
+    far = 1 + SETTINGS.limits.max_id_jump  # the largest jump taken, far more ids than are remembered
+    engine.accept(key, codec.encode(tick("sim", far)))
     mark = engine.state[intake.NAME].sources["sim"]
     assert len(mark.skipped) == intake.GAP_MEMORY
     # an id older than the remembered gaps is a duplicate: acknowledged, not applied
     old = engine.accept(key, codec.encode(tick("sim", 2)))
     assert old.ack.accepted and old.entries == []
-    late = engine.accept(key, codec.encode(tick("sim", 9_999)))
+    late = engine.accept(key, codec.encode(tick("sim", far - 1)))
     assert not late.ack.accepted
 
 

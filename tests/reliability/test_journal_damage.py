@@ -378,3 +378,59 @@ def test_a_cascade_whose_input_json_was_not_canonical_is_completed_too(tmp_path,
     read = read_journal(log)
     assert [e.data for e in read.entries] == [e.data for e in entries]
     assert check(read.entries, read.metadata).divergence is None
+
+
+@pytest.mark.parametrize("bus", [["--local"], []], ids=["local", "zenoh"])
+def test_run_resume_names_the_flag_and_continues_after_the_last_good_record_with_it(whole, tmp_path, capfd, bus):
+    """`teachbus run --resume` on a journal damaged in the middle refuses, naming
+    `--truncate-damaged`; with it the session goes on after the last good record (in one
+    process, and with the engine in its own)."""
+    capsys = capfd  # the engine's process writes to the same stderr
+    data, entries = whole
+    damaged = bytearray(data)
+    chunk = _flip_seq(damaged)
+    log = tmp_path / "journal"
+    log.mkdir()
+    write(log, "segment-00000.mcap", bytes(damaged))
+    script = tmp_path / "more.txt"
+    script.write_text("human: Look up.\n")
+    argv = ["run", "--resume", str(log), "--script", str(script), "--world", "tabletop"] + bus
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert f"teachbus run --resume {log} --truncate-damaged" in err and "Traceback" not in err
+    assert sorted(p.name for p in log.iterdir()) == ["segment-00000.mcap"]  # nothing written or set aside
+
+    assert cli.main(argv + ["--truncate-damaged"]) == 0
+    assert "continuing after record" in capsys.readouterr().err
+    assert "segment-00000.mcap.damaged" in {p.name for p in log.iterdir()}
+    read = read_journal(log)
+    assert read.damaged == []
+    before = [e.data for e in entries if e.seq < chunk.messages[0].seq]
+    assert [e.data for e in read.entries[:len(before)]] == before
+    said = [e.record.body.text for e in read.entries[len(before):] if e.is_input and e.record.kind == "utterance"]
+    assert said == ["Look up."]
+    assert check(read.entries, read.metadata).divergence is None
+
+
+def test_the_reading_commands_refuse_settings_that_do_not_decode_in_one_line(whole, tmp_path, capsys):
+    data, _ = whole
+    damaged = bytearray(data)
+    at = damaged.index(b'"transparent":true')
+    damaged[at + len(b'"transparent":')] = ord("!")
+    path = write(tmp_path, "segment-00000.mcap", bytes(damaged))
+    for argv in (["state", str(path)], ["log", str(path)], ["actions", str(path)], ["explain", str(path)],
+                 ["plot", str(path), "--out", str(tmp_path / "scene.png")]):
+        assert cli.main(argv) == 2, argv
+        out, err = capsys.readouterr()
+        assert out == "" and len(err.splitlines()) == 1, (argv, err)
+        assert err.startswith(f"teachbus: {path}: the session's settings") and "do not decode" in err
+    assert not (tmp_path / "scene.png").exists()
+
+
+def test_a_journal_that_names_no_settings_reads_with_the_defaults(tmp_path, capsys):
+    journal = McapJournal(tmp_path / "old", metadata={"schema_version": "2"})
+    engine = app.fresh_engine(Settings(), journal)
+    engine.accept_input(app.knowledge_input("an old file", (), input_id=1))
+    journal.close()
+    assert cli.main(["state", str(tmp_path / "old"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["actions"] == []
