@@ -189,8 +189,9 @@ class Console:
         the session in a thread."""
         if self.options.foxglove is not None:
             from engine.cli.foxglove_live import FoxgloveLive
+            from engine.cli.session import scene_fixtures
 
-            self.foxglove = FoxgloveLive(port=self.options.foxglove).start()
+            self.foxglove = FoxgloveLive(port=self.options.foxglove, fixtures=scene_fixtures(self.options.scene)).start()
             self.output(f"foxglove: open {self.foxglove.url} in Foxglove (Open connection, Foxglove WebSocket)")
         self._thread = threading.Thread(target=self._run, name="teachbus-session", daemon=True)
         self._thread.start()

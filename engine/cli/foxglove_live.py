@@ -61,14 +61,15 @@ class _Listener:
 class FoxgloveLive:
     """A Foxglove WebSocket server on its own SDK context; `publish(entries)` streams them."""
 
-    def __init__(self, host: str = "127.0.0.1", port: int = DEFAULT_PORT, name: str = "teachbus") -> None:
+    def __init__(self, host: str = "127.0.0.1", port: int = DEFAULT_PORT, name: str = "teachbus",
+                 fixtures: tuple = ()) -> None:
         self.host = host
         self.requested_port = port
         self.name = name
         self._server = None
         self._context = None
         self._channels: dict[str, object] = {}
-        self._scene = fox.SceneView()
+        self._scene = fox.SceneView(fixtures=fixtures)  # the scene file's table, drawn in every scene message
         self._lock = threading.Lock()
         self._subscribed = threading.Condition()
         self._subscriptions: list[str] = []

@@ -313,8 +313,9 @@ def _run_script(args: argparse.Namespace, lines: list) -> int:
     live = None
     if args.foxglove is not None:
         from engine.cli.foxglove_live import FoxgloveLive
+        from engine.cli.session import scene_fixtures
 
-        live = FoxgloveLive(port=args.foxglove).start()
+        live = FoxgloveLive(port=args.foxglove, fixtures=scene_fixtures(args.scene)).start()
         print(f"foxglove: open {live.url} in Foxglove (Open connection, Foxglove WebSocket)", file=sys.stderr)
     physics = args.world == "sapien"
     fresh = not log.exists()

@@ -74,10 +74,10 @@ def open_journal(log: Path, settings: Settings, extra: dict[str, str], script: P
     for name, media_type, data in explain.attachments(extra.get("scene", ""), script):
         journal.attach(name, media_type, data)
     journal.flush()
-    return SceneJournal(journal, fixtures=_scene_fixtures(extra.get("scene", "")))
+    return SceneJournal(journal, fixtures=scene_fixtures(extra.get("scene", "")))
 
 
-def _scene_fixtures(scene: str):
+def scene_fixtures(scene: str):
     """The fixtures (the table) of a tabletop scene file, for the journal's Foxglove scene; none
     for a scene of another kind (the rubble field has its own format and no table)."""
     from adapters.sim.scene import SceneError, load_scene

@@ -114,3 +114,15 @@ def test_records_published_on_the_bus_become_journal_entries_again(handover_read
     assert entry_from_bus_message(b"not a record") is None
     with FoxgloveLive(port=0) as live:
         live.publish_bus_message(entry_message(handover_read.entries[0]))
+
+
+def test_the_live_scene_draws_the_scene_files_table():
+    from engine.cli.session import scene_fixtures
+    from engine.journal import entry_for
+    from schemas import inputs
+    from tests.core.sessions import OBJECTS
+
+    live = FoxgloveLive(port=0, fixtures=scene_fixtures("handover"))
+    percepts = inputs.Input(source="sim", input_id=1, time_ns=1, body=inputs.Percepts(objects=OBJECTS))
+    scenes = [d for d in live._scene.derive(entry_for(1, 1, percepts)) if d.topic == fox.SCENE_TOPIC]
+    assert scenes and "fixture/table" in {e["id"] for e in json.loads(scenes[-1].data)["entities"]}
