@@ -318,10 +318,10 @@ def bench_ingest_processes(n: int, rounds: int = 5) -> None:
           "note": "for information: may not fall by more than a fifth from the previous code measured in the same run"})
 
 
-def bench_latency(n: int, pause_s: tuple[float, float] | None = None) -> None:
-    """Utterance published -> its first effect on the bus (the robot's action request), each
-    utterance as soon as the last one's action result was acknowledged (or, for comparisons,
-    after a random pause in `pause_s`)."""
+def _utterance_latencies(n: int, pause_s: tuple[float, float] | None = None) -> list[float]:
+    """Milliseconds from an utterance published to its first effect on the bus (the robot's
+    action request), sorted; each utterance as soon as the last one's action result was
+    acknowledged, or after a random pause in `pause_s`."""
     import random
 
     from tests.core.sessions import SIM_CAPABILITIES
@@ -352,7 +352,12 @@ def bench_latency(n: int, pause_s: tuple[float, float] | None = None) -> None:
         for b in (engine_bus, bus, teacher_bus):  # the engine's first: it would hear the others leave
             b.close()
         engine.journal.close()
-    samples.sort()
+    return sorted(samples)
+
+
+def bench_latency(n: int, pause_s: tuple[float, float] | None = None) -> None:
+    """Utterance published -> its first effect on the bus (see `_utterance_latencies`)."""
+    samples = _utterance_latencies(n, pause_s)
     p50, p99 = _quantile(samples, 0.5), _quantile(samples, 0.99)
     emit({"figure": "utterance_to_first_effect_ms", "samples": len(samples), "pause_s": pause_s, "p50": _round(p50), "p99": _round(p99),
           "baseline": "raw zenoh round trip", "baseline_p50": round(_quantile(_raw_round_trips_ms(200), 0.5), 3),
@@ -618,32 +623,6 @@ def bench_durability(n_latency: int, n_ingest: int, rounds: int) -> None:
     utterance -> first effect latency and the ingest rate with it, beside the same with the
     journal's fsync off (`TEACHBUS_JOURNAL_FSYNC=0`, the baseline only), in turns."""
     from replay.mcap_journal import FSYNC_ENV
-    from tests.core.sessions import SIM_CAPABILITIES
-
-    def latencies() -> list[float]:
-        with tempfile.TemporaryDirectory() as tmp:
-            endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
-            bus, sim = _client(endpoint, "sim")
-            teacher_bus, teacher = _client(endpoint, "teacher")
-            sim.send_and_wait(SIM_CAPABILITIES, timeout_s=5)
-            first = threading.Event()
-            requests: list[int] = []
-            sim.on("action", lambda payload: (requests.append(codec.decode_event(payload).request_id), first.set()))
-            samples = []
-            for _ in range(n_latency):
-                first.clear()
-                start = time.perf_counter()
-                teacher.send(inputs.Utterance(speaker="human", text="Look up."))
-                if not first.wait(10):
-                    break
-                samples.append((time.perf_counter() - start) * 1000)
-                sim.send_and_wait(inputs.ActionResult(request_id=requests[-1], ok=True), timeout_s=5)
-            shell.stop()
-            thread.join(30)
-            for b in (engine_bus, bus, teacher_bus):
-                b.close()
-            engine.journal.close()
-        return sorted(samples)
 
     def ingest_rate(payloads: list[bytes], batch: int = 256) -> float:
         """Percepts through the shell in batches of the most it takes at once (a flood), on an
@@ -670,7 +649,7 @@ def bench_durability(n_latency: int, n_ingest: int, rounds: int) -> None:
         for _ in range(rounds):
             for mode in ("off", "on"):
                 os.environ[FSYNC_ENV] = "1" if mode == "on" else "0"
-                samples = latencies()
+                samples = _utterance_latencies(n_latency)
                 measured[mode]["p50"].append(_quantile(samples, 0.5))
                 measured[mode]["p99"].append(_quantile(samples, 0.99))
                 measured[mode]["rate"].append(ingest_rate(payloads))
