@@ -138,3 +138,17 @@ class Peer:
 def inputs_from(records: list[dict], source: str) -> list[dict]:
     """The journaled inputs (as published on `events`) from `source`."""
     return [m for m in records if m["topic"].startswith("in/") and m["record"].get("source") == source]
+
+
+# The simulation's and a read-only observer's identities, as every access-file test gives them.
+SIM_AND_OBSERVER = '''[[identity]]
+name = "sim"
+password = "sim-secret"
+sources = ["sim"]
+kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick", "body_action", "observed"]
+[[identity]]
+name = "observer"
+password = "observer-secret"
+sources = []
+read_journal = true
+'''

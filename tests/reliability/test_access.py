@@ -29,7 +29,7 @@ from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import codec, events, inputs, keys
-from tests.reliability.helpers import Journaled, env, handover_lines, spoken, stop
+from tests.reliability.helpers import SIM_AND_OBSERVER, Journaled, env, handover_lines, spoken, stop
 
 ACCESS = '''
 session = "default"
@@ -40,17 +40,7 @@ name = "teacher"
 password = "teacher-secret"
 sources = ["teacher"]
 kinds = ["utterance", "tutor_command"]
-[[identity]]
-name = "sim"
-password = "sim-secret"
-sources = ["sim"]
-kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick", "body_action", "observed"]
-[[identity]]
-name = "observer"
-password = "observer-secret"
-sources = []
-read_journal = true
-[[identity]]
+''' + SIM_AND_OBSERVER + '''[[identity]]
 name = "intruder"
 password = "intruder-secret"
 sources = ["intruder"]

@@ -22,7 +22,7 @@ from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import codec, events, inputs, keys
-from tests.reliability.helpers import Journaled, Peer, env, inputs_from, stop
+from tests.reliability.helpers import SIM_AND_OBSERVER, Journaled, Peer, env, inputs_from, stop
 
 SETTINGS = Settings()
 S = SETTINGS.session
@@ -40,17 +40,7 @@ name = "bob"
 password = "bob-secret"
 sources = ["bob"]
 kinds = ["utterance"]
-[[identity]]
-name = "sim"
-password = "sim-secret"
-sources = ["sim"]
-kinds = ["percepts", "action_result", "observation_result", "capabilities", "tick", "body_action", "observed"]
-[[identity]]
-name = "observer"
-password = "observer-secret"
-sources = []
-read_journal = true
-'''
+''' + SIM_AND_OBSERVER + ''''''
 
 
 def utterance(source: str, input_id: int, text: str = "Look up.") -> str:
