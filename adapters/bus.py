@@ -1,9 +1,10 @@
 """The bus: Zenoh sessions in peer mode (the keys teachbus uses are built in `schemas.keys`).
 
 Closed by default: multicast scouting and gossip are off (a peer talks only to the endpoints
-it was given, and is never told of peers that reached another one), and a session listens on
-loopback only (`tcp/127.0.0.1`, a free port) unless `listen` or the configuration file says
-otherwise. `LocalBus` offers the same calls in one process, for tests.
+it was given, and is never told of peers that reached another one), a session that connects
+somewhere (an adapter) listens nowhere, so only the peers it connected to can reach it, and
+any other listens on loopback only (`tcp/127.0.0.1`, a free port), unless `listen` or the
+configuration file says otherwise. `LocalBus` offers the same calls in one process, for tests.
 
 Publications: the journal stream (`events`) is for observers, so it drops what a slow
 subscriber cannot take, at low priority; acks and effects block (never lost) at high priority,
@@ -60,12 +61,13 @@ def zenoh_config(config: BusConfig):
     # thousand inputs a second); a reader slower than a flood loses some events either way
     if conf.get_json(DROP_WAIT) == zenoh.Config().get_json(DROP_WAIT):  # a file's own choice stands
         conf.insert_json5(DROP_WAIT, str(DROP_WAIT_US))
-    if config.listen:
-        conf.insert_json5("listen/endpoints", json.dumps(list(config.listen)))
-    elif conf.get_json("listen/endpoints") == zenoh.Config().get_json("listen/endpoints"):
-        conf.insert_json5("listen/endpoints", json.dumps([LOOPBACK_LISTEN]))
     if config.connect:
         conf.insert_json5("connect/endpoints", json.dumps(list(config.connect)))
+    if config.listen:
+        conf.insert_json5("listen/endpoints", json.dumps(list(config.listen)))
+    elif conf.get_json("listen/endpoints") == zenoh.Config().get_json("listen/endpoints"):  # a file's own choice stands
+        connects = json.loads(conf.get_json("connect/endpoints"))
+        conf.insert_json5("listen/endpoints", json.dumps([] if connects else [LOOPBACK_LISTEN]))
     for path, value in sorted(config.extra.items()):
         conf.insert_json5(path, value)
     return conf

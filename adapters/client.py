@@ -10,6 +10,15 @@ When the engine's liveliness token disappears (a crash), `send_and_wait` waits, 
 `engine_wait_s`, for a restarted engine's token, then republishes at once. Effects the
 engine publishes may likewise come twice (a resumed engine republishes the requests still
 outstanding): `on` drops a payload identical to one already delivered on that kind.
+
+Acks and effects come on this adapter's own keys, `out/<name>/*`, in the order the engine
+published them. An ack there for ids this client never sent, journaled, means another peer
+published as this source (without an access file anyone may): the engine now takes those ids
+as this source's, and would acknowledge this client's own inputs with them as duplicates, never
+applying them. So the client renumbers every input it still waits for above them and sends them
+again: one forged input costs one round trip, not the thousands of inputs its id jumped. Such
+an ack is followed only as far as the engine would take a jump (`max_id_jump`); farther, or
+while the engine is down, it cannot be the engine's and is ignored.
 """
 
 from __future__ import annotations
@@ -18,12 +27,15 @@ import threading
 from collections import OrderedDict
 from typing import Callable
 
+import msgspec
+
 from schemas import codec, inputs, keys
 
 ENGINE = "engine"
 SEEN_EFFECTS = 4096  # effect payloads remembered per kind, to drop a republished one
 MAX_UNACKED = 65536  # inputs kept for resending; past this the oldest are given up
 KEPT_ACKS = 4096  # acks kept for inputs nobody waits for yet (a streamer that never waits); then the oldest go
+MAX_ID_JUMP = 4096  # the engine's default `Limits.max_id_jump`: farther past our ids, an ack is not the engine's
 
 
 class AckTimeout(TimeoutError):
@@ -32,13 +44,18 @@ class AckTimeout(TimeoutError):
 
 class AdapterClient:
     def __init__(self, bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0,
-                 kept_acks: int = KEPT_ACKS) -> None:
+                 kept_acks: int = KEPT_ACKS, max_id_jump: int = MAX_ID_JUMP) -> None:
         self.bus = bus
         self.kept_acks = kept_acks
+        self.max_id_jump = max_id_jump
         self.session = session
         self.name = name
         self.engine_wait_s = engine_wait_s
         self._next_id = first_id
+        self._sent_high = first_id - 1  # the highest id published: an ack past it answers someone else
+        self._taken_high = first_id - 1  # the highest id of this source the engine is known to have taken
+        self._renamed: dict[int, int] = {}  # input id -> the id it was sent again with (see the docstring)
+        self.renumbered = 0  # inputs renumbered because another peer took their ids (for tests)
         self._lock = threading.Lock()
         self._acks: dict[int, inputs.Ack] = {}
         self._ranges: list[inputs.Ack] = []  # acks of several inputs each (see `inputs.Ack`)
@@ -57,7 +74,7 @@ class AdapterClient:
         # One subscription for every effect and ack: its callbacks run one at a time, in the
         # order the engine published, so an effect is always handled before the ack that
         # follows it (two subscriptions' callbacks could run in either order).
-        self.bus.subscribe(keys.out_key(self.session, "*"), self._on_out)
+        self.bus.subscribe(keys.out_key(self.session, self.name, "*"), self._on_out)
         self.bus.watch_liveliness(keys.alive_key(self.session, ENGINE), self._on_engine)
         self._watching = True
         self.bus.token(keys.alive_key(self.session, self.name))
@@ -82,24 +99,79 @@ class AdapterClient:
         if not mine:
             return
         with self._arrived:
-            mine = [ack for ack in mine if self._believable(ack)]
+            if self._watching and not self._engine_alive:
+                return  # no engine to have sent them: forged
             for ack in mine:
-                if self._unacked:
-                    self._forget_acknowledged(ack)
-                if ack.count > 1:
-                    self._ranges.append(ack)
-                elif ack.reason != "duplicate" or self._find_ack(ack.input_id) is None:
-                    self._acks[ack.input_id] = ack  # a resend's ack never hides the first one's seq
+                own, foreign_high = self._split(ack)
+                if own is not None:
+                    self._take_ack(own)
+                if foreign_high is not None:
+                    self._renumber_above(foreign_high)
             if len(self._acks) + len(self._ranges) > 2 * self.kept_acks:
                 self._forget_oldest_acks()
             self._arrived.notify_all()
 
-    def _believable(self, ack: inputs.Ack) -> bool:
-        """Whether `ack` could be the engine's (under the lock): it answers only ids this client
-        sent, and arrives while the engine is there. Any other was forged, and is ignored."""
-        if ack.last_id >= self._next_id:
-            return False
-        return not self._watching or self._engine_alive
+    def _split(self, ack: inputs.Ack) -> tuple[inputs.Ack | None, int | None]:
+        """(the part of `ack` that answers ids this client sent, the highest id of another
+        publisher's that the engine journaled as this source's), under the lock; (None, None)
+        for an ack that cannot be the engine's."""
+        if ack.last_id <= self._sent_high:
+            return ack, None
+        own = None
+        if ack.input_id <= self._sent_high:
+            own = msgspec.structs.replace(ack, count=self._sent_high - ack.input_id + 1)
+        if ack.seq == 0:  # a rejection or duplicate of ids we never sent: nothing was taken
+            return own, None
+        floor = max(self._taken_high, own.last_id if own is not None else 0)
+        if ack.last_id - floor > self.max_id_jump:
+            return None, None  # farther than the engine takes a jump (a count of billions): forged
+        return own, ack.last_id
+
+    def _take_ack(self, ack: inputs.Ack) -> None:
+        """Record an ack of ids this client sent (under the lock)."""
+        if ack.accepted or ack.seq > 0:
+            self._taken_high = max(self._taken_high, ack.last_id)
+        if self._unacked:
+            self._forget_acknowledged(ack)
+        if ack.count > 1:
+            self._ranges.append(ack)
+        elif ack.input_id in self._renamed:
+            return  # the old id of an input sent again under a new one: its ack is the new id's
+        elif ack.reason != "duplicate" or self._find_ack(ack.input_id) is None:
+            self._acks[ack.input_id] = ack  # a resend's ack never hides the first one's seq
+
+    def _renumber_above(self, taken: int) -> None:
+        """Another peer's inputs took this source's ids up to `taken` (under the lock): every
+        input still unacknowledged can no longer be applied under its id, so it gets a new one
+        above, in the same order, and waiting senders publish it again."""
+        self._taken_high = max(self._taken_high, taken)
+        next_id = max(taken + 1, self._next_id)
+        pending, self._unacked = list(self._unacked.values()), OrderedDict()
+        for record in pending:
+            self._renamed[record.input_id] = next_id
+            self._unacked[next_id] = msgspec.structs.replace(record, input_id=next_id)
+            next_id += 1
+        self._next_id = next_id
+        self.renumbered += len(pending)
+        while len(self._renamed) > 2 * MAX_UNACKED:
+            del self._renamed[next(iter(self._renamed))]
+
+    def current_id(self, input_id: int) -> int:
+        """The id input `input_id` is now sent with (itself, unless renumbered)."""
+        with self._lock:
+            return self._current_id(input_id)
+
+    def ack_of(self, input_id: int) -> inputs.Ack | None:
+        """The ack held for input `input_id` (under the id it is now sent with), without waiting
+        or forgetting any."""
+        with self._lock:
+            return self._find_ack(self._current_id(input_id))
+
+    def _current_id(self, input_id: int) -> int:
+        renamed = self._renamed
+        while input_id in renamed:
+            input_id = renamed[input_id]
+        return input_id
 
     def _forget_acknowledged(self, ack: inputs.Ack) -> None:
         """Stop keeping for resending the inputs `ack` covers (walking the shorter of the two)."""
@@ -112,7 +184,7 @@ class AdapterClient:
 
     def _forget_oldest_acks(self) -> None:
         """Keep the newest `kept_acks` acks of each kind, and any a thread waits for."""
-        waited = self._waiting
+        waited = {self._current_id(i) for i in self._waiting}
         singles = [i for i in self._acks if i not in waited]  # oldest first: acks arrive in id order
         for input_id in singles[:max(0, len(singles) - self.kept_acks)]:
             del self._acks[input_id]
@@ -165,14 +237,18 @@ class AdapterClient:
         stream): their acks are believed. Acks of ids no one sent are otherwise ignored."""
         with self._lock:
             self._next_id = max(self._next_id, last_id + 1)
+            self._sent_high = max(self._sent_high, last_id)
 
     def publish(self, record: inputs.Input) -> None:
+        with self._lock:  # before the put: an in-process bus acknowledges within it
+            self._sent_high = max(self._sent_high, record.input_id)
         # on the key that names the source: with an access file, only this adapter's identity may use it
         self.bus.put(keys.source_input_key(self.session, record.kind, record.source), codec.encode(record))
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
-        record = self.next_input(body, time_ns)
-        with self._lock:
+        with self._lock:  # numbered and kept in one step, so a renumbering never misses it
+            record = inputs.Input(source=self.name, input_id=self._next_id, body=body, time_ns=time_ns)
+            self._next_id += 1
             self._unacked[record.input_id] = record
             while len(self._unacked) > MAX_UNACKED:
                 self._unacked.popitem(last=False)
@@ -192,27 +268,43 @@ class AdapterClient:
         self.resent += len(pending)
         return len(pending)
 
-    def wait_ack(self, input_id: int, timeout_s: float, wake_on_engine: bool = False) -> inputs.Ack | None:
+    def wait_ack(self, input_id: int, timeout_s: float, wake_on_engine: bool = False,
+                 wake_on_renumber: bool = False) -> inputs.Ack | None:
+        """The ack of input `input_id` (under the id it is now sent with), or None after
+        `timeout_s`, or sooner when the engine comes or goes or the input is renumbered (if asked)."""
         with self._arrived:
             epoch = self._engine_epoch
+            sent_as = self._current_id(input_id)
             self._waiting.add(input_id)
             try:
                 self._arrived.wait_for(
-                    lambda: self._find_ack(input_id) is not None or (wake_on_engine and self._engine_epoch != epoch),
+                    lambda: self._find_ack(self._current_id(input_id)) is not None
+                    or (wake_on_engine and self._engine_epoch != epoch)
+                    or (wake_on_renumber and self._current_id(input_id) != sent_as),
                     timeout=timeout_s)
             finally:
                 self._waiting.discard(input_id)
-            ack = self._find_ack(input_id)
-            self._acks.pop(input_id, None)
+            current = self._current_id(input_id)
+            ack = self._find_ack(current)
+            if ack is not None:
+                self._forget_renames_up_to(input_id)
+            self._acks.pop(current, None)
             # acks of inputs nobody waits for (percepts, results) are kept only until a later wait
-            for stale in [i for i in self._acks if i < input_id and i not in self._waiting]:
+            waited = {self._current_id(i) for i in self._waiting}
+            for stale in [i for i in self._acks if i < current and i not in waited]:
                 del self._acks[stale]
             self._ranges = [r for r in self._ranges
-                            if r.last_id > input_id or any(r.covers(i) for i in self._waiting)]
+                            if r.last_id > current or any(r.covers(i) for i in waited)]
         if ack is not None:
             self.last_quiescent = ack.quiescent
             self.last_idle = ack.idle
         return ack
+
+    def _forget_renames_up_to(self, input_id: int) -> None:
+        """Drop the renumberings of inputs up to `input_id` no one waits for (under the lock)."""
+        if self._renamed:
+            for old in [i for i in self._renamed if i <= input_id and i not in self._waiting]:
+                del self._renamed[old]
 
     def _wait_for_engine(self, timeout_s: float) -> bool:
         with self._arrived:
@@ -222,10 +314,13 @@ class AdapterClient:
         record = self.send(body, time_ns)
         attempts = 0
         while True:
-            ack = self.wait_ack(record.input_id, timeout_s, wake_on_engine=self._watching)
+            sent_as = self.current_id(record.input_id)
+            ack = self.wait_ack(record.input_id, timeout_s, wake_on_engine=self._watching, wake_on_renumber=True)
             if ack is not None:
                 return ack
-            if self._watching and not self._engine_alive:
+            if self.current_id(record.input_id) != sent_as:
+                pass  # renumbered above another publisher's ids: send again at once, no retry spent
+            elif self._watching and not self._engine_alive:
                 # The engine is gone (crashed, restarting): wait for it, bounded, then resend at once.
                 if not self._wait_for_engine(self.engine_wait_s):
                     raise AckTimeout(f"the engine did not come back within {self.engine_wait_s:.0f} s to acknowledge "
@@ -234,4 +329,4 @@ class AdapterClient:
                 attempts += 1
                 if attempts > retries:
                     raise AckTimeout(f"the engine did not acknowledge {record.kind} input {record.input_id} from {self.name}")
-            self.republish(record.input_id)
+            self.republish(self.current_id(record.input_id))

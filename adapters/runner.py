@@ -7,12 +7,13 @@ time. Each wait is bounded in simulated time.
 Lines come from a list (a script) or from a `LineQueue` another thread fills (a person at
 the keyboard, `engine.cli.console`): then, when the engine is idle, the runner waits for the
 next line without advancing the world, and while the engine waits on another agent it
-advances one control period per `poll_s` of waiting, until the queue is closed.
+advances one control period per `poll_s` of waiting, until the queue is closed. While the
+robot acts, a spoken line typed at the keyboard meanwhile goes in at once ("Wait!", "Stop."):
+the journal's order is then the order of acceptance, as with any person.
 """
 
 from __future__ import annotations
 
-import queue
 import threading
 from collections import deque
 from typing import Callable, NamedTuple, Union
@@ -35,22 +36,36 @@ END_OF_LINES = "end of lines"
 
 
 class LineQueue:
-    """Lines arriving from another thread, in order; `close()` ends the session."""
+    """Lines arriving from another thread, in order; `close()` ends the session. A line put
+    `at_once` (typed at the keyboard as the robot acts) may go in while the robot acts; lines
+    typed ahead, as a script's, wait for it."""
 
     def __init__(self) -> None:
-        self._queue: queue.Queue = queue.Queue()
+        self._items: deque[tuple[Line | str, bool]] = deque()
+        self._changed = threading.Condition()
 
-    def put(self, line: Line) -> None:
-        self._queue.put(line)
+    def put(self, line: Line, at_once: bool = False) -> None:
+        with self._changed:
+            self._items.append((line, at_once))
+            self._changed.notify_all()
 
     def close(self) -> None:
-        self._queue.put(END_OF_LINES)
+        with self._changed:
+            self._items.append((END_OF_LINES, False))
+            self._changed.notify_all()
 
     def take(self, timeout_s: float) -> Line | str | None:
         """The next line, `END_OF_LINES`, or None if nothing came within `timeout_s`."""
-        try:
-            return self._queue.get(timeout=timeout_s)
-        except queue.Empty:
+        with self._changed:
+            if not self._changed.wait_for(lambda: bool(self._items), timeout_s):
+                return None
+            return self._items.popleft()[0]
+
+    def take_ready(self) -> Line | None:
+        """The next line if it is there and was put `at_once` (never waits)."""
+        with self._changed:
+            if self._items and self._items[0][1]:
+                return self._items.popleft()[0]
             return None
 
 
@@ -109,6 +124,8 @@ class SessionRunner:
                 elif self._take(self.pending.popleft()):
                     since = now
                     continue
+            elif self._source_open and not self.pending:
+                self._take_said_at_once()
             if now - since > self.line_budget_ns:
                 waiting = "the end of the session" if not self.pending else f"line {self.pending[0].number}"
                 return RunResult(list(self.transcript), False,
@@ -127,6 +144,16 @@ class SessionRunner:
                 return
             if not wait:
                 return
+
+    def _take_said_at_once(self) -> None:
+        """While the robot acts, a person's spoken line goes in at this tick ("Wait!" must reach the
+        engine before the action ends); any other line waits its turn, as a script's does."""
+        got = self.source.take_ready()
+        if isinstance(got, Line) and got.kind == "say" and self._body_action is None:
+            self._take(got)
+            self.sim.apply_requests()  # a cancel it caused is honoured before the world steps again
+        elif got is not None:
+            self.pending.append(got)
 
     def _take(self, line: Line) -> bool:
         self._say(line.transcript())

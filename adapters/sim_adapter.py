@@ -16,6 +16,7 @@ from adapters.client import AdapterClient
 from adapters.lockstep import LockstepAdapter, Watch
 from adapters.sim import reports
 from schemas import events, inputs
+from schemas.directions import split_degree
 from schemas.terms import Predicate
 
 ADAPTER = "sim"
@@ -31,11 +32,15 @@ EFFECTS = {
     "look": (),
     "pointTo": (),
 }
-OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)", "visible(?x,?y)")
+# `reachable` settles a grasp's precondition by observation (both worlds judge it: the robot's
+# grasp planner, a person's arm's length), so a request out of reach is refused with that reason.
+OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)", "visible(?x,?y)",
+             "reachable(?x,?y)", "places(?x)")
 
 
 def _direction_vector(direction: str, facing: float) -> tuple[float, float, float] | None:
-    """A unit vector for 'up', 'forward', ... for an agent whose forward is at yaw `facing`."""
+    """A unit vector for 'up', 'forward', 'left_a_bit', ... for an agent whose forward is at yaw `facing`."""
+    direction = split_degree(direction)[0]
     if direction == "up":
         return (0.0, 0.0, 1.0)
     if direction == "down":

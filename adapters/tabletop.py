@@ -1,9 +1,15 @@
 """A kinematic tabletop with the SAPIEN world's API: no physics, the same scene files.
 
 Grasps hold, moves shift by a fixed distance (forward: into the reach of the agent in front,
-`adapters.sim.handover`), releases drop to the table. It answers the same
+`adapters.sim.handover`), releases drop to the table, places put an object on the table or on
+another (the robot only where its scene says `places = true`). It answers the same
 primitives and observers as `adapters.sim.world.World` in a few microseconds a step, so the
 engine's own tests (property tests over whole sessions) run without a physics engine.
+
+An action takes `ACTION_STEPS` control steps and changes the world only as it ends, so one
+cancelled before then ("Wait!" mid-grasp) leaves the world as it was: a grasp never completed
+holds nothing, as the SAPIEN arm that stops holds nothing. Actions ending at the same step take
+effect in the order they started.
 """
 
 from __future__ import annotations
@@ -11,9 +17,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from adapters.sim import handover, specs
+import numpy as np
+
+from adapters.sim import handover, specs, support
 from adapters.sim.scene import SceneSpec, load_scene
 from adapters.sim.states import ActionResult, AgentState, Capabilities, ObjectState
+from schemas.directions import split_degree
 
 MOVE_M = 0.12
 ACTION_STEPS = 3  # an action takes a few control steps, so results arrive a tick later
@@ -39,7 +48,8 @@ class TabletopWorld:
         self._hands = {a.id: tuple(a.hand or a.base[:3]) for a in spec.agents}
         self._holding: dict[str, str] = {}  # object -> agent holding it (the latest grasp)
         self._also: dict[str, str] = {}  # object -> a second agent holding it during a handover
-        self._actions: dict[int, tuple[int, ActionResult]] = {}  # handle -> (finish time, result)
+        self._running: dict[int, tuple[int, str, str, list[str]]] = {}  # handle -> (finish time, actor, primitive, args)
+        self._results: dict[int, ActionResult] = {}  # handle -> how its action ended
         self._pointing: dict[str, str] = {}  # agent -> location of its last pointTo
         self._next = 1
 
@@ -53,6 +63,14 @@ class TabletopWorld:
 
     def step(self, n: int = 1) -> None:
         self._time += n * self.dt_ns
+        self._finish_due()
+
+    def _finish_due(self) -> None:
+        """Carry out the actions whose time is up, earliest first, then in the order they started."""
+        due = sorted((finish, handle) for handle, (finish, *_) in self._running.items() if finish <= self._time)
+        for _, handle in due:
+            _, actor, primitive, args = self._running.pop(handle)
+            self._results[handle] = self._do(actor, primitive, args)
 
     def objects(self) -> list[ObjectState]:
         out = []
@@ -75,20 +93,18 @@ class TabletopWorld:
     def start(self, actor: str, primitive: str, args: list[str]) -> int:
         handle = self._next
         self._next += 1
-        result = self._do(actor, primitive, list(args))
-        self._actions[handle] = (self._time + ACTION_STEPS * self.dt_ns, result)
+        self._running[handle] = (self._time + ACTION_STEPS * self.dt_ns, actor, primitive, list(args))
         return handle
 
     def result(self, handle: int) -> ActionResult | None:
-        entry = self._actions.get(handle)
-        if entry is None:
-            return ActionResult(False, f"unknown action {handle}")
-        finish, result = entry
-        return result if self._time >= finish else None
+        if handle in self._running:
+            return None
+        return self._results.get(handle, ActionResult(False, f"unknown action {handle}"))
 
     def cancel(self, handle: int) -> None:
-        if handle in self._actions and self.result(handle) is None:
-            self._actions[handle] = (self._time, ActionResult(False, "cancelled"))
+        """Stop a running action before it changes anything; a finished one stays as it ended."""
+        if self._running.pop(handle, None) is not None:
+            self._results[handle] = ActionResult(False, "cancelled")
 
     def _noun(self, oid: str) -> str:
         o = self._objects.get(oid)
@@ -130,6 +146,7 @@ class TabletopWorld:
         if not self._holds(actor, oid):
             return ActionResult(False, f"I am not holding the {self._noun(oid)}")
         yaw = self.agent_yaw(actor)
+        direction, scale = split_degree(direction)
         offsets = {"up": (0, 0, 1), "down": (0, 0, -1)}
         angle = {"forward": 0.0, "left": math.pi / 2, "back": math.pi, "backward": math.pi, "right": -math.pi / 2}
         if direction in offsets:
@@ -139,7 +156,8 @@ class TabletopWorld:
         else:
             return ActionResult(False, f"I do not know the direction {direction}")
         x, y, z = self._positions[oid]
-        end = (x + MOVE_M * dx, y + MOVE_M * dy, max(self._rest_z(oid), z + MOVE_M * dz))
+        step = MOVE_M * scale
+        end = (x + step * dx, y + step * dy, max(self._rest_z(oid), z + step * dz))
         if direction == "forward":  # held out to the agent in front, inside its reach
             end = handover.forward_destination(self.spec, actor, self._noun(oid), (x, y, z), end)
             if isinstance(end, str):
@@ -171,9 +189,9 @@ class TabletopWorld:
         return ActionResult(True)
 
     def _placeObject(self, actor: str, oid: str, location: str) -> ActionResult:
-        """A person sets an object down at a place: "x,y", "x,y,z", an xyz_ atom or "pointed"."""
+        """An agent sets an object down at a place: "x,y", "x,y,z", an xyz_ atom or "pointed"."""
         if self._agents[actor].kind == "robot":
-            return ActionResult(False, "I ask a person to place objects")
+            return self._place_robot(actor, oid, location)
         if location == "pointed":
             location = specs.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
         point = None
@@ -187,6 +205,73 @@ class TabletopWorld:
             return ActionResult(False, f"the {self._noun(oid)} is held")
         self._positions[oid] = (float(point[0]), float(point[1]), self._rest_z(oid))
         return ActionResult(True)
+
+    def _place_robot(self, actor: str, oid: str, location: str) -> ActionResult:
+        """The robot grasps oid (unless it holds it), carries it to the place and lets go there,
+        on the table or on top of the object there (an object id: on top of that object);
+        refused as the SAPIEN world refuses it."""
+        if not self._agents[actor].places:
+            return ActionResult(False, "I ask a person to place objects")
+        other = [o for o in sorted(self._objects) if o != oid and self._holds(actor, o)]
+        if other:
+            return ActionResult(False, f"I am already holding the {self._noun(other[0])}")
+        people = [a for a in (self._holding.get(oid), self._also.get(oid)) if a is not None and a != actor]
+        if people:
+            who = "you are" if self._agents[people[0]].kind == "human" else f"{self._agents[people[0]].name} is"
+            return ActionResult(False, f"I cannot put the {self._noun(oid)} down while {who} holding it")
+        centre = self._place_point(actor, oid, location)
+        if isinstance(centre, str):
+            return ActionResult(False, centre)
+        if not self._holds(actor, oid) and not self._reachable(actor, oid):
+            return ActionResult(False, f"the {self._noun(oid)} is out of my reach")
+        self._holding.pop(oid, None)
+        self._also.pop(oid, None)
+        self._positions[oid] = centre
+        self._hands[actor] = centre
+        return ActionResult(True)
+
+    def _place_point(self, actor: str, oid: str, location: str) -> tuple[float, float, float] | str:
+        """Where the robot sets oid down (its centre), or why it cannot: `aim.place_point`'s rules."""
+        noun = self._noun(oid)
+        if location == oid:
+            return f"I cannot put the {noun} on itself"
+        if location == "pointed":
+            location = specs.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
+        if location in self._agents:
+            return f"I can put the {noun} on the table or on something, not on {self._agents[location].name}"
+        if location in self._objects and self._holding.get(location) is not None:
+            return f"I cannot put the {noun} on the {self._noun(location)} while it is held"
+        point = None
+        if location in self._objects:
+            point = self._positions[location]
+        elif location:
+            point = specs.parse_location(location)
+        if point is None:
+            return f"I do not know where {location or 'that'} is"
+        x, y = float(point[0]), float(point[1])
+        rest = support.rest_height(self.spec.support_top(x, y), self._resting_boxes(oid), x, y)
+        if rest == -math.inf:
+            return "there is no table there"
+        half = np.array(self._objects[oid].size, dtype=np.float64) / 2
+        centre = (x, y, rest + float(half[2]))
+        if not support.reaches_place(self._agents[actor], centre):
+            return f"the {self._noun(location)} is out of my reach" if location in self._objects else "I cannot reach that place"
+        others = [(o, (self._positions[o], self._objects[o].size)) for o in self._resting_ids(oid)]
+        blocker = support.upright_blocker(self._objects[oid].size, centre, rest, others,
+                                          handover.forward_of(self._agents[actor]))
+        if blocker is not None:
+            return f"I cannot put the {noun} there without knocking the {self._noun(blocker)}"
+        return centre
+
+    def _resting_ids(self, oid: str) -> list[str]:
+        """The other objects nobody holds: what oid may be set down on, or knock."""
+        return [o for o in sorted(self._objects) if o != oid and self._holding.get(o) is None]
+
+    def _resting_boxes(self, oid: str):
+        """The boxes of `_resting_ids`, upright: centre, rotation and half extents."""
+        for other in self._resting_ids(oid):
+            half = np.array(self._objects[other].size, dtype=np.float64) / 2
+            yield np.array(self._positions[other], dtype=np.float64), np.eye(3), half
 
     def _holds(self, agent: str, oid: str) -> bool:
         return self._holding.get(oid) == agent or self._also.get(oid) == agent
@@ -203,6 +288,8 @@ class TabletopWorld:
             return args[0] in self._objects or args[0] in self._agents
         if predicate == "visible" and len(args) == 2:  # nothing hides anything on this table
             return args[0] in self._agents and (args[1] in self._objects or args[1] in self._agents)
+        if predicate == "places" and len(args) == 1:
+            return args[0] in self._agents and self._agents[args[0]].can_place
         if predicate == "reachable" and len(args) == 2:
             return args[0] in self._agents and args[1] in self._objects and (
                 self._holding.get(args[1]) is not None or self._reachable(args[0], args[1]))

@@ -6,8 +6,11 @@ Two layers, from the wire inwards:
    with a password, or a TLS certificate's common name) may publish only on the keys
    `in/<kind>/<source>` of its kinds and its sources, and declare only the liveliness tokens
    `alive/<source>` of its sources; no identity may publish on `out/**` (acks and effects are
-   the engine's); only the identities given `read_journal` may subscribe to `events`. Zenoh
-   enforces this in the engine's own session, so an unauthorised put never reaches the engine.
+   the engine's), and each reads only `out/<source>/**` of its own sources (its acks and the
+   effects addressed to it); only the identities given `read_journal` may subscribe to
+   `events`. Zenoh enforces this in the engine's own session, so an unauthorised put never
+   reaches the engine and nothing addressed to one adapter is sent to another. Each identity's
+   own configuration listens nowhere: only the engine's session can reach an adapter.
 2. The envelope's `source` cross-checked against the key (a key's source must be the
    envelope's: with layer 1 that binds the identity to its sources) and the kind (`SourcePolicy`):
    a teacher's source may send utterances but not action results, the simulation's the
@@ -188,14 +191,16 @@ def engine_acl(access: Access) -> dict:
     """The engine session's `access_control` section: default deny, then per identity."""
     s = access.session
     rules = [
-        # every identity: watching tokens, the engine's acks and effects (never publishing them:
-        # no identity is given `put` on out/**, so only the engine's session publishes there)
+        # every identity: watching tokens. Acks and effects are granted per identity below, and
+        # only to be read: no identity is given `put` on out/**, so only the engine publishes there
         _rule("adapters-common-in", ["declare_subscriber", "declare_liveliness_subscriber", "liveliness_query"],
-              ["ingress"], [keys.out_key(s, "**"), keys.alive_key(s, "**")]),
+              ["ingress"], [keys.alive_key(s, "**")]),
         _rule("adapters-common-out", ["put", "liveliness_token", "declare_liveliness_subscriber", "declare_subscriber"],
-              ["egress"], [keys.out_key(s, "**"), keys.alive_key(s, "**"), keys.input_key(s, "**")]),
+              ["egress"], [keys.alive_key(s, "**"), keys.input_key(s, "**")]),
         _rule("knowledge", ["query", "reply", "declare_queryable"], ["ingress", "egress"], [keys.knowledge_key(s)]),
-        _rule("journal", ["declare_subscriber", "put"], ["ingress", "egress"], [keys.events_key(s)]),
+        # reading the journal: subscribing to it and being sent it, never publishing on it
+        _rule("journal-subscribe", ["declare_subscriber"], ["ingress"], [keys.events_key(s)]),
+        _rule("journal-read", ["put"], ["egress"], [keys.events_key(s)]),
     ]
     subjects = []
     policies = []
@@ -215,8 +220,13 @@ def engine_acl(access: Access) -> dict:
             rules.append(_rule(f"{sid}-alive", ["liveliness_token"], ["ingress"],
                                [keys.alive_key(s, source) for source in sources]))
             granted.append(f"{sid}-alive")
+            # what the engine addresses to its sources (acks, effects), and nothing addressed to another
+            addressed = [keys.out_key(s, source, "**") for source in sources]
+            rules.append(_rule(f"{sid}-out-subscribe", ["declare_subscriber"], ["ingress"], addressed))
+            rules.append(_rule(f"{sid}-out-read", ["put"], ["egress"], addressed))
+            granted += [f"{sid}-out-subscribe", f"{sid}-out-read"]
         if ident.read_journal:
-            granted.append("journal")
+            granted += ["journal-subscribe", "journal-read"]
         policies.append({"id": f"policy-{ident.name}", "subjects": [sid], "rules": granted})
     return {"enabled": True, "default_permission": "deny", "rules": rules, "subjects": subjects, "policies": policies}
 
@@ -252,7 +262,10 @@ def zenoh_files(access: Access, out: Path | str, engine_listen: Iterable[str] = 
     written["engine"].write_text(json.dumps(engine, indent=2, sort_keys=True))
     os.chmod(written["engine"], 0o600)
     for ident in access.identities:
-        conf = {"mode": "peer", "transport": {"auth": {"usrpwd": {"user": ident.name, "password": ident.password}}}}
+        # listening nowhere: no peer but the engine (connected to) can reach the adapter, so no
+        # one else can hand it acks or effects
+        conf = {"mode": "peer", "listen": {"endpoints": []},
+                "transport": {"auth": {"usrpwd": {"user": ident.name, "password": ident.password}}}}
         client_tls = _tls_section(access.tls, listen=False, name=ident.name)
         if client_tls:
             conf["transport"]["link"] = {"tls": client_tls}

@@ -13,8 +13,10 @@ import msgspec
 from engine import world
 from engine.dialogue import generate
 from engine.fold import Subsystem
+from engine.goals import placing
 from schemas import events, inputs
 from schemas.references import Pending, ReferenceState
+from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, try_parse_term
 
 NAME = "language"
@@ -73,10 +75,7 @@ def decider(commands: frozenset[str]):
         if _is_reply(parsed.semantics):
             turn.reply(refs, parsed, state[NAME])
         else:
-            for part in parsed.parts or [parsed.semantics]:
-                refs, going_on = turn.command(refs, part)
-                if not going_on:
-                    break
+            turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]))
         return out
 
     return decide
@@ -94,6 +93,16 @@ class _Turn:
 
     def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
         self.nlu, self.state, self.seq, self.speaker, self.commands, self.out = nlu, state, seq, speaker, commands, out
+        self.rest: tuple[Term, ...] = ()  # the commands after the one being resolved
+
+    def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...]) -> None:
+        """'Grab the block and then release it': each in turn; a question stops the turn, and
+        the commands after it wait in the pending question for its answer."""
+        for i, part in enumerate(parts):
+            self.rest = parts[i + 1:]
+            refs, going_on = self.command(refs, part)
+            if not going_on:
+                return
 
     def say(self, text: str) -> None:
         self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
@@ -108,12 +117,22 @@ class _Turn:
 
     def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
+        if self._forgets_the_step(semantics):
+            self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                     command=UNDO_STEP))
+            return refs, True
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
+            # "stack the blocks": that it cannot stack is the answer, not which block
+            self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
+            self.say(generate.unknown_action())
+            return before, False
         return self.resolved(before, refs, resolution)
 
     def resolved(self, before: ReferenceState, refs: ReferenceState, resolution) -> tuple[ReferenceState, bool]:
         if resolution.status == "ambiguous":
+            refs = self._keeping_rest(refs)
             self.record(refs, resolution)
             self.say(resolution.question)
             return refs, False
@@ -129,27 +148,61 @@ class _Turn:
         missing = self._missing(refs, resolution.semantics)
         if missing is not None:
             pending, question = missing
-            refs = msgspec.structs.replace(refs, pending=pending)
+            refs = self._keeping_rest(msgspec.structs.replace(refs, pending=pending))
             self.record(refs, self.nlu.Resolution("ambiguous", semantics=resolution.semantics, bindings=resolution.bindings,
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
         self.record(refs, resolution)
-        self.out.extend(_act(self.seq, self.speaker, resolution.semantics, self.commands))
+        self.out.extend(_act(self.seq, self.speaker, resolution.semantics, self.commands, self._describer(refs)))
         return refs, True
+
+    def _describer(self, refs: ReferenceState):
+        """A reference id as the robot names it: 'the knife' (for a refusal that names its object)."""
+        w: world.World = self.state[world.NAME]
+        bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
+
+        def describe(value: str) -> str:
+            o = w.objects.get(bound.get(value, value))
+            if o is not None:
+                shared = any(x.type == o.type for oid, x in w.objects.items() if oid != o.id)
+                return generate.noun_phrase((o.colour, o.type) if shared and o.colour else (o.type,))
+            if value == self.speaker:
+                return "you"
+            agent = w.agents.get(value)
+            return (agent.name or value) if agent is not None else value.replace("_", " ")
+
+        return describe
+
+    def _keeping_rest(self, refs: ReferenceState) -> ReferenceState:
+        if refs.pending is None or not self.rest:
+            return refs
+        return msgspec.structs.replace(refs, pending=msgspec.structs.replace(refs.pending, rest=self.rest))
 
     # --- answers to the robot's questions, and corrections --------------------------------------
     def reply(self, refs: ReferenceState, parsed, language: "Language") -> None:
         content = parsed.semantics.args[2]
         core = conjuncts(content)[0]
         pending = refs.pending
+        if pending is not None and pending.properties == (PLACEMENT,):
+            self.rest = pending.rest
+            refs, going_on = self._placement(refs, pending, content)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
+            return
         if pending is not None and pending.properties == (DIRECTION,):
-            self._direction(refs, pending, content)
+            self.rest = pending.rest
+            refs, going_on = self._direction(refs, pending, content)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
             return
         if pending is not None and not (isinstance(core, Constant) and core.name == "acknowledged"):
             before = refs
+            self.rest = pending.rest
             refs, resolution = self.nlu.answer(refs, parsed)
-            self.resolved(before, refs, resolution)
+            refs, going_on = self.resolved(before, refs, resolution)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
             return
         if isinstance(core, Predicate) and core.name == "correction" and language.last_command:
             corrected = _corrected(language.last_command, content)
@@ -168,6 +221,21 @@ class _Turn:
         else:
             self.say(generate.nothing_asked())
 
+    def _forgets_the_step(self, semantics: Term) -> bool:
+        """'Forget that.' while an action is taught (and no task is being shown or taught by the
+        task-learning subsystem, whose 'forget' drops an object from a task): take back the step."""
+        if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+            return False
+        core, *said = conjuncts(semantics.args[2])
+        if not (isinstance(core, Predicate) and core.name == "forget" and core.arity == 1):
+            return False
+        if any(not (isinstance(p, Predicate) and p.name in ("activated", "familiar", "inFocus")) for p in said):
+            return False  # "forget about the blue window" names an object
+        tasks = self.state.get(TASKS)
+        if getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE:
+            return False
+        return bool(getattr(self.state.get("goals"), "learning", ()))
+
     def _taught_last(self) -> bool:
         """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""
         goals = self.state.get("goals")
@@ -178,13 +246,34 @@ class _Turn:
         last = max(mine, key=lambda r: r.goal_id, default=None)
         return last is not None and last.status == "succeeded" and not last.goal.startswith(LEARNING_GOALS)
 
-    def _direction(self, refs: ReferenceState, pending, content: Term) -> None:
+    def _direction(self, refs: ReferenceState, pending, content: Term) -> tuple[ReferenceState, bool]:
         if not isinstance(content, Constant):
             self.record(refs, self.nlu.Resolution("ambiguous", question=_direction_question(pending), reason="the answer is not a direction"))
             self.say(_direction_question(pending))
-            return
+            return refs, False
         semantics = substitute(pending.semantics, {pending.variable: content})
-        self.command(msgspec.structs.replace(refs, pending=None), semantics)
+        return self.command(msgspec.structs.replace(refs, pending=None), semantics)
+
+    def _placement(self, refs: ReferenceState, pending, content: Term) -> tuple[ReferenceState, bool]:
+        """The answer to 'Where should I put the cup?': a placement ('on the plate') completes
+        putObject; a direction along the table ('to the left') moves the object that way."""
+        put = pending.semantics.args[2]
+        core, *said = conjuncts(content)
+        if isinstance(core, Predicate) and core.name == PLACE_ANSWER and core.arity == 2:
+            action = Predicate(put.name, put.args + core.args)
+            semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (conj([action, *said]),))
+        elif isinstance(content, Constant) and content.name in placing.DIRECTIONS:
+            semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (
+                Predicate(placing.MOVE, put.args + (content,)),))
+        else:
+            question = self._where_question(refs, put)
+            self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="the answer is not a place"))
+            self.say(question)
+            return refs, False
+        return self.command(msgspec.structs.replace(refs, pending=None), semantics)
+
+    def _where_question(self, refs: ReferenceState, put: Predicate) -> str:
+        return f"Where should I {generate.verb(put.name)} {self._describer(refs)(str(put.args[1]))}?"
 
     # --- checks before acting -------------------------------------------------------------------------
     def _unseen(self, refs: ReferenceState, resolution) -> tuple[str, ...] | None:
@@ -203,10 +292,16 @@ class _Turn:
         return None
 
     def _known_or_asked(self, semantics: Term) -> bool:
+        if semantics.name != "INSTRUCT" or not isinstance(semantics, Predicate) or semantics.arity != 3:
+            return True
         content = semantics.args[2]
-        if semantics.name != "INSTRUCT" or not isinstance(content, Predicate) or content.name in LEARNING_GOALS:
+        if isinstance(content, Predicate) and content.name == "and" and content.args:  # the action, then its descriptions
+            content = content.args[0]
+        if not isinstance(content, Predicate) or content.name in LEARNING_GOALS:
             return True
         scripts = getattr(self.state.get("goals"), "scripts", {})
+        if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
+            return True
         return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
 
     def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
@@ -223,11 +318,14 @@ class _Turn:
         content = semantics.args[2]
         if not isinstance(content, Predicate) or content.name in self.commands or not content.args:
             return None
+        if content.name == placing.PUT and content.arity == 2:  # "Put the cup.": where?
+            return Pending(semantics, self.speaker, "P9", (PLACEMENT,), ()), self._where_question(refs, content)
         w: world.World = self.state[world.NAME]
         scripts = getattr(self.state.get("goals"), "scripts", {})
         script = scripts.get(content.name)
         found = world.primitive(w, content.name)
-        params = script.params if script is not None else (tuple(found[1].args) if found is not None else ())
+        params = script.params if script is not None else (tuple(found[1].args) if found is not None else
+                                                            placing.PARAMS if content.name == placing.PUT else ())
         if len(params) <= content.arity:
             return None
         param = params[content.arity]
@@ -243,6 +341,10 @@ class _Turn:
 
 
 DIRECTION = "direction"
+PLACEMENT = "placement"  # a pending question for the place of a putObject
+PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate."; engine/nlu/parser.py)
+UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught
+TASKS = "tasks"  # the task-learning subsystem's state (engine/transparency/subsystem.py, which imports this module)
 
 
 def _direction_question(pending) -> str:
@@ -277,7 +379,8 @@ def _similar(w: world.World, description: tuple[str, ...]) -> list[tuple[str, st
 
 def _corrected(last: str, correction: Term) -> Term | None:
     """The last command with its reference re-described: 'grab the block' + 'the blue one' ->
-    'grab the blue block' (the kind is kept, the other properties replaced)."""
+    'grab the blue block' (the kind is kept, the other properties replaced); 'grab the plate' +
+    'the knife' -> 'grab the knife' (a kind said replaces the kind)."""
     term = try_parse_term(last)
     if not isinstance(term, Predicate) or term.arity != 3:
         return None
@@ -290,6 +393,8 @@ def _corrected(last: str, correction: Term) -> Term | None:
     target = variables_[-1]
     kinds = [r for r in refs if isinstance(r, Predicate) and r.args[0] == target and r.name not in _ADJECTIVE_LIKE
              and r.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
+    if any(w not in _ADJECTIVE_LIKE for w in words):
+        kinds = []
     kept = [r for r in refs if not (isinstance(r, Predicate) and r.args[0] == target)]
     new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
         Predicate("definite", (target,))]
@@ -297,7 +402,7 @@ def _corrected(last: str, correction: Term) -> Term | None:
 
 
 _ADJECTIVE_LIKE = ("red", "blue", "green", "yellow", "white", "black", "orange", "purple", "grey", "brown", "silver",
-                   "left", "right", "middle", "big", "small", "large", "one", "thing")
+                   "left", "right", "middle", "big", "small", "large", "one", "thing", "other")
 
 
 def _not_understood(parsed) -> str:
@@ -313,7 +418,7 @@ def _is_reply(term: Term) -> bool:
     return isinstance(term, Predicate) and term.name == "REPLY"
 
 
-def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str]) -> list:
+def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], describe=None) -> list:
     """What a resolved speech act asks of the robot: a goal, or a command for a subsystem."""
     if not isinstance(semantics, Predicate) or semantics.arity != 3:
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
@@ -329,11 +434,13 @@ def _act(seq: int, speaker: str, semantics: Term, commands: frozenset[str]) -> l
     if not isinstance(content, Predicate):
         return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
     if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
-        return [events.Said(cause=seq, text=generate.refuse_negation(content.args[0]), to=speaker)]
+        return [events.Said(cause=seq, text=generate.refuse_negation(content.args[0], describe), to=speaker)]
     if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
         return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
     if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
+    if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
+        return [events.Said(cause=seq, text=generate.not_understood(content.name), to=speaker)]
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
 
 

@@ -3,6 +3,11 @@
 Bus callbacks only enqueue; one thread takes inputs in batches, accepts each, flushes the
 journal once per batch, and only then publishes the acknowledgements, the journaled
 records and the effects. So nothing is acknowledged or acted on before it is on disk.
+
+Acks and effects are addressed (`out/<adapter>/<kind>`), so access control can let each adapter
+read only its own: an ack goes to the input's source, a request to the adapter it names, a
+cancellation to the adapter its request went to, and speech to the worlds (the adapters that
+advertised capabilities: the robot's body is there). Everyone else reads `events`.
 """
 
 from __future__ import annotations
@@ -10,11 +15,12 @@ from __future__ import annotations
 import logging
 import queue
 import threading
+from collections import OrderedDict
 from typing import Callable, Iterable, Protocol
 
 import msgspec
 
-from engine import intake
+from engine import intake, world
 from engine.core import Engine
 from engine.journal import Entry
 from schemas import codec, events, inputs, keys
@@ -31,6 +37,10 @@ _LEFT = "left"
 _STOP = "stop"
 NAME_MAX = inputs.Name.__metadata__[0].max_length
 LOG_REJECTIONS = 100  # the first hundred rejections are logged, then one in a hundred
+REQUESTS_REMEMBERED = 65536  # request id -> adapter, for addressing a cancellation
+REQUESTS = (events.ActionRequested, events.ObservationRequested)
+CANCELS = (events.ActionCancelled, events.ObservationCancelled)
+RESULTS = (inputs.ActionResult, inputs.ObservationResult)
 _log = logging.getLogger("teachbus.engine")
 
 
@@ -72,6 +82,7 @@ class EngineShell:
         self._fifo = None  # the bus's own queue of inputs, where the bus has one
         self._wake_key = keys.wake_key(self.session)  # never an input: only wakes the loop
         self._republish: dict[str, list[Entry]] = {}
+        self._requested: OrderedDict[int, str] = OrderedDict()  # open requests: id -> the adapter asked
         self.rejections = 0
 
     def republish_when_heard(self, entries: Iterable[Entry]) -> None:
@@ -82,6 +93,7 @@ class EngineShell:
             adapter = getattr(entry.record, "adapter", "")
             if adapter:
                 self._republish.setdefault(adapter, []).append(entry)
+                self._remember_request(entry.record)
 
     def start(self, synchronous: bool = False) -> None:
         """Declare on the bus; `synchronous` processes each input in the publisher's thread
@@ -180,8 +192,11 @@ class EngineShell:
         self._publish(acks, entries, registry.quiescent(state), registry.idle(state))
         if self._republish:
             for source in sorted({a.source for a in acks} & self._republish.keys()):
+                if not keys.is_key_chunk(source):  # no key can name it: no one can hear it
+                    del self._republish[source]
+                    continue
                 for entry in self._republish.pop(source):
-                    self.bus.put(keys.out_key(self.session, OUT_KIND[type(entry.record)]), entry.data)
+                    self.bus.put(keys.out_key(self.session, source, OUT_KIND[type(entry.record)]), entry.data)
         if self.on_entries is not None and entries:
             self.on_entries(entries)
         return keep_going
@@ -220,8 +235,41 @@ class EngineShell:
                 put(events_key, entry_message(entry))
             out = OUT_KIND.get(type(entry.record))
             if out is not None:
-                put(keys.out_key(s, out), entry.data)
-        if acks:  # one message for the whole batch: a list of acks
+                for adapter in self._addressees(entry.record):
+                    put(keys.out_key(s, adapter, out), entry.data)
+            elif entry.is_input and isinstance(entry.record.body, RESULTS):
+                self._requested.pop(entry.record.body.request_id, None)
+        if acks:  # one message per source for the whole batch: a list of its acks, in order
             stamped = acks if quiescent and idle else [  # the acks' own flags say True
                 msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
-            put(keys.out_key(s, "ack"), codec.encode(stamped))
+            for source, its_acks in _by_source(stamped).items():
+                put(keys.ack_key(s, source), codec.encode(its_acks))
+
+    def _addressees(self, record) -> tuple[str, ...]:
+        """The adapters an effect is for (see the module's docstring)."""
+        if isinstance(record, REQUESTS):
+            self._remember_request(record)
+            return (record.adapter,) if keys.is_key_chunk(record.adapter) else ()
+        if isinstance(record, CANCELS):
+            adapter = self._requested.pop(record.request_id, None)
+            if adapter is not None:
+                return (adapter,) if keys.is_key_chunk(adapter) else ()
+        return self._worlds()  # speech, or a cancellation of a request no longer remembered
+
+    def _worlds(self) -> tuple[str, ...]:
+        return tuple(a for a in sorted(self.engine.state[world.NAME].adapters) if keys.is_key_chunk(a))
+
+    def _remember_request(self, record) -> None:
+        self._requested[record.request_id] = record.adapter
+        if len(self._requested) > REQUESTS_REMEMBERED:
+            self._requested.popitem(last=False)
+
+
+def _by_source(acks: list[inputs.Ack]) -> dict[str, list[inputs.Ack]]:
+    """The acks of each source that may be addressed (in the order they came), the engine's own
+    (adapters leaving) left out: no one waits for those."""
+    grouped: dict[str, list[inputs.Ack]] = {}
+    for ack in acks:
+        if ack.source != ENGINE_SOURCE and keys.is_key_chunk(ack.source):
+            grouped.setdefault(ack.source, []).append(ack)
+    return grouped

@@ -1,7 +1,14 @@
 """What the robot says about its goals: "Ok." when done (or, for another agent's action,
-when it understood), and the reason when a goal fails."""
+once its preconditions hold and the robot waits for it), and the reason when a goal fails.
+
+Another agent's announced action ("I will pass you the cup.") is acknowledged when the robot
+starts waiting on it (its first effect or overall observation), not when it is submitted: a
+precondition observed false ("the cup is out of your reach") is then the only reply.
+"""
 
 from __future__ import annotations
+
+import msgspec
 
 from engine.fold import Subsystem
 from engine.goals import manager, phrases
@@ -9,23 +16,46 @@ from schemas import events
 
 NAME = "speech"
 OK = "Ok."
+KEPT = 32  # goals remembered in each list: acknowledgements come within a few events
 
 
-def initial() -> None:
-    return None
+class Acknowledgements(msgspec.Struct, frozen=True):
+    awaiting: tuple[int, ...] = ()  # announced goals ("now") not acknowledged yet
+    acknowledged_at: tuple[tuple[int, int], ...] = ()  # (goal id, seq of the request it was acknowledged on)
+
+
+def initial() -> Acknowledgements:
+    return Acknowledgements()
+
+
+def _fold_submitted(value: Acknowledgements, seq: int, time_ns: int, event: events.GoalSubmitted) -> Acknowledgements:
+    if event.announce != "now":
+        return value
+    return msgspec.structs.replace(value, awaiting=(value.awaiting + (seq,))[-KEPT:])
+
+
+def _fold_observation(value: Acknowledgements, seq: int, time_ns: int, event: events.ObservationRequested) -> Acknowledgements:
+    if event.mode == "now" or event.goal_id not in value.awaiting:
+        return value
+    return Acknowledgements(awaiting=tuple(g for g in value.awaiting if g != event.goal_id),
+                            acknowledged_at=(value.acknowledged_at + ((event.goal_id, seq),))[-KEPT:])
 
 
 def _record(state, goal_id: int) -> manager.GoalRecord | None:
     return state[manager.NAME].records.get(str(goal_id))
 
 
-def _submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
-    return [events.Said(cause=seq, text=OK, to=event.by)] if event.announce == "now" else []
+def _waiting_on_another(state, seq: int, time_ns: int, event: events.ObservationRequested) -> list:
+    record = _record(state, event.goal_id)
+    if record is None or (event.goal_id, seq) not in state[NAME].acknowledged_at:
+        return []
+    return [events.Said(cause=seq, text=OK, to=record.by)]
 
 
 def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
     record = _record(state, event.goal_id)
-    if record is None or record.announce != "on_success":
+    announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state[NAME].awaiting
+    if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
     return [events.Said(cause=seq, text=OK, to=record.by)]
 
@@ -42,9 +72,13 @@ def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     return said
 
 
+FOLDS = {
+    events.GoalSubmitted: _fold_submitted,
+    events.ObservationRequested: _fold_observation,
+}
 DECIDERS = {
-    events.GoalSubmitted: _submitted,
+    events.ObservationRequested: _waiting_on_another,
     events.GoalSucceeded: _succeeded,
     events.GoalFailed: _failed,
 }
-SUBSYSTEM = Subsystem(name=NAME, initial=initial, deciders=DECIDERS)
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS)

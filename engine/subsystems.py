@@ -5,7 +5,7 @@ from __future__ import annotations
 from engine import fold, intake, language, speech, world
 from engine.contexts import subsystem as contexts
 from engine.dialogue import subsystem as dialogue
-from engine.goals import manager
+from engine.goals import manager, placing
 from engine.settings import Settings
 from engine.transparency import subsystem as tasks
 
@@ -17,7 +17,7 @@ def core_subsystems() -> list[fold.Subsystem]:
 def default_subsystems() -> list[fold.Subsystem]:
     takers = [manager.SUBSYSTEM, speech.SUBSYSTEM, dialogue.SUBSYSTEM, tasks.SUBSYSTEM, contexts.SUBSYSTEM]
     commands = frozenset(c for sub in takers for c in sub.commands)
-    return core_subsystems() + [language.subsystem(commands)] + takers
+    return core_subsystems() + [language.subsystem(commands)] + takers + [placing.SUBSYSTEM]
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:

@@ -196,6 +196,40 @@ class FactsChanged(Base, tag="facts_changed"):
     how: Literal["observed", "assumed"] = "observed"
 
 
+class GoalCancelRequested(Base, tag="goal_cancel_requested"):
+    """The subsystem that submitted a goal (`requester`, as in its goal_submitted) cuts it short:
+    the goal manager cancels it as "stop" does (what it left running is cancelled, the adapter
+    stops at its next tick, the goal ends as cancelled), or leaves it be when it no longer runs
+    or waits."""
+
+    goal_id: int
+    requester: str
+    reason: str = ""
+
+
+class PlacementChosen(Base, tag="placement_chosen"):
+    """Where a goal puts an object (engine.goals.placing): the point found for `relation` to
+    `reference` with the relation models and Nelder-Mead, in the scene frame, and whether the
+    relation holds there by the model. `side`: the agent whose left, right, front it took."""
+
+    goal_id: int
+    object: str
+    reference: str
+    relation: str
+    position: tuple[float, float, float]
+    satisfied: bool
+    side: str = ""
+    scale: float = 1.0  # a degree word's scale of the move ("a bit": 0.5)
+
+
+class GoalStopped(Base, tag="goal_stopped"):
+    """The teacher stopped a goal ("stop", "wait"): its frames as they were when it stopped, so
+    "continue" goes on from the step it was in rather than from the first."""
+
+    goal_id: int
+    active: Active
+
+
 # --- learning ----------------------------------------------------------------------------
 class LearningStarted(Base, tag="learning_started"):
     name: str
@@ -481,6 +515,24 @@ class ContextChecked(Base, tag="context_checked"):
     attention: str = ""
 
 
+PreemptedBecause = Literal["effect_holds", "attention_gone", "attention_found", "other_goal"]
+
+
+class ContextPreempted(Base, tag="context_preempted"):
+    """The running context's step (goal-manager goal `goal_id`) is cut short: its effect already
+    holds, its object of attention is gone, an object of attention turned up while strolling, or
+    another goal's context is to run now (`next_goal`, asked for explicitly). A
+    goal_cancel_requested follows; when the goal ends cancelled, the next context is chosen."""
+
+    goal: str
+    context: str
+    step: str
+    goal_id: int
+    because: PreemptedBecause
+    attention: str = ""  # the object of attention now ("" none)
+    next_goal: str = ""  # the goal carried out instead (because other_goal)
+
+
 Event = Union[
     InputRejected,
     AdapterJoined,
@@ -503,6 +555,9 @@ Event = Union[
     GoalSucceeded,
     GoalFailed,
     FactsChanged,
+    GoalCancelRequested,
+    PlacementChosen,
+    GoalStopped,
     LearningStarted,
     StepLearned,
     ActionLearned,
@@ -539,6 +594,7 @@ Event = Union[
     CarryingAbandoned,
     CarryingUpdated,
     ContextChecked,
+    ContextPreempted,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

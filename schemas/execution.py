@@ -8,7 +8,7 @@ import msgspec
 
 from schemas.scripts import Node
 
-WaitKind = Literal["action", "observe", "timer"]
+WaitKind = Literal["action", "observe", "timer", "answer"]  # answer: a question to the teacher
 FrameKind = Literal["primitive", "script", "block", "operator"]
 Phase = Literal["pre", "overall", "run", "branch", "effects"]
 ConditionRole = Literal["pre", "overall", "effect", "if", "until"]

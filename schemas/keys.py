@@ -5,7 +5,9 @@ the adapters and the access rules all build their keys with it).
     teachbus/<session>/in/<kind>/<source>  the same, on a key that names the envelope's source
                                       (so access control can bind an identity to its sources)
     teachbus/<session>/in/_wake       wakes the engine's loop; never an input
-    teachbus/<session>/out/<kind>     effects: ack, action, observe, cancel, say
+    teachbus/<session>/out/<adapter>/<kind>  what the engine sends one adapter: its acks (`ack`)
+                                      and the effects addressed to it (action, observe, cancel,
+                                      say), so access control lets each identity read its own only
     teachbus/<session>/events         every journaled record
     teachbus/<session>/alive/<name>   liveliness tokens of adapters (and the engine)
     teachbus/<session>/knowledge      queryable: the engine's learned actions
@@ -19,6 +21,7 @@ from schemas.inputs import INPUT_KINDS
 
 PREFIX = "teachbus"
 WAKE = "_wake"
+ACK = "ack"
 
 
 def input_key(session: str, kind: str) -> str:
@@ -38,8 +41,19 @@ def wake_key(session: str) -> str:
     return input_key(session, WAKE)
 
 
-def out_key(session: str, kind: str) -> str:
-    return f"{PREFIX}/{session}/out/{kind}"
+def out_key(session: str, adapter: str, kind: str) -> str:
+    """Where the engine publishes to `adapter`: its acks and effects share the one subscription
+    `out/<adapter>/*`, so an adapter gets them in the order the engine published them."""
+    return f"{PREFIX}/{session}/out/{adapter}/{kind}"
+
+
+def ack_key(session: str, source: str) -> str:
+    return out_key(session, source, ACK)
+
+
+def is_key_chunk(name: str) -> bool:
+    """Whether `name` can stand as one chunk of a key (an addressee): no separator or wildcard."""
+    return bool(name) and not any(c in name for c in "/*$?#")
 
 
 def events_key(session: str) -> str:

@@ -35,6 +35,7 @@ class Pending(msgspec.Struct, frozen=True, omit_defaults=True):
     properties: tuple[str, ...]
     candidates: tuple[str, ...]
     bindings: tuple[tuple[str, str], ...] = ()
+    rest: tuple[Term, ...] = ()  # the commands said after it in the same utterance, done once it is answered
 
 
 DEFAULT_AGENTS = (Agent("human", ("human", "person", "agent")), Agent("self", ("robot", "agent")))

@@ -4,8 +4,11 @@
 reach and some only one of them does, and writes a session (`session_text`): the robot is
 taught to pass one object it can reach (nesting 1-3 levels: pass, pick up, raise), then either
 asked for another object (the robot gives) or told the human will pass it one (the robot
-takes). Its `expected` outcome follows from the scene: possible, or refused with the true
-reason ("the spoon is out of my reach"). The same seed gives the same trial, in any process.
+takes), each worded as the utterance corpus words it ("hand me", "give me", ...; see
+`adapters.sim.phrasings`). Its `expected` outcome follows from the scene: possible, or
+refused with the true reason ("the spoon is out of my reach" when the robot cannot reach what
+it is asked for, "the spoon is out of your reach" when the human cannot reach what it offers).
+The same seed gives the same trial, in any process.
 
     python -m adapters.sim.generate --out tests/sessions/generated --count 4
 
@@ -20,6 +23,7 @@ import random
 from dataclasses import dataclass
 from pathlib import Path
 
+from . import phrasings
 from .handover import reach_origin
 from .scene import SceneSpec, load_scene, resolve_scene_path
 
@@ -40,12 +44,6 @@ SPACING_M = 0.14  # between object centres
 SURE_M = 0.05  # a place this far inside or outside a reach, not on its edge (IK and grips vary there)
 ROLES = ("robot_gives", "human_gives")
 
-# Phrasings from the utterance corpus (tests/nlu/utterances.toml) and the lexicon.
-TEACH = ("I will teach you how to {verb} {what}.", "Let me show you how to {verb} {what}.",
-         "I want to teach you how to {verb} {what}.")
-END = ("That is how you {verb} {what}.",)
-ASK = ("Pass me {what}", "Simon, pass me {what}", "Simon, could you please pass me {what}?", "Pass me {what}.")
-OFFER = ("I will pass you {what}.", "I will pass you {what}")
 
 
 @dataclass(frozen=True)
@@ -78,6 +76,13 @@ class Trial:
 
     def scene_toml(self, base: str = "handover") -> str:
         return scene_toml(self.name, self.objects, base)
+
+    @property
+    def reason_wordings(self) -> tuple[str, ...]:
+        """The reason as the robot may word it: "the red block ...", or "the block ..." when no
+        other block is on the table."""
+        asked = next(o for o in self.objects if o.id == self.asked)
+        return (self.reason, self.reason.replace(f"the {asked.spoken} ", f"the {asked.type} ", 1)) if self.reason else ()
 
     @property
     def receiver(self) -> str:
@@ -135,36 +140,34 @@ def trial(seed: int, base: str = "handover", count: int = 4) -> Trial:
     script = session_text(rng, by_id[taught], by_id[asked], role, depth)
     target = by_id[asked]
     possible = target.robot_reaches if role == "robot_gives" else target.human_reaches
-    reason = "" if possible else f"the {target.spoken} is out of my reach"
+    reason = "" if possible else f"the {target.spoken} is out of {'my' if role == 'robot_gives' else 'your'} reach"
     script += "# expected: " + ("it changes hands" if possible else f"refused: {reason}") + "\n"
     return Trial(f"trial_{seed:04d}", seed, objects, role, taught, asked, depth, script, possible, reason)
 
 
 def session_text(rng: random.Random, taught: Placed, asked: Placed, role: str, depth: int) -> str:
-    """The teaching of `pass` with `taught`, `depth` levels deep, then the request about `asked`."""
+    """The teaching of `pass` with `taught`, `depth` levels deep, then the request about `asked`,
+    worded as the utterance corpus words them (`adapters.sim.phrasings`)."""
+    words = phrasings.load()
     a, b = f"the {taught.spoken}", f"the {asked.spoken}"
+    verb = rng.choice(words.verbs)
     levels = "1 level" if depth == 1 else f"{depth} levels"
-    lines = [f"# generated: teach pass with {taught.id} ({levels}), then {role} {asked.id}",
-             "human: " + rng.choice(TEACH).format(verb="pass me", what=a)]
-    if depth >= 2:
-        lines.append(f"human: I will teach you how to pick up {a}.")
-    if depth >= 3:
-        lines.append(f"human: I will teach you how to raise {a}.")
+    nested = ("pick up", "raise")[:depth - 1]
+    lines = [f"# generated: teach pass ({verb}) with {taught.id} ({levels}), then {role} {asked.id}",
+             "human: " + rng.choice(words.teach).format(verb=verb, what=a)]
+    lines += ["human: " + rng.choice(words.teach).format(verb=v, what=a) for v in nested]
     lines.append(rng.choice(("human: First, find it", f"human: Find {a}.")))
     lines += [f"human: Grasp {a}.", "human: Move it up."]
-    if depth >= 3:
-        lines.append(f"human: That is how you raise {a}.")
-    if depth >= 2:
-        lines.append(f"human: That is how you pick up {a}.")
+    lines += ["human: " + rng.choice(words.end).format(verb=v, what=a) for v in reversed(nested)]
     lines.append(f"human: Move {a} forward.")
     if rng.random() < 0.5:
         lines.append("human: Look up.")
     lines += [f"human: I will grab {a}.", f"@human graspObject {taught.id}", f"human: Release {a}.",
-              "human: " + rng.choice(END).format(verb="pass me", what=a), f"@human releaseObject {taught.id}"]
+              "human: " + rng.choice(words.end).format(verb=verb, what=a), f"@human releaseObject {taught.id}"]
     if role == "robot_gives":
-        lines += ["human: " + rng.choice(ASK).format(what=b), f"@human graspObject {asked.id}"]
+        lines += ["human: " + rng.choice(words.ask).format(what=b), f"@human graspObject {asked.id}"]
     else:
-        lines += ["human: " + rng.choice(OFFER).format(what=b), f"@human graspObject {asked.id}",
+        lines += ["human: " + rng.choice(words.offer).format(what=b), f"@human graspObject {asked.id}",
                   f"@human moveObject {asked.id} up", f"@human moveObject {asked.id} forward",
                   f"@human releaseObject {asked.id}"]
     return "\n".join(lines) + "\n"

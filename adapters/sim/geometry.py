@@ -8,6 +8,7 @@ import numpy as np
 import sapien
 
 from adapters.sim.states import Pose7
+from schemas.directions import split_degree
 
 # Unit vectors in an agent's own frame (x forward, y left, z up).
 AGENT_DIRECTIONS: dict[str, tuple[float, float, float]] = {
@@ -45,8 +46,9 @@ def yaw_quat(yaw: float) -> list[float]:
 
 
 def direction_in_world(direction: str, agent_yaw: float) -> np.ndarray | None:
-    """An agent-frame direction word as a world unit vector, or None if the word is unknown."""
-    v = AGENT_DIRECTIONS.get(direction)
+    """An agent-frame direction word (perhaps with a degree: "up_a_bit") as a world unit vector,
+    or None if the word is unknown."""
+    v = AGENT_DIRECTIONS.get(split_degree(direction)[0])
     if v is None:
         return None
     c, s = math.cos(agent_yaw), math.sin(agent_yaw)

@@ -45,6 +45,8 @@ def evaluate(w: "World", predicate: str, args: list[str]) -> bool:
         return gaze is not None and float(gaze @ w.gaze[args[0]]) >= math.cos(LOOK_TOLERANCE)
     if predicate == "pointing" and len(args) == 2:
         return w.pointing.get(args[0]) == args[1]
+    if predicate == "places" and len(args) == 1:
+        return args[0] in w.agent_specs and w.agent_specs[args[0]].can_place
     return False
 
 

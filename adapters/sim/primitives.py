@@ -15,12 +15,13 @@ import numpy as np
 import sapien
 
 from . import handover, observers
-from .aim import UP, gaze_target, grasp_plan, point_of, toward
+from .aim import UP, carry_plan, gaze_target, grasp_plan, out_of_reach, place_point, point_of, tcp_at, toward
 from .geometry import box_extent_along, direction_in_world, pose_from_axes, rotation_matrix
 from .hand import HAND_HALF, HumanHand
 from .panda import FINGER_OPEN
 from .specs import pointed_location
 from .states import ActionResult
+from schemas.directions import split_degree
 
 if TYPE_CHECKING:
     from .world import World
@@ -52,7 +53,7 @@ def begin(w: "World", actor: str, primitive: str, args: list[str]) -> ActionResu
     if primitive == "releaseObject":
         return _release_robot(w, actor, args[0]) if kind == "robot" else _release_hand(w, actor, args[0])
     if primitive == "placeObject":
-        return ActionResult(False, "I ask a person to place objects") if kind == "robot" else _place_hand(w, actor, *args)
+        return _place_robot(w, actor, *args) if kind == "robot" else _place_hand(w, actor, *args)
     return ActionResult(False, f"unknown primitive {primitive}")
 
 
@@ -184,7 +185,7 @@ def _move_vector(w: "World", actor: str, obj: str, direction: str) -> np.ndarray
     d = direction_in_world(direction, w.agent_yaw(actor))
     if d is None:
         return ActionResult(False, f"I do not know the direction {direction}")
-    dist = MOVE_DISTANCE
+    dist = MOVE_DISTANCE * split_degree(direction)[1]
     if d[2] < -0.5:
         pose = w.entities[obj].pose
         c = np.array(pose.p)
@@ -196,7 +197,7 @@ def _move_vector(w: "World", actor: str, obj: str, direction: str) -> np.ndarray
 def _handed_vectors(w: "World", actor: str, obj: str, direction: str, v: np.ndarray) -> list[np.ndarray] | ActionResult:
     """A move forward holds the object out inside the reach of the agent in front (the
     handover pose; the ways there, best first); any other move keeps its fixed offset."""
-    if direction != "forward":
+    if split_degree(direction)[0] != "forward":
         return [v]
     c = np.array(w.entities[obj].pose.p, dtype=np.float64)
     ends = handover.forward_destinations(w.spec, actor, c, c + v)
@@ -263,6 +264,100 @@ def _release_robot(w: "World", actor: str, obj: str) -> ActionResult | Steps:
         return ActionResult(True)
 
     return _guard(w, run())
+
+
+PLACE_CARRY_SPEED = 0.2  # m/s, the robot carrying an object to a place
+PLACE_TOLERANCE = 0.03  # metres: set down farther than this from the place, it did not stay there
+
+
+def _place_robot(w: "World", actor: str, obj: str, location: str) -> ActionResult | Steps:
+    """Set obj down at a place (seed 002's placement, done by the robot itself where its scene
+    says `places = true`): grasp it unless held, carry it above the place, lower it onto what
+    is there, let go and back off. Every refusal is decided here, before the arm moves."""
+    if not w.agent_specs[actor].places:
+        return ActionResult(False, "I ask a person to place objects")
+    if obj not in w.entities:
+        return ActionResult(False, f"unknown object {obj}")
+    holding = w.robot_holding(obj)
+    if not holding and w.robot_grip not in (None, obj) and w.robot_holding(w.robot_grip):
+        return ActionResult(False, f"I am already holding the {w.spoken(w.robot_grip)}")
+    in_hand = [a for a in sorted(w.hands) if w.hands[a].held == obj]
+    if in_hand:
+        return ActionResult(False, f"I cannot put the {w.spoken(obj)} down while {_who(w, in_hand[0])} holding it")
+    centre = place_point(w, actor, obj, location)
+    if isinstance(centre, str):
+        return ActionResult(False, centre)
+    gripped = _gripped_pose(w, obj, holding)
+    if isinstance(gripped, str):
+        return ActionResult(False, gripped)
+    held_at = np.array(w.entities[obj].pose.p, dtype=np.float64)
+    plan = carry_plan(w, obj, centre, *gripped, held_at, PLACE_CARRY_SPEED)
+    if not isinstance(plan, list):
+        return ActionResult(False, plan or out_of_reach(w, location))
+    grasp = ActionResult(True) if holding else _grasp_robot(w, actor, obj)
+    if isinstance(grasp, ActionResult) and not grasp.ok:
+        return grasp
+    w.pointing.pop(actor, None)
+    w.mark_reference(obj, actor)
+    r = w.robot
+
+    def run() -> Steps:
+        if not isinstance(grasp, ActionResult):
+            got = yield from grasp
+            if not got.ok:
+                return got
+        held = np.array(w.entities[obj].pose.p, dtype=np.float64)
+        segments = carry_plan(w, obj, centre, r.tcp_pose(), r.arm_target, held, PLACE_CARRY_SPEED)
+        if not isinstance(segments, list):
+            return ActionResult(False, segments or out_of_reach(w, location))
+        for seg in segments:
+            yield from _arm(w, seg)
+        yield from _wait(w, 0.05)
+        if not w.robot_holding(obj):
+            return ActionResult(False, f"I dropped the {w.spoken(obj)}")
+        yield from _let_go(w, obj)
+        end = np.array(w.entities[obj].pose.p, dtype=np.float64)
+        if float(np.linalg.norm(end[:2] - centre[:2])) > PLACE_TOLERANCE:
+            return ActionResult(False, f"the {w.spoken(obj)} did not stay where I put it")
+        return ActionResult(True)
+
+    return _guard(w, run())
+
+
+PLACE_RELEASE_GAP = 0.006  # metres each finger opens past the object when letting it go
+
+
+def _let_go(w: "World", obj: str) -> Generator[None, None, None]:
+    """Open the gripper just enough to free obj (a wide open would push a neighbour set close
+    beside it), then back straight up and let it settle."""
+    r = w.robot
+    yield from _fingers(w, min(r.finger_width() / 2 + PLACE_RELEASE_GAP, FINGER_OPEN), 0.25)
+    w.robot_grip = None
+    w.bodies[obj].wake_up()
+    tcp = r.tcp_pose()
+    back = r.plan_line(sapien.Pose(list(np.array(tcp.p) + UP * 0.08), list(tcp.q)), w.dt, ARM_LINE_SPEED)
+    if back is not None:
+        yield from _arm(w, back)
+    yield from _fingers(w, FINGER_OPEN, 0.1)
+    yield from _wait(w, 0.15)
+
+
+def _gripped_pose(w: "World", obj: str, holding: bool) -> tuple[sapien.Pose, np.ndarray] | str:
+    """The TCP pose and arm joints with obj in the gripper: now if it is held, else as the
+    grasp will leave them; or why it cannot be grasped."""
+    r = w.robot
+    if holding:
+        return r.tcp_pose(), r.arm_target
+    plan = grasp_plan(w, obj)
+    if isinstance(plan, str):
+        return plan
+    q = plan[1][-1]
+    return tcp_at(w, q), q
+
+
+def _who(w: "World", agent: str) -> str:
+    """An agent as the robot addresses it: a person as "you are", another by name."""
+    return "you are" if w.agent_specs[agent].kind == "human" else f"{w.agent_specs[agent].name} is"
 
 
 def _point_robot(w: "World", actor: str, location: str) -> ActionResult | Steps:

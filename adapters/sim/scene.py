@@ -42,6 +42,14 @@ class AgentSpec:
     reach: float
     hand: tuple[float, float, float] | None = None  # initial hand position (human)
     home: tuple[float, ...] | None = None  # initial arm joint positions (robot)
+    # A robot puts objects down at a place itself (placeObject) only where its scene says
+    # `places = true`; elsewhere it points and asks a person (seed 002). People always place.
+    places: bool = False
+
+    @property
+    def can_place(self) -> bool:
+        """Whether this agent sets objects down at a place (placeObject) in its scene."""
+        return self.kind == "human" or self.places
 
 
 @dataclass(frozen=True)
@@ -76,6 +84,15 @@ class SceneSpec:
     agents: tuple[AgentSpec, ...]
     objects: tuple[BoxSpec, ...]
     fiducials: tuple[FiducialSpec, ...] = field(default_factory=tuple)
+
+    def support_top(self, x: float, y: float) -> float:
+        """Height of the highest fixture top under (x, y); -inf if none."""
+        best = -math.inf
+        for f in self.fixtures:
+            cx, cy, cz = f.pose[:3]
+            if abs(x - cx) <= f.size[0] / 2 and abs(y - cy) <= f.size[1] / 2:
+                best = max(best, cz + f.size[2] / 2)
+        return best
 
 
 def resolve_scene_path(path_or_name: str | Path) -> Path:
@@ -205,6 +222,9 @@ def _agent(d: dict, where: str) -> AgentSpec:
     base = _pose(d.get("base"), where)
     hand = d.get("hand")
     home = d.get("home")
+    places = d.get("places", False)
+    if not isinstance(places, bool):
+        raise SceneError(f"{where}: places of agent {d.get('id')} must be true or false, got {places!r}")
     return AgentSpec(
         id=str(_req(d, "id", where, "agents")),
         kind=kind,
@@ -215,4 +235,5 @@ def _agent(d: dict, where: str) -> AgentSpec:
         reach=float(d.get("reach", 0.85 if kind == "robot" else 0.75)),
         hand=_vec3(hand, where, "hand") if hand is not None else None,
         home=tuple(float(x) for x in home) if home is not None else None,
+        places=places,
     )

@@ -42,9 +42,11 @@ PRIMITIVES: tuple[PrimitiveSpec, ...] = (
     ),
     PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
     PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
-    # A person puts an object down at an exact place (seed 002: the teacher places what the
-    # robot points at); the location is "x,y", "x,y,z", an xyz_ atom, or "pointed" (where the
-    # robot last pointed). Only human hands do it.
+    # An agent puts an object down at an exact place; the location is "x,y", "x,y,z", an xyz_
+    # atom, "pointed" (where another agent last pointed) or an object id (on top of it). People
+    # always do it (seed 002: the teacher places what the robot points at); the robot only where
+    # its scene says `places = true` (observer places(?actor)): it grasps the object unless it
+    # holds it, carries it there and lets go. Elsewhere it answers "I ask a person to place objects".
     PrimitiveSpec("placeObject", (("?actor", "agent"), ("?object", "object"), ("?location", "location")), (), ()),
 )
 
@@ -61,6 +63,7 @@ OBSERVERS: tuple[ObserverSpec, ...] = (
     ObserverSpec("reachable(?actor,?object)", "?actor could grasp ?object from where it is"),
     ObserverSpec("looking(?actor,?direction)", "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
     ObserverSpec("pointing(?actor,?location)", "?actor's last pointTo was at ?location and it has not moved since"),
+    ObserverSpec("places(?actor)", "?actor puts objects down at a place itself (placeObject) in this scene"),
 )
 
 

@@ -254,8 +254,10 @@ class Console:
         except (JournalNotFound, OSError):
             return []
 
-    def submit(self, text: str) -> str | None:
-        """Queue a typed line; returns a message for the person if it is not a valid line."""
+    def submit(self, text: str, at_once: bool = False) -> str | None:
+        """Queue a typed line; returns a message for the person if it is not a valid line.
+        `at_once`: typed as the robot acts, it goes in at once (a "Wait!" must not wait for the
+        action to end); lines typed ahead (`run_lines`) wait their turn, as a script's."""
         text = text.strip()
         if not text or text.startswith("#"):
             return None
@@ -267,7 +269,7 @@ class Console:
         except ScriptError as err:
             return str(err).split(": ", 1)[-1]
         if line is not None:
-            self.lines.put(line)
+            self.lines.put(line, at_once)
         return None
 
     def close(self) -> None:
@@ -424,7 +426,7 @@ def interactive(args: argparse.Namespace, prompt_input=None, prompt_output=None,
                 if text.strip().startswith(":"):
                     say(command_reply(console, text, words))
                     continue
-                problem = console.submit(text)
+                problem = console.submit(text, at_once=True)
                 if problem:
                     say(f"? {problem}")
         except KeyboardInterrupt:

@@ -12,6 +12,11 @@
             [--design seed|paired] [--rows] [--plot FIG17.png] [--json]
         seed 002: transparent against non-transparent teaching (engine.transparency.experiment):
         tables 4 and 5 beside the seed's, figure 17's curve, accuracy per demonstration.
+    teachbus experiment transparency --task cleanup|door|both --through-engine [--journals DIR] ...
+        the same study with every session taught through the engine (engine.cli.study_sessions):
+        the teacher's utterances and moves as inputs, the parser, the dialogue, the tabletop
+        world, one journal per teacher and condition under DIR (default runs/transparency-<n>),
+        the measures read from the journals.
     teachbus experiment transparency --calibrate [--teachers 36] [--seed 1000] [--out docs/calibration.txt]
         fit the teacher model's free parameters (engine/transparency/teachers.toml) to the
         seed's clarification counts and re-demonstrations; prints the grid and the choice.
@@ -143,6 +148,11 @@ def transparency_arguments(p: argparse.ArgumentParser) -> None:
                    help="with --task both or --calibrate: today's tasks, or the tasks at the seed's scale "
                         "(cleanup_seed, door_seed)")
     p.add_argument("--out", type=Path, help="with --calibrate: also write the table to this file")
+    p.add_argument("--through-engine", action="store_true",
+                   help="teach every session through the engine (bus inputs, parser, dialogue, tabletop world), "
+                        "journaled; the measures are read from the journals (tasks cleanup and door)")
+    p.add_argument("--journals", type=Path, metavar="DIR",
+                   help="with --through-engine: where the journals go (default: a new runs/transparency-<n>)")
     p.add_argument("--json", action="store_true", help="print the result as JSON (stdout holds only the JSON)")
 
 
@@ -153,6 +163,10 @@ def transparency(args: argparse.Namespace) -> int:
         print(f"teachbus: the transparency study (engine.transparency.experiment) is not available: {err}", file=sys.stderr)
         return 2
     if getattr(args, "calibrate", False):
+        if getattr(args, "through_engine", False):
+            print("teachbus: --calibrate runs the library's sessions (thousands of them); leave out --through-engine",
+                  file=sys.stderr)
+            return 2
         return _calibrate(experiment, args)
     teachers = 18 if args.teachers is None else args.teachers
     seed = 0 if args.seed is None else args.seed
@@ -169,10 +183,20 @@ def transparency(args: argparse.Namespace) -> int:
         return 2
     design = getattr(args, "design", "seed")
     options = {} if design == "seed" else {"design": design}  # the seed's design is the default
+    if getattr(args, "journals", None) is not None and not getattr(args, "through_engine", False):
+        print("teachbus: --journals is where --through-engine puts the sessions' journals; give both", file=sys.stderr)
+        return 2
+    if getattr(args, "through_engine", False):
+        engine_run = _through_engine(tasks, args)
+        if engine_run is None:
+            return 2
+        options["session"], journals = engine_run
     results = []
     for task in tasks:
         with _progress(f"transparency {task}: teachers", "teachers") as advance:
             results.append(experiment.run_experiment(task, teachers, seed, progress=advance, **options))
+        if "session" in options:  # where the journals of its sessions are
+            results[-1]["journals"] = str(Path(journals) / task)
     if args.json:
         print(json.dumps(results[0] if len(results) == 1 else results, indent=2, allow_nan=False))
     else:
@@ -181,6 +205,22 @@ def transparency(args: argparse.Namespace) -> int:
     if getattr(args, "plot", None):
         print(f"figure 17 and the accuracy curves: {experiment.plot(results, args.plot)}", file=sys.stderr)
     return 0
+
+
+def _through_engine(tasks: tuple[str, ...], args: argparse.Namespace):
+    """The session runner that teaches through the engine, or None (said why) for a task it cannot."""
+    from engine.cli import study_sessions
+    from engine.cli.preflight import new_log_dir
+    from engine.transparency import world as task_world
+
+    try:
+        for task in tasks:
+            study_sessions.scene_of(task_world.load_task(task))
+    except ValueError as err:
+        print(f"teachbus: {err}", file=sys.stderr)
+        return None
+    out_dir = args.journals or new_log_dir("transparency")
+    return study_sessions.through_engine(out_dir), out_dir
 
 
 def _calibrate(experiment, args: argparse.Namespace) -> int:

@@ -352,8 +352,8 @@ def _explain_arg(journal: Journal, state: dict, position: int, argument: events.
 
 # --- the other learners: seed 002's tasks, seed 001's contexts -----------------------------
 TASK_EVENTS = (events.TaskDemonstrationEnded, events.TaskGoalClarified)  # a task's learned goal and plan
-CONTEXT_EVENTS = (events.ContextsLearned, events.ContextStarted, events.ContextDone,
-                  events.CarryingDone, events.CarryingAbandoned)  # contexts learned, goals carried out
+CONTEXT_EVENTS = (events.ContextsLearned, events.ContextStarted, events.ContextDone, events.ContextPreempted,
+                  events.CarryingDone, events.CarryingAbandoned)  # contexts learned, goals carried out (steps cut short)
 LONG_FIELDS = ("tables",)  # in the text, said by their size only
 
 

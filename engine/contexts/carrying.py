@@ -13,7 +13,11 @@ of the context's attention category that has the action's feature, preferring on
 action's conditions apply to, then the most relevant to the context (its learned weights),
 then the nearest. When nothing fits, the robot strolls (a square spiral of waypoints, goals
 `goToLocation(<robot>,xy_<x>_<y>)`) until something does, at most `MAX_STROLLS` legs. A
-context is done when its last goal succeeded; a failed goal ends the goal, with its reason.
+context is done when its last goal succeeded; a failed goal ends the goal, with its reason. A
+drive is cut short (`preemption`: the subsystem has the goal manager cancel its goal) when a
+re-check shows the context's effect holds, its object of attention is gone, or one turned up
+while strolling; the context then goes on from what holds (`on_preempted`), or another goal
+asked for begins (`switched`).
 
 Pure: every function takes values and returns values; iteration is in sorted order.
 """
@@ -122,6 +126,45 @@ def check(net: Network, learning: LearningState, c: Carrying, situation: Situati
     obj = attention_of(net, ctx, situation)
     return Check(context=ctx.name, satisfied=action.satisfied(net, situation, ctx.attention),
                  gripper_ok=(situation.holding is not None) == action.holding, attention=obj.name if obj else "")
+
+
+PREEMPTIBLE = ("stroll", "reach", "carry")  # the drives; a grip or a release runs to its end
+# A re-check cuts a step short only once its result has held this long (three read-outs at 0.2 s):
+# near the reader a tag's distance estimate, from the signal strength, is off by up to a metre.
+SETTLE_NS = 400_000_000
+
+
+def preemption(c: Carrying, result: Check, situation: Situation) -> str:
+    """Why a re-check cuts the running step short ("" when it goes on): its context's effect
+    already holds (a person came within reach while strolling or reaching), an object of attention
+    turned up while strolling, or the one the step drives to is no longer perceived. Only a
+    drive whose goal-manager goal is known is cut short."""
+    if c.goal_id == 0 or c.phase not in PREEMPTIBLE:
+        return ""
+    if result.satisfied and c.phase in ("stroll", "reach"):
+        return "effect_holds"
+    if c.phase == "stroll" and result.attention:
+        return "attention_found"
+    if c.phase in ("reach", "carry") and c.attention not in {o.name for o in situation.seen}:
+        return "attention_gone"
+    return ""
+
+
+def on_preempted(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str) -> Plan:
+    """The step cut short ended (cancelled): the context again from what holds now: done when its
+    effect holds (the next context starts), else its action on the object of attention now, or a
+    stroll."""
+    c = msgspec.structs.replace(c, phase="", attention="", step="", goal_id=0)
+    return _next_step(net, learning, c, situation, robot, ())
+
+
+def switched(net: Network, learning: LearningState, c: Carrying, goal: str, pending: tuple[str, ...],
+             situation: Situation, robot: str) -> Plan:
+    """The step cut short because another goal was asked for ended: the running goal is given up
+    and `goal` begins from its pending contexts."""
+    given_up = _abandon(c, f"{goal} was asked for", ())
+    plan = begin(net, learning, goal, pending, situation, robot)
+    return Plan(plan.carrying, plan.step, given_up.notes + plan.notes, plan.said)
 
 
 def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,

@@ -30,9 +30,11 @@ take these records and return events:
   the reader's and change nothing here.
 * `command_understood` events with command `pursueGoal(<goal>)` ("Take the rubble from the
   human"): explicit goal selection. The goal's contexts are checked top-down and leading ones
-  whose conditions already hold are skipped.
+  whose conditions already hold are skipped. Asked while another goal is carried out, its
+  context takes over: the running step is cut short (below) and the other goal given up.
 * `goal_succeeded` / `goal_failed` of its own goals: the next step of carrying out, or a
-  tele-operation's failure said with its reason.
+  tele-operation's failure said with its reason; a step it cut short ends cancelled and the
+  next context is chosen from what holds then.
 * `facts_changed` for `holding(<robot>,X)`: holding_believed, when it changes what the robot
   believes its gripper holds.
 
@@ -47,8 +49,11 @@ carrying_done and carrying_abandoned, each followed by carrying_updated when the
 carried out changed; a failure is said with its reason. At every read-out of the reader while
 a goal is carried out, the running context's conditions are checked again
 (`carrying.check`): a result unlike the last is a context_checked event; a move whose gripper
-came out empty is given up at once; a context whose effect came to hold ends when the step in
-progress ends (the goal manager cannot cut a goal short).
+came out empty is given up at once; when a result that has held for three read-outs shows the
+context's effect already holds, its object of attention gone, or one turned up while strolling
+(`carrying.preemption`), the step is cut short: context_preempted, then goal_cancel_requested,
+which the goal manager honours as it honours "stop" (the adapter stops the robot at its next
+tick; the goal ends cancelled), and on that goal_failed the next step or context is chosen.
 
 Folds take only events and record what they say (see `engine.fold`): the `contexts` value
 folded from a journal's events alone is the live engine's, and folding runs no ANOVA, no
@@ -66,7 +71,7 @@ import msgspec
 from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
-from engine.contexts.actions import GO_TO, GRIP, PrimitiveCall, Seen, Situation
+from engine.contexts.actions import ACTIONS, GO_TO, GRIP, PrimitiveCall, Seen, Situation
 from engine.contexts.learning import Command, LearningState, initial_learning_state, learn_contexts, record_command
 from engine.contexts.network import activate, activation_of, load_network
 from engine.contexts.rfid import ReaderModel, strength_from_distance
@@ -107,6 +112,10 @@ class Contexts(msgspec.Struct, frozen=True):
     # The running context's conditions at the last check that came out differently
     # (context_checked): (context, satisfied, gripper_ok, attention).
     checked: tuple[str, bool, bool, str] | None = None
+    checked_ns: int = 0  # when that check came out so (a result must hold a while before it cuts a step short)
+    # The step being cut short (context_preempted): (goal id, because, the goal to run instead);
+    # when that goal ends cancelled, the next context is chosen.
+    preempted: tuple[int, str, str] | None = None
 
 
 def initial() -> Contexts:
@@ -277,15 +286,41 @@ def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: s
     if goal is None:
         known = ", ".join(g.name for g in learning.goals) or "nothing yet"
         return [events.Said(cause=seq, text=f"I have not learned to {request}. I know: {known}.", to=by)]
-    if value.carrying is not None:
-        return [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
     contexts = next(g.contexts for g in learning.goals if g.name == goal)
     pending = inference.pending_contexts(NET, learning, goal, situation(value, time_ns))
+    running = value.carrying
+    if running is not None:
+        refusal = _switch_refusal(value, goal, pending)
+        if refusal:
+            return [events.Said(cause=seq, text=refusal, to=by)]
     skipped = tuple(c for c in contexts if c not in pending)
     out = [events.GoalSelected(cause=seq, goal=goal, explicit=True, by=by, contexts=contexts, pending=pending, skipped=skipped),
            events.Said(cause=seq, text="Ok.", to=by)]
-    _carry_out(value, seq, time_ns, goal, pending, by, state, out)
+    if running is not None:  # another goal's context is to run now: the running step is cut short first
+        out.extend(_preempt(seq, running, "other_goal", next_goal=goal))
+    else:
+        _carry_out(value, seq, time_ns, goal, pending, by, state, out)
     return out
+
+
+def _switch_refusal(value: Contexts, goal: str, pending: tuple[str, ...]) -> str:
+    """Why a goal asked for while another is carried out cannot take over now ("" it can): the
+    same goal, a grip or release under way, or a gripper unlike the one its first context needs."""
+    c = value.carrying
+    if goal == c.goal:
+        return f"I am already carrying out {c.goal}."
+    if c.phase not in carrying.PREEMPTIBLE or c.goal_id == 0 or _preempting(value, c.goal_id):
+        return f"I am in the middle of {c.remaining[0]} of {c.goal}; ask me again in a moment."
+    if pending:
+        needs_load = ACTIONS[_context_named_in(value, pending[0]).action].holding
+        if needs_load != (value.holding is not None):
+            held = f"while I hold {value.holding}" if value.holding else "with nothing in my gripper"
+            return f"I am carrying out {c.goal} and cannot begin {goal} {held}."
+    return ""
+
+
+def _context_named_in(value: Contexts, name: str):
+    return next(c for c in value.learning.contexts if c.name == name)
 
 
 def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state=None) -> list:
@@ -402,7 +437,8 @@ def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> lis
     sightings = tuple(seen[k] for k in sorted(seen))
     out: list = [events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=sightings)]
     if value.carrying is not None and value.carrying.remaining:
-        now = msgspec.structs.replace(value, robot=robot, sightings=sightings)
+        now = msgspec.structs.replace(value, robot=robot, sightings=sightings,
+                                      learning=msgspec.structs.replace(value.learning, network=network))
         out.extend(_recheck(now, seq, time_ns, state))
     return out
 
@@ -410,17 +446,57 @@ def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> lis
 def _recheck(value: Contexts, seq: int, time_ns: int, state) -> list:
     """Every read-out while a goal is carried out: the running context's conditions again. A
     result unlike the last is a context_checked; a move whose gripper came out empty is given
-    up at once. (A context whose effect came to hold while a step runs ends when that step
-    ends: the goal manager has no way to cut a goal short.)"""
+    up at once; a step whose context's effect came to hold, or whose object of attention is gone
+    or turned up, is cut short (`carrying.preemption`)."""
     c = value.carrying
-    result = carrying.check(NET, value.learning, c, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS))
-    if value.checked == tuple(result):
-        return []
-    out: list = [events.ContextChecked(cause=seq, goal=c.goal, context=result.context, satisfied=result.satisfied,
-                                       gripper_ok=result.gripper_ok, attention=result.attention)]
+    now = situation(value, time_ns, carrying.ATTENTION_MEMORY_NS)
+    result = carrying.check(NET, value.learning, c, now)
+    changed = value.checked != tuple(result)
+    out: list = []
+    if changed:
+        out.append(events.ContextChecked(cause=seq, goal=c.goal, context=result.context, satisfied=result.satisfied,
+                                         gripper_ok=result.gripper_ok, attention=result.attention))
     if c.phase == "carry" and not result.gripper_ok:
-        _follow(value, seq, carrying.on_failed(c, "I dropped what I was carrying on the way"), _who(value), out)
+        if changed:
+            _follow(value, seq, carrying.on_failed(c, "I dropped what I was carrying on the way"), _who(value), out)
+        return out
+    if changed or time_ns - value.checked_ns < carrying.SETTLE_NS:
+        return out  # one read-out is not enough: a near tag's distance is noisy
+    because = carrying.preemption(c, result, now)
+    if because and not _preempting(value, c.goal_id):
+        out.extend(_preempt(seq, c, because, result.attention))
     return out
+
+
+def _preempting(value: Contexts, goal_id: int) -> bool:
+    """Whether the step with this goal id is already being cut short."""
+    return value.preempted is not None and value.preempted[0] == goal_id
+
+
+def _preempt(seq: int, c: carrying.Carrying, because: str, attention: str = "", next_goal: str = "") -> list:
+    """Cut the running step short: the transition, and the goal manager asked to cancel its goal."""
+    return [events.ContextPreempted(cause=seq, goal=c.goal, context=c.remaining[0], step=c.step, goal_id=c.goal_id,
+                                    because=because, attention=attention, next_goal=next_goal),
+            events.GoalCancelRequested(cause=seq, goal_id=c.goal_id, requester=NAME,
+                                       reason=_cut_short_words(c, because, attention, next_goal))]
+
+
+def _cut_short_words(c: carrying.Carrying, because: str, attention: str, next_goal: str) -> str:
+    """Why the step is cut short, in words, for the goal manager's journal ("John is within reach")."""
+    if because == "effect_holds":  # only a drive to a place or a person: its context's reach holds
+        return f"{_named(attention)} is within reach" if attention else f"{c.remaining[0]} is done already"
+    if because == "attention_found":
+        return f"I found {_named(attention)}"
+    if because == "attention_gone":
+        return f"I no longer perceive {_named(c.attention)}"
+    return f"{next_goal} was asked for" if next_goal else because.replace("_", " ")
+
+
+def _named(node: str) -> str:
+    """A network node in a sentence: a person by name (John), anything else as "the safe sign"."""
+    if not node:
+        return "it"
+    return node if "Human" in NET.ancestors(node) else f"the {node.lower()}"
 
 
 def _from_reader(record: inputs.Input) -> bool:
@@ -464,13 +540,26 @@ def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
     c = value.carrying
     if c is None or c.goal_id != event.goal_id or c.goal_id == 0:
         return []
+    now = situation(value, time_ns, carrying.ATTENTION_MEMORY_NS)
     if ok:
-        plan = carrying.on_succeeded(NET, value.learning, c, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), _robot(state))
+        plan = carrying.on_succeeded(NET, value.learning, c, now, _robot(state))
+    elif event.code == "cancelled" and _preempting(value, c.goal_id):
+        plan = _after_preemption(value, c, now, _robot(state))
     else:
         plan = carrying.on_failed(c, event.reason)
     out = []
     _follow(value, seq, plan, _who(value), out)
     return out
+
+
+def _after_preemption(value: Contexts, c: carrying.Carrying, now: Situation, robot: str) -> carrying.Plan:
+    """The step cut short ended cancelled: the goal asked for instead begins, or the context goes
+    on from what holds now (`carrying.on_preempted`)."""
+    next_goal = value.preempted[2]
+    sel = value.selected
+    if next_goal and sel is not None and sel.goal == next_goal:
+        return carrying.switched(NET, value.learning, c, next_goal, sel.pending, now, robot)
+    return carrying.on_preempted(NET, value.learning, c, now, robot)
 
 
 def _node_of(entity: str) -> str | None:
@@ -585,11 +674,16 @@ def _holding_believed(value: Contexts, seq: int, time_ns: int, event: events.Hol
 
 def _carrying_updated(value: Contexts, seq: int, time_ns: int, event: events.CarryingUpdated) -> Contexts:
     checked = value.checked if event.carrying is not None else None  # nothing runs: nothing to re-check
-    return msgspec.structs.replace(value, carrying=event.carrying, checked=checked)
+    return msgspec.structs.replace(value, carrying=event.carrying, checked=checked, preempted=None)
+
+
+def _context_preempted(value: Contexts, seq: int, time_ns: int, event: events.ContextPreempted) -> Contexts:
+    return msgspec.structs.replace(value, preempted=(event.goal_id, event.because, event.next_goal))
 
 
 def _context_checked(value: Contexts, seq: int, time_ns: int, event: events.ContextChecked) -> Contexts:
-    return msgspec.structs.replace(value, checked=(event.context, event.satisfied, event.gripper_ok, event.attention))
+    return msgspec.structs.replace(value, checked=(event.context, event.satisfied, event.gripper_ok, event.attention),
+                                   checked_ns=time_ns)
 
 
 def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalSubmitted) -> Contexts:
@@ -628,6 +722,7 @@ FOLDS = {
     events.HoldingBelieved: _holding_believed,
     events.CarryingUpdated: _carrying_updated,
     events.ContextChecked: _context_checked,
+    events.ContextPreempted: _context_preempted,
     events.GoalSubmitted: _goal_submitted,
     events.GoalSucceeded: _goal_ended,
     events.GoalFailed: _goal_ended,

@@ -26,11 +26,23 @@ class View:
         self.speaker, self.robot, self.robot_name = speaker, robot, robot_name
         self.groundings = {e.ref_id: e.percept for e in language.refs.entities if e.percept is not None}
         self.groundings.update(getattr(goals, "groundings", {}))
+        self.described = {e.ref_id: tuple(e.properties) for e in language.refs.entities}
 
     def entity(self, value: str) -> str | None:
-        """The object a reference id (or an object id) stands for, if it is in sight."""
+        """The object a reference id (or an object id) stands for, if it is in sight; an unbound
+        reference ('is there a spoon?') stands for the one object its words fit, if one does."""
         oid = self.groundings.get(value, value)
-        return oid if oid in self.world.objects else None
+        if oid in self.world.objects:
+            return oid
+        fitting = self.fitting(value)
+        return fitting[0] if len(fitting) == 1 else None
+
+    def fitting(self, value: str) -> list[str]:
+        """The objects in sight an unbound reference's words fit ('spoon', 'silver')."""
+        words = self.described.get(value)
+        if not words or value in self.groundings:
+            return []
+        return [oid for oid in sorted(self.world.objects) if set(words) <= _words_of(self.world.objects[oid])]
 
     def name(self, value: str) -> str:
         """'the blue cup', 'you', 'me' (a value of a goal: a reference, an object, an agent, a word)."""
@@ -44,6 +56,8 @@ class View:
         if oid is not None:
             o = self.world.objects[oid]
             return generate.noun_phrase((o.colour, o.type) if o.colour else (o.type,))
+        if self.described.get(value):  # a reference no object stands for: its words, never its id
+            return generate.noun_phrase(self.described[value], "a")
         return value.replace("_", " ")
 
     def holder(self, oid: str) -> str | None:
@@ -57,6 +71,11 @@ class View:
         return [oid for oid in sorted(self.world.objects) if self.holder(oid) == agent]
 
 
+def _words_of(obj) -> set[str]:
+    """The words that fit an object: its type (and a compound type's last word), colour, 'object'."""
+    return {obj.type, obj.type.split("_")[-1], obj.colour, "object", "thing", "one"} - {""}
+
+
 def _capitalised(text: str) -> str:
     return text[:1].upper() + text[1:]
 
@@ -67,13 +86,29 @@ def _listing(items: list[str]) -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
 
 
+PLACE = "placeObject"
+# What engine.goals.placing does with the robot's placeObject ("put the cup next to the plate").
+PLACING_WORDS = "put things on, next to, to the left or right of, in front of or behind other things"
+PLACING_VERBS = ("put", "place", "set")
+PLACING_RELATION_WORDS = frozenset({"on", "onto", "next", "beside", "left", "right", "front", "behind"})
+
+
 def _primitives(view: View) -> list[str]:
+    """The robot's own primitives; placeObject is said apart (`robot_places`): people always
+    place objects, the robot only in a scene that lets it."""
     names = []
     for _, caps in sorted(view.world.adapters.items()):
         for p in caps.primitives:
-            if p.name not in names and p.name != "placeObject":  # people place objects; the robot does not
+            if p.name not in names and p.name != PLACE:
                 names.append(p.name)
     return names
+
+
+def robot_places(view: View) -> bool:
+    """Whether the robot puts objects down itself here: a primitive placeObject is offered and
+    the world reports places(<robot>) (adapters/sim/reports.py), a belief like any other."""
+    offered = any(p.name == PLACE for caps in view.world.adapters.values() for p in caps.primitives)
+    return offered and f"places({view.robot})" in view.world.facts
 
 
 def _step_words(step, params: tuple[str, ...]) -> str:
@@ -92,6 +127,8 @@ def abilities(view: View) -> str:
     done = [generate.verb(n) for n in _primitives(view)]
     learned = [generate.verb(n) for n in sorted(view.goals.scripts)]
     can = f"I can {_listing(done)} things" if done else "I cannot act on anything: no simulation is connected"
+    if done and robot_places(view):
+        can += f", and {PLACING_WORDS}"
     taught = f", and you taught me how to {_listing(learned)}" if learned else ""
     return f"{can}{taught}. You can teach me more: say 'I will teach you how to ...'."
 
@@ -111,7 +148,7 @@ def learned(view: View) -> str:
 def about(view: View, value: str) -> str:
     oid = view.entity(value)
     if oid is None:
-        return f"I do not see {view.name(value)}."
+        return _each(view, value, about)
     holder = view.holder(oid)
     if holder == view.robot:
         held = "I am holding it"
@@ -124,6 +161,15 @@ def about(view: View, value: str) -> str:
     return f"{_capitalised(view.name(value))} is {where_words(view, oid)}; {held}."
 
 
+def _each(view: View, value: str, answer_one: Callable[[View, str], str]) -> str:
+    """The answer for each object an unbound reference fits ('tell me about a block': both blocks),
+    or that none is in sight."""
+    several = view.fitting(value)
+    if not several:
+        return f"I do not see {view.name(value)}."
+    return " ".join(answer_one(view, oid) for oid in several)
+
+
 def where_words(view: View, oid: str) -> str:
     x, y = view.world.objects[oid].pose[0], view.world.objects[oid].pose[1]
     side = "on my left" if y > SIDE_M else "on my right" if y < -SIDE_M else "straight in front of me"
@@ -134,7 +180,7 @@ def where_words(view: View, oid: str) -> str:
 def where(view: View, value: str) -> str:
     oid = view.entity(value)
     if oid is None:
-        return f"I do not see {view.name(value)}."
+        return _each(view, value, where)
     holder = view.holder(oid)
     if holder == view.robot:
         return f"I am holding {view.name(value)}."
@@ -146,14 +192,19 @@ def where(view: View, value: str) -> str:
 def colour(view: View, value: str) -> str:
     oid = view.entity(value)
     if oid is None:
-        return f"I do not see {view.name(value)}."
+        return _each(view, value, colour)
     o = view.world.objects[oid]
     return f"{_capitalised(generate.noun_phrase((o.type,)))} is {o.colour}." if o.colour else f"I cannot tell the colour of {view.name(value)}."
 
 
 def seeing(view: View, value: str) -> str:
     oid = view.entity(value)
-    return f"Yes, I see {view.name(value)}, {where_words(view, oid)}." if oid else f"No, I do not see {view.name(value)}."
+    if oid is not None:
+        return f"Yes, I see {view.name(oid)}, {where_words(view, oid)}."
+    several = view.fitting(value)
+    if several:
+        return f"Yes, I see {_listing([view.name(o) for o in several])}."
+    return f"No, I do not see {view.name(value)}."
 
 
 def seen(view: View) -> str:
@@ -178,6 +229,28 @@ def doing(view: View) -> str:
     if goals.learning:
         return f"I am learning how to {generate.verb(goals.learning[-1].name)}, and waiting for the next step."
     return "Nothing at the moment; I am waiting for your instructions."
+
+
+def holder(view: View, value: str) -> str:
+    """'Who is holding the knife?'"""
+    oid = view.entity(value)
+    if oid is None:
+        return f"I do not see {view.name(value)}."
+    who = view.holder(oid)
+    if who is None:
+        return f"Nobody is holding {view.name(value)}."
+    subject = {view.robot: "I am", view.speaker: "You are"}.get(who, f"{_capitalised(view.name(who))} is")
+    return f"{subject} holding {view.name(value)}."
+
+
+def holding_this(view: View, value: str) -> str:
+    """'Are you holding the knife?'"""
+    oid = view.entity(value)
+    if oid is None:
+        return f"No, I do not see {view.name(value)}."
+    if view.holder(oid) == view.robot:
+        return f"Yes, I am holding {view.name(value)}."
+    return f"No, I am not holding {view.name(value)}."
 
 
 def holding(view: View) -> str:
@@ -209,11 +282,18 @@ def know_how(view: View, words: str) -> str:
         verb = generate.verb(name).split()
         if said[: len(verb)] == verb:
             return f"Yes, I know how to {' '.join(verb)}: you taught me ({_script_words(view.goals.scripts[name])})."
+    if _says_placing(said) and robot_places(view):
+        return f"Yes, I can {PLACING_WORDS}."
     for name in _primitives(view):
         verb = generate.verb(name).split()
         if said[: len(verb)] == verb or (said and _is_synonym(said[0], name)):
             return f"Yes, I can {' '.join(verb)} things."
     return f"No, I do not know how to {' '.join(said)} yet. You can teach me."
+
+
+def _says_placing(said: list[str]) -> bool:
+    """'put the cup on the plate', 'place it next to the knife' (not 'put it down': a release)."""
+    return bool(said) and said[0] in PLACING_VERBS and bool(PLACING_RELATION_WORDS & set(said[1:]))
 
 
 def _is_synonym(word: str, action: str) -> bool:
@@ -226,7 +306,8 @@ def _is_synonym(word: str, action: str) -> bool:
 
 
 ABOUT_OBJECT: dict[str, Callable[[View, str], str]] = {
-    "askAbout": about, "askWhere": where, "askColour": colour, "askSeeing": seeing, "askKnowHow": know_how}
+    "askAbout": about, "askWhere": where, "askColour": colour, "askSeeing": seeing, "askKnowHow": know_how,
+    "askHolder": holder, "askHoldingThis": holding_this}
 PLAIN: dict[str, Callable[[View], str]] = {
     "askAbilities": abilities, "askLearned": learned, "askSeen": seen, "askDoing": doing, "askHolding": holding,
     "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker}

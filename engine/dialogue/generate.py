@@ -255,11 +255,13 @@ def social(kind: str) -> str:
     return _SOCIAL.get(kind, "Hello!")
 
 
-def refuse_negation(action: Term) -> str:
-    """'Don't drop the knife': the robot takes no standing constraints yet, and says so."""
+def refuse_negation(action: Term, describe: Describe | None = None) -> str:
+    """'Don't drop the knife': the robot takes no standing constraints yet, and says so; with
+    `describe`, naming what it was told not to touch ('not to release the knife')."""
     name = action.name if isinstance(action, Predicate) else str(action)
-    return (f"I cannot take an instruction not to {verb(name)}: I do not keep such rules yet. "
-            "Tell me what to do instead.")
+    what = _object_of(action, describe) if describe is not None and isinstance(action, Predicate) else ""
+    return (f"I cannot take an instruction not to {verb(name)}{' ' + what if what else ''}: I do not keep such "
+            "rules yet. Tell me what to do instead.")
 
 
 # --- conditions in words -----------------------------------------------------------------------
@@ -292,8 +294,25 @@ def condition_unmet(condition: str, describe: Describe = default_describe) -> st
     return f"the condition {inner.name.replace('_', ' ')} of {' and '.join(args)} is not met"
 
 
+_DIRECTIONS = ("up", "down", "left", "right", "forward", "forwards", "back", "backward", "backwards")
+_ROLE_AS_SAID = {"location": "thing", "var": "thing", "arg": "thing", "agent": "person"}
+
+
+def _argument_words(name: str, arg: str, position: int) -> str:
+    """One argument of a learned step in words: a variable by its role ('the object', 'the thing'),
+    a constant as said ('up', 'the blue cup')."""
+    if not arg.startswith("?"):
+        return arg.replace("_", " ")
+    role = arg[1:].rstrip("0123456789").strip("_")
+    if role == "direction":
+        return "the way you say" if position > 0 else "at the thing"  # move it <dir>; look at <it>
+    return "the " + _ROLE_AS_SAID.get(role, role.replace("_", " "))
+
+
 def step_words(name: str, args: Sequence[str]) -> str:
-    """A learned step in words: graspObject(?object) -> 'grasp the object', moveObject(?object,up) -> 'move the object up'."""
-    words = [("the " + a[1:].replace("_", " ").rstrip("0123456789").strip()) if a.startswith("?") else a.replace("_", " ")
-             for a in args]
+    """A learned step in words: graspObject(?object) -> 'grasp the object', moveObject(?object,up) ->
+    'move the object up', look(?direction) (an object looked at) -> 'look at the thing'."""
+    words = [_argument_words(name, a, i) for i, a in enumerate(args)]
+    if name == "look" and args and args[0] not in _DIRECTIONS and not words[0].startswith("at "):
+        words[0] = "at " + words[0]  # looking at a thing, not looking up
     return " ".join([verb(name)] + words)

@@ -13,7 +13,7 @@ from typing import Callable, NamedTuple
 
 import msgspec
 
-from engine.goals import phrases
+from engine.goals import phrases, placing
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, parse_term, substitute, try_parse_term
@@ -38,8 +38,11 @@ class Context(NamedTuple):
     observation_timeout_ns: int
     own_effect_timeout_ns: int = 5_000_000_000
     teaching: bool = False  # while learning, the seed's robot says "I do not know"
-    # why a value does not ground, when more can be said than "I could not find it"
-    unfound: Callable[[str], str | None] = lambda value: None
+    # the objects a value could mean when it fits more than one (a description constant of a
+    # learned step, "the_block" with two blocks in view): the goal asks which, and waits
+    which: Callable[[str], tuple[str, ...]] = lambda value: ()
+    # placing (engine/goals/placing.py): every object's and agent's position and size, by id
+    bodies: Callable[[], "dict[str, placing.Body]"] = lambda: {}
 
 
 class Step_(NamedTuple):
@@ -79,6 +82,9 @@ COMPARISONS = {"equal": lambda a, b: a == b, "different": lambda a, b: a != b}
 def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Frame | None:
     """The frame that performs name(actor, *args): a learned script first, else a primitive,
     else one of the engine's own operators."""
+    placed = placing.frame_for(ctx.robot, ctx.facts, ctx.ground, ctx.primitive(placing.PLACE) is not None, actor, name, args)
+    if placed is not None and name not in ctx.scripts:
+        return placed
     script = ctx.scripts.get(name)
     if script is not None and len(script.params) == len(args) + 1:
         bindings = dict(zip(script.params, (actor,) + args))
@@ -123,7 +129,62 @@ def start(seq: int, ctx: Context, goal_id: int, goal: str, by: str, next_request
     run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=frame.step_text,
              script=frame.name if frame.kind == "script" else "")
     active = Active(goal_id=goal_id, goal=goal, by=by, stack=(frame,))
-    return _advance(run, active)
+    return _ask_if_ambiguous(run, active) or _advance(run, active)
+
+
+def resume(seq: int, ctx: Context, goal_id: int, stopped: Active, next_request: int) -> Step_:
+    """'Continue': the stopped goal's frames go on under a new goal id, from the step it stopped
+    in (that step from its conditions again: the world may have changed); the watches of the
+    frames below are not restarted."""
+    run = _Run(seq, ctx, goal_id, next_request)
+    frames = tuple(msgspec.structs.replace(f, watches=()) for f in stopped.stack)
+    top = frames[-1]
+    if top.kind in ("primitive", "operator"):
+        frames = frames[:-1] + (msgspec.structs.replace(top, phase="pre", index=0),)
+    bottom = frames[0]
+    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=bottom.step_text,
+             script=bottom.name if bottom.kind == "script" else "")
+    active = Active(goal_id=goal_id, goal=stopped.goal, by=stopped.by, stack=frames)
+    return _ask_if_ambiguous(run, active) or _advance(run, active)
+
+
+# --- asking which object a step means --------------------------------------------------------
+def _ask_if_ambiguous(run: _Run, active: Active) -> Step_ | None:
+    """When an argument of the top frame fits several objects, the goal waits for the teacher to
+    say which (the goal manager asks the question); None when every argument is clear."""
+    frame = active.stack[-1]
+    for value in frame.args:
+        if len(run.ctx.which(value)) > 1:
+            wait = Wait(kind="answer", request_id=0, adapter="", deadline_ns=0, condition=value, other_agent=True)
+            return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
+    return None
+
+
+def asked_about(active: Active | None) -> str:
+    """The value the goal waits to be told about, or '' when it waits on no answer."""
+    wait = active.wait if active is not None else None
+    return wait.condition if wait is not None and wait.kind == "answer" else ""
+
+
+def answered(seq: int, ctx: Context, active: Active, meant: str, next_request: int) -> Step_:
+    """The teacher said which object the step means: the goal goes on with it in place of the
+    ambiguous value, in this step and the later ones (a frame's bindings replace constants too);
+    for this goal only: the description still means the scene of its moment."""
+    value = asked_about(active)
+
+    def told(frame: Frame) -> Frame:
+        bindings = {k: meant if v == value else v for k, v in frame.bindings.items()}
+        return msgspec.structs.replace(frame, args=tuple(meant if a == value else a for a in frame.args),
+                                       bindings={**bindings, value: meant})
+
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    active = msgspec.structs.replace(active, stack=tuple(told(f) for f in active.stack), wait=None)
+    return _ask_if_ambiguous(run, active) or _advance(run, active)
+
+
+def dropped(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
+    """The teacher asked for something else instead of answering: the waiting goal ends, quietly."""
+    return _fail(_Run(seq, ctx, active.goal_id, next_request), active, "", "cancelled")
 
 
 # --- the machine -------------------------------------------------------------------------
@@ -270,6 +331,8 @@ def _start_watches(run: _Run, active: Active, frame: Frame):
 
 def _run_phase(run: _Run, active: Active, frame: Frame):
     ctx = run.ctx
+    if placing.places(frame):
+        return _place(run, active, frame)
     if frame.kind == "operator":
         return _operate(run, active, frame)
     if frame.kind == "primitive":
@@ -279,8 +342,10 @@ def _run_phase(run: _Run, active: Active, frame: Frame):
         for value in frame.args:
             entity = ctx.ground(value)
             if entity is None:
-                reason = ctx.unfound(value) or phrases.cannot_find(ctx.describe(value))
-                return _fail(run, active, reason, "unknown_reference")
+                asking = _ask_if_ambiguous(run, active)
+                if asking is not None:
+                    return asking
+                return _fail(run, active, phrases.cannot_find(ctx.describe(value)), "unknown_reference")
             args.append(entity)
         rid = run.request_id()
         run.emit(events.ActionRequested, request_id=rid, goal_id=active.goal_id, adapter=frame.adapter,
@@ -303,7 +368,8 @@ def _run_phase(run: _Run, active: Active, frame: Frame):
         child = _frame_for(ctx, actor, node.name, args)
         if child is None:
             return _fail(run, active, phrases.unknown_step(node.name), "unknown_action")
-        return msgspec.structs.replace(active, stack=active.stack + (child,))
+        active = msgspec.structs.replace(active, stack=active.stack + (child,))
+        return _ask_if_ambiguous(run, active) or active
     if isinstance(node, IfElse):
         outcome = _check(run, active, frame, node.condition, "if")
         if isinstance(outcome, Step_):
@@ -319,6 +385,31 @@ def _run_phase(run: _Run, active: Active, frame: Frame):
     block = Frame(kind="block", name="repeat", actor=frame.actor, args=(), bindings=frame.bindings,
                   nodes=node.body, phase="run", until=node.until)
     return msgspec.structs.replace(active, stack=active.stack + (block,))
+
+
+def _place(run: _Run, active: Active, frame: Frame):
+    """Put an object somewhere (engine/goals/placing.py): the point is chosen once and recorded
+    (`placement_chosen`), then the world is asked for placeObject as this frame's one step."""
+    ctx = run.ctx
+    obj, relation, reference, scale = placing.request(frame, active.by)
+    entities = [ctx.ground(obj), ctx.ground(reference)]
+    if entities[0] is None or entities[1] is None:
+        value = obj if entities[0] is None else reference
+        return _ask_if_ambiguous(run, active) or _fail(run, active, phrases.cannot_find(ctx.describe(value)), "unknown_reference")
+    bodies = ctx.bodies()
+    side = active.by if active.by in bodies and active.by != ctx.robot else placing.PERSON
+    choice = placing.choose(entities[0], relation, entities[1], bodies, side, scale, describe=ctx.describe)
+    if isinstance(choice, str):
+        return _fail(run, active, choice, "action_failed")
+    run.out.append(placing.chosen_event(run.seq, active.goal_id, entities[0], entities[1], choice))
+    said = placing.announcement(ctx.describe, obj, reference, choice, ctx.robot)
+    if said:
+        run.emit(events.Said, text=said, to=active.by)
+    child = _frame_for(ctx, frame.actor, placing.PLACE, (obj, choice.location))
+    if child is None:
+        return _fail(run, active, "I cannot put things down here.", "unknown_action")
+    done = msgspec.structs.replace(frame, phase="effects", index=0)
+    return msgspec.structs.replace(active, stack=active.stack[:-1] + (done, child))
 
 
 def _operate(run: _Run, active: Active, frame: Frame):
@@ -372,10 +463,10 @@ def _finish_frame(run: _Run, active: Active, frame: Frame) -> Active:
     return msgspec.structs.replace(active, stack=active.stack[:-1], wait=None)
 
 
-def _fail(run: _Run, active: Active, reason: str, code: str) -> Step_:
-    """End the goal: cancel what it left running, say why."""
+def _fail(run: _Run, active: Active, reason: str, code: str, why: str = "") -> Step_:
+    """End the goal: cancel what it left running (`why`, as the cancels say it), say why."""
     wait = active.wait
-    why = "the teacher stopped the goal" if code == "cancelled" else "the goal failed"
+    why = why or ("the teacher stopped the goal" if code == "cancelled" else "the goal failed")
     if wait is not None and wait.kind == "observe":
         run.emit(events.ObservationCancelled, request_id=wait.request_id, reason=why)
     if wait is not None and wait.kind == "action":
@@ -395,6 +486,27 @@ def cancel(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
     run = _Run(seq, ctx, active.goal_id, next_request)
     return _fail(run, active, phrases.stopped(ctx.describe, active.stack[-1].name if active.stack else "",
                                               active.stack[-1].args if active.stack else ()), "cancelled")
+
+
+def cut_short(seq: int, ctx: Context, active: Active, next_request: int, requester: str, reason: str) -> Step_:
+    """The subsystem that submitted the goal (`requester`) cut it short, for `reason` (its
+    words: "John is within reach"): cancelled as `cancel` does, the journal saying who and why
+    rather than that the teacher stopped it."""
+    run = _Run(seq, ctx, active.goal_id, next_request)
+    return _fail(run, active, cut_short_text(reason), "cancelled", why=cut_short_cancel_reason(requester, reason))
+
+
+def cut_short_text(reason: str) -> str:
+    """How a goal ends that the subsystem which submitted it cut short (Cut short: John is within reach.)."""
+    reason = reason.strip().rstrip(".")
+    return f"Cut short: {reason}." if reason else "Cut short."
+
+
+def cut_short_cancel_reason(requester: str, reason: str) -> str:
+    """Why an action or an observation of such a goal is cancelled (contexts cut the goal short: ...)."""
+    why = reason.strip().rstrip(".")
+    who = f"the {requester} subsystem" if requester else "the subsystem that asked for it"
+    return f"{who} cut the goal short" + (f": {why}" if why else "")
 
 
 # --- reacting to the world ---------------------------------------------------------------

@@ -16,12 +16,13 @@ import msgspec
 from engine import intake, language, world
 from engine.dialogue import generate
 from engine.fold import Subsystem
-from engine.goals import descriptions, interpreter, learning, phrases
+from engine.goals import descriptions, interpreter, learning, phrases, placing
 from engine.goals.interpreter import Active, Context
 from engine.goals.learning import LearningState
-from engine.goals.scripts import Script, parse_script, steps_seed_form, to_text
+from engine.goals.scripts import Script, Step, parse_script, steps_seed_form, to_text
 from schemas import events, inputs
-from schemas.terms import Predicate, try_parse_term
+from schemas.references import Pending
+from schemas.terms import Predicate, Variable, atom, try_parse_term
 
 NAME = "goals"
 START_LEARNING = "startActionLearning"
@@ -36,6 +37,7 @@ class GoalRecord(msgspec.Struct, frozen=True):
     reason: str = ""
     announce: str = "on_success"
     action: str = ""  # the action selected for it, once selected
+    utterance: int = 0  # the seq of the input it was asked for in ("grab it and then look up": two goals, one input)
 
 
 class Goals(msgspec.Struct, frozen=True):
@@ -46,6 +48,7 @@ class Goals(msgspec.Struct, frozen=True):
     learning: tuple[LearningState, ...] = ()
     next_request: int = 1
     groundings: dict[str, str] = {}  # references grounded while acting (`reference_grounded`)
+    stopped: Active | None = None  # the goal last stopped, as it was (`goal_stopped`): "continue" goes on from it
 
 
 def initial() -> Goals:
@@ -95,6 +98,8 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
     def describe(value: str) -> str:
         if value == robot:
             return "me"
+        if placing.spoken(value) is not None:
+            return placing.spoken(value)
         if value in w.agents and value != robot:
             return f"the {value}" if value == "human" else value
         entity = known.get(value) or new_groundings.get(value) or value
@@ -118,7 +123,8 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         action_timeout_ns=getattr(settings, "action_timeout_ns", 60_000_000_000),
         observation_timeout_ns=getattr(settings, "observation_timeout_ns", 30_000_000_000),
         teaching=bool(goals.learning),
-        unfound=lambda value: _ambiguity(w, value),
+        which=lambda value: _candidates(w, known, described, value),
+        bodies=lambda: placing.bodies(w.objects, w.agents, robot),
     )
 
 
@@ -128,17 +134,35 @@ def _resolved(w: world.World, description: str) -> str | None:
     return candidates[0] if len(candidates) == 1 else None
 
 
-def _ambiguity(w: world.World, value: str) -> str | None:
-    """'Which block do you mean: the blue block or the red block?' when a description
-    constant fits more than one object (None when it fits one or none)."""
-    if not descriptions.is_description(value) or value in w.objects:
-        return None
-    candidates = descriptions.matches(w.objects, value)
-    if len(candidates) < 2:
-        return None
-    noun = descriptions.phrase(value)[len("the "):]
-    named = [_object_phrase(w, oid) for oid in candidates]
-    return f"Which {noun} do you mean: {', '.join(named[:-1])} or {named[-1]}?"
+def _candidates(w: world.World, known: dict[str, str], described: dict[str, tuple[str, ...]], value: str) -> tuple[str, ...]:
+    """The objects an ungrounded value fits when it fits more than one: a description constant
+    ('the_block' with two blocks in view) or a reference id whose words fit several."""
+    if value in known or value in w.objects:
+        return ()
+    if value in described:
+        found = tuple(oid for oid in sorted(w.objects) if _fits(w.objects[oid], described[value]))
+    elif descriptions.is_description(value):
+        found = tuple(descriptions.matches(w.objects, value))
+    else:
+        return ()
+    return found if len(found) > 1 else ()
+
+
+def _kind_words(state, value: str) -> tuple[str, ...]:
+    """The words of the value asked about: ('red', 'block') for 'the_red_block' or a reference id."""
+    described = language.descriptions(state[language.NAME])
+    if value in described:
+        return tuple(described[value])
+    return tuple(value[len(descriptions.PREFIX):].split("_")) if descriptions.is_description(value) else ()
+
+
+def _which_question(w: world.World, words: tuple[str, ...], candidates: tuple[str, ...]) -> str:
+    """The top-level ambiguity question ('Which block do you mean, the blue one or the red one?'):
+    by colour, then type, then side (the robot's)."""
+    objects = [w.objects[oid] for oid in candidates]
+    colours = {o.colour for o in objects}
+    noun = " ".join(word for word in words if word not in colours).replace("_", " ")
+    return generate.ambiguity_question(noun or "one", [(o.colour, tuple(o.pose[:3]), o.type) for o in objects])
 
 
 def _written_constant(state, goals: Goals) -> Callable[[str], str]:
@@ -208,6 +232,8 @@ def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -
     """Take an interpreter transition; when the goal ends, record it and start the next."""
     change.out.extend(step.events)
     change.set(active=step.active, next_request=step.next_request)
+    if interpreter.asked_about(step.active):
+        _ask_which(change, state, step.active)
     for ev in step.events:
         if isinstance(ev, events.ActionSelected):
             change.record(ev.goal_id, action=ev.action)
@@ -217,20 +243,77 @@ def _apply_step(change: _Change, step: interpreter.Step_, state, time_ns: int) -
             _learn_from(change, state, ev.goal_id)
         elif isinstance(ev, events.GoalFailed):
             change.record(ev.goal_id, status="cancelled" if ev.code == "cancelled" else "failed", reason=ev.reason)
+            if ev.code != "cancelled":
+                for later in [g for g in change.goals.queued if _same_utterance(change.goals, g, ev.goal_id)]:
+                    _drop(change, later)
     if change.goals.active is None and change.goals.queued:
         next_id, rest = change.goals.queued[0], change.goals.queued[1:]
         change.set(queued=rest)
         _start(change, state, time_ns, next_id)
 
 
-def _start(change: _Change, state, time_ns: int, goal_id: int) -> None:
+def _same_utterance(goals: Goals, goal_id: int, other_id: int) -> bool:
+    a, b = goals.records.get(str(goal_id)), goals.records.get(str(other_id))
+    return a is not None and b is not None and a.utterance != 0 and a.utterance == b.utterance and a.by == b.by
+
+
+def _an_earlier_one_failed(goals: Goals, goal_id: int) -> bool:
+    """Whether a goal asked for earlier in the same utterance failed ("grab the spoon and then
+    look up": the spoon is out of reach, so the robot does not go on to look up). The goals of
+    one utterance are submitted one after another, so only the newest records are looked at."""
+    for record in reversed(goals.records.values()):
+        if record.goal_id != goal_id and not _same_utterance(goals, goal_id, record.goal_id):
+            return False
+        if record.status == "failed":
+            return True
+    return False
+
+
+def _drop(change: _Change, goal_id: int) -> None:
+    """A goal not carried out because one before it in the same utterance failed: it ends
+    cancelled, and nothing more is said than the failure."""
+    change.out.append(events.GoalFailed(cause=change.seq, goal_id=goal_id, reason="", code="cancelled"))
+    change.record(goal_id, status="cancelled", reason="not done: a command before it in the same utterance failed")
+    change.set(queued=tuple(g for g in change.goals.queued if g != goal_id))
+
+
+def _ask_which(change: _Change, state, active: Active) -> None:
+    """Ask which object a step means, recorded as the top-level question is: a pending question
+    in the discourse memory (`references_resolved`), so the answer is understood the same way
+    and comes back as `answerStep(<reference id>)`."""
+    w: world.World = state[world.NAME]
+    value = interpreter.asked_about(active)
+    words = _kind_words(state, value)
+    words_known = {**language.groundings(state[language.NAME]), **change.goals.groundings, **change.new_groundings}
+    candidates = _candidates(w, words_known, language.descriptions(state[language.NAME]), value)
+    question = _which_question(w, words, candidates)
+    asked = Predicate("INSTRUCT", (atom(active.by), atom(_robot(state)), Predicate(ANSWER_STEP, (Variable("X9"),))))
+    refs = state[language.NAME].refs
+    pending = Pending(semantics=asked, speaker=active.by, variable="X9", properties=words, candidates=candidates)
+    said = descriptions.phrase(value) if descriptions.is_description(value) else " ".join(words)
+    change.out.append(events.ReferencesResolved(
+        cause=change.seq, status="ambiguous", question=question,
+        reason=f"{len(candidates)} things match '{said}' in a step of {phrases.verb(active.stack[0].name)}",
+        memory=msgspec.structs.replace(refs, percepts=(), pending=pending)))
+    change.out.append(events.Said(cause=change.seq, text=question, to=active.by))
+
+
+def _robot(state) -> str:
+    return getattr(state.get("settings"), "robot", "self")
+
+
+def _start(change: _Change, state, time_ns: int, goal_id: int, purpose: str = "") -> None:
     record = change.goals.records[str(goal_id)]
     term = try_parse_term(record.goal)
     if isinstance(term, Predicate) and term.name in (START_LEARNING, END_LEARNING):
         _learning_goal(change, state, goal_id, term)
         return
     ctx = _context(state, change.goals, time_ns, change.new_groundings)
-    step = interpreter.start(change.seq, ctx, goal_id, record.goal, record.by, change.goals.next_request)
+    stopped = change.goals.stopped
+    if purpose == CONTINUE and stopped is not None and stopped.goal == record.goal and stopped.stack:
+        step = interpreter.resume(change.seq, ctx, goal_id, stopped, change.goals.next_request)
+    else:
+        step = interpreter.start(change.seq, ctx, goal_id, record.goal, record.by, change.goals.next_request)
     _apply_step(change, step, state, time_ns)
 
 
@@ -244,6 +327,8 @@ def _params_of(change: _Change, state, name: str) -> tuple[str, ...]:
     script = change.goals.scripts.get(name)
     if script is not None:
         return script.params
+    if name == placing.PUT:
+        return placing.PARAMS
     found = world.primitive(state[world.NAME], name)
     return tuple(found[1].args) if found is not None else ()
 
@@ -279,6 +364,10 @@ def _learning_goal(change: _Change, state, goal_id: int, term: Predicate) -> Non
         return
     values = tuple(str(a) for a in target.args)
     if term.name == START_LEARNING:
+        if target.name not in change.goals.scripts and world.primitive(state[world.NAME], target.name) is not None:
+            # a script in a primitive's place would call itself: 'lower it' is moving it down
+            _end_goal(change, goal_id, failed=phrases.own_action(target.name))
+            return
         if _known(change, state, target.name):
             record = change.goals.records[str(goal_id)]
             change.out.append(events.Said(cause=change.seq, text=phrases.will_replace(target.name), to=record.by))
@@ -326,10 +415,17 @@ def _decide_submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted
     """Start the goal (its record is already folded), or queue it behind the running one."""
     goals: Goals = state[NAME]
     change = _Change(goals, seq)
-    if goals.active is not None or goals.queued:
+    if _an_earlier_one_failed(goals, seq):
+        _drop(change, seq)
+    elif interpreter.asked_about(goals.active) and not goals.queued and event.by == goals.active.by:
+        # asked something else instead of answering which object: the question is dropped with its goal
+        ctx = _context(state, goals, time_ns, change.new_groundings)
+        _apply_step(change, interpreter.dropped(seq, ctx, goals.active, goals.next_request), state, time_ns)
+        _start(change, state, time_ns, seq)
+    elif goals.active is not None or goals.queued:
         change.set(queued=goals.queued + (seq,))
     else:
-        _start(change, state, time_ns, seq)
+        _start(change, state, time_ns, seq, event.purpose)
     return change.events()
 
 
@@ -382,8 +478,35 @@ def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> li
     return out
 
 
+# --- a goal cut short by the subsystem that submitted it (seed 001's contexts pre-empt a step) ---
+def _decide_cancel_requested(state, seq: int, time_ns: int, event: events.GoalCancelRequested) -> list:
+    """Cancel the goal as "stop" cancels the running one (the adapter stops at its next tick, the
+    goal ends as cancelled), or drop it from the queue; a goal that has ended is left be. The
+    journal says who cut it short and why (the request's requester and reason), not that the
+    teacher stopped it."""
+    goals: Goals = state[NAME]
+    record = goals.records.get(str(event.goal_id))
+    if record is None or record.status != "active":
+        return []
+    change = _Change(goals, seq)
+    if goals.active is not None and goals.active.goal_id == event.goal_id:
+        now = _now(state, time_ns)
+        ctx = _context(state, goals, now, change.new_groundings)
+        step = interpreter.cut_short(seq, ctx, goals.active, goals.next_request, event.requester, event.reason)
+        _apply_step(change, step, state, now)
+    elif event.goal_id in goals.queued:
+        change.out.append(events.GoalFailed(cause=seq, goal_id=event.goal_id, reason=interpreter.cut_short_text(event.reason),
+                                            code="cancelled"))
+        change.record(event.goal_id, status="cancelled")
+        change.set(queued=tuple(g for g in goals.queued if g != event.goal_id))
+    return change.events()
+
+
 # --- dialogue commands: stop, cancel, start over, undo, continue, again, forget how to ----------
-COMMANDS = ("stopActing", "cancelActing", "restartLearning", "undoStep", "resumeActing", "doAgain", "forgetAction")
+CONTINUE = "continue"  # the purpose of the goal "continue" submits: it goes on from the stopped frames
+ANSWER_STEP = "answerStep"  # the teacher's answer to which object a step means (never typed: see `_ask_which`)
+COMMANDS = ("stopActing", "cancelActing", "restartLearning", "undoStep", "resumeActing", "doAgain", "forgetAction",
+            ANSWER_STEP)
 
 
 def _ours(event: events.CommandUnderstood) -> bool:
@@ -415,6 +538,8 @@ def _stop(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") ->
         change.record(goal_id, status="cancelled")
     change.set(queued=())
     if goals.active is not None:
+        change.out.append(events.GoalStopped(cause=change.seq, goal_id=goals.active.goal_id, active=goals.active))
+        change.set(stopped=goals.active)
         ctx = _context(state, change.goals, time_ns, change.new_groundings)
         _apply_step(change, interpreter.cancel(change.seq, ctx, change.goals.active, change.goals.next_request), state, time_ns)
     else:
@@ -460,16 +585,22 @@ def _undo(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") ->
     step = top.steps[-1]
     change.out.append(events.StepRetracted(cause=change.seq, name=top.name, step=step.text(), names=new_top.names))
     change.set(learning=change.goals.learning[:-1] + (new_top,))
-    _say(change, speaker, phrases.step_undone(step, top.name))
+    ctx = _context(state, change.goals, time_ns, change.new_groundings)
+    shown = Step(actor=step.actor, name=step.name, args=tuple(top.value_of(a) or a for a in step.args))
+    _say(change, speaker, phrases.step_undone(shown, top.name, ctx.describe))
 
 
 def _resume(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
-    """Continue: the goal last stopped, again, if nothing was asked since."""
+    """Continue: the goal last stopped, if nothing was asked since, from the step it stopped in
+    (a goal dropped before it started starts again)."""
     last = _last_record(change.goals, speaker)
     if last is None or last.status != "cancelled" or change.goals.active is not None:
         _say(change, speaker, phrases.nothing_to_continue())
         return
-    change.out.append(events.GoalSubmitted(cause=change.seq, goal=last.goal, by=speaker))
+    stopped = change.goals.stopped
+    going_on = stopped is not None and stopped.goal_id == last.goal_id
+    change.out.append(events.GoalSubmitted(cause=change.seq, goal=last.goal, by=speaker,
+                                           purpose=CONTINUE if going_on else ""))
 
 
 def _again(change: _Change, state, time_ns: int, speaker: str, _arg: str = "") -> None:
@@ -516,8 +647,19 @@ def _named_action(goals: Goals, words: str) -> str | None:
     return best
 
 
+def _answer_step(change: _Change, state, time_ns: int, speaker: str, ref: str) -> None:
+    """The answer to `_ask_which`: the reference id of the object meant; the waiting step goes on."""
+    active = change.goals.active
+    if not interpreter.asked_about(active) or not ref:
+        _say(change, speaker, generate.nothing_asked())
+        return
+    ctx = _context(state, change.goals, time_ns, change.new_groundings)
+    _apply_step(change, interpreter.answered(change.seq, ctx, active, ref, change.goals.next_request), state, time_ns)
+
+
 _COMMAND_HANDLERS = {"stopActing": _stop, "cancelActing": _cancel, "restartLearning": _restart, "undoStep": _undo,
-                     "resumeActing": _resume, "doAgain": _again, "forgetAction": _forget}
+                     "resumeActing": _resume, "doAgain": _again, "forgetAction": _forget,
+                     ANSWER_STEP: _answer_step}
 
 
 # --- admission ------------------------------------------------------------------------------
@@ -550,7 +692,8 @@ def _admit_observation(goals: Goals, record: inputs.Input) -> str | None:
 # --- folds: each records what its event says -------------------------------------------------
 def _submitted(goals: Goals, seq: int, time_ns: int, event: events.GoalSubmitted) -> Goals:
     records = dict(goals.records)
-    records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce)
+    records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce,
+                                   utterance=event.cause)
     return msgspec.structs.replace(goals, records=records)
 
 
@@ -576,6 +719,10 @@ def _succeeded(goals: Goals, seq: int, time_ns: int, event: events.GoalSucceeded
 def _failed(goals: Goals, seq: int, time_ns: int, event: events.GoalFailed) -> Goals:
     status = "cancelled" if event.code == "cancelled" else "failed"
     return _with_record(goals, event.goal_id, status=status, reason=event.reason)
+
+
+def _stopped(goals: Goals, seq: int, time_ns: int, event: events.GoalStopped) -> Goals:
+    return msgspec.structs.replace(goals, stopped=event.active)
 
 
 def _grounded(goals: Goals, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Goals:
@@ -630,6 +777,7 @@ FOLDS = {
     events.GoalSucceeded: _succeeded,
     events.GoalFailed: _failed,
     events.ReferenceGrounded: _grounded,
+    events.GoalStopped: _stopped,
     events.LearningStarted: _learning_started,
     events.StepLearned: _step_learned,
     events.ActionLearned: _action_learned,
@@ -646,6 +794,7 @@ DECIDERS = {
     inputs.AdapterLeft: _decide_left,
     inputs.Knowledge: _decide_knowledge,
     events.CommandUnderstood: _decide_command,
+    events.GoalCancelRequested: _decide_cancel_requested,
 }
 ADMIT = {inputs.ActionResult: _admit_action_result, inputs.ObservationResult: _admit_observation}
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Callable, Sequence
 
 from engine.dialogue import generate
+from schemas.terms import Predicate, try_parse_term
 
 Describe = Callable[[str], str]
 
@@ -39,7 +40,24 @@ def cannot_find(description: str) -> str:
 
 def precondition_failed(describe: Describe, name: str, condition: str, args: Sequence[str] = ()) -> str:
     """'I cannot move the cup because I am not holding it.' (never the predicate's syntax)"""
+    someone_else = out_of_someone_elses_reach(describe, name, condition)
+    if someone_else:
+        return someone_else
     return f"I cannot {verb_phrase(describe, name, args)} because {generate.condition_unmet(condition, describe)}."
+
+
+def out_of_someone_elses_reach(describe: Describe, name: str, condition: str) -> str:
+    """'I cannot wait for you to grasp the spoon: the spoon is out of your reach.' for
+    reachable(human,spoon), where the step is the other agent's, not the robot's; "" for any
+    other condition."""
+    term = try_parse_term(condition)
+    if not (isinstance(term, Predicate) and term.name == "reachable" and term.arity == 2):
+        return ""
+    who, what = describe(str(term.args[0])), describe(str(term.args[1]))
+    if who == "me":
+        return ""
+    whose, subject = ("your", "you") if who == "the human" else (f"{who}'s", who)
+    return f"I cannot wait for {subject} to {verb(name)} {what}: {what} is out of {whose} reach."
 
 
 def action_failed(describe: Describe, name: str, args: Sequence[str], reason: str = "") -> str:
@@ -79,6 +97,12 @@ def will_replace(name: str) -> str:
     return f"I already know how to {verb(name)}; what you show me now will replace it."
 
 
+def own_action(name: str) -> str:
+    """Teaching a verb that names one of the robot's own primitives ('lower' is moving down)."""
+    return (f"I will not learn that again: I already {verb(name)} things with one of my own actions. "
+            "Teach me a new verb.")
+
+
 def no_steps(name: str) -> str:
     return f"You have not shown me any steps yet, so I have not learned how to {verb(name)}. Show me a step first."
 
@@ -109,8 +133,11 @@ def no_step_to_undo(name: str) -> str:
     return f"There is no step to undo: you have not shown me a step of how to {verb(name)} yet."
 
 
-def step_undone(step, name: str) -> str:
-    return f"Ok, I took back the last step ({generate.step_words(step.name, step.args)}) of how to {verb(name)}."
+def step_undone(step, name: str, describe: Describe | None = None) -> str:
+    """'Ok, I took back the last step (point to the white plate) of how to poke.': the step as it
+    was shown when `describe` names its values, else in its learned words ('the location')."""
+    said = verb_phrase(describe, step.name, step.args) if describe else generate.step_words(step.name, step.args)
+    return f"Ok, I took back the last step ({said}) of how to {verb(name)}."
 
 
 def nothing_to_continue() -> str:

@@ -31,6 +31,7 @@ class Settings:
     unknown_word_noun: bool
     degree_modifiers: tuple[tuple[str, ...], ...] = ()  # word sequences dropped before parsing, longest first
     conjunctions: tuple[str, ...] = ()  # entry keys that split an utterance into commands
+    degree_directions: tuple[str, ...] = ()  # directions a degree word is written on ("left_a_bit")
 
 
 @dataclass
@@ -45,6 +46,7 @@ class Lexicon:
     frames: dict[str, tuple[object, Expression]] = field(default_factory=dict)
     action_words: dict[str, list[str]] = field(default_factory=dict)
     relation_words: dict[str, list[str]] = field(default_factory=dict)
+    degrees: dict[tuple[str, ...], str] = field(default_factory=dict)  # degree words -> degree name
     max_phrase: int = 1
 
     def category(self, text: str) -> object:
@@ -123,6 +125,7 @@ def _settings(raw: dict) -> Settings:
         unknown_word_noun=bool(raw.get("unknown_word_noun", True)),
         degree_modifiers=tuple(sorted((tuple(d.split()) for d in raw.get("degree_modifiers", ())), key=len, reverse=True)),
         conjunctions=tuple("_".join(c.split()) for c in raw.get("conjunctions", ())),
+        degree_directions=tuple(raw.get("degree_directions", ())),
     )
 
 
@@ -159,6 +162,12 @@ def from_data(data: dict) -> Lexicon:
         lex.relation_words[relation] = list(words)
         for w in words:
             lex.add(w, "Rel", f"\\x y.{relation}(x,y)")
+    for placement, words in sorted(data.get("placements", {}).items()):
+        for w in words:
+            lex.add(w, "Place/NP", f"\\Q F.Q(\\y.F({placement},y))")
+    for degree, words in sorted(data.get("degrees", {}).items()):
+        for w in words:
+            lex.degrees[tuple(w.lower().split())] = degree
     for phrase in data.get("phrase", []):
         for words in phrase["words"]:
             semantics = phrase["semantics"].replace("COLOUR", words) if phrase.get("colour_np") else phrase["semantics"]

@@ -13,7 +13,7 @@ from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression
 from engine.nlu.lexicon import Lexicon, load
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
-from schemas.terms import Term
+from schemas.terms import Constant, Predicate, Term
 
 #: A chart with more edges than this is abandoned (a bound on time that needs no clock).
 MAX_EDGES = 5000
@@ -22,6 +22,8 @@ _RULES = ccg.ApplicationRuleSet
 _IMPERATIVE = Expression.fromstring(r"\V.INSTRUCT(SPEAKER,self,V(self))")
 _REPLY = Expression.fromstring(r"\Q.REPLY(SPEAKER,self,Q(\y.y))")
 _DIRECTION_REPLY = Expression.fromstring(r"\d.REPLY(SPEAKER,self,d)")
+# "On the plate." answers "Where should I put the cup?": placeAt(on,Y) ∧ plate(Y) ∧ definite(Y)
+_PLACE_REPLY = Expression.fromstring(r"\L.REPLY(SPEAKER,self,L(\r p.placeAt(r,p)))")
 _SELF_NP = Expression.fromstring(r"\P.P(self)")
 _SPEAKER_NP = Expression.fromstring(r"\P.P(SPEAKER)")
 
@@ -87,12 +89,31 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         result = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker)
     else:
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker)
+    if result.ok and toks.degree:
+        result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
     if not result.ok and "," in text:
         # "grab the knife, move it up and release it": the commas may separate commands
         commas = parse_with(lexicon, text.replace(",", " and "), speaker, robot_name, agents)
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+def _with_degree(result: ParseResult, degree: str, directions: tuple[str, ...]) -> ParseResult:
+    """A degree word written on a move's direction: moveObject(self,X,left) -> ...left_a_bit
+    (the goal manager scales a placement by it; a primitive move drops it)."""
+    def walk(t: Term) -> Term:
+        if not isinstance(t, Predicate):
+            return t
+        args = tuple(walk(a) for a in t.args)
+        if t.name == "moveObject" and len(args) == 3 and isinstance(args[2], Constant) and args[2].name in directions:
+            args = args[:2] + (Constant(f"{args[2].name}_{degree}"),)
+        return Predicate(t.name, args)
+
+    semantics = walk(result.semantics) if result.semantics is not None else None
+    parts = [walk(p) for p in result.parts]
+    text_form = " ; ".join(str(p) for p in parts) if parts else str(semantics)
+    return msgspec.structs.replace(result, semantics=semantics, parts=parts, text_form=text_form)
 
 
 def _segments(keys: list[str], conjunctions: tuple[str, ...]) -> list[list[str]]:
@@ -125,9 +146,8 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
             return ParseResult(ok=False, unknown_words=unknown,
                                error=f"could not understand '{text.strip()}': a command is missing before or after 'and' or 'then'")
         r = _parse_keys(lexicon, text, keys, extra, unknown, speaker)
-        if r.ok and previous is not None and _is_act(r.semantics, "REPLY"):
-            keys = _verb_prefix(lexicon, previous) + keys
-            r = _parse_keys(lexicon, text, keys, extra, unknown, speaker)
+        if previous is not None and (_is_act(r.semantics, "REPLY") or not r.ok or keys[0] in r.inferred_verbs):
+            keys, r = _with_verb_of(lexicon, text, previous, keys, r, extra, unknown, speaker)
         if not r.ok:
             part = " ".join(k.replace("_", " ") for k in keys)
             return msgspec.structs.replace(r, error=r.error if r.unknown_words and r.error.startswith("I did not") else
@@ -141,6 +161,22 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
     return ParseResult(ok=True, semantics=results[0].semantics, text_form=" ; ".join(r.text_form for r in results),
                        unknown_words=unknown, inferred_verbs=list(dict.fromkeys(inferred)),
                        parts=[r.semantics for r in results])
+
+
+def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[str], r: ParseResult, extra,
+                  unknown: list[str], speaker: str) -> tuple[list[str], ParseResult]:
+    """A command without its verb takes the verb of the command before it: "... and the cup"
+    (a bare noun phrase), "look at the cup and then at the plate" (the verb's own preposition
+    said again: look_at + at the plate -> look_at the plate). Kept as parsed when neither reads."""
+    prefix = _verb_prefix(lexicon, previous)
+    tries = [prefix + keys] if _is_act(r.semantics, "REPLY") or not r.ok else []
+    if prefix and prefix[-1].endswith("_" + keys[0]):  # "at" read as an unknown verb is not a verb here
+        tries.insert(0, prefix + keys[1:])
+    for candidate in tries:
+        again = _parse_keys(lexicon, text, candidate, extra, unknown, speaker)
+        if again.ok and _is_act(again.semantics, "INSTRUCT") and not (set(again.inferred_verbs) - set(r.inferred_verbs)):
+            return candidate, again
+    return keys, r
 
 
 def _is_act(term: Term | None, act: str) -> bool:
@@ -169,6 +205,8 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
         sem = ApplicationExpression(_REPLY, sem)
     elif kind == "Dir":
         sem = ApplicationExpression(_DIRECTION_REPLY, sem)
+    elif kind == "Place":
+        sem = ApplicationExpression(_PLACE_REPLY, sem)
     try:
         term = to_term(sem, speaker, lexicon.settings.vacuous_properties)
     except SemanticsError as exc:
@@ -198,13 +236,14 @@ def _chart(lex, keys: list[str]) -> ccg.CCGChart | None:
 
 
 def _best(chart: ccg.CCGChart, n: int):
-    """The preferred full-span edge: a sentence, else an imperative VP, else an answer NP."""
+    """The preferred full-span edge: a sentence, else an imperative VP, else an answer (a noun
+    phrase, a direction, a place)."""
     by_kind: dict[str, object] = {}
     for edge in chart.select(span=(0, n)):
-        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir"}.get(str(edge.categ()))
+        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir", "Place": "Place"}.get(str(edge.categ()))
         if kind and kind not in by_kind:
             by_kind[kind] = edge
-    for kind in ("S", "VP", "NP", "Dir"):
+    for kind in ("S", "VP", "NP", "Dir", "Place"):
         if kind in by_kind:
             return kind, by_kind[kind]
     return None

@@ -35,6 +35,7 @@ from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substi
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle")
+OTHER = "other"  # "the other one": of the kind of the thing in focus, not that thing
 ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
 STM_SIZE = 8
 
@@ -99,8 +100,18 @@ def _percept_props(p: Percept) -> set[str]:
     props = {p.type, p.colour, f"{p.colour}_{p.type}"} if p.colour else {p.type}
     if "_" in p.type:
         props.add(p.type.rsplit("_", 1)[-1])  # a "red_block" is also a "block"
+    props |= {_plural(word) for word in list(props) if word and word != p.colour}  # "the blocks": each is one
     props.add("object")
     return props
+
+
+def _plural(noun: str) -> str:
+    return noun + ("es" if noun.endswith(("s", "sh", "ch", "x")) else "s")
+
+
+def _singular(word: str, types: set[str]) -> str:
+    """'blocks' -> 'block' when a candidate is a block (the question names one of them)."""
+    return next((t for t in sorted(types) if _plural(t) == word), word)
 
 
 def _entity_props(state: ReferenceState, e: Entity) -> set[str]:
@@ -143,7 +154,7 @@ def _spatial_pick(state: ReferenceState, ids: list[str], spatial: list[str]) -> 
 
 
 def _kind(props: tuple[str, ...]) -> tuple[str, ...]:
-    return tuple(p for p in props if p not in SPATIAL)
+    return tuple(p for p in props if p not in SPATIAL and p != OTHER)
 
 
 def _memory_match(state: ReferenceState, pool: tuple[str, ...], props: tuple[str, ...]) -> list[str]:
@@ -199,7 +210,27 @@ def _consult(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceSt
     return state, _Outcome("resolved", rid, hypothesised=True)
 
 
+def _other(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+    """'The other one' / 'the other block': a thing of the kind said (else of the focused thing's
+    type) that is not the thing in focus."""
+    focused = [p for rid in state.focus if (p := _percept(state, grounding(state, rid))) is not None]
+    said = {word.rsplit("_", 1)[-1] for word in _kind(props)}  # "the other red_block": another block
+    kind = said - {"one", "thing", "object"} or ({focused[0].type} if focused else set())
+    if not kind:
+        return state, _Outcome("failed", reason="nothing has been mentioned for 'the other one' to differ from")
+    excluded = {p.id for p in focused}
+    seen = [p.id for p in state.percepts if p.id not in excluded and kind <= _percept_props(p)]
+    if len(seen) == 1:
+        state, rid = _new_entity(state, tuple(sorted(kind)), seen[0])
+        return state, _Outcome("resolved", rid)
+    if len(seen) > 1:
+        return state, _Outcome("ambiguous", candidates=tuple(seen))
+    return state, _Outcome("failed", reason=f"I see no other {' '.join(sorted(kind)).replace('_', ' ')}")
+
+
 def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], instruct: bool = False) -> tuple[ReferenceState, _Outcome]:
+    if OTHER in props:
+        return _other(state, props)
     if given == "inFocus":
         pool = state.focus + state.activated
         if not pool:
@@ -291,7 +322,8 @@ def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[st
 
     ps = [p for c in candidates if (p := _percept(state, c)) is not None]
     colours = {p.colour for p in ps}
-    noun = " ".join(k for k in _kind(props) if k not in colours).replace("_", " ")
+    types = {p.type for p in ps} | {p.type.rsplit("_", 1)[-1] for p in ps}
+    noun = " ".join(_singular(k, types) for k in _kind(props) if k not in colours).replace("_", " ")
     return ambiguity_question(noun or "one", [(p.colour, p.position, p.type) for p in ps])
 
 

@@ -24,6 +24,7 @@ class Tokens:
     robot_mentions: list[str] = field(default_factory=list)
     speaker_mentions: list[str] = field(default_factory=list)
     agent_mentions: dict[str, str] = field(default_factory=dict)  # a named agent's word -> its id
+    degree: str | None = None  # the first degree word's name ("a_bit" for "a bit"), see lexicon [degrees]
 
 
 def words(text: str, lexicon: Lexicon) -> list[str]:
@@ -78,6 +79,17 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     return out or ws
 
 
+def degree_of(ws: list[str], lexicon: Lexicon) -> str | None:
+    """The name of the first degree word in the words ("a little" -> a_bit), or None."""
+    longest = max((len(k) for k in lexicon.degrees), default=0)
+    for i in range(len(ws)):
+        for n in range(min(longest, len(ws) - i), 0, -1):
+            name = lexicon.degrees.get(tuple(ws[i : i + n]))
+            if name is not None:
+                return name
+    return None
+
+
 def task_name(ws: list[str]) -> str:
     """A task constant from its words: 'clean up' -> clean_up."""
     name = "_".join(re.sub(r"[^a-z0-9_]", "", w) for w in ws)
@@ -90,12 +102,13 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     s = lexicon.settings
     if len(text) > s.max_chars:
         raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
-    ws = without_degree(strip_addressing(words(text, lexicon), lexicon, robot_name), lexicon)
+    addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    ws = without_degree(addressed, lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:
         raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
-    out = Tokens(keys=[])
+    out = Tokens(keys=[], degree=degree_of(addressed, lexicon) if len(ws) < len(addressed) else None)
     names = {n.lower(): i for n, i in agents}
     i = 0
     name, spk = robot_name.lower(), speaker.lower()

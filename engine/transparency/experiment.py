@@ -148,7 +148,7 @@ def make_teacher(index: int, spec: world.TaskSpec, rng: np.random.Generator, mod
 
 # ---- the tabletop and demonstrating ----------------------------------------------------
 
-class _Table:
+class Table:
     """The kinematic tabletop: positions of the objects, heights kept."""
 
     def __init__(self, spec: world.TaskSpec, positions: dict[str, tuple[float, float, float]]):
@@ -171,7 +171,7 @@ class _Table:
         self.put(obj, x + r * math.cos(theta), y + r * math.sin(theta))
 
 
-def _rearranged(spec: world.TaskSpec, rng: np.random.Generator, noise: float) -> dict:
+def rearranged(spec: world.TaskSpec, rng: np.random.Generator, noise: float) -> dict:
     """The starting arrangement, as a person resets it by hand (movable objects jittered)."""
     out = {}
     for o in sorted(spec.objects, key=lambda o: o.id):
@@ -182,7 +182,7 @@ def _rearranged(spec: world.TaskSpec, rng: np.random.Generator, noise: float) ->
     return out
 
 
-def _intended(step: world.Step, teacher: Teacher, side: str, table: _Table) -> tuple[float, float]:
+def intended(step: world.Step, teacher: Teacher, side: str, table: Table) -> tuple[float, float]:
     """Where the teacher means to put the step's object: its target, or next to by their own notion."""
     if step.target is not None:
         return step.target
@@ -192,7 +192,7 @@ def _intended(step: world.Step, teacher: Teacher, side: str, table: _Table) -> t
 
 
 def _demonstrate(
-    state: learning.LearningState, spec: world.TaskSpec, teacher: Teacher, table: _Table,
+    state: learning.LearningState, spec: world.TaskSpec, teacher: Teacher, table: Table,
     models: relations.RelationModels, rng: np.random.Generator, first: bool,
 ) -> learning.LearningState:
     """One demonstration, from "I want to teach you…"/"Let me show you again" to "That's it"."""
@@ -209,7 +209,7 @@ def _demonstrate(
             table.nudge(str(rng.choice(others)), rng, 0.05, 0.20)
             state, _ = learning.end_move(state, table.beliefs(), models)
         state = learning.begin_move(state, table.beliefs())
-        table.put_by_hand(step.object, _intended(step, teacher, teacher.sides[i], table), teacher, rng)
+        table.put_by_hand(step.object, intended(step, teacher, teacher.sides[i], table), teacher, rng)
         if others and rng.random() < teacher.bump_rate:
             table.nudge(str(rng.choice(others)), rng, 0.01, 0.06)
         state, _ = learning.end_move(state, table.beliefs(), models)
@@ -250,8 +250,8 @@ def looks_right(teacher: Teacher, r: Relation, positions: dict) -> bool:
     }[r.name]
 
 
-def _placement_looks_right(spec: world.TaskSpec, teacher: Teacher, table: _Table, obj: str,
-                           where: tuple[float, float, float], to_come: set[str]) -> bool:
+def placement_looks_right(spec: world.TaskSpec, teacher: Teacher, table: Table, obj: str,
+                          where: tuple[float, float, float], to_come: set[str]) -> bool:
     """Does the robot's pointed place give obj its goal relations (those with objects already placed)?"""
     if obj not in {s.object for s in spec.steps}:
         return False  # the robot wants something moved that the task never moves
@@ -266,7 +266,7 @@ def _placement_looks_right(spec: world.TaskSpec, teacher: Teacher, table: _Table
 
 def _execute_ntt(state, spec, teacher, models, rng) -> tuple[learning.LearningState, bool]:
     """'Will you show me how to <task>?' without transparency: place where pointed, judge it."""
-    table = _Table(spec, _rearranged(spec, rng, 0.01))
+    table = Table(spec, rearranged(spec, rng, 0.01))
     state = learning.start_execution(state, seed=int(rng.integers(2**31)))
     to_come = {s.object for s in spec.steps}
     right = True
@@ -274,7 +274,7 @@ def _execute_ntt(state, spec, teacher, models, rng) -> tuple[learning.LearningSt
         state = learning.apply_clarification(state, clarify.DidThat())
         where = placement.placement(action, table.beliefs(), models).position
         to_come.discard(action.object)
-        right = right and _placement_looks_right(spec, teacher, table, action.object, where, to_come)
+        right = right and placement_looks_right(spec, teacher, table, action.object, where, to_come)
         table.put_by_hand(action.object, where, teacher, rng)
         state = learning.apply_clarification(state, clarify.MoveOn())
     return state, right and not to_come
@@ -287,7 +287,7 @@ def non_transparent(spec: world.TaskSpec, teacher: Teacher, models: relations.Re
     after: list[int] = []
     looked_wrong = False
     while True:
-        table = _Table(spec, _rearranged(spec, rng, 0.01 if after else 0.0))
+        table = Table(spec, rearranged(spec, rng, 0.01 if after else 0.0))
         state = _demonstrate(state, spec, teacher, table, models, rng, first=not after)
         after.append(_distance(spec, state))
         state, right = _execute_ntt(state, spec, teacher, models, rng)
@@ -300,7 +300,7 @@ def non_transparent(spec: world.TaskSpec, teacher: Teacher, models: relations.Re
 
 # ---- transparent: the dialogue -------------------------------------------------------------
 
-class _Listener:
+class Listener:
     """A TT teacher's reaction to what the robot says about one action."""
 
     def __init__(self, spec: world.TaskSpec, teacher: Teacher, obj: str):
@@ -361,7 +361,7 @@ def _action_point(spec: world.TaskSpec, state: learning.LearningState, obj: str)
     return len(normalised(action.objectives)), goal_distance(expert, action.objectives)
 
 
-def _understood(reply: clarify.GoalEdit, teacher: Teacher, rng: np.random.Generator) -> bool:
+def understood(reply: clarify.GoalEdit, teacher: Teacher, rng: np.random.Generator) -> bool:
     """Recognised by the speech recogniser and within the robot's grammar, after repeats."""
     if isinstance(reply, clarify.AlsoConsider) and rng.random() < teacher.unknown_relation:
         return False  # a relation the robot has no model for: nothing can be added
@@ -371,7 +371,7 @@ def _understood(reply: clarify.GoalEdit, teacher: Teacher, rng: np.random.Genera
 def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, int, int, tuple]:
     """The dialogue about the current action: (state, recognised, attempts, curve)."""
     obj = learning.current_action(state).object
-    listener = _Listener(spec, teacher, obj)
+    listener = Listener(spec, teacher, obj)
     curve = [_action_point(spec, state, obj)]
     made = attempts = 0
     while attempts < teacher.patience:
@@ -379,13 +379,9 @@ def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, 
         reply = listener.respond(said, rng)
         if reply is None:
             break
-        recognised = False
-        for _ in range(1 + teacher.repeats):
-            attempts += 1
-            if rng.random() >= teacher.miss_rate:
-                recognised = True
-                break
-        if not recognised or not _understood(reply, teacher, rng):
+        misses, recognised = times_missed(teacher, rng)
+        attempts += misses + recognised
+        if not recognised or not understood(reply, teacher, rng):
             continue
         state = learning.apply_clarification(state, reply)
         made += 1
@@ -395,13 +391,22 @@ def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, 
     return state, made, attempts, tuple(curve)
 
 
+def times_missed(teacher: Teacher, rng: np.random.Generator) -> tuple[int, bool]:
+    """How often the recogniser misses one reply the teacher says again up to `repeats`
+    times, and whether it was heard at last: one draw per saying."""
+    for misses in range(1 + teacher.repeats):
+        if rng.random() >= teacher.miss_rate:
+            return misses, True
+    return 1 + teacher.repeats, False
+
+
 def transparent(spec: world.TaskSpec, teacher: Teacher, models: relations.RelationModels,
                 rng: np.random.Generator) -> Session:
     """TT session: one demonstration, then the execution with the clarification dialogue."""
-    table = _Table(spec, _rearranged(spec, rng, 0.0))
+    table = Table(spec, rearranged(spec, rng, 0.0))
     state = _demonstrate(learning.LearningState(), spec, teacher, table, models, rng, first=True)
     after_demo = _distance(spec, state)
-    table = _Table(spec, _rearranged(spec, rng, 0.01))
+    table = Table(spec, rearranged(spec, rng, 0.01))
     state = learning.start_execution(state, seed=int(rng.integers(2**31)))
     made = attempts = 0
     curves = []
@@ -454,11 +459,11 @@ def _task_code(task: str) -> int:
     return _TASK_CODE.get(task, zlib.crc32(task.encode()) & 0xFFFF)
 
 
-def _session_rng(seed: int, task: Task, teacher: int, condition: str) -> np.random.Generator:
+def session_rng(seed: int, task: Task, teacher: int, condition: str) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, _task_code(task), teacher, 1 if condition == "NTT" else 2]))
 
 
-def _teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
+def teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, teacher, _task_code(task)]))
 
 
@@ -485,8 +490,20 @@ def relations_per_action(task: str) -> list[int]:
     return counts
 
 
+# How one session is taught: (condition, spec, teacher, models, rng) -> Session. The library's
+# own (below) by default; `engine.cli.study_sessions` teaches it through the engine instead.
+SessionRunner = Callable[[str, world.TaskSpec, Teacher, relations.RelationModels, np.random.Generator], Session]
+
+
+def library_session(condition: str, spec: world.TaskSpec, teacher: Teacher, models: relations.RelationModels,
+                    rng: np.random.Generator) -> Session:
+    """A session with the library's transitions called directly (no parser, dialogue or journal)."""
+    return (non_transparent if condition == "NTT" else transparent)(spec, teacher, models, rng)
+
+
 def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", model: dict | None = None,
-             only: str = "", progress: Callable[[int, int], None] | None = None) -> list[TeacherRow]:
+             only: str = "", progress: Callable[[int, int], None] | None = None,
+             session: SessionRunner = library_session) -> list[TeacherRow]:
     """Every teacher's sessions in one task (only="NTT"/"TT" skips the other condition)."""
     model = model or load_model()
     spec = world.load_task(task)
@@ -495,10 +512,9 @@ def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", mode
     rows = []
     for i in range(teachers):
         group = "" if design == "paired" else ("A" if i < size_a else "B")
-        teacher = make_teacher(i, spec, _teacher_rng(seed, key, i), model)
+        teacher = make_teacher(i, spec, teacher_rng(seed, key, i), model)
         todo = [c for c in conditions(key, group) if not only or c == only]
-        sessions = {c: (non_transparent if c == "NTT" else transparent)(spec, teacher, models, _session_rng(seed, key, i, c))
-                    for c in todo}
+        sessions = {c: session(c, spec, teacher, models, session_rng(seed, key, i, c)) for c in todo}
         rows.append(TeacherRow(i, group, sessions.get("NTT"), sessions.get("TT")))
         if progress is not None:
             progress(i + 1, teachers)
@@ -578,9 +594,10 @@ def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> 
 
 
 def run_experiment(task: Task, teachers: int = 18, seed: int = 0, progress: Callable[[int, int], None] | None = None,
-                   design: Design = "seed", model: dict | None = None) -> dict:
-    """Run the study for one task (the seed's design by default)."""
-    return summarise(task, run_rows(task, teachers, seed, design, model, progress=progress), design, seed)
+                   design: Design = "seed", model: dict | None = None, session: SessionRunner = library_session) -> dict:
+    """Run the study for one task (the seed's design by default; `session` teaches each session)."""
+    return summarise(task, run_rows(task, teachers, seed, design, model, progress=progress, session=session),
+                     design, seed)
 
 
 # ---- calibration ----------------------------------------------------------------------
@@ -721,6 +738,7 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
         f"{'Demonstrated twice':30}{result['demonstrated_twice']:>10}{seed['demonstrated_twice']:>22}",
         f"{'Raw relations per action':30}{' '.join(str(n) for n in result.get('raw_relations_per_action', [])):>10}"
         + ("   (seed: \"more than 30\")" if result.get("seed_task") == "door" else ""),
+        *([f"Sessions taught through the engine; journals: {result['journals']}"] if result.get("journals") else []),
         "",
         "Accuracy after each demonstration (mean task distance): "
         + "; ".join(f"{c} " + ", ".join(f"#{d['demonstration']} {_num(d['distance'])} (n={d['teachers']})"

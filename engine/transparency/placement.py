@@ -12,6 +12,7 @@ compromise found.
 from __future__ import annotations
 
 import math
+from typing import Mapping, Sequence
 
 import msgspec
 import numpy as np
@@ -39,7 +40,7 @@ class Placement(msgspec.Struct, frozen=True):
         return not self.unsatisfied
 
 
-def _implied_position(r: Relation, obj: str, pos: dict, model: rel.RelationModel) -> np.ndarray:
+def _implied_position(r: Relation, obj: str, pos: Mapping, model: rel.RelationModel) -> np.ndarray:
     other = r.b if r.a == obj else r.a
     sign = 1.0 if r.a == obj else -1.0
     p_other = np.asarray(pos[other], float)
@@ -51,14 +52,17 @@ def _implied_position(r: Relation, obj: str, pos: dict, model: rel.RelationModel
     return p_other + model.mean[0] * unit
 
 
-def _terms(action: PlanAction, pos: dict) -> list[Relation]:
+def _terms(action: PlanAction, pos: Mapping) -> list[Relation]:
     obj = action.object
     return [r for r in action.objectives if obj in (r.a, r.b) and r.a != r.b and r.a in pos and r.b in pos]
 
 
 def start_position(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.RelationModels) -> np.ndarray:
     """The Nelder-Mead start of 5.3: the average of the positions the first two relations' means imply."""
-    pos = beliefs.positions()
+    return _start(action, beliefs.positions(), models)
+
+
+def _start(action: PlanAction, pos: Mapping[str, Sequence[float]], models: rel.RelationModels) -> np.ndarray:
     terms = _terms(action, pos)
     if not terms:
         return np.asarray(pos[action.object], float)
@@ -68,11 +72,19 @@ def start_position(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.Re
 
 def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.RelationModels) -> Placement:
     """Best position for `action.object` given its objectives and the current beliefs."""
-    obj = action.object
     pos = beliefs.positions()
-    if obj not in pos:
-        raise KeyError(f"no belief about {obj!r}")
-    terms = _terms(action, pos)
+    if action.object not in pos:
+        raise KeyError(f"no belief about {action.object!r}")
+    return best_position(action.object, action.objectives, pos, models)
+
+
+def best_position(obj: str, relations: tuple[Relation, ...], pos: Mapping[str, Sequence[float]],
+                  models: rel.RelationModels) -> Placement:
+    """The Nelder-Mead search of 5.3 for `obj` among `pos` (id -> x, y, z in the relation
+    models' frame): the position that maximises the joint density of the relations involving
+    `obj`, repaired toward two deviations when one is left false; its height kept. Shared by the
+    task learner (`placement`) and the goal manager's placing (`engine.goals.placing`)."""
+    terms = _terms(PlanAction(obj, tuple(relations)), pos)
     here = np.asarray(pos[obj], float)
     if not terms:
         return Placement(obj, tuple(map(float, here)), (), (), 0.0)
@@ -89,14 +101,18 @@ def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.Relatio
     inv_d = np.asarray([1.0 / m.cov[0][0] for m, p in zip(ms, is_pos) if not p], float)
     const = sum(-0.5 * (np.linalg.slogdet(np.asarray(m.cov))[1] + len(m.mean) * math.log(2 * math.pi)) for m in ms)
 
+    pos_at, dist_at = np.flatnonzero(is_pos), np.flatnonzero(~is_pos)  # an empty part is skipped
+
     def squared(xy: np.ndarray) -> np.ndarray:
         """Squared Mahalanobis distance of every term, in the order of `terms`."""
         v = signs * (np.array([xy[0], xy[1], z]) - others)
         out = np.empty(len(ms))
-        x = v[is_pos] - means_p
-        out[is_pos] = np.einsum("ni,nij,nj->n", x, inv_p, x)
-        d = np.linalg.norm(v[~is_pos], axis=1) - means_d
-        out[~is_pos] = d * d * inv_d
+        if pos_at.size:
+            x = v[pos_at] - means_p
+            out[pos_at] = np.einsum("ni,nij,nj->n", x, inv_p, x)
+        if dist_at.size:
+            d = np.linalg.norm(v[dist_at], axis=1) - means_d
+            out[dist_at] = d * d * inv_d
         return np.maximum(out, 0.0)
 
     def rel_positions(xy: np.ndarray) -> list[np.ndarray]:
@@ -110,7 +126,7 @@ def placement(action: PlanAction, beliefs: beliefs_.Beliefs, models: rel.Relatio
         d = np.sqrt(squared(xy))
         return float(np.sum(np.maximum(0.0, d - (models.threshold - _MARGIN)) ** 2))
 
-    start = start_position(PlanAction(obj, tuple(terms)), beliefs, models)[:2]
+    start = _start(PlanAction(obj, tuple(terms)), pos, models)[:2]
     opts = {"xatol": 1e-5, "fatol": 1e-9, "maxiter": 2000}
     best = optimize.minimize(neg_log_joint, start, method="Nelder-Mead", options=opts).x
     if excess(best) > 0.0:

@@ -424,8 +424,8 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
                 if first.is_set() and any(a.source == "sim" and a.idle and a.quiescent for a in codec.decode_acks(payload)):
                     settled.set()
 
-            teacher_bus.subscribe(out_key(SETTINGS.session, "action"), on_action)
-            teacher_bus.subscribe(out_key(SETTINGS.session, "ack"), on_ack)
+            teacher_bus.subscribe(out_key(SETTINGS.session, "sim", "action"), on_action)
+            teacher_bus.subscribe(out_key(SETTINGS.session, "sim", "ack"), on_ack)
             # n after a random pause; mixed in, half as many again right after the engine said it
             # was idle (just after a tick, from hot threads), for comparison
             plan = [True] * n + [False] * (n // 2)
@@ -592,30 +592,30 @@ def bench_simulation() -> None:
 
 
 def bench_handover_trials(n: int, workers: int = 2) -> None:
-    """Generated handover trials (adapters/sim/generate.py) in SAPIEN, split over `workers`
-    processes: the success rate of the physically possible ones, the impossible ones refused
-    with the true reason, failures by reason. The baseline: the same trials on the kinematic
-    tabletop, in this run. 40 SAPIEN trials took 341 s on two busy cores; 200 (TEACHBUS_TRIALS=200)
-    would take about half an hour, so `make bench` runs 40 by default."""
-    from tests.sim.trials import Verdict, summary
+    """Generated handover trials (adapters/sim/generate.py) in SAPIEN, shared out over `workers`
+    processes (`tests.sim.trials.run_seeds`, seeded and sorted: the same figures whichever
+    process ran which trial): the success rate of the physically possible ones, the impossible
+    ones refused with the true reason, failures by reason, seconds per trial. The baseline: the
+    same trials on the kinematic tabletop, in this run. `make bench` runs 200
+    (TEACHBUS_TRIALS=n for another count)."""
+    from tests.sim.trials import run_seeds, summary
 
-    def run(physics: bool) -> tuple[list[Verdict], float]:
+    def run(physics: bool) -> tuple[dict, float]:
         start = time.perf_counter()
-        share = -(-n // workers)
-        cmds = [[sys.executable, "-m", "tests.sim.trials", "--first", str(1 + k * share), "--count",
-                 str(min(share, n - k * share))] + (["--physics"] if physics else []) for k in range(workers) if k * share < n]
-        procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) for cmd in cmds]
-        verdicts = [Verdict(**json.loads(line)) for p in procs for line in p.communicate()[0].splitlines() if line.startswith("{")]
-        return verdicts, time.perf_counter() - start
+        verdicts = run_seeds(range(1, n + 1), physics, workers)
+        return summary(verdicts), time.perf_counter() - start
 
-    tabletop, _ = run(physics=False)
-    sapien, wall = run(physics=True)
-    ours, base = summary(sapien), summary(tabletop)
+    base, base_wall = run(physics=False)
+    ours, wall = run(physics=True)
     emit({"figure": "handover_trials_success_rate", "trials": ours["trials"], "value": ours["success_rate"],
           "baseline": "the same trials on the kinematic tabletop", "baseline_value": base["success_rate"],
           "possible": ours["possible"], "impossible": ours["impossible"], "refused_with_reason": ours["refused_with_reason"],
           "failures_by_reason": ours["failures_by_reason"], "failed_trials": ours["failed_trials"],
-          "tabletop_failed_trials": base["failed_trials"], "wall_s": round(wall, 1), "target": ">= 0.95 of possible trials"})
+          "tabletop_failed_trials": base["failed_trials"], "workers": workers, "wall_s": round(wall, 1),
+          "seconds_per_trial": ours["seconds_per_trial"], "slowest_trial_s": ours["slowest_trial_s"],
+          "tabletop_seconds_per_trial": base["seconds_per_trial"], "tabletop_wall_s": round(base_wall, 1),
+          "target": ">= 0.95 of possible trials, every impossible one refused with the true reason",
+          "met": (ours["success_rate"] or 0) >= 0.95 and ours["refused_with_reason"] == ours["impossible"]})
 
 
 def bench_durability(n_latency: int, n_ingest: int, rounds: int) -> None:
@@ -696,7 +696,7 @@ def main(argv: list[str] | None = None) -> int:
         "corpus": bench_corpus,
         "contexts": lambda: bench_contexts(q),
         "sim": bench_simulation,
-        "handover_trials": lambda: bench_handover_trials(10 if q else int(os.environ.get("TEACHBUS_TRIALS", "40"))),
+        "handover_trials": lambda: bench_handover_trials(10 if q else int(os.environ.get("TEACHBUS_TRIALS", "200"))),
         "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),
         "state": lambda: bench_soak(soak_s, state=True, rounds=2 if q else 3),
     }

@@ -14,6 +14,7 @@ from engine.contexts import subsystem as contexts
 from engine.contexts.experiment import GOAL, layout
 from engine.contexts.rfid import ReaderModel, ranged, read
 from engine.settings import Settings
+from schemas import events, inputs
 
 GOAL_WORDS = GOAL.replace(" ", "_")
 
@@ -107,3 +108,18 @@ def record_session(log: Path | str, seed: int = 6, demos: int = 4):
         teleop.say("human", "Take the rubble from the human")
         engine.journal.close()
     return engine, teleop
+
+
+def asked_after_learning(journal, request: str = "Take the rubble from the human"):
+    """A fresh engine given a recorded session's inputs up to the contexts being learned, then
+    the teacher's `request`: (engine, the learning's seq, each source's last input id, now)."""
+    engine = app.fresh_engine(app.settings_from_metadata(journal.metadata))
+    learned = next(e.seq for e in journal.entries if isinstance(e.record, events.ContextsLearned))
+    for e in journal.entries[:learned]:
+        if e.is_input:
+            engine.accept_input(e.record)
+    now = engine.state["intake"].clock_ns
+    ids = {e.record.source: e.record.input_id for e in journal.entries[:learned] if e.is_input}
+    engine.accept_input(inputs.Input(source="teacher", input_id=ids["teacher"] + 1, time_ns=now,
+                                     body=inputs.Utterance(speaker="human", text=request)))
+    return engine, learned, ids, now

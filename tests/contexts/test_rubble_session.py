@@ -2,7 +2,7 @@
 tele-operates four demonstrations through the engine (the goal manager carries each command out
 in the SAPIEN rubble world over the bus adapter), the contexts are learned, and "Take the rubble
 from the human" is carried out, context by context, as goal-manager goals, until the rubble lies
-at the safe sign. The journal replays exactly."""
+at the safe sign; a stroll is cut short when what it looks for is read. The journal replays exactly."""
 
 from __future__ import annotations
 
@@ -23,6 +23,7 @@ from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events, inputs
+from tests.contexts.rubble_engine import asked_after_learning
 
 SCRIPT = Path(__file__).resolve().parents[1] / "sessions" / "rubble.txt"
 GOAL = "Take the Rubble from Human"
@@ -92,9 +93,13 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     done = [r.context for r in _records(read, events.ContextDone)]
     assert started == list(CONTEXTS) and done == list(CONTEXTS)
     assert [(r.goal, r.done) for r in _records(read, events.CarryingDone)] == [(GOAL, CONTEXTS)]
-    # Every step chosen is a goal_submitted right after it, which the goal manager carried out.
+    # Every step chosen is a goal_submitted right after it, which the goal manager carried out or,
+    # cut short by the contexts subsystem, cancelled.
     submitted = {(e.record.cause, e.record.goal): e for e in _events(read, events.GoalSubmitted)}
     outcome = {e.record.goal_id: "succeeded" for e in _events(read, events.GoalSucceeded)}
+    preempted = {r.goal_id: r for r in _records(read, events.ContextPreempted)}
+    outcome.update((r.goal_id, "cut short") for r in _records(read, events.GoalFailed)
+                   if r.code == "cancelled" and r.goal_id in preempted)
     requested = {e.record.goal_id: e.record for e in _events(read, events.ActionRequested)}
     steps = []
     for e in _events(read, events.ContextStepChosen):
@@ -102,7 +107,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
         goal = submitted[(p.cause, p.step)]
         assert (goal.record.requester, goal.record.purpose) == ("contexts", "carry") and goal.seq > e.seq
         goal_id = goal.seq
-        assert outcome.get(goal_id) == "succeeded", p
+        assert outcome.get(goal_id) == ("cut short" if goal_id in preempted else "succeeded"), p
         action = requested[goal_id]
         assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == p.step
         steps.append((goal_id, p.context, p.phase, p.step))
@@ -114,7 +119,13 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     for context in CONTEXTS:
         assert all(phase == "stroll" for phase, _ in by_context[context][:-2 if context == "Move Rubble" else -1])
     assert state["contexts"].carrying is None and state["contexts"].holding is None
-    assert not _events(read, events.GoalFailed)
+    assert len(_events(read, events.GoalFailed)) == len(preempted)  # nothing failed; only steps cut short
+    # Each context's stroll ends once what it looks for is read (John; the safe sign), not at its waypoint.
+    cut = [(r.context, r.because, r.attention, r.step.startswith("goToLocation(self,xy_")) for r in preempted.values()]
+    assert cut == [("Find Human", "attention_found", "John", True), ("Move Rubble", "attention_found", "Safe Sign", True)]
+    for goal_id, r in preempted.items():
+        after = [p for (cause, _), p in submitted.items() if cause > goal_id and p.record.purpose == "carry"]
+        assert after and min(after, key=lambda p: p.seq).record.goal == f"goToLocation(self,{carrying.entity(r.attention)})"
 
 
 def test_the_rubble_ends_at_the_safe_sign(run):
@@ -187,15 +198,7 @@ def test_a_failed_step_is_said_with_its_reason_and_ends_the_goal(run):
     """The session's inputs up to the learning, again through a fresh engine; then the request,
     and the first step's action fails in the world."""
     _, read, _, _, _, _ = run
-    engine = app.fresh_engine(app.settings_from_metadata(read.metadata))
-    learned = _events(read, events.ContextsLearned)[0].seq
-    for e in read.entries[:learned]:
-        if e.is_input:
-            engine.accept_input(e.record)
-    now = engine.state["intake"].clock_ns
-    ids = {e.record.source: e.record.input_id for e in read.entries[:learned] if e.is_input}
-    engine.accept_input(inputs.Input(source="teacher", input_id=ids["teacher"] + 1, time_ns=now,
-                                     body=inputs.Utterance(speaker="human", text="Take the rubble from the human")))
+    engine, learned, ids, now = asked_after_learning(read)
     asked = [e.record for e in engine.journal.entries if isinstance(e.record, events.ActionRequested)][-1]
     assert asked.name == "goToLocation" and engine.state["contexts"].carrying.goal_id == asked.goal_id
     engine.accept_input(inputs.Input(source=rubble_adapter.ADAPTER, input_id=ids[rubble_adapter.ADAPTER] + 1, time_ns=now,
@@ -209,6 +212,75 @@ def test_a_failed_step_is_said_with_its_reason_and_ends_the_goal(run):
     updates = [r.carrying for r in tail if isinstance(r, events.CarryingUpdated)]
     assert updates[-1] is None and all(c is not None for c in updates[:-1])
     assert engine.state["contexts"].carrying is None and engine.registry.idle(engine.state)
+
+
+def _read_out(ids, time_ns, robot, tags):
+    """One read-out of the rubble adapter's reader: the robot's pose and each tag where it was read."""
+    pose = lambda x, y: (x, y, 0.0, 1.0, 0.0, 0.0, 0.0)  # noqa: E731
+    ids[rubble_adapter.ADAPTER] += 1
+    objects = tuple(inputs.ObjectPercept(id=tag, type="tag", colour="none", size=(0.05, 0.05, 0.01), pose=pose(*xy))
+                    for tag, xy in sorted(tags.items()))
+    body = inputs.Percepts(objects=objects, agents=(inputs.AgentPercept(id="self", kind="robot", name="Simon",
+                                                                        pose=pose(*robot)),))
+    return inputs.Input(source=rubble_adapter.ADAPTER, input_id=ids[rubble_adapter.ADAPTER], time_ns=time_ns, body=body)
+
+
+def test_a_step_whose_effect_comes_to_hold_mid_way_is_cut_short_and_the_next_context_starts(run):
+    """The session's inputs up to the learning through a fresh engine, then the request: the robot
+    strolls; John walks up with the stone and is read within a metre at three read-outs in a row.
+    The stroll's goal is cancelled (the adapter stops the robot), Find Human is done, and Get
+    Rubble's grip is asked for, at the same read-out; the journal replays exactly."""
+    _, read, _, _, _, _ = run
+    engine, learned, ids, now = asked_after_learning(read)
+    stroll = [e.record for e in engine.journal.entries if isinstance(e.record, events.ActionRequested)][-1]
+    assert engine.state["contexts"].carrying.phase == "stroll" and stroll.name == "goToLocation"
+    start = len(engine.journal.entries)
+    john, stone = "E200-0001", STONE1
+    for k in range(1, 4):
+        engine.accept_input(_read_out(ids, now + k * 200_000_000, (0.5, 0.0), {john: (1.3, 0.0), stone: (1.2, 0.2)}))
+    tail = [e.record for e in engine.journal.entries[start:] if not isinstance(e.record, (inputs.Input, events.NetworkActivated))]
+    kinds = [type(r).__name__ for r in tail]
+    cut = kinds.index("ContextPreempted")
+    assert kinds[cut:cut + 2] == ["ContextPreempted", "GoalCancelRequested"]
+    assert tail[cut].because == "effect_holds" and tail[cut].goal_id == stroll.goal_id
+    cancelled = next(r for r in tail if isinstance(r, events.ActionCancelled))
+    failed = next(r for r in tail if isinstance(r, events.GoalFailed))
+    assert cancelled.request_id == stroll.request_id and (failed.goal_id, failed.code) == (stroll.goal_id, "cancelled")
+    done = next(r for r in tail if isinstance(r, events.ContextDone))
+    started = next(r for r in tail if isinstance(r, events.ContextStarted))
+    asked = [r for r in tail if isinstance(r, events.ActionRequested)]
+    assert (done.context, started.context) == ("Find Human", "Get Rubble")
+    assert [(a.name, a.args) for a in asked] == [("grip", ("stone1",))]
+    assert kinds.index("ActionCancelled") < kinds.index("GoalFailed") < kinds.index("ContextDone") < kinds.index("ActionRequested")
+    said = [r.text for r in tail if isinstance(r, events.Said)]
+    assert said == []  # a step cut short is not a failure to tell anyone about
+    assert engine.state["goals"].records[str(stroll.goal_id)].status == "cancelled"
+    assert check(engine.journal.entries, read.metadata).divergence is None
+
+
+def test_a_cancel_stops_the_robot_where_it_is_and_no_result_is_reported():
+    class Client:
+        def send(self, body, time_ns=0):
+            pass
+
+    world = session.load_world("rubble")
+    adapter = rubble_adapter.RubbleAdapter(world, Client())
+    from schemas import codec
+
+    adapter._queue(codec.encode(events.ActionRequested(cause=1, request_id=5, goal_id=1, adapter="sim_rubble",
+                                                       actor="self", name="goToLocation", args=("xy_5.000_0.000",))))
+    adapter.apply_requests()
+    for _ in range(3):
+        world.tick()
+    moved = world.robot_xy
+    assert moved[0] > 0.3
+    adapter._queue(codec.encode(events.ActionCancelled(cause=2, request_id=5, reason="cut short")))
+    adapter.apply_requests()
+    for _ in range(5):
+        world.tick()
+    assert world.robot_xy == moved and adapter._finished_actions() == []
+    h = world.start("self", "goToLocation", ["xy_0.000_0.000"])  # free for the next step at once
+    assert world.result(h) is None
 
 
 # --- pieces ------------------------------------------------------------------------------

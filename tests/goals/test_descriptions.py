@@ -66,7 +66,7 @@ def test_a_description_that_fits_nothing_or_several_objects_is_answered_in_words
     asl.write_text("action tidy(?actor,?arg_1)\n  ?actor.graspObject(the_red_cup)\nend\n"
                    "action stack(?actor,?arg_1)\n  ?actor.graspObject(the_block)\nend\n")
     s = run_session("human: Tidy up.\nhuman: Stack up.\n", knowledge=asl)
-    assert s.replies == ["I could not find the red cup.", "Which block do you mean: the blue block or the red block?"]
+    assert s.replies == ["I could not find the red cup.", "Which block do you mean, the blue one or the red one?"]
     assert not s.events("action_requested")
     assert s.replays_exactly()
 

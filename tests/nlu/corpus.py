@@ -26,6 +26,7 @@ from engine import app
 from engine.journal import MemoryJournal
 from engine.nlu import parser
 from engine.settings import Settings
+from replay.check import check
 from schemas import codec, events, inputs
 
 CORPUS = Path(__file__).with_name("corpus.toml")
@@ -43,8 +44,10 @@ _REFUSED = re.compile(r"^(Sorry, I (don't|do not) know how|I will not|I won't|I 
 _FAILED = re.compile(r"^(I could not|I was not able|I did not see|I took too long|I stopped \w+ing|The simulation"
                      r"|I did not add|The \w+ adapter)")
 _UNDERSTOOD = re.compile(r"^(Ok[.,!]|Okay|All right|I stopped\.|I will |I already know how to .*will replace it)")
-# A note that follows a reply and takes its class: "I did not add that step to wave." after a failed step.
-_NOTE = re.compile(r"^I did not add that step")
+# A note that takes the class of the reply it goes with: "I did not add that step to wave." after
+# a failed step; the side a placement took, said before it is done ("I will put the knife to the
+# left of the plate, as you see it.").
+_NOTE = re.compile(r"^(I did not add that step|I will (put|move) .*, as (you|I) see it\.$)")
 _SOCIAL = re.compile(r"^(Hello|Hi|Good (morning|afternoon|evening)|You are welcome|You're welcome|Goodbye|Bye"
                      r"|Thank you|Nice to)")
 
@@ -111,6 +114,7 @@ class Table:
     """The handover scene's tabletop and an engine, in lockstep in this thread (the adapter's client is us)."""
 
     def __init__(self, settings: Settings = Settings(), scene: str = "handover") -> None:
+        self.settings = settings
         self.journal = MemoryJournal()
         self.engine = app.fresh_engine(settings, self.journal)
         self._ids: dict[str, int] = {}
@@ -153,6 +157,29 @@ class Table:
                 return True
             self.sim.period()
         return False
+
+    @classmethod
+    def after(cls, *lines: str) -> "Table":
+        """A table on which these script lines were said or done, in order."""
+        table = cls()
+        for line in lines:
+            table.line(line)
+        return table
+
+    # --- what happened ----------------------------------------------------------------------
+    def requested(self, since: int = 0) -> list[tuple[str, tuple[str, ...]]]:
+        """The primitives asked of the world: (name, args)."""
+        return [(r.name, r.args) for r in self.records(events.ActionRequested, since)]
+
+    def records(self, kind: type, since: int = 0) -> list:
+        return [e.record for e in self.journal.entries[since:] if isinstance(e.record, kind)]
+
+    def said(self, since: int = 0) -> list[str]:
+        return [r.text for r in self.records(events.Said, since)]
+
+    def replays(self) -> bool:
+        """Whether `replay --check` decides the journal again identically."""
+        return check(self.journal.entries, app.settings_metadata(self.settings)).divergence is None
 
     def say(self, text: str, speaker: str = "human") -> list:
         return self.send(inputs.Utterance(speaker=speaker, text=text), self.sim.world.time_ns, source="teacher")

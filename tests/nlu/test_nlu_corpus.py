@@ -15,7 +15,7 @@ from schemas import events
 from tests.nlu import corpus
 
 # Measured share as expected, minus a margin of about two points; raise it as the corpus improves.
-FLOOR = 0.94  # measured 0.966 (393 of 407) on 2026-12-16
+FLOOR = 0.96  # measured 0.985 (446 of 453), then 0.978 (489 of 500; the misses not the parser's) on 2026-12-16
 
 
 @pytest.fixture(scope="module")

@@ -6,6 +6,8 @@ JSON list, in order, on that one session (so on one link, in order):
     ["put", key, text]             publish `text` (UTF-8) on `key`
     ["put_b64", key, data]         publish base64 `data` on `key`
     ["put_many", key, template, n] publish `template` with {i} replaced by 1..n
+    ["put_stdin", key]             publish the next line read from stdin (the test writes it
+                                   when the moment comes)
     ["token", key]                 declare a liveliness token
     ["drop", key]                  undeclare the token declared on `key`
     ["subscribe", key, text]       subscribe to `key` and read whatever comes (to be stopped);
@@ -64,13 +66,14 @@ def run(bus: buses.ZenohBus, steps: list[list]) -> None:
             key, template, n = args
             for i in range(1, n + 1):
                 bus.put(key.replace("{i}", str(i)), template.replace("{i}", str(i)).encode())
+        elif what == "put_stdin":
+            bus.put(args[0], sys.stdin.readline().rstrip("\n").encode())
         elif what == "token":
             tokens[args[0]] = bus.token(args[0])
         elif what == "drop":
             tokens.pop(args[0]).undeclare()
         elif what == "subscribe":
-            text = args[1]
-            bus.subscribe(args[0], first_time(lambda: print(text, flush=True)))
+            bus.subscribe(args[0], first_time(lambda text=args[1]: print(text, flush=True)))
         elif what == "serve":
             answer = args[1].encode()
             bus.serve(args[0], lambda: answer)

@@ -112,6 +112,16 @@ class Peer:
         with self._cond:
             return self._cond.wait_for(lambda: text in self._lines, timeout=timeout_s)
 
+    def tell(self, line: str) -> None:
+        """Write `line` to the peer's stdin (what a `put_stdin` step publishes)."""
+        self.proc.stdin.write(line + "\n")
+        self.proc.stdin.flush()
+
+    def lines(self) -> list[str]:
+        """The `say` lines printed so far."""
+        with self._cond:
+            return list(self._lines)
+
     def close(self, timeout_s: float = 20.0) -> str:
         """End the peer; what it wrote on stderr."""
         try:
@@ -139,6 +149,18 @@ def inputs_from(records: list[dict], source: str) -> list[dict]:
     """The journaled inputs (as published on `events`) from `source`."""
     return [m for m in records if m["topic"].startswith("in/") and m["record"].get("source") == source]
 
+
+# The head of an access file with the engine and the teacher, as the access-file tests give them.
+ENGINE_AND_TEACHER = '''
+session = "default"
+[engine]
+password = "engine-secret"
+[[identity]]
+name = "teacher"
+password = "teacher-secret"
+sources = ["teacher"]
+kinds = ["utterance", "tutor_command"]
+'''
 
 # The simulation's and a read-only observer's identities, as every access-file test gives them.
 SIM_AND_OBSERVER = '''[[identity]]

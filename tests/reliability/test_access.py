@@ -29,18 +29,9 @@ from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import codec, events, inputs, keys
-from tests.reliability.helpers import SIM_AND_OBSERVER, Journaled, env, handover_lines, spoken, stop
+from tests.reliability.helpers import ENGINE_AND_TEACHER, SIM_AND_OBSERVER, Journaled, env, handover_lines, spoken, stop
 
-ACCESS = '''
-session = "default"
-[engine]
-password = "engine-secret"
-[[identity]]
-name = "teacher"
-password = "teacher-secret"
-sources = ["teacher"]
-kinds = ["utterance", "tutor_command"]
-''' + SIM_AND_OBSERVER + '''[[identity]]
+ACCESS = ENGINE_AND_TEACHER + SIM_AND_OBSERVER + '''[[identity]]
 name = "intruder"
 password = "intruder-secret"
 sources = ["intruder"]

@@ -114,7 +114,7 @@ def test_a_stream_of_percepts_is_acknowledged_a_run_at_a_time_and_each_input_get
     shell.start()  # inputs wait in the shell's inbox until `process`
     client = AdapterClient(buses.LocalBus(hub), SETTINGS.session, "sim").start()
     ack_messages: list[list[inputs.Ack]] = []
-    buses.LocalBus(hub).subscribe(keys.out_key(SETTINGS.session, "ack"), lambda k, p: ack_messages.append(codec.decode_acks(p)))
+    buses.LocalBus(hub).subscribe(keys.ack_key(SETTINGS.session, "sim"), lambda k, p: ack_messages.append(codec.decode_acks(p)))
     knife = inputs.ObjectPercept("knife", "knife", "silver", (0.2, 0.02, 0.02), (0.4, 0.2, 0.01, 1, 0, 0, 0))
     sent = [client.send(inputs.Percepts(objects=(knife,)), time_ns=i) for i in range(1, 7)]
 

@@ -85,7 +85,7 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
                 if ack.accepted and ack.seq > 0:
                     acked.append((ack.source, ack.input_id))
 
-        bus.subscribe(keys.out_key("default", "ack"), on_ack)
+        bus.subscribe(keys.out_key("default", "*", "ack"), on_ack)
         killer = Killer(settings, log, endpoint, points, journaled)
         try:
             assert session.wait_for_engine(bus, settings.session)

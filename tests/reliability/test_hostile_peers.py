@@ -177,12 +177,21 @@ def test_made_up_sources_do_not_lock_out_the_teacher(open_engine, tmp_path):
     assert {"teacher", "sim", "tutor1"} <= sources
 
 
-def test_the_default_bus_is_closed():
-    """With no configuration a session listens on loopback only and gossips to no one."""
+def test_the_default_bus_is_closed(tmp_path):
+    """With no configuration a session listens on loopback only and gossips to no one; one that
+    connects (an adapter) listens nowhere, nor does an identity's session made from an access
+    file: no peer but the one it connected to can hand it acks or effects."""
     conf = buses.zenoh_config(buses.BusConfig())
     assert json.loads(conf.get_json("listen/endpoints")) == ["tcp/127.0.0.1:0"]
     assert json.loads(conf.get_json("scouting/gossip/enabled")) is False
     assert json.loads(conf.get_json("scouting/multicast/enabled")) is False
+    adapter = buses.zenoh_config(buses.BusConfig(connect=("tcp/127.0.0.1:7447",)))
+    assert json.loads(adapter.get_json("listen/endpoints")) == []
+    toml = tmp_path / "access.toml"
+    toml.write_text(ACCESS)
+    files = access.zenoh_files(access.load(toml), tmp_path / "zenoh")
+    identity = buses.zenoh_config(buses.BusConfig(config_file=str(files["alice"])))
+    assert json.loads(identity.get_json("listen/endpoints")) == []
 
 
 def test_a_peer_of_the_engine_is_not_introduced_to_the_simulation(open_engine):
@@ -194,10 +203,10 @@ def test_a_peer_of_the_engine_is_not_introduced_to_the_simulation(open_engine):
     seen = Seen()
     with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as sim_bus:
         assert session.wait_for_engine(sim_bus, S)
-        sim_bus.subscribe(keys.out_key(S, "action"), lambda key, payload: seen.add(key))
+        sim_bus.subscribe(keys.out_key(S, "sim", "action"), lambda key, payload: seen.add(key))
         sim_bus.watch_liveliness(keys.alive_key(S, "attacker"), lambda key, alive: seen.add(key))
         steps = [["token", keys.alive_key(S, "attacker")], ["say", "ready"]] + \
-                [["put", keys.out_key(S, "action"), forged]] * 100 + [["wait_stdin"]]
+                [["put", keys.out_key(S, "sim", "action"), forged]] * 100 + [["wait_stdin"]]
         with Peer(steps, connect=(endpoint,)) as attacker:
             assert attacker.said("ready")
             # gossip introduced such a peer within 3 s
@@ -230,18 +239,20 @@ class Seen:
 
 
 def test_an_adapter_ignores_acks_it_can_tell_are_forged(open_engine):
-    """A peer that reaches the teacher directly forges acks: one for 4,000,000,000 inputs, one
-    for ids never sent, and, while the engine is down, one for the input just sent."""
+    """A peer that reaches the teacher directly (a teacher that listens) forges acks: one for
+    4,000,000,000 inputs, one for ids never sent (taken at most as ids someone else used: the
+    teacher numbers its next input above them), and, while the engine is down, one for the
+    input just sent."""
     endpoint, log, engine = open_engine
     teacher_endpoint = session.free_endpoint()
-    marker = keys.out_key(S, "marker")  # on the acks' own priority: it arrives after them
+    marker = keys.out_key(S, "teacher", "marker")  # on the acks' own priority: it arrives after them
 
     def ack(input_id: int, count: int = 1) -> str:
         return codec.encode([inputs.Ack(source="teacher", input_id=input_id, seq=FORGED_SEQ, accepted=True, count=count)]).decode()
 
     def forge(*acks: str, mark: str) -> None:
-        steps = [["wait_matching", keys.out_key(S, "ack")], ["wait_matching", marker]]
-        steps += [["put", keys.out_key(S, "ack"), a] for a in acks] + [["put", marker, mark]]
+        steps = [["wait_matching", keys.ack_key(S, "teacher")], ["wait_matching", marker]]
+        steps += [["put", keys.ack_key(S, "teacher"), a] for a in acks] + [["put", marker, mark]]
         with Peer(steps, connect=(teacher_endpoint,)):
             assert seen.wait_for(mark)
 
@@ -264,3 +275,131 @@ def test_an_adapter_ignores_acks_it_can_tell_are_forged(open_engine):
     read = read_journal(log)
     said = [(e.record.body.text, e.seq) for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Utterance)]
     assert said == [("Look up.", first.seq), ("Look down.", second.seq)]
+
+
+class LosingFirstUtterance:
+    """A teacher's bus whose first utterance after `arm()` is lost on the way (so it is still in
+    flight, unacknowledged, when a forger's input overtakes it)."""
+
+    def __init__(self, bus: buses.ZenohBus) -> None:
+        self._bus = bus
+        self._armed = False
+        self.lost = threading.Event()
+
+    def arm(self) -> None:
+        self._armed = True
+
+    def put(self, key: str, payload: bytes) -> None:
+        if self._armed and "/in/utterance/" in key:
+            self._armed = False
+            self.lost.set()
+            return
+        self._bus.put(key, payload)
+
+    def __getattr__(self, name: str):
+        return getattr(self._bus, name)
+
+
+def journaled_utterances(log) -> list[tuple[str, str, int]]:
+    read = read_journal(log)
+    return [(e.record.source, e.record.body.text, e.record.input_id) for e in read.entries
+            if e.is_input and isinstance(e.record.body, inputs.Utterance)]
+
+
+def test_one_forged_input_does_not_lock_out_the_real_sender(open_engine):
+    """No access file: a peer sends as the teacher with an id 4,096 past the teacher's last, the
+    farthest the engine takes. Its ack, addressed to the teacher, tells the teacher those ids are
+    taken: the input the teacher had in flight is renumbered above them and applied, and so is
+    the next; neither is acknowledged as a duplicate it never was."""
+    endpoint, log, _ = open_engine
+    jump = SETTINGS.limits.max_id_jump
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        journaled = Journaled(bus)
+        link = LosingFirstUtterance(bus)
+        teacher = AdapterClient(link, S, "teacher").start()
+        assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
+        link.arm()
+        answer: list[inputs.Ack] = []
+        in_flight = threading.Thread(target=lambda: answer.append(teacher.send_and_wait(
+            inputs.Utterance(speaker="human", text="Look down."), timeout_s=60.0)))
+        in_flight.start()  # id 2, lost: it waits for its ack, and would resend it only after a minute
+        assert link.lost.wait(10)
+        steps = [["put", keys.source_input_key(S, "utterance", "teacher"), utterance("teacher", 1 + jump, "forged")]]
+        with Peer(steps, connect=(endpoint,)):
+            in_flight.join(30)
+        assert not in_flight.is_alive(), "the teacher's input in flight was never applied"
+        after = teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look at the knife."))
+    assert teacher.renumbered == 1
+    (down,) = answer
+    assert down.accepted and down.seq > 0 and down.reason == ""
+    assert after.accepted and after.seq > 0 and after.reason == ""
+    assert journaled_utterances(log) == [("teacher", "Look up.", 1), ("teacher", "forged", 1 + jump),
+                                         ("teacher", "Look down.", 2 + jump), ("teacher", "Look at the knife.", 3 + jump)]
+
+
+def test_an_ack_of_ids_far_beyond_the_engines_jump_is_not_followed(open_engine):
+    """The engine would refuse an id more than `max_id_jump` past the teacher's last, so an ack
+    claiming one was taken is forged (here by a peer the teacher listens to): the teacher does
+    not follow it, and its next input is taken as it is."""
+    endpoint, log, _ = open_engine
+    teacher_endpoint = session.free_endpoint()
+    jump = SETTINGS.limits.max_id_jump
+    marker = keys.out_key(S, "teacher", "marker")
+    seen = Seen()
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), listen=(teacher_endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        bus.subscribe(marker, lambda key, payload: seen.add(payload.decode()))
+        teacher = AdapterClient(bus, S, "teacher").start()
+        assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
+        far = codec.encode([inputs.Ack(source="teacher", input_id=2 + jump, seq=FORGED_SEQ, accepted=True)]).decode()
+        steps = [["wait_matching", keys.ack_key(S, "teacher")], ["wait_matching", marker],
+                 ["put", keys.ack_key(S, "teacher"), far], ["put", marker, "sent"]]
+        with Peer(steps, connect=(teacher_endpoint,)):
+            assert seen.wait_for("sent")
+        ack = teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look down."))
+    assert ack.seq > 0 and ack.seq != FORGED_SEQ and ack.input_id == 2
+    assert journaled_utterances(log) == [("teacher", "Look up.", 1), ("teacher", "Look down.", 2)]
+
+
+def test_a_forged_input_of_the_simulation_mid_session_does_not_stop_it(open_engine, tmp_path):
+    """Mid-session, a peer sends a tick as the simulation, 4,096 ids past its last: the simulation
+    (the clock, streaming percepts and ticks) numbers its inputs above the forged one and the
+    session goes on to its end; the journal replays exactly."""
+    from adapters.runner import SessionRunner
+    from adapters.session_script import load_script
+    from adapters.sim_adapter import SimAdapter
+
+    endpoint, log, _ = open_engine
+    jump = SETTINGS.limits.max_id_jump
+    script = tmp_path / "short.txt"
+    script.write_text("human: Look up.\nhuman: Grasp the knife.\nhuman: Release the knife.\n")
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        journaled = Journaled(bus)
+        world = session.load_world("handover", 0, physics=False)
+        sim = SimAdapter(world, AdapterClient(bus, S, "sim").start())
+        runner = SessionRunner(sim, AdapterClient(bus, S, "teacher").start(), load_script(script))
+        runner.start()
+        outcome: list = []
+        running = threading.Thread(target=lambda: outcome.append(runner.run()))
+        steps = [["wait_matching", keys.source_input_key(S, "tick", "sim")], ["say", "ready"],
+                 ["put_stdin", keys.source_input_key(S, "tick", "sim")], ["wait_stdin"]]
+        with Peer(steps, connect=(endpoint,)) as forger:
+            assert forger.said("ready")
+            running.start()
+            assert journaled.wait_for(lambda ms: len(inputs_from(ms, "sim")) >= 4)  # the stream has begun
+            high = max(m["record"]["input_id"] for m in inputs_from(journaled.records[:], "sim"))
+            forger.tell(codec.encode(inputs.Input(source="sim", input_id=high + jump, body=inputs.Tick())).decode())
+            assert journaled.wait_for(lambda ms: any(m["record"]["input_id"] == high + jump for m in inputs_from(ms, "sim")))
+        running.join(60)
+        assert not running.is_alive(), "the session stopped after the forged tick"
+    (result,) = outcome
+    assert result.completed, result.problem
+    assert [line for line in result.transcript if line.startswith("robot")] == ["robot: Ok."] * 3
+    read = read_journal(log)
+    sim_ids = [e.record.input_id for e in read.entries if e.is_input and e.record.source == "sim"]
+    after = sim_ids[sim_ids.index(high + jump) + 1:]
+    assert after and all(i > high + jump for i in after), "the simulation's inputs after the forged one were not taken"
+    assert not [e for e in read.entries if isinstance(e.record, events.InputRejected) and e.record.source == "sim"]
+    assert check(read.entries, read.metadata).divergence is None

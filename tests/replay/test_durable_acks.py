@@ -48,7 +48,7 @@ def test_every_ack_comes_after_its_records_are_synced(tmp_path, monkeypatch):
         acks_seen.append((sum(a.count for a in codec.decode_acks(payload)), os.path.getsize(journal.path),
                           synced.get(fd, -1)))
 
-    LocalBus(hub).subscribe(keys.out_key(Settings().session, "ack"), on_ack)
+    LocalBus(hub).subscribe(keys.out_key(Settings().session, "*", "ack"), on_ack)
     sim = inputs.Input(source="sim", input_id=1, body=SIM_CAPABILITIES)
     shell.process([(input_key("default", "capabilities"), codec.encode(sim))])
     for i in range(1, UTTERANCES + 1):

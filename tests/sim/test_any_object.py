@@ -123,3 +123,21 @@ def test_a_scene_with_an_object_out_of_every_reach_loads_and_requests_on_it_are_
                taught.log)
     assert _goal(cup)["status"] == "succeeded"
     assert math.isfinite(cup.state["objects"]["cup"]["position"][2])
+
+
+def test_reach_is_observed_and_said_as_a_sentence_for_the_robot_and_for_the_human(tmp_path):
+    taught = _run("handover", TEACH_PASS, tmp_path / "taught")
+    given_ = _run("tests/scenes/out_of_reach.toml", "human: Pass me the bowl\n@human graspObject bowl\n", tmp_path / "give",
+                  taught.log)
+    taken = _run("tests/scenes/out_of_reach.toml", "human: I will pass you the bowl.\n@human graspObject bowl\n",
+                 tmp_path / "take", taught.log)
+    for s, condition in ((given_, "reachable(self,bowl)"), (taken, "reachable(human,bowl)")):
+        checked = [(e.record.how, e.record.holds) for e in s.events("condition_checked") if e.record.condition == condition]
+        assert checked == [("observed", False)], condition  # not assumed: the simulation was asked
+    assert given_.replies[-1] == "I cannot grasp the bowl because the bowl is out of my reach."
+    assert taken.replies[-1] == "I cannot wait for you to grasp the bowl: the bowl is out of your reach."
+    # no "Ok." first: an announced action is acknowledged once the robot waits for it
+    grab = _run("tests/scenes/out_of_reach.toml", "human: I will grab the bowl.\n", tmp_path / "grab")
+    assert grab.replies == ["I cannot wait for you to grasp the bowl: the bowl is out of your reach."]
+    cup = _run("tests/scenes/out_of_reach.toml", CUP_SWAP, tmp_path / "cup", taught.log)
+    assert cup.replies[0] == "Ok." and _goal(cup)["status"] == "succeeded"

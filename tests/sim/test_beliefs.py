@@ -13,7 +13,7 @@ from schemas import inputs
 HANDOVER = Path("adapters/sessions/handover.txt").read_text()
 ROLE_SWAP = Path("tests/sessions/role_swap.txt").read_text()
 TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
-REPORTED = ("holding", "touching", "visible")
+REPORTED = ("holding", "touching", "visible", "places")  # as adapters/sim/reports.py reports them
 
 
 def _covered(facts) -> set[str]:

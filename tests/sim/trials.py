@@ -1,20 +1,29 @@
 """Runs generated handover trials (`adapters.sim.generate`) and judges each by what a user
 would see: the object ends in the receiver's hand, or the request is refused at once with the
-true reason. Used by tests/sim/test_generated.py (a small seeded sample) and `make bench`."""
+true reason. Used by tests/sim/test_generated.py (a small seeded sample) and `make bench`,
+which runs 200 of them over two processes (`run_seeds`)."""
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing
+import os
+import shutil
+import sys
+import tempfile
+import time
 from collections import Counter
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import NamedTuple
 
 from adapters.session_script import parse_script
-from adapters.sim.generate import Trial
+from adapters.sim.generate import Trial, trial
 from engine import app, views
 from engine.cli import session
 from engine.settings import Settings
 from replay.reader import read_journal
-from schemas import events, inputs
+from schemas import events
 
 REFUSAL_WITHIN_NS = 10_000_000_000  # a refusal comes well before the 30 s an observation may wait
 
@@ -24,10 +33,14 @@ class Verdict(NamedTuple):
     possible: bool
     ok: bool
     why: str  # "" when ok, else the failure's category and detail
+    seconds: float = 0.0  # wall time of the trial, where it was measured (`run_seeds`)
 
     @property
     def category(self) -> str:
-        return self.why.split(":", 1)[0]
+        """What went wrong, without the objects: "failed: my gripper closed on nothing."."""
+        head, _, detail = self.why.partition(": ")
+        last = detail.rsplit(": ", 1)[-1] if ": " in detail else ""
+        return f"{head}: {last}" if last else head
 
 
 def run_trial(t: Trial, workdir: Path, physics: bool) -> Verdict:
@@ -36,6 +49,55 @@ def run_trial(t: Trial, workdir: Path, physics: bool) -> Verdict:
     scene.write_text(t.scene_toml())
     outcome = session.run_local(str(scene), parse_script(t.script), workdir / t.name, Settings(), physics=physics)
     return judge(t, outcome.result, outcome.log)
+
+
+def run_seed(seed: int, physics: bool) -> Verdict:
+    """One generated trial in a directory of its own, timed; a crash is a failure with its reason."""
+    t = trial(seed)
+    workdir = Path(tempfile.mkdtemp(prefix=f"teachbus-{t.name}-"))
+    start = time.perf_counter()
+    try:
+        verdict = run_trial(t, workdir, physics)
+    except Exception as err:  # noqa: BLE001 - a trial that crashes is a failure with its reason
+        verdict = Verdict(t.name, t.possible, False, f"crashed: {type(err).__name__}: {err}")
+    finally:
+        shutil.rmtree(workdir, ignore_errors=True)
+    return verdict._replace(seconds=round(time.perf_counter() - start, 3))
+
+
+def run_seeds(seeds, physics: bool, workers: int = 2) -> list[Verdict]:
+    """Each seed's verdict, the trials shared out over `workers` processes as they free up; sorted
+    by trial name, so the result is the same whichever process ran a trial or finished first.
+    The trials' journals are thrown away, so the worker processes skip the journal's fsync (the
+    durable acks figure measures that cost); one worker runs here, with the fsync as it is."""
+    seeds = list(seeds)
+    if workers <= 1:
+        return sorted((run_seed(s, physics) for s in seeds), key=lambda v: v.name)
+    context = multiprocessing.get_context("spawn")  # fresh interpreters: no SAPIEN state shared by forking
+    with _project_importable(), ProcessPoolExecutor(workers, mp_context=context, initializer=_without_journal_fsync) as pool:
+        verdicts = list(pool.map(run_seed, seeds, [physics] * len(seeds)))
+    return sorted(verdicts, key=lambda v: v.name)
+
+
+@contextlib.contextmanager
+def _project_importable():
+    """The project's root on sys.path while workers start: a spawned worker takes the parent's
+    sys.path, and under pytest (`--import-mode=importlib`) `tests` is imported without it."""
+    root = str(Path(__file__).resolve().parents[2])
+    added = root not in sys.path
+    if added:
+        sys.path.insert(0, root)
+    try:
+        yield
+    finally:
+        if added and root in sys.path:
+            sys.path.remove(root)
+
+
+def _without_journal_fsync() -> None:
+    from replay.mcap_journal import FSYNC_ENV
+
+    os.environ[FSYNC_ENV] = "0"
 
 
 def judge(t: Trial, result, log: Path) -> Verdict:
@@ -59,8 +121,8 @@ def judge(t: Trial, result, log: Path) -> Verdict:
         return Verdict(t.name, True, True, "")
     if goal["status"] == "succeeded":
         return Verdict(t.name, False, False, "impossible but succeeded")
-    said = goal.get("reason", "") + " " + " ".join(_human_failures(read.entries))
-    if t.reason not in said:
+    said = goal.get("reason", "")  # what the robot says, not what the human's hand reported
+    if not any(wording.lower() in said.lower() for wording in t.reason_wordings):
         return Verdict(t.name, False, False, f"wrong reason: {goal.get('reason', '')}")
     if _refusal_time(read.entries) > REFUSAL_WITHIN_NS:
         return Verdict(t.name, False, False, "slow refusal: waited for a grasp that could not come")
@@ -78,11 +140,6 @@ def _replies(result) -> list[str]:
     return [line.split(": ", 1)[1] for line in result.transcript if line.startswith("robot: ")]
 
 
-def _human_failures(entries) -> list[str]:
-    return [e.record.body.reason for e in entries
-            if e.is_input and isinstance(e.record.body, inputs.BodyAction) and e.record.body.outcome == "failed"]
-
-
 def _refusal_time(entries) -> int:
     """From the last goal's submission to its failure, in simulated time."""
     submitted = [e for e in entries if not e.is_input and isinstance(e.record, events.GoalSubmitted)]
@@ -97,6 +154,7 @@ def summary(verdicts: list[Verdict]) -> dict:
     possible = [v for v in verdicts if v.possible]
     impossible = [v for v in verdicts if not v.possible]
     failures = Counter(v.category for v in verdicts if not v.ok)
+    seconds = sorted(v.seconds for v in verdicts)
     return {
         "trials": len(verdicts),
         "possible": len(possible),
@@ -105,30 +163,27 @@ def summary(verdicts: list[Verdict]) -> dict:
         "refused_with_reason": sum(v.ok for v in impossible),
         "failures_by_reason": dict(sorted(failures.items())),
         "failed_trials": [f"{v.name}: {v.why}" for v in verdicts if not v.ok],
+        "seconds_per_trial": round(sum(seconds) / len(seconds), 2) if seconds else None,
+        "slowest_trial_s": seconds[-1] if seconds else None,
     }
 
 
 def main(argv: list[str] | None = None) -> int:
-    """`python -m tests.sim.trials --first 1 --count 10 [--physics]`: one JSON verdict a line."""
+    """`python -m tests.sim.trials --first 1 --count 10 [--physics] [--workers 2]`: one JSON
+    verdict a line, in trial order, then the summary."""
     import argparse
     import json
-    import tempfile
-
-    from adapters.sim.generate import trial
 
     parser = argparse.ArgumentParser(description=main.__doc__)
     parser.add_argument("--first", type=int, default=1)
     parser.add_argument("--count", type=int, default=10)
     parser.add_argument("--physics", action="store_true")
+    parser.add_argument("--workers", type=int, default=1)
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
-        for seed in range(args.first, args.first + args.count):
-            t = trial(seed)
-            try:
-                verdict = run_trial(t, Path(tmp) / str(seed), args.physics)
-            except Exception as err:  # noqa: BLE001 - a trial that crashes is a failure with its reason
-                verdict = Verdict(t.name, t.possible, False, f"crashed: {type(err).__name__}: {err}")
-            print(json.dumps(verdict._asdict()), flush=True)
+    verdicts = run_seeds(range(args.first, args.first + args.count), args.physics, args.workers)
+    for verdict in verdicts:
+        print(json.dumps(verdict._asdict()), flush=True)
+    print(json.dumps(summary(verdicts)))
     return 0
 
 

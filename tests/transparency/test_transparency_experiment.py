@@ -8,17 +8,8 @@ import numpy as np
 import pytest
 
 from engine.transparency import experiment, relations, world
+from tests.transparency.teachers import IDEAL_TT, NEVER_AGAIN, simulated_teacher
 
-IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_add=1.0, tt__add_missing=1.0,
-                tt__unknown_relation=0.0, tt__give_up=0.0, tt__patience=1000, tt__miss_rate=0.0,
-                tt__hard_to_recognise=0.0, tt__only_consider=0.0)
-NEVER_AGAIN = dict(ntt__again_if_wrong=0.0, ntt__again_if_right=0.0)
-
-
-def _teacher(task: str, index: int, **changes) -> tuple[world.TaskSpec, experiment.Teacher]:
-    spec = world.load_task(task)
-    model = experiment.with_parameters(experiment.load_model(), **changes)
-    return spec, experiment.make_teacher(index, spec, np.random.default_rng(index), model)
 
 
 def test_the_door_task_has_twenty_one_tags_and_the_expert_goal_of_table_3():
@@ -41,7 +32,7 @@ def test_every_parameter_of_the_teacher_model_says_where_it_comes_from():
 
 @pytest.mark.parametrize("task,index", [("cleanup", 0), ("cleanup", 3), ("door", 1)])
 def test_a_teacher_who_never_clarifies_ends_with_the_distance_of_one_demonstration(task, index):
-    spec, teacher = _teacher(task, index, tt__notice=0.0, tt__misread=0.0, tt__add_missing=0.0, **NEVER_AGAIN)
+    spec, teacher = simulated_teacher(task, index, tt__notice=0.0, tt__misread=0.0, tt__add_missing=0.0, **NEVER_AGAIN)
     models = relations.load_models()
     tt = experiment.transparent(spec, teacher, models, np.random.default_rng(7))
     ntt = experiment.non_transparent(spec, teacher, models, np.random.default_rng(7))
@@ -53,7 +44,7 @@ def test_a_teacher_who_never_clarifies_ends_with_the_distance_of_one_demonstrati
 
 @pytest.mark.parametrize("index", range(4))
 def test_a_teacher_without_errors_and_with_unlimited_patience_teaches_the_clean_up_exactly(index):
-    spec, teacher = _teacher("cleanup", index, **IDEAL_TT)
+    spec, teacher = simulated_teacher("cleanup", index, **IDEAL_TT)
     session = experiment.transparent(spec, teacher, relations.load_models(), np.random.default_rng(100 + index))
     assert session.distance == 0
     assert session.clarifications == session.attempts  # nothing went unrecognised
@@ -63,8 +54,8 @@ def test_a_wrong_forget_increases_the_distance():
     models = relations.load_models()
     worse = 0
     for index in range(3):
-        spec, careful = _teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20})
-        _, confused = _teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20, "tt__wrong_forget": 1.0})
+        spec, careful = simulated_teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20})
+        _, confused = simulated_teacher("cleanup", index, **{**IDEAL_TT, "tt__add_missing": 0.0, "tt__patience": 20, "tt__wrong_forget": 1.0})
         right = experiment.transparent(spec, careful, models, np.random.default_rng(index))
         wrong = experiment.transparent(spec, confused, models, np.random.default_rng(index))
         assert wrong.distance >= right.distance
@@ -73,14 +64,14 @@ def test_a_wrong_forget_increases_the_distance():
 
 
 def test_a_teacher_who_is_never_satisfied_demonstrates_as_often_as_they_will():
-    spec, teacher = _teacher("cleanup", 0, ntt__again_if_wrong=1.0, ntt__again_if_right=1.0)
+    spec, teacher = simulated_teacher("cleanup", 0, ntt__again_if_wrong=1.0, ntt__again_if_right=1.0)
     session = experiment.non_transparent(spec, teacher, relations.load_models(), np.random.default_rng(0))
     assert session.demonstrations == teacher.max_demonstrations == 2
     assert len(session.after_demonstrations) == 2 and session.distance == session.after_demonstrations[-1]
 
 
 def test_the_teacher_judges_with_their_own_notion_of_next_to():
-    spec, teacher = _teacher("cleanup", 0)
+    spec, teacher = simulated_teacher("cleanup", 0)
     near = relations.Relation(relations.NEXT_TO, "a", "b")
     just_inside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to - 0.001, 0.0, 0.0)}
     just_outside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to + 0.001, 0.0, 0.0)}

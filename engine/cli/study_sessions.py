@@ -1,0 +1,95 @@
+"""The seed 002 study through the engine: each simulated teacher's session as a journaled session.
+
+For every teacher and condition: an engine (transparent for TT, not for NTT) on an in-process
+bus with its journal, the kinematic tabletop world of the task's scene in lockstep, and the
+teacher (`engine.transparency.study_teacher`, the study's teacher model) as an interactive
+runner (`adapters.teacher.TeacherRunner`): every utterance is a bus input that the parser and
+the dialogue answer, every move of the teacher's hands a body action in the world. The
+session's measures are then read back from its journal (`engine.transparency.study_measures`);
+only whether the first execution looked wrong to an NTT teacher (the calibration's figure, a
+judgement the teacher keeps to itself) comes from the teacher.
+
+    journals/<task>/teacher-07-TT.mcap    one journal per teacher and condition
+    journals/<task>/teacher-07-TT.txt     the teacher's lines, as a session script
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from adapters import bus as buses
+from adapters.client import AdapterClient
+from adapters.teacher import TeacherRunner
+from engine.cli.session import ENGINE_READY_TIMEOUT_S, engine_for_log, simulation_adapter
+from engine.settings import Settings
+from engine.shell import EngineShell
+from engine.transparency import relations, study_measures, study_teacher, world
+from engine.transparency.experiment import Session, SessionRunner, Teacher
+
+# The task files that have a scene laid out in their frame (adapters/sim/scenes/), with the
+# engine's relation alphabet (engine.transparency.subsystem.MODELS: relations_data/models.json).
+SCENES = {"cleanup": "cleanup", "door": "door"}
+
+
+class SessionFailed(RuntimeError):
+    """A study session that did not run to its end (the runner's reason and the journal)."""
+
+
+def journal_path(out_dir: Path, task: str, teacher: int, condition: str) -> Path:
+    return Path(out_dir) / task / f"teacher-{teacher:02d}-{condition}.mcap"
+
+
+def scene_of(spec: world.TaskSpec) -> str:
+    """The scene a task is taught in through the engine; a clear error for one that has none."""
+    if spec.name not in SCENES or spec.relations:
+        raise ValueError(f"the task {spec.name!r} cannot be taught through the engine: it needs a scene in its frame "
+                         f"and the engine's relation models (tasks that can: {', '.join(sorted(SCENES))})")
+    return SCENES[spec.name]
+
+
+def run_session(out_dir: Path, condition: str, spec: world.TaskSpec, teacher: Teacher,
+                rng: np.random.Generator) -> Session:
+    """One teacher's session through the engine, journaled; its measures read from the journal."""
+    from replay.reader import read_journal
+
+    scene = scene_of(spec)
+    log = journal_path(out_dir, spec.name, teacher.index, condition)
+    log.parent.mkdir(parents=True, exist_ok=True)
+    settings = Settings(transparent=condition == "TT")
+    hub = buses.LocalHub()
+    extra = {"scene": scene, "seed": "0", "study": f"seed 002, {spec.name}, teacher {teacher.index}, {condition}"}
+    engine = engine_for_log(settings, log, False, None, extra)
+    EngineShell(engine, buses.LocalBus(hub)).start(synchronous=True)
+    conversation = study_teacher.Conversation(study_teacher.teach(spec, teacher, condition, rng))
+    try:
+        bus = buses.LocalBus(hub)
+        sim = simulation_adapter(bus, settings.session, scene, 0, False, ENGINE_READY_TIMEOUT_S)
+        client = AdapterClient(bus, settings.session, "teacher", engine_wait_s=ENGINE_READY_TIMEOUT_S).start()
+        runner = TeacherRunner(sim, client, conversation.respond)
+        runner.start()
+        result = runner.run()
+    finally:
+        engine.journal.close()
+    log.with_suffix(".txt").write_text(_script_header(spec, teacher, condition, scene) + runner.script())
+    if not result.completed or conversation.outcome is None:
+        raise SessionFailed(f"{log}: {result.problem or 'the teacher did not finish'}")
+    records = [e.record for e in read_journal(engine.journal.path).entries]
+    return study_measures.session_from_records(spec, condition, records, bool(conversation.outcome.get("looked_wrong")))
+
+
+def _script_header(spec: world.TaskSpec, teacher: Teacher, condition: str, scene: str) -> str:
+    flag = "" if condition == "TT" else " --non-transparent"
+    return (f"# Seed 002 study, {spec.name}, simulated teacher {teacher.index}, {condition}: the lines the teacher\n"
+            f"# decided as the robot answered (engine.transparency.study_teacher). As a fixed script:\n"
+            f"#   teachbus run --scene {scene} --script THIS_FILE --local --world tabletop{flag}\n")
+
+
+def through_engine(out_dir: Path) -> SessionRunner:
+    """A session runner for `experiment.run_rows` that teaches through the engine into `out_dir`."""
+    def session(condition: str, spec: world.TaskSpec, teacher: Teacher, models: relations.RelationModels,
+                rng: np.random.Generator) -> Session:
+        return run_session(out_dir, condition, spec, teacher, rng)
+
+    return session
