@@ -94,6 +94,8 @@ def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
     cached = _FRAME_CACHE.get((id(lexicon), word))
     if cached is not None:
         return cached
+    if word in lexicon.settings.discourse_markers:  # "Hmm.", said alone: a hesitation, never a verb to learn
+        return ()
     name = ConstantExpression(Variable(word))
     tokens = []
     for frame in lexicon.settings.unknown_word_frames:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from engine.nlu import parse
@@ -47,3 +47,15 @@ def test_too_many_words_is_refused():
 
 def test_non_text_is_refused():
     assert not parse(None, "human").ok  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("text", ["Hmm.", "hm", "Erm...", "Well.", "Uh?"])
+def test_a_hesitation_said_alone_is_not_taken_for_a_verb_to_learn(text):
+    result = parse(text, "human")
+    assert not result.ok and not result.inferred_verbs
+
+
+@pytest.mark.parametrize("text", ["Hmm, grab the knife.", "Erm, look up."])
+def test_a_hesitation_before_a_command_is_dropped(text):
+    result = parse(text, "human")
+    assert result.ok and not result.unknown_words
