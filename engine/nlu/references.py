@@ -302,7 +302,8 @@ def _run(
     resolved_core = substitute(core, {v: Constant(i) for v, i in bindings.items()})
     resolved = Predicate(act.name, (act.args[0], act.args[1], resolved_core)) if act else resolved_core
     state = _attend(state, [bindings[v] for v in _ordered_variables(core, refs) if v in bindings])
-    return msgspec.structs.replace(state, pending=None), Resolution(
+    asked_back = act is not None and act.name == "QUESTION"  # a question asked back leaves the robot's own open
+    return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised
     )
 

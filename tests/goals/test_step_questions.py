@@ -101,3 +101,15 @@ def test_any_mix_of_step_questions_answers_and_control_folds_back_to_the_live_st
     for name in ("goals", "language"):
         assert folded[name] == table.engine.state[name], name
     assert table.replays()
+
+
+def test_a_question_asked_back_leaves_the_step_question_open_and_the_answer_still_completes_it():
+    table = _table(STACK)
+    table.line("Stack up.")
+    table.line("What do you see?")
+    assert table.said()[-1].startswith("I see ")
+    mark = len(table.journal.entries)
+    table.line("The red one.")
+    assert table.requested(mark) == [("graspObject", ("red_block",)), ("moveObject", ("red_block", "up"))]
+    assert table.said(mark) == ["Ok."]
+    assert table.replays()
