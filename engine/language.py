@@ -210,7 +210,9 @@ class _Turn:
                 if self._taught_last():  # while teaching, the wrong step is taken back first
                     self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
                                                              command="undoStep"))
+                mark = len(self.out)
                 self.command(refs, corrected)
+                self._put_back_before_grasping(mark)
                 return
         refs, resolution = self.nlu.resolve(refs, parsed.semantics, self.speaker)
         self.record(refs, resolution)
@@ -235,6 +237,21 @@ class _Turn:
         if getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE:
             return False
         return bool(getattr(self.state.get("goals"), "learning", ()))
+
+    def _put_back_before_grasping(self, mark: int) -> None:
+        """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
+        so when the correction asks for a grasp, what it holds is set down first, as the engine's
+        own goal (never said, never learned as a step)."""
+        at = next((i for i, e in enumerate(self.out[mark:], mark)
+                   if isinstance(e, events.GoalSubmitted) and e.goal.startswith("graspObject(")), None)
+        if at is None:
+            return
+        robot = getattr(self.state.get("settings"), "robot", "self")
+        for fact in sorted(self.state[world.NAME].facts, reverse=True):
+            term = try_parse_term(fact)
+            if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[0]) == robot:
+                self.out.insert(at, events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{term.args[1]})",
+                                                         by="engine", announce="never"))
 
     def _taught_last(self) -> bool:
         """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""
@@ -395,6 +412,8 @@ def _corrected(last: str, correction: Term) -> Term | None:
              and r.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
     if any(w not in _ADJECTIVE_LIKE for w in words):
         kinds = []
+    elif kinds and "_" in kinds[0].name and kinds[0].name.split("_", 1)[0] in _ADJECTIVE_LIKE:
+        kinds = [Predicate(kinds[0].name.split("_", 1)[1], (target,))]  # "red_block" + "the blue one": a block
     kept = [r for r in refs if not (isinstance(r, Predicate) and r.args[0] == target)]
     new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
         Predicate("definite", (target,))]

@@ -20,7 +20,7 @@ def test_a_correction_that_names_another_kind_of_thing_re_targets_to_it():
     table = Table.after("Grasp the plate.")
     mark = len(table.journal.entries)
     table.line("No, I meant the knife.")  # not "a plate knife"
-    assert table.requested(mark) == [("graspObject", ("knife",))]
+    assert table.requested(mark) == [("releaseObject", ("plate",)), ("graspObject", ("knife",))]  # one hand
     assert _replays(table)
 
 
@@ -54,7 +54,7 @@ def test_the_other_one_is_of_the_kind_in_focus_but_not_the_thing_in_focus():
     table = Table.after("Grab the block.", "The blue one.")
     mark = len(table.journal.entries)
     table.line("No, I meant the other one.")
-    assert table.requested(mark) == [("graspObject", ("red_block",))]
+    assert table.requested(mark) == [("releaseObject", ("blue_block",)), ("graspObject", ("red_block",))]
     table.line("Point at the cup.")
     mark = len(table.journal.entries)
     table.line("Point at the other cup.")  # there is one cup: said so, in words
@@ -67,4 +67,31 @@ def test_the_other_one_after_a_described_block_is_the_other_block():
     table = Table.after("Grab the red block.")
     mark = len(table.journal.entries)
     table.line("No, I meant the other one.")
-    assert table.requested(mark) == [("graspObject", ("blue_block",))]
+    assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))]
+
+
+def test_a_correction_of_a_grasp_puts_back_what_the_robot_took_by_mistake_first():
+    table = Table.after("Grab the block.", "The red one.")
+    mark = len(table.journal.entries)
+    table.line("No, I meant the blue one.")
+    assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))]
+    assert table.said(mark) == ["Ok."]
+    holding = [f for f in table.engine.state["world"].facts if f.startswith("holding(self,")]
+    assert holding == ["holding(self,blue_block)"]
+    assert table.replays()
+
+
+def test_while_teaching_the_put_back_is_not_learned_as_a_step():
+    table = Table.after("I will teach you how to tidy up.", "Grab the red block.", "No, I meant the blue one.",
+                        "That is how you tidy up.")
+    steps = table.engine.state["goals"].scripts["tidy"].body
+    assert [(s.name, s.args) for s in steps] == [("graspObject", ("the_blue_block",))]
+    assert table.replays()
+
+
+def test_a_correction_that_matches_nothing_puts_nothing_back():
+    table = Table.after("Grab the knife.")
+    mark = len(table.journal.entries)
+    table.line("No, I meant the green one.")
+    assert table.requested(mark) == []
+    assert "holding(self,knife)" in table.engine.state["world"].facts

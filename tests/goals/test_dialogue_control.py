@@ -145,8 +145,8 @@ def test_a_missing_argument_is_asked_for_and_the_answer_completes_the_command():
 def test_a_correction_re_targets_the_last_command():
     table = Table.after("Grab the block.", "The red one.")
     mark = len(table.journal.entries)
-    table.line("No, I meant the blue one.")
-    assert [r.args for r in table.records(events.ActionRequested, mark)] == [("blue_block",)]
+    table.line("No, I meant the blue one.")  # the red block is set down first: one hand
+    assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))]
     assert table.replays()
 
 
@@ -206,7 +206,7 @@ def test_any_mix_of_control_and_teaching_folds_back_to_the_live_state_and_replay
 def test_a_correction_while_teaching_replaces_the_wrong_step():
     table = Table.after("I will teach you how to wave the knife.", "Grab the block.", "The red one.",
                    "No, I meant the blue one.", "That is how you wave the knife.")
-    assert [r.args for r in table.records(events.ActionRequested)] == [("red_block",), ("blue_block",)]
+    assert [r.args for r in table.records(events.ActionRequested)] == [("red_block",), ("red_block",), ("blue_block",)]
     assert len(table.records(events.StepRetracted)) == 1
     learned = table.records(events.ActionLearned)
     assert [s.name for s in learned[-1].definition.body] == ["graspObject"]  # one step: the blue block's
