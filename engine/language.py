@@ -247,11 +247,9 @@ class _Turn:
         if at is None:
             return
         robot = getattr(self.state.get("settings"), "robot", "self")
-        for fact in sorted(self.state[world.NAME].facts, reverse=True):
-            term = try_parse_term(fact)
-            if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[0]) == robot:
-                self.out.insert(at, events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{term.args[1]})",
-                                                         by="engine", announce="never"))
+        releases = [events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{oid})", by="engine", announce="never")
+                    for oid in world.held_by(self.state[world.NAME], robot)]
+        self.out[at:at] = releases
 
     def _taught_last(self) -> bool:
         """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""

@@ -23,6 +23,16 @@ def initial() -> World:
     return World()
 
 
+def held_by(world: World, agent: str) -> tuple[str, ...]:
+    """The objects `agent` is believed to hold (`holding(agent,X)` facts), in id order."""
+    held = []
+    for fact in world.facts:
+        term = try_parse_term(fact)
+        if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[0]) == agent:
+            held.append(str(term.args[1]))
+    return tuple(sorted(held))
+
+
 # --- folds -------------------------------------------------------------------------------
 def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input) -> World:
     return _percepts_run(world, [(seq, time_ns, record)])

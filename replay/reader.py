@@ -102,13 +102,18 @@ def check_schema_version(path: Path, metadata: dict[str, str]) -> None:
         raise JournalVersionMismatch(path, found)
 
 
-def read_journal(path: Path | str) -> JournalRead:
-    path = Path(path)
+def _segments_or_not_found(path: Path) -> list[Path]:
     if not path.exists():
         raise JournalNotFound(f"no journal at {path}")
     files = segment_paths(path)
     if not files:
         raise JournalNotFound(f"{path} holds no journal segments (segment-*.mcap)")
+    return files
+
+
+def read_journal(path: Path | str) -> JournalRead:
+    path = Path(path)
+    files = _segments_or_not_found(path)
     entries: list[Entry] = []
     damage: list[Damage] = []
     metadata: dict[str, str] = {}
@@ -180,11 +185,7 @@ def iter_entries(path: Path | str) -> JournalStream:
     """The journal at `path`, read as `read_journal` reads it (the same entries, the same
     damage), without keeping its entries: see `JournalStream`."""
     path = Path(path)
-    if not path.exists():
-        raise JournalNotFound(f"no journal at {path}")
-    files = segment_paths(path)
-    if not files:
-        raise JournalNotFound(f"{path} holds no journal segments (segment-*.mcap)")
+    files = _segments_or_not_found(path)
     return JournalStream(path, files)
 
 

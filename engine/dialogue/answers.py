@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Callable
 
+from engine import world as world_
 from engine.dialogue import generate
 from schemas.terms import Predicate, try_parse_term
 
@@ -68,7 +69,7 @@ class View:
         return None
 
     def held_by(self, agent: str) -> list[str]:
-        return [oid for oid in sorted(self.world.objects) if self.holder(oid) == agent]
+        return [oid for oid in world_.held_by(self.world, agent) if oid in self.world.objects]
 
 
 def _words_of(obj) -> set[str]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import struct
 import subprocess
+from pathlib import Path
 from typing import NamedTuple
 
 import pytest
@@ -161,6 +162,16 @@ def _flip_seq(data: bytearray) -> Chunk:
     return chunk
 
 
+def _journal_with_a_flipped_seq(data: bytes, tmp_path: Path) -> tuple[Path, Chunk]:
+    """A journal directory whose one segment has a seq flipped in the middle (`_flip_seq`)."""
+    damaged = bytearray(data)
+    chunk = _flip_seq(damaged)
+    log = tmp_path / "journal"
+    log.mkdir()
+    write(log, "segment-00000.mcap", bytes(damaged))
+    return log, chunk
+
+
 def _pose_digit(data: bytearray) -> Chunk:
     chunk = _percepts_chunk(data)
     m = next(m for m in chunk.messages if m.topic == "in/percepts")
@@ -269,11 +280,7 @@ def test_a_journal_with_no_records_fails_the_check_and_is_not_resumed_from_scrat
 
 def test_truncate_damaged_continues_after_the_last_good_record(whole, tmp_path):
     data, entries = whole
-    damaged = bytearray(data)
-    chunk = _flip_seq(damaged)
-    log = tmp_path / "journal"
-    log.mkdir()
-    write(log, "segment-00000.mcap", bytes(damaged))
+    log, chunk = _journal_with_a_flipped_seq(data, tmp_path)
     engine = session.engine_for_log(Settings(), log, True, None, {"scene": "handover", "seed": "0"},
                                     truncate_damaged=True)
     engine.journal.close()
@@ -387,11 +394,7 @@ def test_run_resume_names_the_flag_and_continues_after_the_last_good_record_with
     process, and with the engine in its own)."""
     capsys = capfd  # the engine's process writes to the same stderr
     data, entries = whole
-    damaged = bytearray(data)
-    chunk = _flip_seq(damaged)
-    log = tmp_path / "journal"
-    log.mkdir()
-    write(log, "segment-00000.mcap", bytes(damaged))
+    log, chunk = _journal_with_a_flipped_seq(data, tmp_path)
     script = tmp_path / "more.txt"
     script.write_text("human: Look up.\n")
     argv = ["run", "--resume", str(log), "--script", str(script), "--world", "tabletop"] + bus
