@@ -110,6 +110,9 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
                             merged.setdefault(name, prop)
                 out["type"] = "object"
                 out["properties"] = merged
+                # the variants stay only in the merged fields: kept beside them, every union
+                # nested in a union doubled the schema (a goal's progress took 400 kB a segment)
+                del out[key]
             elif all("const" in v and isinstance(v["const"], (int, float)) for v in variants):
                 pass  # Foxglove reads a oneOf of numeric constants as an enum
             else:

@@ -391,6 +391,8 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
     threads (`right_after_idle_*`, for comparison; not part of p50_ms, p99_ms, met)."""
     import random
 
+    from tests.bench.stages import UtteranceStages
+
     try:
         from schemas.keys import out_key
     except ImportError:  # where the key layout lived before
@@ -400,6 +402,7 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
     back_to_back = _raw_round_trips_ms(500)  # before the stream, one after another: hot threads
     with tempfile.TemporaryDirectory() as tmp:
         endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
+        stages = UtteranceStages(shell, engine_bus, SETTINGS.session)
         streamer = subprocess.Popen([sys.executable, "-m", "tests.bench.streamer", endpoint, scene]
                                     + (["--ticks-only"] if ticks_only else []), stdin=subprocess.PIPE,
                                     stdout=subprocess.PIPE, text=True, cwd=Path(__file__).resolve().parents[2])
@@ -471,6 +474,10 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
           "stream": (f"a simulation adapter in its own process: {stream.get('objects')} objects at 30 Hz, a tick after each percepts"
                      if not ticks_only else "a simulation adapter in its own process: ticks at 30 Hz, no percepts"),
           "stream_stats": stream, "waits_for_idle_timed_out": unsettled,
+          "engine_stages_p50_ms": stages.medians_ms(),
+          "engine_stages": "inside the engine's process, over every utterance (paused or not): reached the process "
+                           "(a callback of the bench's own) -> taken by the engine thread -> decided -> journal on "
+                           "stable storage (fdatasync) -> action request put",
           "baseline": f"raw zenoh round trip between two sessions of this process while the stream runs, each after "
                       f"a random pause of {PACE_S[0] * 1000:.0f}-{PACE_S[1] * 1000:.0f} ms as the utterances have",
           "baseline_n": len(paced), "baseline_p50_ms": _round(base50), "baseline_p99_ms": _round(base99),

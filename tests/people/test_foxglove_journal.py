@@ -54,6 +54,15 @@ def test_every_input_and_event_schema_is_read_by_foxglove_and_stays_a_valid_json
         assert all(r.startswith("#/") for r in foxglove_rules.refs(converted))
 
 
+def test_a_schema_foxglove_reads_grows_with_its_type_not_with_the_nesting_of_its_unions():
+    """Every journal segment carries each channel's schema: a goal's progress (frames of unions
+    of unions) once took 400 kB of every segment, 95 times its msgspec schema."""
+    schemas = [export.input_schema()] + [export.event_schema(t) for t in events.EVENT_TYPES]
+    for original in schemas:
+        converted = fox.schema_bytes(fox.foxglove_schema(original))
+        assert len(converted) <= 10 * len(json.dumps(original)), original.get("title")
+
+
 def test_every_channel_of_a_session_journal_has_a_schema_foxglove_reads_and_every_message_fits_it(handover_log):
     validators, topics = {}, set()
     for schema, channel, message in _messages(handover_log):
