@@ -4,7 +4,8 @@ Closed by default: multicast scouting and gossip are off (a peer talks only to t
 it was given, and is never told of peers that reached another one), a session that connects
 somewhere (an adapter) listens nowhere, so only the peers it connected to can reach it, and
 any other listens on loopback only (`tcp/127.0.0.1`, a free port), unless `listen` or the
-configuration file says otherwise. `LocalBus` offers the same calls in one process, for tests.
+configuration file says otherwise. Both `ZenohBus` and `LocalBus` (the same calls in one process,
+for tests) have the calls of `schemas.bus.Bus`, which the engine's shell takes.
 
 Publications: the journal stream (`events`) is for observers, so it drops what a slow
 subscriber cannot take, at low priority; acks and effects block (never lost) at high priority,
@@ -16,7 +17,7 @@ from __future__ import annotations
 import json
 import threading
 from dataclasses import dataclass, field
-from typing import Callable, Protocol
+from typing import Callable
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 LOOPBACK_LISTEN = "tcp/127.0.0.1:0"  # where a session listens when nothing says where
@@ -35,17 +36,6 @@ class BusConfig:
     multicast: bool = False
     gossip: bool = False  # tell peers of other peers (Zenoh's scouting/gossip), where a deployment needs it
     extra: dict[str, str] = field(default_factory=dict)  # json5 path -> json5 value
-
-
-class Bus(Protocol):
-    def put(self, key: str, payload: bytes) -> None: ...
-    def has_subscribers(self, key: str) -> bool: ...
-    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object: ...
-    def token(self, key: str) -> object: ...
-    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
-    def serve(self, key: str, answer: Callable[[], bytes]) -> object: ...
-    def query(self, key: str, timeout_s: float) -> list[bytes]: ...
-    def close(self) -> None: ...
 
 
 def zenoh_config(config: BusConfig):

@@ -12,24 +12,27 @@ engine publishes may likewise come twice (a resumed engine republishes the reque
 outstanding): `on` drops a payload identical to one already delivered on that kind.
 
 Acks and effects come on this adapter's own keys, `out/<name>/*`, in the order the engine
-published them. An ack there for ids this client never sent, journaled, means another peer
-published as this source (without an access file anyone may): the engine now takes those ids
-as this source's, and would acknowledge this client's own inputs with them as duplicates, never
-applying them. So the client renumbers every input it still waits for above them and sends them
-again: one forged input costs one round trip, not the thousands of inputs its id jumped. Such
-an ack is followed only as far as the engine would take a jump (`max_id_jump`); farther, or
-while the engine is down, it cannot be the engine's and is ignored.
+published them. An ack there that another peer's input was journaled under this source's ids
+means that peer published as this source (without an access file anyone may): either ids this
+client never sent, or an id it sent acknowledged with the digest of another payload (each ack
+names what it took, `inputs.Ack.digests`). The engine now holds those ids, and would answer this
+client's own inputs under them as duplicates or out of order, never applying them. So the
+client renumbers every input it still waits for with an id up to them above everything it sent,
+and sends them again: one forged input costs one round trip, and takes no input's place. Such an
+ack is followed only as far as the engine would take a jump (`max_id_jump`); farther, or while
+the engine is down, it cannot be the engine's and is ignored.
 """
 
 from __future__ import annotations
 
 import threading
 from collections import OrderedDict
-from typing import Callable
+from typing import Callable, NamedTuple
 
 import msgspec
 
 from schemas import codec, inputs, keys
+from schemas.bus import Bus
 
 ENGINE = "engine"
 SEEN_EFFECTS = 4096  # effect payloads remembered per kind, to drop a republished one
@@ -42,8 +45,31 @@ class AckTimeout(TimeoutError):
     """Raised when the engine did not acknowledge an input after every retry."""
 
 
+class _Sent(NamedTuple):
+    """An input kept until its ack, and the digest of the bytes it is published as (what the
+    engine's ack of it must name)."""
+
+    record: inputs.Input
+    digest: bytes
+
+
+def _kept(record: inputs.Input) -> tuple[_Sent, bytes]:
+    payload = codec.encode(record)
+    return _Sent(record, inputs.payload_digests((payload,))), payload
+
+
+def _parts_without(ack: inputs.Ack, ids: list[int]) -> tuple[inputs.Ack, ...]:
+    """`ack` cut into the acks of the runs of ids it covers that are not in `ids` (in order)."""
+    parts, start = [], ack.input_id
+    for input_id in ids + [ack.last_id + 1]:
+        if input_id > start:
+            parts.append(ack.part(start, input_id - start))
+        start = input_id + 1
+    return tuple(parts)
+
+
 class AdapterClient:
-    def __init__(self, bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0,
+    def __init__(self, bus: Bus, session: str, name: str, first_id: int = 1, engine_wait_s: float = 30.0,
                  kept_acks: int = KEPT_ACKS, max_id_jump: int = MAX_ID_JUMP) -> None:
         self.bus = bus
         self.kept_acks = kept_acks
@@ -56,11 +82,12 @@ class AdapterClient:
         self._taken_high = first_id - 1  # the highest id of this source the engine is known to have taken
         self._renamed: dict[int, int] = {}  # input id -> the id it was sent again with (see the docstring)
         self.renumbered = 0  # inputs renumbered because another peer took their ids (for tests)
+        self._resend_due: list[int] = []  # the new ids of renumbered inputs not yet published again
         self._lock = threading.Lock()
         self._acks: dict[int, inputs.Ack] = {}
         self._ranges: list[inputs.Ack] = []  # acks of several inputs each (see `inputs.Ack`)
         self._waiting: set[int] = set()
-        self._unacked: OrderedDict[int, inputs.Input] = OrderedDict()
+        self._unacked: OrderedDict[int, _Sent] = OrderedDict()  # in id order
         self._arrived = threading.Condition(self._lock)
         self._engine_alive = False
         self._engine_epoch = 0  # bumped whenever the engine's token appears or disappears
@@ -103,29 +130,42 @@ class AdapterClient:
                 return  # no engine to have sent them: forged
             for ack in mine:
                 own, foreign_high = self._split(ack)
-                if own is not None:
-                    self._take_ack(own)
+                for part in own:
+                    self._take_ack(part)
                 if foreign_high is not None:
                     self._renumber_above(foreign_high)
             if len(self._acks) + len(self._ranges) > 2 * self.kept_acks:
                 self._forget_oldest_acks()
             self._arrived.notify_all()
 
-    def _split(self, ack: inputs.Ack) -> tuple[inputs.Ack | None, int | None]:
-        """(the part of `ack` that answers ids this client sent, the highest id of another
-        publisher's that the engine journaled as this source's), under the lock; (None, None)
-        for an ack that cannot be the engine's."""
-        if ack.last_id <= self._sent_high:
-            return ack, None
-        own = None
-        if ack.input_id <= self._sent_high:
-            own = msgspec.structs.replace(ack, count=self._sent_high - ack.input_id + 1)
-        if ack.seq == 0:  # a rejection or duplicate of ids we never sent: nothing was taken
-            return own, None
-        floor = max(self._taken_high, own.last_id if own is not None else 0)
-        if ack.last_id - floor > self.max_id_jump:
-            return None, None  # farther than the engine takes a jump (a count of billions): forged
-        return own, ack.last_id
+    def _split(self, ack: inputs.Ack) -> tuple[tuple[inputs.Ack, ...], int | None]:
+        """(the parts of `ack` that answer this client's own inputs, the highest id of another
+        publisher's input that the engine journaled as this source's, or None), under the lock;
+        ((), None) for an ack that cannot be the engine's."""
+        sent_high = self._sent_high
+        own, beyond = ack, None
+        if ack.last_id > sent_high:
+            own = ack.part(ack.input_id, sent_high - ack.input_id + 1) if ack.input_id <= sent_high else None
+            if ack.seq > 0:  # else a rejection or duplicate of ids we never sent: nothing was taken
+                floor = max(self._taken_high, own.last_id if own is not None else 0)
+                if ack.last_id - floor > self.max_id_jump:
+                    return (), None  # farther than the engine takes a jump (a count of billions): forged
+                beyond = ack.last_id
+        if own is None:
+            return (), beyond
+        foreign = self._taken_from_others(own)
+        if not foreign:
+            return (own,), beyond
+        return _parts_without(own, foreign), max(foreign[-1], beyond or 0)
+
+    def _taken_from_others(self, ack: inputs.Ack) -> list[int]:
+        """The ids, in order, of the inputs this client waits for that `ack` says the engine took
+        with another payload (under the lock). An ack that names nothing is believed."""
+        unacked = self._unacked
+        if not unacked or ack.seq == 0 or len(ack.digests) != ack.count * inputs.DIGEST_BYTES:
+            return []
+        ids = range(ack.input_id, ack.last_id + 1) if ack.count <= len(unacked) else [i for i in unacked if ack.covers(i)]
+        return [i for i in ids if (sent := unacked.get(i)) is not None and sent.digest != ack.digest_of(i)]
 
     def _take_ack(self, ack: inputs.Ack) -> None:
         """Record an ack of ids this client sent (under the lock)."""
@@ -141,18 +181,23 @@ class AdapterClient:
             self._acks[ack.input_id] = ack  # a resend's ack never hides the first one's seq
 
     def _renumber_above(self, taken: int) -> None:
-        """Another peer's inputs took this source's ids up to `taken` (under the lock): every
-        input still unacknowledged can no longer be applied under its id, so it gets a new one
-        above, in the same order, and waiting senders publish it again."""
+        """Another peer's inputs took this source's ids up to `taken` (under the lock): every input
+        still unacknowledged with an id up to it can no longer be applied under its id, so it gets a
+        new one above every id sent, in the same order, to be published again before anything new
+        (`_send_renumbered`) or by the sender waiting for it (those above `taken` are still to be
+        taken as they are)."""
         self._taken_high = max(self._taken_high, taken)
         next_id = max(taken + 1, self._next_id)
-        pending, self._unacked = list(self._unacked.values()), OrderedDict()
-        for record in pending:
+        lost = [sent.record for input_id, sent in self._unacked.items() if input_id <= taken]
+        for record in lost:
+            del self._unacked[record.input_id]
+        for record in lost:
             self._renamed[record.input_id] = next_id
-            self._unacked[next_id] = msgspec.structs.replace(record, input_id=next_id)
+            self._unacked[next_id] = _kept(msgspec.structs.replace(record, input_id=next_id))[0]
+            self._resend_due.append(next_id)
             next_id += 1
         self._next_id = next_id
-        self.renumbered += len(pending)
+        self.renumbered += len(lost)
         while len(self._renamed) > 2 * MAX_UNACKED:
             del self._renamed[next(iter(self._renamed))]
 
@@ -240,29 +285,47 @@ class AdapterClient:
             self._sent_high = max(self._sent_high, last_id)
 
     def publish(self, record: inputs.Input) -> None:
+        self._put(record, codec.encode(record))
+
+    def _put(self, record: inputs.Input, payload: bytes) -> None:
         with self._lock:  # before the put: an in-process bus acknowledges within it
             self._sent_high = max(self._sent_high, record.input_id)
         # on the key that names the source: with an access file, only this adapter's identity may use it
-        self.bus.put(keys.source_input_key(self.session, record.kind, record.source), codec.encode(record))
+        self.bus.put(keys.source_input_key(self.session, record.kind, record.source), payload)
+
+    def _send_renumbered(self) -> None:
+        """Publish again the inputs renumbered since the last call, in id order, so that they
+        arrive before anything sent after them (which would make the engine refuse them)."""
+        if not self._resend_due:
+            return
+        with self._lock:
+            due, self._resend_due = self._resend_due, []
+            pending = [self._unacked[i].record for i in due if i in self._unacked]
+        for record in pending:
+            self.publish(record)
+        self.resent += len(pending)
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
+        self._send_renumbered()
         with self._lock:  # numbered and kept in one step, so a renumbering never misses it
             record = inputs.Input(source=self.name, input_id=self._next_id, body=body, time_ns=time_ns)
             self._next_id += 1
-            self._unacked[record.input_id] = record
+            self._unacked[record.input_id], payload = _kept(record)
             while len(self._unacked) > MAX_UNACKED:
                 self._unacked.popitem(last=False)
-        self.publish(record)
+        self._put(record, payload)
         return record
 
     def unacknowledged(self) -> list[inputs.Input]:
         with self._lock:
-            return list(self._unacked.values())
+            return [sent.record for sent in self._unacked.values()]
 
     def republish(self, upto: int) -> int:
         """Publish again, in id order, every unacknowledged input with an id up to `upto`."""
         with self._lock:
-            pending = [r for i, r in self._unacked.items() if i <= upto]
+            pending = [sent.record for i, sent in self._unacked.items() if i <= upto]
+            if self._resend_due:
+                self._resend_due = [i for i in self._resend_due if i > upto]
         for record in pending:
             self.publish(record)
         self.resent += len(pending)
@@ -317,6 +380,7 @@ class AdapterClient:
             sent_as = self.current_id(record.input_id)
             ack = self.wait_ack(record.input_id, timeout_s, wake_on_engine=self._watching, wake_on_renumber=True)
             if ack is not None:
+                self._send_renumbered()  # others renumbered while it waited (its own was not)
                 return ack
             if self.current_id(record.input_id) != sent_as:
                 pass  # renumbered above another publisher's ids: send again at once, no retry spent

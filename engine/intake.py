@@ -6,8 +6,9 @@ skipped, in which case it arrived out of order and is rejected, so the sender kn
 not applied. Memory stays bounded: only the last `GAP_MEMORY` skipped ids are remembered.
 Two limits refuse an id outright: one more than `limits.max_id_jump` past its source's highest
 (a forged id must not lock a source out), and a new source beyond `limits.max_sources`. Within
-the jump a forger's id is taken, and its ack goes to the source's own key: the real adapter,
-seeing ids it never sent taken, numbers its inputs above them (`adapters/client.py`).
+the jump a forger's id is taken, and its ack goes to the source's own key naming the payload it
+took (`inputs.Ack.digests`): the real adapter, seeing ids it never sent taken, or one of its own
+taken with another payload, numbers its inputs above them (`adapters/client.py`).
 
 `classify` is the one place that rule is decided; the engine asks it of every input
 (`Engine.accept`, `Engine.accept_batch`), including while percepts wait to be folded.

@@ -4,10 +4,12 @@ Bus callbacks only enqueue; one thread takes inputs in batches, accepts each, fl
 journal once per batch, and only then publishes the acknowledgements, the journaled
 records and the effects. So nothing is acknowledged or acted on before it is on disk.
 
-Acks and effects are addressed (`out/<adapter>/<kind>`), so access control can let each adapter
-read only its own: an ack goes to the input's source, a request to the adapter it names, a
-cancellation to the adapter its request went to, and speech to the worlds (the adapters that
-advertised capabilities: the robot's body is there). Everyone else reads `events`.
+An ack names the inputs it took by their digests (`inputs.Ack.digests`), so an adapter tells
+its own input from a forger's that took its id. Acks and effects are addressed
+(`out/<adapter>/<kind>`), so access control can let each adapter read only its own: an ack goes
+to the input's source, a request to the adapter it names, a cancellation to the adapter its
+request went to, and speech to the worlds (the adapters that advertised capabilities: the
+robot's body is there). Everyone else reads `events`.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import logging
 import queue
 import threading
 from collections import OrderedDict
-from typing import Callable, Iterable, Protocol
+from typing import Callable, Iterable
 
 import msgspec
 
@@ -24,6 +26,7 @@ from engine import intake, world
 from engine.core import Engine
 from engine.journal import Entry
 from schemas import codec, events, inputs, keys
+from schemas.bus import Bus
 
 OUT_KIND = {
     events.ActionRequested: "action",
@@ -42,18 +45,6 @@ REQUESTS = (events.ActionRequested, events.ObservationRequested)
 CANCELS = (events.ActionCancelled, events.ObservationCancelled)
 RESULTS = (inputs.ActionResult, inputs.ObservationResult)
 _log = logging.getLogger("teachbus.engine")
-
-
-class Bus(Protocol):
-    """What the shell needs of a bus (`adapters.bus.ZenohBus` and `LocalBus` have it). A bus may
-    also offer `subscribe_fifo(key_expr)`: a queue the engine thread takes batches from."""
-
-    def put(self, key: str, payload: bytes) -> None: ...
-    def has_subscribers(self, key: str) -> bool: ...
-    def subscribe(self, key_expr: str, callback: Callable[[str, bytes], None]) -> object: ...
-    def token(self, key: str) -> object: ...
-    def watch_liveliness(self, key_expr: str, callback: Callable[[str, bool], None]) -> object: ...
-    def serve(self, key: str, answer: Callable[[], bytes]) -> object: ...
 
 
 def is_adapter_name(name: str) -> bool:
@@ -240,10 +231,11 @@ class EngineShell:
             elif entry.is_input and isinstance(entry.record.body, RESULTS):
                 self._requested.pop(entry.record.body.request_id, None)
         if acks:  # one message per source for the whole batch: a list of its acks, in order
-            stamped = acks if quiescent and idle else [  # the acks' own flags say True
-                msgspec.structs.replace(ack, quiescent=quiescent, idle=idle) for ack in acks]
-            for source, its_acks in _by_source(stamped).items():
-                put(keys.ack_key(s, source), codec.encode(its_acks))
+            first_seq = entries[0].seq if entries else 0
+            for source, its_acks in _by_source(acks).items():
+                named = [msgspec.structs.replace(ack, quiescent=quiescent, idle=idle,
+                                                 digests=_digests(ack, entries, first_seq)) for ack in its_acks]
+                put(keys.ack_key(s, source), codec.encode(named))
 
     def _addressees(self, record) -> tuple[str, ...]:
         """The adapters an effect is for (see the module's docstring)."""
@@ -263,6 +255,18 @@ class EngineShell:
         self._requested[record.request_id] = record.adapter
         if len(self._requested) > REQUESTS_REMEMBERED:
             self._requested.popitem(last=False)
+
+
+def _digests(ack: inputs.Ack, entries: list[Entry], first_seq: int) -> bytes:
+    """What `ack` acknowledges (`inputs.Ack.digests`): the digests of the inputs it took, which
+    the batch journaled at `ack.seq` on (`entries` holds every record of the batch, in seq order)."""
+    if ack.seq == 0:
+        return b""
+    at = ack.seq - first_seq
+    taken = entries[at:at + ack.count] if at >= 0 else []
+    if len(taken) != ack.count or taken[0].seq != ack.seq or taken[-1].seq != ack.seq + ack.count - 1:
+        return b""  # never so (a batch journals at consecutive seqs); rather name nothing than the wrong inputs
+    return inputs.payload_digests([entry.data for entry in taken])
 
 
 def _by_source(acks: list[inputs.Ack]) -> dict[str, list[inputs.Ack]]:

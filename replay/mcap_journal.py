@@ -18,11 +18,13 @@ chunks, ahead of the chunk of their first message, so a chunk that fails its CRC
 its own records (the reader checks that each channel's topic is a journal topic, and each
 record of its channel's kind). `flush` writes the chunk and then fsyncs the file
 (`fdatasync`), so what it covers is on stable storage when it returns: the shell publishes
-acks only after it. `TEACHBUS_JOURNAL_FSYNC=0` turns the fsync off (for the bench's
-baseline only). A journal path is a directory of segments (`segment-00000.mcap`, ...); a
-resumed session writes the next segment. Every segment's `teachbus` metadata names the
-schema version it was written with and carries a checksum of itself (metadata records sit
-outside chunks, so no chunk CRC covers them).
+acks only after it. `TEACHBUS_JOURNAL_FSYNC=0` turns the fsync off, for journals thrown away
+whose acks need not mean stable storage: the baseline of the bench's durable-acks figure, and
+the worker processes of the generated handover trials (`tests/sim/trials.py`, in tests and the
+bench). No `teachbus` command sets it. A journal path is a directory of segments
+(`segment-00000.mcap`, ...); a resumed session writes the next segment. Every segment's
+`teachbus` metadata names the schema version it was written with and carries a checksum of
+itself (metadata records sit outside chunks, so no chunk CRC covers them).
 
 The file is written with mcap's public record types (`mcap.records`) and packed here
 (Message, Chunk and MessageIndex records with `struct`; mcap's `Writer.add_message` costs
@@ -63,7 +65,7 @@ CHECKSUM_KEY = "checksum"  # of the other metadata pairs (`metadata_checksum`)
 # GIL, and a thread that gets it may keep it for a switch interval (5 ms) before handing back.
 WRITE_BUFFER_BYTES = 1 << 20
 CHUNK_BYTES = 1 << 20  # a chunk ends at a flush, or at the end of a batch that takes it past this size
-FSYNC_ENV = "TEACHBUS_JOURNAL_FSYNC"  # "0": flush without fsync (the bench's baseline only)
+FSYNC_ENV = "TEACHBUS_JOURNAL_FSYNC"  # "0": flush without fsync (throw-away journals only, see above)
 # opcode, length, message start time, end time, uncompressed size, crc, compression (""), records length
 _CHUNK_HEAD = struct.Struct("<BQQQQIIQ")
 _CHUNK_FIELDS_BYTES = _CHUNK_HEAD.size - 9

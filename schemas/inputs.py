@@ -7,6 +7,7 @@ An input's `kind` (its tag) is also the last part of its bus key `teachbus/<sess
 
 from __future__ import annotations
 
+import hashlib
 import re
 from typing import Annotated, Iterable, Iterator, Literal, Union
 
@@ -173,12 +174,30 @@ class Input(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
         return self.body.__struct_config__.tag
 
 
+_sha256 = hashlib.sha256
+DIGEST_BYTES = 8
+
+
+def payload_digests(payloads: Iterable[bytes]) -> bytes:
+    """What an ack names inputs by (`Ack.digests`): for each payload in turn, the first 64 bits
+    of the SHA-256 of the bytes it was published (and journaled) as, end to end. A forger cannot
+    make another input with the digest of one it did not write."""
+    sha256 = _sha256
+    return b"".join([sha256(payload).digest()[:DIGEST_BYTES] for payload in payloads])
+
+
 class Ack(msgspec.Struct, frozen=True, gc=False):
-    """Published on `out/ack` once an input is journaled and flushed (or was already).
+    """Published on `out/<source>/ack` once an input is journaled and flushed (or was already).
 
     One ack may stand for `count` inputs of one source accepted in a row: ids `input_id`
     to `input_id + count - 1`, journaled at `seq` to `seq + count - 1` (a stream of percepts
-    is acknowledged a batch at a time). `each_ack` gives the acks one by one."""
+    is acknowledged a batch at a time). `each_ack` gives the acks one by one.
+
+    `digests` names what was taken: the `payload_digests` of the inputs acknowledged, in id
+    order, when `seq > 0` (empty for a rejection or a duplicate, which took nothing; one bytes
+    value, as a tuple of them cost the ingest figure a third), and `digest_of` gives an input's.
+    A sender that finds its id acknowledged with another payload's digest knows another
+    publisher's input took that id (`adapters/client.py`). Acks are published, never journaled."""
 
     source: str
     input_id: Annotated[int, msgspec.Meta(ge=1, le=INT_MAX)]
@@ -188,6 +207,7 @@ class Ack(msgspec.Struct, frozen=True, gc=False):
     quiescent: bool = True  # after this input the engine waits on nothing but other agents
     idle: bool = True  # after this input no goal is running at all
     count: Annotated[int, msgspec.Meta(ge=1, le=INT_MAX)] = 1
+    digests: bytes = b""  # an engine before them sent none: such an ack names nothing
 
     @property
     def last_id(self) -> int:
@@ -196,11 +216,22 @@ class Ack(msgspec.Struct, frozen=True, gc=False):
     def covers(self, input_id: int) -> bool:
         return self.input_id <= input_id < self.input_id + self.count
 
+    def digest_of(self, input_id: int) -> bytes:
+        """The digest of input `input_id`'s payload (b"" if the ack names none)."""
+        at = (input_id - self.input_id) * DIGEST_BYTES
+        return self.digests[at:at + DIGEST_BYTES]
+
     def of(self, input_id: int) -> "Ack":
         """The ack of one input this ack covers."""
         if self.count == 1:
             return self
-        return msgspec.structs.replace(self, input_id=input_id, seq=self.seq + input_id - self.input_id, count=1)
+        return self.part(input_id, 1)
+
+    def part(self, input_id: int, count: int) -> "Ack":
+        """The ack of the `count` inputs from `input_id` on, which this ack covers."""
+        at = input_id - self.input_id
+        return msgspec.structs.replace(self, input_id=input_id, seq=self.seq + at if self.seq else 0, count=count,
+                                       digests=self.digests[at * DIGEST_BYTES:(at + count) * DIGEST_BYTES])
 
 
 def each_ack(acks: Iterable[Ack]) -> list[Ack]:

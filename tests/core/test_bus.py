@@ -1,11 +1,26 @@
-"""The Zenoh bus as the engine uses it: its queue of inputs, taken in batches."""
+"""The Zenoh bus as the engine uses it: its queue of inputs, taken in batches; and the one
+`Bus` protocol both buses keep."""
 
 from __future__ import annotations
 
+import inspect
 import threading
 
-from adapters.bus import BusConfig, ZenohBus
+import pytest
+
+from adapters.bus import BusConfig, LocalBus, ZenohBus
 from engine.cli.session import free_endpoint
+from schemas.bus import Bus
+
+BUS_CALLS = sorted(name for name, value in vars(Bus).items() if callable(value) and not name.startswith("_"))
+
+
+@pytest.mark.parametrize("implementation", [ZenohBus, LocalBus])
+def test_each_bus_has_every_call_of_the_bus_protocol_with_its_parameters(implementation):
+    assert BUS_CALLS  # the protocol declares its calls
+    for name in BUS_CALLS:
+        expected = list(inspect.signature(getattr(Bus, name)).parameters)
+        assert list(inspect.signature(getattr(implementation, name)).parameters) == expected, name
 
 
 def test_taking_in_batches_keeps_every_sample_in_order_within_the_limit_and_leaves_out_wake_ups():

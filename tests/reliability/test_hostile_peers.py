@@ -277,14 +277,16 @@ def test_an_adapter_ignores_acks_it_can_tell_are_forged(open_engine):
     assert said == [("Look up.", first.seq), ("Look down.", second.seq)]
 
 
-class LosingFirstUtterance:
-    """A teacher's bus whose first utterance after `arm()` is lost on the way (so it is still in
-    flight, unacknowledged, when a forger's input overtakes it)."""
+class HoldingFirstUtterance:
+    """A teacher's bus that holds back its first utterance after `arm()` until `release()`, or
+    loses it if never released (so it is still in flight, unacknowledged, when a forger's input
+    overtakes it)."""
 
     def __init__(self, bus: buses.ZenohBus) -> None:
         self._bus = bus
         self._armed = False
-        self.lost = threading.Event()
+        self._held: list[tuple[str, bytes]] = []
+        self.holding = threading.Event()
 
     def arm(self) -> None:
         self._armed = True
@@ -292,12 +294,34 @@ class LosingFirstUtterance:
     def put(self, key: str, payload: bytes) -> None:
         if self._armed and "/in/utterance/" in key:
             self._armed = False
-            self.lost.set()
+            self._held.append((key, payload))
+            self.holding.set()
             return
         self._bus.put(key, payload)
 
+    def release(self) -> None:
+        for key, payload in self._held:
+            self._bus.put(key, payload)
+        self._held.clear()
+
     def __getattr__(self, name: str):
         return getattr(self._bus, name)
+
+
+def second_utterance_in_flight(bus: buses.ZenohBus):
+    """A teacher whose "Look up." (id 1) was taken and whose "Look down." (id 2) is held on its
+    way, its `send_and_wait` waiting in a thread (it would resend only after a minute):
+    (teacher, link, thread, the list its ack is put in)."""
+    link = HoldingFirstUtterance(bus)
+    teacher = AdapterClient(link, S, "teacher").start()
+    assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
+    link.arm()
+    answer: list[inputs.Ack] = []
+    in_flight = threading.Thread(target=lambda: answer.append(teacher.send_and_wait(
+        inputs.Utterance(speaker="human", text="Look down."), timeout_s=60.0)))
+    in_flight.start()
+    assert link.holding.wait(10)
+    return teacher, link, in_flight, answer
 
 
 def journaled_utterances(log) -> list[tuple[str, str, int]]:
@@ -316,15 +340,7 @@ def test_one_forged_input_does_not_lock_out_the_real_sender(open_engine):
     with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
         assert session.wait_for_engine(bus, S)
         journaled = Journaled(bus)
-        link = LosingFirstUtterance(bus)
-        teacher = AdapterClient(link, S, "teacher").start()
-        assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
-        link.arm()
-        answer: list[inputs.Ack] = []
-        in_flight = threading.Thread(target=lambda: answer.append(teacher.send_and_wait(
-            inputs.Utterance(speaker="human", text="Look down."), timeout_s=60.0)))
-        in_flight.start()  # id 2, lost: it waits for its ack, and would resend it only after a minute
-        assert link.lost.wait(10)
+        teacher, _, in_flight, answer = second_utterance_in_flight(bus)
         steps = [["put", keys.source_input_key(S, "utterance", "teacher"), utterance("teacher", 1 + jump, "forged")]]
         with Peer(steps, connect=(endpoint,)):
             in_flight.join(30)
@@ -336,6 +352,33 @@ def test_one_forged_input_does_not_lock_out_the_real_sender(open_engine):
     assert after.accepted and after.seq > 0 and after.reason == ""
     assert journaled_utterances(log) == [("teacher", "Look up.", 1), ("teacher", "forged", 1 + jump),
                                          ("teacher", "Look down.", 2 + jump), ("teacher", "Look at the knife.", 3 + jump)]
+
+
+def test_a_forged_input_with_the_id_of_one_in_flight_does_not_take_its_place(open_engine):
+    """No access file: the teacher's utterance id 2 is on its way when a peer sends one of its own
+    with exactly that id, which the engine takes first. Its ack names the forged payload, so the
+    teacher knows id 2 is not its own: it renumbers its utterance and sends it again, and the
+    engine accepts it and acts on it; the original, arriving late, is a mere duplicate."""
+    endpoint, log, _ = open_engine
+    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        assert session.wait_for_engine(bus, S)
+        journaled = Journaled(bus)
+        teacher, link, in_flight, answer = second_utterance_in_flight(bus)
+        steps = [["put", keys.source_input_key(S, "utterance", "teacher"), utterance("teacher", 2, "Release the knife.")]]
+        with Peer(steps, connect=(endpoint,)):
+            assert journaled.wait_for(lambda ms: any(m["record"]["input_id"] == 2 for m in inputs_from(ms, "teacher")))
+        link.release()
+        in_flight.join(30)
+        assert not in_flight.is_alive(), "the teacher's input in flight was never applied"
+    assert teacher.renumbered == 1
+    (down,) = answer
+    assert down.accepted and down.seq > 0 and down.reason == "" and down.input_id == 3
+    assert journaled_utterances(log) == [("teacher", "Look up.", 1), ("teacher", "Release the knife.", 2),
+                                         ("teacher", "Look down.", 3)]
+    read = read_journal(log)
+    goals = [(e.record.cause, e.record.goal) for e in read.entries if isinstance(e.record, events.GoalSubmitted)]
+    assert goals[-1] == (down.seq, "look(self,down)"), "the teacher's own utterance was not acted on"
+    assert check(read.entries, read.metadata).divergence is None
 
 
 def test_an_ack_of_ids_far_beyond_the_engines_jump_is_not_followed(open_engine):
