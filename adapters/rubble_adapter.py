@@ -17,6 +17,10 @@ What it offers (capabilities of adapter `sim_rubble`):
                                                                 effect not(holding(?actor,?object))
     observers at(?x,?y), holding(?x,?y)
 
+What the gripper holds is also reported, when it changes, as an `observed` input (predicate
+`holding` over the robot and the objects), so a scene reset or a dropped stone reaches the
+engine's beliefs without anyone asking.
+
 Things are named by id, network name, tag or the name in lower case with '_' ("safe_sign").
 Percepts are identity percepts: each tag the reader picks up becomes an object whose id is the
 tag, placed at the robot's position plus the read distance along the bearing to the tag (see
@@ -95,6 +99,7 @@ class RubbleAdapter(LockstepAdapter):
                  steps_per_period: int | None = None) -> None:
         super().__init__(world, client, steps_per_period or world.control_steps)
         self.read = read or exact_reader()
+        self._reported: tuple[str, ...] = ()  # the holding facts last sent (the gripper starts empty)
 
     def capabilities(self) -> inputs.Capabilities:
         r = self.world.spec.robot
@@ -113,6 +118,20 @@ class RubbleAdapter(LockstepAdapter):
     # --- percepts ------------------------------------------------------------------------
     def _robot_pose(self) -> tuple[float, ...]:
         return self.world.percepts_body(()).agents[0].pose
+
+    def _after_reports(self) -> None:
+        """What the gripper holds, as an `observed` input when it changes (a scene reset, a grip
+        that slipped, a release): the engine's beliefs follow the world, not the last command."""
+        facts = self._holding_facts()
+        if facts != self._reported:
+            self._reported = facts
+            things = (self.world.spec.robot.id,) + tuple(sorted(t.id for t in self.world.spec.objects))
+            self.client.send(inputs.Observed(predicates=("holding",), things=things, facts=facts),
+                             time_ns=self.world.time_ns)
+
+    def _holding_facts(self) -> tuple[str, ...]:
+        held = self.world.holding
+        return () if held is None else (f"holding({self.world.spec.robot.id},{held})",)
 
     def percepts(self) -> inputs.Percepts:
         """One RFID read-out, with the robot's base pose."""

@@ -6,10 +6,16 @@ another (the robot only where its scene says `places = true`). It answers the sa
 primitives and observers as `adapters.sim.world.World` in a few microseconds a step, so the
 engine's own tests (property tests over whole sessions) run without a physics engine.
 
+Every agent has one hand, as in the SAPIEN world (the robot's gripper, a person's hand): a grasp
+while holding something else is refused ("I am already holding the knife"); during a handover
+two agents hold the same object.
+
 An action takes `ACTION_STEPS` control steps and changes the world only as it ends, so one
 cancelled before then ("Wait!" mid-grasp) leaves the world as it was: a grasp never completed
-holds nothing, as the SAPIEN arm that stops holds nothing. Actions ending at the same step take
-effect in the order they started.
+holds nothing, as the SAPIEN arm that stops holds nothing. The one exception is the robot's
+place, which grasps, then carries and lets go: cancelled past its grasp (`PLACE_GRASPED_STEPS`),
+it ends holding the object, as the SAPIEN arm stopped on its way holds it. Actions ending at the
+same step take effect in the order they started.
 """
 
 from __future__ import annotations
@@ -26,6 +32,7 @@ from schemas.directions import split_degree
 
 MOVE_M = 0.12
 ACTION_STEPS = 3  # an action takes a few control steps, so results arrive a tick later
+PLACE_GRASPED_STEPS = 2  # a robot's place has grasped its object this many steps in (then carries it)
 
 
 def _yaw(base: tuple[float, ...]) -> float:
@@ -102,9 +109,15 @@ class TabletopWorld:
         return self._results.get(handle, ActionResult(False, f"unknown action {handle}"))
 
     def cancel(self, handle: int) -> None:
-        """Stop a running action before it changes anything; a finished one stays as it ended."""
-        if self._running.pop(handle, None) is not None:
-            self._results[handle] = ActionResult(False, "cancelled")
+        """Stop a running action: it changes nothing, but for a robot's place past its grasp
+        (`PLACE_GRASPED_STEPS`), which ends holding the object; a finished one stays as it ended."""
+        running = self._running.pop(handle, None)
+        if running is None:
+            return
+        finish, actor, primitive, args = running
+        if primitive == "placeObject" and self._time >= finish - (ACTION_STEPS - PLACE_GRASPED_STEPS) * self.dt_ns:
+            self._grasped_on_the_way(actor, args)
+        self._results[handle] = ActionResult(False, "cancelled")
 
     def _noun(self, oid: str) -> str:
         o = self._objects.get(oid)
@@ -134,7 +147,10 @@ class TabletopWorld:
         holder = self._holding.get(oid)
         if holder == actor:
             return ActionResult(True)
-        if holder is None and not self._reachable(actor, oid):
+        full = self._hand_full(actor, oid)
+        if full is not None:
+            return ActionResult(False, full)
+        if not self._reachable(actor, oid):  # held by another too: where it is held (a handover holds it out)
             return ActionResult(False, f"the {self._noun(oid)} is out of my reach")
         if holder is not None:
             self._also[oid] = holder
@@ -192,6 +208,9 @@ class TabletopWorld:
         """An agent sets an object down at a place: "x,y", "x,y,z", an xyz_ atom or "pointed"."""
         if self._agents[actor].kind == "robot":
             return self._place_robot(actor, oid, location)
+        held = [o for o in sorted(self._objects) if self._holds(actor, o)]
+        if held:  # a person's hand carries the object it places, so it must be free
+            return ActionResult(False, f"I am already holding the {self._noun(held[0])}")
         if location == "pointed":
             location = specs.pointed_location({a: v for a, v in self._pointing.items() if a != actor}) or ""
         point = None
@@ -210,25 +229,43 @@ class TabletopWorld:
         """The robot grasps oid (unless it holds it), carries it to the place and lets go there,
         on the table or on top of the object there (an object id: on top of that object);
         refused as the SAPIEN world refuses it."""
-        if not self._agents[actor].places:
-            return ActionResult(False, "I ask a person to place objects")
-        other = [o for o in sorted(self._objects) if o != oid and self._holds(actor, o)]
-        if other:
-            return ActionResult(False, f"I am already holding the {self._noun(other[0])}")
-        people = [a for a in (self._holding.get(oid), self._also.get(oid)) if a is not None and a != actor]
-        if people:
-            who = "you are" if self._agents[people[0]].kind == "human" else f"{self._agents[people[0]].name} is"
-            return ActionResult(False, f"I cannot put the {self._noun(oid)} down while {who} holding it")
-        centre = self._place_point(actor, oid, location)
+        centre = self._robot_place_centre(actor, oid, location)
         if isinstance(centre, str):
             return ActionResult(False, centre)
-        if not self._holds(actor, oid) and not self._reachable(actor, oid):
-            return ActionResult(False, f"the {self._noun(oid)} is out of my reach")
         self._holding.pop(oid, None)
         self._also.pop(oid, None)
         self._positions[oid] = centre
         self._hands[actor] = centre
         return ActionResult(True)
+
+    def _robot_place_centre(self, actor: str, oid: str, location: str) -> tuple[float, float, float] | str:
+        """Where the robot's place sets oid down (its centre), or why the robot refuses it."""
+        if not self._agents[actor].places:
+            return "I ask a person to place objects"
+        full = self._hand_full(actor, oid)
+        if full is not None:
+            return full
+        people = [a for a in (self._holding.get(oid), self._also.get(oid)) if a is not None and a != actor]
+        if people:
+            who = "you are" if self._agents[people[0]].kind == "human" else f"{self._agents[people[0]].name} is"
+            return f"I cannot put the {self._noun(oid)} down while {who} holding it"
+        centre = self._place_point(actor, oid, location)
+        if isinstance(centre, str):
+            return centre
+        if not self._holds(actor, oid) and not self._reachable(actor, oid):
+            return f"the {self._noun(oid)} is out of my reach"
+        return centre
+
+    def _grasped_on_the_way(self, actor: str, args: list[str]) -> None:
+        """A robot's place cancelled after its grasp ends as the SAPIEN arm stopped while carrying:
+        holding the object (where it took it), if the place was one the robot would do."""
+        if len(args) != 2 or actor not in self._agents or self._agents[actor].kind != "robot" or args[0] not in self._objects:
+            return
+        oid, location = args
+        if isinstance(self._robot_place_centre(actor, oid, location), str):
+            return
+        self._holding[oid] = actor
+        self._hands[actor] = self._positions[oid]
 
     def _place_point(self, actor: str, oid: str, location: str) -> tuple[float, float, float] | str:
         """Where the robot sets oid down (its centre), or why it cannot: `aim.place_point`'s rules."""
@@ -273,6 +310,12 @@ class TabletopWorld:
             half = np.array(self._objects[other].size, dtype=np.float64) / 2
             yield np.array(self._positions[other], dtype=np.float64), np.eye(3), half
 
+    def _hand_full(self, actor: str, oid: str) -> str | None:
+        """Why the actor cannot take oid: every agent has one hand (the robot's gripper, a
+        person's hand), as in the SAPIEN world, which takes oid only while it holds nothing else."""
+        other = [o for o in sorted(self._objects) if o != oid and self._holds(actor, o)]
+        return f"I am already holding the {self._noun(other[0])}" if other else None
+
     def _holds(self, agent: str, oid: str) -> bool:
         return self._holding.get(oid) == agent or self._also.get(oid) == agent
 
@@ -291,6 +334,5 @@ class TabletopWorld:
         if predicate == "places" and len(args) == 1:
             return args[0] in self._agents and self._agents[args[0]].can_place
         if predicate == "reachable" and len(args) == 2:
-            return args[0] in self._agents and args[1] in self._objects and (
-                self._holding.get(args[1]) is not None or self._reachable(args[0], args[1]))
+            return args[0] in self._agents and args[1] in self._objects and self._reachable(args[0], args[1])
         return False

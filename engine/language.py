@@ -8,15 +8,19 @@ needs no parser: the NLU is imported by the decider only.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import msgspec
 
 from engine import world
-from engine.dialogue import generate
+from engine.dialogue import followups, generate, unlearned
 from engine.fold import Subsystem
-from engine.goals import placing
+from engine.goals import descriptions as object_descriptions
+from engine.goals import hands, phrases, placing
 from schemas import events, inputs
+from schemas.directions import split_degree
 from schemas.references import Pending, ReferenceState
-from schemas.tasks import IDLE
+from schemas.tasks import EXECUTING, IDLE
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, try_parse_term
 
 NAME = "language"
@@ -26,6 +30,9 @@ LEARNING_GOALS = ("startActionLearning", "endActionLearning")
 class Language(msgspec.Struct, frozen=True):
     refs: ReferenceState = ReferenceState()
     last_command: str = ""  # the last command as parsed, before resolution: what a correction re-targets
+    judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
+    follow_up: str = ""  # the command the last follow-up stood for (engine/dialogue/followups.py)
+    clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
 
 
 def initial() -> Language:
@@ -68,17 +75,37 @@ def decider(commands: frozenset[str]):
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
         if not parsed.ok or parsed.semantics is None:
+            if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
+                return out
             out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
-            return out
+            return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[NAME].refs, state)
+        follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
+        if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
+            out.append(follow.event(seq))
+            if follow.semantics is None:
+                out.append(events.Said(cause=seq, text=follow.reason, to=body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
+            parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
         turn = _Turn(nlu, state, seq, body.speaker, commands, out)
+        turn.heard = _Heard(body.text, robot_name, _agent_names(state), tuple(parsed.inferred_verbs),
+                            tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
         if _is_reply(parsed.semantics):
             turn.reply(refs, parsed, state[NAME])
         else:
-            turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]))
-        return out
+            turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
+        return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide
+
+
+def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+                       parsed, out: list) -> bool:
+    """'Pik up the cup.' (no parse): asked whether a known verb near an unknown word was meant."""
+    turn = _Turn(nlu, state, seq, body.speaker, commands, out)
+    turn.heard = _Heard(body.text, robot_name, _agent_names(state), (), (), 0)
+    refs = _with_percepts(nlu, state[NAME].refs, state)
+    return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
 
 
 def _agent_names(state) -> tuple[tuple[str, str], ...]:
@@ -88,21 +115,51 @@ def _agent_names(state) -> tuple[tuple[str, str], ...]:
     return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
 
 
+class _Heard(NamedTuple):
+    """What the utterance said, as the decisions about its unknown words need it."""
+
+    text: str
+    robot_name: str
+    agents: tuple[tuple[str, str], ...]
+    inferred_verbs: tuple[str, ...]  # unknown words the parse took for verbs
+    ignored: tuple[str, ...]  # how to act ("quickly"), taken out by the parser
+    parts: int  # the commands the utterance holds
+
+
 class _Turn:
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
         self.nlu, self.state, self.seq, self.speaker, self.commands, self.out = nlu, state, seq, speaker, commands, out
         self.rest: tuple[Term, ...] = ()  # the commands after the one being resolved
+        self.heard = _Heard("", "", (), (), (), 0)
+        self.index = -1  # the utterance's command being decided (-1: one that answers a question)
+        self.judging = True  # False once the person said an unknown verb was meant as said ("no")
 
-    def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...]) -> None:
+    def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
         """'Grab the block and then release it': each in turn; a question stops the turn, and
-        the commands after it wait in the pending question for its answer."""
+        the commands after it wait in the pending question for its answer. `said`: they are the
+        utterance's own commands (not ones an answer completes)."""
+        mark = len(self.out)
         for i, part in enumerate(parts):
             self.rest = parts[i + 1:]
+            self.index = i if said else -1
             refs, going_on = self.command(refs, part)
             if not going_on:
-                return
+                break
+        self._one_hand(refs, mark)
+
+    def _one_hand(self, refs: ReferenceState, mark: int) -> None:
+        """'Grab the knife and the cup.': the robot has one hand, so the turn's goals are not
+        submitted, and it says why in one sentence before anything moves (`engine.goals.hands`)."""
+        submitted = [i for i in range(mark, len(self.out))
+                     if isinstance(self.out[i], events.GoalSubmitted) and self.out[i].by == self.speaker]
+        robot = getattr(self.state.get("settings"), "robot", "self")
+        both = hands.second_hold([self.out[i].goal for i in submitted], robot)
+        if both is None:
+            return
+        self.out[:] = [e for i, e in enumerate(self.out) if i not in submitted]
+        self.say(phrases.one_hand(self._describer(refs), both.held, both.wanted))
 
     def say(self, text: str) -> None:
         self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
@@ -121,8 +178,16 @@ class _Turn:
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
                                                      command=UNDO_STEP))
             return refs, True
+        if _core_name(semantics) == UNDO_STEP and self._showing_a_task():  # "undo that": the last clarification
+            self._take_back_clarification()
+            return refs, True
+        judged = self._unknown_verb(refs, semantics)
+        if judged is not None:
+            return judged
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        if resolution.status == "ambiguous":
+            refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
         if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
             # "stack the blocks": that it cannot stack is the answer, not which block
             self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
@@ -153,9 +218,128 @@ class _Turn:
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
+        resolution, left_out = self._leaving_out(refs, resolution)
         self.record(refs, resolution)
+        self.out.extend(left_out)
         self.out.extend(_act(self.seq, self.speaker, resolution.semantics, self.commands, self._describer(refs)))
         return refs, True
+
+    # --- words it could not use as said ----------------------------------------------------------
+    def _unknown_verb(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+        """An unknown word taken for a verb of no known action: a known verb close to it is
+        offered ("Do you mean pick up the cup?"), a word said alone is named ("qwerty"); None
+        leaves it to the goal manager ("Sorry, I don't know how to do that.", the seed's reply)."""
+        core = _core(semantics)
+        if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
+                or core.name in self.commands or self._known_or_asked(semantics)):
+            return None
+        suggested = self._suggestion(core.name)
+        if suggested is not None:
+            return self._ask_suggestion(refs, (semantics,) + self.rest, core.name, *suggested)
+        if core.arity == 1 and self.heard.parts == 1 and self.index == 0:
+            self.out.append(events.WordJudged(cause=self.seq, word=core.name, judged="named"))
+            self.record(refs, self.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
+            self.say(generate.unknown_word(core.name))
+            return refs, False
+        return None
+
+    def _suggestion(self, word: str):
+        """(the reworded utterance, its parse, the part meant) when a known verb near the word
+        makes this command one the robot knows."""
+        if self.index < 0:
+            return None
+        found = self._reworded(word)
+        if found is None:
+            return None
+        parts = tuple(found.parsed.parts or [found.parsed.semantics])
+        if len(parts) != self.heard.parts or _is_reply(parts[self.index]) or not self._known_or_asked(parts[self.index]):
+            return None
+        return found, parts[self.index:]
+
+    def suggest_unparsed(self, refs: ReferenceState, word: str) -> bool:
+        """An utterance that did not parse, asked about when a known verb near `word` makes all of it
+        commands the robot knows."""
+        found = self._reworded(word)
+        if found is None:
+            return False
+        meant = tuple(found.parsed.parts or [found.parsed.semantics])
+        if not all(_core(p) is not None and self._known_or_asked(p) for p in meant):
+            return False
+        self._ask_suggestion(refs, (), word, found, meant)
+        return True
+
+    def _reworded(self, word: str):
+        from engine.nlu import suggest
+
+        found = suggest.reworded(self.heard.text, word, self._verb_phrases(), self.speaker, self.heard.robot_name,
+                                 self.heard.agents)
+        if found is None or not found.parsed.ok or word in found.parsed.inferred_verbs:
+            return None
+        return found
+
+    def _ask_suggestion(self, refs: ReferenceState, otherwise: tuple[Term, ...], word: str, found, meant: tuple[Term, ...]):
+        action = _core(meant[0])
+        pending = Pending(meant[0], self.speaker, "", (SUGGESTION,), (), rest=meant[1:], otherwise=otherwise)
+        refs = msgspec.structs.replace(refs, pending=pending)
+        question = generate.did_you_mean(found.said)
+        self.out.append(events.WordJudged(cause=self.seq, word=word, judged="suggested",
+                                          action=action.name if action is not None else found.near.action,
+                                          command=found.said))
+        self.record(refs, self.nlu.Resolution("ambiguous", question=question,
+                                              reason=f"'{word}' is close to '{found.near.phrase}'"))
+        self.say(question)
+        return refs, False
+
+    def _answer_suggestion(self, refs: ReferenceState, pending: Pending, core: Term) -> None:
+        """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
+        answer = core.name if isinstance(core, Constant) else ""
+        if answer not in (YES, NO):
+            self.record(refs, self.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
+            self.say(generate.yes_or_no())
+            return
+        self.judging = answer == YES
+        if answer == NO and not pending.otherwise:  # it did not parse as said: nothing to teach
+            self.record(msgspec.structs.replace(refs, pending=None), self.nlu.Resolution("failed", reason="the suggestion was declined"))
+            self.say(generate.say_it_another_way())
+            return
+        self.commands_in_order(msgspec.structs.replace(refs, pending=None),
+                               (pending.semantics,) + pending.rest if answer == YES else pending.otherwise)
+
+    def _verb_phrases(self) -> tuple[tuple[str, str], ...]:
+        """(action, verb phrase) of every action the robot knows now, in name order."""
+        from engine.nlu.lexicon import load
+
+        w: world.World = self.state[world.NAME]
+        names = set(getattr(self.state.get("goals"), "scripts", {})) | {placing.PUT}
+        names |= {spec.name for adapter in w.adapters.values() for spec in adapter.primitives}
+        lexicon = load()
+        return tuple((name, phrase) for name in sorted(names)
+                     for phrase in dict.fromkeys([generate.verb(name), *lexicon.verb_phrases(name)]))
+
+    def _leaving_out(self, refs: ReferenceState, resolution) -> tuple[object, list]:
+        """A known action said with a direction it does not take ("raise the cup up high") or how
+        to do it ("quickly"): done without them, and said so (the resolution kept, and the events
+        that say what was left out)."""
+        core = _core(resolution.semantics)
+        if core is None or core.name in self.commands or core.name in LEARNING_GOALS or not self._known_or_asked(resolution.semantics):
+            return resolution, []
+        params = _action_params(self.state, core.name)
+        extra = core.args[len(params):] if params is not None else ()
+        if not all(isinstance(a, Constant) and _is_direction(a.name) for a in extra):
+            extra = ()
+        directions, manners = [a.name.replace("_", " ") for a in extra], list(self.heard.ignored)
+        left_out = directions + manners
+        if not left_out:
+            return resolution, []
+        self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
+        kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
+        act = resolution.semantics
+        notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
+                       for words in left_out]
+        done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
+        notes.append(events.Said(cause=self.seq, text=generate.leaving_out(done, generate.verb(kept.name), directions, manners),
+                                 to=self.speaker))
+        return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
     def _describer(self, refs: ReferenceState):
         """A reference id as the robot names it: 'the knife' (for a refusal that names its object)."""
@@ -163,10 +347,9 @@ class _Turn:
         bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
 
         def describe(value: str) -> str:
-            o = w.objects.get(bound.get(value, value))
-            if o is not None:
-                shared = any(x.type == o.type for oid, x in w.objects.items() if oid != o.id)
-                return generate.noun_phrase((o.colour, o.type) if shared and o.colour else (o.type,))
+            entity = bound.get(value, value)
+            if entity in w.objects:
+                return generate.object_phrase(w.objects, entity)
             if value == self.speaker:
                 return "you"
             agent = w.agents.get(value)
@@ -184,6 +367,9 @@ class _Turn:
         content = parsed.semantics.args[2]
         core = conjuncts(content)[0]
         pending = refs.pending
+        if pending is not None and pending.properties == (SUGGESTION,):
+            self._answer_suggestion(refs, pending, core)
+            return
         if pending is not None and pending.properties == (PLACEMENT,):
             self.rest = pending.rest
             refs, going_on = self._placement(refs, pending, content)
@@ -196,7 +382,7 @@ class _Turn:
             if going_on:
                 self.commands_in_order(refs, pending.rest)
             return
-        if pending is not None and not (isinstance(core, Constant) and core.name == "acknowledged"):
+        if pending is not None and not (isinstance(core, Constant) and core.name in (YES, NO)):
             before = refs
             self.rest = pending.rest
             refs, resolution = self.nlu.answer(refs, parsed)
@@ -207,9 +393,12 @@ class _Turn:
         if isinstance(core, Predicate) and core.name == "correction" and language.last_command:
             corrected = _corrected(language.last_command, content)
             if corrected is not None:
-                if self._taught_last():  # while teaching, the wrong step is taken back first
+                if self._showing_a_task() and _core_name(corrected) in CLARIFICATIONS:
+                    if language.clarified:  # the wrong clarification first, kept as retracted
+                        self._take_back_clarification()
+                elif self._taught_last():  # while teaching, the wrong step is taken back first
                     self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                             command="undoStep"))
+                                                             command=UNDO_STEP))
                 mark = len(self.out)
                 self.command(refs, corrected)
                 self._put_back_before_grasping(mark)
@@ -237,6 +426,28 @@ class _Turn:
         if getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE:
             return False
         return bool(getattr(self.state.get("goals"), "learning", ()))
+
+    def _showing_a_task(self) -> bool:
+        """Whether the task-learning subsystem is showing a task (its clarification dialogue)."""
+        return _task_execution(self.state) is not None
+
+    def _take_back_clarification(self) -> None:
+        self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                 command=UNDO_CLARIFICATION))
+
+    def _settled_by_the_task(self, refs: ReferenceState, resolution, semantics: Term):
+        """'Forget about the yellow one' while a task is shown, with a yellow block and a yellow arch
+        in sight: the one the robot has asked to be moved in this showing is meant, when only one
+        of them was (a clarification is about the task's moves)."""
+        execution = _task_execution(self.state)
+        pending = refs.pending
+        if execution is None or pending is None or _core_name(semantics) not in CLARIFICATIONS:
+            return refs, resolution
+        shown = set(execution.order[: execution.index + 1])
+        named = [c for c in pending.candidates if c in shown]
+        if len(named) != 1:
+            return refs, resolution
+        return self.nlu.settle(refs, named[0])
 
     def _put_back_before_grasping(self, mark: int) -> None:
         """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
@@ -302,7 +513,7 @@ class _Turn:
             e = next((x for x in refs.entities if x.ref_id == rid), None)
             if e is None or not e.properties:
                 continue
-            if not any(_fits(o, e.properties) for o in w.objects.values()):
+            if not any(object_descriptions.fits_words(o, e.properties) for o in w.objects.values()):
                 return tuple(e.properties)
         return None
 
@@ -312,7 +523,7 @@ class _Turn:
         content = semantics.args[2]
         if isinstance(content, Predicate) and content.name == "and" and content.args:  # the action, then its descriptions
             content = content.args[0]
-        if not isinstance(content, Predicate) or content.name in LEARNING_GOALS:
+        if not isinstance(content, Predicate) or content.name in LEARNING_GOALS or content.name in self.commands:
             return True
         scripts = getattr(self.state.get("goals"), "scripts", {})
         if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
@@ -336,11 +547,7 @@ class _Turn:
         if content.name == placing.PUT and content.arity == 2:  # "Put the cup.": where?
             return Pending(semantics, self.speaker, "P9", (PLACEMENT,), ()), self._where_question(refs, content)
         w: world.World = self.state[world.NAME]
-        scripts = getattr(self.state.get("goals"), "scripts", {})
-        script = scripts.get(content.name)
-        found = world.primitive(w, content.name)
-        params = script.params if script is not None else (tuple(found[1].args) if found is not None else
-                                                            placing.PARAMS if content.name == placing.PUT else ())
+        params = _action_params(self.state, content.name) or ()
         if len(params) <= content.arity:
             return None
         param = params[content.arity]
@@ -356,10 +563,58 @@ class _Turn:
 
 
 DIRECTION = "direction"
+SUGGESTION = "suggestion"  # a pending "Do you mean pick up the cup?"
+YES, NO = "acknowledged", "declined"  # the cores of a yes and a no (lexicon.toml)
 PLACEMENT = "placement"  # a pending question for the place of a putObject
 PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate."; engine/nlu/parser.py)
 UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught
+UNDO_CLARIFICATION = "undoClarification"  # the task learner's, that takes back the last clarification
+CLARIFICATIONS = ("forget", "onlyConsider", "alsoConsider")  # the task learner's commands about a move shown
 TASKS = "tasks"  # the task-learning subsystem's state (engine/transparency/subsystem.py, which imports this module)
+
+
+def _instructed(semantics: Term | None) -> Term | None:
+    """The first conjunct of an instruction's content: pick(self,X) of INSTRUCT(h,self,pick(self,X) ∧ cup(X))."""
+    if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+        return None
+    return conjuncts(semantics.args[2])[0]
+
+
+def _core(semantics: Term | None) -> Predicate | None:
+    """The action an instruction asks for: pick(self,X) of INSTRUCT(h,self,pick(self,X) ∧ cup(X))."""
+    core = _instructed(semantics)
+    return core if isinstance(core, Predicate) else None
+
+
+def _core_name(semantics: Term | None) -> str:
+    """The name of an instruction's core: 'forget' of INSTRUCT(h,self,forget(X) ∧ ...), 'undoStep'."""
+    core = _instructed(semantics)
+    return core.name if isinstance(core, (Predicate, Constant)) else ""
+
+
+def _task_execution(state):
+    """The task being shown by the task-learning subsystem (engine/transparency), or None."""
+    learning = getattr(state.get(TASKS), "learning", None)
+    if getattr(learning, "mode", IDLE) != EXECUTING:
+        return None
+    return getattr(learning, "execution", None)
+
+
+def _action_params(state, name: str) -> tuple[str, ...] | None:
+    """The parameters of a known action, the actor first; None for one the robot does not know."""
+    script = getattr(state.get("goals"), "scripts", {}).get(name)
+    if script is not None:
+        return tuple(script.params)
+    found = world.primitive(state[world.NAME], name)
+    if found is not None:
+        return tuple(found[1].args)
+    return tuple(placing.PARAMS) if name == placing.PUT else None
+
+
+def _is_direction(value: str) -> bool:
+    from engine.nlu.lexicon import load
+
+    return split_degree(value)[0] in load().settings.degree_directions
 
 
 def _direction_question(pending) -> str:
@@ -377,13 +632,6 @@ def _acts_or_asks(semantics: Term, commands: frozenset[str]) -> bool:
     content = semantics.args[2]
     return semantics.name == "INSTRUCT" and isinstance(content, Predicate) and (
         content.name in LEARNING_GOALS or content.name not in commands)
-
-
-def _fits(obj, description: tuple[str, ...]) -> bool:
-    words = {obj.type, obj.colour, obj.id, "object", "thing", "one", obj.type.split("_")[-1]}
-    if obj.colour:
-        words.add(f"{obj.colour}_{obj.type}")
-    return all(d in words for d in description)
 
 
 def _similar(w: world.World, description: tuple[str, ...]) -> list[tuple[str, str]]:
@@ -478,12 +726,32 @@ def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceP
     return msgspec.structs.replace(language, last_command=last)
 
 
-FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed}
+def _judged(language: Language, seq: int, time_ns: int, event: events.WordJudged) -> Language:
+    judged = (language.judged + ((event.word, event.judged, event.action),))[-JUDGED_KEPT:]
+    return msgspec.structs.replace(language, judged=judged)
+
+
+def _clarified(language: Language, seq: int, time_ns: int, event: events.TaskGoalClarified) -> Language:
+    return msgspec.structs.replace(language, clarified=not event.edit.startswith("retract("))
+
+
+def _task_refused(language: Language, seq: int, time_ns: int, event: events.TaskCommandRefused) -> Language:
+    """A clarification refused ("I do not see a plate") leaves nothing for a correction to take back."""
+    return msgspec.structs.replace(language, clarified=False)
+
+
+JUDGED_KEPT = 8
+FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed,
+         events.FollowUpResolved: followups.folded, events.WordJudged: _judged, events.TaskGoalClarified: _clarified,
+         events.TaskCommandRefused: _task_refused}
 
 
 def state_view(language: Language) -> dict:
-    return {"references": {e.ref_id: {"properties": list(e.properties), "entity": e.percept}
+    view = {"references": {e.ref_id: {"properties": list(e.properties), "entity": e.percept}
                            for e in language.refs.entities}}
+    if language.judged:
+        view["words_judged"] = [{"word": w, "judged": j, "action": a} for w, j, a in language.judged]
+    return view | ({"follow_up": language.follow_up} if language.follow_up else {})
 
 
 def subsystem(commands: frozenset[str]) -> Subsystem:

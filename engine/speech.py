@@ -10,9 +10,12 @@ from __future__ import annotations
 
 import msgspec
 
+from engine import world
+from engine.dialogue import generate
 from engine.fold import Subsystem
-from engine.goals import manager, phrases
+from engine.goals import manager, phrases, placing
 from schemas import events
+from schemas.directions import split_degree
 
 NAME = "speech"
 OK = "Ok."
@@ -52,6 +55,25 @@ def _waiting_on_another(state, seq: int, time_ns: int, event: events.Observation
     return [events.Said(cause=seq, text=OK, to=record.by)]
 
 
+# A held object's move left or right is the world's moveObject, in the robot's own frame.
+_SIDEWAYS = {"left": "to the left", "right": "to the right"}
+_DEGREE_WORDS = {0.5: " a bit", 2.0: " a lot"}
+
+
+def _moving_held(state, seq: int, time_ns: int, event: events.ActionRequested) -> list:
+    """'Move it to the left.' of a held object: the robot's left (a placement's is the person's,
+    and says so), said when the move is asked of the world for the person's own move."""
+    record = _record(state, event.goal_id)
+    if event.name != placing.MOVE or len(event.args) != 2 or record is None or not record.goal.startswith(placing.MOVE + "("):
+        return []
+    direction, scale = split_degree(event.args[1])
+    if direction not in _SIDEWAYS:
+        return []
+    what = generate.object_phrase(state[world.NAME].objects, event.args[0])
+    return [events.Said(cause=seq, text=generate.moving_held(what + _DEGREE_WORDS.get(scale, ""), _SIDEWAYS[direction]),
+                        to=record.by)]
+
+
 def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
     record = _record(state, event.goal_id)
     announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state[NAME].awaiting
@@ -78,6 +100,7 @@ FOLDS = {
 }
 DECIDERS = {
     events.ObservationRequested: _waiting_on_another,
+    events.ActionRequested: _moving_held,
     events.GoalSucceeded: _succeeded,
     events.GoalFailed: _failed,
 }

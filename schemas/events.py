@@ -83,6 +83,37 @@ class ReferencesResolved(Base, tag="references_resolved"):
     memory: ReferenceState = ReferenceState()
 
 
+WordJudgement = Literal["named", "suggested", "ignored"]
+
+
+class WordJudged(Base, tag="word_judged"):
+    """What the language decider made of a word it could not use as said. `named`: a word it
+    does not know and does not take for a verb ("qwerty": said so). `suggested`: a verb close
+    to the known `action` ("pick" for pick up, "grabb" for grab): it asked whether `command`
+    (the utterance reworded) was meant. `ignored`: a direction, degree or manner the action
+    does not take ("quickly"): `command` was carried out without it."""
+
+    word: str
+    judged: WordJudgement
+    action: str = ""
+    command: str = ""
+
+
+FollowUpWay = Literal["repeat", "redirect", "correction"]
+
+
+class FollowUpResolved(Base, tag="follow_up_resolved"):
+    """An utterance that goes on from the last command (engine/dialogue/followups.py), one `way`:
+    `repeat` ("More.", "A bit further."), `redirect` ("Higher.", "Now to the left."), `correction`
+    ("Actually, the cup."). `command`: the full command it stands for ("" when there was
+    nothing to go on from, and `reason` says why); `follows`: the goal id it goes on from (0: none)."""
+
+    way: FollowUpWay
+    command: str = ""
+    follows: int = 0
+    reason: str = ""
+
+
 class ReferenceGrounded(Base, tag="reference_grounded"):
     ref: str
     entity: str
@@ -317,6 +348,10 @@ class TaskDemonstrationEnded(Base, tag="task_demonstration_ended"):
     changed: tuple[str, ...] = ()
     goal: tuple[str, ...] = ()
     plan: str = ""
+    # Algorithm 4.1 throws out what this demonstration contradicts: the goal relations it
+    # dropped, and the moves left with no objective (so no longer in the plan).
+    dropped: tuple[str, ...] = ()
+    lost_moves: tuple[str, ...] = ()
 
 
 class TaskDemonstrationRepeated(Base, tag="task_demonstration_repeated"):
@@ -422,6 +457,9 @@ class ContextsLearned(Base, tag="contexts_learned"):
     tables: str = "[]"
     learned: tuple[Context, ...] = ()
     sequences: tuple[Goal, ...] = ()  # each learned goal as its contexts in order
+    # Each demonstrated goal that could not be learned, with why: "<goal>: <reason>" (a goal shown
+    # once, demonstrations that disagree, a context shown once). Added later; old journals: ().
+    not_learned: tuple[str, ...] = ()
 
 
 class GoalSelected(Base, tag="goal_selected"):
@@ -454,10 +492,15 @@ class ContextNamed(Base, tag="context_named"):
 
 
 class Teleoperated(Base, tag="teleoperated"):
-    """A tele-operation command taken: what the gripper holds after it."""
+    """A tele-operation command taken: what the gripper holds after it. Added later (old journals
+    read with the defaults): `released`, what a release let go of; `undoes`, a wrong step this
+    command took back ("release of Stone1": gripping again what was let go of during a move), which
+    continues the context in progress rather than beginning one."""
 
     primitive: str
     holding: str | None = None
+    released: str | None = None
+    undoes: str = ""
 
 
 class HoldingBelieved(Base, tag="holding_believed"):
@@ -595,6 +638,8 @@ Event = Union[
     CarryingUpdated,
     ContextChecked,
     ContextPreempted,
+    WordJudged,
+    FollowUpResolved,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

@@ -36,6 +36,7 @@ class Pending(msgspec.Struct, frozen=True, omit_defaults=True):
     candidates: tuple[str, ...]
     bindings: tuple[tuple[str, str], ...] = ()
     rest: tuple[Term, ...] = ()  # the commands said after it in the same utterance, done once it is answered
+    otherwise: tuple[Term, ...] = ()  # "Do you mean pick up the cup?": the commands as said, done on "no"
 
 
 DEFAULT_AGENTS = (Agent("human", ("human", "person", "agent")), Agent("self", ("robot", "agent")))

@@ -96,7 +96,14 @@ class OnlyConsider(msgspec.Struct, frozen=True, omit_defaults=True, tag="only_co
     object: str
 
 
-GoalEdit = Union[Forget, AlsoConsider, OnlyConsider]
+class Retract(msgspec.Struct, frozen=True, omit_defaults=True, tag="retract"):
+    """"No, not that one": takes back the task's clarification number `clarification` (from 1),
+    which stays in the list, retracted, as said."""
+
+    clarification: int
+
+
+GoalEdit = Union[Forget, AlsoConsider, OnlyConsider, Retract]
 
 
 IDLE = "idle"

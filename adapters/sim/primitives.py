@@ -586,6 +586,8 @@ def _place_hand(w: "World", actor: str, obj: str, location: str) -> ActionResult
     hand = w.hands[actor]
     if hand.held is not None:
         return ActionResult(False, f"I am already holding the {w.spoken(hand.held)}")
+    if w.holder_of(obj) is not None:  # carried off kinematically, it would be pulled out of another's grip
+        return ActionResult(False, f"the {w.spoken(obj)} is held")
     if location == "pointed":
         location = pointed_location({a: v for a, v in w.pointing.items() if a != actor}) or ""
     point = point_of(w, location) if location else None

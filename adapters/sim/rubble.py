@@ -665,7 +665,7 @@ class RubbleWorld:
             if math.hypot(tx - self.x, ty - self.y) <= job.stop_m + 1e-6:
                 self._end(handle, ActionOutcome(True))  # type: ignore[arg-type]
                 return
-            where = self.name_of(job.target) if job.target else "there"
+            where = self.name_of(job.target) if job.target else f"the point ({tx:.1f}, {ty:.1f})"
             reason = f"I could not get to {where} in time"
         elif job.primitive == "grip":
             if self.holding == job.target:

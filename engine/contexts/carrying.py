@@ -31,7 +31,7 @@ import msgspec
 
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
 from engine.contexts.execution import relevance, stroll_waypoint
-from engine.contexts.learning import Context, LearningState
+from engine.contexts.learning import Context, LearningState, unattended
 from engine.contexts.network import Network
 from schemas.contexts import Carrying
 
@@ -93,7 +93,11 @@ def begin(net: Network, learning: LearningState, goal: str, pending: tuple[str, 
     c = Carrying(goal=goal, remaining=pending)
     if not pending:
         return Plan(None, "", (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
+    blind = unattended(learning, pending)
+    if blind:  # its action would work on anything it can: refused before anything is done
+        return _abandon(c, f"I learned {blind} without anything to attend to; show it to me again", ())
     return _context_start(net, learning, c, situation, robot, ())
+
 
 
 def _contexts(learning: LearningState) -> dict[str, Context]:
@@ -190,8 +194,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
         return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": phase,
                                                        "object": obj.name, "step": step}),), "")
     if c.strolls >= MAX_STROLLS:
-        what = (ctx.attention or "anything").lower()
-        return _abandon(c, f"I strolled around and found no {what} for {ctx.name}", notes)
+        return _abandon(c, f"I strolled around and found {looked_for(net, ctx.attention)} for {ctx.name}", notes)
     anchor = c.stroll_anchor or (round(situation.x, 3), round(situation.y, 3))
     index = c.stroll_index
     wx, wy = stroll_waypoint(anchor, index)
@@ -203,6 +206,15 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
                                 stroll_index=index, strolls=c.strolls + 1)
     return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": "stroll",
                                                    "object": "", "step": step}),), "")
+
+
+def looked_for(net: Network, attention: str | None) -> str:
+    """What a stroll found none of, in words: "no human", "nothing white" (a colour), "nothing"."""
+    if attention is None:
+        return "nothing"
+    if attention in net.index and "Color" in net.ancestors(attention):
+        return f"nothing {attention.lower()}"
+    return f"no {attention.lower()}"
 
 
 def _context_done(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,

@@ -7,7 +7,7 @@ import math
 import msgspec
 
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
-from engine.contexts.learning import Context, LearningState
+from engine.contexts.learning import Context, LearningState, unattended
 from engine.contexts.network import Network
 
 STROLL_LEG_M = 3.0
@@ -22,6 +22,7 @@ class Execution(msgspec.Struct, frozen=True):
     stroll_anchor: tuple[float, float] | None = None
     stroll_index: int = 0
     log: tuple[str, ...] = ()
+    gave_up: str = ""  # why the goal cannot be carried out ("" it goes on)
 
     @property
     def done(self) -> bool:
@@ -29,9 +30,16 @@ class Execution(msgspec.Struct, frozen=True):
         return not self.remaining
 
 
-def start(goal: str, remaining: tuple[str, ...]) -> Execution:
-    """Begin carrying out `goal` from the given contexts."""
-    return Execution(goal=goal, remaining=remaining, log=(f"goal {goal}: {' -> '.join(remaining) or 'nothing to do'}",))
+def start(goal: str, remaining: tuple[str, ...], state: LearningState | None = None) -> Execution:
+    """Begin carrying out `goal` from the given contexts; with the learning `state`, a goal with a
+    context learned without an object of attention is given up before it starts (as the engine's
+    carrying out does, with `learning.unattended`)."""
+    ex = Execution(goal=goal, remaining=remaining, log=(f"goal {goal}: {' -> '.join(remaining) or 'nothing to do'}",))
+    blind = "" if state is None else unattended(state, remaining)
+    if blind:
+        why = f"I could not carry out {blind}: I learned it without anything to attend to"
+        return msgspec.structs.replace(ex, gave_up=why, log=ex.log + (why,))
+    return ex
 
 
 def relevance(net: Network, context: Context, node: str) -> float:

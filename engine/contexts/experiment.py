@@ -17,7 +17,7 @@ from typing import Any, Callable, Protocol
 
 import numpy as np
 
-from engine.contexts import execution, inference
+from engine.contexts import carrying, execution, inference
 from engine.contexts.actions import GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
 from engine.contexts.execution import stroll_waypoint
 from engine.contexts.learning import (
@@ -337,7 +337,7 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
     remaining = inference.pending_contexts(net, state, goal, first)
     g = next(x for x in state.goals if x.name == goal)
     skipped = [c for c in g.contexts if c not in remaining]
-    ex = execution.start(goal, remaining)
+    ex = execution.start(goal, remaining, state)
     ticks = 0
     transitions: list[dict[str, Any]] = []
 
@@ -346,7 +346,7 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
         return (round(x, 3), round(y, 3))
 
     path = [here()]
-    while not ex.done and ticks < max_ticks:
+    while not ex.done and not ex.gave_up and ticks < max_ticks:
         before = ex.remaining
         ex, call = execution.step(net, state, ex, situation_of(stage, memory, net.delay_ns))
         if ex.remaining != before:
@@ -367,6 +367,7 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
         "pending": list(remaining),
         "skipped": skipped,
         "completed": ex.done,
+        "gave_up": "" if ex.done else (ex.gave_up or _why_not(net, state, ex, ticks)),
         "ticks": ticks,
         "condition_checks": ticks + 1,  # the running context's conditions, once per tick
         "time_s": ticks * TICK_NS / 1e9,
@@ -376,6 +377,15 @@ def reproduce(net: Network, state: LearningState, goal: str, world: World | Stag
         "path": path,
         "final_world": stage.snapshot(),
     }
+
+
+def _why_not(net: Network, state: LearningState, ex: execution.Execution, ticks: int) -> str:
+    """Why a carrying out that ran out of time did not finish, in words."""
+    context = next(c for c in state.contexts if c.name == ex.remaining[0])
+    if ex.attention is None:
+        found = carrying.looked_for(net, context.attention)
+        return f"I could not carry out {context.name}: in {ticks * TICK_NS / 1e9:.0f} s I found {found}"
+    return f"I could not carry out {context.name}: in {ticks * TICK_NS / 1e9:.0f} s I did not get {ex.attention} done"
 
 
 def _transition(net: Network, state: LearningState, goal, before: tuple[str, ...], after: tuple[str, ...],
@@ -690,6 +700,8 @@ def _run_lines(title: str, o: dict[str, Any]) -> list[str]:
              f"(conditions re-checked every tick: {o.get('condition_checks', o['ticks'])} checks); "
              f"{o.get('human', 'the person')} handed over {o['rubble']}; rubble {o['rubble_to_safe_sign_m']:.2f} m from "
              f"the safe sign -> {'AT the safe sign' if o['rubble_at_safe_sign'] else 'NOT at the safe sign'}"]
+    if o.get("gave_up"):
+        lines.append(f"    {o['gave_up']}")
     for t in o.get("transitions", []):
         top = ", ".join(f"{c} {v:.3f}" for c, v in list(t["activation"].items())[:4])
         lines.append(f"    after {', '.join(t['done'])}: next {t['next'] or '(goal done)'}; competing from another goal: "

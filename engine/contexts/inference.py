@@ -104,9 +104,11 @@ def pending_contexts(net: Network, state: LearningState, goal: str, situation: S
     g: Goal = next(g for g in state.goals if g.name == goal)
     ctx = {c.name: c for c in state.contexts}
     seq = g.contexts
-    # Work backwards: if a later context's effect holds, everything up to it is done.
+    # Work backwards: if a later context's effect holds, everything up to it is done. A context
+    # learned without an object of attention is never done already: with no category, any rubble
+    # lying near anything explorable would look like its effect.
     for k in range(len(seq) - 1, -1, -1):
         c = ctx[seq[k]]
-        if ACTIONS[c.action].satisfied(net, situation, c.attention):
+        if c.attention is not None and ACTIONS[c.action].satisfied(net, situation, c.attention):
             return seq[k + 1:]
     return seq

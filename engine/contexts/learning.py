@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import msgspec
 import numpy as np
@@ -169,38 +169,120 @@ def _dense_samples(net: Network, seg: Segment) -> np.ndarray:
     return out
 
 
-def learn_contexts(net: Network, state: LearningState, alpha: float = 0.05) -> tuple[LearningState, list[dict[str, Any]]]:
-    """Learn every demonstrated goal (≥ 2 demonstrations each): its contexts and the goal sequence."""
+class Learned(NamedTuple):
+    """What learning made of the demonstrations: the new state, one table per learned context,
+    and for each goal it could not learn, why (goal, reason), in goal order."""
+
+    state: LearningState
+    tables: list[dict[str, Any]]
+    refused: tuple[tuple[str, str], ...]
+    # learned contexts without an object of attention, each with why (`unattended_reason`)
+    unattended: tuple[str, ...] = ()
+
+
+def _shown(demo: Demonstration) -> list[tuple[str, str]]:
+    """The contexts (name, action) a demonstration showed: a last context cut short before it
+    gave two read-outs was not shown (it has nothing to learn from)."""
+    shown = [(s.context, s.action) for s in demo.segments]
+    if demo.segments and len(demo.segments[-1].samples) < 2:
+        shown = shown[:-1]
+    return shown
+
+
+def goal_shape(goal: str, demos: list[Demonstration]) -> tuple[list[tuple[str, str]], str]:
+    """The goal's contexts in order (the longest demonstration's) and "" when every demonstration
+    showed a beginning of them (a demonstration cut short shows fewer); else why not."""
+    shown = [_shown(d) for d in demos]
+    shape = max(shown, key=len)
+    first = shown.index(shape) + 1
+    for k, s in enumerate(shown, start=1):
+        at = next((i for i, pair in enumerate(s) if pair != shape[i]), None)  # no longer than shape
+        if at is not None:
+            return shape, (f"demonstrations of {goal!r} disagree: number {k} teaches {s[at][0]} ({s[at][1]}) "
+                           f"where number {first} teaches {shape[at][0]} ({shape[at][1]})")
+    return shape, ""
+
+
+def learn_goals(net: Network, state: LearningState, alpha: float = 0.05) -> Learned:
+    """Learn every demonstrated goal that can be learned: its contexts (each from the demonstrations
+    that showed it, at least two) and the goal sequence. A goal shown fewer than twice, whose
+    demonstrations disagree on its contexts, or with a context shown fewer than twice (the other
+    demonstrations cut short before it) is not learned, and the reason is returned."""
     by_goal: dict[str, list[Demonstration]] = {}
     for demo in state.demonstrations:
         by_goal.setdefault(demo.goal, []).append(demo)
     contexts = {c.name: c for c in state.contexts}
     goals = {g.name: g for g in state.goals}
     tables: list[dict[str, Any]] = []
+    refused: list[tuple[str, str]] = []
     for goal in sorted(by_goal):
         demos = by_goal[goal]
-        if len(demos) < 2:
-            raise ValueError(f"goal {goal!r} needs at least two demonstrations, has {len(demos)}")
-        shape = [(s.context, s.action) for s in demos[0].segments]
-        for d in demos[1:]:
-            if [(s.context, s.action) for s in d.segments] != shape:
-                raise ValueError(f"demonstrations of {goal!r} do not teach the same contexts in the same order")
-        for k, (name, action) in enumerate(shape):
-            groups = [_dense_samples(net, d.segments[k]) for d in demos]
-            if any(g.shape[0] < 2 for g in groups):
-                raise ValueError(f"context {name!r} has a demonstration with fewer than 2 samples")
-            context, table = learn_context(net, name, action, groups, alpha)
-            table["goal"] = goal
-            contexts[name] = context
+        learned, reason = _learn_goal(net, goal, demos, alpha)
+        if reason:
+            refused.append((goal, reason))
+            continue
+        for context, table in learned:
+            contexts[context.name] = context
             tables.append(table)
         # The end of one context is the start of the next: the goal is the taught order.
-        goals[goal] = Goal(name=goal, contexts=tuple(name for name, _ in shape))
+        goals[goal] = Goal(name=goal, contexts=tuple(c.name for c, _ in learned))
     new = msgspec.structs.replace(
         state,
         contexts=tuple(contexts[n] for n in sorted(contexts)),
         goals=tuple(goals[n] for n in sorted(goals)),
     )
-    return new, tables
+    blind = tuple(unattended_reason(contexts[tb["context"]]) for tb in tables if contexts[tb["context"]].attention is None)
+    return Learned(new, tables, tuple(refused), blind)
+
+
+def _learn_goal(net: Network, goal: str, demos: list[Demonstration],
+                alpha: float) -> tuple[list[tuple[Context, dict[str, Any]]], str]:
+    """One goal's contexts with their tables, or why the goal cannot be learned."""
+    if len(demos) < 2:
+        return [], f"goal {goal!r} needs at least two demonstrations, has {len(demos)}"
+    shape, reason = goal_shape(goal, demos)
+    if reason:
+        return [], reason
+    if not shape:
+        return [], f"no demonstration of {goal!r} showed a context"
+    out = []
+    for k, (name, action) in enumerate(shape):
+        # A demonstration cut short before this context adds nothing to it.
+        showing = [(n, d) for n, d in enumerate(demos, start=1) if len(_shown(d)) > k]
+        if len(showing) < 2:
+            return [], f"{name!r} of {goal!r} was shown in only {len(showing)} demonstration; it needs two"
+        groups = [_dense_samples(net, d.segments[k]) for _, d in showing]
+        if any(g.shape[0] < 2 for g in groups):
+            return [], f"context {name!r} has a demonstration with fewer than 2 samples"
+        context, table = learn_context(net, name, action, groups, alpha)
+        table["goal"] = goal
+        table["demonstrations_used"] = [n for n, _ in showing]  # numbered in the goal's order
+        out.append((context, table))
+    return out, ""
+
+
+def unattended_reason(context: Context) -> str:
+    """Why a learned context has no object of attention, in words: carried out, its action would
+    work on anything with its feature (a sign taken for the victim), so it is not carried out."""
+    if not context.kept:
+        return f"{context.name} kept nothing to look for: the F test disconnected every node"
+    feature = ACTIONS[context.action].feature.lower()
+    cut = ", ".join(context.disconnected) or "nothing"
+    return f"{context.name} kept no kind of {feature} thing that was active when it ended (the F test disconnected {cut})"
+
+
+def unattended(state: LearningState, pending: tuple[str, ...]) -> str:
+    """The first of the contexts to run that was learned without an object of attention ("" none)."""
+    blind = {c.name for c in state.contexts if c.attention is None}
+    return next((name for name in pending if name in blind), "")
+
+
+def learn_contexts(net: Network, state: LearningState, alpha: float = 0.05) -> tuple[LearningState, list[dict[str, Any]]]:
+    """Learn every demonstrated goal (see `learn_goals`); raises ValueError when one cannot be learned."""
+    learned = learn_goals(net, state, alpha)
+    if learned.refused:
+        raise ValueError("; ".join(reason for _, reason in learned.refused))
+    return learned.state, learned.tables
 
 
 def to_json_state(state: LearningState) -> dict[str, Any]:

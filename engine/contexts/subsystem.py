@@ -13,12 +13,20 @@ take these records and return events:
     grip <thing> | release       tele-operate "Grip" (close / open; also grab, open): the same
     end                          end the demonstration: demonstration_recorded
     learn                        learn every demonstrated goal's contexts (one-way ANOVA): contexts_learned,
-                                 with the learned contexts and goals, so folding it needs no ANOVA
-    prime <thing> ...            pre-activate nodes and select a goal implicitly: goal_selected with
-                                 the network after priming, and the carrying out (below)
+                                 with the learned contexts and goals, so folding it needs no ANOVA.
+                                 Each context learns from the demonstrations that showed it (one
+                                 cut short adds nothing after its end); a goal shown once, whose
+                                 demonstrations disagree, or with a context shown once is not
+                                 learned (`not_learned`, and said); a context learned without an
+                                 object of attention is said, and its goal never carried out
+    prime <thing> ... [strength] pre-activate nodes (as strongly as `strength`, 0-1, default 1) and
+                                 select a goal implicitly: goal_selected with the network after
+                                 priming, and the carrying out (below)
     pursue <Goal_Name>           select a goal explicitly (as the utterance below does)
   A tele-operation command is matched to a predefined action by its primitive and whether the
-  gripper holds something; a new action (or a new context name) starts the next context. A
+  gripper holds something; a new action (or a new context name) starts the next context, except
+  that gripping again what was just let go of during a move takes the release back (`teleoperated`
+  with `undoes`) and the move goes on. A
   command that cannot be taken is refused with a `said`.
 * `percepts` inputs from the RFID reader (source `rfid` or `sim_rubble`): each is one sensor
   read-out, answered by network_activated (the network after spreading activation, the robot's
@@ -72,7 +80,7 @@ from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, PrimitiveCall, Seen, Situation
-from engine.contexts.learning import Command, LearningState, initial_learning_state, learn_contexts, record_command
+from engine.contexts.learning import Command, LearningState, initial_learning_state, record_command
 from engine.contexts.network import activate, activation_of, load_network
 from engine.contexts.rfid import ReaderModel, strength_from_distance
 from schemas import events, inputs
@@ -106,6 +114,7 @@ class Contexts(msgspec.Struct, frozen=True):
     selected: Selected | None = None
     carrying: carrying.Carrying | None = None  # the selected goal being carried out
     teleop: tuple[tuple[int, str, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
+    released: str | None = None  # what the last tele-operation command let go of (a release)
     # The tele-operation goal whose end was folded last (goal id, goal, tutor): the deciders on
     # that goal_succeeded / goal_failed run after its fold took it out of `teleop`.
     teleop_ended: tuple[int, str, str] | None = None
@@ -206,7 +215,8 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=
     if submit and value.carrying is not None:
         raise Refusal(f"I am carrying out {value.carrying.goal}; tele-operate me when I am done.")
     learning = value.learning
-    if learning.current is not None:
+    undoes = _undone_release(value, call)
+    if learning.current is not None and not undoes:
         before = len(learning.current.segments)
         learning = record_command(learning, Command(call=call, time_ns=time_ns, holding=value.holding is not None,
                                                     context=value.label))
@@ -215,13 +225,25 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state=
             last = segs[-1]
             out.append(events.ContextDemonstrated(cause=seq, goal=learning.current.goal, context=last.context,
                                                   action=last.action, primitive=call.primitive))
-    holding = value.holding
+    holding, released = value.holding, None
     if call.primitive == GRIP:
         holding = call.obj if call.close else None
-    out.append(events.Teleoperated(cause=seq, primitive=call.primitive, holding=holding))
+        released = None if call.close else value.holding
+    out.append(events.Teleoperated(cause=seq, primitive=call.primitive, holding=holding, released=released, undoes=undoes))
     if submit:
         out.append(_submit(seq, goal, TELEOP + by))
     return out
+
+
+def _undone_release(value: Contexts, call: PrimitiveCall) -> str:
+    """A wrong step the tutor takes back ("" none): gripping again, with no new context named,
+    what the last command let go of while a move was being taught. The release and the grip then
+    belong to the move in progress instead of beginning a Grab and a second move."""
+    demo = value.learning.current
+    if (call.primitive != GRIP or not call.close or value.released is None or call.obj != value.released
+            or value.label is not None or demo is None or not demo.segments):
+        return ""
+    return f"release of {call.obj}" if ACTIONS[demo.segments[-1].action].holding else ""
 
 
 def _go_call(value: Contexts, args: tuple[str, ...]) -> PrimitiveCall:
@@ -294,8 +316,10 @@ def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: s
         if refusal:
             return [events.Said(cause=seq, text=refusal, to=by)]
     skipped = tuple(c for c in contexts if c not in pending)
-    out = [events.GoalSelected(cause=seq, goal=goal, explicit=True, by=by, contexts=contexts, pending=pending, skipped=skipped),
-           events.Said(cause=seq, text="Ok.", to=by)]
+    out: list = [events.GoalSelected(cause=seq, goal=goal, explicit=True, by=by, contexts=contexts, pending=pending,
+                                     skipped=skipped)]
+    if not learning_.unattended(learning, pending):  # else the carrying out says at once why it will not
+        out.append(events.Said(cause=seq, text="Ok.", to=by))
     if running is not None:  # another goal's context is to run now: the running step is cut short first
         out.extend(_preempt(seq, running, "other_goal", next_goal=goal))
     else:
@@ -309,6 +333,9 @@ def _switch_refusal(value: Contexts, goal: str, pending: tuple[str, ...]) -> str
     c = value.carrying
     if goal == c.goal:
         return f"I am already carrying out {c.goal}."
+    blind = learning_.unattended(value.learning, pending)
+    if blind:  # it would not run: the running goal is not given up for it
+        return f"I learned {blind} without anything to attend to; show it to me again."
     if c.phase not in carrying.PREEMPTIBLE or c.goal_id == 0 or _preempting(value, c.goal_id):
         return f"I am in the middle of {c.remaining[0]} of {c.goal}; ask me again in a moment."
     if pending:
@@ -323,12 +350,31 @@ def _context_named_in(value: Contexts, name: str):
     return next(c for c in value.learning.contexts if c.name == name)
 
 
-def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state=None) -> list:
-    """Implicit goal determination after priming: the goal of the most activated context."""
+def _priming(args: tuple[str, ...]) -> tuple[tuple[str, ...], float]:
+    """`prime <thing> ... [strength]`: the things shown and how strongly (0 < strength <= 1, default 1)."""
+    strength = 1.0
+    if args:
+        try:
+            strength = float(args[-1])
+        except ValueError:
+            strength = 1.0
+        else:
+            args = args[:-1]
+            if not 0.0 < strength <= 1.0:
+                raise Refusal(f"A priming strength is more than 0 and at most 1, not {strength:g}.")
+    if not args:
+        raise Refusal("Prime with what?")
+    return args, strength
+
+
+def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state=None,
+                    strength: float = 1.0) -> list:
+    """Implicit goal determination after priming (`strength` of the things shown): the goal of the
+    most activated context."""
     learning = value.learning
     if value.carrying is not None:
         return [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
-    network = inference.prime(NET, learning.network, nodes, max(time_ns, learning.network.time_ns))
+    network = inference.prime(NET, learning.network, nodes, max(time_ns, learning.network.time_ns), strength)
     learning = msgspec.structs.replace(learning, network=network)
     sel = inference.select_goal(NET, learning, network, network.time_ns)
     value = msgspec.structs.replace(value, learning=learning)
@@ -345,22 +391,32 @@ def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, .
     return out
 
 
-def _learn(value: Contexts, seq: int) -> list:
+def _learn(value: Contexts, seq: int, by: str = "tutor") -> list:
+    """Learn every goal that can be learned; a goal that cannot is named, with why, in the
+    contexts_learned event and said (nothing learnable at all: a refusal)."""
     if value.learning.current is not None:
         raise Refusal("I am still recording a demonstration; end it first.")
     if not value.learning.demonstrations:
         raise Refusal("I have seen no demonstration yet.")
-    try:
-        learning, tables = learn_contexts(NET, value.learning)
-    except ValueError as err:
-        raise Refusal(f"I cannot learn yet: {err}.") from None
+    learning, tables, refused, unattended = learning_.learn_goals(NET, value.learning)
+    reasons = "; ".join(reason for _, reason in refused)
+    if not tables:
+        raise Refusal(f"I cannot learn yet: {reasons}.")
     names = tuple(tb["context"] for tb in tables)
     goals = tuple(sorted({tb["goal"] for tb in tables}))
     cut = tuple(f"{tb['context']}: {r['node']}" for tb in tables for r in tb["rows"] if not r["kept"])
     by_name = {c.name: c for c in learning.contexts}
-    return [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_json_text(tables),
-                                   learned=tuple(by_name[n] for n in names),
-                                   sequences=tuple(g for g in learning.goals if g.name in goals))]
+    out: list = [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_json_text(tables),
+                                        learned=tuple(by_name[n] for n in names),
+                                        sequences=tuple(g for g in learning.goals if g.name in goals),
+                                        not_learned=tuple(f"{goal}: {reason}" for goal, reason in refused))]
+    if refused:
+        out.append(events.Said(cause=seq, text=f"I learned {', '.join(goals)}, but not {', '.join(g for g, _ in refused)}: "
+                                               f"{reasons}.", to=by))
+    if unattended:  # learned, but never carried out (carrying.begin says so): show it again
+        out.append(events.Said(cause=seq, text=f"{'; '.join(unattended)}. I will not carry out a goal with such a "
+                                               "context until it is shown again.", to=by))
+    return out
 
 
 def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[str, ...], by: str, state=None) -> list:
@@ -371,7 +427,13 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
             raise Refusal("Which goal do you demonstrate?")
         if learning.current is not None:
             raise Refusal(f"I am already recording a demonstration of {learning.current.goal}.")
-        return [events.DemonstrationStarted(cause=seq, goal=goal, number=_demos_of(learning, goal) + 1, by=by)]
+        started = events.DemonstrationStarted(cause=seq, goal=goal, number=_demos_of(learning, goal) + 1, by=by)
+        if value.holding is None:
+            return [started]
+        # Said, so a tutor whose last demonstration ended with the rubble still in the gripper knows
+        # why a drive is taken for a move: the demonstration begins with what the robot holds.
+        return [started, events.Said(cause=seq, text=f"I am holding {value.holding}: the demonstration begins with it "
+                                                     "in my gripper.", to=by)]
     if command in ("context", "label"):
         name = _words(args)
         if not name:
@@ -393,11 +455,10 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
                                              contexts=tuple(s.context for s in demo.segments),
                                              samples=tuple(len(s.samples) for s in demo.segments))]
     if command in ("learn", "learn_contexts"):
-        return _learn(value, seq)
+        return _learn(value, seq, by)
     if command == "prime":
-        if not args:
-            raise Refusal("Prime with what?")
-        return select_implicit(value, seq, time_ns, tuple(sorted({_node(a) for a in args})), by, state)
+        things, strength = _priming(args)
+        return select_implicit(value, seq, time_ns, tuple(sorted({_node(a) for a in things})), by, state, strength)
     if command in ("pursue", "pursue_goal"):
         return select_explicit(value, seq, time_ns, _words(args), by, state)
     raise Refusal(f"I do not know the tele-operation command {command!r}.")
@@ -665,7 +726,7 @@ def _context_named(value: Contexts, seq: int, time_ns: int, event: events.Contex
 
 
 def _teleoperated(value: Contexts, seq: int, time_ns: int, event: events.Teleoperated) -> Contexts:
-    return msgspec.structs.replace(value, holding=event.holding, label=None)
+    return msgspec.structs.replace(value, holding=event.holding, label=None, released=event.released)
 
 
 def _holding_believed(value: Contexts, seq: int, time_ns: int, event: events.HoldingBelieved) -> Contexts:

@@ -51,6 +51,50 @@ def not_understood(word: str) -> str:
     return f"I did not understand '{word}'."
 
 
+def unknown_word(word: str) -> str:
+    """A word said alone that the robot does not know and does not take for a verb ("qwerty")."""
+    return (f"I don't know the word '{word}'. If it is something I should do, you can teach me: "
+            f"say 'I will teach you how to {word}'.")
+
+
+def did_you_mean(said: str) -> str:
+    """An unknown verb close to one the robot knows: the utterance reworded with it."""
+    return f"Do you mean {said}?"
+
+
+def yes_or_no() -> str:
+    """Anything but yes or no to 'Do you mean ...?'."""
+    return "Please say yes or no: do you mean what I asked?"
+
+
+def leaving_out(verb_phrase: str, verb_words: str, directions: Sequence[str], manners: Sequence[str]) -> str:
+    """Done without the words its action does not take: 'I will raise the cup, leaving out 'up':
+    raising takes no direction.' / '... leaving out 'quickly': I don't know how to do it quickly.'"""
+    quoted = ", ".join(f"'{w}'" for w in (*directions, *manners))
+    reasons = ([f"{ing(verb_words)} takes no direction"] if directions else []) + (
+        [f"I don't know how to do it {' '.join(manners)}"] if manners else [])
+    return f"I will {verb_phrase}, leaving out {quoted}: {'; '.join(reasons)}."
+
+
+def say_it_another_way() -> str:
+    """'No' to 'Do you mean ...?' of an utterance that did not parse as said."""
+    return "Then I did not understand you. Please say it another way."
+
+
+def moving_held(what: str, direction: str) -> str:
+    """A held object's move along the robot's own left and right (the world's moveObject)."""
+    return f"I will move {what} {direction}, as I see it."
+
+
+def object_phrase(objects, object_id: str) -> str:
+    """An object as the robot names it: 'the cup'; 'the red block' when another object is a block too."""
+    obj = objects.get(object_id)
+    if obj is None:
+        return default_describe(object_id)
+    shared = any(o.type == obj.type for oid, o in objects.items() if oid != object_id)
+    return noun_phrase((obj.colour, obj.type) if shared and obj.colour else (obj.type,))
+
+
 def default_describe(name: str) -> str:
     """'blue_block' -> 'the blue block' (for ids that are type names)."""
     return "the " + name.replace("_", " ")
@@ -247,6 +291,7 @@ _SOCIAL = {
     "praise": "Thank you!",
     "farewell": "Goodbye!",
     "howAreYou": "Hello! I am fine and ready to help.",
+    "close": "You are welcome. Tell me when you need me again.",
 }
 
 

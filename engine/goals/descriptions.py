@@ -36,14 +36,26 @@ def phrase(value: str) -> str:
     return value.replace("_", " ")
 
 
+VACUOUS = ("object", "thing", "one")  # words that fit any object ("the yellow one")
+
+
 def fits(obj: inputs.ObjectPercept, value: str) -> bool:
-    """Whether the object is one the description names: its type and colour, or its type alone
-    when the description gives no colour."""
-    if value in (of_object(obj), from_words((obj.type,))):
+    """Whether the object is one the description constant names: its type and colour, its type
+    alone when the description gives no colour, or its own id said as words ("tag 17")."""
+    if value == PREFIX + obj.id:
         return True
-    words = set(value[len(PREFIX):].split("_"))
-    own = {obj.colour, obj.type, obj.type.split("_")[-1]} | set(obj.type.split("_"))
-    return obj.type.split("_")[-1] in words and words <= own
+    words = value[len(PREFIX):].split("_")
+    return obj.type.split("_")[-1] in words and fits_words(obj, words)
+
+
+def fits_words(obj: inputs.ObjectPercept, words: Sequence[str]) -> bool:
+    """Whether every word said of a referent ('yellow', 'block', 'yellow_block', 'one', its id)
+    is one of the object's own: so ('red', 'block') fits a red block, () fits anything."""
+    parts = obj.type.split("_")
+    own = {obj.type, obj.id, *parts, *VACUOUS}
+    if obj.colour:
+        own |= {obj.colour, f"{obj.colour}_{obj.type}"}
+    return all(w in own for w in words)
 
 
 def matches(objects: dict[str, inputs.ObjectPercept], value: str) -> list[str]:

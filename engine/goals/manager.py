@@ -89,7 +89,7 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
             if value not in w.objects and descriptions.is_description(value):
                 return _resolved(w, value)
             return value  # an agent, an object id, or a constant such as 'up'
-        candidates = [oid for oid in sorted(w.objects) if _fits(w.objects[oid], description)]
+        candidates = [oid for oid in sorted(w.objects) if descriptions.fits_words(w.objects[oid], description)]
         if len(candidates) != 1:
             return None
         new_groundings[value] = candidates[0]
@@ -140,7 +140,7 @@ def _candidates(w: world.World, known: dict[str, str], described: dict[str, tupl
     if value in known or value in w.objects:
         return ()
     if value in described:
-        found = tuple(oid for oid in sorted(w.objects) if _fits(w.objects[oid], described[value]))
+        found = tuple(oid for oid in sorted(w.objects) if descriptions.fits_words(w.objects[oid], described[value]))
     elif descriptions.is_description(value):
         found = tuple(descriptions.matches(w.objects, value))
     else:
@@ -189,11 +189,6 @@ def _object_phrase(w: world.World, object_id: str) -> str:
     obj = w.objects[object_id]
     shared = any(o.type == obj.type for oid, o in w.objects.items() if oid != object_id)
     return generate.noun_phrase((obj.colour, obj.type) if shared and obj.colour else (obj.type,))
-
-
-def _fits(obj: inputs.ObjectPercept, description: tuple[str, ...]) -> bool:
-    words = {obj.type, obj.colour, obj.id}
-    return all(d in words or d == obj.type.split("_")[-1] for d in description)
 
 
 # --- transitions (the deciders' work) -------------------------------------------------------

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Callable, Sequence
 
 from engine.dialogue import generate
+from engine.goals import placing
 from schemas.terms import Predicate, try_parse_term
 
 Describe = Callable[[str], str]
@@ -16,14 +17,19 @@ def verb(name: str) -> str:
 
 
 def verb_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
-    words = [verb(name)]
-    for a in args:
-        words.append(describe(a))
-    return " ".join(words)
+    return " ".join([verb(name), *_objects(describe, name, args)])
 
 
 def gerund_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
-    return " ".join([generate.ing(verb(name))] + [describe(a) for a in args])
+    return " ".join([generate.ing(verb(name)), *_objects(describe, name, args)])
+
+
+def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
+    """The arguments as said after the verb: placeObject's location is 'on the plate' or 'there'."""
+    words = [describe(a) for a in args]
+    if name == placing.PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
+        words[1] = "there" if placing.is_location(args[1]) else f"on {words[1]}"
+    return words
 
 
 def unknown_action(name: str, variant: str = "don't") -> str:
@@ -66,6 +72,11 @@ def action_failed(describe: Describe, name: str, args: Sequence[str], reason: st
         return reason
     because = f": {reason.rstrip('.')}" if reason else ""
     return f"I was not able to {verb_phrase(describe, name, args)}{because}."
+
+
+def one_hand(describe: Describe, held: str, wanted: str) -> str:
+    """'Grab the knife and the cup.', refused before anything moves (`engine.goals.hands`)."""
+    return f"I cannot hold {describe(held)} and {describe(wanted)} at once: I have one hand."
 
 
 def stopped(describe: Describe, name: str, args: Sequence[str]) -> str:

@@ -27,6 +27,7 @@ from engine.nlu.references import (
     grounding,
     observe_objects,
     resolve,
+    settle,
 )
 
 __all__ = [
@@ -42,4 +43,5 @@ __all__ = [
     "parse",
     "parse_with",
     "resolve",
+    "settle",
 ]

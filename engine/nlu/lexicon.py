@@ -32,6 +32,7 @@ class Settings:
     degree_modifiers: tuple[tuple[str, ...], ...] = ()  # word sequences dropped before parsing, longest first
     conjunctions: tuple[str, ...] = ()  # entry keys that split an utterance into commands
     degree_directions: tuple[str, ...] = ()  # directions a degree word is written on ("left_a_bit")
+    manner_words: tuple[tuple[str, ...], ...] = ()  # how to act ("quickly"): dropped before parsing, said to be left out
 
 
 @dataclass
@@ -83,6 +84,10 @@ class Lexicon:
         """Candidate tokens for an unknown word: verb frames in order, then a noun."""
         return list(_frame_tokens(self, word))
 
+    def verb_phrases(self, action: str) -> list[str]:
+        """Every phrase the lexicon names an action with, once each, in the order listed."""
+        return list(dict.fromkeys(self.action_words.get(action, ())))
+
     def base_verb(self, action: str) -> str:
         """The first word listed for an action, or the action name itself."""
         words = self.action_words.get(action)
@@ -128,6 +133,7 @@ def _settings(raw: dict) -> Settings:
         degree_modifiers=tuple(sorted((tuple(d.split()) for d in raw.get("degree_modifiers", ())), key=len, reverse=True)),
         conjunctions=tuple("_".join(c.split()) for c in raw.get("conjunctions", ())),
         degree_directions=tuple(raw.get("degree_directions", ())),
+        manner_words=tuple(sorted((tuple(m.split()) for m in raw.get("manner_words", ())), key=len, reverse=True)),
     )
 
 

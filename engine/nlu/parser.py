@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import re
 
 import msgspec
 from nltk.ccg import chart as ccg
@@ -36,6 +37,7 @@ class ParseResult(msgspec.Struct, frozen=True):
     inferred_verbs: list[str] = []
     error: str = ""
     parts: list[Term] = []  # a coordination ("grab the knife and look up"): every command, in order
+    ignored_words: list[str] = []  # how to act ("quickly"): taken out, no action takes it
 
 
 def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tuple[str, str], ...] = ()) -> ParseResult:
@@ -47,7 +49,7 @@ def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tupl
         r = _parse_cached(text, speaker, robot_name, tuple(agents))
         # a copy, so that a caller mutating its lists cannot change the cached result
         return msgspec.structs.replace(r, unknown_words=list(r.unknown_words), inferred_verbs=list(r.inferred_verbs),
-                                       parts=list(r.parts))
+                                       parts=list(r.parts), ignored_words=list(r.ignored_words))
     except Exception as exc:  # the parser must never take the engine down
         return ParseResult(ok=False, error=f"internal parser error: {type(exc).__name__}: {exc}")
 
@@ -91,12 +93,25 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker)
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
+    if result.ok and toks.manner:
+        result = msgspec.structs.replace(result, ignored_words=list(toks.manner))
+    if not result.ok and toks.adverbs:
+        without = _without_words(text, toks.adverbs)
+        plain = parse_with(lexicon, without, speaker, robot_name, agents) if without.strip() else result
+        if plain.ok:
+            return msgspec.structs.replace(plain, ignored_words=plain.ignored_words + list(toks.adverbs))
     if not result.ok and "," in text:
         # "grab the knife, move it up and release it": the commas may separate commands
         commas = parse_with(lexicon, text.replace(",", " and "), speaker, robot_name, agents)
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+def _without_words(text: str, removed: list[str]) -> str:
+    for word in removed:
+        text = re.sub(rf"\b{re.escape(word)}\b", " ", text, count=1, flags=re.IGNORECASE)
+    return text
 
 
 def _with_degree(result: ParseResult, degree: str, directions: tuple[str, ...]) -> ParseResult:
@@ -174,7 +189,9 @@ def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[s
         tries.insert(0, prefix + keys[1:])
     for candidate in tries:
         again = _parse_keys(lexicon, text, candidate, extra, unknown, speaker)
-        if again.ok and _is_act(again.semantics, "INSTRUCT") and not (set(again.inferred_verbs) - set(r.inferred_verbs)):
+        # an unknown verb is taken only as the command before it took it ("tidy the cup and the knife")
+        new_verbs = set(again.inferred_verbs) - set(r.inferred_verbs) - set(prefix)
+        if again.ok and _is_act(again.semantics, "INSTRUCT") and not new_verbs:
             return candidate, again
     return keys, r
 

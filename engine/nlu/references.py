@@ -354,7 +354,16 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
         why = "none of them fits" if not ids else "more than one still fits"
         return state, Resolution("ambiguous", question=_question(state, pending.properties, ids or list(pending.candidates)),
                                  reason=f"the answer did not single one out: {why}")
-    state, rid = _new_entity(state, pending.properties, ids[0])
+    return settle(state, ids[0])
+
+
+def settle(state: ReferenceState, candidate: str) -> tuple[ReferenceState, Resolution]:
+    """Finish a pending ambiguous resolution with one of its candidates (an answer's, or the one
+    the dialogue singles out)."""
+    pending = state.pending
+    if pending is None or candidate not in pending.candidates:
+        return state, Resolution("failed", reason=f"'{candidate}' is not one of the things asked about")
+    state, rid = _new_entity(state, pending.properties, candidate)
     prebound = dict(pending.bindings)
     prebound[pending.variable] = rid
     state = msgspec.structs.replace(state, pending=None)

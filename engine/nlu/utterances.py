@@ -25,6 +25,8 @@ class Tokens:
     speaker_mentions: list[str] = field(default_factory=list)
     agent_mentions: dict[str, str] = field(default_factory=dict)  # a named agent's word -> its id
     degree: str | None = None  # the first degree word's name ("a_bit" for "a bit"), see lexicon [degrees]
+    manner: list[str] = field(default_factory=list)  # how to act ("quickly"), taken out: no action takes it
+    adverbs: list[str] = field(default_factory=list)  # unknown words after the first ending in -ly ("speedily")
 
 
 def words(text: str, lexicon: Lexicon) -> list[str]:
@@ -79,6 +81,33 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     return out or ws
 
 
+def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
+    """The words without those that say how to act ("quickly", "at once"), and those words."""
+    out: list[str] = []
+    manner: list[str] = []
+    i = 0
+    while i < len(ws):
+        said = next((seq for seq in lexicon.settings.manner_words if tuple(ws[i : i + len(seq)]) == seq), None)
+        if said is None:
+            out.append(ws[i])
+            i += 1
+        else:
+            manner.append(" ".join(said))
+            i += len(said)
+    return (out, manner) if out else (ws, [])
+
+
+def unknown_adverbs(ws: list[str], lexicon: Lexicon, names: frozenset[str]) -> list[str]:
+    """Unknown words after the first that end in -ly ("speedily"): said how to act, perhaps (the
+    parser takes them out only when the utterance does not parse with them: "grab the jelly")."""
+    return [w for w in ws[1:] if _unknown_adverb(w, lexicon, names)]
+
+
+def _unknown_adverb(word: str, lexicon: Lexicon, names: frozenset[str]) -> bool:
+    return (len(word) >= 5 and word.endswith("ly") and word.isalpha() and word not in names
+            and not any(phrase[0] == word for phrase in lexicon.phrases))  # "really high" is a direction
+
+
 def degree_of(ws: list[str], lexicon: Lexicon) -> str | None:
     """The name of the first degree word in the words ("a little" -> a_bit), or None."""
     longest = max((len(k) for k in lexicon.degrees), default=0)
@@ -103,13 +132,15 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     if len(text) > s.max_chars:
         raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
-    ws = without_degree(addressed, lexicon)
+    names = {n.lower(): i for n, i in agents}
+    ws, manner = without_manner(without_degree(addressed, lexicon), lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:
         raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
-    out = Tokens(keys=[], degree=degree_of(addressed, lexicon) if len(ws) < len(addressed) else None)
-    names = {n.lower(): i for n, i in agents}
+    degree = degree_of(addressed, lexicon) if len(ws) + sum(len(m.split()) for m in manner) < len(addressed) else None
+    out = Tokens(keys=[], degree=degree, manner=manner,
+                 adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()
     while i < len(ws):

@@ -14,8 +14,9 @@ import msgspec
 import numpy as np
 
 from engine.transparency import relations as rel
+from engine.transparency.distance import normalise
 from engine.transparency.relations import Relation
-from schemas.tasks import AlsoConsider, Forget, GoalEdit, OnlyConsider
+from schemas.tasks import AlsoConsider, Forget, GoalEdit, OnlyConsider, Retract
 
 SAID_AT_MOST = 5
 
@@ -28,7 +29,7 @@ class MoveOn(msgspec.Struct, frozen=True, tag="move_on"):
     """"Okay Simon, let's move on": next action of the linearised plan."""
 
 
-Clarification = Union[Forget, AlsoConsider, OnlyConsider, DidThat, MoveOn]
+Clarification = Union[Forget, AlsoConsider, OnlyConsider, Retract, DidThat, MoveOn]
 
 
 def edit_objectives(objectives: Sequence[Relation], edit: GoalEdit) -> tuple[Relation, ...]:
@@ -42,6 +43,17 @@ def edit_objectives(objectives: Sequence[Relation], edit: GoalEdit) -> tuple[Rel
     else:
         raise TypeError(f"not a goal edit: {edit!r}")
     return tuple(sorted(set(kept)))
+
+
+def distinct(objectives: Sequence[Relation]) -> tuple[Relation, ...]:
+    """One relation of each set that says the same (Left_Of(a,b) is Right_Of(b,a)), in order."""
+    seen: set[Relation] = set()
+    out = []
+    for r in objectives:
+        if normalise(r) not in seen:
+            seen.add(normalise(r))
+            out.append(r)
+    return tuple(out)
 
 
 def sample_objectives(objectives: Sequence[Relation], rng: np.random.Generator, k: int = SAID_AT_MOST) -> tuple[Relation, ...]:
@@ -68,9 +80,14 @@ def object_name(object_id: str) -> str:
     return "the " + object_id.replace("_", " ")
 
 
+def relation_word(name: str) -> str:
+    """'Next_To' -> 'next to', as the belief sentence says it."""
+    return _PHRASE.get(name, name)
+
+
 def relation_phrase(r: Relation, name: Callable[[str], str] = object_name) -> str:
     """'the blue block to be next to the blue keystone'."""
-    return f"{name(r.a)} to be {_PHRASE.get(r.name, r.name)} {name(r.b)}"
+    return f"{name(r.a)} to be {relation_word(r.name)} {name(r.b)}"
 
 
 def explain_goal(goal: Sequence[Relation], names: Mapping[str, str] | None = None) -> str:

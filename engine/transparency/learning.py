@@ -20,7 +20,8 @@ from engine.transparency import clarify, demonstration, goals, plans, relations
 from engine.transparency.beliefs import Beliefs
 from engine.transparency.demonstration import MoveObserved
 from engine.transparency.relations import Relation
-from schemas.tasks import DEMONSTRATING, EXECUTING, IDLE, MOVING, Demonstration, Execution, LearningState, Task
+from schemas.tasks import (DEMONSTRATING, EXECUTING, IDLE, MOVING, Demonstration, Execution, GoalEdit, LearningState,
+                          Retract, Task)
 
 
 class TransparencyError(Exception):
@@ -107,9 +108,30 @@ def action_objectives(t: Task, threshold: float = goals.DEFAULT_THRESHOLD) -> di
     merged = {
         o: goals.consistent_goals([_per_demo(d, o) for d in t.demonstrations], threshold) for o in objects
     }
-    for obj, edit in t.clarifications:
+    for obj, edit in live_clarifications(t):
         merged[obj] = clarify.edit_objectives(merged.get(obj, ()), edit)
     return {o: v for o, v in sorted(merged.items()) if v}
+
+
+def _live(t: Task) -> list[int]:
+    """The numbers (from 1) of the clarifications that still hold: not retracted, not a retraction."""
+    retracted = {e.clarification for _, e in t.clarifications if isinstance(e, Retract)}
+    return [n for n, (_, e) in enumerate(t.clarifications, 1) if n not in retracted and not isinstance(e, Retract)]
+
+
+def live_clarifications(t: Task) -> list[tuple[str, GoalEdit]]:
+    """The task's clarifications that still hold, in order."""
+    return [t.clarifications[n - 1] for n in _live(t)]
+
+
+def last_clarification(state: LearningState) -> int | None:
+    """The number (from 1) of the last clarification of the action being shown that still holds."""
+    ex = state.execution
+    if state.mode != EXECUTING or ex is None:
+        return None
+    t = task(state, ex.task)
+    found = [n for n in _live(t) if t.clarifications[n - 1][0] == ex.order[ex.index]]
+    return found[-1] if found else None
 
 
 def plan(state: LearningState, name: str = "") -> plans.Plan:

@@ -135,8 +135,27 @@ def best_position(obj: str, relations: tuple[Relation, ...], pos: Mapping[str, S
         ).x
         if excess(repaired) < excess(best):
             best = repaired
+    def held(xy: np.ndarray) -> list[bool]:
+        return [float(rel.mahalanobis(m, v)) <= models.threshold for m, v in zip(ms, rel_positions(xy))]
+
+    if not all(held(best)):
+        best = _most_held(best, terms, obj, pos, models, excess, held)
     final = np.array([best[0], best[1], z])
     dists = [float(rel.mahalanobis(m, v)) for m, v in zip(ms, rel_positions(best))]
     ok = tuple(sorted(r for r, d in zip(terms, dists) if d <= models.threshold))
     bad = tuple(sorted(r for r, d in zip(terms, dists) if d > models.threshold))
     return Placement(obj, tuple(float(v) for v in final), ok, bad, -neg_log_joint(best))
+
+
+def _most_held(best: np.ndarray, terms: list[Relation], obj: str, pos: Mapping, models: rel.RelationModels,
+               excess, held) -> np.ndarray:
+    """No place satisfies every relation: of the joint compromise and the best place for the
+    relations with each other object alone (in id order), the one where most relations hold,
+    then the least excess. A compromise between far-apart references would otherwise satisfy none."""
+    others = sorted({r.b if r.a == obj else r.a for r in terms})
+    candidates = [best]
+    if len(others) > 1:
+        for other in others:
+            alone = tuple(r for r in terms if other in (r.a, r.b))
+            candidates.append(np.asarray(best_position(obj, alone, pos, models).position[:2], float))
+    return max(candidates, key=lambda xy: (sum(held(xy)), -excess(xy)))

@@ -3,9 +3,10 @@
 Commands come from the language subsystem as `command_understood` events (the dialogue
 commands in `COMMAND_NAMES`, declared as this subsystem's `commands`): startTaskLearning,
 beginAction, endAction, endTaskLearning, repeatDemonstration, performTask, moveOn, forget,
-alsoConsider, onlyConsider. Beliefs are the world projection's objects (the fold of the
-`percepts` inputs: id, type, colour, pose), read when the command is decided, so the journal
-records exactly what the robot saw then.
+alsoConsider, onlyConsider, undoClarification (takes back the last clarification of the
+action being shown, as a `Retract` kept in the list: nothing is deleted). Beliefs are the
+world projection's objects (the fold of the `percepts` inputs: id, type, colour, pose), read
+when the command is decided, so the journal records exactly what the robot saw then.
 
 The journal's events are the state. The decider on `command_understood` runs the pure
 transitions of `engine.transparency.learning` (segmentation, relation models, plans,
@@ -21,6 +22,12 @@ body does, as goals for the goal manager (`look(self,<object>)`,
 a journal runs no learner. Clarifications are kept in order in the task and applied on top of
 the demonstrations; none deletes anything. Sampling (the objectives stated, the
 linearisation) is seeded with the sequence number of the command, never a clock.
+
+What a person would otherwise miss is said and recorded: a demonstration that contradicts the
+earlier ones (Algorithm 4.1 throws out what is no longer consistent: `dropped`, and the moves
+left with no objective, `lost_moves`, on `task_demonstration_ended`), a clarification that
+changes nothing (said so; its event has `before` equal to `after`), an object that is not on
+the table (`task_command_refused`, saying what the robot sees instead).
 
 Frame: positions are taken as they come from the world, which must be the task frame of
 `tasks/*.toml` (metres, x to the teacher's right, y away from the teacher); the scenes
@@ -38,11 +45,13 @@ from typing import Callable
 import msgspec
 
 from engine import fold, language, world
+from engine.dialogue import generate
+from engine.goals import descriptions
 from engine.transparency import beliefs as beliefs_
-from engine.transparency import clarify, learning, placement, plans, relations
+from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
 from schemas import events
-from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation
+from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract
 from schemas.terms import Predicate, try_parse_term
 
 NAME = "tasks"
@@ -50,7 +59,7 @@ MODELS = relations.load_models()
 REPOINT_M = 0.01  # a clarification that moves the chosen place further than this points again
 COMMAND_NAMES = (
     "startTaskLearning", "endTaskLearning", "performTask", "beginAction", "endAction",
-    "repeatDemonstration", "moveOn", "forget", "alsoConsider", "onlyConsider",
+    "repeatDemonstration", "moveOn", "forget", "alsoConsider", "onlyConsider", "undoClarification",
 )
 PURPOSES = {"look": "look", "pointTo": "point"}  # the purpose tag of each body goal
 
@@ -81,11 +90,6 @@ def beliefs_of(state) -> beliefs_.Beliefs:
     return beliefs_.merge(beliefs_.Beliefs(), percepts)
 
 
-def _fits(obj, words: tuple[str, ...]) -> bool:
-    own = {obj.id, obj.type, obj.colour, f"{obj.colour}_{obj.type}", obj.type.split("_")[-1]}
-    return all(w in own for w in words)
-
-
 def ground(state, ref: str) -> str | None:
     """The object id a reference id (object_N) denotes: bound by language, else a unique fit."""
     objects = state[world.NAME].objects
@@ -101,7 +105,7 @@ def ground(state, ref: str) -> str | None:
     description = language.descriptions(words).get(ref)
     if not description:
         return None
-    found = [oid for oid in sorted(objects) if _fits(objects[oid], description)]
+    found = descriptions.matches(objects, descriptions.from_words(description))
     return found[0] if len(found) == 1 else None
 
 
@@ -136,11 +140,13 @@ def _rels(rs) -> tuple[str, ...]:
 
 
 def edit_text(edit: GoalEdit) -> str:
-    """A goal edit as text: forget(o), also_consider(Rel(a,b)), only_consider(o)."""
+    """A goal edit as text: forget(o), also_consider(Rel(a,b)), only_consider(o), retract(n)."""
     if isinstance(edit, Forget):
         return f"forget({edit.object})"
     if isinstance(edit, AlsoConsider):
         return f"also_consider({edit.relation})"
+    if isinstance(edit, Retract):
+        return f"retract({edit.clarification})"
     return f"only_consider({edit.object})"
 
 
@@ -219,14 +225,30 @@ def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
     name = str(turn.args[0]) if turn.args else ls.current
     if name != ls.current:
         raise learning.InvalidTransition(f"I am learning how to {phrase(ls.current)}" if ls.current else "I am not learning a task")
+    prior = learning.plan(ls) if learning.task(ls).demonstrations else plans.Plan()
     new = learning.end_demonstration(ls, turn.beliefs, MODELS)
-    t = learning.task(new)
+    t, after = learning.task(new), learning.plan(new)
+    dropped = tuple(sorted(set(prior.goal()) - set(after.goal())))
+    lost = tuple(a.object for a in prior.actions if after.action(a.object) is None)
     turn.emit(events.TaskDemonstrationEnded, task=name, demonstrations=len(t.demonstrations),
-              changed=_rels(t.demonstrations[-1].changed), goal=_rels(learning.learned_goal(new)),
-              plan=plans.plan_text(learning.plan(new)))
+              changed=_rels(t.demonstrations[-1].changed), goal=_rels(after.goal()),
+              plan=plans.plan_text(after), dropped=_rels(dropped), lost_moves=lost)
     n = len(t.demonstrations)
     turn.say(f"Okay, I learned how to {phrase(name)} from {n} demonstration{'s' if n != 1 else ''}.")
+    if turn.transparent:
+        _say_contradicted(turn, dropped, lost)
     return new
+
+
+def _say_contradicted(turn: _Turn, dropped: tuple[Relation, ...], lost: tuple[str, ...]) -> None:
+    """What the demonstration contradicted (Algorithm 4.1 threw it out), said so the teacher knows."""
+    for oid in lost:
+        turn.say(f"Your demonstrations disagree about where {turn.name(oid)} goes, so I will not move it.")
+    kept = [r for r in dropped if r.a not in lost and r.b not in lost]
+    said = clarify.distinct(kept)[:clarify.SAID_AT_MOST]
+    if said:
+        body = clarify.explain_goal(said, turn.names()).replace("I believe the objective is for ", "")
+        turn.say(f"That differs from what you showed me before, so I no longer need {body}")
 
 
 def _again(turn: _Turn, ls: LearningState) -> LearningState:
@@ -268,8 +290,9 @@ def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, 
         return None
     chosen = placement.placement(action, turn.beliefs, MODELS)
     position = tuple(_finite(v, 4) for v in chosen.position)
-    if chosen.unsatisfied:  # no place satisfies everything: the best compromise, said as such
-        missed = clarify.explain_goal(tuple(chosen.unsatisfied), turn.names()).replace("I believe the objective is for ", "")
+    if chosen.unsatisfied and turn.transparent:  # the best compromise, said as such (NTT states no relations)
+        missed = clarify.explain_goal(clarify.distinct(chosen.unsatisfied)[:clarify.SAID_AT_MOST],
+                                      turn.names()).replace("I believe the objective is for ", "")
         turn.say(f"I cannot find a place where everything holds; this is the closest, but not for {missed}")
     if again and turn.tasks.pointed is not None and math.dist(position, turn.tasks.pointed) <= REPOINT_M:
         return turn.tasks.pointed
@@ -308,40 +331,92 @@ def _edit(turn: _Turn, ls: LearningState, name: str) -> GoalEdit:
     if not turn.args:
         raise learning.InvalidTransition("I need to know what to change")
     if name in ("forget", "onlyConsider"):
-        oid = ground(turn.state, str(turn.args[0]))
-        if oid is None:
-            raise learning.InvalidTransition("I do not know which object you mean")
+        oid = _grounded(turn, str(turn.args[0]))
         return Forget(oid) if name == "forget" else OnlyConsider(oid)
     term = turn.args[0]
     if not isinstance(term, Predicate) or term.arity != 2 or term.name not in MODELS.names:
         raise learning.InvalidTransition(f"I do not know the relation {term}")
-    a, b = (ground(turn.state, str(x)) for x in term.args)
-    if a is None or b is None or a == b:
-        raise learning.InvalidTransition("I do not know which objects you mean")
+    a, b = (_grounded(turn, str(x)) for x in term.args)
+    if a == b:
+        raise learning.InvalidTransition(f"{turn.name(a)} cannot be {clarify.relation_word(term.name)} itself")
     return AlsoConsider(Relation(term.name, a, b))
+
+
+class UnknownObject(TransparencyError):
+    """Raised when a clarification names an object the robot cannot tell on the table."""
+
+
+def _grounded(turn: _Turn, ref: str) -> str:
+    """The object a clarification names, or an UnknownObject saying what the robot sees instead."""
+    oid = ground(turn.state, ref)
+    if oid is not None:
+        return oid
+    words = language.descriptions(turn.state[language.NAME]).get(ref, ())
+    if not words:
+        raise UnknownObject("I do not know which object you mean")
+    value = descriptions.from_words(words)
+    objects = turn.state[world.NAME].objects
+    kind = descriptions.matches(objects, descriptions.PREFIX + value.rsplit("_", 1)[-1])
+    if len(descriptions.matches(objects, value)) > 1:
+        raise UnknownObject(f"I can see more than one {descriptions.phrase(value)[4:]}; which one do you mean")
+    similar = sorted({(objects[o].colour, objects[o].type) for o in kind})  # each kind named once
+    raise UnknownObject(generate.not_seen(words, similar).rstrip("."))
+
+
+def _in_dialogue(turn: _Turn, ls: LearningState) -> None:
+    if not turn.transparent:
+        raise learning.InvalidTransition("I can only learn from your demonstrations; show me again")
+    if ls.mode != learning.EXECUTING or ls.execution is None:
+        raise learning.InvalidTransition("I am not showing you a task")
+
+
+def _clarified(turn: _Turn, ls: LearningState, edit: GoalEdit, text: str):
+    """Apply one goal edit to the action being shown: its event, what the robot says, where it points."""
+    before = learning.current_action(ls)
+    new = learning.apply_clarification(ls, edit)
+    after = learning.current_action(new)
+    turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=text,
+              clarification=len(learning.task(new, new.execution.task).clarifications),
+              before=_rels(before.objectives), after=_rels(after.objectives),
+              goal=_rels(learning.learned_goal(new, new.execution.task)))
+    if distance.normalised(before.objectives) == distance.normalised(after.objectives):
+        turn.say(_unchanged(turn, edit))  # a restated sample would look like a change
+    else:
+        _explain(turn, new)
+    pointed = turn.tasks.pointed
+    if new.execution.phase == "place":
+        pointed = _point(turn, new, again=True)
+    return new, pointed
 
 
 def _clarify_with(name: str) -> Callable:
     def handle(turn: _Turn, ls: LearningState):
-        if not turn.transparent:
-            raise learning.InvalidTransition("I can only learn from your demonstrations; show me again")
-        if ls.mode != learning.EXECUTING or ls.execution is None:
-            raise learning.InvalidTransition("I am not showing you a task")
+        _in_dialogue(turn, ls)
         edit = _edit(turn, ls, name)
-        before = learning.current_action(ls)
-        new = learning.apply_clarification(ls, edit)
-        after = learning.current_action(new)
-        turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=edit_text(edit),
-                  clarification=len(learning.task(new, new.execution.task).clarifications),
-                  before=_rels(before.objectives), after=_rels(after.objectives),
-                  goal=_rels(learning.learned_goal(new, new.execution.task)))
-        _explain(turn, new)
-        pointed = turn.tasks.pointed
-        if new.execution.phase == "place":
-            pointed = _point(turn, new, again=True)
-        return new, pointed
+        return _clarified(turn, ls, edit, edit_text(edit))
 
     return handle
+
+
+def _retract(turn: _Turn, ls: LearningState):
+    """Take back the last clarification of the action being shown ("no, not that one")."""
+    _in_dialogue(turn, ls)
+    number = learning.last_clarification(ls)
+    if number is None:
+        raise learning.InvalidTransition("you have not told me anything about this move to take back")
+    _, taken = learning.task(ls, ls.execution.task).clarifications[number - 1]
+    return _clarified(turn, ls, Retract(number), f"retract({edit_text(taken)})")
+
+
+def _unchanged(turn: _Turn, edit: GoalEdit) -> str:
+    """What the robot says when a clarification leaves the objectives as they were."""
+    if isinstance(edit, Forget):
+        return f"I was not considering {turn.name(edit.object)} for this move anyway."
+    if isinstance(edit, OnlyConsider):
+        return f"Every objective of this move already involves {turn.name(edit.object)}."
+    if isinstance(edit, Retract):
+        return "Taking that back changes nothing for this move."
+    return f"I already consider {clarify.relation_phrase(edit.relation, turn.name).replace(' to be ', ' ', 1)}."
 
 
 _PLAIN = {
@@ -357,6 +432,7 @@ _WITH_POINT = {
     "forget": _clarify_with("forget"),
     "alsoConsider": _clarify_with("alsoConsider"),
     "onlyConsider": _clarify_with("onlyConsider"),
+    "undoClarification": _retract,
 }
 
 
@@ -395,7 +471,7 @@ def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> 
             reason = f"{type(err).__name__}: {reason}"
         turn.out = []
         turn.emit(events.TaskCommandRefused, command=event.command, reason=reason, mode=tasks.learning.mode)
-        turn.say(f"Sorry, I cannot do that now: {reason}.")
+        turn.say(f"Sorry, {reason}." if isinstance(err, UnknownObject) else f"Sorry, I cannot do that now: {reason}.")
         return turn.out
     if pointed is not None:
         pointed = _point3(pointed)

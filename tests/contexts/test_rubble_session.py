@@ -161,7 +161,7 @@ def test_the_contexts_value_is_the_fold_of_the_journals_events(run, monkeypatch)
 
     for module, name in ((anova, "one_way"), (learning, "one_way"), (network, "activate"), (learning, "activate"),
                          (inference, "activate"), (contexts, "activate"), (learning, "learn_contexts"),
-                         (contexts, "learn_contexts"), (network, "spread")):
+                         (learning, "learn_goals"), (network, "spread")):
         monkeypatch.setattr(module, name, forbidden)
     registry = subsystems.build(app.settings_from_metadata(read.metadata))
     folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))

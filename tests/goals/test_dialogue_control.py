@@ -125,7 +125,7 @@ def test_a_description_that_matches_nothing_is_answered_then_forgotten():
 def test_coordinated_commands_run_in_order():
     table = Table.after("Point at the spoon and then look up.")
     assert [(r.name, r.args) for r in table.records(events.ActionRequested)] == [("pointTo", ("spoon",)), ("look", ("up",))]
-    table = Table.after("Grab the knife and the cup.")
+    table = Table.after("Find the knife and the cup.")  # a bare noun phrase takes the verb before it
     assert [r.args for r in table.records(events.ActionRequested)] == [("knife",), ("cup",)]
     assert table.replays()
 

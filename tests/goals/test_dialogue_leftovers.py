@@ -147,7 +147,7 @@ def test_lift_is_pick_up_a_verb_to_be_taught():
     table.line("Lift the cup.")
     assert table.said() == ["Sorry, I don't know how to do that."]
     table = Table.after("I will teach you how to pick up the cup.", "Grab the cup.", "Move it up.",
-                   "That is how you pick up the cup.")
+                   "That is how you pick up the cup.", "Release the cup.")  # one hand: free it first
     mark = len(table.journal.entries)
     table.line("Lift the knife.")
     assert table.requested(mark) == [("graspObject", ("knife",)), ("moveObject", ("knife", "up"))]

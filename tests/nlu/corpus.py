@@ -14,6 +14,7 @@ failed (it tried and could not), not_understood ("I did not understand ...").
 
 from __future__ import annotations
 
+import random
 import re
 import time
 import tomllib
@@ -35,12 +36,12 @@ MAX_PERIODS = 400  # 12.8 simulated seconds of waiting for quiescence after one 
 _EFFECTS = {events.ActionRequested: "action", events.ObservationRequested: "observe",
             events.ActionCancelled: "cancel", events.ObservationCancelled: "cancel"}
 
-_NOT_UNDERSTOOD = re.compile(r"^(I did not understand|Sorry, I did not understand|Sorry, I do not know what you mean"
+_NOT_UNDERSTOOD = re.compile(r"^(I did not understand|Sorry, I did not understand|Sorry, I do not know what you mean|I don't know the word"
                              r"|could not understand|I did not ask anything|there is nothing to understand"
                              r"|the utterance|'.*' (is|names) )")
 _REFUSED = re.compile(r"^(Sorry, I (don't|do not) know how|I will not|I won't|I cannot|I can't|I was not learning"
                       r"|I need to know|I am not learning|I do not know how|There is no step|I have no step"
-                      r"|You have not shown me|I am not teaching|Sorry, I cannot|There is nothing)")
+                      r"|You have not shown me|I am not teaching|Sorry, I cannot|There is nothing|I am already holding)")
 _FAILED = re.compile(r"^(I could not|I was not able|I did not see|I took too long|I stopped \w+ing|The simulation"
                      r"|I did not add|The \w+ adapter)")
 _UNDERSTOOD = re.compile(r"^(Ok[.,!]|Okay|All right|I stopped\.|I will |I already know how to .*will replace it)")
@@ -278,3 +279,12 @@ def report(outcomes: list[Outcome]) -> str:
 
 if __name__ == "__main__":
     print(report(run_corpus()))
+
+
+def dialogue_acts(path: Path = Path(__file__).with_name("followups.toml")) -> list[str]:
+    """'Yes.', 'Simon, no!', 'Well, right.': the `[acts]` of followups.toml, `count` drawn
+    (seeded) from openers x words x closers, then each word alone as a sentence."""
+    data = tomllib.loads(path.read_text())["acts"]
+    every = sorted(f"{o}{w}{c}" for o in data["openers"] for w in data["words"] for c in data["closers"])
+    drawn = random.Random(data["seed"]).sample(every, data["count"])
+    return drawn + [w.capitalize() + "." for w in data["words"] if w.capitalize() + "." not in drawn]

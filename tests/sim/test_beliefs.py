@@ -52,11 +52,11 @@ def test_every_action_of_the_human_and_its_result_is_in_the_journal_and_the_log(
     assert started == [(p, tuple(rest.split())) for p, rest in lines] + [("graspObject", ("red_block",))]
     assert [b.outcome for b in acted].count("succeeded") == len(lines)
     failed = [b for b in acted if b.outcome == "failed"]
-    assert [(b.args, b.reason) for b in failed] == [(("red_block",), "the red block is out of my reach")]
+    assert [(b.args, b.reason) for b in failed] == [(("red_block",), "I am already holding the plate")]  # one hand
     log = subprocess.run([sys.executable, "-m", "engine.cli.main", "log", str(s.log)], capture_output=True, text=True,
                          check=True).stdout
     assert "human graspObject knife: started" in log and "human graspObject knife: succeeded" in log
-    assert "human graspObject red_block: failed: the red block is out of my reach" in log
+    assert "human graspObject red_block: failed: I am already holding the plate" in log
 
 
 FACT = st.builds(lambda p, a, b: f"{p}({a},{b})", st.sampled_from(REPORTED + ("moved", "did")),

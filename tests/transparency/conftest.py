@@ -30,7 +30,7 @@ def forbid_task_learner(monkeypatch):
         for module, names in (
             (learning, ("start_task", "show_again", "begin_move", "end_move", "end_demonstration", "plan",
                         "learned_goal", "start_execution", "current_action", "apply_clarification",
-                        "explain_current", "action_objectives")),
+                        "explain_current", "action_objectives", "live_clarifications", "last_clarification")),
             (demonstration, ("observe_move", "changed_relations", "object_of_attention")),
             (placement, ("placement",)),
             (plans, ("learn_plan", "linearise")),

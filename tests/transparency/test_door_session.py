@@ -34,7 +34,9 @@ def test_the_door_is_demonstrated_twice_and_shown_in_the_dialogue(door):
     transcript = outcome.result.transcript
     assert "robot: Okay, I learned how to build a door from 2 demonstrations." in transcript
     assert "robot: Pick up the red panel." in transcript and "robot: Pick up the red window." in transcript
-    assert sum(t.startswith("robot: I believe the objective is for") for t in transcript) >= 3
+    assert sum(t.startswith("robot: I believe the objective is for") for t in transcript) == 2  # one per action
+    # the blue window is in no objective of the panel's move, and the robot says so rather than restate them
+    assert "robot: I was not considering the blue window for this move anyway." in transcript
     assert transcript[-1] == "robot: That is how you build a door."
     assert [m.object for m in _records(read, events.TaskMoveObserved)] == ["panel", "window"] * 2
     assert len(_records(read, events.TaskDemonstrationEnded)) == 2

@@ -5,13 +5,12 @@ from __future__ import annotations
 import msgspec
 
 from engine import fold
-from engine.core import Engine
-from engine.journal import MemoryJournal
 from engine.settings import Settings
 from engine.transparency import learning
 from engine.transparency import subsystem as tasks
 from engine.transparency import world as task_world
 from schemas import events, inputs
+from tests.transparency.table_session import TableSession, task_objects
 
 SPEC = task_world.load_task("cleanup")
 
@@ -20,36 +19,11 @@ class NonTransparent(Settings, frozen=True):
     transparent: bool = False
 
 
-class _Session:
+class _Session(TableSession):
+    """The clean-up task's table as its task file lays it out."""
+
     def __init__(self, chosen: list, settings: Settings = Settings()) -> None:
-        self.engine = Engine(fold.Registry(chosen, settings), MemoryJournal(), settings)
-        self.positions = dict(SPEC.initial_positions())
-        self.ids = {"sim": 0, "teacher": 0}
-        self.percepts()
-
-    def _send(self, source: str, body) -> list:
-        self.ids[source] += 1
-        out = self.engine.accept_input(inputs.Input(source=source, input_id=self.ids[source], body=body))
-        return [e.record for e in out.entries[1:]]
-
-    def percepts(self) -> None:
-        objs = tuple(
-            inputs.ObjectPercept(id=o.id, type=o.type, colour=o.colour, size=(0.04, 0.04, 0.04),
-                                 pose=tuple(self.positions[o.id]) + (1.0, 0.0, 0.0, 0.0))
-            for o in sorted(SPEC.objects, key=lambda o: o.id)
-        )
-        self._send("sim", inputs.Percepts(objects=objs))
-
-    def move(self, obj: str, x: float, y: float) -> None:
-        self.positions[obj] = (x, y, self.positions[obj][2])
-        self.percepts()
-
-    def say(self, text: str) -> list:
-        return self._send("teacher", inputs.Utterance(speaker="human", text=text))
-
-    @property
-    def value(self) -> tasks.Tasks:
-        return self.engine.state[tasks.NAME]
+        super().__init__(chosen, task_objects(SPEC), settings)
 
 
 def _said(records) -> list[str]:
@@ -199,6 +173,18 @@ UTTERANCES = (
 )
 
 
+def _corpus_lines() -> tuple[str, ...]:
+    """A person's own words from tests/transparency/clarification_corpus.toml, for the sequences below."""
+    import tomllib
+    from pathlib import Path
+
+    corpus = tomllib.loads((Path(__file__).parent / "clarification_corpus.toml").read_text())
+    lines = [line for a in corpus["answers"] for line in [a["canonical"], *a["phrasings"], *a["unparsed"]]]
+    lines += corpus["unasked"]["phrasings"] + [c["line"] for c in corpus["unknown"] + corpus["unchanged"]]
+    lines += [line for c in corpus["corrections"] for line in c["lines"]]
+    return tuple(sorted(set(lines)))
+
+
 def test_any_sequence_of_commands_folds_and_replays(tasks_registered):
     from hypothesis import given, settings, strategies as st
 
@@ -206,6 +192,7 @@ def test_any_sequence_of_commands_folds_and_replays(tasks_registered):
 
     step = st.one_of(
         st.sampled_from(UTTERANCES),
+        st.sampled_from(_corpus_lines()),
         st.tuples(st.sampled_from(sorted(o.id for o in SPEC.objects)),
                   st.floats(-0.5, 0.5), st.floats(-0.4, 0.4)),
     )
@@ -443,3 +430,44 @@ def test_a_teaching_session_s_tasks_value_is_the_fold_of_its_journal(tasks_regis
     forbid_task_learner()
     registry = fold.Registry([tasks.SUBSYSTEM])
     assert registry.fold(registry.initial(), entries)[tasks.NAME] == live
+
+
+def test_a_wrong_clarification_taken_back_restores_the_objectives_and_stays_in_the_history():
+    """'Forget about the blue block' - 'no, not that one': the keystone's objectives are those
+    before the forget again, the forget and its retraction both stay in the task, in order."""
+    from schemas import codec
+
+    d = _Direct()
+    _teach_direct(d)
+    d.command("performTask(clean_up)")
+    d.command("moveOn")
+    d.move("yellow_block", *d.value.pointed[:2])
+    d.command("moveOn")
+    d.command("moveOn")  # the keystone, picked up
+    shown = learning.current_action(d.value.learning).objectives
+    d.command("forget(blue_block)")
+    assert learning.current_action(d.value.learning).objectives != shown
+    out = d.command("undoClarification")
+    (taken,) = [e for e in out if isinstance(e, events.TaskGoalClarified)]
+    assert taken.edit == "retract(forget(blue_block))" and taken.after == tuple(str(r) for r in shown)
+    assert learning.current_action(d.value.learning).objectives == shown
+    assert any(t.startswith("I believe the objective is for") for t in _said(out))
+    t = learning.task(d.value.learning, "clean_up")
+    assert [type(e).__name__ for _, e in t.clarifications] == ["Forget", "Retract"]
+    # nothing else of this move to take back: refused, and nothing changes
+    before = d.value
+    out = d.command("undoClarification")
+    assert _changes(out) == ["task_command_refused"] and d.value == before
+    d.command("forget(yellow_block)")
+    assert not any("yellow_block" in (r.a, r.b) for r in learning.current_action(d.value.learning).objectives)
+    assert codec.decode_event(codec.encode(out[0])) == out[0]
+    update = [r for _, _, r in d.records if isinstance(r, events.TaskLearnerUpdated)][-1]
+    assert codec.decode_event(codec.encode(update)) == update
+
+
+def test_taking_back_is_refused_outside_the_transparent_dialogue():
+    d = _Direct(NonTransparent())
+    _teach_direct(d)
+    d.command("performTask(clean_up)")
+    assert _changes(d.command("undoClarification")) == ["task_command_refused"]
+    assert _changes(_Direct().command("undoClarification")) == ["task_command_refused"]

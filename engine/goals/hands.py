@@ -1,0 +1,44 @@
+"""The robot has one hand (the SAPIEN gripper and the kinematic tabletop alike): an utterance that
+asks it to hold a second thing before letting go of the first ("Grab the knife and the cup.") is
+refused up front, in one sentence, before anything moves, rather than done half and then refused.
+
+Only what the words make certain is judged: a learned action may let go of something, so after
+one the hand is not judged again (another agent's action never frees the robot's hand). What the robot already holds is the
+world's to refuse ("I am already holding the knife"), since only the world knows it for sure.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import NamedTuple
+
+from schemas.terms import Predicate, try_parse_term
+
+GRASP = "graspObject"
+KEEP_HOLD = ("findObject", "look", "pointTo", "moveObject")  # primitives that leave the hand as it is
+LET_GO = ("releaseObject", "placeObject", "putObject")  # the object argument is set down
+
+
+class SecondHold(NamedTuple):
+    held: str  # the object an earlier command of the utterance grasps
+    wanted: str  # the other object a later command grasps while the first is still held
+
+
+def second_hold(goals: Sequence[str], robot: str) -> SecondHold | None:
+    """The first grasp the goals (in order) ask of `robot` while an earlier one still holds
+    another object, or None."""
+    held = ""
+    for goal in goals:
+        term = try_parse_term(goal)
+        if not isinstance(term, Predicate) or not term.args or str(term.args[0]) != robot:
+            continue
+        obj = str(term.args[1]) if term.arity >= 2 else ""
+        if term.name == GRASP and obj:
+            if held and held != obj:
+                return SecondHold(held, obj)
+            held = obj
+        elif term.name in LET_GO and obj == held:
+            held = ""
+        elif term.name not in KEEP_HOLD + LET_GO:
+            held = ""
+    return None

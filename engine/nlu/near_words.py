@@ -1,0 +1,63 @@
+"""Which known verb a word the lexicon does not know may have meant: "grabb" (a misspelling of
+"grab"), "pick" (the first word of "pick up"). Pure and ordered: the same words and verbs
+always give the same answer, ties going to the verb listed first."""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Sequence
+
+
+class Near(NamedTuple):
+    """A known verb phrase a word may have meant, and the words that stand for it."""
+
+    action: str  # the action the phrase names ("pickUp")
+    phrase: str  # the verb phrase ("pick up")
+    words: tuple[str, ...]  # what replaces the word in the utterance ("pick", "up" or only "pick")
+    distance: int  # edits between the word and the phrase's word it was taken for (0: a prefix)
+
+
+def edits(a: str, b: str) -> int:
+    """Insertions, deletions, substitutions and swaps of two neighbours that turn a into b."""
+    rows = [list(range(len(b) + 1))]
+    for i in range(1, len(a) + 1):
+        row = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            row[j] = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + (a[i - 1] != b[j - 1]))
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                row[j] = min(row[j], rows[-2][j - 2] + 1)
+        rows.append(row)
+    return rows[-1][-1]
+
+
+def allowed_edits(word: str) -> int:
+    """A short word takes one slip ('grap' for 'grab'), a long one two ('relaese' for 'release')."""
+    return 1 if len(word) <= 5 else 2
+
+
+def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, str]]) -> Near | None:
+    """The known verb phrase closest to `word`, said before `following`; None when none is close.
+
+    `phrases` are (action, verb phrase) in order of preference. A phrase of several words is
+    near when the word is its first word ("pick" the cup: pick up) or a slip of it with the rest
+    said after it ("pik up the cup"); a phrase of one word when the word is a slip of it."""
+    if len(word) < 3 or not word.isalpha():
+        return None
+    best: tuple[tuple[int, int, int], Near] | None = None
+    for order, (action, phrase) in enumerate(phrases):
+        first, *rest = phrase.split()
+        if first.endswith("ing"):  # an inflection: the plain verb is the one to offer
+            continue
+        said_after = tuple(following[: len(rest)]) == tuple(rest)
+        if rest and word == first and not said_after:
+            near = Near(action, phrase, (first, *rest), 0)
+        else:
+            if rest and not said_after or abs(len(word) - len(first)) > allowed_edits(word):
+                continue  # a length apart by more than the edits allowed is never near
+            distance = edits(word, first)
+            if distance == 0 or distance > allowed_edits(word):
+                continue
+            near = Near(action, phrase, (first,), distance)
+        rank = (near.distance, word[0] != first[0], order)
+        if best is None or rank < best[0]:
+            best = (rank, near)
+    return best[1] if best is not None else None
