@@ -281,7 +281,7 @@ def know_how(view: View, words: str) -> str:
     said = words.split("_")
     for name in sorted(view.goals.scripts, key=lambda n: -len(generate.verb(n).split())):
         verb = generate.verb(name).split()
-        if said[: len(verb)] == verb:
+        if said[: len(verb)] == verb or (said and _is_synonym(said[0], name)):
             return f"Yes, I know how to {' '.join(verb)}: you taught me ({_script_words(view.goals.scripts[name])})."
     if _says_placing(said) and robot_places(view):
         return f"Yes, I can {PLACING_WORDS}."

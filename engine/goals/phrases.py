@@ -74,6 +74,11 @@ def action_failed(describe: Describe, name: str, args: Sequence[str], reason: st
     return f"I was not able to {verb_phrase(describe, name, args)}{because}."
 
 
+def step_not_added(learning: str) -> str:
+    """Said while `learning` is taught, when what was said did not become one of its steps."""
+    return f"I did not add that step to {verb(learning)}."
+
+
 def one_hand(describe: Describe, held: str, wanted: str) -> str:
     """'Grab the knife and the cup.', refused before anything moves (`engine.goals.hands`)."""
     return f"I cannot hold {describe(held)} and {describe(wanted)} at once: I have one hand."

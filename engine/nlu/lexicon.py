@@ -33,6 +33,7 @@ class Settings:
     conjunctions: tuple[str, ...] = ()  # entry keys that split an utterance into commands
     degree_directions: tuple[str, ...] = ()  # directions a degree word is written on ("left_a_bit")
     manner_words: tuple[tuple[str, ...], ...] = ()  # how to act ("quickly"): dropped before parsing, said to be left out
+    vocatives: tuple[str, ...] = ()  # words besides its name that address the robot ("Hi robot.")
 
 
 @dataclass
@@ -134,6 +135,7 @@ def _settings(raw: dict) -> Settings:
         conjunctions=tuple("_".join(c.split()) for c in raw.get("conjunctions", ())),
         degree_directions=tuple(raw.get("degree_directions", ())),
         manner_words=tuple(sorted((tuple(m.split()) for m in raw.get("manner_words", ())), key=len, reverse=True)),
+        vocatives=tuple(raw.get("vocatives", ())),
     )
 
 

@@ -40,27 +40,31 @@ def words(text: str, lexicon: Lexicon) -> list[str]:
     return out
 
 
+DETERMINERS = ("the", "a", "an", "this", "that", "my", "your")  # before a word that then names a thing, not the addressee
+
+
 def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str) -> list[str]:
     """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse markers."""
     name = robot_name.lower()
+    names = {name, *lexicon.settings.vocatives}
     polite = set(lexicon.settings.politeness)
     ws = [w for w in ws if w not in polite]
     out: list[str] = []
     for i, w in enumerate(ws):
-        if w == name:
+        if w in names:
             before = ws[i - 1] if i > 0 else ","
             after = ws[i + 1] if i + 1 < len(ws) else ","
             if before in (",", "hey", "okay", "ok") or after == ",":
                 continue
         out.append(w)
     markers = set(lexicon.settings.discourse_markers)
-    addressed = [w for w in out if w not in (",", name)]
+    addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
-    while out and (out[0] in markers or out[0] == "," or out[0] == name):
+    while out and (out[0] in markers or out[0] == "," or out[0] in names):
         out.pop(0)
-    while out and out[-1] in (",", name):
-        out.pop()
+    while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)):
+        out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot.")
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return [w for w in out if w != ","]

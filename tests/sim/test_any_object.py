@@ -89,7 +89,10 @@ def test_a_move_forward_ends_inside_both_reaches_wherever_the_object_started(x, 
         return
     straight = (x + 0.15, y, z)
     end = handover.forward_destination(SCENE, "self", "cup", start, straight)
-    assert not isinstance(end, str)
+    if isinstance(end, str):  # at the far edge of the robot's reach, where no move forward stays in it
+        assert not handover.within_reach(ROBOT, (x + 0.045, y, z), handover.GIVER_MARGIN_M)
+        assert end == "I cannot hold the cup out where you can reach it"
+        return
     assert handover.within_reach(HUMAN, end, handover.MARGIN_M - 1e-9)
     assert handover.within_reach(ROBOT, end, handover.GIVER_MARGIN_M - 1e-9)
     assert end[0] - x >= 0.045  # and it is a move forward

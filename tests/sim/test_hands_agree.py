@@ -123,7 +123,7 @@ def test_after_wait_while_carrying_the_robot_says_it_holds_the_cup_and_refuses_a
     mark = len(table.journal.entries)
     table.line("What are you holding?")
     table.line("Grab the knife.")
-    assert table.said(mark) == ["I am holding the blue cup.", "I am already holding the cup"]
+    assert table.said(mark) == ["I am holding the blue cup.", "I am already holding the cup."]
     assert table.replays()
 
 

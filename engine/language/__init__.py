@@ -1,0 +1,31 @@
+"""Language as a subsystem: utterance -> parse -> resolved references -> goal or command.
+
+The decider parses and resolves (both pure) and records each step as an event, so the
+journal shows how an utterance was understood; the projection is the discourse memory that
+`references_resolved` carries, grounded further by `reference_grounded`. Reading a journal
+needs no parser: the NLU is imported by the decider only.
+
+The modules: `projection` (the state and its folds), `decider` (the utterance decider),
+`turn` (one utterance's commands in order), `checks` (before acting), `unknown_words`
+(words it could not use as said), `replies` (answers and corrections), `corrections`,
+`acts` (the speech acts and what they ask) and `known` (what the state says it knows).
+"""
+
+from __future__ import annotations
+
+from engine.fold import Subsystem
+from engine.language.acts import (CLARIFICATIONS, DIRECTION, LEARNING_GOALS, NO, PLACE_ANSWER, PLACEMENT, SUGGESTION,
+                                  TASKS, UNDO_CLARIFICATION, UNDO_STEP, YES)
+from engine.language.decider import decider
+from engine.language.projection import FOLDS, JUDGED_KEPT, NAME, Language, descriptions, groundings, initial, state_view
+from schemas import inputs
+
+__all__ = ["CLARIFICATIONS", "DIRECTION", "FOLDS", "JUDGED_KEPT", "LEARNING_GOALS", "NAME", "NO", "PLACEMENT",
+           "PLACE_ANSWER", "SUGGESTION", "TASKS", "UNDO_CLARIFICATION", "UNDO_STEP", "YES", "Language", "decider",
+           "descriptions", "groundings", "initial", "state_view", "subsystem"]
+
+
+def subsystem(commands: frozenset[str]) -> Subsystem:
+    """The language subsystem, turning the given dialogue commands into `command_understood`."""
+    return Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders={inputs.Utterance: decider(commands)},
+                     state_view=state_view)

@@ -1,0 +1,79 @@
+"""Speech acts as the language decider reads them: the names it recognises, the parts of an
+instruction, and what a resolved act asks of the robot (a goal, a command, or a reply)."""
+
+from __future__ import annotations
+
+from engine.dialogue import generate
+from schemas import events
+from schemas.terms import Constant, Predicate, Term, conjuncts
+
+LEARNING_GOALS = ("startActionLearning", "endActionLearning")
+DIRECTION = "direction"
+SUGGESTION = "suggestion"  # a pending "Do you mean pick up the cup?"
+YES, NO = "acknowledged", "declined"  # the cores of a yes and a no (lexicon.toml)
+PLACEMENT = "placement"  # a pending question for the place of a putObject
+PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate."; engine/nlu/parser.py)
+UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught
+UNDO_CLARIFICATION = "undoClarification"  # the task learner's, that takes back the last clarification
+CLARIFICATIONS = ("forget", "onlyConsider", "alsoConsider")  # the task learner's commands about a move shown
+TASKS = "tasks"  # the task-learning subsystem's state (engine/transparency/subsystem.py, which imports this module)
+
+
+def instructed(semantics: Term | None) -> Term | None:
+    """The first conjunct of an instruction's content: pick(self,X) of INSTRUCT(h,self,pick(self,X) ∧ cup(X))."""
+    if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+        return None
+    return conjuncts(semantics.args[2])[0]
+
+
+def core(semantics: Term | None) -> Predicate | None:
+    """The action an instruction asks for: pick(self,X) of INSTRUCT(h,self,pick(self,X) ∧ cup(X))."""
+    core = instructed(semantics)
+    return core if isinstance(core, Predicate) else None
+
+
+def core_name(semantics: Term | None) -> str:
+    """The name of an instruction's core: 'forget' of INSTRUCT(h,self,forget(X) ∧ ...), 'undoStep'."""
+    core = instructed(semantics)
+    return core.name if isinstance(core, (Predicate, Constant)) else ""
+
+
+def acts_or_asks(semantics: Term, commands: frozenset[str]) -> bool:
+    """A question, or an instruction that becomes a goal (not a task command such as 'forget')."""
+    if not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return False
+    if semantics.name == "QUESTION":
+        return True
+    content = semantics.args[2]
+    return semantics.name == "INSTRUCT" and isinstance(content, Predicate) and (
+        content.name in LEARNING_GOALS or content.name not in commands)
+
+
+def is_reply(term: Term) -> bool:
+    return isinstance(term, Predicate) and term.name == "REPLY"
+
+
+def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], describe=None) -> list:
+    """What a resolved speech act asks of the robot: a goal, or a command for a subsystem."""
+    if not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+    act, content = semantics.name, semantics.args[2]
+    if act == "SOCIAL":
+        return [events.Said(cause=seq, text=generate.social(str(content)), to=speaker)]
+    if act == "QUESTION":
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
+    if act == "REPLY":
+        return [events.Said(cause=seq, text=generate.nothing_asked(), to=speaker)]
+    if isinstance(content, Constant) and content.name in commands:  # commands without arguments
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
+    if not isinstance(content, Predicate):
+        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+    if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
+        return [events.Said(cause=seq, text=generate.refuse_negation(content.args[0], describe), to=speaker)]
+    if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
+        return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
+    if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
+        return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
+    if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
+        return [events.Said(cause=seq, text=generate.not_understood(content.name), to=speaker)]
+    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]

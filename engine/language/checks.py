@@ -1,0 +1,87 @@
+"""Checks before acting on a resolved command: an object nothing in sight fits, an action the
+robot does not know, an argument not said (the question to ask for it)."""
+
+from __future__ import annotations
+
+from engine import world
+from engine.dialogue import generate
+from engine.goals import descriptions as object_descriptions
+from engine.goals import placing
+from engine.language import acts, known
+from schemas.references import Pending, ReferenceState
+from schemas.terms import Predicate, Term, Variable
+
+
+class Checks:
+    """The checks of `turn.Turn` (its state, speaker and commands), before it acts."""
+
+    def _unseen(self, refs: ReferenceState, resolution) -> tuple[str, ...] | None:
+        """The description of a hypothesised object nothing in sight fits, for a robot's action or a question."""
+        w: world.World = self.state[world.NAME]
+        if not w.objects or not resolution.hypothesised or not acts.acts_or_asks(resolution.semantics, self.commands):
+            return None
+        if not self._known_or_asked(resolution.semantics):
+            return None  # "stack the blocks": that it cannot stack is the answer, not what it sees
+        for rid in resolution.hypothesised:
+            e = next((x for x in refs.entities if x.ref_id == rid), None)
+            if e is None or not e.properties:
+                continue
+            if not any(object_descriptions.fits_words(o, e.properties) for o in w.objects.values()):
+                return tuple(e.properties)
+        return None
+
+    def _known_or_asked(self, semantics: Term) -> bool:
+        if semantics.name != "INSTRUCT" or not isinstance(semantics, Predicate) or semantics.arity != 3:
+            return True
+        content = semantics.args[2]
+        if isinstance(content, Predicate) and content.name == "and" and content.args:  # the action, then its descriptions
+            content = content.args[0]
+        if not isinstance(content, Predicate) or content.name in acts.LEARNING_GOALS or content.name in self.commands:
+            return True
+        scripts = getattr(self.state.get("goals"), "scripts", {})
+        if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
+            return True
+        return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
+
+    def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
+        w: world.World = self.state[world.NAME]
+        similar = _similar(w, description)
+        if isinstance(semantics, Predicate) and semantics.name == "QUESTION":
+            return generate.not_seen(description, similar)
+        return generate.not_found(description, similar)
+
+    def _missing(self, refs: ReferenceState, semantics: Term):
+        """A robot's action named with fewer arguments than it takes: the pending question to ask."""
+        if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+            return None
+        content = semantics.args[2]
+        if not isinstance(content, Predicate) or content.name in self.commands or not content.args:
+            return None
+        if content.name == placing.PUT and content.arity == 2:  # "Put the cup.": where?
+            return Pending(semantics, self.speaker, "P9", (acts.PLACEMENT,), ()), self._where_question(refs, content)
+        w: world.World = self.state[world.NAME]
+        params = known.action_params(self.state, content.name) or ()
+        if len(params) <= content.arity:
+            return None
+        param = params[content.arity]
+        variable = "X9" if param != "?direction" else "D9"
+        asked = Predicate(content.name, content.args + (Variable(variable),))
+        incomplete = Predicate(semantics.name, semantics.args[:2] + (asked,))
+        verb = generate.verb(content.name)
+        if param == "?direction":
+            pending = Pending(incomplete, self.speaker, variable, (acts.DIRECTION,), ())
+            return pending, direction_question(pending)
+        candidates = tuple(sorted(w.objects))
+        return Pending(incomplete, self.speaker, variable, (), candidates), generate.what_question(verb)
+
+
+def direction_question(pending) -> str:
+    action = pending.semantics.args[2] if isinstance(pending.semantics, Predicate) else None
+    name = action.name if isinstance(action, Predicate) else ""
+    return generate.which_way_question(generate.verb(name) if name else "move", name == "look")
+
+
+def _similar(w: world.World, description: tuple[str, ...]) -> list[tuple[str, str]]:
+    """(colour, type) of the objects of the described type, when the rest of the description does not fit."""
+    return [(o.colour, o.type) for _, o in sorted(w.objects.items()) if o.type in description or
+            any(d.endswith("_" + o.type) for d in description)]

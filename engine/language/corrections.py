@@ -1,0 +1,35 @@
+""""No, I meant the blue one": the last command re-targeted by a correction."""
+
+from __future__ import annotations
+
+from schemas.terms import Predicate, Term, conj, conjuncts, try_parse_term
+
+
+def corrected(last: str, correction: Term) -> Term | None:
+    """The last command with its reference re-described: 'grab the block' + 'the blue one' ->
+    'grab the blue block' (the kind is kept, the other properties replaced); 'grab the plate' +
+    'the knife' -> 'grab the knife' (a kind said replaces the kind)."""
+    term = try_parse_term(last)
+    if not isinstance(term, Predicate) or term.arity != 3:
+        return None
+    core, *refs = conjuncts(term.args[2])
+    said = [p for p in conjuncts(correction)[1:] if isinstance(p, Predicate) and p.arity == 1]
+    words = [p.name for p in said if p.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
+    variables_ = [r.args[0] for r in refs if isinstance(r, Predicate) and r.arity == 1]
+    if not variables_ or not words:
+        return None
+    target = variables_[-1]
+    kinds = [r for r in refs if isinstance(r, Predicate) and r.args[0] == target and r.name not in ADJECTIVE_LIKE
+             and r.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
+    if any(w not in ADJECTIVE_LIKE for w in words):
+        kinds = []
+    elif kinds and "_" in kinds[0].name and kinds[0].name.split("_", 1)[0] in ADJECTIVE_LIKE:
+        kinds = [Predicate(kinds[0].name.split("_", 1)[1], (target,))]  # "red_block" + "the blue one": a block
+    kept = [r for r in refs if not (isinstance(r, Predicate) and r.args[0] == target)]
+    new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
+        Predicate("definite", (target,))]
+    return Predicate(term.name, term.args[:2] + (conj([core, *new]),))
+
+
+ADJECTIVE_LIKE = ("red", "blue", "green", "yellow", "white", "black", "orange", "purple", "grey", "brown", "silver",
+                   "left", "right", "middle", "big", "small", "large", "one", "thing", "other")

@@ -1,0 +1,87 @@
+"""The utterance decider: utterance -> parse -> follow-up -> resolved references -> goal or
+command, each step recorded as an event. The NLU is imported here only, and only to decide."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine import world
+from engine.dialogue import followups, generate, unlearned
+from engine.language import acts, projection
+from engine.language.turn import Heard, Turn
+from schemas import events, inputs
+from schemas.references import ReferenceState
+
+
+def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
+    """The vision and agents consultants, brought up to date from the world model."""
+    w: world.World = state[world.NAME]
+    objects = [(o.id, o.type, o.colour, tuple(o.pose[:3])) for _, o in sorted(w.objects.items())]
+    refs = nlu.observe_objects(refs, objects)
+    for agent_id in sorted(w.agents):
+        a = w.agents[agent_id]
+        if all(x.id != agent_id for x in refs.agents):
+            refs = nlu.add_agent(refs, agent_id, (a.kind, "agent", a.name.lower()))
+    return refs
+
+
+def decider(commands: frozenset[str]):
+    """The utterance decider, knowing the dialogue commands the other subsystems take."""
+
+    def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+        from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
+
+        body: inputs.Utterance = record.body
+        robot_name = getattr(state.get("settings"), "robot_name", "Simon")
+        parsed = nlu.parse(body.text, body.speaker, robot_name, _agent_names(state))
+        out: list = [events.UtteranceParsed(
+            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
+            error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
+        if not parsed.ok or parsed.semantics is None:
+            if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
+                return out
+            out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
+            return out + unlearned.note(state, seq, body.speaker, None, out)
+        refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+        follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
+        if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
+            out.append(follow.event(seq))
+            if follow.semantics is None:
+                out.append(events.Said(cause=seq, text=follow.reason, to=body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
+            parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
+        turn = Turn(nlu, state, seq, body.speaker, commands, out)
+        turn.heard = Heard(body.text, robot_name, _agent_names(state), tuple(parsed.inferred_verbs),
+                            tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
+        if acts.is_reply(parsed.semantics):
+            turn.reply(refs, parsed, state[projection.NAME])
+        else:
+            turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
+        return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
+
+    return decide
+
+
+def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+                       parsed, out: list) -> bool:
+    """'Pik up the cup.' (no parse): asked whether a known verb near an unknown word was meant."""
+    turn = Turn(nlu, state, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
+    refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+    return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+
+
+def _agent_names(state) -> tuple[tuple[str, str], ...]:
+    """(name, id) of the agents one may name, other than the robot (whose name is a vocative)."""
+    w: world.World = state[world.NAME]
+    robot = getattr(state.get("settings"), "robot", "self")
+    return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
+
+
+def _not_understood(parsed) -> str:
+    """The parser's own sentence names what it did not understand; internal errors are not for the user."""
+    if parsed.error and not parsed.error.startswith("internal"):
+        return generate.sentence(parsed.error)
+    if parsed.unknown_words:
+        return generate.not_understood(parsed.unknown_words[0])
+    return "Sorry, I did not understand that."

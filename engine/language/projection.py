@@ -1,0 +1,78 @@
+"""The language projection: the discourse memory (references and what grounds them), the last
+command a correction re-targets, the words judged and the last follow-up; and its folds."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine.dialogue import followups
+from schemas import events
+from schemas.references import ReferenceState
+
+NAME = "language"
+
+
+class Language(msgspec.Struct, frozen=True):
+    refs: ReferenceState = ReferenceState()
+    last_command: str = ""  # the last command as parsed, before resolution: what a correction re-targets
+    judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
+    follow_up: str = ""  # the command the last follow-up stood for (engine/dialogue/followups.py)
+    clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
+
+
+def initial() -> Language:
+    return Language()
+
+
+def groundings(language: Language) -> dict[str, str]:
+    """Reference id -> the entity (object id) it is bound to, for the bound ones."""
+    return {e.ref_id: e.percept for e in language.refs.entities if e.percept is not None}
+
+
+def descriptions(language: Language) -> dict[str, tuple[str, ...]]:
+    """Reference id -> the words that describe it ("red", "block"), for every object reference."""
+    return {e.ref_id: tuple(e.properties) for e in language.refs.entities}
+
+
+def _resolved(language: Language, seq: int, time_ns: int, event: events.ReferencesResolved) -> Language:
+    return msgspec.structs.replace(language, refs=event.memory)
+
+
+def _grounded(language: Language, seq: int, time_ns: int, event: events.ReferenceGrounded) -> Language:
+    return msgspec.structs.replace(language, refs=language.refs.bound(event.ref, event.entity))
+
+
+def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceParsed) -> Language:
+    """An instruction's parse (the last command of a sequence) is what a later correction re-targets."""
+    last = event.semantics.rsplit(" ; ", 1)[-1]
+    if not event.ok or not last.startswith("INSTRUCT("):
+        return language
+    return msgspec.structs.replace(language, last_command=last)
+
+
+def _judged(language: Language, seq: int, time_ns: int, event: events.WordJudged) -> Language:
+    judged = (language.judged + ((event.word, event.judged, event.action),))[-JUDGED_KEPT:]
+    return msgspec.structs.replace(language, judged=judged)
+
+
+def _clarified(language: Language, seq: int, time_ns: int, event: events.TaskGoalClarified) -> Language:
+    return msgspec.structs.replace(language, clarified=not event.edit.startswith("retract("))
+
+
+def _task_refused(language: Language, seq: int, time_ns: int, event: events.TaskCommandRefused) -> Language:
+    """A clarification refused ("I do not see a plate") leaves nothing for a correction to take back."""
+    return msgspec.structs.replace(language, clarified=False)
+
+
+JUDGED_KEPT = 8
+FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed,
+         events.FollowUpResolved: followups.folded, events.WordJudged: _judged, events.TaskGoalClarified: _clarified,
+         events.TaskCommandRefused: _task_refused}
+
+
+def state_view(language: Language) -> dict:
+    view = {"references": {e.ref_id: {"properties": list(e.properties), "entity": e.percept}
+                           for e in language.refs.entities}}
+    if language.judged:
+        view["words_judged"] = [{"word": w, "judged": j, "action": a} for w, j, a in language.judged]
+    return view | ({"follow_up": language.follow_up} if language.follow_up else {})

@@ -1,0 +1,157 @@
+"""Answers to the robot's questions (which one, where, which way, "do you mean"), and
+corrections ("No, I meant the blue one"), which take back the wrong step or clarification."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine import world
+from engine.dialogue import generate
+from engine.goals import placing
+from engine.language import acts, checks, corrections, known, projection
+from schemas import events
+from schemas.references import ReferenceState
+from schemas.tasks import IDLE
+from schemas.terms import Constant, Predicate, Term, conj, conjuncts, substitute
+
+
+class Replies:
+    """How `turn.Turn` takes a reply: an answer to its pending question, or a correction."""
+
+    def reply(self, refs: ReferenceState, parsed, language: projection.Language) -> None:
+        content = parsed.semantics.args[2]
+        core = conjuncts(content)[0]
+        pending = refs.pending
+        if pending is not None and pending.properties == (acts.SUGGESTION,):
+            self._answer_suggestion(refs, pending, core)
+            return
+        if pending is not None and pending.properties == (acts.PLACEMENT,):
+            self.rest = pending.rest
+            refs, going_on = self._placement(refs, pending, content)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
+            return
+        if pending is not None and pending.properties == (acts.DIRECTION,):
+            self.rest = pending.rest
+            refs, going_on = self._direction(refs, pending, content)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
+            return
+        if pending is not None and not (isinstance(core, Constant) and core.name in (acts.YES, acts.NO)):
+            before = refs
+            self.rest = pending.rest
+            refs, resolution = self.nlu.answer(refs, parsed)
+            refs, going_on = self.resolved(before, refs, resolution)
+            if going_on:
+                self.commands_in_order(refs, pending.rest)
+            return
+        if isinstance(core, Predicate) and core.name == "correction" and language.last_command:
+            corrected = corrections.corrected(language.last_command, content)
+            if corrected is not None:
+                if self._showing_a_task() and acts.core_name(corrected) in acts.CLARIFICATIONS:
+                    if language.clarified:  # the wrong clarification first, kept as retracted
+                        self._take_back_clarification()
+                elif self._taught_last():  # while teaching, the wrong step is taken back first
+                    self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                             command=acts.UNDO_STEP))
+                mark = len(self.out)
+                self.command(refs, corrected)
+                self._put_back_before_grasping(mark)
+                return
+        refs, resolution = self.nlu.resolve(refs, parsed.semantics, self.speaker)
+        self.record(refs, resolution)
+        if resolution.status == "ambiguous":
+            self.say(resolution.question)
+        elif resolution.status == "failed":
+            self.say(generate.not_resolved(resolution.reason))
+        else:
+            self.say(generate.nothing_asked())
+
+    def _forgets_the_step(self, semantics: Term) -> bool:
+        """'Forget that.' while an action is taught (and no task is being shown or taught by the
+        task-learning subsystem, whose 'forget' drops an object from a task): take back the step."""
+        if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+            return False
+        core, *said = conjuncts(semantics.args[2])
+        if not (isinstance(core, Predicate) and core.name == "forget" and core.arity == 1):
+            return False
+        if any(not (isinstance(p, Predicate) and p.name in ("activated", "familiar", "inFocus")) for p in said):
+            return False  # "forget about the blue window" names an object
+        tasks = self.state.get(acts.TASKS)
+        if getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE:
+            return False
+        return bool(getattr(self.state.get("goals"), "learning", ()))
+
+    def _showing_a_task(self) -> bool:
+        """Whether the task-learning subsystem is showing a task (its clarification dialogue)."""
+        return known.task_execution(self.state) is not None
+
+    def _take_back_clarification(self) -> None:
+        self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                 command=acts.UNDO_CLARIFICATION))
+
+    def _settled_by_the_task(self, refs: ReferenceState, resolution, semantics: Term):
+        """'Forget about the yellow one' while a task is shown, with a yellow block and a yellow arch
+        in sight: the one the robot has asked to be moved in this showing is meant, when only one
+        of them was (a clarification is about the task's moves)."""
+        execution = known.task_execution(self.state)
+        pending = refs.pending
+        if execution is None or pending is None or acts.core_name(semantics) not in acts.CLARIFICATIONS:
+            return refs, resolution
+        shown = set(execution.order[: execution.index + 1])
+        named = [c for c in pending.candidates if c in shown]
+        if len(named) != 1:
+            return refs, resolution
+        return self.nlu.settle(refs, named[0])
+
+    def _put_back_before_grasping(self, mark: int) -> None:
+        """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
+        so when the correction asks for a grasp, what it holds is set down first, as the engine's
+        own goal (never said, never learned as a step)."""
+        at = next((i for i, e in enumerate(self.out[mark:], mark)
+                   if isinstance(e, events.GoalSubmitted) and e.goal.startswith("graspObject(")), None)
+        if at is None:
+            return
+        robot = getattr(self.state.get("settings"), "robot", "self")
+        releases = [events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{oid})", by="engine", announce="never")
+                    for oid in world.held_by(self.state[world.NAME], robot)]
+        self.out[at:at] = releases
+
+    def _taught_last(self) -> bool:
+        """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""
+        goals = self.state.get("goals")
+        learning = getattr(goals, "learning", ())
+        if not learning or not learning[-1].steps:
+            return False
+        mine = [r for r in getattr(goals, "records", {}).values() if r.by == self.speaker and r.announce != "now"]
+        last = max(mine, key=lambda r: r.goal_id, default=None)
+        return last is not None and last.status == "succeeded" and not last.goal.startswith(acts.LEARNING_GOALS)
+
+    def _direction(self, refs: ReferenceState, pending, content: Term) -> tuple[ReferenceState, bool]:
+        if not isinstance(content, Constant):
+            self.record(refs, self.nlu.Resolution("ambiguous", question=checks.direction_question(pending), reason="the answer is not a direction"))
+            self.say(checks.direction_question(pending))
+            return refs, False
+        semantics = substitute(pending.semantics, {pending.variable: content})
+        return self.command(msgspec.structs.replace(refs, pending=None), semantics)
+
+    def _placement(self, refs: ReferenceState, pending, content: Term) -> tuple[ReferenceState, bool]:
+        """The answer to 'Where should I put the cup?': a placement ('on the plate') completes
+        putObject; a direction along the table ('to the left') moves the object that way."""
+        put = pending.semantics.args[2]
+        core, *said = conjuncts(content)
+        if isinstance(core, Predicate) and core.name == acts.PLACE_ANSWER and core.arity == 2:
+            action = Predicate(put.name, put.args + core.args)
+            semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (conj([action, *said]),))
+        elif isinstance(content, Constant) and content.name in placing.DIRECTIONS:
+            semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (
+                Predicate(placing.MOVE, put.args + (content,)),))
+        else:
+            question = self._where_question(refs, put)
+            self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="the answer is not a place"))
+            self.say(question)
+            return refs, False
+        return self.command(msgspec.structs.replace(refs, pending=None), semantics)
+
+    def _where_question(self, refs: ReferenceState, put: Predicate) -> str:
+        return f"Where should I {generate.verb(put.name)} {self._describer(refs)(str(put.args[1]))}?"

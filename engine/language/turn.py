@@ -1,0 +1,147 @@
+"""One utterance's turn: what was heard, and each of its commands resolved, checked and acted
+on in order (the checks, the unknown words and the replies are in their own modules)."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import msgspec
+
+from engine import world
+from engine.dialogue import generate
+from engine.goals import hands, phrases
+from engine.language import acts, checks, replies, unknown_words
+from schemas import events
+from schemas.references import ReferenceState
+from schemas.terms import Term
+
+
+class Heard(NamedTuple):
+    """What the utterance said, as the decisions about its unknown words need it."""
+
+    text: str
+    robot_name: str
+    agents: tuple[tuple[str, str], ...]
+    inferred_verbs: tuple[str, ...]  # unknown words the parse took for verbs
+    ignored: tuple[str, ...]  # how to act ("quickly"), taken out by the parser
+    parts: int  # the commands the utterance holds
+
+
+class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks):
+    """One utterance's decisions: each command resolved, checked and acted on, in order."""
+
+    def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
+        self.nlu, self.state, self.seq, self.speaker, self.commands, self.out = nlu, state, seq, speaker, commands, out
+        self.rest: tuple[Term, ...] = ()  # the commands after the one being resolved
+        self.heard = Heard("", "", (), (), (), 0)
+        self.index = -1  # the utterance's command being decided (-1: one that answers a question)
+        self.judging = True  # False once the person said an unknown verb was meant as said ("no")
+
+    def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
+        """'Grab the block and then release it': each in turn; a question stops the turn, and
+        the commands after it wait in the pending question for its answer. `said`: they are the
+        utterance's own commands (not ones an answer completes)."""
+        mark = len(self.out)
+        for i, part in enumerate(parts):
+            self.rest = parts[i + 1:]
+            self.index = i if said else -1
+            refs, going_on = self.command(refs, part)
+            if not going_on:
+                break
+        self._one_hand(refs, mark)
+
+    def _one_hand(self, refs: ReferenceState, mark: int) -> None:
+        """'Grab the knife and the cup.': the robot has one hand, so the turn's goals are not
+        submitted, and it says why in one sentence before anything moves (`engine.goals.hands`)."""
+        submitted = [i for i in range(mark, len(self.out))
+                     if isinstance(self.out[i], events.GoalSubmitted) and self.out[i].by == self.speaker]
+        robot = getattr(self.state.get("settings"), "robot", "self")
+        both = hands.second_hold([self.out[i].goal for i in submitted], robot)
+        if both is None:
+            return
+        self.out[:] = [e for i, e in enumerate(self.out) if i not in submitted]
+        self.say(phrases.one_hand(self._describer(refs), both.held, both.wanted))
+
+    def say(self, text: str) -> None:
+        self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
+
+    def record(self, refs: ReferenceState, resolution) -> None:
+        self.out.append(events.ReferencesResolved(
+            cause=self.seq, status=resolution.status,
+            semantics=str(resolution.semantics) if resolution.semantics is not None else "",
+            bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
+            question=resolution.question, reason=resolution.reason,
+            memory=msgspec.structs.replace(refs, percepts=())))
+
+    def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
+        """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
+        if self._forgets_the_step(semantics):
+            self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                     command=acts.UNDO_STEP))
+            return refs, True
+        if acts.core_name(semantics) == acts.UNDO_STEP and self._showing_a_task():  # "undo that": the last clarification
+            self._take_back_clarification()
+            return refs, True
+        judged = self._unknown_verb(refs, semantics)
+        if judged is not None:
+            return judged
+        before = refs
+        refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        if resolution.status == "ambiguous":
+            refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
+        if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
+            # "stack the blocks": that it cannot stack is the answer, not which block
+            self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
+            self.say(generate.unknown_action())
+            return before, False
+        return self.resolved(before, refs, resolution)
+
+    def resolved(self, before: ReferenceState, refs: ReferenceState, resolution) -> tuple[ReferenceState, bool]:
+        if resolution.status == "ambiguous":
+            refs = self._keeping_rest(refs)
+            self.record(refs, resolution)
+            self.say(resolution.question)
+            return refs, False
+        if resolution.status == "failed":
+            self.record(refs, resolution)
+            self.say(generate.not_resolved(resolution.reason))
+            return refs, False
+        unseen = self._unseen(refs, resolution)
+        if unseen is not None:  # answered, then forgotten: it never becomes a referent
+            self.record(before, self.nlu.Resolution("failed", reason=f"nothing I see is {generate.indefinite(unseen)}"))
+            self.say(self._unseen_reply(resolution.semantics, unseen))
+            return before, False
+        missing = self._missing(refs, resolution.semantics)
+        if missing is not None:
+            pending, question = missing
+            refs = self._keeping_rest(msgspec.structs.replace(refs, pending=pending))
+            self.record(refs, self.nlu.Resolution("ambiguous", semantics=resolution.semantics, bindings=resolution.bindings,
+                                                  question=question, reason="an argument is missing"))
+            self.say(question)
+            return refs, False
+        resolution, left_out = self._leaving_out(refs, resolution)
+        self.record(refs, resolution)
+        self.out.extend(left_out)
+        self.out.extend(acts.act(self.seq, self.speaker, resolution.semantics, self.commands, self._describer(refs)))
+        return refs, True
+
+    def _describer(self, refs: ReferenceState):
+        """A reference id as the robot names it: 'the knife' (for a refusal that names its object)."""
+        w: world.World = self.state[world.NAME]
+        bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
+
+        def describe(value: str) -> str:
+            entity = bound.get(value, value)
+            if entity in w.objects:
+                return generate.object_phrase(w.objects, entity)
+            if value == self.speaker:
+                return "you"
+            agent = w.agents.get(value)
+            return (agent.name or value) if agent is not None else value.replace("_", " ")
+
+        return describe
+
+    def _keeping_rest(self, refs: ReferenceState) -> ReferenceState:
+        if refs.pending is None or not self.rest:
+            return refs
+        return msgspec.structs.replace(refs, pending=msgspec.structs.replace(refs.pending, rest=self.rest))

@@ -1,0 +1,134 @@
+"""Words the robot could not use as said: an unknown verb near a known one ("Do you mean pick
+up the cup?"), a word said alone, and directions or manners left out of an action."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine import world
+from engine.dialogue import generate
+from engine.goals import phrases, placing
+from engine.language import acts, known
+from schemas import events
+from schemas.references import Pending, ReferenceState
+from schemas.terms import Constant, Predicate, Term
+
+
+class UnknownWords:
+    """The decisions of `turn.Turn` about the words it could not use as said."""
+
+    def _unknown_verb(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+        """An unknown word taken for a verb of no known action: a known verb close to it is
+        offered ("Do you mean pick up the cup?"), a word said alone is named ("qwerty"); None
+        leaves it to the goal manager ("Sorry, I don't know how to do that.", the seed's reply)."""
+        core = acts.core(semantics)
+        if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
+                or core.name in self.commands or self._known_or_asked(semantics)):
+            return None
+        suggested = self._suggestion(core.name)
+        if suggested is not None:
+            return self._ask_suggestion(refs, (semantics,) + self.rest, core.name, *suggested)
+        if core.arity == 1 and self.heard.parts == 1 and self.index == 0:
+            self.out.append(events.WordJudged(cause=self.seq, word=core.name, judged="named"))
+            self.record(refs, self.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
+            self.say(generate.unknown_word(core.name))
+            return refs, False
+        return None
+
+    def _suggestion(self, word: str):
+        """(the reworded utterance, its parse, the part meant) when a known verb near the word
+        makes this command one the robot knows."""
+        if self.index < 0:
+            return None
+        found = self._reworded(word)
+        if found is None:
+            return None
+        parts = tuple(found.parsed.parts or [found.parsed.semantics])
+        if len(parts) != self.heard.parts or acts.is_reply(parts[self.index]) or not self._known_or_asked(parts[self.index]):
+            return None
+        return found, parts[self.index:]
+
+    def suggest_unparsed(self, refs: ReferenceState, word: str) -> bool:
+        """An utterance that did not parse, asked about when a known verb near `word` makes all of it
+        commands the robot knows."""
+        found = self._reworded(word)
+        if found is None:
+            return False
+        meant = tuple(found.parsed.parts or [found.parsed.semantics])
+        if not all(acts.core(p) is not None and self._known_or_asked(p) for p in meant):
+            return False
+        self._ask_suggestion(refs, (), word, found, meant)
+        return True
+
+    def _reworded(self, word: str):
+        from engine.nlu import suggest
+
+        found = suggest.reworded(self.heard.text, word, self._verb_phrases(), self.speaker, self.heard.robot_name,
+                                 self.heard.agents)
+        if found is None or not found.parsed.ok or word in found.parsed.inferred_verbs:
+            return None
+        return found
+
+    def _ask_suggestion(self, refs: ReferenceState, otherwise: tuple[Term, ...], word: str, found, meant: tuple[Term, ...]):
+        action = acts.core(meant[0])
+        pending = Pending(meant[0], self.speaker, "", (acts.SUGGESTION,), (), rest=meant[1:], otherwise=otherwise)
+        refs = msgspec.structs.replace(refs, pending=pending)
+        question = generate.did_you_mean(found.said)
+        self.out.append(events.WordJudged(cause=self.seq, word=word, judged="suggested",
+                                          action=action.name if action is not None else found.near.action,
+                                          command=found.said))
+        self.record(refs, self.nlu.Resolution("ambiguous", question=question,
+                                              reason=f"'{word}' is close to '{found.near.phrase}'"))
+        self.say(question)
+        return refs, False
+
+    def _answer_suggestion(self, refs: ReferenceState, pending: Pending, core: Term) -> None:
+        """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
+        answer = core.name if isinstance(core, Constant) else ""
+        if answer not in (acts.YES, acts.NO):
+            self.record(refs, self.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
+            self.say(generate.yes_or_no())
+            return
+        self.judging = answer == acts.YES
+        if answer == acts.NO and not pending.otherwise:  # it did not parse as said: nothing to teach
+            self.record(msgspec.structs.replace(refs, pending=None), self.nlu.Resolution("failed", reason="the suggestion was declined"))
+            self.say(generate.say_it_another_way())
+            return
+        self.commands_in_order(msgspec.structs.replace(refs, pending=None),
+                               (pending.semantics,) + pending.rest if answer == acts.YES else pending.otherwise)
+
+    def _verb_phrases(self) -> tuple[tuple[str, str], ...]:
+        """(action, verb phrase) of every action the robot knows now, in name order."""
+        from engine.nlu.lexicon import load
+
+        w: world.World = self.state[world.NAME]
+        names = set(getattr(self.state.get("goals"), "scripts", {})) | {placing.PUT}
+        names |= {spec.name for adapter in w.adapters.values() for spec in adapter.primitives}
+        lexicon = load()
+        return tuple((name, phrase) for name in sorted(names)
+                     for phrase in dict.fromkeys([generate.verb(name), *lexicon.verb_phrases(name)]))
+
+    def _leaving_out(self, refs: ReferenceState, resolution) -> tuple[object, list]:
+        """A known action said with a direction it does not take ("raise the cup up high") or how
+        to do it ("quickly"): done without them, and said so (the resolution kept, and the events
+        that say what was left out)."""
+        core = acts.core(resolution.semantics)
+        if core is None or core.name in self.commands or core.name in acts.LEARNING_GOALS or not self._known_or_asked(resolution.semantics):
+            return resolution, []
+        params = known.action_params(self.state, core.name)
+        extra = core.args[len(params):] if params is not None else ()
+        if not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
+            extra = ()
+        directions, manners = [a.name.replace("_", " ") for a in extra], list(self.heard.ignored)
+        left_out = directions + manners
+        if not left_out:
+            return resolution, []
+        self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
+        kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
+        act = resolution.semantics
+        notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
+                       for words in left_out]
+        done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
+        notes.append(events.Said(cause=self.seq, text=generate.leaving_out(done, generate.verb(kept.name), directions, manners),
+                                 to=self.speaker))
+        return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
