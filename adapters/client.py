@@ -46,16 +46,17 @@ class AckTimeout(TimeoutError):
 
 
 class _Sent(NamedTuple):
-    """An input kept until its ack, and the digest of the bytes it is published as (what the
-    engine's ack of it must name)."""
+    """An input kept until its ack: the bytes it is published as (sent again as they are) and
+    their digest (what the engine's ack of it must name)."""
 
     record: inputs.Input
+    payload: bytes
     digest: bytes
 
 
-def _kept(record: inputs.Input) -> tuple[_Sent, bytes]:
+def _kept(record: inputs.Input) -> _Sent:
     payload = codec.encode(record)
-    return _Sent(record, inputs.payload_digests((payload,))), payload
+    return _Sent(record, payload, inputs.payload_digests((payload,)))
 
 
 def _parts_without(ack: inputs.Ack, ids: list[int]) -> tuple[inputs.Ack, ...]:
@@ -193,7 +194,7 @@ class AdapterClient:
             del self._unacked[record.input_id]
         for record in lost:
             self._renamed[record.input_id] = next_id
-            self._unacked[next_id] = _kept(msgspec.structs.replace(record, input_id=next_id))[0]
+            self._unacked[next_id] = _kept(msgspec.structs.replace(record, input_id=next_id))
             self._resend_due.append(next_id)
             next_id += 1
         self._next_id = next_id
@@ -300,9 +301,9 @@ class AdapterClient:
             return
         with self._lock:
             due, self._resend_due = self._resend_due, []
-            pending = [self._unacked[i].record for i in due if i in self._unacked]
-        for record in pending:
-            self.publish(record)
+            pending = [self._unacked[i] for i in due if i in self._unacked]
+        for sent in pending:
+            self._put(sent.record, sent.payload)
         self.resent += len(pending)
 
     def send(self, body: inputs.Body, time_ns: int = 0) -> inputs.Input:
@@ -310,10 +311,10 @@ class AdapterClient:
         with self._lock:  # numbered and kept in one step, so a renumbering never misses it
             record = inputs.Input(source=self.name, input_id=self._next_id, body=body, time_ns=time_ns)
             self._next_id += 1
-            self._unacked[record.input_id], payload = _kept(record)
+            sent = self._unacked[record.input_id] = _kept(record)
             while len(self._unacked) > MAX_UNACKED:
                 self._unacked.popitem(last=False)
-        self._put(record, payload)
+        self._put(record, sent.payload)
         return record
 
     def unacknowledged(self) -> list[inputs.Input]:
@@ -323,11 +324,11 @@ class AdapterClient:
     def republish(self, upto: int) -> int:
         """Publish again, in id order, every unacknowledged input with an id up to `upto`."""
         with self._lock:
-            pending = [sent.record for i, sent in self._unacked.items() if i <= upto]
+            pending = [sent for i, sent in self._unacked.items() if i <= upto]
             if self._resend_due:
                 self._resend_due = [i for i in self._resend_due if i > upto]
-        for record in pending:
-            self.publish(record)
+        for sent in pending:
+            self._put(sent.record, sent.payload)
         self.resent += len(pending)
         return len(pending)
 

@@ -87,16 +87,11 @@ def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     if record is not None and record.announce == "never" or not event.reason:
         return []
     to = record.by if record else ""
-    said = [events.Said(cause=seq, text=_as_sentence(event.reason), to=to)]
+    said = [events.Said(cause=seq, text=generate.ended(event.reason), to=to)]
     learning = state[manager.NAME].learning
     if learning and event.code not in ("unknown_action", "learning", "cancelled"):
         said.append(events.Said(cause=seq, text=phrases.step_not_added(learning[-1].name), to=to))
     return said
-
-
-def _as_sentence(reason: str) -> str:
-    """A world's own words ("I am already holding the cup") said as a sentence."""
-    return reason if reason.endswith((".", "!", "?")) else f"{reason}."
 
 
 FOLDS = {

@@ -31,7 +31,7 @@ import msgspec
 
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
 from engine.contexts.execution import relevance, stroll_waypoint
-from engine.contexts.learning import Context, LearningState, unattended
+from engine.contexts.learning import Context, LearningState, unattended_refusal
 from engine.contexts.network import Network
 from schemas.contexts import Carrying
 
@@ -93,9 +93,9 @@ def begin(net: Network, learning: LearningState, goal: str, pending: tuple[str, 
     c = Carrying(goal=goal, remaining=pending)
     if not pending:
         return Plan(None, "", (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
-    blind = unattended(learning, pending)
-    if blind:  # its action would work on anything it can: refused before anything is done
-        return _abandon(c, f"I learned {blind} without anything to attend to; show it to me again", ())
+    refusal = unattended_refusal(learning, pending)
+    if refusal:  # its action would work on anything it can: refused before anything is done
+        return _abandon(c, refusal, ())
     return _context_start(net, learning, c, situation, robot, ())
 
 

@@ -277,6 +277,12 @@ def unattended(state: LearningState, pending: tuple[str, ...]) -> str:
     return next((name for name in pending if name in blind), "")
 
 
+def unattended_refusal(state: LearningState, pending: tuple[str, ...]) -> str:
+    """Why the contexts to run are not carried out, when one has no object of attention ("" they can)."""
+    blind = unattended(state, pending)
+    return f"I learned {blind} without anything to attend to; show it to me again" if blind else ""
+
+
 def learn_contexts(net: Network, state: LearningState, alpha: float = 0.05) -> tuple[LearningState, list[dict[str, Any]]]:
     """Learn every demonstrated goal (see `learn_goals`); raises ValueError when one cannot be learned."""
     learned = learn_goals(net, state, alpha)

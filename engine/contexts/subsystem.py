@@ -333,9 +333,9 @@ def _switch_refusal(value: Contexts, goal: str, pending: tuple[str, ...]) -> str
     c = value.carrying
     if goal == c.goal:
         return f"I am already carrying out {c.goal}."
-    blind = learning_.unattended(value.learning, pending)
-    if blind:  # it would not run: the running goal is not given up for it
-        return f"I learned {blind} without anything to attend to; show it to me again."
+    refusal = learning_.unattended_refusal(value.learning, pending)
+    if refusal:  # it would not run: the running goal is not given up for it
+        return f"{refusal}."
     if c.phase not in carrying.PREEMPTIBLE or c.goal_id == 0 or _preempting(value, c.goal_id):
         return f"I am in the middle of {c.remaining[0]} of {c.goal}; ask me again in a moment."
     if pending:

@@ -59,14 +59,13 @@ def resolve(semantics: Term, text: str, robot_name: str, state, speaker: str, re
     if refs.pending is not None or not isinstance(semantics, Predicate) or semantics.arity != 3:
         return None
     content = semantics.args[2]
-    words = _words(text, robot_name)
     if semantics.name == "INSTRUCT" and isinstance(content, Constant) and content.name == FURTHER:
-        return _repeat(state, speaker, _degree_of(words))
+        return _repeat(state, speaker, _degree_of(_words(text, robot_name)))
     if semantics.name != "REPLY":
-        return None
+        return None  # most utterances, a command: their words are not read again
     if isinstance(content, Constant) and content.name in _directions():
-        return _redirect(state, speaker, refs, content.name, _degree_of(words))
-    if _said_as_correction(words) and isinstance(conjuncts(content)[0], Variable):
+        return _redirect(state, speaker, refs, content.name, _degree_of(_words(text, robot_name)))
+    if isinstance(conjuncts(content)[0], Variable) and _said_as_correction(_words(text, robot_name)):
         return FollowUp("correction", as_correction(semantics))
     return None
 

@@ -268,6 +268,11 @@ def sentence(text: str) -> str:
         text = text.replace("; the longest part understood is", "; I only understood")
     elif not (text.startswith("I ") or text.startswith("Sorry")):
         text = f"I did not understand that: {text}"
+    return ended(text)
+
+
+def ended(text: str) -> str:
+    """`text` with a full stop, unless it already ends a sentence ("I am already holding the cup")."""
     return text if text.endswith((".", "?", "!")) else text + "."
 
 

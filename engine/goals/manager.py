@@ -104,7 +104,7 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
             return f"the {value}" if value == "human" else value
         entity = known.get(value) or new_groundings.get(value) or value
         if entity in w.objects:
-            return _object_phrase(w, entity)
+            return generate.object_phrase(w.objects, entity)
         if value in described:
             return generate.noun_phrase(described[value])
         if descriptions.is_description(value):
@@ -182,13 +182,6 @@ def _written_constant(state, goals: Goals) -> Callable[[str], str]:
         return value
 
     return written
-
-
-def _object_phrase(w: world.World, object_id: str) -> str:
-    """'the cup'; 'the red block' when another object is a block too."""
-    obj = w.objects[object_id]
-    shared = any(o.type == obj.type for oid, o in w.objects.items() if oid != object_id)
-    return generate.noun_phrase((obj.colour, obj.type) if shared and obj.colour else (obj.type,))
 
 
 # --- transitions (the deciders' work) -------------------------------------------------------

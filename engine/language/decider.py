@@ -33,7 +33,8 @@ def decider(commands: frozenset[str]):
 
         body: inputs.Utterance = record.body
         robot_name = getattr(state.get("settings"), "robot_name", "Simon")
-        parsed = nlu.parse(body.text, body.speaker, robot_name, _agent_names(state))
+        agents = _agent_names(state)
+        parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -51,7 +52,7 @@ def decider(commands: frozenset[str]):
                 return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
             parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
         turn = Turn(nlu, state, seq, body.speaker, commands, out)
-        turn.heard = Heard(body.text, robot_name, _agent_names(state), tuple(parsed.inferred_verbs),
+        turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
         if acts.is_reply(parsed.semantics):
             turn.reply(refs, parsed, state[projection.NAME])

@@ -474,7 +474,7 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
           "stream": (f"a simulation adapter in its own process: {stream.get('objects')} objects at 30 Hz, a tick after each percepts"
                      if not ticks_only else "a simulation adapter in its own process: ticks at 30 Hz, no percepts"),
           "stream_stats": stream, "waits_for_idle_timed_out": unsettled,
-          "engine_stages_p50_ms": stages.medians_ms(),
+          "engine_stages_p50_ms": {stage: _round(_quantile(spans, 0.5)) for stage, spans in stages.spans_ms().items()},
           "engine_stages": "inside the engine's process, over every utterance (paused or not): reached the process "
                            "(a callback of the bench's own) -> taken by the engine thread -> decided -> journal on "
                            "stable storage (fdatasync) -> action request put",

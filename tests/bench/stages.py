@@ -18,26 +18,22 @@ MARKS = ("arrived", "taken", "decided", "durable", "request")
 STAGES = tuple(f"{a}_to_{b}" for a, b in zip(MARKS, MARKS[1:]))
 
 
-def _is_utterance(key: str) -> bool:
-    """An utterance's input key: `.../in/utterance/<source>` (see `keys.source_input_key`)."""
-    return "/in/utterance/" in key
-
-
 class UtteranceStages:
     def __init__(self, shell, bus, session: str) -> None:
         self._marks: dict[bytes, dict[str, float]] = {}  # an utterance's bytes -> its marks
         self._current: dict[str, float] | None = None  # the marks of the utterance being processed
-        self._wrap(shell, bus)
-        bus.subscribe(keys.input_key(session, "**"), self._on_input)
+        self._utterances = keys.input_key(session, "utterance") + "/"  # then the source's name
+        self._wrap(shell, bus, keys.out_key(session, "sim", "action"))
+        bus.subscribe(self._utterances + "*", self._on_input)
 
-    def _wrap(self, shell, bus) -> None:
+    def _wrap(self, shell, bus, request_key: str) -> None:
         process, accept_batch = shell.process, shell.engine.accept_batch
         flush, put = shell.engine.journal.flush, bus.put
         clock = time.perf_counter
 
         def timed_process(batch):
             batch = list(batch)
-            said = [p for k, p in batch if isinstance(k, str) and _is_utterance(k)]
+            said = [p for k, p in batch if isinstance(k, str) and k.startswith(self._utterances)]
             self._current = self._marks.setdefault(said[0], {}) if said else None
             if self._current is not None:
                 self._current["taken"] = clock()
@@ -57,7 +53,7 @@ class UtteranceStages:
 
         def timed_put(key, payload):
             put(key, payload)
-            if key.endswith("/action"):
+            if key == request_key:
                 self._mark("request", clock())
 
         shell.process, shell.engine.accept_batch = timed_process, timed_accept_batch
@@ -68,14 +64,9 @@ class UtteranceStages:
             self._current.setdefault(name, at)  # the first: the first request, the batch's decisions
 
     def _on_input(self, key: str, payload: bytes) -> None:
-        if _is_utterance(key):
-            self._marks.setdefault(payload, {}).setdefault("arrived", time.perf_counter())
+        self._marks.setdefault(payload, {}).setdefault("arrived", time.perf_counter())
 
-    def medians_ms(self) -> dict[str, float | None]:
-        """The median of each stage over the utterances every mark was taken for."""
+    def spans_ms(self) -> dict[str, list[float]]:
+        """Each stage's durations, sorted, over the utterances every mark was taken for."""
         complete = [m for m in self._marks.values() if len(m) == len(MARKS)]
-        medians: dict[str, float | None] = {}
-        for stage, a, b in zip(STAGES, MARKS, MARKS[1:]):
-            spans = sorted((m[b] - m[a]) * 1000 for m in complete)
-            medians[stage] = round(spans[len(spans) // 2], 3) if spans else None
-        return medians
+        return {stage: sorted((m[b] - m[a]) * 1000 for m in complete) for stage, a, b in zip(STAGES, MARKS, MARKS[1:])}
