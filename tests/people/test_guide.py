@@ -50,10 +50,12 @@ OUTCOMES = {
 
 
 def robot_did(log: Path, after: str) -> list[str]:
-    """The robot's actions (`transcript` lines `[robot ...]`) after the line `after`."""
-    done = subprocess.run([str(BIN / "teachbus"), "transcript", str(log)], capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    lines = done.stdout.splitlines()
+    """The robot's actions (`transcript` lines `[robot ...]`) after the line `after`, read in this
+    process (the transcript command's own function: the guide's blocks already run the command)."""
+    from engine.cli.transcript import turns
+    from replay.reader import read_journal
+
+    lines = [turn["text"] for turn in turns(read_journal(log).entries)]
     return [line.strip() for line in lines[lines.index(after):] if line.startswith("  [robot ")]
 
 

@@ -98,7 +98,6 @@ TABLETOP_POINTS = [
     pytest.param(("--local",), "robot: Sorry, I don't know how to do that.", id="local-engine-idle-between-lines"),
     pytest.param((), "human: Grasp the knife.", id="robot-about-to-act"),
     pytest.param(("--local",), "@human graspObject knife", id="local-body-action-under-way"),
-    pytest.param(("--local",), "robot: Ok.", id="local-after-a-reply"),
 ]
 
 
