@@ -14,6 +14,7 @@ from engine import world
 from engine.dialogue import generate
 from engine.fold import Subsystem
 from engine.goals import phrases, placing, projection
+from engine.wording.said import say
 from schemas import events
 from schemas.directions import split_degree
 
@@ -52,7 +53,7 @@ def _waiting_on_another(state, seq: int, time_ns: int, event: events.Observation
     record = _record(state, event.goal_id)
     if record is None or (event.goal_id, seq) not in state[NAME].acknowledged_at:
         return []
-    return [events.Said(cause=seq, text=OK, to=record.by)]
+    return [say(seq, OK, record.by)]
 
 
 # A held object's move left or right is the world's moveObject, in the robot's own frame.
@@ -70,8 +71,7 @@ def _moving_held(state, seq: int, time_ns: int, event: events.ActionRequested) -
     if direction not in _SIDEWAYS:
         return []
     what = generate.object_phrase(state[world.NAME].objects, event.args[0])
-    return [events.Said(cause=seq, text=generate.moving_held(what + _DEGREE_WORDS.get(scale, ""), _SIDEWAYS[direction]),
-                        to=record.by)]
+    return [say(seq, generate.moving_held(what + _DEGREE_WORDS.get(scale, ""), _SIDEWAYS[direction]), record.by)]
 
 
 def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
@@ -79,7 +79,7 @@ def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> li
     announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state[NAME].awaiting
     if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
-    return [events.Said(cause=seq, text=OK, to=record.by)]
+    return [say(seq, OK, record.by)]
 
 
 def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
@@ -89,10 +89,10 @@ def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     if event.code == "cancelled" and projection.an_earlier_one_failed(state[projection.NAME], event.goal_id):
         return []  # dropped after the failure of a goal before it in the same utterance: that failure was said
     to = record.by if record else ""
-    said = [events.Said(cause=seq, text=generate.ended(event.reason), to=to)]
+    said = [say(seq, generate.ended(event.reason), to)]
     learning = state[projection.NAME].learning
     if learning and event.code not in ("unknown_action", "learning", "cancelled"):
-        said.append(events.Said(cause=seq, text=phrases.step_not_added(learning[-1].name), to=to))
+        said.append(say(seq, phrases.step_not_added(learning[-1].name), to))
     return said
 
 

@@ -86,6 +86,7 @@ from engine.contexts.learning import Command, LearningState, next_context
 from engine.contexts.network import Network, activate, load_network
 from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, TELEOP, Contexts
 from engine.contexts.rfid import ReaderModel, strength_from_distance
+from engine.wording.said import say
 from schemas import events, inputs
 from schemas.contexts import Selected, Sighting
 from schemas.terms import Constant, Predicate, try_parse_term
@@ -260,7 +261,7 @@ def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) 
     if plan.step:
         out.append(_submit(seq, plan.step, CARRY))
     if plan.said:
-        out.append(events.Said(cause=seq, text=plan.said, to=by))
+        out.append(say(seq, plan.said, by))
 
 
 def _carry_out(value: Contexts, seq: int, time_ns: int, goal: str, pending: tuple[str, ...], by: str,
@@ -268,7 +269,7 @@ def _carry_out(value: Contexts, seq: int, time_ns: int, goal: str, pending: tupl
     """Begin carrying out a selected goal through the goal manager (see `engine.contexts.carrying`)."""
     missing = carrying.missing_primitives(_offered(state))
     if pending and missing:
-        out.append(events.Said(cause=seq, text=f"I cannot carry out {goal}: nothing here offers {', '.join(missing)}.", to=by))
+        out.append(say(seq, f"I cannot carry out {goal}: nothing here offers {', '.join(missing)}.", by))
         return
     plan = carrying.begin(semantic_network(), value.learning, goal, pending, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), _robot(state))
     _follow(value, seq, plan, by, out)
@@ -280,19 +281,19 @@ def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: s
     goal = inference.goal_from_request(learning, request)
     if goal is None:
         known = ", ".join(g.name for g in learning.goals) or "nothing yet"
-        return [events.Said(cause=seq, text=f"I have not learned to {request}. I know: {known}.", to=by)]
+        return [say(seq, f"I have not learned to {request}. I know: {known}.", by)]
     contexts = next(g.contexts for g in learning.goals if g.name == goal)
     pending = inference.pending_contexts(semantic_network(), learning, goal, situation(value, time_ns))
     running = value.carrying
     if running is not None:
         refusal = _switch_refusal(value, goal, pending)
         if refusal:
-            return [events.Said(cause=seq, text=refusal, to=by)]
+            return [say(seq, refusal, by)]
     skipped = tuple(c for c in contexts if c not in pending)
     out: list = [events.GoalSelected(cause=seq, goal=goal, explicit=True, by=by, contexts=contexts, pending=pending,
                                      skipped=skipped)]
     if not learning_.unattended(learning, pending):  # else the carrying out says at once why it will not
-        out.append(events.Said(cause=seq, text="Ok.", to=by))
+        out.append(say(seq, "Ok.", by))
     if running is not None:  # another goal's context is to run now: the running step is cut short first
         out.extend(_preempt(seq, running, "other_goal", next_goal=goal))
     else:
@@ -346,7 +347,7 @@ def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, .
     most activated context."""
     learning = value.learning
     if value.carrying is not None:
-        return [events.Said(cause=seq, text=f"I am already carrying out {value.carrying.goal}.", to=by)]
+        return [say(seq, f"I am already carrying out {value.carrying.goal}.", by)]
     network = inference.prime(semantic_network(), learning.network, nodes, max(time_ns, learning.network.time_ns), strength)
     learning = msgspec.structs.replace(learning, network=network)
     sel = inference.select_goal(semantic_network(), learning, network, network.time_ns)
@@ -354,7 +355,7 @@ def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, .
     scores = _json_text({g: round(s, 9) for g, s in sel.goal_scores})
     if sel.goal is None:
         return [events.GoalSelected(cause=seq, goal="", explicit=False, by=by, scores=scores, network=network),
-                events.Said(cause=seq, text="Nothing I have learned comes to mind.", to=by)]
+                say(seq, "Nothing I have learned comes to mind.", by)]
     contexts = next(g.contexts for g in learning.goals if g.name == sel.goal)
     pending = inference.pending_contexts(semantic_network(), learning, sel.goal, situation(value, time_ns))
     skipped = tuple(c for c in contexts if c not in pending)
@@ -384,11 +385,11 @@ def _learn(value: Contexts, seq: int, by: str = "tutor") -> list:
                                         sequences=tuple(g for g in learning.goals if g.name in goals),
                                         not_learned=tuple(f"{goal}: {reason}" for goal, reason in refused))]
     if refused:
-        out.append(events.Said(cause=seq, text=f"I learned {', '.join(goals)}, but not {', '.join(g for g, _ in refused)}: "
-                                               f"{reasons}.", to=by))
+        out.append(say(seq, f"I learned {', '.join(goals)}, but not {', '.join(g for g, _ in refused)}: "
+                            f"{reasons}.", by))
     if unattended:  # learned, but never carried out (carrying.begin says so): show it again
-        out.append(events.Said(cause=seq, text=f"{'; '.join(unattended)}. I will not carry out a goal with such a "
-                                               "context until it is shown again.", to=by))
+        out.append(say(seq, f"{'; '.join(unattended)}. I will not carry out a goal with such a "
+                            "context until it is shown again.", by))
     return out
 
 
@@ -405,8 +406,8 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
             return [started]
         # Said, so a tutor whose last demonstration ended with the rubble still in the gripper knows
         # why a drive is taken for a move: the demonstration begins with what the robot holds.
-        return [started, events.Said(cause=seq, text=f"I am holding {value.holding}: the demonstration begins with it "
-                                                     "in my gripper.", to=by)]
+        return [started, say(seq, f"I am holding {value.holding}: the demonstration begins with it "
+                                  "in my gripper.", by)]
     if command in ("context", "label"):
         name = _words(args)
         if not name:
@@ -443,7 +444,7 @@ def _decide_tutor(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     try:
         return _command(state[NAME], seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
     except ValueError as err:  # a Refusal, or a command the learning state cannot take: said, never raised
-        return [events.Said(cause=seq, text=str(err), to=record.source)]
+        return [say(seq, str(err), record.source)]
 
 
 def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> list:
@@ -569,7 +570,7 @@ def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
         out: list = []
         if goal.startswith(carrying.TAKE + "(") and value.holding is not None:
             out.append(events.HoldingBelieved(cause=seq, holding=None))  # the grip did not close on it
-        out.append(events.Said(cause=seq, text=f"I could not do that: {event.reason.strip().rstrip('.')}.", to=tutor))
+        out.append(say(seq, f"I could not do that: {event.reason.strip().rstrip('.')}.", tutor))
         return out
     c = value.carrying
     if c is None or c.goal_id != event.goal_id or c.goal_id == 0:

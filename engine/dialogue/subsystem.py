@@ -11,6 +11,7 @@ from __future__ import annotations
 from engine import world
 from engine.dialogue import answers, memory, world_answers
 from engine.fold import Subsystem
+from engine.wording.said import say
 from schemas import events
 
 NAME = "dialogue"
@@ -26,7 +27,7 @@ def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> l
                         getattr(settings, "robot", "self"), getattr(settings, "robot_name", "Simon"), state[NAME])
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, event.command)
-    return [events.Said(cause=seq, text=answers.answer(event.command, view), to=event.speaker)]
+    return [say(seq, answers.answer(event.command, view), event.speaker)]
 
 
 SUBSYSTEM = Subsystem(name=NAME, initial=memory.initial, folds=memory.FOLDS, deciders={events.CommandUnderstood: _answer},

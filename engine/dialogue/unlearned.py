@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from engine.dialogue import generate
 from engine.goals import phrases
+from engine.wording.said import say
 from schemas import events
 from schemas.terms import Predicate, Term
 
@@ -27,4 +28,4 @@ def note(state, seq: int, speaker: str, semantics: Term | None, out: list) -> li
     text = phrases.step_not_added(learning[-1].name)
     if semantics is None:  # not understood at all: perhaps an ending the robot did not take, so it says the lesson is open
         text += f" {generate.still_learning(phrases.verb(learning[-1].name))}"
-    return [events.Said(cause=seq, text=text, to=speaker)]
+    return [say(seq, text, speaker)]

@@ -16,6 +16,7 @@ from typing import NamedTuple
 
 from engine.dialogue import generate
 from engine.goals import placing
+from engine.wording.said import say
 from schemas.terms import Predicate, Term, try_parse_term
 
 SIZE_WORDS = {"big": 1, "large": 1, "huge": 1, "bigger": 1, "biggest": 1, "larger": 1, "largest": 1,
@@ -280,4 +281,4 @@ def claim_judged(view, seq: int, command: str) -> list:
     told = {c.claim: c.speaker for c in view.memory.told}
     judged, reply, instead = statement_reply(view, claim, told)
     return [events.ClaimJudged(cause=seq, speaker=view.speaker, claim=str(claim), judged=judged, seen=instead),
-            events.Said(cause=seq, text=reply, to=view.speaker)]
+            say(seq, reply, view.speaker)]

@@ -22,6 +22,7 @@ from engine.goals import descriptions, interpreter, learning, phrases, placing, 
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
 from engine.goals.scripts import Script, Step, parse_script, to_text
+from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import Pending
 from schemas.terms import Predicate, Variable, atom, try_parse_term
@@ -229,7 +230,7 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
         cause=decision.seq, status="ambiguous", question=question,
         reason=f"{len(candidates)} things match '{said}' in a step of {phrases.verb(active.stack[0].name)}",
         memory=msgspec.structs.replace(refs, percepts=(), pending=pending)))
-    decision.emit(events.Said(cause=decision.seq, text=question, to=active.by))
+    decision.emit(say(decision.seq, question, active.by))
 
 
 def _robot(state) -> str:
@@ -303,7 +304,7 @@ def _learning_goal(decision: _Decision, state, goal_id: int, term: Predicate) ->
             return
         if _known(decision, state, target.name):
             record = decision.goals.records[str(goal_id)]
-            decision.emit(events.Said(cause=decision.seq, text=phrases.will_replace(target.name), to=record.by))
+            decision.emit(say(decision.seq, phrases.will_replace(target.name), record.by))
         depth = len(decision.goals.learning)
         decision.emit(events.LearningStarted(cause=decision.seq, name=target.name, args=values, depth=depth))
         _end_goal(decision, goal_id)
@@ -452,7 +453,7 @@ def _decide_command(state, seq: int, time_ns: int, event: events.CommandUndersto
 
 
 def _say(decision: _Decision, to: str, text: str) -> None:
-    decision.emit(events.Said(cause=decision.seq, text=text, to=to))
+    decision.emit(say(decision.seq, text, to))
 
 
 def _stop(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = "") -> None:

@@ -4,6 +4,7 @@ instruction, and what a resolved act asks of the robot (a goal, a command, or a 
 from __future__ import annotations
 
 from engine.dialogue import generate
+from engine.wording.said import say
 from schemas import events
 from schemas.terms import Constant, Predicate, Term, conjuncts
 
@@ -57,24 +58,24 @@ def is_reply(term: Term) -> bool:
 def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], describe=None) -> list:
     """What a resolved speech act asks of the robot: a goal, or a command for a subsystem."""
     if not isinstance(semantics, Predicate) or semantics.arity != 3:
-        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+        return [say(seq, "Sorry, I did not understand that.", speaker)]
     act, content = semantics.name, semantics.args[2]
     if act == "SOCIAL":
-        return [events.Said(cause=seq, text=generate.social(str(content)), to=speaker)]
+        return [say(seq, generate.social(str(content)), speaker)]
     if act == "QUESTION":
         return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
     if act == "REPLY":
-        return [events.Said(cause=seq, text=generate.nothing_asked(), to=speaker)]
+        return [say(seq, generate.nothing_asked(), speaker)]
     if isinstance(content, Constant) and content.name in commands:  # commands without arguments
         return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
     if not isinstance(content, Predicate):
-        return [events.Said(cause=seq, text="Sorry, I did not understand that.", to=speaker)]
+        return [say(seq, "Sorry, I did not understand that.", speaker)]
     if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
-        return [events.Said(cause=seq, text=generate.refuse_negation(content.args[0], describe), to=speaker)]
+        return [say(seq, generate.refuse_negation(content.args[0], describe), speaker)]
     if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
         return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
     if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
     if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
-        return [events.Said(cause=seq, text=generate.not_understood(content.name), to=speaker)]
+        return [say(seq, generate.not_understood(content.name), speaker)]
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]

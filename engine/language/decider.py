@@ -11,6 +11,7 @@ from engine import world
 from engine.dialogue import followups, generate, unlearned
 from engine.language import acts, projection
 from engine.language.turn import Heard, Turn
+from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import ReferenceState
 
@@ -46,14 +47,14 @@ def decider(commands: frozenset[str]):
         if not parsed.ok or parsed.semantics is None:
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
-            out.append(events.Said(cause=seq, text=_not_understood(parsed), to=body.speaker))
+            out.append(say(seq, _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[projection.NAME].refs, state)
         follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
         if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
             out.append(follow.event(seq))
             if follow.semantics is None:
-                out.append(events.Said(cause=seq, text=follow.reason, to=body.speaker))
+                out.append(say(seq, follow.reason, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
             parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
         turn = Turn(nlu, state, seq, body.speaker, commands, out)

@@ -11,6 +11,7 @@ from engine import world
 from engine.dialogue import generate
 from engine.goals import hands, phrases
 from engine.language import acts, aliases, checks, free_hand, lessons, pronouns, quantified, replies, roles, unknown_words
+from engine.wording.said import say
 from schemas import events
 from schemas.references import ReferenceState
 from schemas.terms import Term
@@ -50,7 +51,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
                 break
         self._one_hand(refs, mark)
         free_hand.put_down_first(self.state, self.out, mark, self._entity(refs), self._describer(refs),
-                                 lambda text: events.Said(cause=self.seq, text=text, to=self.speaker))
+                                 lambda text: say(self.seq, text, self.speaker))
 
     def _one_hand(self, refs: ReferenceState, mark: int) -> None:
         """'Grab the knife and the cup.': the robot has one hand, so the turn's goals are not
@@ -65,7 +66,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         self.say(phrases.one_hand(self._describer(refs), both.held, both.wanted))
 
     def say(self, text: str) -> None:
-        self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
+        self.out.append(say(self.seq, text, self.speaker))
 
     def record(self, refs: ReferenceState, resolution) -> None:
         self.out.append(events.ReferencesResolved(

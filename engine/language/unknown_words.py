@@ -9,6 +9,7 @@ from engine import world
 from engine.dialogue import generate
 from engine.goals import phrases, placing
 from engine.language import acts, known
+from engine.wording.said import say
 from schemas import events
 from schemas.references import Pending, ReferenceState
 from schemas.terms import Constant, Predicate, Term
@@ -132,9 +133,8 @@ class UnknownWords:
         notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                        for words in left_out]
         done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
-        notes.append(events.Said(cause=self.seq, text=generate.leaving_out(done, generate.verb(kept.name), directions, manners,
-                                                                          ways),
-                                 to=self.speaker))
+        notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways),
+                         self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 

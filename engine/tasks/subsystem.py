@@ -52,6 +52,7 @@ from engine.tasks.projection import relation_texts as _rels
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
+from engine.wording.said import say
 from schemas import events
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract
 from schemas.terms import Predicate, try_parse_term
@@ -164,7 +165,7 @@ class _Turn:
         return b.label if b is not None else clarify.object_name(oid)
 
     def say(self, text: str) -> None:
-        self.out.append(events.Said(cause=self.seq, text=text, to=self.speaker))
+        self.out.append(say(self.seq, text, self.speaker))
 
     def emit(self, event_type: type, **fields) -> None:
         self.out.append(event_type(cause=self.seq, **fields))

@@ -23,6 +23,9 @@ These hold for imports at any level, inside functions too.
   `p.x` when there is one, else `p`; a module importing its own parent package is no cycle
   (Python initialises parents first, whatever the module imports).
 
+- The robot's words become a `said` event in one module only, `engine.wording.said`: no other
+  module builds `events.Said`.
+
 And the kinematic tabletop world, which the engine's own tests use, never loads SAPIEN.
 """
 
@@ -212,6 +215,24 @@ def test_the_walk_sees_imports():
     assert GRAPH["engine.core"]["schemas.keys"][1]
     assert GRAPH["adapters.sim.world"]["adapters.sim.primitives"][1]
     assert not GRAPH["engine.cli.session"]["replay.reader"][1]  # inside a function
+
+
+SAID_BUILDER = "engine.wording.said"
+
+
+def _builds_said(module: str) -> list[int]:
+    """The lines where `module` calls `Said(...)` or `<anything>.Said(...)`."""
+    tree = ast.parse(MODULES[module].read_text())
+    return [node.lineno for node in ast.walk(tree) if isinstance(node, ast.Call) and (
+        (isinstance(node.func, ast.Name) and node.func.id == "Said")
+        or (isinstance(node.func, ast.Attribute) and node.func.attr == "Said"))]
+
+
+def test_only_the_wording_builds_said_events():
+    assert _builds_said(SAID_BUILDER), "the walk finds no Said(...) where one is built"
+    elsewhere = [f"{MODULES[m].relative_to(ROOT)}:{line}" for m in sorted(MODULES) if m != SAID_BUILDER
+                 for line in _builds_said(m)]
+    assert not elsewhere, "events.Said built outside engine/wording/said.py (call `say`):\n" + "\n".join(elsewhere)
 
 
 @pytest.mark.parametrize("code", [
