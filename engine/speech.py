@@ -11,9 +11,9 @@ from __future__ import annotations
 import msgspec
 
 from engine import world
-from engine.dialogue import generate
 from engine.fold import Subsystem
 from engine.goals import phrases, placing, projection
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.directions import split_degree

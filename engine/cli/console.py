@@ -97,7 +97,7 @@ class Completer:
         """Learned verbs (and their words: pickUp -> pick, up) and object descriptions."""
         if self.live is None:
             return []
-        from engine.dialogue import generate
+        from engine.wording import generate
 
         found: list[str] = []
         for name in self.live.learned_actions():

@@ -4,7 +4,7 @@
 their fold, the same state `teachbus state` would show: the learned actions, the objects
 seen, the references resolved. `Status` follows the records and says in words what the
 robot is doing ("passing you the plate"), naming things as the robot's replies do
-(`engine.goals.phrases`, `engine.dialogue.generate`).
+(`engine.goals.phrases`, `engine.wording.generate`).
 """
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ from __future__ import annotations
 import threading
 from typing import Iterable
 
-from engine.dialogue import generate
 from engine.goals import phrases
 from engine.journal import Entry
 from engine.settings import Settings
+from engine.wording import generate
 from schemas import events, inputs
 from schemas.terms import Predicate, try_parse_term
 

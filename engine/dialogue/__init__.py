@@ -1,5 +1,1 @@
-"""Dialogue: natural-language generation of the robot's replies."""
-
-from engine.dialogue.generate import ambiguity_question, failure, not_understood, objective, ok, unknown_action
-
-__all__ = ["ambiguity_question", "failure", "not_understood", "objective", "ok", "unknown_action"]
+"""Dialogue: answers to questions and statements, follow-ups, the robot's own past (its wording is `engine.wording`)."""

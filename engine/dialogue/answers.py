@@ -11,7 +11,8 @@ from __future__ import annotations
 from typing import Callable
 
 from engine import world as world_
-from engine.dialogue import generate, past, world_answers
+from engine.dialogue import past, world_answers
+from engine.wording import generate
 from schemas.terms import Predicate, try_parse_term
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"

@@ -9,8 +9,9 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from engine.dialogue import generate, memory
+from engine.dialogue import memory
 from engine.goals import phrases, placing
+from engine.wording import generate
 from schemas.scripts import IfElse, RepeatUntil, Step
 from schemas.terms import Predicate, Term, try_parse_term
 

@@ -6,8 +6,8 @@ that failed (`engine.speech`). A question it asked back is not a drop: the answe
 
 from __future__ import annotations
 
-from engine.dialogue import generate
 from engine.goals import phrases
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.terms import Predicate, Term

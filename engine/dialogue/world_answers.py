@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from engine.dialogue import generate
 from engine.goals import placing
+from engine.wording import generate
 from engine.wording.said import say
 from schemas.terms import Predicate, Term, try_parse_term
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from engine.dialogue import generate
+from engine.wording import generate
 from schemas import inputs
 
 PREFIX = "the_"

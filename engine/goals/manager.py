@@ -16,12 +16,12 @@ from typing import Callable
 import msgspec
 
 from engine import fold, intake, language, world
-from engine.dialogue import generate
 from engine.fold import Subsystem
 from engine.goals import descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
 from engine.goals.scripts import Script, Step, parse_script, to_text
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import Pending

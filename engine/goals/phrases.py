@@ -4,15 +4,15 @@ from __future__ import annotations
 
 from typing import Callable, Sequence
 
-from engine.dialogue import generate
 from engine.goals import placing
+from engine.wording import generate
 from schemas.terms import Predicate, try_parse_term
 
 Describe = Callable[[str], str]
 
 
 def verb(name: str) -> str:
-    """'graspObject' -> 'grasp', 'pickUp' -> 'pick up': the replies' own verbs (`engine.dialogue.generate`)."""
+    """'graspObject' -> 'grasp', 'pickUp' -> 'pick up': the replies' own verbs (`engine.wording.generate`)."""
     return generate.verb(name)
 
 

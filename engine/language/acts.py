@@ -3,7 +3,7 @@ instruction, and what a resolved act asks of the robot (a goal, a command, or a 
 
 from __future__ import annotations
 
-from engine.dialogue import generate
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.terms import Constant, Predicate, Term, conjuncts

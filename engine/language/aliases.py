@@ -19,9 +19,9 @@ import functools
 import re
 from typing import NamedTuple
 
-from engine.dialogue import generate
 from engine.goals import placing
 from engine.language import acts
+from engine.wording import generate
 from schemas.terms import Constant, Predicate, Term
 
 TEACH, END = acts.LEARNING_GOALS  # startActionLearning, endActionLearning

@@ -4,10 +4,10 @@ robot does not know, an argument not said (the question to ask for it)."""
 from __future__ import annotations
 
 from engine import world
-from engine.dialogue import generate
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
 from engine.language import acts, known
+from engine.wording import generate
 from schemas.references import Pending, ReferenceState
 from schemas.terms import Predicate, Term, Variable
 

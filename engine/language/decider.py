@@ -8,9 +8,10 @@ import re
 import msgspec
 
 from engine import world
-from engine.dialogue import followups, generate, unlearned
+from engine.dialogue import followups, unlearned
 from engine.language import acts, projection
 from engine.language.turn import Heard, Turn
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import ReferenceState

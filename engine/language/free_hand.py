@@ -13,8 +13,8 @@ robot's hand before it lets go of anything.
 from __future__ import annotations
 
 from engine import world
-from engine.dialogue import generate
 from engine.goals import placing
+from engine.wording import generate
 from schemas import events
 from schemas.scripts import RepeatUntil, Step
 from schemas.terms import Predicate, try_parse_term

@@ -5,8 +5,8 @@ know how to do that." "I will teach you how to pick up the knife.")."""
 
 from __future__ import annotations
 
-from engine.dialogue import generate
 from engine.language import acts, known
+from engine.wording import generate
 from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term, try_parse_term
 

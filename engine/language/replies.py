@@ -6,9 +6,9 @@ from __future__ import annotations
 import msgspec
 
 from engine import world
-from engine.dialogue import generate
 from engine.goals import placing
 from engine.language import acts, checks, corrections, known, projection
+from engine.wording import generate
 from schemas import events
 from schemas.references import ReferenceState
 from schemas.tasks import IDLE

@@ -8,9 +8,9 @@ from typing import NamedTuple
 import msgspec
 
 from engine import world
-from engine.dialogue import generate
 from engine.goals import hands, phrases
 from engine.language import acts, aliases, checks, free_hand, lessons, pronouns, quantified, replies, roles, unknown_words
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.references import ReferenceState

@@ -6,9 +6,9 @@ from __future__ import annotations
 import msgspec
 
 from engine import world
-from engine.dialogue import generate
 from engine.goals import phrases, placing
 from engine.language import acts, known
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.references import Pending, ReferenceState

@@ -456,7 +456,7 @@ def _attend(state: ReferenceState, ids: list[str]) -> ReferenceState:
 
 
 def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[str]) -> str:
-    from engine.dialogue.generate import ambiguity_question
+    from engine.wording.generate import ambiguity_question
 
     ps = [p for c in candidates if (p := _percept(state, c)) is not None]
     colours = {p.colour for p in ps}

@@ -45,13 +45,13 @@ import math
 from typing import Callable
 
 from engine import fold, language, world
-from engine.dialogue import generate
 from engine.goals import descriptions
 from engine.tasks.projection import NAME, PROJECTION, Tasks
 from engine.tasks.projection import relation_texts as _rels
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract

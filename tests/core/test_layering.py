@@ -158,13 +158,9 @@ def _unit(module: str) -> str:
 PACKAGE_CYCLE_EDGES = {
     ("engine.dialogue", "engine.goals"),  # dialogue.unlearned: the goal manager's phrases
     ("engine.dialogue", "engine.language"),  # dialogue.answers: the language projection (came with the dialogue branch)
-    ("engine.dialogue", "engine.nlu"),  # dialogue.answers, dialogue.followups: parsing a follow-up's words
-    ("engine.goals", "engine.dialogue"),  # goals.descriptions, manager, phrases: the wording (dialogue.generate)
     ("engine.goals", "engine.language"),  # goals.manager: the language projection's groundings
     ("engine.language", "engine.dialogue"),  # language.acts, checks, decider: wording, follow-ups, unlearned
     ("engine.language", "engine.goals"),  # language.checks, known: the action database, phrases
-    ("engine.language", "engine.nlu"),  # language.decider, known, unknown_words: the parser
-    ("engine.nlu", "engine.dialogue"),  # nlu.references: the wording of a description
 }
 
 

@@ -46,7 +46,7 @@ def test_a_thing_asked_about_with_a_or_an_is_looked_for_by_its_words():
 
 
 def test_a_learned_step_is_told_in_words_a_person_says():
-    from engine.dialogue.generate import step_words
+    from engine.wording.generate import step_words
 
     assert step_words("look", ("?location",)) == "look at the thing"
     assert step_words("look", ("up",)) == "look up"

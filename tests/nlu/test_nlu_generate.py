@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from engine.dialogue.generate import (
+from engine.wording.generate import (
     ambiguity_question,
     describe_agent,
     failure,
@@ -11,6 +11,7 @@ from engine.dialogue.generate import (
     objective,
     ok,
     unknown_action,
+    verb,
 )
 from schemas.terms import parse_term
 
@@ -75,3 +76,18 @@ def test_not_understood_and_agents():
 def test_ing_forms():
     assert [ing(v) for v in ["move", "grasp", "grab", "pick up", "find", "release", "point to", "look"]] == [
         "moving", "grasping", "grabbing", "picking up", "finding", "releasing", "pointing to", "looking"]
+
+
+def test_the_robot_names_each_action_of_the_lexicon_by_a_word_a_person_may_use():
+    """The wording is below the parser, so it keeps its own verbs: an action added to the
+    lexicon needs its verb in `engine.wording.generate._VERBS` (else it is said as its name's
+    words, 'put object')."""
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    unnamed = {a: verb(a) for a in sorted(lexicon.action_words) if verb(a) not in [*lexicon.verb_phrases(a), a]}
+    assert not unnamed, unnamed
+
+
+def test_an_action_the_robot_learned_is_said_as_the_words_of_its_name():
+    assert verb("goToLocation") == "go to location" and verb("tidy") == "tidy"

@@ -7,8 +7,8 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, strategies as st
 
-from engine.dialogue import generate
 from engine.language import quantified
+from engine.wording import generate
 from schemas import events
 from schemas.terms import parse_term
 from tests.nlu.corpus import Table

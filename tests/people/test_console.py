@@ -13,7 +13,7 @@ import time
 from adapters.runner import END_OF_LINES, LineQueue
 from adapters.session_script import Line
 from engine.cli import console
-from engine.dialogue import generate
+from engine.wording import generate
 from replay.check import check
 from replay.reader import read_journal
 from tests.people.conftest import HANDOVER, ROOT

@@ -12,8 +12,8 @@ from prompt_toolkit.input import create_pipe_input
 from prompt_toolkit.output import DummyOutput
 
 from engine.cli import console
-from engine.dialogue import generate
 from engine.cli.main import _parser
+from engine.wording import generate
 from replay.reader import read_journal
 
 WAIT_S = 60.0

@@ -21,8 +21,12 @@ RELATION_PHRASES = {
     "Bottom_Of": "below",
 }
 
-# Verb words for actions whose lexicon entry is not the plainest English (falls back to the lexicon).
+# How the robot names each known action (a person may use other words: the lexicon's). Any other
+# name is read as its words, goToLocation -> 'go to location' (tests/nlu/test_nlu_generate.py
+# checks that this names every action of the lexicon by one of its words).
 _VERBS = {
+    "forget": "forget about",
+    "putObject": "put",
     "graspObject": "grasp",
     "findObject": "find",
     "moveObject": "move",
@@ -160,14 +164,7 @@ def verb(action: str) -> str:
     """The base verb phrase of an action name: pickUp -> 'pick up', pass -> 'pass'."""
     if action in _VERBS:
         return _VERBS[action]
-    try:
-        from engine.nlu.lexicon import load
-
-        known = load().base_verb(action)
-    except Exception:
-        known = action
-    # a name the lexicon does not know is read as its words: goToLocation -> 'go to location'
-    return re.sub(r"(?<!^)([A-Z])", r" \1", known).lower() if known == action else known
+    return re.sub(r"(?<!^)([A-Z])", r" \1", action).lower()
 
 
 def ing(phrase: str) -> str:
