@@ -305,12 +305,11 @@ def _is_synonym(word: str, action: str) -> bool:
     """Whether `word` is one of the action's lexicon words, or of the lexicon action it is taught
     under another word of ('give' for a learned 'hand', both `pass` in the lexicon)."""
     try:
-        from engine.language import aliases
         from engine.nlu.lexicon import load
 
         lexicon = load()
-        actions = [action] + [a for a, words in sorted(lexicon.action_words.items())
-                              if action in aliases.group(a)]
+        actions = [action] + [a for a, words in sorted(lexicon.action_words.items())  # its alias group has it
+                              if action == a or action in map(generate.name_of, words)]
         return any(word in lexicon.action_words.get(a, ()) or word == a for a in actions)
     except Exception:  # noqa: BLE001 - a broken lexicon must not stop an answer
         return False

@@ -22,6 +22,7 @@ from typing import NamedTuple
 from engine.goals import placing
 from engine.language import acts
 from engine.wording import generate
+from engine.wording.generate import name_of
 from schemas.terms import Constant, Predicate, Term
 
 TEACH, END = acts.LEARNING_GOALS  # startActionLearning, endActionLearning
@@ -34,12 +35,6 @@ class Taught(NamedTuple):
     alias: str = ""  # the verb said, when it is an alias of a known action and the robot asks first
     known_as: str = ""  # the action it is an alias of
     known_words: str = ""  # that action as the alias says it: 'move down' for 'lower'
-
-
-def name_of(phrase: str) -> str:
-    """The action name a verb phrase gives: 'hand' -> hand, 'pick up' -> pickUp."""
-    first, *rest = phrase.split()
-    return first + "".join(w[:1].upper() + w[1:] for w in rest)
 
 
 def said_verb(words: tuple[str, ...], action: str) -> str | None:

@@ -167,6 +167,12 @@ def verb(action: str) -> str:
     return re.sub(r"(?<!^)([A-Z])", r" \1", action).lower()
 
 
+def name_of(phrase: str) -> str:
+    """The action name a verb phrase gives, `verb`'s way back: 'hand' -> hand, 'pick up' -> pickUp."""
+    first, *rest = phrase.split()
+    return first + "".join(w[:1].upper() + w[1:] for w in rest)
+
+
 def ing(phrase: str) -> str:
     """The -ing form of a verb phrase's first word: 'move' -> 'moving', 'pick up' -> 'picking up'."""
     first, _, rest = phrase.partition(" ")

@@ -157,7 +157,6 @@ def _unit(module: str) -> str:
 # (from package, to package): the imports that still close a cycle, with where they are.
 PACKAGE_CYCLE_EDGES = {
     ("engine.dialogue", "engine.goals"),  # dialogue.unlearned: the goal manager's phrases
-    ("engine.dialogue", "engine.language"),  # dialogue.answers: the language projection (came with the dialogue branch)
     ("engine.goals", "engine.language"),  # goals.manager: the language projection's groundings
     ("engine.language", "engine.dialogue"),  # language.acts, checks, decider: wording, follow-ups, unlearned
     ("engine.language", "engine.goals"),  # language.checks, known: the action database, phrases
