@@ -43,12 +43,26 @@ PROTOCOLS = ("seed", "varied")
 # explore: the tutor explores until the target is read (seed 001, IV); direct: straight to it;
 # paced: straight to it at the pace that takes the seed's read-outs per context (PACE_READOUTS).
 TUTORS = ("explore", "direct", "paced")
-# The seed's read-outs per demonstration and context: 108 / 4 = 27 in Find Human (table I: TDF
-# 107), 86 / 4 = 21.5 in Get Rubble (table III: TDF 85), 92 / 4 = 23 in Move Rubble (table V: TDF 91).
-PACE_READOUTS = 24
 SEED_HUMAN, SEED_RUBBLE = "John", "Stone1"  # "John picks up a piece of stone (Stone1)" (seed 001, IV)
 SEED_VICTIM = "Kate"  # the victim of the competing goal's demonstrations (the seed names none)
 SEED_TABLES = Path(__file__).with_name("seed001_tables.toml")
+
+
+def seed_readouts(path: Path = SEED_TABLES) -> dict[str, int]:
+    """The seed's read-outs per demonstration of each context, (TDF + 1) / (BDF + 1) of its
+    tables: 108 / 4 = 27 in Find Human (table I), 86 / 4 = 21.5 (22) in Get Rubble (table III),
+    92 / 4 = 23 in Move Rubble (table V)."""
+    out = {}
+    for table in tomllib.loads(path.read_text())["table"]:
+        bdf, tdf = next(iter(table["rows"].values()))[3:6:2]
+        out[table["context"]] = round((tdf + 1) / (bdf + 1))
+    return out
+
+
+# The paced tutor takes the seed's read-outs in each context of its tables; a context the seed
+# does not tabulate (the competing goals') their mean, 24.
+PACE_READOUTS = seed_readouts()
+DEFAULT_PACE = round(sum(PACE_READOUTS.values()) / len(PACE_READOUTS))
 REQUEST = "Take the rubble from the human"  # the explicit request of the explicit run
 MAX_RUN_TICKS = 3000
 
@@ -67,15 +81,24 @@ class DemoSetup:
     robot: tuple[float, float] = (0.0, 0.0)  # where the robot starts
 
 
+# How far the person lies from the robot's start and the safe sign from the person (metres, a
+# guess): beyond the reader's range (4 m), so the tutor explores. The robot's top speed
+# (world.SPEED_M_S) is what these need to keep the seed's pace: the farthest person reached
+# (within NEAR_M) in 27 read-outs, the farthest sign in 23 from within NEAR_M of the person.
+PERSON_M = (5.5, 7.0)
+SAFE_SIGN_M = (5.0, 6.5)
+
+
 def layout(rng: np.random.Generator, human: str, rubble: str) -> dict[str, tuple[float, float]]:
-    """Seeded positions: the person 5.5-7 m away with the rubble at their feet, the safe sign beyond, the red sign behind."""
+    """Seeded positions: the person PERSON_M away with the rubble at their feet, the safe sign
+    SAFE_SIGN_M beyond, the red sign behind."""
     theta = float(rng.uniform(0.0, 2.0 * math.pi))
-    dh = float(rng.uniform(5.5, 7.0))
+    dh = float(rng.uniform(*PERSON_M))
     hx, hy = dh * math.cos(theta), dh * math.sin(theta)
     back = theta + math.pi + float(rng.uniform(-0.8, 0.8))
     rx, ry = hx + 0.5 * math.cos(back), hy + 0.5 * math.sin(back)
     away = theta + float(rng.uniform(-0.7, 0.7))
-    ds = float(rng.uniform(5.0, 6.5))
+    ds = float(rng.uniform(*SAFE_SIGN_M))
     sx, sy = hx + ds * math.cos(away), hy + ds * math.sin(away)
     behind = theta + math.pi + float(rng.uniform(-0.8, 0.8))
     dr = float(rng.uniform(5.5, 7.5))
@@ -263,7 +286,7 @@ class _Teleop:
     def explore_and_reach(self, label: str, target: str) -> None:
         reached = lambda: _distance(self.stage, target) <= NEAR_M  # noqa: E731
         if self.paced:
-            self.phase(label, Pacer(self.stage, target).call, reached)
+            self.phase(label, Pacer(self.stage, target, PACE_READOUTS.get(label, DEFAULT_PACE)).call, reached)
             return
         explorer = Explorer(self.stage, target, self.direct, self.reader.range_m)
         self.phase(label, explorer.call, reached, explorer.saw)
@@ -272,7 +295,8 @@ class _Teleop:
         """Grip the rubble the person holds out; a paced tutor presses grip (aimed at nothing yet,
         so the gripper does not close) until the context has lasted all but the grip's own read-outs."""
         stage, start = self.stage, self.stage.time_ns
-        wait_ns = (PACE_READOUTS - round(GRIP_S * 1e9 / TICK_NS)) * TICK_NS if self.paced else 0
+        pace = PACE_READOUTS.get(label, DEFAULT_PACE)
+        wait_ns = (pace - round(GRIP_S * 1e9 / TICK_NS)) * TICK_NS if self.paced else 0
         self.phase(label, lambda: PrimitiveCall(GRIP, obj=rubble if stage.time_ns - start >= wait_ns else None,
                                                 close=True),
                    lambda: stage.holding_name == rubble)
@@ -280,18 +304,18 @@ class _Teleop:
 
 class Pacer:
     """A tutor who drives straight to the target at the pace that reaches it (within NEAR_M) in
-    about PACE_READOUTS read-outs: each tick a waypoint the remaining way over the remaining
-    read-outs ahead, never faster than the robot's top speed (then it takes longer)."""
+    `readouts` read-outs: each tick a waypoint the remaining way over the remaining read-outs
+    ahead, never faster than the robot's top speed (then it takes longer)."""
 
-    def __init__(self, stage: "Stage", target: str) -> None:
-        self.stage, self.target, self.ticks = stage, target, 0
+    def __init__(self, stage: "Stage", target: str, readouts: int = DEFAULT_PACE) -> None:
+        self.stage, self.target, self.readouts, self.ticks = stage, target, readouts, 0
 
     def call(self) -> PrimitiveCall:
         x, y = self.stage.robot_xy
         tx, ty = self.stage.bodies()[self.target]
         d = math.hypot(tx - x, ty - y)
         self.ticks += 1
-        step = (d - NEAR_M + 0.01) / max(1, PACE_READOUTS - self.ticks + 1)  # within NEAR_M at the last
+        step = (d - NEAR_M + 0.01) / max(1, self.readouts - self.ticks + 1)  # within NEAR_M at the last
         if d == 0.0 or step >= SPEED_M_S * TICK_NS / 1e9:
             return PrimitiveCall(GO_TO, tx, ty)
         return PrimitiveCall(GO_TO, x=x + (tx - x) / d * step, y=y + (ty - y) / d * step, stop_m=0.0)

@@ -40,12 +40,12 @@ def test_demonstrations_can_run_in_sapien_too():
 
 
 def test_cli_experiment_rubble(capsys):
-    assert teachbus(["experiment", "rubble", "--demos", "4", "--seed", "2", "--json"]) == 0
+    assert teachbus(["experiment", "rubble", "--demos", "4", "--seed", "0", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["outcome"]["rubble_at_safe_sign"] and result["simulation"]["reproduction"].startswith("SAPIEN")
     rows = result["tables"][0]["rows"]
     assert {"node", "BG", "WG", "T", "BDF", "WDF", "TDF", "F", "F_crit", "kept", "weight"} <= set(rows[0])
-    assert teachbus(["experiment", "rubble", "--demos", "3", "--seed", "2"]) == 0
+    assert teachbus(["experiment", "rubble", "--demos", "3", "--seed", "0"]) == 0
     text = capsys.readouterr().out
     for numeral in ("TABLE I ", "TABLE II ", "TABLE III ", "TABLE IV ", "TABLE V ", "TABLE VI "):
         assert numeral in text

@@ -14,10 +14,10 @@ from engine import fold
 from engine.contexts import carrying, inference
 from engine.contexts import projection as contexts_view
 from engine.contexts import subsystem as contexts
-from engine.contexts.actions import GO_TO, Seen, Situation
+from engine.contexts.actions import GO_TO, NEAR_M, Seen, Situation
 from engine.contexts.execution import stroll_waypoint
 from studies.rubble.experiment import (
-    GOAL, PACE_READOUTS, REPORT_GOAL, SEED_HUMAN, SEED_RUBBLE, DemoSetup, Explorer, KinematicStage, Pacer, _world_for,
+    GOAL, PACE_READOUTS, PERSON_M, REPORT_GOAL, SAFE_SIGN_M, SEED_HUMAN, SEED_RUBBLE, DemoSetup, Explorer, KinematicStage, Pacer, _world_for,
     format_tables, layout, plan_demos, run_rubble, seed_tables, teach_rubble,
 )
 from studies.rubble.world import SPEED_M_S, TICK_NS
@@ -68,23 +68,38 @@ def _ticks_to_reach(stage: KinematicStage, pacer: Pacer, target: str) -> int:
     return ticks
 
 
-@pytest.mark.parametrize("metres", [2.0, 3.5, 4.5, 6.0])
-def test_the_paced_tutor_reaches_a_target_in_the_seeds_read_outs_or_at_the_robots_top_speed(metres):
+def test_the_paced_tutor_takes_the_read_outs_of_the_seeds_tables_per_context():
+    # (TDF + 1) / 4 of tables I, III and V: 108, 86 and 92 read-outs over four demonstrations.
+    assert PACE_READOUTS == {"Find Human": 27, "Get Rubble": 22, "Move Rubble": 23}
+
+
+@pytest.mark.parametrize("metres", [2.0, 4.5, 7.0, 9.0])
+@pytest.mark.parametrize("readouts", [23, 27])
+def test_the_paced_tutor_reaches_a_target_in_the_seeds_read_outs_or_at_the_robots_top_speed(metres, readouts):
     positions = {"John": (metres, 0.0), "Stone1": (metres + 0.5, 0.0), "Safe Sign": (30.0, 0.0), "Red Sign": (-30.0, 0.0)}
     stage = KinematicStage(_world_for(DemoSetup(human="John", rubble="Stone1", positions=positions), 0))
-    ticks = _ticks_to_reach(stage, Pacer(stage, "John"), "John")
+    ticks = _ticks_to_reach(stage, Pacer(stage, "John", readouts), "John")
     at_top_speed = math.ceil((metres - 1.0) / (SPEED_M_S * TICK_NS / 1e9))
-    assert ticks == max(PACE_READOUTS, at_top_speed)  # slower than top speed only to keep the pace
+    assert ticks == max(readouts, at_top_speed)  # slower than top speed only to keep the pace
+
+
+def test_the_seeds_layout_is_within_the_seeds_pace_at_the_robots_top_speed():
+    """The farthest person and safe sign the layout draws are reached at top speed in the seed's
+    read-outs of Find Human and Move Rubble (the robot takes the rubble within 1 m of the person)."""
+    per_readout = SPEED_M_S * TICK_NS / 1e9
+    assert PERSON_M[1] - NEAR_M <= PACE_READOUTS["Find Human"] * per_readout
+    assert SAFE_SIGN_M[1] <= PACE_READOUTS["Move Rubble"] * per_readout
 
 
 def test_the_paced_tutor_grabs_in_the_seeds_read_outs_and_drives_no_faster_than_the_robot():
     paced = teach_rubble(4, 0, tutor="paced", other_goal=False)
     direct = teach_rubble(4, 0, tutor="direct", other_goal=False)
     samples = {tb["context"]: tb["samples"] for tb in paced.tables}
-    assert set(samples["Get Rubble"]) == {PACE_READOUTS}
+    assert set(samples["Get Rubble"]) == {PACE_READOUTS["Get Rubble"]}
     for tb in direct.tables:  # the drives: the pace, or the robot's top speed when that takes longer
         if tb["context"] != "Get Rubble":
-            assert all(p >= min(d, PACE_READOUTS) for p, d in zip(samples[tb["context"]], tb["samples"]))
+            pace = PACE_READOUTS[tb["context"]]
+            assert all(p >= min(d, pace) for p, d in zip(samples[tb["context"]], tb["samples"]))
 
 
 def test_demonstrations_record_the_protocol_and_the_competing_goal(result):
