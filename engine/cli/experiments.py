@@ -17,7 +17,7 @@
         the teacher's utterances and moves as inputs, the parser, the dialogue, the tabletop
         world, one journal per teacher and condition under DIR (default runs/transparency-<n>),
         the measures read from the journals.
-    teachbus experiment transparency --calibrate [--teachers 36] [--seed 1000] [--out docs/calibration.txt]
+    teachbus experiment transparency --calibrate [--teachers 18] [--seed 1000] [--out docs/calibration.txt]
         fit the teacher model's free parameters (studies/transparency/teachers.toml) to the
         seed's clarification counts and re-demonstrations; prints the grid and the choice.
 
@@ -140,8 +140,8 @@ def transparency_arguments(p: argparse.ArgumentParser) -> None:
                    help="which learning task: cleanup, door, both (at the --scale), another task of "
                         "studies/transparency/tasks or a task file")
     p.add_argument("--teachers", type=positive_int, default=None,
-                   help="how many simulated teachers (default: 18 for the study, 36 for --calibrate)")
-    p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study, 1000 for --calibrate)")
+                   help="how many simulated teachers (default: 18)")
+    p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study; for --calibrate the first of its five seeds, 1000)")
     p.add_argument("--design", choices=("seed", "paired"), default="seed",
                    help="seed: groups of 8 and 10, one condition per task; paired: both conditions")
     p.add_argument("--rows", action="store_true", help="also one row per teacher")
@@ -238,10 +238,11 @@ def _sensitivity(experiment, args: argparse.Namespace) -> int:
 
 
 def _calibrate(experiment, args: argparse.Namespace) -> int:
-    teachers = 36 if args.teachers is None else args.teachers
-    seed = 1000 if args.seed is None else args.seed
+    teachers = 18 if args.teachers is None else args.teachers
+    first = experiment.CALIBRATION_SEEDS.start if args.seed is None else args.seed
+    seeds = range(first, first + len(experiment.CALIBRATION_SEEDS))
     with _progress("calibrating the teacher model", "runs") as advance:
-        result = experiment.calibrate(teachers, seed, progress=advance, scale=getattr(args, "scale", "seed"))
+        result = experiment.calibrate(teachers, seeds, progress=advance, scale=getattr(args, "scale", "seed"))
     if args.json:
         print(json.dumps({k: v for k, v in result.items() if k not in ("best_tt", "best_ntt")}, indent=2, allow_nan=False))
     else:

@@ -120,6 +120,7 @@ class Teacher(msgspec.Struct, frozen=True):
     again_above: float  # demonstrates again when more than this share of the goal looked wrong
     notice: float
     give_up: float
+    content: float  # moves on when a statement names every goal relation of the action
     patience: int
     misread: float
     wrong_forget: float
@@ -364,10 +365,16 @@ class Listener:
         missing = [r for r in self.mine if r not in heard]
         return clarify.AlsoConsider(missing[0]) if missing else None
 
+    def heard_whole_goal(self, said: tuple[Relation, ...]) -> bool:
+        """Whether the statement names every goal relation of this action (none for a stray move)."""
+        return bool(self.mine) and set(self.mine) <= normalised(said)
+
     def respond(self, said: tuple[Relation, ...], rng: np.random.Generator) -> clarify.GoalEdit | None:
         """The next clarification, or None to move on."""
         if self.pending:
             return self.pending.pop(0)
+        if self.heard_whole_goal(said) and rng.random() < self.teacher.content:
+            return None  # they hear what they taught and let the rest be (7.4.2: "sufficient")
         wrong = self._heard_as_wrong(said, rng)
         if not wrong:
             return self._add_missing(said, rng)
@@ -673,12 +680,13 @@ def run_experiment(task: Task, teachers: int = 18, seed: int = 0, progress: Call
 
 # ---- calibration ----------------------------------------------------------------------
 
-NOTICE_GRID = (0.05, 0.1, 0.2, 0.35, 0.5, 0.65, 0.8)
-GIVE_UP_GRID = (0.0, 0.15, 0.3, 0.6, 0.9)
+NOTICE_GRID = (0.35, 0.5, 0.65)
+GIVE_UP_GRID = (0.3, 0.45)
+CONTENT_GRID = (0.8, 0.9)
 AGAIN_GRID = tuple(round(x * 0.05, 2) for x in range(21))
 TARGET_CLARIFICATIONS = {"cleanup": 1.13, "door": 4.2}  # 7.4.2
 TARGET_TWICE = {"cleanup": 3 / 10, "door": 0 / 8}  # 7.4.1: of the NTT groups (B: clean up, A: door)
-CALIBRATION_SEEDS = range(1000, 1004)  # seeds of its own: the study's teachers are not the ones fitted on
+CALIBRATION_SEEDS = range(1000, 1005)  # seeds of its own: the study's teachers are not the ones fitted on
 
 
 # The task files of the two tasks, per scale: the seed's (the default: the seed's relation alphabet,
@@ -696,12 +704,12 @@ def _again_chance(share: float, low: float, high: float) -> float:
 def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict | None = None,
               progress: Callable[[int, int], None] | None = None, scale: str = "seed") -> dict:
     """Fit one teacher model to both tasks of `scale` at once, over several seeds: (notice,
-    give_up) to the clarifications per TT teacher (7.4.2) and the range of ntt.again_above to
+    give_up, content) to the clarifications per TT teacher (7.4.2) and the range of ntt.again_above to
     the share of NTT teachers demonstrating twice (7.4.1). Never to a distance, a p-value or a
     direction. Each error is relative for the counts, absolute for the shares."""
     model = model or load_model()
     files = SCALES[scale]
-    grid = [(n, g) for n in NOTICE_GRID for g in GIVE_UP_GRID]
+    grid = [(n, g, c) for n in NOTICE_GRID for g in GIVE_UP_GRID for c in CONTENT_GRID]
     total, done = (len(grid) + 1) * len(TASKS) * len(seeds), 0
 
     def advance():
@@ -711,8 +719,8 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
             progress(done, total)
 
     tt_rows = []
-    for notice, give_up in grid:
-        m = with_parameters(model, tt__notice=notice, tt__give_up=give_up)
+    for notice, give_up, content in grid:
+        m = with_parameters(model, tt__notice=notice, tt__give_up=give_up, tt__content=content)
         means = {}
         for task in TASKS:
             counts = []
@@ -721,7 +729,7 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
                 advance()
             means[task] = float(np.mean(counts))
         error = sum((means[t] / TARGET_CLARIFICATIONS[t] - 1) ** 2 for t in TASKS)
-        tt_rows.append({"notice": notice, "give_up": give_up, **{f"{t}_clarifications": means[t] for t in TASKS},
+        tt_rows.append({"notice": notice, "give_up": give_up, "content": content, **{f"{t}_clarifications": means[t] for t in TASKS},
                         "error": error})
     # Demonstrating again is decided after the first execution from the share that looked wrong:
     # with nobody demonstrating again (a threshold of 1; a range, so the teachers' other traits
@@ -747,7 +755,7 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
     wrong_shares = {t: float(np.mean(shares[t])) for t in TASKS}
     return {"teachers": teachers, "seeds": list(seeds), "scale": scale, "tasks": dict(files), "tt_grid": tt_rows,
             "looked_wrong": looked_wrong, "wrong_share": wrong_shares,
-            "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"],
+            "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"], "tt.content": best_tt["content"],
                      "ntt.again_above": [best_ntt["low"], best_ntt["high"]]},
             "best_tt": best_tt, "best_ntt": best_ntt,
             "fit": {k: {"fitted": round(v, 4), "target": round(t, 4), "error": round(v - t, 4)} for k, (v, t) in fit.items()}}
@@ -762,11 +770,11 @@ def format_calibration(result: dict) -> str:
         f"{result['teachers']} simulated teachers per task, grid point and seed, seeds {seeds[0]}-{seeds[-1]}",
         "",
         f"Clarifications per TT teacher; seed 002 (7.4.2): clean up {t['cleanup']}, door {t['door']}",
-        f"{'notice':>8}{'give_up':>9}{'clean up':>10}{'door':>8}{'error':>9}",
+        f"{'notice':>8}{'give_up':>9}{'content':>9}{'clean up':>10}{'door':>8}{'error':>9}",
     ]
     for r in result["tt_grid"]:
         mark = "  <- chosen" if r == result["best_tt"] else ""
-        lines.append(f"{r['notice']:>8.2f}{r['give_up']:>9.2f}{r['cleanup_clarifications']:>10.2f}"
+        lines.append(f"{r['notice']:>8.2f}{r['give_up']:>9.2f}{r['content']:>9.2f}{r['cleanup_clarifications']:>10.2f}"
                      f"{r['door_clarifications']:>8.2f}{r['error']:>9.3f}{mark}")
     w, share, b = result["looked_wrong"], result["wrong_share"], result["best_ntt"]
     lines += [
@@ -787,8 +795,8 @@ def format_calibration(result: dict) -> str:
 
 # ---- how the outcome moves with the teacher model's guessed parameters -------------------
 
-SENSITIVITY_NOTICE = (0.1, 0.2, 0.35, 0.5)
-SENSITIVITY_GIVE_UP = (0.3, 0.6, 0.9)
+SENSITIVITY_NOTICE = (0.2, 0.35, 0.5, 0.65)
+SENSITIVITY_GIVE_UP = (0.3, 0.45, 0.9)
 
 
 def sensitivity(seeds: range = range(10), teachers: int = 18, scale: str = "seed", model: dict | None = None,

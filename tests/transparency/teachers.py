@@ -8,7 +8,7 @@ from studies.transparency import experiment
 from studies.transparency import task_spec as world
 
 IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_add=1.0, tt__add_missing=1.0,
-                tt__unknown_relation=0.0, tt__give_up=0.0, tt__patience=1000, tt__miss_rate=0.0,
+                tt__unknown_relation=0.0, tt__give_up=0.0, tt__content=0.0, tt__patience=1000, tt__miss_rate=0.0,
                 tt__hard_to_recognise=0.0, tt__only_consider=0.0)
 NEVER_AGAIN = dict(ntt__again_above=1.0)  # no share of the goal is more than all of it
 

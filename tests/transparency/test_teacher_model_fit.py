@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
-from engine.transparency import relations
+from engine.transparency import clarify, relations
 from studies.transparency import experiment
 from tests.transparency.teachers import NEVER_AGAIN, simulated_teacher
 
@@ -57,6 +57,7 @@ def test_the_chance_of_showing_it_again_is_the_rules_over_the_drawn_thresholds(s
 def test_the_calibration_fits_both_tasks_at_once_over_several_seeds_with_its_error_per_target(monkeypatch):
     monkeypatch.setattr(experiment, "NOTICE_GRID", (0.2, 0.5))
     monkeypatch.setattr(experiment, "GIVE_UP_GRID", (0.3,))
+    monkeypatch.setattr(experiment, "CONTENT_GRID", (0.8,))
     result = experiment.calibrate(teachers=2, seeds=range(2))
     assert result["seeds"] == [0, 1] and len(result["tt_grid"]) == 2
     assert set(result["fit"]) == {f"{what}, {t}" for t in experiment.TASKS
@@ -65,5 +66,27 @@ def test_the_calibration_fits_both_tasks_at_once_over_several_seeds_with_its_err
         assert target["error"] == round(target["fitted"] - target["target"], 4)
     low, high = result["best"]["ntt.again_above"]
     assert 0 <= low <= high <= 1
+    assert result["best"]["tt.content"] == 0.8
     text = experiment.format_calibration(result)
     assert "the fit, per target" in text and "again_above" in text
+
+
+def _listener(content: float) -> experiment.Listener:
+    spec, teacher = simulated_teacher("cleanup_seed", 0, tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0,
+                                      tt__only_consider=0.0, tt__content=content)
+    return experiment.Listener(spec, teacher, "yellow_block")
+
+
+GOAL_HEARD = (relations.parse_relation("Next_To(yellow_arch, yellow_block)"),
+              relations.parse_relation("Top_Of(yellow_block, blue_block)"))
+
+
+def test_a_teacher_who_hears_the_whole_goal_of_the_action_lets_the_rest_be_with_their_content():
+    rng = np.random.default_rng(0)
+    assert _listener(content=1.0).respond(GOAL_HEARD, rng) is None
+    assert _listener(content=0.0).respond(GOAL_HEARD, rng) == clarify.Forget("blue_block")
+
+
+def test_content_does_not_let_a_statement_pass_that_leaves_the_goal_out():
+    wrong_only = GOAL_HEARD[1:]
+    assert _listener(content=1.0).respond(wrong_only, np.random.default_rng(0)) == clarify.Forget("blue_block")
