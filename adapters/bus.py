@@ -21,6 +21,7 @@ from typing import Callable
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7447"
 LOOPBACK_LISTEN = "tcp/127.0.0.1:0"  # where a session listens when nothing says where
+LOOPBACK_LISTEN_TLS = "tls/127.0.0.1:0"  # the same, for a session with a certificate to serve with
 DROP_WAIT = "transport/link/tx/queue/congestion_control/drop/wait_before_drop"
 DROP_WAIT_US = 100
 INPUT_QUEUE = 4096  # inputs waiting for the engine thread, at most; a full queue slows the publishers
@@ -57,7 +58,8 @@ def zenoh_config(config: BusConfig):
         conf.insert_json5("listen/endpoints", json.dumps(list(config.listen)))
     elif conf.get_json("listen/endpoints") == zenoh.Config().get_json("listen/endpoints"):  # a file's own choice stands
         connects = json.loads(conf.get_json("connect/endpoints"))
-        conf.insert_json5("listen/endpoints", json.dumps([] if connects else [LOOPBACK_LISTEN]))
+        serves_tls = json.loads(conf.get_json("transport/link/tls/listen_certificate")) is not None
+        conf.insert_json5("listen/endpoints", json.dumps([] if connects else [LOOPBACK_LISTEN_TLS if serves_tls else LOOPBACK_LISTEN]))
     for path, value in sorted(config.extra.items()):
         conf.insert_json5(path, value)
     return conf

@@ -239,43 +239,52 @@ def _key_chunk(pattern: str) -> str:
 
 
 def zenoh_files(access: Access, out: Path | str, engine_listen: Iterable[str] = (),
-                connect: Iterable[str] = ()) -> dict[str, Path]:
+                connect: Iterable[str] = (), only_tls: bool = False) -> dict[str, Path]:
     """Write the engine's Zenoh configuration (credentials dictionary, ACL, TLS) and one
-    configuration per identity into `out`; returns {"engine": path, <identity>: path, ...}."""
+    configuration per identity into `out`; returns {"engine": path, <identity>: path, ...}.
+    With `only_tls` no link but TLS is opened (a peer without a certificate cannot connect)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    dictionary = out / "credentials.txt"
-    dictionary.write_text("".join(f"{i.name}:{i.password}\n" for i in access.identities if i.password))
-    os.chmod(dictionary, 0o600)
+    engine: dict = {"mode": "peer", "transport": {}, "access_control": engine_acl(access)}
+    if access.engine_password or any(i.password for i in access.identities):
+        dictionary = out / "credentials.txt"
+        dictionary.write_text("".join(f"{i.name}:{i.password}\n" for i in access.identities if i.password))
+        os.chmod(dictionary, 0o600)
+        engine["transport"]["auth"] = {"usrpwd": {"user": access.engine_user, "password": access.engine_password,
+                                                  "dictionary_file": str(dictionary)}}
     tls = _tls_section(access.tls, listen=True)
-    engine = {
-        "mode": "peer",
-        "transport": {"auth": {"usrpwd": {"user": access.engine_user, "password": access.engine_password,
-                                          "dictionary_file": str(dictionary)}}},
-        "access_control": engine_acl(access),
-    }
     if tls:
-        engine["transport"]["link"] = {"tls": tls}
+        engine["transport"]["link"] = _link(tls, only_tls)
     if engine_listen:
         engine["listen"] = {"endpoints": list(engine_listen)}
     written = {"engine": out / "engine.json5"}
-    written["engine"].write_text(json.dumps(engine, indent=2, sort_keys=True))
-    os.chmod(written["engine"], 0o600)
+    _write_private(written["engine"], engine)
     for ident in access.identities:
         # listening nowhere: no peer but the engine (connected to) can reach the adapter, so no
         # one else can hand it acks or effects
-        conf = {"mode": "peer", "listen": {"endpoints": []},
-                "transport": {"auth": {"usrpwd": {"user": ident.name, "password": ident.password}}}}
+        conf: dict = {"mode": "peer", "listen": {"endpoints": []}, "transport": {}}
+        if ident.password:
+            conf["transport"]["auth"] = {"usrpwd": {"user": ident.name, "password": ident.password}}
         client_tls = _tls_section(access.tls, listen=False, name=ident.name)
         if client_tls:
-            conf["transport"]["link"] = {"tls": client_tls}
+            conf["transport"]["link"] = _link(client_tls, only_tls)
         if connect:
             conf["connect"] = {"endpoints": list(connect)}
-        path = out / f"{ident.name}.json5"
-        path.write_text(json.dumps(conf, indent=2, sort_keys=True))
-        os.chmod(path, 0o600)
-        written[ident.name] = path
+        written[ident.name] = out / f"{ident.name}.json5"
+        _write_private(written[ident.name], conf)
     return written
+
+
+def _link(tls: dict, only_tls: bool) -> dict:
+    return {"tls": tls, "protocols": ["tls"]} if only_tls else {"tls": tls}
+
+
+def _write_private(path: Path, conf: dict) -> None:
+    """A configuration holds passwords or the paths of private keys: its user's only (0600)."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+    with os.fdopen(fd, "w") as f:
+        f.write(json.dumps(conf, indent=2, sort_keys=True))
+    os.chmod(path, 0o600)
 
 
 def _tls_section(tls: dict[str, str], listen: bool, name: str = "") -> dict:

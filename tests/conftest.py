@@ -14,3 +14,23 @@ def handover_lines():
     from adapters.session_script import load_script
 
     return load_script("adapters/sessions/handover.txt")
+
+
+@pytest.fixture(autouse=True, scope="session")
+def session_keys_runtime_dir(tmp_path_factory):
+    """The session keys `teachbus engine` makes (`engine.session_keys`) go to a directory of the
+    test run's own, not the user's: the engines the tests start find them there, and so do their
+    subprocesses (which inherit the environment)."""
+    import os
+
+    from engine.session_keys import RUNTIME_ENV
+
+    root = tmp_path_factory.mktemp("runtime")
+    root.chmod(0o700)
+    previous = os.environ.get(RUNTIME_ENV)
+    os.environ[RUNTIME_ENV] = str(root)
+    yield root
+    if previous is None:
+        os.environ.pop(RUNTIME_ENV, None)
+    else:
+        os.environ[RUNTIME_ENV] = previous

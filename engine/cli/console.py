@@ -151,6 +151,7 @@ class SessionOptions:
     physics: bool = True
     foxglove: int | None = None  # a port to stream the session live to Foxglove on
     as_json: bool = False
+    open_bus: bool = False  # `--open`: no session keys, the trusting mode
 
     @classmethod
     def from_args(cls, args: argparse.Namespace) -> "SessionOptions":
@@ -164,7 +165,8 @@ class SessionOptions:
                    seed=args.seed, knowledge=getattr(args, "knowledge", None), resume=resume is not None,
                    truncate_damaged=bool(getattr(args, "truncate_damaged", False)),
                    local=bool(getattr(args, "local", False)), physics=getattr(args, "world", "sapien") == "sapien",
-                   foxglove=getattr(args, "foxglove", None), as_json=bool(getattr(args, "json", False)))
+                   foxglove=getattr(args, "foxglove", None), as_json=bool(getattr(args, "json", False)),
+                   open_bus=bool(getattr(args, "open_bus", False)))
 
 
 # --- the session -------------------------------------------------------------------------
@@ -214,7 +216,7 @@ class Console:
                 outcome = session.run_zenoh(o.scene, self.lines, o.log, o.settings, echo=self._echo, resume=o.resume,
                                             knowledge=o.knowledge, seed=o.seed, physics=o.physics,
                                             on_event=self._on_bus_message, truncate_damaged=o.truncate_damaged,
-                                            stop=self.stop)
+                                            stop=self.stop, open_bus=o.open_bus)
             self.result, self.journal_path = outcome.result, outcome.log
         except BaseException as err:  # noqa: BLE001 - reported to the person, not swallowed
             self.error = err

@@ -18,6 +18,7 @@ _KNOWN: dict[tuple[str, str], str] = {
     ("engine.goals.scripts", "ScriptSyntaxError"): "the action scripts: {}",
     ("adapters.sim.scene", "SceneError"): "{}",
     ("engine.access", "AccessError"): "{}",
+    ("engine.session_keys", "SessionKeysError"): "{}",
     ("engine.cli.session", "EngineDidNotStart"): "{}",
 }
 

@@ -52,6 +52,13 @@ def _bus_flags(p: argparse.ArgumentParser) -> None:
                    help="Zenoh endpoint of a peer to connect to (repeatable)")
     p.add_argument("--config", type=Path, help="a Zenoh JSON5 configuration file (authentication, TLS, access control)")
     p.add_argument("--session", default="default", help="the session name in every key: teachbus/<session>/...")
+    _open_flag(p)
+
+
+def _open_flag(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--open", dest="open_bus", action="store_true",
+                   help="no authentication: any local process may send, read and pose as any part (default: the "
+                        "session's keys, mutual TLS; see the README's Security)")
 
 
 def _journal_flags(p: argparse.ArgumentParser) -> None:
@@ -81,6 +88,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--local", action="store_true", help="one process, in-process bus (no Zenoh)")
     run.add_argument("--json", action="store_true", help="print the outcome as JSON")
     run.add_argument("--session", default="default", help="the session name in every bus key: teachbus/<session>/...")
+    _open_flag(run)
     run.add_argument("--world", choices=("sapien", "tabletop"), default="sapien",
                      help="sapien: the physical simulation; tabletop: the kinematic one (fast, no physics)")
     run.add_argument("--non-transparent", action="store_true",
@@ -277,6 +285,7 @@ def _engine(args: argparse.Namespace) -> int:
     if args.import_from is not None:
         preflight.check_session_name(args.import_from, "--import-from")
     preflight.check_bus(args.listen, args.connect, args.config)
+    preflight.check_open(args.open_bus, args.config, args.access)
     args.log = preflight.journal_dir(args.log, resume=args.resume, new=args.new)
     if args.resume:
         preflight.check_resume_matches(args.log, args.session, not args.non_transparent)
@@ -292,7 +301,7 @@ def _engine(args: argparse.Namespace) -> int:
     try:
         return session.serve_engine(settings, args.log, config, args.resume, args.knowledge, extra,
                                     script=args.script, access_file=args.access, import_from=args.import_from,
-                                    truncate_damaged=args.truncate_damaged, child=args.child)
+                                    truncate_damaged=args.truncate_damaged, child=args.child, open_bus=args.open_bus)
     except BaseException:
         if fresh:
             preflight.remove_if_unused(args.log)
@@ -356,7 +365,7 @@ def _run_script(args: argparse.Namespace, lines: list) -> int:
                 outcome = session.run_zenoh(args.scene, lines, log, settings, echo=echo, resume=args.resume is not None,
                                             knowledge=args.knowledge, seed=args.seed, physics=physics, script=args.script,
                                             on_event=live.publish_bus_message if live else None,
-                                            truncate_damaged=args.truncate_damaged, stop=stop)
+                                            truncate_damaged=args.truncate_damaged, stop=stop, open_bus=args.open_bus)
     except BaseException:
         if fresh:
             preflight.remove_if_unused(log)

@@ -265,6 +265,13 @@ def check_bus(listen: list[str], connect: list[str], config: Path | None) -> Non
         check_config(Path(config))
 
 
+def check_open(open_bus: bool, config: Path | None, access: Path | None = None) -> None:
+    """`--open` (no authentication) contradicts a configuration or an access file (authentication)."""
+    given = [flag for flag, value in (("--config", config), ("--access", access)) if value is not None]
+    if open_bus and given:
+        raise UserError(f"--open leaves the bus unauthenticated, {' and '.join(given)} authenticates it: give one")
+
+
 def parse_endpoint(endpoint: str, flag: str) -> tuple[str, str, int]:
     """(protocol, host, port) of a Zenoh endpoint such as tcp/127.0.0.1:7447 (port 0 for
     endpoints without one)."""

@@ -313,12 +313,16 @@ def _drive(bus, settings: Settings, scene: str, lines: list[Line], echo, seed: i
 def spawn_engine(settings: Settings, log: Path, endpoint: str, scene: str, resume: bool = False,
                  knowledge: Path | None = None, seed: int = 0, config: Path | None = None,
                  connect: bool = False, script: Path | None = None, truncate_damaged: bool = False,
-                 **popen) -> subprocess.Popen:
-    """`teachbus engine` in a subprocess, listening on `endpoint` (or connecting to it)."""
+                 open_bus: bool = False, **popen) -> subprocess.Popen:
+    """`teachbus engine` in a subprocess, listening on `endpoint` (or connecting to it); with
+    `open_bus`, in the trusting mode (`--open`), else with the session's keys (found in the
+    runtime directory of `popen`'s environment, made there when missing: `engine.session_keys`)."""
     cmd = [sys.executable, "-m", "engine.cli", "engine", "--session", settings.session, "--log", str(log),
            "--connect" if connect else "--listen", endpoint, "--scene", scene, "--seed", str(seed)]
     if config is not None:
         cmd += ["--config", str(config)]
+    if open_bus:
+        cmd.append("--open")
     if resume:
         cmd.append("--resume")
         if truncate_damaged:
@@ -357,32 +361,55 @@ def run_zenoh(scene: str, lines: list[Line], log: Path, settings: Settings, echo
               resume: bool = False, knowledge: Path | None = None, seed: int = 0, endpoint: str | None = None,
               physics: bool = True, engine_wait_s: float = ENGINE_READY_TIMEOUT_S, script: Path | None = None,
               on_event: Callable[[bytes], None] | None = None, truncate_damaged: bool = False,
-              stop: threading.Event | None = None) -> SessionOutcome:
+              stop: threading.Event | None = None, open_bus: bool = False) -> SessionOutcome:
     """The engine in its own process; the simulation and the script here, over Zenoh.
+
+    The session's keys (`engine.session_keys`) are made in a temporary directory of this
+    process tree's own, which the engine is given and which is removed at the end: the engine
+    and this process check each other's certificate, and nothing else on the machine gets in.
+    With `open_bus` no keys are made (`--open`, the trusting mode).
 
     If the engine's liveliness token disappears mid-session (a crash), the adapters wait up to
     `engine_wait_s` for a restarted engine (`teachbus engine --resume`) and resend whatever it
     did not acknowledge. The engine leaves a Ctrl-C to this process (`--child`): with `stop`
     set the session ends after the control period under way, then the engine is stopped, so its
     journal ends with the session."""
+    import shutil
+    import tempfile
+
+    from engine import session_keys
+
     endpoint = endpoint or free_endpoint()
-    proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script,
-                        truncate_damaged=truncate_damaged)
+    runtime = None if open_bus else Path(tempfile.mkdtemp(prefix="teachbus-run-"))  # 0700, this tree's own
     try:
-        with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": RECONNECT})) as bus:
-            if not wait_for_engine(bus, settings.session, proc=proc, stop=stop):
-                if stop is not None and stop.is_set():
-                    return SessionOutcome(RunResult([], False, "interrupted (Ctrl-C)", interrupted=True), log)
-                if proc.poll() is not None:
-                    raise EngineDidNotStart("the engine stopped before the session began (its message is above)")
-                raise EngineDidNotStart(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
-            if on_event is not None:
-                bus.subscribe(keys.events_key(settings.session), lambda key, payload: on_event(payload))
-            result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s,
-                            first_ids=next_input_ids(log) if resume else None, stop=stop)
-            stop_engine(proc)  # before the adapters leave, so the journal ends with the session
+        if runtime is None:
+            config, env = buses.BusConfig(connect=(endpoint,), extra={"connect/retry": RECONNECT}), dict(os.environ)
+        else:
+            own = session_keys.ensure(settings.session, root=runtime)
+            endpoint = session_keys.over_tls([endpoint])[0]
+            config = buses.BusConfig(connect=(endpoint,), config_file=str(own.config("script")),
+                                     extra={"connect/retry": RECONNECT})
+            env = {**os.environ, session_keys.RUNTIME_ENV: str(runtime)}
+        proc = spawn_engine(settings, log, endpoint, scene, resume, knowledge, seed, script=script,
+                            truncate_damaged=truncate_damaged, open_bus=open_bus, env=env)
+        try:
+            with buses.ZenohBus(config) as bus:
+                if not wait_for_engine(bus, settings.session, proc=proc, stop=stop):
+                    if stop is not None and stop.is_set():
+                        return SessionOutcome(RunResult([], False, "interrupted (Ctrl-C)", interrupted=True), log)
+                    if proc.poll() is not None:
+                        raise EngineDidNotStart("the engine stopped before the session began (its message is above)")
+                    raise EngineDidNotStart(f"the engine did not come up on {endpoint} within {ENGINE_READY_TIMEOUT_S:.0f} s")
+                if on_event is not None:
+                    bus.subscribe(keys.events_key(settings.session), lambda key, payload: on_event(payload))
+                result = _drive(bus, settings, scene, lines, echo, seed, physics, engine_wait_s,
+                                first_ids=next_input_ids(log) if resume else None, stop=stop)
+                stop_engine(proc)  # before the adapters leave, so the journal ends with the session
+        finally:
+            stop_engine(proc)
     finally:
-        stop_engine(proc)
+        if runtime is not None:
+            shutil.rmtree(runtime, ignore_errors=True)
     return SessionOutcome(result, latest_segment(log))
 
 
@@ -403,21 +430,34 @@ def latest_segment(log: Path) -> Path:
     return paths[-1] if paths else log
 
 
+OPEN_WARNING = ("teachbus engine: --open: the bus is not authenticated; any process on this machine "
+                "(of any user) may send inputs as any source, read out/** and events, hold liveliness tokens "
+                "and pose as the engine")
+
+
 def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume: bool, knowledge: Path | None,
                  extra: dict[str, str], script: Path | None = None, access_file: Path | None = None,
-                 import_from: str | None = None, truncate_damaged: bool = False, child: bool = False) -> int:
+                 import_from: str | None = None, truncate_damaged: bool = False, child: bool = False,
+                 open_bus: bool = False) -> int:
     """`teachbus engine`: the engine alone on the bus until SIGTERM or SIGINT (exit 130, the
     journal named), or with `child` (started by `teachbus run`) until SIGTERM.
 
     Who may send which input is `access_file`'s policy (`engine.access`; also taken from the
     environment variable TEACHBUS_ACCESS), or else the default: teachers speak, simulations
-    report, and nothing from the bus may claim to be the engine."""
-    from engine import access
+    report, and nothing from the bus may claim to be the engine. Without an access file or a
+    Zenoh configuration of the user's own, the session's keys (`engine.session_keys`) decide who
+    may connect at all, unless `open_bus` (`--open`) keeps the trusting mode, which it says."""
+    from engine import access, session_keys
 
     access_file = access_file or (Path(os.environ["TEACHBUS_ACCESS"]) if os.environ.get("TEACHBUS_ACCESS") else None)
     try:
         policy = access.load(access_file).policy() if access_file else access.DEFAULT_POLICY
-    except access.AccessError as err:
+        if open_bus:
+            print(OPEN_WARNING, file=sys.stderr, flush=True)
+        elif access_file is None and config.config_file is None:
+            own = session_keys.ensure(settings.session, session_keys.hosts_of(config.listen))
+            config = with_session_keys(config, own.config("engine"))
+    except (access.AccessError, session_keys.SessionKeysError) as err:
         print(f"teachbus engine: {err}", file=sys.stderr)
         return 2
     engine = engine_for_log(settings, log, resume, knowledge, extra, script, truncate_damaged=truncate_damaged)
@@ -431,7 +471,8 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         signal.signal(signal.SIGINT, signal.SIG_IGN if child else lambda *_: (interrupted.set(), shell.stop()))
         shell.start()
         if import_from:
-            import_knowledge(engine, bus, import_from)
+            with knowledge_bus(bus, config, import_from) as asked:
+                import_knowledge(engine, asked, import_from)
         if not child:
             print(f"teachbus engine: running, journal {log} (Ctrl-C stops it)", file=sys.stderr, flush=True)
         shell.run()
@@ -442,18 +483,45 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
     return 0
 
 
-def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
-    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts.
-    An answer that cannot be read is one line on stderr, and the engine goes on without it."""
-    try:
-        scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
-    except RecursionError:
-        print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
-        return 0
-    mark = engine.state["intake"].sources.get("engine")
-    engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
-    engine.journal.flush()
-    return len(scripts)
+def with_session_keys(config: buses.BusConfig, config_file: Path) -> buses.BusConfig:
+    """`config` with a configuration of the session's keys: its endpoints over TLS."""
+    from dataclasses import replace
+
+    from engine import session_keys
+
+    return replace(config, listen=session_keys.over_tls(config.listen), connect=session_keys.over_tls(config.connect),
+                   config_file=str(config_file))
+
+
+def knowledge_bus(bus, config: buses.BusConfig, session: str):
+    """Where to ask the engine of `session` (another robot) for what it learned: the engine's own
+    bus, or, where that session's keys are on this machine, a session of its observer connected
+    to the same endpoints (the other engine takes only certificates of its own authority)."""
+    from contextlib import nullcontext
+
+    from engine import session_keys
+
+    theirs = session_keys.find(session)
+    if theirs is None or not config.connect:
+        return nullcontext(bus)
+    return buses.ZenohBus(with_session_keys(buses.BusConfig(connect=config.connect), theirs.config("observer")))
+
+
+def secured_adapter_config(config: buses.BusConfig, session: str, identity: str, wait_s: float,
+                           stop: threading.Event | None = None) -> buses.BusConfig:
+    """An adapter's `config` with the keys of `session` as `identity` (`engine.session_keys`),
+    waiting up to `wait_s` for an engine to make them; `SessionKeysError` when none did."""
+    from engine import session_keys
+
+    waited, stopped = 0.0, stop or threading.Event()
+    while (own := session_keys.find(session)) is None:
+        if waited >= wait_s or stopped.is_set():
+            raise session_keys.SessionKeysError(
+                f"no keys of session {session!r} in {session_keys.runtime_root()}: start `teachbus engine --session "
+                f"{session}` on this machine first (it makes them), give --config, or --open on both sides")
+        stopped.wait(0.1)
+        waited += 0.1
+    return with_session_keys(config, own.config(identity))
 
 
 def default_log_dir() -> Path:

@@ -37,6 +37,9 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
     p.add_argument("--listen", action="append", default=[], help="Zenoh endpoint to listen on (repeatable)")
     p.add_argument("--config", type=Path, help="a Zenoh JSON5 file: credentials, TLS (see config/ and engine/access.py)")
     p.add_argument("--session", default="default", help="the session name in every bus key: teachbus/<session>/...")
+    p.add_argument("--open", dest="open_bus", action="store_true",
+                   help="no authentication, for an engine started with --open (default: the session's keys, "
+                        "which the engine on this machine made: mutual TLS)")
     p.add_argument("--seed", type=int, default=0, help="the simulation's random seed")
     world = p.add_mutually_exclusive_group()
     world.add_argument("--physics", dest="physics", action="store_true", default=True, help="the SAPIEN world (default)")
@@ -51,11 +54,8 @@ def parser(p: argparse.ArgumentParser | None = None) -> argparse.ArgumentParser:
 
 def run(args: argparse.Namespace) -> int:
     from adapters import bus as buses
-    from adapters.client import AdapterClient
-    from adapters.runner import SessionRunner, stop_actions
     from engine.cli import preflight, scenes
-    from engine.cli.sim_faults import CrashingSimAdapter
-    from engine.cli.session import simulation_adapter, wait_for_engine
+    from engine.cli.session import secured_adapter_config
 
     preflight.check_session_name(args.session)
     preflight.check_positive_seconds(args.engine_wait, "--engine-wait")
@@ -63,6 +63,11 @@ def run(args: argparse.Namespace) -> int:
         raise preflight.UserError(f"--seconds {args.seconds:g}: give 0 (no limit) or more seconds of simulated time")
     scenes.check_scene(args.scene)
     preflight.check_bus(args.listen, args.connect, args.config)
+    preflight.check_open(args.open_bus, args.config)
+    secured = not args.open_bus and args.config is None
+    if secured and args.listen:
+        raise preflight.UserError("--listen: with the session's keys an adapter listens nowhere (only the engine "
+                                  "has a certificate to serve with); give --config, or --open on both sides")
     lines = preflight.check_script(args.script, args.scene) if args.script is not None else None
     config = buses.BusConfig(listen=tuple(args.listen), connect=tuple(args.connect),
                              config_file=str(args.config) if args.config else None,
@@ -70,7 +75,27 @@ def run(args: argparse.Namespace) -> int:
     from engine.cli import interrupt
 
     # SIGTERM ends the simulation as a Ctrl-C does (SIGINT: exit 130), between two control periods
-    with interrupt.asked_to_stop((signal.SIGINT, signal.SIGTERM)) as stop, buses.ZenohBus(config) as bus:
+    with interrupt.asked_to_stop((signal.SIGINT, signal.SIGTERM)) as stop:
+        if secured:  # the simulation alone, or with the script's teacher on the same session
+            config = secured_adapter_config(config, args.session, "sim" if lines is None else "script",
+                                            args.engine_wait, stop)
+        elif args.open_bus:
+            print("teachbus sim: --open: the bus is not authenticated; any local process may pose as the engine",
+                  file=sys.stderr, flush=True)
+        if stop.is_set():
+            return interrupt.EXIT_INTERRUPTED
+        return _serve(args, config, lines, stop)
+
+
+def _serve(args: argparse.Namespace, config, lines, stop) -> int:
+    from adapters import bus as buses
+    from adapters.client import AdapterClient
+    from adapters.runner import SessionRunner, stop_actions
+    from engine.cli import interrupt
+    from engine.cli.sim_faults import CrashingSimAdapter
+    from engine.cli.session import simulation_adapter, wait_for_engine
+
+    with buses.ZenohBus(config) as bus:
         if not wait_for_engine(bus, args.session, args.engine_wait, stop=stop):
             if stop.is_set():
                 return interrupt.EXIT_INTERRUPTED

@@ -45,6 +45,17 @@ def env() -> dict[str, str]:
     return e
 
 
+def engine_bus(endpoint: str, identity: str = "script", session: str = "default", **config):
+    """A bus to an engine started with the session's keys (the default of `teachbus engine`), as
+    `identity` (`engine.session_keys.IDENTITIES`; the script's may read the journal too), waiting
+    for the engine to make the keys when it has not yet."""
+    from adapters import bus as buses
+    from engine.cli.session import secured_adapter_config
+
+    config = secured_adapter_config(buses.BusConfig(connect=(endpoint,), **config), session, identity, EVENT_WAIT_S)
+    return buses.ZenohBus(config)
+
+
 def stop(proc: subprocess.Popen, timeout_s: float = 20.0) -> None:
     stop_engine(proc, timeout_s)  # SIGTERM, then SIGKILL after the bound
 

@@ -131,7 +131,7 @@ def test_a_source_no_key_can_name_gets_no_ack_and_the_engine_goes_on(tmp_path):
     engine journals its input and publishes no ack for it, and goes on answering the others."""
     endpoint = session.free_endpoint()
     log = tmp_path / "journal"
-    engine = session.spawn_engine(Settings(), log, endpoint, "handover", env=env())
+    engine = session.spawn_engine(Settings(), log, endpoint, "handover", env=env(), open_bus=True)
     odd = codec.encode(inputs.Input(source="teacher?", input_id=1, body=inputs.Utterance(speaker="human", text="Look up.")))
     try:
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:

@@ -6,7 +6,9 @@ seeded random sequence numbers, kills the engine with SIGKILL and starts it agai
 `--resume` on the same segment directory. The adapters wait for the restarted engine and
 resend what it did not acknowledge. Afterwards: every acknowledged input is in the journal
 exactly once, the journal replays identically, the resumed engine's learned actions equal
-the fold of the journal, and the session ends with the actions a crash-free run learns.
+the fold of the journal, and the session ends with the actions a crash-free run learns. Every
+engine started again takes the session's keys it finds, so the adapters, which check its
+certificate, reach it again.
 """
 
 from __future__ import annotations
@@ -18,13 +20,13 @@ import subprocess
 import threading
 import time
 
-from adapters import bus as buses
+from engine import session_keys
 from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import codec, events, inputs, keys
-from tests.reliability.helpers import Journaled, env, goals, spoken, handover_lines, learned, stop
+from tests.reliability.helpers import Journaled, engine_bus, env, goals, spoken, handover_lines, learned, stop
 
 KILLS = 20
 
@@ -77,7 +79,8 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
     endpoint = session.free_endpoint()
     acked: list[tuple[str, int]] = []
     started = time.monotonic()
-    with buses.ZenohBus(buses.BusConfig(connect=(endpoint,), extra={"connect/retry": '{"period_init_ms": 100, "period_max_ms": 200, "period_increase_factor": 1.5}'})) as bus:
+    session_keys.ensure(settings.session)  # made before any engine, as `teachbus run` does: every restart finds them
+    with engine_bus(endpoint, extra={"connect/retry": '{"period_init_ms": 100, "period_max_ms": 200, "period_increase_factor": 1.5}'}) as bus:
         journaled = Journaled(bus)
 
         def on_ack(key: str, payload: bytes) -> None:
@@ -85,7 +88,8 @@ def test_engine_killed_at_twenty_points_resumes_and_finishes_the_session(tmp_pat
                 if ack.accepted and ack.seq > 0:
                     acked.append((ack.source, ack.input_id))
 
-        bus.subscribe(keys.out_key("default", "*", "ack"), on_ack)
+        for source in ("sim", "teacher"):  # the script's identity reads what is addressed to its sources
+            bus.subscribe(keys.ack_key("default", source), on_ack)
         killer = Killer(settings, log, endpoint, points, journaled)
         try:
             assert session.wait_for_engine(bus, settings.session)

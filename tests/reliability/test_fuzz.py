@@ -1,7 +1,7 @@
 """Bad input: 10,000+ generated payloads on every `in/**` key, then a correct session.
 
 Most go through `Engine.accept` directly (fast); a few thousand more through a real
-`teachbus engine` process over Zenoh. Every payload is answered by an `InputRejected` that
+`teachbus engine --open` process over Zenoh (trusting, so they may go on any key). Every payload is answered by an `InputRejected` that
 names the reason, or (a well-formed utterance about an object nobody knows, or in another
 script) by something the robot says; the engine never raises; the journal stays valid and
 replays identically; and the handover session run afterwards on the same engine says and
@@ -124,7 +124,7 @@ def test_bad_payloads_over_zenoh_then_a_session(tmp_path):
     ref = read_journal(reference.log)
     endpoint = session.free_endpoint()
     log = tmp_path / "journal"
-    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env(), open_bus=True)
     sent = list(payloads.generate(random.Random(7), OVER_ZENOH, SETTINGS.limits.max_input_bytes))
     try:
         with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:

@@ -1,7 +1,9 @@
 """Inputs meant to crash the engine: each is refused or rejected, and the engine goes on.
 
 The engine runs as `teachbus engine` in a subprocess; the hostile peer is a program of its own
-(`tests/reliability/attacker.py`) on the same bus. Each attack ends with an input of its own
+(`tests/reliability/attacker.py`) on the same bus, in the trusting mode (`--open`), so that it
+may put on any key the engine subscribes to (with the session's keys it could not connect at
+all: `test_session_keys.py`). Each attack ends with an input of its own
 that is journaled, on the same link: once that is seen, everything before it was handled.
 """
 
@@ -37,7 +39,7 @@ def nested_script(depth: int) -> str:
 
 def test_inputs_beyond_every_bound_are_rejected_and_the_engine_goes_on(tmp_path):
     log, endpoint = tmp_path / "journal", session.free_endpoint()
-    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env(), open_bus=True)
     too_deep = "[" * 100_000 + "]" * 100_000
     steps = [
         ["put", UTTERANCE, utterance(1, time_ns=2 ** 64)],  # killed the engine in the journal writer
@@ -79,7 +81,7 @@ def test_a_knowledge_file_that_cannot_be_read_is_one_line_and_the_engine_starts(
         log, endpoint, err = tmp_path / f"journal-{name}", session.free_endpoint(), tmp_path / f"{name}.stderr"
         with open(err, "w") as stderr:
             engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", knowledge=tmp_path / name, env=env(),
-                                          stderr=stderr)
+                                          stderr=stderr, open_bus=True)
         try:
             with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
                 ready = _ready_or_exited(bus, engine)
@@ -116,7 +118,7 @@ def test_an_imported_answer_nested_too_deeply_is_rejected_and_the_engine_goes_on
         assert peer.said("ready")
         with open(tmp_path / "engine.stderr", "w") as stderr:
             engine = subprocess.Popen([python(), "-m", "engine.cli", "engine", "--log", str(log), "--listen", endpoint,
-                                       "--connect", peer_endpoint, "--scene", "handover", "--import-from", "other"],
+                                       "--connect", peer_endpoint, "--scene", "handover", "--import-from", "other", "--open"],
                                       env=env(), stderr=stderr)
         try:
             with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:

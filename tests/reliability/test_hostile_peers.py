@@ -1,4 +1,4 @@
-"""Peers that claim to be someone else, with the access file and without it.
+"""Peers that claim to be someone else, with the access file and in the trusting mode (`--open`).
 
 Each attacker is a program of its own (`tests/reliability/attacker.py`) on a real Zenoh bus on
 loopback, the engine `teachbus engine` in a subprocess. An attack ends with a step of its own
@@ -128,7 +128,7 @@ def test_liveliness_tokens_only_from_the_identity_that_may_be_that_adapter(guard
 def open_engine(tmp_path):
     """An engine with no access file: (endpoint, journal path)."""
     log, endpoint = tmp_path / "journal", session.free_endpoint()
-    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env(), open_bus=True)
     yield endpoint, log, engine
     stop(engine)
 
@@ -164,7 +164,7 @@ def test_made_up_sources_do_not_lock_out_the_teacher(open_engine, tmp_path):
         teacher = AdapterClient(bus, S, "teacher").start()
         assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look up.")).seq > 0
         stop(engine)
-        resumed = session.spawn_engine(SETTINGS, log, endpoint, "handover", resume=True, env=env())
+        resumed = session.spawn_engine(SETTINGS, log, endpoint, "handover", resume=True, env=env(), open_bus=True)
         try:
             assert session.wait_for_engine(bus, S)
             assert teacher.send_and_wait(inputs.Utterance(speaker="human", text="Look down.")).seq > 0

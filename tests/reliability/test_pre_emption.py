@@ -1,4 +1,4 @@
-"""Inputs put before an adapter starts, and a clock pushed by a teacher: on a real bus, no access file.
+"""Inputs put before an adapter starts, and a clock pushed by a teacher: on a real bus, trusting (`--open`).
 
 Each attacker is a program of its own (`tests/reliability/attacker.py`) on Zenoh on loopback,
 the engine `teachbus engine` in a subprocess. What holds: a forged input with id 4,096 under a
@@ -33,7 +33,7 @@ FAR_FUTURE = inputs.INT_MAX
 @pytest.fixture
 def open_engine(tmp_path):
     log, endpoint = tmp_path / "journal", session.free_endpoint()
-    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
+    engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env(), open_bus=True)
     yield endpoint, log
     stop(engine)
 

@@ -16,13 +16,12 @@ import subprocess
 
 import pytest
 
-from adapters import bus as buses
 from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events, inputs
-from tests.reliability.helpers import Journaled, env, python, stop
+from tests.reliability.helpers import Journaled, engine_bus, env, python, stop
 
 SIM_TIMEOUT_S = 60
 
@@ -50,7 +49,7 @@ def test_sim_killed_mid_action_fails_the_goal_and_a_restarted_sim_works(tmp_path
     log = tmp_path / "journal"
     engine = session.spawn_engine(settings, log, endpoint, "handover", env=env())
     try:
-        with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        with engine_bus(endpoint) as bus:
             journaled = Journaled(bus)
             assert session.wait_for_engine(bus, settings.session)
             first = sim_process(endpoint, script, crash, "1")

@@ -10,12 +10,12 @@ from __future__ import annotations
 import os
 import signal
 
-from adapters import bus as buses
 from adapters.client import AdapterClient
+from engine import session_keys
 from engine.cli import session
 from engine.settings import Settings
 from schemas import inputs, keys
-from tests.reliability.helpers import Peer, env, stop
+from tests.reliability.helpers import Peer, engine_bus, env, stop
 
 SETTINGS = Settings()
 S = SETTINGS.session
@@ -33,10 +33,11 @@ def test_a_stopped_events_subscriber_does_not_stall_the_acks(tmp_path):
     log, endpoint = tmp_path / "journal", session.free_endpoint()
     engine = session.spawn_engine(SETTINGS, log, endpoint, "handover", env=env())
     try:
-        with buses.ZenohBus(buses.BusConfig(connect=(endpoint,))) as bus:
+        with engine_bus(endpoint) as bus:
             assert session.wait_for_engine(bus, S)
             sim = AdapterClient(bus, S, "sim").start()
-            with Peer([["subscribe", keys.events_key(S), "reading"], ["wait_stdin"]], connect=(endpoint,)) as observer:
+            observing = dict(connect=session_keys.over_tls([endpoint]), config=session_keys.find(S).config("observer"))
+            with Peer([["subscribe", keys.events_key(S), "reading"], ["wait_stdin"]], **observing) as observer:
                 for t in range(1, 101):  # until the observer reads the journal stream
                     assert sim.send_and_wait(inputs.Tick(), time_ns=t).seq > 0
                     if observer.said("reading", 0.1):
