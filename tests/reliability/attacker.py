@@ -12,6 +12,7 @@ JSON list, in order, on that one session (so on one link, in order):
     ["drop", key]                  undeclare the token declared on `key`
     ["subscribe", key, text]       subscribe to `key` and read whatever comes (to be stopped);
                                    print `text` when the first sample arrives
+    ["watch", key, text]           watch liveliness tokens on `key`; print `text` when one is there
     ["serve", key, text]           answer queries on `key` with `text`
     ["wait_matching", key]         wait (10 s at most) until someone subscribes to `key`, so what
                                    follows is not published to no one
@@ -74,6 +75,8 @@ def run(bus: buses.ZenohBus, steps: list[list]) -> None:
             tokens.pop(args[0]).undeclare()
         elif what == "subscribe":
             bus.subscribe(args[0], first_time(lambda text=args[1]: print(text, flush=True)))
+        elif what == "watch":
+            bus.watch_liveliness(args[0], first_time(lambda text=args[1]: print(text, flush=True)))
         elif what == "serve":
             answer = args[1].encode()
             bus.serve(args[0], lambda: answer)
