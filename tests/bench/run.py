@@ -27,6 +27,7 @@ from engine import app, subsystems
 from engine.core import input_key
 from engine.settings import Settings
 from schemas import codec, inputs
+from schemas.keys import source_input_key
 from tests.bench.flood import LARGE_OBJECTS
 from tests.bench.publisher import bench_objects, percept_inputs, percepts
 
@@ -225,14 +226,20 @@ def _drain_and_decode_rate(n: int, payloads: list[bytes]) -> float:
         return n / (time.perf_counter() - start)
 
 
-def _engine_on_zenoh(tmp: Path):
+def _engine_on_zenoh(tmp: Path, keys=None):
+    """An engine on its own Zenoh session; with `keys` (`engine.session_keys.SessionKeys`) over
+    mutual TLS with the session's keys, as `teachbus engine` is by default."""
     from adapters.bus import BusConfig, ZenohBus
     from engine.cli.session import free_endpoint
     from engine.shell import EngineShell
     from replay.mcap_journal import McapJournal
 
     endpoint = free_endpoint()
-    bus = ZenohBus(BusConfig(listen=(endpoint,)))
+    if keys is None:
+        bus = ZenohBus(BusConfig(listen=(endpoint,)))
+    else:
+        endpoint = "tls/" + endpoint.removeprefix("tcp/")
+        bus = ZenohBus(BusConfig(listen=(endpoint,), config_file=str(keys.config("engine"))))
     engine = app.fresh_engine(SETTINGS, McapJournal(tmp / "journal", metadata=app.settings_metadata(SETTINGS)))
     shell = EngineShell(engine, bus)
     shell.start()
@@ -241,11 +248,11 @@ def _engine_on_zenoh(tmp: Path):
     return endpoint, bus, engine, shell, thread
 
 
-def _client(endpoint: str, name: str):
+def _client(endpoint: str, name: str, keys=None):
     from adapters.bus import BusConfig, ZenohBus
     from adapters.client import AdapterClient
 
-    bus = ZenohBus(BusConfig(connect=(endpoint,)))
+    bus = ZenohBus(BusConfig(connect=(endpoint,), config_file=str(keys.config("script")) if keys else None))
     client = AdapterClient(bus, SETTINGS.session, name).start()
     client.send_and_wait(inputs.Tick(), timeout_s=5)  # the link is up and the engine answers
     return bus, client
@@ -260,13 +267,16 @@ class IngestRound(NamedTuple):
     publisher_cpu_us: float  # CPU time of the publishing thread (its puts), per input
 
 
-def _engine_ingest_rate(payloads: list[bytes]) -> IngestRound:
-    """`payloads`: percepts of source "sim" numbered from 2 (1 is the client's first tick)."""
+def _engine_ingest_rate(payloads: list[bytes], keys=None, sourced: bool = False) -> IngestRound:
+    """`payloads`: percepts of source "sim" numbered from 2 (1 is the client's first tick); with
+    `keys` over mutual TLS; with `keys` or `sourced` on the key that names the source (as
+    `AdapterClient` puts, and as the session's access rules want)."""
     n = len(payloads)
     with tempfile.TemporaryDirectory() as tmp:
-        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
-        bus, client = _client(endpoint, "sim")
-        key = input_key(SETTINGS.session, "percepts")
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp), keys)
+        bus, client = _client(endpoint, "sim", keys)
+        key = (source_input_key(SETTINGS.session, "percepts", "sim") if keys is not None or sourced
+               else input_key(SETTINGS.session, "percepts"))
         client.published(n + 1)
         engine_clock = time.pthread_getcpuclockid(thread.ident)
         engine_cpu, publisher_cpu = time.clock_gettime(engine_clock), time.thread_time()
@@ -374,10 +384,10 @@ def bench_ingest_processes(n: int, rounds: int = 5) -> None:
           "note": "for information: may not fall by more than a fifth from the previous code measured in the same run"})
 
 
-def _utterance_latencies(n: int, pause_s: tuple[float, float] | None = None) -> list[float]:
+def _utterance_latencies(n: int, pause_s: tuple[float, float] | None = None, keys=None) -> list[float]:
     """Milliseconds from an utterance published to its first effect on the bus (the robot's
     action request), sorted; each utterance as soon as the last one's action result was
-    acknowledged, or after a random pause in `pause_s`."""
+    acknowledged, or after a random pause in `pause_s`; with `keys` over mutual TLS."""
     import random
 
     from tests.core.sessions import SIM_CAPABILITIES
@@ -385,9 +395,9 @@ def _utterance_latencies(n: int, pause_s: tuple[float, float] | None = None) -> 
     rng = random.Random(16)
 
     with tempfile.TemporaryDirectory() as tmp:
-        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp))
-        bus, sim = _client(endpoint, "sim")
-        teacher_bus, teacher = _client(endpoint, "teacher")
+        endpoint, engine_bus, engine, shell, thread = _engine_on_zenoh(Path(tmp), keys)
+        bus, sim = _client(endpoint, "sim", keys)
+        teacher_bus, teacher = _client(endpoint, "teacher", keys)
         sim.send_and_wait(SIM_CAPABILITIES, timeout_s=5)
         first = threading.Event()
         requests: list[int] = []
@@ -747,7 +757,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
     parser.add_argument("--only", action="append", default=[],
-                        help="fold, replay, journal, ingest, ingest_processes, latency, latency_streaming, memory, flood, "
+                        help="fold, replay, journal, ingest, ingest_processes, latency, latency_streaming, tls, memory, flood, "
                              "flood_large, parse, corpus, external, contexts, sim, handover_trials, soak, state (soak and state "
                              "share one soak run), state_process")
     parser.add_argument("--soak-seconds", type=float, default=None,
@@ -765,6 +775,7 @@ def main(argv: list[str] | None = None) -> int:
         "latency": lambda: bench_latency(30 if q else 500),
         "durability": lambda: bench_durability(30 if q else 300, 2_000 if q else 20_000, rounds=1 if q else 3),
         "latency_streaming": lambda: bench_latency_streaming(30 if q else 500),
+        "tls": lambda: _bench_tls(30 if q else 300, 2_000 if q else 30_000, rounds=3 if q else 7),
         "memory": lambda: bench_memory(20_000 if q else 1_000_000),
         "flood": lambda: bench_flood_memory(20_000 if q else 1_000_000),
         "flood_large": lambda: bench_flood_memory(500 if q else 12_000, objects=LARGE_OBJECTS),
@@ -787,6 +798,12 @@ def main(argv: list[str] | None = None) -> int:
         except Exception as err:  # noqa: BLE001 - one broken figure must not hide the others
             emit({"figure": name, "error": f"{type(err).__name__}: {err}"})
     return 0
+
+
+def _bench_tls(n_latency: int, n_ingest: int, rounds: int) -> None:
+    from tests.bench.tls import bench_tls  # it builds on this module's engine and clients
+
+    bench_tls(n_latency, n_ingest, rounds)
 
 
 def bench_soak(simulated_s: float, state: bool, rounds: int) -> None:
