@@ -124,7 +124,10 @@ def find(session: str, root: Path | None = None) -> SessionKeys | None:
     if not (directory / "ca.pem").exists():
         return None
     _check_private(directory)
-    return SessionKeys(session, directory)
+    keys = SessionKeys(session, directory)
+    if str(directory / "ca.pem") not in keys.config(ENGINE).read_text():  # copied from elsewhere (another host)
+        access.zenoh_files(keys.access(), directory, only_tls=True)  # the configurations name the files here
+    return keys
 
 
 def ensure(session: str, hosts: Iterable[str] = (), root: Path | None = None) -> SessionKeys:

@@ -524,6 +524,20 @@ def secured_adapter_config(config: buses.BusConfig, session: str, identity: str,
     return with_session_keys(config, own.config(identity))
 
 
+def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
+    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts.
+    An answer that cannot be read is one line on stderr, and the engine goes on without it."""
+    try:
+        scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
+    except RecursionError:
+        print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
+        return 0
+    mark = engine.state["intake"].sources.get("engine")
+    engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
+    engine.journal.flush()
+    return len(scripts)
+
+
 def default_log_dir() -> Path:
     from engine.cli.preflight import default_log_dir as runs
 

@@ -77,7 +77,7 @@ def flood_round(n: int, paced: bool, objects: int = 3) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         endpoint = session.free_endpoint()
         engine = session.spawn_engine(Settings(), Path(tmp) / "journal", endpoint, "handover", env=env(),
-                                      stderr=subprocess.DEVNULL)
+                                      stderr=subprocess.DEVNULL, open_bus=True)  # as measured before the session's keys
         try:
             from adapters.bus import BusConfig, ZenohBus
 

@@ -5,11 +5,11 @@ import sys
 import threading
 from pathlib import Path
 
-from adapters.bus import BusConfig, ZenohBus
 from schemas.keys import alive_key
 from engine.cli.session import RECONNECT, free_endpoint, stop_engine
 from engine.goals.scripts import parse_scripts, to_text
 from replay.reader import read_journal
+from tests.reliability.helpers import engine_bus
 
 HANDOVER = Path("adapters/sessions/handover.txt").read_text()
 TEACH_PASS = HANDOVER.split("# the human puts the knife down")[0] + "@human releaseObject knife\n"
@@ -37,15 +37,17 @@ def test_a_second_robot_imports_what_the_first_was_taught_over_zenoh(run_session
     first = _engine(tmp_path, "first", endpoint, "--listen", endpoint, "--knowledge", str(taught.log))
     second = None
     try:
-        with ZenohBus(BusConfig(connect=(endpoint,))) as bus:
+        with engine_bus(endpoint, identity="observer", session="first") as bus:  # each engine has its session's keys
             up = threading.Event()
             bus.watch_liveliness(alive_key("first", "engine"), lambda k, alive: up.set() if alive else None)
             assert up.wait(30), "the first engine did not come up"
-            # peers are not introduced to each other (no gossip): reach the second engine at its own endpoint
+            # peers are not introduced to each other (no gossip): reach the second engine at its own endpoint;
+            # it asks the first as the first session's observer, whose keys it finds on this machine
             second_endpoint = free_endpoint()
             second = _engine(tmp_path, "second", endpoint, "--connect", endpoint, "--listen", second_endpoint,
                              "--import-from", "first")
-            with ZenohBus(BusConfig(connect=(second_endpoint,), extra={"connect/retry": RECONNECT})) as second_bus:
+            with engine_bus(second_endpoint, identity="observer", session="second",
+                            extra={"connect/retry": RECONNECT}) as second_bus:
                 imported = threading.Event()
                 second_bus.watch_liveliness(alive_key("second", "engine"), lambda k, alive: imported.set() if alive else None)
                 assert imported.wait(30), "the second engine did not come up"

@@ -206,3 +206,16 @@ def test_an_adapter_without_keys_to_find_says_how_to_get_them(tmp_path):
     both = subprocess.run([python(), "-m", "engine.cli.sim", "--open", "--config", str(tmp_path / "x.json5"),
                            "--connect", "tcp/127.0.0.1:9"], env=env(), capture_output=True, text=True, timeout=60)
     assert both.returncode == 2 and "give one" in both.stderr, both.stderr
+
+
+def test_a_copied_directory_names_its_own_files(tmp_path):
+    """Copied to another host's runtime directory (another path), the keys' configurations are
+    written again for where they now are."""
+    import shutil
+
+    made = session_keys.ensure("copied", root=tmp_path / "engine-host")
+    (tmp_path / "sim-host").mkdir(mode=0o700)
+    shutil.copytree(made.directory, tmp_path / "sim-host" / "copied")
+    found = session_keys.find("copied", root=tmp_path / "sim-host")
+    conf = json.loads(found.config("sim").read_text())
+    assert conf["transport"]["link"]["tls"]["root_ca_certificate"] == str(found.directory / "ca.pem")
