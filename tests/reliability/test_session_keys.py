@@ -20,6 +20,8 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from adapters.client import AdapterClient
 from engine import session_keys
@@ -113,7 +115,7 @@ def test_a_process_without_the_session_keys_can_neither_send_read_hold_tokens_no
                 assert peer.said(ATTACKED), peer.close()
             sim_leaves(endpoint, open_bus)  # acknowledged on out/sim/ack, journaled on events
             gone = journaled.wait_for(lambda ms: any(m["record"].get("body", {}).get("adapter") == "sim" for m in ms),
-                                      timeout_s=EVENT_WAIT_S if not open_bus else 3.0)
+                                      timeout_s=EVENT_WAIT_S if not open_bus else 1.5)
             lines = [peer.lines() for peer in peers]
     finally:
         for peer in peers:
@@ -219,3 +221,14 @@ def test_a_copied_directory_names_its_own_files(tmp_path):
     found = session_keys.find("copied", root=tmp_path / "sim-host")
     conf = json.loads(found.config("sim").read_text())
     assert conf["transport"]["link"]["tls"]["root_ca_certificate"] == str(found.directory / "ca.pem")
+
+
+hosts = st.one_of(st.ip_addresses().map(str), st.from_regex(r"[a-z][a-z0-9-]{0,20}(\.[a-z][a-z0-9-]{0,20}){0,3}", fullmatch=True))
+
+
+@given(host=hosts, port=st.integers(0, 65535), scheme=st.sampled_from(["tcp", "tls"]))
+def test_the_engines_certificate_names_the_host_of_each_endpoint(host, port, scheme):
+    address = f"[{host}]" if ":" in host else host
+    endpoint = f"{scheme}/{address}:{port}"
+    assert session_keys.hosts_of([endpoint]) == (host,)
+    assert session_keys.over_tls([endpoint]) == (f"tls/{address}:{port}",)
