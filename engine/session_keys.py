@@ -94,11 +94,6 @@ class SessionKeys:
             tls[f"{ident.name}_connect_private_key"] = str(d / f"{ident.name}-key.pem")
         return access.Access(session=self.session, identities=IDENTITIES, tls=tls)
 
-    def policy(self) -> access.SourcePolicy:
-        """The engine's source policy: the default one (teachers speak, simulations report),
-        which the identities' access rules only narrow."""
-        return access.DEFAULT_POLICY
-
 
 def _check_private(path: Path) -> None:
     """`path` must be a directory of this user that no one else may enter (as ssh asks of ~/.ssh)."""
