@@ -183,9 +183,9 @@ def test_the_keys_are_their_users_alone_and_a_directory_others_may_read_is_refus
                                text=True, timeout=60)
         assert probe.returncode != 0 and "Permission denied" in probe.stderr, probe.stderr
     os.chmod(own.directory, 0o755)
-    with pytest.raises(session_keys.SessionKeysError, match="may be read by others"):
-        session_keys.find("private", root=root)
-    assert session_keys.ensure("private", root=tmp_path / "again").directory != own.directory
+    for look in (session_keys.find, session_keys.ensure):  # an adapter's look, and an engine's
+        with pytest.raises(session_keys.SessionKeysError, match="may be read by others"):
+            look("private", root=root)
 
 
 def test_keys_are_made_once_and_found_again_by_another_engine_of_the_session(tmp_path):
