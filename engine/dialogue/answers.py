@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Callable
 
 from engine import world as world_
-from engine.dialogue import past, world_answers
+from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate
 from schemas.terms import Predicate, try_parse_term
 
@@ -47,7 +47,7 @@ class View:
         words = self.described.get(value)
         if not words or value in self.groundings:
             return []
-        return [oid for oid in sorted(self.world.objects) if set(words) <= _words_of(self.world.objects[oid])]
+        return [oid for oid in sorted(self.world.objects) if set(words) <= world_answers.words_of(self.world.objects[oid])]
 
     def name(self, value: str) -> str:
         """'the blue cup', 'you', 'me' (a value of a goal: a reference, an object, an agent, a word)."""
@@ -74,11 +74,6 @@ class View:
 
     def held_by(self, agent: str) -> list[str]:
         return [oid for oid in world_.held_by(self.world, agent) if oid in self.world.objects]
-
-
-def _words_of(obj) -> set[str]:
-    """The words that fit an object: its type (and a compound type's last word), colour, 'object'."""
-    return {obj.type, obj.type.split("_")[-1], obj.colour, "object", "thing", "one"} - {""}
 
 
 def _capitalised(text: str) -> str:
@@ -322,7 +317,7 @@ PLAIN: dict[str, Callable[[View], str]] = {
     "askAbilities": abilities, "askLearned": learned, "askSeen": seen, "askDoing": doing, "askHolding": holding,
     "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker,
     "askDone": past.done}
-WORLD_QUESTIONS = ("askCan", "askCount", "askIf", "askRelated", "askWhy")
+WORLD_QUESTIONS = ("askCan", "askCount", "askIf", "askRelated", "askWhat", "askWhy")
 QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN)) + WORLD_QUESTIONS
 
 
@@ -338,6 +333,8 @@ def _world_question(view: View, term: Predicate) -> str | None:
         return world_answers.ask_related(view, *args)
     if term.name == "askCount" and term.arity in (1, 3):
         return world_answers.ask_count(view, *args)
+    if term.name == "askWhat" and term.arity == 1:
+        return wh_answers.ask_what(view, term.args[0])
     if term.name == "askWhy" and term.arity == 1:
         return past.why(view, term.args[0])
     return None

@@ -49,7 +49,68 @@ def judge(view, claim: Term) -> Judgement | None:
         return _property(view, args[0], args[1])
     if claim.name == "holding" and len(args) == 2:
         return _holding(view, args[0], args[1])
+    if claim.name == NEGATED and len(args) == 1:
+        return _negated(view, claim.args[0])
+    if len(args) == 1 and claim.name not in NOT_KINDS:
+        return _kind(view, args[0], claim.name)
     return None
+
+
+NEGATED = "negated"
+# Unary marks of a reference that say nothing of what kind of thing it is.
+NOT_KINDS = frozenset({"plural", "seen", "definite", "indefinite", "inFocus", "activated", "familiar", "every", "other"})
+VAGUE_KINDS = frozenset({"object", "thing", "one", "item", "something"})
+
+
+def _negated(view, inner: Term) -> Judgement | None:
+    """'The cup is not on the plate': the claim judged, the other way round."""
+    judged = judge(view, inner)
+    if judged is None:
+        return None
+    said = _negated_words(judged.said)
+    if judged.holds is None:
+        return Judgement(None, said)
+    return Judgement(not judged.holds, said, "" if judged.holds is False else judged.said)
+
+
+def _negated_words(said: str) -> str:
+    """'the cup is on the plate' -> 'the cup is not on the plate'."""
+    for verb in (" is ", " are ", " am "):
+        if verb in said:
+            head, _, rest = said.partition(verb)
+            return f"{head}{verb}not {rest}"
+    return f"it is not so that {said}"
+
+
+def _kind(view, value: str, kind: str) -> Judgement | None:
+    """'This is a knife', 'the red block is a cup': what kind of thing it is, from the object's
+    type and colour; a kind word the robot has no objects of is taken as the person's name for it."""
+    oid = view.entity(value)
+    words = kind.split("_")
+    said = f"{view.name(value)} is {generate.noun_phrase(tuple(words), 'a')}"
+    if oid is None:
+        return Judgement(None, said) if view.described.get(value) else None
+    o = view.world.objects[oid]
+    if set(words) <= words_of(o) or kind in VAGUE_KINDS:
+        return Judgement(True, f"that is {view.name(oid)}")
+    if any(known_kind(w) or w in generate.COLOURS for w in words) or any(
+            set(words) <= words_of(other) for other in view.world.objects.values()):
+        return Judgement(False, said, f"that is {view.name(oid)}")
+    return Judgement(None, f"{view.name(oid)} is {generate.noun_phrase(tuple(words), 'a')}")
+
+
+def known_kind(word: str) -> bool:
+    """Whether the robot knows what a word's things look like: a noun of its lexicon (not a size
+    word, "the biggest"). A kind it does not know it cannot tell apart, so it takes the person's word."""
+    from engine.nlu.lexicon import load  # the dialogue decides; reading a journal never comes here
+
+    lexicon = load()
+    return word not in lexicon.sizes and any(str(t.categ()) == "N" for t in lexicon.entries.get(word, ()))
+
+
+def words_of(obj) -> set[str]:
+    """The words that fit an object: its type (and a compound type's words), colour, 'object'."""
+    return {obj.type, *obj.type.split("_"), obj.colour, "object", "thing", "one"} - {""}
 
 
 def _subject(view, agent: str) -> tuple[str, str]:
@@ -95,9 +156,11 @@ def relation_holds(view, relation: str, oid: str, ref: str) -> bool | None:
 
 def _related(view, relation: str, value: str, ref_value: str) -> Judgement | None:
     oid, ref = view.entity(value), _entity_or_agent(view, ref_value)
-    if oid is None or ref is None or relation not in RELATION_WORDS:
+    if relation not in RELATION_WORDS:
         return None
     said = _related_words(view, value, [relation], ref_value)
+    if oid is None or ref is None:  # "a blue block is on a small location": no such thing in sight
+        return Judgement(None, said) if _described(view, value, oid) and _described(view, ref_value, ref) else None
     holds = relation_holds(view, relation, oid, ref)
     if holds is None or holds:
         return Judgement(holds, said)
@@ -109,12 +172,17 @@ def _related(view, relation: str, value: str, ref_value: str) -> Judgement | Non
 def _related_words(view, value: str, relations: list[str], ref_value: str) -> str:
     """'the cup is to the left of and behind the plate, as you see it'."""
     subject = "it" if value == "it" else view.name(value)
-    return f"{subject} is {_where(view, relations, ref_value)}"
+    return f"{subject} is {where_phrase(view, relations, ref_value)}"
 
 
-def _where(view, relations: list[str], ref_value: str) -> str:
+def where_phrase(view, relations: list[str], ref_value: str) -> str:
     side = ", as you see it" if any(r in SIDED for r in relations) else ""
     return f"{_listing([RELATION_WORDS[r] for r in relations])} {view.name(ref_value)}{side}"
+
+
+def _described(view, value: str, entity: str | None) -> bool:
+    """Whether a claim's value is something the robot can name: one it sees, or words said of one."""
+    return entity is not None or bool(view.described.get(value))
 
 
 def _entity_or_agent(view, value: str) -> str | None:
@@ -123,10 +191,10 @@ def _entity_or_agent(view, value: str) -> str | None:
 
 def _property(view, value: str, word: str) -> Judgement | None:
     oid = view.entity(value)
-    if oid is None:
-        return None
-    o = view.world.objects[oid]
     said = f"{view.name(value)} is {word.replace('_', ' ')}"
+    if oid is None:
+        return Judgement(None, said) if view.described.get(value) else None
+    o = view.world.objects[oid]
     if word in generate.COLOURS:
         return Judgement(o.colour == word, said, f"it is {o.colour}" if o.colour else "")
     if word == o.type or word == o.type.split("_")[-1]:
@@ -138,19 +206,36 @@ def _property(view, value: str, word: str) -> Judgement | None:
 
 def _size(view, oid: str, value: str, word: str, said: str) -> Judgement:
     """Big or small, tall or short, against the other objects in sight (their volume, height)."""
-    def measure(o) -> float:
-        return float(o.size[2]) if word in TALL_WORDS else float(o.size[0] * o.size[1] * o.size[2])
-
-    others = [measure(o) for k, o in sorted(view.world.objects.items()) if k != oid]
-    if not others:
+    tall = word in TALL_WORDS
+    middle, mine = _median_other(view, oid, tall), _measure(view.world.objects[oid], tall)
+    if middle is None:
         return Judgement(None, said)
-    mine, middle = measure(view.world.objects[oid]), sorted(others)[len(others) // 2]
     sign = (SIZE_WORDS | TALL_WORDS)[word]
     holds = mine > middle if sign > 0 else mine < middle
-    tall = word in TALL_WORDS
-    compared = ("about as tall as" if tall else "about as big as") if mine == middle else (
-        ("taller than" if mine > middle else "shorter than") if tall else ("bigger than" if mine > middle else "smaller than"))
-    return Judgement(holds, said, f"it is {compared} most things here")
+    return Judgement(holds, said, f"it is {size_compared(view, oid, tall)}")
+
+
+def _measure(o, tall: bool) -> float:
+    return float(o.size[2]) if tall else float(o.size[0] * o.size[1] * o.size[2])
+
+
+def _median_other(view, oid: str, tall: bool) -> float | None:
+    others = sorted(_measure(o, tall) for k, o in sorted(view.world.objects.items()) if k != oid and len(o.size) >= 3)
+    return others[len(others) // 2] if others else None
+
+
+def size_compared(view, oid: str, tall: bool = False) -> str:
+    """'bigger than most things here' (volume) or 'taller than ...' (height); '' with nothing to compare."""
+    o = view.world.objects[oid]
+    middle = _median_other(view, oid, tall)
+    if middle is None or len(o.size) < 3:
+        return ""
+    mine = _measure(o, tall)
+    if mine == middle:
+        return "about as tall as most things here" if tall else "about as big as most things here"
+    if tall:
+        return "taller than most things here" if mine > middle else "shorter than most things here"
+    return "bigger than most things here" if mine > middle else "smaller than most things here"
 
 
 def where_words(view, oid: str) -> str:
@@ -173,13 +258,13 @@ def statement_reply(view, claim: Term, told: dict[str, str]) -> tuple[str, str, 
     statement. `told`: claims already taken as beliefs (claim -> speaker)."""
     judgement = judge(view, claim)
     if judgement is None:
-        return "believed", "I cannot check that, but I will keep it in mind.", ""
+        return "believed", "I take your word for it; I cannot check that myself.", ""
     if judgement.holds is True:
         return "agreed", f"Yes, {judgement.said}.", ""
     if judgement.holds is False:
-        return "corrected", f"I do not think so: {judgement.instead}." if judgement.instead else (
+        return "corrected", f"No, {judgement.instead}." if judgement.instead else (
             f"I do not think {judgement.said}."), judgement.instead
-    return "believed", f"I cannot see whether {judgement.said}; I will take your word for it.", ""
+    return "believed", f"I take your word for it that {judgement.said}: I cannot see that for myself.", ""
 
 
 def ask_if(view, claim: Term, told: dict[str, str]) -> str:
@@ -204,7 +289,7 @@ def ask_related(view, relation: str, ref_value: str, kind: str = "") -> str:
         return f"I do not see {view.name(ref_value)}."
     found = [oid for oid in sorted(view.world.objects) if oid != ref and (not kind or _is_kind(view, oid, kind))
              and relation_holds(view, relation, oid, ref)]
-    where = _where(view, [relation], ref_value)
+    where = where_phrase(view, [relation], ref_value)
     if not found:
         what = generate.noun_phrase((kind,), "a") if kind else "anything"
         return f"I do not see {what} {where}."
@@ -226,7 +311,7 @@ def ask_count(view, kind: str, relation: str = "", ref_value: str = "") -> str:
              and (ref is None or (oid != ref and relation_holds(view, relation, oid, ref)))]
     noun = kind.replace("_", " ")
     plural = noun if len(found) == 1 else _plural(noun)
-    where = f" {_where(view, [relation], ref_value)}" if ref is not None else ""
+    where = f" {where_phrase(view, [relation], ref_value)}" if ref is not None else ""
     count = {0: "no", 1: "one"}.get(len(found), str(len(found)))
     listed = f": {_listing([view.name(o) for o in found])}" if 1 < len(found) <= 6 else ""
     return f"I see {count} {plural}{where}{listed}."

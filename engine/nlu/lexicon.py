@@ -277,6 +277,8 @@ def _add_predicates(lex: Lexicon, predicates: dict) -> None:
     for relation, words in sorted(predicates.items()):
         for w in words:
             lex.add(w, "Pred/NP", f"\\Q x.Q(\\y.related({relation},x,y))", tier=1)
+            # said last, its object the thing asked about: "what is the cup on?" (questions family)
+            lex.add(w, "Strand", f"\\x.related({relation},x,what)", tier=1)
 
 
 def _add_noun_modifiers(lex: Lexicon) -> None:

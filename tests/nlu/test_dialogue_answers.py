@@ -69,13 +69,13 @@ def test_statements_are_agreed_corrected_or_taken_as_beliefs_and_said_so(table):
         [judgement, said] = _ask(table, f"claim({claim})", act="STATEMENT")
         judged[claim] = (judgement.judged, said.text)
     assert judged["hasProperty(cup,blue)"] == ("agreed", "Yes, the blue cup is blue.")
-    assert judged["hasProperty(cup,red)"] == ("corrected", "I do not think so: it is blue.")
-    assert judged["hasProperty(cup,clean)"][0] == "believed"
-    assert "I will take your word for it" in judged["hasProperty(cup,clean)"][1]
+    assert judged["hasProperty(cup,red)"] == ("corrected", "No, it is blue.")
+    assert judged["hasProperty(cup,clean)"] == (
+        "believed", "I take your word for it that the blue cup is clean: I cannot see that for myself.")
     assert judged["related(left_of,cup,knife)"][0] == "agreed"
     assert judged["related(on,cup,plate)"] == (
-        "corrected", "I do not think so: it is to the right of and in front of the white plate, as you see it.")
-    assert judged["holding(self,knife)"] == ("corrected", "I do not think so: nobody is holding the silver knife.")
+        "corrected", "No, it is to the right of and in front of the white plate, as you see it.")
+    assert judged["holding(self,knife)"] == ("corrected", "No, nobody is holding the silver knife.")
 
 
 def test_a_claim_taken_as_a_belief_is_kept_and_answers_a_later_question(table):

@@ -1,0 +1,145 @@
+"""Wh-questions over the world (issue 27.3): what the parser writes as `askWhat(...)`, the
+conjunction of what is said of the thing asked about (`what`), answered from what the robot sees.
+
+    "which block is on the plate?"    askWhat(block(what) ∧ related(on,what,plate_0))
+    "what is the cup on?"             askWhat(related(on,cup_0,what))      (the thing asked about second)
+    "what are you holding?"           askWhat(holding(self,what))
+    "what size is the red block?"     askWhat(size(what) ∧ red_block(what)) (an attribute of the thing)
+
+Each conjunct is judged by the models a statement is (`world_answers`: relations by the
+placement's models, left and right from the asker's side, sizes against the other things in sight).
+"""
+
+from __future__ import annotations
+
+from engine.dialogue import world_answers
+from engine.wording import generate
+from schemas.terms import Predicate, Term, atom, conjuncts
+
+WHAT = "what"
+ATTRIBUTES = frozenset({"size", "colour", "color", "shape", "kind", "type", "height", "length", "width"})
+NOT_SAID = frozenset({"seen", "plural", "definite", "indefinite", "every"})  # marks that add no words
+ON_THE_TABLE = "on the table"
+NEXT_TO = "next_to"
+
+
+def ask_what(view, asked: Term) -> str:
+    parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
+    attribute = next((p.name for p in parts if p.arity == 1 and p.name in ATTRIBUTES), None)
+    if attribute is not None:
+        return _attribute(view, attribute, [p for p in parts if p.name != attribute])
+    backwards = next((p for p in parts if p.name == "related" and p.arity == 3 and str(p.args[2]) == WHAT
+                      and str(p.args[1]) != WHAT), None)
+    if backwards is not None:  # "what is the cup on?"
+        return _related_to(view, str(backwards.args[0]), str(backwards.args[1]))
+    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
+    return _found(view, parts, fitting)
+
+
+def _fits(view, part: Predicate, oid: str) -> bool | None:
+    """Whether `what` = `oid` makes the conjunct true."""
+    args = [oid if str(a) == WHAT else str(a) for a in part.args]
+    if part.name in NOT_SAID or part.name in ("inFocus", "activated", "familiar"):
+        return True
+    if part.arity == 1:
+        return set(part.name.split("_")) <= world_answers.words_of(view.world.objects[oid]) or (
+            part.name in world_answers.VAGUE_KINDS)
+    if part.name == "related" and args[1] == oid and view.entity(args[2]) == oid:
+        return False  # nothing is next to itself
+    judged = world_answers.judge(view, Predicate(part.name, tuple(atom(a) for a in args)))
+    return judged is not None and judged.holds is True
+
+
+def _found(view, parts: list[Predicate], fitting: list[str]) -> str:
+    kind = next((p.name for p in parts if p.arity == 1 and p.name not in NOT_SAID
+                 and p.name not in world_answers.VAGUE_KINDS and p.name not in world_answers.NOT_KINDS), "")
+    said = [p for p in parts if p.arity > 1]
+    described = _description(view, said)
+    if not fitting:
+        what = generate.noun_phrase(tuple(kind.split("_")), "a") if kind else "anything"
+        return f"I do not see {what}{' ' + described if described else ''}{_nearest_instead(view, said)}."
+    things = _listing([view.name(oid) for oid in fitting])
+    if not described:
+        return f"I see {things}."
+    return f"{_capitalised(things)} {'is' if len(fitting) == 1 else 'are'} {described}."
+
+
+def _nearest_instead(view, said: list[Predicate]) -> str:
+    """'next to' judged strictly fits nothing: the nearest thing, as a person would point it out."""
+    near = next((p for p in said if p.name == "related" and p.arity == 3 and str(p.args[0]) == NEXT_TO
+                 and str(p.args[1]) == WHAT), None)
+    ref = view.entity(str(near.args[2])) if near is not None else None
+    return _nearest(view, ref) if ref is not None else ""
+
+
+def _nearest(view, oid: str) -> str:
+    there = view.world.objects[oid].pose
+    others = sorted((sum((a - b) ** 2 for a, b in zip(o.pose[:2], there[:2])), other)
+                    for other, o in sorted(view.world.objects.items()) if other != oid)
+    return f"; the nearest thing to it is {view.name(others[0][1])}" if others else ""
+
+
+def _description(view, said: list[Predicate]) -> str:
+    """What the question said of the thing, in words: 'on the white plate', 'in my hand'."""
+    out = []
+    for p in said:
+        args = [str(a) for a in p.args]
+        if p.name == "related" and len(args) == 3 and args[1] == WHAT:
+            out.append(world_answers.where_phrase(view, [args[0]], args[2]))
+        elif p.name == "holding" and len(args) == 2 and args[1] == WHAT:
+            out.append({view.robot: "in my hand", view.speaker: "in your hand"}.get(args[0], f"held by {view.name(args[0])}"))
+        elif p.name == "hasProperty" and len(args) == 2:
+            out.append(args[1].replace("_", " "))
+        elif p.name == "negated" and p.arity == 1 and isinstance(p.args[0], Predicate):
+            inner = _description(view, [p.args[0]])
+            out.append(f"not {inner}" if inner else "")
+    return " and ".join(w for w in out if w)
+
+
+def _related_to(view, relation: str, value: str) -> str:
+    """'What is the cup on?', 'what is the knife next to?': the things the relation holds to."""
+    oid = view.entity(value)
+    if oid is None:
+        return f"I do not see {view.name(value)}."
+    found = [other for other in sorted(view.world.objects) if other != oid
+             and world_answers.relation_holds(view, relation, oid, other)]
+    subject = _capitalised(view.name(oid))
+    if found:
+        return f"{subject} is {world_answers.where_phrase(view, [relation], found[0])}" + (
+            "".join(f", and {world_answers.where_phrase(view, [relation], o)}" for o in found[1:])) + "."
+    if relation == "on" and view.holder(oid) is None:
+        return f"{subject} is {ON_THE_TABLE}, not on anything else."
+    if view.holder(oid) == view.robot:
+        return f"{subject} is in my hand."
+    words = world_answers.RELATION_WORDS.get(relation, relation.replace("_", " "))
+    return f"{subject} is not {words} anything{_nearest(view, oid) if relation == NEXT_TO else ''}."
+
+
+def _attribute(view, attribute: str, parts: list[Predicate]) -> str:
+    """'What size is the red block?', 'what colour is the cup?': the attribute of each thing the rest fits."""
+    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
+    if not fitting:
+        return _found(view, parts, [])
+    return " ".join(_attribute_of(view, attribute, oid) for oid in fitting)
+
+
+def _attribute_of(view, attribute: str, oid: str) -> str:
+    o = view.world.objects[oid]
+    subject = _capitalised(view.name(oid))
+    if attribute in ("colour", "color"):
+        return f"{subject} is {o.colour}." if o.colour else f"I cannot tell the colour of {view.name(oid)}."
+    if attribute in ("kind", "type", "shape"):
+        return f"{subject} is {generate.noun_phrase(tuple(o.type.split('_')), 'a')}."
+    if not o.size:
+        return f"I cannot tell how big {view.name(oid)} is."
+    width, depth, height = (round(float(v) * 100) for v in o.size[:3])
+    compared = world_answers.size_compared(view, oid)
+    return f"{subject} is {width} by {depth} cm and {height} cm tall{', ' + compared if compared else ''}."
+
+
+def _listing(items: list[str]) -> str:
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def _capitalised(text: str) -> str:
+    return text[:1].upper() + text[1:]
