@@ -228,7 +228,9 @@ def doing(view: View) -> str:
         return f"I am {words}."
     if goals.learning:
         return f"I am learning how to {generate.verb(goals.learning[-1].name)}, and waiting for the next step."
-    return "Nothing at the moment; I am waiting for your instructions."
+    last = past.last_done(view)
+    then = f" The last thing I did: I {last}." if last else ""
+    return f"Nothing at the moment; I am waiting for your instructions.{then}"
 
 
 def holder(view: View, value: str) -> str:
@@ -317,7 +319,7 @@ PLAIN: dict[str, Callable[[View], str]] = {
     "askAbilities": abilities, "askLearned": learned, "askSeen": seen, "askDoing": doing, "askHolding": holding,
     "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker,
     "askDone": past.done}
-WORLD_QUESTIONS = ("askCan", "askCount", "askIf", "askRelated", "askWhat", "askWhy")
+WORLD_QUESTIONS = ("askCan", "askCount", "askHow", "askIf", "askRelated", "askWhat", "askWhy")
 QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN)) + WORLD_QUESTIONS
 
 
@@ -329,14 +331,17 @@ def _world_question(view: View, term: Predicate) -> str | None:
         return world_answers.ask_if(view, term.args[0], told)
     if term.name == "askCan" and term.arity == 1:
         return world_answers.ask_can(view, term.args[0])
-    if term.name == "askRelated" and term.arity in (2, 3):
-        return world_answers.ask_related(view, *args)
-    if term.name == "askCount" and term.arity in (1, 3):
-        return world_answers.ask_count(view, *args)
+    if term.name == "askRelated" and term.arity in (2, 3):  # askRelated(on,plate_0[,cup])
+        return wh_answers.ask_what(view, wh_answers.asked_of(args[2] if term.arity == 3 else "", args[0], args[1]))
+    if term.name == "askCount" and term.arity == 1:  # askCount(block), askCount(cup(what) ∧ seen(what))
+        asked = term.args[0]
+        return wh_answers.ask_count(view, asked if isinstance(asked, Predicate) else wh_answers.asked_of(args[0]))
     if term.name == "askWhat" and term.arity == 1:
         return wh_answers.ask_what(view, term.args[0])
     if term.name == "askWhy" and term.arity == 1:
         return past.why(view, term.args[0])
+    if term.name == "askHow" and term.arity == 1:
+        return past.how(view, term.args[0])
     return None
 
 

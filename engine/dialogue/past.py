@@ -16,6 +16,7 @@ from schemas.scripts import IfElse, RepeatUntil, Step
 from schemas.terms import Predicate, Term, try_parse_term
 
 LAST = "last"  # askWhy(last): "why did you do that?"
+ANY = "?any"  # an action that fits every one done (what was done last with an object)
 ENGINE = "engine"  # the goals the engine submits itself (a full hand put down first)
 MAX_DEPTH = 8
 KEPT_IN_ANSWER = 8  # the newest goals a "what have you done" answer lists
@@ -63,21 +64,33 @@ def _words(view, goal: Term) -> str:
     return phrases.verb_phrase(view.name, goal.name, [str(a) for a in goal.args[1:]])
 
 
+def _mine(view) -> list:
+    """The goals the robot pursued for people, ended (not the lessons' bookkeeping)."""
+    return [r for r in _records(view) if r.by != ENGINE and r.announce != "now" and r.status != "active"
+            and not r.goal.startswith(("startActionLearning", "endActionLearning"))]
+
+
+def _outcome(view, record) -> str:
+    words = _words(view, try_parse_term(record.goal))
+    if record.status == "succeeded":
+        return past(words)
+    if record.status == "failed":
+        return f"tried to {words}, but could not"
+    return f"began to {words}, and stopped"
+
+
+def last_done(view) -> str:
+    """The newest goal the robot ended, in words ('grasped the blue cup'); '' when none."""
+    mine = _mine(view)
+    return _outcome(view, mine[-1]) if mine else ""
+
+
 def done(view) -> str:
     """'What have you done so far?': the robot's goals in order, what came of each."""
-    mine = [r for r in _records(view) if r.by != ENGINE and r.announce != "now" and r.status != "active"
-            and not r.goal.startswith(("startActionLearning", "endActionLearning"))]
+    mine = _mine(view)
     if not mine:
         return "I have not done anything yet."
-    said = []
-    for record in mine[-KEPT_IN_ANSWER:]:
-        words = _words(view, try_parse_term(record.goal))
-        if record.status == "succeeded":
-            said.append(past(words))
-        elif record.status == "failed":
-            said.append(f"tried to {words}, but could not")
-        else:
-            said.append(f"began to {words}, and stopped")
+    said = [_outcome(view, record) for record in mine[-KEPT_IN_ANSWER:]]
     before = len(mine) - KEPT_IN_ANSWER
     earlier = f"Before that, {before} {'thing' if before == 1 else 'things'} more. " if before > 0 else ""
     return f"{earlier}So far I have {_listing(said)}."
@@ -89,8 +102,15 @@ def why(view, asked: Term) -> str:
     found = _newest_fitting(view, asked)
     if found is None:
         what = "that" if str(asked) == LAST else past(_words(view, asked))
+        instead = _newest_with_object(view, asked)
+        if instead is not None:  # "why did you move the red block?" when it was put on the plate
+            return f"I did not {_words(view, asked)} as such; " + _because(view, *instead)
         return f"I do not remember that I {what}."
-    record, chain, step_words = found
+    return _because(view, *found)
+
+
+def _because(view, record, chain, step_words: str) -> str:
+    """'I grasped the knife as a step of how I pass, as you taught me; you asked me to ... .'"""
     ask = _asked(view, record)
     did = past(step_words)
     if ask.by == ENGINE:
@@ -104,6 +124,29 @@ def why(view, asked: Term) -> str:
     steps = "".join(f", which is a step of how I {generate.verb(name)}" for name in outer)
     return (f"I {did} as a step of how I {generate.verb(inner)}, as you taught me{steps}; "
             f"{who} asked me to {_words(view, ask.goal)}{said}.")
+
+
+def _newest_with_object(view, asked: Term):
+    """What the robot did last with the object a question names, whatever the action."""
+    if not isinstance(asked, Predicate) or asked.arity < 2:
+        return None
+    return _newest_fitting(view, Predicate(ANY, asked.args))
+
+
+def how(view, asked: Term) -> str:
+    """'How did you do it?', 'how did you put the block on the plate?': the primitives the robot
+    asked the world for under the goal, in order, from the journal's events."""
+    found = _newest_fitting(view, asked)
+    if found is None:
+        return "I have not done anything yet." if str(asked) == LAST else (
+            f"I do not remember that I {past(_words(view, asked))}.")
+    record = found[0]
+    steps = [d for d in view.memory.done if d.goal_id == record.goal_id and d.actor == view.robot]
+    goal = _words(view, try_parse_term(record.goal))
+    said = [past(phrases.verb_phrase(view.name, d.name, list(d.args))) for d in steps]
+    if len(said) <= 1:
+        return f"I {past(goal)}: I asked my arm to do it in one step." if said else f"I {past(goal)}."
+    return f"To {goal}, I {_listing(said[:-1])} and then {said[-1]}."
 
 
 def _newest_fitting(view, asked: Term):
@@ -130,7 +173,7 @@ def _newest_fitting(view, asked: Term):
 def _fits(view, asked: Term, name: str, args: tuple[str, ...]) -> bool:
     if str(asked) == LAST:
         return True
-    if not isinstance(asked, Predicate) or not _same_action(asked.name, name):
+    if not isinstance(asked, Predicate) or not (asked.name == ANY or _same_action(asked.name, name)):
         return False
     wanted = [view.entity(str(a)) for a in asked.args[1:2]]
     return not wanted or wanted[0] is None or any(view.entity(a) == wanted[0] for a in args)

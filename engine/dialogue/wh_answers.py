@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from engine.dialogue import world_answers
 from engine.wording import generate
-from schemas.terms import Predicate, Term, atom, conjuncts
+from schemas.terms import Predicate, Term, atom, conj, conjuncts, pred
 
 WHAT = "what"
 ATTRIBUTES = frozenset({"size", "colour", "color", "shape", "kind", "type", "height", "length", "width"})
@@ -36,9 +36,47 @@ def ask_what(view, asked: Term) -> str:
     return _found(view, parts, fitting)
 
 
+def asked_of(kind: str = "", relation: str = "", ref_value: str = "") -> Term:
+    """askRelated(on,plate_0,cup), askCount(block): the same question as the parser's conjunction."""
+    parts = [pred(kind, WHAT)] if kind else []
+    if relation and ref_value:
+        parts.append(pred("related", relation, WHAT, ref_value))
+    return conj(parts or [pred("seen", WHAT)])
+
+
+def ask_count(view, asked: Term) -> str:
+    """'How many blocks are there?', 'how many cups are on the plate?': the count, and what is counted."""
+    parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
+    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
+    noun = _kind(parts).replace("_", " ") or "thing"
+    described = _description(view, _said(parts))
+    count = {0: "no", 1: "one"}.get(len(fitting), str(len(fitting)))
+    listed = f": {_listing([view.name(o) for o in fitting])}" if 1 < len(fitting) <= 6 else ""
+    return f"I see {count} {noun if len(fitting) == 1 else _plural(noun)}{' ' + described if described else ''}{listed}."
+
+
+def _said(parts: list[Predicate]) -> list[Predicate]:
+    """The conjuncts said of the thing besides its kind: relations, properties, their negations."""
+    return [p for p in parts if p.arity > 1 or p.name == world_answers.NEGATED]
+
+
+def _kind(parts: list[Predicate]) -> str:
+    return next((p.name for p in parts if p.arity == 1 and p.name not in NOT_SAID
+                 and p.name not in world_answers.VAGUE_KINDS and p.name not in world_answers.NOT_KINDS), "")
+
+
+def _plural(noun: str) -> str:
+    head, _, last = noun.rpartition(" ")
+    last = last[:-1] + "ies" if last.endswith("y") and last[-2:-1] not in "aeiou" else (
+        last + "es" if last.endswith(("s", "x", "ch", "sh")) else last + "s")
+    return f"{head} {last}".strip()
+
+
 def _fits(view, part: Predicate, oid: str) -> bool | None:
     """Whether `what` = `oid` makes the conjunct true."""
     args = [oid if str(a) == WHAT else str(a) for a in part.args]
+    if part.name == world_answers.NEGATED and part.arity == 1 and isinstance(part.args[0], Predicate):
+        return not _fits(view, part.args[0], oid)
     if part.name in NOT_SAID or part.name in ("inFocus", "activated", "familiar"):
         return True
     if part.arity == 1:
@@ -46,14 +84,19 @@ def _fits(view, part: Predicate, oid: str) -> bool | None:
             part.name in world_answers.VAGUE_KINDS)
     if part.name == "related" and args[1] == oid and view.entity(args[2]) == oid:
         return False  # nothing is next to itself
-    judged = world_answers.judge(view, Predicate(part.name, tuple(atom(a) for a in args)))
+    judged = world_answers.judge(view, _with_what(part, oid))
     return judged is not None and judged.holds is True
 
 
+def _with_what(term: Term, oid: str) -> Term:
+    if isinstance(term, Predicate):
+        return Predicate(term.name, tuple(_with_what(a, oid) for a in term.args))
+    return atom(oid) if str(term) == WHAT else term
+
+
 def _found(view, parts: list[Predicate], fitting: list[str]) -> str:
-    kind = next((p.name for p in parts if p.arity == 1 and p.name not in NOT_SAID
-                 and p.name not in world_answers.VAGUE_KINDS and p.name not in world_answers.NOT_KINDS), "")
-    said = [p for p in parts if p.arity > 1]
+    kind = _kind(parts)
+    said = _said(parts)
     described = _description(view, said)
     if not fitting:
         what = generate.noun_phrase(tuple(kind.split("_")), "a") if kind else "anything"

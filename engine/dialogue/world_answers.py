@@ -282,48 +282,6 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
     return f"I cannot tell whether {judgement.said}."
 
 
-def ask_related(view, relation: str, ref_value: str, kind: str = "") -> str:
-    """'What is on the plate?', 'Which block is next to the cup?'."""
-    ref = _entity_or_agent(view, ref_value)
-    if ref is None:
-        return f"I do not see {view.name(ref_value)}."
-    found = [oid for oid in sorted(view.world.objects) if oid != ref and (not kind or _is_kind(view, oid, kind))
-             and relation_holds(view, relation, oid, ref)]
-    where = where_phrase(view, [relation], ref_value)
-    if not found:
-        what = generate.noun_phrase((kind,), "a") if kind else "anything"
-        return f"I do not see {what} {where}."
-    things = _listing([view.name(oid) for oid in found])
-    return f"{_capitalised(things)} {'is' if len(found) == 1 else 'are'} {where}."
-
-
-def _is_kind(view, oid: str, kind: str) -> bool:
-    o = view.world.objects[oid]
-    return kind in (o.type, o.type.split("_")[-1], "thing", "object", "one")
-
-
-def ask_count(view, kind: str, relation: str = "", ref_value: str = "") -> str:
-    """'How many blocks are there?', 'How many cups are on the plate?'."""
-    ref = _entity_or_agent(view, ref_value) if ref_value else None
-    if ref_value and ref is None:
-        return f"I do not see {view.name(ref_value)}."
-    found = [oid for oid in sorted(view.world.objects) if _is_kind(view, oid, kind)
-             and (ref is None or (oid != ref and relation_holds(view, relation, oid, ref)))]
-    noun = kind.replace("_", " ")
-    plural = noun if len(found) == 1 else _plural(noun)
-    where = f" {where_phrase(view, [relation], ref_value)}" if ref is not None else ""
-    count = {0: "no", 1: "one"}.get(len(found), str(len(found)))
-    listed = f": {_listing([view.name(o) for o in found])}" if 1 < len(found) <= 6 else ""
-    return f"I see {count} {plural}{where}{listed}."
-
-
-def _plural(noun: str) -> str:
-    head, _, last = noun.rpartition(" ")
-    last = last[:-1] + "ies" if last.endswith("y") and last[-2:-1] not in "aeiou" else (
-        last + "es" if last.endswith(("s", "x", "ch", "sh")) else last + "s")
-    return f"{head} {last}".strip()
-
-
 def ask_can(view, action: Term) -> str:
     """'Can you reach the plate?': from what the robot did with it before, or what it holds."""
     if not isinstance(action, Predicate) or action.arity < 2:

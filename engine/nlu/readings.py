@@ -11,6 +11,7 @@ from typing import Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
+from engine.nlu import indirect
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -36,6 +37,9 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     bases: list[Reading] = []
     if not first.ok:
         bases.append(Reading(" ".join(ws)))
+        asked = indirect.direct(ws)  # "tell me what you see": "what do you see"
+        if asked is not None:
+            bases.append(Reading(" ".join(asked)))
         moved = moved_particle(ws, lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved)))
