@@ -8,7 +8,7 @@ import re
 import msgspec
 
 from engine import world
-from engine.dialogue import followups, unlearned
+from engine.dialogue import followups, unanswerable, unlearned
 from engine.language import acts, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
@@ -48,7 +48,8 @@ def decider(commands: frozenset[str]):
         if not parsed.ok or parsed.semantics is None:
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
-            out.append(say(seq, _not_understood(parsed), body.speaker))
+            cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
+            out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[projection.NAME].refs, state)
         follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)

@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from typing import NamedTuple, Sequence
 
+from engine.nlu import morphology
+
 
 class Near(NamedTuple):
     """A known verb phrase a word may have meant, and the words that stand for it."""
@@ -42,6 +44,7 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
     said after it ("pik up the cup"); a phrase of one word when the word is a slip of it."""
     if len(word) < 3 or not word.isalpha():
         return None
+    slips = not morphology.is_verb(word)  # "play" is never a slip of "lay" (issue 27.3, questions family)
     best: tuple[tuple[int, int, int], Near] | None = None
     for order, (action, phrase) in enumerate(phrases):
         first, *rest = phrase.split()
@@ -51,7 +54,7 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
         if rest and word == first and not said_after:
             near = Near(action, phrase, (first, *rest), 0)
         else:
-            if rest and not said_after or abs(len(word) - len(first)) > allowed_edits(word):
+            if not slips or rest and not said_after or abs(len(word) - len(first)) > allowed_edits(word):
                 continue  # a length apart by more than the edits allowed is never near
             distance = edits(word, first)
             if distance == 0 or distance > allowed_edits(word):

@@ -7,10 +7,11 @@ from __future__ import annotations
 
 import random
 
+import pytest
 from hypothesis import given, strategies as st
 
 from engine import language
-from engine.nlu import near_words, parse
+from engine.nlu import morphology, near_words, parse
 from engine.nlu.lexicon import load
 from schemas import events
 from tests.nlu.corpus import Table
@@ -119,7 +120,8 @@ def _generated_slips(count: int = 14) -> list[tuple[str, str, str]]:
     while len(out) < count:
         action, verb = rng.choice(verbs)
         slip = _slip(verb, rng)
-        if slip != verb and not lexicon.knows(slip) and (action, verb, slip) not in out:
+        # a slip that is itself an English verb ("fin", "lay") is a verb of its own, never corrected
+        if slip != verb and not lexicon.knows(slip) and not morphology.is_verb(slip) and (action, verb, slip) not in out:
             out.append((action, verb, slip))
     return out
 
@@ -235,3 +237,11 @@ def test_a_discourse_memory_journaled_before_suggestions_reads_and_encodes_as_it
     encoded = codec.encode(event)
     assert b"otherwise" not in encoded
     assert codec.decode_event(encoded) == event
+
+
+@pytest.mark.parametrize("text, verb", [("Can you play with me?", "play"), ("Sing me a song.", "sing"),
+                                        ("Bake the cup.", "bake"), ("Hug the plate.", "hug"),
+                                        ("Could you dance for me?", "dance")])
+def test_a_word_people_use_as_a_verb_is_never_offered_as_a_slip_of_another(text, verb):
+    said = " ".join(Table.after(text).said())
+    assert "Do you mean" not in said and "did not understand" not in said, said
