@@ -16,9 +16,20 @@ ABILITY = (("can", "you"), ("could", "you"), ("are", "you", "able", "to"), ("do"
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 
 
+COPULAS = frozenset({"am", "are", "is", "was", "were"})
+
+
 def is_question(text: str) -> bool:
+    """A wh-word first, an auxiliary first with a verb after it ("does the cup sound ...", not the
+    unfinished "does a steeple"), or a question mark."""
     ws = _WORD.findall(text.lower())
-    return bool(ws) and (ws[0] in WH or ws[0] in INVERTED or text.rstrip().endswith("?"))
+    if not ws:
+        return False
+    if ws[0] in INVERTED and ws[0] not in COPULAS:
+        from engine.nlu import morphology  # the language decider's own NLU; never read from a journal
+
+        return any(morphology.is_verb(w) for w in ws[2:])
+    return ws[0] in WH or ws[0] in COPULAS or text.rstrip().endswith("?")
 
 
 def reply(text: str, unknown: list[str]) -> str | None:

@@ -32,8 +32,7 @@ def ask_what(view, asked: Term) -> str:
                       and str(p.args[1]) != WHAT), None)
     if backwards is not None:  # "what is the cup on?"
         return _related_to(view, str(backwards.args[0]), str(backwards.args[1]))
-    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
-    return _found(view, parts, fitting)
+    return _found(view, parts, _fitting(view, parts))
 
 
 def asked_of(kind: str = "", relation: str = "", ref_value: str = "") -> Term:
@@ -47,7 +46,7 @@ def asked_of(kind: str = "", relation: str = "", ref_value: str = "") -> Term:
 def ask_count(view, asked: Term) -> str:
     """'How many blocks are there?', 'how many cups are on the plate?': the count, and what is counted."""
     parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
-    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
+    fitting = _fitting(view, parts)
     noun = _kind(parts).replace("_", " ") or "thing"
     described = _description(view, _said(parts))
     count = {0: "no", 1: "one"}.get(len(fitting), str(len(fitting)))
@@ -61,7 +60,7 @@ def _said(parts: list[Predicate]) -> list[Predicate]:
 
 
 def _kind(parts: list[Predicate]) -> str:
-    return next((p.name for p in parts if p.arity == 1 and p.name not in NOT_SAID
+    return next((p.name for p in parts if p.arity == 1 and p.name not in NOT_SAID and p.name != world_answers.NEGATED
                  and p.name not in world_answers.VAGUE_KINDS and p.name not in world_answers.NOT_KINDS), "")
 
 
@@ -70,6 +69,23 @@ def _plural(noun: str) -> str:
     last = last[:-1] + "ies" if last.endswith("y") and last[-2:-1] not in "aeiou" else (
         last + "es" if last.endswith(("s", "x", "ch", "sh")) else last + "s")
     return f"{head} {last}".strip()
+
+
+def _fitting(view, parts: list[Predicate]) -> list[str]:
+    """The objects in sight that make every conjunct true, none of them a thing the question relates
+    them to ("how many things are not on the plate?" does not count the plate)."""
+    named = {view.entity(str(p.args[2])) for p in _relations(parts)}
+    return [oid for oid in sorted(view.world.objects) if oid not in named and all(_fits(view, p, oid) for p in parts)]
+
+
+def _relations(parts) -> list[Predicate]:
+    out = []
+    for p in parts:
+        if p.name == world_answers.NEGATED and p.arity == 1 and isinstance(p.args[0], Predicate):
+            out.extend(_relations([p.args[0]]))
+        elif p.name == "related" and p.arity == 3 and str(p.args[1]) == WHAT:
+            out.append(p)
+    return out
 
 
 def _fits(view, part: Predicate, oid: str) -> bool | None:
@@ -82,8 +98,6 @@ def _fits(view, part: Predicate, oid: str) -> bool | None:
     if part.arity == 1:
         return set(part.name.split("_")) <= world_answers.words_of(view.world.objects[oid]) or (
             part.name in world_answers.VAGUE_KINDS)
-    if part.name == "related" and args[1] == oid and view.entity(args[2]) == oid:
-        return False  # nothing is next to itself
     judged = world_answers.judge(view, _with_what(part, oid))
     return judged is not None and judged.holds is True
 
@@ -160,7 +174,7 @@ def _related_to(view, relation: str, value: str) -> str:
 
 def _attribute(view, attribute: str, parts: list[Predicate]) -> str:
     """'What size is the red block?', 'what colour is the cup?': the attribute of each thing the rest fits."""
-    fitting = [oid for oid in sorted(view.world.objects) if all(_fits(view, p, oid) for p in parts)]
+    fitting = _fitting(view, parts)
     if not fitting:
         return _found(view, parts, [])
     return " ".join(_attribute_of(view, attribute, oid) for oid in fitting)

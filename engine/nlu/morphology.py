@@ -44,11 +44,6 @@ def superlative(adjective: str) -> tuple[str, ...]:
 
 def is_verb(word: str) -> bool:
     """Whether lemminflect's dictionary has the word as a verb ("play", "touch"): a verb of its own,
-    to be learned, never a slip of another verb ("lay"); "fin" (a noun only) may be one of "find"."""
+    to be learned, never a slip of another verb ("lay"); "grabb" and "pik" are not."""
     return "VERB" in _lemminflect().getAllLemmas(word)
 
-
-def is_english(word: str) -> bool:
-    """Whether a word is in lemminflect's English dictionary (not its rules for unseen words): a
-    word people use ("play", "sound"), never a slip of another to be corrected ("grabb", "pik")."""
-    return bool(_lemminflect().getAllLemmas(word))

@@ -11,7 +11,7 @@ from typing import Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import indirect, morphology
+from engine.nlu import indirect
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -86,7 +86,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
 
 def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:
     return (not word.isalpha() or len(word) < 3 or word in names or lexicon.is_function_word(word)
-            or lexicon.knows(word) or word in lexicon.phrases_start or morphology.is_english(word))
+            or lexicon.knows(word) or word in lexicon.phrases_start)
 
 
 def _nearest(word: str, choices: tuple[str, ...]) -> str | None:
