@@ -21,7 +21,7 @@ COPULAS = frozenset({"am", "are", "is", "was", "were"})
 
 def is_question(text: str) -> bool:
     """A wh-word first, an auxiliary first with a verb after it ("does the cup sound ...", not the
-    unfinished "does a steeple"), or a question mark."""
+    unfinished "does a steeple"), or a question mark after more than one word (not "Simon?")."""
     ws = _WORD.findall(text.lower())
     if not ws:
         return False
@@ -29,7 +29,7 @@ def is_question(text: str) -> bool:
         from engine.nlu import morphology  # the language decider's own NLU; never read from a journal
 
         return any(morphology.is_verb(w) for w in ws[2:])
-    return ws[0] in WH or ws[0] in COPULAS or text.rstrip().endswith("?")
+    return ws[0] in WH or ws[0] in COPULAS or (len(ws) > 1 and text.rstrip().endswith("?"))
 
 
 def reply(text: str, unknown: list[str]) -> str | None:

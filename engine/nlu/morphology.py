@@ -43,7 +43,7 @@ def superlative(adjective: str) -> tuple[str, ...]:
 
 
 def is_verb(word: str) -> bool:
-    """Whether lemminflect's dictionary has the word as a verb ("play", "touch"): a verb of its own,
-    to be learned, never a slip of another verb ("lay"); "grabb" and "pik" are not."""
+    """Whether lemminflect's dictionary has the word as a verb ("play", "touch", but not "grabb" or
+    "pik"): a verb of its own, to be learned, rather than a slip of another ("lay")."""
     return "VERB" in _lemminflect().getAllLemmas(word)
 

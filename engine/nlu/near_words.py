@@ -44,7 +44,9 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
     said after it ("pik up the cup"); a phrase of one word when the word is a slip of it."""
     if len(word) < 3 or not word.isalpha():
         return None
-    slips = not morphology.is_verb(word)  # "play" is never a slip of "lay" (issue 27.3, questions family)
+    # A verb of English ("play") is a verb of its own, never a slip of another ("lay"), unless they
+    # share the first letter, which is rarely mistyped ("garb", "fin": lemminflect has no frequencies)
+    english_verb = morphology.is_verb(word)
     best: tuple[tuple[int, int, int], Near] | None = None
     for order, (action, phrase) in enumerate(phrases):
         first, *rest = phrase.split()
@@ -54,7 +56,8 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
         if rest and word == first and not said_after:
             near = Near(action, phrase, (first, *rest), 0)
         else:
-            if not slips or rest and not said_after or abs(len(word) - len(first)) > allowed_edits(word):
+            if english_verb and word[0] != first[0] or rest and not said_after or (
+                    abs(len(word) - len(first)) > allowed_edits(word)):
                 continue  # a length apart by more than the edits allowed is never near
             distance = edits(word, first)
             if distance == 0 or distance > allowed_edits(word):

@@ -120,8 +120,9 @@ def _generated_slips(count: int = 14) -> list[tuple[str, str, str]]:
     while len(out) < count:
         action, verb = rng.choice(verbs)
         slip = _slip(verb, rng)
-        # a slip that is itself an English verb ("fin", "lay") is a verb of its own, never corrected
-        if slip != verb and not lexicon.knows(slip) and not morphology.is_verb(slip) and (action, verb, slip) not in out:
+        # a slip that is itself an English verb of another first letter is a verb of its own ("lay" of "play")
+        english = morphology.is_verb(slip) and slip[0] != verb[0]
+        if slip != verb and not lexicon.knows(slip) and not english and (action, verb, slip) not in out:
             out.append((action, verb, slip))
     return out
 
@@ -245,3 +246,11 @@ def test_a_discourse_memory_journaled_before_suggestions_reads_and_encodes_as_it
 def test_a_word_people_use_as_a_verb_is_never_offered_as_a_slip_of_another(text, verb):
     said = " ".join(Table.after(text).said())
     assert "Do you mean" not in said and "did not understand" not in said, said
+
+
+def test_an_english_verb_is_a_slip_only_of_a_verb_with_its_first_letter():
+    phrases = [("placeObject", "lay"), ("graspObject", "grab"), ("findObject", "find")]
+    assert near_words.nearest("play", [], phrases) is None  # never "lay"
+    assert near_words.nearest("garb", [], phrases).phrase == "grab"  # a rare verb, the same first letter
+    assert near_words.nearest("plya", [], phrases) is None  # two edits from a word of four letters
+    assert near_words.nearest("lya", [], phrases).phrase == "lay"  # not a word: a slip
