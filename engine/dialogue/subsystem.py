@@ -11,6 +11,7 @@ from __future__ import annotations
 from engine import world
 from engine.dialogue import answers, memory, world_answers
 from engine.fold import Subsystem
+from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 
@@ -18,7 +19,9 @@ NAME = "dialogue"
 
 
 def _is_question(event: events.CommandUnderstood) -> bool:
-    return event.act == "QUESTION" or (event.act == "STATEMENT" and event.command.startswith(world_answers.CLAIM + "("))
+    """A question, a statement's claim, or "claim" said as a verb the robot does not know (routed
+    here by its name: never silence)."""
+    return event.act == "QUESTION" or event.command.startswith(world_answers.CLAIM + "(")
 
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
@@ -27,6 +30,8 @@ def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> l
                         getattr(settings, "robot", "self"), getattr(settings, "robot_name", "Simon"), state[NAME])
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, event.command)
+    if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught
+        return [say(seq, generate.unknown_action(), event.speaker)]
     return [say(seq, answers.answer(event.command, view), event.speaker)]
 
 

@@ -9,7 +9,7 @@ import msgspec
 
 from engine import world
 from engine.dialogue import followups, unanswerable, unlearned
-from engine.language import acts, projection
+from engine.language import acts, focused, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -49,6 +49,8 @@ def decider(commands: frozenset[str]):
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
+            if cannot is None and _asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out):
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[projection.NAME].refs, state)
@@ -82,6 +84,14 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name:
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
     refs = _with_percepts(nlu, state[projection.NAME].refs, state)
     return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+
+
+def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+                          parsed, out: list) -> bool:
+    """'Close the plate.' (no parse, but 'the plate' understood): one focused question about it."""
+    turn = Turn(nlu, state, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
+    return focused.ask_about_the_thing(turn, _with_percepts(nlu, state[projection.NAME].refs, state), parsed)
 
 
 _HOLDING = re.compile(r"^holding\(([^,()]+),([^,()]+)\)$")

@@ -53,6 +53,7 @@ class ParseResult(msgspec.Struct, frozen=True):
     parts: list[Term] = []  # a coordination ("grab the knife and look up"): every command, in order
     ignored_words: list[str] = []  # how to act ("quickly"), an instrument, a phrase set aside: taken out and said
     corrected: list[tuple[str, str]] = []  # (said, taken as): content words whose spelling was corrected
+    understood: str = ""  # a failure's longest part understood, in words (for one focused question)
 
 
 def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tuple[str, str], ...] = (),
@@ -281,7 +282,7 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
     if not found:
         if unknown:
             return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
-        return ParseResult(ok=False, error=_no_sentence(chart, keys))
+        return ParseResult(ok=False, error=_no_sentence(chart, keys), understood=_longest_part(chart, keys))
     for kind, edge in found:  # the first that is a whole proposition ("Ada will ...": not NP + VP)
         leaves: list[tuple[str, Token]] = []
         sem = _derive(chart, edge, leaves)
@@ -362,13 +363,16 @@ def _words(keys: list[str]) -> str:
     return " ".join(k.replace("_", " ") for k in keys)
 
 
-def _no_sentence(chart: ccg.CCGChart, keys: list[str]) -> str:
-    """Name the longest part that was understood, to say where the sentence broke."""
+def _longest_part(chart: ccg.CCGChart, keys: list[str]) -> str:
+    """The longest part that was understood, in words."""
     best = (0, 0)
     for edge in chart.edges():
         s, e = edge.span()
         if e - s > best[1] - best[0]:
             best = (s, e)
-    words = _words(keys)
-    part = " ".join(k.replace("_", " ") for k in keys[best[0] : best[1]])
-    return f"could not understand '{words}' as a sentence; the longest part understood is '{part}'"
+    return " ".join(k.replace("_", " ") for k in keys[best[0] : best[1]])
+
+
+def _no_sentence(chart: ccg.CCGChart, keys: list[str]) -> str:
+    """Name the longest part that was understood, to say where the sentence broke."""
+    return f"could not understand '{_words(keys)}' as a sentence; the longest part understood is '{_longest_part(chart, keys)}'"

@@ -324,6 +324,11 @@ def ended(text: str) -> str:
     return text if text.endswith((".", "?", "!")) else text + "."
 
 
+def what_to_do_with(thing: str) -> str:
+    """The one focused question for an utterance of which only a thing was understood."""
+    return f"I did not follow all of that. What should I do with {thing}?"
+
+
 def nothing_asked() -> str:
     return "I did not ask anything."
 

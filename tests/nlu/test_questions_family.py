@@ -153,3 +153,24 @@ def test_how_it_did_a_taught_action_lists_the_primitives_in_order():
     assert said.startswith("To pick up the blue cup, I ")
     assert said.index("found") < said.index("grasped") < said.index("moved")
     assert table.replays()
+
+
+def test_an_utterance_of_which_only_a_thing_was_understood_asks_what_to_do_with_it():
+    table = Table.after("Up the red block to.")
+    [question] = table.said()
+    assert reply_class(question) == "question" and question.endswith("What should I do with the red block?")
+    mark = len(table.journal.entries)
+    table.line("Grab it.")
+    assert table.requested(mark) == [("graspObject", ("red_block",))]
+    assert table.replays()
+
+
+def test_a_thing_several_things_fit_is_not_asked_about():
+    [said] = Table.after("A block up to.").said()
+    assert reply_class(said) == "not_understood" and "What should I do" not in said
+
+
+@pytest.mark.parametrize("text", ["Claim the cup.", "claim", "Claim the red block."])
+def test_the_name_of_a_dialogue_command_said_as_a_verb_gets_a_reply(text):
+    [said] = Table.after(text).said()
+    assert reply_class(said) == "refused", said
