@@ -27,9 +27,11 @@ A type has run folds only if every subsystem that folds it has one (`Registry` c
 Inputs fold only into the projections of outside facts (intake, world); every other
 subsystem folds events.
 
-State is an immutable mapping from subsystem name to its value: `evolve` returns a new
-mapping and never changes the old one, so a state taken at any sequence number is a snapshot.
-The state a decider gets also holds, under `NEXT_SEQ`, the seq its first event will be
+The state is a frozen `State` Struct with one typed field per subsystem (the engine's is
+`engine.state.State`; any other registry's is made from its subsystems, `state_type`), the
+engine's `settings` (read-only: the robot's id and name, the timeouts) and `next_seq`: `evolve`
+returns a new state and never changes the old one, so a state taken at any sequence number is
+a snapshot. In the state a decider gets, `next_seq` is the seq its first event will be
 journaled at (the engine stamps a decider's events one after another from there).
 
 A decider changes its working value only by emitting events (`Emitter`): each event is folded
@@ -41,7 +43,6 @@ from __future__ import annotations
 import contextlib
 import gc
 from dataclasses import dataclass, field
-from types import MappingProxyType
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import msgspec
@@ -50,7 +51,23 @@ from engine.settings import Settings
 from schemas import events, inputs
 
 Record = inputs.Input | events.Base
-State = Mapping[str, Any]
+
+
+class State(msgspec.Struct, frozen=True, kw_only=True, gc=False):
+    """What every registry's state holds besides its subsystems' values (the fields of a subclass)."""
+
+    settings: Settings = Settings()
+    next_seq: int = 0  # in the state a decider gets: the seq its first event will be journaled at
+
+    def __getitem__(self, name: str) -> Any:
+        """A subsystem's value by its name: `state[world.NAME]` is `state.world`."""
+        return getattr(self, name)
+
+    def get(self, name: str, default: Any = None) -> Any:
+        """A subsystem's value by its name, or `default` in a registry without that subsystem."""
+        return getattr(self, name, default)
+
+
 FoldFn = Callable[[Any, int, int, Record], Any]
 DecideFn = Callable[[State, int, int, Record], list]
 Run = list[tuple[int, int, Record]]
@@ -78,14 +95,17 @@ class Subsystem:
 
 _INPUT = inputs.Input
 _COMMAND = events.CommandUnderstood
-NEXT_SEQ = "next_seq"  # in the state a decider gets: the seq its first event will be journaled at
 
 
 def deciding(state: State, next_seq: int) -> State:
     """The state a decider gets: `state`, and the seq its first event will be journaled at."""
-    parts = state.copy()  # a MappingProxyType's copy is its dict's: four times faster than {**state}
-    parts[NEXT_SEQ] = next_seq
-    return MappingProxyType(parts)
+    return msgspec.structs.replace(state, next_seq=next_seq)
+
+
+def state_type(subsystems: Sequence[Subsystem]) -> type[State]:
+    """A `State` with one field per subsystem, typed by its initial value, in their order."""
+    return msgspec.defstruct("State", [(sub.name, type(sub.initial())) for sub in subsystems], bases=(State,),
+                             frozen=True, gc=False)
 
 
 class Emitter:
@@ -108,7 +128,7 @@ class Emitter:
     @classmethod
     def deciding(cls, state: State, name: str, folds: Mapping[type, FoldFn], time_ns: int) -> "Emitter":
         """An emitter over subsystem `name`'s value in the state a decider got (`deciding`)."""
-        return cls(state[name], folds, state[NEXT_SEQ], time_ns)
+        return cls(getattr(state, name), folds, state.next_seq, time_ns)
 
     def emit(self, event: events.Base) -> None:
         fold = self._folds.get(type(event))
@@ -130,15 +150,6 @@ def gc_paused():
             gc.enable()
 
 
-SETTINGS = "settings"  # in every state the registry makes: the engine's settings (not a subsystem)
-
-
-def settings_of(state: State) -> Settings:
-    """The engine's settings, as the registry put them in the state: the robot's id and name,
-    the timeouts, whether the robot is transparent."""
-    return state[SETTINGS]
-
-
 def projection_of(sub: Subsystem) -> Subsystem:
     """A subsystem's projection alone: its value, folds and questions, no deciders, commands or admission."""
     return Subsystem(name=sub.name, initial=sub.initial, folds=sub.folds, run_folds=sub.run_folds, busy=sub.busy,
@@ -158,9 +169,16 @@ def record_type(record: Record) -> type:
 class Registry:
     """The subsystems of one engine, with dispatch tables built once."""
 
-    def __init__(self, subsystems: Sequence[Subsystem], settings: Settings = Settings()) -> None:
+    def __init__(self, subsystems: Sequence[Subsystem], settings: Settings = Settings(),
+                 state: type[State] | None = None) -> None:
+        """`state`: the type of the state, with a field for each subsystem (by default made from them)."""
         self.subsystems = tuple(subsystems)
         self.settings = settings
+        self.state_type = state_type(self.subsystems) if state is None else state
+        self._names = tuple(sub.name for sub in self.subsystems)
+        fields = set(self.state_type.__struct_fields__) - set(State.__struct_fields__)
+        if fields != set(self._names):
+            raise ValueError(f"the state's fields {sorted(fields)} are not the subsystems {sorted(self._names)}")
         fold_lists: dict[type, list[tuple[str, FoldFn]]] = {}
         decide_lists: dict[type, list[tuple[DecideFn, WhenFn | None]]] = {}
         admit_lists: dict[type, list[tuple[str, AdmitFn]]] = {}
@@ -189,20 +207,17 @@ class Registry:
 
     # --- state -------------------------------------------------------------------------
     def initial(self) -> State:
-        parts = {sub.name: sub.initial() for sub in self.subsystems}
-        parts[SETTINGS] = self.settings  # read-only, for deciders: the robot's id and the timeouts
-        return MappingProxyType(parts)
+        return self.state_type(settings=self.settings, **{sub.name: sub.initial() for sub in self.subsystems})
 
     def snapshot(self, state: State) -> bytes:
-        """The state as deterministic JSON (without settings): a value that `restore` reads."""
-        parts = {sub.name: state[sub.name] for sub in self.subsystems}
+        """The subsystems' values as deterministic JSON (without settings): a value that `restore` reads."""
+        parts = {name: getattr(state, name) for name in self._names}
         return msgspec.json.encode(parts, order="deterministic")
 
     def restore(self, data: bytes) -> State:
         raw = msgspec.json.decode(data, type=dict[str, msgspec.Raw])
         parts = {sub.name: msgspec.json.decode(raw[sub.name], type=type(sub.initial())) for sub in self.subsystems}
-        parts[SETTINGS] = self.settings
-        return MappingProxyType(parts)
+        return self.state_type(settings=self.settings, **parts)
 
     def evolve(self, state: State, seq: int, time_ns: int, record: Record) -> State:
         """Fold one record."""
@@ -211,19 +226,19 @@ class Registry:
             return state
         changed: dict[str, Any] | None = None
         for name, fn in handlers:
-            old = state[name]
+            old = getattr(state, name)
             new = fn(old, seq, time_ns, record)
             if new is not old:
                 if changed is None:
-                    changed = dict(state)
+                    changed = {}
                 changed[name] = new
-        return state if changed is None else MappingProxyType(changed)
+        return state if changed is None else msgspec.structs.replace(state, **changed)
 
     def fold(self, state: State, entries: Iterable[tuple[int, int, Record]]) -> State:
         """Fold many records. Equal to repeated `evolve` (a fold sees only its own value), but
-        one working dict is updated in place and frozen at the end; consecutive records of a
-        type with run folds (percepts) are folded as one run."""
-        parts = dict(state)
+        one working dict is updated in place and made a state at the end; consecutive records of
+        a type with run folds (percepts) are folded as one run."""
+        parts = {name: getattr(state, name) for name in self._names}
         folds, run_folds = self.folds, self.run_folds
         run: Run = []
         run_type: type | None = None
@@ -251,16 +266,16 @@ class Registry:
                         parts[name] = fn(parts[name], seq, time_ns, record)
             if run:
                 _fold_run(parts, run_folds[run_type], run)
-        return MappingProxyType(parts)
+        return msgspec.structs.replace(state, **parts)
 
     # --- questions the engine asks ---------------------------------------------------
     def quiescent(self, state: State) -> bool:
         """True when no subsystem waits on the robot's own doing (see each `busy`)."""
-        return not any(sub.busy(state[sub.name]) for sub in self.subsystems if sub.busy is not None)
+        return not any(sub.busy(getattr(state, sub.name)) for sub in self.subsystems if sub.busy is not None)
 
     def idle(self, state: State) -> bool:
         """True when no subsystem has anything running (see each `running`)."""
-        return not any(sub.running(state[sub.name]) for sub in self.subsystems if sub.running is not None)
+        return not any(sub.running(getattr(state, sub.name)) for sub in self.subsystems if sub.running is not None)
 
     def _candidates(self, record: Record) -> tuple[tuple[DecideFn, WhenFn | None], ...]:
         if type(record) is _COMMAND:
@@ -284,7 +299,7 @@ class Registry:
     def admit(self, state: State, record: inputs.Input) -> str | None:
         """None when the input means something in `state`, else why it is pointless."""
         for name, fn in self.admissions.get(record_type(record), ()):
-            reason = fn(state[name], record)
+            reason = fn(getattr(state, name), record)
             if reason is not None:
                 return reason
         return None
@@ -293,7 +308,7 @@ class Registry:
         out: dict = {}
         for sub in self.subsystems:
             if sub.state_view is not None:
-                out.update(sub.state_view(state[sub.name]))
+                out.update(sub.state_view(getattr(state, sub.name)))
         return out
 
 

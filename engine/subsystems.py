@@ -1,8 +1,10 @@
 """The engine's subsystems, in the order their folds and deciders run (`build`), and their
 projections alone, in the same order, for reading a journal (`reading`).
 
-`reading` imports the projection modules only: no parser (NLTK), no interpreter, no language
-decider, no scipy, and no data file beyond the ontology's node names. The deciders' modules are
+`reading` imports the projection modules only (and `engine.speech`, whose small value and folds
+sit beside its deciders, which need nothing heavy): no parser (NLTK), no interpreter, no language
+decider, no scipy, and no data file beyond the ontology's node names. Both give the state
+`engine.state.State`. The deciders' modules are
 imported by `default_subsystems`, when an engine is built."""
 
 from __future__ import annotations
@@ -29,8 +31,9 @@ def default_subsystems() -> list[fold.Subsystem]:
 
 def projections() -> list[fold.Subsystem]:
     """Every subsystem's projection (value, folds, view) without its deciders, in the order of
-    `default_subsystems`. Left out: speech, whose value is only what its deciders still owe (the
-    "Ok." of a goal not yet ended), with no view."""
+    `default_subsystems` (speech's value is only what its deciders still owe: the "Ok." of a goal
+    not yet ended)."""
+    from engine import speech
     from engine.contexts import projection as contexts
     from engine.dialogue import memory
     from engine.goals import placing
@@ -41,15 +44,23 @@ def projections() -> list[fold.Subsystem]:
     goals_projection = fold.Subsystem(name=goals.NAME, initial=goals.initial, folds=goals.FOLDS, busy=goals.busy,
                                       running=goals.running, state_view=goals.state_view)
     dialogue = fold.Subsystem(name="dialogue", initial=memory.initial, folds=memory.FOLDS, state_view=memory.state_view)
-    return ([fold.projection_of(sub) for sub in core_subsystems()] + [language.PROJECTION, goals_projection, dialogue]
+    return ([fold.projection_of(sub) for sub in core_subsystems()]
+            + [language.PROJECTION, goals_projection, fold.projection_of(speech.SUBSYSTEM), dialogue]
             + [tasks.PROJECTION, contexts.PROJECTION, fold.projection_of(placing.SUBSYSTEM)])
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:
-    return fold.Registry(default_subsystems() if subsystems is None else subsystems, settings)
+    """The engine's registry (or one of the given subsystems, with a state made from them)."""
+    if subsystems is not None:
+        return fold.Registry(subsystems, settings)
+    from engine.state import State
+
+    return fold.Registry(default_subsystems(), settings, State)
 
 
 def reading(settings: Settings = Settings()) -> fold.Registry:
     """The registry of the reading commands (`state`, `explain`, `log`, `plot`, `actions`,
     `replay` without `--check`): folds and views, no decider."""
-    return fold.Registry(projections(), settings)
+    from engine.state import State
+
+    return fold.Registry(projections(), settings, State)

@@ -154,13 +154,13 @@ def _demos_of(learning: LearningState, goal: str) -> int:
 
 
 def _robot(state) -> str:
-    return fold.settings_of(state).robot
+    return state.settings.robot
 
 
 def _offered(state):
     """Whether some adapter offers a primitive (by its bus name)."""
-    w = state.get(world_.NAME)
-    return lambda name: w is not None and world_.primitive(w, name) is not None
+    w = state.world
+    return lambda name: world_.primitive(w, name) is not None
 
 
 def _submit(seq: int, goal: str, purpose: str) -> events.GoalSubmitted:

@@ -130,7 +130,7 @@ def _redirect(state, speaker: str, refs, direction: str, degree: str) -> FollowU
     held = _held_reference(state, refs)
     if held is None:
         return FollowUp("redirect", None, reason=NOTHING_MOVED)
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     move = DIRECTED[0]
     return FollowUp("redirect", _command(speaker, move, (Constant(robot), Constant(held)),
                                          _with_degree(move, direction, degree)))
@@ -150,7 +150,7 @@ def last_move(state, speaker: str) -> Move | None:
 
 def _last_goal(state, speaker: str) -> tuple[int, str]:
     """(goal id, goal) of the speaker's last goal, not a teaching goal nor an announced action of theirs."""
-    records = getattr(state.get("goals"), "records", {})
+    records = state.goals.records
     for record in sorted(records.values(), key=lambda r: r.goal_id, reverse=True):
         if record.by == speaker and record.announce != "now" and not record.goal.startswith(LEARNING_GOALS):
             return record.goal_id, record.goal
@@ -159,7 +159,7 @@ def _last_goal(state, speaker: str) -> tuple[int, str]:
 
 def _held_reference(state, refs) -> str | None:
     """The reference id of the one object the robot holds, if one names it."""
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     held = world.held_by(state[world.NAME], robot)
     if len(held) != 1:
         return None

@@ -25,9 +25,8 @@ def _is_question(event: events.CommandUnderstood) -> bool:
 
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
-    settings = state.get("settings")
     view = answers.View(state[world.NAME], state["goals"], state["language"], event.speaker,
-                        getattr(settings, "robot", "self"), getattr(settings, "robot_name", "Simon"), state[NAME])
+                        state.settings.robot, state.settings.robot_name, state[NAME])
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, event.command)
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught

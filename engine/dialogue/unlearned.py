@@ -18,7 +18,7 @@ NOT_STEPS = ("SOCIAL", "QUESTION", "REPLY")  # acts that are never a step ("Yes.
 def note(state, seq: int, speaker: str, semantics: Term | None, out: list) -> list[events.Said]:
     """'I did not add that step to tidy.' when an action is taught and the utterance's events
     (`out`) took nothing on (no goal, no command, no question back); else nothing."""
-    learning = getattr(state.get("goals"), "learning", ())
+    learning = state.goals.learning
     if not learning or (isinstance(semantics, Predicate) and semantics.name in NOT_STEPS):
         return []
     if any(isinstance(e, (events.GoalSubmitted, events.CommandUnderstood)) for e in out):

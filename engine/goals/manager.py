@@ -35,8 +35,8 @@ DROPPED = "not done: a command before it in the same utterance failed"  # the re
 # --- the context the interpreter reads -----------------------------------------------------
 def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) -> Context:
     w: world.World = state[world.NAME]
-    settings = state.get("settings")
-    robot = getattr(settings, "robot", "self")
+    settings = state.settings
+    robot = settings.robot
     words = state[language.NAME]
     known = language.groundings(words)
     known.update(goals.groundings)
@@ -83,8 +83,8 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         facts=w.facts,
         ground=ground,
         describe=describe,
-        action_timeout_ns=getattr(settings, "action_timeout_ns", 60_000_000_000),
-        observation_timeout_ns=getattr(settings, "observation_timeout_ns", 30_000_000_000),
+        action_timeout_ns=settings.action_timeout_ns,
+        observation_timeout_ns=settings.observation_timeout_ns,
         teaching=bool(goals.learning),
         which=lambda value: _candidates(w, known, described, value),
         bodies=lambda: placing.bodies(w.objects, w.agents, robot),
@@ -234,7 +234,7 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
 
 
 def _robot(state) -> str:
-    return getattr(state.get("settings"), "robot", "self")
+    return state.settings.robot
 
 
 def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str = "") -> None:
@@ -254,8 +254,7 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
 
 def _agents(state) -> frozenset[str]:
     w: world.World = state[world.NAME]
-    settings = state.get("settings")
-    return frozenset(w.agents) | {getattr(settings, "robot", "self")}
+    return frozenset(w.agents) | {state.settings.robot}
 
 
 def _params_of(decision: _Decision, state, name: str) -> tuple[str, ...]:

@@ -20,7 +20,7 @@ from schemas.references import ReferenceState
 def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     """The vision and agents consultants, brought up to date from the world model."""
     w: world.World = state[world.NAME]
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     holders = {oid: ("self" if agent == robot else agent) for agent, oid in _held(w)}
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))
                for _, o in sorted(w.objects.items())]
@@ -39,7 +39,7 @@ def decider(commands: frozenset[str]):
         from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
 
         body: inputs.Utterance = record.body
-        robot_name = getattr(state.get("settings"), "robot_name", "Simon")
+        robot_name = state.settings.robot_name
         agents = _agent_names(state)
         parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
@@ -106,7 +106,7 @@ def _held(w: world.World) -> list[tuple[str, str]]:
 def _agent_names(state) -> tuple[tuple[str, str], ...]:
     """(name, id) of the agents one may name, other than the robot (whose name is a vocative)."""
     w: world.World = state[world.NAME]
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
 
 

@@ -80,7 +80,7 @@ def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
     goals = state.get("goals")
     if getattr(goals, "active", None) is not None or getattr(goals, "queued", ()):
         return
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     scripts = getattr(goals, "scripts", {})
     for i in range(mark, len(out)):
         event = out[i]

@@ -57,4 +57,4 @@ def _pronoun_object(state, said: Term, speaker: str) -> tuple[str, str] | None:
     found = world.primitive(state[world.NAME], core.name)
     if found is None or HELD not in found[1].preconditions:
         return None
-    return variable, getattr(state.get("settings"), "robot", "self")
+    return variable, state.settings.robot

@@ -140,7 +140,7 @@ class Replies:
                    if isinstance(e, events.GoalSubmitted) and e.goal.startswith("graspObject(")), None)
         if at is None:
             return
-        robot = getattr(self.state.get("settings"), "robot", "self")
+        robot = self.state.settings.robot
         releases = [events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{oid})", by="engine", announce="never")
                     for oid in world.held_by(self.state[world.NAME], robot)]
         self.out[at:at] = releases

@@ -19,7 +19,7 @@ def announced(state, semantics: Term, describe_entity) -> Term:
     core = acts.core(semantics)
     if core is None or semantics.name != "INSTRUCT" or not core.args:
         return semantics
-    robot = getattr(state.get("settings"), "robot", "self")
+    robot = state.settings.robot
     w: world.World = state[world.NAME]
     actor = str(core.args[0])
     if actor != robot and actor in w.agents and core.name not in acts.LEARNING_GOALS:

@@ -58,7 +58,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         submitted, and it says why in one sentence before anything moves (`engine.goals.hands`)."""
         submitted = [i for i in range(mark, len(self.out))
                      if isinstance(self.out[i], events.GoalSubmitted) and self.out[i].by == self.speaker]
-        robot = getattr(self.state.get("settings"), "robot", "self")
+        robot = self.state.settings.robot
         both = hands.second_hold([self.out[i].goal for i in submitted], robot)
         if both is None:
             return

@@ -44,7 +44,7 @@ import dataclasses
 import math
 from typing import Callable
 
-from engine import fold, language, world
+from engine import language, world
 from engine.goals import descriptions
 from engine.tasks.projection import NAME, PROJECTION, Tasks
 from engine.tasks.projection import relation_texts as _rels
@@ -85,9 +85,9 @@ def ground(state, ref: str) -> str | None:
         return ref
     words = state[language.NAME]
     known = language.groundings(words)
-    goals = state.get("goals")
+    goals = getattr(state, "goals", None)  # None in a registry without the goal manager (the task learner's tests)
     if goals is not None:
-        known = {**getattr(goals, "groundings", {}), **known}
+        known = {**goals.groundings, **known}
     if ref in known:
         return known[ref]
     description = language.descriptions(words).get(ref)
@@ -144,7 +144,7 @@ class _Turn:
         self.speaker = event.speaker
         self.command = event.command
         self.args = args
-        settings = fold.settings_of(state)
+        settings = state.settings
         self.robot = settings.robot
         self.transparent = settings.transparent
         self.models = relations.alphabet(settings.relations)

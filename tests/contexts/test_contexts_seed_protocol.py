@@ -165,8 +165,8 @@ def _state(value):
     from engine.settings import Settings
 
     caps = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
-    return {contexts.NAME: value, world.NAME: world.World(adapters={rubble_adapter.ADAPTER: caps}), "settings": Settings(),
-            fold.NEXT_SEQ: 1}  # the seq a decider's first event gets: no fold these tests meet reads it
+    state = fold.state_type([world.SUBSYSTEM, contexts.SUBSYSTEM])
+    return state(contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: caps}), settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
 
 
 def _read_out(seq: int, time_ns: int, robot: tuple[float, float], seen: dict[str, tuple[float, float]]) -> inputs.Input:

@@ -175,8 +175,9 @@ def _state(value=None, offered: bool = True):
     adapters = {}
     if offered:
         adapters[rubble_adapter.ADAPTER] = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
-    return {contexts.NAME: value if value is not None else contexts_view.initial(), world.NAME: world.World(adapters=adapters),
-            "settings": Settings(), fold.NEXT_SEQ: 1}  # the seq a decider's first event gets: no fold met here reads it
+    state = fold.state_type([world.SUBSYSTEM, contexts.SUBSYSTEM])
+    return state(contexts=value if value is not None else contexts_view.initial(), world=world.World(adapters=adapters),
+                 settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
 
 
 def _tutor(state, seq, time_ns, command, *args):

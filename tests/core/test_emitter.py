@@ -72,7 +72,7 @@ def test_a_decider_is_told_the_seq_its_first_event_gets():
     told = []
 
     def decide(state, seq: int, time_ns: int, record) -> list:
-        told.append(state[fold.NEXT_SEQ])
+        told.append(state.next_seq)
         return [Noise(cause=seq)]
 
     engine = Engine(fold.Registry([intake.SUBSYSTEM, NOISE, fold.Subsystem(name="told", initial=lambda: 0,
