@@ -58,3 +58,11 @@ class ReferenceState(msgspec.Struct, frozen=True, omit_defaults=True):
         """This memory with a reference id grounded in a percept (e.g. after findObject found it)."""
         entities = tuple(msgspec.structs.replace(e, percept=percept_id) if e.ref_id == ref_id else e for e in self.entities)
         return msgspec.structs.replace(self, entities=entities)
+
+    def groundings(self) -> dict[str, str]:
+        """Reference id -> the entity (object id) it is bound to, for the bound ones."""
+        return {e.ref_id: e.percept for e in self.entities if e.percept is not None}
+
+    def descriptions(self) -> dict[str, tuple[str, ...]]:
+        """Reference id -> the words that describe it ("red", "block"), for every object reference."""
+        return {e.ref_id: tuple(e.properties) for e in self.entities}

@@ -15,7 +15,7 @@ from typing import Callable
 
 import msgspec
 
-from engine import fold, intake, language, world
+from engine import fold, intake, world
 from engine.fold import Subsystem
 from engine.goals import descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context
@@ -37,10 +37,10 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
     w: world.World = state[world.NAME]
     settings = state.settings
     robot = settings.robot
-    words = state[language.NAME]
-    known = language.groundings(words)
+    refs = state.language.refs  # the discourse memory: what each reference id is bound to and was said as
+    known = refs.groundings()
     known.update(goals.groundings)
-    described = language.descriptions(words)
+    described = refs.descriptions()
 
     def ground(value: str) -> str | None:
         if value in known:
@@ -113,7 +113,7 @@ def _candidates(w: world.World, known: dict[str, str], described: dict[str, tupl
 
 def _kind_words(state, value: str) -> tuple[str, ...]:
     """The words of the value asked about: ('red', 'block') for 'the_red_block' or a reference id."""
-    described = language.descriptions(state[language.NAME])
+    described = state.language.refs.descriptions()
     if value in described:
         return tuple(described[value])
     return tuple(value[len(descriptions.PREFIX):].split("_")) if descriptions.is_description(value) else ()
@@ -132,9 +132,9 @@ def _written_constant(state, goals: Goals) -> Callable[[str], str]:
     """How a learned step keeps a constant: a reference id or a world object id as the
     object's description (it means the same in another session), anything else as it is."""
     w: world.World = state[world.NAME]
-    words = state[language.NAME]
-    known = {**language.groundings(words), **goals.groundings}
-    described = language.descriptions(words)
+    refs = state.language.refs
+    known = {**refs.groundings(), **goals.groundings}
+    described = refs.descriptions()
 
     def written(value: str) -> str:
         entity = known.get(value, value)
@@ -219,11 +219,11 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
     w: world.World = state[world.NAME]
     value = interpreter.asked_about(active)
     words = _kind_words(state, value)
-    words_known = {**language.groundings(state[language.NAME]), **decision.goals.groundings, **decision.new_groundings}
-    candidates = _candidates(w, words_known, language.descriptions(state[language.NAME]), value)
+    refs = state.language.refs
+    words_known = {**refs.groundings(), **decision.goals.groundings, **decision.new_groundings}
+    candidates = _candidates(w, words_known, refs.descriptions(), value)
     question = _which_question(w, words, candidates)
     asked = Predicate("INSTRUCT", (atom(active.by), atom(_robot(state)), Predicate(ANSWER_STEP, (Variable("X9"),))))
-    refs = state[language.NAME].refs
     pending = Pending(semantics=asked, speaker=active.by, variable="X9", properties=words, candidates=candidates)
     said = descriptions.phrase(value) if descriptions.is_description(value) else " ".join(words)
     decision.emit(events.ReferencesResolved(

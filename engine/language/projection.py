@@ -27,12 +27,12 @@ def initial() -> Language:
 
 def groundings(language: Language) -> dict[str, str]:
     """Reference id -> the entity (object id) it is bound to, for the bound ones."""
-    return {e.ref_id: e.percept for e in language.refs.entities if e.percept is not None}
+    return language.refs.groundings()
 
 
 def descriptions(language: Language) -> dict[str, tuple[str, ...]]:
     """Reference id -> the words that describe it ("red", "block"), for every object reference."""
-    return {e.ref_id: tuple(e.properties) for e in language.refs.entities}
+    return language.refs.descriptions()
 
 
 def _resolved(language: Language, seq: int, time_ns: int, event: events.ReferencesResolved) -> Language:

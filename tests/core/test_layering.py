@@ -14,9 +14,9 @@ These hold for imports at any level, inside functions too.
 
 - No import cycle among the engine's packages (`engine.goals`, `engine.language`, ...; each
   module loose in `engine/` counts as one of its own), counting imports inside functions too:
-  a package that imports another only inside a function still needs it. The cycles still there
-  are listed, edge by edge, in `PACKAGE_CYCLE_EDGES`, for their owners to take out; any other
-  edge that closes a cycle fails, and so does a listed edge that no longer does (take it off).
+  a package that imports another only inside a function still needs it. From the bottom:
+  `engine.wording` (schemas only), `engine.nlu`, `engine.goals`, `engine.dialogue`,
+  `engine.language`, then the subsystems that use them.
 - No import cycles among the project's modules, counting module-level imports only (class
   bodies and `try` blocks included; imports inside functions and under `if TYPE_CHECKING:`
   are not, since they run after every module has loaded). `from p import x` imports the module
@@ -154,15 +154,6 @@ def _unit(module: str) -> str:
     return ".".join(parts[:2])
 
 
-# (from package, to package): the imports that still close a cycle, with where they are.
-PACKAGE_CYCLE_EDGES = {
-    ("engine.dialogue", "engine.goals"),  # dialogue.unlearned: the goal manager's phrases
-    ("engine.goals", "engine.language"),  # goals.manager: the language projection's groundings
-    ("engine.language", "engine.dialogue"),  # language.acts, checks, decider: wording, follow-ups, unlearned
-    ("engine.language", "engine.goals"),  # language.checks, known: the action database, phrases
-}
-
-
 def _package_edges() -> dict[tuple[str, str], list[str]]:
     edges: dict[tuple[str, str], list[str]] = {}
     for module, targets in GRAPH.items():
@@ -191,12 +182,18 @@ def _cycle_edges(edges) -> set[tuple[str, str]]:
 
 def test_no_cycle_among_the_engines_packages():
     edges = _package_edges()
-    cycles = _cycle_edges(edges)
-    new = sorted(cycles - PACKAGE_CYCLE_EDGES)
-    assert not new, "imports that close a cycle among the engine's packages:\n" + "\n".join(
-        f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in new)
-    gone = sorted(PACKAGE_CYCLE_EDGES - cycles)
-    assert not gone, f"no longer part of a cycle, take them off PACKAGE_CYCLE_EDGES: {gone}"
+    cycles = sorted(_cycle_edges(edges))
+    assert not cycles, "imports that close a cycle among the engine's packages:\n" + "\n".join(
+        f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in cycles)
+
+
+def test_the_wording_is_a_leaf():
+    """What the robot says is built below every subsystem: engine.wording imports schemas only."""
+    wording = [m for m in MODULES if m == "engine.wording" or m.startswith("engine.wording.")]
+    assert SAID_BUILDER in wording
+    upward = [f"{MODULES[m].relative_to(ROOT)}:{line} imports {t}" for m in wording for t, (line, _) in GRAPH[m].items()
+              if not (t.startswith("schemas") or t.startswith("engine.wording"))]
+    assert not upward, "\n".join(upward)
 
 
 def test_the_package_walk_sees_cycles():
