@@ -1,15 +1,19 @@
-"""Layering (DESIGN.md, Layout): schemas <- engine <- adapters, replay; nothing points up.
+"""Layering (DESIGN.md, Layout): schemas <- engine <- adapters, replay <- cli <- studies <- commands;
+nothing points up.
 
-The modules are read with `ast`, never imported. The rules:
+The modules are read with `ast`, never imported. The layers, from the bottom:
 
-- `schemas/` imports nothing from `engine`, `adapters` or `replay`;
-- `engine/` imports nothing from `adapters` or `replay`, except `engine/cli/`: the command line
-  is the composition root (it wires the engine to a bus, a world and a journal), so it may
-  import every layer;
+- `schemas/` imports nothing from any layer above;
+- `engine/` (but `engine/cli/`) imports nothing from `adapters` or `replay`;
 - `adapters/` imports nothing from `engine` or `replay` (they talk to the engine through the
   bus only), and `replay/` nothing from `adapters`;
-- `studies/` (the seeds' study harnesses: simulated teachers, tutors and their worlds) sits
-  above every layer and below the command line: nothing but `engine/cli/` imports it.
+- the command line, `engine/cli/`, wires the engine to a bus, a world and a journal (`session`)
+  and reads journals (`reading`, `explain`, `plot`, ...): it may import the layers below, never
+  `studies/`;
+- `studies/` (the seeds' study harnesses: simulated teachers, tutors and their worlds) drive
+  the engine through the CLI's wiring, and sit below the commands only;
+- the commands (`engine.cli.main` and `engine.cli.experiments`, which runs the studies) may
+  import every layer, and nothing imports them.
 These hold for imports at any level, inside functions too.
 
 - No import cycle among the engine's packages (`engine.goals`, `engine.language`, ...; each
@@ -41,13 +45,23 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGES = ("schemas", "engine", "adapters", "replay", "studies")
 FORBIDDEN = {  # layer -> layers it must not import
-    "schemas": {"engine", "adapters", "replay", "studies"},
-    "engine": {"adapters", "replay", "studies"},
-    "adapters": {"engine", "replay", "studies"},
-    "replay": {"adapters", "studies"},
-    "studies": set(),
+    "schemas": {"engine", "adapters", "replay", "cli", "studies", "commands"},
+    "engine": {"adapters", "replay", "cli", "studies", "commands"},
+    "adapters": {"engine", "replay", "cli", "studies", "commands"},
+    "replay": {"adapters", "cli", "studies", "commands"},
+    "cli": {"studies", "commands"},
+    "studies": {"commands"},
+    "commands": set(),
 }
-COMPOSITION_ROOT = "engine.cli"
+COMMANDS = ("engine.cli", "engine.cli.__main__", "engine.cli.main", "engine.cli.experiments")
+
+
+def layer(module: str) -> str:
+    if module in COMMANDS:
+        return "commands"
+    if module.startswith("engine.cli."):
+        return "cli"
+    return module.split(".")[0]
 
 
 def _modules() -> dict[str, Path]:
@@ -116,13 +130,19 @@ GRAPH = {module: imports(module) for module in MODULES}
 def test_no_layer_imports_one_above_it():
     wrong = []
     for module, targets in sorted(GRAPH.items()):
-        if module == COMPOSITION_ROOT or module.startswith(COMPOSITION_ROOT + "."):
-            continue
-        banned = FORBIDDEN[module.split(".")[0]]
+        banned = FORBIDDEN[layer(module)]
         for target, (line, _) in sorted(targets.items()):
-            if target.split(".")[0] in banned:
+            if layer(target) in banned:
                 wrong.append(f"{MODULES[module].relative_to(ROOT)}:{line} imports {target}")
     assert not wrong, "\n".join(wrong)
+
+
+def test_the_command_line_has_its_layers():
+    """The CLI is checked too: its wiring and reading sit below the studies, its commands on top."""
+    assert layer("engine.cli.session") == "cli" and layer("engine.cli.reading") == "cli"
+    assert layer("engine.cli.main") == layer("engine.cli.experiments") == "commands"
+    assert "studies" in FORBIDDEN["cli"] and "cli" in FORBIDDEN["engine"]
+    assert any(t.startswith("studies.") for t in GRAPH["engine.cli.experiments"])  # the commands run the studies
 
 
 def test_no_import_cycles_at_module_level():
