@@ -1,5 +1,5 @@
 """Where an agent can set an object down: the shared rule of what it rests on and what it would
-knock (`schemas.placing_geometry`, which the engine's placement decider uses too), and whether
+knock (`common.placing_geometry`, which the engine's placement decider uses too), and whether
 the agent reaches the place.
 """
 
@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from schemas.placing_geometry import (GRIPPER_MAX_WIDTH, PLACE_GAP, UP, Box, close_axes, covers, crowded_by,  # noqa: F401
+from common.placing_geometry import (GRIPPER_MAX_WIDTH, PLACE_GAP, UP, Box, close_axes, covers, crowded_by,  # noqa: F401
                                       footprint, gripper_blocker, half_height, rects_overlap, rest_height,
                                       square_footprint, tcp_above_centre, upright_blocker)
 

@@ -37,7 +37,7 @@ from engine.transparency import relations as rel
 from engine.transparency.placement import best_position
 from schemas import events
 from schemas.directions import split_degree as split_direction
-from schemas.placing_geometry import upright_blocker
+from common.placing_geometry import upright_blocker
 from schemas.execution import Frame
 from schemas.tasks import Relation
 
@@ -283,7 +283,7 @@ def _roomy(obj: str, aim: np.ndarray, start, model: rel.RelationModel, threshold
 
 def _has_room(obj: str, xy: np.ndarray, bodies: Mapping[str, Body]) -> bool:
     """Whether `obj` set down at xy lands clear of every other object and the robot's gripper
-    touches none (the worlds' own rule, `schemas.placing_geometry`), judged where the world is
+    touches none (the worlds' own rule, `common.placing_geometry`), judged where the world is
     asked to put it: xy to the millimetre, as in the location atom, with a margin of its own."""
     thing, xy = bodies[obj], np.round(np.asarray(xy, float), 3)
     others = [(oid, (b.position, b.size)) for oid, b in bodies.items() if not b.agent and oid != obj]

@@ -1,9 +1,11 @@
-"""Layering (DESIGN.md, Layout): schemas <- engine <- adapters, replay <- cli <- studies <- commands;
+"""Layering (DESIGN.md, Layout): schemas <- common <- engine <- adapters, replay <- cli <- studies <- commands;
 nothing points up.
 
 The modules are read with `ast`, never imported. The layers, from the bottom:
 
 - `schemas/` imports nothing from any layer above;
+- `common/` (what the engine and the adapters both use: placing geometry, the term syntax)
+  imports `schemas` only;
 - `engine/` (but `engine/cli/`) imports nothing from `adapters` or `replay`;
 - `adapters/` imports nothing from `engine` or `replay` (they talk to the engine through the
   bus only), and `replay/` nothing from `adapters`;
@@ -43,9 +45,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-PACKAGES = ("schemas", "engine", "adapters", "replay", "studies")
+PACKAGES = ("schemas", "common", "engine", "adapters", "replay", "studies")
 FORBIDDEN = {  # layer -> layers it must not import
-    "schemas": {"engine", "adapters", "replay", "cli", "studies", "commands"},
+    "schemas": {"common", "engine", "adapters", "replay", "cli", "studies", "commands"},
+    "common": {"engine", "adapters", "replay", "cli", "studies", "commands"},
     "engine": {"adapters", "replay", "cli", "studies", "commands"},
     "adapters": {"engine", "replay", "cli", "studies", "commands"},
     "replay": {"adapters", "cli", "studies", "commands"},

@@ -3,8 +3,8 @@ its footprint or the robot's gripper, coming down there, would touch another obj
 
 The one rule the worlds enforce (adapters/tabletop.py, adapters/sim/aim.py for SAPIEN) and the
 engine's placement decider (engine/goals/placing.py) looks ahead with, so a point the engine
-chooses is one the world accepts. It lives in `schemas` because it is part of the contract
-between the two, like a message's bounds: both import it, neither imports the other.
+chooses is one the world accepts. It is part of the contract between the two, like a message's
+bounds: both import it, neither imports the other (it sits below both, in `common`).
 
 Boxes are given as (centre, rotation matrix, half extents): the SAPIEN world with its bodies'
 poses, the kinematic tabletop and the engine with upright boxes. numpy only.
