@@ -15,8 +15,9 @@ import threading
 from typing import NamedTuple
 
 from adapters.client import AdapterClient
+from common.term_syntax import try_parse_term
 from schemas import codec, events, inputs
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 
 class Watch(NamedTuple):

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine.fold import Subsystem
 from schemas import events, inputs
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 NAME = "world"
 

@@ -12,12 +12,13 @@ from __future__ import annotations
 import threading
 from typing import Iterable
 
+from common.term_syntax import try_parse_term
 from engine.goals import phrases
 from engine.journal import Entry
 from engine.settings import Settings
 from engine.wording import generate
 from schemas import events, inputs
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 
 class LiveSession:

@@ -27,11 +27,12 @@ from typing import Iterable
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine.cli.reading import UserError, tracked
 from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 LEXICON_PATH = PROJECT_ROOT / "engine" / "nlu" / "lexicon.toml"

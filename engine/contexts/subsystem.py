@@ -78,6 +78,7 @@ from typing import Any
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
@@ -89,7 +90,7 @@ from engine.contexts.rfid import ReaderModel, strength_from_distance
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.contexts import Selected, Sighting
-from schemas.terms import Constant, Predicate, try_parse_term
+from schemas.terms import Constant, Predicate
 
 READER_SOURCE = "rfid"
 READER_SOURCES = (READER_SOURCE, "sim_rubble")  # read-outs even when no tag was read

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 from typing import Callable
 
+from common.term_syntax import try_parse_term
 from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
 NEAR_M = 0.5  # nearer the robot than this is "close to me"

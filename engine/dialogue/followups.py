@@ -17,10 +17,11 @@ from typing import NamedTuple
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine import world
 from schemas import events
 from schemas.directions import DEGREES, split_degree
-from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, try_parse_term
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 FURTHER = "moveFurther"  # the lexicon's "more", "further", "farther": the last move once more
 DIRECTED = ("moveObject", "look")  # the actions a follow-up goes on with: the last argument is the direction

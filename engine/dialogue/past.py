@@ -9,11 +9,12 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from common.term_syntax import try_parse_term
 from engine.dialogue import memory
 from engine.goals import phrases, placing
 from engine.wording import generate
 from schemas.scripts import IfElse, RepeatUntil, Step
-from schemas.terms import Predicate, Term, try_parse_term
+from schemas.terms import Predicate, Term
 
 LAST = "last"  # askWhy(last): "why did you do that?"
 ANY = "?any"  # an action that fits every one done (what was done last with an object)

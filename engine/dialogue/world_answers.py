@@ -14,10 +14,11 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from common.term_syntax import try_parse_term
 from engine.goals import placing
 from engine.wording import generate
 from engine.wording.said import say
-from schemas.terms import Predicate, Term, try_parse_term
+from schemas.terms import Predicate, Term
 
 SIZE_WORDS = {"big": 1, "large": 1, "huge": 1, "bigger": 1, "biggest": 1, "larger": 1, "largest": 1,
               "small": -1, "little": -1, "tiny": -1, "smaller": -1, "smallest": -1}

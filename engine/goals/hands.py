@@ -12,7 +12,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from schemas.terms import Predicate, try_parse_term
+from common.term_syntax import try_parse_term
+from schemas.terms import Predicate
 
 GRASP = "graspObject"
 KEEP_HOLD = ("findObject", "look", "pointTo", "moveObject")  # primitives that leave the hand as it is

@@ -13,10 +13,11 @@ from typing import Callable, NamedTuple
 
 import msgspec
 
+from common.term_syntax import parse_term, try_parse_term
 from engine.goals import phrases, placing
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
-from schemas.terms import Predicate, Term, atom, match, parse_term, substitute, try_parse_term
+from schemas.terms import Predicate, Term, atom, match, substitute
 from schemas.execution import Active, Frame, Wait
 
 OTHER_AGENT_EFFECTS = "until"  # another agent's effect: wait until it holds or the deadline

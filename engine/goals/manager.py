@@ -15,6 +15,7 @@ from typing import Callable
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine import fold, intake, world
 from engine.fold import Subsystem
 from engine.goals import descriptions, interpreter, learning, phrases, placing, projection
@@ -25,7 +26,7 @@ from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import Pending
-from schemas.terms import Predicate, Variable, atom, try_parse_term
+from schemas.terms import Predicate, Variable, atom
 
 START_LEARNING = "startActionLearning"
 END_LEARNING = "endActionLearning"

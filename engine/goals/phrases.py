@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from typing import Callable, Sequence
 
+from common.term_syntax import try_parse_term
 from engine.goals import placing
 from engine.wording import generate
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 Describe = Callable[[str], str]
 

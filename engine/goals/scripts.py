@@ -28,7 +28,8 @@ from typing import Union
 
 import msgspec
 
-from schemas.terms import Predicate, TermSyntaxError, parse_term
+from common.term_syntax import TermSyntaxError, parse_term
+from schemas.terms import Predicate
 from schemas.scripts import IfElse, Node, RepeatUntil, Script, Step, steps_seed_form, to_text  # noqa: F401 - the text form's printer
 
 

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from schemas.terms import Predicate, Term, Variable, conj, conjuncts, try_parse_term
+from common.term_syntax import try_parse_term
+from schemas.terms import Predicate, Term, Variable, conj, conjuncts
 
 
 def corrected(last: str, correction: Term) -> Term | None:

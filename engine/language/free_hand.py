@@ -12,12 +12,13 @@ robot's hand before it lets go of anything.
 
 from __future__ import annotations
 
+from common.term_syntax import try_parse_term
 from engine import world
 from engine.goals import placing
 from engine.wording import generate
 from schemas import events
 from schemas.scripts import RepeatUntil, Step
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 GRASP = "graspObject"
 LET_GO = ("releaseObject", "placeObject", placing.PUT)

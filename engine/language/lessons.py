@@ -5,10 +5,11 @@ know how to do that." "I will teach you how to pick up the knife.")."""
 
 from __future__ import annotations
 
+from common.term_syntax import try_parse_term
 from engine.language import acts, known
 from engine.wording import generate
 from schemas.tasks import IDLE
-from schemas.terms import Constant, Predicate, Term, try_parse_term
+from schemas.terms import Constant, Predicate, Term
 
 END_LESSON = "endLesson"  # the lexicon's "that's all", "that's how you do it", "and that's it"
 MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparency)

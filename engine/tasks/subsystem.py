@@ -44,6 +44,7 @@ import dataclasses
 import math
 from typing import Callable
 
+from common.term_syntax import try_parse_term
 from engine import language, world
 from engine.goals import descriptions
 from engine.tasks.projection import NAME, PROJECTION, Tasks
@@ -55,7 +56,7 @@ from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract
-from schemas.terms import Predicate, try_parse_term
+from schemas.terms import Predicate
 
 REPOINT_M = 0.01  # a clarification that moves the chosen place further than this points again
 PURPOSES = {"look": "look", "pointTo": "point"}  # the purpose tag of each body goal

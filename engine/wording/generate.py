@@ -378,7 +378,7 @@ _UNMET = {
 
 def condition_unmet(condition: str, describe: Describe = default_describe) -> str:
     """A condition that does not hold, as words: holding(self,cup) -> 'I am not holding the cup'."""
-    from schemas.terms import try_parse_term
+    from common.term_syntax import try_parse_term
 
     term = try_parse_term(condition)
     negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1

@@ -211,11 +211,11 @@ def test_no_cycle_among_the_engines_packages():
 
 
 def test_the_wording_is_a_leaf():
-    """What the robot says is built below every subsystem: engine.wording imports schemas only."""
+    """What the robot says is built below every subsystem: engine.wording imports schemas and common only."""
     wording = [m for m in MODULES if m == "engine.wording" or m.startswith("engine.wording.")]
     assert SAID_BUILDER in wording
     upward = [f"{MODULES[m].relative_to(ROOT)}:{line} imports {t}" for m in wording for t, (line, _) in GRAPH[m].items()
-              if not (t.startswith("schemas") or t.startswith("engine.wording"))]
+              if not t.startswith(("schemas", "common", "engine.wording"))]
     assert not upward, "\n".join(upward)
 
 

@@ -2,7 +2,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from schemas.terms import Constant, Predicate, TermSyntaxError, Variable, conj, match, parse_term, pred
+from common.term_syntax import TermSyntaxError, parse_term
+from schemas.terms import Constant, Predicate, Variable, conj, match, pred
 
 names = st.from_regex(r"[a-z][A-Za-z0-9_]{0,6}", fullmatch=True)
 atoms = st.one_of(names.map(Constant), names.map(lambda n: Variable("?" + n)), st.sampled_from("XYZ").map(Variable))

@@ -7,12 +7,12 @@ import sys
 from hypothesis import given, strategies as st
 
 from adapters.session_script import parse_script
+from common.term_syntax import parse_term
 from engine.cli import session
 from engine.goals import descriptions
 from engine.goals.scripts import parse_scripts, to_text
 from engine.settings import Settings
 from schemas.inputs import ObjectPercept
-from schemas.terms import parse_term
 from tests.goals.conftest import Session
 
 TEACH_TIDY = """

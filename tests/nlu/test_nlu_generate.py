@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from common.term_syntax import parse_term
 from engine.wording.generate import (
     ambiguity_question,
     describe_agent,
@@ -13,7 +14,6 @@ from engine.wording.generate import (
     unknown_action,
     verb,
 )
-from schemas.terms import parse_term
 
 NAMES = {"object_0": "the knife", "object_1": "the plate"}
 

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from common.term_syntax import parse_term
 from engine.nlu import parse
-from schemas.terms import parse_term
 
 
 def load_table() -> dict:

@@ -7,10 +7,10 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, strategies as st
 
+from common.term_syntax import parse_term
 from engine.language import quantified
 from engine.wording import generate
 from schemas import events
-from schemas.terms import parse_term
 from tests.nlu.corpus import Table
 
 

@@ -5,8 +5,9 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from common.term_syntax import parse_term
 from engine.nlu import parse, resolve
-from schemas.terms import Constant, Predicate, conjuncts, parse_term
+from schemas.terms import Constant, Predicate, conjuncts
 
 
 

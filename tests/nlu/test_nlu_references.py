@@ -8,6 +8,7 @@ from pathlib import Path
 import msgspec
 import pytest
 
+from common.term_syntax import parse_term
 from engine.nlu import parse
 from engine.nlu.references import (
     ReferenceState,
@@ -19,7 +20,6 @@ from engine.nlu.references import (
     observe_objects,
     resolve,
 )
-from schemas.terms import parse_term
 
 def load_table() -> dict:
     """The utterance table next to this file."""

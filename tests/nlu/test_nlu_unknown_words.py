@@ -231,7 +231,7 @@ def test_a_manner_word_before_or_after_a_command_is_taken_out_and_the_rest_parse
 def test_a_discourse_memory_journaled_before_suggestions_reads_and_encodes_as_it_was():
     from schemas import codec
     from schemas.references import Pending, ReferenceState
-    from schemas.terms import parse_term
+    from common.term_syntax import parse_term
 
     old = ReferenceState(pending=Pending(parse_term("INSTRUCT(human,self,graspObject(self,X))"), "human", "X", (), ("knife",)))
     event = events.ReferencesResolved(cause=1, status="ambiguous", memory=old)
