@@ -8,15 +8,19 @@ precondition observed false ("the cup is out of your reach") is then the only re
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import msgspec
 
-from engine import world
 from engine.fold import Subsystem
 from engine.goals import phrases, placing, projection
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.directions import split_degree
+
+if TYPE_CHECKING:
+    from engine.state import State
 
 NAME = "speech"
 OK = "Ok."
@@ -45,13 +49,13 @@ def _fold_observation(value: Acknowledgements, seq: int, time_ns: int, event: ev
                             acknowledged_at=(value.acknowledged_at + ((event.goal_id, seq),))[-KEPT:])
 
 
-def _record(state, goal_id: int) -> projection.GoalRecord | None:
-    return state[projection.NAME].records.get(str(goal_id))
+def _record(state: State, goal_id: int) -> projection.GoalRecord | None:
+    return state.goals.records.get(str(goal_id))
 
 
-def _waiting_on_another(state, seq: int, time_ns: int, event: events.ObservationRequested) -> list:
+def _waiting_on_another(state: State, seq: int, time_ns: int, event: events.ObservationRequested) -> list:
     record = _record(state, event.goal_id)
-    if record is None or (event.goal_id, seq) not in state[NAME].acknowledged_at:
+    if record is None or (event.goal_id, seq) not in state.speech.acknowledged_at:
         return []
     return [say(seq, OK, record.by)]
 
@@ -61,7 +65,7 @@ _SIDEWAYS = {"left": "to the left", "right": "to the right"}
 _DEGREE_WORDS = {0.5: " a bit", 2.0: " a lot"}
 
 
-def _moving_held(state, seq: int, time_ns: int, event: events.ActionRequested) -> list:
+def _moving_held(state: State, seq: int, time_ns: int, event: events.ActionRequested) -> list:
     """'Move it to the left.' of a held object: the robot's left (a placement's is the person's,
     and says so), said when the move is asked of the world for the person's own move."""
     record = _record(state, event.goal_id)
@@ -70,27 +74,27 @@ def _moving_held(state, seq: int, time_ns: int, event: events.ActionRequested) -
     direction, scale = split_degree(event.args[1])
     if direction not in _SIDEWAYS:
         return []
-    what = generate.object_phrase(state[world.NAME].objects, event.args[0])
+    what = generate.object_phrase(state.world.objects, event.args[0])
     return [say(seq, generate.moving_held(what + _DEGREE_WORDS.get(scale, ""), _SIDEWAYS[direction]), record.by)]
 
 
-def _succeeded(state, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
+def _succeeded(state: State, seq: int, time_ns: int, event: events.GoalSucceeded) -> list:
     record = _record(state, event.goal_id)
-    announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state[NAME].awaiting
+    announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state.speech.awaiting
     if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
     return [say(seq, OK, record.by)]
 
 
-def _failed(state, seq: int, time_ns: int, event: events.GoalFailed) -> list:
+def _failed(state: State, seq: int, time_ns: int, event: events.GoalFailed) -> list:
     record = _record(state, event.goal_id)
     if record is not None and record.announce == "never" or not event.reason:
         return []
-    if event.code == "cancelled" and projection.an_earlier_one_failed(state[projection.NAME], event.goal_id):
+    if event.code == "cancelled" and projection.an_earlier_one_failed(state.goals, event.goal_id):
         return []  # dropped after the failure of a goal before it in the same utterance: that failure was said
     to = record.by if record else ""
     said = [say(seq, generate.ended(event.reason), to)]
-    learning = state[projection.NAME].learning
+    learning = state.goals.learning
     if learning and event.code not in ("unknown_action", "learning", "cancelled"):
         said.append(say(seq, phrases.step_not_added(learning[-1].name), to))
     return said
