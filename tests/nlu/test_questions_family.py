@@ -74,7 +74,7 @@ def test_a_negated_claim_is_judged_the_other_way_round(table, a, relation, b):
 
 
 def parse_claim(text: str):
-    from schemas.terms import parse_term
+    from common.term_syntax import parse_term
 
     return parse_term(text)
 
