@@ -53,6 +53,9 @@ class ReferenceState(msgspec.Struct, frozen=True, omit_defaults=True):
     next_object: int = 0
     vision_types: tuple[str, ...] = ()
     pending: Pending | None = None
+    # Where each agent is (an agent's id, its place as placing takes it): brought up to date
+    # before each resolution and, like the percepts, never journaled.
+    places: tuple[Percept, ...] = ()
 
     def bound(self, ref_id: str, percept_id: str) -> "ReferenceState":
         """This memory with a reference id grounded in a percept (e.g. after findObject found it)."""

@@ -9,6 +9,7 @@ import msgspec
 
 from engine import world
 from engine.dialogue import followups, unanswerable, unlearned
+from engine.goals import placing
 from engine.language import acts, focused, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
@@ -25,6 +26,8 @@ def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))
                for _, o in sorted(w.objects.items())]
     refs = nlu.observe_objects(refs, objects)
+    bodies = placing.bodies({}, w.agents, robot)  # where placing takes each agent to be
+    refs = nlu.observe_agents(refs, [(aid, b.position) for aid, b in bodies.items()])
     for agent_id in sorted(w.agents):
         a = w.agents[agent_id]
         if all(x.id != agent_id for x in refs.agents):

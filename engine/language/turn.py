@@ -74,7 +74,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             semantics=str(resolution.semantics) if resolution.semantics is not None else "",
             bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
             question=resolution.question, reason=resolution.reason,
-            memory=msgspec.structs.replace(refs, percepts=())))
+            memory=msgspec.structs.replace(refs, percepts=(), places=())))
 
     def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""

@@ -31,6 +31,7 @@ from typing import Callable
 import msgspec
 
 from engine.nlu import grounding as grounding_
+from engine.nlu import positions
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substitute, variables
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
@@ -38,8 +39,11 @@ from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, 
 SPATIAL = ("left", "right", "middle")
 QUANTITY = ("every",)  # "every cup", "both cups": each of them (count_N: that many)
 PLURAL = "plural"  # "the cups": of that kind, one of them asked about when several are seen
-RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_constraints`)
+RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_fits`)
+MOST, ANCHOR = "most", "anchor"  # "closest to you", "second from the left"; "the nearest cup to me" (from what)
+RANK = "rank_"  # "the second block from the left": rank_2(X)
 OTHER = "other"  # "the other one": of the kind of the thing in focus, not that thing
+SEEN = "seen"  # "the block that is on the table", "the cups you see": only that it is in sight
 ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
 STM_SIZE = 8
 
@@ -68,6 +72,12 @@ def observe_objects(state: ReferenceState, objects: list[tuple]) -> ReferenceSta
 
 def _percept_of(oid: str, type_: str, colour: str, position, size=(), holder: str = "") -> Percept:
     return Percept(oid, type_, colour, tuple(float(v) for v in position), tuple(float(v) for v in size), holder or "")
+
+
+def observe_agents(state: ReferenceState, places: list[tuple[str, tuple]]) -> ReferenceState:
+    """Where each agent is, (id, (x, y, z)), for what is said of a thing relative to one."""
+    found = tuple(Percept(aid, "agent", "", tuple(float(v) for v in pos[:3])) for aid, pos in sorted(places))
+    return msgspec.structs.replace(state, places=found)
 
 
 def add_agent(state: ReferenceState, agent_id: str, types: tuple[str, ...] = ("agent",)) -> ReferenceState:
@@ -171,7 +181,7 @@ def _kind(props: tuple[str, ...]) -> tuple[str, ...]:
 
 
 def _is_marker(prop: str) -> bool:
-    return prop in QUANTITY or prop == PLURAL or prop.startswith("count_") or prop in _size_words()
+    return (prop in QUANTITY or prop in (PLURAL, SEEN) or prop.startswith(("count_", RANK)) or prop in _size_words())
 
 
 def _size_words() -> dict[str, tuple[str, bool, str]]:
@@ -226,21 +236,44 @@ class _Outcome(msgspec.Struct, frozen=True):
 
 
 class Fits(msgspec.Struct, frozen=True):
-    """What a noun's modifiers require of a percept: each (relation, reference percept) or
-    (holding, agent); strictly by the relation models, loosely as people say it."""
+    """What a noun's modifiers require of a percept: each (relation, reference percept), each
+    (relation, agent) side, or (holding, agent); strictly by the relation models, loosely as
+    people say it; and the superlatives that pick among those that fit (`positions`)."""
 
     related: tuple[tuple[str, Percept | None], ...] = ()
     holders: tuple[str, ...] = ()
     said: str = "like that"
+    sides: tuple[tuple[str, positions.Anchor], ...] = ()  # "in front of you", "to my left"
+    ranks: tuple[tuple[str, positions.Anchor], ...] = ()  # "closest to you", "furthest to the left"
+    anchor: positions.Anchor | None = None  # "the nearest cup to me": whom "nearest" is said from
 
     def _held(self, p: Percept) -> bool:
         return all(p.holder == h for h in self.holders)
 
+    def _on_sides(self, p: Percept) -> bool:
+        return all(positions.on_side(r, p, a) for r, a in self.sides)
+
     def strictly(self, p: Percept) -> bool:
-        return self._held(p) and all(t is not None and grounding_.related(r, p, t) for r, t in self.related)
+        return self._held(p) and self._on_sides(p) and all(
+            t is not None and grounding_.related(r, p, t) for r, t in self.related)
 
     def loosely(self, p: Percept) -> bool:
-        return self._held(p) and all(t is not None and grounding_.loosely(r, p, t) for r, t in self.related)
+        return self._held(p) and self._on_sides(p) and all(
+            t is not None and grounding_.loosely(r, p, t) for r, t in self.related)
+
+    def roughly(self, p: Percept) -> bool:
+        """On the relation's side of its thing at all, in the person's view (left, right, in
+        front, behind); the other relations as loosely."""
+        return self._held(p) and self._on_sides(p) and all(
+            t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
+            for r, t in self.related)
+
+    def furthest_that_way(self, percepts: list[Percept]) -> list[str]:
+        """Of those roughly on that side, the one furthest that way of the (first) thing."""
+        side = next(((r, t) for r, t in self.related if t is not None and r in positions.SIDES), None)
+        if side is None or len(percepts) < 2:
+            return [p.id for p in percepts]
+        return positions.most_beyond(side[0], percepts, side[1])
 
     def nearest(self, percepts: list[Percept]) -> list[str]:
         """Of those fitting loosely, the nearest to the (first) thing they are related to."""
@@ -249,6 +282,17 @@ class Fits(msgspec.Struct, frozen=True):
             return [p.id for p in percepts]
         ranked = sorted(percepts, key=lambda p: (grounding_.distance(p, target), p.id))
         return [ranked[0].id]
+
+    def picked(self, percepts: list[Percept], rank: int, count: int) -> list[str]:
+        """Of those that fit, the one most squarely on each side said, then the superlatives'."""
+        for relation, anchor in self.sides:
+            keep = set(positions.most_on_side(relation, percepts, anchor))
+            percepts = [p for p in percepts if p.id in keep]
+        for i, (measure, anchor) in enumerate(self.ranks):
+            last = i == len(self.ranks) - 1  # "the second ...", "the two ..." go with the last said
+            keep = set(positions.ranked(percepts, measure, anchor, rank if last else 1, count if last else 1))
+            percepts = [p for p in percepts if p.id in keep]
+        return [p.id for p in percepts]
 
 
 def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" = None) -> tuple[ReferenceState, _Outcome]:
@@ -267,7 +311,13 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     seen = [p.id for p in alike if fits is None or fits.strictly(p)]
     if fits is not None and not seen:
         seen = fits.nearest([p for p in alike if fits.loosely(p)])
+    if fits is not None and not seen:  # "the block left of the blue block": the one that is most that way
+        seen = fits.furthest_that_way([p for p in alike if fits.roughly(p)])
+    fits, props = _anchored(fits, props)
     seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
+    if fits is not None and (fits.sides or fits.ranks):
+        seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
+                           _count(props) if every else 1)
     if fits is not None and not seen:
         none = f"no {_said(kind)}" if _kind(kind) and set(kind) - {"object"} else "nothing"
         return state, _Outcome("failed", reason=f"I see {none} {fits.said}")
@@ -283,6 +333,27 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         return state, _Outcome("ambiguous", candidates=tuple(seen))
     state, rid = _new_entity(state, props, None)
     return state, _Outcome("resolved", rid, hypothesised=True)
+
+
+def _anchored(fits: "Fits | None", props: tuple[str, ...]) -> tuple["Fits | None", tuple[str, ...]]:
+    """'The nearest cup to me': a distance word said from someone is a superlative from them."""
+    if fits is None or fits.anchor is None:
+        return fits, props
+    sizes = _size_words()
+    said = [w for w in props if w in sizes and sizes[w][0] == "distance"]
+    if not said:
+        return fits, props
+    measure = "far" if sizes[said[0]][1] else "near"
+    ranks = fits.ranks + ((measure, fits.anchor),)
+    return msgspec.structs.replace(fits, ranks=ranks), tuple(p for p in props if p not in said)
+
+
+def _rank(props: tuple[str, ...]) -> int:
+    return next((int(p[len(RANK):]) for p in props if p.startswith(RANK) and p[len(RANK):].isdigit()), 1)
+
+
+def _count(props: tuple[str, ...]) -> int:
+    return next((int(p[6:]) for p in props if p.startswith("count_") and p[6:].isdigit()), 1)
 
 
 def _said(kind: tuple[str, ...]) -> str:
@@ -416,10 +487,19 @@ def _run(
 
 
 def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
-    """The variables in order, those a constraint picks among after the ones it refers to
-    ("the spoon beside the cup": the cup first)."""
-    picked = [a.name for c in limits for a in c.args[1:2] if isinstance(a, Variable)]
-    return [v for v in order if v not in picked] + [v for v in order if v in picked]
+    """The variables in order, each a constraint picks among after the ones it refers to ("the
+    spoon beside the cup": the cup first; "the block left of the cup that is closest to you":
+    the cup, picked by its own superlative, before the block)."""
+    after: dict[str, set[str]] = {v: set() for v in order}
+    for c in limits:
+        picked, refers = c.args[1] if len(c.args) > 1 else None, c.args[2] if len(c.args) > 2 else None
+        if isinstance(picked, Variable) and isinstance(refers, Variable) and picked.name in after:
+            after[picked.name].add(refers.name)
+    picked_any = {a.name for c in limits for a in c.args[1:2] if isinstance(a, Variable)}
+    depth = {v: 0 if v not in picked_any else 1 for v in order}
+    for _ in order:  # a chain of references is no longer than the variables
+        depth = {v: max([depth[v]] + [depth.get(r, 0) + 1 for r in after[v] if r != v]) for v in order}
+    return sorted(order, key=lambda v: (depth[v], order.index(v)))
 
 
 def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: dict[str, str], speaker: str) -> Fits | None:
@@ -427,22 +507,62 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
     mine = [c for c in limits if len(c.args) >= 2 and c.args[1] == Variable(var)]
     if not mine:
         return None
-    related, holders, said = [], [], []
+    related, holders, said, sides, ranks, anchor = [], [], [], [], [], None
     for c in mine:
         if c.name == HOLDING:
             holders.append(str(c.args[0]))
             said.append("in your hand" if str(c.args[0]) == "self" else "in your own hand")
-        elif c.name == RELATED and len(c.args) == 3:
-            other = c.args[2]
+        elif c.name == ANCHOR and len(c.args) == 3:
+            anchor = _anchor(state, c.args[2], bindings)
+        elif c.name in (RELATED, MOST) and len(c.args) == 3:
+            relation, other = str(c.args[0]), c.args[2]
+            place = _anchor(state, other, bindings)
+            if c.name == MOST or (place is not None and place.agent and relation == "next_to"):
+                if place is not None:
+                    ranks.append(("near" if relation == "next_to" else relation, place))
+                said.append(f"{_MOST_SAID.get(relation, relation)} {_named(state, other, bindings, speaker)}")
+                continue
+            if place is not None and place.agent:  # "in front of you", "to my left": in that agent's view
+                sides.append((relation, place))
+                said.append(f"{relation.replace('_', ' ')} {_named(state, other, bindings, speaker)}")
+                continue
             ref = bindings.get(other.name) if isinstance(other, Variable) else str(other)
             target = _percept(state, grounding(state, ref)) if ref else None
             if target is None and not isinstance(other, Variable):
-                continue  # "in front of you": an agent's place is not a percept's; not checked
-            related.append((str(c.args[0]), target))
-            e = entity(state, ref) if ref else None
-            named = target.type if target else _said(_kind(e.properties)) if e else "thing"
-            said.append(f"{str(c.args[0]).replace('_', ' ')} the {named.replace('_', ' ')}")
-    return Fits(tuple(related), tuple(holders), " and ".join(said))
+                continue  # an agent whose place is not known: not checked
+            related.append((relation, target))
+            said.append(f"{relation.replace('_', ' ')} {_named(state, other, bindings, speaker)}")
+    return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor)
+
+
+_MOST_SAID = {"near": "closest to", "next_to": "closest to", "far": "furthest from", "left": "furthest to the left of",
+              "right": "furthest to the right of", "front": "furthest in front of", "back": "furthest behind"}
+
+
+def _anchor(state: ReferenceState, other: Term, bindings: dict[str, str]) -> positions.Anchor | None:
+    """Where a relation is said from: an agent's place in its view, or a seen thing's place in
+    the person's view."""
+    if isinstance(other, Variable):
+        ref = bindings.get(other.name)
+        target = _percept(state, grounding(state, ref)) if ref else None
+        return positions.anchor_of(target, robot=False, agent=False) if target is not None else None
+    place = next((p for p in state.places if p.id == str(other)), None)
+    if place is None:
+        return None
+    agent = next((a for a in state.agents if a.id == place.id), None)
+    return positions.anchor_of(place, robot=agent is not None and "robot" in agent.types)
+
+
+def _named(state: ReferenceState, other: Term, bindings: dict[str, str], speaker: str) -> str:
+    """The thing or agent a relation is said to, in the person's words ("the plate", "you", "me")."""
+    if not isinstance(other, Variable):
+        return "you" if str(other) == "self" else "me" if str(other) == speaker else str(other)
+    ref = bindings.get(other.name)
+    target = _percept(state, grounding(state, ref)) if ref else None
+    e = entity(state, ref) if ref else None
+    said = _kind(e.properties) if e else ()  # as the person said it ("the red block"), else what it is
+    named = _said(said) if said else target.type if target else "thing"
+    return f"the {named.replace('_', ' ')}"
 
 
 def _attend(state: ReferenceState, ids: list[str]) -> ReferenceState:

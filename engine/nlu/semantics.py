@@ -86,8 +86,9 @@ def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> 
 
 
 #: Conjuncts that a noun's modifiers put on its referent: related(REL,X,Y) ("the spoon beside
-#: the cup") and holding(AGENT,X) ("the one in your hand"); they pick the referent, then go.
-CONSTRAINTS = ("related", "holding")
+#: the cup") and holding(AGENT,X) ("the one in your hand"); most(MEASURE,X,REF) ("the block
+#: closest to you") and anchor(from,X,REF) ("the nearest cup to me"): they pick the referent, then go.
+CONSTRAINTS = ("related", "holding", "most", "anchor")
 
 
 def split_content(content: Term) -> tuple[Term, list[Predicate]]:
