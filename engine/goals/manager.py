@@ -484,7 +484,7 @@ def _cancel(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = 
         return
     top = decision.goals.learning[-1]
     decision.emit(events.LearningAbandoned(cause=decision.seq, name=top.name, reason="the teacher cancelled it"))
-    _say(decision, speaker, phrases.abandoned(top.name))
+    _say(decision, speaker, phrases.abandoned(top.name, bool(top.steps)))
 
 
 def _restart(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = "") -> None:

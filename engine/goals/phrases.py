@@ -138,7 +138,9 @@ def nothing_to_cancel() -> str:
     return "There is nothing to cancel: I am not doing or learning anything."
 
 
-def abandoned(name: str) -> str:
+def abandoned(name: str, shown: bool = True) -> str:
+    if not shown:
+        return f"Ok, I will not learn how to {verb(name)}: you have not shown me any steps."
     return f"Ok, I will not learn how to {verb(name)}; I forgot the steps you showed me."
 
 

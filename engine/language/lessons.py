@@ -11,6 +11,7 @@ from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term, try_parse_term
 
 END_LESSON = "endLesson"  # the lexicon's "that's all", "that's how you do it", "and that's it"
+CANCEL = "cancelActing"  # the goal manager's command that abandons the lesson open
 MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparency)
 
 
@@ -24,10 +25,15 @@ def closes(state, semantics: Term) -> bool:
 
 def closing(state, semantics: Predicate) -> Term | None:
     """'That's all.': endActionLearning of the lesson open, as if its action had been named;
-    None when no action is being taught."""
+    None when no action is being taught. A lesson shown no steps, with nothing running, is
+    closed as the person says it is over: abandoned, with nothing learned and nothing lost (the
+    action it would have replaced stays as it was)."""
     if not _action_lesson_open(state):
         return None
-    top = state["goals"].learning[-1]
+    goals = state["goals"]
+    top = goals.learning[-1]
+    if not top.steps and goals.active is None and not goals.queued:
+        return Predicate("INSTRUCT", semantics.args[:2] + (Constant(CANCEL),))
     action = Predicate(top.name, tuple(Constant(v) for v in top.inputs))
     return Predicate("INSTRUCT", semantics.args[:2] + (Predicate(acts.LEARNING_GOALS[1], (action,)),))
 

@@ -7,7 +7,7 @@ import msgspec
 
 from engine import world
 from engine.goals import placing
-from engine.language import acts, checks, corrections, known, projection
+from engine.language import acts, checks, corrections, known, projection, retries
 from engine.wording import generate
 from schemas import events
 from schemas.references import ReferenceState
@@ -23,6 +23,8 @@ class Replies:
     def reply(self, refs: ReferenceState, parsed, language: projection.Language) -> None:
         content = corrections.correction_first(parsed.semantics.args[2])
         pending = refs.pending
+        if pending is not None and pending.properties == (retries.MISTAKE,) and self.answer_to_mistake(refs, content):
+            return  # "What should I do instead?" "The blue one."
         if pending is None and language.last_command and corrections.says_other(content):
             content = corrections.as_correction(content)  # "The other one.", asked nothing: the last reference
         core = conjuncts(content)[0]

@@ -10,6 +10,7 @@ from schemas.terms import Constant, Predicate, Term
 
 HAND_OVER = "pass"  # the lexicon's action of handing something over ("hand", "give", "bring")
 GRASP = "graspObject"
+PUT = "putObject"  # a placement (engine/goals/placing.py): "take the cup to me" is one next to the speaker
 
 
 def announced(state, semantics: Term, describe_entity) -> Term:
@@ -24,12 +25,24 @@ def announced(state, semantics: Term, describe_entity) -> Term:
     actor = str(core.args[0])
     if actor != robot and actor in w.agents and core.name not in acts.LEARNING_GOALS:
         return _will(semantics, core)
+    to = _to_an_agent(w, core, robot)
+    if to is not None and (hand_over := _learned_hand_over(state)) is not None:  # "take the cup to me": hand it over
+        return Predicate(semantics.name, semantics.args[:2] + (Predicate(hand_over, (Constant(robot), Constant(to), core.args[1])),))
     hand_over = _learned_hand_over(state) if core.name == GRASP and core.arity == 2 and actor == robot else None
     if hand_over is not None:
         holder = _holder(w, describe_entity(str(core.args[1])))
         if holder is not None and holder != robot:
             return _will(semantics, Predicate(hand_over, (Constant(holder), Constant(robot), core.args[1])))
     return semantics
+
+
+def _to_an_agent(w: world.World, core: Predicate, robot: str) -> str | None:
+    """The agent a robot's placement next to an agent brings its object to ("take the cup to
+    me", "carry the knife over to Ada"), or None."""
+    if core.name != PUT or core.arity != 4 or str(core.args[0]) != robot or str(core.args[2]) != "next_to":
+        return None
+    to = str(core.args[3])
+    return to if to != robot and to in w.agents else None
 
 
 def _will(semantics: Predicate, action: Predicate) -> Predicate:

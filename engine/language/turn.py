@@ -9,7 +9,8 @@ import msgspec
 
 from engine import world
 from engine.goals import hands, phrases
-from engine.language import acts, aliases, checks, free_hand, lessons, pronouns, quantified, replies, roles, unknown_words
+from engine.language import (acts, aliases, checks, free_hand, lessons, pronouns, quantified, replies, retries, roles,
+                             unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -28,7 +29,7 @@ class Heard(NamedTuple):
     parts: int  # the commands the utterance holds
 
 
-class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions):
+class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
@@ -85,6 +86,13 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if acts.core_name(semantics) == acts.UNDO_STEP and self._showing_a_task():  # "undo that": the last clarification
             self._take_back_clarification()
             return refs, True
+        if acts.core_name(semantics) == retries.MISTAKE:  # "You made a mistake, try again."
+            return self.mistake(refs)
+        if acts.core_name(semantics) == retries.NOT_NEEDED:  # "No, that is not needed."
+            handled = self.not_needed(refs, semantics)
+            if isinstance(handled, tuple):
+                return handled
+            semantics = handled
         if lessons.closes(self.state, semantics):  # "That's all.": the lesson open ends
             closing = lessons.closing(self.state, semantics)
             if closing is None:

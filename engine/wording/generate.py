@@ -120,6 +120,16 @@ def which_answer(direction: bool = False, place: bool = False) -> str:
     return "Which way?" if direction else "Where should I put it?" if place else "Which one do you mean?"
 
 
+def what_instead() -> str:
+    """'You made a mistake': what the robot asks (engine/language/retries.py)."""
+    return "Sorry. What should I do instead?"
+
+
+def doing_nothing_with(thing: str) -> str:
+    """'That is not needed', with no task shown: nothing is kept as a rule, so it says so."""
+    return f"Noted: I am not doing anything with {thing}."
+
+
 def dropped_question(verb_words: str) -> str:
     """A no to the robot's own question: the question, and what it asked for, are dropped."""
     return f"Ok, I will not {verb_words} anything then." if verb_words else "Ok, I will leave it."

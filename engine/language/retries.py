@@ -1,0 +1,88 @@
+"""Corrections that say what was wrong rather than what is right: "you made a mistake, try
+again" (while teaching, the step just taught is taken back; otherwise the robot asks what it
+should do instead, and an answer such as "the blue one" re-targets the last command), and "no,
+that is not needed" (while a task is shown, the task learner's "forget" of that object; otherwise
+the robot says it is doing nothing with it: nothing is kept as a rule)."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine.wording import generate
+from engine.language import acts, corrections, projection
+from schemas import events
+from schemas.references import Pending, ReferenceState
+from schemas.tasks import IDLE
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, try_parse_term
+
+MISTAKE = "mistakeMade"  # the lexicon's "you made a mistake", "that was a mistake, try again"
+NOT_NEEDED = "notNeeded"  # the lexicon's "that is not needed", "the cup is not one of the objects needed"
+FORGET = "forget"  # the task learner's clarification (engine/tasks)
+
+
+class Retries:
+    """How `turn.Turn` takes a mistake said and a thing said not to be needed."""
+
+    def mistake(self, refs: ReferenceState) -> tuple[ReferenceState, bool]:
+        """'You made a mistake.': the step just taught taken back (the goal manager says which),
+        else the question what to do instead; the turn stops either way."""
+        if self._taught_last():
+            self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                     command=acts.UNDO_STEP))
+            return refs, False
+        last = try_parse_term(self.state[projection.NAME].last_command)  # what the answer re-targets
+        asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),
+                                                                                 Constant(MISTAKE)))
+        refs = msgspec.structs.replace(refs, pending=Pending(asked, self.speaker, "", (MISTAKE,), ()))
+        self.record(refs, self.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="the last thing done was wrong"))
+        self.say(generate.what_instead())
+        return refs, False
+
+    def answer_to_mistake(self, refs: ReferenceState, content: Term) -> bool:
+        """The answer to 'What should I do instead?': a description ("the blue one") re-targets
+        the command that went wrong, as a correction does; a yes or a no drops the question.
+        False when the answer is something else (a command, taken as one)."""
+        pending = refs.pending
+        refs = msgspec.structs.replace(refs, pending=None)
+        core = conjuncts(content)[0]
+        if isinstance(core, Constant):
+            self.record(refs, self.nlu.Resolution("failed", reason="the question was answered"))
+            self.say(generate.dropped_question(""))
+            return True
+        if not isinstance(core, Variable):
+            return False
+        corrected = corrections.corrected(str(pending.semantics), corrections.as_correction(content))
+        if corrected is None:
+            self.record(refs, self.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="nothing to re-target"))
+            self.say(generate.what_instead())
+            return True
+        mark = len(self.out)
+        self.command(refs, corrected)
+        self._put_back_before_grasping(mark)
+        return True
+
+    def not_needed(self, refs: ReferenceState, semantics: Predicate) -> tuple[ReferenceState, bool] | Term:
+        """'That is not needed': while a task is shown or taught, the semantics as the task
+        learner's forget; otherwise resolved and answered, with nothing changed."""
+        if self._showing_a_task() or self._teaching_a_task():
+            return _renamed(semantics, FORGET)
+        before = refs
+        refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        if resolution.status != "resolved":
+            return self.resolved(before, refs, resolution)
+        self.record(refs, resolution)
+        core = acts.core(resolution.semantics)
+        thing = self._describer(refs)(str(core.args[0])) if core is not None and core.args else "it"
+        self.say(generate.doing_nothing_with(thing))
+        return refs, True
+
+    def _teaching_a_task(self) -> bool:
+        tasks = self.state.get(acts.TASKS)
+        return getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE
+
+
+def _renamed(semantics: Predicate, name: str) -> Predicate:
+    """INSTRUCT(h,self,notNeeded(X) ∧ ...) -> INSTRUCT(h,self,forget(X) ∧ ...)."""
+    core, *rest = conjuncts(semantics.args[2])
+    core = Predicate(name, core.args) if isinstance(core, Predicate) else core
+    return Predicate(semantics.name, semantics.args[:2] + (conj([core, *rest]),))
