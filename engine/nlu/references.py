@@ -308,16 +308,7 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     every = any(p in QUANTITY for p in props)
     bound = set() if every or fits is not None else {e.percept for e in state.entities if e.percept is not None}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
-    seen = [p.id for p in alike if fits is None or fits.strictly(p)]
-    if fits is not None and not seen:
-        seen = fits.nearest([p for p in alike if fits.loosely(p)])
-    if fits is not None and not seen:  # "the block left of the blue block": the one that is most that way
-        seen = fits.furthest_that_way([p for p in alike if fits.roughly(p)])
-    fits, props = _anchored(fits, props)
-    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
-    if fits is not None and (fits.sides or fits.ranks):
-        seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
-                           _count(props) if every else 1)
+    seen = _fitting(state, alike, props, fits, every)
     if fits is not None and not seen:
         none = f"no {_said(kind)}" if _kind(kind) and set(kind) - {"object"} else "nothing"
         return state, _Outcome("failed", reason=f"I see {none} {fits.said}")
@@ -333,6 +324,24 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         return state, _Outcome("ambiguous", candidates=tuple(seen))
     state, rid = _new_entity(state, props, None)
     return state, _Outcome("resolved", rid, hypothesised=True)
+
+
+def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...], fits: "Fits | None",
+             every: bool = False) -> list[str]:
+    """The ids of the percepts of the kind said that its modifiers pick: those that fit the
+    relation models, else loosely, else roughly on that side; then by left or right, size, an
+    agent's side and the superlatives."""
+    seen = [p.id for p in alike if fits is None or fits.strictly(p)]
+    if fits is not None and not seen:
+        seen = fits.nearest([p for p in alike if fits.loosely(p)])
+    if fits is not None and not seen:  # "the block left of the blue block": the one that is most that way
+        seen = fits.furthest_that_way([p for p in alike if fits.roughly(p)])
+    fits, props = _anchored(fits, props)
+    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
+    if fits is not None and (fits.sides or fits.ranks):
+        seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
+                           _count(props) if every else 1)
+    return seen
 
 
 def _anchored(fits: "Fits | None", props: tuple[str, ...]) -> tuple["Fits | None", tuple[str, ...]]:
@@ -603,15 +612,35 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
         return state, Resolution("ambiguous", question=_question(state, pending.properties, list(pending.candidates)),
                                  reason="the answer was not understood")
     content = term.args[2] if isinstance(term, Predicate) and term.name in ACTS and term.arity == 3 else term
-    described = [p.name for p in conjuncts(content)[1:] if isinstance(p, Predicate) and p.arity == 1 and p.name not in GIVENNESS]
-    kind = set(_kind(tuple(described)))
-    ids = [c for c in pending.candidates if (p := _percept(state, c)) is not None and kind <= _percept_props(p)]
-    ids = _spatial_pick(state, ids, [d for d in described if d in SPATIAL])
+    core = conjuncts(content)[0]
+    mine = [p for p in conjuncts(content)[1:] if isinstance(p, Predicate) and p.arity == 1 and p.args[0] == core]
+    described = tuple(p.name for p in mine if p.name not in GIVENNESS)
+    kind = set(_kind(described))
+    alike = [p for c in pending.candidates if (p := _percept(state, c)) is not None and kind <= _percept_props(p)]
+    state, fits = _answer_fits(state, content, core, pending.speaker)
+    ids = _fitting(state, alike, described, fits)
     if len(ids) != 1:
         why = "none of them fits" if not ids else "more than one still fits"
         return state, Resolution("ambiguous", question=_question(state, pending.properties, ids or list(pending.candidates)),
                                  reason=f"the answer did not single one out: {why}")
     return settle(state, ids[0])
+
+
+def _answer_fits(state: ReferenceState, content: Term, core: Term, speaker: str) -> tuple[ReferenceState, Fits | None]:
+    """What an answer's modifiers require of the candidate ("the one closest to you", "the one
+    next to the cup"): the things they refer to resolved first, as in a command."""
+    if not isinstance(core, Variable):
+        return state, None
+    limits = constraints(content)
+    _, refs = split_content(content)
+    bindings: dict[str, str] = {}
+    for var, given, props in _descriptions(refs, _constrained_last(_ordered_variables(core, refs), limits)):
+        if var == core.name:
+            continue
+        state, out = _resolve_one(state, given, props, fits=_fits(state, limits, var, bindings, speaker))
+        if out.status == "resolved":
+            bindings[var] = out.ref_id
+    return state, _fits(state, limits, core.name, bindings, speaker)
 
 
 def settle(state: ReferenceState, candidate: str) -> tuple[ReferenceState, Resolution]:

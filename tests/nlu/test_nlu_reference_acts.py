@@ -129,3 +129,13 @@ def test_the_places_of_the_agents_are_never_journaled():
     memories = [r.memory for r in table.records(events.ReferencesResolved)]
     assert memories and all(m.places == () and m.percepts == () for m in memories)
     assert table.requested()[-1] == ("pointTo", ("red_block",))
+
+
+@pytest.mark.parametrize("answer, grasped", [("The one closest to you.", "red_block"), ("The one on my left.", "red_block"),
+                                             ("The one furthest from you.", "blue_block"),
+                                             ("The one nearest to me.", "blue_block")])
+def test_an_answer_to_which_one_may_say_where_it_is_relative_to_an_agent(answer, grasped):
+    table = Table.after("Grab the block.")
+    mark = len(table.journal.entries)
+    table.line(answer)
+    assert table.requested(mark) == [("graspObject", (grasped,))]
