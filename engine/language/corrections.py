@@ -31,6 +31,28 @@ def corrected(last: str, correction: Term) -> Term | None:
     return Predicate(term.name, term.args[:2] + (conj([core, *new]),))
 
 
+VACUOUS = ("one", "thing", "item")  # the lexicon's vacuous properties ("the blue one")
+
+
+def claim_as_answer(semantics: Term) -> Term | None:
+    """'It is the blue one.' said to the robot's question which one: a claim about "it" made of
+    what describes a thing, as the answer 'the blue one'; None for anything else."""
+    if not (isinstance(semantics, Predicate) and semantics.name == "STATEMENT" and semantics.arity == 3):
+        return None
+    claim, *refs = conjuncts(semantics.args[2])
+    if not (isinstance(claim, Predicate) and claim.name == "claim" and claim.arity == 1) or len(refs) != 1:
+        return None
+    it = refs[0]
+    if not (isinstance(it, Predicate) and it.name == "inFocus" and isinstance(it.args[0], Variable)):
+        return None
+    x = it.args[0]
+    said = [p for p in conjuncts(claim.args[0]) if isinstance(p, Predicate) and x in p.args and p.name != "negated"]
+    if len(said) != len(conjuncts(claim.args[0])):
+        return None
+    kept = [p for p in said if not (p.arity == 1 and p.name in VACUOUS)]
+    return Predicate("REPLY", semantics.args[:2] + (conj([x, *kept, Predicate("definite", (x,))]),))
+
+
 def correction_first(content: Term) -> Term:
     """A reply's content with its correction(X) conjunct first, where a parse put it."""
     parts = conjuncts(content)

@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, focused, projection
+from engine.language import acts, corrections, focused, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -57,6 +57,9 @@ def decider(commands: frozenset[str]):
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+        if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."
+            answer = corrections.claim_as_answer(parsed.semantics)
+            parsed = parsed if answer is None else msgspec.structs.replace(parsed, semantics=answer, parts=[])
         follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
         if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
             out.append(follow.event(seq))

@@ -133,9 +133,17 @@ def test_the_places_of_the_agents_are_never_journaled():
 
 @pytest.mark.parametrize("answer, grasped", [("The one closest to you.", "red_block"), ("The one on my left.", "red_block"),
                                              ("The one furthest from you.", "blue_block"),
-                                             ("The one nearest to me.", "blue_block")])
-def test_an_answer_to_which_one_may_say_where_it_is_relative_to_an_agent(answer, grasped):
+                                             ("The one nearest to me.", "blue_block"),
+                                             ("It is the blue one.", "blue_block"), ("It's the red one.", "red_block"),
+                                             ("It's the one closest to me.", "blue_block")])
+def test_an_answer_to_which_one_may_say_where_it_is_or_be_said_as_a_claim_about_it(answer, grasped):
     table = Table.after("Grab the block.")
     mark = len(table.journal.entries)
     table.line(answer)
     assert table.requested(mark) == [("graspObject", (grasped,))]
+
+
+def test_it_is_a_description_said_with_nothing_asked_stays_a_claim():
+    table = Table.after("Find the cup.")
+    said, _ = _said(table, "It is a cup.")
+    assert said == ["I cannot check that, but I will keep it in mind."]
