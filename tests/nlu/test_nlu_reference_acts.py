@@ -145,5 +145,5 @@ def test_an_answer_to_which_one_may_say_where_it_is_or_be_said_as_a_claim_about_
 
 def test_it_is_a_description_said_with_nothing_asked_stays_a_claim():
     table = Table.after("Find the cup.")
-    said, _ = _said(table, "It is a cup.")
-    assert said == ["I cannot check that, but I will keep it in mind."]
+    said, mark = _said(table, "It is a cup.")
+    assert said == ["Yes, that is the blue cup."] and not table.requested(mark)  # checked against the world
