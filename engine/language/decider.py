@@ -9,7 +9,8 @@ import msgspec
 
 from engine import world
 from engine.dialogue import followups, unanswerable, unlearned
-from engine.language import acts, focused, projection
+from engine.goals import placing
+from engine.language import acts, corrections, focused, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -25,6 +26,8 @@ def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))
                for _, o in sorted(w.objects.items())]
     refs = nlu.observe_objects(refs, objects)
+    bodies = placing.bodies({}, w.agents, robot)  # where placing takes each agent to be
+    refs = nlu.observe_agents(refs, [(aid, b.position) for aid, b in bodies.items()])
     for agent_id in sorted(w.agents):
         a = w.agents[agent_id]
         if all(x.id != agent_id for x in refs.agents):
@@ -54,6 +57,9 @@ def decider(commands: frozenset[str]):
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+        if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."
+            answer = corrections.claim_as_answer(parsed.semantics)
+            parsed = parsed if answer is None else msgspec.structs.replace(parsed, semantics=answer, parts=[])
         follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
         if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
             out.append(follow.event(seq))
