@@ -13,7 +13,8 @@ from engine.language import acts, corrections, projection
 from schemas import events
 from schemas.references import Pending, ReferenceState
 from schemas.tasks import IDLE
-from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, try_parse_term
+from common.term_syntax import try_parse_term
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 MISTAKE = "mistakeMade"  # the lexicon's "you made a mistake", "that was a mistake, try again"
 NOT_NEEDED = "notNeeded"  # the lexicon's "that is not needed", "the cup is not one of the objects needed"
