@@ -136,6 +136,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
+        if self._refused_measure(refs, resolution):
+            return refs, False
         resolution, left_out = self._leaving_out(refs, resolution)
         resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
             self.state, resolution.semantics, self._entity(refs)))

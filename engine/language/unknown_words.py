@@ -32,7 +32,9 @@ class UnknownWords:
         if core.arity == 1 and self.heard.parts == 1 and self.index == 0:
             self.out.append(events.WordJudged(cause=self.seq, word=core.name, judged="named"))
             self.record(refs, self.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
-            self.say(generate.unknown_word(core.name))
+            from engine.nlu import dictionary  # the parser's data, for deciding only
+
+            self.say(generate.unknown_verb(core.name) if dictionary.is_verb(core.name) else generate.unknown_word(core.name))
             return refs, False
         return None
 
@@ -109,6 +111,19 @@ class UnknownWords:
         return tuple((name, phrase) for name in sorted(names)
                      for phrase in dict.fromkeys([generate.verb(name), *lexicon.verb_phrases(name)]))
 
+    def _refused_measure(self, refs: ReferenceState, resolution) -> bool:
+        """A known action said with a measure ("look left ninety degrees", "move the cup five
+        centimetres"): no action takes one and leaving it out changes what is done, so it is
+        refused with that reason (an unknown action is refused as unknown)."""
+        core = acts.core(resolution.semantics)
+        measures = [w for w in self.heard.ignored if _measure(w)]
+        if not measures or core is None or core.name in self.commands or not self._known_or_asked(resolution.semantics):
+            return False
+        self.record(refs, self.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
+        done = phrases.verb_phrase(self._describer(refs), core.name, [str(a) for a in core.args[1:]])
+        self.say(generate.no_measure(done, measures[0]))
+        return True
+
     def _leaving_out(self, refs: ReferenceState, resolution) -> tuple[object, list]:
         """A known action said with a direction it does not take ("raise the cup up high") or how
         to do it ("quickly"): done without them, and said so (the resolution kept, and the events
@@ -123,8 +138,9 @@ class UnknownWords:
         directions = [a.name.replace("_", " ") for a in extra]
         set_aside = [w for w in self.heard.ignored if not _courtesy(w)]
         manners = [w for w in set_aside if _manner(w)]
-        ways = [w for w in set_aside if not _manner(w)]
-        left_out = directions + manners + ways
+        unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
+        ways = [w for w in set_aside if not _manner(w) and w not in unknown]
+        left_out = directions + manners + ways + unknown
         if not left_out:
             return resolution, []
         self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
@@ -133,8 +149,8 @@ class UnknownWords:
         notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                        for words in left_out]
         done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
-        notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways),
-                         self.speaker))
+        notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
+                                                        unknown), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 
@@ -155,3 +171,19 @@ def _manner(words: str) -> bool:
     from engine.nlu.lexicon import load
 
     return tuple(words.split()) in load().settings.manner_words or (" " not in words and words.endswith("ly"))
+
+
+def _unknown_word(words: str) -> bool:
+    """One word the lexicon does not know, left out of a noun phrase ("the shiny cup")."""
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    return " " not in words and not lexicon.knows(words) and not lexicon.is_function_word(words)
+
+
+def _measure(words: str) -> bool:
+    """A measure set aside ("ninety degrees", "another five feet")."""
+    from engine.nlu import utterances
+    from engine.nlu.lexicon import load
+
+    return utterances.without_measures(words.split(), load())[1] == [words]

@@ -11,7 +11,7 @@ from pathlib import Path
 from nltk.ccg.lexicon import CCGLexicon, Token, augParseCategory
 from nltk.sem.logic import ConstantExpression, Expression, Variable
 
-from engine.nlu import morphology
+from engine.nlu import dictionary, morphology
 
 DEFAULT_PATH = Path(__file__).with_name("lexicon.toml")
 
@@ -31,6 +31,10 @@ class Settings:
     discourse_markers: tuple[str, ...]
     unknown_word_frames: tuple[str, ...]
     unknown_word_noun: bool
+    unknown_noun_frames: tuple[str, ...] = ()  # besides a noun: a noun before a noun ("the conference room")
+    unknown_adjective_frames: tuple[str, ...] = ()
+    unknown_adverb_frames: tuple[str, ...] = ()
+    max_unknown_words: int = 4  # unknown words of any kind (max_unknown bounds those tried as verbs)
     degree_modifiers: tuple[tuple[str, ...], ...] = ()  # word sequences dropped before parsing, longest first
     conjunctions: tuple[str, ...] = ()  # entry keys that split an utterance into commands
     degree_directions: tuple[str, ...] = ()  # directions a degree word is written on ("left_a_bit")
@@ -57,10 +61,15 @@ class Lexicon:
     # phrase: "the cup on the plate" would otherwise compete with "put the cup on the plate").
     later: dict[str, list[Token]] = field(default_factory=lambda: defaultdict(list))
     closed_class: frozenset[str] = frozenset()  # every function word (see [closed_class])
+    function_words: tuple[str, ...] = ()  # the closed class and politeness, sorted: what a typo of one is matched to
     adjectives: frozenset[str] = frozenset()  # the noun modifiers of [adjectives] ("red", "left")
     sizes: dict[str, tuple[str, bool, str]] = field(default_factory=dict)  # word -> (measure, more, degree)
     adjunct_openers: tuple[tuple[str, ...], ...] = ()  # words that open a phrase that may be set aside
     instrument_prefixes: tuple[tuple[str, ...], ...] = ()  # "use your": "use your left hand to ..."
+    particles: frozenset[str] = frozenset()  # said last, set aside like an adjunct ("throw it away")
+    confusables: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "its" typed for "it is", see [confusables]
+    # (words said before a number, numbers, units): a measure ("another five feet"), see [measures]
+    measure_words: tuple[tuple[tuple[str, ...], ...], tuple[tuple[str, ...], ...], frozenset[str]] = ((), (), frozenset())
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
@@ -126,18 +135,30 @@ class Lexicon:
 
 
 def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
-    """Build (and memoise) the candidate tokens of an unknown word."""
+    """Build (and memoise) the candidate tokens of an unknown word, by the kinds of English word
+    it is (engine/nlu/dictionary.py): a verb the verb frames, a noun a noun and a modifier of one
+    ("the conference room"), an adjective a modifier and a property, an adverb a modifier of the
+    command; a word of no kind ("qwerty") the verb frames and a noun, as a word to teach."""
     cached = _FRAME_CACHE.get((id(lexicon), word))
     if cached is not None:
         return cached
     if word in lexicon.settings.discourse_markers:  # "Hmm.", said alone: a hesitation, never a verb to learn
         return ()
+    s = lexicon.settings
+    kinds = dictionary.kinds(word)
+    frames: list[str] = []
+    if not kinds or dictionary.VERB in kinds:
+        frames += s.unknown_word_frames
+    for kind, kind_frames in ((dictionary.NOUN, s.unknown_noun_frames), (dictionary.ADJ, s.unknown_adjective_frames),
+                              (dictionary.ADV, s.unknown_adverb_frames)):
+        if kind in kinds:
+            frames += [f for f in kind_frames if f not in frames]
     name = ConstantExpression(Variable(word))
     tokens = []
-    for frame in lexicon.settings.unknown_word_frames:
+    for frame in frames:
         cat, sem = lexicon.frames[frame]
         tokens.append(Token(word, cat, sem.replace(Variable(ACTION), name)))
-    if lexicon.settings.unknown_word_noun:
+    if s.unknown_word_noun and (not kinds or dictionary.NOUN in kinds):
         noun_sem = Expression.fromstring(f"\\x.{NOUN}(x)").replace(Variable(NOUN), name)
         tokens.append(Token(word, lexicon.category("N"), noun_sem))
     result = tuple(tokens)
@@ -145,6 +166,23 @@ def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
         _FRAME_CACHE.clear()
     _FRAME_CACHE[(id(lexicon), word)] = result
     return result
+
+
+def role_of_unknown(token: Token) -> str:
+    """What an unknown word's token made of it: 'verb', 'noun', 'property' or 'left_out' (a
+    modifier or an adverb whose meaning the robot lacks: the command is done without it, and
+    that is said)."""
+    cat = str(token.categ())
+    if cat == "N":
+        return "noun"
+    if cat == "Pred":
+        return "property"
+    if cat in _LEFT_OUT_CATEGORIES:
+        return "left_out"
+    return "verb"
+
+
+_LEFT_OUT_CATEGORIES = frozenset({"(N/N)", "((S\\NP)\\(S\\NP))", "((S\\NP)/(S\\NP))"})
 
 
 _FRAME_CACHE: dict[tuple[int, str], tuple[Token, ...]] = {}
@@ -161,6 +199,10 @@ def _settings(raw: dict) -> Settings:
         discourse_markers=tuple(raw.get("discourse_markers", ())),
         unknown_word_frames=tuple(raw.get("unknown_word_frames", ())),
         unknown_word_noun=bool(raw.get("unknown_word_noun", True)),
+        unknown_noun_frames=tuple(raw.get("unknown_noun_frames", ())),
+        unknown_adjective_frames=tuple(raw.get("unknown_adjective_frames", ())),
+        unknown_adverb_frames=tuple(raw.get("unknown_adverb_frames", ())),
+        max_unknown_words=int(raw.get("max_unknown_words", 4)),
         degree_modifiers=tuple(sorted((tuple(d.split()) for d in raw.get("degree_modifiers", ())), key=len, reverse=True)),
         conjunctions=tuple("_".join(c.split()) for c in raw.get("conjunctions", ())),
         degree_directions=tuple(raw.get("degree_directions", ())),
@@ -251,11 +293,30 @@ def from_data(data: dict) -> Lexicon:
     lex.phrases_start = frozenset(p[0] for p in lex.phrases if len(p) > 1)
     lex.words = tuple(sorted({w for phrase in lex.phrases for w in phrase if w.isalpha()}))
     lex.verb_words = frozenset(w.split()[0] for words in lex.action_words.values() for w in words)
+    _add_joined_verbs(lex)
     lex.closed_class = frozenset(w for words in data.get("closed_class", {}).values() for w in words)
+    lex.function_words = tuple(sorted(w for w in lex.closed_class | set(lex.settings.politeness) if w.isalpha()))
     adjuncts = data.get("adjuncts", {})
-    lex.adjunct_openers = tuple(tuple(o.split()) for o in adjuncts.get("openers", ()))
+    lex.adjunct_openers = tuple(tuple(o.split()) for o in (*adjuncts.get("openers", ()), *adjuncts.get("time_openers", ())))
+    lex.particles = frozenset(adjuncts.get("particles", ()))
+    lex.confusables = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("confusables", {}).items())}
+    measures = data.get("measures", {})
+    lex.measure_words = (tuple(sorted((tuple(w.split()) for w in measures.get("before", ())), key=len, reverse=True)),
+                         tuple(sorted((tuple(w.split()) for w in measures.get("numbers", ())), key=len, reverse=True)),
+                         frozenset(measures.get("units", ())))
     lex.instrument_prefixes = tuple(tuple(o.split()) for o in adjuncts.get("instrument_prefixes", ()))
     return lex
+
+
+def _add_joined_verbs(lex: Lexicon) -> None:
+    """A two-word verb written as one ("pickup", "putdown"): read as its two words, like a
+    contraction, unless the lexicon knows the joined word."""
+    for phrases in lex.action_words.values():
+        for phrase in phrases:
+            parts = tuple(phrase.split())
+            joined = "".join(parts)
+            if len(parts) == 2 and joined.isalpha() and not lex.knows(joined) and joined not in lex.contractions:
+                lex.contractions[joined] = parts
 
 
 def _add_sizes(lex: Lexicon, sizes: dict) -> None:

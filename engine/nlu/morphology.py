@@ -11,14 +11,14 @@ VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
 
 
 @functools.lru_cache(maxsize=None)
-def _lemminflect():
+def lemminflect_module():
     import lemminflect  # loads its tables once (about a second): only when the lexicon is built
 
     return lemminflect
 
 
 def _forms(word: str, tag: str) -> tuple[str, ...]:
-    return tuple(f for f in _lemminflect().getInflection(word, tag=tag) if f.isalpha() and f != word)
+    return tuple(f for f in lemminflect_module().getInflection(word, tag=tag) if f.isalpha() and f != word)
 
 
 def plurals(noun: str) -> tuple[str, ...]:

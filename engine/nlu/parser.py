@@ -11,8 +11,8 @@ from nltk.ccg.combinator import BackwardCombinator
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import readings
-from engine.nlu.lexicon import Lexicon, load
+from engine.nlu import dictionary, readings
+from engine.nlu.lexicon import Lexicon, load, role_of_unknown
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
 from schemas.terms import Constant, Predicate, Term
@@ -100,14 +100,22 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     if first.ok and not first.unknown_words:
         return first
     effort.tier, effort.edges = 1, min(effort.edges, READING_EDGES)
+    with_a_verb_to_teach: ParseResult | None = None
     for reading in readings.of(lexicon, text, robot_name, speaker, agents, vocabulary, first):
         if effort.edges <= 0:
             break
         again = _parse_said(lexicon, reading.text, speaker, robot_name, agents, effort)
         unseen = [w for w in again.unknown_words if w not in vocabulary]  # a word of the scene is known there
-        if again.ok and not again.inferred_verbs and len(unseen) + first.ok <= len(first.unknown_words):
-            return msgspec.structs.replace(again, ignored_words=list(reading.set_aside) + again.ignored_words,
-                                           corrected=list(reading.corrected))
+        if not again.ok or len(unseen) + first.ok > len(first.unknown_words):
+            continue
+        taken = msgspec.structs.replace(again, ignored_words=list(reading.set_aside) + again.ignored_words,
+                                        corrected=list(reading.corrected))
+        if not again.inferred_verbs:
+            return taken
+        if with_a_verb_to_teach is None and not first.ok and all(map(dictionary.is_verb, again.inferred_verbs)):
+            with_a_verb_to_teach = taken  # "smack the cup with the knife": an English verb the robot lacks
+    if with_a_verb_to_teach is not None:
+        return with_a_verb_to_teach
     return first if first.ok else _for_a_person(first)
 
 
@@ -135,7 +143,7 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     except UtteranceError as exc:
         return ParseResult(ok=False, error=str(exc))
     unknown = sorted(set(toks.unknown), key=toks.unknown.index)
-    if len(unknown) > lexicon.settings.max_unknown:
+    if _too_many_unknown(lexicon, unknown):
         return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
     extra: dict[str, list[Token]] = {}
     for word in unknown:
@@ -159,8 +167,8 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
-    if result.ok and toks.manner:
-        result = msgspec.structs.replace(result, ignored_words=list(toks.manner))
+    if result.ok and (toks.manner or toks.measures):
+        result = msgspec.structs.replace(result, ignored_words=toks.measures + toks.manner + result.ignored_words)
     if not result.ok and toks.adverbs:
         without = _without_words(text, toks.adverbs)
         plain = _parse_said(lexicon, without, speaker, robot_name, agents, effort) if without.strip() else result
@@ -172,6 +180,13 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+def _too_many_unknown(lexicon: Lexicon, unknown: list[str]) -> bool:
+    """More unknown words than a chart is built for: those tried as verbs (a word of no English
+    kind, or a verb) are bounded by `max_unknown`, all of them by `max_unknown_words`."""
+    as_verbs = [w for w in unknown if not dictionary.kinds(w) or dictionary.is_verb(w)]
+    return len(as_verbs) > lexicon.settings.max_unknown or len(unknown) > lexicon.settings.max_unknown_words
 
 
 def _without_words(text: str, removed: list[str]) -> str:
@@ -241,7 +256,8 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
     inferred = [v for r in results for v in r.inferred_verbs]
     return ParseResult(ok=True, semantics=results[0].semantics, text_form=" ; ".join(r.text_form for r in results),
                        unknown_words=unknown, inferred_verbs=list(dict.fromkeys(inferred)),
-                       parts=[r.semantics for r in results])
+                       parts=[r.semantics for r in results],
+                       ignored_words=list(dict.fromkeys(w for r in results for w in r.ignored_words)))
 
 
 def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[str], r: ParseResult, extra,
@@ -292,8 +308,9 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
             term = to_term(sem, speaker, lexicon.settings.vacuous_properties)
         except SemanticsError:  # the term stays in the parser: a person reads only where it broke
             continue
-        inferred = _inferred_verbs(leaves, [w for w in unknown if w in keys])
-        return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown, inferred_verbs=inferred)
+        said = [w for w in unknown if w in keys]
+        return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown,
+                           inferred_verbs=_unknown_as(leaves, said, "verb"), ignored_words=_unknown_as(leaves, said, "left_out"))
     return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{text.strip()}' as a sentence")
 
 
@@ -345,11 +362,11 @@ def _derive(chart: ccg.CCGChart, edge, leaves: list[tuple[str, Token]]) -> Expre
     return ApplicationExpression(a, b)
 
 
-def _inferred_verbs(leaves: list[tuple[str, Token]], unknown: list[str]) -> list[str]:
-    """Unknown words that the derivation used as verbs."""
+def _unknown_as(leaves: list[tuple[str, Token]], unknown: list[str], role: str) -> list[str]:
+    """Unknown words that the derivation used in this role (`lexicon.role_of_unknown`)."""
     out = []
     for word, token in leaves:
-        if word in unknown and str(token.categ()) != "N" and word not in out:
+        if word in unknown and role_of_unknown(token) == role and word not in out:
             out.append(word)
     return out
 

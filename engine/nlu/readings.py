@@ -11,7 +11,7 @@ from typing import Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import indirect
+from engine.nlu import dictionary, indirect
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -43,7 +43,10 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         moved = moved_particle(ws, lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved)))
-    fixed = corrected(lexicon, ws, names, vocabulary)
+    confused = _confusables_swapped(lexicon, ws)
+    if confused is not None:
+        bases.append(confused)
+    fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary)
     if fixed is not None:
         bases.append(fixed)
         moved = moved_particle(fixed.text.split(), lexicon)
@@ -65,14 +68,28 @@ def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
     return " ".join(moved) if moved is not None else None
 
 
+def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
+    """Words typed for others that sound the same ("its fine", "your are holding") swapped for
+    them; None when there is none."""
+    out = [w2 for w in ws for w2 in lexicon.confusables.get(w, (w,))]
+    return Reading(" ".join(out)) if out != ws else None
+
+
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
-    its length: one for a short word, two for a long one); None when no word changed."""
+    its length: one for a short word, two for a long one); None when no word changed. An English
+    word ("hall", "pleas") is only taken for a function word ("please"), never for another
+    content word: it may be one the robot lacks."""
     scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
     for w in ws:
-        near = None if _is_known(lexicon, w, names) or w in scene else _nearest(w, choices)
+        if _is_known(lexicon, w, names) or w in scene:
+            near = None
+        elif dictionary.is_english(w):
+            near = _nearest(w, (), functions=lexicon.function_words)
+        else:
+            near = _nearest(w, choices, functions=lexicon.function_words)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
             continue
@@ -89,14 +106,18 @@ def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:
             or lexicon.knows(word) or word in lexicon.phrases_start)
 
 
-def _nearest(word: str, choices: tuple[str, ...]) -> str | None:
+def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = ()) -> str | None:
     """The known word fewest edits away (a swap of two neighbours counts one); of those, one with
-    the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then the
-    first in order; None when none is within the edits allowed."""
+    the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then a
+    function word ('mee': 'me', not 'meet'), then the first in order; None when none is within
+    the edits allowed. A content word has at least three letters, a function word two."""
     limit = allowed_edits(word)
-    found = process.extract(word, choices, scorer=OSA.distance, score_cutoff=limit, limit=None)
     letters = sorted(word)
-    ranked = [(d, sorted(c) != letters, c[0] != word[0], i, c) for c, d, i in found if len(c) >= 3 and d > 0]
+    ranked = []
+    for pool, shortest, is_content in ((choices, 3, True), (functions, 2, False)):
+        for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
+            if len(c) >= shortest and d > 0:
+                ranked.append((d, sorted(c) != letters, c[0] != word[0], is_content, i, c))
     return min(ranked)[-1] if ranked else None
 
 
@@ -114,6 +135,8 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
                 end = next((j for j in range(i + 1, len(ws)) if ws[j] in _ENDS), len(ws))
                 if end > i + len(opener):
                     yield _without(reading, ws, i, end)
+    if len(ws) > 1 and ws[-1] in lexicon.particles:  # "throw it away", "turn around"
+        yield _without(reading, ws, len(ws) - 1, len(ws))
     for prefix in lexicon.instrument_prefixes:
         if tuple(ws[: len(prefix)]) == prefix and "to" in ws[len(prefix) :]:
             yield _without(reading, ws, 0, ws.index("to", len(prefix)) + 1)

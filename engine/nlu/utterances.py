@@ -10,6 +10,8 @@ from engine.nlu.lexicon import Lexicon
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
 _DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
+_IN_WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")
+_HYPHEN_DASH = re.compile(r"\s[-\u2013\u2014]+\s|[\u2013\u2014]")
 
 
 class UtteranceError(ValueError):
@@ -26,6 +28,7 @@ class Tokens:
     agent_mentions: dict[str, str] = field(default_factory=dict)  # a named agent's word -> its id
     degree: str | None = None  # the first degree word's name ("a_bit" for "a bit"), see lexicon [degrees]
     manner: list[str] = field(default_factory=list)  # how to act ("quickly"), taken out: no action takes it
+    measures: list[str] = field(default_factory=list)  # "ninety degrees", "five feet": taken out, no action takes one
     adverbs: list[str] = field(default_factory=list)  # unknown words after the first ending in -ly ("speedily")
 
 
@@ -33,6 +36,7 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     """Lower-cased words and commas, contractions expanded, other punctuation dropped,
     disfluencies taken out (kept when `disfluent`)."""
     text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
+    text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
     for w in _WORD.findall(text):
         if w in _DROPPED_PUNCT:
@@ -128,6 +132,40 @@ def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str
     return (out, manner) if out else (ws, [])
 
 
+def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
+    """The words without the measures said ("ninety degrees", "another five feet": a number or
+    digits and a unit, see lexicon [measures]), and those measures as said."""
+    before, numbers, units = lexicon.measure_words
+    out: list[str] = []
+    measures: list[str] = []
+    i = 0
+    while i < len(ws):
+        start = i
+        i += next((len(b) for b in before if tuple(ws[i : i + len(b)]) == b), 0)
+        n = _number_length(ws, i, numbers)
+        if n and i + n < len(ws) and ws[i + n] in units:
+            measures.append(" ".join(ws[start : i + n + 1]))
+            i += n + 1
+        else:
+            out.append(ws[start])
+            i = start + 1
+    return out, measures
+
+
+def _number_length(ws: list[str], i: int, numbers: tuple[tuple[str, ...], ...]) -> int:
+    """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do."""
+    n = 0
+    while i + n < len(ws):
+        if ws[i + n].isdigit() or ws[i + n].replace(".", "", 1).isdigit():
+            n += 1
+            continue
+        said = next((w for w in numbers if tuple(ws[i + n : i + n + len(w)]) == w), None)
+        if said is None:
+            break
+        n += len(said)
+    return n
+
+
 def unknown_adverbs(ws: list[str], lexicon: Lexicon, names: frozenset[str]) -> list[str]:
     """Unknown words after the first that end in -ly ("speedily"): said how to act, perhaps (the
     parser takes them out only when the utterance does not parse with them: "grab the jelly")."""
@@ -167,13 +205,17 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
         raise UtteranceError(f"the utterance has too many words ({len(said)}; the limit is {s.max_tokens})")
     addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
     names = {n.lower(): i for n, i in agents}
-    ws, manner = without_manner(without_degree(addressed, lexicon), lexicon)
+    ws, measures = without_measures(addressed, lexicon)
+    if not ws:  # "Twenty degrees.": the measure is what was said
+        ws, measures = addressed, []
+    ws, manner = without_manner(without_degree(ws, lexicon), lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:
         raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
-    degree = degree_of(addressed, lexicon) if len(ws) + sum(len(m.split()) for m in manner) < len(addressed) else None
-    out = Tokens(keys=[], degree=degree, manner=manner,
+    taken = sum(len(m.split()) for m in manner + measures)
+    degree = degree_of(addressed, lexicon) if len(ws) + taken < len(addressed) else None
+    out = Tokens(keys=[], degree=degree, manner=manner, measures=measures,
                  adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()

@@ -61,6 +61,12 @@ def unknown_word(word: str) -> str:
             f"say 'I will teach you how to {word}'.")
 
 
+def unknown_verb(word: str) -> str:
+    """An English verb said alone whose action the robot lacks ("go"): it is a verb, so the
+    robot says it cannot do it yet and how to teach it."""
+    return f"I do not know how to {word} yet. You can teach me: say 'I will teach you how to {word}'."
+
+
 def did_you_mean(said: str) -> str:
     """An unknown verb close to one the robot knows: the utterance reworded with it."""
     return f"Do you mean {said}?"
@@ -72,16 +78,28 @@ def yes_or_no() -> str:
 
 
 def leaving_out(verb_phrase: str, verb_words: str, directions: Sequence[str], manners: Sequence[str],
-                ways: Sequence[str] = ()) -> str:
+                ways: Sequence[str] = (), unknown: Sequence[str] = ()) -> str:
     """Done without the words its action does not take: 'I will raise the cup, leaving out 'up':
     raising takes no direction.' / '... leaving out 'quickly': I don't know how to do it quickly.'
     / '... leaving out 'with your left hand': I don't know how to do it that way.' (`ways`: other
     phrases set aside, an instrument or a means)."""
-    quoted = ", ".join(f"'{w}'" for w in (*directions, *manners, *ways))
+    quoted = ", ".join(f"'{w}'" for w in (*directions, *manners, *ways, *unknown))
     reasons = ([f"{ing(verb_words)} takes no direction"] if directions else []) + (
         [f"I don't know how to do it {' '.join(manners)}"] if manners else []) + (
-        ["I don't know how to do it that way"] if ways else [])
+        ["I don't know how to do it that way"] if ways else []) + (
+        [f"I don't know what {_quoted_words(unknown)} {'means' if len(unknown) == 1 else 'mean'}"] if unknown else [])
     return f"I will {verb_phrase}, leaving out {quoted}: {'; '.join(reasons)}."
+
+
+def no_measure(verb_phrase: str, measure: str) -> str:
+    """A command said with a measure no action of the robot takes ("look left ninety degrees")."""
+    return (f"I cannot {verb_phrase} by '{measure}': my moves are of a fixed size. "
+            f"You can say 'a bit' or 'a lot' instead.")
+
+
+def _quoted_words(ws: Sequence[str]) -> str:
+    quoted = [f"'{w}'" for w in ws]
+    return quoted[0] if len(quoted) == 1 else ", ".join(quoted[:-1]) + " and " + quoted[-1]
 
 
 def alias_question(alias: str, known_verb: str) -> str:
