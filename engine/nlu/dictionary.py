@@ -31,6 +31,13 @@ def is_verb(word: str) -> bool:
     return VERB in kinds(word)
 
 
+@functools.lru_cache(maxsize=8192)
+def is_participle(word: str) -> bool:
+    """A verb's past participle ("chipped", "broken"): said of a thing, as an adjective is."""
+    module = lemminflect_module()
+    return any(word.lower() in module.getInflection(lemma, tag="VBN") for lemma in module.getAllLemmas(word.lower()).get(VERB, ()))
+
+
 def lemma(word: str, kind: str) -> str:
     """The word's lemma as that part of speech ('threw' -> 'throw'), or the word itself."""
     found = lemminflect_module().getAllLemmas(word.lower()).get(kind)

@@ -149,6 +149,8 @@ def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
     frames: list[str] = []
     if not kinds or dictionary.VERB in kinds:
         frames += s.unknown_word_frames
+    if dictionary.VERB in kinds and dictionary.is_participle(word):  # "the chipped plate", "the cup is broken"
+        kinds = kinds | {dictionary.ADJ}
     for kind, kind_frames in ((dictionary.NOUN, s.unknown_noun_frames), (dictionary.ADJ, s.unknown_adjective_frames),
                               (dictionary.ADV, s.unknown_adverb_frames)):
         if kind in kinds:

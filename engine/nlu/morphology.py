@@ -45,5 +45,5 @@ def superlative(adjective: str) -> tuple[str, ...]:
 def is_verb(word: str) -> bool:
     """Whether lemminflect's dictionary has the word as a verb ("play", "touch", but not "grabb" or
     "pik"): a verb of its own, to be learned, rather than a slip of another ("lay")."""
-    return "VERB" in _lemminflect().getAllLemmas(word)
+    return "VERB" in lemminflect_module().getAllLemmas(word)
 

@@ -78,8 +78,8 @@ def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
     its length: one for a short word, two for a long one); None when no word changed. An English
-    word ("hall", "pleas") is only taken for a function word ("please"), never for another
-    content word: it may be one the robot lacks."""
+    word ("hall", "pleas") is only taken for a function word one edit away ("please"), never for
+    a content word: it may be one the robot lacks."""
     scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
@@ -87,7 +87,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
         if _is_known(lexicon, w, names) or w in scene:
             near = None
         elif dictionary.is_english(w):
-            near = _nearest(w, (), functions=lexicon.function_words)
+            near = _nearest(w, (), functions=lexicon.function_words, limit=1)
         else:
             near = _nearest(w, choices, functions=lexicon.function_words)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
@@ -106,12 +106,12 @@ def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:
             or lexicon.knows(word) or word in lexicon.phrases_start)
 
 
-def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = ()) -> str | None:
+def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (), limit: int = 2) -> str | None:
     """The known word fewest edits away (a swap of two neighbours counts one); of those, one with
     the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then a
     function word ('mee': 'me', not 'meet'), then the first in order; None when none is within
     the edits allowed. A content word has at least three letters, a function word two."""
-    limit = allowed_edits(word)
+    limit = min(limit, allowed_edits(word))
     letters = sorted(word)
     ranked = []
     for pool, shortest, is_content in ((choices, 3, True), (functions, 2, False)):
