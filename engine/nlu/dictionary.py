@@ -15,6 +15,11 @@ from engine.nlu.morphology import lemminflect_module
 NOUN, VERB, ADJ, ADV = "NOUN", "VERB", "ADJ", "ADV"
 
 
+def load() -> None:
+    """Load lemminflect's lemma tables now (about half a second, once)."""
+    lemminflect_module().getAllLemmas("load")
+
+
 @functools.lru_cache(maxsize=8192)
 def kinds(word: str) -> frozenset[str]:
     """The parts of speech of an English word in any inflection (empty when it is in no table)."""

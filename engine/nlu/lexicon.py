@@ -73,6 +73,7 @@ class Lexicon:
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
+    vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
 
     def category(self, text: str) -> object:
         """Parse a category string against the lexicon's primitives."""
@@ -120,9 +121,14 @@ class Lexicon:
         """Every single word the lexicon knows, in a fixed order (what a misspelling is matched to)."""
         return self.words
 
-    def frame_tokens(self, word: str) -> list[Token]:
-        """Candidate tokens for an unknown word: verb frames in order, then a noun."""
-        return list(_frame_tokens(self, word))
+    def frame_tokens(self, word: str, verb_position: bool = True) -> list[Token]:
+        """Candidate tokens for an unknown word: verb frames in order, then a noun. Out of a verb's
+        position an English word that is more than a verb takes only its other kinds' frames."""
+        return list(_frame_tokens(self, word, verb_position))
+
+    def takes_a_verb_after(self, key: str) -> bool:
+        """Whether an entry of the key takes a command after it ("can you", "will", "how to")."""
+        return key in self.vp_takers
 
     def verb_phrases(self, action: str) -> list[str]:
         """Every phrase the lexicon names an action with, once each, in the order listed."""
@@ -134,12 +140,12 @@ class Lexicon:
         return words[0] if words else action
 
 
-def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
+def _frame_tokens(lexicon: Lexicon, word: str, verb_position: bool = True) -> tuple[Token, ...]:
     """Build (and memoise) the candidate tokens of an unknown word, by the kinds of English word
     it is (engine/nlu/dictionary.py): a verb the verb frames, a noun a noun and a modifier of one
     ("the conference room"), an adjective a modifier and a property, an adverb a modifier of the
     command; a word of no kind ("qwerty") the verb frames and a noun, as a word to teach."""
-    cached = _FRAME_CACHE.get((id(lexicon), word))
+    cached = _FRAME_CACHE.get((id(lexicon), word, verb_position))
     if cached is not None:
         return cached
     if word in lexicon.settings.discourse_markers:  # "Hmm.", said alone: a hesitation, never a verb to learn
@@ -147,7 +153,7 @@ def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
     s = lexicon.settings
     kinds = dictionary.kinds(word)
     frames: list[str] = []
-    if not kinds or dictionary.VERB in kinds:
+    if not kinds or kinds == {dictionary.VERB} or dictionary.VERB in kinds and verb_position:
         frames += s.unknown_word_frames
     if dictionary.VERB in kinds and dictionary.is_participle(word):  # "the chipped plate", "the cup is broken"
         kinds = kinds | {dictionary.ADJ}
@@ -166,7 +172,7 @@ def _frame_tokens(lexicon: Lexicon, word: str) -> tuple[Token, ...]:
     result = tuple(tokens)
     if len(_FRAME_CACHE) > 4096:
         _FRAME_CACHE.clear()
-    _FRAME_CACHE[(id(lexicon), word)] = result
+    _FRAME_CACHE[(id(lexicon), word, verb_position)] = result
     return result
 
 
@@ -187,7 +193,7 @@ def role_of_unknown(token: Token) -> str:
 _LEFT_OUT_CATEGORIES = frozenset({"(N/N)", "((S\\NP)\\(S\\NP))", "((S\\NP)/(S\\NP))"})
 
 
-_FRAME_CACHE: dict[tuple[int, str], tuple[Token, ...]] = {}
+_FRAME_CACHE: dict[tuple[int, str, bool], tuple[Token, ...]] = {}
 
 
 def _settings(raw: dict) -> Settings:
@@ -296,6 +302,8 @@ def from_data(data: dict) -> Lexicon:
     lex.words = tuple(sorted({w for phrase in lex.phrases for w in phrase if w.isalpha()}))
     lex.verb_words = frozenset(w.split()[0] for words in lex.action_words.values() for w in words)
     _add_joined_verbs(lex)
+    lex.vp_takers = frozenset(k for table in (lex.entries, lex.later) for k, tokens in table.items()
+                              if any(str(t.categ()).endswith("/(S\\NP))") for t in tokens))
     lex.closed_class = frozenset(w for words in data.get("closed_class", {}).values() for w in words)
     lex.function_words = tuple(sorted(w for w in lex.closed_class | set(lex.settings.politeness) if w.isalpha()))
     adjuncts = data.get("adjuncts", {})
@@ -367,4 +375,6 @@ def _add_noun_modifiers(lex: Lexicon) -> None:
 def load(path: str | None = None) -> Lexicon:
     """Load (and cache) the lexicon data file; the default is engine/nlu/lexicon.toml."""
     with open(path or DEFAULT_PATH, "rb") as f:
-        return from_data(tomllib.load(f))
+        lexicon = from_data(tomllib.load(f))
+    dictionary.load()  # the lemma tables, with the lexicon: never on the first unknown word someone says
+    return lexicon

@@ -146,9 +146,10 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     if _too_many_unknown(lexicon, unknown):
         return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
     extra: dict[str, list[Token]] = {}
+    in_verb_position = _in_verb_position(lexicon, toks.keys)
     for word in unknown:
         if word.isalpha() and word.isascii() and len(word) >= 2:
-            extra[word] = lexicon.frame_tokens(word)
+            extra[word] = lexicon.frame_tokens(word, word in in_verb_position)
     for word in toks.robot_mentions:
         extra[word] = [Token(word, lexicon.category("NP"), _SELF_NP)]
     for word in toks.speaker_mentions:
@@ -180,6 +181,13 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+def _in_verb_position(lexicon: Lexicon, keys: list[str]) -> set[str]:
+    """The keys where a command's verb may stand: first, after a conjunction, or after a word
+    that takes a command ("can you", "will", "how to")."""
+    return {key for i, key in enumerate(keys)
+            if i == 0 or keys[i - 1] in lexicon.settings.conjunctions or lexicon.takes_a_verb_after(keys[i - 1])}
 
 
 def _too_many_unknown(lexicon: Lexicon, unknown: list[str]) -> bool:
@@ -316,20 +324,27 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
 
 def _chart(lex, keys: list[str], effort: Effort) -> ccg.CCGChart | None:
     """Fill a CCG chart by application only; None when it grows past the edges left (which it
-    spends)."""
+    spends). The edges are indexed by span as they are made (NLTK's select scans every edge,
+    which made a long utterance slow however few edges it had); the chart's own order is kept."""
     chart = ccg.CCGChart(list(keys))
     n = chart.num_leaves()
+    by_span: dict[tuple[int, int], list] = {}
     for i in range(n):
         for token in lex.categories(keys[i]):
-            chart.insert(ccg.CCGLeafEdge(i, token, keys[i]), ())
+            edge = ccg.CCGLeafEdge(i, token, keys[i])
+            if chart.insert(edge, ()):
+                by_span.setdefault((i, i + 1), []).append(edge)
     for span in range(2, n + 1):
         for start in range(0, n - span + 1):
+            made = by_span.setdefault((start, start + span), [])
             for mid in range(start + 1, start + span):
-                for left in list(chart.select(span=(start, mid))):
-                    for right in list(chart.select(span=(mid, start + span))):
+                lefts, rights = by_span.get((start, mid)), by_span.get((mid, start + span))
+                if not lefts or not rights:
+                    continue
+                for left in lefts:
+                    for right in rights:
                         for rule in _RULES:
-                            for _ in rule.apply(chart, lex, left, right):
-                                pass
+                            made.extend(rule.apply(chart, lex, left, right))
             if chart.num_edges() > effort.edges:
                 effort.edges = 0
                 return None
