@@ -44,6 +44,8 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         if moved is not None:
             bases.append(Reading(" ".join(moved)))
     confused = _confusables_swapped(lexicon, ws)
+    if confused is not None:
+        bases.append(confused)
     fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary)
     if fixed is not None:
         bases.append(fixed)
@@ -52,8 +54,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
-    confusions = [confused] if confused is not None else []  # tried as said only: a typo is one slip
-    for reading in bases + confusions + [r for b in bases for r in set_aside(lexicon, b, names)]:
+    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
         if reading.text in seen or not reading.text.strip():
             continue
         seen.add(reading.text)
