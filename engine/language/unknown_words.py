@@ -159,11 +159,14 @@ COURTESIES = ("if you can", "if you could", "if possible", "if you would", "for 
 
 def _courtesy(words: str) -> bool:
     """Politeness and discourse words set aside change nothing that is done, so they are not said
-    to be left out ("please", "um", "if you can")."""
+    to be left out ("please", "um", "if you can"); nor is a particle said last, which belongs to
+    its verb ("throw it away": refused as unknown, "turn around": a look)."""
     from engine.nlu.lexicon import load
 
-    settings = load().settings
-    return words in settings.politeness or words in settings.discourse_markers or words in COURTESIES
+    lexicon = load()
+    settings = lexicon.settings
+    return (words in settings.politeness or words in settings.discourse_markers or words in COURTESIES
+            or words in lexicon.particles)
 
 
 def _manner(words: str) -> bool:

@@ -181,7 +181,7 @@ def role_of_unknown(token: Token) -> str:
     modifier or an adverb whose meaning the robot lacks: the command is done without it, and
     that is said)."""
     cat = str(token.categ())
-    if cat == "N":
+    if cat in ("N", "NP"):
         return "noun"
     if cat == "Pred":
         return "property"

@@ -32,7 +32,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     """The readings to try, at most MAX_READINGS, none twice."""
     if len(words(text, lexicon, disfluent=True)) > lexicon.settings.max_tokens or len(text) > lexicon.settings.max_chars:
         return  # refused as said, whatever a reading would drop
-    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    ws = strip_addressing(words(text, lexicon), lexicon, robot_name, commas=True)
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
     bases: list[Reading] = []
     if not first.ok:
@@ -43,6 +43,10 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         moved = moved_particle(ws, lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved)))
+    searched = _condition_as_search(ws)
+    if searched is not None:  # tried first: it keeps what the condition names for 'it'
+        moved = moved_particle(searched.text.split(), lexicon)
+        bases[:0] = [searched] + ([Reading(" ".join(moved))] if moved is not None else [])
     confused = _confusables_swapped(lexicon, ws)
     if confused is not None:
         bases.append(confused)
@@ -66,6 +70,19 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
 def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
     moved = moved_particle(strip_addressing(words(text, lexicon), lexicon, robot_name), lexicon)
     return " ".join(moved) if moved is not None else None
+
+
+_CONDITIONS = frozenset({"if", "when", "once", "whenever"})
+_SEEING = frozenset({"see", "find", "spot", "notice"})
+
+
+def _condition_as_search(ws: list[str]) -> Reading | None:
+    """'If you see the cup, pick it up': looking for it first, then the command ("find the cup and
+    pick it up"; 'it' is the cup); None when the utterance does not open with such a condition."""
+    if len(ws) < 5 or ws[0] not in _CONDITIONS or ws[1] != "you" or ws[2] not in _SEEING:
+        return None
+    end = next((j for j in range(4, len(ws) - 1) if ws[j] in (",", "then")), None)
+    return Reading(" ".join(["find", *ws[3:end], "and", *ws[end + 1:]])) if end is not None else None
 
 
 def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
@@ -129,11 +146,12 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
     for i in range(1, len(ws) - 1):  # one said last is missing its phrase ("wipe the table with")
         if lexicon.is_function_word(ws[i]) and not lexicon.knows(ws[i]) and ws[i] not in lexicon.phrases_start:
             yield _without(reading, ws, i, i + 1)
-    for i in range(1, len(ws)):
+    for i in range(len(ws)):
         for opener in lexicon.adjunct_openers:
             if tuple(ws[i : i + len(opener)]) == opener:
                 end = next((j for j in range(i + 1, len(ws)) if ws[j] in _ENDS), len(ws))
-                if end > i + len(opener):
+                # said first, it ends before the command ("if you see the cup, pick it up")
+                if end > i + len(opener) and (i > 0 or end < len(ws)):
                     yield _without(reading, ws, i, end)
     if len(ws) > 1 and ws[-1] in lexicon.particles:  # "throw it away", "turn around"
         yield _without(reading, ws, len(ws) - 1, len(ws))

@@ -74,8 +74,9 @@ def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
 DETERMINERS = ("the", "a", "an", "this", "that", "my", "your")  # before a word that then names a thing, not the addressee
 
 
-def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str) -> list[str]:
-    """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse markers."""
+def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: bool = False) -> list[str]:
+    """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse
+    markers; the commas too, unless `commas` (where a phrase set aside ends)."""
     name = robot_name.lower()
     names = {name, *lexicon.settings.vocatives}
     polite = set(lexicon.settings.politeness)
@@ -98,7 +99,7 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str) -> list[s
         out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot.")
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
-    return [w for w in out if w != ","]
+    return out if commas else [w for w in out if w != ","]
 
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:

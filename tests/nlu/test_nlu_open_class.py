@@ -120,3 +120,26 @@ def test_an_english_word_is_never_corrected_to_another_content_word():
         assert dictionary.is_english(word)
         result = parse(f"grab the {word}", "human")
         assert result.ok and f"{word}(X)" in result.text_form, result.text_form
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.data())
+def test_an_english_verb_with_a_path_or_a_bare_noun_is_a_command(data):
+    verb = data.draw(st.sampled_from(_english_verbs()))[0]
+    said = data.draw(st.sampled_from(("{} through the doorway", "{} along the table", "{} down the ramp",
+                                      "{} water into the cup"))).format(verb)
+    result = parse(said, "human")
+    assert result.ok and (verb in result.inferred_verbs or result.corrected), (said, result.error)
+
+
+def test_a_condition_of_seeing_a_thing_is_looking_for_it_first_and_it_is_that_thing():
+    for said in ("if you see the knife, grab it", "when you spot the knife then grab it"):
+        result = parse(said, "human")
+        assert result.ok and len(result.parts) == 2, said
+        assert "findObject(self,X) ∧ knife(X)" in str(result.parts[0]), result.text_form
+        assert "graspObject(self,X) ∧ inFocus(X)" in str(result.parts[1]), result.text_form
+    table = Table()
+    table.say("If you find the plate, point at it.")
+    assert table.settle()
+    assert [name for name, _ in table.requested()] == ["findObject", "pointTo"]
+    assert table.requested()[-1] == ("pointTo", ("plate",))
