@@ -104,6 +104,9 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     for reading in readings.of(lexicon, text, robot_name, speaker, agents, vocabulary, first):
         if effort.edges <= 0:
             break
+        if with_a_verb_to_teach is not None and not _may_know_the_verb(lexicon, with_a_verb_to_teach.inferred_verbs,
+                                                                        reading.text.split()):
+            continue  # it would take the same word for a verb again: only a reading without it may do better
         again = _parse_said(lexicon, reading.text, speaker, robot_name, agents, effort)
         unseen = [w for w in again.unknown_words if w not in vocabulary]  # a word of the scene is known there
         if not again.ok or len(unseen) + first.ok > len(first.unknown_words):
@@ -117,6 +120,13 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     if with_a_verb_to_teach is not None:
         return with_a_verb_to_teach
     return first if first.ok else _for_a_person(first)
+
+
+def _may_know_the_verb(lexicon: Lexicon, verbs: list[str], ws: list[str]) -> bool:
+    """Whether a reading may read the words taken for unknown verbs otherwise: one of them is not
+    in it (corrected, set aside), or is said with its particle ("pick up it")."""
+    return not set(verbs) <= set(ws) or any(w in verbs and (w, ws[i + 1]) in lexicon.phrases
+                                            for i, w in enumerate(ws[:-1]))
 
 
 def _with_particle_moved(lexicon: Lexicon, text: str, speaker: str, robot_name: str,

@@ -59,6 +59,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
+        reading = reading._replace(text=" ".join(w for w in reading.text.split() if w != ","))  # commas ended phrases
         if reading.text in seen or not reading.text.strip():
             continue
         seen.add(reading.text)
