@@ -271,7 +271,8 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
     """'Is the cup on the plate?', 'Is the cup red?'."""
     judgement = judge(view, claim)
     if judgement is None:
-        return "I cannot tell."
+        unknown = _unknown_property(claim)
+        return f"I do not know enough about '{unknown}' to answer that." if unknown else "I cannot tell."
     if judgement.holds is True:
         return f"Yes, {judgement.said}."
     if judgement.holds is False:
@@ -280,6 +281,16 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
         who = "you" if told[str(claim)] == view.speaker else view.name(told[str(claim)])
         return f"{_capitalised(who)} told me that {judgement.said}; I cannot see it for myself."
     return f"I cannot tell whether {judgement.said}."
+
+
+def _unknown_property(claim: Term) -> str:
+    """The word of a property the lexicon does not know ("are you tired?": hasProperty(self,tired)), or ""."""
+    if not (isinstance(claim, Predicate) and claim.name == "hasProperty" and claim.arity == 2):
+        return ""
+    from engine.nlu.lexicon import load  # the language decider's own NLU; never read from a journal
+
+    word = str(claim.args[1])
+    return "" if load().knows(word) else word
 
 
 def ask_can(view, action: Term) -> str:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import msgspec
 
 from engine import world
+from engine.dialogue import unanswerable
 from engine.goals import phrases, placing
 from engine.language import acts, known
 from engine.wording import generate
@@ -34,7 +35,9 @@ class UnknownWords:
             self.record(refs, self.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
             from engine.nlu import dictionary  # the parser's data, for deciding only
 
-            self.say(generate.unknown_verb(core.name) if dictionary.is_verb(core.name) else generate.unknown_word(core.name))
+            asked = unanswerable.reply(self.heard.text, [core.name]) if self.heard.text.rstrip().endswith("?") else None
+            self.say(asked or (generate.unknown_verb(core.name) if dictionary.is_verb(core.name)
+                               else generate.unknown_word(core.name)))  # "Can you whistle?": an ability asked about
             return refs, False
         return None
 

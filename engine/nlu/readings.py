@@ -96,16 +96,20 @@ def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
     its length: one for a short word, two for a long one); None when no word changed. An English
-    word ("hall", "pleas") is only taken for a function word one edit away ("please"), never for
-    a content word: it may be one the robot lacks."""
+    word ("hall", "pleas") is only taken for a function word with a letter left out or added
+    ("please", "the" for "thee"), never for a content word: it may be one the robot lacks."""
     scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
     for w in ws:
         if _is_known(lexicon, w, names) or w in scene:
             near = None
+        elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
+            near = None
         elif dictionary.is_english(w):
             near = _nearest(w, (), functions=lexicon.function_words, limit=1)
+            if near is not None and len(near) == len(w):  # a letter left out or doubled ("pleas", "thee"): "day" is not "may"
+                near = None
         else:
             near = _nearest(w, choices, functions=lexicon.function_words)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
