@@ -11,14 +11,14 @@ VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
 
 
 @functools.lru_cache(maxsize=None)
-def _lemminflect():
+def lemminflect_module():
     import lemminflect  # loads its tables once (about a second): only when the lexicon is built
 
     return lemminflect
 
 
 def _forms(word: str, tag: str) -> tuple[str, ...]:
-    return tuple(f for f in _lemminflect().getInflection(word, tag=tag) if f.isalpha() and f != word)
+    return tuple(f for f in lemminflect_module().getInflection(word, tag=tag) if f.isalpha() and f != word)
 
 
 def plurals(noun: str) -> tuple[str, ...]:
@@ -45,5 +45,5 @@ def superlative(adjective: str) -> tuple[str, ...]:
 def is_verb(word: str) -> bool:
     """Whether lemminflect's dictionary has the word as a verb ("play", "touch", but not "grabb" or
     "pik"): a verb of its own, to be learned, rather than a slip of another ("lay")."""
-    return "VERB" in _lemminflect().getAllLemmas(word)
+    return "VERB" in lemminflect_module().getAllLemmas(word)
 

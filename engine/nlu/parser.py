@@ -11,8 +11,8 @@ from nltk.ccg.combinator import BackwardCombinator
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import readings
-from engine.nlu.lexicon import Lexicon, load
+from engine.nlu import dictionary, readings
+from engine.nlu.lexicon import Lexicon, load, role_of_unknown
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
 from schemas.terms import Constant, Predicate, Term
@@ -100,15 +100,33 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     if first.ok and not first.unknown_words:
         return first
     effort.tier, effort.edges = 1, min(effort.edges, READING_EDGES)
+    with_a_verb_to_teach: ParseResult | None = None
     for reading in readings.of(lexicon, text, robot_name, speaker, agents, vocabulary, first):
         if effort.edges <= 0:
             break
+        if with_a_verb_to_teach is not None and not _may_know_the_verb(lexicon, with_a_verb_to_teach.inferred_verbs,
+                                                                        reading.text.split()):
+            continue  # it would take the same word for a verb again: only a reading without it may do better
         again = _parse_said(lexicon, reading.text, speaker, robot_name, agents, effort)
         unseen = [w for w in again.unknown_words if w not in vocabulary]  # a word of the scene is known there
-        if again.ok and not again.inferred_verbs and len(unseen) + first.ok <= len(first.unknown_words):
-            return msgspec.structs.replace(again, ignored_words=list(reading.set_aside) + again.ignored_words,
-                                           corrected=list(reading.corrected))
+        if not again.ok or len(unseen) + first.ok > len(first.unknown_words):
+            continue
+        taken = msgspec.structs.replace(again, ignored_words=list(reading.set_aside) + again.ignored_words,
+                                        corrected=list(reading.corrected))
+        if not again.inferred_verbs:
+            return taken
+        if with_a_verb_to_teach is None and not first.ok and all(map(dictionary.is_verb, again.inferred_verbs)):
+            with_a_verb_to_teach = taken  # "smack the cup with the knife": an English verb the robot lacks
+    if with_a_verb_to_teach is not None:
+        return with_a_verb_to_teach
     return first if first.ok else _for_a_person(first)
+
+
+def _may_know_the_verb(lexicon: Lexicon, verbs: list[str], ws: list[str]) -> bool:
+    """Whether a reading may read the words taken for unknown verbs otherwise: one of them is not
+    in it (corrected, set aside), or is said with its particle ("pick up it")."""
+    return not set(verbs) <= set(ws) or any(w in verbs and (w, ws[i + 1]) in lexicon.phrases
+                                            for i, w in enumerate(ws[:-1]))
 
 
 def _with_particle_moved(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
@@ -135,12 +153,13 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     except UtteranceError as exc:
         return ParseResult(ok=False, error=str(exc))
     unknown = sorted(set(toks.unknown), key=toks.unknown.index)
-    if len(unknown) > lexicon.settings.max_unknown:
+    if _too_many_unknown(lexicon, unknown):
         return ParseResult(ok=False, unknown_words=unknown, error=_not_understood(unknown))
     extra: dict[str, list[Token]] = {}
+    in_verb_position = _in_verb_position(lexicon, toks.keys)
     for word in unknown:
         if word.isalpha() and word.isascii() and len(word) >= 2:
-            extra[word] = lexicon.frame_tokens(word)
+            extra[word] = lexicon.frame_tokens(word, word in in_verb_position)
     for word in toks.robot_mentions:
         extra[word] = [Token(word, lexicon.category("NP"), _SELF_NP)]
     for word in toks.speaker_mentions:
@@ -159,8 +178,8 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
-    if result.ok and toks.manner:
-        result = msgspec.structs.replace(result, ignored_words=list(toks.manner))
+    if result.ok and (toks.manner or toks.measures):
+        result = msgspec.structs.replace(result, ignored_words=toks.measures + toks.manner + result.ignored_words)
     if not result.ok and toks.adverbs:
         without = _without_words(text, toks.adverbs)
         plain = _parse_said(lexicon, without, speaker, robot_name, agents, effort) if without.strip() else result
@@ -172,6 +191,20 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+def _in_verb_position(lexicon: Lexicon, keys: list[str]) -> set[str]:
+    """The keys where a command's verb may stand: first, after a conjunction, or after a word
+    that takes a command ("can you", "will", "how to")."""
+    return {key for i, key in enumerate(keys)
+            if i == 0 or keys[i - 1] in lexicon.settings.conjunctions or lexicon.takes_a_verb_after(keys[i - 1])}
+
+
+def _too_many_unknown(lexicon: Lexicon, unknown: list[str]) -> bool:
+    """More unknown words than a chart is built for: those tried as verbs (a word of no English
+    kind, or a verb) are bounded by `max_unknown`, all of them by `max_unknown_words`."""
+    as_verbs = [w for w in unknown if not dictionary.kinds(w) or dictionary.is_verb(w)]
+    return len(as_verbs) > lexicon.settings.max_unknown or len(unknown) > lexicon.settings.max_unknown_words
 
 
 def _without_words(text: str, removed: list[str]) -> str:
@@ -241,7 +274,8 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
     inferred = [v for r in results for v in r.inferred_verbs]
     return ParseResult(ok=True, semantics=results[0].semantics, text_form=" ; ".join(r.text_form for r in results),
                        unknown_words=unknown, inferred_verbs=list(dict.fromkeys(inferred)),
-                       parts=[r.semantics for r in results])
+                       parts=[r.semantics for r in results],
+                       ignored_words=list(dict.fromkeys(w for r in results for w in r.ignored_words)))
 
 
 def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[str], r: ParseResult, extra,
@@ -292,27 +326,35 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
             term = to_term(sem, speaker, lexicon.settings.vacuous_properties)
         except SemanticsError:  # the term stays in the parser: a person reads only where it broke
             continue
-        inferred = _inferred_verbs(leaves, [w for w in unknown if w in keys])
-        return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown, inferred_verbs=inferred)
+        said = [w for w in unknown if w in keys]
+        return ParseResult(ok=True, semantics=term, text_form=str(term), unknown_words=unknown,
+                           inferred_verbs=_unknown_as(leaves, said, "verb"), ignored_words=_unknown_as(leaves, said, "left_out"))
     return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{text.strip()}' as a sentence")
 
 
 def _chart(lex, keys: list[str], effort: Effort) -> ccg.CCGChart | None:
     """Fill a CCG chart by application only; None when it grows past the edges left (which it
-    spends)."""
+    spends). The edges are indexed by span as they are made (NLTK's select scans every edge,
+    which made a long utterance slow however few edges it had); the chart's own order is kept."""
     chart = ccg.CCGChart(list(keys))
     n = chart.num_leaves()
+    by_span: dict[tuple[int, int], list] = {}
     for i in range(n):
         for token in lex.categories(keys[i]):
-            chart.insert(ccg.CCGLeafEdge(i, token, keys[i]), ())
+            edge = ccg.CCGLeafEdge(i, token, keys[i])
+            if chart.insert(edge, ()):
+                by_span.setdefault((i, i + 1), []).append(edge)
     for span in range(2, n + 1):
         for start in range(0, n - span + 1):
+            made = by_span.setdefault((start, start + span), [])
             for mid in range(start + 1, start + span):
-                for left in list(chart.select(span=(start, mid))):
-                    for right in list(chart.select(span=(mid, start + span))):
+                lefts, rights = by_span.get((start, mid)), by_span.get((mid, start + span))
+                if not lefts or not rights:
+                    continue
+                for left in lefts:
+                    for right in rights:
                         for rule in _RULES:
-                            for _ in rule.apply(chart, lex, left, right):
-                                pass
+                            made.extend(rule.apply(chart, lex, left, right))
             if chart.num_edges() > effort.edges:
                 effort.edges = 0
                 return None
@@ -345,11 +387,11 @@ def _derive(chart: ccg.CCGChart, edge, leaves: list[tuple[str, Token]]) -> Expre
     return ApplicationExpression(a, b)
 
 
-def _inferred_verbs(leaves: list[tuple[str, Token]], unknown: list[str]) -> list[str]:
-    """Unknown words that the derivation used as verbs."""
+def _unknown_as(leaves: list[tuple[str, Token]], unknown: list[str], role: str) -> list[str]:
+    """Unknown words that the derivation used in this role (`lexicon.role_of_unknown`)."""
     out = []
     for word, token in leaves:
-        if word in unknown and str(token.categ()) != "N" and word not in out:
+        if word in unknown and role_of_unknown(token) == role and word not in out:
             out.append(word)
     return out
 

@@ -11,7 +11,7 @@ from typing import Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import indirect
+from engine.nlu import dictionary, indirect
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -32,7 +32,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     """The readings to try, at most MAX_READINGS, none twice."""
     if len(words(text, lexicon, disfluent=True)) > lexicon.settings.max_tokens or len(text) > lexicon.settings.max_chars:
         return  # refused as said, whatever a reading would drop
-    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    ws = strip_addressing(words(text, lexicon), lexicon, robot_name, commas=True)
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
     bases: list[Reading] = []
     if not first.ok:
@@ -43,7 +43,14 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         moved = moved_particle(ws, lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved)))
-    fixed = corrected(lexicon, ws, names, vocabulary)
+    searched = _condition_as_search(ws)
+    if searched is not None:  # tried first: it keeps what the condition names for 'it'
+        moved = moved_particle(searched.text.split(), lexicon)
+        bases[:0] = [searched] + ([Reading(" ".join(moved))] if moved is not None else [])
+    confused = _confusables_swapped(lexicon, ws)
+    if confused is not None:
+        bases.append(confused)
+    fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary)
     if fixed is not None:
         bases.append(fixed)
         moved = moved_particle(fixed.text.split(), lexicon)
@@ -52,6 +59,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
+        reading = reading._replace(text=" ".join(w for w in reading.text.split() if w != ","))  # commas ended phrases
         if reading.text in seen or not reading.text.strip():
             continue
         seen.add(reading.text)
@@ -65,14 +73,45 @@ def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
     return " ".join(moved) if moved is not None else None
 
 
+_CONDITIONS = frozenset({"if", "when", "once", "whenever"})
+_SEEING = frozenset({"see", "find", "spot", "notice"})
+
+
+def _condition_as_search(ws: list[str]) -> Reading | None:
+    """'If you see the cup, pick it up': looking for it first, then the command ("find the cup and
+    pick it up"; 'it' is the cup); None when the utterance does not open with such a condition."""
+    if len(ws) < 5 or ws[0] not in _CONDITIONS or ws[1] != "you" or ws[2] not in _SEEING:
+        return None
+    end = next((j for j in range(4, len(ws) - 1) if ws[j] in (",", "then")), None)
+    return Reading(" ".join(["find", *ws[3:end], "and", *ws[end + 1:]])) if end is not None else None
+
+
+def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
+    """Words typed for others that sound the same ("its fine", "your are holding") swapped for
+    them; None when there is none."""
+    out = [w2 for w in ws for w2 in lexicon.confusables.get(w, (w,))]
+    return Reading(" ".join(out)) if out != ws else None
+
+
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
-    its length: one for a short word, two for a long one); None when no word changed."""
+    its length: one for a short word, two for a long one); None when no word changed. An English
+    word ("hall", "pleas") is only taken for a function word with a letter left out or added
+    ("please", "the" for "thee"), never for a content word: it may be one the robot lacks."""
     scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
     for w in ws:
-        near = None if _is_known(lexicon, w, names) or w in scene else _nearest(w, choices)
+        if _is_known(lexicon, w, names) or w in scene:
+            near = None
+        elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
+            near = None
+        elif dictionary.is_english(w):
+            near = _nearest(w, (), functions=lexicon.function_words, limit=1)
+            if near is not None and len(near) == len(w):  # a letter left out or doubled ("pleas", "thee"): "day" is not "may"
+                near = None
+        else:
+            near = _nearest(w, choices, functions=lexicon.function_words)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
             continue
@@ -89,14 +128,18 @@ def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:
             or lexicon.knows(word) or word in lexicon.phrases_start)
 
 
-def _nearest(word: str, choices: tuple[str, ...]) -> str | None:
+def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (), limit: int = 2) -> str | None:
     """The known word fewest edits away (a swap of two neighbours counts one); of those, one with
-    the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then the
-    first in order; None when none is within the edits allowed."""
-    limit = allowed_edits(word)
-    found = process.extract(word, choices, scorer=OSA.distance, score_cutoff=limit, limit=None)
+    the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then a
+    function word ('mee': 'me', not 'meet'), then the first in order; None when none is within
+    the edits allowed. A content word has at least three letters, a function word two."""
+    limit = min(limit, allowed_edits(word))
     letters = sorted(word)
-    ranked = [(d, sorted(c) != letters, c[0] != word[0], i, c) for c, d, i in found if len(c) >= 3 and d > 0]
+    ranked = []
+    for pool, shortest, is_content in ((choices, 3, True), (functions, 2, False)):
+        for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
+            if len(c) >= shortest and d > 0:
+                ranked.append((d, sorted(c) != letters, c[0] != word[0], is_content, i, c))
     return min(ranked)[-1] if ranked else None
 
 
@@ -108,12 +151,15 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
     for i in range(1, len(ws) - 1):  # one said last is missing its phrase ("wipe the table with")
         if lexicon.is_function_word(ws[i]) and not lexicon.knows(ws[i]) and ws[i] not in lexicon.phrases_start:
             yield _without(reading, ws, i, i + 1)
-    for i in range(1, len(ws)):
+    for i in range(len(ws)):
         for opener in lexicon.adjunct_openers:
             if tuple(ws[i : i + len(opener)]) == opener:
                 end = next((j for j in range(i + 1, len(ws)) if ws[j] in _ENDS), len(ws))
-                if end > i + len(opener):
+                # said first, it ends before the command ("if you see the cup, pick it up")
+                if end > i + len(opener) and (i > 0 or end < len(ws)):
                     yield _without(reading, ws, i, end)
+    if len(ws) > 1 and ws[-1] in lexicon.particles:  # "throw it away", "turn around"
+        yield _without(reading, ws, len(ws) - 1, len(ws))
     for prefix in lexicon.instrument_prefixes:
         if tuple(ws[: len(prefix)]) == prefix and "to" in ws[len(prefix) :]:
             yield _without(reading, ws, 0, ws.index("to", len(prefix)) + 1)
