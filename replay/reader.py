@@ -32,8 +32,10 @@ segment; `replay.repair` writes it again.
 Problems are returned as `Damage` notes, never raised, so `teachbus replay` can explain
 them plainly; `JournalRead.damaged` is the list a resume or a check must not pass over. A
 journal written with another schema version is refused (`JournalVersionMismatch`): its
-records mean something else than this code's; so is one with an input record of another
-version inside (`JournalRecordVersionMismatch`, naming the first).
+records mean something else than this code's, unless it is the version before, whose records
+`replay.upcast` turns into today's (each segment by its own metadata, so a journal of the
+version before resumed today reads too); so is one with an input record of another version
+inside (`JournalRecordVersionMismatch`, naming the first).
 
 A record's sequence number is its message's `publish_time` (64 bits; the MCAP `sequence`
 field holds only its low 32 bits, see `replay.mcap_journal`).
@@ -61,6 +63,7 @@ from engine.fold import gc_paused
 from engine.journal import Entry
 from replay.mcap_journal import (CHECKSUM_KEY, LIBRARY, METADATA_NAME, SCHEMA_VERSION_KEY, acknowledged_path,
                                  metadata_checksum, pending_path, read_acknowledged, segment_paths)
+from replay import upcast
 from schemas import SCHEMA_VERSION, codec, events, inputs
 
 TRUNCATED = "truncated"  # the file stops (a crash): what was whole before it is all there
@@ -106,7 +109,8 @@ class JournalVersionMismatch(Exception):
 
     def __init__(self, path: Path, found: str) -> None:
         super().__init__(f"{path} was written with schema version {found}; this teachbus reads version "
-                         f"{SCHEMA_VERSION} (re-record the session, or use the teachbus version that wrote it)")
+                         f"{SCHEMA_VERSION} and the one before it (re-record the session, or use the teachbus "
+                         "version that wrote it)")
         self.path, self.found = path, found
 
 
@@ -134,8 +138,12 @@ def check_schema_version(path: Path, metadata: dict[str, str]) -> None:
     """Refuse a segment whose metadata names another schema version (none named: accepted,
     as a damaged segment may have lost its metadata)."""
     found = metadata.get(SCHEMA_VERSION_KEY)
-    if found is not None and found.strip() != str(SCHEMA_VERSION):
+    if found is not None and found.strip() not in _READABLE:
         raise JournalVersionMismatch(path, found)
+
+
+_READABLE = frozenset(str(v) for v in upcast.READABLE)
+_UPCAST = str(upcast.PREVIOUS)
 
 
 def _segments_or_not_found(path: Path) -> list[Path]:
@@ -155,10 +163,11 @@ def read_journal(path: Path | str) -> JournalRead:
     metadata: dict[str, str] = {}
     last_seq = 0 if path.is_dir() else None  # a directory's first record is seq 1; a lone segment's anything
     segments: list[tuple[str, int]] = []
+    upcaster = upcast.Upcaster()
     with gc_paused():
         for file in files:
             segments.append((str(file), len(entries)))
-            segment = _Segment(file, entries, damage, last_seq)
+            segment = _Segment(file, entries, damage, last_seq, upcaster=upcaster)
             segment.read()
             check_schema_version(path, segment.metadata)
             metadata.update(segment.metadata)
@@ -219,9 +228,10 @@ class JournalStream:
         self._started = True
         last_seq = 0 if self.path.is_dir() else None
         segments: list[tuple[str, int]] = []
+        upcaster = upcast.Upcaster()
         for file in self._files:
             segments.append((str(file), self.count))
-            segment = _Segment(file, [], self.damage, last_seq, handed_out=self.count)
+            segment = _Segment(file, [], self.damage, last_seq, handed_out=self.count, upcaster=upcaster)
             check_schema_version(self.path, _leading_metadata(segment.load()))
             for _ in segment.reading():
                 if segment.entries:
@@ -408,8 +418,12 @@ class _Segment:
     `damage`."""
 
     def __init__(self, file: Path, entries: list[Entry], damage: list[Damage], last_seq: int | None,
-                 handed_out: int = 0) -> None:
+                 handed_out: int = 0, upcaster: upcast.Upcaster | None = None) -> None:
         self.file, self.name = file, str(file)
+        self.upcaster = upcaster or upcast.Upcaster()
+        # how its records decode: today's codec, or (a segment of the version before) upcast
+        self.decode_input, self.decode_event = codec.decode_input, codec.decode_event
+        self.recode = None  # None: a record's bytes are the journal's; else what makes today's of it
         self.entries, self.damage = entries, damage
         self.handed_out = handed_out  # entries of the journal taken out of `entries` already (streaming)
         self.last_seq = last_seq  # of the last engine record taken (None: any first seq will do)
@@ -606,7 +620,8 @@ class _Segment:
     def _messages(self, records: list[McapRecord], where: str, pos: int) -> None:
         """A chunk's records. The usual one (an engine record of its channel's kind and version,
         right after the last) is taken here; any other goes to `_message`, which names it."""
-        kinds, entries, decode_input, decode_event = self.kinds, self.entries, codec.decode_input, codec.decode_event
+        kinds, entries, decode_input, decode_event = self.kinds, self.entries, self.decode_input, self.decode_event
+        recode = self.recode
         last = self.last_seq
         for record in records:
             if type(record) is not Message:
@@ -624,7 +639,7 @@ class _Segment:
                 if decoded is not None and (type(decoded.body) is expected and decoded.v == SCHEMA_VERSION
                                             if is_input else type(decoded) is expected):
                     self.messages += 1
-                    entries.append(Entry(seq, record.log_time, decoded, payload))
+                    entries.append(Entry(seq, record.log_time, decoded, payload if recode is None else recode(decoded)))
                     last = self.last_seq = seq
                     continue
             self._message(record, where, pos)
@@ -669,6 +684,9 @@ class _Segment:
                 self.note(f"the `{METADATA_NAME}` metadata at byte {pos} is damaged (its checksum does not match): "
                           "its settings and schema version cannot be trusted", pos)
             self.checksummed = True
+        if found.get(SCHEMA_VERSION_KEY, "").strip() == _UPCAST:
+            self.decode_input, self.decode_event = self.upcaster.decode_input, self.upcaster.decode_event
+            self.recode = self.upcaster.encode
         bad_settings = _settings_problem(found.get(SETTINGS_KEY))
         if bad_settings:
             self.note(f"the session's settings in the `{METADATA_NAME}` metadata at byte {pos} do not decode "
@@ -691,7 +709,7 @@ class _Segment:
         payload = message.data
         is_input, expected = kind
         try:
-            record = codec.decode_input(payload) if is_input else codec.decode_event(payload)
+            record = self.decode_input(payload) if is_input else self.decode_event(payload)
         except (msgspec.ValidationError, msgspec.DecodeError) as err:
             self.note(f"record {seq} {where} on {self.topics[channel]} does not decode ({err}); skipped", pos,
                       len(payload), seq)
@@ -710,7 +728,7 @@ class _Segment:
             missing = f"record {last + 1}" if seq == last + 2 else f"records {last + 1} to {seq - 1}"
             self.note(f"{missing} missing before byte {pos} (the journal goes on at record {seq})", pos, 0, last + 1)
         self.last_seq = seq
-        self.entries.append(Entry(seq, message.log_time, record, payload))
+        self.entries.append(Entry(seq, message.log_time, record, payload if self.recode is None else self.recode(record)))
 
     def _repeated(self, seq: int, where: str, pos: int, size: int) -> None:
         """A record whose seq does not come after the last one's (a copy): skipped, and named

@@ -4,6 +4,8 @@ The transitions are `engine.contexts.*`; these are what its events carry."""
 
 from __future__ import annotations
 
+from typing import Literal
+
 import msgspec
 
 
@@ -98,3 +100,40 @@ class Selected(msgspec.Struct, frozen=True, omit_defaults=True):
     pending: tuple[str, ...]
     skipped: tuple[str, ...]
     seq: int
+
+
+class NodeRow(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """One node's row of a learned context's one-way ANOVA (seed 001's tables I/III/V): the sums
+    of squares between and within demonstrations and their total, their degrees of freedom, F
+    ("inf" when the node did not vary within any demonstration but did between them: msgspec's
+    JSON has no infinity), the critical F, whether F exceeds it (the node is disconnected) or not
+    (`kept`), and the kept node's weight (equations 11-12)."""
+
+    node: str
+    BG: float
+    WG: float
+    T: float
+    BDF: int
+    WDF: int
+    TDF: int
+    F: float | Literal["inf"]
+    F_crit: float
+    significant: bool
+    kept: bool
+    weight: float
+
+
+class ContextTable(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True):
+    """A learned context's ANOVA table: its goal, action and object of attention, the samples of
+    each demonstration it was learned from (numbered in the goal's order), the critical F, a row
+    per node that was active."""
+
+    context: str
+    action: str
+    demonstrations: int
+    samples: tuple[int, ...]
+    F_crit: float
+    rows: tuple[NodeRow, ...] = ()
+    goal: str = ""
+    attention: str | None = None
+    demonstrations_used: tuple[int, ...] = ()

@@ -8,6 +8,8 @@ parser, planner or data file; whether today's code would decide the same is what
 `replay --check` tells.
 
 Terms travel in their text form (see `schemas.terms`), so a journal reads as it is.
+No field holds JSON text. A journal of an earlier schema version is read through
+`replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
 
@@ -17,7 +19,7 @@ from typing import Literal, Union
 
 import msgspec
 
-from schemas.contexts import Carrying, Context, Goal, NetworkState, Sighting
+from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import Script, Step
@@ -432,7 +434,6 @@ class TaskLearnerUpdated(Base, tag="task_learner_updated"):
 
 
 # --- contexts (seed 001): demonstrations, context learning, goal selection ------------------
-# The ANOVA tables and scores travel as JSON text: their F values may be infinite.
 class DemonstrationStarted(Base, tag="demonstration_started"):
     """The tutor began tele-operating a demonstration of a goal (its `number`-th)."""
 
@@ -460,16 +461,14 @@ class DemonstrationRecorded(Base, tag="demonstration_recorded"):
 
 
 class ContextsLearned(Base, tag="contexts_learned"):
-    """Contexts learned by one-way ANOVA over the demonstrations (seed 001, equations 1-12).
-
-    `tables` is JSON text: per context its goal, action, object of attention, samples per
-    demonstration, critical F and one row per node (BG, WG, T, BDF, WDF, TDF, F, F_crit, kept,
-    weight; an F of "inf" means no spread within demonstrations)."""
+    """Contexts learned by one-way ANOVA over the demonstrations (seed 001, equations 1-12),
+    with each learned context's table (`ContextTable`: its rows per node; version 2 carried
+    them as JSON text)."""
 
     goals: tuple[str, ...] = ()
     contexts: tuple[str, ...] = ()
     disconnected: tuple[str, ...] = ()  # "context: node" for every node the F test disconnected
-    tables: str = "[]"
+    tables: tuple[ContextTable, ...] = ()
     learned: tuple[Context, ...] = ()
     sequences: tuple[Goal, ...] = ()  # each learned goal as its contexts in order
     # Each demonstrated goal that could not be learned, with why: "<goal>: <reason>" (a goal shown
@@ -487,17 +486,24 @@ class GoalSelected(Base, tag="goal_selected"):
     contexts: tuple[str, ...] = ()
     pending: tuple[str, ...] = ()
     skipped: tuple[str, ...] = ()
-    scores: str = "{}"  # JSON text: goal -> score (implicit selection)
+    scores: dict[str, float] = {}  # goal -> score (implicit selection; version 2: JSON text)
     network: NetworkState | None = None  # the network after priming (implicit selection)
+    names: tuple[str, ...] = ()  # the network's node names, when new (see NetworkActivated)
 
 
 class NetworkActivated(Base, tag="network_activated"):
     """One RFID read-out spread through the semantic network; while a context is being
-    demonstrated, the activation is also one sample of it."""
+    demonstrated, the activation is also one sample of it.
+
+    `names`: the network's node names in network order, which `network.nodes` (and every
+    sample) index, given by the first network of a session and whenever they change (a resumed
+    journal and another network file); () means the same as before. The journal names its
+    nodes itself, so it reads the same when the network file changes."""
 
     network: NetworkState
     robot: tuple[float, float] = (0.0, 0.0)
     sightings: tuple[Sighting, ...] = ()
+    names: tuple[str, ...] = ()
 
 
 class ContextNamed(Base, tag="context_named"):

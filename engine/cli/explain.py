@@ -462,7 +462,7 @@ def text(report: dict) -> str:
         out.append(f"{title}:")
         for item in items:
             out.append(f"  seq {item['seq']} {item['subsystem']} {item['change']}, from {_said(item['source'])}")
-            shown = {k: (f"<{len(v)} characters>" if k in LONG_FIELDS and isinstance(v, str) else v)
+            shown = {k: (f"<{len(v)} {k}>" if k in LONG_FIELDS and isinstance(v, list) else v)
                      for k, v in item["payload"].items()}
             out.append("    " + json.dumps(shown, sort_keys=True))
     if report["steps_of_others"]:

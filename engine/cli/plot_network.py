@@ -18,29 +18,25 @@ import numpy as np
 from engine.cli.plot_base import figure
 
 
-def _node_names() -> tuple[str, ...]:
-    """The network's node names in network order (`network_activated` gives positions in it)."""
-    from engine.contexts import projection
-
-    return projection.initial().learning.names
-
-
 def network_series_from_journal(entries) -> dict[str, Any] | None:
     """The journaled activations as one series over the nodes ever activated, with where each
     demonstration and context began (as sample indices); None if the journal has none."""
+    from engine.contexts.projection import node_name
     from schemas import events
 
-    names: tuple[str, ...] | None = None
+    names: tuple[str, ...] = ()  # as the journal names the nodes (`network_activated.names`)
     seen: set[str] = set()
     rows: list[dict[str, float]] = []
     marks: list[tuple[int, str]] = []
     demonstrations: list[int] = []
     for e in entries:
         r = e.record
-        if isinstance(r, events.NetworkActivated):
-            names = names or _node_names()
+        if isinstance(r, events.GoalSelected):
+            names = r.names or names
+        elif isinstance(r, events.NetworkActivated):
+            names = r.names or names
             net = r.network
-            row = {names[i]: float(a) for i, a in zip(net.nodes, net.activation) if 0 <= i < len(names)}
+            row = {node_name(names, i): float(a) for i, a in zip(net.nodes, net.activation)}
             rows.append(row)
             seen.update(row)
         elif isinstance(r, events.DemonstrationStarted):

@@ -2,20 +2,19 @@
 being carried out, what the robot holds and has read, folded from the contexts events.
 
 Each fold records what its event says: no ANOVA, no spreading activation, no network file
-(the activation's nodes are named by the value's own `learning.names`). The deciders
+(the activation's nodes are named by the value's own `learning.names`, which the journal's
+`network_activated` and `goal_selected` events give). The deciders
 (`engine.contexts.subsystem`) emit these events and work out their next value by folding them
 here (`fold.emit`), so each transition is written once, in this module."""
 
 from __future__ import annotations
 
-import functools
-
 import msgspec
 
 from engine import fold
-from engine.contexts import ontology
 from schemas import events
-from schemas.contexts import Carrying, Demonstration, LearningState, NetworkState, Segment, Selected, Sighting
+from schemas.contexts import (Carrying, ContextTable, Demonstration, LearningState, NetworkState, Segment, Selected,
+                              Sighting)
 
 NAME = "contexts"
 CARRY = "carry"  # purpose of a goal-manager goal of carrying out
@@ -30,7 +29,7 @@ class Contexts(msgspec.Struct, frozen=True):
     holding: str | None = None
     label: str | None = None  # the tutor's name for the context the next command starts
     sightings: tuple[Sighting, ...] = ()
-    tables: str = "[]"  # the last contexts_learned tables (JSON text)
+    tables: tuple[ContextTable, ...] = ()  # the last contexts_learned tables
     selected: Selected | None = None
     carrying: Carrying | None = None  # the selected goal being carried out
     teleop: tuple[tuple[int, str, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
@@ -47,14 +46,14 @@ class Contexts(msgspec.Struct, frozen=True):
     preempted: tuple[int, str, str] | None = None
 
 
-@functools.cache
-def _node_names() -> tuple[str, ...]:
-    return ontology.node_names()
-
-
 def initial() -> Contexts:
-    """Nothing demonstrated, nothing learned; the network's node names (the ontology's)."""
-    return Contexts(learning=LearningState(names=_node_names(), network=NetworkState(time_ns=0)))
+    """Nothing demonstrated, nothing learned, no network named yet (its first activation names it)."""
+    return Contexts(learning=LearningState(names=(), network=NetworkState(time_ns=0)))
+
+
+def named(learning: LearningState, names: tuple[str, ...]) -> LearningState:
+    """The learning state with the network's node names an event gives (none given: as it was)."""
+    return msgspec.structs.replace(learning, names=names) if names else learning
 
 
 # --- the learning state's transitions ----------------------------------------------------------
@@ -116,7 +115,7 @@ def _context_demonstrated(value: Contexts, seq: int, time_ns: int, event: events
 
 
 def _network_activated(value: Contexts, seq: int, time_ns: int, event: events.NetworkActivated) -> Contexts:
-    return _with_learning(value, activated(value.learning, event.network), robot=tuple(event.robot),
+    return _with_learning(value, activated(named(value.learning, event.names), event.network), robot=tuple(event.robot),
                           sightings=event.sightings)
 
 
@@ -139,7 +138,7 @@ def _contexts_learned(value: Contexts, seq: int, time_ns: int, event: events.Con
 
 def _goal_selected(value: Contexts, seq: int, time_ns: int, event: events.GoalSelected) -> Contexts:
     if event.network is not None:
-        value = _with_learning(value, msgspec.structs.replace(value.learning, network=event.network))
+        value = _with_learning(value, msgspec.structs.replace(named(value.learning, event.names), network=event.network))
     if not event.goal:
         return value  # nothing came to mind
     chosen = Selected(goal=event.goal, explicit=event.explicit, by=event.by, pending=event.pending,
@@ -226,28 +225,36 @@ def running(value: Contexts) -> bool:
     return value.carrying is not None
 
 
+def node_name(names: tuple[str, ...], index: int) -> str:
+    """The name of the node at `index` of the network, as the journal named them ("node 7" when it
+    named none there: a journal cut before its first activation's names)."""
+    return names[index] if 0 <= index < len(names) else f"node {index}"
+
+
 def activation(learning: LearningState) -> dict[str, float]:
     """Activated node name -> activation, named by the learning state's own node names."""
-    return {learning.names[i]: a for i, a in zip(learning.network.nodes, learning.network.activation)}
+    return {node_name(learning.names, i): a for i, a in zip(learning.network.nodes, learning.network.activation)}
+
+
+ANOVA_COLUMNS = ("BG", "WG", "T", "BDF", "WDF", "TDF", "F", "F_crit", "kept", "weight")
 
 
 def state_view(value: Contexts) -> dict:
     """`teachbus state --json`: learned contexts (with their ANOVA rows) and seed-001 goals."""
-    tables = {tb["context"]: tb for tb in msgspec.json.decode(value.tables.encode())}
+    tables = {tb.context: tb for tb in value.tables}
     contexts = {}
     for c in value.learning.contexts:
-        tb = tables.get(c.name, {})
+        tb = tables.get(c.name)
         contexts[c.name] = {
-            "goal": tb.get("goal"),
+            "goal": tb.goal if tb is not None else None,
             "action": c.action,
             "attention": c.attention,
             "demonstrations": c.demonstrations,
-            "samples": tb.get("samples", []),
-            "F_crit": tb.get("F_crit"),
+            "samples": list(tb.samples) if tb is not None else [],
+            "F_crit": tb.F_crit if tb is not None else None,
             "kept": {n: w for n, w in c.kept},
             "disconnected": list(c.disconnected),
-            "anova": {r["node"]: {k: r[k] for k in ("BG", "WG", "T", "BDF", "WDF", "TDF", "F", "F_crit", "kept", "weight")}
-                      for r in tb.get("rows", [])},
+            "anova": {r.node: {k: getattr(r, k) for k in ANOVA_COLUMNS} for r in (tb.rows if tb is not None else ())},
         }
     demos: dict[str, int] = {}
     for d in value.learning.demonstrations:

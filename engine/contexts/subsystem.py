@@ -89,7 +89,7 @@ from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, TELEOP, C
 from engine.contexts.rfid import ReaderModel, strength_from_distance
 from engine.wording.said import say
 from schemas import events, inputs
-from schemas.contexts import Selected, Sighting
+from schemas.contexts import ContextTable, Selected, Sighting
 from schemas.terms import Constant, Predicate
 
 READER_SOURCE = "rfid"
@@ -128,18 +128,26 @@ def _node(word: str) -> str:
     raise Refusal(f"I do not know {text!r}.")
 
 
-def _json_safe(value: Any) -> Any:
-    if isinstance(value, float) and not math.isfinite(value):
-        return "inf" if value > 0 else ("-inf" if value < 0 else "nan")
+def _infinite_as_text(value: Any) -> Any:
+    """The learning's tables with an infinite F as "inf", which JSON has no number for."""
+    if isinstance(value, float) and math.isinf(value) and value > 0:
+        return "inf"
     if isinstance(value, dict):
-        return {str(k): _json_safe(v) for k, v in value.items()}
+        return {k: _infinite_as_text(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_json_safe(v) for v in value]
+        return [_infinite_as_text(v) for v in value]
     return value
 
 
-def _json_text(value: Any) -> str:
-    return msgspec.json.encode(_json_safe(value), order="deterministic").decode()
+def _typed_tables(tables: list[dict[str, Any]]) -> tuple[ContextTable, ...]:
+    return msgspec.convert(_infinite_as_text(tables), tuple[ContextTable, ...])
+
+
+def _names_if_new(value: Contexts) -> tuple[str, ...]:
+    """The network's node names for an event that carries a network, when the journal has not
+    named them so yet (the session's first activation, or a resumed journal of another network)."""
+    names = semantic_network().names
+    return () if value.learning.names == names else names
 
 
 def situation(value: Contexts, time_ns: int, window_ns: int | None = None) -> Situation:
@@ -353,15 +361,17 @@ def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, .
     learning = msgspec.structs.replace(learning, network=network)
     sel = inference.select_goal(semantic_network(), learning, network, network.time_ns)
     value = msgspec.structs.replace(value, learning=learning)
-    scores = _json_text({g: round(s, 9) for g, s in sel.goal_scores})
+    scores = {g: round(s, 9) for g, s in sel.goal_scores}
+    names = _names_if_new(value)
     if sel.goal is None:
-        return [events.GoalSelected(cause=seq, goal="", explicit=False, by=by, scores=scores, network=network),
+        return [events.GoalSelected(cause=seq, goal="", explicit=False, by=by, scores=scores, network=network,
+                                    names=names),
                 say(seq, "Nothing I have learned comes to mind.", by)]
     contexts = next(g.contexts for g in learning.goals if g.name == sel.goal)
     pending = inference.pending_contexts(semantic_network(), learning, sel.goal, situation(value, time_ns))
     skipped = tuple(c for c in contexts if c not in pending)
     out = [events.GoalSelected(cause=seq, goal=sel.goal, explicit=False, by=by, contexts=contexts, pending=pending,
-                               skipped=skipped, scores=scores, network=network)]
+                               skipped=skipped, scores=scores, network=network, names=names)]
     _carry_out(value, seq, time_ns, sel.goal, pending, by, state, out)
     return out
 
@@ -381,7 +391,7 @@ def _learn(value: Contexts, seq: int, by: str = "tutor") -> list:
     goals = tuple(sorted({tb["goal"] for tb in tables}))
     cut = tuple(f"{tb['context']}: {r['node']}" for tb in tables for r in tb["rows"] if not r["kept"])
     by_name = {c.name: c for c in learning.contexts}
-    out: list = [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_json_text(tables),
+    out: list = [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_typed_tables(tables),
                                         learned=tuple(by_name[n] for n in names),
                                         sequences=tuple(g for g in learning.goals if g.name in goals),
                                         not_learned=tuple(f"{goal}: {reason}" for goal, reason in refused))]
@@ -472,7 +482,8 @@ def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> lis
         network = activate(semantic_network(), network, dict(sorted(reads.items())), time_ns)
     sightings = tuple(seen[k] for k in sorted(seen))
     emitter = fold.Emitter.deciding(state, NAME, FOLDS, time_ns)
-    emitter.emit(events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=sightings))
+    emitter.emit(events.NetworkActivated(cause=seq, network=network, robot=robot, sightings=sightings,
+                                         names=_names_if_new(value)))
     now = emitter.value
     if now.carrying is not None and now.carrying.remaining:
         return emitter.out + _recheck(now, seq, time_ns, state)

@@ -4,7 +4,6 @@ explicit goal selection from "Take the rubble from the human", and exact replay.
 
 from __future__ import annotations
 
-import json
 
 import msgspec
 import numpy as np
@@ -90,17 +89,17 @@ def test_bystander_in_one_demonstration_is_disconnected_by_the_f_test():
         teleop.tutor("prime", "Concrete")  # implicit goal determination after priming
         learned = [e.record for e in engine.journal.entries if isinstance(e.record, events.ContextsLearned)]
         assert len(learned) == 1
-        tables = {tb["context"]: tb for tb in json.loads(learned[0].tables)}
+        tables = {tb.context: tb for tb in learned[0].tables}
         for name in ("Find Human", "Get Rubble", "Move Rubble"):
-            kate = next(r for r in tables[name]["rows"] if r["node"] == "Kate")
-            assert kate["F"] == "inf" or kate["F"] > kate["F_crit"], name
-            assert not kate["kept"] and f"{name}: Kate" in learned[0].disconnected
+            kate = next(r for r in tables[name].rows if r.node == "Kate")
+            assert kate.F == "inf" or kate.F > kate.F_crit, name
+            assert not kate.kept and f"{name}: Kate" in learned[0].disconnected
         view = views.state_json(engine.state)["contexts"]
         assert "Kate" in view["Find Human"]["disconnected"] and "Kate" not in view["Find Human"]["kept"]
         assert "John" in view["Find Human"]["kept"]  # the same person every time stays connected
         implicit = [e.record for e in engine.journal.entries if isinstance(e.record, events.GoalSelected)]
         assert [(g.goal, g.explicit) for g in implicit] == [(GOAL, False)]
-        assert json.loads(implicit[0].scores)[GOAL] > 0
+        assert implicit[0].scores[GOAL] > 0
         assert check(engine.journal.entries, {}).divergence is None
 
 

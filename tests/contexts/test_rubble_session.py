@@ -6,7 +6,6 @@ at the safe sign; a stroll is cut short when what it looks for is read. The jour
 
 from __future__ import annotations
 
-import json
 import math
 import re
 import time
@@ -190,7 +189,7 @@ def test_implicit_selection_after_priming_carries_the_goal_out_too(run, tmp_path
     read = read_journal(outcome.log)
     selected = [e.record for e in _events(read, events.GoalSelected)]
     assert [(g.goal, g.explicit, g.pending) for g in selected] == [(GOAL, False, CONTEXTS)]
-    assert json.loads(selected[0].scores)[GOAL] > 0
+    assert selected[0].scores[GOAL] > 0
     assert [(r.goal, r.done) for r in _records(read, events.CarryingDone)] == [(GOAL, CONTEXTS)]
     assert outcome.result.transcript[-1] == f"robot: {GOAL}: done."
     first = run[1].entries

@@ -89,7 +89,7 @@ def test_the_command_prints_text_and_json_and_names_missing_actions(handover_log
 
 
 def test_learned_tasks_and_goals_are_explained_from_their_typed_events(handover_read):
-    from schemas.contexts import Context, Goal
+    from schemas.contexts import Context, ContextTable, Goal
 
     entries = list(handover_read.entries)
     utterance = next(e for e in entries if e.is_input and e.record.kind == "utterance")
@@ -99,7 +99,8 @@ def test_learned_tasks_and_goals_are_explained_from_their_typed_events(handover_
                                       goal=("Next_To(a,b)",), plan="done\n  Move(a)"),
         events.TaskStarted(cause=utterance.seq, task="cleanup"),  # a transition, not something learned
         events.ContextsLearned(cause=utterance.seq, goals=("Take the Rubble",), contexts=("Find Human",),
-                               tables="[" + "0," * 500 + "0]",
+                               tables=(ContextTable(context="Find Human", action="Go to Location", demonstrations=3,
+                                                    samples=(9, 8, 9), F_crit=3.4),) * 40,
                                learned=(Context(name="Find Human", action="Go to Location", attention="Human", kept=(("Human", 1.0),), disconnected=(), demonstrations=3),),
                                sequences=(Goal("Take the Rubble", ("Find Human",)),)),
         events.CarryingDone(cause=utterance.seq, goal="Take the Rubble", done=("Find Human",)),
@@ -116,7 +117,7 @@ def test_learned_tasks_and_goals_are_explained_from_their_typed_events(handover_
     shown = explain.text(report)
     assert "no tasks learned" not in shown and "no context goals learned" not in shown
     assert "seq %d tasks task_demonstration_ended" % (last + 1) in shown
-    assert f"<{len(added[2].tables)} characters>" in shown  # the ANOVA tables are long: said by their size
+    assert "<40 tables>" in shown  # the ANOVA tables are long: said by their number
     assert "no tasks learned" in explain.text(explain.explain(handover_read.entries))
 
 

@@ -17,7 +17,7 @@ from engine.core import input_key
 from engine.journal import MemoryJournal
 from engine.settings import Settings
 from replay.mcap_journal import McapJournal
-from schemas import codec, inputs
+from schemas import SCHEMA_VERSION, codec, inputs
 
 INT_MAX = (1 << 63) - 1
 
@@ -73,7 +73,7 @@ def test_an_input_at_any_bound_is_journaled(tmp_path_factory, time_ns, input_id,
 
 @given(too_big=st.integers(INT_MAX + 1, 1 << 80), field=st.sampled_from(["time_ns", "input_id", "v"]))
 def test_an_integer_past_the_bound_is_refused_at_decoding(too_big, field):
-    raw = {"source": "sim", "input_id": 1, "body": {"kind": "tick"}, "time_ns": 0, "v": 2, field: too_big}
+    raw = {"source": "sim", "input_id": 1, "body": {"kind": "tick"}, "time_ns": 0, "v": SCHEMA_VERSION, field: too_big}
     try:
         codec.decode_input(json.dumps(raw).encode())
     except msgspec.ValidationError:

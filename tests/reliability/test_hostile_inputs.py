@@ -19,7 +19,7 @@ from engine.cli import session
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import events, inputs, keys
+from schemas import SCHEMA_VERSION, events, inputs, keys
 from tests.reliability.helpers import Journaled, Peer, env, inputs_from, python, stop
 
 SETTINGS = Settings()
@@ -28,7 +28,7 @@ UTTERANCE = keys.source_input_key("default", "utterance", "teacher2")
 
 def utterance(input_id: int, time_ns: int | str = 0, source: str = "teacher2") -> str:
     return (f'{{"source":"{source}","input_id":{input_id},"body":{{"kind":"utterance","speaker":"human",'
-            f'"text":"Look up."}},"time_ns":{time_ns},"v":2}}')
+            f'"text":"Look up."}},"time_ns":{time_ns},"v":{SCHEMA_VERSION}}}')
 
 
 def nested_script(depth: int) -> str:
@@ -46,7 +46,7 @@ def test_inputs_beyond_every_bound_are_rejected_and_the_engine_goes_on(tmp_path)
         ["put", UTTERANCE, utterance(1, time_ns=2 ** 63)],
         ["put", UTTERANCE, utterance(2 ** 64)],
         ["put", UTTERANCE, utterance(1, time_ns=-1)],
-        ["put", UTTERANCE, utterance(1).replace('"v":2', f'"v":{2 ** 70}')],
+        ["put", UTTERANCE, utterance(1).replace(f'"v":{SCHEMA_VERSION}', f'"v":{2 ** 70}')],
         ["put", UTTERANCE, too_deep],
         ["put", UTTERANCE, utterance(1, time_ns=2 ** 63 - 1)],  # the largest time: refused by the clock (issue 30.5)
         ["put", UTTERANCE, utterance(2)],

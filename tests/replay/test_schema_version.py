@@ -1,5 +1,6 @@
-"""A journal written with another schema version is refused, in one line naming both versions,
-by every command that reads one; never a traceback."""
+"""A journal written with a schema version this code cannot read (neither its own nor the one
+before it, which `replay.upcast` reads: tests/replay/test_upcast.py) is refused, in one line
+naming both versions, by every command that reads one; never a traceback."""
 
 from __future__ import annotations
 
@@ -7,13 +8,13 @@ import importlib
 
 import pytest
 
-from replay import mcap_journal
+from replay import mcap_journal, upcast
 from replay.reader import JournalVersionMismatch, check_journal_version, read_journal
 from schemas import SCHEMA_VERSION
 from tests.replay.journals import decided_entries, write_journal
 
 cli = importlib.import_module("engine.cli.main")
-OLD = SCHEMA_VERSION - 1
+OLD = upcast.PREVIOUS - 1  # older than any version read
 
 
 @pytest.fixture
@@ -78,7 +79,7 @@ def test_knowledge_from_an_older_journal_is_refused(old_journal, capsys, tmp_pat
 
 
 def _mixed_journal(directory):
-    """A version-2 journal with one input record of version 1 inside (its bytes say `"v":1`)."""
+    """A journal of today's version with one input record of version 1 inside (its bytes say `"v":1`)."""
     import msgspec
 
     from engine.journal import Entry
