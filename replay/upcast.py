@@ -23,6 +23,11 @@ Version 2 to 3 (`SCHEMA_VERSION` 3):
   The first `network_activated` or `goal_selected` with a network of a version-2 journal gets
   `names` = `V2_NODE_NAMES`, that file's nodes (engine/contexts/ontology/rubble.toml at
   178b446), kept here as they were: today's decider names the network in that same event.
+- `task_goal_clarified.edit` was the edit's text form ("forget(cup)", "also_consider(on(a,b))",
+  "retract(forget(cup))" for one taken back); it is the typed edit (`schemas.tasks.GoalEdit`)
+  now, and `retracted` says it was taken back.
+- `utterance_parsed.semantics` was the parse's text form, its commands joined by " ; "; it is
+  their terms now (`schemas.terms`, tagged Structs).
 - inputs did not change: a version-2 input is stamped version 3.
 """
 
@@ -33,6 +38,7 @@ from typing import Any, Callable
 import msgspec
 
 from schemas import SCHEMA_VERSION, codec, events, inputs
+from schemas.terms import Predicate, parse_term
 
 PREVIOUS = SCHEMA_VERSION - 1
 READABLE = frozenset({PREVIOUS, SCHEMA_VERSION})  # the versions a journal may be written with
@@ -50,6 +56,26 @@ def _json_text(raw: dict[str, Any], field: str) -> None:
     """A field version 2 held as JSON text, as the values it holds (absent: the default)."""
     if field in raw:
         raw[field] = _raw_decoder.decode(raw[field].encode())
+
+
+_OBJECT_EDITS = ("forget", "only_consider")
+
+
+def goal_edit(text: str) -> tuple[dict[str, Any], bool]:
+    """A version-2 goal edit's text form as today's edit (its plain values) and whether it was a
+    retraction; raises msgspec.ValidationError on a text that is no edit (the record is damaged)."""
+    term = parse_term(text) if text else None
+    retracted = isinstance(term, Predicate) and term.name == "retract" and term.arity == 1
+    if retracted:
+        term = term.args[0]
+    if isinstance(term, Predicate) and term.arity == 1 and term.name in _OBJECT_EDITS:
+        return {"type": term.name, "object": str(term.args[0])}, retracted
+    if isinstance(term, Predicate) and term.name == "also_consider" and term.arity == 1:
+        relation = term.args[0]
+        if isinstance(relation, Predicate) and relation.arity == 2:
+            return {"type": "also_consider",
+                    "relation": {"name": relation.name, "a": str(relation.args[0]), "b": str(relation.args[1])}}, retracted
+    raise msgspec.ValidationError(f"{text!r} is no goal edit")
 
 
 class Upcaster:
@@ -82,6 +108,22 @@ class Upcaster:
         if "network" in raw:
             self._name_network(raw)
 
+    def _task_goal_clarified(self, raw: dict[str, Any]) -> None:
+        try:
+            raw["edit"], retracted = goal_edit(raw.get("edit", ""))
+        except ValueError as err:  # a TermSyntaxError
+            raise msgspec.ValidationError(str(err)) from None
+        if retracted:
+            raw["retracted"] = True
+
+    def _utterance_parsed(self, raw: dict[str, Any]) -> None:
+        text = raw.get("semantics", "")
+        try:
+            terms = tuple(parse_term(part) for part in text.split(" ; ")) if text else ()
+        except ValueError as err:  # a TermSyntaxError
+            raise msgspec.ValidationError(str(err)) from None
+        raw["semantics"] = msgspec.to_builtins(terms)
+
     def _name_network(self, raw: dict[str, Any]) -> None:
         if not self.network_named:
             raw["names"] = list(V2_NODE_NAMES)
@@ -91,6 +133,8 @@ class Upcaster:
         "contexts_learned": _contexts_learned,
         "goal_selected": _goal_selected,
         "network_activated": _name_network,
+        "task_goal_clarified": _task_goal_clarified,
+        "utterance_parsed": _utterance_parsed,
     }
 
     @staticmethod

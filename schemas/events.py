@@ -7,8 +7,9 @@ arguments, a task learner's state, a network's activation). Reading a journal ne
 parser, planner or data file; whether today's code would decide the same is what
 `replay --check` tells.
 
-Terms travel in their text form (see `schemas.terms`), so a journal reads as it is.
-No field holds JSON text. A journal of an earlier schema version is read through
+A term a fold reads travels as the tagged Structs of `schemas.terms` (a parse's meaning), and a
+goal edit as `schemas.tasks.GoalEdit`; other terms (goals, steps, facts, relations) still
+travel in their text form (see `schemas.terms`). No field holds JSON text. A journal of an earlier schema version is read through
 `replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
@@ -23,7 +24,8 @@ from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import Script, Step
-from schemas.tasks import LearningState as TaskLearning
+from schemas.tasks import GoalEdit, LearningState as TaskLearning
+from schemas.terms import Term
 
 ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
 Announce = Literal["on_success", "now", "never"]
@@ -63,10 +65,13 @@ class AdapterWithdrawn(Base, tag="adapter_withdrawn"):
 
 # --- language ----------------------------------------------------------------------------
 class UtteranceParsed(Base, tag="utterance_parsed"):
+    """An utterance parsed: `semantics` is its meaning, one term per command in the order said
+    ("grab it and then look up": two; version 2 wrote their text forms joined by " ; ")."""
+
     speaker: str
     text: str
     ok: bool
-    semantics: str = ""
+    semantics: tuple[Term, ...] = ()
     error: str = ""
     inferred_verbs: tuple[str, ...] = ()
     unknown_words: tuple[str, ...] = ()
@@ -401,11 +406,12 @@ class TaskPlacementChosen(Base, tag="task_placement_chosen"):
 class TaskGoalClarified(Base, tag="task_goal_clarified"):
     task: str
     object: str
-    edit: str  # forget(o) | also_consider(rel(a,b)) | only_consider(o)
+    edit: GoalEdit  # forget(o) | also_consider(rel(a,b)) | only_consider(o); version 2: its text form
     clarification: int
     before: tuple[str, ...] = ()
     after: tuple[str, ...] = ()
     goal: tuple[str, ...] = ()
+    retracted: bool = False  # "no, not that one": `edit` is the clarification taken back (version 2: "retract(...)")
 
 
 class TaskActionDone(Base, tag="task_action_done"):

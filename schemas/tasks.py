@@ -83,17 +83,26 @@ class Forget(msgspec.Struct, frozen=True, omit_defaults=True, tag="forget"):
 
     object: str
 
+    def __str__(self) -> str:
+        return f"forget({self.object})"
+
 
 class AlsoConsider(msgspec.Struct, frozen=True, omit_defaults=True, tag="also_consider"):
     """"Also consider <object1> <relation> <object2>"."""
 
     relation: Relation
 
+    def __str__(self) -> str:
+        return f"also_consider({self.relation})"
+
 
 class OnlyConsider(msgspec.Struct, frozen=True, omit_defaults=True, tag="only_consider"):
     """"Only consider <object>"."""
 
     object: str
+
+    def __str__(self) -> str:
+        return f"only_consider({self.object})"
 
 
 class Retract(msgspec.Struct, frozen=True, omit_defaults=True, tag="retract"):

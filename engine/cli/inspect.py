@@ -83,12 +83,19 @@ def _brief(value) -> str:
     if isinstance(value, events.NamedArgument):
         return f"{value.written}={value.value}({value.rule}{', fresh' if value.fresh else ''})"
     if isinstance(value, msgspec.Struct):
-        return f"{type(value).__name__}(…)"
+        return str(value) if _has_text_form(value) else f"{type(value).__name__}(…)"
     if isinstance(value, tuple) and value and all(isinstance(v, msgspec.Struct) for v in value):
         if all(isinstance(v, events.NamedArgument) for v in value):
             return ",".join(_brief(v) for v in value)
+        if all(_has_text_form(v) for v in value):  # a parse's terms: as the parser writes them
+            return " ; ".join(str(v) for v in value)
         return f"[{len(value)} × {type(value[0]).__name__}]"
     return str(value)
+
+
+def _has_text_form(value: msgspec.Struct) -> bool:
+    """A value with a text form of its own (a term, a goal edit), shown as that."""
+    return type(value).__str__ is not object.__str__
 
 
 def check_kinds(kinds: list[str]) -> None:

@@ -46,7 +46,7 @@ def decider(commands: frozenset[str]):
         agents = _agent_names(state)
         parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
-            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
+            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
         if not parsed.ok or parsed.semantics is None:
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
@@ -107,6 +107,13 @@ def _held(w: world.World) -> list[tuple[str, str]]:
     """(agent, object) of every holding fact, in order (read from the fact's text: this runs on
     every utterance, and most facts are not about holding)."""
     return sorted(m.groups() for fact in w.facts if fact.startswith("holding(") and (m := _HOLDING.match(fact)))
+
+
+def _meaning(parsed) -> tuple:
+    """A parse's meaning as its event carries it: each command's term, in the order said."""
+    if parsed.parts:
+        return tuple(parsed.parts)
+    return () if parsed.semantics is None else (parsed.semantics,)
 
 
 def _agent_names(state) -> tuple[tuple[str, str], ...]:

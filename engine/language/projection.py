@@ -9,6 +9,7 @@ from engine import fold
 from engine.dialogue import followups
 from schemas import events
 from schemas.references import ReferenceState
+from schemas.terms import Predicate
 
 NAME = "language"
 
@@ -45,10 +46,10 @@ def _grounded(language: Language, seq: int, time_ns: int, event: events.Referenc
 
 def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceParsed) -> Language:
     """An instruction's parse (the last command of a sequence) is what a later correction re-targets."""
-    last = event.semantics.rsplit(" ; ", 1)[-1]
-    if not event.ok or not last.startswith("INSTRUCT("):
+    last = event.semantics[-1] if event.semantics else None
+    if not event.ok or not isinstance(last, Predicate) or last.name != "INSTRUCT":
         return language
-    return msgspec.structs.replace(language, last_command=last)
+    return msgspec.structs.replace(language, last_command=str(last))
 
 
 def _judged(language: Language, seq: int, time_ns: int, event: events.WordJudged) -> Language:
@@ -57,7 +58,7 @@ def _judged(language: Language, seq: int, time_ns: int, event: events.WordJudged
 
 
 def _clarified(language: Language, seq: int, time_ns: int, event: events.TaskGoalClarified) -> Language:
-    return msgspec.structs.replace(language, clarified=not event.edit.startswith("retract("))
+    return msgspec.structs.replace(language, clarified=not event.retracted)
 
 
 def _task_refused(language: Language, seq: int, time_ns: int, event: events.TaskCommandRefused) -> Language:

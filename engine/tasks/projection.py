@@ -37,6 +37,12 @@ def relation_texts(relations) -> tuple[str, ...]:
     return tuple(str(r) for r in relations)
 
 
+def clarification_text(event: events.TaskGoalClarified) -> str:
+    """A clarification in its text form: forget(o), also_consider(Rel(a,b)), only_consider(o), or
+    retract(...) of the one taken back."""
+    return f"retract({event.edit})" if event.retracted else str(event.edit)
+
+
 # The plan queries are imported where they are used: numpy alone takes a third of a second,
 # and a journal with no task (the handover) is read without it.
 def learned_goal(tasks: Tasks, name: str = "") -> tuple[Relation, ...]:

@@ -124,17 +124,6 @@ def _point3(p) -> tuple[float, float, float]:
     return (x, y, z)
 
 
-def edit_text(edit: GoalEdit) -> str:
-    """A goal edit as text: forget(o), also_consider(Rel(a,b)), only_consider(o), retract(n)."""
-    if isinstance(edit, Forget):
-        return f"forget({edit.object})"
-    if isinstance(edit, AlsoConsider):
-        return f"also_consider({edit.relation})"
-    if isinstance(edit, Retract):
-        return f"retract({edit.clarification})"
-    return f"only_consider({edit.object})"
-
-
 class _Turn:
     """A command being decided: the state before it, and the events that follow from it."""
 
@@ -356,12 +345,13 @@ def _in_dialogue(turn: _Turn, ls: LearningState) -> None:
         raise learning.InvalidTransition("I am not showing you a task")
 
 
-def _clarified(turn: _Turn, ls: LearningState, edit: GoalEdit, text: str):
-    """Apply one goal edit to the action being shown: its event, what the robot says, where it points."""
+def _clarified(turn: _Turn, ls: LearningState, edit: GoalEdit, said: GoalEdit, retracted: bool = False):
+    """Apply one goal edit to the action being shown: its event (`said`: the edit, or the one a
+    retraction takes back), what the robot says, where it points."""
     before = learning.current_action(ls)
     new = learning.apply_clarification(ls, edit)
     after = learning.current_action(new)
-    turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=text,
+    turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=said, retracted=retracted,
               clarification=len(learning.task(new, new.execution.task).clarifications),
               before=_rels(before.objectives), after=_rels(after.objectives),
               goal=_rels(learning.learned_goal(new, new.execution.task)))
@@ -379,7 +369,7 @@ def _clarify_with(name: str) -> Callable:
     def handle(turn: _Turn, ls: LearningState):
         _in_dialogue(turn, ls)
         edit = _edit(turn, ls, name)
-        return _clarified(turn, ls, edit, edit_text(edit))
+        return _clarified(turn, ls, edit, edit)
 
     return handle
 
@@ -391,7 +381,7 @@ def _retract(turn: _Turn, ls: LearningState):
     if number is None:
         raise learning.InvalidTransition("you have not told me anything about this move to take back")
     _, taken = learning.task(ls, ls.execution.task).clarifications[number - 1]
-    return _clarified(turn, ls, Retract(number), f"retract({edit_text(taken)})")
+    return _clarified(turn, ls, Retract(number), taken, retracted=True)
 
 
 def _unchanged(turn: _Turn, edit: GoalEdit) -> str:

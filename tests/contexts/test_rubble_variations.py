@@ -107,7 +107,7 @@ def test_every_contexts_f_is_scipys_on_the_demonstrations_that_showed_it(taught,
         checked += 1
     assert checked  # every variation has a goal whose demonstrations agree
     learned = _learned(t)
-    for table in msgspec.to_builtins(learned.tables) if learned is not None else []:
+    for table in msgspec.json.decode(msgspec.json.encode(learned.tables)) if learned is not None else []:
         # what the engine journaled is that ANOVA, on the demonstrations that showed the context
         groups = next(g for goal, name, _, used, g in _every_context(_learning(t))
                       if (goal, name, used) == (table["goal"], table["context"], table["demonstrations_used"]))
@@ -124,7 +124,7 @@ def test_a_context_learns_only_from_demonstrations_that_showed_it(taught, v):
         assert [s.text for s in _records(t, events.Said)][-1].startswith("I cannot learn yet: ")
         return
     recorded = _records(t, events.DemonstrationRecorded)
-    tables = msgspec.to_builtins(learned.tables)
+    tables = msgspec.json.decode(msgspec.json.encode(learned.tables))
     for table in tables:
         showed = [n for n, r in enumerate((r for r in recorded if r.goal == table["goal"]), start=1)
                   if table["context"] in r.contexts]
@@ -188,7 +188,7 @@ def test_a_demonstration_cut_short_still_teaches_what_it_showed(taught, v):
     assert recorded[v.faulty].contexts == V.CONTEXTS[:2]
     learned = _learned(t)
     assert (V.GOAL, V.CONTEXTS) in [(g.name, g.contexts) for g in learned.sequences]
-    tables = {tb["context"]: tb for tb in msgspec.to_builtins(learned.tables)}
+    tables = {tb["context"]: tb for tb in msgspec.json.decode(msgspec.json.encode(learned.tables))}
     assert v.faulty + 1 in tables["Get Rubble"]["demonstrations_used"]
     assert v.faulty + 1 not in tables["Move Rubble"]["demonstrations_used"]
 
@@ -462,7 +462,7 @@ def test_the_faulty_tutors_session_learns_what_was_shown_and_replays(tmp_path):
     assert [r.undoes for r in records if isinstance(r, events.Teleoperated) and r.undoes] == ["release of Stone1"]
     (learned,) = [r for r in records if isinstance(r, events.ContextsLearned)]
     assert learned.goals == (V.GOAL,) and [n.split(":")[0] for n in learned.not_learned] == [V.REPORT_GOAL]
-    tables = {tb["context"]: tb for tb in msgspec.to_builtins(learned.tables)}
+    tables = {tb["context"]: tb for tb in msgspec.json.decode(msgspec.json.encode(learned.tables))}
     assert tables["Get Rubble"]["demonstrations_used"] == [1, 2, 3, 4]
     assert tables["Move Rubble"]["demonstrations_used"] == [1, 2, 4]
     said = [line for line in outcome.result.transcript if line.startswith("robot: ")]

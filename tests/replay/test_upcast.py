@@ -2,7 +2,8 @@
 tests/replay/version2/, kept as they were written) read as today's records through
 `replay.upcast`, and every reader answers as it did: the records are today's types, today's
 deciders decide them again identically (`replay --check`), a resumed old journal reads on,
-and the node names of the seed-001 network come from the journal, not from today's file."""
+the node names of the seed-001 network come from the journal, not from today's file, and each
+field version 3 changed upcasts from version 2's form for any value."""
 
 from __future__ import annotations
 
@@ -22,6 +23,9 @@ from replay import check, upcast
 from replay.reader import read_journal
 from schemas import SCHEMA_VERSION, codec, events
 from schemas.contexts import ContextTable, NetworkState, NodeRow
+from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
+from schemas.terms import Predicate
+from tests.core.test_terms import terms
 
 cli = importlib.import_module("engine.cli.main")
 VERSION2 = Path(__file__).parent / "version2"
@@ -139,3 +143,56 @@ def test_an_unchanged_event_and_an_input_upcast_as_they_were():
     entry = next(e for e in read_journal(VERSION2 / "handover").entries if e.is_input)
     assert entry.record.v == SCHEMA_VERSION and b'"v":2' not in entry.data
 
+
+_names = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True)
+_edits = st.one_of(st.builds(Forget, object=_names), st.builds(OnlyConsider, object=_names),
+                   st.builds(AlsoConsider, relation=st.builds(Relation, name=st.from_regex(r"[A-Z][a-z_]{0,8}", fullmatch=True),
+                                                              a=_names, b=_names)))
+
+
+def _version2_edit_text(edit) -> str:
+    """How version 2 wrote a goal edit (engine/tasks/subsystem.py's edit_text at 178b446)."""
+    if isinstance(edit, Forget):
+        return f"forget({edit.object})"
+    if isinstance(edit, AlsoConsider):
+        return f"also_consider({edit.relation})"
+    return f"only_consider({edit.object})"
+
+
+@given(edit=_edits, retracted=st.booleans())
+def test_a_goal_edit_upcasts_from_its_text_form(edit, retracted):
+    event = events.TaskGoalClarified(cause=9, task="t", object="o", edit=edit, clarification=2,
+                                     before=("On(a,b)",), retracted=retracted)
+    text = _version2_edit_text(edit)
+    raw = msgspec.to_builtins(event)
+    raw.pop("retracted", None)
+    raw["edit"] = f"retract({text})" if retracted else text
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw)) == event
+
+
+@pytest.mark.parametrize("text", ["", "forget(", "forget(a,b)", "remember(cup)", "also_consider(cup)"])
+def test_a_goal_edit_that_is_no_edit_is_a_record_that_does_not_decode(text):
+    raw = {"kind": "task_goal_clarified", "cause": 1, "task": "t", "object": "o", "edit": text, "clarification": 1}
+    with pytest.raises(msgspec.ValidationError):
+        upcast.Upcaster().decode_event(msgspec.json.encode(raw))
+
+
+def _no_conjunction(term) -> bool:
+    """A term that is no conjunction anywhere (one of fewer than two conjuncts has no text of its own)."""
+    return not isinstance(term, Predicate) or (term.name != "and" and all(_no_conjunction(a) for a in term.args))
+
+
+@given(parse=st.lists(terms.filter(_no_conjunction), max_size=3).map(tuple), ok=st.booleans())
+def test_a_parse_upcasts_from_its_text_form_to_its_terms(parse, ok):
+    event = events.UtteranceParsed(cause=1, speaker="human", text="grab it and then look up", ok=ok, semantics=parse)
+    raw = msgspec.to_builtins(event)
+    raw.pop("semantics", None)
+    if parse:
+        raw["semantics"] = " ; ".join(str(t) for t in parse)  # as version 2 wrote it
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw)) == event
+
+
+def test_a_parse_whose_text_is_no_term_is_a_record_that_does_not_decode():
+    raw = {"kind": "utterance_parsed", "cause": 1, "speaker": "human", "text": "x", "ok": True, "semantics": "grab(("}
+    with pytest.raises(msgspec.ValidationError):
+        upcast.Upcaster().decode_event(msgspec.json.encode(raw))

@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from adapters.session_script import parse_script
+from engine.tasks.projection import clarification_text
 from engine import app, subsystems, world
 from engine.cli.session import run_local
 from engine.settings import Settings
@@ -81,7 +82,7 @@ def canonical() -> dict[str, events.TaskGoalClarified]:
 def test_every_canonical_phrase_makes_its_edit_and_changes_the_objectives(canonical):
     for answer in CORPUS["answers"]:
         clarified = canonical[answer["edit"]]
-        assert clarified.edit == answer["edit"]
+        assert clarification_text(clarified) == answer["edit"]
         assert clarified.object == "blue_keystone" and clarified.before != clarified.after
 
 
@@ -186,7 +187,7 @@ def test_a_session_on_another_layout_does_what_a_person_expects(session, session
         assert not [t for t in robot if part in t], (part, robot)
     assert len(_records(read, events.TaskCommandRefused)) == expect.get("refused", 0)
     if "clarified" in expect:
-        assert [c.edit for c in _records(read, events.TaskGoalClarified)] == expect["clarified"]
+        assert [clarification_text(c) for c in _records(read, events.TaskGoalClarified)] == expect["clarified"]
 
     state = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)
     spec = task_world.load_task(session["task"])

@@ -16,6 +16,7 @@ from __future__ import annotations
 import pytest
 
 from adapters.session_script import load_script
+from engine.tasks.projection import clarification_text
 from engine import app, world
 from engine.cli.session import run_local
 from engine.settings import Settings
@@ -65,7 +66,7 @@ def _assert_session(outcome, read) -> None:
     assert {r.args[0] for r in requested if r.name == "look"} == {"yellow_block", "blue_keystone"}
     # The clarification is an event; the learned goal before and after it is in the journal.
     clarified = _changes(entries, events.TaskGoalClarified)
-    assert len(clarified) == 1 and clarified[0].edit == "forget(yellow_block)"
+    assert len(clarified) == 1 and clarification_text(clarified[0]) == "forget(yellow_block)"
     assert "Top_Of(blue_keystone,yellow_block)" in clarified[0].before
 
     # The final scene satisfies every relation of the expert goal, by the grounded models.

@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 
 from adapters.session_script import load_script
+from engine.tasks.projection import clarification_text
 from engine.cli.session import run_local
 from engine.settings import Settings
 from replay.check import check
@@ -40,7 +41,7 @@ def test_the_door_is_demonstrated_twice_and_shown_in_the_dialogue(door):
     assert transcript[-1] == "robot: That is how you build a door."
     assert [m.object for m in _records(read, events.TaskMoveObserved)] == ["panel", "window"] * 2
     assert len(_records(read, events.TaskDemonstrationEnded)) == 2
-    assert [c.edit for c in _records(read, events.TaskGoalClarified)] == ["forget(blue_window)"]
+    assert [clarification_text(c) for c in _records(read, events.TaskGoalClarified)] == ["forget(blue_window)"]
     assert not _records(read, events.InputRejected) and not _records(read, events.GoalFailed)
 
 

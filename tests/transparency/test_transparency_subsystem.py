@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import msgspec
 
+from engine.tasks.projection import clarification_text
 from engine import fold
 from engine.settings import Settings
 from engine.transparency import learning
@@ -333,7 +334,7 @@ def test_the_decider_emits_one_typed_event_per_transition_then_the_learner():
     ]
     assert _said(out).count("Put it here instead.") == 1
     clarified = [e for e in out if isinstance(e, events.TaskGoalClarified)]
-    assert [e.edit for e in clarified] == [
+    assert [clarification_text(e) for e in clarified] == [
         "forget(yellow_block)", "also_consider(Next_To(blue_keystone,blue_block))", "only_consider(blue_block)"]
     assert [e.clarification for e in clarified] == [1, 2, 3]
     points = [g for g in out if isinstance(g, events.GoalSubmitted) and g.purpose == "point"]
@@ -450,7 +451,7 @@ def test_a_wrong_clarification_taken_back_restores_the_objectives_and_stays_in_t
     assert learning.current_action(d.value.learning).objectives != shown
     out = d.command("undoClarification")
     (taken,) = [e for e in out if isinstance(e, events.TaskGoalClarified)]
-    assert taken.edit == "retract(forget(blue_block))" and taken.after == tuple(str(r) for r in shown)
+    assert clarification_text(taken) == "retract(forget(blue_block))" and taken.after == tuple(str(r) for r in shown)
     assert learning.current_action(d.value.learning).objectives == shown
     assert any(t.startswith("I believe the objective is for") for t in _said(out))
     t = learning.task(d.value.learning, "clean_up")
