@@ -156,9 +156,10 @@ def projection_of(sub: Subsystem) -> Subsystem:
                      running=sub.running, state_view=sub.state_view)
 
 
-def command_name(command: str) -> str:
-    """The name a dialogue command is routed by: "forget" of "forget(object_3)", "moveOn" of "moveOn"."""
-    return command.partition("(")[0].strip()
+def command_name(command) -> str:
+    """The name a dialogue command (a `schemas.terms` term) is routed by: "forget" of
+    forget(object_3), "moveOn" of moveOn."""
+    return command.name
 
 
 def record_type(record: Record) -> type:

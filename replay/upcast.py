@@ -28,6 +28,8 @@ Version 2 to 3 (`SCHEMA_VERSION` 3):
   now, and `retracted` says it was taken back.
 - `utterance_parsed.semantics` was the parse's text form, its commands joined by " ; "; it is
   their terms now (`schemas.terms`, tagged Structs).
+- `command_understood.command` was a command's text form ("forget(object_3)", "moveOn"); it
+  is its term now.
 - inputs did not change: a version-2 input is stamped version 3.
 """
 
@@ -58,13 +60,21 @@ def _json_text(raw: dict[str, Any], field: str) -> None:
         raw[field] = _raw_decoder.decode(raw[field].encode())
 
 
+def _term(text: str):
+    """A term version 2 wrote in its text form; a text that is none is a record that does not decode."""
+    try:
+        return parse_term(text)
+    except ValueError as err:  # a TermSyntaxError
+        raise msgspec.ValidationError(str(err)) from None
+
+
 _OBJECT_EDITS = ("forget", "only_consider")
 
 
 def goal_edit(text: str) -> tuple[dict[str, Any], bool]:
     """A version-2 goal edit's text form as today's edit (its plain values) and whether it was a
     retraction; raises msgspec.ValidationError on a text that is no edit (the record is damaged)."""
-    term = parse_term(text) if text else None
+    term = _term(text) if text else None
     retracted = isinstance(term, Predicate) and term.name == "retract" and term.arity == 1
     if retracted:
         term = term.args[0]
@@ -109,20 +119,16 @@ class Upcaster:
             self._name_network(raw)
 
     def _task_goal_clarified(self, raw: dict[str, Any]) -> None:
-        try:
-            raw["edit"], retracted = goal_edit(raw.get("edit", ""))
-        except ValueError as err:  # a TermSyntaxError
-            raise msgspec.ValidationError(str(err)) from None
+        raw["edit"], retracted = goal_edit(raw.get("edit", ""))
         if retracted:
             raw["retracted"] = True
 
     def _utterance_parsed(self, raw: dict[str, Any]) -> None:
         text = raw.get("semantics", "")
-        try:
-            terms = tuple(parse_term(part) for part in text.split(" ; ")) if text else ()
-        except ValueError as err:  # a TermSyntaxError
-            raise msgspec.ValidationError(str(err)) from None
-        raw["semantics"] = msgspec.to_builtins(terms)
+        raw["semantics"] = msgspec.to_builtins(tuple(_term(part) for part in text.split(" ; ")) if text else ())
+
+    def _command_understood(self, raw: dict[str, Any]) -> None:
+        raw["command"] = msgspec.to_builtins(_term(raw.get("command", "")))
 
     def _name_network(self, raw: dict[str, Any]) -> None:
         if not self.network_named:
@@ -135,6 +141,7 @@ class Upcaster:
         "network_activated": _name_network,
         "task_goal_clarified": _task_goal_clarified,
         "utterance_parsed": _utterance_parsed,
+        "command_understood": _command_understood,
     }
 
     @staticmethod

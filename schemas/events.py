@@ -140,11 +140,13 @@ class ReferenceGrounded(Base, tag="reference_grounded"):
 
 
 class CommandUnderstood(Base, tag="command_understood"):
-    """A dialogue command for a subsystem other than the goal manager (tasks, contexts)."""
+    """A dialogue command (or a question, a statement) for the subsystem that declares its name
+    (`engine.fold.Subsystem.commands`): `command` is its term, `forget(object_3)` or `moveOn`,
+    whose name the registry routes by (version 2: its text form)."""
 
     act: str
     speaker: str
-    command: str
+    command: Term
 
 
 class Said(Base, tag="said"):

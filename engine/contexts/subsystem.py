@@ -552,7 +552,7 @@ def _from_reader(record: inputs.Input) -> bool:
 
 def _pursued(event: events.CommandUnderstood) -> str | None:
     """The goal a `pursueGoal(<goal>)` command asks for, or None (it names no one goal)."""
-    term = try_parse_term(event.command)
+    term = event.command
     if not isinstance(term, Predicate) or term.name != "pursueGoal" or term.arity != 1:
         return None
     return str(term.args[0]).replace("_", " ")

@@ -14,6 +14,7 @@ from engine.fold import Subsystem
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
+from schemas.terms import Predicate
 
 NAME = "dialogue"
 
@@ -21,17 +22,18 @@ NAME = "dialogue"
 def _is_question(event: events.CommandUnderstood) -> bool:
     """A question, a statement's claim, or "claim" said as a verb the robot does not know (routed
     here by its name: never silence)."""
-    return event.act == "QUESTION" or event.command.startswith(world_answers.CLAIM + "(")
+    command = event.command
+    return event.act == "QUESTION" or (isinstance(command, Predicate) and command.name == world_answers.CLAIM)
 
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     view = answers.View(state[world.NAME], state["goals"], state["language"], event.speaker,
                         state.settings.robot, state.settings.robot_name, state[NAME])
     if event.act == "STATEMENT":
-        return world_answers.claim_judged(view, seq, event.command)
+        return world_answers.claim_judged(view, seq, str(event.command))
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught
         return [say(seq, generate.unknown_action(), event.speaker)]
-    return [say(seq, answers.answer(event.command, view), event.speaker)]
+    return [say(seq, answers.answer(str(event.command), view), event.speaker)]
 
 
 SUBSYSTEM = Subsystem(name=NAME, initial=memory.initial, folds=memory.FOLDS, deciders={events.CommandUnderstood: _answer},

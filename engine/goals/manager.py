@@ -441,14 +441,15 @@ COMMANDS = ("stopActing", "cancelActing", "restartLearning", "undoStep", "resume
 
 
 def _ours(event: events.CommandUnderstood) -> bool:
-    return event.command.split("(", 1)[0] in COMMANDS
+    return event.command.name in COMMANDS
 
 
 def _decide_command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     decision = _Decision(state, seq, time_ns)
-    name, _, rest = event.command.partition("(")
-    handler = _COMMAND_HANDLERS[name]
-    handler(decision, state, _now(state, time_ns), event.speaker, rest.rstrip(")"))
+    command = event.command
+    handler = _COMMAND_HANDLERS[command.name]
+    argument = ",".join(str(a) for a in command.args) if isinstance(command, Predicate) else ""
+    handler(decision, state, _now(state, time_ns), event.speaker, argument)
     return decision.events()
 
 

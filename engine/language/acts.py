@@ -63,11 +63,11 @@ def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], descr
     if act == "SOCIAL":
         return [say(seq, generate.social(str(content)), speaker)]
     if act == "QUESTION":
-        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]
     if act == "REPLY":
         return [say(seq, generate.nothing_asked(), speaker)]
     if isinstance(content, Constant) and content.name in commands:  # commands without arguments
-        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content.name)]
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]
     if not isinstance(content, Predicate):
         return [say(seq, "Sorry, I did not understand that.", speaker)]
     if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
@@ -80,4 +80,4 @@ def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], descr
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
     if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
         return [say(seq, generate.not_understood(content.name), speaker)]
-    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=str(content))]
+    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]

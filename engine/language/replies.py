@@ -65,7 +65,7 @@ class Replies:
                         self._take_back_clarification()
                 elif self._taught_last():  # while teaching, the wrong step is taken back first
                     self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                             command=acts.UNDO_STEP))
+                                                             command=Constant(acts.UNDO_STEP)))
                 mark = len(self.out)
                 self.command(refs, corrected)
                 self._put_back_before_grasping(mark)
@@ -93,7 +93,7 @@ class Replies:
         self.record(cleared, self.nlu.Resolution("failed", reason="the question was answered no"))
         if asked is not None and asked.name == ANSWER_STEP:  # a step of a running goal waits on it: that goal stops
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command="stopActing"))
+                                                     command=Constant("stopActing")))
             return
         self.say(generate.dropped_question(generate.verb(asked.name) if asked is not None else ""))
 
@@ -118,7 +118,7 @@ class Replies:
 
     def _take_back_clarification(self) -> None:
         self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                 command=acts.UNDO_CLARIFICATION))
+                                                 command=Constant(acts.UNDO_CLARIFICATION)))
 
     def _settled_by_the_task(self, refs: ReferenceState, resolution, semantics: Term):
         """'Forget about the yellow one' while a task is shown, with a yellow block and a yellow arch

@@ -15,7 +15,7 @@ from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
 from schemas.references import ReferenceState
-from schemas.terms import Term
+from schemas.terms import Constant, Term
 
 
 class Heard(NamedTuple):
@@ -81,7 +81,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
         if self._forgets_the_step(semantics):
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=acts.UNDO_STEP))
+                                                     command=Constant(acts.UNDO_STEP)))
             return refs, True
         if acts.core_name(semantics) == acts.UNDO_STEP and self._showing_a_task():  # "undo that": the last clarification
             self._take_back_clarification()

@@ -415,11 +415,9 @@ _WITH_POINT = {
 COMMAND_NAMES = tuple(_PLAIN) + tuple(_WITH_POINT)  # routed here by the registry
 
 
-def _split(command: str) -> tuple[str, tuple]:
-    term = try_parse_term(command)
-    if isinstance(term, Predicate):
-        return term.name, tuple(term.args)
-    return (str(term) if term is not None else command.strip()), ()
+def _split(command) -> tuple[str, tuple]:
+    """A command term's name and arguments."""
+    return command.name, tuple(command.args) if isinstance(command, Predicate) else ()
 
 
 # --- decider -----------------------------------------------------------------------------
@@ -442,7 +440,7 @@ def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> 
         if not isinstance(err, TransparencyError):
             reason = f"{type(err).__name__}: {reason}"
         turn.out = []
-        turn.emit(events.TaskCommandRefused, command=event.command, reason=reason, mode=tasks.learning.mode)
+        turn.emit(events.TaskCommandRefused, command=str(event.command), reason=reason, mode=tasks.learning.mode)
         turn.say(f"Sorry, {reason}." if isinstance(err, UnknownObject) else f"Sorry, I cannot do that now: {reason}.")
         return turn.out
     if pointed is not None:

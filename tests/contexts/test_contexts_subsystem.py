@@ -64,7 +64,7 @@ def test_learned_contexts_show_in_the_state(scenario):
 def test_explicit_goal_skips_the_satisfied_context(scenario):
     engine, read, _, _, _ = scenario
     understood = [e.record for e in read.entries if isinstance(e.record, events.CommandUnderstood)]
-    assert understood and understood[-1].command == "pursueGoal(take_the_rubble_from_human)"
+    assert understood and str(understood[-1].command) == "pursueGoal(take_the_rubble_from_human)"
     chosen = [e.record for e in read.entries if isinstance(e.record, events.GoalSelected)]
     assert len(chosen) == 1
     sel = chosen[0]

@@ -7,15 +7,16 @@ import pytest
 
 from engine import fold, subsystems
 from schemas import events
+from schemas.terms import parse_term
 
 
 def _command(text: str, act: str = "INSTRUCT") -> events.CommandUnderstood:
-    return events.CommandUnderstood(cause=1, act=act, speaker="human", command=text)
+    return events.CommandUnderstood(cause=1, act=act, speaker="human", command=parse_term(text))
 
 
 def _taker(name: str, commands: tuple[str, ...], calls: list) -> fold.Subsystem:
     def decide(state, seq, time_ns, event):
-        calls.append((name, event.command))
+        calls.append((name, str(event.command)))
         return []
 
     return fold.Subsystem(name=name, initial=lambda: None, deciders={events.CommandUnderstood: decide},

@@ -196,3 +196,11 @@ def test_a_parse_whose_text_is_no_term_is_a_record_that_does_not_decode():
     raw = {"kind": "utterance_parsed", "cause": 1, "speaker": "human", "text": "x", "ok": True, "semantics": "grab(("}
     with pytest.raises(msgspec.ValidationError):
         upcast.Upcaster().decode_event(msgspec.json.encode(raw))
+
+
+@given(command=terms.filter(_no_conjunction), act=st.sampled_from(["INSTRUCT", "QUESTION", "STATEMENT"]))
+def test_a_command_upcasts_from_its_text_form_to_its_term(command, act):
+    event = events.CommandUnderstood(cause=4, act=act, speaker="human", command=command)
+    raw = msgspec.to_builtins(event)
+    raw["command"] = str(command)  # as version 2 wrote it
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw)) == event

@@ -12,6 +12,7 @@ from engine.tasks import projection as task_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from schemas import events, inputs
+from schemas.terms import parse_term
 from tests.transparency.table_session import TableSession, task_objects
 
 SPEC = task_world.load_task("cleanup")
@@ -265,7 +266,7 @@ class _Direct:
         self.percepts()
 
     def command(self, command: str) -> list:
-        cmd = events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker="human", command=command)
+        cmd = events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker="human", command=parse_term(command))
         seq = self._fold(cmd)
         out = [e for decide in self.registry.deciders_for(cmd) for e in decide(self.state, seq, seq * 1000, cmd)]
         for e in out:
