@@ -39,8 +39,9 @@ from typing import Any, Callable
 
 import msgspec
 
+from common.term_syntax import parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
-from schemas.terms import Predicate, parse_term
+from schemas.terms import Predicate
 
 PREVIOUS = SCHEMA_VERSION - 1
 READABLE = frozenset({PREVIOUS, SCHEMA_VERSION})  # the versions a journal may be written with

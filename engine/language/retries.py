@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import msgspec
 
+from common.term_syntax import try_parse_term
 from engine.wording import generate
 from engine.language import acts, corrections, projection
 from schemas import events
 from schemas.references import Pending, ReferenceState
 from schemas.tasks import IDLE
-from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, try_parse_term
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 MISTAKE = "mistakeMade"  # the lexicon's "you made a mistake", "that was a mistake, try again"
 NOT_NEEDED = "notNeeded"  # the lexicon's "that is not needed", "the cup is not one of the objects needed"
@@ -28,7 +29,7 @@ class Retries:
         else the question what to do instead; the turn stops either way."""
         if self._taught_last():
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=acts.UNDO_STEP))
+                                                     command=Constant(acts.UNDO_STEP)))
             return refs, False
         last = try_parse_term(self.state[projection.NAME].last_command)  # what the answer re-targets
         asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
+from common.term_syntax import parse_term
 from engine import fold, subsystems
 from schemas import events
-from schemas.terms import parse_term
 
 
 def _command(text: str, act: str = "INSTRUCT") -> events.CommandUnderstood:

@@ -8,11 +8,11 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from common.term_syntax import parse_term
 from engine import world
 from engine.dialogue import answers, memory, past, subsystem
 from engine.goals import placing
 from schemas import events
-from schemas.terms import parse_term
 from tests.nlu.corpus import Table
 
 OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")

@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from common.term_syntax import parse_term
 from engine import world
 from engine.dialogue import answers, subsystem, unanswerable, world_answers
 from engine.goals import placing
@@ -20,7 +21,7 @@ KINDS = ("block", "cup", "knife", "plate", "spoon", "bowl", "mug", "thing", "obj
 
 
 def _said(table: Table, command: str, act: str = "QUESTION") -> list:
-    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=command)
+    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=parse_term(command))
     return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import msgspec
 
+from common.term_syntax import parse_term
 from engine.tasks.projection import clarification_text
 from engine import fold
 from engine.settings import Settings
@@ -12,7 +13,6 @@ from engine.tasks import projection as task_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from schemas import events, inputs
-from schemas.terms import parse_term
 from tests.transparency.table_session import TableSession, task_objects
 
 SPEC = task_world.load_task("cleanup")
