@@ -7,7 +7,10 @@ arguments, a task learner's state, a network's activation). Reading a journal ne
 parser, planner or data file; whether today's code would decide the same is what
 `replay --check` tells.
 
-Terms travel in their text form (see `schemas.terms`), so a journal reads as it is.
+A term a fold reads travels as the tagged Structs of `schemas.terms` (a parse's meaning), and a
+goal edit as `schemas.tasks.GoalEdit`; other terms (goals, steps, facts, relations) still
+travel in their text form (see `schemas.terms`). No field holds JSON text. A journal of an earlier schema version is read through
+`replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
 
@@ -17,11 +20,12 @@ from typing import Literal, Union
 
 import msgspec
 
-from schemas.contexts import Carrying, Context, Goal, NetworkState, Sighting
+from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import Script, Step
-from schemas.tasks import LearningState as TaskLearning
+from schemas.tasks import GoalEdit, LearningState as TaskLearning
+from schemas.terms import Term
 
 ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
 Announce = Literal["on_success", "now", "never"]
@@ -61,10 +65,13 @@ class AdapterWithdrawn(Base, tag="adapter_withdrawn"):
 
 # --- language ----------------------------------------------------------------------------
 class UtteranceParsed(Base, tag="utterance_parsed"):
+    """An utterance parsed: `semantics` is its meaning, one term per command in the order said
+    ("grab it and then look up": two; version 2 wrote their text forms joined by " ; ")."""
+
     speaker: str
     text: str
     ok: bool
-    semantics: str = ""
+    semantics: tuple[Term, ...] = ()
     error: str = ""
     inferred_verbs: tuple[str, ...] = ()
     unknown_words: tuple[str, ...] = ()
@@ -133,11 +140,13 @@ class ReferenceGrounded(Base, tag="reference_grounded"):
 
 
 class CommandUnderstood(Base, tag="command_understood"):
-    """A dialogue command for a subsystem other than the goal manager (tasks, contexts)."""
+    """A dialogue command (or a question, a statement) for the subsystem that declares its name
+    (`engine.fold.Subsystem.commands`): `command` is its term, `forget(object_3)` or `moveOn`,
+    whose name the registry routes by (version 2: its text form)."""
 
     act: str
     speaker: str
-    command: str
+    command: Term
 
 
 class Said(Base, tag="said"):
@@ -399,11 +408,12 @@ class TaskPlacementChosen(Base, tag="task_placement_chosen"):
 class TaskGoalClarified(Base, tag="task_goal_clarified"):
     task: str
     object: str
-    edit: str  # forget(o) | also_consider(rel(a,b)) | only_consider(o)
+    edit: GoalEdit  # forget(o) | also_consider(rel(a,b)) | only_consider(o); version 2: its text form
     clarification: int
     before: tuple[str, ...] = ()
     after: tuple[str, ...] = ()
     goal: tuple[str, ...] = ()
+    retracted: bool = False  # "no, not that one": `edit` is the clarification taken back (version 2: "retract(...)")
 
 
 class TaskActionDone(Base, tag="task_action_done"):
@@ -432,7 +442,6 @@ class TaskLearnerUpdated(Base, tag="task_learner_updated"):
 
 
 # --- contexts (seed 001): demonstrations, context learning, goal selection ------------------
-# The ANOVA tables and scores travel as JSON text: their F values may be infinite.
 class DemonstrationStarted(Base, tag="demonstration_started"):
     """The tutor began tele-operating a demonstration of a goal (its `number`-th)."""
 
@@ -460,16 +469,14 @@ class DemonstrationRecorded(Base, tag="demonstration_recorded"):
 
 
 class ContextsLearned(Base, tag="contexts_learned"):
-    """Contexts learned by one-way ANOVA over the demonstrations (seed 001, equations 1-12).
-
-    `tables` is JSON text: per context its goal, action, object of attention, samples per
-    demonstration, critical F and one row per node (BG, WG, T, BDF, WDF, TDF, F, F_crit, kept,
-    weight; an F of "inf" means no spread within demonstrations)."""
+    """Contexts learned by one-way ANOVA over the demonstrations (seed 001, equations 1-12),
+    with each learned context's table (`ContextTable`: its rows per node; version 2 carried
+    them as JSON text)."""
 
     goals: tuple[str, ...] = ()
     contexts: tuple[str, ...] = ()
     disconnected: tuple[str, ...] = ()  # "context: node" for every node the F test disconnected
-    tables: str = "[]"
+    tables: tuple[ContextTable, ...] = ()
     learned: tuple[Context, ...] = ()
     sequences: tuple[Goal, ...] = ()  # each learned goal as its contexts in order
     # Each demonstrated goal that could not be learned, with why: "<goal>: <reason>" (a goal shown
@@ -487,17 +494,24 @@ class GoalSelected(Base, tag="goal_selected"):
     contexts: tuple[str, ...] = ()
     pending: tuple[str, ...] = ()
     skipped: tuple[str, ...] = ()
-    scores: str = "{}"  # JSON text: goal -> score (implicit selection)
+    scores: dict[str, float] = {}  # goal -> score (implicit selection; version 2: JSON text)
     network: NetworkState | None = None  # the network after priming (implicit selection)
+    names: tuple[str, ...] = ()  # the network's node names, when new (see NetworkActivated)
 
 
 class NetworkActivated(Base, tag="network_activated"):
     """One RFID read-out spread through the semantic network; while a context is being
-    demonstrated, the activation is also one sample of it."""
+    demonstrated, the activation is also one sample of it.
+
+    `names`: the network's node names in network order, which `network.nodes` (and every
+    sample) index, given by the first network of a session and whenever they change (a resumed
+    journal and another network file); () means the same as before. The journal names its
+    nodes itself, so it reads the same when the network file changes."""
 
     network: NetworkState
     robot: tuple[float, float] = (0.0, 0.0)
     sightings: tuple[Sighting, ...] = ()
+    names: tuple[str, ...] = ()
 
 
 class ContextNamed(Base, tag="context_named"):

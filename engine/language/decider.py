@@ -16,6 +16,7 @@ from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.references import ReferenceState
+from schemas.terms import Constant
 
 
 def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
@@ -46,7 +47,7 @@ def decider(commands: frozenset[str]):
         agents = _agent_names(state)
         parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
-            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=parsed.text_form,
+            cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
         if not parsed.ok or parsed.semantics is None:
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
@@ -71,7 +72,7 @@ def decider(commands: frozenset[str]):
         corrects = (follow is not None and follow.way == "correction" and acts.core(follow.semantics) is not None) or (
             follow is None and followups.corrects_a_command(parsed.semantics, body.text, robot_name))
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
-            out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=acts.UNDO_STEP))
+            out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Constant(acts.UNDO_STEP)))
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
         if acts.is_reply(parsed.semantics):
@@ -107,6 +108,13 @@ def _held(w: world.World) -> list[tuple[str, str]]:
     """(agent, object) of every holding fact, in order (read from the fact's text: this runs on
     every utterance, and most facts are not about holding)."""
     return sorted(m.groups() for fact in w.facts if fact.startswith("holding(") and (m := _HOLDING.match(fact)))
+
+
+def _meaning(parsed) -> tuple:
+    """A parse's meaning as its event carries it: each command's term, in the order said."""
+    if parsed.parts:
+        return tuple(parsed.parts)
+    return () if parsed.semantics is None else (parsed.semantics,)
 
 
 def _agent_names(state) -> tuple[tuple[str, str], ...]:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from common.term_syntax import parse_term
 from engine import world
 from engine.dialogue import answers, memory, past, subsystem
 from engine.goals import placing
@@ -19,7 +20,7 @@ OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")
 
 def _ask(table: Table, command: str, act: str = "QUESTION") -> list:
     """What the dialogue subsystem decides for a command the language subsystem understood."""
-    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=command)
+    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=parse_term(command))
     return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
 
 
