@@ -63,7 +63,7 @@ def resumed_engine(settings: Settings, journal: Journal, entries: list[Entry]) -
 def fold_entries(settings: Settings, entries: list[Entry], upto: int | None = None):
     """The projections after `entries` (up to seq `upto`): folded, no decider built or run."""
     registry = subsystems.reading(settings)
-    chosen = (e for e in entries if upto is None or e.seq <= upto)
+    chosen = entries if upto is None else (e for e in entries if e.seq <= upto)
     return registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in chosen))
 
 

@@ -8,7 +8,9 @@ deciders, the dialogue commands it takes, its admission rule and its state view.
                another projection is a decider's work, recorded in the event it emits.
     run_folds: {record type: fn(value, run) -> value}
                optional: fold a run of consecutive records of that type at once, `run` a list
-               of (seq, time_ns, record); must equal folding each in turn.
+               of (seq, time_ns, record); must equal folding each in turn. One function may
+               stand for several types (intake's for percepts and ticks): it is then given
+               the records of all of them in a row.
     deciders:  {record type: fn(state, seq, time_ns, record) -> [event]}
                pure; they read the whole state and do the work (parse, plan, learn) once.
     decides_when: {record type: fn(record) -> bool}
@@ -95,6 +97,8 @@ class Subsystem:
 
 _INPUT = inputs.Input
 _COMMAND = events.CommandUnderstood
+_MIXED = object()  # the type of a run of records of several types
+RUN_MAX = 4096  # records folded as one run at most, so that reading a long stream keeps few in memory
 
 
 def deciding(state: State, next_seq: int) -> State:
@@ -194,6 +198,9 @@ class Registry:
         self.deciders = {t: tuple(v) for t, v in decide_lists.items()}
         self.admissions = {t: tuple(v) for t, v in admit_lists.items()}
         self.run_folds = self._run_folds()
+        # each subsystem that folds some of those types, with its run fold of each
+        self._run_takers = tuple((sub.name, {t: fn for t, fn in sub.run_folds.items() if t in self.run_folds})
+                                 for sub in self.subsystems if any(t in self.run_folds for t in sub.run_folds))
         self.commands = _command_routes(self.subsystems)  # command name -> (its taker's decider, filter)
 
     def _run_folds(self) -> dict[type, tuple[tuple[str, RunFoldFn], ...]]:
@@ -237,27 +244,28 @@ class Registry:
     def fold(self, state: State, entries: Iterable[tuple[int, int, Record]]) -> State:
         """Fold many records. Equal to repeated `evolve` (a fold sees only its own value), but
         one working dict is updated in place and made a state at the end; consecutive records of
-        a type with run folds (percepts) are folded as one run."""
+        types with run folds (percepts, and the ticks between them) are folded as one run."""
         parts = {name: getattr(state, name) for name in self._names}
         folds, run_folds = self.folds, self.run_folds
         run: Run = []
-        run_type: type | None = None
+        run_type: type | None = None  # the type of every record of the run, or _MIXED
         with gc_paused():
             for entry in entries:
                 record = entry[2]
                 t = type(record)
                 if t is _INPUT:
                     t = type(record.body)
-                if t is run_type:
+                if t is run_type or t in run_folds:
+                    if len(run) == RUN_MAX:  # a run can be cut anywhere: let a long one's records go
+                        self._fold_run(parts, run, run_type)
+                        run = []
+                    if t is not run_type:
+                        run_type = t if not run else _MIXED
                     run.append(entry)
                     continue
                 if run:
-                    _fold_run(parts, run_folds[run_type], run)
+                    self._fold_run(parts, run, run_type)
                     run = []
-                if t in run_folds:
-                    run_type = t
-                    run.append(entry)
-                    continue
                 run_type = None
                 handlers = folds.get(t)
                 if handlers:
@@ -265,8 +273,40 @@ class Registry:
                     for name, fn in handlers:
                         parts[name] = fn(parts[name], seq, time_ns, record)
             if run:
-                _fold_run(parts, run_folds[run_type], run)
+                self._fold_run(parts, run, run_type)
         return msgspec.structs.replace(state, **parts)
+
+    def _fold_run(self, parts: dict, run: Run, run_type: type) -> None:
+        """A run of records with run folds: each subsystem gets its own records of it, in
+        order, each stretch of them that one run fold takes at once. Equal to folding them in
+        turn, as a fold sees only its own value."""
+        if run_type is not _MIXED:
+            for name, fn in self.run_folds[run_type]:
+                parts[name] = fn(parts[name], run)
+            return
+        types = [record_type(entry[2]) for entry in run]
+        present = dict.fromkeys(types)
+        for name, fns in self._run_takers:
+            takers = {fns[t] for t in present if t in fns}
+            if not takers:
+                continue
+            if len(takers) == 1:  # one run fold for every record of the run it folds: one call
+                fn = takers.pop()
+                mine = run if all(t in fns for t in present) else [e for t, e in zip(types, run) if t in fns]
+                parts[name] = fn(parts[name], mine)
+                continue
+            fn, stretch = None, []
+            for t, entry in zip(types, run):
+                taker = fns.get(t)
+                if taker is None:
+                    continue
+                if taker is not fn and stretch:
+                    parts[name] = fn(parts[name], stretch)
+                    stretch = []
+                fn = taker
+                stretch.append(entry)
+            if stretch:
+                parts[name] = fn(parts[name], stretch)
 
     # --- questions the engine asks ---------------------------------------------------
     def quiescent(self, state: State) -> bool:
@@ -329,8 +369,3 @@ def _command_routes(subsystems: Sequence[Subsystem]) -> dict[str, tuple[DecideFn
             takers[name] = sub.name
             routes[name] = (fn, sub.decides_when.get(_COMMAND))
     return routes
-
-
-def _fold_run(parts: dict, handlers: tuple[tuple[str, RunFoldFn], ...], run: Run) -> None:
-    for name, fn in handlers:
-        parts[name] = fn(parts[name], run)

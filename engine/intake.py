@@ -151,26 +151,25 @@ def _taken(intake: Intake, seq: int, time_ns: int, record: inputs.Input) -> Inta
 
 
 def _taken_run(intake: Intake, run) -> Intake:
-    """`_taken` for each input of a run (percepts: the clock's source's), making one new mark
-    per source instead of one per input."""
+    """`_taken` for each input of a run (percepts and ticks: the clock's source's, so each
+    one's time is the worlds'), making one new mark per stretch of ids that follow one another
+    in one source's space instead of one per input."""
     marks = dict(intake.sources)
-    highs: dict[str, int] = {}  # the run's highest id per source so far, marks not yet made
-    epochs: dict[str, object] = {}  # the epoch (as the envelope has it) of each source's run so far
     clock, world = intake.clock_ns, intake.world_ns
+    source, high, epoch = None, -1, None  # the stretch being taken: its source, highest id, epoch as sent
     for _, time_ns, record in run:
-        source, input_id = record.source, record.input_id
-        high = highs.get(source)
-        if high is None or input_id != high + 1 or record.epoch != epochs[source]:
-            if high is not None:
+        input_id = record.input_id
+        if input_id != high + 1 or record.source != source or record.epoch != epoch:
+            if source is not None:
                 marks[source] = _at(marks[source], high)
+            source, epoch = record.source, record.epoch
             marks[source] = taken(marks.get(source), input_id, record.id_space)
-            epochs[source] = record.epoch
-        highs[source] = input_id
+        high = input_id
         if time_ns > clock:
             clock = time_ns
         if record.time_ns > world:
             world = record.time_ns
-    for source, high in highs.items():
+    if source is not None:
         marks[source] = _at(marks[source], high)
     return Intake(clock, marks, world)
 
@@ -188,6 +187,8 @@ def _adapter_left(intake: Intake, seq: int, time_ns: int, record: inputs.Input) 
 
 FOLDS = {t: _taken for t in inputs.InputBody.__args__}
 FOLDS[inputs.AdapterLeft] = _adapter_left
-RUN_FOLDS = {inputs.Percepts: _taken_run}
+# The clock's source's streams, folded as one run (a tick has a decider that looks at every one,
+# so the engine still decides on each: `Engine._later_types`)
+RUN_FOLDS = {inputs.Percepts: _taken_run, inputs.Tick: _taken_run}
 
 SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS)

@@ -41,11 +41,16 @@ def _percepts(world: World, seq: int, time_ns: int, record: inputs.Input) -> Wor
 
 def _percepts_run(world: World, run) -> World:
     """The latest percept of each object and agent seen in a run of percepts, copying the
-    belief once for the whole run."""
+    belief once for the whole run. A body that is the one before it (a scene at rest, read
+    back from a journal: `replay.decoding`) changes nothing and is passed over."""
     objects = dict(world.objects)
     agents = None
+    last = None
     for _, _, record in run:
         body: inputs.Percepts = record.body
+        if body is last:
+            continue
+        last = body
         for o in body.objects:
             objects[o.id] = o
         if body.agents:

@@ -59,6 +59,7 @@ from mcap.stream_reader import CRCValidationError, StreamReader, breakup_chunk, 
 
 from engine.fold import gc_paused
 from engine.journal import Entry
+from replay.decoding import RepeatedBodies
 from replay.mcap_journal import (CHECKSUM_KEY, LIBRARY, METADATA_NAME, SCHEMA_VERSION_KEY, acknowledged_path,
                                  metadata_checksum, pending_path, read_acknowledged, segment_paths)
 from schemas import SCHEMA_VERSION, codec, events, inputs
@@ -316,10 +317,12 @@ def _record(opcode: int, body: bytes) -> McapRecord | None:
     return None if kind is None else kind.read(stream)
 
 
-def _chunk_records(chunk: Chunk) -> list[McapRecord]:
+def _chunk_records(chunk: Chunk) -> list:
     """The messages and channels of a chunk, its CRC checked (`CRCValidationError`): mcap
-    decompresses it and reads each record; stepping from one to the next is done here, as at
-    the top level (mcap's `breakup_chunk` reads every opcode and length field by field)."""
+    decompresses it and reads each channel; stepping from one record to the next is done here,
+    as at the top level (mcap's `breakup_chunk` reads every opcode and length field by field).
+    A message is a tuple of its fields, in `Message`'s order: most are taken as
+    they are, and only one the reader must name becomes a `Message` (`_as_message`)."""
     stream, size = get_chunk_data_stream(chunk, validate_crc=True)
     data = stream.read(size) if size else b""
     buffer = io.BytesIO(data)
@@ -327,7 +330,7 @@ def _chunk_records(chunk: Chunk) -> list[McapRecord]:
     # A message's four fields are unpacked at once, as mcap's Message.read reads them one by one
     # (a quarter of `teachbus state`'s time on a soak journal went to that).
     unpack, unpack_message, seek = _RECORD_HEAD.unpack_from, _MESSAGE_FIELDS.unpack_from, buffer.seek
-    out: list[McapRecord] = []
+    out: list = []
     pos = 0
     while pos < size:
         opcode, length = unpack(data, pos)
@@ -335,14 +338,19 @@ def _chunk_records(chunk: Chunk) -> list[McapRecord]:
         if end > size or (opcode == Opcode.MESSAGE and length < _MESSAGE_FIELDS_BYTES):
             raise ValueError(f"the record at byte {pos} of the chunk's records does not fit in them")
         if opcode == Opcode.MESSAGE:
-            channel_id, sequence, log_time, publish_time = unpack_message(data, pos + 9)
-            out.append(Message(channel_id=channel_id, log_time=log_time, data=data[pos + 31:end],
-                               publish_time=publish_time, sequence=sequence))
+            out.append((*unpack_message(data, pos + 9), data[pos + 31:end]))
         elif opcode == Opcode.CHANNEL:
             seek(pos + 9)
             out.append(Channel.read(fields))
         pos = end
     return out
+
+
+def _as_message(fields: tuple) -> Message:
+    """A chunk's message as `_chunk_records` gives it (channel, sequence, log time, publish
+    time, data), as mcap's record."""
+    channel_id, sequence, log_time, publish_time, data = fields
+    return Message(channel_id=channel_id, log_time=log_time, data=data, publish_time=publish_time, sequence=sequence)
 
 
 def _records_as_far_as_they_read(chunk: Chunk) -> list[McapRecord]:
@@ -428,6 +436,7 @@ class _Segment:
         self.records_end = 8  # the byte after the last intact record of the data section (DataEnd not counted)
         self.pending: list[Message] = []  # the pending file's messages that no chunk holds (derived ones too)
         self.repeats: tuple | None = None  # the stretch of repeated records being named
+        self.repeated = RepeatedBodies()  # inputs decoded, a body that repeats the last one's decoded once
 
     def note(self, what: str, offset: int | None, dropped: int = 0, seq: int | None = None, kind: str = DAMAGED,
              entries_before: int | None = None) -> None:
@@ -606,29 +615,31 @@ class _Segment:
     def _messages(self, records: list[McapRecord], where: str, pos: int) -> None:
         """A chunk's records. The usual one (an engine record of its channel's kind and version,
         right after the last) is taken here; any other goes to `_message`, which names it."""
-        kinds, entries, decode_input, decode_event = self.kinds, self.entries, codec.decode_input, codec.decode_event
-        last = self.last_seq
+        kinds, add, decode_input, decode_event = self.kinds, self.entries.append, self.repeated.decode, codec.decode_event
+        last, taken = self.last_seq, 0  # kept here, and in self only around `_message`, which reads them
         for record in records:
-            if type(record) is not Message:
+            if type(record) is not tuple:
                 if type(record) is Channel:
                     self._channel(record, pos)
                 continue
-            kind, seq = kinds.get(record.channel_id), record.publish_time
+            channel, _, log_time, seq, payload = record
+            kind = kinds.get(channel)
             if type(kind) is tuple and last is not None and seq == last + 1:
                 is_input, expected = kind
-                payload = record.data
                 try:
-                    decoded = decode_input(payload) if is_input else decode_event(payload)
+                    decoded = decode_input(payload, channel) if is_input else decode_event(payload)
                 except (msgspec.ValidationError, msgspec.DecodeError):
                     decoded = None
                 if decoded is not None and (type(decoded.body) is expected and decoded.v == SCHEMA_VERSION
                                             if is_input else type(decoded) is expected):
-                    self.messages += 1
-                    entries.append(Entry(seq, record.log_time, decoded, payload))
-                    last = self.last_seq = seq
+                    taken += 1
+                    add(Entry(seq, log_time, decoded, payload))
+                    last = seq
                     continue
-            self._message(record, where, pos)
+            self.last_seq, self.messages, taken = last, self.messages + taken, 0
+            self._message(_as_message(record), where, pos)
             last = self.last_seq
+        self.last_seq, self.messages = last, self.messages + taken
 
     def _skip_chunk(self, chunk: Chunk, pos: int, what: str) -> None:
         seqs = [r.publish_time for r in _records_as_far_as_they_read(chunk)

@@ -68,3 +68,44 @@ def test_a_run_split_anywhere_folds_to_the_same_state(entries, data):
     head = REGISTRY.fold(REGISTRY.initial(), entries[:cut])
     assert REGISTRY.snapshot(head) == REGISTRY.snapshot(one_by_one(entries[:cut]))  # a state anyone may read
     assert REGISTRY.snapshot(REGISTRY.fold(head, entries[cut:])) == REGISTRY.snapshot(one_by_one(entries))
+
+
+def test_percepts_and_the_ticks_between_them_are_one_run():
+    assert [name for name, _ in REGISTRY.run_folds[inputs.Tick]] == ["intake"]
+
+
+def _noted(kind: str):
+    """A fold that notes each record it gets, and the same as a run fold."""
+    def fold(value, seq, time_ns, record):
+        return value + ((kind, seq),)
+
+    def run_fold(value, run):
+        return value + tuple((kind, seq) for seq, _, _ in run)
+
+    return fold, run_fold
+
+
+def _two_run_folds_registry():
+    """One subsystem with a run fold of its own for each of two types, one that folds only one of
+    them, and a type no run fold takes (which ends a run)."""
+    from engine.fold import Registry, Subsystem
+
+    p, p_run = _noted("p")
+    t, t_run = _noted("t")
+    u, _ = _noted("u")
+    both = Subsystem("both", tuple, folds={inputs.Percepts: p, inputs.Tick: t, inputs.Utterance: u},
+                     run_folds={inputs.Percepts: p_run, inputs.Tick: t_run})
+    only = Subsystem("only", tuple, folds={inputs.Percepts: p}, run_folds={inputs.Percepts: p_run})
+    return Registry([both, only])
+
+
+@given(st.lists(st.sampled_from([inputs.Percepts(), inputs.Tick(), inputs.Utterance(speaker="human", text="hi")]),
+                max_size=40))
+def test_a_run_of_several_types_gives_each_subsystem_its_records_in_order(bodies):
+    registry = _two_run_folds_registry()
+    entries = [(seq, 0, inputs.Input(source="sim", input_id=seq, body=b)) for seq, b in enumerate(bodies, start=1)]
+    state = registry.initial()
+    for seq, time_ns, record in entries:
+        state = registry.evolve(state, seq, time_ns, record)
+    folded = registry.fold(registry.initial(), entries)
+    assert (folded["both"], folded["only"]) == (state["both"], state["only"])
