@@ -24,9 +24,10 @@ Durable per flush. The shell publishes acks only after `flush` returns, so every
 covers must be on stable storage by then, chunk written or not: `flush` appends the open
 chunk's records not yet saved, as one frame (length, CRC-32, the MCAP Message records), to
 the segment's pending file (`segment-00000.mcap.pending`) and fsyncs it (`fdatasync`); when
-it writes a chunk instead, it fsyncs the segment and empties the pending file. So after a
-crash a segment's records are its whole chunks and then its pending frames (the reader
-passes over a frame's records that a chunk holds too); `close` removes the pending file.
+it writes a chunk instead, it fsyncs the segment (and empties the pending file once that
+holds `PENDING_KEPT_BYTES`). So after a crash a segment's records are its whole chunks and
+then its pending frames (the reader passes over a frame's records that a chunk holds too);
+`close` removes the pending file.
 
 How far it was acknowledged. After each flush the writer rewrites, in place and without an
 fsync, the journal's `acked` file (beside the segments; `NAME.mcap.acked` for a lone file):
@@ -91,6 +92,10 @@ CHUNK_SECONDS = 0.25  # or at the first flush this long after its first record
 COMPRESSION = "zstd"
 ZSTD_LEVEL = 3
 PENDING_SUFFIX = ".pending"
+# The pending file is emptied once it holds this much and its records are all in chunks: a
+# truncation costs about as much as an fdatasync, and one per chunk took a tenth off ingest
+# (a reader passes over the frames whose records a chunk holds, so keeping them costs nothing)
+PENDING_KEPT_BYTES = 4 << 20
 ACKNOWLEDGED_NAME = "acked"
 _FRAME_HEAD = struct.Struct("<II")  # a pending frame's length and CRC-32
 FSYNC_ENV = "TEACHBUS_JOURNAL_FSYNC"  # "0": flush without fsync (throw-away journals only, see above)
@@ -332,14 +337,15 @@ class McapJournal:
         records are otherwise appended to the pending file; then the acknowledged seq is noted."""
         chunk = self._chunk
         if chunk.parts and (chunk.size >= CHUNK_BYTES or self._clock() - chunk.opened_at >= self._chunk_seconds):
-            self._end_chunk()
+            self._end_chunk()  # its records reach stable storage with the segment's fsync below
+            chunk = self._chunk
         self._file.flush()
         if self._file_unsynced:  # a chunk, or a channel the pending records name
             if self._fsync:
                 _fdatasync(self._file.fileno())
             self._file_unsynced = False
-        if self._pending_stale:  # its records are in the segment's chunks now, on stable storage
-            self._pending.clear()
+        if self._pending_stale and chunk.pending_from == 0 and self._pending.size >= PENDING_KEPT_BYTES:
+            self._pending.clear()  # every record in it is in the segment's chunks now, on stable storage
             self._pending_stale = False
         if len(chunk.parts) > chunk.pending_from:
             self._pending.append(b"".join(chunk.parts[chunk.pending_from:]), self._fsync)
@@ -578,6 +584,10 @@ class _PendingFile:
         self.path = path
         self._fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
         self._size = 0
+
+    @property
+    def size(self) -> int:
+        return self._size
 
     def append(self, records: bytes, fsync: bool) -> None:
         data = frame(records)
