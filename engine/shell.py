@@ -47,7 +47,7 @@ CANCELS = (events.ActionCancelled, events.ObservationCancelled)
 RESULTS = (inputs.ActionResult, inputs.ObservationResult)
 _log = logging.getLogger("teachbus.engine")
 INPUT_QUEUE = 4096  # inputs waiting in the bus's queue for the engine thread, at most
-INPUT_QUEUE_BYTES = 128 * 1024 * 1024  # and at most this many bytes: the queue's slots times the largest input
+INPUT_QUEUE_BYTES = 64 * 1024 * 1024  # and at most this many bytes: the queue's slots times the largest input
 
 
 TRIM_AFTER_BYTES = 64 * 1024 * 1024
@@ -66,9 +66,9 @@ def release_free_memory() -> None:
 def input_queue_slots(max_input_bytes: int) -> int:
     """How many inputs the bus's queue may hold: it counts samples, so as many as keep it within
     `INPUT_QUEUE_BYTES` were each the largest input the engine takes. At the largest the schema
-    allows (256 KB) that is 512, two batches, so that under a flood each batch (one fdatasync)
-    is whole while the next one waits: at 192 slots a batch held 218 small inputs on average,
-    against 246 with 4,096 (2026-12-24)."""
+    allows (256 KB) that is 256, a whole batch, so that under a flood of small inputs a batch
+    (one fdatasync) is nearly whole: at 192 slots one held 201-229 inputs on average, against
+    246 with 4,096; at 512 slots the large flood kept 51 MB after (2026-12-24)."""
     return max(16, min(INPUT_QUEUE, INPUT_QUEUE_BYTES // max(1, max_input_bytes)))
 
 
