@@ -3,8 +3,8 @@
 These machines are shared and noisy, so figures are reported as ratios against a baseline
 taken here, now, on the same data. `--quick` runs smaller sizes (a smoke test of the bench);
 `--only NAME` (repeatable) picks figures; `--soak-seconds S` sets the simulated length of the
-soak, whose journal the `teachbus state` figure reads (one simulated hour by default, a
-minute with `--quick`). docs/performance.md says what each figure measures and why.
+soak, whose journal the `teachbus state` figure reads (two simulated hours by default, so
+that the second hour's memory shows whether it stays flat; a minute with `--quick`). docs/performance.md says what each figure measures and why.
 """
 
 from __future__ import annotations
@@ -762,10 +762,10 @@ def main(argv: list[str] | None = None) -> int:
                              "share one soak run), state_process")
     parser.add_argument("--soak-seconds", type=float, default=None,
                         help="simulated seconds of the soak, whose journal the state figure reads "
-                             "(default: 3600, one simulated hour; 60 with --quick)")
+                             "(default: 7200, two simulated hours; 60 with --quick)")
     args = parser.parse_args(argv)
     q = args.quick
-    soak_s = args.soak_seconds if args.soak_seconds is not None else (60.0 if q else 3600.0)
+    soak_s = args.soak_seconds if args.soak_seconds is not None else (60.0 if q else 7200.0)
     benches = {
         "fold": lambda: bench_fold(20_000 if q else 200_000),
         "replay": lambda: bench_replay(5_000 if q else 100_000, rounds=3 if q else 5),

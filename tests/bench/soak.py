@@ -7,9 +7,11 @@ The engine runs as `teachbus engine` does (its shell taking inputs from a queue 
 thread, writing an MCAP journal on disk), the tabletop world and the handover script on an
 in-process bus in this process; after the script the simulation keeps reporting percepts of
 its 30 objects every control period (30 Hz) until `simulated_s`. Reported: wall time,
-resident memory at start and end (target: growth <= 50 MB) and its growth by the end of each
-simulated hour (flat across a second one: `--seconds 7200`), the journal's size and chunks, and the
-largest backlog the engine's input queue reached (`EngineShell.largest_backlog`).
+resident memory at start, after the handover session (whose first utterances import the
+parser's libraries) and at the end, its growth in each simulated hour (target: <= 50 MB an
+hour, and flat across the second: `make bench` runs two), the journal's size in all and in
+each hour, its chunks, and the largest backlog the engine's input queue reached
+(`EngineShell.largest_backlog`).
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ from pathlib import Path
 
 SCENE = "soak"
 SCRIPT = Path(__file__).resolve().parents[1] / "sessions" / "handover.txt"
-GROWTH_TARGET_MB = 50.0
+GROWTH_TARGET_MB = 50.0  # in any simulated hour
+FLAT_MB = 5.0  # an hour after the first is flat if it grows by at most this (a tenth of the target)
 HOUR_NS = 3600 * 10**9
 
 
@@ -34,6 +37,15 @@ def _chunk_count(segment: Path) -> int:
 
     with open(segment, "rb") as f:
         return make_reader(f).get_summary().statistics.chunk_count
+
+
+def _journal_bytes(log: Path) -> int:
+    return sum(p.stat().st_size for p in log.glob("segment-*.mcap"))
+
+
+def _differences(start: float, ends: list[float]) -> list[float]:
+    """What grew in each stretch, from `start` and the value at the end of each."""
+    return [round(end - before, 1) for before, end in zip([start] + ends, ends)]
 
 
 def rss_mb() -> float:
@@ -84,16 +96,19 @@ def soak_figures(simulated_s: float, log_dir: Path | None = None, progress=None)
         started = time.perf_counter()
         runner.start()
         result = runner.run()
+        gc.collect()
+        rss_after_session = rss_mb()
         end_ns = int(simulated_s * 1e9)
         periods = 0
         next_report = time.perf_counter() + 10
-        next_hour_ns, rss_each_hour = HOUR_NS, []  # growth per simulated hour: flat across a second one
+        next_hour_ns, rss_each_hour, journal_each_hour = HOUR_NS, [], []  # at the end of each simulated hour
         while world.time_ns < end_ns:
             sim.period()
             periods += 1
             if world.time_ns >= next_hour_ns:
                 gc.collect()
-                rss_each_hour.append(round(rss_mb() - rss_start, 1))
+                rss_each_hour.append(rss_mb())
+                journal_each_hour.append(_journal_bytes(log))
                 next_hour_ns += HOUR_NS
             if progress is not None and time.perf_counter() >= next_report:
                 progress(world.time_ns / 1e9, rss_mb())
@@ -104,8 +119,9 @@ def soak_figures(simulated_s: float, log_dir: Path | None = None, progress=None)
         engine.journal.close()
         gc.collect()
         rss_end = rss_mb()
-        journal_bytes = sum(p.stat().st_size for p in log.glob("segment-*.mcap"))
+        journal_bytes = _journal_bytes(log)
         chunks = sum(_chunk_count(p) for p in log.glob("segment-*.mcap"))
+        in_each_hour = _differences(rss_start, rss_each_hour)
         return {
             "simulated_s": round(world.time_ns / 1e9, 3),
             "objects": len(world.objects()),
@@ -116,12 +132,15 @@ def soak_figures(simulated_s: float, log_dir: Path | None = None, progress=None)
             "wall_s": round(wall, 2),
             "simulated_per_wall": round(world.time_ns / 1e9 / wall, 2) if wall > 0 else None,
             "rss_start_mb": round(rss_start, 1),
+            "rss_after_session_mb": round(rss_after_session, 1),
             "rss_end_mb": round(rss_end, 1),
             "rss_growth_mb": round(rss_end - rss_start, 1),
-            "rss_growth_within_target": rss_end - rss_start <= GROWTH_TARGET_MB,
-            "rss_growth_by_each_simulated_hour_mb": rss_each_hour,
+            "rss_growth_in_each_simulated_hour_mb": in_each_hour,  # the first with the session's imports
+            "rss_growth_within_target": all(g <= GROWTH_TARGET_MB for g in in_each_hour or [rss_end - rss_start]),
+            "rss_flat_after_the_first_hour": all(g <= FLAT_MB for g in in_each_hour[1:]) if len(in_each_hour) > 1 else None,
             "journal_bytes": journal_bytes,
             "journal_mb_per_simulated_hour": round(journal_bytes / 1e6 * 3600 / max(world.time_ns / 1e9, 1e-9), 1),
+            "journal_mb_in_each_simulated_hour": [round(b / 1e6, 2) for b in _differences(0, journal_each_hour)],
             "journal_chunks": chunks,
             "journal_records_per_chunk": round((engine.next_seq - 1) / chunks, 1) if chunks else None,
             "largest_backlog": shell.largest_backlog,
