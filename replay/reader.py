@@ -293,7 +293,7 @@ _RECORD_TYPES = {Opcode.HEADER: Header, Opcode.FOOTER: Footer, Opcode.SCHEMA: Sc
 _INDEXES = frozenset({Opcode.MESSAGE_INDEX, Opcode.CHUNK_INDEX, Opcode.ATTACHMENT_INDEX, Opcode.METADATA_INDEX,
                       Opcode.STATISTICS, Opcode.SUMMARY_OFFSET})
 _SUMMARY_TYPES = (Schema, Channel, Statistics, ChunkIndex, AttachmentIndex, MetadataIndex, SummaryOffset)
-_UNREADABLE = (McapError, EOFError, ValueError, struct.error, UnicodeDecodeError, IndexError, KeyError,
+_UNREADABLE = (McapError, EOFError, ValueError, OverflowError, struct.error, UnicodeDecodeError, IndexError, KeyError,
                zstandard.ZstdError, RuntimeError)  # lz4's errors are RuntimeErrors
 
 
