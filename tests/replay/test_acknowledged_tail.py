@@ -40,7 +40,9 @@ def three_segments(session_entries, tmp_path):
     log = tmp_path / "journal"
     thirds = len(session_entries) // 3
     for part in (session_entries[:thirds], session_entries[thirds:2 * thirds], session_entries[2 * thirds:]):
-        journal = McapJournal(log, metadata=app.settings_metadata(Settings(), EXTRA))
+        # each flush its own chunk: where chunks end must not depend on the clock (a loaded machine
+        # made the cut fall inside a cascade one run in two)
+        journal = McapJournal(log, metadata=app.settings_metadata(Settings(), EXTRA), chunk_seconds=0.0)
         for i in range(0, len(part), 7):
             journal.extend(part[i:i + 7])
             journal.flush()
@@ -80,7 +82,11 @@ def test_a_cut_last_segment_is_not_resumed_without_truncate_damaged(three_segmen
     dropped = session_entries[-1].seq - kept[-1].seq
     assert f"{dropped} acknowledged records are dropped (up to record {session_entries[-1].seq})" in capsys.readouterr().err
     read = read_journal(three_segments)
-    assert read.damaged == [] and [e.data for e in read.entries] == [e.data for e in kept]
+    assert read.damaged == [] and [e.data for e in read.entries[:len(kept)]] == [e.data for e in kept]
+    # where the cut fell inside a cascade, the resumed engine decides the rest of it again: the
+    # last kept input's events, and nothing else
+    completed = read.entries[len(kept):]
+    assert all(getattr(e.record, "cause", None) == kept[-1].seq for e in completed), completed
     assert "segment-00002.mcap.damaged" in {p.name for p in three_segments.iterdir()}
 
 
