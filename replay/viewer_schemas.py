@@ -89,6 +89,8 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
                 types = {v.get("type") for v in variants}
                 if len(types) == 1 and None not in types:
                     out["type"] = types.pop()
+                elif None not in types:  # a number or a word for what JSON has no number for ("inf")
+                    out["type"] = _loosest(*variants)["type"]
     if "enum" in node and "type" not in out:
         kinds = {type(v) for v in node["enum"]}
         if kinds == {str}:

@@ -29,7 +29,7 @@ class Retries:
         else the question what to do instead; the turn stops either way."""
         if self._taught_last():
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=acts.UNDO_STEP))
+                                                     command=Constant(acts.UNDO_STEP)))
             return refs, False
         last = try_parse_term(self.state[projection.NAME].last_command)  # what the answer re-targets
         asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),
