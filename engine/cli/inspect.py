@@ -33,6 +33,9 @@ def _no_traceback(command):
             return command(args)
         except (UserError, KeyboardInterrupt, BrokenPipeError):
             raise
+        except ImportError as err:  # an installation out of date, never the journal's fault
+            raise UserError(f"cannot {command.__name__} {getattr(args, 'log', '')}: teachbus's own code failed to load "
+                            f"({err}); the journal is not blamed: run `make` to install again") from None
         except Exception as err:  # noqa: BLE001 - the user gets one clear line instead
             raise UserError(f"cannot {command.__name__} {getattr(args, 'log', '')}: the journal is damaged in a way "
                             f"this command cannot work around ({type(err).__name__}: {err})") from None

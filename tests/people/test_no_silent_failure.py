@@ -142,3 +142,22 @@ def test_engine_access_into_an_existing_file_is_one_line(tmp_path):
     assert done.stderr.strip().splitlines() == [f"teachbus: {target} is a file: give the directory to write "
                                                 "the Zenoh configurations into"]
     assert target.read_text() == "keep me\n"
+
+
+def test_code_that_fails_to_load_is_not_called_a_damaged_journal(monkeypatch, handover_log):
+    """An ImportError while reading (an installation out of date) is said as such, not blamed on
+    the journal, which a user would then throw away."""
+    import argparse
+
+    from engine.cli import inspect
+    from engine.cli.reading import UserError
+
+    def broken_read(log):
+        raise ImportError("cannot import name 'try_parse_term' from 'schemas.terms'")
+
+    monkeypatch.setattr(inspect, "_read", broken_read)
+    args = argparse.Namespace(log=handover_log, kind=[], source=None, first=None, last=None, json=False)
+    with pytest.raises(UserError) as refused:
+        inspect.log(args)
+    said = str(refused.value)
+    assert "failed to load" in said and "try_parse_term" in said and "damaged" not in said
