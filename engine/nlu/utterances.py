@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 
@@ -104,13 +105,13 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
+    degrees = _by_first_word(lexicon.settings.degree_modifiers)
     out: list[str] = []
     i = 0
     while i < len(ws):
-        for seq in lexicon.settings.degree_modifiers:
-            if tuple(ws[i : i + len(seq)]) == seq:
-                i += len(seq)
-                break
+        seq = _said_at(ws, i, degrees)
+        if seq is not None:
+            i += len(seq)
         else:
             out.append(ws[i])
             i += 1
@@ -119,11 +120,12 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
     """The words without those that say how to act ("quickly", "at once"), and those words."""
+    manners = _by_first_word(lexicon.settings.manner_words)
     out: list[str] = []
     manner: list[str] = []
     i = 0
     while i < len(ws):
-        said = next((seq for seq in lexicon.settings.manner_words if tuple(ws[i : i + len(seq)]) == seq), None)
+        said = _said_at(ws, i, manners)
         if said is None:
             out.append(ws[i])
             i += 1
@@ -137,12 +139,14 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     """The words without the measures said ("ninety degrees", "another five feet": a number or
     digits and a unit, see lexicon [measures]), and those measures as said."""
     before, numbers, units = lexicon.measure_words
+    before, numbers = _by_first_word(before), _by_first_word(numbers)
     out: list[str] = []
     measures: list[str] = []
     i = 0
     while i < len(ws):
         start = i
-        i += next((len(b) for b in before if tuple(ws[i : i + len(b)]) == b), 0)
+        said_before = _said_at(ws, i, before)
+        i += len(said_before) if said_before is not None else 0
         n = _number_length(ws, i, numbers)
         if n and i + n < len(ws) and ws[i + n] in units:
             measures.append(" ".join(ws[start : i + n + 1]))
@@ -153,18 +157,38 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     return out, measures
 
 
-def _number_length(ws: list[str], i: int, numbers: tuple[tuple[str, ...], ...]) -> int:
-    """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do."""
+def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
+    """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do.
+    `numbers`: the number words by their first word (`_by_first_word`)."""
     n = 0
     while i + n < len(ws):
         if ws[i + n].isdigit() or ws[i + n].replace(".", "", 1).isdigit():
             n += 1
             continue
-        said = next((w for w in numbers if tuple(ws[i + n : i + n + len(w)]) == w), None)
+        said = _said_at(ws, i + n, numbers)
         if said is None:
             break
         n += len(said)
     return n
+
+
+@functools.lru_cache(maxsize=64)
+def _by_first_word(sequences: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """Word sequences by their first word, each word's in the order given (longest first, as listed):
+    matching at a word tries only those that start with it."""
+    index: dict[str, list[tuple[str, ...]]] = {}
+    for seq in sequences:
+        if seq:
+            index.setdefault(seq[0], []).append(seq)
+    return {first: tuple(seqs) for first, seqs in index.items()}
+
+
+def _said_at(ws: list[str], i: int, index: dict[str, tuple[tuple[str, ...], ...]]) -> tuple[str, ...] | None:
+    """The first of the indexed sequences said at word i, or None."""
+    for seq in index.get(ws[i], ()) if i < len(ws) else ():
+        if tuple(ws[i : i + len(seq)]) == seq:
+            return seq
+    return None
 
 
 def unknown_adverbs(ws: list[str], lexicon: Lexicon, names: frozenset[str]) -> list[str]:
