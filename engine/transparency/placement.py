@@ -18,6 +18,7 @@ import msgspec
 import numpy as np
 
 from engine.transparency import beliefs as beliefs_
+from engine.transparency import nelder_mead
 from engine.transparency import relations as rel
 from engine.transparency.plans import PlanAction
 from engine.transparency.relations import Relation
@@ -91,51 +92,40 @@ def best_position(obj: str, relations: tuple[Relation, ...], pos: Mapping[str, S
     others = np.asarray([pos[r.b if r.a == obj else r.a] for r in terms], float)
     signs = np.asarray([1.0 if r.a == obj else -1.0 for r in terms])[:, None]
     ms = [models.get(r.name) for r in terms]
-    # The models' constants once, not per evaluation: position terms (3-d feature) and
-    # distance terms (1-d) are evaluated as two stacked arrays.
-    is_pos = np.asarray([m.feature == rel.POSITION for m in ms])
-    means_p = np.asarray([m.mean for m, p in zip(ms, is_pos) if p], float).reshape(-1, 3)
-    inv_p = np.asarray([np.linalg.inv(np.asarray(m.cov)) for m, p in zip(ms, is_pos) if p], float).reshape(-1, 3, 3)
-    means_d = np.asarray([m.mean[0] for m, p in zip(ms, is_pos) if not p], float)
-    inv_d = np.asarray([1.0 / m.cov[0][0] for m, p in zip(ms, is_pos) if not p], float)
+    # The models' constants once, not per evaluation, as Python floats: the searches evaluate the
+    # objective a few hundred times, and numpy's cost per call on three numbers is most of it.
+    # Each term's arithmetic is numpy's, in numpy's order (`_squared`), so the values are its own.
+    terms_of = [(float(s), tuple(map(float, o)), m.feature == rel.POSITION, tuple(map(float, m.mean)),
+                 tuple(tuple(map(float, row)) for row in np.linalg.inv(np.asarray(m.cov)))
+                 if m.feature == rel.POSITION else 1.0 / m.cov[0][0]) for s, o, m in zip(signs[:, 0], others, ms)]
     const = sum(-0.5 * (np.linalg.slogdet(np.asarray(m.cov))[1] + len(m.mean) * math.log(2 * math.pi)) for m in ms)
+    z = float(z)
 
-    pos_at, dist_at = np.flatnonzero(is_pos), np.flatnonzero(~is_pos)  # an empty part is skipped
-
-    def squared(xy: np.ndarray) -> np.ndarray:
+    def squared(xy) -> list[float]:
         """Squared Mahalanobis distance of every term, in the order of `terms`."""
-        v = signs * (np.array([xy[0], xy[1], z]) - others)
-        out = np.empty(len(ms))
-        if pos_at.size:
-            x = v[pos_at] - means_p
-            out[pos_at] = np.einsum("ni,nij,nj->n", x, inv_p, x)
-        if dist_at.size:
-            d = np.linalg.norm(v[dist_at], axis=1) - means_d
-            out[dist_at] = d * d * inv_d
-        return np.maximum(out, 0.0)
+        return [_squared(xy[0], xy[1], z, term) for term in terms_of]
 
     def rel_positions(xy: np.ndarray) -> list[np.ndarray]:
         p = np.array([xy[0], xy[1], z])
         return [s * (p - o) for s, o in zip(signs[:, 0], others)]
 
-    def neg_log_joint(xy: np.ndarray) -> float:
-        return -(const - 0.5 * float(squared(xy).sum()))
+    def neg_log_joint(xy) -> float:
+        return -(const - 0.5 * _sum(squared(xy)))
 
-    def excess(xy: np.ndarray) -> float:
-        d = np.sqrt(squared(xy))
-        return float(np.sum(np.maximum(0.0, d - (models.threshold - _MARGIN)) ** 2))
+    limit = models.threshold - _MARGIN
 
-    from scipy import optimize  # here: the placing subsystem's fold module imports this one, and a reader needs no scipy
+    def excess(xy) -> float:
+        over = [math.sqrt(d) - limit for d in squared(xy)]
+        return _sum([0.0 if e < 0.0 else e * e for e in over])
 
     start = _start(PlanAction(obj, tuple(terms)), pos, models)[:2]
     opts = {"xatol": 1e-5, "fatol": 1e-9, "maxiter": 2000}
-    best = optimize.minimize(neg_log_joint, start, method="Nelder-Mead", options=opts).x
+    best = nelder_mead.minimize(neg_log_joint, start, **opts)
     if excess(best) > 0.0:
-        repaired = optimize.minimize(
-            lambda xy: excess(xy) + 1e-6 * neg_log_joint(xy), best, method="Nelder-Mead", options=opts
-        ).x
+        repaired = nelder_mead.minimize(lambda xy: excess(xy) + 1e-6 * neg_log_joint(xy), best, **opts)
         if excess(repaired) < excess(best):
             best = repaired
+
     def held(xy: np.ndarray) -> list[bool]:
         return [float(rel.mahalanobis(m, v)) <= models.threshold for m, v in zip(ms, rel_positions(xy))]
 
@@ -146,6 +136,34 @@ def best_position(obj: str, relations: tuple[Relation, ...], pos: Mapping[str, S
     ok = tuple(sorted(r for r, d in zip(terms, dists) if d <= models.threshold))
     bad = tuple(sorted(r for r, d in zip(terms, dists) if d > models.threshold))
     return Placement(obj, tuple(float(v) for v in final), ok, bad, -neg_log_joint(best))
+
+
+def _squared(x: float, y: float, z: float, term) -> float:
+    """One term's squared Mahalanobis distance at (x, y, z), as numpy computes it: the relative
+    position sign·(p − other); a position term's quadratic form summed over i then j from zero
+    (einsum's order), a distance term's norm ((a² + b²) + c², linalg.norm's); at least zero."""
+    sign, other, is_position, mean, inv = term
+    v = (sign * (x - other[0]), sign * (y - other[1]), sign * (z - other[2]))
+    if is_position:
+        d = (v[0] - mean[0], v[1] - mean[1], v[2] - mean[2])
+        q = 0.0
+        for i in (0, 1, 2):
+            for j in (0, 1, 2):
+                q += d[i] * inv[i][j] * d[j]
+    else:
+        d0 = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - mean[0]
+        q = d0 * d0 * inv
+    return 0.0 if q < 0.0 else q
+
+
+def _sum(values: list[float]) -> float:
+    """numpy's sum of a 1-d array: one after another below eight values, pairwise above."""
+    if len(values) >= 8:
+        return float(np.sum(np.asarray(values, float)))
+    total = 0.0
+    for v in values:
+        total += v
+    return total
 
 
 def _most_held(best: np.ndarray, terms: list[Relation], obj: str, pos: Mapping, models: rel.RelationModels,
