@@ -53,6 +53,8 @@ def decider(commands: frozenset[str]):
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
+            if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, out):
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             if cannot is None and _asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
@@ -91,6 +93,15 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name:
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
     refs = _with_percepts(nlu, state[projection.NAME].refs, state)
     return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+
+
+def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+                        out: list) -> bool:
+    """'Pick up the blue block that is in between ...' (no parse, but 'pick up the blue block'
+    understood): done with the one in sight, or asked which (`focused.set_aside_modifier`)."""
+    turn = Turn(nlu, state, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 1)
+    return focused.set_aside_modifier(turn, _with_percepts(nlu, state[projection.NAME].refs, state), body.text)
 
 
 def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

@@ -4,8 +4,13 @@ The thing is resolved and recorded, so that the answer's "it" is that thing ("Gr
 
 from __future__ import annotations
 
+import msgspec
+
+from engine.goals import phrases
 from engine.language import acts
 from engine.wording import generate
+from engine.wording.said import say
+from schemas import events
 
 
 def ask_about_the_thing(turn, refs, parsed) -> bool:
@@ -24,3 +29,87 @@ def ask_about_the_thing(turn, refs, parsed) -> bool:
     turn.record(resolved_refs, resolution)
     turn.say(generate.what_to_do_with(turn._describer(resolved_refs)(things[0])))
     return True
+
+
+def taken_without(turn, refs, resolution) -> str | None:
+    """What the robot says when it took a thing whose description fitted nothing in sight (the
+    resolution's reason says what did not fit), as the only one of its kind; None otherwise."""
+    core = acts.core(resolution.semantics)
+    if resolution.status != "resolved" or not resolution.reason or core is None:
+        return None
+    phrase = phrases.verb_phrase(turn._describer(refs), core.name, [str(a) for a in core.args[1:]])
+    return generate.taken_without(phrase, resolution.reason)
+
+
+# ---- a noun's modifier not understood (issue 27.4) --------------------------------------------
+# "Pick up the blue block that is in between a red and a red block.": the verb and the head noun
+# are understood, the words after them are not. The command is not failed: the one thing of that
+# kind in sight is taken, and the words left out said; several are asked about, naming them and
+# the words not understood.
+MODIFIER_CUTS = 4  # the prefixes tried (the longest first): a bound on the parses a failure costs
+
+
+def set_aside_modifier(turn, refs, text: str) -> bool:
+    """Done or asked, when `text` is a command whose object's description ends in words not
+    understood; False (nothing said) otherwise."""
+    split = _command_and_modifier(turn, text)
+    if split is None:
+        return False
+    parsed, modifier = split
+    looked, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker, in_sight=True)
+    if resolution.status == "ambiguous":
+        question = generate.which_by(resolution.question, modifier)
+        turn.resolved(refs, looked, msgspec.structs.replace(resolution, question=question))
+        return True
+    if resolution.status != "resolved" or _hypothesised(looked, resolution):
+        return False  # nothing of the kind in sight: the whole utterance is said not understood
+    mark = len(turn.out)
+    turn.commands_in_order(refs, (parsed.semantics,), said=True)
+    done = next((i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.ReferencesResolved)), None)
+    if done is not None and turn.out[done].status == "resolved":
+        core = acts.core(parsed.semantics)
+        phrase = phrases.verb_phrase(turn._describer(looked), core.name, [str(a) for a in acts.core(resolution.semantics).args[1:]])
+        turn.out.insert(done + 1, say(turn.seq, generate.taken_leaving_out(phrase, modifier), turn.speaker))
+    return True
+
+
+def _hypothesised(refs, resolution) -> bool:
+    seen = {e.ref_id for e in refs.entities if e.percept is not None}
+    return bool(resolution.hypothesised) or not set(resolution.bindings.values()) <= seen | {"self"}
+
+
+def _command_and_modifier(turn, text: str):
+    """(the parse of the longest opening that is a command on a noun, the words after it), or None."""
+    said = text.strip().rstrip(".!?").split()
+    if any(w[-1] in ".!?;" for w in said) or _another_command(said):
+        return None  # the words after it may be a sentence or a command of their own, not a modifier
+    tried = 0
+    for cut in range(len(said) - 1, 1, -1):
+        if not _ends_in_a_noun(said[cut - 1]):
+            continue
+        tried += 1
+        if tried > MODIFIER_CUTS:
+            return None
+        head = " ".join(said[:cut]).rstrip(",")
+        parsed = turn.nlu.parse(head, turn.speaker, turn.heard.robot_name, turn.heard.agents)
+        if (parsed.ok and not parsed.parts and not parsed.inferred_verbs and not parsed.unknown_words
+                and acts.core(parsed.semantics) is not None):
+            return parsed, " ".join(said[cut:]).strip(",;: ")
+    return None
+
+
+def _another_command(said: list[str]) -> bool:
+    """'... and put it on the plate', '... then release it': a conjunction before a verb."""
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    ws = [w.strip(",").lower() for w in said]
+    return any(w in ("and", "then") and ws[i + 1] in lexicon.verb_words for i, w in enumerate(ws[:-1]))
+
+
+def _ends_in_a_noun(word: str) -> bool:
+    from engine.nlu.lexicon import load
+
+    entries = load().entries
+    key = word.strip(",.;:!?").lower()
+    return any(str(t.categ()) == "N" for k in (key, key[:-1] if key.endswith("s") else key) for t in entries.get(k, ()))

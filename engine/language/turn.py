@@ -9,7 +9,7 @@ import msgspec
 
 from engine import world
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, free_hand, lessons, pronouns, quantified, replies, retries, roles,
+from engine.language import (acts, aliases, checks, focused, free_hand, lessons, pronouns, quantified, replies, retries, roles,
                              unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
@@ -151,6 +151,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             self.state, resolution.semantics, self._entity(refs)))
         self.record(refs, resolution)
         self.out.extend(left_out)
+        taken = focused.taken_without(self, refs, resolution)  # "... the only one I see: none is left of the cup."
+        if taken is not None:
+            self.say(taken)
         nested = lessons.nested_note(self.state, resolution.semantics, self.speaker)
         if nested is not None:
             self.say(nested)

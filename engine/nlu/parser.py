@@ -173,7 +173,7 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
     segments = _segments(toks.keys, lexicon.settings.conjunctions)
     if len(segments) == 1:
-        result = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker, effort)
+        result = _parse_keys(lexicon, text, segments[0], extra, unknown, speaker, effort)
     else:
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
     if result.ok and toks.degree:
@@ -233,11 +233,15 @@ def _with_degree(result: ParseResult, degree: str, directions: tuple[str, ...]) 
 def _segments(keys: list[str], conjunctions: tuple[str, ...]) -> list[list[str]]:
     """The keys split at the conjunctions: one list per command."""
     out: list[list[str]] = [[]]
+    pairing = False  # "between the cup and the plate": that 'and' joins the two things, not two commands
     for key in keys:
-        if key in conjunctions:
+        if key == "and" and pairing:
+            pairing = False
+        elif key in conjunctions:
             out.append([])
         else:
             out[-1].append(key)
+            pairing = pairing or key.rsplit("_", 1)[-1] == "between"
     return out
 
 

@@ -111,3 +111,21 @@ def most_on_side(relation: str, percepts: list[Percept], anchor: Anchor) -> list
     order = sorted(percepts, key=key)
     best = [p for p in order if key(p)[0] == key(order[0])[0]] if order else []
     return [p.id for p in best]
+
+
+# "Between the cup and the plate": across the line from one to the other (not beyond either end),
+# and near that line for its length: within `BETWEEN_BAND` of it strictly, twice that loosely.
+BETWEEN_BAND = 0.35
+APART_M = 0.001  # two things closer than this are at one place: nothing is between them
+
+
+def between(p: Percept, a: Percept, b: Percept, band: float = BETWEEN_BAND) -> bool:
+    if p.id in (a.id, b.id) or a.id == b.id:
+        return False
+    pa, ab = np.asarray(p.position[:2], float) - np.asarray(a.position[:2], float), np.asarray(b.position[:2], float) - np.asarray(a.position[:2], float)
+    length = float(np.hypot(*ab))
+    if length < APART_M:
+        return False
+    along = float(pa @ ab) / length
+    aside = abs(float(pa[0] * ab[1] - pa[1] * ab[0])) / length
+    return 0.0 < along < length and aside <= band * length

@@ -42,6 +42,7 @@ PLURAL = "plural"  # "the cups": of that kind, one of them asked about when seve
 RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_fits`)
 MOST, ANCHOR = "most", "anchor"  # "closest to you", "second from the left"; "the nearest cup to me" (from what)
 RANK = "rank_"  # "the second block from the left": rank_2(X)
+BETWEEN = "between"  # related(between,x,Y) & related(between,x,Z): between Y and Z, taken together
 OTHER = "other"  # "the other one": of the kind of the thing in focus, not that thing
 SEEN = "seen"  # "the block that is on the table", "the cups you see": only that it is in sight
 ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
@@ -54,7 +55,7 @@ class Resolution(msgspec.Struct, frozen=True):
     bindings: dict[str, str] = msgspec.field(default_factory=dict)
     hypothesised: list[str] = msgspec.field(default_factory=list)
     question: str = ""
-    reason: str = ""
+    reason: str = ""  # why it failed or asked; resolved, what of a description fitted nothing ("none is ...")
     # "every cup", "the cups", "both plates": a variable that stands for several, each one's id in
     # order (the semantics binds the first); the dialogue does the command for each
     each: dict[str, tuple[str, ...]] = msgspec.field(default_factory=dict)
@@ -233,6 +234,7 @@ class _Outcome(msgspec.Struct, frozen=True):
     reason: str = ""
     hypothesised: bool = False
     group: tuple[str, ...] = ()  # every referent of a quantified phrase, ref_id first
+    note: str = ""  # what of the description fitted nothing, when the thing was taken (or asked) without it
 
 
 class Fits(msgspec.Struct, frozen=True):
@@ -246,6 +248,7 @@ class Fits(msgspec.Struct, frozen=True):
     sides: tuple[tuple[str, positions.Anchor], ...] = ()  # "in front of you", "to my left"
     ranks: tuple[tuple[str, positions.Anchor], ...] = ()  # "closest to you", "furthest to the left"
     anchor: positions.Anchor | None = None  # "the nearest cup to me": whom "nearest" is said from
+    between: tuple[tuple[Percept | None, Percept | None], ...] = ()  # "between the cup and the plate"
 
     def _held(self, p: Percept) -> bool:
         return all(p.holder == h for h in self.holders)
@@ -253,18 +256,21 @@ class Fits(msgspec.Struct, frozen=True):
     def _on_sides(self, p: Percept) -> bool:
         return all(positions.on_side(r, p, a) for r, a in self.sides)
 
+    def _between(self, p: Percept, band: float) -> bool:
+        return all(a is not None and b is not None and positions.between(p, a, b, band) for a, b in self.between)
+
     def strictly(self, p: Percept) -> bool:
-        return self._held(p) and self._on_sides(p) and all(
+        return self._held(p) and self._on_sides(p) and self._between(p, positions.BETWEEN_BAND) and all(
             t is not None and grounding_.related(r, p, t) for r, t in self.related)
 
     def loosely(self, p: Percept) -> bool:
-        return self._held(p) and self._on_sides(p) and all(
+        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
             t is not None and grounding_.loosely(r, p, t) for r, t in self.related)
 
     def roughly(self, p: Percept) -> bool:
         """On the relation's side of its thing at all, in the person's view (left, right, in
         front, behind); the other relations as loosely."""
-        return self._held(p) and self._on_sides(p) and all(
+        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
             t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
             for r, t in self.related)
 
@@ -295,7 +301,8 @@ class Fits(msgspec.Struct, frozen=True):
         return [p.id for p in percepts]
 
 
-def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" = None) -> tuple[ReferenceState, _Outcome]:
+def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" = None,
+             instruct: bool = False) -> tuple[ReferenceState, _Outcome]:
     """Ask the consultants about a description not found in memory."""
     kind = _kind(props)
     agents = [a.id for a in state.agents if kind and set(kind) <= set(a.types) | {a.id}]
@@ -310,8 +317,7 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
     seen = _fitting(state, alike, props, fits, every)
     if fits is not None and not seen:
-        none = f"no {_said(kind)}" if _kind(kind) and set(kind) - {"object"} else "nothing"
-        return state, _Outcome("failed", reason=f"I see {none} {fits.said}")
+        return _nothing_fits(state, props, fits, alike if instruct else [], every)
     if every and seen:
         return _each(state, props, seen)
     known = next((e.ref_id for e in state.entities if len(seen) == 1 and e.percept == seen[0]), None)
@@ -324,6 +330,25 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         return state, _Outcome("ambiguous", candidates=tuple(seen))
     state, rid = _new_entity(state, props, None)
     return state, _Outcome("resolved", rid, hypothesised=True)
+
+
+def _nothing_fits(state: ReferenceState, props: tuple[str, ...], fits: "Fits", alike: list[Percept],
+                  every: bool) -> tuple[ReferenceState, _Outcome]:
+    """'The blue block left of the red block' when no blue block is: the description's modifiers
+    fit nothing, but its head noun was understood. One thing of that kind in sight is taken, and
+    the robot says what did not fit; several are asked about, naming them; none, or a modifier that
+    is a fact rather than a place (what is held), or a count, fails as said."""
+    kind = _kind(props)
+    none = f"no {_said(kind)}" if kind and set(kind) - {"object"} else "nothing"
+    said = f"I see {none} {fits.said}".rstrip()
+    if every or fits.holders or not alike:
+        return state, _Outcome("failed", reason=said)
+    if len(alike) > 1:
+        return state, _Outcome("ambiguous", candidates=tuple(p.id for p in alike), note=said)
+    known = next((e.ref_id for e in state.entities if e.percept == alike[0].id), None)
+    if known is None:
+        state, known = _new_entity(state, props, alike[0].id)
+    return state, _Outcome("resolved", known, note=f"none is {fits.said}")
 
 
 def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...], fits: "Fits | None",
@@ -412,7 +437,7 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
     if OTHER in props:
         return _other(state, props)
     if fits is not None or any(p in QUANTITY for p in props) or any(p in _size_words() for p in props):
-        return _consult(state, props, fits)  # what the modifiers say is checked on what is seen
+        return _consult(state, props, fits, instruct)  # what the modifiers say is checked on what is seen
     if given == "inFocus":
         pool = state.focus + state.activated
         if not pool:
@@ -455,7 +480,8 @@ def _ordered_variables(core: Term, refs: list[Predicate]) -> list[str]:
 
 
 def _run(
-    state: ReferenceState, semantics: Term, speaker: str, prebound: dict[str, str], question: Callable[[ReferenceState, tuple[str, ...], list[str]], str]
+    state: ReferenceState, semantics: Term, speaker: str, prebound: dict[str, str], question: Callable[[ReferenceState, tuple[str, ...], list[str]], str],
+    in_sight: bool = False,
 ) -> tuple[ReferenceState, Resolution]:
     act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
     content = act.args[2] if act else semantics
@@ -464,6 +490,7 @@ def _run(
     bindings = dict(prebound)
     hypothesised: list[str] = []
     each: dict[str, tuple[str, ...]] = {}
+    notes: list[str] = []  # what of a description fitted nothing, its thing taken without it
     described = {r.args[0].name for r in refs}  # type: ignore[union-attr]
     for var, given, props in _descriptions(refs, _constrained_last(_ordered_variables(core, refs), limits)):
         if var in bindings:
@@ -471,19 +498,24 @@ def _run(
         if var not in described:
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
         fits = _fits(state, limits, var, bindings, speaker)
+        if fits is None and in_sight and given == "definite":
+            fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
         state, out = _resolve_one(state, given, props, instruct=act is not None and act.name == "INSTRUCT", fits=fits)
         if out.group:
             each[var] = out.group
         if out.status == "ambiguous":
             pending = Pending(semantics, speaker, var, props, out.candidates, tuple(sorted(bindings.items())))
             state = msgspec.structs.replace(state, pending=pending)
+            asked = question(state, props, list(out.candidates))
             return state, Resolution(
-                "ambiguous", bindings=bindings, hypothesised=hypothesised, question=question(state, props, list(out.candidates)),
-                reason=f"{len(out.candidates)} things match '{' '.join(props)}'",
+                "ambiguous", bindings=bindings, hypothesised=hypothesised, question=f"{out.note}. {asked}" if out.note else asked,
+                reason=f"{len(out.candidates)} things match '{' '.join(props)}'" + (f" ({out.note})" if out.note else ""),
             )
         if out.status == "failed":
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=out.reason)
         bindings[var] = out.ref_id
+        if out.note:
+            notes.append(out.note)
         if out.hypothesised:
             hypothesised.append(out.ref_id)
     resolved_core = substitute(core, {v: Constant(i) for v, i in bindings.items()})
@@ -492,7 +524,7 @@ def _run(
     asked_back = act is not None and act.name == "QUESTION"  # a question asked back leaves the robot's own open
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,
-        each=dict(sorted(each.items())))
+        each=dict(sorted(each.items())), reason="; ".join(notes))
 
 
 def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
@@ -517,6 +549,7 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
     if not mine:
         return None
     related, holders, said, sides, ranks, anchor = [], [], [], [], [], None
+    ends: list[tuple[Percept | None, str]] = []  # the two things of "between", in the order said
     for c in mine:
         if c.name == HOLDING:
             holders.append(str(c.args[0]))
@@ -539,9 +572,15 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             target = _percept(state, grounding(state, ref)) if ref else None
             if target is None and not isinstance(other, Variable):
                 continue  # an agent whose place is not known: not checked
+            if relation == BETWEEN:
+                ends.append((target, _named(state, other, bindings, speaker)))
+                continue
             related.append((relation, target))
             said.append(f"{relation.replace('_', ' ')} {_named(state, other, bindings, speaker)}")
-    return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor)
+    pairs = tuple((a[0], b[0]) for a, b in zip(ends[::2], ends[1::2]))
+    said += [f"between {a[1]} and {b[1]}" for a, b in zip(ends[::2], ends[1::2])]
+    return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor,
+                pairs)
 
 
 _MOST_SAID = {"near": "closest to", "next_to": "closest to", "far": "furthest from", "left": "furthest to the left of",
@@ -594,10 +633,12 @@ def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[st
     return ambiguity_question(noun or "one", [(p.colour, p.position, p.type) for p in ps])
 
 
-def resolve(state: ReferenceState, semantics: Term, speaker: str) -> tuple[ReferenceState, Resolution]:
-    """Resolve the reference variables of parsed semantics to reference ids."""
+def resolve(state: ReferenceState, semantics: Term, speaker: str, in_sight: bool = False) -> tuple[ReferenceState, Resolution]:
+    """Resolve the reference variables of parsed semantics to reference ids. `in_sight`: a definite
+    description is looked for among all in sight first (its words were not all understood, so
+    the one spoken of before may not be meant)."""
     try:
-        return _run(state, semantics, speaker, {}, _question)
+        return _run(state, semantics, speaker, {}, _question, in_sight)
     except Exception as exc:  # resolution reports, never crashes the engine
         return state, Resolution("failed", reason=f"internal resolution error: {type(exc).__name__}: {exc}")
 
@@ -617,6 +658,9 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
     described = tuple(p.name for p in mine if p.name not in GIVENNESS)
     kind = set(_kind(described))
     alike = [p for c in pending.candidates if (p := _percept(state, c)) is not None and kind <= _percept_props(p)]
+    if OTHER in described:  # "the other one": not the one just spoken of
+        spoken = {grounding(state, rid) for rid in state.focus}
+        alike = [p for p in alike if p.id not in spoken]
     state, fits = _answer_fits(state, content, core, pending.speaker)
     ids = _fitting(state, alike, described, fits)
     if len(ids) != 1:

@@ -352,6 +352,23 @@ def ended(text: str) -> str:
     return text if text.endswith((".", "?", "!")) else text + "."
 
 
+def taken_without(verb_phrase: str, why: str) -> str:
+    """A thing described by what fits nothing in sight, taken as the only one of its kind: 'I will
+    pick up the blue block, the only one I see: none is left of the red block.'"""
+    return f"I will {verb_phrase}, the only one I see: {why}."
+
+
+def taken_leaving_out(verb_phrase: str, modifier: str) -> str:
+    """A thing described by words not understood, taken as the only one of its kind."""
+    return f"I will {verb_phrase}, the only one I see, leaving out '{modifier}': I did not understand that part."
+
+
+def which_by(question: str, modifier: str) -> str:
+    """An `ambiguity_question` that names the description it could not use: 'Which blue block do
+    you mean by 'in the left portion of the group', the one on my left or the one on my right?'"""
+    return question.replace(" do you mean", f" do you mean by '{modifier}'", 1)
+
+
 def what_to_do_with(thing: str) -> str:
     """The one focused question for an utterance of which only a thing was understood."""
     return f"I did not follow all of that. What should I do with {thing}?"

@@ -269,10 +269,12 @@ def test_a_count_that_does_not_match_what_is_seen_fails_with_a_reason():
     assert res.status == "failed" and "1 cup" in res.reason
 
 
-def test_a_modifier_nothing_fits_fails_naming_it():
+def test_a_modifier_nothing_fits_takes_the_only_one_naming_it():
+    """Issue 27.4: the head noun understood, its modifier fitting nothing: the one cup is taken,
+    and the reason says what did not fit (the robot says it)."""
     state = observe_objects(ReferenceState(), SCENE)
     state, res = resolve(state, parse("grab the cup on the plate", "human").semantics, "human")
-    assert res.status == "failed" and "on the plate" in res.reason
+    assert res.status == "resolved" and "on the plate" in res.reason
 
 
 @pytest.mark.parametrize("text, core", [
