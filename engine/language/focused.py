@@ -99,12 +99,14 @@ def _command_and_modifier(turn, text: str):
 
 
 def _another_command(said: list[str]) -> bool:
-    """'... and put it on the plate', '... then release it': a conjunction before a verb."""
+    """'... and put it on the plate', '... then wobble it': 'then', or 'and' before a verb."""
+    from engine.nlu import dictionary
     from engine.nlu.lexicon import load
 
     lexicon = load()
     ws = [w.strip(",").lower() for w in said]
-    return any(w in ("and", "then") and ws[i + 1] in lexicon.verb_words for i, w in enumerate(ws[:-1]))
+    return "then" in ws or any(w == "and" and (ws[i + 1] in lexicon.verb_words or dictionary.is_verb(ws[i + 1]))
+                               for i, w in enumerate(ws[:-1]))
 
 
 def _ends_in_a_noun(word: str) -> bool:

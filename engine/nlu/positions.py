@@ -129,3 +129,25 @@ def between(p: Percept, a: Percept, b: Percept, band: float = BETWEEN_BAND) -> b
     along = float(pa @ ab) / length
     aside = abs(float(pa[0] * ab[1] - pa[1] * ab[0])) / length
     return 0.0 < along < length and aside <= band * length
+
+
+# A part of a group: the half of it on one side (in the robot's view, as "on the left" is), its
+# middle (the ones nearest the group's centre), its outside (the ones furthest from the centre).
+PARTS = ("left", "right", "middle", "outside")
+
+
+def in_part(side: str, candidates: list[Percept], group: list[Percept], anchor: Anchor | None) -> list[str]:
+    """The ids of the candidates in that part of the group."""
+    if len(group) < 2 or side not in PARTS:
+        return [p.id for p in candidates]
+    if side in ("left", "right"):
+        view = anchor or Anchor((0.0, 0.0, 0.0), ROBOT_AXES, True)
+        order = sorted(group, key=lambda p: (round(score(p, side, view), 3), p.id))
+        half = {p.id for p in order[: (len(order) + 1) // 2]}
+        return [p.id for p in candidates if p.id in half]
+    centre = np.mean([np.asarray(p.position[:2], float) for p in group], axis=0)
+    apart = {p.id: round(float(np.hypot(*(np.asarray(p.position[:2], float) - centre))), 3) for p in candidates}
+    if not apart:
+        return []
+    best = min(apart.values()) if side == "middle" else max(apart.values())
+    return [p.id for p in candidates if apart[p.id] == best]

@@ -42,6 +42,8 @@ PLURAL = "plural"  # "the cups": of that kind, one of them asked about when seve
 RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_fits`)
 MOST, ANCHOR = "most", "anchor"  # "closest to you", "second from the left"; "the nearest cup to me" (from what)
 RANK = "rank_"  # "the second block from the left": rank_2(X)
+AROUND = "around"  # around(REL,x,Y): at least as many of Y as said stand in REL to x
+PART = "part"  # part(SIDE,x,GROUP): "in the left half of the group", "at the centre of the cluster"
 BETWEEN = "between"  # related(between,x,Y) & related(between,x,Z): between Y and Z, taken together
 OTHER = "other"  # "the other one": of the kind of the thing in focus, not that thing
 SEEN = "seen"  # "the block that is on the table", "the cups you see": only that it is in sight
@@ -249,6 +251,9 @@ class Fits(msgspec.Struct, frozen=True):
     ranks: tuple[tuple[str, positions.Anchor], ...] = ()  # "closest to you", "furthest to the left"
     anchor: positions.Anchor | None = None  # "the nearest cup to me": whom "nearest" is said from
     between: tuple[tuple[Percept | None, Percept | None], ...] = ()  # "between the cup and the plate"
+    parts: tuple[tuple[str, tuple[Percept, ...]], ...] = ()  # "in the left half of the group": (side, the group)
+    around: tuple[tuple[str, tuple[Percept, ...], int], ...] = ()  # "that has two cups to its left": (relation, cups, 2)
+    robot: positions.Anchor | None = None  # whose left and right a part of a group is said in
 
     def _held(self, p: Percept) -> bool:
         return all(p.holder == h for h in self.holders)
@@ -259,19 +264,25 @@ class Fits(msgspec.Struct, frozen=True):
     def _between(self, p: Percept, band: float) -> bool:
         return all(a is not None and b is not None and positions.between(p, a, b, band) for a, b in self.between)
 
+    def _surrounded(self, p: Percept, holds) -> bool:
+        """As many of each group said stand in its relation to `p` as said ("has two cups to its left")."""
+        return all(sum(holds(r, g, p) for g in group) >= count for r, group, count in self.around)
+
     def strictly(self, p: Percept) -> bool:
         return self._held(p) and self._on_sides(p) and self._between(p, positions.BETWEEN_BAND) and all(
-            t is not None and grounding_.related(r, p, t) for r, t in self.related)
+            t is not None and grounding_.related(r, p, t) for r, t in self.related) and self._surrounded(
+            p, grounding_.related)
 
     def loosely(self, p: Percept) -> bool:
         return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
-            t is not None and grounding_.loosely(r, p, t) for r, t in self.related)
+            t is not None and grounding_.loosely(r, p, t) for r, t in self.related) and self._surrounded(
+            p, grounding_.loosely)
 
     def roughly(self, p: Percept) -> bool:
         """On the relation's side of its thing at all, in the person's view (left, right, in
         front, behind); the other relations as loosely."""
-        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
-            t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
+        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and self._surrounded(
+            p, grounding_.loosely) and all(t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
             for r, t in self.related)
 
     def furthest_that_way(self, percepts: list[Percept]) -> list[str]:
@@ -288,6 +299,14 @@ class Fits(msgspec.Struct, frozen=True):
             return [p.id for p in percepts]
         ranked = sorted(percepts, key=lambda p: (grounding_.distance(p, target), p.id))
         return [ranked[0].id]
+
+    def in_parts(self, percepts: list[Percept]) -> list[Percept]:
+        """Of those that fit, the ones in each part of its group said (of the candidates
+        themselves when the group is not something seen)."""
+        for side, group in self.parts:
+            keep = set(positions.in_part(side, percepts, list(group) if len(group) >= 2 else percepts, self.robot))
+            percepts = [p for p in percepts if p.id in keep]
+        return percepts
 
     def picked(self, percepts: list[Percept], rank: int, count: int) -> list[str]:
         """Of those that fit, the one most squarely on each side said, then the superlatives'."""
@@ -363,6 +382,9 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
         seen = fits.furthest_that_way([p for p in alike if fits.roughly(p)])
     fits, props = _anchored(fits, props)
     seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
+    if fits is not None and fits.parts:
+        candidates = [p for i in seen if (p := _percept(state, i)) is not None]
+        seen = [p.id for p in fits.in_parts(candidates)]
     if fits is not None and (fits.sides or fits.ranks):
         seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
                            _count(props) if every else 1)
@@ -492,12 +514,19 @@ def _run(
     each: dict[str, tuple[str, ...]] = {}
     notes: list[str] = []  # what of a description fitted nothing, its thing taken without it
     described = {r.args[0].name for r in refs}  # type: ignore[union-attr]
+    groups: dict[str, tuple[Percept, ...]] = {}  # "the group" of a part: what it names in sight, never a referent
+    counts: dict[str, int] = {}  # how many of a group are said ("two cups to its left")
+    names: dict[str, str] = {}  # a group's kind in words ("red block")
     for var, given, props in _descriptions(refs, _constrained_last(_ordered_variables(core, refs), limits)):
         if var in bindings:
             continue
+        if _only_a_group(var, core, limits):
+            groups[var] = tuple(p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p))
+            counts[var], names[var] = _count(props), _said(tuple(_singular(k, set(_kind(props))) for k in _kind(props)))
+            continue
         if var not in described:
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
-        fits = _fits(state, limits, var, bindings, speaker)
+        fits = _fits(state, limits, var, bindings, speaker, groups, counts, names)
         if fits is None and in_sight and given == "definite":
             fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
         state, out = _resolve_one(state, given, props, instruct=act is not None and act.name == "INSTRUCT", fits=fits)
@@ -543,14 +572,38 @@ def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
     return sorted(order, key=lambda v: (depth[v], order.index(v)))
 
 
-def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: dict[str, str], speaker: str) -> Fits | None:
+def _only_a_group(var: str, core: Term, limits: list[Predicate]) -> bool:
+    """Whether `var` is only the group a part is said of ("the left half of the group")."""
+    said_of = [c for c in limits if Variable(var) in c.args]
+    return (bool(said_of) and all(c.name in (PART, AROUND) and c.args[2] == Variable(var) for c in said_of)
+            and Variable(var) not in variables(core))
+
+
+def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: dict[str, str], speaker: str,
+          groups: dict[str, tuple[Percept, ...]] | None = None, counts: dict[str, int] | None = None,
+          names: dict[str, str] | None = None) -> Fits | None:
     """What the constraints on `var` require of a percept, or None when there are none."""
     mine = [c for c in limits if len(c.args) >= 2 and c.args[1] == Variable(var)]
     if not mine:
         return None
     related, holders, said, sides, ranks, anchor = [], [], [], [], [], None
     ends: list[tuple[Percept | None, str]] = []  # the two things of "between", in the order said
+    parts: list[tuple[str, tuple[Percept, ...]]] = []
+    around: list[tuple[str, tuple[Percept, ...], int]] = []
     for c in mine:
+        if c.name == AROUND and len(c.args) == 3:
+            relation, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
+            count = (counts or {}).get(str(c.args[2]), 1)
+            around.append((relation, group, count))
+            kind = (names or {}).get(str(c.args[2])) or "thing"
+            said.append(f"with {f'{count} {kind}s' if count > 1 else generate_indefinite(kind)} {_AROUND_SAID.get(relation, relation)}")
+            continue
+        if c.name == PART and len(c.args) == 3:
+            side, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
+            parts.append((side, group))
+            named = (names or {}).get(str(c.args[2]))
+            said.append(_PART_SAID.get(side, side) + (f" the {named}s" if named and len(group) >= 2 else " the group"))
+            continue
         if c.name == HOLDING:
             holders.append(str(c.args[0]))
             said.append("in your hand" if str(c.args[0]) == "self" else "in your own hand")
@@ -579,8 +632,26 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             said.append(f"{relation.replace('_', ' ')} {_named(state, other, bindings, speaker)}")
     pairs = tuple((a[0], b[0]) for a, b in zip(ends[::2], ends[1::2]))
     said += [f"between {a[1]} and {b[1]}" for a, b in zip(ends[::2], ends[1::2])]
+    robot = next((a.id for a in state.agents if "robot" in a.types), "self")
     return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor,
-                pairs)
+                between=pairs, parts=tuple(parts), around=tuple(around),
+                robot=_anchor(state, Constant(robot), bindings) if parts else None)
+
+
+def generate_indefinite(noun: str) -> str:
+    from engine.wording.generate import indefinite
+
+    return indefinite((noun,))
+
+
+_AROUND_SAID = {"in_front_of": "in front of it", "behind": "behind it", "left_of": "to its left",
+                "right_of": "to its right", "next_to": "next to it", "on": "on it"}
+
+
+_PART_SAID = {"left": "in the left half of", "right": "in the right half of", "middle": "in the middle of",
+              "outside": "on the outside of"}
+
+
 
 
 _MOST_SAID = {"near": "closest to", "next_to": "closest to", "far": "furthest from", "left": "furthest to the left of",

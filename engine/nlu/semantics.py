@@ -87,8 +87,10 @@ def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> 
 
 #: Conjuncts that a noun's modifiers put on its referent: related(REL,X,Y) ("the spoon beside
 #: the cup") and holding(AGENT,X) ("the one in your hand"); most(MEASURE,X,REF) ("the block
-#: closest to you") and anchor(from,X,REF) ("the nearest cup to me"): they pick the referent, then go.
-CONSTRAINTS = ("related", "holding", "most", "anchor")
+#: closest to you") and anchor(from,X,REF) ("the nearest cup to me"); part(SIDE,X,GROUP) ("the block
+#: in the left half of the group") and around(REL,X,Y) ("the block that has two cups in front of it"):
+#: they pick the referent, then go.
+CONSTRAINTS = ("related", "holding", "most", "anchor", "part", "around")
 
 
 def split_content(content: Term) -> tuple[Term, list[Predicate]]:

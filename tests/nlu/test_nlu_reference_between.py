@@ -105,3 +105,67 @@ def test_between_is_symmetric_holds_on_the_segment_and_never_beyond_its_ends(ax,
         return
     assert positions.between(on, a, b) == positions.between(on, b, a) is True
     assert not positions.between(beyond, a, b) and not positions.between(beyond, b, a)
+
+
+def test_a_part_of_a_group_picks_among_the_group_in_the_robots_view():
+    state, res = _resolved("point at the red block in the right portion of the group")
+    assert res.status == "resolved" and _object(state, res) == "b_far_right"  # the robot's right is -y
+    state, res = _resolved("point at the object in the middle of the blocks")
+    assert res.status == "resolved" and _object(state, res) == "cup"
+
+
+def test_a_part_of_a_group_that_leaves_several_asks_which_of_those():
+    state, res = _resolved("point at the block in the left half of the group")
+    assert res.status == "ambiguous" and set(state.pending.candidates) == {"b_near_left", "b_far_left"}
+    assert "group" not in {e.properties[0] for e in state.entities if e.properties}  # the group is no referent
+
+
+def test_has_others_on_a_side_counts_them_in_the_persons_view():
+    state, res = _resolved("point at the block with a red block in front of it")  # in front: nearer the person
+    assert res.status == "resolved" and _object(state, res) == "b_near_right"
+    state, res = _resolved("point at the block that has a cup to its left")
+    assert res.status == "resolved" and _object(state, res) == "b_far_left"
+
+
+def test_has_more_than_there_are_fits_nothing_and_asks_saying_so():
+    state, res = _resolved("point at the block that has two red blocks next to it")
+    assert res.status == "ambiguous" and res.question.startswith("I see no block with 2 red blocks next to it.")
+
+
+@given(st.lists(st.tuples(_coord, _coord), min_size=2, max_size=7, unique=True), st.sampled_from(positions.PARTS))
+def test_a_part_of_a_group_is_never_empty_and_a_half_is_at_most_half_rounded_up(places, side):
+    group = [Percept(f"p{i}", "block", "", (x, y, 0.0)) for i, (x, y) in enumerate(places)]
+    kept = positions.in_part(side, group, group, None)
+    assert kept and set(kept) <= {p.id for p in group}
+    if side in ("left", "right"):
+        assert len(kept) == (len(group) + 1) // 2
+
+
+def test_a_modifier_not_understood_asks_naming_the_words_and_the_answer_finishes_the_command():
+    from tests.nlu import corpus
+
+    table = corpus.Table()
+    mark, _, _ = corpus.said_on(table, (), "Grab the block that my friend stacked crookedly.", ())
+    asked = table.said(mark)
+    assert asked == ["Which block do you mean by 'that my friend stacked crookedly', the blue one or the red one?"]
+    assert table.requested(mark) == []
+    mark, _, _ = corpus.said_on(table, (), "the red one", ())
+    assert table.requested(mark) == [("graspObject", ("red_block",))]
+
+
+def test_a_modifier_not_understood_of_the_only_one_in_sight_is_done_and_said():
+    from tests.nlu import corpus
+
+    table = corpus.Table()
+    mark, _, _ = corpus.said_on(table, (), "Point at the cup my sister left on the table this morning.", ())
+    assert table.said(mark)[0] == ("I will point to the cup, the only one I see, leaving out 'my sister left on "
+                                   "the table this morning': I did not understand that part.")
+    assert table.requested(mark) == [("pointTo", ("cup",))]
+
+
+def test_a_modifier_before_another_command_is_not_set_aside():
+    from tests.nlu import corpus
+
+    table = corpus.Table()
+    mark, _, _ = corpus.said_on(table, (), "Grab the cup my sister washed and then wobble it.", ())
+    assert table.requested(mark) == []
