@@ -140,18 +140,59 @@ def upright_blocker(size, centre, rest: float, others: Iterable[tuple[str, tuple
     """The first of `others` (id, (centre, size) of an upright box) that an upright object of
     `size`, set down with its centre at `centre` on a surface at height `rest`, would land on
     or the robot's gripper (facing `forward`) would touch on every way it may grip it; None if
-    it has room. `margin` widens the others, for one who looks ahead of the world."""
-    boxes = [(oid, (np.asarray(c, dtype=np.float64), np.eye(3), np.asarray(s, dtype=np.float64) / 2 + [margin, margin, 0.0]))
+    it has room. `margin` widens the others, for one who looks ahead of the world.
+
+    `crowded_by` and `gripper_blocker`'s rule for boxes that are all axis-aligned, on floats: their
+    axes are unit vectors along x and y, so every product with one is exact and each separating-axis
+    test comes down to |gap| > a's extent + b's along x or y, the same sums numpy makes (a placement's
+    search for room asks this of hundreds of points; tests/core/test_placing_geometry.py compares)."""
+    boxes = [(oid, _Upright(tuple(map(float, c)), (float(s[0]) / 2 + margin, float(s[1]) / 2 + margin, float(s[2]) / 2 + 0.0)))
              for oid, (c, s) in others]
-    half = np.asarray(size, dtype=np.float64) / 2
-    mine = (np.asarray(centre, dtype=np.float64), np.eye(3), half)
-    blocker = crowded_by(mine, rest, boxes)
-    if blocker is not None:
-        return blocker
-    tcp = mine[0] + np.array([0.0, 0.0, PLACE_GAP + tcp_above_centre(float(half[2]))])
-    for axis in close_axes(half, np.asarray(forward, dtype=np.float64)):
-        width = 2 * float(abs(axis[0]) * half[0] + abs(axis[1]) * half[1])
-        blocker = gripper_blocker(tcp, axis, width, boxes)
+    half = tuple(float(v) / 2 for v in size)
+    mine = _Upright(tuple(map(float, centre)), half)
+    for oid, other in boxes:  # crowded_by
+        if other.top > rest + 0.002 and _overlap(mine.rect, other.rect):
+            return oid
+    blocker = None
+    tcp_z = mine.centre[2] + (PLACE_GAP + tcp_above_centre(half[2]))
+    for axis in close_axes(np.asarray(half), np.asarray(forward, dtype=np.float64)):
+        blocker = _gripper_blocker((mine.centre[0], mine.centre[1], tcp_z), axis[0] == 1.0, 2 * half[0 if axis[0] == 1.0 else 1], boxes)
         if blocker is None:
             return None
     return blocker
+
+
+class _Upright:
+    """An axis-aligned box: its centre, its top, and its footprint as (x, y, half along x, half along y)."""
+
+    __slots__ = ("centre", "top", "rect")
+
+    def __init__(self, centre: tuple[float, float, float], half: tuple[float, float, float]) -> None:
+        self.centre = centre
+        self.top = centre[2] + half[2]
+        self.rect = (centre[0], centre[1], half[0], half[1])
+
+
+def _overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> bool:
+    """`rects_overlap` of two axis-aligned rectangles (x, y, half along x, half along y)."""
+    return not (abs(b[0] - a[0]) > a[2] + b[2] or abs(b[1] - a[1]) > a[3] + b[3])
+
+
+def _gripper_blocker(tcp: tuple[float, float, float], closes_along_x: bool, width: float,
+                     boxes: list[tuple[str, _Upright]]) -> str | None:
+    """`gripper_blocker` for a gripper closing along x or y among axis-aligned boxes: the hand's
+    housing is long the way the fingers close, each finger beside the object on that axis."""
+    x, y, z = tcp
+    offset = width / 2 + FINGER_DEPTH / 2
+    if closes_along_x:
+        hand = (x, y, HAND_HALF_Y, HAND_HALF_X)
+        fingers = [(x + side * 1.0 * offset, y + side * 0.0 * offset, FINGER_DEPTH / 2, FINGER_HALF_X) for side in (1.0, -1.0)]
+    else:
+        hand = (x, y, HAND_HALF_X, HAND_HALF_Y)
+        fingers = [(x + side * 0.0 * offset, y + side * 1.0 * offset, FINGER_HALF_X, FINGER_DEPTH / 2) for side in (1.0, -1.0)]
+    for oid, box in boxes:
+        if box.top > z + HAND_ABOVE_TCP and _overlap(hand, box.rect):
+            return oid
+        if box.top > z - FINGER_BELOW_TCP and any(_overlap(f, box.rect) for f in fingers):
+            return oid
+    return None

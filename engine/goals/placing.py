@@ -268,7 +268,7 @@ def _roomy(obj: str, aim: np.ndarray, start, model: rel.RelationModel, threshold
     if _has_room(obj, _from_view(aim, axes), bodies):
         return aim
     steps = np.arange(-ROOM_REACH_M, ROOM_REACH_M + ROOM_STEP_M / 2, ROOM_STEP_M)
-    grid = np.array([(aim[0] + dx, aim[1] + dy) for dx in steps for dy in steps])
+    grid = np.column_stack([aim[0] + np.repeat(steps, len(steps)), aim[1] + np.tile(steps, len(steps))])  # dx outer, dy inner
     offsets = np.column_stack([grid - np.asarray(start[:2]), np.zeros(len(grid))])
     deviations = rel.mahalanobis(model, offsets)
     here = float(rel.mahalanobis(model, np.array([aim[0] - start[0], aim[1] - start[1], 0.0])))
