@@ -7,7 +7,7 @@ import re
 
 import msgspec
 from nltk.ccg import chart as ccg
-from nltk.ccg.combinator import BackwardCombinator
+from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, ForwardApplication
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
@@ -31,7 +31,8 @@ class Effort:
     def __init__(self) -> None:
         self.edges = MAX_EDGES
         self.tier = 0
-_RULES = ccg.ApplicationRuleSet
+#: NLTK's ApplicationRuleSet, as its two combinators: forward (X/Y Y) and backward (Y X\\Y).
+_COMBINATORS = (ForwardApplication, BackwardApplication)
 # Full-span categories a sentence may have, in order of preference, and how each becomes an act.
 _IMPERATIVE = Expression.fromstring(r"\V.INSTRUCT(SPEAKER,self,V(self))")
 _REPLY = Expression.fromstring(r"\Q.REPLY(SPEAKER,self,Q(\y.y))")
@@ -336,14 +337,17 @@ def _chart(lex, keys: list[str], effort: Effort) -> ccg.CCGChart | None:
     """Fill a CCG chart by application only; None when it grows past the edges left (which it
     spends). The edges are indexed by span as they are made (NLTK's select scans every edge,
     which made a long utterance slow however few edges it had); the chart's own order is kept."""
+    if len(_NUMBERS) >= _NUMBERS_MAX:  # a bound on the memory: forget them all, between charts
+        _NUMBERS.clear()
+        _COMBINED.clear()
     chart = ccg.CCGChart(list(keys))
     n = chart.num_leaves()
-    by_span: dict[tuple[int, int], list] = {}
+    by_span: dict[tuple[int, int], list] = {}  # (edge, its category's number), in the chart's order
     for i in range(n):
         for token in lex.categories(keys[i]):
             edge = ccg.CCGLeafEdge(i, token, keys[i])
             if chart.insert(edge, ()):
-                by_span.setdefault((i, i + 1), []).append(edge)
+                by_span.setdefault((i, i + 1), []).append((edge, _category_number(token.categ())))
     for span in range(2, n + 1):
         for start in range(0, n - span + 1):
             made = by_span.setdefault((start, start + span), [])
@@ -351,15 +355,45 @@ def _chart(lex, keys: list[str], effort: Effort) -> ccg.CCGChart | None:
                 lefts, rights = by_span.get((start, mid)), by_span.get((mid, start + span))
                 if not lefts or not rights:
                     continue
-                for left in lefts:
-                    for right in rights:
-                        for rule in _RULES:
-                            made.extend(rule.apply(chart, lex, left, right))
+                for left, left_number in lefts:
+                    row = _COMBINED[left_number]
+                    for right, right_number in rights:
+                        found = row.get(right_number)
+                        if found is None:
+                            found = row[right_number] = _combined(left.categ(), right.categ())
+                        for combinator, categ, number in found:  # as NLTK's BinaryCombinatorRule.apply
+                            edge = ccg.CCGEdge(span=(start, start + span), categ=categ, rule=combinator)
+                            edges = chart.num_edges()
+                            chart.insert(edge, (left, right))
+                            if chart.num_edges() > edges:  # a derivation more of an edge made is kept
+                                made.append((edge, number))  # with it, and combining it again would make none
             if chart.num_edges() > effort.edges:
                 effort.edges = 0
                 return None
     effort.edges -= chart.num_edges()
     return chart
+
+
+def _category_number(categ) -> int:
+    """A number for each category (equal categories, one number): what `_COMBINED` is indexed by."""
+    number = _NUMBERS.get(categ)
+    if number is None:
+        number = _NUMBERS[categ] = len(_COMBINED)
+        _COMBINED.append({})
+    return number
+
+
+def _combined(left, right) -> tuple:
+    """(combinator, category, its number) of what the two combinators make of two categories, in
+    NLTK's order: they depend on the categories alone, and the same pairs meet in every chart, so
+    each pair is unified once (NLTK unifies them again for every pair of edges)."""
+    return tuple((combinator, categ, _category_number(categ)) for combinator in _COMBINATORS
+                 if combinator.can_combine(left, right) for categ in combinator.combine(left, right))
+
+
+_NUMBERS: dict[object, int] = {}
+_COMBINED: list[dict[int, tuple]] = []  # by a left category's number: by a right one's, what they make
+_NUMBERS_MAX = 20_000
 
 
 def _best(chart: ccg.CCGChart, n: int) -> list[tuple[str, object]]:
