@@ -333,40 +333,71 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
     return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{text.strip()}' as a sentence")
 
 
-def _chart(lex, keys: list[str], effort: Effort) -> ccg.CCGChart | None:
+class _Chart:
+    """The edges of one utterance's chart in the order they were made, each with the first pair
+    of edges it was made of: all of NLTK's CCGChart that a parse reads (its derivation is the
+    first; NLTK's bookkeeping of every other cost more than the combining)."""
+
+    def __init__(self) -> None:
+        self._children: dict[object, tuple] = {}  # edge -> its first children, in the order made
+
+    def insert(self, edge, children: tuple) -> bool:
+        """Whether the edge is new (a new derivation of an edge it has is not kept)."""
+        if edge in self._children:
+            return False
+        self._children[edge] = children
+        return True
+
+    def num_edges(self) -> int:
+        return len(self._children)
+
+    def edges(self) -> list:
+        return list(self._children)
+
+    def spanning(self, span: tuple[int, int]) -> list:
+        return [edge for edge in self._children if edge.span() == span]
+
+    def children(self, edge) -> tuple:
+        return self._children[edge]
+
+
+def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
     """Fill a CCG chart by application only; None when it grows past the edges left (which it
-    spends). The edges are indexed by span as they are made (NLTK's select scans every edge,
-    which made a long utterance slow however few edges it had); the chart's own order is kept."""
+    spends). The edges are kept by start and end as they are made (NLTK's select scans every
+    edge, which made a long utterance slow however few edges it had); the chart's own order is kept."""
     if len(_NUMBERS) >= _NUMBERS_MAX:  # a bound on the memory: forget them all, between charts
         _NUMBERS.clear()
         _COMBINED.clear()
-    chart = ccg.CCGChart(list(keys))
-    n = chart.num_leaves()
-    by_span: dict[tuple[int, int], list] = {}  # (edge, its category's number), in the chart's order
+    chart, n = _Chart(), len(keys)
+    cells: list[list[list | None]] = [[None] * (n + 1) for _ in range(n)]  # [start][end]: (edge, its category's number)
+    ends: list[list[int]] = [[] for _ in range(n)]  # [start]: the ends of its cells with edges, ascending
     for i in range(n):
         for token in lex.categories(keys[i]):
             edge = ccg.CCGLeafEdge(i, token, keys[i])
             if chart.insert(edge, ()):
-                by_span.setdefault((i, i + 1), []).append((edge, _category_number(token.categ())))
+                cells[i][i + 1] = (cells[i][i + 1] or []) + [(edge, _category_number(token.categ()))]
+        if cells[i][i + 1]:
+            ends[i].append(i + 1)
     for span in range(2, n + 1):
         for start in range(0, n - span + 1):
-            made = by_span.setdefault((start, start + span), [])
-            for mid in range(start + 1, start + span):
-                lefts, rights = by_span.get((start, mid)), by_span.get((mid, start + span))
-                if not lefts or not rights:
+            end, row, made = start + span, cells[start], []
+            for mid in ends[start]:  # every one before `end`: the cells are filled shortest first
+                rights = cells[mid][end]
+                if not rights:
                     continue
-                for left, left_number in lefts:
-                    row = _COMBINED[left_number]
+                for left, left_number in row[mid]:
+                    combined = _COMBINED[left_number]
                     for right, right_number in rights:
-                        found = row.get(right_number)
+                        found = combined.get(right_number)
                         if found is None:
-                            found = row[right_number] = _combined(left.categ(), right.categ())
+                            found = combined[right_number] = _combined(left.categ(), right.categ())
                         for combinator, categ, number in found:  # as NLTK's BinaryCombinatorRule.apply
-                            edge = ccg.CCGEdge(span=(start, start + span), categ=categ, rule=combinator)
-                            edges = chart.num_edges()
-                            chart.insert(edge, (left, right))
-                            if chart.num_edges() > edges:  # a derivation more of an edge made is kept
-                                made.append((edge, number))  # with it, and combining it again would make none
+                            edge = ccg.CCGEdge(span=(start, end), categ=categ, rule=combinator)
+                            if chart.insert(edge, (left, right)):  # an edge made again makes nothing new
+                                made.append((edge, number))
+            if made:
+                row[end] = made
+                ends[start].append(end)
             if chart.num_edges() > effort.edges:
                 effort.edges = 0
                 return None
@@ -396,24 +427,24 @@ _COMBINED: list[dict[int, tuple]] = []  # by a left category's number: by a righ
 _NUMBERS_MAX = 20_000
 
 
-def _best(chart: ccg.CCGChart, n: int) -> list[tuple[str, object]]:
+def _best(chart: _Chart, n: int) -> list[tuple[str, object]]:
     """The full-span edges in order of preference: sentences, else imperative VPs, else answers
     (a noun phrase, a direction, a place); in chart order within a kind."""
     found = []
-    for edge in chart.select(span=(0, n)):
+    for edge in chart.spanning((0, n)):
         kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir", "Place": "Place"}.get(str(edge.categ()))
         if kind:
             found.append((("S", "VP", "NP", "Dir", "Place").index(kind), len(found), kind, edge))
     return [(kind, edge) for _, _, kind, edge in sorted(found, key=lambda f: f[:2])]
 
 
-def _derive(chart: ccg.CCGChart, edge, leaves: list[tuple[str, Token]]) -> Expression:
+def _derive(chart: _Chart, edge, leaves: list[tuple[str, Token]]) -> Expression:
     """The first derivation's semantics, unreduced (one simplify at the end is much cheaper
     than NLTK's normalisation at every step); collects the leaf tokens used."""
     if isinstance(edge, ccg.CCGLeafEdge):
         leaves.append((edge.leaf(), edge.token()))
         return edge.token().semantics()
-    left, right = next(iter(chart.child_pointer_lists(edge)))
+    left, right = chart.children(edge)
     a = _derive(chart, left, leaves)
     b = _derive(chart, right, leaves)
     if isinstance(edge.rule(), BackwardCombinator):
@@ -439,7 +470,7 @@ def _words(keys: list[str]) -> str:
     return " ".join(k.replace("_", " ") for k in keys)
 
 
-def _longest_part(chart: ccg.CCGChart, keys: list[str]) -> str:
+def _longest_part(chart: _Chart, keys: list[str]) -> str:
     """The longest part that was understood, in words."""
     best = (0, 0)
     for edge in chart.edges():
@@ -449,6 +480,6 @@ def _longest_part(chart: ccg.CCGChart, keys: list[str]) -> str:
     return " ".join(k.replace("_", " ") for k in keys[best[0] : best[1]])
 
 
-def _no_sentence(chart: ccg.CCGChart, keys: list[str]) -> str:
+def _no_sentence(chart: _Chart, keys: list[str]) -> str:
     """Name the longest part that was understood, to say where the sentence broke."""
     return f"could not understand '{_words(keys)}' as a sentence; the longest part understood is '{_longest_part(chart, keys)}'"
