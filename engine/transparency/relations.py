@@ -172,19 +172,39 @@ def load_examples(path: str | Path = EXAMPLES_PATH) -> ExampleSet:
     return msgspec.json.decode(Path(path).read_bytes(), type=ExampleSet)
 
 
-def train_models(examples: Iterable[Example], threshold: float = THRESHOLD) -> RelationModels:
-    """Fit one model per relation from the positive training examples."""
+# 7.2: "left AND bottom" between two referents is "right AND top" with the referents in opposite
+# order. Each direction's converse, for an alphabet whose converses are one fact (`converses=True`).
+CONVERSE: dict[str, str] = {LEFT_OF: RIGHT_OF, RIGHT_OF: LEFT_OF, TOP_OF: BOTTOM_OF, BOTTOM_OF: TOP_OF}
+
+
+def train_models(examples: Iterable[Example], threshold: float = THRESHOLD, converses: bool = False) -> RelationModels:
+    """Fit one model per relation from the positive training examples. With `converses`, an
+    example of Left_Of(A, B) is also one of Right_Of(B, A) (likewise Top_Of and Bottom_Of), so
+    each direction's model is its converse's mirror image: Left_Of(A, B) holds exactly when
+    Right_Of(B, A) does, as the seed's distance takes them (7.2)."""
     by_name: dict[str, list[np.ndarray]] = {}
     for ex in examples:
         if ex.label and ex.split == "train":
             by_name.setdefault(ex.relation, []).append(np.subtract(ex.a, ex.b))
-    models = tuple(fit(name, np.asarray(by_name[name])) for name in sorted(by_name))
-    return RelationModels(models=models, threshold=threshold)
+            if converses and ex.relation in CONVERSE:
+                by_name.setdefault(CONVERSE[ex.relation], []).append(np.subtract(ex.b, ex.a))
+    fitted = {name: fit(name, np.asarray(samples)) for name, samples in by_name.items()}
+    if converses:  # the same samples negated; mirrored exactly, not refitted in another order
+        for name in (RIGHT_OF, BOTTOM_OF):
+            if CONVERSE[name] in fitted:
+                fitted[name] = _mirrored(fitted[CONVERSE[name]], name)
+    return RelationModels(models=tuple(fitted[name] for name in sorted(fitted)), threshold=threshold)
 
 
-def train(examples_path: str | Path = EXAMPLES_PATH, out_path: str | Path = MODELS_PATH) -> RelationModels:
+def _mirrored(model: RelationModel, name: str) -> RelationModel:
+    """The converse's model: the relational position negated (mean negated, covariance the same)."""
+    return msgspec.structs.replace(model, name=name, mean=tuple(0.0 - v for v in model.mean))
+
+
+def train(examples_path: str | Path = EXAMPLES_PATH, out_path: str | Path = MODELS_PATH,
+          converses: bool = False) -> RelationModels:
     """Train the relation models from an example file and write the models file."""
-    models = train_models(load_examples(examples_path).examples)
+    models = train_models(load_examples(examples_path).examples, converses=converses)
     text = json.dumps(msgspec.to_builtins(models), indent=1, sort_keys=True)
     Path(out_path).write_text(text + "\n")
     return models
@@ -218,5 +238,7 @@ if __name__ == "__main__":
     import sys
 
     args = sys.argv[1:]
-    trained = train(*args) if args else train()
+    converses = "--converses" in args
+    args = [a for a in args if a != "--converses"]
+    trained = train(*args, converses=converses)
     print(" ".join(f"{m.name}(n={m.n})" for m in trained.models))

@@ -39,7 +39,7 @@ import tomllib
 import warnings
 import zlib
 from pathlib import Path
-from typing import Callable, Literal
+from typing import Callable, Iterator, Literal
 
 import msgspec
 import numpy as np
@@ -536,20 +536,19 @@ def stored_goal_distance(expert, learned) -> int:
     return len(e | p) - len(e & p)
 
 
-def perfect_demonstration_distances(task: str, distance: Callable = goal_distance) -> list[int]:
-    """The floor of the goal distance: what one demonstration without any error gets (each step
-    exactly as the task file says, at its distance, no bump, no extra move), over every side a
-    teacher may choose for its "next to" steps and, for a task whose steps may come in either
-    order, both orders. The learned goal is what the robot believes after it, unclarified."""
+def perfect_demonstrations(task: str) -> Iterator[tuple[task_spec.TaskSpec, Table, learning.LearningState]]:
+    """Every demonstration without any error (each step exactly as the task file says, at its
+    distance, no bump, no extra move), over every side a teacher may choose for its "next to"
+    steps and, for a task whose steps may come in either order, both orders: the table after
+    it and what the robot believes then, unclarified."""
     import itertools
 
     spec = task_spec.load_task(task)
     models = spec.relation_models()
     side_choices = [s.sides or ("",) for s in spec.steps]
     orders = [list(range(len(spec.steps)))]
-    if all(s.target is None for s in spec.steps):
+    if len(spec.steps) > 1 and all(s.target is None for s in spec.steps):
         orders.append(orders[0][::-1])
-    distances = []
     for sides in itertools.product(*side_choices):
         for order in orders:
             table = Table(spec, dict(spec.initial_positions()))
@@ -559,9 +558,70 @@ def perfect_demonstration_distances(task: str, distance: Callable = goal_distanc
                 state = learning.begin_move(state, table.beliefs())
                 table.put(step.object, *step_target(step, sides[i], step.distance, table.positions))
                 state, _ = learning.end_move(state, table.beliefs(), models)
-            state = learning.end_demonstration(state, table.beliefs(), models)
-            distances.append(distance(spec.expert_goal(), learning.learned_goal(state)))
-    return sorted(distances)
+            yield spec, table, learning.end_demonstration(state, table.beliefs(), models)
+
+
+def perfect_demonstration_distances(task: str, distance: Callable = goal_distance) -> list[int]:
+    """The floor of the goal distance: what each perfect demonstration (`perfect_demonstrations`)
+    gets, learned and unclarified, sorted."""
+    return sorted(distance(spec.expert_goal(), learning.learned_goal(state))
+                  for spec, _, state in perfect_demonstrations(task))
+
+
+_AXES = ((relations.LEFT_OF, relations.RIGHT_OF), (relations.TOP_OF, relations.BOTTOM_OF))
+
+
+def _pair_directions(a: str, b: str, axis: tuple[str, str]) -> set[Relation]:
+    """Both directions of one axis between a and b, normalised (one relation per direction)."""
+    return {normalise(Relation(name, x, y)) for name in axis for x, y in ((a, b), (b, a))}
+
+
+def _extraneous_kind(spec: task_spec.TaskSpec, r: Relation) -> str:
+    partners = {frozenset((s.object, s.near)) for s in spec.steps if s.near}
+    fixed = {o.id for o in spec.objects if o.fixed}
+    if frozenset((r.a, r.b)) in partners:
+        return "with the object it was put next to"
+    return "with a fixed object" if {r.a, r.b} & fixed else "with another movable object"
+
+
+def floor_breakdown(task: str) -> dict:
+    """Where the floor comes from, as a mean over the perfect demonstrations: the learned goal's
+    extraneous relations by whom they relate, the expert relations it lacks, and, for every pair
+    of a moved object with another object (each pair once), which of its two possible directions
+    (one left/right, one top/bottom, after normalising) and Next_To were learned, and why a
+    direction was not: it held before the move already (unchanged, so not an objective), the pair
+    lies along the other axis (a direction holds on that one only), or no direction holds at all
+    (beyond every direction's reach)."""
+    ways, extraneous, missing = 0, {}, 0
+    coverage = {"pairs": 0, "directions_learned": 0, "next_to_learned": 0,
+                "held before the move": 0, "along the other axis": 0, "beyond reach": 0}
+    for spec, table, state in perfect_demonstrations(task):
+        ways += 1
+        models, expert = spec.relation_models(), normalised(spec.expert_goal())
+        learned = normalised(learning.learned_goal(state))
+        for r in sorted(learned - expert):
+            kind = _extraneous_kind(spec, r)
+            extraneous[kind] = extraneous.get(kind, 0) + 1
+        missing += len(expert - learned)
+        now = normalised(relations.true_relations(models, table.positions))
+        moved = [s.object for s in spec.steps]
+        pairs = sorted({tuple(sorted((m, o))) for m in moved for o in table.positions if o != m})
+        for a, b in pairs:
+            coverage["pairs"] += 1
+            coverage["next_to_learned"] += normalise(Relation(relations.NEXT_TO, a, b)) in learned
+            directions = [_pair_directions(a, b, axis) for axis in _AXES]
+            for d in directions:
+                if d & learned:
+                    coverage["directions_learned"] += 1
+                elif d & now:
+                    coverage["held before the move"] += 1
+                elif any(other & now for other in directions):
+                    coverage["along the other axis"] += 1
+                else:
+                    coverage["beyond reach"] += 1
+    per_way = lambda n: n / ways if ways else 0.0  # noqa: E731
+    return {"ways": ways, "extraneous": {k: per_way(v) for k, v in sorted(extraneous.items())},
+            "expert_missing": per_way(missing), "coverage": {k: per_way(v) for k, v in coverage.items()}}
 
 
 # How one session is taught: (condition, spec, teacher, models, rng) -> Session. The library's
@@ -667,6 +727,7 @@ def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> 
         "raw_relations_per_action": relations_per_action(task),
         "perfect_demonstration": _summary(perfect_demonstration_distances(task)),
         "perfect_demonstration_stored": _summary(perfect_demonstration_distances(task, stored_goal_distance)),
+        "floor_breakdown": floor_breakdown(task),
         "rows": [msgspec.to_builtins(r) for r in rows],
     }
 
@@ -872,6 +933,16 @@ def _p_text(p: float | None) -> str:
     return "< .001" if p < 0.001 else f"{p:.3f}"
 
 
+def _floor_text(breakdown: dict) -> str:
+    """One line of `floor_breakdown`: what a perfect demonstration's goal holds, and what it lacks."""
+    cov = breakdown["coverage"]
+    extra = ", ".join(f"{_num(n)} {kind}" for kind, n in breakdown["extraneous"].items()) or "none"
+    return (f"extraneous {extra}; the moved objects' {_num(cov['pairs'])} pairs carry {_num(cov['directions_learned'])}"
+            f" of {_num(2 * cov['pairs'])} directions (not: {_num(cov['held before the move'])} held before the move,"
+            f" {_num(cov['along the other axis'])} along the other axis, {_num(cov['beyond reach'])} beyond reach)"
+            f" and {_num(cov['next_to_learned'])} Next_To (mean over the ways)")
+
+
 def format_table(result: dict, per_teacher: bool = False) -> str:
     """Table 4 or 5: the simulation's figures beside the seed's, then the curves."""
     number, title = _title(result)
@@ -893,6 +964,7 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
         f"   (median; {min(result['perfect_demonstration']['distances'])}-{max(result['perfect_demonstration']['distances'])}"
         f" over {result['perfect_demonstration']['n']} ways: the floor of the distance;"
         f" {_num(result['perfect_demonstration_stored']['median'])} counting each relation and its converse)",
+        f"{'Where the floor comes from':30}{_floor_text(result['floor_breakdown'])}",
         f"{'Raw relations per action':30}{' '.join(str(n) for n in result.get('raw_relations_per_action', [])):>10}"
         + ("   (seed: \"more than 30\")" if result.get("seed_task") == "door" else ""),
         *([f"Sessions taught through the engine; journals: {result['journals']}"] if result.get("journals") else []),

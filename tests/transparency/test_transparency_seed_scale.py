@@ -25,8 +25,10 @@ def test_the_default_examples_are_what_the_generator_makes():
 def test_the_seed_models_are_trained_from_the_seed_examples():
     examples = generate.generate(profile="seed")
     assert json.loads(SEED_EXAMPLES.read_text()) == examples
-    trained = relations.train_models(relations.load_examples(SEED_EXAMPLES).examples)
+    # Each example also one of its converse (7.2's identities), so Right_Of mirrors Left_Of.
+    trained = relations.train_models(relations.load_examples(SEED_EXAMPLES).examples, converses=True)
     assert trained == relations.load_models(SEED_MODELS)
+    assert trained.get("Left_Of").n == 2 * relations.train_models(relations.load_examples(SEED_EXAMPLES).examples).get("Left_Of").n
 
 
 def test_a_next_to_placement_is_not_also_a_direction_under_the_seed_models():

@@ -9,7 +9,8 @@ perpendicular direction, or too far away.
 
 The "seed" profile (`... generate --profile seed`, written to examples_seed.json; then
 `python -m engine.transparency.relations relations_data/examples_seed.json
-relations_data/models_seed.json`) is the relation alphabet at the seed's scale (chapter 7:
+relations_data/models_seed.json --converses`: each example is also one of its converse, so
+Right_Of(B, A) holds exactly when Left_Of(A, B) does, as 7.2 takes them) is the relation alphabet at the seed's scale (chapter 7:
 the door "regularly produces more than 30 relations" per action, and removing one
 extraneous object "removed six relations"): a direction holds from r ~ U(0.22, 0.70) m,
 so its two-deviation ellipse reaches across the (larger) door of tasks/door_seed.toml but
