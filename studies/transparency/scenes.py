@@ -74,8 +74,11 @@ def scene_text(spec: task_spec.TaskSpec) -> str:
     ]
     for obj in sorted(spec.objects, key=lambda o: o.id):
         size = _size(obj)
+        # At the task file's height, not resting on the table at half its size: the engine's relations
+        # then see the positions the library's do (door_seed's 2 mm tags at z = 0, not 0.001, where a
+        # relation at its model's edge fell the other way).
         lines += ["[[objects]]", f'id = "{obj.id}"', f'type = "{obj.type}"', f'colour = "{obj.colour or "white"}"',
-                  f"size = {_toml_list(size)}", f"pose = {_toml_list((obj.position[0], obj.position[1], size[2] / 2))}"]
+                  f"size = {_toml_list(size)}", f"pose = {_toml_list(obj.position)}"]
         if obj.fixed:
             lines.append("density = 5000.0")
         lines.append("")
