@@ -17,9 +17,9 @@ deciders, the dialogue commands it takes, its admission rule and its state view.
                optional filter: that type's decider runs only for records it accepts (so the
                percepts no decider looks at can still be folded later, as runs).
     commands:  the dialogue commands (`command_understood`, by name: "forget" of
-               "forget(object_3)") it takes. The registry routes each command to the decider
-               for `CommandUnderstood` of the one subsystem that declares its name; no decider
-               matches command names itself.
+               forget(object_3)) it takes, each a name of `schemas.commands.CommandName`. The
+               registry routes each command to the decider for `CommandUnderstood` of the one
+               subsystem that declares its name; no decider matches command names itself.
     admit:     {record type: fn(value, record) -> reason | None}
                an input that means nothing in the current state (a result no goal waits on)
                is journaled and answered only by a rejection with the reason.
@@ -51,6 +51,7 @@ import msgspec
 
 from engine.settings import Settings
 from schemas import events, inputs
+from schemas.commands import COMMAND_NAMES
 
 Record = inputs.Input | events.Base
 
@@ -158,12 +159,6 @@ def projection_of(sub: Subsystem) -> Subsystem:
     """A subsystem's projection alone: its value, folds and questions, no deciders, commands or admission."""
     return Subsystem(name=sub.name, initial=sub.initial, folds=sub.folds, run_folds=sub.run_folds, busy=sub.busy,
                      running=sub.running, state_view=sub.state_view)
-
-
-def command_name(command) -> str:
-    """The name a dialogue command (a `schemas.terms` term) is routed by: "forget" of
-    forget(object_3), "moveOn" of moveOn."""
-    return command.name
 
 
 def record_type(record: Record) -> type:
@@ -320,7 +315,7 @@ class Registry:
 
     def _candidates(self, record: Record) -> tuple[tuple[DecideFn, WhenFn | None], ...]:
         if type(record) is _COMMAND:
-            route = self.commands.get(command_name(record.command))
+            route = self.commands.get(record.command.name)
             return () if route is None else (route,)
         return self.deciders.get(record_type(record), ())
 
@@ -355,7 +350,8 @@ class Registry:
 
 def _command_routes(subsystems: Sequence[Subsystem]) -> dict[str, tuple[DecideFn, WhenFn | None]]:
     """Each declared command name -> the decider for `CommandUnderstood` of the subsystem that
-    declares it. A name declared twice, or a command decider with no commands, is a mistake."""
+    declares it. A name declared twice or not in `schemas.commands`, or a command decider with no
+    commands, is a mistake."""
     routes: dict[str, tuple[DecideFn, WhenFn | None]] = {}
     takers: dict[str, str] = {}
     for sub in subsystems:
@@ -365,6 +361,8 @@ def _command_routes(subsystems: Sequence[Subsystem]) -> dict[str, tuple[DecideFn
         if fn is not None and not sub.commands:
             raise ValueError(f"subsystem {sub.name!r} decides on command_understood but declares no commands")
         for name in sub.commands:
+            if name not in COMMAND_NAMES:
+                raise ValueError(f"subsystem {sub.name!r} declares the command {name!r}, which schemas.commands does not name")
             if name in takers:
                 raise ValueError(f"the command {name!r} is declared by both {takers[name]!r} and {sub.name!r}")
             takers[name] = sub.name

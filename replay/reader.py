@@ -110,8 +110,8 @@ class JournalVersionMismatch(Exception):
 
     def __init__(self, path: Path, found: str) -> None:
         super().__init__(f"{path} was written with schema version {found}; this teachbus reads version "
-                         f"{SCHEMA_VERSION} and the one before it (re-record the session, or use the teachbus "
-                         "version that wrote it)")
+                         f"{SCHEMA_VERSION} and versions {upcast.OLDEST} to {SCHEMA_VERSION - 1} (re-record the session, or "
+                         "use the teachbus version that wrote it)")
         self.path, self.found = path, found
 
 
@@ -144,7 +144,7 @@ def check_schema_version(path: Path, metadata: dict[str, str]) -> None:
 
 
 _READABLE = frozenset(str(v) for v in upcast.READABLE)
-_UPCAST = str(upcast.PREVIOUS)
+_UPCAST = {str(v): v for v in upcast.UPCAST}
 
 
 def _segments_or_not_found(path: Path) -> list[Path]:
@@ -699,8 +699,9 @@ class _Segment:
                 self.note(f"the `{METADATA_NAME}` metadata at byte {pos} is damaged (its checksum does not match): "
                           "its settings and schema version cannot be trusted", pos)
             self.checksummed = True
-        if found.get(SCHEMA_VERSION_KEY, "").strip() == _UPCAST:
-            self.decode_input, self.decode_event = self.upcaster.decode_input, self.upcaster.decode_event
+        version = _UPCAST.get(found.get(SCHEMA_VERSION_KEY, "").strip())
+        if version is not None:
+            self.decode_input, self.decode_event = self.upcaster.decoders(version)
             self.recode = self.upcaster.encode
         bad_settings = _settings_problem(found.get(SETTINGS_KEY))
         if bad_settings:

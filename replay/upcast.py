@@ -31,10 +31,23 @@ Version 2 to 3 (`SCHEMA_VERSION` 3):
 - `command_understood.command` was a command's text form ("forget(object_3)", "moveOn"); it
   is its term now.
 - inputs did not change: a version-2 input is stamped version 3.
+
+Version 3 to 4 (`SCHEMA_VERSION` 4; a version-2 record is first made a version-3 one):
+- `command_understood.command` was a term; it is a `schemas.commands.Command` now, its name (one
+  `schemas.commands.CommandName` declares) and its arguments: `forget(object_3)` is name "forget"
+  and args (object_3,), `moveOn` name "moveOn". `task_command_refused.command` was its text form.
+- `references_resolved.semantics` and `follow_up_resolved.command` were a term's text form ("" for
+  none); they are the term now (absent for none).
+- the task learner's relations (`task_move_observed.objectives`, `task_demonstration_ended.changed`,
+  `.goal`, `.dropped`, `task_execution_started.goal`, `task_action_shown.objectives`,
+  `task_placement_chosen.satisfied`, `.unsatisfied`, `task_goal_clarified.before`, `.after`, `.goal`,
+  `task_execution_finished.goal`) were their text forms ("On(a,b)"); they are `schemas.tasks.Relation`s.
+- inputs did not change: an input of version 2 or 3 is stamped version 4.
 """
 
 from __future__ import annotations
 
+import functools
 from typing import Any, Callable
 
 import msgspec
@@ -43,8 +56,9 @@ from common.term_syntax import parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
 from schemas.terms import Predicate
 
-PREVIOUS = SCHEMA_VERSION - 1
-READABLE = frozenset({PREVIOUS, SCHEMA_VERSION})  # the versions a journal may be written with
+OLDEST = 2  # the oldest version read
+UPCAST = frozenset(range(OLDEST, SCHEMA_VERSION))  # the versions read through an `Upcaster`
+READABLE = UPCAST | {SCHEMA_VERSION}  # the versions a journal may be written with
 
 # The semantic network's node names in network order (sorted) as version 2 knew them: the
 # network file of engine/contexts/ontology/rubble.toml at commit 178b446.
@@ -89,28 +103,71 @@ def goal_edit(text: str) -> tuple[dict[str, Any], bool]:
     raise msgspec.ValidationError(f"{text!r} is no goal edit")
 
 
+def _command(term: Any) -> dict[str, Any]:
+    """A version-3 command's term (its plain values) as today's command: a name and its arguments."""
+    if not isinstance(term, dict) or term.get("type") not in ("const", "pred") or "name" not in term:
+        raise msgspec.ValidationError(f"{term!r} is no command")
+    args = term.get("args") or []
+    return {"name": term["name"], "args": args} if args else {"name": term["name"]}
+
+
+def _relation(text: Any) -> dict[str, str]:
+    """A task relation's text form, name(a,b), as today's `schemas.tasks.Relation` (its plain values)."""
+    name, sep, rest = text.partition("(") if isinstance(text, str) else ("", "", "")
+    parts = rest[:-1].split(",") if sep and rest.endswith(")") else []
+    if not name or len(parts) != 2:
+        raise msgspec.ValidationError(f"{text!r} is no relation")
+    return {"name": name, "a": parts[0], "b": parts[1]}
+
+
+def _text_term(raw: dict[str, Any], field: str) -> None:
+    """A field version 3 held as a term's text form ("" for none) as that term (absent for none)."""
+    text = raw.pop(field, "")
+    if text:
+        raw[field] = msgspec.to_builtins(_term(text))
+
+
+def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            if field in raw:
+                raw[field] = [_relation(text) for text in raw[field]]
+    return change
+
+
+Change = Callable[["Upcaster", dict[str, Any]], None]
+
+
 class Upcaster:
-    """One journal's reading of version-2 segments: each record as today's type. It remembers,
-    across the journal's segments, whether the network has been named yet."""
+    """One journal's reading of the segments of an earlier version: each record as today's type.
+    It remembers, across the journal's segments, whether the network has been named yet."""
 
     def __init__(self) -> None:
         self.network_named = False
 
-    def decode_input(self, data: bytes) -> inputs.Input:
-        """A version-2 input (unchanged but for its version); another version is left as it is,
-        for the reader to refuse as a mixed journal."""
-        record = _input_decoder.decode(data)
-        return msgspec.structs.replace(record, v=SCHEMA_VERSION) if record.v == PREVIOUS else record
+    def decoders(self, version: int) -> tuple[Callable[[bytes], inputs.Input], Callable[[bytes], events.Base]]:
+        """How a segment of `version` (one of `UPCAST`) decodes its inputs and its events."""
+        return functools.partial(self.decode_input, version=version), functools.partial(self.decode_event, version=version)
 
-    def decode_event(self, data: bytes) -> events.Base:
+    def decode_input(self, data: bytes, version: int = OLDEST) -> inputs.Input:
+        """An input of `version` (unchanged but for its version); another version is left as it
+        is, for the reader to refuse as a mixed journal."""
+        record = _input_decoder.decode(data)
+        return msgspec.structs.replace(record, v=SCHEMA_VERSION) if record.v == version else record
+
+    def decode_event(self, data: bytes, version: int = OLDEST) -> events.Base:
+        """An event as `version` wrote it, changed version by version up to today's."""
         raw = _raw_decoder.decode(data)
         if not isinstance(raw, dict):
             raise msgspec.ValidationError("Expected `object`, got another value")
-        change = self._changes.get(raw.get("kind"))
-        if change is not None:
-            change(self, raw)
+        kind = raw.get("kind")
+        for since, changes in _CHANGES:
+            change = changes.get(kind) if version <= since else None
+            if change is not None:
+                change(self, raw)
         return msgspec.convert(raw, events.Event)
 
+    # --- version 2 to 3 ------------------------------------------------------------------
     def _contexts_learned(self, raw: dict[str, Any]) -> None:
         _json_text(raw, "tables")
 
@@ -136,7 +193,20 @@ class Upcaster:
             raw["names"] = list(V2_NODE_NAMES)
             self.network_named = True
 
-    _changes: dict[str, Callable[["Upcaster", dict[str, Any]], None]] = {
+    # --- version 3 to 4 ------------------------------------------------------------------
+    def _typed_command(self, raw: dict[str, Any]) -> None:
+        raw["command"] = _command(raw.get("command"))
+
+    def _refused_command(self, raw: dict[str, Any]) -> None:
+        raw["command"] = _command(msgspec.to_builtins(_term(raw.get("command", ""))))
+
+    def _references_resolved(self, raw: dict[str, Any]) -> None:
+        _text_term(raw, "semantics")
+
+    def _follow_up_resolved(self, raw: dict[str, Any]) -> None:
+        _text_term(raw, "command")
+
+    _changes_3: dict[str, Change] = {
         "contexts_learned": _contexts_learned,
         "goal_selected": _goal_selected,
         "network_activated": _name_network,
@@ -144,8 +214,25 @@ class Upcaster:
         "utterance_parsed": _utterance_parsed,
         "command_understood": _command_understood,
     }
+    _changes_4: dict[str, Change] = {
+        "command_understood": _typed_command,
+        "task_command_refused": _refused_command,
+        "references_resolved": _references_resolved,
+        "follow_up_resolved": _follow_up_resolved,
+        "task_move_observed": _relations("objectives"),
+        "task_demonstration_ended": _relations("changed", "goal", "dropped"),
+        "task_execution_started": _relations("goal"),
+        "task_action_shown": _relations("objectives"),
+        "task_placement_chosen": _relations("satisfied", "unsatisfied"),
+        "task_goal_clarified": _relations("before", "after", "goal"),
+        "task_execution_finished": _relations("goal"),
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
         """An upcast record's bytes: its encoding today."""
         return codec.encode(record)
+
+
+# (the last version a step's records were written with, its changes to them), oldest first
+_CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4))

@@ -2,11 +2,15 @@
 
 Schema evolution (msgspec Structs): a new field gets a default, a field's type never
 changes, a tag is never reused. `SCHEMA_VERSION` rises when an input's meaning or an event's
-encoding changes; a journal of the version before is read through `replay.upcast`, which turns
+encoding changes; a journal of an earlier version (from 2) is read through `replay.upcast`, which turns
 its records into today's types (upcasting, as event-sourcing libraries do).
 
 Version 3 (2026-12-24): the contexts' ANOVA tables and goal scores are typed fields, no longer
 JSON text; the network's node names travel in the journal (`network_activated.names`).
+
+Version 4 (2026-12-24): a dialogue command is a `schemas.commands.Command` (a declared name and its
+arguments as terms); what references resolved to, a follow-up's command and the task learner's
+relations travel as terms and relations, no longer in their text form.
 """
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4

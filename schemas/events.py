@@ -7,9 +7,11 @@ arguments, a task learner's state, a network's activation). Reading a journal ne
 parser, planner or data file; whether today's code would decide the same is what
 `replay --check` tells.
 
-A term a fold reads travels as the tagged Structs of `schemas.terms` (a parse's meaning), and a
-goal edit as `schemas.tasks.GoalEdit`; other terms (goals, steps, facts, relations) still
-travel in their text form (see `schemas.terms`). No field holds JSON text. A journal of an earlier schema version is read through
+A term travels as the tagged Structs of `schemas.terms` (a parse's meaning, what references
+resolved to, a follow-up's command), a dialogue command as `schemas.commands.Command` (a declared
+name and its arguments as terms), the task learner's relations as `schemas.tasks.Relation` and a
+goal edit as `schemas.tasks.GoalEdit`. The goal manager's goals, steps and facts still travel in
+their text form (the fields `tests/core/test_event_fields.py` names). No field holds JSON text. A journal of an earlier schema version is read through
 `replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
@@ -20,11 +22,12 @@ from typing import Literal, Union
 
 import msgspec
 
+from schemas.commands import Command
 from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import Script, Step
-from schemas.tasks import GoalEdit, LearningState as TaskLearning
+from schemas.tasks import GoalEdit, LearningState as TaskLearning, Relation
 from schemas.terms import Term
 
 ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
@@ -82,7 +85,7 @@ class ReferencesResolved(Base, tag="references_resolved"):
     it (entities created, focus, a pending question), without the vision consultant's percepts."""
 
     status: ResolutionStatus
-    semantics: str = ""
+    semantics: Term | None = None  # the act with its references bound (version 3: its text form)
     bindings: dict[str, str] = {}
     hypothesised: tuple[str, ...] = ()
     question: str = ""
@@ -126,10 +129,11 @@ class FollowUpResolved(Base, tag="follow_up_resolved"):
     """An utterance that goes on from the last command (engine/dialogue/followups.py), one `way`:
     `repeat` ("More.", "A bit further."), `redirect` ("Higher.", "Now to the left."), `correction`
     ("Actually, the cup."). `command`: the full command it stands for ("" when there was
-    nothing to go on from, and `reason` says why); `follows`: the goal id it goes on from (0: none)."""
+    nothing to go on from, and `reason` says why; version 3: its text form); `follows`: the goal id
+    it goes on from (0: none)."""
 
     way: FollowUpWay
-    command: str = ""
+    command: Term | None = None
     follows: int = 0
     reason: str = ""
 
@@ -141,12 +145,12 @@ class ReferenceGrounded(Base, tag="reference_grounded"):
 
 class CommandUnderstood(Base, tag="command_understood"):
     """A dialogue command (or a question, a statement) for the subsystem that declares its name
-    (`engine.fold.Subsystem.commands`): `command` is its term, `forget(object_3)` or `moveOn`,
-    whose name the registry routes by (version 2: its text form)."""
+    (`schemas.commands`): `command` is its name and arguments, `forget(object_3)` or `moveOn`,
+    and the registry routes it by that name (version 3: a term; version 2: its text form)."""
 
     act: str
     speaker: str
-    command: Term
+    command: Command
 
 
 class Said(Base, tag="said"):
@@ -360,7 +364,7 @@ class TaskMoveObserved(Base, tag="task_move_observed"):
 
     task: str
     object: str
-    objectives: tuple[str, ...] = ()
+    objectives: tuple[Relation, ...] = ()
     displacement: float = 0.0
     moved: tuple[str, ...] = ()
 
@@ -368,12 +372,12 @@ class TaskMoveObserved(Base, tag="task_move_observed"):
 class TaskDemonstrationEnded(Base, tag="task_demonstration_ended"):
     task: str
     demonstrations: int
-    changed: tuple[str, ...] = ()
-    goal: tuple[str, ...] = ()
+    changed: tuple[Relation, ...] = ()
+    goal: tuple[Relation, ...] = ()
     plan: str = ""
     # Algorithm 4.1 throws out what this demonstration contradicts: the goal relations it
     # dropped, and the moves left with no objective (so no longer in the plan).
-    dropped: tuple[str, ...] = ()
+    dropped: tuple[Relation, ...] = ()
     lost_moves: tuple[str, ...] = ()
 
 
@@ -385,14 +389,14 @@ class TaskDemonstrationRepeated(Base, tag="task_demonstration_repeated"):
 class TaskExecutionStarted(Base, tag="task_execution_started"):
     task: str
     order: tuple[str, ...] = ()
-    goal: tuple[str, ...] = ()
+    goal: tuple[Relation, ...] = ()
 
 
 class TaskActionShown(Base, tag="task_action_shown"):
     task: str
     index: int
     object: str
-    objectives: tuple[str, ...] = ()
+    objectives: tuple[Relation, ...] = ()
 
 
 class TaskPlacementChosen(Base, tag="task_placement_chosen"):
@@ -401,8 +405,8 @@ class TaskPlacementChosen(Base, tag="task_placement_chosen"):
     task: str
     object: str
     position: tuple[float, float, float]
-    satisfied: tuple[str, ...] = ()
-    unsatisfied: tuple[str, ...] = ()
+    satisfied: tuple[Relation, ...] = ()
+    unsatisfied: tuple[Relation, ...] = ()
 
 
 class TaskGoalClarified(Base, tag="task_goal_clarified"):
@@ -410,9 +414,9 @@ class TaskGoalClarified(Base, tag="task_goal_clarified"):
     object: str
     edit: GoalEdit  # forget(o) | also_consider(rel(a,b)) | only_consider(o); version 2: its text form
     clarification: int
-    before: tuple[str, ...] = ()
-    after: tuple[str, ...] = ()
-    goal: tuple[str, ...] = ()
+    before: tuple[Relation, ...] = ()
+    after: tuple[Relation, ...] = ()
+    goal: tuple[Relation, ...] = ()
     retracted: bool = False  # "no, not that one": `edit` is the clarification taken back (version 2: "retract(...)")
 
 
@@ -424,11 +428,11 @@ class TaskActionDone(Base, tag="task_action_done"):
 
 class TaskExecutionFinished(Base, tag="task_execution_finished"):
     task: str
-    goal: tuple[str, ...] = ()
+    goal: tuple[Relation, ...] = ()
 
 
 class TaskCommandRefused(Base, tag="task_command_refused"):
-    command: str
+    command: Command  # version 3: its text form
     reason: str
     mode: str
 

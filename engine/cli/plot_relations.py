@@ -40,11 +40,7 @@ def relations_from_journal(entries, metadata: Mapping[str, str]) -> list[dict[st
     models = relations.load_models()
     found: list[dict[str, Any]] = []
     for (seq, move), world in zip(moves, worlds):
-        for text in move.objectives:
-            try:
-                rel = relations.parse_relation(text)
-            except ValueError:
-                continue
+        for rel in move.objectives:
             a, b = world.objects.get(rel.a), world.objects.get(rel.b)
             model = next((m for m in models.models if m.name == rel.name), None)
             if a is None or b is None or model is None:

@@ -74,7 +74,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from typing import Any
+from typing import Any, get_args
 
 import msgspec
 
@@ -89,6 +89,7 @@ from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, TELEOP, C
 from engine.contexts.rfid import ReaderModel, strength_from_distance
 from engine.wording.said import say
 from schemas import events, inputs
+from schemas.commands import ContextCommandName
 from schemas.contexts import ContextTable, Selected, Sighting
 from schemas.terms import Constant, Predicate
 
@@ -552,10 +553,10 @@ def _from_reader(record: inputs.Input) -> bool:
 
 def _pursued(event: events.CommandUnderstood) -> str | None:
     """The goal a `pursueGoal(<goal>)` command asks for, or None (it names no one goal)."""
-    term = event.command
-    if not isinstance(term, Predicate) or term.name != "pursueGoal" or term.arity != 1:
+    command = event.command
+    if command.name != "pursueGoal" or command.arity != 1:
         return None
-    return str(term.args[0]).replace("_", " ")
+    return str(command.args[0]).replace("_", " ")
 
 
 def _decide_understood(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
@@ -661,4 +662,4 @@ DECIDES_WHEN = {
 }
 
 
-SUBSYSTEM = dataclasses.replace(PROJECTION, deciders=DECIDERS, decides_when=DECIDES_WHEN, commands=("pursueGoal",))
+SUBSYSTEM = dataclasses.replace(PROJECTION, deciders=DECIDERS, decides_when=DECIDES_WHEN, commands=get_args(ContextCommandName))

@@ -357,4 +357,4 @@ def answer(question: str, view: View) -> str:
     name_ = term.name if isinstance(term, Predicate) else str(term)
     if name_ in PLAIN:
         return PLAIN[name_](view)
-    return "Sorry, I cannot answer that yet."
+    return generate.cannot_answer()

@@ -42,7 +42,7 @@ class FollowUp(NamedTuple):
     reason: str = ""
 
     def event(self, seq: int) -> events.FollowUpResolved:
-        return events.FollowUpResolved(cause=seq, way=self.way, command=str(self.semantics or ""),
+        return events.FollowUpResolved(cause=seq, way=self.way, command=self.semantics,
                                        follows=self.follows, reason=self.reason)
 
 

@@ -14,7 +14,6 @@ from engine.fold import Subsystem
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
-from schemas.terms import Predicate
 
 NAME = "dialogue"
 
@@ -22,8 +21,7 @@ NAME = "dialogue"
 def _is_question(event: events.CommandUnderstood) -> bool:
     """A question, a statement's claim, or "claim" said as a verb the robot does not know (routed
     here by its name: never silence)."""
-    command = event.command
-    return event.act == "QUESTION" or (isinstance(command, Predicate) and command.name == world_answers.CLAIM)
+    return event.act == "QUESTION" or event.command.name == world_answers.CLAIM
 
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:

@@ -11,7 +11,7 @@ decision, as `goal_progressed`.
 
 from __future__ import annotations
 
-from typing import Callable
+from typing import Callable, get_args
 
 import msgspec
 
@@ -25,6 +25,7 @@ from engine.goals.scripts import Script, Step, parse_script, to_text
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
+from schemas.commands import GoalCommandName
 from schemas.references import Pending
 from schemas.terms import Predicate, Variable, atom
 
@@ -436,8 +437,7 @@ def _decide_cancel_requested(state, seq: int, time_ns: int, event: events.GoalCa
 # --- dialogue commands: stop, cancel, start over, undo, continue, again, forget how to ----------
 CONTINUE = "continue"  # the purpose of the goal "continue" submits: it goes on from the stopped frames
 ANSWER_STEP = "answerStep"  # the teacher's answer to which object a step means (never typed: see `_ask_which`)
-COMMANDS = ("stopActing", "cancelActing", "restartLearning", "undoStep", "resumeActing", "doAgain", "forgetAction",
-            ANSWER_STEP)
+COMMANDS = get_args(GoalCommandName)  # ANSWER_STEP among them
 
 
 def _ours(event: events.CommandUnderstood) -> bool:
@@ -448,7 +448,7 @@ def _decide_command(state, seq: int, time_ns: int, event: events.CommandUndersto
     decision = _Decision(state, seq, time_ns)
     command = event.command
     handler = _COMMAND_HANDLERS[command.name]
-    argument = ",".join(str(a) for a in command.args) if isinstance(command, Predicate) else ""
+    argument = ",".join(str(a) for a in command.args)
     handler(decision, state, _now(state, time_ns), event.speaker, argument)
     return decision.events()
 

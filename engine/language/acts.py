@@ -6,6 +6,7 @@ from __future__ import annotations
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
+from schemas.commands import Command
 from schemas.terms import Constant, Predicate, Term, conjuncts
 
 LEARNING_GOALS = ("startActionLearning", "endActionLearning")
@@ -63,11 +64,13 @@ def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], descr
     if act == "SOCIAL":
         return [say(seq, generate.social(str(content)), speaker)]
     if act == "QUESTION":
-        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]
+        if not isinstance(content, (Constant, Predicate)) or content.name not in commands:  # no subsystem takes it
+            return [say(seq, generate.cannot_answer(), speaker)]
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=Command.of(content))]
     if act == "REPLY":
         return [say(seq, generate.nothing_asked(), speaker)]
     if isinstance(content, Constant) and content.name in commands:  # commands without arguments
-        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]
+        return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=Command.of(content))]
     if not isinstance(content, Predicate):
         return [say(seq, "Sorry, I did not understand that.", speaker)]
     if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
@@ -80,4 +83,4 @@ def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], descr
         return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
     if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
         return [say(seq, generate.not_understood(content.name), speaker)]
-    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=content)]
+    return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=Command.of(content))]

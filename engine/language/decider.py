@@ -15,8 +15,8 @@ from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
+from schemas.commands import Command
 from schemas.references import ReferenceState
-from schemas.terms import Constant
 
 
 def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
@@ -74,7 +74,7 @@ def decider(commands: frozenset[str]):
         corrects = (follow is not None and follow.way == "correction" and acts.core(follow.semantics) is not None) or (
             follow is None and followups.corrects_a_command(parsed.semantics, body.text, robot_name))
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
-            out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Constant(acts.UNDO_STEP)))
+            out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Command(acts.UNDO_STEP)))
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
         if acts.is_reply(parsed.semantics):

@@ -9,7 +9,7 @@ from engine import fold
 from engine.dialogue import followups
 from schemas import events
 from schemas.references import ReferenceState
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 
 NAME = "language"
 
@@ -18,7 +18,7 @@ class Language(msgspec.Struct, frozen=True):
     refs: ReferenceState = ReferenceState()
     last_command: str = ""  # the last command as parsed, before resolution: what a correction re-targets
     judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
-    follow_up: str = ""  # the command the last follow-up stood for (engine/dialogue/followups.py)
+    follow_up: Term | None = None  # the command the last follow-up stood for (engine/dialogue/followups.py)
     clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
 
 
@@ -77,7 +77,7 @@ def state_view(language: Language) -> dict:
                            for e in language.refs.entities}}
     if language.judged:
         view["words_judged"] = [{"word": w, "judged": j, "action": a} for w, j, a in language.judged]
-    return view | ({"follow_up": language.follow_up} if language.follow_up else {})
+    return view | ({"follow_up": str(language.follow_up)} if language.follow_up is not None else {})
 
 
 PROJECTION = fold.Subsystem(name=NAME, initial=initial, folds=FOLDS, state_view=state_view)

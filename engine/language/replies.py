@@ -10,6 +10,7 @@ from engine.goals import placing
 from engine.language import acts, checks, corrections, known, projection, retries
 from engine.wording import generate
 from schemas import events
+from schemas.commands import Command
 from schemas.references import ReferenceState
 from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts, substitute
@@ -65,7 +66,7 @@ class Replies:
                         self._take_back_clarification()
                 elif self._taught_last():  # while teaching, the wrong step is taken back first
                     self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                             command=Constant(acts.UNDO_STEP)))
+                                                             command=Command(acts.UNDO_STEP)))
                 mark = len(self.out)
                 self.command(refs, corrected)
                 self._put_back_before_grasping(mark)
@@ -93,7 +94,7 @@ class Replies:
         self.record(cleared, self.nlu.Resolution("failed", reason="the question was answered no"))
         if asked is not None and asked.name == ANSWER_STEP:  # a step of a running goal waits on it: that goal stops
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=Constant("stopActing")))
+                                                     command=Command("stopActing")))
             return
         self.say(generate.dropped_question(generate.verb(asked.name) if asked is not None else ""))
 
@@ -118,7 +119,7 @@ class Replies:
 
     def _take_back_clarification(self) -> None:
         self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                 command=Constant(acts.UNDO_CLARIFICATION)))
+                                                 command=Command(acts.UNDO_CLARIFICATION)))
 
     def _settled_by_the_task(self, refs: ReferenceState, resolution, semantics: Term):
         """'Forget about the yellow one' while a task is shown, with a yellow block and a yellow arch

@@ -11,6 +11,7 @@ import msgspec
 from engine.wording import generate
 from engine.language import acts, corrections, projection
 from schemas import events
+from schemas.commands import Command
 from schemas.references import Pending, ReferenceState
 from schemas.tasks import IDLE
 from common.term_syntax import try_parse_term
@@ -29,7 +30,7 @@ class Retries:
         else the question what to do instead; the turn stops either way."""
         if self._taught_last():
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=Constant(acts.UNDO_STEP)))
+                                                     command=Command(acts.UNDO_STEP)))
             return refs, False
         last = try_parse_term(self.state[projection.NAME].last_command)  # what the answer re-targets
         asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),

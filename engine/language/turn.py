@@ -14,8 +14,9 @@ from engine.language import (acts, aliases, checks, focused, free_hand, lessons,
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
+from schemas.commands import Command
 from schemas.references import ReferenceState
-from schemas.terms import Constant, Term
+from schemas.terms import Term
 
 
 class Heard(NamedTuple):
@@ -72,7 +73,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
     def record(self, refs: ReferenceState, resolution) -> None:
         self.out.append(events.ReferencesResolved(
             cause=self.seq, status=resolution.status,
-            semantics=str(resolution.semantics) if resolution.semantics is not None else "",
+            semantics=resolution.semantics,
             bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
             question=resolution.question, reason=resolution.reason,
             memory=msgspec.structs.replace(refs, percepts=(), places=())))
@@ -81,7 +82,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
         if self._forgets_the_step(semantics):
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=Constant(acts.UNDO_STEP)))
+                                                     command=Command(acts.UNDO_STEP)))
             return refs, True
         if acts.core_name(semantics) == acts.UNDO_STEP and self._showing_a_task():  # "undo that": the last clarification
             self._take_back_clarification()

@@ -42,19 +42,19 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Callable
+from typing import Callable, get_args
 
 from common.term_syntax import try_parse_term
 from engine import language, world
 from engine.goals import descriptions
 from engine.tasks.projection import NAME, PROJECTION, Tasks
-from engine.tasks.projection import relation_texts as _rels
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
+from schemas.commands import TaskCommandName
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract
 from schemas.terms import Predicate
 
@@ -185,7 +185,7 @@ def _begin(turn: _Turn, ls: LearningState) -> LearningState:
 
 def _end(turn: _Turn, ls: LearningState) -> LearningState:
     new, seen = learning.end_move(ls, turn.beliefs, turn.models)
-    turn.emit(events.TaskMoveObserved, task=ls.current, object=seen.object, objectives=_rels(seen.objectives),
+    turn.emit(events.TaskMoveObserved, task=ls.current, object=seen.object, objectives=tuple(seen.objectives),
               displacement=_finite(seen.displacement, 6), moved=tuple(seen.moved))
     if not seen.object:
         turn.say("I did not see anything move.")
@@ -206,8 +206,8 @@ def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
     dropped = tuple(sorted(set(prior.goal()) - set(after.goal())))
     lost = tuple(a.object for a in prior.actions if after.action(a.object) is None)
     turn.emit(events.TaskDemonstrationEnded, task=name, demonstrations=len(t.demonstrations),
-              changed=_rels(t.demonstrations[-1].changed), goal=_rels(after.goal()),
-              plan=plans.plan_text(after), dropped=_rels(dropped), lost_moves=lost)
+              changed=tuple(t.demonstrations[-1].changed), goal=tuple(after.goal()),
+              plan=plans.plan_text(after), dropped=tuple(dropped), lost_moves=lost)
     n = len(t.demonstrations)
     turn.say(f"Okay, I learned how to {phrase(name)} from {n} demonstration{'s' if n != 1 else ''}.")
     if turn.transparent:
@@ -239,7 +239,7 @@ def _show_pickup(turn: _Turn, ls: LearningState) -> None:
     if action is None:
         return
     turn.emit(events.TaskActionShown, task=ls.execution.task, index=ls.execution.index, object=action.object,
-              objectives=_rels(action.objectives))
+              objectives=tuple(action.objectives))
     if turn.transparent:
         turn.act("look", action.object)
     turn.say(f"Pick up {turn.name(action.object)}.")
@@ -251,7 +251,7 @@ def _perform(turn: _Turn, ls: LearningState) -> LearningState:
     new = learning.start_execution(ls, turn.seq, name)
     order = new.execution.order if new.execution else ()
     turn.emit(events.TaskExecutionStarted, task=name, order=tuple(order),
-              goal=_rels(learning.learned_goal(new, name)))
+              goal=tuple(learning.learned_goal(new, name)))
     if not order:
         turn.say(f"I did not learn anything to do to {phrase(name)}.")
         return new
@@ -272,7 +272,7 @@ def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, 
     if again and turn.tasks.pointed is not None and math.dist(position, turn.tasks.pointed) <= REPOINT_M:
         return turn.tasks.pointed
     turn.emit(events.TaskPlacementChosen, task=ls.execution.task, object=action.object, position=position,
-              satisfied=_rels(chosen.satisfied), unsatisfied=_rels(chosen.unsatisfied))
+              satisfied=tuple(chosen.satisfied), unsatisfied=tuple(chosen.unsatisfied))
     turn.say("Put it here instead." if again else "Put it here.")
     turn.act("pointTo", location_atom(position))
     return position
@@ -297,7 +297,7 @@ def _move_on(turn: _Turn, ls: LearningState) -> tuple[LearningState, object]:
     if new.mode == learning.EXECUTING:
         _show_pickup(turn, new)
     else:
-        turn.emit(events.TaskExecutionFinished, task=ex.task, goal=_rels(learning.learned_goal(new, ex.task)))
+        turn.emit(events.TaskExecutionFinished, task=ex.task, goal=tuple(learning.learned_goal(new, ex.task)))
         turn.say(f"That is how you {phrase(ex.task)}.")
     return new, None
 
@@ -353,8 +353,8 @@ def _clarified(turn: _Turn, ls: LearningState, edit: GoalEdit, said: GoalEdit, r
     after = learning.current_action(new)
     turn.emit(events.TaskGoalClarified, task=new.execution.task, object=before.object, edit=said, retracted=retracted,
               clarification=len(learning.task(new, new.execution.task).clarifications),
-              before=_rels(before.objectives), after=_rels(after.objectives),
-              goal=_rels(learning.learned_goal(new, new.execution.task)))
+              before=tuple(before.objectives), after=tuple(after.objectives),
+              goal=tuple(learning.learned_goal(new, new.execution.task)))
     if distance.normalised(before.objectives) == distance.normalised(after.objectives):
         turn.say(_unchanged(turn, edit))  # a restated sample would look like a change
     else:
@@ -412,18 +412,13 @@ _WITH_POINT = {
 }
 
 
-COMMAND_NAMES = tuple(_PLAIN) + tuple(_WITH_POINT)  # routed here by the registry
-
-
-def _split(command) -> tuple[str, tuple]:
-    """A command term's name and arguments."""
-    return command.name, tuple(command.args) if isinstance(command, Predicate) else ()
+COMMAND_NAMES = get_args(TaskCommandName)  # routed here by the registry, each to its handler above
 
 
 # --- decider -----------------------------------------------------------------------------
 def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     """Decide a dialogue command: the transition's events, speech, body goals, and the learner after it."""
-    name, args = _split(event.command)
+    name, args = event.command.name, event.command.args
     tasks: Tasks = state[NAME]
     turn = _Turn(tasks, seq, event, state, args)
     ls = tasks.learning
@@ -440,7 +435,7 @@ def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> 
         if not isinstance(err, TransparencyError):
             reason = f"{type(err).__name__}: {reason}"
         turn.out = []
-        turn.emit(events.TaskCommandRefused, command=str(event.command), reason=reason, mode=tasks.learning.mode)
+        turn.emit(events.TaskCommandRefused, command=event.command, reason=reason, mode=tasks.learning.mode)
         turn.say(f"Sorry, {reason}." if isinstance(err, UnknownObject) else f"Sorry, I cannot do that now: {reason}.")
         return turn.out
     if pointed is not None:

@@ -50,6 +50,11 @@ def unknown_action(name: str = "", variant: str = "don't") -> str:
     return f"Sorry, I {negation} know how to do that."
 
 
+def cannot_answer() -> str:
+    """The reply to a question the robot has no answer for."""
+    return "Sorry, I cannot answer that yet."
+
+
 def not_understood(word: str) -> str:
     """The reply for a word that was not understood."""
     return f"I did not understand '{word}'."

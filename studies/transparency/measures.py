@@ -14,7 +14,7 @@ from typing import Iterable
 
 from schemas import events, inputs
 from engine.transparency.distance import goal_distance, normalised
-from engine.transparency.relations import Relation, parse_relation
+from engine.transparency.relations import Relation
 from studies.transparency import task_spec
 from studies.transparency.experiment import Session
 
@@ -23,13 +23,9 @@ _GOAL_EVENTS = (events.TaskDemonstrationEnded, events.TaskExecutionStarted, even
                 events.TaskExecutionFinished)
 
 
-def _relations(texts: Iterable[str]) -> tuple[Relation, ...]:
-    return tuple(parse_relation(t) for t in texts)
-
-
-def _action_point(spec: task_spec.TaskSpec, obj: str, objectives: Iterable[str]) -> tuple[int, int]:
+def _action_point(spec: task_spec.TaskSpec, obj: str, objectives: Iterable[Relation]) -> tuple[int, int]:
     """(objectives, distance to the expert's goal for obj): experiment._action_point, from an event."""
-    own = _relations(objectives)
+    own = tuple(objectives)
     expert = [r for r in spec.expert_goal() if obj in (r.a, r.b)]
     return len(normalised(own)), goal_distance(expert, own)
 
@@ -44,7 +40,7 @@ def session_from_records(spec: task_spec.TaskSpec, condition: str, records: list
                          wrong_share: float = 0.0) -> Session:
     """The Session of experiment.py, measured on a journal's records (inputs and events, in order)."""
     expert = spec.expert_goal()
-    after = [goal_distance(expert, _relations(r.goal)) for r in records if isinstance(r, events.TaskDemonstrationEnded)]
+    after = [goal_distance(expert, r.goal) for r in records if isinstance(r, events.TaskDemonstrationEnded)]
     goals = [r.goal for r in records if isinstance(r, _GOAL_EVENTS)]
     curves: list[list[tuple[int, int]]] = []
     for r in records:
@@ -54,7 +50,7 @@ def session_from_records(spec: task_spec.TaskSpec, condition: str, records: list
             curves[-1].append(_action_point(spec, r.object, r.after))
     return Session(
         condition=condition,
-        distance=goal_distance(expert, _relations(goals[-1])) if goals else len(normalised(expert)),
+        distance=goal_distance(expert, goals[-1]) if goals else len(normalised(expert)),
         demonstrations=len(after),
         after_demonstrations=tuple(after),
         clarifications=sum(isinstance(r, events.TaskGoalClarified) for r in records),

@@ -1,5 +1,6 @@
 """Dialogue commands are routed by the registry (issue 26.3): each `command_understood` goes to
-the one subsystem that declares its name, and no decider matches command names itself."""
+the one subsystem that declares its name, no decider matches command names itself, and the names
+are those `schemas.commands` declares, each taken by one of the engine's subsystems."""
 
 from __future__ import annotations
 
@@ -8,10 +9,16 @@ import pytest
 from common.term_syntax import parse_term
 from engine import fold, subsystems
 from schemas import events
+from schemas.commands import COMMAND_NAMES, Command
+from schemas.terms import Predicate
 
 
 def _command(text: str, act: str = "INSTRUCT") -> events.CommandUnderstood:
-    return events.CommandUnderstood(cause=1, act=act, speaker="human", command=parse_term(text))
+    """A command as the language decider makes it; an undeclared name ("dance") too, as no
+    journal can hold one (it does not decode), to show the registry routes it nowhere."""
+    term = parse_term(text)
+    return events.CommandUnderstood(cause=1, act=act, speaker="human",
+                                    command=Command(term.name, term.args if isinstance(term, Predicate) else ()))
 
 
 def _taker(name: str, commands: tuple[str, ...], calls: list) -> fold.Subsystem:
@@ -37,6 +44,16 @@ def test_a_command_reaches_only_the_subsystem_that_declares_its_name():
 def test_a_command_declared_twice_is_refused():
     with pytest.raises(ValueError, match="'forget' is declared by both 'a' and 'b'"):
         fold.Registry([_taker("a", ("forget",), []), _taker("b", ("forget",), [])])
+
+
+def test_a_command_no_schema_declares_is_refused():
+    with pytest.raises(ValueError, match="'dance', which schemas.commands does not name"):
+        fold.Registry([_taker("a", ("forget", "dance"), [])])
+
+
+def test_every_declared_command_is_taken_by_one_of_the_engines_subsystems():
+    registry = subsystems.build()
+    assert set(registry.commands) == COMMAND_NAMES
 
 
 def test_a_command_decider_must_declare_its_commands():

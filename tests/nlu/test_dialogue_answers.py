@@ -13,6 +13,7 @@ from engine import world
 from engine.dialogue import answers, memory, past, subsystem
 from engine.goals import placing
 from schemas import events
+from schemas.commands import Command
 from tests.nlu.corpus import Table
 
 OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")
@@ -20,7 +21,7 @@ OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")
 
 def _ask(table: Table, command: str, act: str = "QUESTION") -> list:
     """What the dialogue subsystem decides for a command the language subsystem understood."""
-    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=parse_term(command))
+    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=Command.of(parse_term(command)))
     return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
 
 

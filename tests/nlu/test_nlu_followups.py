@@ -96,7 +96,7 @@ def _run_twins(obj: str, first: Move, lines: list[Line]) -> None:
         assert a.positions == b.positions, where
         assert a.goals == b.goals, where
         if not line.again:
-            assert [f.command for f in a.follow_ups] == [f"INSTRUCT(human,self,{g})" for g in b.goals], where
+            assert [str(f.command) for f in a.follow_ups] == [f"INSTRUCT(human,self,{g})" for g in b.goals], where
     assert told.replays() and twin.replays()
 
 
@@ -128,7 +128,7 @@ def test_a_yes_or_an_okay_after_a_move_is_never_a_follow_up_and_is_answered_as_w
 def test_a_follow_up_with_no_move_before_it_asks_nothing_of_the_world_and_says_why():
     table = corpus.Table()
     said = _line(table, "A bit more.")
-    assert not said.moves and said.follow_ups[0].command == "" and said.follow_ups[0].reason
+    assert not said.moves and said.follow_ups[0].command is None and said.follow_ups[0].reason
     assert table.said()[-1] == said.follow_ups[0].reason
 
 

@@ -14,6 +14,7 @@ from engine.dialogue import answers, subsystem, unanswerable, world_answers
 from engine.goals import placing
 from engine.nlu import indirect, parse
 from schemas import events
+from schemas.commands import Command
 from tests.nlu.corpus import Table, reply_class
 
 OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")
@@ -21,7 +22,7 @@ KINDS = ("block", "cup", "knife", "plate", "spoon", "bowl", "mug", "thing", "obj
 
 
 def _said(table: Table, command: str, act: str = "QUESTION") -> list:
-    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=parse_term(command))
+    event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=Command.of(parse_term(command)))
     return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
 
 

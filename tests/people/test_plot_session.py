@@ -107,7 +107,7 @@ def test_the_relations_are_the_ones_the_task_learner_observed(cleanup_log, tmp_p
     moves = [e.record for e in read.entries if isinstance(e.record, events.TaskMoveObserved)]
     assert len(observed) == sum(len(m.objectives) for m in moves)
     assert {(o["relation"], o["a"], o["b"]) for o in observed} == \
-        {(r.name, r.a, r.b) for m in moves for r in map(relations.parse_relation, m.objectives)}
+        {(r.name, r.a, r.b) for m in moves for r in m.objectives}
     models = relations.load_models()
     assert all(o["deviations"] <= models.threshold + 1e-9 for o in observed)  # each held when observed
     fig = plot_relations.draw_relations(observed)

@@ -14,7 +14,7 @@ from schemas import SCHEMA_VERSION
 from tests.replay.journals import decided_entries, write_journal
 
 cli = importlib.import_module("engine.cli.main")
-OLD = upcast.PREVIOUS - 1  # older than any version read
+OLD = upcast.OLDEST - 1  # older than any version read
 
 
 @pytest.fixture

@@ -1,9 +1,9 @@
-"""Journals of the schema version before today's (version 2, recorded by commit 178b446:
-tests/replay/version2/, kept as they were written) read as today's records through
-`replay.upcast`, and every reader answers as it did: the records are today's types, today's
-deciders decide them again identically (`replay --check`), a resumed old journal reads on,
+"""Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
+version 3, recorded by 7654781: tests/replay/version3/; kept as they were written) read as today's
+records through `replay.upcast`, and every reader answers as it did: the records are today's types,
+today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
-field version 3 changed upcasts from version 2's form for any value."""
+field versions 3 and 4 changed upcasts from the older form for any value."""
 
 from __future__ import annotations
 
@@ -24,22 +24,24 @@ from replay.reader import read_journal
 from schemas import SCHEMA_VERSION, codec, events
 from schemas.contexts import ContextTable, NetworkState, NodeRow
 from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
+from schemas.commands import COMMAND_NAMES, Command
 from schemas.terms import Predicate
 from tests.core.test_terms import terms
 
 cli = importlib.import_module("engine.cli.main")
 VERSION2 = Path(__file__).parent / "version2"
-JOURNALS = ("handover", "rubble")
+VERSION3 = Path(__file__).parent / "version3"
+JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup")
 
 
-def test_the_old_journals_are_of_the_version_before():
-    for name in JOURNALS:
-        assert read_journal(VERSION2 / name).metadata["schema_version"] == str(upcast.PREVIOUS) == str(SCHEMA_VERSION - 1)
+def test_the_old_journals_are_of_the_versions_before():
+    versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3"} and SCHEMA_VERSION == 4
 
 
-@pytest.mark.parametrize("name", JOURNALS)
-def test_an_old_journal_reads_as_todays_records_and_is_decided_again_identically(name):
-    found = read_journal(VERSION2 / name)
+@pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
+def test_an_old_journal_reads_as_todays_records_and_is_decided_again_identically(path):
+    found = read_journal(path)
     assert not found.damage and found.entries
     for entry in found.entries:  # today's types, each record's bytes its encoding today
         decoded = codec.decode_input(entry.data) if entry.is_input else codec.decode_event(entry.data)
@@ -82,9 +84,10 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
     assert set(after["seed001_goals"]["activation"]) <= set(upcast.V2_NODE_NAMES)
 
 
-def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys):
+@pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover"], ids=["version2", "version3"])
+def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
-    shutil.copytree(VERSION2 / "handover", log)
+    shutil.copytree(old_log, log)
     script = tmp_path / "one.txt"
     script.write_text("human: Look up.\n")
     assert cli.main(["run", "--resume", str(log), "--script", str(script), "--world", "tabletop", "--local"]) == 0
@@ -92,7 +95,7 @@ def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, 
     segments = sorted(log.glob("segment-*.mcap"))
     assert len(segments) == 2
     found = read_journal(log)
-    old = read_journal(VERSION2 / "handover")
+    old = read_journal(old_log)
     assert not found.damaged and found.metadata["schema_version"] == str(SCHEMA_VERSION)
     assert found.entries[:len(old.entries)] == old.entries and len(found.entries) > len(old.entries)
     assert check.check(found.entries, found.metadata).divergence is None
@@ -162,9 +165,10 @@ def _version2_edit_text(edit) -> str:
 @given(edit=_edits, retracted=st.booleans())
 def test_a_goal_edit_upcasts_from_its_text_form(edit, retracted):
     event = events.TaskGoalClarified(cause=9, task="t", object="o", edit=edit, clarification=2,
-                                     before=("On(a,b)",), retracted=retracted)
+                                     before=(Relation("On", "a", "b"),), retracted=retracted)
     text = _version2_edit_text(edit)
     raw = msgspec.to_builtins(event)
+    raw["before"] = ["On(a,b)"]  # as versions 2 and 3 wrote it
     raw.pop("retracted", None)
     raw["edit"] = f"retract({text})" if retracted else text
     assert upcast.Upcaster().decode_event(msgspec.json.encode(raw)) == event
@@ -198,9 +202,70 @@ def test_a_parse_whose_text_is_no_term_is_a_record_that_does_not_decode():
         upcast.Upcaster().decode_event(msgspec.json.encode(raw))
 
 
-@given(command=terms.filter(_no_conjunction), act=st.sampled_from(["INSTRUCT", "QUESTION", "STATEMENT"]))
-def test_a_command_upcasts_from_its_text_form_to_its_term(command, act):
+_commands = st.builds(Command, name=st.sampled_from(sorted(COMMAND_NAMES)),
+                      args=st.lists(terms.filter(_no_conjunction), max_size=3).map(tuple))
+
+
+@given(command=_commands, act=st.sampled_from(["INSTRUCT", "QUESTION", "STATEMENT"]))
+def test_a_command_upcasts_from_its_text_form_and_from_its_term(command, act):
     event = events.CommandUnderstood(cause=4, act=act, speaker="human", command=command)
     raw = msgspec.to_builtins(event)
     raw["command"] = str(command)  # as version 2 wrote it
-    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw)) == event
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=2) == event
+    raw["command"] = msgspec.to_builtins(command.term)  # as version 3 wrote it
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=3) == event
+
+
+@given(command=_commands)
+def test_a_refused_task_command_upcasts_from_its_text_form(command):
+    event = events.TaskCommandRefused(cause=4, command=command, reason="I am not learning a task", mode="idle")
+    raw = msgspec.to_builtins(event) | {"command": str(command)}  # as versions 2 and 3 wrote it
+    for version in (2, 3):
+        assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=version) == event
+
+
+@given(term=st.one_of(st.none(), terms.filter(_no_conjunction)))
+def test_resolved_semantics_and_a_follow_up_upcast_from_their_text_form(term):
+    resolved = events.ReferencesResolved(cause=2, status="resolved", semantics=term)
+    follow_up = events.FollowUpResolved(cause=2, way="repeat", command=term)
+    for event, field in ((resolved, "semantics"), (follow_up, "command")):
+        raw = msgspec.to_builtins(event) | {field: "" if term is None else str(term)}  # as version 3 wrote it
+        assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=3) == event
+
+
+_relations = st.lists(st.builds(Relation, name=st.from_regex(r"[A-Z][a-z_]{0,8}", fullmatch=True),
+                                a=_names, b=_names), max_size=3).map(tuple)
+
+
+@given(goal=_relations, satisfied=_relations, unsatisfied=_relations)
+def test_the_task_learners_relations_upcast_from_their_text_form(goal, satisfied, unsatisfied):
+    cases = (events.TaskExecutionStarted(cause=1, task="t", order=("a",), goal=goal),
+             events.TaskPlacementChosen(cause=1, task="t", object="a", position=(0.0, 0.0, 0.0), satisfied=satisfied,
+                                        unsatisfied=unsatisfied),
+             events.TaskDemonstrationEnded(cause=1, task="t", demonstrations=1, changed=satisfied, goal=goal,
+                                           dropped=unsatisfied))
+    for event in cases:
+        raw = {k: [f"{r['name']}({r['a']},{r['b']})" for r in v] if isinstance(v, tuple) and v and isinstance(v[0], dict)
+               else v for k, v in msgspec.to_builtins(event).items()}  # as version 3 wrote them: name(a,b)
+        assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=3) == event
+
+
+@pytest.mark.parametrize("raw", [
+    {"kind": "command_understood", "cause": 1, "act": "INSTRUCT", "speaker": "h", "command": {"type": "var", "name": "X"}},
+    {"kind": "command_understood", "cause": 1, "act": "INSTRUCT", "speaker": "h", "command": {"type": "const", "name": "juggle"}},
+    {"kind": "task_command_refused", "cause": 1, "command": "forget((", "reason": "r", "mode": "idle"},
+    {"kind": "task_execution_started", "cause": 1, "task": "t", "goal": ["On(a)"]},
+    {"kind": "task_execution_started", "cause": 1, "task": "t", "goal": ["On"]},
+])
+def test_a_version3_record_that_is_none_of_todays_does_not_decode(raw):
+    with pytest.raises(msgspec.ValidationError):
+        upcast.Upcaster().decode_event(msgspec.json.encode(raw), version=3)
+
+
+def test_the_version3_commands_and_relations_read_typed():
+    entries = read_journal(VERSION3 / "cleanup").entries
+    commands = [e.record.command for e in entries if isinstance(e.record, events.CommandUnderstood)]
+    assert commands and all(isinstance(c, Command) for c in commands)
+    assert {c.name for c in commands} >= {"startTaskLearning", "moveOn", "forget"}
+    clarified = [e.record for e in entries if isinstance(e.record, events.TaskGoalClarified)]
+    assert clarified and all(isinstance(r, Relation) for e in clarified for r in e.before + e.after + e.goal)

@@ -136,8 +136,7 @@ def test_a_clarification_that_changes_nothing_is_said_so_and_kept(case):
     s, before, records = _answer(case["line"])
     assert said(records) == [case["says"]]
     (clarified,) = of_kind(records, events.TaskGoalClarified)
-    assert distance.normalised(relations.parse_relation(r) for r in clarified.after) == distance.normalised(
-        relations.parse_relation(r) for r in clarified.before)
+    assert distance.normalised(clarified.after) == distance.normalised(clarified.before)
     clarifications = learning.task(s.value.learning).clarifications
     assert len(clarifications) == len(learning.task(before).clarifications) + 1  # what was said is kept
 
@@ -200,12 +199,12 @@ def test_a_session_on_another_layout_does_what_a_person_expects(session, session
         assert not [r for r in learned if oid in (r.a, r.b)]
     ended = _records(read, events.TaskDemonstrationEnded)[-1]
     assert list(ended.lost_moves) == expect.get("lost_moves", [])
-    assert set(expect.get("dropped", [])) <= set(ended.dropped)
+    assert set(expect.get("dropped", [])) <= {str(r) for r in ended.dropped}
     started = _records(read, events.TaskExecutionStarted)[-1]
     if expect.get("goal_unchanged_by_layout"):
         assert started.goal == ended.goal
     if expect.get("distance_not_above"):
-        shown = [relations.parse_relation(r) for r in started.goal]
+        shown = list(started.goal)
         assert distance.goal_distance(spec.expert_goal(), learned) <= distance.goal_distance(spec.expert_goal(), shown)
 
     result = check(read.entries, read.metadata)
@@ -253,7 +252,7 @@ def test_on_another_layout_the_robot_keeps_the_learned_goal_and_places_each_obje
         out += s.say(f"Only consider {SPEC.names()[PARTNER[action.object]]}")
         out += s.run("@human placeObject " + action.object + " pointed")
         out += s.say("Okay Simon, let's move on.")
-    assert of_kind(out, events.TaskExecutionStarted)[0].goal == tuple(str(r) for r in learned)
+    assert of_kind(out, events.TaskExecutionStarted)[0].goal == tuple(learned)
     assert not [t for t in said(out) if t.startswith("Sorry")], said(out)
     assert [r for r in SPEC.expert_goal() if not relations.holds(MODELS, r, s.positions)] == []
     after = learning.learned_goal(s.value.learning)
@@ -278,7 +277,7 @@ def test_a_second_demonstration_on_another_layout_and_side_keeps_only_what_both_
     second = learning.learned_goal(s.value.learning)
     (ended,) = of_kind(out, events.TaskDemonstrationEnded)
     assert ended.demonstrations == 2 and ended.lost_moves == ()
-    assert set(ended.dropped) == {str(r) for r in set(first) - set(second)}
+    assert set(ended.dropped) == set(first) - set(second)
     assert distance.normalised(SPEC.expert_goal()) <= distance.normalised(second)  # what both share stays
     assert distance.goal_distance(SPEC.expert_goal(), second) < distance.goal_distance(SPEC.expert_goal(), first)
     sides = {r.name for r in second if r.name in (relations.LEFT_OF, relations.RIGHT_OF)}

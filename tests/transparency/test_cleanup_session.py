@@ -27,6 +27,7 @@ from studies.transparency import task_spec as task_world
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events
+from schemas.tasks import Relation
 
 SCRIPT = "tests/sessions/cleanup.txt"
 
@@ -67,7 +68,7 @@ def _assert_session(outcome, read) -> None:
     # The clarification is an event; the learned goal before and after it is in the journal.
     clarified = _changes(entries, events.TaskGoalClarified)
     assert len(clarified) == 1 and clarification_text(clarified[0]) == "forget(yellow_block)"
-    assert "Top_Of(blue_keystone,yellow_block)" in clarified[0].before
+    assert Relation("Top_Of", "blue_keystone", "yellow_block") in clarified[0].before
 
     # The final scene satisfies every relation of the expert goal, by the grounded models.
     settings = app.settings_from_metadata(read.metadata)

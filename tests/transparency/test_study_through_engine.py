@@ -88,7 +88,7 @@ def test_the_measures_are_those_of_the_journals(study):
                 assert session["clarifications"] == len(clarified)
                 last_goal = [r.goal for r in records if isinstance(r, (events.TaskExecutionFinished,))][-1]
                 expert = world.load_task(task).expert_goal()
-                learned = [relations.parse_relation(g) for g in last_goal]
+                learned = list(last_goal)
                 assert session["distance"] == goal_distance(expert, learned)
 
 

@@ -13,6 +13,8 @@ from engine.tasks import projection as task_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from schemas import events, inputs
+from schemas.commands import Command
+from schemas.tasks import Relation
 from tests.transparency.table_session import TableSession, task_objects
 
 SPEC = task_world.load_task("cleanup")
@@ -266,7 +268,7 @@ class _Direct:
         self.percepts()
 
     def command(self, command: str) -> list:
-        cmd = events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker="human", command=parse_term(command))
+        cmd = events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker="human", command=Command.of(parse_term(command)))
         seq = self._fold(cmd)
         out = [e for decide in self.registry.deciders_for(cmd) for e in decide(self.state, seq, seq * 1000, cmd)]
         for e in out:
@@ -319,7 +321,7 @@ def test_the_decider_emits_one_typed_event_per_transition_then_the_learner():
     assert _said(out).count("Yes, I saw that.") == 4
     observed = [e for e in out if isinstance(e, events.TaskMoveObserved)]
     assert [e.object for e in observed] == ["yellow_block", "blue_keystone"] * 2
-    assert all(isinstance(e.objectives, tuple) and all(isinstance(r, str) for r in e.objectives) for e in observed)
+    assert all(isinstance(e.objectives, tuple) and all(isinstance(r, Relation) for r in e.objectives) for e in observed)
     ended = [e for e in out if isinstance(e, events.TaskDemonstrationEnded)]
     assert [e.demonstrations for e in ended] == [1, 2] and ended[-1].goal and ended[-1].plan
     looks = [e for e in out if isinstance(e, events.GoalSubmitted)]
@@ -357,7 +359,7 @@ def test_a_refusal_changes_nothing_and_updates_no_learner():
     out = d.command("endAction")
     assert _changes(out) == ["task_command_refused"]
     (refused,) = [e for e in out if isinstance(e, events.TaskCommandRefused)]
-    assert refused.command == "endAction" and refused.mode == learning.IDLE
+    assert refused.command == Command("endAction") and refused.mode == learning.IDLE
     assert not any(isinstance(e, events.TaskLearnerUpdated) for e in out)
     assert _said(out) == [f"Sorry, I cannot do that now: {refused.reason}."]
     assert d.value == task_view.initial()
@@ -452,7 +454,7 @@ def test_a_wrong_clarification_taken_back_restores_the_objectives_and_stays_in_t
     assert learning.current_action(d.value.learning).objectives != shown
     out = d.command("undoClarification")
     (taken,) = [e for e in out if isinstance(e, events.TaskGoalClarified)]
-    assert clarification_text(taken) == "retract(forget(blue_block))" and taken.after == tuple(str(r) for r in shown)
+    assert clarification_text(taken) == "retract(forget(blue_block))" and taken.after == tuple(shown)
     assert learning.current_action(d.value.learning).objectives == shown
     assert any(t.startswith("I believe the objective is for") for t in _said(out))
     t = learning.task(d.value.learning, "clean_up")
