@@ -605,6 +605,37 @@ class ContextPreempted(Base, tag="context_preempted"):
     next_goal: str = ""  # the goal carried out instead (because other_goal)
 
 
+# --- what a person tells the robot (the statements helper's block: rules and ownership) ----------
+class RuleKept(Base, tag="rule_kept"):
+    """A prohibition a person said ("don't use the cup", "never put anything on the plate", "don't
+    break anything"), kept until lifted: the robot respects it when it takes a request. `action`:
+    the verb's action name (use, graspObject, putObject, break); `args`: its arguments after the
+    actor, object ids where a thing was named, `anything` where none was ("anything"), the
+    relation's name for a placement; `said`: the rule in the robot's words ("use the blue cup")."""
+
+    speaker: str
+    action: str
+    args: tuple[str, ...] = ()
+    said: str = ""
+
+
+class RuleLifted(Base, tag="rule_lifted"):
+    """A rule lifted by a person ("you may use the cup again"): `rule` is the seq of its `rule_kept`."""
+
+    speaker: str
+    rule: int
+    said: str = ""
+
+
+class OwnerTold(Base, tag="owner_told"):
+    """Whose things are: a person said so ("the blue cup is mine", "I own the blocks which are not
+    red"); the robot cannot check it, keeps it, and uses it ("give me my cup"). `objects`: object ids."""
+
+    speaker: str
+    owner: str
+    objects: tuple[str, ...]
+
+
 Event = Union[
     InputRejected,
     AdapterJoined,
@@ -670,6 +701,9 @@ Event = Union[
     WordJudged,
     FollowUpResolved,
     ClaimJudged,
+    RuleKept,
+    RuleLifted,
+    OwnerTold,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

@@ -1,9 +1,11 @@
 """The dialogue's memory, folded from the journal's events: what was said to the robot (so an
 answer can quote the utterance a goal was asked for in), what the robot asked the world to do
 (the provenance "why did you grasp the knife?" is answered from), and what a person told it
-that it could not see for itself (claims taken as beliefs).
+that it could not see for itself (claims taken as beliefs), the rules a person set ("don't use
+the cup") and whose things are ("the blue cup is mine").
 
-Bounded: the newest KEPT of each; the journal keeps every one."""
+Bounded: the newest KEPT of what was heard, done and told; rules and owners are never dropped
+(a rule lasts until it is lifted, an owner until another is told), and the journal keeps every one."""
 
 from __future__ import annotations
 
@@ -27,6 +29,8 @@ class Memory(msgspec.Struct, frozen=True):
     heard: tuple[tuple[int, str, str], ...] = ()  # (seq of the utterance's input, speaker, text)
     done: tuple[Done, ...] = ()
     told: tuple[events.ClaimJudged, ...] = ()  # claims taken as beliefs (not checked against the world)
+    rules: tuple[tuple[int, events.RuleKept], ...] = ()  # (seq of the rule_kept, the rule), oldest first
+    owners: tuple[tuple[str, str], ...] = ()  # (object id, owner), by object id
 
 
 def initial() -> Memory:
@@ -49,7 +53,26 @@ def _judged(memory: Memory, seq: int, time_ns: int, event: events.ClaimJudged) -
     return msgspec.structs.replace(memory, told=(kept + (event,))[-KEPT:])
 
 
-FOLDS = {events.UtteranceParsed: _heard, events.ActionRequested: _requested, events.ClaimJudged: _judged}
+def _rule_kept(memory: Memory, seq: int, time_ns: int, event: events.RuleKept) -> Memory:
+    return msgspec.structs.replace(memory, rules=memory.rules + ((seq, event),))
+
+
+def _rule_lifted(memory: Memory, seq: int, time_ns: int, event: events.RuleLifted) -> Memory:
+    return msgspec.structs.replace(memory, rules=tuple(r for r in memory.rules if r[0] != event.rule))
+
+
+def _owner_told(memory: Memory, seq: int, time_ns: int, event: events.OwnerTold) -> Memory:
+    owners = dict(memory.owners)
+    owners.update((oid, event.owner) for oid in event.objects)
+    return msgspec.structs.replace(memory, owners=tuple(sorted(owners.items())))
+
+
+FOLDS = {events.UtteranceParsed: _heard, events.ActionRequested: _requested, events.ClaimJudged: _judged,
+         events.RuleKept: _rule_kept, events.RuleLifted: _rule_lifted, events.OwnerTold: _owner_told}
+
+
+def owner_of(memory: Memory, oid: str) -> str | None:
+    return dict(memory.owners).get(oid)
 
 
 def text_of(memory: Memory, utterance: int) -> str:
@@ -58,4 +81,11 @@ def text_of(memory: Memory, utterance: int) -> str:
 
 
 def state_view(memory: Memory) -> dict:
-    return {"told": [c.claim for c in memory.told]} if memory.told else {}
+    view: dict = {}
+    if memory.told:
+        view["told"] = [c.claim for c in memory.told]
+    if memory.rules:
+        view["rules"] = [f"not {rule.said or rule.action}" for _, rule in memory.rules]
+    if memory.owners:
+        view["owners"] = dict(memory.owners)
+    return view

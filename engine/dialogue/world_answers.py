@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from common.term_syntax import try_parse_term
+from engine.dialogue import ownership
 from engine.goals import placing
 from engine.wording import generate
 from engine.wording.said import say
@@ -52,6 +53,8 @@ def judge(view, claim: Term) -> Judgement | None:
         return _holding(view, args[0], args[1])
     if claim.name == NEGATED and len(args) == 1:
         return _negated(view, claim.args[0])
+    if ownership.is_ownership(claim):
+        return ownership.judged(view, claim)
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None
@@ -333,6 +336,8 @@ def claim_judged(view, seq: int, command: str) -> list:
 
     term = try_parse_term(command)
     claim = term.args[0] if isinstance(term, Predicate) and term.name == CLAIM and term.arity == 1 else term
+    if ownership.is_ownership(claim):  # whose a thing is: kept as told, never checked
+        return ownership.told(view, seq, claim)
     told = {c.claim: c.speaker for c in view.memory.told}
     judged, reply, instead = statement_reply(view, claim, told)
     return [events.ClaimJudged(cause=seq, speaker=view.speaker, claim=str(claim), judged=judged, seen=instead),

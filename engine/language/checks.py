@@ -4,6 +4,7 @@ robot does not know, an argument not said (the question to ask for it)."""
 from __future__ import annotations
 
 from engine import world
+from engine.dialogue import ownership, rules
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
 from engine.language import acts, known
@@ -42,6 +43,48 @@ class Checks:
         if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
             return True
         return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
+
+    def _settled_by_owner(self, refs: ReferenceState, resolution):
+        """'Give me my cup' with two cups in sight: the one the person said is theirs, when one is."""
+        pending = refs.pending
+        owner = ownership.possessor(self.heard.text, self.speaker, self.state.settings.robot)
+        if pending is None or owner is None:
+            return refs, resolution
+        owned = ownership.owned_candidate(self.state["dialogue"], tuple(pending.candidates), owner)
+        return (refs, resolution) if owned is None else self.nlu.settle(refs, owned)
+
+    def _robot_does(self, name: str) -> bool:
+        """Whether an action is the robot's own: learned, a primitive of the world, or placing."""
+        scripts = getattr(self.state.get("goals"), "scripts", {})
+        return name == placing.PUT or name in scripts or world.primitive(self.state[world.NAME], name) is not None
+
+    def _ruled(self, refs: ReferenceState, semantics: Term) -> bool:
+        """A prohibition kept, a permission that lifts one, or a request a kept rule forbids (said
+        why, nothing done): True when the command was taken here. A permission that lifts no rule
+        is a request ("you can grab the cup now")."""
+        memory = self.state["dialogue"]
+        entity, describe = self._entity(refs), self._describer(refs)
+        core = rules.rule_core(semantics)
+        if core is not None and core.name == rules.PROHIBIT:
+            action, args = rules.action_of(core, entity)
+            self.out.extend(rules.kept(self.seq, self.speaker, action, args, describe, memory))
+            return True
+        if core is not None:
+            action, args = rules.action_of(core, entity)
+            lifted = rules.lifted(self.seq, self.speaker, action, args, describe, memory, self._robot_does)
+            if lifted is not None:
+                self.out.extend(lifted)
+                return True
+            return False
+        request = acts.core(semantics)
+        if request is None or not memory.rules:
+            return False
+        args = tuple(entity(str(a)) for a in request.args[1:])
+        broken = rules.broken(memory, request.name, args, self._robot_does)
+        if broken is None:
+            return False
+        self.say(rules.refusal(rules.words(request.name, args, describe), broken[1], self.speaker))
+        return True
 
     def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
         w: world.World = self.state[world.NAME]

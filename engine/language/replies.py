@@ -76,6 +76,8 @@ class Replies:
             self.say(resolution.question)
         elif resolution.status == "failed":
             self.say(generate.not_resolved(resolution.reason))
+        elif isinstance(core, Constant) and core.name == acts.YES:  # "Yes, it does.", "It's fine.": taken, nothing to do
+            self.say(generate.ok())
         else:
             self.say(generate.nothing_asked())
 

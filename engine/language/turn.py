@@ -8,6 +8,7 @@ from typing import NamedTuple
 import msgspec
 
 from engine import world
+from engine.dialogue import rules
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, focused, free_hand, lessons, pronouns, quantified, replies, retries, roles,
                              unknown_words)
@@ -109,11 +110,14 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         judged = self._unknown_verb(refs, semantics)
         if judged is not None:
             return judged
+        semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
         resolution = pronouns.held_instead(self.state, semantics, refs, resolution, self.speaker)
         if resolution.status == "ambiguous":
             refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
+        if resolution.status == "ambiguous":
+            refs, resolution = self._settled_by_owner(refs, resolution)
         if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
             # "stack the blocks": that it cannot stack is the answer, not which block
             self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
@@ -158,7 +162,10 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if nested is not None:
             self.say(nested)
         for semantics in quantified.for_each(resolution):  # "point at every block": once for each
-            self.out.extend(acts.act(self.seq, self.speaker, semantics, self.commands, self._describer(refs)))
+            if self._ruled(refs, semantics):  # a rule kept or lifted, or a request a rule forbids
+                continue
+            self.out.extend(acts.act(self.seq, self.speaker, rules.permitted(semantics), self.commands,
+                                     self._describer(refs)))
         return refs, True
 
     def _entity(self, refs: ReferenceState):

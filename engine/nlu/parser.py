@@ -271,7 +271,7 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
             part = " ".join(k.replace("_", " ") for k in keys)
             return msgspec.structs.replace(r, error=r.error if r.unknown_words and r.error.startswith("I did not") else
                                            f"could not understand '{part}' in '{text.strip()}'")
-        if not _is_act(r.semantics, "INSTRUCT"):
+        if not (_is_act(r.semantics, "INSTRUCT") or _is_act(r.semantics, "SOCIAL")):  # "listen to me and ..."
             part = " ".join(k.replace("_", " ") for k in keys)
             return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{part}' as a command in '{text.strip()}'")
         results.append(r)
