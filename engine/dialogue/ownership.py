@@ -57,6 +57,11 @@ def judged(view, claim: Predicate):
     return Judgement(known == owner, said, f"it is {whose(view, known)}")
 
 
+def untold(view, claim: Predicate) -> str:
+    """'Is the blue block mine?' asked of a thing nobody said whose it is."""
+    return f"Nobody told me whose {view.name(str(claim.args[1]))} is."
+
+
 def owned_candidate(memory, candidates: tuple[str, ...], owner: str) -> str | None:
     """Of the candidates of a question 'which one', the one object the owner owns, if one is."""
     owned = [c for c in candidates if memory_.owner_of(memory, c) == owner]

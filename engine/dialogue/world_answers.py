@@ -284,6 +284,8 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
     if str(claim) in told:
         who = "you" if told[str(claim)] == view.speaker else view.name(told[str(claim)])
         return f"{_capitalised(who)} told me that {judgement.said}; I cannot see it for myself."
+    if ownership.is_ownership(claim):
+        return ownership.untold(view, claim)
     return f"I cannot tell whether {judgement.said}."
 
 

@@ -397,8 +397,8 @@ _SOCIAL = {
     "close": "You are welcome. Tell me when you need me again.",
     "listening": "I am listening.",
     "explaining": "Go ahead, I am listening.",
-    "obeying": "I will do what you ask when I can, and say why when I cannot.",
-    "updating": "I will: I say when I have done each thing you ask, and why when I could not.",
+    "obeying": "I do what you ask when I can, and say why when I cannot.",
+    "updating": "I say when I have done each thing you ask, and why when I could not.",
 }
 
 
