@@ -13,6 +13,7 @@ DIRECTION = "direction"
 SUGGESTION = "suggestion"  # a pending "Do you mean pick up the cup?"
 ALIAS = "alias"  # a pending "I know 'hand' as 'pass'. Shall I learn 'hand' as a new action?"
 YES, NO = "acknowledged", "declined"  # the cores of a yes and a no (lexicon.toml)
+AGREED = "agreed"  # "It's fine.", "Yes, it does.": a yes said as a sentence (engine/language/replies.py)
 PLACEMENT = "placement"  # a pending question for the place of a putObject
 PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate."; engine/nlu/parser.py)
 UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught

@@ -8,7 +8,7 @@ import re
 import msgspec
 
 from engine import world
-from engine.dialogue import followups, unanswerable, unlearned
+from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import acts, corrections, focused, projection
 from engine.language.turn import Heard, Turn
@@ -52,6 +52,9 @@ def decider(commands: frozenset[str]):
         if not parsed.ok or parsed.semantics is None:
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
+            described = descriptions.statement(seq, body.speaker, body.text)
+            if described is not None:  # "a cup is an irregularly round object ...": kept as said
+                return out + described
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)

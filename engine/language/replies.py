@@ -23,6 +23,14 @@ class Replies:
     def reply(self, refs: ReferenceState, parsed, language: projection.Language) -> None:
         content = corrections.correction_first(parsed.semantics.args[2])
         pending = refs.pending
+        if content == Constant(acts.AGREED):  # "It's fine.", "Yes, it does.": a yes to a question, else taken
+            if pending is None:
+                self.record(refs, self.nlu.Resolution("resolved", reason="agreed, nothing asked"))
+                self.say(generate.ok())
+                return
+            content = Constant(acts.YES)
+            parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
+                                                                         parsed.semantics.args[:2] + (content,)))
         if pending is not None and pending.properties == (retries.MISTAKE,) and self.answer_to_mistake(refs, content):
             return  # "What should I do instead?" "The blue one."
         if pending is None and language.last_command and corrections.says_other(content):
@@ -76,8 +84,6 @@ class Replies:
             self.say(resolution.question)
         elif resolution.status == "failed":
             self.say(generate.not_resolved(resolution.reason))
-        elif isinstance(core, Constant) and core.name == acts.YES:  # "Yes, it does.", "It's fine.": taken, nothing to do
-            self.say(generate.ok())
         else:
             self.say(generate.nothing_asked())
 
