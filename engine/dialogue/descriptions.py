@@ -17,6 +17,9 @@ import re
 
 from engine.wording import generate
 from schemas import events
+from schemas.terms import Predicate, Term, conjuncts
+
+_VAGUE = frozenset({"object", "thing", "item", "something"})
 
 _COPULAS = ("is", "are")
 _ARTICLES = frozenset({"a", "an", "the", "this", "that", "some"})
@@ -68,21 +71,66 @@ def statement(seq: int, speaker: str, text: str) -> list | None:
     if generic:
         kept = [w for w in predicate if w not in _FILLING and _usable(w)]
         left = [w for w in predicate if w not in _FILLING and not _usable(w)]
-        if not kept and not left:
-            return None
-        kind = " ".join(kind_words)
-        said_kind = f"{subject[0]} {kind} is" if subject[0] in ("a", "an") else f"{kind} are"
-        if not kept:
-            reply = f"I noted what you said of {kind}, but I cannot see {_quoted(left)} for myself."
-        else:
-            reply = f"I take it that {said_kind} {generate.noun_phrase(tuple(_ordered(kept)), 'a')}" + (
-                f", leaving out {_quoted(left)}, which I cannot see." if left else ".")
-        claim = f"describes({_atom(kind_words)},{_atom(kept)})"
-    else:
-        said = " ".join(words)
-        reply = f"I take your word that {said}; I cannot see that for myself."
-        claim = f"told({_atom(kind_words)},{_atom(w for w in predicate if w not in _ARTICLES)})"
+        return kind_described(seq, speaker, subject[0] if subject[0] in ("a", "an") else "", kind_words, kept, left)
+    reply = f"I take your word that {' '.join(words)}; I cannot see that for myself."
+    claim = f"told({_atom(kind_words)},{_atom(w for w in predicate if w not in _ARTICLES)})"
     return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
+
+
+def kind_described(seq: int, speaker: str, article: str, kind_words: list[str], kept: list[str],
+                   left: list[str]) -> list | None:
+    """'A cup is a blue object' (the article, "" for a bare plural): kept as what was said of the
+    kind, with what it cannot use left out and said."""
+    from engine.wording.said import say
+
+    if not kept and not left:
+        return None
+    kind = " ".join(kind_words)
+    said_kind = f"{article} {kind} is" if article else f"{kind} are"
+    if not kept:
+        reply = f"I noted what you said of {kind}, but I cannot see {_quoted(left)} for myself."
+    else:
+        reply = f"I take it that {said_kind} {generate.noun_phrase(tuple(_ordered(kept)), 'a')}" + (
+            f", leaving out {_quoted(left)}, which I cannot see." if left else ".")
+    claim = f"describes({_atom(kind_words)},{_atom(kept)})"
+    return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
+
+
+def generic(seq: int, speaker: str, semantics: Term, text: str, ignored: tuple[str, ...]) -> list | None:
+    """'A mug is a white object' as the parser reads it, claim(object(X) ∧ white(X)) ∧ mug(X) ∧
+    indefinite(X): a definition of a kind (what is said of "a mug" is a kind of thing), kept as a
+    description, not a claim about one mug in sight. None for any other statement."""
+    if not (isinstance(semantics, Predicate) and semantics.name == "STATEMENT" and semantics.arity == 3):
+        return None
+    claim, *said = conjuncts(semantics.args[2])
+    if not (isinstance(claim, Predicate) and claim.name == "claim" and claim.arity == 1):
+        return None
+    inner = conjuncts(claim.args[0])
+    x = inner[0].args[0] if isinstance(inner[0], Predicate) and inner[0].arity == 1 else None
+    if x is None or any(not (isinstance(p, Predicate) and p.arity == 1 and p.args[0] == x) for p in inner):
+        return None
+    marks = {p.name for p in said if isinstance(p, Predicate) and p.arity == 1 and p.args[0] == x}
+    kinds = [p.name for p in said if isinstance(p, Predicate) and p.arity == 1 and p.args[0] == x
+             and p.name not in ("indefinite", "plural", "definite", "activated", "familiar", "inFocus")]
+    if "indefinite" not in marks or not kinds or not any(world_kind(p.name) for p in inner):
+        return None
+    names = [p.name for p in inner]
+    kept = [n for n in names if _usable(n)]
+    left = [n for n in names if not _usable(n)] + [w for w in ignored if w not in _FILLING]
+    first = _words(text)[:1]
+    return kind_described(seq, speaker, first[0] if first and first[0] in ("a", "an") else "a",
+                          kinds[0].split("_"), kept, left)
+
+
+def world_kind(name: str) -> bool:
+    """A noun of a kind of thing (not a colour or a size): what makes 'is a ...' a definition."""
+    return name not in generate.COLOURS and (name in _VAGUE or _known(name))
+
+
+def _known(word: str) -> bool:
+    from engine.dialogue import world_answers
+
+    return world_answers.known_kind(word)
 
 
 def _ordered(kept: list[str]) -> list[str]:
