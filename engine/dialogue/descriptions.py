@@ -92,7 +92,7 @@ def kind_described(seq: int, speaker: str, article: str, kind_words: list[str], 
     else:
         reply = f"I take it that {said_kind} {generate.noun_phrase(tuple(_ordered(kept)), 'a')}" + (
             f", leaving out {_quoted(left)}, which I cannot see." if left else ".")
-    claim = f"describes({_atom(kind_words)},{_atom(kept)})"
+    claim = f"describes({_atom(kind_words)},{_atom(_ordered(kept)) if kept else 'said'})"
     return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
 
 
