@@ -55,6 +55,8 @@ def judge(view, claim: Term) -> Judgement | None:
         return _negated(view, claim.args[0])
     if ownership.is_ownership(claim):
         return ownership.judged(view, claim)
+    if claim.name == HELD and len(args) == 2:
+        return _held(view, args[0], args[1])
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None
@@ -139,6 +141,21 @@ def _holding(view, agent: str, value: str) -> Judgement | None:
         return Judgement(False, said, f"nobody is holding {view.name(value)}")
     other, other_be = _subject(view, holder)
     return Judgement(False, said, f"{other} {other_be} holding it")
+
+
+HELD = "held"  # held(<agent>,X): the agent held X at some time (the robot: from what it asked the world to do)
+
+
+def _held(view, agent: str, value: str) -> Judgement | None:
+    """'You had the blue cup in your hand': whether the robot grasped it before, or holds it now."""
+    oid = view.entity(value)
+    if oid is None or agent != "self":
+        return None
+    said = f"I have held {view.name(oid)}"
+    if view.holder(oid) == view.robot:
+        return Judgement(True, f"I am holding {view.name(oid)}")
+    grasped = any(d.name == "graspObject" and oid in d.args and d.actor in ("self", view.robot) for d in view.memory.done)
+    return Judgement(grasped, said, "" if grasped else f"I have not held {view.name(oid)}")
 
 
 def _bodies(view):

@@ -4,7 +4,7 @@ robot does not know, an argument not said (the question to ask for it)."""
 from __future__ import annotations
 
 from engine import world
-from engine.dialogue import ownership, rules
+from engine.dialogue import descriptions, ownership, perception, rules
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
 from engine.language import acts, known
@@ -43,6 +43,21 @@ class Checks:
         if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
             return True
         return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
+
+    def _told_as_a_whole(self, refs: ReferenceState, semantics: Term) -> bool:
+        """A statement taken before its references are resolved: a kind defined ("a mug is a white
+        object": what a kind is, not a claim about one in sight), or what the person saw or counted
+        ("I counted two blocks": checked against all it sees, not one block)."""
+        reported = perception.report(semantics, self.speaker)
+        if reported is not None:
+            told = perception.checked(self.seq, self.speaker, *reported, self.state[world.NAME].objects)
+        else:
+            told = descriptions.generic(self.seq, self.speaker, semantics, self.heard.text, self.heard.ignored)
+        if told is None:
+            return False
+        self.record(refs, self.nlu.Resolution("resolved", semantics=semantics, reason="told as a whole"))
+        self.out.extend(told)
+        return True
 
     def _settled_by_owner(self, refs: ReferenceState, resolution):
         """'Give me my cup' with two cups in sight: the one the person said is theirs, when one is."""

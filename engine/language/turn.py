@@ -8,7 +8,7 @@ from typing import NamedTuple
 import msgspec
 
 from engine import world
-from engine.dialogue import descriptions, rules
+from engine.dialogue import rules
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, focused, free_hand, lessons, pronouns, quantified, replies, retries, roles,
                              unknown_words)
@@ -111,10 +111,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if judged is not None:
             return judged
         semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
-        described = descriptions.generic(self.seq, self.speaker, semantics, self.heard.text, self.heard.ignored)
-        if described is not None:  # "a mug is a white object": what a kind is, not a claim about one in sight
-            self.record(refs, self.nlu.Resolution("resolved", semantics=semantics, reason="a kind described"))
-            self.out.extend(described)
+        if self._told_as_a_whole(refs, semantics):  # "a mug is a white object", "I counted two blocks"
             return refs, True
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
