@@ -24,7 +24,8 @@ _VAGUE = frozenset({"object", "thing", "item", "something"})
 _COPULAS = ("is", "are")
 _ARTICLES = frozenset({"a", "an", "the", "this", "that", "some"})
 _CLAUSES = frozenset({"that", "if", "when", "then", "until", "because", "so", "which", "who", "where", "while",
-                      "and", "but", "or", "is", "are", "not", "you", "i", "me", "do", "does", "can", "will"})
+                      "and", "but", "or", "is", "are", "not", "you", "i", "me", "do", "does", "can", "will", "what",
+                      "how", "why", "ask", "tell", "say", "there", "it", "they"})
 _FILLING = frozenset({"a", "an", "the", "with", "of", "in", "and", "very", "quite", "kind", "sort", "type", "one",
                       "color", "colour", "shape", "thing"})  # words of a description that name no property
 _MAX_WORDS = 14
@@ -59,6 +60,8 @@ def statement(seq: int, speaker: str, text: str) -> list | None:
     belief about something unknown; None for any other sentence."""
     from engine.wording.said import say
 
+    if text.rstrip().endswith("?"):
+        return None  # a question, not a statement
     words = _words(text)
     split = _split(words)
     if split is None:

@@ -222,7 +222,22 @@ def _property(view, value: str, word: str) -> Judgement | None:
         return Judgement(True, f"{view.name(value)} is {generate.noun_phrase((word,), 'a')}")
     if word in SIZE_WORDS or word in TALL_WORDS:
         return _size(view, oid, value, word, said)
+    if word in SUPPORT_WORDS:
+        return _supported(view, oid, said)
     return Judgement(None, said)
+
+
+SUPPORT_WORDS = frozenset({"supported", "held up", "resting"})
+
+
+def _supported(view, oid: str, said: str) -> Judgement:
+    """'Is it supported?': by a hand that holds it, by what it rests on, or by the table."""
+    holder = view.holder(oid)
+    if holder is not None:
+        who, be = _subject(view, holder)
+        return Judgement(True, f"{who} {be} holding it")
+    under = [k for k in sorted(view.world.objects) if k != oid and relation_holds(view, placing.ON, oid, k)]
+    return Judgement(True, f"it is on {view.name(under[0])}" if under else "the table holds it up")
 
 
 def _size(view, oid: str, value: str, word: str, said: str) -> Judgement:
