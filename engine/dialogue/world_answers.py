@@ -15,6 +15,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from common.term_syntax import try_parse_term
+from engine.dialogue import ownership
 from engine.goals import placing
 from engine.wording import generate
 from engine.wording.said import say
@@ -52,6 +53,10 @@ def judge(view, claim: Term) -> Judgement | None:
         return _holding(view, args[0], args[1])
     if claim.name == NEGATED and len(args) == 1:
         return _negated(view, claim.args[0])
+    if ownership.is_ownership(claim):
+        return ownership.judged(view, claim)
+    if claim.name == HELD and len(args) == 2:
+        return _held(view, args[0], args[1])
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None
@@ -138,6 +143,21 @@ def _holding(view, agent: str, value: str) -> Judgement | None:
     return Judgement(False, said, f"{other} {other_be} holding it")
 
 
+HELD = "held"  # held(<agent>,X): the agent held X at some time (the robot: from what it asked the world to do)
+
+
+def _held(view, agent: str, value: str) -> Judgement | None:
+    """'You had the blue cup in your hand': whether the robot grasped it before, or holds it now."""
+    oid = view.entity(value)
+    if oid is None or agent != "self":
+        return None
+    said = f"I have held {view.name(oid)}"
+    if view.holder(oid) == view.robot:
+        return Judgement(True, f"I am holding {view.name(oid)}")
+    grasped = any(d.name == "graspObject" and oid in d.args and d.actor in ("self", view.robot) for d in view.memory.done)
+    return Judgement(grasped, said, "" if grasped else f"I have not held {view.name(oid)}")
+
+
 def _bodies(view):
     return placing.bodies(view.world.objects, view.world.agents, view.robot)
 
@@ -202,7 +222,22 @@ def _property(view, value: str, word: str) -> Judgement | None:
         return Judgement(True, f"{view.name(value)} is {generate.noun_phrase((word,), 'a')}")
     if word in SIZE_WORDS or word in TALL_WORDS:
         return _size(view, oid, value, word, said)
+    if word in SUPPORT_WORDS:
+        return _supported(view, oid, said)
     return Judgement(None, said)
+
+
+SUPPORT_WORDS = frozenset({"supported", "held up", "resting"})
+
+
+def _supported(view, oid: str, said: str) -> Judgement:
+    """'Is it supported?': by a hand that holds it, by what it rests on, or by the table."""
+    holder = view.holder(oid)
+    if holder is not None:
+        who, be = _subject(view, holder)
+        return Judgement(True, f"{who} {be} holding it")
+    under = [k for k in sorted(view.world.objects) if k != oid and relation_holds(view, placing.ON, oid, k)]
+    return Judgement(True, f"it is on {view.name(under[0])}" if under else "the table holds it up")
 
 
 def _size(view, oid: str, value: str, word: str, said: str) -> Judgement:
@@ -281,6 +316,8 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
     if str(claim) in told:
         who = "you" if told[str(claim)] == view.speaker else view.name(told[str(claim)])
         return f"{_capitalised(who)} told me that {judgement.said}; I cannot see it for myself."
+    if ownership.is_ownership(claim):
+        return ownership.untold(view, claim)
     return f"I cannot tell whether {judgement.said}."
 
 
@@ -333,6 +370,8 @@ def claim_judged(view, seq: int, command: str) -> list:
 
     term = try_parse_term(command)
     claim = term.args[0] if isinstance(term, Predicate) and term.name == CLAIM and term.arity == 1 else term
+    if ownership.is_ownership(claim):  # whose a thing is: kept as told, never checked
+        return ownership.told(view, seq, claim)
     told = {c.claim: c.speaker for c in view.memory.told}
     judged, reply, instead = statement_reply(view, claim, told)
     return [events.ClaimJudged(cause=seq, speaker=view.speaker, claim=str(claim), judged=judged, seen=instead),

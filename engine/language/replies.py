@@ -24,6 +24,14 @@ class Replies:
     def reply(self, refs: ReferenceState, parsed, language: projection.Language) -> None:
         content = corrections.correction_first(parsed.semantics.args[2])
         pending = refs.pending
+        if content == Constant(acts.AGREED):  # "It's fine.", "Yes, it does.": a yes to a question, else taken
+            if pending is None:
+                self.record(refs, self.nlu.Resolution("resolved", reason="agreed, nothing asked"))
+                self.say(generate.ok())
+                return
+            content = Constant(acts.YES)
+            parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
+                                                                         parsed.semantics.args[:2] + (content,)))
         if pending is not None and pending.properties == (retries.MISTAKE,) and self.answer_to_mistake(refs, content):
             return  # "What should I do instead?" "The blue one."
         if pending is None and language.last_command and corrections.says_other(content):
