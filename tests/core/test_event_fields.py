@@ -73,6 +73,9 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "context_done": "goal context",
     "carrying_done": "goal done",
     "carrying_abandoned": "goal context reason",
+    "rule_kept": "speaker action args said",  # a forbidden action's name and argument values, as action_requested's
+    "rule_lifted": "speaker said",
+    "owner_told": "speaker owner objects",
     "context_checked": "goal context attention",
     "context_preempted": "goal context step attention next_goal",
     "word_judged": "word action command",  # `command`: the utterance reworded, in words
