@@ -74,10 +74,15 @@ class Lexicon:
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
     vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
+    _categories: dict[str, object] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
 
     def category(self, text: str) -> object:
-        """Parse a category string against the lexicon's primitives."""
-        cat, _ = augParseCategory(text, set(self.settings.primitives), {})
+        """Parse a category string against the lexicon's primitives (once for each string: NLTK
+        reads one in a fraction of a millisecond, through its regex guard)."""
+        cat = self._categories.get(text)
+        if cat is None:
+            cat, _ = augParseCategory(text, set(self.settings.primitives), {})
+            self._categories[text] = cat
         return cat
 
     def add(self, words: str, category: object, semantics: Expression | str, tail: str | None = None,
@@ -167,7 +172,7 @@ def _frame_tokens(lexicon: Lexicon, word: str, verb_position: bool = True) -> tu
         cat, sem = lexicon.frames[frame]
         tokens.append(Token(word, cat, sem.replace(Variable(ACTION), name)))
     if s.unknown_word_noun and (not kinds or dictionary.NOUN in kinds):
-        noun_sem = Expression.fromstring(f"\\x.{NOUN}(x)").replace(Variable(NOUN), name)
+        noun_sem = _NOUN_SEMANTICS.replace(Variable(NOUN), name)
         tokens.append(Token(word, lexicon.category("N"), noun_sem))
     result = tuple(tokens)
     if len(_FRAME_CACHE) > 4096:
@@ -194,6 +199,7 @@ _LEFT_OUT_CATEGORIES = frozenset({"(N/N)", "((S\\NP)\\(S\\NP))", "((S\\NP)/(S\\N
 
 
 _FRAME_CACHE: dict[tuple[int, str, bool], tuple[Token, ...]] = {}
+_NOUN_SEMANTICS = Expression.fromstring(f"\\x.{NOUN}(x)")  # an unknown noun's, its name put in for NOUN
 
 
 def _settings(raw: dict) -> Settings:

@@ -166,10 +166,9 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     for word in toks.speaker_mentions:
         extra[word] = [Token(word, lexicon.category("NP"), _SPEAKER_NP)]
     for word, agent in toks.agent_mentions.items():
-        extra[word] = [Token(word, lexicon.category("NP"), Expression.fromstring(rf"\P.P({agent})"))]
+        extra[word] = [Token(word, lexicon.category("NP"), _agent_np(agent))]
         if effort.tier:  # "Ada will give you the cup": what another agent does, said by the speaker
-            extra[word].append(Token(word, lexicon.category("S/(S\\NP)"),
-                                     Expression.fromstring(rf"\V.STATEMENT(SPEAKER,self,V({agent}))")))
+            extra[word].append(Token(word, lexicon.category("S/(S\\NP)"), _agent_statement(agent)))
     if toks.task:
         extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
     segments = _segments(toks.keys, lexicon.settings.conjunctions)
@@ -192,6 +191,17 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         if commas.ok and not commas.inferred_verbs:
             return commas
     return result
+
+
+@functools.lru_cache(maxsize=256)
+def _agent_np(agent: str) -> Expression:
+    """A named agent as a noun phrase (read once for each agent: NLTK reads an expression slowly)."""
+    return Expression.fromstring(rf"\P.P({agent})")
+
+
+@functools.lru_cache(maxsize=256)
+def _agent_statement(agent: str) -> Expression:
+    return Expression.fromstring(rf"\V.STATEMENT(SPEAKER,self,V({agent}))")
 
 
 def _in_verb_position(lexicon: Lexicon, keys: list[str]) -> set[str]:
