@@ -53,7 +53,7 @@ def decider(commands: frozenset[str]):
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
-            if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, out):
+            if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             if cannot is None and _asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -96,12 +96,13 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name:
 
 
 def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
-                        out: list) -> bool:
+                        parsed, out: list) -> bool:
     """'Pick up the blue block that is in between ...' (no parse, but 'pick up the blue block'
     understood): done with the one in sight, or asked which (`focused.set_aside_modifier`)."""
     turn = Turn(nlu, state, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 1)
-    return focused.set_aside_modifier(turn, _with_percepts(nlu, state[projection.NAME].refs, state), body.text)
+    return focused.set_aside_modifier(turn, _with_percepts(nlu, state[projection.NAME].refs, state), body.text,
+                                      tuple(parsed.unknown_words))
 
 
 def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

@@ -46,13 +46,14 @@ def taken_without(turn, refs, resolution) -> str | None:
 # are understood, the words after them are not. The command is not failed: the one thing of that
 # kind in sight is taken, and the words left out said; several are asked about, naming them and
 # the words not understood.
-MODIFIER_CUTS = 4  # the prefixes tried (the longest first): a bound on the parses a failure costs
+MODIFIER_CUTS = 1  # the openings tried, the shortest first: a bound on the parses a failure costs
 
 
-def set_aside_modifier(turn, refs, text: str) -> bool:
+def set_aside_modifier(turn, refs, text: str, unknown: tuple[str, ...] = ()) -> bool:
     """Done or asked, when `text` is a command whose object's description ends in words not
-    understood; False (nothing said) otherwise."""
-    split = _command_and_modifier(turn, text)
+    understood (`unknown`: the words the lexicon lacks, which the command cannot hold); False
+    (nothing said) otherwise."""
+    split = _command_and_modifier(turn, text, {w.lower() for w in unknown})
     if split is None:
         return False
     parsed, modifier = split
@@ -78,18 +79,17 @@ def _hypothesised(refs, resolution) -> bool:
     return bool(resolution.hypothesised) or not set(resolution.bindings.values()) <= seen | {"self"}
 
 
-def _command_and_modifier(turn, text: str):
-    """(the parse of the longest opening that is a command on a noun, the words after it), or None."""
+def _command_and_modifier(turn, text: str, unknown: set[str]):
+    """(the parse of the shortest opening that is a command on a noun, the words after it), or None.
+    The opening ends before the first word the lexicon lacks, and before a word that opens a
+    modifier ("that", "with", "in" ...)."""
     said = text.strip().rstrip(".!?").split()
     if any(w[-1] in ".!?;" for w in said) or _another_command(said):
         return None  # the words after it may be a sentence or a command of their own, not a modifier
-    tried = 0
-    for cut in range(len(said) - 1, 1, -1):
-        if not _ends_in_a_noun(said[cut - 1]):
-            continue
-        tried += 1
-        if tried > MODIFIER_CUTS:
-            return None
+    known = next((i for i, w in enumerate(said) if w.strip(",").lower() in unknown), len(said))
+    cuts = [cut for cut in range(min(known, len(said) - 2), 1, -1)  # a modifier is two words at least
+            if _ends_in_a_noun(said[cut - 1]) and _opens_a_modifier(said[cut])]
+    for cut in cuts[-MODIFIER_CUTS:][::-1]:  # the head alone first: it parses as said, at the cost of one parse
         head = " ".join(said[:cut]).rstrip(",")
         parsed = turn.nlu.parse(head, turn.speaker, turn.heard.robot_name, turn.heard.agents)
         if (parsed.ok and not parsed.parts and not parsed.inferred_verbs and not parsed.unknown_words
@@ -107,6 +107,20 @@ def _another_command(said: list[str]) -> bool:
     ws = [w.strip(",").lower() for w in said]
     return "then" in ws or any(w == "and" and (ws[i + 1] in lexicon.verb_words or dictionary.is_verb(ws[i + 1]))
                                for i, w in enumerate(ws[:-1]))
+
+
+# The words a noun's modifier begins with: a relative word, a preposition, a participle's
+# adverb, a comma, or the subject of a relative clause ("the cup my sister left"); never "the":
+# a noun phrase after a noun phrase is another thing ("grab the knife the cup").
+MODIFIER_OPENERS = frozenset({"that", "which", "who", "whose", "that's", "with", "without", "in", "on", "at", "to",
+                              "near", "by", "of", "from", "between", "behind", "under", "above", "below", "beside",
+                              "next", "closest", "nearest", "furthest", "farthest", "touching", "directly", "just",
+                              "right", "left", "immediately", "sitting", "lying", "standing", "my", "your", "his",
+                              "her", "our", "their", "you", "i", "we", "he", "she", "they"})
+
+
+def _opens_a_modifier(word: str) -> bool:
+    return word.endswith(",") or word.lower() in MODIFIER_OPENERS
 
 
 def _ends_in_a_noun(word: str) -> bool:
