@@ -71,7 +71,7 @@ def learned_scripts(state) -> tuple[str, ...]:
     from engine.goals import projection
     from schemas.scripts import to_text
 
-    goals: projection.Goals = state[projection.NAME]
+    goals: projection.Goals = state.goals
     return tuple(to_text(s) for _, s in sorted(goals.scripts.items()))
 
 

@@ -164,7 +164,7 @@ class Engine:
             key = base
         if self.source_policy is not None:
             why = self.source_policy.check(record.kind, record.source, identity, record,
-                                           self._state[intake.NAME].sources, self._waiting)
+                                           self._state.intake.sources, self._waiting)
             if why is not None:
                 return _REFUSE, record, why
         return self._check_input(record, key, kind)
@@ -179,7 +179,7 @@ class Engine:
         bad = self.names.first_bad_name(record)
         if bad is not None:
             return _REFUSE, record, f"the name {bad[:64]!r} has characters other than letters, digits and _ . - ?"
-        folded = self._state[intake.NAME]
+        folded = self._state.intake
         verdict = intake.classify(folded.sources, record.source, record.input_id,
                                   self.settings.limits, self._waiting, record.id_space)
         if verdict.status == intake.DUPLICATE:
@@ -210,7 +210,7 @@ class Engine:
     def _stamp(self, record: inputs.Input, payload: bytes) -> Entry:
         """An accepted input's entry: the next sequence number, and its time, or the engine's
         clock if that is later (time never runs back in the journal)."""
-        clock = self._waiting_clock if self._unfolded else self._state[intake.NAME].clock_ns
+        clock = self._waiting_clock if self._unfolded else self._state.intake.clock_ns
         time_ns = record.time_ns if record.time_ns > clock else clock
         return Entry(self.next_seq, time_ns, record, payload or codec.encode(record))
 
@@ -225,7 +225,7 @@ class Engine:
         source = record.source
         mark = self._waiting.get(source)
         if mark is None:
-            mark = self._state[intake.NAME].sources.get(source)
+            mark = self._state.intake.sources.get(source)
         # as intake's fold of the input will make it (a later input's intake fold is `_taken`)
         self._waiting[source] = intake.taken(mark, record.input_id, record.id_space)
         self._waiting_world = intake.world_time(self._waiting_world, record)
@@ -315,7 +315,7 @@ class Engine:
                 hint: bool = True) -> Outcome:
         source = record.source if record is not None else _source_hint(payload, decode=hint)
         event = events.InputRejected(cause=0, source=source, key=key, reason=reason, preview=_preview(payload))
-        entry = self._append(self.state[intake.NAME].clock_ns, event)
+        entry = self._append(self.state.intake.clock_ns, event)
         ack = (inputs.Ack(record.source, record.input_id, 0, False, reason, epoch=self._space_of(record))
                if record is not None else None)
         return Outcome(ack, [entry])
@@ -323,7 +323,7 @@ class Engine:
     def _space_of(self, record: inputs.Input) -> int:
         """The id space `record`'s source counts in now (after taking it, when it was taken):
         its mark's epoch, or the record's own when the source has no mark yet."""
-        mark = self._waiting.get(record.source) or self._state[intake.NAME].sources.get(record.source)
+        mark = self._waiting.get(record.source) or self._state.intake.sources.get(record.source)
         return record.id_space if mark is None else mark.epoch
 
 

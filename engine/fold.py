@@ -63,7 +63,8 @@ class State(msgspec.Struct, frozen=True, kw_only=True, gc=False):
     next_seq: int = 0  # in the state a decider gets: the seq its first event will be journaled at
 
     def __getitem__(self, name: str) -> Any:
-        """A subsystem's value by its name: `state[world.NAME]` is `state.world`."""
+        """A subsystem's value by its name (`state["world"]` is `state.world`), for code that takes a
+        subsystem by name; the engine's own code reads the typed fields."""
         return getattr(self, name)
 
     def get(self, name: str, default: Any = None) -> Any:

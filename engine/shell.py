@@ -244,7 +244,7 @@ class EngineShell:
                     _log.warning("rejected input on %s from %r: %s%s", r.key or "?", r.source, r.reason, more)
 
     def _left_input(self, adapter: object) -> inputs.Input:
-        mark = self.engine.state[intake.NAME].sources.get(ENGINE_SOURCE)
+        mark = self.engine.state.intake.sources.get(ENGINE_SOURCE)
         next_id = (mark.high if mark else 0) + 1
         return inputs.Input(source=ENGINE_SOURCE, input_id=next_id, body=inputs.AdapterLeft(adapter=str(adapter)))
 
@@ -281,7 +281,7 @@ class EngineShell:
         return self._worlds()  # speech, or a cancellation of a request no longer remembered
 
     def _worlds(self) -> tuple[str, ...]:
-        return tuple(a for a in sorted(self.engine.state[world.NAME].adapters) if keys.is_key_chunk(a))
+        return tuple(a for a in sorted(self.engine.state.world.adapters) if keys.is_key_chunk(a))
 
     def _remember_request(self, record) -> None:
         self._requested[record.request_id] = record.adapter

@@ -104,19 +104,19 @@ def _advertised(world: World, name: str) -> tuple[tuple[str, ...], tuple[str, ..
 
 
 def _joined(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-    primitives, observers = _advertised(state[NAME], record.body.adapter)
+    primitives, observers = _advertised(state.world, record.body.adapter)
     return [events.AdapterJoined(cause=seq, adapter=record.body.adapter, primitives=primitives, observers=observers)]
 
 
 def _withdrawn(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-    primitives, observers = _advertised(state[NAME], record.body.adapter)
+    primitives, observers = _advertised(state.world, record.body.adapter)
     return [events.AdapterWithdrawn(cause=seq, adapter=record.body.adapter, primitives=primitives, observers=observers)]
 
 
 def _observed(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     """Beliefs follow the world: a believed fact of a predicate the world reported on, over
     things it reported on, that it no longer sees is retracted; what it sees is believed."""
-    return belief_changes(state[NAME], record.body, seq)
+    return belief_changes(state.world, record.body, seq)
 
 
 def belief_changes(world: World, report: inputs.Observed, seq: int) -> list:

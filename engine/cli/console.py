@@ -330,7 +330,7 @@ def actions_text(live: LiveSession) -> str:
     from engine.goals import manager
     from engine.goals.scripts import to_text
 
-    scripts = live.state[manager.NAME].scripts
+    scripts = live.state.goals.scripts
     if not scripts:
         return "no actions learned yet"
     return "\n".join(["actions learned:"] + ["  " + to_text(scripts[name]).replace("\n", "\n  ") for name in sorted(scripts)])
@@ -343,7 +343,7 @@ def objects_text(live: LiveSession) -> str:
     from engine import world
     from engine.cli.holding import holders
 
-    held_by = holders(live.state[world.NAME])
+    held_by = holders(live.state.world)
     out = ["objects seen (id: what, where, held by):"]
     for oid in sorted(objects):
         o = objects[oid]
@@ -360,7 +360,7 @@ def state_text(live: LiveSession) -> str:
 
     if not live.objects():
         return "no objects seen yet"
-    return "\n".join(relations_view.lines(relations_view.live_view(live.state[world.NAME])))
+    return "\n".join(relations_view.lines(relations_view.live_view(live.state.world)))
 
 
 def words_text(words: Iterable[str], width: int = 88) -> str:

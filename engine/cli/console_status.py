@@ -50,25 +50,25 @@ class LiveSession:
     def learned_actions(self) -> list[str]:
         from engine.goals import manager
 
-        return sorted(self.state[manager.NAME].scripts)
+        return sorted(self.state.goals.scripts)
 
     def objects(self) -> dict[str, inputs.ObjectPercept]:
         from engine import world
 
-        return dict(self.state[world.NAME].objects)
+        return dict(self.state.world.objects)
 
     def agents(self) -> dict[str, inputs.AgentPercept]:
         from engine import world
 
-        return dict(self.state[world.NAME].agents)
+        return dict(self.state.world.agents)
 
     def grounded(self, name: str) -> str:
         """The object a reference id ("object_1") was resolved to, or the name itself."""
         from engine import language
         from engine.goals import manager
 
-        found = language.groundings(self.state[language.NAME]).get(name)
-        return found or self.state[manager.NAME].groundings.get(name, name)
+        found = language.groundings(self.state.language).get(name)
+        return found or self.state.goals.groundings.get(name, name)
 
     def describe(self, name: str) -> str:
         """An id as the robot would say it to the person: 'you', 'me', 'Ada', 'the blue cup'."""

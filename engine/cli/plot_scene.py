@@ -221,7 +221,7 @@ def worlds_at(entries, metadata: Mapping[str, str], seqs: Sequence[int]) -> list
             chunk.append((entries[i].seq, entries[i].time_ns, entries[i].record))
             i += 1
         state = registry.fold(state, chunk)
-        found[seq] = state[world.NAME]
+        found[seq] = state.world
     return [found[s] for s in seqs]
 
 
@@ -230,7 +230,7 @@ def scene_at(entries, metadata: Mapping[str, str], at: int | None):
     from engine.cli.reading import tracked
 
     state = app.fold_entries(app.settings_from_metadata(dict(metadata)), tracked(entries, "folding"), at)
-    return state[world.NAME]
+    return state.world
 
 
 def strip_seqs(entries, count: int) -> list[int]:

@@ -532,7 +532,7 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
     except RecursionError:
         print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
         return 0
-    mark = engine.state["intake"].sources.get("engine")
+    mark = engine.state.intake.sources.get("engine")
     engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
     engine.journal.flush()
     return len(scripts)

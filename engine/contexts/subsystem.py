@@ -454,14 +454,14 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
 def _decide_tutor(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     body: inputs.TutorCommand = record.body
     try:
-        return _command(state[NAME], seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
+        return _command(state.contexts, seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
     except ValueError as err:  # a Refusal, or a command the learning state cannot take: said, never raised
         return [say(seq, str(err), record.source)]
 
 
 def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> list:
     """One read-out of the RFID reader: where the robot is, what it read, and the network's activation."""
-    value: Contexts = state[NAME]
+    value: Contexts = state.contexts
     body: inputs.Percepts = record.body
     tags = semantic_network().tags
     tagged = sorted((o for o in body.objects if o.id in tags), key=lambda o: o.id)
@@ -563,7 +563,7 @@ def _decide_understood(state, seq: int, time_ns: int, event: events.CommandUnder
     request = _pursued(event)
     if request is None:
         return []
-    return select_explicit(state[NAME], seq, time_ns, request, event.speaker, state)
+    return select_explicit(state.contexts, seq, time_ns, request, event.speaker, state)
 
 
 def _who(value: Contexts) -> str:
@@ -573,7 +573,7 @@ def _who(value: Contexts) -> str:
 
 def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
     """A goal-manager goal ended: a tele-operation's (a failure is said), or the carrying out's next step."""
-    value: Contexts = state[NAME]
+    value: Contexts = state.contexts
     ok = isinstance(event, events.GoalSucceeded)
     ended = value.teleop_ended
     if ended is not None and ended[0] == event.goal_id:
@@ -634,7 +634,7 @@ def _mentions_holding(event: events.FactsChanged) -> bool:
 
 def _decide_facts(state, seq: int, time_ns: int, event: events.FactsChanged) -> list:
     """What the simulation observed of the gripper: holding(<robot>, X) added or removed."""
-    value: Contexts = state[NAME]
+    value: Contexts = state.contexts
     robot = _robot(state)
     holding = value.holding
     for fact in event.removed:  # things the network does not know (a knife on a table) are not its business

@@ -161,7 +161,7 @@ def _last_goal(state, speaker: str) -> tuple[int, str]:
 def _held_reference(state, refs) -> str | None:
     """The reference id of the one object the robot holds, if one names it."""
     robot = state.settings.robot
-    held = world.held_by(state[world.NAME], robot)
+    held = world.held_by(state.world, robot)
     if len(held) != 1:
         return None
     return next((e.ref_id for e in refs.entities if e.percept == held[0]), None)

@@ -25,8 +25,8 @@ def _is_question(event: events.CommandUnderstood) -> bool:
 
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
-    view = answers.View(state[world.NAME], state["goals"], state["language"], event.speaker,
-                        state.settings.robot, state.settings.robot_name, state[NAME])
+    view = answers.View(state.world, state.goals, state.language, event.speaker,
+                        state.settings.robot, state.settings.robot_name, state.dialogue)
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, str(event.command))
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught

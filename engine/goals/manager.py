@@ -36,7 +36,7 @@ DROPPED = "not done: a command before it in the same utterance failed"  # the re
 
 # --- the context the interpreter reads -----------------------------------------------------
 def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) -> Context:
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     settings = state.settings
     robot = settings.robot
     refs = state.language.refs  # the discourse memory: what each reference id is bound to and was said as
@@ -133,7 +133,7 @@ def _which_question(w: world.World, words: tuple[str, ...], candidates: tuple[st
 def _written_constant(state, goals: Goals) -> Callable[[str], str]:
     """How a learned step keeps a constant: a reference id or a world object id as the
     object's description (it means the same in another session), anything else as it is."""
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     refs = state.language.refs
     known = {**refs.groundings(), **goals.groundings}
     described = refs.descriptions()
@@ -159,7 +159,7 @@ class _Decision:
     interpreter grounds on the way (`new_groundings`) are journaled before everything else."""
 
     def __init__(self, state, seq: int, time_ns: int) -> None:
-        goals: Goals = state[NAME]
+        goals: Goals = state.goals
         self.seq = seq
         self._emitter = fold.Emitter.deciding(state, NAME, projection.FOLDS, time_ns)
         self._before = (goals.active, goals.queued, goals.next_request)
@@ -218,7 +218,7 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
     """Ask which object a step means, recorded as the top-level question is: a pending question
     in the discourse memory (`references_resolved`), so the answer is understood the same way
     and comes back as `answerStep(<reference id>)`."""
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     value = interpreter.asked_about(active)
     words = _kind_words(state, value)
     refs = state.language.refs
@@ -255,7 +255,7 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
 
 
 def _agents(state) -> frozenset[str]:
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     return frozenset(w.agents) | {state.settings.robot}
 
 
@@ -265,7 +265,7 @@ def _params_of(decision: _Decision, state, name: str) -> tuple[str, ...]:
         return script.params
     if name == placing.PUT:
         return placing.PARAMS
-    found = world.primitive(state[world.NAME], name)
+    found = world.primitive(state.world, name)
     return tuple(found[1].args) if found is not None else ()
 
 
@@ -299,7 +299,7 @@ def _learning_goal(decision: _Decision, state, goal_id: int, term: Predicate) ->
         return
     values = tuple(str(a) for a in target.args)
     if term.name == START_LEARNING:
-        if target.name not in decision.goals.scripts and world.primitive(state[world.NAME], target.name) is not None:
+        if target.name not in decision.goals.scripts and world.primitive(state.world, target.name) is not None:
             # a script in a primitive's place would call itself: 'lower it' is moving it down
             _end_goal(decision, goal_id, failed=phrases.own_action(target.name))
             return
@@ -333,7 +333,7 @@ def _learning_goal(decision: _Decision, state, goal_id: int, term: Predicate) ->
 
 
 def _known(decision: _Decision, state, name: str) -> bool:
-    return name in decision.goals.scripts or world.primitive(state[world.NAME], name) is not None
+    return name in decision.goals.scripts or world.primitive(state.world, name) is not None
 
 
 def _end_goal(decision: _Decision, goal_id: int, failed: str = "") -> None:
@@ -346,7 +346,7 @@ def _end_goal(decision: _Decision, goal_id: int, failed: str = "") -> None:
 # --- deciders -------------------------------------------------------------------------------
 def _decide_submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
     """Start the goal (its record is already folded), or queue it behind the running one."""
-    goals: Goals = state[NAME]
+    goals: Goals = state.goals
     decision = _Decision(state, seq, time_ns)
     if projection.an_earlier_one_failed(goals, seq):
         _drop(decision, seq)
@@ -366,7 +366,7 @@ def _while_active(handler: Callable) -> Callable:
     """A decider that only matters while a goal runs; it gets the goal and a context."""
 
     def decide(state, seq: int, time_ns: int, record) -> list:
-        goals: Goals = state[NAME]
+        goals: Goals = state.goals
         if goals.active is None:
             return []
         decision = _Decision(state, seq, time_ns)
@@ -381,7 +381,7 @@ def _while_active(handler: Callable) -> Callable:
 
 
 def _now(state, time_ns: int) -> int:
-    return max(time_ns, state[intake.NAME].clock_ns)
+    return max(time_ns, state.intake.clock_ns)
 
 
 _decide_action_result = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_action_result(
@@ -417,7 +417,7 @@ def _decide_cancel_requested(state, seq: int, time_ns: int, event: events.GoalCa
     goal ends as cancelled), or drop it from the queue; a goal that has ended is left be. The
     journal says who cut it short and why (the request's requester and reason), not that the
     teacher stopped it."""
-    goals: Goals = state[NAME]
+    goals: Goals = state.goals
     record = goals.records.get(str(event.goal_id))
     if record is None or record.status != "active":
         return []

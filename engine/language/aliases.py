@@ -76,7 +76,7 @@ def group(action: str) -> tuple[str, ...]:
 def _is_known(state, name: str, scripts) -> bool:
     from engine import world
 
-    return name in scripts or name == placing.PUT or world.primitive(state[world.NAME], name) is not None
+    return name in scripts or name == placing.PUT or world.primitive(state.world, name) is not None
 
 
 def _renamed(semantics: Predicate, path: tuple[int, ...], name: str) -> Term:

@@ -21,7 +21,7 @@ from schemas.references import ReferenceState
 
 def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     """The vision and agents consultants, brought up to date from the world model."""
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     robot = state.settings.robot
     holders = {oid: ("self" if agent == robot else agent) for agent, oid in _held(w)}
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))
@@ -62,7 +62,7 @@ def decider(commands: frozenset[str]):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
-        refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+        refs = _with_percepts(nlu, state.language.refs, state)
         if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."
             answer = corrections.claim_as_answer(parsed.semantics)
             parsed = parsed if answer is None else msgspec.structs.replace(parsed, semantics=answer, parts=[])
@@ -81,7 +81,7 @@ def decider(commands: frozenset[str]):
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
         if acts.is_reply(parsed.semantics):
-            turn.reply(refs, parsed, state[projection.NAME])
+            turn.reply(refs, parsed, state.language)
         else:
             turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
@@ -94,7 +94,7 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name:
     """'Pik up the cup.' (no parse): asked whether a known verb near an unknown word was meant."""
     turn = Turn(nlu, state, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
-    refs = _with_percepts(nlu, state[projection.NAME].refs, state)
+    refs = _with_percepts(nlu, state.language.refs, state)
     return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
 
 
@@ -112,7 +112,7 @@ def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, robot_n
     """'Close the plate.' (no parse, but 'the plate' understood): one focused question about it."""
     turn = Turn(nlu, state, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
-    return focused.ask_about_the_thing(turn, _with_percepts(nlu, state[projection.NAME].refs, state), parsed)
+    return focused.ask_about_the_thing(turn, _with_percepts(nlu, state.language.refs, state), parsed)
 
 
 _HOLDING = re.compile(r"^holding\(([^,()]+),([^,()]+)\)$")
@@ -133,7 +133,7 @@ def _meaning(parsed) -> tuple:
 
 def _agent_names(state) -> tuple[tuple[str, str], ...]:
     """(name, id) of the agents one may name, other than the robot (whose name is a vocative)."""
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     robot = state.settings.robot
     return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
 

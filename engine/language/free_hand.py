@@ -90,7 +90,7 @@ def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
         wanted = grasped_first(event.goal, robot, scripts)
         if wanted is None:
             continue
-        put = [oid for oid in held(state[world.NAME], robot) if oid != entity(wanted)]
+        put = [oid for oid in held(state.world, robot) if oid != entity(wanted)]
         if put:
             out[i:i] = [said(generate.put_down_first(" and ".join(describe(oid) for oid in put)))] + [
                 events.GoalSubmitted(cause=event.cause, goal=f"releaseObject({robot},{oid})", by="engine",

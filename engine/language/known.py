@@ -23,7 +23,7 @@ def action_params(state, name: str) -> tuple[str, ...] | None:
     script = getattr(state.get("goals"), "scripts", {}).get(name)
     if script is not None:
         return tuple(script.params)
-    found = world.primitive(state[world.NAME], name)
+    found = world.primitive(state.world, name)
     if found is not None:
         return tuple(found[1].args)
     return tuple(placing.PARAMS) if name == placing.PUT else None

@@ -153,7 +153,7 @@ class Replies:
             return
         robot = self.state.settings.robot
         releases = [events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{oid})", by="engine", announce="never")
-                    for oid in world.held_by(self.state[world.NAME], robot)]
+                    for oid in world.held_by(self.state.world, robot)]
         self.out[at:at] = releases
 
     def _taught_last(self) -> bool:

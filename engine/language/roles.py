@@ -21,7 +21,7 @@ def announced(state, semantics: Term, describe_entity) -> Term:
     if core is None or semantics.name != "INSTRUCT" or not core.args:
         return semantics
     robot = state.settings.robot
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     actor = str(core.args[0])
     if actor != robot and actor in w.agents and core.name not in acts.LEARNING_GOALS:
         return _will(semantics, core)

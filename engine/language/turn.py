@@ -178,7 +178,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
 
     def _describer(self, refs: ReferenceState):
         """A reference id as the robot names it: 'the knife' (for a refusal that names its object)."""
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
 
         def describe(value: str) -> str:

@@ -70,7 +70,7 @@ def _yaw(q) -> float:
 
 def beliefs_of(state) -> beliefs_.Beliefs:
     """The belief set B from the world projection's objects (sorted by id)."""
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     percepts = [
         beliefs_.Percept(id=o.id, type=o.type, colour=o.colour, position=tuple(float(v) for v in o.pose[:3]),
                          orientation=_yaw(o.pose[3:7]) if len(o.pose) >= 7 else 0.0)
@@ -81,10 +81,10 @@ def beliefs_of(state) -> beliefs_.Beliefs:
 
 def ground(state, ref: str) -> str | None:
     """The object id a reference id (object_N) denotes: bound by language, else a unique fit."""
-    objects = state[world.NAME].objects
+    objects = state.world.objects
     if ref in objects:
         return ref
-    words = state[language.NAME]
+    words = state.language
     known = language.groundings(words)
     goals = getattr(state, "goals", None)  # None in a registry without the goal manager (the task learner's tests)
     if goals is not None:
@@ -326,11 +326,11 @@ def _grounded(turn: _Turn, ref: str) -> str:
     oid = ground(turn.state, ref)
     if oid is not None:
         return oid
-    words = language.descriptions(turn.state[language.NAME]).get(ref, ())
+    words = language.descriptions(turn.state.language).get(ref, ())
     if not words:
         raise UnknownObject("I do not know which object you mean")
     value = descriptions.from_words(words)
-    objects = turn.state[world.NAME].objects
+    objects = turn.state.world.objects
     kind = descriptions.matches(objects, descriptions.PREFIX + value.rsplit("_", 1)[-1])
     if len(descriptions.matches(objects, value)) > 1:
         raise UnknownObject(f"I can see more than one {descriptions.phrase(value)[4:]}; which one do you mean")
@@ -419,7 +419,7 @@ COMMAND_NAMES = get_args(TaskCommandName)  # routed here by the registry, each t
 def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     """Decide a dialogue command: the transition's events, speech, body goals, and the learner after it."""
     name, args = event.command.name, event.command.args
-    tasks: Tasks = state[NAME]
+    tasks: Tasks = state.tasks
     turn = _Turn(tasks, seq, event, state, args)
     ls = tasks.learning
     pointed = tasks.pointed
