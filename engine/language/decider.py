@@ -58,7 +58,8 @@ def decider(commands: frozenset[str]):
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            if cannot is None and _asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out):
+            if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out)
+                                   or _refused_as_unknown_verb(nlu, state, seq, body, robot_name, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -79,7 +80,8 @@ def decider(commands: frozenset[str]):
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
             out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Command(acts.UNDO_STEP)))
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
-                            tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]))
+                            tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]),
+                            tuple((said, meant) for said, meant in parsed.corrected))
         if acts.is_reply(parsed.semantics):
             turn.reply(refs, parsed, state[projection.NAME])
         else:
@@ -95,7 +97,17 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name:
     turn = Turn(nlu, state, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
     refs = _with_percepts(nlu, state[projection.NAME].refs, state)
-    return any(turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+    return turn.unparsed_by_meaning(refs, list(parsed.unknown_words)) or any(
+        turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+
+
+def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+                             parsed, out: list) -> bool:
+    """'Deliver the stapler to the copy room.' (no parse, opened by an English verb it lacks):
+    refused naming the verb, not listed among the words it did not understand."""
+    turn = Turn(nlu, state, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
+    return turn.refuse_unknown_verb(_with_percepts(nlu, state[projection.NAME].refs, state), list(parsed.unknown_words))
 
 
 def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

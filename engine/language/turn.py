@@ -29,6 +29,7 @@ class Heard(NamedTuple):
     inferred_verbs: tuple[str, ...]  # unknown words the parse took for verbs
     ignored: tuple[str, ...]  # how to act ("quickly"), taken out by the parser
     parts: int  # the commands the utterance holds
+    corrected: tuple[tuple[str, str], ...] = ()  # (said, taken as): content words whose spelling was corrected
 
 
 class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries):

@@ -1,5 +1,7 @@
-"""Words the robot could not use as said: an unknown verb near a known one ("Do you mean pick
-up the cup?"), a word said alone, and directions or manners left out of an action."""
+"""Words the robot could not use as said: an unknown word that means one it knows, taken as it
+and said ("I will grasp the blue cup, taking 'acquire' to mean 'get'."), an unknown verb near a
+known one ("Do you mean pick up the cup?"), an English verb it cannot do named ("I do not know
+how to deliver yet."), a word said alone, and directions or manners left out of an action."""
 
 from __future__ import annotations
 
@@ -9,7 +11,7 @@ from engine import world
 from engine.dialogue import unanswerable
 from engine.goals import phrases, placing
 from engine.language import acts, known
-from engine.wording import generate
+from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
 from schemas.references import Pending, ReferenceState
@@ -19,10 +21,16 @@ from schemas.terms import Constant, Predicate, Term
 class UnknownWords:
     """The decisions of `turn.Turn` about the words it could not use as said."""
 
+    taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
+
     def _unknown_verb(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
-        """An unknown word taken for a verb of no known action: a known verb close to it is
-        offered ("Do you mean pick up the cup?"), a word said alone is named ("qwerty"); None
-        leaves it to the goal manager ("Sorry, I don't know how to do that.", the seed's reply)."""
+        """An unknown word taken for a verb of no known action: one whose meaning is a known
+        verb's is taken as it; a known verb close to it is offered ("Do you mean pick up the
+        cup?"), a word said alone is named ("qwerty"); None leaves it to the goal manager ("Sorry,
+        I don't know how to do that.", the seed's reply)."""
+        by_meaning = self._by_meaning(refs, semantics)
+        if by_meaning is not None:
+            return by_meaning
         core = acts.core(semantics)
         if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
                 or core.name in self.commands or self._known_or_asked(semantics)):
@@ -40,6 +48,86 @@ class UnknownWords:
                                else generate.unknown_word(core.name)))  # "Can you whistle?": an ability asked about
             return refs, False
         return None
+
+    def _by_meaning(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+        """This command with its unknown verb taken as a known verb that WordNet says it means
+        ("acquire": get), or its unknown nouns as the scene's kinds they are kinds of ("cube":
+        block), when that makes it a command the robot knows; None otherwise. A taught action's
+        own name is known, so it is never taken for another (issue 27.5)."""
+        from engine.nlu import meant
+
+        core = acts.core(semantics)
+        if not self.judging or self.index < 0 or core is None or core.name in self.commands:
+            return None
+        heard = self.heard
+        if core.name in heard.inferred_verbs and not self._known_or_asked(semantics):
+            tried = meant.verb_rewordings(heard.text, core.name, [p for _, p in self._verb_phrases()], self._scene_kinds(),
+                                          self.speaker, heard.robot_name, heard.agents)
+        else:
+            nouns = meant.noun_rewording(heard.text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
+            tried = [nouns] if nouns is not None and any(f"{w}(" in str(semantics) for w, _ in nouns.taken) else []
+        for rewording in tried:
+            parts = tuple(rewording.parsed.parts or [rewording.parsed.semantics]) if rewording.parsed.ok else ()
+            if len(parts) != heard.parts or core.name in rewording.parsed.inferred_verbs:
+                continue
+            part = parts[self.index]
+            if acts.core(part) is not None and not acts.is_reply(part) and self._known_or_asked(part):
+                own = tuple(t for t in rewording.taken if t[0] == core.name or f"{t[0]}(" in str(semantics))
+                self.taken_as += tuple(t for t in own if t not in self.taken_as)
+                self.heard = heard._replace(ignored=tuple(rewording.parsed.ignored_words))
+                return self.command(refs, part)
+        return None
+
+    def unparsed_by_meaning(self, refs: ReferenceState, unknown: list[str]) -> bool:
+        """An utterance that did not parse ("clasp it then raise it and move it"), done when its
+        unknown verbs and nouns taken as the known words they mean make all of it commands the
+        robot knows."""
+        from engine.nlu import meant, word_meaning
+
+        heard, known = self.heard, [p for _, p in self._verb_phrases()]
+        text, taken = heard.text, []
+        for word in unknown:
+            meanings = word_meaning.verb_meanings(word, known) if word in meant.said_words(text, heard.robot_name) else ()
+            if meanings:
+                text = " ".join(meanings[0].known if w == word else w for w in meant.said_words(text, heard.robot_name))
+                taken.append((word, meanings[0].known))
+        nouns = meant.noun_rewording(text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
+        if nouns is not None:
+            taken += nouns.taken
+            parsed = nouns.parsed
+        elif taken:
+            parsed = self.nlu.parse(text, self.speaker, heard.robot_name, heard.agents)
+        else:
+            return False
+        parts = tuple(parsed.parts or [parsed.semantics]) if parsed.ok else ()
+        if not parts or parsed.inferred_verbs or not all(
+                acts.core(p) is not None and not acts.is_reply(p) and self._known_or_asked(p) for p in parts):
+            return False
+        self.taken_as = tuple(taken)
+        self.heard = self.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
+        self.commands_in_order(refs, parts, said=True)
+        return True
+
+    def refuse_unknown_verb(self, refs: ReferenceState, unknown: list[str]) -> bool:
+        """An utterance that did not parse, opened by an English verb the robot has no action for
+        ("Deliver the stapler to the copy room."): that it cannot do it yet, naming the verb, and
+        how to teach it, whatever else it did not understand."""
+        from engine.nlu import dictionary, meant
+
+        ws = meant.said_words(self.heard.text, self.heard.robot_name)
+        verb = ws[0] if ws else ""
+        if verb not in unknown or not dictionary.is_verb(verb):
+            return False
+        lemma = dictionary.lemma(verb, dictionary.VERB)
+        self.out.append(events.WordJudged(cause=self.seq, word=verb, judged="named"))
+        self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{lemma}'"))
+        self.say(generate.unknown_verb(lemma))
+        return True
+
+    def _scene_kinds(self) -> tuple[str, ...]:
+        """The kinds of thing in the scene ("block", "cup"), in name order."""
+        w: world.World = self.state[world.NAME]
+        return tuple(sorted({o.type for o in w.objects.values() if o.type}))
 
     def _suggestion(self, word: str):
         """(the reworded utterance, its parse, the part meant) when a known verb near the word
@@ -144,7 +232,9 @@ class UnknownWords:
         unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
         ways = [w for w in set_aside if not _manner(w) and w not in unknown]
         left_out = directions + manners + ways + unknown
-        if not left_out:
+        taken, self.taken_as = heard_corrections(self.heard) + self.taken_as, ()
+        self.heard = self.heard._replace(corrected=())  # said once, with the first command
+        if not left_out and not taken:
             return resolution, []
         self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
         kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
@@ -152,9 +242,16 @@ class UnknownWords:
         notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                        for words in left_out]
         done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
+        if taken:
+            done = f"{done}, {meaning.taking(taken)}"
         notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
-                                                        unknown), self.speaker))
+                                                        unknown) if left_out else meaning.will(done), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+
+
+def heard_corrections(heard) -> tuple[tuple[str, str], ...]:
+    """The content words the parser corrected the spelling of ("cupp" as "cup"), said back."""
+    return tuple(getattr(heard, "corrected", ()))
 
 
 COURTESIES = ("if you can", "if you could", "if possible", "if you would", "for me", "thank you", "thanks")
