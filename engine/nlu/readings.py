@@ -111,7 +111,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             if near is not None and len(near) == len(w):  # a letter left out or doubled ("pleas", "thee"): "day" is not "may"
                 near = None
         else:
-            near = _nearest(w, choices, functions=lexicon.function_words)
+            near = _nearest(w, choices, functions=lexicon.function_words) or _same_ends(w, choices)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
             continue
@@ -141,6 +141,16 @@ def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (
             if len(c) >= shortest and d > 0:
                 ranked.append((d, sorted(c) != letters, c[0] != word[0], is_content, i, c))
     return min(ranked)[-1] if ranked else None
+
+
+def _same_ends(word: str, choices: tuple[str, ...]) -> str | None:
+    """The one known word two slips from a short word that keeps its first and last letters
+    ("grrn": green; people seldom mistype a word's ends); None when none is, or several are."""
+    if not 4 <= len(word) <= 5:  # a longer word is allowed two slips anyway
+        return None
+    found = sorted({c for c, d, _ in process.extract(word, choices, scorer=OSA.distance, score_cutoff=2, limit=None)
+                    if d == 2 and len(c) >= 3 and c[0] == word[0] and c[-1] == word[-1]})
+    return found[0] if len(found) == 1 else None
 
 
 def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[Reading]:

@@ -122,3 +122,10 @@ def test_a_corrected_spelling_of_a_content_word_is_said_back():
     table = Table.after("Grab the plat.")
     assert [name for name, _ in table.requested()] == ["graspObject"]
     assert table.said()[0] == "I will grasp the plate, taking 'plat' to mean 'plate'."
+
+
+def test_a_short_word_two_slips_from_one_known_word_with_the_same_ends_is_that_word():
+    from engine.nlu import parse
+
+    assert ("grrn", "green") in parse("grab the grrn cup", "human").corrected
+    assert parse("grab the qwerty", "human").corrected == []  # near no known word
