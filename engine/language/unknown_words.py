@@ -114,11 +114,17 @@ class UnknownWords:
         how to teach it, whatever else it did not understand."""
         from engine.nlu import dictionary, meant
 
+        from engine.nlu.lexicon import load
+
         ws = meant.said_words(self.heard.text, self.heard.robot_name)
         verb = ws[0] if ws else ""
-        if verb not in unknown or not dictionary.is_verb(verb):
-            return False
+        lexicon = load()  # "close" is a word of the lexicon ("close to the cup"), but no action's verb
         lemma = dictionary.lemma(verb, dictionary.VERB)
+        if (not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words or not unknown
+                or verb in lexicon.settings.politeness or any("S" in str(t.categ()) for t in lexicon.entries.get(verb, ()))):
+            return False  # "stop", "continue": commands of their own
+        if len(ws) > 1 and ws[1] in lexicon.particles:  # "back up": the verb with its particle
+            lemma = f"{lemma} {ws[1]}"
         self.out.append(events.WordJudged(cause=self.seq, word=verb, judged="named"))
         self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{lemma}'"))
         self.say(generate.unknown_verb(lemma))
@@ -247,6 +253,9 @@ class UnknownWords:
         notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
                                                         unknown) if left_out else meaning.will(done), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+
+
+_AUXILIARIES = frozenset({"be", "have", "do", "will", "shall", "can", "may", "must", "need", "dare", "ought"})
 
 
 def heard_corrections(heard) -> tuple[tuple[str, str], ...]:

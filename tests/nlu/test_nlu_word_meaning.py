@@ -129,3 +129,16 @@ def test_a_short_word_two_slips_from_one_known_word_with_the_same_ends_is_that_w
 
     assert ("grrn", "green") in parse("grab the grrn cup", "human").corrected
     assert parse("grab the qwerty", "human").corrected == []  # near no known word
+
+
+@pytest.mark.parametrize("said, verb", [("Close the microwave.", "close"), ("Throw away the wrappers in the bin.", "throw away"),
+                                        ("Polish the trophy on the shelf.", None), ("Does a steeple", None),
+                                        ("Stop turning when you see a doorway.", None)])
+def test_only_an_english_verb_of_no_known_command_is_named_as_one_to_teach(said, verb):
+    """'Close' is a word of the lexicon ("close to"), but no action's verb; 'does' is an auxiliary,
+    'stop' a command the robot knows: neither is said to be a verb to teach."""
+    reply = Table.after(said).said()[0]
+    if verb is None:
+        assert not reply.startswith(("I do not know how to does", "I do not know how to stop"))
+    else:
+        assert reply.startswith(f"I do not know how to {verb} yet.")
