@@ -5,6 +5,8 @@ how to deliver yet."), a word said alone, and directions or manners left out of 
 
 from __future__ import annotations
 
+import re
+
 import msgspec
 
 from engine import world
@@ -63,9 +65,11 @@ class UnknownWords:
         if core.name in heard.inferred_verbs and not self._known_or_asked(semantics):
             tried = meant.verb_rewordings(heard.text, core.name, [p for _, p in self._verb_phrases()], self._scene_kinds(),
                                           self.speaker, heard.robot_name, heard.agents)
-        else:
+        elif _names_a_thing_it_lacks(semantics):
             nouns = meant.noun_rewording(heard.text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
             tried = [nouns] if nouns is not None and any(f"{w}(" in str(semantics) for w, _ in nouns.taken) else []
+        else:
+            return None
         for rewording in tried:
             parts = tuple(rewording.parsed.parts or [rewording.parsed.semantics]) if rewording.parsed.ok else ()
             if len(parts) != heard.parts or core.name in rewording.parsed.inferred_verbs:
@@ -85,12 +89,13 @@ class UnknownWords:
         from engine.nlu import meant, word_meaning
 
         heard, known = self.heard, [p for _, p in self._verb_phrases()]
-        text, taken = heard.text, []
+        ws, taken = meant.said_words(heard.text, heard.robot_name), []
         for word in unknown:
-            meanings = word_meaning.verb_meanings(word, known) if word in meant.said_words(text, heard.robot_name) else ()
+            meanings = word_meaning.verb_meanings(word, known) if word in ws else ()
             if meanings:
-                text = " ".join(meanings[0].known if w == word else w for w in meant.said_words(text, heard.robot_name))
+                ws = [meanings[0].known if w == word else w for w in ws]
                 taken.append((word, meanings[0].known))
+        text = " ".join(ws)
         nouns = meant.noun_rewording(text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
         if nouns is not None:
             taken += nouns.taken
@@ -253,6 +258,20 @@ class UnknownWords:
         notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
                                                         unknown) if left_out else meaning.will(done), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+
+
+_PROPERTY = re.compile(r"([a-z]\w*)\(([A-Z]\w*)\)")
+
+
+def _names_a_thing_it_lacks(semantics: Term) -> bool:
+    """Whether a referent's property is a word the lexicon lacks ("stapler(X)"), the cheap test
+    before WordNet is asked what kind of thing it is."""
+    from engine.nlu import dictionary
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    return any(not lexicon.knows(name.replace("_", " ")) and dictionary.NOUN in dictionary.kinds(name)
+               for name, _ in _PROPERTY.findall(str(semantics)))
 
 
 _AUXILIARIES = frozenset({"be", "have", "do", "will", "shall", "can", "may", "must", "need", "dare", "ought"})
