@@ -4,6 +4,7 @@ the robot to do it and say what it took each word as."""
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple, Sequence
 
 from engine.nlu import dictionary, morphology, word_meaning
@@ -21,8 +22,13 @@ class Rewording(NamedTuple):
 
 
 def said_words(text: str, robot_name: str) -> list[str]:
+    return list(_said_words(text, robot_name))
+
+
+@functools.lru_cache(maxsize=256)
+def _said_words(text: str, robot_name: str) -> tuple[str, ...]:
     lexicon = load()
-    return strip_addressing(words(text, lexicon), lexicon, robot_name)
+    return tuple(strip_addressing(words(text, lexicon), lexicon, robot_name))
 
 
 def verb_rewordings(text: str, word: str, known: Sequence[str], kinds: Sequence[str], speaker: str,

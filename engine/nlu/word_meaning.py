@@ -22,6 +22,7 @@ Pure and ordered: the same word and the same known words give the same answer.""
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple, Sequence
 
 from engine.nlu import dictionary, wordnet
@@ -46,6 +47,11 @@ def verb_meanings(word: str, known: Sequence[str]) -> tuple[Meaning, ...]:
     () when none is close, or WordNet is not installed."""
     if not wordnet.available() or not word.isalpha():
         return ()
+    return _verb_meanings(word, tuple(known))
+
+
+@functools.lru_cache(maxsize=1024)
+def _verb_meanings(word: str, known: tuple[str, ...]) -> tuple[Meaning, ...]:
     lemma = dictionary.lemma(word, dictionary.VERB)
     own = wordnet.senses(lemma, wordnet.VERB)[:WORD_SENSES]
     if not own or lemma in known:
@@ -75,6 +81,11 @@ def noun_kind(word: str, kinds: Sequence[str]) -> str | None:
     ("cube": block); None when it reaches none or more than one."""
     if not wordnet.available() or not word.isalpha() or word in kinds:
         return None
+    return _noun_kind(word, tuple(kinds))
+
+
+@functools.lru_cache(maxsize=1024)
+def _noun_kind(word: str, kinds: tuple[str, ...]) -> str | None:
     lemma = dictionary.lemma(word, dictionary.NOUN)
     by_offset: dict[int, str] = {}
     for kind in kinds:
