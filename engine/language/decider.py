@@ -107,7 +107,11 @@ def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, robot
     refused naming the verb, not listed among the words it did not understand."""
     turn = Turn(nlu, state, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
-    return turn.refuse_unknown_verb(_with_percepts(nlu, state[projection.NAME].refs, state), list(parsed.unknown_words))
+    verb = turn.unknown_verb_said_first(list(parsed.unknown_words))
+    if verb is None:
+        return False
+    turn.refuse_unknown_verb(_with_percepts(nlu, state[projection.NAME].refs, state), verb)
+    return True
 
 
 def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

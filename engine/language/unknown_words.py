@@ -86,7 +86,7 @@ class UnknownWords:
         """An utterance that did not parse ("clasp it then raise it and move it"), done when its
         unknown verbs and nouns taken as the known words they mean make all of it commands the
         robot knows."""
-        from engine.nlu import meant, word_meaning
+        from engine.nlu import dictionary, meant, word_meaning
 
         heard, known = self.heard, [p for _, p in self._verb_phrases()]
         ws, taken = meant.said_words(heard.text, heard.robot_name), []
@@ -95,6 +95,8 @@ class UnknownWords:
             if meanings:
                 ws = [meanings[0].known if w == word else w for w in ws]
                 taken.append((word, meanings[0].known))
+        if any(w in ws and dictionary.is_verb(w) and not dictionary.NOUN in dictionary.kinds(w) for w in unknown):
+            return False  # a verb it means nothing by is still unknown: the reworded parse would take it for one
         text = " ".join(ws)
         nouns = meant.noun_rewording(text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
         if nouns is not None:
@@ -113,27 +115,28 @@ class UnknownWords:
         self.commands_in_order(refs, parts, said=True)
         return True
 
-    def refuse_unknown_verb(self, refs: ReferenceState, unknown: list[str]) -> bool:
-        """An utterance that did not parse, opened by an English verb the robot has no action for
-        ("Deliver the stapler to the copy room."): that it cannot do it yet, naming the verb, and
-        how to teach it, whatever else it did not understand."""
+    def unknown_verb_said_first(self, unknown: list[str]) -> str | None:
+        """The English verb (with its particle) that opens an utterance that did not parse, when
+        the robot has no command of it ("Deliver the stapler to the copy room.": deliver); None
+        for an auxiliary ("Does a steeple"), a command it knows ("stop", "continue") or a non-verb."""
         from engine.nlu import dictionary, meant
-
         from engine.nlu.lexicon import load
 
         ws = meant.said_words(self.heard.text, self.heard.robot_name)
         verb = ws[0] if ws else ""
         lexicon = load()  # "close" is a word of the lexicon ("close to the cup"), but no action's verb
         lemma = dictionary.lemma(verb, dictionary.VERB)
-        if (not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words or not unknown
+        if (not unknown or not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words
                 or verb in lexicon.settings.politeness or any("S" in str(t.categ()) for t in lexicon.entries.get(verb, ()))):
-            return False  # "stop", "continue": commands of their own
-        if len(ws) > 1 and ws[1] in lexicon.particles:  # "back up": the verb with its particle
-            lemma = f"{lemma} {ws[1]}"
-        self.out.append(events.WordJudged(cause=self.seq, word=verb, judged="named"))
-        self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{lemma}'"))
-        self.say(generate.unknown_verb(lemma))
-        return True
+            return None
+        return f"{lemma} {ws[1]}" if len(ws) > 1 and ws[1] in lexicon.particles else lemma  # "throw away"
+
+    def refuse_unknown_verb(self, refs: ReferenceState, verb: str) -> None:
+        """That it cannot do `verb` yet, naming it, and how to teach it, whatever else it did not
+        understand."""
+        self.out.append(events.WordJudged(cause=self.seq, word=verb.split()[0], judged="named"))
+        self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{verb}'"))
+        self.say(generate.unknown_verb(verb))
 
     def _scene_kinds(self) -> tuple[str, ...]:
         """The kinds of thing in the scene ("block", "cup"), in name order."""
