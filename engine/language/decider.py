@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, corrections, focused, projection
+from engine.language import acts, corrections, focused, motion, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -70,11 +70,15 @@ def decider(commands: frozenset[str]):
         follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
         if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
             out.append(follow.event(seq))
-            if follow.semantics is None:
-                out.append(say(seq, follow.reason, body.speaker))
+            if follow.semantics is None:  # "And down.", "Twenty degrees.": asked back when a look may be meant
+                turn = Turn(nlu, state, seq, body.speaker, commands, out)
+                if not motion.ask_instead(turn, refs, parsed.semantics, motion.measures_said(parsed.ignored_words)):
+                    out.append(say(seq, follow.reason, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
             parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
         turn = Turn(nlu, state, seq, body.speaker, commands, out)
+        if follow is not None and motion.turned_already(turn, refs, follow):  # "A bit more." after "Look left."
+            return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
         corrects = (follow is not None and follow.way == "correction" and acts.core(follow.semantics) is not None) or (
             follow is None and followups.corrects_a_command(parsed.semantics, body.text, robot_name))
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first

@@ -10,8 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import rules
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, focused, free_hand, lessons, pronouns, quantified, replies, retries, roles,
-                             unknown_words)
+from engine.language import (acts, aliases, checks, focused, free_hand, lessons, motion, pronouns, quantified, replies,
+                             retries, roles, unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -109,6 +109,10 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return self._ask_alias(refs, taught), False
         if taught is not None:
             semantics = taught.semantics
+        if motion.moves_itself(semantics, motion.measures_said(self.heard.ignored)):  # "go to the end of the hall"
+            self.record(refs, self.nlu.Resolution("failed", reason="the robot cannot move itself"))
+            self.say(motion.cannot_move_itself())
+            return refs, False
         judged = self._unknown_verb(refs, semantics)
         if judged is not None:
             return judged
@@ -152,9 +156,13 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
+        resolution = msgspec.structs.replace(resolution, semantics=motion.in_own_frame(
+            self.state, resolution.semantics, self._entity(refs)))
+        turned = self._turned_by_measure(refs, resolution)
         if self._refused_measure(refs, resolution):
             return refs, False
         resolution, left_out = self._leaving_out(refs, resolution)
+        left_out = turned + left_out
         resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
             self.state, resolution.semantics, self._entity(refs)))
         self.record(refs, resolution)
@@ -171,6 +179,18 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             self.out.extend(acts.act(self.seq, self.speaker, rules.permitted(semantics), self.commands,
                                      self._describer(refs)))
         return refs, True
+
+    def _turned_by_measure(self, refs: ReferenceState, resolution) -> list:
+        """'Turn forty five degrees to the right': a look that way, the measure left out and said
+        (the events that say so; the measure taken off what was heard)."""
+        measures = motion.measures_said(self.heard.ignored)
+        if not motion.measured_look(resolution.semantics, measures):
+            return []
+        self.heard = self.heard._replace(ignored=tuple(w for w in self.heard.ignored if w not in measures))
+        core = acts.core(resolution.semantics)
+        done = phrases.verb_phrase(self._describer(refs), core.name, [str(a) for a in core.args[1:]])
+        return [*(events.WordJudged(cause=self.seq, word=m, judged="ignored", action=core.name, command=str(core))
+                  for m in measures), say(self.seq, motion.turned_by(done, measures), self.speaker)]
 
     def _entity(self, refs: ReferenceState):
         """A reference id as the entity (object id) it is bound to; other values as they are."""

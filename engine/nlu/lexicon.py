@@ -41,6 +41,7 @@ class Settings:
     manner_words: tuple[tuple[str, ...], ...] = ()  # how to act ("quickly"): dropped before parsing, said to be left out
     vocatives: tuple[str, ...] = ()  # words besides its name that address the robot ("Hi robot.")
     fillers: tuple[str, ...] = ()  # disfluencies ("um", "uh"), dropped wherever they are said
+    measure_alone: str = ""  # what a measure said alone is read as ("twenty degrees": "more")
 
 
 @dataclass
@@ -223,6 +224,7 @@ def _settings(raw: dict) -> Settings:
         manner_words=tuple(sorted((tuple(m.split()) for m in raw.get("manner_words", ())), key=len, reverse=True)),
         vocatives=tuple(raw.get("vocatives", ())),
         fillers=tuple(raw.get("fillers", ())),
+        measure_alone=str(raw.get("measure_alone", "")),
     )
 
 

@@ -59,7 +59,40 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
         out.append(w)
         if len(out) >= 4 and out[-2:] == out[-4:-2] and "," not in out[-2:]:
             del out[-2:]
-    return out or ws
+    return without_repairs(out, lexicon) or ws
+
+
+REPAIRED = ("a", "an", "the", "this", "that")  # the determiners a noun phrase said again opens with
+MAX_REPAIRED = 5  # the words of a noun phrase said again, at most ("a big red wooden block")
+
+
+def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """A noun phrase said again, the second time as meant ("a block, a red block", "the cup the
+    blue cup"): the last version kept. Both open with a determiner, end with the same word and
+    hold no function word between (so "the block on the block" is two things)."""
+    out = list(ws)
+    i = 0
+    while i < len(out):
+        first = _repaired_span(out, i, lexicon)
+        if first is not None:
+            j = first + (first < len(out) and out[first] == ",")
+            second = _repaired_span(out, j, lexicon)
+            if second is not None and out[second - 1] == out[first - 1]:
+                del out[i:j]
+                continue
+        i += 1
+    return out
+
+
+def _repaired_span(ws: list[str], i: int, lexicon: Lexicon) -> int | None:
+    """Where a noun phrase that may be said again ends (after its last word), from a determiner at i."""
+    if i >= len(ws) or ws[i] not in REPAIRED:
+        return None
+    end = i + 1
+    while end < len(ws) and end - i <= MAX_REPAIRED and ws[end] != "," and ws[end] not in REPAIRED \
+            and not lexicon.is_function_word(ws[end]) and ws[end] not in lexicon.verb_words:
+        end += 1
+    return end if end > i + 1 else None
 
 
 def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
@@ -90,17 +123,26 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
             if before in (",", "hey", "okay", "ok") or after == ",":
                 continue
         out.append(w)
-    markers = set(lexicon.settings.discourse_markers)
+    markers = tuple(tuple(m.split()) for m in lexicon.settings.discourse_markers)
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
-    while out and (out[0] in markers or out[0] == "," or out[0] in names):
-        out.pop(0)
-    while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)):
-        out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot.")
+    while out and (out[0] == "," or out[0] in names or _opening(out, markers)):
+        del out[: _opening(out, markers) or 1]  # "All right, turn right", "Okay so ...": an opener said first
+    while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)
+                   or len(out) > 1 and out[-1] in TRAILING):
+        out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot."), "Turn left then."
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return out if commas else [w for w in out if w != ","]
+
+
+TRAILING = ("then", "now")  # said last, after the command, they add nothing ("turn left then")
+
+
+def _opening(ws: list[str], markers: tuple[tuple[str, ...], ...]) -> int:
+    """How many words from the start are one discourse marker ("well", "all right"); 0 when none."""
+    return max((len(m) for m in markers if tuple(ws[: len(m)]) == m), default=0)
 
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -231,7 +273,9 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
-    if not ws:  # "Twenty degrees.": the measure is what was said
+    if not ws and measures and s.measure_alone:  # "Twenty degrees.", "another three feet": the last move again
+        ws = [s.measure_alone]
+    elif not ws:
         ws, measures = addressed, []
     ws, manner = without_manner(without_degree(ws, lexicon), lexicon)
     if not ws:

@@ -1,0 +1,154 @@
+"""The robot's own motion, as people ask for it: moving itself ("go to the end of the hall",
+"move forward four feet", "back up"), which an arm fixed to the table cannot do and says so in
+one sentence; turning toward a side, which is its `look` (a turn by so many degrees is a look
+that way, the measure left out and said: its gaze turns a fixed way); the robot's own side
+("to your right"), which is its right for a look or a move of what it holds and the person's
+left for a placement; and what a fragment said with nothing to go on with is asked back."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine import world
+from engine.language import acts
+from schemas.directions import split_degree
+from schemas.references import Pending
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
+
+MOVE_SELF = "moveSelf"  # the lexicon's verbs of moving oneself (no action of any world's)
+LOOK = "look"
+MOVE = "moveObject"
+OWN_SIDES = {"your_left": "left", "your_right": "right"}  # the robot's own side -> its side as its moves take it
+FACING = {"left": "right", "right": "left"}  # a side as the person facing the robot sees it
+DISTANCES = frozenset({"foot", "feet", "step", "steps", "meter", "meters", "metre", "metres", "yard", "yards", "mile",
+                       "miles", "pace", "paces"})  # units of a way gone, not of a turn
+
+
+def cannot_move_itself() -> str:
+    return "I cannot move myself: I am an arm fixed to the table."
+
+
+def turned_by(verb_phrase: str, measures: list[str]) -> str:
+    """A look said with a measure ("turn forty five degrees to the right"): done, the measure left out."""
+    quoted = ", ".join(f"'{m}'" for m in measures)
+    return (f"I will {verb_phrase}, leaving out {quoted}: I turn my gaze a fixed way, straight ahead, left, right, "
+            f"up or down, not by a measure.")
+
+
+def no_further(direction: str) -> str:
+    side = _side_words(direction)
+    return f"I cannot turn further {side}: I am looking {side} already, and my gaze turns only a fixed way."
+
+
+def nothing_to_go_on(direction: str | None) -> str:
+    """A fragment ("and down", "twenty degrees") with no move of the robot's before it."""
+    if direction is None:
+        return "There is no move of mine to go on with: which way should I look?"
+    return f"There is no move of mine to go on with: should I look {_side_words(direction)}?"
+
+
+def moves_itself(semantics: Term, measures: list[str]) -> bool:
+    """A move of the robot itself: a verb of going, or "move" with a way gone and no object ("move
+    twenty feet", where "move" alone would ask "Move what?")."""
+    core = acts.core(semantics)
+    if core is not None and core.name == MOVE_SELF:
+        return True
+    if acts.core_name(semantics) != MOVE or (core is not None and core.arity > 1):
+        return False
+    return any(m.split()[-1] in DISTANCES for m in measures)
+
+
+def in_own_frame(state, semantics: Term, entity) -> Term:
+    """The robot's own side ("your_right") as the action takes it: its right for a look and for
+    a move of what it holds, the person's left for a move that is a placement (an object it
+    does not hold). `entity`: a reference id -> the object id it is bound to."""
+    if not isinstance(semantics, Predicate) or semantics.name != "INSTRUCT" or semantics.arity != 3:
+        return semantics
+    core, *said = conjuncts(semantics.args[2])
+    if not isinstance(core, Predicate) or not core.args:
+        return semantics
+    side = core.args[-1]
+    if not isinstance(side, Constant):
+        return semantics
+    base, _ = split_degree(side.name)
+    own = OWN_SIDES.get(base)
+    if own is None:
+        return semantics
+    placed = core.name == MOVE and core.arity >= 3 and not _held(state, entity(str(core.args[1])))
+    taken = FACING[own] if placed else own
+    core = Predicate(core.name, core.args[:-1] + (Constant(taken + side.name[len(base):]),))
+    return Predicate(semantics.name, semantics.args[:2] + (conj([core, *said]),))
+
+
+def _held(state, obj: str) -> bool:
+    return obj in world.held_by(state[world.NAME], state.settings.robot)
+
+
+def measured_look(semantics: Term, measures: list[str]) -> bool:
+    """A look said with a measure of a turn ("forty five degrees"): done without the measure."""
+    return acts.core_name(semantics) == LOOK and bool(measures)
+
+
+def asked_to_look(speaker: str, direction: str | None) -> Pending:
+    """The question `nothing_to_go_on` asks, pending: "yes" looks that way (a suggestion), a side
+    answers "which way?" (a direction asked for)."""
+    if direction is None:
+        look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),))))
+        asked = Predicate(look.name, look.args[:2] + (Predicate(LOOK, (Constant("self"), Variable("D9"))),))
+        return Pending(asked, speaker, "D9", (acts.DIRECTION,), ())
+    look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),
+                                                                                        Constant(direction)))))
+    return Pending(look, speaker, "", (acts.SUGGESTION,), ())
+
+
+def _side_words(direction: str) -> str:
+    base = split_degree(direction)[0]
+    base = OWN_SIDES.get(base, base)
+    return {"forward": "straight ahead", "backward": "back"}.get(base, base)
+
+
+def measures_said(words) -> list[str]:
+    """The measures among the words set aside ("ninety degrees", "another five feet")."""
+    from engine.nlu import utterances  # the parser's data, for deciding only
+    from engine.nlu.lexicon import load
+
+    return [w for w in words if utterances.without_measures(w.split(), load())[1] == [w]]
+
+
+def ask_instead(turn, refs, said: Term, measures: list[str]) -> bool:
+    """A fragment with no move of the robot's to go on with: a side said ("and down") is asked
+    back as a look that way, a measure alone ("twenty degrees") as which way to look; "more"
+    alone is left to the follow-up's own reason. True when it asked."""
+    direction = _said_direction(said)
+    if direction is None and not measures:
+        return False
+    pending = asked_to_look(turn.speaker, direction)
+    question = nothing_to_go_on(direction)
+    turn.record(msgspec.structs.replace(refs, pending=pending),
+                turn.nlu.Resolution("ambiguous", question=question, reason="no move to go on with"))
+    turn.say(question)
+    return True
+
+
+def _said_direction(said: Term) -> str | None:
+    """The side a fragment said ("and down": down), or None (a measure or "more" alone)."""
+    if acts.is_reply(said) and isinstance(said.args[2], Constant):
+        return said.args[2].name
+    return None
+
+
+def turned_already(turn, refs, follow) -> bool:
+    """'A bit more.', 'Another fifteen degrees to your right.' after a look that way: the gaze
+    turns a fixed way and is there already, so it cannot go further; said in one sentence. True
+    when it said so."""
+    from engine.dialogue import followups
+
+    core = acts.core(in_own_frame(turn.state, follow.semantics, lambda value: value))
+    last = followups.last_move(turn.state, turn.speaker)
+    if core is None or core.name != LOOK or last is None or last.name != LOOK or follow.way not in ("repeat", "redirect"):
+        return False
+    if split_degree(str(core.args[-1]))[0] != split_degree(last.direction)[0]:
+        return False
+    turn.record(refs, turn.nlu.Resolution("failed", reason="the gaze turns a fixed way"))
+    turn.say(no_further(last.direction))
+    return True
