@@ -7,7 +7,7 @@ import msgspec
 
 from engine import world
 from engine.goals import placing
-from engine.language import acts, checks, corrections, known, projection, retries
+from engine.language import acts, checks, corrections, known, motion, projection, retries
 from engine.wording import generate
 from schemas import events
 from schemas.commands import Command
@@ -85,8 +85,14 @@ class Replies:
             self.say(resolution.question)
         elif resolution.status == "failed":
             self.say(generate.not_resolved(resolution.reason))
-        else:
-            self.say(generate.nothing_asked())
+        else:  # "A block, a red block.": the thing said, and nothing asked about it
+            named = [e for e in refs.entities if e.ref_id in set(resolution.bindings.values())]
+            if len(named) != 1:
+                self.say(generate.nothing_asked())
+            else:  # a thing in sight by its name, one only described ("a red block") as said
+                thing = named[0]
+                self.say(generate.named_alone(self._describer(refs)(thing.ref_id) if thing.percept is not None
+                                                  else generate.indefinite(thing.properties)))
 
     def _yes_or_no_to_question(self, refs: ReferenceState, pending, answer: str) -> None:
         """A yes or a no to the robot's own question that is not a yes/no question ("Which block
@@ -182,7 +188,7 @@ class Replies:
         if isinstance(core, Predicate) and core.name == acts.PLACE_ANSWER and core.arity == 2:
             action = Predicate(put.name, put.args + core.args)
             semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (conj([action, *said]),))
-        elif isinstance(content, Constant) and content.name in placing.DIRECTIONS:
+        elif isinstance(content, Constant) and (content.name in placing.DIRECTIONS or content.name in motion.OWN_SIDES):
             semantics = Predicate(pending.semantics.name, pending.semantics.args[:2] + (
                 Predicate(placing.MOVE, put.args + (content,)),))
         else:

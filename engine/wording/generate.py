@@ -383,6 +383,11 @@ def nothing_asked() -> str:
     return "I did not ask anything."
 
 
+def named_alone(thing: str) -> str:
+    """A thing named alone when nothing was asked ("A block, a red block."): what it is for."""
+    return f"What should I do with {thing}?"
+
+
 def what_question(verb_words: str) -> str:
     """The question for a missing object: 'Grasp what?'."""
     return f"{verb_words[:1].upper()}{verb_words[1:]} what?"

@@ -101,10 +101,14 @@ def test_a_measure_is_taken_out_of_the_command_and_said(number, unit):
 
 def test_a_measure_a_known_action_does_not_take_is_refused_with_its_reason():
     table = Table()
-    table.say("Look right eighty degrees.")
+    for line in ("Grab the knife.", "Move it up."):
+        table.say(line)
+        assert table.settle()
+    mark = len(table.requested())
+    table.say("Move it up eight centimetres.")  # a look said with one is done (tests/nlu/test_nlu_motion.py)
     assert table.settle()
-    assert table.requested() == []
-    assert reply_class(table.said()[-1]) == "refused" and "'eighty degrees'" in table.said()[-1]
+    assert table.requested()[mark:] == []
+    assert reply_class(table.said()[-1]) == "refused" and "'eight centimetres'" in table.said()[-1]
 
 
 def test_a_mistyped_function_word_is_corrected_and_not_said_back():
