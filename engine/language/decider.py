@@ -50,6 +50,9 @@ def decider(commands: frozenset[str]):
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
         if not parsed.ok or parsed.semantics is None:
+            if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
+                out.append(say(seq, motion.cannot_move_itself(), body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out
             described = descriptions.statement(seq, body.speaker, body.text)

@@ -152,3 +152,38 @@ def turned_already(turn, refs, follow) -> bool:
     turn.record(refs, turn.nlu.Resolution("failed", reason="the gaze turns a fixed way"))
     turn.say(no_further(last.direction))
     return True
+
+
+MAX_PREFIX_TRIES = 8  # the longest beginnings of an unparsed utterance tried as a move of the robot's own
+
+
+def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...]) -> bool:
+    """An utterance that did not parse but begins with a move of the robot's own ("go through door
+    on right"): whatever else it says, the move is what is refused. Only tried when its first word
+    is a verb of going, and on its longest beginnings only (a bound on the work)."""
+    from engine.nlu import parse, utterances
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name)
+    if not ws or ws[0] not in _going_words(lexicon):
+        return False
+    for n in range(len(ws) - 1, max(0, len(ws) - 1 - MAX_PREFIX_TRIES), -1):
+        said = parse(" ".join(ws[:n]), speaker, robot_name, agents)
+        if said.ok and not said.parts and moves_itself(said.semantics, said.ignored_words):
+            return True
+    return False
+
+
+_GOING_WORDS: dict[int, frozenset[str]] = {}
+
+
+def _going_words(lexicon) -> frozenset[str]:
+    """The first words of the lexicon's phrases of moving oneself ("go", "back" of "back up")."""
+    found = _GOING_WORDS.get(id(lexicon))
+    if found is None:
+        found = frozenset(key.split("_")[0] for key, tokens in sorted(lexicon.entries.items())
+                          if any(MOVE_SELF in str(t.semantics()) for t in tokens))
+        _GOING_WORDS.clear()
+        _GOING_WORDS[id(lexicon)] = found
+    return found

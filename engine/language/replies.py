@@ -13,7 +13,7 @@ from schemas import events
 from schemas.commands import Command
 from schemas.references import ReferenceState
 from schemas.tasks import IDLE
-from schemas.terms import Constant, Predicate, Term, conj, conjuncts, substitute
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute
 
 ANSWER_STEP = "answerStep"  # the goal manager's answer to its question about a step (engine/goals/manager.py)
 
@@ -87,7 +87,7 @@ class Replies:
             self.say(generate.not_resolved(resolution.reason))
         else:  # "A block, a red block.": the thing said, and nothing asked about it
             named = [e for e in refs.entities if e.ref_id in set(resolution.bindings.values())]
-            if len(named) != 1:
+            if len(named) != 1 or not isinstance(core, Variable):  # a place, a correction: nothing asked
                 self.say(generate.nothing_asked())
             else:  # a thing in sight by its name, one only described ("a red block") as said
                 thing = named[0]

@@ -145,6 +145,27 @@ def _opening(ws: list[str], markers: tuple[tuple[str, ...], ...]) -> int:
     return max((len(m) for m in markers if tuple(ws[: len(m)]) == m), default=0)
 
 
+GOING = (("go", "ahead"), ("go",), ("come",))  # "go grab the cup", "go ahead and look": said before the command
+
+
+def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """Without a "go", "come" or "go ahead" (and its "and") said before a verb the robot knows at
+    the start of a command: "go get the cup" asks for the cup, not a move of the robot's own."""
+    joining = {c for c in lexicon.settings.conjunctions if " " not in c}
+    out: list[str] = []
+    i = 0
+    while i < len(ws):
+        going = next((g for g in GOING if tuple(ws[i : i + len(g)]) == g), None) if not out or out[-1] in joining else None
+        after = i + len(going) if going else i
+        after += after < len(ws) and ws[after] == "and"
+        if going and after < len(ws) and ws[after] in lexicon.verb_words and ws[after] not in ("go", "come"):
+            i = after
+            continue
+        out.append(ws[i])
+        i += 1
+    return out
+
+
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
     degrees = _by_first_word(lexicon.settings.degree_modifiers)
@@ -277,7 +298,7 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
         ws = [s.measure_alone]
     elif not ws:
         ws, measures = addressed, []
-    ws, manner = without_manner(without_degree(ws, lexicon), lexicon)
+    ws, manner = without_manner(without_degree(without_going_to_do(ws, lexicon), lexicon), lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:

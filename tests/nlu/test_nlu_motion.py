@@ -113,3 +113,18 @@ def test_two_things_are_not_a_repair():
     for words in (["put", "the", "cup", "on", "the", "plate"], ["put", "the", "block", "on", "the", "block"],
                   ["give", "the", "human", "the", "cup"]):
         assert without_repairs(words, lexicon) == words
+
+
+def test_go_or_come_before_a_verb_it_knows_is_that_command_not_a_move_of_its_own():
+    for said, meant in (("go grab the cup", "grab the cup"), ("go and find the knife", "find the knife"),
+                        ("come and look at the plate", "look at the plate"), ("go ahead and point at it", "point at it"),
+                        ("grab the knife and then go find the cup", "grab the knife and then find the cup")):
+        assert parse(said, "human").text_form == parse(meant, "human").text_form, said
+    assert "moveSelf" in parse("go to the cup", "human").text_form
+
+
+def test_an_unparsed_utterance_that_begins_with_a_move_of_its_own_is_refused_for_the_move():
+    for said in ("go through door on right", "head through gap on left", "walk into kitchen on left"):
+        assert not parse(said, "human").ok
+        assert _said(said)[1] == [motion.cannot_move_itself()]
+    assert not motion.moves_itself_in_part("grab the frobnicator", "human", "Simon", ())
