@@ -123,7 +123,7 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
             if before in (",", "hey", "okay", "ok") or after == ",":
                 continue
         out.append(w)
-    markers = tuple(tuple(m.split()) for m in lexicon.settings.discourse_markers)
+    markers = _markers(lexicon.settings.discourse_markers)
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
@@ -140,9 +140,16 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
 TRAILING = ("then", "now")  # said last, after the command, they add nothing ("turn left then")
 
 
-def _opening(ws: list[str], markers: tuple[tuple[str, ...], ...]) -> int:
+@functools.lru_cache(maxsize=8)
+def _markers(said: tuple[str, ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """The discourse markers as word sequences by their first word, longest first ("all right")."""
+    return _by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
+
+
+def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
     """How many words from the start are one discourse marker ("well", "all right"); 0 when none."""
-    return max((len(m) for m in markers if tuple(ws[: len(m)]) == m), default=0)
+    said = _said_at(ws, 0, markers)
+    return len(said) if said is not None else 0
 
 
 GOING = (("go", "ahead"), ("go",), ("come",))  # "go grab the cup", "go ahead and look": said before the command
