@@ -70,6 +70,8 @@ def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
     """A noun phrase said again, the second time as meant ("a block, a red block", "the cup the
     blue cup"): the last version kept. Both open with a determiner, end with the same word and
     hold no function word between (so "the block on the block" is two things)."""
+    if sum(w in REPAIRED for w in ws) < 2:  # most utterances: no noun phrase said twice
+        return ws
     out = list(ws)
     i = 0
     while i < len(out):
@@ -158,6 +160,8 @@ GOING = (("go", "ahead"), ("go",), ("come",))  # "go grab the cup", "go ahead an
 def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Without a "go", "come" or "go ahead" (and its "and") said before a verb the robot knows at
     the start of a command: "go get the cup" asks for the cup, not a move of the robot's own."""
+    if "go" not in ws and "come" not in ws:  # most utterances
+        return ws
     joining = {c for c in lexicon.settings.conjunctions if " " not in c}
     out: list[str] = []
     i = 0
