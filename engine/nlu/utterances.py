@@ -59,7 +59,42 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
         out.append(w)
         if len(out) >= 4 and out[-2:] == out[-4:-2] and "," not in out[-2:]:
             del out[-2:]
-    return out or ws
+    return without_repairs(out, lexicon) or ws
+
+
+REPAIRED = ("a", "an", "the", "this", "that")  # the determiners a noun phrase said again opens with
+MAX_REPAIRED = 5  # the words of a noun phrase said again, at most ("a big red wooden block")
+
+
+def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """A noun phrase said again, the second time as meant ("a block, a red block", "the cup the
+    blue cup"): the last version kept. Both open with a determiner, end with the same word and
+    hold no function word between (so "the block on the block" is two things)."""
+    if sum(w in REPAIRED for w in ws) < 2:  # most utterances: no noun phrase said twice
+        return ws
+    out = list(ws)
+    i = 0
+    while i < len(out):
+        first = _repaired_span(out, i, lexicon)
+        if first is not None:
+            j = first + (first < len(out) and out[first] == ",")
+            second = _repaired_span(out, j, lexicon)
+            if second is not None and out[second - 1] == out[first - 1]:
+                del out[i:j]
+                continue
+        i += 1
+    return out
+
+
+def _repaired_span(ws: list[str], i: int, lexicon: Lexicon) -> int | None:
+    """Where a noun phrase that may be said again ends (after its last word), from a determiner at i."""
+    if i >= len(ws) or ws[i] not in REPAIRED:
+        return None
+    end = i + 1
+    while end < len(ws) and end - i <= MAX_REPAIRED and ws[end] != "," and ws[end] not in REPAIRED \
+            and not lexicon.is_function_word(ws[end]) and ws[end] not in lexicon.verb_words:
+        end += 1
+    return end if end > i + 1 else None
 
 
 def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
@@ -90,17 +125,56 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
             if before in (",", "hey", "okay", "ok") or after == ",":
                 continue
         out.append(w)
-    markers = set(lexicon.settings.discourse_markers)
+    markers = _markers(lexicon.settings.discourse_markers)
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
-    while out and (out[0] in markers or out[0] == "," or out[0] in names):
-        out.pop(0)
-    while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)):
-        out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot.")
+    while out and (out[0] == "," or out[0] in names or _opening(out, markers)):
+        del out[: _opening(out, markers) or 1]  # "All right, turn right", "Okay so ...": an opener said first
+    while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)
+                   or len(out) > 1 and out[-1] in TRAILING):
+        out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot."), "Turn left then."
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return out if commas else [w for w in out if w != ","]
+
+
+TRAILING = ("then", "now")  # said last, after the command, they add nothing ("turn left then")
+
+
+@functools.lru_cache(maxsize=8)
+def _markers(said: tuple[str, ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+    """The discourse markers as word sequences by their first word, longest first ("all right")."""
+    return _by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
+
+
+def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
+    """How many words from the start are one discourse marker ("well", "all right"); 0 when none."""
+    said = _said_at(ws, 0, markers)
+    return len(said) if said is not None else 0
+
+
+GOING = (("go", "ahead"), ("go",), ("come",))  # "go grab the cup", "go ahead and look": said before the command
+
+
+def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """Without a "go", "come" or "go ahead" (and its "and") said before a verb the robot knows at
+    the start of a command: "go get the cup" asks for the cup, not a move of the robot's own."""
+    if "go" not in ws and "come" not in ws:  # most utterances
+        return ws
+    joining = {c for c in lexicon.settings.conjunctions if " " not in c}
+    out: list[str] = []
+    i = 0
+    while i < len(ws):
+        going = next((g for g in GOING if tuple(ws[i : i + len(g)]) == g), None) if not out or out[-1] in joining else None
+        after = i + len(going) if going else i
+        after += after < len(ws) and ws[after] == "and"
+        if going and after < len(ws) and ws[after] in lexicon.verb_words and ws[after] not in ("go", "come"):
+            i = after
+            continue
+        out.append(ws[i])
+        i += 1
+    return out
 
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -231,9 +305,11 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
-    if not ws:  # "Twenty degrees.": the measure is what was said
+    if not ws and measures and s.measure_alone:  # "Twenty degrees.", "another three feet": the last move again
+        ws = [s.measure_alone]
+    elif not ws:
         ws, measures = addressed, []
-    ws, manner = without_manner(without_degree(ws, lexicon), lexicon)
+    ws, manner = without_manner(without_degree(without_going_to_do(ws, lexicon), lexicon), lexicon)
     if not ws:
         raise UtteranceError("there is nothing to understand in the utterance")
     if len(ws) > s.max_tokens:
