@@ -162,13 +162,13 @@ def test_a_correction_re_targets_the_last_command():
     assert table.replays()
 
 
-def test_again_repeats_the_last_command_and_negation_is_refused_with_a_reason():
+def test_again_repeats_the_last_command_and_a_negation_is_kept_as_a_rule():
     table = Table.after("Look up.", "Do that again.")
     assert [r.name for r in table.records(events.ActionRequested)] == ["look", "look"]
     mark = len(table.journal.entries)
     table.line("Don't drop the knife.")
-    assert table.said(mark) == ["I cannot take an instruction not to release the knife: I do not keep such rules "
-                                  "yet. Tell me what to do instead."]
+    assert table.said(mark) == ["Ok, I will not release the knife until you say I may."]
+    assert [r.action for r in table.records(events.RuleKept)] == ["releaseObject"]
     assert table.replays()
 
 
