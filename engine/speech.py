@@ -12,9 +12,10 @@ from typing import TYPE_CHECKING
 
 import msgspec
 
+from common.term_syntax import parse_term
 from engine.fold import Subsystem
-from engine.goals import phrases, placing, projection
-from engine.wording import generate
+from engine.goals import learning, phrases, placing, projection
+from engine.wording import generate, lesson_words
 from engine.wording.said import say
 from schemas import events
 from schemas.directions import split_degree
@@ -83,7 +84,20 @@ def _succeeded(state: State, seq: int, time_ns: int, event: events.GoalSucceeded
     announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state.speech.awaiting
     if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
+    if learning.purpose_of(record.purpose) is not None and state.goals.learning:
+        return []  # a step taught under a goal or a condition: said back as it was learned (below)
     return [say(seq, OK, record.by)]
+
+
+def _conditional_step_learned(state: State, seq: int, time_ns: int, event: events.ConditionalStepLearned) -> list:
+    """'The goal is that ...', 'If ...': the step as learned, said back (a goal's words, not its test)."""
+    condition = parse_term(event.condition)
+    if event.taught_as == learning.GOAL:
+        condition = learning.negation(condition)
+    step = learning.first_step(event.definition)
+    said = lesson_words.step_taught(event.taught_as, event.done, condition, phrases.verb(event.name),
+                                    generate.step_words(step.name, step.args))
+    return [say(seq, said, event.by)]
 
 
 def _failed(state: State, seq: int, time_ns: int, event: events.GoalFailed) -> list:
@@ -109,5 +123,6 @@ DECIDERS = {
     events.ActionRequested: _moving_held,
     events.GoalSucceeded: _succeeded,
     events.GoalFailed: _failed,
+    events.ConditionalStepLearned: _conditional_step_learned,
 }
 SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, deciders=DECIDERS)

@@ -26,7 +26,7 @@ from schemas.commands import Command
 from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
-from schemas.scripts import Script, Step
+from schemas.scripts import IfElse, Script, Step
 from schemas.tasks import GoalEdit, LearningState as TaskLearning, Relation
 from schemas.terms import Term
 
@@ -339,6 +339,23 @@ class StepRetracted(Base, tag="step_retracted"):
     name: str  # the action being learned
     step: str  # the step taken back, in script form
     names: tuple[tuple[str, str], ...] = ()  # (argument name, value) still in use
+
+
+# --- lessons: steps taught with a condition (the lessons helper's block) --------------------
+class ConditionalStepLearned(Base, tag="conditional_step_learned"):
+    """A step of the action being learned that runs only when a condition holds, as people teach
+    it: "The goal is that the cup is on the plate." (a goal: the step that reaches it, done when
+    the goal does not hold yet) or "If the cup is on the plate, then pick it up." (the step, done
+    when the condition holds). The condition is checked each time the learned action is used."""
+
+    name: str  # the action being learned
+    taught_as: Literal["goal", "if"]
+    condition: str  # the condition as written in the script: not(related(on,?object,the_white_plate))
+    step: str  # the node in script form, one line per script line
+    definition: IfElse
+    names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
+    done: bool = True  # whether the step was done while it was taught (its condition held then)
+    by: str = ""  # who taught it (the robot says it back to them)
 
 
 class ActionForgotten(Base, tag="action_forgotten"):
@@ -671,6 +688,7 @@ Event = Union[
     ActionsLoaded,
     LearningAbandoned,
     StepRetracted,
+    ConditionalStepLearned,
     ActionForgotten,
     TaskStarted,
     TaskMoveBegun,

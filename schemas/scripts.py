@@ -63,6 +63,11 @@ def to_text(script: Script) -> str:
     return "\n".join(lines) + "\n"
 
 
+def node_text(node: Node) -> str:
+    """One node in the script's text form: a step's line, or a block's lines (unindented at its head)."""
+    return "\n".join(_nodes_text((node,), 0))
+
+
 def _nodes_text(nodes: tuple[Node, ...], depth: int) -> list[str]:
     pad = "  " * depth
     out: list[str] = []

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 from typing import Callable
 
-from common.term_syntax import try_parse_term
+from common.term_syntax import parse_term, try_parse_term
 from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
-from engine.wording import generate
+from engine.wording import generate, lesson_words
+from schemas.scripts import IfElse
 from schemas.terms import Predicate
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
@@ -118,9 +119,17 @@ def _step_words(step, params: tuple[str, ...]) -> str:
     return who + generate.step_words(step.name, step.args)
 
 
+def _node_words(node, params: tuple[str, ...]) -> str:
+    """A learned step in words, or a step under a condition: 'put the object on the white plate
+    when the object is a block' (a repeat is not said)."""
+    if isinstance(node, IfElse) and node.then:
+        condition = lesson_words.condition(parse_term(node.condition), lesson_words.learned_value)
+        return f"{_listing([_node_words(n, params) for n in node.then])} when {condition}"
+    return _step_words(node, params) if hasattr(node, "name") else ""
+
+
 def _script_words(script) -> str:
-    steps = [s for s in script.body if hasattr(s, "name")]
-    return _listing([_step_words(s, script.params) for s in steps]) or "nothing yet"
+    return _listing([w for w in (_node_words(s, script.params) for s in script.body) if w]) or "nothing yet"
 
 
 # --- the answers -----------------------------------------------------------------------------------
@@ -139,7 +148,7 @@ def learned(view: View) -> str:
     now = ""
     if view.goals.learning:
         top = view.goals.learning[-1]
-        shown = _listing([_step_words(s, ()) for s in top.steps]) or "no steps yet"
+        shown = _listing([w for w in (_node_words(s, ()) for s in top.steps) if w]) or "no steps yet"
         now = f" I am learning how to {generate.verb(top.name)}; so far: {shown}."
     if not parts:
         return "I have not learned any action yet." + now

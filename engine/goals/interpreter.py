@@ -44,6 +44,9 @@ class Context(NamedTuple):
     which: Callable[[str], tuple[str, ...]] = lambda value: ()
     # placing (engine/goals/placing.py): every object's and agent's position and size, by id
     bodies: Callable[[], "dict[str, placing.Body]"] = lambda: {}
+    # a condition the engine checks from its world model (engine/goals/conditions.py): a taught
+    # step's "if the cup is on the plate"; (grounded condition, whose side) -> holds, None if not its form
+    judge: Callable[[str, str], bool | None] = lambda condition, side: None
 
 
 class Step_(NamedTuple):
@@ -300,6 +303,8 @@ def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: s
     bound = _bind(frame, condition_text)
     grounded = _grounded(ctx, bound)
     computed = _compare(grounded or bound)
+    if computed is None and grounded is not None:
+        computed = ctx.judge(grounded, active.by)
     if computed is not None:
         run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role,
                  holds=computed, how="computed")

@@ -15,8 +15,9 @@ from typing import Callable, NamedTuple
 import msgspec
 
 from engine.goals.projection import ACTOR, LearningState  # noqa: F401 - the learning state is the projection's value
-from engine.goals.scripts import Script, Step
+from engine.goals.scripts import IfElse, Node, Script, Step
 from schemas.scripts import RepeatUntil
+from schemas.terms import Constant, Predicate, Term
 
 
 def _fresh_variable(ls: LearningState, names: list[tuple[str, str]]) -> str:
@@ -92,9 +93,91 @@ def without_last_step(ls: LearningState) -> LearningState:
     """The learning state with its last step taken back: the names no remaining step uses are
     dropped too (the actor's and the inputs' names stay; they are named again when met)."""
     steps = ls.steps[:-1]
-    used = {ACTOR} | {w for s in steps for w in (s.actor,) + tuple(s.args)}
+    used = {ACTOR} | {w for node in steps for w in _words(node)}
     names = tuple((n, v) for n, v in ls.names if n in used)
     return msgspec.structs.replace(ls, steps=steps, names=names)
+
+
+def _words(node: Node) -> set[str]:
+    """The names a node uses: a step's actor and arguments; a block's condition's and steps'."""
+    if isinstance(node, Step):
+        return {node.actor, *node.args}
+    if isinstance(node, IfElse):
+        inner = node.then + node.otherwise
+        return set(node.condition.replace("(", ",").replace(")", ",").split(",")) | {w for n in inner for w in _words(n)}
+    return set(node.until.replace("(", ",").replace(")", ",").split(",")) | {w for n in node.body for w in _words(n)}
+
+
+def first_step(node: Node) -> Step:
+    """The step a taught node does: itself, or the first step under its condition."""
+    while not isinstance(node, Step):
+        node = (node.then + node.otherwise)[0] if isinstance(node, IfElse) else node.body[0]
+    return node
+
+
+# --- steps taught under a condition ("the goal is that ...", "if ..., then ...") ------------------
+GOAL, IF = "goal", "if"
+_NOT_DONE = " not done"
+
+
+def step_purpose(kind: str, condition: str, done: bool = True) -> str:
+    """The goal's purpose tag for a step taught under a condition: 'goal step: related(on,o1,o2)'."""
+    return f"{kind} step{'' if done else _NOT_DONE}: {condition}"
+
+
+class Purpose(NamedTuple):
+    kind: str  # GOAL or IF
+    condition: str  # grounded: the goal to reach, or the condition to check
+    done: bool  # whether the step is done as it is taught (its condition holds now)
+
+
+def purpose_of(tag: str) -> Purpose | None:
+    """A step purpose read back (`step_purpose`); None for any other goal's purpose."""
+    head, colon, condition = tag.partition(": ")
+    kind, _, rest = head.partition(" step")
+    if not colon or kind not in (GOAL, IF) or rest not in ("", _NOT_DONE):
+        return None
+    return Purpose(kind, condition, rest == "")
+
+
+def negation(term: Term) -> Term:
+    """not(C), or C of not(C): a goal's step runs when the goal does not hold yet."""
+    if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
+        return term.args[0]
+    return Predicate("not", (term,))
+
+
+# A condition's argument named as a step's parameter would be (the role it has), when it has no name yet.
+CONDITION_ROLES = {"related": (None, "?object", "?reference"), "hasProperty": ("?object",), "isA": ("?object",),
+                   "holding": ("?agent", "?object")}
+
+
+def under_condition(ls: LearningState, step: Step, condition: Term, agents: frozenset[str],
+                    constant: Callable[[str], str] = lambda value: value) -> tuple[LearningState, IfElse]:
+    """The step (already generalised into `ls`) under its condition, the condition's values named
+    as a step's are (Table 3): a value with a name keeps it; an agent or an input gets a new name;
+    anything else is a constant as `constant` writes it (a relation word stays as it is)."""
+    names = list(ls.names)
+
+    def written(term: Term, role: str | None = None) -> Term:
+        if isinstance(term, Predicate):
+            roles = CONDITION_ROLES.get(term.name, ())
+            return Predicate(term.name, tuple(written(a, roles[i] if i < len(roles) else None)
+                                              for i, a in enumerate(term.args)))
+        value = str(term)
+        existing = next((n for n, v in names if v == value), None)
+        if existing is not None:
+            return Constant(existing)
+        if value in agents or value in ls.inputs:
+            taken = {n for n, _ in names}
+            new = role if role is not None and role not in taken else _fresh_variable(ls, names)
+            names.append((new, value))
+            return Constant(new)
+        return Constant(constant(value))
+
+    node = IfElse(condition=str(written(condition)), then=(step,))
+    steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
+    return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
 
 
 def unconditional_calls(nodes) -> list[str]:

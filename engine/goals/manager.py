@@ -15,13 +15,13 @@ from typing import Callable, get_args
 
 import msgspec
 
-from common.term_syntax import try_parse_term
+from common.term_syntax import parse_term, try_parse_term
 from engine import fold, intake, world
 from engine.fold import Subsystem
-from engine.goals import descriptions, interpreter, learning, phrases, placing, projection
+from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
-from engine.goals.scripts import Script, Step, parse_script, to_text
+from engine.goals.scripts import Script, Step, node_text, parse_script, to_text
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
@@ -90,6 +90,8 @@ def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) 
         teaching=bool(goals.learning),
         which=lambda value: _candidates(w, known, described, value),
         bodies=lambda: placing.bodies(w.objects, w.agents, robot),
+        judge=lambda condition, side: conditions.holds_text(
+            condition, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), side),
     )
 
 
@@ -245,6 +247,10 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
     if isinstance(term, Predicate) and term.name in (START_LEARNING, END_LEARNING):
         _learning_goal(decision, state, goal_id, term)
         return
+    taught = learning.purpose_of(record.purpose)
+    if taught is not None and not taught.done:
+        _taught_not_done(decision, state, goal_id, record, taught)
+        return
     ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
     stopped = decision.goals.stopped
     if purpose == CONTINUE and stopped is not None and stopped.goal == record.goal and stopped.stack:
@@ -252,6 +258,21 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
     else:
         step = interpreter.start(decision.seq, ctx, goal_id, record.goal, record.by, decision.next_request)
     _apply_step(decision, step, state, time_ns)
+
+
+def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecord, purpose: learning.Purpose) -> None:
+    """'If the cup is on the plate, then pick it up.' taught when the cup is not on the plate: the
+    step is learned under its condition without being done (the condition does not hold now)."""
+    term = try_parse_term(record.goal)
+    if not decision.goals.learning or not isinstance(term, Predicate) or not term.args:
+        _end_goal(decision, goal_id, failed="I am not learning an action now, so there is nothing to add that step to.")
+        return
+    if not _known(decision, state, term.name) and term.name not in (*interpreter.OPERATORS, placing.PUT, placing.MOVE):
+        _end_goal(decision, goal_id, failed=phrases.unknown_step(term.name))
+        return
+    _add_conditional_step(decision, state, purpose, str(term.args[0]), term.name, tuple(str(a) for a in term.args[1:]),
+                          record.by)
+    _end_goal(decision, goal_id)
 
 
 def _agents(state) -> frozenset[str]:
@@ -278,7 +299,12 @@ def _learn_from(decision: _Decision, state, goal_id: int) -> None:
     action = try_parse_term(call)
     if not isinstance(action, Predicate):
         return
-    _add_step(decision, state, actor, action.name, tuple(str(a) for a in action.args))
+    purpose = learning.purpose_of(record.purpose)
+    args = tuple(str(a) for a in action.args)
+    if purpose is not None:
+        _add_conditional_step(decision, state, purpose, actor, action.name, args, record.by)
+    else:
+        _add_step(decision, state, actor, action.name, args)
 
 
 def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str, ...]) -> None:
@@ -290,6 +316,24 @@ def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str
         cause=decision.seq, name=top.name, step=step.text(), args=new_top.arg_names, bindings=dict(new_top.names),
         definition=step, names=new_top.names,
         arguments=tuple(events.NamedArgument(value=v, written=w, rule=r, fresh=f) for v, w, r, f in rules)))
+
+
+def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose, actor: str, name: str,
+                          args: tuple[str, ...], by: str) -> None:
+    """A step taught under a condition (a goal to reach, an 'if'): generalised as a step is, then
+    put under its condition, written with the same names (engine/goals/learning.py)."""
+    top = decision.goals.learning[-1]
+    agents, constant = _agents(state), _written_constant(state, decision.goals)
+    stepped, step, _ = learning.generalise(top, actor, name, args, _params_of(decision, state, name), agents,
+                                           constant=constant)
+    condition = parse_term(purpose.condition)
+    if purpose.kind == learning.GOAL:
+        condition = learning.negation(condition)
+    new_top, node = learning.under_condition(stepped, step, condition, agents, constant=constant)
+    decision.emit(events.ConditionalStepLearned(
+        cause=decision.seq, name=top.name, taught_as=purpose.kind, condition=node.condition,
+        step=node_text(node),
+        definition=node, names=new_top.names, done=purpose.done, by=by))
 
 
 def _learning_goal(decision: _Decision, state, goal_id: int, term: Predicate) -> None:
@@ -509,9 +553,10 @@ def _undo(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = ""
         _say(decision, speaker, phrases.no_step_to_undo(top.name))
         return
     new_top = learning.without_last_step(top)
-    step = top.steps[-1]
-    decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=step.text(), names=new_top.names))
+    node = top.steps[-1]
+    decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=node_text(node), names=new_top.names))
     ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
+    step = learning.first_step(node)
     shown = Step(actor=step.actor, name=step.name, args=tuple(top.value_of(a) or a for a in step.args))
     _say(decision, speaker, phrases.step_undone(shown, top.name, ctx.describe))
 

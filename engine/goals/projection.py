@@ -13,7 +13,7 @@ import msgspec
 
 from schemas import events
 from schemas.execution import Active
-from schemas.scripts import Script, Step, steps_seed_form, to_text
+from schemas.scripts import Node, Script, Step, steps_seed_form, to_text
 
 NAME = "goals"
 ACTOR = "?actor"  # a learned action's actor: the first input, named from the start
@@ -28,6 +28,7 @@ class GoalRecord(msgspec.Struct, frozen=True):
     announce: str = "on_success"
     action: str = ""  # the action selected for it, once selected
     utterance: int = 0  # the seq of the input it was asked for in ("grab it and then look up": two goals, one input)
+    purpose: str = ""  # the requester's tag (`goal_submitted.purpose`): a lesson's goal or if step says its condition
 
 
 class LearningState(msgspec.Struct, frozen=True):
@@ -36,7 +37,7 @@ class LearningState(msgspec.Struct, frozen=True):
     name: str
     inputs: tuple[str, ...]  # the goal's argument values, e.g. ("self", "human", "object_0")
     names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
-    steps: tuple[Step, ...] = ()
+    steps: tuple[Node, ...] = ()  # steps, and steps under a condition ("the goal is that ...", "if ...")
     depth: int = 0
 
     def name_of(self, value: str) -> str | None:
@@ -108,7 +109,7 @@ def _submitted(goals: Goals, seq: int, time_ns: int, event: events.GoalSubmitted
     """A goal's id is the seq of its `goal_submitted`."""
     records = dict(goals.records)
     records[str(seq)] = GoalRecord(goal_id=seq, goal=event.goal, by=event.by, announce=event.announce,
-                                   utterance=event.cause)
+                                   utterance=event.cause, purpose=event.purpose)
     return msgspec.structs.replace(goals, records=records)
 
 
@@ -151,6 +152,14 @@ def _learning_started(goals: Goals, seq: int, time_ns: int, event: events.Learni
 def _step_learned(goals: Goals, seq: int, time_ns: int, event: events.StepLearned) -> Goals:
     """The learning state as the step leaves it: its names, and the step added."""
     if not goals.learning or event.definition is None:
+        return goals
+    top = msgspec.structs.replace(goals.learning[-1], names=event.names, steps=goals.learning[-1].steps + (event.definition,))
+    return msgspec.structs.replace(goals, learning=goals.learning[:-1] + (top,))
+
+
+def _conditional_step_learned(goals: Goals, seq: int, time_ns: int, event: events.ConditionalStepLearned) -> Goals:
+    """A step under its condition, added as a step is (`_step_learned`)."""
+    if not goals.learning:
         return goals
     top = msgspec.structs.replace(goals.learning[-1], names=event.names, steps=goals.learning[-1].steps + (event.definition,))
     return msgspec.structs.replace(goals, learning=goals.learning[:-1] + (top,))
@@ -199,6 +208,7 @@ FOLDS = {
     events.ActionLearned: _action_learned,
     events.LearningAbandoned: _learning_abandoned,
     events.StepRetracted: _step_retracted,
+    events.ConditionalStepLearned: _conditional_step_learned,
     events.ActionForgotten: _action_forgotten,
     events.ActionsLoaded: _actions_loaded,
 }
@@ -223,7 +233,7 @@ def goals_view(goals: Goals) -> list[dict]:
 def learning_view(goals: Goals) -> list[dict]:
     return [
         {"name": ls.name, "depth": ls.depth, "inputs": list(ls.inputs), "args": list(ls.arg_names),
-         "steps": [s.seed_form() for s in ls.steps]}
+         "steps": steps_seed_form(ls.steps)}
         for ls in goals.learning
     ]
 

@@ -30,7 +30,7 @@ import msgspec
 
 from common.term_syntax import TermSyntaxError, parse_term
 from schemas.terms import Predicate
-from schemas.scripts import IfElse, Node, RepeatUntil, Script, Step, steps_seed_form, to_text  # noqa: F401 - the text form's printer
+from schemas.scripts import IfElse, Node, RepeatUntil, Script, Step, node_text, steps_seed_form, to_text  # noqa: F401 - the text form's printer
 
 
 class ScriptSyntaxError(ValueError):

@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, corrections, focused, motion, projection
+from engine.language import acts, corrections, focused, lesson_steps, motion, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -45,6 +45,9 @@ def decider(commands: frozenset[str]):
         body: inputs.Utterance = record.body
         robot_name = state.settings.robot_name
         agents = _agent_names(state)
+        taught = lesson_steps.decide(nlu, state, seq, body.text, body.speaker, robot_name, commands)
+        if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
+            return taught
         parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from common.term_syntax import try_parse_term
 from engine.language import acts, known
-from engine.wording import generate
+from engine.wording import generate, lesson_words
 from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term
 
@@ -73,3 +73,12 @@ def _task_taught(state) -> bool:
     """Whether the task learner (seed 002) is being taught or shows a task: its 'done' is its own."""
     learning = getattr(state.get(acts.TASKS), "learning", None)
     return getattr(learning, "mode", IDLE) != IDLE or known.task_execution(state) is not None
+
+
+def asked_nothing(state) -> str:
+    """A bare 'Yes.' or 'No.' when the robot asked nothing: while a lesson is open, what it is
+    learning and how to go on or close it (the lesson stays open); else that it asked nothing."""
+    learning = getattr(state.get("goals"), "learning", ())
+    if not learning:
+        return generate.nothing_asked()
+    return lesson_words.lesson_in_progress(generate.verb(learning[-1].name), len(learning[-1].steps))

@@ -7,7 +7,7 @@ import msgspec
 
 from engine import world
 from engine.goals import placing
-from engine.language import acts, checks, corrections, known, motion, projection, retries
+from engine.language import acts, checks, corrections, known, lessons, motion, projection, retries
 from engine.wording import generate
 from schemas import events
 from schemas.commands import Command
@@ -88,7 +88,7 @@ class Replies:
         else:  # "A block, a red block.": the thing said, and nothing asked about it
             named = [e for e in refs.entities if e.ref_id in set(resolution.bindings.values())]
             if len(named) != 1 or not isinstance(core, Variable):  # a place, a correction: nothing asked
-                self.say(generate.nothing_asked())
+                self.say(lessons.asked_nothing(self.state))
             else:  # a thing in sight by its name, one only described ("a red block") as said
                 thing = named[0]
                 self.say(generate.named_alone(self._describer(refs)(thing.ref_id) if thing.percept is not None
