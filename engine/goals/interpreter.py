@@ -14,7 +14,7 @@ from typing import Callable, NamedTuple
 import msgspec
 
 from common.term_syntax import parse_term, try_parse_term
-from engine.goals import phrases, placing
+from engine.goals import conditions, phrases, placing
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, substitute
@@ -406,7 +406,14 @@ def _call(run: _Run, active: Active, frame: Frame, node: Step) -> Active | Step_
 
 def _if(run: _Run, active: Active, frame: Frame, node: IfElse) -> Active | Step_:
     """An if: its condition picks the branch, run as a block; if it must be observed, the block
-    waits (phase 'branch') for the observation's answer to pick."""
+    waits (phase 'branch') for the observation's answer to pick. A condition the engine checks
+    from its world model (where things are) waits one tick first: the percepts after the step
+    before it come after that step's result."""
+    if conditions.form(parse_term(node.condition)) in conditions.FORMS:
+        block = Frame(kind="block", name="if", actor=frame.actor, args=(), bindings=frame.bindings,
+                      nodes=(node,), phase="branch")
+        wait = Wait(kind="timer", request_id=0, adapter="", deadline_ns=max(run.ctx.now_ns, 1))
+        return Step_(msgspec.structs.replace(active, stack=active.stack + (block,), wait=wait), run.out, run.next_request)
     outcome = _check(run, active, frame, node.condition, "if")
     if isinstance(outcome, Step_):
         waiting = outcome.active
