@@ -116,7 +116,7 @@ def first_step(node: Node) -> Step:
 
 
 # --- steps taught under a condition ("the goal is that ...", "if ..., then ...") ------------------
-GOAL, IF = "goal", "if"
+GOAL, IF, SAID = "goal", "if", "said"  # a goal's step, an if's step, quoted words (learned, not spoken now)
 _NOT_DONE = " not done"
 
 
@@ -126,8 +126,8 @@ def step_purpose(kind: str, condition: str, done: bool = True) -> str:
 
 
 class Purpose(NamedTuple):
-    kind: str  # GOAL or IF
-    condition: str  # grounded: the goal to reach, or the condition to check
+    kind: str  # GOAL, IF or SAID
+    condition: str  # grounded: the goal to reach, or the condition to check (SAID: the words)
     done: bool  # whether the step is done as it is taught (its condition holds now)
 
 
@@ -135,7 +135,7 @@ def purpose_of(tag: str) -> Purpose | None:
     """A step purpose read back (`step_purpose`); None for any other goal's purpose."""
     head, colon, condition = tag.partition(": ")
     kind, _, rest = head.partition(" step")
-    if not colon or kind not in (GOAL, IF) or rest not in ("", _NOT_DONE):
+    if not colon or kind not in (GOAL, IF, SAID) or rest not in ("", _NOT_DONE):
         return None
     return Purpose(kind, condition, rest == "")
 

@@ -262,7 +262,8 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
 
 def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecord, purpose: learning.Purpose) -> None:
     """'If the cup is on the plate, then pick it up.' taught when the cup is not on the plate: the
-    step is learned under its condition without being done (the condition does not hold now)."""
+    step is learned under its condition without being done (the condition does not hold now);
+    quoted words to say are learned without being spoken."""
     term = try_parse_term(record.goal)
     if not decision.goals.learning or not isinstance(term, Predicate) or not term.args:
         _end_goal(decision, goal_id, failed="I am not learning an action now, so there is nothing to add that step to.")
@@ -270,8 +271,11 @@ def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecor
     if not _known(decision, state, term.name) and term.name not in (*interpreter.OPERATORS, placing.PUT, placing.MOVE):
         _end_goal(decision, goal_id, failed=phrases.unknown_step(term.name))
         return
-    _add_conditional_step(decision, state, purpose, str(term.args[0]), term.name, tuple(str(a) for a in term.args[1:]),
-                          record.by)
+    actor, args = str(term.args[0]), tuple(str(a) for a in term.args[1:])
+    if purpose.kind == learning.SAID:  # 'Say "Dinner is ready."': learned, said back, not spoken now
+        _add_step(decision, state, actor, term.name, args)
+    else:
+        _add_conditional_step(decision, state, purpose, actor, term.name, args, record.by)
     _end_goal(decision, goal_id)
 
 

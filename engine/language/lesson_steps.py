@@ -50,13 +50,14 @@ FOLLOWING = re.compile(r"^(?:please\s+)?do\s+(?:the\s+)?following\s*(?:tasks?|st
 INTERRUPT = re.compile(r"^(?:please\s+)?interrupt\s+(?P<what>.+?)" + _END, re.I)
 
 _AND = re.compile(r",?\s+and\s+(?=(?:the|a|an|you|i|it|this|that|my|your)\b)", re.I)
+_TO_BE = re.compile(r"^(.+?)\s+to\s+be\s+", re.I)
 _NOT = re.compile(r"\b(is|are|am)\s+not\b|\b(isn't|aren't)\b", re.I)
 _THE_OBJECT = re.compile(r"\b(?:the\s+(?:object|thing|item))\b", re.I)
 _SPEAKABLE = re.compile(r"[^A-Za-z0-9.\- ]")
 _LISTENERS = frozenset({"me", "the person", "the human", "the user", "them", "him", "her", "everyone", "everybody",
                         "the people", "us"})
 
-GOAL_ACTIONS = {"graspObject", "releaseObject", placing.PUT}
+FIND = "findObject"  # the grammar's "if you see X, ...": look for it first
 
 
 class Claim(NamedTuple):
@@ -80,7 +81,7 @@ def decide(nlu, state, seq: int, text: str, speaker: str, robot_name: str, comma
     name, match = form
     agents = _agent_names(state)
     if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)) and \
-            nlu.parse(text, speaker, robot_name, agents).ok:
+            _looks_first(nlu.parse(text, speaker, robot_name, agents)):
         return None  # "If you see the knife, grab it.": the grammar's own (look for it first)
     out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
     turn = Turn(nlu, state, seq, speaker, commands, out)
@@ -89,6 +90,11 @@ def decide(nlu, state, seq: int, text: str, speaker: str, robot_name: str, comma
     if name == "following":  # an answer: the lesson goes on with the tasks
         return out
     return out + unlearned.note(state, seq, speaker, Constant(name), out)
+
+
+def _looks_first(parsed) -> bool:
+    """Whether the grammar took the utterance as looking for a thing, then acting on it."""
+    return parsed.ok and len(parsed.parts or ()) > 1 and acts.core_name(parsed.parts[0]) == FIND
 
 
 def _form(text: str) -> tuple[str, re.Match] | None:
@@ -191,7 +197,7 @@ def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
 # --- clauses: states of the world --------------------------------------------------------------
 def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceState, Claim | _Unclear]:
     """A clause ("the cup is on the plate", "you are not holding the cup") as a resolved claim."""
-    said = clause.strip()
+    said = _TO_BE.sub(r"\1 is ", clause.strip(), count=1)  # "for the cup to be on the plate"
     clause = _about_the_lesson_object(turn, refs, said)
     parsed = turn.nlu.parse(_sentence(clause), turn.speaker, turn.heard.robot_name, turn.heard.agents)
     negated = False
@@ -310,7 +316,12 @@ def _say(turn: Turn, match: re.Match) -> None:
     if not words:
         turn.say(lesson_words.say_unquoted("that"))
         return
-    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"say(self,{words})", by=turn.speaker))
+    if _lesson(turn) is not None:  # learned and said back, not spoken in the middle of the lesson
+        turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"say(self,{words})", by=turn.speaker,
+                                             purpose=learning.step_purpose(learning.SAID, words, done=False)))
+        return
+    # spoken at once: the words are the reply (saying cannot fail, so no "Ok." follows them)
+    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"say(self,{words})", by=turn.speaker, announce="never"))
 
 
 def _listener(turn: Turn, to: str) -> bool:

@@ -72,6 +72,12 @@ def step_taught(kind: str, done: bool, learned: Term, verb_words: str, step_word
     return f"Ok, each time I {verb_words}, I will {step_words} when {words}; that is not so now, so I did not do it now."
 
 
+def say_taught(words: str, verb_words: str) -> str:
+    """A quoted say step, learned in a lesson (not spoken now)."""
+    end = "" if words[-1:] in (".", "?", "!") else "."
+    return f'Ok, each time I {verb_words}, I will say "{words}{end}"'
+
+
 def _already(words: str) -> str:
     for be in (" is ", " am ", " are "):
         if be in words:

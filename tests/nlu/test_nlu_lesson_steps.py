@@ -130,12 +130,11 @@ def test_a_condition_the_robot_cannot_check_is_refused_naming_it_and_the_lesson_
 
 def test_a_quoted_say_step_is_learned_and_spoken_when_the_action_is_used():
     table = Table.after(LESSON)
-    mark = len(table.journal.entries)
-    table.line('Say "There is a fire." to the person.')
-    assert "There is a fire." in table.said(mark)
+    assert _said(table, 'Say "There is a fire." to the person.') == ['Ok, each time I store, I will say "There is a fire."']
     table.line("That is how you store the cup.")
     assert _script(table).body == (Step("?actor", "say", ("There_is_a_fire.",)),)
-    assert "There is a fire." in _said(table, "Store the knife.")
+    assert _said(table, "Store the knife.") == ["There is a fire.", "Ok."]
+    assert _said(table, "Say goodbye to Ada.") == ["goodbye"], "outside a lesson the words are said at once"
     assert table.replays()
 
 
