@@ -297,6 +297,7 @@ def _kind_as_the_object(turn: Turn, refs: ReferenceState, claim: Claim, text: st
 def _from_the_robot(clause: str) -> str:
     """A clause as the robot says it back: 'you are in the hall' -> 'I am in the hall'."""
     clause = re.sub(r"\byou are\b", "I am", clause.strip().rstrip(".!?"), flags=re.I)
+    clause = re.sub(r"\b(do|does|is|are)n't\b", r"\1 not", clause, flags=re.I)
     clause = re.sub(r"\byour\b", "my", clause, flags=re.I)
     return re.sub(r"\byou\b", "I", clause, flags=re.I)
 
