@@ -33,6 +33,7 @@ from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
 from schemas.terms import Predicate
+from schemas.scripts import steps_seed_form
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 LEXICON_PATH = PROJECT_ROOT / "engine" / "nlu" / "lexicon.toml"
@@ -225,6 +226,9 @@ def learned_actions(journal: Journal) -> list[dict]:
         elif isinstance(r, events.StepLearned) and open_states:
             state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
             state["steps"].append(_explain_step(journal, state, e))
+        elif isinstance(r, events.ConditionalStepLearned) and open_states:
+            state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
+            state["steps"].append(_explain_conditional_step(journal, e))
         elif isinstance(r, events.StepRetracted) and open_states:
             state = next((s for s in reversed(open_states) if s["name"] == r.name), open_states[-1])
             _retract_step(journal, state, e)
@@ -282,6 +286,23 @@ def _finish(journal: Journal, state: dict, e: Entry) -> dict:
         "taught_by": state["taught_by"], "steps": state["steps"], "retracted": state["retracted"],
         "forgotten": None,  # {"seq", "by"} once an `action_forgotten` says so
     }
+
+
+def _explain_conditional_step(journal: Journal, e: Entry) -> dict:
+    """A step taught under a goal or a condition ("The goal is that ...", "If ..."): the goal
+    that did it (or learned it without doing it), and its condition as the script checks it."""
+    r: events.ConditionalStepLearned = e.record
+    goal_id = journal.goal_of_step(e) if r.done else next(  # learned without being done: the last such goal asked
+        (x.seq for x in journal.before(e)
+         if isinstance(x.record, events.GoalSubmitted) and " step not done: " in x.record.purpose), None)
+    source = ({"kind": "goal", "goal": journal.record(goal_id).goal, "goal_seq": goal_id, **_where(journal, goal_id)}
+              if goal_id is not None else {"kind": "other", **_where(journal, r.cause)})
+    done = "done as it was taught" if r.done else (
+        "not done as it was taught: the goal held already" if r.taught_as == "goal"
+        else "not done as it was taught: its condition did not hold")
+    return {"seq": e.seq, "step": r.step.replace("\n", "; "), "seed_form": "; ".join(steps_seed_form((r.definition,))),
+            "source": source, "resolved": journal.resolution(source["utterance"]["seq"]) if source.get("utterance") else {},
+            "args": [], "rules": f"{r.step.splitlines()[0]} ({'a goal' if r.taught_as == 'goal' else 'a condition'}; {done})"}
 
 
 def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:

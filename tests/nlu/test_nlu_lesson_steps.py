@@ -198,3 +198,14 @@ def test_a_condition_under_a_step_names_every_input_and_agent_and_keeps_the_rest
             assert word == value
     assert after.steps[-1] == node and node.then == (step,)
 
+
+
+def test_explain_says_which_utterance_taught_a_conditional_step_and_whether_it_was_done():
+    from engine.cli import explain
+
+    table = Table.after(LESSON, "The goal is that the cup is on the plate and you are not holding the cup.",
+                        "That is how you store the cup.")
+    text = explain.text(explain.explain(table.journal.entries, "store"))
+    assert "step 1: if not(related(on,?object,the_white_plate)) (a goal; done as it was taught)" in text
+    assert "step 2: if holding(?actor,?object) (a goal; not done as it was taught: the goal held already)" in text
+    assert "-> goal releaseObject(self,object_0)" in text
