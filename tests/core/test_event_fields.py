@@ -46,6 +46,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "actions_loaded": "origin",
     "learning_abandoned": "name reason",
     "step_retracted": "name names",
+    "conditional_step_learned": "name names by",  # the lessons helper's event
     "action_forgotten": "name",
     "task_started": "task objects",
     "task_move_begun": "task",
@@ -95,6 +96,7 @@ TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for 
     "step_failed": "step",
     "facts_changed": "added removed",
     "step_learned": "step",  # its `definition` is typed beside it
+    "conditional_step_learned": "step condition",  # its `definition` (an IfElse) is typed beside it
     "action_learned": "script",  # its `definition` is typed beside it
     "step_retracted": "step",
     "action_forgotten": "script",
