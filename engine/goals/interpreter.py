@@ -14,7 +14,7 @@ from typing import Callable, NamedTuple
 import msgspec
 
 from common.term_syntax import parse_term, try_parse_term
-from engine.goals import phrases, placing
+from engine.goals import conditions, phrases, placing
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, substitute
@@ -44,6 +44,9 @@ class Context(NamedTuple):
     which: Callable[[str], tuple[str, ...]] = lambda value: ()
     # placing (engine/goals/placing.py): every object's and agent's position and size, by id
     bodies: Callable[[], "dict[str, placing.Body]"] = lambda: {}
+    # a condition the engine checks from its world model (engine/goals/conditions.py): a taught
+    # step's "if the cup is on the plate"; (grounded condition, whose side) -> holds, None if not its form
+    judge: Callable[[str, str], bool | None] = lambda condition, side: None
 
 
 class Step_(NamedTuple):
@@ -300,6 +303,8 @@ def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: s
     bound = _bind(frame, condition_text)
     grounded = _grounded(ctx, bound)
     computed = _compare(grounded or bound)
+    if computed is None and grounded is not None:
+        computed = ctx.judge(grounded, active.by)
     if computed is not None:
         run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role,
                  holds=computed, how="computed")
@@ -401,7 +406,14 @@ def _call(run: _Run, active: Active, frame: Frame, node: Step) -> Active | Step_
 
 def _if(run: _Run, active: Active, frame: Frame, node: IfElse) -> Active | Step_:
     """An if: its condition picks the branch, run as a block; if it must be observed, the block
-    waits (phase 'branch') for the observation's answer to pick."""
+    waits (phase 'branch') for the observation's answer to pick. A condition the engine checks
+    from its world model (where things are) waits one tick first: the percepts after the step
+    before it come after that step's result."""
+    if conditions.form(parse_term(node.condition)) in conditions.FORMS:
+        block = Frame(kind="block", name="if", actor=frame.actor, args=(), bindings=frame.bindings,
+                      nodes=(node,), phase="branch")
+        wait = Wait(kind="timer", request_id=0, adapter="", deadline_ns=max(run.ctx.now_ns, 1))
+        return Step_(msgspec.structs.replace(active, stack=active.stack + (block,), wait=wait), run.out, run.next_request)
     outcome = _check(run, active, frame, node.condition, "if")
     if isinstance(outcome, Step_):
         waiting = outcome.active
