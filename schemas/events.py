@@ -657,6 +657,34 @@ class OwnerTold(Base, tag="owner_told"):
     objects: tuple[str, ...]
 
 
+# ---- naming (issue 27: people extend the robot's vocabulary by talking) -------------------------
+class ThingNamed(Base, tag="thing_named"):
+    """The person gave a thing a name ("Call the biggest block 'superblock'.", "Shelf B is the
+    top right one."): `name` (lower case, as said) now means `entity` in any later command.
+    `confirmed` False: the name already meant `replaced` and the robot asked whether to move it;
+    a "yes" next confirms it (a second event, confirmed), anything else leaves the name as it was."""
+
+    name: str
+    entity: str
+    speaker: str = ""
+    confirmed: bool = True
+    replaced: str = ""  # the entity the name meant before ("" none)
+
+
+WordKind = Literal["colour", "relation", "shape", "kind"]
+
+
+class WordTaught(Base, tag="word_taught"):
+    """The person said what kind of word a new word is ("Mauve is a colour.", "In-a-row is a
+    relation.", "A widget is a kind of block."): `word_kind`, and for a kind of thing the type it is
+    a kind of (`of`)."""
+
+    word: str
+    word_kind: WordKind
+    of: str = ""
+    speaker: str = ""
+
+
 Event = Union[
     InputRejected,
     AdapterJoined,
@@ -726,6 +754,8 @@ Event = Union[
     RuleKept,
     RuleLifted,
     OwnerTold,
+    ThingNamed,
+    WordTaught,
 ]
 EVENT_TYPES: tuple[type, ...] = Event.__args__
 EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPES)

@@ -10,13 +10,19 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, corrections, focused, lesson_steps, motion, projection
+from engine.language import acts, corrections, focused, lesson_steps, motion, naming, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import Command
 from schemas.references import ReferenceState
+
+
+def _knows(word: str) -> bool:
+    from engine.nlu.lexicon import load
+
+    return load().knows(word)
 
 
 def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
@@ -48,7 +54,12 @@ def decider(commands: frozenset[str]):
         taught = lesson_steps.decide(nlu, state, seq, body.text, body.speaker, robot_name, commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
-        parsed = nlu.parse(body.text, body.speaker, robot_name, agents)
+        language = state[projection.NAME]
+        named = naming.decide(nlu, language, state, seq, body.speaker, body.text,
+                               _with_percepts(nlu, language.refs, state), _knows)
+        if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
+            return named
+        parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]

@@ -7,6 +7,7 @@ import msgspec
 
 from engine import fold
 from engine.dialogue import followups
+from engine.language import naming
 from schemas import events
 from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
@@ -20,6 +21,7 @@ class Language(msgspec.Struct, frozen=True):
     judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
     follow_up: Term | None = None  # the command the last follow-up stood for (engine/dialogue/followups.py)
     clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
+    naming: naming.Naming = naming.Naming()  # the names and word kinds the person taught (engine/language/naming.py)
 
 
 def initial() -> Language:
@@ -46,6 +48,7 @@ def _grounded(language: Language, seq: int, time_ns: int, event: events.Referenc
 
 def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceParsed) -> Language:
     """An instruction's parse (the last command of a sequence) is what a later correction re-targets."""
+    language = msgspec.structs.replace(language, naming=naming.heard_another(language.naming))
     last = event.semantics[-1] if event.semantics else None
     if not event.ok or not isinstance(last, Predicate) or last.name != "INSTRUCT":
         return language
@@ -66,10 +69,18 @@ def _task_refused(language: Language, seq: int, time_ns: int, event: events.Task
     return msgspec.structs.replace(language, clarified=False)
 
 
+def _named(language: Language, seq: int, time_ns: int, event: events.ThingNamed) -> Language:
+    return msgspec.structs.replace(language, naming=naming.named(language.naming, event))
+
+
+def _taught(language: Language, seq: int, time_ns: int, event: events.WordTaught) -> Language:
+    return msgspec.structs.replace(language, naming=naming.taught(language.naming, event))
+
+
 JUDGED_KEPT = 8
 FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed,
          events.FollowUpResolved: followups.folded, events.WordJudged: _judged, events.TaskGoalClarified: _clarified,
-         events.TaskCommandRefused: _task_refused}
+         events.TaskCommandRefused: _task_refused, events.ThingNamed: _named, events.WordTaught: _taught}
 
 
 def state_view(language: Language) -> dict:
@@ -77,6 +88,10 @@ def state_view(language: Language) -> dict:
                            for e in language.refs.entities}}
     if language.judged:
         view["words_judged"] = [{"word": w, "judged": j, "action": a} for w, j, a in language.judged]
+    if language.naming.names:
+        view["names"] = dict(language.naming.names)
+    if language.naming.words:
+        view["words_taught"] = [{"word": w, "kind": k, "of": o} for w, k, o in language.naming.words]
     return view | ({"follow_up": str(language.follow_up)} if language.follow_up is not None else {})
 
 

@@ -1,0 +1,197 @@
+"""Names and word kinds a person teaches by talking (issue 27): "Call the biggest block
+'superblock'.", "It is called Rex.", "Shelf B is the top right one." give a thing a name that
+means it in any later command ("pick up superblock"); "Mauve is a colour.", "In-a-row is a
+relation.", "A widget is a kind of block." keep a new word with its kind, said back with what
+the robot can and cannot do with it. Each is kept as an event (`thing_named`, `word_taught`)
+and folded into the language projection; a name already used for another thing is asked about."""
+
+from __future__ import annotations
+
+import re
+from typing import NamedTuple
+
+import msgspec
+
+from engine import world
+from engine.wording import generate
+from engine.wording.said import say
+from schemas import events
+
+_QUOTED = r"""["'“‘](?P<qname>[^"'”’]+)["'”’]"""
+_NAME = rf"(?:{_QUOTED}|(?P<name>[a-z][a-z0-9-]*(?: [a-z0-9])?))"
+_END = r"\s*[.!]?\s*$"
+# "call X Y", "name X Y", "let's call X Y", "we will call X Y": the thing first, its name last
+_CALL = re.compile(rf"^(?:please )?(?:let'?s |let us |we will |we'll |i will |i'll )?(?:call|name) (?P<what>.+?) (?:as )?{_NAME}{_END}",
+                   re.IGNORECASE)
+# "X is called Y", "X is named Y"; "its name is Y" (of the thing in focus)
+_CALLED = re.compile(rf"^(?P<what>.+?) (?:is|will be) (?:called|named) {_NAME}{_END}", re.IGNORECASE)
+_ITS_NAME = re.compile(rf"^(?:its|his|her) name is {_NAME}{_END}", re.IGNORECASE)
+# "shelf B is the top right one": an unknown name given by a definite description
+_IS_THE = re.compile(rf"^(?P<name>[a-z][a-z0-9-]*(?: [a-z0-9])?) is (?P<what>(?:the|this) .+?){_END}", re.IGNORECASE)
+# "mauve is a colour", "in-a-row is a relation", "a widget is a kind of block"
+_KIND = re.compile(r"^(?:an? |the )?(?P<word>[a-z][a-z-]*) (?:is|means) (?:an? )?(?:(?P<kind>colou?r|relation|shape)"
+                   r"|(?:kind|type|sort) of (?:an? )?(?P<of>[a-z]+))(?: word)?" + _END, re.IGNORECASE)
+_YES = frozenset({"yes", "yes please", "yeah", "yep", "sure", "ok", "okay", "do that", "yes do"})
+
+
+class Naming(msgspec.Struct, frozen=True):
+    """What the person named and taught: name -> entity, the name asked about, word -> kind."""
+
+    names: tuple[tuple[str, str], ...] = ()  # (name, entity), sorted by name
+    asked: tuple[str, str] = ()  # (name, entity) whose move the robot asked about ("" none)
+    words: tuple[tuple[str, str, str], ...] = ()  # (word, kind, of), sorted by word
+
+
+def named(naming: Naming, event: events.ThingNamed) -> Naming:
+    if not event.confirmed:
+        return msgspec.structs.replace(naming, asked=(event.name, event.entity))
+    names = dict(naming.names) | {event.name: event.entity}
+    return msgspec.structs.replace(naming, names=tuple(sorted(names.items())), asked=())
+
+
+def taught(naming: Naming, event: events.WordTaught) -> Naming:
+    words = {w: (k, o) for w, k, o in naming.words} | {event.word: (event.word_kind, event.of)}
+    return msgspec.structs.replace(naming, words=tuple((w, k, o) for w, (k, o) in sorted(words.items())))
+
+
+def heard_another(naming: Naming) -> Naming:
+    """Any utterance after the question about a name answers it or leaves it (the name stays)."""
+    return msgspec.structs.replace(naming, asked=()) if naming.asked else naming
+
+
+# ---- using the names ------------------------------------------------------------------------------
+def spelled_out(naming: Naming, w: world.World, text: str) -> str:
+    """The utterance with each name the person gave replaced by the robot's own phrase for the
+    thing ("pick up superblock" -> "pick up the red block"), so any command can use it."""
+    for name, entity in sorted(naming.names, key=lambda pair: -len(pair[0])):
+        if entity not in w.objects or name not in text.lower():
+            continue
+        phrase = generate.object_phrase(w.objects, entity)
+        text = re.sub(rf"(?:\bthe )?[\"'“‘]?\b{re.escape(name)}\b[\"'”’]?", phrase, text, flags=re.IGNORECASE)
+    return text
+
+
+# ---- recognising a naming or a word's kind ----------------------------------------------------------
+class Said(NamedTuple):
+    way: str  # "name" | "kind" | "confirm"
+    name: str
+    what: str = ""  # the description of the thing named ("the biggest block", "it")
+    kind: str = ""  # a word's kind: colour, relation, shape, kind (of `of`)
+    of: str = ""
+
+
+def recognise(naming: Naming, text: str, knows) -> Said | None:
+    """The naming or word teaching the utterance is, if any. `knows(word)`: the lexicon has it."""
+    plain = " ".join(text.strip().split())
+    if naming.asked and plain.lower().rstrip(".!") in _YES:
+        return Said("confirm", naming.asked[0])
+    for pattern in (_CALL, _CALLED):
+        m = pattern.match(plain)
+        if m and not m.group("qname") and knows(m.group("name").lower()):  # "name the cup red"
+            return Said("known", m.group("name").lower(), m.group("what"))
+        if m:
+            return Said("name", (m.group("qname") or m.group("name")).lower(), m.group("what"))
+    m = _ITS_NAME.match(plain)
+    if m:
+        return Said("name", (m.group("qname") or m.group("name")).lower(), "it")
+    m = _KIND.match(plain)
+    if m and not knows(m.group("word").lower()):
+        kind = (m.group("kind") or "kind").lower().replace("color", "colour")
+        return Said("kind", m.group("word").lower(), kind=kind, of=(m.group("of") or "").lower())
+    m = _IS_THE.match(plain)
+    if m and not all(knows(part) for part in m.group("name").lower().split()):
+        return Said("name", m.group("name").lower(), m.group("what"))
+    return None
+
+
+# ---- deciding -----------------------------------------------------------------------------------------
+class Decided(NamedTuple):
+    events: list
+    reply: str
+
+
+def name_thing(naming: Naming, w: world.World, seq: int, speaker: str, name: str, entity: str) -> Decided:
+    """The name given to `entity`, or asked about when it already means another thing."""
+    phrase = generate.object_phrase(w.objects, entity)
+    before = dict(naming.names).get(name)
+    if before == entity:
+        return Decided([], f"I already call {phrase} '{name}'.")
+    if before is not None and before in w.objects:
+        other = generate.object_phrase(w.objects, before)
+        return Decided([events.ThingNamed(cause=seq, name=name, entity=entity, speaker=speaker, confirmed=False,
+                                          replaced=before)],
+                       f"I call {other} '{name}'. Shall I call {phrase} '{name}' instead?")
+    return Decided([events.ThingNamed(cause=seq, name=name, entity=entity, speaker=speaker)],
+                   f"I will call {phrase} '{name}'.")
+
+
+def confirm(naming: Naming, w: world.World, seq: int, speaker: str) -> Decided:
+    name, entity = naming.asked
+    before = dict(naming.names).get(name, "")
+    return Decided([events.ThingNamed(cause=seq, name=name, entity=entity, speaker=speaker, replaced=before)],
+                   f"I will call {generate.object_phrase(w.objects, entity)} '{name}' now.")
+
+
+def teach_word(w: world.World, seq: int, speaker: str, word: str, kind: str, of: str, types: set[str]) -> Decided:
+    """The word kept with its kind, and said back with what the robot can do with it here."""
+    if kind == "kind" and of not in types:
+        return Decided([], f"Sorry, I cannot take '{word}' as a kind of {of}: I do not know what {generate.indefinite(of)} is.")
+    event = events.WordTaught(cause=seq, word=word, word_kind=kind, of=of, speaker=speaker)
+    if kind == "colour":
+        some = sorted(o.id for o in w.objects.values() if o.colour == word)
+        here = (f"{generate.object_phrase(w.objects, some[0])} is {word}." if some
+                else f"nothing here is {word}.")
+        return Decided([event], f"I will take '{word}' as a colour; {here}")
+    if kind == "relation":
+        return Decided([event], f"I will take '{word}' as a relation, but I do not know yet when things are {word}, "
+                                f"so I cannot check it or make it true.")
+    if kind == "shape":
+        return Decided([event], f"I will take '{word}' as a shape, but I cannot see shapes, so I cannot tell what is {word}.")
+    return Decided([event], f"I will take '{word}' as a kind of {of}, but I cannot tell which {of}s here are {word}s.")
+
+
+def say_all(seq: int, speaker: str, decided: Decided) -> list:
+    return decided.events + [say(seq, generate.sentence(decided.reply), speaker)]
+
+
+def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows) -> list | None:
+    """The events and reply of an utterance that names a thing or teaches a word; None for any other."""
+    said = recognise(language.naming, text, knows)
+    if said is None:
+        return None
+    w: world.World = state[world.NAME]
+    out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
+    if said.way == "confirm":
+        return out + say_all(seq, speaker, confirm(language.naming, w, seq, speaker))
+    if said.way == "known":
+        return out + [say(seq, f"Sorry, I cannot use '{said.name}' as a name: it is a word I already know.", speaker)]
+    if said.way == "kind":
+        types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
+        return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
+    entity, why = _thing(nlu, state, refs, speaker, said.what)
+    if entity is None:
+        return out + [say(seq, generate.sentence(f"I did not name anything '{said.name}': {why}"), speaker)]
+    return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
+
+
+def _thing(nlu, state, refs, speaker: str, what: str) -> tuple[str | None, str]:
+    """The object a description means ("the biggest block", "it"), or None and why not."""
+    robot_name = state.settings.robot_name
+    parsed = nlu.parse(f"Find {what}.", speaker, robot_name, ())
+    if not parsed.ok or parsed.semantics is None:
+        return None, _lowered(parsed.error or f"I did not understand '{what}'")
+    after, resolution = nlu.resolve(refs, parsed.semantics, speaker)
+    if resolution.status == "ambiguous":
+        m = re.match(r"^Which (.+?) do you mean(.*)\?$", resolution.question)
+        return None, (f"I do not know which {m.group(1)} you mean{m.group(2)}." if m else _lowered(resolution.question))
+    if resolution.status == "failed":
+        return None, _lowered(resolution.reason)
+    grounded = after.groundings()
+    entities = [grounded[r] for r in sorted(resolution.bindings.values()) if r in grounded]
+    if not entities or entities[0] not in state[world.NAME].objects:
+        return None, f"I see nothing that is {what}."
+    return entities[0], ""
+
+
+def _lowered(text: str) -> str:
+    return text[:1].lower() + text[1:] if text[:2] != "I " else text
