@@ -71,6 +71,14 @@ def spelled_out(naming: Naming, w: world.World, text: str) -> str:
     return text
 
 
+def none_of_that_size(reason: str) -> str:
+    """'The blocks are both the same size, so neither is the large one.': a reference that its
+    size words fit nothing, said as the answer it is; "" for any other failure."""
+    from engine.nlu.references import singles_out_none
+
+    return generate.ended(reason[:1].upper() + reason[1:]) if singles_out_none(reason) else ""
+
+
 # ---- recognising a naming or a word's kind ----------------------------------------------------------
 class Said(NamedTuple):
     way: str  # "name" | "kind" | "confirm"

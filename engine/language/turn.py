@@ -10,7 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import rules
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, focused, free_hand, lessons, motion, pronouns, quantified, replies,
+from engine.language import (acts, aliases, checks, focused, free_hand, lessons, motion, naming, pronouns, quantified,
+                             replies,
                              retries, roles, unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
@@ -141,7 +142,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return refs, False
         if resolution.status == "failed":
             self.record(refs, resolution)
-            self.say(generate.not_resolved(resolution.reason))
+            self.say(naming.none_of_that_size(resolution.reason) or generate.not_resolved(resolution.reason))
             return refs, False
         unseen = self._unseen(refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent

@@ -26,6 +26,8 @@ in the robot's frame: +y is left, +x forward.
 
 from __future__ import annotations
 
+import re
+
 from typing import Callable
 
 import msgspec
@@ -184,7 +186,40 @@ def _kind(props: tuple[str, ...]) -> tuple[str, ...]:
 
 
 def _is_marker(prop: str) -> bool:
-    return (prop in QUANTITY or prop in (PLURAL, SEEN) or prop.startswith(("count_", RANK)) or prop in _size_words())
+    return (prop in QUANTITY or prop in (PLURAL, SEEN, MEDIUM) or prop.startswith(("count_", RANK))
+            or prop in _size_words())
+
+
+MEDIUM = "medium"  # the middle one by volume ("the medium block"): of an odd number of different sizes
+_NONE_OF_THAT_SIZE = re.compile(r", so (?:neither|none) is the [a-z]+ one$")
+
+
+def singles_out_none(reason: str) -> bool:
+    """Whether a failure's reason is that the size words fit none (an answer, not a failure to understand)."""
+    return bool(_NONE_OF_THAT_SIZE.search(reason))
+
+
+def _same_size(state: ReferenceState, ids: list[str], props: tuple[str, ...]) -> str:
+    """'The large block' when every block is as large as the others (or 'the medium block' of
+    two): why none is singled out, or "" when the sizes pick one or no size word was said."""
+    sizes = _size_words()
+    said = [p for p in props if (p in sizes and sizes[p][0] != "distance") or p == MEDIUM]
+    percepts = [p for i in ids if (p := _percept(state, i)) is not None]
+    if not said or len(percepts) < 2:
+        return ""
+    word = said[0]
+    measure_ = sizes[word][0] if word in sizes else "volume"
+    values = {grounding_.measure(p, measure_) for p in percepts}
+    things = _plural(_said(_kind(props)) or "thing")
+    none = "neither" if len(percepts) == 2 else "none"
+    if None in values:
+        return ""
+    if len(values) > 1:
+        if word == MEDIUM and len(percepts) % 2 == 0:
+            return f"I see {len(percepts)} {things} of different sizes, so {none} is the medium one"
+        return ""
+    same = {"volume": "size", "height": "height", "length": "length", "width": "width"}[measure_]
+    return f"the {things} are {'both' if len(percepts) == 2 else 'all'} the same {same}, so {none} is the {word} one"
 
 
 def _size_words() -> dict[str, tuple[str, bool, str]]:
@@ -197,6 +232,10 @@ def _size_pick(state: ReferenceState, ids: list[str], props: tuple[str, ...]) ->
     """Keep the candidates (percept ids) that the size words single out: the most (or least) of
     the measure; a size word said of one candidate, or of things without sizes, keeps them all."""
     sizes = _size_words()
+    if MEDIUM in props:
+        ranked = grounding_.by_size([p for i in ids if (p := _percept(state, i)) is not None], "volume", True)
+        if len(ranked) % 2 == 1 and len(ranked) >= 3:
+            ids = [ranked[len(ranked) // 2].id]
     for word in (p for p in props if p in sizes):
         measure, more, _ = sizes[word]
         ranked = grounding_.by_size([p for i in ids if (p := _percept(state, i)) is not None], measure, more)
@@ -335,6 +374,9 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     bound = set() if every or fits is not None else {e.percept for e in state.entities if e.percept is not None}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
     seen = _fitting(state, alike, props, fits, every)
+    none_of_that_size = "" if every else _same_size(state, seen, props)
+    if none_of_that_size:  # "the large block" of two alike: said, not asked which
+        return state, _Outcome("failed", reason=none_of_that_size)
     if fits is not None and not seen:
         return _nothing_fits(state, props, fits, alike if instruct else [], every)
     if every and seen:
@@ -458,7 +500,7 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
                  fits: "Fits | None" = None) -> tuple[ReferenceState, _Outcome]:
     if OTHER in props:
         return _other(state, props)
-    if fits is not None or any(p in QUANTITY for p in props) or any(p in _size_words() for p in props):
+    if fits is not None or any(p in QUANTITY or p == MEDIUM for p in props) or any(p in _size_words() for p in props):
         return _consult(state, props, fits, instruct)  # what the modifiers say is checked on what is seen
     if given == "inFocus":
         pool = state.focus + state.activated
