@@ -31,6 +31,9 @@ _IS_THE = re.compile(rf"^(?P<name>[a-z][a-z0-9-]*(?: [a-z0-9])?) is (?P<what>(?:
 # "mauve is a colour", "in-a-row is a relation", "a widget is a kind of block"
 _KIND = re.compile(r"^(?:an? |the )?(?P<word>[a-z][a-z-]*) (?:is|means) (?:an? )?(?:(?P<kind>colou?r|relation|shape)"
                    r"|(?:kind|type|sort) of (?:an? )?(?P<of>[a-z]+))(?: word)?" + _END, re.IGNORECASE)
+# wh-words and others a "<name> is the ..." never begins with ("where is the cup")
+_NOT_NAMES = frozenset({"where", "what", "which", "who", "whose", "how", "why", "when", "there", "here", "it", "this",
+                        "that", "he", "she", "they", "mine", "yours", "so", "now", "then"})
 _YES = frozenset({"yes", "yes please", "yeah", "yep", "sure", "ok", "okay", "do that", "yes do"})
 
 
@@ -107,7 +110,8 @@ def recognise(naming: Naming, text: str, knows) -> Said | None:
         kind = (m.group("kind") or "kind").lower().replace("color", "colour")
         return Said("kind", m.group("word").lower(), kind=kind, of=(m.group("of") or "").lower())
     m = _IS_THE.match(plain)
-    if m and not all(knows(part) for part in m.group("name").lower().split()):
+    parts = m.group("name").lower().split() if m else []
+    if m and not any(part in _NOT_NAMES for part in parts) and not all(knows(part) for part in parts):
         return Said("name", m.group("name").lower(), m.group("what"))
     return None
 
@@ -178,7 +182,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
     entity, why = _thing(nlu, state, refs, speaker, said.what)
     if entity is None:
-        return out + [say(seq, generate.sentence(f"I did not name anything '{said.name}': {why}"), speaker)]
+        return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
 
 
