@@ -374,7 +374,8 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     bound = set() if every or fits is not None else {e.percept for e in state.entities if e.percept is not None}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
     seen = _fitting(state, alike, props, fits, every)
-    none_of_that_size = "" if every else _same_size(state, seen, props)
+    of_kind = [p.id for p in state.percepts if set(kind) <= _percept_props(p)] if fits is None else seen
+    none_of_that_size = "" if every else _same_size(state, of_kind, props)
     if none_of_that_size:  # "the large block" of two alike: said, not asked which
         return state, _Outcome("failed", reason=none_of_that_size)
     if fits is not None and not seen:
