@@ -56,7 +56,7 @@ def decider(commands: frozenset[str]):
             return taught
         language = state[projection.NAME]
         named = naming.decide(nlu, language, state, seq, body.speaker, body.text,
-                               _with_percepts(nlu, language.refs, state), _knows)
+                               lambda: _with_percepts(nlu, language.refs, state), _knows)
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)

@@ -82,6 +82,27 @@ def none_of_that_size(reason: str) -> str:
     return generate.ended(reason[:1].upper() + reason[1:]) if singles_out_none(reason) else ""
 
 
+def taught_in(naming: Naming, w: world.World, text: str) -> str:
+    """What the robot cannot do with a taught word the utterance uses ("grab the mauve block"
+    when nothing is mauve, "grab the widget", "are they in-a-row?"), in one sentence; "" when
+    it uses none, or a colour something here has."""
+    lowered = text.lower()
+    for word, kind, of in naming.words:
+        m = re.search(rf"(?<![a-z-]){re.escape(word)}(?![a-z-])(?: (?P<noun>[a-z]+))?", lowered)
+        if m is None:
+            continue
+        if kind == "colour" and all(o.colour != word for o in w.objects.values()):
+            noun = m.group("noun") if m.group("noun") in {o.type for o in w.objects.values()} else "thing"
+            return f"I see no {word} {noun} here."
+        if kind == "kind":
+            return f"Sorry, I cannot tell which {of}s here are {word}s."
+        if kind == "relation":
+            return f"Sorry, I do not know yet when things are {word}."
+        if kind == "shape":
+            return f"Sorry, I cannot see shapes, so I cannot tell what is {word}."
+    return ""
+
+
 # ---- recognising a naming or a word's kind ----------------------------------------------------------
 class Said(NamedTuple):
     way: str  # "name" | "kind" | "confirm"
@@ -167,12 +188,14 @@ def say_all(seq: int, speaker: str, decided: Decided) -> list:
 
 
 def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows) -> list | None:
-    """The events and reply of an utterance that names a thing or teaches a word; None for any other."""
+    """The events and reply of an utterance that names a thing or teaches a word; None for any other.
+    `refs()`: the discourse memory with today's percepts (made only for a naming)."""
     said = recognise(language.naming, text, knows)
-    if said is None:
-        return None
     w: world.World = state[world.NAME]
     out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
+    if said is None:
+        cannot = taught_in(language.naming, w, text) if language.naming.words else ""
+        return out + [say(seq, cannot, speaker)] if cannot else None
     if said.way == "confirm":
         return out + say_all(seq, speaker, confirm(language.naming, w, seq, speaker))
     if said.way == "known":
@@ -180,7 +203,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
     if said.way == "kind":
         types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
-    entity, why = _thing(nlu, state, refs, speaker, said.what)
+    entity, why = _thing(nlu, state, refs(), speaker, said.what)
     if entity is None:
         return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
@@ -192,16 +215,19 @@ def _thing(nlu, state, refs, speaker: str, what: str) -> tuple[str | None, str]:
     parsed = nlu.parse(f"Find {what}.", speaker, robot_name, ())
     if not parsed.ok or parsed.semantics is None:
         return None, _lowered(parsed.error or f"I did not understand '{what}'")
+    if len(parsed.parts or ()) > 1:
+        return None, "a name is for one thing"
     after, resolution = nlu.resolve(refs, parsed.semantics, speaker)
     if resolution.status == "ambiguous":
         m = re.match(r"^Which (.+?) do you mean(.*)\?$", resolution.question)
         return None, (f"I do not know which {m.group(1)} you mean{m.group(2)}." if m else _lowered(resolution.question))
-    if resolution.status == "failed":
-        return None, _lowered(resolution.reason)
+    if resolution.status == "failed" or resolution.hypothesised or resolution.each:
+        return None, (_lowered(resolution.reason) if resolution.status == "failed" and resolution.reason
+                      else f"I do not know what you mean by '{what}'")
     grounded = after.groundings()
     entities = [grounded[r] for r in sorted(resolution.bindings.values()) if r in grounded]
     if not entities or entities[0] not in state[world.NAME].objects:
-        return None, f"I see nothing that is {what}."
+        return None, f"I do not know what you mean by '{what}'"
     return entities[0], ""
 
 
