@@ -82,6 +82,8 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "word_judged": "word action command",  # `command`: the utterance reworded, in words
     "follow_up_resolved": "reason",
     "claim_judged": "speaker seen",
+    "thing_named": "name entity speaker replaced",  # naming: a name given by the person, the object id it means
+    "word_taught": "word of speaker",  # naming: a new word and the type it is a kind of
 }.items()}
 
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
