@@ -203,7 +203,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
     if said.way == "kind":
         types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
-    entity, why = _thing(nlu, state, refs(), speaker, said.what)
+    entity, why = _thing(nlu, state, refs(), speaker, spelled_out(language.naming, w, said.what))
     if entity is None:
         return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))

@@ -60,3 +60,8 @@ def test_the_fold_keeps_the_last_confirmed_entity_of_each_name(pairs):
         value = naming.named(value, events.ThingNamed(cause=1, name=name, entity=entity))
     assert dict(value.names) == dict(pairs)
     assert [n for n, _ in value.names] == sorted(dict(pairs))
+
+
+def test_a_named_thing_can_be_named_again_by_its_name():
+    table = Table.after("Call the cup Goblet.", "Call Goblet 'Chalice'.")
+    assert dict(table.engine.state.language.naming.names) == {"goblet": "cup", "chalice": "cup"}
