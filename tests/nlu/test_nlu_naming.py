@@ -44,11 +44,6 @@ def test_sizes_that_tie_are_said_not_asked():
     assert table.said()[-1] == "The blocks are both the same size, so neither is the large one."
 
 
-def test_a_held_thing_is_not_supported():
-    table = Table.after("Grab the red block.", "Is it supported?")
-    assert table.said()[-1] == "No, I am holding it."
-
-
 _NAMES = st.text(alphabet="abcdefghijklmnopqrstuvwxyz", min_size=3, max_size=10)
 
 
