@@ -174,13 +174,13 @@ def teach_word(w: world.World, seq: int, speaker: str, word: str, kind: str, of:
         some = sorted(o.id for o in w.objects.values() if o.colour == word)
         here = (f"{generate.object_phrase(w.objects, some[0])} is {word}." if some
                 else f"nothing here is {word}.")
-        return Decided([event], f"I will take '{word}' as a colour; {here}")
+        return Decided([event], f"Now I know '{word}' as a colour; {here}")
     if kind == "relation":
-        return Decided([event], f"I will take '{word}' as a relation, but I do not know yet when things are {word}, "
+        return Decided([event], f"Now I know '{word}' as a relation, but I do not know yet when things are {word}, "
                                 f"so I cannot check it or make it true.")
     if kind == "shape":
-        return Decided([event], f"I will take '{word}' as a shape, but I cannot see shapes, so I cannot tell what is {word}.")
-    return Decided([event], f"I will take '{word}' as a kind of {of}, but I cannot tell which {of}s here are {word}s.")
+        return Decided([event], f"Now I know '{word}' as a shape, but I cannot see shapes, so I cannot tell what is {word}.")
+    return Decided([event], f"Now I know '{word}' as a kind of {of}, but I cannot tell which {of}s here are {word}s.")
 
 
 def say_all(seq: int, speaker: str, decided: Decided) -> list:
