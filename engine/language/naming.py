@@ -41,7 +41,7 @@ class Naming(msgspec.Struct, frozen=True):
     """What the person named and taught: name -> entity, the name asked about, word -> kind."""
 
     names: tuple[tuple[str, str], ...] = ()  # (name, entity), sorted by name
-    asked: tuple[str, str] = ()  # (name, entity) whose move the robot asked about ("" none)
+    asked: tuple[str, ...] = ()  # (name, entity) whose move the robot asked about ("" none)
     words: tuple[tuple[str, str, str], ...] = ()  # (word, kind, of), sorted by word
 
 
@@ -104,7 +104,7 @@ def taught_in(naming: Naming, w: world.World, text: str) -> str:
 
 
 # ---- recognising a naming or a word's kind ----------------------------------------------------------
-class Said(NamedTuple):
+class NamingSaid(NamedTuple):
     way: str  # "name" | "kind" | "confirm"
     name: str
     what: str = ""  # the description of the thing named ("the biggest block", "it")
@@ -112,28 +112,28 @@ class Said(NamedTuple):
     of: str = ""
 
 
-def recognise(naming: Naming, text: str, knows) -> Said | None:
+def recognise(naming: Naming, text: str, knows) -> NamingSaid | None:
     """The naming or word teaching the utterance is, if any. `knows(word)`: the lexicon has it."""
     plain = " ".join(text.strip().split())
     if naming.asked and plain.lower().rstrip(".!") in _YES:
-        return Said("confirm", naming.asked[0])
+        return NamingSaid("confirm", naming.asked[0])
     for pattern in (_CALL, _CALLED):
         m = pattern.match(plain)
         if m and not m.group("qname") and knows(m.group("name").lower()):  # "name the cup red"
-            return Said("known", m.group("name").lower(), m.group("what"))
+            return NamingSaid("known", m.group("name").lower(), m.group("what"))
         if m:
-            return Said("name", (m.group("qname") or m.group("name")).lower(), m.group("what"))
+            return NamingSaid("name", (m.group("qname") or m.group("name")).lower(), m.group("what"))
     m = _ITS_NAME.match(plain)
     if m:
-        return Said("name", (m.group("qname") or m.group("name")).lower(), "it")
+        return NamingSaid("name", (m.group("qname") or m.group("name")).lower(), "it")
     m = _KIND.match(plain)
     if m and not knows(m.group("word").lower()):
         kind = (m.group("kind") or "kind").lower().replace("color", "colour")
-        return Said("kind", m.group("word").lower(), kind=kind, of=(m.group("of") or "").lower())
+        return NamingSaid("kind", m.group("word").lower(), kind=kind, of=(m.group("of") or "").lower())
     m = _IS_THE.match(plain)
     parts = m.group("name").lower().split() if m else []
     if m and not any(part in _NOT_NAMES for part in parts) and not all(knows(part) for part in parts):
-        return Said("name", m.group("name").lower(), m.group("what"))
+        return NamingSaid("name", m.group("name").lower(), m.group("what"))
     return None
 
 
