@@ -184,7 +184,7 @@ def teach_word(w: world.World, seq: int, speaker: str, word: str, kind: str, of:
 
 
 def say_all(seq: int, speaker: str, decided: Decided) -> list:
-    return decided.events + [say(seq, generate.sentence(decided.reply), speaker)]
+    return decided.events + [say(seq, generate.ended(decided.reply), speaker)]
 
 
 def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows) -> list | None:

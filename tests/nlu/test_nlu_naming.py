@@ -34,7 +34,7 @@ def test_a_name_in_use_is_asked_about_and_moves_only_on_yes():
 def test_a_word_with_its_kind_is_kept_and_said_with_what_it_cannot_do():
     table = Table.after("Mauve is a colour.", "In-a-row is a relation.")
     assert [(e.word, e.word_kind) for e in table.records(events.WordTaught)] == [("mauve", "colour"), ("in-a-row", "relation")]
-    assert "nothing here is mauve" in table.said()[-2]
+    assert table.said()[-2] == "Now I know 'mauve' as a colour; nothing here is mauve."
     assert "cannot check it" in table.said()[-1]
     assert table.replays()
 
