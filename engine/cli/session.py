@@ -469,10 +469,10 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         signal.signal(signal.SIGTERM, lambda *_: shell.stop())
         # started by `teachbus run` (`child`): the Ctrl-C is the parent's, which stops this engine last
         signal.signal(signal.SIGINT, signal.SIG_IGN if child else lambda *_: (interrupted.set(), shell.stop()))
-        shell.start()
-        if import_from:
+        if import_from:  # before the engine says it is alive: a stop then cannot cut the question short
             with knowledge_bus(bus, config, import_from) as asked:
                 import_knowledge(engine, asked, import_from)
+        shell.start()
         if not child:
             print(f"teachbus engine: running, journal {log} (Ctrl-C stops it)", file=sys.stderr, flush=True)
         shell.run()
