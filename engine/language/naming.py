@@ -192,10 +192,10 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
     `refs()`: the discourse memory with today's percepts (made only for a naming)."""
     said = recognise(language.naming, text, knows)
     w: world.World = state[world.NAME]
-    out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
-    if said is None:
+    if said is None:  # every other utterance passes here: nothing is built for it
         cannot = taught_in(language.naming, w, text) if language.naming.words else ""
-        return out + [say(seq, cannot, speaker)] if cannot else None
+        return [_parsed(seq, speaker, text), say(seq, cannot, speaker)] if cannot else None
+    out: list = [_parsed(seq, speaker, text)]
     if said.way == "confirm":
         return out + say_all(seq, speaker, confirm(language.naming, w, seq, speaker))
     if said.way == "known":
@@ -207,6 +207,10 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
     if entity is None:
         return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
+
+
+def _parsed(seq: int, speaker: str, text: str) -> events.UtteranceParsed:
+    return events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)
 
 
 def _thing(nlu, state, refs, speaker: str, what: str) -> tuple[str | None, str]:
