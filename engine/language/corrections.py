@@ -75,3 +75,43 @@ def as_correction(content: Term) -> Term:
 
 ADJECTIVE_LIKE = ("red", "blue", "green", "yellow", "white", "black", "orange", "purple", "grey", "brown", "silver",
                    "left", "right", "middle", "big", "small", "large", "one", "thing", "other")
+
+
+def with_last_kind(last: str, semantics: Term) -> Term | None:
+    """'Grab the red block.' ... 'Point at the blue one.': a command whose object is said with
+    'one' and no noun, given the noun of the last command's object (one-anaphora); None when it
+    has a noun, or the last command had none."""
+    term = try_parse_term(last)
+    core = _instructed(semantics)
+    if not isinstance(term, Predicate) or term.arity != 3 or core is None:
+        return None
+    _, *last_refs = conjuncts(term.args[2])
+    targets = [r.args[0] for r in last_refs if isinstance(r, Predicate) and r.arity == 1]
+    kinds = [noun_of(r.name) for r in last_refs if isinstance(r, Predicate) and r.arity == 1 and targets
+             and r.args[0] == targets[-1] and noun_of(r.name)]
+    said = [p for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.arity == 1]
+    objects = [a for a in core.args[1:] if isinstance(a, Variable)]
+    if not kinds or not objects:
+        return None
+    x = objects[0]
+    about = [p.name for p in said if p.args[0] == x and p.name not in ("definite", "indefinite", "familiar",
+                                                                         "activated", "inFocus")]
+    if not about or any(noun_of(name) for name in about):
+        return None
+    return Predicate(semantics.name, semantics.args[:2] + (conj([*conjuncts(semantics.args[2]),
+                                                                    Predicate(kinds[0], (x,))]),))
+
+
+def _instructed(semantics: Term) -> Predicate | None:
+    if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3):
+        return None
+    core = conjuncts(semantics.args[2])[0]
+    return core if isinstance(core, Predicate) else None
+
+
+def noun_of(name: str) -> str:
+    """The noun a property names ('block' of red_block, block), or '' for an adjective or a marker."""
+    if name in ADJECTIVE_LIKE or name in ("definite", "indefinite", "familiar", "activated", "inFocus", "correction"):
+        return ""
+    first, _, rest = name.partition("_")
+    return rest if rest and first in ADJECTIVE_LIKE else name

@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, corrections, focused, lesson_steps, motion, naming, projection
+from engine.language import acts, correction_words, corrections, focused, lesson_steps, motion, naming, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -60,6 +60,8 @@ def decider(commands: frozenset[str]):
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)
+        if language.last_command and language.refs.pending is None:  # "Not the red one, the blue one."
+            parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -100,6 +102,8 @@ def decider(commands: frozenset[str]):
             follow is None and followups.corrects_a_command(parsed.semantics, body.text, robot_name))
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
             out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Command(acts.UNDO_STEP)))
+        elif corrects and follow is None:  # "No, grab the plate." while the robot still grasps the cup
+            turn.stop_what_it_corrects()
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]),
                             tuple((said, meant) for said, meant in parsed.corrected))

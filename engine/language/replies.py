@@ -75,6 +75,7 @@ class Replies:
                 elif self._taught_last():  # while teaching, the wrong step is taken back first
                     self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
                                                              command=Command(acts.UNDO_STEP)))
+                self.stop_what_it_corrects()
                 mark = len(self.out)
                 self.command(refs, corrected)
                 self._put_back_before_grasping(mark)
@@ -93,6 +94,14 @@ class Replies:
                 thing = named[0]
                 self.say(generate.named_alone(self._describer(refs)(thing.ref_id) if thing.percept is not None
                                                   else generate.indefinite(thing.properties)))
+
+    def stop_what_it_corrects(self) -> None:
+        """'No, the knife.' said while the robot still grasps the cup it was asked for: the goal
+        that runs is stopped first (and what waits behind it dropped), as "stop" would."""
+        goals = self.state.goals
+        if goals.active is not None and goals.active.by == self.speaker:
+            self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
+                                                     command=Command("stopActing")))
 
     def _yes_or_no_to_question(self, refs: ReferenceState, pending, answer: str) -> None:
         """A yes or a no to the robot's own question that is not a yes/no question ("Which block

@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import rules
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, focused, free_hand, lessons, motion, naming, pronouns, quantified,
+from engine.language import (acts, aliases, checks, corrections, focused, free_hand, lessons, motion, naming, pronouns, quantified,
                              replies,
                              retries, roles, unknown_words)
 from engine.wording import generate
@@ -127,12 +127,23 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
         if resolution.status == "ambiguous":
             refs, resolution = self._settled_by_owner(refs, resolution)
+        if resolution.status == "ambiguous":  # "Point at the blue one." after "Grab the red block."
+            refs, resolution = self._settled_by_the_last_kind(before, refs, resolution, semantics)
         if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
             # "stack the blocks": that it cannot stack is the answer, not which block
             self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
             self.say(generate.unknown_action())
             return before, False
         return self.resolved(before, refs, resolution)
+
+    def _settled_by_the_last_kind(self, before: ReferenceState, refs: ReferenceState, resolution, semantics: Term):
+        """'The blue one' with a blue cup and a blue block in sight, after a command about a
+        block: the block, when the noun of the last command's object singles one out."""
+        kind = corrections.with_last_kind(self.state.language.last_command, semantics)
+        if kind is None:
+            return refs, resolution
+        settled_refs, settled = self.nlu.resolve(before, kind, self.speaker)
+        return (settled_refs, settled) if settled.status == "resolved" else (refs, resolution)
 
     def resolved(self, before: ReferenceState, refs: ReferenceState, resolution) -> tuple[ReferenceState, bool]:
         if resolution.status == "ambiguous":

@@ -1,0 +1,204 @@
+"""Corrections as people word them, read from the words when the grammar has no parse for them:
+"Not the red one, the blue one.", "The cup, not the block.", "The knife instead of the cup.",
+"Oops, the blue one.", "I meant to say the cup.", "Make that the plate.", "Wrong block.", "Try
+the other one.", "Not that block."
+
+A correction has an opener said before it (no, oops, sorry, wait, actually ...), a thing said
+instead (a noun phrase, parsed alone by the grammar as a reply is), a thing said not to be
+meant ("not X"), or both. What is said instead re-describes the last command's reference
+(`corrections.corrected`); only a thing said not to be meant is the other one of its kind.
+Anything else, a command among them ("No, grab the cup."), is left to the grammar.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, NamedTuple
+
+from engine.dialogue import followups
+from engine.language.corrections import noun_of
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
+
+# Said before a correction, changing nothing of it ("no, no, sorry, the blue one").
+OPENERS = {("no",), ("nope",), ("nah",), ("oops",), ("whoops",), ("sorry",), ("wait",), ("actually",), ("oh",),
+           ("hmm",), ("uh",), ("um",), ("incorrect",), ("wrong",), ("not", "quite"), ("my", "mistake"), ("my", "bad"),
+           ("hold", "on"), ("oh", "no"), ("no", "wait"), ("or", "rather"), ("i", "am", "sorry"), ("correction",), ("rather",),
+           ("scratch", "that"), ("well",), ("ah",), ("then",)}
+# Said before the thing meant instead ("I meant to say the cup", "make that the plate").
+INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("i", "want"), ("i", "asked", "for"),
+               ("i", "was", "talking", "about"), ("i", "meant", "to", "say"), ("i", "wanted", "to", "say"),
+               ("i", "would", "meant"), ("i", "had", "meant"), ("i", "intended"), ("i", "was", "asking", "for"),
+               ("make", "that"), ("make", "it"), ("it", "should", "be"), ("it", "is"), ("it", "was"), ("try",),
+               ("use",), ("take",), ("i", "need"), ("i", "was", "pointing", "at"), ("i", "was", "thinking", "of"),
+               ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"), ("go", "for"), ("choose",), ("pick",)}
+# Said after it, changing nothing of it ("the blue one instead, please").
+CLOSERS = {("instead",), ("please",), ("then",), ("this", "time"), ("instead", "please"), ("thanks",),
+           ("thank", "you"), ("rather",), ("now",), ("i", "meant"), ("i", "mean"), ("actually",)}
+# Between the thing said instead and the thing not meant: "the cup instead of the block".
+INSTEAD_OF = (("instead", "of"), ("rather", "than"), (",", "and", "not"), (",", "but", "not"), ("and", "not"),
+              ("but", "not"), (",", "not"), ("not",))
+# Between the thing not meant and the thing said instead: "not the red one but the blue one".
+BUT = ((",", "but", "rather"), (",", "but"), (",", "i", "meant"), (",", "i", "mean"), (",", "i", "said"),
+       (",", "rather"), (",", "instead"), (",",), ("but", "rather"), ("but",), ("rather",), ("i", "meant"), ("i", "mean"),
+       ("i", "said"), ("instead",))
+COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",)}  # openers only before a comma
+
+
+class Said(NamedTuple):
+    """The correction read: what is meant instead and what is not meant, as word lists."""
+
+    instead: tuple[str, ...]
+    not_meant: tuple[str, ...]
+
+
+def read(words: list[str]) -> Said | None:
+    """The correction the words make, or None when they make none this module reads."""
+    words = [w for w in words if w not in (".", "!", "?", ";", ":", "-")]
+    opened = False
+    while (rest := _opened(words)) is not None:
+        words, opened = rest, True
+    while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
+        words = rest
+    introduced = _without_prefix(words, INTRODUCERS)
+    if introduced:
+        words, opened = introduced, True
+    wrong = _wrong([w for w in words if w != ","])
+    if wrong is not None:
+        return Said((), wrong)
+    if words[:1] == ["not"]:
+        for i in range(2, len(words)):
+            for marker in BUT:
+                if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
+                    return Said(_words(words[i + len(marker):]), _words(words[1:i]))
+        return Said((), _words(words[1:])) if len(words) > 1 else None
+    for i in range(1, len(words)):
+        for marker in INSTEAD_OF:
+            if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
+                return Said(_words(words[:i]), _words(words[i + len(marker):]))
+    return Said(_words(words), ()) if opened and _words(words) else None
+
+
+def _opened(words: list[str]) -> list[str] | None:
+    """The words after an opener and its comma, or None (an opener that is also a description,
+    'wrong', counts only before a comma: "Wrong, the cup." but "Wrong cup.")."""
+    for n in (3, 2, 1):
+        if tuple(words[:n]) in OPENERS and words[n:] and (words[n] == "," or tuple(words[:n]) not in COMMA_OPENERS):
+            rest = words[n:]
+            return rest[1:] if rest[:1] == [","] else rest
+    return None
+
+
+def _words(words) -> tuple[str, ...]:
+    """A span's words without commas; 'the other' as 'the other one'."""
+    out = tuple(w for w in words if w != ",")
+    return out + ("one",) if out[-1:] == ("other",) else out
+
+
+def _wrong(words: list[str]) -> tuple[str, ...] | None:
+    """'The wrong block', 'that is the wrong one', 'wrong cup': the words of the thing not meant
+    (the kind, with 'that'), or None."""
+    if "wrong" not in words:
+        return None
+    i = words.index("wrong")
+    head = words[:i]
+    if head and head[-1] in ("the", "a"):
+        head = head[:-1]
+    if head not in ([], ["that", "is"], ["this", "is"], ["it", "is"], ["you", "took"], ["you", "have"],
+                    ["you", "got"], ["you", "grabbed"], ["you", "picked"], ["you", "have", "got"], ["that", "was"]):
+        return None
+    kind = words[i + 1:]
+    return ("that", *kind) if len(kind) <= 2 else None
+
+
+def _without_prefix(words: list[str], phrases: set) -> list[str] | None:
+    for n in (4, 3, 2, 1):
+        if tuple(words[:n]) in phrases:
+            return words[n:]
+    return None
+
+
+def _without_suffix(words: list[str], phrases: set) -> list[str] | None:
+    for n in (2, 1):
+        if len(words) > n and tuple(words[-n:]) in phrases:
+            return words[:-n - 1] if words[-n - 1] == "," else words[:-n]
+    return None
+
+
+
+
+def as_reply(said: Said, speaker: str, description: Callable[[str], list[Term] | None]) -> Term | None:
+    """REPLY(speaker,self,correction(X) ∧ ...): what is meant instead, else the other one of the
+    kind not meant. `description(text)`: the conjuncts of a noun phrase as the grammar parses it
+    alone ([X, blue(X), definite(X)]), or None when it is no noun phrase."""
+    if said.instead:
+        parts = description(" ".join(said.instead))
+        if parts is None:
+            return None
+        x, *props = parts
+        return _reply(speaker, [Predicate("correction", (x,)), *props])
+    words = said.not_meant
+    if words[:1] in (("that",), ("this",)):
+        words = ("the", *words[1:])
+    if words in ((), ("the",), ("the", "one")):
+        kind = None
+    else:
+        parts = description(" ".join(words))
+        if parts is None:
+            return None
+        kind = next((k for p in parts[1:] if isinstance(p, Predicate) and p.arity == 1 and (k := noun_of(p.name))), None)
+    x = Variable("X")
+    return _reply(speaker, [Predicate("correction", (x,)), *([Predicate(kind, (x,))] if kind else []),
+                            Predicate("other", (x,)), Predicate("definite", (x,))])
+
+
+def _reply(speaker: str, parts: list[Term]) -> Predicate:
+    return Predicate("REPLY", (Constant(speaker), Constant("self"), conj(parts)))
+
+
+def noun_phrase(nlu, speaker: str, robot_name: str, agents) -> Callable[[str], list[Term] | None]:
+    """`as_reply`'s `description`, by the grammar: a text that parses alone as a reply naming a thing."""
+
+    def parts(text: str) -> list[Term] | None:
+        parsed = nlu.parse(text, speaker, robot_name, agents)
+        if not parsed.ok or parsed.unknown_words or not (isinstance(parsed.semantics, Predicate)
+                                                         and parsed.semantics.name == "REPLY"):
+            return None
+        found = conjuncts(parsed.semantics.args[2])
+        if not isinstance(found[0], Variable) or any(isinstance(p, Predicate) and p.name == "correction" for p in found):
+            return None
+        return found
+
+    return parts
+
+
+def said_words(text: str, robot_name: str) -> list[str]:
+    """The words as said, with their commas and fillers out: a noun phrase said again is kept
+    (the parser keeps the last version, but "not the red block, the blue block" says both)."""
+    from engine.nlu import lexicon, utterances  # the parser's data, for deciding only
+
+    fillers = set(lexicon.load().settings.fillers) | {robot_name.lower()}
+    return [w for w in utterances.words(text, lexicon.load(), disfluent=True) if w not in fillers]
+
+
+def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of a correction the grammar did not take as one ("Not the red one, the blue
+    one."; "Oops, the blue one." parses as a description alone, "Try the other one." as a verb
+    it lacks), or None: a parse that is a command of a known verb, a question, a statement or a
+    correction already is left as it is."""
+    semantics = parsed.semantics
+    alone = isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
+        conjuncts(semantics.args[2])[0], Variable)
+    if parsed.ok and not alone and not parsed.inferred_verbs:  # "Wrong block.": 'wrong' is no verb to learn
+        return None
+    words = said_words(text, robot_name)
+    if alone and words[:1] and words[0] in followups.CORRECTION_MARKERS:  # "Actually, the cup.": a follow-up
+        return None
+    said = read(words)
+    if said is None:
+        return None
+    reply = as_reply(said, speaker, noun_phrase(nlu, speaker, robot_name, agents))
+    if reply is None:
+        return None
+    import msgspec
+
+    return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
+                                   understood="")

@@ -1,0 +1,57 @@
+"""The teaching family's corpus blocks (issue 27.5/27.6), checked for the objects acted on:
+tests/nlu/corpus.toml says which primitives run, these say on what."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.nlu.corpus import Table
+
+
+def _requested(before: tuple[str, ...], line: str) -> list[tuple[str, tuple[str, ...]]]:
+    table = Table.after(*before)
+    mark = len(table.journal.entries)
+    assert table.line(line), line
+    assert table.replays()
+    return table.requested(mark)
+
+
+@pytest.mark.parametrize("line, wanted", [
+    ("Not the red one, the blue one.", "blue_block"), ("The blue block, not the red one.", "blue_block"),
+    ("The plate instead of the block.", "plate"), ("Not the red block but the knife.", "knife"),
+    ("Not that block.", "blue_block"), ("Wrong block.", "blue_block"), ("Oops, the blue one.", "blue_block"),
+    ("Whoops, sorry, the plate.", "plate"), ("Make that the plate.", "plate"), ("Try the other one.", "blue_block"),
+    ("Nope, the other.", "blue_block")])
+def test_a_correction_in_peoples_words_replaces_the_last_reference(line, wanted):
+    assert _requested(("Find the knife.", "Grab the red block."), line) == [
+        ("releaseObject", ("red_block",)), ("graspObject", (wanted,))]
+
+
+@pytest.mark.parametrize("line, wanted", [("Look at the blue one.", ("look", "blue_block")),
+                                          ("Grab the blue one instead.", ("graspObject", "blue_block")),
+                                          ("Find the blue one.", ("findObject", "blue_block"))])
+def test_one_with_no_noun_takes_the_noun_of_the_last_commands_object(line, wanted):
+    [(name, args)] = _requested(("Point at the red block.",), line)
+    assert (name, args[0]) == wanted
+
+
+def test_a_bare_one_with_nothing_said_before_is_still_asked_about():
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line("Point at the blue one.")
+    assert table.said(mark) == ["Which one do you mean, the block or the cup?"]
+
+
+@pytest.mark.parametrize("line, wanted", [("No, the knife.", ("graspObject", "knife")),
+                                          ("Not the plate, the cup.", ("graspObject", "cup")),
+                                          ("No, point at the cup.", ("pointTo", "cup"))])
+def test_a_correction_while_the_robot_still_acts_stops_it_first(line, wanted):
+    table = Table.after("!Grab the plate.")
+    mark = len(table.journal.entries)
+    assert table.line(line)
+    said = table.said(mark)
+    assert said[0] == "Ok, I stopped grasping the plate.", said
+    assert [(n, a[0]) for n, a in table.requested(mark)] == [wanted]
+    first, *_ = sorted(table.engine.state["goals"].records.values(), key=lambda r: r.goal_id)
+    assert first.status == "cancelled", "the grasp corrected is cut short, not finished"
+    assert table.replays()
