@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, correction_words, corrections, focused, lesson_steps, motion, naming, projection
+from engine.language import acts, correction_words, corrections, focused, lesson_steps, lessons, motion, naming, projection
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -60,6 +60,7 @@ def decider(commands: frozenset[str]):
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)
+        parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
         if language.last_command and language.refs.pending is None:  # "Not the red one, the blue one."
             parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(

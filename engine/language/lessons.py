@@ -5,6 +5,8 @@ know how to do that." "I will teach you how to pick up the knife.")."""
 
 from __future__ import annotations
 
+import re
+
 from common.term_syntax import try_parse_term
 from engine.language import acts, known
 from engine.wording import generate, lesson_words
@@ -14,6 +16,60 @@ from schemas.terms import Constant, Predicate, Term
 END_LESSON = "endLesson"  # the lexicon's "that's all", "that's how you do it", "and that's it"
 CANCEL = "cancelActing"  # the goal manager's command that abandons the lesson open
 MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparency)
+
+
+# A lesson's end as people say it, read from the words (after openers such as "ok", "great", "and",
+# and before closers such as "now", "thanks"): "that's the end of the lesson", "we're through",
+# "lesson over", "that will be all", "you can stop learning now", "you know how to do it now".
+_OPENERS = r"(?:(?:ok|okay|great|good|alright|all right|right|so|and|perfect|excellent|well|yes|yeah|now|cool|nice|" \
+           r"awesome|good job|well done|thanks|thank you|there you go|there you have it|there|voila|that is right)\b ?)*"
+_CLOSERS = r"(?: (?:now|then|please|thanks|thank you|for now|for today|for this one|here|already))*"
+_WHAT = r"(?:that|this|it)"
+_IS = r"(?:is|was|will be|would be|should be|must be|is going to be)"
+_LESSON = r"(?:the|this|our|my|your|that) (?:lesson|task|demonstration|teaching|training|whole thing|action)"
+_ALL = (r"(?:all|it|everything|enough|the end|the whole thing|the whole lesson|the lesson|the whole task|"
+        r"all there is to it|all there is|all of it|the last step|the last one|the final step|"
+        r"how (?:you|we|to|one) do (?:it|that|this)|how (?:it|that|this) is done|the end of " + _LESSON + ")")
+_DONE = r"(?:done|finished|over|complete|completed|through|ended|at an end)"
+_CLOSING = re.compile(_OPENERS + r"(?:" + "|".join([
+    _WHAT + " " + _IS + " " + _ALL,
+    r"(?:i|we|you|" + _LESSON + r"|it|that) (?:am|are|is|were|was|have|has) (?:all |now |just |been )?" + _DONE
+    + r"(?: (?:with (?:it|that|this|the lesson|teaching|showing you)|teaching|showing you))?",
+    r"(?:lesson|task|demonstration|teaching) (?:is )?" + _DONE,
+    r"(?:that is )?(?:the )?end of (?:" + _LESSON + r"|lesson|task|demonstration)",
+    r"(?:all |we are |i am )?" + _DONE,
+    r"you (?:can|may) stop (?:learning|now|here)",
+    r"(?:now )?you know how(?: to do (?:it|that|this))?",
+    r"(?:i|we) (?:have )?(?:shown|showed) you (?:everything|all of it|all|the whole thing)",
+    r"(?:that is )?(?:the )?end",
+]) + r")" + _CLOSERS)
+
+
+def closes_in_words(state, words: list[str]) -> bool:
+    """Whether the words end a lesson as people end one; never while the task learner is taught
+    or shows a task (its "done" is its own)."""
+    if _task_taught(state):
+        return False
+    return _CLOSING.fullmatch(" ".join(w for w in words if w not in (",", "!", "."))) is not None
+
+
+def closing_parse(state, parsed, text: str, speaker: str, robot_name: str):
+    """The parse of a lesson's end the grammar does not take as one ("That's the end of the
+    lesson."), or None: an utterance that parses as a lesson's end already is left as it is."""
+    if acts.core_name(parsed.semantics) in (END_LESSON, MOVE_ON, acts.LEARNING_GOALS[1]):
+        return None
+    if parsed.ok and not _action_lesson_open(state):  # with no lesson open, only what did not parse is read again
+        return None
+    from engine.nlu import lexicon, utterances  # the parser's data, for deciding only
+
+    words = [w for w in utterances.words(text, lexicon.load()) if w != robot_name.lower()]
+    if not closes_in_words(state, words):
+        return None
+    import msgspec
+
+    ended = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(END_LESSON)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=ended, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
 
 
 def closes(state, semantics: Term) -> bool:

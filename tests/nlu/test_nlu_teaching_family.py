@@ -55,3 +55,29 @@ def test_a_correction_while_the_robot_still_acts_stops_it_first(line, wanted):
     first, *_ = sorted(table.engine.state["goals"].records.values(), key=lambda r: r.goal_id)
     assert first.status == "cancelled", "the grasp corrected is cut short, not finished"
     assert table.replays()
+
+
+CLOSINGS = ["That's the end of the lesson.", "We're through.", "Lesson over.", "That will be all, thanks.",
+            "Okay, you can stop learning now.", "There you go, that's how it's done.",
+            "Alright, I have shown you everything.", "End of the demonstration.", "That should be it for now."]
+
+
+@pytest.mark.parametrize("closing", CLOSINGS)
+def test_a_lesson_ended_in_peoples_words_keeps_its_steps(closing):
+    table = Table.after("I will teach you how to stow the knife.", "Grab the knife.", "Move it up.")
+    mark = len(table.journal.entries)
+    assert table.line(closing)
+    assert table.said(mark) == ["Ok."]
+    goals = table.engine.state["goals"]
+    assert not goals.learning
+    assert [s.name for s in goals.scripts["stow"].body] == ["graspObject", "moveObject"]
+    assert table.replays()
+
+
+@pytest.mark.parametrize("closing", ["Lesson over.", "We're through.", "That will be all."])
+def test_a_lesson_end_with_no_lesson_open_says_there_is_nothing_to_end(closing):
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(closing)
+    assert table.said(mark) == ["I am not learning an action now, so there is nothing to end."]
+    assert not table.engine.state["goals"].scripts
