@@ -30,6 +30,9 @@ INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("
                ("make", "that"), ("make", "it"), ("it", "should", "be"), ("it", "is"), ("it", "was"), ("try",),
                ("use",), ("take",), ("i", "need"), ("i", "was", "pointing", "at"), ("i", "was", "thinking", "of"),
                ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"), ("go", "for"), ("choose",), ("pick",)}
+# Introducers that are verbs of their own ("Pick the cup." may be a verb the robot does not
+# know yet): a correction only after an opener, before a closer, or of "the other one".
+VERB_INTRODUCERS = {("try",), ("use",), ("take",), ("go", "for"), ("choose",), ("pick",)}
 # Said after it, changing nothing of it ("the blue one instead, please").
 CLOSERS = {("instead",), ("please",), ("then",), ("this", "time"), ("instead", "please"), ("thanks",),
            ("thank", "you"), ("rather",), ("now",), ("i", "meant"), ("i", "mean"), ("actually",)}
@@ -56,10 +59,11 @@ def read(words: list[str]) -> Said | None:
     opened = False
     while (rest := _opened(words)) is not None:
         words, opened = rest, True
+    closed = False
     while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
-        words = rest
+        words, closed = rest, True
     introduced = _without_prefix(words, INTRODUCERS)
-    if introduced:
+    if introduced and (opened or closed or "other" in introduced or not _verb_introduced(words, introduced)):
         words, opened = introduced, True
     wrong = _wrong([w for w in words if w != ","])
     if wrong is not None:
@@ -75,6 +79,10 @@ def read(words: list[str]) -> Said | None:
             if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
                 return Said(_words(words[:i]), _words(words[i + len(marker):]))
     return Said(_words(words), ()) if opened and _words(words) else None
+
+
+def _verb_introduced(words: list[str], introduced: list[str]) -> bool:
+    return tuple(words[:len(words) - len(introduced)]) in VERB_INTRODUCERS
 
 
 def _opened(words: list[str]) -> list[str] | None:
