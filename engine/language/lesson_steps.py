@@ -11,8 +11,9 @@ than steps, and quoted speech.
   block", "you are holding the cup"); inside a lesson S is learned under C (done now when C holds
   now), outside it S is done when C holds. A C it cannot check is refused, naming it.
 - 'Say "There is a fire." to the person': the robot speaks, so it is a step like any other; an
-  unquoted "say the response", "ask ...", "wait until ...", "interrupt X" are refused with their
-  reason, and "do the following tasks" asks for them one at a time.
+  unquoted "say the response", "ask ...", "wait until ...", "wait for X to ...", "interrupt X"
+  are refused with their reason; "do the following tasks: A, then B" does each as if said alone
+  (a step each, in a lesson), and "do the following tasks." alone asks for them one at a time.
 
 `decide` recognises these forms before the grammar is tried; anything else returns None.
 """
@@ -44,9 +45,15 @@ SAY_PLAIN = re.compile(r"^(?:please\s+)?say\s+(?P<words>(?!(?:the|a|an|your|my|t
                        r"(?:\s+to\s+(?P<to>.+?))?" + _END, re.I)
 SAY_UNQUOTED = re.compile(r"^(?:please\s+)?say\s+(?P<what>(?:the|a|an|your|my|this|that)\s+.+?)(?:\s+to\s+(?P<to>.+?))?"
                           + _END, re.I)
-ASK = re.compile(r"^(?:please\s+)?ask\s+(?!me\b|you\b|him\b|her\b|them\b|for\b).+$", re.I)
-WAIT = re.compile(r"^(?:please\s+)?wait\s+(?:until|till|til|for\s+when)\s+(?P<condition>.+?)" + _END, re.I)
-FOLLOWING = re.compile(r"^(?:please\s+)?do\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*[.:!]*\s*$", re.I)
+ASK = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:ask|query)\s+(?!you\b).+$", re.I)
+WAIT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?:until|till|til|for\s+when)\s+"
+                  r"(?P<condition>.+?)" + _END, re.I)
+# "Wait for me to take the cup.", "wait for Ada", "wait for the person to hand it over": for
+# someone (or something) to act, which the robot cannot watch for as a step
+WAIT_FOR = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?P<what>(?:for|while)\s+(?!a\s+(?:bit|"
+                      r"moment|second|minute|while)\b).+?)" + _END, re.I)
+FOLLOWING = re.compile(r"^(?:please\s+)?do\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*"
+                       r"(?:[.:!,-]+\s*(?P<tasks>\S.*?))?[.:!]*\s*$", re.I)
 INTERRUPT = re.compile(r"^(?:please\s+)?interrupt\s+(?P<what>.+?)" + _END, re.I)
 
 _AND = re.compile(r",?\s+and\s+(?=(?:the|a|an|you|i|it|this|that|my|your)\b)", re.I)
@@ -87,7 +94,7 @@ def decide(nlu, state, seq: int, text: str, speaker: str, robot_name: str, comma
     turn = Turn(nlu, state, seq, speaker, commands, out)
     turn.heard = Heard(text, robot_name, agents, (), (), 1)
     _HANDLERS[name](turn, match)
-    if name == "following":  # an answer: the lesson goes on with the tasks
+    if name == "following" and not match["tasks"]:  # an answer: the lesson goes on with the tasks
         return out
     return out + unlearned.note(state, seq, speaker, Constant(name), out)
 
@@ -351,7 +358,27 @@ def _wait(turn: Turn, match: re.Match) -> None:
     turn.say(lesson_words.waiting_not_learnable(claim.words))
 
 
+def _wait_for(turn: Turn, match: re.Match) -> None:
+    turn.say(lesson_words.cannot_wait_for(_as_the_robot_says_it(match["what"]), as_a_step=_lesson(turn) is not None))
+
+
+_SPEAKER_WORDS = {"me": "you", "my": "your", "i": "you", "myself": "yourself", "mine": "yours", "you": "me",
+                  "your": "my", "am": "are"}
+
+
+def _as_the_robot_says_it(words: str) -> str:
+    """The person's words as the robot says them back: 'for me to take my cup' -> 'for you to take
+    your cup' (one pass, so 'you' and 'me' swap rather than both becoming one)."""
+    swapped = [_SPEAKER_WORDS.get(w.lower(), w) for w in re.findall(r"[\w'-]+", words)]
+    return " ".join(swapped)
+
+
 def _following(turn: Turn, match: re.Match) -> None:
+    """'Do the following tasks.': asked for them; 'Do the following tasks: grab the knife, then
+    look up.': each done in turn (inside a lesson, each a step), as if said alone."""
+    if match["tasks"]:
+        _step_said(turn, _refs(turn), match["tasks"])
+        return
     lesson = _lesson(turn)
     turn.say(lesson_words.following_tasks(generate.verb(lesson.name) if lesson else None))
 
@@ -401,6 +428,6 @@ def _and(words) -> str:
 
 
 _FORMS = (("goal", GOAL), ("if", IF), ("say", SAY), ("say_unquoted", SAY_UNQUOTED), ("say_plain", SAY_PLAIN), ("ask", ASK), ("wait", WAIT),
-          ("following", FOLLOWING), ("interrupt", INTERRUPT))
+          ("wait_for", WAIT_FOR), ("following", FOLLOWING), ("interrupt", INTERRUPT))
 _HANDLERS = {"goal": _goal, "if": _if, "say": _say, "say_unquoted": _say_unquoted, "say_plain": _say, "ask": _ask, "wait": _wait,
-             "following": _following, "interrupt": _interrupt}
+             "wait_for": _wait_for, "following": _following, "interrupt": _interrupt}

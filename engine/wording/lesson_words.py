@@ -129,6 +129,10 @@ def cannot_wait_until(words: str) -> str:
     return f"Sorry, I cannot wait until {words}: I cannot check that."
 
 
+def cannot_wait_for(what: str, as_a_step: bool) -> str:
+    return f"Sorry, I cannot wait {what}{' as a step' if as_a_step else ''} yet: I cannot watch for it to happen."
+
+
 def waiting_not_learnable(words: str) -> str:
     return f"Sorry, I cannot wait until {words} yet: I can check it, but not wait for it to change."
 

@@ -81,3 +81,27 @@ def test_a_lesson_end_with_no_lesson_open_says_there_is_nothing_to_end(closing):
     table.line(closing)
     assert table.said(mark) == ["I am not learning an action now, so there is nothing to end."]
     assert not table.engine.state["goals"].scripts
+
+
+def test_the_following_tasks_said_at_once_are_each_a_step_in_order():
+    table = Table.after("I will teach you how to serve the plate.", "Grab the plate.",
+                        "Do the following tasks: point at the knife, then look left.", "Lesson over.")
+    assert [s.name for s in table.engine.state["goals"].scripts["serve"].body] == ["graspObject", "pointTo", "look"]
+    assert table.replays()
+
+
+@pytest.mark.parametrize("line, refusal", [
+    ("Wait for me to take the spoon.", "Sorry, I cannot wait for you to take the spoon as a step yet"),
+    ("Then wait while Ada moves the cup.", "Sorry, I cannot wait while Ada moves the cup as a step yet"),
+    ("Ask me where the plate goes.", "Sorry, I cannot ask a question as a step yet"),
+    ("Now ask the person which block to use.", "Sorry, I cannot ask a question as a step yet")])
+def test_a_step_it_cannot_take_is_refused_in_one_sentence_and_the_lesson_goes_on(line, refusal):
+    table = Table.after("I will teach you how to serve the plate.", "Grab the plate.")
+    mark = len(table.journal.entries)
+    assert table.line(line)
+    said = table.said(mark)
+    assert said[0].startswith(refusal) and said[1:] == ["I did not add that step to serve."], said
+    assert not table.requested(mark)
+    table.line("Look up.")
+    table.line("That will be all.")
+    assert [s.name for s in table.engine.state["goals"].scripts["serve"].body] == ["graspObject", "look"]
