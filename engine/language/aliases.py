@@ -126,9 +126,14 @@ def taught(state, semantics: Term, text: str) -> Taught | None:
         open_ = [ls.name for ls in getattr(state.get("goals"), "learning", ())]
         return Taught(renamed) if name in open_ and action.name not in open_[-1:] else None
     scripts = getattr(state.get("goals"), "scripts", {})
-    if name in scripts or not _is_known(state, action.name, scripts):
-        return Taught(renamed)  # taught again by its own name, or a new verb: the verb names it
-    return Taught(renamed, alias=said, known_as=action.name, known_words=_as_said(action))
+    if name in scripts:
+        return Taught(renamed)  # taught again by its own name
+    if _is_known(state, action.name, scripts):
+        return Taught(renamed, alias=said, known_as=action.name, known_words=_as_said(action))
+    learned = [n for n in group(action.name) if n in scripts]
+    if len(learned) == 1:  # 'hand' with only 'fetch' learned: 'hand me the cup' does fetch, so ask first
+        return Taught(renamed, alias=said, known_as=learned[0], known_words=generate.verb(learned[0]))
+    return Taught(renamed)  # a new verb: the verb names it
 
 
 def _as_said(action: Predicate) -> str:

@@ -27,9 +27,11 @@ OPENERS = {("no",), ("nope",), ("nah",), ("oops",), ("whoops",), ("sorry",), ("w
 INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("i", "want"), ("i", "asked", "for"),
                ("i", "was", "talking", "about"), ("i", "meant", "to", "say"), ("i", "wanted", "to", "say"),
                ("i", "would", "meant"), ("i", "had", "meant"), ("i", "intended"), ("i", "was", "asking", "for"),
-               ("make", "that"), ("make", "it"), ("it", "should", "be"), ("it", "is"), ("it", "was"), ("try",),
-               ("use",), ("take",), ("i", "need"), ("i", "was", "pointing", "at"), ("i", "was", "thinking", "of"),
-               ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"), ("go", "for"), ("choose",), ("pick",)}
+               ("make", "that"), ("make", "it"), ("it", "should", "be"), ("i", "need"), ("i", "was", "pointing", "at"),
+               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was")}
+# Verbs said before the thing meant instead, a correction only after an opener, with "instead" or
+# of "the other one" ("Try the other one.", "No, use the cup."; "Take the cup." is a command).
+VERB_INTRODUCERS = {("try",), ("use",), ("take",), ("go", "for"), ("choose",), ("pick",), ("get",)}
 # Said after it, changing nothing of it ("the blue one instead, please").
 CLOSERS = {("instead",), ("please",), ("then",), ("this", "time"), ("instead", "please"), ("thanks",),
            ("thank", "you"), ("rather",), ("now",), ("i", "meant"), ("i", "mean"), ("actually",)}
@@ -56,11 +58,17 @@ def read(words: list[str]) -> Said | None:
     opened = False
     while (rest := _opened(words)) is not None:
         words, opened = rest, True
+    instead = False
     while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
+        instead = instead or words[-1] in ("instead", "rather")
         words = rest
     introduced = _without_prefix(words, INTRODUCERS)
     if introduced:
         words, opened = introduced, True
+    by_verb = _without_prefix(words, VERB_INTRODUCERS)
+    if by_verb and (opened or instead or "other" in by_verb):
+        words, opened = by_verb, True
+    opened = opened or instead
     wrong = _wrong([w for w in words if w != ","])
     if wrong is not None:
         return Said((), wrong)
@@ -202,3 +210,40 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
 
     return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
                                    understood="")
+
+
+# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.").
+_NO = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("no", "need"), ("never", "mind"),
+       ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("cancel", "that"), ("leave", "it"),
+       ("do", "not"), ("i", "do", "not"), ("not", "at", "all"), ("none",), ("neither",), ("none", "of", "them"),
+       ("neither", "of", "them"), ("not", "now"), ("no", "no"), ("definitely", "not"), ("of", "course", "not"),
+       ("i", "would", "rather", "not"), ("rather", "not"), ("not", "that"), ("negative",), ("do", "not", "bother"),
+       ("not", "necessary"), ("no", "need", "to")}
+_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually")
+_NO_CLOSERS = ("thanks", "thank", "you", "please", "then", "for", "now", "robot")
+
+
+def declines(words: list[str]) -> bool:
+    """Whether the words are a no and nothing more: "No, never mind.", "Nah, thanks."."""
+    words = [w for w in words if w not in (",", ".", "!")]
+    while words and words[0] in _NO_OPENERS:
+        words = words[1:]
+    while words and words[-1] in _NO_CLOSERS:
+        words = words[:-1]
+    if tuple(words[:1]) == ("no",) and len(words) > 1 and tuple(words[1:]) in _NO:
+        words = words[1:]
+    return tuple(words) in _NO
+
+
+def answered_no(parsed, text: str, speaker: str, robot_name: str):
+    """The parse of a no said to the robot's own question ("No thanks.", "Nah.", "No way."), as
+    the grammar's own no, or None when the words are more than a no."""
+    if not declines(said_words(text, robot_name)):
+        return None
+    import msgspec
+
+    from engine.language import acts
+
+    no = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(acts.NO)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=no, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")

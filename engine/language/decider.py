@@ -61,7 +61,9 @@ def decider(commands: frozenset[str]):
             return named
         parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)
         parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
-        if language.last_command and language.refs.pending is None:  # "Not the red one, the blue one."
+        if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
+            parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
+        elif language.last_command:  # "Not the red one, the blue one."
             parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),

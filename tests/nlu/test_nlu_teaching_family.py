@@ -105,3 +105,28 @@ def test_a_step_it_cannot_take_is_refused_in_one_sentence_and_the_lesson_goes_on
     table.line("Look up.")
     table.line("That will be all.")
     assert [s.name for s in table.engine.state["goals"].scripts["serve"].body] == ["graspObject", "look"]
+
+
+NOES = ["Nah.", "No thanks.", "No, never mind.", "Oh, no way.", "Neither of them.", "Not really.", "No, don't."]
+
+
+@pytest.mark.parametrize("no", NOES)
+def test_a_no_in_peoples_words_answers_the_robots_question_and_drops_it(no):
+    table = Table.after("Point at the block.")
+    mark = len(table.journal.entries)
+    assert table.line(no)
+    assert table.said(mark) == ["Ok, I will not point anything then."] or table.said(mark)[0].startswith("Ok, I will not")
+    assert table.engine.state["language"].refs.pending is None
+    assert not table.requested(mark)
+
+
+@pytest.mark.parametrize("no", NOES[:4])
+def test_a_no_in_peoples_words_to_an_alias_question_keeps_the_lesson(no):
+    table = Table.after("I will teach you how to fetch me the knife.", "Grab the knife.",
+                        "That is how you fetch me the knife.", "I will teach you how to hand me the spoon.")
+    before = table.engine.state["goals"].scripts["fetch"]
+    mark = len(table.journal.entries)
+    assert table.line(no)
+    assert table.said(mark) == ["Ok, I will keep 'hand' as 'fetch'; nothing new is learned."]
+    assert table.engine.state["goals"].scripts == {"fetch": before}
+    assert not table.engine.state["goals"].learning
