@@ -130,3 +130,22 @@ def test_a_no_in_peoples_words_to_an_alias_question_keeps_the_lesson(no):
     assert table.said(mark) == ["Ok, I will keep 'hand' as 'fetch'; nothing new is learned."]
     assert table.engine.state["goals"].scripts == {"fetch": before}
     assert not table.engine.state["goals"].learning
+
+
+HAND_OVER = ("I will teach you how to pass me the knife.", "Grab the knife.", "Move it forward.",
+             "I will grab the knife.", "@human graspObject knife", "Release the knife.",
+             "That is how you pass me the knife.", "@human releaseObject knife")
+
+
+@pytest.mark.parametrize("line", ["I'm handing you the cup.", "You can take the cup from me.",
+                                  "I am now giving you the cup.", "I'd like to give you the cup.",
+                                  "Ada is going to hand you the cup."])
+def test_the_role_swap_in_peoples_wordings_ends_with_the_robot_taking_the_cup(line):
+    table = Table.after(*HAND_OVER)
+    mark = len(table.journal.entries)
+    assert table.line(line)
+    assert table.said(mark) == ["Ok."]
+    for done in ("@human graspObject cup", "@human moveObject cup forward", "@human releaseObject cup"):
+        table.line(done)
+    assert ("graspObject", ("cup",)) in table.requested(mark)
+    assert table.replays()
