@@ -5,9 +5,10 @@ the words and the beliefs, before anything moves.
 
 Chosen over asking: what the person wants is the new thing in hand, and the robot has one hand,
 so putting the other down is the only way to do it; the sentence comes before anything moves,
-with "stop" at hand. Only a goal started with nothing running is judged (a queued goal runs once
-the hand may have changed), and only what the goal's own steps make certain: it grasps with the
-robot's hand before it lets go of anything.
+with "stop" at hand. A goal said while others run or wait is judged on what the hand will hold
+when it starts (what those goals grasp and let go of, as far as their steps always run), and
+only what the goal's own steps make certain: it grasps with the robot's hand before it lets go
+of anything.
 """
 
 from __future__ import annotations
@@ -73,24 +74,70 @@ def held(w: world.World, agent: str) -> tuple[str, ...]:
     return tuple(sorted(f[len(prefix):-1] for f in w.facts if f.startswith(prefix) and "," not in f[len(prefix):-1]))
 
 
-def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
-    """Before the first goal of `out[mark:]` that grasps with the robot's hand while it holds
-    something else: the sentence that says so, and the engine's goal to put that down.
-    `entity(value)`: the object id a goal's value stands for; `describe(oid)`: its name;
-    `said(text)`: the event that says it."""
+def hand_after(goal: str, robot: str, scripts: dict, hand: str | None, entity=lambda value: value) -> str | None:
+    """What the robot holds once `goal` has run, from what it holds before (`hand`): a grasp
+    takes its object, a release or a placement empties the hand, a learned action does its
+    steps in turn (as far as they always run); anything else leaves the hand as it was."""
+    term = try_parse_term(goal)
+    if not isinstance(term, Predicate):
+        return hand
+    return _hand(term.name, tuple(str(a) for a in term.args), robot, scripts, hand, entity, MAX_DEPTH)
+
+
+def _hand(name: str, args: tuple[str, ...], robot: str, scripts: dict, hand: str | None, entity, depth: int) -> str | None:
+    if name == GRASP:
+        return entity(args[1]) if len(args) >= 2 and args[0] == robot else hand
+    if name in LET_GO:
+        return None if args[:1] == (robot,) else hand
+    script = scripts.get(name)
+    if script is None or depth == 0 or len(script.params) != len(args):
+        return hand
+    binding = dict(zip(script.params, args))
+    for step in _always(script.body):
+        actor = binding.get(step.actor, step.actor)
+        hand = _hand(step.name, (actor,) + tuple(binding.get(a, a) for a in step.args), robot, scripts, hand, entity,
+                     depth - 1)
+    return hand
+
+
+def _held_when_it_starts(state, robot: str, scripts: dict, entity) -> tuple[str, ...]:
+    """What the robot will hold when a goal submitted now starts: what it holds, after the goal
+    that runs and those queued behind it have done their part (each whole, as far as its steps
+    always run)."""
     goals = state.get("goals")
-    if getattr(goals, "active", None) is not None or getattr(goals, "queued", ()):
-        return
+    now = held(state.world, robot)
+    waiting = ([goals.active.goal_id] if getattr(goals, "active", None) is not None else []) + list(
+        getattr(goals, "queued", ()))
+    if not waiting:
+        return now
+    hand = now[0] if len(now) == 1 else None
+    for goal_id in waiting:
+        record = goals.records.get(str(goal_id))
+        if record is not None:
+            hand = hand_after(record.goal, robot, scripts, hand, entity)
+    return (hand,) if hand else ()
+
+
+def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
+    """Before the first goal of `out[mark:]` that grasps with the robot's hand while it will
+    hold something else when that goal starts (held now, or taken by a goal that runs or waits
+    before it): the sentence that says so, and the engine's goal to put that down, queued just
+    before it. `entity(value)`: the object id a goal's value stands for; `describe(oid)`: its
+    name; `said(text)`: the event that says it."""
+    goals = state.get("goals")
     robot = state.settings.robot
     scripts = getattr(goals, "scripts", {})
+    holding = _held_when_it_starts(state, robot, scripts, entity)
     for i in range(mark, len(out)):
         event = out[i]
         if not isinstance(event, events.GoalSubmitted) or event.by == "engine" or event.announce == "now":
             continue
         wanted = grasped_first(event.goal, robot, scripts)
         if wanted is None:
+            hand = hand_after(event.goal, robot, scripts, holding[0] if len(holding) == 1 else None, entity)
+            holding = (hand,) if hand else ()
             continue
-        put = [oid for oid in held(state.world, robot) if oid != entity(wanted)]
+        put = [oid for oid in holding if oid != entity(wanted)]
         if put:
             out[i:i] = [said(generate.put_down_first(" and ".join(describe(oid) for oid in put)))] + [
                 events.GoalSubmitted(cause=event.cause, goal=f"releaseObject({robot},{oid})", by="engine",

@@ -149,3 +149,24 @@ def test_the_role_swap_in_peoples_wordings_ends_with_the_robot_taking_the_cup(li
         table.line(done)
     assert ("graspObject", ("cup",)) in table.requested(mark)
     assert table.replays()
+
+
+@pytest.mark.parametrize("line, wanted", [("Grab the cup.", "cup"), ("Point at the plate and then grab the cup.", "cup"),
+                                          ("Take hold of the red block.", "red_block")])
+def test_a_grasp_said_while_another_grasp_runs_puts_that_down_first(line, wanted):
+    table = Table.after("!Grab the knife.")
+    mark = len(table.journal.entries)
+    assert table.line(line)
+    said = table.said(mark)
+    assert said[0] == "I will put the knife down first.", said
+    names = [(n, a[0]) for n, a in table.requested(mark)]
+    assert names[-2:] == [("releaseObject", "knife"), ("graspObject", wanted)]
+    assert table.replays()
+
+
+def test_a_grasp_after_a_release_that_waits_puts_nothing_down():
+    table = Table.after("Grab the knife.", "!Release the knife.")
+    mark = len(table.journal.entries)
+    assert table.line("Grab the plate.")
+    assert "I will put the knife down first." not in table.said(mark)
+    assert [(n, a[0]) for n, a in table.requested(mark)][-1] == ("graspObject", "plate")

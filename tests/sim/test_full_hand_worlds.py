@@ -10,10 +10,11 @@ from engine import world
 from tests.nlu.corpus import Table
 
 LINES = ("Grab the knife.", "Move it up.", "Grab the cup.", "What are you holding?")
+QUEUED = ("!Grab the knife.", "Grab the cup.", "What are you holding?")  # the second said while the first runs
 
 
-def _session(table: Table) -> tuple[list, list, tuple]:
-    for line in LINES:
+def _session(table: Table, lines: tuple[str, ...] = LINES) -> tuple[list, list, tuple]:
+    for line in lines:
         assert table.line(line), line
     held = world.held_by(table.engine.state[world.NAME], "self")
     return table.said(), [name for name, _ in table.requested()], held
@@ -26,3 +27,13 @@ def test_a_full_hand_is_put_down_first_alike_in_both_worlds():
     said, requested, held = sapien
     assert "I will put the knife down first." in said and said[-1] == "I am holding the blue cup."
     assert requested == ["graspObject", "moveObject", "releaseObject", "graspObject"] and held == ("cup",)
+
+
+@pytest.mark.slow
+def test_a_grasp_said_while_another_runs_puts_that_down_first_alike_in_both_worlds():
+    tabletop = _session(Table(), QUEUED)
+    sapien = _session(Table(world=SapienWorld.from_scene_file("handover")), QUEUED)
+    assert tabletop == sapien
+    said, requested, held = sapien
+    assert "I will put the knife down first." in said and said[-1] == "I am holding the blue cup."
+    assert requested == ["graspObject", "releaseObject", "graspObject"] and held == ("cup",)
