@@ -28,30 +28,47 @@ MAX_DEPTH = 8  # learned actions inside learned actions looked into
 
 def grasped_first(goal: str, robot: str, scripts: dict) -> str | None:
     """The object the goal makes the robot grasp before it lets go of anything, or None."""
+    for name, args in _own_steps(goal, robot, scripts):
+        if name in (GRASP, placing.PUT):  # putting grasps its object first
+            return args[1] if len(args) >= 2 else None
+        if name in LET_GO:
+            return None
+    return None
+
+
+def hand_after(goal: str, robot: str, scripts: dict, hand: str | None, entity=lambda value: value) -> str | None:
+    """What the robot holds once `goal` has run, from what it holds before (`hand`): a grasp
+    takes its object, a release or a placement empties the hand, a learned action does its
+    steps in turn (as far as they always run); anything else leaves the hand as it was."""
+    for name, args in _own_steps(goal, robot, scripts):
+        if name == GRASP and len(args) >= 2:
+            hand = entity(args[1])
+        elif name in LET_GO:
+            hand = None
+    return hand
+
+
+def _own_steps(goal: str, robot: str, scripts: dict) -> list[tuple[str, tuple[str, ...]]]:
+    """The primitive steps (name, args with the actor first) the robot itself always does for a
+    goal, in order: a learned action's steps, its own learned actions looked into in turn."""
     term = try_parse_term(goal)
     if not isinstance(term, Predicate):
-        return None
-    return _first_grasp(term.name, tuple(str(a) for a in term.args), robot, scripts, MAX_DEPTH)
+        return []
+    out: list[tuple[str, tuple[str, ...]]] = []
+    _steps_of(term.name, tuple(str(a) for a in term.args), robot, scripts, MAX_DEPTH, out)
+    return out
 
 
-def _first_grasp(name: str, args: tuple[str, ...], robot: str, scripts: dict, depth: int) -> str | None:
-    if name in (GRASP, placing.PUT):  # putting grasps its object first
-        return args[1] if len(args) >= 2 and args[0] == robot else None
+def _steps_of(name: str, args: tuple[str, ...], robot: str, scripts: dict, depth: int, out: list) -> None:
     script = scripts.get(name)
     if script is None or depth == 0 or len(script.params) != len(args):
-        return None
+        if args[:1] == (robot,):
+            out.append((name, args))
+        return
     binding = dict(zip(script.params, args))
     for step in _always(script.body):
         actor = binding.get(step.actor, step.actor)
-        values = tuple(binding.get(a, a) for a in step.args)
-        if actor != robot:
-            continue
-        if step.name in LET_GO:
-            return None
-        found = _first_grasp(step.name, (actor,) + values, robot, scripts, depth - 1)
-        if found is not None:
-            return found
-    return None
+        _steps_of(step.name, (actor,) + tuple(binding.get(a, a) for a in step.args), robot, scripts, depth - 1, out)
 
 
 def _always(nodes) -> list[Step]:
@@ -72,32 +89,6 @@ def held(w: world.World, agent: str) -> tuple[str, ...]:
     (the facts are canonical term texts: holding(agent,object)) without parsing each one."""
     prefix = f"holding({agent},"
     return tuple(sorted(f[len(prefix):-1] for f in w.facts if f.startswith(prefix) and "," not in f[len(prefix):-1]))
-
-
-def hand_after(goal: str, robot: str, scripts: dict, hand: str | None, entity=lambda value: value) -> str | None:
-    """What the robot holds once `goal` has run, from what it holds before (`hand`): a grasp
-    takes its object, a release or a placement empties the hand, a learned action does its
-    steps in turn (as far as they always run); anything else leaves the hand as it was."""
-    term = try_parse_term(goal)
-    if not isinstance(term, Predicate):
-        return hand
-    return _hand(term.name, tuple(str(a) for a in term.args), robot, scripts, hand, entity, MAX_DEPTH)
-
-
-def _hand(name: str, args: tuple[str, ...], robot: str, scripts: dict, hand: str | None, entity, depth: int) -> str | None:
-    if name == GRASP:
-        return entity(args[1]) if len(args) >= 2 and args[0] == robot else hand
-    if name in LET_GO:
-        return None if args[:1] == (robot,) else hand
-    script = scripts.get(name)
-    if script is None or depth == 0 or len(script.params) != len(args):
-        return hand
-    binding = dict(zip(script.params, args))
-    for step in _always(script.body):
-        actor = binding.get(step.actor, step.actor)
-        hand = _hand(step.name, (actor,) + tuple(binding.get(a, a) for a in step.args), robot, scripts, hand, entity,
-                     depth - 1)
-    return hand
 
 
 def _held_when_it_starts(state, robot: str, scripts: dict, entity) -> tuple[str, ...]:

@@ -4,7 +4,10 @@ tests/nlu/corpus.toml says which primitives run, these say on what."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, strategies as st
 
+from engine.language import correction_words, free_hand
+from schemas.scripts import Script, Step
 from tests.nlu.corpus import Table
 
 
@@ -14,6 +17,13 @@ def _requested(before: tuple[str, ...], line: str) -> list[tuple[str, tuple[str,
     assert table.line(line), line
     assert table.replays()
     return table.requested(mark)
+
+
+def _said_after(before: tuple[str, ...], line: str) -> tuple[Table, int, list[str]]:
+    table = Table.after(*before)
+    mark = len(table.journal.entries)
+    assert table.line(line), line
+    return table, mark, table.said(mark)
 
 
 @pytest.mark.parametrize("line, wanted", [
@@ -46,10 +56,7 @@ def test_a_bare_one_with_nothing_said_before_is_still_asked_about():
                                           ("Not the plate, the cup.", ("graspObject", "cup")),
                                           ("No, point at the cup.", ("pointTo", "cup"))])
 def test_a_correction_while_the_robot_still_acts_stops_it_first(line, wanted):
-    table = Table.after("!Grab the plate.")
-    mark = len(table.journal.entries)
-    assert table.line(line)
-    said = table.said(mark)
+    table, mark, said = _said_after(("!Grab the plate.",), line)
     assert said[0] == "Ok, I stopped grasping the plate.", said
     assert [(n, a[0]) for n, a in table.requested(mark)] == [wanted]
     first, *_ = sorted(table.engine.state["goals"].records.values(), key=lambda r: r.goal_id)
@@ -154,10 +161,7 @@ def test_the_role_swap_in_peoples_wordings_ends_with_the_robot_taking_the_cup(li
 @pytest.mark.parametrize("line, wanted", [("Grab the cup.", "cup"), ("Point at the plate and then grab the cup.", "cup"),
                                           ("Take hold of the red block.", "red_block")])
 def test_a_grasp_said_while_another_grasp_runs_puts_that_down_first(line, wanted):
-    table = Table.after("!Grab the knife.")
-    mark = len(table.journal.entries)
-    assert table.line(line)
-    said = table.said(mark)
+    table, mark, said = _said_after(("!Grab the knife.",), line)
     assert said[0] == "I will put the knife down first.", said
     names = [(n, a[0]) for n, a in table.requested(mark)]
     assert names[-2:] == [("releaseObject", "knife"), ("graspObject", wanted)]
@@ -170,3 +174,33 @@ def test_a_grasp_after_a_release_that_waits_puts_nothing_down():
     assert table.line("Grab the plate.")
     assert "I will put the knife down first." not in table.said(mark)
     assert [(n, a[0]) for n, a in table.requested(mark)][-1] == ("graspObject", "plate")
+
+
+GOALS = st.lists(st.tuples(st.sampled_from(["graspObject", "releaseObject", "placeObject", "pointTo", "look", "carry"]),
+                           st.sampled_from(["self", "human"]), st.sampled_from(["cup", "knife", "plate"])), max_size=8)
+CARRY = Script(name="carry", params=("?actor", "?object"), args=("?actor", "?object"), effects=(),
+               body=(Step(actor="?actor", name="graspObject", args=("?object",)),
+                     Step(actor="?actor", name="moveObject", args=("?object", "up"))))
+
+
+@given(GOALS, st.sampled_from([None, "cup", "knife"]))
+def test_the_hand_after_goals_is_what_the_last_grasp_took_unless_let_go_since(goals, start):
+    hand = start
+    for name, actor, thing in goals:
+        hand = free_hand.hand_after(f"{name}({actor},{thing})", "self", {"carry": CARRY}, hand)
+    expected = start
+    for name, actor, thing in goals:
+        if actor == "self" and name in ("graspObject", "carry"):
+            expected = thing
+        elif actor == "self" and name in ("releaseObject", "placeObject"):
+            expected = None
+    assert hand == expected
+
+
+@given(st.lists(st.sampled_from(["no", "nope", ",", "the", "blue", "red", "one", "not", "cup", "instead", "of",
+                                 "wrong", "i", "meant", "other", "block", "but", "please"]), max_size=9))
+def test_a_correction_read_from_any_words_names_only_words_said(words):
+    said = correction_words.read(words)
+    if said is not None:
+        assert set(said.instead) | set(said.not_meant) <= set(words) | {"one", "that"}
+        assert "," not in said.instead + said.not_meant
