@@ -28,7 +28,8 @@ ContextCommandName = Literal["pursueGoal"]
 QuestionName = Literal["askAbout", "askColour", "askHolder", "askHoldingThis", "askKnowHow", "askSeeing", "askWhere",
                        "askAbilities", "askDoing", "askDone", "askHolding", "askLearned", "askName", "askSeen",
                        "askSpeaker", "askWhereSelf", "askWhereSpeaker",
-                       "askCan", "askCount", "askHow", "askIf", "askRelated", "askWhat", "askWhy"]
+                       "askCan", "askCount", "askDid", "askExists", "askHow", "askIf", "askRelated", "askWhat",
+                       "askWhen", "askWhy"]
 # the dialogue (engine/dialogue/world_answers.py): a person's statement about the world
 StatementName = Literal["claim"]
 

@@ -25,9 +25,11 @@ FAR_M = 0.75  # further than this is "on your side of the table"
 class View:
     """What the answers read, and how they name things for the person asking."""
 
-    def __init__(self, world, goals, language, speaker: str, robot: str, robot_name: str, memory=None) -> None:
+    def __init__(self, world, goals, language, speaker: str, robot: str, robot_name: str, memory=None,
+                 now_ns: int = 0) -> None:
         from engine.dialogue import memory as memory_
 
+        self.now_ns = now_ns  # when the question was asked (the journal's simulated time)
         self.world, self.goals, self.language = world, goals, language
         self.memory = memory if memory is not None else memory_.initial()
         self.speaker, self.robot, self.robot_name = speaker, robot, robot_name
@@ -329,8 +331,15 @@ PLAIN: dict[str, Callable[[View], str]] = {
     "askAbilities": abilities, "askLearned": learned, "askSeen": seen, "askDoing": doing, "askHolding": holding,
     "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker,
     "askDone": past.done}
-WORLD_QUESTIONS = ("askCan", "askCount", "askHow", "askIf", "askRelated", "askWhat", "askWhy")
+WORLD_QUESTIONS = ("askCan", "askCount", "askDid", "askExists", "askHow", "askIf", "askRelated", "askWhat", "askWhen",
+                   "askWhy")
 QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN)) + WORLD_QUESTIONS
+
+
+# The questions of one term: a conjunction about `what`, an action of the robot's past.
+OF_ONE_TERM: dict[str, Callable[[View, object], str]] = {
+    "askWhat": wh_answers.ask_what, "askExists": wh_answers.ask_exists, "askWhy": past.why, "askHow": past.how,
+    "askDid": past.did, "askWhen": past.when}
 
 
 def _world_question(view: View, term: Predicate) -> str | None:
@@ -346,12 +355,9 @@ def _world_question(view: View, term: Predicate) -> str | None:
     if term.name == "askCount" and term.arity == 1:  # askCount(block), askCount(cup(what) ∧ seen(what))
         asked = term.args[0]
         return wh_answers.ask_count(view, asked if isinstance(asked, Predicate) else wh_answers.asked_of(args[0]))
-    if term.name == "askWhat" and term.arity == 1:
-        return wh_answers.ask_what(view, term.args[0])
-    if term.name == "askWhy" and term.arity == 1:
-        return past.why(view, term.args[0])
-    if term.name == "askHow" and term.arity == 1:
-        return past.how(view, term.args[0])
+    one = OF_ONE_TERM.get(term.name)
+    if one is not None and term.arity == 1:
+        return one(view, term.args[0])
     return None
 
 

@@ -23,6 +23,7 @@ class Done(msgspec.Struct, frozen=True):
     actor: str
     name: str
     args: tuple[str, ...]
+    time_ns: int = 0  # when it was asked for (simulated time: "when did you grasp the knife?")
 
 
 class Memory(msgspec.Struct, frozen=True):
@@ -42,7 +43,7 @@ def _heard(memory: Memory, seq: int, time_ns: int, event: events.UtteranceParsed
 
 
 def _requested(memory: Memory, seq: int, time_ns: int, event: events.ActionRequested) -> Memory:
-    done = Done(event.goal_id, event.actor, event.name, tuple(event.args))
+    done = Done(event.goal_id, event.actor, event.name, tuple(event.args), time_ns)
     return msgspec.structs.replace(memory, done=(memory.done + (done,))[-KEPT:])
 
 

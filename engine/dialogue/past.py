@@ -127,6 +127,66 @@ def _because(view, record, chain, step_words: str) -> str:
             f"{who} asked me to {_words(view, ask.goal)}{said}.")
 
 
+def did(view, asked: Term) -> str:
+    """'Did you grab the knife?', 'have you moved the cup?': from the journal, what came of it, and
+    who asked for it; when it did not, what it did with that object instead."""
+    found = _newest_fitting(view, asked)
+    if found is None:
+        instead = _newest_with_object(view, asked)
+        no = f"No, I have not {participle(_words(view, asked))}"
+        if instead is not None:
+            record, _, step_words = instead
+            return f"{no}; I {past(step_words)}{_when_asked(view, record)}."
+        return f"{no}."
+    record, _, step_words = found
+    if record.status == "failed":
+        return f"I tried to {step_words}{_when_asked(view, record)}, but could not."
+    if record.status == "cancelled":
+        return f"I began to {step_words}{_when_asked(view, record)}, but stopped."
+    if record.status == "active":
+        return f"I am {generate.ing(step_words.split()[0])} {' '.join(step_words.split()[1:])} now.".replace("  ", " ")
+    return f"Yes, I {past(step_words)}{_when_asked(view, record)}."
+
+
+def when(view, asked: Term) -> str:
+    """'When did you grab the knife?': how long ago (the journal's time), and the words it was asked for in."""
+    found = _newest_fitting(view, asked)
+    if found is None:
+        return f"I have not {participle(_words(view, asked))}."
+    record, _, step_words = found
+    times = [d.time_ns for d in view.memory.done if d.goal_id == record.goal_id and d.time_ns]
+    ago = _ago(view.now_ns - times[-1]) if times and view.now_ns >= times[-1] else ""
+    return f"I {past(step_words)}{' ' + ago if ago else ''}{_when_asked(view, record)}."
+
+
+def _ago(ns: int) -> str:
+    seconds = round(ns / 1e9)
+    if seconds < 2:
+        return "just now"
+    if seconds < 120:
+        return f"{seconds} seconds ago"
+    return f"{round(seconds / 60)} minutes ago"
+
+
+def _when_asked(view, record) -> str:
+    """', when you said 'Grab the knife'' (the words the goal was asked for in), or ''."""
+    ask = _asked(view, record)
+    quoted = ask.text.strip().rstrip(".!")
+    if not quoted or ask.by == ENGINE:
+        return ""
+    who = "you" if ask.by == view.speaker else view.name(ask.by)
+    return f", when {who} said '{quoted}'"
+
+
+def participle(phrase: str) -> str:
+    """The past participle of a verb phrase's first word: 'take the cup' -> 'taken the cup'."""
+    first, _, rest = phrase.partition(" ")
+    from engine.nlu import morphology  # lemminflect's tables; the dialogue decides, a journal is never read here
+
+    forms = morphology.lemminflect_module().getInflection(first, tag="VBN")
+    return f"{forms[0]} {rest}".strip() if forms else past(phrase)
+
+
 def _newest_with_object(view, asked: Term):
     """What the robot did last with the object a question names, whatever the action."""
     if not isinstance(asked, Predicate) or asked.arity < 2:

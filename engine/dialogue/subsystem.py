@@ -26,7 +26,7 @@ def _is_question(event: events.CommandUnderstood) -> bool:
 
 def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     view = answers.View(state.world, state.goals, state.language, event.speaker,
-                        state.settings.robot, state.settings.robot_name, state.dialogue)
+                        state.settings.robot, state.settings.robot_name, state.dialogue, time_ns)
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, str(event.command))
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught

@@ -12,7 +12,7 @@ placement's models, left and right from the asker's side, sizes against the othe
 
 from __future__ import annotations
 
-from engine.dialogue import world_answers
+from engine.dialogue import table_parts, world_answers
 from engine.wording import generate
 from schemas.terms import Predicate, Term, atom, conj, conjuncts, pred
 
@@ -52,6 +52,31 @@ def ask_count(view, asked: Term) -> str:
     count = {0: "no", 1: "one"}.get(len(fitting), str(len(fitting)))
     listed = f": {_listing([view.name(o) for o in fitting])}" if 1 < len(fitting) <= 6 else ""
     return f"I see {count} {noun if len(fitting) == 1 else _plural(noun)}{' ' + described if described else ''}{listed}."
+
+
+ASKED = "asked"  # askExists(asked(X) ∧ ...): X is the thing asked about ("is there anything on the plate?")
+
+
+def ask_exists(view, asked: Term) -> str:
+    """'Is there anything on the plate?', 'is there a block next to the knife?': yes and what fits,
+    or no and what the robot sees instead."""
+    parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
+    mark = next((p for p in parts if p.name == ASKED and p.arity == 1), None)
+    if mark is not None:
+        thing = str(mark.args[0])
+        kind = [pred(w, WHAT) for w in view.described.get(thing, ()) if w not in NOT_SAID]
+        parts = kind + [_renamed(p, thing) for p in parts if p is not mark]
+    fitting = _fitting(view, parts)
+    found = _found(view, parts, fitting)
+    return f"{'Yes' if fitting else 'No'}, {found[:1].lower() + found[1:]}" if not found.startswith("I ") else (
+        f"{'Yes' if fitting else 'No'}, {found}")
+
+
+def _renamed(term: Term, thing: str) -> Term:
+    """The conjunct with the thing asked about as `what`."""
+    if isinstance(term, Predicate):
+        return Predicate(term.name, tuple(_renamed(a, thing) for a in term.args))
+    return atom(WHAT) if str(term) == thing else term
 
 
 def _said(parts: list[Predicate]) -> list[Predicate]:
@@ -145,6 +170,8 @@ def _description(view, said: list[Predicate]) -> str:
             out.append(world_answers.where_phrase(view, [args[0]], args[2]))
         elif p.name == "holding" and len(args) == 2 and args[1] == WHAT:
             out.append({view.robot: "in my hand", view.speaker: "in your hand"}.get(args[0], f"held by {view.name(args[0])}"))
+        elif p.name == table_parts.TABLE_PART and len(args) == 2 and args[1] == WHAT:
+            out.append(table_parts.words(args[0]))
         elif p.name == "hasProperty" and len(args) == 2:
             out.append(args[1].replace("_", " "))
         elif p.name == "negated" and p.arity == 1 and isinstance(p.args[0], Predicate):

@@ -15,7 +15,7 @@ from __future__ import annotations
 from typing import NamedTuple
 
 from common.term_syntax import try_parse_term
-from engine.dialogue import ownership
+from engine.dialogue import ownership, table_parts
 from engine.goals import placing
 from engine.wording import generate
 from engine.wording.said import say
@@ -57,6 +57,8 @@ def judge(view, claim: Term) -> Judgement | None:
         return ownership.judged(view, claim)
     if claim.name == HELD and len(args) == 2:
         return _held(view, args[0], args[1])
+    if claim.name == table_parts.TABLE_PART and len(args) == 2:
+        return table_parts.judged(view, args[0], args[1])
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None

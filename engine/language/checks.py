@@ -101,6 +101,13 @@ class Checks:
         self.say(rules.refusal(rules.words(request.name, args, describe), broken[1], self.speaker))
         return True
 
+    def _answered_by_failure(self, resolution) -> str | None:
+        """'Is there a fork on the plate?', 'are there two red blocks?': a question whose description
+        fits nothing in sight is answered no, with what the robot sees ("I see no fork on the plate")."""
+        if not self.asking or not resolution.reason.startswith("I see "):
+            return None
+        return generate.ended(f"No, {resolution.reason}")
+
     def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
         w: world.World = self.state[world.NAME]
         similar = _similar(w, description)

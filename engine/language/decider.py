@@ -8,7 +8,7 @@ import re
 import msgspec
 
 from engine import world
-from engine.dialogue import descriptions, followups, unanswerable, unlearned
+from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import acts, correction_words, corrections, focused, lesson_steps, lessons, motion, naming, projection
 from engine.language.turn import Heard, Turn
@@ -75,6 +75,10 @@ def decider(commands: frozenset[str]):
             described = descriptions.statement(seq, body.speaker, body.text)
             if described is not None:  # "a cup is an irregularly round object ...": kept as said
                 return out + described
+            remark = remarks.reply(body.text) if parsed.error[:9] != "internal " else None
+            if remark is not None:  # "well I didn't see a whole lot of the house": said back, nothing to do
+                out.append(say(seq, remark, body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)

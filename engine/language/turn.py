@@ -8,7 +8,7 @@ from typing import NamedTuple
 import msgspec
 
 from engine import world
-from engine.dialogue import rules
+from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, corrections, focused, free_hand, lessons, motion, naming, pronouns, quantified,
                              replies,
@@ -18,7 +18,7 @@ from engine.wording.said import say
 from schemas import events
 from schemas.commands import Command
 from schemas.references import ReferenceState
-from schemas.terms import Term
+from schemas.terms import Predicate, Term
 
 
 class Heard(NamedTuple):
@@ -42,6 +42,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         self.heard = Heard("", "", (), (), (), 0)
         self.index = -1  # the utterance's command being decided (-1: one that answers a question)
         self.judging = True  # False once the person said an unknown verb was meant as said ("no")
+        self.asking = False  # the command being resolved is a question
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
         """'Grab the block and then release it': each in turn; a question stops the turn, and
@@ -114,10 +115,17 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             self.record(refs, self.nlu.Resolution("failed", reason="the robot cannot move itself"))
             self.say(motion.cannot_move_itself())
             return refs, False
+        remark = remarks.said_of_the_speaker(semantics, self.heard.text)
+        if remark is not None:  # "I am tired": how the person is, nothing to do
+            self.record(refs, self.nlu.Resolution("resolved", semantics=semantics, reason="a remark"))
+            self.say(remark)
+            return refs, False
         judged = self._unknown_verb(refs, semantics)
         if judged is not None:
             return judged
         semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
+        semantics = table_parts.as_place(semantics)  # "is the cup in the middle of the table?"
+        self.asking = isinstance(semantics, Predicate) and semantics.name == "QUESTION"
         if self._told_as_a_whole(refs, semantics):  # "a mug is a white object", "I counted two blocks"
             return refs, True
         before = refs
@@ -153,7 +161,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return refs, False
         if resolution.status == "failed":
             self.record(refs, resolution)
-            self.say(naming.none_of_that_size(resolution.reason) or generate.not_resolved(resolution.reason))
+            self.say(naming.none_of_that_size(resolution.reason) or self._answered_by_failure(resolution)
+                     or generate.not_resolved(resolution.reason))
             return refs, False
         unseen = self._unseen(refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent

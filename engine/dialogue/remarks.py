@@ -1,0 +1,138 @@
+"""A person's narration or remark that asks nothing of the robot (issue 27.3): "well I didn't see
+a whole lot of the house", "I like the blue cup", "my friend made this plate", "we were in the
+kitchen before". Such a sentence that did not parse is answered in one sentence that says what the
+robot took from it, the person's words given back from the robot's side ("I take it that you did
+not see a whole lot of the house; there is nothing for me to do."), never a list of ordinary words
+it did not understand.
+
+A sentence is a remark by its form: after the discourse markers, a subject (a personal or
+demonstrative pronoun, or a determiner and its noun) and a finite verb (an auxiliary, or a verb
+in the past or the third person by lemminflect's tables). A request said that way ("I want you to
+...", "we need to ...", "you should ...", "I will ...") is not a remark: it stays the parser's.
+"""
+
+from __future__ import annotations
+
+import re
+
+_WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
+_SENTENCE_END = re.compile(r"[.!?;]")
+MARKERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "hmm", "and", "but", "yeah", "actually", "anyway",
+                     "honestly", "like", "also", "plus", "sorry", "ah", "now", "alright", "see", "hey"})
+SUBJECTS = frozenset({"i", "we", "he", "she", "they", "it", "this", "that", "there", "everyone", "everybody",
+                      "nobody", "somebody", "someone", "people", "these", "those"})
+DETERMINERS = frozenset({"my", "our", "his", "her", "their", "this", "that", "these", "those", "the", "a", "an"})
+AUXILIARIES = frozenset({"am", "is", "are", "was", "were", "do", "does", "did", "have", "has", "had", "would",
+                         "could", "might", "must", "may", "should", "can", "not"})
+ADVERBS = frozenset({"just", "really", "never", "always", "also", "already", "actually", "still", "probably",
+                     "usually", "often", "sometimes", "even", "only", "once", "recently", "finally", "then"})
+# What makes the form a request or an announcement, not a remark, right after the subject.
+ASKING = frozenset({"want", "wanted", "need", "needed", "would", "should", "must", "will", "shall", "let", "wish",
+                    "am going", "are going", "have to", "had to"})
+_CONTRACTIONS = (("can't", "can not"), ("won't", "will not"), ("n't", " not"), ("'m", " am"), ("'re", " are"),
+                 ("'ve", " have"), ("'ll", " will"), ("'d", " would"))
+_IS = frozenset({"it's", "that's", "there's", "he's", "she's", "here's", "everything's", "nothing's"})
+# The person's words from the robot's side.
+_PERSON = {"i": "you", "me": "you", "my": "your", "mine": "yours", "myself": "yourself", "we": "you", "us": "you",
+           "our": "your", "ours": "yours", "ourselves": "yourselves", "your": "my", "yours": "mine",
+           "yourself": "myself"}
+_AGREEING = {("you", "am"): "are", ("you", "was"): "were", ("I", "are"): "am", ("I", "were"): "was"}
+
+
+def words(text: str) -> list[str]:
+    """The words, contractions written out: "didn't" -> 'did', 'not'."""
+    out: list[str] = []
+    for w in _WORD.findall(text.lower()):
+        if w in _IS:
+            out += [w[:-2], "is"]
+            continue
+        for short, full in _CONTRACTIONS:
+            if w.endswith(short):
+                w = w[: -len(short)] + full if short != "can't" and short != "won't" else full
+                break
+        out += w.split()
+    return out
+
+
+def _body(ws: list[str]) -> list[str]:
+    i = 0
+    while i < len(ws) and ws[i] in MARKERS:
+        i += 1
+    return ws[i:]
+
+
+def _verb_at(ws: list[str]) -> int | None:
+    """Where the subject ends and its finite verb is, or None when the words do not open that way."""
+    if not ws:
+        return None
+    if ws[0] in SUBJECTS and len(ws) > 1 and _verb_here(ws, 1):
+        return _verb_after(ws, 1)
+    if ws[0] in DETERMINERS:  # "this plate belonged to ...", "my old friend made it"
+        return next((i for i in (2, 3) if i < len(ws) and _verb_here(ws, i) and _verb_after(ws, i) is not None), None)
+    return None
+
+
+def _verb_here(ws: list[str], i: int) -> bool:
+    while i < len(ws) and ws[i] in ADVERBS:
+        i += 1
+    return i < len(ws) and (ws[i] in AUXILIARIES or ws[i] in ASKING or _finite(ws[i], ws[0]))
+
+
+def _verb_after(ws: list[str], i: int) -> int | None:
+    """The finite verb at i (after any adverbs), or None when it makes a request of the words."""
+    while i < len(ws) and ws[i] in ADVERBS:
+        i += 1
+    if ws[i] in ASKING or " ".join(ws[i:i + 2]) in ASKING:
+        return None
+    return i
+
+
+def _finite(word: str, subject: str) -> bool:
+    """A verb in the past or the third person, or in its base form after I, we or they."""
+    from engine.nlu import morphology  # lemminflect's tables: the language decider's own NLU
+
+    lemmas = morphology.lemminflect_module().getAllLemmas(word).get("VERB", ())
+    if not lemmas:
+        return False
+    return word not in lemmas or subject in ("i", "we", "they")
+
+
+def reply(text: str) -> str | None:
+    """The one sentence for a remark that did not parse, or None when the words are no remark."""
+    if _SENTENCE_END.search(text.strip().rstrip(".!?")):  # "That's y. But put it there.": several sentences
+        return None
+    ws = _body(words(text))
+    if _verb_at(ws) is None or len(ws) < 2:
+        return None
+    return f"I take it that {' '.join(_from_my_side(ws))}; there is nothing for me to do."
+
+
+def _from_my_side(ws: list[str]) -> list[str]:
+    out: list[str] = []
+    for i, w in enumerate(ws):
+        if w == "you":
+            following = ws[i + 1] if i + 1 < len(ws) else ""
+            out.append("I" if following in AUXILIARIES or _finite(following, "i") else "me")
+            continue
+        said = _PERSON.get(w, w)
+        out.append(_AGREEING.get((out[-1] if out else "", said), said))
+    return out
+
+
+BEGIN = "beginAction"  # "I am moving the cup": the parser's reading of "am" before any unknown word
+
+
+def said_of_the_speaker(semantics, text: str) -> str | None:
+    """'I am tired', 'I'm hungry': the parser reads "am" before an unknown word as a demonstration
+    begun (`beginAction`); a word that is no -ing form is how the person is, a remark."""
+    from schemas.terms import Predicate
+
+    if not (isinstance(semantics, Predicate) and semantics.name == "STATEMENT" and semantics.arity == 3):
+        return None
+    begun = semantics.args[2]
+    if not (isinstance(begun, Predicate) and begun.name == BEGIN and begun.arity == 1):
+        return None
+    state = begun.args[0]
+    if not isinstance(state, Predicate) or state.arity != 1 or state.name.endswith("ing"):
+        return None
+    return reply(text)
