@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
+_SAID = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
 _SENTENCE_END = re.compile(r"[.!?;]")
 MARKERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "hmm", "and", "but", "yeah", "actually", "anyway",
                      "honestly", "like", "also", "plus", "sorry", "ah", "now", "alright", "see", "hey"})
@@ -41,16 +42,20 @@ _AGREEING = {("you", "am"): "are", ("you", "was"): "were", ("I", "are"): "am", (
 
 def words(text: str) -> list[str]:
     """The words, contractions written out: "didn't" -> 'did', 'not'."""
+    return [w.lower() for w in said_words(text)]
+
+
+def said_words(text: str) -> list[str]:
+    """The words as said (their capitals kept: "on Sunday"), contractions written out."""
     out: list[str] = []
-    for w in _WORD.findall(text.lower()):
-        if w in _IS:
-            out += [w[:-2], "is"]
+    for w in _SAID.findall(text):
+        low = w.lower()
+        if low in _IS:
+            out += [low[:-2], "is"]
             continue
-        for short, full in _CONTRACTIONS:
-            if w.endswith(short):
-                w = w[: -len(short)] + full if short != "can't" and short != "won't" else full
-                break
-        out += w.split()
+        full = next((low[: -len(short)] + whole if short not in ("can't", "won't") else whole
+                     for short, whole in _CONTRACTIONS if low.endswith(short)), None)
+        out += full.split() if full is not None else [w]
     return out
 
 
@@ -101,21 +106,25 @@ def reply(text: str) -> str | None:
     """The one sentence for a remark that did not parse, or None when the words are no remark."""
     if _SENTENCE_END.search(text.strip().rstrip(".!?")):  # "That's y. But put it there.": several sentences
         return None
-    ws = _body(words(text))
+    said = said_words(text)
+    ws = _body([w.lower() for w in said])
     if _verb_at(ws) is None or len(ws) < 2:
         return None
-    return f"I take it that {' '.join(_from_my_side(ws))}; there is nothing for me to do."
+    kept = said[len(said) - len(ws):]
+    kept[0] = kept[0].lower()  # a subject or its determiner, capitalised only because it was said first
+    return f"I take it that {' '.join(_from_my_side(ws, kept))}; there is nothing for me to do."
 
 
-def _from_my_side(ws: list[str]) -> list[str]:
+def _from_my_side(ws: list[str], said: list[str]) -> list[str]:
+    """The words from the robot's side (I -> you, my -> your, you -> I or me), the rest as said."""
     out: list[str] = []
     for i, w in enumerate(ws):
         if w == "you":
             following = ws[i + 1] if i + 1 < len(ws) else ""
             out.append("I" if following in AUXILIARIES or _finite(following, "i") else "me")
             continue
-        said = _PERSON.get(w, w)
-        out.append(_AGREEING.get((out[-1] if out else "", said), said))
+        mine = _PERSON.get(w, said[i])
+        out.append(_AGREEING.get((out[-1] if out else "", mine), mine))
     return out
 
 
