@@ -13,6 +13,7 @@ placement's models, left and right from the asker's side, sizes against the othe
 from __future__ import annotations
 
 from engine.dialogue import table_parts, world_answers
+from engine.goals import placing
 from engine.wording import generate
 from schemas.terms import Predicate, Term, atom, conj, conjuncts, pred
 
@@ -98,9 +99,46 @@ def _plural(noun: str) -> str:
 
 def _fitting(view, parts: list[Predicate]) -> list[str]:
     """The objects in sight that make every conjunct true, none of them a thing the question relates
-    them to ("how many things are not on the plate?" does not count the plate)."""
+    them to ("how many things are not on the plate?" does not count the plate); of those, the most
+    of each superlative said ("which block is closest to you?")."""
     named = {view.entity(str(p.args[2])) for p in _relations(parts)}
-    return [oid for oid in sorted(view.world.objects) if oid not in named and all(_fits(view, p, oid) for p in parts)]
+    superlatives = [p for p in parts if p.name == MOST and p.arity == 3 and str(p.args[1]) == WHAT]
+    named |= {view.entity(str(p.args[2])) for p in superlatives}
+    fitting = [oid for oid in sorted(view.world.objects) if oid not in named
+               and all(_fits(view, p, oid) for p in parts if p not in superlatives)]
+    for most in superlatives:
+        fitting = _most(view, str(most.args[0]), str(most.args[2]), fitting)
+    return fitting
+
+
+MOST = "most"  # most(MEASURE,what,REF): "closest to you", "furthest to the left of the plate"
+MOST_WORDS = {"near": "the closest to", "next_to": "the closest to", "far": "the furthest from",
+              "left": "the furthest to the left of", "right": "the furthest to the right of",
+              "front": "the furthest in front of", "back": "the furthest behind"}
+
+
+def _most(view, measure: str, ref_value: str, candidates: list[str]) -> list[str]:
+    """The candidates most of the measure from the reference (an agent from its place and in its
+    view, a thing in the person's), by the model the references use (`engine.nlu.positions`)."""
+    from engine.nlu import positions  # the references' own model; the dialogue decides, a journal is never read here
+    from schemas.references import Percept
+
+    def percept(oid: str) -> Percept:
+        o = view.world.objects[oid]
+        return Percept(oid, o.type, o.colour, tuple(float(v) for v in o.pose[:3]))
+
+    bodies = placing.bodies({}, view.world.agents, view.robot)  # where placing takes each agent to be
+    agent = view.robot if ref_value == "self" else ref_value
+    if agent in bodies:
+        place = Percept(agent, "agent", "", tuple(float(v) for v in bodies[agent].position[:3]))
+        anchor = positions.anchor_of(place, robot=agent == view.robot)
+    else:
+        oid = view.entity(ref_value)
+        if oid is None:
+            return candidates
+        anchor = positions.anchor_of(percept(oid), robot=False, agent=False)
+    measure = "near" if measure == NEXT_TO else measure
+    return positions.ranked([percept(o) for o in candidates], measure, anchor)
 
 
 def _relations(parts) -> list[Predicate]:
@@ -170,6 +208,8 @@ def _description(view, said: list[Predicate]) -> str:
             out.append(world_answers.where_phrase(view, [args[0]], args[2]))
         elif p.name == "holding" and len(args) == 2 and args[1] == WHAT:
             out.append({view.robot: "in my hand", view.speaker: "in your hand"}.get(args[0], f"held by {view.name(args[0])}"))
+        elif p.name == MOST and len(args) == 3 and args[1] == WHAT:
+            out.append(f"{MOST_WORDS.get(args[0], args[0])} {view.name(args[2])}")
         elif p.name == table_parts.TABLE_PART and len(args) == 2 and args[1] == WHAT:
             out.append(table_parts.words(args[0]))
         elif p.name == "hasProperty" and len(args) == 2:

@@ -281,7 +281,7 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
             part = " ".join(k.replace("_", " ") for k in keys)
             return msgspec.structs.replace(r, error=r.error if r.unknown_words and r.error.startswith("I did not") else
                                            f"could not understand '{part}' in '{text.strip()}'")
-        if not (_is_act(r.semantics, "INSTRUCT") or _is_act(r.semantics, "SOCIAL")):  # "listen to me and ..."
+        if not any(_is_act(r.semantics, act) for act in _IN_A_ROW):  # "listen to me and ..."
             part = " ".join(k.replace("_", " ") for k in keys)
             return ParseResult(ok=False, unknown_words=unknown, error=f"could not understand '{part}' as a command in '{text.strip()}'")
         results.append(r)
@@ -309,6 +309,11 @@ def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[s
         if again.ok and _is_act(again.semantics, "INSTRUCT") and not new_verbs:
             return candidate, again
     return keys, r
+
+
+# The acts that may follow one another in one utterance: commands, courtesies, and statements
+# ("the cup is blue and the plate is white": each judged in turn).
+_IN_A_ROW = ("INSTRUCT", "SOCIAL", "STATEMENT")
 
 
 def _is_act(term: Term | None, act: str) -> bool:
