@@ -53,6 +53,7 @@ class ReferenceState(msgspec.Struct, frozen=True, omit_defaults=True):
     next_object: int = 0
     vision_types: tuple[str, ...] = ()
     pending: Pending | None = None
+    group: tuple[str, ...] = ()  # the last several spoken of as one ("both blocks"), for "them" and "the rest"
     # Where each agent is (an agent's id, its place as placing takes it): brought up to date
     # before each resolution and, like the percepts, never journaled.
     places: tuple[Percept, ...] = ()

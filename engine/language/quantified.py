@@ -1,21 +1,67 @@
-""""Point at every block", "find both cups", "look at all the plates": the command once for each
-referent, in order (the parser's resolution lists them in `each`: the semantics binds the first)."""
+""""Point at every block", "put the blocks on the plate", "find both cups": the command once for
+each referent, in order (the parser's resolution lists them in `each`: the semantics binds the
+first), and said before it is done when there are several. A group said as the place of a
+placement ("beside the pile of blocks") is one place, not a command per member: the member
+nearest the thing put there."""
 
 from __future__ import annotations
 
+import re
+from typing import Callable
+
+from engine.goals import phrases, placing
+from engine.language import acts
 from schemas.terms import Constant, Predicate, Term
 
+# The argument of a command that is a place's reference, not a thing acted on (by position).
+_PLACES = {placing.PUT: 3}
 
-def for_each(resolution) -> list[Term]:
+
+def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None = None) -> list[Term]:
     """The resolved command once per referent of each quantified reference (the first as
-    resolved), in the order the resolution lists them."""
+    resolved), in the order the resolution lists them; a group that is the reference of a
+    placement is its member `nearest` the thing placed (the first when `nearest` is None)."""
     commands = [resolution.semantics]
     for variable, referents in sorted(getattr(resolution, "each", {}).items()):
         first = resolution.bindings.get(variable)
         if first is None:
             continue
+        place_of = _placed(resolution.semantics, first)
+        if place_of is not None:
+            one = nearest(place_of, referents) if nearest is not None else first
+            commands = [_replaced(c, first, one) for c in commands]
+            continue
         commands = [_replaced(c, first, r) for c in commands for r in referents]
     return commands
+
+
+def _placed(semantics: Term, reference: str) -> str | None:
+    """The thing placed, when `reference` is the place's reference of the command's placement."""
+    core = acts.core(semantics)
+    at = _PLACES.get(core.name) if core is not None else None
+    if at is None or len(core.args) <= at or core.args[at] != Constant(reference):
+        return None
+    return str(core.args[1])
+
+
+def one_by_one(commands: list[Term], phrase: Callable[[Predicate], str], does: Callable[[str], bool]) -> str | None:
+    """What the robot says before doing an instruction for each of several things: 'I will point
+    to the blue block, then point to the red block.'; None for one, for a question, or for an
+    action the robot does not know (`does`: its name is one it can do)."""
+    cores = [c for command in commands if (c := acts.core(command)) is not None and does(c.name)]
+    if len(cores) < 2 or len(cores) != len(commands):
+        return None
+    return f"I will {', then '.join(phrase(c) for c in cores)}."
+
+
+_WITH_OBJECT = {"look": "look at"}  # a verb said with a preposition before its object
+
+
+def verb_phrase(describe: Callable[[str], str], core: Predicate) -> str:
+    """'point to the blue block', 'put the cup on the plate', 'look at the red block'."""
+    words = phrases.verb_phrase(describe, core.name, [str(a) for a in core.args[1:]])
+    verb = phrases.verb(core.name)
+    return _WITH_OBJECT[verb] + words[len(verb):] if verb in _WITH_OBJECT else words
 
 
 def _replaced(term: Term, old: str, new: str) -> Term:
@@ -24,3 +70,12 @@ def _replaced(term: Term, old: str, new: str) -> Term:
     if isinstance(term, Predicate):
         return Predicate(term.name, tuple(_replaced(a, old, new) for a in term.args))
     return term
+
+
+_COUNTED = re.compile(r"^I see (?:only \w+ .+, not \w+|\w+ .+, not \w+|no other .+|nothing else)$")
+
+
+def miscounted(reason: str) -> str | None:
+    """A reference that failed on how many things there are ("the three cups": "I see only two
+    cups, not three."; "the rest": "I see nothing else."), as said; None for any other reason."""
+    return f"{reason}." if _COUNTED.match(reason) else None

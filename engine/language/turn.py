@@ -42,6 +42,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         self.heard = Heard("", "", (), (), (), 0)
         self.index = -1  # the utterance's command being decided (-1: one that answers a question)
         self.judging = True  # False once the person said an unknown verb was meant as said ("no")
+        self.plans: list = []  # what it said it will do for each of a group, taken back if the turn is refused
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
         """'Grab the block and then release it': each in turn; a question stops the turn, and
@@ -67,7 +68,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         both = hands.second_hold([self.out[i].goal for i in submitted], robot)
         if both is None:
             return
-        self.out[:] = [e for i, e in enumerate(self.out) if i not in submitted]
+        self.out[:] = [e for i, e in enumerate(self.out) if i not in submitted and not any(e is p for p in self.plans)]
         self.say(phrases.one_hand(self._describer(refs), both.held, both.wanted))
 
     def say(self, text: str) -> None:
@@ -153,7 +154,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return refs, False
         if resolution.status == "failed":
             self.record(refs, resolution)
-            self.say(naming.none_of_that_size(resolution.reason) or generate.not_resolved(resolution.reason))
+            self.say(naming.none_of_that_size(resolution.reason) or quantified.miscounted(resolution.reason)
+                     or generate.not_resolved(resolution.reason))
             return refs, False
         unseen = self._unseen(refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent
@@ -185,12 +187,33 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         nested = lessons.nested_note(self.state, resolution.semantics, self.speaker)
         if nested is not None:
             self.say(nested)
-        for semantics in quantified.for_each(resolution):  # "point at every block": once for each
-            if self._ruled(refs, semantics):  # a rule kept or lifted, or a request a rule forbids
-                continue
+        each = [s for s in quantified.for_each(resolution, self._nearest(refs))  # "point at every block": once for each
+                if not self._ruled(refs, s)]  # a rule kept or lifted, or a request a rule forbids
+        planned = quantified.one_by_one(each, lambda core: quantified.verb_phrase(
+            self._describer(refs), core), self._robot_does)
+        if planned is not None:  # "I will point to the blue block, then point to the red block."
+            self.say(planned)
+            self.plans.append(self.out[-1])
+        for semantics in each:
             self.out.extend(acts.act(self.seq, self.speaker, rules.permitted(semantics), self.commands,
                                      self._describer(refs)))
         return refs, True
+
+    def _nearest(self, refs: ReferenceState):
+        """Of several reference ids, the one whose object is nearest the object of `placed`."""
+        objects, entity = self.state.world.objects, self._entity(refs)
+
+        def at(ref: str):
+            o = objects.get(entity(ref))
+            return tuple(o.pose[:2]) if o is not None else None
+
+        def nearest(placed: str, candidates: tuple[str, ...]) -> str:
+            here = at(placed)
+            if here is None:
+                return candidates[0]
+            return min(candidates, key=lambda c: (sum((a - b) ** 2 for a, b in zip(at(c) or (1e9, 1e9), here)), c))
+
+        return nearest
 
     def _turned_by_measure(self, refs: ReferenceState, resolution) -> list:
         """'Turn forty five degrees to the right': a look that way, the measure left out and said

@@ -282,6 +282,9 @@ def from_data(data: dict) -> Lexicon:
         for number, word in enumerate(said, start=2):
             lex.add(word, "N/N", f"\\N x.(N(x) & count_{number}(x))")  # "the two cups"
             lex.add(word, "NP/N", f"\\N P.exists x.((N(x) & every(x) & count_{number}(x) & indefinite(x)) & P(x))")
+            # (plurals) "two of the blocks", "three of them": that many of the kind, or of the group spoken of
+            lex.add(f"{word} of the", "NP/N", f"\\N P.exists x.((N(x) & every(x) & anyOf(x) & count_{number}(x) & definite(x)) & P(x))")
+            lex.add(f"{word} of them", "NP", f"\\P.exists x.((inFocus(x) & plural(x) & anyOf(x) & count_{number}(x)) & P(x))")
     for direction, words in sorted(data.get("directions", {}).items()):
         for w in words:
             lex.add(w, "Dir", direction)

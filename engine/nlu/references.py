@@ -33,13 +33,14 @@ from typing import Callable
 import msgspec
 
 from engine.nlu import grounding as grounding_
-from engine.nlu import positions
+from engine.nlu import positions, quantities
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substitute, variables
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle")
-QUANTITY = ("every",)  # "every cup", "both cups": each of them (count_N: that many)
+QUANTITY = ("every", "anyOf")  # "every cup", "both cups": each of them (count_N: that many; anyOf: any that many)
+EVERY = "every"
 PLURAL = "plural"  # "the cups": of that kind, one of them asked about when several are seen
 RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_fits`)
 MOST, ANCHOR = "most", "anchor"  # "closest to you", "second from the left"; "the nearest cup to me" (from what)
@@ -464,12 +465,20 @@ def _said(kind: tuple[str, ...]) -> str:
     return " ".join(ordered).replace("_", " ") or "thing"
 
 
+def _said_noun(kind: tuple[str, ...]) -> str:
+    """A description in words that ends in a noun: ("blue",) -> "blue thing"."""
+    from engine.nlu.lexicon import load
+
+    said = _said(kind)
+    return f"{said} thing" if kind and said.split()[-1] in load().adjectives else said
+
+
 def _each(state: ReferenceState, props: tuple[str, ...], seen: list[str]) -> tuple[ReferenceState, _Outcome]:
     """'Every cup', 'both plates': one entity for each percept seen (the one already known for a
     percept that has one); 'both' and 'two cups' must be that many."""
-    counted = next((int(p[6:]) for p in props if p.startswith("count_") and p[6:].isdigit()), None)
-    if counted is not None and counted != len(seen):
-        return state, _Outcome("failed", reason=f"I see {len(seen)} {_said(_kind(props))}, not {counted}")
+    seen, miscounted = quantities.counted(tuple(seen), props, _said_noun(_kind(props)))
+    if miscounted:
+        return state, _Outcome("failed", reason=miscounted)
     group = []
     for pid in seen:
         known = next((e.ref_id for e in state.entities if e.percept == pid), None)
@@ -497,8 +506,40 @@ def _other(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceStat
     return state, _Outcome("failed", reason=f"I see no other {' '.join(sorted(kind)).replace('_', ' ')}")
 
 
+def _said_back(state: ReferenceState, given: str, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+    """'Them', 'those blocks', 'one of them': the group last spoken of, else what is in focus, of
+    the kind said (`quantities.spoken_of`); with nothing spoken of, 'those blocks' and 'all of
+    them' are every one in sight."""
+    kind = set(_kind(props))
+    back = quantities.spoken_of(state, lambda rid: (e := entity(state, rid)) is not None and kind <= _entity_props(state, e))
+    if not back and given == "inFocus" and EVERY not in props:
+        return state, _Outcome("failed", reason="nothing has been mentioned for 'them' to refer to")
+    if not back:
+        return _consult(state, props if EVERY in props else props + (EVERY,))
+    picked, miscounted = quantities.counted(back, props, _said_noun(_kind(props)))
+    if miscounted:
+        return state, _Outcome("failed", reason=miscounted)
+    return state, _Outcome("resolved", picked[0], group=picked)
+
+
+def _the_rest(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceState, _Outcome]:
+    """'The rest', 'the other blocks': every one of the kind not just spoken of (`quantities.rest`)."""
+    spoken = {g for r in state.group + state.focus if (g := grounding(state, r)) is not None}
+    kind = set(_kind(props)) - {"object", "thing", "one"}
+    seen = quantities.rest(spoken, [(p.id, p.type, _percept_props(p)) for p in state.percepts], kind)
+    if not seen:
+        return state, _Outcome("failed", reason=f"I see no other {quantities.plural_of(_said_noun(tuple(kind)))}"
+                               if kind else "I see nothing else")
+    return _each(state, props, seen)
+
+
 def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], instruct: bool = False,
                  fits: "Fits | None" = None) -> tuple[ReferenceState, _Outcome]:
+    props = quantities.as_quantified(given, props)  # "the blocks", "the two cups": each of them
+    if fits is None and quantities.refers_back(given, props):
+        return _said_back(state, given, props)
+    if OTHER in props and EVERY in props:
+        return _the_rest(state, props)
     if OTHER in props:
         return _other(state, props)
     if fits is not None or any(p in QUANTITY or p == MEDIUM for p in props) or any(p in _size_words() for p in props):
@@ -592,7 +633,8 @@ def _run(
             hypothesised.append(out.ref_id)
     resolved_core = substitute(core, {v: Constant(i) for v, i in bindings.items()})
     resolved = Predicate(act.name, (act.args[0], act.args[1], resolved_core)) if act else resolved_core
-    state = _attend(state, [bindings[v] for v in _ordered_variables(core, refs) if v in bindings])
+    mentioned = [i for v in _ordered_variables(core, refs) if v in bindings for i in each.get(v, (bindings[v],))]
+    state = quantities.remembered(_attend(state, mentioned), each.values())
     asked_back = act is not None and act.name == "QUESTION"  # a question asked back leaves the robot's own open
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,

@@ -101,9 +101,17 @@ def split_content(content: Term) -> tuple[Term, list[Predicate]]:
     for p in parts[1:]:
         if isinstance(p, Predicate) and p.arity == 1 and isinstance(p.args[0], Variable):
             refs.append(p)
+        elif _property_said(p):  # "the ones that are blue": blue(X), as "the blue ones"
+            refs.append(Predicate(str(p.args[1]), (p.args[0],)))
         elif not is_constraint(p):
             rest.append(p)
     return (conj([core, *rest]) if rest else core), refs
+
+
+def _property_said(p: Term) -> bool:
+    """hasProperty(X,blue) among a noun's conjuncts: a relative clause's property of the referent."""
+    return (isinstance(p, Predicate) and p.name == "hasProperty" and p.arity == 2 and isinstance(p.args[0], Variable)
+            and isinstance(p.args[1], Constant))
 
 
 def is_constraint(p: Term) -> bool:

@@ -266,7 +266,7 @@ def test_every_names_each_referent():
 def test_a_count_that_does_not_match_what_is_seen_fails_with_a_reason():
     state = observe_objects(ReferenceState(), SCENE)
     state, res = resolve(state, parse("find both cups", "human").semantics, "human")
-    assert res.status == "failed" and "1 cup" in res.reason
+    assert res.status == "failed" and "only one cup, not two" in res.reason
 
 
 def test_a_modifier_nothing_fits_takes_the_only_one_naming_it():

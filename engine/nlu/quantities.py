@@ -1,0 +1,109 @@
+"""Plurals, quantities and groups in a reference (issue 27.3): which things a plural stands for.
+
+A definite plural is every one of its kind that fits ("the blocks", "the ones on the plate",
+"the three cups": that many, else said); an indefinite number is that many of them, any ("two
+blocks", "two of the cups"); "them", "those", "one of them" refer back to the last group spoken
+of as one, else to what is in focus; "the rest", "the other cups" are the ones of the kind not
+just spoken of. `engine/nlu/references.py` asks this module and builds the entities; this module
+knows words and ids only (no percept geometry), so it imports nothing of the resolution.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Iterable
+
+import msgspec
+
+from schemas.references import ReferenceState
+
+PLURAL, EVERY, ANY_OF, OTHER = "plural", "every", "anyOf", "other"
+COUNT = "count_"
+BACK = ("inFocus", "activated", "familiar")  # "them", "these", "those": said of what was spoken of
+_NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
+def count(props: Iterable[str]) -> int | None:
+    """How many were said ("the three cups": 3), or None."""
+    return next((int(p[len(COUNT):]) for p in props if p.startswith(COUNT) and p[len(COUNT):].isdigit()), None)
+
+
+def as_quantified(given: str, props: tuple[str, ...]) -> tuple[str, ...]:
+    """The properties with what a plural or a number says of how many: a definite plural or
+    number is every one of them ("the blocks", "the two cups"), an indefinite number that many,
+    any of them ("two blocks")."""
+    if given == "definite" and EVERY not in props and (PLURAL in props or count(props) is not None):
+        return props + (EVERY,)
+    if given == "indefinite" and EVERY in props and count(props) is not None and ANY_OF not in props:
+        return props + (ANY_OF,)
+    return props
+
+
+def refers_back(given: str, props: tuple[str, ...]) -> bool:
+    """'Them', 'those blocks', 'one of them', 'all of these': a plural said of things spoken of."""
+    return given in BACK and PLURAL in props
+
+
+def spoken_of(state: ReferenceState, fits: Callable[[str], bool]) -> tuple[str, ...]:
+    """The reference ids a plural said back stands for: the last group spoken of as one, else
+    what is in focus, else what was spoken of lately, each kept if `fits` (of the kind said)."""
+    for pool in (state.group, state.focus, state.activated):
+        found = tuple(rid for rid in pool if fits(rid))
+        if found:
+            return found
+    return ()
+
+
+def rest(spoken: set[str], percepts: list[tuple[str, str, set[str]]], kind: set[str]) -> list[str]:
+    """'The rest', 'the other blocks': the percept ids of the kind said that are not the ones
+    spoken of (`spoken`, percept ids); with no kind said, of a type spoken of when others of it
+    are in sight, else every other thing. `percepts`: (id, type, its properties), in order."""
+    others = [(pid, props) for pid, _, props in percepts if pid not in spoken]
+    if kind:
+        return [pid for pid, props in others if kind <= props]
+    for type_ in dict.fromkeys(t.rsplit("_", 1)[-1] for pid, t, _ in percepts if pid in spoken):
+        alike = [pid for pid, props in others if type_ in props]
+        if alike:
+            return alike
+    return [pid for pid, _ in others]
+
+
+def counted(ids: tuple[str, ...], props: tuple[str, ...], said: str) -> tuple[tuple[str, ...], str]:
+    """Of the things that fit, those the count picks, or the reason it cannot: every one of
+    them must be as many as said ("the three cups", "both blocks"); of "two blocks", "two of
+    them", "one of them" any that many will do, the first in order. `said`: the kind in words."""
+    n = count(props)
+    if n is None:
+        return ids, ""
+    if ANY_OF in props and len(ids) >= n:
+        return ids[:n], ""
+    if ANY_OF not in props and len(ids) == n:
+        return ids, ""
+    return (), miscounted(len(ids), n, said)
+
+
+def miscounted(seen: int, said_count: int, kind: str) -> str:
+    """'I see only one blue block, not two' (or 'three blocks, not two' when more were seen)."""
+    only = "only " if seen < said_count else ""
+    return f"I see {only}{number(seen)} {kind if seen == 1 else plural_of(kind)}, not {number(said_count)}"
+
+
+def number(n: int) -> str:
+    return _NUMBERS[n] if 0 <= n < len(_NUMBERS) else str(n)
+
+
+def plural_of(phrase: str) -> str:
+    """'blue block' -> 'blue blocks' (lemminflect, the parser's own morphology library)."""
+    from lemminflect import getInflection
+
+    head, _, last = phrase.rpartition(" ")
+    forms = getInflection(last, tag="NNS") if last else ()
+    return f"{head} {forms[0] if forms else last + 's'}".strip()
+
+
+def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]]) -> ReferenceState:
+    """The memory with the last group spoken of as one (for 'them', 'the rest'); unchanged when
+    the command spoke of none."""
+    several = [g for g in groups if len(g) >= 2]
+    if not several:
+        return state
+    return msgspec.structs.replace(state, group=tuple(several[-1]))
