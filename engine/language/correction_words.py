@@ -45,14 +45,14 @@ BUT = ((",", "but", "rather"), (",", "but"), (",", "i", "meant"), (",", "i", "me
 COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",)}  # openers only before a comma
 
 
-class Said(NamedTuple):
+class Correction(NamedTuple):
     """The correction read: what is meant instead and what is not meant, as word lists."""
 
     instead: tuple[str, ...]
     not_meant: tuple[str, ...]
 
 
-def read(words: list[str]) -> Said | None:
+def read(words: list[str]) -> Correction | None:
     """The correction the words make, or None when they make none this module reads."""
     words = [w for w in words if w not in (".", "!", "?", ";", ":", "-")]
     opened = False
@@ -71,18 +71,18 @@ def read(words: list[str]) -> Said | None:
     opened = opened or instead
     wrong = _wrong([w for w in words if w != ","])
     if wrong is not None:
-        return Said((), wrong)
+        return Correction((), wrong)
     if words[:1] == ["not"]:
         for i in range(2, len(words)):
             for marker in BUT:
                 if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
-                    return Said(_words(words[i + len(marker):]), _words(words[1:i]))
-        return Said((), _words(words[1:])) if len(words) > 1 else None
+                    return Correction(_words(words[i + len(marker):]), _words(words[1:i]))
+        return Correction((), _words(words[1:])) if len(words) > 1 else None
     for i in range(1, len(words)):
         for marker in INSTEAD_OF:
             if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
-                return Said(_words(words[:i]), _words(words[i + len(marker):]))
-    return Said(_words(words), ()) if opened and _words(words) else None
+                return Correction(_words(words[:i]), _words(words[i + len(marker):]))
+    return Correction(_words(words), ()) if opened and _words(words) else None
 
 
 def _opened(words: list[str]) -> list[str] | None:
@@ -133,7 +133,7 @@ def _without_suffix(words: list[str], phrases: set) -> list[str] | None:
 
 
 
-def as_reply(said: Said, speaker: str, description: Callable[[str], list[Term] | None]) -> Term | None:
+def as_reply(said: Correction, speaker: str, description: Callable[[str], list[Term] | None]) -> Term | None:
     """REPLY(speaker,self,correction(X) ∧ ...): what is meant instead, else the other one of the
     kind not meant. `description(text)`: the conjuncts of a noun phrase as the grammar parses it
     alone ([X, blue(X), definite(X)]), or None when it is no noun phrase."""

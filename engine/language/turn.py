@@ -162,8 +162,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return refs, False
         if resolution.status == "failed":
             self.record(refs, resolution)
-            self.say(naming.none_of_that_size(resolution.reason) or quantified.miscounted(resolution.reason)
-                     or self._answered_by_failure(resolution)
+            self.say(naming.none_of_that_size(resolution.reason) or self._answered_by_failure(resolution)
+                     or quantified.miscounted(resolution.reason)
                      or generate.not_resolved(resolution.reason))
             return refs, False
         unseen = self._unseen(refs, resolution)

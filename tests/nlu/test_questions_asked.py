@@ -95,7 +95,7 @@ def test_is_there_anything_says_what_fits_or_no():
 
 def test_a_question_whose_words_fit_nothing_is_answered_not_misunderstood(table):
     said = _reply(table, "Are there two red blocks?")
-    assert said == "No, I see 1 red block, not 2." and reply_class(said) == "answer"
+    assert said == "No, I see only one red block, not two." and reply_class(said) == "answer"
 
 
 def test_that_is_says_what_the_thing_in_focus_is():
