@@ -24,7 +24,7 @@ from adapters.sim_adapter import SimAdapter
 from engine import app
 from engine.settings import Settings
 from engine.shell import EngineShell
-from schemas import keys
+from schemas import events, keys
 
 ENGINE_READY_TIMEOUT_S = 30.0
 # how soon a peer tries again to reach an engine that went away (a crash, a restart)
@@ -524,18 +524,40 @@ def secured_adapter_config(config: buses.BusConfig, session: str, identity: str,
     return with_session_keys(config, own.config(identity))
 
 
-def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
-    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts.
-    An answer that cannot be read is one line on stderr, and the engine goes on without it."""
+KNOWLEDGE_WAIT_S = 5.0  # how long `--import-from` waits for the other robot's answer
+
+
+def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAIT_S,
+                     tell: Callable[[str], None] | None = None) -> int:
+    """Ask another robot's engine (session `session`) for what it learned; returns how many
+    actions were learned from it. What came of it is one line to the person who started the
+    engine (`tell`, stderr by default): how many were imported, or why nothing was (no answer in
+    `timeout_s`, an answer that holds no action or cannot be read), and each script not learned
+    with its reason. Only an answer with scripts is journaled; the engine goes on either way."""
+    tell = tell or (lambda line: print(f"teachbus engine: {line}", file=sys.stderr, flush=True))
+    answers = bus.query(keys.knowledge_key(session), timeout_s)
+    if not answers:
+        tell(f"session {session} did not answer within {timeout_s:g} s (is its engine running, and reachable "
+             f"with --connect?); nothing imported, this engine starts without its actions")
+        return 0
     try:
-        scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
+        scripts = app.scripts_from_answers(answers)
     except RecursionError:
-        print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
+        tell(f"the answer of session {session} is nested too deeply; nothing imported")
+        return 0
+    if not scripts:
+        tell(f"session {session} answered, but with no action this engine can read; nothing imported")
         return 0
     mark = engine.state.intake.sources.get("engine")
-    engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
+    outcome = engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
     engine.journal.flush()
-    return len(scripts)
+    records = [entry.record for entry in outcome.entries]
+    loaded = [s.name for r in records if isinstance(r, events.ActionsLoaded) for s in r.definitions]
+    refused = [r.reason for r in records if isinstance(r, events.InputRejected)]
+    tell(f"imported {len(loaded)} of {len(scripts)} actions from session {session}" + (f": {', '.join(loaded)}" if loaded else ""))
+    for reason in refused:
+        tell(reason)
+    return len(loaded)
 
 
 def default_log_dir() -> Path:

@@ -1,5 +1,6 @@
 """Learned actions outlive the session: action-script files, and another robot's engine."""
 
+import json
 import subprocess
 import sys
 import threading
@@ -59,3 +60,44 @@ def test_a_second_robot_imports_what_the_first_was_taught_over_zenoh(run_session
     knowledge = [e.record.body for e in read.entries if e.is_input and e.record.kind == "knowledge"]
     assert knowledge and knowledge[0].origin == "the robot of session first"
     assert sorted(parse_scripts("\n".join(knowledge[0].scripts)), key=lambda s: s.name)[0].name == "pass"
+
+
+# --- `--import-from`: what came of the question is said to the person who started the engine ---
+def _ask(answer: bytes | None) -> tuple[int, list[str], list]:
+    """`import_knowledge` on an in-process bus where session "other" answers `answer` (None: no one answers)."""
+    from adapters import bus as buses
+    from engine import app
+    from engine.cli.session import import_knowledge
+    from engine.settings import Settings
+    from schemas import inputs, keys
+
+    bus = buses.LocalBus(buses.LocalHub())
+    if answer is not None:
+        bus.serve(keys.knowledge_key("other"), lambda: answer)
+    engine = app.fresh_engine(Settings())
+    told: list[str] = []
+    imported = import_knowledge(engine, bus, "other", timeout_s=0.1, tell=told.append)
+    knowledge = [e.record.body for e in engine.journal.entries if e.is_input and isinstance(e.record.body, inputs.Knowledge)]
+    return imported, told, knowledge
+
+
+def test_an_import_that_gets_no_answer_says_so_and_journals_nothing():
+    imported, told, knowledge = _ask(None)
+    assert imported == 0 and knowledge == []
+    assert len(told) == 1 and "session other did not answer within 0.1 s" in told[0] and "nothing imported" in told[0]
+
+
+def test_an_answer_without_actions_says_so_and_journals_nothing():
+    for answer in (b'{"scripts": []}', b"not json"):
+        imported, told, knowledge = _ask(answer)
+        assert imported == 0 and knowledge == []
+        assert told == ["session other answered, but with no action this engine can read; nothing imported"]
+
+
+def test_an_import_says_what_it_learned_and_what_it_did_not():
+    scripts = ("action pass(?actor,?object)\n  args ?actor ?object\n  ?actor.graspObject(?object)\nend\n",
+               "action broken(?actor\nend\n")  # the second cannot be read
+    imported, told, knowledge = _ask(json.dumps({"scripts": list(scripts)}).encode())
+    assert imported == 1 and knowledge[0].scripts == scripts and knowledge[0].origin == "the robot of session other"
+    assert told[0] == "imported 1 of 2 actions from session other: pass"
+    assert len(told) == 2 and "a script from the robot of session other was not learned" in told[1]
