@@ -462,6 +462,7 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         return 2
     engine = engine_for_log(settings, log, resume, knowledge, extra, script, truncate_damaged=truncate_damaged)
     engine.source_policy = policy
+    rehearse_an_utterance(settings)
     interrupted = threading.Event()
     with buses.ZenohBus(config) as bus:
         shell = EngineShell(engine, bus, knowledge=lambda: app.knowledge_answer(engine))
@@ -481,6 +482,21 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         print(f"(engine stopped: interrupted (Ctrl-C))\njournal: {log}", flush=True)
         return 130
     return 0
+
+
+REHEARSED = "Pick up the red block."
+
+
+def rehearse_an_utterance(settings: Settings) -> None:
+    """Decide one utterance on a throwaway engine (its journal in memory, then dropped), so that
+    what a first utterance needs (the parser's lexicon, the lemma tables, the deciders' modules:
+    seconds on a loaded machine) is built before the engine declares itself alive, not while the
+    first person to speak waits for the acknowledgement. Deciding is pure, so nothing of it
+    reaches the engine that serves: only the caches of pure functions are warm."""
+    from schemas import inputs
+
+    app.fresh_engine(settings).accept_input(
+        inputs.Input(source="teacher", input_id=1, body=inputs.Utterance(speaker="human", text=REHEARSED)))
 
 
 def with_session_keys(config: buses.BusConfig, config_file: Path) -> buses.BusConfig:

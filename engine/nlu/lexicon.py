@@ -76,6 +76,7 @@ class Lexicon:
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
     vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
     _categories: dict[str, object] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
+    _meanings: dict[str, Expression] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
 
     def category(self, text: str) -> object:
         """Parse a category string against the lexicon's primitives (once for each string: NLTK
@@ -86,13 +87,22 @@ class Lexicon:
             self._categories[text] = cat
         return cat
 
+    def semantics(self, text: str) -> Expression:
+        """Read a semantics string (once for each string: the lexicon's 2,500 entries hold about
+        700 distinct ones, and NLTK reads each through its timed regex guard, several times a
+        variable: most of an engine's first utterance, 2026-12-24). Expressions are immutable."""
+        sem = self._meanings.get(text)
+        if sem is None:
+            sem = self._meanings[text] = Expression.fromstring(text)
+        return sem
+
     def add(self, words: str, category: object, semantics: Expression | str, tail: str | None = None,
             tier: int = 0) -> str:
         """Add an entry for a (possibly multi-word) phrase; returns its entry key. Tier 1: tried
         only when the utterance does not parse with tier 0 alone."""
         parts = tuple(words.lower().split())
         key = "_".join(parts)
-        sem = Expression.fromstring(semantics) if isinstance(semantics, str) else semantics
+        sem = self.semantics(semantics) if isinstance(semantics, str) else semantics
         cat = self.category(category) if isinstance(category, str) else category
         token = Token(key, cat, sem)
         table = self.entries if tier == 0 else self.later
@@ -244,7 +254,7 @@ def from_data(data: dict) -> Lexicon:
         contractions={k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("contractions", {}).items())},
     )
     for name, frame in sorted(data.get("frames", {}).items()):
-        lex.frames[name] = (lex.category(frame["category"]), Expression.fromstring(frame["semantics"]))
+        lex.frames[name] = (lex.category(frame["category"]), lex.semantics(frame["semantics"]))
     for verb in data.get("verb", []):
         action = verb["action"]
         lex.action_words.setdefault(action, []).extend(verb["words"])

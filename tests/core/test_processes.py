@@ -57,3 +57,19 @@ def test_the_physical_handover_gives_the_same_journal_in_two_processes(tmp_path)
         check = teachbus("replay", str(tmp_path / f"run{i}"), "--check")
         check.communicate(timeout=120)
         assert check.returncode == 0
+
+
+def test_the_engine_builds_what_a_first_utterance_needs_before_it_declares_itself_alive():
+    """`teachbus engine` rehearses an utterance on a throwaway engine before its liveliness token:
+    the lexicon is built then (on a loaded machine the first utterance waited for it past the
+    adapter's 12 s), and the rehearsal journals nothing anywhere else."""
+    from engine.cli import session
+    from engine.nlu import lexicon
+    from engine.settings import Settings
+
+    lexicon.load.cache_clear()
+    session.rehearse_an_utterance(Settings())
+    assert lexicon.load.cache_info().currsize == 1
+    source = Path(session.__file__).read_text()
+    serve = source[source.index("def serve_engine("):source.index("def rehearse_an_utterance(")]
+    assert serve.index("rehearse_an_utterance(settings)") < serve.index("shell.start()")
