@@ -24,7 +24,7 @@ from adapters.sim_adapter import SimAdapter
 from engine import app
 from engine.settings import Settings
 from engine.shell import EngineShell
-from schemas import keys
+from schemas import events, keys
 
 ENGINE_READY_TIMEOUT_S = 30.0
 # how soon a peer tries again to reach an engine that went away (a crash, a restart)
@@ -462,6 +462,7 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         return 2
     engine = engine_for_log(settings, log, resume, knowledge, extra, script, truncate_damaged=truncate_damaged)
     engine.source_policy = policy
+    rehearse_an_utterance(settings)
     interrupted = threading.Event()
     with buses.ZenohBus(config) as bus:
         shell = EngineShell(engine, bus, knowledge=lambda: app.knowledge_answer(engine))
@@ -481,6 +482,21 @@ def serve_engine(settings: Settings, log: Path, config: buses.BusConfig, resume:
         print(f"(engine stopped: interrupted (Ctrl-C))\njournal: {log}", flush=True)
         return 130
     return 0
+
+
+REHEARSED = "Pick up the red block."
+
+
+def rehearse_an_utterance(settings: Settings) -> None:
+    """Decide one utterance on a throwaway engine (its journal in memory, then dropped), so that
+    what a first utterance needs (the parser's lexicon, the lemma tables, the deciders' modules:
+    seconds on a loaded machine) is built before the engine declares itself alive, not while the
+    first person to speak waits for the acknowledgement. Deciding is pure, so nothing of it
+    reaches the engine that serves: only the caches of pure functions are warm."""
+    from schemas import inputs
+
+    app.fresh_engine(settings).accept_input(
+        inputs.Input(source="teacher", input_id=1, body=inputs.Utterance(speaker="human", text=REHEARSED)))
 
 
 def with_session_keys(config: buses.BusConfig, config_file: Path) -> buses.BusConfig:
@@ -524,18 +540,40 @@ def secured_adapter_config(config: buses.BusConfig, session: str, identity: str,
     return with_session_keys(config, own.config(identity))
 
 
-def import_knowledge(engine, bus, session: str, timeout_s: float = 5.0) -> int:
-    """Ask another robot's engine (session `session`) for what it learned; returns how many scripts.
-    An answer that cannot be read is one line on stderr, and the engine goes on without it."""
+KNOWLEDGE_WAIT_S = 5.0  # how long `--import-from` waits for the other robot's answer
+
+
+def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAIT_S,
+                     tell: Callable[[str], None] | None = None) -> int:
+    """Ask another robot's engine (session `session`) for what it learned; returns how many
+    actions were learned from it. What came of it is one line to the person who started the
+    engine (`tell`, stderr by default): how many were imported, or why nothing was (no answer in
+    `timeout_s`, an answer that holds no action or cannot be read), and each script not learned
+    with its reason. Only an answer with scripts is journaled; the engine goes on either way."""
+    tell = tell or (lambda line: print(f"teachbus engine: {line}", file=sys.stderr, flush=True))
+    answers = bus.query(keys.knowledge_key(session), timeout_s)
+    if not answers:
+        tell(f"session {session} did not answer within {timeout_s:g} s (is its engine running, and reachable "
+             f"with --connect?); nothing imported, this engine starts without its actions")
+        return 0
     try:
-        scripts = app.scripts_from_answers(bus.query(keys.knowledge_key(session), timeout_s))
+        scripts = app.scripts_from_answers(answers)
     except RecursionError:
-        print(f"teachbus engine: the answer of session {session} is nested too deeply; nothing imported", file=sys.stderr)
+        tell(f"the answer of session {session} is nested too deeply; nothing imported")
+        return 0
+    if not scripts:
+        tell(f"session {session} answered, but with no action this engine can read; nothing imported")
         return 0
     mark = engine.state.intake.sources.get("engine")
-    engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
+    outcome = engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
     engine.journal.flush()
-    return len(scripts)
+    records = [entry.record for entry in outcome.entries]
+    loaded = [s.name for r in records if isinstance(r, events.ActionsLoaded) for s in r.definitions]
+    refused = [r.reason for r in records if isinstance(r, events.InputRejected)]
+    tell(f"imported {len(loaded)} of {len(scripts)} actions from session {session}" + (f": {', '.join(loaded)}" if loaded else ""))
+    for reason in refused:
+        tell(reason)
+    return len(loaded)
 
 
 def default_log_dir() -> Path:
