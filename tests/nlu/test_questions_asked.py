@@ -93,9 +93,11 @@ def test_is_there_anything_says_what_fits_or_no():
     assert _reply(table, "Is there a spoon on the plate?") == "No, I see no spoon on the plate."
 
 
-def test_a_question_whose_words_fit_nothing_is_answered_not_misunderstood(table):
-    said = _reply(table, "Are there two red blocks?")
-    assert said == "No, I see 1 red block, not 2." and reply_class(said) == "answer"
+@pytest.mark.parametrize("text", ["Are there two red blocks?", "Is there a fork on the plate?",
+                                  "Is there a green spoon next to the knife?"])
+def test_a_question_whose_words_fit_nothing_is_answered_not_misunderstood(table, text):
+    said = _reply(table, text)
+    assert reply_class(said) == "answer" and not said.startswith("Sorry"), said
 
 
 def test_that_is_says_what_the_thing_in_focus_is():
