@@ -145,7 +145,7 @@ def test_a_task_whose_relation_alphabet_the_engine_lacks_is_refused_clearly(tmp_
 
 def test_the_door_at_the_seeds_scale_is_learned_through_the_engine_with_the_seeds_alphabet(tmp_path):
     """The session passes the task's alphabet as the engine's `relations` setting: it is journaled,
-    the engine's first demonstration is the library's (31 under models_seed; 13 would be today's
+    the engine's first demonstration is the library's (65 under models_seed; 13 would be today's
     models.json), and the journal replays exactly."""
     from engine import app
 

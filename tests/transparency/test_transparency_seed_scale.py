@@ -7,6 +7,8 @@ import json
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from engine.transparency import relations
 from studies.transparency import experiment
@@ -31,14 +33,36 @@ def test_the_seed_models_are_trained_from_the_seed_examples():
     assert trained.get("Left_Of").n == 2 * relations.train_models(relations.load_examples(SEED_EXAMPLES).examples).get("Left_Of").n
 
 
-def test_a_next_to_placement_is_not_also_a_direction_under_the_seed_models():
+def test_under_the_seed_models_a_next_to_placement_is_also_its_direction_and_a_diagonal_both():
     today, seed = relations.load_models(), relations.load_models(SEED_MODELS)
-    at = {"a": (0.10, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}  # a 10 cm to the right of b
-    assert relations.holds(today, Relation("Next_To", "a", "b"), at) and relations.holds(seed, Relation("Next_To", "a", "b"), at)
-    assert relations.holds(today, Relation("Right_Of", "a", "b"), at)
-    assert not relations.holds(seed, Relation("Right_Of", "a", "b"), at)
-    far = {"a": (0.45, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}
-    assert relations.holds(seed, Relation("Right_Of", "a", "b"), far) and not relations.holds(today, Relation("Right_Of", "a", "b"), far)
+    at = {"a": (0.10, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}  # a 10 cm to the right of b: "to the right of" (2.2)
+    for models in (today, seed):
+        assert relations.holds(models, Relation("Next_To", "a", "b"), at) and relations.holds(models, Relation("Right_Of", "a", "b"), at)
+        assert not relations.holds(models, Relation("Top_Of", "a", "b"), at) and not relations.holds(models, Relation("Bottom_Of", "a", "b"), at)
+    diagonal = {"a": (-0.4, -0.4, 0.0), "b": (0.0, 0.0, 0.0)}  # as G2's panel is Left_Of and Bottom_Of tag 17
+    assert relations.holds(seed, Relation("Left_Of", "a", "b"), diagonal) and relations.holds(seed, Relation("Bottom_Of", "a", "b"), diagonal)
+    assert not relations.holds(today, Relation("Left_Of", "a", "b"), diagonal)
+    out_of_reach = {"a": (0.3, -1.1, 0.0), "b": (0.0, 0.0, 0.0)}
+    assert not any(relations.holds(seed, Relation(n, "a", "b"), out_of_reach) for n in relations.RELATION_NAMES)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-1.5, 1.5), st.floats(-1.5, 1.5))
+def test_under_the_seed_models_no_pair_is_both_left_and_right_or_both_top_and_bottom(dx, dy):
+    seed = relations.load_models(SEED_MODELS)
+    at = {"a": (dx, dy, 0.0), "b": (0.0, 0.0, 0.0)}
+    holds = {n: relations.holds(seed, Relation(n, "a", "b"), at) for n in relations.RELATION_NAMES}
+    assert not (holds["Left_Of"] and holds["Right_Of"]) and not (holds["Top_Of"] and holds["Bottom_Of"])
+
+
+def test_the_doors_pieces_relate_to_nothing_before_they_are_moved():
+    """Every relation a move of the door brings about is changed by it (5.2), none held from the
+    pieces' starting places: they start beyond every relation's reach of the door (side by side,
+    so the panel is Left_Of the window there, which the window's move changes)."""
+    spec = world.load_task("door_seed")
+    start = relations.true_relations(spec.relation_models(), spec.initial_positions())
+    moved = {s.object for s in spec.steps}
+    assert [r for r in start if {r.a, r.b} & moved] == [Relation("Left_Of", "panel", "window"), Relation("Right_Of", "window", "panel")]
 
 
 def test_the_door_at_the_seeds_scale_changes_more_than_thirty_relations_per_action():
