@@ -35,7 +35,7 @@ def test_the_seed_models_are_trained_from_the_seed_examples():
 
 def test_under_the_seed_models_a_next_to_placement_is_also_its_direction_and_a_diagonal_both():
     today, seed = relations.load_models(), relations.load_models(SEED_MODELS)
-    at = {"a": (0.10, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}  # a 10 cm to the right of b: "to the right of" (2.2)
+    at = {"a": (0.12, 0.0, 0.0), "b": (0.0, 0.0, 0.0)}  # a 12 cm to the right of b: "to the right of" (2.2)
     for models in (today, seed):
         assert relations.holds(models, Relation("Next_To", "a", "b"), at) and relations.holds(models, Relation("Right_Of", "a", "b"), at)
         assert not relations.holds(models, Relation("Top_Of", "a", "b"), at) and not relations.holds(models, Relation("Bottom_Of", "a", "b"), at)

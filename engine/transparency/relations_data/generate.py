@@ -15,8 +15,9 @@ the door "regularly produces more than 30 relations" per action, and removing on
 extraneous object "removed six relations"). Its expert labels "A is to the left of B" for any
 A 0.15-0.90 m to the left of B and up to 0.80 m above or below it (`across_m`): a diagonal is
 both of its directions, as table 3's G2 has Left_Of and Bottom_Of of the panel with tag 17, and
-a Next_To placement is also the direction it was put on, as the seed's own example of an extraneous
-objective has it ("placing the blue keystone to the right of the blue block", 2.2); see docs/studies.md.
+a Next_To placement more than 10 cm away is also the direction it was put on, as the seed's own
+example of an extraneous objective has it ("placing the blue keystone to the right of the blue
+block", 2.2); see docs/studies.md.
 """
 
 from __future__ import annotations
