@@ -1,5 +1,6 @@
 """"It" prefers what is held when the verb acts on the held object: after "Grab the cup." "Point
-at the knife.", "Move it up." moves the cup (moving needs it in the robot's hand), while "Find
+at the knife.", "Move it up." moves the cup (moving needs it in the robot's hand), and "Put it on
+the plate." puts the cup there (putting what it holds is what it can do at once), while "Find
 it." finds the knife (the last thing mentioned); "Here, take it." takes what the speaker holds."""
 
 from __future__ import annotations
@@ -7,6 +8,7 @@ from __future__ import annotations
 import msgspec
 
 from engine import world
+from engine.goals import placing
 from engine.language import acts, free_hand
 from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, Variable, conjuncts
@@ -54,6 +56,8 @@ def _pronoun_object(state, said: Term, speaker: str) -> tuple[str, str] | None:
         return None
     if core.name == GRASP:
         return variable, speaker
+    if core.name == placing.PUT:  # "Put it on the plate.": putting takes what it holds, if it holds one
+        return variable, state.settings.robot
     found = world.primitive(state[world.NAME], core.name)
     if found is None or HELD not in found[1].preconditions:
         return None

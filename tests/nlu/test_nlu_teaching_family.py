@@ -204,3 +204,40 @@ def test_a_correction_read_from_any_words_names_only_words_said(words):
     if said is not None:
         assert set(said.instead) | set(said.not_meant) <= set(words) | {"one", "that"}
         assert "," not in said.instead + said.not_meant
+
+
+@pytest.mark.parametrize("line, wanted", [("Let go of it.", ("releaseObject", "cup")), ("Drop it.", ("releaseObject", "cup")),
+                                          ("Put it on the plate.", ("placeObject", "cup")),
+                                          ("Place it next to the red block.", ("placeObject", "cup")),
+                                          ("Look at it.", ("look", "knife"))])
+def test_it_is_what_is_held_when_the_verb_acts_on_what_is_in_hand(line, wanted):
+    table, mark, _ = _said_after(("Grab the cup.", "Point at the knife."), line)
+    [(name, args)] = table.requested(mark)
+    assert (name, args[0]) == wanted
+    assert table.replays()
+
+
+@pytest.mark.parametrize("line, verb", [("I'll show you how to bring me the plate.", "bring"),
+                                        ("I am going to show you how to fetch the cup for me.", "fetch"),
+                                        ("Now I will teach you how to hand me the red block.", "hand"),
+                                        ("I want to show you how to give me the spoon.", "give")])
+def test_an_alias_of_a_learned_action_is_asked_about_and_the_lesson_kept(line, verb):
+    table, mark, said = _said_after(HAND_OVER, line)
+    before = table.engine.state["goals"].scripts["pass"]
+    assert said == [f"I know '{verb}' as 'pass'. Shall I learn '{verb}' as a new action?"]
+    assert not table.engine.state["goals"].learning
+    table.line("Nah.")
+    assert table.engine.state["goals"].scripts == {"pass": before}
+
+
+@pytest.mark.parametrize("line, inner", [("I'm going to show you how to shake it.", "shake"),
+                                         ("Now I will show you how to present the plate.", "present"),
+                                         ("I am about to show you how to salute.", "salute")])
+def test_a_lesson_begun_inside_another_says_so_and_both_are_kept(line, inner):
+    table, mark, said = _said_after(("I will teach you how to stow the knife.", "Grab the knife."), line)
+    assert said[0].startswith(f"I will learn how to {inner} as a step of how to stow")
+    for step in ("Look up.", "That's the end of the lesson.", "Move it up.", "We're through."):
+        table.line(step)
+    scripts = table.engine.state["goals"].scripts
+    assert [s.name for s in scripts[inner].body] == ["look"]
+    assert [s.name for s in scripts["stow"].body] == ["graspObject", inner, "moveObject"]
