@@ -24,6 +24,7 @@ from schemas.terms import Predicate
 GRASP = "graspObject"
 LET_GO = ("releaseObject", "placeObject", placing.PUT)
 MAX_DEPTH = 8  # learned actions inside learned actions looked into
+STOP = "stopActing"  # said before the goal ("no, the knife" while it grasps the cup): what runs does not count
 
 
 def grasped_first(goal: str, robot: str, scripts: dict) -> str | None:
@@ -118,7 +119,8 @@ def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
     goals = state.get("goals")
     robot = state.settings.robot
     scripts = getattr(goals, "scripts", {})
-    holding = _held_when_it_starts(state, robot, scripts, entity)
+    stopped = any(isinstance(e, events.CommandUnderstood) and e.command.name == STOP for e in out[:mark])
+    holding = held(state.world, robot) if stopped else _held_when_it_starts(state, robot, scripts, entity)
     for i in range(mark, len(out)):
         event = out[i]
         if not isinstance(event, events.GoalSubmitted) or event.by == "engine" or event.announce == "now":

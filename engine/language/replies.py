@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import msgspec
 
-from engine import world
 from engine.goals import placing
-from engine.language import acts, checks, corrections, known, lessons, motion, projection, retries
+from engine.language import acts, checks, corrections, free_hand, known, lessons, motion, projection, retries
 from engine.wording import generate
+from engine.wording.said import say
 from schemas import events
 from schemas.commands import Command
 from schemas.references import ReferenceState
@@ -77,8 +77,8 @@ class Replies:
                                                              command=Command(acts.UNDO_STEP)))
                 self.stop_what_it_corrects()
                 mark = len(self.out)
-                self.command(refs, corrected)
-                self._put_back_before_grasping(mark)
+                refs, _ = self.command(refs, corrected)
+                self._put_back_before_grasping(refs, mark)
                 return
         refs, resolution = self.nlu.resolve(refs, parsed.semantics, self.speaker)
         self.record(refs, resolution)
@@ -158,18 +158,12 @@ class Replies:
             return refs, resolution
         return self.nlu.settle(refs, named[0])
 
-    def _put_back_before_grasping(self, mark: int) -> None:
+    def _put_back_before_grasping(self, refs: ReferenceState, mark: int) -> None:
         """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
-        so when the correction asks for a grasp, what it holds is set down first, as the engine's
-        own goal (never said, never learned as a step)."""
-        at = next((i for i, e in enumerate(self.out[mark:], mark)
-                   if isinstance(e, events.GoalSubmitted) and e.goal.startswith("graspObject(")), None)
-        if at is None:
-            return
-        robot = self.state.settings.robot
-        releases = [events.GoalSubmitted(cause=self.seq, goal=f"releaseObject({robot},{oid})", by="engine", announce="never")
-                    for oid in world.held_by(self.state.world, robot)]
-        self.out[at:at] = releases
+        so when the correction asks for a grasp, what it holds is set down first and said, as the
+        engine's own goal (never learned as a step), as for any command (`free_hand`)."""
+        free_hand.put_down_first(self.state, self.out, mark, self._entity(refs), self._describer(refs),
+                                 lambda text: say(self.seq, text, self.speaker))
 
     def _taught_last(self) -> bool:
         """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""

@@ -59,8 +59,8 @@ class Retries:
             self.say(generate.what_instead())
             return True
         mark = len(self.out)
-        self.command(refs, corrected)
-        self._put_back_before_grasping(mark)
+        refs, _ = self.command(refs, corrected)
+        self._put_back_before_grasping(refs, mark)
         return True
 
     def not_needed(self, refs: ReferenceState, semantics: Predicate) -> tuple[ReferenceState, bool] | Term:
