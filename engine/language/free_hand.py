@@ -92,14 +92,19 @@ def held(w: world.World, agent: str) -> tuple[str, ...]:
     return tuple(sorted(f[len(prefix):-1] for f in w.facts if f.startswith(prefix) and "," not in f[len(prefix):-1]))
 
 
-def _held_when_it_starts(state, robot: str, scripts: dict, entity) -> tuple[str, ...]:
-    """What the robot will hold when a goal submitted now starts: what it holds, after the goal
-    that runs and those queued behind it have done their part (each whole, as far as its steps
-    always run)."""
+def _held_when_it_starts(state, robot: str, scripts: dict, entity, by: str) -> tuple[str, ...]:
+    """What the robot will hold when a goal `by` asks for now starts: what it holds, after the
+    goal that runs and those queued behind it have done their part (each whole, as far as its
+    steps always run). A goal that waits for `by` to answer which object it means is dropped by
+    the new one (the goal manager's rule), so it does nothing to the hand."""
+    from engine.goals import interpreter
+
     goals = state.get("goals")
     now = held(state.world, robot)
-    waiting = ([goals.active.goal_id] if getattr(goals, "active", None) is not None else []) + list(
-        getattr(goals, "queued", ()))
+    active, queued = getattr(goals, "active", None), tuple(getattr(goals, "queued", ()))
+    if active is not None and interpreter.asked_about(active) and not queued and active.by == by:
+        active = None
+    waiting = ([active.goal_id] if active is not None else []) + list(queued)
     if not waiting:
         return now
     hand = now[0] if len(now) == 1 else None
@@ -107,7 +112,7 @@ def _held_when_it_starts(state, robot: str, scripts: dict, entity) -> tuple[str,
         record = goals.records.get(str(goal_id))
         if record is not None:
             hand = hand_after(record.goal, robot, scripts, hand, entity)
-    return (hand,) if hand else ()
+    return (hand,) if hand in state.world.objects else ()  # a description not yet grounded is no object
 
 
 def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
@@ -120,11 +125,13 @@ def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
     robot = state.settings.robot
     scripts = getattr(goals, "scripts", {})
     stopped = any(isinstance(e, events.CommandUnderstood) and e.command.name == STOP for e in out[:mark])
-    holding = held(state.world, robot) if stopped else _held_when_it_starts(state, robot, scripts, entity)
+    holding: tuple[str, ...] | None = held(state.world, robot) if stopped else None
     for i in range(mark, len(out)):
         event = out[i]
         if not isinstance(event, events.GoalSubmitted) or event.by == "engine" or event.announce == "now":
             continue
+        if holding is None:
+            holding = _held_when_it_starts(state, robot, scripts, entity, event.by)
         wanted = grasped_first(event.goal, robot, scripts)
         if wanted is None:
             hand = hand_after(event.goal, robot, scripts, holding[0] if len(holding) == 1 else None, entity)

@@ -75,7 +75,7 @@ def test_a_correction_of_a_grasp_puts_back_what_the_robot_took_by_mistake_first(
     mark = len(table.journal.entries)
     table.line("No, I meant the blue one.")
     assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))]
-    assert table.said(mark) == ["Ok."]
+    assert table.said(mark) == ["I will put the red block down first.", "Ok."]  # the choice said, as for any grasp
     holding = [f for f in table.engine.state["world"].facts if f.startswith("holding(self,")]
     assert holding == ["holding(self,blue_block)"]
     assert table.replays()

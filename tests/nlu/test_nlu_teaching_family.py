@@ -241,3 +241,26 @@ def test_a_lesson_begun_inside_another_says_so_and_both_are_kept(line, inner):
     scripts = table.engine.state["goals"].scripts
     assert [s.name for s in scripts[inner].body] == ["look"]
     assert [s.name for s in scripts["stow"].body] == ["graspObject", inner, "moveObject"]
+
+
+def test_a_lesson_that_would_call_itself_through_another_is_refused_in_peoples_words_and_kept_open():
+    table = Table.after("I will teach you how to wave the knife.", "Grab the knife.", "That's all.", "Release the knife.",
+                        "I will teach you how to shake the knife.", "Wave the knife.", "Lesson over.",
+                        "Release the knife.", "I will teach you how to wave the knife.", "Shake the knife.")
+    old = table.engine.state["goals"].scripts["wave"]
+    mark = len(table.journal.entries)
+    assert table.line("We're through.")
+    [refusal] = table.said(mark)
+    assert refusal.startswith("I cannot learn how to wave like this: wave calls shake and then shake calls wave")
+    assert [ls.name for ls in table.engine.state["goals"].learning] == ["wave"], "the lesson stays open"
+    assert table.engine.state["goals"].scripts["wave"] == old, "the old lesson is kept"
+
+
+def test_a_step_said_by_an_alias_of_the_action_taught_is_the_call_that_is_refused():
+    table = Table.after(*HAND_OVER, "I will teach you how to pass me the cup.", "Hand me the cup.",
+                        "@human graspObject cup")
+    mark = len(table.journal.entries)
+    assert table.line("That will be all.")
+    [refusal] = table.said(mark)
+    assert refusal.startswith("I cannot learn how to pass like this: pass calls pass, so it would never stop.")
+    assert [ls.name for ls in table.engine.state["goals"].learning] == ["pass"]
