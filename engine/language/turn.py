@@ -10,9 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, corrections, focused, free_hand, lessons, motion, naming, pronouns, quantified,
-                             replies,
-                             retries, roles, unknown_words)
+from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
+                             pronouns, quantified, replies, retries, roles, unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -129,6 +128,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         self.asking = isinstance(semantics, Predicate) and semantics.name == "QUESTION"
         if self._told_as_a_whole(refs, semantics):  # "a mug is a white object", "I counted two blocks"
             return refs, True
+        judged = counted.judge(self, refs, semantics)  # "there are two blocks next to the plate"
+        if judged is not None:
+            return judged, True
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
         resolution = pronouns.held_instead(self.state, semantics, refs, resolution, self.speaker)
