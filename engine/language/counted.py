@@ -75,6 +75,8 @@ def reply(number: int | None, kind: str, where: str, named: list[str]) -> str:
     one block, not two: the red block.', 'I do not see a fork on the plate.'"""
     listing = named[0] if len(named) == 1 else ", ".join(named[:-1]) + " and " + named[-1] if named else ""
     seen = f"{quantities.number(len(named))} {kind if len(named) == 1 else quantities.plural_of(kind)}{where}"
+    if number is None and len(named) > 1:
+        return f"Yes, I see {seen}: {listing}."
     if number is None:
         return f"Yes, I see {listing}{where}." if named else f"I do not see {generate.indefinite((kind,))}{where}."
     if len(named) == number:

@@ -18,6 +18,7 @@ from schemas.references import ReferenceState
 
 PLURAL, EVERY, ANY_OF, OTHER = "plural", "every", "anyOf", "other"
 COUNT = "count_"
+GROUP = "group"  # "the pile", "the cluster": a group said by its own noun
 BACK = ("inFocus", "activated", "familiar")  # "them", "these", "those": said of what was spoken of
 _NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
 
@@ -36,6 +37,11 @@ def as_quantified(given: str, props: tuple[str, ...]) -> tuple[str, ...]:
     if given == "indefinite" and EVERY in props and count(props) is not None and ANY_OF not in props:
         return props + (ANY_OF,)
     return props
+
+
+def as_group(props: tuple[str, ...]) -> tuple[str, ...]:
+    """'The pile', 'this cluster': every one of the things it groups, said back as 'all of them'."""
+    return tuple(p for p in props if p != GROUP) + (PLURAL, EVERY)
 
 
 def refers_back(given: str, props: tuple[str, ...]) -> bool:

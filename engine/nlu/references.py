@@ -538,6 +538,8 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
     props = quantities.as_quantified(given, props)  # "the blocks", "the two cups": each of them
     if fits is None and quantities.refers_back(given, props):
         return _said_back(state, given, props)
+    if fits is None and quantities.GROUP in props:  # "the pile", "this cluster": the group spoken of, else all in sight
+        return _said_back(state, "inFocus", quantities.as_group(props))
     if OTHER in props and EVERY in props:
         return _the_rest(state, props)
     if OTHER in props:
