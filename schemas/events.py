@@ -80,6 +80,15 @@ class UtteranceParsed(Base, tag="utterance_parsed"):
     unknown_words: tuple[str, ...] = ()
 
 
+class SentencesLeft(Base, tag="sentences_left"):
+    """The sentences of one utterance after the one just decided ("There is a block in the middle.
+    Pick it up."): each is its own turn, in the order said, the first decided next, on the state the
+    turns before it left (engine/language/sentences.py)."""
+
+    speaker: str
+    sentences: tuple[str, ...]
+
+
 class ReferencesResolved(Base, tag="references_resolved"):
     """The references of a parsed utterance resolved; `memory` is the discourse memory after
     it (entities created, focus, a pending question), without the vision consultant's percepts."""
@@ -690,6 +699,7 @@ Event = Union[
     AdapterJoined,
     AdapterWithdrawn,
     UtteranceParsed,
+    SentencesLeft,
     ReferencesResolved,
     ReferenceGrounded,
     CommandUnderstood,

@@ -20,7 +20,7 @@ from engine.language.acts import (CLARIFICATIONS, DIRECTION, LEARNING_GOALS, NO,
                                   TASKS, UNDO_CLARIFICATION, UNDO_STEP, YES)
 from engine.language.projection import (FOLDS, JUDGED_KEPT, NAME, PROJECTION, Language, descriptions, groundings,
                                         initial, state_view)
-from schemas import inputs
+from schemas import events, inputs
 
 __all__ = ["CLARIFICATIONS", "DIRECTION", "FOLDS", "JUDGED_KEPT", "LEARNING_GOALS", "NAME", "NO", "PLACEMENT",
            "PLACE_ANSWER", "SUGGESTION", "TASKS", "UNDO_CLARIFICATION", "UNDO_STEP", "YES", "Language",
@@ -32,4 +32,5 @@ def subsystem(commands: frozenset[str]) -> Subsystem:
     (the decider is imported here: reading a journal imports the package, never the decider)."""
     from engine.language.decider import decider
 
-    return dataclasses.replace(PROJECTION, deciders={inputs.Utterance: decider(commands)})
+    utterance, sentences_left = decider(commands)
+    return dataclasses.replace(PROJECTION, deciders={inputs.Utterance: utterance, events.SentencesLeft: sentences_left})

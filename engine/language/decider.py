@@ -10,7 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import acts, correction_words, corrections, focused, lesson_steps, lessons, motion, naming, projection
+from engine.language import (acts, correction_words, corrections, focused, known, lesson_steps, lessons, motion,
+                             naming, projection, sentences)
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -46,25 +47,54 @@ def decider(commands: frozenset[str]):
     """The utterance decider, knowing the dialogue commands the other subsystems take."""
 
     def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-        from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
-
         body: inputs.Utterance = record.body
+        return decide_sentences(state, seq, body.speaker, sentences.split(body.text), body.text)
+
+    def decide_left(state, seq: int, time_ns: int, event: events.SentencesLeft) -> list:
+        return decide_sentences(state, seq, event.speaker, event.sentences, " ".join(event.sentences))
+
+    def decide_sentences(state, seq: int, speaker: str, said: tuple[str, ...], text: str) -> list:
+        """Sentences that are all commands as one turn; otherwise the first, then the rest as the
+        next turn (`engine.language.sentences`)."""
+        if len(said) == 1:
+            return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=said[0]))
+        from engine import nlu
+
         robot_name = state.settings.robot_name
         agents = _agent_names(state)
-        taught = lesson_steps.decide(nlu, state, seq, body.text, body.speaker, robot_name, commands)
+        naming_state = state[projection.NAME].naming
+        together = sentences.as_one(
+            lambda s: nlu.parse(naming.spelled_out(naming_state, state[world.NAME], s), speaker, robot_name, agents),
+            said, lambda name: known.action_params(state, name) is not None)
+        if together is not None:
+            return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
+        first = sentences.presented(said[0]) or said[0]  # "There is a cup on the left.": looked for first
+        return (decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
+                + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])])
+
+    def decide_text(state, seq: int, body: inputs.Utterance, parsed=None) -> list:
+        """One sentence's turn (`parsed`: its parse, when it was made already)."""
+        from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
+
+        robot_name = state.settings.robot_name
+        agents = _agent_names(state)
+        taught = None if parsed is not None else lesson_steps.decide(nlu, state, seq, body.text, body.speaker,
+                                                                      robot_name, commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
         language = state[projection.NAME]
-        named = naming.decide(nlu, language, state, seq, body.speaker, body.text,
-                               lambda: _with_percepts(nlu, language.refs, state), _knows)
+        named = None if parsed is not None else naming.decide(nlu, language, state, seq, body.speaker, body.text,
+                                                              lambda: _with_percepts(nlu, language.refs, state), _knows)
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
-        parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker, robot_name, agents)
-        parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
-        if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
-            parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-        elif language.last_command:  # "Not the red one, the blue one."
-            parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+        if parsed is None:
+            parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker,
+                               robot_name, agents)
+            parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
+            if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
+                parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
+            elif language.last_command:  # "Not the red one, the blue one."
+                parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -120,7 +150,7 @@ def decider(commands: frozenset[str]):
             turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
-    return decide
+    return decide, decide_left
 
 
 def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

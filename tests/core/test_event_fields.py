@@ -26,6 +26,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "adapter_joined": "adapter primitives",
     "adapter_withdrawn": "adapter primitives",
     "utterance_parsed": "speaker text error inferred_verbs unknown_words",
+    "sentences_left": "speaker sentences",  # the commands helper's event: the sentences said after one
     "references_resolved": "bindings hypothesised question reason",  # reference variable -> entity id
     "reference_grounded": "ref entity",
     "command_understood": "act speaker",

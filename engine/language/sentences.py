@@ -1,0 +1,93 @@
+"""Several sentences in one utterance ("There is a block in the middle. Pick it up."): each is its
+own turn, in the order said, so what one sets up ("it", a lesson opened, a question asked) is there
+for the next.
+
+- `split` finds the sentences: a sentence ends at '.', '!', '?' or ';' before the next word, or at
+  a line break; never inside quotes ('Say "There is a fire." to the CO'), after an abbreviation
+  ("Mr. Robot") or inside a number ("0.5").
+- Sentences that are all commands are one turn, as if joined by "and then" (`as_one`): a question
+  the first asks ("Which block do you mean?") keeps the ones after it waiting for the answer.
+- A sentence that presents a thing before a command ("There is a block in the middle.", "There
+  are two cups on the left.") is looking for it first, as "if you see the cup, pick it up" is:
+  the command after it acts on what it presented ("it").
+- Any other sentences are decided one after another: the utterance's decision ends with a
+  `sentences_left` event holding the rest, which the language decider takes as the next turn.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Callable
+
+import msgspec
+
+from engine.language import acts
+from schemas.terms import Predicate
+
+_QUOTED = re.compile(r"\"[^\"]*\"|“[^”]*”")
+_END = re.compile(r"(?<=[.!?;])\s+(?=\S)|\s*\n\s*")
+_ABBREVIATIONS = frozenset({"mr", "mrs", "ms", "dr", "st", "prof", "vs", "etc", "e.g", "i.e", "approx", "no"})
+_PRESENTING = re.compile(r"^(?:so\s+|now\s+|okay\s+|ok\s+)?there\s*(?:is|are|'s)\s+(?P<what>.+?)[\s.!]*$", re.I)
+MOST = 8  # sentences taken apart; the rest stay in the last one (a bound on the turns one input makes)
+
+
+def split(text: str) -> tuple[str, ...]:
+    """The utterance's sentences as said (their own punctuation kept), empty ones left out."""
+    if not any(c in text for c in ".!?;\n"):
+        return (text,)
+    hidden = _QUOTED.sub(lambda m: "\0" * len(m.group()), text)  # no sentence ends inside quotes
+    cuts = [0]
+    for m in _END.finditer(hidden):
+        before = hidden[:m.start()].rstrip()
+        word = before.rsplit(None, 1)[-1].rstrip(".!?;").lower() if before else ""
+        if before.endswith(".") and word in _ABBREVIATIONS:
+            continue
+        cuts.append(m.end())
+    parts = [text[a:b].strip() for a, b in zip(cuts, cuts[1:] + [len(text)])]
+    out: list[str] = []
+    for p in parts:  # punctuation alone ("Grab it. . .") stays with the sentence it ends
+        if out and not any(c.isalnum() for c in p):
+            out[-1] = f"{out[-1]} {p}".strip()
+        elif p:
+            out.append(p)
+    if len(out) > MOST:
+        out = out[: MOST - 1] + [" ".join(out[MOST - 1:])]
+    return tuple(out) or (text,)
+
+
+def presented(sentence: str) -> str | None:
+    """'There is a block in the middle.' -> 'find a block in the middle': what a sentence that
+    presents a thing before a command asks (looking for it first); None for any other sentence."""
+    m = _PRESENTING.match(sentence.strip())
+    return f"find {m.group('what')}" if m else None
+
+
+def as_one(parse: Callable[[str], object], sentences: tuple[str, ...], knows_action: Callable[[str], bool]):
+    """The sentences as one turn of commands in order, when every one of them is a command the
+    robot may act on (a sentence that presents a thing looks for it): the parses merged as one
+    sequence ("grab the block. put it on the plate." as "grab the block and then put it on the
+    plate"); None when one is not (a statement, a question, a lesson's start, a word unknown)."""
+    results = []
+    for i, sentence in enumerate(sentences):
+        searched = presented(sentence) if i < len(sentences) - 1 else None
+        r = parse(searched or sentence)
+        parts = list(r.parts) or ([r.semantics] if r.semantics is not None else [])
+        if not r.ok or r.unknown_words or r.inferred_verbs or not parts or not all(
+                _a_command(p, knows_action) for p in parts):
+            return None
+        results.append((r, parts))
+    first = results[0][0]
+    return msgspec.structs.replace(
+        first, semantics=results[0][1][0], parts=[p for _, parts in results for p in parts],
+        text_form=" ; ".join(r.text_form for r, _ in results),
+        ignored_words=list(dict.fromkeys(w for r, _ in results for w in r.ignored_words)),
+        corrected=list(dict.fromkeys(c for r, _ in results for c in r.corrected)))
+
+
+def _a_command(term, knows_action: Callable[[str], bool]) -> bool:
+    """An instruction to do an action the robot has (not a lesson's start or end, not a dialogue act)."""
+    if not isinstance(term, Predicate) or term.name != "INSTRUCT":
+        return False
+    name = acts.core_name(term)
+    return name is not None and name not in acts.LEARNING_GOALS and knows_action(name)
+
