@@ -38,6 +38,9 @@ class UnknownWords:
                 or core.name in self.commands or self._known_or_asked(semantics)):
             return None
         suggested = self._suggestion(core.name)
+        if suggested is not None and self._particle_left_out(core.name, suggested[0]):  # "pick the cup": pick up
+            self.taken_as += ((core.name, suggested[0].near.phrase),)
+            return self.command(refs, suggested[1][0])
         if suggested is not None:
             return self._ask_suggestion(refs, (semantics,) + self.rest, core.name, *suggested)
         if core.arity == 1 and self.heard.parts == 1 and self.index == 0:
@@ -165,8 +168,21 @@ class UnknownWords:
         meant = tuple(found.parsed.parts or [found.parsed.semantics])
         if not all(acts.core(p) is not None and self._known_or_asked(p) for p in meant):
             return False
+        if self._particle_left_out(word, found):  # "pick the green block that is small": pick up
+            self.taken_as = ((word, found.near.phrase),)
+            self.heard = self.heard._replace(parts=len(meant), ignored=tuple(found.parsed.ignored_words))
+            self.commands_in_order(refs, meant, said=True)
+            return True
         self._ask_suggestion(refs, (), word, found, meant)
         return True
+
+    def _particle_left_out(self, word: str, found) -> bool:
+        """Whether `word` is a known phrasal verb said without its particle, and the only known verb
+        phrase it opens ("pick" of "pick up"): taken as it and said, never asked about; a word that
+        opens several ("pick up", "pick out") or is a slip of one is asked about."""
+        if found.near.distance != 0 or len(found.near.words) < 2:
+            return False
+        return len({phrase for _, phrase in self._verb_phrases() if phrase.split()[0] == word}) == 1
 
     def _reworded(self, word: str):
         from engine.nlu import suggest

@@ -108,7 +108,9 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         if with_a_verb_to_teach is not None and not _may_know_the_verb(lexicon, with_a_verb_to_teach.inferred_verbs,
                                                                         reading.text.split()):
             continue  # it would take the same word for a verb again: only a reading without it may do better
+        effort.tier = reading.tier
         again = _parse_said(lexicon, reading.text, speaker, robot_name, agents, effort)
+        effort.tier = 1
         unseen = [w for w in again.unknown_words if w not in vocabulary]  # a word of the scene is known there
         if not again.ok or len(unseen) + first.ok > len(first.unknown_words):
             continue

@@ -11,7 +11,7 @@ from typing import Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect
+from engine.nlu import dictionary, indirect, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -25,6 +25,7 @@ class Reading(NamedTuple):
     text: str
     set_aside: tuple[str, ...] = ()  # phrases taken out, as said
     corrected: tuple[tuple[str, str], ...] = ()  # (said, taken as) for content words
+    tier: int = 1  # the entries it is parsed with (0: without a noun modified by a phrase)
 
 
 def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...],
@@ -41,12 +42,17 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         if asked is not None:
             bases.append(Reading(" ".join(asked)))
         moved = moved_particle(ws, lexicon)
-        if moved is not None:
-            bases.append(Reading(" ".join(moved)))
+        if moved is not None:  # before the words as said when more follow it: "put the cup down on the plate"
+            inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
+            bases.insert(0 if inside else len(bases), Reading(" ".join(moved), tier=0 if inside else 1))
     searched = _condition_as_search(ws)
     if searched is not None:  # tried first: it keeps what the condition names for 'it'
         moved = moved_particle(searched.text.split(), lexicon)
         bases[:0] = [searched] + ([Reading(" ".join(moved))] if moved is not None else [])
+    named = _vocative_dropped(lexicon, ws)
+    if named is not None:  # "James, grab the cup": the person calls the robot by a name of their own
+        bases.append(named)
+        ws = named.text.split()
     confused = _confusables_swapped(lexicon, ws)
     if confused is not None:
         bases.append(confused)
@@ -84,6 +90,27 @@ def _condition_as_search(ws: list[str]) -> Reading | None:
         return None
     end = next((j for j in range(4, len(ws) - 1) if ws[j] in (",", "then")), None)
     return Reading(" ".join(["find", *ws[3:end], "and", *ws[end + 1:]])) if end is not None else None
+
+
+MOST_NAME_WORDS = 2  # "James", "Mister Robot": the words of a name said before the command
+
+
+def _vocative_dropped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
+    """Without a name said first to address the robot, one it does not know as its own: the words
+    before a comma that opens the utterance, none of them a word the lexicon knows ("James, grab
+    the cup"), or one word that is no English verb before a verb the lexicon knows ("Bob grab the
+    cup"); None when the utterance opens with no such name."""
+    comma = ws.index(",") if "," in ws[: MOST_NAME_WORDS + 1] else None
+    if comma is not None and comma > 0 and all(_a_name(lexicon, w) for w in ws[:comma]) and comma + 1 < len(ws):
+        return Reading(" ".join(ws[comma + 1:]))
+    if len(ws) > 2 and _a_name(lexicon, ws[0]) and not dictionary.is_verb(ws[0]) and ws[1] in lexicon.verb_words:
+        return Reading(" ".join(ws[1:]))
+    return None
+
+
+def _a_name(lexicon: Lexicon, word: str) -> bool:
+    return word.isalpha() and not lexicon.knows(word) and not lexicon.is_function_word(word) \
+        and word not in lexicon.phrases_start
 
 
 def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:

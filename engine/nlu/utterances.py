@@ -6,6 +6,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
+from engine.nlu import dictionary
 from engine.nlu.lexicon import Lexicon
 
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
@@ -99,12 +100,53 @@ def _repaired_span(ws: list[str], i: int, lexicon: Lexicon) -> int | None:
 
 def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     """A particle said after the object moved back to its verb: "pick the spoon up" -> "pick up
-    the spoon", for any two-word verb phrase of the lexicon; None when there is none to move."""
+    the spoon", "let the knife go" -> "let go of the knife", for any verb phrase of the lexicon
+    that is a verb and its particle (and a preposition after it); None when there is none to move."""
+    split = _split_phrases(lexicon)
     for i in range(2, len(ws)):
         for j in range(i - 1):
-            if (ws[j], ws[i]) in lexicon.phrases and lexicon.knows(f"{ws[j]}_{ws[i]}") and ws[j] not in lexicon.closed_class:
-                return ws[: j + 1] + [ws[i]] + ws[j + 1 : i] + ws[i + 1 :]
+            tail = split.get((ws[j], ws[i]))
+            if tail is not None:
+                return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
+
+
+def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
+    """Whether a particle moved back to its verb stood between its object and more words ("put
+    the cup down on the plate"): the verb phrase then takes those words ("put down ... on the
+    plate": a placement), not the particle alone."""
+    split = _split_phrases(lexicon)
+    return any((ws[j], ws[i]) in split for i in range(2, len(ws) - 1) for j in range(i - 1))
+
+
+_SPLIT: dict[int, tuple[Lexicon, int, dict[tuple[str, str], tuple[str, ...]]]] = {}
+
+
+def _split_phrases(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
+    """(verb, particle) -> the words said after the particle ("of" of "let go of"), for every verb
+    phrase of the lexicon of a verb, a particle and at most one word more (made once per lexicon)."""
+    kept = _SPLIT.get(id(lexicon))
+    if kept is None or kept[0] is not lexicon or kept[1] != len(lexicon.phrases):
+        kept = _SPLIT[id(lexicon)] = (lexicon, len(lexicon.phrases), _verb_particles(lexicon))
+    return kept[2]
+
+
+def _verb_particles(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
+    out: dict[tuple[str, str], tuple[str, ...]] = {}
+    for phrase, key in sorted(lexicon.phrases.items()):
+        if 2 <= len(phrase) <= 3 and lexicon.knows(key) and phrase[0] in lexicon.verb_words \
+                and dictionary.is_verb(phrase[0]) and _a_particle(lexicon, phrase[1:]):
+            out.setdefault(phrase[:2], phrase[2:])
+    return out
+
+
+PARTICLES = frozenset({"up", "down", "back", "away", "over", "off", "out", "on", "in", "around", "aside"})
+
+
+def _a_particle(lexicon: Lexicon, words: tuple[str, ...]) -> bool:
+    """A verb's particle ("up", "down"), or a word and a preposition ("go of", "hold of")."""
+    return words[0] in PARTICLES or (len(words) == 2 and not lexicon.is_function_word(words[0])
+                                     and lexicon.is_function_word(words[1]))
 
 
 DETERMINERS = ("the", "a", "an", "this", "that", "my", "your")  # before a word that then names a thing, not the addressee

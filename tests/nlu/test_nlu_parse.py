@@ -53,7 +53,9 @@ def test_not_understood_gives_a_clear_message(case):
 def test_the_robot_name_is_a_parameter():
     r = parse("Baxter, look up", "human", robot_name="Baxter")
     assert r.ok and r.text_form == "INSTRUCT(human,self,look(self,up))"
-    assert not parse("Simon, look up", "human", robot_name="Baxter").ok
+    # another name said first is the person's own name for the robot (issue 27.1), never a thing
+    assert parse("Simon, look up", "human", robot_name="Baxter").text_form == "INSTRUCT(human,self,look(self,up))"
+    assert parse("Baxter look up", "human", robot_name="Simon").text_form == "INSTRUCT(human,self,look(self,up))"
 
 
 def test_unknown_verb_is_inferred_from_the_rest_of_the_syntax():

@@ -48,24 +48,31 @@ def test_an_unknown_verb_with_an_object_is_still_the_seeds_verb_to_teach():
 
 
 # --- a verb close to a known one ----------------------------------------------------------------
-def test_pick_when_pick_up_is_known_is_offered_and_yes_picks_it_up():
+def test_pick_when_pick_up_is_known_is_pick_up_and_said_so():
+    """A phrasal verb said without its particle, the only known verb phrase the word opens, is
+    taken as it and said back (issue 27.2), not asked about."""
     table = Table.after(*PICK_UP)
     mark = len(table.journal.entries)
     table.line("Pick the cup.")
+    assert table.said(mark) == ["I will pick up the cup, taking 'pick' to mean 'pick up'.", "Ok."]
+    assert table.requested(mark) == [("findObject", ("cup",)), ("graspObject", ("cup",)), ("moveObject", ("cup", "up"))]
+    assert table.replays()
+
+
+def test_a_slip_of_pick_up_is_offered_and_yes_picks_it_up():
+    table = Table.after(*PICK_UP)
+    mark = len(table.journal.entries)
+    table.line("Pik up the cup.")
     assert table.said(mark) == ["Do you mean pick up the cup?"]
-    assert _judged(table, mark) == [("pick", "suggested", "pickUp")]
     assert table.requested(mark) == []
     table.line("Yes.")
     assert table.requested(mark) == [("findObject", ("cup",)), ("graspObject", ("cup",)), ("moveObject", ("cup", "up"))]
     assert table.replays()
 
 
-def test_no_leaves_the_word_a_verb_the_person_can_teach():
-    table = Table.after(*PICK_UP, "Pick the cup.")
+def test_pick_taken_as_pick_up_can_still_be_taught_as_its_own_verb():
+    table = Table.after(*PICK_UP, "Pick the cup.", "Release the cup.")
     mark = len(table.journal.entries)
-    table.line("No.")
-    assert table.said(mark) == ["Sorry, I don't know how to do that."]
-    assert table.requested(mark) == []
     table.line("I will teach you how to pick the cup.")
     assert [e.name for e in table.records(events.LearningStarted, mark)] == ["pick"]
     assert table.replays()
