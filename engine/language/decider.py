@@ -93,7 +93,8 @@ def decider(commands: frozenset[str]):
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-            elif language.last_command:  # "Not the red one, the blue one."
+            elif language.last_command and not _particle_left_out(nlu, state, seq, body, commands, parsed):
+                # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
                 parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
@@ -151,6 +152,12 @@ def decider(commands: frozenset[str]):
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide, decide_left
+
+
+def _particle_left_out(nlu, state, seq: int, body: inputs.Utterance, commands: frozenset[str], parsed) -> bool:
+    """'Pick the cup.' with pick up known: a verb phrase said without its particle, no correction."""
+    turn = Turn(nlu, state, seq, body.speaker, commands, [])
+    return any(turn.opens_one_verb_phrase(w) for w in parsed.inferred_verbs)
 
 
 def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],

@@ -180,9 +180,12 @@ class UnknownWords:
         """Whether `word` is a known phrasal verb said without its particle, and the only known verb
         phrase it opens ("pick" of "pick up"): taken as it and said, never asked about; a word that
         opens several ("pick up", "pick out") or is a slip of one is asked about."""
-        if found.near.distance != 0 or len(found.near.words) < 2:
-            return False
-        return len({phrase for _, phrase in self._verb_phrases() if phrase.split()[0] == word}) == 1
+        return found.near.distance == 0 and len(found.near.words) > 1 and self.opens_one_verb_phrase(word)
+
+    def opens_one_verb_phrase(self, word: str) -> bool:
+        """Whether `word` is the first word of a known verb phrase of several words, and of no other."""
+        opened = {phrase for _, phrase in self._verb_phrases() if phrase.split()[0] == word}
+        return len(opened) == 1 and " " in next(iter(opened))
 
     def _reworded(self, word: str):
         from engine.nlu import suggest
