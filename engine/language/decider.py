@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, correction_words, corrections, focused, known, lesson_steps, lessons, motion,
-                             naming, projection, sentences)
+                             naming, places, projection, sentences)
 from engine.language.turn import Heard, Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -118,7 +118,8 @@ def decider(commands: frozenset[str]):
             if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out)
                                    or _refused_as_unknown_verb(nlu, state, seq, body, robot_name, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            out.append(say(seq, cannot or _not_understood(parsed), body.speaker))
+            out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
+                           or _not_understood(parsed), body.speaker))  # "the way things are in the building"
             return out + unlearned.note(state, seq, body.speaker, None, out)
         refs = _with_percepts(nlu, state.language.refs, state)
         if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."

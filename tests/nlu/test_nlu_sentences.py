@@ -87,3 +87,22 @@ def test_commands_in_sentences_wait_for_the_answer_to_the_first():
     table.say("The blue one.")
     assert table.settle()
     assert [(n, a[0]) for n, a in table.requested(mark)] == [("graspObject", "blue_block"), ("placeObject", "blue_block")]
+
+
+# --- places it is not in (engine/language/places.py) -------------------------------------------
+@pytest.mark.parametrize("word, place", [
+    ("kitchen", True), ("garage", True), ("hallway", True), ("office", True), ("city", True),
+    ("drawer", False), ("door", False), ("shelf", False), ("lot", False), ("table", False), ("screen", False),
+])
+def test_a_place_is_a_room_a_building_a_passage_or_a_location(word, place):
+    from engine.language import places
+
+    assert places.is_place(word) is place
+
+
+def test_a_place_named_keeps_the_words_before_it_that_name_it():
+    from engine.language import places
+
+    said = "Turn off the lights in the conference room."
+    assert places.place_named(said, ["lights", "conference", "room"], "Simon") == "conference room"
+    assert places.place_named(said, ["lights"], "Simon") is None
