@@ -93,8 +93,8 @@ def decider(commands: frozenset[str]):
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-            elif language.last_command and not _particle_left_out(
-                    nlu, state, seq, body, commands, parsed):  # "Not the red one, the blue one."
+            elif language.last_command and not _particle_left_out(nlu, state, seq, body, commands, parsed):
+                # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
                 parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
