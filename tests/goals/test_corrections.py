@@ -41,12 +41,11 @@ def test_the_commands_after_a_missing_direction_wait_for_the_answer_too():
     assert _replays(table)
 
 
-def test_a_plural_that_fits_several_asks_which_one_in_the_singular():
+def test_a_definite_plural_is_each_one_said_before_it_is_done():
     table = Table.after("Point at the blocks.")
     said = [e.record.text for e in table.journal.entries if isinstance(e.record, events.Said)]
-    assert said == ["Which block do you mean, the blue one or the red one?"]
-    table.line("The red one.")
-    assert table.requested() == [("pointTo", ("red_block",))]
+    assert said[0] == "I will point to the blue block, then point to the red block."
+    assert table.requested() == [("pointTo", ("blue_block",)), ("pointTo", ("red_block",))]
     assert _replays(table)
 
 
@@ -59,7 +58,7 @@ def test_the_other_one_is_of_the_kind_in_focus_but_not_the_thing_in_focus():
     mark = len(table.journal.entries)
     table.line("Point at the other cup.")  # there is one cup: said so, in words
     said = [e.record.text for e in table.journal.entries[mark:] if isinstance(e.record, events.Said)]
-    assert said == ["Sorry, I do not know what you mean: I see no other cup."] and not table.requested(mark)
+    assert said == ["I see no other cup."] and not table.requested(mark)
     assert _replays(table)
 
 
