@@ -1021,8 +1021,10 @@ def plot(results: list[dict], path: str | Path) -> Path:
             bottom.plot([last + 0.5], [tt["mean"]], "o", color="tab:orange", markerfacecolor="none",
                         label="TT, whole task, after its clarifications")
         bottom.set_xlabel("demonstration (the open circle: TT after its clarifications)")
-        for axis in (top, middle, bottom):
+        for axis in (top, middle):
             axis.xaxis.set_major_locator(MaxNLocator(integer=True))
+        shown = [d["demonstration"] for c in ("NTT", "TT") for d in result["accuracy_after_demonstration"][c]]
+        bottom.set_xticks(range(1, max(shown, default=1) + 1))  # whole demonstrations only, even when all showed it once
         bottom.set_ylabel("whole task: distance\nto the expert's goal")
         bottom.legend(fontsize=7)
     fig.tight_layout()
