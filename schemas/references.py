@@ -57,6 +57,9 @@ class ReferenceState(msgspec.Struct, frozen=True, omit_defaults=True):
     # Where each agent is (an agent's id, its place as placing takes it): brought up to date
     # before each resolution and, like the percepts, never journaled.
     places: tuple[Percept, ...] = ()
+    # What the robot did, newest last: (actor, primitive, object id), for "the cup that you moved";
+    # brought up to date from the dialogue's memory before each resolution and never journaled.
+    deeds: tuple[tuple[str, str, str], ...] = ()
 
     def bound(self, ref_id: str, percept_id: str) -> "ReferenceState":
         """This memory with a reference id grounded in a percept (e.g. after findObject found it)."""

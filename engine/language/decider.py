@@ -36,6 +36,8 @@ def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     refs = nlu.observe_objects(refs, objects)
     bodies = placing.bodies({}, w.agents, robot)  # where placing takes each agent to be
     refs = nlu.observe_agents(refs, [(aid, b.position) for aid, b in bodies.items()])
+    refs = nlu.observe_deeds(refs, [("self" if d.actor == robot else d.actor, d.name, d.args[0])
+                                    for d in state.dialogue.done if d.args])
     for agent_id in sorted(w.agents):
         a = w.agents[agent_id]
         if all(x.id != agent_id for x in refs.agents):

@@ -81,7 +81,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             semantics=resolution.semantics,
             bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
             question=resolution.question, reason=resolution.reason,
-            memory=msgspec.structs.replace(refs, percepts=(), places=())))
+            memory=msgspec.structs.replace(refs, percepts=(), places=(), deeds=())))
 
     def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""

@@ -287,6 +287,7 @@ def from_data(data: dict) -> Lexicon:
         lex.add(adj, "NP/N", _bare_np(adj), tier=1)
     _add_sizes(lex, data.get("sizes", {}))
     _add_predicates(lex, data.get("predicates", {}))
+    _add_positions(lex, data.get("positions", {}), data.get("rows", {}))
     numbers = data.get("numbers", {})
     for said in (numbers.get("words", []), numbers.get("digits", [])):
         for number, word in enumerate(said, start=2):
@@ -362,6 +363,34 @@ def _add_sizes(lex: Lexicon, sizes: dict) -> None:
             lex.add(form, "N", f"\\x.{form}(x)")
             lex.add(form, "Pred", f"\\x.hasProperty(x,{form})", tier=1)
             lex.add(form, "NP/N", _bare_np(form), tier=1)
+            if spec["measure"] == "distance" and degree != "positive":  # "the block closer to me" (reference family)
+                lex.add(form, "N\\N", f"\\N x.(N(x) & {form}(x))", tier=1)
+            if degree == "comparative":  # "taller than the cup": than(taller,x,Y), a modifier too (reference family)
+                lex.add(f"{form} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)
+
+
+_POSITION_PREPOSITIONS = ("at the", "in the", "on the", "towards the", "near the", "at", "in", "on")
+
+
+def _add_positions(lex: Lexicon, positions: dict, rows: dict) -> None:
+    """Positions in a layout, in the robot's view as "left" is (engine/nlu/positions.py): "the top
+    right block", "the block at the top left", "in the bottom right corner", "the top right" and,
+    as the answer to "which one?", "top right"; rows: "the block in the first row"."""
+    for measure, words in sorted(positions.items()):
+        said = f"most({measure},x,self)"
+        for word in words:
+            for w in (word, f"{word} corner", f"{word} one", f"{word} side", f"{word} end"):
+                lex.add(w, "NP", f"\\P.exists x.(({said} & definite(x)) & P(x))", tier=1)  # an answer: "top right"
+                lex.add(w, "N", f"\\x.{said}", tier=1)  # "the top right"
+            for w in (word, f"{word} corner"):
+                lex.add(w, "N/N", f"\\N x.(N(x) & {said})", tier=1)
+            for preposition in _POSITION_PREPOSITIONS:
+                for w in (word, f"{word} corner", f"{word} side", f"{word} end"):
+                    lex.add(f"{preposition} {w}", "N\\N", f"\\N x.(N(x) & {said})", tier=1)
+    for which, words in sorted(rows.items()):
+        for word in words:
+            for w in (word, *(f"{p} {word}" for p in _POSITION_PREPOSITIONS), f"from the {word}"):
+                lex.add(w, "N\\N", f"\\N x.(N(x) & row({which},x,self))", tier=1)
 
 
 def _add_predicates(lex: Lexicon, predicates: dict) -> None:

@@ -178,6 +178,10 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         result = _parse_keys(lexicon, text, segments[0], extra, unknown, speaker, effort)
     else:
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
+        if not result.ok and effort.tier and "and" in toks.keys:
+            # "the block closest to you and furthest to the left": an 'and' inside a noun phrase (reference family)
+            whole = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker, effort)
+            result = whole if whole.ok else result
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
     if result.ok and (toks.manner or toks.measures):

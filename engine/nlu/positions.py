@@ -17,7 +17,14 @@ import numpy as np
 
 from schemas.references import Percept
 
-MEASURES = ("near", "far", "left", "right", "front", "back")
+MEASURES = ("near", "far", "left", "right", "front", "back", "top", "bottom", "top_left", "top_right", "bottom_left",
+            "bottom_right", "corner")
+# Top and bottom of a layout, as the viewer sees the table: the top its far side ("the top row", "the
+# top right block"), the bottom its near side; of things stacked, the highest and the lowest.
+# A corner is most both ways: the top right the furthest along far + right.
+CORNERS = {"top_left": ("top", "left"), "top_right": ("top", "right"), "bottom_left": ("bottom", "left"),
+           "bottom_right": ("bottom", "right")}
+STACKED_M = 0.01  # things whose bottoms differ by more than this stand one above another
 # A viewer's axes in the scene frame: (its right, the way it looks).
 ROBOT_AXES = (np.array([0.0, -1.0]), np.array([1.0, 0.0]))
 PERSON_AXES = (np.array([0.0, 1.0]), np.array([-1.0, 0.0]))
@@ -43,24 +50,92 @@ def _offset(p: Percept, anchor: Anchor) -> tuple[float, float]:
     return float(d @ right), float(d @ ahead)
 
 
-def score(p: Percept, measure: str, anchor: Anchor) -> float:
-    """Less is more of the measure: the nearest, the leftmost, the one most in front first."""
+def score(p: Percept, measure: str, anchor: Anchor, stacked: bool = False) -> float:
+    """Less is more of the measure: the nearest, the leftmost, the one most in front first.
+    `stacked`: top and bottom are heights (the things stand one above another)."""
+    if measure in CORNERS:
+        return sum(score(p, m, anchor) for m in CORNERS[measure])
+    if measure in ("top", "bottom") and stacked:
+        return -_base(p) if measure == "top" else _base(p)
     right, ahead = _offset(p, anchor)
     return {"near": float(np.hypot(right, ahead)), "far": -float(np.hypot(right, ahead)),
-            "left": right, "right": -right, "front": -ahead, "back": ahead}[measure]
+            "left": right, "right": -right, "front": -ahead, "back": ahead, "top": -ahead, "bottom": ahead}[measure]
+
+
+def _base(p: Percept) -> float:
+    """The height of a thing's bottom (its centre's, without a size)."""
+    return p.position[2] - (p.size[2] / 2 if len(p.size) >= 3 else 0.0)
+
+
+def stacked(percepts: list[Percept]) -> bool:
+    bases = [_base(p) for p in percepts]
+    return bool(bases) and max(bases) - min(bases) > STACKED_M
 
 
 def ranked(percepts: list[Percept], measure: str, anchor: Anchor, rank: int = 1, count: int = 1) -> list[str]:
     """The ids of the `count` candidates from the `rank`-th most of the measure on; those tied
-    with the last one taken are kept (the dialogue asks which)."""
+    with the last one taken are kept (the dialogue asks which). "corner": those most of any corner."""
     if len(percepts) <= 1 or measure not in MEASURES:
         return [p.id for p in percepts]
-    order = sorted(percepts, key=lambda p: (round(score(p, measure, anchor), 3), p.id))
+    if measure == "corner":
+        ends = {i for corner in CORNERS for i in ranked(percepts, corner, anchor)}
+        return [p.id for p in percepts if p.id in ends]
+    high = measure in ("top", "bottom") and stacked(percepts)
+    order = sorted(percepts, key=lambda p: (round(score(p, measure, anchor, high), 3), p.id))
     start = min(rank, len(order)) - 1
     taken = order[start:start + count]
-    last = round(score(taken[-1], measure, anchor), 3)
-    ties = [p for p in order[start + count:] if round(score(p, measure, anchor), 3) == last]
+    last = round(score(taken[-1], measure, anchor, high), 3)
+    ties = [p for p in order[start + count:] if round(score(p, measure, anchor, high), 3) == last]
     return [p.id for p in taken + ties]
+
+
+def best_together(percepts: list[Percept], measures: list[tuple[str, Anchor]]) -> list[str]:
+    """The ids of the candidates most of several measures at once ("the block closest to you and
+    furthest to the left"): each measure scaled from 0 (the most) to 1 (the least) over the
+    candidates, the least sum first; ties kept."""
+    if len(percepts) <= 1:
+        return [p.id for p in percepts]
+    total = {p.id: 0.0 for p in percepts}
+    for measure, anchor in measures:
+        scores = {p.id: score(p, measure, anchor) for p in percepts}
+        low, high = min(scores.values()), max(scores.values())
+        for pid, value in scores.items():
+            total[pid] += (value - low) / (high - low) if high - low > 1e-9 else 0.0
+    best = min(round(v, 3) for v in total.values())
+    return [p.id for p in percepts if round(total[p.id], 3) == best]
+
+
+# Rows of a layout: the things at about the same distance ahead of the viewer, a row wherever the
+# next thing is more than `ROW_GAP_M` further; the first row the nearest the viewer ("the first row",
+# "the front row"), the last the furthest ("the back row").
+ROW_GAP_M = 0.06
+ROWS = ("first", "second", "third", "fourth", "last", "middle")
+
+
+def rows(layout: list[Percept], anchor: Anchor) -> list[list[str]]:
+    """The ids of the layout's things, row by row from the viewer."""
+    order = sorted(layout, key=lambda p: (round(_offset(p, anchor)[1], 3), p.id))
+    out: list[list[str]] = []
+    last = None
+    for p in order:
+        ahead = _offset(p, anchor)[1]
+        if last is None or ahead - last > ROW_GAP_M:
+            out.append([])
+        out[-1].append(p.id)
+        last = ahead
+    return out
+
+
+def in_row(which: str, p: Percept, layout: list[Percept], anchor: Anchor) -> bool:
+    found = rows(layout, anchor)
+    if which == "middle":
+        row = found[len(found) // 2] if len(found) % 2 == 1 else []
+    elif which == "last":
+        row = found[-1] if found else []
+    else:
+        index = ROWS.index(which) if which in ROWS else -1
+        row = found[index] if 0 <= index < len(found) else []
+    return p.id in row
 
 
 # A thing's side in the person's view: "left of the plate" at all, however far in front or behind.

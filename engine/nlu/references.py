@@ -35,7 +35,7 @@ import msgspec
 from engine.nlu import grounding as grounding_
 from engine.nlu import positions, quantities
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
-from schemas.terms import Constant, Predicate, Term, Variable, conjuncts, substitute, variables
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle")
@@ -50,6 +50,16 @@ PART = "part"  # part(SIDE,x,GROUP): "in the left half of the group", "at the ce
 BETWEEN = "between"  # related(between,x,Y) & related(between,x,Z): between Y and Z, taken together
 OTHER = "other"  # "the other one": of the kind of the thing in focus, not that thing
 SEEN = "seen"  # "the block that is on the table", "the cups you see": only that it is in sight
+NEGATED = "negated"  # negated(C): "the blocks which are not red", "anything that isn't on the plate"
+THAN = "than"  # than(WORD,x,Y): "a block taller than the one you are holding" (WORD a size word's comparative)
+DID = "did"  # did(ACTION(AGENT,x,...)): "the cup that you moved", "the block I put down"
+DEEDS_KEPT = 64
+# A verb's action done as one of the primitives the robot asks for ("the block you picked up": grasped)
+DONE_AS = {"pickUp": ("graspObject",), "putObject": ("placeObject", "releaseObject"), "putDown": ("releaseObject",),
+           "moveObject": ("moveObject", "placeObject"), "pass": ("graspObject", "moveObject", "releaseObject"),
+           "lookAt": ("look",), "look": ("look",)}
+ROW = "row"  # row(WHICH,x,VIEWER): "the block in the first row", "the cup in the back row"
+PROPERTY = "hasProperty"  # hasProperty(x,WORD) said in a relative ("the block that is red"): a property of x
 ACTS = ("INSTRUCT", "STATEMENT", "REPLY", "QUESTION", "SOCIAL")
 STM_SIZE = 8
 
@@ -84,6 +94,11 @@ def observe_agents(state: ReferenceState, places: list[tuple[str, tuple]]) -> Re
     """Where each agent is, (id, (x, y, z)), for what is said of a thing relative to one."""
     found = tuple(Percept(aid, "agent", "", tuple(float(v) for v in pos[:3])) for aid, pos in sorted(places))
     return msgspec.structs.replace(state, places=found)
+
+
+def observe_deeds(state: ReferenceState, deeds: list[tuple[str, str, str]]) -> ReferenceState:
+    """What the robot did, oldest first: (actor, primitive, object id), for "the cup you moved"."""
+    return msgspec.structs.replace(state, deeds=tuple(deeds[-DEEDS_KEPT:]))
 
 
 def add_agent(state: ReferenceState, agent_id: str, types: tuple[str, ...] = ("agent",)) -> ReferenceState:
@@ -294,9 +309,21 @@ class Fits(msgspec.Struct, frozen=True):
     parts: tuple[tuple[str, tuple[Percept, ...]], ...] = ()  # "in the left half of the group": (side, the group)
     around: tuple[tuple[str, tuple[Percept, ...], int], ...] = ()  # "that has two cups to its left": (relation, cups, 2)
     robot: positions.Anchor | None = None  # whose left and right a part of a group is said in
+    unlike: tuple["Fits", ...] = ()  # "that is not on the plate": what it must not strictly fit
+    not_properties: tuple[str, ...] = ()  # "which are not red": properties it must not have
+    compared: tuple[tuple[str, bool, Percept | None], ...] = ()  # "taller than the cup": (measure, more, the cup)
+    rows: tuple[tuple[str, positions.Anchor], ...] = ()  # "in the first row": (which, whose view)
+    done: tuple[tuple[str, str], ...] = ()  # "that you moved": (the agent, the action) done to it
+    deeds: tuple[tuple[str, str, str], ...] = ()  # what the robot did: (actor, primitive, object id)
+    layout: tuple[Percept, ...] = ()  # what the rows are rows of: the things of the kind said on the table
 
     def _held(self, p: Percept) -> bool:
-        return all(p.holder == h for h in self.holders)
+        """What is true of `p` whatever the relation models say: who holds it, what it is not, how
+        it compares with another; and on the side of an agent said."""
+        return (all(p.holder == h for h in self.holders) and self._on_sides(p)
+                and not (self.not_properties and set(self.not_properties) & _percept_props(p))
+                and not any(u.strictly(p) for u in self.unlike if not u.ranks) and all(_exceeds(p, *c) for c in self.compared)
+                and all(positions.in_row(which, p, list(self.layout), a) for which, a in self.rows))
 
     def _on_sides(self, p: Percept) -> bool:
         return all(positions.on_side(r, p, a) for r, a in self.sides)
@@ -308,20 +335,25 @@ class Fits(msgspec.Struct, frozen=True):
         """As many of each group said stand in its relation to `p` as said ("has two cups to its left")."""
         return all(sum(holds(r, g, p) for g in group) >= count for r, group, count in self.around)
 
+    def _done_to(self, p: Percept, exactly: bool) -> bool:
+        """Whether each deed said was done to `p`: by that agent with that action (any action, not `exactly`)."""
+        return all(any(obj == p.id and actor == agent and (not exactly or name in DONE_AS.get(action, (action,)))
+                       for actor, name, obj in self.deeds) for agent, action in self.done)
+
     def strictly(self, p: Percept) -> bool:
-        return self._held(p) and self._on_sides(p) and self._between(p, positions.BETWEEN_BAND) and all(
+        return self._done_to(p, True) and self._held(p) and self._between(p, positions.BETWEEN_BAND) and all(
             t is not None and grounding_.related(r, p, t) for r, t in self.related) and self._surrounded(
             p, grounding_.related)
 
     def loosely(self, p: Percept) -> bool:
-        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
+        return self._done_to(p, False) and self._held(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
             t is not None and grounding_.loosely(r, p, t) for r, t in self.related) and self._surrounded(
             p, grounding_.loosely)
 
     def roughly(self, p: Percept) -> bool:
         """On the relation's side of its thing at all, in the person's view (left, right, in
         front, behind); the other relations as loosely."""
-        return self._held(p) and self._on_sides(p) and self._between(p, 2 * positions.BETWEEN_BAND) and self._surrounded(
+        return self._done_to(p, False) and self._held(p) and self._between(p, 2 * positions.BETWEEN_BAND) and self._surrounded(
             p, grounding_.loosely) and all(t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
             for r, t in self.related)
 
@@ -353,6 +385,8 @@ class Fits(msgspec.Struct, frozen=True):
         for relation, anchor in self.sides:
             keep = set(positions.most_on_side(relation, percepts, anchor))
             percepts = [p for p in percepts if p.id in keep]
+        if len(self.ranks) > 1 and rank == 1 and count == 1:  # "closest to you and furthest to the left": both at once
+            return positions.best_together(percepts, list(self.ranks))
         for i, (measure, anchor) in enumerate(self.ranks):
             last = i == len(self.ranks) - 1  # "the second ...", "the two ..." go with the last said
             keep = set(positions.ranked(percepts, measure, anchor, rank if last else 1, count if last else 1))
@@ -360,9 +394,60 @@ class Fits(msgspec.Struct, frozen=True):
         return [p.id for p in percepts]
 
 
+COMPARED_MARGIN = 0.05  # "taller than the cup": by more than this share of the cup's height (less is as tall)
+
+
+def _exceeds(p: Percept, measure: str, more: bool, other: Percept | None) -> bool:
+    """Whether `p` is more (or less) of the measure than `other`, by more than the margin."""
+    if other is None or p.id == other.id:
+        return False
+    mine, theirs = grounding_.measure(p, measure), grounding_.measure(other, measure)
+    if mine is None or theirs is None:
+        return False
+    return mine > theirs * (1 + COMPARED_MARGIN) if more else mine < theirs * (1 - COMPARED_MARGIN)
+
+
+def _normalised(content: Term) -> Term:
+    """A property said in a relative clause ("the block that is red", "the one which is bigger":
+    hasProperty(X,red)) as the reference's own property (red(X)), when the lexicon knows the word
+    as a colour, an adjective or a size; the rest as said."""
+    parts = conjuncts(content)
+    known = _property_words()
+    kept = [Predicate(str(p.args[1]), (p.args[0],)) if _is_property(p, known) else p for p in parts[1:]]
+    return conj([parts[0], *kept]) if kept != parts[1:] else content
+
+
+def _is_property(p: Term, known: frozenset[str]) -> bool:
+    return (isinstance(p, Predicate) and p.name == PROPERTY and p.arity == 2 and isinstance(p.args[0], Variable)
+            and isinstance(p.args[1], Constant) and str(p.args[1]) in known)
+
+
+def _property_words() -> frozenset[str]:
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    return lexicon.adjectives | frozenset(lexicon.sizes)
+
+
+def _unwrapped(c: Predicate) -> Predicate:
+    """The constraint a negation says is not so ("not on the plate": related(on,x,Y)), or the deed
+    said done ("that you moved": moveObject(self,x)), else itself."""
+    inner = c.args[0] if c.name in (NEGATED, DID) and c.arity == 1 else None
+    return inner if isinstance(inner, Predicate) else c
+
+
+def _said_of(c: Predicate, var: str) -> bool:
+    """Whether the constraint picks `var` (its second argument; a property's first)."""
+    inner = _unwrapped(c)
+    if inner.name == PROPERTY or inner.arity == 1:  # "not red", "not a block"
+        return bool(inner.args) and inner.args[0] == Variable(var)
+    return len(inner.args) >= 2 and inner.args[1] == Variable(var)
+
+
 def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" = None,
-             instruct: bool = False) -> tuple[ReferenceState, _Outcome]:
-    """Ask the consultants about a description not found in memory."""
+             instruct: bool = False, any_one: bool = False) -> tuple[ReferenceState, _Outcome]:
+    """Ask the consultants about a description not found in memory. `any_one`: "find a block
+    which is taller than the cup" asks for any that fits, the first in order."""
     kind = _kind(props)
     agents = [a.id for a in state.agents if kind and set(kind) <= set(a.types) | {a.id}]
     if agents and fits is None:
@@ -386,7 +471,7 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     known = next((e.ref_id for e in state.entities if len(seen) == 1 and e.percept == seen[0]), None)
     if known is not None:  # picked by its modifiers, a thing already spoken of
         return state, _Outcome("resolved", known)
-    if len(seen) == 1:
+    if len(seen) == 1 or (seen and any_one):
         state, rid = _new_entity(state, props, seen[0])
         return state, _Outcome("resolved", rid)
     if len(seen) > 1:
@@ -419,6 +504,9 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     """The ids of the percepts of the kind said that its modifiers pick: those that fit the
     relation models, else loosely, else roughly on that side; then by left or right, size, an
     agent's side and the superlatives."""
+    if fits is not None and fits.rows:  # rows of things of the kind said ("the one in the back row" of blocks)
+        types = {p.type for p in alike}
+        fits = msgspec.structs.replace(fits, layout=tuple(p for p in state.percepts if not p.holder and p.type in types))
     seen = [p.id for p in alike if fits is None or fits.strictly(p)]
     if fits is not None and not seen:
         seen = fits.nearest([p for p in alike if fits.loosely(p)])
@@ -432,6 +520,9 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     if fits is not None and (fits.sides or fits.ranks):
         seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
                            _count(props) if every else 1)
+    for unlike in (u for u in (fits.unlike if fits is not None else ()) if u.ranks):
+        gone = set(unlike.picked(alike, 1, 1))  # "the yellow box that is not closest to you": of the yellow boxes
+        seen = [i for i in seen if i not in gone]
     return seen
 
 
@@ -543,7 +634,8 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
     if OTHER in props:
         return _other(state, props)
     if fits is not None or any(p in QUANTITY or p == MEDIUM for p in props) or any(p in _size_words() for p in props):
-        return _consult(state, props, fits, instruct)  # what the modifiers say is checked on what is seen
+        # what the modifiers say is checked on what is seen; "a block that is ..." in a command: any that fits
+        return _consult(state, props, fits, instruct, any_one=given == "indefinite" and instruct and fits is not None)
     if given == "inFocus":
         pool = state.focus + state.activated
         if not pool:
@@ -590,7 +682,7 @@ def _run(
     in_sight: bool = False,
 ) -> tuple[ReferenceState, Resolution]:
     act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
-    content = act.args[2] if act else semantics
+    content = _normalised(act.args[2] if act else semantics)
     core, refs = split_content(content)
     limits = constraints(content)
     bindings = dict(prebound)
@@ -646,11 +738,12 @@ def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
     spoon beside the cup": the cup first; "the block left of the cup that is closest to you":
     the cup, picked by its own superlative, before the block)."""
     after: dict[str, set[str]] = {v: set() for v in order}
-    for c in limits:
-        picked, refers = c.args[1] if len(c.args) > 1 else None, c.args[2] if len(c.args) > 2 else None
-        if isinstance(picked, Variable) and isinstance(refers, Variable) and picked.name in after:
-            after[picked.name].add(refers.name)
-    picked_any = {a.name for c in limits for a in c.args[1:2] if isinstance(a, Variable)}
+    for c in map(_unwrapped, limits):
+        picked = c.args[1] if len(c.args) > 1 else None
+        for refers in c.args[2:]:  # "that you put on the plate": placeObject(self,x,on,Y)
+            if isinstance(picked, Variable) and isinstance(refers, Variable) and picked.name in after:
+                after[picked.name].add(refers.name)
+    picked_any = {a.name for c in map(_unwrapped, limits) for a in c.args[1:2] if isinstance(a, Variable)}
     depth = {v: 0 if v not in picked_any else 1 for v in order}
     for _ in order:  # a chain of references is no longer than the variables
         depth = {v: max([depth[v]] + [depth.get(r, 0) + 1 for r in after[v] if r != v]) for v in order}
@@ -668,14 +761,52 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
           groups: dict[str, tuple[Percept, ...]] | None = None, counts: dict[str, int] | None = None,
           names: dict[str, str] | None = None) -> Fits | None:
     """What the constraints on `var` require of a percept, or None when there are none."""
-    mine = [c for c in limits if len(c.args) >= 2 and c.args[1] == Variable(var)]
+    mine = [c for c in limits if _said_of(c, var)]
     if not mine:
         return None
     related, holders, said, sides, ranks, anchor = [], [], [], [], [], None
+    unlike: list[Fits] = []
+    not_properties: list[str] = []
+    compared: list[tuple[str, bool, Percept | None]] = []
+    rows: list[tuple[str, positions.Anchor]] = []
+    done: list[tuple[str, str]] = []
     ends: list[tuple[Percept | None, str]] = []  # the two things of "between", in the order said
     parts: list[tuple[str, tuple[Percept, ...]]] = []
     around: list[tuple[str, tuple[Percept, ...], int]] = []
     for c in mine:
+        if c.name == DID:
+            deed = _unwrapped(c)
+            agent = str(deed.args[0])
+            done.append((agent, deed.name))
+            who = "I" if agent == "self" else "you" if agent == speaker else agent
+            verb = _said_verb(deed.name)
+            said.append(f"that {who} {verb}")
+            continue
+        if c.name == NEGATED:
+            inner = _unwrapped(c)
+            if (inner.name == PROPERTY and inner.arity == 2) or inner.arity == 1:  # "not red", "not a block"
+                word = str(inner.args[1]) if inner.arity == 2 else inner.name
+                not_properties.append(word)
+                said.append(f"that is not {word.replace('_', ' ')}")
+            elif (sub := _fits(state, [inner], var, bindings, speaker, groups, counts, names)) is not None:
+                unlike.append(sub)
+                said.append(f"that is not {sub.said}")
+            continue
+        if c.name == THAN and len(c.args) == 3:
+            word, other = str(c.args[0]), c.args[2]
+            if word in _size_words():
+                ref = bindings.get(other.name) if isinstance(other, Variable) else str(other)
+                measure_, more, _ = _size_words()[word]
+                compared.append((measure_, more, _percept(state, grounding(state, ref)) if ref else None))
+                said.append(f"{word} than {_named(state, other, bindings, speaker)}")
+            continue
+        if c.name == ROW and len(c.args) == 3:
+            viewer = _anchor(state, c.args[2], bindings)
+            if viewer is not None:
+                rows.append((str(c.args[0]), viewer))
+                said.append(f"in the {c.args[0]} row as {_named(state, c.args[2], bindings, speaker).replace('you', 'you see')} it"
+                            if str(c.args[2]) != "self" else f"in the {c.args[0]} row")
+            continue
         if c.name == AROUND and len(c.args) == 3:
             relation, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
             count = (counts or {}).get(str(c.args[2]), 1)
@@ -720,7 +851,19 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
     robot = next((a.id for a in state.agents if "robot" in a.types), "self")
     return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor,
                 between=pairs, parts=tuple(parts), around=tuple(around),
-                robot=_anchor(state, Constant(robot), bindings) if parts else None)
+                robot=_anchor(state, Constant(robot), bindings) if parts else None, unlike=tuple(unlike),
+                not_properties=tuple(not_properties), compared=tuple(compared), rows=tuple(rows),
+                done=tuple(done), deeds=state.deeds if done else ())
+
+
+def _said_verb(action: str) -> str:
+    """An action's verb in the past, as the lexicon's first word for it says it ("moved", "picked up")."""
+    from engine.nlu import morphology
+    from engine.nlu.lexicon import load
+
+    first, *rest = load().action_words.get(action, [action])[0].split()
+    past = morphology.lemminflect_module().getInflection(first, tag="VBD")
+    return " ".join([past[0] if past else first, *rest])
 
 
 def generate_indefinite(noun: str) -> str:
@@ -740,7 +883,10 @@ _PART_SAID = {"left": "in the left half of", "right": "in the right half of", "m
 
 
 _MOST_SAID = {"near": "closest to", "next_to": "closest to", "far": "furthest from", "left": "furthest to the left of",
-              "right": "furthest to the right of", "front": "furthest in front of", "back": "furthest behind"}
+              "right": "furthest to the right of", "front": "furthest in front of", "back": "furthest behind",
+              "top": "at the top as seen by", "bottom": "at the bottom as seen by", "top_left": "at the top left as seen by",
+              "top_right": "at the top right as seen by", "bottom_left": "at the bottom left as seen by",
+              "bottom_right": "at the bottom right as seen by", "corner": "in a corner as seen by"}
 
 
 def _anchor(state: ReferenceState, other: Term, bindings: dict[str, str]) -> positions.Anchor | None:
@@ -808,7 +954,7 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
     if not isinstance(term, (Predicate, Constant, Variable)):
         return state, Resolution("ambiguous", question=_question(state, pending.properties, list(pending.candidates)),
                                  reason="the answer was not understood")
-    content = term.args[2] if isinstance(term, Predicate) and term.name in ACTS and term.arity == 3 else term
+    content = _normalised(term.args[2] if isinstance(term, Predicate) and term.name in ACTS and term.arity == 3 else term)
     core = conjuncts(content)[0]
     mine = [p for p in conjuncts(content)[1:] if isinstance(p, Predicate) and p.arity == 1 and p.args[0] == core]
     described = tuple(p.name for p in mine if p.name not in GIVENNESS)
@@ -818,12 +964,30 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
         spoken = {grounding(state, rid) for rid in state.focus}
         alike = [p for p in alike if p.id not in spoken]
     state, fits = _answer_fits(state, content, core, pending.speaker)
+    if not alike and kind - {"object"}:  # "Which block?" "The long silver knife.": another thing is meant
+        meant = _fitting(state, [p for p in state.percepts if kind <= _percept_props(p)], described, fits)
+        if len(meant) == 1:
+            return _settle_otherwise(state, meant[0], described)
     ids = _fitting(state, alike, described, fits)
     if len(ids) != 1:
         why = "none of them fits" if not ids else "more than one still fits"
-        return state, Resolution("ambiguous", question=_question(state, pending.properties, ids or list(pending.candidates)),
+        asked = _question(state, pending.properties, ids or list(pending.candidates))
+        same = _same_size(state, [p.id for p in alike], pending.properties + described) if len(ids) > 1 else ""
+        return state, Resolution("ambiguous", question=f"{same[0].upper()}{same[1:]}. {asked}" if same else asked,
                                  reason=f"the answer did not single one out: {why}")
     return settle(state, ids[0])
+
+
+def _settle_otherwise(state: ReferenceState, percept: str, described: tuple[str, ...]) -> tuple[ReferenceState, Resolution]:
+    """Finish a pending resolution with this percept, described so: one of those asked about, or a
+    thing the answer names that was not among them (the person meant another thing than the
+    words first said: "Which block?" "The long silver knife.")."""
+    pending = state.pending
+    state, rid = _new_entity(state, described, percept)
+    prebound = dict(pending.bindings)
+    prebound[pending.variable] = rid
+    state = msgspec.structs.replace(state, pending=None)
+    return _run(state, pending.semantics, pending.speaker, prebound, _question)
 
 
 def _answer_fits(state: ReferenceState, content: Term, core: Term, speaker: str) -> tuple[ReferenceState, Fits | None]:
@@ -849,8 +1013,4 @@ def settle(state: ReferenceState, candidate: str) -> tuple[ReferenceState, Resol
     pending = state.pending
     if pending is None or candidate not in pending.candidates:
         return state, Resolution("failed", reason=f"'{candidate}' is not one of the things asked about")
-    state, rid = _new_entity(state, pending.properties, candidate)
-    prebound = dict(pending.bindings)
-    prebound[pending.variable] = rid
-    state = msgspec.structs.replace(state, pending=None)
-    return _run(state, pending.semantics, pending.speaker, prebound, _question)
+    return _settle_otherwise(state, candidate, pending.properties)

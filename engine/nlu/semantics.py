@@ -88,9 +88,11 @@ def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> 
 #: Conjuncts that a noun's modifiers put on its referent: related(REL,X,Y) ("the spoon beside
 #: the cup") and holding(AGENT,X) ("the one in your hand"); most(MEASURE,X,REF) ("the block
 #: closest to you") and anchor(from,X,REF) ("the nearest cup to me"); part(SIDE,X,GROUP) ("the block
-#: in the left half of the group") and around(REL,X,Y) ("the block that has two cups in front of it"):
-#: they pick the referent, then go.
-CONSTRAINTS = ("related", "holding", "most", "anchor", "part", "around")
+#: in the left half of the group") and around(REL,X,Y) ("the block that has two cups in front of it");
+#: than(WORD,X,Y) ("taller than the cup"), row(WHICH,X,VIEWER) ("in the first row"), did(ACTION(AGENT,X))
+#: ("the cup that you moved") and negated(C) ("not on the plate", "not red"): they pick
+#: the referent, then go.
+CONSTRAINTS = ("related", "holding", "most", "anchor", "part", "around", "than", "row")
 
 
 def split_content(content: Term) -> tuple[Term, list[Predicate]]:
@@ -115,6 +117,9 @@ def _property_said(p: Term) -> bool:
 
 
 def is_constraint(p: Term) -> bool:
+    if isinstance(p, Predicate) and p.name in ("negated", "did") and p.arity == 1:
+        inner = p.args[0]
+        return isinstance(inner, Predicate) and any(isinstance(a, Variable) for a in inner.args)
     return isinstance(p, Predicate) and p.name in CONSTRAINTS and any(isinstance(a, Variable) for a in p.args)
 
 
