@@ -277,6 +277,8 @@ def from_data(data: dict) -> Lexicon:
         lex.add(noun, "N", f"\\x.{prop}(x)")
         if prop not in lex.settings.vacuous_properties:
             lex.add(noun, "NP", _noun_np(prop))  # a bare noun: "also consider blue block ..."
+            # and with its modifiers: "blue block by itself and right in front of you" (reference family)
+            lex.add(noun, "NP/(N\\N)", f"\\M P.exists x.((M(\\y.{prop}(y))(x) & definite(x)) & P(x))", tier=1)
         for plural in morphology.plurals(noun):
             if not lex.knows("_".join(plural.split())):
                 lex.add(plural, "N", f"\\x.({prop}(x) & plural(x))")

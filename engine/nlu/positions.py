@@ -208,11 +208,14 @@ def between(p: Percept, a: Percept, b: Percept, band: float = BETWEEN_BAND) -> b
 
 # A part of a group: the half of it on one side (in the robot's view, as "on the left" is), its
 # middle (the ones nearest the group's centre), its outside (the ones furthest from the centre).
-PARTS = ("left", "right", "middle", "outside")
+PARTS = ("left", "right", "middle", "outside", "among")  # among: any one of the group ("the one of the two cups")
 
 
 def in_part(side: str, candidates: list[Percept], group: list[Percept], anchor: Anchor | None) -> list[str]:
     """The ids of the candidates in that part of the group."""
+    if side == "among":
+        members = {p.id for p in group}
+        return [p.id for p in candidates if p.id in members]
     if len(group) < 2 or side not in PARTS:
         return [p.id for p in candidates]
     if side in ("left", "right"):

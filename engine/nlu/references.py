@@ -38,7 +38,7 @@ from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
 
-SPATIAL = ("left", "right", "middle")
+SPATIAL = ("left", "right", "middle", "alone")
 QUANTITY = ("every", "anyOf")  # "every cup", "both cups": each of them (count_N: that many; anyOf: any that many)
 EVERY = "every"
 PLURAL = "plural"  # "the cups": of that kind, one of them asked about when several are seen
@@ -178,8 +178,28 @@ def _descriptions(refs: list[Predicate], order: list[str]) -> list[tuple[str, st
     return out
 
 
+ALONE = "alone"  # "the block by itself", "the one on its own": the furthest from anything else in sight
+
+
+def _alone_pick(state: ReferenceState, ids: list[str]) -> list[str]:
+    """Of the candidates, those whose nearest other thing in sight is the furthest away."""
+    apart = {}
+    for i in ids:
+        p = _percept(state, i)
+        others = [grounding_.distance(p, q) for q in state.percepts if p is not None and q.id != p.id and not q.holder]
+        if p is not None and others:
+            apart[i] = round(min(others), 3)
+    if len(apart) < 2:
+        return ids
+    best = max(apart.values())
+    return [i for i in ids if apart.get(i) == best]
+
+
 def _spatial_pick(state: ReferenceState, ids: list[str], spatial: list[str]) -> list[str]:
-    """Keep the candidates (percept ids) that fit left/right/middle in the robot's frame."""
+    """Keep the candidates (percept ids) that fit left/right/middle in the robot's frame, and those
+    standing alone when that is said."""
+    if ALONE in spatial:
+        ids = _alone_pick(state, ids)
     for word in spatial:
         located = [(p.position[1], p.id) for i in ids if (p := _percept(state, i)) is not None]
         if len(located) < 2:
@@ -376,7 +396,8 @@ class Fits(msgspec.Struct, frozen=True):
         """Of those that fit, the ones in each part of its group said (of the candidates
         themselves when the group is not something seen)."""
         for side, group in self.parts:
-            keep = set(positions.in_part(side, percepts, list(group) if len(group) >= 2 else percepts, self.robot))
+            among = list(group) if len(group) >= 2 or side == "among" else percepts  # one of a group: of those seen
+            keep = set(positions.in_part(side, percepts, among, self.robot))
             percepts = [p for p in percepts if p.id in keep]
         return percepts
 
@@ -513,10 +534,10 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     if fits is not None and not seen:  # "the block left of the blue block": the one that is most that way
         seen = fits.furthest_that_way([p for p in alike if fits.roughly(p)])
     fits, props = _anchored(fits, props)
-    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
-    if fits is not None and fits.parts:
+    if fits is not None and fits.parts:  # the part of the group first: "the smaller one among the yellow boxes"
         candidates = [p for i in seen if (p := _percept(state, i)) is not None]
         seen = [p.id for p in fits.in_parts(candidates)]
+    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
     if fits is not None and (fits.sides or fits.ranks):
         seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
                            _count(props) if every else 1)
@@ -696,8 +717,10 @@ def _run(
     for var, given, props in _descriptions(refs, _constrained_last(_ordered_variables(core, refs), limits)):
         if var in bindings:
             continue
-        if _only_a_group(var, core, limits):
-            groups[var] = tuple(p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p))
+        if _only_a_group(var, core, limits):  # "the two blue blocks closest to me": its own modifiers pick it
+            alike = [p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p)]
+            picked = set(_fitting(state, alike, props, _fits(state, limits, var, bindings, speaker), every=True))
+            groups[var] = tuple(p for p in alike if p.id in picked)
             counts[var], names[var] = _count(props), _said(tuple(_singular(k, set(_kind(props))) for k in _kind(props)))
             continue
         if var not in described:
@@ -752,8 +775,8 @@ def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
 
 def _only_a_group(var: str, core: Term, limits: list[Predicate]) -> bool:
     """Whether `var` is only the group a part is said of ("the left half of the group")."""
-    said_of = [c for c in limits if Variable(var) in c.args]
-    return (bool(said_of) and all(c.name in (PART, AROUND) and c.args[2] == Variable(var) for c in said_of)
+    said_of = [c for c in limits if Variable(var) in c.args[2:]]  # its own modifiers pick it ("the two cups nearest me")
+    return (bool(said_of) and all(c.name in (PART, AROUND) for c in said_of)
             and Variable(var) not in variables(core))
 
 
@@ -818,7 +841,8 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             side, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
             parts.append((side, group))
             named = (names or {}).get(str(c.args[2]))
-            said.append(_PART_SAID.get(side, side) + (f" the {named}s" if named and len(group) >= 2 else " the group"))
+            said.append(_PART_SAID.get(side, side) + (f" the {_plural(named)}" if named and len(group) >= 2 else
+                                                      f" the {named}" if named else " the group"))
             continue
         if c.name == HOLDING:
             holders.append(str(c.args[0]))
@@ -877,7 +901,7 @@ _AROUND_SAID = {"in_front_of": "in front of it", "behind": "behind it", "left_of
 
 
 _PART_SAID = {"left": "in the left half of", "right": "in the right half of", "middle": "in the middle of",
-              "outside": "on the outside of"}
+              "outside": "on the outside of", "among": "among"}
 
 
 

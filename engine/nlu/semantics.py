@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from nltk.sem import logic as L
 
+from engine.nlu import partitives
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 SPEAKER = "SPEAKER"
@@ -35,20 +36,19 @@ class _Converter:
         self.speaker = speaker
         self.vacuous = vacuous
         self.env: dict[str, str] = {}
+        self.named = 0  # reference variables named so far (one bound name may stand for several, nested)
         self.refs: list[Term] = []
 
     def term(self, e: L.Expression) -> Term:
         if isinstance(e, L.ExistsExpression):
-            name = reference_variable(len(self.env))
+            name, outer = reference_variable(self.named), self.env.get(e.variable.name)
+            self.named += 1
             self.env[e.variable.name] = name
-            body = e.term
-            if isinstance(body, L.AndExpression):
-                for c in _flatten(body.first):
-                    ref = self.term(c)
-                    if not (isinstance(ref, Predicate) and ref.name in self.vacuous):
-                        self.refs.append(ref)
-                return self.term(body.second)
-            return self.term(body)
+            try:
+                return self._exists_body(e.term)
+            finally:
+                if outer is not None:  # "of the blocks, grab the one ...": a group around the command
+                    self.env[e.variable.name] = outer
         if isinstance(e, L.AndExpression):
             return conj([self.term(c) for c in _flatten(e)])
         if isinstance(e, L.ApplicationExpression):
@@ -67,6 +67,15 @@ class _Converter:
             raise SemanticsError(f"'{e}' still expects an argument")
         raise SemanticsError(f"'{e}' is not a form the engine uses")
 
+    def _exists_body(self, body: L.Expression) -> Term:
+        if isinstance(body, L.AndExpression):
+            for c in _flatten(body.first):
+                ref = self.term(c)
+                if not (isinstance(ref, Predicate) and ref.name in self.vacuous):
+                    self.refs.append(ref)
+            return self.term(body.second)
+        return self.term(body)
+
 
 def _flatten(e: L.Expression) -> list[L.Expression]:
     if isinstance(e, L.AndExpression):
@@ -78,6 +87,9 @@ def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> 
     """Convert a sentence's NLTK semantics to a term with reference conjuncts after the core."""
     c = _Converter(speaker, vacuous)
     top = c.term(expr.simplify())
+    grouped = partitives.attached(top, c.refs)  # "Of the two cups nearest me, grab the one on the left."
+    if grouped is not None:
+        return grouped
     if isinstance(top, Predicate) and top.name in ACTS and top.arity == 3:
         return Predicate(top.name, (top.args[0], top.args[1], conj([top.args[2], *c.refs])))
     if c.refs:

@@ -125,6 +125,7 @@ def test_go_or_come_before_a_verb_it_knows_is_that_command_not_a_move_of_its_own
 
 def test_an_unparsed_utterance_that_begins_with_a_move_of_its_own_is_refused_for_the_move():
     for said in ("go through door on right", "head through gap on left", "walk into kitchen on left"):
-        assert not parse(said, "human").ok
+        assert not parse(said, "human").ok or "moveSelf" in parse(said, "human").text_form  # a bare noun takes its modifiers
         assert _said(said)[1] == [motion.cannot_move_itself()]
+    assert not parse("head through gap on left", "human").ok
     assert not motion.moves_itself_in_part("grab the frobnicator", "human", "Simon", ())

@@ -66,6 +66,7 @@ def test_what_is_not_so_of_several_still_asks_which():
 @pytest.mark.parametrize("text, expected", [
     ("point at the box bigger than the bowl", "box_far_right"),
     ("point at the box that is taller than the bowl and closest to you", "box_near_left"),
+    ("point at the box further from you than the bowl and closest to me", "box_far_right"),
     ("point at the green box that is furthest from you and smaller than the bowl", "box_far_left"),
     ("point at the yellow box which is shorter than the tallest box", "box_near_right"),
     ("point at the green box wider than the green box furthest from you", "box_near_left"),
@@ -171,3 +172,63 @@ def test_the_first_and_back_rows_hold_the_nearest_and_the_furthest(places):
     for text, row in (("in the first row", rows[0]), ("in the back row", rows[-1])):
         rightmost = min((b for b in balls if b[3][0] in row), key=lambda b: b[3][1])  # the robot's right is -y
         assert _picked(f"point at the ball {text} furthest to the right", _state(balls)) == rightmost[0]
+
+
+# ---- one of a group: "of the two boxes closest to me, the one ..." ----
+@pytest.mark.parametrize("text, expected", [
+    ("Of the two boxes closest to me, point at the one that is closest to you.", "box_far_right"),
+    ("Out of the green boxes, point at the one furthest from you.", "box_far_left"),
+    ("Among the yellow boxes, point at the smaller one.", "box_near_right"),
+    ("point at the one nearest to me among the three boxes closest to you", "box_far_right"),
+    ("Of the green boxes, point at the one closest to me.", "box_far_left"),
+    ("point at the green one among the two boxes furthest from me", "box_near_left"),
+])
+def test_one_of_a_group_is_picked_among_the_group(text, expected):
+    assert _picked(text) == expected
+
+
+# ---- a relative with a verb of the past: what the robot did ----
+from engine.nlu.references import observe_deeds  # noqa: E402
+
+DEEDS = [("self", "pointTo", "box_far_left"), ("self", "graspObject", "bowl"), ("self", "moveObject", "bowl"),
+         ("self", "pointTo", "ball")]
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("point at the box that you pointed at", "box_far_left"),
+    ("point at the thing you moved", "bowl"),
+    ("point at the thing which you grabbed before", "bowl"),
+    ("point at the orange thing you just pointed at", "ball"),
+    ("point at the box which you pointed to earlier", "box_far_left"),
+])
+def test_a_relative_of_the_past_picks_what_the_robot_did_it_to(text, expected):
+    assert _picked(text, observe_deeds(_state(), DEEDS)) == expected
+
+
+def test_a_deed_nothing_was_done_to_is_said_not_guessed():
+    _, res = _resolved("point at the yellow box you moved", observe_deeds(_state(), DEEDS))
+    assert res.status == "ambiguous" and "that I moved" in res.question  # said, and which one asked
+    _, res = _resolved("point at the box i put down", observe_deeds(_state(), DEEDS))
+    assert res.status == "ambiguous" and "you" in res.question  # a person's deeds are not seen
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("point at the green box that is on its own", "box_far_left"),  # its nearest neighbour is the furthest away
+    ("point at the lone green box", "box_far_left"),
+    ("point at the box sitting by itself nearest to you", "box_near_right"),  # of the two as far apart
+    ("point at the box that is on its own and closest to you", "box_near_right"),  # both at once
+    ("point at green box all by itself", "box_far_left"),  # a bare noun with its modifiers
+])
+def test_a_thing_standing_alone_is_the_furthest_from_the_others(text, expected):
+    assert _picked(text) == expected
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("point at the box which supports a ball", "box_near_left"),
+    ("point at the green box that supports the ball", "box_near_left"),
+    ("point at the thing supporting an orange ball", "box_near_left"),
+    ("point at the box that is holding up the ball", "box_near_left"),
+    ("point at the green box not under the ball", "box_far_left"),
+])
+def test_what_a_thing_holds_up_picks_it(text, expected):
+    assert _picked(text) == expected
