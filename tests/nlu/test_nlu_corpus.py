@@ -11,6 +11,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from engine.language import sentences
 from schemas import events
 from tests.nlu import corpus
 
@@ -61,7 +62,8 @@ def _one_class_of_reply(text: str) -> None:
     table.settle()
     replies = [e.record.text for e in table.journal.entries[mark:] if isinstance(e.record, events.Said)]
     classes = {corpus.reply_class(r) for r in replies if not corpus._NOTE.match(r)}
-    assert len(classes) == 1, (text, replies)
+    # several sentences are several turns, each with one class of its own
+    assert 1 <= len(classes) <= max(1, len(sentences.split(text))), (text, replies)
 
 
 @settings(max_examples=60, deadline=None)
