@@ -73,10 +73,10 @@ def _counted(kind: tuple[str, ...], n: int) -> str:
 
 
 def _plural(phrase: str) -> str:
-    from lemminflect import getInflection  # the parser's own morphology library
+    from engine.nlu import morphology  # the parser's own morphology library, its tables from the build cache
 
     head, _, last = phrase.rpartition(" ")
-    forms = getInflection(last, tag="NNS")
+    forms = morphology.lemminflect_module().getInflection(last, tag="NNS")
     return f"{head} {forms[0] if forms else last + 's'}".strip()
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 from nltk.ccg.lexicon import CCGLexicon, Token, augParseCategory
 from nltk.sem.logic import ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, morphology
+from engine.nlu import build_cache, dictionary, morphology
 
 DEFAULT_PATH = Path(__file__).with_name("lexicon.toml")
 
@@ -425,8 +425,23 @@ def _add_noun_modifiers(lex: Lexicon) -> None:
 
 @functools.lru_cache(maxsize=4)
 def load(path: str | None = None) -> Lexicon:
-    """Load (and cache) the lexicon data file; the default is engine/nlu/lexicon.toml."""
-    with open(path or DEFAULT_PATH, "rb") as f:
-        lexicon = from_data(tomllib.load(f))
+    """Load (and cache) the lexicon data file; the default is engine/nlu/lexicon.toml. The built
+    lexicon is kept in the build cache (engine/nlu/build_cache.py) under a key of the file, the
+    code that builds it and the libraries it is built with, so a cold start reads it instead of
+    parsing some 2,500 categories and semantics again (seconds on a loaded machine)."""
+    source = Path(path or DEFAULT_PATH)
+    lexicon = build_cache.cached("lexicon", _build_key(source), lambda: _build(source))
     dictionary.load()  # the lemma tables, with the lexicon: never on the first unknown word someone says
     return lexicon
+
+
+def _build(source: Path) -> Lexicon:
+    with open(source, "rb") as f:
+        return from_data(tomllib.load(f))
+
+
+def _build_key(source: Path) -> str:
+    from importlib import metadata
+
+    builders = (Path(__file__), Path(morphology.__file__))
+    return build_cache.key_of(source, *builders, metadata.version("nltk"), metadata.version("lemminflect"))

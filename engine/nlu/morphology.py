@@ -5,6 +5,9 @@ comparison is listed by hand: "plates", "knives", "grabbed", "picking", "bigger"
 from __future__ import annotations
 
 import functools
+from pathlib import Path
+
+from engine.nlu import build_cache
 
 #: Penn tags of the verb forms a person may use for a command's verb.
 VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
@@ -12,9 +15,28 @@ VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
 
 @functools.lru_cache(maxsize=None)
 def lemminflect_module():
-    import lemminflect  # loads its tables once (about a second): only when the lexicon is built
+    """lemminflect with its tables loaded: from the build cache (engine/nlu/build_cache.py) when an
+    earlier process read them, else from its gzipped CSV files (about 12 s of an engine's cold
+    start on a loaded machine, 2026-12-24), then kept for the next process."""
+    import lemminflect
 
+    lemmatizer, inflections = lemminflect.Lemmatizer(), lemminflect.Inflections()
+    tables = build_cache.cached("lemminflect", _tables_key(lemminflect), lambda: _read_tables(lemmatizer, inflections))
+    # the attributes lemminflect's own lazy loaders fill (`_getLemmaDict`, ...), filled here first
+    lemmatizer.lemma_dict, lemmatizer.overrides_dict, inflections.infl_dict, inflections.overrides_dict = tables
     return lemminflect
+
+
+def _tables_key(lemminflect) -> str:
+    from lemminflect import config
+
+    files = (config.lemma_lu_fn, config.lemma_overrides_fn, config.inflection_lu_fn, config.infl_overrides_fn)
+    return build_cache.key_of(lemminflect.__version__, *(Path(f) for f in files))
+
+
+def _read_tables(lemmatizer, inflections) -> tuple[dict, dict, dict, dict]:
+    return (lemmatizer._getLemmaDict(), lemmatizer._getOverridesDict(), inflections._getInflDict(),
+            inflections._getOverridesDict())
 
 
 def _forms(word: str, tag: str) -> tuple[str, ...]:

@@ -99,10 +99,10 @@ def number(n: int) -> str:
 
 def plural_of(phrase: str) -> str:
     """'blue block' -> 'blue blocks' (lemminflect, the parser's own morphology library)."""
-    from lemminflect import getInflection
+    from engine.nlu import morphology  # its tables from the build cache
 
     head, _, last = phrase.rpartition(" ")
-    forms = getInflection(last, tag="NNS") if last else ()
+    forms = morphology.lemminflect_module().getInflection(last, tag="NNS") if last else ()
     return f"{head} {forms[0] if forms else last + 's'}".strip()
 
 

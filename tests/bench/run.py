@@ -759,7 +759,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", action="append", default=[],
                         help="fold, replay, journal, ingest, ingest_processes, latency, latency_streaming, tls, memory, flood, "
                              "flood_large, parse, corpus, external, contexts, sim, handover_trials, soak, state (soak and state "
-                             "share one soak run), state_process")
+                             "share one soak run), state_process, cold_start (TEACHBUS_BASELINE_TREE: an older commit's worktree beside it)")
     parser.add_argument("--soak-seconds", type=float, default=None,
                         help="simulated seconds of the soak, whose journal the state figure reads "
                              "(default: 7200, two simulated hours; 60 with --quick)")
@@ -788,6 +788,7 @@ def main(argv: list[str] | None = None) -> int:
         "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),
         "state": lambda: bench_soak(soak_s, state=True, rounds=2 if q else 3),
         "state_process": lambda: bench_state_process(3 if q else 7),
+        "cold_start": lambda: bench_cold_start(2 if q else 5),
     }
     chosen = [name for name in benches if not args.only or name in args.only]
     if "soak" in chosen and "state" in chosen:
@@ -798,6 +799,12 @@ def main(argv: list[str] | None = None) -> int:
         except Exception as err:  # noqa: BLE001 - one broken figure must not hide the others
             emit({"figure": name, "error": f"{type(err).__name__}: {err}"})
     return 0
+
+
+def bench_cold_start(rounds: int) -> None:
+    from tests.bench.cold_start import cold_start_figure
+
+    emit(cold_start_figure(rounds))
 
 
 def _bench_tls(n_latency: int, n_ingest: int, rounds: int) -> None:
