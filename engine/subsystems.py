@@ -5,7 +5,7 @@ projections alone, in the same order, for reading a journal (`reading`).
 sit beside its deciders, which need nothing heavy): no parser (NLTK), no interpreter, no language
 decider, no scipy, and no data file beyond the ontology's node names. Both give the state
 `engine.state.State`. The deciders' modules are
-imported by `default_subsystems`, when an engine is built."""
+imported by `default_subsystems`, when an engine is built, and given the settings they need."""
 
 from __future__ import annotations
 
@@ -17,14 +17,16 @@ def core_subsystems() -> list[fold.Subsystem]:
     return [intake.SUBSYSTEM, world.SUBSYSTEM]
 
 
-def default_subsystems() -> list[fold.Subsystem]:
+def default_subsystems(settings: Settings) -> list[fold.Subsystem]:
+    """The engine's subsystems; the deciders that need the settings (the robot's id, its
+    timeouts) are given them here."""
     from engine import language, speech
     from engine.contexts import subsystem as contexts
     from engine.dialogue import subsystem as dialogue
     from engine.goals import manager, placing
     from engine.tasks import subsystem as tasks
 
-    takers = [manager.SUBSYSTEM, speech.SUBSYSTEM, dialogue.SUBSYSTEM, tasks.SUBSYSTEM, contexts.SUBSYSTEM]
+    takers = [manager.subsystem(settings), speech.SUBSYSTEM, dialogue.subsystem(settings), tasks.subsystem(settings), contexts.subsystem(settings)]
     commands = frozenset(c for sub in takers for c in sub.commands)
     return core_subsystems() + [language.subsystem(commands)] + takers + [placing.SUBSYSTEM]
 
@@ -55,7 +57,7 @@ def build(settings: Settings = Settings(), subsystems: list | None = None) -> fo
         return fold.Registry(subsystems, settings)
     from engine.state import State
 
-    return fold.Registry(default_subsystems(), settings, State)
+    return fold.Registry(default_subsystems(settings), settings, State)
 
 
 def reading(settings: Settings = Settings()) -> fold.Registry:

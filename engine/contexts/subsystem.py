@@ -87,6 +87,7 @@ from engine.contexts.learning import Command, LearningState, next_context
 from engine.contexts.network import Network, activate, load_network
 from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, TELEOP, Contexts
 from engine.contexts.rfid import ReaderModel, strength_from_distance
+from engine.settings import Settings
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import ContextCommandName
@@ -163,10 +164,6 @@ def _demos_of(learning: LearningState, goal: str) -> int:
     return sum(1 for d in learning.demonstrations if d.goal == goal)
 
 
-def _robot(state) -> str:
-    return state.settings.robot
-
-
 def _offered(state):
     """Whether some adapter offers a primitive (by its bus name)."""
     w = state.world
@@ -192,11 +189,11 @@ def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> str:
     return f"{name}({robot},{carrying.entity(thing)})" if thing else ""
 
 
-def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state, by: str = "tutor") -> list:
+def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state, robot: str, by: str = "tutor") -> list:
     """A tele-operation command: recorded in the demonstration in progress (a new action starts a
     context) and, when an adapter offers its primitive, carried out as a goal-manager goal."""
     out: list = []
-    goal = _teleop_goal(value, call, _robot(state))
+    goal = _teleop_goal(value, call, robot)
     submit = bool(goal) and _offered(state)(goal.partition("(")[0])
     if submit and value.carrying is not None:
         raise Refusal(f"I am carrying out {value.carrying.goal}; tele-operate me when I am done.")
@@ -275,17 +272,17 @@ def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) 
 
 
 def _carry_out(value: Contexts, seq: int, time_ns: int, goal: str, pending: tuple[str, ...], by: str,
-               state, out: list) -> None:
+               state, robot: str, out: list) -> None:
     """Begin carrying out a selected goal through the goal manager (see `engine.contexts.carrying`)."""
     missing = carrying.missing_primitives(_offered(state))
     if pending and missing:
         out.append(say(seq, f"I cannot carry out {goal}: nothing here offers {', '.join(missing)}.", by))
         return
-    plan = carrying.begin(semantic_network(), value.learning, goal, pending, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), _robot(state))
+    plan = carrying.begin(semantic_network(), value.learning, goal, pending, situation(value, time_ns, carrying.ATTENTION_MEMORY_NS), robot)
     _follow(value, seq, plan, by, out)
 
 
-def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: str, state) -> list:
+def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: str, state, robot: str) -> list:
     """Explicit goal determination: only the named goal's contexts, leading satisfied ones skipped."""
     learning = value.learning
     goal = inference.goal_from_request(learning, request)
@@ -307,7 +304,7 @@ def select_explicit(value: Contexts, seq: int, time_ns: int, request: str, by: s
     if running is not None:  # another goal's context is to run now: the running step is cut short first
         out.extend(_preempt(seq, running, "other_goal", next_goal=goal))
     else:
-        _carry_out(value, seq, time_ns, goal, pending, by, state, out)
+        _carry_out(value, seq, time_ns, goal, pending, by, state, robot, out)
     return out
 
 
@@ -351,7 +348,7 @@ def _priming(args: tuple[str, ...]) -> tuple[tuple[str, ...], float]:
     return args, strength
 
 
-def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state,
+def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, ...], by: str, state, robot: str,
                     strength: float = 1.0) -> list:
     """Implicit goal determination after priming (`strength` of the things shown): the goal of the
     most activated context."""
@@ -373,7 +370,7 @@ def select_implicit(value: Contexts, seq: int, time_ns: int, nodes: tuple[str, .
     skipped = tuple(c for c in contexts if c not in pending)
     out = [events.GoalSelected(cause=seq, goal=sel.goal, explicit=False, by=by, contexts=contexts, pending=pending,
                                skipped=skipped, scores=scores, network=network, names=names)]
-    _carry_out(value, seq, time_ns, sel.goal, pending, by, state, out)
+    _carry_out(value, seq, time_ns, sel.goal, pending, by, state, robot, out)
     return out
 
 
@@ -405,7 +402,8 @@ def _learn(value: Contexts, seq: int, by: str = "tutor") -> list:
     return out
 
 
-def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[str, ...], by: str, state) -> list:
+def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[str, ...], by: str, state,
+             robot: str) -> list:
     learning = value.learning
     if command in ("demonstrate", "begin_demonstration", "start_demonstration", "begin"):
         goal = _words(args)
@@ -426,13 +424,13 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
             raise Refusal("Which context?")
         return [events.ContextNamed(cause=seq, name=name)]
     if command in GO_WORDS:
-        return _teleop(value, seq, time_ns, _go_call(value, args), state, by)
+        return _teleop(value, seq, time_ns, _go_call(value, args), state, robot, by)
     if command in GRIP_WORDS:
         if not args:
             raise Refusal("Grip what?")
-        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=_node("_".join(args)), close=True), state, by)
+        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=_node("_".join(args)), close=True), state, robot, by)
     if command in RELEASE_WORDS:
-        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=value.holding, close=False), state, by)
+        return _teleop(value, seq, time_ns, PrimitiveCall(GRIP, obj=value.holding, close=False), state, robot, by)
     if command in ("end", "end_demonstration", "stop_demonstration", "done"):
         demo = learning.current
         if demo is None:
@@ -444,28 +442,29 @@ def _command(value: Contexts, seq: int, time_ns: int, command: str, args: tuple[
         return _learn(value, seq, by)
     if command == "prime":
         things, strength = _priming(args)
-        return select_implicit(value, seq, time_ns, tuple(sorted({_node(a) for a in things})), by, state, strength)
+        return select_implicit(value, seq, time_ns, tuple(sorted({_node(a) for a in things})), by, state, robot, strength)
     if command in ("pursue", "pursue_goal"):
-        return select_explicit(value, seq, time_ns, _words(args), by, state)
+        return select_explicit(value, seq, time_ns, _words(args), by, state, robot)
     raise Refusal(f"I do not know the tele-operation command {command!r}.")
 
 
 # --- deciders --------------------------------------------------------------------------------
-def _decide_tutor(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+def _decide_tutor(settings: Settings, state, seq: int, time_ns: int, record: inputs.Input) -> list:
     body: inputs.TutorCommand = record.body
     try:
-        return _command(state.contexts, seq, time_ns, body.command.lower(), tuple(body.args), record.source, state)
+        return _command(state.contexts, seq, time_ns, body.command.lower(), tuple(body.args), record.source, state,
+                        settings.robot)
     except ValueError as err:  # a Refusal, or a command the learning state cannot take: said, never raised
         return [say(seq, str(err), record.source)]
 
 
-def _decide_percepts(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+def _decide_percepts(settings: Settings, state, seq: int, time_ns: int, record: inputs.Input) -> list:
     """One read-out of the RFID reader: where the robot is, what it read, and the network's activation."""
     value: Contexts = state.contexts
     body: inputs.Percepts = record.body
     tags = semantic_network().tags
     tagged = sorted((o for o in body.objects if o.id in tags), key=lambda o: o.id)
-    robot_id = _robot(state)
+    robot_id = settings.robot
     robot = value.robot
     mine = [a for a in body.agents if a.id == robot_id] or sorted((a for a in body.agents if a.kind == "robot"), key=lambda a: a.id)
     if mine:
@@ -559,11 +558,11 @@ def _pursued(event: events.CommandUnderstood) -> str | None:
     return str(command.args[0]).replace("_", " ")
 
 
-def _decide_understood(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+def _decide_understood(settings: Settings, state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     request = _pursued(event)
     if request is None:
         return []
-    return select_explicit(state.contexts, seq, time_ns, request, event.speaker, state)
+    return select_explicit(state.contexts, seq, time_ns, request, event.speaker, state, settings.robot)
 
 
 def _who(value: Contexts) -> str:
@@ -571,7 +570,7 @@ def _who(value: Contexts) -> str:
     return sel.by if sel is not None else ""
 
 
-def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
+def _decide_goal_ended(settings: Settings, state, seq: int, time_ns: int, event) -> list:
     """A goal-manager goal ended: a tele-operation's (a failure is said), or the carrying out's next step."""
     value: Contexts = state.contexts
     ok = isinstance(event, events.GoalSucceeded)
@@ -590,9 +589,9 @@ def _decide_goal_ended(state, seq: int, time_ns: int, event) -> list:
         return []
     now = situation(value, time_ns, carrying.ATTENTION_MEMORY_NS)
     if ok:
-        plan = carrying.on_succeeded(semantic_network(), value.learning, c, now, _robot(state))
+        plan = carrying.on_succeeded(semantic_network(), value.learning, c, now, settings.robot)
     elif event.code == "cancelled" and _preempting(value, c.goal_id):
-        plan = _after_preemption(value, c, now, _robot(state))
+        plan = _after_preemption(value, c, now, settings.robot)
     else:
         plan = carrying.on_failed(c, event.reason)
     out = []
@@ -632,10 +631,10 @@ def _mentions_holding(event: events.FactsChanged) -> bool:
     return any(f.startswith("holding(") for f in event.added) or any(f.startswith("holding(") for f in event.removed)
 
 
-def _decide_facts(state, seq: int, time_ns: int, event: events.FactsChanged) -> list:
+def _decide_facts(settings: Settings, state, seq: int, time_ns: int, event: events.FactsChanged) -> list:
     """What the simulation observed of the gripper: holding(<robot>, X) added or removed."""
     value: Contexts = state.contexts
-    robot = _robot(state)
+    robot = settings.robot
     holding = value.holding
     for fact in event.removed:  # things the network does not know (a knife on a table) are not its business
         thing = _held(fact, robot)
@@ -648,18 +647,21 @@ def _decide_facts(state, seq: int, time_ns: int, event: events.FactsChanged) -> 
     return [] if holding == value.holding else [events.HoldingBelieved(cause=seq, holding=holding)]
 
 
-DECIDERS = {
-    inputs.TutorCommand: _decide_tutor,
-    inputs.Percepts: _decide_percepts,
-    events.CommandUnderstood: _decide_understood,
-    events.GoalSucceeded: _decide_goal_ended,
-    events.GoalFailed: _decide_goal_ended,
-    events.FactsChanged: _decide_facts,
-}
 DECIDES_WHEN = {
     inputs.Percepts: _from_reader,
     events.FactsChanged: _mentions_holding,
 }
 
 
-SUBSYSTEM = dataclasses.replace(PROJECTION, deciders=DECIDERS, decides_when=DECIDES_WHEN, commands=get_args(ContextCommandName))
+def subsystem(settings: Settings) -> fold.Subsystem:
+    """The contexts' projection with its deciders, which act as `settings.robot`."""
+    deciders = {
+        inputs.TutorCommand: _decide_tutor,
+        inputs.Percepts: _decide_percepts,
+        events.CommandUnderstood: _decide_understood,
+        events.GoalSucceeded: _decide_goal_ended,
+        events.GoalFailed: _decide_goal_ended,
+        events.FactsChanged: _decide_facts,
+    }
+    return dataclasses.replace(PROJECTION, deciders={t: functools.partial(fn, settings) for t, fn in deciders.items()},
+                               decides_when=DECIDES_WHEN, commands=get_args(ContextCommandName))

@@ -8,9 +8,11 @@ memory (`engine.dialogue.memory`): what was said, what the robot did, what it wa
 
 from __future__ import annotations
 
-from engine import world
+import functools
+
 from engine.dialogue import answers, memory, world_answers
 from engine.fold import Subsystem
+from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -24,9 +26,9 @@ def _is_question(event: events.CommandUnderstood) -> bool:
     return event.act == "QUESTION" or event.command.name == world_answers.CLAIM
 
 
-def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+def _answer(settings: Settings, state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     view = answers.View(state.world, state.goals, state.language, event.speaker,
-                        state.settings.robot, state.settings.robot_name, state.dialogue, time_ns)
+                        settings.robot, settings.robot_name, state.dialogue, time_ns)
     if event.act == "STATEMENT":
         return world_answers.claim_judged(view, seq, str(event.command))
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught
@@ -34,6 +36,9 @@ def _answer(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> l
     return [say(seq, answers.answer(str(event.command), view), event.speaker)]
 
 
-SUBSYSTEM = Subsystem(name=NAME, initial=memory.initial, folds=memory.FOLDS, deciders={events.CommandUnderstood: _answer},
-                      decides_when={events.CommandUnderstood: _is_question},
-                      commands=answers.QUESTIONS + (world_answers.CLAIM,), state_view=memory.state_view)
+def subsystem(settings: Settings) -> Subsystem:
+    """The dialogue's memory with its decider, which answers as `settings.robot` named `settings.robot_name`."""
+    return Subsystem(name=NAME, initial=memory.initial, folds=memory.FOLDS,
+                     deciders={events.CommandUnderstood: functools.partial(_answer, settings)},
+                     decides_when={events.CommandUnderstood: _is_question},
+                     commands=answers.QUESTIONS + (world_answers.CLAIM,), state_view=memory.state_view)

@@ -11,6 +11,7 @@ decision, as `goal_progressed`.
 
 from __future__ import annotations
 
+import functools
 from typing import Callable, get_args
 
 import msgspec
@@ -22,6 +23,7 @@ from engine.goals import conditions, descriptions, interpreter, learning, phrase
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
 from engine.goals.scripts import Script, Step, node_text, parse_script, to_text
+from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
@@ -35,9 +37,8 @@ DROPPED = "not done: a command before it in the same utterance failed"  # the re
 
 
 # --- the context the interpreter reads -----------------------------------------------------
-def _context(state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) -> Context:
+def _context(settings: Settings, state, goals: Goals, time_ns: int, new_groundings: dict[str, str]) -> Context:
     w: world.World = state.world
-    settings = state.settings
     robot = settings.robot
     refs = state.language.refs  # the discourse memory: what each reference id is bound to and was said as
     known = refs.groundings()
@@ -160,8 +161,9 @@ class _Decision:
     out: journaled whole at the end, as `goal_progressed`, when they changed. References the
     interpreter grounds on the way (`new_groundings`) are journaled before everything else."""
 
-    def __init__(self, state, seq: int, time_ns: int) -> None:
+    def __init__(self, settings: Settings, state, seq: int, time_ns: int) -> None:
         goals: Goals = state.goals
+        self.settings = settings
         self.seq = seq
         self._emitter = fold.Emitter.deciding(state, NAME, projection.FOLDS, time_ns)
         self._before = (goals.active, goals.queued, goals.next_request)
@@ -227,7 +229,7 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
     words_known = {**refs.groundings(), **decision.goals.groundings, **decision.new_groundings}
     candidates = _candidates(w, words_known, refs.descriptions(), value)
     question = _which_question(w, words, candidates)
-    asked = Predicate("INSTRUCT", (atom(active.by), atom(_robot(state)), Predicate(ANSWER_STEP, (Variable("X9"),))))
+    asked = Predicate("INSTRUCT", (atom(active.by), atom(decision.settings.robot), Predicate(ANSWER_STEP, (Variable("X9"),))))
     pending = Pending(semantics=asked, speaker=active.by, variable="X9", properties=words, candidates=candidates)
     said = descriptions.phrase(value) if descriptions.is_description(value) else " ".join(words)
     decision.emit(events.ReferencesResolved(
@@ -235,10 +237,6 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
         reason=f"{len(candidates)} things match '{said}' in a step of {phrases.verb(active.stack[0].name)}",
         memory=msgspec.structs.replace(refs, percepts=(), pending=pending)))
     decision.emit(say(decision.seq, question, active.by))
-
-
-def _robot(state) -> str:
-    return state.settings.robot
 
 
 def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str = "") -> None:
@@ -251,7 +249,7 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
     if taught is not None and not taught.done:
         _taught_not_done(decision, state, goal_id, record, taught)
         return
-    ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
+    ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
     stopped = decision.goals.stopped
     if purpose == CONTINUE and stopped is not None and stopped.goal == record.goal and stopped.stack:
         step = interpreter.resume(decision.seq, ctx, goal_id, stopped, decision.next_request)
@@ -279,9 +277,9 @@ def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecor
     _end_goal(decision, goal_id)
 
 
-def _agents(state) -> frozenset[str]:
+def _agents(state, robot: str) -> frozenset[str]:
     w: world.World = state.world
-    return frozenset(w.agents) | {state.settings.robot}
+    return frozenset(w.agents) | {robot}
 
 
 def _params_of(decision: _Decision, state, name: str) -> tuple[str, ...]:
@@ -314,7 +312,7 @@ def _learn_from(decision: _Decision, state, goal_id: int) -> None:
 def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str, ...]) -> None:
     top = decision.goals.learning[-1]
     params = _params_of(decision, state, name)
-    new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state),
+    new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state, decision.settings.robot),
                                                constant=_written_constant(state, decision.goals))
     decision.emit(events.StepLearned(
         cause=decision.seq, name=top.name, step=step.text(), args=new_top.arg_names, bindings=dict(new_top.names),
@@ -327,7 +325,7 @@ def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose,
     """A step taught under a condition (a goal to reach, an 'if'): generalised as a step is, then
     put under its condition, written with the same names (engine/goals/learning.py)."""
     top = decision.goals.learning[-1]
-    agents, constant = _agents(state), _written_constant(state, decision.goals)
+    agents, constant = _agents(state, decision.settings.robot), _written_constant(state, decision.goals)
     stepped, step, _ = learning.generalise(top, actor, name, args, _params_of(decision, state, name), agents,
                                            constant=constant)
     condition = parse_term(purpose.condition)
@@ -392,15 +390,15 @@ def _end_goal(decision: _Decision, goal_id: int, failed: str = "") -> None:
 
 
 # --- deciders -------------------------------------------------------------------------------
-def _decide_submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
+def _decide_submitted(settings: Settings, state, seq: int, time_ns: int, event: events.GoalSubmitted) -> list:
     """Start the goal (its record is already folded), or queue it behind the running one."""
     goals: Goals = state.goals
-    decision = _Decision(state, seq, time_ns)
+    decision = _Decision(settings, state, seq, time_ns)
     if projection.an_earlier_one_failed(goals, seq):
         _drop(decision, seq)
     elif interpreter.asked_about(goals.active) and not goals.queued and event.by == goals.active.by:
         # asked something else instead of answering which object: the question is dropped with its goal
-        ctx = _context(state, goals, time_ns, decision.new_groundings)
+        ctx = _context(decision.settings, state, goals, time_ns, decision.new_groundings)
         _apply_step(decision, interpreter.dropped(seq, ctx, goals.active, goals.next_request), state, time_ns)
         _start(decision, state, time_ns, seq)
     elif goals.active is not None or goals.queued:
@@ -413,12 +411,12 @@ def _decide_submitted(state, seq: int, time_ns: int, event: events.GoalSubmitted
 def _while_active(handler: Callable) -> Callable:
     """A decider that only matters while a goal runs; it gets the goal and a context."""
 
-    def decide(state, seq: int, time_ns: int, record) -> list:
+    def decide(settings: Settings, state, seq: int, time_ns: int, record) -> list:
         goals: Goals = state.goals
         if goals.active is None:
             return []
-        decision = _Decision(state, seq, time_ns)
-        ctx = _context(state, goals, _now(state, time_ns), decision.new_groundings)
+        decision = _Decision(settings, state, seq, time_ns)
+        ctx = _context(decision.settings, state, goals, _now(state, time_ns), decision.new_groundings)
         step = handler(seq, ctx, goals.active, record, goals.next_request)
         if step is None:
             return []
@@ -460,7 +458,7 @@ def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> li
 
 
 # --- a goal cut short by the subsystem that submitted it (seed 001's contexts pre-empt a step) ---
-def _decide_cancel_requested(state, seq: int, time_ns: int, event: events.GoalCancelRequested) -> list:
+def _decide_cancel_requested(settings: Settings, state, seq: int, time_ns: int, event: events.GoalCancelRequested) -> list:
     """Cancel the goal as "stop" cancels the running one (the adapter stops at its next tick, the
     goal ends as cancelled), or drop it from the queue; a goal that has ended is left be. The
     journal says who cut it short and why (the request's requester and reason), not that the
@@ -469,10 +467,10 @@ def _decide_cancel_requested(state, seq: int, time_ns: int, event: events.GoalCa
     record = goals.records.get(str(event.goal_id))
     if record is None or record.status != "active":
         return []
-    decision = _Decision(state, seq, time_ns)
+    decision = _Decision(settings, state, seq, time_ns)
     if goals.active is not None and goals.active.goal_id == event.goal_id:
         now = _now(state, time_ns)
-        ctx = _context(state, goals, now, decision.new_groundings)
+        ctx = _context(decision.settings, state, goals, now, decision.new_groundings)
         step = interpreter.cut_short(seq, ctx, goals.active, goals.next_request, event.requester, event.reason)
         _apply_step(decision, step, state, now)
     elif event.goal_id in goals.queued:
@@ -492,8 +490,8 @@ def _ours(event: events.CommandUnderstood) -> bool:
     return event.command.name in COMMANDS
 
 
-def _decide_command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
-    decision = _Decision(state, seq, time_ns)
+def _decide_command(settings: Settings, state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+    decision = _Decision(settings, state, seq, time_ns)
     command = event.command
     handler = _COMMAND_HANDLERS[command.name]
     argument = ",".join(str(a) for a in command.args)
@@ -517,7 +515,7 @@ def _stop(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = ""
     decision.queued = ()
     if active is not None:
         decision.emit(events.GoalStopped(cause=decision.seq, goal_id=active.goal_id, active=active))
-        ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
+        ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
         _apply_step(decision, interpreter.cancel(decision.seq, ctx, active, decision.next_request), state, time_ns)
     else:
         _say(decision, speaker, phrases.stopped(str, "", ()))
@@ -559,7 +557,7 @@ def _undo(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = ""
     new_top = learning.without_last_step(top)
     node = top.steps[-1]
     decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=node_text(node), names=new_top.names))
-    ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
+    ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
     step = learning.first_step(node)
     shown = Step(actor=step.actor, name=step.name, args=tuple(top.value_of(a) or a for a in step.args))
     _say(decision, speaker, phrases.step_undone(shown, top.name, ctx.describe))
@@ -626,7 +624,7 @@ def _answer_step(decision: _Decision, state, time_ns: int, speaker: str, ref: st
     if not interpreter.asked_about(active) or not ref:
         _say(decision, speaker, generate.nothing_asked())
         return
-    ctx = _context(state, decision.goals, time_ns, decision.new_groundings)
+    ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
     _apply_step(decision, interpreter.answered(decision.seq, ctx, active, ref, decision.next_request), state, time_ns)
 
 
@@ -662,19 +660,23 @@ def _admit_observation(goals: Goals, record: inputs.Input) -> str | None:
     return None
 
 
-DECIDERS = {
-    events.GoalSubmitted: _decide_submitted,
-    inputs.ActionResult: _decide_action_result,
-    inputs.ObservationResult: _decide_observation,
-    inputs.Tick: _decide_tick,
-    inputs.AdapterLeft: _decide_left,
-    inputs.Knowledge: _decide_knowledge,
-    events.CommandUnderstood: _decide_command,
-    events.GoalCancelRequested: _decide_cancel_requested,
-}
 ADMIT = {inputs.ActionResult: _admit_action_result, inputs.ObservationResult: _admit_observation}
 
 
-SUBSYSTEM = Subsystem(name=NAME, initial=projection.initial, folds=projection.FOLDS, deciders=DECIDERS,
-                      decides_when={events.CommandUnderstood: _ours}, commands=COMMANDS, admit=ADMIT,
-                      busy=projection.busy, running=projection.running, state_view=projection.state_view)
+def subsystem(settings: Settings) -> Subsystem:
+    """The goal manager: its projection and deciders, which act as `settings.robot` and wait on
+    actions and observations as long as `settings` says."""
+    with_settings = {
+        events.GoalSubmitted: _decide_submitted,
+        inputs.ActionResult: _decide_action_result,
+        inputs.ObservationResult: _decide_observation,
+        inputs.Tick: _decide_tick,
+        inputs.AdapterLeft: _decide_left,
+        events.CommandUnderstood: _decide_command,
+        events.GoalCancelRequested: _decide_cancel_requested,
+    }
+    deciders = {t: functools.partial(fn, settings) for t, fn in with_settings.items()}
+    deciders[inputs.Knowledge] = _decide_knowledge
+    return Subsystem(name=NAME, initial=projection.initial, folds=projection.FOLDS, deciders=deciders,
+                     decides_when={events.CommandUnderstood: _ours}, commands=COMMANDS, admit=ADMIT,
+                     busy=projection.busy, running=projection.running, state_view=projection.state_view)

@@ -41,12 +41,14 @@ clarifications (the teacher demonstrates again instead); pointing and speech sta
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from typing import Callable, get_args
 
 from common.term_syntax import try_parse_term
-from engine import language, world
+from engine import fold, language, world
 from engine.goals import descriptions
+from engine.settings import Settings
 from engine.tasks.projection import NAME, PROJECTION, Tasks
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
@@ -127,14 +129,14 @@ def _point3(p) -> tuple[float, float, float]:
 class _Turn:
     """A command being decided: the state before it, and the events that follow from it."""
 
-    def __init__(self, tasks: Tasks, seq: int, event: events.CommandUnderstood, state, args: tuple) -> None:
+    def __init__(self, tasks: Tasks, seq: int, event: events.CommandUnderstood, state, args: tuple,
+                 settings: Settings) -> None:
         self.tasks = tasks
         self.seq = seq
         self.state = state
         self.speaker = event.speaker
         self.command = event.command
         self.args = args
-        settings = state.settings
         self.robot = settings.robot
         self.transparent = settings.transparent
         self.models = relations.alphabet(settings.relations)
@@ -416,11 +418,11 @@ COMMAND_NAMES = get_args(TaskCommandName)  # routed here by the registry, each t
 
 
 # --- decider -----------------------------------------------------------------------------
-def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
+def _command(settings: Settings, state, seq: int, time_ns: int, event: events.CommandUnderstood) -> list:
     """Decide a dialogue command: the transition's events, speech, body goals, and the learner after it."""
     name, args = event.command.name, event.command.args
     tasks: Tasks = state.tasks
-    turn = _Turn(tasks, seq, event, state, args)
+    turn = _Turn(tasks, seq, event, state, args, settings)
     ls = tasks.learning
     pointed = tasks.pointed
     try:
@@ -445,7 +447,8 @@ def _command(state, seq: int, time_ns: int, event: events.CommandUnderstood) -> 
     return turn.out
 
 
-DECIDERS = {events.CommandUnderstood: _command}
-
-
-SUBSYSTEM = dataclasses.replace(PROJECTION, deciders=DECIDERS, commands=COMMAND_NAMES)
+def subsystem(settings: Settings) -> fold.Subsystem:
+    """The task learner's projection with its decider, which acts as `settings.robot`, shows what it
+    learned when `settings.transparent`, and learns with the relation alphabet `settings.relations`."""
+    return dataclasses.replace(PROJECTION, deciders={events.CommandUnderstood: functools.partial(_command, settings)},
+                               commands=COMMAND_NAMES)

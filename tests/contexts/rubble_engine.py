@@ -24,8 +24,8 @@ def contexts_in_engine() -> Iterator[None]:
     """The contexts subsystem in the default list (it is, in `engine.subsystems`; kept for older trees)."""
     with pytest.MonkeyPatch.context() as mp:
         default = subsystems.default_subsystems
-        if contexts.SUBSYSTEM not in default():
-            mp.setattr(subsystems, "default_subsystems", lambda: default() + [contexts.SUBSYSTEM])
+        if all(sub.name != contexts.NAME for sub in default(Settings())):
+            mp.setattr(subsystems, "default_subsystems", lambda settings: default(settings) + [contexts.subsystem(settings)])
         yield
 
 

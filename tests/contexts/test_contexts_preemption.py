@@ -21,6 +21,9 @@ from schemas import events, inputs
 from schemas.contexts import Carrying
 
 from tests.contexts.test_contexts_seed_protocol import _read_out, _state
+from engine.settings import Settings
+
+DECIDERS = contexts.subsystem(Settings()).deciders  # as the engine's, acting as "self"
 
 FIND = ("Find Human", "Get Rubble", "Move Rubble")
 TICK = 200_000_000  # the reader reads every 0.2 s
@@ -43,14 +46,14 @@ def _fold_all(value, seq, time_ns, out):
 
 
 def _read(value, seq, time_ns, robot, seen):
-    out = contexts.DECIDERS[inputs.Percepts](_state(value), seq, time_ns, _read_out(seq, time_ns, robot, seen))
+    out = DECIDERS[inputs.Percepts](_state(value), seq, time_ns, _read_out(seq, time_ns, robot, seen))
     return out, _fold_all(value, seq, time_ns, out)
 
 
 def _cancelled(value, seq, time_ns, goal_id):
     event = events.GoalFailed(cause=seq - 1, goal_id=goal_id, reason="I stopped.", code="cancelled")
     value = _fold_all(value, seq - 1, time_ns, [event])
-    out = contexts.DECIDERS[events.GoalFailed](_state(value), seq, time_ns, event)
+    out = DECIDERS[events.GoalFailed](_state(value), seq, time_ns, event)
     return out, _fold_all(value, seq, time_ns, out)
 
 
@@ -151,7 +154,7 @@ def test_a_stop_from_the_teacher_still_ends_the_goal(learned):
 def _pursue(value, seq, time_ns, goal):
     record = inputs.Input(source="tutor", input_id=seq, time_ns=time_ns,
                           body=inputs.TutorCommand(command="pursue", args=(goal.replace(" ", "_"),)))
-    out = contexts.DECIDERS[inputs.TutorCommand](_state(value), seq, time_ns, record)
+    out = DECIDERS[inputs.TutorCommand](_state(value), seq, time_ns, record)
     return out, _fold_all(value, seq, time_ns, out)
 
 

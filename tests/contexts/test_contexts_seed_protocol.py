@@ -25,6 +25,9 @@ from schemas import events, inputs
 from schemas.contexts import Carrying
 
 from tests.contexts.rubble_engine import GOAL_WORDS
+from engine.settings import Settings
+
+DECIDERS = contexts.subsystem(Settings()).deciders  # as the engine's, acting as "self"
 
 
 @pytest.fixture(scope="module")
@@ -165,7 +168,7 @@ def _state(value):
     from engine.settings import Settings
 
     caps = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
-    state = fold.state_type([world.SUBSYSTEM, contexts.SUBSYSTEM])
+    state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])
     return state(contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: caps}), settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
 
 
@@ -180,7 +183,7 @@ def _read_out(seq: int, time_ns: int, robot: tuple[float, float], seen: dict[str
 
 
 def _decide_and_fold(value, seq, time_ns, record):
-    out = contexts.DECIDERS[inputs.Percepts](_state(value), seq, time_ns, record)
+    out = DECIDERS[inputs.Percepts](_state(value), seq, time_ns, record)
     for k, event in enumerate(out, start=seq + 1):
         fn = contexts_view.FOLDS.get(type(event))
         value = value if fn is None else fn(value, k, time_ns, event)
@@ -232,7 +235,7 @@ def test_explicit_request_through_the_engine_skips_find_human_next_to_a_person(l
     _, value = _decide_and_fold(value, 1, 200_000_000, _read_out(1, 200_000_000, (0.0, 0.0), {"Mary": (0.8, 0.0)}))
     record = inputs.Input(source="tutor", input_id=1, time_ns=400_000_000,
                           body=inputs.TutorCommand(command="pursue", args=(GOAL_WORDS,)))
-    out = contexts.DECIDERS[inputs.TutorCommand](_state(value), 5, 400_000_000, record)
+    out = DECIDERS[inputs.TutorCommand](_state(value), 5, 400_000_000, record)
     selected = out[0]
     assert isinstance(selected, events.GoalSelected) and selected.skipped == ("Find Human",)
     assert selected.pending == ("Get Rubble", "Move Rubble")

@@ -20,6 +20,9 @@ from replay.reader import read_journal
 from schemas import events, inputs
 
 from tests.contexts.rubble_engine import GOAL_WORDS, contexts_in_engine, new_engine, record_session, setups, teach
+from engine.settings import Settings
+
+DECIDERS = contexts.subsystem(Settings()).deciders  # as the engine's, acting as "self"
 
 
 @pytest.fixture(scope="module")
@@ -174,14 +177,14 @@ def _state(value=None, offered: bool = True):
     adapters = {}
     if offered:
         adapters[rubble_adapter.ADAPTER] = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
-    state = fold.state_type([world.SUBSYSTEM, contexts.SUBSYSTEM])
+    state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])
     return state(contexts=value if value is not None else contexts_view.initial(), world=world.World(adapters=adapters),
                  settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
 
 
 def _tutor(state, seq, time_ns, command, *args):
     record = inputs.Input(source="tutor", input_id=seq, time_ns=time_ns, body=inputs.TutorCommand(command=command, args=args))
-    return contexts.DECIDERS[inputs.TutorCommand](state, seq, time_ns, record)
+    return DECIDERS[inputs.TutorCommand](state, seq, time_ns, record)
 
 
 def _fold(value, seq, time_ns, event):
@@ -215,7 +218,7 @@ def test_tele_operation_decides_events_and_the_folds_record_them():
     failed = events.GoalFailed(cause=9, goal_id=8, reason="I could not get to John in time.")
     value = _fold(value, 10, 4_000, failed)
     assert value.teleop == ()
-    said = contexts.DECIDERS[events.GoalFailed](_state(value), 10, 4_000, failed)
+    said = DECIDERS[events.GoalFailed](_state(value), 10, 4_000, failed)
     assert said == [events.Said(cause=10, text="I could not do that: I could not get to John in time.", to="tutor")]
     # Without an adapter offering the primitive, nothing is submitted.
     out = _tutor(_state(value, offered=False), 11, 5_000, "grip", "Stone1")
@@ -233,9 +236,9 @@ def test_read_outs_activate_the_network_and_are_samples_while_a_context_is_taugh
                                                          pose=pose(1.0, 0.5)),),
                            agents=(inputs.AgentPercept(id="self", kind="robot", name="Simon", pose=pose(0.5, 0.5)),))
     record = inputs.Input(source=contexts.READER_SOURCE, input_id=1, time_ns=200_000_000, body=body)
-    assert contexts.SUBSYSTEM.decides_when[inputs.Percepts](record)
-    assert not contexts.SUBSYSTEM.decides_when[inputs.Percepts](msgspec.structs.replace(record, source="camera"))
-    (event,) = contexts.DECIDERS[inputs.Percepts](_state(value), 3, 200_000_000, record)
+    assert contexts.DECIDES_WHEN[inputs.Percepts](record)
+    assert not contexts.DECIDES_WHEN[inputs.Percepts](msgspec.structs.replace(record, source="camera"))
+    (event,) = DECIDERS[inputs.Percepts](_state(value), 3, 200_000_000, record)
     assert isinstance(event, events.NetworkActivated) and event.robot == (0.5, 0.5)
     assert [(s.node, s.x, s.y) for s in event.sightings] == [("John", 1.0, 0.5)]
     names = [contexts.semantic_network().names[i] for i in event.network.nodes]
@@ -246,8 +249,8 @@ def test_read_outs_activate_the_network_and_are_samples_while_a_context_is_taugh
 
 
 def test_holding_is_believed_only_when_it_changes():
-    decide = contexts.DECIDERS[events.FactsChanged]
-    when = contexts.SUBSYSTEM.decides_when[events.FactsChanged]
+    decide = DECIDERS[events.FactsChanged]
+    when = contexts.DECIDES_WHEN[events.FactsChanged]
     got = events.FactsChanged(cause=1, added=("holding(self,stone1)",))
     assert when(got) and not when(events.FactsChanged(cause=1, added=("at(self,john)",)))
     assert decide(_state(), 2, 0, got) == [events.HoldingBelieved(cause=2, holding="Stone1")]
@@ -274,7 +277,7 @@ def test_carrying_out_is_typed_events_and_the_goal_id_is_the_submission_seq():
     assert value.selected.goal == GOAL and value.selected.seq == 1
     assert value.carrying.step == out[3].step and value.carrying.goal_id == 7
     failed = events.GoalFailed(cause=8, goal_id=7, reason="stuck")
-    out = contexts.DECIDERS[events.GoalFailed](_state(value), 9, 20, failed)
+    out = DECIDERS[events.GoalFailed](_state(value), 9, 20, failed)
     assert out == [events.CarryingAbandoned(cause=9, goal=GOAL, context="Find Human", reason="stuck"),
                    events.CarryingUpdated(cause=9, carrying=None),
                    events.Said(cause=9, text="I could not carry out Find Human: stuck.", to="tutor")]

@@ -35,6 +35,8 @@ from schemas.contexts import Carrying
 
 from tests.contexts import variations as V
 
+DECIDERS = contexts.subsystem(Settings()).deciders  # as the engine's, acting as "self"
+
 VARIATIONS = V.variations()
 IDS = [f"seed{v.seed}-{v.fault}" for v in VARIATIONS]
 
@@ -174,11 +176,11 @@ def _asked_with_an_adapter(learning, goal: str, running: Carrying | None = None)
 
     offered = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
     value = msgspec.structs.replace(contexts_view.initial(), learning=learning, carrying=running)
-    state = fold.state_type([world.SUBSYSTEM, contexts.SUBSYSTEM])(
+    state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])(
         contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: offered}), settings=Settings(), next_seq=1)
     record = inputs.Input(source="tutor", input_id=1, time_ns=0, body=inputs.TutorCommand(command="pursue",
                                                                                         args=(V.words(goal),)))
-    return contexts.DECIDERS[inputs.TutorCommand](state, 1, 0, record)
+    return DECIDERS[inputs.TutorCommand](state, 1, 0, record)
 
 
 @pytest.mark.parametrize("v", _by_variation("cut_short"), ids=lambda v: f"seed{v.seed}")

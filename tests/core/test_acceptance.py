@@ -24,7 +24,7 @@ THING = inputs.ObjectPercept("knife", "knife", "silver", (0.2, 0.02, 0.02), (0.4
 def core_engine(full: bool = False) -> Engine:
     """An engine of the subsystems acceptance rests on, intake (the rule) and world (percepts),
     or (`full`) of them all, where a decider looks at some percepts (so they are not folded later)."""
-    chosen = subsystems.default_subsystems() if full else [intake.SUBSYSTEM, world.SUBSYSTEM]
+    chosen = subsystems.default_subsystems(SETTINGS) if full else [intake.SUBSYSTEM, world.SUBSYSTEM]
     return Engine(fold.Registry(chosen, SETTINGS), MemoryJournal(), SETTINGS)
 
 

@@ -99,7 +99,7 @@ def test_the_journal_folds_to_the_live_state_in_one_pass_and_one_by_one(session)
 def test_inputs_fold_only_into_the_projections_of_outside_facts():
     from engine import subsystems
 
-    for sub in subsystems.default_subsystems():
+    for sub in subsystems.default_subsystems(Settings()):
         folded_inputs = [t.__name__ for t in sub.folds if t in inputs.InputBody.__args__]
         if sub.name not in ("intake", "world"):
             assert folded_inputs == [], f"{sub.name} folds inputs {folded_inputs}"

@@ -88,9 +88,10 @@ def test_a_place_said_when_nothing_was_asked_is_answered_so():
 
 # --- "Forget that." while teaching an action ---------------------------------------------------
 def _tasks_before_the_goal_manager() -> list:
-    default = subsystems.default_subsystems()
+    default = subsystems.default_subsystems(Settings())
     order = [s for s in default if s.name != tasks.NAME]
-    order.insert(order.index(next(s for s in order if s is manager.SUBSYSTEM)), tasks.SUBSYSTEM)
+    order.insert(order.index(next(s for s in order if s.name == manager.NAME)),
+                 next(s for s in default if s.name == tasks.NAME))
     return order
 
 
@@ -99,7 +100,7 @@ def _tasks_before_the_goal_manager() -> list:
 def test_forget_that_while_teaching_takes_back_the_last_step_in_either_order(monkeypatch, order, words):
     if order == "tasks first":
         reordered = _tasks_before_the_goal_manager()
-        monkeypatch.setattr(subsystems, "default_subsystems", lambda: reordered)
+        monkeypatch.setattr(subsystems, "default_subsystems", lambda settings: reordered)
     table = Table.after("I will teach you how to wave the knife.", "Grab the knife.", "Move it up.")
     mark = len(table.journal.entries)
     table.line(words)

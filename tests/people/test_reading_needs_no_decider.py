@@ -81,9 +81,9 @@ def no_deciders(monkeypatch):
 
     built = subsystems.default_subsystems
 
-    def without_deciders():
+    def without_deciders(settings):
         return [dataclasses.replace(sub, deciders={t: refusing(f"{sub.name} decider for {t.__name__}") for t in sub.deciders})
-                for sub in built()]
+                for sub in built(settings)]
 
     monkeypatch.setattr(subsystems, "default_subsystems", without_deciders)
     for method in ("accept", "accept_input", "accept_batch", "replay_entry"):

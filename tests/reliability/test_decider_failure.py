@@ -20,7 +20,7 @@ def _fails_on_boom(state, seq, time_ns, record) -> list:
 
 def engine() -> Engine:
     broken = fold.Subsystem(name="broken", initial=lambda: None, deciders={inputs.Utterance: _fails_on_boom})
-    return Engine(subsystems.build(SETTINGS, subsystems.default_subsystems() + [broken]), MemoryJournal(), SETTINGS)
+    return Engine(subsystems.build(SETTINGS, subsystems.default_subsystems(SETTINGS) + [broken]), MemoryJournal(), SETTINGS)
 
 
 def say(input_id: int, text: str) -> tuple[str, bytes]:

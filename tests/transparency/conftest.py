@@ -10,10 +10,11 @@ import pytest
 
 
 @pytest.fixture
-def tasks_registered() -> list:
+def tasks_registered():
+    """The engine's subsystems as a function of the settings (`engine.subsystems.default_subsystems`)."""
     from engine import subsystems
 
-    return subsystems.default_subsystems()
+    return subsystems.default_subsystems
 
 
 @pytest.fixture

@@ -7,7 +7,7 @@ the same here as in a `teachbus session` script, without the world adapter's tic
 
 from __future__ import annotations
 
-from typing import Iterable, NamedTuple
+from typing import Callable, Iterable, NamedTuple
 
 from adapters.session_script import parse_script
 from engine import fold
@@ -41,8 +41,10 @@ def scene_objects(scene_name: str) -> list[TableObject]:
 class TableSession:
     """One engine, one table; `say` and `move` return the records the engine decided."""
 
-    def __init__(self, chosen: list, objects: Iterable[TableObject], settings: Settings = Settings()) -> None:
-        self.engine = Engine(fold.Registry(chosen, settings), MemoryJournal(), settings)
+    def __init__(self, chosen: Callable[[Settings], list], objects: Iterable[TableObject],
+                 settings: Settings = Settings()) -> None:
+        """`chosen`: the engine's subsystems, given the settings (as `engine.subsystems.default_subsystems`)."""
+        self.engine = Engine(fold.Registry(chosen(settings), settings), MemoryJournal(), settings)
         self.objects = {o.id: o for o in sorted(objects)}
         self.positions = {oid: o.position for oid, o in self.objects.items()}
         self.ids = {"sim": 0, "teacher": 0}

@@ -34,7 +34,7 @@ CORPUS = tomllib.loads((Path(__file__).parent / "clarification_corpus.toml").rea
 TEACHING = CORPUS["teaching"]
 SPEC = task_world.load_task(TEACHING["task"])
 MODELS = relations.load_models()
-CHOSEN = subsystems.default_subsystems()
+CHOSEN = subsystems.default_subsystems
 
 
 def _generated(answer: dict, index: int) -> list[str]:

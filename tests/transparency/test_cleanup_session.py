@@ -116,7 +116,7 @@ def test_cleanup_session_tasks_value_is_the_fold_of_the_journal(tmp_path, tasks_
     updates = _changes(read.entries, events.TaskLearnerUpdated)
     assert updates and updates[-1].learning == live.learning
     forbid_task_learner()
-    registry = fold.Registry([tasks.SUBSYSTEM], app.settings_from_metadata(read.metadata))
+    registry = fold.Registry([tasks.PROJECTION], app.settings_from_metadata(read.metadata))
     folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
     assert folded[tasks.NAME] == live
     assert app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)[tasks.NAME] == live

@@ -27,7 +27,7 @@ class NonTransparent(Settings, frozen=True):
 class _Session(TableSession):
     """The clean-up task's table as its task file lays it out."""
 
-    def __init__(self, chosen: list, settings: Settings = Settings()) -> None:
+    def __init__(self, chosen, settings: Settings = Settings()) -> None:
         super().__init__(chosen, task_objects(SPEC), settings)
 
 
@@ -242,7 +242,7 @@ class _Direct:
     def __init__(self, settings: Settings = Settings()) -> None:
         from engine import intake, world
 
-        self.registry = fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM, tasks.SUBSYSTEM], settings)
+        self.registry = fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM, tasks.subsystem(settings)], settings)
         self.state = self.registry.initial()
         self.seq = 0
         self.records: list = []
@@ -376,7 +376,7 @@ def test_the_tasks_value_folds_from_the_events_alone(forbid_task_learner):
     # The records as a journal holds them (JSON and back), folded by the tasks subsystem only.
     records = [(seq, t, codec.decode_event(codec.encode(r))) for seq, t, r in d.records if isinstance(r, events.Base)]
     forbid_task_learner()
-    registry = fold.Registry([tasks.SUBSYSTEM])
+    registry = fold.Registry([tasks.PROJECTION])
     folded = registry.fold(registry.initial(), records)[tasks.NAME]
     assert folded == live
     one_by_one = registry.initial()
@@ -409,7 +409,7 @@ def test_floats_an_event_cannot_carry_are_guarded(monkeypatch):
 
 
 def test_the_subsystem_is_declared():
-    sub = tasks.SUBSYSTEM
+    sub = tasks.subsystem(Settings())
     assert sub.name == tasks.NAME and sub.commands == tasks.COMMAND_NAMES
     assert set(sub.folds) == {events.TaskLearnerUpdated} and set(sub.deciders) == {events.CommandUnderstood}
     assert sub.initial() == task_view.Tasks() and sub.state_view is task_view.state_view
@@ -433,7 +433,7 @@ def test_a_teaching_session_s_tasks_value_is_the_fold_of_its_journal(tasks_regis
     entries = [(e.seq, e.time_ns, codec.decode_event(e.data) if isinstance(e.record, events.Base) else e.record)
                for e in s.engine.journal.entries]
     forbid_task_learner()
-    registry = fold.Registry([tasks.SUBSYSTEM])
+    registry = fold.Registry([tasks.PROJECTION])
     assert registry.fold(registry.initial(), entries)[tasks.NAME] == live
 
 
