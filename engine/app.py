@@ -60,9 +60,10 @@ def resumed_engine(settings: Settings, journal: Journal, entries: list[Entry]) -
     return Engine(registry, journal, settings, state=state, next_seq=next_seq)
 
 
-def fold_entries(settings: Settings, entries: list[Entry], upto: int | None = None):
-    """The projections after `entries` (up to seq `upto`): folded, no decider built or run."""
-    registry = subsystems.reading(settings)
+def fold_entries(entries: list[Entry], upto: int | None = None):
+    """The projections after `entries` (up to seq `upto`): folded, no decider built or run (and no
+    settings needed: they are the deciders')."""
+    registry = subsystems.reading()
     chosen = entries if upto is None else (e for e in entries if e.seq <= upto)
     return registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in chosen))
 

@@ -30,8 +30,8 @@ Inputs fold only into the projections of outside facts (intake, world); every ot
 subsystem folds events.
 
 The state is a frozen `State` Struct with one typed field per subsystem (the engine's is
-`engine.state.State`; any other registry's is made from its subsystems, `state_type`), the
-engine's `settings` (read-only: the robot's id and name, the timeouts) and `next_seq`: `evolve`
+`engine.state.State`; any other registry's is made from its subsystems, `state_type`) and
+`next_seq`: `evolve`
 returns a new state and never changes the old one, so a state taken at any sequence number is
 a snapshot. In the state a decider gets, `next_seq` is the seq its first event will be
 journaled at (the engine stamps a decider's events one after another from there).
@@ -49,7 +49,6 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import msgspec
 
-from engine.settings import Settings
 from schemas import events, inputs
 from schemas.commands import COMMAND_NAMES
 
@@ -59,7 +58,6 @@ Record = inputs.Input | events.Base
 class State(msgspec.Struct, frozen=True, kw_only=True, gc=False):
     """What every registry's state holds besides its subsystems' values (the fields of a subclass)."""
 
-    settings: Settings = Settings()
     next_seq: int = 0  # in the state a decider gets: the seq its first event will be journaled at
 
     def __getitem__(self, name: str) -> Any:
@@ -170,11 +168,9 @@ def record_type(record: Record) -> type:
 class Registry:
     """The subsystems of one engine, with dispatch tables built once."""
 
-    def __init__(self, subsystems: Sequence[Subsystem], settings: Settings = Settings(),
-                 state: type[State] | None = None) -> None:
+    def __init__(self, subsystems: Sequence[Subsystem], state: type[State] | None = None) -> None:
         """`state`: the type of the state, with a field for each subsystem (by default made from them)."""
         self.subsystems = tuple(subsystems)
-        self.settings = settings
         self.state_type = state_type(self.subsystems) if state is None else state
         self._names = tuple(sub.name for sub in self.subsystems)
         fields = set(self.state_type.__struct_fields__) - set(State.__struct_fields__)
@@ -211,17 +207,17 @@ class Registry:
 
     # --- state -------------------------------------------------------------------------
     def initial(self) -> State:
-        return self.state_type(settings=self.settings, **{sub.name: sub.initial() for sub in self.subsystems})
+        return self.state_type(**{sub.name: sub.initial() for sub in self.subsystems})
 
     def snapshot(self, state: State) -> bytes:
-        """The subsystems' values as deterministic JSON (without settings): a value that `restore` reads."""
+        """The subsystems' values as deterministic JSON: a value that `restore` reads."""
         parts = {name: getattr(state, name) for name in self._names}
         return msgspec.json.encode(parts, order="deterministic")
 
     def restore(self, data: bytes) -> State:
         raw = msgspec.json.decode(data, type=dict[str, msgspec.Raw])
         parts = {sub.name: msgspec.json.decode(raw[sub.name], type=type(sub.initial())) for sub in self.subsystems}
-        return self.state_type(settings=self.settings, **parts)
+        return self.state_type(**parts)
 
     def evolve(self, state: State, seq: int, time_ns: int, record: Record) -> State:
         """Fold one record."""

@@ -1,9 +1,11 @@
 """The engine's state: one typed field per subsystem, in the order they run (`engine.subsystems`),
-with the engine's settings and, in the state a decider gets, `next_seq` (from `fold.State`).
+and, in the state a decider gets, `next_seq` (from `fold.State`).
 
-A decider reads another subsystem's value as a field (`state.goals.records`), the settings as
-`state.settings` (`state.settings.robot`: the robot's own agent id). The values are the
-projections' own types; each subsystem's folds are the only way a field changes.
+A decider reads another subsystem's value as a field (`state.goals.records`). The values are the
+projections' own types; each subsystem's folds are the only way a field changes. The settings
+(the robot's id and name, the timeouts) are no part of the state: a journal's events are its
+state, and the deciders that need the settings are given them when the engine is built
+(`engine.subsystems.default_subsystems(settings)`).
 """
 
 from __future__ import annotations

@@ -26,9 +26,10 @@ def default_subsystems(settings: Settings) -> list[fold.Subsystem]:
     from engine.goals import manager, placing
     from engine.tasks import subsystem as tasks
 
-    takers = [manager.subsystem(settings), speech.SUBSYSTEM, dialogue.subsystem(settings), tasks.subsystem(settings), contexts.subsystem(settings)]
+    takers = [manager.subsystem(settings), speech.SUBSYSTEM, dialogue.subsystem(settings), tasks.subsystem(settings),
+              contexts.subsystem(settings)]
     commands = frozenset(c for sub in takers for c in sub.commands)
-    return core_subsystems() + [language.subsystem(commands)] + takers + [placing.SUBSYSTEM]
+    return core_subsystems() + [language.subsystem(commands, settings)] + takers + [placing.SUBSYSTEM]
 
 
 def projections() -> list[fold.Subsystem]:
@@ -52,17 +53,18 @@ def projections() -> list[fold.Subsystem]:
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:
-    """The engine's registry (or one of the given subsystems, with a state made from them)."""
+    """The engine's registry, its deciders acting with `settings` (or one of the given subsystems,
+    with a state made from them)."""
     if subsystems is not None:
-        return fold.Registry(subsystems, settings)
+        return fold.Registry(subsystems)
     from engine.state import State
 
-    return fold.Registry(default_subsystems(settings), settings, State)
+    return fold.Registry(default_subsystems(settings), State)
 
 
-def reading(settings: Settings = Settings()) -> fold.Registry:
+def reading() -> fold.Registry:
     """The registry of the reading commands (`state`, `explain`, `log`, `plot`, `actions`,
     `replay` without `--check`): folds and views, no decider."""
     from engine.state import State
 
-    return fold.Registry(projections(), settings, State)
+    return fold.Registry(projections(), State)

@@ -181,17 +181,11 @@ def _streamed_fold(args: argparse.Namespace):
     entries = reading.entries(found, args.log)
     first = next(entries, None)  # read after its segment's metadata: the settings are known now
     refuse_undecodable_settings(found)
-    settings = app.settings_from_metadata(found.metadata)
     chained = itertools.chain(() if first is None else (first,), entries)
-    folded = app.fold_entries(settings, tracked_stream(chained, "replaying", force=getattr(args, "progress", False)),
+    folded = app.fold_entries(tracked_stream(chained, "replaying", force=getattr(args, "progress", False)),
                               args.at)
     check_at(found.first_seq, found.last_seq, args.at)
     refuse_undecodable_settings(found)  # those of a later segment, too
-    if app.settings_from_metadata(found.metadata) != settings:  # settings named again later (another segment)
-        from replay.reader import read_journal
-
-        read = read_journal(args.log)  # fold again, with them from the start (its damage is reported)
-        folded = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries, args.at)
     return folded, found.metadata
 
 
@@ -200,8 +194,7 @@ def replay(args: argparse.Namespace) -> int:
     from replay.check import check, describe
 
     read = _read(args.log, settings_must_decode=False)  # it lists the damage; --check fails on it
-    settings = app.settings_from_metadata(read.metadata)
-    folded = app.fold_entries(settings, tracked(read.entries, "replaying", force=getattr(args, "progress", False)))
+    folded = app.fold_entries(tracked(read.entries, "replaying", force=getattr(args, "progress", False)))
     view = views.state_json(folded)
     report = {
         "records": len(read.entries),
@@ -252,7 +245,7 @@ def _unchecked(read) -> str | None:
 
 def actions(args: argparse.Namespace) -> int:
     read = _read(args.log)
-    scripts = app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
+    scripts = app.learned_scripts(app.fold_entries(read.entries))
     text = "\n".join(scripts)
     if args.out is None:
         print(text, end="")

@@ -20,7 +20,7 @@ def load(path: Path) -> tuple[str, ...]:
     if path.suffix == ".asl":
         return tuple(to_text(s) for s in parse_scripts(path.read_text()))
     read = read_journal(path)
-    return app.learned_scripts(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
+    return app.learned_scripts(app.fold_entries(read.entries))
 
 
 def names(scripts: tuple[str, ...]) -> list[str]:

@@ -208,9 +208,9 @@ def draw_strip(moments: Sequence[tuple[int, object]], title: str = "") -> SceneP
 # --- from the journal ----------------------------------------------------------------------
 def worlds_at(entries, metadata: Mapping[str, str], seqs: Sequence[int]) -> list:
     """The `world` projection after each of `seqs` (ascending or not), folded in one pass."""
-    from engine import app, subsystems, world
+    from engine import subsystems, world
 
-    registry = subsystems.reading(app.settings_from_metadata(dict(metadata)))
+    registry = subsystems.reading()
     state = registry.initial()
     wanted = sorted(set(seqs))
     found: dict[int, object] = {}
@@ -229,7 +229,7 @@ def scene_at(entries, metadata: Mapping[str, str], at: int | None):
     from engine import app, world
     from engine.cli.reading import tracked
 
-    state = app.fold_entries(app.settings_from_metadata(dict(metadata)), tracked(entries, "folding"), at)
+    state = app.fold_entries(tracked(entries, "folding"), at)
     return state.world
 
 

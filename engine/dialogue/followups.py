@@ -19,6 +19,7 @@ import msgspec
 
 from common.term_syntax import try_parse_term
 from engine import world
+from engine.settings import Settings
 from schemas import events
 from schemas.directions import DEGREES, split_degree
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
@@ -55,7 +56,7 @@ class Move(NamedTuple):
     direction: str
 
 
-def resolve(semantics: Term, text: str, robot_name: str, state, speaker: str, refs) -> FollowUp | None:
+def resolve(semantics: Term, text: str, settings: Settings, state, speaker: str, refs) -> FollowUp | None:
     """The follow-up an utterance (its parse and its text) is, or None when it is not one.
     `refs`: the discourse memory. A question the robot asked is answered first: nothing is a
     follow-up while one is pending."""
@@ -63,15 +64,15 @@ def resolve(semantics: Term, text: str, robot_name: str, state, speaker: str, re
         return None
     content = semantics.args[2]
     if semantics.name == "INSTRUCT" and isinstance(content, Constant) and content.name == FURTHER:
-        return _repeat(state, speaker, _degree_of(_words(text, robot_name)))
+        return _repeat(state, speaker, _degree_of(_words(text, settings.robot_name)))
     if semantics.name != "REPLY":
         return None  # most utterances, a command: their words are not read again
     if isinstance(content, Constant) and content.name in _directions():
-        words = _words(text, robot_name)
-        follow = _redirect(state, speaker, refs, content.name, _degree_of(words))
+        words = _words(text, settings.robot_name)
+        follow = _redirect(state, settings.robot, speaker, refs, content.name, _degree_of(words))
         # "No, lower.", "I meant left.": the last move corrected (while teaching, its step is taken back)
         return follow._replace(way="correction") if _corrects_a_direction(words) else follow
-    if isinstance(conjuncts(content)[0], Variable) and _said_as_correction(_words(text, robot_name)):
+    if isinstance(conjuncts(content)[0], Variable) and _said_as_correction(_words(text, settings.robot_name)):
         return FollowUp("correction", as_correction(semantics))
     return None
 
@@ -122,16 +123,15 @@ def _repeat(state, speaker: str, degree: str) -> FollowUp:
     return FollowUp("repeat", _command(speaker, last.name, last.args, direction), last.goal_id)
 
 
-def _redirect(state, speaker: str, refs, direction: str, degree: str) -> FollowUp:
+def _redirect(state, robot: str, speaker: str, refs, direction: str, degree: str) -> FollowUp:
     """'Higher.', 'Now to the left.': the last move's object (else the one held) moved that way."""
     last = last_move(state, speaker)
     if last is not None:
         return FollowUp("redirect", _command(speaker, last.name, last.args, _with_degree(last.name, direction, degree)),
                         last.goal_id)
-    held = _held_reference(state, refs)
+    held = _held_reference(state, robot, refs)
     if held is None:
         return FollowUp("redirect", None, reason=NOTHING_MOVED)
-    robot = state.settings.robot
     move = DIRECTED[0]
     return FollowUp("redirect", _command(speaker, move, (Constant(robot), Constant(held)),
                                          _with_degree(move, direction, degree)))
@@ -158,9 +158,8 @@ def _last_goal(state, speaker: str) -> tuple[int, str]:
     return 0, ""
 
 
-def _held_reference(state, refs) -> str | None:
-    """The reference id of the one object the robot holds, if one names it."""
-    robot = state.settings.robot
+def _held_reference(state, robot: str, refs) -> str | None:
+    """The reference id of the one object the robot (`robot`, its id) holds, if one names it."""
     held = world.held_by(state.world, robot)
     if len(held) != 1:
         return None

@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 
 from engine.fold import Subsystem
+from engine.settings import Settings
 from engine.language.acts import (CLARIFICATIONS, DIRECTION, LEARNING_GOALS, NO, PLACE_ANSWER, PLACEMENT, SUGGESTION,
                                   TASKS, UNDO_CLARIFICATION, UNDO_STEP, YES)
 from engine.language.projection import (FOLDS, JUDGED_KEPT, NAME, PROJECTION, Language, descriptions, groundings,
@@ -27,10 +28,11 @@ __all__ = ["CLARIFICATIONS", "DIRECTION", "FOLDS", "JUDGED_KEPT", "LEARNING_GOAL
            "descriptions", "groundings", "initial", "state_view", "subsystem"]
 
 
-def subsystem(commands: frozenset[str]) -> Subsystem:
-    """The language subsystem, turning the given dialogue commands into `command_understood`
-    (the decider is imported here: reading a journal imports the package, never the decider)."""
+def subsystem(commands: frozenset[str], settings: Settings) -> Subsystem:
+    """The language subsystem, turning the given dialogue commands into `command_understood`, as
+    the robot of `settings` (the decider is imported here: reading a journal imports the package,
+    never the decider)."""
     from engine.language.decider import decider
 
-    utterance, sentences_left = decider(commands)
+    utterance, sentences_left = decider(commands, settings)
     return dataclasses.replace(PROJECTION, deciders={inputs.Utterance: utterance, events.SentencesLeft: sentences_left})

@@ -62,7 +62,7 @@ class Checks:
     def _settled_by_owner(self, refs: ReferenceState, resolution):
         """'Give me my cup' with two cups in sight: the one the person said is theirs, when one is."""
         pending = refs.pending
-        owner = ownership.possessor(self.heard.text, self.speaker, self.state.settings.robot)
+        owner = ownership.possessor(self.heard.text, self.speaker, self.settings.robot)
         if pending is None or owner is None:
             return refs, resolution
         owned = ownership.owned_candidate(self.state["dialogue"], tuple(pending.candidates), owner)

@@ -13,6 +13,7 @@ from engine.goals import placing
 from engine.language import (acts, correction_words, corrections, focused, known, lesson_steps, lessons, motion,
                              naming, places, projection, sentences)
 from engine.language.turn import Heard, Turn
+from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
@@ -26,10 +27,9 @@ def _knows(word: str) -> bool:
     return load().knows(word)
 
 
-def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
-    """The vision and agents consultants, brought up to date from the world model."""
+def _with_percepts(nlu, refs: ReferenceState, state, robot: str) -> ReferenceState:
+    """The vision and agents consultants, brought up to date from the world model (`robot`: the robot's own id)."""
     w: world.World = state.world
-    robot = state.settings.robot
     holders = {oid: ("self" if agent == robot else agent) for agent, oid in _held(w)}
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))
                for _, o in sorted(w.objects.items())]
@@ -45,8 +45,9 @@ def _with_percepts(nlu, refs: ReferenceState, state) -> ReferenceState:
     return refs
 
 
-def decider(commands: frozenset[str]):
-    """The utterance decider, knowing the dialogue commands the other subsystems take."""
+def decider(commands: frozenset[str], settings: Settings):
+    """The utterance decider, knowing the dialogue commands the other subsystems take, hearing
+    and answering as the robot of `settings` (its id and its name)."""
 
     def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
         body: inputs.Utterance = record.body
@@ -62,8 +63,8 @@ def decider(commands: frozenset[str]):
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=said[0]))
         from engine import nlu
 
-        robot_name = state.settings.robot_name
-        agents = _agent_names(state)
+        robot_name = settings.robot_name
+        agents = _agent_names(state, settings.robot)
         naming_state = state[projection.NAME].naming
         together = sentences.as_one(
             lambda s: nlu.parse(naming.spelled_out(naming_state, state[world.NAME], s), speaker, robot_name, agents),
@@ -78,15 +79,16 @@ def decider(commands: frozenset[str]):
         """One sentence's turn (`parsed`: its parse, when it was made already)."""
         from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
 
-        robot_name = state.settings.robot_name
-        agents = _agent_names(state)
-        taught = None if parsed is not None else lesson_steps.decide(nlu, state, seq, body.text, body.speaker,
-                                                                      robot_name, commands)
+        robot_name = settings.robot_name
+        agents = _agent_names(state, settings.robot)
+        taught = None if parsed is not None else lesson_steps.decide(nlu, state, settings, seq, body.text, body.speaker,
+                                                                      commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
         language = state[projection.NAME]
         named = None if parsed is not None else naming.decide(nlu, language, state, seq, body.speaker, body.text,
-                                                              lambda: _with_percepts(nlu, language.refs, state), _knows)
+                                                              lambda: _with_percepts(nlu, language.refs, state, settings.robot), _knows,
+                                                              robot_name)
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         if parsed is None:
@@ -95,7 +97,7 @@ def decider(commands: frozenset[str]):
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-            elif language.last_command and not _particle_left_out(nlu, state, seq, body, commands, parsed):
+            elif language.last_command and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed):
                 # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
                 parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
@@ -105,7 +107,7 @@ def decider(commands: frozenset[str]):
             if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
                 out.append(say(seq, motion.cannot_move_itself(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            if _suggested_instead(nlu, state, seq, body, robot_name, commands, parsed, out):
+            if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):
                 return out
             described = descriptions.statement(seq, body.speaker, body.text)
             if described is not None:  # "a cup is an irregularly round object ...": kept as said
@@ -115,28 +117,28 @@ def decider(commands: frozenset[str]):
                 out.append(say(seq, remark, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
-            if cannot is None and _modifier_set_aside(nlu, state, seq, body, robot_name, commands, parsed, out):
+            if cannot is None and _modifier_set_aside(nlu, state, seq, body, settings, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, robot_name, commands, parsed, out)
-                                   or _refused_as_unknown_verb(nlu, state, seq, body, robot_name, commands, parsed, out)):
+            if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
+                                   or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
                            or _not_understood(parsed), body.speaker))  # "the way things are in the building"
             return out + unlearned.note(state, seq, body.speaker, None, out)
-        refs = _with_percepts(nlu, state.language.refs, state)
+        refs = _with_percepts(nlu, state.language.refs, state, settings.robot)
         if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."
             answer = corrections.claim_as_answer(parsed.semantics)
             parsed = parsed if answer is None else msgspec.structs.replace(parsed, semantics=answer, parts=[])
-        follow = followups.resolve(parsed.semantics, body.text, robot_name, state, body.speaker, refs)
+        follow = followups.resolve(parsed.semantics, body.text, settings, state, body.speaker, refs)
         if follow is not None:  # "Higher.", "A bit more.", "Actually, the cup.": the command it stands for
             out.append(follow.event(seq))
             if follow.semantics is None:  # "And down.", "Twenty degrees.": asked back when a look may be meant
-                turn = Turn(nlu, state, seq, body.speaker, commands, out)
+                turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
                 if not motion.ask_instead(turn, refs, parsed.semantics, motion.measures_said(parsed.ignored_words)):
                     out.append(say(seq, follow.reason, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, follow.semantics, out)
             parsed = msgspec.structs.replace(parsed, semantics=follow.semantics, parts=[])
-        turn = Turn(nlu, state, seq, body.speaker, commands, out)
+        turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
         if follow is not None and motion.turned_already(turn, refs, follow):  # "A bit more." after "Look left."
             return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
         corrects = (follow is not None and follow.way == "correction" and acts.core(follow.semantics) is not None) or (
@@ -157,51 +159,52 @@ def decider(commands: frozenset[str]):
     return decide, decide_left
 
 
-def _particle_left_out(nlu, state, seq: int, body: inputs.Utterance, commands: frozenset[str], parsed) -> bool:
+def _particle_left_out(nlu, state, settings: Settings, seq: int, body: inputs.Utterance, commands: frozenset[str],
+                       parsed) -> bool:
     """'Pick the cup.' with pick up known: a verb phrase said without its particle, no correction."""
-    turn = Turn(nlu, state, seq, body.speaker, commands, [])
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, [])
     return any(turn.opens_one_verb_phrase(w) for w in parsed.inferred_verbs)
 
 
-def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
                        parsed, out: list) -> bool:
     """'Pik up the cup.' (no parse): asked whether a known verb near an unknown word was meant."""
-    turn = Turn(nlu, state, seq, body.speaker, commands, out)
-    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
-    refs = _with_percepts(nlu, state.language.refs, state)
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
+    refs = _with_percepts(nlu, state.language.refs, state, settings.robot)
     return turn.unparsed_by_meaning(refs, list(parsed.unknown_words)) or any(
         turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
 
 
-def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
                              parsed, out: list) -> bool:
     """'Deliver the stapler to the copy room.' (no parse, opened by an English verb it lacks):
     refused naming the verb, not listed among the words it did not understand."""
-    turn = Turn(nlu, state, seq, body.speaker, commands, out)
-    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
     verb = turn.unknown_verb_said_first(list(parsed.unknown_words))
     if verb is None:
         return False
-    turn.refuse_unknown_verb(_with_percepts(nlu, state.language.refs, state), verb)
+    turn.refuse_unknown_verb(_with_percepts(nlu, state.language.refs, state, settings.robot), verb)
     return True
 
 
-def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
                         parsed, out: list) -> bool:
     """'Pick up the blue block that is in between ...' (no parse, but 'pick up the blue block'
     understood): done with the one in sight, or asked which (`focused.set_aside_modifier`)."""
-    turn = Turn(nlu, state, seq, body.speaker, commands, out)
-    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 1)
-    return focused.set_aside_modifier(turn, _with_percepts(nlu, state.language.refs, state), body.text,
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 1)
+    return focused.set_aside_modifier(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), body.text,
                                       tuple(parsed.unknown_words))
 
 
-def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, robot_name: str, commands: frozenset[str],
+def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
                           parsed, out: list) -> bool:
     """'Close the plate.' (no parse, but 'the plate' understood): one focused question about it."""
-    turn = Turn(nlu, state, seq, body.speaker, commands, out)
-    turn.heard = Heard(body.text, robot_name, _agent_names(state), (), (), 0)
-    return focused.ask_about_the_thing(turn, _with_percepts(nlu, state.language.refs, state), parsed)
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
+    return focused.ask_about_the_thing(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
 
 
 _HOLDING = re.compile(r"^holding\(([^,()]+),([^,()]+)\)$")
@@ -220,10 +223,9 @@ def _meaning(parsed) -> tuple:
     return () if parsed.semantics is None else (parsed.semantics,)
 
 
-def _agent_names(state) -> tuple[tuple[str, str], ...]:
-    """(name, id) of the agents one may name, other than the robot (whose name is a vocative)."""
+def _agent_names(state, robot: str) -> tuple[tuple[str, str], ...]:
+    """(name, id) of the agents one may name, other than the robot (`robot`: its id; its name is a vocative)."""
     w: world.World = state.world
-    robot = state.settings.robot
     return tuple((w.agents[a].name.lower(), a) for a in sorted(w.agents) if a != robot and w.agents[a].name)
 
 

@@ -115,14 +115,13 @@ def _held_when_it_starts(state, robot: str, scripts: dict, entity, by: str) -> t
     return (hand,) if hand in state.world.objects else ()  # a description not yet grounded is no object
 
 
-def put_down_first(state, out: list, mark: int, entity, describe, said) -> None:
+def put_down_first(state, robot: str, out: list, mark: int, entity, describe, said) -> None:
     """Before the first goal of `out[mark:]` that grasps with the robot's hand while it will
     hold something else when that goal starts (held now, or taken by a goal that runs or waits
     before it): the sentence that says so, and the engine's goal to put that down, queued just
     before it. `entity(value)`: the object id a goal's value stands for; `describe(oid)`: its
     name; `said(text)`: the event that says it."""
     goals = state.get("goals")
-    robot = state.settings.robot
     scripts = getattr(goals, "scripts", {})
     stopped = any(isinstance(e, events.CommandUnderstood) and e.command.name == STOP for e in out[:mark])
     holding: tuple[str, ...] | None = held(state.world, robot) if stopped else None

@@ -30,6 +30,7 @@ from engine.dialogue import unlearned
 from engine.goals import conditions, learning, placing
 from engine.language import acts
 from engine.language.turn import Heard, Turn
+from engine.settings import Settings
 from engine.wording import generate, lesson_words
 from schemas import events
 from schemas.references import ReferenceState
@@ -80,18 +81,19 @@ class _Unclear(NamedTuple):
     reply: str  # one sentence: which part the robot cannot take
 
 
-def decide(nlu, state, seq: int, text: str, speaker: str, robot_name: str, commands: frozenset[str]) -> list | None:
+def decide(nlu, state, settings: Settings, seq: int, text: str, speaker: str, commands: frozenset[str]) -> list | None:
     """The events for an utterance in one of these forms, or None when it is in none of them."""
     form = _form(text)
     if form is None:
         return None
     name, match = form
-    agents = _agent_names(state)
+    robot_name = settings.robot_name
+    agents = _agent_names(state, settings.robot)
     if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)) and \
             _looks_first(nlu.parse(text, speaker, robot_name, agents)):
         return None  # "If you see the knife, grab it.": the grammar's own (look for it first)
     out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
-    turn = Turn(nlu, state, seq, speaker, commands, out)
+    turn = Turn(nlu, state, settings, seq, speaker, commands, out)
     turn.heard = Heard(text, robot_name, agents, (), (), 1)
     _HANDLERS[name](turn, match)
     if name == "following" and not match["tasks"]:  # an answer: the lesson goes on with the tasks
@@ -266,7 +268,7 @@ def _ground(term: Term, entity) -> Term:
 def _holds_now(turn: Turn, grounded: Term) -> bool | None:
     """Whether a grounded condition holds in the world as the robot sees it; None if it cannot tell."""
     w: world.World = turn.state[world.NAME]
-    robot = turn.state.settings.robot
+    robot = turn.settings.robot
     if conditions.form(grounded) == "holding":
         negated = grounded != _strip_not(grounded)
         inner = _strip_not(grounded)
@@ -402,13 +404,13 @@ def _lesson(turn: Turn):
 def _refs(turn: Turn) -> ReferenceState:
     from engine.language.decider import _with_percepts  # the percepts, brought up to date as for any utterance
 
-    return _with_percepts(turn.nlu, turn.state["language"].refs, turn.state)
+    return _with_percepts(turn.nlu, turn.state["language"].refs, turn.state, turn.settings.robot)
 
 
-def _agent_names(state) -> tuple[tuple[str, str], ...]:
+def _agent_names(state, robot: str) -> tuple[tuple[str, str], ...]:
     from engine.language.decider import _agent_names as names
 
-    return names(state)
+    return names(state, robot)
 
 
 def _sentence(text: str) -> str:

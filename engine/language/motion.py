@@ -58,7 +58,7 @@ def moves_itself(semantics: Term, measures: list[str]) -> bool:
     return any(m.split()[-1] in DISTANCES for m in measures)
 
 
-def in_own_frame(state, semantics: Term, entity) -> Term:
+def in_own_frame(state, robot: str, semantics: Term, entity) -> Term:
     """The robot's own side ("your_right") as the action takes it: its right for a look and for
     a move of what it holds, the person's left for a move that is a placement (an object it
     does not hold). `entity`: a reference id -> the object id it is bound to."""
@@ -74,14 +74,14 @@ def in_own_frame(state, semantics: Term, entity) -> Term:
     own = OWN_SIDES.get(base)
     if own is None:
         return semantics
-    placed = core.name == MOVE and core.arity >= 3 and not _held(state, entity(str(core.args[1])))
+    placed = core.name == MOVE and core.arity >= 3 and not _held(state, robot, entity(str(core.args[1])))
     taken = FACING[own] if placed else own
     core = Predicate(core.name, core.args[:-1] + (Constant(taken + side.name[len(base):]),))
     return Predicate(semantics.name, semantics.args[:2] + (conj([core, *said]),))
 
 
-def _held(state, obj: str) -> bool:
-    return obj in world.held_by(state[world.NAME], state.settings.robot)
+def _held(state, robot: str, obj: str) -> bool:
+    return obj in world.held_by(state[world.NAME], robot)
 
 
 def measured_look(semantics: Term, measures: list[str]) -> bool:
@@ -143,7 +143,7 @@ def turned_already(turn, refs, follow) -> bool:
     when it said so."""
     from engine.dialogue import followups
 
-    core = acts.core(in_own_frame(turn.state, follow.semantics, lambda value: value))
+    core = acts.core(in_own_frame(turn.state, turn.settings.robot, follow.semantics, lambda value: value))
     last = followups.last_move(turn.state, turn.speaker)
     if core is None or core.name != LOOK or last is None or last.name != LOOK or follow.way not in ("repeat", "redirect"):
         return False

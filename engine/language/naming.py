@@ -187,9 +187,10 @@ def say_all(seq: int, speaker: str, decided: Decided) -> list:
     return decided.events + [say(seq, generate.ended(decided.reply), speaker)]
 
 
-def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows) -> list | None:
+def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows, robot_name: str) -> list | None:
     """The events and reply of an utterance that names a thing or teaches a word; None for any other.
-    `refs()`: the discourse memory with today's percepts (made only for a naming)."""
+    `refs()`: the discourse memory with today's percepts (made only for a naming); `robot_name`: the
+    name the person may call the robot by."""
     said = recognise(language.naming, text, knows)
     w: world.World = state[world.NAME]
     if said is None:  # every other utterance passes here: nothing is built for it
@@ -203,7 +204,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows)
     if said.way == "kind":
         types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
-    entity, why = _thing(nlu, state, refs(), speaker, spelled_out(language.naming, w, said.what))
+    entity, why = _thing(nlu, state, refs(), speaker, robot_name, spelled_out(language.naming, w, said.what))
     if entity is None:
         return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
@@ -213,9 +214,8 @@ def _parsed(seq: int, speaker: str, text: str) -> events.UtteranceParsed:
     return events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)
 
 
-def _thing(nlu, state, refs, speaker: str, what: str) -> tuple[str | None, str]:
+def _thing(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[str | None, str]:
     """The object a description means ("the biggest block", "it"), or None and why not."""
-    robot_name = state.settings.robot_name
     parsed = nlu.parse(f"Find {what}.", speaker, robot_name, ())
     if not parsed.ok or parsed.semantics is None:
         return None, _lowered(parsed.error or f"I did not understand '{what}'")

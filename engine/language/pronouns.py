@@ -18,13 +18,13 @@ HELD = "holding(?actor,?object)"  # a primitive's precondition: its object in th
 GRASP = "graspObject"
 
 
-def held_instead(state, said: Term, refs: ReferenceState, resolution, speaker: str):
+def held_instead(state, robot: str, said: Term, refs: ReferenceState, resolution, speaker: str):
     """The resolution with "it" taken for the one object held by whoever the action needs it
     from (the robot, for an action with a precondition holding(?actor,?object); the speaker, for
     a grasp: "here, take it"), when "it" was resolved to another one; as it was otherwise."""
     if resolution.status != "resolved":
         return resolution
-    found = _pronoun_object(state, said, speaker)
+    found = _pronoun_object(state, robot, said, speaker)
     if found is None:
         return resolution
     pronoun, holder = found
@@ -44,7 +44,7 @@ def held_instead(state, said: Term, refs: ReferenceState, resolution, speaker: s
     return msgspec.structs.replace(resolution, semantics=semantics, bindings={**resolution.bindings, pronoun: held_ref})
 
 
-def _pronoun_object(state, said: Term, speaker: str) -> tuple[str, str] | None:
+def _pronoun_object(state, robot: str, said: Term, speaker: str) -> tuple[str, str] | None:
     """(the variable of an action's object said as "it", whose hand it is wanted from)."""
     if not (isinstance(said, Predicate) and said.name == "INSTRUCT" and said.arity == 3):
         return None
@@ -57,8 +57,8 @@ def _pronoun_object(state, said: Term, speaker: str) -> tuple[str, str] | None:
     if core.name == GRASP:
         return variable, speaker
     if core.name == placing.PUT:  # "Put it on the plate.": putting takes what it holds, if it holds one
-        return variable, state.settings.robot
+        return variable, robot
     found = world.primitive(state[world.NAME], core.name)
     if found is None or HELD not in found[1].preconditions:
         return None
-    return variable, state.settings.robot
+    return variable, robot

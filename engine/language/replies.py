@@ -162,7 +162,7 @@ class Replies:
         """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
         so when the correction asks for a grasp, what it holds is set down first and said, as the
         engine's own goal (never learned as a step), as for any command (`free_hand`)."""
-        free_hand.put_down_first(self.state, self.out, mark, self._entity(refs), self._describer(refs),
+        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, self._entity(refs), self._describer(refs),
                                  lambda text: say(self.seq, text, self.speaker))
 
     def _taught_last(self) -> bool:

@@ -13,11 +13,10 @@ GRASP = "graspObject"
 PUT = "putObject"  # a placement (engine/goals/placing.py): "take the cup to me" is one next to the speaker
 
 
-def announced(state, semantics: Term, describe_entity) -> Term:
+def announced(state, robot: str, semantics: Term, describe_entity) -> Term:
     """An instruction whose action is another agent's, as that agent's announced action
     (STATEMENT will(...)); "take it" of what another agent holds, as that agent's hand-over
     when the robot has learned one. `describe_entity(value)`: the object id a value stands for."""
-    robot = state.settings.robot
     w: world.World = state.world
     semantics = _begun_or_permitted(state, semantics, robot, w)
     core = acts.core(semantics)

@@ -12,6 +12,7 @@ from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
                              pronouns, quantified, replies, retries, roles, unknown_words)
+from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -35,8 +36,10 @@ class Heard(NamedTuple):
 class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
-    def __init__(self, nlu, state, seq: int, speaker: str, commands: frozenset[str], out: list) -> None:
-        self.nlu, self.state, self.seq, self.speaker, self.commands, self.out = nlu, state, seq, speaker, commands, out
+    def __init__(self, nlu, state, settings: Settings, seq: int, speaker: str, commands: frozenset[str],
+                 out: list) -> None:
+        self.nlu, self.state, self.settings, self.seq, self.speaker = nlu, state, settings, seq, speaker
+        self.commands, self.out = commands, out
         self.rest: tuple[Term, ...] = ()  # the commands after the one being resolved
         self.heard = Heard("", "", (), (), (), 0)
         self.index = -1  # the utterance's command being decided (-1: one that answers a question)
@@ -56,7 +59,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             if not going_on:
                 break
         self._one_hand(refs, mark)
-        free_hand.put_down_first(self.state, self.out, mark, self._entity(refs), self._describer(refs),
+        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, self._entity(refs), self._describer(refs),
                                  lambda text: say(self.seq, text, self.speaker))
 
     def _one_hand(self, refs: ReferenceState, mark: int) -> None:
@@ -64,7 +67,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         submitted, and it says why in one sentence before anything moves (`engine.goals.hands`)."""
         submitted = [i for i in range(mark, len(self.out))
                      if isinstance(self.out[i], events.GoalSubmitted) and self.out[i].by == self.speaker]
-        robot = self.state.settings.robot
+        robot = self.settings.robot
         both = hands.second_hold([self.out[i].goal for i in submitted], robot)
         if both is None:
             return
@@ -133,7 +136,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return judged, True
         before = refs
         refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
-        resolution = pronouns.held_instead(self.state, semantics, refs, resolution, self.speaker)
+        resolution = pronouns.held_instead(self.state, self.settings.robot, semantics, refs, resolution, self.speaker)
         if resolution.status == "ambiguous":
             refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
         if resolution.status == "ambiguous":
@@ -182,14 +185,14 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             self.say(question)
             return refs, False
         resolution = msgspec.structs.replace(resolution, semantics=motion.in_own_frame(
-            self.state, resolution.semantics, self._entity(refs)))
+            self.state, self.settings.robot, resolution.semantics, self._entity(refs)))
         turned = self._turned_by_measure(refs, resolution)
         if self._refused_measure(refs, resolution):
             return refs, False
         resolution, left_out = self._leaving_out(refs, resolution)
         left_out = turned + left_out
         resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
-            self.state, resolution.semantics, self._entity(refs)))
+            self.state, self.settings.robot, resolution.semantics, self._entity(refs)))
         self.record(refs, resolution)
         self.out.extend(left_out)
         taken = focused.taken_without(self, refs, resolution)  # "... the only one I see: none is left of the cup."

@@ -165,11 +165,10 @@ def learned():
 def _state(value):
     from adapters import rubble_adapter
     from engine import world
-    from engine.settings import Settings
 
     caps = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
     state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])
-    return state(contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: caps}), settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
+    return state(contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: caps}), next_seq=1)  # next_seq: no fold met here reads it
 
 
 def _read_out(seq: int, time_ns: int, robot: tuple[float, float], seen: dict[str, tuple[float, float]]) -> inputs.Input:

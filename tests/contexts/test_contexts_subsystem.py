@@ -172,14 +172,12 @@ def test_the_journal_folds_to_the_engines_value_without_the_learner(scenario, mo
 def _state(value=None, offered: bool = True):
     from adapters import rubble_adapter
     from engine import world
-    from engine.settings import Settings
 
     adapters = {}
     if offered:
         adapters[rubble_adapter.ADAPTER] = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
     state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])
-    return state(contexts=value if value is not None else contexts_view.initial(), world=world.World(adapters=adapters),
-                 settings=Settings(), next_seq=1)  # next_seq: no fold met here reads it
+    return state(contexts=value if value is not None else contexts_view.initial(), world=world.World(adapters=adapters), next_seq=1)  # next_seq: no fold met here reads it
 
 
 def _tutor(state, seq, time_ns, command, *args):

@@ -177,7 +177,7 @@ def _asked_with_an_adapter(learning, goal: str, running: Carrying | None = None)
     offered = inputs.Capabilities(adapter=rubble_adapter.ADAPTER, primitives=rubble_adapter.PRIMITIVES)
     value = msgspec.structs.replace(contexts_view.initial(), learning=learning, carrying=running)
     state = fold.state_type([world.SUBSYSTEM, contexts.PROJECTION])(
-        contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: offered}), settings=Settings(), next_seq=1)
+        contexts=value, world=world.World(adapters={rubble_adapter.ADAPTER: offered}), next_seq=1)
     record = inputs.Input(source="tutor", input_id=1, time_ns=0, body=inputs.TutorCommand(command="pursue",
                                                                                         args=(V.words(goal),)))
     return DECIDERS[inputs.TutorCommand](state, 1, 0, record)

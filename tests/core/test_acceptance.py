@@ -25,7 +25,7 @@ def core_engine(full: bool = False) -> Engine:
     """An engine of the subsystems acceptance rests on, intake (the rule) and world (percepts),
     or (`full`) of them all, where a decider looks at some percepts (so they are not folded later)."""
     chosen = subsystems.default_subsystems(SETTINGS) if full else [intake.SUBSYSTEM, world.SUBSYSTEM]
-    return Engine(fold.Registry(chosen, SETTINGS), MemoryJournal(), SETTINGS)
+    return Engine(fold.Registry(chosen), MemoryJournal(), SETTINGS)
 
 
 def _item(kind: str, source: str, input_id: int, time_ns: int, body) -> tuple[str, bytes]:
@@ -230,7 +230,7 @@ def test_a_forged_far_id_does_not_make_the_teachers_next_inputs_duplicates():
     """Default limits: a local peer sending as the teacher with a huge id is refused, and the
     teacher's own next inputs are still taken; a jump as large as lost inputs make is taken."""
     settings = Settings()
-    engine = Engine(fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM], settings), MemoryJournal(), settings)
+    engine = Engine(fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM]), MemoryJournal(), settings)
 
     def send(input_id: int):
         record = inputs.Input(source="teacher", input_id=input_id, time_ns=1, body=inputs.Tick())

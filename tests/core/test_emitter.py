@@ -58,7 +58,7 @@ SEEN = fold.Subsystem(name="seen", initial=tuple, folds={Seen: _seen})
 
 @given(st.lists(st.integers(0, 5_000), min_size=1, max_size=12))
 def test_the_working_value_is_what_the_journal_folds(gaps):
-    engine = Engine(fold.Registry([intake.SUBSYSTEM, NOISE, STAMPS, SEEN], Settings()), MemoryJournal(), Settings())
+    engine = Engine(fold.Registry([intake.SUBSYSTEM, NOISE, STAMPS, SEEN]), MemoryJournal(), Settings())
     time_ns = 0
     for input_id, gap in enumerate(gaps, start=1):
         time_ns += gap
@@ -76,7 +76,7 @@ def test_a_decider_is_told_the_seq_its_first_event_gets():
         return [Noise(cause=seq)]
 
     engine = Engine(fold.Registry([intake.SUBSYSTEM, NOISE, fold.Subsystem(name="told", initial=lambda: 0,
-                                                         deciders={inputs.Tick: decide})], Settings()),
+                                                         deciders={inputs.Tick: decide})]),
                     MemoryJournal(), Settings())
     engine.accept_input(inputs.Input(source="sim", input_id=1, time_ns=5, body=inputs.Tick()))
     noise_of_tick = [e.seq for e in engine.journal.entries if isinstance(e.record, Noise)]

@@ -75,7 +75,7 @@ def _run(registry: fold.Registry, records) -> tuple[Engine, list]:
 def test_subsystems_reading_each_others_results_fold_alike_in_one_pass_and_one_by_one(ticks):
     from engine import subsystems
 
-    registry = fold.Registry(subsystems.core_subsystems() + [TICKS, COUNTER, DOUBLER], Settings())
+    registry = fold.Registry(subsystems.core_subsystems() + [TICKS, COUNTER, DOUBLER])
     records = [inputs.Input(source="sim", input_id=i, time_ns=i, body=inputs.Tick()) for i in range(1, len(ticks) + 1)]
     engine, entries = _run(registry, records)
     assert engine.state["doubler"] == 2 * len(records)

@@ -16,7 +16,7 @@ class Session:
         self.result = outcome.result
         self.log = outcome.log
         self.read = read_journal(outcome.log)
-        self.state = views.state_json(app.fold_entries(app.settings_from_metadata(self.read.metadata), self.read.entries))
+        self.state = views.state_json(app.fold_entries(self.read.entries))
 
     @property
     def replies(self) -> list[str]:

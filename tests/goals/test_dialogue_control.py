@@ -8,7 +8,6 @@ import re
 from hypothesis import given, settings, strategies as st
 
 from engine import app
-from engine.settings import Settings
 from schemas import events
 from tests.nlu.corpus import Table
 
@@ -208,7 +207,7 @@ def test_any_mix_of_control_and_teaching_folds_back_to_the_live_state_and_replay
     its inputs again gives the same journal."""
     table = Table.after(*turns)
     table.settle()
-    folded = app.fold_entries(Settings(), table.journal.entries)
+    folded = app.fold_entries(table.journal.entries)
     live = table.engine.state
     for name in ("goals", "language"):
         assert folded[name] == live[name], name

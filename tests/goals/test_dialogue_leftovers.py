@@ -187,7 +187,7 @@ def test_any_mix_of_these_turns_folds_back_to_the_live_state_and_replays(turns):
         table.line(line)
         classes = {reply_class(r) for r in table.said(mark) if not NOTE.match(r)}
         assert len(classes) == 1, (line, table.said(mark))
-    folded = app.fold_entries(Settings(), table.journal.entries)
+    folded = app.fold_entries(table.journal.entries)
     for name in ("goals", "language", "tasks"):
         assert folded[name] == table.engine.state[name], name
     assert table.replays()

@@ -7,7 +7,6 @@ from __future__ import annotations
 from hypothesis import given, settings, strategies as st
 
 from engine import app
-from engine.settings import Settings
 from schemas import events, inputs
 from tests.nlu.corpus import Table
 
@@ -97,7 +96,7 @@ def test_any_mix_of_step_questions_answers_and_control_folds_back_to_the_live_st
     table = _table(STACK)
     for turn in turns:
         assert table.line(turn), turn
-    folded = app.fold_entries(Settings(), table.journal.entries)
+    folded = app.fold_entries(table.journal.entries)
     for name in ("goals", "language"):
         assert folded[name] == table.engine.state[name], name
     assert table.replays()

@@ -22,7 +22,7 @@ OBJECTS = ("blue_block", "cup", "knife", "plate", "red_block", "spoon")
 def _ask(table: Table, command: str, act: str = "QUESTION") -> list:
     """What the dialogue subsystem decides for a command the language subsystem understood."""
     event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=Command.of(parse_term(command)))
-    return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
+    return subsystem._answer(table.settings, table.engine.state, len(table.journal.entries), 0, event)
 
 
 def _said(table: Table, command: str, act: str = "QUESTION") -> str:

@@ -23,7 +23,7 @@ KINDS = ("block", "cup", "knife", "plate", "spoon", "bowl", "mug", "thing", "obj
 
 def _said(table: Table, command: str, act: str = "QUESTION") -> list:
     event = events.CommandUnderstood(cause=0, act=act, speaker="human", command=Command.of(parse_term(command)))
-    return subsystem._answer(table.engine.state, len(table.journal.entries), 0, event)
+    return subsystem._answer(table.settings, table.engine.state, len(table.journal.entries), 0, event)
 
 
 def _text(table: Table, command: str) -> str:

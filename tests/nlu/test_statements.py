@@ -22,7 +22,7 @@ def _after(table: Table, text: str) -> tuple[list[str], list[tuple[str, tuple[st
 
 def _read(table: Table):
     """The journal folded with the projections alone (no parser, no decider), as `state` reads it."""
-    registry = subsystems.reading(table.settings)
+    registry = subsystems.reading()
     return registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in table.journal.entries))
 
 

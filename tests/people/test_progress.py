@@ -19,7 +19,7 @@ def _terminal() -> tuple[Console, io.StringIO]:
 def test_folding_a_tracked_journal_draws_the_bar_as_it_goes(handover_read):
     console, out = _terminal()
     entries = reading.Tracked(handover_read.entries, "replaying", console, after_s=0.0)
-    app.fold_entries(app.settings_from_metadata(handover_read.metadata), entries)
+    app.fold_entries(entries)
     assert "replaying" in out.getvalue()
     assert f"{len(entries)}/{len(entries)}" in out.getvalue()
 
@@ -27,7 +27,7 @@ def test_folding_a_tracked_journal_draws_the_bar_as_it_goes(handover_read):
 def test_a_quick_journal_shows_no_bar(handover_read):
     console, out = _terminal()
     entries = reading.Tracked(handover_read.entries, "replaying", console, after_s=3600.0)
-    app.fold_entries(app.settings_from_metadata(handover_read.metadata), entries)
+    app.fold_entries(entries)
     assert out.getvalue() == ""
 
 

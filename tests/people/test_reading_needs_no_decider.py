@@ -107,7 +107,7 @@ def test_the_fold_is_the_registry_fold_of_the_journal(handover_read, no_deciders
     settings = app.settings_from_metadata(handover_read.metadata)
     registry = subsystems.build(settings)
     by_hand = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in handover_read.entries))
-    assert views.state_json(app.fold_entries(settings, handover_read.entries)) == views.state_json(by_hand)
+    assert views.state_json(app.fold_entries(handover_read.entries)) == views.state_json(by_hand)
     assert no_deciders == []
 
 

@@ -121,7 +121,7 @@ def test_the_journal_s_models_are_used_even_when_the_data_file_changed(handover_
     from engine import app, world
     from engine.transparency import relations
 
-    folded = app.fold_entries(app.settings_from_metadata(handover_read.metadata), handover_read.entries)
+    folded = app.fold_entries(handover_read.entries)
     before = relations_view.view(folded[world.NAME], handover_read.metadata)
     widened = relations.RelationModels(models=tuple(relations.RelationModel(m.name, m.feature, m.mean,
                                                                             tuple(tuple(100 * v for v in row) for row in m.cov), m.n)

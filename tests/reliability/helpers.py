@@ -25,7 +25,7 @@ def handover_lines():
 
 
 def learned(entries: list[Entry], metadata: dict[str, str]) -> tuple[str, ...]:
-    return app.learned_scripts(app.fold_entries(app.settings_from_metadata(metadata), entries))
+    return app.learned_scripts(app.fold_entries(entries))
 
 
 def spoken(entries: list[Entry]) -> list[str]:

@@ -78,5 +78,5 @@ def test_knowledge_the_engine_takes_is_journaled_as_records_the_reader_reads(scr
     learned = app.learned_scripts(engine.state)
     read = _written_and_read(journal.entries)
     assert read.damage == [] and read.entries == journal.entries
-    assert app.learned_scripts(app.fold_entries(Settings(), read.entries)) == learned
+    assert app.learned_scripts(app.fold_entries(read.entries)) == learned
     assert len(learned) == len(scripts)

@@ -24,7 +24,7 @@ from tests.core.sessions import OBJECTS, SIM_CAPABILITIES
 
 cli = importlib.import_module("engine.cli.main")
 SETTINGS = Settings()
-READING = subsystems.reading(SETTINGS)
+READING = subsystems.reading()
 MOVED = tuple(inputs.ObjectPercept(o.id, o.type, o.colour, o.size, (0.1, 0.1, 0.1, 1, 0, 0, 0)) for o in OBJECTS)
 SCENES = (OBJECTS, MOVED, OBJECTS[:1], MOVED[1:])  # few, so that a body often repeats the last one's bytes
 
@@ -86,8 +86,8 @@ def test_reading_a_journal_folds_it_as_every_record_one_by_one(stream, flush_eve
                 journal.flush()
         journal.close()
         want = READING.snapshot(_one_by_one(entries, upto))
-        assert READING.snapshot(app.fold_entries(SETTINGS, iter_entries(log), upto)) == want
-        assert READING.snapshot(app.fold_entries(SETTINGS, read_journal(log).entries, upto)) == want
+        assert READING.snapshot(app.fold_entries(iter_entries(log), upto)) == want
+        assert READING.snapshot(app.fold_entries(read_journal(log).entries, upto)) == want
 
 
 def test_state_of_a_scene_at_rest_is_its_last_report(tmp_path, capsys):
@@ -108,6 +108,6 @@ def test_state_of_a_scene_at_rest_is_its_last_report(tmp_path, capsys):
     want = views.state_json(_one_by_one(entries))
     shown.pop("relations")
     assert shown == json.loads(json.dumps(want, sort_keys=True))
-    assert READING.snapshot(app.fold_entries(SETTINGS, iter_entries(log))) == READING.snapshot(_one_by_one(entries))
-    world = app.fold_entries(SETTINGS, iter_entries(log))["world"]
+    assert READING.snapshot(app.fold_entries(iter_entries(log))) == READING.snapshot(_one_by_one(entries))
+    world = app.fold_entries(iter_entries(log))["world"]
     assert world.objects[MOVED[0].id] == MOVED[0] and world.objects[OBJECTS[1].id] == OBJECTS[1]

@@ -108,7 +108,7 @@ def test_state_folds_the_streamed_journal_as_the_whole_one(segment_bytes, tmp_pa
     (tmp_path / "segment-00000.mcap").write_bytes(segment_bytes)
     whole = read_journal(tmp_path)
     upto = whole.entries[-1].seq if at == "last" else at
-    want = views.state_json(app.fold_entries(app.settings_from_metadata(whole.metadata), whole.entries, upto))
+    want = views.state_json(app.fold_entries(whole.entries, upto))
     assert cli.main(["state", str(tmp_path), "--json", *([] if upto is None else ["--at", str(upto)])]) == 0
     shown = json.loads(capsys.readouterr().out)
     assert "holding" in shown.pop("relations")  # beside the projections: the objects' relations (issue 29.5)

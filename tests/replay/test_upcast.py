@@ -18,7 +18,6 @@ from hypothesis import given, strategies as st
 
 from engine import app, views
 from engine.contexts import ontology
-from engine.settings import Settings
 from replay import check, upcast
 from replay.reader import read_journal
 from schemas import SCHEMA_VERSION, codec, events
@@ -71,7 +70,7 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
     """The state of a journal decided today, and of an old one, with the network file gone:
     the node names are the journal's own."""
     read = _rubble()
-    before = views.state_json(app.fold_entries(Settings(), read.entries))
+    before = views.state_json(app.fold_entries(read.entries))
     today = check.check(read.entries, read.metadata)  # decided again today: names journaled by the decider
     assert today.divergence is None
 
@@ -79,7 +78,7 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
         raise AssertionError("a reader read the network file")
 
     monkeypatch.setattr(ontology, "read", no_file)
-    after = views.state_json(app.fold_entries(Settings(), read.entries))
+    after = views.state_json(app.fold_entries(read.entries))
     assert after == before and after["seed001_goals"]["activation"]
     assert set(after["seed001_goals"]["activation"]) <= set(upcast.V2_NODE_NAMES)
 

@@ -102,7 +102,7 @@ def _without_journal_fsync() -> None:
 
 def judge(t: Trial, result, log: Path) -> Verdict:
     read = read_journal(log)
-    state = views.state_json(app.fold_entries(app.settings_from_metadata(read.metadata), read.entries))
+    state = views.state_json(app.fold_entries(read.entries))
     if not result.completed:
         return Verdict(t.name, t.possible, False, f"stalled: {result.problem}")
     taught = _taught_whole(state)

@@ -44,7 +44,7 @@ class TableSession:
     def __init__(self, chosen: Callable[[Settings], list], objects: Iterable[TableObject],
                  settings: Settings = Settings()) -> None:
         """`chosen`: the engine's subsystems, given the settings (as `engine.subsystems.default_subsystems`)."""
-        self.engine = Engine(fold.Registry(chosen(settings), settings), MemoryJournal(), settings)
+        self.engine = Engine(fold.Registry(chosen(settings)), MemoryJournal(), settings)
         self.objects = {o.id: o for o in sorted(objects)}
         self.positions = {oid: o.position for oid, o in self.objects.items()}
         self.ids = {"sim": 0, "teacher": 0}

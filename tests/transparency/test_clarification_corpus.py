@@ -188,7 +188,7 @@ def test_a_session_on_another_layout_does_what_a_person_expects(session, session
     if "clarified" in expect:
         assert [clarification_text(c) for c in _records(read, events.TaskGoalClarified)] == expect["clarified"]
 
-    state = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)
+    state = app.fold_entries(read.entries)
     spec = task_world.load_task(session["task"])
     (name,) = [t.name for t in state[tasks.NAME].learning.tasks]
     learned = task_view.learned_goal(state[tasks.NAME], name)

@@ -71,8 +71,7 @@ def _assert_session(outcome, read) -> None:
     assert Relation("Top_Of", "blue_keystone", "yellow_block") in clarified[0].before
 
     # The final scene satisfies every relation of the expert goal, by the grounded models.
-    settings = app.settings_from_metadata(read.metadata)
-    state = app.fold_entries(settings, entries)
+    state = app.fold_entries(entries)
     positions = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
     spec = task_world.load_task("cleanup")
     models = relations.load_models()
@@ -116,10 +115,10 @@ def test_cleanup_session_tasks_value_is_the_fold_of_the_journal(tmp_path, tasks_
     updates = _changes(read.entries, events.TaskLearnerUpdated)
     assert updates and updates[-1].learning == live.learning
     forbid_task_learner()
-    registry = fold.Registry([tasks.PROJECTION], app.settings_from_metadata(read.metadata))
+    registry = fold.Registry([tasks.PROJECTION])
     folded = registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in read.entries))
     assert folded[tasks.NAME] == live
-    assert app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)[tasks.NAME] == live
+    assert app.fold_entries(read.entries)[tasks.NAME] == live
 
 
 def test_cleanup_session_sapien_physics(tmp_path, tasks_registered):
@@ -159,7 +158,7 @@ def test_door_session_tabletop(tmp_path, tasks_registered):
     assert outcome.result.completed, outcome.result.problem
     assert outcome.result.transcript[-1] == "robot: That is how you build a door."
     read = read_journal(outcome.log)
-    state = app.fold_entries(app.settings_from_metadata(read.metadata), read.entries)
+    state = app.fold_entries(read.entries)
     spec = task_world.load_task("door")
     learned = set(distance.normalised(task_view.learned_goal(state[tasks.NAME], "build_a_door")))
     assert distance.normalised(spec.expert_goal()) <= learned  # one demonstration: over-specific

@@ -242,7 +242,7 @@ class _Direct:
     def __init__(self, settings: Settings = Settings()) -> None:
         from engine import intake, world
 
-        self.registry = fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM, tasks.subsystem(settings)], settings)
+        self.registry = fold.Registry([intake.SUBSYSTEM, world.SUBSYSTEM, tasks.subsystem(settings)])
         self.state = self.registry.initial()
         self.seq = 0
         self.records: list = []
