@@ -777,6 +777,7 @@ EVENT_KINDS: tuple[str, ...] = tuple(t.__struct_config__.tag for t in EVENT_TYPE
 LOG_ONLY: frozenset[type] = frozenset({
     InputRejected, AdapterJoined,  # acceptance: the world folds the capabilities input itself
     CommandUnderstood, Said,  # deciders take a command as it comes; what the robot says is output
+    SentencesLeft,  # the language decider takes the rest of an utterance as the next turn
     # the steps of executing a goal: the execution they lead to travels in `goal_progressed`
     ConditionChecked, ObservationCancelled, ActionCancelled, StepSucceeded, StepFailed,
     GoalCancelRequested,
