@@ -56,9 +56,12 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     confused = _confusables_swapped(lexicon, ws)
     if confused is not None:
         bases.append(confused)
-    fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary)
-    if fixed is not None:
-        bases.append(fixed)
+    for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
+        fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
+        if fixed is None or alternative and fixed.text in {b.text for b in bases}:
+            break
+        # first without a noun modified by a phrase, as said words are: "put the cup nextto the plate"
+        bases += [fixed._replace(tier=0), fixed]
         moved = moved_particle(fixed.text.split(), lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
@@ -66,9 +69,9 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
         reading = reading._replace(text=" ".join(w for w in reading.text.split() if w != ","))  # commas ended phrases
-        if reading.text in seen or not reading.text.strip():
+        if (reading.text, reading.tier) in seen or not reading.text.strip():
             continue
-        seen.add(reading.text)
+        seen.add((reading.text, reading.tier))
         if len(seen) > most:
             return
         yield reading
@@ -120,15 +123,21 @@ def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
     return Reading(" ".join(out)) if out != ws else None
 
 
-def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
+def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],
+              alternative: int = 0) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
-    its length: one for a short word, two for a long one); None when no word changed. An English
+    its length: one for a short word, two for a long one); None when no word changed. A slip of
+    two letters ("ot") has several near function words: `alternative` picks which. An English
     word ("hall", "pleas") is only taken for a function word with a letter left out or added
     ("please", "the" for "thee"), never for a content word: it may be one the robot lacks."""
     scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
     for w in ws:
+        if _two_letter_slip(lexicon, w, names):
+            guesses = two_letter_guesses(w, lexicon.function_words)
+            out.append(guesses[alternative] if alternative < len(guesses) else w)
+            continue
         if _is_known(lexicon, w, names) or w in scene:
             near = None
         elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
@@ -138,16 +147,49 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             if near is not None and len(near) == len(w):  # a letter left out or doubled ("pleas", "thee"): "day" is not "may"
                 near = None
         else:
+            split = run_together(lexicon, w, scene)
+            if split is not None:  # "nextto": "next to", "bluecup": "blue cup"
+                out.extend(split)
+                continue  # the same letters: nothing to say back
             near = _nearest(w, choices, functions=lexicon.function_words) or _same_ends(w, choices)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
             continue
         out.append(near)
-        if not lexicon.is_function_word(near):
+        if not lexicon.is_function_word(near) and (w, near) not in changed:  # said back once ("objekt ... objekt")
             changed.append((w, near))
     if out == ws:
         return None
     return Reading(" ".join(out), corrected=tuple(changed))
+
+
+def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tuple[str, str] | None:
+    """Two known words typed without the space between them ("nextto", "infront", "bluecup",
+    "theplate"): a split into a phrase the lexicon has first, else the split whose shorter part is
+    longest (each part a known word of two letters or more); None when no split is known."""
+    def known(part: str) -> bool:
+        return len(part) >= 2 and (part in lexicon.words or lexicon.is_function_word(part) or part in scene)
+
+    splits = [(word[:i], word[i:]) for i in range(2, len(word) - 1) if known(word[:i]) and known(word[i:])]
+    if not splits:
+        return None
+    return min(splits, key=lambda s: (not lexicon.phrases_start.intersection((s[0],)) or not any(
+        p[:2] == s for p in lexicon.phrases), -min(map(len, s)), s))
+
+
+TWO_LETTER_GUESSES = 3  # "ot": "to" (two letters swapped), then "it", "at" (one changed, the last kept)
+
+
+def _two_letter_slip(lexicon: Lexicon, word: str, names: set[str]) -> bool:
+    return (len(word) == 2 and word.isalpha() and word not in names and not lexicon.is_function_word(word)
+            and not lexicon.knows(word) and not dictionary.is_english(word))
+
+
+def two_letter_guesses(word: str, functions: tuple[str, ...]) -> list[str]:
+    """The function words of two letters one slip from a two-letter word, most likely first: its
+    letters swapped, then one letter changed keeping the last, then keeping the first."""
+    near = [f for f in functions if len(f) == 2 and OSA.distance(word, f) == 1]
+    return sorted(near, key=lambda f: (f != word[::-1], f[1] != word[1], f[0] != word[0], f))
 
 
 def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import NamedTuple, Sequence
 
-from engine.nlu import near_words
+from engine.nlu import near_words, readings
 from engine.nlu.lexicon import load
 from engine.nlu.parser import ParseResult, parse
 from engine.nlu.utterances import strip_addressing, words
@@ -29,5 +29,9 @@ def reworded(text: str, word: str, phrases: Sequence[tuple[str, str]], speaker: 
     near = near_words.nearest(word, ws[at + 1:], phrases)
     if near is None:
         return None
-    said = " ".join(ws[:at] + list(near.words) + ws[at + 1:]).replace(" ,", ",")
+    said = ws[:at] + list(near.words) + ws[at + 1:]
+    # the other words' slips corrected too, so the question says what would be done: "Do you mean
+    # find the spoon?" for "fnid teh spon"
+    fixed = readings.corrected(lexicon, said, {speaker.lower(), robot_name.lower()}, ())
+    said = " ".join(fixed.text.split() if fixed is not None else said).replace(" ,", ",")
     return Suggestion(near, said, parse(said, speaker, robot_name, agents))

@@ -1,0 +1,78 @@
+"""Spelling slips in any word (issue 27.2): a one-edit slip of a lexicon word in a command is read
+as that word, or the verb is asked about with the slip's word in the question; two words typed
+as one are split; a slip of a function word is corrected silently and one of a content word said
+back once."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from engine.nlu import dictionary, suggest
+from engine.nlu.lexicon import load
+from engine.nlu.parser import parse
+from engine.nlu.readings import run_together, two_letter_guesses
+from tests.nlu import corpus
+
+COMMANDS = ("grab the red block", "point at the white plate", "find the silver knife", "put the cup on the plate",
+            "find the blue block", "point at the spoon", "grasp the knife")
+LETTERS = "abcdefghijklmnopqrstuvwxyz"
+
+
+def _slip(word: str, kind: int, at: int, letter: str) -> str:
+    """One edit of `word`: a letter dropped, doubled, changed, or two neighbours swapped."""
+    at %= len(word)
+    if kind == 0:
+        return word[:at] + word[at + 1:]
+    if kind == 1:
+        return word[:at] + word[at] + word[at:]
+    if kind == 2:
+        return word[:at] + letter + word[at + 1:]
+    at = min(at, len(word) - 2)
+    return word[:at] + word[at + 1] + word[at] + word[at + 2:]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(st.sampled_from(COMMANDS), st.integers(0, 5), st.integers(0, 3), st.integers(0, 10), st.sampled_from(LETTERS))
+def test_a_one_edit_slip_of_a_lexicon_word_is_read_as_it_or_asked(command, position, kind, at, letter):
+    lexicon = load()
+    ws = command.split()
+    word = ws[position % len(ws)]
+    slipped = _slip(word, kind, at, letter)
+    # a slip that makes another word ("red": "bed", "the": "she") may mean it: not a slip to correct
+    if len(word) < 4 or slipped == word or dictionary.is_english(slipped) or lexicon.knows(slipped) \
+            or lexicon.is_function_word(slipped):
+        return
+    said = " ".join(w if w != word else slipped for w in ws)
+    meant, heard = parse(command, "human", "robot"), parse(said, "human", "robot")
+    if heard.ok and not heard.inferred_verbs:
+        assert heard.text_form == meant.text_form, (said, heard.text_form)
+        return
+    # not read: the slip is a verb's, asked about with the verb it is near
+    asked = suggest.reworded(said, slipped, [(a, p) for a, ps in lexicon.action_words.items() for p in ps],
+                             "human", "robot")
+    assert asked is not None and asked.parsed.ok, (said, heard.text_form)
+
+
+def test_two_words_typed_as_one_are_split_into_a_phrase_first():
+    lexicon = load()
+    assert run_together(lexicon, "nextto") == ("next", "to")
+    assert run_together(lexicon, "redblock") == ("red", "block")
+    assert run_together(lexicon, "spooon") is None
+
+
+def test_a_two_letter_slip_is_guessed_swapped_first():
+    functions = load().function_words
+    assert two_letter_guesses("ot", functions)[0] == "to"
+    assert "it" in two_letter_guesses("ot", functions)
+
+
+def test_a_misspelt_verb_is_asked_about_with_the_other_slips_corrected():
+    table = corpus.Table()
+    mark = len(table.journal.entries)
+    table.say("Fnid teh spon.")
+    assert table.said(mark) == ["Do you mean find the spoon?"]
+
+
+def test_a_content_word_misspelt_twice_is_said_back_once():
+    heard = parse("grab the spon and point at the spon", "human", "robot")
+    assert heard.ok and heard.corrected == [("spon", "spoon")]
