@@ -134,7 +134,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     out, changed = [], []
     for w in ws:
-        if _two_letter_slip(lexicon, w, names):
+        if len(ws) > 1 and _two_letter_slip(lexicon, w, names):
             guesses = two_letter_guesses(w, lexicon.function_words)
             out.append(guesses[alternative] if alternative < len(guesses) else w)
             continue
@@ -181,7 +181,9 @@ TWO_LETTER_GUESSES = 3  # "ot": "to" (two letters swapped), then "it", "at" (one
 
 
 def _two_letter_slip(lexicon: Lexicon, word: str, names: set[str]) -> bool:
-    return (len(word) == 2 and word.isalpha() and word not in names and not lexicon.is_function_word(word)
+    """A word of two letters with a vowel the lexicon does not know ("ot"), said among others; a
+    sound without one ("hm", "mm") is a hesitation, not a slip."""
+    return (len(word) == 2 and word.isalpha() and any(c in "aeiouy" for c in word) and word not in names and not lexicon.is_function_word(word)
             and not lexicon.knows(word) and not dictionary.is_english(word))
 
 
