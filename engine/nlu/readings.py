@@ -60,8 +60,9 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
         if fixed is None or alternative and fixed.text in {b.text for b in bases}:
             break
-        # first without a noun modified by a phrase, as said words are: "put the cup nextto the plate"
-        bases += [fixed._replace(tier=0), fixed]
+        # words run together split are read first without a noun modified by a phrase, as said words
+        # are ("put the cup nextto the plate"); only then, as every other slip, with it
+        bases += [fixed] if fixed.tier else [fixed, fixed._replace(tier=1)]
         moved = moved_particle(fixed.text.split(), lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
@@ -160,7 +161,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             changed.append((w, near))
     if out == ws:
         return None
-    return Reading(" ".join(out), corrected=tuple(changed))
+    return Reading(" ".join(out), corrected=tuple(changed), tier=0 if len(out) > len(ws) else 1)
 
 
 def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tuple[str, str] | None:
