@@ -62,7 +62,8 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
             break
         # words run together split are read first without a noun modified by a phrase, as said words
         # are ("put the cup nextto the plate"); only then, as every other slip, with it
-        bases += [fixed] if fixed.tier else [fixed, fixed._replace(tier=1)]
+        # ... and so is a slip in an utterance that parsed leaving it unknown ("put the cup on the plte")
+        bases += [fixed._replace(tier=0), fixed._replace(tier=1)] if first.ok or not fixed.tier else [fixed]
         moved = moved_particle(fixed.text.split(), lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
