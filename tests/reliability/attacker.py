@@ -28,8 +28,20 @@ import argparse
 import base64
 import json
 import sys
+import threading
 
 from adapters import bus as buses
+
+
+_TOLD = threading.Lock()
+
+
+def tell(text: str) -> None:
+    """One line on stdout: Zenoh calls back on threads of its own, and two prints at once would
+    run their lines together ("heard eventsheard out")."""
+    with _TOLD:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
 
 
 def wait_matching(bus: buses.ZenohBus, key: str, timeout_s: float = 10.0) -> bool:
@@ -74,9 +86,9 @@ def run(bus: buses.ZenohBus, steps: list[list]) -> None:
         elif what == "drop":
             tokens.pop(args[0]).undeclare()
         elif what == "subscribe":
-            bus.subscribe(args[0], first_time(lambda text=args[1]: print(text, flush=True)))
+            bus.subscribe(args[0], first_time(lambda text=args[1]: tell(text)))
         elif what == "watch":
-            bus.watch_liveliness(args[0], first_time(lambda text=args[1]: print(text, flush=True)))
+            bus.watch_liveliness(args[0], first_time(lambda text=args[1]: tell(text)))
         elif what == "serve":
             answer = args[1].encode()
             bus.serve(args[0], lambda: answer)
@@ -84,7 +96,7 @@ def run(bus: buses.ZenohBus, steps: list[list]) -> None:
             if not wait_matching(bus, args[0]):
                 raise SystemExit(f"attacker: no one subscribed to {args[0]}")
         elif what == "say":
-            print(args[0], flush=True)
+            tell(args[0])
         elif what == "wait_stdin":
             sys.stdin.read()
         else:
