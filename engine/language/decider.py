@@ -162,6 +162,8 @@ def decider(commands: frozenset[str], settings: Settings):
 def _particle_left_out(nlu, state, settings: Settings, seq: int, body: inputs.Utterance, commands: frozenset[str],
                        parsed) -> bool:
     """'Pick the cup.' with pick up known: a verb phrase said without its particle, no correction."""
+    if not parsed.inferred_verbs:  # most utterances: no Turn to build
+        return False
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, [])
     return any(turn.opens_one_verb_phrase(w) for w in parsed.inferred_verbs)
 
