@@ -9,6 +9,7 @@ Bad text raises `TermSyntaxError`, whose message names the position; `try_parse_
 
 from __future__ import annotations
 
+import functools
 import re
 from typing import Iterator
 
@@ -22,8 +23,11 @@ class TermSyntaxError(ValueError):
 _TOKEN = re.compile(r"\s*(?:(?P<name>\??[A-Za-z0-9_][A-Za-z0-9_.\-]*)|(?P<punct>[(),∧&]))")
 
 
+@functools.lru_cache(maxsize=4096)
 def parse_term(text: str) -> Term:
-    """Parse the text form of a term; raises TermSyntaxError with the position on bad input."""
+    """Parse the text form of a term; raises TermSyntaxError with the position on bad input.
+    Memoised: terms are immutable, and the goal manager and the answers read the same facts and
+    steps again on every input."""
     parser = _Parser(text)
     term = parser.conjunction()
     parser.expect_end()

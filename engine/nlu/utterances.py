@@ -119,16 +119,22 @@ def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
     return any((ws[j], ws[i]) in split for i in range(2, len(ws) - 1) for j in range(i - 1))
 
 
-_SPLIT: dict[int, tuple[Lexicon, int, dict[tuple[str, str], tuple[str, ...]]]] = {}
+_MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}
+
+
+def _once_per_lexicon(make, lexicon: Lexicon):
+    """`make(lexicon)`, made again only for another lexicon or when its phrases grew."""
+    key = (make.__name__, id(lexicon))
+    kept = _MADE.get(key)
+    if kept is None or kept[0] is not lexicon or kept[1] != len(lexicon.phrases):
+        kept = _MADE[key] = (lexicon, len(lexicon.phrases), make(lexicon))
+    return kept[2]
 
 
 def _split_phrases(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
     """(verb, particle) -> the words said after the particle ("of" of "let go of"), for every verb
     phrase of the lexicon of a verb, a particle and at most one word more (made once per lexicon)."""
-    kept = _SPLIT.get(id(lexicon))
-    if kept is None or kept[0] is not lexicon or kept[1] != len(lexicon.phrases):
-        kept = _SPLIT[id(lexicon)] = (lexicon, len(lexicon.phrases), _verb_particles(lexicon))
-    return kept[2]
+    return _once_per_lexicon(_verb_particles, lexicon)
 
 
 def _verb_particles(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
@@ -315,7 +321,17 @@ def unknown_adverbs(ws: list[str], lexicon: Lexicon, names: frozenset[str]) -> l
 
 def _unknown_adverb(word: str, lexicon: Lexicon, names: frozenset[str]) -> bool:
     return (len(word) >= 5 and word.endswith("ly") and word.isalpha() and word not in names
-            and not any(phrase[0] == word for phrase in lexicon.phrases))  # "really high" is a direction
+            and word not in _first_words(lexicon))  # "really high" is a direction
+
+
+def _first_words(lexicon: Lexicon) -> frozenset[str]:
+    """The first word of every phrase of the lexicon, of one word or more (made once per lexicon:
+    scanning the phrases for each word ending in -ly was most of a tokenising)."""
+    return _once_per_lexicon(_phrase_openers, lexicon)
+
+
+def _phrase_openers(lexicon: Lexicon) -> frozenset[str]:
+    return frozenset(p[0] for p in lexicon.phrases if p)
 
 
 def degree_of(ws: list[str], lexicon: Lexicon) -> str | None:
