@@ -95,6 +95,9 @@ def _succeeded(state: State, seq: int, time_ns: int, event: events.GoalSucceeded
 
 def _conditional_step_learned(state: State, seq: int, time_ns: int, event: events.ConditionalStepLearned) -> list:
     """'The goal is that ...', 'If ...': the step as learned, said back (a goal's words, not its test)."""
+    waited = learning.waited_for(event.definition)
+    if waited is not None:  # "Wait until the cup is on the plate."
+        return [say(seq, lesson_words.wait_taught(parse_term(waited), phrases.verb(event.name)), event.by)]
     condition = parse_term(event.condition)
     if event.taught_as == learning.GOAL:
         condition = learning.negation(condition)

@@ -75,8 +75,16 @@ def statement(seq: int, speaker: str, text: str) -> list | None:
         kept = [w for w in predicate if w not in _FILLING and _usable(w)]
         left = [w for w in predicate if w not in _FILLING and not _usable(w)]
         return kind_described(seq, speaker, subject[0] if subject[0] in ("a", "an") else "", kind_words, kept, left)
+    return told(seq, speaker, kind_words, [w for w in predicate if w not in _ARTICLES], words)
+
+
+def told(seq: int, speaker: str, about: list[str], said: list[str], words: list[str]) -> list:
+    """A statement about something the robot has no words or sight for (`about`, what is `said`
+    of it, all the `words`), taken as the person's belief and said so in one sentence."""
+    from engine.wording.said import say
+
     reply = f"I take your word that {' '.join(words)}; I cannot see that for myself."
-    claim = f"told({_atom(kind_words)},{_atom(w for w in predicate if w not in _ARTICLES)})"
+    claim = f"told({_atom(about)},{_atom(said)})"
     return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
 
 

@@ -72,9 +72,57 @@ def resolve(semantics: Term, text: str, settings: Settings, state, speaker: str,
         follow = _redirect(state, settings.robot, speaker, refs, content.name, _degree_of(words))
         # "No, lower.", "I meant left.": the last move corrected (while teaching, its step is taken back)
         return follow._replace(way="correction") if _corrects_a_direction(words) else follow
+    if content == Constant(OTHER_WAY):  # "No, the other way.", "The other side.": the last move turned round
+        return _turned_round(state, speaker)
     if isinstance(conjuncts(content)[0], Variable) and _said_as_correction(_words(text, settings.robot_name)):
         return FollowUp("correction", as_correction(semantics))
     return None
+
+
+# "The other way", "the other side", "the opposite direction": the direction opposite the last move's.
+WAYS = ("way", "side", "direction")
+OPPOSITE = {"left": "right", "right": "left", "forward": "backward", "backward": "forward", "up": "down",
+            "down": "up", "your_left": "your_right", "your_right": "your_left"}
+
+
+OTHER_WAY = "otherWay"
+_WAY_OPENERS = frozenset({"no", "nope", "nah", "sorry", "oops", "wrong", "way", "not", "that", "i", "meant", "mean",
+                          "said", "go", "move", "it", "look", "turn", "in", "to", "towards", "on"})
+_WAY_CLOSERS = frozenset({"please", "instead", "then", "now", "rather"})
+
+
+def other_way(state, parsed, text: str, speaker: str, robot_name: str):
+    """The parse of "No, the other way.", "Wrong way, the other direction.", "The opposite side,
+    please." (the grammar reads 'way' and 'side' as things, or not at all), as REPLY(otherWay);
+    None for any other words, or when the speaker's last goal was no move in a direction."""
+    low = text.lower()
+    if "other" not in low and "opposite" not in low:  # most utterances: their words are not read again
+        return None
+    words = _words(text, robot_name)
+    try:
+        at = next(i for i, w in enumerate(words) if w in ("other", "opposite"))
+    except StopIteration:
+        return None
+    before, after = words[:at], [w for w in words[at + 1:] if w not in _WAY_CLOSERS and w not in (".", "!")]
+    if before[-1:] == ["the"]:
+        before = before[:-1]
+    if len(after) != 1 or after[0] not in WAYS or any(w not in _WAY_OPENERS | set(WAYS) for w in before):
+        return None
+    if last_move(state, speaker) is None:
+        return None
+    reply = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(OTHER_WAY)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
+                                   ignored_words=[], inferred_verbs=[], understood="")
+
+
+def _turned_round(state, speaker: str) -> FollowUp:
+    """The last move again the opposite way, as a correction (its degree kept)."""
+    last = last_move(state, speaker)  # there is one (`other_way`)
+    base = split_degree(last.direction)[0]
+    if base not in OPPOSITE:
+        return FollowUp("correction", None, reason=NOTHING_MOVED)
+    direction = OPPOSITE[base] + last.direction[len(base):]  # "left_a_bit" -> "right_a_bit"
+    return FollowUp("correction", _command(speaker, last.name, last.args, direction), last.goal_id)
 
 
 def as_correction(reply: Predicate) -> Predicate:

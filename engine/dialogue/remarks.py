@@ -104,15 +104,24 @@ def _finite(word: str, subject: str) -> bool:
 
 def reply(text: str) -> str | None:
     """The one sentence for a remark that did not parse, or None when the words are no remark."""
+    said = from_my_side(text)
+    return None if said is None else f"I take it that {' '.join(said[0] + said[1])}; there is nothing for me to do."
+
+
+def from_my_side(text: str) -> tuple[list[str], list[str]] | None:
+    """A remark's subject and the rest (its finite verb first), from the robot's side; None when
+    the words are no remark."""
     if _SENTENCE_END.search(text.strip().rstrip(".!?")):  # "That's y. But put it there.": several sentences
         return None
     said = said_words(text)
     ws = _body([w.lower() for w in said])
-    if _verb_at(ws) is None or len(ws) < 2:
+    at = _verb_at(ws)
+    if at is None or len(ws) < 2:
         return None
     kept = said[len(said) - len(ws):]
     kept[0] = kept[0].lower()  # a subject or its determiner, capitalised only because it was said first
-    return f"I take it that {' '.join(_from_my_side(ws, kept))}; there is nothing for me to do."
+    mine = _from_my_side(ws, kept)
+    return mine[:at], mine[at:]
 
 
 def _from_my_side(ws: list[str], said: list[str]) -> list[str]:

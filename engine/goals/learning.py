@@ -117,6 +117,8 @@ def first_step(node: Node) -> Step:
 
 # --- steps taught under a condition ("the goal is that ...", "if ..., then ...") ------------------
 GOAL, IF, SAID = "goal", "if", "said"  # a goal's step, an if's step, quoted words (learned, not spoken now)
+WAIT = "wait"  # "wait until C": learned as waiting while C does not hold (not waited for while taught)
+WAIT_STEP = ("wait", ("1",))  # the engine's operator, a second at a time, as the waiting's step
 _NOT_DONE = " not done"
 
 
@@ -126,7 +128,7 @@ def step_purpose(kind: str, condition: str, done: bool = True) -> str:
 
 
 class Purpose(NamedTuple):
-    kind: str  # GOAL, IF or SAID
+    kind: str  # GOAL, IF, SAID or WAIT
     condition: str  # grounded: the goal to reach, or the condition to check (SAID: the words)
     done: bool  # whether the step is done as it is taught (its condition holds now)
 
@@ -135,7 +137,7 @@ def purpose_of(tag: str) -> Purpose | None:
     """A step purpose read back (`step_purpose`); None for any other goal's purpose."""
     head, colon, condition = tag.partition(": ")
     kind, _, rest = head.partition(" step")
-    if not colon or kind not in (GOAL, IF, SAID) or rest not in ("", _NOT_DONE):
+    if not colon or kind not in (GOAL, IF, SAID, WAIT) or rest not in ("", _NOT_DONE):
         return None
     return Purpose(kind, condition, rest == "")
 
@@ -158,6 +160,36 @@ def under_condition(ls: LearningState, step: Step, condition: Term, agents: froz
     as a step's are (Table 3): a value with a name keeps it; an agent or an input gets a new name;
     anything else is a constant as `constant` writes it (a relation word stays as it is)."""
     names = list(ls.names)
+    written = _writer(ls, names, agents, constant)
+    node = IfElse(condition=str(written(condition)), then=(step,))
+    steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
+    return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
+
+
+def waiting_until(ls: LearningState, step: Step, condition: Term, agents: frozenset[str],
+                  constant: Callable[[str], str] = lambda value: value) -> tuple[LearningState, IfElse]:
+    """'Wait until the cup is on the plate.': the waiting step (already generalised into `ls`)
+    gone round until the condition holds, when it does not hold yet (if not C: repeat step until
+    C), the condition's values named as `under_condition` names them."""
+    names = list(ls.names)
+    written = _writer(ls, names, agents, constant)
+    until = written(condition)
+    node = IfElse(condition=str(negation(until)), then=(RepeatUntil(body=(step,), until=str(until)),))
+    steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
+    return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
+
+
+def waited_for(node: Node) -> str | None:
+    """The condition a waiting step waits for (`waiting_until`), or None for any other node."""
+    if isinstance(node, IfElse) and len(node.then) == 1 and isinstance(node.then[0], RepeatUntil) \
+            and not node.otherwise:
+        return node.then[0].until
+    return None
+
+
+def _writer(ls: LearningState, names: list[tuple[str, str]], agents: frozenset[str],
+            constant: Callable[[str], str]) -> Callable[..., Term]:
+    """How a condition's values are written in a step (`under_condition`), naming new ones in `names`."""
 
     def written(term: Term, role: str | None = None) -> Term:
         if isinstance(term, Predicate):
@@ -175,9 +207,7 @@ def under_condition(ls: LearningState, step: Step, condition: Term, agents: froz
             return Constant(new)
         return Constant(constant(value))
 
-    node = IfElse(condition=str(written(condition)), then=(step,))
-    steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
-    return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
+    return written
 
 
 def unconditional_calls(nodes) -> list[str]:

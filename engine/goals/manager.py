@@ -331,9 +331,13 @@ def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose,
     condition = parse_term(purpose.condition)
     if purpose.kind == learning.GOAL:
         condition = learning.negation(condition)
-    new_top, node = learning.under_condition(stepped, step, condition, agents, constant=constant)
+    if purpose.kind == learning.WAIT:  # "wait until C": if not C, repeat waiting until C
+        new_top, node = learning.waiting_until(stepped, step, condition, agents, constant=constant)
+    else:
+        new_top, node = learning.under_condition(stepped, step, condition, agents, constant=constant)
     decision.emit(events.ConditionalStepLearned(
-        cause=decision.seq, name=top.name, taught_as=purpose.kind, condition=node.condition,
+        cause=decision.seq, name=top.name, taught_as=learning.GOAL if purpose.kind == learning.GOAL else learning.IF,
+        condition=node.condition,
         step=node_text(node),
         definition=node, names=new_top.names, done=purpose.done, by=by))
 

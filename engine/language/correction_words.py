@@ -12,10 +12,11 @@ Anything else, a command among them ("No, grab the cup."), is left to the gramma
 
 from __future__ import annotations
 
+import re
 from typing import Callable, NamedTuple
 
 from engine.dialogue import followups
-from engine.language.corrections import noun_of
+from engine.language.corrections import PLACE, noun_of
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 # Said before a correction, changing nothing of it ("no, no, sorry, the blue one").
@@ -69,7 +70,7 @@ def read(words: list[str]) -> Correction | None:
     if by_verb and (opened or instead or "other" in by_verb):
         words, opened = by_verb, True
     opened = opened or instead
-    wrong = _wrong([w for w in words if w != ","])
+    wrong = _wrong(_as_wrong([w for w in words if w != ","]))
     if wrong is not None:
         return Correction((), wrong)
     if words[:1] == ["not"]:
@@ -83,6 +84,47 @@ def read(words: list[str]) -> Correction | None:
             if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
                 return Correction(_words(words[:i]), _words(words[i + len(marker):]))
     return Correction(_words(words), ()) if opened and _words(words) else None
+
+
+# A statement about the thing just acted on that judges it badly is a correction of it, not a
+# claim to check ("That's the wrong block.", "That is the incorrect one."): the statement's parse
+# sets these words aside, so the correction's reading comes first.
+BAD = frozenset({"wrong", "incorrect", "mistaken"})
+# "That is not the right block.", "that isn't the correct one", "that's not the one I wanted":
+# the same judgement, negated.
+GOOD = frozenset({"right", "correct"})
+_WANTED = frozenset({"wanted", "meant", "needed", "asked", "want", "mean", "need"})
+
+
+def _judges_badly(parsed, text: str) -> bool:
+    """Whether a statement's parse set aside a word that judges the thing it is about badly, or
+    its words deny that the thing is the right one."""
+    semantics = parsed.semantics
+    if not (isinstance(semantics, Predicate) and semantics.name == "STATEMENT"):
+        return False
+    if any(w.lower() in BAD for w in (*parsed.unknown_words, *parsed.ignored_words)):
+        return True
+    return "negated(" in str(semantics) and _NOT_GOOD.search(text) is not None
+
+
+_NOT_GOOD = re.compile(r"\b(?:not|n't)\s+(?:the\s+)?(?:right|correct)\b", re.I)
+
+
+def _as_wrong(words: list[str]) -> list[str]:
+    """'that is not the right block' -> 'that is the wrong block'; 'that is not the one I wanted'
+    -> 'that is the wrong one'; 'the incorrect one' -> 'the wrong one'."""
+    words = ["wrong" if w in BAD else w for w in words]
+    for i, w in enumerate(words):
+        if w != "not":
+            continue
+        rest = words[i + 1:]
+        the = rest[:1] == ["the"]
+        body = rest[1:] if the else rest
+        if body[:1] and body[0] in GOOD:
+            return words[:i] + ["the", "wrong"] + body[1:]
+        if body[:1] == ["one"] and len(body) > 1 and (body[1] in _WANTED or body[2:3] and body[2] in _WANTED):
+            return words[:i] + ["the", "wrong", "one"]
+    return words
 
 
 def _opened(words: list[str]) -> list[str] | None:
@@ -142,6 +184,8 @@ def as_reply(said: Correction, speaker: str, description: Callable[[str], list[T
         if parts is None:
             return None
         x, *props = parts
+        if isinstance(x, Predicate):  # "No, next to the knife.": a place, which re-targets the last placement
+            return _reply(speaker, parts)
         return _reply(speaker, [Predicate("correction", (x,)), *props])
     words = said.not_meant
     if words[:1] in (("that",), ("this",)):
@@ -171,6 +215,8 @@ def noun_phrase(nlu, speaker: str, robot_name: str, agents) -> Callable[[str], l
                                                          and parsed.semantics.name == "REPLY"):
             return None
         found = conjuncts(parsed.semantics.args[2])
+        if isinstance(found[0], Predicate) and found[0].name == PLACE and found[0].arity == 2:
+            return found  # a place said alone: "next to the knife"
         if not isinstance(found[0], Variable) or any(isinstance(p, Predicate) and p.name == "correction" for p in found):
             return None
         return found
@@ -195,7 +241,8 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     semantics = parsed.semantics
     alone = isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
         conjuncts(semantics.args[2])[0], Variable)
-    if parsed.ok and not alone and not parsed.inferred_verbs:  # "Wrong block.": 'wrong' is no verb to learn
+    judged = parsed.ok and _judges_badly(parsed, text)  # "That's the wrong block.": no claim that it is a block
+    if parsed.ok and not alone and not parsed.inferred_verbs and not judged:  # "Wrong block.": no verb to learn
         return None
     words = said_words(text, robot_name)
     if alone and words[:1] and words[0] in followups.CORRECTION_MARKERS:  # "Actually, the cup.": a follow-up
@@ -209,7 +256,7 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     import msgspec
 
     return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
-                                   understood="")
+                                   ignored_words=[], understood="")
 
 
 # A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.").

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from common.term_syntax import try_parse_term
-from schemas.terms import Predicate, Term, Variable, conj, conjuncts
+from schemas.terms import Predicate, Term, Variable, conj, conjuncts, substitute
 
 
 def corrected(last: str, correction: Term) -> Term | None:
@@ -30,6 +30,32 @@ def corrected(last: str, correction: Term) -> Term | None:
     new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
         Predicate("definite", (target,))]
     return Predicate(term.name, term.args[:2] + (conj([core, *new]),))
+
+
+PUT = "putObject"  # the placement a place said alone re-targets (engine/goals/placing.py)
+PLACE = "placeAt"  # a place said alone, "on the plate" (acts.PLACE_ANSWER)
+
+
+def placed_again(last: str, place: Term) -> Term | None:
+    """'Put the cup next to the plate.' + 'No, on the knife.': the last placement with its place
+    said again (the relation and the thing it is taken from replaced, the object kept); None
+    when the last command placed nothing or the words are no place."""
+    term = try_parse_term(last)
+    said = conjuncts(place)
+    if not (isinstance(term, Predicate) and term.arity == 3 and isinstance(said[0], Predicate)
+            and said[0].name == PLACE and said[0].arity == 2):
+        return None
+    core, *refs = conjuncts(term.args[2])
+    if not (isinstance(core, Predicate) and core.name == PUT and core.arity == 4):
+        return None
+    old = core.args[3]
+    taken = {str(a) for r in refs if isinstance(r, Predicate) for a in r.args} | {str(a) for a in core.args}
+    fresh = next(Variable(f"P{i}") for i in range(len(taken) + 1) if f"P{i}" not in taken)
+    relation, reference = said[0].args
+    renamed = [substitute(p, {reference.name: fresh}) if isinstance(reference, Variable) else p for p in said[1:]]
+    kept = [r for r in refs if not (isinstance(r, Predicate) and old in r.args)]
+    put = Predicate(PUT, core.args[:2] + (relation, fresh if isinstance(reference, Variable) else reference))
+    return Predicate(term.name, term.args[:2] + (conj([put, *kept, *renamed]),))
 
 
 VACUOUS = ("one", "thing", "item")  # the lexicon's vacuous properties ("the blue one")

@@ -10,8 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acts, correction_words, corrections, focused, known, lesson_steps, lessons, motion,
-                             naming, places, projection, sentences)
+from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
+                             lessons, motion, naming, places, projection, sentences)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -51,12 +51,23 @@ def decider(commands: frozenset[str], settings: Settings):
 
     def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
         body: inputs.Utterance = record.body
-        return decide_sentences(state, seq, body.speaker, sentences.split(body.text), body.text)
+        said = asides.spliced(sentences.split(body.text), lambda text: _parses(state, body.speaker, text))
+        return decide_sentences(state, seq, time_ns, body.speaker, said, body.text)  # "The cup is blue, grab it."
+
+    def _parses(state, speaker: str, text: str) -> bool:
+        from engine import nlu
+
+        naming_state = state[projection.NAME].naming
+        spelled = naming.spelled_out(naming_state, state[world.NAME], text)
+        return nlu.parse(spelled, speaker, settings.robot_name, _agent_names(state, settings.robot)).ok
 
     def decide_left(state, seq: int, time_ns: int, event: events.SentencesLeft) -> list:
-        return decide_sentences(state, seq, event.speaker, event.sentences, " ".join(event.sentences))
+        out = decide_sentences(state, seq, time_ns, event.speaker, event.sentences, " ".join(event.sentences))
+        if asides.command_said_before(state, event.cause):  # "Grab the cup. It is the blue one.": one reply
+            return asides.judged_here(state, settings, seq, time_ns, out)
+        return out
 
-    def decide_sentences(state, seq: int, speaker: str, said: tuple[str, ...], text: str) -> list:
+    def decide_sentences(state, seq: int, time_ns: int, speaker: str, said: tuple[str, ...], text: str) -> list:
         """Sentences that are all commands as one turn; otherwise the first, then the rest as the
         next turn (`engine.language.sentences`)."""
         if len(said) == 1:
@@ -72,8 +83,11 @@ def decider(commands: frozenset[str], settings: Settings):
         if together is not None:
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
         first = sentences.presented(said[0]) or said[0]  # "There is a cup on the left.": looked for first
-        return (decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
-                + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])])
+        out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
+        if asides.states(out) and asides.is_command(nlu.parse(
+                naming.spelled_out(naming_state, state[world.NAME], said[1]), speaker, robot_name, agents)):
+            out = asides.judged_here(state, settings, seq, time_ns, out)  # "The cup is blue. Grab it.": one reply
+        return out + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])]
 
     def decide_text(state, seq: int, body: inputs.Utterance, parsed=None) -> list:
         """One sentence's turn (`parsed`: its parse, when it was made already)."""
@@ -95,6 +109,8 @@ def decider(commands: frozenset[str], settings: Settings):
             parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker,
                                robot_name, agents)
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
+            # "No, the other way.": the last move turned round
+            parsed = followups.other_way(state, parsed, body.text, body.speaker, robot_name) or parsed
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
             elif language.last_command and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed):
@@ -109,7 +125,8 @@ def decider(commands: frozenset[str], settings: Settings):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):
                 return out
-            described = descriptions.statement(seq, body.speaker, body.text)
+            described = explanations.told(seq, body.speaker, body.text) or descriptions.statement(
+                seq, body.speaker, body.text)  # "No, the drawer opens by pulling the handle."
             if described is not None:  # "a cup is an irregularly round object ...": kept as said
                 return out + described
             remark = remarks.reply(body.text) if parsed.error[:9] != "internal " else None

@@ -30,11 +30,18 @@ _LESSON = r"(?:the|this|our|my|your|that) (?:lesson|task|demonstration|teaching|
 _ALL = (r"(?:all|it|everything|enough|the end|the whole thing|the whole lesson|the lesson|the whole task|"
         r"all there is to it|all there is|all of it|the last step|the last one|the final step|"
         r"how (?:you|we|to|one) do (?:it|that|this)|how (?:it|that|this) is done|the end of " + _LESSON + ")")
-_DONE = r"(?:done|finished|over|complete|completed|through|ended|at an end)"
+_DONE = r"(?:done|finished|over|complete|completed|through|ended|at an end|all set)"
+# Verbs that end a thing, said of the lesson ("that completes the task", "this concludes our lesson").
+_ENDS = r"(?:completes|concludes|ends|finishes|wraps up|closes|is the end of|was the end of)"
+# Said of the robot having learned it ("now you have learned it", "you have mastered that").
+_LEARNED = r"(?:learned|learnt|got|mastered|understood|picked up)"
+_IT = r"(?:it|that|this|everything|all of it|the lesson|the task|how to do it|how it is done|what to do)"
 _CLOSING = re.compile(_OPENERS + r"(?:" + "|".join([
     _WHAT + " " + _IS + " " + _ALL,
     r"(?:i|we|you|" + _LESSON + r"|it|that) (?:am|are|is|were|was|have|has) (?:all |now |just |been )?" + _DONE
-    + r"(?: (?:with (?:it|that|this|the lesson|teaching|showing you)|teaching|showing you))?",
+    + r"(?: (?:with (?:it|that|this|the lesson|teaching|showing you)|(?:teaching|showing)(?: you)?(?: " + _IT + r")?))?",
+    _WHAT + " " + _ENDS + " (?:" + _LESSON + r"|it|things|everything|the lesson)",
+    r"(?:and )?(?:now )?you (?:have )?(?:now )?" + _LEARNED + " " + _IT,
     r"(?:lesson|task|demonstration|teaching) (?:is )?" + _DONE,
     r"(?:that is )?(?:the )?end of (?:" + _LESSON + r"|lesson|task|demonstration)",
     r"(?:all |we are |i am )?" + _DONE,

@@ -66,8 +66,10 @@ class Replies:
             if going_on:
                 self.commands_in_order(refs, pending.rest)
             return
-        if isinstance(core, Predicate) and core.name == "correction" and language.last_command:
-            corrected = corrections.corrected(language.last_command, content)
+        if isinstance(core, Predicate) and core.name in ("correction", corrections.PLACE) and language.last_command:
+            # "No, the blue one.": the reference re-described; "No, on the plate.": the place of the last placement
+            corrected = (corrections.corrected(language.last_command, content) if core.name == "correction"
+                         else corrections.placed_again(language.last_command, content))
             if corrected is not None:
                 if self._showing_a_task() and acts.core_name(corrected) in acts.CLARIFICATIONS:
                     if language.clarified:  # the wrong clarification first, kept as retracted

@@ -72,6 +72,11 @@ def step_taught(kind: str, done: bool, learned: Term, verb_words: str, step_word
     return f"Ok, each time I {verb_words}, I will {step_words} when {words}; that is not so now, so I did not do it now."
 
 
+def wait_taught(learned: Term, verb_words: str) -> str:
+    """A waiting step learned in a lesson ("wait until the cup is on the plate"), not waited for now."""
+    return f"Ok, each time I {verb_words}, I will wait until {condition(learned, learned_value)} before I go on."
+
+
 def say_taught(words: str, verb_words: str) -> str:
     """A quoted say step, learned in a lesson (not spoken now)."""
     end = "" if words[-1:] in (".", "?", "!") else "."
@@ -122,7 +127,7 @@ def say_to_unknown(who: str) -> str:
 
 
 def cannot_ask() -> str:
-    return "Sorry, I cannot ask a question as a step yet: I could not wait for the answer or use it."
+    return "Sorry, I do not know what to ask: say it as 'ask me where ...', 'ask me to ...' or 'ask me for ...'."
 
 
 def cannot_wait_until(words: str) -> str:
@@ -134,7 +139,7 @@ def cannot_wait_for(what: str, as_a_step: bool) -> str:
 
 
 def waiting_not_learnable(words: str) -> str:
-    return f"Sorry, I cannot wait until {words} yet: I can check it, but not wait for it to change."
+    return f"Sorry, I cannot wait until {words} now: I wait for that only as a step of an action you teach me."
 
 
 def following_tasks(verb_words: str | None) -> str:

@@ -7,7 +7,8 @@ import pytest
 from hypothesis import given, strategies as st
 
 from engine.language import correction_words, free_hand
-from schemas.scripts import Script, Step
+from schemas import events
+from schemas.scripts import IfElse, RepeatUntil, Script, Step
 from tests.nlu.corpus import Table
 
 
@@ -100,8 +101,7 @@ def test_the_following_tasks_said_at_once_are_each_a_step_in_order():
 @pytest.mark.parametrize("line, refusal", [
     ("Wait for me to take the spoon.", "Sorry, I cannot wait for you to take the spoon as a step yet"),
     ("Then wait while Ada moves the cup.", "Sorry, I cannot wait while Ada moves the cup as a step yet"),
-    ("Ask me where the plate goes.", "Sorry, I cannot ask a question as a step yet"),
-    ("Now ask the person which block to use.", "Sorry, I cannot ask a question as a step yet")])
+    ("Ask nobody.", "Sorry, I do not know what to ask")])
 def test_a_step_it_cannot_take_is_refused_in_one_sentence_and_the_lesson_goes_on(line, refusal):
     table = Table.after("I will teach you how to serve the plate.", "Grab the plate.")
     mark = len(table.journal.entries)
@@ -264,3 +264,132 @@ def test_a_step_said_by_an_alias_of_the_action_taught_is_the_call_that_is_refuse
     [refusal] = table.said(mark)
     assert refusal.startswith("I cannot learn how to pass like this: pass calls pass, so it would never stop.")
     assert [ls.name for ls in table.engine.state["goals"].learning] == ["pass"]
+
+
+# ---- fifth session: corrections judged, explained, turned round, placed again; asides; wait and ask steps ----
+@pytest.mark.parametrize("line", ["That's the wrong block.", "This is the incorrect one.", "It's the wrong block.",
+                                  "That is not the right block.", "That isn't the correct one.",
+                                  "That's not the one I wanted."])
+def test_a_statement_that_judges_the_thing_just_taken_badly_is_a_correction_not_a_claim(line):
+    table, mark, said = _said_after(("Grab the red block.",), line)
+    assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))], said
+    assert not table.records(events.ClaimJudged, mark), "no claim that it is the block was judged"
+    assert table.replays()
+
+
+@pytest.mark.parametrize("line, kept", [
+    ("No, the drawer opens by pulling the handle.", "the drawer opens by pulling the handle"),
+    ("Nope, the lid comes off when you twist it.", "the lid comes off when I twist it"),
+    ("No, the cup is for drinking.", "the cup is for drinking"),
+    ("Actually, the bottle needs to stay upright.", "the bottle needs to stay upright")])
+def test_a_no_before_how_a_thing_works_is_kept_as_a_belief_in_one_sentence(line, kept):
+    table, mark, said = _said_after(("Grab the red block.",), line)
+    assert said == [f"I take your word that {kept}; I cannot see that for myself."]
+    assert [c.judged for c in table.records(events.ClaimJudged, mark)] == ["believed"]
+    assert not table.requested(mark)
+
+
+@pytest.mark.parametrize("line", ["No, the other way.", "The other side.", "Wrong way, the other direction.",
+                                  "Nope, the opposite way, please."])
+def test_the_other_way_turns_the_last_move_round(line):
+    table, mark, said = _said_after(("Grab the cup.", "Move it left a bit."), line)
+    assert table.requested(mark) == [("moveObject", ("cup", "right_a_bit"))], said
+    assert table.replays()
+
+
+def test_the_other_way_after_no_move_is_not_taken_as_one():
+    table, mark, said = _said_after(("Point at the cup.",), "The other way.")
+    assert not table.requested(mark) and not any("otherWay" in s for s in said), said
+
+
+@pytest.mark.parametrize("line, relation, reference", [
+    ("No, behind the plate.", "behind", "plate"), ("On the plate.", "on", "plate"),
+    ("Actually, next to the knife.", "next_to", "knife"), ("I meant to the left of the red block.", "left_of", "red_block")])
+def test_a_place_said_after_a_placement_puts_the_same_thing_there_instead(line, relation, reference):
+    table, mark, said = _said_after(("Put the cup next to the blue block.",), line)
+    chosen = table.records(events.PlacementChosen, mark)
+    assert [(c.object, c.relation, c.reference) for c in chosen] == [("cup", relation, reference)], said
+    assert table.replays()
+
+
+@pytest.mark.parametrize("text", ["The cup is blue. Grab it.", "Grab the cup. It is blue.",
+                                  "The knife is clean. Look at it.", "The plate is white, point at it please."])
+def test_a_statement_with_a_command_gets_the_commands_reply_and_is_kept_as_judged(text):
+    table, mark, said = _said_after((), text)
+    assert said == ["Ok."]
+    assert [c.judged for c in table.records(events.ClaimJudged, mark)] in (["agreed"], ["believed"])
+    assert table.requested(mark)
+    assert table.replays()
+
+
+def test_a_statement_found_wrong_is_still_said_beside_the_command():
+    table, mark, said = _said_after((), "The red block is next to the plate. Point at it.")
+    assert said[0].startswith("No, ") and said[-1] == "Ok."
+    assert [c.judged for c in table.records(events.ClaimJudged, mark)] == ["corrected"]
+
+
+def test_statements_alone_are_each_answered():
+    table, mark, said = _said_after((), "The plate is white. The knife is silver.")
+    assert len(said) == 2 and all(s.startswith("Yes, ") for s in said)
+
+
+WAITING = ("I will teach you how to serve the plate.", "Wait until the red block is on the plate.", "Grab the knife.",
+           "That's how you serve the plate.")
+
+
+def test_wait_until_is_learned_as_a_step_that_waits_while_the_condition_does_not_hold():
+    table, mark, said = _said_after(WAITING[:1], WAITING[1])
+    assert len(said) == 1 and said[0].startswith("Ok, each time I serve, I will wait until the red block is on the ")
+    assert said[0].endswith(" before I go on.")  # the plate as the action's input, as a condition names it
+    for line in WAITING[2:]:
+        table.line(line)
+    body = table.engine.state["goals"].scripts["serve"].body
+    waiting, grasp = body
+    assert isinstance(waiting, IfElse) and waiting.condition.startswith("not(related(on,")
+    assert isinstance(waiting.then[0], RepeatUntil) and waiting.then[0].body == (Step("?actor", "wait", ("1",)),)
+    assert grasp.name == "graspObject"
+    mark = len(table.journal.entries)
+    table.line("Serve the plate.")
+    assert not table.requested(mark), "the red block is not on the plate: it waits"
+    assert table.engine.state["goals"].active is not None
+    table.line("Stop.")
+    assert table.replays()
+
+
+def test_a_wait_until_the_condition_holds_goes_straight_on():
+    table = Table.after(*WAITING, "Put the red block on the plate.")
+    mark = len(table.journal.entries)
+    table.line("Serve the plate.")
+    assert [name for name, _ in table.requested(mark)][-1] == "graspObject"
+    assert table.replays()
+
+
+def test_wait_until_outside_a_lesson_is_refused_and_nothing_waits():
+    table, mark, said = _said_after((), "Wait until the knife is on the plate.")
+    assert said[0].startswith("Sorry, I cannot wait until the knife is on the plate now")
+    assert table.engine.state["goals"].active is None
+
+
+@pytest.mark.parametrize("line, question", [
+    ("Ask me where the plate goes.", "Please tell me where the plate goes."),
+    ("Now ask the person which block to use.", "Please tell me which block to use."),
+    ("Ask me to open the box.", "Please open the box."),
+    ("Then ask me about my spoon.", "Please tell me about your spoon."),
+    ("Ask Ada for the cup.", "Please hand me the cup.")])
+def test_ask_is_learned_as_a_step_that_puts_the_question_to_the_person(line, question):
+    table, mark, said = _said_after(("I will teach you how to serve the plate.",), line)
+    assert said == [f'Ok, each time I serve, I will say "{question}"']
+    table.line("That's how you serve the plate.")
+    mark = len(table.journal.entries)
+    table.line("Serve the plate.")
+    assert table.said(mark)[0] == question
+    assert table.replays()
+
+
+@pytest.mark.parametrize("closing", ["That completes the task.", "Now you've learned it.", "That concludes the lesson.",
+                                     "I'm done teaching you.", "We're all set.", "This wraps up our lesson."])
+def test_a_lesson_closed_in_more_of_peoples_words_is_learned(closing):
+    table = Table.after("I will teach you how to stow the knife.", "Grab the knife.")
+    table.line(closing)
+    goals = table.engine.state["goals"]
+    assert not goals.learning and [s.name for s in goals.scripts["stow"].body] == ["graspObject"]
