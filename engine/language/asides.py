@@ -20,19 +20,31 @@ def judged_here(state, settings, seq: int, time_ns: int, out: list) -> list:
     """A sentence's events when a command is said with it: a statement's claim judged here, as the
     dialogue subsystem judges one said alone (`world_answers.claim_judged`), with the sentence
     that agrees with it or takes it on trust left out; any other sentence's events as they are."""
-    from engine.dialogue import answers, world_answers
+    from engine.dialogue import answers, memory, world_answers
     from engine.language import projection
 
-    language = state.language
-    for i, event in enumerate(out):
+    language, dialogue = state.language, state.dialogue
+    kept: list = []
+    for event in out:
         if isinstance(event, events.CommandUnderstood) and event.act == STATEMENT \
-                and event.command.name == world_answers.CLAIM:
+                and event.command.name == world_answers.CLAIM:  # each claim of the sentence, in turn
             view = answers.View(state.world, state.goals, language, event.speaker, settings.robot,
-                                settings.robot_name, state.dialogue, time_ns)
-            return out[:i] + with_a_command(world_answers.claim_judged(view, seq, str(event.command))) + out[i + 1:]
-        fold = projection.FOLDS.get(type(event))  # the references the statement resolved, as the dialogue sees them
-        language = language if fold is None else fold(language, seq, time_ns, event)
-    return out
+                                settings.robot_name, dialogue, time_ns)
+            judged = world_answers.claim_judged(view, seq, str(event.command))
+            dialogue = _folded(memory.FOLDS, dialogue, seq, time_ns, judged)
+            kept += with_a_command(judged)
+            continue
+        language = _folded(projection.FOLDS, language, seq, time_ns, [event])  # the references it resolved
+        kept.append(event)
+    return kept
+
+
+def _folded(folds: dict, value, seq: int, time_ns: int, new: list):
+    """A projection's value with new events folded in, as the engine will fold them."""
+    for event in new:
+        fold = folds.get(type(event))
+        value = value if fold is None else fold(value, seq, time_ns, event)
+    return value
 
 
 def with_a_command(out: list) -> list:

@@ -318,15 +318,11 @@ def _affirmed(match: re.Match) -> str:
 
 # --- quoted speech and the rest -------------------------------------------------------------------
 def _say(turn: Turn, match: re.Match) -> None:
-    _said(turn, match["words"], (match["to"] or "").strip())
-
-
-def _said(turn: Turn, said: str, to: str) -> None:
-    """The robot says `said` to `to` ("" the person): learned as a step in a lesson, else said now."""
+    to = (match["to"] or "").strip()
     if to and not _listener(turn, to.lower()):
         turn.say(lesson_words.say_to_unknown(to))
         return
-    words = "_".join(_SPEAKABLE.sub(" ", said).split())
+    words = "_".join(_SPEAKABLE.sub(" ", match["words"]).split())
     if not words:
         turn.say(lesson_words.say_unquoted("that"))
         return
@@ -352,37 +348,7 @@ def _say_unquoted(turn: Turn, match: re.Match) -> None:
 
 
 def _ask(turn: Turn, match: re.Match) -> None:
-    """'Ask me where the plate goes.': the question put to the person in the robot's words
-    ('Please tell me where the plate goes.'), a step like a say step (learned in a lesson, asked
-    now otherwise). The robot does not wait for the answer, nor use it."""
-    asked = ASKED.match(match.group(0).strip())
-    question = _question(asked["what"]) if asked is not None else None
-    if question is None:
-        turn.say(lesson_words.cannot_ask())
-        return
-    _said(turn, question, (asked["to"] or "").strip())
-
-
-# "ask me where ...", "ask the person to ...", "ask Ada for the cup": who is asked, and what
-ASKED = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:ask|query)\s+"
-                   r"(?:(?P<to>(?!(?:where|what|which|who|whom|whose|when|why|how|whether|if|to|for|about)\b)"
-                   r"(?:the\s+)?[A-Za-z]+)\s+)?(?P<what>.+?)" + _END, re.I)
-_WH = re.compile(r"^(?:where|what|which|who|whom|whose|when|why|how|whether|if)\b", re.I)
-
-
-def _question(what: str) -> str | None:
-    """What is asked, as the robot puts it to the person: quoted words as said, an indirect question as 'Please tell me
-    ...', a request ('to VP') as 'Please VP.', a thing asked for as 'Please hand me ...'."""
-    quoted = re.fullmatch(r"[\"“'](?P<words>[^\"”]+?)[\"”']", what.strip())
-    if quoted is not None:  # 'Ask "Is the door open?"': the words as said
-        return quoted["words"]
-    what = _as_the_robot_says_it(what)
-    if _WH.match(what):
-        return f"Please tell me {what}."
-    for lead, form in (("to ", "Please {}."), ("for ", "Please hand me {}."), ("about ", "Please tell me about {}.")):
-        if what.lower().startswith(lead) and what[len(lead):].strip():
-            return form.format(what[len(lead):].strip())
-    return None
+    turn.say(lesson_words.cannot_ask())
 
 
 def _wait(turn: Turn, match: re.Match) -> None:

@@ -127,7 +127,7 @@ def say_to_unknown(who: str) -> str:
 
 
 def cannot_ask() -> str:
-    return "Sorry, I do not know what to ask: say it as 'ask me where ...', 'ask me to ...' or 'ask me for ...'."
+    return "Sorry, I cannot ask a question as a step yet: I could not wait for the answer or use it."
 
 
 def cannot_wait_until(words: str) -> str:

@@ -143,7 +143,7 @@ def test_speech_the_robot_cannot_take_is_refused_in_one_sentence_and_the_lesson_
     replies = {
         'Say "There is a fire." to the janitor.': "Sorry, I cannot say that to the janitor: I do not know who that is.",
         "Say the answer.": "Sorry, I cannot say the answer: I do not know what it is. Tell me the words to say in quotes.",
-        "Ask yourself.": "Sorry, I do not know what to ask: say it as 'ask me where ...', 'ask me to ...' or 'ask me for ...'.",
+        'Ask "Is the door open?"': "Sorry, I cannot ask a question as a step yet: I could not wait for the answer or use it.",
         "Wait until the kettle is off.": "Sorry, I cannot wait until the kettle is off: I cannot check that.",
         "Interrupt cleaning.": "Sorry, I cannot interrupt 'cleaning': I am not doing it.",
     }

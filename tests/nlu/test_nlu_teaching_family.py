@@ -101,7 +101,8 @@ def test_the_following_tasks_said_at_once_are_each_a_step_in_order():
 @pytest.mark.parametrize("line, refusal", [
     ("Wait for me to take the spoon.", "Sorry, I cannot wait for you to take the spoon as a step yet"),
     ("Then wait while Ada moves the cup.", "Sorry, I cannot wait while Ada moves the cup as a step yet"),
-    ("Ask nobody.", "Sorry, I do not know what to ask")])
+    ("Ask me where the plate goes.", "Sorry, I cannot ask a question as a step yet"),
+    ("Now ask the person which block to use.", "Sorry, I cannot ask a question as a step yet")])
 def test_a_step_it_cannot_take_is_refused_in_one_sentence_and_the_lesson_goes_on(line, refusal):
     table = Table.after("I will teach you how to serve the plate.", "Grab the plate.")
     mark = len(table.journal.entries)
@@ -266,7 +267,7 @@ def test_a_step_said_by_an_alias_of_the_action_taught_is_the_call_that_is_refuse
     assert [ls.name for ls in table.engine.state["goals"].learning] == ["pass"]
 
 
-# ---- fifth session: corrections judged, explained, turned round, placed again; asides; wait and ask steps ----
+# ---- fifth session: corrections judged, explained, turned round, placed again; asides; waiting as a step ----
 @pytest.mark.parametrize("line", ["That's the wrong block.", "This is the incorrect one.", "It's the wrong block.",
                                   "That is not the right block.", "That isn't the correct one.",
                                   "That's not the one I wanted."])
@@ -368,22 +369,6 @@ def test_wait_until_outside_a_lesson_is_refused_and_nothing_waits():
     table, mark, said = _said_after((), "Wait until the knife is on the plate.")
     assert said[0].startswith("Sorry, I cannot wait until the knife is on the plate now")
     assert table.engine.state["goals"].active is None
-
-
-@pytest.mark.parametrize("line, question", [
-    ("Ask me where the plate goes.", "Please tell me where the plate goes."),
-    ("Now ask the person which block to use.", "Please tell me which block to use."),
-    ("Ask me to open the box.", "Please open the box."),
-    ("Then ask me about my spoon.", "Please tell me about your spoon."),
-    ("Ask Ada for the cup.", "Please hand me the cup.")])
-def test_ask_is_learned_as_a_step_that_puts_the_question_to_the_person(line, question):
-    table, mark, said = _said_after(("I will teach you how to serve the plate.",), line)
-    assert said == [f'Ok, each time I serve, I will say "{question}"']
-    table.line("That's how you serve the plate.")
-    mark = len(table.journal.entries)
-    table.line("Serve the plate.")
-    assert table.said(mark)[0] == question
-    assert table.replays()
 
 
 @pytest.mark.parametrize("closing", ["That completes the task.", "Now you've learned it.", "That concludes the lesson.",
