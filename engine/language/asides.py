@@ -76,7 +76,7 @@ def command_said_before(state, utterance: int) -> bool:
     return any(r.utterance == utterance for r in records.values())
 
 
-# "The knife is on the left, pick it up.": a statement, a comma, and a command in the base form.
+# "The cup is blue, grab it.": a statement, a comma, and a command in the base form.
 _SPLICED = re.compile(r"^(?P<statement>(?:the|this|that|it|there|my|your)\b[^,;]*?\b(?:is|are|'s|was|were)\b[^,;]+?)"
                       r"\s*,\s*(?:and\s+|so\s+|now\s+|please\s+)*(?P<command>(?P<verb>[a-z]+)\b[^,;]*?)\s*[.!]*$", re.I)
 _NOT_COMMANDS = frozenset({"is", "are", "was", "were", "it", "that", "this", "the", "a", "an", "which", "who", "but",
