@@ -94,7 +94,8 @@ _WAY_CLOSERS = frozenset({"please", "instead", "then", "now", "rather"})
 def other_way(state, parsed, text: str, speaker: str, robot_name: str):
     """The parse of "No, the other way.", "Wrong way, the other direction.", "The opposite side,
     please." (the grammar reads 'way' and 'side' as things, or not at all), as REPLY(otherWay);
-    None for any other words, or when the speaker's last goal was no move in a direction."""
+    None for any other words, while the robot waits for an answer, or when the speaker's last goal
+    was no move in a direction."""
     low = text.lower()
     if "other" not in low and "opposite" not in low:  # most utterances: their words are not read again
         return None
@@ -108,8 +109,8 @@ def other_way(state, parsed, text: str, speaker: str, robot_name: str):
         before = before[:-1]
     if len(after) != 1 or after[0] not in WAYS or any(w not in _WAY_OPENERS | set(WAYS) for w in before):
         return None
-    if last_move(state, speaker) is None:
-        return None
+    if state.language.refs.pending is not None or last_move(state, speaker) is None:
+        return None  # a question of the robot's is answered first
     reply = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(OTHER_WAY)))
     return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
                                    ignored_words=[], inferred_verbs=[], understood="")
