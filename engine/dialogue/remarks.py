@@ -24,9 +24,10 @@ SUBJECTS = frozenset({"i", "we", "he", "she", "they", "it", "this", "that", "the
                       "nobody", "somebody", "someone", "people", "these", "those"})
 DETERMINERS = frozenset({"my", "our", "his", "her", "their", "this", "that", "these", "those", "the", "a", "an"})
 AUXILIARIES = frozenset({"am", "is", "are", "was", "were", "do", "does", "did", "have", "has", "had", "would",
-                         "could", "might", "must", "may", "should", "can", "not"})
+                         "could", "might", "must", "may", "should", "can", "cannot", "not", "will", "shall"})
 ADVERBS = frozenset({"just", "really", "never", "always", "also", "already", "actually", "still", "probably",
                      "usually", "often", "sometimes", "even", "only", "once", "recently", "finally", "then"})
+SPEAKERS = frozenset({"i", "we"})  # a subject whose "will", "want", "need" makes a request or an announcement
 # What makes the form a request or an announcement, not a remark, right after the subject.
 ASKING = frozenset({"want", "wanted", "need", "needed", "would", "should", "must", "will", "shall", "let", "wish",
                     "am going", "are going", "have to", "had to"})
@@ -48,7 +49,7 @@ def words(text: str) -> list[str]:
 def said_words(text: str) -> list[str]:
     """The words as said (their capitals kept: "on Sunday"), contractions written out."""
     out: list[str] = []
-    for w in _SAID.findall(text):
+    for w in _SAID.findall(text.replace("\u2019", "'")):
         low = w.lower()
         if low in _IS:
             out += [low[:-2], "is"]
@@ -71,9 +72,10 @@ def _verb_at(ws: list[str]) -> int | None:
     if not ws:
         return None
     if ws[0] in SUBJECTS and len(ws) > 1 and _verb_here(ws, 1):
-        return _verb_after(ws, 1)
+        return _verb_after(ws, 1, ws[0] in SPEAKERS)
     if ws[0] in DETERMINERS:  # "this plate belonged to ...", "my old friend made it"
-        return next((i for i in (2, 3) if i < len(ws) and _verb_here(ws, i) and _verb_after(ws, i) is not None), None)
+        return next((i for i in (2, 3) if i < len(ws) and _verb_here(ws, i) and _verb_after(ws, i, False) is not None),
+                    None)
     return None
 
 
@@ -83,11 +85,12 @@ def _verb_here(ws: list[str], i: int) -> bool:
     return i < len(ws) and (ws[i] in AUXILIARIES or ws[i] in ASKING or _finite(ws[i], ws[0]))
 
 
-def _verb_after(ws: list[str], i: int) -> int | None:
-    """The finite verb at i (after any adverbs), or None when it makes a request of the words."""
+def _verb_after(ws: list[str], i: int, speaking: bool = True) -> int | None:
+    """The finite verb at i (after any adverbs), or None when it makes a request of the words
+    (`speaking`: the subject is the speaker's side, "I", "we": "my sister will come" is no request)."""
     while i < len(ws) and ws[i] in ADVERBS:
         i += 1
-    if ws[i] in ASKING or " ".join(ws[i:i + 2]) in ASKING:
+    if speaking and (ws[i] in ASKING or " ".join(ws[i:i + 2]) in ASKING):
         return None
     return i
 
@@ -102,26 +105,68 @@ def _finite(word: str, subject: str) -> bool:
     return word not in lemmas or subject in ("i", "we", "they")
 
 
+# Advice said before a remark: "keep in mind that I can't see your screen", "just so you know, ..."
+ADVICE = tuple(tuple(a.split()) for a in (
+    "keep in mind that", "keep in mind", "bear in mind that", "bear in mind", "remember that", "note that",
+    "please note that", "be aware that", "be advised that", "just so you know", "for your information", "fyi",
+    "do not forget that", "don't forget that", "notice that", "know that", "you should know that", "the thing is",
+    "mind that", "be careful because", "careful because"))
+# A condition said before a remark: "if you don't see it, it might be in the box"
+_CONDITION = re.compile(r"^\W*(?:(?:well|so|and|but|oh|okay|ok|now)\W+)*(?:if|when|whenever|unless|in case|once)\b"
+                        r"[^,;]*,\s*(?:then\s+)?(?P<main>\S.*)$", re.I)
+
+
+def is_remark(text: str) -> bool:
+    """Whether a clause is a remark by its form (a subject and its finite verb, no request)."""
+    ws = _body(words(text))
+    return len(ws) >= 2 and _verb_at(_without_advice(ws)) is not None
+
+
 def reply(text: str) -> str | None:
-    """The one sentence for a remark that did not parse, or None when the words are no remark."""
+    """The one sentence for a remark that did not parse, or None when the words are no remark: a
+    statement, advice given ("keep in mind that ..."), or one under a condition ("if you don't
+    see it, it might be in the box"), the person's words given back from the robot's side."""
     said = from_my_side(text)
     return None if said is None else f"I take it that {' '.join(said[0] + said[1])}; there is nothing for me to do."
 
 
 def from_my_side(text: str) -> tuple[list[str], list[str]] | None:
     """A remark's subject and the rest (its finite verb first), from the robot's side; None when
-    the words are no remark."""
+    the words are no remark. Advice said first is left out ("keep in mind that ..."); a condition
+    said first goes with the subject, its comma kept ("if I do not see it, it | might be ...")."""
     if _SENTENCE_END.search(text.strip().rstrip(".!?")):  # "That's y. But put it there.": several sentences
         return None
     said = said_words(text)
     ws = _body([w.lower() for w in said])
-    at = _verb_at(ws)
+    conditional = _CONDITION.match(text.strip())
+    main = len(said_words(conditional["main"])) if conditional is not None and is_remark(conditional["main"]) else 0
+    if not main:
+        ws = _without_advice(ws)
+    at = _verb_at(ws[len(ws) - main:]) if main else _verb_at(ws)
     if at is None or len(ws) < 2:
         return None
+    at += len(ws) - main if main else 0
     kept = said[len(said) - len(ws):]
     kept[0] = kept[0].lower()  # a subject or its determiner, capitalised only because it was said first
     mine = _from_my_side(ws, kept)
+    if main:  # "if I do not see it, it might be ...": the condition's comma kept
+        mine[-main - 1] += ","
     return mine[:at], mine[at:]
+
+
+def said_back(text: str) -> str:
+    """Words the person said, from the robot's side: "as I do not know where it is" -> "as you do
+    not know where it is"."""
+    said = said_words(text)
+    return " ".join(_from_my_side([w.lower() for w in said], said))
+
+
+def _without_advice(ws: list[str]) -> list[str]:
+    """The words after advice said first ("keep in mind that"), or as said when none opens them."""
+    for advice in ADVICE:
+        if tuple(ws[: len(advice)]) == advice and len(ws) > len(advice):
+            return _body(ws[len(advice):])
+    return ws
 
 
 def _from_my_side(ws: list[str], said: list[str]) -> list[str]:

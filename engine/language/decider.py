@@ -95,6 +95,8 @@ def decider(commands: frozenset[str], settings: Settings):
 
         robot_name = settings.robot_name
         agents = _agent_names(state, settings.robot)
+        if parsed is None:  # "if you can't tell me go over to it": where the condition ends, marked
+            body = msgspec.structs.replace(body, text=_condition_marked(body.text))
         taught = None if parsed is not None else lesson_steps.decide(nlu, state, settings, seq, body.text, body.speaker,
                                                                       commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
@@ -136,7 +138,8 @@ def decider(commands: frozenset[str], settings: Settings):
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, settings, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
+            if cannot is None and (_refused_opening(nlu, state, seq, body, settings, commands, parsed, out)
+                                   or _asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
                                    or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
@@ -174,6 +177,20 @@ def decider(commands: frozenset[str], settings: Settings):
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide, decide_left
+
+
+def _condition_marked(text: str) -> str:
+    """The text with a comma after a condition said first without one (`engine.nlu.clauses`)."""
+    if text[:6].lstrip().lower().split(" ", 1)[0] not in ("if", "when", "whenever", "once", "unless"):
+        return text  # most utterances
+    from engine.nlu import clauses, dictionary
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    return clauses.with_comma(
+        text, lambda w: w in lexicon.verb_words or dictionary.is_verb(w),
+        lambda w: w in lexicon.verb_words or w in motion.GOING or (
+            dictionary.is_verb(w) and dictionary.NOUN not in dictionary.kinds(w)))
 
 
 def _particle_left_out(nlu, state, settings: Settings, seq: int, body: inputs.Utterance, commands: frozenset[str],
@@ -216,6 +233,14 @@ def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, settings: 
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 1)
     return focused.set_aside_modifier(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), body.text,
                                       tuple(parsed.unknown_words))
+
+
+def _refused_opening(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
+                     parsed, out: list) -> bool:
+    """'Close the plate.' (no parse, 'the plate' understood): no action opens or closes, said in one sentence."""
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
+    return turn.refuse_opening(_with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
 
 
 def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],

@@ -16,19 +16,29 @@ from schemas import events
 def ask_about_the_thing(turn, refs, parsed) -> bool:
     """Asked, when the longest part understood is a noun phrase that stands for one thing in
     sight; False (nothing said) otherwise."""
-    if not parsed.understood or len(parsed.understood.split()) < 2:
+    found = thing_understood(turn, refs, parsed)
+    if found is None:
         return False
+    resolved_refs, resolution, thing = found
+    turn.record(resolved_refs, resolution)
+    turn.say(generate.what_to_do_with(turn._describer(resolved_refs)(thing)))
+    return True
+
+
+def thing_understood(turn, refs, parsed):
+    """(the references resolved, the resolution, the reference id) when the longest part of a
+    failed parse understood is a noun phrase that stands for one thing in sight; None otherwise."""
+    if not parsed.understood or len(parsed.understood.split()) < 2:
+        return None
     part = turn.nlu.parse(parsed.understood, turn.speaker, turn.heard.robot_name, turn.heard.agents)
     if not part.ok or not acts.is_reply(part.semantics):
-        return False
+        return None
     resolved_refs, resolution = turn.nlu.resolve(refs, part.semantics, turn.speaker)
     things = sorted(set(resolution.bindings.values()))
     seen = {e.ref_id for e in resolved_refs.entities if e.percept is not None}
     if resolution.status != "resolved" or len(things) != 1 or things[0] not in seen:
-        return False  # "a block": several fit, or one only hypothesised
-    turn.record(resolved_refs, resolution)
-    turn.say(generate.what_to_do_with(turn._describer(resolved_refs)(things[0])))
-    return True
+        return None  # "a block": several fit, or one only hypothesised
+    return resolved_refs, resolution, things[0]
 
 
 def taken_without(turn, refs, resolution) -> str | None:

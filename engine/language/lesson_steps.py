@@ -26,7 +26,7 @@ from typing import NamedTuple
 import msgspec
 
 from engine import world
-from engine.dialogue import unlearned
+from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
 from engine.language import acts
 from engine.language.turn import Heard, Turn
@@ -87,6 +87,9 @@ def decide(nlu, state, settings: Settings, seq: int, text: str, speaker: str, co
     if form is None:
         return None
     name, match = form
+    if name == "if" and _form(match["then"]) is None and remarks.is_remark(match["then"]):
+        # "If you don't see it, it might be in the box.": advice, no step (but "then the goal is that ...")
+        return None
     robot_name = settings.robot_name
     agents = _agent_names(state, settings.robot)
     if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)) and \
@@ -305,10 +308,13 @@ def _kind_as_the_object(turn: Turn, refs: ReferenceState, claim: Claim, text: st
 
 def _from_the_robot(clause: str) -> str:
     """A clause as the robot says it back: 'you are in the hall' -> 'I am in the hall'."""
-    clause = re.sub(r"\byou are\b", "I am", clause.strip().rstrip(".!?"), flags=re.I)
-    clause = re.sub(r"\b(do|does|is|are)n't\b", r"\1 not", clause, flags=re.I)
-    clause = re.sub(r"\byour\b", "my", clause, flags=re.I)
-    return re.sub(r"\byou\b", "I", clause, flags=re.I)
+    clause = re.sub(r"\b(do|does|is|are)n['\u2019]t\b", r"\1 not", clause.strip().rstrip(".!?"), flags=re.I)
+    clause = re.sub(r"\bcan['\u2019]t\b", "cannot", clause, flags=re.I)
+    return _PERSONS.sub(lambda m: _SWAPPED[m.group(1).lower()], clause)  # in one pass: "you ... me" -> "I ... you"
+
+
+_SWAPPED = {"you are": "I am", "your": "my", "you": "I", "me": "you", "my": "your"}
+_PERSONS = re.compile(r"\b(you are|your|you|me|my)\b", re.I)
 
 
 def _affirmed(match: re.Match) -> str:

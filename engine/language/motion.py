@@ -16,6 +16,7 @@ from schemas.references import Pending
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 MOVE_SELF = "moveSelf"  # the lexicon's verbs of moving oneself (no action of any world's)
+GOING = frozenset({"go", "come", "walk", "drive", "head", "move", "turn", "back"})  # they open a command of moving oneself
 LOOK = "look"
 MOVE = "moveObject"
 OWN_SIDES = {"your_left": "left", "your_right": "right"}  # the robot's own side -> its side as its moves take it
@@ -24,7 +25,15 @@ DISTANCES = frozenset({"foot", "feet", "step", "steps", "meter", "meters", "metr
                        "miles", "pace", "paces"})  # units of a way gone, not of a turn
 
 
-def cannot_move_itself() -> str:
+AROUND = "around"  # the lexicon's moveSelf(a,around): turning itself round ("turn around")
+
+
+def cannot_move_itself(semantics: Term | None = None) -> str:
+    """Why a move of its own is refused; a turn round says which way its gaze can turn instead."""
+    core = acts.core(semantics) if semantics is not None else None
+    if core is not None and core.arity == 2 and str(core.args[1]) == AROUND:
+        return ("I cannot turn around: I am an arm fixed to the table; I can look left, right, up, down "
+                "or straight ahead.")
     return "I cannot move myself: I am an arm fixed to the table."
 
 

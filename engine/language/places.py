@@ -64,3 +64,79 @@ def reply(text: str, unknown: list[str], robot_name: str) -> str | None:
     if ws and (ws[0] in lexicon.verb_words or dictionary.is_verb(ws[0])) and not lexicon.is_function_word(ws[0]):
         return f"Sorry, I cannot do that: there is no {place} here, I am an arm at this table."
     return f"I know only this table and what is on it, so I cannot tell you about the {place}."
+
+
+# ---- things that open and close, and the table itself (words, issue 27.4) ------------------------
+# "Close the plate.": the robot has no action that opens or closes, and a plate is nothing that does;
+# "close the box" names a container, which it could be taught to close. WordNet says which: a thing
+# opens and closes when one of its first senses is a kind of these (within `OPENS_DEPTH` steps) and
+# not of tableware (WordNet files a cup and a spoon under containers too).
+OPENS_KINDS = frozenset({
+    3094503,  # container (a box, a jar, a drawer, a cup)
+    3795580,  # movable barrier (a door, a gate, a lid)
+    3080309,  # compartment
+    4105893,  # room (a pantry, a closet)
+    3528263,  # home appliance (a fridge, a microwave)
+})
+OPEN_WARE = frozenset({4381994})  # tableware (a cup, a spoon, a dish): a container that has no lid
+OPENS_DEPTH = 6
+OPENING = frozenset({"open", "close", "shut", "lock", "unlock", "seal", "unseal", "unlatch", "latch"})
+
+
+def opens_and_closes(kind: str) -> bool:
+    """Whether a kind of thing ("box", "plate") is one that opens and closes, by WordNet."""
+    if not wordnet.available() or not kind.replace("_", "").isalpha():
+        return True  # not known to be otherwise: it could be taught
+    for sense in wordnet.senses(kind.replace("_", " "), wordnet.NOUN)[:2]:
+        kinds = {sense.offset} | {s.offset for s, _ in wordnet.hypernym_closure(wordnet.NOUN, sense, OPENS_DEPTH)}
+        if kinds & OPENS_KINDS and not kinds & OPEN_WARE:
+            return True
+    return False
+
+
+def opening_verb(text: str, robot_name: str) -> str | None:
+    """The verb of opening or closing an utterance opens with ("close", "shut"), or None."""
+    ws = said_words(text, robot_name)
+    return ws[0] if ws and ws[0] in OPENING else None
+
+
+def cannot_open(verb: str, thing: str, kind: str) -> str:
+    """'Close the plate.' (one in sight): that it has no such action, and whether it could learn it."""
+    if opens_and_closes(kind):
+        return (f"I do not know how to {verb} {thing} yet. You can teach me: say "
+                f"'I will teach you how to {verb} {thing}'.")
+    noun = kind.replace("_", " ")
+    return f"I cannot {verb} {thing}: {_a(noun)} does not open or close."
+
+
+def _a(noun: str) -> str:
+    return f"{'an' if noun[:1] in 'aeiou' else 'a'} {noun}"
+
+
+TABLE = "table"
+SETTING = frozenset({"set", "lay", "clear", "prepare", "arrange", "tidy", "clean", "wipe"})
+
+
+def table_itself(semantics, text: str, robot_name: str) -> str | None:
+    """A command whose object is the table the robot works at ("grab the table", "set the table"),
+    not a thing on it: the table is no object of its actions, so "I could not find a table" would
+    be wrong. "Set the table" and the like are a task it has not learned (said how to teach it);
+    any other verb is refused, saying what it can act on. None for any other command."""
+    from engine.language import acts
+    from engine.wording import generate
+    from schemas.terms import Predicate, conjuncts
+
+    core = acts.core(semantics)
+    if core is None or core.arity != 2 or not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return None
+    thing = core.args[1]
+    if Predicate(TABLE, (thing,)) not in conjuncts(semantics.args[2])[1:]:
+        return None
+    ws = said_words(text, robot_name)
+    verb = ws[0] if ws else ""
+    base = verb if verb in SETTING else dictionary.lemma(verb, dictionary.VERB)  # "lay", not "lie"
+    if base in SETTING:
+        task = f"{base} the table"
+        return f"I do not know how to {task} yet. You can teach me: say 'I will teach you to {task}'."
+    return f"I cannot {generate.verb(core.name)} the table: it is the table I work at; I can act on the things on it."
+

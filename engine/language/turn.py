@@ -10,7 +10,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
+from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming, places,
                              pronouns, quantified, replies, retries, roles, unknown_words)
 from engine.settings import Settings
 from engine.wording import generate
@@ -116,7 +116,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             semantics = taught.semantics
         if motion.moves_itself(semantics, motion.measures_said(self.heard.ignored)):  # "go to the end of the hall"
             self.record(refs, self.nlu.Resolution("failed", reason="the robot cannot move itself"))
-            self.say(motion.cannot_move_itself())
+            self.say(motion.cannot_move_itself(semantics))
             return refs, False
         remark = remarks.said_of_the_speaker(semantics, self.heard.text)
         if remark is not None:  # "I am tired": how the person is, nothing to do
@@ -126,6 +126,14 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         judged = self._unknown_verb(refs, semantics)
         if judged is not None:
             return judged
+        offered = self.grasp_offered(refs, semantics)  # "fetch a cup from the table", no hand-over learned
+        if offered is not None:
+            return offered
+        on_the_table = places.table_itself(semantics, self.heard.text, self.heard.robot_name)
+        if on_the_table is not None:  # "set the table", "grab the table": the table is no thing on it
+            self.record(refs, self.nlu.Resolution("failed", reason="the table is no object of an action"))
+            self.say(on_the_table)
+            return refs, False
         semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
         semantics = table_parts.as_place(semantics)  # "is the cup in the middle of the table?"
         self.asking = isinstance(semantics, Predicate) and semantics.name == "QUESTION"

@@ -10,14 +10,14 @@ import re
 import msgspec
 
 from engine import world
-from engine.dialogue import unanswerable
+from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
 from engine.language import acts, known
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
 from schemas.references import Pending, ReferenceState
-from schemas.terms import Constant, Predicate, Term
+from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 
 class UnknownWords:
@@ -37,6 +37,9 @@ class UnknownWords:
         if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
                 or core.name in self.commands or self._known_or_asked(semantics)):
             return None
+        opened = self._refused_as_opening(refs, semantics, core)
+        if opened is not None:
+            return opened
         suggested = self._suggestion(core.name)
         if suggested is not None and self._particle_left_out(core.name, suggested[0]):  # "pick the cup": pick up
             self.taken_as += ((core.name, suggested[0].near.phrase),)
@@ -85,6 +88,30 @@ class UnknownWords:
                 return self.command(refs, part)
         return None
 
+    def grasp_offered(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+        """'Fetch a cup from the table', 'bring me the knife' while the robot has not learned to hand
+        things over (`pass`): a pick and bring, whose pick it can do, so it offers that in one
+        question ("I have not learned to bring things to you yet. Shall I grasp the cup?"; "yes"
+        grasps it). None for any other command, or when the thing is not one in sight."""
+        core = acts.core(semantics)
+        if core is None or self.index < 0 or self._known_or_asked(semantics) or not (
+                core.name == PASS and core.arity == 3 and _fetching_said(self.heard.text, self.heard.robot_name)
+                or core.arity == 2 and core.name in self.heard.inferred_verbs and _means_fetching(core.name)):
+            return None  # ("retrieve the cup": an unknown verb WordNet says is fetching)
+        grasp = _with_core(semantics, GRASP, core)
+        if not self._known_or_asked(grasp):
+            return None
+        resolved_refs, resolution = self.nlu.resolve(refs, grasp, self.speaker)
+        ref = resolution.bindings.get(str(core.args[-1])) if resolution.status == "resolved" else None
+        if ref is None:
+            return None
+        question = meaning.grasp_instead(phrases.verb_phrase(self._describer(resolved_refs), GRASP, [ref]))
+        refs = msgspec.structs.replace(refs, pending=Pending(grasp, self.speaker, "", (acts.SUGGESTION,), (),
+                                                             rest=self.rest))
+        self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
+        self.say(question)
+        return refs, False
+
     def unparsed_by_meaning(self, refs: ReferenceState, unknown: list[str]) -> bool:
         """An utterance that did not parse ("clasp it then raise it and move it"), done when its
         unknown verbs and nouns taken as the known words they mean make all of it commands the
@@ -116,6 +143,42 @@ class UnknownWords:
         self.taken_as = tuple(taken)
         self.heard = self.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
         self.commands_in_order(refs, parts, said=True)
+        return True
+
+    def _refused_as_opening(self, refs: ReferenceState, semantics: Term, core: Predicate):
+        """'Open the red block.' (parsed, "open" a verb of no action): refused as `refuse_opening` is."""
+        from engine.language import places
+
+        if core.name not in places.OPENING or core.arity != 2:
+            return None
+        resolved_refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
+        ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
+        w: world.World = self.state[world.NAME]
+        seen = w.objects.get(self._entity(resolved_refs)(ref)) if ref is not None else None
+        if seen is None:
+            return None
+        self.record(resolved_refs, self.nlu.Resolution("failed", semantics=resolution.semantics,
+                                                       bindings=resolution.bindings, reason=f"no action is '{core.name}'"))
+        self.say(places.cannot_open(core.name, self._describer(resolved_refs)(ref), seen.type))
+        return resolved_refs, False
+
+    def refuse_opening(self, refs: ReferenceState, parsed) -> bool:
+        """'Close the plate.' (no parse: the robot has no action that opens or closes, and the
+        thing is one in sight): refused in one sentence that says whether the thing opens at all
+        (`places.cannot_open`), the thing kept in focus for what is said next; False otherwise."""
+        from engine.language import focused, places
+
+        verb = places.opening_verb(self.heard.text, self.heard.robot_name)
+        found = focused.thing_understood(self, refs, parsed) if verb is not None else None
+        if found is None:
+            return False
+        resolved_refs, resolution, thing = found
+        w: world.World = self.state[world.NAME]
+        seen = w.objects.get(self._entity(resolved_refs)(thing))
+        if seen is None:
+            return False
+        self.record(resolved_refs, resolution)
+        self.say(places.cannot_open(verb, self._describer(resolved_refs)(thing), seen.type))
         return True
 
     def unknown_verb_said_first(self, unknown: list[str]) -> str | None:
@@ -260,14 +323,17 @@ class UnknownWords:
         if not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
             extra = ()
         directions = [a.name.replace("_", " ") for a in extra]
-        set_aside = [w for w in self.heard.ignored if not _courtesy(w)]
+        from engine.nlu import reasons  # the parser's data, for deciding only
+
+        set_aside = [w for w in self.heard.ignored if not _courtesy(w) and not reasons.is_reason(w)]
+        why = [w for w in self.heard.ignored if reasons.is_reason(w)][:1]
         manners = [w for w in set_aside if _manner(w)]
         unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
         ways = [w for w in set_aside if not _manner(w) and w not in unknown]
         left_out = directions + manners + ways + unknown
         taken, self.taken_as = heard_corrections(self.heard) + self.taken_as, ()
         self.heard = self.heard._replace(corrected=())  # said once, with the first command
-        if not left_out and not taken:
+        if not left_out and not taken and not why:
             return resolution, []
         self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
         kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
@@ -277,9 +343,34 @@ class UnknownWords:
         done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
         if taken:
             done = f"{done}, {meaning.taking(taken)}"
+        if why:  # "as I do not know where it is": the person's reason, from the robot's side
+            done = f"{done}, {remarks.said_back(why[0])}"
         notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
                                                         unknown) if left_out else meaning.will(done), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+
+
+PASS, GRASP = "pass", "graspObject"
+FETCHING = frozenset({"fetch", "bring", "get", "retrieve", "collect"})  # a pick and bring, not a hand-over ("pass", "give")
+
+
+def _fetching_said(text: str, robot_name: str) -> bool:
+    """Whether the verb said is one of fetching ("fetch", "brought", "go get"), by its lemma."""
+    from engine.nlu import dictionary, meant
+
+    return any(dictionary.lemma(w, dictionary.VERB) in FETCHING for w in meant.said_words(text, robot_name)[:3])
+
+
+def _means_fetching(verb: str) -> bool:
+    from engine.nlu import dictionary, word_meaning
+
+    return dictionary.lemma(verb, dictionary.VERB) in FETCHING or bool(word_meaning.verb_meanings(verb, sorted(FETCHING)))
+
+
+def _with_core(semantics: Term, name: str, core: Predicate) -> Term:
+    """The instruction with its action `name` done by the robot to the thing `core` acted on last."""
+    rest = conjuncts(semantics.args[2])[1:]
+    return Predicate(semantics.name, semantics.args[:2] + (conj([Predicate(name, (core.args[0], core.args[-1])), *rest]),))
 
 
 _PROPERTY = re.compile(r"([a-z]\w*)\(([A-Z]\w*)\)")

@@ -6,7 +6,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import dictionary
+from engine.nlu import dictionary, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
@@ -32,6 +32,7 @@ class Tokens:
     manner: list[str] = field(default_factory=list)  # how to act ("quickly"), taken out: no action takes it
     measures: list[str] = field(default_factory=list)  # "ninety degrees", "five feet": taken out, no action takes one
     adverbs: list[str] = field(default_factory=list)  # unknown words after the first ending in -ly ("speedily")
+    reasons: list[str] = field(default_factory=list)  # a clause of reason after the command ("as I do not know ..."), taken out
 
 
 def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
@@ -361,6 +362,10 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     if len(said) > s.max_tokens:  # counted as said: a bound on the work, whatever is dropped after
         raise UtteranceError(f"the utterance has too many words ({len(said)}; the limit is {s.max_tokens})")
     addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
+    addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
+    addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
+    addressed = watching.as_scan(addressed) or addressed
+    addressed, said_why = reasons.set_aside(addressed, lexicon)
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
     if not ws and measures and s.measure_alone:  # "Twenty degrees.", "another three feet": the last move again
@@ -374,7 +379,7 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
         raise UtteranceError(f"the utterance has too many words ({len(ws)}; the limit is {s.max_tokens})")
     taken = sum(len(m.split()) for m in manner + measures)
     degree = degree_of(addressed, lexicon) if len(ws) + taken < len(addressed) else None
-    out = Tokens(keys=[], degree=degree, manner=manner, measures=measures,
+    out = Tokens(keys=[], degree=degree, manner=manner, measures=measures, reasons=said_why,
                  adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()

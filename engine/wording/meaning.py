@@ -16,3 +16,8 @@ def will(done: str) -> str:
     """The command as it will be done, with what was taken for what: "I will grasp the blue cup,
     taking 'acquire' to mean 'get'."."""
     return f"I will {done}."
+
+
+def grasp_instead(grasping: str) -> str:
+    """A pick and bring it can only pick ("fetch the cup" before "pass" is taught): the pick offered."""
+    return f"I have not learned to bring things to you yet. Shall I {grasping}?"

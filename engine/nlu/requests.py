@@ -1,0 +1,184 @@
+"""A request embedded in another clause, as the command it asks for (issue 27.1/27.4, the function
+words family): "I would tell the robot to pick up the cup", "I'd ask you to grab it", "I need the
+robot to look left", "you need to point at the plate", "your job is to find the knife", "what I
+want you to do is grab the spoon", "try to look up", "make sure you grab the cup". The frame says
+who wants it and how politely; what is done is the verb phrase it embeds, so the frame is taken
+off before the words are parsed, as "go ahead and ..." is.
+
+A frame is one of these shapes, said at the start of a command (after a conjunction or a comma too):
+- a speaker, words of mood or time, a verb of asking or wanting, the robot, "to" ("I would tell
+  the robot to", "we want you to", "I am asking Simon to", "I'd like for you to");
+- the robot and a modal of obligation or intent ("you need to", "you should", "the robot has to",
+  "you are going to", "you will want to");
+- a role or a pseudo-cleft ("your job is to", "the next step is to", "what I want you to do is",
+  "all you have to do is");
+- a verb of trying or taking care before the verb phrase ("try to", "try and", "make sure to",
+  "be sure to", "remember to", "don't forget to", "feel free to", "proceed to").
+A speaker's frame that is negated ("I don't want you to grab it", "I would never ask you to") asks
+the robot not to: "do not grab it"."""
+
+from __future__ import annotations
+
+from typing import Callable
+
+SPEAKERS = frozenset({"i", "we"})
+ROBOT = frozenset({"you", "robot", "yourself"})
+# Words between a speaker and the verb of asking: mood, time, degree ("I would really like you to")
+MOOD = frozenset({"would", "will", "do", "does", "did", "not", "never", "just", "really", "now", "also", "then", "am", "are", "was", "were",
+                  "should", "might", "could", "must", "kindly", "only", "actually", "again", "still", "first"})
+# Verbs of asking or wanting that take the robot and a "to" clause, in the forms said
+ASKING = frozenset({"tell", "telling", "told", "ask", "asking", "asked", "want", "wanted", "need", "needed",
+                    "like", "love", "instruct", "instructing", "order", "ordering", "command", "request", "requesting",
+                    "expect", "require", "wish", "direct", "advise", "invite", "beg", "urge", "encourage", "prefer"})
+# What the robot is said to have to do, after it: "you need to", "you are going to"
+OBLIGED = (("need", "to"), ("needs", "to"), ("have", "to"), ("has", "to"), ("must",), ("should",), ("ought", "to"),
+           ("are", "going", "to"), ("is", "going", "to"), ("are", "to"), ("is", "to"), ("are", "supposed", "to"),
+           ("is", "supposed", "to"), ("will", "need", "to"), ("will", "have", "to"), ("will", "want", "to"),
+           ("might", "want", "to"), ("may", "want", "to"), ("would", "need", "to"), ("got", "to"),
+           ("have", "got", "to"), ("can", "now"), ("can", "go", "ahead", "and"), ("may", "now"), ("can", "just"),
+           ("should", "now"), ("must", "now"), ("need", "to", "now"))
+ROLES = frozenset({"job", "task", "mission", "assignment", "duty", "instruction", "instructions", "step", "thing",
+                   "move", "request", "order", "challenge", "aim"})
+ROLE_OWNERS = frozenset({"your", "the", "my", "our", "this", "its"})
+ROLE_WORDS = frozenset({"next", "first", "last", "final", "only", "main", "new", "second", "third", "now", "here",
+                        "today", "then"})
+CLEFTS = (("what", "i", "want", "you", "to", "do", "is"), ("what", "i", "need", "you", "to", "do", "is"),
+          ("what", "i", "would", "like", "you", "to", "do", "is"), ("what", "you", "need", "to", "do", "is"),
+          ("what", "you", "have", "to", "do", "is"), ("what", "you", "should", "do", "is"),
+          ("all", "you", "have", "to", "do", "is"), ("all", "you", "need", "to", "do", "is"),
+          ("all", "i", "want", "you", "to", "do", "is"), ("the", "thing", "to", "do", "is"),
+          ("the", "next", "thing", "to", "do", "is"), ("the", "next", "thing", "you", "do", "is"),
+          ("the", "next", "thing", "i", "want", "you", "to", "do", "is"), ("what", "we", "want", "you", "to", "do", "is"),
+          ("what", "we", "need", "you", "to", "do", "is"))
+TRYING = (("try", "to"), ("try", "and"), ("attempt", "to"), ("make", "sure", "to"), ("make", "sure", "you"),
+          ("make", "sure", "that", "you"), ("be", "sure", "to"), ("remember", "to"), ("do", "not", "forget", "to"),
+          ("feel", "free", "to"), ("proceed", "to"), ("go", "on", "and"), ("be", "so", "kind", "as", "to"),
+          ("do", "me", "a", "favour", "and"), ("do", "me", "a", "favor", "and"), ("please", "try", "to"),
+          ("see", "if", "you", "can"), ("see", "whether", "you", "can"), ("manage", "to"))
+NOT_TRYING = (("try", "not", "to"), ("make", "sure", "not", "to"), ("be", "sure", "not", "to"), ("remember", "not", "to"),
+              ("make", "sure", "you", "do", "not"), ("be", "careful", "not", "to"), ("take", "care", "not", "to"))
+NEGATIONS = frozenset({"not", "never", "no"})
+OPENINGS = frozenset({",", "and", "then", "and_then", "after_that"})  # where a command starts, besides the first word
+
+
+def without_frames(ws: list[str], robot_name: str, is_verb: Callable[[str], bool]) -> list[str]:
+    """The words with every request frame taken off the command it opens, when a verb follows it
+    (`is_verb`: a word the lexicon has as a verb, or an English verb); as said when there is none."""
+    if not _may_frame(ws):
+        return ws
+    robot = ROBOT | {robot_name.lower()}
+    out: list[str] = []
+    i = 0
+    while i < len(ws):
+        if not out or out[-1] in OPENINGS:
+            end, negated = frame_end(ws, i, robot)
+            if end is not None and end < len(ws) and is_verb(ws[end]):
+                if negated:  # "I don't want you to grab it", "try not to drop it": do not
+                    out += ["do", "not"]
+                i = end
+                continue
+        out.append(ws[i])
+        i += 1
+    return out
+
+
+_FIRST_WORDS = SPEAKERS | ROBOT | ROLE_OWNERS | {"what", "all", "the", "try", "attempt", "make", "be", "remember",
+                                                 "do", "feel", "proceed", "go", "please", "see", "manage"}
+
+
+def _may_frame(ws: list[str]) -> bool:
+    """The cheap test: a word that may open a frame, and a "to" or "and" or a modal after it."""
+    return any(w in _FIRST_WORDS for w in ws)
+
+
+def frame_end(ws: list[str], i: int, robot: frozenset[str]) -> tuple[int | None, bool]:
+    """Where the verb phrase a frame at word i embeds begins (None when no frame opens at i), and
+    whether the frame asks the robot not to do it."""
+    end = _asked(ws, i, robot)
+    if end is not None:
+        return end, bool(NEGATIONS.intersection(ws[i:end]))
+    for shape in (_obliged, _role, _cleft, _trying):
+        end = shape(ws, i, robot)
+        if end is not None:
+            return end, False
+    for not_trying in NOT_TRYING:
+        if tuple(ws[i:i + len(not_trying)]) == not_trying:
+            return i + len(not_trying), True
+    return None, False
+
+
+def _robot_at(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """Where the words naming the robot at i end ("you", "the robot", "Simon"), or None."""
+    if i < len(ws) and ws[i] in robot:
+        return i + 1
+    if i + 1 < len(ws) and ws[i] in ("the", "my", "this") and ws[i + 1] in robot - {"you", "yourself"}:
+        return i + 2
+    return None
+
+
+def _asked(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """'I would tell the robot to', 'we want you to', "I'd like for you to", 'can I ask you to'."""
+    j = i
+    if j + 1 < len(ws) and ws[j] in ("can", "could", "may", "might") and ws[j + 1] in SPEAKERS:
+        j += 1  # "can I ask you to"
+    if j >= len(ws) or ws[j] not in SPEAKERS:
+        return None
+    j += 1
+    while j < len(ws) and ws[j] in MOOD:
+        j += 1
+    if j >= len(ws) or ws[j] not in ASKING:
+        return None
+    j += 1
+    j += j < len(ws) and ws[j] == "for"  # "I would like for you to"
+    after = _robot_at(ws, j, robot)
+    if after is None or after >= len(ws) or ws[after] != "to":
+        return None
+    return after + 1
+
+
+def _obliged(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """'you need to', 'the robot should', 'you are going to', 'Simon, you have to'."""
+    j = _robot_at(ws, i, robot)
+    if j is None:
+        return None
+    j += j < len(ws) and ws[j] in ("now", "just", "then", "really")
+    for modal in OBLIGED:
+        end = j + len(modal)
+        if tuple(ws[j:end]) == modal and end < len(ws) and ws[end] not in NEGATIONS:
+            return end + (ws[end] in ("just", "now", "then", "simply", "first"))
+    return None
+
+
+def _role(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """'your job is to', 'the next step is to', 'your task now is to'."""
+    if i >= len(ws) or ws[i] not in ROLE_OWNERS:
+        return None
+    j = i + 1
+    while j < len(ws) and ws[j] in ROLE_WORDS:
+        j += 1
+    if j >= len(ws) or ws[j] not in ROLES:
+        return None
+    j += 1
+    while j < len(ws) and ws[j] in ROLE_WORDS:
+        j += 1
+    if tuple(ws[j:j + 2]) == ("is", "to") or tuple(ws[j:j + 2]) == ("will", "be"):
+        return j + 2 + (tuple(ws[j:j + 3]) == ("will", "be", "to"))
+    return None
+
+
+def _cleft(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """'what I want you to do is (to)', 'all you have to do is'."""
+    for cleft in CLEFTS:
+        end = i + len(cleft)
+        if tuple(ws[i:end]) == cleft:
+            return end + (end < len(ws) and ws[end] == "to")
+    return None
+
+
+def _trying(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
+    """'try to', 'make sure you', "don't forget to", 'feel free to'."""
+    for trying in TRYING:
+        end = i + len(trying)
+        if tuple(ws[i:end]) == trying:
+            return end
+    return None
