@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, places, projection, sentences)
+                             lessons, motion, naming, pictures, places, projection, sentences)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -124,6 +124,9 @@ def decider(commands: frozenset[str], settings: Settings):
         if not parsed.ok or parsed.semantics is None:
             if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
                 out.append(say(seq, motion.cannot_move_itself(), body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, None, out)
+            if pictures.asked(body.text, robot_name):  # "take a picture of that let's see what we've got"
+                out.append(say(seq, pictures.cannot_take_pictures(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):
                 return out

@@ -5,7 +5,7 @@ did not understand.
 
 A word is a place when WordNet says its most frequent sense as a noun is a kind of a
 room, a building, an establishment, a passage, a road or a geographic location (`PLACE_KINDS`, within `DEPTH`
-steps): "kitchen" (a room), "house" (a building), "hallway" (a passage), "city" (a location), "office" (an establishment);
+steps): "kitchen" (a room), "house" (a building), "hallway" (a passage), "city" (a location), "office" (an establishment), "doorway" (an entrance);
 "drawer", "door" and "shelf" are parts of things, not places. The words the lexicon lacks said just
 before it are its name too ("the conference room")."""
 
@@ -22,6 +22,7 @@ PLACE_KINDS = frozenset({
     4096066,  # road, route
     27167,  # location (a region, a city)
     3297735,  # establishment (an office, a shop)
+    3290771,  # entrance, entranceway (a doorway, a gateway)
 })
 SENSES = 1
 DEPTH = 8
@@ -62,8 +63,27 @@ def reply(text: str, unknown: list[str], robot_name: str) -> str | None:
         return None
     ws, lexicon = said_words(text, robot_name), load()
     if ws and (ws[0] in lexicon.verb_words or dictionary.is_verb(ws[0])) and not lexicon.is_function_word(ws[0]):
-        return f"Sorry, I cannot do that: there is no {place} here, I am an arm at this table."
+        return no_such_place(place)
     return f"I know only this table and what is on it, so I cannot tell you about the {place}."
+
+
+def no_such_place(place: str) -> str:
+    return f"Sorry, I cannot do that: there is no {place} here, I am an arm at this table."
+
+
+def place_acted_on(semantics) -> str | None:
+    """What the robot says to a command whose thing is a place it is not in ("find the kitchen",
+    "look for a doorway"): that place is no thing on its table; None for any other command."""
+    from engine.language import acts
+    from schemas.terms import Predicate, conjuncts
+
+    if acts.core(semantics) is None or not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return None
+    lexicon = load()
+    for p in conjuncts(semantics.args[2])[1:]:
+        if isinstance(p, Predicate) and p.arity == 1 and not lexicon.knows(p.name) and is_place(p.name):
+            return no_such_place(p.name.replace("_", " "))
+    return None
 
 
 # ---- things that open and close, and the table itself (words, issue 27.4) ------------------------

@@ -10,8 +10,8 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming, places,
-                             pronouns, quantified, replies, retries, roles, unknown_words)
+from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
+                             pictures, places, pronouns, quantified, replies, retries, roles, unknown_words)
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
@@ -126,6 +126,15 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         judged = self._unknown_verb(refs, semantics)
         if judged is not None:
             return judged
+        elsewhere = places.place_acted_on(semantics)
+        if elsewhere is not None:  # "find the kitchen", "stop turning when you see a doorway": no thing on its table
+            self.record(refs, self.nlu.Resolution("failed", reason="a place the robot is not in"))
+            self.say(elsewhere)
+            return refs, False
+        if pictures.in_command(semantics):  # "take a picture of the cup": it sees, but keeps no pictures
+            self.record(refs, self.nlu.Resolution("failed", reason="the robot takes no pictures"))
+            self.say(pictures.cannot_take_pictures())
+            return refs, False
         offered = self.grasp_offered(refs, semantics)  # "fetch a cup from the table", no hand-over learned
         if offered is not None:
             return offered

@@ -15,12 +15,15 @@ OPENERS = (("because",), ("cause",), ("cos",), ("coz",), ("cuz",), ("since",), (
            ("in", "order", "that"), ("given", "that"), ("seeing", "that"), ("now", "that"))
 SUBJECTS = frozenset({"i", "you", "we", "it", "they", "he", "she", "there", "this", "that", "the", "my", "your",
                       "our", "its", "nobody", "someone", "somebody", "everyone", "these", "those"})
+_FIRST = frozenset(o[0] for o in OPENERS)
 NEXT = frozenset({"and", "then", "and_then"})
 
 
 def set_aside(ws: list[str], lexicon) -> tuple[list[str], list[str]]:
     """The words without a clause of reason said after the command, and that clause as said."""
     for i in range(2, len(ws) - 2):
+        if ws[i] not in _FIRST:
+            continue
         opener = next((o for o in OPENERS if tuple(ws[i:i + len(o)]) == o), None)
         if opener is None:
             continue

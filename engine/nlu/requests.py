@@ -55,6 +55,21 @@ TRYING = (("try", "to"), ("try", "and"), ("attempt", "to"), ("make", "sure", "to
           ("feel", "free", "to"), ("proceed", "to"), ("go", "on", "and"), ("be", "so", "kind", "as", "to"),
           ("do", "me", "a", "favour", "and"), ("do", "me", "a", "favor", "and"), ("please", "try", "to"),
           ("see", "if", "you", "can"), ("see", "whether", "you", "can"), ("manage", "to"))
+# Suggestions and wishes around the verb phrase ("how about you grab it", "it would be great if you
+# could grab it", "would it be possible to grab it", "let's grab it", "can you help me grab it")
+SUGGESTING = tuple(tuple(p.split()) for p in (
+    "how about you", "why do not you", "why not", "let us", "it would be great if you could",
+    "it would be nice if you could", "it would be good if you could", "it would be helpful if you could",
+    "it would help if you could", "it would be great if you would", "it would be nice if you would",
+    "would it be possible to", "would it be possible for you to", "is it possible to", "is it possible for you to",
+    "could it be possible for you to", "can you help me", "could you help me", "would you help me", "help me",
+    "can you help me to", "could you help me to", "it is time to", "it is time for you to", "time to", "now it is time to",
+    "i would appreciate it if you could", "i would appreciate it if you would", "i would be grateful if you could",
+    "do you think you could", "do you think you can", "think you could", "is it ok if you", "please go ahead and"))
+# ... and before a verb in its -ing form ("would you mind grabbing it", "how about grabbing it")
+GERUND = tuple(tuple(p.split()) for p in (
+    "would you mind", "do you mind", "could you try", "would you try", "how about", "what about", "try",
+    "i would appreciate you", "start", "begin", "keep on", "keep", "go on", "continue"))
 NOT_TRYING = (("try", "not", "to"), ("make", "sure", "not", "to"), ("be", "sure", "not", "to"), ("remember", "not", "to"),
               ("make", "sure", "you", "do", "not"), ("be", "careful", "not", "to"), ("take", "care", "not", "to"))
 NEGATIONS = frozenset({"not", "never", "no"})
@@ -64,14 +79,17 @@ OPENINGS = frozenset({",", "and", "then", "and_then", "after_that"})  # where a 
 def without_frames(ws: list[str], robot_name: str, is_verb: Callable[[str], bool]) -> list[str]:
     """The words with every request frame taken off the command it opens, when a verb follows it
     (`is_verb`: a word the lexicon has as a verb, or an English verb); as said when there is none."""
-    if not _may_frame(ws):
-        return ws
     robot = ROBOT | {robot_name.lower()}
     out: list[str] = []
     i = 0
     while i < len(ws):
         if not out or out[-1] in OPENINGS:
             end, negated = frame_end(ws, i, robot)
+            gerund = _gerund_end(ws, i) if end is None else None
+            if gerund is not None:  # "would you mind grabbing the cup": grab the cup
+                out.append(base_form(ws[gerund]))
+                i = gerund + 1
+                continue
             if end is not None and end < len(ws) and is_verb(ws[end]):
                 if negated:  # "I don't want you to grab it", "try not to drop it": do not
                     out += ["do", "not"]
@@ -82,13 +100,21 @@ def without_frames(ws: list[str], robot_name: str, is_verb: Callable[[str], bool
     return out
 
 
-_FIRST_WORDS = SPEAKERS | ROBOT | ROLE_OWNERS | {"what", "all", "the", "try", "attempt", "make", "be", "remember",
-                                                 "do", "feel", "proceed", "go", "please", "see", "manage"}
+def _gerund_end(ws: list[str], i: int) -> int | None:
+    """Where the -ing verb after a frame that takes one at word i is ("would you mind grabbing"), or None."""
+    for frame, _ in _GERUNDS.get(ws[i], ()):
+        end = i + len(frame)
+        if tuple(ws[i:end]) == frame and end < len(ws) - 1 and ws[end].endswith("ing") and len(ws[end]) > 4 \
+                and base_form(ws[end]) != ws[end]:
+            return end
+    return None
 
 
-def _may_frame(ws: list[str]) -> bool:
-    """The cheap test: a word that may open a frame, and a "to" or "and" or a modal after it."""
-    return any(w in _FIRST_WORDS for w in ws)
+def base_form(ing: str) -> str:
+    """A verb's base form from its -ing form ("grabbing" -> "grab"), by lemminflect's tables."""
+    from engine.nlu import dictionary
+
+    return dictionary.lemma(ing, dictionary.VERB)
 
 
 def frame_end(ws: list[str], i: int, robot: frozenset[str]) -> tuple[int | None, bool]:
@@ -97,14 +123,28 @@ def frame_end(ws: list[str], i: int, robot: frozenset[str]) -> tuple[int | None,
     end = _asked(ws, i, robot)
     if end is not None:
         return end, bool(NEGATIONS.intersection(ws[i:end]))
-    for shape in (_obliged, _role, _cleft, _trying):
+    for shape in (_obliged, _role):
         end = shape(ws, i, robot)
         if end is not None:
             return end, False
-    for not_trying in NOT_TRYING:
-        if tuple(ws[i:i + len(not_trying)]) == not_trying:
-            return i + len(not_trying), True
+    for sequence, kind in _FIXED.get(ws[i], ()):
+        end = i + len(sequence)
+        if tuple(ws[i:end]) != sequence or kind == _SUGGESTED and ws[end:end + 1] == ["stop"]:
+            continue  # ("let us stop" is a lesson's end)
+        return end + (kind == _CLEFT and end < len(ws) and ws[end] == "to"), kind == _NOT
     return None, False
+
+
+_CLEFT, _TRIED, _SUGGESTED, _NOT = range(4)
+
+
+def _by_first_word(kinds) -> dict[str, tuple[tuple[tuple[str, ...], int], ...]]:
+    """The fixed frames by their first word, longest first: a word is matched only against those it opens."""
+    index: dict[str, list[tuple[tuple[str, ...], int]]] = {}
+    for sequences, kind in kinds:
+        for sequence in sequences:
+            index.setdefault(sequence[0], []).append((sequence, kind))
+    return {w: tuple(sorted(seqs, key=lambda s: -len(s[0]))) for w, seqs in index.items()}
 
 
 def _robot_at(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
@@ -163,22 +203,8 @@ def _role(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
         j += 1
     if tuple(ws[j:j + 2]) == ("is", "to") or tuple(ws[j:j + 2]) == ("will", "be"):
         return j + 2 + (tuple(ws[j:j + 3]) == ("will", "be", "to"))
-    return None
+    return j if ws[i] != "the" or ws[i + 1] in ROLE_WORDS else None  # "your next task: find the knife" (the colon dropped)
 
 
-def _cleft(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
-    """'what I want you to do is (to)', 'all you have to do is'."""
-    for cleft in CLEFTS:
-        end = i + len(cleft)
-        if tuple(ws[i:end]) == cleft:
-            return end + (end < len(ws) and ws[end] == "to")
-    return None
-
-
-def _trying(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
-    """'try to', 'make sure you', "don't forget to", 'feel free to'."""
-    for trying in TRYING:
-        end = i + len(trying)
-        if tuple(ws[i:end]) == trying:
-            return end
-    return None
+_FIXED = _by_first_word(((CLEFTS, _CLEFT), (NOT_TRYING, _NOT), (TRYING, _TRIED), (SUGGESTING, _SUGGESTED)))
+_GERUNDS = _by_first_word(((GERUND, 0),))

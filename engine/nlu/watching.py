@@ -50,6 +50,7 @@ SCANS = tuple(tuple(p.split()) for p in (
     "look around", "look round", "look about", "have a look around", "take a look around", "look all around",
     "look everywhere", "look around the table", "scan the table", "scan the scene", "scan around",
     "search around", "look around you", "have a look round", "glance around", "look around the room"))
+_SCAN_FIRST = frozenset(s[0] for s in SCANS)
 SCANNED = ["look", "left", "and", "then", "look", "right"]
 
 
@@ -57,7 +58,7 @@ def as_scan(ws: list[str]) -> list[str] | None:
     """'look around' (said alone, or before a conjunction) -> 'look left and then look right';
     None when no scan is said."""
     for i in range(len(ws)):
-        if i and ws[i - 1] not in ("and", "then"):
+        if i and ws[i - 1] not in ("and", "then") or ws[i] not in _SCAN_FIRST:
             continue
         for scan in SCANS:
             end = i + len(scan)
