@@ -30,12 +30,7 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     words = [describe(a) for a in args]
     if name == placing.PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
         words[1] = "there" if placing.is_location(args[1]) else f"on {words[1]}"
-    if name == LOOK and len(args) == 1 and words[0] != args[0]:  # a thing looked at, not a way ("look left")
-        words[0] = f"at {words[0]}"
     return words
-
-
-LOOK = "look"
 
 
 def unknown_action(name: str, variant: str = "don't") -> str:

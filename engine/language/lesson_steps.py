@@ -46,7 +46,7 @@ SAY_PLAIN = re.compile(r"^(?:please\s+)?say\s+(?P<words>(?!(?:the|a|an|your|my|t
                        r"(?:\s+to\s+(?P<to>.+?))?" + _END, re.I)
 SAY_UNQUOTED = re.compile(r"^(?:please\s+)?say\s+(?P<what>(?:the|a|an|your|my|this|that)\s+.+?)(?:\s+to\s+(?P<to>.+?))?"
                           + _END, re.I)
-ASK = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:ask|query)\s+(?!you\b).+$", re.I)
+ASK = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:ask|query)\s+(?!you\b|(?:the\s+)?robot\s+to\b).+$", re.I)
 WAIT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?:until|till|til|for\s+when)\s+"
                   r"(?P<condition>.+?)" + _END, re.I)
 # "Wait for me to take the cup.", "wait for Ada", "wait for the person to hand it over": for

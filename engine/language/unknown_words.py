@@ -192,6 +192,9 @@ class UnknownWords:
         verb = ws[0] if ws else ""
         lexicon = load()  # "close" is a word of the lexicon ("close to the cup"), but no action's verb
         lemma = dictionary.lemma(verb, dictionary.VERB)
+        phrasal = _phrasal_verb_it_lacks(lexicon, lemma, ws)
+        if unknown and phrasal is not None:  # "turn on the light": not "turn" (a look), a verb of its own
+            return phrasal
         if (not unknown or not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words
                 or verb in lexicon.settings.politeness or any("S" in str(t.categ()) for t in lexicon.entries.get(verb, ()))):
             return None
@@ -341,6 +344,8 @@ class UnknownWords:
         notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                        for words in left_out]
         done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
+        if kept.name == "look" and kept.arity == 2 and not known.is_direction(str(kept.args[1])):
+            done = "look at" + done[len("look"):]  # "I will look at the blue block, as ...", not "look the blue block"
         if taken:
             done = f"{done}, {meaning.taking(taken)}"
         if why:  # "as I do not know where it is": the person's reason, from the robot's side
@@ -387,6 +392,21 @@ def _names_a_thing_it_lacks(semantics: Term) -> bool:
                for name, _ in _PROPERTY.findall(str(semantics)))
 
 
+def _phrasal_verb_it_lacks(lexicon, lemma: str, ws: list[str]) -> str | None:
+    """'turn on', 'switch off': a verb and its particle (said after it or last) that WordNet has as
+    one verb and the lexicon has no phrase of; None otherwise."""
+    from engine.nlu import wordnet
+
+    if len(ws) < 3 or not wordnet.available():
+        return None
+    for particle in (ws[1], ws[-1]):  # "turn on the light", "turn the oven off"
+        if particle in _PHRASAL_PARTICLES and (ws[0], particle) not in lexicon.phrases \
+                and wordnet.senses(f"{lemma} {particle}", wordnet.VERB):
+            return f"{lemma} {particle}"
+    return None
+
+
+_PHRASAL_PARTICLES = frozenset({"on", "off", "up", "down", "over", "in", "out", "away", "around", "back"})
 _AUXILIARIES = frozenset({"be", "have", "do", "will", "shall", "can", "may", "must", "need", "dare", "ought"})
 
 

@@ -29,7 +29,12 @@ MOOD = frozenset({"would", "will", "do", "does", "did", "not", "never", "just", 
 # Verbs of asking or wanting that take the robot and a "to" clause, in the forms said
 ASKING = frozenset({"tell", "telling", "told", "ask", "asking", "asked", "want", "wanted", "need", "needed",
                     "like", "love", "instruct", "instructing", "order", "ordering", "command", "request", "requesting",
-                    "expect", "require", "wish", "direct", "advise", "invite", "beg", "urge", "encourage", "prefer"})
+                    "expect", "require", "wish", "direct", "advise", "invite", "beg", "urge", "encourage", "prefer",
+                    "get", "have", "make", "let", "help"})
+TELLING = frozenset({"tell", "telling", "told", "ask", "asking", "asked", "instruct", "instructing", "order", "command",
+                     "direct", "get", "have", "make", "let"})  # the robot told or caused to: "it" may be the robot
+CAUSING = frozenset({"have", "make", "let", "help"})  # ... with the verb phrase bare: "I would have the robot grab it"
+SAYING = frozenset({"say", "type", "write", "tell it", "command", "instruct"})  # the words said to the robot follow
 # What the robot is said to have to do, after it: "you need to", "you are going to"
 OBLIGED = (("need", "to"), ("needs", "to"), ("have", "to"), ("has", "to"), ("must",), ("should",), ("ought", "to"),
            ("are", "going", "to"), ("is", "going", "to"), ("are", "to"), ("is", "to"), ("are", "supposed", "to"),
@@ -81,7 +86,7 @@ def without_frames(ws: list[str], robot_name: str, is_verb: Callable[[str], bool
     (`is_verb`: a word the lexicon has as a verb, or an English verb); as said when there is none."""
     robot = ROBOT | {robot_name.lower()}
     out: list[str] = []
-    i = 0
+    i, framed = 0, False
     while i < len(ws):
         if not out or out[-1] in OPENINGS:
             end, negated = frame_end(ws, i, robot)
@@ -93,7 +98,10 @@ def without_frames(ws: list[str], robot_name: str, is_verb: Callable[[str], bool
             if end is not None and end < len(ws) and is_verb(ws[end]):
                 if negated:  # "I don't want you to grab it", "try not to drop it": do not
                     out += ["do", "not"]
-                i = end
+                i, framed = end, True
+                continue
+            if framed and ws[i] == "to" and i + 1 < len(ws) and is_verb(ws[i + 1]):  # "..., then to pick up the cup"
+                i += 1
                 continue
         out.append(ws[i])
         i += 1
@@ -157,25 +165,32 @@ def _robot_at(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
 
 
 def _asked(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
-    """'I would tell the robot to', 'we want you to', "I'd like for you to", 'can I ask you to'."""
+    """'I would tell the robot to', 'we want you to', "I'd like for you to", 'can I ask you to',
+    'I would have the robot', 'tell the robot to' (said to someone else), 'I would say'."""
     j = i
     if j + 1 < len(ws) and ws[j] in ("can", "could", "may", "might") and ws[j + 1] in SPEAKERS:
         j += 1  # "can I ask you to"
+    if j < len(ws) and ws[j] in TELLING and j == i:  # "tell the robot to ...": the robot is told
+        after = _robot_at(ws, j + 1, robot | {"it"})
+        return after + 1 if after is not None and after + 1 < len(ws) and ws[after] == "to" else None
     if j >= len(ws) or ws[j] not in SPEAKERS:
         return None
     j += 1
     while j < len(ws) and ws[j] in MOOD:
         j += 1
+    if j < len(ws) and ws[j] in SAYING:  # "I would say pick up the blue block"
+        return j + 1 + (j + 1 < len(ws) and ws[j + 1] in ("to", "that"))
     if j >= len(ws) or ws[j] not in ASKING:
         return None
+    verb = ws[j]
     j += 1
     j += j < len(ws) and ws[j] == "for"  # "I would like for you to"
-    after = _robot_at(ws, j, robot)
-    if after is None or after >= len(ws) or ws[after] != "to":
+    after = _robot_at(ws, j, robot | {"it"} if verb in TELLING else robot)
+    if after is None or after >= len(ws):
         return None
-    return after + 1
-
-
+    if ws[after] == "to":
+        return after + 1
+    return after if verb in CAUSING or verb in TELLING else None  # "I would have the robot pick it up"
 def _obliged(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
     """'you need to', 'the robot should', 'you are going to', 'Simon, you have to'."""
     j = _robot_at(ws, i, robot)
