@@ -183,13 +183,17 @@ def decider(commands: frozenset[str], settings: Settings):
 
 
 def _condition_marked(text: str) -> str:
-    """The text with a comma after a condition said first without one (`engine.nlu.clauses`)."""
-    if text[:6].lstrip().lower().split(" ", 1)[0] not in ("if", "when", "whenever", "once", "unless"):
+    """The text with a condition said after its command said first ("grab the cup if it is on the
+    plate": "if the cup is on the plate, grab it"), and a comma after a condition said first
+    without one (`engine.nlu.clauses`)."""
+    first = text[:9].lstrip().lower().split(" ", 1)[0]
+    if first not in ("if", "when", "whenever", "once", "unless") and " if " not in text.lower():
         return text  # most utterances
     from engine.nlu import clauses, dictionary
     from engine.nlu.lexicon import load
 
     lexicon = load()
+    text = clauses.condition_first(text, lexicon.is_function_word) if first != "if" else text
     return clauses.with_comma(
         text, lambda w: w in lexicon.verb_words or dictionary.is_verb(w),
         lambda w: w in lexicon.verb_words or w in motion.GOING or (

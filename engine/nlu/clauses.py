@@ -47,3 +47,44 @@ def _offset(text: str, words: list[str], i: int) -> int:
     for w in words[: i + 1]:
         at = text.index(w, at) + (len(w) if w is not words[i] else 0)
     return at
+
+
+# A condition said after its command ("grab the red block if it is on the plate"): said first, as
+# the conditional it is ("if the red block is on the plate, grab it"), so that it is checked, never
+# left out; the command's thing stands for "it" in the condition. A courtesy is no condition.
+COURTESIES = frozenset({"you can", "you could", "you want", "you like", "you would", "possible", "you please",
+                        "you do not mind", "you are able", "you have time", "necessary", "needed", "you get a chance"})
+_PRONOUNS = re.compile(r"\b(it|they|them)\b", re.I)
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your"})
+
+
+def condition_first(text: str, is_function_word: Callable[[str], bool]) -> str:
+    """'grab the red block if it is on the plate' -> 'if the red block is on the plate, grab it';
+    the text as said when no condition follows a command (`is_function_word`: the lexicon's)."""
+    m = re.match(r"^(?P<command>.+?)\s*,?\s+(?P<opener>if)\s+(?P<condition>.+?)\s*[.!?]*$", text.strip(), re.I)
+    if m is None or m["command"].split()[0].lower() in OPENERS:
+        return text
+    condition, command = m["condition"], m["command"]
+    if " ".join(condition.lower().split()[:4]) in COURTESIES or any(
+            " ".join(condition.lower().split()[:n]) in COURTESIES for n in (1, 2, 3)):
+        return text
+    if len(condition.split()) < 2:
+        return text
+    thing = _thing_of(command, is_function_word)
+    if thing is not None and _PRONOUNS.search(condition):
+        condition = _PRONOUNS.sub(thing, condition, count=1)
+        command = command.replace(thing, "it", 1)
+    return f"{m['opener'].lower()} {condition}, {command}"
+
+
+def _thing_of(command: str, is_function_word: Callable[[str], bool]) -> str | None:
+    """The noun phrase a command acts on as said ("the red block" of "grab the red block on the
+    left"): a determiner and the words after it up to a function word; None when there is none."""
+    ws = command.split()
+    start = next((i for i, w in enumerate(ws) if w.lower() in _DETERMINERS), None)
+    if start is None:
+        return None
+    end = start + 1
+    while end < len(ws) and not is_function_word(ws[end].lower()) and ws[end].isalpha():
+        end += 1
+    return " ".join(ws[start:end]) if end > start + 1 else None

@@ -163,3 +163,18 @@ def test_a_pick_and_bring_before_a_hand_over_is_taught_offers_the_pick_and_does_
                                         ("take the cup", False), ("take a look at the cup", False)])
 def test_a_picture_asked_for_is_found_by_wordnets_representations(said, asks):
     assert pictures.asked(said, "Simon") is asks
+
+
+@pytest.mark.parametrize("said, first", [
+    ("grab the red block if it is on the plate", "if the red block is on the plate, grab it"),
+    ("find the spoon if you cannot see the knife", "if you cannot see the knife, find the spoon"),
+    ("Look at me if you can", "Look at me if you can"),  # a courtesy, no condition
+    ("grab it if possible", "grab it if possible")])
+def test_a_condition_said_after_its_command_is_said_first(said, first):
+    assert clauses.condition_first(said, load().is_function_word) == first
+
+
+def test_a_condition_said_after_its_command_is_checked_not_left_out():
+    table = Table.after("Point at the red block if it is on the plate.")
+    assert table.said() == ["The red block is not on the plate, so I did not point at it."]
+    assert table.requested() == []
