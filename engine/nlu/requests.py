@@ -71,6 +71,12 @@ SUGGESTING = tuple(tuple(p.split()) for p in (
     "can you help me to", "could you help me to", "it is time to", "it is time for you to", "time to", "now it is time to",
     "i would appreciate it if you could", "i would appreciate it if you would", "i would be grateful if you could",
     "do you think you could", "do you think you can", "think you could", "is it ok if you", "please go ahead and"))
+# Reassurance said before a command ("no worries, point at the knife", "but it's okay, put it there";
+# alone, "it's fine" is a yes, and "it is okay to ..." a permission: a verb must follow)
+REASSURING = tuple(tuple(p.split()) for p in (
+    "but", "it is okay", "it is ok", "it is fine", "it is alright", "it is all right", "that is fine", "that is okay",
+    "that is ok", "that is alright", "no problem", "no worries", "all good", "but it is okay", "but it is fine",
+    "but that is fine", "but that is okay"))
 # ... and before a verb in its -ing form ("would you mind grabbing it", "how about grabbing it")
 GERUND = tuple(tuple(p.split()) for p in (
     "would you mind", "do you mind", "could you try", "would you try", "how about", "what about", "try",
@@ -139,7 +145,8 @@ def frame_end(ws: list[str], i: int, robot: frozenset[str]) -> tuple[int | None,
         end = i + len(sequence)
         if tuple(ws[i:end]) != sequence or kind == _SUGGESTED and ws[end:end + 1] == ["stop"]:
             continue  # ("let us stop" is a lesson's end)
-        return end + (kind == _CLEFT and end < len(ws) and ws[end] == "to"), kind == _NOT
+        end += kind == _CLEFT and end < len(ws) and ws[end] == "to"
+        return end + (end < len(ws) - 1 and ws[end] in ("just", "now", "simply")), kind == _NOT
     return None, False
 
 
@@ -221,5 +228,6 @@ def _role(ws: list[str], i: int, robot: frozenset[str]) -> int | None:
     return j if ws[i] != "the" or ws[i + 1] in ROLE_WORDS else None  # "your next task: find the knife" (the colon dropped)
 
 
-_FIXED = _by_first_word(((CLEFTS, _CLEFT), (NOT_TRYING, _NOT), (TRYING, _TRIED), (SUGGESTING, _SUGGESTED)))
+_FIXED = _by_first_word(((CLEFTS, _CLEFT), (NOT_TRYING, _NOT), (TRYING, _TRIED), (SUGGESTING, _SUGGESTED),
+                         (REASSURING, _SUGGESTED)))
 _GERUNDS = _by_first_word(((GERUND, 0),))
