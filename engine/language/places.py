@@ -26,15 +26,18 @@ PLACE_KINDS = frozenset({
 })
 SENSES = 1
 DEPTH = 8
+# A thing acted on is a place only when it is a room, a building, a passage, a road, an
+# establishment or an entrance: "the edge of the plate" is a location too, a part of a thing.
+BUILT_PLACES = PLACE_KINDS - {27167}
 
 
-def is_place(word: str) -> bool:
-    """Whether an English noun names a place (see the module's note)."""
+def is_place(word: str, kinds: frozenset[int] = PLACE_KINDS) -> bool:
+    """Whether an English noun names a place (see the module's note), of `kinds`."""
     if not wordnet.available() or not word.isalpha() or dictionary.NOUN not in dictionary.kinds(word):
         return False
     lemma = dictionary.lemma(word, dictionary.NOUN)
     for sense in wordnet.senses(lemma, wordnet.NOUN)[:SENSES]:
-        if sense.offset in PLACE_KINDS or any(s.offset in PLACE_KINDS for s, _ in wordnet.hypernym_closure(
+        if sense.offset in kinds or any(s.offset in kinds for s, _ in wordnet.hypernym_closure(
                 wordnet.NOUN, sense, DEPTH)):
             return True
     return False
@@ -81,7 +84,7 @@ def place_acted_on(semantics) -> str | None:
         return None
     lexicon = load()
     for p in conjuncts(semantics.args[2])[1:]:
-        if isinstance(p, Predicate) and p.arity == 1 and not lexicon.knows(p.name) and is_place(p.name):
+        if isinstance(p, Predicate) and p.arity == 1 and not lexicon.knows(p.name) and is_place(p.name, BUILT_PLACES):
             return no_such_place(p.name.replace("_", " "))
     return None
 

@@ -178,3 +178,9 @@ def test_a_condition_said_after_its_command_is_checked_not_left_out():
     table = Table.after("Point at the red block if it is on the plate.")
     assert table.said() == ["The red block is not on the plate, so I did not point at it."]
     assert table.requested() == []
+
+
+@pytest.mark.parametrize("word, acted_on", [("kitchen", True), ("doorway", True), ("corridor", True),
+                                            ("edge", False), ("side", False), ("corner", False)])
+def test_a_thing_acted_on_is_a_place_only_when_built_not_a_part_of_a_thing(word, acted_on):
+    assert places.is_place(word, places.BUILT_PLACES) is acted_on
