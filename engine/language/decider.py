@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, places, projection, sentences)
+                             lessons, motion, naming, pictures, places, projection, sentences)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -95,6 +95,8 @@ def decider(commands: frozenset[str], settings: Settings):
 
         robot_name = settings.robot_name
         agents = _agent_names(state, settings.robot)
+        if parsed is None:  # "if you can't tell me go over to it": where the condition ends, marked
+            body = msgspec.structs.replace(body, text=_condition_marked(body.text))
         taught = None if parsed is not None else lesson_steps.decide(nlu, state, settings, seq, body.text, body.speaker,
                                                                       commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
@@ -123,6 +125,9 @@ def decider(commands: frozenset[str], settings: Settings):
             if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
                 out.append(say(seq, motion.cannot_move_itself(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
+            if pictures.asked(body.text, robot_name):  # "take a picture of that let's see what we've got"
+                out.append(say(seq, pictures.cannot_take_pictures(), body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):
                 return out
             described = explanations.told(seq, body.speaker, body.text) or descriptions.statement(
@@ -136,7 +141,8 @@ def decider(commands: frozenset[str], settings: Settings):
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, settings, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            if cannot is None and (_asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
+            if cannot is None and (_refused_opening(nlu, state, seq, body, settings, commands, parsed, out)
+                                   or _asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
                                    or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
@@ -174,6 +180,24 @@ def decider(commands: frozenset[str], settings: Settings):
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide, decide_left
+
+
+def _condition_marked(text: str) -> str:
+    """The text with a condition said after its command said first ("grab the cup if it is on the
+    plate": "if the cup is on the plate, grab it"), and a comma after a condition said first
+    without one (`engine.nlu.clauses`)."""
+    first = text[:9].lstrip().lower().split(" ", 1)[0]
+    if first not in ("if", "when", "whenever", "once", "unless") and " if " not in text.lower():
+        return text  # most utterances
+    from engine.nlu import clauses, dictionary
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    text = clauses.condition_first(text, lexicon.is_function_word) if first != "if" else text
+    return clauses.with_comma(
+        text, lambda w: w in lexicon.verb_words or dictionary.is_verb(w),
+        lambda w: w in lexicon.verb_words or w in motion.GOING or (
+            dictionary.is_verb(w) and dictionary.NOUN not in dictionary.kinds(w)))
 
 
 def _particle_left_out(nlu, state, settings: Settings, seq: int, body: inputs.Utterance, commands: frozenset[str],
@@ -216,6 +240,14 @@ def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, settings: 
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 1)
     return focused.set_aside_modifier(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), body.text,
                                       tuple(parsed.unknown_words))
+
+
+def _refused_opening(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
+                     parsed, out: list) -> bool:
+    """'Close the plate.' (no parse, 'the plate' understood): no action opens or closes, said in one sentence."""
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
+    return turn.refuse_opening(_with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
 
 
 def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
