@@ -141,7 +141,7 @@ def transparency_arguments(p: argparse.ArgumentParser) -> None:
                         "studies/transparency/tasks or a task file")
     p.add_argument("--teachers", type=positive_int, default=None,
                    help="how many simulated teachers (default: 18)")
-    p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study; for --calibrate the first of its five seeds, 1000)")
+    p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study; for --calibrate the first of its ten seeds, 1000)")
     p.add_argument("--design", choices=("seed", "paired"), default="seed",
                    help="seed: groups of 8 and 10, one condition per task; paired: both conditions")
     p.add_argument("--rows", action="store_true", help="also one row per teacher")

@@ -34,6 +34,7 @@ Same task, teachers, design and seed → the same figures: one numpy Generator p
 
 from __future__ import annotations
 
+import itertools
 import math
 import tomllib
 import warnings
@@ -433,8 +434,13 @@ def times_missed(teacher: Teacher, rng: np.random.Generator) -> tuple[int, bool]
 
 
 def transparent(spec: task_spec.TaskSpec, teacher: Teacher, models: relations.RelationModels,
-                rng: np.random.Generator) -> Session:
-    """TT session: one demonstration, then the execution with the clarification dialogue."""
+                rng: np.random.Generator, place: bool = True) -> Session:
+    """TT session: one demonstration, then the execution with the clarification dialogue.
+
+    Nothing the session measures depends on where the robot points (the dialogue and the learned
+    goal never look at the table), so `place=False` skips the placement's optimisation, most of
+    a door session's time: the teacher's hand then puts the object back where it was, with the
+    same draws of hand noise, and the session is the same (`counting_session`)."""
     table = Table(spec, rearranged(spec, rng, 0.0))
     state = _demonstrate(learning.LearningState(), spec, teacher, table, models, rng, first=True)
     after_demo = _distance(spec, state)
@@ -448,7 +454,9 @@ def transparent(spec: task_spec.TaskSpec, teacher: Teacher, models: relations.Re
         made, attempts = made + m, attempts + a
         curves.append(curve)
         action = learning.current_action(state)
-        table.put_by_hand(action.object, placement.placement(action, table.beliefs(), models).position, teacher, rng)
+        where = (placement.placement(action, table.beliefs(), models).position if place
+                 else table.positions[action.object])
+        table.put_by_hand(action.object, where, teacher, rng)
         state = learning.apply_clarification(state, clarify.MoveOn())
     return Session("TT", _distance(spec, state), 1, (after_demo,), made, attempts, curves=tuple(curves))
 
@@ -511,9 +519,10 @@ def teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, teacher, _task_code(task)]))
 
 
-def relations_per_action(task: str) -> list[int]:
+def relations_per_action(task: str, once: bool = False) -> list[int]:
     """Raw relations per action: how many relations each of the task's steps changes when
-    carried out exactly (no hand noise, no bumps), with the task's relation models."""
+    carried out exactly (no hand noise, no bumps), with the task's relation models; as the robot
+    stores them, or (`once`) a relation and its converse counted once, as section 7.2 counts."""
     spec = task_spec.load_task(task)
     models = spec.relation_models()
     positions = dict(spec.initial_positions())
@@ -523,7 +532,8 @@ def relations_per_action(task: str) -> list[int]:
         x, y = step_target(step, (step.sides or ("right",))[0], step.distance, positions)
         positions[step.object] = (x, y, positions[step.object][2])
         after = spec.beliefs(dict(positions))
-        counts.append(len(demonstration.observe_move(before, after, models).objectives))
+        objectives = demonstration.observe_move(before, after, models).objectives
+        counts.append(len(normalised(objectives)) if once else len(objectives))
         before = after
     return counts
 
@@ -541,8 +551,6 @@ def perfect_demonstrations(task: str) -> Iterator[tuple[task_spec.TaskSpec, Tabl
     distance, no bump, no extra move), over every side a teacher may choose for its "next to"
     steps and, for a task whose steps may come in either order, both orders: the table after
     it and what the robot believes then, unclarified."""
-    import itertools
-
     spec = task_spec.load_task(task)
     models = spec.relation_models()
     side_choices = [s.sides or ("",) for s in spec.steps]
@@ -635,6 +643,16 @@ def library_session(condition: str, spec: task_spec.TaskSpec, teacher: Teacher, 
     return (non_transparent if condition == "NTT" else transparent)(spec, teacher, models, rng)
 
 
+def counting_session(condition: str, spec: task_spec.TaskSpec, teacher: Teacher, models: relations.RelationModels,
+                     rng: np.random.Generator) -> Session:
+    """The library's session with TT's pointing skipped (`transparent(place=False)`): the same
+    session, for the calibration and the sensitivity table, which run thousands. NTT keeps its
+    pointing: the teacher judges the placement to decide whether to show it again."""
+    if condition == "TT":
+        return transparent(spec, teacher, models, rng, place=False)
+    return non_transparent(spec, teacher, models, rng)
+
+
 def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", model: dict | None = None,
              only: str = "", progress: Callable[[int, int], None] | None = None,
              session: SessionRunner = library_session) -> list[TeacherRow]:
@@ -693,6 +711,12 @@ def demonstration_curve(sessions: list[Session]) -> list[dict]:
     return out
 
 
+def one_demonstration(sessions: list[Session]) -> dict:
+    """Issue 28.1's measure: the distance of the goal the robot learned from each teacher's first
+    demonstration, unclarified (every session, either condition, before anything else happened)."""
+    return _summary([s.after_demonstrations[0] for s in sessions if s.after_demonstrations])
+
+
 def _summary(values: list[int]) -> dict:
     a = np.asarray(values, float)
     return {"n": len(values), "mean": float(a.mean()) if len(a) else None,
@@ -720,11 +744,13 @@ def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> 
         "ntt_demonstrations_mean": float(np.mean([s.demonstrations for s in ntt])) if ntt else None,
         "demonstrated_twice": sum(s.demonstrations >= 2 for s in ntt),
         "accuracy_after_demonstration": {"NTT": demonstration_curve(ntt), "TT": demonstration_curve(tt)},
+        "one_demonstration": one_demonstration(ntt + tt),
         "accuracy_after_clarification": clarification_curve(tt),
         "seed_task": seed_task_of(spec),
         "ntt_group": ntt_group_of(spec) if design == "seed" else "",
         "seed_results": SEED_RESULTS.get(seed_task_of(spec)),
         "raw_relations_per_action": relations_per_action(task),
+        "relations_per_action_once": relations_per_action(task, once=True),
         "perfect_demonstration": _summary(perfect_demonstration_distances(task)),
         "perfect_demonstration_stored": _summary(perfect_demonstration_distances(task, stored_goal_distance)),
         "floor_breakdown": floor_breakdown(task),
@@ -741,18 +767,36 @@ def run_experiment(task: Task, teachers: int = 18, seed: int = 0, progress: Call
 
 # ---- calibration ----------------------------------------------------------------------
 
-NOTICE_GRID = (0.35, 0.5, 0.65)
-GIVE_UP_GRID = (0.3, 0.45)
-CONTENT_GRID = (0.8, 0.9)
+# The grid the calibration starts from; it grows by a step wherever its best point lies on its
+# edge (`grown_axes`), so the fit never sits on an edge it could have looked beyond.
+NOTICE_GRID = (0.5, 0.65, 0.8, 0.95)
+GIVE_UP_GRID = (0.3, 0.45, 0.6)
+CONTENT_GRID = (0.5, 0.6, 0.7, 0.8)
 AGAIN_GRID = tuple(round(x * 0.05, 2) for x in range(21))
 TARGET_CLARIFICATIONS = {"cleanup": 1.13, "door": 4.2}  # 7.4.2
 TARGET_TWICE = {"cleanup": 3 / 10, "door": 0 / 8}  # 7.4.1: of the NTT groups (B: clean up, A: door)
-CALIBRATION_SEEDS = range(1000, 1005)  # seeds of its own: the study's teachers are not the ones fitted on
+CALIBRATION_SEEDS = range(1000, 1010)  # seeds of its own: the study's teachers are not the ones fitted on
 
 
 # The task files of the two tasks, per scale: the seed's (the default: the seed's relation alphabet,
 # the door's 21 tags) or today's (the engine's own scenes and models.json).
 SCALES = {"seed": {"cleanup": "cleanup_seed", "door": "door_seed"}, "today": {"cleanup": "cleanup", "door": "door"}}
+
+
+def grown_axes(axes: tuple[tuple[float, ...], ...], best: tuple[float, ...]) -> tuple[tuple[float, ...], ...]:
+    """The grid's axes, each one step longer where the best point lies on its first or last value
+    and the next value (the axis's own step on) is still a probability; an axis of one value has
+    no step and stays."""
+    out = []
+    for axis, value in zip(axes, best):
+        axis = tuple(sorted(axis))
+        if len(axis) > 1:
+            if value == axis[0] and (low := round(axis[0] - (axis[1] - axis[0]), 4)) >= 0:
+                axis = (low, *axis)
+            elif value == axis[-1] and (high := round(axis[-1] + (axis[-1] - axis[-2]), 4)) <= 1:
+                axis = (*axis, high)
+        out.append(axis)
+    return tuple(out)
 
 
 def _again_chance(share: float, low: float, high: float) -> float:
@@ -767,31 +811,45 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
     """Fit one teacher model to both tasks of `scale` at once, over several seeds: (notice,
     give_up, content) to the clarifications per TT teacher (7.4.2) and the range of ntt.again_above to
     the share of NTT teachers demonstrating twice (7.4.1). Never to a distance, a p-value or a
-    direction. Each error is relative for the counts, absolute for the shares."""
+    direction. Each error is relative for the counts, absolute for the shares. The grid of (notice,
+    give_up, content) starts as NOTICE_GRID x GIVE_UP_GRID x CONTENT_GRID and grows a step wherever
+    its best point is on its edge, until it is inside or at a probability's bound."""
     model = model or load_model()
     files = SCALES[scale]
-    grid = [(n, g, c) for n in NOTICE_GRID for g in GIVE_UP_GRID for c in CONTENT_GRID]
-    total, done = (len(grid) + 1) * len(TASKS) * len(seeds), 0
+    axes = (NOTICE_GRID, GIVE_UP_GRID, CONTENT_GRID)
+    done = 0
 
     def advance():
         nonlocal done
         done += 1
         if progress:
-            progress(done, total)
+            progress(done, (math.prod(len(a) for a in axes) + 1) * len(TASKS) * len(seeds))
 
-    tt_rows = []
-    for notice, give_up, content in grid:
+    def fitted_point(notice: float, give_up: float, content: float) -> dict:
         m = with_parameters(model, tt__notice=notice, tt__give_up=give_up, tt__content=content)
         means = {}
         for task in TASKS:
             counts = []
             for seed in seeds:
-                counts += [r.tt.clarifications for r in run_rows(files[task], teachers, seed, "paired", m, only="TT")]
+                counts += [r.tt.clarifications
+                           for r in run_rows(files[task], teachers, seed, "paired", m, only="TT", session=counting_session)]
                 advance()
             means[task] = float(np.mean(counts))
         error = sum((means[t] / TARGET_CLARIFICATIONS[t] - 1) ** 2 for t in TASKS)
-        tt_rows.append({"notice": notice, "give_up": give_up, "content": content, **{f"{t}_clarifications": means[t] for t in TASKS},
-                        "error": error})
+        return {"notice": notice, "give_up": give_up, "content": content,
+                **{f"{t}_clarifications": means[t] for t in TASKS}, "error": error}
+
+    evaluated: dict[tuple[float, float, float], dict] = {}
+    while True:
+        for point in itertools.product(*axes):
+            if point not in evaluated:
+                evaluated[point] = fitted_point(*point)
+        best = min(evaluated.values(), key=lambda r: r["error"])
+        wider = grown_axes(axes, (best["notice"], best["give_up"], best["content"]))
+        if wider == axes:
+            break
+        axes = wider
+    tt_rows = [evaluated[p] for p in sorted(evaluated)]
     # Demonstrating again is decided after the first execution from the share that looked wrong:
     # with nobody demonstrating again (a threshold of 1; a range, so the teachers' other traits
     # are drawn as in the study), each teacher's share, then every range's chance exactly.
@@ -815,6 +873,7 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
     looked_wrong = {t: float(np.mean([s > 0 for s in shares[t]])) for t in TASKS}
     wrong_shares = {t: float(np.mean(shares[t])) for t in TASKS}
     return {"teachers": teachers, "seeds": list(seeds), "scale": scale, "tasks": dict(files), "tt_grid": tt_rows,
+            "axes": {"tt.notice": list(axes[0]), "tt.give_up": list(axes[1]), "tt.content": list(axes[2])},
             "looked_wrong": looked_wrong, "wrong_share": wrong_shares,
             "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"], "tt.content": best_tt["content"],
                      "ntt.again_above": [best_ntt["low"], best_ntt["high"]]},
@@ -831,6 +890,8 @@ def format_calibration(result: dict) -> str:
         f"{result['teachers']} simulated teachers per task, grid point and seed, seeds {seeds[0]}-{seeds[-1]}",
         "",
         f"Clarifications per TT teacher; seed 002 (7.4.2): clean up {t['cleanup']}, door {t['door']}",
+        "grid (grown until its best point is inside it or at a probability's bound): "
+        + "; ".join(f"{k} {', '.join(f'{v:g}' for v in values)}" for k, values in result["axes"].items()),
         f"{'notice':>8}{'give_up':>9}{'content':>9}{'clean up':>10}{'door':>8}{'error':>9}",
     ]
     for r in result["tt_grid"]:
@@ -876,7 +937,7 @@ def sensitivity(seeds: range = range(10), teachers: int = 18, scale: str = "seed
             for task in TASKS:
                 results = []
                 for seed in seeds:
-                    results.append(run_experiment(files[task], teachers, seed, model=m))
+                    results.append(run_experiment(files[task], teachers, seed, model=m, session=counting_session))
                     done += 1
                     if progress:
                         progress(done, total)
@@ -927,6 +988,10 @@ def _num(v) -> str:
     return f"{v:.2f}".rstrip("0").rstrip(".")
 
 
+def _range(values: list[int]) -> str:
+    return f"{min(values)}-{max(values)}" if values else "-"
+
+
 def _p_text(p: float | None) -> str:
     if p is None:
         return "-"
@@ -947,7 +1012,7 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
     """Table 4 or 5: the simulation's figures beside the seed's, then the curves."""
     number, title = _title(result)
     seed = result.get("seed_results") or _NO_SEED_RESULTS
-    ntt, tt = result["ntt"], result["tt"]
+    ntt, tt, one = result["ntt"], result["tt"], result["one_demonstration"]
     lines = [
         f"{number}: {title} ({result['teachers']} simulated teachers, {result['design']} design, seed {result['seed']};"
         f" NTT n={ntt['n']}, TT n={tt['n']})",
@@ -964,9 +1029,14 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
         f"   (median; {min(result['perfect_demonstration']['distances'])}-{max(result['perfect_demonstration']['distances'])}"
         f" over {result['perfect_demonstration']['n']} ways: the floor of the distance;"
         f" {_num(result['perfect_demonstration_stored']['median'])} counting each relation and its converse)",
+        f"{'After one demonstration':30}{_num(one['mean']):>10}{_num(seed['ntt_mean']):>10}"
+        f"   (mean; median {_num(one['median'])}, range {_range(one['distances'])} over every teacher's first"
+        f" demonstration, n={one['n']}, learned and unclarified; beside it the seed's NTT)",
         f"{'Where the floor comes from':30}{_floor_text(result['floor_breakdown'])}",
         f"{'Raw relations per action':30}{' '.join(str(n) for n in result.get('raw_relations_per_action', [])):>10}"
-        + ("   (seed: \"more than 30\")" if result.get("seed_task") == "door" else ""),
+        f"   (as the robot stores them; counted once, a relation and its converse one:"
+        f" {' '.join(str(n) for n in result.get('relations_per_action_once', []))})"
+        + ("   (seed: \"more than 30\", 6.2)" if result.get("seed_task") == "door" else ""),
         *([f"Sessions taught through the engine; journals: {result['journals']}"] if result.get("journals") else []),
         "",
         "Accuracy after each demonstration (mean task distance): "
@@ -986,8 +1056,19 @@ def format_table(result: dict, per_teacher: bool = False) -> str:
 
 
 def plot(results: list[dict], path: str | Path) -> Path:
-    """Figure 17 and the accuracy curves, one column per task, to a PNG; each panel compares like
-    with like: per action (top two: the change in specificity and the action's distance to the
+    """Figure 17 and the accuracy curves (`figure`) to a PNG."""
+    import matplotlib.pyplot as plt
+
+    fig = figure(results)
+    path = Path(path)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def figure(results: list[dict]):
+    """Figure 17 and the accuracy curves, one column per task; each panel compares like with
+    like: per action (top two: the change in specificity and the action's distance to the
     expert's, per clarification, TT) or per whole task (bottom: NTT and TT after each
     demonstration, and TT after its clarifications)."""
     import matplotlib
@@ -1028,10 +1109,7 @@ def plot(results: list[dict], path: str | Path) -> Path:
         bottom.set_ylabel("whole task: distance\nto the expert's goal")
         bottom.legend(fontsize=7)
     fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return fig
 
 
 if __name__ == "__main__":

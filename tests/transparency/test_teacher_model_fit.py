@@ -59,7 +59,14 @@ def test_the_calibration_fits_both_tasks_at_once_over_several_seeds_with_its_err
     monkeypatch.setattr(experiment, "GIVE_UP_GRID", (0.3,))
     monkeypatch.setattr(experiment, "CONTENT_GRID", (0.8,))
     result = experiment.calibrate(teachers=2, seeds=range(2))
-    assert result["seeds"] == [0, 1] and len(result["tt_grid"]) == 2
+    assert result["seeds"] == [0, 1]
+    notices = result["axes"]["tt.notice"]
+    assert [r["notice"] for r in result["tt_grid"]] == notices  # one row per point of the grown grid
+    assert {0.2, 0.5} <= set(notices) and all(0 <= n <= 1 for n in notices)
+    best = result["best"]["tt.notice"]
+    assert best == min(result["tt_grid"], key=lambda r: r["error"])["notice"]
+    step = notices[1] - notices[0]
+    assert not (best == notices[0] and best - step >= 0 or best == notices[-1] and best + step <= 1)  # not on an edge
     assert set(result["fit"]) == {f"{what}, {t}" for t in experiment.TASKS
                                   for what in ("clarifications", "share demonstrating twice")}
     for target in result["fit"].values():
@@ -69,6 +76,15 @@ def test_the_calibration_fits_both_tasks_at_once_over_several_seeds_with_its_err
     assert result["best"]["tt.content"] == 0.8
     text = experiment.format_calibration(result)
     assert "the fit, per target" in text and "again_above" in text
+
+
+def test_the_grid_grows_a_step_where_its_best_point_is_on_its_edge_and_never_beyond_a_probability():
+    axes = ((0.35, 0.5, 0.65), (0.3, 0.45), (0.8,))
+    assert experiment.grown_axes(axes, (0.65, 0.3, 0.8)) == ((0.35, 0.5, 0.65, 0.8), (0.15, 0.3, 0.45), (0.8,))
+    assert experiment.grown_axes(axes, (0.5, 0.45, 0.8)) == ((0.35, 0.5, 0.65), (0.3, 0.45, 0.6), (0.8,))
+    assert experiment.grown_axes(((0.8, 0.95), (0.0, 0.5)), (0.95, 0.0)) == ((0.8, 0.95), (0.0, 0.5))
+    inside = ((0.2, 0.4, 0.6),)
+    assert experiment.grown_axes(inside, (0.4,)) == inside
 
 
 def _listener(content: float) -> experiment.Listener:

@@ -105,6 +105,27 @@ def test_the_paired_design_gives_every_teacher_both_conditions_and_the_output_ha
     assert experiment.plot([result], tmp_path / "fig17.png").stat().st_size > 0
 
 
+def test_each_row_of_the_figure_plots_like_with_like_and_says_which():
+    """Fig. 17 (issue 28.5): the top two rows per action, the bottom row per whole task, each
+    panel's axis and every curve's label saying so."""
+    import matplotlib.pyplot as plt
+
+    result = experiment.run_experiment("door", teachers=2, seed=5, design="paired")
+    fig = experiment.figure([result, result])
+    try:
+        rows = [[ax for ax in fig.axes if ax.get_subplotspec().rowspan.start == row] for row in range(3)]
+        assert [len(r) for r in rows] == [2, 2, 2]
+        for ax in rows[0] + rows[1]:
+            assert ax.get_ylabel().startswith("per action")
+            assert all("whole task" not in t.get_text() for t in (ax.get_legend().get_texts() if ax.get_legend() else []))
+        for ax in rows[2]:
+            assert ax.get_ylabel().startswith("whole task")
+            labels = [t.get_text() for t in ax.get_legend().get_texts()]
+            assert labels and all("whole task" in label for label in labels)
+    finally:
+        plt.close(fig)
+
+
 def test_the_experiment_is_deterministic_for_a_seed():
     a = experiment.run_experiment("cleanup", teachers=4, seed=11)
     assert a == experiment.run_experiment("cleanup", teachers=4, seed=11)

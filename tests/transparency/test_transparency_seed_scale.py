@@ -110,3 +110,26 @@ def test_the_cli_takes_a_task_name_and_refuses_an_unknown_one(capsys):
     out = json.loads(capsys.readouterr().out)
     assert out["task"] == "cleanup_seed" and out["seed_task"] == "cleanup"
     assert np.isfinite(out["ntt"]["mean"] if out["ntt"]["n"] else 0.0)
+
+
+def test_the_one_demonstration_measure_is_every_teachers_first_demonstration_learned_and_unclarified():
+    result = experiment.run_experiment("door_seed", teachers=3, seed=0, design="paired")
+    firsts = [r[c]["after_demonstrations"][0] for r in result["rows"] for c in ("ntt", "tt")]
+    assert sorted(result["one_demonstration"]["distances"]) == sorted(firsts)
+    assert result["one_demonstration"]["n"] == 6
+    text = experiment.format_table(result)
+    assert "After one demonstration" in text and "80.38" in text.split("After one demonstration")[1].splitlines()[0]
+
+
+def test_relations_per_action_counted_once_count_a_relation_and_its_converse_as_one():
+    stored, once = experiment.relations_per_action("door_seed"), experiment.relations_per_action("door_seed", once=True)
+    assert len(stored) == len(once) == 2
+    assert all(0 < o < s for o, s in zip(once, stored))
+
+
+def test_the_sessions_the_calibration_counts_with_are_the_studys_without_the_pointing():
+    """`counting_session` skips where the robot points in TT; every measure is the same."""
+    for task in ("door_seed", "cleanup_seed"):
+        study = experiment.run_rows(task, 2, 0, "paired")
+        counted = experiment.run_rows(task, 2, 0, "paired", session=experiment.counting_session)
+        assert counted == study
