@@ -785,17 +785,28 @@ SCALES = {"seed": {"cleanup": "cleanup_seed", "door": "door_seed"}, "today": {"c
 
 def grown_axes(axes: tuple[tuple[float, ...], ...], best: tuple[float, ...]) -> tuple[tuple[float, ...], ...]:
     """The grid's axes, each one step longer where the best point lies on its first or last value
-    and the next value (the axis's own step on) is still a probability; an axis of one value has
-    no step and stays."""
+    (the axis's own step on, or to the probability's bound 0 or 1 when that is nearer); an axis
+    of one value has no step and stays, and so does one whose edge is the bound."""
     out = []
     for axis, value in zip(axes, best):
         axis = tuple(sorted(axis))
         if len(axis) > 1:
-            if value == axis[0] and (low := round(axis[0] - (axis[1] - axis[0]), 4)) >= 0:
-                axis = (low, *axis)
-            elif value == axis[-1] and (high := round(axis[-1] + (axis[-1] - axis[-2]), 4)) <= 1:
-                axis = (*axis, high)
+            if value == axis[0] and axis[0] > 0:
+                axis = (max(0.0, round(axis[0] - (axis[1] - axis[0]), 4)), *axis)
+            elif value == axis[-1] and axis[-1] < 1:
+                axis = (*axis, min(1.0, round(axis[-1] + (axis[-1] - axis[-2]), 4)))
         out.append(axis)
+    return tuple(out)
+
+
+def refined_axes(axes: tuple[tuple[float, ...], ...], best: tuple[float, ...]) -> tuple[tuple[float, ...], ...]:
+    """Around the best point, half a step of each axis either side (within 0 and 1): the grid
+    once more at half its spacing where the fit is, after it has stopped growing."""
+    out = []
+    for axis, value in zip(axes, best):
+        axis = tuple(sorted(axis))
+        half = min(b - a for a, b in zip(axis, axis[1:])) / 2 if len(axis) > 1 else 0.0
+        out.append(tuple(sorted({round(v, 4) for v in (value - half, value, value + half) if 0 <= v <= 1})))
     return tuple(out)
 
 
@@ -813,7 +824,8 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
     the share of NTT teachers demonstrating twice (7.4.1). Never to a distance, a p-value or a
     direction. Each error is relative for the counts, absolute for the shares. The grid of (notice,
     give_up, content) starts as NOTICE_GRID x GIVE_UP_GRID x CONTENT_GRID and grows a step wherever
-    its best point is on its edge, until it is inside or at a probability's bound."""
+    its best point is on its edge, until it is inside or at a probability's bound; then it is
+    searched once more at half its spacing around that point."""
     model = model or load_model()
     files = SCALES[scale]
     axes = (NOTICE_GRID, GIVE_UP_GRID, CONTENT_GRID)
@@ -840,15 +852,24 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
                 **{f"{t}_clarifications": means[t] for t in TASKS}, "error": error}
 
     evaluated: dict[tuple[float, float, float], dict] = {}
-    while True:
-        for point in itertools.product(*axes):
+
+    def best_point() -> tuple[float, float, float]:
+        best = min(evaluated.values(), key=lambda r: r["error"])
+        return best["notice"], best["give_up"], best["content"]
+
+    def evaluate(grid) -> None:
+        for point in itertools.product(*grid):
             if point not in evaluated:
                 evaluated[point] = fitted_point(*point)
-        best = min(evaluated.values(), key=lambda r: r["error"])
-        wider = grown_axes(axes, (best["notice"], best["give_up"], best["content"]))
+
+    while True:
+        evaluate(axes)
+        wider = grown_axes(axes, best_point())
         if wider == axes:
             break
         axes = wider
+    fine = refined_axes(axes, best_point())
+    evaluate(fine)
     tt_rows = [evaluated[p] for p in sorted(evaluated)]
     # Demonstrating again is decided after the first execution from the share that looked wrong:
     # with nobody demonstrating again (a threshold of 1; a range, so the teachers' other traits
@@ -874,6 +895,7 @@ def calibrate(teachers: int = 18, seeds: range = CALIBRATION_SEEDS, model: dict 
     wrong_shares = {t: float(np.mean(shares[t])) for t in TASKS}
     return {"teachers": teachers, "seeds": list(seeds), "scale": scale, "tasks": dict(files), "tt_grid": tt_rows,
             "axes": {"tt.notice": list(axes[0]), "tt.give_up": list(axes[1]), "tt.content": list(axes[2])},
+            "refined": {"tt.notice": list(fine[0]), "tt.give_up": list(fine[1]), "tt.content": list(fine[2])},
             "looked_wrong": looked_wrong, "wrong_share": wrong_shares,
             "best": {"tt.notice": best_tt["notice"], "tt.give_up": best_tt["give_up"], "tt.content": best_tt["content"],
                      "ntt.again_above": [best_ntt["low"], best_ntt["high"]]},
@@ -892,11 +914,13 @@ def format_calibration(result: dict) -> str:
         f"Clarifications per TT teacher; seed 002 (7.4.2): clean up {t['cleanup']}, door {t['door']}",
         "grid (grown until its best point is inside it or at a probability's bound): "
         + "; ".join(f"{k} {', '.join(f'{v:g}' for v in values)}" for k, values in result["axes"].items()),
+        "then at half its spacing around that point: "
+        + "; ".join(f"{k} {', '.join(f'{v:g}' for v in values)}" for k, values in result["refined"].items()),
         f"{'notice':>8}{'give_up':>9}{'content':>9}{'clean up':>10}{'door':>8}{'error':>9}",
     ]
     for r in result["tt_grid"]:
         mark = "  <- chosen" if r == result["best_tt"] else ""
-        lines.append(f"{r['notice']:>8.2f}{r['give_up']:>9.2f}{r['content']:>9.2f}{r['cleanup_clarifications']:>10.2f}"
+        lines.append(f"{r['notice']:>8.3f}{r['give_up']:>9.3f}{r['content']:>9.3f}{r['cleanup_clarifications']:>10.2f}"
                      f"{r['door_clarifications']:>8.2f}{r['error']:>9.3f}{mark}")
     w, share, b = result["looked_wrong"], result["wrong_share"], result["best_ntt"]
     lines += [
@@ -917,7 +941,7 @@ def format_calibration(result: dict) -> str:
 
 # ---- how the outcome moves with the teacher model's guessed parameters -------------------
 
-SENSITIVITY_NOTICE = (0.2, 0.35, 0.5, 0.65)
+SENSITIVITY_NOTICE = (0.2, 0.35, 0.5, 0.65, 0.8, 0.975)
 SENSITIVITY_GIVE_UP = (0.3, 0.45, 0.9)
 
 
@@ -958,7 +982,7 @@ def format_sensitivity(rows: list[dict]) -> str:
     for r in rows:
         cells = [f"{r[t]['clarifications']:>8.2f}{r[t]['ntt_mean']:>8.2f}{r[t]['tt_mean']:>8.2f}"
                  f"{r[t]['significant']:>6} of {r[t]['seeds']}" for t in TASKS]
-        lines.append(f"{r['notice']:>7.2f}{r['give_up']:>8.2f}  " + "  ".join(f"{c:>34}" for c in cells))
+        lines.append(f"{r['notice']:>7.3f}{r['give_up']:>8.3f}  " + "  ".join(f"{c:>34}" for c in cells))
     return "\n".join(lines)
 
 

@@ -60,13 +60,13 @@ def test_the_calibration_fits_both_tasks_at_once_over_several_seeds_with_its_err
     monkeypatch.setattr(experiment, "CONTENT_GRID", (0.8,))
     result = experiment.calibrate(teachers=2, seeds=range(2))
     assert result["seeds"] == [0, 1]
-    notices = result["axes"]["tt.notice"]
-    assert [r["notice"] for r in result["tt_grid"]] == notices  # one row per point of the grown grid
-    assert {0.2, 0.5} <= set(notices) and all(0 <= n <= 1 for n in notices)
+    notices = [r["notice"] for r in result["tt_grid"]]  # one row per point evaluated
+    assert notices == sorted(set(notices)) and all(0 <= n <= 1 for n in notices)
     best = result["best"]["tt.notice"]
     assert best == min(result["tt_grid"], key=lambda r: r["error"])["notice"]
-    step = notices[1] - notices[0]
-    assert not (best == notices[0] and best - step >= 0 or best == notices[-1] and best + step <= 1)  # not on an edge
+    coarse = result["axes"]["tt.notice"]
+    assert {0.2, 0.5} <= set(coarse) and set(result["refined"]["tt.notice"]) <= set(notices)
+    assert not (best == coarse[0] > 0 or best == coarse[-1] < 1)  # never on an edge it could look beyond
     assert set(result["fit"]) == {f"{what}, {t}" for t in experiment.TASKS
                                   for what in ("clarifications", "share demonstrating twice")}
     for target in result["fit"].values():
@@ -82,9 +82,16 @@ def test_the_grid_grows_a_step_where_its_best_point_is_on_its_edge_and_never_bey
     axes = ((0.35, 0.5, 0.65), (0.3, 0.45), (0.8,))
     assert experiment.grown_axes(axes, (0.65, 0.3, 0.8)) == ((0.35, 0.5, 0.65, 0.8), (0.15, 0.3, 0.45), (0.8,))
     assert experiment.grown_axes(axes, (0.5, 0.45, 0.8)) == ((0.35, 0.5, 0.65), (0.3, 0.45, 0.6), (0.8,))
-    assert experiment.grown_axes(((0.8, 0.95), (0.0, 0.5)), (0.95, 0.0)) == ((0.8, 0.95), (0.0, 0.5))
+    assert experiment.grown_axes(((0.8, 0.95), (0.1, 0.5)), (0.95, 0.1)) == ((0.8, 0.95, 1.0), (0.0, 0.1, 0.5))
+    at_bounds = ((0.8, 1.0), (0.0, 0.5))
+    assert experiment.grown_axes(at_bounds, (1.0, 0.0)) == at_bounds
     inside = ((0.2, 0.4, 0.6),)
     assert experiment.grown_axes(inside, (0.4,)) == inside
+
+
+def test_the_grid_is_searched_at_half_its_spacing_around_its_best_point_within_the_bounds():
+    axes = ((0.5, 0.65, 0.8, 0.95, 1.0), (0.3, 0.45, 0.6), (0.8,))
+    assert experiment.refined_axes(axes, (1.0, 0.45, 0.8)) == ((0.975, 1.0), (0.375, 0.45, 0.525), (0.8,))
 
 
 def _listener(content: float) -> experiment.Listener:
