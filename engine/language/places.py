@@ -137,6 +137,7 @@ def _a(noun: str) -> str:
 
 
 TABLE = "table"
+SEEING = frozenset({"look", "findObject", "pointTo"})  # actions that may be done at the table itself
 SETTING = frozenset({"set", "lay", "clear", "prepare", "arrange", "tidy", "clean", "wipe"})
 
 
@@ -150,8 +151,9 @@ def table_itself(semantics, text: str, robot_name: str) -> str | None:
     from schemas.terms import Predicate, conjuncts
 
     core = acts.core(semantics)
-    if core is None or core.arity != 2 or not isinstance(semantics, Predicate) or semantics.arity != 3:
-        return None
+    if core is None or core.arity != 2 or not isinstance(semantics, Predicate) or semantics.arity != 3 \
+            or core.name in SEEING:
+        return None  # "look at the table", "find the table": looked at as before
     thing = core.args[1]
     if Predicate(TABLE, (thing,)) not in conjuncts(semantics.args[2])[1:]:
         return None

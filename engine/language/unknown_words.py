@@ -155,8 +155,10 @@ class UnknownWords:
         ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
         w: world.World = self.state[world.NAME]
         seen = w.objects.get(self._entity(resolved_refs)(ref)) if ref is not None else None
-        if seen is None:
-            return None
+        if seen is None:  # "open the box", no box in sight: a verb it could be taught
+            self.record(refs, self.nlu.Resolution("failed", reason=f"no action is '{core.name}'"))
+            self.say(generate.unknown_verb(core.name))
+            return refs, False
         self.record(resolved_refs, self.nlu.Resolution("failed", semantics=resolution.semantics,
                                                        bindings=resolution.bindings, reason=f"no action is '{core.name}'"))
         self.say(places.cannot_open(core.name, self._describer(resolved_refs)(ref), seen.type))

@@ -10,6 +10,8 @@ from __future__ import annotations
 import re
 from typing import Callable
 
+from engine.nlu import watching
+
 OPENERS = frozenset({"if", "when", "whenever", "once", "unless"})
 _WORD = re.compile(r"[A-Za-z]+(?:['\u2019][A-Za-z]+)?|\S")
 # Words after which a verb still belongs to the condition ("if you want to grab it", "if you can see it")
@@ -62,7 +64,8 @@ def condition_first(text: str, is_function_word: Callable[[str], bool]) -> str:
     """'grab the red block if it is on the plate' -> 'if the red block is on the plate, grab it';
     the text as said when no condition follows a command (`is_function_word`: the lexicon's)."""
     m = re.match(r"^(?P<command>.+?)\s*,?\s+(?P<opener>if)\s+(?P<condition>.+?)\s*[.!?]*$", text.strip(), re.I)
-    if m is None or m["command"].split()[0].lower() in OPENERS:
+    if m is None or m["command"].split()[0].lower() in OPENERS or tuple(
+            m["command"].lower().split()) in watching.TELLING_WHEN:  # "tell me if you see the cup": a search
         return text
     condition, command = m["condition"], m["command"]
     if " ".join(condition.lower().split()[:4]) in COURTESIES or any(

@@ -18,6 +18,8 @@ UNTIL = frozenset({"until", "till", "til"})
 WHEN = frozenset({"when", "once", "whenever"})
 SEEING = frozenset({"see", "find", "spot", "notice", "reach", "locate", "come across", "detect", "discover",
                     "get to", "spy", "sight", "can see", "have found", "have spotted", "see it is", "are looking at"})
+TELLING_WHEN = frozenset(tuple(p.split()) for p in ("let me know", "tell me", "say so", "shout", "call out",
+                                                   "say something", "let me know right away"))  # ... when you see X
 GOING_ON = frozenset({"keep", "continue", "go on", "carry on"})
 SUBJECT = ("you",)
 _OWN_SEARCHING = frozenset({"look", "turn", "search", "find", "locate", "scan", "rotate", "spin", "pan", "sweep",
@@ -36,6 +38,8 @@ def as_search(ws: list[str], is_searching: Callable[[str], bool]) -> list[str] |
         said = [_base(said[1])] + said[2:]
     elif said and said[0] in GOING_ON and len(said) > 1 and said[1].endswith("ing"):  # "keep looking until ..."
         said = [_base(said[1])] + said[2:]
+    elif tuple(said) in TELLING_WHEN and ws[start] in WHEN | {"if"}:  # "let me know when you see the cup"
+        return ["find", *thing]
     elif ws[start] not in UNTIL and not (said and said[-1] == "stop"):
         return None  # "look around when you see the cup": not the end of the search
     while said and said[-1] in ("and", "then", ",", "stop", "just"):
@@ -48,8 +52,10 @@ def as_search(ws: list[str], is_searching: Callable[[str], bool]) -> list[str] |
 # Looking round the table with no thing to find: its gaze turns one way, then the other.
 SCANS = tuple(tuple(p.split()) for p in (
     "look around", "look round", "look about", "have a look around", "take a look around", "look all around",
-    "look everywhere", "look around the table", "scan the table", "scan the scene", "scan around",
-    "search around", "look around you", "have a look round", "glance around", "look around the room"))
+    "look everywhere", "look around the table", "scan the table", "scan the scene", "scan around", "scan",
+    "search around", "look around you", "have a look round", "glance around", "look around the room", "explore",
+    "explore the table", "search the table", "look over the table", "search everywhere", "look all over"))
+SCAN_AFTER = frozenset({"and", "then", "you", "please", "just"})  # "can you look around", "and then look around"
 _SCAN_FIRST = frozenset(s[0] for s in SCANS)
 SCANNED = ["look", "left", "and", "then", "look", "right"]
 
@@ -58,19 +64,25 @@ def as_scan(ws: list[str]) -> list[str] | None:
     """'look around' (said alone, or before a conjunction) -> 'look left and then look right';
     None when no scan is said."""
     for i in range(len(ws)):
-        if i and ws[i - 1] not in ("and", "then") or ws[i] not in _SCAN_FIRST:
+        if i and ws[i - 1] not in SCAN_AFTER or ws[i] not in _SCAN_FIRST:
             continue
         for scan in SCANS:
             end = i + len(scan)
-            if tuple(ws[i:end]) == scan and (end == len(ws) or ws[end] in ("and", "then")):
+            if tuple(ws[i:end]) != scan:
+                continue
+            if end == len(ws) or ws[end] in ("and", "then"):
                 return ws[:i] + SCANNED + ws[end:]
+            if ws[end] == "for" and end + 1 < len(ws):  # "look around the table for the cup": looking for it
+                rest = ws[end + 1:]
+                stop = next((k for k, r in enumerate(rest) if r in ("and", "then")), len(rest))
+                return ws[:i] + ["find", *rest[:stop]] + rest[stop:]
     return None
 
 
 def _seeing_clause(ws: list[str]) -> tuple[int, list[str]] | None:
     """(where the clause starts, the thing it names) of "until/when you see X", or None."""
     for i, w in enumerate(ws):
-        if w not in UNTIL and w not in WHEN:
+        if w not in UNTIL and w not in WHEN and w != "if":
             continue
         j = i + 1
         if tuple(ws[j:j + len(SUBJECT)]) == SUBJECT:
