@@ -5,9 +5,11 @@ comparison is listed by hand: "plates", "knives", "grabbed", "picking", "bigger"
 from __future__ import annotations
 
 import functools
+from collections.abc import Mapping
 from pathlib import Path
 
-from engine.nlu import build_cache
+from engine.nlu import build_cache, packed_table
+from engine.nlu.packed_table import PackedTable
 
 #: Penn tags of the verb forms a person may use for a command's verb.
 VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
@@ -17,7 +19,8 @@ VERB_FORMS = ("VBD", "VBZ", "VBG", "VBN")
 def lemminflect_module():
     """lemminflect with its tables loaded: from the build cache (engine/nlu/build_cache.py) when an
     earlier process read them, else from its gzipped CSV files (about 12 s of an engine's cold
-    start on a loaded machine, 2026-12-24), then kept for the next process."""
+    start on a loaded machine, 2026-12-24), then kept for the next process. The two large tables
+    are packed (engine/nlu/packed_table.py: 3 MB instead of 50 MB of dicts for every engine)."""
     import lemminflect
 
     lemmatizer, inflections = lemminflect.Lemmatizer(), lemminflect.Inflections()
@@ -31,11 +34,11 @@ def _tables_key(lemminflect) -> str:
     from lemminflect import config
 
     files = (config.lemma_lu_fn, config.lemma_overrides_fn, config.inflection_lu_fn, config.infl_overrides_fn)
-    return build_cache.key_of(lemminflect.__version__, *(Path(f) for f in files))
+    return build_cache.key_of(lemminflect.__version__, *(Path(f) for f in files), Path(packed_table.__file__))
 
 
-def _read_tables(lemmatizer, inflections) -> tuple[dict, dict, dict, dict]:
-    return (lemmatizer._getLemmaDict(), lemmatizer._getOverridesDict(), inflections._getInflDict(),
+def _read_tables(lemmatizer, inflections) -> tuple[Mapping, dict, Mapping, dict]:
+    return (PackedTable(lemmatizer._getLemmaDict()), lemmatizer._getOverridesDict(), PackedTable(inflections._getInflDict()),
             inflections._getOverridesDict())
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import functools
 import importlib.util
+import mmap
 from pathlib import Path
 from typing import NamedTuple
 
@@ -53,8 +54,12 @@ def available() -> bool:
 
 
 @functools.lru_cache(maxsize=8)
-def _file(name: str) -> bytes:
-    return (data_dir() / name).read_bytes()
+def _file(name: str) -> mmap.mmap:
+    """The file mapped, not read: a look-up touches the few pages its binary search reads, so an
+    engine holds kilobytes of WordNet, not the 20 MB of the noun and verb files (the pages are the
+    page cache's, shared and given back under pressure). Sliced, it gives bytes."""
+    with open(data_dir() / name, "rb") as f:
+        return mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
 
 
 def _index_line(pos: str, lemma: str) -> bytes | None:
