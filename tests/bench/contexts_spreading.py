@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import statistics
 import time
 from typing import Any
 
@@ -50,15 +51,25 @@ def bench_anova(nodes: int = 100, demos: int = 4, samples: int = 100, repeats: i
     }
 
 
-def bench_spread(nodes: int = 10_000, percepts: int = 200, repeats: int = 3, seed: int = 0) -> dict[str, Any]:
-    """(b) spreading activation per percept on a large network vs one plain sparse mat-vec."""
+def bench_spread(nodes: int = 10_000, percepts: int = 200, rounds: int = 15, seed: int = 0) -> dict[str, Any]:
+    """(b) spreading activation per percept on a large network vs one plain sparse mat-vec, in
+    paired rounds: each round times a pass of both over the same percepts, back to back (the order
+    swapped each round), so a neighbour's burst on the shared machine slows both sides of a round.
+    The ratio is the median of the rounds' own ratios (a ratio of two best-of timings, taken
+    seconds apart, moved between 0.7 and 1.6 with the code unchanged); the times are each side's
+    best round."""
     net = random_network(nodes, seed=seed)
     rng = np.random.default_rng(seed + 1)
     sources = [net.names[int(i)] for i in rng.integers(0, nodes, size=percepts)]
     vecs = [source_vector(net, [s]) for s in sources]
     matrix: sp.csr_matrix = net.spread_matrix
-    spread_s = _best_of(lambda: [spread(net, v) for v in vecs], repeats) / percepts
-    matvec_s = _best_of(lambda: [matrix @ v for v in vecs], repeats) / percepts
+    spread_pass, matvec_pass = (lambda: [spread(net, v) for v in vecs]), (lambda: [matrix @ v for v in vecs])
+    spread_s, matvec_s = [], []
+    for i in range(rounds):
+        pair = ((spread_pass, spread_s), (matvec_pass, matvec_s))
+        for run, into in pair if i % 2 else pair[::-1]:
+            into.append(_best_of(run, 1) / percepts)
+    each = [s / m for s, m in zip(spread_s, matvec_s)]
     state = initial_state(net)
 
     def full() -> None:
@@ -67,10 +78,12 @@ def bench_spread(nodes: int = 10_000, percepts: int = 200, repeats: int = 3, see
             s = activate(net, s, [name], (k + 1) * 200_000_000)
 
     activate_s = _best_of(full, 1) / percepts
+    best = min(spread_s)
     return {
         "figure": "spread", "nodes": nodes, "links": int(matrix.nnz), "max_energy": int(net.energy.max()),
-        "spread_ms_per_percept": spread_s * 1e3, "baseline_matvec_ms": matvec_s * 1e3,
-        "ratio": spread_s / matvec_s, "target_ms": 1.0, "meets_target": spread_s * 1e3 <= 1.0,
+        "rounds": rounds, "spread_ms_per_percept": best * 1e3, "baseline_matvec_ms": min(matvec_s) * 1e3,
+        "ratio": statistics.median(each), "ratio_quartiles": [round(q, 3) for q in statistics.quantiles(each, n=4)],
+        "ratio_of_best": best / min(matvec_s), "target_ms": 1.0, "meets_target": best * 1e3 <= 1.0,
         "activate_ms_per_percept": activate_s * 1e3,
     }
 
@@ -78,5 +91,5 @@ def bench_spread(nodes: int = 10_000, percepts: int = 200, repeats: int = 3, see
 def bench_figures(small: bool = False) -> list[dict[str, Any]]:
     """Both figures, each with its baseline measured in the same run (small=True: quick smoke sizes)."""
     if small:
-        return [bench_anova(nodes=10, samples=20, repeats=1), bench_spread(nodes=500, percepts=10, repeats=1)]
+        return [bench_anova(nodes=10, samples=20, repeats=1), bench_spread(nodes=500, percepts=10, rounds=3)]
     return [bench_anova(), bench_spread()]

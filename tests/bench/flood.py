@@ -115,7 +115,11 @@ def bench_flood(n: int, objects: int = 3) -> dict:
     return {"figure": "flood_engine_rss_mb" if objects == 3 else "flood_large_engine_rss_mb", "inputs": n,
             "objects": objects, "input_bytes": len(head) + len(tail) + 6, "value": unpaced["peak_mb"],
             "unpaced": unpaced, "baseline": f"paced, window {WINDOW}", "baseline_value": paced["peak_mb"],
-            "paced": paced, "limit_mb": LIMIT_MB, "return_mb": RETURN_MB,
+            "ratio": round(unpaced["peak_mb"] / paced["peak_mb"], 3), "paced": paced,
+            # what the flood itself adds, apart from what the engine holds from its start (its language)
+            "added_at_peak_mb": round(unpaced["peak_mb"] - unpaced["before_mb"], 1),
+            "baseline_added_at_peak_mb": round(paced["peak_mb"] - paced["before_mb"], 1),
+            "limit_mb": LIMIT_MB, "return_mb": RETURN_MB,
             "met": unpaced["peak_mb"] < LIMIT_MB and unpaced["after_mb"] - unpaced["before_mb"] <= RETURN_MB}
 
 

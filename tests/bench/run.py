@@ -541,6 +541,7 @@ def bench_latency_streaming(n: int, scene: str = "soak", ticks_only: bool = Fals
                      if not ticks_only else "a simulation adapter in its own process: ticks at 30 Hz, no percepts"),
           "stream_stats": stream, "waits_for_idle_timed_out": unsettled,
           "engine_stages_p50_ms": {stage: _round(_quantile(spans, 0.5)) for stage, spans in stages.spans_ms().items()},
+          "engine_stages_p99_ms": {stage: _round(_quantile(spans, 0.99)) for stage, spans in stages.spans_ms().items()},
           "engine_stages": "inside the engine's process, over every utterance (paused or not): reached the process "
                            "(a callback of the bench's own) -> taken by the engine thread -> decided -> journal on "
                            "stable storage (fdatasync) -> action request put",
@@ -650,28 +651,59 @@ def bench_contexts(quick: bool) -> None:
         emit(dict(figure, figure=f"contexts_{figure.get('name', figure.get('figure', ''))}"))
 
 
-def bench_simulation() -> None:
+def bench_simulation(rounds: int = 3) -> None:
+    """The handover session in SAPIEN with the engine in the loop (`run_local`: engine, simulation
+    and script in one thread), simulated seconds per wall second, beside the simulator alone: the
+    same scene carrying out the same handover's primitives with no engine, bus or journal
+    (`adapters.sim.speedcheck`), in turns (the order swapped each round), after one untimed
+    session (the deciders' libraries imported, the scene's files read). Scene building is not
+    stepping: the simulator's own is left out of its time, and the session's wall time has a
+    scene build timed just before it taken off. The ratio is the median of the rounds' own
+    ratios, so a neighbour's burst on the shared machine slows both sides of a round."""
     from adapters.session_script import load_script
-    from engine.cli.session import run_local
+    from adapters.sim.speedcheck import pick_and_handover
+    from engine.cli.session import load_world, run_local
+    from replay.reader import read_journal
 
-    from engine.cli.session import load_world
+    script = load_script("tests/sessions/handover.txt")
+    sessions, alone, builds, simulated = [], [], [], 0.0
+    completed = True
 
-    start = time.perf_counter()
-    load_world("handover", physics=True)  # building the scene (URDF, IK model) is not stepping it
-    build = time.perf_counter() - start
-    with tempfile.TemporaryDirectory() as tmp:
-        # one session untimed first: the deciders import their libraries (the parser, lemminflect's
-        # tables, scipy) when first needed, which is start-up, not simulation
-        run_local("handover", load_script("tests/sessions/handover.txt"), Path(tmp) / "warm", SETTINGS, physics=True)
+    def session(tmp: Path, name: str) -> None:
+        nonlocal simulated, completed
         start = time.perf_counter()
-        outcome = run_local("handover", load_script("tests/sessions/handover.txt"), Path(tmp) / "j", SETTINGS, physics=True)
+        load_world("handover", physics=True)
+        build = time.perf_counter() - start
+        start = time.perf_counter()
+        outcome = run_local("handover", script, tmp / name, SETTINGS, physics=True)
         wall = time.perf_counter() - start - build
-        from replay.reader import read_journal
-
         simulated = read_journal(outcome.log).entries[-1].time_ns / 1e9
+        completed = completed and outcome.result.completed
+        sessions.append(simulated / wall)
+        builds.append(build)
+
+    def simulator_alone() -> None:
+        world = load_world("handover", physics=True)
+        start = time.perf_counter()
+        steps = pick_and_handover(world)
+        if not all(ok for _, _, ok, _ in steps):
+            raise RuntimeError(f"the handover's primitives failed in the simulator alone: {steps}")
+        alone.append(world.time_ns / 1e9 / (time.perf_counter() - start))
+
+    with tempfile.TemporaryDirectory() as tmp:
+        run_local("handover", script, Path(tmp) / "warm", SETTINGS, physics=True)
+        for i in range(rounds):
+            for run in ((lambda: session(Path(tmp), f"j{i}")), simulator_alone)[::1 if i % 2 == 0 else -1]:
+                run()
+    each = [s / a for s, a in zip(sessions, alone)]
     emit({"figure": "simulation_speed_x_real_time", "session": "handover", "simulated_s": round(simulated, 2),
-          "wall_s": round(wall, 2), "scene_build_s_excluded": round(build, 2), "value": round(simulated / wall, 2), "baseline": "real time", "baseline_value": 1.0,
-          "ratio": round(simulated / wall, 2), "completed": outcome.result.completed, "target": ">= 10x"})
+          "rounds": rounds, "value": round(statistics.median(sessions), 2),
+          "value_each_round": [round(v, 2) for v in sessions], "scene_build_s_excluded": round(statistics.median(builds), 2),
+          "baseline": "the simulator alone: the same scene and handover primitives, no engine, bus or journal "
+                      "(adapters.sim.speedcheck), x real time",
+          "baseline_value": round(statistics.median(alone), 2), "baseline_each_round": [round(v, 2) for v in alone],
+          "ratio": round(statistics.median(each), 3), "ratio_each_round": [round(r, 3) for r in each],
+          "completed": completed, "target": ">= 10x real time"})
 
 
 def bench_handover_trials(n: int, workers: int = 2) -> None:
@@ -783,7 +815,7 @@ def main(argv: list[str] | None = None) -> int:
         "corpus": bench_corpus,
         "external": lambda: bench_external(q),
         "contexts": lambda: bench_contexts(q),
-        "sim": bench_simulation,
+        "sim": lambda: bench_simulation(2 if q else 3),
         "handover_trials": lambda: bench_handover_trials(10 if q else int(os.environ.get("TEACHBUS_TRIALS", "200"))),
         "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),
         "state": lambda: bench_soak(soak_s, state=True, rounds=2 if q else 3),
