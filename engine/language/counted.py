@@ -85,12 +85,15 @@ def reply(number: int | None, kind: str, where: str, named: list[str]) -> str:
     return f"I see {only}{seen}, not {quantities.number(number)}" + (f": {listing}." if named else ".")
 
 
+_SAID_BACK = ("plural", "inFocus", "activated", "familiar", "anyOf")  # "three of them": no kind said
+
+
 def _kind_words(semantics: Predicate, thing: Variable) -> str:
     from engine.nlu.lexicon import load
 
     lexicon = load()
     said = [p.name for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.arity == 1
-            and p.args[0] == thing and p.name not in _HOW_MANY and p.name != "plural"
+            and p.args[0] == thing and p.name not in _HOW_MANY and p.name not in _SAID_BACK
             and not p.name.startswith(quantities.COUNT)]
     words = [w for w in said if w in lexicon.adjectives] + [w for w in said if w not in lexicon.adjectives]
     noun = " ".join(words).replace("_", " ")

@@ -67,18 +67,25 @@ def as_one(parse: Callable[[str], object], sentences: tuple[str, ...], knows_act
     robot may act on (a sentence that presents a thing looks for it): the parses merged as one
     sequence ("grab the block. put it on the plate." as "grab the block and then put it on the
     plate"); None when one is not (a statement, a question, a lesson's start, a word unknown)."""
+    from engine.nlu import partitives  # the NLU is imported to decide only
+
     results = []
     for i, sentence in enumerate(sentences):
         searched = presented(sentence) if i < len(sentences) - 1 else None
         r = parse(searched or sentence)
         parts = list(r.parts) or ([r.semantics] if r.semantics is not None else [])
+        last = i == len(sentences) - 1  # "Narrow the search to the cups.": a domain for the commands after it
         if not r.ok or r.unknown_words or r.inferred_verbs or not parts or not all(
-                _a_command(p, knows_action) for p in parts):
+                _a_command(p, knows_action) or not last and partitives.restricts(p) or i and partitives.describes(p)
+                for p in parts):
             return None
         results.append((r, parts))
     first = results[0][0]
+    merged = partitives.restricted(partitives.described([p for _, parts in results for p in parts]))
+    if not all(_a_command(p, knows_action) for p in merged):  # a domain with no command after it
+        return None
     return msgspec.structs.replace(
-        first, semantics=results[0][1][0], parts=[p for _, parts in results for p in parts],
+        first, semantics=merged[0], parts=merged,
         text_form=" ; ".join(r.text_form for r, _ in results),
         ignored_words=list(dict.fromkeys(w for r, _ in results for w in r.ignored_words)),
         corrected=list(dict.fromkeys(c for r, _ in results for c in r.corrected)))

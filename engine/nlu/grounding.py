@@ -91,3 +91,26 @@ def by_size(percepts: list[Percept], what: str, more: bool) -> list[Percept]:
     sized = [(m, p.id, p) for p in percepts if (m := measure(p, what)) is not None]
     sized.sort(key=lambda t: (-t[0], t[1]) if more else (t[0], t[1]))
     return [p for _, _, p in sized]
+
+
+def of_that_size(percepts: list[Percept], what: str, more: bool) -> list[Percept]:
+    """The percepts a plain size word fits as a class ("the big ones", "a small block"): those on
+    its side of the widest gap between the sizes (by ratio), all of them when they are one size;
+    those without a size left out."""
+    ordered = by_size(percepts, what, more)
+    values = [measure(p, what) for p in ordered]
+    if len(ordered) < 2 or min(values) <= 0:  # type: ignore[type-var]
+        return ordered
+    ratios = [max(a, b) / min(a, b) for a, b in zip(values, values[1:])]  # type: ignore[type-var]
+    widest = max(ratios)
+    if widest <= 1 + SAME_SIZE:
+        return ordered
+    cut = ratios.index(widest)
+    within = ratios[: len(ordered) // 2]  # the big ones are the few, when a clear gap leaves them so
+    if cut >= len(within) and within and max(within) >= CLEAR_GAP:
+        cut = within.index(max(within))
+    return ordered[: cut + 1]
+
+
+SAME_SIZE = 0.05  # sizes within this share of each other are one size
+CLEAR_GAP = 1.5  # a gap of this ratio parts the big from the rest

@@ -282,6 +282,8 @@ def from_data(data: dict) -> Lexicon:
         for plural in morphology.plurals(noun):
             if not lex.knows("_".join(plural.split())):
                 lex.add(plural, "N", f"\\x.({prop}(x) & plural(x))")
+                if prop not in lex.settings.vacuous_properties:  # a bare plural: "narrow the search to blocks"
+                    lex.add(plural, "NP", f"\\P.exists x.(({prop}(x) & plural(x) & definite(x)) & P(x))", tier=1)
     lex.adjectives = frozenset(data.get("adjectives", {}).get("words", []))
     for adj in data.get("adjectives", {}).get("words", []):
         lex.add(adj, "N/N", f"\\N x.(N(x) & {adj}(x))")
@@ -295,6 +297,8 @@ def from_data(data: dict) -> Lexicon:
         for number, word in enumerate(said, start=2):
             lex.add(word, "N/N", f"\\N x.(N(x) & count_{number}(x))")  # "the two cups"
             lex.add(word, "NP/N", f"\\N P.exists x.((N(x) & every(x) & count_{number}(x) & indefinite(x)) & P(x))")
+            # its noun left out, that of the thing it is said of: "one block with two in front of it"
+            lex.add(word, "NP", f"\\P.exists x.((every(x) & count_{number}(x) & indefinite(x)) & P(x))", tier=1)
             # (plurals) "two of the blocks", "three of them": that many of the kind, or of the group spoken of
             lex.add(f"{word} of the", "NP/N", f"\\N P.exists x.((N(x) & every(x) & anyOf(x) & count_{number}(x) & definite(x)) & P(x))")
             lex.add(f"{word} of them", "NP", f"\\P.exists x.((inFocus(x) & plural(x) & anyOf(x) & count_{number}(x)) & P(x))")

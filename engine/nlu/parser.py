@@ -11,7 +11,7 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, readings
+from engine.nlu import dictionary, partitives, readings
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
@@ -294,9 +294,12 @@ def _parse_sequence(lexicon: Lexicon, text: str, segments: list[list[str]], extr
         results.append(r)
         previous = keys
     inferred = [v for r in results for v in r.inferred_verbs]
-    return ParseResult(ok=True, semantics=results[0].semantics, text_form=" ; ".join(r.text_form for r in results),
+    parts = partitives.restricted([r.semantics for r in results])  # "look at the cups and grab the blue one"
+    said = [r.semantics for r in results]
+    text_form = " ; ".join(r.text_form for r in results) if parts == said else " ; ".join(map(str, parts))
+    return ParseResult(ok=True, semantics=parts[0], text_form=text_form,
                        unknown_words=unknown, inferred_verbs=list(dict.fromkeys(inferred)),
-                       parts=[r.semantics for r in results],
+                       parts=parts,
                        ignored_words=list(dict.fromkeys(w for r in results for w in r.ignored_words)))
 
 

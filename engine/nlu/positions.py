@@ -229,3 +229,33 @@ def in_part(side: str, candidates: list[Percept], group: list[Percept], anchor: 
         return []
     best = min(apart.values()) if side == "middle" else max(apart.values())
     return [p.id for p in candidates if apart[p.id] == best]
+
+
+# A part of the table as a landmark ("closest to the opposite end of the table", "nearest the left
+# edge of the table", "furthest from the middle of the table"): the table is what things stand on,
+# not a thing seen, so a superlative to one of its ends is one along the table in the robot's view
+# (as a bare "left" is; its far end is the person's side): closest to the far end is the most far
+# (top), furthest from it the most near; to the middle, the distance from the middle of the things
+# on it.
+TABLE_SPOT = "tableSpot_"
+_ALONG_THE_TABLE = {"far": "top", "near": "bottom", "left": "left", "right": "right", "far_left": "top_left",
+                    "far_right": "top_right", "near_left": "bottom_left", "near_right": "bottom_right"}
+_OPPOSITE = {"top": "bottom", "bottom": "top", "left": "right", "right": "left", "top_left": "bottom_right",
+             "bottom_right": "top_left", "top_right": "bottom_left", "bottom_left": "top_right"}
+
+
+def toward_table_spot(measure: str, spot: str, robot: Anchor, on_table: list[Percept]) -> tuple[str, Anchor] | None:
+    """The superlative `measure` (near or far) to a part of the table, as one of the measures
+    above and whom it is said from; None for another measure or part."""
+    part = spot[len(TABLE_SPOT):] if spot.startswith(TABLE_SPOT) else ""
+    if measure not in ("near", "far") or not part:
+        return None
+    if part == "middle":
+        if not on_table:
+            return None
+        centre = np.mean([np.asarray(p.position[:2], float) for p in on_table], axis=0)
+        return measure, Anchor((float(centre[0]), float(centre[1]), 0.0), robot.axes)
+    along = _ALONG_THE_TABLE.get(part)
+    if along is None:
+        return None
+    return (along if measure == "near" else _OPPOSITE[along]), robot

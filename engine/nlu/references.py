@@ -264,20 +264,34 @@ def _size_words() -> dict[str, tuple[str, bool, str]]:
     return load().sizes
 
 
-def _size_pick(state: ReferenceState, ids: list[str], props: tuple[str, ...]) -> list[str]:
+def _size_pick(state: ReferenceState, ids: list[str], props: tuple[str, ...], rank: int = 1,
+               as_class: bool = False) -> list[str]:
     """Keep the candidates (percept ids) that the size words single out: the most (or least) of
-    the measure; a size word said of one candidate, or of things without sizes, keeps them all."""
+    the measure, or the `rank`-th most of the last one said ("the second-closest block", "the
+    third largest cup"); a size word said of one candidate, or of things without sizes, keeps them all.
+    `as_class` (a plural, an indefinite): a plain size word keeps those of that size
+    (`grounding.of_that_size`: "the big ones", "a small block")."""
     sizes = _size_words()
+    if as_class:
+        for word in (p for p in props if p in sizes and sizes[p][2] == "positive" and sizes[p][0] != "distance"):
+            measure, more, _ = sizes[word]
+            percepts = [q for i in ids if (q := _percept(state, i)) is not None]
+            fit = {p.id for p in grounding_.of_that_size(percepts, measure, more)}
+            ids = [i for i in ids if i in fit]
+        props = tuple(p for p in props if not (p in sizes and sizes[p][2] == "positive" and sizes[p][0] != "distance"))
     if MEDIUM in props:
         ranked = grounding_.by_size([p for i in ids if (p := _percept(state, i)) is not None], "volume", True)
         if len(ranked) % 2 == 1 and len(ranked) >= 3:
             ids = [ranked[len(ranked) // 2].id]
-    for word in (p for p in props if p in sizes):
+    said = [p for p in props if p in sizes]
+    for n, word in enumerate(said):
         measure, more, _ = sizes[word]
         ranked = grounding_.by_size([p for i in ids if (p := _percept(state, i)) is not None], measure, more)
         if len(ranked) >= 2:
-            best = grounding_.measure(ranked[0], measure)
-            ids = [p.id for p in ranked if grounding_.measure(p, measure) == best]
+            values = sorted({round(v, 6) for p in ranked if (v := grounding_.measure(p, measure)) is not None},
+                            reverse=more)
+            nth = values[min(rank if n == len(said) - 1 else 1, len(values)) - 1]
+            ids = [p.id for p in ranked if round(grounding_.measure(p, measure), 6) == nth]  # type: ignore[arg-type]
     return ids
 
 
@@ -466,7 +480,7 @@ def _said_of(c: Predicate, var: str) -> bool:
 
 
 def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" = None,
-             instruct: bool = False, any_one: bool = False) -> tuple[ReferenceState, _Outcome]:
+             instruct: bool = False, any_one: bool = False, indefinite: bool = False) -> tuple[ReferenceState, _Outcome]:
     """Ask the consultants about a description not found in memory. `any_one`: "find a block
     which is taller than the cup" asks for any that fits, the first in order."""
     kind = _kind(props)
@@ -479,10 +493,14 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         return state, _Outcome("failed", reason=f"no consultant can perceive a {' '.join(kind)}")
     every = any(p in QUANTITY for p in props)
     bound = set() if every or fits is not None else {e.percept for e in state.entities if e.percept is not None}
+    if any_one:  # what is in hand is one to do it with, spoken of or not
+        bound -= {p.id for p in state.percepts if p.holder == "self"}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
-    seen = _fitting(state, alike, props, fits, every)
+    seen = _fitting(state, alike, props, fits, every, as_class=indefinite)
+    if any_one:  # "put a small one on the plate" holding a small block: the one in hand
+        seen = sorted(seen, key=lambda i: (getattr(_percept(state, i), "holder", "") != "self"))
     of_kind = [p.id for p in state.percepts if set(kind) <= _percept_props(p)] if fits is None else seen
-    none_of_that_size = "" if every else _same_size(state, of_kind, props)
+    none_of_that_size = "" if every or indefinite else _same_size(state, of_kind, props)
     if none_of_that_size:  # "the large block" of two alike: said, not asked which
         return state, _Outcome("failed", reason=none_of_that_size)
     if fits is not None and not seen:
@@ -521,7 +539,7 @@ def _nothing_fits(state: ReferenceState, props: tuple[str, ...], fits: "Fits", a
 
 
 def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...], fits: "Fits | None",
-             every: bool = False) -> list[str]:
+             every: bool = False, as_class: bool = False) -> list[str]:
     """The ids of the percepts of the kind said that its modifiers pick: those that fit the
     relation models, else loosely, else roughly on that side; then by left or right, size, an
     agent's side and the superlatives."""
@@ -537,7 +555,9 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     if fits is not None and fits.parts:  # the part of the group first: "the smaller one among the yellow boxes"
         candidates = [p for i in seen if (p := _percept(state, i)) is not None]
         seen = [p.id for p in fits.in_parts(candidates)]
-    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props)
+    ranked_by_fits = fits is not None and bool(fits.ranks)  # "the second block closest to you": the superlative's rank
+    seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props,
+                      1 if ranked_by_fits else _rank(props), as_class=every or as_class)
     if fits is not None and (fits.sides or fits.ranks):
         seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
                            _count(props) if every else 1)
@@ -648,6 +668,8 @@ def _the_rest(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceS
 def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], instruct: bool = False,
                  fits: "Fits | None" = None) -> tuple[ReferenceState, _Outcome]:
     props = quantities.as_quantified(given, props)  # "the blocks", "the two cups": each of them
+    if fits is None:
+        props = _one_of_the_kind_in_focus(state, props)
     if fits is None and quantities.refers_back(given, props):
         return _said_back(state, given, props)
     if fits is None and quantities.GROUP in props:  # "the pile", "this cluster": the group spoken of, else all in sight
@@ -658,7 +680,9 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
         return _other(state, props)
     if fits is not None or any(p in QUANTITY or p == MEDIUM for p in props) or any(p in _size_words() for p in props):
         # what the modifiers say is checked on what is seen; "a block that is ..." in a command: any that fits
-        return _consult(state, props, fits, instruct, any_one=given == "indefinite" and instruct and fits is not None)
+        sized = any(p in _size_words() for p in props)  # "put a small one on the plate": any small one
+        return _consult(state, props, fits, instruct, any_one=given == "indefinite" and instruct and (fits is not None or sized),
+                        indefinite=given == "indefinite")
     if given == "inFocus":
         pool = state.focus + state.activated
         if not pool:
@@ -691,6 +715,21 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
     return _consult(state, props)
 
 
+def _one_of_the_kind_in_focus(state: ReferenceState, props: tuple[str, ...]) -> tuple[str, ...]:
+    """'A small one', 'the bigger one', 'the second one' said with no noun after a thing was spoken
+    of: one of that thing's kind ("one" stands for its noun), when several of that kind are in sight."""
+    sizes = _size_words()
+    if _kind(props) or not any(p in sizes or p.startswith(RANK) for p in props):
+        return props
+    focused = next((p for rid in state.focus if (p := _percept(state, grounding(state, rid))) is not None), None)
+    if focused is None:
+        return props
+    kind = focused.type.rsplit("_", 1)[-1]
+    if sum(kind in _percept_props(p) for p in state.percepts) < 2:
+        return props
+    return props + (kind,)
+
+
 def _ordered_variables(core: Term, refs: list[Predicate]) -> list[str]:
     names = [v.name for v in variables(core)]
     for r in refs:
@@ -720,8 +759,11 @@ def _run(
         if var in bindings:
             continue
         if _only_a_group(var, core, limits):  # "the two blue blocks closest to me": its own modifiers pick it
-            alike = [p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p)]
-            picked = set(_fitting(state, alike, props, _fits(state, limits, var, bindings, speaker), every=True))
+            props = props if _kind(props) else props + _noun_of_the_one(var, refs, limits)  # "with two in front of it"
+            alike = _group_said_back(state, given, props) or [
+                p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p)]
+            picked = set(_fitting(state, alike, props, _fits(state, limits, var, bindings, speaker, groups, counts, names),
+                                  every=True))
             groups[var] = tuple(p for p in alike if p.id in picked)
             counts[var], names[var] = _count(props), _said(tuple(_singular(k, set(_kind(props))) for k in _kind(props)))
             continue
@@ -756,6 +798,27 @@ def _run(
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,
         each=dict(sorted(each.items())), reason="; ".join(notes))
+
+
+def _noun_of_the_one(var: str, refs: list[Predicate], limits: list[Predicate]) -> tuple[str, ...]:
+    """The noun a group said by its number alone stands for ("one blue block with two in front of
+    it": blocks): that of the thing it is said of."""
+    of = next((c.args[1] for c in limits if Variable(var) in c.args[2:] and isinstance(c.args[1], Variable)), None)
+    from engine.nlu.lexicon import load
+
+    adjectives = load().adjectives
+    nouns = [r.name.rsplit("_", 1)[-1] for r in refs if r.args[0] == of and not _is_marker(r.name)
+             and r.name not in GIVENNESS and r.name not in adjectives and r.name not in SPATIAL]
+    return tuple(nouns[:1])
+
+
+def _group_said_back(state: ReferenceState, given: str, props: tuple[str, ...]) -> list[Percept]:
+    """The group of 'of these', 'among them': the things last spoken of as one (`quantities.spoken_of`)."""
+    if not quantities.refers_back(given, props):
+        return []
+    kind = set(_kind(props))
+    back = quantities.spoken_of(state, lambda rid: (e := entity(state, rid)) is not None and kind <= _entity_props(state, e))
+    return [p for rid in back if (p := _percept(state, grounding(state, rid))) is not None]
 
 
 def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
@@ -837,7 +900,8 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             count = (counts or {}).get(str(c.args[2]), 1)
             around.append((relation, group, count))
             kind = (names or {}).get(str(c.args[2])) or "thing"
-            said.append(f"with {f'{count} {kind}s' if count > 1 else generate_indefinite(kind)} {_AROUND_SAID.get(relation, relation)}")
+            said.append(f"with {f'{quantities.number(count)} {quantities.plural_of(kind)}' if count > 1 else generate_indefinite(kind)} "
+                        f"{_AROUND_SAID.get(relation, relation)}")
             continue
         if c.name == PART and len(c.args) == 3:
             side, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
@@ -853,6 +917,11 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             anchor = _anchor(state, c.args[2], bindings)
         elif c.name in (RELATED, MOST) and len(c.args) == 3:
             relation, other = str(c.args[0]), c.args[2]
+            spot = _toward_table_spot(state, relation, other, bindings)
+            if spot is not None:  # "closest to the opposite end of the table": a superlative along the table
+                ranks.append(spot)
+                said.append(f"{_MOST_SAID.get(relation, relation)} {_SPOT_SAID.get(str(other), 'that part of the table')}")
+                continue
             place = _anchor(state, other, bindings)
             if c.name == MOST or (place is not None and place.agent and relation == "next_to"):
                 if place is not None:
@@ -913,6 +982,25 @@ _MOST_SAID = {"near": "closest to", "next_to": "closest to", "far": "furthest fr
               "top": "at the top as seen by", "bottom": "at the bottom as seen by", "top_left": "at the top left as seen by",
               "top_right": "at the top right as seen by", "bottom_left": "at the bottom left as seen by",
               "bottom_right": "at the bottom right as seen by", "corner": "in a corner as seen by"}
+
+
+def _toward_table_spot(state: ReferenceState, relation: str, other: Term,
+                       bindings: dict[str, str]) -> tuple[str, positions.Anchor] | None:
+    """A superlative or a nearness to a part of the table (`positions.toward_table_spot`), in the robot's view."""
+    if isinstance(other, Variable) or not str(other).startswith(positions.TABLE_SPOT):
+        return None
+    robot = _anchor(state, Constant(next((a.id for a in state.agents if "robot" in a.types), "self")), bindings)
+    if robot is None:
+        return None
+    measure = "near" if relation in ("near", "next_to") else relation
+    return positions.toward_table_spot(measure, str(other), robot, [p for p in state.percepts if not p.holder])
+
+
+_SPOT_SAID = {f"{positions.TABLE_SPOT}{k}": v for k, v in {
+    "far": "the far end of the table", "near": "my end of the table", "left": "the left end of the table",
+    "right": "the right end of the table", "middle": "the middle of the table", "far_left": "the far left corner of the table",
+    "far_right": "the far right corner of the table", "near_left": "the near left corner of the table",
+    "near_right": "the near right corner of the table"}.items()}
 
 
 def _anchor(state: ReferenceState, other: Term, bindings: dict[str, str]) -> positions.Anchor | None:
