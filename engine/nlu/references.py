@@ -406,6 +406,15 @@ class Fits(msgspec.Struct, frozen=True):
         ranked = sorted(percepts, key=lambda p: (grounding_.distance(p, target), p.id))
         return [ranked[0].id]
 
+    def nth_from(self, percepts: list[Percept], rank: int) -> list[str]:
+        """'The second block behind the cup': of those that fit, the rank-th nearest the (first)
+        thing they are related to (none when fewer fit)."""
+        target = next((t for _, t in self.related if t is not None), None)
+        if target is None:
+            return [p.id for p in percepts]
+        ranked = sorted(percepts, key=lambda p: (round(grounding_.distance(p, target), 3), p.id))
+        return [ranked[rank - 1].id] if len(ranked) >= rank else []
+
     def in_parts(self, percepts: list[Percept]) -> list[Percept]:
         """Of those that fit, the ones in each part of its group said (of the candidates
         themselves when the group is not something seen)."""
@@ -558,6 +567,11 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     ranked_by_fits = fits is not None and bool(fits.ranks)  # "the second block closest to you": the superlative's rank
     seen = _size_pick(state, _spatial_pick(state, seen, [p for p in props if p in SPATIAL]), props,
                       1 if ranked_by_fits else _rank(props), as_class=every or as_class)
+    if fits is not None and fits.related and not fits.ranks and _rank(props) > 1 and not any(p in _size_words() for p in props):
+        rank = _rank(props)  # "the second block behind the cup": counted among the strictest that has so many
+        pool = next((fitting for fitting in ([p for p in alike if fits.strictly(p)], [p for p in alike if fits.loosely(p)],
+                                             [p for p in alike if fits.roughly(p)]) if len(fitting) >= rank), [])
+        seen = fits.nth_from(pool, rank)
     if fits is not None and (fits.sides or fits.ranks):
         seen = fits.picked([p for i in seen if (p := _percept(state, i)) is not None], _rank(props),
                            _count(props) if every else 1)
@@ -760,8 +774,8 @@ def _run(
             continue
         if _only_a_group(var, core, limits):  # "the two blue blocks closest to me": its own modifiers pick it
             props = props if _kind(props) else props + _noun_of_the_one(var, refs, limits)  # "with two in front of it"
-            alike = _group_said_back(state, given, props) or [
-                p for p in state.percepts if _kind(props) and set(_kind(props)) <= _percept_props(p)]
+            alike = _group_said_back(state, given, props) or [  # "of the things on the table": of any kind
+                p for p in state.percepts if (_kind(props) or PLURAL in props) and set(_kind(props)) <= _percept_props(p)]
             picked = set(_fitting(state, alike, props, _fits(state, limits, var, bindings, speaker, groups, counts, names),
                                   every=True))
             groups[var] = tuple(p for p in alike if p.id in picked)

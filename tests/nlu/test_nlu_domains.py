@@ -52,6 +52,10 @@ def _picked(text: str) -> set[str]:
     ("Point at the mug nearest the far right corner of the table.", {"mug_d"}),
     ("Point at the small boxes.", {"box_small"}),
     ("Point at the big things.", {"box_big"}),  # far bigger than every mug
+    ("Point at the smallest of the boxes.", {"box_small"}),
+    ("Point at the closest of the green mugs.", {"mug_b"}),
+    ("Point at the only white mug.", {"mug_c"}),
+    ("Point at the second mug in front of the big box.", {"mug_d"}),  # of those in front of it as the person sees it, the second nearest
 ])
 def test_ordinals_table_parts_and_size_classes_pick_the_thing_a_person_means(text, objects):
     assert _picked(text) == objects

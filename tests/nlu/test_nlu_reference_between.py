@@ -129,7 +129,7 @@ def test_has_others_on_a_side_counts_them_in_the_persons_view():
 
 def test_has_more_than_there_are_fits_nothing_and_asks_saying_so():
     state, res = _resolved("point at the block that has two red blocks next to it")
-    assert res.status == "ambiguous" and res.question.startswith("I see no block with 2 red blocks next to it.")
+    assert res.status == "ambiguous" and res.question.startswith("I see no block with two red blocks next to it.")
 
 
 @given(st.lists(st.tuples(_coord, _coord), min_size=2, max_size=7, unique=True), st.sampled_from(positions.PARTS))
