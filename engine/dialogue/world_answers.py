@@ -59,6 +59,8 @@ def judge(view, claim: Term) -> Judgement | None:
         return _held(view, args[0], args[1])
     if claim.name == table_parts.TABLE_PART and len(args) == 2:
         return table_parts.judged(view, args[0], args[1])
+    if claim.name == "than" and len(args) == 3:
+        return _compared(view, *args)
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None
@@ -230,6 +232,35 @@ def _property(view, value: str, word: str) -> Judgement | None:
 
 
 SUPPORT_WORDS = frozenset({"supported", "held up", "resting"})
+
+
+def _compared(view, word: str, value: str, other: str) -> Judgement | None:
+    """'Is the red block bigger than the cup?', 'the knife is longer than the spoon': the two
+    objects' dimensions on the word's measure (engine/nlu/grounding.py), as a reference compares them."""
+    from engine.nlu.grounding import exceeds, of_size
+    from engine.nlu.lexicon import load  # the language decider's own NLU; never read from a journal
+
+    sizes = load().sizes
+    oid, theirs_id = view.entity(value), view.entity(other)
+    said = f"{view.name(value)} is {word} than {view.name(other)}"
+    if word not in sizes or sizes[word][0] == "distance" or oid is None or theirs_id is None:
+        return None
+    what, more, _ = sizes[word]
+    mine = of_size(view.world.objects[oid].size, what)
+    theirs = of_size(view.world.objects[theirs_id].size, what)
+    if mine is None or theirs is None:
+        return Judgement(None, said)
+    if exceeds(mine, theirs, more):
+        return Judgement(True, said)
+    as_much = not exceeds(theirs, mine, more)  # within the margin either way: as big
+    measure_word = {"volume": "big", "height": "tall", "length": "long", "width": "wide"}[what]
+    return Judgement(False, said, f"it is about as {measure_word} as {view.name(other)}" if as_much else
+                     f"it is {_COMPARATIVES[what, not more]} than {view.name(other)}")
+
+
+_COMPARATIVES = {("volume", True): "bigger", ("volume", False): "smaller", ("height", True): "taller",
+                 ("height", False): "shorter", ("length", True): "longer", ("length", False): "shorter",
+                 ("width", True): "wider", ("width", False): "narrower"}
 
 
 def _supported(view, oid: str, said: str) -> Judgement:

@@ -80,10 +80,23 @@ def measure(p: Percept, what: str) -> float | None:
     distance from the robot."""
     if what == "distance":  # from the robot, at the scene frame's origin
         return float(np.hypot(p.position[0], p.position[1]))
-    if len(p.size) < 3:
+    return of_size(p.size, what)
+
+
+def of_size(size, what: str) -> float | None:
+    """A box's (x, y, z extents) size on one measure: volume, height, length (the longer side), width."""
+    if len(size) < 3:
         return None
-    x, y, z = p.size[:3]
+    x, y, z = (float(v) for v in size[:3])
     return {"volume": x * y * z, "height": z, "length": max(x, y), "width": min(x, y)}.get(what)
+
+
+COMPARED_MARGIN = 0.05  # "taller than the cup": by more than this share of the cup's height (less is as tall)
+
+
+def exceeds(mine: float, theirs: float, more: bool) -> bool:
+    """Whether a size is more (or less) than another by more than the margin."""
+    return mine > theirs * (1 + COMPARED_MARGIN) if more else mine < theirs * (1 - COMPARED_MARGIN)
 
 
 def by_size(percepts: list[Percept], what: str, more: bool) -> list[Percept]:

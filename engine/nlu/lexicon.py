@@ -371,7 +371,7 @@ def _add_sizes(lex: Lexicon, sizes: dict) -> None:
             lex.add(form, "NP/N", _bare_np(form), tier=1)
             if spec["measure"] == "distance" and degree != "positive":  # "the block closer to me" (reference family)
                 lex.add(form, "N\\N", f"\\N x.(N(x) & {form}(x))", tier=1)
-            if degree == "superlative":  # "the biggest of the blocks": the most of them
+            if degree != "positive":  # "the biggest of the blocks", "the larger of the two cups": the most of them
                 lex.add(f"{form} of", "N/NP", f"\\Q x.({form}(x) & Q(\\y.part(among,x,y)))", tier=1)
             if degree == "comparative":  # "taller than the cup": than(taller,x,Y), a modifier too (reference family)
                 lex.add(f"{form} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)

@@ -246,7 +246,8 @@ def _same_size(state: ReferenceState, ids: list[str], props: tuple[str, ...]) ->
     word = said[0]
     measure_ = sizes[word][0] if word in sizes else "volume"
     values = {grounding_.measure(p, measure_) for p in percepts}
-    things = _plural(_said(_kind(props)) or "thing")
+    types = {p.type.rsplit("_", 1)[-1] for p in percepts}  # "the larger of the two blocks": of their kind
+    things = _plural(_said(_kind(props)) if _kind(props) else types.pop() if len(types) == 1 else "thing")
     none = "neither" if len(percepts) == 2 else "none"
     if None in values:
         return ""
@@ -438,9 +439,6 @@ class Fits(msgspec.Struct, frozen=True):
         return [p.id for p in percepts]
 
 
-COMPARED_MARGIN = 0.05  # "taller than the cup": by more than this share of the cup's height (less is as tall)
-
-
 def _exceeds(p: Percept, measure: str, more: bool, other: Percept | None) -> bool:
     """Whether `p` is more (or less) of the measure than `other`, by more than the margin."""
     if other is None or p.id == other.id:
@@ -448,7 +446,7 @@ def _exceeds(p: Percept, measure: str, more: bool, other: Percept | None) -> boo
     mine, theirs = grounding_.measure(p, measure), grounding_.measure(other, measure)
     if mine is None or theirs is None:
         return False
-    return mine > theirs * (1 + COMPARED_MARGIN) if more else mine < theirs * (1 - COMPARED_MARGIN)
+    return grounding_.exceeds(mine, theirs, more)
 
 
 def _normalised(content: Term) -> Term:

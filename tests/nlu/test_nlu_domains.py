@@ -55,6 +55,8 @@ def _picked(text: str) -> set[str]:
     ("Point at the smallest of the boxes.", {"box_small"}),
     ("Point at the closest of the green mugs.", {"mug_b"}),
     ("Point at the only white mug.", {"mug_c"}),
+    ("Point at the larger of the boxes.", {"box_big"}),
+    ("Point at the smaller one of the boxes.", {"box_small"}),
     ("Point at the second mug in front of the big box.", {"mug_d"}),  # of those in front of it as the person sees it, the second nearest
 ])
 def test_ordinals_table_parts_and_size_classes_pick_the_thing_a_person_means(text, objects):
@@ -139,3 +141,16 @@ def test_restricting_a_single_thing_stays_the_task_learners_clarification():
     """'Only consider the blue block' (seed 002's clarification while a task is shown) is no domain."""
     part = parse("only consider the blue block", "human").semantics
     assert isinstance(part, Predicate) and not partitives.restricts(part)
+
+
+@pytest.mark.parametrize("text, reply", [
+    ("Is the red block bigger than the cup?", "No, it is smaller than the blue cup."),
+    ("Is the knife longer than the spoon?", "Yes, the silver knife is longer than the silver spoon."),
+    ("The plate is taller than the cup.", "No, it is shorter than the blue cup."),
+    ("Is the blue block smaller than the red block?", "No, it is about as big as the red block."),
+])
+def test_a_comparative_of_two_things_is_judged_by_their_dimensions(text, reply):
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(text)
+    assert table.said(mark) == [reply]
