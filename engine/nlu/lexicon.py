@@ -282,6 +282,8 @@ def from_data(data: dict) -> Lexicon:
         for plural in morphology.plurals(noun):
             if not lex.knows("_".join(plural.split())):
                 lex.add(plural, "N", f"\\x.({prop}(x) & plural(x))")
+                if prop not in lex.settings.vacuous_properties:  # a bare plural: "narrow the search to blocks"
+                    lex.add(plural, "NP", f"\\P.exists x.(({prop}(x) & plural(x) & definite(x)) & P(x))", tier=1)
     lex.adjectives = frozenset(data.get("adjectives", {}).get("words", []))
     for adj in data.get("adjectives", {}).get("words", []):
         lex.add(adj, "N/N", f"\\N x.(N(x) & {adj}(x))")
@@ -295,6 +297,8 @@ def from_data(data: dict) -> Lexicon:
         for number, word in enumerate(said, start=2):
             lex.add(word, "N/N", f"\\N x.(N(x) & count_{number}(x))")  # "the two cups"
             lex.add(word, "NP/N", f"\\N P.exists x.((N(x) & every(x) & count_{number}(x) & indefinite(x)) & P(x))")
+            # its noun left out, that of the thing it is said of: "one block with two in front of it"
+            lex.add(word, "NP", f"\\P.exists x.((every(x) & count_{number}(x) & indefinite(x)) & P(x))", tier=1)
             # (plurals) "two of the blocks", "three of them": that many of the kind, or of the group spoken of
             lex.add(f"{word} of the", "NP/N", f"\\N P.exists x.((N(x) & every(x) & anyOf(x) & count_{number}(x) & definite(x)) & P(x))")
             lex.add(f"{word} of them", "NP", f"\\P.exists x.((inFocus(x) & plural(x) & anyOf(x) & count_{number}(x)) & P(x))")
@@ -367,6 +371,8 @@ def _add_sizes(lex: Lexicon, sizes: dict) -> None:
             lex.add(form, "NP/N", _bare_np(form), tier=1)
             if spec["measure"] == "distance" and degree != "positive":  # "the block closer to me" (reference family)
                 lex.add(form, "N\\N", f"\\N x.(N(x) & {form}(x))", tier=1)
+            if degree != "positive":  # "the biggest of the blocks", "the larger of the two cups": the most of them
+                lex.add(f"{form} of", "N/NP", f"\\Q x.({form}(x) & Q(\\y.part(among,x,y)))", tier=1)
             if degree == "comparative":  # "taller than the cup": than(taller,x,Y), a modifier too (reference family)
                 lex.add(f"{form} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)
 
