@@ -168,14 +168,15 @@ MAX_PREFIX_TRIES = 8  # the longest beginnings of an unparsed utterance tried as
 
 def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...]) -> bool:
     """An utterance that did not parse but begins with a move of the robot's own ("go through door
-    on right"): whatever else it says, the move is what is refused. Only tried when its first word
-    is a verb of going, and on its longest beginnings only (a bound on the work)."""
+    on right"): whatever else it says, the move is what is refused. Only tried when it opens with
+    a phrase of going ("keep going", not "keep in mind"), and on its longest beginnings only (a
+    bound on the work: each is a parse)."""
     from engine.nlu import parse, utterances
     from engine.nlu.lexicon import load
 
     lexicon = load()
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name)
-    if not ws or ws[0] not in _going_words(lexicon):
+    if not any(tuple(ws[:len(p)]) == p for p in _going_phrases(lexicon)):  # "keep going", not "keep in mind"
         return False
     for n in range(len(ws) - 1, max(0, len(ws) - 1 - MAX_PREFIX_TRIES), -1):
         said = parse(" ".join(ws[:n]), speaker, robot_name, agents)
@@ -184,15 +185,15 @@ def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple
     return False
 
 
-_GOING_WORDS: dict[int, frozenset[str]] = {}
+_GOING_PHRASES: dict[int, tuple[tuple[str, ...], ...]] = {}
 
 
-def _going_words(lexicon) -> frozenset[str]:
-    """The first words of the lexicon's phrases of moving oneself ("go", "back" of "back up")."""
-    found = _GOING_WORDS.get(id(lexicon))
+def _going_phrases(lexicon) -> tuple[tuple[str, ...], ...]:
+    """The words of the lexicon's phrases of moving oneself ("go", "back up", "keep going")."""
+    found = _GOING_PHRASES.get(id(lexicon))
     if found is None:
-        found = frozenset(key.split("_")[0] for key, tokens in sorted(lexicon.entries.items())
-                          if any(MOVE_SELF in str(t.semantics()) for t in tokens))
-        _GOING_WORDS.clear()
-        _GOING_WORDS[id(lexicon)] = found
+        found = tuple(tuple(key.split("_")) for key, tokens in sorted(lexicon.entries.items())
+                      if any(MOVE_SELF in str(t.semantics()) for t in tokens))
+        _GOING_PHRASES.clear()
+        _GOING_PHRASES[id(lexicon)] = found
     return found

@@ -51,7 +51,7 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Without fillers ("um", "uh") and a word or two said twice in a row ("the the cup", "grab the
     grab the cup"), unless the pair is a phrase ("bye bye"). Fillers alone are kept: they are what was said."""
-    fillers = set(lexicon.settings.fillers)
+    fillers = _as_set(lexicon.settings.fillers)
     out: list[str] = []
     for w in ws:
         if w in fillers:
@@ -163,8 +163,8 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
     """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse
     markers; the commas too, unless `commas` (where a phrase set aside ends)."""
     name = robot_name.lower()
-    names = {name, *lexicon.settings.vocatives}
-    polite = set(lexicon.settings.politeness)
+    names = _as_set(lexicon.settings.vocatives) | {name}
+    polite = _as_set(lexicon.settings.politeness)
     ws = [w for w in ws if w not in polite]
     out: list[str] = []
     for i, w in enumerate(ws):
@@ -186,6 +186,12 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return out if commas else [w for w in out if w != ","]
+
+
+@functools.lru_cache(maxsize=64)
+def _as_set(words: tuple[str, ...]) -> frozenset[str]:
+    """A settings list as a set, made once (tokenising reads several for every utterance and reading)."""
+    return frozenset(words)
 
 
 TRAILING = ("then", "now")  # said last, after the command, they add nothing ("turn left then")
@@ -229,6 +235,8 @@ def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
     degrees = _by_first_word(lexicon.settings.degree_modifiers)
+    if not any(w in degrees for w in ws):  # most utterances: none to drop
+        return list(ws) or ws
     out: list[str] = []
     i = 0
     while i < len(ws):
@@ -244,6 +252,8 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
 def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
     """The words without those that say how to act ("quickly", "at once"), and those words."""
     manners = _by_first_word(lexicon.settings.manner_words)
+    if not any(w in manners for w in ws):  # most utterances: none said
+        return (list(ws), []) if ws else (ws, [])
     out: list[str] = []
     manner: list[str] = []
     i = 0
@@ -263,6 +273,8 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     digits and a unit, see lexicon [measures]), and those measures as said."""
     before, numbers, units = lexicon.measure_words
     before, numbers = _by_first_word(before), _by_first_word(numbers)
+    if not any(w in before or w in numbers or _digits(w) for w in ws):  # most utterances: no measure begins
+        return list(ws), []
     out: list[str] = []
     measures: list[str] = []
     i = 0
@@ -280,12 +292,17 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     return out, measures
 
 
+def _digits(word: str) -> bool:
+    """'12', '0.5': a number written in digits."""
+    return word.isdigit() or word.replace(".", "", 1).isdigit()
+
+
 def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
     """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do.
     `numbers`: the number words by their first word (`_by_first_word`)."""
     n = 0
     while i + n < len(ws):
-        if ws[i + n].isdigit() or ws[i + n].replace(".", "", 1).isdigit():
+        if _digits(ws[i + n]):
             n += 1
             continue
         said = _said_at(ws, i + n, numbers)
@@ -333,6 +350,20 @@ def _first_words(lexicon: Lexicon) -> frozenset[str]:
 
 def _phrase_openers(lexicon: Lexicon) -> frozenset[str]:
     return frozenset(p[0] for p in lexicon.phrases if p)
+
+
+def _phrase_lengths(lexicon: Lexicon) -> dict[str, tuple[int, ...]]:
+    """first word -> the lengths of the phrases it opens, longest first (made once per lexicon):
+    a word is matched against its own phrases only, not against every length up to the longest."""
+    return _once_per_lexicon(_lengths_by_first_word, lexicon)
+
+
+def _lengths_by_first_word(lexicon: Lexicon) -> dict[str, tuple[int, ...]]:
+    lengths: dict[str, set[int]] = {}
+    for phrase in lexicon.phrases:
+        if 0 < len(phrase) <= lexicon.max_phrase:
+            lengths.setdefault(phrase[0], set()).add(len(phrase))
+    return {word: tuple(sorted(ns, reverse=True)) for word, ns in lengths.items()}
 
 
 def degree_of(ws: list[str], lexicon: Lexicon) -> str | None:
@@ -383,9 +414,10 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
                  adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()
+    lengths = _phrase_lengths(lexicon)
     while i < len(ws):
-        for n in range(min(lexicon.max_phrase, len(ws) - i), 0, -1):
-            key = lexicon.phrases.get(tuple(ws[i : i + n]))
+        for n in lengths.get(ws[i], ()):  # longest first, only the lengths of phrases opened by this word
+            key = lexicon.phrases.get(tuple(ws[i : i + n])) if i + n <= len(ws) else None
             if key is not None:
                 break
         else:

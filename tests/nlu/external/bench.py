@@ -71,11 +71,28 @@ def summary(measured: list[dict]) -> dict:
     external = [e for key, e in measured[-1]["external"].items() if key in external_ms]
     out = {"own_as_expected": round(measured[-1]["corpus"]["as_expected"], 4),
            "p99_ms": round(_p99(list(own.values()) + list(external_ms.values())), 3),
-           "own_p99_ms": round(_p99(list(own.values())), 3), "external_p99_ms": round(_p99(list(external_ms.values())), 3)}
+           "own_p99_ms": round(_p99(list(own.values())), 3), "external_p99_ms": round(_p99(list(external_ms.values())), 3),
+           "external_p99_ms_by_source": {source: round(_p99([ms for key, ms in external_ms.items()
+                                                             if key.split("|", 1)[0] == source]), 3)
+                                         for source in sorted({key.split("|", 1)[0] for key in external_ms})}}
     for half in ("tuning", "reporting"):
         cases = [e for e in external if e["half"] == half]
         out[f"{half}_utterances"] = len(cases)
         out[f"{half}_as_expected"] = round(sum(e["as_expected"] for e in cases) / len(cases), 4) if cases else None
+    return out
+
+
+def ratios(figure: dict) -> dict:
+    """This tree's time over the previous commit's, measured in the same run, beside each absolute
+    one: `ratio_own_p99_ms` for `new_own_p99_ms` against `previous_own_p99_ms`, and so on (by
+    source, a dict of them)."""
+    out: dict = {}
+    for key, new in figure.items():
+        old = figure.get("previous_" + key[4:]) if key.startswith("new_") and "_ms" in key else None
+        if isinstance(new, dict) and isinstance(old, dict):
+            out["ratio_" + key[4:]] = {k: round(v / old[k], 3) for k, v in new.items() if old.get(k)}
+        elif isinstance(new, (int, float)) and isinstance(old, (int, float)) and not isinstance(new, bool) and old:
+            out["ratio_" + key[4:]] = round(new / old, 3)
     return out
 
 
@@ -106,6 +123,7 @@ def bench_figure(runs: int = 2, rounds: int = 2) -> dict:
         figure["errors"] = errors
     new_p99, old_p99 = figure.get("new_p99_ms"), figure.get("previous_p99_ms")
     figure["ratio"] = round(new_p99 / old_p99, 3) if new_p99 and old_p99 else None
+    figure.update(ratios(figure))
     figure["met"] = bool(new_p99 is not None and new_p99 <= TARGET_P99_MS
                          and (figure.get("new_reporting_as_expected") or 0) >= TARGET_REPORTING
                          and (figure.get("new_own_as_expected") or 0) >= TARGET_OWN)

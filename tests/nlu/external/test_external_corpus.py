@@ -110,3 +110,14 @@ def test_the_bench_takes_each_utterances_best_time_over_the_runs_that_all_measur
     figures = bench.summary([first, second])
     assert figures["own_p99_ms"] == 4.0 and figures["external_p99_ms"] == 2.0 and figures["p99_ms"] == 4.0
     assert (figures["tuning_utterances"], figures["tuning_as_expected"], figures["reporting_utterances"]) == (1, 1.0, 0)
+
+
+def test_the_bench_puts_the_ratio_to_the_previous_commit_beside_each_time():
+    from tests.nlu.external import bench
+
+    figure = {"new_p99_ms": 4.0, "previous_p99_ms": 5.0, "new_own_p99_ms": 3.0, "previous_own_p99_ms": 2.0,
+              "new_external_p99_ms_by_source": {"shrdlu": 6.0, "scout": 1.0},
+              "previous_external_p99_ms_by_source": {"shrdlu": 3.0, "scout": 0.0},
+              "new_tuning_as_expected": 0.9, "previous_tuning_as_expected": 0.8, "new_reporting_p99_ms": 1.0}
+    assert bench.ratios(figure) == {"ratio_p99_ms": 0.8, "ratio_own_p99_ms": 1.5,
+                                    "ratio_external_p99_ms_by_source": {"shrdlu": 2.0}}
