@@ -143,7 +143,8 @@ def decider(commands: frozenset[str], settings: Settings):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             if cannot is None and (_refused_opening(nlu, state, seq, body, settings, commands, parsed, out)
                                    or _asked_about_the_thing(nlu, state, seq, body, settings, commands, parsed, out)
-                                   or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)):
+                                   or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)
+                                   or _refused_as_unknown_thing(nlu, state, seq, body, settings, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
                            or _not_understood(parsed), body.speaker))  # "the way things are in the building"
@@ -230,6 +231,15 @@ def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, setti
         return False
     turn.refuse_unknown_verb(_with_percepts(nlu, state.language.refs, state, settings.robot), verb)
     return True
+
+
+def _refused_as_unknown_thing(nlu, state, seq: int, body: inputs.Utterance, settings: Settings,
+                              commands: frozenset[str], parsed, out: list) -> bool:
+    """'Find the doorway.' (no parse, a known verb, a noun it lacks): refused naming the noun."""
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
+    return turn.refuse_unknown_thing(_with_percepts(nlu, state.language.refs, state, settings.robot),
+                                     list(parsed.unknown_words))
 
 
 def _modifier_set_aside(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],

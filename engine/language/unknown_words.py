@@ -209,6 +209,32 @@ class UnknownWords:
         self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{verb}'"))
         self.say(generate.unknown_verb(verb))
 
+    def refuse_unknown_thing(self, refs: ReferenceState, unknown: list[str]) -> bool:
+        """'Find the doorway.' (no parse, opened by a verb of the robot's, a noun it lacks): what it
+        cannot do and why, naming the word ("I cannot find the doorway: I do not know what a
+        doorway is."), in one sentence (issue 27.4); False (nothing said) when the utterance does
+        not open with a known verb or no unknown word is a noun."""
+        from engine.nlu import dictionary, meant
+        from engine.nlu.lexicon import load
+
+        lexicon = load()
+        ws = meant.said_words(self.heard.text, self.heard.robot_name)
+        while ws and ws[0] in lexicon.settings.politeness:  # "please find the doorway"
+            ws = ws[1:]
+        if not ws or not (ws[0] in lexicon.verb_words or ws[0] in self.commands):
+            return False
+        said_unknown = [w for w in ws[1:] if w in unknown]
+        if not said_unknown or not all(dictionary.NOUN in dictionary.kinds(w) and not w.endswith("ing")
+                                       for w in said_unknown):
+            return False  # "grab it by closing your fingers": a manner, not a thing
+        noun = said_unknown[0]
+        end = ws.index(noun) + 1
+        verb_phrase = " ".join(w for w in ws[:end] if w not in ("me", "us"))  # "find me the corkscrew"
+        self.out.append(events.WordJudged(cause=self.seq, word=noun, judged="named"))
+        self.record(refs, self.nlu.Resolution("failed", reason=f"'{noun}' is not a word I know"))
+        self.say(generate.unknown_thing(verb_phrase, noun, dictionary.lemma(noun, dictionary.NOUN)))
+        return True
+
     def _scene_kinds(self) -> tuple[str, ...]:
         """The kinds of thing in the scene ("block", "cup"), in name order."""
         w: world.World = self.state[world.NAME]

@@ -72,6 +72,13 @@ def unknown_verb(word: str) -> str:
     return f"I do not know how to {word} yet. You can teach me: say 'I will teach you how to {word}'."
 
 
+def unknown_thing(verb_phrase: str, noun: str, lemma: str) -> str:
+    """A command of a known verb whose thing is a word the robot does not know ("find the
+    doorway"): what it cannot do and why, in one sentence."""
+    what = f"{noun} are" if lemma != noun else f"{'an' if noun[0] in 'aeiou' else 'a'} {noun} is"
+    return f"I cannot {verb_phrase}: I do not know what {what}."
+
+
 def did_you_mean(said: str) -> str:
     """An unknown verb close to one the robot knows: the utterance reworded with it."""
     return f"Do you mean {said}?"
