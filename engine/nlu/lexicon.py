@@ -69,6 +69,7 @@ class Lexicon:
     instrument_prefixes: tuple[tuple[str, ...], ...] = ()  # "use your": "use your left hand to ..."
     particles: frozenset[str] = frozenset()  # said last, set aside like an adjunct ("throw it away")
     confusables: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "its" typed for "it is", see [confusables]
+    contraction_letters: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "ill" -> i will: "il'l", "ill'"
     # (words said before a number, numbers, units): a measure ("another five feet"), see [measures]
     measure_words: tuple[tuple[tuple[str, ...], ...], tuple[tuple[str, ...], ...], frozenset[str]] = ((), (), frozenset())
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
@@ -334,12 +335,31 @@ def from_data(data: dict) -> Lexicon:
     lex.adjunct_openers = tuple(tuple(o.split()) for o in (*adjuncts.get("openers", ()), *adjuncts.get("time_openers", ())))
     lex.particles = frozenset(adjuncts.get("particles", ()))
     lex.confusables = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("confusables", {}).items())}
+    _add_apostrophes_left_out(lex)
     measures = data.get("measures", {})
     lex.measure_words = (tuple(sorted((tuple(w.split()) for w in measures.get("before", ())), key=len, reverse=True)),
                          tuple(sorted((tuple(w.split()) for w in measures.get("numbers", ())), key=len, reverse=True)),
                          frozenset(measures.get("units", ())))
     lex.instrument_prefixes = tuple(tuple(o.split()) for o in adjuncts.get("instrument_prefixes", ()))
     return lex
+
+
+def _add_apostrophes_left_out(lex: Lexicon) -> None:
+    """Every contraction typed without its apostrophe ("dont", "thats", "wont", "shed"): read as
+    the contraction when the letters are no English word, like the contraction itself; when they
+    are one the lexicon does not know ("wont", "cant", "shed", "ill"), a homograph, taken for the
+    contraction only in a reading of an utterance that does not parse as said ([confusables])."""
+    for contraction, expansion in list(lex.contractions.items()):
+        joined = contraction.replace("'", "")
+        if "'" in contraction:
+            lex.contraction_letters.setdefault(joined, expansion)
+        if "'" not in contraction or joined in lex.contractions or joined in lex.confusables or lex.knows(joined) \
+                or lex.is_function_word(joined):
+            continue
+        if dictionary.is_english(joined):
+            lex.confusables[joined] = expansion
+        else:
+            lex.contractions[joined] = expansion
 
 
 def _add_joined_verbs(lex: Lexicon) -> None:

@@ -96,12 +96,15 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     the first that parses is taken, with what it changed."""
     effort = Effort()
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
+    if first.ok and lexicon.confusables.keys() & {*first.inferred_verbs, *first.unknown_words}:
+        first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort) or first  # "i cant see it"
     if first.ok and first.inferred_verbs:  # a verb to learn, unless it is a known one's first word
         return _with_particle_moved(lexicon, text, speaker, robot_name, agents, effort) or first
     if first.ok and not first.unknown_words:
         return first
     effort.tier, effort.edges = 1, min(effort.edges, READING_EDGES)
     with_a_verb_to_teach: ParseResult | None = None
+    held: ParseResult | None = None  # the first reading that parsed leaving a word unknown
     for reading in readings.of(lexicon, text, robot_name, speaker, agents, vocabulary, first):
         if effort.edges <= 0:
             break
@@ -116,12 +119,15 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
             continue
         taken = msgspec.structs.replace(again, ignored_words=list(reading.set_aside) + again.ignored_words,
                                         corrected=list(reading.corrected))
+        if not again.inferred_verbs and unseen and not first.ok:
+            held = held or taken  # a later reading may know the word ("to the lef of the plate": left)
+            continue
         if not again.inferred_verbs:
             return taken
         if with_a_verb_to_teach is None and not first.ok and all(map(dictionary.is_verb, again.inferred_verbs)):
             with_a_verb_to_teach = taken  # "smack the cup with the knife": an English verb the robot lacks
-    if with_a_verb_to_teach is not None:
-        return with_a_verb_to_teach
+    if held is not None or with_a_verb_to_teach is not None:
+        return held or with_a_verb_to_teach
     return first if first.ok else _for_a_person(first)
 
 
@@ -139,6 +145,18 @@ def _with_particle_moved(lexicon: Lexicon, text: str, speaker: str, robot_name: 
     if moved is None:
         return None
     again = _parse_said(lexicon, moved, speaker, robot_name, agents, effort)
+    return again if again.ok and not again.inferred_verbs and not again.unknown_words else None
+
+
+def _as_sounded(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
+               agents: tuple[tuple[str, str], ...], effort: Effort) -> ParseResult | None:
+    """'I cant see the cup', 'it wont fit': a word the parse left to learn or unknown read as the
+    word it sounds like or the contraction it spells without its apostrophe ('can not', 'will
+    not'), when that parses with no word to learn; None when it does not."""
+    swapped = readings.sounded(lexicon, text, robot_name)
+    if swapped is None:
+        return None
+    again = _parse_said(lexicon, swapped, speaker, robot_name, agents, effort)
     return again if again.ok and not again.inferred_verbs and not again.unknown_words else None
 
 

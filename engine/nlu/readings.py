@@ -6,12 +6,13 @@ your left hand to ...", "... with care", one word it does not know after the com
 
 from __future__ import annotations
 
-from typing import Iterator, NamedTuple
+import functools
+from typing import Callable, Iterator, NamedTuple
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect, utterances
+from engine.nlu import dictionary, indirect, repairs, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -45,6 +46,10 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         if moved is not None:  # before the words as said when more follow it: "put the cup down on the plate"
             inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
             bases.insert(0 if inside else len(bases), Reading(" ".join(moved), tier=0 if inside else 1))
+    if not first.ok:
+        joined = _commands_run_on(lexicon, ws)
+        if joined is not None:  # "grab the cup put it on the plate": two commands, nothing typed between
+            bases.append(joined)
     searched = _condition_as_search(ws)
     if searched is not None:  # tried first: it keeps what the condition names for 'it'
         moved = moved_particle(searched.text.split(), lexicon)
@@ -60,13 +65,15 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
         if fixed is None or alternative and fixed.text in {b.text for b in bases}:
             break
-        # words run together split are read first without a noun modified by a phrase, as said words
-        # are ("put the cup nextto the plate"); only then, as every other slip, with it
-        # ... and so is a slip in an utterance that parsed leaving it unknown ("put the cup on the plte")
-        bases += [fixed._replace(tier=0), fixed._replace(tier=1)] if first.ok or not fixed.tier else [fixed]
+        # read first without a noun modified by a phrase, as said words are ("put the cup onn the
+        # plate": a placement, not "the cup on the plate" with no place to put it), then with it
+        bases += [fixed._replace(tier=0), fixed._replace(tier=1)]
         moved = moved_particle(fixed.text.split(), lexicon)
         if moved is not None:
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
+    respaced = _space_moved(lexicon, ws, names, vocabulary)
+    if respaced is not None:
+        bases.append(respaced)
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
@@ -82,6 +89,29 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
 def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
     moved = moved_particle(strip_addressing(words(text, lexicon), lexicon, robot_name), lexicon)
     return " ".join(moved) if moved is not None else None
+
+
+def _commands_run_on(lexicon: Lexicon, ws: list[str]) -> Reading | None:
+    """Commands typed one after another with no stop, comma or "and" between ("grab the cup put
+    it on the plate"): an "and" before each verb of the lexicon that follows a noun in a command
+    opened by a verb of the lexicon; None when no verb does."""
+    out: list[str] = []
+    opened = bool(ws) and ws[0] in lexicon.verb_words
+    for i, w in enumerate(ws):
+        if opened and i > 1 and i + 1 < len(ws) and w in lexicon.verb_words and dictionary.is_verb(w) \
+                and _ends_a_noun(lexicon, ws[i - 1]):
+            out.append("and")
+        out.append(w)
+    return Reading(" ".join(out)) if len(out) > len(ws) else None
+
+
+def _ends_a_noun(lexicon: Lexicon, word: str) -> bool:
+    """A word a noun phrase ends with: no function word, verb or modifier of the lexicon ("cup", "it")."""
+    if word in ("it", "them", "one", "me", "this", "that"):
+        return True
+    categories = {str(t.categ()) for t in lexicon.entries.get(word, ())}
+    return word.isalpha() and not lexicon.is_function_word(word) and word not in lexicon.verb_words \
+        and "(N/N)" not in categories
 
 
 _CONDITIONS = frozenset({"if", "when", "once", "whenever"})
@@ -118,6 +148,12 @@ def _a_name(lexicon: Lexicon, word: str) -> bool:
         and word not in lexicon.phrases_start
 
 
+def sounded(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
+    """The utterance with the words typed for others that sound the same swapped for them; None when it has none."""
+    swapped = _confusables_swapped(lexicon, strip_addressing(words(text, lexicon), lexicon, robot_name))
+    return swapped.text if swapped is not None else None
+
+
 def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
     """Words typed for others that sound the same ("its fine", "your are holding") swapped for
     them; None when there is none."""
@@ -132,15 +168,20 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
     two letters ("ot") has several near function words: `alternative` picks which. An English
     word ("hall", "pleas") is only taken for a function word with a letter left out or added
     ("please", "the" for "thee"), never for a content word: it may be one the robot lacks."""
-    scene = tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
+    scene = _scene_words(vocabulary)
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
+    said, ws = ws, rejoined(lexicon, ws, names, scene)
     out, changed = [], []
-    for w in ws:
+    kind = functools.partial(repairs.kind, lexicon)
+    for at, w in enumerate(ws):
         if len(ws) > 1 and _two_letter_slip(lexicon, w, names):
             guesses = two_letter_guesses(w, lexicon.function_words)
             out.append(guesses[alternative] if alternative < len(guesses) else w)
             continue
-        if _is_known(lexicon, w, names) or w in scene:
+        wanted = _wanted_kind(lexicon, ws, at)
+        if wanted and len(w) == 2 and _no_word(lexicon, w, names, scene) and w not in lexicon.settings.fillers:
+            near = _nearest(w, choices, alternative=alternative, kind=kind, wanted=wanted)  # "the rd block": red
+        elif _is_known(lexicon, w, names) or w in scene:
             near = None
         elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
             near = None
@@ -153,16 +194,58 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             if split is not None:  # "nextto": "next to", "bluecup": "blue cup"
                 out.extend(split)
                 continue  # the same letters: nothing to say back
-            near = _nearest(w, choices, functions=lexicon.function_words) or _same_ends(w, choices)
+            near = _nearest(w, choices, lexicon.function_words, alternative=alternative, kind=kind,
+                            wanted=wanted) or _same_ends(w, choices)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
             continue
         out.append(near)
         if not lexicon.is_function_word(near) and (w, near) not in changed:  # said back once ("objekt ... objekt")
             changed.append((w, near))
-    if out == ws:
+    if out == said:
         return None
-    return Reading(" ".join(out), corrected=tuple(changed), tier=0 if len(out) > len(ws) else 1)
+    respaced = ws != said or len(out) != len(ws)  # words split or joined
+    return Reading(" ".join(out), corrected=tuple(changed), tier=0 if respaced else 1)
+
+
+def rejoined(lexicon: Lexicon, ws: list[str], names: set[str], scene: tuple[str, ...] = (), moved: bool = False) -> list[str]:
+    """The words with a space typed inside a word taken out: two neighbours, one of them no word
+    at all, that are one known word together ("kni fe", "pla te": knife, plate); with `moved`,
+    also a space typed a letter or more off, the two letters two other known words ("ont he": on
+    the; a reading of its own, since "mee the" is a slip of "me", not "meet he"). The same words
+    when there is none."""
+    out = list(ws)
+    i = 0
+    while i < len(out) - 1:
+        pair = out[i : i + 2]
+        joined = "".join(pair)
+        if joined.isalpha() and any(_no_word(lexicon, w, names, scene) for w in pair):
+            if lexicon.knows(joined) or joined in scene or lexicon.is_function_word(joined):
+                out[i : i + 2] = [joined]
+                continue
+            split = run_together(lexicon, joined, scene) if moved else None
+            if split is not None and list(split) != pair:
+                out[i : i + 2] = list(split)
+        i += 1
+    return out
+
+
+def _space_moved(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...]) -> Reading | None:
+    """'put the knife ont he plate': the words with a space typed off read where it belongs; None when none is."""
+    scene = _scene_words(vocabulary)
+    respaced = rejoined(lexicon, ws, names, scene, moved=True)
+    return Reading(" ".join(respaced), tier=0) if respaced != rejoined(lexicon, ws, names, scene) else None
+
+
+def _scene_words(vocabulary: tuple[str, ...]) -> tuple[str, ...]:
+    return tuple(w for v in vocabulary for w in v.lower().split() if w.isalpha())
+
+
+def _no_word(lexicon: Lexicon, word: str, names: set[str], scene: tuple[str, ...]) -> bool:
+    """Letters that are no word the lexicon, the scene or English knows ("kni", "fe")."""
+    return (word.isalpha() and word not in names and word not in scene and not lexicon.knows(word)
+            and not lexicon.is_function_word(word) and word not in lexicon.phrases_start
+            and not dictionary.is_english(word))
 
 
 def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tuple[str, str] | None:
@@ -201,19 +284,44 @@ def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:
             or lexicon.knows(word) or word in lexicon.phrases_start)
 
 
-def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (), limit: int = 2) -> str | None:
-    """The known word fewest edits away (a swap of two neighbours counts one); of those, one with
-    the same letters ('teh': 'the', not 'ten'), then one with the same first letter, then a
-    function word ('mee': 'me', not 'meet'), then the first in order; None when none is within
-    the edits allowed. A content word has at least three letters, a function word two."""
+def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (), limit: int = 2,
+             alternative: int = 0, kind: Callable[[str], str] | None = None, wanted: str = "") -> str | None:
+    """The known word fewest edits away (a swap of two neighbours counts one); of those, one that
+    a common slip makes (a letter left out, doubled, or two swapped: 'nife' for 'knife', 'mee',
+    'teh'), then one of the kind its place wants (`kind` of a candidate equal to `wanted`: 'blue
+    blck' wants a noun), then one with the same first letter, then a function word ('mee': 'me',
+    not 'meet'), then the first in order; the `alternative`-th of them (the last when there are
+    fewer); None when none is within the edits allowed. A content word has at least three
+    letters, a function word two."""
     limit = min(limit, allowed_edits(word))
-    letters = sorted(word)
     ranked = []
     for pool, shortest, is_content in ((choices, 3, True), (functions, 2, False)):
         for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
             if len(c) >= shortest and d > 0:
-                ranked.append((d, sorted(c) != letters, c[0] != word[0], is_content, i, c))
-    return min(ranked)[-1] if ranked else None
+                fits = kind is None or not wanted or kind(c) == wanted
+                ranked.append((d, not _a_common_slip(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
+    ranked.sort()
+    return ranked[min(alternative, len(ranked) - 1)][-1] if ranked else None
+
+
+def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
+    """The kind of word a noun phrase's place wants after a determiner or modifier: a modifier
+    before a noun or modifier ("the blu block"), a noun last ("the blue blck"); '' elsewhere."""
+    before = ws[at - 1] if at else ""
+    if not (lexicon.is_function_word(before) or repairs.kind(lexicon, before) == "modifier"):
+        return ""
+    after = repairs.kind(lexicon, ws[at + 1]) if at + 1 < len(ws) else ""
+    return "modifier" if after in ("noun", "modifier") else "noun"
+
+
+def _a_common_slip(said: str, meant: str) -> bool:
+    """Whether `said` is `meant` with one letter left out, one doubled, or two neighbours swapped."""
+    if len(said) == len(meant):
+        return sorted(said) == sorted(meant)
+    if len(said) + 1 == len(meant):
+        return any(meant[:i] + meant[i + 1:] == said for i in range(len(meant)))
+    return len(said) == len(meant) + 1 and any(said[i] == said[i + 1] and said[:i] + said[i + 1:] == meant
+                                               for i in range(len(said) - 1))
 
 
 def _same_ends(word: str, choices: tuple[str, ...]) -> str | None:

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 from engine.nlu import dictionary, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
+from engine.nlu.repairs import without_self_repairs
 
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
 _DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
@@ -44,7 +45,8 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     for w in _WORD.findall(text):
         if w in _DROPPED_PUNCT:
             continue
-        out.extend(lexicon.contractions.get(w, (w,)))
+        misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
+        out.extend(lexicon.contractions.get(w) or misplaced or (w,))
     return out if disfluent else without_disfluencies(out, lexicon)
 
 
@@ -59,9 +61,27 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
         if out and w == out[-1] and w != "," and (w, w) not in lexicon.phrases:
             continue
         out.append(w)
-        if len(out) >= 4 and out[-2:] == out[-4:-2] and "," not in out[-2:]:
-            del out[-2:]
-    return without_repairs(out, lexicon) or ws
+        del out[len(out) - said_again(out):]
+    return without_repairs(without_self_repairs(out, lexicon), lexicon) or ws
+
+
+MOST_SAID_AGAIN = 4  # the words of a phrase restarted at most ("put the cup on, put the cup on the plate")
+
+
+def said_again(ws: list[str]) -> int:
+    """How many of the last words (and the commas before them) say again the words just before
+    them: a phrase of two to MOST_SAID_AGAIN words restarted ("grab the grab the cup", "put the,
+    put the cup down"); 0 when they do not."""
+    for n in range(2, MOST_SAID_AGAIN + 1):
+        last = ws[-n:]
+        if len(ws) < 2 * n or "," in last:
+            continue
+        end = len(ws) - n
+        while end > 0 and ws[end - 1] == ",":
+            end -= 1
+        if end >= n and ws[end - n : end] == last:
+            return len(ws) - end
+    return 0
 
 
 REPAIRED = ("a", "an", "the", "this", "that")  # the determiners a noun phrase said again opens with
