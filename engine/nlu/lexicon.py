@@ -121,6 +121,15 @@ class Lexicon:
     def is_function_word(self, word: str) -> bool:
         return word in self.closed_class
 
+    def word_kind(self, word: str) -> str:
+        """'verb', 'modifier' or 'noun' for a content word of the lexicon; '' for any other word."""
+        if self.is_function_word(word):
+            return ""
+        if word in self.verb_words:
+            return "verb"
+        categories = {str(t.categ()) for t in self.entries.get(word, ())}
+        return "modifier" if "(N/N)" in categories else "noun" if "N" in categories else ""
+
     def has_later(self, keys: list[str]) -> bool:
         """Whether any of the keys has an entry of tier 1."""
         return any(self.later.get(k) for k in keys)

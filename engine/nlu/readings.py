@@ -6,13 +6,12 @@ your left hand to ...", "... with care", one word it does not know after the com
 
 from __future__ import annotations
 
-import functools
 from typing import Callable, Iterator, NamedTuple
 
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect, repairs, utterances
+from engine.nlu import dictionary, indirect, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -47,6 +46,11 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
             inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
             bases.insert(0 if inside else len(bases), Reading(" ".join(moved), tier=0 if inside else 1))
     if not first.ok:
+        reduced = _relative_reduced(ws)
+        if reduced is not None:  # "put the cup that you are holding down": the cup you are holding
+            moved = moved_particle(reduced, lexicon)
+            bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
+            bases.append(Reading(" ".join(reduced)))
         joined = _commands_run_on(lexicon, ws)
         if joined is not None:  # "grab the cup put it on the plate": two commands, nothing typed between
             bases.append(joined)
@@ -91,6 +95,17 @@ def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
     return " ".join(moved) if moved is not None else None
 
 
+_RELATIVE_PRONOUNS = frozenset({"that", "which", "whom"})
+_SUBJECTS = frozenset({"you", "i", "we"})
+
+
+def _relative_reduced(ws: list[str]) -> list[str] | None:
+    """A relative clause on its object said without its pronoun ("the cup that you are holding":
+    the cup you are holding), the way the grammar reads it; None when there is none."""
+    at = next((i for i in range(1, len(ws) - 1) if ws[i] in _RELATIVE_PRONOUNS and ws[i + 1] in _SUBJECTS), None)
+    return ws[:at] + ws[at + 1:] if at is not None else None
+
+
 def _commands_run_on(lexicon: Lexicon, ws: list[str]) -> Reading | None:
     """Commands typed one after another with no stop, comma or "and" between ("grab the cup put
     it on the plate"): an "and" before each verb of the lexicon that follows a noun in a command
@@ -109,9 +124,7 @@ def _ends_a_noun(lexicon: Lexicon, word: str) -> bool:
     """A word a noun phrase ends with: no function word, verb or modifier of the lexicon ("cup", "it")."""
     if word in ("it", "them", "one", "me", "this", "that"):
         return True
-    categories = {str(t.categ()) for t in lexicon.entries.get(word, ())}
-    return word.isalpha() and not lexicon.is_function_word(word) and word not in lexicon.verb_words \
-        and "(N/N)" not in categories
+    return word.isalpha() and not lexicon.is_function_word(word) and lexicon.word_kind(word) not in ("verb", "modifier")
 
 
 _CONDITIONS = frozenset({"if", "when", "once", "whenever"})
@@ -172,7 +185,6 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
     choices = lexicon.vocabulary() + scene if scene else lexicon.vocabulary()
     said, ws = ws, rejoined(lexicon, ws, names, scene)
     out, changed = [], []
-    kind = functools.partial(repairs.kind, lexicon)
     for at, w in enumerate(ws):
         if len(ws) > 1 and _two_letter_slip(lexicon, w, names):
             guesses = two_letter_guesses(w, lexicon.function_words)
@@ -180,7 +192,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             continue
         wanted = _wanted_kind(lexicon, ws, at)
         if wanted and len(w) == 2 and _no_word(lexicon, w, names, scene) and w not in lexicon.settings.fillers:
-            near = _nearest(w, choices, alternative=alternative, kind=kind, wanted=wanted)  # "the rd block": red
+            near = _nearest(w, choices, alternative=alternative, kind=lexicon.word_kind, wanted=wanted)  # "the rd block": red
         elif _is_known(lexicon, w, names) or w in scene:
             near = None
         elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
@@ -194,7 +206,7 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             if split is not None:  # "nextto": "next to", "bluecup": "blue cup"
                 out.extend(split)
                 continue  # the same letters: nothing to say back
-            near = _nearest(w, choices, lexicon.function_words, alternative=alternative, kind=kind,
+            near = _nearest(w, choices, lexicon.function_words, alternative=alternative, kind=lexicon.word_kind,
                             wanted=wanted) or _same_ends(w, choices)
         if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
             out.append(w)
@@ -308,9 +320,9 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
     """The kind of word a noun phrase's place wants after a determiner or modifier: a modifier
     before a noun or modifier ("the blu block"), a noun last ("the blue blck"); '' elsewhere."""
     before = ws[at - 1] if at else ""
-    if not (lexicon.is_function_word(before) or repairs.kind(lexicon, before) == "modifier"):
+    if not (lexicon.is_function_word(before) or lexicon.word_kind(before) == "modifier"):
         return ""
-    after = repairs.kind(lexicon, ws[at + 1]) if at + 1 < len(ws) else ""
+    after = lexicon.word_kind(ws[at + 1]) if at + 1 < len(ws) else ""
     return "modifier" if after in ("noun", "modifier") else "noun"
 
 

@@ -69,19 +69,10 @@ def _repaired(ws: list[str], at: int, term: tuple[str, ...], lexicon: Lexicon) -
     first = repair[0]
     if first in before:  # a restart: "the red, I mean the blue block"
         return before[: len(before) - 1 - before[::-1].index(first)] + repair
-    first_kind = kind(lexicon, first)
-    replaced = next((i for i in range(len(before) - 1, -1, -1) if first_kind and kind(lexicon, before[i]) == first_kind), None)
+    first_kind = lexicon.word_kind(first)
+    replaced = next((i for i in range(len(before) - 1, -1, -1) if first_kind and lexicon.word_kind(before[i]) == first_kind), None)
     if replaced is None:
         return None
     kept = before[replaced + 1 :] if len(repair) == 1 else []  # "the red block, I mean blue": the blue block
     return before[:replaced] + repair[:1] + kept + repair[1:]
 
-
-def kind(lexicon: Lexicon, word: str) -> str:
-    """'verb', 'modifier' or 'noun' for a content word of the lexicon; '' for any other word."""
-    if lexicon.is_function_word(word):
-        return ""
-    if word in lexicon.verb_words:
-        return "verb"
-    categories = {str(t.categ()) for t in lexicon.entries.get(word, ())}
-    return "modifier" if "(N/N)" in categories else "noun" if "N" in categories else ""

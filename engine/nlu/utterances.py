@@ -51,8 +51,20 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
-    """Without fillers ("um", "uh") and a word or two said twice in a row ("the the cup", "grab the
-    grab the cup"), unless the pair is a phrase ("bye bye"). Fillers alone are kept: they are what was said."""
+    """Without fillers ("um", "uh"), a word said twice in a row ("the the cup") unless the pair is a
+    phrase ("bye bye"), a phrase restarted ("grab the grab the cup") and what a repair repairs
+    ("the red, I mean the blue block", "a block, a red block"), until none is left. Fillers alone
+    are kept: they are what was said."""
+    out = _said_once(ws, lexicon)
+    while True:
+        repaired = without_repairs(without_self_repairs(out, lexicon), lexicon)
+        if repaired == out:
+            return out or ws
+        out = _said_once(repaired, lexicon)  # a repair may leave a phrase said twice
+
+
+def _said_once(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """Without fillers, a word said twice in a row and a phrase restarted."""
     fillers = set(lexicon.settings.fillers)
     out: list[str] = []
     for w in ws:
@@ -62,7 +74,7 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
             continue
         out.append(w)
         del out[len(out) - said_again(out):]
-    return without_repairs(without_self_repairs(out, lexicon), lexicon) or ws
+    return out
 
 
 MOST_SAID_AGAIN = 4  # the words of a phrase restarted at most ("put the cup on, put the cup on the plate")
