@@ -393,7 +393,8 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     said = strip_addressing(words(text, lexicon, disfluent=True), lexicon, robot_name)
     if len(said) > s.max_tokens:  # counted as said: a bound on the work, whatever is dropped after
         raise UtteranceError(f"the utterance has too many words ({len(said)}; the limit is {s.max_tokens})")
-    addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
+    # disfluencies taken out where the commas still are: ", no, the knife" is a repair
+    addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
