@@ -71,8 +71,10 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
             break
         # read first without a noun modified by a phrase, as said words are ("put the cup onn the
         # plate": a placement, not "the cup on the plate" with no place to put it), then with it
-        bases += [fixed._replace(tier=0), fixed._replace(tier=1)]
         moved = moved_particle(fixed.text.split(), lexicon)
+        if moved is not None and utterances.particle_inside(fixed.text.split(), lexicon):
+            bases.append(Reading(" ".join(moved), corrected=fixed.corrected, tier=0))  # "put the cup down on the plaet"
+        bases += [fixed._replace(tier=0), fixed._replace(tier=1)]
         if moved is not None:
             bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
     respaced = _space_moved(lexicon, ws, names, vocabulary)
@@ -81,7 +83,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
-        reading = reading._replace(text=" ".join(w for w in reading.text.split() if w != ","))  # commas ended phrases
+        reading = reading._replace(text=" ".join(_without_commas(lexicon, reading.text.split())))
         if (reading.text, reading.tier) in seen or not reading.text.strip():
             continue
         seen.add((reading.text, reading.tier))
@@ -118,6 +120,20 @@ def _commands_run_on(lexicon: Lexicon, ws: list[str]) -> Reading | None:
             out.append("and")
         out.append(w)
     return Reading(" ".join(out)) if len(out) > len(ws) else None
+
+
+def _without_commas(lexicon: Lexicon, ws: list[str]) -> list[str]:
+    """The words without their commas, which ended phrases; one between two commands (the first
+    opened by a verb of the lexicon) is an "and" ("put the knife on the plate, put it next to the
+    cup"; not "among the boxes, point at ...")."""
+    out: list[str] = []
+    opened = bool(ws) and (ws[0] in lexicon.verb_words or ws[:2] == ["do", "not"])
+    for i, w in enumerate(ws):
+        if w != ",":
+            out.append(w)
+        elif opened and out and i + 1 < len(ws) and ws[i + 1] in lexicon.verb_words and _ends_a_noun(lexicon, out[-1]):
+            out.append("and")
+    return out
 
 
 def _ends_a_noun(lexicon: Lexicon, word: str) -> bool:

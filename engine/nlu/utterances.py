@@ -139,9 +139,19 @@ def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     for i in range(2, len(ws)):
         for j in range(i - 1):
             tail = split.get((ws[j], ws[i]))
-            if tail is not None:
+            if tail is not None and not _opens_a_noun_phrase(ws, i + 1):
                 return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
+
+
+NOUN_PHRASE_OPENERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "its", "it", "them",
+                                 "me", "some", "any", "each", "every", "both", "all"})
+
+
+def _opens_a_noun_phrase(ws: list[str], i: int) -> bool:
+    """Whether a noun phrase starts at word i: then the word before it is its preposition ("put
+    the knife on the plate"), not a particle moved after the object ("put the knife down")."""
+    return i < len(ws) and ws[i] in NOUN_PHRASE_OPENERS
 
 
 def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
@@ -149,7 +159,8 @@ def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
     the cup down on the plate"): the verb phrase then takes those words ("put down ... on the
     plate": a placement), not the particle alone."""
     split = _split_phrases(lexicon)
-    return any((ws[j], ws[i]) in split for i in range(2, len(ws) - 1) for j in range(i - 1))
+    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) for i in range(2, len(ws) - 1)
+               for j in range(i - 1))
 
 
 _MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}
