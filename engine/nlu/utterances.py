@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 from engine.nlu import dictionary, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
+from engine.nlu.repairs import without_self_repairs
 
 _WORD = re.compile(r"\w+(?:'\w+)?|[^\w\s]", re.UNICODE)
 _DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
@@ -44,13 +45,26 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     for w in _WORD.findall(text):
         if w in _DROPPED_PUNCT:
             continue
-        out.extend(lexicon.contractions.get(w, (w,)))
+        misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
+        out.extend(lexicon.contractions.get(w) or misplaced or (w,))
     return out if disfluent else without_disfluencies(out, lexicon)
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
-    """Without fillers ("um", "uh") and a word or two said twice in a row ("the the cup", "grab the
-    grab the cup"), unless the pair is a phrase ("bye bye"). Fillers alone are kept: they are what was said."""
+    """Without fillers ("um", "uh"), a word said twice in a row ("the the cup") unless the pair is a
+    phrase ("bye bye"), a phrase restarted ("grab the grab the cup") and what a repair repairs
+    ("the red, I mean the blue block", "a block, a red block"), until none is left. Fillers alone
+    are kept: they are what was said."""
+    out = _said_once(ws, lexicon)
+    while True:
+        repaired = without_repairs(without_self_repairs(out, lexicon), lexicon)
+        if repaired == out:
+            return out or ws
+        out = _said_once(repaired, lexicon)  # a repair may leave a phrase said twice
+
+
+def _said_once(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """Without fillers, a word said twice in a row and a phrase restarted."""
     fillers = _as_set(lexicon.settings.fillers)
     out: list[str] = []
     for w in ws:
@@ -59,9 +73,27 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
         if out and w == out[-1] and w != "," and (w, w) not in lexicon.phrases:
             continue
         out.append(w)
-        if len(out) >= 4 and out[-2:] == out[-4:-2] and "," not in out[-2:]:
-            del out[-2:]
-    return without_repairs(out, lexicon) or ws
+        del out[len(out) - said_again(out):]
+    return out
+
+
+MOST_SAID_AGAIN = 4  # the words of a phrase restarted at most ("put the cup on, put the cup on the plate")
+
+
+def said_again(ws: list[str]) -> int:
+    """How many of the last words (and the commas before them) say again the words just before
+    them: a phrase of two to MOST_SAID_AGAIN words restarted ("grab the grab the cup", "put the,
+    put the cup down"); 0 when they do not."""
+    for n in range(2, MOST_SAID_AGAIN + 1):
+        last = ws[-n:]
+        if len(ws) < 2 * n or "," in last:
+            continue
+        end = len(ws) - n
+        while end > 0 and ws[end - 1] == ",":
+            end -= 1
+        if end >= n and ws[end - n : end] == last:
+            return len(ws) - end
+    return 0
 
 
 REPAIRED = ("a", "an", "the", "this", "that")  # the determiners a noun phrase said again opens with
@@ -107,9 +139,19 @@ def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     for i in range(2, len(ws)):
         for j in range(i - 1):
             tail = split.get((ws[j], ws[i]))
-            if tail is not None:
+            if tail is not None and not _opens_a_noun_phrase(ws, i + 1):
                 return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
+
+
+NOUN_PHRASE_OPENERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "its", "it", "them",
+                                 "me", "some", "any", "each", "every", "both", "all"})
+
+
+def _opens_a_noun_phrase(ws: list[str], i: int) -> bool:
+    """Whether a noun phrase starts at word i: then the word before it is its preposition ("put
+    the knife on the plate"), not a particle moved after the object ("put the knife down")."""
+    return i < len(ws) and ws[i] in NOUN_PHRASE_OPENERS
 
 
 def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
@@ -117,7 +159,8 @@ def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
     the cup down on the plate"): the verb phrase then takes those words ("put down ... on the
     plate": a placement), not the particle alone."""
     split = _split_phrases(lexicon)
-    return any((ws[j], ws[i]) in split for i in range(2, len(ws) - 1) for j in range(i - 1))
+    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) for i in range(2, len(ws) - 1)
+               for j in range(i - 1))
 
 
 _MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}
@@ -392,7 +435,8 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     said = strip_addressing(words(text, lexicon, disfluent=True), lexicon, robot_name)
     if len(said) > s.max_tokens:  # counted as said: a bound on the work, whatever is dropped after
         raise UtteranceError(f"the utterance has too many words ({len(said)}; the limit is {s.max_tokens})")
-    addressed = strip_addressing(without_disfluencies(said, lexicon), lexicon, robot_name)
+    # disfluencies taken out where the commas still are: ", no, the knife" is a repair
+    addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
