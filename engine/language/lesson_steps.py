@@ -369,7 +369,7 @@ def _wait(turn: Turn, match: re.Match) -> None:
         turn.say(lesson_words.waiting_not_learnable(claim.words))
         return
     name, args = learning.WAIT_STEP
-    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"{name}(self,{','.join(args)})", by=turn.speaker,
+    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred(name, "self", *args), by=turn.speaker,
                                          purpose=learning.step_purpose(learning.WAIT, str(claim.condition), done=False)))
 
 
