@@ -15,6 +15,7 @@ import threading
 from typing import NamedTuple
 
 from adapters.client import AdapterClient
+from common.term_syntax import try_parse_term
 from schemas import codec, events, inputs
 from schemas.terms import Predicate
 
@@ -133,7 +134,7 @@ class LockstepAdapter:
 
     # --- observers -----------------------------------------------------------------------
     def _watch(self, request: events.ObservationRequested) -> None:
-        term = request.predicate
+        term = try_parse_term(request.predicate)
         negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
         inner = term.args[0] if negated else term
         if not isinstance(inner, Predicate):

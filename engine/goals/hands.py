@@ -12,7 +12,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from schemas.terms import Predicate, Term
+from common.term_syntax import try_parse_term
+from schemas.terms import Predicate
 
 GRASP = "graspObject"
 KEEP_HOLD = ("findObject", "look", "pointTo", "moveObject")  # primitives that leave the hand as it is
@@ -24,11 +25,12 @@ class SecondHold(NamedTuple):
     wanted: str  # the other object a later command grasps while the first is still held
 
 
-def second_hold(goals: Sequence[Term], robot: str) -> SecondHold | None:
+def second_hold(goals: Sequence[str], robot: str) -> SecondHold | None:
     """The first grasp the goals (in order) ask of `robot` while an earlier one still holds
     another object, or None."""
     held = ""
-    for term in goals:
+    for goal in goals:
+        term = try_parse_term(goal)
         if not isinstance(term, Predicate) or not term.args or str(term.args[0]) != robot:
             continue
         obj = str(term.args[1]) if term.arity >= 2 else ""
