@@ -1,5 +1,8 @@
 """`make bench`'s external figure: both halves' shares as expected, and the p99 of parse + resolve +
 decide over every corpus, this tree beside the previous commit in the same run (issue 27.7, 27.8).
+The halves are the earlier samples' (`tuning_*`, `reporting_*`); the fresh sample's halves are
+reported apart (`fresh_tuning_*`, `fresh_reporting_*`, and the fresh reporting half by family), so
+the earlier figures stay comparable with the previous sessions' (harness.SAMPLES).
 
 The previous commit is TEACHBUS_PREVIOUS_TREE when set (a checkout, e.g. a git worktree), else a
 temporary `git worktree add --detach` of HEAD~1, removed afterwards. Each tree is measured by
@@ -19,6 +22,8 @@ import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator
+
+from tests.nlu.external import harness
 
 HERE = Path(__file__).resolve().parents[3]
 TARGET_P99_MS = 5.0
@@ -63,23 +68,42 @@ def _exit(signum: int, frame) -> None:
     raise SystemExit(128 + signum)
 
 
-def summary(measured: list[dict]) -> dict:
+def summary(measured: list[dict], samples: dict[str, str] | None = None) -> dict:
     """One tree's figures from its runs: each utterance's best decide time over the runs (an
-    utterance counts when every run measured it, so a data file edited meanwhile shifts nothing)."""
+    utterance counts when every run measured it, so a data file edited meanwhile shifts nothing).
+    `samples`: each source's sample (harness.sample_of_sources of this tree's data when None); a
+    source it does not name is of the earlier samples."""
+    samples = harness.sample_of_sources(harness.load()) if samples is None else samples
     own = _best_of(m["corpus"]["decide_ms"] for m in measured)
     external_ms = _best_of({key: e["decide_ms"] for key, e in m["external"].items()} for m in measured)
-    external = [e for key, e in measured[-1]["external"].items() if key in external_ms]
+    external = {key: e for key, e in measured[-1]["external"].items() if key in external_ms}
     out = {"own_as_expected": round(measured[-1]["corpus"]["as_expected"], 4),
            "p99_ms": round(_p99(list(own.values()) + list(external_ms.values())), 3),
            "own_p99_ms": round(_p99(list(own.values())), 3), "external_p99_ms": round(_p99(list(external_ms.values())), 3),
            "external_p99_ms_by_source": {source: round(_p99([ms for key, ms in external_ms.items()
                                                              if key.split("|", 1)[0] == source]), 3)
                                          for source in sorted({key.split("|", 1)[0] for key in external_ms})}}
-    for half in ("tuning", "reporting"):
-        cases = [e for e in external if e["half"] == half]
-        out[f"{half}_utterances"] = len(cases)
-        out[f"{half}_as_expected"] = round(sum(e["as_expected"] for e in cases) / len(cases), 4) if cases else None
+    for sample in harness.SAMPLES:
+        prefix = "" if sample == harness.SAMPLES[0] else f"{sample}_"
+        for half in harness.HALVES:
+            cases = _part(external, samples, sample, half)
+            out[f"{prefix}{half}_utterances"] = len(cases)
+            out[f"{prefix}{half}_as_expected"] = _share(cases)
+    fresh_reporting = _part(external, samples, "fresh", "reporting")
+    out["fresh_reporting_by_family"] = {family: [sum(e["as_expected"] for e in of), len(of)]
+                                        for family in harness.FAMILIES
+                                        if (of := [e for e in fresh_reporting if e["family"] == family])}
     return out
+
+
+def _part(external: dict[str, dict], samples: dict[str, str], sample: str, half: str) -> list[dict]:
+    """The measured utterances (keyed 'source|group|original') of one sample's one half."""
+    return [e for key, e in external.items()
+            if samples.get(key.split("|", 1)[0], harness.SAMPLES[0]) == sample and e["half"] == half]
+
+
+def _share(cases: list[dict]) -> float | None:
+    return round(sum(e["as_expected"] for e in cases) / len(cases), 4) if cases else None
 
 
 def ratios(figure: dict) -> dict:
@@ -116,9 +140,10 @@ def bench_figure(runs: int = 2, rounds: int = 2) -> dict:
                     measured[name].append(measure_tree(tree, rounds))
                 except (RuntimeError, ValueError, subprocess.SubprocessError) as err:
                     errors[name] = str(err)
+    samples = harness.sample_of_sources(harness.load())
     for name, runs_of_tree in measured.items():
         if runs_of_tree:
-            figure.update({f"{name}_{key}": value for key, value in summary(runs_of_tree).items()})
+            figure.update({f"{name}_{key}": value for key, value in summary(runs_of_tree, samples).items()})
     if errors:
         figure["errors"] = errors
     new_p99, old_p99 = figure.get("new_p99_ms"), figure.get("previous_p99_ms")

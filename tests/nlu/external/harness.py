@@ -14,8 +14,14 @@ The cases are split into a tuning half and a reporting half by a salted hash of 
 normalised words (`half`), so adding utterances never moves others. The grammar and dialogue
 work tunes on the tuning half only; the reporting half is a figure, never a list of failures to fix.
 
-`python -m tests.nlu.external.harness [--half tuning|reporting] [--failures]` prints the share as
-expected by family (failures are listed for the tuning half only).
+A data file may say which sample of people's words it belongs to (`sample`, SAMPLES): the files
+without one are the earlier samples, whose halves are the figures the work has been measured by;
+`sample = "fresh"` marks a sample collected later from sources the earlier ones do not use (issue
+27.7), whose halves are reported apart ("fresh"), so that the earlier halves stay comparable and the
+fresh reporting half says how the mechanisms fare on words they were never fitted to.
+
+`python -m tests.nlu.external.harness [--sample earlier|fresh] [--half tuning|reporting] [--failures]`
+prints the share as expected by family (failures are listed for a tuning half only).
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ HALVES = ("tuning", "reporting")
 FAMILIES = ("split_particle", "modified_np", "plural", "copula_yn", "wh", "past", "size", "function_words",
             "disfluency", "typo", "correction", "closing", "role_swap", "full_hand", "adjunct", "plain")
 IGNORED_PRIMITIVES = frozenset({"findObject"})
+SAMPLES = ("earlier", "fresh")  # a data file's `sample`; "earlier" when it names none
 
 
 class Expectation(NamedTuple):
@@ -52,6 +59,7 @@ class Case(NamedTuple):
     expectations: tuple[Expectation, ...]
     before: tuple[str, ...]
     after: tuple[str, ...] = ()  # lines done after the utterance (the human taking what is handed); their replies count
+    sample: str = "earlier"  # the data file's sample (SAMPLES)
 
     @property
     def half(self) -> str:
@@ -109,6 +117,9 @@ def load_file(path: Path) -> list[Case]:
         data = tomllib.load(f)
     if not data.get("source") or not data.get("kind"):
         raise ValueError(f"{path}: every data file names its `source` and `kind`")
+    sample = data.get("sample", SAMPLES[0])
+    if sample not in SAMPLES:
+        raise ValueError(f"{path}: {sample!r} is not a sample ({', '.join(SAMPLES)})")
     cases = []
     for group in data["group"]:
         before, after = tuple(group.get("before", ())), tuple(group.get("after", ()))
@@ -116,12 +127,27 @@ def load_file(path: Path) -> list[Case]:
             if family not in FAMILIES:
                 raise ValueError(f"{path}: {original!r}: {family!r} is not a family ({', '.join(FAMILIES)})")
             cases.append(Case(path.stem, group["name"], original, said or original, family,
-                              parse_expectation(expectation), before, after))
+                              parse_expectation(expectation), before, after, sample))
     return cases
 
 
 def load(directory: Path = DATA) -> list[Case]:
     return [case for path in sorted(directory.glob("*.toml")) for case in load_file(path)]
+
+
+def sample_of_sources(cases: list[Case]) -> dict[str, str]:
+    """source (a data file's stem) -> its sample."""
+    return {c.source: c.sample for c in cases}
+
+
+def part(cases: list[Case], sample: str, half_name: str) -> list[Case]:
+    """The cases of one sample's one half, in the data's order."""
+    return [c for c in cases if c.sample == sample and c.half == half_name]
+
+
+def part_name(sample: str, half_name: str) -> str:
+    """'tuning half', 'fresh reporting half': the earlier sample's halves keep their old names."""
+    return f"{half_name} half" if sample == SAMPLES[0] else f"{sample} {half_name} half"
 
 
 class Ran(NamedTuple):
@@ -185,8 +211,8 @@ def report(outcomes: list[Outcome], failures: bool = False) -> str:
 
 
 def tuning_note(outcomes: list[Outcome], examples: int = 6) -> str:
-    """Markdown for the grammar and dialogue work: the tuning half's failures by family, a few each."""
-    tuning = [o for o in outcomes if o.case.half == "tuning"]
+    """Markdown for the grammar and dialogue work: the earlier sample's tuning half's failures by family, a few each."""
+    tuning = [o for o in outcomes if o.case.half == "tuning" and o.case.sample == SAMPLES[0]]
     lines = [f"# The external corpus's tuning half: {sum(o.as_expected for o in tuning)} of {len(tuning)} as expected",
              "", "Run it: `.venv/bin/python -m tests.nlu.external.harness --half tuning --failures`.", ""]
     unknown = Counter(word for o in tuning if not o.as_expected for reply in o.ran.replies
@@ -206,17 +232,20 @@ def tuning_note(outcomes: list[Outcome], examples: int = 6) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sample", choices=SAMPLES, default=SAMPLES[0],
+                        help="the earlier samples (the default) or the fresh one, reported apart")
     parser.add_argument("--half", choices=HALVES, default="tuning")
-    parser.add_argument("--failures", action="store_true", help="list the cases not as expected (tuning half only)")
+    parser.add_argument("--failures", action="store_true", help="list the cases not as expected (a tuning half only)")
     parser.add_argument("--markdown", action="store_true", help="the tuning half's failures by family, as markdown")
     args = parser.parse_args(argv)
     if args.failures and args.half == "reporting":
         parser.error("the reporting half's failures are not listed: it is a figure, not a list to fix")
-    cases = [c for c in load() if c.half == args.half]
+    cases = load()
     if args.markdown:
-        print(tuning_note(run([c for c in load() if c.half == "tuning"])))
+        print(tuning_note(run(part(cases, SAMPLES[0], "tuning"))))
         return 0
-    print(f"{args.half} half:\n" + report(run(cases), failures=args.failures))
+    print(f"{part_name(args.sample, args.half)}:\n"
+          + report(run(part(cases, args.sample, args.half)), failures=args.failures))
     return 0
 
 

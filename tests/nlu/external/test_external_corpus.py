@@ -6,6 +6,8 @@ No share is asserted here: the share as expected is a figure (`make bench`, test
 
 from __future__ import annotations
 
+import tomllib
+
 import pytest
 from hypothesis import given, strategies as st
 
@@ -27,6 +29,29 @@ def test_every_source_is_cited_and_every_case_is_well_formed(cases):
         assert case.family in harness.FAMILIES and case.expectations, case
     per_source = [(c.source, harness.normalised(c.original), c.before) for c in cases]
     assert len(per_source) == len(set(per_source)), "an utterance is listed twice in one context of one source"
+
+
+def test_the_fresh_sample_is_large_and_from_sources_the_earlier_ones_do_not_use(cases):
+    fresh = [c for c in cases if c.sample == "fresh"]
+    assert len(fresh) >= 250 and len({c.source for c in fresh}) >= 3
+    repositories = {}
+    for path in sorted(harness.DATA.glob("*.toml")):
+        with open(path, "rb") as f:
+            data = tomllib.load(f)
+        repositories.setdefault(data.get("sample", "earlier"), set()).add(data["source"].split()[0])
+    assert not repositories["fresh"] & repositories["earlier"]
+
+
+def test_a_file_names_its_sample_or_is_of_the_earlier_ones(tmp_path):
+    path = tmp_path / "new.toml"
+    body = '[[group]]\nname = "g"\ncases = [["Grab the cup.", "", "plain", "understood graspObject:cup"]]\n'
+    path.write_text('source = "x"\nkind = "y"\n' + body)
+    assert [c.sample for c in harness.load_file(path)] == ["earlier"]
+    path.write_text('source = "x"\nkind = "y"\nsample = "fresh"\n' + body)
+    assert [c.sample for c in harness.load_file(path)] == ["fresh"]
+    path.write_text('source = "x"\nkind = "y"\nsample = "third"\n' + body)
+    with pytest.raises(ValueError, match="not a sample"):
+        harness.load_file(path)
 
 
 def test_both_halves_are_large(cases):
@@ -91,9 +116,10 @@ def test_a_sample_runs_on_the_table_and_is_judged(cases):
     assert "'Grab the red block.' [test: g]: expected understood graspObject:cup; got understood graspObject:red_block" in text
 
 
-def test_the_reporting_half_is_a_figure_not_a_list(capsys):
+@pytest.mark.parametrize("sample", harness.SAMPLES)
+def test_the_reporting_half_is_a_figure_not_a_list(capsys, sample):
     with pytest.raises(SystemExit):
-        harness.main(["--half", "reporting", "--failures"])
+        harness.main(["--sample", sample, "--half", "reporting", "--failures"])
     assert "not listed" in capsys.readouterr().err
 
 
@@ -110,6 +136,23 @@ def test_the_bench_takes_each_utterances_best_time_over_the_runs_that_all_measur
     figures = bench.summary([first, second])
     assert figures["own_p99_ms"] == 4.0 and figures["external_p99_ms"] == 2.0 and figures["p99_ms"] == 4.0
     assert (figures["tuning_utterances"], figures["tuning_as_expected"], figures["reporting_utterances"]) == (1, 1.0, 0)
+
+
+def test_the_bench_reports_the_fresh_sample_apart_from_the_earlier_halves():
+    from tests.nlu.external import bench
+
+    def entry(half: str, family: str, ok: bool) -> dict:
+        return {"half": half, "family": family, "as_expected": ok, "decide_ms": 1.0}
+
+    external = {"old|g|a": entry("tuning", "plain", True), "old|g|b": entry("reporting", "plain", False),
+                "new|g|c": entry("reporting", "plural", True), "new|g|d": entry("reporting", "plural", False),
+                "new|g|e": entry("reporting", "typo", True), "new|g|f": entry("tuning", "typo", False)}
+    run = {"corpus": {"decide_ms": {"a": 1.0}, "as_expected": 1.0}, "external": external}
+    figures = bench.summary([run], samples={"old": "earlier", "new": "fresh"})
+    assert (figures["tuning_utterances"], figures["reporting_utterances"], figures["reporting_as_expected"]) == (1, 1, 0.0)
+    assert (figures["fresh_reporting_utterances"], figures["fresh_reporting_as_expected"]) == (3, 0.6667)
+    assert (figures["fresh_tuning_utterances"], figures["fresh_tuning_as_expected"]) == (1, 0.0)
+    assert figures["fresh_reporting_by_family"] == {"plural": [1, 2], "typo": [1, 1]}
 
 
 def test_the_bench_puts_the_ratio_to_the_previous_commit_beside_each_time():
