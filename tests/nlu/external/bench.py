@@ -2,7 +2,9 @@
 decide over every corpus, this tree beside the previous commit in the same run (issue 27.7, 27.8).
 The halves are the earlier samples' (`tuning_*`, `reporting_*`); the fresh sample's halves are
 reported apart (`fresh_tuning_*`, `fresh_reporting_*`, and the fresh reporting half by family), so
-the earlier figures stay comparable with the previous sessions' (harness.SAMPLES).
+the earlier figures stay comparable with the previous sessions' (harness.SAMPLES). `p99_ms` is over
+every corpus, the fresh sample's too; `earlier_p99_ms` leaves the fresh sample out, as the figure of
+the sessions before it was.
 
 The previous commit is TEACHBUS_PREVIOUS_TREE when set (a checkout, e.g. a git worktree), else a
 temporary `git worktree add --detach` of HEAD~1, removed afterwards. Each tree is measured by
@@ -83,6 +85,8 @@ def summary(measured: list[dict], samples: dict[str, str] | None = None) -> dict
            "external_p99_ms_by_source": {source: round(_p99([ms for key, ms in external_ms.items()
                                                              if key.split("|", 1)[0] == source]), 3)
                                          for source in sorted({key.split("|", 1)[0] for key in external_ms})}}
+    earlier_ms = [ms for key, ms in external_ms.items() if _sample(samples, key) == harness.SAMPLES[0]]
+    out["earlier_p99_ms"] = round(_p99(list(own.values()) + earlier_ms), 3)  # every corpus but the fresh sample
     for sample in harness.SAMPLES:
         prefix = "" if sample == harness.SAMPLES[0] else f"{sample}_"
         for half in harness.HALVES:
@@ -98,8 +102,11 @@ def summary(measured: list[dict], samples: dict[str, str] | None = None) -> dict
 
 def _part(external: dict[str, dict], samples: dict[str, str], sample: str, half: str) -> list[dict]:
     """The measured utterances (keyed 'source|group|original') of one sample's one half."""
-    return [e for key, e in external.items()
-            if samples.get(key.split("|", 1)[0], harness.SAMPLES[0]) == sample and e["half"] == half]
+    return [e for key, e in external.items() if _sample(samples, key) == sample and e["half"] == half]
+
+
+def _sample(samples: dict[str, str], key: str) -> str:
+    return samples.get(key.split("|", 1)[0], harness.SAMPLES[0])
 
 
 def _share(cases: list[dict]) -> float | None:

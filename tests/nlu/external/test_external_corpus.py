@@ -141,11 +141,11 @@ def test_the_bench_takes_each_utterances_best_time_over_the_runs_that_all_measur
 def test_the_bench_reports_the_fresh_sample_apart_from_the_earlier_halves():
     from tests.nlu.external import bench
 
-    def entry(half: str, family: str, ok: bool) -> dict:
-        return {"half": half, "family": family, "as_expected": ok, "decide_ms": 1.0}
+    def entry(half: str, family: str, ok: bool, ms: float = 1.0) -> dict:
+        return {"half": half, "family": family, "as_expected": ok, "decide_ms": ms}
 
-    external = {"old|g|a": entry("tuning", "plain", True), "old|g|b": entry("reporting", "plain", False),
-                "new|g|c": entry("reporting", "plural", True), "new|g|d": entry("reporting", "plural", False),
+    external = {"old|g|a": entry("tuning", "plain", True), "old|g|b": entry("reporting", "plain", False, 2.0),
+                "new|g|c": entry("reporting", "plural", True), "new|g|d": entry("reporting", "plural", False, 9.0),
                 "new|g|e": entry("reporting", "typo", True), "new|g|f": entry("tuning", "typo", False)}
     run = {"corpus": {"decide_ms": {"a": 1.0}, "as_expected": 1.0}, "external": external}
     figures = bench.summary([run], samples={"old": "earlier", "new": "fresh"})
@@ -153,6 +153,7 @@ def test_the_bench_reports_the_fresh_sample_apart_from_the_earlier_halves():
     assert (figures["fresh_reporting_utterances"], figures["fresh_reporting_as_expected"]) == (3, 0.6667)
     assert (figures["fresh_tuning_utterances"], figures["fresh_tuning_as_expected"]) == (1, 0.0)
     assert figures["fresh_reporting_by_family"] == {"plural": [1, 2], "typo": [1, 1]}
+    assert (figures["p99_ms"], figures["earlier_p99_ms"]) == (9.0, 2.0)  # the fresh sample's slowest left out
 
 
 def test_the_bench_puts_the_ratio_to_the_previous_commit_beside_each_time():
