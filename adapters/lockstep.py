@@ -15,7 +15,6 @@ import threading
 from typing import NamedTuple
 
 from adapters.client import AdapterClient
-from common.term_syntax import try_parse_term
 from schemas import codec, events, inputs
 from schemas.terms import Predicate
 
@@ -134,7 +133,7 @@ class LockstepAdapter:
 
     # --- observers -----------------------------------------------------------------------
     def _watch(self, request: events.ObservationRequested) -> None:
-        term = try_parse_term(request.predicate)
+        term = request.predicate
         negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
         inner = term.args[0] if negated else term
         if not isinstance(inner, Predicate):

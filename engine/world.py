@@ -8,7 +8,7 @@ import msgspec
 from common.term_syntax import try_parse_term
 from engine.fold import Subsystem
 from schemas import events, inputs
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 
 NAME = "world"
 
@@ -17,7 +17,7 @@ class World(msgspec.Struct, frozen=True):
     objects: dict[str, inputs.ObjectPercept] = {}
     agents: dict[str, inputs.AgentPercept] = {}
     adapters: dict[str, inputs.Capabilities] = {}
-    facts: dict[str, str] = {}  # believed predicate text -> how it came to be believed
+    facts: dict[Term, str] = {}  # believed fact (a predicate over things) -> how it came to be believed
 
 
 def initial() -> World:
@@ -28,10 +28,14 @@ def held_by(world: World, agent: str) -> tuple[str, ...]:
     """The objects `agent` is believed to hold (`holding(agent,X)` facts), in id order."""
     held = []
     for fact in world.facts:
-        term = try_parse_term(fact)
-        if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[0]) == agent:
-            held.append(str(term.args[1]))
+        if isinstance(fact, Predicate) and fact.name == "holding" and fact.arity == 2 and str(fact.args[0]) == agent:
+            held.append(str(fact.args[1]))
     return tuple(sorted(held))
+
+
+def fact_order(fact: Term) -> str:
+    """Facts in the order of their text form, as the journal has always listed them."""
+    return str(fact)
 
 
 # --- folds -------------------------------------------------------------------------------
@@ -96,11 +100,16 @@ RUN_FOLDS = {inputs.Percepts: _percepts_run}
 
 
 # --- deciders ----------------------------------------------------------------------------
-def _advertised(world: World, name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+def _advertised(world: World, name: str) -> tuple[tuple[str, ...], tuple[Predicate, ...]]:
     caps = world.adapters.get(name)
     if caps is None:
         return (), ()
-    return tuple(p.name for p in caps.primitives), tuple(o.predicate for o in caps.observers)
+    return tuple(p.name for p in caps.primitives), observed_patterns(o.predicate for o in caps.observers)
+
+
+def observed_patterns(texts) -> tuple[Predicate, ...]:
+    """An adapter's observers as the predicates they observe; a text that is none observes nothing."""
+    return tuple(term for term in map(try_parse_term, texts) if isinstance(term, Predicate))
 
 
 def _joined(state, seq: int, time_ns: int, record: inputs.Input) -> list:
@@ -121,18 +130,17 @@ def _observed(state, seq: int, time_ns: int, record: inputs.Input) -> list:
 
 def belief_changes(world: World, report: inputs.Observed, seq: int) -> list:
     covered = frozenset(report.predicates)
-    seen = frozenset(report.facts)
     known = frozenset(report.things)
-    removed = tuple(fact for fact in sorted(world.facts) if fact not in seen and _about(fact, covered, known))
-    added = tuple(fact for fact in sorted(seen) if fact not in world.facts and _about(fact, covered, known))
+    seen = {term for term in map(try_parse_term, report.facts) if _about(term, covered, known)}
+    removed = tuple(fact for fact in sorted(world.facts, key=fact_order) if fact not in seen and _about(fact, covered, known))
+    added = tuple(fact for fact in sorted(seen, key=fact_order) if fact not in world.facts)
     if not removed and not added:
         return []
     return [events.FactsChanged(cause=seq, added=added, removed=removed, how="observed")]
 
 
-def _about(fact: str, predicates: frozenset[str], things: frozenset[str]) -> bool:
+def _about(term: Term | None, predicates: frozenset[str], things: frozenset[str]) -> bool:
     """Whether a fact is one of `predicates` over `things` only (a report speaks for no other)."""
-    term = try_parse_term(fact)
     return (isinstance(term, Predicate) and term.name in predicates and bool(term.args)
             and all(not isinstance(a, Predicate) and str(a) in things for a in term.args))
 

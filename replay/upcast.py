@@ -43,6 +43,17 @@ Version 3 to 4 (`SCHEMA_VERSION` 4; a version-2 record is first made a version-3
   `task_placement_chosen.satisfied`, `.unsatisfied`, `task_goal_clarified.before`, `.after`, `.goal`,
   `task_execution_finished.goal`) were their text forms ("On(a,b)"); they are `schemas.tasks.Relation`s.
 - inputs did not change: an input of version 2 or 3 is stamped version 4.
+
+Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones):
+- the goal manager's terms were their text forms; they are the tagged Structs of `schemas.terms`
+  now: `goal_submitted.goal`, `condition_checked.condition`, `observation_requested.predicate`,
+  `facts_changed.added` and `.removed`, the goal of `goal_progressed.active` and `goal_stopped.active`.
+- `action_selected.action`, `step_succeeded.step` and `step_failed.step` were a bound step's text
+  form, `actor.name(args)`; they are a `schemas.scripts.Step` (its actor, name and argument values).
+- `adapter_joined.observers` and `adapter_withdrawn.observers` were the observed patterns' text
+  ("touching(?x,?y)"); they are predicates, and a text that is none (which observed nothing) is
+  left out, as today's decider leaves it out.
+- inputs did not change: an input of an earlier version is stamped version 5.
 """
 
 from __future__ import annotations
@@ -52,8 +63,9 @@ from typing import Any, Callable
 
 import msgspec
 
-from common.term_syntax import parse_term
+from common.term_syntax import parse_term, try_parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
+from schemas.scripts import Step
 from schemas.terms import Predicate
 
 OLDEST = 2  # the oldest version read
@@ -125,6 +137,60 @@ def _text_term(raw: dict[str, Any], field: str) -> None:
     text = raw.pop(field, "")
     if text:
         raw[field] = msgspec.to_builtins(_term(text))
+
+
+def _step(text: Any) -> dict[str, Any]:
+    """A bound step's text form, actor.name(a,b), as today's `schemas.scripts.Step` (its plain values)."""
+    actor, dot, call = text.partition(".") if isinstance(text, str) else ("", "", "")
+    name, paren, rest = call.partition("(")
+    if not actor or not dot or not name or not paren or not rest.endswith(")"):
+        raise msgspec.ValidationError(f"{text!r} is no step")
+    return msgspec.to_builtins(Step(actor, name, _arguments(rest[:-1])))
+
+
+def _arguments(text: str) -> tuple[str, ...]:
+    """The comma-separated arguments of a call's text, a nested call's commas kept in it."""
+    if not text:
+        return ()
+    args, depth, start = [], 0, 0
+    for i, c in enumerate(text):
+        depth += (c == "(") - (c == ")")
+        if c == "," and depth == 0:
+            args.append(text[start:i])
+            start = i + 1
+    return tuple(args) + (text[start:],)
+
+
+def _terms(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
+    """Fields version 4 held as a term's text form (or a list of them), as those terms."""
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            value = raw.get(field)
+            if isinstance(value, str):
+                raw[field] = msgspec.to_builtins(_term(value))
+            elif isinstance(value, list):
+                raw[field] = [msgspec.to_builtins(_term(text)) for text in value]
+    return change
+
+
+def _steps(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            if field in raw:
+                raw[field] = _step(raw[field])
+    return change
+
+
+def _observers(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    if "observers" in raw:
+        terms = (try_parse_term(text) if isinstance(text, str) else None for text in raw["observers"])
+        raw["observers"] = [msgspec.to_builtins(t) for t in terms if isinstance(t, Predicate)]
+
+
+def _active_goal(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    active = raw.get("active")
+    if isinstance(active, dict) and isinstance(active.get("goal"), str):
+        active["goal"] = msgspec.to_builtins(_term(active["goal"]))
 
 
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
@@ -227,6 +293,19 @@ class Upcaster:
         "task_goal_clarified": _relations("before", "after", "goal"),
         "task_execution_finished": _relations("goal"),
     }
+    _changes_5: dict[str, Change] = {
+        "adapter_joined": _observers,
+        "adapter_withdrawn": _observers,
+        "goal_submitted": _terms("goal"),
+        "goal_progressed": _active_goal,
+        "goal_stopped": _active_goal,
+        "action_selected": _steps("action"),
+        "condition_checked": _terms("condition"),
+        "observation_requested": _terms("predicate"),
+        "step_succeeded": _steps("step"),
+        "step_failed": _steps("step"),
+        "facts_changed": _terms("added", "removed"),
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
@@ -235,4 +314,5 @@ class Upcaster:
 
 
 # (the last version a step's records were written with, its changes to them), oldest first
-_CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4))
+_CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4),
+                                                       (4, Upcaster._changes_5))

@@ -11,6 +11,9 @@ JSON text; the network's node names travel in the journal (`network_activated.na
 Version 4 (2026-12-24): a dialogue command is a `schemas.commands.Command` (a declared name and its
 arguments as terms); what references resolved to, a follow-up's command and the task learner's
 relations travel as terms and relations, no longer in their text form.
+
+Version 5 (2026-12-24): the goal manager's goals, conditions, observations and facts travel as terms,
+its bound steps as `schemas.scripts.Step`, an adapter's observers as predicates.
 """
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5

@@ -10,8 +10,8 @@ parser, planner or data file; whether today's code would decide the same is what
 A term travels as the tagged Structs of `schemas.terms` (a parse's meaning, what references
 resolved to, a follow-up's command), a dialogue command as `schemas.commands.Command` (a declared
 name and its arguments as terms), the task learner's relations as `schemas.tasks.Relation` and a
-goal edit as `schemas.tasks.GoalEdit`. The goal manager's goals, steps and facts still travel in
-their text form (the fields `tests/core/test_event_fields.py` names). No field holds JSON text. A journal of an earlier schema version is read through
+goal edit as `schemas.tasks.GoalEdit`. The goal manager's goals, conditions, observations and facts travel as terms and its bound steps as
+`schemas.scripts.Step`; the fields still in a text form are named in `tests/core/test_event_fields.py`. No field holds JSON text. A journal of an earlier schema version is read through
 `replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
@@ -28,7 +28,7 @@ from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import IfElse, Script, Step
 from schemas.tasks import GoalEdit, LearningState as TaskLearning, Relation
-from schemas.terms import Term
+from schemas.terms import Predicate, Term
 
 ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
 Announce = Literal["on_success", "now", "never"]
@@ -57,13 +57,13 @@ class InputRejected(Base, tag="input_rejected"):
 class AdapterJoined(Base, tag="adapter_joined"):
     adapter: str
     primitives: tuple[str, ...]
-    observers: tuple[str, ...]
+    observers: tuple[Predicate, ...]  # the facts it observes, as patterns: touching(?x,?y)
 
 
 class AdapterWithdrawn(Base, tag="adapter_withdrawn"):
     adapter: str
     primitives: tuple[str, ...] = ()
-    observers: tuple[str, ...] = ()
+    observers: tuple[Predicate, ...] = ()
 
 
 # --- language ----------------------------------------------------------------------------
@@ -171,7 +171,7 @@ class Said(Base, tag="said"):
 class GoalSubmitted(Base, tag="goal_submitted"):
     """A goal for the goal manager; its id is this event's sequence number."""
 
-    goal: str
+    goal: Term
     by: str
     announce: Announce = "on_success"  # when the robot says "Ok."
     requester: str = ""  # the subsystem that asked ("" for the dialogue), to follow its own goals
@@ -192,13 +192,13 @@ class GoalProgressed(Base, tag="goal_progressed"):
 class ActionSelected(Base, tag="action_selected"):
     goal_id: int
     frame: int  # execution frame id (sequence number of this event's cause chain root)
-    action: str  # the bound action term
+    action: Step  # the bound action: its actor, name and argument values
     script: str  # the script's name, or "" for a primitive
 
 
 class ConditionChecked(Base, tag="condition_checked"):
     goal_id: int
-    condition: str
+    condition: Term  # as grounded (or as bound, when a reference is not grounded)
     role: ConditionRole
     holds: bool
     how: Settled
@@ -220,7 +220,7 @@ class ObservationRequested(Base, tag="observation_requested"):
     request_id: int
     goal_id: int
     adapter: str
-    predicate: str
+    predicate: Term  # grounded: holding(self,object_0), not(touching(human,plate))
     mode: ObservationMode
     deadline_ns: int
 
@@ -237,13 +237,13 @@ class ActionCancelled(Base, tag="action_cancelled"):
 
 class StepSucceeded(Base, tag="step_succeeded"):
     goal_id: int
-    step: str  # actor.name(args), bound
+    step: Step  # bound: its actor, name and argument values
     observed: bool  # the world reported it (the robot's own primitive, or an observer saw each effect); else assumed
 
 
 class StepFailed(Base, tag="step_failed"):
     goal_id: int
-    step: str
+    step: Step
     reason: str
 
 
@@ -258,8 +258,8 @@ class GoalFailed(Base, tag="goal_failed"):
 
 
 class FactsChanged(Base, tag="facts_changed"):
-    added: tuple[str, ...] = ()
-    removed: tuple[str, ...] = ()
+    added: tuple[Term, ...] = ()  # facts, grounded: holding(self,object_0)
+    removed: tuple[Term, ...] = ()
     how: Literal["observed", "assumed"] = "observed"
 
 

@@ -6,7 +6,8 @@ from typing import Literal
 
 import msgspec
 
-from schemas.scripts import Node
+from schemas.scripts import Node, Step
+from schemas.terms import Term
 
 WaitKind = Literal["action", "observe", "timer", "answer"]  # answer: a question to the teacher
 FrameKind = Literal["primitive", "script", "block", "operator"]
@@ -42,13 +43,13 @@ class Frame(msgspec.Struct, frozen=True, omit_defaults=True):
     adapter: str = ""
 
     @property
-    def step_text(self) -> str:
-        return f"{self.actor}.{self.name}({','.join(self.args)})"
+    def step(self) -> Step:
+        return Step(self.actor, self.name, self.args)
 
 
 class Active(msgspec.Struct, frozen=True, omit_defaults=True):
     goal_id: int
-    goal: str
+    goal: Term
     by: str
     stack: tuple[Frame, ...] = ()
     wait: Wait | None = None

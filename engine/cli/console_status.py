@@ -12,13 +12,12 @@ from __future__ import annotations
 import threading
 from typing import Iterable
 
-from common.term_syntax import try_parse_term
 from engine.goals import phrases
 from engine.journal import Entry
 from engine.settings import Settings
 from engine.wording import generate
 from schemas import events, inputs
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 
 
 class LiveSession:
@@ -93,17 +92,6 @@ def object_words(obj: inputs.ObjectPercept) -> str:
     return f"{colour} {kind}".strip()
 
 
-def _call(text: str) -> tuple[str, str, tuple[str, ...]]:
-    """'self.pass(human,object_1)' -> ('self', 'pass', ('human', 'object_1'))."""
-    actor, dot, call = text.partition(".")
-    if not dot:
-        actor, call = "self", text
-    term = try_parse_term(call)
-    if isinstance(term, Predicate):
-        return actor, term.name, tuple(str(a) for a in term.args)
-    return actor, call, ()
-
-
 def doing_words(live: LiveSession, actor: str, name: str, args: Iterable[str]) -> str:
     """What an actor is doing: 'passing you the plate'; another agent's step is waited for."""
     args = list(args)
@@ -112,13 +100,12 @@ def doing_words(live: LiveSession, actor: str, name: str, args: Iterable[str]) -
     return f"waiting for {live.describe(actor)} to {phrases.verb_phrase(live.describe, name, args)}"
 
 
-def condition_words(live: LiveSession, predicate: str) -> str:
-    """'touching(human,plate)' -> 'you touching the plate'; 'not(holding(self,x))' -> 'not: me holding the x'."""
-    term = try_parse_term(predicate)
+def condition_words(live: LiveSession, term: Term) -> str:
+    """touching(human,plate) -> 'you touching the plate'; not(holding(self,x)) -> 'no longer me holding the x'."""
     if not isinstance(term, Predicate):
-        return predicate
+        return str(term)
     if term.name == "not" and len(term.args) == 1:
-        return "no longer " + condition_words(live, str(term.args[0]))
+        return "no longer " + condition_words(live, term.args[0])
     args = [str(a) for a in term.args]
     if not args:
         return term.name
@@ -132,7 +119,7 @@ class Status:
         self.live = live
         self._lock = threading.Lock()
         self.executing: dict[int, tuple[str, str, tuple[str, ...]]] = {}  # request id -> (actor, name, args)
-        self.waiting: dict[int, str] = {}  # request id -> condition awaited
+        self.waiting: dict[int, Term] = {}  # request id -> condition awaited
         self.learning: list[str] = []  # open learning states, outermost first
         self.performing: dict[int, tuple[str, str, tuple[str, ...]]] = {}  # goal id -> learned action performed
         self.notes: list[str] = []  # things worth printing once (failures, learned actions)
@@ -144,7 +131,7 @@ class Status:
 
     def _one(self, r) -> None:
         if isinstance(r, events.ActionSelected) and r.script:
-            self.performing.setdefault(r.goal_id, _call(r.action))
+            self.performing.setdefault(r.goal_id, (r.action.actor, r.action.name, r.action.args))
         elif isinstance(r, (events.GoalSucceeded, events.GoalFailed)):  # a failure's reason is what the robot says
             self.performing.pop(r.goal_id, None)
         elif isinstance(r, events.ActionRequested):

@@ -135,9 +135,8 @@ class Journal:
                 selected[r.goal_id] = r
             elif isinstance(r, events.ActionRequested) and r.goal_id in selected:
                 chosen = selected.pop(r.goal_id)
-                term = try_parse_term(chosen.action.partition(".")[2])
-                if isinstance(term, Predicate) and len(term.args) == len(r.args):
-                    for ref, value in zip((str(a) for a in term.args), r.args):
+                if len(chosen.action.args) == len(r.args):
+                    for ref, value in zip(chosen.action.args, r.args):
                         if ref != value:
                             self.refs.setdefault(ref, value)
 
@@ -214,7 +213,7 @@ def learned_actions(journal: Journal) -> list[dict]:
         r = e.record
         if isinstance(r, events.LearningStarted):
             goal = journal.record(r.cause)
-            term = try_parse_term(goal.goal) if isinstance(goal, events.GoalSubmitted) else None
+            term = goal.goal if isinstance(goal, events.GoalSubmitted) else None
             if isinstance(term, Predicate) and term.name == "startActionLearning" and term.args:
                 term = term.args[0]  # the action being learned, as the teacher asked for it
             open_states.append({
@@ -295,7 +294,7 @@ def _explain_conditional_step(journal: Journal, e: Entry) -> dict:
     goal_id = journal.goal_of_step(e) if r.done else next(  # learned without being done: the last such goal asked
         (x.seq for x in journal.before(e)
          if isinstance(x.record, events.GoalSubmitted) and " step not done: " in x.record.purpose), None)
-    source = ({"kind": "goal", "goal": journal.record(goal_id).goal, "goal_seq": goal_id, **_where(journal, goal_id)}
+    source = ({"kind": "goal", "goal": str(journal.record(goal_id).goal), "goal_seq": goal_id, **_where(journal, goal_id)}
               if goal_id is not None else {"kind": "other", **_where(journal, r.cause)})
     done = "done as it was taught" if r.done else (
         "not done as it was taught: the goal held already" if r.taught_as == "goal"
@@ -314,11 +313,11 @@ def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     goal_id = journal.goal_of_step(e)
     cause = journal.record(r.cause)
     if goal_id is not None:
-        source = {"kind": "goal", "goal": journal.record(goal_id).goal, "goal_seq": goal_id, **_where(journal, goal_id)}
-    elif isinstance(cause, events.GoalSubmitted) and cause.goal.startswith("endActionLearning("):
+        source = {"kind": "goal", "goal": str(journal.record(goal_id).goal), "goal_seq": goal_id, **_where(journal, goal_id)}
+    elif isinstance(cause, events.GoalSubmitted) and isinstance(cause.goal, Predicate) and cause.goal.name == "endActionLearning":
         learned = next((x for x in journal.before(e)
                         if isinstance(x.record, events.ActionLearned) and x.record.name == name), None)
-        source = {"kind": "sub-action", "goal": cause.goal, "goal_seq": r.cause, **_where(journal, r.cause),
+        source = {"kind": "sub-action", "goal": str(cause.goal), "goal_seq": r.cause, **_where(journal, r.cause),
                   "learned_seq": learned.seq if learned else None}
     else:
         source = {"kind": "other", **_where(journal, r.cause)}
@@ -416,11 +415,11 @@ def steps_of_others(journal: Journal) -> list[dict]:
     def known(r: events.StepSucceeded) -> str:
         if r.observed:
             return "observed"
-        return "followed step by step" if _step_parts(r.step)[1] in scripts else "assumed"
+        return "followed step by step" if r.step.name in scripts else "assumed"
 
-    return [{"seq": e.seq, "goal_id": e.record.goal_id, "step": e.record.step, "known": known(e.record)}
+    return [{"seq": e.seq, "goal_id": e.record.goal_id, "step": e.record.step.text(), "known": known(e.record)}
             for e in journal.entries
-            if isinstance(e.record, events.StepSucceeded) and _step_parts(e.record.step)[0] != robot]
+            if isinstance(e.record, events.StepSucceeded) and e.record.step.actor != robot]
 
 
 def explain(entries: list[Entry], action: str | None = None, metadata: dict[str, str] | None = None) -> dict:

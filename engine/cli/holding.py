@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from schemas.terms import pred
+
 HELD_WITHIN_M = 0.05
 
 
@@ -14,6 +16,6 @@ def holders(world) -> dict[str, list[str]]:
     for aid, agent in sorted(world.agents.items()):
         for oid, obj in sorted(world.objects.items()):
             gap = sum((float(a) - float(b)) ** 2 for a, b in zip(agent.pose[:3], obj.pose[:3])) ** 0.5
-            if gap <= HELD_WITHIN_M and f"holding({aid},{oid})" in world.facts:
+            if gap <= HELD_WITHIN_M and pred("holding", aid, oid) in world.facts:
                 held.setdefault(oid, []).append(aid)
     return held

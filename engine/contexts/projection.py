@@ -13,6 +13,7 @@ import msgspec
 
 from engine import fold
 from schemas import events
+from schemas.terms import Term
 from schemas.contexts import (Carrying, ContextTable, Demonstration, LearningState, NetworkState, Segment, Selected,
                               Sighting)
 
@@ -32,11 +33,11 @@ class Contexts(msgspec.Struct, frozen=True):
     tables: tuple[ContextTable, ...] = ()  # the last contexts_learned tables
     selected: Selected | None = None
     carrying: Carrying | None = None  # the selected goal being carried out
-    teleop: tuple[tuple[int, str, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
+    teleop: tuple[tuple[int, Term, str], ...] = ()  # (goal id, goal, tutor) of tele-operation goals still running
     released: str | None = None  # what the last tele-operation command let go of (a release)
     # The tele-operation goal whose end was folded last (goal id, goal, tutor): the deciders on
     # that goal_succeeded / goal_failed run after its fold took it out of `teleop`.
-    teleop_ended: tuple[int, str, str] | None = None
+    teleop_ended: tuple[int, Term, str] | None = None
     # The running context's conditions at the last check that came out differently
     # (context_checked): (context, satisfied, gripper_ok, attention).
     checked: tuple[str, bool, bool, str] | None = None
@@ -178,7 +179,7 @@ def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalS
         return value
     if event.purpose == CARRY:
         c = value.carrying
-        if c is not None and c.step == event.goal:
+        if c is not None and c.step == str(event.goal):
             return msgspec.structs.replace(value, carrying=msgspec.structs.replace(c, goal_id=seq))
         return value
     if event.purpose.startswith(TELEOP):

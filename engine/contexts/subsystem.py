@@ -78,7 +78,7 @@ from typing import Any, get_args
 
 import msgspec
 
-from common.term_syntax import try_parse_term
+from common.term_syntax import parse_term
 from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
@@ -172,7 +172,7 @@ def _offered(state):
 
 def _submit(seq: int, goal: str, purpose: str) -> events.GoalSubmitted:
     """A goal for the goal manager; its id is learned when this goal_submitted is folded."""
-    return events.GoalSubmitted(cause=seq, goal=goal, by="engine", announce="never", requester=NAME, purpose=purpose)
+    return events.GoalSubmitted(cause=seq, goal=parse_term(goal), by="engine", announce="never", requester=NAME, purpose=purpose)
 
 
 # --- tutor commands --------------------------------------------------------------------------
@@ -580,7 +580,7 @@ def _decide_goal_ended(settings: Settings, state, seq: int, time_ns: int, event)
             return []
         _, goal, tutor = ended
         out: list = []
-        if goal.startswith(carrying.TAKE + "(") and value.holding is not None:
+        if isinstance(goal, Predicate) and goal.name == carrying.TAKE and value.holding is not None:
             out.append(events.HoldingBelieved(cause=seq, holding=None))  # the grip did not close on it
         out.append(say(seq, f"I could not do that: {event.reason.strip().rstrip('.')}.", tutor))
         return out
@@ -619,8 +619,7 @@ def _node_of(entity: str) -> str | None:
     return None
 
 
-def _held(fact: str, robot: str) -> str | None:
-    term = try_parse_term(fact)
+def _held(term, robot: str) -> str | None:
     if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[0]) == robot \
             and isinstance(term.args[1], Constant):
         return str(term.args[1])
@@ -628,7 +627,7 @@ def _held(fact: str, robot: str) -> str | None:
 
 
 def _mentions_holding(event: events.FactsChanged) -> bool:
-    return any(f.startswith("holding(") for f in event.added) or any(f.startswith("holding(") for f in event.removed)
+    return any(isinstance(f, Predicate) and f.name == "holding" for f in (*event.added, *event.removed))
 
 
 def _decide_facts(settings: Settings, state, seq: int, time_ns: int, event: events.FactsChanged) -> list:

@@ -15,7 +15,7 @@ from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate, lesson_words
 from schemas.scripts import IfElse
-from schemas.terms import Predicate
+from schemas.terms import Predicate, pred
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
 NEAR_M = 0.5  # nearer the robot than this is "close to me"
@@ -70,8 +70,7 @@ class View:
         return value.replace("_", " ")
 
     def holder(self, oid: str) -> str | None:
-        for fact in sorted(self.world.facts):
-            term = try_parse_term(fact)
+        for term in sorted(self.world.facts, key=world_.fact_order):
             if isinstance(term, Predicate) and term.name == "holding" and term.arity == 2 and str(term.args[1]) == oid:
                 return str(term.args[0])
         return None
@@ -112,7 +111,7 @@ def robot_places(view: View) -> bool:
     """Whether the robot puts objects down itself here: a primitive placeObject is offered and
     the world reports places(<robot>) (adapters/sim/reports.py), a belief like any other."""
     offered = any(p.name == PLACE for caps in view.world.adapters.values() for p in caps.primitives)
-    return offered and f"places({view.robot})" in view.world.facts
+    return offered and pred("places", view.robot) in view.world.facts
 
 
 def _step_words(step, params: tuple[str, ...]) -> str:

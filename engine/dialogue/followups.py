@@ -17,7 +17,6 @@ from typing import NamedTuple
 
 import msgspec
 
-from common.term_syntax import try_parse_term
 from engine import world
 from engine.settings import Settings
 from schemas import events
@@ -188,8 +187,7 @@ def _redirect(state, robot: str, speaker: str, refs, direction: str, degree: str
 
 def last_move(state, speaker: str) -> Move | None:
     """The speaker's last goal for the robot, when it was a move in a direction (moveObject, look)."""
-    goal_id, goal = _last_goal(state, speaker)
-    term = try_parse_term(goal)
+    goal_id, term = _last_goal(state, speaker)
     if not isinstance(term, Predicate) or term.name not in DIRECTED or term.arity < 2:
         return None
     direction = term.args[-1]
@@ -198,13 +196,17 @@ def last_move(state, speaker: str) -> Move | None:
     return Move(goal_id, term.name, term.args[:-1], direction.name)
 
 
-def _last_goal(state, speaker: str) -> tuple[int, str]:
+def _last_goal(state, speaker: str) -> tuple[int, Term | None]:
     """(goal id, goal) of the speaker's last goal, not a teaching goal nor an announced action of theirs."""
     records = state.goals.records
     for record in sorted(records.values(), key=lambda r: r.goal_id, reverse=True):
-        if record.by == speaker and record.announce != "now" and not record.goal.startswith(LEARNING_GOALS):
+        if record.by == speaker and record.announce != "now" and not _learning_goal(record.goal):
             return record.goal_id, record.goal
-    return 0, ""
+    return 0, None
+
+
+def _learning_goal(goal: Term) -> bool:
+    return isinstance(goal, Predicate) and goal.name in LEARNING_GOALS
 
 
 def _held_reference(state, robot: str, refs) -> str | None:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from common.term_syntax import try_parse_term
 from engine.dialogue import memory
 from engine.goals import phrases, placing
 from engine.wording import generate
@@ -55,7 +54,7 @@ def _records(view) -> list:
 
 
 def _asked(view, record) -> Asked:
-    return Asked(try_parse_term(record.goal), record.by, memory.text_of(view.memory, record.utterance), record.status)
+    return Asked(record.goal, record.by, memory.text_of(view.memory, record.utterance), record.status)
 
 
 def _words(view, goal: Term) -> str:
@@ -68,11 +67,11 @@ def _words(view, goal: Term) -> str:
 def _mine(view) -> list:
     """The goals the robot pursued for people, ended (not the lessons' bookkeeping)."""
     return [r for r in _records(view) if r.by != ENGINE and r.announce != "now" and r.status != "active"
-            and not r.goal.startswith(("startActionLearning", "endActionLearning"))]
+            and not (isinstance(r.goal, Predicate) and r.goal.name in ("startActionLearning", "endActionLearning"))]
 
 
 def _outcome(view, record) -> str:
-    words = _words(view, try_parse_term(record.goal))
+    words = _words(view, record.goal)
     if record.status == "succeeded":
         return past(words)
     if record.status == "failed":
@@ -203,7 +202,7 @@ def how(view, asked: Term) -> str:
             f"I do not remember that I {past(_words(view, asked))}.")
     record = found[0]
     steps = [d for d in view.memory.done if d.goal_id == record.goal_id and d.actor == view.robot]
-    goal = _words(view, try_parse_term(record.goal))
+    goal = _words(view, record.goal)
     said = [past(phrases.verb_phrase(view.name, d.name, list(d.args))) for d in steps]
     if len(said) <= 1:
         return f"I {past(goal)}: I asked my arm to do it in one step." if said else f"I {past(goal)}."
@@ -219,11 +218,11 @@ def _newest_fitting(view, asked: Term):
         if record is None or d.actor != view.robot:
             continue
         if _fits(view, asked, d.name, d.args):
-            goal = try_parse_term(record.goal)
+            goal = record.goal
             chain = _chain(view, goal, d.name) if isinstance(goal, Predicate) and goal.name != d.name else ()
             return record, chain, phrases.verb_phrase(view.name, d.name, list(d.args))
     for record in reversed(list(records.values())):  # a goal with no primitive of its own (putObject)
-        goal = try_parse_term(record.goal)
+        goal = record.goal
         if record.by != view.speaker and record.by != ENGINE or not isinstance(goal, Predicate):
             continue
         if record.status != "active" and _fits(view, asked, goal.name, tuple(str(a) for a in goal.args[1:])):

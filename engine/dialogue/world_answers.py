@@ -386,9 +386,9 @@ def ask_can(view, action: Term) -> str:
 def _last_grasp(view, oid: str):
     records = sorted(getattr(view.goals, "records", {}).values(), key=lambda r: r.goal_id, reverse=True)
     for record in records:
-        if record.goal.startswith("graspObject(") and record.status in ("succeeded", "failed"):
-            term = try_parse_term(record.goal)
-            if isinstance(term, Predicate) and term.arity == 2 and view.entity(str(term.args[1])) == oid:
+        term = record.goal
+        if isinstance(term, Predicate) and term.name == "graspObject" and record.status in ("succeeded", "failed"):
+            if term.arity == 2 and view.entity(str(term.args[1])) == oid:
                 return record
     return None
 

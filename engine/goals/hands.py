@@ -12,8 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from common.term_syntax import try_parse_term
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 
 GRASP = "graspObject"
 KEEP_HOLD = ("findObject", "look", "pointTo", "moveObject")  # primitives that leave the hand as it is
@@ -25,12 +24,11 @@ class SecondHold(NamedTuple):
     wanted: str  # the other object a later command grasps while the first is still held
 
 
-def second_hold(goals: Sequence[str], robot: str) -> SecondHold | None:
+def second_hold(goals: Sequence[Term], robot: str) -> SecondHold | None:
     """The first grasp the goals (in order) ask of `robot` while an earlier one still holds
     another object, or None."""
     held = ""
-    for goal in goals:
-        term = try_parse_term(goal)
+    for term in goals:
         if not isinstance(term, Predicate) or not term.args or str(term.args[0]) != robot:
             continue
         obj = str(term.args[1]) if term.arity >= 2 else ""

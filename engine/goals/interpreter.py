@@ -9,11 +9,11 @@ its effects are observed, with a deadline in simulated time.
 
 from __future__ import annotations
 
-from typing import Callable, NamedTuple
+from typing import Callable, Mapping, NamedTuple
 
 import msgspec
 
-from common.term_syntax import parse_term, try_parse_term
+from common.term_syntax import parse_term
 from engine.goals import conditions, phrases, placing
 from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
 from schemas import events
@@ -32,7 +32,7 @@ class Context(NamedTuple):
     scripts: dict[str, Script]
     primitive: Callable[[str], tuple[str, object] | None]  # name -> (adapter, PrimitiveSpec)
     observer: Callable[[str, int], str | None]  # predicate, arity -> adapter
-    facts: dict[str, str]
+    facts: Mapping[Term, str]  # the believed facts (`world.World.facts`)
     ground: Callable[[str], str | None]  # a value (reference id, agent, constant) -> entity id
     describe: Callable[[str], str]  # a value -> "the knife"
     action_timeout_ns: int
@@ -118,9 +118,9 @@ def _select_by_effect(ctx: Context, goal: Predicate) -> Frame | None:
     return None
 
 
-def start(seq: int, ctx: Context, goal_id: int, goal: str, by: str, next_request: int) -> Step_:
+def start(seq: int, ctx: Context, goal_id: int, goal: Term, by: str, next_request: int) -> Step_:
     run = _Run(seq, ctx, goal_id, next_request)
-    term = try_parse_term(goal)
+    term = goal
     if not isinstance(term, Predicate) or not term.args:
         run.emit(events.GoalFailed, goal_id=goal_id, reason=f"I cannot act on {goal}.", code="not_an_action")
         return Step_(None, run.out, run.next_request)
@@ -130,7 +130,7 @@ def start(seq: int, ctx: Context, goal_id: int, goal: str, by: str, next_request
         run.emit(events.GoalFailed, goal_id=goal_id, reason=phrases.unknown_action(
             term.name, "do not" if ctx.teaching else "don't"), code="unknown_action")
         return Step_(None, run.out, run.next_request)
-    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=frame.step_text,
+    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=frame.step,
              script=frame.name if frame.kind == "script" else "")
     active = Active(goal_id=goal_id, goal=goal, by=by, stack=(frame,))
     return _ask_if_ambiguous(run, active) or _advance(run, active)
@@ -146,7 +146,7 @@ def resume(seq: int, ctx: Context, goal_id: int, stopped: Active, next_request: 
     if top.kind in ("primitive", "operator"):
         frames = frames[:-1] + (msgspec.structs.replace(top, phase="pre", index=0),)
     bottom = frames[0]
-    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=bottom.step_text,
+    run.emit(events.ActionSelected, goal_id=goal_id, frame=0, action=bottom.step,
              script=bottom.name if bottom.kind == "script" else "")
     active = Active(goal_id=goal_id, goal=stopped.goal, by=stopped.by, stack=frames)
     return _ask_if_ambiguous(run, active) or _advance(run, active)
@@ -231,8 +231,8 @@ def _recorded(ctx: Context, condition: str) -> bool | None:
     """True/False when the recorded facts settle it, None when they say nothing."""
     term = parse_term(condition)
     if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
-        return False if str(term.args[0]) in ctx.facts else None
-    return True if condition in ctx.facts else None
+        return False if term.args[0] in ctx.facts else None
+    return True if term in ctx.facts else None
 
 
 # --- the machine: one handler per phase, per frame kind, per operator, per node ----------------
@@ -306,20 +306,20 @@ def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: s
     if computed is None and grounded is not None:
         computed = ctx.judge(grounded, active.by)
     if computed is not None:
-        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role,
+        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role=role,
                  holds=computed, how="computed")
         return computed
     adapter = _observable(ctx, bound) if grounded is not None else None
     if adapter is not None:
         rid = run.request_id()
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=grounded, mode="now", deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns)
+                 predicate=parse_term(grounded), mode="now", deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns)
         wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns,
                     condition=grounded, on_false=role)
         return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
     recorded = _recorded(ctx, grounded or bound)
     holds = recorded is not False
-    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role, holds=holds,
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role=role, holds=holds,
              how="recorded" if recorded is not None else "assumed")
     return holds
 
@@ -342,7 +342,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         adapter = _observable(ctx, bound) if grounded is not None else None
         if adapter is None:
             recorded = _recorded(ctx, grounded or bound)
-            run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role="overall",
+            run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role="overall",
                      holds=recorded is not False, how="recorded" if recorded is not None else "assumed")
             if recorded is False:
                 return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, grounded or bound, frame.args), "overall_violated")
@@ -350,7 +350,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         rid = run.request_id()
         watches.append(rid)
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=grounded, mode="while", deadline_ns=0)
+                 predicate=parse_term(grounded), mode="while", deadline_ns=0)
     return _replace_top(active, msgspec.structs.replace(frame, phase="run", index=0, watches=tuple(watches)))
 
 
@@ -502,29 +502,29 @@ def _verify_effect(run: _Run, active: Active, frame: Frame, effect_text: str):
         rid = run.request_id()
         timeout = ctx.observation_timeout_ns if other else ctx.own_effect_timeout_ns
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=grounded, mode=OTHER_AGENT_EFFECTS if other else OWN_EFFECTS, deadline_ns=ctx.now_ns + timeout)
+                 predicate=parse_term(grounded), mode=OTHER_AGENT_EFFECTS if other else OWN_EFFECTS, deadline_ns=ctx.now_ns + timeout)
         wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + timeout,
                     condition=grounded, other_agent=other, on_false="effect")
         return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
     fact = grounded or bound
-    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=fact, role="effect", holds=True, how="assumed")
-    _record_fact(run, fact, "assumed")
+    term = parse_term(fact)
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=term, role="effect", holds=True, how="assumed")
+    _record_fact(run, term, "assumed")
     return True
 
 
-def _record_fact(run: _Run, fact: str, how: str) -> None:
-    term = parse_term(fact)
+def _record_fact(run: _Run, term: Term, how: str) -> None:
     if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
-        run.emit(events.FactsChanged, removed=(str(term.args[0]),), how=how)
+        run.emit(events.FactsChanged, removed=(term.args[0],), how=how)
     else:
-        run.emit(events.FactsChanged, added=(fact,), how=how)
+        run.emit(events.FactsChanged, added=(term,), how=how)
 
 
 def _finish_frame(run: _Run, active: Active, frame: Frame) -> Active:
     for rid in frame.watches:
         run.emit(events.ObservationCancelled, request_id=rid, reason="the action it guarded has ended")
     if frame.kind != "block":
-        run.emit(events.StepSucceeded, goal_id=active.goal_id, step=frame.step_text, observed=_observed(run.ctx, frame))
+        run.emit(events.StepSucceeded, goal_id=active.goal_id, step=frame.step, observed=_observed(run.ctx, frame))
     return msgspec.structs.replace(active, stack=active.stack[:-1], wait=None)
 
 
@@ -552,7 +552,7 @@ def _fail(run: _Run, active: Active, reason: str, code: str, why: str = "") -> S
         for rid in frame.watches:
             run.emit(events.ObservationCancelled, request_id=rid, reason=why)
     if active.stack:
-        run.emit(events.StepFailed, goal_id=active.goal_id, step=active.stack[-1].step_text, reason=reason)
+        run.emit(events.StepFailed, goal_id=active.goal_id, step=active.stack[-1].step, reason=reason)
     run.emit(events.GoalFailed, goal_id=active.goal_id, reason=reason, code=code)
     return Step_(None, run.out, run.next_request)
 
@@ -614,7 +614,8 @@ def on_observation(seq: int, ctx: Context, active: Active, request_id: int, hold
     active = msgspec.structs.replace(active, wait=None)
     frame = active.stack[-1]
     role = "if" if frame.phase == "branch" else wait.on_false
-    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=wait.condition, role=role, holds=holds, how="observed")
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(wait.condition), role=role, holds=holds,
+             how="observed")
     return _OBSERVED[role](run, active, frame, wait.condition, holds)
 
 
@@ -628,7 +629,7 @@ def _observed_effect(run: _Run, active: Active, frame: Frame, condition: str, ho
     ctx = run.ctx
     if not holds:
         return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "effect_not_observed")
-    _record_fact(run, condition, "observed")
+    _record_fact(run, parse_term(condition), "observed")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
 
 

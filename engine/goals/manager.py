@@ -16,7 +16,7 @@ from typing import Callable, get_args
 
 import msgspec
 
-from common.term_syntax import parse_term, try_parse_term
+from common.term_syntax import parse_term
 from engine import fold, intake, world
 from engine.fold import Subsystem
 from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
@@ -241,7 +241,7 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
 
 def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str = "") -> None:
     record = decision.goals.records[str(goal_id)]
-    term = try_parse_term(record.goal)
+    term = record.goal
     if isinstance(term, Predicate) and term.name in (START_LEARNING, END_LEARNING):
         _learning_goal(decision, state, goal_id, term)
         return
@@ -262,7 +262,7 @@ def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecor
     """'If the cup is on the plate, then pick it up.' taught when the cup is not on the plate: the
     step is learned under its condition without being done (the condition does not hold now);
     quoted words to say are learned without being spoken."""
-    term = try_parse_term(record.goal)
+    term = record.goal
     if not decision.goals.learning or not isinstance(term, Predicate) or not term.args:
         _end_goal(decision, goal_id, failed="I am not learning an action now, so there is nothing to add that step to.")
         return
@@ -297,16 +297,14 @@ def _learn_from(decision: _Decision, state, goal_id: int) -> None:
     record = decision.goals.records[str(goal_id)]
     if not decision.goals.learning or record.by == "engine":
         return
-    actor, _, call = record.action.partition(".")
-    action = try_parse_term(call)
-    if not isinstance(action, Predicate):
+    action = record.action
+    if action is None:
         return
     purpose = learning.purpose_of(record.purpose)
-    args = tuple(str(a) for a in action.args)
     if purpose is not None:
-        _add_conditional_step(decision, state, purpose, actor, action.name, args, record.by)
+        _add_conditional_step(decision, state, purpose, action.actor, action.name, action.args, record.by)
     else:
-        _add_step(decision, state, actor, action.name, args)
+        _add_step(decision, state, action.actor, action.name, action.args)
 
 
 def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str, ...]) -> None:
@@ -594,7 +592,7 @@ def _last_record(goals: Goals, speaker: str) -> GoalRecord | None:
     for record in sorted(goals.records.values(), key=lambda r: r.goal_id, reverse=True):
         if record.by != speaker or record.announce == "now":
             continue
-        term = try_parse_term(record.goal)
+        term = record.goal
         if isinstance(term, Predicate) and term.name not in (START_LEARNING, END_LEARNING):
             return record
     return None

@@ -40,6 +40,7 @@ from schemas.directions import split_degree as split_direction
 from common.placing_geometry import upright_blocker
 from schemas.execution import Frame
 from schemas.tasks import Relation
+from schemas.terms import Term, pred
 
 PUT = "putObject"
 PARAMS = ("?actor", "?object", "?relation", "?reference")  # how a learned step names putObject's arguments
@@ -94,7 +95,7 @@ def models() -> rel.RelationModels:
 
 
 # --- which frames are placing's --------------------------------------------------------
-def frame_for(robot: str, facts: Mapping[str, str], ground: Callable[[str], str | None],
+def frame_for(robot: str, facts: Mapping[Term, str], ground: Callable[[str], str | None],
               can_place: bool, actor: str, name: str, args: tuple[str, ...]) -> Frame | None:
     """The operator frame placing carries out, or None: putObject always; a robot's move of an
     object it does not hold along the table when the world can place objects."""
@@ -104,7 +105,7 @@ def frame_for(robot: str, facts: Mapping[str, str], ground: Callable[[str], str 
         return None
     direction, _ = split_direction(args[1])
     entity = ground(args[0])
-    if direction not in DIRECTIONS or entity is None or f"holding({robot},{entity})" in facts:
+    if direction not in DIRECTIONS or entity is None or pred("holding", robot, entity) in facts:
         return None
     return Frame(kind="operator", name=MOVE, actor=actor, args=args)
 

@@ -14,6 +14,7 @@ import msgspec
 from schemas import events
 from schemas.execution import Active
 from schemas.scripts import Node, Script, Step, steps_seed_form, to_text
+from schemas.terms import Term
 
 NAME = "goals"
 ACTOR = "?actor"  # a learned action's actor: the first input, named from the start
@@ -21,12 +22,12 @@ ACTOR = "?actor"  # a learned action's actor: the first input, named from the st
 
 class GoalRecord(msgspec.Struct, frozen=True):
     goal_id: int
-    goal: str
+    goal: Term
     by: str
     status: str = "active"  # active | succeeded | failed | cancelled
     reason: str = ""
     announce: str = "on_success"
-    action: str = ""  # the action selected for it, once selected
+    action: Step | None = None  # the action selected for it, once selected
     utterance: int = 0  # the seq of the input it was asked for in ("grab it and then look up": two goals, one input)
     purpose: str = ""  # the requester's tag (`goal_submitted.purpose`): a lesson's goal or if step says its condition
 
@@ -225,7 +226,8 @@ def actions_view(goals: Goals) -> list[dict]:
 
 def goals_view(goals: Goals) -> list[dict]:
     return [
-        {"id": r.goal_id, "goal": r.goal, "by": r.by, "status": r.status, "reason": r.reason, "action": r.action}
+        {"id": r.goal_id, "goal": str(r.goal), "by": r.by, "status": r.status, "reason": r.reason,
+         "action": r.action.text() if r.action is not None else ""}
         for r in sorted(goals.records.values(), key=lambda r: r.goal_id)
     ]
 

@@ -77,11 +77,11 @@ def act(seq: int, speaker: str, semantics: Term, commands: frozenset[str], descr
     if act == "INSTRUCT" and content.name == "dontDo" and content.arity == 1:
         return [say(seq, generate.refuse_negation(content.args[0], describe), speaker)]
     if act == "STATEMENT" and content.name == "will" and content.arity == 1 and isinstance(content.args[0], Predicate):
-        return [events.GoalSubmitted(cause=seq, goal=str(content.args[0]), by=speaker, announce="now")]
+        return [events.GoalSubmitted(cause=seq, goal=content.args[0], by=speaker, announce="now")]
     if act == "STATEMENT" and content.name not in commands and content.args:  # "Ada hands you the cup": as it is done
-        return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker, announce="now")]
+        return [events.GoalSubmitted(cause=seq, goal=content, by=speaker, announce="now")]
     if act == "INSTRUCT" and (content.name in LEARNING_GOALS or content.name not in commands):
-        return [events.GoalSubmitted(cause=seq, goal=str(content), by=speaker)]
+        return [events.GoalSubmitted(cause=seq, goal=content, by=speaker)]
     if content.name not in commands:  # no subsystem takes it ("I about"): said so, never silence
         return [say(seq, generate.not_understood(content.name), speaker)]
     return [events.CommandUnderstood(cause=seq, act=act, speaker=speaker, command=Command.of(content))]

@@ -3,7 +3,6 @@ command, each step recorded as an event. The NLU is imported here only, and only
 
 from __future__ import annotations
 
-import re
 
 import msgspec
 
@@ -19,6 +18,7 @@ from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import Command
 from schemas.references import ReferenceState
+from schemas.terms import Predicate
 
 
 def _knows(word: str) -> bool:
@@ -268,13 +268,10 @@ def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, setting
     return focused.ask_about_the_thing(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
 
 
-_HOLDING = re.compile(r"^holding\(([^,()]+),([^,()]+)\)$")
-
-
 def _held(w: world.World) -> list[tuple[str, str]]:
-    """(agent, object) of every holding fact, in order (read from the fact's text: this runs on
-    every utterance, and most facts are not about holding)."""
-    return sorted(m.groups() for fact in w.facts if fact.startswith("holding(") and (m := _HOLDING.match(fact)))
+    """(agent, object) of every holding fact over two things, in order."""
+    return sorted((str(f.args[0]), str(f.args[1])) for f in w.facts if isinstance(f, Predicate) and f.name == "holding"
+                  and f.arity == 2 and not any(isinstance(a, Predicate) for a in f.args))
 
 
 def _meaning(parsed) -> tuple:

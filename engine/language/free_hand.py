@@ -13,13 +13,12 @@ of anything.
 
 from __future__ import annotations
 
-from common.term_syntax import try_parse_term
 from engine import world
 from engine.goals import placing
 from engine.wording import generate
 from schemas import events
 from schemas.scripts import RepeatUntil, Step
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term, pred
 
 GRASP = "graspObject"
 LET_GO = ("releaseObject", "placeObject", placing.PUT)
@@ -27,7 +26,7 @@ MAX_DEPTH = 8  # learned actions inside learned actions looked into
 STOP = "stopActing"  # said before the goal ("no, the knife" while it grasps the cup): what runs does not count
 
 
-def grasped_first(goal: str, robot: str, scripts: dict) -> str | None:
+def grasped_first(goal: Term, robot: str, scripts: dict) -> str | None:
     """The object the goal makes the robot grasp before it lets go of anything, or None."""
     for name, args in _own_steps(goal, robot, scripts):
         if name in (GRASP, placing.PUT):  # putting grasps its object first
@@ -37,7 +36,7 @@ def grasped_first(goal: str, robot: str, scripts: dict) -> str | None:
     return None
 
 
-def hand_after(goal: str, robot: str, scripts: dict, hand: str | None, entity=lambda value: value) -> str | None:
+def hand_after(goal: Term, robot: str, scripts: dict, hand: str | None, entity=lambda value: value) -> str | None:
     """What the robot holds once `goal` has run, from what it holds before (`hand`): a grasp
     takes its object, a release or a placement empties the hand, a learned action does its
     steps in turn (as far as they always run); anything else leaves the hand as it was."""
@@ -49,10 +48,9 @@ def hand_after(goal: str, robot: str, scripts: dict, hand: str | None, entity=la
     return hand
 
 
-def _own_steps(goal: str, robot: str, scripts: dict) -> list[tuple[str, tuple[str, ...]]]:
+def _own_steps(term: Term, robot: str, scripts: dict) -> list[tuple[str, tuple[str, ...]]]:
     """The primitive steps (name, args with the actor first) the robot itself always does for a
     goal, in order: a learned action's steps, its own learned actions looked into in turn."""
-    term = try_parse_term(goal)
     if not isinstance(term, Predicate):
         return []
     out: list[tuple[str, tuple[str, ...]]] = []
@@ -86,10 +84,8 @@ def _always(nodes) -> list[Step]:
 
 
 def held(w: world.World, agent: str) -> tuple[str, ...]:
-    """What `agent` is believed to hold, as `world.held_by` says it, read from the facts' text
-    (the facts are canonical term texts: holding(agent,object)) without parsing each one."""
-    prefix = f"holding({agent},"
-    return tuple(sorted(f[len(prefix):-1] for f in w.facts if f.startswith(prefix) and "," not in f[len(prefix):-1]))
+    """What `agent` is believed to hold, as `world.held_by` says it."""
+    return world.held_by(w, agent)
 
 
 def _held_when_it_starts(state, robot: str, scripts: dict, entity, by: str) -> tuple[str, ...]:
@@ -139,6 +135,6 @@ def put_down_first(state, robot: str, out: list, mark: int, entity, describe, sa
         put = [oid for oid in holding if oid != entity(wanted)]
         if put:
             out[i:i] = [said(generate.put_down_first(" and ".join(describe(oid) for oid in put)))] + [
-                events.GoalSubmitted(cause=event.cause, goal=f"releaseObject({robot},{oid})", by="engine",
+                events.GoalSubmitted(cause=event.cause, goal=pred("releaseObject", robot, oid), by="engine",
                                      announce="never") for oid in put]
         return

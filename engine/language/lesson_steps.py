@@ -34,7 +34,7 @@ from engine.settings import Settings
 from engine.wording import generate, lesson_words
 from schemas import events
 from schemas.references import ReferenceState
-from schemas.terms import Constant, Predicate, Term, conjuncts
+from schemas.terms import Constant, Predicate, Term, conjuncts, pred
 
 _END = r"\s*[.!]*\s*$"
 GOAL = re.compile(r"^(?:so\s+|and\s+|now\s+)?(?:the|my|your|our)\s+(?:goal|aim|objective)\s+is\s+"
@@ -142,7 +142,7 @@ def _goal(turn: Turn, match: re.Match) -> None:
             turn.say(lesson_words.goal_met(claim.words))
             continue
         purpose = learning.step_purpose(learning.GOAL, str(claim.condition), done=not holds) if lesson else ""
-        turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=str(_reaching(turn, claim.condition)),
+        turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=_reaching(turn, claim.condition),
                                              by=turn.speaker, purpose=purpose))
 
 
@@ -276,7 +276,7 @@ def _holds_now(turn: Turn, grounded: Term) -> bool | None:
         negated = grounded != _strip_not(grounded)
         inner = _strip_not(grounded)
         agent = robot if str(inner.args[0]) == "self" else str(inner.args[0])
-        held = f"holding({agent},{inner.args[1]})" in w.facts
+        held = pred("holding", agent, inner.args[1]) in w.facts
         return held != negated
     return conditions.holds(grounded, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), turn.speaker)
 
@@ -333,11 +333,11 @@ def _say(turn: Turn, match: re.Match) -> None:
         turn.say(lesson_words.say_unquoted("that"))
         return
     if _lesson(turn) is not None:  # learned and said back, not spoken in the middle of the lesson
-        turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"say(self,{words})", by=turn.speaker,
+        turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred("say", "self", words), by=turn.speaker,
                                              purpose=learning.step_purpose(learning.SAID, words, done=False)))
         return
     # spoken at once: the words are the reply (saying cannot fail, so no "Ok." follows them)
-    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"say(self,{words})", by=turn.speaker, announce="never"))
+    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred("say", "self", words), by=turn.speaker, announce="never"))
 
 
 def _listener(turn: Turn, to: str) -> bool:
@@ -369,7 +369,7 @@ def _wait(turn: Turn, match: re.Match) -> None:
         turn.say(lesson_words.waiting_not_learnable(claim.words))
         return
     name, args = learning.WAIT_STEP
-    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=f"{name}(self,{','.join(args)})", by=turn.speaker,
+    turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred(name, "self", *args), by=turn.speaker,
                                          purpose=learning.step_purpose(learning.WAIT, str(claim.condition), done=False)))
 
 

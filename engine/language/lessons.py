@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import re
 
-from common.term_syntax import try_parse_term
 from engine.language import acts, known
 from engine.wording import generate, lesson_words
 from schemas.tasks import IDLE
@@ -123,7 +122,7 @@ def _just_refused(state, speaker: str, name: str) -> bool:
     for record in sorted(records.values(), key=lambda r: r.goal_id, reverse=True):
         if record.by != speaker or record.announce == "now":
             continue
-        term = try_parse_term(record.goal)
+        term = record.goal
         return isinstance(term, Predicate) and term.name == name and record.status == "failed"
     return False
 

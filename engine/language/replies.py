@@ -175,7 +175,7 @@ class Replies:
             return False
         mine = [r for r in getattr(goals, "records", {}).values() if r.by == self.speaker and r.announce != "now"]
         last = max(mine, key=lambda r: r.goal_id, default=None)
-        return last is not None and last.status == "succeeded" and not last.goal.startswith(acts.LEARNING_GOALS)
+        return last is not None and last.status == "succeeded" and not (isinstance(last.goal, Predicate) and last.goal.name in acts.LEARNING_GOALS)
 
     def _direction(self, refs: ReferenceState, pending, content: Term) -> tuple[ReferenceState, bool]:
         if not isinstance(content, Constant):

@@ -58,7 +58,7 @@ from engine.wording.said import say
 from schemas import events
 from schemas.commands import TaskCommandName
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, LearningState, OnlyConsider, Relation, Retract
-from schemas.terms import Predicate
+from schemas.terms import Predicate, pred
 
 REPOINT_M = 0.01  # a clarification that moves the chosen place further than this points again
 PURPOSES = {"look": "look", "pointTo": "point"}  # the purpose tag of each body goal
@@ -163,8 +163,7 @@ class _Turn:
         self.out.append(event_type(cause=self.seq, **fields))
 
     def act(self, name: str, *args: str) -> None:
-        goal = f"{name}({','.join((self.robot,) + args)})"
-        self.out.append(events.GoalSubmitted(cause=self.seq, goal=goal, by="engine", announce="never",
+        self.out.append(events.GoalSubmitted(cause=self.seq, goal=pred(name, self.robot, *args), by="engine", announce="never",
                                              requester=NAME, purpose=PURPOSES.get(name, name)))
 
 

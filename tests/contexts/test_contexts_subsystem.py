@@ -17,6 +17,8 @@ from studies.rubble.experiment import GOAL, reproduce, rubble_outcome
 from engine.contexts.rfid import ReaderModel
 from replay.check import check
 from replay.reader import read_journal
+from common.term_syntax import parse_term
+from schemas.terms import pred
 from schemas import events, inputs
 
 from tests.contexts.rubble_engine import GOAL_WORDS, contexts_in_engine, new_engine, record_session, setups, teach
@@ -204,12 +206,12 @@ def test_tele_operation_decides_events_and_the_folds_record_them():
     assert out == [
         events.ContextDemonstrated(cause=5, goal=GOAL, context="Find Human", action="Explore and Reach", primitive="Go to Location"),
         events.Teleoperated(cause=5, primitive="Go to Location", holding=None),
-        events.GoalSubmitted(cause=5, goal="goToLocation(self,john)", by="engine", announce="never", requester="contexts",
+        events.GoalSubmitted(cause=5, goal=pred("goToLocation", "self", "john"), by="engine", announce="never", requester="contexts",
                              purpose="teleop tutor"),
     ]
     for seq, event in enumerate(out, start=6):
         value = _fold(value, seq, 3_000, event)
-    assert value.label is None and value.teleop == ((8, "goToLocation(self,john)", "tutor"),)
+    assert value.label is None and value.teleop == ((8, pred("goToLocation", "self", "john"), "tutor"),)
     seg = value.learning.current.segments
     assert [(s.context, s.action, s.start_ns, s.end_ns) for s in seg] == [("Find Human", "Explore and Reach", 3_000, None)]
     # The goal failed: the fold takes it out of the running ones, the decider says why.
@@ -249,13 +251,13 @@ def test_read_outs_activate_the_network_and_are_samples_while_a_context_is_taugh
 def test_holding_is_believed_only_when_it_changes():
     decide = DECIDERS[events.FactsChanged]
     when = contexts.DECIDES_WHEN[events.FactsChanged]
-    got = events.FactsChanged(cause=1, added=("holding(self,stone1)",))
-    assert when(got) and not when(events.FactsChanged(cause=1, added=("at(self,john)",)))
+    got = events.FactsChanged(cause=1, added=(pred("holding", "self", "stone1"),))
+    assert when(got) and not when(events.FactsChanged(cause=1, added=(pred("at", "self", "john"),)))
     assert decide(_state(), 2, 0, got) == [events.HoldingBelieved(cause=2, holding="Stone1")]
     value = _fold(contexts_view.initial(), 3, 0, events.HoldingBelieved(cause=2, holding="Stone1"))
     assert decide(_state(value), 4, 0, got) == []
-    assert decide(_state(value), 5, 0, events.FactsChanged(cause=1, added=("holding(self,knife)",))) == []
-    assert decide(_state(value), 6, 0, events.FactsChanged(cause=1, removed=("holding(self,stone1)",))) == [
+    assert decide(_state(value), 5, 0, events.FactsChanged(cause=1, added=(pred("holding", "self", "knife"),))) == []
+    assert decide(_state(value), 6, 0, events.FactsChanged(cause=1, removed=(pred("holding", "self", "stone1"),))) == [
         events.HoldingBelieved(cause=6, holding=None)]
 
 
@@ -269,7 +271,7 @@ def test_carrying_out_is_typed_events_and_the_goal_id_is_the_submission_seq():
     assert kinds == [events.GoalSelected, events.Said, events.ContextStarted, events.ContextStepChosen,
                      events.CarryingUpdated, events.GoalSubmitted]
     assert out[1].text == "Ok." and out[2].context == "Find Human" and out[3].phase == "stroll"
-    assert (out[5].requester, out[5].purpose, out[5].goal) == ("contexts", "carry", out[3].step)
+    assert (out[5].requester, out[5].purpose, out[5].goal) == ("contexts", "carry", parse_term(out[3].step))
     for seq, event in enumerate(out, start=2):
         value = _fold(value, seq, 10, event)
     assert value.selected.goal == GOAL and value.selected.seq == 1

@@ -23,6 +23,8 @@ from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events, inputs
+from schemas.terms import pred
+from common.term_syntax import parse_term
 from tests.contexts.rubble_engine import asked_after_learning
 
 SCRIPT = Path(__file__).resolve().parents[1] / "sessions" / "rubble.txt"
@@ -76,7 +78,7 @@ def test_demonstrations_are_carried_out_through_the_goal_manager(run):
     learned = _events(read, events.ContextsLearned)
     assert len(learned) == 1 and learned[0].record.contexts == CONTEXTS
     teleop = [e for e in _events(read, events.GoalSubmitted) if e.seq < learned[0].seq]
-    assert [e.record.goal for e in teleop] == ["goToLocation(self,john)", "grip(self,stone1)",
+    assert [str(e.record.goal) for e in teleop] == ["goToLocation(self,john)", "grip(self,stone1)",
                                                "goToLocation(self,safe_sign)", "release(self,stone1)"] * 4
     succeeded = {e.record.goal_id for e in _events(read, events.GoalSucceeded)}
     assert {e.seq for e in teleop} <= succeeded
@@ -98,7 +100,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     assert [(r.goal, r.done) for r in _records(read, events.CarryingDone)] == [(GOAL, CONTEXTS)]
     # Every step chosen is a goal_submitted right after it, which the goal manager carried out or,
     # cut short by the contexts subsystem, cancelled.
-    submitted = {(e.record.cause, e.record.goal): e for e in _events(read, events.GoalSubmitted)}
+    submitted = {(e.record.cause, str(e.record.goal)): e for e in _events(read, events.GoalSubmitted)}
     outcome = {e.record.goal_id: "succeeded" for e in _events(read, events.GoalSucceeded)}
     preempted = {r.goal_id: r for r in _records(read, events.ContextPreempted)}
     outcome.update((r.goal_id, "cut short") for r in _records(read, events.GoalFailed)
@@ -128,7 +130,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     assert cut == [("Find Human", "attention_found", "John", True), ("Move Rubble", "attention_found", "Safe Sign", True)]
     for goal_id, r in preempted.items():
         after = [p for (cause, _), p in submitted.items() if cause > goal_id and p.record.purpose == "carry"]
-        assert after and min(after, key=lambda p: p.seq).record.goal == f"goToLocation(self,{carrying.entity(r.attention)})"
+        assert after and str(min(after, key=lambda p: p.seq).record.goal) == f"goToLocation(self,{carrying.entity(r.attention)})"
 
 
 def test_the_rubble_ends_at_the_safe_sign(run):
@@ -136,7 +138,7 @@ def test_the_rubble_ends_at_the_safe_sign(run):
     objects = state["world"].objects  # the world projection: each tag where it was last read
     stone, sign = objects[STONE1].pose, objects[SAFE_SIGN].pose
     assert math.hypot(stone[0] - sign[0], stone[1] - sign[1]) <= NEAR_M + 0.5
-    assert "holding(self,stone1)" not in state["world"].facts
+    assert pred("holding", "self", "stone1") not in state["world"].facts
     # ... and in the SAPIEN world itself: lying on the ground by the sign, in nobody's hand
     final = world.snapshot()
     (sx, sy), (gx, gy) = final["bodies"]["Stone1"], final["bodies"]["Safe Sign"]
@@ -354,13 +356,13 @@ def test_the_adapter_answers_observations_in_each_mode():
     def ask(event):
         adapter._queue(codec.encode(event))
 
-    ask(events.ObservationRequested(cause=1, request_id=1, goal_id=1, adapter="sim_rubble", predicate="at(self,john)",
+    ask(events.ObservationRequested(cause=1, request_id=1, goal_id=1, adapter="sim_rubble", predicate=parse_term("at(self,john)"),
                                     mode="now", deadline_ns=0))
-    ask(events.ObservationRequested(cause=1, request_id=2, goal_id=1, adapter="sim_rubble", predicate="at(self,john)",
+    ask(events.ObservationRequested(cause=1, request_id=2, goal_id=1, adapter="sim_rubble", predicate=parse_term("at(self,john)"),
                                     mode="until", deadline_ns=30_000_000_000))
     ask(events.ObservationRequested(cause=1, request_id=3, goal_id=1, adapter="sim_rubble",
-                                    predicate="not(holding(self,stone1))", mode="while", deadline_ns=0))
-    ask(events.ObservationRequested(cause=1, request_id=4, goal_id=1, adapter="sim", predicate="at(self,john)",
+                                    predicate=parse_term("not(holding(self,stone1))"), mode="while", deadline_ns=0))
+    ask(events.ObservationRequested(cause=1, request_id=4, goal_id=1, adapter="sim", predicate=parse_term("at(self,john)"),
                                     mode="now", deadline_ns=0))  # another adapter's
     ask(events.ActionRequested(cause=1, request_id=5, goal_id=1, adapter="sim_rubble", actor="self",
                                name="goToLocation", args=("john",)))

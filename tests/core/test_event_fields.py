@@ -17,6 +17,7 @@ from common.term_syntax import try_parse_term
 from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
+from schemas.scripts import Step
 from schemas.tasks import Relation
 from schemas.terms import Predicate
 
@@ -89,15 +90,6 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
 
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
 TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for kind, fields in {
-    "adapter_joined": "observers",  # the facts an adapter observes, as patterns: touching(?x,?y)
-    "adapter_withdrawn": "observers",
-    "goal_submitted": "goal",  # the goal manager's goals, steps and facts
-    "action_selected": "action",
-    "condition_checked": "condition",
-    "observation_requested": "predicate",  # also the adapters' protocol
-    "step_succeeded": "step",
-    "step_failed": "step",
-    "facts_changed": "added removed",
     "step_learned": "step",  # its `definition` is typed beside it
     "conditional_step_learned": "step condition",  # its `definition` (an IfElse) is typed beside it
     "action_learned": "script",  # its `definition` is typed beside it
@@ -110,6 +102,16 @@ TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for 
 
 # the fields issue 26.3 names, and their types now
 TYPED = {
+    ("adapter_joined", "observers"): Predicate,
+    ("adapter_withdrawn", "observers"): Predicate,
+    ("goal_submitted", "goal"): Predicate,
+    ("action_selected", "action"): Step,
+    ("condition_checked", "condition"): Predicate,
+    ("observation_requested", "predicate"): Predicate,
+    ("step_succeeded", "step"): Step,
+    ("step_failed", "step"): Step,
+    ("facts_changed", "added"): Predicate,
+    ("facts_changed", "removed"): Predicate,
     ("command_understood", "command"): Command,
     ("task_command_refused", "command"): Command,
     ("references_resolved", "semantics"): Predicate,

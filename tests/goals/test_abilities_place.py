@@ -9,6 +9,7 @@ import pytest
 
 from engine.dialogue import answers
 from schemas import events
+from schemas.terms import pred
 from tests.nlu.corpus import Table
 
 
@@ -22,7 +23,7 @@ def _asked(table: Table, question: str) -> str:
 
 def test_in_the_handover_scene_the_robot_says_it_puts_things_next_to_other_things():
     table = Table(scene="handover")
-    assert "places(self)" in table.engine.state["world"].facts
+    assert pred("places", "self") in table.engine.state["world"].facts
     said = _asked(table, "What can you do?")
     assert said.startswith("I can find, grasp, move, release, look and point to things, and put things on, next to, "
                            "to the left or right of, in front of or behind other things")
@@ -35,7 +36,7 @@ def test_in_the_handover_scene_the_robot_says_it_puts_things_next_to_other_thing
 def test_in_the_seed_002_scenes_the_robot_does_not_say_it_places(scene):
     table = Table(scene=scene)
     facts = table.engine.state["world"].facts
-    assert "places(self)" not in facts and "places(human)" in facts  # people always place
+    assert pred("places", "self") not in facts and pred("places", "human") in facts  # people always place
     said = _asked(table, "What can you do?")
     assert said.startswith("I can find, grasp, move, release, look and point to things.")
     assert "put" not in said and "place" not in said

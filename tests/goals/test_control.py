@@ -2,6 +2,7 @@
 (say, wait, equal, different) run as written, from an .asl file."""
 
 from tests.goals.conftest import Session  # noqa: F401 (the fixture's type)
+from schemas.terms import pred
 
 STACK = """action tidy(?actor,?object)
   args ?actor ?object
@@ -31,7 +32,7 @@ def test_a_script_with_if_else_and_repeat_until_takes_the_branch_the_world_gives
     assert s.replies == ["this is not the knife", "Ok."]
     done = [(e.record.name, e.record.args) for e in s.events("action_requested")]
     assert done == [("findObject", ("cup",)), ("graspObject", ("cup",)), ("moveObject", ("cup", "up"))]
-    checked = [(e.record.condition, e.record.role, e.record.holds) for e in s.events("condition_checked")
+    checked = [(str(e.record.condition), e.record.role, e.record.holds) for e in s.events("condition_checked")
                if e.record.role in ("if", "until")]
     assert checked == [("holding(self,cup)", "if", False), ("moved(self,cup,up)", "until", True),
                        ("different(cup,knife)", "if", True)]
@@ -64,13 +65,13 @@ def test_continue_while_an_if_waited_on_its_observation_checks_the_condition_aga
                               observer=lambda name, arity: "sim" if name == "holding" else None, facts={},
                               ground=lambda value: value, describe=str, action_timeout_ns=10**9,
                               observation_timeout_ns=10**9)
-    waiting = interpreter.start(1, ctx, 1, "check(self,cup)", "human", 1)
+    waiting = interpreter.start(1, ctx, 1, pred("check", "self", "cup"), "human", 1)
     assert waiting.active.wait.condition == "holding(self,cup)" and waiting.active.stack[-1].phase == "branch"
     stopped = interpreter.cancel(2, ctx, waiting.active, waiting.next_request)
     assert stopped.active is None
     again = interpreter.resume(3, ctx, 3, waiting.active, stopped.next_request)
     asked = [e for e in again.events if isinstance(e, events.ObservationRequested)]
-    assert [(e.predicate, e.request_id) for e in asked] == [("holding(self,cup)", again.active.wait.request_id)]
+    assert [(str(e.predicate), e.request_id) for e in asked] == [("holding(self,cup)", again.active.wait.request_id)]
     assert not [e for e in again.events if isinstance(e, events.GoalFailed)]
     done = interpreter.on_observation(4, ctx, again.active, again.active.wait.request_id, False, again.next_request)
     assert [e.text for e in done.events if isinstance(e, events.Said)] == ["not held"]

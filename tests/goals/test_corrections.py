@@ -7,6 +7,7 @@ from engine import app
 from engine.settings import Settings
 from replay.check import check
 from schemas import events
+from schemas.terms import pred
 from tests.nlu.corpus import Table
 
 
@@ -75,7 +76,7 @@ def test_a_correction_of_a_grasp_puts_back_what_the_robot_took_by_mistake_first(
     table.line("No, I meant the blue one.")
     assert table.requested(mark) == [("releaseObject", ("red_block",)), ("graspObject", ("blue_block",))]
     assert table.said(mark) == ["I will put the red block down first.", "Ok."]  # the choice said, as for any grasp
-    holding = [f for f in table.engine.state["world"].facts if f.startswith("holding(self,")]
+    holding = [str(f) for f in table.engine.state["world"].facts if str(f).startswith("holding(self,")]
     assert holding == ["holding(self,blue_block)"]
     assert table.replays()
 
@@ -93,4 +94,4 @@ def test_a_correction_that_matches_nothing_puts_nothing_back():
     mark = len(table.journal.entries)
     table.line("No, I meant the green one.")
     assert table.requested(mark) == []
-    assert "holding(self,knife)" in table.engine.state["world"].facts
+    assert pred("holding", "self", "knife") in table.engine.state["world"].facts

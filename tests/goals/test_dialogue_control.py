@@ -137,7 +137,7 @@ def test_a_command_dropped_because_the_one_before_it_failed_keeps_why_and_says_n
     assert (moved.code, looked.code) == ("precondition", "cancelled")
     assert looked.reason == "not done: a command before it in the same utterance failed"
     record = table.engine.state["goals"].records[str(looked.goal_id)]
-    assert (record.goal, record.status, record.reason) == ("look(self,up)", "cancelled", looked.reason)
+    assert (str(record.goal), record.status, record.reason) == ("look(self,up)", "cancelled", looked.reason)
     assert table.replays()
 
 

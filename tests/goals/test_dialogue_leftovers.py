@@ -34,7 +34,7 @@ def test_a_placement_without_a_place_asks_where_and_the_answer_completes_it(answ
     assert [r for r in table.said(mark) if not r.startswith("I will put")] == ["Ok."]
     assert [name for name, _ in table.requested(mark)] == ["placeObject"]
     assert table.requested(mark)[0][1][0] == "cup"
-    goals = [g.goal for g in table.records(events.GoalSubmitted, mark)]
+    goals = [str(g.goal) for g in table.records(events.GoalSubmitted, mark)]
     assert len(goals) == 1 and goals[0].startswith("putObject(self,") and goals[0].split(",")[2] == relation
     assert table.replays()
 
@@ -44,7 +44,7 @@ def test_a_direction_answers_where_as_a_move_along_the_table():
     mark = len(table.journal.entries)
     table.line("To the left.")
     assert [name for name, _ in table.requested(mark)] == ["placeObject"]
-    [goal] = [g.goal for g in table.records(events.GoalSubmitted, mark)]
+    [goal] = [str(g.goal) for g in table.records(events.GoalSubmitted, mark)]
     assert goal.startswith("moveObject(self,") and goal.endswith(",left)")
     assert table.replays()
 

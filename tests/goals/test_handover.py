@@ -36,8 +36,8 @@ def test_the_robot_learns_pass_and_pick_up_as_the_seed_shows(run_session):
 def test_pass_me_the_plate_releases_only_after_the_human_touches_it(run_session):
     s = run_session(HANDOVER)
     records = [e for e in s.read.entries if not e.is_input]
-    plate = [e for e in records if "plate" in str(getattr(e.record, "args", "")) + getattr(e.record, "predicate", "")]
-    touch = next(e for e in plate if getattr(e.record, "predicate", "") == "touching(human,plate)")
+    plate = [e for e in records if "plate" in str(getattr(e.record, "args", "")) + str(getattr(e.record, "predicate", ""))]
+    touch = next(e for e in plate if str(getattr(e.record, "predicate", "")) == "touching(human,plate)")
     release = next(e for e in plate if getattr(e.record, "name", "") == "releaseObject")
     holds = next(e for e in s.read.entries if e.is_input and getattr(e.record.body, "request_id", None) == touch.record.request_id)
     assert touch.seq < holds.seq < release.seq  # asked to observe, saw it hold, and only then let go
@@ -54,7 +54,7 @@ def test_if_the_human_never_grasps_the_robot_holds_on_until_it_times_out(run_ses
     assert releases == []
     assert "holding(self,plate)" in s.state["facts"]
     timed_out = s.events("goal_failed")[-1]
-    asked = next(e for e in s.events("observation_requested") if e.record.predicate == "touching(human,plate)")
+    asked = next(e for e in s.events("observation_requested") if str(e.record.predicate) == "touching(human,plate)")
     assert timed_out.time_ns - asked.time_ns >= 30_000_000_000  # the deadline is in simulated time
 
 

@@ -16,7 +16,7 @@ def check_the_robot_took_the_second_role(s) -> None:
     robot_steps = [(e.record.name, e.record.args) for e in s.events("action_requested")]
     assert robot_steps == [("graspObject", ("spoon",))]  # the robot's own role: grasp what the human holds out
     assert "holding(self,spoon)" in s.state["facts"] and "holding(human,spoon)" not in s.state["facts"]
-    observed = [e.record.predicate for e in s.events("observation_requested") if e.record.mode == "until"]
+    observed = [str(e.record.predicate) for e in s.events("observation_requested") if e.record.mode == "until"]
     assert "touching(human,spoon)" in observed and "not(holding(human,spoon))" in observed
     assert s.replays_exactly()
 
@@ -33,7 +33,7 @@ def test_a_step_of_the_human_that_nothing_can_observe_is_assumed_and_explain_say
 
     taught = run_session(TEACH_PASS)
     s = run_session(ROLE_SWAP, knowledge=taught.log)
-    known = {e.record.step: e.record.observed for e in s.events("step_succeeded") if e.record.step.startswith("human.")}
+    known = {e.record.step.text(): e.record.observed for e in s.events("step_succeeded") if e.record.step.actor == "human"}
     assert known["human.look(up)"] is False
     assert known["human.graspObject(object_0)"] is True  # touching and holding were observed
     report = explain.explain(s.read.entries)

@@ -60,13 +60,13 @@ def _announced(table: Table, line: str) -> list[events.GoalSubmitted]:
 def test_the_role_swap_in_peoples_words_is_the_persons_announced_hand_over(line):
     table = Table.after(*HAND_OVER)
     [goal] = _announced(table, line)
-    assert goal.goal.startswith("pass(human,self,") and goal.announce == "now"
+    assert str(goal.goal).startswith("pass(human,self,") and goal.announce == "now"
 
 
 def test_here_take_it_is_the_hand_over_of_what_the_speaker_holds():
     table = Table.after(*HAND_OVER, "Point at the plate.", "@human graspObject cup")
     [goal] = _announced(table, "Here, take it.")
-    assert goal.goal == "pass(human,self,cup)" and goal.announce == "now"
+    assert str(goal.goal) == "pass(human,self,cup)" and goal.announce == "now"
     for line in ("@human moveObject cup forward", "@human releaseObject cup"):
         table.line(line)
     assert ("graspObject", ("cup",)) in table.requested()

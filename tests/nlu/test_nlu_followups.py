@@ -80,7 +80,7 @@ def _line(table: corpus.Table, text: str) -> Said:
     mark = len(table.journal.entries)
     assert table.line(text), f"the robot did not settle after {text!r}"
     positions = {o.id: o.pose[:3] for o in table.sim.world.objects()}
-    return Said(table.requested(mark), positions, [g.goal for g in table.records(events.GoalSubmitted, mark)],
+    return Said(table.requested(mark), positions, [str(g.goal) for g in table.records(events.GoalSubmitted, mark)],
                 table.records(events.FollowUpResolved, mark))
 
 

@@ -91,7 +91,7 @@ def test_an_if_step_is_done_now_when_its_condition_holds_and_checked_each_time_t
     mark = len(table.journal.entries)
     table.line("Store the knife.")
     assert table.requested(mark) == [("placeObject", ("knife", "plate")), ("pointTo", ("knife",))]
-    checked = [(e.condition, e.holds, e.how) for e in table.records(events.ConditionChecked, mark) if e.role == "if"]
+    checked = [(str(e.condition), e.holds, e.how) for e in table.records(events.ConditionChecked, mark) if e.role == "if"]
     assert checked == [("related(on,knife,plate)", True, "computed")]
     assert table.replays()
 

@@ -104,7 +104,7 @@ def test_taking_a_thing_to_a_person_is_the_learned_hand_over(line):
     mark = len(table.journal.entries)
     table.line(line)
     [goal] = table.records(events.GoalSubmitted, mark)
-    assert goal.goal.startswith("pass(self,human,")
+    assert str(goal.goal).startswith("pass(self,human,")
 
 
 def test_taking_a_thing_to_a_person_before_a_hand_over_is_learned_puts_it_next_to_them():
@@ -121,7 +121,7 @@ def test_the_role_swap_in_the_third_person_is_the_persons_announced_hand_over(li
     mark = len(table.journal.entries)
     table.line(line)
     [goal] = table.records(events.GoalSubmitted, mark)
-    assert goal.goal.startswith("pass(human,self,") and goal.announce == "now"
+    assert str(goal.goal).startswith("pass(human,self,") and goal.announce == "now"
 
 
 def test_the_places_of_the_agents_are_never_journaled():

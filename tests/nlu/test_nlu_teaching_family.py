@@ -9,6 +9,7 @@ from hypothesis import given, strategies as st
 from engine.language import correction_words, free_hand
 from schemas import events
 from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.terms import pred
 from tests.nlu.corpus import Table
 
 
@@ -188,7 +189,7 @@ CARRY = Script(name="carry", params=("?actor", "?object"), args=("?actor", "?obj
 def test_the_hand_after_goals_is_what_the_last_grasp_took_unless_let_go_since(goals, start):
     hand = start
     for name, actor, thing in goals:
-        hand = free_hand.hand_after(f"{name}({actor},{thing})", "self", {"carry": CARRY}, hand)
+        hand = free_hand.hand_after(pred(name, actor, thing), "self", {"carry": CARRY}, hand)
     expected = start
     for name, actor, thing in goals:
         if actor == "self" and name in ("graspObject", "carry"):

@@ -38,7 +38,7 @@ def rubble_log(tmp_path_factory):
 # --- scene -------------------------------------------------------------------------------
 def _held_seq(entries, fact: str) -> int:
     """A record just after the robot came to believe `fact` (the percepts of that moment in)."""
-    start = next(e.seq for e in entries if isinstance(e.record, events.FactsChanged) and fact in e.record.added)
+    start = next(e.seq for e in entries if isinstance(e.record, events.FactsChanged) and fact in map(str, e.record.added))
     return start + 2
 
 

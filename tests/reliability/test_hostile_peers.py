@@ -376,7 +376,7 @@ def test_a_forged_input_with_the_id_of_one_in_flight_does_not_take_its_place(ope
     assert journaled_utterances(log) == [("teacher", "Look up.", 1), ("teacher", "Release the knife.", 2),
                                          ("teacher", "Look down.", 3)]
     read = read_journal(log)
-    goals = [(e.record.cause, e.record.goal) for e in read.entries if isinstance(e.record, events.GoalSubmitted)]
+    goals = [(e.record.cause, str(e.record.goal)) for e in read.entries if isinstance(e.record, events.GoalSubmitted)]
     assert goals[-1] == (down.seq, "look(self,down)"), "the teacher's own utterance was not acted on"
     assert check(read.entries, read.metadata).divergence is None
 

@@ -1,5 +1,5 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
-version 3, recorded by 7654781: tests/replay/version3/; kept as they were written) read as today's
+version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -30,12 +30,14 @@ from tests.core.test_terms import terms
 cli = importlib.import_module("engine.cli.main")
 VERSION2 = Path(__file__).parent / "version2"
 VERSION3 = Path(__file__).parent / "version3"
-JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup")
+VERSION4 = Path(__file__).parent / "version4"
+JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
+            VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble")
 
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3"} and SCHEMA_VERSION == 4
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4"} and SCHEMA_VERSION == 5
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -83,7 +85,8 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
     assert set(after["seed001_goals"]["activation"]) <= set(upcast.V2_NODE_NAMES)
 
 
-@pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover"], ids=["version2", "version3"])
+@pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover"],
+                         ids=["version2", "version3", "version4"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -268,3 +271,43 @@ def test_the_version3_commands_and_relations_read_typed():
     assert {c.name for c in commands} >= {"startTaskLearning", "moveOn", "forget"}
     clarified = [e.record for e in entries if isinstance(e.record, events.TaskGoalClarified)]
     assert clarified and all(isinstance(r, Relation) for e in clarified for r in e.before + e.after + e.goal)
+
+
+# -- version 4 to 5: the goal manager's terms and steps --------------------------------------
+
+def _version4(raw: dict) -> bytes:
+    return msgspec.json.encode(raw)
+
+
+@given(term=terms, facts=st.lists(terms, max_size=3))
+def test_the_goal_managers_terms_upcast_from_their_text_forms(term, facts):
+    caster = upcast.Upcaster()
+    submitted = caster.decode_event(_version4({"kind": "goal_submitted", "cause": 1, "goal": str(term), "by": "human"}), 4)
+    assert submitted == events.GoalSubmitted(cause=1, goal=term, by="human")
+    checked = caster.decode_event(_version4({"kind": "condition_checked", "cause": 1, "goal_id": 2, "condition": str(term),
+                                             "role": "pre", "holds": True, "how": "observed"}), 4)
+    assert checked.condition == term
+    changed = caster.decode_event(_version4({"kind": "facts_changed", "cause": 1, "added": [str(f) for f in facts],
+                                             "removed": [str(term)]}), 4)
+    assert changed.added == tuple(facts) and changed.removed == (term,)
+
+
+_actors = st.from_regex(r"[a-z?][a-z0-9_]{0,8}", fullmatch=True)  # an agent id or ?actor: no dot
+_values = st.from_regex(r"[a-z?][a-z0-9_.]{0,8}", fullmatch=True)  # xy_8.200_0.000
+
+
+@given(actor=_actors, name=_names, args=st.lists(_values, max_size=4).map(tuple))
+def test_a_bound_step_upcasts_from_its_text_form(actor, name, args):
+    from schemas.scripts import Step
+
+    step = Step(actor, name, args)
+    raw = {"kind": "step_succeeded", "cause": 1, "goal_id": 2, "step": step.text(), "observed": True}
+    assert upcast.Upcaster().decode_event(_version4(raw), 4) == events.StepSucceeded(cause=1, goal_id=2, step=step,
+                                                                                     observed=True)
+
+
+def test_an_observer_that_is_no_predicate_is_left_out_as_todays_decider_leaves_it():
+    raw = {"kind": "adapter_joined", "cause": 1, "adapter": "sim", "primitives": ["look"],
+           "observers": ["touching(?x,?y)", "not a term", "visible"]}
+    joined = upcast.Upcaster().decode_event(_version4(raw), 4)
+    assert [str(o) for o in joined.observers] == ["touching(?x,?y)"]

@@ -135,7 +135,7 @@ def test_reach_is_observed_and_said_as_a_sentence_for_the_robot_and_for_the_huma
     taken = _run("tests/scenes/out_of_reach.toml", "human: I will pass you the bowl.\n@human graspObject bowl\n",
                  tmp_path / "take", taught.log)
     for s, condition in ((given_, "reachable(self,bowl)"), (taken, "reachable(human,bowl)")):
-        checked = [(e.record.how, e.record.holds) for e in s.events("condition_checked") if e.record.condition == condition]
+        checked = [(e.record.how, e.record.holds) for e in s.events("condition_checked") if str(e.record.condition) == condition]
         assert checked == [("observed", False)], condition  # not assumed: the simulation was asked
     assert given_.replies[-1] == "I cannot grasp the bowl because the bowl is out of my reach."
     assert taken.replies[-1] == "I cannot wait for you to grasp the bowl: the bowl is out of your reach."

@@ -7,6 +7,7 @@ from pathlib import Path
 from hypothesis import given
 from hypothesis import strategies as st
 
+from common.term_syntax import parse_term
 from engine import world as world_subsystem
 from schemas import inputs
 
@@ -32,7 +33,7 @@ def test_after_the_handover_the_beliefs_are_what_the_simulation_sees(run_session
                   "touching(self,plate)"):
         assert stale not in s.state["facts"]
     assert "holding(human,plate)" in s.state["facts"]
-    retractions = [e.record for e in s.events("facts_changed") if "holding(human,knife)" in e.record.removed]
+    retractions = [e.record for e in s.events("facts_changed") if "holding(human,knife)" in map(str, e.record.removed)]
     assert retractions and retractions[0].how == "observed"  # retracted by an event, as observed
     assert s.replays_exactly()
 
@@ -66,7 +67,7 @@ FACT = st.builds(lambda p, a, b: f"{p}({a},{b})", st.sampled_from(REPORTED + ("m
 @given(st.sets(FACT, max_size=8), st.sets(FACT, max_size=8), st.sets(st.sampled_from(("self", "human", "cup", "knife")), min_size=1))
 def test_a_report_leaves_believed_exactly_what_it_sees_of_what_it_speaks_for(believed, seen, things):
     seen = {f for f in seen if f.split("(", 1)[0] in REPORTED}
-    before = world_subsystem.World(facts={f: "assumed" for f in sorted(believed)})
+    before = world_subsystem.World(facts={parse_term(f): "assumed" for f in sorted(believed)})
     report = inputs.Observed(predicates=REPORTED, things=tuple(sorted(things)), facts=tuple(sorted(seen)))
     after = before
     for event in world_subsystem.belief_changes(before, report, seq=1):
@@ -76,6 +77,7 @@ def test_a_report_leaves_believed_exactly_what_it_sees_of_what_it_speaks_for(bel
         name, args = fact[:-1].split("(", 1)
         return name in REPORTED and all(a in things for a in args.split(","))
 
-    assert {f for f in after.facts if spoken_for(f)} == {f for f in seen if spoken_for(f)}
-    assert {f for f in after.facts if not spoken_for(f)} == {f for f in believed if not spoken_for(f)}
+    believed_now = {str(f) for f in after.facts}
+    assert {f for f in believed_now if spoken_for(f)} == {f for f in seen if spoken_for(f)}
+    assert {f for f in believed_now if not spoken_for(f)} == {f for f in believed if not spoken_for(f)}
     assert world_subsystem.belief_changes(after, report, seq=3) == []  # said once, not again

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from adapters.sim import World
 from adapters.tabletop import TabletopWorld
 from engine import world as beliefs
+from common.term_syntax import parse_term
 from engine.goals import hands as one_hand
 from tests.nlu import corpus
 from tests.sim import hands
@@ -173,7 +174,7 @@ def _declared(goals: list[str]) -> one_hand.SecondHold | None:
 @settings(max_examples=300, deadline=None)
 @given(st.lists(_GOAL, max_size=8))
 def test_a_second_hold_is_a_grasp_of_another_object_before_the_first_is_let_go(goals):
-    assert one_hand.second_hold(goals, "self") == _declared(goals)
+    assert one_hand.second_hold([parse_term(g) for g in goals], "self") == _declared(goals)
 
 
 @settings(max_examples=100, deadline=None)
@@ -183,4 +184,4 @@ def test_letting_go_before_each_grasp_is_never_refused(objects, let_go):
     for held in objects[:-1]:
         goals += [f"graspObject(self,{held})", "look(self,up)", f"{let_go}(self,{held}" + (",plate)" if let_go == "placeObject" else ")")]
     goals.append(f"graspObject(self,{objects[-1]})")
-    assert one_hand.second_hold(goals, "self") is None
+    assert one_hand.second_hold([parse_term(g) for g in goals], "self") is None

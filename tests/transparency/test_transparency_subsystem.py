@@ -36,7 +36,7 @@ def _said(records) -> list[str]:
 
 
 def _goals(records) -> list[str]:
-    return [r.goal for r in records if isinstance(r, events.GoalSubmitted)]
+    return [str(r.goal) for r in records if isinstance(r, events.GoalSubmitted)]
 
 
 TRANSITIONS = (
@@ -325,7 +325,7 @@ def test_the_decider_emits_one_typed_event_per_transition_then_the_learner():
     ended = [e for e in out if isinstance(e, events.TaskDemonstrationEnded)]
     assert [e.demonstrations for e in ended] == [1, 2] and ended[-1].goal and ended[-1].plan
     looks = [e for e in out if isinstance(e, events.GoalSubmitted)]
-    assert [g.goal for g in looks] == ["look(self,yellow_block)", "look(self,blue_keystone)"] * 2
+    assert [str(g.goal) for g in looks] == ["look(self,yellow_block)", "look(self,blue_keystone)"] * 2
     assert all((g.by, g.announce, g.requester, g.purpose) == ("engine", "never", tasks.NAME, "look") for g in looks)
 
     out = _show_direct(d)
@@ -341,7 +341,7 @@ def test_the_decider_emits_one_typed_event_per_transition_then_the_learner():
         "forget(yellow_block)", "also_consider(Next_To(blue_keystone,blue_block))", "only_consider(blue_block)"]
     assert [e.clarification for e in clarified] == [1, 2, 3]
     points = [g for g in out if isinstance(g, events.GoalSubmitted) and g.purpose == "point"]
-    assert points and all(g.goal.startswith("pointTo(self,xyz_") and g.requester == tasks.NAME for g in points)
+    assert points and all(str(g.goal).startswith("pointTo(self,xyz_") and g.requester == tasks.NAME for g in points)
     placed = [e for e in out if isinstance(e, events.TaskPlacementChosen)]
     assert all(isinstance(e.position, tuple) and len(e.position) == 3 for e in placed)
     assert _said(out)[-1] == "That is how you clean up."
