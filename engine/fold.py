@@ -23,6 +23,8 @@ deciders, the dialogue commands it takes, its admission rule and its state view.
     admit:     {record type: fn(value, record) -> reason | None}
                an input that means nothing in the current state (a result no goal waits on)
                is journaled and answered only by a rejection with the reason.
+    snapshot_form: optional, for a value JSON cannot hold as it is (a dict keyed by terms):
+               the type it takes in a snapshot and the functions to and from it.
 
 For an input, the record type is the type of its body; the functions receive the Input.
 A type has run folds only if every subsystem that folds it has one (`Registry` checks).
@@ -79,6 +81,15 @@ AdmitFn = Callable[[Any, inputs.Input], "str | None"]
 
 
 @dataclass(frozen=True)
+class SnapshotForm:
+    """How a subsystem's value is written in a snapshot when JSON cannot hold it as it is."""
+
+    type: type
+    write: Callable[[Any], Any]  # the value -> a value of `type`
+    read: Callable[[Any], Any]  # a value of `type` -> the value
+
+
+@dataclass(frozen=True)
 class Subsystem:
     """Everything the engine needs to know of one subsystem."""
 
@@ -93,6 +104,7 @@ class Subsystem:
     busy: Callable[[Any], bool] | None = None  # waiting on the robot's own doing
     running: Callable[[Any], bool] | None = None  # anything running at all
     state_view: Callable[[Any], dict] | None = None  # merged into `teachbus state --json`
+    snapshot_form: SnapshotForm | None = None
 
 
 _INPUT = inputs.Input
@@ -157,7 +169,7 @@ def gc_paused():
 def projection_of(sub: Subsystem) -> Subsystem:
     """A subsystem's projection alone: its value, folds and questions, no deciders, commands or admission."""
     return Subsystem(name=sub.name, initial=sub.initial, folds=sub.folds, run_folds=sub.run_folds, busy=sub.busy,
-                     running=sub.running, state_view=sub.state_view)
+                     running=sub.running, state_view=sub.state_view, snapshot_form=sub.snapshot_form)
 
 
 def record_type(record: Record) -> type:
@@ -211,12 +223,21 @@ class Registry:
 
     def snapshot(self, state: State) -> bytes:
         """The subsystems' values as deterministic JSON: a value that `restore` reads."""
-        parts = {name: getattr(state, name) for name in self._names}
+        parts = {}
+        for sub in self.subsystems:
+            value = getattr(state, sub.name)
+            parts[sub.name] = value if sub.snapshot_form is None else sub.snapshot_form.write(value)
         return msgspec.json.encode(parts, order="deterministic")
 
     def restore(self, data: bytes) -> State:
         raw = msgspec.json.decode(data, type=dict[str, msgspec.Raw])
-        parts = {sub.name: msgspec.json.decode(raw[sub.name], type=type(sub.initial())) for sub in self.subsystems}
+        parts = {}
+        for sub in self.subsystems:
+            form = sub.snapshot_form
+            if form is None:
+                parts[sub.name] = msgspec.json.decode(raw[sub.name], type=type(sub.initial()))
+            else:
+                parts[sub.name] = form.read(msgspec.json.decode(raw[sub.name], type=form.type))
         return self.state_type(**parts)
 
     def evolve(self, state: State, seq: int, time_ns: int, record: Record) -> State:

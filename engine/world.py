@@ -6,7 +6,7 @@ from __future__ import annotations
 import msgspec
 
 from common.term_syntax import try_parse_term
-from engine.fold import Subsystem
+from engine.fold import SnapshotForm, Subsystem
 from schemas import events, inputs
 from schemas.terms import Predicate, Term
 
@@ -17,11 +17,38 @@ class World(msgspec.Struct, frozen=True):
     objects: dict[str, inputs.ObjectPercept] = {}
     agents: dict[str, inputs.AgentPercept] = {}
     adapters: dict[str, inputs.Capabilities] = {}
-    facts: dict[Term, str] = {}  # believed fact (a predicate over things) -> how it came to be believed
+    # believed fact (a predicate over things) -> how it came to be believed; in no meaningful order
+    # (a snapshot writes them in `fact_order`), so whoever lists them sorts them by `fact_order`
+    facts: dict[Term, str] = {}
 
 
 def initial() -> World:
     return World()
+
+
+class Fact(msgspec.Struct, frozen=True, array_like=True):
+    """A believed fact and how it came to be believed."""
+
+    term: Term
+    how: str
+
+
+class WorldSnapshot(msgspec.Struct, frozen=True):
+    """The world as a snapshot writes it: JSON keys must be text, so the facts are pairs in text order."""
+
+    objects: dict[str, inputs.ObjectPercept] = {}
+    agents: dict[str, inputs.AgentPercept] = {}
+    adapters: dict[str, inputs.Capabilities] = {}
+    facts: tuple[Fact, ...] = ()
+
+
+def _to_snapshot(world: World) -> WorldSnapshot:
+    facts = tuple(Fact(term, world.facts[term]) for term in sorted(world.facts, key=fact_order))
+    return WorldSnapshot(world.objects, world.agents, world.adapters, facts)
+
+
+def _from_snapshot(snapshot: WorldSnapshot) -> World:
+    return World(snapshot.objects, snapshot.agents, snapshot.adapters, {f.term: f.how for f in snapshot.facts})
 
 
 def held_by(world: World, agent: str) -> tuple[str, ...]:
@@ -146,7 +173,8 @@ def _about(term: Term | None, predicates: frozenset[str], things: frozenset[str]
 
 
 DECIDERS = {inputs.Capabilities: _joined, inputs.AdapterLeft: _withdrawn, inputs.Observed: _observed}
-SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS, deciders=DECIDERS)
+SUBSYSTEM = Subsystem(name=NAME, initial=initial, folds=FOLDS, run_folds=RUN_FOLDS, deciders=DECIDERS,
+                      snapshot_form=SnapshotForm(WorldSnapshot, _to_snapshot, _from_snapshot))
 
 
 # --- queries -----------------------------------------------------------------------------

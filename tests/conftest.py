@@ -6,6 +6,8 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 settings.register_profile("ci", deadline=None, suppress_health_check=[HealthCheck.too_slow], max_examples=60)
+# `pytest --hypothesis-profile=deep` runs every property 2000 times (a search for rare failures)
+settings.register_profile("deep", parent=settings.get_profile("ci"), max_examples=2000)
 settings.load_profile("ci")
 
 

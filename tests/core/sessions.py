@@ -34,7 +34,13 @@ OBJECTS = (
     inputs.ObjectPercept("cup", "cup", "blue", (0.06, 0.06, 0.09), (0.6, 0.05, 0.045, 1, 0, 0, 0)),
 )
 
+THINGS = ("self", "human", "knife", "plate", "cup")
+FACTS = ("holding(self,knife)", "holding(human,cup)", "touching(self,plate)", "visible(knife)", "visible(cup)")
+OBSERVED = st.lists(st.sampled_from(FACTS), max_size=4, unique=True).map(
+    lambda facts: ("sim", inputs.Observed(predicates=("holding", "touching", "visible"), things=THINGS, facts=tuple(facts))))
+
 _bodies = st.one_of(
+    OBSERVED,
     st.sampled_from(UTTERANCES).map(lambda t: ("teacher", inputs.Utterance(speaker="human", text=t))),
     st.tuples(st.integers(1, 12), st.booleans()).map(lambda a: ("sim", inputs.ActionResult(request_id=a[0], ok=a[1], reason="" if a[1] else "it slipped"))),
     st.tuples(st.integers(1, 12), st.booleans()).map(lambda a: ("sim", inputs.ObservationResult(request_id=a[0], holds=a[1]))),

@@ -11,7 +11,8 @@ from engine.journal import MemoryJournal
 from engine.settings import Settings
 from replay.check import check
 from schemas import codec, events, inputs
-from tests.core.sessions import sessions
+from schemas.terms import pred
+from tests.core.sessions import OBJECTS, SIM_CAPABILITIES, THINGS, sessions
 
 SETTINGS = Settings()
 
@@ -35,6 +36,17 @@ def test_a_snapshot_at_any_point_then_the_rest_equals_folding_everything(session
     restored = registry.restore(registry.snapshot(head))
     tail = registry.fold(restored, ((e.seq, e.time_ns, e.record) for e in entries[k:]))
     assert registry.snapshot(tail) == registry.snapshot(engine.state)
+
+
+def test_a_snapshot_of_a_world_that_holds_facts_reads_back_as_that_world():
+    seen = inputs.Observed(predicates=("holding", "visible"), things=THINGS, facts=("visible(cup)", "holding(self,knife)"))
+    session = [inputs.Input(source="sim", input_id=i, body=body, time_ns=0)
+               for i, body in enumerate((SIM_CAPABILITIES, inputs.Percepts(objects=OBJECTS), seen), start=1)]
+    engine, _ = run(session)
+    registry = engine.registry
+    restored = registry.restore(registry.snapshot(engine.state))
+    assert restored.world == engine.state.world
+    assert set(restored.world.facts) == {pred("holding", "self", "knife"), pred("visible", "cup")}
 
 
 @given(sessions())
