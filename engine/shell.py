@@ -23,7 +23,6 @@ from typing import Callable, Iterable
 
 import msgspec
 
-from engine import intake, world
 from engine.core import Engine
 from engine.journal import Entry
 from schemas import codec, events, inputs, keys

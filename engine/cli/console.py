@@ -327,7 +327,6 @@ def run_lines(console: Console, typed: Iterable[str]) -> RunResult | None:
 
 # --- commands typed in the session ---------------------------------------------------------
 def actions_text(live: LiveSession) -> str:
-    from engine.goals import manager
     from engine.goals.scripts import to_text
 
     scripts = live.state.goals.scripts

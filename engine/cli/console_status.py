@@ -48,24 +48,17 @@ class LiveSession:
             return list(self.entries), self.state
 
     def learned_actions(self) -> list[str]:
-        from engine.goals import manager
-
         return sorted(self.state.goals.scripts)
 
     def objects(self) -> dict[str, inputs.ObjectPercept]:
-        from engine import world
-
         return dict(self.state.world.objects)
 
     def agents(self) -> dict[str, inputs.AgentPercept]:
-        from engine import world
-
         return dict(self.state.world.agents)
 
     def grounded(self, name: str) -> str:
         """The object a reference id ("object_1") was resolved to, or the name itself."""
         from engine import language
-        from engine.goals import manager
 
         found = language.groundings(self.state.language).get(name)
         return found or self.state.goals.groundings.get(name, name)

@@ -21,7 +21,6 @@ import argparse
 import json
 import signal
 import sys
-import threading
 from pathlib import Path
 
 ENGINE_WAIT_S = 30.0

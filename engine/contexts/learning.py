@@ -10,7 +10,7 @@ import numpy as np
 from engine.contexts.actions import ACTIONS, PrimitiveCall, recognise_action
 from engine.contexts.anova import AnovaRow, critical_f, one_way
 from engine.contexts.network import Network, Percepts, activate, initial_state
-from engine.contexts.projection import activated, context_begun, demonstration_started, end_demonstration
+from engine.contexts.projection import activated, context_begun, demonstration_started, end_demonstration  # noqa: F401 - studies and tests take it here
 from schemas.contexts import Context, Demonstration, Goal, LearningState, Segment
 
 

@@ -6,7 +6,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
-import msgspec
 import numpy as np
 import scipy.sparse as sp
 

@@ -91,7 +91,7 @@ from engine.settings import Settings
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import ContextCommandName
-from schemas.contexts import ContextTable, Selected, Sighting
+from schemas.contexts import ContextTable, Sighting
 from schemas.terms import Constant, Predicate
 
 READER_SOURCE = "rfid"

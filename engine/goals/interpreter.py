@@ -15,7 +15,7 @@ import msgspec
 
 from common.term_syntax import parse_term, try_parse_term
 from engine.goals import conditions, phrases, placing
-from engine.goals.scripts import IfElse, Node, RepeatUntil, Script, Step
+from engine.goals.scripts import IfElse, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, substitute
 from schemas.execution import Active, Frame, Wait

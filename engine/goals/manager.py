@@ -17,7 +17,7 @@ from typing import Callable, get_args
 import msgspec
 
 from common.term_syntax import parse_term, try_parse_term
-from engine import fold, intake, world
+from engine import fold, world
 from engine.fold import Subsystem
 from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context

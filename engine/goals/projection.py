@@ -13,7 +13,7 @@ import msgspec
 
 from schemas import events
 from schemas.execution import Active
-from schemas.scripts import Node, Script, Step, steps_seed_form, to_text
+from schemas.scripts import Node, Script, steps_seed_form, to_text
 
 NAME = "goals"
 ACTOR = "?actor"  # a learned action's actor: the first input, named from the start

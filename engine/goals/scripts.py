@@ -24,10 +24,6 @@ learning met them (the seed's Learning State). Conditions: `pre`, `overall`; `ef
 
 from __future__ import annotations
 
-from typing import Union
-
-import msgspec
-
 from common.term_syntax import TermSyntaxError, parse_term
 from schemas.terms import Predicate
 from schemas.scripts import IfElse, Node, RepeatUntil, Script, Step, node_text, steps_seed_form, to_text  # noqa: F401 - the text form's printer

@@ -36,7 +36,7 @@ from engine.nlu import grounding as grounding_
 from engine.nlu import positions, quantities
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
-from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
+from schemas.references import Agent, Entity, Pending, Percept, ReferenceState
 
 SPATIAL = ("left", "right", "middle", "alone")
 QUANTITY = ("every", "anyOf")  # "every cup", "both cups": each of them (count_N: that many; anyOf: any that many)

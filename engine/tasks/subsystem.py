@@ -45,7 +45,6 @@ import functools
 import math
 from typing import Callable, get_args
 
-from common.term_syntax import try_parse_term
 from engine import fold, language, world
 from engine.goals import descriptions
 from engine.settings import Settings

@@ -6,7 +6,7 @@ import math
 from typing import Iterable, Mapping
 
 import msgspec
-from schemas.tasks import Belief, Beliefs, describe
+from schemas.tasks import Belief, Beliefs, describe  # noqa: F401 - the studies take describe here
 
 Position = tuple[float, float, float]
 

@@ -7,8 +7,6 @@ are the relations that changed, i.e. those true after the move that were not tru
 
 from __future__ import annotations
 
-import msgspec
-
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import relations
 from schemas.tasks import MoveObserved

@@ -15,7 +15,7 @@ from engine.goals import interpreter
 from engine.settings import Settings
 from replay.check import check
 from replay.reader import read_journal
-from schemas import events, inputs
+from schemas import events
 from tests.contexts.rubble_engine import asked_after_learning
 from tests.contexts.test_rubble_session import _read_out
 
