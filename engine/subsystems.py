@@ -42,7 +42,7 @@ def projections() -> list[fold.Subsystem]:
     from engine.goals import placing
     from engine.goals import projection as goals
     from engine.language import projection as language
-    from engine.tasks import projection as tasks
+    from engine.tasks import view as tasks
 
     goals_projection = fold.Subsystem(name=goals.NAME, initial=goals.initial, folds=goals.FOLDS, busy=goals.busy,
                                       running=goals.running, state_view=goals.state_view)

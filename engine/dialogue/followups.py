@@ -227,8 +227,3 @@ def _directions() -> tuple[str, ...]:
 
 def _command(speaker: str, name: str, args: tuple[Term, ...], direction: str) -> Predicate:
     return Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(name, args + (Constant(direction),))))
-
-
-def folded(language, seq: int, time_ns: int, event: events.FollowUpResolved):
-    """The language projection keeps the last follow-up's command (what 'state' shows)."""
-    return msgspec.structs.replace(language, follow_up=event.command)

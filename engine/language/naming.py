@@ -10,9 +10,8 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
-import msgspec
-
 from engine import world
+from engine.language.projection import Naming
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -35,31 +34,6 @@ _KIND = re.compile(r"^(?:an? |the )?(?P<word>[a-z][a-z-]*) (?:is|means) (?:an? )
 _NOT_NAMES = frozenset({"where", "what", "which", "who", "whose", "how", "why", "when", "there", "here", "it", "this",
                         "that", "he", "she", "they", "mine", "yours", "so", "now", "then"})
 _YES = frozenset({"yes", "yes please", "yeah", "yep", "sure", "ok", "okay", "do that", "yes do"})
-
-
-class Naming(msgspec.Struct, frozen=True):
-    """What the person named and taught: name -> entity, the name asked about, word -> kind."""
-
-    names: tuple[tuple[str, str], ...] = ()  # (name, entity), sorted by name
-    asked: tuple[str, ...] = ()  # (name, entity) whose move the robot asked about ("" none)
-    words: tuple[tuple[str, str, str], ...] = ()  # (word, kind, of), sorted by word
-
-
-def named(naming: Naming, event: events.ThingNamed) -> Naming:
-    if not event.confirmed:
-        return msgspec.structs.replace(naming, asked=(event.name, event.entity))
-    names = dict(naming.names) | {event.name: event.entity}
-    return msgspec.structs.replace(naming, names=tuple(sorted(names.items())), asked=())
-
-
-def taught(naming: Naming, event: events.WordTaught) -> Naming:
-    words = {w: (k, o) for w, k, o in naming.words} | {event.word: (event.word_kind, event.of)}
-    return msgspec.structs.replace(naming, words=tuple((w, k, o) for w, (k, o) in sorted(words.items())))
-
-
-def heard_another(naming: Naming) -> Naming:
-    """Any utterance after the question about a name answers it or leaves it (the name stays)."""
-    return msgspec.structs.replace(naming, asked=()) if naming.asked else naming
 
 
 # ---- using the names ------------------------------------------------------------------------------

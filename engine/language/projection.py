@@ -1,18 +1,44 @@
 """The language projection: the discourse memory (references and what grounds them), the last
-command a correction re-targets, the words judged and the last follow-up; and its folds."""
+command a correction re-targets, the words judged, the last follow-up and the names and word
+kinds the person taught; and its folds. It imports `schemas` and the kernel's `engine.fold` only
+(tests/core/test_layering.py): what recognises a naming or a follow-up is the decider's
+(engine/language/naming.py, engine/dialogue/followups.py)."""
 
 from __future__ import annotations
 
 import msgspec
 
 from engine import fold
-from engine.dialogue import followups
-from engine.language import naming
 from schemas import events
 from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 NAME = "language"
+
+
+class Naming(msgspec.Struct, frozen=True):
+    """What the person named and taught: name -> entity, the name asked about, word -> kind."""
+
+    names: tuple[tuple[str, str], ...] = ()  # (name, entity), sorted by name
+    asked: tuple[str, ...] = ()  # (name, entity) whose move the robot asked about ("" none)
+    words: tuple[tuple[str, str, str], ...] = ()  # (word, kind, of), sorted by word
+
+
+def named(naming: Naming, event: events.ThingNamed) -> Naming:
+    if not event.confirmed:
+        return msgspec.structs.replace(naming, asked=(event.name, event.entity))
+    names = dict(naming.names) | {event.name: event.entity}
+    return msgspec.structs.replace(naming, names=tuple(sorted(names.items())), asked=())
+
+
+def taught(naming: Naming, event: events.WordTaught) -> Naming:
+    words = {w: (k, o) for w, k, o in naming.words} | {event.word: (event.word_kind, event.of)}
+    return msgspec.structs.replace(naming, words=tuple((w, k, o) for w, (k, o) in sorted(words.items())))
+
+
+def heard_another(naming: Naming) -> Naming:
+    """Any utterance after the question about a name answers it or leaves it (the name stays)."""
+    return msgspec.structs.replace(naming, asked=()) if naming.asked else naming
 
 
 class Language(msgspec.Struct, frozen=True):
@@ -21,7 +47,7 @@ class Language(msgspec.Struct, frozen=True):
     judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
     follow_up: Term | None = None  # the command the last follow-up stood for (engine/dialogue/followups.py)
     clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
-    naming: naming.Naming = naming.Naming()  # the names and word kinds the person taught (engine/language/naming.py)
+    naming: Naming = Naming()  # the names and word kinds the person taught (engine/language/naming.py)
 
 
 def initial() -> Language:
@@ -48,11 +74,16 @@ def _grounded(language: Language, seq: int, time_ns: int, event: events.Referenc
 
 def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceParsed) -> Language:
     """An instruction's parse (the last command of a sequence) is what a later correction re-targets."""
-    language = msgspec.structs.replace(language, naming=naming.heard_another(language.naming))
+    language = msgspec.structs.replace(language, naming=heard_another(language.naming))
     last = event.semantics[-1] if event.semantics else None
     if not event.ok or not isinstance(last, Predicate) or last.name != "INSTRUCT":
         return language
     return msgspec.structs.replace(language, last_command=str(last))
+
+
+def _followed_up(language: Language, seq: int, time_ns: int, event: events.FollowUpResolved) -> Language:
+    """The last follow-up's command (engine/dialogue/followups.py), what 'state' shows."""
+    return msgspec.structs.replace(language, follow_up=event.command)
 
 
 def _judged(language: Language, seq: int, time_ns: int, event: events.WordJudged) -> Language:
@@ -70,16 +101,16 @@ def _task_refused(language: Language, seq: int, time_ns: int, event: events.Task
 
 
 def _named(language: Language, seq: int, time_ns: int, event: events.ThingNamed) -> Language:
-    return msgspec.structs.replace(language, naming=naming.named(language.naming, event))
+    return msgspec.structs.replace(language, naming=named(language.naming, event))
 
 
 def _taught(language: Language, seq: int, time_ns: int, event: events.WordTaught) -> Language:
-    return msgspec.structs.replace(language, naming=naming.taught(language.naming, event))
+    return msgspec.structs.replace(language, naming=taught(language.naming, event))
 
 
 JUDGED_KEPT = 8
 FOLDS = {events.ReferencesResolved: _resolved, events.ReferenceGrounded: _grounded, events.UtteranceParsed: _parsed,
-         events.FollowUpResolved: followups.folded, events.WordJudged: _judged, events.TaskGoalClarified: _clarified,
+         events.FollowUpResolved: _followed_up, events.WordJudged: _judged, events.TaskGoalClarified: _clarified,
          events.TaskCommandRefused: _task_refused, events.ThingNamed: _named, events.WordTaught: _taught}
 
 

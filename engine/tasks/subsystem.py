@@ -48,7 +48,8 @@ from typing import Callable, get_args
 from engine import fold, language, world
 from engine.goals import descriptions
 from engine.settings import Settings
-from engine.tasks.projection import NAME, PROJECTION, Tasks
+from engine.tasks.projection import NAME, Tasks
+from engine.tasks.view import PROJECTION
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError

@@ -29,6 +29,10 @@ These hold for imports at any level, inside functions too.
   `p.x` when there is one, else `p`; a module importing its own parent package is no cycle
   (Python initialises parents first, whatever the module imports).
 
+- Each subsystem's projection module (`engine/<subsystem>/projection.py`: its value type and
+  folds) imports `schemas` and the kernel's `engine.fold` only, at any level, and `engine.fold`
+  imports `schemas` only: a projection needs no decider, no parser and no data file.
+
 - The robot's words become a `said` event in one module only, `engine.wording.said`: no other
   module builds `events.Said`.
 
@@ -208,6 +212,18 @@ def test_no_cycle_among_the_engines_packages():
     cycles = sorted(_cycle_edges(edges))
     assert not cycles, "imports that close a cycle among the engine's packages:\n" + "\n".join(
         f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in cycles)
+
+
+PROJECTIONS = sorted(m for m in MODULES if m.startswith("engine.") and m.endswith(".projection"))
+
+
+def test_each_projection_imports_schemas_and_the_fold_only():
+    assert {"engine.goals.projection", "engine.language.projection", "engine.tasks.projection",
+            "engine.contexts.projection"} <= set(PROJECTIONS)
+    beyond = [f"{MODULES[m].relative_to(ROOT)}:{line} imports {t}" for m in PROJECTIONS + ["engine.fold"]
+              for t, (line, _) in sorted(GRAPH[m].items())
+              if not (t == "schemas" or t.startswith("schemas.") or (t == "engine.fold" and m != "engine.fold"))]
+    assert not beyond, "\n".join(beyond)
 
 
 def test_the_wording_is_a_leaf():

@@ -3,7 +3,7 @@ replayed, used in later commands, a name in use asked about before it moves."""
 
 from hypothesis import given, settings, strategies as st
 
-from engine.language import naming
+from engine.language import projection
 from schemas import events
 from tests.nlu.corpus import Table
 
@@ -50,9 +50,9 @@ _NAMES = st.text(alphabet="abcdefghijklmnopqrstuvwxyz", min_size=3, max_size=10)
 @settings(max_examples=50, deadline=None)
 @given(st.lists(st.tuples(_NAMES, st.sampled_from(["red_block", "blue_block", "cup"])), max_size=8))
 def test_the_fold_keeps_the_last_confirmed_entity_of_each_name(pairs):
-    value = naming.Naming()
+    value = projection.Naming()
     for name, entity in pairs:
-        value = naming.named(value, events.ThingNamed(cause=1, name=name, entity=entity))
+        value = projection.named(value, events.ThingNamed(cause=1, name=name, entity=entity))
     assert dict(value.names) == dict(pairs)
     assert [n for n, _ in value.names] == sorted(dict(pairs))
 

@@ -21,7 +21,7 @@ from engine import app, subsystems, world
 from engine.cli.session import run_local
 from engine.settings import Settings
 from engine.transparency import distance, learning, relations
-from engine.tasks import projection as task_view
+from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from replay.check import check
@@ -191,7 +191,7 @@ def test_a_session_on_another_layout_does_what_a_person_expects(session, session
     state = app.fold_entries(read.entries)
     spec = task_world.load_task(session["task"])
     (name,) = [t.name for t in state[tasks.NAME].learning.tasks]
-    learned = task_view.learned_goal(state[tasks.NAME], name)
+    learned = tasks_view.learned_goal(state[tasks.NAME], name)
     if expect.get("expert_goal_holds"):
         table = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
         assert [r for r in spec.expert_goal() if not relations.holds(MODELS, r, table)] == []

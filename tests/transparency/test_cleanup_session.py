@@ -21,7 +21,7 @@ from engine import app, world
 from engine.cli.session import run_local
 from engine.settings import Settings
 from engine.transparency import distance, relations
-from engine.tasks import projection as task_view
+from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from replay.check import check
@@ -78,9 +78,9 @@ def _assert_session(outcome, read) -> None:
     for r in spec.expert_goal():
         assert relations.holds(models, r, positions), (r, positions)
     # The learned goal is the expert's (after normalising Next_To's symmetry).
-    learned = task_view.learned_goal(state[tasks.NAME], "clean_up")
+    learned = tasks_view.learned_goal(state[tasks.NAME], "clean_up")
     assert distance.goal_distance(spec.expert_goal(), learned) == 0, learned
-    view = task_view.state_view(state[tasks.NAME])["tasks"]
+    view = tasks_view.state_view(state[tasks.NAME])["tasks"]
     assert view["mode"] == "idle" and len(view["tasks"]["clean_up"]["demonstrations"]) == 2
 
     result = check(entries, read.metadata)
@@ -160,7 +160,7 @@ def test_door_session_tabletop(tmp_path, tasks_registered):
     read = read_journal(outcome.log)
     state = app.fold_entries(read.entries)
     spec = task_world.load_task("door")
-    learned = set(distance.normalised(task_view.learned_goal(state[tasks.NAME], "build_a_door")))
+    learned = set(distance.normalised(tasks_view.learned_goal(state[tasks.NAME], "build_a_door")))
     assert distance.normalised(spec.expert_goal()) <= learned  # one demonstration: over-specific
     positions = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
     models = relations.load_models()

@@ -10,6 +10,7 @@ from engine import fold
 from engine.settings import Settings
 from engine.transparency import learning
 from engine.tasks import projection as task_view
+from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
 from schemas import events, inputs
@@ -112,7 +113,7 @@ def test_transparent_dialogue(tasks_registered):
     reg = s.engine.registry
     restored = reg.restore(reg.snapshot(s.engine.state))
     assert restored[tasks.NAME] == s.value
-    view = task_view.state_view(s.value)["tasks"]
+    view = tasks_view.state_view(s.value)["tasks"]
     assert len(view["tasks"]["clean_up"]["clarifications"]) == 3
 
 
@@ -412,7 +413,7 @@ def test_the_subsystem_is_declared():
     sub = tasks.subsystem(Settings())
     assert sub.name == tasks.NAME and sub.commands == tasks.COMMAND_NAMES
     assert set(sub.folds) == {events.TaskLearnerUpdated} and set(sub.deciders) == {events.CommandUnderstood}
-    assert sub.initial() == task_view.Tasks() and sub.state_view is task_view.state_view
+    assert sub.initial() == task_view.Tasks() and sub.state_view is tasks_view.state_view
     assert [f.name for f in msgspec.structs.fields(task_view.Tasks)] == ["learning", "pointed"]
 
 
