@@ -33,6 +33,14 @@ These hold for imports at any level, inside functions too.
   folds) imports `schemas` and the kernel's `engine.fold` only, at any level, and `engine.fold`
   imports `schemas` only: a projection needs no decider, no parser and no data file.
 
+- Studies and benches sit outside the subsystems (26.7): the seeds' study harnesses and their
+  simulated worlds in `studies/`, bench code under `tests/bench`; no module of the product
+  (`schemas`, `common`, `engine`, `adapters`, `replay`, `studies`) imports `tests`, and none is
+  named for a bench or an experiment but the command that runs the studies
+  (`engine/cli/experiments.py`). `schemas/` holds types and codecs only: it imports msgspec and
+  the standard library, nothing else (geometry is `common/placing_geometry.py`, the term parser
+  `common/term_syntax.py`).
+
 - The robot's words become a `said` event in one module only, `engine.wording.said`: no other
   module builds `events.Said`.
 
@@ -71,13 +79,13 @@ def layer(module: str) -> str:
     return module.split(".")[0]
 
 
+def _module_of(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
 def _modules() -> dict[str, Path]:
-    out = {}
-    for package in PACKAGES:
-        for path in sorted((ROOT / package).rglob("*.py")):
-            parts = path.relative_to(ROOT).with_suffix("").parts
-            out[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path
-    return out
+    return {_module_of(path): path for package in PACKAGES for path in sorted((ROOT / package).rglob("*.py"))}
 
 
 MODULES = _modules()
@@ -249,6 +257,39 @@ def test_the_walk_sees_imports():
 
 
 SAID_BUILDER = "engine.wording.said"
+
+
+def external_imports(path: Path) -> dict[str, int]:
+    """The top-level names of everything `path` imports, at any level: package -> first line."""
+    found: dict[str, int] = {}
+    for node in ast.walk(ast.parse(path.read_text(), str(path))):
+        if isinstance(node, ast.Import):
+            names = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            names = [node.module or ""]
+        else:
+            continue
+        for name in names:
+            found.setdefault(name.split(".")[0], node.lineno)
+    return found
+
+
+def test_schemas_hold_types_and_codecs_only():
+    allowed = set(sys.stdlib_module_names) | {"msgspec", "schemas"}
+    beyond = [f"{path.relative_to(ROOT)}:{line} imports {name}" for path in sorted((ROOT / "schemas").rglob("*.py"))
+              for name, line in sorted(external_imports(path).items()) if name not in allowed]
+    assert not beyond, "\n".join(beyond)
+
+
+def test_studies_and_benches_sit_outside_the_subsystems():
+    product = list(MODULES.values())
+    into_tests = [f"{path.relative_to(ROOT)}:{line}" for path in product
+                  for name, line in external_imports(path).items() if name == "tests"]
+    assert not into_tests, "product code imports the tests:\n" + "\n".join(into_tests)
+    named = [str(path.relative_to(ROOT)) for path in product if path.parts[len(ROOT.parts)] != "studies"
+             and ("bench" in path.stem or "experiment" in path.stem) and layer(_module_of(path)) != "commands"]
+    assert not named, "a bench or a study outside tests/bench and studies/:\n" + "\n".join(named)
+    assert any(m.startswith("studies.") for m in MODULES) and (ROOT / "tests" / "bench" / "run.py").is_file()
 
 
 def _builds_said(module: str) -> list[int]:
