@@ -62,12 +62,9 @@ class State(msgspec.Struct, frozen=True, kw_only=True, gc=False):
 
     def __getitem__(self, name: str) -> Any:
         """A subsystem's value by its name (`state["world"]` is `state.world`), for code that takes a
-        subsystem by name; the engine's own code reads the typed fields."""
+        subsystem by name (the tests'); the engine's own code reads the typed fields
+        (tests/core/test_typed_state.py)."""
         return getattr(self, name)
-
-    def get(self, name: str, default: Any = None) -> Any:
-        """A subsystem's value by its name, or `default` in a registry without that subsystem."""
-        return getattr(self, name, default)
 
 
 FoldFn = Callable[[Any, int, int, Record], Any]

@@ -18,13 +18,13 @@ import dataclasses
 from engine.fold import Subsystem
 from engine.settings import Settings
 from engine.language.acts import (CLARIFICATIONS, DIRECTION, LEARNING_GOALS, NO, PLACE_ANSWER, PLACEMENT, SUGGESTION,
-                                  TASKS, UNDO_CLARIFICATION, UNDO_STEP, YES)
+                                  UNDO_CLARIFICATION, UNDO_STEP, YES)
 from engine.language.projection import (FOLDS, JUDGED_KEPT, NAME, PROJECTION, Language, descriptions, groundings,
                                         initial, state_view)
 from schemas import events, inputs
 
 __all__ = ["CLARIFICATIONS", "DIRECTION", "FOLDS", "JUDGED_KEPT", "LEARNING_GOALS", "NAME", "NO", "PLACEMENT",
-           "PLACE_ANSWER", "SUGGESTION", "TASKS", "UNDO_CLARIFICATION", "UNDO_STEP", "YES", "Language",
+           "PLACE_ANSWER", "SUGGESTION", "UNDO_CLARIFICATION", "UNDO_STEP", "YES", "Language",
            "descriptions", "groundings", "initial", "state_view", "subsystem"]
 
 

@@ -20,7 +20,6 @@ PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate.";
 UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught
 UNDO_CLARIFICATION = "undoClarification"  # the task learner's, that takes back the last clarification
 CLARIFICATIONS = ("forget", "onlyConsider", "alsoConsider")  # the task learner's commands about a move shown
-TASKS = "tasks"  # the task-learning subsystem's state (engine/tasks/subsystem.py, which imports this module)
 
 
 def instructed(semantics: Term | None) -> Term | None:

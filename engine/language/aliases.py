@@ -123,9 +123,9 @@ def taught(state, semantics: Term, text: str) -> Taught | None:
     name = name_of(said)
     renamed = _renamed(semantics, path, name)
     if kind == END:
-        open_ = [ls.name for ls in getattr(state.get("goals"), "learning", ())]
+        open_ = [ls.name for ls in state.goals.learning]
         return Taught(renamed) if name in open_ and action.name not in open_[-1:] else None
-    scripts = getattr(state.get("goals"), "scripts", {})
+    scripts = state.goals.scripts
     if name in scripts:
         return Taught(renamed)  # taught again by its own name
     if _is_known(state, action.name, scripts):
@@ -152,7 +152,7 @@ def pointed(state, semantics: Term, text: str) -> Term:
     if found is None or found[2]:
         return semantics  # teaching: `taught`
     path, action, _ = found
-    scripts = getattr(state.get("goals"), "scripts", {})
+    scripts = state.goals.scripts
     said = said_verb(words_of(text), action.name)
     if said is not None and name_of(said) in scripts:
         name = name_of(said)

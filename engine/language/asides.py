@@ -72,7 +72,7 @@ def is_command(parsed) -> bool:
 
 def command_said_before(state, utterance: int) -> bool:
     """Whether a goal was asked for earlier in the same utterance (`utterance`: its input's seq)."""
-    records = getattr(state.get("goals"), "records", {})
+    records = state.goals.records
     return any(r.utterance == utterance for r in records.values())
 
 

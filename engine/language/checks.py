@@ -18,7 +18,7 @@ class Checks:
 
     def _unseen(self, refs: ReferenceState, resolution) -> tuple[str, ...] | None:
         """The description of a hypothesised object nothing in sight fits, for a robot's action or a question."""
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         if not w.objects or not resolution.hypothesised or not acts.acts_or_asks(resolution.semantics, self.commands):
             return None
         if not self._known_or_asked(resolution.semantics):
@@ -39,10 +39,10 @@ class Checks:
             content = content.args[0]
         if not isinstance(content, Predicate) or content.name in acts.LEARNING_GOALS or content.name in self.commands:
             return True
-        scripts = getattr(self.state.get("goals"), "scripts", {})
+        scripts = self.state.goals.scripts
         if content.name == placing.PUT:  # the engine's own action (engine/goals/placing.py)
             return True
-        return content.name in scripts or world.primitive(self.state[world.NAME], content.name) is not None
+        return content.name in scripts or world.primitive(self.state.world, content.name) is not None
 
     def _told_as_a_whole(self, refs: ReferenceState, semantics: Term) -> bool:
         """A statement taken before its references are resolved: a kind defined ("a mug is a white
@@ -50,7 +50,7 @@ class Checks:
         ("I counted two blocks": checked against all it sees, not one block)."""
         reported = perception.report(semantics, self.speaker)
         if reported is not None:
-            told = perception.checked(self.seq, self.speaker, *reported, self.state[world.NAME].objects)
+            told = perception.checked(self.seq, self.speaker, *reported, self.state.world.objects)
         else:
             told = descriptions.generic(self.seq, self.speaker, semantics, self.heard.text, self.heard.ignored)
         if told is None:
@@ -65,19 +65,19 @@ class Checks:
         owner = ownership.possessor(self.heard.text, self.speaker, self.settings.robot)
         if pending is None or owner is None:
             return refs, resolution
-        owned = ownership.owned_candidate(self.state["dialogue"], tuple(pending.candidates), owner)
+        owned = ownership.owned_candidate(self.state.dialogue, tuple(pending.candidates), owner)
         return (refs, resolution) if owned is None else self.nlu.settle(refs, owned)
 
     def _robot_does(self, name: str) -> bool:
         """Whether an action is the robot's own: learned, a primitive of the world, or placing."""
-        scripts = getattr(self.state.get("goals"), "scripts", {})
-        return name == placing.PUT or name in scripts or world.primitive(self.state[world.NAME], name) is not None
+        scripts = self.state.goals.scripts
+        return name == placing.PUT or name in scripts or world.primitive(self.state.world, name) is not None
 
     def _ruled(self, refs: ReferenceState, semantics: Term) -> bool:
         """A prohibition kept, a permission that lifts one, or a request a kept rule forbids (said
         why, nothing done): True when the command was taken here. A permission that lifts no rule
         is a request ("you can grab the cup now")."""
-        memory = self.state["dialogue"]
+        memory = self.state.dialogue
         entity, describe = self._entity(refs), self._describer(refs)
         core = rules.rule_core(semantics)
         if core is not None and core.name == rules.PROHIBIT:
@@ -109,7 +109,7 @@ class Checks:
         return generate.ended(f"No, {resolution.reason}")
 
     def _unseen_reply(self, semantics: Term, description: tuple[str, ...]) -> str:
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         similar = _similar(w, description)
         if isinstance(semantics, Predicate) and semantics.name == "QUESTION":
             return generate.not_seen(description, similar)
@@ -124,7 +124,7 @@ class Checks:
             return None
         if content.name == placing.PUT and content.arity == 2:  # "Put the cup.": where?
             return Pending(semantics, self.speaker, "P9", (acts.PLACEMENT,), ()), self._where_question(refs, content)
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         params = known.action_params(self.state, content.name) or ()
         if len(params) <= content.arity:
             return None

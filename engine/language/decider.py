@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, projection, sentences)
+                             lessons, motion, naming, pictures, places, sentences)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -57,8 +57,8 @@ def decider(commands: frozenset[str], settings: Settings):
     def _parses(state, speaker: str, text: str) -> bool:
         from engine import nlu
 
-        naming_state = state[projection.NAME].naming
-        spelled = naming.spelled_out(naming_state, state[world.NAME], text)
+        naming_state = state.language.naming
+        spelled = naming.spelled_out(naming_state, state.world, text)
         return nlu.parse(spelled, speaker, settings.robot_name, _agent_names(state, settings.robot)).ok
 
     def decide_left(state, seq: int, time_ns: int, event: events.SentencesLeft) -> list:
@@ -76,16 +76,16 @@ def decider(commands: frozenset[str], settings: Settings):
 
         robot_name = settings.robot_name
         agents = _agent_names(state, settings.robot)
-        naming_state = state[projection.NAME].naming
+        naming_state = state.language.naming
         together = sentences.as_one(
-            lambda s: nlu.parse(naming.spelled_out(naming_state, state[world.NAME], s), speaker, robot_name, agents),
+            lambda s: nlu.parse(naming.spelled_out(naming_state, state.world, s), speaker, robot_name, agents),
             said, lambda name: known.action_params(state, name) is not None)
         if together is not None:
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
         first = sentences.presented(said[0]) or said[0]  # "There is a cup on the left.": looked for first
         out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
         if asides.states(out) and asides.is_command(nlu.parse(
-                naming.spelled_out(naming_state, state[world.NAME], said[1]), speaker, robot_name, agents)):
+                naming.spelled_out(naming_state, state.world, said[1]), speaker, robot_name, agents)):
             out = asides.judged_here(state, settings, seq, time_ns, out)  # "The cup is blue. Grab it.": one reply
         return out + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])]
 
@@ -101,14 +101,14 @@ def decider(commands: frozenset[str], settings: Settings):
                                                                       commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
-        language = state[projection.NAME]
+        language = state.language
         named = None if parsed is not None else naming.decide(nlu, language, state, seq, body.speaker, body.text,
                                                               lambda: _with_percepts(nlu, language.refs, state, settings.robot), _knows,
                                                               robot_name)
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         if parsed is None:
-            parsed = nlu.parse(naming.spelled_out(language.naming, state[world.NAME], body.text), body.speaker,
+            parsed = nlu.parse(naming.spelled_out(language.naming, state.world, body.text), body.speaker,
                                robot_name, agents)
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             # "No, the other way.": the last move turned round

@@ -99,9 +99,9 @@ def _held_when_it_starts(state, robot: str, scripts: dict, entity, by: str) -> t
     the new one (the goal manager's rule), so it does nothing to the hand."""
     from engine.goals import interpreter
 
-    goals = state.get("goals")
+    goals = state.goals
     now = held(state.world, robot)
-    active, queued = getattr(goals, "active", None), tuple(getattr(goals, "queued", ()))
+    active, queued = goals.active, tuple(goals.queued)
     if active is not None and interpreter.asked_about(active) and not queued and active.by == by:
         active = None
     waiting = ([active.goal_id] if active is not None else []) + list(queued)
@@ -121,8 +121,7 @@ def put_down_first(state, robot: str, out: list, mark: int, entity, describe, sa
     before it): the sentence that says so, and the engine's goal to put that down, queued just
     before it. `entity(value)`: the object id a goal's value stands for; `describe(oid)`: its
     name; `said(text)`: the event that says it."""
-    goals = state.get("goals")
-    scripts = getattr(goals, "scripts", {})
+    scripts = state.goals.scripts
     stopped = any(isinstance(e, events.CommandUnderstood) and e.command.name == STOP for e in out[:mark])
     holding: tuple[str, ...] | None = held(state.world, robot) if stopped else None
     for i in range(mark, len(out)):

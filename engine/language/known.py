@@ -5,22 +5,24 @@ from __future__ import annotations
 
 from engine import world
 from engine.goals import placing
-from engine.language import acts
 from schemas.directions import split_degree
 from schemas.tasks import EXECUTING, IDLE
 
 
 def task_execution(state):
     """The task being shown by the task-learning subsystem (engine/transparency), or None."""
-    learning = getattr(state.get(acts.TASKS), "learning", None)
-    if getattr(learning, "mode", IDLE) != EXECUTING:
-        return None
-    return getattr(learning, "execution", None)
+    learning = state.tasks.learning
+    return learning.execution if learning.mode == EXECUTING else None
+
+
+def teaching_a_task(state) -> bool:
+    """Whether the task-learning subsystem is being taught or shows a task."""
+    return state.tasks.learning.mode != IDLE
 
 
 def action_params(state, name: str) -> tuple[str, ...] | None:
     """The parameters of a known action, the actor first; None for one the robot does not know."""
-    script = getattr(state.get("goals"), "scripts", {}).get(name)
+    script = state.goals.scripts.get(name)
     if script is not None:
         return tuple(script.params)
     found = world.primitive(state.world, name)

@@ -270,7 +270,7 @@ def _ground(term: Term, entity) -> Term:
 
 def _holds_now(turn: Turn, grounded: Term) -> bool | None:
     """Whether a grounded condition holds in the world as the robot sees it; None if it cannot tell."""
-    w: world.World = turn.state[world.NAME]
+    w: world.World = turn.state.world
     robot = turn.settings.robot
     if conditions.form(grounded) == "holding":
         negated = grounded != _strip_not(grounded)
@@ -400,7 +400,7 @@ def _following(turn: Turn, match: re.Match) -> None:
 
 def _interrupt(turn: Turn, match: re.Match) -> None:
     what = match["what"].strip()
-    goals = turn.state["goals"]
+    goals = turn.state.goals
     if goals.active is not None:
         turn.out.append(events.CommandUnderstood(cause=turn.seq, act="INSTRUCT", speaker=turn.speaker,
                                                  command=Constant("stopActing")))
@@ -410,14 +410,14 @@ def _interrupt(turn: Turn, match: re.Match) -> None:
 
 # --- helpers ------------------------------------------------------------------------------------
 def _lesson(turn: Turn):
-    learning_states = getattr(turn.state.get("goals"), "learning", ())
+    learning_states = turn.state.goals.learning
     return learning_states[-1] if learning_states else None
 
 
 def _refs(turn: Turn) -> ReferenceState:
     from engine.language.decider import _with_percepts  # the percepts, brought up to date as for any utterance
 
-    return _with_percepts(turn.nlu, turn.state["language"].refs, turn.state, turn.settings.robot)
+    return _with_percepts(turn.nlu, turn.state.language.refs, turn.state, turn.settings.robot)
 
 
 def _agent_names(state, robot: str) -> tuple[tuple[str, str], ...]:

@@ -10,7 +10,6 @@ import re
 from common.term_syntax import try_parse_term
 from engine.language import acts, known
 from engine.wording import generate, lesson_words
-from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term
 
 END_LESSON = "endLesson"  # the lexicon's "that's all", "that's how you do it", "and that's it"
@@ -55,7 +54,7 @@ _CLOSING = re.compile(_OPENERS + r"(?:" + "|".join([
 def closes_in_words(state, words: list[str]) -> bool:
     """Whether the words end a lesson as people end one; never while the task learner is taught
     or shows a task (its "done" is its own)."""
-    if _task_taught(state):
+    if known.teaching_a_task(state):
         return False
     return _CLOSING.fullmatch(" ".join(w for w in words if w not in (",", "!", "."))) is not None
 
@@ -84,7 +83,7 @@ def closes(state, semantics: Term) -> bool:
     name = acts.core_name(semantics)
     if name == END_LESSON:
         return True
-    return name == MOVE_ON and _action_lesson_open(state) and not _task_taught(state)
+    return name == MOVE_ON and _action_lesson_open(state) and not known.teaching_a_task(state)
 
 
 def closing(state, semantics: Predicate) -> Term | None:
@@ -94,7 +93,7 @@ def closing(state, semantics: Predicate) -> Term | None:
     action it would have replaced stays as it was)."""
     if not _action_lesson_open(state):
         return None
-    goals = state["goals"]
+    goals = state.goals
     top = goals.learning[-1]
     if not top.steps and goals.active is None and not goals.queued:
         return Predicate("INSTRUCT", semantics.args[:2] + (Constant(CANCEL),))
@@ -108,7 +107,7 @@ def nested_note(state, semantics: Term, speaker: str) -> str | None:
     core = acts.core(semantics)
     if core is None or core.name != acts.LEARNING_GOALS[0] or not core.args or not isinstance(core.args[0], Predicate):
         return None
-    learning = getattr(state.get("goals"), "learning", ())
+    learning = state.goals.learning
     if not learning:
         return None
     inner = core.args[0].name
@@ -119,7 +118,7 @@ def nested_note(state, semantics: Term, speaker: str) -> str | None:
 
 def _just_refused(state, speaker: str, name: str) -> bool:
     """Whether the speaker's last goal asked for `name` and failed: the robot did not know it."""
-    records = getattr(state.get("goals"), "records", {})
+    records = state.goals.records
     for record in sorted(records.values(), key=lambda r: r.goal_id, reverse=True):
         if record.by != speaker or record.announce == "now":
             continue
@@ -129,19 +128,13 @@ def _just_refused(state, speaker: str, name: str) -> bool:
 
 
 def _action_lesson_open(state) -> bool:
-    return bool(getattr(state.get("goals"), "learning", ()))
-
-
-def _task_taught(state) -> bool:
-    """Whether the task learner (seed 002) is being taught or shows a task: its 'done' is its own."""
-    learning = getattr(state.get(acts.TASKS), "learning", None)
-    return getattr(learning, "mode", IDLE) != IDLE or known.task_execution(state) is not None
+    return bool(state.goals.learning)
 
 
 def asked_nothing(state) -> str:
     """A bare 'Yes.' or 'No.' when the robot asked nothing: while a lesson is open, what it is
     learning and how to go on or close it (the lesson stays open); else that it asked nothing."""
-    learning = getattr(state.get("goals"), "learning", ())
+    learning = state.goals.learning
     if not learning:
         return generate.nothing_asked()
     return lesson_words.lesson_in_progress(generate.verb(learning[-1].name), len(learning[-1].steps))

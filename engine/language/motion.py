@@ -90,7 +90,7 @@ def in_own_frame(state, robot: str, semantics: Term, entity) -> Term:
 
 
 def _held(state, robot: str, obj: str) -> bool:
-    return obj in world.held_by(state[world.NAME], robot)
+    return obj in world.held_by(state.world, robot)
 
 
 def measured_look(semantics: Term, measures: list[str]) -> bool:

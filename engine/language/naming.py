@@ -166,7 +166,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows,
     `refs()`: the discourse memory with today's percepts (made only for a naming); `robot_name`: the
     name the person may call the robot by."""
     said = recognise(language.naming, text, knows)
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     if said is None:  # every other utterance passes here: nothing is built for it
         cannot = taught_in(language.naming, w, text) if language.naming.words else ""
         return [_parsed(seq, speaker, text), say(seq, cannot, speaker)] if cannot else None
@@ -204,7 +204,7 @@ def _thing(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[
                       else f"I do not know what you mean by '{what}'")
     grounded = after.groundings()
     entities = [grounded[r] for r in sorted(resolution.bindings.values()) if r in grounded]
-    if not entities or entities[0] not in state[world.NAME].objects:
+    if not entities or entities[0] not in state.world.objects:
         return None, f"I do not know what you mean by '{what}'"
     return entities[0], ""
 

@@ -28,7 +28,7 @@ def held_instead(state, robot: str, said: Term, refs: ReferenceState, resolution
     if found is None:
         return resolution
     pronoun, holder = found
-    held = free_hand.held(state[world.NAME], holder)
+    held = free_hand.held(state.world, holder)
     bound = resolution.bindings.get(pronoun)
     if len(held) != 1 or bound is None:
         return resolution
@@ -58,7 +58,7 @@ def _pronoun_object(state, robot: str, said: Term, speaker: str) -> tuple[str, s
         return variable, speaker
     if core.name == placing.PUT:  # "Put it on the plate.": putting takes what it holds, if it holds one
         return variable, robot
-    found = world.primitive(state[world.NAME], core.name)
+    found = world.primitive(state.world, core.name)
     if found is None or HELD not in found[1].preconditions:
         return None
     return variable, robot

@@ -12,7 +12,6 @@ from engine.wording.said import say
 from schemas import events
 from schemas.commands import Command
 from schemas.references import ReferenceState
-from schemas.tasks import IDLE
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute
 
 ANSWER_STEP = "answerStep"  # the goal manager's answer to its question about a step (engine/goals/manager.py)
@@ -133,10 +132,9 @@ class Replies:
             return False
         if any(not (isinstance(p, Predicate) and p.name in ("activated", "familiar", "inFocus")) for p in said):
             return False  # "forget about the blue window" names an object
-        tasks = self.state.get(acts.TASKS)
-        if getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE:
+        if known.teaching_a_task(self.state):
             return False
-        return bool(getattr(self.state.get("goals"), "learning", ()))
+        return bool(self.state.goals.learning)
 
     def _showing_a_task(self) -> bool:
         """Whether the task-learning subsystem is showing a task (its clarification dialogue)."""
@@ -169,11 +167,11 @@ class Replies:
 
     def _taught_last(self) -> bool:
         """Whether the speaker's last goal succeeded while an action is being taught (so it is its last step)."""
-        goals = self.state.get("goals")
-        learning = getattr(goals, "learning", ())
+        goals = self.state.goals
+        learning = goals.learning
         if not learning or not learning[-1].steps:
             return False
-        mine = [r for r in getattr(goals, "records", {}).values() if r.by == self.speaker and r.announce != "now"]
+        mine = [r for r in goals.records.values() if r.by == self.speaker and r.announce != "now"]
         last = max(mine, key=lambda r: r.goal_id, default=None)
         return last is not None and last.status == "succeeded" and not last.goal.startswith(acts.LEARNING_GOALS)
 

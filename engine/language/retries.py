@@ -9,11 +9,10 @@ from __future__ import annotations
 import msgspec
 
 from engine.wording import generate
-from engine.language import acts, corrections, projection
+from engine.language import acts, corrections, known
 from schemas import events
 from schemas.commands import Command
 from schemas.references import Pending, ReferenceState
-from schemas.tasks import IDLE
 from common.term_syntax import try_parse_term
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
@@ -32,7 +31,7 @@ class Retries:
             self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
                                                      command=Command(acts.UNDO_STEP)))
             return refs, False
-        last = try_parse_term(self.state[projection.NAME].last_command)  # what the answer re-targets
+        last = try_parse_term(self.state.language.last_command)  # what the answer re-targets
         asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),
                                                                                  Constant(MISTAKE)))
         refs = msgspec.structs.replace(refs, pending=Pending(asked, self.speaker, "", (MISTAKE,), ()))
@@ -79,8 +78,7 @@ class Retries:
         return refs, True
 
     def _teaching_a_task(self) -> bool:
-        tasks = self.state.get(acts.TASKS)
-        return getattr(getattr(tasks, "learning", None), "mode", IDLE) != IDLE
+        return known.teaching_a_task(self.state)
 
 
 def _renamed(semantics: Predicate, name: str) -> Predicate:

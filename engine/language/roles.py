@@ -5,7 +5,7 @@ the robot then does its own role of the learned action (seed 000's role swap).""
 from __future__ import annotations
 
 from engine import world
-from engine.language import acts, aliases, free_hand
+from engine.language import acts, aliases, free_hand, known
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 HAND_OVER = "pass"  # the lexicon's action of handing something over ("hand", "give", "bring")
@@ -53,17 +53,11 @@ def _begun_or_permitted(state, semantics: Term, robot: str, w: world.World) -> T
     if not (isinstance(action, Predicate) and action.args and str(action.args[0]) != robot
             and str(action.args[0]) in w.agents and action.name in aliases.group(HAND_OVER)):
         return semantics
-    if wrapper == BEGIN and _teaching_a_task(state):
+    if wrapper == BEGIN and known.teaching_a_task(state):
         return semantics
     hand_over = _learned_hand_over(state) or action.name
     return _will(Predicate("STATEMENT", semantics.args[:2] + (conj([content, *rest]),)),
                  Predicate(hand_over, action.args), rest)
-
-
-def _teaching_a_task(state) -> bool:
-    from schemas.tasks import IDLE
-
-    return getattr(getattr(state.get(acts.TASKS), "learning", None), "mode", IDLE) != IDLE
 
 
 def _to_an_agent(w: world.World, core: Predicate, robot: str) -> str | None:
@@ -85,5 +79,5 @@ def _holder(w: world.World, oid: str) -> str | None:
 
 
 def _learned_hand_over(state) -> str | None:
-    scripts = getattr(state.get("goals"), "scripts", {})
+    scripts = state.goals.scripts
     return next((name for name in aliases.group(HAND_OVER) if name in scripts), None)

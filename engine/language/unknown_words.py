@@ -153,7 +153,7 @@ class UnknownWords:
             return None
         resolved_refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
         ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         seen = w.objects.get(self._entity(resolved_refs)(ref)) if ref is not None else None
         if seen is None:  # "open the box", no box in sight: a verb it could be taught
             self.record(refs, self.nlu.Resolution("failed", reason=f"no action is '{core.name}'"))
@@ -175,7 +175,7 @@ class UnknownWords:
         if found is None:
             return False
         resolved_refs, resolution, thing = found
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         seen = w.objects.get(self._entity(resolved_refs)(thing))
         if seen is None:
             return False
@@ -237,7 +237,7 @@ class UnknownWords:
 
     def _scene_kinds(self) -> tuple[str, ...]:
         """The kinds of thing in the scene ("block", "cup"), in name order."""
-        w: world.World = self.state[world.NAME]
+        w: world.World = self.state.world
         return tuple(sorted({o.type for o in w.objects.values() if o.type}))
 
     def _suggestion(self, word: str):
@@ -322,8 +322,8 @@ class UnknownWords:
         """(action, verb phrase) of every action the robot knows now, in name order."""
         from engine.nlu.lexicon import load
 
-        w: world.World = self.state[world.NAME]
-        names = set(getattr(self.state.get("goals"), "scripts", {})) | {placing.PUT}
+        w: world.World = self.state.world
+        names = set(self.state.goals.scripts) | {placing.PUT}
         names |= {spec.name for adapter in w.adapters.values() for spec in adapter.primitives}
         lexicon = load()
         return tuple((name, phrase) for name in sorted(names)
