@@ -10,9 +10,8 @@ from __future__ import annotations
 import re
 from typing import NamedTuple
 
-import msgspec
-
 from engine import world
+from engine.language.projection import Naming
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -35,31 +34,6 @@ _KIND = re.compile(r"^(?:an? |the )?(?P<word>[a-z][a-z-]*) (?:is|means) (?:an? )
 _NOT_NAMES = frozenset({"where", "what", "which", "who", "whose", "how", "why", "when", "there", "here", "it", "this",
                         "that", "he", "she", "they", "mine", "yours", "so", "now", "then"})
 _YES = frozenset({"yes", "yes please", "yeah", "yep", "sure", "ok", "okay", "do that", "yes do"})
-
-
-class Naming(msgspec.Struct, frozen=True):
-    """What the person named and taught: name -> entity, the name asked about, word -> kind."""
-
-    names: tuple[tuple[str, str], ...] = ()  # (name, entity), sorted by name
-    asked: tuple[str, ...] = ()  # (name, entity) whose move the robot asked about ("" none)
-    words: tuple[tuple[str, str, str], ...] = ()  # (word, kind, of), sorted by word
-
-
-def named(naming: Naming, event: events.ThingNamed) -> Naming:
-    if not event.confirmed:
-        return msgspec.structs.replace(naming, asked=(event.name, event.entity))
-    names = dict(naming.names) | {event.name: event.entity}
-    return msgspec.structs.replace(naming, names=tuple(sorted(names.items())), asked=())
-
-
-def taught(naming: Naming, event: events.WordTaught) -> Naming:
-    words = {w: (k, o) for w, k, o in naming.words} | {event.word: (event.word_kind, event.of)}
-    return msgspec.structs.replace(naming, words=tuple((w, k, o) for w, (k, o) in sorted(words.items())))
-
-
-def heard_another(naming: Naming) -> Naming:
-    """Any utterance after the question about a name answers it or leaves it (the name stays)."""
-    return msgspec.structs.replace(naming, asked=()) if naming.asked else naming
 
 
 # ---- using the names ------------------------------------------------------------------------------
@@ -192,7 +166,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows,
     `refs()`: the discourse memory with today's percepts (made only for a naming); `robot_name`: the
     name the person may call the robot by."""
     said = recognise(language.naming, text, knows)
-    w: world.World = state[world.NAME]
+    w: world.World = state.world
     if said is None:  # every other utterance passes here: nothing is built for it
         cannot = taught_in(language.naming, w, text) if language.naming.words else ""
         return [_parsed(seq, speaker, text), say(seq, cannot, speaker)] if cannot else None
@@ -230,7 +204,7 @@ def _thing(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[
                       else f"I do not know what you mean by '{what}'")
     grounded = after.groundings()
     entities = [grounded[r] for r in sorted(resolution.bindings.values()) if r in grounded]
-    if not entities or entities[0] not in state[world.NAME].objects:
+    if not entities or entities[0] not in state.world.objects:
         return None, f"I do not know what you mean by '{what}'"
     return entities[0], ""
 

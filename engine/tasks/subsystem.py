@@ -45,11 +45,11 @@ import functools
 import math
 from typing import Callable, get_args
 
-from common.term_syntax import try_parse_term
 from engine import fold, language, world
 from engine.goals import descriptions
 from engine.settings import Settings
-from engine.tasks.projection import NAME, PROJECTION, Tasks
+from engine.tasks.projection import NAME, Tasks
+from engine.tasks.view import PROJECTION
 from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, distance, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
