@@ -4,7 +4,10 @@ always give the same answer, ties going to the verb listed first."""
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple, Sequence
+
+from rapidfuzz.distance import OSA
 
 from engine.nlu import morphology
 
@@ -19,16 +22,9 @@ class Near(NamedTuple):
 
 
 def edits(a: str, b: str) -> int:
-    """Insertions, deletions, substitutions and swaps of two neighbours that turn a into b."""
-    rows = [list(range(len(b) + 1))]
-    for i in range(1, len(a) + 1):
-        row = [i] + [0] * len(b)
-        for j in range(1, len(b) + 1):
-            row[j] = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + (a[i - 1] != b[j - 1]))
-            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
-                row[j] = min(row[j], rows[-2][j - 2] + 1)
-        rows.append(row)
-    return rows[-1][-1]
+    """Insertions, deletions, substitutions and swaps of two neighbours that turn a into b (the
+    optimal string alignment distance, rapidfuzz's: a suggestion weighs it for every known verb)."""
+    return OSA.distance(a, b)
 
 
 def allowed_edits(word: str) -> int:
@@ -47,23 +43,32 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
     # A verb of English ("play") is a verb of its own, never a slip of another ("lay"), unless they
     # share the first letter, which is rarely mistyped ("garb", "fin": lemminflect has no frequencies)
     english_verb = morphology.is_verb(word)
+    allowed = allowed_edits(word)
     best: tuple[tuple[int, int, int], Near] | None = None
-    for order, (action, phrase) in enumerate(phrases):
-        first, *rest = phrase.split()
-        if first.endswith("ing"):  # an inflection: the plain verb is the one to offer
-            continue
-        said_after = tuple(following[: len(rest)]) == tuple(rest)
+    for order, action, phrase, first, rest in _split(tuple(phrases)):
+        said_after = tuple(following[: len(rest)]) == rest
         if rest and word == first and not said_after:
             near = Near(action, phrase, (first, *rest), 0)
         else:
-            if english_verb and word[0] != first[0] or rest and not said_after or (
-                    abs(len(word) - len(first)) > allowed_edits(word)):
+            if english_verb and word[0] != first[0] or rest and not said_after or abs(len(word) - len(first)) > allowed:
                 continue  # a length apart by more than the edits allowed is never near
-            distance = edits(word, first)
-            if distance == 0 or distance > allowed_edits(word):
+            distance = OSA.distance(word, first, score_cutoff=allowed)
+            if distance == 0 or distance > allowed:
                 continue
             near = Near(action, phrase, (first,), distance)
         rank = (near.distance, word[0] != first[0], order)
         if best is None or rank < best[0]:
             best = (rank, near)
     return best[1] if best is not None else None
+
+
+@functools.lru_cache(maxsize=16)
+def _split(phrases: tuple[tuple[str, str], ...]) -> tuple[tuple[int, str, str, str, tuple[str, ...]], ...]:
+    """(order, action, phrase, its first word, the rest) of each phrase whose first word is not
+    an inflection (the plain verb is the one to offer), made once for the verbs known."""
+    out = []
+    for order, (action, phrase) in enumerate(phrases):
+        first, *rest = phrase.split()
+        if not first.endswith("ing"):
+            out.append((order, action, phrase, first, tuple(rest)))
+    return tuple(out)

@@ -11,7 +11,7 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, partitives, readings
+from engine.nlu import dictionary, memo, partitives, readings
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
@@ -81,8 +81,9 @@ def _parse_cached(text: str, speaker: str, robot_name: str, agents: tuple[tuple[
 
 
 def clear_cache() -> None:
-    """Forget cached parses (benchmarks measure cold parses)."""
+    """Forget cached parses and the words worked out for them (benchmarks measure cold parses)."""
     _parse_cached.cache_clear()
+    memo.clear()
 
 
 def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
@@ -383,29 +384,38 @@ def _parse_keys(lexicon: Lexicon, text: str, keys: list[str], extra, unknown: li
 class _Chart:
     """The edges of one utterance's chart in the order they were made, each with the first pair
     of edges it was made of: all of NLTK's CCGChart that a parse reads (its derivation is the
-    first; NLTK's bookkeeping of every other cost more than the combining)."""
+    first; NLTK's bookkeeping of every other cost more than the combining). An edge is known by
+    a key of numbers (its span, its category's number, its rule), not by NLTK's edge, which
+    hashes and compares its category's structure at every lookup."""
 
     def __init__(self) -> None:
-        self._children: dict[object, tuple] = {}  # edge -> its first children, in the order made
+        self._keys: set[tuple] = set()
+        self._edges: list = []  # in the order made
+        self._children: dict[int, tuple] = {}  # id(edge) -> its first children
+        self._spans: dict[tuple[int, int], list] = {}  # span -> its edges with their categories' numbers
 
-    def insert(self, edge, children: tuple) -> bool:
-        """Whether the edge is new (a new derivation of an edge it has is not kept)."""
-        if edge in self._children:
-            return False
-        self._children[edge] = children
-        return True
+    def has(self, key: tuple) -> bool:
+        return key in self._keys
+
+    def add(self, key: tuple, edge, number: int, children: tuple) -> None:
+        """A new edge (`has(key)` was false), its category's number and the edges it was made of."""
+        self._keys.add(key)
+        self._edges.append(edge)
+        self._children[id(edge)] = children
+        self._spans.setdefault(edge.span(), []).append((edge, number))
 
     def num_edges(self) -> int:
-        return len(self._children)
+        return len(self._edges)
 
     def edges(self) -> list:
-        return list(self._children)
+        return list(self._edges)
 
-    def spanning(self, span: tuple[int, int]) -> list:
-        return [edge for edge in self._children if edge.span() == span]
+    def spanning(self, span: tuple[int, int]) -> list[tuple[object, int]]:
+        """(edge, its category's number) of the edges of a span, in the order made."""
+        return list(self._spans.get(span, ()))
 
     def children(self, edge) -> tuple:
-        return self._children[edge]
+        return self._children[id(edge)]
 
 
 def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
@@ -415,14 +425,18 @@ def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
     if len(_NUMBERS) >= _NUMBERS_MAX:  # a bound on the memory: forget them all, between charts
         _NUMBERS.clear()
         _COMBINED.clear()
+        _NAMES.clear()
     chart, n = _Chart(), len(keys)
     cells: list[list[list | None]] = [[None] * (n + 1) for _ in range(n)]  # [start][end]: (edge, its category's number)
     ends: list[list[int]] = [[] for _ in range(n)]  # [start]: the ends of its cells with edges, ascending
     for i in range(n):
         for token in lex.categories(keys[i]):
-            edge = ccg.CCGLeafEdge(i, token, keys[i])
-            if chart.insert(edge, ()):
-                cells[i][i + 1] = (cells[i][i + 1] or []) + [(edge, _category_number(token.categ()))]
+            number = _category_number(token.categ())
+            key = (i, number, keys[i])  # as NLTK's leaf edge compares: position, category, word
+            if not chart.has(key):
+                edge = ccg.CCGLeafEdge(i, token, keys[i])
+                chart.add(key, edge, number, ())
+                cells[i][i + 1] = (cells[i][i + 1] or []) + [(edge, number)]
         if cells[i][i + 1]:
             ends[i].append(i + 1)
     for span in range(2, n + 1):
@@ -438,9 +452,11 @@ def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
                         found = combined.get(right_number)
                         if found is None:
                             found = combined[right_number] = _combined(left.categ(), right.categ())
-                        for combinator, categ, number in found:  # as NLTK's BinaryCombinatorRule.apply
-                            edge = ccg.CCGEdge(span=(start, end), categ=categ, rule=combinator)
-                            if chart.insert(edge, (left, right)):  # an edge made again makes nothing new
+                        for rule, (combinator, categ, number) in found:  # as NLTK's BinaryCombinatorRule.apply
+                            key = (start, end, number, rule)
+                            if not chart.has(key):  # an edge made again makes nothing new
+                                edge = ccg.CCGEdge(span=(start, end), categ=categ, rule=combinator)
+                                chart.add(key, edge, number, (left, right))
                                 made.append((edge, number))
             if made:
                 row[end] = made
@@ -465,21 +481,33 @@ def _combined(left, right) -> tuple:
     """(combinator, category, its number) of what the two combinators make of two categories, in
     NLTK's order: they depend on the categories alone, and the same pairs meet in every chart, so
     each pair is unified once (NLTK unifies them again for every pair of edges)."""
-    return tuple((combinator, categ, _category_number(categ)) for combinator in _COMBINATORS
+    return tuple((rule, (combinator, categ, _category_number(categ))) for rule, combinator in enumerate(_COMBINATORS)
                  if combinator.can_combine(left, right) for categ in combinator.combine(left, right))
+
+
+def _category_text(number: int, categ) -> str:
+    """The category's text, as NLTK writes it ("(S\\NP)"), once for each number."""
+    text = _NAMES.get(number)
+    if text is None:
+        text = _NAMES[number] = str(categ)
+    return text
 
 
 _NUMBERS: dict[object, int] = {}
 _COMBINED: list[dict[int, tuple]] = []  # by a left category's number: by a right one's, what they make
+_NAMES: dict[int, str] = {}  # a category's text by its number
 _NUMBERS_MAX = 20_000
+
+
+_KINDS = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir", "Place": "Place"}  # by a full span's category
 
 
 def _best(chart: _Chart, n: int) -> list[tuple[str, object]]:
     """The full-span edges in order of preference: sentences, else imperative VPs, else answers
     (a noun phrase, a direction, a place); in chart order within a kind."""
     found = []
-    for edge in chart.spanning((0, n)):
-        kind = {"S": "S", "(S\\NP)": "VP", "NP": "NP", "Dir": "Dir", "Place": "Place"}.get(str(edge.categ()))
+    for edge, number in chart.spanning((0, n)):
+        kind = _KINDS.get(_category_text(number, edge.categ()))
         if kind:
             found.append((("S", "VP", "NP", "Dir", "Place").index(kind), len(found), kind, edge))
     return [(kind, edge) for _, _, kind, edge in sorted(found, key=lambda f: f[:2])]

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import dictionary, reasons, requests, watching
+from engine.nlu import dictionary, memo, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -38,7 +39,19 @@ class Tokens:
 
 def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     """Lower-cased words and commas, contractions expanded, other punctuation dropped,
-    disfluencies taken out (kept when `disfluent`)."""
+    disfluencies taken out (kept when `disfluent`). Worked out once per text (`engine.nlu.memo`):
+    deciding one utterance reads its words a dozen times."""
+    said = _WORDS.get(lexicon, text, lambda: tuple(_words_said(text, lexicon)))
+    if disfluent:
+        return list(said)
+    return list(_FLUENT.get(lexicon, text, lambda: tuple(without_disfluencies(list(said), lexicon))))
+
+
+_WORDS = memo.TextMemo(512)
+_FLUENT = memo.TextMemo(512)
+
+
+def _words_said(text: str, lexicon: Lexicon) -> list[str]:
     text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
@@ -47,7 +60,7 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
             continue
         misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
         out.extend(lexicon.contractions.get(w) or misplaced or (w,))
-    return out if disfluent else without_disfluencies(out, lexicon)
+    return out
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -204,7 +217,17 @@ DETERMINERS = ("the", "a", "an", "this", "that", "my", "your")  # before a word 
 
 def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: bool = False) -> list[str]:
     """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse
-    markers; the commas too, unless `commas` (where a phrase set aside ends)."""
+    markers; the commas too, unless `commas` (where a phrase set aside ends). Worked out once per
+    words (`engine.nlu.memo`)."""
+    said = tuple(ws)
+    return list(_ADDRESSED.get(lexicon, (said, robot_name, commas),
+                               lambda: tuple(_without_addressing(list(said), lexicon, robot_name, commas))))
+
+
+_ADDRESSED = memo.TextMemo(512)
+
+
+def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: bool) -> list[str]:
     name = robot_name.lower()
     names = _as_set(lexicon.settings.vocatives) | {name}
     polite = _as_set(lexicon.settings.politeness)
@@ -428,7 +451,30 @@ def task_name(ws: list[str]) -> str:
 
 def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...] = ()) -> Tokens:
     """Entry keys for the parser; multi-word phrases are matched longest first. `agents`:
-    (name, id) of the agents that may be named ("give the cup to Ada")."""
+    (name, id) of the agents that may be named ("give the cup to Ada"). Worked out once per text
+    (`engine.nlu.memo`: a reading is parsed with each tier of entries); a copy, for the caller."""
+    toks = _TOKENS.get(lexicon, (text, robot_name, speaker, tuple(agents)),
+                       lambda: _tokens_or_error(text, lexicon, robot_name, speaker, tuple(agents)))
+    if isinstance(toks, UtteranceError):
+        raise UtteranceError(*toks.args)
+    return dataclasses.replace(toks, keys=list(toks.keys), unknown=list(toks.unknown),
+                               robot_mentions=list(toks.robot_mentions), speaker_mentions=list(toks.speaker_mentions),
+                               agent_mentions=dict(toks.agent_mentions), manner=list(toks.manner),
+                               measures=list(toks.measures), adverbs=list(toks.adverbs), reasons=list(toks.reasons))
+
+
+_TOKENS = memo.TextMemo(256)
+
+
+def _tokens_or_error(text: str, lexicon: Lexicon, robot_name: str, speaker: str,
+                     agents: tuple[tuple[str, str], ...]) -> Tokens | UtteranceError:
+    try:
+        return _tokenized(text, lexicon, robot_name, speaker, agents)
+    except UtteranceError as exc:
+        return exc
+
+
+def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...]) -> Tokens:
     s = lexicon.settings
     if len(text) > s.max_chars:
         raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
