@@ -28,7 +28,21 @@ def _knows(word: str) -> bool:
 
 
 def _with_percepts(nlu, refs: ReferenceState, state, robot: str) -> ReferenceState:
-    """The vision and agents consultants, brought up to date from the world model (`robot`: the robot's own id)."""
+    """The vision and agents consultants, brought up to date from the world model (`robot`: the
+    robot's own id). Made once for the same state and references: an utterance that does not
+    parse asks for them in each reply it tries."""
+    last = _LAST_PERCEPTS[0]
+    if last is not None and last[0] is state and last[1] is refs and last[2] == robot:
+        return last[3]
+    updated = _percepts_observed(nlu, refs, state, robot)
+    _LAST_PERCEPTS[0] = (state, refs, robot, updated)  # the objects held, so no other can take their ids
+    return updated
+
+
+_LAST_PERCEPTS: list[tuple | None] = [None]
+
+
+def _percepts_observed(nlu, refs: ReferenceState, state, robot: str) -> ReferenceState:
     w: world.World = state.world
     holders = {oid: ("self" if agent == robot else agent) for agent, oid in _held(w)}
     objects = [(o.id, o.type, o.colour, tuple(o.pose[:3]), tuple(o.size), holders.get(o.id, ""))

@@ -43,7 +43,9 @@ def is_participle(word: str) -> bool:
     return any(word.lower() in module.getInflection(lemma, tag="VBN") for lemma in module.getAllLemmas(word.lower()).get(VERB, ()))
 
 
+@functools.lru_cache(maxsize=8192)
 def lemma(word: str, kind: str) -> str:
-    """The word's lemma as that part of speech ('threw' -> 'throw'), or the word itself."""
+    """The word's lemma as that part of speech ('threw' -> 'throw'), or the word itself (kept per
+    word: a turn asks for the lemmas of its words several times)."""
     found = lemminflect_module().getAllLemmas(word.lower()).get(kind)
     return found[0] if found else word

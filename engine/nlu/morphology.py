@@ -67,6 +67,7 @@ def superlative(adjective: str) -> tuple[str, ...]:
     return _forms(adjective, "JJS")
 
 
+@functools.lru_cache(maxsize=8192)
 def is_verb(word: str) -> bool:
     """Whether lemminflect's dictionary has the word as a verb ("play", "touch", but not "grabb" or
     "pik"): a verb of its own, to be learned, rather than a slip of another ("lay")."""

@@ -370,8 +370,9 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
     for i in range(1, len(ws) - 1):  # one said last is missing its phrase ("wipe the table with")
         if lexicon.is_function_word(ws[i]) and not lexicon.knows(ws[i]) and ws[i] not in lexicon.phrases_start:
             yield _without(reading, ws, i, i + 1)
+    openers = utterances.by_first_word(lexicon.adjunct_openers)
     for i in range(len(ws)):
-        for opener in lexicon.adjunct_openers:
+        for opener in openers.get(ws[i], ()):
             if tuple(ws[i : i + len(opener)]) == opener:
                 end = next((j for j in range(i + 1, len(ws)) if ws[j] in _ENDS), len(ws))
                 # said first, it ends before the command ("if you see the cup, pick it up")

@@ -47,6 +47,8 @@ def _may_hold_a_repair(ws: list[str]) -> bool:
 
 
 def _editing_term_at(ws: list[str], at: int) -> tuple[str, ...] | None:
+    if ws[at] not in _FIRST_WORDS:  # most words open no editing term
+        return None
     for term in EDITING_TERMS + tuple(t for t in AFTER_A_COMMA if ws[at - 1] == ","):
         if tuple(ws[at : at + len(term)]) == term:
             return term

@@ -97,6 +97,8 @@ def said_again(ws: list[str]) -> int:
     """How many of the last words (and the commas before them) say again the words just before
     them: a phrase of two to MOST_SAID_AGAIN words restarted ("grab the grab the cup", "put the,
     put the cup down"); 0 when they do not."""
+    if len(ws) < 4 or ws.index(ws[-1]) == len(ws) - 1:  # most words: the last one not said before
+        return 0
     for n in range(2, MOST_SAID_AGAIN + 1):
         last = ws[-n:]
         if len(ws) < 2 * n or "," in last:
@@ -266,7 +268,7 @@ TRAILING = ("then", "now")  # said last, after the command, they add nothing ("t
 @functools.lru_cache(maxsize=8)
 def _markers(said: tuple[str, ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     """The discourse markers as word sequences by their first word, longest first ("all right")."""
-    return _by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
+    return by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
 
 
 def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
@@ -300,7 +302,7 @@ def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
-    degrees = _by_first_word(lexicon.settings.degree_modifiers)
+    degrees = by_first_word(lexicon.settings.degree_modifiers)
     if not any(w in degrees for w in ws):  # most utterances: none to drop
         return list(ws) or ws
     out: list[str] = []
@@ -317,7 +319,7 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
     """The words without those that say how to act ("quickly", "at once"), and those words."""
-    manners = _by_first_word(lexicon.settings.manner_words)
+    manners = by_first_word(lexicon.settings.manner_words)
     if not any(w in manners for w in ws):  # most utterances: none said
         return (list(ws), []) if ws else (ws, [])
     out: list[str] = []
@@ -338,7 +340,7 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     """The words without the measures said ("ninety degrees", "another five feet": a number or
     digits and a unit, see lexicon [measures]), and those measures as said."""
     before, numbers, units = lexicon.measure_words
-    before, numbers = _by_first_word(before), _by_first_word(numbers)
+    before, numbers = by_first_word(before), by_first_word(numbers)
     if not any(w in before or w in numbers or _digits(w) for w in ws):  # most utterances: no measure begins
         return list(ws), []
     out: list[str] = []
@@ -365,7 +367,7 @@ def _digits(word: str) -> bool:
 
 def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
     """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do.
-    `numbers`: the number words by their first word (`_by_first_word`)."""
+    `numbers`: the number words by their first word (`by_first_word`)."""
     n = 0
     while i + n < len(ws):
         if _digits(ws[i + n]):
@@ -379,7 +381,7 @@ def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ..
 
 
 @functools.lru_cache(maxsize=64)
-def _by_first_word(sequences: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+def by_first_word(sequences: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     """Word sequences by their first word, each word's in the order given (longest first, as listed):
     matching at a word tries only those that start with it."""
     index: dict[str, list[tuple[str, ...]]] = {}
