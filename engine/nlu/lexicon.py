@@ -138,9 +138,9 @@ class Lexicon:
         """A CCG lexicon holding only the entries of one utterance (keeps the chart small)."""
         entries: dict[str, list[Token]] = defaultdict(list)
         for key in keys:
-            entries[key] = list(self.entries.get(key, ())) + list(extra.get(key, ()))
-            if tier:
-                entries[key] += self.later.get(key, ())
+            own, more, later = self.entries.get(key, ()), extra.get(key, ()), self.later.get(key, ()) if tier else ()
+            # the lexicon's own list when nothing is added to it: the chart only reads it
+            entries[key] = [*own, *more, *later] if more or later or not own else own
         return CCGLexicon("S", list(self.settings.primitives), {}, entries)
 
     def vocabulary(self) -> tuple[str, ...]:

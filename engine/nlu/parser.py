@@ -425,7 +425,6 @@ def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
     if len(_NUMBERS) >= _NUMBERS_MAX:  # a bound on the memory: forget them all, between charts
         _NUMBERS.clear()
         _COMBINED.clear()
-        _NAMES.clear()
     chart, n = _Chart(), len(keys)
     cells: list[list[list | None]] = [[None] * (n + 1) for _ in range(n)]  # [start][end]: (edge, its category's number)
     ends: list[list[int]] = [[] for _ in range(n)]  # [start]: the ends of its cells with edges, ascending
@@ -485,17 +484,8 @@ def _combined(left, right) -> tuple:
                  if combinator.can_combine(left, right) for categ in combinator.combine(left, right))
 
 
-def _category_text(number: int, categ) -> str:
-    """The category's text, as NLTK writes it ("(S\\NP)"), once for each number."""
-    text = _NAMES.get(number)
-    if text is None:
-        text = _NAMES[number] = str(categ)
-    return text
-
-
 _NUMBERS: dict[object, int] = {}
 _COMBINED: list[dict[int, tuple]] = []  # by a left category's number: by a right one's, what they make
-_NAMES: dict[int, str] = {}  # a category's text by its number
 _NUMBERS_MAX = 20_000
 
 
@@ -506,8 +496,8 @@ def _best(chart: _Chart, n: int) -> list[tuple[str, object]]:
     """The full-span edges in order of preference: sentences, else imperative VPs, else answers
     (a noun phrase, a direction, a place); in chart order within a kind."""
     found = []
-    for edge, number in chart.spanning((0, n)):
-        kind = _KINDS.get(_category_text(number, edge.categ()))
+    for edge, _ in chart.spanning((0, n)):
+        kind = _KINDS.get(str(edge.categ()))
         if kind:
             found.append((("S", "VP", "NP", "Dir", "Place").index(kind), len(found), kind, edge))
     return [(kind, edge) for _, _, kind, edge in sorted(found, key=lambda f: f[:2])]
