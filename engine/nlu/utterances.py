@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import dictionary, reasons, requests, watching
+from engine.nlu import dictionary, memo, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -38,7 +39,19 @@ class Tokens:
 
 def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     """Lower-cased words and commas, contractions expanded, other punctuation dropped,
-    disfluencies taken out (kept when `disfluent`)."""
+    disfluencies taken out (kept when `disfluent`). Worked out once per text (`engine.nlu.memo`):
+    deciding one utterance reads its words a dozen times."""
+    said = _WORDS.get(lexicon, text, lambda: tuple(_words_said(text, lexicon)))
+    if disfluent:
+        return list(said)
+    return list(_FLUENT.get(lexicon, text, lambda: tuple(without_disfluencies(list(said), lexicon))))
+
+
+_WORDS = memo.TextMemo(512)
+_FLUENT = memo.TextMemo(512)
+
+
+def _words_said(text: str, lexicon: Lexicon) -> list[str]:
     text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
@@ -47,7 +60,7 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
             continue
         misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
         out.extend(lexicon.contractions.get(w) or misplaced or (w,))
-    return out if disfluent else without_disfluencies(out, lexicon)
+    return out
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -84,6 +97,8 @@ def said_again(ws: list[str]) -> int:
     """How many of the last words (and the commas before them) say again the words just before
     them: a phrase of two to MOST_SAID_AGAIN words restarted ("grab the grab the cup", "put the,
     put the cup down"); 0 when they do not."""
+    if len(ws) < 4 or ws.index(ws[-1]) == len(ws) - 1:  # most words: the last one not said before
+        return 0
     for n in range(2, MOST_SAID_AGAIN + 1):
         last = ws[-n:]
         if len(ws) < 2 * n or "," in last:
@@ -204,7 +219,17 @@ DETERMINERS = ("the", "a", "an", "this", "that", "my", "your")  # before a word 
 
 def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: bool = False) -> list[str]:
     """Drop vocatives (the robot's name at an edge or by a comma), politeness and leading discourse
-    markers; the commas too, unless `commas` (where a phrase set aside ends)."""
+    markers; the commas too, unless `commas` (where a phrase set aside ends). Worked out once per
+    words (`engine.nlu.memo`)."""
+    said = tuple(ws)
+    return list(_ADDRESSED.get(lexicon, (said, robot_name, commas),
+                               lambda: tuple(_without_addressing(list(said), lexicon, robot_name, commas))))
+
+
+_ADDRESSED = memo.TextMemo(512)
+
+
+def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: bool) -> list[str]:
     name = robot_name.lower()
     names = _as_set(lexicon.settings.vocatives) | {name}
     polite = _as_set(lexicon.settings.politeness)
@@ -243,7 +268,7 @@ TRAILING = ("then", "now")  # said last, after the command, they add nothing ("t
 @functools.lru_cache(maxsize=8)
 def _markers(said: tuple[str, ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     """The discourse markers as word sequences by their first word, longest first ("all right")."""
-    return _by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
+    return by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
 
 
 def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
@@ -277,7 +302,7 @@ def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
-    degrees = _by_first_word(lexicon.settings.degree_modifiers)
+    degrees = by_first_word(lexicon.settings.degree_modifiers)
     if not any(w in degrees for w in ws):  # most utterances: none to drop
         return list(ws) or ws
     out: list[str] = []
@@ -294,7 +319,7 @@ def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:
     """The words without those that say how to act ("quickly", "at once"), and those words."""
-    manners = _by_first_word(lexicon.settings.manner_words)
+    manners = by_first_word(lexicon.settings.manner_words)
     if not any(w in manners for w in ws):  # most utterances: none said
         return (list(ws), []) if ws else (ws, [])
     out: list[str] = []
@@ -315,7 +340,7 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
     """The words without the measures said ("ninety degrees", "another five feet": a number or
     digits and a unit, see lexicon [measures]), and those measures as said."""
     before, numbers, units = lexicon.measure_words
-    before, numbers = _by_first_word(before), _by_first_word(numbers)
+    before, numbers = by_first_word(before), by_first_word(numbers)
     if not any(w in before or w in numbers or _digits(w) for w in ws):  # most utterances: no measure begins
         return list(ws), []
     out: list[str] = []
@@ -342,7 +367,7 @@ def _digits(word: str) -> bool:
 
 def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
     """How many words from i say a number ("forty five", "12", "a couple of"); 0 when none do.
-    `numbers`: the number words by their first word (`_by_first_word`)."""
+    `numbers`: the number words by their first word (`by_first_word`)."""
     n = 0
     while i + n < len(ws):
         if _digits(ws[i + n]):
@@ -356,7 +381,7 @@ def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ..
 
 
 @functools.lru_cache(maxsize=64)
-def _by_first_word(sequences: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
+def by_first_word(sequences: tuple[tuple[str, ...], ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     """Word sequences by their first word, each word's in the order given (longest first, as listed):
     matching at a word tries only those that start with it."""
     index: dict[str, list[tuple[str, ...]]] = {}
@@ -428,7 +453,30 @@ def task_name(ws: list[str]) -> str:
 
 def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...] = ()) -> Tokens:
     """Entry keys for the parser; multi-word phrases are matched longest first. `agents`:
-    (name, id) of the agents that may be named ("give the cup to Ada")."""
+    (name, id) of the agents that may be named ("give the cup to Ada"). Worked out once per text
+    (`engine.nlu.memo`: a reading is parsed with each tier of entries); a copy, for the caller."""
+    toks = _TOKENS.get(lexicon, (text, robot_name, speaker, tuple(agents)),
+                       lambda: _tokens_or_error(text, lexicon, robot_name, speaker, tuple(agents)))
+    if isinstance(toks, UtteranceError):
+        raise UtteranceError(*toks.args)
+    return dataclasses.replace(toks, keys=list(toks.keys), unknown=list(toks.unknown),
+                               robot_mentions=list(toks.robot_mentions), speaker_mentions=list(toks.speaker_mentions),
+                               agent_mentions=dict(toks.agent_mentions), manner=list(toks.manner),
+                               measures=list(toks.measures), adverbs=list(toks.adverbs), reasons=list(toks.reasons))
+
+
+_TOKENS = memo.TextMemo(256)
+
+
+def _tokens_or_error(text: str, lexicon: Lexicon, robot_name: str, speaker: str,
+                     agents: tuple[tuple[str, str], ...]) -> Tokens | UtteranceError:
+    try:
+        return _tokenized(text, lexicon, robot_name, speaker, agents)
+    except UtteranceError as exc:
+        return exc
+
+
+def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents: tuple[tuple[str, str], ...]) -> Tokens:
     s = lexicon.settings
     if len(text) > s.max_chars:
         raise UtteranceError(f"the utterance is too long ({len(text)} characters; the limit is {s.max_chars})")
