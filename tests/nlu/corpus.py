@@ -74,7 +74,7 @@ class Case(NamedTuple):
     group: str
     text: str
     expect: str  # a reply class
-    primitives: tuple[str, ...]  # the primitives the robot asks the world for, in order
+    primitives: tuple[str, ...]  # the primitives asked of the world, in order ('graspObject:red_block': its first arguments too)
     before: tuple[str, ...]  # lines said first (an '@human primitive args' line: the human does it)
     after: tuple[str, ...] = ()  # lines done after the utterance; their replies count as its own
 
@@ -86,6 +86,7 @@ class Outcome(NamedTuple):
     primitives: tuple[str, ...]
     decide_ms: float  # parse + resolve + decide of the utterance (the engine's accept, no world)
     problem: str = ""  # a traceback or a session that did not settle
+    arguments: tuple[tuple[str, ...], ...] = ()  # each primitive's arguments, in order
 
     @property
     def reply_class(self) -> str:
@@ -95,7 +96,16 @@ class Outcome(NamedTuple):
 
     @property
     def as_expected(self) -> bool:
-        return not self.problem and self.reply_class == self.case.expect and self.primitives == self.case.primitives
+        return (not self.problem and self.reply_class == self.case.expect
+                and len(self.primitives) == len(self.case.primitives)
+                and all(_is(wanted, name, args) for wanted, name, args
+                        in zip(self.case.primitives, self.primitives, self.arguments or ((),) * len(self.primitives))))
+
+
+def _is(wanted: str, name: str, args: tuple[str, ...]) -> bool:
+    """'graspObject' names the primitive; 'graspObject:red_block' its first arguments too."""
+    wanted_name, *wanted_args = wanted.split(":")
+    return wanted_name == name and tuple(wanted_args) == args[:len(wanted_args)]
 
 
 def load(path: Path = CORPUS) -> list[Case]:
@@ -229,9 +239,9 @@ def run_case(case: Case, settings: Settings = Settings(), cold: bool = False) ->
         new = table.journal.entries[mark:]
         replies = tuple(e.record.text for e in new if isinstance(e.record, events.Said))
         classed = tuple(r for r in replies if not _NOTE.match(r))
-        primitives = tuple(e.record.name for e in new if isinstance(e.record, events.ActionRequested))
-        return Outcome(case, replies, tuple(reply_class(r) for r in classed), primitives, decide_ms,
-                       "" if settled else "the engine did not settle")
+        requested = [e.record for e in new if isinstance(e.record, events.ActionRequested)]
+        return Outcome(case, replies, tuple(reply_class(r) for r in classed), tuple(r.name for r in requested), decide_ms,
+                       "" if settled else "the engine did not settle", tuple(tuple(r.args) for r in requested))
     except Exception as exc:  # noqa: BLE001 - a traceback is an outcome the corpus reports
         return Outcome(case, (), (), (), 0.0, f"{type(exc).__name__}: {exc}")
 
@@ -283,7 +293,8 @@ def report(outcomes: list[Outcome]) -> str:
         if not o.as_expected:
             got = o.reply_class or ("/".join(o.classes) or "silence")
             lines.append(f"  [{o.case.group}] {o.case.text!r}: expected {o.case.expect} {' '.join(o.case.primitives)}"
-                         f" | got {got} {' '.join(o.primitives)} {list(o.replies)} {o.problem}")
+                         f" | got {got} {' '.join(':'.join((n, *a)) for n, a in zip(o.primitives, o.arguments))}"
+                         f" {list(o.replies)} {o.problem}")
     return "\n".join(lines)
 
 
