@@ -44,13 +44,18 @@ def asked_of(kind: str = "", relation: str = "", ref_value: str = "") -> Term:
     return conj(parts or [pred("seen", WHAT)])
 
 
+_COUNTS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
 def ask_count(view, asked: Term) -> str:
     """'How many blocks are there?', 'how many cups are on the plate?': the count, and what is counted."""
     parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
     fitting = _fitting(view, parts)
     noun = _kind(parts).replace("_", " ") or "thing"
+    if noun in {o.colour for o in view.world.objects.values()}:  # "how many silver things": a colour is no noun
+        noun = f"{noun} thing"
     described = _description(view, _said(parts))
-    count = {0: "no", 1: "one"}.get(len(fitting), str(len(fitting)))
+    count = _COUNTS[len(fitting)] if len(fitting) < len(_COUNTS) else str(len(fitting))
     listed = f": {_listing([view.name(o) for o in fitting])}" if 1 < len(fitting) <= 6 else ""
     return f"I see {count} {noun if len(fitting) == 1 else _plural(noun)}{' ' + described if described else ''}{listed}."
 

@@ -253,14 +253,15 @@ def _compared(view, word: str, value: str, other: str) -> Judgement | None:
     if exceeds(mine, theirs, more):
         return Judgement(True, said)
     as_much = not exceeds(theirs, mine, more)  # within the margin either way: as big
-    measure_word = {"volume": "big", "height": "tall", "length": "long", "width": "wide"}[what]
+    measure_word = {"volume": "big", "height": "tall", "length": "long", "width": "wide", "extent": "long"}[what]
     return Judgement(False, said, f"it is about as {measure_word} as {view.name(other)}" if as_much else
                      f"it is {_COMPARATIVES[what, not more]} than {view.name(other)}")
 
 
 _COMPARATIVES = {("volume", True): "bigger", ("volume", False): "smaller", ("height", True): "taller",
                  ("height", False): "shorter", ("length", True): "longer", ("length", False): "shorter",
-                 ("width", True): "wider", ("width", False): "narrower"}
+                 ("width", True): "wider", ("width", False): "narrower", ("extent", True): "longer",
+                 ("extent", False): "shorter"}
 
 
 def _supported(view, oid: str, said: str) -> Judgement:

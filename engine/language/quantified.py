@@ -1,5 +1,6 @@
 """"Point at every block", "put the blocks on the plate", "find both cups": the command once for
-each referent, in order (the parser's resolution lists them in `each`: the semantics binds the
+each referent, in order; "put the blocks together" (a collective placement) once for each after
+the first, next to the first (the parser's resolution lists them in `each`: the semantics binds the
 first), and said before it is done when there are several. A group said as the place of a
 placement ("beside the pile of blocks") is one place, not a command per member: the member
 nearest the thing put there."""
@@ -15,6 +16,7 @@ from schemas.terms import Constant, Predicate, Term
 
 # The argument of a command that is a place's reference, not a thing acted on (by position).
 _PLACES = {placing.PUT: 3}
+EACH_OTHER = "eachOther"  # the place of "put the blocks together", "next to each other" (lexicon)
 
 
 def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None = None) -> list[Term]:
@@ -24,7 +26,10 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
     commands = [resolution.semantics]
     for variable, referents in sorted(getattr(resolution, "each", {}).items()):
         first = resolution.bindings.get(variable)
-        if first is None:
+        if first is None or Constant(first) not in _arguments(acts.core(resolution.semantics)):
+            continue  # "the thing taller than the blocks": the blocks only pick it
+        if _placed_together(resolution.semantics, first):  # "put the blocks together": by the first of them
+            commands = [_replaced(_replaced(c, first, r), EACH_OTHER, referents[0]) for c in commands for r in referents[1:]]
             continue
         place_of = _placed(resolution.semantics, first)
         if place_of is not None:
@@ -33,6 +38,19 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
             continue
         commands = [_replaced(c, first, r) for c in commands for r in referents]
     return commands
+
+
+def _arguments(term: Term | None) -> tuple[Term, ...]:
+    return term.args if isinstance(term, Predicate) else ()
+
+
+def _placed_together(semantics: Term, reference: str) -> bool:
+    """Whether the command puts the group `reference` stands for by one another ("together",
+    "next to each other": the place is the group itself)."""
+    core = acts.core(semantics)
+    at = _PLACES.get(core.name) if core is not None else None
+    return (at is not None and len(core.args) > at and core.args[at] == Constant(EACH_OTHER)
+            and core.args[1] == Constant(reference))
 
 
 def _placed(semantics: Term, reference: str) -> str | None:

@@ -27,7 +27,6 @@ from schemas.terms import Predicate
 _QUOTED = re.compile(r"\"[^\"]*\"|“[^”]*”")
 _END = re.compile(r"(?<=[.!?;])\s+(?=\S)|\s*\n\s*")
 _ABBREVIATIONS = frozenset({"mr", "mrs", "ms", "dr", "st", "prof", "vs", "etc", "e.g", "i.e", "approx", "no"})
-_PRESENTING = re.compile(r"^(?:so\s+|now\s+|okay\s+|ok\s+)?there\s*(?:is|are|'s)\s+(?P<what>.+?)[\s.!]*$", re.I)
 MOST = 8  # sentences taken apart; the rest stay in the last one (a bound on the turns one input makes)
 
 
@@ -58,8 +57,9 @@ def split(text: str) -> tuple[str, ...]:
 def presented(sentence: str) -> str | None:
     """'There is a block in the middle.' -> 'find a block in the middle': what a sentence that
     presents a thing before a command asks (looking for it first); None for any other sentence."""
-    m = _PRESENTING.match(sentence.strip())
-    return f"find {m.group('what')}" if m else None
+    from engine.nlu import presentations  # the shapes are read from the lexicon's relation words
+
+    return presentations.presented(sentence)
 
 
 def as_one(parse: Callable[[str], object], sentences: tuple[str, ...], knows_action: Callable[[str], bool]):

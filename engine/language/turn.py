@@ -55,12 +55,29 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         for i, part in enumerate(parts):
             self.rest = parts[i + 1:]
             self.index = i if said else -1
-            refs, going_on = self.command(refs, part)
+            refs, going_on = self.command(self._spoken_of_together(refs, mark) if i else refs, part)
             if not going_on:
                 break
+        if len(parts) > 1:
+            self._spoken_of_together(refs, mark, last=True)
         self._one_hand(refs, mark)
         free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, self._entity(refs), self._describer(refs),
                                  lambda text: say(self.seq, text, self.speaker))
+
+    def _spoken_of_together(self, refs: ReferenceState, mark: int, last: bool = False) -> ReferenceState:
+        """'Look at the knife and the spoon', 'There's a cup and a plate. ...': the things this turn's
+        commands spoke of are one group ("them", "the longer one"), before the next command, and in
+        the memory the turn's last resolution records (`last`)."""
+        from engine.nlu import quantities  # the NLU is imported to decide only
+
+        resolved = [i for i in range(mark, len(self.out)) if isinstance(self.out[i], events.ReferencesResolved)]
+        spoken = [rid for i in resolved for rid in self.out[i].bindings.values()]
+        grouped = quantities.spoken_together(refs, spoken)
+        if last and resolved and grouped is not refs:
+            i = resolved[-1]
+            memory = quantities.spoken_together(self.out[i].memory, spoken)
+            self.out[i] = msgspec.structs.replace(self.out[i], memory=memory)
+        return grouped
 
     def _one_hand(self, refs: ReferenceState, mark: int) -> None:
         """'Grab the knife and the cup.': the robot has one hand, so the turn's goals are not

@@ -84,11 +84,12 @@ def measure(p: Percept, what: str) -> float | None:
 
 
 def of_size(size, what: str) -> float | None:
-    """A box's (x, y, z extents) size on one measure: volume, height, length (the longer side), width."""
+    """A box's (x, y, z extents) size on one measure: volume, height, length (the longer side), width,
+    extent (the longest side, standing or lying: what "short" is short of)."""
     if len(size) < 3:
         return None
     x, y, z = (float(v) for v in size[:3])
-    return {"volume": x * y * z, "height": z, "length": max(x, y), "width": min(x, y)}.get(what)
+    return {"volume": x * y * z, "height": z, "length": max(x, y), "width": min(x, y), "extent": max(x, y, z)}.get(what)
 
 
 COMPARED_MARGIN = 0.05  # "taller than the cup": by more than this share of the cup's height (less is as tall)

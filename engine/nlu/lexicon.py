@@ -56,6 +56,7 @@ class Lexicon:
     frames: dict[str, tuple[object, Expression]] = field(default_factory=dict)
     action_words: dict[str, list[str]] = field(default_factory=dict)
     relation_words: dict[str, list[str]] = field(default_factory=dict)
+    predicate_words: tuple[str, ...] = ()  # the words of [predicates] ("next to", "behind"): where a thing is
     degrees: dict[tuple[str, ...], str] = field(default_factory=dict)  # degree words -> degree name
     max_phrase: int = 1
     # Entries tried only when an utterance does not parse without them (a noun modified by a
@@ -432,6 +433,7 @@ def _add_positions(lex: Lexicon, positions: dict, rows: dict) -> None:
 
 def _add_predicates(lex: Lexicon, predicates: dict) -> None:
     """A relation to a thing, as a predicate ("next to the cup"): related(next_to,x,Y)."""
+    lex.predicate_words = tuple(sorted({w for words in predicates.values() for w in words}))
     for relation, words in sorted(predicates.items()):
         for w in words:
             lex.add(w, "Pred/NP", f"\\Q x.Q(\\y.related({relation},x,y))", tier=1)

@@ -11,7 +11,7 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, partitives, readings
+from engine.nlu import dictionary, noun_phrases, partitives, readings
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
@@ -95,6 +95,7 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     moved back to its verb, misspellings corrected, and phrases set aside that change nothing done;
     the first that parses is taken, with what it changed."""
     effort = Effort()
+    text = noun_phrases.correlatives(text)  # "both the cup and the knife": the two, not two cups
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
     if first.ok and lexicon.confusables.keys() & {*first.inferred_verbs, *first.unknown_words}:
         first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort) or first  # "i cant see it"

@@ -229,3 +229,31 @@ def _renamed_but(it: Variable, said: list[Term], fresh) -> list[Term]:
 
     names = {v: Variable(reference_variable(next(fresh))) for v in dict.fromkeys(_names(*said)) if v != it.name}
     return [substitute(t, names) for t in said]  # type: ignore[arg-type]
+
+
+# ---- a placement's place said inside its object ------------------------------------------------
+# "Put the block you are holding next to the cup", "put the block held in your hand on the plate":
+# the chart may attach the last phrase of place to the object's other modifier ("the block [you are
+# holding] [next to the cup]"), leaving "put" with no place. "Put" needs its place (it is the verb's
+# complement, attached high), so the last relation said of its object is the place.
+PUT = "putObject"
+_PLACES = frozenset({"on", "next_to", "left_of", "right_of", "in_front_of", "behind", "above", "below"})
+
+
+def place_of_put(content: Term) -> Term:
+    """putObject(self,X) ∧ ... ∧ related(REL,X,Y) -> putObject(self,X,REL,Y) ∧ ..., when X says
+    something else of itself besides (held, another relation); `content` as it was otherwise."""
+    said = conjuncts(content)
+    core = said[0] if said else None
+    if not (isinstance(core, Predicate) and core.name == PUT and core.arity == 2 and isinstance(core.args[1], Variable)):
+        return content
+    thing = core.args[1]
+    relations = [i for i, c in enumerate(said) if isinstance(c, Predicate) and c.name == "related" and c.arity == 3
+                 and c.args[1] == thing and str(c.args[0]) in _PLACES and isinstance(c.args[2], Variable)]
+    others = [c for c in said[1:] if isinstance(c, Predicate) and c.arity >= 2 and thing in c.args[1:]
+              and c.name not in ("related",)] + [said[i] for i in relations[:-1]]
+    if not relations or not others:
+        return content
+    last = said[relations[-1]]
+    put = Predicate(PUT, (core.args[0], thing, last.args[0], last.args[2]))
+    return conj([put] + [c for i, c in enumerate(said[1:], 1) if i != relations[-1]])

@@ -106,6 +106,30 @@ def plural_of(phrase: str) -> str:
     return f"{head} {forms[0] if forms else last + 's'}".strip()
 
 
+def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...], said_a_noun: bool) -> frozenset[str]:
+    """'The one closest to you', 'the short one', 'a red one' said with no noun right after a group
+    was spoken of ("There are two blocks.", "Look at the silver things."): "one" stands for the
+    group's noun (an N-bar ellipsis), so its thing is one of the group. The percept ids of the
+    group while it is what was last spoken of (what is in focus is of it); empty otherwise."""
+    if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or len(state.group) < 2:
+        return frozenset()
+    if not state.focus or not set(state.focus) <= set(state.group):
+        return frozenset()
+    grounded = state.groundings()
+    return frozenset(grounded[rid] for rid in state.group if rid in grounded)
+
+
+def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceState:
+    """The memory with the things one turn's commands spoke of, in order, as the last group ("look
+    at the knife and the spoon": "them", "the longer one"), when they are several things and the
+    group is not already one a command spoke of as one (then unchanged, the same value)."""
+    things = {e.ref_id for e in state.entities}
+    together = tuple(dict.fromkeys(rid for rid in spoken if rid in things))
+    if len(together) < 2 or set(together) <= set(state.group):
+        return state
+    return msgspec.structs.replace(state, group=together)
+
+
 def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]]) -> ReferenceState:
     """The memory with the last group spoken of as one (for 'them', 'the rest'); unchanged when
     the command spoke of none."""

@@ -11,7 +11,7 @@ from typing import Callable, Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect, utterances
+from engine.nlu import dictionary, indirect, noun_phrases, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import moved_particle, strip_addressing, words
@@ -38,6 +38,9 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     bases: list[Reading] = []
     if not first.ok:
         bases.append(Reading(" ".join(ws)))
+        grammatical = noun_phrases.reading(lexicon, ws)
+        if grammatical is not None:  # "all the blocks except the red one", "the red and the blue block"
+            bases.append(Reading(" ".join(grammatical)))
         asked = indirect.direct(ws)  # "tell me what you see": "what do you see"
         if asked is not None:
             bases.append(Reading(" ".join(asked)))

@@ -33,7 +33,7 @@ from typing import Callable
 import msgspec
 
 from engine.nlu import grounding as grounding_
-from engine.nlu import positions, quantities
+from engine.nlu import partitives, positions, quantities
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
 from schemas.references import DEFAULT_AGENTS, Agent, Entity, Pending, Percept, ReferenceState
@@ -255,7 +255,7 @@ def _same_size(state: ReferenceState, ids: list[str], props: tuple[str, ...]) ->
         if word == MEDIUM and len(percepts) % 2 == 0:
             return f"I see {len(percepts)} {things} of different sizes, so {none} is the medium one"
         return ""
-    same = {"volume": "size", "height": "height", "length": "length", "width": "width"}[measure_]
+    same = {"volume": "size", "height": "height", "length": "length", "width": "width", "extent": "length"}[measure_]
     return f"the {things} are {'both' if len(percepts) == 2 else 'all'} the same {same}, so {none} is the {word} one"
 
 
@@ -727,6 +727,25 @@ def _resolve_one(state: ReferenceState, given: str, props: tuple[str, ...], inst
     return _consult(state, props)
 
 
+def _said_a_noun(props: tuple[str, ...]) -> bool:
+    """Whether a description names a kind of thing, not only its colour or other modifiers ("the red one")."""
+    from engine.nlu.lexicon import load
+
+    modifiers = load().adjectives
+    return any(k not in modifiers for k in _kind(props))
+
+
+def _resolved_among(state: ReferenceState, among: frozenset[str], given: str, props: tuple[str, ...], instruct: bool,
+                    fits: "Fits | None") -> tuple[ReferenceState, _Outcome] | None:
+    """The description resolved among these percepts only (the group "one" stands for); None when
+    none of them fits it, so that it is resolved among everything in sight instead."""
+    view = msgspec.structs.replace(state, percepts=tuple(p for p in state.percepts if p.id in among))
+    after, out = _resolve_one(view, given, props, instruct=instruct, fits=fits or Fits(said=""))  # spoken of, too
+    if out.status == "failed" or out.hypothesised:
+        return None
+    return msgspec.structs.replace(after, percepts=state.percepts), out
+
+
 def _one_of_the_kind_in_focus(state: ReferenceState, props: tuple[str, ...]) -> tuple[str, ...]:
     """'A small one', 'the bigger one', 'the second one' said with no noun after a thing was spoken
     of: one of that thing's kind ("one" stands for its noun), when several of that kind are in sight."""
@@ -756,7 +775,7 @@ def _run(
     in_sight: bool = False,
 ) -> tuple[ReferenceState, Resolution]:
     act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
-    content = _normalised(act.args[2] if act else semantics)
+    content = partitives.place_of_put(_normalised(act.args[2] if act else semantics))
     core, refs = split_content(content)
     limits = constraints(content)
     bindings = dict(prebound)
@@ -784,7 +803,11 @@ def _run(
         fits = _fits(state, limits, var, bindings, speaker, groups, counts, names)
         if fits is None and in_sight and given == "definite":
             fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
-        state, out = _resolve_one(state, given, props, instruct=act is not None and act.name == "INSTRUCT", fits=fits)
+        instruct = act is not None and act.name == "INSTRUCT"
+        among = frozenset() if act is not None and act.name == "STATEMENT" else quantities.group_meant_by_one(
+            state, given, props, _said_a_noun(props))  # "One is red and one is blue.": said of each, not one
+        state, out = (_resolved_among(state, among, given, props, instruct, fits) if among else None) or _resolve_one(
+            state, given, props, instruct=instruct, fits=fits)
         if out.group:
             each[var] = out.group
         if out.status == "ambiguous":

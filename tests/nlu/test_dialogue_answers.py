@@ -93,7 +93,7 @@ def test_a_claim_taken_as_a_belief_is_kept_and_answers_a_later_question(table):
 
 
 def test_counting_names_what_it_counts(table):
-    assert _said(table, "askCount(block)") == "I see 2 blocks: the blue block and the red block."
+    assert _said(table, "askCount(block)") == "I see two blocks: the blue block and the red block."
     assert _said(table, "askCount(fork)") == "I see no forks."
 
 

@@ -96,7 +96,7 @@ def test_what_a_thing_is_on_is_the_thing_under_it_or_the_table():
 
 def test_counting_with_a_negation_leaves_out_what_it_is_related_to(table):
     said = _text(table, "askCount(thing(what) ∧ negated(related(on,what,plate)))")
-    assert said.startswith("I see 5 things not on the white plate: ") and "plate:" in said
+    assert said.startswith("I see five things not on the white plate: ") and "plate:" in said
     assert "white plate" not in said.split(": ")[1]
 
 

@@ -1,0 +1,142 @@
+"""Noun phrases the lexicon's categories do not take as said, read as the grammar means them
+(docs/language/plurals.md, sections 1 and 5). Each is a rewrite of the words into a shape the
+lexicon has, tried as one reading when the words as said do not parse (`reading`), except the
+correlative "both X and Y", which parses wrongly as said ("both the cup": two cups) and is read
+so before the first parse (`correlatives`).
+
+- correlatives: "both the cup and the knife" -> "the cup and the knife";
+- split coordination: "the red and (the) blue block(s)" -> "the red block and the blue block";
+- exceptions: "all the blocks except (for) / but / apart from / other than / besides / excluding
+  the red one" -> "all the blocks that are not red"; of a thing of another kind, "... that are not
+  the cup";
+- the quantified pronouns: "everything", "anything", "something" -> "every thing", "any thing",
+  "a thing"; "a couple of" -> "two";
+- free relatives: "whichever / whatever block is nearer to you" -> "the block that is nearer to you";
+- a partitive with its group counted: "one of the two blocks" -> "one of the blocks";
+- a left-dislocated topic: "the red one, point at it" -> "point at the red one".
+"""
+
+from __future__ import annotations
+
+from engine.nlu.lexicon import Lexicon
+
+_EXCEPT = (("except", "for"), ("apart", "from"), ("other", "than"), ("but", "not"), ("save", "for"), ("except",),
+           ("but",), ("besides",), ("excluding",))
+_UNIVERSAL = frozenset({"all", "every", "each", "everything", "both"})
+_PRONOUNS = {"everything": ("every", "thing"), "anything": ("any", "thing"), "something": ("a", "thing"),
+             "everyone": ("every", "thing")}
+_FREE_RELATIVE = frozenset({"whichever", "whatever"})
+_NUMBER_WORDS = frozenset({"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"})
+_RESUMPTIVE = ("it", "them")
+
+
+def correlatives(text: str) -> str:
+    """'Point at both the cup and the knife' -> 'Point at the cup and the knife' ("both ... and"
+    joins two noun phrases; "both the cups" alone, a quantifier, is left as said)."""
+    lowered = f" {text.lower()} "
+    if " both " not in lowered or " and " not in lowered:
+        return text
+    ws = text.split()
+    at = next((i for i, w in enumerate(ws) if w.lower() == "both"), None)
+    if at is None or at + 1 >= len(ws) or ws[at + 1].lower() not in ("the", "a", "an", "this", "that", "my", "your"):
+        return text
+    if "and" not in (w.lower().strip(",") for w in ws[at + 2:]):
+        return text
+    return " ".join(ws[:at] + ws[at + 1:])
+
+
+def reading(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """The words with each noun phrase of a shape above rewritten, or None when none is there."""
+    out = list(ws)
+    for rewrite in (_pronouns_split, _free_relative, _counted_partitive, _exception, _split_coordination, _dislocated):
+        out = rewrite(lexicon, out) or out
+    return out if out != ws else None
+
+
+def _pronouns_split(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    if not any(w in _PRONOUNS or w == "couple" for w in ws):
+        return None
+    out: list[str] = []
+    i = 0
+    while i < len(ws):
+        if ws[i:i + 3] == ["a", "couple", "of"]:
+            out.append("two")
+            i += 3
+            continue
+        out.extend(_PRONOUNS.get(ws[i], (ws[i],)))
+        i += 1
+    return out
+
+
+def _free_relative(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'grab whichever block is nearer to you' -> 'grab the block that is nearer to you'."""
+    at = next((i for i, w in enumerate(ws) if w in _FREE_RELATIVE), None)
+    if at is None or at + 2 >= len(ws):
+        return None
+    verb = next((j for j in range(at + 1, min(len(ws), at + 5)) if ws[j] in ("is", "are")), None)
+    if verb is None:
+        return None
+    return ws[:at] + ["the"] + ws[at + 1:verb] + ["that"] + ws[verb:]
+
+
+def _counted_partitive(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'one of the two blocks' -> 'one of the blocks' (the group's number said again)."""
+    for i in range(len(ws) - 2):
+        if ws[i] == "of" and ws[i + 1] == "the" and ws[i + 2] in _NUMBER_WORDS and i >= 1:
+            return ws[:i + 2] + ws[i + 3:]
+    return None
+
+
+def _exception(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'all the blocks except the red one' -> 'all the blocks that are not red'; 'every block but
+    the cup' -> 'every block that is not the cup'."""
+    if not _UNIVERSAL & set(ws):
+        return None
+    for i in range(1, len(ws)):
+        marker = next((m for m in _EXCEPT if tuple(ws[i:i + len(m)]) == m), None)
+        if marker is None or not _UNIVERSAL & set(ws[:i]):
+            continue
+        rest = ws[i + len(marker):]
+        verb = ["that", "are", "not"] if ws[i - 1].endswith("s") or "all" in ws[:i] else ["that", "is", "not"]
+        if len(rest) >= 2 and rest[0] in ("the", "this", "that") and rest[-1] in ("one", "ones") and len(rest) >= 3:
+            return ws[:i] + verb + rest[1:-1]  # "except the red one": that are not red
+        return ws[:i] + verb + rest
+    return None
+
+
+def _split_coordination(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'the red and (the) blue block(s)' -> 'the red block and the blue block'."""
+    for i in range(1, len(ws) - 3):
+        if ws[i - 1] != "the" or ws[i] not in lexicon.adjectives or ws[i + 1] != "and":
+            continue
+        j = i + 2 + (ws[i + 2] == "the")
+        if j + 1 >= len(ws) or ws[j] not in lexicon.adjectives:
+            continue
+        noun = _singular(lexicon, ws[j + 1])
+        if noun is None:
+            continue
+        return ws[:i] + [ws[i], noun, "and", "the", ws[j], noun] + ws[j + 2:]
+    return None
+
+
+def _singular(lexicon: Lexicon, word: str) -> str | None:
+    """The noun a word is, in the singular ("blocks": block), or None when it is no noun of the lexicon."""
+    for noun in (word, word[:-1] if word.endswith("s") else "", word[:-2] if word.endswith("es") else ""):
+        if noun and lexicon.word_kind(noun) == "noun":
+            return noun
+    return None
+
+
+def _dislocated(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'the red one, point at it' -> 'point at the red one': a topic said first, then the command
+    with a pronoun that stands for it."""
+    if "," not in ws or ws[0] not in ("the", "that", "this", "those", "these"):
+        return None
+    comma = ws.index(",")
+    command = ws[comma + 1:]
+    if not command or command[0] not in lexicon.verb_words:
+        return None
+    at = next((i for i, w in enumerate(command) if w in _RESUMPTIVE), None)
+    if at is None:
+        return None
+    return command[:at] + ws[:comma] + command[at + 1:]
