@@ -107,16 +107,22 @@ def plural_of(phrase: str) -> str:
 
 
 def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...], said_a_noun: bool) -> frozenset[str]:
-    """'The one closest to you', 'the short one', 'a red one' said with no noun right after a group
-    was spoken of ("There are two blocks.", "Look at the silver things."): "one" stands for the
-    group's noun (an N-bar ellipsis), so its thing is one of the group. The percept ids of the
-    group while it is what was last spoken of (what is in focus is of it); empty otherwise."""
-    if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or len(state.group) < 2:
-        return frozenset()
-    if not state.focus or not set(state.focus) <= set(state.group):
+    """'The one closest to you', 'the short one', 'a red one' said with no noun: "one" stands for
+    the noun last spoken of (an N-bar ellipsis), so its thing is one of the group just spoken of
+    ("There are two blocks.", "Look at the silver things."), else one of the kind of the one thing
+    in focus when several of that kind are in sight ("Look at the blue block. Point at the right
+    one."). The percept ids it is one of; empty when nothing was spoken of."""
+    if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or not state.focus:
         return frozenset()
     grounded = state.groundings()
-    return frozenset(grounded[rid] for rid in state.group if rid in grounded)
+    if len(state.group) >= 2 and set(state.focus) <= set(state.group):
+        return frozenset(grounded[rid] for rid in state.group if rid in grounded)
+    focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
+    if focused is None or len(state.focus) > 1:
+        return frozenset()
+    kind = focused.type.rsplit("_", 1)[-1]
+    alike = frozenset(p.id for p in state.percepts if p.type.rsplit("_", 1)[-1] == kind)
+    return alike if len(alike) >= 2 else frozenset()
 
 
 def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceState:
