@@ -194,6 +194,9 @@ def described(parts: list[Term]) -> list[Term]:
             out.append(part)
             continue
         it, said = claim
+        if part.name == "REPLY" and not _same_kind(said, it, out[-1], picked):  # "Grab the cup. The knife.": another
+            out.append(part)
+            continue
         last = out.pop()
         extra = [substitute(t, {it.name: picked}) for t in _renamed_but(it, said, fresh)]
         out.append(Predicate(last.name, (last.args[0], last.args[1], conj([last.args[2], *extra]))))  # type: ignore[union-attr]
@@ -205,6 +208,8 @@ def _claimed(part: Term) -> tuple[Variable, list[Term]] | None:
     STATEMENT(claim(C) ∧ inFocus(X) ∧ ...), C a noun's modifiers of X; None otherwise."""
     from engine.nlu.semantics import is_constraint
 
+    if isinstance(part, Predicate) and part.name == "REPLY" and part.arity == 3:
+        return _appended(part.args[2])
     if not (isinstance(part, Predicate) and part.name == "STATEMENT" and part.arity == 3):
         return None
     core, *rest = conjuncts(part.args[2])
@@ -221,6 +226,38 @@ def _claimed(part: Term) -> tuple[Variable, list[Term]] | None:
     vacuous = load().settings.vacuous_properties  # "it's the one on the left": "one" says nothing of it
     inner = [c for c in inner if not (isinstance(c, Predicate) and c.arity == 1 and c.name in vacuous)]
     return it, inner + [p for p in rest if not (isinstance(p, Predicate) and p.args and p.args[0] == it)]
+
+
+def _appended(content: Term) -> tuple[Variable, list[Term]] | None:
+    """'Grab the block. The one closest to you.': a noun phrase said alone after a command (an
+    afterthought, in apposition to its object) is more of the object's description: (the phrase's
+    thing, what it says of it and of what else it names, without its givenness)."""
+    from engine.nlu.lexicon import load
+    from engine.nlu.semantics import GIVENNESS
+
+    core, *rest = conjuncts(content)
+    if not isinstance(core, Variable) or not rest:
+        return None
+    vacuous = load().settings.vacuous_properties
+    said = [c for c in rest if not (isinstance(c, Predicate) and c.arity == 1 and c.args[0] == core
+                                    and (c.name in GIVENNESS or c.name in vacuous))]
+    return (core, said) if said else None
+
+
+def _same_kind(said: list[Term], it: Variable, command: Term, picked: Term) -> bool:
+    """Whether an afterthought names no kind, or the kind the command's object was said to be."""
+    def nouns(terms, thing) -> set[str]:
+        from engine.nlu.lexicon import load
+
+        lexicon = load()
+        return {t.name for t in terms if isinstance(t, Predicate) and t.arity == 1 and t.args[0] == thing
+                and t.name not in lexicon.adjectives and t.name not in lexicon.sizes and t.name not in _MARKS}
+
+    theirs = nouns(conjuncts(command.args[2]), picked)  # type: ignore[union-attr]
+    return all(n in theirs or n.rsplit("_", 1)[-1] in theirs for n in nouns(said, it))  # "the red block" of "the block"
+
+
+_MARKS = frozenset({"definite", "indefinite", "inFocus", "activated", "familiar", "plural", "every", "anyOf"})
 
 
 def _renamed_but(it: Variable, said: list[Term], fresh) -> list[Term]:

@@ -12,7 +12,8 @@ English presents a thing in several shapes, each read as "find NP (PP)":
 - seeing: "I see two blocks.", "You will see a cup on the left.", "Do you see the blocks?", "You
   see the two blocks?", "See the cup?";
 - the thing meant, described: "The block I want is red." (find the block that is red), "The one I
-  mean is further from you.", "I want the one on the left.", "What I want is the cup."
+  mean is further from you.", "I want the one on the left.", "What I want is the cup.", "The block
+  is the one closest to you.", "It's the one on the left." (said before the command it describes).
 """
 
 from __future__ import annotations
@@ -50,6 +51,9 @@ def _shapes() -> tuple[tuple[re.Pattern, str], ...]:
         (re.compile(rf"^{_OPENERS}(?:the|that)\s+(?P<noun>\w+)\s+(?:that\s+|which\s+)?i\s+{_MEANT}\s+(?:is|are)\s+(?P<pred>.+?){end}",
                     re.I), "find the {noun} that is {pred}"),
         (re.compile(rf"^{_OPENERS}(?:what|the thing)\s+i\s+{_MEANT}\s+is\s+(?P<what>.+?){end}", re.I), "find {what}"),
+        (re.compile(rf"^{_OPENERS}(?:the|that)\s+(?P<noun>\w+)\s+is\s+(?P<pred>(?:the|a)\s+(?:one|thing)\b.+?){end}", re.I),
+         "find the {noun} that is {pred}"),
+        (re.compile(rf"^{_OPENERS}it(?:'s|\s+is)\s+(?P<what>the\s+(?:one|thing)\b.+?){end}", re.I), "find {what}"),
         (re.compile(rf"^{_OPENERS}i\s+{_MEANT}\s+(?P<what>the\s+.+?){end}", re.I), "find {what}"),
     )
 
@@ -64,11 +68,13 @@ def presented(sentence: str) -> str | None:
         m = pattern.match(text)
         if m:
             said = {k: _HERE.sub("", v.strip()) for k, v in m.groupdict().items() if v}  # "two blocks here": in sight
-            if "pred" in said and _AN_NP.match(said["pred"]):  # "the block I want is the one on the left"
-                return " ".join(f"find the {said['noun']} {_AN_NP.sub('', said['pred'])}".split())
+            one = _AN_NP.match(said.get("pred", ""))
+            if one:  # "the block I want is the (blue) one (on the left)": find the (blue) block (on the left)
+                return " ".join(f"find the {one.group('modifiers')} {said['noun']} {said['pred'][one.end():]}".split())
             return " ".join(looked_for.format(**said).split())
     return None
 
 
-_AN_NP = re.compile(r"^(?:the|a|an)\s+(?:one|thing)\b\s*(?:(?:that|which)\s+(?:is|are)\s+)?", re.I)
+_AN_NP = re.compile(r"^(?:the|a|an)\s+(?P<modifiers>(?:[a-z]+\s+){0,3}?)(?:one|thing)\b\s*(?:(?:that|which)\s+(?:is|are)\s+)?",
+                    re.I)
 _HERE = re.compile(r"\s+(?:over\s+|right\s+)?(?:here|there)$", re.I)

@@ -432,6 +432,8 @@ class Fits(msgspec.Struct, frozen=True):
             percepts = [p for p in percepts if p.id in keep]
         if len(self.ranks) > 1 and rank == 1 and count == 1:  # "closest to you and furthest to the left": both at once
             return positions.best_together(percepts, list(self.ranks))
+        for _, anchor in self.ranks:  # "the thing nearest the cup": another thing than the cup
+            percepts = [p for p in percepts if anchor.agent or tuple(p.position) != tuple(anchor.position)] or percepts
         for i, (measure, anchor) in enumerate(self.ranks):
             last = i == len(self.ranks) - 1  # "the second ...", "the two ..." go with the last said
             keep = set(positions.ranked(percepts, measure, anchor, rank if last else 1, count if last else 1))

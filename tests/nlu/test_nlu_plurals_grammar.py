@@ -88,6 +88,9 @@ def test_the_things_of_several_commands_are_spoken_of_together():
     ("The fork I mean is the one on the left.", "find the fork on the left"),
     ("I want the one that is closest to you.", "find the one that is closest to you"),
     ("There are three forks here.", "find three forks"),
+    ("The fork is the one closest to you.", "find the fork closest to you"),
+    ("The mug I want is the big white one.", "find the big white mug"),
+    ("It's the one nearest the bowl.", "find the one nearest the bowl"),
 ])
 def test_a_sentence_that_presents_things_is_looking_for_them(sentence, looked_for):
     assert presentations.presented(sentence) == looked_for
@@ -143,6 +146,11 @@ def test_both_and_joins_two_noun_phrases(said, read):
     assert noun_phrases.correlatives(said) == read
 
 
+def test_a_superlative_from_a_thing_is_of_another_thing():
+    state, res = _said(_scene(), "point at the thing nearest the bowl")
+    assert res.status == "resolved" and _object(state, res) == "mug"
+
+
 def test_put_takes_the_last_place_said_of_its_object_as_its_place():
     x, y = Variable("X"), Variable("Y")
     content = conj([Predicate("putObject", (Constant("self"), x)), pred("block", x), Predicate("holding", (Constant("self"), x)),
@@ -161,6 +169,9 @@ def test_put_takes_the_last_place_said_of_its_object_as_its_place():
                                                                     ("pointTo", "knife")]),
     ("Next to the knife is a cup. Grab it.", [("findObject", "cup"), ("graspObject", "cup")]),
     ("Find all the blocks except the red one.", [("findObject", "blue_block")]),
+    ("Grab the block. The one closest to you.", [("graspObject", "red_block")]),  # an afterthought: its object
+    ("Point at the block. The blue one.", [("pointTo", "blue_block")]),
+    ("Grab the cup. The knife.", [("graspObject", "cup")]),  # another kind: no afterthought, asked about
 ])
 def test_on_the_table(text, done):
     table = corpus.Table()
