@@ -82,7 +82,8 @@ def decider(commands: frozenset[str], settings: Settings):
             said, lambda name: known.action_params(state, name) is not None)
         if together is not None:
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
-        first = sentences.presented(said[0]) or said[0]  # "There is a cup on the left.": looked for first
+        # "There is a cup on the left.": looked for first ("I see a cup." before a question is answered)
+        first = sentences.presented(said[0], before_a_command=False) or said[0]
         out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
         if asides.states(out) and asides.is_command(nlu.parse(
                 naming.spelled_out(naming_state, state[world.NAME], said[1]), speaker, robot_name, agents)):

@@ -54,12 +54,12 @@ def split(text: str) -> tuple[str, ...]:
     return tuple(out) or (text,)
 
 
-def presented(sentence: str) -> str | None:
+def presented(sentence: str, before_a_command: bool = True) -> str | None:
     """'There is a block in the middle.' -> 'find a block in the middle': what a sentence that
     presents a thing before a command asks (looking for it first); None for any other sentence."""
     from engine.nlu import presentations  # the shapes are read from the lexicon's relation words
 
-    return presentations.presented(sentence)
+    return presentations.presented(sentence, before_a_command)
 
 
 def as_one(parse: Callable[[str], object], sentences: tuple[str, ...], knows_action: Callable[[str], bool]):

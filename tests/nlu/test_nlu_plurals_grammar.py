@@ -96,6 +96,12 @@ def test_a_sentence_that_presents_things_is_looking_for_them(sentence, looked_fo
     assert presentations.presented(sentence) == looked_for
 
 
+def test_seeing_before_a_question_is_answered_not_looked_for():
+    assert presentations.presented("I see two forks.", before_a_command=False) is None
+    assert presentations.presented("Do you see the mug?", before_a_command=False) is None
+    assert presentations.presented("There is a mug.", before_a_command=False) == "find a mug"
+
+
 @pytest.mark.parametrize("sentence", ["Grab the mug.", "The mug is on the bowl.", "Is the fork green?",
                                       "What do you see?", "I want you to grab the mug."])
 def test_other_sentences_present_nothing(sentence):
