@@ -501,7 +501,8 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
     if not _can_perceive(state, props):
         return state, _Outcome("failed", reason=f"no consultant can perceive a {' '.join(kind)}")
     every = any(p in QUANTITY for p in props)
-    bound = set() if every or fits is not None else {e.percept for e in state.entities if e.percept is not None}
+    sized = any(p in _size_words() for p in props)  # "the tallest thing": of all in sight, spoken of or not
+    bound = set() if every or fits is not None or sized else {e.percept for e in state.entities if e.percept is not None}
     if any_one:  # what is in hand is one to do it with, spoken of or not
         bound -= {p.id for p in state.percepts if p.holder == "self"}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]

@@ -157,6 +157,13 @@ def test_a_superlative_from_a_thing_is_of_another_thing():
     assert res.status == "resolved" and _object(state, res) == "mug"
 
 
+def test_a_superlative_of_size_is_of_everything_in_sight_spoken_of_or_not():
+    state, _ = _said(_scene(), "look at the bowl")
+    state, _ = _said(state, "look at the mug")
+    after, res = _said(state, "point at the biggest object")  # the bowl was spoken of: still the biggest
+    assert res.status == "resolved" and _object(after, res) == "bowl"
+
+
 def test_put_takes_the_last_place_said_of_its_object_as_its_place():
     x, y = Variable("X"), Variable("Y")
     content = conj([Predicate("putObject", (Constant("self"), x)), pred("block", x), Predicate("holding", (Constant("self"), x)),
