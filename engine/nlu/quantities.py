@@ -106,6 +106,36 @@ def plural_of(phrase: str) -> str:
     return f"{head} {forms[0] if forms else last + 's'}".strip()
 
 
+def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...], said_a_noun: bool) -> frozenset[str]:
+    """'The one closest to you', 'the short one', 'a red one' said with no noun: "one" stands for
+    the noun last spoken of (an N-bar ellipsis), so its thing is one of the group just spoken of
+    ("There are two blocks.", "Look at the silver things."), else one of the kind of the one thing
+    in focus when several of that kind are in sight ("Look at the blue block. Point at the right
+    one."). The percept ids it is one of; empty when nothing was spoken of."""
+    if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or not state.focus:
+        return frozenset()
+    grounded = state.groundings()
+    if len(state.group) >= 2 and set(state.focus) <= set(state.group):
+        return frozenset(grounded[rid] for rid in state.group if rid in grounded)
+    focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
+    if focused is None or len(state.focus) > 1:
+        return frozenset()
+    kind = focused.type.rsplit("_", 1)[-1]
+    alike = frozenset(p.id for p in state.percepts if p.type.rsplit("_", 1)[-1] == kind)
+    return alike if len(alike) >= 2 else frozenset()
+
+
+def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceState:
+    """The memory with the things one turn's commands spoke of, in order, as the last group ("look
+    at the knife and the spoon": "them", "the longer one"), when they are several things and the
+    group is not already one a command spoke of as one (then unchanged, the same value)."""
+    things = {e.ref_id for e in state.entities}
+    together = tuple(dict.fromkeys(rid for rid in spoken if rid in things))
+    if len(together) < 2 or set(together) <= set(state.group):
+        return state
+    return msgspec.structs.replace(state, group=together)
+
+
 def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]]) -> ReferenceState:
     """The memory with the last group spoken of as one (for 'them', 'the rest'); unchanged when
     the command spoke of none."""
