@@ -40,7 +40,7 @@ def split(text: str) -> tuple[str, ...]:
     for m in _END.finditer(hidden):
         before = hidden[:m.start()].rstrip()
         word = before.rsplit(None, 1)[-1].rstrip(".!?;").lower() if before else ""
-        if before.endswith(".") and word in _ABBREVIATIONS:
+        if before.endswith(".") and word in _ABBREVIATIONS or _a_pause(hidden, before, m.end()):
             continue
         cuts.append(m.end())
     parts = [text[a:b].strip() for a, b in zip(cuts, cuts[1:] + [len(text)])]
@@ -53,6 +53,11 @@ def split(text: str) -> tuple[str, ...]:
     if len(out) > MOST:
         out = out[: MOST - 1] + [" ".join(out[MOST - 1:])]
     return tuple(out) or (text,)
+
+
+def _a_pause(text: str, before: str, next_at: int) -> bool:
+    """An ellipsis before a word not capitalised ("grab the... the knife"): a pause in the sentence."""
+    return (before.endswith("..") or before.endswith("\u2026")) and next_at < len(text) and text[next_at].islower()
 
 
 def presented(sentence: str) -> str | None:

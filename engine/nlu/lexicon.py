@@ -41,6 +41,7 @@ class Settings:
     manner_words: tuple[tuple[str, ...], ...] = ()  # how to act ("quickly"): dropped before parsing, said to be left out
     vocatives: tuple[str, ...] = ()  # words besides its name that address the robot ("Hi robot.")
     fillers: tuple[str, ...] = ()  # disfluencies ("um", "uh"), dropped wherever they are said
+    asides: tuple[str, ...] = ()  # said between commas, dropped there ("find the, you know, the spoon")
     measure_alone: str = ""  # what a measure said alone is read as ("twenty degrees": "more")
 
 
@@ -244,6 +245,7 @@ def _settings(raw: dict) -> Settings:
         manner_words=tuple(sorted((tuple(m.split()) for m in raw.get("manner_words", ())), key=len, reverse=True)),
         vocatives=tuple(raw.get("vocatives", ())),
         fillers=tuple(raw.get("fillers", ())),
+        asides=tuple(raw.get("asides", ())),
         measure_alone=str(raw.get("measure_alone", "")),
     )
 

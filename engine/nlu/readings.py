@@ -14,7 +14,7 @@ from rapidfuzz.distance import OSA
 from engine.nlu import dictionary, indirect, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
-from engine.nlu.utterances import moved_particle, strip_addressing, words
+from engine.nlu.utterances import PARTICLES, moved_particle, strip_addressing, words
 
 MAX_READINGS = 12  # a bound on the parses one utterance may cost ...
 WORDS_READ = 48  # ... and on the words they parse in all: a long utterance is read fewer ways
@@ -51,6 +51,11 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
             moved = moved_particle(reduced, lexicon)
             bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
             bases.append(Reading(" ".join(reduced)))
+        back = _back_dropped(lexicon, ws)
+        if back is not None:  # "put it back down", "set the knife back on the plate"
+            moved = moved_particle(back, lexicon)
+            bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
+            bases += [Reading(" ".join(back), tier=0), Reading(" ".join(back))]  # a placement first, as said words are
         joined = _commands_run_on(lexicon, ws)
         if joined is not None:  # "grab the cup put it on the plate": two commands, nothing typed between
             bases.append(joined)
@@ -105,6 +110,15 @@ def _relative_reduced(ws: list[str]) -> list[str] | None:
     """A relative clause on its object said without its pronoun ("the cup that you are holding":
     the cup you are holding), the way the grammar reads it; None when there is none."""
     at = next((i for i in range(1, len(ws) - 1) if ws[i] in _RELATIVE_PRONOUNS and ws[i + 1] in _SUBJECTS), None)
+    return ws[:at] + ws[at + 1:] if at is not None else None
+
+
+def _back_dropped(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """Without a "back" said after the object before another particle or a place ("put it back
+    down", "set the knife back on the plate"): where the thing goes back to is said after it, and
+    the robot puts a thing there wherever it came from; None when no such "back" is said."""
+    at = next((i for i in range(2, len(ws) - 1) if ws[i] == "back" and _ends_a_noun(lexicon, ws[i - 1])
+               and (ws[i + 1] in PARTICLES or lexicon.is_function_word(ws[i + 1]))), None)
     return ws[:at] + ws[at + 1:] if at is not None else None
 
 
@@ -224,8 +238,8 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
                 continue  # the same letters: nothing to say back
             near = _nearest(w, choices, lexicon.function_words, alternative=alternative, kind=lexicon.word_kind,
                             wanted=wanted) or _same_ends(w, choices)
-        if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
-            out.append(w)
+        if near is None or near in lexicon.verb_words and not a_sure_slip(lexicon, w, near):
+            out.append(w)  # a verb it may not be is asked about ("Do you mean point at the cup?")
             continue
         out.append(near)
         if not lexicon.is_function_word(near) and (w, near) not in changed:  # said back once ("objekt ... objekt")
@@ -327,7 +341,7 @@ def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (
         for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
             if len(c) >= shortest and d > 0:
                 fits = kind is None or not wanted or kind(c) == wanted
-                ranked.append((d, not _a_common_slip(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
+                ranked.append((d, _slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
     ranked.sort()
     return ranked[min(alternative, len(ranked) - 1)][-1] if ranked else None
 
@@ -342,14 +356,72 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
     return "modifier" if after in ("noun", "modifier") else "noun"
 
 
-def _a_common_slip(said: str, meant: str) -> bool:
-    """Whether `said` is `meant` with one letter left out, one doubled, or two neighbours swapped."""
+def _slip_kind(said: str, meant: str) -> int:
+    """How a typist slips from `meant` to `said` in one edit: 0 a letter left out, doubled, or two
+    neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it, or an extra key
+    beside one ('cuo', 'frab', 'cuyp'); 2 any other slip."""
     if len(said) == len(meant):
-        return sorted(said) == sorted(meant)
+        if sorted(said) == sorted(meant):
+            return 0
+        wrong = [(a, b) for a, b in zip(said, meant) if a != b]
+        return 1 if len(wrong) == 1 and wrong[0][0] in KEYS_NEAR.get(wrong[0][1], "") else 2
     if len(said) + 1 == len(meant):
-        return any(meant[:i] + meant[i + 1:] == said for i in range(len(meant)))
-    return len(said) == len(meant) + 1 and any(said[i] == said[i + 1] and said[:i] + said[i + 1:] == meant
-                                               for i in range(len(said) - 1))
+        return 0 if any(meant[:i] + meant[i + 1:] == said for i in range(len(meant))) else 2
+    if len(said) == len(meant) + 1:
+        extra = [i for i in range(len(said)) if said[:i] + said[i + 1:] == meant]
+        if any(said[i] in said[i - 1:i] + said[i + 1:i + 2] for i in extra):
+            return 0
+        return 1 if any(_struck_beside(said, i) for i in extra) else 2
+    return 2
+
+
+def _struck_beside(said: str, i: int) -> bool:
+    """Whether the letter at i is a key next to the letter before or after it ("cuyp": y beside u)."""
+    return any(said[i] in KEYS_NEAR.get(said[j], "") for j in (i - 1, i + 1) if 0 <= j < len(said))
+
+
+_ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
+
+
+def _keys_near() -> dict[str, str]:
+    """Each letter's neighbours on a QWERTY keyboard: left and right on its row, and the keys
+    above and below that touch it (a row is offset half a key from the next)."""
+    near: dict[str, set[str]] = {}
+    for r, row in enumerate(_ROWS):
+        for i, key in enumerate(row):
+            keys = near.setdefault(key, set())
+            keys.update(row[max(0, i - 1):i] + row[i + 1:i + 2])
+            if r > 0:
+                keys.update(_ROWS[r - 1][i:i + 2])
+            if r + 1 < len(_ROWS):
+                keys.update(_ROWS[r + 1][max(0, i - 1):i + 1])
+    for key, keys in list(near.items()):  # touching is mutual
+        for other in keys:
+            near[other].add(key)
+    return {key: "".join(sorted(keys)) for key, keys in sorted(near.items())}
+
+
+KEYS_NEAR = _keys_near()
+
+
+def a_verb_slipped(lexicon: Lexicon, words: list[str]) -> bool:
+    """Whether one of the words taken for verbs to learn is a sure slip of a verb of the lexicon."""
+    return any(len(w) >= 3 and w.isalpha() and not dictionary.is_english(w) and _nearest_verb(lexicon, w) for w in words)
+
+
+def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
+    return next((v for v in sorted(lexicon.verb_words) if a_sure_slip(lexicon, word, v)), None)
+
+
+def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
+    """Whether a word that is no English word is a slip of the verb `verb` a typist makes (see
+    `_slip_kind`), and the likeliest of every verb of the lexicon: read as it and said back
+    ("grabb": grab, "fnid": find, "frab": grab), where a slip it is less sure of is asked about
+    ("Do you mean ...?")."""
+    kind = _slip_kind(said, verb)
+    if kind > 1 or len(said) < 3:
+        return False
+    return not any(v != verb and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
 
 
 def _same_ends(word: str, choices: tuple[str, ...]) -> str | None:

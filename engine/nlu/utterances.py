@@ -15,6 +15,8 @@ _DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _IN_WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")
 _HYPHEN_DASH = re.compile(r"\s[-\u2013\u2014]+\s|[\u2013\u2014]")
+_BROKEN_OFF = re.compile(r"\b(\w+)-\s*(?=\1\w)")  # "the pl- plate", "c-cup": a word begun, broken off, said again
+_ELLIPSIS = re.compile(r"\.{2,}|\u2026")  # "grab the... the knife": a pause, as a comma is
 
 
 class UtteranceError(ValueError):
@@ -39,7 +41,8 @@ class Tokens:
 def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     """Lower-cased words and commas, contractions expanded, other punctuation dropped,
     disfluencies taken out (kept when `disfluent`)."""
-    text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
+    text = _ELLIPSIS.sub(" , ", text.replace("\u2019", "'").replace("\u2018", "'").lower())
+    text = _BROKEN_OFF.sub("", text) if "-" in text else text
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
     for w in _WORD.findall(text):
@@ -64,17 +67,38 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 
 def _said_once(ws: list[str], lexicon: Lexicon) -> list[str]:
-    """Without fillers, a word said twice in a row and a phrase restarted."""
+    """Without fillers (a word, or a phrase set off by commas: "find the, you know, the spoon"), a
+    word said twice in a row (with only a pause between: "the, the cup") and a phrase restarted."""
     fillers = _as_set(lexicon.settings.fillers)
     out: list[str] = []
-    for w in ws:
+    for i, w in enumerate(ws):
         if w in fillers:
             continue
-        if out and w == out[-1] and w != "," and (w, w) not in lexicon.phrases:
+        if w != "," and _repeated(out, w) and (w, w) not in lexicon.phrases:
+            del out[len(out) - 1 - out[::-1].index(w) + 1:]  # the pause between goes with it
             continue
         out.append(w)
+        if w == ",":
+            del out[len(out) - _aside_length(out, lexicon):]
         del out[len(out) - said_again(out):]
     return out
+
+
+def _repeated(out: list[str], w: str) -> bool:
+    """Whether `w` is the word said last, with nothing or only commas after it."""
+    last = next((x for x in reversed(out) if x != ","), None)
+    return last == w and (out[-1] == w or len(out) > 1)
+
+
+def _aside_length(out: list[str], lexicon: Lexicon) -> int:
+    """How many of the last words (a comma, a filler of several words, the comma that ends it) are
+    an aside said between two commas ("find the, you know, the spoon"): 0 when they are not."""
+    for aside in lexicon.settings.asides:
+        said = aside.split()
+        n = len(said) + 2
+        if len(out) >= n and out[-n] == "," and out[-n + 1:-1] == said:
+            return n - 1  # the first comma stays: a pause
+    return 0
 
 
 MOST_SAID_AGAIN = 4  # the words of a phrase restarted at most ("put the cup on, put the cup on the plate")
@@ -102,8 +126,9 @@ MAX_REPAIRED = 5  # the words of a noun phrase said again, at most ("a big red w
 
 def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
     """A noun phrase said again, the second time as meant ("a block, a red block", "the cup the
-    blue cup"): the last version kept. Both open with a determiner, end with the same word and
-    hold no function word between (so "the block on the block" is two things)."""
+    blue cup"): the last version kept. Both open with a determiner and hold no function word
+    between (so "the block on the block" is two things), and end with the same word, or the first
+    is broken off before its noun ("the red uh the blue block": only modifiers said)."""
     if sum(w in REPAIRED for w in ws) < 2:  # most utterances: no noun phrase said twice
         return ws
     out = list(ws)
@@ -111,13 +136,20 @@ def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
     while i < len(out):
         first = _repaired_span(out, i, lexicon)
         if first is not None:
-            j = first + (first < len(out) and out[first] == ",")
+            j = first
+            while j < len(out) and out[j] == ",":  # a pause or two between ("a block, er, the blue block")
+                j += 1
             second = _repaired_span(out, j, lexicon)
-            if second is not None and out[second - 1] == out[first - 1]:
+            if second is not None and (out[second - 1] == out[first - 1] or _broken_off(out[i + 1:first], lexicon)):
                 del out[i:j]
                 continue
         i += 1
     return out
+
+
+def _broken_off(said: list[str], lexicon: Lexicon) -> bool:
+    """Whether the words after a determiner are modifiers only, no noun ("the red", "a big")."""
+    return all(lexicon.word_kind(w) == "modifier" for w in said)
 
 
 def _repaired_span(ws: list[str], i: int, lexicon: Lexicon) -> int | None:

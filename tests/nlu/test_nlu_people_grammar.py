@@ -102,8 +102,15 @@ def test_a_misspelt_function_word_is_corrected_without_a_word():
     assert r.ok and r.corrected == [] and r.text_form == _form("grab the cup")
 
 
-@pytest.mark.parametrize("text", ["Pont at the cup.", "Grabb the knife.", "Relese the plate."])
-def test_a_misspelt_verb_is_left_for_the_robot_to_ask_about(text):
+@pytest.mark.parametrize("text, said, taken", [("Pont at the cup.", "pont", "point"), ("Grabb the knife.", "grabb", "grab"),
+                                               ("Relese the plate.", "relese", "release")])
+def test_a_verb_slipped_as_typists_do_is_corrected_and_said(text, said, taken):
+    r = parse(text, "human")
+    assert r.ok and r.corrected == [(said, taken)] and not r.inferred_verbs
+
+
+@pytest.mark.parametrize("text", ["Grob the knife.", "Garb the cup.", "Fiqd the plate."])
+def test_a_verb_slip_it_is_less_sure_of_is_left_for_the_robot_to_ask_about(text):
     r = parse(text, "human")
     assert not r.corrected
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from engine.nlu import dictionary, suggest, wordnet
+from engine.nlu import dictionary, near_words, readings, suggest, wordnet
 from engine.nlu.lexicon import load
 from engine.nlu.parser import parse
 from engine.nlu.readings import run_together, two_letter_guesses
@@ -73,11 +73,40 @@ def test_a_two_letter_slip_is_guessed_swapped_first():
     assert "it" in two_letter_guesses("ot", functions)
 
 
-def test_a_misspelt_verb_is_asked_about_with_the_other_slips_corrected():
+def test_a_verb_slipped_as_typists_do_is_done_and_every_content_word_said_back():
     table = corpus.Table()
     mark = len(table.journal.entries)
     table.say("Fnid teh spon.")
-    assert table.said(mark) == ["Do you mean find the spoon?"]
+    assert table.said(mark) == ["I will find the spoon, taking 'fnid' to mean 'find' and 'spon' to mean 'spoon'."]
+
+
+def test_a_verb_slip_it_is_less_sure_of_is_asked_about_with_the_other_slips_corrected():
+    table = corpus.Table()
+    mark = len(table.journal.entries)
+    table.say("Grob teh spon.")  # o for a: keys apart
+    assert table.said(mark) == ["Do you mean grab the spoon?"]
+
+
+@given(st.sampled_from(sorted(load().verb_words)), st.integers(0, 20), st.sampled_from(("left out", "doubled", "swapped", "key beside")))
+def test_a_typists_slip_of_a_verb_is_sure_only_when_no_other_verb_is_as_near(verb, at, kind):
+    lexicon = load()
+    at = at % len(verb)
+    slipped = {"left out": verb[:at] + verb[at + 1:], "doubled": verb[:at] + verb[at] + verb[at:],
+               "swapped": verb[:at] + verb[at + 1:at + 2] + verb[at] + verb[at + 2:],
+               "key beside": verb[:at] + readings.KEYS_NEAR[verb[at]][0] + verb[at + 1:]}[kind]
+    if slipped == verb or len(slipped) < 3 or slipped in lexicon.verb_words:
+        return
+    others = [v for v in lexicon.verb_words if v != verb and near_words.edits(slipped, v) <= 1]
+    if readings.a_sure_slip(lexicon, slipped, verb):
+        assert all(readings._slip_kind(slipped, v) > readings._slip_kind(slipped, verb) for v in others), (slipped, others)
+    else:
+        assert others, (verb, slipped)  # a typist's slip of one verb alone is always sure
+
+
+def test_keys_beside_each_other_touch_both_ways_and_never_themselves():
+    for key, near in readings.KEYS_NEAR.items():
+        assert key not in near and all(key in readings.KEYS_NEAR[other] for other in near)
+    assert set(readings.KEYS_NEAR["g"]) == set("fhtybv")
 
 
 def test_a_content_word_misspelt_twice_is_said_back_once():

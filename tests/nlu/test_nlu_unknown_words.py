@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, strategies as st
 
 from engine import language
-from engine.nlu import morphology, near_words, parse
+from engine.nlu import morphology, near_words, parse, readings
 from engine.nlu.lexicon import load
 from schemas import events
 from tests.nlu.corpus import Table
@@ -62,7 +62,7 @@ def test_pick_when_pick_up_is_known_is_pick_up_and_said_so():
 def test_a_slip_of_pick_up_is_offered_and_yes_picks_it_up():
     table = Table.after(*PICK_UP)
     mark = len(table.journal.entries)
-    table.line("Pik up the cup.")
+    table.line("Pisk up the cup.")  # s for c, keys apart: not sure enough to do
     assert table.said(mark) == ["Do you mean pick up the cup?"]
     assert table.requested(mark) == []
     table.line("Yes.")
@@ -134,12 +134,16 @@ def _generated_slips(count: int = 14) -> list[tuple[str, str, str]]:
     return out
 
 
-def test_generated_slips_of_known_verbs_are_offered_and_yes_does_what_was_offered():
+def test_generated_slips_of_known_verbs_are_done_when_sure_else_offered_and_yes_does_what_was_offered():
     lexicon = load()
     known = [(a, p) for a in sorted(_SENTENCES) for p in lexicon.verb_phrases(a) + ["point"] if " " not in p]
     for action, verb, slip in _generated_slips():
         sentence = _SENTENCES[action].format(slip.capitalize())
         table = Table.after(sentence)
+        if readings.a_sure_slip(lexicon, slip, verb):  # a typist's slip of this verb alone: done and said back
+            assert f"taking '{slip}' to mean '" in table.said()[0], (sentence, table.said())
+            assert table.requested() == Table.after(_SENTENCES[action].format(verb)).requested(), sentence
+            continue
         [question] = table.said()
         assert question.startswith("Do you mean ") and question.endswith("?"), (sentence, question)
         offered = question[len("Do you mean "):-1]
