@@ -76,6 +76,7 @@ class Lexicon:
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
+    colours: frozenset[str] = frozenset()  # the colour words (the phrases marked colour_np)
     vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
     _categories: dict[str, object] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
     _meanings: dict[str, Expression] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
@@ -330,6 +331,7 @@ def from_data(data: dict) -> Lexicon:
     for phrase in data.get("phrase", []):
         for words in phrase["words"]:
             semantics = phrase["semantics"].replace("COLOUR", words) if phrase.get("colour_np") else phrase["semantics"]
+            lex.colours |= {words} if phrase.get("colour_np") else set()
             lex.add(words, phrase["category"], semantics, phrase.get("tail"), int(phrase.get("tier", 0)))
     for conjunction in lex.settings.conjunctions:
         lex.phrases[tuple(conjunction.split("_"))] = conjunction

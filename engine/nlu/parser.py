@@ -98,8 +98,8 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
     if first.ok and lexicon.confusables.keys() & {*first.inferred_verbs, *first.unknown_words}:
         first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort) or first  # "i cant see it"
-    if first.ok and first.inferred_verbs and not readings.a_verb_slipped(lexicon, first.inferred_verbs):
-        # a verb to learn, unless it is a known one's first word ("pick the cup up") or a slip of one ("grabb")
+    if first.ok and first.inferred_verbs and not readings.a_verb_mistyped(lexicon, first.inferred_verbs):
+        # a verb to learn, unless it is a known one's first word ("pick the cup up") or mistyped ("grabb", "grabthe")
         return _with_particle_moved(lexicon, text, speaker, robot_name, agents, effort) or first
     if first.ok and not first.unknown_words:
         return first

@@ -36,6 +36,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     ws = strip_addressing(words(text, lexicon), lexicon, robot_name, commas=True)
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
     bases: list[Reading] = []
+    late: list[Reading] = []  # tried after the spelling's readings (a long utterance is read fewer ways)
     if not first.ok:
         bases.append(Reading(" ".join(ws)))
         asked = indirect.direct(ws)  # "tell me what you see": "what do you see"
@@ -45,12 +46,17 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         if moved is not None:  # before the words as said when more follow it: "put the cup down on the plate"
             inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
             bases.insert(0 if inside else len(bases), Reading(" ".join(moved), tier=0 if inside else 1))
+            late += [Reading(" ".join(moved))] if inside else []  # "pick the block up which is next to the plate"
     if not first.ok:
         reduced = _relative_reduced(ws)
         if reduced is not None:  # "put the cup that you are holding down": the cup you are holding
             moved = moved_particle(reduced, lexicon)
             bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
             bases.append(Reading(" ".join(reduced)))
+        free = _free_relative_as_thing(ws)
+        if free is not None:  # "put what you are holding down": the thing you are holding (first: the words
+            moved = moved_particle(free, lexicon)  # as said cost the parser most of its edges to fail)
+            bases[:0] = [Reading(" ".join(free))] + ([Reading(" ".join(moved))] if moved is not None else [])
         back = _back_dropped(lexicon, ws)
         if back is not None:  # "put it back down", "set the knife back on the plate"
             moved = moved_particle(back, lexicon)
@@ -85,6 +91,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     respaced = _space_moved(lexicon, ws, names, vocabulary)
     if respaced is not None:
         bases.append(respaced)
+    bases += late
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
     for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
@@ -113,12 +120,32 @@ def _relative_reduced(ws: list[str]) -> list[str] | None:
     return ws[:at] + ws[at + 1:] if at is not None else None
 
 
+_FREE_RELATIVES = frozenset({"what", "whatever", "whichever"})
+
+
+def _free_relative_as_thing(ws: list[str]) -> list[str] | None:
+    """A free relative as a command's object read as the noun phrase it stands for ("put what you
+    are holding down", "grab whatever is on the plate": the thing that ...); None when the
+    utterance opens with no verb followed by one (a question "what is ..." is not one)."""
+    at = next((i for i in range(1, len(ws) - 1) if ws[i] in _FREE_RELATIVES and ws[i - 1] not in _FREE_RELATIVES
+               and (ws[i + 1] in _SUBJECTS or ws[i + 1] in ("is", "was"))), None)
+    if at is None or ws[0] in _FREE_RELATIVES:
+        return None
+    thing = ["the", "thing"] if ws[at + 1] in _SUBJECTS else ["the", "thing", "that"]  # as `_relative_reduced` reads it
+    return ws[:at] + thing + ws[at + 1:]
+
+
+#: Said after the object before a particle or a place, adding nothing the robot does: "back" (it goes
+#: where it is put, wherever it came from), "right" and "straight" (only how exactly).
+_BEFORE_A_PARTICLE = frozenset({"back", "right", "straight"})
+
+
 def _back_dropped(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
-    """Without a "back" said after the object before another particle or a place ("put it back
-    down", "set the knife back on the plate"): where the thing goes back to is said after it, and
-    the robot puts a thing there wherever it came from; None when no such "back" is said."""
-    at = next((i for i in range(2, len(ws) - 1) if ws[i] == "back" and _ends_a_noun(lexicon, ws[i - 1])
-               and (ws[i + 1] in PARTICLES or lexicon.is_function_word(ws[i + 1]))), None)
+    """Without a "back" or "right" said after the object before another particle or a place ("put
+    it back down", "set the knife back on the plate", "put the knife right down"); None when no
+    such word is said ("put it right of the cup" keeps it: 'right of' is a place)."""
+    at = next((i for i in range(2, len(ws) - 1) if ws[i] in _BEFORE_A_PARTICLE and _ends_a_noun(lexicon, ws[i - 1])
+               and ws[i + 1] != "of" and (ws[i + 1] in PARTICLES or lexicon.is_function_word(ws[i + 1]))), None)
     return ws[:at] + ws[at + 1:] if at is not None else None
 
 
@@ -358,13 +385,14 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
 
 def _slip_kind(said: str, meant: str) -> int:
     """How a typist slips from `meant` to `said` in one edit: 0 a letter left out, doubled, or two
-    neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it, or an extra key
-    beside one ('cuo', 'frab', 'cuyp'); 2 any other slip."""
+    neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it or for a letter
+    that sounds alike, or an extra key beside one ('cuo', 'frab', 'grap', 'lokate', 'cuyp'); 2 any
+    other slip."""
     if len(said) == len(meant):
         if sorted(said) == sorted(meant):
             return 0
         wrong = [(a, b) for a, b in zip(said, meant) if a != b]
-        return 1 if len(wrong) == 1 and wrong[0][0] in KEYS_NEAR.get(wrong[0][1], "") else 2
+        return 1 if len(wrong) == 1 and (wrong[0][0] in KEYS_NEAR.get(wrong[0][1], "") or frozenset(wrong[0]) in SOUNDS_ALIKE) else 2
     if len(said) + 1 == len(meant):
         return 0 if any(meant[:i] + meant[i + 1:] == said for i in range(len(meant))) else 2
     if len(said) == len(meant) + 1:
@@ -402,11 +430,16 @@ def _keys_near() -> dict[str, str]:
 
 
 KEYS_NEAR = _keys_near()
+#: Letters written for one another because they sound alike (voiced and voiceless pairs, the
+#: spellings of /k/ and /s/): "grap" for grab, "objekt" for object, "releace" for release.
+SOUNDS_ALIKE = frozenset(map(frozenset, ("bp", "dt", "gk", "ck", "cs", "sz", "fv", "iy", "kq")))
 
 
-def a_verb_slipped(lexicon: Lexicon, words: list[str]) -> bool:
-    """Whether one of the words taken for verbs to learn is a sure slip of a verb of the lexicon."""
-    return any(len(w) >= 3 and w.isalpha() and not dictionary.is_english(w) and _nearest_verb(lexicon, w) for w in words)
+def a_verb_mistyped(lexicon: Lexicon, words: list[str]) -> bool:
+    """Whether one of the words taken for verbs to learn is a verb of the lexicon mistyped: a sure
+    slip of one ("grabb"), or one run together with the next word ("grabthe", "pickup")."""
+    return any(len(w) >= 3 and w.isalpha() and not dictionary.is_english(w)
+               and (_nearest_verb(lexicon, w) or (run_together(lexicon, w) or ("",))[0] in lexicon.verb_words) for w in words)
 
 
 def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
@@ -415,13 +448,28 @@ def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
 
 def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
     """Whether a word that is no English word is a slip of the verb `verb` a typist makes (see
-    `_slip_kind`), and the likeliest of every verb of the lexicon: read as it and said back
+    `_slip_kind`), and the likeliest of every verb of another action: read as it and said back
     ("grabb": grab, "fnid": find, "frab": grab), where a slip it is less sure of is asked about
     ("Do you mean ...?")."""
     kind = _slip_kind(said, verb)
     if kind > 1 or len(said) < 3:
         return False
-    return not any(v != verb and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
+    actions = _verb_actions(lexicon)
+    return not any(v != verb and actions[v] != actions[verb] and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
+
+
+def _verb_actions(lexicon: Lexicon) -> dict[str, frozenset[str]]:
+    """Each verb word's actions (the actions of the phrases it opens: "grab", "grasp": graspObject),
+    made once per lexicon: a slip near two verbs of one action ("grasb") is sure of the action."""
+    return utterances._once_per_lexicon(_actions_of_verb_words, lexicon)
+
+
+def _actions_of_verb_words(lexicon: Lexicon) -> dict[str, frozenset[str]]:
+    out: dict[str, set[str]] = {}
+    for action, phrases in sorted(lexicon.action_words.items()):
+        for phrase in phrases:
+            out.setdefault(phrase.split()[0], set()).add(action)
+    return {w: frozenset(a) for w, a in out.items()}
 
 
 def _same_ends(word: str, choices: tuple[str, ...]) -> str | None:

@@ -71,17 +71,58 @@ def _said_once(ws: list[str], lexicon: Lexicon) -> list[str]:
     word said twice in a row (with only a pause between: "the, the cup") and a phrase restarted."""
     fillers = _as_set(lexicon.settings.fillers)
     out: list[str] = []
+    hesitated = False  # a filler said since the last word
     for i, w in enumerate(ws):
-        if w in fillers:
+        if w in fillers or _a_hesitation(w):
+            hesitated = True
             continue
+        if w != "," and hesitated:
+            del out[len(out) - _hesitated_over(out, w, lexicon):]
+        hesitated = hesitated and w == ","
         if w != "," and _repeated(out, w) and (w, w) not in lexicon.phrases:
             del out[len(out) - 1 - out[::-1].index(w) + 1:]  # the pause between goes with it
             continue
+        if out and _broken_off_before(out[-1], w, lexicon):  # "the cu cup": begun, broken off, said again
+            out.pop()
         out.append(w)
         if w == ",":
             del out[len(out) - _aside_length(out, lexicon):]
         del out[len(out) - said_again(out):]
     return out
+
+
+_HESITATION = re.compile(r"^(u+h*m+|u+h+|e+r+m*|e+h+m*|h+m+|m{2,}|a+h+)$")
+
+
+def _a_hesitation(word: str) -> bool:
+    """A sound of hesitation however long it is typed ("ummm", "uhhh", "errr", "hmmmm")."""
+    return len(word) > 2 and _HESITATION.match(word) is not None
+
+
+def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
+    """How many of the last words a hesitation before `w` repairs: a verb or a colour said just
+    before another ("grab uh find the cup", "the blue uh red block"), or a noun phrase restarted
+    with its determiner ("point at the plate, er, the cup": from the determiner's last saying, no
+    "and" between); 0 when it repairs nothing (a filler between words that go on)."""
+    said = [x for x in out if x != ","]
+    if not said:
+        return 0
+    last, commas = said[-1], len(out) - 1 - out[::-1].index(said[-1])
+    if w in lexicon.verb_words and last in lexicon.verb_words or w in lexicon.colours and last in lexicon.colours:
+        return len(out) - commas
+    if w in REPAIRED and w in out:  # the noun phrase said just before the hesitation, nothing after it
+        start = len(out) - 1 - out[::-1].index(w)
+        if all(x == "," or not lexicon.is_function_word(x) and x not in lexicon.verb_words for x in out[start + 1:]):
+            return len(out) - start
+    return 0
+
+
+def _broken_off_before(fragment: str, word: str, lexicon: Lexicon) -> bool:
+    """Whether `fragment` is the start of `word` and no word of the lexicon ("cu" of "cup", "kn" of
+    "knife", "poi" of "point": an English word too, but none a person says right before the word it begins)."""
+    return (len(fragment) < len(word) and word.startswith(fragment) and fragment.isalpha()
+            and not lexicon.knows(fragment) and not lexicon.is_function_word(fragment)
+            and fragment not in lexicon.phrases_start)
 
 
 def _repeated(out: list[str], w: str) -> bool:
@@ -92,12 +133,15 @@ def _repeated(out: list[str], w: str) -> bool:
 
 def _aside_length(out: list[str], lexicon: Lexicon) -> int:
     """How many of the last words (a comma, a filler of several words, the comma that ends it) are
-    an aside said between two commas ("find the, you know, the spoon"): 0 when they are not."""
+    an aside said between two commas ("find the, you know, the spoon") or first ("like, grab the
+    cup"): 0 when they are not."""
     for aside in lexicon.settings.asides:
         said = aside.split()
         n = len(said) + 2
         if len(out) >= n and out[-n] == "," and out[-n + 1:-1] == said:
             return n - 1  # the first comma stays: a pause
+        if len(out) == n - 1 and out[:-1] == said:  # said first: "like, grab the cup"
+            return n - 1
     return 0
 
 
@@ -168,10 +212,21 @@ def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     the spoon", "let the knife go" -> "let go of the knife", for any verb phrase of the lexicon
     that is a verb and its particle (and a preposition after it); None when there is none to move."""
     split = _split_phrases(lexicon)
+    moved = None
+    for _ in range(len(ws)):  # each command's particle: "point the knife out and pick it up"
+        again = _one_particle_moved(moved or ws, split)
+        if again is None:
+            return moved
+        moved = again
+    return moved
+
+
+def _one_particle_moved(ws: list[str], split: dict[tuple[str, str], tuple[str, ...]]) -> list[str] | None:
     for i in range(2, len(ws)):
         for j in range(i - 1):
             tail = split.get((ws[j], ws[i]))
-            if tail is not None and not _opens_a_noun_phrase(ws, i + 1):
+            # a verb said with its particle already ("set down the knife on top of ...") takes no other
+            if tail is not None and not _opens_a_noun_phrase(ws, i + 1) and ws[j + 1] not in PARTICLES:
                 return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
 

@@ -96,11 +96,13 @@ def test_a_typists_slip_of_a_verb_is_sure_only_when_no_other_verb_is_as_near(ver
                "key beside": verb[:at] + readings.KEYS_NEAR[verb[at]][0] + verb[at + 1:]}[kind]
     if slipped == verb or len(slipped) < 3 or slipped in lexicon.verb_words:
         return
-    others = [v for v in lexicon.verb_words if v != verb and near_words.edits(slipped, v) <= 1]
+    actions = {a: {p.split()[0] for p in phrases} for a, phrases in lexicon.action_words.items()}
+    of = {v: {a for a, ws in actions.items() if v in ws} for v in lexicon.verb_words}
+    others = [v for v in lexicon.verb_words if of[v] != of[verb] and near_words.edits(slipped, v) <= 1]
     if readings.a_sure_slip(lexicon, slipped, verb):
         assert all(readings._slip_kind(slipped, v) > readings._slip_kind(slipped, verb) for v in others), (slipped, others)
     else:
-        assert others, (verb, slipped)  # a typist's slip of one verb alone is always sure
+        assert others, (verb, slipped)  # a typist's slip near the verbs of one action alone is always sure
 
 
 def test_keys_beside_each_other_touch_both_ways_and_never_themselves():

@@ -62,7 +62,7 @@ def test_pick_when_pick_up_is_known_is_pick_up_and_said_so():
 def test_a_slip_of_pick_up_is_offered_and_yes_picks_it_up():
     table = Table.after(*PICK_UP)
     mark = len(table.journal.entries)
-    table.line("Pisk up the cup.")  # s for c, keys apart: not sure enough to do
+    table.line("Pirk up the cup.")  # r for c: keys apart, sounds apart: not sure enough to do
     assert table.said(mark) == ["Do you mean pick up the cup?"]
     assert table.requested(mark) == []
     table.line("Yes.")
