@@ -70,6 +70,7 @@ class Lexicon:
     instrument_prefixes: tuple[tuple[str, ...], ...] = ()  # "use your": "use your left hand to ..."
     particles: frozenset[str] = frozenset()  # said last, set aside like an adjunct ("throw it away")
     confusables: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "its" typed for "it is", see [confusables]
+    sound_alikes: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "were" typed for "where", see [sound_alikes]
     contraction_letters: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "ill" -> i will: "il'l", "ill'"
     # (words said before a number, numbers, units): a measure ("another five feet"), see [measures]
     measure_words: tuple[tuple[tuple[str, ...], ...], tuple[tuple[str, ...], ...], frozenset[str]] = ((), (), frozenset())
@@ -352,6 +353,7 @@ def from_data(data: dict) -> Lexicon:
     lex.adjunct_openers = tuple(tuple(o.split()) for o in (*adjuncts.get("openers", ()), *adjuncts.get("time_openers", ())))
     lex.particles = frozenset(adjuncts.get("particles", ()))
     lex.confusables = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("confusables", {}).items())}
+    lex.sound_alikes = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("sound_alikes", {}).items())}
     _add_apostrophes_left_out(lex)
     measures = data.get("measures", {})
     lex.measure_words = (tuple(sorted((tuple(w.split()) for w in measures.get("before", ())), key=len, reverse=True)),

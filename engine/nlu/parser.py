@@ -96,8 +96,8 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     the first that parses is taken, with what it changed."""
     effort = Effort()
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
-    if first.ok and lexicon.confusables.keys() & {*first.inferred_verbs, *first.unknown_words}:
-        first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort) or first  # "i cant see it"
+    if first.ok and any(w in lexicon.confusables or w in lexicon.sound_alikes for w in (*first.inferred_verbs, *first.unknown_words)):
+        first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort, first) or first  # "i cant see it"
     if first.ok and first.inferred_verbs and not readings.a_verb_mistyped(lexicon, first.inferred_verbs):
         # a verb to learn, unless it is a known one's first word ("pick the cup up") or mistyped ("grabb", "grabthe")
         return _with_particle_moved(lexicon, text, speaker, robot_name, agents, effort) or first
@@ -150,11 +150,11 @@ def _with_particle_moved(lexicon: Lexicon, text: str, speaker: str, robot_name: 
 
 
 def _as_sounded(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
-               agents: tuple[tuple[str, str], ...], effort: Effort) -> ParseResult | None:
+               agents: tuple[tuple[str, str], ...], effort: Effort, first: ParseResult) -> ParseResult | None:
     """'I cant see the cup', 'it wont fit': a word the parse left to learn or unknown read as the
     word it sounds like or the contraction it spells without its apostrophe ('can not', 'will
     not'), when that parses with no word to learn; None when it does not."""
-    swapped = readings.sounded(lexicon, text, robot_name)
+    swapped = readings.sounded(lexicon, text, robot_name, {*first.inferred_verbs, *first.unknown_words})
     if swapped is None:
         return None
     again = _parse_said(lexicon, swapped, speaker, robot_name, agents, effort)

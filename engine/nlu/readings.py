@@ -76,6 +76,11 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     confused = _confusables_swapped(lexicon, ws)
     if confused is not None:
         bases.append(confused)
+    # a word it does not know typed for one that sounds alike ("witch") before the phrases set aside; one
+    # it knows ("too", "of") last of all: a word of the lexicon is the least likely to be a slip
+    sounding = [(r._replace(tier=t), w) for r, w in _sound_alikes_swapped(lexicon, ws) for t in (0, 1)]  # a placement first
+    late += [r for r, w in sounding if not lexicon.knows(w) and not lexicon.is_function_word(w)]
+    sounding = [r for r, w in sounding if lexicon.knows(w) or lexicon.is_function_word(w)]
     for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
         fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
         if fixed is None or alternative and fixed.text in {b.text for b in bases}:
@@ -94,7 +99,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     bases += late
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
-    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
+    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)] + sounding:
         reading = reading._replace(text=" ".join(_without_commas(lexicon, reading.text.split())))
         if (reading.text, reading.tier) in seen or not reading.text.strip():
             continue
@@ -218,10 +223,12 @@ def _a_name(lexicon: Lexicon, word: str) -> bool:
         and word not in lexicon.phrases_start
 
 
-def sounded(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
-    """The utterance with the words typed for others that sound the same swapped for them; None when it has none."""
-    swapped = _confusables_swapped(lexicon, strip_addressing(words(text, lexicon), lexicon, robot_name))
-    return swapped.text if swapped is not None else None
+def sounded(lexicon: Lexicon, text: str, robot_name: str, only: set[str]) -> str | None:
+    """The utterance with the words of `only` typed for others that sound the same swapped for
+    them ("wear is the cup", "i cant see it"); None when it has none."""
+    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    out = [w2 for w in ws for w2 in ((lexicon.confusables.get(w) or lexicon.sound_alikes.get(w, (w,))) if w in only else (w,))]
+    return " ".join(out) if out != ws else None
 
 
 def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
@@ -229,6 +236,17 @@ def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
     them; None when there is none."""
     out = [w2 for w in ws for w2 in lexicon.confusables.get(w, (w,))]
     return Reading(" ".join(out)) if out != ws else None
+
+
+MOST_SOUND_ALIKES = 3  # the places a word typed for another is tried at, one at a time, in the order said
+
+
+def _sound_alikes_swapped(lexicon: Lexicon, ws: list[str]) -> list[tuple[Reading, str]]:
+    """Words of English typed for others that sound or look alike ("were is the cup", "next too the
+    cup"), swapped one place at a time: one slip is the likeliest and the word is right at its other
+    places ("put the knife next too the cup to the left"); each with the word swapped; none when there is none."""
+    at = [i for i, w in enumerate(ws) if w in lexicon.sound_alikes][:MOST_SOUND_ALIKES]
+    return [(Reading(" ".join(ws[:i] + list(lexicon.sound_alikes[ws[i]]) + ws[i + 1:])), ws[i]) for i in at]
 
 
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],

@@ -17,6 +17,7 @@ _IN_WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")
 _HYPHEN_DASH = re.compile(r"\s[-\u2013\u2014]+\s|[\u2013\u2014]")
 _BROKEN_OFF = re.compile(r"\b(\w+)-\s*(?=\1\w)")  # "the pl- plate", "c-cup": a word begun, broken off, said again
 _ELLIPSIS = re.compile(r"\.{2,}|\u2026")  # "grab the... the knife": a pause, as a comma is
+_SPACED_CONTRACTION = re.compile(r"(?<=\w) +(?=(?:n't|'s|'re|'ll|'ve|'d|'m)\b)")  # "it 's", "do n't": tokenised text
 
 
 class UtteranceError(ValueError):
@@ -43,6 +44,7 @@ def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
     disfluencies taken out (kept when `disfluent`)."""
     text = _ELLIPSIS.sub(" , ", text.replace("\u2019", "'").replace("\u2018", "'").lower())
     text = _BROKEN_OFF.sub("", text) if "-" in text else text
+    text = _SPACED_CONTRACTION.sub("", text) if " '" in text or " n'" in text else text
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
     for w in _WORD.findall(text):
@@ -246,8 +248,15 @@ def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
     the cup down on the plate"): the verb phrase then takes those words ("put down ... on the
     plate": a placement), not the particle alone."""
     split = _split_phrases(lexicon)
-    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) for i in range(2, len(ws) - 1)
-               for j in range(i - 1))
+    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) and _a_plain_object(ws[j + 1:i], lexicon)
+               for i in range(2, len(ws) - 1) for j in range(i - 1))
+
+
+def _a_plain_object(ws: list[str], lexicon: Lexicon) -> bool:
+    """Whether the words between a verb and its particle are a noun phrase with no phrase after its
+    noun: one that holds a preposition ("put the cup next to the plate down carefully") keeps it,
+    since the particle after it closes the noun phrase."""
+    return not any(lexicon.is_function_word(w) and w not in NOUN_PHRASE_OPENERS for w in ws)
 
 
 _MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}

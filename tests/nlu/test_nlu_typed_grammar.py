@@ -111,3 +111,26 @@ def test_a_verb_slipped_as_typists_do_reads_as_the_verb_and_is_said_back(command
         return  # an English word ("gab") may be a verb of its own, to learn
     heard, meant = parse(f"{slipped} {rest}", "human"), parse(command, "human")
     assert heard.ok and heard.text_form == meant.text_form and heard.corrected and heard.corrected[0][0] == slipped, slipped
+
+
+SOUNDING = ("put the knife next to the cup", "grab the cup and then point at the plate", "put the cup to the left of the plate",
+            "where is the red block", "which block is red", "grab the cup then look up", "find the knife and the spoon",
+            "put the knife by the cup", "point at the blue block", "grab the red block")
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.sampled_from(SOUNDING), st.integers(0, 10), st.data())
+def test_a_word_typed_for_one_that_sounds_alike_reads_as_it(command, at, data):
+    lexicon = load()
+    typed_for = {}
+    for said, meant in sorted(lexicon.sound_alikes.items()):
+        if len(meant) == 1:
+            typed_for.setdefault(meant[0], []).append(said)
+    ws = command.split()
+    places = [i for i, w in enumerate(ws) if w in typed_for]
+    if not places:
+        return
+    i = places[at % len(places)]
+    said = data.draw(st.sampled_from(typed_for[ws[i]]))
+    heard, meant = parse(" ".join(ws[:i] + [said] + ws[i + 1:]), "human"), parse(command, "human")
+    assert heard.ok and heard.text_form == meant.text_form, (said, command, heard.text_form or heard.error)
