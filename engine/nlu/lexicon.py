@@ -41,6 +41,7 @@ class Settings:
     manner_words: tuple[tuple[str, ...], ...] = ()  # how to act ("quickly"): dropped before parsing, said to be left out
     vocatives: tuple[str, ...] = ()  # words besides its name that address the robot ("Hi robot.")
     fillers: tuple[str, ...] = ()  # disfluencies ("um", "uh"), dropped wherever they are said
+    asides: tuple[str, ...] = ()  # said between commas, dropped there ("find the, you know, the spoon")
     measure_alone: str = ""  # what a measure said alone is read as ("twenty degrees": "more")
 
 
@@ -70,12 +71,14 @@ class Lexicon:
     instrument_prefixes: tuple[tuple[str, ...], ...] = ()  # "use your": "use your left hand to ..."
     particles: frozenset[str] = frozenset()  # said last, set aside like an adjunct ("throw it away")
     confusables: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "its" typed for "it is", see [confusables]
+    sound_alikes: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "were" typed for "where", see [sound_alikes]
     contraction_letters: dict[str, tuple[str, ...]] = field(default_factory=dict)  # "ill" -> i will: "il'l", "ill'"
     # (words said before a number, numbers, units): a measure ("another five feet"), see [measures]
     measure_words: tuple[tuple[tuple[str, ...], ...], tuple[tuple[str, ...], ...], frozenset[str]] = ((), (), frozenset())
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
+    colours: frozenset[str] = frozenset()  # the colour words (the phrases marked colour_np)
     vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
     _categories: dict[str, object] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
     _meanings: dict[str, Expression] = field(default_factory=dict, repr=False, compare=False)  # read, by their text
@@ -245,6 +248,7 @@ def _settings(raw: dict) -> Settings:
         manner_words=tuple(sorted((tuple(m.split()) for m in raw.get("manner_words", ())), key=len, reverse=True)),
         vocatives=tuple(raw.get("vocatives", ())),
         fillers=tuple(raw.get("fillers", ())),
+        asides=tuple(raw.get("asides", ())),
         measure_alone=str(raw.get("measure_alone", "")),
     )
 
@@ -329,6 +333,7 @@ def from_data(data: dict) -> Lexicon:
     for phrase in data.get("phrase", []):
         for words in phrase["words"]:
             semantics = phrase["semantics"].replace("COLOUR", words) if phrase.get("colour_np") else phrase["semantics"]
+            lex.colours |= {words} if phrase.get("colour_np") else set()
             lex.add(words, phrase["category"], semantics, phrase.get("tail"), int(phrase.get("tier", 0)))
     for conjunction in lex.settings.conjunctions:
         lex.phrases[tuple(conjunction.split("_"))] = conjunction
@@ -349,6 +354,7 @@ def from_data(data: dict) -> Lexicon:
     lex.adjunct_openers = tuple(tuple(o.split()) for o in (*adjuncts.get("openers", ()), *adjuncts.get("time_openers", ())))
     lex.particles = frozenset(adjuncts.get("particles", ()))
     lex.confusables = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("confusables", {}).items())}
+    lex.sound_alikes = {k.lower(): tuple(v.lower().split()) for k, v in sorted(data.get("sound_alikes", {}).items())}
     _add_apostrophes_left_out(lex)
     measures = data.get("measures", {})
     lex.measure_words = (tuple(sorted((tuple(w.split()) for w in measures.get("before", ())), key=len, reverse=True)),

@@ -14,7 +14,7 @@ from rapidfuzz.distance import OSA
 from engine.nlu import dictionary, indirect, noun_phrases, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
-from engine.nlu.utterances import moved_particle, strip_addressing, words
+from engine.nlu.utterances import PARTICLES, moved_particle, strip_addressing, words
 
 MAX_READINGS = 12  # a bound on the parses one utterance may cost ...
 WORDS_READ = 48  # ... and on the words they parse in all: a long utterance is read fewer ways
@@ -36,6 +36,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     ws = strip_addressing(words(text, lexicon), lexicon, robot_name, commas=True)
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
     bases: list[Reading] = []
+    late: list[Reading] = []  # tried after the spelling's readings (a long utterance is read fewer ways)
     if not first.ok:
         bases.append(Reading(" ".join(ws)))
         grammatical = noun_phrases.reading(lexicon, ws)
@@ -48,12 +49,22 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         if moved is not None:  # before the words as said when more follow it: "put the cup down on the plate"
             inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
             bases.insert(0 if inside else len(bases), Reading(" ".join(moved), tier=0 if inside else 1))
+            late += [Reading(" ".join(moved))] if inside else []  # "pick the block up which is next to the plate"
     if not first.ok:
         reduced = _relative_reduced(ws)
         if reduced is not None:  # "put the cup that you are holding down": the cup you are holding
             moved = moved_particle(reduced, lexicon)
             bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
             bases.append(Reading(" ".join(reduced)))
+        free = _free_relative_as_thing(ws)
+        if free is not None:  # "put what you are holding down": the thing you are holding (first: the words
+            moved = moved_particle(free, lexicon)  # as said cost the parser most of its edges to fail)
+            bases[:0] = [Reading(" ".join(free))] + ([Reading(" ".join(moved))] if moved is not None else [])
+        back = _back_dropped(lexicon, ws)
+        if back is not None:  # "put it back down", "set the knife back on the plate"
+            moved = moved_particle(back, lexicon)
+            bases += [Reading(" ".join(moved), tier=0)] if moved is not None else []
+            bases += [Reading(" ".join(back), tier=0), Reading(" ".join(back))]  # a placement first, as said words are
         joined = _commands_run_on(lexicon, ws)
         if joined is not None:  # "grab the cup put it on the plate": two commands, nothing typed between
             bases.append(joined)
@@ -68,6 +79,11 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     confused = _confusables_swapped(lexicon, ws)
     if confused is not None:
         bases.append(confused)
+    # a word it does not know typed for one that sounds alike ("witch") before the phrases set aside; one
+    # it knows ("too", "of") last of all: a word of the lexicon is the least likely to be a slip
+    sounding = [(r._replace(tier=t), w) for r, w in _sound_alikes_swapped(lexicon, ws) for t in (0, 1)]  # a placement first
+    late += [r for r, w in sounding if not lexicon.knows(w) and not lexicon.is_function_word(w)]
+    sounding = [r for r, w in sounding if lexicon.knows(w) or lexicon.is_function_word(w)]
     for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
         fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
         if fixed is None or alternative and fixed.text in {b.text for b in bases}:
@@ -83,9 +99,10 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     respaced = _space_moved(lexicon, ws, names, vocabulary)
     if respaced is not None:
         bases.append(respaced)
+    bases += late
     seen: set[str] = set()
     most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
-    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)]:
+    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)] + sounding:
         reading = reading._replace(text=" ".join(_without_commas(lexicon, reading.text.split())))
         if (reading.text, reading.tier) in seen or not reading.text.strip():
             continue
@@ -108,6 +125,35 @@ def _relative_reduced(ws: list[str]) -> list[str] | None:
     """A relative clause on its object said without its pronoun ("the cup that you are holding":
     the cup you are holding), the way the grammar reads it; None when there is none."""
     at = next((i for i in range(1, len(ws) - 1) if ws[i] in _RELATIVE_PRONOUNS and ws[i + 1] in _SUBJECTS), None)
+    return ws[:at] + ws[at + 1:] if at is not None else None
+
+
+_FREE_RELATIVES = frozenset({"what", "whatever", "whichever"})
+
+
+def _free_relative_as_thing(ws: list[str]) -> list[str] | None:
+    """A free relative as a command's object read as the noun phrase it stands for ("put what you
+    are holding down", "grab whatever is on the plate": the thing that ...); None when the
+    utterance opens with no verb followed by one (a question "what is ..." is not one)."""
+    at = next((i for i in range(1, len(ws) - 1) if ws[i] in _FREE_RELATIVES and ws[i - 1] not in _FREE_RELATIVES
+               and (ws[i + 1] in _SUBJECTS or ws[i + 1] in ("is", "was"))), None)
+    if at is None or ws[0] in _FREE_RELATIVES:
+        return None
+    thing = ["the", "thing"] if ws[at + 1] in _SUBJECTS else ["the", "thing", "that"]  # as `_relative_reduced` reads it
+    return ws[:at] + thing + ws[at + 1:]
+
+
+#: Said after the object before a particle or a place, adding nothing the robot does: "back" (it goes
+#: where it is put, wherever it came from), "right" and "straight" (only how exactly).
+_BEFORE_A_PARTICLE = frozenset({"back", "right", "straight"})
+
+
+def _back_dropped(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """Without a "back" or "right" said after the object before another particle or a place ("put
+    it back down", "set the knife back on the plate", "put the knife right down"); None when no
+    such word is said ("put it right of the cup" keeps it: 'right of' is a place)."""
+    at = next((i for i in range(2, len(ws) - 1) if ws[i] in _BEFORE_A_PARTICLE and _ends_a_noun(lexicon, ws[i - 1])
+               and ws[i + 1] != "of" and (ws[i + 1] in PARTICLES or lexicon.is_function_word(ws[i + 1]))), None)
     return ws[:at] + ws[at + 1:] if at is not None else None
 
 
@@ -180,10 +226,12 @@ def _a_name(lexicon: Lexicon, word: str) -> bool:
         and word not in lexicon.phrases_start
 
 
-def sounded(lexicon: Lexicon, text: str, robot_name: str) -> str | None:
-    """The utterance with the words typed for others that sound the same swapped for them; None when it has none."""
-    swapped = _confusables_swapped(lexicon, strip_addressing(words(text, lexicon), lexicon, robot_name))
-    return swapped.text if swapped is not None else None
+def sounded(lexicon: Lexicon, text: str, robot_name: str, only: set[str]) -> str | None:
+    """The utterance with the words of `only` typed for others that sound the same swapped for
+    them ("wear is the cup", "i cant see it"); None when it has none."""
+    ws = strip_addressing(words(text, lexicon), lexicon, robot_name)
+    out = [w2 for w in ws for w2 in ((lexicon.confusables.get(w) or lexicon.sound_alikes.get(w, (w,))) if w in only else (w,))]
+    return " ".join(out) if out != ws else None
 
 
 def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
@@ -191,6 +239,17 @@ def _confusables_swapped(lexicon: Lexicon, ws: list[str]) -> Reading | None:
     them; None when there is none."""
     out = [w2 for w in ws for w2 in lexicon.confusables.get(w, (w,))]
     return Reading(" ".join(out)) if out != ws else None
+
+
+MOST_SOUND_ALIKES = 3  # the places a word typed for another is tried at, one at a time, in the order said
+
+
+def _sound_alikes_swapped(lexicon: Lexicon, ws: list[str]) -> list[tuple[Reading, str]]:
+    """Words of English typed for others that sound or look alike ("were is the cup", "next too the
+    cup"), swapped one place at a time: one slip is the likeliest and the word is right at its other
+    places ("put the knife next too the cup to the left"); each with the word swapped; none when there is none."""
+    at = [i for i, w in enumerate(ws) if w in lexicon.sound_alikes][:MOST_SOUND_ALIKES]
+    return [(Reading(" ".join(ws[:i] + list(lexicon.sound_alikes[ws[i]]) + ws[i + 1:])), ws[i]) for i in at]
 
 
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],
@@ -227,8 +286,8 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
                 continue  # the same letters: nothing to say back
             near = _nearest(w, choices, lexicon.function_words, alternative=alternative, kind=lexicon.word_kind,
                             wanted=wanted) or _same_ends(w, choices)
-        if near is None or near in lexicon.verb_words:  # a verb is asked about ("Do you mean point at the cup?")
-            out.append(w)
+        if near is None or near in lexicon.verb_words and not a_sure_slip(lexicon, w, near):
+            out.append(w)  # a verb it may not be is asked about ("Do you mean point at the cup?")
             continue
         out.append(near)
         if not lexicon.is_function_word(near) and (w, near) not in changed:  # said back once ("objekt ... objekt")
@@ -330,7 +389,7 @@ def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (
         for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
             if len(c) >= shortest and d > 0:
                 fits = kind is None or not wanted or kind(c) == wanted
-                ranked.append((d, not _a_common_slip(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
+                ranked.append((d, _slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
     ranked.sort()
     return ranked[min(alternative, len(ranked) - 1)][-1] if ranked else None
 
@@ -345,14 +404,93 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
     return "modifier" if after in ("noun", "modifier") else "noun"
 
 
-def _a_common_slip(said: str, meant: str) -> bool:
-    """Whether `said` is `meant` with one letter left out, one doubled, or two neighbours swapped."""
+def _slip_kind(said: str, meant: str) -> int:
+    """How a typist slips from `meant` to `said` in one edit: 0 a letter left out, doubled, or two
+    neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it or for a letter
+    that sounds alike, or an extra key beside one ('cuo', 'frab', 'grap', 'lokate', 'cuyp'); 2 any
+    other slip."""
     if len(said) == len(meant):
-        return sorted(said) == sorted(meant)
+        if sorted(said) == sorted(meant):
+            return 0
+        wrong = [(a, b) for a, b in zip(said, meant) if a != b]
+        return 1 if len(wrong) == 1 and (wrong[0][0] in KEYS_NEAR.get(wrong[0][1], "") or frozenset(wrong[0]) in SOUNDS_ALIKE) else 2
     if len(said) + 1 == len(meant):
-        return any(meant[:i] + meant[i + 1:] == said for i in range(len(meant)))
-    return len(said) == len(meant) + 1 and any(said[i] == said[i + 1] and said[:i] + said[i + 1:] == meant
-                                               for i in range(len(said) - 1))
+        return 0 if any(meant[:i] + meant[i + 1:] == said for i in range(len(meant))) else 2
+    if len(said) == len(meant) + 1:
+        extra = [i for i in range(len(said)) if said[:i] + said[i + 1:] == meant]
+        if any(said[i] in said[i - 1:i] + said[i + 1:i + 2] for i in extra):
+            return 0
+        return 1 if any(_struck_beside(said, i) for i in extra) else 2
+    return 2
+
+
+def _struck_beside(said: str, i: int) -> bool:
+    """Whether the letter at i is a key next to the letter before or after it ("cuyp": y beside u)."""
+    return any(said[i] in KEYS_NEAR.get(said[j], "") for j in (i - 1, i + 1) if 0 <= j < len(said))
+
+
+_ROWS = ("qwertyuiop", "asdfghjkl", "zxcvbnm")
+
+
+def _keys_near() -> dict[str, str]:
+    """Each letter's neighbours on a QWERTY keyboard: left and right on its row, and the keys
+    above and below that touch it (a row is offset half a key from the next)."""
+    near: dict[str, set[str]] = {}
+    for r, row in enumerate(_ROWS):
+        for i, key in enumerate(row):
+            keys = near.setdefault(key, set())
+            keys.update(row[max(0, i - 1):i] + row[i + 1:i + 2])
+            if r > 0:
+                keys.update(_ROWS[r - 1][i:i + 2])
+            if r + 1 < len(_ROWS):
+                keys.update(_ROWS[r + 1][max(0, i - 1):i + 1])
+    for key, keys in list(near.items()):  # touching is mutual
+        for other in keys:
+            near[other].add(key)
+    return {key: "".join(sorted(keys)) for key, keys in sorted(near.items())}
+
+
+KEYS_NEAR = _keys_near()
+#: Letters written for one another because they sound alike (voiced and voiceless pairs, the
+#: spellings of /k/ and /s/): "grap" for grab, "objekt" for object, "releace" for release.
+SOUNDS_ALIKE = frozenset(map(frozenset, ("bp", "dt", "gk", "ck", "cs", "sz", "fv", "iy", "kq")))
+
+
+def a_verb_mistyped(lexicon: Lexicon, words: list[str]) -> bool:
+    """Whether one of the words taken for verbs to learn is a verb of the lexicon mistyped: a sure
+    slip of one ("grabb"), or one run together with the next word ("grabthe", "pickup")."""
+    return any(len(w) >= 3 and w.isalpha() and not dictionary.is_english(w)
+               and (_nearest_verb(lexicon, w) or (run_together(lexicon, w) or ("",))[0] in lexicon.verb_words) for w in words)
+
+
+def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
+    return next((v for v in sorted(lexicon.verb_words) if a_sure_slip(lexicon, word, v)), None)
+
+
+def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
+    """Whether a word that is no English word is a slip of the verb `verb` a typist makes (see
+    `_slip_kind`), and the likeliest of every verb of another action: read as it and said back
+    ("grabb": grab, "fnid": find, "frab": grab), where a slip it is less sure of is asked about
+    ("Do you mean ...?")."""
+    kind = _slip_kind(said, verb)
+    if kind > 1 or len(said) < 3:
+        return False
+    actions = _verb_actions(lexicon)
+    return not any(v != verb and actions[v] != actions[verb] and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
+
+
+def _verb_actions(lexicon: Lexicon) -> dict[str, frozenset[str]]:
+    """Each verb word's actions (the actions of the phrases it opens: "grab", "grasp": graspObject),
+    made once per lexicon: a slip near two verbs of one action ("grasb") is sure of the action."""
+    return utterances._once_per_lexicon(_actions_of_verb_words, lexicon)
+
+
+def _actions_of_verb_words(lexicon: Lexicon) -> dict[str, frozenset[str]]:
+    out: dict[str, set[str]] = {}
+    for action, phrases in sorted(lexicon.action_words.items()):
+        for phrase in phrases:
+            out.setdefault(phrase.split()[0], set()).add(action)
+    return {w: frozenset(a) for w, a in out.items()}
 
 
 def _same_ends(word: str, choices: tuple[str, ...]) -> str | None:

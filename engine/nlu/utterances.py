@@ -16,6 +16,9 @@ _DROPPED_PUNCT = frozenset(".!?;:\"()[]{}'`")
 _NAME = re.compile(r"^[a-z][a-z0-9_]*$")
 _IN_WORD_HYPHEN = re.compile(r"(?<=[^\W\d_])-(?=[^\W\d_])")
 _HYPHEN_DASH = re.compile(r"\s[-\u2013\u2014]+\s|[\u2013\u2014]")
+_BROKEN_OFF = re.compile(r"\b(\w+)-\s*(?=\1\w)")  # "the pl- plate", "c-cup": a word begun, broken off, said again
+_ELLIPSIS = re.compile(r"\.{2,}|\u2026")  # "grab the... the knife": a pause, as a comma is
+_SPACED_CONTRACTION = re.compile(r"(?<=\w) +(?=(?:n't|'s|'re|'ll|'ve|'d|'m)\b)")  # "it 's", "do n't": tokenised text
 
 
 class UtteranceError(ValueError):
@@ -52,7 +55,9 @@ _FLUENT = memo.TextMemo(512)
 
 
 def _words_said(text: str, lexicon: Lexicon) -> list[str]:
-    text = text.replace("\u2019", "'").replace("\u2018", "'").lower()
+    text = _ELLIPSIS.sub(" , ", text.replace("\u2019", "'").replace("\u2018", "'").lower())
+    text = _BROKEN_OFF.sub("", text) if "-" in text else text
+    text = _SPACED_CONTRACTION.sub("", text) if " '" in text or " n'" in text else text
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
     for w in _WORD.findall(text):
@@ -77,17 +82,82 @@ def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 
 def _said_once(ws: list[str], lexicon: Lexicon) -> list[str]:
-    """Without fillers, a word said twice in a row and a phrase restarted."""
+    """Without fillers (a word, or a phrase set off by commas: "find the, you know, the spoon"), a
+    word said twice in a row (with only a pause between: "the, the cup") and a phrase restarted."""
     fillers = _as_set(lexicon.settings.fillers)
     out: list[str] = []
-    for w in ws:
-        if w in fillers:
+    hesitated = False  # a filler said since the last word
+    for i, w in enumerate(ws):
+        if w in fillers or _a_hesitation(w):
+            hesitated = True
             continue
-        if out and w == out[-1] and w != "," and (w, w) not in lexicon.phrases:
+        if w != "," and hesitated:
+            del out[len(out) - _hesitated_over(out, w, lexicon):]
+        hesitated = hesitated and w == ","
+        if w != "," and _repeated(out, w) and (w, w) not in lexicon.phrases:
+            del out[len(out) - 1 - out[::-1].index(w) + 1:]  # the pause between goes with it
             continue
+        if out and _broken_off_before(out[-1], w, lexicon):  # "the cu cup": begun, broken off, said again
+            out.pop()
         out.append(w)
+        if w == ",":
+            del out[len(out) - _aside_length(out, lexicon):]
         del out[len(out) - said_again(out):]
     return out
+
+
+_HESITATION = re.compile(r"^(u+h*m+|u+h+|e+r+m*|e+h+m*|h+m+|m{2,}|a+h+)$")
+
+
+def _a_hesitation(word: str) -> bool:
+    """A sound of hesitation however long it is typed ("ummm", "uhhh", "errr", "hmmmm")."""
+    return len(word) > 2 and _HESITATION.match(word) is not None
+
+
+def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
+    """How many of the last words a hesitation before `w` repairs: a verb or a colour said just
+    before another ("grab uh find the cup", "the blue uh red block"), or a noun phrase restarted
+    with its determiner ("point at the plate, er, the cup": from the determiner's last saying, no
+    "and" between); 0 when it repairs nothing (a filler between words that go on)."""
+    said = [x for x in out if x != ","]
+    if not said:
+        return 0
+    last, commas = said[-1], len(out) - 1 - out[::-1].index(said[-1])
+    if w in lexicon.verb_words and last in lexicon.verb_words or w in lexicon.colours and last in lexicon.colours:
+        return len(out) - commas
+    if w in REPAIRED and w in out:  # the noun phrase said just before the hesitation, nothing after it
+        start = len(out) - 1 - out[::-1].index(w)
+        if all(x == "," or not lexicon.is_function_word(x) and x not in lexicon.verb_words for x in out[start + 1:]):
+            return len(out) - start
+    return 0
+
+
+def _broken_off_before(fragment: str, word: str, lexicon: Lexicon) -> bool:
+    """Whether `fragment` is the start of `word` and no word of the lexicon ("cu" of "cup", "kn" of
+    "knife", "poi" of "point": an English word too, but none a person says right before the word it begins)."""
+    return (len(fragment) < len(word) and word.startswith(fragment) and fragment.isalpha()
+            and not lexicon.knows(fragment) and not lexicon.is_function_word(fragment)
+            and fragment not in lexicon.phrases_start)
+
+
+def _repeated(out: list[str], w: str) -> bool:
+    """Whether `w` is the word said last, with nothing or only commas after it."""
+    last = next((x for x in reversed(out) if x != ","), None)
+    return last == w and (out[-1] == w or len(out) > 1)
+
+
+def _aside_length(out: list[str], lexicon: Lexicon) -> int:
+    """How many of the last words (a comma, a filler of several words, the comma that ends it) are
+    an aside said between two commas ("find the, you know, the spoon") or first ("like, grab the
+    cup"): 0 when they are not."""
+    for aside in lexicon.settings.asides:
+        said = aside.split()
+        n = len(said) + 2
+        if len(out) >= n and out[-n] == "," and out[-n + 1:-1] == said:
+            return n - 1  # the first comma stays: a pause
+        if len(out) == n - 1 and out[:-1] == said:  # said first: "like, grab the cup"
+            return n - 1
+    return 0
 
 
 MOST_SAID_AGAIN = 4  # the words of a phrase restarted at most ("put the cup on, put the cup on the plate")
@@ -117,8 +187,9 @@ MAX_REPAIRED = 5  # the words of a noun phrase said again, at most ("a big red w
 
 def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
     """A noun phrase said again, the second time as meant ("a block, a red block", "the cup the
-    blue cup"): the last version kept. Both open with a determiner, end with the same word and
-    hold no function word between (so "the block on the block" is two things)."""
+    blue cup"): the last version kept. Both open with a determiner and hold no function word
+    between (so "the block on the block" is two things), and end with the same word, or the first
+    is broken off before its noun ("the red uh the blue block": only modifiers said)."""
     if sum(w in REPAIRED for w in ws) < 2:  # most utterances: no noun phrase said twice
         return ws
     out = list(ws)
@@ -126,13 +197,20 @@ def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
     while i < len(out):
         first = _repaired_span(out, i, lexicon)
         if first is not None:
-            j = first + (first < len(out) and out[first] == ",")
+            j = first
+            while j < len(out) and out[j] == ",":  # a pause or two between ("a block, er, the blue block")
+                j += 1
             second = _repaired_span(out, j, lexicon)
-            if second is not None and out[second - 1] == out[first - 1]:
+            if second is not None and (out[second - 1] == out[first - 1] or _broken_off(out[i + 1:first], lexicon)):
                 del out[i:j]
                 continue
         i += 1
     return out
+
+
+def _broken_off(said: list[str], lexicon: Lexicon) -> bool:
+    """Whether the words after a determiner are modifiers only, no noun ("the red", "a big")."""
+    return all(lexicon.word_kind(w) == "modifier" for w in said)
 
 
 def _repaired_span(ws: list[str], i: int, lexicon: Lexicon) -> int | None:
@@ -151,10 +229,21 @@ def moved_particle(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     the spoon", "let the knife go" -> "let go of the knife", for any verb phrase of the lexicon
     that is a verb and its particle (and a preposition after it); None when there is none to move."""
     split = _split_phrases(lexicon)
+    moved = None
+    for _ in range(len(ws)):  # each command's particle: "point the knife out and pick it up"
+        again = _one_particle_moved(moved or ws, split)
+        if again is None:
+            return moved
+        moved = again
+    return moved
+
+
+def _one_particle_moved(ws: list[str], split: dict[tuple[str, str], tuple[str, ...]]) -> list[str] | None:
     for i in range(2, len(ws)):
         for j in range(i - 1):
             tail = split.get((ws[j], ws[i]))
-            if tail is not None and not _opens_a_noun_phrase(ws, i + 1):
+            # a verb said with its particle already ("set down the knife on top of ...") takes no other
+            if tail is not None and not _opens_a_noun_phrase(ws, i + 1) and ws[j + 1] not in PARTICLES:
                 return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
 
@@ -174,8 +263,15 @@ def particle_inside(ws: list[str], lexicon: Lexicon) -> bool:
     the cup down on the plate"): the verb phrase then takes those words ("put down ... on the
     plate": a placement), not the particle alone."""
     split = _split_phrases(lexicon)
-    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) for i in range(2, len(ws) - 1)
-               for j in range(i - 1))
+    return any((ws[j], ws[i]) in split and not _opens_a_noun_phrase(ws, i + 1) and _a_plain_object(ws[j + 1:i], lexicon)
+               for i in range(2, len(ws) - 1) for j in range(i - 1))
+
+
+def _a_plain_object(ws: list[str], lexicon: Lexicon) -> bool:
+    """Whether the words between a verb and its particle are a noun phrase with no phrase after its
+    noun: one that holds a preposition ("put the cup next to the plate down carefully") keeps it,
+    since the particle after it closes the noun phrase."""
+    return not any(lexicon.is_function_word(w) and w not in NOUN_PHRASE_OPENERS for w in ws)
 
 
 _MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}
