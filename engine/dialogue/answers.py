@@ -15,7 +15,7 @@ from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate, lesson_words
 from schemas.scripts import IfElse
-from schemas.terms import Predicate, pred
+from schemas.terms import Predicate, conj, pred
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
 NEAR_M = 0.5  # nearer the robot than this is "close to me"
@@ -335,6 +335,20 @@ WORLD_QUESTIONS = ("askCan", "askCount", "askDid", "askExists", "askHow", "askIf
 QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN)) + WORLD_QUESTIONS
 
 
+_SUBJECT_AT = {"related": 1, "holding": 1, "hasProperty": 0}  # where a claim's subject is among its arguments
+
+
+def _indefinite_subject(view: View, claim) -> object | None:
+    """The subject of a yes/no question's claim when it names no one thing but a description said
+    with "a", "any", "anything" (one the robot has not taken for one thing): asked as whether one is."""
+    at = _SUBJECT_AT.get(claim.name) if isinstance(claim, Predicate) else None
+    if at is None or claim.arity <= at:
+        return None
+    subject = claim.args[at]
+    value = str(subject)
+    return subject if view.entity(value) is None and value in view.described else None
+
+
 # The questions of one term: a conjunction about `what`, an action of the robot's past.
 OF_ONE_TERM: dict[str, Callable[[View, object], str]] = {
     "askWhat": wh_answers.ask_what, "askExists": wh_answers.ask_exists, "askWhy": past.why, "askHow": past.how,
@@ -346,6 +360,9 @@ def _world_question(view: View, term: Predicate) -> str | None:
     args = [str(a) for a in term.args]
     told = {c.claim: c.speaker for c in view.memory.told}
     if term.name == "askIf" and term.arity == 1:
+        some = _indefinite_subject(view, term.args[0])
+        if some is not None:  # "is a block on the plate?", "is anything in your hand?": is there one
+            return wh_answers.ask_exists(view, conj([Predicate(wh_answers.ASKED, (some,)), term.args[0]]))
         return world_answers.ask_if(view, term.args[0], told)
     if term.name == "askCan" and term.arity == 1:
         return world_answers.ask_can(view, term.args[0])

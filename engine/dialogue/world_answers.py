@@ -61,12 +61,28 @@ def judge(view, claim: Term) -> Judgement | None:
         return table_parts.judged(view, args[0], args[1])
     if claim.name == "than" and len(args) == 3:
         return _compared(view, *args)
+    if claim.name == SEEN and len(args) == 1:
+        return _there(view, args[0])
     if len(args) == 1 and claim.name not in NOT_KINDS:
         return _kind(view, args[0], claim.name)
     return None
 
 
 NEGATED = "negated"
+SEEN = "seen"  # "on the table", "here", "in sight": that it is there (lexicon.toml)
+
+
+def _there(view, value: str) -> Judgement | None:
+    """'Is the cup on the table?', 'the knife is here': every thing the robot sees is on the table,
+    in its hand, or in the person's; where it is, said."""
+    oid = view.entity(value)
+    if oid is None:
+        return None
+    holder = view.holder(oid)
+    if holder is not None:
+        who, be = _subject(view, holder)
+        return Judgement(False, f"{view.name(value)} is on the table", f"{who} {be} holding it")
+    return Judgement(True, f"{view.name(value)} is {where_words(view, oid)}")
 # Unary marks of a reference that say nothing of what kind of thing it is.
 NOT_KINDS = frozenset({"plural", "seen", "definite", "indefinite", "inFocus", "activated", "familiar", "every", "other"})
 VAGUE_KINDS = frozenset({"object", "thing", "one", "item", "something"})

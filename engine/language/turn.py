@@ -10,8 +10,9 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
-                             pictures, places, pronouns, quantified, replies, retries, roles, unknown_words)
+from engine.language import (acts, aliases, checks, corrections, counted, destinations, focused, free_hand, lessons,
+                             motion, naming, pictures, places, pronouns, quantified, replies, retries, roles,
+                             unknown_words)
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
@@ -52,6 +53,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         the commands after it wait in the pending question for its answer. `said`: they are the
         utterance's own commands (not ones an answer completes)."""
         mark = len(self.out)
+        parts = self.without_unknown_things(parts) if said else parts  # "grab the stapler and the cup"
         for i, part in enumerate(parts):
             self.rest = parts[i + 1:]
             self.index = i if said else -1
@@ -135,6 +137,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             self.record(refs, self.nlu.Resolution("failed", reason="the robot takes no pictures"))
             self.say(pictures.cannot_take_pictures())
             return refs, False
+        semantics = destinations.taken_from(semantics, self.settings.robot)  # "take the block off the plate": a grasp
+        semantics = destinations.brought_to(semantics, self.settings.robot)  # "bring the knife to the plate": put
         offered = self.grasp_offered(refs, semantics)  # "fetch a cup from the table", no hand-over learned
         if offered is not None:
             return offered
@@ -191,7 +195,8 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         unseen = self._unseen(refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent
             self.record(before, self.nlu.Resolution("failed", reason=f"nothing I see is {generate.indefinite(unseen)}"))
-            self.say(self._unseen_reply(resolution.semantics, unseen))
+            self.say(self.thing_it_lacks(resolution.semantics, unseen)
+                     or self._unseen_reply(resolution.semantics, unseen))
             return before, False
         missing = self._missing(refs, resolution.semantics)
         if missing is not None:
@@ -201,8 +206,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
-        resolution = msgspec.structs.replace(resolution, semantics=motion.in_own_frame(
-            self.state, self.settings.robot, resolution.semantics, self._entity(refs)))
+        own_frame = motion.in_own_frame(self.state, self.settings.robot, resolution.semantics, self._entity(refs))
+        resolution = msgspec.structs.replace(resolution, semantics=destinations.as_placed(
+            self.state, own_frame, self._entity(refs)))  # "move the block to the plate": on it
         turned = self._turned_by_measure(refs, resolution)
         if self._refused_measure(refs, resolution):
             return refs, False

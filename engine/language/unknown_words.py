@@ -24,6 +24,47 @@ class UnknownWords:
     """The decisions of `turn.Turn` about the words it could not use as said."""
 
     taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
+    things_left_out: tuple[str, ...] = ()  # nouns it does not know, of commands set aside: said with the first done
+
+    def thing_it_lacks(self, semantics: Term, description: tuple[str, ...]) -> str | None:
+        """'Find the corkscrew', nothing in sight fitting `description` (its words): that it does not
+        know what one is when the robot has no word for the thing ("I cannot find the corkscrew: I do
+        not know what a corkscrew is."), as "find me the corkscrew" is answered; None otherwise."""
+        from engine.nlu import dictionary
+
+        core = acts.core(semantics)
+        kinds = self._scene_kinds()
+        noun = next((w.replace("_", " ") for w in description if _lacks_a_word_for(w, kinds)), None)
+        if core is None or noun is None or not self._known_or_asked(semantics) or self._a_part(noun):
+            return None
+        verb = "look at" if core.name == "look" else generate.verb(core.name)
+        return generate.unknown_thing(f"{verb} the {noun}", noun, dictionary.lemma(noun, dictionary.NOUN))
+
+    def _a_part(self, noun: str) -> bool:
+        """Whether the noun was said as a part of a thing ("the handle of the knife"): a part has no
+        object of its own to find, which the failure says, not the word."""
+        from engine.nlu import meant
+
+        ws = meant.said_words(self.heard.text, self.heard.robot_name)
+        return any(w == noun and ws[i + 1 : i + 2] == ["of"] for i, w in enumerate(ws))
+
+    def without_unknown_things(self, parts: tuple[Term, ...]) -> tuple[Term, ...]:
+        """'Grab the stapler and the cup': the commands whose thing is a noun the robot has no word
+        for (not the lexicon's, not a kind in sight, no kind of one) set aside when others are left,
+        their nouns kept to be said with the first command done (issue 27.4)."""
+        if len(parts) < 2:
+            return parts
+        from engine.language import pictures, places
+
+        kinds = self._scene_kinds()
+        unknown = [None if pictures.in_command(part) or places.place_acted_on(part) is not None
+                   else _thing_it_lacks(part, kinds) for part in parts]  # those have replies of their own
+        kept = tuple(p for p, noun in zip(parts, unknown) if noun is None)
+        if not kept or len(kept) == len(parts):
+            return parts
+        self.things_left_out = tuple(noun for noun in unknown if noun is not None)
+        self.heard = self.heard._replace(parts=len(kept))
+        return kept
 
     def _unknown_verb(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
         """An unknown word taken for a verb of no known action: one whose meaning is a known
@@ -361,7 +402,8 @@ class UnknownWords:
         manners = [w for w in set_aside if _manner(w)]
         unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
         ways = [w for w in set_aside if not _manner(w) and w not in unknown]
-        left_out = directions + manners + ways + unknown
+        things, self.things_left_out = self.things_left_out, ()
+        left_out = directions + manners + ways + unknown + [f"the {noun}" for noun in things]
         taken, self.taken_as = heard_corrections(self.heard) + self.taken_as, ()
         self.heard = self.heard._replace(corrected=())  # said once, with the first command
         if not left_out and not taken and not why:
@@ -379,7 +421,7 @@ class UnknownWords:
         if why:  # "as I do not know where it is": the person's reason, from the robot's side
             done = f"{done}, {remarks.said_back(why[0])}"
         notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
-                                                        unknown) if left_out else meaning.will(done), self.speaker))
+                                                        unknown, things) if left_out else meaning.will(done), self.speaker))
         return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 
@@ -407,6 +449,31 @@ def _with_core(semantics: Term, name: str, core: Predicate) -> Term:
 
 
 _PROPERTY = re.compile(r"([a-z]\w*)\(([A-Z]\w*)\)")
+
+
+def _thing_it_lacks(command: Term, kinds: tuple[str, ...]) -> str | None:
+    """The noun of a command's thing when the robot has no word for it ("stapler(X)"); None otherwise."""
+    core = acts.core(command)
+    if core is None or core.arity != 2:
+        return None
+    thing = str(core.args[1])
+    return next((name.replace("_", " ") for name, var in _PROPERTY.findall(str(command))
+                 if var == thing and _lacks_a_word_for(name, kinds)), None)
+
+
+def _lacks_a_word_for(name: str, kinds: tuple[str, ...]) -> bool:
+    """Whether the robot has no word for a thing named `name`: not the lexicon's, not a kind in
+    sight, and no kind of one by WordNet ("teacup" is a cup)."""
+    from engine.nlu import dictionary, word_meaning
+    from engine.nlu.lexicon import load
+
+    return (name not in MARKS and not load().knows(name.replace("_", " ")) and name not in kinds
+            and dictionary.NOUN in dictionary.kinds(name) and word_meaning.noun_kind(name, kinds) is None)
+
+
+# What a reference's conjuncts mark besides its kind ("plural(X)", "definite(X)"): never a thing's noun
+MARKS = frozenset({"plural", "seen", "definite", "indefinite", "inFocus", "activated", "familiar", "every", "other",
+                   "asked", "negated"})
 
 
 def _names_a_thing_it_lacks(semantics: Term) -> bool:
@@ -443,7 +510,9 @@ def heard_corrections(heard) -> tuple[tuple[str, str], ...]:
     return tuple(getattr(heard, "corrected", ()))
 
 
-COURTESIES = ("if you can", "if you could", "if possible", "if you would", "for me", "thank you", "thanks")
+COURTESIES = ("if you can", "if you could", "if possible", "if you would", "for me", "thank you", "thanks",
+              # a place said by pointing after the thing named ("the plate over there"): it adds nothing
+              "here", "there", "over there", "over here", "right there", "right here")
 
 
 def _courtesy(words: str) -> bool:

@@ -55,7 +55,10 @@ def _offset(text: str, words: list[str], i: int) -> int:
 # the conditional it is ("if the red block is on the plate, grab it"), so that it is checked, never
 # left out; the command's thing stands for "it" in the condition. A courtesy is no condition.
 COURTESIES = frozenset({"you can", "you could", "you want", "you like", "you would", "possible", "you please",
-                        "you do not mind", "you are able", "you have time", "necessary", "needed", "you get a chance"})
+                        "you do not mind", "you don't mind", "you dont mind", "you would not mind", "you wouldn't mind",
+                        "you are able", "you have time", "necessary", "needed", "you get a chance", "that is okay",
+                        "that's okay", "that is ok", "that's ok", "it is okay", "it's okay", "that is alright",
+                        "that's alright"})
 _PRONOUNS = re.compile(r"\b(it|they|them)\b", re.I)
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your"})
 

@@ -376,12 +376,27 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
                 end = next((j for j in range(i + 1, len(ws)) if ws[j] in _ENDS), len(ws))
                 # said first, it ends before the command ("if you see the cup, pick it up")
                 if end > i + len(opener) and (i > 0 or end < len(ws)):
+                    # first without a noun modified by a phrase: "put the knife on the plate without
+                    # dropping it" is a placement, not the knife on the plate with no place to put it
+                    yield _without(reading, ws, i, end)._replace(tier=0)
                     yield _without(reading, ws, i, end)
     if len(ws) > 1 and ws[-1] in lexicon.particles:  # "throw it away", "turn around"
         yield _without(reading, ws, len(ws) - 1, len(ws))
+    deictic = _deictic_last(ws)
+    if deictic:  # "point at the plate over there": said with a look or a gesture the robot does not see
+        yield _without(reading, ws, len(ws) - deictic, len(ws))
     for prefix in lexicon.instrument_prefixes:
         if tuple(ws[: len(prefix)]) == prefix and "to" in ws[len(prefix) :]:
             yield _without(reading, ws, 0, ws.index("to", len(prefix)) + 1)
+
+
+DEICTIC = (("over", "there"), ("over", "here"), ("right", "there"), ("right", "here"), ("there",), ("here",))
+
+
+def _deictic_last(ws: list[str]) -> int:
+    """How many last words are a place said by pointing ("over there", "here") after a noun phrase of
+    three words or more; 0 otherwise."""
+    return next((len(d) for d in DEICTIC if len(ws) >= len(d) + 3 and tuple(ws[-len(d):]) == d), 0)
 
 
 def _without(reading: Reading, ws: list[str], start: int, end: int) -> Reading:

@@ -70,7 +70,9 @@ SUGGESTING = tuple(tuple(p.split()) for p in (
     "could it be possible for you to", "can you help me", "could you help me", "would you help me", "help me",
     "can you help me to", "could you help me to", "it is time to", "it is time for you to", "time to", "now it is time to",
     "i would appreciate it if you could", "i would appreciate it if you would", "i would be grateful if you could",
-    "do you think you could", "do you think you can", "think you could", "is it ok if you", "please go ahead and"))
+    "do you think you could", "do you think you can", "think you could", "is it ok if you", "please go ahead and",
+    "would you be so kind as to", "could you be so kind as to", "would you be kind enough to", "could you be kind enough to",
+    "would you be so good as to", "be kind enough to", "be so good as to"))
 # Reassurance said before a command ("no worries, point at the knife", "but it's okay, put it there";
 # alone, "it's fine" is a yes, and "it is okay to ..." a permission: a verb must follow)
 REASSURING = tuple(tuple(p.split()) for p in (

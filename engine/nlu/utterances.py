@@ -6,7 +6,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import dictionary, reasons, requests, watching
+from engine.nlu import dictionary, periphery, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -217,6 +217,7 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
             if before in (",", "hey", "okay", "ok") or after == ",":
                 continue
         out.append(w)
+    out = without_benefactive(periphery.without_edges(out, lambda w: w in lexicon.verb_words), lexicon)
     markers = _markers(lexicon.settings.discourse_markers)
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
@@ -229,6 +230,30 @@ def strip_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas: b
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return out if commas else [w for w in out if w != ","]
+
+
+BENEFACTIVES = frozenset({"me", "us"})
+SEEKING = ("findObject", "look", "pointTo")  # actions for which "for me" adds nothing
+
+
+def without_benefactive(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """'Find me the knife', 'locate us a cup': "me" after a verb of finding or looking names whom it
+    is done for, which adds nothing to what is done ("find the knife"); after a verb of giving
+    ("hand me the knife") it is the one given to, and stays."""
+    if not BENEFACTIVES.intersection(ws):
+        return ws
+    seeking = _seeking_verbs(lexicon)
+    return [w for i, w in enumerate(ws) if not (w in BENEFACTIVES and 0 < i < len(ws) - 1 and ws[i - 1] in seeking
+                                                and ws[i + 1] in NOUN_PHRASE_OPENERS)]
+
+
+def _seeking_verbs(lexicon: Lexicon) -> frozenset[str]:
+    return _once_per_lexicon(_verbs_of_seeking, lexicon)
+
+
+def _verbs_of_seeking(lexicon: Lexicon) -> frozenset[str]:
+    """The one-word verbs of finding, looking and pointing (made once per lexicon)."""
+    return frozenset(w for action in SEEKING for w in lexicon.action_words.get(action, ()) if " " not in w)
 
 
 @functools.lru_cache(maxsize=64)
@@ -252,6 +277,7 @@ def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> 
     return len(said) if said is not None else 0
 
 
+FOCUS = frozenset({"just", "now", "simply", "also", "then", "first"})  # said before "go and V", adding nothing
 GOING = (("go", "ahead"), ("go",), ("come",))  # "go grab the cup", "go ahead and look": said before the command
 
 
@@ -264,7 +290,8 @@ def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
     out: list[str] = []
     i = 0
     while i < len(ws):
-        going = next((g for g in GOING if tuple(ws[i : i + len(g)]) == g), None) if not out or out[-1] in joining else None
+        opens = not out or out[-1] in joining or all(w in FOCUS for w in out)  # "just go and point at it"
+        going = next((g for g in GOING if tuple(ws[i : i + len(g)]) == g), None) if opens else None
         after = i + len(going) if going else i
         after += after < len(ws) and ws[after] == "and"
         if going and after < len(ws) and ws[after] in lexicon.verb_words and ws[after] not in ("go", "come"):
@@ -299,16 +326,29 @@ def without_manner(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str
         return (list(ws), []) if ws else (ws, [])
     out: list[str] = []
     manner: list[str] = []
+    manner_ended = -1  # the length of `out` when the last manner was taken out
     i = 0
     while i < len(ws):
         said = _said_at(ws, i, manners)
         if said is None:
             out.append(ws[i])
             i += 1
+            continue
+        words_said = list(said)
+        while out and out[-1] in INTENSIFIERS:  # "very gently", "really really slowly"
+            words_said.insert(0, out.pop())
+        if manner and out and out[-1] in MANNERS_JOINED and manner_ended == len(out) - 1:
+            # "slowly and carefully", "quickly but carefully": one manner, its "and" with it
+            manner[-1] = " ".join([manner[-1], out.pop(), *words_said])
         else:
-            manner.append(" ".join(said))
-            i += len(said)
+            manner.append(" ".join(words_said))
+        i += len(said)
+        manner_ended = len(out)
     return (out, manner) if out else (ws, [])
+
+
+INTENSIFIERS = frozenset({"very", "really", "so", "extra", "super", "quite", "more", "most", "real", "rather", "too"})
+MANNERS_JOINED = frozenset({"and", "but", "or", "yet", ","})  # between two manners said
 
 
 def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[str]]:

@@ -75,7 +75,7 @@ def unknown_verb(word: str) -> str:
 def unknown_thing(verb_phrase: str, noun: str, lemma: str) -> str:
     """A command of a known verb whose thing is a word the robot does not know ("find the
     doorway"): what it cannot do and why, in one sentence."""
-    what = f"{noun} are" if lemma != noun else f"{'an' if noun[0] in 'aeiou' else 'a'} {noun} is"
+    what = f"{noun} are" if lemma != noun else f"{indefinite((noun,))} is"
     return f"I cannot {verb_phrase}: I do not know what {what}."
 
 
@@ -90,17 +90,23 @@ def yes_or_no() -> str:
 
 
 def leaving_out(verb_phrase: str, verb_words: str, directions: Sequence[str], manners: Sequence[str],
-                ways: Sequence[str] = (), unknown: Sequence[str] = ()) -> str:
+                ways: Sequence[str] = (), unknown: Sequence[str] = (), things: Sequence[str] = ()) -> str:
     """Done without the words its action does not take: 'I will raise the cup, leaving out 'up':
     raising takes no direction.' / '... leaving out 'quickly': I don't know how to do it quickly.'
     / '... leaving out 'with your left hand': I don't know how to do it that way.' (`ways`: other
-    phrases set aside, an instrument or a means)."""
-    quoted = ", ".join(f"'{w}'" for w in (*directions, *manners, *ways, *unknown))
+    phrases set aside, an instrument or a means; `things`: nouns of things it has no word for, whose
+    commands it set aside: "... leaving out the stapler: I do not know what a stapler is.")."""
+    quoted = ", ".join([f"'{w}'" for w in (*directions, *manners, *ways, *unknown)] + [f"the {t}" for t in things])
     reasons = ([f"{ing(verb_words)} takes no direction"] if directions else []) + (
         [f"I don't know how to do it {' '.join(manners)}"] if manners else []) + (
         ["I don't know how to do it that way"] if ways else []) + (
-        [f"I don't know what {_quoted_words(unknown)} {'means' if len(unknown) == 1 else 'mean'}"] if unknown else [])
+        [f"I don't know what {_quoted_words(unknown)} {'means' if len(unknown) == 1 else 'mean'}"] if unknown else []) + (
+        [f"I do not know what {_indefinite_noun(t)} is" for t in things])
     return f"I will {verb_phrase}, leaving out {quoted}: {'; '.join(reasons)}."
+
+
+def _indefinite_noun(noun: str) -> str:
+    return indefinite((noun,))
 
 
 def no_measure(verb_phrase: str, measure: str) -> str:

@@ -30,8 +30,8 @@ OBJECTS = ["knife", "cup", "plate", "spoon", "red block", "blue block"]
 @pytest.mark.parametrize("text, semantics", [
     ("Put the cup on the plate.",
      "INSTRUCT(human,self,putObject(self,X,on,Y) ∧ cup(X) ∧ definite(X) ∧ plate(Y) ∧ definite(Y))"),
-    ("Carry the knife to the plate.",
-     "INSTRUCT(human,self,putObject(self,X,next_to,Y) ∧ knife(X) ∧ definite(X) ∧ plate(Y) ∧ definite(Y))"),
+    ("Carry the knife to the plate.",  # on or next to: decided by the goal's size (engine/language/destinations.py)
+     "INSTRUCT(human,self,putObject(self,X,to,Y) ∧ knife(X) ∧ definite(X) ∧ plate(Y) ∧ definite(Y))"),
     ("Put the red block to the left of the blue block.",
      "INSTRUCT(human,self,putObject(self,X,left_of,Y) ∧ red_block(X) ∧ definite(X) ∧ blue_block(Y) ∧ definite(Y))"),
     ("Place the spoon in front of you.", "INSTRUCT(human,self,putObject(self,X,in_front_of,self) ∧ spoon(X) ∧ definite(X))"),
