@@ -72,7 +72,8 @@ def _without_emphatic_do(ws: list[str], is_verb) -> list[str]:
     """'Do grab the cup': the command; "do" where a command opens, before a verb, not "do not"."""
     return [w for i, w in enumerate(ws)
             if not (w == "do" and (i == 0 or ws[i - 1] in (",", "and", "then", "please", "just"))
-                    and i + 1 < len(ws) and ws[i + 1] != "not" and is_verb(ws[i + 1]))]
+                    and i + 1 < len(ws) and ws[i + 1] != "not" and ws[i + 1] not in SUBJECTS
+                    and is_verb(ws[i + 1]))]  # ("do you know ...": a question)
 
 
 def _without_now(ws: list[str], is_verb) -> list[str]:
