@@ -211,7 +211,7 @@ def test_questions_about_the_robots_past(text, core):
     ("use your left hand to grab the cup", "grab the cup", "use your left hand to"),
     ("hand me the knife with care", "hand me the knife", "with care"),
     ("look at the plate if you can", "look at the plate", "if you can"),
-    ("grab the cup for me", "grab the cup", "for me"),
+    ("grab the cup with two fingers", "grab the cup", "with two fingers"),  # ("for me": an edge, periphery.py)
     ("give me the spoon using your gripper", "give me the spoon", "using your gripper"),
     ("find the bowl gently", "find the bowl", "gently"),
 ])

@@ -76,7 +76,7 @@ def test_to_a_plate_is_on_it_and_to_a_cup_is_next_to_it():
 
 
 @pytest.mark.parametrize("said", ["Take the red block off the plate.", "Get the red block from the plate.",
-                                  "Grab the red block off the plate.", "Remove the red block from the plate."])
+                                  "Grab the red block off the plate.", "Snatch the red block from the plate."])
 def test_a_thing_taken_off_another_is_grasped(said):
     assert _placed(said, "Put the red block on the plate.")[0] == [("graspObject", ("red_block",))]
 
