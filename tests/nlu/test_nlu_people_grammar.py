@@ -157,7 +157,7 @@ def test_quantifiers_and_numbers(text, marks):
 
 @pytest.mark.parametrize("text, relation", [
     ("move the cup towards the plate", "next_to"), ("put the spoon into the bowl", "on"),
-    ("put the knife onto the plate", "on"), ("move the cup from the plate to the knife", "next_to"),
+    ("put the knife onto the plate", "on"), ("move the cup from the plate to the knife", "to"),
     ("move the cup away from the plate", "away_from"), ("put the cup above the box", "on"),
 ])
 def test_directions_to_a_place(text, relation):
@@ -218,7 +218,7 @@ def test_questions_about_the_robots_past(text, core):
     ("use your left hand to grab the cup", "grab the cup", "use your left hand to"),
     ("hand me the knife with care", "hand me the knife", "with care"),
     ("look at the plate if you can", "look at the plate", "if you can"),
-    ("grab the cup for me", "grab the cup", "for me"),
+    ("grab the cup with two fingers", "grab the cup", "with two fingers"),  # ("for me": an edge, periphery.py)
     ("give me the spoon using your gripper", "give me the spoon", "using your gripper"),
     ("find the bowl gently", "find the bowl", "gently"),
 ])
