@@ -30,6 +30,7 @@ CORRECTION_MARKERS = ("actually",)
 DIRECTION_CORRECTIONS = (("no",), ("actually",), ("sorry",), ("i", "meant"), ("i", "mean"), ("i", "said"))
 COMMAND_CORRECTIONS = (("no",), ("nope",), ("not", "that"))  # "Actually, the cup.": the marker the parser drops makes it a correction
 LEARNING_GOALS = ("startActionLearning", "endActionLearning")
+STOP = "stopActing"
 NOTHING_MOVED = "I cannot go on: the last thing you asked me was not a move in a direction."
 
 
@@ -135,6 +136,8 @@ def corrects_a_command(semantics: Term, text: str, robot_name: str) -> bool:
     """'No, pick up the knife.': an instruction said as a correction of the last one."""
     if not (isinstance(semantics, Predicate) and semantics.name == "INSTRUCT") or "no" not in text.lower():
         return False  # most commands: their words are not read again
+    if semantics.arity == 3 and semantics.args[2] == Constant(STOP):
+        return False  # "No, stop.": stopped once, by the stop itself
     words = _words(text, robot_name)
     return any(words[: len(opening)] == list(opening) for opening in COMMAND_CORRECTIONS)
 

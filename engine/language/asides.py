@@ -98,3 +98,15 @@ def spliced(said: tuple[str, ...], parses_whole: Callable[[str], bool]) -> tuple
             m["verb"].lower(), upos="VERB")[0] != m["verb"].lower():
         return said
     return said if parses_whole(said[0]) else (m["statement"] + ".", m["command"] + ".")
+
+
+_A_NO_ALONE = re.compile(r"^\s*(?:(?:oh|oops|whoops|sorry|wait|hey|whoa|uh|um|err?|hmm)[\s,]*)*(?:no+|nope|nah|oops|whoops|"
+                         r"sorry|wait|wrong)(?:[\s,]+no+)*[\s.!]*$", re.I)
+
+
+def joined_to_a_no(said: tuple[str, ...]) -> tuple[str, ...]:
+    """A no said as a sentence of its own before the rest, joined to it ("No! The plate!" ->
+    "No, the plate!", a correction; "Oops. Grab the cup." -> "Oops, grab the cup.")."""
+    if len(said) < 2 or _A_NO_ALONE.match(said[0]) is None:
+        return said
+    return (said[0].strip().rstrip(".!") + ", " + said[1][:1].lower() + said[1][1:],) + said[2:]

@@ -23,16 +23,26 @@ from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 OPENERS = {("no",), ("nope",), ("nah",), ("oops",), ("whoops",), ("sorry",), ("wait",), ("actually",), ("oh",),
            ("hmm",), ("uh",), ("um",), ("incorrect",), ("wrong",), ("not", "quite"), ("my", "mistake"), ("my", "bad"),
            ("hold", "on"), ("oh", "no"), ("no", "wait"), ("or", "rather"), ("i", "am", "sorry"), ("correction",), ("rather",),
-           ("scratch", "that"), ("well",), ("ah",), ("then",)}
+           ("scratch", "that"), ("well",), ("ah",), ("then",), ("err",), ("er",), ("erm",), ("instead",),
+           ("let", "us"), ("hey",), ("whoa",)}
 # Said before the thing meant instead ("I meant to say the cup", "make that the plate").
 INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("i", "want"), ("i", "asked", "for"),
                ("i", "was", "talking", "about"), ("i", "meant", "to", "say"), ("i", "wanted", "to", "say"),
                ("i", "would", "meant"), ("i", "had", "meant"), ("i", "intended"), ("i", "was", "asking", "for"),
                ("make", "that"), ("make", "it"), ("it", "should", "be"), ("i", "need"), ("i", "was", "pointing", "at"),
-               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was")}
+               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"),
+               ("i", "should", "have", "said"), ("i", "should", "have", "asked", "for"), ("i", "told", "you"),
+               ("i", "asked", "you", "for"), ("i", "did", "say"), ("i", "wanted", "you", "to", "take"),
+               ("i", "was", "after"), ("i", "meant", "to", "ask", "for")}
 # Verbs said before the thing meant instead, a correction only after an opener, with "instead" or
 # of "the other one" ("Try the other one.", "No, use the cup."; "Take the cup." is a command).
 VERB_INTRODUCERS = {("try",), ("use",), ("take",), ("go", "for"), ("choose",), ("pick",), ("get",)}
+# Verbs of changing one thing for another, a correction however said: "switch to the cup", "swap
+# it for the cup", "exchange the plate for the knife" (the thing after for/with is meant).
+SWITCHES = {("switch", "to"), ("change", "to"), ("move", "on", "to"), ("go", "for"), ("go", "with"),
+            ("swap", "to"), ("switch", "over", "to")}
+SWAPS = ("swap", "exchange", "trade", "switch", "replace", "substitute")
+_SWAP_TEXT = re.compile(r"\b(?:swap|exchange|trade|switch|replace|substitute|change|move on|go for|go with)\b", re.I)
 # Said after it, changing nothing of it ("the blue one instead, please").
 CLOSERS = {("instead",), ("please",), ("then",), ("this", "time"), ("instead", "please"), ("thanks",),
            ("thank", "you"), ("rather",), ("now",), ("i", "meant"), ("i", "mean"), ("actually",)}
@@ -43,7 +53,7 @@ INSTEAD_OF = (("instead", "of"), ("rather", "than"), (",", "and", "not"), (",", 
 BUT = ((",", "but", "rather"), (",", "but"), (",", "i", "meant"), (",", "i", "mean"), (",", "i", "said"),
        (",", "rather"), (",", "instead"), (",",), ("but", "rather"), ("but",), ("rather",), ("i", "meant"), ("i", "mean"),
        ("i", "said"), ("instead",))
-COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",)}  # openers only before a comma
+COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",), ("instead",)}  # openers only before a comma
 
 
 class Correction(NamedTuple):
@@ -57,7 +67,7 @@ def read(words: list[str]) -> Correction | None:
     """The correction the words make, or None when they make none this module reads."""
     words = [w for w in words if w not in (".", "!", "?", ";", ":", "-")]
     opened = False
-    while (rest := _opened(words)) is not None:
+    while (rest := _opened(words) or _judged_first(words)) is not None:
         words, opened = rest, True
     instead = False
     while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
@@ -70,6 +80,12 @@ def read(words: list[str]) -> Correction | None:
     if by_verb and (opened or instead or "other" in by_verb):
         words, opened = by_verb, True
     opened = opened or instead
+    switched = _without_prefix(words, SWITCHES)
+    if switched:
+        return Correction(_words(switched), ())
+    swapped = _swapped(words)
+    if swapped is not None:
+        return swapped
     wrong = _wrong(_as_wrong([w for w in words if w != ","]))
     if wrong is not None:
         return Correction((), wrong)
@@ -125,6 +141,37 @@ def _as_wrong(words: list[str]) -> list[str]:
         if body[:1] == ["one"] and len(body) > 1 and (body[1] in _WANTED or body[2:3] and body[2] in _WANTED):
             return words[:i] + ["the", "wrong", "one"]
     return words
+
+
+# Said of the thing taken before the thing meant and a comma: "That's not it, the knife."
+_JUDGED = {("that", "is", "not", "it"), ("not", "it"), ("that", "is", "wrong"), ("that", "was", "wrong"),
+           ("that", "is", "not", "right"), ("not", "right"), ("no", "that", "is", "wrong"), ("that", "is", "not", "the", "one")}
+
+
+def _swapped(words: list[str]) -> Correction | None:
+    """'swap it for the cup', 'exchange the plate for the knife', 'replace it with the cup':
+    the thing after for/with meant instead of the one before it."""
+    if not words or words[0] not in SWAPS:
+        return None
+    for marker in ("for", "with"):
+        if marker in words[2:]:
+            at = words.index(marker, 2)
+            instead, not_meant = words[at + 1:], words[1:at]
+            if instead:
+                return Correction(_words(instead), () if not_meant in (["it"], ["that"], ["this"]) else _words(not_meant))
+    return None
+
+
+def _judged_first(words: list[str]) -> list[str] | None:
+    """The words after a judgement of the thing taken and its comma ("wrong thing, the cup",
+    "that's the wrong one, I meant the knife"), or None."""
+    if "," not in words:
+        return None
+    at = words.index(",")
+    before, rest = words[:at], words[at + 1:]
+    if not rest or not (tuple(before) in _JUDGED or len(before) > 1 and _wrong(_as_wrong(before)) is not None):
+        return None
+    return rest
 
 
 def _opened(words: list[str]) -> list[str] | None:
@@ -233,6 +280,9 @@ def said_words(text: str, robot_name: str) -> list[str]:
     return [w for w in utterances.words(text, lexicon.load(), disfluent=True) if w not in fillers]
 
 
+_SAID_BY_ME = re.compile(r"\bI\s+(?:said|meant|mean|asked|wanted|should|told|did|was|had|would|intended)\b", re.I)
+
+
 def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     """The parse of a correction the grammar did not take as one ("Not the red one, the blue
     one."; "Oops, the blue one." parses as a description alone, "Try the other one." as a verb
@@ -242,8 +292,10 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     alone = isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
         conjuncts(semantics.args[2])[0], Variable)
     judged = parsed.ok and _judges_badly(parsed, text)  # "That's the wrong block.": no claim that it is a block
-    if parsed.ok and not alone and not parsed.inferred_verbs and not judged:  # "Wrong block.": no verb to learn
-        return None
+    said_by_me = parsed.ok and (_SAID_BY_ME.search(text) is not None  # "I asked for the cup, not the block."
+                                or _SWAP_TEXT.search(text) is not None)  # "Go for the knife.", "Switch to the cup."
+    if parsed.ok and not alone and not parsed.inferred_verbs and not judged and not said_by_me:
+        return None  # "Wrong block.": no verb to learn
     words = said_words(text, robot_name)
     if alone and words[:1] and words[0] in followups.CORRECTION_MARKERS:  # "Actually, the cup.": a follow-up
         return None
@@ -259,27 +311,240 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
                                    ignored_words=[], understood="")
 
 
-# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.").
-_NO = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("no", "need"), ("never", "mind"),
-       ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("cancel", "that"), ("leave", "it"),
-       ("do", "not"), ("i", "do", "not"), ("not", "at", "all"), ("none",), ("neither",), ("none", "of", "them"),
-       ("neither", "of", "them"), ("not", "now"), ("no", "no"), ("definitely", "not"), ("of", "course", "not"),
-       ("i", "would", "rather", "not"), ("rather", "not"), ("not", "that"), ("negative",), ("do", "not", "bother"),
-       ("not", "necessary"), ("no", "need", "to")}
-_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually")
+# A correction of the last action, its thing kept, as people say it: an opener or a judgement
+# ("wrong action"), what they said or meant ("I said", "I meant", "I asked you to", "you should
+# have" + its participle), then the verb phrase meant, with the one not meant said beside it or
+# not ("grab it, not point at it", "not point, grab", "instead of pointing at it, grab it"). A verb
+# said alone acts on what the last command did ("Grab, not point.": grab it).
+ACTION_INTRODUCERS = {("i", "said"), ("i", "meant"), ("i", "mean"), ("i", "said", "to"), ("i", "meant", "to"),
+                      ("i", "asked", "you", "to"), ("i", "told", "you", "to"), ("i", "wanted", "you", "to"),
+                      ("i", "want", "you", "to"), ("what", "i", "said", "was"), ("i", "was", "asking", "you", "to"),
+                      ("i", "would", "like", "you", "to"), ("you", "were", "supposed", "to"), ("you", "had", "to"),
+                      ("you", "needed", "to"), ("you", "were", "meant", "to"), ("rather",),
+                      ("i", "said", "you", "should"), ("i", "meant", "you", "should")}
+PERFECT_INTRODUCERS = {("you", "should", "have"), ("you", "should", "have", "just"), ("you", "were", "to", "have"),
+                       ("you", "ought", "to", "have")}
+_ACTION_CORRECTION = re.compile(r"\b(?:not|instead|rather|said|meant|mean|should|supposed|wrong|asked|told)\b", re.I)
+
+
+def action_instead(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of the command a correction of the last action says instead ("I said grab it.",
+    "Not point, grab.", "You should have grabbed it."), or None: a command the grammar took as
+    one already, or words that say no command instead."""
+    if _ACTION_CORRECTION.search(text) is None:
+        return None  # most utterances
+    if parsed.ok and not parsed.inferred_verbs and not parsed.unknown_words and _instructs(parsed.semantics):
+        return None  # "No, grab it.": the grammar's own
+    words = [w for w in said_words(text, robot_name) if w not in (".", "!", "?", ";", ":", "-")]
+    changed = False
+    while (rest := _opened(words) or _judged_first(words)) is not None:
+        words, changed = rest, True
+    perfect = _without_prefix(words, PERFECT_INTRODUCERS)
+    if perfect:
+        from engine.nlu import dictionary
+
+        words, changed = [dictionary.lemma(perfect[0], dictionary.VERB)] + perfect[1:], True
+    introduced = _without_prefix(words, ACTION_INTRODUCERS)
+    if introduced:
+        words, changed = introduced, True
+    meant = _meant_of_contrast(words)
+    if meant is not None:
+        words, changed = meant, True
+    words = [w for w in words if w != ","]
+    from engine.nlu.lexicon import load  # the parser's data, for deciding only
+
+    if not changed or not words or words[0] not in load().verb_words:  # "that is not the spoon": no command
+        return None
+    for said in ((words + ["it"], words) if len(words) <= 2 else (words,)):  # "grab, not point": grab it
+        found = nlu.parse(" ".join(said), speaker, robot_name, agents)
+        if found.ok and not found.inferred_verbs and not found.unknown_words and _instructs(found.semantics):
+            return found
+    return None
+
+
+def _meant_of_contrast(words: list[str]) -> list[str] | None:
+    """'grab it, not point at it' / 'not point, grab' / 'instead of pointing at it, grab it' /
+    'grab it instead of pointing': the words of the part meant, or None."""
+    for opener in (("instead", "of"), ("rather", "than"), ("not",)):
+        if tuple(words[:len(opener)]) == opener and "," in words:
+            rest = words[words.index(",") + 1:]
+            return rest or None
+    for marker in ((",", "not"), ("not",), ("instead", "of"), ("rather", "than"), (",", "instead", "of")):
+        for i in range(1, len(words)):
+            if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
+                return words[:i]
+    return None
+
+
+def _instructs(semantics) -> bool:
+    return isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3
+
+
+# The last command again on another thing, said as the next in a series: "The cup now.", "And now
+# the blue block.", "Next, the knife.", "Then the plate.", "Same with the cup." (no correction:
+# nothing is taken back).
+_NEXT_BEFORE = {("now",), ("next",), ("then",), ("and",), ("and", "now"), ("and", "then"), ("after", "that"),
+                ("and", "next"), ("now", "do"), ("same", "with"), ("same", "for"), ("do", "the", "same", "with"),
+                ("do", "the", "same", "for"), ("the", "same", "with"), ("also",), ("and", "also"), ("ok", "now"),
+                ("okay", "now"), ("good", "now"), ("great", "now"), ("now", "try"), ("next", "up")}
+_NEXT_AFTER = {("now",), ("next",), ("then",), ("too",), ("as", "well"), ("also",), ("please",), ("now", "please"),
+               ("next", "please")}
+_NEXT_TEXT = re.compile(r"\b(?:now|next|then|and|after|same|also|too|well)\b", re.I)
+
+
+def goes_on(nlu, parsed, text: str, speaker: str, robot_name: str, agents, last_command: str):
+    """The parse of the last command on another thing said as the next of a series ("The cup
+    now.", "Next, the knife."), or None: words that are more than a thing and its series words."""
+    from engine.language import corrections
+
+    if _NEXT_TEXT.search(text) is None or parsed.ok and not _alone(parsed.semantics):
+        return None  # most utterances; a command or a question the grammar took
+    words = [w for w in said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")]
+    before = _without_prefix(words, _NEXT_BEFORE)
+    after = _without_suffix(before if before else words, _NEXT_AFTER)
+    rest = after if after else before
+    if not rest:
+        return None
+    parts = noun_phrase(nlu, speaker, robot_name, agents)(" ".join(rest))
+    if parts is None or not isinstance(parts[0], Variable):
+        return None
+    again = corrections.corrected(last_command, conj(parts))
+    if again is None:
+        return None
+    import msgspec
+
+    return msgspec.structs.replace(parsed, ok=True, semantics=again, parts=[], error="", unknown_words=[],
+                                   ignored_words=[], inferred_verbs=[], understood="")
+
+
+def _alone(semantics) -> bool:
+    return isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
+        conjuncts(semantics.args[2])[0], Variable)
+
+
+# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.", "Nope,
+# forget about it.", "Never mind, no."): openers, then one or more parts each a no or a clause people
+# add to one, then closers. A part that declines only after a no ("that is fine", "sorry", "I will
+# do it myself") needs one said with it: "That's fine." alone agrees.
+_NO_WORDS = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("negative",), ("no", "no"),
+             ("definitely", "not"), ("of", "course", "not"), ("certainly", "not"), ("absolutely", "not"),
+             ("not", "at", "all"), ("rather", "not"), ("i", "would", "rather", "not"), ("not", "now"),
+             ("no", "need"), ("no", "need", "to"), ("not", "necessary"), ("actually", "no")}
+_DECLINING = {("never", "mind"), ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("forget", "that"),
+              ("cancel", "that"), ("cancel", "it"), ("leave", "it"), ("let", "it", "be"), ("skip", "it"),
+              ("skip", "that"), ("do", "not"), ("i", "do", "not"), ("do", "not", "bother"), ("do", "not", "do", "it"),
+              ("none",), ("neither",), ("none", "of", "them"), ("neither", "of", "them"), ("neither", "one"),
+              ("not", "either", "one"), ("not", "that"), ("not", "that", "one"), ("not", "those"), ("nothing",)}
+_AFTER_A_NO = {("sorry",), ("cancel",), ("i", "changed", "my", "mind"), ("i", "have", "changed", "my", "mind"),
+               ("that", "is", "fine"), ("it", "is", "fine"), ("that", "is", "ok"), ("it", "is", "ok"),
+               ("that", "is", "okay"), ("it", "is", "okay"), ("that", "is", "all", "right"), ("all", "good"),
+               ("i", "will", "do", "it"), ("i", "will", "do", "it", "myself"), ("i", "will", "do", "that"),
+               ("i", "will", "do", "it", "later"), ("stop",), ("wait",), ("not", "that", "either")}
+_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually", "err", "er", "hey")
 _NO_CLOSERS = ("thanks", "thank", "you", "please", "then", "for", "now", "robot")
+_NO_PARTS = sorted(_NO_WORDS | _DECLINING | _AFTER_A_NO, key=len, reverse=True)
 
 
 def declines(words: list[str]) -> bool:
     """Whether the words are a no and nothing more: "No, never mind.", "Nah, thanks."."""
-    words = [w for w in words if w not in (",", ".", "!")]
+    words = [w for w in words if w not in (",", ".", "!", ";", ":", "-")]
     while words and words[0] in _NO_OPENERS:
         words = words[1:]
-    while words and words[-1] in _NO_CLOSERS:
-        words = words[:-1]
-    if tuple(words[:1]) == ("no",) and len(words) > 1 and tuple(words[1:]) in _NO:
-        words = words[1:]
-    return tuple(words) in _NO
+    parts = None
+    for end in range(len(words), 0, -1):  # the closers said last, any of them also a part ("not now, thanks")
+        if all(w in _NO_CLOSERS for w in words[end:]) and (parts := _parts(tuple(words[:end]), _NO_PARTS)):
+            break
+    if not parts:
+        return False
+    said_no = any(p in _NO_WORDS for p in parts)
+    return said_no or all(p in _DECLINING for p in parts)
+
+
+def _parts(words: tuple[str, ...], known: list[tuple[str, ...]]) -> list[tuple[str, ...]] | None:
+    """The words as a sequence of the `known` parts (longest first where several fit), or None
+    when no sequence of them makes the words."""
+    if not words:
+        return []
+    for part in known:
+        if words[:len(part)] == part and (rest := _parts(words[len(part):], known)) is not None:
+            return [part, *rest]
+    return None
+
+
+# "No, wait, stop.", "Stop, no.", "No, don't do that.", "Stop, that's wrong.": a stop said with the
+# no and the judgement people put round it. A no alone ("No!") stops too, but only while the robot
+# does what the speaker asked and asked nothing back (`stopping`).
+_STOP_WORDS = {("stop",), ("stop", "it"), ("stop", "that"), ("stop", "now"), ("stop", "right", "there"), ("halt",),
+               ("do", "not", "do", "that"), ("do", "not", "do", "it"), ("do", "not"), ("quit", "it"),
+               ("cut", "it", "out"), ("enough",), ("freeze",), ("stop", "stop")}
+_AROUND_A_STOP = {("no",), ("nope",), ("no", "no"), ("wait",), ("hold", "on"), ("hang", "on"), ("that", "is", "wrong"),
+                  ("wrong",), ("not", "like", "that"), ("that", "is", "not", "right"), ("please",), ("now",),
+                  ("that", "is", "not", "it"), ("careful",), ("whoa",), ("hey",), ("oops",)}
+_STOP_PARTS = sorted(_STOP_WORDS | _AROUND_A_STOP, key=len, reverse=True)
+_STOP_TEXT = re.compile(r"\b(?:no|nope|stop|halt|quit|cut|enough|freeze|don't|do not|dont)\b", re.I)
+
+
+def stopping(state, parsed, text: str, speaker: str, robot_name: str):
+    """The parse of a stop said among no's and judgements ("No, wait, stop.", "Stop, that's
+    wrong.", and "No!" alone while the robot does what the speaker asked), as the grammar's
+    stopActing; None for any other words, or when nothing of the speaker's runs."""
+    if _STOP_TEXT.search(text) is None:
+        return None  # most utterances: their words are not read again
+    active = getattr(state.goals, "active", None)
+    if active is None or active.by != speaker or acts_core_name(parsed) == STOP:
+        return None
+    parts = _parts(tuple(w for w in said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")),
+                   _STOP_PARTS)
+    if not parts or not any(p in _STOP_WORDS for p in parts) and not all(p in (("no",), ("nope",), ("no", "no"))
+                                                                          for p in parts):
+        return None
+    import msgspec
+
+    stop = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(STOP)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=stop, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
+
+
+STOP = "stopActing"
+
+
+def acts_core_name(parsed) -> str:
+    semantics = parsed.semantics
+    if isinstance(semantics, Predicate) and semantics.arity == 3 and isinstance(semantics.args[2], Constant):
+        return semantics.args[2].name
+    return ""
+
+
+_YES = {("yes",), ("yeah",), ("yep",), ("yup",), ("sure",), ("right",), ("correct",), ("exactly",), ("yes", "yes"),
+        ("that", "is", "right"), ("that", "is", "correct"), ("of", "course"), ("indeed",)}
+_THAT_ONE = {("that", "one"), ("this", "one"), ("that",), ("it",), ("that", "is", "it"), ("that", "is", "the", "one"),
+             ("please",), ("i", "do"), ("that", "is", "what", "i", "meant"), ("that", "is", "the", "one", "i", "meant")}
+
+
+def answered_yes(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of a yes said with what it agrees to ("Yeah, that one.": yes; "Yes, the cup.":
+    the cup, as the answer) to the robot's own question, or None when the words are no such yes."""
+    if parsed.ok:
+        return None  # "Yes.", "Yes please.": the grammar's own
+    words = [w for w in said_words(text, robot_name) if w not in (".", "!", ";", ":", "-")]
+    words = [w for w in words if w != ","]
+    said_yes = _without_prefix(words, _YES)
+    if not said_yes:
+        return None
+    import msgspec
+
+    from engine.language import acts
+
+    if tuple(said_yes) in _THAT_ONE:
+        content = Constant(acts.YES)
+    else:
+        parts = noun_phrase(nlu, speaker, robot_name, agents)(" ".join(said_yes))
+        if parts is None or not isinstance(parts[0], Variable):
+            return None
+        content = conj(parts)
+    reply = Predicate("REPLY", (Constant(speaker), Constant("self"), content))
+    return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
 
 
 def answered_no(parsed, text: str, speaker: str, robot_name: str):

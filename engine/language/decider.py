@@ -10,7 +10,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, sentences)
+                             lessons, motion, naming, pictures, places, roles, sentences)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -51,7 +51,8 @@ def decider(commands: frozenset[str], settings: Settings):
 
     def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
         body: inputs.Utterance = record.body
-        said = asides.spliced(sentences.split(body.text), lambda text: _parses(state, body.speaker, text))
+        said = asides.joined_to_a_no(sentences.split(body.text))  # "No! The plate!": one correction
+        said = asides.spliced(said, lambda text: _parses(state, body.speaker, text))
         return decide_sentences(state, seq, time_ns, body.speaker, said, body.text)  # "The cup is blue, grab it."
 
     def _parses(state, speaker: str, text: str) -> bool:
@@ -95,6 +96,7 @@ def decider(commands: frozenset[str], settings: Settings):
 
         robot_name = settings.robot_name
         agents = _agent_names(state, settings.robot)
+        acted_instead = None
         if parsed is None:  # "if you can't tell me go over to it": where the condition ends, marked
             body = msgspec.structs.replace(body, text=_condition_marked(body.text))
         taught = None if parsed is not None else lesson_steps.decide(nlu, state, settings, seq, body.text, body.speaker,
@@ -111,13 +113,22 @@ def decider(commands: frozenset[str], settings: Settings):
             parsed = nlu.parse(naming.spelled_out(language.naming, state.world, body.text), body.speaker,
                                robot_name, agents)
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
+            parsed = roles.reread(state, nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed  # "Here you go."
             # "No, the other way.": the last move turned round
             parsed = followups.other_way(state, parsed, body.text, body.speaker, robot_name) or parsed
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-            elif language.last_command and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed):
+                parsed = correction_words.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+            else:  # "No, wait, stop.", "No!" while the robot grasps what the speaker asked for
+                parsed = correction_words.stopping(state, parsed, body.text, body.speaker, robot_name) or parsed
+            if (language.refs.pending is None and language.last_command
+                    and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed)):
                 # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
                 parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+                acted_instead = correction_words.action_instead(nlu, parsed, body.text, body.speaker, robot_name, agents)
+                parsed = acted_instead or parsed  # "I said grab it.", "Not point, grab.": the last action corrected
+                parsed = correction_words.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
+                                                  language.last_command) or parsed  # "The cup now.", "Next, the knife."
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -166,7 +177,9 @@ def decider(commands: frozenset[str], settings: Settings):
         if follow is not None and motion.turned_already(turn, refs, follow):  # "A bit more." after "Look left."
             return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
         corrects = (follow is not None and follow.way == "correction" and acts.core(follow.semantics) is not None) or (
-            follow is None and followups.corrects_a_command(parsed.semantics, body.text, robot_name))
+            follow is None and (acted_instead is not None
+                                or followups.corrects_a_command(parsed.semantics, body.text, robot_name)
+                                and not lessons.closes(state, parsed.semantics)))  # "No more steps.": the end
         if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
             out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Command(acts.UNDO_STEP)))
         elif corrects and follow is None:  # "No, grab the plate." while the robot still grasps the cup

@@ -17,20 +17,27 @@ from engine import world
 from engine.goals import placing
 from engine.wording import generate
 from schemas import events
+from schemas.directions import split_degree
 from schemas.scripts import RepeatUntil, Step
 from schemas.terms import Predicate, Term, pred
 
 GRASP = "graspObject"
+MOVE = "moveObject"  # of a held object, the hand's move; of any other, a placement along the table
+ALONG_THE_TABLE = ("left", "right", "forward", "backward", "closer", "your_left", "your_right")  # not up or down
 LET_GO = ("releaseObject", "placeObject", placing.PUT)
 MAX_DEPTH = 8  # learned actions inside learned actions looked into
 STOP = "stopActing"  # said before the goal ("no, the knife" while it grasps the cup): what runs does not count
 
 
-def grasped_first(goal: Term, robot: str, scripts: dict) -> str | None:
-    """The object the goal makes the robot grasp before it lets go of anything, or None."""
+def grasped_first(goal: Term, robot: str, scripts: dict, moves_held=lambda value: True) -> str | None:
+    """The object the goal makes the robot grasp before it lets go of anything, or None.
+    `moves_held(value)`: whether a move of that object moves what the hand holds (a move of any
+    other thing is a placement, which grasps it first: "move the cup to the left")."""
     for name, args in _own_steps(goal, robot, scripts):
         if name in (GRASP, placing.PUT):  # putting grasps its object first
             return args[1] if len(args) >= 2 else None
+        if name == MOVE and len(args) >= 3 and not moves_held(args[1]) and split_degree(args[2])[0] in ALONG_THE_TABLE:
+            return args[1]
         if name in LET_GO:
             return None
     return None
@@ -126,7 +133,7 @@ def put_down_first(state, robot: str, out: list, mark: int, entity, describe, sa
             continue
         if holding is None:
             holding = _held_when_it_starts(state, robot, scripts, entity, event.by)
-        wanted = grasped_first(event.goal, robot, scripts)
+        wanted = grasped_first(event.goal, robot, scripts, lambda value: entity(value) in holding)
         if wanted is None:
             hand = hand_after(event.goal, robot, scripts, holding[0] if len(holding) == 1 else None, entity)
             holding = (hand,) if hand else ()

@@ -20,12 +20,14 @@ MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparen
 # and before closers such as "now", "thanks"): "that's the end of the lesson", "we're through",
 # "lesson over", "that will be all", "you can stop learning now", "you know how to do it now".
 _OPENERS = r"(?:(?:ok|okay|great|good|alright|all right|right|so|and|perfect|excellent|well|yes|yeah|now|cool|nice|" \
-           r"awesome|good job|well done|thanks|thank you|there you go|there you have it|there|voila|that is right)\b ?)*"
+           r"awesome|good job|well done|thanks|thank you|there you go|there you have it|there|voila|that is right|" \
+           r"i think|i guess|i believe|i suppose|it looks like|looks like|it seems|seems like|so yeah|yeah so)\b ?)*"
 _CLOSERS = r"(?: (?:now|then|please|thanks|thank you|for now|for today|for this one|here|already))*"
 _WHAT = r"(?:that|this|it)"
 _IS = r"(?:is|was|will be|would be|should be|must be|is going to be)"
 _LESSON = r"(?:the|this|our|my|your|that) (?:lesson|task|demonstration|teaching|training|whole thing|action)"
 _ALL = (r"(?:all|it|everything|enough|the end|the whole thing|the whole lesson|the lesson|the whole task|"
+        r"the entire (?:thing|lesson|task)|all (?:of )?the steps|every step|the whole of it|the lot|"
         r"all there is to it|all there is|all of it|the last step|the last one|the final step|"
         r"how (?:you|we|to|one) do (?:it|that|this)|how (?:it|that|this) is done|the end of " + _LESSON + ")")
 _DONE = r"(?:done|finished|over|complete|completed|through|ended|at an end|all set)"
@@ -47,6 +49,10 @@ _CLOSING = re.compile(_OPENERS + r"(?:" + "|".join([
     r"(?:now )?you know how(?: to do (?:it|that|this))?",
     r"(?:i|we) (?:have )?(?:shown|showed) you (?:everything|all of it|all|the whole thing)",
     r"(?:that is )?(?:the )?end",
+    r"(?:there are )?no more steps|(?:there is )?nothing (?:more|else)(?: to (?:it|do|add|show you|learn))?",
+    _WHAT + r" (?:will|should|would) do(?: it)?",
+    r"(?:i am |we are )?(?:done|finished|through) (?:teaching|showing you|with (?:it|that|this|" + _LESSON + r"))",
+    r"(?:now |and now )?you know (?:how|what) to (?:do )?[a-z ]+",
 ]) + r")" + _CLOSERS)
 
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import acts, checks, corrections, free_hand, known, lessons, motion, projection, retries
+from engine.language import acts, checks, corrections, free_hand, known, lessons, meant_thing, motion, projection, retries
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -36,6 +36,14 @@ class Replies:
         if pending is None and language.last_command and corrections.says_other(content):
             content = corrections.as_correction(content)  # "The other one.", asked nothing: the last reference
         core = conjuncts(content)[0]
+        if pending is not None and pending.candidates and isinstance(core, Predicate) and core.name == "correction":
+            content = conj([core.args[0], *conjuncts(content)[1:]])  # "Which block?" "No, the red one.": its no an opener
+            core = conjuncts(content)[0]
+            parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
+                                                                         parsed.semantics.args[:2] + (content,)))
+        if pending is not None and pending.properties == (meant_thing.THING_MEANT,):
+            meant_thing.answered(self, refs, pending, content)  # "Do you mean the cup?" "Yes."
+            return
         if pending is not None and pending.properties == (acts.SUGGESTION,):
             self._answer_suggestion(refs, pending, core)
             return

@@ -4,6 +4,8 @@ the robot then does its own role of the learned action (seed 000's role swap).""
 
 from __future__ import annotations
 
+import re
+
 from engine import world
 from engine.language import acts, aliases, free_hand, known
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
@@ -81,3 +83,69 @@ def _holder(w: world.World, oid: str) -> str | None:
 def _learned_hand_over(state) -> str | None:
     scripts = state.goals.scripts
     return next((name for name in aliases.group(HAND_OVER) if name in scripts), None)
+
+
+# The person's own hand-over in the shapes people give it, each said again as the grammar's "I
+# will hand you X" / "take X from me" before it is parsed once more: an offer asked ("can I hand you
+# the cup?"), an action about to be done ("I am about to give you the cup"), a turn announced
+# ("my turn: I will pass you the cup"), the particle "over" ("hand the cup over to you"), the robot's
+# taking said with any verb of taking ("grab the cup from me"), and, while the speaker holds a
+# thing, what people say as they hold it out ("here you go", "you can have it", "here's the cup").
+_GIVING = r"(?:hand|give|pass|bring|offer|fetch)"
+_READY = r"(?:(?:ok|okay|alright|all right|so|now|right|get ready|ready|heads up|here|watch|look|attention|my turn|" \
+         r"it is my turn|now it is my turn)\s*[,:;-]?\s+)*"
+_REWORDINGS = (
+    (re.compile(r"^(?:can|may|could|shall|should|might) (i|we) (" + _GIVING + r"\b.*)$"), r"\1 will \2"),
+    (re.compile(r"^(?:(?:it is )?my turn to|(?:now )?it is my turn to) (" + _GIVING + r"\b.*)$"), r"i will \1"),
+    (re.compile(r"^(.*\b)(?:am|are|is) (?:about|ready|set) to (" + _GIVING + r"\b.*)$"), r"\1will \2"),
+    (re.compile(r"^(.*\b)will be (" + _GIVING + r")ing\b(.*)$"), r"\1will \2\3"),
+    (re.compile(r"^(?:please )?(?:grab|get|receive|accept|collect|grasp|take hold of|catch) (.+?) from (me|my hand|\w+)$"),
+     r"take \1 from \2"),
+)
+_HELD_OUT = re.compile(r"^(?:here you go|here you are|there you go|here|you can have it|it is yours|this is for you|"
+                       r"that is for you|here it is|for you|have it|go on take it)$")
+_HERE_IS = re.compile(r"^(?:here is|here are|this is) (.+?)(?: for you)?$|^take (.+?) here$")
+_ROLE_TEXT = re.compile(r"\b(?:hand|give|giving|pass|bring|offer|fetch|from|here|yours|have it|for you)\b", re.I)
+
+
+def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of the person's hand-over as people word it, said again in the grammar's words
+    (`_REWORDINGS`), or None when the words are none of those shapes or the grammar takes them as
+    they are (a hand-over stated or a thing taken from the speaker already)."""
+    if _ROLE_TEXT.search(text) is None or parsed.ok and _hand_over_said(parsed.semantics):
+        return None  # most utterances
+    from engine.nlu import meant
+
+    said = " ".join(w for w in meant.said_words(text, robot_name) if w not in (",", ".", "!", "?", ";", ":", "-"))
+    said = re.sub(r"^" + _READY, "", said)
+    said = re.sub(r"\b(" + _GIVING + r") (it|the \w+|that|this) over to\b", r"\1 \2 to", said)
+    said = re.sub(r"\b(" + _GIVING + r") over\b", r"\1", said)
+    for pattern, replacement in _REWORDINGS:
+        if replacement is not None:
+            said = pattern.sub(replacement, said)
+    if free_hand.held(state.world, speaker):  # "here you go" as the speaker holds the cup out
+        plain = _plain(text)
+        if _HELD_OUT.match(plain):
+            said = "take it from me"
+        elif (here := _HERE_IS.match(plain)) is not None:
+            said = f"take {here[1] or here[2]} from me"
+    if said == " ".join(meant.said_words(text, robot_name)):
+        return None
+    found = nlu.parse(said, speaker, robot_name, agents)
+    return found if found.ok and _hand_over_said(found.semantics) else None
+
+
+def _plain(text: str) -> str:
+    """The words as typed, lower case, without punctuation ("Here's the cup!" -> "here is the cup")."""
+    text = re.sub(r"[’']s\b", " is", text.lower())
+    return " ".join(re.findall(r"[a-z]+", text))
+
+
+def _hand_over_said(semantics: Term) -> bool:
+    """A statement of an agent's hand-over, or the robot told to take a thing from someone."""
+    if not (isinstance(semantics, Predicate) and semantics.arity == 3 and semantics.name in ("STATEMENT", "INSTRUCT")):
+        return False
+    core = conjuncts(semantics.args[2])[0]
+    if isinstance(core, Predicate) and core.name in ("will", BEGIN) and core.args:  # will V, am V-ing
+        core = core.args[0]
+    return isinstance(core, Predicate) and core.name in aliases.group(HAND_OVER)

@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, corrections, counted, focused, free_hand, lessons, motion, naming,
-                             pictures, places, pronouns, quantified, replies, retries, roles, unknown_words)
+                             meant_thing, pictures, places, pronouns, quantified, replies, retries, roles, unknown_words)
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
@@ -160,6 +160,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             refs, resolution = self._settled_by_owner(refs, resolution)
         if resolution.status == "ambiguous":  # "Point at the blue one." after "Grab the red block."
             refs, resolution = self._settled_by_the_last_kind(before, refs, resolution, semantics)
+        if (resolution.hypothesised and resolution.status == "resolved" and self._unseen(refs, resolution) is not None
+                and (meant := meant_thing.asked(self, before, semantics)) is not None):
+            return meant  # "Grab the mug.": "I do not see a mug. Do you mean the cup?"
         if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
             # "stack the blocks": that it cannot stack is the answer, not which block
             self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))

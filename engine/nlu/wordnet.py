@@ -133,6 +133,18 @@ def _frames(rest: list[str]) -> frozenset[int]:
     return frozenset(int(rest[2 + 3 * i]) for i in range(int(rest[0])))
 
 
+@functools.lru_cache(maxsize=4096)
+def gloss(pos: str, offset: int) -> str:
+    """A synset's definition and examples, as WordNet writes them after its '|'."""
+    data = _file(f"data.{pos}")
+    at = data.find(b"\n" + b"%08d " % offset, max(0, offset - 1))
+    if at < 0:
+        raise KeyError(f"no {pos} synset at {offset}")
+    end = data.find(b"\n", at + 1)
+    line = data[at + 1:end if end > 0 else len(data)].decode("ascii", "replace")
+    return line.split("|", 1)[1].strip() if "|" in line else ""
+
+
 def hypernym_closure(pos: str, start: Synset, depth: int) -> tuple[tuple[Synset, int], ...]:
     """The synsets `start` is a kind of, up to `depth` steps, each with its distance, nearest first."""
     seen, frontier, out = {start.offset}, [start], []

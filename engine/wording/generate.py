@@ -84,6 +84,11 @@ def did_you_mean(said: str) -> str:
     return f"Do you mean {said}?"
 
 
+def thing_meant(properties: Sequence[str], thing: str) -> str:
+    """A thing the robot lacks, close to one in sight ("a blue mug", the cup): asked about."""
+    return f"I do not see {indefinite(properties)}. Do you mean {thing}?"
+
+
 def yes_or_no() -> str:
     """Anything but yes or no to 'Do you mean ...?'."""
     return "Please say yes or no: do you mean what I asked?"

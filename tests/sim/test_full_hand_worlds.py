@@ -37,3 +37,29 @@ def test_a_grasp_said_while_another_runs_puts_that_down_first_alike_in_both_worl
     said, requested, held = sapien
     assert "I will put the knife down first." in said and said[-1] == "I am holding the blue cup."
     assert requested == ["graspObject", "releaseObject", "graspObject"] and held == ("cup",)
+
+
+MOVED_ANOTHER = ("Grab the knife.", "Move the cup to the left.", "What are you holding?")
+NEXT_IN_SERIES = ("Grab the knife.", "The cup now.", "What are you holding?")
+
+
+@pytest.mark.slow
+def test_moving_another_thing_puts_the_held_one_down_first_alike_in_both_worlds():
+    """'Move the cup to the left.' while it holds the knife is a placement of the cup, which grasps it."""
+    tabletop = _session(Table(), MOVED_ANOTHER)
+    sapien = _session(Table(world=SapienWorld.from_scene_file("handover")), MOVED_ANOTHER)
+    assert tabletop == sapien
+    said, requested, _ = sapien
+    assert "I will put the knife down first." in said
+    assert requested == ["graspObject", "releaseObject", "placeObject"]
+
+
+@pytest.mark.slow
+def test_the_next_thing_of_a_series_puts_the_held_one_down_first_alike_in_both_worlds():
+    """'The cup now.' after 'Grab the knife.' is grab the cup: the knife is put down first."""
+    tabletop = _session(Table(), NEXT_IN_SERIES)
+    sapien = _session(Table(world=SapienWorld.from_scene_file("handover")), NEXT_IN_SERIES)
+    assert tabletop == sapien
+    said, requested, held = sapien
+    assert "I will put the knife down first." in said and said[-1] == "I am holding the blue cup."
+    assert requested == ["graspObject", "releaseObject", "graspObject"] and held == ("cup",)
