@@ -15,6 +15,12 @@ from tests.nlu.test_nlu_lessons import HAND_OVER
 KINDS = ("block", "cup", "knife", "plate", "spoon")
 
 
+def _said(table: Table, line: str) -> list[str]:
+    mark = len(table.journal.entries)
+    table.line(line)
+    return table.said(mark)
+
+
 def _requested(table: Table, line: str) -> list[tuple[str, tuple[str, ...]]]:
     mark = len(table.journal.entries)
     assert table.line(line), line
@@ -50,23 +56,14 @@ def test_a_no_before_a_command_or_a_thing_is_no_decline(no, rest):
        st.sampled_from(sorted(correction_words._STOP_WORDS)))
 def test_a_stop_among_the_words_people_put_round_it_stops_what_runs(around, stop):
     text = ", ".join(" ".join(p) for p in [*around, stop]) + "."
-    table = Table()
-    table.line("!Grab the plate.")
-    mark = len(table.journal.entries)
-    table.line(text)
-    assert any(s.startswith(("Ok, I stopped", "Ok, I am not doing")) for s in table.said(mark)), (text, table.said(mark))
+    table = Table.after("!Grab the plate.")
+    said = _said(table, text)
+    assert any(s.startswith(("Ok, I stopped", "Ok, I am not doing")) for s in said), (text, said)
 
 
 def test_a_no_alone_stops_only_while_the_robot_does_what_the_speaker_asked():
-    table = Table()
-    table.line("!Grab the plate.")
-    mark = len(table.journal.entries)
-    table.line("No!")
-    assert table.said(mark)[0].startswith("Ok, I stopped")
-    idle = Table()
-    mark = len(idle.journal.entries)
-    idle.line("No!")
-    assert idle.said(mark) == ["I did not ask anything."]
+    assert _said(Table.after("!Grab the plate."), "No!") == ["Ok, I stopped grasping the plate."]
+    assert _said(Table(), "No!") == ["I did not ask anything."]
 
 
 @pytest.mark.parametrize("line", ["No, I said grab it.", "Not point, grab.", "Grab it, not point at it.",
@@ -94,32 +91,23 @@ def test_the_next_thing_while_teaching_is_a_step_and_takes_nothing_back():
     table.line("Now the cup.")
     table.line("That's all.")
     body = table.engine.state["goals"].scripts["tour"].body
-    assert [(s.name, s.args[-1:]) for s in body] == [("pointTo", ("knife",)), ("pointTo", ("cup",))] or len(body) == 2
+    assert [(s.name, s.args) for s in body] == [("pointTo", ("the_silver_knife",)), ("pointTo", ("the_blue_cup",))]
 
 
 @pytest.mark.parametrize("line", ["Here you go.", "You can have it.", "Here's the cup.", "Take the cup, here."])
 def test_what_people_say_as_they_hold_a_thing_out_is_their_hand_over(line):
     table = Table.after(*HAND_OVER, "@human graspObject cup")
-    mark = len(table.journal.entries)
-    table.line(line)
-    assert table.said(mark)[-1] == "Ok."
-    assert table.replays()
+    assert _said(table, line)[-1] == "Ok." and table.replays()
 
 
 def test_here_you_go_with_nothing_held_out_is_no_hand_over():
-    table = Table.after(*HAND_OVER)
-    mark = len(table.journal.entries)
-    table.line("Here you go.")
-    assert table.said(mark)[-1] != "Ok."
+    assert _said(Table.after(*HAND_OVER), "Here you go.")[-1] != "Ok."
 
 
 @pytest.mark.parametrize("line", ["Can I hand you the cup?", "May I give you the cup?",
                                   "I am about to hand the cup over to you.", "My turn: I will pass you the cup."])
 def test_an_offer_or_a_hand_over_about_to_be_done_is_announced(line):
-    table = Table.after(*HAND_OVER)
-    mark = len(table.journal.entries)
-    table.line(line)
-    assert table.said(mark) == ["Ok."]
+    assert _said(Table.after(*HAND_OVER), line) == ["Ok."]
 
 
 @pytest.mark.parametrize("line", ["No more steps.", "Nothing more to it.", "That'll do.", "I think that's it.",
@@ -144,9 +132,7 @@ def test_a_noun_close_to_no_kind_or_to_several_names_none(noun):
 
 def test_a_thing_it_lacks_close_to_one_in_sight_is_asked_about_and_yes_does_it():
     table = Table()
-    mark = len(table.journal.entries)
-    table.line("Grab the blue mug.")
-    assert table.said(mark) == ["I do not see a blue mug. Do you mean the cup?"]
+    assert _said(table, "Grab the blue mug.") == ["I do not see a blue mug. Do you mean the cup?"]
     assert table.engine.state["language"].refs.pending is not None
     assert _requested(table, "Yes.") == [("graspObject", ("cup",))]
     assert table.engine.state["language"].refs.pending is None
@@ -164,7 +150,5 @@ def test_no_drops_the_thing_asked_about_and_a_thing_said_instead_is_taken(answer
 
 
 def test_a_thing_it_would_mean_that_is_not_single_is_not_asked_about():
-    table = Table()  # two blocks: "brick" is close to a block, but to which?
-    mark = len(table.journal.entries)
-    table.line("Grab the brick.")
-    assert table.said(mark) == ["I could not find a brick."]
+    # two blocks: "brick" is close to a block, but to which?
+    assert _said(Table(), "Grab the brick.") == ["I could not find a brick."]

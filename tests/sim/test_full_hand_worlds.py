@@ -43,13 +43,17 @@ MOVED_ANOTHER = ("Grab the knife.", "Move the cup to the left.", "What are you h
 NEXT_IN_SERIES = ("Grab the knife.", "The cup now.", "What are you holding?")
 
 
+def _alike(lines: tuple[str, ...]) -> tuple[list, list, tuple]:
+    """The session on the tabletop and on SAPIEN, which must say and ask for the same."""
+    tabletop, sapien = _session(Table(), lines), _session(Table(world=SapienWorld.from_scene_file("handover")), lines)
+    assert tabletop == sapien
+    return sapien
+
+
 @pytest.mark.slow
 def test_moving_another_thing_puts_the_held_one_down_first_alike_in_both_worlds():
     """'Move the cup to the left.' while it holds the knife is a placement of the cup, which grasps it."""
-    tabletop = _session(Table(), MOVED_ANOTHER)
-    sapien = _session(Table(world=SapienWorld.from_scene_file("handover")), MOVED_ANOTHER)
-    assert tabletop == sapien
-    said, requested, _ = sapien
+    said, requested, _ = _alike(MOVED_ANOTHER)
     assert "I will put the knife down first." in said
     assert requested == ["graspObject", "releaseObject", "placeObject"]
 
@@ -57,9 +61,6 @@ def test_moving_another_thing_puts_the_held_one_down_first_alike_in_both_worlds(
 @pytest.mark.slow
 def test_the_next_thing_of_a_series_puts_the_held_one_down_first_alike_in_both_worlds():
     """'The cup now.' after 'Grab the knife.' is grab the cup: the knife is put down first."""
-    tabletop = _session(Table(), NEXT_IN_SERIES)
-    sapien = _session(Table(world=SapienWorld.from_scene_file("handover")), NEXT_IN_SERIES)
-    assert tabletop == sapien
-    said, requested, held = sapien
+    said, requested, held = _alike(NEXT_IN_SERIES)
     assert "I will put the knife down first." in said and said[-1] == "I am holding the blue cup."
     assert requested == ["graspObject", "releaseObject", "graspObject"] and held == ("cup",)
