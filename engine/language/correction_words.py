@@ -535,7 +535,9 @@ def answered_yes(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
 
     from engine.language import acts
 
-    if tuple(said_yes) in _THAT_ONE:
+    while said_yes and tuple(said_yes[:1]) in _YES:  # "yeah, sure"
+        said_yes = said_yes[1:]
+    if not said_yes or tuple(said_yes) in _THAT_ONE:
         content = Constant(acts.YES)
     else:
         parts = noun_phrase(nlu, speaker, robot_name, agents)(" ".join(said_yes))

@@ -19,7 +19,7 @@ def corrected(last: str, correction: Term) -> Term | None:
     variables_ = [r.args[0] for r in refs if isinstance(r, Predicate) and r.arity == 1]
     if not variables_ or not words:
         return None
-    target = variables_[-1]
+    target = _corrected_reference(core, refs, variables_, words)
     kinds = [r for r in refs if isinstance(r, Predicate) and r.args[0] == target and r.name not in ADJECTIVE_LIKE
              and r.name not in ("definite", "indefinite", "familiar", "activated", "inFocus")]
     if any(w not in ADJECTIVE_LIKE for w in words):
@@ -30,6 +30,19 @@ def corrected(last: str, correction: Term) -> Term | None:
     new = kept + kinds[:1] + [Predicate(w, (target,)) for w in words if w not in {k.name for k in kinds}] + [
         Predicate("definite", (target,))]
     return Predicate(term.name, term.args[:2] + (conj([core, *new]),))
+
+
+def _corrected_reference(core: Term, refs: list, variables_: list, words: list[str]):
+    """The reference a correction re-describes: the one of the kind it names ("put the red block on
+    the plate" + "no, the knife": a kind of neither, so the thing acted on; + "the other block": the
+    block), else the thing the action is done to (its first argument after the actor), else the last."""
+    named = [w for w in words if noun_of(w)]
+    kinds = {r.args[0]: noun_of(r.name) for r in refs if isinstance(r, Predicate) and r.arity == 1 and noun_of(r.name)}
+    of_kind = [v for v in variables_ if named and kinds.get(v) in named]
+    if of_kind:
+        return of_kind[-1]
+    acted_on = [a for a in getattr(core, "args", ())[1:] if isinstance(a, Variable) and a in variables_]
+    return acted_on[0] if acted_on else variables_[-1]
 
 
 PUT = "putObject"  # the placement a place said alone re-targets (engine/goals/placing.py)

@@ -25,7 +25,7 @@ from schemas import events
 from schemas.references import Pending, ReferenceState
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
-THING_MEANT = "thingMeant"  # the pending question's property: "Do you mean the cup?"
+PROPOSED = "proposed"  # a pending yes/no proposal: "Do you mean the cup?", "Shall I grasp the cup?"
 MOST_STEPS = 4  # WordNet hypernym steps from the noun's sense and the kind's sense to a common one
 NOUN_SENSES, KIND_SENSES = 8, 6
 _MARKERS = ("definite", "indefinite", "familiar", "activated", "inFocus")
@@ -67,7 +67,7 @@ def asked(turn, before: ReferenceState, semantics: Term):
     described = [p.name for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.args == (x,)
                  and p.name not in _MARKERS]
     question = generate.thing_meant(described, turn._describer(refs)(thing))
-    pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (THING_MEANT,), (),
+    pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (PROPOSED,), (),
                                                               rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,
                                       command=str(meant)))
@@ -77,8 +77,8 @@ def asked(turn, before: ReferenceState, semantics: Term):
 
 
 def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> None:
-    """'Yes': the command on the thing asked about; 'no': dropped; a thing said instead ("no, the
-    plate"): the command on that thing."""
+    """The answer to a proposal (`PROPOSED`): 'yes', the command proposed; 'no', dropped; a thing
+    said instead ("no, the plate"), the command on that thing."""
     from engine.language import corrections
 
     cleared = msgspec.structs.replace(refs, pending=None)

@@ -41,8 +41,8 @@ class Replies:
             core = conjuncts(content)[0]
             parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
                                                                          parsed.semantics.args[:2] + (content,)))
-        if pending is not None and pending.properties == (meant_thing.THING_MEANT,):
-            meant_thing.answered(self, refs, pending, content)  # "Do you mean the cup?" "Yes."
+        if pending is not None and pending.properties == (meant_thing.PROPOSED,):
+            meant_thing.answered(self, refs, pending, content)  # "Do you mean the cup?", "Shall I grasp it?"
             return
         if pending is not None and pending.properties == (acts.SUGGESTION,):
             self._answer_suggestion(refs, pending, core)

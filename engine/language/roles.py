@@ -92,20 +92,19 @@ def _learned_hand_over(state) -> str | None:
 # taking said with any verb of taking ("grab the cup from me"), and, while the speaker holds a
 # thing, what people say as they hold it out ("here you go", "you can have it", "here's the cup").
 _GIVING = r"(?:hand|give|pass|bring|offer|fetch)"
-_READY = r"(?:(?:ok|okay|alright|all right|so|now|right|get ready|ready|heads up|here|watch|look|attention|my turn|" \
-         r"it is my turn|now it is my turn)\s*[,:;-]?\s+)*"
+_READY = r"(?:(?:ok|okay|alright|all right|so|now|right|get ready|ready|heads up|here|watch|look|attention|" \
+         r"(?:now )?(?:it is )?my turn(?! to\b))\s*[,:;-]?\s+)*"
 _REWORDINGS = (
     (re.compile(r"^(?:can|may|could|shall|should|might) (i|we) (" + _GIVING + r"\b.*)$"), r"\1 will \2"),
-    (re.compile(r"^(?:(?:it is )?my turn to|(?:now )?it is my turn to) (" + _GIVING + r"\b.*)$"), r"i will \1"),
+    (re.compile(r"^(?:now )?(?:it is )?my turn to (" + _GIVING + r"\b.*)$"), r"i will \1"),
     (re.compile(r"^(.*\b)(?:am|are|is) (?:about|ready|set) to (" + _GIVING + r"\b.*)$"), r"\1will \2"),
-    (re.compile(r"^(.*\b)will be (" + _GIVING + r")ing\b(.*)$"), r"\1will \2\3"),
     (re.compile(r"^(?:please )?(?:grab|get|receive|accept|collect|grasp|take hold of|catch) (.+?) from (me|my hand|\w+)$"),
      r"take \1 from \2"),
 )
 _HELD_OUT = re.compile(r"^(?:here you go|here you are|there you go|here|you can have it|it is yours|this is for you|"
                        r"that is for you|here it is|for you|have it|go on take it)$")
 _HERE_IS = re.compile(r"^(?:here is|here are|this is) (.+?)(?: for you)?$|^take (.+?) here$")
-_ROLE_TEXT = re.compile(r"\b(?:hand|give|giving|pass|bring|offer|fetch|from|here|yours|have it|for you)\b", re.I)
+_ROLE_TEXT = re.compile(r"\b(?:hand|giv|pass|bring|offer|fetch)\w*|\b(?:from|here|yours|have it|for you)\b", re.I)
 
 
 def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents):
@@ -120,9 +119,9 @@ def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents)
     said = re.sub(r"^" + _READY, "", said)
     said = re.sub(r"\b(" + _GIVING + r") (it|the \w+|that|this) over to\b", r"\1 \2 to", said)
     said = re.sub(r"\b(" + _GIVING + r") over\b", r"\1", said)
+    said = re.sub(r"\bwill be (\w+ing)\b", lambda m: "will " + _lemma(m[1]), said)  # "Ada will be giving you"
     for pattern, replacement in _REWORDINGS:
-        if replacement is not None:
-            said = pattern.sub(replacement, said)
+        said = pattern.sub(replacement, said)
     if free_hand.held(state.world, speaker):  # "here you go" as the speaker holds the cup out
         plain = _plain(text)
         if _HELD_OUT.match(plain):
@@ -133,6 +132,12 @@ def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents)
         return None
     found = nlu.parse(said, speaker, robot_name, agents)
     return found if found.ok and _hand_over_said(found.semantics) else None
+
+
+def _lemma(verb: str) -> str:
+    from engine.nlu import dictionary
+
+    return dictionary.lemma(verb, dictionary.VERB)
 
 
 def _plain(text: str) -> str:

@@ -12,7 +12,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
-from engine.language import acts, known
+from engine.language import acts, known, meant_thing
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
@@ -106,8 +106,8 @@ class UnknownWords:
         if ref is None:
             return None
         question = meaning.grasp_instead(phrases.verb_phrase(self._describer(resolved_refs), GRASP, [ref]))
-        refs = msgspec.structs.replace(refs, pending=Pending(grasp, self.speaker, "", (acts.SUGGESTION,), (),
-                                                             rest=self.rest))
+        refs = msgspec.structs.replace(refs, pending=Pending(grasp, self.speaker, "", (meant_thing.PROPOSED,), (),
+                                                             rest=self.rest))  # a no drops it, a thing said is taken
         self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
         self.say(question)
         return refs, False

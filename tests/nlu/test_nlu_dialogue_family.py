@@ -152,3 +152,20 @@ def test_no_drops_the_thing_asked_about_and_a_thing_said_instead_is_taken(answer
 def test_a_thing_it_would_mean_that_is_not_single_is_not_asked_about():
     # two blocks: "brick" is close to a block, but to which?
     assert _said(Table(), "Grab the brick.") == ["I could not find a brick."]
+
+
+@pytest.mark.parametrize("answer, requested", [("No, forget it.", []), ("Yeah, sure.", [("graspObject", ("cup",))]),
+                                               ("No, the knife.", [("graspObject", ("knife",))])])
+def test_a_grasp_offered_is_a_proposal_a_no_drops(answer, requested):
+    table = Table.after("Bring me the cup.")  # "... Shall I grasp the cup?"
+    assert _requested(table, answer) == requested
+    assert table.engine.state["language"].refs.pending is None
+
+
+@pytest.mark.parametrize("correction, placed", [("No, the blue one.", "blue_block"), ("Not that block, the other one.",
+                                                                                     "blue_block"),
+                                                ("I said the knife.", "knife")])
+def test_a_correction_of_a_placement_re_describes_the_thing_put_unless_it_names_the_place(correction, placed):
+    table = Table.after("Put the red block on the plate.")
+    requested = _requested(table, correction)
+    assert requested and requested[-1][0] == "placeObject" and requested[-1][1][0] == placed
