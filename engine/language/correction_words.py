@@ -7,7 +7,9 @@ A correction has an opener said before it (no, oops, sorry, wait, actually ...),
 instead (a noun phrase, parsed alone by the grammar as a reply is), a thing said not to be
 meant ("not X"), or both. What is said instead re-describes the last command's reference
 (`corrections.corrected`); only a thing said not to be meant is the other one of its kind.
-Anything else, a command among them ("No, grab the cup."), is left to the grammar.
+Anything else, a command among them ("No, grab the cup."), is left to the grammar. A correction
+of the last action keeps its thing and says the verb instead ("I said grab it.", "Not point,
+grab.", `action_instead`). A yes or a no is `yes_no`'s; the next thing of a series `series`'s.
 """
 
 from __future__ import annotations
@@ -70,17 +72,17 @@ def read(words: list[str]) -> Correction | None:
     while (rest := _opened(words) or _judged_first(words)) is not None:
         words, opened = rest, True
     instead = False
-    while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
+    while (rest := without_suffix(words, CLOSERS)) is not None and rest:
         instead = instead or words[-1] in ("instead", "rather")
         words = rest
-    introduced = _without_prefix(words, INTRODUCERS)
+    introduced = without_prefix(words, INTRODUCERS)
     if introduced:
         words, opened = introduced, True
-    by_verb = _without_prefix(words, VERB_INTRODUCERS)
+    by_verb = without_prefix(words, VERB_INTRODUCERS)
     if by_verb and (opened or instead or "other" in by_verb):
         words, opened = by_verb, True
     opened = opened or instead
-    switched = _without_prefix(words, SWITCHES)
+    switched = without_prefix(words, SWITCHES)
     if switched:
         return Correction(_words(switched), ())
     swapped = _swapped(words)
@@ -206,14 +208,14 @@ def _wrong(words: list[str]) -> tuple[str, ...] | None:
     return ("that", *kind) if len(kind) <= 2 else None
 
 
-def _without_prefix(words: list[str], phrases: set) -> list[str] | None:
+def without_prefix(words: list[str], phrases: set) -> list[str] | None:
     for n in (4, 3, 2, 1):
         if tuple(words[:n]) in phrases:
             return words[n:]
     return None
 
 
-def _without_suffix(words: list[str], phrases: set) -> list[str] | None:
+def without_suffix(words: list[str], phrases: set) -> list[str] | None:
     for n in (2, 1):
         if len(words) > n and tuple(words[-n:]) in phrases:
             return words[:-n - 1] if words[-n - 1] == "," else words[:-n]
@@ -339,12 +341,12 @@ def action_instead(nlu, parsed, text: str, speaker: str, robot_name: str, agents
     changed = False
     while (rest := _opened(words) or _judged_first(words)) is not None:
         words, changed = rest, True
-    perfect = _without_prefix(words, PERFECT_INTRODUCERS)
+    perfect = without_prefix(words, PERFECT_INTRODUCERS)
     if perfect:
         from engine.nlu import dictionary
 
         words, changed = [dictionary.lemma(perfect[0], dictionary.VERB)] + perfect[1:], True
-    introduced = _without_prefix(words, ACTION_INTRODUCERS)
+    introduced = without_prefix(words, ACTION_INTRODUCERS)
     if introduced:
         words, changed = introduced, True
     meant = _meant_of_contrast(words)
@@ -378,186 +380,3 @@ def _meant_of_contrast(words: list[str]) -> list[str] | None:
 
 def _instructs(semantics) -> bool:
     return isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3
-
-
-# The last command again on another thing, said as the next in a series: "The cup now.", "And now
-# the blue block.", "Next, the knife.", "Then the plate.", "Same with the cup." (no correction:
-# nothing is taken back).
-_NEXT_BEFORE = {("now",), ("next",), ("then",), ("and",), ("and", "now"), ("and", "then"), ("after", "that"),
-                ("and", "next"), ("now", "do"), ("same", "with"), ("same", "for"), ("do", "the", "same", "with"),
-                ("do", "the", "same", "for"), ("the", "same", "with"), ("also",), ("and", "also"), ("ok", "now"),
-                ("okay", "now"), ("good", "now"), ("great", "now"), ("now", "try"), ("next", "up")}
-_NEXT_AFTER = {("now",), ("next",), ("then",), ("too",), ("as", "well"), ("also",), ("please",), ("now", "please"),
-               ("next", "please")}
-_NEXT_TEXT = re.compile(r"\b(?:now|next|then|and|after|same|also|too|well)\b", re.I)
-
-
-def goes_on(nlu, parsed, text: str, speaker: str, robot_name: str, agents, last_command: str):
-    """The parse of the last command on another thing said as the next of a series ("The cup
-    now.", "Next, the knife."), or None: words that are more than a thing and its series words."""
-    from engine.language import corrections
-
-    if _NEXT_TEXT.search(text) is None or parsed.ok and not _alone(parsed.semantics):
-        return None  # most utterances; a command or a question the grammar took
-    words = [w for w in said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")]
-    before = _without_prefix(words, _NEXT_BEFORE)
-    after = _without_suffix(before if before else words, _NEXT_AFTER)
-    rest = after if after else before
-    if not rest:
-        return None
-    parts = noun_phrase(nlu, speaker, robot_name, agents)(" ".join(rest))
-    if parts is None or not isinstance(parts[0], Variable):
-        return None
-    again = corrections.corrected(last_command, conj(parts))
-    if again is None:
-        return None
-    import msgspec
-
-    return msgspec.structs.replace(parsed, ok=True, semantics=again, parts=[], error="", unknown_words=[],
-                                   ignored_words=[], inferred_verbs=[], understood="")
-
-
-def _alone(semantics) -> bool:
-    return isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
-        conjuncts(semantics.args[2])[0], Variable)
-
-
-# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.", "Nope,
-# forget about it.", "Never mind, no."): openers, then one or more parts each a no or a clause people
-# add to one, then closers. A part that declines only after a no ("that is fine", "sorry", "I will
-# do it myself") needs one said with it: "That's fine." alone agrees.
-_NO_WORDS = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("negative",), ("no", "no"),
-             ("definitely", "not"), ("of", "course", "not"), ("certainly", "not"), ("absolutely", "not"),
-             ("not", "at", "all"), ("rather", "not"), ("i", "would", "rather", "not"), ("not", "now"),
-             ("no", "need"), ("no", "need", "to"), ("not", "necessary"), ("actually", "no")}
-_DECLINING = {("never", "mind"), ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("forget", "that"),
-              ("cancel", "that"), ("cancel", "it"), ("leave", "it"), ("let", "it", "be"), ("skip", "it"),
-              ("skip", "that"), ("do", "not"), ("i", "do", "not"), ("do", "not", "bother"), ("do", "not", "do", "it"),
-              ("none",), ("neither",), ("none", "of", "them"), ("neither", "of", "them"), ("neither", "one"),
-              ("not", "either", "one"), ("not", "that"), ("not", "that", "one"), ("not", "those"), ("nothing",)}
-_AFTER_A_NO = {("sorry",), ("cancel",), ("i", "changed", "my", "mind"), ("i", "have", "changed", "my", "mind"),
-               ("that", "is", "fine"), ("it", "is", "fine"), ("that", "is", "ok"), ("it", "is", "ok"),
-               ("that", "is", "okay"), ("it", "is", "okay"), ("that", "is", "all", "right"), ("all", "good"),
-               ("i", "will", "do", "it"), ("i", "will", "do", "it", "myself"), ("i", "will", "do", "that"),
-               ("i", "will", "do", "it", "later"), ("stop",), ("wait",), ("not", "that", "either")}
-_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually", "err", "er", "hey")
-_NO_CLOSERS = ("thanks", "thank", "you", "please", "then", "for", "now", "robot")
-_NO_PARTS = sorted(_NO_WORDS | _DECLINING | _AFTER_A_NO, key=len, reverse=True)
-
-
-def declines(words: list[str]) -> bool:
-    """Whether the words are a no and nothing more: "No, never mind.", "Nah, thanks."."""
-    words = [w for w in words if w not in (",", ".", "!", ";", ":", "-")]
-    while words and words[0] in _NO_OPENERS:
-        words = words[1:]
-    parts = None
-    for end in range(len(words), 0, -1):  # the closers said last, any of them also a part ("not now, thanks")
-        if all(w in _NO_CLOSERS for w in words[end:]) and (parts := _parts(tuple(words[:end]), _NO_PARTS)):
-            break
-    if not parts:
-        return False
-    said_no = any(p in _NO_WORDS for p in parts)
-    return said_no or all(p in _DECLINING for p in parts)
-
-
-def _parts(words: tuple[str, ...], known: list[tuple[str, ...]]) -> list[tuple[str, ...]] | None:
-    """The words as a sequence of the `known` parts (longest first where several fit), or None
-    when no sequence of them makes the words."""
-    if not words:
-        return []
-    for part in known:
-        if words[:len(part)] == part and (rest := _parts(words[len(part):], known)) is not None:
-            return [part, *rest]
-    return None
-
-
-# "No, wait, stop.", "Stop, no.", "No, don't do that.", "Stop, that's wrong.": a stop said with the
-# no and the judgement people put round it. A no alone ("No!") stops too, but only while the robot
-# does what the speaker asked and asked nothing back (`stopping`).
-_STOP_WORDS = {("stop",), ("stop", "it"), ("stop", "that"), ("stop", "now"), ("stop", "right", "there"), ("halt",),
-               ("do", "not", "do", "that"), ("do", "not", "do", "it"), ("do", "not"), ("quit", "it"),
-               ("cut", "it", "out"), ("enough",), ("freeze",), ("stop", "stop")}
-_AROUND_A_STOP = {("no",), ("nope",), ("no", "no"), ("wait",), ("hold", "on"), ("hang", "on"), ("that", "is", "wrong"),
-                  ("wrong",), ("not", "like", "that"), ("that", "is", "not", "right"), ("please",), ("now",),
-                  ("that", "is", "not", "it"), ("careful",), ("whoa",), ("hey",), ("oops",)}
-_STOP_PARTS = sorted(_STOP_WORDS | _AROUND_A_STOP, key=len, reverse=True)
-_STOP_TEXT = re.compile(r"\b(?:no|nope|stop|halt|quit|cut|enough|freeze|don't|do not|dont)\b", re.I)
-
-
-def stopping(state, parsed, text: str, speaker: str, robot_name: str):
-    """The parse of a stop said among no's and judgements ("No, wait, stop.", "Stop, that's
-    wrong.", and "No!" alone while the robot does what the speaker asked), as the grammar's
-    stopActing; None for any other words, or when nothing of the speaker's runs."""
-    if _STOP_TEXT.search(text) is None:
-        return None  # most utterances: their words are not read again
-    active = getattr(state.goals, "active", None)
-    if active is None or active.by != speaker or acts_core_name(parsed) == STOP:
-        return None
-    parts = _parts(tuple(w for w in said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")),
-                   _STOP_PARTS)
-    if not parts or not any(p in _STOP_WORDS for p in parts) and not all(p in (("no",), ("nope",), ("no", "no"))
-                                                                          for p in parts):
-        return None
-    import msgspec
-
-    stop = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(STOP)))
-    return msgspec.structs.replace(parsed, ok=True, semantics=stop, parts=[], error="", unknown_words=[],
-                                   inferred_verbs=[], understood="")
-
-
-STOP = "stopActing"
-
-
-def acts_core_name(parsed) -> str:
-    semantics = parsed.semantics
-    if isinstance(semantics, Predicate) and semantics.arity == 3 and isinstance(semantics.args[2], Constant):
-        return semantics.args[2].name
-    return ""
-
-
-_YES = {("yes",), ("yeah",), ("yep",), ("yup",), ("sure",), ("right",), ("correct",), ("exactly",), ("yes", "yes"),
-        ("that", "is", "right"), ("that", "is", "correct"), ("of", "course"), ("indeed",)}
-_THAT_ONE = {("that", "one"), ("this", "one"), ("that",), ("it",), ("that", "is", "it"), ("that", "is", "the", "one"),
-             ("please",), ("i", "do"), ("that", "is", "what", "i", "meant"), ("that", "is", "the", "one", "i", "meant")}
-
-
-def answered_yes(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
-    """The parse of a yes said with what it agrees to ("Yeah, that one.": yes; "Yes, the cup.":
-    the cup, as the answer) to the robot's own question, or None when the words are no such yes."""
-    if parsed.ok:
-        return None  # "Yes.", "Yes please.": the grammar's own
-    words = [w for w in said_words(text, robot_name) if w not in (".", "!", ";", ":", "-")]
-    words = [w for w in words if w != ","]
-    said_yes = _without_prefix(words, _YES)
-    if not said_yes:
-        return None
-    import msgspec
-
-    from engine.language import acts
-
-    while said_yes and tuple(said_yes[:1]) in _YES:  # "yeah, sure"
-        said_yes = said_yes[1:]
-    if not said_yes or tuple(said_yes) in _THAT_ONE:
-        content = Constant(acts.YES)
-    else:
-        parts = noun_phrase(nlu, speaker, robot_name, agents)(" ".join(said_yes))
-        if parts is None or not isinstance(parts[0], Variable):
-            return None
-        content = conj(parts)
-    reply = Predicate("REPLY", (Constant(speaker), Constant("self"), content))
-    return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
-                                   inferred_verbs=[], understood="")
-
-
-def answered_no(parsed, text: str, speaker: str, robot_name: str):
-    """The parse of a no said to the robot's own question ("No thanks.", "Nah.", "No way."), as
-    the grammar's own no, or None when the words are more than a no."""
-    if not declines(said_words(text, robot_name)):
-        return None
-    import msgspec
-
-    from engine.language import acts
-
-    no = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(acts.NO)))
-    return msgspec.structs.replace(parsed, ok=True, semantics=no, parts=[], error="", unknown_words=[],
-                                   inferred_verbs=[], understood="")

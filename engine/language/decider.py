@@ -10,7 +10,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, roles, sentences)
+                             lessons, motion, naming, pictures, places, roles, sentences, series, yes_no)
 from engine.language.turn import Heard, Turn
 from engine.settings import Settings
 from engine.wording import generate
@@ -117,17 +117,17 @@ def decider(commands: frozenset[str], settings: Settings):
             # "No, the other way.": the last move turned round
             parsed = followups.other_way(state, parsed, body.text, body.speaker, robot_name) or parsed
             if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
-                parsed = correction_words.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-                parsed = correction_words.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+                parsed = yes_no.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
+                parsed = yes_no.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
             else:  # "No, wait, stop.", "No!" while the robot grasps what the speaker asked for
-                parsed = correction_words.stopping(state, parsed, body.text, body.speaker, robot_name) or parsed
+                parsed = yes_no.stopping(state, parsed, body.text, body.speaker, robot_name) or parsed
             if (language.refs.pending is None and language.last_command
                     and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed)):
                 # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
                 parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
                 acted_instead = correction_words.action_instead(nlu, parsed, body.text, body.speaker, robot_name, agents)
                 parsed = acted_instead or parsed  # "I said grab it.", "Not point, grab.": the last action corrected
-                parsed = correction_words.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
+                parsed = series.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
                                                   language.last_command) or parsed  # "The cup now.", "Next, the knife."
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),

@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from engine.language import correction_words, meant_thing
+from engine.language import meant_thing, yes_no
 from tests.nlu.corpus import Table
 from tests.nlu.test_nlu_lessons import HAND_OVER
 
@@ -27,33 +27,33 @@ def _requested(table: Table, line: str) -> list[tuple[str, tuple[str, ...]]]:
     return table.requested(mark)
 
 
-_NO = sorted(correction_words._NO_WORDS)
-_DECLINING = sorted(correction_words._DECLINING)
-_AFTER = sorted(correction_words._AFTER_A_NO)
+_NO = sorted(yes_no.NO_WORDS)
+_DECLINING = sorted(yes_no.DECLINING)
+_AFTER = sorted(yes_no.AFTER_A_NO)
 
 
 @given(st.lists(st.sampled_from(_NO), min_size=1, max_size=2), st.lists(st.sampled_from(_AFTER + _DECLINING), max_size=2),
        st.sampled_from(["", "oh", "well", "um"]), st.sampled_from(["", "thanks", "please"]))
 def test_a_no_with_any_of_the_parts_people_add_to_it_declines(no, added, opener, closer):
     words = [opener] + [w for part in no for w in (*part, ",")] + [w for part in added for w in (*part, ",")] + [closer]
-    assert correction_words.declines([w for w in words if w])
+    assert yes_no.declines([w for w in words if w])
 
 
 @given(st.lists(st.sampled_from(_AFTER), min_size=1, max_size=2))
 def test_what_declines_only_beside_a_no_does_not_decline_alone(added):
     words = [w for part in added for w in part]
-    assert correction_words.declines(words) == all(tuple(p) in correction_words._DECLINING for p in
-                                                   correction_words._parts(tuple(words), correction_words._NO_PARTS))
+    assert yes_no.declines(words) == all(tuple(p) in yes_no.DECLINING for p in
+                                                   yes_no.parts_of(tuple(words), yes_no.NO_PARTS))
 
 
 @given(st.sampled_from(_NO), st.sampled_from(["grab the cup", "point at the knife", "the red block", "look left"]))
 def test_a_no_before_a_command_or_a_thing_is_no_decline(no, rest):
-    assert not correction_words.declines([*no, ",", *rest.split()])
+    assert not yes_no.declines([*no, ",", *rest.split()])
 
 
 @settings(max_examples=30, deadline=None)
-@given(st.lists(st.sampled_from(sorted(correction_words._AROUND_A_STOP)), max_size=2),
-       st.sampled_from(sorted(correction_words._STOP_WORDS)))
+@given(st.lists(st.sampled_from(sorted(yes_no.AROUND_A_STOP)), max_size=2),
+       st.sampled_from(sorted(yes_no.STOP_WORDS)))
 def test_a_stop_among_the_words_people_put_round_it_stops_what_runs(around, stop):
     text = ", ".join(" ".join(p) for p in [*around, stop]) + "."
     table = Table.after("!Grab the plate.")

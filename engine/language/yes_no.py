@@ -1,0 +1,134 @@
+"""A yes or a no as people say it: a no to the robot's own question made of any of the parts people
+put in one ("No thanks.", "Nah, forget about it.", "Never mind, no."), a yes with what it agrees to
+("Yeah, that one.", "Yes, the cup."), and a no or a stop among the words said round it that stops
+what the robot does for the speaker ("No, wait, stop.", "Stop, that's wrong.", "No!")."""
+
+from __future__ import annotations
+
+import re
+
+import msgspec
+
+from engine.language import acts, correction_words
+from schemas.terms import Constant, Predicate, Variable, conj
+
+# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.", "Nope,
+# forget about it.", "Never mind, no."): openers, then one or more parts each a no or a clause people
+# add to one, then closers. A part that declines only after a no ("that is fine", "sorry", "I will
+# do it myself") needs one said with it: "That's fine." alone agrees.
+NO_WORDS = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("negative",), ("no", "no"),
+             ("definitely", "not"), ("of", "course", "not"), ("certainly", "not"), ("absolutely", "not"),
+             ("not", "at", "all"), ("rather", "not"), ("i", "would", "rather", "not"), ("not", "now"),
+             ("no", "need"), ("no", "need", "to"), ("not", "necessary"), ("actually", "no")}
+DECLINING = {("never", "mind"), ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("forget", "that"),
+              ("cancel", "that"), ("cancel", "it"), ("leave", "it"), ("let", "it", "be"), ("skip", "it"),
+              ("skip", "that"), ("do", "not"), ("i", "do", "not"), ("do", "not", "bother"), ("do", "not", "do", "it"),
+              ("none",), ("neither",), ("none", "of", "them"), ("neither", "of", "them"), ("neither", "one"),
+              ("not", "either", "one"), ("not", "that"), ("not", "that", "one"), ("not", "those"), ("nothing",)}
+AFTER_A_NO = {("sorry",), ("cancel",), ("i", "changed", "my", "mind"), ("i", "have", "changed", "my", "mind"),
+               ("that", "is", "fine"), ("it", "is", "fine"), ("that", "is", "ok"), ("it", "is", "ok"),
+               ("that", "is", "okay"), ("it", "is", "okay"), ("that", "is", "all", "right"), ("all", "good"),
+               ("i", "will", "do", "it"), ("i", "will", "do", "it", "myself"), ("i", "will", "do", "that"),
+               ("i", "will", "do", "it", "later"), ("stop",), ("wait",), ("not", "that", "either")}
+_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually", "err", "er", "hey")
+_NO_CLOSERS = ("thanks", "thank", "you", "please", "then", "for", "now", "robot")
+NO_PARTS = sorted(NO_WORDS | DECLINING | AFTER_A_NO, key=len, reverse=True)
+
+
+def declines(words: list[str]) -> bool:
+    """Whether the words are a no and nothing more: "No, never mind.", "Nah, thanks."."""
+    words = [w for w in words if w not in (",", ".", "!", ";", ":", "-")]
+    while words and words[0] in _NO_OPENERS:
+        words = words[1:]
+    parts = None
+    for end in range(len(words), 0, -1):  # the closers said last, any of them also a part ("not now, thanks")
+        if all(w in _NO_CLOSERS for w in words[end:]) and (parts := parts_of(tuple(words[:end]), NO_PARTS)):
+            break
+    if not parts:
+        return False
+    said_no = any(p in NO_WORDS for p in parts)
+    return said_no or all(p in DECLINING for p in parts)
+
+
+def parts_of(words: tuple[str, ...], known: list[tuple[str, ...]]) -> list[tuple[str, ...]] | None:
+    """The words as a sequence of the `known` parts (longest first where several fit), or None
+    when no sequence of them makes the words."""
+    if not words:
+        return []
+    for part in known:
+        if words[:len(part)] == part and (rest := parts_of(words[len(part):], known)) is not None:
+            return [part, *rest]
+    return None
+
+
+# "No, wait, stop.", "Stop, no.", "No, don't do that.", "Stop, that's wrong.": a stop said with the
+# no and the judgement people put round it. A no alone ("No!") stops too, but only while the robot
+# does what the speaker asked and asked nothing back (`stopping`).
+STOP_WORDS = {("stop",), ("stop", "it"), ("stop", "that"), ("stop", "now"), ("stop", "right", "there"), ("halt",),
+               ("do", "not", "do", "that"), ("do", "not", "do", "it"), ("do", "not"), ("quit", "it"),
+               ("cut", "it", "out"), ("enough",), ("freeze",), ("stop", "stop")}
+AROUND_A_STOP = {("no",), ("nope",), ("no", "no"), ("wait",), ("hold", "on"), ("hang", "on"), ("that", "is", "wrong"),
+                  ("wrong",), ("not", "like", "that"), ("that", "is", "not", "right"), ("please",), ("now",),
+                  ("that", "is", "not", "it"), ("careful",), ("whoa",), ("hey",), ("oops",)}
+_STOP_PARTS = sorted(STOP_WORDS | AROUND_A_STOP, key=len, reverse=True)
+STOP = "stopActing"
+_STOP_TEXT = re.compile(r"\b(?:no|nope|stop|halt|quit|cut|enough|freeze|don't|do not|dont)\b", re.I)
+
+
+def stopping(state, parsed, text: str, speaker: str, robot_name: str):
+    """The parse of a stop said among no's and judgements ("No, wait, stop.", "Stop, that's
+    wrong.", and "No!" alone while the robot does what the speaker asked), as the grammar's
+    stopActing; None for any other words, or when nothing of the speaker's runs."""
+    if _STOP_TEXT.search(text) is None:
+        return None  # most utterances: their words are not read again
+    active = getattr(state.goals, "active", None)
+    if active is None or active.by != speaker or acts.core_name(parsed.semantics) == STOP:
+        return None
+    parts = parts_of(tuple(w for w in correction_words.said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")),
+                   _STOP_PARTS)
+    if not parts or not any(p in STOP_WORDS for p in parts) and not all(p in (("no",), ("nope",), ("no", "no"))
+                                                                          for p in parts):
+        return None
+    stop = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(STOP)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=stop, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
+
+
+_YES = {("yes",), ("yeah",), ("yep",), ("yup",), ("sure",), ("right",), ("correct",), ("exactly",), ("yes", "yes"),
+        ("that", "is", "right"), ("that", "is", "correct"), ("of", "course"), ("indeed",)}
+_THAT_ONE = {("that", "one"), ("this", "one"), ("that",), ("it",), ("that", "is", "it"), ("that", "is", "the", "one"),
+             ("please",), ("i", "do"), ("that", "is", "what", "i", "meant"), ("that", "is", "the", "one", "i", "meant")}
+
+
+def answered_yes(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of a yes said with what it agrees to ("Yeah, that one.": yes; "Yes, the cup.":
+    the cup, as the answer) to the robot's own question, or None when the words are no such yes."""
+    if parsed.ok:
+        return None  # "Yes.", "Yes please.": the grammar's own
+    words = [w for w in correction_words.said_words(text, robot_name) if w not in (".", "!", ";", ":", "-")]
+    words = [w for w in words if w != ","]
+    said_yes = correction_words.without_prefix(words, _YES)
+    if not said_yes:
+        return None
+    while said_yes and tuple(said_yes[:1]) in _YES:  # "yeah, sure"
+        said_yes = said_yes[1:]
+    if not said_yes or tuple(said_yes) in _THAT_ONE:
+        content = Constant(acts.YES)
+    else:
+        parts = correction_words.noun_phrase(nlu, speaker, robot_name, agents)(" ".join(said_yes))
+        if parts is None or not isinstance(parts[0], Variable):
+            return None
+        content = conj(parts)
+    reply = Predicate("REPLY", (Constant(speaker), Constant("self"), content))
+    return msgspec.structs.replace(parsed, ok=True, semantics=reply, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
+
+
+def answered_no(parsed, text: str, speaker: str, robot_name: str):
+    """The parse of a no said to the robot's own question ("No thanks.", "Nah.", "No way."), as
+    the grammar's own no, or None when the words are more than a no."""
+    if not declines(correction_words.said_words(text, robot_name)):
+        return None
+    no = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(acts.NO)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=no, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
