@@ -7,7 +7,9 @@ A correction has an opener said before it (no, oops, sorry, wait, actually ...),
 instead (a noun phrase, parsed alone by the grammar as a reply is), a thing said not to be
 meant ("not X"), or both. What is said instead re-describes the last command's reference
 (`corrections.corrected`); only a thing said not to be meant is the other one of its kind.
-Anything else, a command among them ("No, grab the cup."), is left to the grammar.
+Anything else, a command among them ("No, grab the cup."), is left to the grammar. A correction
+of the last action keeps its thing and says the verb instead ("I said grab it.", "Not point,
+grab.", `action_instead`). A yes or a no is `yes_no`'s; the next thing of a series `series`'s.
 """
 
 from __future__ import annotations
@@ -23,16 +25,26 @@ from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 OPENERS = {("no",), ("nope",), ("nah",), ("oops",), ("whoops",), ("sorry",), ("wait",), ("actually",), ("oh",),
            ("hmm",), ("uh",), ("um",), ("incorrect",), ("wrong",), ("not", "quite"), ("my", "mistake"), ("my", "bad"),
            ("hold", "on"), ("oh", "no"), ("no", "wait"), ("or", "rather"), ("i", "am", "sorry"), ("correction",), ("rather",),
-           ("scratch", "that"), ("well",), ("ah",), ("then",)}
+           ("scratch", "that"), ("well",), ("ah",), ("then",), ("err",), ("er",), ("erm",), ("instead",),
+           ("let", "us"), ("hey",), ("whoa",)}
 # Said before the thing meant instead ("I meant to say the cup", "make that the plate").
 INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("i", "want"), ("i", "asked", "for"),
                ("i", "was", "talking", "about"), ("i", "meant", "to", "say"), ("i", "wanted", "to", "say"),
                ("i", "would", "meant"), ("i", "had", "meant"), ("i", "intended"), ("i", "was", "asking", "for"),
                ("make", "that"), ("make", "it"), ("it", "should", "be"), ("i", "need"), ("i", "was", "pointing", "at"),
-               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was")}
+               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"),
+               ("i", "should", "have", "said"), ("i", "should", "have", "asked", "for"), ("i", "told", "you"),
+               ("i", "asked", "you", "for"), ("i", "did", "say"), ("i", "wanted", "you", "to", "take"),
+               ("i", "was", "after"), ("i", "meant", "to", "ask", "for")}
 # Verbs said before the thing meant instead, a correction only after an opener, with "instead" or
 # of "the other one" ("Try the other one.", "No, use the cup."; "Take the cup." is a command).
 VERB_INTRODUCERS = {("try",), ("use",), ("take",), ("go", "for"), ("choose",), ("pick",), ("get",)}
+# Verbs of changing one thing for another, a correction however said: "switch to the cup", "swap
+# it for the cup", "exchange the plate for the knife" (the thing after for/with is meant).
+SWITCHES = {("switch", "to"), ("change", "to"), ("move", "on", "to"), ("go", "for"), ("go", "with"),
+            ("swap", "to"), ("switch", "over", "to")}
+SWAPS = ("swap", "exchange", "trade", "switch", "replace", "substitute")
+_SWAP_TEXT = re.compile(r"\b(?:swap|exchange|trade|switch|replace|substitute|change|move on|go for|go with)\b", re.I)
 # Said after it, changing nothing of it ("the blue one instead, please").
 CLOSERS = {("instead",), ("please",), ("then",), ("this", "time"), ("instead", "please"), ("thanks",),
            ("thank", "you"), ("rather",), ("now",), ("i", "meant"), ("i", "mean"), ("actually",)}
@@ -43,7 +55,7 @@ INSTEAD_OF = (("instead", "of"), ("rather", "than"), (",", "and", "not"), (",", 
 BUT = ((",", "but", "rather"), (",", "but"), (",", "i", "meant"), (",", "i", "mean"), (",", "i", "said"),
        (",", "rather"), (",", "instead"), (",",), ("but", "rather"), ("but",), ("rather",), ("i", "meant"), ("i", "mean"),
        ("i", "said"), ("instead",))
-COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",)}  # openers only before a comma
+COMMA_OPENERS = {("wrong",), ("incorrect",), ("then",), ("well",), ("instead",)}  # openers only before a comma
 
 
 class Correction(NamedTuple):
@@ -57,19 +69,25 @@ def read(words: list[str]) -> Correction | None:
     """The correction the words make, or None when they make none this module reads."""
     words = [w for w in words if w not in (".", "!", "?", ";", ":", "-")]
     opened = False
-    while (rest := _opened(words)) is not None:
+    while (rest := _opened(words) or _judged_first(words)) is not None:
         words, opened = rest, True
     instead = False
-    while (rest := _without_suffix(words, CLOSERS)) is not None and rest:
+    while (rest := without_suffix(words, CLOSERS)) is not None and rest:
         instead = instead or words[-1] in ("instead", "rather")
         words = rest
-    introduced = _without_prefix(words, INTRODUCERS)
+    introduced = without_prefix(words, INTRODUCERS)
     if introduced:
         words, opened = introduced, True
-    by_verb = _without_prefix(words, VERB_INTRODUCERS)
+    by_verb = without_prefix(words, VERB_INTRODUCERS)
     if by_verb and (opened or instead or "other" in by_verb):
         words, opened = by_verb, True
     opened = opened or instead
+    switched = without_prefix(words, SWITCHES)
+    if switched:
+        return Correction(_words(switched), ())
+    swapped = _swapped(words)
+    if swapped is not None:
+        return swapped
     wrong = _wrong(_as_wrong([w for w in words if w != ","]))
     if wrong is not None:
         return Correction((), wrong)
@@ -127,6 +145,37 @@ def _as_wrong(words: list[str]) -> list[str]:
     return words
 
 
+# Said of the thing taken before the thing meant and a comma: "That's not it, the knife."
+_JUDGED = {("that", "is", "not", "it"), ("not", "it"), ("that", "is", "wrong"), ("that", "was", "wrong"),
+           ("that", "is", "not", "right"), ("not", "right"), ("no", "that", "is", "wrong"), ("that", "is", "not", "the", "one")}
+
+
+def _swapped(words: list[str]) -> Correction | None:
+    """'swap it for the cup', 'exchange the plate for the knife', 'replace it with the cup':
+    the thing after for/with meant instead of the one before it."""
+    if not words or words[0] not in SWAPS:
+        return None
+    for marker in ("for", "with"):
+        if marker in words[2:]:
+            at = words.index(marker, 2)
+            instead, not_meant = words[at + 1:], words[1:at]
+            if instead:
+                return Correction(_words(instead), () if not_meant in (["it"], ["that"], ["this"]) else _words(not_meant))
+    return None
+
+
+def _judged_first(words: list[str]) -> list[str] | None:
+    """The words after a judgement of the thing taken and its comma ("wrong thing, the cup",
+    "that's the wrong one, I meant the knife"), or None."""
+    if "," not in words:
+        return None
+    at = words.index(",")
+    before, rest = words[:at], words[at + 1:]
+    if not rest or not (tuple(before) in _JUDGED or len(before) > 1 and _wrong(_as_wrong(before)) is not None):
+        return None
+    return rest
+
+
 def _opened(words: list[str]) -> list[str] | None:
     """The words after an opener and its comma, or None (an opener that is also a description,
     'wrong', counts only before a comma: "Wrong, the cup." but "Wrong cup.")."""
@@ -159,14 +208,14 @@ def _wrong(words: list[str]) -> tuple[str, ...] | None:
     return ("that", *kind) if len(kind) <= 2 else None
 
 
-def _without_prefix(words: list[str], phrases: set) -> list[str] | None:
+def without_prefix(words: list[str], phrases: set) -> list[str] | None:
     for n in (4, 3, 2, 1):
         if tuple(words[:n]) in phrases:
             return words[n:]
     return None
 
 
-def _without_suffix(words: list[str], phrases: set) -> list[str] | None:
+def without_suffix(words: list[str], phrases: set) -> list[str] | None:
     for n in (2, 1):
         if len(words) > n and tuple(words[-n:]) in phrases:
             return words[:-n - 1] if words[-n - 1] == "," else words[:-n]
@@ -233,6 +282,9 @@ def said_words(text: str, robot_name: str) -> list[str]:
     return [w for w in utterances.words(text, lexicon.load(), disfluent=True) if w not in fillers]
 
 
+_SAID_BY_ME = re.compile(r"\bI\s+(?:said|meant|mean|asked|wanted|should|told|did|was|had|would|intended)\b", re.I)
+
+
 def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     """The parse of a correction the grammar did not take as one ("Not the red one, the blue
     one."; "Oops, the blue one." parses as a description alone, "Try the other one." as a verb
@@ -242,8 +294,10 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     alone = isinstance(semantics, Predicate) and semantics.name == "REPLY" and isinstance(
         conjuncts(semantics.args[2])[0], Variable)
     judged = parsed.ok and _judges_badly(parsed, text)  # "That's the wrong block.": no claim that it is a block
-    if parsed.ok and not alone and not parsed.inferred_verbs and not judged:  # "Wrong block.": no verb to learn
-        return None
+    said_by_me = parsed.ok and (_SAID_BY_ME.search(text) is not None  # "I asked for the cup, not the block."
+                                or _SWAP_TEXT.search(text) is not None)  # "Go for the knife.", "Switch to the cup."
+    if parsed.ok and not alone and not parsed.inferred_verbs and not judged and not said_by_me:
+        return None  # "Wrong block.": no verb to learn
     words = said_words(text, robot_name)
     if alone and words[:1] and words[0] in followups.CORRECTION_MARKERS:  # "Actually, the cup.": a follow-up
         return None
@@ -259,38 +313,70 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
                                    ignored_words=[], understood="")
 
 
-# A no as people say it to the robot's own question ("No thanks.", "Nah.", "No, never mind.").
-_NO = {("no",), ("nope",), ("nah",), ("no", "way"), ("not", "really"), ("no", "need"), ("never", "mind"),
-       ("nevermind",), ("forget", "it"), ("forget", "about", "it"), ("cancel", "that"), ("leave", "it"),
-       ("do", "not"), ("i", "do", "not"), ("not", "at", "all"), ("none",), ("neither",), ("none", "of", "them"),
-       ("neither", "of", "them"), ("not", "now"), ("no", "no"), ("definitely", "not"), ("of", "course", "not"),
-       ("i", "would", "rather", "not"), ("rather", "not"), ("not", "that"), ("negative",), ("do", "not", "bother"),
-       ("not", "necessary"), ("no", "need", "to")}
-_NO_OPENERS = ("oh", "well", "um", "uh", "hmm", "ah", "sorry", "actually")
-_NO_CLOSERS = ("thanks", "thank", "you", "please", "then", "for", "now", "robot")
+# A correction of the last action, its thing kept, as people say it: an opener or a judgement
+# ("wrong action"), what they said or meant ("I said", "I meant", "I asked you to", "you should
+# have" + its participle), then the verb phrase meant, with the one not meant said beside it or
+# not ("grab it, not point at it", "not point, grab", "instead of pointing at it, grab it"). A verb
+# said alone acts on what the last command did ("Grab, not point.": grab it).
+ACTION_INTRODUCERS = {("i", "said"), ("i", "meant"), ("i", "mean"), ("i", "said", "to"), ("i", "meant", "to"),
+                      ("i", "asked", "you", "to"), ("i", "told", "you", "to"), ("i", "wanted", "you", "to"),
+                      ("i", "want", "you", "to"), ("what", "i", "said", "was"), ("i", "was", "asking", "you", "to"),
+                      ("i", "would", "like", "you", "to"), ("you", "were", "supposed", "to"), ("you", "had", "to"),
+                      ("you", "needed", "to"), ("you", "were", "meant", "to"), ("rather",),
+                      ("i", "said", "you", "should"), ("i", "meant", "you", "should")}
+PERFECT_INTRODUCERS = {("you", "should", "have"), ("you", "should", "have", "just"), ("you", "were", "to", "have"),
+                       ("you", "ought", "to", "have")}
+_ACTION_CORRECTION = re.compile(r"\b(?:not|instead|rather|said|meant|mean|should|supposed|wrong|asked|told)\b", re.I)
 
 
-def declines(words: list[str]) -> bool:
-    """Whether the words are a no and nothing more: "No, never mind.", "Nah, thanks."."""
-    words = [w for w in words if w not in (",", ".", "!")]
-    while words and words[0] in _NO_OPENERS:
-        words = words[1:]
-    while words and words[-1] in _NO_CLOSERS:
-        words = words[:-1]
-    if tuple(words[:1]) == ("no",) and len(words) > 1 and tuple(words[1:]) in _NO:
-        words = words[1:]
-    return tuple(words) in _NO
+def action_instead(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
+    """The parse of the command a correction of the last action says instead ("I said grab it.",
+    "Not point, grab.", "You should have grabbed it."), or None: a command the grammar took as
+    one already, or words that say no command instead."""
+    if _ACTION_CORRECTION.search(text) is None:
+        return None  # most utterances
+    if parsed.ok and not parsed.inferred_verbs and not parsed.unknown_words and _instructs(parsed.semantics):
+        return None  # "No, grab it.": the grammar's own
+    words = [w for w in said_words(text, robot_name) if w not in (".", "!", "?", ";", ":", "-")]
+    changed = False
+    while (rest := _opened(words) or _judged_first(words)) is not None:
+        words, changed = rest, True
+    perfect = without_prefix(words, PERFECT_INTRODUCERS)
+    if perfect:
+        from engine.nlu import dictionary
 
+        words, changed = [dictionary.lemma(perfect[0], dictionary.VERB)] + perfect[1:], True
+    introduced = without_prefix(words, ACTION_INTRODUCERS)
+    if introduced:
+        words, changed = introduced, True
+    meant = _meant_of_contrast(words)
+    if meant is not None:
+        words, changed = meant, True
+    words = [w for w in words if w != ","]
+    from engine.nlu.lexicon import load  # the parser's data, for deciding only
 
-def answered_no(parsed, text: str, speaker: str, robot_name: str):
-    """The parse of a no said to the robot's own question ("No thanks.", "Nah.", "No way."), as
-    the grammar's own no, or None when the words are more than a no."""
-    if not declines(said_words(text, robot_name)):
+    if not changed or not words or words[0] not in load().verb_words:  # "that is not the spoon": no command
         return None
-    import msgspec
+    for said in ((words + ["it"], words) if len(words) <= 2 else (words,)):  # "grab, not point": grab it
+        found = nlu.parse(" ".join(said), speaker, robot_name, agents)
+        if found.ok and not found.inferred_verbs and not found.unknown_words and _instructs(found.semantics):
+            return found
+    return None
 
-    from engine.language import acts
 
-    no = Predicate("REPLY", (Constant(speaker), Constant("self"), Constant(acts.NO)))
-    return msgspec.structs.replace(parsed, ok=True, semantics=no, parts=[], error="", unknown_words=[],
-                                   inferred_verbs=[], understood="")
+def _meant_of_contrast(words: list[str]) -> list[str] | None:
+    """'grab it, not point at it' / 'not point, grab' / 'instead of pointing at it, grab it' /
+    'grab it instead of pointing': the words of the part meant, or None."""
+    for opener in (("instead", "of"), ("rather", "than"), ("not",)):
+        if tuple(words[:len(opener)]) == opener and "," in words:
+            rest = words[words.index(",") + 1:]
+            return rest or None
+    for marker in ((",", "not"), ("not",), ("instead", "of"), ("rather", "than"), (",", "instead", "of")):
+        for i in range(1, len(words)):
+            if tuple(words[i:i + len(marker)]) == marker and words[i + len(marker):]:
+                return words[:i]
+    return None
+
+
+def _instructs(semantics) -> bool:
+    return isinstance(semantics, Predicate) and semantics.name == "INSTRUCT" and semantics.arity == 3
