@@ -47,7 +47,7 @@ def asked(turn, before: ReferenceState, semantics: Term):
     if core is None or not isinstance(semantics, Predicate) or semantics.name != "INSTRUCT":
         return None
     lexicon = load()
-    w: world.World = turn.state[world.NAME]
+    w: world.World = turn.state.world
     kinds = tuple(sorted({o.type for o in w.objects.values() if o.type}))
     unknown = [p for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.arity == 1
                and isinstance(p.args[0], Variable) and p.name.isalpha() and p.name not in kinds

@@ -81,7 +81,7 @@ def stopping(state, parsed, text: str, speaker: str, robot_name: str):
     stopActing; None for any other words, or when nothing of the speaker's runs."""
     if _STOP_TEXT.search(text) is None:
         return None  # most utterances: their words are not read again
-    active = getattr(state.goals, "active", None)
+    active = state.goals.active
     if active is None or active.by != speaker or acts.core_name(parsed.semantics) == STOP:
         return None
     parts = parts_of(tuple(w for w in correction_words.said_words(text, robot_name) if w not in (",", ".", "!", ";", ":", "-")),
