@@ -13,7 +13,6 @@ Decided from the things' sizes as the world reports them, once the goal is resol
 
 from __future__ import annotations
 
-from engine import world
 from engine.goals import placing
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
@@ -28,7 +27,7 @@ def as_placed(state, semantics: Term, entity) -> Term:
     core, said = _core(semantics)
     if not (isinstance(core, Predicate) and core.name == placing.PUT and core.arity == 4 and str(core.args[2]) == TO):
         return semantics
-    objects = state[world.NAME].objects
+    objects = state.world.objects
     moved, goal = objects.get(entity(str(core.args[1]))), objects.get(entity(str(core.args[3])))
     on = moved is not None and goal is not None and holds_up(goal.size, moved.size)
     relation = placing.ON if on else placing.NEXT_TO

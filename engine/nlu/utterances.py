@@ -343,8 +343,8 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
-    while out and (out[0] == "," or out[0] in names or _opening(out, markers)):
-        del out[: _opening(out, markers) or 1]  # "All right, turn right", "Okay so ...": an opener said first
+    while out and (out[0] == "," or out[0] in names or _opening(out, markers, lexicon)):
+        del out[: _opening(out, markers, lexicon) or 1]  # "All right, turn right", "Okay so ...": an opener said first
     while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)
                    or len(out) > 1 and out[-1] in TRAILING):
         out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot."), "Turn left then."
@@ -392,10 +392,13 @@ def _markers(said: tuple[str, ...]) -> dict[str, tuple[tuple[str, ...], ...]]:
     return by_first_word(tuple(sorted((tuple(m.split()) for m in said), key=len, reverse=True)))
 
 
-def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]]) -> int:
-    """How many words from the start are one discourse marker ("well", "all right"); 0 when none."""
+def _opening(ws: list[str], markers: dict[str, tuple[tuple[str, ...], ...]], lexicon: Lexicon) -> int:
+    """How many words from the start are one discourse marker ("well", "all right"); 0 when none, and
+    when the marker with the word after it is a phrase of the lexicon ("next to the knife")."""
     said = _said_at(ws, 0, markers)
-    return len(said) if said is not None else 0
+    if said is None or tuple(ws[:len(said) + 1]) in lexicon.phrases:
+        return 0
+    return len(said)
 
 
 FOCUS = frozenset({"just", "now", "simply", "also", "then", "first"})  # said before "go and V", adding nothing
