@@ -53,6 +53,11 @@ Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones)
 - `adapter_joined.observers` and `adapter_withdrawn.observers` were the observed patterns' text
   ("touching(?x,?y)"); they are predicates, and a text that is none (which observed nothing) is
   left out, as today's decider leaves it out.
+- terms and script steps were JSON objects ({"type": "pred", "name": "holding", "args": [{"type":
+  "const", "name": "self"}, ...]}, {"type": "step", "actor": ..., "name": ..., "args": [...]}); they are
+  arrays now, their tag first (["p", "holding", [["c", "self"], ...]], ["step", actor, name, args]),
+  which keeps a journal of terms as small as one of their text: every such object of an older record
+  is made an array before its other changes.
 - inputs did not change: an input of an earlier version is stamped version 5.
 """
 
@@ -115,12 +120,38 @@ def goal_edit(text: str) -> tuple[dict[str, Any], bool]:
     raise msgspec.ValidationError(f"{text!r} is no goal edit")
 
 
+# Terms and script nodes as objects (before version 5): tag -> (today's tag, fields in order, defaults)
+_OBJECT_FORMS: dict[str, tuple[str, tuple[str, ...], dict[str, Any]]] = {
+    "const": ("c", ("name",), {}),
+    "var": ("v", ("name",), {}),
+    "pred": ("p", ("name", "args"), {"args": []}),
+    "step": ("step", ("actor", "name", "args"), {"args": []}),
+    "if": ("if", ("condition", "then", "otherwise"), {"then": [], "otherwise": []}),
+    "repeat": ("repeat", ("body", "until"), {}),
+}
+
+
+def _as_arrays(value: Any) -> Any:
+    """A record's plain values with every term and script node written as an object made an array,
+    as today's encoding writes them; an object of any other shape is left as it is."""
+    if isinstance(value, list):
+        return [_as_arrays(v) for v in value]
+    if not isinstance(value, dict):
+        return value
+    form = _OBJECT_FORMS.get(value.get("type")) if isinstance(value.get("type"), str) else None
+    if form is not None:
+        tag, fields, defaults = form
+        if value.keys() <= {"type", *fields} and all(f in value or f in defaults for f in fields):
+            return [tag] + [_as_arrays(value[f]) if f in value else defaults[f] for f in fields]
+    return {k: _as_arrays(v) for k, v in value.items()}
+
+
 def _command(term: Any) -> dict[str, Any]:
-    """A version-3 command's term (its plain values) as today's command: a name and its arguments."""
-    if not isinstance(term, dict) or term.get("type") not in ("const", "pred") or "name" not in term:
+    """A version-3 command's term (its plain values, an array) as today's command: a name and its arguments."""
+    if not isinstance(term, list) or len(term) < 2 or term[0] not in ("c", "p") or not isinstance(term[1], str):
         raise msgspec.ValidationError(f"{term!r} is no command")
-    args = term.get("args") or []
-    return {"name": term["name"], "args": args} if args else {"name": term["name"]}
+    args = term[2] if term[0] == "p" and len(term) > 2 else []
+    return {"name": term[1], "args": args} if args else {"name": term[1]}
 
 
 def _relation(text: Any) -> dict[str, str]:
@@ -227,6 +258,7 @@ class Upcaster:
         if not isinstance(raw, dict):
             raise msgspec.ValidationError("Expected `object`, got another value")
         kind = raw.get("kind")
+        raw = _as_arrays(raw)
         for since, changes in _CHANGES:
             change = changes.get(kind) if version <= since else None
             if change is not None:

@@ -83,6 +83,12 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
                 # the variants stay only in the merged fields: kept beside them, every union
                 # nested in a union doubled the schema (a goal's progress took 400 kB a segment)
                 del out[key]
+            elif all(v.get("type") == "array" for v in variants if v.get("type") != "null"):
+                # structs written as arrays, the tag first (a term, a script's step): one array
+                # of the loosest item, as Foxglove reads no union
+                out["type"] = "array"
+                out["items"] = _loosest(*(v.get("items", {}) for v in variants))
+                del out[key]
             elif all("const" in v and isinstance(v["const"], (int, float)) for v in variants):
                 pass  # Foxglove reads a oneOf of numeric constants as an enum
             else:

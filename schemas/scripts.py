@@ -10,7 +10,7 @@ from typing import Union
 import msgspec
 
 
-class Step(msgspec.Struct, frozen=True, omit_defaults=True, tag="step"):
+class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="step"):
     actor: str
     name: str
     args: tuple[str, ...] = ()
@@ -23,13 +23,13 @@ class Step(msgspec.Struct, frozen=True, omit_defaults=True, tag="step"):
         return " ".join((self.name, self.actor) + self.args)
 
 
-class IfElse(msgspec.Struct, frozen=True, omit_defaults=True, tag="if"):
+class IfElse(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="if"):
     condition: str
     then: tuple["Node", ...] = ()
     otherwise: tuple["Node", ...] = ()
 
 
-class RepeatUntil(msgspec.Struct, frozen=True, omit_defaults=True, tag="repeat"):
+class RepeatUntil(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="repeat"):
     body: tuple["Node", ...]
     until: str
 

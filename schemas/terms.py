@@ -7,6 +7,11 @@ Text form:
 
 `common.term_syntax.parse_term(str(t)) == t` for every term `t`. Conjunctions are predicates
 named `and` printed infix with ` ∧ ` (the ASCII `&` is accepted when parsing).
+
+Encoded (the journal, the bus) as arrays, the tag first: `["p","holding",[["c","self"],["c","cup"]]]`,
+`["v","?actor"]`. As objects with named fields (how versions 3 and 4 wrote the few terms they held;
+replay/upcast.py reads those) version 5's terms made a journal up to 4 % larger than version 4's
+text; as arrays, within 1 %.
 """
 
 from __future__ import annotations
@@ -19,14 +24,14 @@ import msgspec
 AND = "and"
 
 
-class Constant(msgspec.Struct, frozen=True, tag="const"):
+class Constant(msgspec.Struct, frozen=True, array_like=True, tag="c"):
     name: str
 
     def __str__(self) -> str:
         return self.name
 
 
-class Variable(msgspec.Struct, frozen=True, tag="var"):
+class Variable(msgspec.Struct, frozen=True, array_like=True, tag="v"):
     """A variable; `name` keeps its written form: '?actor' or 'X'."""
 
     name: str
@@ -35,7 +40,7 @@ class Variable(msgspec.Struct, frozen=True, tag="var"):
         return self.name
 
 
-class Predicate(msgspec.Struct, frozen=True, tag="pred"):
+class Predicate(msgspec.Struct, frozen=True, array_like=True, omit_defaults=True, tag="p"):
     name: str
     args: tuple["Term", ...] = ()
 
