@@ -290,9 +290,11 @@ class Engine:
             entry = pending.popleft()
             for decide in self.registry.deciders_for(entry.record):
                 try:
-                    decided = [(event, codec.encode(event))
+                    decided = [(event, codec.encode_event(event))
                                for event in decide(fold.deciding(self.state, self.next_seq), entry.seq, entry.time_ns,
                                                    entry.record)]
+                except codec.RoundTripError:
+                    raise  # the engine's own bug, checked under tests: never a rejection to read past
                 except Exception as err:  # noqa: BLE001 - a bug or a limit in a decider must not stop the engine
                     reason = _decider_failure(entry.seq, err)
                     entries.append(self._append(entry.time_ns, events.InputRejected(

@@ -51,7 +51,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import msgspec
 
-from schemas import events, inputs
+from schemas import codec, events, inputs
 from schemas.commands import COMMAND_NAMES
 
 Record = inputs.Input | events.Base
@@ -147,6 +147,8 @@ class Emitter:
         return cls(getattr(state, name), folds, state.next_seq, time_ns)
 
     def emit(self, event: events.Base) -> None:
+        if codec.CHECK_ROUND_TRIP:  # under tests: an event that would not read back fails where it is made
+            codec.encode_event(event)
         fold = self._folds.get(type(event))
         if fold is not None:
             self.value = fold(self.value, self._first_seq + len(self.out), self._time_ns, event)

@@ -2,8 +2,13 @@
 
 from __future__ import annotations
 
+import os
+
 import pytest
 from hypothesis import HealthCheck, settings
+
+# every event the engines of the tests (and their subprocesses) journal is read back and compared
+os.environ["TEACHBUS_CHECK_ROUND_TRIP"] = "1"
 
 settings.register_profile("ci", deadline=None, suppress_health_check=[HealthCheck.too_slow], max_examples=60)
 # `pytest --hypothesis-profile=deep` runs every property 2000 times (a search for rare failures)

@@ -4,6 +4,7 @@ decider's events one after another from the seq it was told) and the same time."
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -11,7 +12,8 @@ from engine import fold, intake
 from engine.core import Engine
 from engine.journal import MemoryJournal
 from engine.settings import Settings
-from schemas import events, inputs
+from schemas import codec, events, inputs
+from schemas.terms import pred
 
 
 class Stamped(events.Base, tag="test_stamped"):
@@ -81,3 +83,22 @@ def test_a_decider_is_told_the_seq_its_first_event_gets():
     engine.accept_input(inputs.Input(source="sim", input_id=1, time_ns=5, body=inputs.Tick()))
     noise_of_tick = [e.seq for e in engine.journal.entries if isinstance(e.record, Noise)]
     assert told == [noise_of_tick[1]]  # after the input and the noise decided first on it
+
+
+def test_an_event_that_would_not_read_back_fails_where_it_is_emitted():
+    emitter = fold.Emitter((), {}, first_seq=1, time_ns=0)
+    with pytest.raises(codec.RoundTripError, match="GoalSubmitted"):
+        emitter.emit(events.GoalSubmitted(cause=0, goal="holding(self,cup)", by="human"))  # text where a term belongs
+    emitter.emit(events.GoalSubmitted(cause=0, goal=pred("holding", "self", "cup"), by="human"))
+    assert len(emitter.out) == 1
+
+
+def test_an_engine_whose_decider_makes_such_an_event_stops_rather_than_rejecting_the_input():
+    def text_goal(state, seq: int, time_ns: int, record: inputs.Input) -> list:
+        return [events.GoalSubmitted(cause=seq, goal=f"holding(self,{record.body.text})", by="human")]
+
+    registry = fold.Registry([intake.SUBSYSTEM, fold.Subsystem(name="texts", initial=tuple,
+                                                                deciders={inputs.Utterance: text_goal})])
+    engine = Engine(registry, MemoryJournal(), Settings())
+    with pytest.raises(codec.RoundTripError):
+        engine.accept_input(inputs.Input(source="teacher", input_id=1, body=inputs.Utterance(speaker="human", text="cup")))
