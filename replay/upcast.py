@@ -58,6 +58,10 @@ Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones)
   arrays now, their tag first (["p", "holding", [["c", "self"], ...]], ["step", actor, name, args]),
   which keeps a journal of terms as small as one of their text: every such object of an older record
   is made an array before its other changes.
+- `step_learned.step`, `conditional_step_learned.step` and `.condition`, and `action_learned.script`
+  were text copies of the typed `definition` beside them; they are gone (a definition missing from
+  an older record is made from its text). `step_retracted.step` was a script node's text and
+  `action_forgotten.script` a script's text; they are the node and the script.
 - inputs did not change: an input of an earlier version is stamped version 5.
 """
 
@@ -224,6 +228,51 @@ def _active_goal(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         active["goal"] = msgspec.to_builtins(_term(active["goal"]))
 
 
+def _script(text: Any) -> dict[str, Any]:
+    """A script's text form as today's `schemas.scripts.Script` (its plain values)."""
+    from engine.goals.scripts import ScriptSyntaxError, parse_script
+
+    try:
+        return msgspec.to_builtins(parse_script(text if isinstance(text, str) else ""))
+    except (ScriptSyntaxError, ValueError) as err:
+        raise msgspec.ValidationError(f"{text!r} is no script: {err}") from None
+
+
+def _node(text: Any) -> Any:
+    """A script node's text form (a step's line, or a block's lines) as that node (its plain values)."""
+    body = _script(f"action retracted()\n{text}\nend" if isinstance(text, str) else "")["body"]
+    if len(body) != 1:
+        raise msgspec.ValidationError(f"{text!r} is no script node")
+    return body[0]
+
+
+def _learned_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("step", None)
+    if "definition" not in raw:
+        raw["definition"] = _step(text)
+
+
+def _learned_conditional_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    raw.pop("step", None)
+    raw.pop("condition", None)
+
+
+def _learned_action(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("script", None)
+    if "definition" not in raw:
+        raw["definition"] = _script(text)
+
+
+def _retracted_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    raw["step"] = _node(raw.get("step"))
+
+
+def _forgotten_action(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("script", "")
+    if text:
+        raw["script"] = _script(text)
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -337,6 +386,11 @@ class Upcaster:
         "step_succeeded": _steps("step"),
         "step_failed": _steps("step"),
         "facts_changed": _terms("added", "removed"),
+        "step_learned": _learned_step,
+        "conditional_step_learned": _learned_conditional_step,
+        "action_learned": _learned_action,
+        "step_retracted": _retracted_step,
+        "action_forgotten": _forgotten_action,
     }
 
     @staticmethod

@@ -26,7 +26,7 @@ from schemas.commands import Command
 from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
-from schemas.scripts import IfElse, Script, Step
+from schemas.scripts import IfElse, Node, Script, Step
 from schemas.tasks import GoalEdit, LearningState as TaskLearning, Relation
 from schemas.terms import Predicate, Term
 
@@ -315,18 +315,16 @@ class NamedArgument(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omi
 
 class StepLearned(Base, tag="step_learned"):
     name: str  # the action being learned
-    step: str  # in script form: ?actor.graspObject(?object)
+    definition: Step  # the step as the script has it: ?actor.graspObject(?object)
     args: tuple[str, ...]  # the learning state's argument names after this step
     bindings: dict[str, str] = {}  # argument name -> value seen while learning
-    definition: Step | None = None
     names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
     arguments: tuple[NamedArgument, ...] = ()  # actor first, then each argument
 
 
 class ActionLearned(Base, tag="action_learned"):
     name: str
-    script: str  # the whole script in its text form
-    definition: Script | None = None
+    definition: Script
     replaced: bool = False  # an action of that name was known and is replaced
 
 
@@ -346,7 +344,7 @@ class StepRetracted(Base, tag="step_retracted"):
     """The teacher took back the last step taught ("undo that"); the learning state's names after it."""
 
     name: str  # the action being learned
-    step: str  # the step taken back, in script form
+    step: Node  # the step taken back, as the script had it
     names: tuple[tuple[str, str], ...] = ()  # (argument name, value) still in use
 
 
@@ -359,9 +357,7 @@ class ConditionalStepLearned(Base, tag="conditional_step_learned"):
 
     name: str  # the action being learned
     taught_as: Literal["goal", "if"]
-    condition: str  # the condition as written in the script: not(related(on,?object,the_white_plate))
-    step: str  # the node in script form, one line per script line
-    definition: IfElse
+    definition: IfElse  # the step under its condition: if not(related(on,?object,the_white_plate)) ...
     names: tuple[tuple[str, str], ...] = ()  # (argument name, value) in the order they were met
     done: bool = True  # whether the step was done while it was taught (its condition held then)
     by: str = ""  # who taught it (the robot says it back to them)
@@ -371,7 +367,7 @@ class ActionForgotten(Base, tag="action_forgotten"):
     """A learned action retracted ("forget how to wave"): it is no longer known."""
 
     name: str
-    script: str = ""  # the script forgotten, in its text form (the journal keeps what was lost)
+    script: Script | None = None  # the script forgotten (the journal keeps what was lost)
 
 
 # --- task transparency (seed 002): the teaching dialogue of its table 1 -------------------

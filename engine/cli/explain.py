@@ -33,7 +33,7 @@ from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
 from schemas.terms import Predicate
-from schemas.scripts import steps_seed_form
+from schemas.scripts import node_text, steps_seed_form, to_text
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 LEXICON_PATH = PROJECT_ROOT / "engine" / "nlu" / "lexicon.toml"
@@ -250,37 +250,21 @@ def _retract_step(journal: Journal, state: dict, e: Entry) -> None:
     """"Undo that": the last step taught is no longer a step of the action; it is kept, with
     the utterance that took it back, under `retracted`."""
     r: events.StepRetracted = e.record
-    index = next((i for i in range(len(state["steps"]) - 1, -1, -1) if state["steps"][i]["step"] == r.step),
+    text = node_text(r.step)
+    index = next((i for i in range(len(state["steps"]) - 1, -1, -1) if state["steps"][i]["step"] in (text, text.replace("\n", "; "))),
                  len(state["steps"]) - 1)
-    step = state["steps"].pop(index) if state["steps"] else {"step": r.step}
-    state["retracted"].append({"step": r.step, "learned_seq": step.get("seq"), "seq": e.seq,
+    step = state["steps"].pop(index) if state["steps"] else {"step": text}
+    state["retracted"].append({"step": text, "learned_seq": step.get("seq"), "seq": e.seq,
                                "by": _where(journal, r.cause)})
 
 
-def _script_of(r: events.ActionLearned):
-    """The learned script as the event carries it (its text form for events without one)."""
-    if r.definition is not None:
-        return r.definition
-    from engine.goals import scripts
-
-    try:
-        return scripts.parse_script(r.script)
-    except (scripts.ScriptSyntaxError, ValueError):
-        return None
-
-
 def _finish(journal: Journal, state: dict, e: Entry) -> dict:
-    from engine.goals.scripts import steps_seed_form
-
     r: events.ActionLearned = e.record
-    script = _script_of(r)
-    if script is not None:
-        args, effects, steps, params = list(script.args), list(script.effects), steps_seed_form(script.body), list(script.params)
-    else:
-        args, effects, steps, params = [], [], [], []
+    script = r.definition
     return {
-        "name": r.name, "params": params, "args": args, "steps_seed_form": steps, "effects": effects,
-        "script": r.script, "replaced": r.replaced, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
+        "name": r.name, "params": list(script.params), "args": list(script.args),
+        "steps_seed_form": steps_seed_form(script.body), "effects": list(script.effects),
+        "script": to_text(script), "replaced": r.replaced, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
         "goal": state["goal"], "inputs": state["inputs"], "depth": state["depth"], "started_seq": state["started_seq"],
         "taught_by": state["taught_by"], "steps": state["steps"], "retracted": state["retracted"],
         "forgotten": None,  # {"seq", "by"} once an `action_forgotten` says so
@@ -299,17 +283,15 @@ def _explain_conditional_step(journal: Journal, e: Entry) -> dict:
     done = "done as it was taught" if r.done else (
         "not done as it was taught: the goal held already" if r.taught_as == "goal"
         else "not done as it was taught: its condition did not hold")
-    return {"seq": e.seq, "step": r.step.replace("\n", "; "), "seed_form": "; ".join(steps_seed_form((r.definition,))),
+    text = node_text(r.definition)
+    return {"seq": e.seq, "step": text.replace("\n", "; "), "seed_form": "; ".join(steps_seed_form((r.definition,))),
             "source": source, "resolved": journal.resolution(source["utterance"]["seq"]) if source.get("utterance") else {},
-            "args": [], "rules": f"{r.step.splitlines()[0]} ({'a goal' if r.taught_as == 'goal' else 'a condition'}; {done})"}
+            "args": [], "rules": f"{text.splitlines()[0]} ({'a goal' if r.taught_as == 'goal' else 'a condition'}; {done})"}
 
 
 def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     r: events.StepLearned = e.record
-    if r.definition is not None:
-        actor, name, args = r.definition.actor, r.definition.name, tuple(r.definition.args)
-    else:
-        actor, name, args = _step_parts(r.step)
+    actor, name, args = r.definition.actor, r.definition.name, tuple(r.definition.args)
     goal_id = journal.goal_of_step(e)
     cause = journal.record(r.cause)
     if goal_id is not None:
@@ -327,16 +309,17 @@ def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     for argument in r.arguments:  # where each name was first given, for the steps after this one
         if argument.rule in ("agent", "input"):
             state["named_at"].setdefault(argument.written, {"seq": e.seq, "step": number})
-    return {"seq": e.seq, "step": r.step, "seed_form": " ".join((name, actor) + args), "source": source,
+    return {"seq": e.seq, "step": r.definition.text(), "seed_form": " ".join((name, actor) + args), "source": source,
             "resolved": journal.resolution(source["utterance"]["seq"]) if source.get("utterance") else {},
             "args": explained, "rules": step_rules_text(r)}
 
 
 def step_rules_text(r: events.StepLearned) -> str:
     """'?actor.graspObject(?object): ?actor = self (known), ?object = object_0 (input)'."""
+    step = r.definition.text()
     if not r.arguments:
-        return f"{r.step}: (the journal does not record how its arguments were named)"
-    return f"{r.step}: " + ", ".join(f"{a.written} = {a.value} ({rule_text(a)})" for a in r.arguments)
+        return f"{step}: (the journal does not record how its arguments were named)"
+    return f"{step}: " + ", ".join(f"{a.written} = {a.value} ({rule_text(a)})" for a in r.arguments)
 
 
 def rule_text(a: events.NamedArgument) -> str:

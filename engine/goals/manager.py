@@ -22,7 +22,7 @@ from engine.fold import Subsystem
 from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
-from engine.goals.scripts import Script, Step, node_text, parse_script, to_text
+from engine.goals.scripts import Script, Step, parse_script
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
@@ -313,8 +313,8 @@ def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str
     new_top, step, rules = learning.generalise(top, actor, name, args, params, _agents(state, decision.settings.robot),
                                                constant=_written_constant(state, decision.goals))
     decision.emit(events.StepLearned(
-        cause=decision.seq, name=top.name, step=step.text(), args=new_top.arg_names, bindings=dict(new_top.names),
-        definition=step, names=new_top.names,
+        cause=decision.seq, name=top.name, definition=step, args=new_top.arg_names, bindings=dict(new_top.names),
+        names=new_top.names,
         arguments=tuple(events.NamedArgument(value=v, written=w, rule=r, fresh=f) for v, w, r, f in rules)))
 
 
@@ -335,8 +335,6 @@ def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose,
         new_top, node = learning.under_condition(stepped, step, condition, agents, constant=constant)
     decision.emit(events.ConditionalStepLearned(
         cause=decision.seq, name=top.name, taught_as=learning.GOAL if purpose.kind == learning.GOAL else learning.IF,
-        condition=node.condition,
-        step=node_text(node),
         definition=node, names=new_top.names, done=purpose.done, by=by))
 
 
@@ -373,8 +371,7 @@ def _learning_goal(decision: _Decision, state, goal_id: int, term: Predicate) ->
         _end_goal(decision, goal_id, failed=phrases.calls_itself(endless))
         return
     replaced = script.name in decision.goals.scripts
-    decision.emit(events.ActionLearned(cause=decision.seq, name=script.name, script=to_text(script),
-                                       definition=script, replaced=replaced))
+    decision.emit(events.ActionLearned(cause=decision.seq, name=script.name, definition=script, replaced=replaced))
     if decision.goals.learning:
         _add_step(decision, state, learned.inputs[0], learned.name, learned.inputs[1:])
     _end_goal(decision, goal_id)
@@ -558,7 +555,7 @@ def _undo(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = ""
         return
     new_top = learning.without_last_step(top)
     node = top.steps[-1]
-    decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=node_text(node), names=new_top.names))
+    decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=node, names=new_top.names))
     ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
     step = learning.first_step(node)
     shown = Step(actor=step.actor, name=step.name, args=tuple(top.value_of(a) or a for a in step.args))
@@ -605,7 +602,7 @@ def _forget(decision: _Decision, state, time_ns: int, speaker: str, words: str) 
         _say(decision, speaker, phrases.do_not_know(words.replace("_", " ") if words else "that"))
         return
     script = decision.goals.scripts[name]
-    decision.emit(events.ActionForgotten(cause=decision.seq, name=name, script=to_text(script)))
+    decision.emit(events.ActionForgotten(cause=decision.seq, name=name, script=script))
     _say(decision, speaker, phrases.forgotten(name))
 
 

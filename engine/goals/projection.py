@@ -152,7 +152,7 @@ def _learning_started(goals: Goals, seq: int, time_ns: int, event: events.Learni
 
 def _step_learned(goals: Goals, seq: int, time_ns: int, event: events.StepLearned) -> Goals:
     """The learning state as the step leaves it: its names, and the step added."""
-    if not goals.learning or event.definition is None:
+    if not goals.learning:
         return goals
     top = msgspec.structs.replace(goals.learning[-1], names=event.names, steps=goals.learning[-1].steps + (event.definition,))
     return msgspec.structs.replace(goals, learning=goals.learning[:-1] + (top,))
@@ -167,8 +167,6 @@ def _conditional_step_learned(goals: Goals, seq: int, time_ns: int, event: event
 
 
 def _action_learned(goals: Goals, seq: int, time_ns: int, event: events.ActionLearned) -> Goals:
-    if event.definition is None:
-        return goals
     return msgspec.structs.replace(goals, scripts={**goals.scripts, event.name: event.definition},
                                    learning=goals.learning[:-1])
 

@@ -17,7 +17,7 @@ from common.term_syntax import try_parse_term
 from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
-from schemas.scripts import Step
+from schemas.scripts import IfElse, Script, Step
 from schemas.tasks import Relation
 from schemas.terms import Predicate
 
@@ -90,11 +90,6 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
 
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
 TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for kind, fields in {
-    "step_learned": "step",  # its `definition` is typed beside it
-    "conditional_step_learned": "step condition",  # its `definition` (an IfElse) is typed beside it
-    "action_learned": "script",  # its `definition` is typed beside it
-    "step_retracted": "step",
-    "action_forgotten": "script",
     "task_demonstration_ended": "plan",  # the plan as indented text (engine/cli/plot.py reads it back)
     "contexts_learned": "disconnected not_learned",  # "context: node", "goal: reason" pairs
     "claim_judged": "claim",
@@ -128,6 +123,11 @@ TYPED = {
     ("task_goal_clarified", "after"): Relation,
     ("task_goal_clarified", "goal"): Relation,
     ("task_execution_finished", "goal"): Relation,
+    ("step_learned", "definition"): Step,
+    ("conditional_step_learned", "definition"): IfElse,
+    ("action_learned", "definition"): Script,
+    ("step_retracted", "step"): Step,  # a script node: a step, an IfElse or a RepeatUntil
+    ("action_forgotten", "script"): Script,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"

@@ -311,3 +311,39 @@ def test_an_observer_that_is_no_predicate_is_left_out_as_todays_decider_leaves_i
            "observers": ["touching(?x,?y)", "not a term", "visible"]}
     joined = upcast.Upcaster().decode_event(_version4(raw), 4)
     assert [str(o) for o in joined.observers] == ["touching(?x,?y)"]
+
+
+LEARNED = """action pass_me(?object)
+  args ?object
+  effect holding(human,?object)
+  self.graspObject(?object)
+  if not(holding(human,?object))
+    self.giveObject(human,?object)
+  end
+end"""
+
+
+def test_the_text_copies_of_learned_steps_and_actions_go_and_taken_back_steps_and_forgotten_actions_are_typed():
+    from engine.goals.scripts import parse_script
+    from schemas.scripts import Step
+
+    script = parse_script(LEARNED)
+    step, conditional = script.body
+    definitions = msgspec.to_builtins(script)
+    caster = upcast.Upcaster()
+    v4 = {"kind": "step_learned", "cause": 1, "name": "pass_me", "step": step.text(), "args": ["?object"],
+          "definition": {"type": "step", "actor": "self", "name": "graspObject", "args": ["?object"]}}
+    assert caster.decode_event(_version4(v4), 4) == events.StepLearned(cause=1, name="pass_me", definition=step,
+                                                                         args=("?object",))
+    older = {k: v for k, v in v4.items() if k != "definition"}  # a record with the text alone
+    assert caster.decode_event(_version4(older), 4).definition == Step("self", "graspObject", ("?object",))
+    learned = caster.decode_event(_version4({"kind": "action_learned", "cause": 1, "name": "pass_me", "script": LEARNED}), 4)
+    assert learned == events.ActionLearned(cause=1, name="pass_me", definition=script)
+    assert msgspec.to_builtins(learned.definition) == definitions
+    taken_back = caster.decode_event(_version4({"kind": "step_retracted", "cause": 1, "name": "pass_me",
+                                                "step": "if not(holding(human,?object))\n  self.giveObject(human,?object)\nend"}), 4)
+    assert taken_back.step == conditional
+    forgotten = caster.decode_event(_version4({"kind": "action_forgotten", "cause": 1, "name": "pass_me", "script": LEARNED}), 4)
+    assert forgotten.script == script
+    with pytest.raises(msgspec.ValidationError):
+        caster.decode_event(_version4({"kind": "step_retracted", "cause": 1, "name": "pass_me", "step": "no step"}), 4)
