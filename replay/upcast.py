@@ -62,6 +62,8 @@ Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones)
   were text copies of the typed `definition` beside them; they are gone (a definition missing from
   an older record is made from its text). `step_retracted.step` was a script node's text and
   `action_forgotten.script` a script's text; they are the node and the script.
+- `contexts_learned.disconnected` ("context: node") and `.not_learned` ("goal: reason") were pairs
+  in text; they are `schemas.contexts.Disconnected` and `NotLearned`.
 - inputs did not change: an input of an earlier version is stamped version 5.
 """
 
@@ -273,6 +275,22 @@ def _forgotten_action(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         raw["script"] = _script(text)
 
 
+def _pairs(field: str, first: str, second: str) -> Change:
+    """A field of "a: b" texts (the first part a name without ': ') as objects of two fields."""
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        if field in raw:
+            parts = [text.partition(": ") if isinstance(text, str) else ("", "", "") for text in raw[field]]
+            if any(not sep for _, sep, _ in parts):
+                raise msgspec.ValidationError(f"{raw[field]!r} are no '{first}: {second}' pairs")
+            raw[field] = [{first: a, second: b} for a, _, b in parts]
+    return change
+
+
+def _contexts_learned_pairs(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    _pairs("disconnected", "context", "node")(upcaster, raw)
+    _pairs("not_learned", "goal", "reason")(upcaster, raw)
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -391,6 +409,7 @@ class Upcaster:
         "action_learned": _learned_action,
         "step_retracted": _retracted_step,
         "action_forgotten": _forgotten_action,
+        "contexts_learned": _contexts_learned_pairs,
     }
 
     @staticmethod

@@ -123,6 +123,20 @@ class NodeRow(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     weight: float
 
 
+class Disconnected(msgspec.Struct, frozen=True):
+    """A node the F test disconnected from a learned context."""
+
+    context: str
+    node: str
+
+
+class NotLearned(msgspec.Struct, frozen=True):
+    """A demonstrated goal that could not be learned, and why (a goal shown once, tutors who disagree)."""
+
+    goal: str
+    reason: str
+
+
 class ContextTable(msgspec.Struct, frozen=True, forbid_unknown_fields=True, omit_defaults=True):
     """A learned context's ANOVA table: its goal, action and object of attention, the samples of
     each demonstration it was learned from (numbered in the goal's order), the critical F, a row

@@ -23,7 +23,7 @@ from typing import Literal, Union
 import msgspec
 
 from schemas.commands import Command
-from schemas.contexts import Carrying, Context, ContextTable, Goal, NetworkState, Sighting
+from schemas.contexts import Carrying, Context, ContextTable, Disconnected, Goal, NetworkState, NotLearned, Sighting
 from schemas.execution import Active, ConditionRole
 from schemas.references import ReferenceState
 from schemas.scripts import IfElse, Node, Script, Step
@@ -501,13 +501,13 @@ class ContextsLearned(Base, tag="contexts_learned"):
 
     goals: tuple[str, ...] = ()
     contexts: tuple[str, ...] = ()
-    disconnected: tuple[str, ...] = ()  # "context: node" for every node the F test disconnected
+    disconnected: tuple[Disconnected, ...] = ()  # every node the F test disconnected
     tables: tuple[ContextTable, ...] = ()
     learned: tuple[Context, ...] = ()
     sequences: tuple[Goal, ...] = ()  # each learned goal as its contexts in order
-    # Each demonstrated goal that could not be learned, with why: "<goal>: <reason>" (a goal shown
-    # once, demonstrations that disagree, a context shown once). Added later; old journals: ().
-    not_learned: tuple[str, ...] = ()
+    # Each demonstrated goal that could not be learned, with why (a goal shown once, demonstrations
+    # that disagree, a context shown once). Added later; old journals: ().
+    not_learned: tuple[NotLearned, ...] = ()
 
 
 class GoalSelected(Base, tag="goal_selected"):

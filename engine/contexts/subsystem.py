@@ -91,7 +91,7 @@ from engine.settings import Settings
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import ContextCommandName
-from schemas.contexts import ContextTable, Selected, Sighting
+from schemas.contexts import ContextTable, Disconnected, NotLearned, Selected, Sighting
 from schemas.terms import Constant, Predicate
 
 READER_SOURCE = "rfid"
@@ -387,12 +387,12 @@ def _learn(value: Contexts, seq: int, by: str = "tutor") -> list:
         raise Refusal(f"I cannot learn yet: {reasons}.")
     names = tuple(tb["context"] for tb in tables)
     goals = tuple(sorted({tb["goal"] for tb in tables}))
-    cut = tuple(f"{tb['context']}: {r['node']}" for tb in tables for r in tb["rows"] if not r["kept"])
+    cut = tuple(Disconnected(tb["context"], r["node"]) for tb in tables for r in tb["rows"] if not r["kept"])
     by_name = {c.name: c for c in learning.contexts}
     out: list = [events.ContextsLearned(cause=seq, goals=goals, contexts=names, disconnected=cut, tables=_typed_tables(tables),
                                         learned=tuple(by_name[n] for n in names),
                                         sequences=tuple(g for g in learning.goals if g.name in goals),
-                                        not_learned=tuple(f"{goal}: {reason}" for goal, reason in refused))]
+                                        not_learned=tuple(NotLearned(goal, reason) for goal, reason in refused))]
     if refused:
         out.append(say(seq, f"I learned {', '.join(goals)}, but not {', '.join(g for g, _ in refused)}: "
                             f"{reasons}.", by))

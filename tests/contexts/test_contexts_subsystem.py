@@ -20,6 +20,7 @@ from replay.reader import read_journal
 from common.term_syntax import parse_term
 from schemas.terms import pred
 from schemas import events, inputs
+from schemas.contexts import Disconnected
 
 from tests.contexts.rubble_engine import GOAL_WORDS, contexts_in_engine, new_engine, record_session, setups, teach
 from engine.settings import Settings
@@ -98,7 +99,7 @@ def test_bystander_in_one_demonstration_is_disconnected_by_the_f_test():
         for name in ("Find Human", "Get Rubble", "Move Rubble"):
             kate = next(r for r in tables[name].rows if r.node == "Kate")
             assert kate.F == "inf" or kate.F > kate.F_crit, name
-            assert not kate.kept and f"{name}: Kate" in learned[0].disconnected
+            assert not kate.kept and Disconnected(name, "Kate") in learned[0].disconnected
         view = views.state_json(engine.state)["contexts"]
         assert "Kate" in view["Find Human"]["disconnected"] and "Kate" not in view["Find Human"]["kept"]
         assert "John" in view["Find Human"]["kept"]  # the same person every time stays connected

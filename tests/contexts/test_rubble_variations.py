@@ -260,7 +260,7 @@ def test_a_goal_shown_once_is_not_learned_and_the_others_are(taught, v):
     t = taught[v.seed]
     learned = _learned(t)
     assert V.GOAL in learned.goals and V.REPORT_GOAL not in learned.goals
-    assert [n.split(":")[0] for n in learned.not_learned] == [V.REPORT_GOAL]
+    assert [n.goal for n in learned.not_learned] == [V.REPORT_GOAL]
     said = [s.text for s in _records(t, events.Said) if s.cause == _seq_of(t, learned)]
     assert said and V.REPORT_GOAL in said[0] and "two demonstrations" in said[0]
 
@@ -274,7 +274,7 @@ def test_tutors_who_disagree_are_told_where_and_nothing_is_merged(taught, v):
     t = taught[v.seed]
     learned = _learned(t)
     assert V.GOAL not in learned.goals and V.REPORT_GOAL in learned.goals
-    (why,) = [n for n in learned.not_learned if n.startswith(V.GOAL)]
+    (why,) = [n.reason for n in learned.not_learned if n.goal == V.GOAL]
     assert "disagree" in why and v.other_names[0] in why and V.CONTEXTS[0] in why
     names = {c.name for c in _learning(t).contexts}
     assert not names & (set(V.CONTEXTS) | set(v.other_names))
@@ -463,7 +463,7 @@ def test_the_faulty_tutors_session_learns_what_was_shown_and_replays(tmp_path):
     assert recorded == [V.CONTEXTS, V.CONTEXTS, V.CONTEXTS[:2], V.CONTEXTS]  # the undo began nothing; after the cut, a fresh start
     assert [r.undoes for r in records if isinstance(r, events.Teleoperated) and r.undoes] == ["release of Stone1"]
     (learned,) = [r for r in records if isinstance(r, events.ContextsLearned)]
-    assert learned.goals == (V.GOAL,) and [n.split(":")[0] for n in learned.not_learned] == [V.REPORT_GOAL]
+    assert learned.goals == (V.GOAL,) and [n.goal for n in learned.not_learned] == [V.REPORT_GOAL]
     tables = {tb["context"]: tb for tb in msgspec.json.decode(msgspec.json.encode(learned.tables))}
     assert tables["Get Rubble"]["demonstrations_used"] == [1, 2, 3, 4]
     assert tables["Move Rubble"]["demonstrations_used"] == [1, 2, 4]

@@ -17,6 +17,7 @@ from common.term_syntax import try_parse_term
 from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
+from schemas.contexts import Disconnected, NotLearned
 from schemas.scripts import IfElse, Script, Step
 from schemas.tasks import Relation
 from schemas.terms import Predicate
@@ -91,7 +92,6 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
 TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for kind, fields in {
     "task_demonstration_ended": "plan",  # the plan as indented text (engine/cli/plot.py reads it back)
-    "contexts_learned": "disconnected not_learned",  # "context: node", "goal: reason" pairs
     "claim_judged": "claim",
 }.items()}
 
@@ -128,6 +128,8 @@ TYPED = {
     ("action_learned", "definition"): Script,
     ("step_retracted", "step"): Step,  # a script node: a step, an IfElse or a RepeatUntil
     ("action_forgotten", "script"): Script,
+    ("contexts_learned", "disconnected"): Disconnected,
+    ("contexts_learned", "not_learned"): NotLearned,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"

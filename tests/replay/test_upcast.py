@@ -347,3 +347,13 @@ def test_the_text_copies_of_learned_steps_and_actions_go_and_taken_back_steps_an
     assert forgotten.script == script
     with pytest.raises(msgspec.ValidationError):
         caster.decode_event(_version4({"kind": "step_retracted", "cause": 1, "name": "pass_me", "step": "no step"}), 4)
+
+
+def test_the_pairs_of_contexts_learned_upcast_from_their_text():
+    from schemas.contexts import Disconnected, NotLearned
+
+    raw = {"kind": "contexts_learned", "cause": 1, "goals": ["Clear Rubble"], "disconnected": ["Find Human: Kate"],
+           "not_learned": ["Report: shown once: two demonstrations are needed"]}
+    learned = upcast.Upcaster().decode_event(_version4(raw), 4)
+    assert learned.disconnected == (Disconnected("Find Human", "Kate"),)
+    assert learned.not_learned == (NotLearned("Report", "shown once: two demonstrations are needed"),)
