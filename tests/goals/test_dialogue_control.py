@@ -50,7 +50,7 @@ def test_continue_resumes_the_stopped_goal():
 def test_undo_takes_back_the_last_step_taught():
     table = Table.after("I will teach you how to wave the knife.", "Grab the knife.", "Move it up.", "Undo that.",
                    "Move it forward.", "That is how you wave the knife.")
-    assert [r.step for r in table.records(events.StepRetracted)] == ["?actor.moveObject(?object,up)"]
+    assert [r.step.text() for r in table.records(events.StepRetracted)] == ["?actor.moveObject(?object,up)"]
     script = table.engine.state["goals"].scripts["wave"]
     assert [(s.name, s.args) for s in script.body] == [("graspObject", ("?object",)), ("moveObject", ("?object", "forward"))]
     assert table.replays()

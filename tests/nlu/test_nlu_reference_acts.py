@@ -73,7 +73,7 @@ def test_a_mistake_said_while_teaching_takes_back_the_step_just_taught():
     steps = len(table.engine.state["goals"].learning[-1].steps)
     table.line("That was a mistake.")
     assert len(table.engine.state["goals"].learning[-1].steps) == steps - 1
-    assert "moveObject(" in table.records(events.StepRetracted)[-1].step
+    assert "moveObject(" in table.records(events.StepRetracted)[-1].step.text()
 
 
 @pytest.mark.parametrize("line, thing", [("No, that is not needed.", "the cup"),
