@@ -53,6 +53,17 @@ Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones)
 - `adapter_joined.observers` and `adapter_withdrawn.observers` were the observed patterns' text
   ("touching(?x,?y)"); they are predicates, and a text that is none (which observed nothing) is
   left out, as today's decider leaves it out.
+- terms and script steps were JSON objects ({"type": "pred", "name": "holding", "args": [{"type":
+  "const", "name": "self"}, ...]}, {"type": "step", "actor": ..., "name": ..., "args": [...]}); they are
+  arrays now, their tag first (["p", "holding", [["c", "self"], ...]], ["step", actor, name, args]),
+  which keeps a journal of terms as small as one of their text: every such object of an older record
+  is made an array before its other changes.
+- `step_learned.step`, `conditional_step_learned.step` and `.condition`, and `action_learned.script`
+  were text copies of the typed `definition` beside them; they are gone (a definition missing from
+  an older record is made from its text). `step_retracted.step` was a script node's text and
+  `action_forgotten.script` a script's text; they are the node and the script.
+- `contexts_learned.disconnected` ("context: node") and `.not_learned` ("goal: reason") were pairs
+  in text; they are `schemas.contexts.Disconnected` and `NotLearned`.
 - inputs did not change: an input of an earlier version is stamped version 5.
 """
 
@@ -115,12 +126,38 @@ def goal_edit(text: str) -> tuple[dict[str, Any], bool]:
     raise msgspec.ValidationError(f"{text!r} is no goal edit")
 
 
+# Terms and script nodes as objects (before version 5): tag -> (today's tag, fields in order, defaults)
+_OBJECT_FORMS: dict[str, tuple[str, tuple[str, ...], dict[str, Any]]] = {
+    "const": ("c", ("name",), {}),
+    "var": ("v", ("name",), {}),
+    "pred": ("p", ("name", "args"), {"args": []}),
+    "step": ("step", ("actor", "name", "args"), {"args": []}),
+    "if": ("if", ("condition", "then", "otherwise"), {"then": [], "otherwise": []}),
+    "repeat": ("repeat", ("body", "until"), {}),
+}
+
+
+def _as_arrays(value: Any) -> Any:
+    """A record's plain values with every term and script node written as an object made an array,
+    as today's encoding writes them; an object of any other shape is left as it is."""
+    if isinstance(value, list):
+        return [_as_arrays(v) for v in value]
+    if not isinstance(value, dict):
+        return value
+    form = _OBJECT_FORMS.get(value.get("type")) if isinstance(value.get("type"), str) else None
+    if form is not None:
+        tag, fields, defaults = form
+        if value.keys() <= {"type", *fields} and all(f in value or f in defaults for f in fields):
+            return [tag] + [_as_arrays(value[f]) if f in value else defaults[f] for f in fields]
+    return {k: _as_arrays(v) for k, v in value.items()}
+
+
 def _command(term: Any) -> dict[str, Any]:
-    """A version-3 command's term (its plain values) as today's command: a name and its arguments."""
-    if not isinstance(term, dict) or term.get("type") not in ("const", "pred") or "name" not in term:
+    """A version-3 command's term (its plain values, an array) as today's command: a name and its arguments."""
+    if not isinstance(term, list) or len(term) < 2 or term[0] not in ("c", "p") or not isinstance(term[1], str):
         raise msgspec.ValidationError(f"{term!r} is no command")
-    args = term.get("args") or []
-    return {"name": term["name"], "args": args} if args else {"name": term["name"]}
+    args = term[2] if term[0] == "p" and len(term) > 2 else []
+    return {"name": term[1], "args": args} if args else {"name": term[1]}
 
 
 def _relation(text: Any) -> dict[str, str]:
@@ -193,6 +230,67 @@ def _active_goal(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         active["goal"] = msgspec.to_builtins(_term(active["goal"]))
 
 
+def _script(text: Any) -> dict[str, Any]:
+    """A script's text form as today's `schemas.scripts.Script` (its plain values)."""
+    from engine.goals.scripts import ScriptSyntaxError, parse_script
+
+    try:
+        return msgspec.to_builtins(parse_script(text if isinstance(text, str) else ""))
+    except (ScriptSyntaxError, ValueError) as err:
+        raise msgspec.ValidationError(f"{text!r} is no script: {err}") from None
+
+
+def _node(text: Any) -> Any:
+    """A script node's text form (a step's line, or a block's lines) as that node (its plain values)."""
+    body = _script(f"action retracted()\n{text}\nend" if isinstance(text, str) else "")["body"]
+    if len(body) != 1:
+        raise msgspec.ValidationError(f"{text!r} is no script node")
+    return body[0]
+
+
+def _learned_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("step", None)
+    if "definition" not in raw:
+        raw["definition"] = _step(text)
+
+
+def _learned_conditional_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    raw.pop("step", None)
+    raw.pop("condition", None)
+
+
+def _learned_action(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("script", None)
+    if "definition" not in raw:
+        raw["definition"] = _script(text)
+
+
+def _retracted_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    raw["step"] = _node(raw.get("step"))
+
+
+def _forgotten_action(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.pop("script", "")
+    if text:
+        raw["script"] = _script(text)
+
+
+def _pairs(field: str, first: str, second: str) -> Change:
+    """A field of "a: b" texts (the first part a name without ': ') as objects of two fields."""
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        if field in raw:
+            parts = [text.partition(": ") if isinstance(text, str) else ("", "", "") for text in raw[field]]
+            if any(not sep for _, sep, _ in parts):
+                raise msgspec.ValidationError(f"{raw[field]!r} are no '{first}: {second}' pairs")
+            raw[field] = [{first: a, second: b} for a, _, b in parts]
+    return change
+
+
+def _contexts_learned_pairs(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    _pairs("disconnected", "context", "node")(upcaster, raw)
+    _pairs("not_learned", "goal", "reason")(upcaster, raw)
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -227,6 +325,7 @@ class Upcaster:
         if not isinstance(raw, dict):
             raise msgspec.ValidationError("Expected `object`, got another value")
         kind = raw.get("kind")
+        raw = _as_arrays(raw)
         for since, changes in _CHANGES:
             change = changes.get(kind) if version <= since else None
             if change is not None:
@@ -305,6 +404,12 @@ class Upcaster:
         "step_succeeded": _steps("step"),
         "step_failed": _steps("step"),
         "facts_changed": _terms("added", "removed"),
+        "step_learned": _learned_step,
+        "conditional_step_learned": _learned_conditional_step,
+        "action_learned": _learned_action,
+        "step_retracted": _retracted_step,
+        "action_forgotten": _forgotten_action,
+        "contexts_learned": _contexts_learned_pairs,
     }
 
     @staticmethod
