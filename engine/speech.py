@@ -99,7 +99,7 @@ def _conditional_step_learned(state: State, seq: int, time_ns: int, event: event
     waited = learning.waited_for(event.definition)
     if waited is not None:  # "Wait until the cup is on the plate."
         return [say(seq, lesson_words.wait_taught(parse_term(waited), phrases.verb(event.name)), event.by)]
-    condition = parse_term(event.condition)
+    condition = parse_term(event.definition.condition)
     if event.taught_as == learning.GOAL:
         condition = learning.negation(condition)
     step = learning.first_step(event.definition)
