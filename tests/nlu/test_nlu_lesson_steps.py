@@ -39,7 +39,7 @@ def test_a_goal_taught_in_a_lesson_is_reached_now_said_back_and_seen_to_when_the
     assert table.requested(mark) == [("placeObject", ("cup", "plate"))]
     assert table.said(mark) == ["Ok, each time I store, I will see to it that the object is on the white plate."]
     [learned] = table.records(events.ConditionalStepLearned, mark)
-    assert learned.taught_as == "goal" and learned.condition == "not(related(on,?object,the_white_plate))"
+    assert learned.taught_as == "goal" and learned.definition.condition == "not(related(on,?object,the_white_plate))"
     table.line("That is how you store the cup.")
     [node] = _script(table).body
     assert node == IfElse("not(related(on,?object,the_white_plate))",
@@ -54,7 +54,7 @@ def test_a_goal_of_two_parts_with_a_negation_is_two_steps_and_the_hand_is_emptie
     mark = len(table.journal.entries)
     table.line("The goal is that you are not holding the cup and the knife is on the plate.")
     assert table.requested(mark) == [("releaseObject", ("cup",)), ("placeObject", ("knife", "plate"))]
-    conditions = [e.condition for e in table.records(events.ConditionalStepLearned, mark)]
+    conditions = [e.definition.condition for e in table.records(events.ConditionalStepLearned, mark)]
     assert conditions == ["holding(?actor,?object)", "not(related(on,the_silver_knife,the_white_plate))"]
     assert table.replays()
 
