@@ -11,6 +11,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from engine import nlu
 from engine.language import sentences
 from schemas import events
 from tests.nlu import corpus
@@ -62,8 +63,11 @@ def _one_class_of_reply(text: str) -> None:
     table.settle()
     replies = [e.record.text for e in table.journal.entries[mark:] if isinstance(e.record, events.Said)]
     classes = {corpus.reply_class(r) for r in replies if not corpus._NOTE.match(r)}
-    # several sentences are several turns, each with one class of its own
-    assert 1 <= len(classes) <= max(1, len(sentences.split(text))), (text, replies)
+    # several sentences are several turns, each with one class of its own; the commands of one
+    # sentence are done in turn, so "grab the cup, then dance" may do the first and refuse the second
+    parsed = nlu.parse(text, "human")
+    commands = len(parsed.parts) if parsed.ok and parsed.parts else 1
+    assert 1 <= len(classes) <= max(1, len(sentences.split(text))) + commands - 1, (text, replies)
 
 
 @settings(max_examples=60, deadline=None)
