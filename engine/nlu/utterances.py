@@ -343,8 +343,11 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
     addressed = [w for w in out if w != "," and w not in names]
     if tuple(addressed) in lexicon.phrases:  # "Hey there!", "Okay.": the whole is a phrase, not a marker
         return addressed
-    while out and (out[0] == "," or out[0] in names or _opening(out, markers, lexicon)):
-        del out[: _opening(out, markers, lexicon) or 1]  # "All right, turn right", "Okay so ...": an opener said first
+    while out:  # "All right, turn right", "Okay so ...": an opener said first
+        opener = _opening(out, markers, lexicon)
+        if not (opener or out[0] == "," or out[0] in names):
+            break
+        del out[: opener or 1]
     while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)
                    or len(out) > 1 and out[-1] in TRAILING):
         out.pop()  # "Hi robot.", "Look up, Simon." (not "Give it to the robot."), "Turn left then."

@@ -110,15 +110,6 @@ def test_an_offer_or_a_hand_over_about_to_be_done_is_announced(line):
     assert _said(Table.after(*HAND_OVER), line) == ["Ok."]
 
 
-@pytest.mark.parametrize("line", ["No more steps.", "Nothing more to it.", "That'll do.", "I think that's it.",
-                                  "Done teaching.", "That is all the steps.", "Now you know how to tidy it."])
-def test_a_lesson_ends_in_these_words_with_its_steps_kept(line):
-    table = Table.after("I will teach you how to tidy the cup.", "Point at the cup.")
-    table.line(line)
-    goals = table.engine.state["goals"]
-    assert not goals.learning and [s.name for s in goals.scripts["tidy"].body] == ["pointTo"]
-
-
 @pytest.mark.parametrize("noun, kind", [("mug", "cup"), ("tumbler", "cup"), ("goblet", "cup"), ("platter", "plate"),
                                         ("ladle", "spoon"), ("sword", "knife"), ("cupp", "cup")])
 def test_a_noun_close_to_one_kind_in_sight_names_it(noun, kind):

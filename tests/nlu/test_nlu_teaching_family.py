@@ -373,7 +373,9 @@ def test_wait_until_outside_a_lesson_is_refused_and_nothing_waits():
 
 
 @pytest.mark.parametrize("closing", ["That completes the task.", "Now you've learned it.", "That concludes the lesson.",
-                                     "I'm done teaching you.", "We're all set.", "This wraps up our lesson."])
+                                     "I'm done teaching you.", "We're all set.", "This wraps up our lesson.",
+                                     "No more steps.", "Nothing more to it.", "That'll do.", "I think that's it.",
+                                     "Done teaching.", "That is all the steps.", "Now you know how to stow it."])
 def test_a_lesson_closed_in_more_of_peoples_words_is_learned(closing):
     table = Table.after("I will teach you how to stow the knife.", "Grab the knife.")
     table.line(closing)
