@@ -7,7 +7,7 @@ from engine import world
 from engine.dialogue import descriptions, ownership, perception, rules
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
-from engine.language import acts, known
+from engine.language import acts, context, known
 from engine.wording import generate
 from schemas.references import Pending, ReferenceState
 from schemas.terms import Predicate, Term, Variable
@@ -78,7 +78,7 @@ class Checks:
         why, nothing done): True when the command was taken here. A permission that lifts no rule
         is a request ("you can grab the cup now")."""
         memory = self.state.dialogue
-        entity, describe = self._entity(refs), self._describer(refs)
+        entity, describe = context.entity(refs), context.describer(self, refs)
         core = rules.rule_core(semantics)
         if core is not None and core.name == rules.PROHIBIT:
             action, args = rules.action_of(core, entity)

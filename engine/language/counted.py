@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import msgspec
 
+from engine.language import context
 from engine.nlu import quantities
 from engine.wording import generate
 from schemas import events
@@ -60,7 +61,7 @@ def judge(turn, refs, semantics: Term):
     if resolution.status == "failed":
         after = refs
     turn.record(after, msgspec.structs.replace(resolution, status="resolved", reason="a claim that things are there"))
-    describe, entity = turn._describer(after), turn._entity(after)
+    describe, entity = context.describer(turn, after), context.entity(after)
     kind = _kind_words(semantics, thing)
     where = _where(semantics, thing, describe)
     holds = len(counted) == number if number is not None else bool(counted)

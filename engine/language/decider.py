@@ -11,7 +11,8 @@ from engine.dialogue import descriptions, followups, remarks, unanswerable, unle
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
                              lessons, motion, naming, pictures, places, roles, sentences, series, yes_no)
-from engine.language.turn import Heard, Turn
+from engine.language.context import Heard
+from engine.language.turn import Turn
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say

@@ -7,7 +7,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import phrases
-from engine.language import acts
+from engine.language import acts, context
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -21,7 +21,7 @@ def ask_about_the_thing(turn, refs, parsed) -> bool:
         return False
     resolved_refs, resolution, thing = found
     turn.record(resolved_refs, resolution)
-    turn.say(generate.what_to_do_with(turn._describer(resolved_refs)(thing)))
+    turn.say(generate.what_to_do_with(context.describer(turn, resolved_refs)(thing)))
     return True
 
 
@@ -47,7 +47,7 @@ def taken_without(turn, refs, resolution) -> str | None:
     core = acts.core(resolution.semantics)
     if resolution.status != "resolved" or not resolution.reason or core is None:
         return None
-    phrase = phrases.verb_phrase(turn._describer(refs), core.name, [str(a) for a in core.args[1:]])
+    phrase = phrases.verb_phrase(context.describer(turn, refs), core.name, [str(a) for a in core.args[1:]])
     return generate.taken_without(phrase, resolution.reason)
 
 
@@ -79,7 +79,7 @@ def set_aside_modifier(turn, refs, text: str, unknown: tuple[str, ...] = ()) -> 
     done = next((i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.ReferencesResolved)), None)
     if done is not None and turn.out[done].status == "resolved":
         core = acts.core(parsed.semantics)
-        phrase = phrases.verb_phrase(turn._describer(looked), core.name, [str(a) for a in acts.core(resolution.semantics).args[1:]])
+        phrase = phrases.verb_phrase(context.describer(turn, looked), core.name, [str(a) for a in acts.core(resolution.semantics).args[1:]])
         turn.out.insert(done + 1, say(turn.seq, generate.taken_leaving_out(phrase, modifier), turn.speaker))
     return True
 

@@ -28,8 +28,9 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts
-from engine.language.turn import Heard, Turn
+from engine.language import acts, context
+from engine.language.context import Heard
+from engine.language.turn import Turn
 from engine.settings import Settings
 from engine.wording import generate, lesson_words
 from schemas import events
@@ -180,7 +181,7 @@ def _if(turn: Turn, match: re.Match) -> None:
         return
     lesson = _lesson(turn)
     if lesson is None and not holds:
-        turn.say(lesson_words.if_not_done(lesson_words.condition(_negated(claim.grounded), turn._describer(refs)), _as_said(then)))
+        turn.say(lesson_words.if_not_done(lesson_words.condition(_negated(claim.grounded), context.describer(turn, refs)), _as_said(then)))
         return
     mark = len(turn.out)
     _step_said(turn, refs, _kind_as_the_object(turn, refs, claim, then))
@@ -228,9 +229,9 @@ def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceStat
         return refs, _Unclear(lesson_words.cannot_check(_from_the_robot(clause)))
     if negated:
         condition = _negated(condition)
-    entity = turn._entity(resolved_refs)
+    entity = context.entity(resolved_refs)
     grounded = _ground(condition, entity)
-    describe = turn._describer(resolved_refs)
+    describe = context.describer(turn, resolved_refs)
     if clause != said:  # "the object" of the lesson is said as such
         lesson_object = _lesson(turn).inputs[1]
         describe = (lambda plain: lambda value: "the object" if value == lesson_object else plain(value))(describe)
@@ -292,7 +293,7 @@ def _about_the_lesson_object(turn: Turn, refs: ReferenceState, clause: str) -> s
     lesson = _lesson(turn)
     if lesson is None or len(lesson.inputs) != 2 or not _THE_OBJECT.search(clause):
         return clause
-    return _THE_OBJECT.sub(turn._describer(refs)(lesson.inputs[1]), clause)
+    return _THE_OBJECT.sub(context.describer(turn, refs)(lesson.inputs[1]), clause)
 
 
 def _kind_as_the_object(turn: Turn, refs: ReferenceState, claim: Claim, text: str) -> str:
@@ -302,7 +303,7 @@ def _kind_as_the_object(turn: Turn, refs: ReferenceState, claim: Claim, text: st
     if not (isinstance(condition, Predicate) and condition.name == conditions.KIND):
         return text
     kind = str(condition.args[1]).replace("_", " ")
-    return re.sub(rf"\b(?:the|that|this)\s+{re.escape(kind)}\b", turn._describer(refs)(str(condition.args[0])), text,
+    return re.sub(rf"\b(?:the|that|this)\s+{re.escape(kind)}\b", context.describer(turn, refs)(str(condition.args[0])), text,
                   flags=re.I)
 
 

@@ -19,7 +19,7 @@ import re
 import msgspec
 
 from engine import world
-from engine.language import acts
+from engine.language import acts, context
 from engine.wording import generate
 from schemas import events
 from schemas.references import Pending, ReferenceState
@@ -66,7 +66,7 @@ def asked(turn, before: ReferenceState, semantics: Term):
     x = unknown[0].args[0]
     described = [p.name for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.args == (x,)
                  and p.name not in _MARKERS]
-    question = generate.thing_meant(described, turn._describer(refs)(thing))
+    question = generate.thing_meant(described, context.describer(turn, refs)(thing))
     pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (PROPOSED,), (),
                                                               rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,

@@ -6,7 +6,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import acts, checks, corrections, free_hand, known, lessons, meant_thing, motion, projection, retries
+from engine.language import acts, checks, context, corrections, free_hand, known, lessons, meant_thing, motion, projection, retries
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -101,7 +101,7 @@ class Replies:
                 self.say(lessons.asked_nothing(self.state))
             else:  # a thing in sight by its name, one only described ("a red block") as said
                 thing = named[0]
-                self.say(generate.named_alone(self._describer(refs)(thing.ref_id) if thing.percept is not None
+                self.say(generate.named_alone(context.describer(self, refs)(thing.ref_id) if thing.percept is not None
                                                   else generate.indefinite(thing.properties)))
 
     def stop_what_it_corrects(self) -> None:
@@ -170,7 +170,7 @@ class Replies:
         """"Grab the block." "The red one." "No, I meant the blue one.": the robot has one hand,
         so when the correction asks for a grasp, what it holds is set down first and said, as the
         engine's own goal (never learned as a step), as for any command (`free_hand`)."""
-        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, self._entity(refs), self._describer(refs),
+        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, context.entity(refs), context.describer(self, refs),
                                  lambda text: say(self.seq, text, self.speaker))
 
     def _taught_last(self) -> bool:
@@ -210,4 +210,4 @@ class Replies:
         return self.command(msgspec.structs.replace(refs, pending=None), semantics)
 
     def _where_question(self, refs: ReferenceState, put: Predicate) -> str:
-        return f"Where should I {generate.verb(put.name)} {self._describer(refs)(str(put.args[1]))}?"
+        return f"Where should I {generate.verb(put.name)} {context.describer(self, refs)(str(put.args[1]))}?"

@@ -9,7 +9,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.wording import generate
-from engine.language import acts, corrections, known
+from engine.language import acts, context, corrections, known
 from schemas import events
 from schemas.commands import Command
 from schemas.references import Pending, ReferenceState
@@ -73,7 +73,7 @@ class Retries:
             return self.resolved(before, refs, resolution)
         self.record(refs, resolution)
         core = acts.core(resolution.semantics)
-        thing = self._describer(refs)(str(core.args[0])) if core is not None and core.args else "it"
+        thing = context.describer(self, refs)(str(core.args[0])) if core is not None and core.args else "it"
         self.say(generate.doing_nothing_with(thing))
         return refs, True
 

@@ -3,17 +3,13 @@ on in order (the checks, the unknown words and the replies are in their own modu
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import msgspec
 
-from engine import world
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, corrections, counted, destinations, focused, free_hand, lessons,
-                             meant_thing, motion, naming, pictures, places, pronouns, quantified, replies, retries,
-                             roles, unknown_words)
-from engine.settings import Settings
+from engine.language import (acts, aliases, checks, context, corrections, counted, destinations, focused, free_hand,
+                             lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, replies,
+                             retries, roles, unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -22,31 +18,9 @@ from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 
-class Heard(NamedTuple):
-    """What the utterance said, as the decisions about its unknown words need it."""
-
-    text: str
-    robot_name: str
-    agents: tuple[tuple[str, str], ...]
-    inferred_verbs: tuple[str, ...]  # unknown words the parse took for verbs
-    ignored: tuple[str, ...]  # how to act ("quickly"), taken out by the parser
-    parts: int  # the commands the utterance holds
-    corrected: tuple[tuple[str, str], ...] = ()  # (said, taken as): content words whose spelling was corrected
-
-
-class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries):
+class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries,
+           context.Turn):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
-
-    def __init__(self, nlu, state, settings: Settings, seq: int, speaker: str, commands: frozenset[str],
-                 out: list) -> None:
-        self.nlu, self.state, self.settings, self.seq, self.speaker = nlu, state, settings, seq, speaker
-        self.commands, self.out = commands, out
-        self.rest: tuple[Term, ...] = ()  # the commands after the one being resolved
-        self.heard = Heard("", "", (), (), (), 0)
-        self.index = -1  # the utterance's command being decided (-1: one that answers a question)
-        self.judging = True  # False once the person said an unknown verb was meant as said ("no")
-        self.asking = False  # the command being resolved is a question
-        self.plans: list = []  # what it said it will do for each of a group, taken back if the turn is refused
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
         """'Grab the block and then release it': each in turn; a question stops the turn, and
@@ -63,7 +37,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if len(parts) > 1:
             self._spoken_of_together(refs, mark, last=True)
         self._one_hand(refs, mark)
-        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, self._entity(refs), self._describer(refs),
+        free_hand.put_down_first(self.state, self.settings.robot, self.out, mark, context.entity(refs), context.describer(self, refs),
                                  lambda text: say(self.seq, text, self.speaker))
 
     def _spoken_of_together(self, refs: ReferenceState, mark: int, last: bool = False) -> ReferenceState:
@@ -91,18 +65,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if both is None:
             return
         self.out[:] = [e for i, e in enumerate(self.out) if i not in submitted and not any(e is p for p in self.plans)]
-        self.say(phrases.one_hand(self._describer(refs), both.held, both.wanted))
-
-    def say(self, text: str) -> None:
-        self.out.append(say(self.seq, text, self.speaker))
-
-    def record(self, refs: ReferenceState, resolution) -> None:
-        self.out.append(events.ReferencesResolved(
-            cause=self.seq, status=resolution.status,
-            semantics=resolution.semantics,
-            bindings=dict(sorted(resolution.bindings.items())), hypothesised=tuple(resolution.hypothesised),
-            question=resolution.question, reason=resolution.reason,
-            memory=msgspec.structs.replace(refs, percepts=(), places=(), deeds=())))
+        self.say(phrases.one_hand(context.describer(self, refs), both.held, both.wanted))
 
     def command(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:
         """Resolve one command and act on it; False when the turn stops here (a question, a failure)."""
@@ -202,7 +165,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
 
     def resolved(self, before: ReferenceState, refs: ReferenceState, resolution) -> tuple[ReferenceState, bool]:
         if resolution.status == "ambiguous":
-            refs = self._keeping_rest(refs)
+            refs = context.keeping_rest(self, refs)
             self.record(refs, resolution)
             self.say(resolution.question)
             return refs, False
@@ -221,21 +184,21 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         missing = self._missing(refs, resolution.semantics)
         if missing is not None:
             pending, question = missing
-            refs = self._keeping_rest(msgspec.structs.replace(refs, pending=pending))
+            refs = context.keeping_rest(self, msgspec.structs.replace(refs, pending=pending))
             self.record(refs, self.nlu.Resolution("ambiguous", semantics=resolution.semantics, bindings=resolution.bindings,
                                                   question=question, reason="an argument is missing"))
             self.say(question)
             return refs, False
-        own_frame = motion.in_own_frame(self.state, self.settings.robot, resolution.semantics, self._entity(refs))
+        own_frame = motion.in_own_frame(self.state, self.settings.robot, resolution.semantics, context.entity(refs))
         resolution = msgspec.structs.replace(resolution, semantics=destinations.as_placed(
-            self.state, own_frame, self._entity(refs)))  # "move the block to the plate": on it
+            self.state, own_frame, context.entity(refs)))  # "move the block to the plate": on it
         turned = self._turned_by_measure(refs, resolution)
         if self._refused_measure(refs, resolution):
             return refs, False
         resolution, left_out = self._leaving_out(refs, resolution)
         left_out = turned + left_out
         resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
-            self.state, self.settings.robot, resolution.semantics, self._entity(refs)))
+            self.state, self.settings.robot, resolution.semantics, context.entity(refs)))
         self.record(refs, resolution)
         self.out.extend(left_out)
         taken = focused.taken_without(self, refs, resolution)  # "... the only one I see: none is left of the cup."
@@ -247,18 +210,18 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         each = [s for s in quantified.for_each(resolution, self._nearest(refs))  # "point at every block": once for each
                 if not self._ruled(refs, s)]  # a rule kept or lifted, or a request a rule forbids
         planned = quantified.one_by_one(each, lambda core: quantified.verb_phrase(
-            self._describer(refs), core), self._robot_does)
+            context.describer(self, refs), core), self._robot_does)
         if planned is not None:  # "I will point to the blue block, then point to the red block."
             self.say(planned)
             self.plans.append(self.out[-1])
         for semantics in each:
             self.out.extend(acts.act(self.seq, self.speaker, rules.permitted(semantics), self.commands,
-                                     self._describer(refs)))
+                                     context.describer(self, refs)))
         return refs, True
 
     def _nearest(self, refs: ReferenceState):
         """Of several reference ids, the one whose object is nearest the object of `placed`."""
-        objects, entity = self.state.world.objects, self._entity(refs)
+        objects, entity = self.state.world.objects, context.entity(refs)
 
         def at(ref: str):
             o = objects.get(entity(ref))
@@ -280,32 +243,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return []
         self.heard = self.heard._replace(ignored=tuple(w for w in self.heard.ignored if w not in measures))
         core = acts.core(resolution.semantics)
-        done = phrases.verb_phrase(self._describer(refs), core.name, [str(a) for a in core.args[1:]])
+        done = phrases.verb_phrase(context.describer(self, refs), core.name, [str(a) for a in core.args[1:]])
         return [*(events.WordJudged(cause=self.seq, word=m, judged="ignored", action=core.name, command=str(core))
                   for m in measures), say(self.seq, motion.turned_by(done, measures), self.speaker)]
 
-    def _entity(self, refs: ReferenceState):
-        """A reference id as the entity (object id) it is bound to; other values as they are."""
-        bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
-        return lambda value: bound.get(value, value)
-
-    def _describer(self, refs: ReferenceState):
-        """A reference id as the robot names it: 'the knife' (for a refusal that names its object)."""
-        w: world.World = self.state.world
-        bound = {e.ref_id: e.percept for e in refs.entities if e.percept is not None}
-
-        def describe(value: str) -> str:
-            entity = bound.get(value, value)
-            if entity in w.objects:
-                return generate.object_phrase(w.objects, entity)
-            if value == self.speaker:
-                return "you"
-            agent = w.agents.get(value)
-            return (agent.name or value) if agent is not None else value.replace("_", " ")
-
-        return describe
-
-    def _keeping_rest(self, refs: ReferenceState) -> ReferenceState:
-        if refs.pending is None or not self.rest:
-            return refs
-        return msgspec.structs.replace(refs, pending=msgspec.structs.replace(refs.pending, rest=self.rest))

@@ -12,7 +12,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
-from engine.language import acts, known, meant_thing
+from engine.language import acts, context, known, meant_thing
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
@@ -23,8 +23,6 @@ from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 class UnknownWords:
     """The decisions of `turn.Turn` about the words it could not use as said."""
 
-    taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
-    things_left_out: tuple[str, ...] = ()  # nouns it does not know, of commands set aside: said with the first done
 
     def thing_it_lacks(self, semantics: Term, description: tuple[str, ...]) -> str | None:
         """'Find the corkscrew', nothing in sight fitting `description` (its words): that it does not
@@ -146,7 +144,7 @@ class UnknownWords:
         ref = resolution.bindings.get(str(core.args[-1])) if resolution.status == "resolved" else None
         if ref is None:
             return None
-        question = meaning.grasp_instead(phrases.verb_phrase(self._describer(resolved_refs), GRASP, [ref]))
+        question = meaning.grasp_instead(phrases.verb_phrase(context.describer(self, resolved_refs), GRASP, [ref]))
         refs = msgspec.structs.replace(refs, pending=Pending(grasp, self.speaker, "", (meant_thing.PROPOSED,), (),
                                                              rest=self.rest))  # a no drops it, a thing said is taken
         self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
@@ -195,14 +193,14 @@ class UnknownWords:
         resolved_refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
         ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
         w: world.World = self.state.world
-        seen = w.objects.get(self._entity(resolved_refs)(ref)) if ref is not None else None
+        seen = w.objects.get(context.entity(resolved_refs)(ref)) if ref is not None else None
         if seen is None:  # "open the box", no box in sight: a verb it could be taught
             self.record(refs, self.nlu.Resolution("failed", reason=f"no action is '{core.name}'"))
             self.say(generate.unknown_verb(core.name))
             return refs, False
         self.record(resolved_refs, self.nlu.Resolution("failed", semantics=resolution.semantics,
                                                        bindings=resolution.bindings, reason=f"no action is '{core.name}'"))
-        self.say(places.cannot_open(core.name, self._describer(resolved_refs)(ref), seen.type))
+        self.say(places.cannot_open(core.name, context.describer(self, resolved_refs)(ref), seen.type))
         return resolved_refs, False
 
     def refuse_opening(self, refs: ReferenceState, parsed) -> bool:
@@ -217,11 +215,11 @@ class UnknownWords:
             return False
         resolved_refs, resolution, thing = found
         w: world.World = self.state.world
-        seen = w.objects.get(self._entity(resolved_refs)(thing))
+        seen = w.objects.get(context.entity(resolved_refs)(thing))
         if seen is None:
             return False
         self.record(resolved_refs, resolution)
-        self.say(places.cannot_open(verb, self._describer(resolved_refs)(thing), seen.type))
+        self.say(places.cannot_open(verb, context.describer(self, resolved_refs)(thing), seen.type))
         return True
 
     def unknown_verb_said_first(self, unknown: list[str]) -> str | None:
@@ -379,7 +377,7 @@ class UnknownWords:
         if not measures or core is None or core.name in self.commands or not self._known_or_asked(resolution.semantics):
             return False
         self.record(refs, self.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
-        done = phrases.verb_phrase(self._describer(refs), core.name, [str(a) for a in core.args[1:]])
+        done = phrases.verb_phrase(context.describer(self, refs), core.name, [str(a) for a in core.args[1:]])
         self.say(generate.no_measure(done, measures[0]))
         return True
 
@@ -413,7 +411,7 @@ class UnknownWords:
         act = resolution.semantics
         notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                        for words in left_out]
-        done = phrases.verb_phrase(self._describer(refs), kept.name, [str(a) for a in kept.args[1:]])
+        done = phrases.verb_phrase(context.describer(self, refs), kept.name, [str(a) for a in kept.args[1:]])
         if kept.name == "look" and kept.arity == 2 and not known.is_direction(str(kept.args[1])):
             done = "look at" + done[len("look"):]  # "I will look at the blue block, as ...", not "look the blue block"
         if taken:
