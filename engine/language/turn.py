@@ -18,8 +18,7 @@ from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 
-class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.AliasQuestions, retries.Retries,
-           context.Turn):
+class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, retries.Retries, context.Turn):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
@@ -130,7 +129,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
         semantics = table_parts.as_place(semantics)  # "is the cup in the middle of the table?"
         self.asking = isinstance(semantics, Predicate) and semantics.name == "QUESTION"
-        if self._told_as_a_whole(refs, semantics):  # "a mug is a white object", "I counted two blocks"
+        if checks.told_as_a_whole(self, refs, semantics):  # "a mug is a white object", "I counted two blocks"
             return refs, True
         judged = counted.judge(self, refs, semantics)  # "there are two blocks next to the plate"
         if judged is not None:
@@ -141,13 +140,13 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if resolution.status == "ambiguous":
             refs, resolution = self._settled_by_the_task(refs, resolution, semantics)
         if resolution.status == "ambiguous":
-            refs, resolution = self._settled_by_owner(refs, resolution)
+            refs, resolution = checks.settled_by_owner(self, refs, resolution)
         if resolution.status == "ambiguous":  # "Point at the blue one." after "Grab the red block."
             refs, resolution = self._settled_by_the_last_kind(before, refs, resolution, semantics)
-        if (resolution.hypothesised and resolution.status == "resolved" and self._unseen(refs, resolution) is not None
+        if (resolution.hypothesised and resolution.status == "resolved" and checks.unseen(self, refs, resolution) is not None
                 and (meant := meant_thing.asked(self, before, semantics)) is not None):
             return meant  # "Grab the mug.": "I do not see a mug. Do you mean the cup?"
-        if resolution.status == "ambiguous" and not self._known_or_asked(semantics):
+        if resolution.status == "ambiguous" and not checks.known_or_asked(self, semantics):
             # "stack the blocks": that it cannot stack is the answer, not which block
             self.record(before, self.nlu.Resolution("failed", reason="no known action to ask about"))
             self.say(generate.unknown_action())
@@ -171,17 +170,17 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
             return refs, False
         if resolution.status == "failed":
             self.record(refs, resolution)
-            self.say(naming.none_of_that_size(resolution.reason) or self._answered_by_failure(resolution)
+            self.say(naming.none_of_that_size(resolution.reason) or checks.answered_by_failure(self, resolution)
                      or quantified.miscounted(resolution.reason)
                      or generate.not_resolved(resolution.reason))
             return refs, False
-        unseen = self._unseen(refs, resolution)
+        unseen = checks.unseen(self, refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent
             self.record(before, self.nlu.Resolution("failed", reason=f"nothing I see is {generate.indefinite(unseen)}"))
             self.say(self.thing_it_lacks(resolution.semantics, unseen)
-                     or self._unseen_reply(resolution.semantics, unseen))
+                     or checks.unseen_reply(self, resolution.semantics, unseen))
             return before, False
-        missing = self._missing(refs, resolution.semantics)
+        missing = checks.missing(self, refs, resolution.semantics)
         if missing is not None:
             pending, question = missing
             refs = context.keeping_rest(self, msgspec.structs.replace(refs, pending=pending))
@@ -208,9 +207,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, checks.Checks, aliases.A
         if nested is not None:
             self.say(nested)
         each = [s for s in quantified.for_each(resolution, self._nearest(refs))  # "point at every block": once for each
-                if not self._ruled(refs, s)]  # a rule kept or lifted, or a request a rule forbids
+                if not checks.ruled(self, refs, s)]  # a rule kept or lifted, or a request a rule forbids
         planned = quantified.one_by_one(each, lambda core: quantified.verb_phrase(
-            context.describer(self, refs), core), self._robot_does)
+            context.describer(self, refs), core), lambda name: checks.robot_does(self, name))
         if planned is not None:  # "I will point to the blue block, then point to the red block."
             self.say(planned)
             self.plans.append(self.out[-1])

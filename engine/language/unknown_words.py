@@ -12,7 +12,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
-from engine.language import acts, context, known, meant_thing
+from engine.language import acts, checks, context, known, meant_thing
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
@@ -33,7 +33,7 @@ class UnknownWords:
         core = acts.core(semantics)
         kinds = self._scene_kinds()
         noun = next((w.replace("_", " ") for w in description if _lacks_a_word_for(w, kinds)), None)
-        if core is None or noun is None or not self._known_or_asked(semantics) or self._a_part(noun):
+        if core is None or noun is None or not checks.known_or_asked(self, semantics) or self._a_part(noun):
             return None
         verb = "look at" if core.name == "look" else generate.verb(core.name)
         return generate.unknown_thing(f"{verb} the {noun}", noun, dictionary.lemma(noun, dictionary.NOUN))
@@ -74,7 +74,7 @@ class UnknownWords:
             return by_meaning
         core = acts.core(semantics)
         if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
-                or core.name in self.commands or self._known_or_asked(semantics)):
+                or core.name in self.commands or checks.known_or_asked(self, semantics)):
             return None
         opened = self._refused_as_opening(refs, semantics, core)
         if opened is not None:
@@ -107,7 +107,7 @@ class UnknownWords:
         if not self.judging or self.index < 0 or core is None or core.name in self.commands:
             return None
         heard = self.heard
-        if core.name in heard.inferred_verbs and not self._known_or_asked(semantics):
+        if core.name in heard.inferred_verbs and not checks.known_or_asked(self, semantics):
             tried = meant.verb_rewordings(heard.text, core.name, [p for _, p in self._verb_phrases()], self._scene_kinds(),
                                           self.speaker, heard.robot_name, heard.agents)
         elif _names_a_thing_it_lacks(semantics):
@@ -120,7 +120,7 @@ class UnknownWords:
             if len(parts) != heard.parts or core.name in rewording.parsed.inferred_verbs:
                 continue
             part = parts[self.index]
-            if acts.core(part) is not None and not acts.is_reply(part) and self._known_or_asked(part):
+            if acts.core(part) is not None and not acts.is_reply(part) and checks.known_or_asked(self, part):
                 own = tuple(t for t in rewording.taken if t[0] == core.name or f"{t[0]}(" in str(semantics))
                 self.taken_as += tuple(t for t in own if t not in self.taken_as)
                 self.heard = heard._replace(ignored=tuple(rewording.parsed.ignored_words))
@@ -133,12 +133,12 @@ class UnknownWords:
         question ("I have not learned to bring things to you yet. Shall I grasp the cup?"; "yes"
         grasps it). None for any other command, or when the thing is not one in sight."""
         core = acts.core(semantics)
-        if core is None or self.index < 0 or self._known_or_asked(semantics) or not (
+        if core is None or self.index < 0 or checks.known_or_asked(self, semantics) or not (
                 core.name == PASS and core.arity == 3 and _fetching_said(self.heard.text, self.heard.robot_name)
                 or core.arity == 2 and core.name in self.heard.inferred_verbs and _means_fetching(core.name)):
             return None  # ("retrieve the cup": an unknown verb WordNet says is fetching)
         grasp = _with_core(semantics, GRASP, core)
-        if not self._known_or_asked(grasp):
+        if not checks.known_or_asked(self, grasp):
             return None
         resolved_refs, resolution = self.nlu.resolve(refs, grasp, self.speaker)
         ref = resolution.bindings.get(str(core.args[-1])) if resolution.status == "resolved" else None
@@ -177,7 +177,7 @@ class UnknownWords:
             return False
         parts = tuple(parsed.parts or [parsed.semantics]) if parsed.ok else ()
         if not parts or parsed.inferred_verbs or not all(
-                acts.core(p) is not None and not acts.is_reply(p) and self._known_or_asked(p) for p in parts):
+                acts.core(p) is not None and not acts.is_reply(p) and checks.known_or_asked(self, p) for p in parts):
             return False
         self.taken_as = tuple(taken)
         self.heard = self.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
@@ -288,7 +288,7 @@ class UnknownWords:
         if found is None:
             return None
         parts = tuple(found.parsed.parts or [found.parsed.semantics])
-        if len(parts) != self.heard.parts or acts.is_reply(parts[self.index]) or not self._known_or_asked(parts[self.index]):
+        if len(parts) != self.heard.parts or acts.is_reply(parts[self.index]) or not checks.known_or_asked(self, parts[self.index]):
             return None
         return found, parts[self.index:]
 
@@ -299,7 +299,7 @@ class UnknownWords:
         if found is None:
             return False
         meant = tuple(found.parsed.parts or [found.parsed.semantics])
-        if not all(acts.core(p) is not None and self._known_or_asked(p) for p in meant):
+        if not all(acts.core(p) is not None and checks.known_or_asked(self, p) for p in meant):
             return False
         if self._particle_left_out(word, found):  # "pick the green block that is small": pick up
             self.taken_as = ((word, found.near.phrase),)
@@ -374,7 +374,7 @@ class UnknownWords:
         refused with that reason (an unknown action is refused as unknown)."""
         core = acts.core(resolution.semantics)
         measures = [w for w in self.heard.ignored if _measure(w)]
-        if not measures or core is None or core.name in self.commands or not self._known_or_asked(resolution.semantics):
+        if not measures or core is None or core.name in self.commands or not checks.known_or_asked(self, resolution.semantics):
             return False
         self.record(refs, self.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
         done = phrases.verb_phrase(context.describer(self, refs), core.name, [str(a) for a in core.args[1:]])
@@ -386,7 +386,7 @@ class UnknownWords:
         to do it ("quickly"): done without them, and said so (the resolution kept, and the events
         that say what was left out)."""
         core = acts.core(resolution.semantics)
-        if core is None or core.name in self.commands or core.name in acts.LEARNING_GOALS or not self._known_or_asked(resolution.semantics):
+        if core is None or core.name in self.commands or core.name in acts.LEARNING_GOALS or not checks.known_or_asked(self, resolution.semantics):
             return resolution, []
         params = known.action_params(self.state, core.name)
         extra = core.args[len(params):] if params is not None else ()
