@@ -31,7 +31,7 @@ class Replies:
             content = Constant(acts.YES)
             parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
                                                                          parsed.semantics.args[:2] + (content,)))
-        if pending is not None and pending.properties == (retries.MISTAKE,) and self.answer_to_mistake(refs, content):
+        if pending is not None and pending.properties == (retries.MISTAKE,) and retries.answer_to_mistake(self, refs, content):
             return  # "What should I do instead?" "The blue one."
         if pending is None and language.last_command and corrections.says_other(content):
             content = corrections.as_correction(content)  # "The other one.", asked nothing: the last reference

@@ -10,6 +10,7 @@ import msgspec
 
 from engine.wording import generate
 from engine.language import acts, context, corrections, known
+from engine.language.context import Turn
 from schemas import events
 from schemas.commands import Command
 from schemas.references import Pending, ReferenceState
@@ -21,64 +22,60 @@ NOT_NEEDED = "notNeeded"  # the lexicon's "that is not needed", "the cup is not 
 FORGET = "forget"  # the task learner's clarification (engine/tasks)
 
 
-class Retries:
-    """How `turn.Turn` takes a mistake said and a thing said not to be needed."""
-
-    def mistake(self, refs: ReferenceState) -> tuple[ReferenceState, bool]:
-        """'You made a mistake.': the step just taught taken back (the goal manager says which),
-        else the question what to do instead; the turn stops either way."""
-        if self._taught_last():
-            self.out.append(events.CommandUnderstood(cause=self.seq, act="INSTRUCT", speaker=self.speaker,
-                                                     command=Command(acts.UNDO_STEP)))
-            return refs, False
-        last = try_parse_term(self.state.language.last_command)  # what the answer re-targets
-        asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(self.speaker), Constant("self"),
-                                                                                 Constant(MISTAKE)))
-        refs = msgspec.structs.replace(refs, pending=Pending(asked, self.speaker, "", (MISTAKE,), ()))
-        self.record(refs, self.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="the last thing done was wrong"))
-        self.say(generate.what_instead())
+def mistake(turn: Turn, refs: ReferenceState) -> tuple[ReferenceState, bool]:
+    """'You made a mistake.': the step just taught taken back (the goal manager says which),
+    else the question what to do instead; the turn stops either way."""
+    if turn._taught_last():
+        turn.out.append(events.CommandUnderstood(cause=turn.seq, act="INSTRUCT", speaker=turn.speaker,
+                                                 command=Command(acts.UNDO_STEP)))
         return refs, False
+    last = try_parse_term(turn.state.language.last_command)  # what the answer re-targets
+    asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(turn.speaker), Constant("self"),
+                                                                             Constant(MISTAKE)))
+    refs = msgspec.structs.replace(refs, pending=Pending(asked, turn.speaker, "", (MISTAKE,), ()))
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="the last thing done was wrong"))
+    turn.say(generate.what_instead())
+    return refs, False
 
-    def answer_to_mistake(self, refs: ReferenceState, content: Term) -> bool:
-        """The answer to 'What should I do instead?': a description ("the blue one") re-targets
-        the command that went wrong, as a correction does; a yes or a no drops the question.
-        False when the answer is something else (a command, taken as one)."""
-        pending = refs.pending
-        refs = msgspec.structs.replace(refs, pending=None)
-        core = conjuncts(content)[0]
-        if isinstance(core, Constant):
-            self.record(refs, self.nlu.Resolution("failed", reason="the question was answered"))
-            self.say(generate.dropped_question(""))
-            return True
-        if not isinstance(core, Variable):
-            return False
-        corrected = corrections.corrected(str(pending.semantics), corrections.as_correction(content))
-        if corrected is None:
-            self.record(refs, self.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="nothing to re-target"))
-            self.say(generate.what_instead())
-            return True
-        mark = len(self.out)
-        refs, _ = self.command(refs, corrected)
-        self._put_back_before_grasping(refs, mark)
+
+def answer_to_mistake(turn: Turn, refs: ReferenceState, content: Term) -> bool:
+    """The answer to 'What should I do instead?': a description ("the blue one") re-targets
+    the command that went wrong, as a correction does; a yes or a no drops the question.
+    False when the answer is something else (a command, taken as one)."""
+    pending = refs.pending
+    refs = msgspec.structs.replace(refs, pending=None)
+    core = conjuncts(content)[0]
+    if isinstance(core, Constant):
+        turn.record(refs, turn.nlu.Resolution("failed", reason="the question was answered"))
+        turn.say(generate.dropped_question(""))
         return True
+    if not isinstance(core, Variable):
+        return False
+    corrected = corrections.corrected(str(pending.semantics), corrections.as_correction(content))
+    if corrected is None:
+        turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="nothing to re-target"))
+        turn.say(generate.what_instead())
+        return True
+    mark = len(turn.out)
+    refs, _ = turn.command(refs, corrected)
+    turn._put_back_before_grasping(refs, mark)
+    return True
 
-    def not_needed(self, refs: ReferenceState, semantics: Predicate) -> tuple[ReferenceState, bool] | Term:
-        """'That is not needed': while a task is shown or taught, the semantics as the task
-        learner's forget; otherwise resolved and answered, with nothing changed."""
-        if self._showing_a_task() or self._teaching_a_task():
-            return _renamed(semantics, FORGET)
-        before = refs
-        refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
-        if resolution.status != "resolved":
-            return self.resolved(before, refs, resolution)
-        self.record(refs, resolution)
-        core = acts.core(resolution.semantics)
-        thing = context.describer(self, refs)(str(core.args[0])) if core is not None and core.args else "it"
-        self.say(generate.doing_nothing_with(thing))
-        return refs, True
 
-    def _teaching_a_task(self) -> bool:
-        return known.teaching_a_task(self.state)
+def not_needed(turn: Turn, refs: ReferenceState, semantics: Predicate) -> tuple[ReferenceState, bool] | Term:
+    """'That is not needed': while a task is shown or taught, the semantics as the task
+    learner's forget; otherwise resolved and answered, with nothing changed."""
+    if turn._showing_a_task() or known.teaching_a_task(turn.state):
+        return _renamed(semantics, FORGET)
+    before = refs
+    refs, resolution = turn.nlu.resolve(refs, semantics, turn.speaker)
+    if resolution.status != "resolved":
+        return turn.resolved(before, refs, resolution)
+    turn.record(refs, resolution)
+    core = acts.core(resolution.semantics)
+    thing = context.describer(turn, refs)(str(core.args[0])) if core is not None and core.args else "it"
+    turn.say(generate.doing_nothing_with(thing))
+    return refs, True
 
 
 def _renamed(semantics: Predicate, name: str) -> Predicate:

@@ -18,7 +18,7 @@ from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 
-class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, retries.Retries, context.Turn):
+class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, context.Turn):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
@@ -76,9 +76,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, 
             self._take_back_clarification()
             return refs, True
         if acts.core_name(semantics) == retries.MISTAKE:  # "You made a mistake, try again."
-            return self.mistake(refs)
+            return retries.mistake(self, refs)
         if acts.core_name(semantics) == retries.NOT_NEEDED:  # "No, that is not needed."
-            handled = self.not_needed(refs, semantics)
+            handled = retries.not_needed(self, refs, semantics)
             if isinstance(handled, tuple):
                 return handled
             semantics = handled
