@@ -19,10 +19,14 @@ import functools
 import re
 from typing import NamedTuple
 
+import msgspec
+
 from engine.goals import placing
 from engine.language import acts
+from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.generate import name_of
+from schemas.references import Pending
 from schemas.terms import Constant, Predicate, Term
 
 TEACH, END = acts.LEARNING_GOALS  # startActionLearning, endActionLearning
@@ -166,39 +170,31 @@ def pointed(state, semantics: Term, text: str) -> Term:
     return semantics if name == action.name else _renamed(semantics, path, name)
 
 
-class AliasQuestions:
-    """How `turn.Turn` asks before teaching an alias as a new action, and takes the answer."""
+def ask_alias(turn: Turn, refs, taught_: Taught):
+    """'I will teach you how to hand me the cup' with 'hand' a verb of `pass`: asked first whether
+    'hand' is to be learned as a new action, the lesson kept in the pending question."""
+    pending = Pending(taught_.semantics, turn.speaker, "", (acts.ALIAS, taught_.alias, taught_.known_words), (),
+                      rest=turn.rest)
+    refs = msgspec.structs.replace(refs, pending=pending)
+    question = generate.alias_question(taught_.alias, taught_.known_words)
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question,
+                                          reason=f"'{taught_.alias}' is an alias of {taught_.known_as}"))
+    turn.say(question)
+    return refs
 
-    def _ask_alias(self, refs, taught_: Taught):
-        import msgspec
 
-        from schemas.references import Pending
-
-        pending = Pending(taught_.semantics, self.speaker, "", (acts.ALIAS, taught_.alias, taught_.known_words), (),
-                          rest=self.rest)
-        refs = msgspec.structs.replace(refs, pending=pending)
-        question = generate.alias_question(taught_.alias, taught_.known_words)
-        self.record(refs, self.nlu.Resolution("ambiguous", question=question,
-                                              reason=f"'{taught_.alias}' is an alias of {taught_.known_as}"))
-        self.say(question)
-        return refs
-
-    def _answer_alias(self, refs, pending, core: Term) -> None:
-        """'Yes': the lesson under the verb said; 'no': nothing is learned, the alias stays."""
-        import msgspec
-
-        from schemas.terms import Constant
-
-        alias, known_words = pending.properties[1:3]
-        answer = core.name if isinstance(core, Constant) else ""
-        cleared = msgspec.structs.replace(refs, pending=None)
-        if answer == acts.YES:
-            self.commands_in_order(cleared, (pending.semantics,) + pending.rest)
-            return
-        if answer == acts.NO:
-            self.record(cleared, self.nlu.Resolution("failed", reason=f"'{alias}' stays '{known_words}'"))
-            self.say(generate.alias_kept(alias, known_words))
-            return
-        question = generate.alias_question(alias, known_words)
-        self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="the answer is not yes or no"))
-        self.say(f"Please say yes or no: {question[:1].lower()}{question[1:]}")
+def answer_alias(turn: Turn, refs, pending, core: Term) -> None:
+    """'Yes': the lesson under the verb said; 'no': nothing is learned, the alias stays."""
+    alias, known_words = pending.properties[1:3]
+    answer = core.name if isinstance(core, Constant) else ""
+    cleared = msgspec.structs.replace(refs, pending=None)
+    if answer == acts.YES:
+        turn.commands_in_order(cleared, (pending.semantics,) + pending.rest)
+        return
+    if answer == acts.NO:
+        turn.record(cleared, turn.nlu.Resolution("failed", reason=f"'{alias}' stays '{known_words}'"))
+        turn.say(generate.alias_kept(alias, known_words))
+        return
+    question = generate.alias_question(alias, known_words)
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question, reason="the answer is not yes or no"))
+    turn.say(f"Please say yes or no: {question[:1].lower()}{question[1:]}")

@@ -6,7 +6,8 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import acts, checks, context, corrections, free_hand, known, lessons, meant_thing, motion, projection, retries
+from engine.language import (acts, aliases, checks, context, corrections, free_hand, known, lessons, meant_thing, motion,
+                             projection, retries)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -48,7 +49,7 @@ class Replies:
             self._answer_suggestion(refs, pending, core)
             return
         if pending is not None and pending.properties[:1] == (acts.ALIAS,):
-            self._answer_alias(refs, pending, core)
+            aliases.answer_alias(self, refs, pending, core)
             return
         if pending is not None and isinstance(core, Constant) and core.name in (acts.YES, acts.NO):
             self._yes_or_no_to_question(refs, pending, core.name)

@@ -18,7 +18,7 @@ from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 
-class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, context.Turn):
+class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
@@ -92,7 +92,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, aliases.AliasQuestions, 
         semantics = aliases.pointed(self.state, semantics, self.heard.text)
         taught = aliases.taught(self.state, semantics, self.heard.text)
         if taught is not None and taught.alias:
-            return self._ask_alias(refs, taught), False
+            return aliases.ask_alias(self, refs, taught), False
         if taught is not None:
             semantics = taught.semantics
         if motion.moves_itself(semantics, motion.measures_said(self.heard.ignored)):  # "go to the end of the hall"
