@@ -10,7 +10,8 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, roles, sentences, series, yes_no)
+                             lessons, motion, naming, pictures, places, roles, sentences, series, unknown_words,
+                             yes_no)
 from engine.language.context import Heard
 from engine.language.turn import Turn
 from engine.settings import Settings
@@ -236,7 +237,7 @@ def _particle_left_out(nlu, state, settings: Settings, seq: int, body: inputs.Ut
     if not parsed.inferred_verbs:  # most utterances: no Turn to build
         return False
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, [])
-    return any(turn.opens_one_verb_phrase(w) for w in parsed.inferred_verbs)
+    return any(unknown_words.opens_one_verb_phrase(turn, w) for w in parsed.inferred_verbs)
 
 
 def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
@@ -245,8 +246,8 @@ def _suggested_instead(nlu, state, seq: int, body: inputs.Utterance, settings: S
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
     refs = _with_percepts(nlu, state.language.refs, state, settings.robot)
-    return turn.unparsed_by_meaning(refs, list(parsed.unknown_words)) or any(
-        turn.suggest_unparsed(refs, word) for word in parsed.unknown_words)
+    return unknown_words.unparsed_by_meaning(turn, refs, list(parsed.unknown_words)) or any(
+        unknown_words.suggest_unparsed(turn, refs, word) for word in parsed.unknown_words)
 
 
 def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
@@ -255,10 +256,10 @@ def _refused_as_unknown_verb(nlu, state, seq: int, body: inputs.Utterance, setti
     refused naming the verb, not listed among the words it did not understand."""
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
-    verb = turn.unknown_verb_said_first(list(parsed.unknown_words))
+    verb = unknown_words.unknown_verb_said_first(turn, list(parsed.unknown_words))
     if verb is None:
         return False
-    turn.refuse_unknown_verb(_with_percepts(nlu, state.language.refs, state, settings.robot), verb)
+    unknown_words.refuse_unknown_verb(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), verb)
     return True
 
 
@@ -267,7 +268,7 @@ def _refused_as_unknown_thing(nlu, state, seq: int, body: inputs.Utterance, sett
     """'Find the doorway.' (no parse, a known verb, a noun it lacks): refused naming the noun."""
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
-    return turn.refuse_unknown_thing(_with_percepts(nlu, state.language.refs, state, settings.robot),
+    return unknown_words.refuse_unknown_thing(turn, _with_percepts(nlu, state.language.refs, state, settings.robot),
                                      list(parsed.unknown_words))
 
 
@@ -286,7 +287,7 @@ def _refused_opening(nlu, state, seq: int, body: inputs.Utterance, settings: Set
     """'Close the plate.' (no parse, 'the plate' understood): no action opens or closes, said in one sentence."""
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
-    return turn.refuse_opening(_with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
+    return unknown_words.refuse_opening(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
 
 
 def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],

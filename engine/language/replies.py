@@ -7,7 +7,7 @@ import msgspec
 
 from engine.goals import placing
 from engine.language import (acts, aliases, checks, context, corrections, free_hand, known, lessons, meant_thing, motion,
-                             projection, retries)
+                             projection, retries, unknown_words)
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -46,7 +46,7 @@ class Replies:
             meant_thing.answered(self, refs, pending, content)  # "Do you mean the cup?", "Shall I grasp it?"
             return
         if pending is not None and pending.properties == (acts.SUGGESTION,):
-            self._answer_suggestion(refs, pending, core)
+            unknown_words.answer_suggestion(self, refs, pending, core)
             return
         if pending is not None and pending.properties[:1] == (acts.ALIAS,):
             aliases.answer_alias(self, refs, pending, core)

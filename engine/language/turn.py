@@ -18,7 +18,7 @@ from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term
 
 
-class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
+class Turn(replies.Replies, context.Turn):
     """One utterance's decisions: each command resolved, checked and acted on, in order."""
 
     def commands_in_order(self, refs: ReferenceState, parts: tuple[Term, ...], said: bool = False) -> None:
@@ -26,7 +26,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
         the commands after it wait in the pending question for its answer. `said`: they are the
         utterance's own commands (not ones an answer completes)."""
         mark = len(self.out)
-        parts = self.without_unknown_things(parts) if said else parts  # "grab the stapler and the cup"
+        parts = unknown_words.without_unknown_things(self, parts) if said else parts  # "grab the stapler and the cup"
         for i, part in enumerate(parts):
             self.rest = parts[i + 1:]
             self.index = i if said else -1
@@ -104,7 +104,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
             self.record(refs, self.nlu.Resolution("resolved", semantics=semantics, reason="a remark"))
             self.say(remark)
             return refs, False
-        judged = self._unknown_verb(refs, semantics)
+        judged = unknown_words.unknown_verb(self, refs, semantics)
         if judged is not None:
             return judged
         elsewhere = places.place_acted_on(semantics)
@@ -118,7 +118,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
             return refs, False
         semantics = destinations.taken_from(semantics, self.settings.robot)  # "take the block off the plate": a grasp
         semantics = destinations.brought_to(semantics, self.settings.robot)  # "bring the knife to the plate": put
-        offered = self.grasp_offered(refs, semantics)  # "fetch a cup from the table", no hand-over learned
+        offered = unknown_words.grasp_offered(self, refs, semantics)  # "fetch a cup from the table", no hand-over
         if offered is not None:
             return offered
         on_the_table = places.table_itself(semantics, self.heard.text, self.heard.robot_name)
@@ -177,7 +177,7 @@ class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
         unseen = checks.unseen(self, refs, resolution)
         if unseen is not None:  # answered, then forgotten: it never becomes a referent
             self.record(before, self.nlu.Resolution("failed", reason=f"nothing I see is {generate.indefinite(unseen)}"))
-            self.say(self.thing_it_lacks(resolution.semantics, unseen)
+            self.say(unknown_words.thing_it_lacks(self, resolution.semantics, unseen)
                      or checks.unseen_reply(self, resolution.semantics, unseen))
             return before, False
         missing = checks.missing(self, refs, resolution.semantics)
@@ -192,9 +192,9 @@ class Turn(replies.Replies, unknown_words.UnknownWords, context.Turn):
         resolution = msgspec.structs.replace(resolution, semantics=destinations.as_placed(
             self.state, own_frame, context.entity(refs)))  # "move the block to the plate": on it
         turned = self._turned_by_measure(refs, resolution)
-        if self._refused_measure(refs, resolution):
+        if unknown_words.refused_measure(self, refs, resolution):
             return refs, False
-        resolution, left_out = self._leaving_out(refs, resolution)
+        resolution, left_out = unknown_words.leaving_out(self, refs, resolution)
         left_out = turned + left_out
         resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
             self.state, self.settings.robot, resolution.semantics, context.entity(refs)))

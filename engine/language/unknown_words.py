@@ -13,6 +13,7 @@ from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
 from engine.language import acts, checks, context, known, meant_thing
+from engine.language.context import Turn
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
@@ -20,407 +21,425 @@ from schemas.references import Pending, ReferenceState
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 
-class UnknownWords:
-    """The decisions of `turn.Turn` about the words it could not use as said."""
+def thing_it_lacks(turn: Turn, semantics: Term, description: tuple[str, ...]) -> str | None:
+    """'Find the corkscrew', nothing in sight fitting `description` (its words): that it does not
+    know what one is when the robot has no word for the thing ("I cannot find the corkscrew: I do
+    not know what a corkscrew is."), as "find me the corkscrew" is answered; None otherwise."""
+    from engine.nlu import dictionary
 
-
-    def thing_it_lacks(self, semantics: Term, description: tuple[str, ...]) -> str | None:
-        """'Find the corkscrew', nothing in sight fitting `description` (its words): that it does not
-        know what one is when the robot has no word for the thing ("I cannot find the corkscrew: I do
-        not know what a corkscrew is."), as "find me the corkscrew" is answered; None otherwise."""
-        from engine.nlu import dictionary
-
-        core = acts.core(semantics)
-        kinds = self._scene_kinds()
-        noun = next((w.replace("_", " ") for w in description if _lacks_a_word_for(w, kinds)), None)
-        if core is None or noun is None or not checks.known_or_asked(self, semantics) or self._a_part(noun):
-            return None
-        verb = "look at" if core.name == "look" else generate.verb(core.name)
-        return generate.unknown_thing(f"{verb} the {noun}", noun, dictionary.lemma(noun, dictionary.NOUN))
-
-    def _a_part(self, noun: str) -> bool:
-        """Whether the noun was said as a part of a thing ("the handle of the knife"): a part has no
-        object of its own to find, which the failure says, not the word."""
-        from engine.nlu import meant
-
-        ws = meant.said_words(self.heard.text, self.heard.robot_name)
-        return any(w == noun and ws[i + 1 : i + 2] == ["of"] for i, w in enumerate(ws))
-
-    def without_unknown_things(self, parts: tuple[Term, ...]) -> tuple[Term, ...]:
-        """'Grab the stapler and the cup': the commands whose thing is a noun the robot has no word
-        for (not the lexicon's, not a kind in sight, no kind of one) set aside when others are left,
-        their nouns kept to be said with the first command done (issue 27.4)."""
-        if len(parts) < 2:
-            return parts
-        from engine.language import pictures, places
-
-        kinds = self._scene_kinds()
-        unknown = [None if pictures.in_command(part) or places.place_acted_on(part) is not None
-                   else _thing_it_lacks(part, kinds) for part in parts]  # those have replies of their own
-        kept = tuple(p for p, noun in zip(parts, unknown) if noun is None)
-        if not kept or len(kept) == len(parts):
-            return parts
-        self.things_left_out = tuple(noun for noun in unknown if noun is not None)
-        self.heard = self.heard._replace(parts=len(kept))
-        return kept
-
-    def _unknown_verb(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
-        """An unknown word taken for a verb of no known action: one whose meaning is a known
-        verb's is taken as it; a known verb close to it is offered ("Do you mean pick up the
-        cup?"), a word said alone is named ("qwerty"); None leaves it to the goal manager ("Sorry,
-        I don't know how to do that.", the seed's reply)."""
-        by_meaning = self._by_meaning(refs, semantics)
-        if by_meaning is not None:
-            return by_meaning
-        core = acts.core(semantics)
-        if (not self.judging or core is None or core.name not in self.heard.inferred_verbs
-                or core.name in self.commands or checks.known_or_asked(self, semantics)):
-            return None
-        opened = self._refused_as_opening(refs, semantics, core)
-        if opened is not None:
-            return opened
-        suggested = self._suggestion(core.name)
-        if suggested is not None and self._particle_left_out(core.name, suggested[0]):  # "pick the cup": pick up
-            self.taken_as += ((core.name, suggested[0].near.phrase),)
-            return self.command(refs, suggested[1][0])
-        if suggested is not None:
-            return self._ask_suggestion(refs, (semantics,) + self.rest, core.name, *suggested)
-        if core.arity == 1 and self.heard.parts == 1 and self.index == 0:
-            self.out.append(events.WordJudged(cause=self.seq, word=core.name, judged="named"))
-            self.record(refs, self.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
-            from engine.nlu import dictionary  # the parser's data, for deciding only
-
-            asked = unanswerable.reply(self.heard.text, [core.name]) if self.heard.text.rstrip().endswith("?") else None
-            self.say(asked or (generate.unknown_verb(core.name) if dictionary.is_verb(core.name)
-                               else generate.unknown_word(core.name)))  # "Can you whistle?": an ability asked about
-            return refs, False
+    core = acts.core(semantics)
+    kinds = _scene_kinds(turn)
+    noun = next((w.replace("_", " ") for w in description if _lacks_a_word_for(w, kinds)), None)
+    if core is None or noun is None or not checks.known_or_asked(turn, semantics) or _a_part(turn, noun):
         return None
+    verb = "look at" if core.name == "look" else generate.verb(core.name)
+    return generate.unknown_thing(f"{verb} the {noun}", noun, dictionary.lemma(noun, dictionary.NOUN))
 
-    def _by_meaning(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
-        """This command with its unknown verb taken as a known verb that WordNet says it means
-        ("acquire": get), or its unknown nouns as the scene's kinds they are kinds of ("cube":
-        block), when that makes it a command the robot knows; None otherwise. A taught action's
-        own name is known, so it is never taken for another (issue 27.5)."""
-        from engine.nlu import meant
 
-        core = acts.core(semantics)
-        if not self.judging or self.index < 0 or core is None or core.name in self.commands:
-            return None
-        heard = self.heard
-        if core.name in heard.inferred_verbs and not checks.known_or_asked(self, semantics):
-            tried = meant.verb_rewordings(heard.text, core.name, [p for _, p in self._verb_phrases()], self._scene_kinds(),
-                                          self.speaker, heard.robot_name, heard.agents)
-        elif _names_a_thing_it_lacks(semantics):
-            nouns = meant.noun_rewording(heard.text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
-            tried = [nouns] if nouns is not None and any(f"{w}(" in str(semantics) for w, _ in nouns.taken) else []
-        else:
-            return None
-        for rewording in tried:
-            parts = tuple(rewording.parsed.parts or [rewording.parsed.semantics]) if rewording.parsed.ok else ()
-            if len(parts) != heard.parts or core.name in rewording.parsed.inferred_verbs:
-                continue
-            part = parts[self.index]
-            if acts.core(part) is not None and not acts.is_reply(part) and checks.known_or_asked(self, part):
-                own = tuple(t for t in rewording.taken if t[0] == core.name or f"{t[0]}(" in str(semantics))
-                self.taken_as += tuple(t for t in own if t not in self.taken_as)
-                self.heard = heard._replace(ignored=tuple(rewording.parsed.ignored_words))
-                return self.command(refs, part)
+def _a_part(turn: Turn, noun: str) -> bool:
+    """Whether the noun was said as a part of a thing ("the handle of the knife"): a part has no
+    object of its own to find, which the failure says, not the word."""
+    from engine.nlu import meant
+
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    return any(w == noun and ws[i + 1 : i + 2] == ["of"] for i, w in enumerate(ws))
+
+
+def without_unknown_things(turn: Turn, parts: tuple[Term, ...]) -> tuple[Term, ...]:
+    """'Grab the stapler and the cup': the commands whose thing is a noun the robot has no word
+    for (not the lexicon's, not a kind in sight, no kind of one) set aside when others are left,
+    their nouns kept to be said with the first command done (issue 27.4)."""
+    if len(parts) < 2:
+        return parts
+    from engine.language import pictures, places
+
+    kinds = _scene_kinds(turn)
+    unknown = [None if pictures.in_command(part) or places.place_acted_on(part) is not None
+               else _thing_it_lacks(part, kinds) for part in parts]  # those have replies of their own
+    kept = tuple(p for p, noun in zip(parts, unknown) if noun is None)
+    if not kept or len(kept) == len(parts):
+        return parts
+    turn.things_left_out = tuple(noun for noun in unknown if noun is not None)
+    turn.heard = turn.heard._replace(parts=len(kept))
+    return kept
+
+
+def unknown_verb(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+    """An unknown word taken for a verb of no known action: one whose meaning is a known
+    verb's is taken as it; a known verb close to it is offered ("Do you mean pick up the
+    cup?"), a word said alone is named ("qwerty"); None leaves it to the goal manager ("Sorry,
+    I don't know how to do that.", the seed's reply)."""
+    by_meaning = _by_meaning(turn, refs, semantics)
+    if by_meaning is not None:
+        return by_meaning
+    core = acts.core(semantics)
+    if (not turn.judging or core is None or core.name not in turn.heard.inferred_verbs
+            or core.name in turn.commands or checks.known_or_asked(turn, semantics)):
         return None
+    opened = _refused_as_opening(turn, refs, semantics, core)
+    if opened is not None:
+        return opened
+    suggested = _suggestion(turn, core.name)
+    if suggested is not None and _particle_left_out(turn, core.name, suggested[0]):  # "pick the cup": pick up
+        turn.taken_as += ((core.name, suggested[0].near.phrase),)
+        return turn.command(refs, suggested[1][0])
+    if suggested is not None:
+        return _ask_suggestion(turn, refs, (semantics,) + turn.rest, core.name, *suggested)
+    if core.arity == 1 and turn.heard.parts == 1 and turn.index == 0:
+        turn.out.append(events.WordJudged(cause=turn.seq, word=core.name, judged="named"))
+        turn.record(refs, turn.nlu.Resolution("failed", reason=f"'{core.name}' is not a word I know"))
+        from engine.nlu import dictionary  # the parser's data, for deciding only
 
-    def grasp_offered(self, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
-        """'Fetch a cup from the table', 'bring me the knife' while the robot has not learned to hand
-        things over (`pass`): a pick and bring, whose pick it can do, so it offers that in one
-        question ("I have not learned to bring things to you yet. Shall I grasp the cup?"; "yes"
-        grasps it). None for any other command, or when the thing is not one in sight."""
-        core = acts.core(semantics)
-        if core is None or self.index < 0 or checks.known_or_asked(self, semantics) or not (
-                core.name == PASS and core.arity == 3 and _fetching_said(self.heard.text, self.heard.robot_name)
-                or core.arity == 2 and core.name in self.heard.inferred_verbs and _means_fetching(core.name)):
-            return None  # ("retrieve the cup": an unknown verb WordNet says is fetching)
-        grasp = _with_core(semantics, GRASP, core)
-        if not checks.known_or_asked(self, grasp):
-            return None
-        resolved_refs, resolution = self.nlu.resolve(refs, grasp, self.speaker)
-        ref = resolution.bindings.get(str(core.args[-1])) if resolution.status == "resolved" else None
-        if ref is None:
-            return None
-        question = meaning.grasp_instead(phrases.verb_phrase(context.describer(self, resolved_refs), GRASP, [ref]))
-        refs = msgspec.structs.replace(refs, pending=Pending(grasp, self.speaker, "", (meant_thing.PROPOSED,), (),
-                                                             rest=self.rest))  # a no drops it, a thing said is taken
-        self.record(refs, self.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
-        self.say(question)
+        asked = unanswerable.reply(turn.heard.text, [core.name]) if turn.heard.text.rstrip().endswith("?") else None
+        turn.say(asked or (generate.unknown_verb(core.name) if dictionary.is_verb(core.name)
+                           else generate.unknown_word(core.name)))  # "Can you whistle?": an ability asked about
         return refs, False
+    return None
 
-    def unparsed_by_meaning(self, refs: ReferenceState, unknown: list[str]) -> bool:
-        """An utterance that did not parse ("clasp it then raise it and move it"), done when its
-        unknown verbs and nouns taken as the known words they mean make all of it commands the
-        robot knows."""
-        from engine.nlu import dictionary, meant, word_meaning
 
-        heard, known = self.heard, [p for _, p in self._verb_phrases()]
-        ws, taken = meant.said_words(heard.text, heard.robot_name), []
-        for word in unknown:
-            meanings = word_meaning.verb_meanings(word, known) if word in ws else ()
-            if meanings:
-                ws = [meanings[0].known if w == word else w for w in ws]
-                taken.append((word, meanings[0].known))
-        if any(w in ws and dictionary.is_verb(w) and not dictionary.NOUN in dictionary.kinds(w) for w in unknown):
-            return False  # a verb it means nothing by is still unknown: the reworded parse would take it for one
-        text = " ".join(ws)
-        nouns = meant.noun_rewording(text, self._scene_kinds(), self.speaker, heard.robot_name, heard.agents)
-        if nouns is not None:
-            taken += nouns.taken
-            parsed = nouns.parsed
-        elif taken:
-            parsed = self.nlu.parse(text, self.speaker, heard.robot_name, heard.agents)
-        else:
-            return False
-        parts = tuple(parsed.parts or [parsed.semantics]) if parsed.ok else ()
-        if not parts or parsed.inferred_verbs or not all(
-                acts.core(p) is not None and not acts.is_reply(p) and checks.known_or_asked(self, p) for p in parts):
-            return False
-        self.taken_as = tuple(taken)
-        self.heard = self.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
-        self.commands_in_order(refs, parts, said=True)
-        return True
+def _by_meaning(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+    """This command with its unknown verb taken as a known verb that WordNet says it means
+    ("acquire": get), or its unknown nouns as the scene's kinds they are kinds of ("cube":
+    block), when that makes it a command the robot knows; None otherwise. A taught action's
+    own name is known, so it is never taken for another (issue 27.5)."""
+    from engine.nlu import meant
 
-    def _refused_as_opening(self, refs: ReferenceState, semantics: Term, core: Predicate):
-        """'Open the red block.' (parsed, "open" a verb of no action): refused as `refuse_opening` is."""
-        from engine.language import places
+    core = acts.core(semantics)
+    if not turn.judging or turn.index < 0 or core is None or core.name in turn.commands:
+        return None
+    heard = turn.heard
+    if core.name in heard.inferred_verbs and not checks.known_or_asked(turn, semantics):
+        tried = meant.verb_rewordings(heard.text, core.name, [p for _, p in _verb_phrases(turn)], _scene_kinds(turn),
+                                      turn.speaker, heard.robot_name, heard.agents)
+    elif _names_a_thing_it_lacks(semantics):
+        nouns = meant.noun_rewording(heard.text, _scene_kinds(turn), turn.speaker, heard.robot_name, heard.agents)
+        tried = [nouns] if nouns is not None and any(f"{w}(" in str(semantics) for w, _ in nouns.taken) else []
+    else:
+        return None
+    for rewording in tried:
+        parts = tuple(rewording.parsed.parts or [rewording.parsed.semantics]) if rewording.parsed.ok else ()
+        if len(parts) != heard.parts or core.name in rewording.parsed.inferred_verbs:
+            continue
+        part = parts[turn.index]
+        if acts.core(part) is not None and not acts.is_reply(part) and checks.known_or_asked(turn, part):
+            own = tuple(t for t in rewording.taken if t[0] == core.name or f"{t[0]}(" in str(semantics))
+            turn.taken_as += tuple(t for t in own if t not in turn.taken_as)
+            turn.heard = heard._replace(ignored=tuple(rewording.parsed.ignored_words))
+            return turn.command(refs, part)
+    return None
 
-        if core.name not in places.OPENING or core.arity != 2:
-            return None
-        resolved_refs, resolution = self.nlu.resolve(refs, semantics, self.speaker)
-        ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
-        w: world.World = self.state.world
-        seen = w.objects.get(context.entity(resolved_refs)(ref)) if ref is not None else None
-        if seen is None:  # "open the box", no box in sight: a verb it could be taught
-            self.record(refs, self.nlu.Resolution("failed", reason=f"no action is '{core.name}'"))
-            self.say(generate.unknown_verb(core.name))
-            return refs, False
-        self.record(resolved_refs, self.nlu.Resolution("failed", semantics=resolution.semantics,
-                                                       bindings=resolution.bindings, reason=f"no action is '{core.name}'"))
-        self.say(places.cannot_open(core.name, context.describer(self, resolved_refs)(ref), seen.type))
-        return resolved_refs, False
 
-    def refuse_opening(self, refs: ReferenceState, parsed) -> bool:
-        """'Close the plate.' (no parse: the robot has no action that opens or closes, and the
-        thing is one in sight): refused in one sentence that says whether the thing opens at all
-        (`places.cannot_open`), the thing kept in focus for what is said next; False otherwise."""
-        from engine.language import focused, places
+def grasp_offered(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool] | None:
+    """'Fetch a cup from the table', 'bring me the knife' while the robot has not learned to hand
+    things over (`pass`): a pick and bring, whose pick it can do, so it offers that in one
+    question ("I have not learned to bring things to you yet. Shall I grasp the cup?"; "yes"
+    grasps it). None for any other command, or when the thing is not one in sight."""
+    core = acts.core(semantics)
+    if core is None or turn.index < 0 or checks.known_or_asked(turn, semantics) or not (
+            core.name == PASS and core.arity == 3 and _fetching_said(turn.heard.text, turn.heard.robot_name)
+            or core.arity == 2 and core.name in turn.heard.inferred_verbs and _means_fetching(core.name)):
+        return None  # ("retrieve the cup": an unknown verb WordNet says is fetching)
+    grasp = _with_core(semantics, GRASP, core)
+    if not checks.known_or_asked(turn, grasp):
+        return None
+    resolved_refs, resolution = turn.nlu.resolve(refs, grasp, turn.speaker)
+    ref = resolution.bindings.get(str(core.args[-1])) if resolution.status == "resolved" else None
+    if ref is None:
+        return None
+    question = meaning.grasp_instead(phrases.verb_phrase(context.describer(turn, resolved_refs), GRASP, [ref]))
+    refs = msgspec.structs.replace(refs, pending=Pending(grasp, turn.speaker, "", (meant_thing.PROPOSED,), (),
+                                                         rest=turn.rest))  # a no drops it, a thing said is taken
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
+    turn.say(question)
+    return refs, False
 
-        verb = places.opening_verb(self.heard.text, self.heard.robot_name)
-        found = focused.thing_understood(self, refs, parsed) if verb is not None else None
-        if found is None:
-            return False
-        resolved_refs, resolution, thing = found
-        w: world.World = self.state.world
-        seen = w.objects.get(context.entity(resolved_refs)(thing))
-        if seen is None:
-            return False
-        self.record(resolved_refs, resolution)
-        self.say(places.cannot_open(verb, context.describer(self, resolved_refs)(thing), seen.type))
-        return True
 
-    def unknown_verb_said_first(self, unknown: list[str]) -> str | None:
-        """The English verb (with its particle) that opens an utterance that did not parse, when
-        the robot has no command of it ("Deliver the stapler to the copy room.": deliver); None
-        for an auxiliary ("Does a steeple"), a command it knows ("stop", "continue") or a non-verb."""
-        from engine.nlu import dictionary, meant
-        from engine.nlu.lexicon import load
+def unparsed_by_meaning(turn: Turn, refs: ReferenceState, unknown: list[str]) -> bool:
+    """An utterance that did not parse ("clasp it then raise it and move it"), done when its
+    unknown verbs and nouns taken as the known words they mean make all of it commands the
+    robot knows."""
+    from engine.nlu import dictionary, meant, word_meaning
 
-        ws = meant.said_words(self.heard.text, self.heard.robot_name)
-        verb = ws[0] if ws else ""
-        lexicon = load()  # "close" is a word of the lexicon ("close to the cup"), but no action's verb
-        lemma = dictionary.lemma(verb, dictionary.VERB)
-        phrasal = _phrasal_verb_it_lacks(lexicon, lemma, ws)
-        if unknown and phrasal is not None:  # "turn on the light": not "turn" (a look), a verb of its own
-            return phrasal
-        if (not unknown or not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words
-                or verb in lexicon.settings.politeness or any("S" in str(t.categ()) for t in lexicon.entries.get(verb, ()))):
-            return None
-        return f"{lemma} {ws[1]}" if len(ws) > 1 and ws[1] in lexicon.particles else lemma  # "throw away"
+    heard, known = turn.heard, [p for _, p in _verb_phrases(turn)]
+    ws, taken = meant.said_words(heard.text, heard.robot_name), []
+    for word in unknown:
+        meanings = word_meaning.verb_meanings(word, known) if word in ws else ()
+        if meanings:
+            ws = [meanings[0].known if w == word else w for w in ws]
+            taken.append((word, meanings[0].known))
+    if any(w in ws and dictionary.is_verb(w) and not dictionary.NOUN in dictionary.kinds(w) for w in unknown):
+        return False  # a verb it means nothing by is still unknown: the reworded parse would take it for one
+    text = " ".join(ws)
+    nouns = meant.noun_rewording(text, _scene_kinds(turn), turn.speaker, heard.robot_name, heard.agents)
+    if nouns is not None:
+        taken += nouns.taken
+        parsed = nouns.parsed
+    elif taken:
+        parsed = turn.nlu.parse(text, turn.speaker, heard.robot_name, heard.agents)
+    else:
+        return False
+    parts = tuple(parsed.parts or [parsed.semantics]) if parsed.ok else ()
+    if not parts or parsed.inferred_verbs or not all(
+            acts.core(p) is not None and not acts.is_reply(p) and checks.known_or_asked(turn, p) for p in parts):
+        return False
+    turn.taken_as = tuple(taken)
+    turn.heard = turn.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
+    turn.commands_in_order(refs, parts, said=True)
+    return True
 
-    def refuse_unknown_verb(self, refs: ReferenceState, verb: str) -> None:
-        """That it cannot do `verb` yet, naming it, and how to teach it, whatever else it did not
-        understand."""
-        self.out.append(events.WordJudged(cause=self.seq, word=verb.split()[0], judged="named"))
-        self.record(refs, self.nlu.Resolution("failed", reason=f"no known action is '{verb}'"))
-        self.say(generate.unknown_verb(verb))
 
-    def refuse_unknown_thing(self, refs: ReferenceState, unknown: list[str]) -> bool:
-        """'Find the doorway.' (no parse, opened by a verb of the robot's, a noun it lacks): what it
-        cannot do and why, naming the word ("I cannot find the doorway: I do not know what a
-        doorway is."), in one sentence (issue 27.4); False (nothing said) when the utterance does
-        not open with a known verb or no unknown word is a noun."""
-        from engine.nlu import dictionary, meant
-        from engine.nlu.lexicon import load
+def _refused_as_opening(turn: Turn, refs: ReferenceState, semantics: Term, core: Predicate):
+    """'Open the red block.' (parsed, "open" a verb of no action): refused as `refuse_opening` is."""
+    from engine.language import places
 
-        lexicon = load()
-        ws = meant.said_words(self.heard.text, self.heard.robot_name)
-        while ws and ws[0] in lexicon.settings.politeness:  # "please find the doorway"
-            ws = ws[1:]
-        if not ws or not (ws[0] in lexicon.verb_words or ws[0] in self.commands):
-            return False
-        said_unknown = [w for w in ws[1:] if w in unknown]
-        if not said_unknown or not all(dictionary.NOUN in dictionary.kinds(w) and not w.endswith("ing")
-                                       for w in said_unknown):
-            return False  # "grab it by closing your fingers": a manner, not a thing
-        noun = said_unknown[0]
-        end = ws.index(noun) + 1
-        verb_phrase = " ".join(w for w in ws[:end] if w not in ("me", "us"))  # "find me the corkscrew"
-        self.out.append(events.WordJudged(cause=self.seq, word=noun, judged="named"))
-        self.record(refs, self.nlu.Resolution("failed", reason=f"'{noun}' is not a word I know"))
-        self.say(generate.unknown_thing(verb_phrase, noun, dictionary.lemma(noun, dictionary.NOUN)))
-        return True
-
-    def _scene_kinds(self) -> tuple[str, ...]:
-        """The kinds of thing in the scene ("block", "cup"), in name order."""
-        w: world.World = self.state.world
-        return tuple(sorted({o.type for o in w.objects.values() if o.type}))
-
-    def _suggestion(self, word: str):
-        """(the reworded utterance, its parse, the part meant) when a known verb near the word
-        makes this command one the robot knows."""
-        if self.index < 0:
-            return None
-        found = self._reworded(word)
-        if found is None:
-            return None
-        parts = tuple(found.parsed.parts or [found.parsed.semantics])
-        if len(parts) != self.heard.parts or acts.is_reply(parts[self.index]) or not checks.known_or_asked(self, parts[self.index]):
-            return None
-        return found, parts[self.index:]
-
-    def suggest_unparsed(self, refs: ReferenceState, word: str) -> bool:
-        """An utterance that did not parse, asked about when a known verb near `word` makes all of it
-        commands the robot knows."""
-        found = self._reworded(word)
-        if found is None:
-            return False
-        meant = tuple(found.parsed.parts or [found.parsed.semantics])
-        if not all(acts.core(p) is not None and checks.known_or_asked(self, p) for p in meant):
-            return False
-        if self._particle_left_out(word, found):  # "pick the green block that is small": pick up
-            self.taken_as = ((word, found.near.phrase),)
-            self.heard = self.heard._replace(parts=len(meant), ignored=tuple(found.parsed.ignored_words))
-            self.commands_in_order(refs, meant, said=True)
-            return True
-        self._ask_suggestion(refs, (), word, found, meant)
-        return True
-
-    def _particle_left_out(self, word: str, found) -> bool:
-        """Whether `word` is a known phrasal verb said without its particle, and the only known verb
-        phrase it opens ("pick" of "pick up"): taken as it and said, never asked about; a word that
-        opens several ("pick up", "pick out") or is a slip of one is asked about."""
-        return found.near.distance == 0 and len(found.near.words) > 1 and self.opens_one_verb_phrase(word)
-
-    def opens_one_verb_phrase(self, word: str) -> bool:
-        """Whether `word` is the first word of a known verb phrase of several words, and of no other."""
-        opened = {phrase for _, phrase in self._verb_phrases() if phrase.split()[0] == word}
-        return len(opened) == 1 and " " in next(iter(opened))
-
-    def _reworded(self, word: str):
-        from engine.nlu import suggest
-
-        found = suggest.reworded(self.heard.text, word, self._verb_phrases(), self.speaker, self.heard.robot_name,
-                                 self.heard.agents)
-        if found is None or not found.parsed.ok or word in found.parsed.inferred_verbs:
-            return None
-        return found
-
-    def _ask_suggestion(self, refs: ReferenceState, otherwise: tuple[Term, ...], word: str, found, meant: tuple[Term, ...]):
-        action = acts.core(meant[0])
-        pending = Pending(meant[0], self.speaker, "", (acts.SUGGESTION,), (), rest=meant[1:], otherwise=otherwise)
-        refs = msgspec.structs.replace(refs, pending=pending)
-        question = generate.did_you_mean(found.said)
-        self.out.append(events.WordJudged(cause=self.seq, word=word, judged="suggested",
-                                          action=action.name if action is not None else found.near.action,
-                                          command=found.said))
-        self.record(refs, self.nlu.Resolution("ambiguous", question=question,
-                                              reason=f"'{word}' is close to '{found.near.phrase}'"))
-        self.say(question)
+    if core.name not in places.OPENING or core.arity != 2:
+        return None
+    resolved_refs, resolution = turn.nlu.resolve(refs, semantics, turn.speaker)
+    ref = resolution.bindings.get(str(core.args[1])) if resolution.status == "resolved" else None
+    w: world.World = turn.state.world
+    seen = w.objects.get(context.entity(resolved_refs)(ref)) if ref is not None else None
+    if seen is None:  # "open the box", no box in sight: a verb it could be taught
+        turn.record(refs, turn.nlu.Resolution("failed", reason=f"no action is '{core.name}'"))
+        turn.say(generate.unknown_verb(core.name))
         return refs, False
+    turn.record(resolved_refs, turn.nlu.Resolution("failed", semantics=resolution.semantics,
+                                                   bindings=resolution.bindings, reason=f"no action is '{core.name}'"))
+    turn.say(places.cannot_open(core.name, context.describer(turn, resolved_refs)(ref), seen.type))
+    return resolved_refs, False
 
-    def _answer_suggestion(self, refs: ReferenceState, pending: Pending, core: Term) -> None:
-        """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
-        answer = core.name if isinstance(core, Constant) else ""
-        if answer not in (acts.YES, acts.NO):
-            self.record(refs, self.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
-            self.say(generate.yes_or_no())
-            return
-        self.judging = answer == acts.YES
-        if answer == acts.NO and not pending.otherwise:  # it did not parse as said: nothing to teach
-            self.record(msgspec.structs.replace(refs, pending=None), self.nlu.Resolution("failed", reason="the suggestion was declined"))
-            self.say(generate.say_it_another_way())
-            return
-        self.commands_in_order(msgspec.structs.replace(refs, pending=None),
-                               (pending.semantics,) + pending.rest if answer == acts.YES else pending.otherwise)
 
-    def _verb_phrases(self) -> tuple[tuple[str, str], ...]:
-        """(action, verb phrase) of every action the robot knows now, in name order."""
-        from engine.nlu.lexicon import load
+def refuse_opening(turn: Turn, refs: ReferenceState, parsed) -> bool:
+    """'Close the plate.' (no parse: the robot has no action that opens or closes, and the
+    thing is one in sight): refused in one sentence that says whether the thing opens at all
+    (`places.cannot_open`), the thing kept in focus for what is said next; False otherwise."""
+    from engine.language import focused, places
 
-        w: world.World = self.state.world
-        names = set(self.state.goals.scripts) | {placing.PUT}
-        names |= {spec.name for adapter in w.adapters.values() for spec in adapter.primitives}
-        lexicon = load()
-        return tuple((name, phrase) for name in sorted(names)
-                     for phrase in dict.fromkeys([generate.verb(name), *lexicon.verb_phrases(name)]))
+    verb = places.opening_verb(turn.heard.text, turn.heard.robot_name)
+    found = focused.thing_understood(turn, refs, parsed) if verb is not None else None
+    if found is None:
+        return False
+    resolved_refs, resolution, thing = found
+    w: world.World = turn.state.world
+    seen = w.objects.get(context.entity(resolved_refs)(thing))
+    if seen is None:
+        return False
+    turn.record(resolved_refs, resolution)
+    turn.say(places.cannot_open(verb, context.describer(turn, resolved_refs)(thing), seen.type))
+    return True
 
-    def _refused_measure(self, refs: ReferenceState, resolution) -> bool:
-        """A known action said with a measure ("look left ninety degrees", "move the cup five
-        centimetres"): no action takes one and leaving it out changes what is done, so it is
-        refused with that reason (an unknown action is refused as unknown)."""
-        core = acts.core(resolution.semantics)
-        measures = [w for w in self.heard.ignored if _measure(w)]
-        if not measures or core is None or core.name in self.commands or not checks.known_or_asked(self, resolution.semantics):
-            return False
-        self.record(refs, self.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
-        done = phrases.verb_phrase(context.describer(self, refs), core.name, [str(a) for a in core.args[1:]])
-        self.say(generate.no_measure(done, measures[0]))
+
+def unknown_verb_said_first(turn: Turn, unknown: list[str]) -> str | None:
+    """The English verb (with its particle) that opens an utterance that did not parse, when
+    the robot has no command of it ("Deliver the stapler to the copy room.": deliver); None
+    for an auxiliary ("Does a steeple"), a command it knows ("stop", "continue") or a non-verb."""
+    from engine.nlu import dictionary, meant
+    from engine.nlu.lexicon import load
+
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    verb = ws[0] if ws else ""
+    lexicon = load()  # "close" is a word of the lexicon ("close to the cup"), but no action's verb
+    lemma = dictionary.lemma(verb, dictionary.VERB)
+    phrasal = _phrasal_verb_it_lacks(lexicon, lemma, ws)
+    if unknown and phrasal is not None:  # "turn on the light": not "turn" (a look), a verb of its own
+        return phrasal
+    if (not unknown or not dictionary.is_verb(verb) or lemma in _AUXILIARIES or verb in lexicon.verb_words
+            or verb in lexicon.settings.politeness or any("S" in str(t.categ()) for t in lexicon.entries.get(verb, ()))):
+        return None
+    return f"{lemma} {ws[1]}" if len(ws) > 1 and ws[1] in lexicon.particles else lemma  # "throw away"
+
+
+def refuse_unknown_verb(turn: Turn, refs: ReferenceState, verb: str) -> None:
+    """That it cannot do `verb` yet, naming it, and how to teach it, whatever else it did not
+    understand."""
+    turn.out.append(events.WordJudged(cause=turn.seq, word=verb.split()[0], judged="named"))
+    turn.record(refs, turn.nlu.Resolution("failed", reason=f"no known action is '{verb}'"))
+    turn.say(generate.unknown_verb(verb))
+
+
+def refuse_unknown_thing(turn: Turn, refs: ReferenceState, unknown: list[str]) -> bool:
+    """'Find the doorway.' (no parse, opened by a verb of the robot's, a noun it lacks): what it
+    cannot do and why, naming the word ("I cannot find the doorway: I do not know what a
+    doorway is."), in one sentence (issue 27.4); False (nothing said) when the utterance does
+    not open with a known verb or no unknown word is a noun."""
+    from engine.nlu import dictionary, meant
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    while ws and ws[0] in lexicon.settings.politeness:  # "please find the doorway"
+        ws = ws[1:]
+    if not ws or not (ws[0] in lexicon.verb_words or ws[0] in turn.commands):
+        return False
+    said_unknown = [w for w in ws[1:] if w in unknown]
+    if not said_unknown or not all(dictionary.NOUN in dictionary.kinds(w) and not w.endswith("ing")
+                                   for w in said_unknown):
+        return False  # "grab it by closing your fingers": a manner, not a thing
+    noun = said_unknown[0]
+    end = ws.index(noun) + 1
+    verb_phrase = " ".join(w for w in ws[:end] if w not in ("me", "us"))  # "find me the corkscrew"
+    turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="named"))
+    turn.record(refs, turn.nlu.Resolution("failed", reason=f"'{noun}' is not a word I know"))
+    turn.say(generate.unknown_thing(verb_phrase, noun, dictionary.lemma(noun, dictionary.NOUN)))
+    return True
+
+
+def _scene_kinds(turn: Turn) -> tuple[str, ...]:
+    """The kinds of thing in the scene ("block", "cup"), in name order."""
+    w: world.World = turn.state.world
+    return tuple(sorted({o.type for o in w.objects.values() if o.type}))
+
+
+def _suggestion(turn: Turn, word: str):
+    """(the reworded utterance, its parse, the part meant) when a known verb near the word
+    makes this command one the robot knows."""
+    if turn.index < 0:
+        return None
+    found = _reworded(turn, word)
+    if found is None:
+        return None
+    parts = tuple(found.parsed.parts or [found.parsed.semantics])
+    if len(parts) != turn.heard.parts or acts.is_reply(parts[turn.index]) or not checks.known_or_asked(turn, parts[turn.index]):
+        return None
+    return found, parts[turn.index:]
+
+
+def suggest_unparsed(turn: Turn, refs: ReferenceState, word: str) -> bool:
+    """An utterance that did not parse, asked about when a known verb near `word` makes all of it
+    commands the robot knows."""
+    found = _reworded(turn, word)
+    if found is None:
+        return False
+    meant = tuple(found.parsed.parts or [found.parsed.semantics])
+    if not all(acts.core(p) is not None and checks.known_or_asked(turn, p) for p in meant):
+        return False
+    if _particle_left_out(turn, word, found):  # "pick the green block that is small": pick up
+        turn.taken_as = ((word, found.near.phrase),)
+        turn.heard = turn.heard._replace(parts=len(meant), ignored=tuple(found.parsed.ignored_words))
+        turn.commands_in_order(refs, meant, said=True)
         return True
+    _ask_suggestion(turn, refs, (), word, found, meant)
+    return True
 
-    def _leaving_out(self, refs: ReferenceState, resolution) -> tuple[object, list]:
-        """A known action said with a direction it does not take ("raise the cup up high") or how
-        to do it ("quickly"): done without them, and said so (the resolution kept, and the events
-        that say what was left out)."""
-        core = acts.core(resolution.semantics)
-        if core is None or core.name in self.commands or core.name in acts.LEARNING_GOALS or not checks.known_or_asked(self, resolution.semantics):
-            return resolution, []
-        params = known.action_params(self.state, core.name)
-        extra = core.args[len(params):] if params is not None else ()
-        if not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
-            extra = ()
-        directions = [a.name.replace("_", " ") for a in extra]
-        from engine.nlu import reasons  # the parser's data, for deciding only
 
-        set_aside = [w for w in self.heard.ignored if not _courtesy(w) and not reasons.is_reason(w)]
-        why = [w for w in self.heard.ignored if reasons.is_reason(w)][:1]
-        manners = [w for w in set_aside if _manner(w)]
-        unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
-        ways = [w for w in set_aside if not _manner(w) and w not in unknown]
-        things, self.things_left_out = self.things_left_out, ()
-        left_out = directions + manners + ways + unknown + [f"the {noun}" for noun in things]
-        taken, self.taken_as = heard_corrections(self.heard) + self.taken_as, ()
-        self.heard = self.heard._replace(corrected=())  # said once, with the first command
-        if not left_out and not taken and not why:
-            return resolution, []
-        self.heard = self.heard._replace(ignored=())  # said once, with the first command that leaves them out
-        kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
-        act = resolution.semantics
-        notes: list = [events.WordJudged(cause=self.seq, word=words, judged="ignored", action=core.name, command=str(kept))
-                       for words in left_out]
-        done = phrases.verb_phrase(context.describer(self, refs), kept.name, [str(a) for a in kept.args[1:]])
-        if kept.name == "look" and kept.arity == 2 and not known.is_direction(str(kept.args[1])):
-            done = "look at" + done[len("look"):]  # "I will look at the blue block, as ...", not "look the blue block"
-        if taken:
-            done = f"{done}, {meaning.taking(taken)}"
-        if why:  # "as I do not know where it is": the person's reason, from the robot's side
-            done = f"{done}, {remarks.said_back(why[0])}"
-        notes.append(say(self.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
-                                                        unknown, things) if left_out else meaning.will(done), self.speaker))
-        return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+def _particle_left_out(turn: Turn, word: str, found) -> bool:
+    """Whether `word` is a known phrasal verb said without its particle, and the only known verb
+    phrase it opens ("pick" of "pick up"): taken as it and said, never asked about; a word that
+    opens several ("pick up", "pick out") or is a slip of one is asked about."""
+    return found.near.distance == 0 and len(found.near.words) > 1 and opens_one_verb_phrase(turn, word)
+
+
+def opens_one_verb_phrase(turn: Turn, word: str) -> bool:
+    """Whether `word` is the first word of a known verb phrase of several words, and of no other."""
+    opened = {phrase for _, phrase in _verb_phrases(turn) if phrase.split()[0] == word}
+    return len(opened) == 1 and " " in next(iter(opened))
+
+
+def _reworded(turn: Turn, word: str):
+    from engine.nlu import suggest
+
+    found = suggest.reworded(turn.heard.text, word, _verb_phrases(turn), turn.speaker, turn.heard.robot_name,
+                             turn.heard.agents)
+    if found is None or not found.parsed.ok or word in found.parsed.inferred_verbs:
+        return None
+    return found
+
+
+def _ask_suggestion(turn: Turn, refs: ReferenceState, otherwise: tuple[Term, ...], word: str, found, meant: tuple[Term, ...]):
+    action = acts.core(meant[0])
+    pending = Pending(meant[0], turn.speaker, "", (acts.SUGGESTION,), (), rest=meant[1:], otherwise=otherwise)
+    refs = msgspec.structs.replace(refs, pending=pending)
+    question = generate.did_you_mean(found.said)
+    turn.out.append(events.WordJudged(cause=turn.seq, word=word, judged="suggested",
+                                      action=action.name if action is not None else found.near.action,
+                                      command=found.said))
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question,
+                                          reason=f"'{word}' is close to '{found.near.phrase}'"))
+    turn.say(question)
+    return refs, False
+
+
+def answer_suggestion(turn: Turn, refs: ReferenceState, pending: Pending, core: Term) -> None:
+    """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
+    answer = core.name if isinstance(core, Constant) else ""
+    if answer not in (acts.YES, acts.NO):
+        turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
+        turn.say(generate.yes_or_no())
+        return
+    turn.judging = answer == acts.YES
+    if answer == acts.NO and not pending.otherwise:  # it did not parse as said: nothing to teach
+        turn.record(msgspec.structs.replace(refs, pending=None), turn.nlu.Resolution("failed", reason="the suggestion was declined"))
+        turn.say(generate.say_it_another_way())
+        return
+    turn.commands_in_order(msgspec.structs.replace(refs, pending=None),
+                           (pending.semantics,) + pending.rest if answer == acts.YES else pending.otherwise)
+
+
+def _verb_phrases(turn: Turn) -> tuple[tuple[str, str], ...]:
+    """(action, verb phrase) of every action the robot knows now, in name order."""
+    from engine.nlu.lexicon import load
+
+    w: world.World = turn.state.world
+    names = set(turn.state.goals.scripts) | {placing.PUT}
+    names |= {spec.name for adapter in w.adapters.values() for spec in adapter.primitives}
+    lexicon = load()
+    return tuple((name, phrase) for name in sorted(names)
+                 for phrase in dict.fromkeys([generate.verb(name), *lexicon.verb_phrases(name)]))
+
+
+def refused_measure(turn: Turn, refs: ReferenceState, resolution) -> bool:
+    """A known action said with a measure ("look left ninety degrees", "move the cup five
+    centimetres"): no action takes one and leaving it out changes what is done, so it is
+    refused with that reason (an unknown action is refused as unknown)."""
+    core = acts.core(resolution.semantics)
+    measures = [w for w in turn.heard.ignored if _measure(w)]
+    if not measures or core is None or core.name in turn.commands or not checks.known_or_asked(turn, resolution.semantics):
+        return False
+    turn.record(refs, turn.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
+    done = phrases.verb_phrase(context.describer(turn, refs), core.name, [str(a) for a in core.args[1:]])
+    turn.say(generate.no_measure(done, measures[0]))
+    return True
+
+
+def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, list]:
+    """A known action said with a direction it does not take ("raise the cup up high") or how
+    to do it ("quickly"): done without them, and said so (the resolution kept, and the events
+    that say what was left out)."""
+    core = acts.core(resolution.semantics)
+    if core is None or core.name in turn.commands or core.name in acts.LEARNING_GOALS or not checks.known_or_asked(turn, resolution.semantics):
+        return resolution, []
+    params = known.action_params(turn.state, core.name)
+    extra = core.args[len(params):] if params is not None else ()
+    if not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
+        extra = ()
+    directions = [a.name.replace("_", " ") for a in extra]
+    from engine.nlu import reasons  # the parser's data, for deciding only
+
+    set_aside = [w for w in turn.heard.ignored if not _courtesy(w) and not reasons.is_reason(w)]
+    why = [w for w in turn.heard.ignored if reasons.is_reason(w)][:1]
+    manners = [w for w in set_aside if _manner(w)]
+    unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
+    ways = [w for w in set_aside if not _manner(w) and w not in unknown]
+    things, turn.things_left_out = turn.things_left_out, ()
+    left_out = directions + manners + ways + unknown + [f"the {noun}" for noun in things]
+    taken, turn.taken_as = heard_corrections(turn.heard) + turn.taken_as, ()
+    turn.heard = turn.heard._replace(corrected=())  # said once, with the first command
+    if not left_out and not taken and not why:
+        return resolution, []
+    turn.heard = turn.heard._replace(ignored=())  # said once, with the first command that leaves them out
+    kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
+    act = resolution.semantics
+    notes: list = [events.WordJudged(cause=turn.seq, word=words, judged="ignored", action=core.name, command=str(kept))
+                   for words in left_out]
+    done = phrases.verb_phrase(context.describer(turn, refs), kept.name, [str(a) for a in kept.args[1:]])
+    if kept.name == "look" and kept.arity == 2 and not known.is_direction(str(kept.args[1])):
+        done = "look at" + done[len("look"):]  # "I will look at the blue block, as ...", not "look the blue block"
+    if taken:
+        done = f"{done}, {meaning.taking(taken)}"
+    if why:  # "as I do not know where it is": the person's reason, from the robot's side
+        done = f"{done}, {remarks.said_back(why[0])}"
+    notes.append(say(turn.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
+                                                    unknown, things) if left_out else meaning.will(done), turn.speaker))
+    return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 
 PASS, GRASP = "pass", "graspObject"
