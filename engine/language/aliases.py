@@ -185,11 +185,13 @@ def ask_alias(turn: Turn, refs, taught_: Taught):
 
 def answer_alias(turn: Turn, refs, pending, core: Term) -> None:
     """'Yes': the lesson under the verb said; 'no': nothing is learned, the alias stays."""
+    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
+
     alias, known_words = pending.properties[1:3]
     answer = core.name if isinstance(core, Constant) else ""
     cleared = msgspec.structs.replace(refs, pending=None)
     if answer == acts.YES:
-        turn.commands_in_order(cleared, (pending.semantics,) + pending.rest)
+        commands_in_order(turn, cleared, (pending.semantics,) + pending.rest)
         return
     if answer == acts.NO:
         turn.record(cleared, turn.nlu.Resolution("failed", reason=f"'{alias}' stays '{known_words}'"))

@@ -129,7 +129,7 @@ def missing(turn: Turn, refs: ReferenceState, semantics: Term):
     if not isinstance(content, Predicate) or content.name in turn.commands or not content.args:
         return None
     if content.name == placing.PUT and content.arity == 2:  # "Put the cup.": where?
-        return Pending(semantics, turn.speaker, "P9", (acts.PLACEMENT,), ()), turn._where_question(refs, content)
+        return Pending(semantics, turn.speaker, "P9", (acts.PLACEMENT,), ()), where_question(turn, refs, content)
     w: world.World = turn.state.world
     params = known.action_params(turn.state, content.name) or ()
     if len(params) <= content.arity:
@@ -144,6 +144,11 @@ def missing(turn: Turn, refs: ReferenceState, semantics: Term):
         return pending, direction_question(pending)
     candidates = tuple(sorted(w.objects))
     return Pending(incomplete, turn.speaker, variable, (), candidates), generate.what_question(verb)
+
+
+def where_question(turn: Turn, refs: ReferenceState, put: Predicate) -> str:
+    """'Put the cup.': where?"""
+    return f"Where should I {generate.verb(put.name)} {context.describer(turn, refs)(str(put.args[1]))}?"
 
 
 def direction_question(pending) -> str:

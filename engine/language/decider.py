@@ -10,15 +10,14 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, roles, sentences, series, unknown_words,
-                             yes_no)
-from engine.language.context import Heard
-from engine.language.turn import Turn
+                             lessons, motion, naming, pictures, places, replies, roles, sentences, series, taking_back,
+                             unknown_words, yes_no)
+from engine.language.context import Heard, Turn
+from engine.language.turn import commands_in_order
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
-from schemas.commands import Command
 from schemas.references import ReferenceState
 from schemas.terms import Predicate
 
@@ -197,17 +196,17 @@ def decider(commands: frozenset[str], settings: Settings):
             follow is None and (acted_instead is not None
                                 or followups.corrects_a_command(parsed.semantics, body.text, robot_name)
                                 and not lessons.closes(state, parsed.semantics)))  # "No more steps.": the end
-        if corrects and turn._taught_last():  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
-            out.append(events.CommandUnderstood(cause=seq, act="INSTRUCT", speaker=body.speaker, command=Command(acts.UNDO_STEP)))
+        if corrects and taking_back.taught_last(turn):  # "No, lower.", "No, grab the cup.": the wrong step is taken back first
+            taking_back.take_back_step(turn)
         elif corrects and follow is None:  # "No, grab the plate." while the robot still grasps the cup
-            turn.stop_what_it_corrects()
+            taking_back.stop_what_it_corrects(turn)
         turn.heard = Heard(body.text, robot_name, agents, tuple(parsed.inferred_verbs),
                             tuple(parsed.ignored_words), len(parsed.parts or [parsed.semantics]),
                             tuple((said, meant) for said, meant in parsed.corrected))
         if acts.is_reply(parsed.semantics):
-            turn.reply(refs, parsed, state.language)
+            replies.reply(turn, refs, parsed, state.language)
         else:
-            turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
+            commands_in_order(turn, refs, tuple(parsed.parts or [parsed.semantics]), said=True)
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide, decide_left

@@ -63,6 +63,8 @@ def set_aside_modifier(turn, refs, text: str, unknown: tuple[str, ...] = ()) -> 
     """Done or asked, when `text` is a command whose object's description ends in words not
     understood (`unknown`: the words the lexicon lacks, which the command cannot hold); False
     (nothing said) otherwise."""
+    from engine.language.turn import commands_in_order, resolved  # the turn goes on (turn.py imports this module)
+
     split = _command_and_modifier(turn, text, {w.lower() for w in unknown})
     if split is None:
         return False
@@ -70,12 +72,12 @@ def set_aside_modifier(turn, refs, text: str, unknown: tuple[str, ...] = ()) -> 
     looked, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker, in_sight=True)
     if resolution.status == "ambiguous":
         question = generate.which_by(resolution.question, modifier)
-        turn.resolved(refs, looked, msgspec.structs.replace(resolution, question=question))
+        resolved(turn, refs, looked, msgspec.structs.replace(resolution, question=question))
         return True
     if resolution.status != "resolved" or _hypothesised(looked, resolution):
         return False  # nothing of the kind in sight: the whole utterance is said not understood
     mark = len(turn.out)
-    turn.commands_in_order(refs, (parsed.semantics,), said=True)
+    commands_in_order(turn, refs, (parsed.semantics,), said=True)
     done = next((i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.ReferencesResolved)), None)
     if done is not None and turn.out[done].status == "resolved":
         core = acts.core(parsed.semantics)

@@ -29,8 +29,8 @@ from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
 from engine.language import acts, context
-from engine.language.context import Heard
-from engine.language.turn import Turn
+from engine.language.context import Heard, Turn
+from engine.language.turn import commands_in_order
 from engine.settings import Settings
 from engine.wording import generate, lesson_words
 from schemas import events
@@ -204,7 +204,7 @@ def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
     if not parsed.ok or parsed.semantics is None or acts.is_reply(parsed.semantics):
         turn.say(generate.sentence(parsed.error) if parsed.error else generate.not_understood(text))
         return
-    turn.commands_in_order(refs, tuple(parsed.parts or [parsed.semantics]), said=True)
+    commands_in_order(turn, refs, tuple(parsed.parts or [parsed.semantics]), said=True)
 
 
 # --- clauses: states of the world --------------------------------------------------------------

@@ -79,12 +79,13 @@ def asked(turn, before: ReferenceState, semantics: Term):
 def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> None:
     """The answer to a proposal (`PROPOSED`): 'yes', the command proposed; 'no', dropped; a thing
     said instead ("no, the plate"), the command on that thing."""
+    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
     from engine.language import corrections
 
     cleared = msgspec.structs.replace(refs, pending=None)
     core = conjuncts(content)[0]
     if core == Constant(acts.YES):
-        turn.commands_in_order(cleared, (pending.semantics,) + pending.rest)
+        commands_in_order(turn, cleared, (pending.semantics,) + pending.rest)
         return
     if core == Constant(acts.NO):
         turn.record(cleared, turn.nlu.Resolution("failed", reason="the question was answered no"))
@@ -96,7 +97,7 @@ def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> Non
         turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
         turn.say(generate.yes_or_no())
         return
-    turn.commands_in_order(cleared, (instead,) + pending.rest)
+    commands_in_order(turn, cleared, (instead,) + pending.rest)
 
 
 def _a_noun(lexicon, word: str) -> bool:

@@ -9,10 +9,8 @@ from __future__ import annotations
 import msgspec
 
 from engine.wording import generate
-from engine.language import acts, context, corrections, known
+from engine.language import acts, context, corrections, known, taking_back
 from engine.language.context import Turn
-from schemas import events
-from schemas.commands import Command
 from schemas.references import Pending, ReferenceState
 from common.term_syntax import try_parse_term
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
@@ -25,9 +23,8 @@ FORGET = "forget"  # the task learner's clarification (engine/tasks)
 def mistake(turn: Turn, refs: ReferenceState) -> tuple[ReferenceState, bool]:
     """'You made a mistake.': the step just taught taken back (the goal manager says which),
     else the question what to do instead; the turn stops either way."""
-    if turn._taught_last():
-        turn.out.append(events.CommandUnderstood(cause=turn.seq, act="INSTRUCT", speaker=turn.speaker,
-                                                 command=Command(acts.UNDO_STEP)))
+    if taking_back.taught_last(turn):
+        taking_back.take_back_step(turn)
         return refs, False
     last = try_parse_term(turn.state.language.last_command)  # what the answer re-targets
     asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(turn.speaker), Constant("self"),
@@ -42,6 +39,8 @@ def answer_to_mistake(turn: Turn, refs: ReferenceState, content: Term) -> bool:
     """The answer to 'What should I do instead?': a description ("the blue one") re-targets
     the command that went wrong, as a correction does; a yes or a no drops the question.
     False when the answer is something else (a command, taken as one)."""
+    from engine.language.turn import command  # the turn goes on (turn.py imports this module)
+
     pending = refs.pending
     refs = msgspec.structs.replace(refs, pending=None)
     core = conjuncts(content)[0]
@@ -57,20 +56,22 @@ def answer_to_mistake(turn: Turn, refs: ReferenceState, content: Term) -> bool:
         turn.say(generate.what_instead())
         return True
     mark = len(turn.out)
-    refs, _ = turn.command(refs, corrected)
-    turn._put_back_before_grasping(refs, mark)
+    refs, _ = command(turn, refs, corrected)
+    taking_back.put_down_first(turn, refs, mark)
     return True
 
 
 def not_needed(turn: Turn, refs: ReferenceState, semantics: Predicate) -> tuple[ReferenceState, bool] | Term:
     """'That is not needed': while a task is shown or taught, the semantics as the task
     learner's forget; otherwise resolved and answered, with nothing changed."""
-    if turn._showing_a_task() or known.teaching_a_task(turn.state):
+    from engine.language.turn import resolved  # the turn goes on (turn.py imports this module)
+
+    if taking_back.showing_a_task(turn) or known.teaching_a_task(turn.state):
         return _renamed(semantics, FORGET)
     before = refs
     refs, resolution = turn.nlu.resolve(refs, semantics, turn.speaker)
     if resolution.status != "resolved":
-        return turn.resolved(before, refs, resolution)
+        return resolved(turn, before, refs, resolution)
     turn.record(refs, resolution)
     core = acts.core(resolution.semantics)
     thing = context.describer(turn, refs)(str(core.args[0])) if core is not None and core.args else "it"

@@ -69,6 +69,8 @@ def unknown_verb(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Ref
     verb's is taken as it; a known verb close to it is offered ("Do you mean pick up the
     cup?"), a word said alone is named ("qwerty"); None leaves it to the goal manager ("Sorry,
     I don't know how to do that.", the seed's reply)."""
+    from engine.language.turn import command  # the turn goes on (turn.py imports this module)
+
     by_meaning = _by_meaning(turn, refs, semantics)
     if by_meaning is not None:
         return by_meaning
@@ -82,7 +84,7 @@ def unknown_verb(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Ref
     suggested = _suggestion(turn, core.name)
     if suggested is not None and _particle_left_out(turn, core.name, suggested[0]):  # "pick the cup": pick up
         turn.taken_as += ((core.name, suggested[0].near.phrase),)
-        return turn.command(refs, suggested[1][0])
+        return command(turn, refs, suggested[1][0])
     if suggested is not None:
         return _ask_suggestion(turn, refs, (semantics,) + turn.rest, core.name, *suggested)
     if core.arity == 1 and turn.heard.parts == 1 and turn.index == 0:
@@ -102,6 +104,7 @@ def _by_meaning(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Refe
     ("acquire": get), or its unknown nouns as the scene's kinds they are kinds of ("cube":
     block), when that makes it a command the robot knows; None otherwise. A taught action's
     own name is known, so it is never taken for another (issue 27.5)."""
+    from engine.language.turn import command  # the turn goes on (turn.py imports this module)
     from engine.nlu import meant
 
     core = acts.core(semantics)
@@ -125,7 +128,7 @@ def _by_meaning(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Refe
             own = tuple(t for t in rewording.taken if t[0] == core.name or f"{t[0]}(" in str(semantics))
             turn.taken_as += tuple(t for t in own if t not in turn.taken_as)
             turn.heard = heard._replace(ignored=tuple(rewording.parsed.ignored_words))
-            return turn.command(refs, part)
+            return command(turn, refs, part)
     return None
 
 
@@ -158,6 +161,7 @@ def unparsed_by_meaning(turn: Turn, refs: ReferenceState, unknown: list[str]) ->
     """An utterance that did not parse ("clasp it then raise it and move it"), done when its
     unknown verbs and nouns taken as the known words they mean make all of it commands the
     robot knows."""
+    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
     from engine.nlu import dictionary, meant, word_meaning
 
     heard, known = turn.heard, [p for _, p in _verb_phrases(turn)]
@@ -184,7 +188,7 @@ def unparsed_by_meaning(turn: Turn, refs: ReferenceState, unknown: list[str]) ->
         return False
     turn.taken_as = tuple(taken)
     turn.heard = turn.heard._replace(parts=len(parts), ignored=tuple(parsed.ignored_words))
-    turn.commands_in_order(refs, parts, said=True)
+    commands_in_order(turn, refs, parts, said=True)
     return True
 
 
@@ -306,6 +310,8 @@ def _suggestion(turn: Turn, word: str):
 def suggest_unparsed(turn: Turn, refs: ReferenceState, word: str) -> bool:
     """An utterance that did not parse, asked about when a known verb near `word` makes all of it
     commands the robot knows."""
+    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
+
     found = _reworded(turn, word)
     if found is None:
         return False
@@ -315,7 +321,7 @@ def suggest_unparsed(turn: Turn, refs: ReferenceState, word: str) -> bool:
     if _particle_left_out(turn, word, found):  # "pick the green block that is small": pick up
         turn.taken_as = ((word, found.near.phrase),)
         turn.heard = turn.heard._replace(parts=len(meant), ignored=tuple(found.parsed.ignored_words))
-        turn.commands_in_order(refs, meant, said=True)
+        commands_in_order(turn, refs, meant, said=True)
         return True
     _ask_suggestion(turn, refs, (), word, found, meant)
     return True
@@ -360,6 +366,8 @@ def _ask_suggestion(turn: Turn, refs: ReferenceState, otherwise: tuple[Term, ...
 
 def answer_suggestion(turn: Turn, refs: ReferenceState, pending: Pending, core: Term) -> None:
     """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
+    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
+
     answer = core.name if isinstance(core, Constant) else ""
     if answer not in (acts.YES, acts.NO):
         turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
@@ -370,7 +378,7 @@ def answer_suggestion(turn: Turn, refs: ReferenceState, pending: Pending, core: 
         turn.record(msgspec.structs.replace(refs, pending=None), turn.nlu.Resolution("failed", reason="the suggestion was declined"))
         turn.say(generate.say_it_another_way())
         return
-    turn.commands_in_order(msgspec.structs.replace(refs, pending=None),
+    commands_in_order(turn, msgspec.structs.replace(refs, pending=None),
                            (pending.semantics,) + pending.rest if answer == acts.YES else pending.otherwise)
 
 
