@@ -9,9 +9,9 @@ import msgspec
 
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, context, corrections, counted, destinations, focused, known, lessons,
-                             meant_thing, motion, naming, pictures, places, pronouns, quantified, retries, roles,
-                             taking_back, unknown_words)
+from engine.language import (acts, aliases, checks, context, corrections, counted, destinations, focused, known,
+                             lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
+                             roles, taking_back, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
