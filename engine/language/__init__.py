@@ -6,9 +6,12 @@ journal shows how an utterance was understood; the projection is the discourse m
 needs no parser: the NLU is imported by the decider only.
 
 The modules: `projection` (the state and its folds), `decider` (the utterance decider),
+`context` (one turn's context value, `Turn`, which every function of the turn takes first),
 `turn` (one utterance's commands in order), `checks` (before acting), `unknown_words`
-(words it could not use as said), `replies` (answers and corrections), `corrections`,
-`acts` (the speech acts and what they ask) and `known` (what the state says it knows).
+(words it could not use as said), `aliases` (a verb said for a known action), `retries`
+("you made a mistake", "that is not needed"), `replies` (answers and corrections),
+`taking_back` (what a correction takes back first), `corrections`, `acts` (the speech acts
+and what they ask) and `known` (what the state says it knows).
 """
 
 from __future__ import annotations
