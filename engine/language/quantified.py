@@ -26,8 +26,8 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
     commands = [resolution.semantics]
     for variable, referents in sorted(getattr(resolution, "each", {}).items()):
         first = resolution.bindings.get(variable)
-        if first is None or Constant(first) not in _arguments(acts.core(resolution.semantics)):
-            continue  # "the thing taller than the blocks": the blocks only pick it
+        if first is None or Constant(first) not in _about(resolution.semantics):
+            continue  # "grab the thing taller than the blocks": the blocks only pick it
         if _placed_together(resolution.semantics, first):  # "put the blocks together": by the first of them
             commands = [_replaced(_replaced(c, first, r), EACH_OTHER, referents[0]) for c in commands for r in referents[1:]]
             continue
@@ -40,8 +40,22 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
     return commands
 
 
-def _arguments(term: Term | None) -> tuple[Term, ...]:
-    return term.args if isinstance(term, Predicate) else ()
+def _about(semantics: Term) -> frozenset[Term]:
+    """What an act is about: an instruction's action's arguments ("point at the blocks"); every
+    thing a question or a statement names ("where are the blocks?", "the blocks are red": each
+    block is asked or told about, as a command is done for each)."""
+    if acts.instructed(semantics) is not None:
+        core = acts.core(semantics)
+        return frozenset(core.args) if core is not None else frozenset()
+    return frozenset(_constants(semantics.args[2])) if isinstance(semantics, Predicate) and semantics.arity == 3 else frozenset()
+
+
+def _constants(term: Term):
+    if isinstance(term, Constant):
+        yield term
+    elif isinstance(term, Predicate):
+        for a in term.args:
+            yield from _constants(a)
 
 
 def _placed_together(semantics: Term, reference: str) -> bool:

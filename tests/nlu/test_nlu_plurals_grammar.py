@@ -190,3 +190,19 @@ def test_on_the_table(text, done):
     table = corpus.Table()
     mark, _, settled = corpus.said_on(table, (), text, ())
     assert settled and [(name, args[0]) for name, args in table.requested(mark)] == done, table.said(mark)
+
+
+@pytest.mark.parametrize("text", ["Where are the blocks?", "tell me where both blocks are", "Are the blocks red?",
+                                  "What is next to the blocks?", "The blocks are red.", "are all the blocks on the table?"])
+def test_a_question_or_a_statement_about_a_group_is_about_each_of_it(text):
+    table = corpus.Table()
+    mark, _, settled = corpus.said_on(table, (), text, ())
+    replies = table.said(mark)
+    assert settled and table.requested(mark) == []
+    assert any("blue block" in r or "it is blue" in r for r in replies) and any("red block" in r for r in replies), replies
+
+
+def test_a_group_that_only_picks_the_thing_acted_on_is_not_acted_on_each():
+    table = corpus.Table()
+    mark, _, settled = corpus.said_on(table, (), "Grab the thing taller than the blocks.", ())
+    assert settled and [(name, args[0]) for name, args in table.requested(mark)] == [("graspObject", "cup")]
