@@ -11,7 +11,7 @@ from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, checks, context, corrections, counted, destinations, focused, known,
                              lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
-                             roles, taking_back, unknown_words)
+                             roles, taking_back, unable, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -115,6 +115,11 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     if pictures.in_command(semantics):  # "take a picture of the cup": it sees, but keeps no pictures
         turn.record(refs, turn.nlu.Resolution("failed", reason="the robot takes no pictures"))
         turn.say(pictures.cannot_take_pictures())
+        return refs, False
+    undone = unable.refusal(semantics)
+    if undone is not None:  # "add a red block", "put the cup between the blocks": what it cannot do, said
+        turn.record(refs, turn.nlu.Resolution("failed", reason=undone))
+        turn.say(undone)
         return refs, False
     semantics = destinations.taken_from(semantics, turn.settings.robot)  # "take the block off the plate": a grasp
     semantics = destinations.brought_to(semantics, turn.settings.robot)  # "bring the knife to the plate": put

@@ -294,3 +294,16 @@ def place_of_put(content: Term) -> Term:
     last = said[relations[-1]]
     put = Predicate(PUT, (core.args[0], thing, last.args[0], last.args[2]))
     return conj([put] + [c for i, c in enumerate(said[1:], 1) if i != relations[-1]])
+
+
+ADD = "addObject"  # the lexicon's "add X to Y": a thing it has put there, a new one refused (engine/language/unable.py)
+
+
+def added_as_put(content: Term) -> Term:
+    """addObject(self,X,REL,Y) ∧ ... -> putObject(self,X,REL,Y) ∧ ...: "add the red block to the
+    plate" puts the thing said there (a new thing is refused before it is resolved)."""
+    said = conjuncts(content)
+    core = said[0] if said else None
+    if not (isinstance(core, Predicate) and core.name == ADD):
+        return content
+    return conj([Predicate(PUT, core.args), *said[1:]])

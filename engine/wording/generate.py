@@ -36,6 +36,8 @@ _VERBS = {
     "look": "look",
     "pass": "pass",
     "placeObject": "place",
+    "makeObject": "make",
+    "addObject": "add",
 }
 
 
