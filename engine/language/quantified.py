@@ -12,11 +12,12 @@ from typing import Callable
 
 from engine.goals import phrases, placing
 from engine.language import acts
+from engine.nlu import quantities
 from schemas.terms import Constant, Predicate, Term
 
 # The argument of a command that is a place's reference, not a thing acted on (by position).
 _PLACES = {placing.PUT: 3}
-EACH_OTHER = "eachOther"  # the place of "put the blocks together", "next to each other" (lexicon)
+EACH_OTHER = quantities.EACH_OTHER  # the place of "put the blocks together", "stack them" (lexicon)
 
 
 def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None = None) -> list[Term]:
@@ -29,7 +30,8 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
         if first is None or Constant(first) not in _about(resolution.semantics):
             continue  # "grab the thing taller than the blocks": the blocks only pick it
         if _placed_together(resolution.semantics, first):  # "put the blocks together": by the first of them
-            commands = [_replaced(_replaced(c, first, r), EACH_OTHER, referents[0]) for c in commands for r in referents[1:]]
+            commands = [_replaced(_replaced(c, first, r), EACH_OTHER, _by(resolution.semantics, referents, i))
+                        for c in commands for i, r in enumerate(referents) if i]
             continue
         place_of = _placed(resolution.semantics, first)
         if place_of is not None:
@@ -38,6 +40,12 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
             continue
         commands = [_replaced(c, first, r) for c in commands for r in referents]
     return commands
+
+
+def _by(semantics: Term, referents: tuple[str, ...], i: int) -> str:
+    """What the `i`th of a group placed together goes by: the first ("put the blocks together"),
+    or, for a stack, the one before it ("stack the blocks": each on the last one put)."""
+    return referents[i - 1] if acts.core(semantics).args[2] == Constant(placing.ON) else referents[0]
 
 
 def _about(semantics: Term) -> frozenset[Term]:
@@ -105,9 +113,14 @@ def _replaced(term: Term, old: str, new: str) -> Term:
 
 
 _COUNTED = re.compile(r"^I see (?:only \w+ .+, not \w+|\w+ .+, not \w+|no other .+|nothing else)$")
+# "I see nothing above the red block", "I see no block on the plate": what its words say was
+# understood, and nothing in sight is so ("like that": what was said of it is not said back).
+_NOTHING_SO = re.compile(r"^I see (?:nothing|no [\w ]+?) (?!like that$)(?:[a-z]+ )*(?:of|to|on|above|below|under|behind|"
+                         r"near|between|beside|over|underneath|beneath) .+$")
 
 
-def miscounted(reason: str) -> str | None:
-    """A reference that failed on how many things there are ("the three cups": "I see only two
-    cups, not three."; "the rest": "I see nothing else."), as said; None for any other reason."""
-    return f"{reason}." if _COUNTED.match(reason) else None
+def seen_otherwise(reason: str) -> str | None:
+    """A reference that failed on what there is: how many ("the three cups": "I see only two cups,
+    not three."; "the rest": "I see nothing else.") or nothing so placed ("remove above red blocks":
+    "I see nothing above the red block."), said as what the robot sees; None for any other reason."""
+    return f"{reason}." if _COUNTED.match(reason) or _NOTHING_SO.match(reason) else None

@@ -13,7 +13,12 @@ so before the first parse (`correlatives`).
   "a thing"; "a couple of" -> "two";
 - free relatives: "whichever / whatever block is nearer to you" -> "the block that is nearer to you";
 - a partitive with its group counted: "one of the two blocks" -> "one of the blocks";
-- a left-dislocated topic: "the red one, point at it" -> "point at the red one".
+- a left-dislocated topic: "the red one, point at it" -> "point at the red one";
+- an end of the row, as typed (docs/language/terse.md): "the leftmost" -> "the leftmost one",
+  "remove rightmost block" -> "remove the rightmost block", "left end block" -> "the leftmost block";
+- a noun phrase of a relation only: "remove above red blocks" -> "remove the things above red blocks";
+- a colour for the thing, after a determiner or a number: "add one red" -> "add a red one", "the 2
+  blues" -> "the 2 blue ones", "take the blue" -> "take the blue one".
 """
 
 from __future__ import annotations
@@ -48,7 +53,8 @@ def correlatives(text: str) -> str:
 def reading(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     """The words with each noun phrase of a shape above rewritten, or None when none is there."""
     out = list(ws)
-    for rewrite in (_pronouns_split, _free_relative, _counted_partitive, _exception, _split_coordination, _dislocated):
+    for rewrite in (_pronouns_split, _free_relative, _counted_partitive, _exception, _split_coordination, _dislocated,
+                    _row_end, _relation_only, _colour_for_the_thing):
         out = rewrite(lexicon, out) or out
     return out if out != ws else None
 
@@ -140,3 +146,64 @@ def _dislocated(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     if at is None:
         return None
     return command[:at] + ws[:comma] + command[at + 1:]
+
+
+_ENDS = {("leftmost",): "leftmost", ("rightmost",): "rightmost", ("left", "most"): "leftmost",
+         ("right", "most"): "rightmost", ("left", "end"): "leftmost", ("right", "end"): "rightmost",
+         ("far", "left"): "leftmost", ("far", "right"): "rightmost"}
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "every", "each", "all", "both", "my", "your"})
+
+
+def _row_end(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'remove rightmost block' -> 'remove the rightmost block'; 'point at the leftmost' -> 'point
+    at the leftmost one'; 'left end block' -> 'the leftmost block': the thing at an end of the row
+    said as typed, with no determiner or no noun."""
+    for i in range(len(ws)):
+        end = next((e for e in _ENDS if tuple(ws[i:i + len(e)]) == e), None)
+        if end is None:
+            continue
+        after = ws[i + len(end):]
+        with_noun = bool(after) and (after[0] in lexicon.adjectives or _singular(lexicon, after[0]) is not None
+                                     or after[0] in ("one", "ones"))
+        if end[-1] == "end" and not with_noun:
+            continue  # "on the left end": a place, as the lexicon has it
+        before = ws[:i] if i and ws[i - 1] in _DETERMINERS else [*ws[:i], "the"]
+        return before + [_ENDS[end]] + (after if with_noun else ["one", *after])
+    return None
+
+
+_RELATIONS = (("on", "top", "of"), ("in", "front", "of"), ("left", "of"), ("right", "of"), ("next", "to"), ("above",),
+              ("below",), ("under",), ("underneath",), ("beneath",), ("over",), ("beside",), ("behind",), ("near",))
+
+
+def _relation_only(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'remove above red blocks' -> 'remove the things above red blocks', 'point at left of the cup'
+    -> 'point at the things left of the cup': a verb's object said as its relation alone."""
+    for i in range(1, len(ws) - 1):
+        opens = ws[i - 1] in lexicon.verb_words or (i >= 2 and ws[i - 1] in ("at", "to") and ws[i - 2] in lexicon.verb_words)
+        if opens and any(tuple(ws[i:i + len(r)]) == r and len(ws) > i + len(r) for r in _RELATIONS):
+            return ws[:i] + ["the", "things"] + ws[i:]
+    return None
+
+
+_COUNTED_BY = frozenset({"the", "a", "an", "one", "two", "three", "four", "2", "3", "4", "this", "that", "these", "those",
+                         "another", "every", "each", "all", "both", "some", "more", "other", "missing"})
+
+
+def _colour_for_the_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'add one red' -> 'add a red one'; 'the 2 blues' -> 'the 2 blue ones': a modifier said for the
+    thing, after a determiner or a number, with no noun after it (each such in the words)."""
+    out: list[str] = []
+    for i, word in enumerate(ws):
+        single = word in lexicon.adjectives
+        plural = not single and word.endswith("s") and word[:-1] in lexicon.adjectives
+        after = ws[i + 1:]
+        named = bool(after) and (after[0] in lexicon.adjectives or _singular(lexicon, after[0]) is not None
+                                 or after[0] in ("one", "ones"))
+        if not (single or plural) or not i or ws[i - 1] not in _COUNTED_BY or named:
+            out.append(word)
+            continue
+        if ws[i - 1] == "one":
+            out[-1] = "a"
+        out += [word if single else word[:-1], "ones" if plural else "one"]
+    return out if out != ws else None

@@ -15,6 +15,7 @@ from typing import Callable, Iterable
 import msgspec
 
 from schemas.references import ReferenceState
+from schemas.terms import Constant, Predicate, Variable
 
 PLURAL, EVERY, ANY_OF, OTHER = "plural", "every", "anyOf", "other"
 COUNT = "count_"
@@ -143,3 +144,15 @@ def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]]) -> Refe
     if not several:
         return state
     return msgspec.structs.replace(state, group=tuple(several[-1]))
+
+
+EACH_OTHER = "eachOther"  # the place of "put the blocks together", "stack them" (lexicon)
+
+
+def placed_by_itself(core, each: dict[str, tuple[str, ...]]):
+    """putObject(self,X,REL,eachOther) of one thing ("stack the red block", "put the cup together"):
+    no place is said for it, so putObject(self,X) (asked where); `core` as it was otherwise."""
+    if not (isinstance(core, Predicate) and core.name == "putObject" and len(core.args) == 4
+            and core.args[3] == Constant(EACH_OTHER) and isinstance(core.args[1], Variable)):
+        return core
+    return core if len(each.get(core.args[1].name, ())) > 1 else Predicate(core.name, core.args[:2])

@@ -37,11 +37,12 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
     bases: list[Reading] = []
     late: list[Reading] = []  # tried after the spelling's readings (a long utterance is read fewer ways)
+    grammatical = noun_phrases.reading(lexicon, ws) if not first.ok or first.unknown_words else None
     if not first.ok:
         bases.append(Reading(" ".join(ws)))
-        grammatical = noun_phrases.reading(lexicon, ws)
-        if grammatical is not None:  # "all the blocks except the red one", "the red and the blue block"
-            bases.append(Reading(" ".join(grammatical)))
+    if grammatical is not None:  # "all the blocks except the red one", "the red and the blue block", "two blues"
+        bases.append(Reading(" ".join(grammatical)))
+    if not first.ok:
         asked = indirect.direct(ws)  # "tell me what you see": "what do you see"
         if asked is not None:
             bases.append(Reading(" ".join(asked)))

@@ -778,7 +778,7 @@ def _run(
     in_sight: bool = False,
 ) -> tuple[ReferenceState, Resolution]:
     act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
-    content = partitives.place_of_put(_normalised(act.args[2] if act else semantics))
+    content = partitives.place_of_put(partitives.added_as_put(_normalised(act.args[2] if act else semantics)))
     core, refs = split_content(content)
     limits = constraints(content)
     bindings = dict(prebound)
@@ -803,6 +803,8 @@ def _run(
             continue
         if var not in described:
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
+        if not _said_a_noun(props):  # "put the red block on the blue one": a block
+            props = props + _noun_said_before(state, var, refs, limits, props)
         fits = _fits(state, limits, var, bindings, speaker, groups, counts, names)
         if fits is None and in_sight and given == "definite":
             fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
@@ -828,7 +830,7 @@ def _run(
             notes.append(out.note)
         if out.hypothesised:
             hypothesised.append(out.ref_id)
-    resolved_core = substitute(core, {v: Constant(i) for v, i in bindings.items()})
+    resolved_core = substitute(quantities.placed_by_itself(core, each), {v: Constant(i) for v, i in bindings.items()})
     resolved = Predicate(act.name, (act.args[0], act.args[1], resolved_core)) if act else resolved_core
     mentioned = [i for v in _ordered_variables(core, refs) if v in bindings for i in each.get(v, (bindings[v],))]
     state = quantities.remembered(_attend(state, mentioned), each.values())
@@ -836,6 +838,29 @@ def _run(
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,
         each=dict(sorted(each.items())), reason="; ".join(notes))
+
+
+def _noun_said_before(state: ReferenceState, var: str, refs: list[Predicate], limits: list[Predicate],
+                      props: tuple[str, ...]) -> tuple[str, ...]:
+    """The noun an N-bar ellipsis of the same sentence stands for ("the red block on the blue one",
+    "stack red block on blue"): that of the last thing said before it with a noun, when something
+    in sight is of that kind with what is said of the one; nothing otherwise ("the knife and the
+    blue one": no blue knife, any blue thing)."""
+    from engine.nlu.lexicon import load
+
+    adjectives, mine = load().adjectives, Variable(var)
+    picking = {a for c in limits if len(c.args) > 2 and c.args[1] == mine for a in c.args[2:]}  # "between the blocks"
+    before = []
+    for r in refs:
+        if r.args[0] == mine:
+            break
+        if r.args[0] not in picking and not _is_marker(r.name) and r.name not in GIVENNESS and r.name not in adjectives \
+                and r.name not in SPATIAL:
+            before.append(r.name.rsplit("_", 1)[-1])
+    if not before:
+        return ()
+    noun, wanted = before[-1], set(_kind(props))
+    return (noun,) if any({noun} | wanted <= _percept_props(p) for p in state.percepts) else ()
 
 
 def _noun_of_the_one(var: str, refs: list[Predicate], limits: list[Predicate]) -> tuple[str, ...]:
