@@ -13,7 +13,7 @@ from engine.goals import placing
 from engine.language import acts
 from engine.nlu import quantities
 from engine.nlu.lexicon import load
-from schemas.terms import Constant, Predicate, Term, conjuncts
+from schemas.terms import Constant, Predicate, Term, Variable, conjuncts
 
 MAKE = "makeObject"  # the lexicon's verbs of making a thing
 ADD = "addObject"  # "add X to Y": a new X is made (refused), a thing it has is put (engine/nlu/partitives.py)
@@ -38,9 +38,12 @@ def refusal(semantics: Term | None) -> str | None:
 
 
 def _asked_new(semantics: Term, core: Predicate) -> bool:
-    """Whether the thing added is a new one: said as one ("a", "another", a number, a plural)."""
+    """Whether the thing added is a new one: said as one ("a", "another", a number, a plural), or
+    put at a place that names no thing ("add red to one, two, three": columns of a screen)."""
     _, names = _said_of(semantics, core)
-    return bool(names & _NEW) or any(n.startswith("count_") for n in names)
+    place = Predicate(core.name, (core.args[0], core.args[3])) if len(core.args) > 3 and isinstance(core.args[3], Variable) else None
+    unnamed = place is not None and _said_of(semantics, place)[0] == "thing"
+    return bool(names & _NEW) or any(n.startswith("count_") for n in names) or unnamed
 
 
 def _put_between(semantics: Term, core: Predicate) -> bool:

@@ -198,12 +198,20 @@ def _colour_for_the_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
         single = word in lexicon.adjectives
         plural = not single and word.endswith("s") and word[:-1] in lexicon.adjectives
         after = ws[i + 1:]
-        named = bool(after) and (after[0] in lexicon.adjectives or _singular(lexicon, after[0]) is not None
-                                 or after[0] in ("one", "ones"))
-        if not (single or plural) or not i or ws[i - 1] not in _COUNTED_BY or named:
+        if not (single or plural) or not i or ws[i - 1] not in _COUNTED_BY or _noun_follows(lexicon, after):
             out.append(word)
             continue
         if ws[i - 1] == "one":
             out[-1] = "a"
         out += [word if single else word[:-1], "ones" if plural else "one"]
     return out if out != ws else None
+
+
+def _noun_follows(lexicon: Lexicon, ws: list[str]) -> bool:
+    """Whether the words begin with a noun (or "one"), after any modifiers ("red block", "big one")."""
+    for w in ws:
+        if w in ("one", "ones") or _singular(lexicon, w) is not None:
+            return True
+        if w not in lexicon.adjectives:
+            return False
+    return False
