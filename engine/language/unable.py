@@ -41,7 +41,8 @@ def _asked_new(semantics: Term, core: Predicate) -> bool:
     """Whether the thing added is a new one: said as one ("a", "another", a number, a plural), or
     put at a place that names no thing ("add red to one, two, three": columns of a screen)."""
     _, names = _said_of(semantics, core)
-    place = Predicate(core.name, (core.args[0], core.args[3])) if len(core.args) > 3 and isinstance(core.args[3], Variable) else None
+    at = core.args[3] if len(core.args) > 3 else None
+    place = Predicate(core.name, (core.args[0], at)) if isinstance(at, Variable) else None
     unnamed = place is not None and _said_of(semantics, place)[0] == "thing"
     return bool(names & _NEW) or any(n.startswith("count_") for n in names) or unnamed
 
