@@ -193,7 +193,7 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     if resolution.status == "failed":
         turn.record(refs, resolution)
         turn.say(naming.none_of_that_size(resolution.reason) or checks.answered_by_failure(turn, resolution)
-                 or quantified.miscounted(resolution.reason)
+                 or quantified.seen_otherwise(resolution.reason)
                  or generate.not_resolved(resolution.reason))
         return refs, False
     unseen = checks.unseen(turn, refs, resolution)
