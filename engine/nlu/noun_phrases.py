@@ -96,13 +96,15 @@ def _counted_partitive(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
 def _exception(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     """'all the blocks except the red one' -> 'all the blocks that are not red'; 'every block but
     the cup' -> 'every block that is not the cup'."""
-    if not _UNIVERSAL & set(ws):
-        return None
     for i in range(1, len(ws)):
         marker = next((m for m in _EXCEPT if tuple(ws[i:i + len(m)]) == m), None)
-        if marker is None or not _UNIVERSAL & set(ws[:i]):
+        group = _UNIVERSAL & set(ws[:i]) or (i >= 2 and ws[i - 2] == "the" and _plural_noun(lexicon, ws[i - 1]))
+        if marker is None or not group:  # "all the blocks but ...", "the blocks but not ..."
             continue
         rest = ws[i + len(marker):]
+        if ws[i - 1] == "all":  # "point at all but the red block": all the things
+            ws = ws[:i] + ["the", "things"] + ws[i:]
+            i += 2
         verb = ["that", "are", "not"] if ws[i - 1].endswith("s") or "all" in ws[:i] else ["that", "is", "not"]
         if len(rest) >= 2 and rest[0] in ("the", "this", "that") and rest[-1] in ("one", "ones") and len(rest) >= 3:
             return ws[:i] + verb + rest[1:-1]  # "except the red one": that are not red
@@ -215,3 +217,8 @@ def _noun_follows(lexicon: Lexicon, ws: list[str]) -> bool:
         if w not in lexicon.adjectives:
             return False
     return False
+
+
+def _plural_noun(lexicon: Lexicon, word: str) -> bool:
+    """'blocks', 'boxes': a plural of a noun of the lexicon."""
+    return word.endswith("s") and any(lexicon.word_kind(stem) == "noun" for stem in (word[:-1], word[:-2]) if stem)

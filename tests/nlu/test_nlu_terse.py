@@ -100,3 +100,12 @@ def test_a_colour_for_the_thing_is_read_as_a_colour_and_one(determiner, colour, 
     at = read.index(colour)
     assert read[at + 1] == ("ones" if plural else "one") and read[at + 2:] == rest.split()
     assert parse(" ".join(read), "human").ok
+
+
+@pytest.mark.parametrize("text, pointed", [
+    ("point at the blocks but not the red one", ["blue_block"]),
+    ("point at all but the red block", ["blue_block", "cup", "knife", "plate", "spoon"]),
+])
+def test_an_exception_after_a_definite_plural_or_a_bare_all(text, pointed):
+    _, requested = _done(text)
+    assert sorted(args[0] for _, args in requested) == pointed
