@@ -29,7 +29,9 @@ ABOVE, BELOW = "above", "below"
 RELATION_WORDS = {IN_HAND: "in the hand of", ABOVE: "above", BELOW: "below", placing.ON: "on",
                   placing.NEXT_TO: "next to", placing.LEFT_OF: "to the left of", placing.RIGHT_OF: "to the right of",
                   placing.IN_FRONT_OF: "in front of", placing.BEHIND: "behind"}
-SIDED = (placing.LEFT_OF, placing.RIGHT_OF, placing.IN_FRONT_OF, placing.BEHIND)
+SAID_INSTEAD = tuple(RELATION_WORDS)  # what is said to hold instead: the sides, not the diagonals they make
+RELATION_WORDS |= {d: placing.spoken(d) for d in placing.DIAGONALS}  # "southeast of": asked and judged
+SIDED = (placing.LEFT_OF, placing.RIGHT_OF, placing.IN_FRONT_OF, placing.BEHIND, *placing.DIAGONALS)
 
 
 class Judgement(NamedTuple):
@@ -205,7 +207,7 @@ def _related(view, relation: str, value: str, ref_value: str) -> Judgement | Non
     holds = relation_holds(view, relation, oid, ref)
     if holds is None or holds:
         return Judgement(holds, said)
-    true = [r for r in RELATION_WORDS if r != relation and relation_holds(view, r, oid, ref)]
+    true = [r for r in SAID_INSTEAD if r != relation and relation_holds(view, r, oid, ref)]
     instead = (_related_words(view, "it", true, ref_value) if true else f"it is {where_words(view, oid)}")
     return Judgement(False, said, instead)
 

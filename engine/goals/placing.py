@@ -47,14 +47,23 @@ PARAMS = ("?actor", "?object", "?relation", "?reference")  # how a learned step 
 MOVE = "moveObject"
 PLACE = "placeObject"  # the world's primitive: placeObject <object> <xyz_ atom | object id>
 ON, NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND = "on", "next_to", "left_of", "right_of", "in_front_of", "behind"
-RELATIONS = (ON, NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND)
+# A corner's neighbour ("southeast of", "below and to the right of"): both of its sides' relations hold.
+DIAGONALS = {"behind_left_of": (BEHIND, LEFT_OF), "behind_right_of": (BEHIND, RIGHT_OF),
+             "in_front_left_of": (IN_FRONT_OF, LEFT_OF), "in_front_right_of": (IN_FRONT_OF, RIGHT_OF)}
+# Where a slide stops "even with" a thing: its row (left or right of it) or its column (in front of
+# or behind it), on the side the object is on now.
+ROW, COLUMN = "in_row_with", "in_column_with"
+ACROSS = {ROW: (LEFT_OF, RIGHT_OF), COLUMN: (IN_FRONT_OF, BEHIND)}
+RELATIONS = (ON, NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND, *DIAGONALS)  # what holds between two things
 _MODEL = {NEXT_TO: rel.NEXT_TO, LEFT_OF: rel.LEFT_OF, RIGHT_OF: rel.RIGHT_OF, IN_FRONT_OF: rel.BOTTOM_OF,
-          BEHIND: rel.TOP_OF}
+          BEHIND: rel.TOP_OF, **{d: d for d in DIAGONALS}}
 # A move's direction as a relation to where the object is now (the lexicon's directions).
 DIRECTIONS = {"left": LEFT_OF, "right": RIGHT_OF, "forward": IN_FRONT_OF, "backward": BEHIND, "back": BEHIND}
 _WORDS = {ON: "on", NEXT_TO: "next to", LEFT_OF: "to the left of", RIGHT_OF: "to the right of",
-          IN_FRONT_OF: "in front of", BEHIND: "behind"}
-_SIDED = (LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND)
+          IN_FRONT_OF: "in front of", BEHIND: "behind", "behind_left_of": "behind and to the left of",
+          "behind_right_of": "behind and to the right of", "in_front_left_of": "in front of and to the left of",
+          "in_front_right_of": "in front of and to the right of", ROW: "in line with", COLUMN: "in line with"}
+_SIDED = (LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND, *DIAGONALS)
 PERSON = "human"  # whose side a placement takes when no person asked (the engine's own goals)
 ROBOT_FORWARD = (1.0, 0.0)  # the scene frame is the robot's
 # Room kept beyond the worlds' rule: the point is rounded to the millimetre, and a neighbour
@@ -91,7 +100,26 @@ class Choice(NamedTuple):
 
 @functools.lru_cache(maxsize=1)
 def models() -> rel.RelationModels:
-    return rel.load_models()
+    """Seed 002's models, and a diagonal's model made from its two sides' (their means added, their
+    covariances averaged: at its mean both sides' relations still hold)."""
+    loaded = rel.load_models()
+    diagonals = tuple(_diagonal(loaded, name, _MODEL[a], _MODEL[b]) for name, (a, b) in DIAGONALS.items())
+    return msgspec.structs.replace(loaded, models=tuple(sorted(loaded.models + diagonals, key=lambda m: m.name)))
+
+
+def _diagonal(models: rel.RelationModels, name: str, a: str, b: str) -> rel.RelationModel:
+    one, other = models.get(a), models.get(b)
+    mean = tuple(x + y for x, y in zip(one.mean, other.mean))
+    cov = tuple(tuple((x + y) / 2 for x, y in zip(r, q)) for r, q in zip(one.cov, other.cov))
+    return rel.RelationModel(name=name, feature=one.feature, mean=mean, cov=cov, n=min(one.n, other.n))
+
+
+def _across(obj: str, relation: str, reference: str, bodies: Mapping[str, Body], side: str) -> str:
+    """The row's or column's relation on the side `obj` is on now, seen from `side`."""
+    axes = _axes(bodies[side]) if side in bodies else _PERSON_AXES
+    here = np.asarray(_to_view(bodies[obj].position, axes)[:2]) - np.asarray(_to_view(bodies[reference].position, axes)[:2])
+    first, second = ACROSS[relation]
+    return (first if here[0] < 0 else second) if relation == ROW else (first if here[1] < 0 else second)
 
 
 # --- which frames are placing's --------------------------------------------------------
@@ -147,12 +175,16 @@ def choose(obj: str, relation: str, reference: str, bodies: Mapping[str, Body], 
     """Where to put `obj` so that `relation` holds to `reference` (both entity ids in `bodies`),
     seen from agent `side` (the person who asked); a reason in words when it cannot be done
     (`describe` names an entity in it), such as no point where the robot has room."""
-    if relation not in RELATIONS:
+    if relation not in RELATIONS and relation not in ACROSS:
         return f"I cannot put something {relation.replace('_', ' ')} something: I do not know that relation."
     if obj not in bodies or bodies[obj].agent:
         return "I cannot put a person somewhere; I put objects."
     if reference not in bodies:
         return "I cannot tell where that is."
+    if relation in ACROSS:
+        if reference == obj:
+            return "I cannot put something in line with itself."
+        relation = _across(obj, relation, reference, bodies, side)
     thing, ref = bodies[obj], bodies[reference]
     moving = reference == obj
     if relation == ON:
@@ -176,8 +208,11 @@ def holds(obj: str, relation: str, reference: str, bodies: Mapping[str, Body], s
     """Whether `obj` is `relation` of `reference` where they are now, by the same models a
     placement uses, seen from agent `side` (left and right are theirs); None for a relation
     placing does not know or an entity not in `bodies`."""
-    if relation not in RELATIONS or obj not in bodies or reference not in bodies or obj == reference:
+    if relation not in RELATIONS and relation not in ACROSS or obj not in bodies or reference not in bodies \
+            or obj == reference:
         return None
+    if relation in ACROSS:
+        relation = _across(obj, relation, reference, bodies, side)
     thing, ref = bodies[obj], bodies[reference]
     if relation == ON:
         reach = [ref.size[i] / 2 + ON_SLACK_M for i in (0, 1)]

@@ -22,6 +22,8 @@ from typing import Callable
 import msgspec
 
 from engine.language import acts
+from engine.nlu import block_moves
+from engine.nlu.lexicon import load
 from schemas.terms import Predicate
 
 _QUOTED = re.compile(r"\"[^\"]*\"|“[^”]*”")
@@ -51,7 +53,7 @@ def split(text: str) -> tuple[str, ...]:
             out.append(p)
     if len(out) > MOST:
         out = out[: MOST - 1] + [" ".join(out[MOST - 1:])]
-    return tuple(out) or (text,)
+    return block_moves.kept_still(tuple(out), load().placement_relations) if out else (text,)
 
 
 def _a_pause(text: str, before: str, next_at: int) -> bool:

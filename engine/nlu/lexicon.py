@@ -57,6 +57,8 @@ class Lexicon:
     frames: dict[str, tuple[object, Expression]] = field(default_factory=dict)
     action_words: dict[str, list[str]] = field(default_factory=dict)
     relation_words: dict[str, list[str]] = field(default_factory=dict)
+    placement_words: tuple[str, ...] = ()  # the words of [placements] ("north of", "to the left of")
+    placement_relations: dict[str, str] = field(default_factory=dict)  # each of those words -> its relation
     predicate_words: tuple[str, ...] = ()  # the words of [predicates] ("next to", "behind"): where a thing is
     degrees: dict[tuple[str, ...], str] = field(default_factory=dict)  # degree words -> degree name
     max_phrase: int = 1
@@ -324,6 +326,8 @@ def from_data(data: dict) -> Lexicon:
         lex.relation_words[relation] = list(words)
         for w in words:
             lex.add(w, "Rel", f"\\x y.{relation}(x,y)")
+    lex.placement_relations = {w: p for p, words in sorted(data.get("placements", {}).items()) for w in words}
+    lex.placement_words = tuple(lex.placement_relations)
     for placement, words in sorted(data.get("placements", {}).items()):
         for w in words:
             lex.add(w, "Place/NP", f"\\Q F.Q(\\y.F({placement},y))")
