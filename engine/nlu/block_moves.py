@@ -31,6 +31,8 @@ PLACING_VERBS = ("move", "place", "put", "set", "slide", "push", "shift", "posit
 SLIDING_VERBS = ("slide", "push", "shift", "drag", "nudge", "scoot", "pull")
 NOT_SUBJECTS = frozenset({"you", "i", "we", "there", "this", "that", "what", "which", "who", "where", "how", "it",
                           "they", "he", "she", "simon", "robot"})
+CLAUSE_WORDS = frozenset({"is", "are", "was", "were", "be", "that", "if", "when", "whenever", "which", "who", "where",
+                          "because", "and", "or", "then", "goal", "task", "not", "do", "does"})  # no noun phrase of a block
 ROW, COLUMN = "in_row_with", "in_column_with"  # the placing relations of "even with" across a slide
 
 # Board units, as spaces: "block-length", "one cube space", "a block width".
@@ -184,8 +186,10 @@ def _goal_said(text: str, is_verb: Callable[[str], bool]) -> str:
 
 
 def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
-    first = np.split()[0]
-    return first not in NOT_SUBJECTS and not is_verb(first) and len(np.split()) <= 6 and "," not in np
+    """Whether words are a noun phrase that can be the block spoken of ("the red block", "block 6")."""
+    ws = np.split()
+    return (0 < len(ws) <= 5 and ws[0] not in NOT_SUBJECTS and not is_verb(ws[0])
+            and not CLAUSE_WORDS.intersection(ws) and "," not in np)
 
 
 _VERB = "(?:" + "|".join(PLACING_VERBS) + ")"
