@@ -310,13 +310,16 @@ _PLACE_HINT = r"(?:(?:to the |on the )?(?:left|right) of|above|below|under|benea
               r"next to|beside)"
 
 
+_NOT_A_PLACE = r"(?! (?:of|to|against|into|onto|on|next|beside|from|off|in|and)\b)"  # "push it up to the plate": a placement
+
+
 def _board_directions(text: str) -> str:
     """A block slid up, or moved up by board units, goes up the board: away from the person."""
     def board(m: re.Match) -> str:
         return f"{m.group('head')}{_BOARD_UP[m.group('dir')]}"
     slid = "(?:" + "|".join(SLIDING_VERBS) + ")"
     text = re.sub(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
-                  rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b", board, text)
+                  rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}", board, text)
     text = re.sub(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
                   rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)", board, text)
     if re.match(rf"^{_VERB}\b", text):  # "..., then up one space", "and then slightly down": the block again
@@ -342,7 +345,7 @@ def _elliptical(text: str, places: str, is_verb: Callable[[str], bool], said_tex
 
 
 # The relation seen from the other block: "X should be below Y" is "Y is above X".
-CONVERSE = {"behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
+CONVERSE = {"above": "in front of", "behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
             "next_to": "next to", "behind_left_of": "in front of and to the right of",
             "behind_right_of": "in front of and to the left of", "in_front_left_of": "behind and to the right of",
             "in_front_right_of": "behind and to the left of"}

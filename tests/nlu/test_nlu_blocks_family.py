@@ -10,6 +10,7 @@ from engine.goals import placing
 from engine.nlu import block_moves, parse
 from engine.nlu.lexicon import load
 from engine.nlu.utterances import strip_addressing, words
+from tests.nlu.corpus import Table
 
 
 def _said(text: str) -> list[str]:
@@ -107,3 +108,17 @@ def test_a_goal_whose_subject_is_kept_still_moves_the_other_block(sentences, kep
 def test_a_second_command_begins_at_a_verb_of_moving_it():
     assert _read("place the cup right above the plate now slide it one space to the left") == \
         "place the cup above the plate then slide it a bit to the left"
+
+
+def _placed(said: str):
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(said)
+    return table.requested(mark), table.said(mark)
+
+
+def test_above_a_thing_that_holds_it_up_is_on_it_and_above_a_block_is_behind_it():
+    assert _placed("Put the red block above the plate.")[0] == [("placeObject", ("red_block", "plate"))]
+    requested, said = _placed("Put the red block above the blue block.")
+    assert [name for name, _ in requested] == ["placeObject"] and requested[0][1][1].startswith("xyz_")
+    assert "behind the blue block" in said[0]

@@ -158,7 +158,7 @@ def test_quantifiers_and_numbers(text, marks):
 @pytest.mark.parametrize("text, relation", [
     ("move the cup towards the plate", "next_to"), ("put the spoon into the bowl", "on"),
     ("put the knife onto the plate", "on"), ("move the cup from the plate to the knife", "to"),
-    ("move the cup away from the plate", "away_from"), ("put the cup above the box", "on"),
+    ("move the cup away from the plate", "away_from"), ("put the cup above the box", "above"),
 ])
 def test_directions_to_a_place(text, relation):
     assert f"putObject(self,X,{relation},Y)" in _core(text)
