@@ -85,9 +85,9 @@ def _succeeded(state: State, seq: int, time_ns: int, event: events.GoalSucceeded
     announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state.speech.awaiting
     if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
-    taught = learning.purpose_of(record.purpose)
+    taught = learning.taught(record.purpose)
     if taught is not None and state.goals.learning and taught.kind == learning.SAID:
-        return [say(seq, lesson_words.say_taught(taught.condition.replace("_", " "),
+        return [say(seq, lesson_words.say_taught(str(taught.condition).replace("_", " "),
                                                  phrases.verb(state.goals.learning[-1].name)), record.by)]
     if taught is not None and state.goals.learning:
         return []  # a step taught under a goal or a condition: said back as it was learned (below)

@@ -65,6 +65,20 @@ Version 4 to 5 (`SCHEMA_VERSION` 5; older records are first made version-4 ones)
 - `contexts_learned.disconnected` ("context: node") and `.not_learned` ("goal: reason") were pairs
   in text; they are `schemas.contexts.Disconnected` and `NotLearned`.
 - inputs did not change: an input of an earlier version is stamped version 5.
+
+Version 5 to 6 (`SCHEMA_VERSION` 6; older records are first made version-5 ones):
+- `claim_judged.claim` was a claim's text; it is its term. The claims the robot wrote itself
+  (sees(human,2,red_block), there(2,block,next_to_plate), told(stove,off), describes(cup,blue_object))
+  are predicates over constants named as written, an empty or unparsable one too ("there(some,block,)");
+  a person's claim is the term its text is.
+- `goal_submitted.purpose` was a tag in text; a tele-operation's ("teleop <tutor>") is a
+  `schemas.execution.Teleoperation`, a taught step's ("goal step: C", "if step not done: C", "said
+  step not done: <words>", "wait step not done: C") a `TaughtStep` (C a term, the words a constant);
+  any other tag is left as it is.
+- `task_demonstration_ended.plan` was the plan's indented text (`engine.transparency.plans.plan_text`:
+  under each node the actions that precede it, each with "· relation" lines, then "order: a < b, ...");
+  it is the `schemas.tasks.Plan` it printed: its actions sorted by object, their objectives, the
+  constraints, and the tree of every node, sorted, each with its children in the order printed.
 """
 
 from __future__ import annotations
@@ -76,8 +90,9 @@ import msgspec
 
 from common.term_syntax import parse_term, try_parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
+from schemas.execution import TaughtStep, Teleoperation
 from schemas.scripts import Step
-from schemas.terms import Predicate
+from schemas.terms import Constant, Predicate, fact
 
 OLDEST = 2  # the oldest version read
 UPCAST = frozenset(range(OLDEST, SCHEMA_VERSION))  # the versions read through an `Upcaster`
@@ -291,6 +306,77 @@ def _contexts_learned_pairs(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
     _pairs("not_learned", "goal", "reason")(upcaster, raw)
 
 
+# The claims the robot wrote as text itself: predicates over constants (engine/dialogue/perception.py,
+# descriptions.py, engine/language/counted.py); their constants were never parsed as terms.
+_FACT_CLAIMS = ("sees", "there", "told", "describes")
+
+
+def _claim(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    text = raw.get("claim")
+    if not isinstance(text, str):
+        return
+    name, paren, rest = text.partition("(")
+    if name in _FACT_CLAIMS and paren and rest.endswith(")") and "(" not in rest:
+        raw["claim"] = msgspec.to_builtins(fact(name, *rest[:-1].split(",")))
+    else:
+        raw["claim"] = msgspec.to_builtins(_term(text))
+
+
+_TELEOP = "teleop "
+_TAUGHT = {"goal", "if", "said", "wait"}
+
+
+def _purpose(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    tag = raw.get("purpose")
+    if not isinstance(tag, str):
+        return
+    if tag.startswith(_TELEOP):
+        raw["purpose"] = msgspec.to_builtins(Teleoperation(tag[len(_TELEOP):]))
+        return
+    head, colon, condition = tag.partition(": ")
+    kind, _, rest = head.partition(" step")
+    if colon and kind in _TAUGHT and rest in ("", " not done"):
+        term = Constant(condition) if kind == "said" else _term(condition)
+        raw["purpose"] = msgspec.to_builtins(TaughtStep(kind, term, done=rest == ""))
+
+
+_SINK = "done"
+
+
+def _plan(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    """A plan's indented text (version 5) as the plan it printed; an empty text is no plan."""
+    text = raw.pop("plan", "")
+    if not isinstance(text, str) or not text.strip():
+        return
+    children: dict[str, list[str]] = {}
+    objectives: dict[str, list[dict[str, str]]] = {}
+    constraints: list[list[str]] = []
+    parents: list[tuple[int, str]] = []  # (depth, node) of the nodes above the current line
+    for line in text.splitlines():
+        body = line.strip()
+        if body.startswith("order:"):
+            pairs = [pair.partition(" < ") for pair in body[len("order:"):].split(",")]
+            constraints += [[a.strip(), b.strip()] for a, sep, b in pairs if sep]
+        elif body.startswith("·"):
+            objectives[parents[-1][1]].append(_relation(body[1:].strip()))
+        elif body:
+            depth = (len(line) - len(line.lstrip(" "))) // 2
+            node = body[len("Move("):-1] if body.startswith("Move(") and body.endswith(")") else body
+            while parents and parents[-1][0] >= depth:
+                parents.pop()
+            if parents:
+                children[parents[-1][1]].append(node)
+            parents.append((depth, node))
+            children.setdefault(node, [])
+            if node != _SINK:
+                objectives.setdefault(node, [])
+    if _SINK not in children:
+        raise msgspec.ValidationError(f"{text!r} is no plan")
+    raw["plan"] = {"actions": [{"object": o, "objectives": objectives[o]} if objectives[o] else {"object": o}
+                               for o in sorted(objectives)],
+                   "constraints": constraints, "tree": [[n, children[n]] for n in sorted(children)]}
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -411,6 +497,11 @@ class Upcaster:
         "action_forgotten": _forgotten_action,
         "contexts_learned": _contexts_learned_pairs,
     }
+    _changes_6: dict[str, Change] = {
+        "claim_judged": _claim,
+        "goal_submitted": _purpose,
+        "task_demonstration_ended": _plan,
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
@@ -420,4 +511,4 @@ class Upcaster:
 
 # (the last version a step's records were written with, its changes to them), oldest first
 _CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4),
-                                                       (4, Upcaster._changes_5))
+                                                       (4, Upcaster._changes_5), (5, Upcaster._changes_6))

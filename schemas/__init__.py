@@ -14,6 +14,10 @@ relations travel as terms and relations, no longer in their text form.
 
 Version 5 (2026-12-24): the goal manager's goals, conditions, observations and facts travel as terms,
 its bound steps as `schemas.scripts.Step`, an adapter's observers as predicates.
+
+Version 6 (2026-12-25): a person's claim (`claim_judged.claim`) is a term, a goal's purpose a tele-operation's
+or a taught step's (its condition a term) where it was a tag in text, and the task learner's plan a
+`schemas.tasks.Plan`, no longer its indented text.
 """
 
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = 6

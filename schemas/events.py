@@ -24,10 +24,10 @@ import msgspec
 
 from schemas.commands import Command
 from schemas.contexts import Carrying, Context, ContextTable, Disconnected, Goal, NetworkState, NotLearned, Sighting
-from schemas.execution import Active, ConditionRole
+from schemas.execution import Active, ConditionRole, Purpose
 from schemas.references import ReferenceState
 from schemas.scripts import IfElse, Node, Script, Step
-from schemas.tasks import GoalEdit, LearningState as TaskLearning, Relation
+from schemas.tasks import GoalEdit, LearningState as TaskLearning, Plan, Relation
 from schemas.terms import Predicate, Term
 
 ResolutionStatus = Literal["resolved", "ambiguous", "failed"]
@@ -129,7 +129,7 @@ class ClaimJudged(Base, tag="claim_judged"):
     agreed or corrected by what it sees, or, what it cannot see for itself, taken as a belief."""
 
     speaker: str
-    claim: str  # resolved: related(on,object_0,object_1), hasProperty(object_0,clean), holding(self,object_2)
+    claim: Term  # resolved: related(on,object_0,object_1), hasProperty(object_0,clean), there(2,block,next_to_plate)
     judged: ClaimJudgement
     seen: str = ""  # what the robot believes instead, in words, when it corrected the claim
 
@@ -175,7 +175,7 @@ class GoalSubmitted(Base, tag="goal_submitted"):
     by: str
     announce: Announce = "on_success"  # when the robot says "Ok."
     requester: str = ""  # the subsystem that asked ("" for the dialogue), to follow its own goals
-    purpose: str = ""  # the requester's correlation tag, e.g. "carry", "teleop tutor"
+    purpose: Purpose = ""  # the requester's tag ("carry"), a tele-operation's (its tutor), a taught step's
 
 
 class GoalProgressed(Base, tag="goal_progressed"):
@@ -396,7 +396,7 @@ class TaskDemonstrationEnded(Base, tag="task_demonstration_ended"):
     demonstrations: int
     changed: tuple[Relation, ...] = ()
     goal: tuple[Relation, ...] = ()
-    plan: str = ""
+    plan: Plan | None = None  # the plan learned after this demonstration (version 5: its indented text)
     # Algorithm 4.1 throws out what this demonstration contradicts: the goal relations it
     # dropped, and the moves left with no objective (so no longer in the plan).
     dropped: tuple[Relation, ...] = ()

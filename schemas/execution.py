@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Union
 
 import msgspec
 
@@ -13,6 +13,31 @@ WaitKind = Literal["action", "observe", "timer", "answer"]  # answer: a question
 FrameKind = Literal["primitive", "script", "block", "operator"]
 Phase = Literal["pre", "overall", "run", "branch", "effects"]
 ConditionRole = Literal["pre", "overall", "effect", "if", "until"]
+
+
+TaughtKind = Literal["goal", "if", "said", "wait"]
+
+
+class Teleoperation(msgspec.Struct, frozen=True, array_like=True, tag="teleop"):
+    """The purpose of a tele-operation's goal (seed 001's contexts): the tutor who drove it."""
+
+    tutor: str
+
+
+class TaughtStep(msgspec.Struct, frozen=True, array_like=True, omit_defaults=True, tag="taught"):
+    """The purpose of a goal that is a step taught under a condition (engine/goals/learning.py):
+    "the goal is that C" (`goal`: C, grounded, the goal to reach), "if C, then ..." (`if`: C, the
+    condition to check), 'say "Dinner is ready"' (`said`: the words as one constant), "wait until
+    C" (`wait`: C); `done`: whether the step is done as it is taught (its condition holds now)."""
+
+    kind: TaughtKind
+    condition: Term
+    done: bool = True
+
+
+# A goal's purpose (`goal_submitted.purpose`): the requester's tag ("carry", "look", "continue"; "" none),
+# a tele-operation's, or a taught step's.
+Purpose = Union[str, Teleoperation, TaughtStep]
 
 
 class Wait(msgspec.Struct, frozen=True, omit_defaults=True):

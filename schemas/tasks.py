@@ -23,6 +23,36 @@ class Relation(msgspec.Struct, frozen=True, omit_defaults=True, order=True):
         return f"{self.name}({self.a},{self.b})"
 
 
+class PlanAction(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A primitive Move(<object>) action and its objectives."""
+
+    object: str
+    objectives: tuple[Relation, ...] = ()
+
+    @property
+    def name(self) -> str:
+        return f"Move({self.object})"
+
+
+class Plan(msgspec.Struct, frozen=True, omit_defaults=True):
+    """A partial-order plan: actions by object, ordering constraints and their tree."""
+
+    actions: tuple[PlanAction, ...] = ()
+    constraints: tuple[tuple[str, str], ...] = ()  # (before, after), sorted
+    tree: tuple[tuple[str, tuple[str, ...]], ...] = ()  # node → children that precede it
+
+    def action(self, obj: str) -> PlanAction | None:
+        """The action moving `obj`, if the plan has one."""
+        for a in self.actions:
+            if a.object == obj:
+                return a
+        return None
+
+    def goal(self) -> tuple[Relation, ...]:
+        """The task goal: the sum total of the actions' objectives, sorted and unique."""
+        return tuple(sorted({r for a in self.actions for r in a.objectives}))
+
+
 class Belief(msgspec.Struct, frozen=True, omit_defaults=True):
     """What the robot believes about one object (one fiducial tag)."""
 

@@ -78,6 +78,12 @@ def pred(name: str, *args: Term | str) -> Predicate:
     return Predicate(name, tuple(atom(a) if isinstance(a, str) else a for a in args))
 
 
+def fact(name: str, *names: str) -> Predicate:
+    """A predicate over constants named exactly as written (words, numbers, ""), none taken for a
+    variable: a person's claim as the robot records it, sees(human,2,red_block)."""
+    return Predicate(name, tuple(Constant(n) for n in names))
+
+
 def conj(terms: Iterable[Term]) -> Term:
     """The conjunction of terms, flattened; one term stands alone."""
     flat: list[Term] = []

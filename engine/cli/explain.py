@@ -32,6 +32,7 @@ from engine.cli.reading import UserError, tracked
 from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
+from schemas.execution import TaughtStep
 from schemas.terms import Predicate
 from schemas.scripts import node_text, steps_seed_form, to_text
 
@@ -277,7 +278,8 @@ def _explain_conditional_step(journal: Journal, e: Entry) -> dict:
     r: events.ConditionalStepLearned = e.record
     goal_id = journal.goal_of_step(e) if r.done else next(  # learned without being done: the last such goal asked
         (x.seq for x in journal.before(e)
-         if isinstance(x.record, events.GoalSubmitted) and " step not done: " in x.record.purpose), None)
+         if isinstance(x.record, events.GoalSubmitted) and isinstance(x.record.purpose, TaughtStep)
+         and not x.record.purpose.done), None)
     source = ({"kind": "goal", "goal": str(journal.record(goal_id).goal), "goal_seq": goal_id, **_where(journal, goal_id)}
               if goal_id is not None else {"kind": "other", **_where(journal, r.cause)})
     done = "done as it was taught" if r.done else (

@@ -17,7 +17,6 @@ Matplotlib with the Agg backend (`engine.cli.plot_base`); a single picture is `S
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -35,7 +34,7 @@ _save = save
 
 # --- plan --------------------------------------------------------------------------------
 def plan_graph(plan) -> dict[str, Any]:
-    """A `engine.transparency.plans.Plan` as {"nodes": [{"id", "label"}], "edges": [[before, after]]}."""
+    """A `schemas.tasks.Plan` as {"nodes": [{"id", "label"}], "edges": [[before, after]]}."""
     from engine.transparency.plans import SINK
 
     nodes = [{"id": a.object, "label": a.name + "".join(f"\n{r}" for r in a.objectives)} for a in plan.actions]
@@ -56,10 +55,8 @@ def plan_from_journal(entries) -> dict[str, Any] | None:
     found, task, demonstrations, clarified = None, "", 0, []
     for e in entries:
         r = e.record
-        if isinstance(r, events.TaskDemonstrationEnded) and r.plan.strip():
-            graph = plan_from_text(r.plan)
-            if graph is not None:
-                found, task, demonstrations, clarified = graph, r.task, r.demonstrations, []
+        if isinstance(r, events.TaskDemonstrationEnded) and r.plan is not None and r.plan.actions:
+            found, task, demonstrations, clarified = plan_graph(r.plan), r.task, r.demonstrations, []
         elif isinstance(r, events.TaskGoalClarified) and found is not None and r.task == task:
             clarified.append(r)
     if found is None:
@@ -72,55 +69,6 @@ def plan_from_journal(entries) -> dict[str, Any] | None:
     plural = "s" if demonstrations != 1 else ""
     found["title"] = f"plan learned for {task or 'the task'} from {demonstrations} demonstration{plural}{shown}"
     return found
-
-
-def plan_from_text(text: str) -> dict[str, Any] | None:
-    """A plan in its journaled text form (`engine.transparency.plans.plan_text`: the sink, and
-    under each node, indented, the actions that precede it, each followed by its objectives as
-    "· relation" lines; then "order: a < b, ..." for the ordering constraints) as the graph
-    `plan_graph` makes of the `Plan` itself; None if the text holds no plan. A plan given as JSON
-    nodes and edges is taken as it is."""
-    from engine.transparency.plans import SINK
-
-    try:
-        given = json.loads(text)
-    except ValueError:
-        given = None
-    if isinstance(given, dict) and "nodes" in given and "edges" in given:
-        return given
-    order: list[str] = []
-    objectives: dict[str, list[str]] = {}
-    edges: set[tuple[str, str]] = set()
-    parents: list[tuple[int, str]] = []  # (depth, node) of the nodes above the current line
-    for line in text.splitlines():
-        body = line.strip()
-        if not body:
-            continue
-        if body.startswith("order:"):
-            for pair in body[len("order:"):].split(","):
-                before, sep, after = pair.partition("<")
-                if sep and before.strip() and after.strip():
-                    edges.add((before.strip(), after.strip()))
-            continue
-        if body.startswith("·"):
-            if parents:
-                objectives.setdefault(parents[-1][1], []).append(body[1:].strip())
-            continue
-        depth = (len(line) - len(line.lstrip(" "))) // 2
-        node = body[len("Move("):-1] if body.startswith("Move(") and body.endswith(")") else body
-        while parents and parents[-1][0] >= depth:
-            parents.pop()
-        if parents:
-            edges.add((node, parents[-1][1]))  # a child precedes its parent
-        parents.append((depth, node))
-        if node not in order:
-            order.append(node)
-    actions = [n for n in order if n != SINK]
-    if not actions:
-        return None
-    nodes = [{"id": n, "label": f"Move({n})" + "".join(f"\n{o}" for o in objectives.get(n, []))} for n in actions]
-    nodes.append({"id": SINK, "label": SINK})
-    return {"nodes": nodes, "edges": sorted([list(e) for e in edges])}
 
 
 def _layers(nodes: Sequence[str], edges: Sequence[Sequence[str]]) -> dict[str, int]:

@@ -13,13 +13,13 @@ import msgspec
 
 from engine import fold
 from schemas import events
+from schemas.execution import Teleoperation
 from schemas.terms import Term
 from schemas.contexts import (Carrying, ContextTable, Demonstration, LearningState, NetworkState, Segment, Selected,
                               Sighting)
 
 NAME = "contexts"
 CARRY = "carry"  # purpose of a goal-manager goal of carrying out
-TELEOP = "teleop "  # purpose of a tele-operation's goal: "teleop <tutor>"
 
 
 class Contexts(msgspec.Struct, frozen=True):
@@ -182,9 +182,8 @@ def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalS
         if c is not None and c.step == str(event.goal):
             return msgspec.structs.replace(value, carrying=msgspec.structs.replace(c, goal_id=seq))
         return value
-    if event.purpose.startswith(TELEOP):
-        tutor = event.purpose[len(TELEOP):]
-        return msgspec.structs.replace(value, teleop=value.teleop + ((seq, event.goal, tutor),))
+    if isinstance(event.purpose, Teleoperation):
+        return msgspec.structs.replace(value, teleop=value.teleop + ((seq, event.goal, event.purpose.tutor),))
     return value
 
 

@@ -85,13 +85,14 @@ from engine.contexts import carrying, inference, learning as learning_
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, PrimitiveCall, Seen, Situation
 from engine.contexts.learning import Command, LearningState, next_context
 from engine.contexts.network import Network, activate, load_network
-from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, TELEOP, Contexts
+from engine.contexts.projection import CARRY, FOLDS, NAME, PROJECTION, Contexts
 from engine.contexts.rfid import ReaderModel, strength_from_distance
 from engine.settings import Settings
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import ContextCommandName
 from schemas.contexts import ContextTable, Disconnected, NotLearned, Sighting
+from schemas.execution import Purpose, Teleoperation
 from schemas.terms import Constant, Predicate
 
 READER_SOURCE = "rfid"
@@ -170,7 +171,7 @@ def _offered(state):
     return lambda name: world_.primitive(w, name) is not None
 
 
-def _submit(seq: int, goal: str, purpose: str) -> events.GoalSubmitted:
+def _submit(seq: int, goal: str, purpose: Purpose) -> events.GoalSubmitted:
     """A goal for the goal manager; its id is learned when this goal_submitted is folded."""
     return events.GoalSubmitted(cause=seq, goal=parse_term(goal), by="engine", announce="never", requester=NAME, purpose=purpose)
 
@@ -212,7 +213,7 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state,
         released = None if call.close else value.holding
     out.append(events.Teleoperated(cause=seq, primitive=call.primitive, holding=holding, released=released, undoes=undoes))
     if submit:
-        out.append(_submit(seq, goal, TELEOP + by))
+        out.append(_submit(seq, goal, Teleoperation(by)))
     return out
 
 

@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from typing import Callable
 
-from common.term_syntax import parse_term, try_parse_term
+from common.term_syntax import parse_term
 from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate, lesson_words
 from schemas.scripts import IfElse
-from schemas.terms import Predicate, conj, pred
+from schemas.terms import Predicate, Term, conj, pred
 
 SIDE_M = 0.08  # nearer the robot's middle line than this is "in front of me"
 NEAR_M = 0.5  # nearer the robot than this is "close to me"
@@ -377,8 +377,8 @@ def _world_question(view: View, term: Predicate) -> str | None:
     return None
 
 
-def answer(question: str, view: View) -> str:
-    term = try_parse_term(question)
+def answer(term: Term, view: View) -> str:
+    """The answer to a question, the term of its command: askColour(object_2), askIf(hasProperty(cup,clean))."""
     if isinstance(term, Predicate) and term.name in WORLD_QUESTIONS:
         said = _world_question(view, term)
         if said is not None:

@@ -84,7 +84,7 @@ def text_of(memory: Memory, utterance: int) -> str:
 def state_view(memory: Memory) -> dict:
     view: dict = {}
     if memory.told:
-        view["told"] = [c.claim for c in memory.told]
+        view["told"] = [str(c.claim) for c in memory.told]
     if memory.rules:
         view["rules"] = [f"not {rule.said or rule.action}" for _, rule in memory.rules]
     if memory.owners:

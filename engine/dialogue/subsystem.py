@@ -30,10 +30,10 @@ def _answer(settings: Settings, state, seq: int, time_ns: int, event: events.Com
     view = answers.View(state.world, state.goals, state.language, event.speaker,
                         settings.robot, settings.robot_name, state.dialogue, time_ns)
     if event.act == "STATEMENT":
-        return world_answers.claim_judged(view, seq, str(event.command))
+        return world_answers.claim_judged(view, seq, event.command)
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught
         return [say(seq, generate.unknown_action(), event.speaker)]
-    return [say(seq, answers.answer(str(event.command), view), event.speaker)]
+    return [say(seq, answers.answer(event.command.term, view), event.speaker)]
 
 
 def subsystem(settings: Settings) -> Subsystem:

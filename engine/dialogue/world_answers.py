@@ -14,11 +14,11 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from common.term_syntax import try_parse_term
 from engine.dialogue import ownership, table_parts
 from engine.goals import placing
 from engine.wording import generate
 from engine.wording.said import say
+from schemas.commands import Command
 from schemas.terms import Predicate, Term
 
 SIZE_WORDS = {"big": 1, "large": 1, "huge": 1, "bigger": 1, "biggest": 1, "larger": 1, "largest": 1,
@@ -339,7 +339,7 @@ def _capitalised(text: str) -> str:
 
 
 # --- the answers ------------------------------------------------------------------------------
-def statement_reply(view, claim: Term, told: dict[str, str]) -> tuple[str, str, str]:
+def statement_reply(view, claim: Term, told: dict[Term, str]) -> tuple[str, str, str]:
     """(judged: agreed | corrected | believed, the reply, what it sees instead) to a person's
     statement. `told`: claims already taken as beliefs (claim -> speaker)."""
     judgement = judge(view, claim)
@@ -353,7 +353,7 @@ def statement_reply(view, claim: Term, told: dict[str, str]) -> tuple[str, str, 
     return "believed", f"I take your word for it that {judgement.said}: I cannot see that for myself.", ""
 
 
-def ask_if(view, claim: Term, told: dict[str, str]) -> str:
+def ask_if(view, claim: Term, told: dict[Term, str]) -> str:
     """'Is the cup on the plate?', 'Is the cup red?'."""
     judgement = judge(view, claim)
     if judgement is None:
@@ -363,8 +363,8 @@ def ask_if(view, claim: Term, told: dict[str, str]) -> str:
         return f"Yes, {judgement.said}."
     if judgement.holds is False:
         return f"No, {judgement.instead}." if judgement.instead else "No."
-    if str(claim) in told:
-        who = "you" if told[str(claim)] == view.speaker else view.name(told[str(claim)])
+    if claim in told:
+        who = "you" if told[claim] == view.speaker else view.name(told[claim])
         return f"{_capitalised(who)} told me that {judgement.said}; I cannot see it for myself."
     if ownership.is_ownership(claim):
         return ownership.untold(view, claim)
@@ -413,16 +413,15 @@ def _last_grasp(view, oid: str):
 CLAIM = "claim"  # STATEMENT(s,self,claim(...)): the dialogue command of a person's statement
 
 
-def claim_judged(view, seq: int, command: str) -> list:
-    """The events of a person's statement: how it was judged (`claim_judged`, what the dialogue's
-    memory keeps when taken as a belief) and the reply."""
+def claim_judged(view, seq: int, command: Command) -> list:
+    """The events of a person's statement, its command claim(C): how C was judged (`claim_judged`,
+    what the dialogue's memory keeps when taken as a belief) and the reply."""
     from schemas import events
 
-    term = try_parse_term(command)
-    claim = term.args[0] if isinstance(term, Predicate) and term.name == CLAIM and term.arity == 1 else term
+    claim = command.args[0] if command.name == CLAIM and command.arity == 1 else command.term
     if ownership.is_ownership(claim):  # whose a thing is: kept as told, never checked
         return ownership.told(view, seq, claim)
     told = {c.claim: c.speaker for c in view.memory.told}
     judged, reply, instead = statement_reply(view, claim, told)
-    return [events.ClaimJudged(cause=seq, speaker=view.speaker, claim=str(claim), judged=judged, seen=instead),
+    return [events.ClaimJudged(cause=seq, speaker=view.speaker, claim=claim, judged=judged, seen=instead),
             say(seq, reply, view.speaker)]

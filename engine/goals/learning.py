@@ -16,6 +16,7 @@ import msgspec
 
 from engine.goals.projection import ACTOR, LearningState  # noqa: F401 - the learning state is the projection's value
 from engine.goals.scripts import IfElse, Node, Script, Step
+from schemas.execution import Purpose, TaughtStep
 from schemas.scripts import RepeatUntil
 from schemas.terms import Constant, Predicate, Term
 
@@ -119,27 +120,11 @@ def first_step(node: Node) -> Step:
 GOAL, IF, SAID = "goal", "if", "said"  # a goal's step, an if's step, quoted words (learned, not spoken now)
 WAIT = "wait"  # "wait until C": learned as waiting while C does not hold (not waited for while taught)
 WAIT_STEP = ("wait", ("1",))  # the engine's operator, a second at a time, as the waiting's step
-_NOT_DONE = " not done"
 
 
-def step_purpose(kind: str, condition: str, done: bool = True) -> str:
-    """The goal's purpose tag for a step taught under a condition: 'goal step: related(on,o1,o2)'."""
-    return f"{kind} step{'' if done else _NOT_DONE}: {condition}"
-
-
-class Purpose(NamedTuple):
-    kind: str  # GOAL, IF, SAID or WAIT
-    condition: str  # grounded: the goal to reach, or the condition to check (SAID: the words)
-    done: bool  # whether the step is done as it is taught (its condition holds now)
-
-
-def purpose_of(tag: str) -> Purpose | None:
-    """A step purpose read back (`step_purpose`); None for any other goal's purpose."""
-    head, colon, condition = tag.partition(": ")
-    kind, _, rest = head.partition(" step")
-    if not colon or kind not in (GOAL, IF, SAID, WAIT) or rest not in ("", _NOT_DONE):
-        return None
-    return Purpose(kind, condition, rest == "")
+def taught(purpose: Purpose) -> TaughtStep | None:
+    """A goal's purpose as a step taught under a condition; None for any other goal's purpose."""
+    return purpose if isinstance(purpose, TaughtStep) else None
 
 
 def negation(term: Term) -> Term:

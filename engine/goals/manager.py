@@ -16,7 +16,6 @@ from typing import Callable, get_args
 
 import msgspec
 
-from common.term_syntax import parse_term
 from engine import fold, world
 from engine.fold import Subsystem
 from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
@@ -28,6 +27,7 @@ from engine.wording import generate
 from engine.wording.said import say
 from schemas import events, inputs
 from schemas.commands import GoalCommandName
+from schemas.execution import Purpose, TaughtStep
 from schemas.references import Pending
 from schemas.terms import Predicate, Variable, atom
 
@@ -239,13 +239,13 @@ def _ask_which(decision: _Decision, state, active: Active) -> None:
     decision.emit(say(decision.seq, question, active.by))
 
 
-def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str = "") -> None:
+def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: Purpose = "") -> None:
     record = decision.goals.records[str(goal_id)]
     term = record.goal
     if isinstance(term, Predicate) and term.name in (START_LEARNING, END_LEARNING):
         _learning_goal(decision, state, goal_id, term)
         return
-    taught = learning.purpose_of(record.purpose)
+    taught = learning.taught(record.purpose)
     if taught is not None and not taught.done:
         _taught_not_done(decision, state, goal_id, record, taught)
         return
@@ -258,7 +258,7 @@ def _start(decision: _Decision, state, time_ns: int, goal_id: int, purpose: str 
     _apply_step(decision, step, state, time_ns)
 
 
-def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecord, purpose: learning.Purpose) -> None:
+def _taught_not_done(decision: _Decision, state, goal_id: int, record: GoalRecord, purpose: TaughtStep) -> None:
     """'If the cup is on the plate, then pick it up.' taught when the cup is not on the plate: the
     step is learned under its condition without being done (the condition does not hold now);
     quoted words to say are learned without being spoken."""
@@ -300,7 +300,7 @@ def _learn_from(decision: _Decision, state, goal_id: int) -> None:
     action = record.action
     if action is None:
         return
-    purpose = learning.purpose_of(record.purpose)
+    purpose = learning.taught(record.purpose)
     if purpose is not None:
         _add_conditional_step(decision, state, purpose, action.actor, action.name, action.args, record.by)
     else:
@@ -318,7 +318,7 @@ def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str
         arguments=tuple(events.NamedArgument(value=v, written=w, rule=r, fresh=f) for v, w, r, f in rules)))
 
 
-def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose, actor: str, name: str,
+def _add_conditional_step(decision: _Decision, state, purpose: TaughtStep, actor: str, name: str,
                           args: tuple[str, ...], by: str) -> None:
     """A step taught under a condition (a goal to reach, an 'if'): generalised as a step is, then
     put under its condition, written with the same names (engine/goals/learning.py)."""
@@ -326,7 +326,7 @@ def _add_conditional_step(decision: _Decision, state, purpose: learning.Purpose,
     agents, constant = _agents(state, decision.settings.robot), _written_constant(state, decision.goals)
     stepped, step, _ = learning.generalise(top, actor, name, args, _params_of(decision, state, name), agents,
                                            constant=constant)
-    condition = parse_term(purpose.condition)
+    condition = purpose.condition
     if purpose.kind == learning.GOAL:
         condition = learning.negation(condition)
     if purpose.kind == learning.WAIT:  # "wait until C": if not C, repeat waiting until C

@@ -12,7 +12,7 @@ from __future__ import annotations
 import msgspec
 
 from schemas import events
-from schemas.execution import Active
+from schemas.execution import Active, Purpose
 from schemas.scripts import Node, Script, Step, steps_seed_form, to_text
 from schemas.terms import Term
 
@@ -29,7 +29,7 @@ class GoalRecord(msgspec.Struct, frozen=True):
     announce: str = "on_success"
     action: Step | None = None  # the action selected for it, once selected
     utterance: int = 0  # the seq of the input it was asked for in ("grab it and then look up": two goals, one input)
-    purpose: str = ""  # the requester's tag (`goal_submitted.purpose`): a lesson's goal or if step says its condition
+    purpose: Purpose = ""  # the requester's tag (`goal_submitted.purpose`): a lesson's goal or if step, its condition
 
 
 class LearningState(msgspec.Struct, frozen=True):

@@ -30,7 +30,7 @@ def judged_here(state, settings, seq: int, time_ns: int, out: list) -> list:
                 and event.command.name == world_answers.CLAIM:  # each claim of the sentence, in turn
             view = answers.View(state.world, state.goals, language, event.speaker, settings.robot,
                                 settings.robot_name, dialogue, time_ns)
-            judged = world_answers.claim_judged(view, seq, str(event.command))
+            judged = world_answers.claim_judged(view, seq, event.command)
             dialogue = _folded(memory.FOLDS, dialogue, seq, time_ns, judged)
             kept += with_a_command(judged)
             continue

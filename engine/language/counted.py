@@ -13,7 +13,7 @@ from engine.language import context
 from engine.nlu import quantities
 from engine.wording import generate
 from schemas import events
-from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
+from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, fact
 
 CLAIM, SEEN = "claim", "seen"
 _HOW_MANY = ("indefinite", "definite", "every", "anyOf")  # replaced by "every one of them in sight"
@@ -65,7 +65,7 @@ def judge(turn, refs, semantics: Term):
     kind = _kind_words(semantics, thing)
     where = _where(semantics, thing, describe)
     holds = len(counted) == number if number is not None else bool(counted)
-    turn.out.append(events.ClaimJudged(cause=turn.seq, speaker=turn.speaker, claim=_claim_text(number, kind, where),
+    turn.out.append(events.ClaimJudged(cause=turn.seq, speaker=turn.speaker, claim=_claim(number, kind, where),
                                        judged="agreed" if holds else "corrected", seen="" if holds else str(len(counted))))
     turn.say(reply(number, kind, where, [describe(c) for c in counted]))
     return after if counted else refs
@@ -119,6 +119,7 @@ def _named(semantics: Predicate, other: Term, describe) -> str:
     return generate.noun_phrase(tuple(said) or ("thing",))
 
 
-def _claim_text(number: int | None, kind: str, where: str) -> str:
-    """The claim as a term: there(2,block,next_to plate)."""
-    return f"there({number if number is not None else 'some'},{kind.replace(' ', '_')},{where.strip().replace(' ', '_')})"
+def _claim(number: int | None, kind: str, where: str) -> Predicate:
+    """The claim as a term: there(2,block,next_to_plate) ("" where no place was said)."""
+    return fact("there", str(number) if number is not None else "some", kind.replace(" ", "_"),
+                where.strip().replace(" ", "_"))

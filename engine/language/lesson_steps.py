@@ -34,6 +34,7 @@ from engine.language.turn import commands_in_order
 from engine.settings import Settings
 from engine.wording import generate, lesson_words
 from schemas import events
+from schemas.execution import TaughtStep
 from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, conjuncts, pred
 
@@ -142,7 +143,7 @@ def _goal(turn: Turn, match: re.Match) -> None:
         if lesson is None and holds:
             turn.say(lesson_words.goal_met(claim.words))
             continue
-        purpose = learning.step_purpose(learning.GOAL, str(claim.condition), done=not holds) if lesson else ""
+        purpose = TaughtStep(learning.GOAL, claim.condition, done=not holds) if lesson else ""
         turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=_reaching(turn, claim.condition),
                                              by=turn.speaker, purpose=purpose))
 
@@ -189,7 +190,7 @@ def _if(turn: Turn, match: re.Match) -> None:
     if lesson is None or not submitted:
         return
     # the condition picks the step; a goal under it is reached by its steps ("then the goal is that ...")
-    purpose = learning.step_purpose(learning.IF, str(claim.condition), done=holds)
+    purpose = TaughtStep(learning.IF, claim.condition, done=holds)
     for i in submitted:
         turn.out[i] = msgspec.structs.replace(turn.out[i], purpose=purpose)
 
@@ -335,7 +336,7 @@ def _say(turn: Turn, match: re.Match) -> None:
         return
     if _lesson(turn) is not None:  # learned and said back, not spoken in the middle of the lesson
         turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred("say", "self", words), by=turn.speaker,
-                                             purpose=learning.step_purpose(learning.SAID, words, done=False)))
+                                             purpose=TaughtStep(learning.SAID, Constant(words), done=False)))
         return
     # spoken at once: the words are the reply (saying cannot fail, so no "Ok." follows them)
     turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred("say", "self", words), by=turn.speaker, announce="never"))
@@ -371,7 +372,7 @@ def _wait(turn: Turn, match: re.Match) -> None:
         return
     name, args = learning.WAIT_STEP
     turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=pred(name, "self", *args), by=turn.speaker,
-                                         purpose=learning.step_purpose(learning.WAIT, str(claim.condition), done=False)))
+                                         purpose=TaughtStep(learning.WAIT, claim.condition, done=False)))
 
 
 def _wait_for(turn: Turn, match: re.Match) -> None:

@@ -208,7 +208,7 @@ def _end_task(turn: _Turn, ls: LearningState) -> LearningState:
     lost = tuple(a.object for a in prior.actions if after.action(a.object) is None)
     turn.emit(events.TaskDemonstrationEnded, task=name, demonstrations=len(t.demonstrations),
               changed=tuple(t.demonstrations[-1].changed), goal=tuple(after.goal()),
-              plan=plans.plan_text(after), dropped=tuple(dropped), lost_moves=lost)
+              plan=after, dropped=tuple(dropped), lost_moves=lost)
     n = len(t.demonstrations)
     turn.say(f"Okay, I learned how to {phrase(name)} from {n} demonstration{'s' if n != 1 else ''}.")
     if turn.transparent:

@@ -15,42 +15,12 @@ from __future__ import annotations
 from collections import deque
 from typing import Callable, Mapping, Sequence
 
-import msgspec
 import numpy as np
 
 from engine.transparency.relations import Relation
+from schemas.tasks import Plan, PlanAction  # noqa: F401 - the plan's values, which the journal carries
 
 SINK = "done"
-
-
-class PlanAction(msgspec.Struct, frozen=True):
-    """A primitive Move(<object>) action and its objectives."""
-
-    object: str
-    objectives: tuple[Relation, ...] = ()
-
-    @property
-    def name(self) -> str:
-        return f"Move({self.object})"
-
-
-class Plan(msgspec.Struct, frozen=True):
-    """A partial-order plan: actions by object, ordering constraints and their tree."""
-
-    actions: tuple[PlanAction, ...] = ()
-    constraints: tuple[tuple[str, str], ...] = ()  # (before, after), sorted
-    tree: tuple[tuple[str, tuple[str, ...]], ...] = ()  # node → children that precede it
-
-    def action(self, obj: str) -> PlanAction | None:
-        """The action moving `obj`, if the plan has one."""
-        for a in self.actions:
-            if a.object == obj:
-                return a
-        return None
-
-    def goal(self) -> tuple[Relation, ...]:
-        """The task goal: the sum total of the actions' objectives, sorted and unique."""
-        return tuple(sorted({r for a in self.actions for r in a.objectives}))
 
 
 def _ordered_unique(demo: Sequence[str]) -> list[str]:

@@ -21,6 +21,7 @@ from common.term_syntax import parse_term
 from schemas.terms import pred
 from schemas import events, inputs
 from schemas.contexts import Disconnected
+from schemas.execution import Teleoperation
 
 from tests.contexts.rubble_engine import GOAL_WORDS, contexts_in_engine, new_engine, record_session, setups, teach
 from engine.settings import Settings
@@ -208,7 +209,7 @@ def test_tele_operation_decides_events_and_the_folds_record_them():
         events.ContextDemonstrated(cause=5, goal=GOAL, context="Find Human", action="Explore and Reach", primitive="Go to Location"),
         events.Teleoperated(cause=5, primitive="Go to Location", holding=None),
         events.GoalSubmitted(cause=5, goal=pred("goToLocation", "self", "john"), by="engine", announce="never", requester="contexts",
-                             purpose="teleop tutor"),
+                             purpose=Teleoperation("tutor")),
     ]
     for seq, event in enumerate(out, start=6):
         value = _fold(value, seq, 3_000, event)

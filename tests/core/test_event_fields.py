@@ -19,7 +19,7 @@ from schemas import events
 from schemas.commands import Command
 from schemas.contexts import Disconnected, NotLearned
 from schemas.scripts import IfElse, Script, Step
-from schemas.tasks import Relation
+from schemas.tasks import Plan, Relation
 from schemas.terms import Predicate
 
 # kind -> its fields that hold words (said, written, a reason), names or ids
@@ -33,7 +33,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "reference_grounded": "ref entity",
     "command_understood": "act speaker",
     "said": "text to",
-    "goal_submitted": "by requester purpose",
+    "goal_submitted": "by requester purpose",  # a requester's tag ("carry"); a taught step's is a TaughtStep
     "action_selected": "script",
     "action_requested": "adapter actor name args",  # a primitive's name and its argument values
     "observation_requested": "adapter",
@@ -91,8 +91,6 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
 
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
 TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for kind, fields in {
-    "task_demonstration_ended": "plan",  # the plan as indented text (engine/cli/plot.py reads it back)
-    "claim_judged": "claim",
 }.items()}
 
 # the fields issue 26.3 names, and their types now
@@ -130,6 +128,8 @@ TYPED = {
     ("action_forgotten", "script"): Script,
     ("contexts_learned", "disconnected"): Disconnected,
     ("contexts_learned", "not_learned"): NotLearned,
+    ("claim_judged", "claim"): Predicate,
+    ("task_demonstration_ended", "plan"): Plan,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"

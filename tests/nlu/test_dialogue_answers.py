@@ -85,9 +85,9 @@ def test_a_claim_taken_as_a_belief_is_kept_and_answers_a_later_question(table):
     mem = memory.FOLDS[events.ClaimJudged](memory.initial(), 1, 0, judgement)
     state = table.engine.state
     view = answers.View(state[world.NAME], state["goals"], state["language"], "human", "self", "Simon", mem)
-    assert answers.answer("askIf(hasProperty(cup,clean))", view) == (
+    assert answers.answer(parse_term("askIf(hasProperty(cup,clean))"), view) == (
         "You told me that the blue cup is clean; I cannot see it for myself.")
-    assert answers.answer("askIf(hasProperty(plate,clean))", answers.View(
+    assert answers.answer(parse_term("askIf(hasProperty(plate,clean))"), answers.View(
         state[world.NAME], state["goals"], state["language"], "human", "self", "Simon", mem)).startswith(
         "I cannot tell whether")
 

@@ -8,7 +8,8 @@ from hypothesis import given, strategies as st
 
 from engine.goals import learning
 from engine.goals.projection import LearningState
-from schemas import events
+from schemas import codec, events
+from schemas.execution import TaughtStep
 from schemas.scripts import IfElse, Step
 from schemas.terms import Constant, Predicate
 from tests.nlu.corpus import Table
@@ -179,8 +180,10 @@ _CONDITIONS = st.builds(lambda name, a, b: Predicate(name, (Constant(a), Constan
 
 
 @given(_CONDITIONS, st.booleans(), st.sampled_from([learning.GOAL, learning.IF]))
-def test_a_step_purpose_reads_back_as_written(condition, done, kind):
-    assert learning.purpose_of(learning.step_purpose(kind, str(condition), done)) == (kind, str(condition), done)
+def test_a_step_purpose_reads_back_from_the_journal_as_written(condition, done, kind):
+    submitted = events.GoalSubmitted(cause=1, goal=condition, by="human", purpose=TaughtStep(kind, condition, done))
+    read = codec.decode_event(codec.encode(submitted))
+    assert learning.taught(read.purpose) == TaughtStep(kind, condition, done) and learning.taught("carry") is None
 
 
 @given(_CONDITIONS)

@@ -86,7 +86,7 @@ def test_a_kind_described_keeps_what_it_can_use_and_names_what_it_left_out():
     [reply] = said
     assert reply.startswith("I take it that a mug is a white object, leaving out ")
     assert all(word in reply for word in ("mostly", "smooth", "finish"))
-    assert [c.claim for c in _read(table)["dialogue"].told] == ["describes(mug,white_object)"]
+    assert [str(c.claim) for c in _read(table)["dialogue"].told] == ["describes(mug,white_object)"]
 
 
 def test_a_sentence_yes_with_nothing_asked_is_taken_and_a_bare_yes_is_told_nothing_was_asked():

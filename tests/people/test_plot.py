@@ -88,7 +88,7 @@ def test_a_hand_made_plan_is_drawn_as_a_graph(tmp_path):
 
 def test_a_plan_journaled_by_a_task_learner_is_found(handover_read):
     from engine.journal import entry_for
-    from engine.transparency.plans import learn_plan, plan_text
+    from engine.transparency.plans import Plan, PlanAction, learn_plan
     from engine.transparency.relations import Relation
     from schemas import events
 
@@ -96,7 +96,8 @@ def test_a_plan_journaled_by_a_task_learner_is_found(handover_read):
                          {"yellow_block": [Relation("Next_To", "yellow_block", "yellow_arch")],
                           "blue_keystone": [Relation("Next_To", "blue_keystone", "blue_block")]})
     entries = list(handover_read.entries)
-    for i, plan in enumerate(("done\n  Move(x)", plan_text(learned))):  # the last one counts
+    one = Plan(actions=(PlanAction("x"),), tree=(("done", ("x",)), ("x", ())))
+    for i, plan in enumerate((one, learned)):  # the last one counts
         entries.append(entry_for(entries[-1].seq + 1, 0, events.TaskDemonstrationEnded(
             cause=1, task="stack", demonstrations=i + 1, plan=plan)))
     found = plot.plan_from_journal(entries)

@@ -1,5 +1,6 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
-version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; kept as they were written) read as today's
+version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; version 5, by
+57f3edf: tests/replay/version5/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -24,20 +25,23 @@ from schemas import SCHEMA_VERSION, codec, events
 from schemas.contexts import ContextTable, NetworkState, NodeRow
 from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
 from schemas.commands import COMMAND_NAMES, Command
-from schemas.terms import Predicate
+from schemas.execution import TaughtStep, Teleoperation
+from schemas.terms import Constant, Predicate, fact
 from tests.core.test_terms import terms
 
 cli = importlib.import_module("engine.cli.main")
 VERSION2 = Path(__file__).parent / "version2"
 VERSION3 = Path(__file__).parent / "version3"
 VERSION4 = Path(__file__).parent / "version4"
+VERSION5 = Path(__file__).parent / "version5"
 JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
-            VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble")
+            VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble",
+            VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements")
 
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4"} and SCHEMA_VERSION == 5
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5"} and SCHEMA_VERSION == 6
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -85,8 +89,8 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
     assert set(after["seed001_goals"]["activation"]) <= set(upcast.V2_NODE_NAMES)
 
 
-@pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover"],
-                         ids=["version2", "version3", "version4"])
+@pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover",
+                                     VERSION5 / "statements"], ids=["version2", "version3", "version4", "version5"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -357,3 +361,53 @@ def test_the_pairs_of_contexts_learned_upcast_from_their_text():
     learned = upcast.Upcaster().decode_event(_version4(raw), 4)
     assert learned.disconnected == (Disconnected("Find Human", "Kate"),)
     assert learned.not_learned == (NotLearned("Report", "shown once: two demonstrations are needed"),)
+
+
+# -- version 5 to 6: claims, purposes and plans ------------------------------------------------
+
+_pieces = st.text(st.characters(blacklist_characters="(),", blacklist_categories=("Cs",)), max_size=8)  # "", "it's"
+
+
+@given(name=st.sampled_from(["sees", "there", "told", "describes"]), pieces=st.lists(_pieces, min_size=1, max_size=3))
+def test_a_claim_the_robot_wrote_upcasts_to_its_constants_as_written(name, pieces):
+    claim = fact(name, *pieces)
+    raw = {"kind": "claim_judged", "cause": 1, "speaker": "human", "claim": f"{name}({','.join(pieces)})",
+           "judged": "believed"}  # as version 5 wrote it
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), 5) == events.ClaimJudged(
+        cause=1, speaker="human", claim=claim, judged="believed")
+
+
+@given(claim=terms.filter(lambda t: _no_conjunction(t) and getattr(t, "name", "") not in ("sees", "there", "told",
+                                                                                        "describes")))
+def test_a_persons_claim_upcasts_to_its_term(claim):
+    raw = {"kind": "claim_judged", "cause": 1, "speaker": "human", "claim": str(claim), "judged": "agreed"}
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), 5).claim == claim
+
+
+@given(kind=st.sampled_from(["goal", "if", "wait"]), condition=terms.filter(_no_conjunction), done=st.booleans(),
+       words=st.from_regex(r"[A-Za-z_.!?']{1,12}", fullmatch=True), tutor=st.text(max_size=8))
+def test_a_goals_purpose_upcasts_from_its_tag(kind, condition, done, words, tutor):
+    def purpose(tag: str):
+        raw = {"kind": "goal_submitted", "cause": 1, "goal": ["c", "g"], "by": "human", "purpose": tag}
+        return upcast.Upcaster().decode_event(msgspec.json.encode(raw), 5).purpose
+
+    assert purpose(f"{kind} step{'' if done else ' not done'}: {condition}") == TaughtStep(kind, condition, done)
+    assert purpose(f"said step not done: {words}") == TaughtStep("said", Constant(words), done=False)
+    assert purpose(f"teleop {tutor}") == Teleoperation(tutor)
+    assert purpose("carry") == "carry" and purpose("continue") == "continue"
+
+
+_objects = st.lists(_names, min_size=1, max_size=5, unique=True)
+
+
+@given(objects=_objects, data=st.data())
+def test_a_plan_upcasts_from_its_indented_text_to_the_plan_it_printed(objects, data):
+    from engine.transparency.plans import learn_plan, plan_text
+
+    demos = data.draw(st.lists(st.permutations(objects), min_size=1, max_size=3))
+    objectives = {o: data.draw(st.lists(st.builds(Relation, name=st.sampled_from(["Left_Of", "On_Top_Of"]), a=st.just(o),
+                                                  b=st.sampled_from(objects)), max_size=2)) for o in objects}
+    plan = learn_plan(demos, objectives)
+    raw = {"kind": "task_demonstration_ended", "cause": 1, "task": "t", "demonstrations": len(demos),
+           "plan": plan_text(plan)}  # as version 5 wrote it
+    assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), 5).plan == plan
