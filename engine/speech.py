@@ -12,7 +12,6 @@ from typing import TYPE_CHECKING
 
 import msgspec
 
-from common.term_syntax import parse_term
 from engine.fold import Subsystem
 from engine.goals import learning, phrases, placing, projection
 from engine.wording import generate, lesson_words
@@ -98,8 +97,8 @@ def _conditional_step_learned(state: State, seq: int, time_ns: int, event: event
     """'The goal is that ...', 'If ...': the step as learned, said back (a goal's words, not its test)."""
     waited = learning.waited_for(event.definition)
     if waited is not None:  # "Wait until the cup is on the plate."
-        return [say(seq, lesson_words.wait_taught(parse_term(waited), phrases.verb(event.name)), event.by)]
-    condition = parse_term(event.definition.condition)
+        return [say(seq, lesson_words.wait_taught(waited, phrases.verb(event.name)), event.by)]
+    condition = event.definition.condition
     if event.taught_as == learning.GOAL:
         condition = learning.negation(condition)
     step = learning.first_step(event.definition)

@@ -79,6 +79,12 @@ Version 5 to 6 (`SCHEMA_VERSION` 6; older records are first made version-5 ones)
   under each node the actions that precede it, each with "· relation" lines, then "order: a < b, ...");
   it is the `schemas.tasks.Plan` it printed: its actions sorted by object, their objectives, the
   constraints, and the tree of every node, sorted, each with its children in the order printed.
+- the conditions and effects of scripts were their terms' text: a `Script`'s `pre`, `overall` and
+  `effects`, an `IfElse`'s condition and a `RepeatUntil`'s `until` (in `action_learned`,
+  `actions_loaded`, `action_forgotten`, `conditional_step_learned`, `step_retracted`), and in the goal
+  manager's snapshots (`goal_progressed.active`, `goal_stopped.active`) each frame's `pre`, `overall`,
+  `effects`, `until` and nodes, and what it waits on (`wait.condition`); they are terms now ("" for none:
+  left out). An answer's wait held the value asked about in `condition`; it is `asked` now.
 """
 
 from __future__ import annotations
@@ -377,6 +383,66 @@ def _plan(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
                    "constraints": constraints, "tree": [[n, children[n]] for n in sorted(children)]}
 
 
+def _condition(value: Any) -> Any:
+    """A condition's text (version 5) as its term; a term already (made from an older script's text) as it is."""
+    return msgspec.to_builtins(_term(value)) if isinstance(value, str) else value
+
+
+def _node_terms(node: Any) -> Any:
+    """A script node (an array, tag first) with its conditions as terms."""
+    if isinstance(node, list) and len(node) > 1 and node[0] == "if":
+        return ["if", _condition(node[1])] + [[_node_terms(n) for n in branch] for branch in node[2:]]
+    if isinstance(node, list) and len(node) > 2 and node[0] == "repeat":
+        return ["repeat", [_node_terms(n) for n in node[1]], _condition(node[2])]
+    return node
+
+
+def _conditions_of(holder: dict[str, Any], nodes: str) -> None:
+    """A script's or a frame's conditions, effects and nodes as terms."""
+    for field in ("pre", "overall", "effects"):
+        if field in holder:
+            holder[field] = [_condition(c) for c in holder[field]]
+    if nodes in holder:
+        holder[nodes] = [_node_terms(n) for n in holder[nodes]]
+    if holder.get("until") == "":
+        del holder["until"]
+    elif "until" in holder:
+        holder["until"] = _condition(holder["until"])
+
+
+def _script_terms(*fields: str) -> Change:
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            value = raw.get(field)
+            for script in value if isinstance(value, list) else [value]:
+                if isinstance(script, dict):
+                    _conditions_of(script, "body")
+    return change
+
+
+def _node_field(field: str) -> Change:
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        if field in raw:
+            raw[field] = _node_terms(raw[field])
+    return change
+
+
+def _active_terms(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    active = raw.get("active")
+    if not isinstance(active, dict):
+        return
+    for frame in active.get("stack", ()):
+        if isinstance(frame, dict):
+            _conditions_of(frame, "nodes")
+    wait = active.get("wait")
+    if isinstance(wait, dict) and "condition" in wait:
+        condition = wait.pop("condition")
+        if wait.get("kind") == "answer":
+            wait["asked"] = condition
+        elif condition != "":
+            wait["condition"] = _condition(condition)
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -501,6 +567,13 @@ class Upcaster:
         "claim_judged": _claim,
         "goal_submitted": _purpose,
         "task_demonstration_ended": _plan,
+        "action_learned": _script_terms("definition"),
+        "actions_loaded": _script_terms("definitions"),
+        "action_forgotten": _script_terms("script"),
+        "conditional_step_learned": _node_field("definition"),
+        "step_retracted": _node_field("step"),
+        "goal_progressed": _active_terms,
+        "goal_stopped": _active_terms,
     }
 
     @staticmethod

@@ -45,7 +45,8 @@ class Wait(msgspec.Struct, frozen=True, omit_defaults=True):
     request_id: int
     adapter: str
     deadline_ns: int
-    condition: str = ""  # the grounded predicate being observed
+    condition: Term | None = None  # the grounded predicate being observed
+    asked: str = ""  # an answer's: the value the teacher is asked which object it means
     other_agent: bool = False  # waiting on another agent to act: the engine is quiescent
     on_false: ConditionRole | Literal[""] = ""  # the role of the condition being observed
 
@@ -60,11 +61,11 @@ class Frame(msgspec.Struct, frozen=True, omit_defaults=True):
     pc: int = 0
     phase: Phase = "pre"
     index: int = 0  # which condition or effect is being checked
-    until: str = ""  # a repeat block's condition
+    until: Term | None = None  # a repeat block's condition
     watches: tuple[int, ...] = ()  # request ids of concurrent overall-condition observers
-    pre: tuple[str, ...] = ()
-    overall: tuple[str, ...] = ()
-    effects: tuple[str, ...] = ()
+    pre: tuple[Term, ...] = ()
+    overall: tuple[Term, ...] = ()
+    effects: tuple[Term, ...] = ()
     adapter: str = ""
 
     @property

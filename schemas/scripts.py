@@ -9,6 +9,8 @@ from typing import Union
 
 import msgspec
 
+from schemas.terms import Term
+
 
 class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="step"):
     actor: str
@@ -24,14 +26,14 @@ class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag
 
 
 class IfElse(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="if"):
-    condition: str
+    condition: Term
     then: tuple["Node", ...] = ()
     otherwise: tuple["Node", ...] = ()
 
 
 class RepeatUntil(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="repeat"):
     body: tuple["Node", ...]
-    until: str
+    until: Term
 
 
 Node = Union[Step, IfElse, RepeatUntil]
@@ -41,9 +43,9 @@ class Script(msgspec.Struct, frozen=True, omit_defaults=True):
     name: str
     params: tuple[str, ...]
     args: tuple[str, ...] = ()
-    pre: tuple[str, ...] = ()
-    overall: tuple[str, ...] = ()
-    effects: tuple[str, ...] = ()
+    pre: tuple[Term, ...] = ()  # conditions and effects over the parameters: holding(?actor,?object)
+    overall: tuple[Term, ...] = ()
+    effects: tuple[Term, ...] = ()
     body: tuple[Node, ...] = ()
 
     def signature(self) -> str:

@@ -388,7 +388,7 @@ def explain_text(live: LiveSession, action: str) -> str:
 
         seq, origin, script = loaded[-1]
         form = {"name": script.name, "args": list(script.args), "steps_seed_form": steps_seed_form(script.body),
-                "effects": list(script.effects), "steps": []}
+                "effects": [str(e) for e in script.effects], "steps": []}
         return "\n".join([f"action {action}: loaded at seq {seq} from {origin}, not taught in this session"]
                          + ["  " + line for line in explain.learning_state_text(form)])
     names = ", ".join(live.learned_actions()) or "none yet"

@@ -264,7 +264,7 @@ def _finish(journal: Journal, state: dict, e: Entry) -> dict:
     script = r.definition
     return {
         "name": r.name, "params": list(script.params), "args": list(script.args),
-        "steps_seed_form": steps_seed_form(script.body), "effects": list(script.effects),
+        "steps_seed_form": steps_seed_form(script.body), "effects": [str(e) for e in script.effects],
         "script": to_text(script), "replaced": r.replaced, "learned_seq": e.seq, "ended_by": _where(journal, r.cause),
         "goal": state["goal"], "inputs": state["inputs"], "depth": state["depth"], "started_seq": state["started_seq"],
         "taught_by": state["taught_by"], "steps": state["steps"], "retracted": state["retracted"],

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 from typing import Callable
 
-from common.term_syntax import parse_term
 from engine import world as world_
 from engine.dialogue import past, wh_answers, world_answers
 from engine.wording import generate, lesson_words
@@ -124,7 +123,7 @@ def _node_words(node, params: tuple[str, ...]) -> str:
     """A learned step in words, or a step under a condition: 'put the object on the white plate
     when the object is a block' (a repeat is not said)."""
     if isinstance(node, IfElse) and node.then:
-        condition = lesson_words.condition(parse_term(node.condition), lesson_words.learned_value)
+        condition = lesson_words.condition(node.condition, lesson_words.learned_value)
         return f"{_listing([_node_words(n, params) for n in node.then])} when {condition}"
     return _step_words(node, params) if hasattr(node, "name") else ""
 

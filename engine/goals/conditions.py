@@ -15,7 +15,6 @@ from __future__ import annotations
 
 from typing import Callable, Mapping
 
-from common.term_syntax import try_parse_term
 from engine.goals import placing
 from schemas.terms import Predicate, Term
 
@@ -44,12 +43,6 @@ def holds(condition: Term, objects: Mapping, bodies: Callable[[], Mapping[str, p
     if condition.name in (PROPERTY, KIND) and len(args) == 2 and args[0] in objects:
         return set(args[1].split("_")) <= words_of(objects[args[0]])
     return None
-
-
-def holds_text(text: str, objects: Mapping, bodies: Callable[[], Mapping[str, placing.Body]], side: str) -> bool | None:
-    """`holds` of a condition in its text form ('related(on,cup,plate)')."""
-    term = try_parse_term(text)
-    return None if term is None else holds(term, objects, bodies, side)
 
 
 def form(condition: Term) -> str:

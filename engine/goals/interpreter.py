@@ -46,7 +46,7 @@ class Context(NamedTuple):
     bodies: Callable[[], "dict[str, placing.Body]"] = lambda: {}
     # a condition the engine checks from its world model (engine/goals/conditions.py): a taught
     # step's "if the cup is on the plate"; (grounded condition, whose side) -> holds, None if not its form
-    judge: Callable[[str, str], bool | None] = lambda condition, side: None
+    judge: Callable[[Term, str], bool | None] = lambda condition, side: None
 
 
 class Step_(NamedTuple):
@@ -100,7 +100,8 @@ def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Fr
         if len(spec.args) == len(args) + 1:
             bindings = dict(zip(spec.args, (actor,) + args))
             return Frame(kind="primitive", name=name, actor=actor, args=args, bindings=bindings,
-                         pre=spec.preconditions, effects=spec.effects, adapter=adapter)
+                         pre=tuple(map(parse_term, spec.preconditions)), effects=tuple(map(parse_term, spec.effects)),
+                         adapter=adapter)
     if OPERATORS.get(name) == len(args):
         return Frame(kind="operator", name=name, actor=actor, args=args)
     return None
@@ -111,7 +112,7 @@ def _select_by_effect(ctx: Context, goal: Predicate) -> Frame | None:
     for name in sorted(ctx.scripts):
         script = ctx.scripts[name]
         for effect in script.effects:
-            b = match(parse_term(effect), goal)
+            b = match(effect, goal)
             if b is not None and all(p in b for p in script.params):
                 values = tuple(str(b[p]) for p in script.params)
                 return _frame_for(ctx, values[0], name, values[1:])
@@ -159,7 +160,7 @@ def _ask_if_ambiguous(run: _Run, active: Active) -> Step_ | None:
     frame = active.stack[-1]
     for value in frame.args:
         if len(run.ctx.which(value)) > 1:
-            wait = Wait(kind="answer", request_id=0, adapter="", deadline_ns=0, condition=value, other_agent=True)
+            wait = Wait(kind="answer", request_id=0, adapter="", deadline_ns=0, asked=value, other_agent=True)
             return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
     return None
 
@@ -167,7 +168,7 @@ def _ask_if_ambiguous(run: _Run, active: Active) -> Step_ | None:
 def asked_about(active: Active | None) -> str:
     """The value the goal waits to be told about, or '' when it waits on no answer."""
     wait = active.wait if active is not None else None
-    return wait.condition if wait is not None and wait.kind == "answer" else ""
+    return wait.asked if wait is not None and wait.kind == "answer" else ""
 
 
 def answered(seq: int, ctx: Context, active: Active, meant: str, next_request: int) -> Step_:
@@ -192,16 +193,18 @@ def dropped(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
 
 
 # --- the machine -------------------------------------------------------------------------
-def _bind(frame: Frame, text: str) -> str:
-    """A condition or step argument with the frame's variables replaced by their values."""
-    term = parse_term(text)
-    return str(substitute(term, {k: atom(v) for k, v in frame.bindings.items()}))
+def _bind(frame: Frame, term: Term) -> Term:
+    """A condition with the frame's variables replaced by their values."""
+    return substitute(term, {k: atom(v) for k, v in frame.bindings.items()})
 
 
-def _grounded(ctx: Context, text: str) -> str | None:
+def _bind_value(frame: Frame, text: str) -> str:
+    """A step's actor or argument with the frame's variables replaced by their values."""
+    return str(_bind(frame, parse_term(text)))
+
+
+def _grounded(ctx: Context, term: Term) -> Term | None:
     """The predicate with every reference replaced by the entity it denotes, or None."""
-    term = parse_term(text)
-
     def walk(t: Term) -> Term | None:
         if isinstance(t, Predicate):
             args = [walk(a) for a in t.args]
@@ -209,16 +212,14 @@ def _grounded(ctx: Context, text: str) -> str | None:
         entity = ctx.ground(t.name)
         return None if entity is None else atom(entity)
 
-    out = walk(term)
-    return None if out is None else str(out)
+    return walk(term)
 
 
 def _replace_top(active: Active, frame: Frame) -> Active:
     return msgspec.structs.replace(active, stack=active.stack[:-1] + (frame,))
 
 
-def _observable(ctx: Context, condition: str) -> str | None:
-    term = parse_term(condition)
+def _observable(ctx: Context, term: Term) -> str | None:
     if not isinstance(term, Predicate):
         return None
     inner = term.args[0] if term.name == "not" and term.arity == 1 else term
@@ -227,9 +228,8 @@ def _observable(ctx: Context, condition: str) -> str | None:
     return ctx.observer(inner.name, inner.arity)
 
 
-def _recorded(ctx: Context, condition: str) -> bool | None:
+def _recorded(ctx: Context, term: Term) -> bool | None:
     """True/False when the recorded facts settle it, None when they say nothing."""
-    term = parse_term(condition)
     if isinstance(term, Predicate) and term.name == "not" and term.arity == 1:
         return False if term.args[0] in ctx.facts else None
     return True if term in ctx.facts else None
@@ -297,36 +297,35 @@ def _branch_taken(frame: Frame, holds: bool) -> Frame:
     return msgspec.structs.replace(frame, nodes=node.then if holds else node.otherwise, phase="run")
 
 
-def _check(run: _Run, active: Active, frame: Frame, condition_text: str, role: str):
+def _check(run: _Run, active: Active, frame: Frame, condition: Term, role: str):
     """A condition: observed if an observer exists, else from the record, else assumed."""
     ctx = run.ctx
-    bound = _bind(frame, condition_text)
+    bound = _bind(frame, condition)
     grounded = _grounded(ctx, bound)
     computed = _compare(grounded or bound)
     if computed is None and grounded is not None:
         computed = ctx.judge(grounded, active.by)
     if computed is not None:
-        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role=role,
+        run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role,
                  holds=computed, how="computed")
         return computed
     adapter = _observable(ctx, bound) if grounded is not None else None
     if adapter is not None:
         rid = run.request_id()
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=parse_term(grounded), mode="now", deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns)
+                 predicate=grounded, mode="now", deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns)
         wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + ctx.own_effect_timeout_ns,
                     condition=grounded, on_false=role)
         return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
     recorded = _recorded(ctx, grounded or bound)
     holds = recorded is not False
-    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role=role, holds=holds,
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role=role, holds=holds,
              how="recorded" if recorded is not None else "assumed")
     return holds
 
 
-def _compare(condition: str) -> bool | None:
+def _compare(term: Term) -> bool | None:
     """The value of a comparison the engine computes itself, or None for any other condition."""
-    term = parse_term(condition)
     if isinstance(term, Predicate) and term.name in COMPARISONS and term.arity == 2:
         return COMPARISONS[term.name](str(term.args[0]), str(term.args[1]))
     return None
@@ -342,7 +341,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         adapter = _observable(ctx, bound) if grounded is not None else None
         if adapter is None:
             recorded = _recorded(ctx, grounded or bound)
-            run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(grounded or bound), role="overall",
+            run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role="overall",
                      holds=recorded is not False, how="recorded" if recorded is not None else "assumed")
             if recorded is False:
                 return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, grounded or bound, frame.args), "overall_violated")
@@ -350,7 +349,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         rid = run.request_id()
         watches.append(rid)
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=parse_term(grounded), mode="while", deadline_ns=0)
+                 predicate=grounded, mode="while", deadline_ns=0)
     return _replace_top(active, msgspec.structs.replace(frame, phase="run", index=0, watches=tuple(watches)))
 
 
@@ -395,8 +394,8 @@ def _body(run: _Run, active: Active, frame: Frame) -> Active | Step_:
 def _call(run: _Run, active: Active, frame: Frame, node: Step) -> Active | Step_:
     """A step: the frame that performs it goes on top."""
     ctx = run.ctx
-    actor = _bind(frame, node.actor)
-    args = tuple(_bind(frame, a) for a in node.args)
+    actor = _bind_value(frame, node.actor)
+    args = tuple(_bind_value(frame, a) for a in node.args)
     child = _frame_for(ctx, actor, node.name, args)
     if child is None:
         return _fail(run, active, phrases.unknown_step(node.name), "unknown_action")
@@ -409,7 +408,7 @@ def _if(run: _Run, active: Active, frame: Frame, node: IfElse) -> Active | Step_
     waits (phase 'branch') for the observation's answer to pick. A condition the engine checks
     from its world model (where things are) waits one tick first: the percepts after the step
     before it come after that step's result."""
-    if conditions.form(parse_term(node.condition)) in conditions.FORMS:
+    if conditions.form(node.condition) in conditions.FORMS:
         block = Frame(kind="block", name="if", actor=frame.actor, args=(), bindings=frame.bindings,
                       nodes=(node,), phase="branch")
         wait = Wait(kind="timer", request_id=0, adapter="", deadline_ns=max(run.ctx.now_ns, 1))
@@ -486,28 +485,27 @@ _NODES = {Step: _call, IfElse: _if, RepeatUntil: _repeat}
 _OPERATIONS = {"say": _say, "wait": _wait, placing.PUT: _place, placing.MOVE: _place}
 
 
-def _effect_observer(ctx: Context, frame: Frame, effect_text: str) -> tuple[str, str | None, str | None]:
+def _effect_observer(ctx: Context, frame: Frame, effect: Term) -> tuple[Term, Term | None, str | None]:
     """An effect as bound, as grounded (None: a reference is not grounded) and the adapter that
     can observe it (None: nothing can, so it is assumed)."""
-    bound = _bind(frame, effect_text)
+    bound = _bind(frame, effect)
     grounded = _grounded(ctx, bound)
     return bound, grounded, _observable(ctx, bound) if grounded is not None else None
 
 
-def _verify_effect(run: _Run, active: Active, frame: Frame, effect_text: str):
+def _verify_effect(run: _Run, active: Active, frame: Frame, effect: Term):
     ctx = run.ctx
-    bound, grounded, adapter = _effect_observer(ctx, frame, effect_text)
+    bound, grounded, adapter = _effect_observer(ctx, frame, effect)
     other = frame.actor != ctx.robot
     if adapter is not None:
         rid = run.request_id()
         timeout = ctx.observation_timeout_ns if other else ctx.own_effect_timeout_ns
         run.emit(events.ObservationRequested, request_id=rid, goal_id=active.goal_id, adapter=adapter,
-                 predicate=parse_term(grounded), mode=OTHER_AGENT_EFFECTS if other else OWN_EFFECTS, deadline_ns=ctx.now_ns + timeout)
+                 predicate=grounded, mode=OTHER_AGENT_EFFECTS if other else OWN_EFFECTS, deadline_ns=ctx.now_ns + timeout)
         wait = Wait(kind="observe", request_id=rid, adapter=adapter, deadline_ns=ctx.now_ns + timeout,
                     condition=grounded, other_agent=other, on_false="effect")
         return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
-    fact = grounded or bound
-    term = parse_term(fact)
+    term = grounded or bound
     run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=term, role="effect", holds=True, how="assumed")
     _record_fact(run, term, "assumed")
     return True
@@ -614,33 +612,33 @@ def on_observation(seq: int, ctx: Context, active: Active, request_id: int, hold
     active = msgspec.structs.replace(active, wait=None)
     frame = active.stack[-1]
     role = "if" if frame.phase == "branch" else wait.on_false
-    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=parse_term(wait.condition), role=role, holds=holds,
+    run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=wait.condition, role=role, holds=holds,
              how="observed")
     return _OBSERVED[role](run, active, frame, wait.condition, holds)
 
 
-def _observed_branch(run: _Run, active: Active, frame: Frame, condition: str, holds: bool) -> Step_:
+def _observed_branch(run: _Run, active: Active, frame: Frame, condition: Term, holds: bool) -> Step_:
     """An if's condition, observed: its branch runs."""
     return _advance(run, _replace_top(active, _branch_taken(frame, holds)))
 
 
-def _observed_effect(run: _Run, active: Active, frame: Frame, condition: str, holds: bool) -> Step_:
+def _observed_effect(run: _Run, active: Active, frame: Frame, condition: Term, holds: bool) -> Step_:
     """An effect, observed: recorded as a fact, and the next one; the goal fails if it does not hold."""
     ctx = run.ctx
     if not holds:
         return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "effect_not_observed")
-    _record_fact(run, parse_term(condition), "observed")
+    _record_fact(run, condition, "observed")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
 
 
-def _observed_precondition(run: _Run, active: Active, frame: Frame, condition: str, holds: bool) -> Step_:
+def _observed_precondition(run: _Run, active: Active, frame: Frame, condition: Term, holds: bool) -> Step_:
     """A precondition, observed: the next one; the goal fails if it does not hold."""
     if not holds:
         return _fail(run, active, phrases.precondition_failed(run.ctx.describe, frame.name, condition, frame.args), "precondition")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
 
 
-def _observed_until(run: _Run, active: Active, frame: Frame, condition: str, holds: bool) -> Step_:
+def _observed_until(run: _Run, active: Active, frame: Frame, condition: Term, holds: bool) -> Step_:
     """A repeat block's condition, observed: the block ends when it holds, else goes round again."""
     if holds:
         return _advance(run, _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0)))

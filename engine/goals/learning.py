@@ -18,7 +18,7 @@ from engine.goals.projection import ACTOR, LearningState  # noqa: F401 - the lea
 from engine.goals.scripts import IfElse, Node, Script, Step
 from schemas.execution import Purpose, TaughtStep
 from schemas.scripts import RepeatUntil
-from schemas.terms import Constant, Predicate, Term
+from schemas.terms import Predicate, Term, atom, atoms, pred
 
 
 def _fresh_variable(ls: LearningState, names: list[tuple[str, str]]) -> str:
@@ -80,7 +80,7 @@ def to_script(ls: LearningState) -> Script:
             name = f"?arg_{i}"
             names.append((name, value))
         params.append(name)
-    effect = f"did({ls.name}({','.join(params)}))"
+    effect = pred("did", pred(ls.name, *params))
     return Script(
         name=ls.name,
         params=tuple(params),
@@ -105,8 +105,8 @@ def _words(node: Node) -> set[str]:
         return {node.actor, *node.args}
     if isinstance(node, IfElse):
         inner = node.then + node.otherwise
-        return set(node.condition.replace("(", ",").replace(")", ",").split(",")) | {w for n in inner for w in _words(n)}
-    return set(node.until.replace("(", ",").replace(")", ",").split(",")) | {w for n in node.body for w in _words(n)}
+        return {str(a) for a in atoms(node.condition)} | {w for n in inner for w in _words(n)}
+    return {str(a) for a in atoms(node.until)} | {w for n in node.body for w in _words(n)}
 
 
 def first_step(node: Node) -> Step:
@@ -146,7 +146,7 @@ def under_condition(ls: LearningState, step: Step, condition: Term, agents: froz
     anything else is a constant as `constant` writes it (a relation word stays as it is)."""
     names = list(ls.names)
     written = _writer(ls, names, agents, constant)
-    node = IfElse(condition=str(written(condition)), then=(step,))
+    node = IfElse(condition=written(condition), then=(step,))
     steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
     return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
 
@@ -159,12 +159,12 @@ def waiting_until(ls: LearningState, step: Step, condition: Term, agents: frozen
     names = list(ls.names)
     written = _writer(ls, names, agents, constant)
     until = written(condition)
-    node = IfElse(condition=str(negation(until)), then=(RepeatUntil(body=(step,), until=str(until)),))
+    node = IfElse(condition=negation(until), then=(RepeatUntil(body=(step,), until=until),))
     steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
     return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
 
 
-def waited_for(node: Node) -> str | None:
+def waited_for(node: Node) -> Term | None:
     """The condition a waiting step waits for (`waiting_until`), or None for any other node."""
     if isinstance(node, IfElse) and len(node.then) == 1 and isinstance(node.then[0], RepeatUntil) \
             and not node.otherwise:
@@ -184,13 +184,13 @@ def _writer(ls: LearningState, names: list[tuple[str, str]], agents: frozenset[s
         value = str(term)
         existing = next((n for n, v in names if v == value), None)
         if existing is not None:
-            return Constant(existing)
+            return atom(existing)
         if value in agents or value in ls.inputs:
             taken = {n for n, _ in names}
             new = role if role is not None and role not in taken else _fresh_variable(ls, names)
             names.append((new, value))
-            return Constant(new)
-        return Constant(constant(value))
+            return atom(new)
+        return atom(constant(value))
 
     return written
 

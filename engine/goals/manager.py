@@ -91,7 +91,7 @@ def _context(settings: Settings, state, goals: Goals, time_ns: int, new_groundin
         teaching=bool(goals.learning),
         which=lambda value: _candidates(w, known, described, value),
         bodies=lambda: placing.bodies(w.objects, w.agents, robot),
-        judge=lambda condition, side: conditions.holds_text(
+        judge=lambda condition, side: conditions.holds(
             condition, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), side),
     )
 

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from typing import Callable, Sequence
 
-from common.term_syntax import try_parse_term
 from engine.goals import placing
 from engine.wording import generate
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
 
@@ -45,7 +44,7 @@ def cannot_find(description: str) -> str:
     return f"I could not find {description}."
 
 
-def precondition_failed(describe: Describe, name: str, condition: str, args: Sequence[str] = ()) -> str:
+def precondition_failed(describe: Describe, name: str, condition: Term, args: Sequence[str] = ()) -> str:
     """'I cannot move the cup because I am not holding it.' (never the predicate's syntax)"""
     someone_else = out_of_someone_elses_reach(describe, name, condition)
     if someone_else:
@@ -53,11 +52,10 @@ def precondition_failed(describe: Describe, name: str, condition: str, args: Seq
     return f"I cannot {verb_phrase(describe, name, args)} because {generate.condition_unmet(condition, describe)}."
 
 
-def out_of_someone_elses_reach(describe: Describe, name: str, condition: str) -> str:
+def out_of_someone_elses_reach(describe: Describe, name: str, term: Term) -> str:
     """'I cannot wait for you to grasp the spoon: the spoon is out of your reach.' for
     reachable(human,spoon), where the step is the other agent's, not the robot's; "" for any
     other condition."""
-    term = try_parse_term(condition)
     if not (isinstance(term, Predicate) and term.name == "reachable" and term.arity == 2):
         return ""
     who, what = describe(str(term.args[0])), describe(str(term.args[1]))

@@ -217,7 +217,7 @@ FOLDS = {
 def actions_view(goals: Goals) -> list[dict]:
     return [
         {"name": s.name, "args": list(s.args), "params": list(s.params), "steps": steps_seed_form(s.body),
-         "effects": list(s.effects), "script": to_text(s)}
+         "effects": [str(e) for e in s.effects], "script": to_text(s)}
         for _, s in sorted(goals.scripts.items())
     ]
 

@@ -25,7 +25,7 @@ learning met them (the seed's Learning State). Conditions: `pre`, `overall`; `ef
 from __future__ import annotations
 
 from common.term_syntax import TermSyntaxError, parse_term
-from schemas.terms import Predicate
+from schemas.terms import Predicate, Term
 from schemas.scripts import IfElse, Node, RepeatUntil, Script, Step, node_text, steps_seed_form, to_text  # noqa: F401 - the text form's printer
 
 
@@ -59,9 +59,9 @@ def parse_script(text: str) -> Script:
     return scripts[0]
 
 
-def _term(text: str, line: int) -> str:
+def _term(text: str, line: int) -> Term:
     try:
-        return str(parse_term(text))
+        return parse_term(text)
     except TermSyntaxError as err:
         raise ScriptSyntaxError(f"line {line}: {err}") from None
 
@@ -73,7 +73,7 @@ def _parse_script(lines: list[tuple[int, str]], i: int) -> tuple[Script, int]:
     signature = parse_term(head[len("action "):]) if _ok_term(head[7:]) else None
     if not isinstance(signature, Predicate):
         raise ScriptSyntaxError(f"line {n}: the signature {head[7:]!r} is not name(args)")
-    fields: dict[str, list[str]] = {"args": [], "pre": [], "overall": [], "effect": []}
+    fields: dict[str, list] = {"args": [], "pre": [], "overall": [], "effect": []}
     i += 1
     while i < len(lines):
         n, line = lines[i]

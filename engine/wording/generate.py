@@ -453,15 +453,12 @@ _UNMET = {
 }
 
 
-def condition_unmet(condition: str, describe: Describe = default_describe) -> str:
+def condition_unmet(term: Term, describe: Describe = default_describe) -> str:
     """A condition that does not hold, as words: holding(self,cup) -> 'I am not holding the cup'."""
-    from common.term_syntax import try_parse_term
-
-    term = try_parse_term(condition)
     negated = isinstance(term, Predicate) and term.name == "not" and term.arity == 1
     inner = term.args[0] if negated else term
     if not isinstance(inner, Predicate):
-        return f"{condition} is not so"
+        return f"{term} is not so"
     args = [describe(str(a)) for a in inner.args]
     if negated:
         return f"{' and '.join(args) or 'it'} must not be {inner.name.replace('_', ' ')}"

@@ -18,7 +18,8 @@ from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
 from schemas.contexts import Disconnected, NotLearned
-from schemas.scripts import IfElse, Script, Step
+from schemas.execution import Frame, Wait
+from schemas.scripts import IfElse, RepeatUntil, Script, Step
 from schemas.tasks import Plan, Relation
 from schemas.terms import Predicate
 
@@ -203,6 +204,17 @@ def test_no_field_said_to_hold_words_holds_a_term_in_a_recorded_session(name):
                 if _a_term(text):
                     seen.setdefault(f"{kind}.{field}", text)
     assert not seen, f"fields named as words hold terms: {seen}"
+
+
+# the values inside events that hold a script or a goal's execution: their text fields are names
+NAMES_IN_VALUES = {Script: {"name", "params", "args"}, Step: {"actor", "name", "args"}, IfElse: set(),
+                   RepeatUntil: set(), Frame: {"name", "actor", "args", "bindings", "adapter"},
+                   Wait: {"adapter", "asked"}}
+
+
+@pytest.mark.parametrize("value_type", NAMES_IN_VALUES, ids=lambda t: t.__name__)
+def test_the_conditions_of_scripts_and_of_a_goals_execution_are_terms(value_type):
+    assert _text_fields(value_type) == NAMES_IN_VALUES[value_type]
 
 
 def test_a_command_names_only_what_a_subsystem_declares():

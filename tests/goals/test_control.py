@@ -66,7 +66,7 @@ def test_continue_while_an_if_waited_on_its_observation_checks_the_condition_aga
                               ground=lambda value: value, describe=str, action_timeout_ns=10**9,
                               observation_timeout_ns=10**9)
     waiting = interpreter.start(1, ctx, 1, pred("check", "self", "cup"), "human", 1)
-    assert waiting.active.wait.condition == "holding(self,cup)" and waiting.active.stack[-1].phase == "branch"
+    assert waiting.active.wait.condition == pred("holding", "self", "cup") and waiting.active.stack[-1].phase == "branch"
     stopped = interpreter.cancel(2, ctx, waiting.active, waiting.next_request)
     assert stopped.active is None
     again = interpreter.resume(3, ctx, 3, waiting.active, stopped.next_request)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import msgspec
 from hypothesis import given, strategies as st
 
+from common.term_syntax import parse_term
 from engine.goals import learning
 from engine.goals.projection import LearningState
 from schemas import codec, events
@@ -40,10 +41,10 @@ def test_a_goal_taught_in_a_lesson_is_reached_now_said_back_and_seen_to_when_the
     assert table.requested(mark) == [("placeObject", ("cup", "plate"))]
     assert table.said(mark) == ["Ok, each time I store, I will see to it that the object is on the white plate."]
     [learned] = table.records(events.ConditionalStepLearned, mark)
-    assert learned.taught_as == "goal" and learned.definition.condition == "not(related(on,?object,the_white_plate))"
+    assert learned.taught_as == "goal" and str(learned.definition.condition) == "not(related(on,?object,the_white_plate))"
     table.line("That is how you store the cup.")
     [node] = _script(table).body
-    assert node == IfElse("not(related(on,?object,the_white_plate))",
+    assert node == IfElse(parse_term("not(related(on,?object,the_white_plate))"),
                           then=(Step("?actor", "putObject", ("?object", "on", "the_white_plate")),))
     assert _requested(table, "Store the knife.") == [("placeObject", ("knife", "plate"))]
     assert _requested(table, "Store the knife.") == [], "the goal holds already: nothing is moved"
@@ -55,7 +56,7 @@ def test_a_goal_of_two_parts_with_a_negation_is_two_steps_and_the_hand_is_emptie
     mark = len(table.journal.entries)
     table.line("The goal is that you are not holding the cup and the knife is on the plate.")
     assert table.requested(mark) == [("releaseObject", ("cup",)), ("placeObject", ("knife", "plate"))]
-    conditions = [e.definition.condition for e in table.records(events.ConditionalStepLearned, mark)]
+    conditions = [str(e.definition.condition) for e in table.records(events.ConditionalStepLearned, mark)]
     assert conditions == ["holding(?actor,?object)", "not(related(on,the_silver_knife,the_white_plate))"]
     assert table.replays()
 
@@ -193,7 +194,7 @@ def test_a_condition_under_a_step_names_every_input_and_agent_and_keeps_the_rest
     stepped = msgspec.structs.replace(ls, steps=(step,))
     after, node = learning.under_condition(stepped, step, condition, frozenset({"self", "human"}))
     names = dict(after.names)
-    written = node.condition[node.condition.index("(") + 1:-1].split(",")
+    written = [str(a) for a in node.condition.args]
     for value, word in zip((str(a) for a in condition.args), written):
         if value in ("self", "human", "object_0"):
             assert names[word] == value

@@ -11,6 +11,7 @@ from engine.goals import learning
 from engine.nlu.lexicon import load
 from schemas import events
 from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.terms import pred
 from tests.nlu.corpus import Table
 
 HAND_OVER = ("I will teach you how to pass me the knife.", "Grab the knife.", "Move it forward.",
@@ -96,8 +97,8 @@ def _script(name: str, calls: list[tuple[str, str]]) -> Script:
     body = []
     for called, how in calls:
         step = Step(actor="?actor", name=called)
-        body.append({"plain": step, "repeat": RepeatUntil(body=(step,), until="done(x)"),
-                     "if": IfElse(condition="ready(x)", then=(step,))}[how])
+        body.append({"plain": step, "repeat": RepeatUntil(body=(step,), until=pred("done", "x")),
+                     "if": IfElse(condition=pred("ready", "x"), then=(step,))}[how])
     return Script(name=name, params=("?actor",), args=("?actor",), effects=(), body=tuple(body))
 
 
