@@ -95,8 +95,8 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
                 types = {v.get("type") for v in variants}
                 if len(types) == 1 and None not in types:
                     out["type"] = types.pop()
-                elif None not in types:  # a number or a word for what JSON has no number for ("inf")
-                    out["type"] = _loosest(*variants)["type"]
+                elif None not in types:  # a number or a word for what JSON has no number for ("inf"),
+                    out.update(_loosest(*variants))  # a tag or a struct written as an array (a goal's purpose)
     if "enum" in node and "type" not in out:
         kinds = {type(v) for v in node["enum"]}
         if kinds == {str}:
@@ -145,7 +145,10 @@ def _loosest(*schemas: dict) -> dict:
         if kind == "array":
             return {"type": "array", "items": _loosest(*(s.get("items", {}) for s in schemas))}
         return {"type": kind}
-    return {"type": "string"} if types <= {"string", None} else {"type": sorted(t for t in types if t)[0]}
+    if types <= {"string", None}:
+        return {"type": "string"}
+    kind = sorted(t for t in types if t)[0]
+    return _loosest(*(s for s in schemas if s.get("type") == kind))
 
 
 def schema_bytes(schema: dict) -> bytes:
