@@ -11,7 +11,9 @@ A term travels as the tagged Structs of `schemas.terms` (a parse's meaning, what
 resolved to, a follow-up's command), a dialogue command as `schemas.commands.Command` (a declared
 name and its arguments as terms), the task learner's relations as `schemas.tasks.Relation` and a
 goal edit as `schemas.tasks.GoalEdit`. The goal manager's goals, conditions, observations and facts travel as terms and its bound steps as
-`schemas.scripts.Step`; the fields still in a text form are named in `tests/core/test_event_fields.py`. No field holds JSON text. A journal of an earlier schema version is read through
+`schemas.scripts.Step`, a person's claim as a term, a taught step's purpose as `schemas.execution.TaughtStep`,
+the task learner's plan as `schemas.tasks.Plan`, and the conditions of scripts and of a goal's execution as
+terms; `tests/core/test_event_fields.py` names every field that holds words, names or ids. No field holds JSON text. A journal of an earlier schema version is read through
 `replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
