@@ -2,15 +2,14 @@
 
 from __future__ import annotations
 
-from common.term_syntax import try_parse_term
 from schemas.terms import Predicate, Term, Variable, conj, conjuncts, substitute
 
 
-def corrected(last: str, correction: Term) -> Term | None:
+def corrected(last: Term | None, correction: Term) -> Term | None:
     """The last command with its reference re-described: 'grab the block' + 'the blue one' ->
     'grab the blue block' (the kind is kept, the other properties replaced); 'grab the plate' +
     'the knife' -> 'grab the knife' (a kind said replaces the kind)."""
-    term = try_parse_term(last)
+    term = last
     if not isinstance(term, Predicate) or term.arity != 3:
         return None
     core, *refs = conjuncts(term.args[2])
@@ -49,11 +48,11 @@ PUT = "putObject"  # the placement a place said alone re-targets (engine/goals/p
 PLACE = "placeAt"  # a place said alone, "on the plate" (acts.PLACE_ANSWER)
 
 
-def placed_again(last: str, place: Term) -> Term | None:
+def placed_again(last: Term | None, place: Term) -> Term | None:
     """'Put the cup next to the plate.' + 'No, on the knife.': the last placement with its place
     said again (the relation and the thing it is taken from replaced, the object kept); None
     when the last command placed nothing or the words are no place."""
-    term = try_parse_term(last)
+    term = last
     said = conjuncts(place)
     if not (isinstance(term, Predicate) and term.arity == 3 and isinstance(said[0], Predicate)
             and said[0].name == PLACE and said[0].arity == 2):
@@ -116,11 +115,11 @@ ADJECTIVE_LIKE = ("red", "blue", "green", "yellow", "white", "black", "orange", 
                    "left", "right", "middle", "big", "small", "large", "one", "thing", "other")
 
 
-def with_last_kind(last: str, semantics: Term) -> Term | None:
+def with_last_kind(last: Term | None, semantics: Term) -> Term | None:
     """'Grab the red block.' ... 'Point at the blue one.': a command whose object is said with
     'one' and no noun, given the noun of the last command's object (one-anaphora); None when it
     has a noun, or the last command had none."""
-    term = try_parse_term(last)
+    term = last
     core = _instructed(semantics)
     if not isinstance(term, Predicate) or term.arity != 3 or core is None:
         return None

@@ -92,7 +92,7 @@ def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> Non
         turn.say(generate.dropped_question(generate.verb(acts.core(pending.semantics).name)))
         return
     described = isinstance(core, Variable) or isinstance(core, Predicate) and core.name == "correction"
-    instead = corrections.corrected(str(pending.semantics), content) if described else None
+    instead = corrections.corrected(pending.semantics, content) if described else None
     if instead is None:
         turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
         turn.say(generate.yes_or_no())

@@ -43,7 +43,7 @@ def heard_another(naming: Naming) -> Naming:
 
 class Language(msgspec.Struct, frozen=True):
     refs: ReferenceState = ReferenceState()
-    last_command: str = ""  # the last command as parsed, before resolution: what a correction re-targets
+    last_command: Term | None = None  # the last command as parsed, before resolution: what a correction re-targets
     judged: tuple[tuple[str, str, str], ...] = ()  # the latest words it could not use as said: (word, judgement, action)
     follow_up: Term | None = None  # the command the last follow-up stood for (engine/dialogue/followups.py)
     clarified: bool = False  # whether the task learner took the last clarification (not refused): a correction takes it back
@@ -78,7 +78,7 @@ def _parsed(language: Language, seq: int, time_ns: int, event: events.UtteranceP
     last = event.semantics[-1] if event.semantics else None
     if not event.ok or not isinstance(last, Predicate) or last.name != "INSTRUCT":
         return language
-    return msgspec.structs.replace(language, last_command=str(last))
+    return msgspec.structs.replace(language, last_command=last)
 
 
 def _followed_up(language: Language, seq: int, time_ns: int, event: events.FollowUpResolved) -> Language:

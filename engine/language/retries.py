@@ -12,7 +12,6 @@ from engine.wording import generate
 from engine.language import acts, context, corrections, known, taking_back
 from engine.language.context import Turn
 from schemas.references import Pending, ReferenceState
-from common.term_syntax import try_parse_term
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 MISTAKE = "mistakeMade"  # the lexicon's "you made a mistake", "that was a mistake, try again"
@@ -26,7 +25,7 @@ def mistake(turn: Turn, refs: ReferenceState) -> tuple[ReferenceState, bool]:
     if taking_back.taught_last(turn):
         taking_back.take_back_step(turn)
         return refs, False
-    last = try_parse_term(turn.state.language.last_command)  # what the answer re-targets
+    last = turn.state.language.last_command  # what the answer re-targets
     asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(turn.speaker), Constant("self"),
                                                                              Constant(MISTAKE)))
     refs = msgspec.structs.replace(refs, pending=Pending(asked, turn.speaker, "", (MISTAKE,), ()))
@@ -50,7 +49,7 @@ def answer_to_mistake(turn: Turn, refs: ReferenceState, content: Term) -> bool:
         return True
     if not isinstance(core, Variable):
         return False
-    corrected = corrections.corrected(str(pending.semantics), corrections.as_correction(content))
+    corrected = corrections.corrected(pending.semantics, corrections.as_correction(content))
     if corrected is None:
         turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="nothing to re-target"))
         turn.say(generate.what_instead())

@@ -9,7 +9,7 @@ import re
 import msgspec
 
 from engine.language import correction_words
-from schemas.terms import Predicate, Variable, conj, conjuncts
+from schemas.terms import Predicate, Term, Variable, conj, conjuncts
 
 _NEXT_BEFORE = {("now",), ("next",), ("then",), ("and",), ("and", "now"), ("and", "then"), ("after", "that"),
                 ("and", "next"), ("now", "do"), ("same", "with"), ("same", "for"), ("do", "the", "same", "with"),
@@ -20,7 +20,7 @@ _NEXT_AFTER = {("now",), ("next",), ("then",), ("too",), ("as", "well"), ("also"
 _NEXT_TEXT = re.compile(r"\b(?:now|next|then|and|after|same|also|too|well)\b", re.I)
 
 
-def goes_on(nlu, parsed, text: str, speaker: str, robot_name: str, agents, last_command: str):
+def goes_on(nlu, parsed, text: str, speaker: str, robot_name: str, agents, last_command: Term | None):
     """The parse of the last command on another thing said as the next of a series ("The cup
     now.", "Next, the knife."), or None: words that are more than a thing and its series words."""
     from engine.language import corrections

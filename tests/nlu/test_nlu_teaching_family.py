@@ -347,7 +347,7 @@ def test_wait_until_is_learned_as_a_step_that_waits_while_the_condition_does_not
         table.line(line)
     body = table.engine.state["goals"].scripts["serve"].body
     waiting, grasp = body
-    assert isinstance(waiting, IfElse) and waiting.condition.startswith("not(related(on,")
+    assert isinstance(waiting, IfElse) and str(waiting.condition).startswith("not(related(on,")
     assert isinstance(waiting.then[0], RepeatUntil) and waiting.then[0].body == (Step("?actor", "wait", ("1",)),)
     assert grasp.name == "graspObject"
     mark = len(table.journal.entries)
