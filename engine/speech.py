@@ -12,7 +12,6 @@ from typing import TYPE_CHECKING
 
 import msgspec
 
-from common.term_syntax import parse_term
 from engine.fold import Subsystem
 from engine.goals import learning, phrases, placing, projection
 from engine.wording import generate, lesson_words
@@ -85,9 +84,9 @@ def _succeeded(state: State, seq: int, time_ns: int, event: events.GoalSucceeded
     announced_unacknowledged = record is not None and record.announce == "now" and event.goal_id in state.speech.awaiting
     if record is None or (record.announce != "on_success" and not announced_unacknowledged):
         return []
-    taught = learning.purpose_of(record.purpose)
+    taught = learning.taught(record.purpose)
     if taught is not None and state.goals.learning and taught.kind == learning.SAID:
-        return [say(seq, lesson_words.say_taught(taught.condition.replace("_", " "),
+        return [say(seq, lesson_words.say_taught(str(taught.condition).replace("_", " "),
                                                  phrases.verb(state.goals.learning[-1].name)), record.by)]
     if taught is not None and state.goals.learning:
         return []  # a step taught under a goal or a condition: said back as it was learned (below)
@@ -98,8 +97,8 @@ def _conditional_step_learned(state: State, seq: int, time_ns: int, event: event
     """'The goal is that ...', 'If ...': the step as learned, said back (a goal's words, not its test)."""
     waited = learning.waited_for(event.definition)
     if waited is not None:  # "Wait until the cup is on the plate."
-        return [say(seq, lesson_words.wait_taught(parse_term(waited), phrases.verb(event.name)), event.by)]
-    condition = parse_term(event.definition.condition)
+        return [say(seq, lesson_words.wait_taught(waited, phrases.verb(event.name)), event.by)]
+    condition = event.definition.condition
     if event.taught_as == learning.GOAL:
         condition = learning.negation(condition)
     step = learning.first_step(event.definition)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Union
 
 import msgspec
 
@@ -15,12 +15,38 @@ Phase = Literal["pre", "overall", "run", "branch", "effects"]
 ConditionRole = Literal["pre", "overall", "effect", "if", "until"]
 
 
+TaughtKind = Literal["goal", "if", "said", "wait"]
+
+
+class Teleoperation(msgspec.Struct, frozen=True, array_like=True, tag="teleop"):
+    """The purpose of a tele-operation's goal (seed 001's contexts): the tutor who drove it."""
+
+    tutor: str
+
+
+class TaughtStep(msgspec.Struct, frozen=True, array_like=True, omit_defaults=True, tag="taught"):
+    """The purpose of a goal that is a step taught under a condition (engine/goals/learning.py):
+    "the goal is that C" (`goal`: C, grounded, the goal to reach), "if C, then ..." (`if`: C, the
+    condition to check), 'say "Dinner is ready"' (`said`: the words as one constant), "wait until
+    C" (`wait`: C); `done`: whether the step is done as it is taught (its condition holds now)."""
+
+    kind: TaughtKind
+    condition: Term
+    done: bool = True
+
+
+# A goal's purpose (`goal_submitted.purpose`): the requester's tag ("carry", "look", "continue"; "" none),
+# a tele-operation's, or a taught step's.
+Purpose = Union[str, Teleoperation, TaughtStep]
+
+
 class Wait(msgspec.Struct, frozen=True, omit_defaults=True):
     kind: WaitKind
     request_id: int
     adapter: str
     deadline_ns: int
-    condition: str = ""  # the grounded predicate being observed
+    condition: Term | None = None  # the grounded predicate being observed
+    asked: str = ""  # an answer's: the value the teacher is asked which object it means
     other_agent: bool = False  # waiting on another agent to act: the engine is quiescent
     on_false: ConditionRole | Literal[""] = ""  # the role of the condition being observed
 
@@ -35,11 +61,11 @@ class Frame(msgspec.Struct, frozen=True, omit_defaults=True):
     pc: int = 0
     phase: Phase = "pre"
     index: int = 0  # which condition or effect is being checked
-    until: str = ""  # a repeat block's condition
+    until: Term | None = None  # a repeat block's condition
     watches: tuple[int, ...] = ()  # request ids of concurrent overall-condition observers
-    pre: tuple[str, ...] = ()
-    overall: tuple[str, ...] = ()
-    effects: tuple[str, ...] = ()
+    pre: tuple[Term, ...] = ()
+    overall: tuple[Term, ...] = ()
+    effects: tuple[Term, ...] = ()
     adapter: str = ""
 
     @property

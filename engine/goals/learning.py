@@ -16,8 +16,9 @@ import msgspec
 
 from engine.goals.projection import ACTOR, LearningState  # noqa: F401 - the learning state is the projection's value
 from engine.goals.scripts import IfElse, Node, Script, Step
+from schemas.execution import Purpose, TaughtStep
 from schemas.scripts import RepeatUntil
-from schemas.terms import Constant, Predicate, Term
+from schemas.terms import Predicate, Term, atom, atoms, pred
 
 
 def _fresh_variable(ls: LearningState, names: list[tuple[str, str]]) -> str:
@@ -79,7 +80,7 @@ def to_script(ls: LearningState) -> Script:
             name = f"?arg_{i}"
             names.append((name, value))
         params.append(name)
-    effect = f"did({ls.name}({','.join(params)}))"
+    effect = pred("did", pred(ls.name, *params))
     return Script(
         name=ls.name,
         params=tuple(params),
@@ -104,8 +105,8 @@ def _words(node: Node) -> set[str]:
         return {node.actor, *node.args}
     if isinstance(node, IfElse):
         inner = node.then + node.otherwise
-        return set(node.condition.replace("(", ",").replace(")", ",").split(",")) | {w for n in inner for w in _words(n)}
-    return set(node.until.replace("(", ",").replace(")", ",").split(",")) | {w for n in node.body for w in _words(n)}
+        return {str(a) for a in atoms(node.condition)} | {w for n in inner for w in _words(n)}
+    return {str(a) for a in atoms(node.until)} | {w for n in node.body for w in _words(n)}
 
 
 def first_step(node: Node) -> Step:
@@ -119,27 +120,11 @@ def first_step(node: Node) -> Step:
 GOAL, IF, SAID = "goal", "if", "said"  # a goal's step, an if's step, quoted words (learned, not spoken now)
 WAIT = "wait"  # "wait until C": learned as waiting while C does not hold (not waited for while taught)
 WAIT_STEP = ("wait", ("1",))  # the engine's operator, a second at a time, as the waiting's step
-_NOT_DONE = " not done"
 
 
-def step_purpose(kind: str, condition: str, done: bool = True) -> str:
-    """The goal's purpose tag for a step taught under a condition: 'goal step: related(on,o1,o2)'."""
-    return f"{kind} step{'' if done else _NOT_DONE}: {condition}"
-
-
-class Purpose(NamedTuple):
-    kind: str  # GOAL, IF, SAID or WAIT
-    condition: str  # grounded: the goal to reach, or the condition to check (SAID: the words)
-    done: bool  # whether the step is done as it is taught (its condition holds now)
-
-
-def purpose_of(tag: str) -> Purpose | None:
-    """A step purpose read back (`step_purpose`); None for any other goal's purpose."""
-    head, colon, condition = tag.partition(": ")
-    kind, _, rest = head.partition(" step")
-    if not colon or kind not in (GOAL, IF, SAID, WAIT) or rest not in ("", _NOT_DONE):
-        return None
-    return Purpose(kind, condition, rest == "")
+def taught(purpose: Purpose) -> TaughtStep | None:
+    """A goal's purpose as a step taught under a condition; None for any other goal's purpose."""
+    return purpose if isinstance(purpose, TaughtStep) else None
 
 
 def negation(term: Term) -> Term:
@@ -161,7 +146,7 @@ def under_condition(ls: LearningState, step: Step, condition: Term, agents: froz
     anything else is a constant as `constant` writes it (a relation word stays as it is)."""
     names = list(ls.names)
     written = _writer(ls, names, agents, constant)
-    node = IfElse(condition=str(written(condition)), then=(step,))
+    node = IfElse(condition=written(condition), then=(step,))
     steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
     return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
 
@@ -174,12 +159,12 @@ def waiting_until(ls: LearningState, step: Step, condition: Term, agents: frozen
     names = list(ls.names)
     written = _writer(ls, names, agents, constant)
     until = written(condition)
-    node = IfElse(condition=str(negation(until)), then=(RepeatUntil(body=(step,), until=str(until)),))
+    node = IfElse(condition=negation(until), then=(RepeatUntil(body=(step,), until=until),))
     steps = ls.steps[:-1] if ls.steps and ls.steps[-1] == step else ls.steps
     return msgspec.structs.replace(ls, names=tuple(names), steps=steps + (node,)), node
 
 
-def waited_for(node: Node) -> str | None:
+def waited_for(node: Node) -> Term | None:
     """The condition a waiting step waits for (`waiting_until`), or None for any other node."""
     if isinstance(node, IfElse) and len(node.then) == 1 and isinstance(node.then[0], RepeatUntil) \
             and not node.otherwise:
@@ -199,13 +184,13 @@ def _writer(ls: LearningState, names: list[tuple[str, str]], agents: frozenset[s
         value = str(term)
         existing = next((n for n, v in names if v == value), None)
         if existing is not None:
-            return Constant(existing)
+            return atom(existing)
         if value in agents or value in ls.inputs:
             taken = {n for n, _ in names}
             new = role if role is not None and role not in taken else _fresh_variable(ls, names)
             names.append((new, value))
-            return Constant(new)
-        return Constant(constant(value))
+            return atom(new)
+        return atom(constant(value))
 
     return written
 

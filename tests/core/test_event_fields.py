@@ -18,8 +18,9 @@ from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
 from schemas.contexts import Disconnected, NotLearned
-from schemas.scripts import IfElse, Script, Step
-from schemas.tasks import Relation
+from schemas.execution import Frame, Wait
+from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.tasks import Plan, Relation
 from schemas.terms import Predicate
 
 # kind -> its fields that hold words (said, written, a reason), names or ids
@@ -33,7 +34,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "reference_grounded": "ref entity",
     "command_understood": "act speaker",
     "said": "text to",
-    "goal_submitted": "by requester purpose",
+    "goal_submitted": "by requester purpose",  # a requester's tag ("carry"); a taught step's is a TaughtStep
     "action_selected": "script",
     "action_requested": "adapter actor name args",  # a primitive's name and its argument values
     "observation_requested": "adapter",
@@ -91,8 +92,6 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
 
 # kind -> its fields that still hold a term's text form (or a structure as text): what is left of 26.3
 TERMS_AS_TEXT: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for kind, fields in {
-    "task_demonstration_ended": "plan",  # the plan as indented text (engine/cli/plot.py reads it back)
-    "claim_judged": "claim",
 }.items()}
 
 # the fields issue 26.3 names, and their types now
@@ -130,6 +129,8 @@ TYPED = {
     ("action_forgotten", "script"): Script,
     ("contexts_learned", "disconnected"): Disconnected,
     ("contexts_learned", "not_learned"): NotLearned,
+    ("claim_judged", "claim"): Predicate,
+    ("task_demonstration_ended", "plan"): Plan,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"
@@ -203,6 +204,17 @@ def test_no_field_said_to_hold_words_holds_a_term_in_a_recorded_session(name):
                 if _a_term(text):
                     seen.setdefault(f"{kind}.{field}", text)
     assert not seen, f"fields named as words hold terms: {seen}"
+
+
+# the values inside events that hold a script or a goal's execution: their text fields are names
+NAMES_IN_VALUES = {Script: {"name", "params", "args"}, Step: {"actor", "name", "args"}, IfElse: set(),
+                   RepeatUntil: set(), Frame: {"name", "actor", "args", "bindings", "adapter"},
+                   Wait: {"adapter", "asked"}}
+
+
+@pytest.mark.parametrize("value_type", NAMES_IN_VALUES, ids=lambda t: t.__name__)
+def test_the_conditions_of_scripts_and_of_a_goals_execution_are_terms(value_type):
+    assert _text_fields(value_type) == NAMES_IN_VALUES[value_type]
 
 
 def test_a_command_names_only_what_a_subsystem_declares():

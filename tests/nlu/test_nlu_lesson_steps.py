@@ -6,9 +6,11 @@ from __future__ import annotations
 import msgspec
 from hypothesis import given, strategies as st
 
+from common.term_syntax import parse_term
 from engine.goals import learning
 from engine.goals.projection import LearningState
-from schemas import events
+from schemas import codec, events
+from schemas.execution import TaughtStep
 from schemas.scripts import IfElse, Step
 from schemas.terms import Constant, Predicate
 from tests.nlu.corpus import Table
@@ -39,10 +41,10 @@ def test_a_goal_taught_in_a_lesson_is_reached_now_said_back_and_seen_to_when_the
     assert table.requested(mark) == [("placeObject", ("cup", "plate"))]
     assert table.said(mark) == ["Ok, each time I store, I will see to it that the object is on the white plate."]
     [learned] = table.records(events.ConditionalStepLearned, mark)
-    assert learned.taught_as == "goal" and learned.definition.condition == "not(related(on,?object,the_white_plate))"
+    assert learned.taught_as == "goal" and str(learned.definition.condition) == "not(related(on,?object,the_white_plate))"
     table.line("That is how you store the cup.")
     [node] = _script(table).body
-    assert node == IfElse("not(related(on,?object,the_white_plate))",
+    assert node == IfElse(parse_term("not(related(on,?object,the_white_plate))"),
                           then=(Step("?actor", "putObject", ("?object", "on", "the_white_plate")),))
     assert _requested(table, "Store the knife.") == [("placeObject", ("knife", "plate"))]
     assert _requested(table, "Store the knife.") == [], "the goal holds already: nothing is moved"
@@ -54,7 +56,7 @@ def test_a_goal_of_two_parts_with_a_negation_is_two_steps_and_the_hand_is_emptie
     mark = len(table.journal.entries)
     table.line("The goal is that you are not holding the cup and the knife is on the plate.")
     assert table.requested(mark) == [("releaseObject", ("cup",)), ("placeObject", ("knife", "plate"))]
-    conditions = [e.definition.condition for e in table.records(events.ConditionalStepLearned, mark)]
+    conditions = [str(e.definition.condition) for e in table.records(events.ConditionalStepLearned, mark)]
     assert conditions == ["holding(?actor,?object)", "not(related(on,the_silver_knife,the_white_plate))"]
     assert table.replays()
 
@@ -179,8 +181,10 @@ _CONDITIONS = st.builds(lambda name, a, b: Predicate(name, (Constant(a), Constan
 
 
 @given(_CONDITIONS, st.booleans(), st.sampled_from([learning.GOAL, learning.IF]))
-def test_a_step_purpose_reads_back_as_written(condition, done, kind):
-    assert learning.purpose_of(learning.step_purpose(kind, str(condition), done)) == (kind, str(condition), done)
+def test_a_step_purpose_reads_back_from_the_journal_as_written(condition, done, kind):
+    submitted = events.GoalSubmitted(cause=1, goal=condition, by="human", purpose=TaughtStep(kind, condition, done))
+    read = codec.decode_event(codec.encode(submitted))
+    assert learning.taught(read.purpose) == TaughtStep(kind, condition, done) and learning.taught("carry") is None
 
 
 @given(_CONDITIONS)
@@ -190,7 +194,7 @@ def test_a_condition_under_a_step_names_every_input_and_agent_and_keeps_the_rest
     stepped = msgspec.structs.replace(ls, steps=(step,))
     after, node = learning.under_condition(stepped, step, condition, frozenset({"self", "human"}))
     names = dict(after.names)
-    written = node.condition[node.condition.index("(") + 1:-1].split(",")
+    written = [str(a) for a in node.condition.args]
     for value, word in zip((str(a) for a in condition.args), written):
         if value in ("self", "human", "object_0"):
             assert names[word] == value
