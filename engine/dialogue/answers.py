@@ -377,6 +377,13 @@ def _world_question(view: View, term: Predicate) -> str | None:
     return None
 
 
+def world_check(command, view: View) -> Predicate | None:
+    """The goal that asks the world before the answer ("Can you reach the spoon?"), or None."""
+    if command.name == "askCan" and len(command.args) == 1:
+        return world_answers.can_check(view, command.args[0])
+    return None
+
+
 def answer(question: str, view: View) -> str:
     term = try_parse_term(question)
     if isinstance(term, Predicate) and term.name in WORLD_QUESTIONS:

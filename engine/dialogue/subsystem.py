@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import functools
 
-from engine.dialogue import answers, memory, world_answers
+from engine.dialogue import answers, memory, past, world_answers
 from engine.fold import Subsystem
 from engine.settings import Settings
 from engine.wording import generate
@@ -33,6 +33,9 @@ def _answer(settings: Settings, state, seq: int, time_ns: int, event: events.Com
         return world_answers.claim_judged(view, seq, str(event.command))
     if event.act != "QUESTION":  # "Claim the cup.": a verb it was never taught
         return [say(seq, generate.unknown_action(), event.speaker)]
+    check = answers.world_check(event.command, view)
+    if check is not None:  # asked of the world, answered by the goal manager when it replies
+        return [events.GoalSubmitted(cause=seq, goal=check, by=past.ENGINE, announce="never", requester=NAME)]
     return [say(seq, answers.answer(str(event.command), view), event.speaker)]
 
 

@@ -16,7 +16,8 @@ from typing import NamedTuple
 
 from common.term_syntax import try_parse_term
 from engine.dialogue import ownership, table_parts
-from engine.goals import placing
+from engine import world
+from engine.goals import hands, placing
 from engine.wording import generate
 from engine.wording.said import say
 from schemas.terms import Predicate, Term
@@ -382,7 +383,8 @@ def _unknown_property(claim: Term) -> str:
 
 
 def ask_can(view, action: Term) -> str:
-    """'Can you reach the plate?': from what the robot did with it before, or what it holds."""
+    """'Can you reach the plate?' answered from the state alone: not in sight, or already held.
+    Anything else the world is asked (`can_check`), as a grasp asks it."""
     if not isinstance(action, Predicate) or action.arity < 2:
         return "I cannot tell."
     value = str(action.args[1])
@@ -391,23 +393,18 @@ def ask_can(view, action: Term) -> str:
         return f"I do not see {view.name(value)}."
     if view.holder(oid) == view.robot:
         return f"Yes, I am holding {view.name(value)}."
-    tried = _last_grasp(view, oid)
-    if tried is not None and tried.status == "succeeded":
-        return f"Yes, I have held {view.name(value)} before."
-    if tried is not None and tried.status == "failed":
-        reason = tried.reason if tried.reason.startswith("I ") else tried.reason[:1].lower() + tried.reason[1:]
-        return f"No: when I tried, {generate.ended(reason)}"
-    return (f"I think so, but I only know once I try: say 'grab {view.name(value)}' and I will.")
+    return f"I cannot tell whether I can {generate.verb(action.name)} {view.name(value)}."
 
 
-def _last_grasp(view, oid: str):
-    records = sorted(getattr(view.goals, "records", {}).values(), key=lambda r: r.goal_id, reverse=True)
-    for record in records:
-        term = record.goal
-        if isinstance(term, Predicate) and term.name == "graspObject" and record.status in ("succeeded", "failed"):
-            if term.arity == 2 and view.entity(str(term.args[1])) == oid:
-                return record
-    return None
+def can_check(view, action: Term) -> Predicate | None:
+    """The goal that asks the world whether the robot could do `action` now (the preconditions
+    its own step would check: "Grab the spoon." refused as out of reach is answered "No" here
+    for the same reason), or None when the state answers (`ask_can`)."""
+    goal = hands.can_goal(view.robot, action)
+    if goal is None or world.primitive(view.world, action.name) is None:
+        return None
+    oid = view.entity(str(action.args[1]))
+    return goal if oid is not None and view.holder(oid) != view.robot else None
 
 
 CLAIM = "claim"  # STATEMENT(s,self,claim(...)): the dialogue command of a person's statement

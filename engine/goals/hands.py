@@ -12,7 +12,9 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import NamedTuple
 
-from schemas.terms import Predicate, Term
+from common.term_syntax import parse_term
+from schemas.scripts import IfElse, Step
+from schemas.terms import Constant, Predicate, Term, atom, substitute
 
 GRASP = "graspObject"
 KEEP_HOLD = ("findObject", "look", "pointTo", "moveObject")  # primitives that leave the hand as it is
@@ -41,3 +43,30 @@ def second_hold(goals: Sequence[Term], robot: str) -> SecondHold | None:
         elif term.name not in KEEP_HOLD + LET_GO:
             held = ""
     return None
+
+
+# --- "Can you reach the spoon?" -----------------------------------------------------------------
+# Answered by the check that refuses "Grab the spoon.": the primitive's own preconditions, each
+# observed by the world (the robot's reach is the world's to judge, not the engine's), then
+# said. A goal of the engine's (no "Ok.", not among what the person asked it to do).
+CAN = "checkCan"  # checkCan(robot, primitive, object): whether the robot could do it now
+TELL_CAN = "tellCan"  # tellCan(robot, yes|no, primitive, object, condition): the answer said
+TELL_CAN_ARITY = 4
+
+
+def can_goal(robot: str, action: Term) -> Predicate | None:
+    """The goal that checks an askCan's action of the robot on one object, or None."""
+    if not (isinstance(action, Predicate) and action.arity == 2 and str(action.args[0]) == robot):
+        return None
+    return Predicate(CAN, (Constant(robot), Constant(action.name), action.args[1]))
+
+
+def can_nodes(actor: str, name: str, obj: str, preconditions: Sequence[str]) -> tuple:
+    """The check as script nodes: each precondition in turn (bound to the actor and the object);
+    the first that fails is said, else yes."""
+    bindings = {"?actor": atom(actor), "?object": atom(obj)}
+    nodes: tuple = (Step(actor, TELL_CAN, ("yes", name, obj, "true")),)
+    for condition in reversed(tuple(preconditions)):
+        bound = str(substitute(parse_term(condition), bindings))
+        nodes = (IfElse(bound, then=nodes, otherwise=(Step(actor, TELL_CAN, ("no", name, obj, bound)),)),)
+    return nodes

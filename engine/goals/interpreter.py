@@ -14,7 +14,7 @@ from typing import Callable, Mapping, NamedTuple
 import msgspec
 
 from common.term_syntax import parse_term
-from engine.goals import conditions, phrases, placing
+from engine.goals import conditions, hands, phrases, placing
 from engine.goals.scripts import IfElse, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, substitute
@@ -78,7 +78,7 @@ class _Run:
 
 # --- selection ---------------------------------------------------------------------------
 # Operators the engine performs itself, with no adapter: say(words), wait(seconds).
-OPERATORS = {"say": 1, "wait": 1}
+OPERATORS = {"say": 1, "wait": 1, hands.TELL_CAN: hands.TELL_CAN_ARITY}
 # Conditions the engine computes itself, with no observer: on the values, as grounded.
 COMPARISONS = {"equal": lambda a, b: a == b, "different": lambda a, b: a != b}
 
@@ -95,6 +95,8 @@ def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Fr
         return Frame(kind="script", name=name, actor=actor, args=args, bindings=bindings, nodes=script.body,
                      pre=script.pre, overall=script.overall, effects=script.effects)
     found = ctx.primitive(name)
+    if name == hands.CAN and len(args) == 2 and actor == ctx.robot:
+        return _can_frame(ctx, actor, *args)
     if found is not None:
         adapter, spec = found
         if len(spec.args) == len(args) + 1:
@@ -104,6 +106,15 @@ def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Fr
     if OPERATORS.get(name) == len(args):
         return Frame(kind="operator", name=name, actor=actor, args=args)
     return None
+
+
+def _can_frame(ctx: Context, actor: str, name: str, obj: str) -> Frame | None:
+    """'Can you reach the spoon?': the primitive's preconditions checked as its own step checks them."""
+    found = ctx.primitive(name)
+    if found is None:
+        return None
+    return Frame(kind="block", name=hands.CAN, actor=actor, args=(name, obj),
+                 nodes=hands.can_nodes(actor, name, obj, found[1].preconditions), phase="run")
 
 
 def _select_by_effect(ctx: Context, goal: Predicate) -> Frame | None:
@@ -467,6 +478,13 @@ def _say(run: _Run, active: Active, frame: Frame) -> Active:
     return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
 
 
+def _tell_can(run: _Run, active: Active, frame: Frame) -> Active:
+    """The answer of a checkCan: yes, or the condition that failed, as a refusal says it."""
+    verdict, name, obj, condition = frame.args
+    run.emit(events.Said, text=phrases.can_answer(run.ctx.describe, verdict == "yes", name, obj, condition), to=active.by)
+    return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
+
+
 def _wait(run: _Run, active: Active, frame: Frame) -> Active | Step_:
     """wait: simulated seconds pass (the goal waits on a timer, idle)."""
     try:
@@ -483,7 +501,7 @@ _PHASES = {"pre": _preconditions, "overall": _start_watches, "run": _running, "e
            "branch": _choose_branch}
 _RUN = {"primitive": _perform, "script": _body, "block": _body, "operator": _operate}
 _NODES = {Step: _call, IfElse: _if, RepeatUntil: _repeat}
-_OPERATIONS = {"say": _say, "wait": _wait, placing.PUT: _place, placing.MOVE: _place}
+_OPERATIONS = {"say": _say, "wait": _wait, hands.TELL_CAN: _tell_can, placing.PUT: _place, placing.MOVE: _place}
 
 
 def _effect_observer(ctx: Context, frame: Frame, effect_text: str) -> tuple[str, str | None, str | None]:

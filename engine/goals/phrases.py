@@ -53,6 +53,13 @@ def precondition_failed(describe: Describe, name: str, condition: str, args: Seq
     return f"I cannot {verb_phrase(describe, name, args)} because {generate.condition_unmet(condition, describe)}."
 
 
+def can_answer(describe: Describe, can: bool, name: str, obj: str, condition: str) -> str:
+    """'Can you reach the spoon?' answered by the check that refuses the grasp, in its words."""
+    if can:
+        return f"Yes, I can {verb_phrase(describe, name, [obj])}."
+    return "No, " + precondition_failed(describe, name, condition, [obj])
+
+
 def out_of_someone_elses_reach(describe: Describe, name: str, condition: str) -> str:
     """'I cannot wait for you to grasp the spoon: the spoon is out of your reach.' for
     reachable(human,spoon), where the step is the other agent's, not the robot's; "" for any
