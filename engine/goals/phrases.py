@@ -10,6 +10,7 @@ from engine.wording import generate
 from schemas.terms import Predicate
 
 Describe = Callable[[str], str]
+LOOK = "look"  # look(self, <direction | thing>): a thing is looked "at"
 
 
 def verb(name: str) -> str:
@@ -30,6 +31,8 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     words = [describe(a) for a in args]
     if name == placing.PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
         words[1] = "there" if placing.is_location(args[1]) else f"on {words[1]}"
+    if name == LOOK and len(args) == 1 and not generate.is_direction(args[0]):  # look at the cup; look left
+        words[0] = f"at {words[0]}"
     return words
 
 

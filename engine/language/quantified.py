@@ -72,14 +72,9 @@ def one_by_one(commands: list[Term], phrase: Callable[[Predicate], str], does: C
     return f"I will {', then '.join(phrase(c) for c in cores)}."
 
 
-_WITH_OBJECT = {"look": "look at"}  # a verb said with a preposition before its object
-
-
 def verb_phrase(describe: Callable[[str], str], core: Predicate) -> str:
     """'point to the blue block', 'put the cup on the plate', 'look at the red block'."""
-    words = phrases.verb_phrase(describe, core.name, [str(a) for a in core.args[1:]])
-    verb = phrases.verb(core.name)
-    return _WITH_OBJECT[verb] + words[len(verb):] if verb in _WITH_OBJECT else words
+    return phrases.verb_phrase(describe, core.name, [str(a) for a in core.args[1:]])
 
 
 def _replaced(term: Term, old: str, new: str) -> Term:

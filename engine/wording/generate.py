@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from typing import Callable, Iterable, Sequence
 
+from schemas.directions import split_degree
 from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
@@ -475,6 +476,13 @@ def condition_unmet(condition: str, describe: Describe = default_describe) -> st
 
 
 _DIRECTIONS = ("up", "down", "left", "right", "forward", "forwards", "back", "backward", "backwards")
+
+
+def is_direction(value: str) -> bool:
+    """'left', 'up_a_bit': a direction argument, said without a preposition ('look left')."""
+    return split_degree(value)[0] in _DIRECTIONS
+
+
 _ROLE_AS_SAID = {"location": "thing", "var": "thing", "arg": "thing", "agent": "person"}
 
 
