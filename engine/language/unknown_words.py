@@ -439,8 +439,6 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     notes: list = [events.WordJudged(cause=turn.seq, word=words, judged="ignored", action=core.name, command=str(kept))
                    for words in left_out]
     done = phrases.verb_phrase(context.describer(turn, refs), kept.name, [str(a) for a in kept.args[1:]])
-    if kept.name == "look" and kept.arity == 2 and not known.is_direction(str(kept.args[1])):
-        done = "look at" + done[len("look"):]  # "I will look at the blue block, as ...", not "look the blue block"
     if taken:
         done = f"{done}, {meaning.taking(taken)}"
     if why:  # "as I do not know where it is": the person's reason, from the robot's side

@@ -501,6 +501,6 @@ def step_words(name: str, args: Sequence[str]) -> str:
     """A learned step in words: graspObject(?object) -> 'grasp the object', moveObject(?object,up) ->
     'move the object up', look(?direction) (an object looked at) -> 'look at the thing'."""
     words = [_argument_words(name, a, i) for i, a in enumerate(args)]
-    if name == "look" and args and args[0] not in _DIRECTIONS and not words[0].startswith("at "):
+    if name == "look" and args and not is_direction(args[0]) and not words[0].startswith("at "):
         words[0] = "at " + words[0]  # looking at a thing, not looking up
     return " ".join([verb(name)] + words)
