@@ -252,6 +252,15 @@ def _sound_alikes_swapped(lexicon: Lexicon, ws: list[str]) -> list[tuple[Reading
     return [(Reading(" ".join(ws[:i] + list(lexicon.sound_alikes[ws[i]]) + ws[i + 1:])), ws[i]) for i in at]
 
 
+def _as_said_back(lexicon: Lexicon, near: str) -> str:
+    """The word a slip is said back as: a verb by its lemma, the command's own form ("grasb" read
+    as "grabs" is said back as 'grab': the person gave an order, not a third person's verb)."""
+    if lexicon.word_kind(near):  # a word of its own kind ("grab", "blocks")
+        return near
+    base = dictionary.lemma(near, dictionary.VERB)
+    return base if base != near and base in lexicon.verb_words else near
+
+
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],
               alternative: int = 0) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
@@ -290,8 +299,9 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             out.append(w)  # a verb it may not be is asked about ("Do you mean point at the cup?")
             continue
         out.append(near)
-        if not lexicon.is_function_word(near) and (w, near) not in changed:  # said back once ("objekt ... objekt")
-            changed.append((w, near))
+        taken = _as_said_back(lexicon, near)
+        if not lexicon.is_function_word(near) and (w, taken) not in changed:  # said back once ("objekt ... objekt")
+            changed.append((w, taken))
     if out == said:
         return None
     respaced = ws != said or len(out) != len(ws)  # words split or joined

@@ -114,3 +114,23 @@ def test_keys_beside_each_other_touch_both_ways_and_never_themselves():
 def test_a_content_word_misspelt_twice_is_said_back_once():
     heard = parse("grab the spon and point at the spon", "human", "robot")
     assert heard.ok and heard.corrected == [("spon", "spoon")]
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.sampled_from(sorted(load().verb_words)), st.sampled_from(("s", "ed", "ing")))
+def test_a_slip_read_as_a_verbs_inflection_is_said_back_as_the_verb_itself(verb, ending):
+    """'grasb' is read as 'grabs' (two letters swapped) and said back as 'grab', the word of the
+    command (NOTE.md: it was said back as 'grabs')."""
+    lexicon = load()
+    form = verb + ending  # 'grabs', 'pointed', 'pointing' (a form lemminflect does not take back is skipped)
+    if lexicon.word_kind(form) or dictionary.lemma(form, dictionary.VERB) != verb:
+        return
+    assert readings._as_said_back(lexicon, form) == verb
+    assert readings._as_said_back(lexicon, verb) == verb
+
+
+def test_grasb_is_said_back_as_grab():
+    table = corpus.Table()
+    mark = len(table.journal.entries)
+    table.say("grasb the cup")
+    assert table.said(mark)[0] == "I will grasp the cup, taking 'grasb' to mean 'grab'."
