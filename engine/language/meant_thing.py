@@ -136,6 +136,8 @@ def closest_kind(noun: str, kinds: tuple[str, ...]) -> str | None:
     ranked = sorted(scores.items(), key=lambda kv: (-kv[1], kv[0]))
     if not ranked or ranked[0][1] < SHARED or len(ranked) > 1 and ranked[1][1] >= ranked[0][1]:
         return None
+    if wordnet.sister_terms(noun, ranked[0][0], NOUN_SENSES, KIND_SENSES):
+        return None  # another thing of the same kind ("fork" and "spoon": cutlery), not a word for it
     return ranked[0][0]
 
 

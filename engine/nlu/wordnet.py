@@ -16,6 +16,7 @@ from __future__ import annotations
 import functools
 import importlib.util
 import mmap
+import re
 from pathlib import Path
 from typing import NamedTuple
 
@@ -28,6 +29,7 @@ class Synset(NamedTuple):
     hypernyms: tuple[int, ...]  # offsets of the synsets it is a kind of (of the same part of speech)
     kinds: int  # how many synsets are kinds of it (its hyponyms): how general it is
     takes_a_thing: bool  # a verb sense said of something done to a thing ("Somebody ----s something")
+    lexicographer_file: int = -1  # WordNet's class of the sense: 6 noun.artifact, 23 noun.quantity, ...
 
 
 class WordNetMissing(RuntimeError):
@@ -117,7 +119,7 @@ def synset(pos: str, offset: int) -> Synset:
             hypernyms.append(int(target))
         kinds += symbol in ("~", "~i")
     frames = _frames(fields[at_pointers + 1 + 4 * pointers:]) if pos == VERB else frozenset()
-    return Synset(offset, words, tuple(hypernyms), kinds, bool(frames & _OF_A_THING))
+    return Synset(offset, words, tuple(hypernyms), kinds, bool(frames & _OF_A_THING), int(fields[1]))
 
 
 #: WordNet's verb frames with a thing as the object: "Somebody ----s something" (8), "Something
@@ -159,3 +161,31 @@ def hypernym_closure(pos: str, start: Synset, depth: int) -> tuple[tuple[Synset,
                     nxt.append(found)
         frontier = nxt
     return tuple(out)
+
+
+@functools.lru_cache(maxsize=1024)
+def sister_terms(word: str, other: str, senses_of_word: int = 8, senses_of_other: int = 6) -> bool:
+    """Whether two nouns are sister terms: senses of each as things made, directly under one hypernym ("fork" and
+    "spoon", both cutlery; "glass" and "cup", both containers), neither a kind of the other, and
+    neither's definition naming the other. Sisters are different things of one kind, never one
+    meant for the other ("Find the fork." is not a slip for the spoon); a near-synonym is not a
+    sister ("mug": a drinking vessel, "cup" a container; "plate": "dish on which food is served")."""
+    mine, theirs = (tuple(s for s in senses(w, NOUN)[:n] if s.lexicographer_file == ARTIFACT)
+                    for w, n in ((word, senses_of_word), (other, senses_of_other)))
+    offsets = {s.offset for s in theirs}
+    if any(h in offsets for s in mine for h in s.hypernyms) or any(
+            h in {s.offset for s in mine} for s in theirs for h in s.hypernyms):
+        return False  # one is a kind of the other ("beaker": a cup)
+    if any(_names(s, other) for s in mine) or any(_names(s, word) for s in theirs):
+        return False
+    return any(set(s.hypernyms) & set(t.hypernyms) for s in mine for t in theirs)
+
+
+ARTIFACT = 6  # noun.artifact: things made, as on a table (a "cupful" is a quantity, a sister of every "...ful")
+
+
+def _names(sense: Synset, word: str) -> bool:
+    """Whether a sense's definition (not its quoted examples) says the word ("a cup (usually
+    without a handle)")."""
+    definition = re.sub(r'"[^"]*"', "", gloss(NOUN, sense.offset))
+    return re.search(rf"\b{re.escape(word)}s?\b", definition) is not None

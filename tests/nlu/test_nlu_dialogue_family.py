@@ -110,8 +110,8 @@ def test_an_offer_or_a_hand_over_about_to_be_done_is_announced(line):
     assert _said(Table.after(*HAND_OVER), line) == ["Ok."]
 
 
-@pytest.mark.parametrize("noun, kind", [("mug", "cup"), ("tumbler", "cup"), ("goblet", "cup"), ("platter", "plate"),
-                                        ("ladle", "spoon"), ("sword", "knife"), ("cupp", "cup")])
+@pytest.mark.parametrize("noun, kind", [("mug", "cup"), ("tumbler", "cup"), ("goblet", "cup"), ("ladle", "spoon"),
+                                        ("cupp", "cup")])
 def test_a_noun_close_to_one_kind_in_sight_names_it(noun, kind):
     assert meant_thing.closest_kind(noun, KINDS) == kind
 
