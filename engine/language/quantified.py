@@ -66,10 +66,16 @@ def one_by_one(commands: list[Term], phrase: Callable[[Predicate], str], does: C
     """What the robot says before doing an instruction for each of several things: 'I will point
     to the blue block, then point to the red block.'; None for one, for a question, or for an
     action the robot does not know (`does`: its name is one it can do)."""
-    cores = [c for command in commands if (c := acts.core(command)) is not None and does(c.name)]
-    if len(cores) < 2 or len(cores) != len(commands):
+    cores = [c for command in commands if (c := acts.core(command)) is not None]
+    return planned(cores, phrase, does) if len(cores) == len(commands) else None
+
+
+def planned(goals: list[Predicate], phrase: Callable[[Predicate], str], does: Callable[[str], bool]) -> str | None:
+    """'I will point to the blue block, then point to the red block.' for several goals the robot
+    does; None for fewer than two, or when one is not the robot's to do."""
+    if len(goals) < 2 or not all(does(g.name) for g in goals):
         return None
-    return f"I will {', then '.join(phrase(c) for c in cores)}."
+    return f"I will {', then '.join(phrase(g) for g in goals)}."
 
 
 def verb_phrase(describe: Callable[[str], str], core: Predicate) -> str:

@@ -9,7 +9,7 @@ import msgspec
 
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, checks, context, corrections, counted, destinations, focused, known,
+from engine.language import (acts, aliases, announcements, checks, context, corrections, counted, destinations, focused, known,
                              lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
                              roles, taking_back, unknown_words)
 from engine.language.context import Turn
@@ -34,6 +34,8 @@ def commands_in_order(turn: Turn, refs: ReferenceState, parts: tuple[Term, ...],
             break
     if len(parts) > 1:
         _spoken_of_together(turn, refs, mark, last=True)
+        announcements.cover_every_goal(turn.out, mark, turn.plans, lambda core: quantified.verb_phrase(
+            context.describer(turn, refs), core), lambda name: checks.robot_does(turn, name))  # "... the blocks and the cup."
     _one_hand(turn, refs, mark)
     taking_back.put_down_first(turn, refs, mark)
 
