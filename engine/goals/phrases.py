@@ -9,6 +9,7 @@ from engine.wording import generate
 from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
+LOOK = "look"  # look(self, <direction | thing>): a thing is looked "at"
 
 
 def verb(name: str) -> str:
@@ -29,6 +30,8 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     words = [describe(a) for a in args]
     if name == placing.PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
         words[1] = "there" if placing.is_location(args[1]) else f"on {words[1]}"
+    if name == LOOK and len(args) == 1 and not generate.is_direction(args[0]):  # look at the cup; look left
+        words[0] = f"at {words[0]}"
     return words
 
 
@@ -50,6 +53,13 @@ def precondition_failed(describe: Describe, name: str, condition: Term, args: Se
     if someone_else:
         return someone_else
     return f"I cannot {verb_phrase(describe, name, args)} because {generate.condition_unmet(condition, describe)}."
+
+
+def can_answer(describe: Describe, can: bool, name: str, obj: str, condition: Term) -> str:
+    """'Can you reach the spoon?' answered by the check that refuses the grasp, in its words."""
+    if can:
+        return f"Yes, I can {verb_phrase(describe, name, [obj])}."
+    return "No, " + precondition_failed(describe, name, condition, [obj])
 
 
 def out_of_someone_elses_reach(describe: Describe, name: str, term: Term) -> str:

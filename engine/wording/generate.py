@@ -9,6 +9,7 @@ from __future__ import annotations
 import re
 from typing import Callable, Iterable, Sequence
 
+from schemas.directions import split_degree
 from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
@@ -474,6 +475,13 @@ def condition_unmet(term: Term, describe: Describe = default_describe) -> str:
 
 
 _DIRECTIONS = ("up", "down", "left", "right", "forward", "forwards", "back", "backward", "backwards")
+
+
+def is_direction(value: str) -> bool:
+    """'left', 'up_a_bit': a direction argument, said without a preposition ('look left')."""
+    return split_degree(value)[0] in _DIRECTIONS
+
+
 _ROLE_AS_SAID = {"location": "thing", "var": "thing", "arg": "thing", "agent": "person"}
 
 
@@ -492,6 +500,6 @@ def step_words(name: str, args: Sequence[str]) -> str:
     """A learned step in words: graspObject(?object) -> 'grasp the object', moveObject(?object,up) ->
     'move the object up', look(?direction) (an object looked at) -> 'look at the thing'."""
     words = [_argument_words(name, a, i) for i, a in enumerate(args)]
-    if name == "look" and args and args[0] not in _DIRECTIONS and not words[0].startswith("at "):
+    if name == "look" and args and not is_direction(args[0]) and not words[0].startswith("at "):
         words[0] = "at " + words[0]  # looking at a thing, not looking up
     return " ".join([verb(name)] + words)
