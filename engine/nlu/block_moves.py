@@ -88,8 +88,10 @@ _VERB_WORDS = frozenset(PLACING_VERBS)
 
 
 # "place X above Y now slide it left" ("now" is taken off before): a second command begins at "VERB it"
-_A_SECOND_COMMAND = re.compile(rf"(?<=[a-z] )(?<!and )(?<!then )(?<!to )(?<!you )(?<!i )"
-                               rf"(?=(?:{'|'.join(SLIDING_VERBS)}|move|place|put) it\b)")
+_NOT_BEFORE_A_COMMAND = ("and", "then", "to", "you", "i", "we", "can", "could", "will", "would", "should", "must", "may",
+                         "might", "please", "not", "and then", "also", "just", "or", "so", "then")
+_A_SECOND_COMMAND = re.compile("(?<=[a-z] )" + "".join(f"(?<!\\b{w} )" for w in _NOT_BEFORE_A_COMMAND)
+                               + rf"(?=(?:{'|'.join(SLIDING_VERBS)}|move|place|put) it\b)")
 
 
 def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Callable[[str], bool],
