@@ -301,9 +301,6 @@ def from_data(data: dict) -> Lexicon:
                 lex.add(plural, "N", f"\\x.({prop}(x) & plural(x))")
                 if prop not in lex.settings.vacuous_properties:  # a bare plural: "narrow the search to blocks"
                     lex.add(plural, "NP", f"\\P.exists x.(({prop}(x) & plural(x) & definite(x)) & P(x))", tier=1)
-                    # and with its modifiers: "point at blocks left of the plate" (terse commands)
-                    lex.add(plural, "NP/(N\\N)", f"\\M P.exists x.((M(\\y.({prop}(y) & plural(y)))(x) & definite(x)) & P(x))",
-                            tier=1)
     lex.adjectives = frozenset(data.get("adjectives", {}).get("words", []))
     for adj in data.get("adjectives", {}).get("words", []):
         lex.add(adj, "N/N", f"\\N x.(N(x) & {adj}(x))")
