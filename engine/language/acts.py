@@ -12,10 +12,13 @@ from schemas.terms import Constant, Predicate, Term, conjuncts
 LEARNING_GOALS = ("startActionLearning", "endActionLearning")
 DIRECTION = "direction"
 SUGGESTION = "suggestion"  # a pending "Do you mean pick up the cup?"
+PROPOSED = "proposed"  # a pending yes/no proposal: "Do you mean the cup?", "Shall I grasp the cup?"
 ALIAS = "alias"  # a pending "I know 'hand' as 'pass'. Shall I learn 'hand' as a new action?"
 YES, NO = "acknowledged", "declined"  # the cores of a yes and a no (lexicon.toml)
+DROPPED = "dropped"  # "Never mind.", "Forget it.": a pending question dropped (engine/language/yes_no.py)
 AGREED = "agreed"  # "It's fine.", "Yes, it does.": a yes said as a sentence (engine/language/replies.py)
 PLACEMENT = "placement"  # a pending question for the place of a putObject
+WHAT_TO_DO = "whatToDo"  # a pending "What should I do with the red block?" (engine/language/focused.py)
 PLACE_ANSWER = "placeAt"  # the core of a placement said alone ("On the plate."; engine/nlu/parser.py)
 UNDO_STEP = "undoStep"  # the goal manager's command that takes back the last step taught
 UNDO_CLARIFICATION = "undoClarification"  # the task learner's, that takes back the last clarification

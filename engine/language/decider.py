@@ -10,8 +10,8 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, replies, roles, sentences, series, taking_back,
-                             unknown_words, yes_no)
+                             lessons, motion, naming, pictures, places, proposals, replies, roles, sentences, series,
+                             taking_back, unknown_words, yes_no)
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
 from engine.settings import Settings
@@ -132,9 +132,12 @@ def decider(commands: frozenset[str], settings: Settings):
             parsed = roles.reread(state, nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed  # "Here you go."
             # "No, the other way.": the last move turned round
             parsed = followups.other_way(state, parsed, body.text, body.speaker, robot_name) or parsed
-            if language.refs.pending is not None:  # "Which block?" "Nah, never mind.": a no to it
+            pending = language.refs.pending
+            if pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = yes_no.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
-                parsed = yes_no.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+                parsed = yes_no.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents, pending) or parsed
+                if proposals.proposes(pending):  # "Do you mean the cup?" "Nope, the plate."
+                    parsed = yes_no.answered_with_a_thing(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
             else:  # "No, wait, stop.", "No!" while the robot grasps what the speaker asked for
                 parsed = yes_no.stopping(state, parsed, body.text, body.speaker, robot_name) or parsed
             if (language.refs.pending is None and language.last_command

@@ -11,6 +11,8 @@ from engine.language import acts, context
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
+from schemas.references import Pending
+from schemas.terms import Constant, conjuncts
 
 
 def ask_about_the_thing(turn, refs, parsed) -> bool:
@@ -20,8 +22,20 @@ def ask_about_the_thing(turn, refs, parsed) -> bool:
     if found is None:
         return False
     resolved_refs, resolution, thing = found
-    turn.record(resolved_refs, resolution)
+    asked = Pending(resolution.semantics, turn.speaker, "", (acts.WHAT_TO_DO,), ())  # "No.", "Never mind.": dropped
+    turn.record(msgspec.structs.replace(resolved_refs, pending=asked), resolution)
     turn.say(generate.what_to_do_with(context.describer(turn, resolved_refs)(thing)))
+    return True
+
+
+def answered(turn, refs, content) -> bool:
+    """The answer to "What should I do with the red block?": a no or a drop lets the question go
+    ("Ok, I will leave it."); anything else is taken as if nothing were asked (False)."""
+    core = conjuncts(content)[0]
+    if not (isinstance(core, Constant) and core.name in (acts.NO, acts.DROPPED)):
+        return False
+    turn.record(msgspec.structs.replace(refs, pending=None), turn.nlu.Resolution("failed", reason="the question was answered no"))
+    turn.say(generate.dropped_question(""))
     return True
 
 

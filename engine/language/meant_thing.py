@@ -1,6 +1,5 @@
 """A thing it lacks, close to one in sight, asked about: "Grab the mug." -> "I do not see a mug.
-Do you mean the cup?" (a pending question: "yes" does the command on the cup, "no" drops it, a
-thing said instead is taken, another command drops the question).
+Do you mean the cup?" (a pending proposal, answered as every proposal is: engine/language/proposals.py).
 
 A noun is close to a kind in sight when it is spelled one slip from the kind's name ("cupp",
 "knive"), or when WordNet relates them: a sense of the noun and a sense of the kind under one
@@ -23,9 +22,8 @@ from engine.language import acts, context
 from engine.wording import generate
 from schemas import events
 from schemas.references import Pending, ReferenceState
-from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
+from schemas.terms import Predicate, Term, Variable, conj, conjuncts
 
-PROPOSED = "proposed"  # a pending yes/no proposal: "Do you mean the cup?", "Shall I grasp the cup?"
 MOST_STEPS = 4  # WordNet hypernym steps from the noun's sense and the kind's sense to a common one
 NOUN_SENSES, KIND_SENSES = 8, 6
 _MARKERS = ("definite", "indefinite", "familiar", "activated", "inFocus")
@@ -67,37 +65,13 @@ def asked(turn, before: ReferenceState, semantics: Term):
     described = [p.name for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.args == (x,)
                  and p.name not in _MARKERS]
     question = generate.thing_meant(described, context.describer(turn, refs)(thing))
-    pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (PROPOSED,), (),
+    pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (acts.PROPOSED,), (),
                                                               rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,
                                       command=str(meant)))
     turn.record(pending, turn.nlu.Resolution("ambiguous", question=question, reason=f"'{noun}' is close to '{kind}'"))
     turn.say(question)
     return pending, False
-
-
-def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> None:
-    """The answer to a proposal (`PROPOSED`): 'yes', the command proposed; 'no', dropped; a thing
-    said instead ("no, the plate"), the command on that thing."""
-    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
-    from engine.language import corrections
-
-    cleared = msgspec.structs.replace(refs, pending=None)
-    core = conjuncts(content)[0]
-    if core == Constant(acts.YES):
-        commands_in_order(turn, cleared, (pending.semantics,) + pending.rest)
-        return
-    if core == Constant(acts.NO):
-        turn.record(cleared, turn.nlu.Resolution("failed", reason="the question was answered no"))
-        turn.say(generate.dropped_question(generate.verb(acts.core(pending.semantics).name)))
-        return
-    described = isinstance(core, Variable) or isinstance(core, Predicate) and core.name == "correction"
-    instead = corrections.corrected(pending.semantics, content) if described else None
-    if instead is None:
-        turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
-        turn.say(generate.yes_or_no())
-        return
-    commands_in_order(turn, cleared, (instead,) + pending.rest)
 
 
 def _a_noun(lexicon, word: str) -> bool:

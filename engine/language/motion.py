@@ -99,7 +99,7 @@ def measured_look(semantics: Term, measures: list[str]) -> bool:
 
 
 def asked_to_look(speaker: str, direction: str | None) -> Pending:
-    """The question `nothing_to_go_on` asks, pending: "yes" looks that way (a suggestion), a side
+    """The question `nothing_to_go_on` asks, pending: "yes" looks that way (a proposal), a side
     answers "which way?" (a direction asked for)."""
     if direction is None:
         look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),))))
@@ -107,7 +107,7 @@ def asked_to_look(speaker: str, direction: str | None) -> Pending:
         return Pending(asked, speaker, "D9", (acts.DIRECTION,), ())
     look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),
                                                                                         Constant(direction)))))
-    return Pending(look, speaker, "", (acts.SUGGESTION,), ())
+    return Pending(look, speaker, "", (acts.PROPOSED,), ())
 
 
 def _side_words(direction: str) -> str:

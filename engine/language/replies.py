@@ -6,8 +6,8 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import (acts, aliases, checks, context, corrections, lessons, meant_thing, motion, projection,
-                             retries, taking_back, unknown_words)
+from engine.language import (acts, aliases, checks, context, corrections, focused, lessons, motion, projection,
+                             proposals, retries, taking_back)
 from engine.language.context import Turn
 from engine.language.turn import command, commands_in_order, resolved
 from engine.wording import generate
@@ -40,12 +40,15 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
         core = conjuncts(content)[0]
         parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
                                                                      parsed.semantics.args[:2] + (content,)))
-    if pending is not None and pending.properties == (meant_thing.PROPOSED,):
-        meant_thing.answered(turn, refs, pending, content)  # "Do you mean the cup?", "Shall I grasp it?"
+    if proposals.proposes(pending):  # "Do you mean the cup?", "Do you mean grab the cup?", "Shall I grasp it?"
+        proposals.answered(turn, refs, pending, content)
         return
-    if pending is not None and pending.properties == (acts.SUGGESTION,):
-        unknown_words.answer_suggestion(turn, refs, pending, core)
-        return
+    if pending is not None and pending.properties == (acts.WHAT_TO_DO,):  # "What should I do with the cup?"
+        if focused.answered(turn, refs, content):
+            return
+        refs, pending = msgspec.structs.replace(refs, pending=None), None  # "The plate.": as if nothing were asked
+    if core == Constant(acts.DROPPED):  # "Never mind." to any other question: as a no
+        content = core = Constant(acts.NO)
     if pending is not None and pending.properties[:1] == (acts.ALIAS,):
         aliases.answer_alias(turn, refs, pending, core)
         return

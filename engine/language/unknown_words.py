@@ -12,7 +12,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
-from engine.language import acts, checks, context, known, meant_thing
+from engine.language import acts, checks, context, known
 from engine.language.context import Turn
 from engine.wording import generate, meaning
 from engine.wording.said import say
@@ -150,7 +150,7 @@ def grasp_offered(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Re
     if ref is None:
         return None
     question = meaning.grasp_instead(phrases.verb_phrase(context.describer(turn, resolved_refs), GRASP, [ref]))
-    refs = msgspec.structs.replace(refs, pending=Pending(grasp, turn.speaker, "", (meant_thing.PROPOSED,), (),
+    refs = msgspec.structs.replace(refs, pending=Pending(grasp, turn.speaker, "", (acts.PROPOSED,), (),
                                                          rest=turn.rest))  # a no drops it, a thing said is taken
     turn.record(refs, turn.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
     turn.say(question)
@@ -362,24 +362,6 @@ def _ask_suggestion(turn: Turn, refs: ReferenceState, otherwise: tuple[Term, ...
                                           reason=f"'{word}' is close to '{found.near.phrase}'"))
     turn.say(question)
     return refs, False
-
-
-def answer_suggestion(turn: Turn, refs: ReferenceState, pending: Pending, core: Term) -> None:
-    """'Yes': the command as reworded; 'no': as said, the word a verb to teach."""
-    from engine.language.turn import commands_in_order  # the turn goes on (turn.py imports this module)
-
-    answer = core.name if isinstance(core, Constant) else ""
-    if answer not in (acts.YES, acts.NO):
-        turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.yes_or_no(), reason="the answer is not yes or no"))
-        turn.say(generate.yes_or_no())
-        return
-    turn.judging = answer == acts.YES
-    if answer == acts.NO and not pending.otherwise:  # it did not parse as said: nothing to teach
-        turn.record(msgspec.structs.replace(refs, pending=None), turn.nlu.Resolution("failed", reason="the suggestion was declined"))
-        turn.say(generate.say_it_another_way())
-        return
-    commands_in_order(turn, msgspec.structs.replace(refs, pending=None),
-                           (pending.semantics,) + pending.rest if answer == acts.YES else pending.otherwise)
 
 
 def _verb_phrases(turn: Turn) -> tuple[tuple[str, str], ...]:
