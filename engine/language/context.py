@@ -51,6 +51,7 @@ class Turn:
     plans: list = field(default_factory=list)  # what it said it will do for each of a group, taken back if refused
     taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
     things_left_out: tuple[str, ...] = ()  # nouns it does not know, of commands set aside: said with the first done
+    cannot_do: tuple[str, ...] = ()  # actions it has not got, of commands set aside: said with the rest
 
     def say(self, text: str) -> None:
         self.out.append(say(self.seq, text, self.speaker))

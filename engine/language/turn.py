@@ -11,7 +11,7 @@ from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, announcements, checks, context, corrections, counted, destinations, focused, known,
                              lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
-                             roles, taking_back, unable, unknown_words)
+                             roles, taking_back, unable, unknown_actions, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -38,6 +38,7 @@ def commands_in_order(turn: Turn, refs: ReferenceState, parts: tuple[Term, ...],
             context.describer(turn, refs), core), lambda name: checks.robot_does(turn, name))  # "... the blocks and the cup."
     _one_hand(turn, refs, mark)
     taking_back.put_down_first(turn, refs, mark)
+    unknown_actions.said_with_the_rest(turn, refs, mark)  # "I will grasp the cup; I do not know how to dance yet."
 
 
 def _spoken_of_together(turn: Turn, refs: ReferenceState, mark: int, last: bool = False) -> ReferenceState:
@@ -222,6 +223,9 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     left_out = turned + left_out
     resolution = msgspec.structs.replace(resolution, semantics=roles.announced(
         turn.state, turn.settings.robot, resolution.semantics, context.entity(refs)))
+    aside = unknown_actions.set_aside(turn, refs, resolution)  # "grab the cup, then dance": dance set aside
+    if aside is not None:
+        return aside
     turn.record(refs, resolution)
     turn.out.extend(left_out)
     taken = focused.taken_without(turn, refs, resolution)  # "... the only one I see: none is left of the cup."
