@@ -9,9 +9,9 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, replies, roles, sentences, series, taking_back,
-                             unknown_words, yes_no)
+from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known,
+                             lesson_steps, lessons, motion, naming, pictures, places, replies, roles, sentences, series,
+                             taking_back, unknown_words, yes_no)
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
 from engine.settings import Settings
@@ -148,6 +148,10 @@ def decider(commands: frozenset[str], settings: Settings):
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
+        elsewhere = house.refused(body.text, robot_name) or house.described(body.text, robot_name)
+        if elsewhere is not None:  # "take the cup to the dining room", "this is a bedroom": said in one sentence
+            out.append(say(seq, elsewhere, body.speaker))
+            return out + unlearned.note(state, seq, body.speaker, None, out)
         if not parsed.ok or parsed.semantics is None:
             if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
                 out.append(say(seq, motion.cannot_move_itself(), body.speaker))
