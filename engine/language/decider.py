@@ -223,6 +223,10 @@ def _condition_marked(text: str) -> str:
     first = text[:9].lstrip().lower().split(" ", 1)[0]
     if first not in ("if", "when", "whenever", "once", "unless") and " if " not in text.lower():
         return text  # most utterances
+    from engine.nlu import utterances
+
+    if utterances.finds_out_first(text):  # "check if the cup is on the plate": a question
+        return text
     from engine.nlu import clauses, dictionary
     from engine.nlu.lexicon import load
 

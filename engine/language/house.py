@@ -38,14 +38,14 @@ ELSEWHERE = frozenset({"upstairs", "downstairs", "outdoors", "abroad"})
 
 FOLLOWING = frozenset({"follow", "accompany", "escort", "guide", "lead", "chase", "join"})
 GOING = frozenset({"go", "come", "walk", "drive", "head", "run", "move", "navigate", "proceed", "travel", "hurry",
-                   "step", "turn", "return", "enter", "leave", "exit", "approach", "get"})
+                   "step", "return", "enter", "leave", "exit", "approach", "get"})  # "turn to your right" is a look
 TOWARDS = frozenset({"to", "into", "towards", "toward", "across", "through", "inside", "in", "out", "up", "down",
                      "upstairs", "downstairs", "outside", "over", "back", "home", "along", "past", "around", "here",
-                     "there", "forward", "forwards", "ahead", "straight", "until"})
+                     "there", "forward", "forwards", "straight", "until"})  # ("go ahead and ...": a discourse opener)
 WORKING = frozenset({"turn", "switch", "flip", "flick", "power", "put"})
 WORKED = frozenset({"on", "off", "up", "down"})
-DEVICE_VERBS = frozenset({"dim", "brighten", "start", "stop", "open", "close", "shut", "unplug", "plug", "unlock",
-                          "lock", "mute", "unmute", "run", "empty", "fill"})
+DEVICE_VERBS = frozenset({"dim", "brighten", "open", "close", "shut", "unplug", "plug", "unlock", "lock", "mute",
+                          "unmute"})  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
 CLAUSE_ENDS = frozenset({",", "then", ";", "."})
 LET = (("let", "us"), ("let", "'s"), ("lets",))
 ASKING = tuple(tuple(a.split()) for a in (
@@ -113,11 +113,28 @@ def _named_place(ws: list[str], lexicon) -> tuple[tuple[int, int] | None, tuple[
     ("couch", "sink top"), each (start, end) or None; the first of each."""
     room = thing = None
     for i, w in enumerate(ws):
-        if room is None and (w in ELSEWHERE and i > 0 or _a_room(w, lexicon)):
+        if room is None and (w in ELSEWHERE and i > 0 or _a_room(w, lexicon) and _in_a_place_slot(ws, i, lexicon)):
             room = (_compound_start(ws, i, lexicon), i + 1)
-        elif thing is None and _of_a_house(w, lexicon):
+        elif thing is None and _of_a_house(w, lexicon) and _in_a_place_slot(ws, i, lexicon):
             thing = (i, i + 1)
     return room, thing
+
+
+PLACE_WORDS = frozenset({"on", "onto", "in", "into", "inside", "to", "towards", "toward", "from", "off", "of", "at",
+                         "near", "by", "beside", "under", "underneath", "below", "above", "behind", "next", "out",
+                         "across", "through", "past", "front", "top", "side", "over", "around", "along", "within"})
+MOST_NOUN_PHRASE = 5  # the words of a noun phrase before its noun, at most ("the big old wooden kitchen")
+
+
+def _in_a_place_slot(ws: list[str], i: int, lexicon) -> bool:
+    """Whether the noun at i is said where a place is ("to the couch", "near the table of the
+    kitchen", "from the counter"), not as a thing acted on among others ("the plate and the lamp")."""
+    for j in range(i - 1, max(-1, i - 1 - MOST_NOUN_PHRASE), -1):
+        if ws[j] in PLACE_WORDS:
+            return True
+        if ws[j] in (",", "and", "or") or j == 0:
+            return False
+    return False
 
 
 def _compound_start(ws: list[str], i: int, lexicon) -> int:
@@ -133,7 +150,7 @@ def _compound_start(ws: list[str], i: int, lexicon) -> int:
 def _a_room(word: str, lexicon) -> bool:
     if not word.isalpha() or lexicon.knows(word) or lexicon.is_function_word(word):
         return False
-    return (word.endswith(ROOM_ENDING) and len(word) > len(ROOM_ENDING) + 2) or _of_kinds(word, ROOM_KINDS, SENSES)
+    return (word.endswith(ROOM_ENDING) and len(word) > len(ROOM_ENDING) + 2) or _of_kinds(word, ROOM_KINDS, 1)
 
 
 def _of_a_house(word: str, lexicon) -> bool:
@@ -162,8 +179,6 @@ def _going_at(ws: list[str]) -> int | None:
     for i, w in enumerate(ws):
         opens = i == 0 or ws[i - 1] in CLAUSE_ENDS or ws[i - 1] == "and"
         if opens and w in GOING and i + 1 < len(ws) and ws[i + 1] in TOWARDS:
-            if w == "turn" and ws[i + 1] in ("up", "down", "on", "off", "around", "back", "over"):
-                continue  # "turn the radio off", "turn around": a look or a device, not a way gone
             if w in ("get", "put") and ws[i + 1] not in ("to", "into", "upstairs", "downstairs", "inside", "out"):
                 continue
             return i

@@ -429,6 +429,88 @@ def without_going_to_do(ws: list[str], lexicon: Lexicon) -> list[str]:
     return out
 
 
+# A run-on sentence that says where the thing just named is ("bring me my cup it is on the table",
+# "grab the knife it's the one by the plate", "find the spoon i think it should be on the table"):
+# the second clause describes the noun phrase before it, as a relative clause would ("my cup that is
+# on the table"), and is read as its modifier (docs/language/words.md section 6).
+LOCATED_SUBJECTS = frozenset({"it", "they"})
+LOCATED_BE = (("is",), ("are",), ("should", "be"), ("must", "be"), ("might", "be"), ("will", "be"), ("ought", "to", "be"),
+              ("is", "probably"), ("should", "probably", "be"), ("was",))
+HEDGES = (("i", "think"), ("i", "guess"), ("i", "believe"), ("i", "suppose"), ("probably",))
+LOCATED_FILLERS = frozenset({"just", "right", "still", "over", "there", "here", "now", "somewhere", "lying", "sitting",
+                             "standing", "resting", "placed", "located", "kept", "the", "one", "that"})
+LOCATIVES = frozenset({"on", "in", "at", "by", "near", "next", "beside", "behind", "under", "underneath", "below",
+                       "above", "inside", "left", "right", "to", "close", "between", "in front", "on top"})
+
+
+def with_location_joined(ws: list[str], lexicon: Lexicon) -> list[str]:
+    """A run-on "<command> <noun phrase> it is <place>" as "<command> <noun phrase> that is <place>"; the
+    words as they were when no clause of that shape follows a noun."""
+    if not LOCATED_SUBJECTS.intersection(ws) or len(ws) < 5:  # most utterances
+        return ws
+    for k in range(2, len(ws) - 2):
+        if ws[k] not in LOCATED_SUBJECTS:
+            continue
+        start = k
+        for hedge in HEDGES:  # "... i think it is on the table"
+            if tuple(ws[k - len(hedge):k]) == hedge:
+                start = k - len(hedge)
+        noun = ws[start - 1]
+        if lexicon.is_function_word(noun) or noun in lexicon.verb_words or noun in (",", "if", "where", "when"):
+            continue
+        be = next((b for b in sorted(LOCATED_BE, key=len, reverse=True) if tuple(ws[k + 1:k + 1 + len(b)]) == b), None)
+        if be is None:
+            continue
+        rest = k + 1 + len(be)
+        while rest < len(ws) and ws[rest] in LOCATED_FILLERS and not _a_locative(ws, rest):
+            rest += 1
+        if rest == len(ws):  # "grab the cup it is right there"
+            return ws[:start]
+        if _a_locative(ws, rest):  # "that is": "take X next to Y" alone would move X there
+            return ws[:start] + ["that", "is"] + ws[rest:]
+    return ws
+
+
+def _a_locative(ws: list[str], i: int) -> bool:
+    return ws[i] in LOCATIVES and i + 1 < len(ws) and ws[i] != "right" or ws[i] == "right" and ws[i + 1:i + 2] == ["of"]
+
+
+# "Check if the cup is on the plate", "see whether the knife is red", "check that the spoon is on the
+# table": asking to find out whether something is so is asking whether it is (a yes/no question).
+FINDING_OUT = (("check", "if"), ("check", "whether"), ("check", "that"), ("see", "if"), ("see", "whether"),
+               ("find", "out", "if"), ("find", "out", "whether"), ("make", "sure"), ("make", "sure", "that"),
+               ("go", "check", "if"), ("go", "see", "if"))
+COPULAS = frozenset({"is", "are"})
+
+
+ASKED = (("can", "you"), ("could", "you"), ("would", "you"), ("will", "you"), ("please",))
+_FINDING_OUT_FIRST = re.compile(r"^\W*(?:(?:please|can you|could you|would you|will you|just|now|go)\s+)*"
+                                r"(?:check|see|find out)\s+(?:if|whether)\b", re.I)
+
+
+def finds_out_first(text: str) -> bool:
+    """Whether the text opens by asking to find out whether something is so ("check if the cup is
+    on the plate"): a question, not a command under a condition."""
+    return bool(_FINDING_OUT_FIRST.match(text))
+
+
+def as_yes_no_question(ws: list[str]) -> list[str]:
+    """'check if the cup is on the plate' as 'is the cup on the plate'; 'check if there is a cup on
+    the table' as 'is there a cup on the table'; other words as they were."""
+    if not ws or ws[0] not in ("check", "see", "find", "make", "go", "can", "could", "would", "will", "please"):
+        return ws
+    asked = next((a for a in ASKED if tuple(ws[:len(a)]) == a), ())
+    said = next((f for f in sorted(FINDING_OUT, key=len, reverse=True) if tuple(ws[len(asked):len(asked) + len(f)]) == f),
+                None)
+    if said is None:
+        return ws
+    rest = ws[len(asked) + len(said):]
+    be = next((i for i, w in enumerate(rest) if w in COPULAS), None)
+    if be is None or be == 0 or be > 6:
+        return ws
+    return [rest[be]] + rest[:be] + rest[be + 1:]
+
+
 def without_degree(ws: list[str], lexicon: Lexicon) -> list[str]:
     """Drop degree words ("a bit", "slightly"): the primitives move a fixed distance."""
     degrees = by_first_word(lexicon.settings.degree_modifiers)
@@ -630,6 +712,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     addressed = block_moves.as_placements(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words,
                                          text)
+    addressed = as_yes_no_question(with_location_joined(addressed, lexicon))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
     addressed, said_why = reasons.set_aside(addressed, lexicon)
