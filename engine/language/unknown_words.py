@@ -33,7 +33,20 @@ def thing_it_lacks(turn: Turn, semantics: Term, description: tuple[str, ...]) ->
     if core is None or noun is None or not checks.known_or_asked(turn, semantics) or _a_part(turn, noun):
         return None
     verb = "look at" if core.name == "look" else generate.verb(core.name)
-    return generate.unknown_thing(f"{verb} the {noun}", noun, dictionary.lemma(noun, dictionary.NOUN))
+    said = _said_through(turn, noun) or f"{verb} the {noun}"  # "put the red block in the bin", not "put the bin"
+    return generate.unknown_thing(said, noun, dictionary.lemma(noun, dictionary.NOUN))
+
+
+def _said_through(turn: Turn, noun: str) -> str | None:
+    """The command's words up to the noun, when it opens with a verb of the lexicon ("drop the red
+    block in the bin"), without a benefactive "me"; None otherwise."""
+    from engine.nlu import meant
+    from engine.nlu.lexicon import load
+
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    if not ws or ws[0] not in load().verb_words or noun not in ws:
+        return None
+    return " ".join(w for w in ws[:ws.index(noun) + 1] if w not in ("me", "us"))
 
 
 def _a_part(turn: Turn, noun: str) -> bool:
