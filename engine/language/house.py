@@ -59,6 +59,33 @@ _AGREEING = (("I are", "I am"), ("you am", "you are"), ("'s", "is"))
 ARM_FIXED = "I am an arm fixed to this table"
 
 
+def reply(text: str, robot_name: str) -> str | None:
+    """What the robot says to a command it cannot do here (`refused`) or a description of the
+    place (`described`); None for any other words (most utterances, told apart at once)."""
+    from engine.nlu import utterances
+    from engine.nlu.lexicon import load
+
+    lexicon = load()
+    said = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
+    if not _may_name_elsewhere(said, lexicon):
+        return None
+    return refused(text, robot_name) or described(text, robot_name)
+
+
+def _may_name_elsewhere(ws: list[str], lexicon) -> bool:
+    """Whether the words could be a command of going, following or working a device, or name a
+    place: a word the lexicon lacks, or one of those verbs where it would open such a command."""
+    said = set(ws)
+    if FOLLOWING & said or DEVICE_VERBS & said:
+        return True
+    if any(w in GOING and after in TOWARDS or w in WORKING and after in WORKED for w, after in zip(ws, ws[1:])):
+        return True
+    if WORKING & said and ws[-1] in WORKED:  # "turn the radio off"
+        return True
+    unknown = (w for w in ws if w.isalpha() and not lexicon.knows(w) and not lexicon.is_function_word(w))
+    return any(w in ELSEWHERE or _a_room(w, lexicon) or _of_a_house(w, lexicon) for w in unknown)
+
+
 def refused(text: str, robot_name: str) -> str | None:
     """The one sentence that refuses a command of going, following, working a device or naming a
     room or a piece of furniture that is not at this table; None for anything else."""
