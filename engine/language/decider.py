@@ -148,7 +148,7 @@ def decider(commands: frozenset[str], settings: Settings):
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
-        elsewhere = house.reply(body.text, robot_name)
+        elsewhere = house.reply(body.text, robot_name, frozenset(o.type for o in state.world.objects.values()))
         if elsewhere is not None:  # "take the cup to the dining room", "this is a bedroom": said in one sentence
             out.append(say(seq, elsewhere, body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)

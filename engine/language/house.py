@@ -47,6 +47,7 @@ WORKED = frozenset({"on", "off", "up", "down"})
 DEVICE_VERBS = frozenset({"dim", "brighten", "open", "close", "shut", "unplug", "plug", "unlock", "lock", "mute",
                           "unmute"})  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
 CLAUSE_ENDS = frozenset({",", "then", ";", "."})
+BODY = frozenset({"hand", "hands", "gripper", "fingers", "finger", "fist", "claw", "arm", "eyes", "grip", "left", "right"})
 LET = (("let", "us"), ("let", "'s"), ("lets",))
 ASKING = tuple(tuple(a.split()) for a in (
     "can you", "could you", "would you", "will you", "can you please", "could you please", "would you please",
@@ -59,9 +60,10 @@ _AGREEING = (("I are", "I am"), ("you am", "you are"), ("'s", "is"))
 ARM_FIXED = "I am an arm fixed to this table"
 
 
-def reply(text: str, robot_name: str) -> str | None:
+def reply(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> str | None:
     """What the robot says to a command it cannot do here (`refused`) or a description of the
-    place (`described`); None for any other words (most utterances, told apart at once)."""
+    place (`described`); None for any other words (most utterances, told apart at once). `kinds`:
+    the kinds of thing in the robot's world ("cup", "block")."""
     from engine.nlu import utterances
     from engine.nlu.lexicon import load
 
@@ -69,7 +71,7 @@ def reply(text: str, robot_name: str) -> str | None:
     said = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
     if not _may_name_elsewhere(said, lexicon):
         return None
-    return refused(text, robot_name) or described(text, robot_name)
+    return refused(text, robot_name, kinds) or described(text, robot_name)
 
 
 def _may_name_elsewhere(ws: list[str], lexicon) -> bool:
@@ -86,7 +88,7 @@ def _may_name_elsewhere(ws: list[str], lexicon) -> bool:
     return any(w in ELSEWHERE or _a_room(w, lexicon) or _of_a_house(w, lexicon) for w in unknown)
 
 
-def refused(text: str, robot_name: str) -> str | None:
+def refused(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> str | None:
     """The one sentence that refuses a command of going, following, working a device or naming a
     room or a piece of furniture that is not at this table; None for anything else."""
     from engine.nlu.lexicon import load
@@ -101,7 +103,7 @@ def refused(text: str, robot_name: str) -> str | None:
     going = _going_at(ws)
     if going is not None:
         return _cannot(ws, _clause_end(ws, going, lexicon), f"{ARM_FIXED}.", text)
-    worked = _device(ws, lexicon)
+    worked = _device(ws, lexicon, kinds)
     if room is None and thing is None and worked is None:
         return None
     where = room if room is not None else thing if thing is not None else worked
@@ -122,6 +124,7 @@ def _command_words(text: str, lexicon, robot_name: str) -> list[str]:
 
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
     ws = requests.without_frames(ws, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
+    ws = utterances.with_location_joined(ws, lexicon)  # "find my cup it should be in the kitchen"
     for frame in sorted(LET + ASKING, key=len, reverse=True):
         if tuple(ws[:len(frame)]) == frame:
             ws = ws[len(frame):]
@@ -212,9 +215,11 @@ def _going_at(ws: list[str]) -> int | None:
     return None
 
 
-def _device(ws: list[str], lexicon) -> tuple[int, int] | None:
+def _device(ws: list[str], lexicon, kinds: frozenset[str]) -> tuple[int, int] | None:
     """The thing a device verb works when the robot has no word for it ("turn the shower on",
-    "switch off the light", "open the fridge"), (start, end); None otherwise."""
+    "switch off the light", "open the fridge") or none is in its world ("close the door"), (start,
+    end); None otherwise (the robot's own hand, a thing on its table: "close the plate" has a reply
+    of its own)."""
     verb, rest = ws[0], ws[1:]
     worked = verb in WORKING and (rest[0] in WORKED or (WORKED & set(rest) and verb != "put"))
     if not (worked or verb in DEVICE_VERBS):
@@ -222,7 +227,9 @@ def _device(ws: list[str], lexicon) -> tuple[int, int] | None:
     for i, w in enumerate(ws[1:], 1):
         if w in CLAUSE_ENDS or w == "and":
             break
-        if _an_unknown_noun(w, lexicon):
+        if w in lexicon.closed_class or w in BODY or w in kinds or w == "table":
+            continue
+        if _an_unknown_noun(w, lexicon) or lexicon.knows(w) and _a_noun(w):
             end = i + 1
             while end < len(ws) and _an_unknown_noun(ws[end], lexicon):
                 end += 1  # "the air conditioner", "the tv remote"
@@ -232,7 +239,11 @@ def _device(ws: list[str], lexicon) -> tuple[int, int] | None:
 
 def _an_unknown_noun(word: str, lexicon) -> bool:
     return (word.isalpha() and word not in WORKED and not lexicon.knows(word) and not lexicon.is_function_word(word)
-            and (dictionary.NOUN in dictionary.kinds(word) or bool(wordnet.available() and wordnet.senses(word, wordnet.NOUN))))
+            and _a_noun(word))
+
+
+def _a_noun(word: str) -> bool:
+    return dictionary.NOUN in dictionary.kinds(word) or bool(wordnet.available() and wordnet.senses(word, wordnet.NOUN))
 
 
 def _clause_end(ws: list[str], at: int, lexicon) -> int:
@@ -260,6 +271,8 @@ DEICTIC = frozenset({"this", "that", "it", "here"})
 BE = frozenset({"is", "'s", "are", "am"})
 WE_ARE = frozenset({"we", "you", "i"})
 OPENERS = frozenset({"a", "an", "the", "my", "our", "your", "his", "her", "their"})
+AFTER_THE_ROOM = frozenset({"with", "of", "in", "and", "now", "here", "there", "where", "that", "which", "for", "on",
+                            "at", "upstairs", "downstairs"})
 
 
 def described(text: str, robot_name: str) -> str | None:
@@ -274,11 +287,15 @@ def described(text: str, robot_name: str) -> str | None:
     at = _place_said_at(ws)
     if at is None:
         return None
-    i = at
-    while i < len(ws) and (ws[i] in OPENERS or ws[i].isalpha() and not _a_room(ws[i], lexicon)
-                           and ws[i] not in ("room", "place")):
-        i += 1  # the determiner and the modifiers before the room's name
+    if at >= len(ws) or ws[at] not in OPENERS:  # "that is how you store the cup": a lesson's end
+        return None
+    i = at + 1
+    while i < len(ws) and ws[i].isalpha() and not _a_room(ws[i], lexicon) and ws[i] != "room" \
+            and not lexicon.is_function_word(ws[i]) and ws[i] not in lexicon.verb_words:
+        i += 1  # the modifiers before the room's name ("a small office", "the laundry room")
     if i >= len(ws) or i - at > 4 or not (_a_room(ws[i], lexicon) or ws[i] == "room" and i > at + 1):
+        return None
+    if i + 1 < len(ws) and ws[i + 1] not in AFTER_THE_ROOM:  # "this is the store cupboard": no room
         return None
     said = " ".join(_FROM_MY_SIDE.get(w, w) for w in ws)
     for wrong, right in _AGREEING:

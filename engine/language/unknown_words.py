@@ -463,13 +463,16 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
 
 PASS, GRASP = "pass", "graspObject"
 FETCHING = frozenset({"fetch", "bring", "get", "retrieve", "collect"})  # a pick and bring, not a hand-over ("pass", "give")
+WANTING = frozenset({"want", "need", "like", "love"})
 
 
 def _fetching_said(text: str, robot_name: str) -> bool:
-    """Whether the verb said is one of fetching ("fetch", "brought", "go get"), by its lemma."""
+    """Whether the verb said is one of fetching ("fetch", "brought", "go get") or of wanting a thing
+    ("I want my cup", "I'd like the cup": engine/nlu/utterances.py `as_asked_for`), by its lemma."""
     from engine.nlu import dictionary, meant
 
-    return any(dictionary.lemma(w, dictionary.VERB) in FETCHING for w in meant.said_words(text, robot_name)[:3])
+    return any(dictionary.lemma(w, dictionary.VERB) in FETCHING | WANTING
+               for w in meant.said_words(text, robot_name)[:4])
 
 
 def _means_fetching(verb: str) -> bool:

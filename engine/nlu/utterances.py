@@ -475,6 +475,31 @@ def _a_locative(ws: list[str], i: int) -> bool:
     return ws[i] in LOCATIVES and i + 1 < len(ws) and ws[i] != "right" or ws[i] == "right" and ws[i + 1:i + 2] == ["of"]
 
 
+# "I want my cup", "I'd like the knife please", "I really need the cup": a speaker who wants a thing
+# the robot can hand over asks for it, as "bring me my cup" does; "I want the cup on the plate" (a
+# place after it) asks for it to be put there.
+WANTING = (("i", "want"), ("i", "need"), ("i", "would", "like"), ("i", "really", "want"), ("i", "really", "need"),
+           ("i", "would", "really", "like"), ("i", "would", "love"), ("we", "need"), ("we", "want"))
+WANTED_OPENERS = frozenset({"the", "a", "an", "my", "your", "our", "that", "this", "some"})
+
+
+def as_asked_for(ws: list[str]) -> list[str]:
+    """'i want my cup' as 'bring me my cup', 'i want the cup on the plate' as 'put the cup on the
+    plate'; other words as they were."""
+    if len(ws) < 3 or ws[0] not in ("i", "we"):
+        return ws
+    wanting = next((w for w in WANTING if tuple(ws[:len(w)]) == w), None)
+    if wanting is None or len(ws) <= len(wanting) or ws[len(wanting)] not in WANTED_OPENERS:
+        return ws
+    rest = ws[len(wanting):]
+    relative = next((i for i in range(len(rest) - 1) if rest[i:i + 2] == ["that", "is"]), len(rest))
+    if "you" in rest:  # "i want the cup you are holding": a relative clause the parser reads itself
+        return ws
+    if LOCATIVES.intersection(rest[1:relative]):  # "I want the cup on the plate": put it there
+        return ["put"] + rest
+    return ["bring", "me"] + rest
+
+
 # "Check if the cup is on the plate", "see whether the knife is red", "check that the spoon is on the
 # table": asking to find out whether something is so is asking whether it is (a yes/no question).
 FINDING_OUT = (("check", "if"), ("check", "whether"), ("check", "that"), ("see", "if"), ("see", "whether"),
@@ -712,7 +737,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     addressed = block_moves.as_placements(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words,
                                          text)
-    addressed = as_yes_no_question(with_location_joined(addressed, lexicon))
+    addressed = as_yes_no_question(as_asked_for(with_location_joined(addressed, lexicon)))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
     addressed, said_why = reasons.set_aside(addressed, lexicon)
