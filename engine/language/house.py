@@ -42,7 +42,7 @@ GOING = frozenset({"go", "come", "walk", "drive", "head", "run", "move", "naviga
 TOWARDS = frozenset({"to", "into", "towards", "toward", "across", "through", "inside", "in", "out", "up", "down",
                      "upstairs", "downstairs", "outside", "over", "back", "home", "along", "past", "around", "here",
                      "there", "forward", "forwards", "straight", "until"})  # ("go ahead and ...": a discourse opener)
-WORKING = frozenset({"turn", "switch", "flip", "flick", "power", "put"})
+WORKING = frozenset({"turn", "switch", "flip", "flick", "power"})  # ("put down what you are holding" is a placement)
 WORKED = frozenset({"on", "off", "up", "down"})
 DEVICE_VERBS = frozenset({"dim", "brighten", "open", "close", "shut", "unplug", "plug", "unlock", "lock", "mute",
                           "unmute"})  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
@@ -221,7 +221,7 @@ def _device(ws: list[str], lexicon, kinds: frozenset[str]) -> tuple[int, int] | 
     end); None otherwise (the robot's own hand, a thing on its table: "close the plate" has a reply
     of its own)."""
     verb, rest = ws[0], ws[1:]
-    worked = verb in WORKING and (rest[0] in WORKED or (WORKED & set(rest) and verb != "put"))
+    worked = verb in WORKING and (rest[0] in WORKED or WORKED & set(rest))
     if not (worked or verb in DEVICE_VERBS):
         return None
     for i, w in enumerate(ws[1:], 1):
@@ -229,7 +229,7 @@ def _device(ws: list[str], lexicon, kinds: frozenset[str]) -> tuple[int, int] | 
             break
         if w in lexicon.closed_class or w in BODY or w in kinds or w == "table":
             continue
-        if _an_unknown_noun(w, lexicon) or lexicon.knows(w) and _a_noun(w):
+        if _an_unknown_noun(w, lexicon) or lexicon.word_kind(w) == "noun":
             end = i + 1
             while end < len(ws) and _an_unknown_noun(ws[end], lexicon):
                 end += 1  # "the air conditioner", "the tv remote"
