@@ -1,5 +1,5 @@
 """A house robot's commands said to an arm at one table (issue 27.1/27.4; docs/language/words.md
-section 6): going and following ("go to the kitchen", "follow me to the table"), working a device
+section 6): following ("follow me to the table"; going, "go to the kitchen", is motion.py's), working a device
 ("turn the shower on", "switch off the light"), and rooms and furniture as a destination or as
 where a thing is ("bring the pillow to the couch of the bedroom", "take the laptop near the table
 of the dining room"). None of these can be done here, and none is done in part: a grasp that
@@ -100,9 +100,8 @@ def refused(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> 
     room, thing = _named_place(ws, lexicon)
     if ws[0] in FOLLOWING:
         return _cannot(ws, len(ws), f"{ARM_FIXED}.", text)
-    going = _going_at(ws)
-    if going is not None:
-        return _cannot(ws, _clause_end(ws, going, lexicon), f"{ARM_FIXED}.", text)
+    if _going_at(ws, lexicon) is not None:  # "walk to the sink": a move of its own, refused by engine/language/motion.py
+        return None
     worked = _device(ws, lexicon, kinds)
     if room is None and thing is None and worked is None:
         return None
@@ -202,15 +201,21 @@ def _of_kinds(word: str, kinds: frozenset[int], senses: int) -> bool:
     return False
 
 
-def _going_at(ws: list[str]) -> int | None:
-    """Where a verb of going opens a clause and is followed by where it goes ("walk to the sink",
-    "turn right and walk to the stove", "head over to the garage", "come over here"); None when
-    no clause does ("move the cup to the plate" moves a thing; "go get the cup" asks for the cup)."""
+def _going_at(ws: list[str], lexicon) -> int | None:
+    """Where a clause opens with a move of the robot's own ("walk to the sink", "turn right and walk
+    to the stove", "continue through the doorway": the lexicon's phrases of moving oneself, or a verb
+    of going before where it goes); None when no clause does ("go get the cup" asks for the cup)."""
+    from engine.language import motion
+
     for i, w in enumerate(ws):
-        opens = i == 0 or ws[i - 1] in CLAUSE_ENDS or ws[i - 1] == "and"
-        if opens and w in GOING and i + 1 < len(ws) and ws[i + 1] in TOWARDS:
+        if not (i == 0 or ws[i - 1] in CLAUSE_ENDS or ws[i - 1] == "and"):
+            continue
+        if w in GOING and i + 1 < len(ws) and ws[i + 1] in TOWARDS:
             if w in ("get", "put") and ws[i + 1] not in ("to", "into", "upstairs", "downstairs", "inside", "out"):
                 continue
+            return i
+        said = motion.going_said(ws[i:], lexicon)  # "continue through the doorway", "back up to the wall"
+        if said and (i + said == len(ws) or ws[i + said] in TOWARDS):
             return i
     return None
 

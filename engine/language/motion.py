@@ -176,13 +176,23 @@ def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple
 
     lexicon = load()
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name)
-    if not any(tuple(ws[:len(p)]) == p for p in _going_phrases(lexicon)):  # "keep going", not "keep in mind"
+    if not opens_with_going(ws, lexicon):  # "keep going", not "keep in mind"
         return False
     for n in range(len(ws) - 1, max(0, len(ws) - 1 - MAX_PREFIX_TRIES), -1):
         said = parse(" ".join(ws[:n]), speaker, robot_name, agents)
         if said.ok and not said.parts and moves_itself(said.semantics, said.ignored_words):
             return True
     return False
+
+
+def opens_with_going(ws: list[str], lexicon) -> bool:
+    """Whether the words open with one of the lexicon's phrases of moving oneself ("go", "back up")."""
+    return going_said(ws, lexicon) > 0
+
+
+def going_said(ws: list[str], lexicon) -> int:
+    """How many first words are the longest of the lexicon's phrases of moving oneself; 0 for none."""
+    return max((len(p) for p in _going_phrases(lexicon) if tuple(ws[:len(p)]) == p), default=0)
 
 
 _GOING_PHRASES: dict[int, tuple[tuple[str, ...], ...]] = {}
