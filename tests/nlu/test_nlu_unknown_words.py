@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, strategies as st
 
 from engine import language
-from engine.nlu import morphology, near_words, parse, readings
+from engine.nlu import dictionary, morphology, near_words, parse, readings
 from engine.nlu.lexicon import load
 from schemas import events
 from tests.nlu.corpus import Table
@@ -140,7 +140,8 @@ def test_generated_slips_of_known_verbs_are_done_when_sure_else_offered_and_yes_
     for action, verb, slip in _generated_slips():
         sentence = _SENTENCES[action].format(slip.capitalize())
         table = Table.after(sentence)
-        if readings.a_sure_slip(lexicon, slip, verb):  # a typist's slip of this verb alone: done and said back
+        # a typist's slip of this verb alone, no word of English ("pint" of point is a noun: asked): done and said back
+        if not dictionary.kinds(slip) and readings.a_sure_slip(lexicon, slip, verb):
             assert f"taking '{slip}' to mean '" in table.said()[0], (sentence, table.said())
             assert table.requested() == Table.after(_SENTENCES[action].format(verb)).requested(), sentence
             continue
