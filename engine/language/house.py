@@ -44,8 +44,7 @@ TOWARDS = frozenset({"to", "into", "towards", "toward", "across", "through", "in
                      "there", "forward", "forwards", "straight", "until"})  # ("go ahead and ...": a discourse opener)
 WORKING = frozenset({"turn", "switch", "flip", "flick", "power"})  # ("put down what you are holding" is a placement)
 WORKED = frozenset({"on", "off", "up", "down"})
-DEVICE_VERBS = frozenset({"dim", "brighten", "open", "close", "shut", "unplug", "plug", "unlock", "lock", "mute",
-                          "unmute"})  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
+DEVICE_VERBS = frozenset({"dim", "brighten", "unplug", "plug", "mute", "unmute"})  # (opening: places.py, unknown_words)  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
 CLAUSE_ENDS = frozenset({",", "then", ";", "."})
 BODY = frozenset({"hand", "hands", "gripper", "fingers", "finger", "fist", "claw", "arm", "eyes", "grip", "left", "right"})
 LET = (("let", "us"), ("let", "'s"), ("lets",))
@@ -103,6 +102,8 @@ def refused(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> 
     if _going_at(ws, lexicon) is not None:  # "walk to the sink": a move of its own, refused by engine/language/motion.py
         return None
     worked = _device(ws, lexicon, kinds)
+    if worked is None and ws[0] not in lexicon.verb_words:  # "deliver the stapler to the copy room": the
+        return None  # verb it lacks is what is refused, and how to teach it said (unknown_words)
     if room is None and thing is None and worked is None:
         return None
     where = room if room is not None else thing if thing is not None else worked

@@ -30,8 +30,7 @@ HAND_OVER_TAUGHT = (
     ("Switch the lights off.", "I cannot switch the lights off: I am an arm at this table, and there are no "
                                "lights here."),
     ("Follow Ada into the hall.", "I cannot follow Ada into the hall: I am an arm fixed to this table."),
-    ("Open the fridge, then put the knife in it.", "I cannot open the fridge: I am an arm at this table, and "
-                                                   "there is no fridge here."),
+    ("Switch the fan off.", "I cannot switch the fan off: I am an arm at this table, and there is no fan here."),
 ])
 def test_what_cannot_be_done_here_is_said_back_with_its_reason_and_nothing_is_done(said, reply):
     table = Table.after(said)
