@@ -163,14 +163,16 @@ def turned_already(turn, refs, follow) -> bool:
     return True
 
 
-MAX_PREFIX_TRIES = 8  # the longest beginnings of an unparsed utterance tried as a move of the robot's own
+MAX_PREFIX_TRIES = 8  # the longest beginnings of an unparsed utterance tried as a move of the robot's own ...
+PREFIX_WORDS = 48  # ... and the words they parse in all (as readings.WORDS_READ): a long one is tried on fewer
 
 
 def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...]) -> bool:
     """An utterance that did not parse but begins with a move of the robot's own ("go through door
     on right"): whatever else it says, the move is what is refused. Only tried when it opens with
     a phrase of going ("keep going", not "keep in mind"), and on its longest beginnings only (a
-    bound on the work: each is a parse)."""
+    bound on the work: each is a parse, of at most PREFIX_WORDS words in all, so a long
+    instruction costs a few parses, not one per word)."""
     from engine.nlu import parse, utterances
     from engine.nlu.lexicon import load
 
@@ -178,7 +180,11 @@ def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name)
     if not any(tuple(ws[:len(p)]) == p for p in _going_phrases(lexicon)):  # "keep going", not "keep in mind"
         return False
+    parsed_words = 0
     for n in range(len(ws) - 1, max(0, len(ws) - 1 - MAX_PREFIX_TRIES), -1):
+        parsed_words += n
+        if parsed_words > PREFIX_WORDS and n < len(ws) - 1:  # the longest beginning is always tried
+            break
         said = parse(" ".join(ws[:n]), speaker, robot_name, agents)
         if said.ok and not said.parts and moves_itself(said.semantics, said.ignored_words):
             return True

@@ -35,6 +35,22 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         return  # refused as said, whatever a reading would drop
     ws = strip_addressing(words(text, lexicon), lexicon, robot_name, commas=True)
     names = {robot_name.lower(), speaker.lower(), *(n.lower() for n, _ in agents)}
+    seen: set[tuple[str, int]] = set()
+    most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
+    for reading in _in_order(lexicon, ws, names, vocabulary, first):
+        reading = reading._replace(text=" ".join(_without_commas(lexicon, reading.text.split())))
+        if (reading.text, reading.tier) in seen or not reading.text.strip():
+            continue
+        seen.add((reading.text, reading.tier))
+        if len(seen) > most:
+            return
+        yield reading
+
+
+def _in_order(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],
+              first) -> Iterator[Reading]:
+    """Every reading in the order tried, each made only when the one before it was taken (a long
+    utterance is read two or three ways: the spellings of the later ones are never looked up)."""
     bases: list[Reading] = []
     late: list[Reading] = []  # tried after the spelling's readings (a long utterance is read fewer ways)
     if not first.ok:
@@ -84,6 +100,7 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
     sounding = [(r._replace(tier=t), w) for r, w in _sound_alikes_swapped(lexicon, ws) for t in (0, 1)]  # a placement first
     late += [r for r, w in sounding if not lexicon.knows(w) and not lexicon.is_function_word(w)]
     sounding = [r for r, w in sounding if lexicon.knows(w) or lexicon.is_function_word(w)]
+    yield from bases
     for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
         fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
         if fixed is None or alternative and fixed.text in {b.text for b in bases}:
@@ -91,25 +108,23 @@ def of(lexicon: Lexicon, text: str, robot_name: str, speaker: str, agents: tuple
         # read first without a noun modified by a phrase, as said words are ("put the cup onn the
         # plate": a placement, not "the cup on the plate" with no place to put it), then with it
         moved = moved_particle(fixed.text.split(), lexicon)
+        spelt: list[Reading] = []
         if moved is not None and utterances.particle_inside(fixed.text.split(), lexicon):
-            bases.append(Reading(" ".join(moved), corrected=fixed.corrected, tier=0))  # "put the cup down on the plaet"
-        bases += [fixed._replace(tier=0), fixed._replace(tier=1)]
+            spelt.append(Reading(" ".join(moved), corrected=fixed.corrected, tier=0))  # "put the cup down on the plaet"
+        spelt += [fixed._replace(tier=0), fixed._replace(tier=1)]
         if moved is not None:
-            bases.append(Reading(" ".join(moved), corrected=fixed.corrected))
+            spelt.append(Reading(" ".join(moved), corrected=fixed.corrected))
+        bases += spelt
+        yield from spelt
     respaced = _space_moved(lexicon, ws, names, vocabulary)
     if respaced is not None:
         bases.append(respaced)
+        yield respaced
     bases += late
-    seen: set[str] = set()
-    most = max(2, min(MAX_READINGS, WORDS_READ // max(1, len(ws))))
-    for reading in bases + [r for b in bases for r in set_aside(lexicon, b, names)] + sounding:
-        reading = reading._replace(text=" ".join(_without_commas(lexicon, reading.text.split())))
-        if (reading.text, reading.tier) in seen or not reading.text.strip():
-            continue
-        seen.add((reading.text, reading.tier))
-        if len(seen) > most:
-            return
-        yield reading
+    yield from late
+    for b in bases:
+        yield from set_aside(lexicon, b, names)
+    yield from sounding
 
 
 def particle_moved(lexicon: Lexicon, text: str, robot_name: str) -> str | None:

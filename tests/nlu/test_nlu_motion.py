@@ -129,3 +129,25 @@ def test_an_unparsed_utterance_that_begins_with_a_move_of_its_own_is_refused_for
         assert _said(said)[1] == [motion.cannot_move_itself()]
     assert not parse("head through gap on left", "human").ok
     assert not motion.moves_itself_in_part("grab the frobnicator", "human", "Simon", ())
+
+
+def test_a_long_instruction_opening_with_move_is_tried_on_few_beginnings(monkeypatch):
+    """Each beginning tried is a parse: a long instruction is tried on its longest beginnings up to
+    a bound on the words they parse in all, not on one beginning per word left."""
+    import engine.nlu as nlu
+
+    tried: list[int] = []
+    real = nlu.parse
+
+    def counted(text, *args, **kwargs):
+        tried.append(len(text.split()))
+        return real(text, *args, **kwargs)
+
+    monkeypatch.setattr(nlu, "parse", counted)
+    long = ("move the red block two spaces to the left of the blue block so that it sits right beside the "
+            "plate and then slide it up until its edge is even with the far edge of the plate")
+    assert not motion.moves_itself_in_part(long, "human", "Simon", ())
+    assert tried and tried[0] == len(long.split()) - 1  # the longest beginning first
+    assert sum(tried) <= motion.PREFIX_WORDS or len(tried) == 1
+    tried.clear()
+    assert motion.moves_itself_in_part("go through door on right", "human", "Simon", ())  # a short one: every beginning
