@@ -14,7 +14,7 @@ import msgspec
 
 from common.term_syntax import parse_term
 from engine.fold import Subsystem
-from engine.goals import learning, phrases, placing, projection
+from engine.goals import learning, phrases, projection
 from engine.wording import generate, lesson_words
 from engine.wording.said import say
 from schemas import events
@@ -71,7 +71,7 @@ def _moving_held(state: State, seq: int, time_ns: int, event: events.ActionReque
     """'Move it to the left.' of a held object: the robot's left (a placement's is the person's,
     and says so), said when the move is asked of the world for the person's own move."""
     record = _record(state, event.goal_id)
-    if event.name != placing.MOVE or len(event.args) != 2 or record is None or not (isinstance(record.goal, Predicate) and record.goal.name == placing.MOVE):
+    if event.name != projection.MOVE or len(event.args) != 2 or record is None or not (isinstance(record.goal, Predicate) and record.goal.name == projection.MOVE):
         return []
     direction, scale = split_degree(event.args[1])
     if direction not in _SIDEWAYS:

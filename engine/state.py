@@ -13,8 +13,7 @@ from __future__ import annotations
 from engine import fold
 from engine.contexts.projection import Contexts
 from engine.dialogue.memory import Memory
-from engine.goals.placing import Placements
-from engine.goals.projection import Goals
+from engine.goals.projection import Goals, Placements
 from engine.intake import Intake
 from engine.language.projection import Language
 from engine.speech import Acknowledgements

@@ -39,7 +39,6 @@ def projections() -> list[fold.Subsystem]:
     from engine import speech
     from engine.contexts import projection as contexts
     from engine.dialogue import memory
-    from engine.goals import placing
     from engine.goals import projection as goals
     from engine.language import projection as language
     from engine.tasks import view as tasks
@@ -49,7 +48,7 @@ def projections() -> list[fold.Subsystem]:
     dialogue = fold.Subsystem(name="dialogue", initial=memory.initial, folds=memory.FOLDS, state_view=memory.state_view)
     return ([fold.projection_of(sub) for sub in core_subsystems()]
             + [language.PROJECTION, goals_projection, fold.projection_of(speech.SUBSYSTEM), dialogue]
-            + [tasks.PROJECTION, contexts.PROJECTION, fold.projection_of(placing.SUBSYSTEM)])
+            + [tasks.PROJECTION, contexts.PROJECTION, goals.PLACEMENTS])
 
 
 def build(settings: Settings = Settings(), subsystems: list | None = None) -> fold.Registry:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Callable, Sequence
 
 from common.term_syntax import try_parse_term
-from engine.goals import placing
+from engine.goals.projection import PLACE, is_location
 from engine.wording import generate
 from schemas.terms import Predicate
 
@@ -28,8 +28,8 @@ def gerund_phrase(describe: Describe, name: str, args: Sequence[str]) -> str:
 def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     """The arguments as said after the verb: placeObject's location is 'on the plate' or 'there'."""
     words = [describe(a) for a in args]
-    if name == placing.PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
-        words[1] = "there" if placing.is_location(args[1]) else f"on {words[1]}"
+    if name == PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
+        words[1] = "there" if is_location(args[1]) else f"on {words[1]}"
     return words
 
 

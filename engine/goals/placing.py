@@ -29,10 +29,10 @@ from __future__ import annotations
 import functools
 from typing import Callable, Mapping, NamedTuple
 
-import msgspec
 import numpy as np
 
-from engine.fold import Subsystem
+# the placements' record and names are the goals projection's (reading a journal needs no relation model)
+from engine.goals.projection import MOVE, PLACE, PLACEMENTS as SUBSYSTEM, PUT, Placements, is_location  # noqa: F401
 from engine.transparency import relations as rel
 from engine.transparency.placement import best_position
 from schemas import events
@@ -42,10 +42,7 @@ from schemas.execution import Frame
 from schemas.tasks import Relation
 from schemas.terms import Term, pred
 
-PUT = "putObject"
 PARAMS = ("?actor", "?object", "?relation", "?reference")  # how a learned step names putObject's arguments
-MOVE = "moveObject"
-PLACE = "placeObject"  # the world's primitive: placeObject <object> <xyz_ atom | object id>
 ON, NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND = "on", "next_to", "left_of", "right_of", "in_front_of", "behind"
 RELATIONS = (ON, NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND)
 _MODEL = {NEXT_TO: rel.NEXT_TO, LEFT_OF: rel.LEFT_OF, RIGHT_OF: rel.RIGHT_OF, IN_FRONT_OF: rel.BOTTOM_OF,
@@ -293,10 +290,6 @@ def _has_room(obj: str, xy: np.ndarray, bodies: Mapping[str, Body]) -> bool:
     return upright_blocker(thing.size, centre, ground, others, ROBOT_FORWARD, margin=ROOM_MARGIN_M) is None
 
 
-def is_location(value: str) -> bool:
-    return value.startswith("xyz_")
-
-
 def spoken(value: str) -> str | None:
     """Placing's constants in words ("next_to" -> "next to", "left_a_bit" -> "a bit left",
     a location atom -> "there"), or None for any other value."""
@@ -364,25 +357,3 @@ def body(objects: Mapping, agents: Mapping, robot: str, entity: str) -> Body | N
 # frame's origin), not its gripper, which is wherever its last action left it. A person is
 # where their hand is.
 ROBOT_SPOT: Point = (0.2, 0.0, 0.0)
-
-
-# --- the record: every placement chosen, by goal -----------------------------------------
-class Placements(msgspec.Struct, frozen=True):
-    chosen: tuple[events.PlacementChosen, ...] = ()
-
-
-def _fold_chosen(value: Placements, seq: int, time_ns: int, event: events.PlacementChosen) -> Placements:
-    return Placements(chosen=(value.chosen + (event,))[-PLACEMENTS_KEPT:])
-
-
-PLACEMENTS_KEPT = 64  # the newest placements `state` shows; the journal keeps every one
-
-
-def state_view(value: Placements) -> dict:
-    return {"placements": [{"goal": e.goal_id, "object": e.object, "relation": e.relation, "reference": e.reference,
-                            "position": list(e.position), "satisfied": e.satisfied, "side": e.side, "scale": e.scale}
-                           for e in value.chosen]}
-
-
-SUBSYSTEM = Subsystem(name="placing", initial=Placements, folds={events.PlacementChosen: _fold_chosen},
-                      state_view=state_view)

@@ -4,13 +4,15 @@ Its value is the fold of the journal's events, and only its folds change it: the
 manager's deciders (`engine.goals.manager`) work on it by emitting events that these folds
 fold (`engine.fold.Emitter`), so each transition is written here, once. The running goal's
 execution (its frames, the queue, the next request id) is recorded whole, as a snapshot, by
-`goal_progressed`. Imports `schemas` only: reading a journal needs no decider.
+`goal_progressed`. Below, the placements chosen (`engine.goals.placing` chooses them). Imports
+`schemas` and the fold only: reading a journal needs no decider.
 """
 
 from __future__ import annotations
 
 import msgspec
 
+from engine.fold import Subsystem
 from schemas import events
 from schemas.execution import Active
 from schemas.scripts import Node, Script, Step, steps_seed_form, to_text
@@ -240,3 +242,35 @@ def learning_view(goals: Goals) -> list[dict]:
 
 def state_view(goals: Goals) -> dict:
     return {"actions": actions_view(goals), "goals": goals_view(goals), "learning": learning_view(goals)}
+
+
+# --- placing: the names of its actions, and every placement chosen (engine.goals.placing chooses) ---
+PUT = "putObject"
+MOVE = "moveObject"
+PLACE = "placeObject"  # the world's primitive: placeObject <object> <xyz_ atom | object id>
+
+
+def is_location(value: str) -> bool:
+    """A location atom (`placing.location_atom`), not an object id."""
+    return value.startswith("xyz_")
+
+
+class Placements(msgspec.Struct, frozen=True):
+    chosen: tuple[events.PlacementChosen, ...] = ()
+
+
+def _fold_chosen(value: Placements, seq: int, time_ns: int, event: events.PlacementChosen) -> Placements:
+    return Placements(chosen=(value.chosen + (event,))[-PLACEMENTS_KEPT:])
+
+
+PLACEMENTS_KEPT = 64  # the newest placements `state` shows; the journal keeps every one
+
+
+def placements_view(value: Placements) -> dict:
+    return {"placements": [{"goal": e.goal_id, "object": e.object, "relation": e.relation, "reference": e.reference,
+                            "position": list(e.position), "satisfied": e.satisfied, "side": e.side, "scale": e.scale}
+                           for e in value.chosen]}
+
+
+PLACEMENTS = Subsystem(name="placing", initial=Placements, folds={events.PlacementChosen: _fold_chosen},
+                       state_view=placements_view)

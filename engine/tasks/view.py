@@ -22,8 +22,6 @@ def learned_goal(tasks: Tasks, name: str = "") -> tuple[Relation, ...]:
 
 
 def state_view(tasks: Tasks) -> dict:
-    from engine.transparency import learning, plans
-
     ls = tasks.learning
     out: dict = {"mode": ls.mode, "current": ls.current, "tasks": {}}
     if ls.execution is not None:
@@ -36,6 +34,8 @@ def state_view(tasks: Tasks) -> dict:
             "clarifications": [{"object": o, "edit": msgspec.to_builtins(e)} for o, e in t.clarifications],
         }
         if t.demonstrations:
+            from engine.transparency import learning, plans
+
             p = learning.plan(ls, t.name)
             entry["goal"] = list(relation_texts(p.goal()))
             entry["plan"] = plans.plan_text(p)

@@ -275,12 +275,14 @@ _events = st.builds(
 @settings(max_examples=50, deadline=None)
 @given(st.lists(_events, max_size=150))
 def test_the_placements_fold_keeps_the_newest_in_order(chosen):
-    value = placing.SUBSYSTEM.initial()
+    from engine.goals import projection
+
+    value = projection.PLACEMENTS.initial()
     for e in chosen:
-        value = placing.SUBSYSTEM.folds[placing.events.PlacementChosen](value, e.cause, 0, e)
-    assert value.chosen == tuple(chosen[-placing.PLACEMENTS_KEPT:])
-    view = placing.state_view(value)["placements"]
-    assert [p["relation"] for p in view] == [e.relation for e in chosen[-placing.PLACEMENTS_KEPT:]]
+        value = projection.PLACEMENTS.folds[placing.events.PlacementChosen](value, e.cause, 0, e)
+    assert value.chosen == tuple(chosen[-projection.PLACEMENTS_KEPT:])
+    view = projection.placements_view(value)["placements"]
+    assert [p["relation"] for p in view] == [e.relation for e in chosen[-projection.PLACEMENTS_KEPT:]]
 
 
 @pytest.mark.slow

@@ -32,6 +32,10 @@ READING_COMMANDS = {
 DECIDING = {  # what reading must not import: name -> module prefixes
     "nltk": ("nltk",), "scipy": ("scipy",), "parser": ("engine.nlu.parser",),
     "interpreter": ("engine.goals.interpreter",), "language decider": ("engine.language.decider",),
+    "goal manager": ("engine.goals.manager",), "task learner": ("engine.tasks.subsystem",),
+    "contexts decider": ("engine.contexts.subsystem",), "dialogue decider": ("engine.dialogue.subsystem",),
+    # choosing where to put a thing: the relation models' Nelder-Mead search (issue 26.4's rest)
+    "placing": ("engine.goals.placing", "engine.transparency.placement"),
 }
 
 PROBE = """
