@@ -37,10 +37,41 @@ def _no_traceback(command):
             raise UserError(f"cannot {command.__name__} {getattr(args, 'log', '')}: teachbus's own code failed to load "
                             f"({err}); the journal is not blamed: run `make` to install again") from None
         except Exception as err:  # noqa: BLE001 - the user gets one clear line instead
-            raise UserError(f"cannot {command.__name__} {getattr(args, 'log', '')}: the journal is damaged in a way "
-                            f"this command cannot work around ({type(err).__name__}: {err})") from None
+            where = f"cannot {command.__name__} {getattr(args, 'log', '')}"
+            if is_damage(err):
+                raise UserError(f"{where}: the journal is damaged in a way this command cannot work around "
+                                f"({type(err).__name__}: {err})") from None
+            raise UserError(f"{where}: teachbus's own code failed on records that read correctly ({type(err).__name__}: "
+                            f"{err}, in {_failed_at(err)}); the journal is not blamed: this is a bug to report, "
+                            "with the journal") from None
 
     return guarded
+
+
+# What a journal's damage raises when its bytes are read or a record's text is decoded: the
+# decoders' errors (by module, so that none is imported to recognise it). Anything else raised
+# while folding or viewing records that read correctly is an error in teachbus's code.
+_DAMAGE = (EOFError, UnicodeDecodeError, json.JSONDecodeError, msgspec.DecodeError)
+_DAMAGE_MODULES = ("mcap", "zstandard", "lz4", "struct", "replay.reader", "replay.decoding", "common.term_syntax")
+
+
+def is_damage(err: BaseException) -> bool:
+    """Whether `err` is what a damaged journal raises, not a bug in the code reading it."""
+    return isinstance(err, _DAMAGE) or any(
+        cls.__module__ == m or cls.__module__.startswith(m + ".") for cls in type(err).__mro__ for m in _DAMAGE_MODULES)
+
+
+def _failed_at(err: BaseException) -> str:
+    """Where in teachbus's code `err` was raised: the innermost frame of ours, as path:line."""
+    import traceback
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    ours = [f for f in traceback.extract_tb(err.__traceback__) if Path(f.filename).resolve().is_relative_to(root)
+            and ".venv" not in Path(f.filename).parts]
+    frame = ours[-1] if ours else traceback.extract_tb(err.__traceback__)[-1]
+    path = Path(frame.filename).resolve()
+    return f"{path.relative_to(root) if path.is_relative_to(root) else path}:{frame.lineno}"
 
 
 def kind_of(entry: Entry) -> str:

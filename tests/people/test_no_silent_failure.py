@@ -161,3 +161,44 @@ def test_code_that_fails_to_load_is_not_called_a_damaged_journal(monkeypatch, ha
         inspect.log(args)
     said = str(refused.value)
     assert "failed to load" in said and "try_parse_term" in said and "damaged" not in said
+
+
+def _replay_refused(monkeypatch, handover_log, raised: BaseException) -> str:
+    """What `teachbus replay LOG` says when folding the journal's records raises `raised`."""
+    import argparse
+
+    from engine import app
+    from engine.cli import inspect
+    from engine.cli.reading import UserError
+
+    def failing(*args, **kwargs):
+        raise raised
+
+    monkeypatch.setattr(app, "fold_entries", failing)
+    args = argparse.Namespace(log=handover_log, check=False, json=True, progress=False)
+    with pytest.raises(UserError) as refused:
+        inspect.replay(args)
+    return str(refused.value)
+
+
+def test_an_error_in_the_code_reading_a_journal_is_not_called_damage(monkeypatch, handover_log):
+    """A fold that fails on records that read correctly (an AttributeError: a field the code
+    expects and the event no longer has) is a bug, said as one, with where it was raised; the
+    user is not told to distrust the journal."""
+    said = _replay_refused(monkeypatch, handover_log,
+                           AttributeError("'ConditionalStepLearned' object has no attribute 'condition'"))
+    assert "teachbus's own code failed" in said and "bug" in said and "damaged" not in said
+    assert "'condition'" in said and "tests/people/test_no_silent_failure.py:" in said  # where it was raised
+
+
+def test_a_record_that_does_not_decode_is_called_damage(monkeypatch, handover_log):
+    """What a damaged journal raises (a record's bytes or text that no longer decode) is said as
+    damage, not as a bug."""
+    import msgspec
+
+    from common.term_syntax import TermSyntaxError
+
+    for raised in (msgspec.ValidationError("Expected `int`, got `str` - at `$.goal_id`"),
+                   TermSyntaxError("unexpected ')' at 7"), UnicodeDecodeError("utf-8", b"\xff", 0, 1, "invalid start byte")):
+        said = _replay_refused(monkeypatch, handover_log, raised)
+        assert "the journal is damaged" in said and "bug" not in said, said
