@@ -164,7 +164,7 @@ def turned_already(turn, refs, follow) -> bool:
 
 
 MAX_PREFIX_TRIES = 8  # the longest beginnings of an unparsed utterance tried as a move of the robot's own ...
-PREFIX_WORDS = 48  # ... and the words they parse in all (as readings.WORDS_READ): a long one is tried on fewer
+PREFIX_WORDS = 36  # ... and the words they parse in all (every beginning of nine words): a long one, fewer
 
 
 def moves_itself_in_part(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...]) -> bool:
