@@ -29,6 +29,7 @@ from __future__ import annotations
 import functools
 from typing import Callable, Mapping, NamedTuple
 
+import msgspec
 import numpy as np
 
 # the placements' record and names are the goals projection's (reading a journal needs no relation model)
