@@ -7,7 +7,7 @@ from engine import world
 from engine.dialogue import descriptions, ownership, perception, rules
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
-from engine.language import acts, context, known
+from engine.language import acts, aliases, context, known
 from engine.language.context import Turn
 from engine.wording import generate
 from schemas.references import Pending, ReferenceState
@@ -138,7 +138,7 @@ def missing(turn: Turn, refs: ReferenceState, semantics: Term):
     variable = "X9" if param != "?direction" else "D9"
     asked = Predicate(content.name, content.args + (Variable(variable),))
     incomplete = Predicate(semantics.name, semantics.args[:2] + (asked,))
-    verb = generate.verb(content.name)
+    verb = aliases.said_verb(aliases.words_of(turn.heard.text), content.name) or generate.verb(content.name)
     if param == "?direction":
         pending = Pending(incomplete, turn.speaker, variable, (acts.DIRECTION,), ())
         return pending, direction_question(pending)

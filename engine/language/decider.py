@@ -10,7 +10,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, known, lesson_steps,
-                             lessons, motion, naming, pictures, places, replies, roles, sentences, series, taking_back,
+                             lessons, motion, naming, pictures, places, replies, roles, sentences, series, taking_back, taught_verbs,
                              unknown_words, yes_no)
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -128,6 +128,8 @@ def decider(commands: frozenset[str], settings: Settings):
         if parsed is None:
             parsed = nlu.parse(naming.spelled_out(language.naming, state.world, body.text), body.speaker,
                                robot_name, agents)
+            spelled = naming.spelled_out(language.naming, state.world, body.text)
+            parsed = taught_verbs.reread(state, nlu, parsed, spelled, body.speaker, robot_name, agents) or parsed  # "Stack up."
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             parsed = roles.reread(state, nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed  # "Here you go."
             # "No, the other way.": the last move turned round

@@ -14,6 +14,7 @@ from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
 from engine.language import acts, checks, context, known, meant_thing
 from engine.language.context import Turn
+from engine.nlu import quantities
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
@@ -417,9 +418,12 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
         return resolution, []
     params = known.action_params(turn.state, core.name)
     extra = core.args[len(params):] if params is not None else ()
-    if not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
+    beyond = _beyond_the_lesson(turn, refs, core.name, extra)  # "put the cup on the plate", `put` taught with one thing
+    if beyond:
+        turn.heard = turn.heard._replace(ignored=(*turn.heard.ignored, beyond))
+    elif not all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
         extra = ()
-    directions = [a.name.replace("_", " ") for a in extra]
+    directions = [] if beyond else [a.name.replace("_", " ") for a in extra]
     from engine.nlu import reasons  # the parser's data, for deciding only
 
     set_aside = [w for w in turn.heard.ignored if not _courtesy(w) and not reasons.is_reason(w)]
@@ -446,6 +450,15 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     notes.append(say(turn.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
                                                     unknown, things) if left_out else meaning.will(done), turn.speaker))
     return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
+
+
+def _beyond_the_lesson(turn: Turn, refs: ReferenceState, name: str, extra: tuple) -> str:
+    """The words of what a learned action was told beyond the parameters it was taught with
+    ("on the plate", "on each other"), or '' when that is nothing or only directions."""
+    if name not in turn.state.goals.scripts or all(isinstance(a, Constant) and known.is_direction(a.name) for a in extra):
+        return ""
+    describe = context.describer(turn, refs)
+    return " ".join("each other" if str(a) == quantities.EACH_OTHER else describe(str(a)) for a in extra)
 
 
 PASS, GRASP = "pass", "graspObject"

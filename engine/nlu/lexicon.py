@@ -5,6 +5,7 @@ from __future__ import annotations
 import functools
 import tomllib
 from collections import defaultdict
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -495,3 +496,28 @@ def _build_key(source: Path) -> str:
 
     builders = (Path(__file__), Path(morphology.__file__))
     return build_cache.key_of(source, *builders, metadata.version("nltk"), metadata.version("lemminflect"))
+
+
+def without_verbs(lexicon: Lexicon, taught: frozenset[str]) -> Lexicon:
+    """The lexicon with no verb phrase that is, or begins with, one of the `taught` phrases (nor
+    their forms): the verbs of actions the person taught under those names, read as the lesson
+    read them, as verbs to learn ("stack" and "stack up" with `stack` taught as its own action,
+    though the lexicon has them as putObject)."""
+    cached = _WITHOUT_CACHE.get((id(lexicon), taught))
+    if cached is not None:
+        return cached
+    phrases = {p for words in lexicon.action_words.values() for p in words
+               if any(p == t or p.startswith(t + " ") for t in taught)}
+    keys = {"_".join(f.split()) for p in phrases for f in (p, *morphology.verb_forms(p))}
+    entries = defaultdict(list, {k: v for k, v in lexicon.entries.items() if k not in keys})
+    later = defaultdict(list, {k: v for k, v in lexicon.later.items() if k not in keys})
+    kept = {p: k for p, k in lexicon.phrases.items() if k not in keys}
+    action_words = {a: [p for p in ws if p not in phrases] for a, ws in lexicon.action_words.items()}
+    verb_words = frozenset(p.split()[0] for ws in action_words.values() for p in ws)
+    result = dataclasses.replace(lexicon, entries=entries, later=later, phrases=kept, action_words=action_words,
+                                 verb_words=verb_words)
+    _WITHOUT_CACHE[(id(lexicon), taught)] = result
+    return result
+
+
+_WITHOUT_CACHE: dict[tuple[int, frozenset[str]], Lexicon] = {}

@@ -12,7 +12,7 @@ from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
 from engine.nlu import dictionary, memo, noun_phrases, partitives, readings
-from engine.nlu.lexicon import Lexicon, load, role_of_unknown
+from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
 from schemas.terms import Constant, Predicate, Term
@@ -58,14 +58,15 @@ class ParseResult(msgspec.Struct, frozen=True):
 
 
 def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tuple[str, str], ...] = (),
-          vocabulary: tuple[str, ...] = ()) -> ParseResult:
+          vocabulary: tuple[str, ...] = (), taught: frozenset[str] = frozenset()) -> ParseResult:
     """Parse an utterance from `speaker`; failures come back as ok=False with a clear error.
     `agents`: (name, id) of the agents the utterance may name; `vocabulary`: the scene's words
-    (types, colours) a misspelt word may be corrected to, besides the lexicon's."""
+    (types, colours) a misspelt word may be corrected to, besides the lexicon's; `taught`: verbs
+    the person taught as actions of their own, read as the lesson read them, not as the lexicon's."""
     try:
         if not isinstance(text, str):
             return ParseResult(ok=False, error="the utterance is not text")
-        r = _parse_cached(text, speaker, robot_name, tuple(agents), tuple(vocabulary))
+        r = _parse_cached(text, speaker, robot_name, tuple(agents), tuple(vocabulary), frozenset(taught))
         # a copy, so that a caller mutating its lists cannot change the cached result
         return msgspec.structs.replace(r, unknown_words=list(r.unknown_words), inferred_verbs=list(r.inferred_verbs),
                                        parts=list(r.parts), ignored_words=list(r.ignored_words),
@@ -76,8 +77,9 @@ def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tupl
 
 @functools.lru_cache(maxsize=1024)
 def _parse_cached(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...],
-                  vocabulary: tuple[str, ...]) -> ParseResult:
-    return parse_with(load(), text, speaker, robot_name, agents, vocabulary)
+                  vocabulary: tuple[str, ...], taught: frozenset[str] = frozenset()) -> ParseResult:
+    lexicon = load()
+    return parse_with(without_verbs(lexicon, taught) if taught else lexicon, text, speaker, robot_name, agents, vocabulary)
 
 
 def clear_cache() -> None:

@@ -109,3 +109,10 @@ def test_a_colour_for_the_thing_is_read_as_a_colour_and_one(determiner, colour, 
 def test_an_exception_after_a_definite_plural_or_a_bare_all(text, pointed):
     _, requested = _done(text)
     assert sorted(args[0] for _, args in requested) == pointed
+
+
+def test_a_verb_taught_as_its_own_action_is_read_as_the_lesson_read_it_not_as_the_lexicon_verb():
+    assert str(parse("Stack up.", "human", taught=frozenset({"stack"})).semantics) == "INSTRUCT(human,self,stack(self,up))"
+    assert parse("Stack the blocks.", "human", taught=frozenset({"stack"})).inferred_verbs == ["stack"]
+    assert "putObject" in str(parse("Stack the blocks.", "human").semantics)
+    assert str(parse("Stack.", "human").semantics) == "INSTRUCT(human,self,putObject(self))"
