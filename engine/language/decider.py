@@ -75,7 +75,7 @@ def decider(commands: frozenset[str], settings: Settings):
 
         naming_state = state.language.naming
         spelled = naming.spelled_out(naming_state, state.world, text)
-        return nlu.parse(spelled, speaker, settings.robot_name, _agent_names(state, settings.robot)).ok
+        return taught_verbs.parsed(state, nlu, spelled, speaker, settings.robot_name, _agent_names(state, settings.robot)).ok
 
     def decide_left(state, seq: int, time_ns: int, event: events.SentencesLeft) -> list:
         out = decide_sentences(state, seq, time_ns, event.speaker, event.sentences, " ".join(event.sentences))
@@ -94,7 +94,8 @@ def decider(commands: frozenset[str], settings: Settings):
         agents = _agent_names(state, settings.robot)
         naming_state = state.language.naming
         together = sentences.as_one(
-            lambda s: nlu.parse(naming.spelled_out(naming_state, state.world, s), speaker, robot_name, agents),
+            lambda s: taught_verbs.parsed(state, nlu, naming.spelled_out(naming_state, state.world, s), speaker, robot_name,
+                                          agents),
             said, lambda name: known.action_params(state, name) is not None)
         if together is not None:
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
@@ -126,10 +127,8 @@ def decider(commands: frozenset[str], settings: Settings):
         if named is not None:  # "Call the biggest block 'superblock'.", "Mauve is a colour."
             return named
         if parsed is None:
-            parsed = nlu.parse(naming.spelled_out(language.naming, state.world, body.text), body.speaker,
-                               robot_name, agents)
-            spelled = naming.spelled_out(language.naming, state.world, body.text)
-            parsed = taught_verbs.reread(state, nlu, parsed, spelled, body.speaker, robot_name, agents) or parsed  # "Stack up."
+            parsed = taught_verbs.parsed(state, nlu, naming.spelled_out(language.naming, state.world, body.text),
+                                         body.speaker, robot_name, agents)  # "Stack up." with `stack` taught
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
             parsed = roles.reread(state, nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed  # "Here you go."
             # "No, the other way.": the last move turned round

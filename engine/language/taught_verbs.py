@@ -23,14 +23,15 @@ def taught_in(state, text: str) -> frozenset[str]:
     return frozenset(said)
 
 
-def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents):
-    """The parse with the taught verbs said read as the lesson's, or None when none is said (or
-    that reading does not parse)."""
+def parsed(state, nlu, text: str, speaker: str, robot_name: str, agents):
+    """The parse of `text` with the taught verbs said read as the lesson's, when one is said and
+    that reading parses; else the parse as the lexicon reads it."""
     taught = taught_in(state, text)
-    if not taught:
-        return None
-    again = nlu.parse(text, speaker, robot_name, agents, taught=taught)
-    return again if again.ok else None
+    if taught:
+        again = nlu.parse(text, speaker, robot_name, agents, taught=taught)
+        if again.ok:
+            return again
+    return nlu.parse(text, speaker, robot_name, agents)
 
 
 def _says(words: tuple[str, ...], phrase: tuple[str, ...]) -> bool:
