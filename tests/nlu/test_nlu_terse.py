@@ -116,3 +116,13 @@ def test_a_verb_taught_as_its_own_action_is_read_as_the_lesson_read_it_not_as_th
     assert parse("Stack the blocks.", "human", taught=frozenset({"stack"})).inferred_verbs == ["stack"]
     assert "putObject" in str(parse("Stack the blocks.", "human").semantics)
     assert str(parse("Stack.", "human").semantics) == "INSTRUCT(human,self,putObject(self))"
+
+
+_ONE_WORD_VERBS = sorted({p for ps in load().action_words.values() for p in ps if p.isalpha()})
+
+
+@given(st.sampled_from(_ONE_WORD_VERBS))
+def test_any_lexicon_verb_taught_as_its_own_action_names_that_action_when_said(verb):
+    read = parse(f"{verb} the cup.", "human", taught=frozenset({verb}))
+    assert not read.ok or read.inferred_verbs == [verb]
+    assert verb not in parse(f"{verb} the cup.", "human").inferred_verbs  # untaught, the lexicon's verb
