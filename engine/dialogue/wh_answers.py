@@ -26,6 +26,8 @@ NEXT_TO = "next_to"
 
 def ask_what(view, asked: Term) -> str:
     parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
+    if _unjudged(parts):  # "What is between the cup and the plate?"
+        return _cannot_judge(_unjudged(parts))
     attribute = next((p.name for p in parts if p.arity == 1 and p.name in ATTRIBUTES), None)
     if attribute is not None:
         return _attribute(view, attribute, [p for p in parts if p.name != attribute])
@@ -50,6 +52,8 @@ _COUNTS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight",
 def ask_count(view, asked: Term) -> str:
     """'How many blocks are there?', 'how many cups are on the plate?': the count, and what is counted."""
     parts = [p for p in conjuncts(asked) if isinstance(p, Predicate)]
+    if _unjudged(parts):
+        return _cannot_judge(_unjudged(parts))
     fitting = _fitting(view, parts)
     noun = _kind(parts).replace("_", " ") or "thing"
     if noun in {o.colour for o in view.world.objects.values()}:  # "how many silver things": a colour is no noun
@@ -72,6 +76,8 @@ def ask_exists(view, asked: Term) -> str:
         thing = str(mark.args[0])
         kind = [pred(w, WHAT) for w in view.described.get(thing, ()) if w not in NOT_SAID]
         parts = kind + [_renamed(p, thing) for p in parts if p is not mark]
+    if _unjudged(parts):
+        return _cannot_judge(_unjudged(parts))
     fitting = _fitting(view, parts)
     found = _found(view, parts, fitting)
     return f"{'Yes' if fitting else 'No'}, {found[:1].lower() + found[1:]}" if not found.startswith("I ") else (
@@ -144,6 +150,15 @@ def _most(view, measure: str, ref_value: str, candidates: list[str]) -> list[str
         anchor = positions.anchor_of(percept(oid), robot=False, agent=False)
     measure = "near" if measure == NEXT_TO else measure
     return positions.ranked([percept(o) for o in candidates], measure, anchor)
+
+
+def _unjudged(parts) -> str:
+    """A relation asked about that the robot does not judge ("between"), or ""."""
+    return next((str(p.args[0]) for p in _relations(parts) if str(p.args[0]) not in world_answers.RELATION_WORDS), "")
+
+
+def _cannot_judge(relation: str) -> str:
+    return f"I cannot tell what is {relation.replace('_', ' ')} things: I do not know how to judge '{relation.replace('_', ' ')}' yet."
 
 
 def _relations(parts) -> list[Predicate]:

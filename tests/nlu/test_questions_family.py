@@ -176,3 +176,14 @@ def test_a_thing_several_things_fit_is_not_asked_about():
 def test_the_name_of_a_dialogue_command_said_as_a_verb_gets_a_reply(text):
     [said] = Table.after(text).said()
     assert reply_class(said) == "refused", said
+
+
+@pytest.mark.parametrize("question", ["What is between the cup and the plate?",
+                                      "How many blocks are between the knife and the cup?",
+                                      "Is there anything between the plate and the cup?"])
+def test_a_question_about_a_relation_it_does_not_judge_is_answered_in_one_sentence_not_dropped(question):
+    table = Table()
+    table.say(question)
+    assert table.settle()
+    [said] = table.said()
+    assert "between" in said and "cannot tell" in said, said
