@@ -93,7 +93,7 @@ def _renamed(semantics: Predicate, path: tuple[int, ...], name: str) -> Term:
     return Predicate(semantics.name, tuple(args))
 
 
-def _action_path(semantics: Term) -> tuple[tuple[int, ...], Predicate, str] | None:
+def action_path(semantics: Term) -> tuple[tuple[int, ...], Predicate, str] | None:
     """Where the action is in an act: (path, the action, how it is named: TEACH, END or ''
     for one to do). INSTRUCT's core, the action a teaching command names, and the action of
     'I will V ...'."""
@@ -117,7 +117,7 @@ def taught(state, semantics: Term, text: str) -> Taught | None:
     """A teaching command with the verb said as the action's name, or asking first when the
     verb is an alias of a known action; the end of a lesson named by the verb it was begun
     with. None when it needs no change."""
-    found = _action_path(semantics)
+    found = action_path(semantics)
     if found is None or not found[2]:
         return None
     path, action, kind = found
@@ -152,7 +152,7 @@ def pointed(state, semantics: Term, text: str) -> Term:
     """A command or an announced action with its action as the person taught it: the action
     learned under the verb said, else the lexicon's action when known, else the one learned
     action of its alias group."""
-    found = _action_path(semantics)
+    found = action_path(semantics)
     if found is None or found[2]:
         return semantics  # teaching: `taught`
     path, action, _ = found

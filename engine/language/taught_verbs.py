@@ -24,14 +24,27 @@ def taught_in(state, text: str) -> frozenset[str]:
 
 
 def parsed(state, nlu, text: str, speaker: str, robot_name: str, agents):
-    """The parse of `text` with the taught verbs said read as the lesson's, when one is said and
-    that reading parses; else the parse as the lexicon reads it."""
+    """The parse of `text` with the taught verbs said read as the lesson's, when one is said, the
+    lexicon's reading does not already name the learned action with the arguments it takes, and
+    the lesson's reading parses; else the parse as the lexicon reads it."""
+    plain = nlu.parse(text, speaker, robot_name, agents)
     taught = taught_in(state, text)
-    if taught:
-        again = nlu.parse(text, speaker, robot_name, agents, taught=taught)
-        if again.ok:
-            return again
-    return nlu.parse(text, speaker, robot_name, agents)
+    if not taught or _names_the_lesson(state, plain, text):
+        return plain
+    again = nlu.parse(text, speaker, robot_name, agents, taught=taught)
+    return again if again.ok else plain
+
+
+def _names_the_lesson(state, parse, text: str) -> bool:
+    """Whether the lexicon's reading is already the learned action with its own arguments: with
+    'fetch' taught as "fetch me the blue block", "Fetch the green block." is pass's frame (the
+    person the recipient), which the lesson was parsed with too."""
+    if not parse.ok or parse.semantics is None:
+        return False
+    found = aliases.action_path(aliases.pointed(state, parse.semantics, text))
+    if found is None or found[1].name not in state.goals.scripts:
+        return False
+    return len(state.goals.scripts[found[1].name].params) == found[1].arity
 
 
 def _says(words: tuple[str, ...], phrase: tuple[str, ...]) -> bool:

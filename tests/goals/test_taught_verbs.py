@@ -54,3 +54,13 @@ def test_without_a_lesson_the_lexicon_verb_still_does_its_own_action(run_session
                                                 ("Stack up.", "Stack up what?"), ("Grab.", "Grab what?")])
 def test_a_verb_said_alone_asks_what_in_the_verb_said(run_session, line, question):
     assert run_session(f"human: {line}\n").replies == [question]
+
+
+def test_a_verb_taught_in_the_lexicons_frame_keeps_that_frame_when_used(run_session):
+    """'fetch' taught as "fetch me the blue block" (pass's frame: the person is the recipient) is
+    the same lesson when said later: "Fetch the red block." hands it over, never 'Fetch what?'."""
+    s = run_session("human: Let me teach you how to fetch me the blue block\n"
+                    "human: Grasp the blue block.\nhuman: Release the blue block.\n"
+                    "human: That's how you fetch me the blue block.\nhuman: Fetch the red block.\n")
+    assert "Fetch what?" not in s.replies
+    assert ("graspObject", ("red_block",)) in _requested(s)
