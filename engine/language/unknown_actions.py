@@ -52,7 +52,7 @@ def said_with_the_rest(turn, refs: ReferenceState, mark: int) -> None:
     it asked, or alone when nothing else was said or done."""
     if not turn.cannot_do:
         return
-    cannot, turn.cannot_do = _cannot(" or ".join(turn.cannot_do)), ()
+    cannot, turn.cannot_do = _cannot(" or ".join(dict.fromkeys(turn.cannot_do))), ()  # once each: not "pass or pass"
     said = [i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.Said)]
     if said:
         last = turn.out[said[-1]]

@@ -174,8 +174,9 @@ def _row_end(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     return None
 
 
+# Not "over": right after a verb it is the verb's particle ("hand over the knife", "turn over the cup").
 _RELATIONS = (("on", "top", "of"), ("in", "front", "of"), ("left", "of"), ("right", "of"), ("next", "to"), ("above",),
-              ("below",), ("under",), ("underneath",), ("beneath",), ("over",), ("beside",), ("behind",), ("near",))
+              ("below",), ("under",), ("underneath",), ("beneath",), ("beside",), ("behind",), ("near",))
 
 
 def _relation_only(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
@@ -200,13 +201,24 @@ def _colour_for_the_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
         single = word in lexicon.adjectives
         plural = not single and word.endswith("s") and word[:-1] in lexicon.adjectives
         after = ws[i + 1:]
-        if not (single or plural) or not i or ws[i - 1] not in _COUNTED_BY or _noun_follows(lexicon, after):
+        if not (single or plural) or not i or ws[i - 1] not in _COUNTED_BY or _noun_follows(lexicon, after) \
+                or _a_side_as_place(ws, i):
             out.append(word)
             continue
         if ws[i - 1] == "one":
             out[-1] = "a"
         out += [word if single else word[:-1], "ones" if plural else "one"]
     return out if out != ws else None
+
+
+_SIDES = frozenset({"left", "right", "middle"})
+_PLACE_PREPOSITIONS = frozenset({"to", "on", "in", "towards", "toward", "from"})
+
+
+def _a_side_as_place(ws: list[str], i: int) -> bool:
+    """'move the cup over to the left', 'in the middle': a side after a preposition and "the" is a place,
+    not a thing of that side ("the left one")."""
+    return ws[i] in _SIDES and i >= 2 and ws[i - 1] == "the" and ws[i - 2] in _PLACE_PREPOSITIONS
 
 
 def _noun_follows(lexicon: Lexicon, ws: list[str]) -> bool:

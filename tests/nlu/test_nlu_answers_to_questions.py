@@ -120,3 +120,11 @@ def test_a_later_command_on_the_thing_of_one_it_cannot_do_is_asked_about_first()
 
 def test_a_sentence_of_one_command_it_cannot_do_keeps_the_seeds_reply():
     assert _answer(Table(), "Wash the cup.")[0] == ["Sorry, I don't know how to do that."]
+
+
+def test_an_action_the_robot_lacks_is_said_once_for_two_things():
+    table = Table()
+    table.say("Give me the knife and the spoon.")
+    assert table.settle()
+    reply = table.said()[-1]
+    assert reply.count("pass") == 1 and " or " not in reply, reply
