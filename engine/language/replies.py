@@ -55,15 +55,10 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
     if pending is not None and isinstance(core, Constant) and core.name in (acts.YES, acts.NO):
         _yes_or_no_to_question(turn, refs, pending, core.name)
         return
-    if pending is not None and pending.properties == (acts.PLACEMENT,):
+    answer_to = _WHERE_ANSWERS.get(pending.properties) if pending is not None else None
+    if answer_to is not None:  # "Where should I put it?", "Which way?"
         turn.rest = pending.rest
-        refs, going_on = _placement(turn, refs, pending, content)
-        if going_on:
-            commands_in_order(turn, refs, pending.rest)
-        return
-    if pending is not None and pending.properties == (acts.DIRECTION,):
-        turn.rest = pending.rest
-        refs, going_on = _direction(turn, refs, pending, content)
+        refs, going_on = answer_to(turn, refs, pending, content)
         if going_on:
             commands_in_order(turn, refs, pending.rest)
         return
@@ -151,3 +146,6 @@ def _placement(turn: Turn, refs: ReferenceState, pending, content: Term) -> tupl
         turn.say(question)
         return refs, False
     return command(turn, msgspec.structs.replace(refs, pending=None), semantics)
+
+
+_WHERE_ANSWERS = {(acts.PLACEMENT,): _placement, (acts.DIRECTION,): _direction}  # a pending question -> its answer

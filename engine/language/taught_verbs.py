@@ -5,22 +5,36 @@ read as the lesson read them, verbs to learn, so the learned action gets its own
 
 from __future__ import annotations
 
+import functools
+
 from engine.language import aliases
 from engine.wording import generate
 
 
 def taught_in(state, text: str) -> frozenset[str]:
     """The verbs of learned actions said in `text` that the lexicon has as verbs of other actions."""
-    from engine.nlu.lexicon import load  # the parser's data, for deciding only
-
+    scripts = state.goals.scripts
+    if not scripts:  # most utterances: nothing taught
+        return frozenset()
     words = aliases.words_of(text)
-    lexicon_phrases = {p for action, ps in load().action_words.items() for p in ps if action not in state.goals.scripts}
     said = set()
-    for name in sorted(state.goals.scripts):
+    for name in sorted(scripts):
         phrase = generate.verb(name)
-        if phrase in lexicon_phrases and _says(words, tuple(phrase.split())):
+        if any(a not in scripts for a in _actions_of_phrase().get(phrase, ())) and _says(words, tuple(phrase.split())):
             said.add(phrase)
     return frozenset(said)
+
+
+@functools.lru_cache(maxsize=1)
+def _actions_of_phrase() -> dict[str, tuple[str, ...]]:
+    """Each lexicon verb phrase -> the actions it is a verb of (the lexicon loaded once)."""
+    from engine.nlu.lexicon import load  # the parser's data, for deciding only
+
+    out: dict[str, list[str]] = {}
+    for action, phrases in load().action_words.items():
+        for phrase in phrases:
+            out.setdefault(phrase, []).append(action)
+    return {phrase: tuple(actions) for phrase, actions in out.items()}
 
 
 def parsed(state, nlu, text: str, speaker: str, robot_name: str, agents):
