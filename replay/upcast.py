@@ -85,6 +85,12 @@ Version 5 to 6 (`SCHEMA_VERSION` 6; older records are first made version-5 ones)
   manager's snapshots (`goal_progressed.active`, `goal_stopped.active`) each frame's `pre`, `overall`,
   `effects`, `until` and nodes, and what it waits on (`wait.condition`); they are terms now ("" for none:
   left out). An answer's wait held the value asked about in `condition`; it is `asked` now.
+
+Version 6 to 7 (`SCHEMA_VERSION` 7; older records are first made version-6 ones):
+- seed 001's carrying steps were the text of the goal-manager goal they submit
+  ("goToLocation(self,john)", "grip(self,stone1)", "goToLocation(self,xy_8.200_m3.000)"): the step of
+  `context_step_chosen` and `context_preempted`, and `carrying_updated.carrying.step` ("" for none:
+  left out); they are that goal's term now, as the goal_submitted beside them holds it.
 """
 
 from __future__ import annotations
@@ -443,6 +449,15 @@ def _active_terms(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
             wait["condition"] = _condition(condition)
 
 
+def _carrying_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    """The goal being carried out with its step's text (version 6; "" for none) as the step's term."""
+    carrying = raw.get("carrying")
+    if isinstance(carrying, dict) and "step" in carrying:
+        text = carrying.pop("step")
+        if text != "":
+            carrying["step"] = msgspec.to_builtins(_term(text))
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -575,6 +590,11 @@ class Upcaster:
         "goal_progressed": _active_terms,
         "goal_stopped": _active_terms,
     }
+    _changes_7: dict[str, Change] = {
+        "context_step_chosen": _terms("step"),
+        "context_preempted": _terms("step"),
+        "carrying_updated": _carrying_step,
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
@@ -584,4 +604,5 @@ class Upcaster:
 
 # (the last version a step's records were written with, its changes to them), oldest first
 _CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4),
-                                                       (4, Upcaster._changes_5), (5, Upcaster._changes_6))
+                                                       (4, Upcaster._changes_5), (5, Upcaster._changes_6),
+                                                       (6, Upcaster._changes_7))

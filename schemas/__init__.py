@@ -18,6 +18,10 @@ its bound steps as `schemas.scripts.Step`, an adapter's observers as predicates.
 Version 6 (2026-12-25): a person's claim (`claim_judged.claim`) is a term, a goal's purpose a tele-operation's
 or a taught step's (its condition a term) where it was a tag in text, and the task learner's plan a
 `schemas.tasks.Plan`, no longer its indented text.
+
+Version 7 (2026-12-25): seed 001's carrying steps (the goal-manager goal a context's step submits:
+`context_step_chosen.step`, `context_preempted.step`, `carrying_updated.carrying.step`) are terms, no
+longer their text parsed again to submit them and printed again to find their goal id.
 """
 
-SCHEMA_VERSION = 6
+SCHEMA_VERSION = 7

@@ -8,6 +8,8 @@ from typing import Literal
 
 import msgspec
 
+from schemas.terms import Term
+
 
 class NetworkState(msgspec.Struct, frozen=True, omit_defaults=True):
     """The activated nodes at `time_ns` (sparse, in network order): position, activation, last refresh."""
@@ -75,7 +77,7 @@ class Carrying(msgspec.Struct, frozen=True, omit_defaults=True):
     done: tuple[str, ...] = ()
     phase: str = ""  # stroll | reach | grab | carry | release
     attention: str = ""  # the network node of the object of attention ("" while strolling)
-    step: str = ""  # the goal-manager goal in progress
+    step: Term | None = None  # the goal-manager goal in progress
     goal_id: int = 0
     stroll_anchor: tuple[float, float] | None = None
     stroll_index: int = 0

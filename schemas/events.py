@@ -12,8 +12,8 @@ resolved to, a follow-up's command), a dialogue command as `schemas.commands.Com
 name and its arguments as terms), the task learner's relations as `schemas.tasks.Relation` and a
 goal edit as `schemas.tasks.GoalEdit`. The goal manager's goals, conditions, observations and facts travel as terms and its bound steps as
 `schemas.scripts.Step`, a person's claim as a term, a taught step's purpose as `schemas.execution.TaughtStep`,
-the task learner's plan as `schemas.tasks.Plan`, and the conditions of scripts and of a goal's execution as
-terms; `tests/core/test_event_fields.py` names every field that holds words, names or ids. No field holds JSON text. A journal of an earlier schema version is read through
+the task learner's plan as `schemas.tasks.Plan`, the conditions of scripts and of a goal's execution, and
+seed 001's carrying steps (the goal each submits) as terms; `tests/core/test_event_fields.py` names every field that holds words, names or ids. No field holds JSON text. A journal of an earlier schema version is read through
 `replay.upcast`, which turns its records into these types.
 Every event names the sequence number of the record that caused it (`cause`).
 """
@@ -578,7 +578,7 @@ class ContextStepChosen(Base, tag="context_step_chosen"):
     context: str
     phase: str
     object: str
-    step: str
+    step: Term  # the goal-manager goal it submits
 
 
 class ContextDone(Base, tag="context_done"):
@@ -626,7 +626,7 @@ class ContextPreempted(Base, tag="context_preempted"):
 
     goal: str
     context: str
-    step: str
+    step: Term  # the goal-manager goal cut short
     goal_id: int
     because: PreemptedBecause
     attention: str = ""  # the object of attention now ("" none)

@@ -33,7 +33,7 @@ from engine.cli.reading import read as read_journal
 from engine.journal import Entry
 from schemas import events, inputs
 from schemas.execution import TaughtStep
-from schemas.terms import Predicate
+from schemas.terms import Constant, Predicate, Variable
 from schemas.scripts import node_text, steps_seed_form, to_text
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
@@ -370,6 +370,10 @@ def _fields(r: events.Base) -> dict:
     out = msgspec.json.decode(msgspec.json.encode(r))  # as the JSON report holds it: lists, not tuples
     out.pop("cause", None)
     out.pop("kind", None)
+    for name in r.__struct_fields__:  # a term (a carrying step) in its text form, as a person reads it
+        value = getattr(r, name)
+        if isinstance(value, (Predicate, Constant, Variable)):
+            out[name] = str(value)
     return out
 
 

@@ -34,6 +34,7 @@ from engine.contexts.execution import relevance, stroll_waypoint
 from engine.contexts.learning import Context, LearningState, unattended_refusal
 from engine.contexts.network import Network
 from schemas.contexts import Carrying
+from schemas.terms import Predicate, Term, pred
 
 GO = "goToLocation"
 TAKE = "grip"
@@ -44,11 +45,11 @@ ATTENTION_MEMORY_NS = 1_000_000_000  # a thing read this recently (5 read-outs) 
 
 
 class Plan(NamedTuple):
-    """What follows: the next value (None: the goal ended), the goal to submit (""), the
+    """What follows: the next value (None: the goal ended), the goal to submit (None), the
     transitions to record as (change, payload), and what to say ("")."""
 
     carrying: Carrying | None
-    step: str
+    step: Term | None
     notes: tuple[tuple[str, dict], ...]
     said: str
 
@@ -65,6 +66,11 @@ def point_atom(x: float, y: float) -> str:
         return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
 
     return f"xy_{num(x)}_{num(y)}"
+
+
+def goal_of(primitive: str, robot: str, thing: str) -> Predicate:
+    """The goal-manager goal of one primitive on a thing or a point: goToLocation(self,john)."""
+    return pred(primitive, robot, thing)
 
 
 def _sentence(text: str) -> str:
@@ -92,7 +98,7 @@ def begin(net: Network, learning: LearningState, goal: str, pending: tuple[str, 
     """Start carrying out `goal` from its pending contexts."""
     c = Carrying(goal=goal, remaining=pending)
     if not pending:
-        return Plan(None, "", (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
+        return Plan(None, None, (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
     refusal = unattended_refusal(learning, pending)
     if refusal:  # its action would work on anything it can: refused before anything is done
         return _abandon(c, refusal, ())
@@ -109,7 +115,7 @@ def _context_start(net: Network, learning: LearningState, c: Carrying, situation
     ctx = _contexts(learning)[c.remaining[0]]
     notes = notes + (("context_started", {"goal": c.goal, "context": ctx.name, "action": ctx.action,
                                           "attention": ctx.attention}),)
-    c = msgspec.structs.replace(c, phase="", attention="", step="", goal_id=0, stroll_anchor=None, stroll_index=0, strolls=0)
+    c = msgspec.structs.replace(c, phase="", attention="", step=None, goal_id=0, stroll_anchor=None, stroll_index=0, strolls=0)
     return _next_step(net, learning, c, situation, robot, notes)
 
 
@@ -158,7 +164,7 @@ def on_preempted(net: Network, learning: LearningState, c: Carrying, situation: 
     """The step cut short ended (cancelled): the context again from what holds now: done when its
     effect holds (the next context starts), else its action on the object of attention now, or a
     stroll."""
-    c = msgspec.structs.replace(c, phase="", attention="", step="", goal_id=0)
+    c = msgspec.structs.replace(c, phase="", attention="", step=None, goal_id=0)
     return _next_step(net, learning, c, situation, robot, ())
 
 
@@ -189,7 +195,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
     if obj is not None:
         phase = "grab" if action.primitive == GRIP else ("carry" if action.holding else "reach")
         name = TAKE if action.primitive == GRIP else GO
-        step = f"{name}({robot},{entity(obj.name)})"
+        step = goal_of(name, robot, entity(obj.name))
         c = msgspec.structs.replace(c, phase=phase, attention=obj.name, step=step, goal_id=0)
         return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": phase,
                                                        "object": obj.name, "step": step}),), "")
@@ -201,7 +207,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
     if math.hypot(wx - situation.x, wy - situation.y) <= 0.2:
         index += 1
         wx, wy = stroll_waypoint(anchor, index)
-    step = f"{GO}({robot},{point_atom(wx, wy)})"
+    step = goal_of(GO, robot, point_atom(wx, wy))
     c = msgspec.structs.replace(c, phase="stroll", attention="", step=step, goal_id=0, stroll_anchor=anchor,
                                 stroll_index=index, strolls=c.strolls + 1)
     return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": "stroll",
@@ -223,14 +229,14 @@ def _context_done(net: Network, learning: LearningState, c: Carrying, situation:
     c = msgspec.structs.replace(c, remaining=c.remaining[1:], done=c.done + (name,))
     notes = notes + (("context_done", {"goal": c.goal, "context": name}),)
     if not c.remaining:
-        return Plan(None, "", notes + (("goal_done", {"goal": c.goal, "done": list(c.done)}),), f"{c.goal}: done.")
+        return Plan(None, None, notes + (("goal_done", {"goal": c.goal, "done": list(c.done)}),), f"{c.goal}: done.")
     return _context_start(net, learning, c, situation, robot, notes)
 
 
 def _abandon(c: Carrying, reason: str, notes: tuple[tuple[str, dict], ...]) -> Plan:
     context = c.remaining[0] if c.remaining else ""
     said = _sentence(f"I could not carry out {context}: {reason.strip().rstrip('.')}" if context else reason)
-    return Plan(None, "", notes + (("goal_abandoned", {"goal": c.goal, "context": context, "reason": reason}),), said)
+    return Plan(None, None, notes + (("goal_abandoned", {"goal": c.goal, "context": context, "reason": reason}),), said)
 
 
 def on_succeeded(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str) -> Plan:
@@ -240,7 +246,7 @@ def on_succeeded(net: Network, learning: LearningState, c: Carrying, situation: 
     if c.phase == "carry":
         if situation.holding is None:
             return _abandon(c, "I dropped what I was carrying on the way", ())
-        step = f"{RELEASE}({robot},{entity(situation.holding)})"
+        step = goal_of(RELEASE, robot, entity(situation.holding))
         c = msgspec.structs.replace(c, phase="release", step=step, goal_id=0)
         return Plan(c, step, (("step_chosen", {"goal": c.goal, "context": c.remaining[0], "phase": "release",
                                                 "object": situation.holding, "step": step}),), "")

@@ -179,7 +179,7 @@ def _goal_submitted(value: Contexts, seq: int, time_ns: int, event: events.GoalS
         return value
     if event.purpose == CARRY:
         c = value.carrying
-        if c is not None and c.step == str(event.goal):
+        if c is not None and c.step == event.goal:
             return msgspec.structs.replace(value, carrying=msgspec.structs.replace(c, goal_id=seq))
         return value
     if isinstance(event.purpose, Teleoperation):
@@ -239,6 +239,10 @@ def activation(learning: LearningState) -> dict[str, float]:
 ANOVA_COLUMNS = ("BG", "WG", "T", "BDF", "WDF", "TDF", "F", "F_crit", "kept", "weight")
 
 
+def _text(term: Term | None) -> str:
+    return "" if term is None else str(term)
+
+
 def state_view(value: Contexts) -> dict:
     """`teachbus state --json`: learned contexts (with their ANOVA rows) and seed-001 goals."""
     tables = {tb.context: tb for tb in value.tables}
@@ -272,7 +276,7 @@ def state_view(value: Contexts) -> dict:
                                                   "pending": list(sel.pending), "skipped": list(sel.skipped)},
             "carrying": None if value.carrying is None else {
                 "goal": value.carrying.goal, "remaining": list(value.carrying.remaining), "done": list(value.carrying.done),
-                "phase": value.carrying.phase, "step": value.carrying.step, "goal_id": value.carrying.goal_id},
+                "phase": value.carrying.phase, "step": _text(value.carrying.step), "goal_id": value.carrying.goal_id},
             "holding": value.holding,
             "activation": {k: round(v, 4) for k, v in activation(value.learning).items()},
         },

@@ -49,7 +49,7 @@ take these records and return events:
 Through the engine (when an adapter offers the primitives `goToLocation`, `grip` and `release`,
 as `adapters.rubble_adapter` does): a tele-operation command is also a goal for the goal
 manager (`goToLocation(self,john)`, `grip(self,stone1)`, `release(self,stone1)`; by "engine",
-announce "never", requester "contexts", purpose "teleop <tutor>"), so the output unit carries it
+announce "never", requester "contexts", purpose a `Teleoperation` by the tutor), so the output unit carries it
 out; and a selected goal is carried out, its pending contexts one at a time, each context's
 action as goal-manager goals (see `engine.contexts.carrying`; purpose "carry"), the next when
 the previous succeeded. Its transitions are context_started, context_step_chosen, context_done,
@@ -78,7 +78,6 @@ from typing import Any, get_args
 
 import msgspec
 
-from common.term_syntax import parse_term
 from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
@@ -93,7 +92,7 @@ from schemas import events, inputs
 from schemas.commands import ContextCommandName
 from schemas.contexts import ContextTable, Disconnected, NotLearned, Sighting
 from schemas.execution import Purpose, Teleoperation
-from schemas.terms import Constant, Predicate
+from schemas.terms import Constant, Predicate, Term
 
 READER_SOURCE = "rfid"
 READER_SOURCES = (READER_SOURCE, "sim_rubble")  # read-outs even when no tag was read
@@ -171,23 +170,23 @@ def _offered(state):
     return lambda name: world_.primitive(w, name) is not None
 
 
-def _submit(seq: int, goal: str, purpose: Purpose) -> events.GoalSubmitted:
+def _submit(seq: int, goal: Term, purpose: Purpose) -> events.GoalSubmitted:
     """A goal for the goal manager; its id is learned when this goal_submitted is folded."""
-    return events.GoalSubmitted(cause=seq, goal=parse_term(goal), by="engine", announce="never", requester=NAME, purpose=purpose)
+    return events.GoalSubmitted(cause=seq, goal=goal, by="engine", announce="never", requester=NAME, purpose=purpose)
 
 
 # --- tutor commands --------------------------------------------------------------------------
-def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> str:
-    """The goal-manager goal that carries out a tele-operation command ("" for none)."""
+def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> Predicate | None:
+    """The goal-manager goal that carries out a tele-operation command (None for none)."""
     name = carrying.primitive_of(call.primitive, call.close)
     if name == carrying.GO:
         if call.obj is not None:
-            return f"{name}({robot},{carrying.entity(call.obj)})"
+            return carrying.goal_of(name, robot, carrying.entity(call.obj))
         if call.x is not None and call.y is not None:
-            return f"{name}({robot},{carrying.point_atom(call.x, call.y)})"
-        return ""
+            return carrying.goal_of(name, robot, carrying.point_atom(call.x, call.y))
+        return None
     thing = call.obj if call.close else value.holding
-    return f"{name}({robot},{carrying.entity(thing)})" if thing else ""
+    return carrying.goal_of(name, robot, carrying.entity(thing)) if thing else None
 
 
 def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state, robot: str, by: str = "tutor") -> list:
@@ -195,7 +194,7 @@ def _teleop(value: Contexts, seq: int, time_ns: int, call: PrimitiveCall, state,
     context) and, when an adapter offers its primitive, carried out as a goal-manager goal."""
     out: list = []
     goal = _teleop_goal(value, call, robot)
-    submit = bool(goal) and _offered(state)(goal.partition("(")[0])
+    submit = goal is not None and _offered(state)(goal.name)
     if submit and value.carrying is not None:
         raise Refusal(f"I am carrying out {value.carrying.goal}; tele-operate me when I am done.")
     learning = value.learning
@@ -266,7 +265,7 @@ def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) 
     out.extend(_note(seq, change, payload) for change, payload in plan.notes)
     if plan.carrying != value.carrying:
         out.append(events.CarryingUpdated(cause=seq, carrying=plan.carrying))
-    if plan.step:
+    if plan.step is not None:
         out.append(_submit(seq, plan.step, CARRY))
     if plan.said:
         out.append(say(seq, plan.said, by))

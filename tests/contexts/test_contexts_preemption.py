@@ -17,6 +17,7 @@ from engine.contexts import projection as contexts_view
 from engine.contexts import subsystem as contexts
 from engine.contexts.actions import Seen, Situation
 from studies.rubble.experiment import GOAL, REPORT_GOAL, teach_rubble
+from common.term_syntax import parse_term
 from schemas import events, inputs
 from schemas.contexts import Carrying
 
@@ -69,9 +70,9 @@ def _check(context="Find Human", satisfied=False, attention=""):
 def test_which_results_cut_which_steps_short():
     nobody = Situation(x=0.0, y=0.0, holding=None, seen=())
     john = Situation(x=0.0, y=0.0, holding=None, seen=(Seen("John", 3.0, 0.0),))
-    stroll = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step="goToLocation(self,xy_3.000_0.000)", goal_id=7)
-    reach = msgspec.structs.replace(stroll, phase="reach", attention="John", step="goToLocation(self,john)")
-    grab = msgspec.structs.replace(reach, remaining=FIND[1:], phase="grab", attention="Stone1", step="grip(self,stone1)")
+    stroll = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7)
+    reach = msgspec.structs.replace(stroll, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"))
+    grab = msgspec.structs.replace(reach, remaining=FIND[1:], phase="grab", attention="Stone1", step=parse_term("grip(self,stone1)"))
     assert carrying.preemption(stroll, _check(), nobody) == ""
     assert carrying.preemption(stroll, _check(attention="John"), john) == "attention_found"
     assert carrying.preemption(stroll, _check(satisfied=True, attention="John"), john) == "effect_holds"
@@ -84,7 +85,7 @@ def test_which_results_cut_which_steps_short():
 
 
 def test_a_step_is_cut_short_when_its_effect_has_held_for_three_read_outs(learned):
-    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step="goToLocation(self,john)", goal_id=7)
+    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"), goal_id=7)
     value = _value(learned, c)
     out, value = _read(value, 10, TICK, (0.0, 0.0), {"John": (2.5, 0.0)})
     assert _kinds(out) == ["NetworkActivated", "ContextChecked"] and not out[1].satisfied
@@ -95,7 +96,7 @@ def test_a_step_is_cut_short_when_its_effect_has_held_for_three_read_outs(learne
     out, value = _read(value, 40, 4 * TICK, (1.75, 0.0), {"John": (2.5, 0.0)})  # held for 0.4 s: cut short
     assert _kinds(out) == ["NetworkActivated", "ContextPreempted", "GoalCancelRequested"]
     preempted, cancel = out[1], out[2]
-    assert (preempted.context, preempted.step, preempted.goal_id, preempted.because) == (
+    assert (preempted.context, str(preempted.step), preempted.goal_id, preempted.because) == (
         "Find Human", "goToLocation(self,john)", 7, "effect_holds")
     assert (cancel.goal_id, cancel.requester) == (7, contexts.NAME)
     assert value.preempted == (7, "effect_holds", "")
@@ -109,7 +110,7 @@ def test_a_step_is_cut_short_when_its_effect_has_held_for_three_read_outs(learne
 
 
 def test_a_result_that_flickers_cuts_nothing_short(learned):
-    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step="goToLocation(self,john)", goal_id=7)
+    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"), goal_id=7)
     value = _value(learned, c)
     kinds = []
     for k, x in enumerate((1.6, 0.0, 1.6, 0.0, 1.6)):  # in reach, out, in, ...: a noisy distance
@@ -119,7 +120,7 @@ def test_a_result_that_flickers_cuts_nothing_short(learned):
 
 
 def test_a_stroll_is_cut_short_when_the_object_of_attention_turns_up(learned):
-    c = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step="goToLocation(self,xy_3.000_0.000)", goal_id=7,
+    c = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7,
                  stroll_anchor=(0.0, 0.0))
     value = _value(learned, c)
     for k in range(3):
@@ -127,11 +128,11 @@ def test_a_stroll_is_cut_short_when_the_object_of_attention_turns_up(learned):
     assert out[-2].because == "attention_found" and out[-2].attention == "John"
     out, value = _cancelled(value, 41, 3 * TICK, 7)
     assert _kinds(out) == ["ContextStepChosen", "CarryingUpdated", "GoalSubmitted"]
-    assert (out[0].phase, out[0].step) == ("reach", "goToLocation(self,john)")
+    assert (out[0].phase, str(out[0].step)) == ("reach", "goToLocation(self,john)")
 
 
 def test_a_reach_whose_person_is_gone_strolls_again(learned):
-    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step="goToLocation(self,john)", goal_id=7)
+    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"), goal_id=7)
     value = _value(learned, c, sightings=(contexts.Sighting("John", 3.0, 0.0, 0),))
     kinds = []
     for k in range(12):  # John unread from now on: he leaves the memory after a second
@@ -145,7 +146,7 @@ def test_a_reach_whose_person_is_gone_strolls_again(learned):
 
 def test_a_stop_from_the_teacher_still_ends_the_goal(learned):
     """A cancelled goal the subsystem did not cut short (the teacher said "stop"): given up, with why."""
-    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step="goToLocation(self,john)", goal_id=7)
+    c = Carrying(goal=GOAL, remaining=FIND, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"), goal_id=7)
     out, value = _cancelled(_value(learned, c), 11, TICK, 7)
     assert _kinds(out) == ["CarryingAbandoned", "CarryingUpdated", "Said"] and value.carrying is None
 
@@ -161,7 +162,7 @@ def _pursue(value, seq, time_ns, goal):
 def test_another_goal_asked_for_cuts_the_step_short_and_its_context_runs(learned):
     """Beside a person after Find Human, "Report the Victim" is asked for: Find Victim is already
     satisfied, so Report Victim, the context competing with Get Rubble (seed Fig. 9), runs."""
-    c = Carrying(goal=GOAL, remaining=FIND[1:], done=FIND[:1], phase="stroll", step="goToLocation(self,xy_1.000_0.000)",
+    c = Carrying(goal=GOAL, remaining=FIND[1:], done=FIND[:1], phase="stroll", step=parse_term("goToLocation(self,xy_1.000_0.000)"),
                  goal_id=9, stroll_anchor=(0.0, 0.0))
     value = _value(learned, c)
     _, value = _read(value, 10, TICK, (0.0, 0.0), {"Kate": (0.8, 0.0)})
@@ -178,11 +179,11 @@ def test_another_goal_asked_for_cuts_the_step_short_and_its_context_runs(learned
 
 def test_another_goal_cannot_take_over_a_grip_or_a_load(learned):
     grab = Carrying(goal=GOAL, remaining=FIND[1:], done=FIND[:1], phase="grab", attention="Stone1",
-                    step="grip(self,stone1)", goal_id=9)
+                    step=parse_term("grip(self,stone1)"), goal_id=9)
     out, _ = _pursue(_value(learned, grab), 20, TICK, REPORT_GOAL)
     assert _kinds(out) == ["Said"] and "in the middle of Get Rubble" in out[0].text
     carry = Carrying(goal=GOAL, remaining=FIND[2:], done=FIND[:2], phase="carry", attention="Safe Sign",
-                     step="goToLocation(self,safe_sign)", goal_id=9)
+                     step=parse_term("goToLocation(self,safe_sign)"), goal_id=9)
     out, _ = _pursue(_value(learned, carry, holding="Stone1"), 20, TICK, REPORT_GOAL)
     assert _kinds(out) == ["Said"] and "while I hold Stone1" in out[0].text
     out, _ = _pursue(_value(learned, carry, holding="Stone1"), 20, TICK, GOAL)
@@ -196,7 +197,7 @@ _names = st.sampled_from(["", "John", "Mary", "Safe Sign"])
 @given(phase=st.sampled_from(["", "stroll", "reach", "grab", "carry", "release"]), goal_id=st.integers(0, 3),
        satisfied=st.booleans(), attention=_names, step_attention=_names, seen=st.lists(_names, max_size=3))
 def test_only_a_known_drive_is_ever_cut_short(phase, goal_id, satisfied, attention, step_attention, seen):
-    c = Carrying(goal=GOAL, remaining=FIND, phase=phase, attention=step_attention, step="s", goal_id=goal_id)
+    c = Carrying(goal=GOAL, remaining=FIND, phase=phase, attention=step_attention, step=parse_term("s"), goal_id=goal_id)
     now = Situation(x=0.0, y=0.0, holding=None, seen=tuple(Seen(n, 1.0, 0.0) for n in sorted(set(seen)) if n))
     because = carrying.preemption(c, _check(satisfied=satisfied, attention=attention), now)
     if goal_id == 0 or phase not in carrying.PREEMPTIBLE:
@@ -205,7 +206,7 @@ def test_only_a_known_drive_is_ever_cut_short(phase, goal_id, satisfied, attenti
 
 
 _event = st.one_of(
-    st.builds(lambda g, b, n: events.ContextPreempted(cause=1, goal=GOAL, context="Find Human", step="s", goal_id=g,
+    st.builds(lambda g, b, n: events.ContextPreempted(cause=1, goal=GOAL, context="Find Human", step=parse_term("s"), goal_id=g,
                                                       because=b, next_goal=n),
               st.integers(1, 9), st.sampled_from(["effect_holds", "attention_gone", "attention_found", "other_goal"]),
               st.sampled_from(["", REPORT_GOAL])),

@@ -21,6 +21,7 @@ from studies.rubble.experiment import (
     format_tables, layout, plan_demos, run_rubble, seed_tables, teach_rubble,
 )
 from studies.rubble.world import SPEED_M_S, TICK_NS
+from common.term_syntax import parse_term
 from schemas import events, inputs
 from schemas.contexts import Carrying
 
@@ -201,7 +202,7 @@ def test_check_reads_the_running_contexts_conditions(learned):
 
 def test_a_read_out_while_carrying_out_records_a_check_only_when_it_changes(learned):
     c = Carrying(goal=GOAL, remaining=("Find Human", "Get Rubble", "Move Rubble"), phase="stroll",
-                 step="goToLocation(self,xy_3.000_0.000)", goal_id=7)
+                 step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7)
     value = msgspec.structs.replace(contexts_view.initial(), learning=learned, carrying=c)
     out, value = _decide_and_fold(value, 10, 200_000_000, _read_out(1, 200_000_000, (0.0, 0.0), {}))
     checks = [e for e in out if isinstance(e, events.ContextChecked)]
@@ -219,7 +220,7 @@ def test_a_read_out_while_carrying_out_records_a_check_only_when_it_changes(lear
 
 def test_a_move_whose_gripper_comes_out_empty_is_given_up_at_once(learned):
     c = Carrying(goal=GOAL, remaining=("Move Rubble",), done=("Find Human", "Get Rubble"), phase="carry",
-                 attention="Safe Sign", step="goToLocation(self,safe_sign)", goal_id=9)
+                 attention="Safe Sign", step=parse_term("goToLocation(self,safe_sign)"), goal_id=9)
     value = msgspec.structs.replace(contexts_view.initial(), learning=learned, carrying=c, holding=None)
     out, value = _decide_and_fold(value, 10, 200_000_000, _read_out(1, 200_000_000, (1.0, 0.0), {"Safe Sign": (4.0, 0.0)}))
     kinds = [type(e) for e in out]

@@ -17,7 +17,6 @@ from studies.rubble.experiment import GOAL, reproduce, rubble_outcome
 from engine.contexts.rfid import ReaderModel
 from replay.check import check
 from replay.reader import read_journal
-from common.term_syntax import parse_term
 from schemas.terms import pred
 from schemas import events, inputs
 from schemas.contexts import Disconnected
@@ -273,7 +272,7 @@ def test_carrying_out_is_typed_events_and_the_goal_id_is_the_submission_seq():
     assert kinds == [events.GoalSelected, events.Said, events.ContextStarted, events.ContextStepChosen,
                      events.CarryingUpdated, events.GoalSubmitted]
     assert out[1].text == "Ok." and out[2].context == "Find Human" and out[3].phase == "stroll"
-    assert (out[5].requester, out[5].purpose, out[5].goal) == ("contexts", "carry", parse_term(out[3].step))
+    assert (out[5].requester, out[5].purpose, out[5].goal) == ("contexts", "carry", out[3].step)
     for seq, event in enumerate(out, start=2):
         value = _fold(value, seq, 10, event)
     assert value.selected.goal == GOAL and value.selected.seq == 1

@@ -109,13 +109,13 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     steps = []
     for e in _events(read, events.ContextStepChosen):
         p = e.record
-        goal = submitted[(p.cause, p.step)]
+        goal = submitted[(p.cause, str(p.step))]
         assert (goal.record.requester, goal.record.purpose) == ("contexts", "carry") and goal.seq > e.seq
         goal_id = goal.seq
         assert outcome.get(goal_id) == ("cut short" if goal_id in preempted else "succeeded"), p
         action = requested[goal_id]
-        assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == p.step
-        steps.append((goal_id, p.context, p.phase, p.step))
+        assert action.adapter == rubble_adapter.ADAPTER and f"{action.name}(self,{','.join(action.args)})" == str(p.step)
+        steps.append((goal_id, p.context, p.phase, str(p.step)))
     assert [s[0] for s in steps] == sorted(s[0] for s in steps)  # one after the other
     by_context = {c: [(phase, step) for _, ctx, phase, step in steps if ctx == c] for c in CONTEXTS}
     assert by_context["Find Human"][-1] == ("reach", "goToLocation(self,john)")
@@ -126,7 +126,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     assert state["contexts"].carrying is None and state["contexts"].holding is None
     assert len(_events(read, events.GoalFailed)) == len(preempted)  # nothing failed; only steps cut short
     # Each context's stroll ends once what it looks for is read (John; the safe sign), not at its waypoint.
-    cut = [(r.context, r.because, r.attention, r.step.startswith("goToLocation(self,xy_")) for r in preempted.values()]
+    cut = [(r.context, r.because, r.attention, str(r.step).startswith("goToLocation(self,xy_")) for r in preempted.values()]
     assert cut == [("Find Human", "attention_found", "John", True), ("Move Rubble", "attention_found", "Safe Sign", True)]
     for goal_id, r in preempted.items():
         after = [p for (cause, _), p in submitted.items() if cause > goal_id and p.record.purpose == "carry"]
@@ -331,9 +331,9 @@ def test_a_failed_tele_operation_is_said_with_its_reason():
 
 def test_a_failed_step_ends_the_goal_with_its_reason():
     c = carrying.Carrying(goal=GOAL, remaining=("Get Rubble", "Move Rubble"), done=("Find Human",), phase="grab",
-                          step="grip(self,stone1)", goal_id=7)
+                          step=parse_term("grip(self,stone1)"), goal_id=7)
     plan = carrying.on_failed(c, "I could not get hold of Stone1")
-    assert plan.carrying is None and plan.step == ""
+    assert plan.carrying is None and plan.step is None
     assert plan.said == "I could not carry out Get Rubble: I could not get hold of Stone1."
     assert plan.notes == (("goal_abandoned", {"goal": GOAL, "context": "Get Rubble", "reason": "I could not get hold of Stone1"}),)
 

@@ -17,7 +17,7 @@ from common.term_syntax import try_parse_term
 from replay.reader import read_journal
 from schemas import events
 from schemas.commands import Command
-from schemas.contexts import Disconnected, NotLearned
+from schemas.contexts import Carrying, Disconnected, NotLearned
 from schemas.execution import Frame, Wait
 from schemas.scripts import IfElse, RepeatUntil, Script, Step
 from schemas.tasks import Plan, Relation
@@ -74,7 +74,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "teleoperated": "primitive holding released undoes",
     "holding_believed": "holding",
     "context_started": "goal context action attention",
-    "context_step_chosen": "goal context phase object step",
+    "context_step_chosen": "goal context phase object",
     "context_done": "goal context",
     "carrying_done": "goal done",
     "carrying_abandoned": "goal context reason",
@@ -82,7 +82,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "rule_lifted": "speaker said",
     "owner_told": "speaker owner objects",
     "context_checked": "goal context attention",
-    "context_preempted": "goal context step attention next_goal",
+    "context_preempted": "goal context attention next_goal",
     "word_judged": "word action command",  # `command`: the utterance reworded, in words
     "follow_up_resolved": "reason",
     "claim_judged": "speaker seen",
@@ -131,6 +131,8 @@ TYPED = {
     ("contexts_learned", "not_learned"): NotLearned,
     ("claim_judged", "claim"): Predicate,
     ("task_demonstration_ended", "plan"): Plan,
+    ("context_step_chosen", "step"): Predicate,
+    ("context_preempted", "step"): Predicate,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"
@@ -191,7 +193,7 @@ def _a_term(text: str) -> bool:
     return isinstance(term, Predicate) and term.arity > 0
 
 
-@pytest.mark.parametrize("name", ["handover", "cleanup", "corpus_slice"])
+@pytest.mark.parametrize("name", ["handover", "cleanup", "corpus_slice", "rubble"])
 def test_no_field_said_to_hold_words_holds_a_term_in_a_recorded_session(name):
     seen: dict[str, str] = {}
     for entry in read_journal(PREVIOUS / name).entries:
@@ -209,7 +211,8 @@ def test_no_field_said_to_hold_words_holds_a_term_in_a_recorded_session(name):
 # the values inside events that hold a script or a goal's execution: their text fields are names
 NAMES_IN_VALUES = {Script: {"name", "params", "args"}, Step: {"actor", "name", "args"}, IfElse: set(),
                    RepeatUntil: set(), Frame: {"name", "actor", "args", "bindings", "adapter"},
-                   Wait: {"adapter", "asked"}}
+                   Wait: {"adapter", "asked"},
+                   Carrying: {"goal", "remaining", "done", "phase", "attention"}}
 
 
 @pytest.mark.parametrize("value_type", NAMES_IN_VALUES, ids=lambda t: t.__name__)

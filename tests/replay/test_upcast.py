@@ -1,6 +1,6 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
 version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; version 5, by
-57f3edf: tests/replay/version5/; kept as they were written) read as today's
+57f3edf: tests/replay/version5/; version 6, by 1bc5ec2: tests/replay/version6/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -22,7 +22,8 @@ from engine.contexts import ontology
 from replay import check, upcast
 from replay.reader import read_journal
 from schemas import SCHEMA_VERSION, codec, events
-from schemas.contexts import ContextTable, NetworkState, NodeRow
+from engine.contexts.carrying import goal_of, point_atom
+from schemas.contexts import Carrying, ContextTable, NetworkState, NodeRow
 from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
 from schemas.commands import COMMAND_NAMES, Command
 from schemas.execution import TaughtStep, Teleoperation
@@ -34,14 +35,16 @@ VERSION2 = Path(__file__).parent / "version2"
 VERSION3 = Path(__file__).parent / "version3"
 VERSION4 = Path(__file__).parent / "version4"
 VERSION5 = Path(__file__).parent / "version5"
+VERSION6 = Path(__file__).parent / "version6"
 JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
             VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble",
-            VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements")
+            VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements",
+            VERSION6 / "handover", VERSION6 / "rubble")
 
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5"} and SCHEMA_VERSION == 6
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6"} and SCHEMA_VERSION == 7
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -90,7 +93,8 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
 
 
 @pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover",
-                                     VERSION5 / "statements"], ids=["version2", "version3", "version4", "version5"])
+                                     VERSION5 / "statements", VERSION6 / "handover"],
+                         ids=["version2", "version3", "version4", "version5", "version6"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -411,3 +415,50 @@ def test_a_plan_upcasts_from_its_indented_text_to_the_plan_it_printed(objects, d
     raw = {"kind": "task_demonstration_ended", "cause": 1, "task": "t", "demonstrations": len(demos),
            "plan": plan_text(plan)}  # as version 5 wrote it
     assert upcast.Upcaster().decode_event(msgspec.json.encode(raw), 5).plan == plan
+
+
+# -- version 6 to 7: seed 001's carrying steps ---------------------------------------------------
+
+_entities = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True)  # a network node as a constant: safe_sign
+_points = st.builds(lambda x, y: point_atom(x, y), st.floats(-50, 50), st.floats(-50, 50))  # xy_8.200_m3.000
+
+
+@given(primitive=st.sampled_from(["goToLocation", "grip", "release"]), thing=st.one_of(_entities, _points),
+       phase=st.sampled_from(["stroll", "reach", "grab", "carry", "release"]), goal_id=st.integers(1, 9999))
+def test_a_carrying_step_upcasts_from_its_text_to_the_goal_it_submits(primitive, thing, phase, goal_id):
+    step = goal_of(primitive, "self", thing)
+    text = f"{primitive}(self,{thing})"  # as version 6 wrote it (engine/contexts/carrying.py at 1bc5ec2)
+    caster = upcast.Upcaster()
+    chosen = {"kind": "context_step_chosen", "cause": 1, "goal": "g", "context": "c", "phase": phase, "object": "o",
+              "step": text}
+    assert caster.decode_event(msgspec.json.encode(chosen), 6).step == step
+    preempted = {"kind": "context_preempted", "cause": 1, "goal": "g", "context": "c", "step": text,
+                 "goal_id": goal_id, "because": "attention_gone"}
+    assert caster.decode_event(msgspec.json.encode(preempted), 6).step == step
+    running = Carrying(goal="g", remaining=("c",), phase=phase, step=step, goal_id=goal_id)
+    raw = {"kind": "carrying_updated", "cause": 1, "carrying": msgspec.to_builtins(running) | {"step": text}}
+    assert caster.decode_event(msgspec.json.encode(raw), 6) == events.CarryingUpdated(cause=1, carrying=running)
+
+
+def test_a_carrying_without_a_step_and_a_step_that_is_no_term_upcast_as_version_6_meant():
+    caster = upcast.Upcaster()
+    between = {"kind": "carrying_updated", "cause": 1, "carrying": {"goal": "g", "remaining": ["c"], "step": ""}}
+    assert caster.decode_event(msgspec.json.encode(between), 6).carrying == Carrying(goal="g", remaining=("c",))
+    ended = {"kind": "carrying_updated", "cause": 1}
+    assert caster.decode_event(msgspec.json.encode(ended), 6).carrying is None
+    for step in ("", "goToLocation(self,"):
+        raw = {"kind": "context_step_chosen", "cause": 1, "goal": "g", "context": "c", "phase": "reach", "object": "o",
+               "step": step}
+        with pytest.raises(msgspec.ValidationError):
+            caster.decode_event(msgspec.json.encode(raw), 6)
+
+
+def test_the_version6_carrying_steps_read_as_the_goals_they_submitted():
+    entries = read_journal(VERSION6 / "rubble").entries
+    chosen = [e.record for e in entries if isinstance(e.record, events.ContextStepChosen)]
+    submitted = [e.record.goal for e in entries if isinstance(e.record, events.GoalSubmitted)
+                 and e.record.purpose == "carry"]
+    assert chosen and [c.step for c in chosen] == submitted
+    assert {c.phase for c in chosen} == {"stroll", "reach", "grab", "carry", "release"}
+    preempted = [e.record.step for e in entries if isinstance(e.record, events.ContextPreempted)]
+    assert preempted and set(preempted) <= set(submitted)
