@@ -1,12 +1,14 @@
 """The spatial relations that hold between the objects, for `teachbus state` and the console's
 `:state`: seed 002's relations (Left_Of, Right_Of, Top_Of, Bottom_Of, Next_To; its Gaussian
-models, `engine.transparency.relations`) and stacking (On: one object resting on another, from
+models, `common.relation_models`) and stacking (On: one object resting on another, from
 the percepts' poses and sizes).
 
 A view must not change when a data file does after the journal was written, so the models are
 the journal's own: every journal records the models its session decided with, in its metadata
 (`METADATA_KEY`, written by `engine.cli.explain.provenance`). A journal from before that has
-none: then today's packaged models are used, and the view says so (`models_origin`)."""
+none: then today's packaged models are used, and the view says so (`models_origin`); only then,
+and to record a new session's, does it read the task learner's library (`engine.transparency.relations`,
+which ships the models file)."""
 
 from __future__ import annotations
 
@@ -35,18 +37,20 @@ def models_of(metadata: Mapping[str, str]):
     """(models, where they come from): the journal's own, or today's file when it has none."""
     import msgspec
 
-    from engine.transparency import relations
+    from common.relation_models import RelationModels
 
     text = metadata.get(METADATA_KEY)
     if text:
         try:
-            models = msgspec.json.decode(text, type=relations.RelationModels)
+            models = msgspec.json.decode(text, type=RelationModels)
             return models, f"the relation models recorded in the journal ({_digest(text)})"
         except msgspec.DecodeError:
             pass  # named below: today's are used
+    from engine.transparency.relations import MODELS_PATH
+
     today = recorded_models()
-    return msgspec.json.decode(today, type=relations.RelationModels), (
-        f"today's relation models ({relations.MODELS_PATH.name}, {_digest(today)}): the journal records none")
+    return msgspec.json.decode(today, type=RelationModels), (
+        f"today's relation models ({MODELS_PATH.name}, {_digest(today)}): the journal records none")
 
 
 def _digest(text: str) -> str:
@@ -56,11 +60,11 @@ def _digest(text: str) -> str:
 def holding_between(world, models) -> list[dict]:
     """Every relation that holds between two objects of `world` (an `engine.world.World`):
     {relation, a, b, words}, sorted; a symmetric one once per pair."""
-    from engine.transparency import relations
+    from common.relation_models import true_relations
 
     objects = world.objects
     positions = {oid: tuple(float(v) for v in o.pose[:3]) for oid, o in sorted(objects.items())}
-    found = [(r.name, r.a, r.b) for r in relations.true_relations(models, positions)
+    found = [(r.name, r.a, r.b) for r in true_relations(models, positions)
              if not (r.name in SYMMETRIC and r.a > r.b)]
     found += [(ON, a, b) for a, b in stacked(objects)]
     return [{"relation": name, "a": a, "b": b, "words": f"the {_spoken(a)} is {WORDS.get(name, name)} the {_spoken(b)}"}
@@ -95,10 +99,10 @@ def live_view(world) -> dict:
     """`view` for a session under way (the console): the models its engine decides with."""
     import msgspec
 
-    from engine.transparency import relations
+    from common.relation_models import RelationModels
 
     today = recorded_models()
-    models = msgspec.json.decode(today, type=relations.RelationModels)
+    models = msgspec.json.decode(today, type=RelationModels)
     return {"models": f"the relation models this session decides with ({_digest(today)})",
             "holding": holding_between(world, models)}
 

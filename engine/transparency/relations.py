@@ -1,12 +1,12 @@
-"""Spatial relations grounded as uni-modal Gaussians over relational features (section 5.1).
+"""Spatial relations grounded as uni-modal Gaussians over relational features (section 5.1):
+trained from labelled examples and loaded from the packaged alphabets.
 
 Features: Relational_Position(A, B) = p_A - p_B (x, y, z) and Relational_Distance(A, B) =
 |p_A - p_B|_2. A relation model is the mean and sample covariance of one feature over
 positive examples; a relation holds when the sample lies within two deviations of the
-mean, i.e. its Mahalanobis distance is at most 2.
-
-Frame: metres on the table plane, x to the teacher's right, y away from the teacher
-("top" as seen by the ceiling camera), z up.
+mean, i.e. its Mahalanobis distance is at most 2. The models as values and that test are
+`common.relation_models` (below the engine and the views that read a journal's recorded
+models), re-exported here.
 
 Files (JSON): examples `{"version": 1, "seed": int, "examples": [{"relation", "a", "b",
 "label", "split"}]}`; models `{"version": 1, "threshold": 2.0, "models": [{"name",
@@ -16,64 +16,20 @@ Files (JSON): examples `{"version": 1, "seed": int, "examples": [{"relation", "a
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Iterable
 
 import msgspec
 import numpy as np
+
+from common.relation_models import (  # noqa: F401 - the models and their test, re-exported for the library's users
+    BOTTOM_OF, DISTANCE, FEATURE_OF, LEFT_OF, NEXT_TO, POSITION, RELATION_NAMES, RIGHT_OF, THRESHOLD, TOP_OF,
+    RelationModel, RelationModels, feature_value, holds, log_density, mahalanobis, true_relations)
 from schemas.tasks import Relation
-
-LEFT_OF = "Left_Of"
-RIGHT_OF = "Right_Of"
-TOP_OF = "Top_Of"
-BOTTOM_OF = "Bottom_Of"
-NEXT_TO = "Next_To"
-RELATION_NAMES: tuple[str, ...] = (LEFT_OF, RIGHT_OF, TOP_OF, BOTTOM_OF, NEXT_TO)
-
-POSITION = "Relational_Position"
-DISTANCE = "Relational_Distance"
-FEATURE_OF: dict[str, str] = {
-    LEFT_OF: POSITION,
-    RIGHT_OF: POSITION,
-    TOP_OF: POSITION,
-    BOTTOM_OF: POSITION,
-    NEXT_TO: DISTANCE,
-}
 
 DATA_DIR = Path(__file__).parent / "relations_data"
 EXAMPLES_PATH = DATA_DIR / "examples.json"
 MODELS_PATH = DATA_DIR / "models.json"
-THRESHOLD = 2.0
-
-
-class RelationModel(msgspec.Struct, frozen=True):
-    """Mean and covariance of one relational feature over positive examples."""
-
-    name: str
-    feature: str
-    mean: tuple[float, ...]
-    cov: tuple[tuple[float, ...], ...]
-    n: int = 0
-
-
-class RelationModels(msgspec.Struct, frozen=True):
-    """The relational alphabet: one model per relation name, sorted by name."""
-
-    models: tuple[RelationModel, ...]
-    threshold: float = THRESHOLD
-    version: int = 1
-
-    def get(self, name: str) -> RelationModel:
-        """The model named `name`; KeyError if the alphabet lacks it."""
-        for model in self.models:
-            if model.name == name:
-                return model
-        raise KeyError(name)
-
-    @property
-    def names(self) -> tuple[str, ...]:
-        return tuple(m.name for m in self.models)
 
 
 class Example(msgspec.Struct, frozen=True):
@@ -101,55 +57,6 @@ def parse_relation(text: str) -> Relation:
     if len(args) != 2 or not all(args):
         raise ValueError(f"a relation has two referents: {text!r}")
     return Relation(name.strip(), args[0], args[1])
-
-
-def feature_value(feature: str, rel_position: np.ndarray) -> np.ndarray:
-    """The feature vector(s) for relational position(s) of shape (..., 3)."""
-    rel_position = np.asarray(rel_position, dtype=float)
-    if feature == POSITION:
-        return rel_position
-    if feature == DISTANCE:
-        return np.linalg.norm(rel_position, axis=-1, keepdims=True)
-    raise ValueError(f"unknown feature {feature!r}")
-
-
-def mahalanobis(model: RelationModel, rel_position: np.ndarray) -> np.ndarray:
-    """Distance from the model mean in units of deviation, for position(s) (..., 3)."""
-    x = feature_value(model.feature, rel_position) - np.asarray(model.mean)
-    inv = np.linalg.inv(np.asarray(model.cov))
-    return np.sqrt(np.maximum(np.einsum("...i,ij,...j->...", x, inv, x), 0.0))
-
-
-def log_density(model: RelationModel, rel_position: np.ndarray) -> np.ndarray:
-    """Gaussian log density of the feature at relational position(s) (..., 3)."""
-    cov = np.asarray(model.cov)
-    k = cov.shape[0]
-    m2 = mahalanobis(model, rel_position) ** 2
-    _, logdet = np.linalg.slogdet(cov)
-    return -0.5 * (m2 + logdet + k * math.log(2 * math.pi))
-
-
-def holds(models: RelationModels, relation: Relation, positions: Mapping[str, Sequence[float]]) -> bool:
-    """Whether `relation` is true for the given object positions."""
-    model = models.get(relation.name)
-    rel = np.asarray(positions[relation.a], float) - np.asarray(positions[relation.b], float)
-    return bool(mahalanobis(model, rel) <= models.threshold)
-
-
-def true_relations(models: RelationModels, positions: Mapping[str, Sequence[float]]) -> tuple[Relation, ...]:
-    """Every relation of the alphabet that holds between two distinct objects, sorted."""
-    ids = sorted(positions)
-    if len(ids) < 2:
-        return ()
-    p = np.asarray([positions[i] for i in ids], dtype=float)
-    rel = p[:, None, :] - p[None, :, :]
-    off_diagonal = ~np.eye(len(ids), dtype=bool)
-    found: list[Relation] = []
-    for model in models.models:
-        ok = (mahalanobis(model, rel) <= models.threshold) & off_diagonal
-        for i, j in zip(*np.nonzero(ok)):
-            found.append(Relation(model.name, ids[i], ids[j]))
-    return tuple(sorted(found))
 
 
 def fit(name: str, samples: np.ndarray) -> RelationModel:

@@ -36,6 +36,8 @@ DECIDING = {  # what reading must not import: name -> module prefixes
     "contexts decider": ("engine.contexts.subsystem",), "dialogue decider": ("engine.dialogue.subsystem",),
     # choosing where to put a thing: the relation models' Nelder-Mead search (issue 26.4's rest)
     "placing": ("engine.goals.placing", "engine.transparency.placement"),
+    # the relations the state shows are judged by the journal's recorded models (common.relation_models)
+    "relations library": ("engine.transparency.relations",),
 }
 
 PROBE = """
