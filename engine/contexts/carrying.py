@@ -30,7 +30,6 @@ from typing import NamedTuple
 import msgspec
 
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
-from engine.contexts.execution import relevance, stroll_waypoint
 from engine.contexts.learning import Context, LearningState, unattended_refusal
 from engine.contexts.network import Network
 from schemas.contexts import Carrying
@@ -41,6 +40,7 @@ TAKE = "grip"
 RELEASE = "release"
 PRIMITIVES_NEEDED = (GO, RELEASE, TAKE)
 MAX_STROLLS = 8
+STROLL_LEG_M = 3.0
 ATTENTION_MEMORY_NS = 1_000_000_000  # a thing read this recently (5 read-outs) can be the object of attention
 
 
@@ -76,6 +76,23 @@ def goal_of(primitive: str, robot: str, thing: str) -> Predicate:
 def _sentence(text: str) -> str:
     text = text.strip().rstrip(".")
     return text + "." if text else ""
+
+
+def relevance(net: Network, context: Context, node: str) -> float:
+    """How strongly a perceived object's node and its concepts are linked to the context."""
+    kept = dict(context.kept)
+    return kept.get(node, 0.0) + sum(kept.get(a, 0.0) for a in net.ancestors(node))
+
+
+def stroll_waypoint(anchor: tuple[float, float], index: int) -> tuple[float, float]:
+    """Square spiral around `anchor` (legs 1, 1, 2, 2, 3, 3, ... times STROLL_LEG_M)."""
+    x, y = anchor
+    dirs = ((1, 0), (0, 1), (-1, 0), (0, -1))
+    for k in range(index + 1):
+        length = (k // 2 + 1) * STROLL_LEG_M
+        dx, dy = dirs[k % 4]
+        x, y = x + dx * length, y + dy * length
+    return x, y
 
 
 def attention_of(net: Network, context: Context, situation: Situation) -> Seen | None:

@@ -17,9 +17,9 @@ from typing import Any, Callable, Protocol
 
 import numpy as np
 
-from engine.contexts import carrying, execution, inference
+from engine.contexts import carrying, inference
 from engine.contexts.actions import GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
-from engine.contexts.execution import stroll_waypoint
+from engine.contexts.carrying import stroll_waypoint
 from engine.contexts.learning import (
     Command, LearningState, begin_demonstration, end_demonstration, initial_learning_state,
     learn_contexts, observe, record_command, to_json_state,
@@ -27,7 +27,7 @@ from engine.contexts.learning import (
 from engine.contexts.network import Network, NetworkState, activate, activation_of, initial_state, load_network
 from engine.contexts.ontology import default_ontology_path
 from engine.contexts.rfid import ReaderModel, read
-from studies.rubble import diagnosis
+from studies.rubble import diagnosis, execution
 from studies.rubble.world import GRIP_S, SPEED_M_S, TICK_NS, World, make_world, tick
 
 GOAL = "Take the Rubble from Human"
@@ -232,7 +232,7 @@ def _world_for(setup: DemoSetup, time_ns: int) -> World:
 class Explorer:
     """How the tutor tele-operates "Explore and Reach" (seed 001, IV: "by executing Explore and Reach
     action frequently via tele-operation until detecting a human"): the robot's own square spiral
-    (`execution.stroll_waypoint`) from where the robot stands, until the target's tag has been
+    (`carrying.stroll_waypoint`) from where the robot stands, until the target's tag has been
     read or is within the reader's nominal range (the tutor watches the robot's camera: a tag
     missed at the edge of the range does not send them round the spiral again); from then on
     straight to the target."""

@@ -15,7 +15,7 @@ from engine.contexts import carrying, inference
 from engine.contexts import projection as contexts_view
 from engine.contexts import subsystem as contexts
 from engine.contexts.actions import GO_TO, NEAR_M, Seen, Situation
-from engine.contexts.execution import stroll_waypoint
+from engine.contexts.carrying import stroll_waypoint
 from studies.rubble.experiment import (
     GOAL, PACE_READOUTS, PERSON_M, REPORT_GOAL, SAFE_SIGN_M, SEED_HUMAN, SEED_RUBBLE, DemoSetup, Explorer, KinematicStage, Pacer, _world_for,
     format_tables, layout, plan_demos, run_rubble, seed_tables, teach_rubble,

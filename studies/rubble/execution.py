@@ -1,4 +1,8 @@
-"""Carrying out a goal: run its contexts in order, each through its action and primitive."""
+"""The study's own carrying out of a goal (seed 001's experiment, `studies.rubble.experiment`): its
+contexts in order, each through its action and primitive, on the study's simulated world, a control
+step at a time. The engine carries a goal out through the goal manager (`engine.contexts.carrying`);
+this loop is the seed's protocol, run thousands of times without a bus or a journal. It chooses the
+object of attention by the same relevance and strolls the same spiral as the engine."""
 
 from __future__ import annotations
 
@@ -7,10 +11,9 @@ import math
 import msgspec
 
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, NEAR_M, PrimitiveCall, Seen, Situation
+from engine.contexts.carrying import relevance, stroll_waypoint
 from engine.contexts.learning import Context, LearningState, unattended
 from engine.contexts.network import Network
-
-STROLL_LEG_M = 3.0
 
 
 class Execution(msgspec.Struct, frozen=True):
@@ -40,23 +43,6 @@ def start(goal: str, remaining: tuple[str, ...], state: LearningState | None = N
         why = f"I could not carry out {blind}: I learned it without anything to attend to"
         return msgspec.structs.replace(ex, gave_up=why, log=ex.log + (why,))
     return ex
-
-
-def relevance(net: Network, context: Context, node: str) -> float:
-    """How strongly a perceived object's node and its concepts are linked to the context."""
-    kept = dict(context.kept)
-    return kept.get(node, 0.0) + sum(kept.get(a, 0.0) for a in net.ancestors(node))
-
-
-def stroll_waypoint(anchor: tuple[float, float], index: int) -> tuple[float, float]:
-    """Square spiral around `anchor` (legs 1, 1, 2, 2, 3, 3, ... times STROLL_LEG_M)."""
-    x, y = anchor
-    dirs = ((1, 0), (0, 1), (-1, 0), (0, -1))
-    for k in range(index + 1):
-        length = (k // 2 + 1) * STROLL_LEG_M
-        dx, dy = dirs[k % 4]
-        x, y = x + dx * length, y + dy * length
-    return x, y
 
 
 def choose_attention(net: Network, context: Context, situation: Situation) -> Seen | None:
