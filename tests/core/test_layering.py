@@ -29,8 +29,8 @@ These hold for imports at any level, inside functions too.
   `p.x` when there is one, else `p`; a module importing its own parent package is no cycle
   (Python initialises parents first, whatever the module imports).
 
-- Each subsystem's projection module (`engine/<subsystem>/projection.py`: its value type and
-  folds) imports `schemas` and the kernel's `engine.fold` only, at any level, and `engine.fold`
+- Each subsystem's projection module (`engine/<subsystem>/projection.py`, the dialogue's
+  `engine/dialogue/memory.py`: its value type and folds) imports `schemas` and the kernel's `engine.fold` only, at any level, and `engine.fold`
   imports `schemas` only: a projection needs no decider, no parser and no data file.
 
 - Studies and benches sit outside the subsystems (26.7): the seeds' study harnesses and their
@@ -222,7 +222,8 @@ def test_no_cycle_among_the_engines_packages():
         f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in cycles)
 
 
-PROJECTIONS = sorted(m for m in MODULES if m.startswith("engine.") and m.endswith(".projection"))
+# every subsystem's projection module; the dialogue's memory is its projection under its own name
+PROJECTIONS = sorted(m for m in MODULES if m.startswith("engine.") and m.endswith(".projection")) + ["engine.dialogue.memory"]
 
 
 def test_each_projection_imports_schemas_and_the_fold_only():
