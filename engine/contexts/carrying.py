@@ -32,6 +32,7 @@ import msgspec
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
 from engine.contexts.learning import Context, LearningState, unattended_refusal
 from engine.contexts.network import Network
+from schemas import events
 from schemas.contexts import Carrying
 from schemas.terms import Predicate, Term, pred
 
@@ -44,14 +45,22 @@ STROLL_LEG_M = 3.0
 ATTENTION_MEMORY_NS = 1_000_000_000  # a thing read this recently (5 read-outs) can be the object of attention
 
 
+Transitions = tuple[events.Event, ...]
+
+
 class Plan(NamedTuple):
     """What follows: the next value (None: the goal ended), the goal to submit (None), the
-    transitions to record as (change, payload), and what to say ("")."""
+    transitions to record (their `cause` 0: the decider gives them the record that caused them),
+    and what to say ("")."""
 
     carrying: Carrying | None
     step: Term | None
-    notes: tuple[tuple[str, dict], ...]
+    notes: Transitions
     said: str
+
+
+def _step_chosen(c: Carrying, context: str, obj: str) -> events.ContextStepChosen:
+    return events.ContextStepChosen(cause=0, goal=c.goal, context=context, phase=c.phase, object=obj, step=c.step)
 
 
 def entity(node: str) -> str:
@@ -115,7 +124,7 @@ def begin(net: Network, learning: LearningState, goal: str, pending: tuple[str, 
     """Start carrying out `goal` from its pending contexts."""
     c = Carrying(goal=goal, remaining=pending)
     if not pending:
-        return Plan(None, None, (("goal_done", {"goal": goal, "done": []}),), f"There is nothing left to do for {goal}.")
+        return Plan(None, None, (events.CarryingDone(cause=0, goal=goal),), f"There is nothing left to do for {goal}.")
     refusal = unattended_refusal(learning, pending)
     if refusal:  # its action would work on anything it can: refused before anything is done
         return _abandon(c, refusal, ())
@@ -128,10 +137,10 @@ def _contexts(learning: LearningState) -> dict[str, Context]:
 
 
 def _context_start(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
-                   notes: tuple[tuple[str, dict], ...]) -> Plan:
+                   notes: Transitions) -> Plan:
     ctx = _contexts(learning)[c.remaining[0]]
-    notes = notes + (("context_started", {"goal": c.goal, "context": ctx.name, "action": ctx.action,
-                                          "attention": ctx.attention}),)
+    notes = notes + (events.ContextStarted(cause=0, goal=c.goal, context=ctx.name, action=ctx.action,
+                                           attention=ctx.attention),)
     c = msgspec.structs.replace(c, phase="", attention="", step=None, goal_id=0, stroll_anchor=None, stroll_index=0, strolls=0)
     return _next_step(net, learning, c, situation, robot, notes)
 
@@ -195,7 +204,7 @@ def switched(net: Network, learning: LearningState, c: Carrying, goal: str, pend
 
 
 def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
-               notes: tuple[tuple[str, dict], ...]) -> Plan:
+               notes: Transitions) -> Plan:
     """The next goal for the running context: none when its effect already holds (the context is
     done), else its action on the object of attention, or a stroll."""
     ctx = _contexts(learning)[c.remaining[0]]
@@ -214,8 +223,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
         name = TAKE if action.primitive == GRIP else GO
         step = goal_of(name, robot, entity(obj.name))
         c = msgspec.structs.replace(c, phase=phase, attention=obj.name, step=step, goal_id=0)
-        return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": phase,
-                                                       "object": obj.name, "step": step}),), "")
+        return Plan(c, step, notes + (_step_chosen(c, ctx.name, obj.name),), "")
     if c.strolls >= MAX_STROLLS:
         return _abandon(c, f"I strolled around and found {looked_for(net, ctx.attention)} for {ctx.name}", notes)
     anchor = c.stroll_anchor or (round(situation.x, 3), round(situation.y, 3))
@@ -227,8 +235,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
     step = goal_of(GO, robot, point_atom(wx, wy))
     c = msgspec.structs.replace(c, phase="stroll", attention="", step=step, goal_id=0, stroll_anchor=anchor,
                                 stroll_index=index, strolls=c.strolls + 1)
-    return Plan(c, step, notes + (("step_chosen", {"goal": c.goal, "context": ctx.name, "phase": "stroll",
-                                                   "object": "", "step": step}),), "")
+    return Plan(c, step, notes + (_step_chosen(c, ctx.name, ""),), "")
 
 
 def looked_for(net: Network, attention: str | None) -> str:
@@ -241,19 +248,19 @@ def looked_for(net: Network, attention: str | None) -> str:
 
 
 def _context_done(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str,
-                  notes: tuple[tuple[str, dict], ...]) -> Plan:
+                  notes: Transitions) -> Plan:
     name = c.remaining[0]
     c = msgspec.structs.replace(c, remaining=c.remaining[1:], done=c.done + (name,))
-    notes = notes + (("context_done", {"goal": c.goal, "context": name}),)
+    notes = notes + (events.ContextDone(cause=0, goal=c.goal, context=name),)
     if not c.remaining:
-        return Plan(None, None, notes + (("goal_done", {"goal": c.goal, "done": list(c.done)}),), f"{c.goal}: done.")
+        return Plan(None, None, notes + (events.CarryingDone(cause=0, goal=c.goal, done=c.done),), f"{c.goal}: done.")
     return _context_start(net, learning, c, situation, robot, notes)
 
 
-def _abandon(c: Carrying, reason: str, notes: tuple[tuple[str, dict], ...]) -> Plan:
+def _abandon(c: Carrying, reason: str, notes: Transitions) -> Plan:
     context = c.remaining[0] if c.remaining else ""
     said = _sentence(f"I could not carry out {context}: {reason.strip().rstrip('.')}" if context else reason)
-    return Plan(None, None, notes + (("goal_abandoned", {"goal": c.goal, "context": context, "reason": reason}),), said)
+    return Plan(None, None, notes + (events.CarryingAbandoned(cause=0, goal=c.goal, context=context, reason=reason),), said)
 
 
 def on_succeeded(net: Network, learning: LearningState, c: Carrying, situation: Situation, robot: str) -> Plan:
@@ -265,8 +272,7 @@ def on_succeeded(net: Network, learning: LearningState, c: Carrying, situation: 
             return _abandon(c, "I dropped what I was carrying on the way", ())
         step = goal_of(RELEASE, robot, entity(situation.holding))
         c = msgspec.structs.replace(c, phase="release", step=step, goal_id=0)
-        return Plan(c, step, (("step_chosen", {"goal": c.goal, "context": c.remaining[0], "phase": "release",
-                                                "object": situation.holding, "step": step}),), "")
+        return Plan(c, step, (_step_chosen(c, c.remaining[0], situation.holding),), "")
     return _context_done(net, learning, c, situation, robot, ())
 
 

@@ -241,28 +241,10 @@ def _go_call(value: Contexts, args: tuple[str, ...]) -> PrimitiveCall:
     return PrimitiveCall(GO_TO, x=s.x if s else None, y=s.y if s else None, obj=node)
 
 
-def _note(seq: int, change: str, payload: dict) -> events.Event:
-    """A carrying-out transition (`carrying.Plan.notes`) as its typed event."""
-    if change == "context_started":
-        return events.ContextStarted(cause=seq, goal=payload["goal"], context=payload["context"],
-                                     action=payload["action"], attention=payload.get("attention"))
-    if change == "step_chosen":
-        return events.ContextStepChosen(cause=seq, goal=payload["goal"], context=payload["context"],
-                                        phase=payload["phase"], object=payload["object"], step=payload["step"])
-    if change == "context_done":
-        return events.ContextDone(cause=seq, goal=payload["goal"], context=payload["context"])
-    if change == "goal_done":
-        return events.CarryingDone(cause=seq, goal=payload["goal"], done=tuple(payload["done"]))
-    if change == "goal_abandoned":
-        return events.CarryingAbandoned(cause=seq, goal=payload["goal"], context=payload["context"],
-                                        reason=payload["reason"])
-    raise ValueError(f"unknown carrying-out transition {change!r}")
-
-
 def _follow(value: Contexts, seq: int, plan: carrying.Plan, by: str, out: list) -> None:
     """A carrying-out plan's transitions, the goal being carried out if it changed, its goal to
     submit, and what it says."""
-    out.extend(_note(seq, change, payload) for change, payload in plan.notes)
+    out.extend(msgspec.structs.replace(note, cause=seq) for note in plan.notes)
     if plan.carrying != value.carrying:
         out.append(events.CarryingUpdated(cause=seq, carrying=plan.carrying))
     if plan.step is not None:

@@ -215,7 +215,7 @@ def test_a_read_out_while_carrying_out_records_a_check_only_when_it_changes(lear
     # When the stroll step ends, the context is done without a reach: its effect holds.
     plan = carrying.on_succeeded(contexts.semantic_network(), learned, value.carrying,
                                  contexts.situation(value, 600_000_000, carrying.ATTENTION_MEMORY_NS), "self")
-    assert [n[0] for n in plan.notes][:2] == ["context_done", "context_started"] and plan.carrying.remaining[0] == "Get Rubble"
+    assert [type(n) for n in plan.notes][:2] == [events.ContextDone, events.ContextStarted] and plan.carrying.remaining[0] == "Get Rubble"
 
 
 def test_a_move_whose_gripper_comes_out_empty_is_given_up_at_once(learned):

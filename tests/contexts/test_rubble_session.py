@@ -335,7 +335,8 @@ def test_a_failed_step_ends_the_goal_with_its_reason():
     plan = carrying.on_failed(c, "I could not get hold of Stone1")
     assert plan.carrying is None and plan.step is None
     assert plan.said == "I could not carry out Get Rubble: I could not get hold of Stone1."
-    assert plan.notes == (("goal_abandoned", {"goal": GOAL, "context": "Get Rubble", "reason": "I could not get hold of Stone1"}),)
+    assert plan.notes == (events.CarryingAbandoned(cause=0, goal=GOAL, context="Get Rubble",
+                                                   reason="I could not get hold of Stone1"),)
 
 
 def test_the_adapter_answers_observations_in_each_mode():
