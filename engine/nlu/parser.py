@@ -14,7 +14,7 @@ from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression
 from engine.nlu import dictionary, memo, noun_phrases, partitives, readings
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
-from engine.nlu.utterances import UtteranceError, tokenize
+from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
 from schemas.terms import Constant, Predicate, Term
 
 #: A chart with more edges than this is abandoned (a bound on time that needs no clock).
@@ -196,14 +196,15 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
             extra[word].append(Token(word, lexicon.category("S/(S\\NP)"), _agent_statement(agent)))
     if toks.task:
         extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
-    segments = _segments(toks.keys, lexicon.settings.conjunctions)
+    keys = _pairs_joined(lexicon, toks.keys)
+    segments = _segments(keys, lexicon.settings.conjunctions)
     if len(segments) == 1:
         result = _parse_keys(lexicon, text, segments[0], extra, unknown, speaker, effort)
     else:
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
-        if not result.ok and effort.tier and "and" in toks.keys:
+        if not result.ok and effort.tier and "and" in keys:
             # "the block closest to you and furthest to the left": an 'and' inside a noun phrase (reference family)
-            whole = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker, effort)
+            whole = _parse_keys(lexicon, text, keys, extra, unknown, speaker, effort)
             result = whole if whole.ok else result
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
@@ -215,6 +216,11 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         plain = _parse_said(lexicon, without, speaker, robot_name, agents, effort) if without.strip() else result
         if plain.ok:
             return msgspec.structs.replace(plain, ignored_words=plain.ignored_words + list(toks.adverbs))
+    if not result.ok and effort.tier and _a_bare_description(lexicon, keys):
+        # "blue block in front of you next to a red block": a description said without its article is a definite one
+        definite = _parse_said(lexicon, f"the {text}", speaker, robot_name, agents, effort)
+        if definite.ok:
+            return definite
     if not result.ok and "," in text:
         # "grab the knife, move it up and release it": the commas may separate commands
         commas = _parse_said(lexicon, text.replace(",", " and "), speaker, robot_name, agents, effort)
@@ -274,16 +280,46 @@ def _with_degree(result: ParseResult, degree: str, directions: tuple[str, ...]) 
 def _segments(keys: list[str], conjunctions: tuple[str, ...]) -> list[list[str]]:
     """The keys split at the conjunctions: one list per command."""
     out: list[list[str]] = [[]]
-    pairing = False  # "between the cup and the plate": that 'and' joins the two things, not two commands
     for key in keys:
-        if key == "and" and pairing:
-            pairing = False
-        elif key in conjunctions:
+        if key in conjunctions:
             out.append([])
         else:
             out[-1].append(key)
-            pairing = pairing or key.rsplit("_", 1)[-1] == "between"
     return out
+
+
+def _pairs_joined(lexicon: Lexicon, keys: list[str]) -> list[str]:
+    """The keys without each 'and' that joins the two things of "between" ("between the cup and
+    the plate": one phrase, not two commands); an 'and' after a group and before a modifier stays
+    ("between two red blocks and close to you": two modifiers of one thing)."""
+    out: list[str] = []
+    pairing = False
+    for i, key in enumerate(keys):
+        if key == "and" and pairing:
+            pairing = False
+            if _opens_noun_phrase(lexicon, keys[i + 1] if i + 1 < len(keys) else ""):
+                continue
+        out.append(key)
+        pairing = pairing or key.rsplit("_", 1)[-1] == "between"
+    return out
+
+
+_RELATION_CATEGORIES = ("(Place/NP)", "Rel", "(Pred/NP)", "((N\\N)/NP)")
+
+
+def _opens_noun_phrase(lexicon: Lexicon, key: str) -> bool:
+    """Whether a noun phrase starts at `key` ("the", "two", "red", "cup"), not a modifier ("close to")."""
+    categories = {str(t.categ()) for t in (*lexicon.entries.get(key, ()), *lexicon.later.get(key, ()))}
+    return bool(categories & {"NP", "N", "(NP/N)", "(N/N)"}) and not categories & set(_RELATION_CATEGORIES)
+
+
+def _a_bare_description(lexicon: Lexicon, keys: list[str]) -> bool:
+    """Whether the keys open with a noun or an adjective and no article or verb ("blue block in ..."),
+    nor an article right after the first word ("close the plate": a verb the robot lacks)."""
+    if not keys or keys[0] in lexicon.verb_words or keys[0] in NOUN_PHRASE_OPENERS or set(keys[1:2]) & NOUN_PHRASE_OPENERS:
+        return False
+    categories = {str(t.categ()) for t in (*lexicon.entries.get(keys[0], ()), *lexicon.later.get(keys[0], ()))}
+    return bool(categories & {"N", "(N/N)"}) and not any(c.startswith("((S") or c.startswith("(VP") for c in categories)
 
 
 def _verb_prefix(lexicon: Lexicon, keys: list[str]) -> list[str]:
