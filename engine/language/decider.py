@@ -10,7 +10,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known,
-                             lesson_steps, lessons, motion, naming, pictures, places, proposals, replies, roles,
+                             lesson_steps, lessons, motion, naming, pictures, places, proposals, remembering, replies, roles,
                              sentences, series, taking_back, taught_verbs, unknown_words, yes_no)
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -68,6 +68,9 @@ def decider(commands: frozenset[str], settings: Settings):
         body: inputs.Utterance = record.body
         said = asides.joined_to_a_no(sentences.split(body.text))  # "No! The plate!": one correction
         said = asides.spliced(said, lambda text: _parses(state, body.speaker, text))
+        if len(said) > 1 and remembering.recognise(body.text, settings.robot_name,  # "This is a marble, remember it."
+                                                   lambda verb: known.action_params(state, verb) is not None):
+            said = (body.text,)
         return decide_sentences(state, seq, time_ns, body.speaker, said, body.text)  # "The cup is blue, grab it."
 
     def _parses(state, speaker: str, text: str) -> bool:

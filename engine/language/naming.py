@@ -11,6 +11,7 @@ import re
 from typing import NamedTuple
 
 from engine import world
+from engine.language import known, remembering
 from engine.language.projection import Naming
 from engine.wording import generate
 from engine.wording.said import say
@@ -165,8 +166,13 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows,
     """The events and reply of an utterance that names a thing or teaches a word; None for any other.
     `refs()`: the discourse memory with today's percepts (made only for a naming); `robot_name`: the
     name the person may call the robot by."""
-    said = recognise(language.naming, text, knows)
+    remembered = None if language.naming.asked else remembering.recognise(
+        text, robot_name, lambda verb: known.action_params(state, verb) is not None)
+    said = recognise(language.naming, text, knows) if remembered is None else None
     w: world.World = state.world
+    if remembered is not None:  # "remember this object it is a hammer", "save this object to your memory"
+        return [_parsed(seq, speaker, text)] + remembering.decide(nlu, language, state, seq, speaker, remembered, refs(),
+                                                                  knows, robot_name)
     if said is None:  # every other utterance passes here: nothing is built for it
         cannot = taught_in(language.naming, w, text) if language.naming.words else ""
         return [_parsed(seq, speaker, text), say(seq, cannot, speaker)] if cannot else None
@@ -178,7 +184,7 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows,
     if said.way == "kind":
         types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))
-    entity, why = _thing(nlu, state, refs(), speaker, robot_name, spelled_out(language.naming, w, said.what))
+    entity, why = thing_described(nlu, state, refs(), speaker, robot_name, spelled_out(language.naming, w, said.what))
     if entity is None:
         return out + [say(seq, generate.sentence(f"Sorry, I cannot tell what to call '{said.name}': {why}"), speaker)]
     return out + say_all(seq, speaker, name_thing(language.naming, w, seq, speaker, said.name, entity))
@@ -188,7 +194,7 @@ def _parsed(seq: int, speaker: str, text: str) -> events.UtteranceParsed:
     return events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)
 
 
-def _thing(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[str | None, str]:
+def thing_described(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[str | None, str]:
     """The object a description means ("the biggest block", "it"), or None and why not."""
     parsed = nlu.parse(f"Find {what}.", speaker, robot_name, ())
     if not parsed.ok or parsed.semantics is None:
