@@ -91,8 +91,8 @@ def _asks_to_remember(m: re.Match) -> bool:
     what = m.group("what") or ""
     if re.search(r"\b(?:is|are|was|were|how|to)\b", what):
         return False
-    if m.group("verb") in ("save", "store") and re.search(r"\b(?:on|onto|in|into|next|under|behind|beside|away)\b", what):
-        return False  # "store the cup on the plate": a placement
+    if m.group("verb") in ("save", "store") and what and not (m.group("place") or m.group("as") or m.group("clause")):
+        return False  # "store the cup", "store the cup on the plate": putting it away, an action to learn
     return m.group("verb") != "keep" or bool(m.group("place")) and "mind" in m.group("place")
 
 

@@ -7,7 +7,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import block_moves, dictionary, memo, periphery, reasons, requests, watching
+from engine.nlu import address_terms, block_moves, dictionary, memo, periphery, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -329,7 +329,7 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
     name = robot_name.lower()
     names = _as_set(lexicon.settings.vocatives) | {name}
     polite = _as_set(lexicon.settings.politeness)
-    ws = [w for w in ws if w not in polite]
+    ws = address_terms.without_address_terms([w for w in ws if w not in polite], names)  # "hello my dear"
     out: list[str] = []
     for i, w in enumerate(ws):
         if w in names:

@@ -84,7 +84,7 @@ def test_a_memory_verb_taught_as_an_action_is_that_action():
     assert [name for name, _ in table.requested(mark)] == ["graspObject", "releaseObject"]
 
 
-@pytest.mark.parametrize("text", ["store the cup on the plate", "remember how to pick up the cup", "keep the cup",
+@pytest.mark.parametrize("text", ["store the cup on the plate", "store the cup", "save the knife", "remember how to pick up the cup", "keep the cup",
                                   "learn to stack the blocks", "remember the cup is red"])
 def test_other_sentences_with_a_memory_verb_are_not_a_naming(text):
     assert remembering.recognise(text) is None
