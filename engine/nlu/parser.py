@@ -11,7 +11,7 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, memo, noun_phrases, partitives, readings
+from engine.nlu import dictionary, memo, noun_phrases, own_arm, partitives, readings, shared_object
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import UtteranceError, tokenize
@@ -79,7 +79,11 @@ def parse(text: str, speaker: str, robot_name: str = "Simon", agents: tuple[tupl
 def _parse_cached(text: str, speaker: str, robot_name: str, agents: tuple[tuple[str, str], ...],
                   vocabulary: tuple[str, ...], taught: frozenset[str] = frozenset()) -> ParseResult:
     lexicon = load()
-    return parse_with(without_verbs(lexicon, taught) if taught else lexicon, text, speaker, robot_name, agents, vocabulary)
+    text, aside = own_arm.rewritten(text)  # "move your hand to the knife and grab it": grab the knife
+    shared = shared_object.rewritten(text.lower().rstrip(".!").split(), lexicon) if " and " in text or " then " in text else None
+    text = " ".join(shared) if shared else text  # "grab and lift the cup": grab the cup and lift it
+    r = parse_with(without_verbs(lexicon, taught) if taught else lexicon, text, speaker, robot_name, agents, vocabulary)
+    return msgspec.structs.replace(r, ignored_words=[*aside, *r.ignored_words]) if aside and r.ok else r
 
 
 def clear_cache() -> None:
