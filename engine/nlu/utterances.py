@@ -479,14 +479,16 @@ def _a_locative(ws: list[str], i: int) -> bool:
 # the robot can hand over asks for it, as "bring me my cup" does; "I want the cup on the plate" (a
 # place after it) asks for it to be put there.
 WANTING = (("i", "want"), ("i", "need"), ("i", "would", "like"), ("i", "really", "want"), ("i", "really", "need"),
-           ("i", "would", "really", "like"), ("i", "would", "love"), ("we", "need"), ("we", "want"))
+           ("i", "would", "really", "like"), ("i", "would", "love"), ("we", "need"), ("we", "want"),
+           # (aalborg) asked for in the first person: "can i get an apple", "may i have the knife"
+           *((modal, person, verb) for modal in ("can", "could", "may") for person in ("i", "we") for verb in ("have", "get")))
 WANTED_OPENERS = frozenset({"the", "a", "an", "my", "your", "our", "that", "this", "some"})
 
 
 def as_asked_for(ws: list[str]) -> list[str]:
     """'i want my cup' as 'bring me my cup', 'i want the cup on the plate' as 'put the cup on the
     plate'; other words as they were."""
-    if len(ws) < 3 or ws[0] not in ("i", "we"):
+    if len(ws) < 3 or ws[0] not in ("i", "we", "can", "could", "may"):
         return ws
     wanting = next((w for w in WANTING if tuple(ws[:len(w)]) == w), None)
     if wanting is None or len(ws) <= len(wanting) or ws[len(wanting)] not in WANTED_OPENERS:
