@@ -8,6 +8,8 @@ from engine.nlu import utterances
 from engine.nlu.lexicon import Lexicon
 
 OBJECT_OPENERS = frozenset({"the", "a", "an", "this", "that", "it", "my", "your", "these", "those", "both", "all"})
+ON_A_THING = frozenset({"graspObject", "findObject", "releaseObject", "putObject", "pointTo", "pass", "pickUp",
+                        "moveObject"})
 PREPOSITIONS = frozenset({"at", "to", "for"})
 JOINS = (("and", "then"), ("and",), ("then",))
 
@@ -36,5 +38,7 @@ def rewritten(ws: list[str], lexicon: Lexicon) -> list[str] | None:
 
 
 def _verb_phrases(lexicon: Lexicon) -> frozenset[tuple[str, ...]]:
-    """Every phrase that names one of the robot's actions, as words (made once per lexicon)."""
-    return frozenset(tuple(p.split()) for words in lexicon.action_words.values() for p in words)
+    """Every phrase that names one of the robot's actions on a thing, as words (made once per lexicon;
+    not a look: "look and point at the cup" is two commands)."""
+    return frozenset(tuple(p.split()) for action, words in lexicon.action_words.items() if action in ON_A_THING
+                     for p in words)

@@ -64,7 +64,8 @@ def test_two_verbs_said_with_one_object_each_act_on_it(first, second, thing):
     assert shared_object.rewritten(said, LEX) == f"{first} {thing} and {second} it".split()
 
 
-@pytest.mark.parametrize("text", ["grab the cup and lift it", "grab the cup and the knife", "look up and point at the cup",
+@pytest.mark.parametrize("text", ["grab the cup and lift it", "grab the cup and the knife", "look up and point at the cup", "look and point at the cup",
+                                  "turn and grab the cup",
                                   "red and blue blocks"])
 def test_other_coordinations_are_left_as_said(text):
     assert shared_object.rewritten(text.split(), LEX) is None
