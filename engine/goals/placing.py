@@ -252,6 +252,8 @@ def _by_model(obj: str, relation: str, reference: str, bodies: Mapping[str, Body
         # in front of a person, as near the robot as the relation still holds well: the robot
         # reaches across the table, and the mean (0.15 m from the hand) is at its limit
         aim = aim + np.array([0.0, TOWARD_ROBOT * float(np.sqrt(relation_models.get(model).cov[1][1]))])
+    elif not moving and _away_from_robot(model, viewer, bodies, relation_models):
+        aim = _nearer_the_robot(aim, relation, start, viewer, axes, bodies, relation_models)
     robot = np.asarray(_to_view(ROBOT_SPOT, axes)[:2]) if ref.agent and not ref.robot else None
     aim = _roomy(obj, aim, start, relation_models.get(model), relation_models.threshold, axes, bodies, robot)
     if aim is None:
@@ -262,6 +264,43 @@ def _by_model(obj: str, relation: str, reference: str, bodies: Mapping[str, Body
     position = (round(float(xy[0]), 3), round(float(xy[1]), 3), round(float(thing.position[2]), 3))
     return Choice(relation, position, location_atom(position), bool(satisfied),
                   viewer if relation in _SIDED or ref.agent else "", scale)
+
+
+def _toward_robot(viewer: str, bodies: Mapping[str, Body]) -> float:
+    """Which way the robot is along the viewer's away axis: +1 from a person's side, -1 from its own."""
+    return -1.0 if viewer in bodies and bodies[viewer].robot else 1.0
+
+
+def _away_from_robot(model: str, viewer: str, bodies: Mapping[str, Body], relation_models: rel.RelationModels) -> bool:
+    """Whether a relation's place is on its reference's side away from the robot (in front of it as the
+    person sees it, or a front corner)."""
+    return model != rel.NEXT_TO and relation_models.get(model).mean[1] * _toward_robot(viewer, bodies) < -0.05
+
+
+# How far toward the robot a place on a thing's far side from it is taken, in the model's deviations:
+# the first of these at which the relation (a corner: both of its sides) still holds.
+NEARER_THE_ROBOT = (1.0, 0.75, 0.5, 0.25)
+
+
+def _nearer_the_robot(aim: np.ndarray, relation: str, start, viewer: str, axes, bodies: Mapping[str, Body],
+                      relation_models: rel.RelationModels) -> np.ndarray:
+    """A place on a thing's side away from the robot (in front of it, a front corner), as near the robot
+    as the relation still holds well: the robot reaches across the table, and the model's mean (0.15 m
+    from the thing) can be past its reach. A corner on the thing's side away from the robot's axis comes
+    nearer along the row too. `aim` itself when no such point holds."""
+    model = relation_models.get(_MODEL[relation])
+    step = np.array([0.0, _toward_robot(viewer, bodies) * float(np.sqrt(model.cov[1][1]))])
+    robot_x = _to_view(ROBOT_SPOT, axes)[0]
+    outward = np.sign(start[0] - robot_x)
+    if relation in DIAGONALS and outward != 0 and np.sign(model.mean[0]) == outward:
+        step[0] = -outward * float(np.sqrt(model.cov[0][0]))
+    sides = DIAGONALS.get(relation, (relation,))
+    for share in NEARER_THE_ROBOT:
+        point = aim + share * step
+        if all(rel.holds(relation_models, Relation(_MODEL[side], "object", "reference"),
+                         {"object": (point[0], point[1], 0.0), "reference": start}) for side in sides):
+            return point
+    return aim
 
 
 def _clear_next_to(obj: str, bodies: Mapping[str, Body], start, axes,

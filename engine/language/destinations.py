@@ -19,16 +19,17 @@ from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 GRASP, PASS, TABLE = "graspObject", "pass", "table"
 TO = "to"  # the placement relation of "to" (lexicon.toml [placements]), until its goal is known
 # "above" a thing: on it where it can hold the moved one up ("put the cup above the box"), else the
-# board's far side, behind it ("move block 3 above block 4": docs/language/blocks.md)
+# board's top, the side away from the robot: in front of it as the person sees it ("move block 3 above
+# block 4": docs/language/blocks.md)
 ABOVE = "above"
 # each such relation -> (where it ends on a support, anywhere else)
-UNTIL_KNOWN = {TO: (placing.ON, placing.NEXT_TO), ABOVE: (placing.ON, placing.BEHIND)}
+UNTIL_KNOWN = {TO: (placing.ON, placing.NEXT_TO), ABOVE: (placing.ON, placing.IN_FRONT_OF)}
 FLAT = 0.5  # a support is at most this high for the smaller side of its footprint
 
 
 def as_placed(state, semantics: Term, entity) -> Term:
     """The instruction with a placement "to" a thing made "on" it when it can hold the object up,
-    "next to" it otherwise ("above" it: on it, else behind it). `entity`: a reference id -> the object id it is bound to."""
+    "next to" it otherwise ("above" it: on it, else in front of it). `entity`: a reference id -> the object id it is bound to."""
     core, said = _core(semantics)
     if not (isinstance(core, Predicate) and core.name == placing.PUT and core.arity == 4
             and str(core.args[2]) in UNTIL_KNOWN):

@@ -11,7 +11,7 @@ placement they ask for, before the words are parsed.
 - a corner or an edge touching another's ("so its top-left corner touches the bottom-right corner
   of Y", "against the right edge of Y", "at Y's top left corner"): adjacency at that corner or side;
 - the board's directions: a block slid or moved by board units goes up the board (away from the
-  person), not into the air; the board's units ("one space", "a block length") said as spaces;
+  robot, whose view of the table the board is), not into the air; the board's units ("one space", "a block length") said as spaces;
 - degree words before a relation ("directly below", "right next to", "to the immediate left of") and
   a space named by its relation ("in the space to the left of Y"): the relation itself;
 - an elliptical placement ("the red block, left of the blue block"): put it there.
@@ -53,22 +53,26 @@ _ALIGNED = r"(?:is |are |be )?(?:almost |nearly |roughly |perfectly |evenly |dir
            r"in the same (?:row|column|line)|not quite clearing|not quite clear of|just short of)(?: (?:with|to(?! the (?:left|right)\b)))?"
 _DIRECTION = r"(?:up|down|left|right|forward|forwards|backward|backwards|back|north|south|east|west|upward|" \
              r"upwards|downward|downwards|to the left|to the right|towards you|toward you|away|away from you)"
-_BOARD_UP = {"up": "backward", "upward": "backward", "upwards": "backward", "north": "backward",
-             "down": "forward", "downward": "forward", "downwards": "forward", "south": "forward",
-             "east": "right", "west": "left"}
+# The board's top is away from the robot: up the board is toward the person, east the robot's right.
+_BOARD_UP = {"up": "forward", "upward": "forward", "upwards": "forward", "north": "forward",
+             "down": "backward", "downward": "backward", "downwards": "backward", "south": "backward",
+             "east": "left", "west": "right"}
 _HORIZONTAL = frozenset({"left", "right", "to the left", "to the right", "east", "west"})
 _VERTICAL = frozenset({"up", "down", "forward", "forwards", "backward", "backwards", "back", "north", "south", "upward",
                        "upwards", "downward", "downwards", "towards you", "toward you", "away", "away from you"})
 # The side touched first when a block slides one way into another: it ends on the far side of its way.
+# (the board's up and east as _BOARD_UP has them; left and right are the person's by now: engine/nlu/board_frame.py)
 _SLID_INTO = {"left": "to the right of", "right": "to the left of", "to the left": "to the right of",
-              "to the right": "to the left of", "east": "to the left of", "west": "to the right of",
-              "up": "in front of", "upward": "in front of", "upwards": "in front of", "north": "in front of",
+              "to the right": "to the left of", "east": "to the right of", "west": "to the left of",
+              "up": "behind", "upward": "behind", "upwards": "behind", "north": "behind",
               "away": "in front of", "away from you": "in front of", "backward": "in front of", "backwards": "in front of",
-              "back": "in front of", "down": "behind", "downward": "behind", "downwards": "behind", "south": "behind",
-              "forward": "behind", "forwards": "behind", "towards you": "behind", "toward you": "behind"}
-_VERTICAL_SIDE = {"top": "behind", "upper": "behind", "north": "behind", "bottom": "in front of",
-                  "lower": "in front of", "south": "in front of"}
-_HORIZONTAL_SIDE = {"left": "left", "west": "left", "right": "right", "east": "right"}
+              "back": "in front of", "down": "in front of", "downward": "in front of", "downwards": "in front of",
+              "south": "in front of", "forward": "behind", "forwards": "behind", "towards you": "behind",
+              "toward you": "behind"}
+# A side of a thing on the board: its top is its side away from the robot (in front, as the person sees it).
+_VERTICAL_SIDE = {"top": "in front of", "upper": "in front of", "north": "in front of", "bottom": "behind",
+                  "lower": "behind", "south": "behind"}
+_HORIZONTAL_SIDE = {"left": "left", "west": "right", "right": "right", "east": "left"}
 _COMPASS = {"northeast": ("top", "right"), "northwest": ("top", "left"), "southeast": ("bottom", "right"),
             "southwest": ("bottom", "left")}
 _OPPOSITE = {"top": "bottom", "upper": "lower", "bottom": "top", "lower": "upper", "left": "right", "right": "left",
@@ -316,7 +320,7 @@ _NOT_A_PLACE = r"(?! (?:of|to|against|into|onto|on|next|beside|from|off|in|and)\
 
 
 def _board_directions(text: str) -> str:
-    """A block slid up, or moved up by board units, goes up the board: away from the person."""
+    """A block slid up, or moved up by board units, goes up the board: away from the robot, toward the person."""
     def board(m: re.Match) -> str:
         return f"{m.group('head')}{_BOARD_UP[m.group('dir')]}"
     slid = "(?:" + "|".join(SLIDING_VERBS) + ")"
@@ -347,7 +351,7 @@ def _elliptical(text: str, places: str, is_verb: Callable[[str], bool], said_tex
 
 
 # The relation seen from the other block: "X should be below Y" is "Y is above X".
-CONVERSE = {"above": "in front of", "behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
+CONVERSE = {"above": "behind", "behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
             "next_to": "next to", "behind_left_of": "in front of and to the right of",
             "behind_right_of": "in front of and to the left of", "in_front_left_of": "behind and to the right of",
             "in_front_right_of": "behind and to the left of"}

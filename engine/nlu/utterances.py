@@ -7,7 +7,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import block_moves, dictionary, memo, periphery, reasons, requests, watching
+from engine.nlu import block_moves, board_frame, dictionary, memo, periphery, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -735,8 +735,8 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     # disfluencies taken out where the commas still are: ", no, the knife" is a repair
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
-    addressed = block_moves.as_placements(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words,
-                                         text)
+    addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed), lexicon.placement_words,
+                                         lambda w: w in lexicon.verb_words, text)
     addressed = as_yes_no_question(as_asked_for(with_location_joined(addressed, lexicon)))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed

@@ -69,6 +69,19 @@ def test_in_front_of_is_toward_the_person_and_in_front_of_an_agent_is_from_its_o
     assert to_robot.position[0] > ROBOT.position[0] and abs(to_robot.position[1]) < 0.05
 
 
+@pytest.mark.parametrize("relation", [placing.IN_FRONT_OF, "in_front_left_of", "in_front_right_of"])
+def test_a_place_on_a_things_side_away_from_the_robot_is_as_near_it_as_the_relation_holds(relation):
+    # a block near the robot's reach, as the handover scene's blue block: the model's mean is past it
+    bodies = {**_bodies(), "plate": placing.Body((0.6, -0.3, 0.025), (0.05, 0.05, 0.05))}
+    choice = placing.choose("cup", relation, "plate", bodies, "human")
+    mean = np.asarray(placing.models().get(relation if relation in placing.DIAGONALS else "Bottom_Of").mean[:2])
+    assert choice.position[0] - 0.6 < -mean[1] - 0.02  # nearer the robot than the model's mean (x toward the person)
+    moved = {**bodies, "cup": bodies["cup"]._replace(position=choice.position)}
+    assert all(placing.holds("cup", side, "plate", moved, "human") for side in placing.DIAGONALS.get(relation, (relation,)))
+    behind = placing.choose("cup", placing.BEHIND, "plate", bodies, "human")
+    assert behind.position[0] < 0.6 - 0.12  # toward the robot already: the model's own distance
+
+
 def test_a_degree_word_scales_a_move_from_where_the_object_is():
     bodies = _bodies()
     full = placing.choose("cup", placing.LEFT_OF, "cup", bodies, "human", 1.0)

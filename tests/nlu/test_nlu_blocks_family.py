@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from engine.goals import placing
-from engine.nlu import block_moves, parse
+from engine.nlu import block_moves, board_frame, parse
 from engine.nlu.lexicon import load
 from engine.nlu.utterances import strip_addressing, words
 from tests.nlu.corpus import Table
@@ -20,8 +20,8 @@ def _said(text: str) -> list[str]:
 
 def _read(text: str) -> str:
     lexicon = load()
-    return " ".join(block_moves.as_placements(_said(text), lexicon.placement_words, lambda w: w in lexicon.verb_words,
-                                              text))
+    return " ".join(block_moves.as_placements(board_frame.as_seen_by_the_person(_said(text)), lexicon.placement_words,
+                                              lambda w: w in lexicon.verb_words, text))
 
 
 @pytest.mark.parametrize("text, read", [
@@ -33,11 +33,11 @@ def _read(text: str) -> str:
     ("Slide the cup up until it is lined up with the plate.", "put the cup in row with the plate"),
     ("Push the cup right till it's even with the knife.", "put the cup in column with the knife"),
     ("Put the cup so its lower left corner meets the top right corner of the plate.",
-     "put the cup behind and to the right of the plate"),
+     "put the cup in front of and to the left of the plate"),  # the board's top right: the robot's far right
     ("Place the cup's left edge against the right edge of the plate.", "put the cup to the right of the plate"),
     ("Put the cup in the empty spot to the immediate left of the plate.", "put the cup to the left of the plate"),
     ("The cup: directly beside the plate.", "put the cup beside the plate"),
-    ("Slide the cup up one block-length.", "slide the cup backward a bit"),
+    ("Slide the cup up one block-length.", "slide the cup forward a bit"),  # up the board: toward the person
 ])
 def test_each_shape_is_read_as_the_placement_it_asks_for(text, read):
     assert _read(text) == read
@@ -61,11 +61,16 @@ def test_any_words_give_words_and_never_an_error(ws):
     assert isinstance(out, list) and all(isinstance(w, str) and w for w in out)
 
 
+# The board is the table as the robot sees it: its top away from the robot (in front of things, as the
+# person sees them), its left and right the robot's (the person's right and left).
 @pytest.mark.parametrize("text, relation", [
-    ("Place the red block southeast of the blue block.", "in_front_right_of"),
-    ("Put the red block above and to the left of the plate.", "behind_left_of"),
-    ("Put the red block below the plate.", "in_front_of"),
-    ("Put the red block north of the plate.", "behind"),
+    ("Place the red block southeast of the blue block.", "behind_left_of"),
+    ("Put the red block above and to the left of the plate.", "in_front_right_of"),
+    ("Put the red block below the plate.", "behind"),
+    ("Put the red block north of the plate.", "in_front_of"),
+    ("Put the red block east of the plate.", "left_of"),
+    ("Put the red block below the plate, then slide it left.", "behind"),
+    ("Put the red block to the left of the plate.", "left_of"),  # no board words: the person's left
 ])
 def test_board_words_parse_to_the_tables_relations(text, relation):
     result = parse(text, "human")
@@ -95,9 +100,9 @@ def test_a_row_or_column_placement_keeps_the_side_the_object_is_on():
 
 
 @pytest.mark.parametrize("sentences, kept", [
-    (("The cup should be below the plate.", "Do not move the cup."), ("Put the plate behind the cup.", "Do not move the cup.")),
+    (("The cup should be below the plate.", "Do not move the cup."), ("Put the plate in front of the cup.", "Do not move the cup.")),
     (("The cup must be southeast of the knife.", "Don't move the cup!"),
-     ("Put the knife behind and to the left of the cup.", "Don't move the cup!")),
+     ("Put the knife in front of and to the right of the cup.", "Don't move the cup!")),
     (("The cup should be below the plate.", "Do not move the plate."),
      ("The cup should be below the plate.", "Do not move the plate.")),  # the block to move is the cup, as said
 ])
@@ -107,7 +112,7 @@ def test_a_goal_whose_subject_is_kept_still_moves_the_other_block(sentences, kep
 
 def test_a_second_command_begins_at_a_verb_of_moving_it():
     assert _read("place the cup right above the plate now slide it one space to the left") == \
-        "place the cup above the plate then slide it a bit to the left"
+        "place the cup above the plate then slide it a bit to the right"  # the board's left: the robot's, the person's right
 
 
 def _placed(said: str):
@@ -117,8 +122,21 @@ def _placed(said: str):
     return table.requested(mark), table.said(mark)
 
 
-def test_above_a_thing_that_holds_it_up_is_on_it_and_above_a_block_is_behind_it():
+def test_above_a_thing_that_holds_it_up_is_on_it_and_above_a_block_is_the_boards_top_in_front_of_it():
     assert _placed("Put the red block above the plate.")[0] == [("placeObject", ("red_block", "plate"))]
     requested, said = _placed("Put the red block above the blue block.")
     assert [name for name, _ in requested] == ["placeObject"] and requested[0][1][1].startswith("xyz_")
-    assert "behind the blue block" in said[0]
+    assert "in front of the blue block" in said[0]  # the board's top: the side away from the robot
+
+
+def test_below_a_block_is_the_robots_side_of_it_and_reached():
+    requested, said = _placed("Put the red block below the blue block.")
+    assert [name for name, _ in requested] == ["placeObject"]
+    assert said[0] == "I will put the red block behind the blue block, as you see it." and "reach" not in " ".join(said)
+
+
+def test_the_boards_top_right_corner_is_the_persons_front_left_and_reached():
+    requested, said = _placed("Put the red block above and to the right of the blue block.")
+    assert [name for name, _ in requested] == ["placeObject"]
+    assert said[0] == "I will put the red block in front of and to the left of the blue block, as you see it."
+    assert "reach" not in " ".join(said)

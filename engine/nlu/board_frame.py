@@ -1,0 +1,55 @@
+"""Whose left and right an instruction said in a board's words takes (docs/language/blocks.md, "The board
+and the table").
+
+People who move blocks on a board seen from above (Bisk et al.'s crowd-workers) say where a block goes in
+the board's words: its top and bottom ("above", "north of", "the bottom edge", "slide it up"), the compass,
+and left and right. The board seen from above is the table as the robot sees it, its far side the top:
+the board's top is the side of the table away from the robot (toward the person across it), and the
+board's left and right are the robot's. The board's own words (the lexicon's [placements], the
+block-move shapes of engine/nlu/block_moves.py) say so wherever they occur; "left" and "right" are the
+person's own in any other instruction, so in one said in the board's words they are turned here into the
+person's (the robot's left is the person's right), before anything reads them.
+"""
+
+from __future__ import annotations
+
+import re
+
+# Words that only a board's frame gives a sense on a table: its top and bottom, the compass.
+BOARD_WORDS = frozenset({"north", "south", "east", "west", "northeast", "northwest", "southeast", "southwest",
+                         "above", "below", "beneath", "underneath", "under", "upper", "lower", "bottom",
+                         "upward", "upwards", "downward", "downwards"})
+_UP_DOWN = frozenset({"up", "down", "top"})  # board words only in some uses ("slide it up", not "pick up")
+# "up"/"down" along the board: after a slide or before a side ("up and to the left"), a unit, an until;
+# "top" as a side of the board or a thing ("the top edge", "its top left corner"), not "on top of".
+_BOARD_UP_DOWN = re.compile(
+    r"\b(?:slide|slid|push|shift|drag|nudge|scoot|pull|move|moving|place|put|set)(?: it| \w+(?: \w+)?)? "
+    r"(?:straight |slightly |a bit )?(?:up|down)\b(?! (?:to|on|onto|off|from)\b)"
+    r"|\b(?:up|down) (?:and (?:to the |slightly |a bit )?(?:left|right)\b|by |one |two |three |until\b|till\b)"
+    r"|(?<!\bon )\btop\b")
+_SIDE = re.compile(r"\b(left|right)\b")
+# "right" as a degree, not a side: "right next to", "right on top of", "right above", "right here"
+DEGREE_RIGHT = re.compile(r"\bright(?= (?:next|on|onto|by|beside|above|below|under|beneath|underneath|against|at|in|"
+                           r"into|behind|over|there|here|now|away|up|where|before|after|alongside)\b)")
+
+
+def in_board_words(ws: list[str]) -> bool:
+    """Whether an utterance says where things go in a board's words (its top and bottom, the compass)."""
+    said = set(ws)
+    if said & BOARD_WORDS:
+        return True
+    return bool(said & _UP_DOWN) and _BOARD_UP_DOWN.search(" ".join(ws)) is not None
+
+
+def as_seen_by_the_person(ws: list[str]) -> list[str]:
+    """The words with the board's left and right said as the person's, in an utterance said in the board's
+    words ('put X below Y, then slide it left' -> '... slide it right'); the same words otherwise."""
+    if not ("left" in ws or "right" in ws) or not in_board_words(ws):
+        return ws
+    text = " ".join(ws)
+    degrees = {m.start() for m in DEGREE_RIGHT.finditer(text)}
+    swapped = _SIDE.sub(lambda m: m.group(0) if m.start() in degrees else _OTHER[m.group(1)], text)
+    return swapped.split()
+
+
+_OTHER = {"left": "right", "right": "left"}
