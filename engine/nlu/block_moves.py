@@ -84,6 +84,8 @@ _DEGREE_WORDS = frozenset({"directly", "immediately", "just", "right", "exactly"
                            "spots", "slots", "positions", "places", "squares"})
 _GAP_WORDS = frozenset({"separated", "apart", "spaced", "space", "gap"})
 _GOAL_WORDS = frozenset({"should", "must", "needs", "need", "has", "have", "ought", "want", "like"})
+_TOLD_WORDS = frozenset({"moves", "placed", "moved", "positioned", "put"})  # "X moves to the left of Y"
+_TOUCH_WORDS = frozenset({"touching", "touch", "touches", "against"})
 _CORNER_WORDS = frozenset({"corner", "corners", "edge", "edges", "side", "sides", "end"})
 _UNTIL_WORDS = frozenset({"until", "till", "til", "untill", "stopping", "ending", "coming"})
 _BOARD_WORDS = frozenset({"up", "down", "north", "south", "east", "west", "upward", "upwards", "downward", "downwards",
@@ -105,7 +107,7 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
     `said_text`: the utterance as typed (its commas: "the red block, left of the blue block")."""
     said = set(ws)
     commas = "," in said_text or ":" in said_text
-    if not (said & _VERB_WORDS or said & _GOAL_WORDS or commas):
+    if not (said & _VERB_WORDS or said & _GOAL_WORDS or said & _TOLD_WORDS or commas):
         return ws
     text = original = " ".join(ws)
     places = _placements(placement_words)
@@ -119,6 +121,10 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
         text = _GAP.sub("", text)
     if said & _GOAL_WORDS:
         text = _goal_said(text, is_verb)
+    if said & _TOLD_WORDS:
+        text = _move_told(text, places, is_verb)
+    if said & _TOUCH_WORDS:
+        text = _without_touching(text, places)
     if said & _CORNER_WORDS:
         text = _corner_touching(text)
     if "so" in said:
@@ -189,6 +195,41 @@ def _goal_said(text: str, is_verb: Callable[[str], bool]) -> str:
     if "be" in m.groupdict() and m.group("be") in ("touch", "be touching", "be against", "be adjacent to"):
         rest = ("touching " if re.search(r"\b(?:corner|edge|side)s?\b", rest) else "next to ") + rest
     return f"put {m.group('np')} {rest}"
+
+
+_TOLD = re.compile(r"^(?P<np>.+?) (?:moves|is moved|is placed|is put|is positioned|gets moved|gets placed)"
+                   r"(?: over| across)? (?P<rest>.+)$")
+
+
+def _move_told(text: str, places: str, is_verb: Callable[[str], bool]) -> str:
+    """'X moves to the left of Y', 'X is placed so that its corner touches Y', 'X moves to Y's bottom
+    right corner': the move told as it is to be done (a block that only was moved stays a report)."""
+    m = _TOLD.match(text)
+    if m is None or not _a_subject(m.group("np"), is_verb):
+        return text
+    rest = m.group("rest")
+    if rest.startswith("so "):
+        return f"move {m.group('np')} {rest}"
+    corner = re.match(rf"^{_DEGREE}(?:to |at |against )?(?P<p>(?:the )?{_CORNER} of .+)$", rest)
+    if corner:
+        return f"put {m.group('np')} at {corner.group('p')}"
+    for said in (re.sub(r"^to (?:be )?", "", rest), rest):  # "moves to directly left of Y", "moves to the plate"
+        placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", said)
+        if placed:
+            return f"put {m.group('np')} {placed.group('p')}"
+    return text
+
+
+# Touching said with an adjacent placement, which its model has anyway ("under Y, touching it", "above and
+# against Y", "so their corners touch", "to where they are touching").
+_TOUCHING_TOO = re.compile(r"(?:,? (?:and )?(?:just |directly )?(?:touching|against) (?:it|them|each other)(?: on the \w+(?: side)?)?|"
+                           r",? so (?:that )?(?:they|their (?:corners|edges|sides)|both) (?:are |will be )?(?:touching|touch|meet)|"
+                           r",? to where they (?:are )?(?:touching|touch)|,? (?:and )?(?:so )?they (?:are )?touching)(?=$| then\b| and\b)")
+
+
+def _without_touching(text: str, places: str) -> str:
+    text = _TOUCHING_TOO.sub("", text)
+    return re.sub(rf"\b(?P<p>{places}) and (?:directly |just )?(?:against|touching) ", r"\g<p> ", text)
 
 
 def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
