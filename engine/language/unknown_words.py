@@ -425,9 +425,10 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     why = [w for w in turn.heard.ignored if reasons.is_reason(w)][:1]
     manners = [w for w in set_aside if _manner(w)]
     unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
-    ways = [w for w in set_aside if not _manner(w) and w not in unknown]
+    places = [w for w in set_aside if not _manner(w) and w not in unknown and _a_place(w)]
+    ways = [w for w in set_aside if not _manner(w) and w not in unknown and w not in places]
     things, turn.things_left_out = turn.things_left_out, ()
-    left_out = directions + manners + ways + unknown + [f"the {noun}" for noun in things]
+    left_out = directions + manners + ways + places + unknown + [f"the {noun}" for noun in things]
     taken, turn.taken_as = heard_corrections(turn.heard) + turn.taken_as, ()
     turn.heard = turn.heard._replace(corrected=())  # said once, with the first command
     if not left_out and not taken and not why:
@@ -443,7 +444,7 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     if why:  # "as I do not know where it is": the person's reason, from the robot's side
         done = f"{done}, {remarks.said_back(why[0])}"
     notes.append(say(turn.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
-                                                    unknown, things) if left_out else meaning.will(done), turn.speaker))
+                                                    unknown, things, places) if left_out else meaning.will(done), turn.speaker))
     return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 
@@ -566,6 +567,13 @@ def _manner(words: str) -> bool:
     from engine.nlu.lexicon import load
 
     return tuple(words.split()) in load().settings.manner_words or (" " not in words and words.endswith("ly"))
+
+
+def _a_place(words: str) -> bool:
+    """A second place of a placement, set aside ("below the plate"): it opens with a placement phrase."""
+    from engine.nlu.lexicon import load
+
+    return any(words.startswith(p + " ") for p in load().placement_words)
 
 
 def _unknown_word(words: str) -> bool:

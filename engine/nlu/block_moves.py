@@ -138,6 +138,28 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
     return ws if text == original else text.split()
 
 
+def without_second_place(ws: list[str], placement_words: tuple[str, ...]) -> tuple[list[str], str]:
+    """A placement by two things at once ("above Y and below and to the left of Z", "south of Y and
+    northwest of Z", "in the same row as Y but to the left of Z"): the words without the second place,
+    and the second place as said ("" when there is none). The robot puts a thing by one other at a time:
+    it does the first and says it left the second out (engine/language/unknown_words.py)."""
+    if not ("and" in ws or "but" in ws) or not (set(ws) & _VERB_WORDS or set(ws) & _GOAL_WORDS or set(ws) & _TOLD_WORDS):
+        return ws, ""
+    text = " ".join(ws)
+    places = _placements(placement_words)
+    m = _SECOND_PLACE(places).search(text)
+    if m is None or not re.search(rf"\b(?:{places}) (?:the|a|an|it|block|blocks)\b", text[:m.start()]):
+        return ws, ""
+    return text[:m.start()].split(), m.group("second")
+
+
+@functools.lru_cache(maxsize=4)
+def _SECOND_PLACE(places: str) -> re.Pattern:
+    # after a place and its thing: "and"/"but" [also] [it is] DEGREE PLACE the|a THING, to the command's end
+    return re.compile(rf"(?<=[a-z]) ,? ?(?:and|but) (?:also |it is |is |be )?{_DEGREE}(?P<second>(?:{places}) (?:the|a|an) "
+                      rf"(?:(?!then\b|and then\b)[a-z']+ ?)+?)(?=$| then\b| and then\b| ,)")
+
+
 @functools.lru_cache(maxsize=4)
 def _placements(placement_words: tuple[str, ...]) -> str:
     """A pattern of the placement phrases as a trie of their words (a long alternation is tried

@@ -41,10 +41,11 @@ def in_board_words(ws: list[str]) -> bool:
     return bool(said & _UP_DOWN) and _BOARD_UP_DOWN.search(" ".join(ws)) is not None
 
 
-def as_seen_by_the_person(ws: list[str]) -> list[str]:
+def as_seen_by_the_person(ws: list[str], board: bool | None = None) -> list[str]:
     """The words with the board's left and right said as the person's, in an utterance said in the board's
-    words ('put X below Y, then slide it left' -> '... slide it right'); the same words otherwise."""
-    if not ("left" in ws or "right" in ws) or not in_board_words(ws):
+    words ('put X below Y, then slide it left' -> '... slide it right'; `board`: whether it is, when that
+    was decided on more words than these); the same words otherwise."""
+    if not ("left" in ws or "right" in ws) or not (in_board_words(ws) if board is None else board):
         return ws
     text = " ".join(ws)
     degrees = {m.start() for m in DEGREE_RIGHT.finditer(text)}

@@ -207,9 +207,9 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
             result = whole if whole.ok else result
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
-    if result.ok and (toks.manner or toks.measures or toks.reasons):
+    if result.ok and (toks.manner or toks.measures or toks.reasons or toks.places):
         result = msgspec.structs.replace(result, ignored_words=toks.measures + toks.manner + result.ignored_words
-                                         + toks.reasons)
+                                         + toks.reasons + toks.places)
     if not result.ok and toks.adverbs:
         without = _without_words(text, toks.adverbs)
         plain = _parse_said(lexicon, without, speaker, robot_name, agents, effort) if without.strip() else result

@@ -38,6 +38,7 @@ class Tokens:
     measures: list[str] = field(default_factory=list)  # "ninety degrees", "five feet": taken out, no action takes one
     adverbs: list[str] = field(default_factory=list)  # unknown words after the first ending in -ly ("speedily")
     reasons: list[str] = field(default_factory=list)  # a clause of reason after the command ("as I do not know ..."), taken out
+    places: list[str] = field(default_factory=list)  # a second place of a placement ("... and below the plate"), taken out
 
 
 def words(text: str, lexicon: Lexicon, disfluent: bool = False) -> list[str]:
@@ -711,7 +712,8 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
     return dataclasses.replace(toks, keys=list(toks.keys), unknown=list(toks.unknown),
                                robot_mentions=list(toks.robot_mentions), speaker_mentions=list(toks.speaker_mentions),
                                agent_mentions=dict(toks.agent_mentions), manner=list(toks.manner),
-                               measures=list(toks.measures), adverbs=list(toks.adverbs), reasons=list(toks.reasons))
+                               measures=list(toks.measures), adverbs=list(toks.adverbs), reasons=list(toks.reasons),
+                               places=list(toks.places))
 
 
 _TOKENS = memo.TextMemo(256)
@@ -735,7 +737,9 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     # disfluencies taken out where the commas still are: ", no, the knife" is a repair
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
-    addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed), lexicon.placement_words,
+    board = board_frame.in_board_words(addressed)
+    addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
+    addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)
     addressed = as_yes_no_question(as_asked_for(with_location_joined(addressed, lexicon)))
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
@@ -755,6 +759,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     taken = sum(len(m.split()) for m in manner + measures)
     degree = degree_of(addressed, lexicon) if len(ws) + taken < len(addressed) else None
     out = Tokens(keys=[], degree=degree, manner=manner, measures=measures, reasons=said_why,
+                 places=[second_place] if second_place else [],
                  adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()

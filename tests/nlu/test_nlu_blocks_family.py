@@ -140,3 +140,25 @@ def test_the_boards_top_right_corner_is_the_persons_front_left_and_reached():
     assert [name for name, _ in requested] == ["placeObject"]
     assert said[0] == "I will put the red block in front of and to the left of the blue block, as you see it."
     assert "reach" not in " ".join(said)
+
+
+@pytest.mark.parametrize("text, kept, second", [
+    ("move the cup above the plate and below and to the left of the knife", "move the cup above the plate",
+     "below and to the left of the knife"),
+    ("the cup should be south of the plate and northwest of the knife", "the cup should be south of the plate",
+     "northwest of the knife"),
+    ("put the cup next to the plate but directly behind the knife", "put the cup next to the plate", "behind the knife"),
+    ("put the cup below and to the left of the plate", "put the cup below and to the left of the plate", ""),
+    ("put the cup on the plate and then put the knife next to it", "put the cup on the plate and then put the knife next to it", ""),
+    ("put the cup between the plate and the knife", "put the cup between the plate and the knife", ""),
+])
+def test_a_second_place_of_one_placement_is_taken_out_as_said(text, kept, second):
+    ws, left_out = block_moves.without_second_place(text.split(), load().placement_words)
+    assert (" ".join(ws), left_out) == (kept, second)
+
+
+def test_two_places_at_once_the_first_is_done_and_the_second_said_left_out():
+    requested, said = _placed("Put the red block to the right of the blue block and behind the plate.")
+    assert [name for name, _ in requested] == ["placeObject"]
+    assert said[0] == ("I will put the red block right of the blue block, leaving out 'behind the plate': "
+                       "I place a thing by one other at a time.")
