@@ -6,7 +6,8 @@ reason given back from the robot's side ("I will look for the cup, as you do not
 
 A clause is one when a word that opens a reason (`OPENERS`) follows the command's first words and
 is followed by a subject and at least one more word (a finite clause: "as I do not know", not
-"as a tower"); a phrase of the lexicon that opens with such a word ("as you see it") is no reason.
+"as a tower"); a phrase of the lexicon that opens with such a word ("as you see it") or ends with it
+("in the same row as") is no reason.
 It runs to the end of the utterance, or to an "and" or "then" that opens another command."""
 
 from __future__ import annotations
@@ -28,7 +29,8 @@ def set_aside(ws: list[str], lexicon) -> tuple[list[str], list[str]]:
         if opener is None:
             continue
         start = i + len(opener)
-        if start + 1 >= len(ws) or ws[start] not in SUBJECTS or _a_phrase_at(ws, i, lexicon):
+        if start + 1 >= len(ws) or ws[start] not in SUBJECTS or _a_phrase_at(ws, i, lexicon) \
+                or _a_phrase_ending_at(ws, i, lexicon):
             continue
         end = next((j for j in range(start + 2, len(ws) - 1) if ws[j] in NEXT and ws[j + 1] in lexicon.verb_words),
                    len(ws))
@@ -45,3 +47,8 @@ def is_reason(words: str) -> bool:
 def _a_phrase_at(ws: list[str], i: int, lexicon) -> bool:
     """Whether a phrase of the lexicon starts at word i ("as you see it")."""
     return any(tuple(ws[i:i + n]) in lexicon.phrases for n in range(2, lexicon.max_phrase + 1))
+
+
+def _a_phrase_ending_at(ws: list[str], i: int, lexicon) -> bool:
+    """Whether a phrase of the lexicon ends at word i ("in the same row as")."""
+    return any(tuple(ws[j:i + 1]) in lexicon.phrases for j in range(max(0, i + 1 - lexicon.max_phrase), i))
