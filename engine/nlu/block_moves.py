@@ -26,6 +26,14 @@ import functools
 import re
 from typing import Callable
 
+@functools.lru_cache(maxsize=128)
+def _re(pattern: str) -> re.Pattern:
+    """A pattern of this module, compiled once. With the placement phrases in it a pattern is some two
+    thousand characters, whose compiling costs tens of milliseconds each time the re module's cache, which
+    every module shares, has let it go: a long instruction, which tries many shapes, paid that often."""
+    return re.compile(pattern)
+
+
 PLACING_VERBS = ("move", "place", "put", "set", "slide", "push", "shift", "position", "drag", "nudge", "scoot",
                  "bring", "relocate", "lay", "drop", "get", "take", "pull")
 SLIDING_VERBS = ("slide", "push", "shift", "drag", "nudge", "scoot", "pull")
@@ -148,7 +156,7 @@ def without_second_place(ws: list[str], placement_words: tuple[str, ...]) -> tup
     text = " ".join(ws)
     places = _placements(placement_words)
     m = _SECOND_PLACE(places).search(text)
-    if m is None or not re.search(rf"\b(?:{places}) (?:the|a|an|it|block|blocks)\b", text[:m.start()]):
+    if m is None or not _re(rf"\b(?:{places}) (?:the|a|an|it|block|blocks)\b").search(text[:m.start()]):
         return ws, ""
     return text[:m.start()].split(), m.group("second")
 
@@ -191,11 +199,11 @@ def _trie_pattern(node: dict) -> str:
 def _without_degree_before(text: str, places: str) -> str:
     """'directly below', 'right next to', 'to the immediate left of', 'in the space to the left of':
     the relation, its degree and its space said with it left out (a placement is adjacent anyway)."""
-    text = re.sub(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b", r"\1 the \2", text)
-    text = re.sub(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
-                  rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)", "", text)
-    return re.sub(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b",
-                  lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
+    text = _re(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b").sub(r"\1 the \2", text)
+    text = _re(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
+               rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
+    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b").sub(
+        lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
 
 
 # A gap said with an adjacent placement, which the placement's model leaves anyway ("slightly separated").
@@ -208,14 +216,14 @@ _BE = r"(?:be|end up|go|sit|lie|rest|be placed|be put|be moved|be positioned|be 
 
 def _goal_said(text: str, is_verb: Callable[[str], bool]) -> str:
     """'X should be below Y', 'X has to touch Y', 'I want X to be left of Y': put X there."""
-    m = re.match(rf"^(?:i want|i would like|i d like|i need) (?P<np>.+?) to {_BE} (?P<rest>.+)$", text)
-    m = m or re.match(rf"^(?P<np>.+?) {_MODAL} (?P<be>{_BE}|touch|be touching|be against|be adjacent to|"
-                      rf"be next to) (?P<rest>.+)$", text)
-    if m is None or not _a_subject(m.group("np"), is_verb) or re.search(r"\b(?:as well|too|also)$", m.group("rest")):
+    m = _re(rf"^(?:i want|i would like|i d like|i need) (?P<np>.+?) to {_BE} (?P<rest>.+)$").match(text)
+    m = m or _re(rf"^(?P<np>.+?) {_MODAL} (?P<be>{_BE}|touch|be touching|be against|be adjacent to|"
+                 rf"be next to) (?P<rest>.+)$").match(text)
+    if m is None or not _a_subject(m.group("np"), is_verb) or _re(r"\b(?:as well|too|also)$").search(m.group("rest")):
         return text
-    rest = re.sub(r"^(?:down|south) from ", "below ", re.sub(r"^(?:up|north) from ", "above ", m.group("rest")))
+    rest = _re(r"^(?:down|south) from ").sub("below ", _re(r"^(?:up|north) from ").sub("above ", m.group("rest")))
     if "be" in m.groupdict() and m.group("be") in ("touch", "be touching", "be against", "be adjacent to"):
-        rest = ("touching " if re.search(r"\b(?:corner|edge|side)s?\b", rest) else "next to ") + rest
+        rest = ("touching " if _re(r"\b(?:corner|edge|side)s?\b").search(rest) else "next to ") + rest
     return f"put {m.group('np')} {rest}"
 
 
@@ -232,11 +240,11 @@ def _move_told(text: str, places: str, is_verb: Callable[[str], bool]) -> str:
     rest = m.group("rest")
     if rest.startswith("so "):
         return f"move {m.group('np')} {rest}"
-    corner = re.match(rf"^{_DEGREE}(?:to |at |against )?(?P<p>(?:the )?{_CORNER} of .+)$", rest)
+    corner = _re(rf"^{_DEGREE}(?:to |at |against )?(?P<p>(?:the )?{_CORNER} of .+)$").match(rest)
     if corner:
         return f"put {m.group('np')} at {corner.group('p')}"
-    for said in (re.sub(r"^to (?:be )?", "", rest), rest):  # "moves to directly left of Y", "moves to the plate"
-        placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", said)
+    for said in (_re(r"^to (?:be )?").sub("", rest), rest):  # "moves to directly left of Y", "moves to the plate"
+        placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(said)
         if placed:
             return f"put {m.group('np')} {placed.group('p')}"
     return text
@@ -251,7 +259,7 @@ _TOUCHING_TOO = re.compile(r"(?:,? (?:and )?(?:just |directly )?(?:touching|agai
 
 def _without_touching(text: str, places: str) -> str:
     text = _TOUCHING_TOO.sub("", text)
-    return re.sub(rf"\b(?P<p>{places}) and (?:directly |just )?(?:against|touching) ", r"\g<p> ", text)
+    return _re(rf"\b(?P<p>{places}) and (?:directly |just )?(?:against|touching) ").sub(r"\g<p> ", text)
 
 
 def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
@@ -264,16 +272,19 @@ def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
 _VERB = "(?:" + "|".join(PLACING_VERBS) + ")"
 
 
+_A_CLAUSE = re.compile(r"(?:\band then |\band |\bthen |, )(?=(?:" + "|".join(PLACING_VERBS) + r")\b)")
+
+
 def _corner_touching(text: str) -> str:
     """A corner or an edge of the block against another's: put it at that corner or side of the other."""
-    if not re.search(r"\b(?:corner|edge|side|end)s?\b", text):
+    if not _re(r"\b(?:corner|edge|side|end)s?\b").search(text):
         return text
-    clause = [m.end() for m in re.finditer(r"(?:\band then |\band |\bthen |, )(?=(?:" + "|".join(PLACING_VERBS) + r")\b)", text)]
+    clause = [m.end() for m in _A_CLAUSE.finditer(text)]
     start = clause[-1] if clause else 0
-    head = re.match(rf"(?P<verb>{_VERB}) (?P<np>it|its|{_NP})(?= so\b| s\b|'s\b| ?'s | at\b| to\b| against\b|"
-                    rf" with\b| touching\b| next to\b| in\b| on\b| (?:{_SIDE} )+(?:corner|edge|side))", text[start:])
-    top = re.match(rf"(?P<verb>{_VERB}) the (?P<c>{_SIDE}(?: {_SIDE})?) (?:hand )?(?:corner |edge |side )?of (?P<np>{_NP})"
-                   rf" (?:at|to|against|on|by) ", text[start:])
+    head = _re(rf"(?P<verb>{_VERB}) (?P<np>it|its|{_NP})(?= so\b| s\b|'s\b| ?'s | at\b| to\b| against\b|"
+               rf" with\b| touching\b| next to\b| in\b| on\b| (?:{_SIDE} )+(?:corner|edge|side))").match(text[start:])
+    top = _re(rf"(?P<verb>{_VERB}) the (?P<c>{_SIDE}(?: {_SIDE})?) (?:hand )?(?:corner |edge |side )?of (?P<np>{_NP})"
+              rf" (?:at|to|against|on|by) ").match(text[start:])
     if head is None and top is None:
         return text
     np = (head or top).group("np").strip()
@@ -287,8 +298,8 @@ def _corner_touching(text: str) -> str:
     else:
         own = top or _OWN_CORNER.search(text) or next((m for m in _CORNER_OF.finditer(text)
                                                       if m.group("ref").strip() in (np, "it")), None)
-        touched = re.search(rf"\b(?:touch(?:es|ing)?|meets?|against|adjacent to|at|to) (?P<ref>{_NP})(?=$| with\b| and\b)",
-                            text[own.end():]) if own is not None else None
+        touched = _re(rf"\b(?:touch(?:es|ing)?|meets?|against|adjacent to|at|to) (?P<ref>{_NP})(?=$| with\b| and\b)").search(
+            text[own.end():]) if own is not None else None
         if own is None or touched is None:
             return text
         side = _relation_of([_OPPOSITE.get(w, w) for w in own.group("c").split()])
@@ -312,20 +323,20 @@ def _relation_of(sides: list[str]) -> str | None:
 
 def _result_clause(text: str, places: str) -> str:
     """'move X so (that) it is above Y': put X above Y."""
-    return re.sub(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
-                  rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$", r"put \g<np> \g<rest>", text)
+    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
+               rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$").sub(r"put \g<np> \g<rest>", text)
 
 
 def _until_clauses(text: str, places: str) -> str:
     """'VERB [X] [DIRECTION] until CLAUSE', '..., stopping REL Y': put X where the clause says it stops."""
-    if not re.search(r"\b(?:until|till|til|untill|stopping|ending|coming)\b", text):
+    if not _re(r"\b(?:until|till|til|untill|stopping|ending|coming)\b").search(text):
         return text
 
     def stopping(m: re.Match) -> str:
         place = _stopping_place(m, places) if m.group("stop") is None else _place_at("it", m.group("at"), places)
         if place is None:
             return m.group(0)
-        joined = m.group("joined") or re.search(r"(?:^|\b(?:and|then|,))\s*$", text[:m.start()])
+        joined = m.group("joined") or _re(r"(?:^|\b(?:and|then|,))\s*$").search(text[:m.start()])
         return place if joined else f"and {place}"
     return _without_path(_UNTIL.sub(stopping, text))
 
@@ -349,22 +360,22 @@ def _without_path(text: str) -> str:
 
 
 def _place_at(thing: str, words: str, places: str) -> str | None:
-    placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", words)
+    placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(words)
     return f"put {thing} {placed.group('p')}" if placed else None
 
 
 def _stopping_place(m: re.Match, places: str) -> str | None:
     clause, np, way = m.group("clause"), m.group("np"), (m.group("dir") or "").split(" and ")[0]
-    subject = re.match(rf"^(?P<s>it|they|{_NP}) (?=(?:is|are|s|'s|just|almost|nearly|{_TOUCHING}|{_ALIGNED})\b)", clause)
+    subject = _re(rf"^(?P<s>it|they|{_NP}) (?=(?:is|are|s|'s|just|almost|nearly|{_TOUCHING}|{_ALIGNED})\b)").match(clause)
     thing = np or (subject.group("s") if subject and subject.group("s") not in ("they",) else "it")
     rest = clause[subject.end():] if subject else clause
-    rest = re.sub(r"^(?:is|are|s|'s) ", "", rest)
-    aligned = re.match(rf"^{_ALIGNED} (?P<ref>.+)$", rest)
-    placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", rest)
-    if placed and not (aligned and not re.match(rf"^{_DEGREE}(?:{places}) ", aligned.group("ref"))):
+    rest = _re(r"^(?:is|are|s|'s) ").sub("", rest)
+    aligned = _re(rf"^{_ALIGNED} (?P<ref>.+)$").match(rest)
+    placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(rest)
+    if placed and not (aligned and not _re(rf"^{_DEGREE}(?:{places}) ").match(aligned.group("ref"))):
         return _place_at(thing, rest, places)
-    touched = re.match(rf"^{_TOUCHING} (?P<ref>.+)$", rest)
-    edge = re.match(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$", touched.group("ref")) if touched else None
+    touched = _re(rf"^{_TOUCHING} (?P<ref>.+)$").match(rest)
+    edge = _re(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$").match(touched.group("ref")) if touched else None
     if edge:
         return f"put {thing} {_relation_of(edge.group('c').split()) or 'next to'} {edge.group('ref')}"
     if touched:
@@ -387,27 +398,27 @@ def _board_directions(text: str) -> str:
     def board(m: re.Match) -> str:
         return f"{m.group('head')}{_BOARD_UP[m.group('dir')]}"
     slid = "(?:" + "|".join(SLIDING_VERBS) + ")"
-    text = re.sub(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
-                  rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}", board, text)
-    text = re.sub(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
-                  rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)", board, text)
-    if re.match(rf"^{_VERB}\b", text):  # "..., then up one space", "and then slightly down": the block again
-        text = re.sub(r"(?P<head>(?:\bthen|, and|\band) )(?P<degree>(?:a bit|a little|slightly|a little bit) )?(?P<dir>up|down)"
-                      r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)",
-                      lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
+    text = _re(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
+               rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}").sub(board, text)
+    text = _re(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
+               rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)").sub(board, text)
+    if _re(rf"^{_VERB}\b").match(text):  # "..., then up one space", "and then slightly down": the block again
+        text = _re(r"(?P<head>(?:\bthen|, and|\band) )(?P<degree>(?:a bit|a little|slightly|a little bit) )?(?P<dir>up|down)"
+                   r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)").sub(
+            lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
     # one board space: a small move ("slide it one space to the left"), or beside it ("one space left of Y")
-    text = re.sub(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})", "", text)
-    text = re.sub(r"\b(?:by )?(?:one|a|1) (?:space|square)\b", "a bit", text)
+    text = _re(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
+    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square)\b").sub("a bit", text)
     return text
 
 
 def _elliptical(text: str, places: str, is_verb: Callable[[str], bool], said_text: str) -> str:
     """'the red block, left of the blue block': put it there (the comma or colon as typed)."""
-    before = re.match(r"^\s*([^,:]+)[,:]", said_text.lower())
+    before = _re(r"^\s*([^,:]+)[,:]").match(said_text.lower())
     if before is None:
         return text
     np = " ".join(re.findall(r"[a-z]+", before.group(1)))
-    m = re.match(rf"^{_DEGREE}(?P<rest>(?:{places}) .+)$", text[len(np) + 1:]) if text.startswith(np + " ") else None
+    m = _re(rf"^{_DEGREE}(?P<rest>(?:{places}) .+)$").match(text[len(np) + 1:]) if text.startswith(np + " ") else None
     if not np or m is None or not _a_subject(np, is_verb):
         return text
     return f"put {np} {m.group('rest')}"
@@ -430,7 +441,7 @@ def kept_still(sentences: tuple[str, ...], placement_relations: dict[str, str]) 
     places = _placements(tuple(placement_relations))
     out = list(sentences)
     for i, sentence in enumerate(sentences):
-        m = re.match(rf"^(?P<x>.+?) {_MODAL} {_BE} {_DEGREE}(?P<rel>{places}) (?P<y>.+?)$", _plain(sentence))
+        m = _re(rf"^(?P<x>.+?) {_MODAL} {_BE} {_DEGREE}(?P<rel>{places}) (?P<y>.+?)$").match(_plain(sentence))
         relation = CONVERSE.get(placement_relations.get(m.group("rel"), "")) if m else None
         if relation is not None and m.group("x") in kept:
             out[i] = f"Put {m.group('y')} {relation} {m.group('x')}."
