@@ -11,6 +11,7 @@ from hypothesis import given, strategies as st
 from engine import nlu
 from engine.nlu import lexicon
 from schemas.terms import Constant, Predicate, conjuncts
+from tests.nlu.board_words import relation_read
 
 with open(lexicon.DEFAULT_PATH, "rb") as _f:
     _DATA = tomllib.load(_f)
@@ -29,6 +30,7 @@ def _content(text: str):
 @given(st.sampled_from(PLACEMENTS), st.sampled_from(NOUNS))
 def test_a_place_said_alone_is_a_reply_naming_the_relation_and_the_reference(placement, noun):
     relation, words = placement
+    relation = relation_read(words, relation)  # "at the bottom left of": the board's left, the robot's
     r = nlu.parse(f"{words} the {noun}.", "human")
     assert r.ok and r.semantics.name == "REPLY", (words, r.error)
     core, *said = conjuncts(r.semantics.args[2])

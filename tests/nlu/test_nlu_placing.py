@@ -6,8 +6,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from common.term_syntax import parse_term
-from engine.nlu import board_frame, parse, resolve
+from engine.nlu import parse, resolve
 from schemas.terms import Constant, Predicate, conjuncts
+from tests.nlu.board_words import relation_read
 
 
 
@@ -64,19 +65,12 @@ def test_a_named_agent_is_a_reference_of_a_placement():
     assert r.semantics == parse_term("INSTRUCT(human,self,putObject(self,X,in_front_of,human) ∧ knife(X) ∧ definite(X))")
 
 
-_MIRRORED = {"left_of": "right_of", "right_of": "left_of", "behind_left_of": "behind_right_of",
-             "behind_right_of": "behind_left_of", "in_front_left_of": "in_front_right_of",
-             "in_front_right_of": "in_front_left_of"}
-
-
 @settings(max_examples=150, deadline=None)
 @given(st.sampled_from(VERBS), st.sampled_from(OBJECTS), st.sampled_from(PLACEMENTS), st.sampled_from(OBJECTS),
        st.sampled_from(["", "please ", "Simon, "]))
 def test_any_verb_object_placement_and_reference_parse_in_order(verb, obj, placement, reference, prefix):
     phrase, relation = placement
-    if {"left", "right"} & set(phrase.split()) and board_frame.in_board_words(phrase.split()):
-        # "below and to the left of": the board's left, the robot's
-        relation = _MIRRORED.get(relation, relation)
+    relation = relation_read(phrase, relation)  # "below and to the left of": the board's left, the robot's
     r = parse(f"{prefix}{verb} the {obj} {phrase} the {reference}.", "human")
     assert r.ok, (r.error, verb, obj, phrase, reference)
     core = conjuncts(r.semantics.args[2])[0]
