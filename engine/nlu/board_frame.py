@@ -27,7 +27,18 @@ _BOARD_UP_DOWN = re.compile(
     r"(?:straight |slightly |a bit )?(?:up|down)\b(?! (?:to|on|onto|off|from)\b)"
     r"|\b(?:up|down) (?:and (?:to the |slightly |a bit )?(?:left|right)\b|by |one |two |three |until\b|till\b)"
     r"|(?<!\bon )\btop\b")
-_SIDE = re.compile(r"\b(left|right)\b")
+# A side said of a place or a move, which the board gives: "left of Y", "the right side of Y", "the top left
+# corner of Y", "its left edge", "to the right", "slide it left", "up and left". Not a thing's place in the
+# layout ("the top left ball", "the ball in the bottom right corner"), which is the robot's view already
+# (engine/nlu/positions.py).
+_SIDES = tuple(re.compile(p) for p in (
+    r"\b(left|right)(?= (?:hand )?(?:side |edge |corner |end |part )?of\b)",
+    r"(?<=\bto the )(left|right)\b", r"(?<=\bit )(left|right)\b", r"(?<=\bthem )(left|right)\b",
+    r"(?<=\bits )(left|right)\b", r"(?<='s )(left|right)\b", r"(?<=\bits top )(left|right)\b",
+    r"(?<=\bits bottom )(left|right)\b", r"(?<=\bits upper )(left|right)\b", r"(?<=\bits lower )(left|right)\b",
+    r"(?<= and )(left|right)\b(?! \w+ (?!of\b))",
+    r"(?<=\bslide )(left|right)\b", r"(?<=\bmove )(left|right)\b", r"(?<=\bpush )(left|right)\b",
+    r"(?<=\bblock )(left|right)\b(?= (?:until|till|one|a|by|and|then)\b|$)"))
 # "right" as a degree, not a side: "right next to", "right on top of", "right above", "right here"
 DEGREE_RIGHT = re.compile(r"\bright(?= (?:next|on|onto|by|beside|above|below|under|beneath|underneath|against|at|in|"
                            r"into|behind|over|there|here|now|away|up|where|before|after|alongside)\b)")
@@ -49,8 +60,15 @@ def as_seen_by_the_person(ws: list[str], board: bool | None = None) -> list[str]
         return ws
     text = " ".join(ws)
     degrees = {m.start() for m in DEGREE_RIGHT.finditer(text)}
-    swapped = _SIDE.sub(lambda m: m.group(0) if m.start() in degrees else _OTHER[m.group(1)], text)
-    return swapped.split()
+    sides = sorted({m.start() for p in _SIDES for m in p.finditer(text)} - degrees)
+    if not sides:
+        return ws
+    out, at = [], 0
+    for start in sides:
+        word = "left" if text.startswith("left", start) else "right"
+        out += [text[at:start], _OTHER[word]]
+        at = start + len(word)
+    return "".join(out + [text[at:]]).split()
 
 
 _OTHER = {"left": "right", "right": "left"}

@@ -26,6 +26,8 @@ def test_left_and_right_in_the_boards_words_are_the_robots(text, seen):
     "pick up the cup and put it to the right of the plate",  # "up" of pick up is no board word
     "put the cup on top of the plate to the left",
     "move the knife a bit to the right",
+    "point at the top left ball",  # a place in the layout: the robot's view already (engine/nlu/positions.py)
+    "put the cup on the ball in the bottom right corner",
 ])
 def test_left_and_right_are_the_persons_without_the_boards_words(text):
     assert board_frame.as_seen_by_the_person(text.split()) == text.split()
