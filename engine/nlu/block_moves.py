@@ -11,7 +11,7 @@ placement they ask for, before the words are parsed.
 - a corner or an edge touching another's ("so its top-left corner touches the bottom-right corner
   of Y", "against the right edge of Y", "at Y's top left corner"): adjacency at that corner or side;
 - the board's directions: a block slid or moved by board units goes up the board (away from the
-  person), not into the air; the board's units ("one space", "a block length") said as spaces;
+  robot, whose view of the table the board is), not into the air; the board's units ("one space", "a block length") said as spaces;
 - degree words before a relation ("directly below", "right next to", "to the immediate left of") and
   a space named by its relation ("in the space to the left of Y"): the relation itself;
 - an elliptical placement ("the red block, left of the blue block"): put it there.
@@ -25,6 +25,14 @@ from __future__ import annotations
 import functools
 import re
 from typing import Callable
+
+@functools.lru_cache(maxsize=128)
+def _re(pattern: str) -> re.Pattern:
+    """A pattern of this module, compiled once. With the placement phrases in it a pattern is some two
+    thousand characters, whose compiling costs tens of milliseconds each time the re module's cache, which
+    every module shares, has let it go: a long instruction, which tries many shapes, paid that often."""
+    return re.compile(pattern)
+
 
 PLACING_VERBS = ("move", "place", "put", "set", "slide", "push", "shift", "position", "drag", "nudge", "scoot",
                  "bring", "relocate", "lay", "drop", "get", "take", "pull")
@@ -53,22 +61,26 @@ _ALIGNED = r"(?:is |are |be )?(?:almost |nearly |roughly |perfectly |evenly |dir
            r"in the same (?:row|column|line)|not quite clearing|not quite clear of|just short of)(?: (?:with|to(?! the (?:left|right)\b)))?"
 _DIRECTION = r"(?:up|down|left|right|forward|forwards|backward|backwards|back|north|south|east|west|upward|" \
              r"upwards|downward|downwards|to the left|to the right|towards you|toward you|away|away from you)"
-_BOARD_UP = {"up": "backward", "upward": "backward", "upwards": "backward", "north": "backward",
-             "down": "forward", "downward": "forward", "downwards": "forward", "south": "forward",
-             "east": "right", "west": "left"}
+# The board's top is away from the robot: up the board is toward the person, east the robot's right.
+_BOARD_UP = {"up": "forward", "upward": "forward", "upwards": "forward", "north": "forward",
+             "down": "backward", "downward": "backward", "downwards": "backward", "south": "backward",
+             "east": "left", "west": "right"}
 _HORIZONTAL = frozenset({"left", "right", "to the left", "to the right", "east", "west"})
 _VERTICAL = frozenset({"up", "down", "forward", "forwards", "backward", "backwards", "back", "north", "south", "upward",
                        "upwards", "downward", "downwards", "towards you", "toward you", "away", "away from you"})
 # The side touched first when a block slides one way into another: it ends on the far side of its way.
+# (the board's up and east as _BOARD_UP has them; left and right are the person's by now: engine/nlu/board_frame.py)
 _SLID_INTO = {"left": "to the right of", "right": "to the left of", "to the left": "to the right of",
-              "to the right": "to the left of", "east": "to the left of", "west": "to the right of",
-              "up": "in front of", "upward": "in front of", "upwards": "in front of", "north": "in front of",
+              "to the right": "to the left of", "east": "to the right of", "west": "to the left of",
+              "up": "behind", "upward": "behind", "upwards": "behind", "north": "behind",
               "away": "in front of", "away from you": "in front of", "backward": "in front of", "backwards": "in front of",
-              "back": "in front of", "down": "behind", "downward": "behind", "downwards": "behind", "south": "behind",
-              "forward": "behind", "forwards": "behind", "towards you": "behind", "toward you": "behind"}
-_VERTICAL_SIDE = {"top": "behind", "upper": "behind", "north": "behind", "bottom": "in front of",
-                  "lower": "in front of", "south": "in front of"}
-_HORIZONTAL_SIDE = {"left": "left", "west": "left", "right": "right", "east": "right"}
+              "back": "in front of", "down": "in front of", "downward": "in front of", "downwards": "in front of",
+              "south": "in front of", "forward": "behind", "forwards": "behind", "towards you": "behind",
+              "toward you": "behind"}
+# A side of a thing on the board: its top is its side away from the robot (in front, as the person sees it).
+_VERTICAL_SIDE = {"top": "in front of", "upper": "in front of", "north": "in front of", "bottom": "behind",
+                  "lower": "behind", "south": "behind"}
+_HORIZONTAL_SIDE = {"left": "left", "west": "right", "right": "right", "east": "left"}
 _COMPASS = {"northeast": ("top", "right"), "northwest": ("top", "left"), "southeast": ("bottom", "right"),
             "southwest": ("bottom", "left")}
 _OPPOSITE = {"top": "bottom", "upper": "lower", "bottom": "top", "lower": "upper", "left": "right", "right": "left",
@@ -80,6 +92,8 @@ _DEGREE_WORDS = frozenset({"directly", "immediately", "just", "right", "exactly"
                            "spots", "slots", "positions", "places", "squares"})
 _GAP_WORDS = frozenset({"separated", "apart", "spaced", "space", "gap"})
 _GOAL_WORDS = frozenset({"should", "must", "needs", "need", "has", "have", "ought", "want", "like"})
+_TOLD_WORDS = frozenset({"moves", "placed", "moved", "positioned", "put"})  # "X moves to the left of Y"
+_TOUCH_WORDS = frozenset({"touching", "touch", "touches", "against"})
 _CORNER_WORDS = frozenset({"corner", "corners", "edge", "edges", "side", "sides", "end"})
 _UNTIL_WORDS = frozenset({"until", "till", "til", "untill", "stopping", "ending", "coming"})
 _BOARD_WORDS = frozenset({"up", "down", "north", "south", "east", "west", "upward", "upwards", "downward", "downwards",
@@ -101,7 +115,7 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
     `said_text`: the utterance as typed (its commas: "the red block, left of the blue block")."""
     said = set(ws)
     commas = "," in said_text or ":" in said_text
-    if not (said & _VERB_WORDS or said & _GOAL_WORDS or commas):
+    if not (said & _VERB_WORDS or said & _GOAL_WORDS or said & _TOLD_WORDS or commas):
         return ws
     text = original = " ".join(ws)
     places = _placements(placement_words)
@@ -115,6 +129,10 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
         text = _GAP.sub("", text)
     if said & _GOAL_WORDS:
         text = _goal_said(text, is_verb)
+    if said & _TOLD_WORDS:
+        text = _move_told(text, places, is_verb)
+    if said & _TOUCH_WORDS:
+        text = _without_touching(text, places)
     if said & _CORNER_WORDS:
         text = _corner_touching(text)
     if "so" in said:
@@ -126,6 +144,28 @@ def as_placements(ws: list[str], placement_words: tuple[str, ...], is_verb: Call
     if commas:
         text = _elliptical(text, places, is_verb, said_text)
     return ws if text == original else text.split()
+
+
+def without_second_place(ws: list[str], placement_words: tuple[str, ...]) -> tuple[list[str], str]:
+    """A placement by two things at once ("above Y and below and to the left of Z", "south of Y and
+    northwest of Z", "in the same row as Y but to the left of Z"): the words without the second place,
+    and the second place as said ("" when there is none). The robot puts a thing by one other at a time:
+    it does the first and says it left the second out (engine/language/unknown_words.py)."""
+    if not ("and" in ws or "but" in ws) or not (set(ws) & _VERB_WORDS or set(ws) & _GOAL_WORDS or set(ws) & _TOLD_WORDS):
+        return ws, ""
+    text = " ".join(ws)
+    places = _placements(placement_words)
+    m = _SECOND_PLACE(places).search(text)
+    if m is None or not _re(rf"\b(?:{places}) (?:the|a|an|it|block|blocks)\b").search(text[:m.start()]):
+        return ws, ""
+    return text[:m.start()].split(), m.group("second")
+
+
+@functools.lru_cache(maxsize=4)
+def _SECOND_PLACE(places: str) -> re.Pattern:
+    # after a place and its thing: "and"/"but" [also] [it is] DEGREE PLACE the|a THING, to the command's end
+    return re.compile(rf"(?<=[a-z]) ,? ?(?:and|but) (?:also |it is |is |be )?{_DEGREE}(?P<second>(?:{places}) (?:the|a|an) "
+                      rf"(?:(?!then\b|and then\b)[a-z']+ ?)+?)(?=$| then\b| and then\b| ,)")
 
 
 @functools.lru_cache(maxsize=4)
@@ -159,11 +199,11 @@ def _trie_pattern(node: dict) -> str:
 def _without_degree_before(text: str, places: str) -> str:
     """'directly below', 'right next to', 'to the immediate left of', 'in the space to the left of':
     the relation, its degree and its space said with it left out (a placement is adjacent anyway)."""
-    text = re.sub(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b", r"\1 the \2", text)
-    text = re.sub(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
-                  rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)", "", text)
-    return re.sub(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b",
-                  lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
+    text = _re(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b").sub(r"\1 the \2", text)
+    text = _re(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
+               rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
+    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b").sub(
+        lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
 
 
 # A gap said with an adjacent placement, which the placement's model leaves anyway ("slightly separated").
@@ -176,15 +216,50 @@ _BE = r"(?:be|end up|go|sit|lie|rest|be placed|be put|be moved|be positioned|be 
 
 def _goal_said(text: str, is_verb: Callable[[str], bool]) -> str:
     """'X should be below Y', 'X has to touch Y', 'I want X to be left of Y': put X there."""
-    m = re.match(rf"^(?:i want|i would like|i d like|i need) (?P<np>.+?) to {_BE} (?P<rest>.+)$", text)
-    m = m or re.match(rf"^(?P<np>.+?) {_MODAL} (?P<be>{_BE}|touch|be touching|be against|be adjacent to|"
-                      rf"be next to) (?P<rest>.+)$", text)
-    if m is None or not _a_subject(m.group("np"), is_verb) or re.search(r"\b(?:as well|too|also)$", m.group("rest")):
+    m = _re(rf"^(?:i want|i would like|i d like|i need) (?P<np>.+?) to {_BE} (?P<rest>.+)$").match(text)
+    m = m or _re(rf"^(?P<np>.+?) {_MODAL} (?P<be>{_BE}|touch|be touching|be against|be adjacent to|"
+                 rf"be next to) (?P<rest>.+)$").match(text)
+    if m is None or not _a_subject(m.group("np"), is_verb) or _re(r"\b(?:as well|too|also)$").search(m.group("rest")):
         return text
-    rest = re.sub(r"^(?:down|south) from ", "below ", re.sub(r"^(?:up|north) from ", "above ", m.group("rest")))
+    rest = _re(r"^(?:down|south) from ").sub("below ", _re(r"^(?:up|north) from ").sub("above ", m.group("rest")))
     if "be" in m.groupdict() and m.group("be") in ("touch", "be touching", "be against", "be adjacent to"):
-        rest = ("touching " if re.search(r"\b(?:corner|edge|side)s?\b", rest) else "next to ") + rest
+        rest = ("touching " if _re(r"\b(?:corner|edge|side)s?\b").search(rest) else "next to ") + rest
     return f"put {m.group('np')} {rest}"
+
+
+_TOLD = re.compile(r"^(?P<np>.+?) (?:moves|is moved|is placed|is put|is positioned|gets moved|gets placed)"
+                   r"(?: over| across)? (?P<rest>.+)$")
+
+
+def _move_told(text: str, places: str, is_verb: Callable[[str], bool]) -> str:
+    """'X moves to the left of Y', 'X is placed so that its corner touches Y', 'X moves to Y's bottom
+    right corner': the move told as it is to be done (a block that only was moved stays a report)."""
+    m = _TOLD.match(text)
+    if m is None or not _a_subject(m.group("np"), is_verb):
+        return text
+    rest = m.group("rest")
+    if rest.startswith("so "):
+        return f"move {m.group('np')} {rest}"
+    corner = _re(rf"^{_DEGREE}(?:to |at |against )?(?P<p>(?:the )?{_CORNER} of .+)$").match(rest)
+    if corner:
+        return f"put {m.group('np')} at {corner.group('p')}"
+    for said in (_re(r"^to (?:be )?").sub("", rest), rest):  # "moves to directly left of Y", "moves to the plate"
+        placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(said)
+        if placed:
+            return f"put {m.group('np')} {placed.group('p')}"
+    return text
+
+
+# Touching said with an adjacent placement, which its model has anyway ("under Y, touching it", "above and
+# against Y", "so their corners touch", "to where they are touching").
+_TOUCHING_TOO = re.compile(r"(?:,? (?:and )?(?:just |directly )?(?:touching|against) (?:it|them|each other)(?: on the \w+(?: side)?)?|"
+                           r",? so (?:that )?(?:they|their (?:corners|edges|sides)|both) (?:are |will be )?(?:touching|touch|meet)|"
+                           r",? to where they (?:are )?(?:touching|touch)|,? (?:and )?(?:so )?they (?:are )?touching)(?=$| then\b| and\b)")
+
+
+def _without_touching(text: str, places: str) -> str:
+    text = _TOUCHING_TOO.sub("", text)
+    return _re(rf"\b(?P<p>{places}) and (?:directly |just )?(?:against|touching) ").sub(r"\g<p> ", text)
 
 
 def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
@@ -197,16 +272,19 @@ def _a_subject(np: str, is_verb: Callable[[str], bool]) -> bool:
 _VERB = "(?:" + "|".join(PLACING_VERBS) + ")"
 
 
+_A_CLAUSE = re.compile(r"(?:\band then |\band |\bthen |, )(?=(?:" + "|".join(PLACING_VERBS) + r")\b)")
+
+
 def _corner_touching(text: str) -> str:
     """A corner or an edge of the block against another's: put it at that corner or side of the other."""
-    if not re.search(r"\b(?:corner|edge|side|end)s?\b", text):
+    if not _re(r"\b(?:corner|edge|side|end)s?\b").search(text):
         return text
-    clause = [m.end() for m in re.finditer(r"(?:\band then |\band |\bthen |, )(?=(?:" + "|".join(PLACING_VERBS) + r")\b)", text)]
+    clause = [m.end() for m in _A_CLAUSE.finditer(text)]
     start = clause[-1] if clause else 0
-    head = re.match(rf"(?P<verb>{_VERB}) (?P<np>it|its|{_NP})(?= so\b| s\b|'s\b| ?'s | at\b| to\b| against\b|"
-                    rf" with\b| touching\b| next to\b| in\b| on\b| (?:{_SIDE} )+(?:corner|edge|side))", text[start:])
-    top = re.match(rf"(?P<verb>{_VERB}) the (?P<c>{_SIDE}(?: {_SIDE})?) (?:hand )?(?:corner |edge |side )?of (?P<np>{_NP})"
-                   rf" (?:at|to|against|on|by) ", text[start:])
+    head = _re(rf"(?P<verb>{_VERB}) (?P<np>it|its|{_NP})(?= so\b| s\b|'s\b| ?'s | at\b| to\b| against\b|"
+               rf" with\b| touching\b| next to\b| in\b| on\b| (?:{_SIDE} )+(?:corner|edge|side))").match(text[start:])
+    top = _re(rf"(?P<verb>{_VERB}) the (?P<c>{_SIDE}(?: {_SIDE})?) (?:hand )?(?:corner |edge |side )?of (?P<np>{_NP})"
+              rf" (?:at|to|against|on|by) ").match(text[start:])
     if head is None and top is None:
         return text
     np = (head or top).group("np").strip()
@@ -220,8 +298,8 @@ def _corner_touching(text: str) -> str:
     else:
         own = top or _OWN_CORNER.search(text) or next((m for m in _CORNER_OF.finditer(text)
                                                       if m.group("ref").strip() in (np, "it")), None)
-        touched = re.search(rf"\b(?:touch(?:es|ing)?|meets?|against|adjacent to|at|to) (?P<ref>{_NP})(?=$| with\b| and\b)",
-                            text[own.end():]) if own is not None else None
+        touched = _re(rf"\b(?:touch(?:es|ing)?|meets?|against|adjacent to|at|to) (?P<ref>{_NP})(?=$| with\b| and\b)").search(
+            text[own.end():]) if own is not None else None
         if own is None or touched is None:
             return text
         side = _relation_of([_OPPOSITE.get(w, w) for w in own.group("c").split()])
@@ -245,20 +323,20 @@ def _relation_of(sides: list[str]) -> str | None:
 
 def _result_clause(text: str, places: str) -> str:
     """'move X so (that) it is above Y': put X above Y."""
-    return re.sub(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
-                  rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$", r"put \g<np> \g<rest>", text)
+    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
+               rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$").sub(r"put \g<np> \g<rest>", text)
 
 
 def _until_clauses(text: str, places: str) -> str:
     """'VERB [X] [DIRECTION] until CLAUSE', '..., stopping REL Y': put X where the clause says it stops."""
-    if not re.search(r"\b(?:until|till|til|untill|stopping|ending|coming)\b", text):
+    if not _re(r"\b(?:until|till|til|untill|stopping|ending|coming)\b").search(text):
         return text
 
     def stopping(m: re.Match) -> str:
         place = _stopping_place(m, places) if m.group("stop") is None else _place_at("it", m.group("at"), places)
         if place is None:
             return m.group(0)
-        joined = m.group("joined") or re.search(r"(?:^|\b(?:and|then|,))\s*$", text[:m.start()])
+        joined = m.group("joined") or _re(r"(?:^|\b(?:and|then|,))\s*$").search(text[:m.start()])
         return place if joined else f"and {place}"
     return _without_path(_UNTIL.sub(stopping, text))
 
@@ -282,22 +360,22 @@ def _without_path(text: str) -> str:
 
 
 def _place_at(thing: str, words: str, places: str) -> str | None:
-    placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", words)
+    placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(words)
     return f"put {thing} {placed.group('p')}" if placed else None
 
 
 def _stopping_place(m: re.Match, places: str) -> str | None:
     clause, np, way = m.group("clause"), m.group("np"), (m.group("dir") or "").split(" and ")[0]
-    subject = re.match(rf"^(?P<s>it|they|{_NP}) (?=(?:is|are|s|'s|just|almost|nearly|{_TOUCHING}|{_ALIGNED})\b)", clause)
+    subject = _re(rf"^(?P<s>it|they|{_NP}) (?=(?:is|are|s|'s|just|almost|nearly|{_TOUCHING}|{_ALIGNED})\b)").match(clause)
     thing = np or (subject.group("s") if subject and subject.group("s") not in ("they",) else "it")
     rest = clause[subject.end():] if subject else clause
-    rest = re.sub(r"^(?:is|are|s|'s) ", "", rest)
-    aligned = re.match(rf"^{_ALIGNED} (?P<ref>.+)$", rest)
-    placed = re.match(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$", rest)
-    if placed and not (aligned and not re.match(rf"^{_DEGREE}(?:{places}) ", aligned.group("ref"))):
+    rest = _re(r"^(?:is|are|s|'s) ").sub("", rest)
+    aligned = _re(rf"^{_ALIGNED} (?P<ref>.+)$").match(rest)
+    placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(rest)
+    if placed and not (aligned and not _re(rf"^{_DEGREE}(?:{places}) ").match(aligned.group("ref"))):
         return _place_at(thing, rest, places)
-    touched = re.match(rf"^{_TOUCHING} (?P<ref>.+)$", rest)
-    edge = re.match(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$", touched.group("ref")) if touched else None
+    touched = _re(rf"^{_TOUCHING} (?P<ref>.+)$").match(rest)
+    edge = _re(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$").match(touched.group("ref")) if touched else None
     if edge:
         return f"put {thing} {_relation_of(edge.group('c').split()) or 'next to'} {edge.group('ref')}"
     if touched:
@@ -316,38 +394,38 @@ _NOT_A_PLACE = r"(?! (?:of|to|against|into|onto|on|next|beside|from|off|in|and)\
 
 
 def _board_directions(text: str) -> str:
-    """A block slid up, or moved up by board units, goes up the board: away from the person."""
+    """A block slid up, or moved up by board units, goes up the board: away from the robot, toward the person."""
     def board(m: re.Match) -> str:
         return f"{m.group('head')}{_BOARD_UP[m.group('dir')]}"
     slid = "(?:" + "|".join(SLIDING_VERBS) + ")"
-    text = re.sub(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
-                  rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}", board, text)
-    text = re.sub(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
-                  rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)", board, text)
-    if re.match(rf"^{_VERB}\b", text):  # "..., then up one space", "and then slightly down": the block again
-        text = re.sub(r"(?P<head>(?:\bthen|, and|\band) )(?P<degree>(?:a bit|a little|slightly|a little bit) )?(?P<dir>up|down)"
-                      r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)",
-                      lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
+    text = _re(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
+               rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}").sub(board, text)
+    text = _re(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
+               rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)").sub(board, text)
+    if _re(rf"^{_VERB}\b").match(text):  # "..., then up one space", "and then slightly down": the block again
+        text = _re(r"(?P<head>(?:\bthen|, and|\band) )(?P<degree>(?:a bit|a little|slightly|a little bit) )?(?P<dir>up|down)"
+                   r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)").sub(
+            lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
     # one board space: a small move ("slide it one space to the left"), or beside it ("one space left of Y")
-    text = re.sub(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})", "", text)
-    text = re.sub(r"\b(?:by )?(?:one|a|1) (?:space|square)\b", "a bit", text)
+    text = _re(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
+    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square)\b").sub("a bit", text)
     return text
 
 
 def _elliptical(text: str, places: str, is_verb: Callable[[str], bool], said_text: str) -> str:
     """'the red block, left of the blue block': put it there (the comma or colon as typed)."""
-    before = re.match(r"^\s*([^,:]+)[,:]", said_text.lower())
+    before = _re(r"^\s*([^,:]+)[,:]").match(said_text.lower())
     if before is None:
         return text
     np = " ".join(re.findall(r"[a-z]+", before.group(1)))
-    m = re.match(rf"^{_DEGREE}(?P<rest>(?:{places}) .+)$", text[len(np) + 1:]) if text.startswith(np + " ") else None
+    m = _re(rf"^{_DEGREE}(?P<rest>(?:{places}) .+)$").match(text[len(np) + 1:]) if text.startswith(np + " ") else None
     if not np or m is None or not _a_subject(np, is_verb):
         return text
     return f"put {np} {m.group('rest')}"
 
 
 # The relation seen from the other block: "X should be below Y" is "Y is above X".
-CONVERSE = {"above": "in front of", "behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
+CONVERSE = {"above": "behind", "behind": "in front of", "in_front_of": "behind", "left_of": "to the right of", "right_of": "to the left of",
             "next_to": "next to", "behind_left_of": "in front of and to the right of",
             "behind_right_of": "in front of and to the left of", "in_front_left_of": "behind and to the right of",
             "in_front_right_of": "behind and to the left of"}
@@ -363,7 +441,7 @@ def kept_still(sentences: tuple[str, ...], placement_relations: dict[str, str]) 
     places = _placements(tuple(placement_relations))
     out = list(sentences)
     for i, sentence in enumerate(sentences):
-        m = re.match(rf"^(?P<x>.+?) {_MODAL} {_BE} {_DEGREE}(?P<rel>{places}) (?P<y>.+?)$", _plain(sentence))
+        m = _re(rf"^(?P<x>.+?) {_MODAL} {_BE} {_DEGREE}(?P<rel>{places}) (?P<y>.+?)$").match(_plain(sentence))
         relation = CONVERSE.get(placement_relations.get(m.group("rel"), "")) if m else None
         if relation is not None and m.group("x") in kept:
             out[i] = f"Put {m.group('y')} {relation} {m.group('x')}."

@@ -8,6 +8,7 @@ from hypothesis import given, settings, strategies as st
 from common.term_syntax import parse_term
 from engine.nlu import parse, resolve
 from schemas.terms import Constant, Predicate, conjuncts
+from tests.nlu.board_words import relation_read
 
 
 
@@ -69,6 +70,7 @@ def test_a_named_agent_is_a_reference_of_a_placement():
        st.sampled_from(["", "please ", "Simon, "]))
 def test_any_verb_object_placement_and_reference_parse_in_order(verb, obj, placement, reference, prefix):
     phrase, relation = placement
+    relation = relation_read(phrase, relation)  # "below and to the left of": the board's left, the robot's
     r = parse(f"{prefix}{verb} the {obj} {phrase} the {reference}.", "human")
     assert r.ok, (r.error, verb, obj, phrase, reference)
     core = conjuncts(r.semantics.args[2])[0]
