@@ -9,7 +9,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known,
+from engine.language import (acts, asides, correction_words, corrections, explanations, focused, grid_places, house, known,
                              lesson_steps, lessons, motion, naming, pictures, places, proposals, replies, roles,
                              sentences, series, taking_back, taught_verbs, unknown_words, yes_no)
 from engine.language.context import Heard, Turn
@@ -152,7 +152,8 @@ def decider(commands: frozenset[str], settings: Settings):
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
-        elsewhere = house.reply(body.text, robot_name, frozenset(o.type for o in state.world.objects.values()))
+        elsewhere = house.reply(body.text, robot_name, frozenset(o.type for o in state.world.objects.values())) \
+            or grid_places.refused(body.text)  # "add red blocks on row two column one": a screen's place
         if elsewhere is not None:  # "take the cup to the dining room", "this is a bedroom": said in one sentence
             out.append(say(seq, elsewhere, body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
