@@ -22,7 +22,7 @@ from typing import Callable
 import msgspec
 
 from engine.language import acts
-from engine.nlu import block_moves
+from engine.nlu import block_moves, run_ons
 from engine.nlu.lexicon import load
 from schemas.terms import Predicate
 
@@ -33,7 +33,9 @@ MOST = 8  # sentences taken apart; the rest stay in the last one (a bound on the
 
 
 def split(text: str) -> tuple[str, ...]:
-    """The utterance's sentences as said (their own punctuation kept), empty ones left out."""
+    """The utterance's sentences as said (their own punctuation kept), empty ones left out; a
+    request said after a statement with no stop between them a sentence of its own (`run_ons.marked`)."""
+    text = run_ons.marked(text)  # "i would like a cup can you bring me one"
     if not any(c in text for c in ".!?;\n"):
         return (text,)
     hidden = _QUOTED.sub(lambda m: "\0" * len(m.group()), text)  # no sentence ends inside quotes

@@ -1,0 +1,70 @@
+"""Two shapes of a spoken request that the words as said hide from the parser (HuRIC's transcribed
+commands; docs/language/words.md section 7), each rewritten before it is parsed:
+
+- a run-on: a want, a need or a thing's whereabouts said first, then the request with no stop
+  between them ("i would like a cup can you bring me one", "there 's a cup on the table can you bring
+  it to me", "i need some paper can you get me some"): a sentence break before the request
+  (`marked`), so that each part is read as the sentence it is (the first a statement, the second a
+  request whose "one" or "it" stands for the thing said first);
+- the person for whom a thing is fetched said after it ("get a cup for me", "bring the book for
+  us"): the recipient of a handing over, read as "get me a cup" (`for_me`).
+
+Both run on every utterance: each leaves at once when its words are not there."""
+
+from __future__ import annotations
+
+import re
+
+# A statement the request follows: who wants or needs it, or where it is.
+_STATED = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:i|i'm|i am|i'd|we|there|there's|it's|it|this|my)\b",
+                     re.IGNORECASE)
+_REQUEST = re.compile(r"\s+(?=(?:can|could|would|will)\s+you\b)", re.IGNORECASE)
+_NOT_A_BREAK = frozenset({"what", "which", "where", "how", "who", "when", "why", "whether", "if", "that", "and", "or",
+                          "you", "i", "we", "so", "think", "wonder", "know", "ask", "asked", "see"})
+_FETCHING = ("get", "bring", "fetch", "carry")
+_FOR_ME = re.compile(r"^(?P<head>(?:.*?\b)?)(?P<verb>" + "|".join(_FETCHING) + r")\s+(?P<thing>(?:the|a|an|my|some|that|"
+                     r"this|your)\s+[\w' ]+?)\s+for\s+(?P<whom>me|us)(?P<tail>(?:,?\s+please)?\s*[.!?]*)$", re.IGNORECASE)
+
+
+def marked(text: str) -> str:
+    """The text with a stop before a request said after a statement with none between them, or,
+    when the statement says what is wanted and the request stands for it by a pronoun, the request
+    alone with the thing said in the pronoun's place ("i need a cup can you get me one": "can you
+    get me a cup"); the text itself for any other."""
+    if " you" not in text.lower() or not _STATED.match(text):
+        return text
+    for m in _REQUEST.finditer(text):
+        before = text[:m.start()].rstrip()
+        last = before.rsplit(None, 1)[-1].lower() if before else ""
+        if len(before.split()) >= 3 and last not in _NOT_A_BREAK and before[-1].isalnum():
+            request = text[m.end():]
+            return _wanted_in(before, request) or f"{before}. {request}"
+    return text
+
+
+_WANTED = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:i would like|i'd like|i want|i need|i would love|"
+                     r"there 's|there's|there is)\s+(?P<det>a|an|the|some|my|one)\s+(?P<rest>.+)$", re.IGNORECASE)
+_STANDS_FOR = re.compile(r"\b(?P<pronoun>one|it|some)\b", re.IGNORECASE)
+
+
+def _wanted_in(statement: str, request: str) -> str | None:
+    """The request with the thing the statement wants (or says is there) in place of its first
+    pronoun; None when the statement names no thing so or the request has no such pronoun."""
+    wanted = _WANTED.match(statement)
+    pronoun = _STANDS_FOR.search(request)
+    if wanted is None or pronoun is None:
+        return None
+    det = wanted["det"].lower()
+    if pronoun["pronoun"].lower() == "it" or det == "one":  # "it": the thing said, now known
+        det = "the" if det in ("a", "an", "one", "some") else det
+    return f"{request[:pronoun.start()]}{det} {wanted['rest']}{request[pronoun.end():]}"
+
+
+def for_me(text: str) -> str:
+    """'get a cup for me' -> 'get me a cup'; the text itself when no fetching verb has "for me" after its thing."""
+    if " for " not in text.lower():
+        return text
+    m = _FOR_ME.match(text)
+    if m is None:
+        return text
+    return f"{m['head']}{m['verb']} {m['whom']} {m['thing']}{m['tail']}"
