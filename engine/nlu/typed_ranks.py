@@ -1,0 +1,90 @@
+"""A thing named by its rank as people type it to a blocks agent (SHRDLURN's crowd-workers;
+docs/language/terse.md section 2): each a rewrite of the words into a noun phrase the lexicon has,
+tried as one of noun_phrases' readings when the words as said do not parse.
+
+- a shade of a colour, left out before the first parse (`without_shades`): "remove light red block",
+  "dark blue blocks" -> "red block", "blue blocks": our colours are the scene's, and a shade names no
+  other one;
+- a rank with no determiner: "remove first block", "add red block to first block", "remove top red
+  block", "toss leftmost blue" -> "remove the first block", ... ("the" said before the rank);
+- a colour for the thing after a rank: "remove the rightmost red", "the first blue", "the top reds"
+  -> "the rightmost red one", "the top red ones"."""
+
+from __future__ import annotations
+
+import re
+
+from engine.nlu.lexicon import Lexicon
+
+RANKS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth",
+                   "1st", "2nd", "3rd", "4th", "5th", "6th", "7th", "8th", "9th", "10th", "last", "top", "bottom",
+                   "topmost", "bottommost", "leftmost", "rightmost", "outermost", "innermost", "closest", "nearest",
+                   "furthest", "farthest", "biggest", "smallest", "largest", "tallest"})
+SHADES = frozenset({"light", "dark", "pale", "bright", "deep", "darker", "lighter"})
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "its", "every", "each",
+                          "all", "both"})
+_OPENING = frozenset({"to", "on", "onto", "from", "of", "at", "in", "into", "off", "away", "out", "up", "down", "with",
+                      "by", "near", "beside", "behind", "above", "below", "under", "and"})
+
+
+def rewrites():
+    """The rewrites of this module, in the order noun_phrases.reading tries them (the rank's
+    determiner before its colour's noun)."""
+    return (rank_with_the,), (colour_after_rank,)
+
+
+_SHADE = re.compile(r"\b(?:" + "|".join(sorted(SHADES)) + r")[ -](?=(?P<colour>[a-z]+)\b)", re.IGNORECASE)
+
+
+def without_shades(lexicon: Lexicon, text: str) -> str:
+    """'remove light red block' -> 'remove red block': a shade word before a colour left out."""
+    if not any(s in text.lower() for s in SHADES):
+        return text
+    return _SHADE.sub(lambda m: "" if m["colour"].lower() in lexicon.colours else m.group(), text)
+
+
+def rank_with_the(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'remove first block' -> 'remove the first block': a rank said right after a verb or a
+    preposition, before the thing it ranks, with no determiner."""
+    if not RANKS.intersection(ws):
+        return None
+    out: list[str] = []
+    for i, w in enumerate(ws):
+        opened = i and (ws[i - 1] in _OPENING or ws[i - 1] in lexicon.verb_words)
+        if w in RANKS and opened and ws[i - 1] not in _DETERMINERS and _a_thing_follows(lexicon, ws[i + 1:]):
+            out.append("the")
+        out.append(w)
+    return out if len(out) > len(ws) else None
+
+
+def colour_after_rank(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'the rightmost red' -> 'the rightmost red one', 'the top reds' -> 'the top red ones': a
+    colour said for the thing after a determiner and a rank, with no noun after it."""
+    out = list(ws)
+    for i in range(len(ws) - 1, 1, -1):
+        word = ws[i]
+        plural = word.endswith("s") and _a_colour(lexicon, word[:-1])
+        if not (_a_colour(lexicon, word) or plural) or ws[i - 1] not in RANKS or ws[i - 2] not in _DETERMINERS:
+            continue
+        if i + 1 < len(ws) and (_noun(lexicon, ws[i + 1]) or ws[i + 1] in ("one", "ones")):
+            continue
+        out[i:i + 1] = [word[:-1], "ones"] if plural else [word, "one"]
+    return out if out != ws else None
+
+
+def _a_colour(lexicon: Lexicon, word: str) -> bool:
+    return word in lexicon.colours
+
+
+def _noun(lexicon: Lexicon, word: str) -> bool:
+    return any(lexicon.word_kind(w) == "noun" for w in (word, word[:-1] if word.endswith("s") else "") if w)
+
+
+def _a_thing_follows(lexicon: Lexicon, ws: list[str]) -> bool:
+    """Whether the words begin with a thing's noun, a colour or "one" (after any modifiers)."""
+    for w in ws[:3]:
+        if w in ("one", "ones") or _noun(lexicon, w) or _a_colour(lexicon, w) or (w.endswith("s") and _a_colour(lexicon, w[:-1])):
+            return True
+        if w not in lexicon.adjectives and w not in RANKS:
+            return False
+    return False
