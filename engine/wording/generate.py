@@ -421,6 +421,7 @@ def which_way_question(verb_words: str, looking: bool = False) -> str:
 
 _SOCIAL = {
     "greet": "Hello! I am ready.",
+    "met": "Nice to meet you too! I am ready.",
     "thank": "You are welcome.",
     "praise": "Thank you!",
     "farewell": "Goodbye!",
