@@ -23,7 +23,7 @@ so before the first parse (`correlatives`).
 
 from __future__ import annotations
 
-from engine.nlu import typed_ranks
+from engine.nlu import typed_noun_phrases
 from engine.nlu.lexicon import Lexicon
 
 _EXCEPT = (("except", "for"), ("apart", "from"), ("other", "than"), ("but", "not"), ("save", "for"), ("except",),
@@ -54,7 +54,7 @@ def correlatives(text: str) -> str:
 def reading(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     """The words with each noun phrase of a shape above rewritten, or None when none is there."""
     out = list(ws)
-    ranked_first, ranked_after = typed_ranks.rewrites()  # "remove first block", "the rightmost red" (as typed)
+    ranked_first, ranked_after = typed_noun_phrases.rewrites()  # "remove first block", "the rightmost red" (as typed)
     for rewrite in (_pronouns_split, _free_relative, _counted_partitive, _exception, _split_coordination, _dislocated,
                     *ranked_first, _row_end, *ranked_after, _relation_only, _colour_for_the_thing):
         out = rewrite(lexicon, out) or out

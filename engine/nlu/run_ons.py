@@ -7,7 +7,8 @@ commands; docs/language/words.md section 7), each rewritten before it is parsed:
   (`marked`), so that each part is read as the sentence it is (the first a statement, the second a
   request whose "one" or "it" stands for the thing said first);
 - the person for whom a thing is fetched said after it ("get a cup for me", "bring the book for
-  us"): the recipient of a handing over, read as "get me a cup" (`for_me`).
+  us"), or said after a verb of carrying ("carry me the phone", "take me a cup"): the recipient of a
+  handing over, read as "get me a cup", "bring me the phone" (`for_me`).
 
 Both run on every utterance: each leaves at once when its words are not there."""
 
@@ -60,9 +61,16 @@ def _wanted_in(statement: str, request: str) -> str | None:
     return f"{request[:pronoun.start()]}{det} {wanted['rest']}{request[pronoun.end():]}"
 
 
+_CARRIED_TO = re.compile(r"\b(?:carry|take)\s+(?P<whom>me|us)\s+(?=(?:the|a|an|my|some|that|this|your)\b)", re.IGNORECASE)
+
+
 def for_me(text: str) -> str:
-    """'get a cup for me' -> 'get me a cup'; the text itself when no fetching verb has "for me" after its thing."""
-    if " for " not in text.lower():
+    """'get a cup for me' -> 'get me a cup', 'carry me the cup' -> 'bring me the cup'; the text
+    itself when no fetching verb has "for me" after its thing and no carrying verb its recipient."""
+    lowered = text.lower()
+    if " me " in lowered or " us " in lowered:
+        text = _CARRIED_TO.sub(lambda m: f"bring {m['whom']} ", text)
+    if " for " not in lowered:
         return text
     m = _FOR_ME.match(text)
     if m is None:

@@ -2,6 +2,10 @@
 docs/language/terse.md section 2): each a rewrite of the words into a noun phrase the lexicon has,
 tried as one of noun_phrases' readings when the words as said do not parse.
 
+- a plural typed without its determiner as the thing a placing verb moves, before its place, read
+  with "the" before the first parse (`placed_plural_with_the`): "put red things on top of blue
+  things", "put red ones on blue ones" -> "put the red things on top of blue things" (as said, the
+  place would be read as what the things are: "the red things that are on the blue things");
 - a shade of a colour, left out before the first parse (`without_shades`): "remove light red block",
   "dark blue blocks" -> "red block", "blue blocks": our colours are the scene's, and a shade names no
   other one;
@@ -31,6 +35,29 @@ def rewrites():
     """The rewrites of this module, in the order noun_phrases.reading tries them (the rank's
     determiner before its colour's noun)."""
     return (rank_with_the,), (colour_after_rank,)
+
+
+_PLACING = ("put", "place", "set", "stack", "lay", "move", "pile")
+_PLACE = r"(?:on top of|on|onto|next to|beside|above|behind|in front of|left of|right of|to the left of|to the right of|near)"
+_VAGUE_PLURAL = r"(?:[a-z]+\s+){0,2}?(?:things|ones|items|objects)\b"
+_PLACED_PLURAL = re.compile(r"^(?P<verb>(?:\w+\s+)?(?:" + "|".join(_PLACING) + r"))\s+(?P<thing>" + _VAGUE_PLURAL + r")\s+"
+                            + _PLACE + r"\s+(?P<place>" + _VAGUE_PLURAL + r")?", re.IGNORECASE)
+_COUNTED = _DETERMINERS | {"some", "two", "three", "four", "all", "both", "any", "other"}
+
+
+def placed_plural_with_the(text: str) -> str:
+    """'put red things on blue things' -> 'put the red things on the blue things'; the text itself
+    when no placing verb moves a plural typed without its determiner to a place."""
+    if not any(p in text.lower() for p in ("things", "ones", "items", "objects")):
+        return text
+    m = _PLACED_PLURAL.match(text)
+    if m is None or m["thing"].split()[0].lower() in _COUNTED:
+        return text
+    out = text
+    for group in ("place", "thing"):  # the later first, so that the earlier's offset holds
+        if m[group] and m[group].split()[0].lower() not in _COUNTED:
+            out = f"{out[:m.start(group)]}the {out[m.start(group):]}"
+    return out
 
 
 _SHADE = re.compile(r"\b(?:" + "|".join(sorted(SHADES)) + r")[ -](?=(?P<colour>[a-z]+)\b)", re.IGNORECASE)
