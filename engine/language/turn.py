@@ -10,7 +10,7 @@ import msgspec
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, announcements, checks, context, corrections, counted, destinations, focused, known,
-                             lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
+                             lessons, meant_thing, motion, naming, parallel_kind, pictures, places, pronouns, quantified, retries,
                              roles, taking_back, unable, unknown_actions, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
@@ -151,6 +151,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         refs, resolution = checks.settled_by_owner(turn, refs, resolution)
     if resolution.status == "ambiguous":  # "Point at the blue one." after "Grab the red block."
         refs, resolution = _settled_by_the_last_kind(turn, before, refs, resolution, semantics)
+    if resolution.status == "ambiguous":  # "put red on blue": the blue block, as the red is one
+        refs, resolution = parallel_kind.settled(turn, before, refs, resolution, semantics)
     if (resolution.hypothesised and resolution.status == "resolved" and checks.unseen(turn, refs, resolution) is not None
             and (meant := meant_thing.asked(turn, before, semantics)) is not None):
         return meant  # "Grab the mug.": "I do not see a mug. Do you mean the cup?"
