@@ -3,9 +3,10 @@ commands; docs/language/words.md section 7), each rewritten before it is parsed:
 
 - a run-on: a want, a need or a thing's whereabouts said first, then the request with no stop
   between them ("i would like a cup can you bring me one", "there 's a cup on the table can you bring
-  it to me", "i need some paper can you get me some"): a sentence break before the request
-  (`marked`), so that each part is read as the sentence it is (the first a statement, the second a
-  request whose "one" or "it" stands for the thing said first);
+  it to me", "i need some paper can you get me some"): the request with the thing said first in
+  place of its "one", "it" or "some", or, when it has none, a sentence break before it (`marked`),
+  so that each part is read as the sentence it is; how the speaker is, said as the request's
+  reason ("i am thirsty can you bring me the cup"), is left to the request;
 - the person for whom a thing is fetched said after it ("get a cup for me", "bring the book for
   us"), or said after a verb of carrying ("carry me the phone", "take me a cup"): the recipient of a
   handing over, read as "get me a cup", "bring me the phone" (`for_me`).
@@ -39,12 +40,17 @@ def marked(text: str) -> str:
         last = before.rsplit(None, 1)[-1].lower() if before else ""
         if len(before.split()) >= 3 and last not in _NOT_A_BREAK and before[-1].isalnum():
             request = text[m.end():]
+            if _REASON.match(before):  # the request is what is asked; its reason needs no reply of its own
+                return request
             return _wanted_in(before, request) or f"{before}. {request}"
     return text
 
 
-_WANTED = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:i would like|i'd like|i want|i need|i would love|"
-                     r"there 's|there's|there is)\s+(?P<det>a|an|the|some|my|one)\s+(?P<rest>.+)$", re.IGNORECASE)
+_WANTED = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:(?:i|we) (?:would like|would love|want|need)|i'd like|"
+                     r"we'd like|there 's|there's|there is)\s+(?P<det>a|an|the|some|my|our|one)\s+(?P<rest>.+)$", re.IGNORECASE)
+# How the speaker is, said as the reason for the request after it ("i am thirsty can you bring me a cup").
+_REASON = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:i am|i'm|i 'm|we are|we're)\s+(?:\w+\s+){0,2}?\w+$",
+                     re.IGNORECASE)
 _STANDS_FOR = re.compile(r"\b(?P<pronoun>one|it|some)\b", re.IGNORECASE)
 
 
