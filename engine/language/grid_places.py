@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import re
 
-_GRID = frozenset({"row", "rows", "column", "columns", "col", "level", "levels", "layer", "layers", "position",
-                   "positions", "pos", "space", "spaces", "slot", "slots", "stack", "stacks", "floor"})
+# (Not the abbreviations of a private code, "rem blk pos 1": that is asked about or not understood.)
+_GRID = frozenset({"row", "rows", "column", "columns", "level", "levels", "layer", "layers", "position", "positions",
+                   "space", "spaces", "slot", "slots", "stack", "stacks", "floor"})
 _VERBS_TOO = frozenset({"stack", "stacks"})  # "stack 1 layer of red blocks": the verb and a count
 _RANKED = frozenset({"column", "columns", "level", "levels", "layer", "layers", "stack", "stacks", "floor"})
 _PARITY = frozenset({"odd", "even"})
@@ -39,6 +40,8 @@ def named(text: str) -> str | None:
     if not (_GRID & set(ws) or _PARITY & set(ws)):
         return None
     for i, w in enumerate(ws):
+        if i + 1 < len(ws) and ws[i + 1] == "with":  # "the top and bottom level with the 8": even with it
+            continue
         if w in _GRID and w not in _VERBS_TOO and i + 1 < len(ws) and _a_number(ws[i + 1]):
             end = i + 2
             while end + 1 < len(ws) and ws[end] in _JOINING and _a_number(ws[end + 1]):

@@ -45,6 +45,7 @@ def test_a_grid_place_is_refused_naming_it_and_nothing_is_done(text, place):
 @pytest.mark.parametrize("text", [
     "the block in the second row", "Move the red block one space to the left", "put it on top of the stack",
     "stack 1 red block on the blue block", "put the red block on the plate", "stack the blocks",
+    "with both the top and bottom level with the blue block", "rem blk pos 1",
 ])
 def test_words_of_a_grid_that_name_no_grid_place_are_left_to_the_grammar(text):
     assert grid_places.named(text) is None
