@@ -47,6 +47,7 @@ WORKED = frozenset({"on", "off", "up", "down"})
 DEVICE_VERBS = frozenset({"dim", "brighten", "unplug", "plug", "mute", "unmute"})  # (opening: places.py, unknown_words)  # ("stop the current task" stops the robot; "start the dishwasher": a thing of a house)
 CLAUSE_ENDS = frozenset({",", "then", ";", "."})
 BODY = frozenset({"hand", "hands", "gripper", "fingers", "finger", "fist", "claw", "arm", "eyes", "grip", "left", "right"})
+SERIAL_GOING = frozenset({"go", "come"})  # "go get", "come grab": a verb of going said before the verb asked for
 LET = (("let", "us"), ("let", "'s"), ("lets",))
 ASKING = tuple(tuple(a.split()) for a in (
     "can you", "could you", "would you", "will you", "can you please", "could you please", "would you please",
@@ -131,6 +132,8 @@ def _command_words(text: str, lexicon, robot_name: str) -> list[str]:
             break
     while ws and ws[0] in (",", "just", "now", "please", "then"):
         ws = ws[1:]
+    if len(ws) > 2 and ws[0] in SERIAL_GOING and ws[1] in lexicon.verb_words and ws[1] not in TOWARDS:
+        ws = ws[1:]  # "let's go get my book in the living room": the getting is what is asked
     return ws
 
 

@@ -101,6 +101,16 @@ def test_what_a_statement_says_of_what_is_not_wanted_is_its_own_sentence():
     assert run_ons.marked("i think you can grab it") == "i think you can grab it"
 
 
+@pytest.mark.parametrize("text, room", [
+    ("let 's go get my book in the living room", "living room"), ("go fetch the cup from the bedroom", "bedroom"),
+    ("go look for my keys in the office", "office"),
+])
+def test_going_said_before_the_verb_asked_for_refuses_the_verb_with_its_room(text, room):
+    said, requested = _done(text)
+    assert requested == [] and len(said) == 1
+    assert said[0].endswith(f"I am an arm at this table, not in the {room}.")
+
+
 # ---- a rank, a plural or a shade typed as people type them --------------------------------------
 
 @pytest.mark.parametrize("said, read", [
