@@ -101,7 +101,7 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     text = noun_phrases.correlatives(text)  # "both the cup and the knife": the two, not two cups
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's
-    text = typed_noun_phrases.placed_plural_with_the(text)  # "put red ones on blue ones": the red ones
+    text = typed_noun_phrases.placed_plural_with_the(lexicon, text)  # "put red ones on blue ones": the red ones
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
     if first.ok and any(w in lexicon.confusables or w in lexicon.sound_alikes for w in (*first.inferred_verbs, *first.unknown_words)):
         first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort, first) or first  # "i cant see it"

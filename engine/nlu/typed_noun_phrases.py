@@ -12,7 +12,9 @@ tried as one of noun_phrases' readings when the words as said do not parse.
 - a rank with no determiner: "remove first block", "add red block to first block", "remove top red
   block", "toss leftmost blue" -> "remove the first block", ... ("the" said before the rank);
 - a colour for the thing after a rank: "remove the rightmost red", "the first blue", "the top reds"
-  -> "the rightmost red one", "the top red ones"."""
+  -> "the rightmost red one", "the top red ones";
+- a colour in the plural for the things, with no determiner: "remove reds and blue", "stack blues on
+  red" -> "remove the red ones and blue", ... (a colour alone in the singular is the lexicon's)."""
 
 from __future__ import annotations
 
@@ -34,7 +36,7 @@ _OPENING = frozenset({"to", "on", "onto", "from", "of", "at", "in", "into", "off
 def rewrites():
     """The rewrites of this module, in the order noun_phrases.reading tries them (the rank's
     determiner before its colour's noun)."""
-    return (rank_with_the,), (colour_after_rank,)
+    return (rank_with_the, plural_colour_as_things), (colour_after_rank,)
 
 
 _PLACING = ("put", "place", "set", "stack", "lay", "move", "pile")
@@ -42,12 +44,17 @@ _PLACE = r"(?:on top of|on|onto|next to|beside|above|behind|in front of|left of|
 _VAGUE_PLURAL = r"(?:[a-z]+\s+){0,2}?(?:things|ones|items|objects)\b"
 _PLACED_PLURAL = re.compile(r"^(?P<verb>(?:\w+\s+)?(?:" + "|".join(_PLACING) + r"))\s+(?P<thing>" + _VAGUE_PLURAL + r")\s+"
                             + _PLACE + r"\s+(?P<place>" + _VAGUE_PLURAL + r")?", re.IGNORECASE)
+_PLURAL_COLOUR = re.compile(r"\b([a-z]+)s\b(?!\s+(?:of|ones?)\b)", re.IGNORECASE)  # "blues": the blue ones
 _COUNTED = _DETERMINERS | {"some", "two", "three", "four", "all", "both", "any", "other"}
 
 
-def placed_plural_with_the(text: str) -> str:
-    """'put red things on blue things' -> 'put the red things on the blue things'; the text itself
-    when no placing verb moves a plural typed without its determiner to a place."""
+def placed_plural_with_the(lexicon: Lexicon, text: str) -> str:
+    """'put red things on blue things' -> 'put the red things on the blue things', 'stack blues on
+    red' -> 'stack the blue ones on red'; the text itself when no placing verb moves a plural typed
+    without its determiner to a place."""
+    if not text.lower().startswith(_PLACING) and not any(f" {p} " in f" {text.lower()} " for p in _PLACING):
+        return text
+    text = _PLURAL_COLOUR.sub(lambda m: f"{m[1]} ones" if m[1].lower() in lexicon.colours else m.group(), text)
     if not any(p in text.lower() for p in ("things", "ones", "items", "objects")):
         return text
     m = _PLACED_PLURAL.match(text)
@@ -82,6 +89,20 @@ def rank_with_the(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
             out.append("the")
         out.append(w)
     return out if len(out) > len(ws) else None
+
+
+def plural_colour_as_things(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
+    """'remove reds and blue' -> 'remove the red ones and blue': a colour said in the plural with no
+    determiner, after a verb, a preposition or a conjunction, and no noun after it."""
+    out: list[str] = []
+    for i, w in enumerate(ws):
+        plural = w.endswith("s") and _a_colour(lexicon, w[:-1])
+        opened = i and (ws[i - 1] in _OPENING or ws[i - 1] in lexicon.verb_words or ws[i - 1] == ",")
+        if plural and opened and not (i + 1 < len(ws) and (_noun(lexicon, ws[i + 1]) or ws[i + 1] in ("one", "ones"))):
+            out += ["the", w[:-1], "ones"]
+        else:
+            out.append(w)
+    return out if out != ws else None
 
 
 def colour_after_rank(lexicon: Lexicon, ws: list[str]) -> list[str] | None:

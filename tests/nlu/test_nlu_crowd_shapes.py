@@ -155,6 +155,17 @@ def test_a_plural_typed_without_its_determiner_is_put_where_said(text):
     assert requested == [("placeObject", ("red_block", "blue_block"))]
 
 
+@pytest.mark.parametrize("text, requested", [
+    ("put reds on the plate", [("placeObject", ("red_block", "plate"))]),
+    ("remove reds and blue", []),
+    ("point at silvers", [("pointTo", ("knife",)), ("pointTo", ("spoon",))]),
+])
+def test_a_colour_in_the_plural_is_the_things_of_that_colour(text, requested):
+    said, done = _done(text)
+    assert done == requested
+    assert "reds" not in " ".join(said) and "silvers" not in " ".join(said)
+
+
 # ---- two things said by colour alone ------------------------------------------------------------
 
 @pytest.mark.parametrize("text, moved, onto", [
