@@ -196,14 +196,15 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
             extra[word].append(Token(word, lexicon.category("S/(S\\NP)"), _agent_statement(agent)))
     if toks.task:
         extra[toks.task] = [Token(toks.task, lexicon.category("Task"), ConstantExpression(Variable(toks.task)))]
-    segments = _segments(toks.keys, lexicon.settings.conjunctions)
+    keys = _pairs_joined(lexicon, toks.keys)
+    segments = _segments(keys, lexicon.settings.conjunctions)
     if len(segments) == 1:
         result = _parse_keys(lexicon, text, segments[0], extra, unknown, speaker, effort)
     else:
         result = _parse_sequence(lexicon, text, segments, extra, unknown, speaker, effort)
-        if not result.ok and effort.tier and "and" in toks.keys:
+        if not result.ok and effort.tier and "and" in keys:
             # "the block closest to you and furthest to the left": an 'and' inside a noun phrase (reference family)
-            whole = _parse_keys(lexicon, text, toks.keys, extra, unknown, speaker, effort)
+            whole = _parse_keys(lexicon, text, keys, extra, unknown, speaker, effort)
             result = whole if whole.ok else result
     if result.ok and toks.degree:
         result = _with_degree(result, toks.degree, lexicon.settings.degree_directions)
@@ -274,16 +275,37 @@ def _with_degree(result: ParseResult, degree: str, directions: tuple[str, ...]) 
 def _segments(keys: list[str], conjunctions: tuple[str, ...]) -> list[list[str]]:
     """The keys split at the conjunctions: one list per command."""
     out: list[list[str]] = [[]]
-    pairing = False  # "between the cup and the plate": that 'and' joins the two things, not two commands
     for key in keys:
-        if key == "and" and pairing:
-            pairing = False
-        elif key in conjunctions:
+        if key in conjunctions:
             out.append([])
         else:
             out[-1].append(key)
-            pairing = pairing or key.rsplit("_", 1)[-1] == "between"
     return out
+
+
+def _pairs_joined(lexicon: Lexicon, keys: list[str]) -> list[str]:
+    """The keys without each 'and' that joins the two things of "between" ("between the cup and
+    the plate": one phrase, not two commands); an 'and' after a group and before a modifier stays
+    ("between two red blocks and close to you": two modifiers of one thing)."""
+    out: list[str] = []
+    pairing = False
+    for i, key in enumerate(keys):
+        if key == "and" and pairing:
+            pairing = False
+            if _opens_noun_phrase(lexicon, keys[i + 1] if i + 1 < len(keys) else ""):
+                continue
+        out.append(key)
+        pairing = pairing or key.rsplit("_", 1)[-1] == "between"
+    return out
+
+
+_RELATION_CATEGORIES = ("(Place/NP)", "Rel", "(Pred/NP)", "((N\\N)/NP)")
+
+
+def _opens_noun_phrase(lexicon: Lexicon, key: str) -> bool:
+    """Whether a noun phrase starts at `key` ("the", "two", "red", "cup"), not a modifier ("close to")."""
+    categories = {str(t.categ()) for t in (*lexicon.entries.get(key, ()), *lexicon.later.get(key, ()))}
+    return bool(categories & {"NP", "N", "(NP/N)", "(N/N)"}) and not categories & set(_RELATION_CATEGORIES)
 
 
 def _verb_prefix(lexicon: Lexicon, keys: list[str]) -> list[str]:

@@ -11,6 +11,7 @@ or, of a thing, across the person's view), front or back (along REF's view).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
@@ -204,6 +205,12 @@ def between(p: Percept, a: Percept, b: Percept, band: float = BETWEEN_BAND) -> b
     along = float(pa @ ab) / length
     aside = abs(float(pa[0] * ab[1] - pa[1] * ab[0])) / length
     return 0.0 < along < length and aside <= band * length
+
+
+def between_two_of(p: Percept, group: Sequence[Percept], band: float = BETWEEN_BAND) -> bool:
+    """Whether `p` is between some two of the group ("between two red blocks"), in the order seen."""
+    others = [g for g in group if g.id != p.id]
+    return any(between(p, a, b, band) for i, a in enumerate(others) for b in others[i + 1:])
 
 
 # A part of a group: the half of it on one side (in the robot's view, as "on the left" is), its

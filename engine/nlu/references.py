@@ -366,9 +366,11 @@ class Fits(msgspec.Struct, frozen=True):
     def _between(self, p: Percept, band: float) -> bool:
         return all(a is not None and b is not None and positions.between(p, a, b, band) for a, b in self.between)
 
-    def _surrounded(self, p: Percept, holds) -> bool:
-        """As many of each group said stand in its relation to `p` as said ("has two cups to its left")."""
-        return all(sum(holds(r, g, p) for g in group) >= count for r, group, count in self.around)
+    def _surrounded(self, p: Percept, holds, band: float = positions.BETWEEN_BAND) -> bool:
+        """As many of each group said stand in its relation to `p` as said ("has two cups to its
+        left"); "between two red blocks": some two of the group with `p` between them."""
+        return all(positions.between_two_of(p, group, band) if r == BETWEEN else sum(holds(r, g, p) for g in group) >= count
+                   for r, group, count in self.around)
 
     def _done_to(self, p: Percept, exactly: bool) -> bool:
         """Whether each deed said was done to `p`: by that agent with that action (any action, not `exactly`)."""
@@ -383,13 +385,13 @@ class Fits(msgspec.Struct, frozen=True):
     def loosely(self, p: Percept) -> bool:
         return self._done_to(p, False) and self._held(p) and self._between(p, 2 * positions.BETWEEN_BAND) and all(
             t is not None and grounding_.loosely(r, p, t) for r, t in self.related) and self._surrounded(
-            p, grounding_.loosely)
+            p, grounding_.loosely, 2 * positions.BETWEEN_BAND)
 
     def roughly(self, p: Percept) -> bool:
         """On the relation's side of its thing at all, in the person's view (left, right, in
         front, behind); the other relations as loosely."""
         return self._done_to(p, False) and self._held(p) and self._between(p, 2 * positions.BETWEEN_BAND) and self._surrounded(
-            p, grounding_.loosely) and all(t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
+            p, grounding_.loosely, 2 * positions.BETWEEN_BAND) and all(t is not None and (positions.beyond(r, p, t) if r in positions.SIDES else grounding_.loosely(r, p, t))
             for r, t in self.related)
 
     def furthest_that_way(self, percepts: list[Percept]) -> list[str]:
@@ -963,8 +965,9 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             count = (counts or {}).get(str(c.args[2]), 1)
             around.append((relation, group, count))
             kind = (names or {}).get(str(c.args[2])) or "thing"
-            said.append(f"with {f'{quantities.number(count)} {quantities.plural_of(kind)}' if count > 1 else generate_indefinite(kind)} "
-                        f"{_AROUND_SAID.get(relation, relation)}")
+            group_said = f'{quantities.number(count)} {quantities.plural_of(kind)}' if count > 1 else generate_indefinite(kind)
+            said.append(f"between {group_said if count > 1 else 'the ' + quantities.plural_of(kind)}" if relation == BETWEEN
+                        else f"with {group_said} {_AROUND_SAID.get(relation, relation)}")
             continue
         if c.name == PART and len(c.args) == 3:
             side, group = str(c.args[0]), (groups or {}).get(str(c.args[2]), ())
