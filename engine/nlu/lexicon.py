@@ -416,6 +416,32 @@ def _add_sizes(lex: Lexicon, sizes: dict) -> None:
                 lex.add(f"{form} of", "N/NP", f"\\Q x.({form}(x) & Q(\\y.part(among,x,y)))", tier=1)
             if degree == "comparative":  # "taller than the cup": than(taller,x,Y), a modifier too (reference family)
                 lex.add(f"{form} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)
+            if degree == "superlative":
+                _add_superlative_phrases(lex, word, form, spec["measure"] == "distance",
+                                         first=form == morphology.superlative(word)[0])
+
+
+def _add_superlative_phrases(lex: Lexicon, word: str, form: str, distance: bool, first: bool) -> None:
+    """A superlative as people build it before a noun: "the most distant block" (most + the plain
+    word: `first`, once per word), "the furthest most block", "the very biggest cup"; and the one
+    after the most: "the next to farthest block", "the second to smallest cup" (rank 2, as "the
+    second farthest" is). Of a distance, with its direction too: "the furthest away block"."""
+    phrases = [f"{form} most", f"very {form}", f"most {form}"]
+    if first:
+        phrases += [f"most {word}", f"very most {word}"] + ([f"most {word} away"] if distance else [])
+    if distance:
+        phrases += [f"{form} away", f"{form} out", f"{form} most away"]
+    for phrase in phrases:
+        lex.add(phrase, "N/N", f"\\N x.(N(x) & {form}(x))", tier=1)
+    if distance:  # "the nearest-to-you block"; "the block furthest most from you"
+        for pronoun, who in (("you", "self"), ("me", "SPEAKER")):
+            for preposition in ("to", "from"):
+                lex.add(f"{form} {preposition} {pronoun}", "N/N", f"\\N x.(N(x) & {form}(x) & anchor(from,x,{who}))", tier=1)
+        lex.add(f"{form} most from", "(N\\N)/NP", f"\\Q N x.(N(x) & {form}(x) & Q(\\y.anchor(from,x,y)))", tier=1)
+        lex.add(f"{form} most to", "(N\\N)/NP", f"\\Q N x.(N(x) & {form}(x) & Q(\\y.anchor(from,x,y)))", tier=1)
+    for before in ("next to", "second to", "next"):
+        for phrase in (form, *(p for p in phrases if not p.startswith("very"))):
+            lex.add(f"{before} {phrase}", "N/N", f"\\N x.(N(x) & {form}(x) & rank_2(x))", tier=1)
 
 
 _POSITION_PREPOSITIONS = ("at the", "in the", "on the", "towards the", "near the", "at", "in", "on")
