@@ -369,8 +369,8 @@ class Fits(msgspec.Struct, frozen=True):
     def _surrounded(self, p: Percept, holds, band: float = positions.BETWEEN_BAND) -> bool:
         """As many of each group said stand in its relation to `p` as said ("has two cups to its
         left"); "between two red blocks": some two of the group with `p` between them."""
-        return all(positions.between_two_of(p, group, band) if r == BETWEEN else sum(holds(r, g, p) for g in group) >= count
-                   for r, group, count in self.around)
+        return all(positions.between_two_of(p, group, band) if r == BETWEEN else _surrounded_by(p, group, count, holds, band)
+                   if r == SURROUNDED else sum(holds(r, g, p) for g in group) >= count for r, group, count in self.around)
 
     def _done_to(self, p: Percept, exactly: bool) -> bool:
         """Whether each deed said was done to `p`: by that agent with that action (any action, not `exactly`)."""
@@ -966,7 +966,8 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             around.append((relation, group, count))
             kind = (names or {}).get(str(c.args[2])) or "thing"
             group_said = f'{quantities.number(count)} {quantities.plural_of(kind)}' if count > 1 else generate_indefinite(kind)
-            said.append(f"between {group_said if count > 1 else 'the ' + quantities.plural_of(kind)}" if relation == BETWEEN
+            plural = group_said if count > 1 else f"the {quantities.plural_of(kind)}" if kind != "thing" else "other things"
+            said.append(f"between {plural}" if relation == BETWEEN else f"surrounded by {plural}" if relation == SURROUNDED
                         else f"with {group_said} {_AROUND_SAID.get(relation, relation)}")
             continue
         if c.name == PART and len(c.args) == 3:
@@ -1031,6 +1032,16 @@ def generate_indefinite(noun: str) -> str:
     from engine.wording.generate import indefinite
 
     return indefinite((noun,))
+
+
+# "Surrounded by blue blocks": around(surrounded,x,G), at least two of G (or as many as said) next to x,
+# on more than one side of it (x between some two of them).
+SURROUNDED = "surrounded"
+
+
+def _surrounded_by(p: Percept, group: tuple[Percept, ...], count: int, holds, band: float) -> bool:
+    near = [g for g in group if g.id != p.id and holds("next_to", g, p)]
+    return len(near) >= max(count, 2) and positions.between_two_of(p, near, band)
 
 
 _AROUND_SAID = {"in_front_of": "in front of it", "behind": "behind it", "left_of": "to its left",
@@ -1149,6 +1160,12 @@ def answer(state: ReferenceState, reply: object) -> tuple[ReferenceState, Resolu
         if len(meant) == 1:
             return _settle_otherwise(state, meant[0], described)
     ids = _fitting(state, alike, described, fits)
+    if not ids and len(alike) == 1 and kind and len(alike) < len(pending.candidates):
+        # "Which block?" "Blue block surrounded by more blue blocks.": the words name one of them, the rest fits nothing
+        state, out = settle(state, alike[0].id)
+        said = fits.said if fits is not None and fits.said != "like that" else ""
+        return state, msgspec.structs.replace(out, reason="; ".join(r for r in (
+            out.reason, f"none is {said}" if said else "") if r))
     if len(ids) != 1:
         why = "none of them fits" if not ids else "more than one still fits"
         asked = _question(state, pending.properties, ids or list(pending.candidates))

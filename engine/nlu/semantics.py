@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from nltk.sem import logic as L
 
-from engine.nlu import beta, between_groups, partitives
+from engine.nlu import apart_from, beta, between_groups, partitives
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
 SPEAKER = "SPEAKER"
@@ -85,7 +85,7 @@ def _flatten(e: L.Expression) -> list[L.Expression]:
 
 def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> Term:
     """Convert a sentence's NLTK semantics to a term with reference conjuncts after the core."""
-    return between_groups.regrouped(_with_references(expr, speaker, vacuous))
+    return apart_from.alone_from_the_rest(between_groups.regrouped(_with_references(expr, speaker, vacuous)))
 
 
 def _with_references(expr: L.Expression, speaker: str, vacuous: tuple[str, ...]) -> Term:
