@@ -15,9 +15,6 @@ def alone_from_the_rest(term: Term) -> Term:
     """`term` with each most(far,X,Y) of Y the rest as alone(X); the same term when there is none."""
     if not isinstance(term, Predicate):
         return term
-    if term.arity == 3 and isinstance(term.args[2], Predicate) and term.name.isupper():  # an act: its content
-        content = alone_from_the_rest(term.args[2])
-        return term if content is term.args[2] else Predicate(term.name, (term.args[0], term.args[1], content))
     parts = conjuncts(term)
     rest = {p.args[2] for p in parts if _far_from(p) and _is_the_rest(parts, p.args[2])}
     if not rest:

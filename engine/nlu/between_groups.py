@@ -21,9 +21,6 @@ def regrouped(term: Term) -> Term:
     Z counted as the number said; the same term when there is none."""
     if not isinstance(term, Predicate):
         return term
-    if term.arity == 3 and isinstance(term.args[2], Predicate) and term.name.isupper():  # an act: its content
-        content = regrouped(term.args[2])
-        return term if content is term.args[2] else Predicate(term.name, (term.args[0], term.args[1], content))
     parts = conjuncts(term)
     pairs = [p for p in parts if _is_between(p)]
     changed = False

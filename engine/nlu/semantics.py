@@ -85,7 +85,17 @@ def _flatten(e: L.Expression) -> list[L.Expression]:
 
 def to_term(expr: L.Expression, speaker: str, vacuous: tuple[str, ...] = ()) -> Term:
     """Convert a sentence's NLTK semantics to a term with reference conjuncts after the core."""
-    return apart_from.alone_from_the_rest(between_groups.regrouped(_with_references(expr, speaker, vacuous)))
+    term = _with_references(expr, speaker, vacuous)
+    if isinstance(term, Predicate) and term.name in ACTS and term.arity == 3:
+        content = _groups_said(term.args[2])
+        return term if content is term.args[2] else Predicate(term.name, (term.args[0], term.args[1], content))
+    return _groups_said(term)
+
+
+def _groups_said(content: Term) -> Term:
+    """A noun's modifiers that name a group as people say them: "between two red blocks" (one group),
+    "separated from the rest" (standing alone)."""
+    return apart_from.alone_from_the_rest(between_groups.regrouped(content))
 
 
 def _with_references(expr: L.Expression, speaker: str, vacuous: tuple[str, ...]) -> Term:
