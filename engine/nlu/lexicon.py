@@ -433,10 +433,7 @@ def _add_superlative_phrases(lex: Lexicon, word: str, form: str, distance: bool,
         phrases += [f"{form} away", f"{form} out", f"{form} most away"]
     for phrase in phrases:
         lex.add(phrase, "N/N", f"\\N x.(N(x) & {form}(x))", tier=1)
-    if distance:  # "the nearest-to-you block"; "the block furthest most from you"
-        for pronoun, who in (("you", "self"), ("me", "SPEAKER")):
-            for preposition in ("to", "from"):
-                lex.add(f"{form} {preposition} {pronoun}", "N/N", f"\\N x.(N(x) & {form}(x) & anchor(from,x,{who}))", tier=1)
+    if distance:  # "the block furthest most from you"
         lex.add(f"{form} most from", "(N\\N)/NP", f"\\Q N x.(N(x) & {form}(x) & Q(\\y.anchor(from,x,y)))", tier=1)
         lex.add(f"{form} most to", "(N\\N)/NP", f"\\Q N x.(N(x) & {form}(x) & Q(\\y.anchor(from,x,y)))", tier=1)
     for before in ("next to", "second to", "next"):

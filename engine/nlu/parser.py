@@ -14,7 +14,7 @@ from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression
 from engine.nlu import dictionary, memo, noun_phrases, partitives, readings
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
-from engine.nlu.utterances import UtteranceError, tokenize
+from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
 from schemas.terms import Constant, Predicate, Term
 
 #: A chart with more edges than this is abandoned (a bound on time that needs no clock).
@@ -216,6 +216,11 @@ def _parse_said(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
         plain = _parse_said(lexicon, without, speaker, robot_name, agents, effort) if without.strip() else result
         if plain.ok:
             return msgspec.structs.replace(plain, ignored_words=plain.ignored_words + list(toks.adverbs))
+    if not result.ok and effort.tier and _a_bare_description(lexicon, keys):
+        # "blue block in front of you next to a red block": a description said without its article is a definite one
+        definite = _parse_said(lexicon, f"the {text}", speaker, robot_name, agents, effort)
+        if definite.ok:
+            return definite
     if not result.ok and "," in text:
         # "grab the knife, move it up and release it": the commas may separate commands
         commas = _parse_said(lexicon, text.replace(",", " and "), speaker, robot_name, agents, effort)
@@ -306,6 +311,14 @@ def _opens_noun_phrase(lexicon: Lexicon, key: str) -> bool:
     """Whether a noun phrase starts at `key` ("the", "two", "red", "cup"), not a modifier ("close to")."""
     categories = {str(t.categ()) for t in (*lexicon.entries.get(key, ()), *lexicon.later.get(key, ()))}
     return bool(categories & {"NP", "N", "(NP/N)", "(N/N)"}) and not categories & set(_RELATION_CATEGORIES)
+
+
+def _a_bare_description(lexicon: Lexicon, keys: list[str]) -> bool:
+    """Whether the keys open with a noun or an adjective and no article or verb ("blue block in ...")."""
+    if not keys or keys[0] in lexicon.verb_words or keys[0] in NOUN_PHRASE_OPENERS:
+        return False
+    categories = {str(t.categ()) for t in (*lexicon.entries.get(keys[0], ()), *lexicon.later.get(keys[0], ()))}
+    return bool(categories & {"N", "(N/N)"}) and not any(c.startswith("((S") or c.startswith("(VP") for c in categories)
 
 
 def _verb_prefix(lexicon: Lexicon, keys: list[str]) -> list[str]:

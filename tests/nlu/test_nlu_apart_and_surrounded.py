@@ -69,3 +69,11 @@ def test_an_answer_naming_one_of_those_asked_about_is_taken_though_the_rest_fits
     state, res = resolve(_state(), parse("grab the block", "human").semantics, "human")
     state, res = answer(state, parse("green block next to the cup", "human"))
     assert res.status == "resolved" and "next to the cup" in res.reason
+
+
+def test_a_description_said_without_its_article_is_a_definite_one():
+    for text in ("blue block in front of you next to a red block", "red block surrounded by blue blocks on all sides",
+                 "green block separated from the rest next to the cup"):
+        r = parse(text, "human")
+        assert r.ok and str(r.semantics).startswith("REPLY(") and "definite(X)" in str(r.semantics), text
+        assert str(r.semantics) == str(parse(f"the {text}", "human").semantics), text
