@@ -314,8 +314,9 @@ def _opens_noun_phrase(lexicon: Lexicon, key: str) -> bool:
 
 
 def _a_bare_description(lexicon: Lexicon, keys: list[str]) -> bool:
-    """Whether the keys open with a noun or an adjective and no article or verb ("blue block in ...")."""
-    if not keys or keys[0] in lexicon.verb_words or keys[0] in NOUN_PHRASE_OPENERS:
+    """Whether the keys open with a noun or an adjective and no article or verb ("blue block in ..."),
+    nor an article right after the first word ("close the plate": a verb the robot lacks)."""
+    if not keys or keys[0] in lexicon.verb_words or keys[0] in NOUN_PHRASE_OPENERS or set(keys[1:2]) & NOUN_PHRASE_OPENERS:
         return False
     categories = {str(t.categ()) for t in (*lexicon.entries.get(keys[0], ()), *lexicon.later.get(keys[0], ()))}
     return bool(categories & {"N", "(N/N)"}) and not any(c.startswith("((S") or c.startswith("(VP") for c in categories)
