@@ -53,8 +53,8 @@ def _put_between(semantics: Term, core: Predicate) -> bool:
     if len(core.args) != 2:
         return len(core.args) > 2 and core.args[2] == Constant(BETWEEN)
     thing = core.args[1]
-    return any(isinstance(c, Predicate) and c.name == "related" and c.arity == 3 and c.args[0] == Constant(BETWEEN)
-               and c.args[1] == thing for c in conjuncts(semantics.args[2]))
+    return any(isinstance(c, Predicate) and c.name in ("related", "around") and c.arity == 3  # "between two blocks": around
+               and c.args[0] == Constant(BETWEEN) and c.args[1] == thing for c in conjuncts(semantics.args[2]))
 
 
 def _said_of(semantics: Term, core: Predicate) -> tuple[str, set[str]]:
