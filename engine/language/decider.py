@@ -9,10 +9,11 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known,
+from engine.language import (acknowledgements, acts, attention, asides, correction_words, corrections, explanations, focused, house, known,
                              lesson_steps, lessons, motion, naming, pictures, places, proposals, replies, roles,
-                             sentences, series, taking_back, taught_verbs, unknown_words, yes_no)
+                             sentences, series, taking_back, taught_verbs, unknown_words, which_again, yes_no)
 from engine.language.context import Heard, Turn
+from engine.nlu import transcripts
 from engine.language.turn import commands_in_order
 from engine.settings import Settings
 from engine.wording import generate
@@ -66,6 +67,11 @@ def decider(commands: frozenset[str], settings: Settings):
 
     def decide(state, seq: int, time_ns: int, record: inputs.Input) -> list:
         body: inputs.Utterance = record.body
+        marked = "<" in body.text  # "<pause> turn left": a transcript's marks read as what they stand for
+        if marked:
+            body = msgspec.structs.replace(body, text=transcripts.spoken(body.text))
+        if attention.only_called(body.text, settings.robot_name, marked):  # "Simon?", "um", "<throat clear>"
+            return [say(seq, attention.reply(), body.speaker)]
         said = asides.joined_to_a_no(sentences.split(body.text))  # "No! The plate!": one correction
         said = asides.spliced(said, lambda text: _parses(state, body.speaker, text))
         return decide_sentences(state, seq, time_ns, body.speaker, said, body.text)  # "The cup is blue, grab it."
@@ -153,6 +159,10 @@ def decider(commands: frozenset[str], settings: Settings):
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
         elsewhere = house.reply(body.text, robot_name, frozenset(o.type for o in state.world.objects.values()))
+        point = motion.compass_point(body.text) if elsewhere is None else None
+        elsewhere = motion.no_compass(point) if point is not None else elsewhere  # "face west": it has no compass
+        if elsewhere is None and acknowledgements.progress_said(body.text, robot_name):  # "OK, almost done": no step
+            return out + [say(seq, generate.ok(), body.speaker)]
         if elsewhere is not None:  # "take the cup to the dining room", "this is a bedroom": said in one sentence
             out.append(say(seq, elsewhere, body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -163,6 +173,10 @@ def decider(commands: frozenset[str], settings: Settings):
             if pictures.asked(body.text, robot_name):  # "take a picture of that let's see what we've got"
                 out.append(say(seq, pictures.cannot_take_pictures(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
+            again = which_again.asked_again(nlu, _with_percepts(nlu, state.language.refs, state, settings.robot),
+                                            body.speaker, seq)
+            if again:  # "Which block?" "It has a square symbol on it.": the question again
+                return out + again
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):
                 return out
             described = explanations.told(seq, body.speaker, body.text) or descriptions.statement(

@@ -7,7 +7,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import phrases
-from engine.language import acts, context
+from engine.language import acknowledgements, acts, context
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -32,6 +32,11 @@ def answered(turn, refs, content) -> bool:
     """The answer to "What should I do with the red block?": a no or a drop lets the question go
     ("Ok, I will leave it."); anything else is taken as if nothing were asked (False)."""
     core = conjuncts(content)[0]
+    if core == Constant(acts.YES):  # "Yes.": it asks what, so the question again; it stays open
+        thing = acknowledgements.thing_asked_about(refs, refs.pending) if refs.pending is not None else None
+        turn.record(refs, turn.nlu.Resolution("ambiguous", reason="a yes does not say what to do"))
+        turn.say(acknowledgements.what_to_do_asked_again(context.describer(turn, refs)(thing) if thing else "it"))
+        return True
     if not (isinstance(core, Constant) and core.name in (acts.NO, acts.DROPPED)):
         return False
     turn.record(msgspec.structs.replace(refs, pending=None), turn.nlu.Resolution("failed", reason="the question was answered no"))

@@ -19,7 +19,7 @@ MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparen
 # A lesson's end as people say it, read from the words (after openers such as "ok", "great", "and",
 # and before closers such as "now", "thanks"): "that's the end of the lesson", "we're through",
 # "lesson over", "that will be all", "you can stop learning now", "you know how to do it now".
-_OPENERS = r"(?:(?:ok|okay|great|good|alright|all right|right|so|and|perfect|excellent|well|yes|yeah|now|cool|nice|" \
+_OPENERS = r"(?:(?:ah|oh|ok|okay|great|good|alright|all right|right|so|and|perfect|excellent|well|yes|yeah|now|cool|nice|" \
            r"awesome|good job|well done|thanks|thank you|there you go|there you have it|there|voila|that is right|" \
            r"i think|i guess|i believe|i suppose|it looks like|looks like|it seems|seems like|so yeah|yeah so)\b ?)*"
 _CLOSERS = r"(?: (?:now|then|please|thanks|thank you|for now|for today|for this one|here|already))*"

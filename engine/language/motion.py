@@ -7,6 +7,8 @@ left for a placement; and what a fragment said with nothing to go on with is ask
 
 from __future__ import annotations
 
+import re
+
 import msgspec
 
 from engine import world
@@ -25,6 +27,10 @@ DISTANCES = frozenset({"foot", "feet", "step", "steps", "meter", "meters", "metr
                        "miles", "pace", "paces"})  # units of a way gone, not of a turn
 
 
+TURNING = frozenset({"turn", "face", "pivot", "rotate", "spin", "look", "orient", "straighten"})  # a turn of its own
+_COMPASS_WORD = re.compile(r"(north|south|east|west)", re.IGNORECASE)
+_COMPASS = re.compile(r"\b(north|south)[- ]?(east|west)\b|\b(north|south|east|west)\b")
+_WORDS = re.compile(r"[a-z]+(?:-[a-z]+)?")
 AROUND = "around"  # the lexicon's moveSelf(a,around): turning itself round ("turn around")
 
 
@@ -35,6 +41,25 @@ def cannot_move_itself(semantics: Term | None = None) -> str:
         return ("I cannot turn around: I am an arm fixed to the table; I can look left, right, up, down "
                 "or straight ahead.")
     return "I cannot move myself: I am an arm fixed to the table."
+
+
+def compass_point(text: str) -> str | None:
+    """The compass point a turn of the robot's is asked toward ("turn ten degrees south", "face west",
+    "pivot northeast <pause>", "turn to the north east"), or None: an arm at a table has no compass,
+    and which way north is it cannot tell. A turn is said by a verb of turning or facing, never of
+    going ("go north" is a move of its own, refused as one)."""
+    if _COMPASS_WORD.search(text) is None:
+        return None
+    ws = _WORDS.findall(text.lower())
+    if not any(w in TURNING for w in ws) or any(w in GOING - {"turn"} for w in ws):
+        return None
+    found = _COMPASS.search(" ".join(ws))
+    return found.group(0).replace("-", " ") if found else None
+
+
+def no_compass(point: str) -> str:
+    return (f"I cannot tell which way {point} is from this table: I can look left, right, up, down "
+            f"or straight ahead.")
 
 
 def turned_by(verb_phrase: str, measures: list[str]) -> str:

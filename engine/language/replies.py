@@ -6,14 +6,14 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import (acts, aliases, checks, context, corrections, focused, lessons, motion, projection,
+from engine.language import (acknowledgements, acts, aliases, checks, context, corrections, focused, lessons, motion, projection,
                              proposals, retries, taking_back)
 from engine.language.context import Turn
 from engine.language.turn import command, commands_in_order, resolved
 from engine.wording import generate
 from schemas import events
 from schemas.commands import Command
-from schemas.references import ReferenceState
+from schemas.references import Pending, ReferenceState
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute
 
 ANSWER_STEP = "answerStep"  # the goal manager's answer to its question about a step (engine/goals/manager.py)
@@ -28,6 +28,11 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
             turn.say(generate.ok())
             return
         content = Constant(acts.YES)
+    if (content == Constant(acts.YES) and pending is None and not turn.state.goals.learning
+            and acknowledgements.only_acknowledges(turn.heard.text, turn.heard.robot_name)):  # "okay": what it said, taken
+        turn.record(refs, turn.nlu.Resolution("resolved", reason="an okay, nothing asked"))
+        turn.say(generate.ok())
+        return
         parsed = msgspec.structs.replace(parsed, semantics=Predicate(parsed.semantics.name,
                                                                      parsed.semantics.args[:2] + (content,)))
     if pending is not None and pending.properties == (retries.MISTAKE,) and retries.answer_to_mistake(turn, refs, content):
@@ -86,6 +91,7 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
             taking_back.put_down_first(turn, refs, mark)
             return
     refs, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker)
+    refs = _asking_what_to_do(turn, refs, resolution, core)
     turn.record(refs, resolution)
     if resolution.status == "ambiguous":
         turn.say(resolution.question)
@@ -99,6 +105,20 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
             thing = named[0]
             turn.say(generate.named_alone(context.describer(turn, refs)(thing.ref_id) if thing.percept is not None
                                               else generate.indefinite(thing.properties)))
+
+
+def _asking_what_to_do(turn: Turn, refs: ReferenceState, resolution, core) -> ReferenceState:
+    """A thing in sight named alone ("The red block.") is asked about ("What should I do with the red
+    block?"): the question is kept open, so that "Yes." or "No." answers it (`focused.answered`)."""
+    if resolution.status in ("ambiguous", "failed") or not isinstance(core, Variable):
+        return refs
+    bound = set(resolution.bindings.values())
+    named = [e for e in refs.entities if e.ref_id in bound]
+    if len(named) != 1 or named[0].percept is None:
+        return refs
+    asked = Pending(resolution.semantics, turn.speaker, "", (acts.WHAT_TO_DO,), (),
+                    bindings=tuple(sorted(resolution.bindings.items())))
+    return msgspec.structs.replace(refs, pending=asked)
 
 
 def _yes_or_no_to_question(turn: Turn, refs: ReferenceState, pending, answer: str) -> None:

@@ -9,7 +9,7 @@ import msgspec
 
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
-from engine.language import (acts, aliases, announcements, checks, context, corrections, counted, destinations, focused, known,
+from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted, destinations, focused, known,
                              lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
                              roles, taking_back, unable, unknown_actions, unknown_words)
 from engine.language.context import Turn
@@ -87,11 +87,16 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         semantics = handled
     if lessons.closes(turn.state, semantics):  # "That's all.": the lesson open ends
         closing = lessons.closing(turn.state, semantics)
+        if closing is None and acknowledgements.approves(turn.heard.text, turn.heard.robot_name):
+            turn.record(refs, turn.nlu.Resolution("resolved", reason="approved, no action is being taught"))
+            turn.say(generate.ok())  # "Yes, that's it.", "Ok, you are done.": what it did was right
+            return refs, False
         if closing is None:
             turn.record(refs, turn.nlu.Resolution("failed", reason="no action is being taught"))
             turn.say(generate.not_learning_anything())
             return refs, False
         semantics = closing
+    semantics = belongings.as_placement(semantics, taking_back.showing_a_task(turn))  # "The cup goes on the plate."
     semantics = aliases.pointed(turn.state, semantics, turn.heard.text)
     taught = aliases.taught(turn.state, semantics, turn.heard.text)
     if taught is not None and taught.alias:

@@ -1,0 +1,23 @@
+"""An answer to "Which block do you mean, the blue one or the red one?" that does not say which
+("It has a square symbol on it", "its the one near x99", "yes, cylindrical shaped", "Excuse me,
+white"): the question is still the topic, so the robot says it could not tell from that and asks it
+again, the same question, rather than "I did not understand 'x99'" or taking the words as a remark
+with nothing to do. The question stays open; "No." or "never mind" drops it as before."""
+
+from __future__ import annotations
+
+import msgspec
+
+from engine.wording.said import say
+
+
+def asked_again(nlu, refs, speaker: str, seq: int) -> list:
+    """The events of asking the pending which-question again; [] when none is pending or its
+    question cannot be put again (its references resolve otherwise now)."""
+    pending = refs.pending
+    if pending is None or len(pending.candidates) < 2:
+        return []
+    _, resolution = nlu.resolve(msgspec.structs.replace(refs, pending=None), pending.semantics, pending.speaker)
+    if resolution.status != "ambiguous" or not resolution.question:
+        return []
+    return [say(seq, f"I cannot tell which one you mean from that. {resolution.question}", speaker)]
