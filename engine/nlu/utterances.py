@@ -601,6 +601,7 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
         i += len(said_before) if said_before is not None else 0
         n = _number_length(ws, i, numbers)
         if n and i + n < len(ws) and ws[i + n] in units:
+            n += 1 if i + n + 1 < len(ws) and ws[i + n + 1] == _ANGLE and ws[i + n].startswith("degree") else 0
             measures.append(" ".join(ws[start : i + n + 1]))
             i += n + 1
         else:
@@ -623,10 +624,17 @@ def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ..
             n += 1
             continue
         said = _said_at(ws, i + n, numbers)
+        if said is None and n and ws[i + n] == "and" and ws[i + n - 1] in _HUNDREDS:  # "one hundred and eighty"
+            said = _said_at(ws, i + n + 1, numbers)
+            n += 1 if said is not None else 0
         if said is None:
             break
         n += len(said)
     return n
+
+
+_HUNDREDS = frozenset({"hundred", "thousand"})
+_ANGLE = "angle"  # "a ninety degree angle": the measure's noun ("a five degree turn" keeps its turn, the action)
 
 
 @functools.lru_cache(maxsize=64)

@@ -93,3 +93,10 @@ def test_an_answer_to_which_one_that_does_not_say_which_asks_the_same_question_a
     again = _said(table, "it has a dot on the side")
     assert len(again) == 1 and again[0].endswith(asked[0]) and again[0] != asked[0]
     assert _requested(table, "the red one") == [("graspObject", ("red_block",))]
+
+
+def test_a_number_said_with_hundred_and_is_one_measure_and_the_look_is_done():
+    table = Table()
+    said = _said(table, "pivot one hundred and eighty degrees right")
+    assert "'one hundred and eighty degrees'" in said[0]
+    assert table.requested(0) == [("look", ("right",))]
