@@ -30,10 +30,14 @@ _PROGRESS = re.compile(
     r"(?:(?:almost|nearly|just about|pretty much) (?:done|finished|there|through|complete)"
     r"|(?:the )?last one|one (?:more|left)(?: to go)?|(?:just )?(?:one|two|a few) more (?:to go|left)"
     r"|good progress|getting there|halfway there)")
+_PROGRESS_WORD = re.compile(r"almost|nearly|just about|pretty much|last|more|left|progress|getting|halfway",
+                            re.IGNORECASE)
 
 
 def progress_said(text: str, robot_name: str) -> bool:
     """Whether the words only say how far the work has got (see `_PROGRESS`)."""
+    if _PROGRESS_WORD.search(text) is None:  # most utterances: no word of progress, nothing more to read
+        return False
     lexicon = load()
     said = [w for w in utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name) if w != ","]
     return bool(said) and _PROGRESS.fullmatch(" ".join(said)) is not None

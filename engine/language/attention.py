@@ -8,12 +8,15 @@ from __future__ import annotations
 from engine.nlu import utterances
 from engine.nlu.lexicon import load
 
+MAX_CHARS = 40
 ATTENTION_WORDS = frozenset({"hey", ","})  # "hey robot": a greeting ("hello Simon") is answered as one
 
 
 def only_called(text: str, robot_name: str, marked: bool) -> bool:
     """Whether `text` (the words said, a transcript's marks read: `marked` when there were marks)
     holds nothing but a call: the robot's name or a vocative, fillers, or nothing but marked sounds."""
+    if len(text) > MAX_CHARS:  # a call is a word or two
+        return False
     lexicon = load()
     said = utterances.words(text, lexicon, disfluent=True)
     if not said:
