@@ -408,6 +408,11 @@ class _Chart:
         self._children[id(edge)] = children
         self._spans.setdefault(edge.span(), []).append((edge, number))
 
+    def parts(self) -> tuple[set, list, dict, dict]:
+        """Its keys, edges, children and spans, for `_chart` to fill an edge's span at once (`add`
+        does the same for one edge)."""
+        return self._keys, self._edges, self._children, self._spans
+
     def num_edges(self) -> int:
         return len(self._edges)
 
@@ -442,6 +447,7 @@ def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
                 cells[i][i + 1] = (cells[i][i + 1] or []) + [(edge, number)]
         if cells[i][i + 1]:
             ends[i].append(i + 1)
+    made_keys, made_edges, children, spans = chart.parts()  # filled here: the inner loop's calls cost most
     for span in range(2, n + 1):
         for start in range(0, n - span + 1):
             end, row, made = start + span, cells[start], []
@@ -457,14 +463,17 @@ def _chart(lex, keys: list[str], effort: Effort) -> _Chart | None:
                             found = combined[right_number] = _combined(left.categ(), right.categ())
                         for rule, (combinator, categ, number) in found:  # as NLTK's BinaryCombinatorRule.apply
                             key = (start, end, number, rule)
-                            if not chart.has(key):  # an edge made again makes nothing new
+                            if key not in made_keys:  # an edge made again makes nothing new
                                 edge = ccg.CCGEdge(span=(start, end), categ=categ, rule=combinator)
-                                chart.add(key, edge, number, (left, right))
+                                made_keys.add(key)
+                                made_edges.append(edge)
+                                children[id(edge)] = (left, right)
                                 made.append((edge, number))
             if made:
                 row[end] = made
                 ends[start].append(end)
-            if chart.num_edges() > effort.edges:
+                spans[(start, end)] = list(made)
+            if len(made_edges) > effort.edges:
                 effort.edges = 0
                 return None
     effort.edges -= chart.num_edges()

@@ -374,8 +374,15 @@ def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tu
     splits = [(word[:i], word[i:]) for i in range(2, len(word) - 1) if known(word[:i]) and known(word[i:])]
     if not splits:
         return None
-    return min(splits, key=lambda s: (not lexicon.phrases_start.intersection((s[0],)) or not any(
-        p[:2] == s for p in lexicon.phrases), -min(map(len, s)), s))
+    openings = _two_word_openings(lexicon)
+    return min(splits, key=lambda s: (s not in openings, -min(map(len, s)), s))
+
+
+def _two_word_openings(lexicon: Lexicon) -> frozenset[tuple[str, ...]]:
+    """The first two words of every phrase of two words or more (made once per lexicon: a run-together
+    word's splits were each looked for among all the phrases)."""
+    return utterances.once_per_lexicon(lambda lex: frozenset(p[:2] for p in lex.phrases if len(p) >= 2), lexicon,
+                                       "two_word_openings")
 
 
 TWO_LETTER_GUESSES = 3  # "ot": "to" (two letters swapped), then "it", "at" (one changed, the last kept)
@@ -508,7 +515,7 @@ def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
 def _verb_actions(lexicon: Lexicon) -> dict[str, frozenset[str]]:
     """Each verb word's actions (the actions of the phrases it opens: "grab", "grasp": graspObject),
     made once per lexicon: a slip near two verbs of one action ("grasb") is sure of the action."""
-    return utterances._once_per_lexicon(_actions_of_verb_words, lexicon)
+    return utterances.once_per_lexicon(_actions_of_verb_words, lexicon)
 
 
 def _actions_of_verb_words(lexicon: Lexicon) -> dict[str, frozenset[str]]:

@@ -277,9 +277,10 @@ def _a_plain_object(ws: list[str], lexicon: Lexicon) -> bool:
 _MADE: dict[tuple[str, int], tuple[Lexicon, int, object]] = {}
 
 
-def _once_per_lexicon(make, lexicon: Lexicon):
-    """`make(lexicon)`, made again only for another lexicon or when its phrases grew."""
-    key = (make.__name__, id(lexicon))
+def once_per_lexicon(make, lexicon: Lexicon, name: str = ""):
+    """`make(lexicon)`, made again only for another lexicon or when its phrases grew (`name`: what
+    is made, when `make` has no name of its own)."""
+    key = (name or make.__name__, id(lexicon))
     kept = _MADE.get(key)
     if kept is None or kept[0] is not lexicon or kept[1] != len(lexicon.phrases):
         kept = _MADE[key] = (lexicon, len(lexicon.phrases), make(lexicon))
@@ -289,7 +290,7 @@ def _once_per_lexicon(make, lexicon: Lexicon):
 def _split_phrases(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
     """(verb, particle) -> the words said after the particle ("of" of "let go of"), for every verb
     phrase of the lexicon of a verb, a particle and at most one word more (made once per lexicon)."""
-    return _once_per_lexicon(_verb_particles, lexicon)
+    return once_per_lexicon(_verb_particles, lexicon)
 
 
 def _verb_particles(lexicon: Lexicon) -> dict[tuple[str, str], tuple[str, ...]]:
@@ -372,7 +373,7 @@ def without_benefactive(ws: list[str], lexicon: Lexicon) -> list[str]:
 
 
 def _seeking_verbs(lexicon: Lexicon) -> frozenset[str]:
-    return _once_per_lexicon(_verbs_of_seeking, lexicon)
+    return once_per_lexicon(_verbs_of_seeking, lexicon)
 
 
 def _verbs_of_seeking(lexicon: Lexicon) -> frozenset[str]:
@@ -662,7 +663,7 @@ def _unknown_adverb(word: str, lexicon: Lexicon, names: frozenset[str]) -> bool:
 def _first_words(lexicon: Lexicon) -> frozenset[str]:
     """The first word of every phrase of the lexicon, of one word or more (made once per lexicon:
     scanning the phrases for each word ending in -ly was most of a tokenising)."""
-    return _once_per_lexicon(_phrase_openers, lexicon)
+    return once_per_lexicon(_phrase_openers, lexicon)
 
 
 def _phrase_openers(lexicon: Lexicon) -> frozenset[str]:
@@ -672,7 +673,7 @@ def _phrase_openers(lexicon: Lexicon) -> frozenset[str]:
 def _phrase_lengths(lexicon: Lexicon) -> dict[str, tuple[int, ...]]:
     """first word -> the lengths of the phrases it opens, longest first (made once per lexicon):
     a word is matched against its own phrases only, not against every length up to the longest."""
-    return _once_per_lexicon(_lengths_by_first_word, lexicon)
+    return once_per_lexicon(_lengths_by_first_word, lexicon)
 
 
 def _lengths_by_first_word(lexicon: Lexicon) -> dict[str, tuple[int, ...]]:
