@@ -28,6 +28,7 @@ from engine.nlu.lexicon import Lexicon
 _EXCEPT = (("except", "for"), ("apart", "from"), ("other", "than"), ("but", "not"), ("save", "for"), ("except",),
            ("but",), ("besides",), ("excluding",))
 _UNIVERSAL = frozenset({"all", "every", "each", "everything", "both"})
+_EXCEPT_OPENERS = frozenset(m[0] for m in _EXCEPT)
 _PRONOUNS = {"everything": ("every", "thing"), "anything": ("any", "thing"), "something": ("a", "thing"),
              "everyone": ("every", "thing")}
 _FREE_RELATIVE = frozenset({"whichever", "whatever"})
@@ -97,9 +98,11 @@ def _exception(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     """'all the blocks except the red one' -> 'all the blocks that are not red'; 'every block but
     the cup' -> 'every block that is not the cup'."""
     for i in range(1, len(ws)):
-        marker = next((m for m in _EXCEPT if tuple(ws[i:i + len(m)]) == m), None)
+        marker = next((m for m in _EXCEPT if tuple(ws[i:i + len(m)]) == m), None) if ws[i] in _EXCEPT_OPENERS else None
+        if marker is None:
+            continue
         group = _UNIVERSAL & set(ws[:i]) or (i >= 2 and ws[i - 2] == "the" and _plural_noun(lexicon, ws[i - 1]))
-        if marker is None or not group:  # "all the blocks but ...", "the blocks but not ..."
+        if not group:  # "all the blocks but ...", "the blocks but not ..."
             continue
         rest = ws[i + len(marker):]
         if ws[i - 1] == "all":  # "point at all but the red block": all the things

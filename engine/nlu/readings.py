@@ -368,8 +368,10 @@ def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tu
     """Two known words typed without the space between them ("nextto", "infront", "bluecup",
     "theplate"): a split into a phrase the lexicon has first, else the split whose shorter part is
     longest (each part a known word of two letters or more); None when no split is known."""
+    words = utterances.once_per_lexicon(lambda lex: frozenset(lex.words), lexicon, "word_set")  # not a tuple's scan
+
     def known(part: str) -> bool:
-        return len(part) >= 2 and (part in lexicon.words or lexicon.is_function_word(part) or part in scene)
+        return len(part) >= 2 and (part in words or lexicon.is_function_word(part) or part in scene)
 
     splits = [(word[:i], word[i:]) for i in range(2, len(word) - 1) if known(word[:i]) and known(word[i:])]
     if not splits:
