@@ -41,7 +41,10 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
     if len(word) < 3 or not word.isalpha():
         return None
     # A verb of English ("play") is a verb of its own, never a slip of another ("lay"), unless they
-    # share the first letter, which is rarely mistyped ("garb", "fin": lemminflect has no frequencies)
+    # share the first letter, which is rarely mistyped, and a typist's slip makes one of the other
+    # ("garb", "fin"; lemminflect has no frequencies): "smack" is no slip of "stack"
+    from engine.nlu.readings import slip_kind  # (readings reads the edits allowed from here)
+
     english_verb = morphology.is_verb(word)
     allowed = allowed_edits(word)
     best: tuple[tuple[int, int, int], Near] | None = None
@@ -50,7 +53,8 @@ def nearest(word: str, following: Sequence[str], phrases: Sequence[tuple[str, st
         if rest and word == first and not said_after:
             near = Near(action, phrase, (first, *rest), 0)
         else:
-            if english_verb and word[0] != first[0] or rest and not said_after or abs(len(word) - len(first)) > allowed:
+            if english_verb and (word[0] != first[0] or slip_kind(word, first) > 1) or rest and not said_after \
+                    or abs(len(word) - len(first)) > allowed:
                 continue  # a length apart by more than the edits allowed is never near
             distance = OSA.distance(word, first, score_cutoff=allowed)
             if distance == 0 or distance > allowed:

@@ -424,7 +424,7 @@ def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (
         for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
             if len(c) >= shortest and d > 0:
                 fits = kind is None or not wanted or kind(c) == wanted
-                ranked.append((d, _slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
+                ranked.append((d, slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
     ranked.sort()
     return ranked[min(alternative, len(ranked) - 1)][-1] if ranked else None
 
@@ -439,7 +439,7 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
     return "modifier" if after in ("noun", "modifier") else "noun"
 
 
-def _slip_kind(said: str, meant: str) -> int:
+def slip_kind(said: str, meant: str) -> int:
     """How a typist slips from `meant` to `said` in one edit: 0 a letter left out, doubled, or two
     neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it or for a letter
     that sounds alike, or an extra key beside one ('cuo', 'frab', 'grap', 'lokate', 'cuyp'); 2 any
@@ -504,14 +504,14 @@ def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
 
 def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
     """Whether a word that is no English word is a slip of the verb `verb` a typist makes (see
-    `_slip_kind`), and the likeliest of every verb of another action: read as it and said back
+    `slip_kind`), and the likeliest of every verb of another action: read as it and said back
     ("grabb": grab, "fnid": find, "frab": grab), where a slip it is less sure of is asked about
     ("Do you mean ...?")."""
-    kind = _slip_kind(said, verb)
+    kind = slip_kind(said, verb)
     if kind > 1 or len(said) < 3:
         return False
     actions = _verb_actions(lexicon)
-    return not any(v != verb and actions[v] != actions[verb] and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
+    return not any(v != verb and actions[v] != actions[verb] and slip_kind(said, v) <= kind for v in lexicon.verb_words)
 
 
 def _verb_actions(lexicon: Lexicon) -> dict[str, frozenset[str]]:

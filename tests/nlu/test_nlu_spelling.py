@@ -100,7 +100,7 @@ def test_a_typists_slip_of_a_verb_is_sure_only_when_no_other_verb_is_as_near(ver
     of = {v: {a for a, ws in actions.items() if v in ws} for v in lexicon.verb_words}
     others = [v for v in lexicon.verb_words if of[v] != of[verb] and near_words.edits(slipped, v) <= 1]
     if readings.a_sure_slip(lexicon, slipped, verb):
-        assert all(readings._slip_kind(slipped, v) > readings._slip_kind(slipped, verb) for v in others), (slipped, others)
+        assert all(readings.slip_kind(slipped, v) > readings.slip_kind(slipped, verb) for v in others), (slipped, others)
     else:
         assert others, (verb, slipped)  # a typist's slip near the verbs of one action alone is always sure
 
