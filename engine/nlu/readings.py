@@ -368,14 +368,23 @@ def run_together(lexicon: Lexicon, word: str, scene: tuple[str, ...] = ()) -> tu
     """Two known words typed without the space between them ("nextto", "infront", "bluecup",
     "theplate"): a split into a phrase the lexicon has first, else the split whose shorter part is
     longest (each part a known word of two letters or more); None when no split is known."""
+    words = utterances.once_per_lexicon(lambda lex: frozenset(lex.words), lexicon, "word_set")  # not a tuple's scan
+
     def known(part: str) -> bool:
-        return len(part) >= 2 and (part in lexicon.words or lexicon.is_function_word(part) or part in scene)
+        return len(part) >= 2 and (part in words or lexicon.is_function_word(part) or part in scene)
 
     splits = [(word[:i], word[i:]) for i in range(2, len(word) - 1) if known(word[:i]) and known(word[i:])]
     if not splits:
         return None
-    return min(splits, key=lambda s: (not lexicon.phrases_start.intersection((s[0],)) or not any(
-        p[:2] == s for p in lexicon.phrases), -min(map(len, s)), s))
+    openings = _two_word_openings(lexicon)
+    return min(splits, key=lambda s: (s not in openings, -min(map(len, s)), s))
+
+
+def _two_word_openings(lexicon: Lexicon) -> frozenset[tuple[str, ...]]:
+    """The first two words of every phrase of two words or more (made once per lexicon: a run-together
+    word's splits were each looked for among all the phrases)."""
+    return utterances.once_per_lexicon(lambda lex: frozenset(p[:2] for p in lex.phrases if len(p) >= 2), lexicon,
+                                       "two_word_openings")
 
 
 TWO_LETTER_GUESSES = 3  # "ot": "to" (two letters swapped), then "it", "at" (one changed, the last kept)
@@ -415,7 +424,7 @@ def _nearest(word: str, choices: tuple[str, ...], functions: tuple[str, ...] = (
         for c, d, i in process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None):
             if len(c) >= shortest and d > 0:
                 fits = kind is None or not wanted or kind(c) == wanted
-                ranked.append((d, _slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
+                ranked.append((d, slip_kind(word, c), not fits, c[0] != word[0] and c[1:] != word, is_content, i, c))
     ranked.sort()
     return ranked[min(alternative, len(ranked) - 1)][-1] if ranked else None
 
@@ -430,7 +439,7 @@ def _wanted_kind(lexicon: Lexicon, ws: list[str], at: int) -> str:
     return "modifier" if after in ("noun", "modifier") else "noun"
 
 
-def _slip_kind(said: str, meant: str) -> int:
+def slip_kind(said: str, meant: str) -> int:
     """How a typist slips from `meant` to `said` in one edit: 0 a letter left out, doubled, or two
     neighbours swapped ('nife', 'mee', 'teh'); 1 a key struck for one next to it or for a letter
     that sounds alike, or an extra key beside one ('cuo', 'frab', 'grap', 'lokate', 'cuyp'); 2 any
@@ -495,20 +504,20 @@ def _nearest_verb(lexicon: Lexicon, word: str) -> str | None:
 
 def a_sure_slip(lexicon: Lexicon, said: str, verb: str) -> bool:
     """Whether a word that is no English word is a slip of the verb `verb` a typist makes (see
-    `_slip_kind`), and the likeliest of every verb of another action: read as it and said back
+    `slip_kind`), and the likeliest of every verb of another action: read as it and said back
     ("grabb": grab, "fnid": find, "frab": grab), where a slip it is less sure of is asked about
     ("Do you mean ...?")."""
-    kind = _slip_kind(said, verb)
+    kind = slip_kind(said, verb)
     if kind > 1 or len(said) < 3:
         return False
     actions = _verb_actions(lexicon)
-    return not any(v != verb and actions[v] != actions[verb] and _slip_kind(said, v) <= kind for v in lexicon.verb_words)
+    return not any(v != verb and actions[v] != actions[verb] and slip_kind(said, v) <= kind for v in lexicon.verb_words)
 
 
 def _verb_actions(lexicon: Lexicon) -> dict[str, frozenset[str]]:
     """Each verb word's actions (the actions of the phrases it opens: "grab", "grasp": graspObject),
     made once per lexicon: a slip near two verbs of one action ("grasb") is sure of the action."""
-    return utterances._once_per_lexicon(_actions_of_verb_words, lexicon)
+    return utterances.once_per_lexicon(_actions_of_verb_words, lexicon)
 
 
 def _actions_of_verb_words(lexicon: Lexicon) -> dict[str, frozenset[str]]:
