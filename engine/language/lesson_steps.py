@@ -28,7 +28,8 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, context
+from engine.language import acts, context, goal_phrases
+from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
 from engine.settings import Settings
@@ -39,8 +40,6 @@ from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, conjuncts, pred
 
 _END = r"\s*[.!]*\s*$"
-GOAL = re.compile(r"^(?:so\s+|and\s+|now\s+)?(?:the|my|your|our)\s+(?:goal|aim|objective)\s+is\s+"
-                  r"(?:that\s+|for\s+|to\s+have\s+)?(?P<goal>.+?)" + _END, re.I)
 IF = re.compile(r"^(?:and\s+|but\s+)?(?:if|whenever)\s+(?P<condition>.+?)(?:\s*,\s*then\s+|\s+then\s+|\s*,\s*)"
                 r"(?P<then>.+?)" + _END, re.I)
 SAY = re.compile(r"^(?:please\s+)?(?:say|tell)\s+[\"“'](?P<words>[^\"”]+?)[\"”']\s*(?:to\s+(?P<to>.+?))?" + _END, re.I)
@@ -124,7 +123,8 @@ def _form(text: str) -> tuple[str, re.Match] | None:
 def _goal(turn: Turn, match: re.Match) -> None:
     refs = _refs(turn)
     claims: list[Claim] = []
-    for clause in _AND.split(match["goal"]):
+    goal, keeping = goal_phrases.kept(match["goal"])  # "the cup is always on the plate": reached, not watched
+    for clause in _AND.split(goal):
         refs, claim = _claim(turn, refs, clause)
         if isinstance(claim, _Unclear):
             turn.say(claim.reply)
@@ -138,6 +138,8 @@ def _goal(turn: Turn, match: re.Match) -> None:
         if claim not in reachable:
             turn.say(lesson_words.left_out_of_goal(claim.words))
     lesson = _lesson(turn)
+    if keeping:
+        turn.say(goal_phrases.kept_note(keeping, generate.verb(lesson.name) if lesson else None))
     for claim in reachable:
         holds = _holds_now(turn, claim.grounded)
         if lesson is None and holds:

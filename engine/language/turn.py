@@ -11,7 +11,7 @@ from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acts, aliases, announcements, checks, context, corrections, counted, destinations, focused, known,
                              lessons, meant_thing, motion, naming, pictures, places, pronouns, quantified, retries,
-                             roles, taking_back, unable, unknown_actions, unknown_words)
+                             roles, table_destination, taking_back, unable, unknown_actions, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -124,6 +124,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         turn.record(refs, turn.nlu.Resolution("failed", reason=undone))
         turn.say(undone)
         return refs, False
+    semantics = table_destination.landmark_first(table_destination.attached(table_destination.as_place(
+        semantics), turn.heard.text))  # "put it on the table"
     semantics = destinations.taken_from(semantics, turn.settings.robot)  # "take the block off the plate": a grasp
     semantics = destinations.brought_to(semantics, turn.settings.robot)  # "bring the knife to the plate": put
     offered = unknown_words.grasp_offered(turn, refs, semantics)  # "fetch a cup from the table", no hand-over
@@ -205,6 +207,14 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
         turn.say(unknown_words.thing_it_lacks(turn, resolution.semantics, unseen)
                  or checks.unseen_reply(turn, resolution.semantics, unseen))
         return before, False
+    if table_destination.is_on_the_table(resolution.semantics):  # let go, put beside its support, or already there
+        decided = table_destination.decided(resolution.semantics, context.entity(refs), turn.state.world,
+                                            turn.settings.robot, turn.speaker, context.describer(turn, refs))
+        if decided.semantics is None:
+            turn.record(refs, msgspec.structs.replace(resolution, reason=decided.reply))
+            turn.say(decided.reply)
+            return refs, True  # nothing to do for it: the commands after it go on
+        resolution = msgspec.structs.replace(resolution, semantics=decided.semantics)
     missing = checks.missing(turn, refs, resolution.semantics)
     if missing is not None:
         pending, question = missing
