@@ -31,6 +31,7 @@ from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, 
 
 TABLE = "table"
 PUT, RELEASE = placing.PUT, "releaseObject"
+WITHOUT_PLACE = frozenset({PUT, placing.MOVE})  # putObject(self,X), moveObject(self,X): where or which way not said
 TABLE_WORDS = frozenset({"table", "tabletop"})
 # "... the knife on the table", "... the cup back down onto the tabletop again": the place said last
 # (the end of the command: the utterance's end or the next clause)
@@ -43,9 +44,9 @@ class Decided(NamedTuple):
     reply: str = ""  # said when nothing is done
 
 
-def _instruction(semantics: Term) -> tuple[Predicate, list[Term]] | None:
+def _instruction(semantics: Term, names: frozenset[str] = frozenset({PUT})) -> tuple[Predicate, list[Term]] | None:
     core = acts.core(semantics)
-    if core is None or core.name != PUT or str(core.args[0]) != "self":
+    if core is None or core.name not in names or str(core.args[0]) != "self":
         return None
     return core, conjuncts(semantics.args[2])[1:]
 
@@ -86,9 +87,10 @@ def landmark_first(semantics: Term) -> Term:
 
 
 def attached(semantics: Term, text: str) -> Term:
-    """'Put the knife on the table.' read as putting the knife (on the table) with no place: the
-    place said last is where it goes (a verb that needs a place takes it)."""
-    found = _instruction(semantics)
+    """'Put the knife on the table.' read as putting the knife (on the table) with no place, 'move
+    the cup on the table' as a move with no way: the place said last is where it goes (a verb that
+    needs a place takes it)."""
+    found = _instruction(semantics, WITHOUT_PLACE)
     if found is None or found[0].arity != 2 or not _SAID_LAST.search(text):
         return semantics
     core, said = found

@@ -347,6 +347,7 @@ def from_data(data: dict) -> Lexicon:
         for words in goal["words"]:
             lex.add(words, "S\\NP", f"\\a.pursueGoal({goal['name']})")
     _add_noun_modifiers(lex)
+    _add_held_participles(lex, data.get("verb", []))
     lex.phrases_start = frozenset(p[0] for p in lex.phrases if len(p) > 1)
     lex.words = tuple(sorted({w for phrase in lex.phrases for w in phrase if w.isalpha()}))
     lex.verb_words = frozenset(w.split()[0] for words in lex.action_words.values() for w in words)
@@ -469,6 +470,18 @@ def _add_noun_modifiers(lex: Lexicon) -> None:
 
 
 
+
+
+HELD_BY_GRASPING = "graspObject"  # the action whose result a participle before a noun names: "the held cup"
+
+
+def _add_held_participles(lex: Lexicon, verbs: list[dict]) -> None:
+    """'Describe the held object', 'point at the grabbed cup': a participle of a verb of grasping
+    before a noun names what the robot holds (the grasp's result), as "the one in your hand" does.
+    Tier 1, as the other modifiers."""
+    words = sorted({w for verb in verbs if verb["action"] == HELD_BY_GRASPING for w in verb["words"] if " " not in w})
+    for participle in sorted({p for w in words for p in morphology.participles(w)}):
+        lex.add(participle, "N/N", "\\N x.(N(x) & holding(self,x))", tier=1)
 
 
 @functools.lru_cache(maxsize=4)

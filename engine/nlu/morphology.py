@@ -59,6 +59,11 @@ def verb_forms(phrase: str) -> tuple[str, ...]:
     return tuple(dict.fromkeys(out))
 
 
+def participles(verb: str) -> tuple[str, ...]:
+    """'hold' -> ('held',), 'grab' -> ('grabbed',): the past participles of a one-word verb."""
+    return _forms(verb, "VBN")
+
+
 def comparative(adjective: str) -> tuple[str, ...]:
     return _forms(adjective, "JJR")
 

@@ -975,7 +975,7 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             continue
         if c.name == HOLDING:
             holders.append(str(c.args[0]))
-            said.append("in your hand" if str(c.args[0]) == "self" else "in your own hand")
+            said.append("in my hand" if str(c.args[0]) == "self" else "in your hand")  # as the robot says it
         elif c.name == ANCHOR and len(c.args) == 3:
             anchor = _anchor(state, c.args[2], bindings)
         elif c.name in (RELATED, MOST) and len(c.args) == 3:
