@@ -120,8 +120,10 @@ def _form(text: str) -> tuple[str, re.Match] | None:
 
 
 # --- goals -------------------------------------------------------------------------------------
-def _goal(turn: Turn, match: re.Match) -> None:
-    refs = _refs(turn)
+def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> None:
+    """`refs`: those a condition's clause was resolved with ("if the red block is a block, then the
+    goal is that it is on the plate": "it" is the red block); else the turn's own."""
+    refs = _refs(turn) if refs is None else refs
     claims: list[Claim] = []
     goal, keeping = goal_phrases.kept(match["goal"])  # "the cup is always on the plate": reached, not watched
     for clause in _AND.split(goal):
@@ -200,6 +202,9 @@ def _if(turn: Turn, match: re.Match) -> None:
 def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
     """The step of a conditional, decided as if it were said alone (its own quoted speech too)."""
     form = _form(text)
+    if form is not None and form[0] == "goal":  # a goal under the condition, of the things it spoke of
+        _goal(turn, form[1], refs)
+        return
     if form is not None:
         _HANDLERS[form[0]](turn, form[1])
         return

@@ -72,3 +72,9 @@ def test_a_goal_it_cannot_bring_about_is_still_refused_in_these_words():
     table, mark = _in_a_lesson("The main goal is that the cup is purple.")
     assert table.requested(mark) == []
     assert table.said(mark)[0].startswith("Sorry, I cannot make it so that the cup is purple")
+
+
+def test_it_in_a_goal_under_a_condition_is_what_the_condition_is_about():
+    table, mark = _in_a_lesson("If the red block is a block, then the main goal is that it is on the plate.")
+    assert table.requested(mark) == [("placeObject", ("red_block", "plate"))]
+    assert table.said(mark) == ["Ok, each time I stow, I will put the red block on the white plate when the red block is a block."]
