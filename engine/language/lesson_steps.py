@@ -28,7 +28,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, context, goal_phrases
+from engine.language import acts, checks, context, goal_phrases
 from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -93,16 +93,38 @@ def decide(nlu, state, settings: Settings, seq: int, text: str, speaker: str, co
         return None
     robot_name = settings.robot_name
     agents = _agent_names(state, settings.robot)
-    if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)) and \
-            _looks_first(nlu.parse(text, speaker, robot_name, agents)):
-        return None  # "If you see the knife, grab it.": the grammar's own (look for it first)
     out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
     turn = Turn(nlu, state, settings, seq, speaker, commands, out)
     turn.heard = Heard(text, robot_name, agents, (), (), 1)
+    if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)):
+        parsed = nlu.parse(text, speaker, robot_name, agents)
+        if _looks_first(parsed):  # "If you see the knife, grab it.": the grammar's own (look for it first)
+            return out if _not_looked_for(turn, parsed.parts) else None
     _HANDLERS[name](turn, match)
     if name == "following" and not match["tasks"]:  # an answer: the lesson goes on with the tasks
         return out
     return out + unlearned.note(state, seq, speaker, Constant(name), out)
+
+
+def _not_looked_for(turn: Turn, parts) -> bool:
+    """'If you see the cup, then throw it away.' with an action the robot has not got: the looking
+    is only for that action, so neither is done, and it says so in one sentence (True)."""
+    unknown = [p for p in parts[1:] if not checks.known_or_asked(turn, p)]
+    if not unknown:
+        return False
+    said = conjuncts(parts[0].args[2])[1:]
+    kind = next((p.name for p in said if isinstance(p, Predicate) and p.arity == 1
+                 and p.name not in ("definite", "indefinite")), "")
+    refs, found = turn.nlu.resolve(_refs(turn), parts[0], turn.speaker)
+    if kind and any(isinstance(p, Predicate) and p.name == "indefinite" for p in said):
+        thing = generate.indefinite(kind.split("_"))  # "if you see a block": any block, not the one found
+    elif found.status == "resolved" and found.bindings:
+        thing = context.describer(turn, refs)(next(iter(found.bindings.values())))
+    else:
+        thing = "it"
+    verbs = " or ".join(dict.fromkeys(generate.verb(acts.core_name(p)) for p in unknown))
+    turn.say(lesson_words.not_looked_for(verbs, thing))
+    return True
 
 
 def _looks_first(parsed) -> bool:

@@ -156,3 +156,8 @@ def lesson_in_progress(verb_words: str, steps: int) -> str:
     so_far = f"you have shown me {steps} step{'s' if steps != 1 else ''}" if steps else "you have shown me no steps yet"
     return (f"I am learning how to {verb_words} and {so_far}: show me the next step, "
             f"or say 'that is all' when you have shown me every step.")
+
+
+def not_looked_for(verbs: str, thing: str) -> str:
+    """'If you see the cup, then throw it away.' with an action the robot has not got: neither done."""
+    return f"I do not know how to {verbs} yet, so I did not look for {thing}."

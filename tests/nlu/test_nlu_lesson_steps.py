@@ -213,3 +213,19 @@ def test_explain_says_which_utterance_taught_a_conditional_step_and_whether_it_w
     assert "step 1: if not(related(on,?object,the_white_plate)) (a goal; done as it was taught)" in text
     assert "step 2: if holding(?actor,?object) (a goal; not done as it was taught: the goal held already)" in text
     assert "-> goal releaseObject(self,object_0)" in text
+
+
+def test_looking_for_a_thing_only_for_an_action_it_has_not_got_is_not_done():
+    """'If you see the cup, then throw it away.': the search is only for the throw, so neither is done."""
+    from tests.nlu.corpus import Table
+
+    for said, reply in (("If you see the cup then throw it away.", "I do not know how to throw yet, so I did not look for the cup."),
+                        ("If you see a block, then dance.", "I do not know how to dance yet, so I did not look for a block.")):
+        table = Table()
+        table.say(said)
+        assert table.settle()
+        assert table.requested() == [] and table.said() == [reply], (said, table.said())
+    table = Table()
+    table.say("If you see the knife, grab it.")
+    assert table.settle()
+    assert table.requested() == [("findObject", ("knife",)), ("graspObject", ("knife",))]
