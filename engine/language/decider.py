@@ -9,7 +9,7 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known,
+from engine.language import (acts, asides, correction_words, corrections, explanations, focused, house, known, later,
                              lesson_steps, lessons, motion, naming, pictures, places, proposals, replies, roles,
                              sentences, series, taking_back, taught_verbs, unknown_words, yes_no)
 from engine.language.context import Heard, Turn
@@ -120,6 +120,11 @@ def decider(commands: frozenset[str], settings: Settings):
                                                                       commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
+        for_later = None if parsed is not None else later.decide(
+            nlu, state, settings, seq, body.text, body.speaker, commands, agents,
+            _with_percepts(nlu, state.language.refs, state, settings.robot))
+        if for_later is not None:  # "At 8:15, move the cup onto the plate.": no clock; proposed for now
+            return for_later
         language = state.language
         named = None if parsed is not None else naming.decide(nlu, language, state, seq, body.speaker, body.text,
                                                               lambda: _with_percepts(nlu, language.refs, state, settings.robot), _knows,
