@@ -10,9 +10,9 @@ from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, correction_words, corrections, explanations, focused,
-                             grid_places, house, known, lesson_steps, lessons, motion, naming, pictures, places, proposals,
-                             remembering, replies, roles, sentences, series, taking_back, taught_verbs, unknown_words,
-                             which_again, yes_no)
+                             grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
+                             proposals, remembering, replies, roles, sentences, series, taking_back, taught_verbs,
+                             unknown_words, which_again, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
 from engine.language.turn import commands_in_order
@@ -130,6 +130,11 @@ def decider(commands: frozenset[str], settings: Settings):
                                                                       commands)
         if taught is not None:  # "The goal is that ...", "If ..., then ...", 'Say "..."'
             return taught
+        for_later = None if parsed is not None else later.decide(
+            nlu, state, settings, seq, body.text, body.speaker, commands, agents,
+            _with_percepts(nlu, state.language.refs, state, settings.robot))
+        if for_later is not None:  # "At 8:15, move the cup onto the plate.": no clock; proposed for now
+            return for_later
         language = state.language
         named = None if parsed is not None else naming.decide(nlu, language, state, seq, body.speaker, body.text,
                                                               lambda: _with_percepts(nlu, language.refs, state, settings.robot), _knows,

@@ -28,7 +28,8 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, context
+from engine.language import acts, checks, context, goal_phrases
+from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
 from engine.settings import Settings
@@ -39,8 +40,6 @@ from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, conjuncts, pred
 
 _END = r"\s*[.!]*\s*$"
-GOAL = re.compile(r"^(?:so\s+|and\s+|now\s+)?(?:the|my|your|our)\s+(?:goal|aim|objective)\s+is\s+"
-                  r"(?:that\s+|for\s+|to\s+have\s+)?(?P<goal>.+?)" + _END, re.I)
 IF = re.compile(r"^(?:and\s+|but\s+)?(?:if|whenever)\s+(?P<condition>.+?)(?:\s*,\s*then\s+|\s+then\s+|\s*,\s*)"
                 r"(?P<then>.+?)" + _END, re.I)
 SAY = re.compile(r"^(?:please\s+)?(?:say|tell)\s+[\"“'](?P<words>[^\"”]+?)[\"”']\s*(?:to\s+(?P<to>.+?))?" + _END, re.I)
@@ -94,16 +93,38 @@ def decide(nlu, state, settings: Settings, seq: int, text: str, speaker: str, co
         return None
     robot_name = settings.robot_name
     agents = _agent_names(state, settings.robot)
-    if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)) and \
-            _looks_first(nlu.parse(text, speaker, robot_name, agents)):
-        return None  # "If you see the knife, grab it.": the grammar's own (look for it first)
     out: list = [events.UtteranceParsed(cause=seq, speaker=speaker, text=text, ok=True)]
     turn = Turn(nlu, state, settings, seq, speaker, commands, out)
     turn.heard = Heard(text, robot_name, agents, (), (), 1)
+    if name == "if" and not _is_claim(nlu.parse(_sentence(match["condition"]), speaker, robot_name, agents)):
+        parsed = nlu.parse(text, speaker, robot_name, agents)
+        if _looks_first(parsed):  # "If you see the knife, grab it.": the grammar's own (look for it first)
+            return out if _not_looked_for(turn, parsed.parts) else None
     _HANDLERS[name](turn, match)
     if name == "following" and not match["tasks"]:  # an answer: the lesson goes on with the tasks
         return out
     return out + unlearned.note(state, seq, speaker, Constant(name), out)
+
+
+def _not_looked_for(turn: Turn, parts) -> bool:
+    """'If you see the cup, then throw it away.' with an action the robot has not got: the looking
+    is only for that action, so neither is done, and it says so in one sentence (True)."""
+    unknown = [p for p in parts[1:] if not checks.known_or_asked(turn, p)]
+    if not unknown:
+        return False
+    said = conjuncts(parts[0].args[2])[1:]
+    kind = next((p.name for p in said if isinstance(p, Predicate) and p.arity == 1
+                 and p.name not in ("definite", "indefinite")), "")
+    refs, found = turn.nlu.resolve(_refs(turn), parts[0], turn.speaker)
+    if kind and any(isinstance(p, Predicate) and p.name == "indefinite" for p in said):
+        thing = generate.indefinite(kind.split("_"))  # "if you see a block": any block, not the one found
+    elif found.status == "resolved" and found.bindings:
+        thing = context.describer(turn, refs)(next(iter(found.bindings.values())))
+    else:
+        thing = "it"
+    verbs = " or ".join(dict.fromkeys(generate.verb(acts.core_name(p)) for p in unknown))
+    turn.say(lesson_words.not_looked_for(verbs, thing))
+    return True
 
 
 def _looks_first(parsed) -> bool:
@@ -121,10 +142,13 @@ def _form(text: str) -> tuple[str, re.Match] | None:
 
 
 # --- goals -------------------------------------------------------------------------------------
-def _goal(turn: Turn, match: re.Match) -> None:
-    refs = _refs(turn)
+def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> None:
+    """`refs`: those a condition's clause was resolved with ("if the red block is a block, then the
+    goal is that it is on the plate": "it" is the red block); else the turn's own."""
+    refs = _refs(turn) if refs is None else refs
     claims: list[Claim] = []
-    for clause in _AND.split(match["goal"]):
+    goal, keeping = goal_phrases.kept(match["goal"])  # "the cup is always on the plate": reached, not watched
+    for clause in _AND.split(goal):
         refs, claim = _claim(turn, refs, clause)
         if isinstance(claim, _Unclear):
             turn.say(claim.reply)
@@ -138,6 +162,8 @@ def _goal(turn: Turn, match: re.Match) -> None:
         if claim not in reachable:
             turn.say(lesson_words.left_out_of_goal(claim.words))
     lesson = _lesson(turn)
+    if keeping:
+        turn.say(goal_phrases.kept_note(keeping, generate.verb(lesson.name) if lesson else None))
     for claim in reachable:
         holds = _holds_now(turn, claim.grounded)
         if lesson is None and holds:
@@ -198,6 +224,9 @@ def _if(turn: Turn, match: re.Match) -> None:
 def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
     """The step of a conditional, decided as if it were said alone (its own quoted speech too)."""
     form = _form(text)
+    if form is not None and form[0] == "goal":  # a goal under the condition, of the things it spoke of
+        _goal(turn, form[1], refs)
+        return
     if form is not None:
         _HANDLERS[form[0]](turn, form[1])
         return
