@@ -19,7 +19,7 @@ def rewritten(ws: list[str], lexicon: Lexicon) -> list[str] | None:
     sharing the object said after them."""
     if "and" not in ws and "then" not in ws:
         return None
-    verbs = utterances._once_per_lexicon(_verb_phrases, lexicon)
+    verbs = utterances.once_per_lexicon(_verb_phrases, lexicon)
     for i in range(1, min(len(ws), 4)):
         first = tuple(ws[:i])
         if first not in verbs and not (i > 1 and first[:-1] in verbs and first[-1] in PREPOSITIONS):
