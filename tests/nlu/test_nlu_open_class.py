@@ -135,10 +135,17 @@ def test_an_english_word_is_never_corrected_to_another_content_word():
         assert result.ok and f"{word}(X)" in result.text_form, result.text_form
 
 
+@functools.lru_cache(maxsize=1)
+def _verbs_that_are_no_adverbs() -> tuple[tuple[str, ...], ...]:
+    return tuple(forms for forms in _english_verbs() if "ADV" not in dictionary.kinds(forms[0]))
+
+
 @settings(max_examples=40, deadline=None)
 @given(st.data())
 def test_an_english_verb_with_a_path_or_a_bare_noun_is_a_command(data):
-    verb = data.draw(st.sampled_from(_english_verbs()))[0]
+    # a verb that is an adverb as well ("fast through the doorway") has a reading as a manner with
+    # no verb: the test above covers such words
+    verb = data.draw(st.sampled_from(_verbs_that_are_no_adverbs()))[0]
     said = data.draw(st.sampled_from(("{} through the doorway", "{} along the table", "{} down the ramp",
                                       "{} water into the cup"))).format(verb)
     result = parse(said, "human")
