@@ -9,8 +9,7 @@ from hypothesis import given, settings, strategies as st
 
 from engine.nlu import parse
 from engine.nlu.references import observe_agents, observe_objects, resolve
-from schemas.references import Percept, ReferenceState
-from schemas.terms import Predicate
+from schemas.references import ReferenceState
 
 ROBOT = (0.2, 0.0, 0.0)
 PERSON = (1.0, 0.0, 0.25)
