@@ -12,7 +12,8 @@ from where it is:
 
 * in the robot's hand: let go of it, as "put it down" (it is over the table);
 * resting on another thing (the cup on the plate): put it beside that thing, on the table;
-* on the table already: nothing to do, said ("The knife is already on the table.");
+* on the table already: nothing to do, said ("The knife is already on the table."); while a task
+  is taught that is said and where it goes asked, as for "put the cup" (the step is not dropped);
 * in someone else's hand: nothing done, said.
 
 With a relation said of the thing as well ("put the knife next to the cup on the table"), that
@@ -42,6 +43,7 @@ _SAID_LAST = re.compile(r"\b(?:(?:back|down)\s+){0,2}(?:on|onto|on\s+to)\s+the\s
 class Decided(NamedTuple):
     semantics: Term | None  # what to do instead (None: nothing to do)
     reply: str = ""  # said when nothing is done
+    already: bool = False  # nothing to do because the thing is on the table already
 
 
 def _instruction(semantics: Term, names: frozenset[str] = frozenset({PUT})) -> tuple[Predicate, list[Term]] | None:
@@ -123,7 +125,14 @@ def decided(semantics: Term, entity: Callable[[str], str], world: world_model.Wo
         beside = Predicate(PUT, (core.args[0], thing, Constant(placing.NEXT_TO), Constant(support)))
         return Decided(_with_core(semantics, beside, said))
     said_thing = describe(str(thing))
-    return Decided(None, f"{said_thing[:1].upper()}{said_thing[1:]} is already on the table.")
+    return Decided(None, f"{said_thing[:1].upper()}{said_thing[1:]} is already on the table.", already=True)
+
+
+def without_place(semantics: Term) -> Term:
+    """'Put the cup on the table' as 'put the cup' (where not said): while a task is taught, a thing
+    on the table already is no reason to drop the step; where it goes is asked instead."""
+    core, said = _instruction(semantics)
+    return _with_core(semantics, Predicate(PUT, core.args[:2]), said)
 
 
 def _resting_on(obj: str, world: world_model.World, robot: str, side: str) -> str | None:

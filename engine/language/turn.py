@@ -218,14 +218,20 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     if table_destination.is_on_the_table(resolution.semantics):  # let go, put beside its support, or already there
         decided = table_destination.decided(resolution.semantics, context.entity(refs), turn.state.world,
                                             turn.settings.robot, turn.speaker, context.describer(turn, refs))
-        if decided.semantics is None:
+        already_there = decided.already and bool(turn.state.goals.learning)  # a step taught: asked where
+        if decided.semantics is None and not already_there:
             turn.record(refs, msgspec.structs.replace(resolution, reason=decided.reply))
             turn.say(decided.reply)
             return refs, True  # nothing to do for it: the commands after it go on
-        resolution = msgspec.structs.replace(resolution, semantics=decided.semantics)
+        resolution = msgspec.structs.replace(resolution, semantics=decided.semantics if not already_there
+                                             else table_destination.without_place(resolution.semantics))
+    else:
+        decided = None
     missing = checks.missing(turn, refs, resolution.semantics)
     if missing is not None:
         pending, question = missing
+        if decided is not None and decided.already:  # "The cup is already on the table. Where should I put the cup?"
+            question = f"{decided.reply} {question}"
         refs = context.keeping_rest(turn, msgspec.structs.replace(refs, pending=pending))
         turn.record(refs, turn.nlu.Resolution("ambiguous", semantics=resolution.semantics, bindings=resolution.bindings,
                                               question=question, reason="an argument is missing"))

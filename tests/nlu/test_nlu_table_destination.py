@@ -1,6 +1,7 @@
 """The table as where a thing goes (engine/language/table_destination.py): what is held is let go
 of, a thing on another is put beside it, a thing on the table already is said so; the table is
-never "a table I could not find" and never a reason to ask where."""
+never "a table I could not find" and never a reason to ask where, but while a task is taught and
+the thing is there already."""
 
 from __future__ import annotations
 
@@ -79,3 +80,17 @@ def test_a_session_that_put_things_on_the_table_replays():
     table = Table.after("Put the cup on the plate.", "Move the cup onto the table.", "Grab the knife.",
                         "Put it back on the table.", "Put the red block on the table.")
     assert table.replays()
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.sampled_from(VERBS), st.sampled_from(("it", "the cup")), st.sampled_from(PLACES))
+def test_while_a_task_is_taught_a_thing_on_the_table_already_is_no_step_dropped(verb, thing, place):
+    """Rosie's scripts teach 'put the mug on the counter' as a step; the thing being there now
+    does not make the step nothing: it is said, and where it goes asked (the answer is the step)."""
+    table, mark = _said_after(("I will teach you how to tidy the cup.",), f"{verb} {thing} {place}.")
+    said = table.said(mark)
+    assert said == ["The cup is already on the table. Where should I put the cup?"], (verb, thing, place, said)
+    mark = len(table.journal.entries)
+    table.say("On the plate.")
+    assert table.settle()
+    assert table.requested(mark) == [("placeObject", ("cup", "plate"))], table.said(mark)
