@@ -184,7 +184,7 @@ def decider(commands: frozenset[str], settings: Settings):
                 out.append(say(seq, pictures.cannot_take_pictures(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             again = which_again.asked_again(nlu, _with_percepts(nlu, state.language.refs, state, settings.robot),
-                                            body.speaker, seq)
+                                            body.speaker, seq, body.text)
             if again:  # "Which block?" "It has a square symbol on it.": the question again
                 return out + again
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):

@@ -2,7 +2,9 @@
 ("It has a square symbol on it", "its the one near x99", "yes, cylindrical shaped", "Excuse me,
 white"): the question is still the topic, so the robot says it could not tell from that and asks it
 again, the same question, rather than "I did not understand 'x99'" or taking the words as a remark
-with nothing to do. The question stays open; "No." or "never mind" drops it as before."""
+with nothing to do. The question stays open; "No." or "never mind" drops it as before. A question
+the person asks back ("Are you done?", "Can you see it?") is no answer that fails to say which: it
+is answered as any question is."""
 
 from __future__ import annotations
 
@@ -11,11 +13,11 @@ import msgspec
 from engine.wording.said import say
 
 
-def asked_again(nlu, refs, speaker: str, seq: int) -> list:
-    """The events of asking the pending which-question again; [] when none is pending or its
-    question cannot be put again (its references resolve otherwise now)."""
+def asked_again(nlu, refs, speaker: str, seq: int, text: str = "") -> list:
+    """The events of asking the pending which-question again; [] when none is pending, its
+    question cannot be put again (its references resolve otherwise now) or `text` asks a question."""
     pending = refs.pending
-    if pending is None or len(pending.candidates) < 2:
+    if pending is None or len(pending.candidates) < 2 or text.rstrip().endswith("?"):
         return []
     _, resolution = nlu.resolve(msgspec.structs.replace(refs, pending=None), pending.semantics, pending.speaker)
     if resolution.status != "ambiguous" or not resolution.question:

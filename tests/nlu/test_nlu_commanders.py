@@ -95,6 +95,15 @@ def test_an_answer_to_which_one_that_does_not_say_which_asks_the_same_question_a
     assert _requested(table, "the red one") == [("graspObject", ("red_block",))]
 
 
+@given(st.sampled_from(("Are you done?", "Do you know the way?", "Can you see the shelf?", "Is it done?")))
+def test_a_question_asked_back_to_which_one_is_no_answer_that_fails_to_say_which(question):
+    table = Table()
+    asked = _said(table, "Grab the block.")
+    again = _said(table, question)
+    assert not any(asked[0] in s for s in again), again
+    assert _requested(table, "the red one") == [("graspObject", ("red_block",))]
+
+
 def test_a_number_said_with_hundred_and_is_one_measure_and_the_look_is_done():
     table = Table()
     said = _said(table, "pivot one hundred and eighty degrees right")
