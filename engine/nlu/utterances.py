@@ -334,7 +334,7 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
     ws = address_terms.without_address_terms([w for w in ws if w not in polite], names)  # "hello my dear"
     out: list[str] = []
     for i, w in enumerate(ws):
-        if w in names:
+        if w in names and not _a_verb_said_first(ws, i, lexicon):
             before = ws[i - 1] if i > 0 else ","
             after = ws[i + 1] if i + 1 < len(ws) else ","
             if before in (",", "hey", "okay", "ok") or after == ",":
@@ -347,7 +347,7 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
         return addressed
     while out:  # "All right, turn right", "Okay so ...": an opener said first
         opener = _opening(out, markers, lexicon)
-        if not (opener or out[0] == "," or out[0] in names):
+        if not (opener or out[0] == "," or out[0] in names and not _a_verb_said_first(out, 0, lexicon)):
             break
         del out[: opener or 1]
     while out and (out[-1] == "," or out[-1] in names and (len(out) < 2 or out[-2] not in DETERMINERS)
@@ -356,6 +356,15 @@ def _without_addressing(ws: list[str], lexicon: Lexicon, robot_name: str, commas
     if not out:  # nothing but discourse markers ("Hey!", "Okay."): they are what was said
         return addressed
     return out if commas else [w for w in out if w != ","]
+
+
+def _a_verb_said_first(ws: list[str], i: int, lexicon: Lexicon) -> bool:
+    """Whether a word people call the robot by is the command's own verb: said first, an English verb
+    ("machine the part", "man the station") and followed by neither a comma nor a verb of ours
+    ("machine, look up", "robot grab the cup" address the robot)."""
+    if i != 0 or not dictionary.is_verb(ws[0]) or len(ws) < 2:
+        return False
+    return ws[1] != "," and ws[1] not in lexicon.verb_words
 
 
 BENEFACTIVES = frozenset({"me", "us"})

@@ -52,3 +52,16 @@ def test_a_statement_after_a_greeting_and_a_term_is_the_statement():
 @pytest.mark.parametrize("text", ["hey how you doing", "how is it going today", "what's up", "hello mate how are things"])
 def test_the_greeting_question_in_the_forms_people_type_is_asked(text):
     assert "howAreYou" in _form(text)
+
+
+def test_a_word_people_call_the_robot_by_that_is_said_first_as_a_verb_is_the_verb():
+    # "machine" and "man" address the robot ("hello machine") and are English verbs: said first and
+    # followed by no comma and no verb of ours, they are the command's verb (found by the open-class
+    # property, "machine through the doorway", after the address terms landed)
+    for said, verb in (("machine along the table", "machine"), ("man the station", "man"),
+                       ("machine through the doorway", "machine")):
+        result = parse(said, "human")
+        assert result.ok and verb in result.inferred_verbs, (said, result.error, result.text_form)
+    for said in ("machine, look up", "machine grab the cup", "hello machine, point at the cup"):
+        result = parse(said, "human")
+        assert result.ok and not result.inferred_verbs, (said, result.text_form)
