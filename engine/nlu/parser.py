@@ -316,8 +316,13 @@ _RELATION_CATEGORIES = ("(Place/NP)", "Rel", "(Pred/NP)", "((N\\N)/NP)")
 
 def _opens_noun_phrase(lexicon: Lexicon, key: str) -> bool:
     """Whether a noun phrase starts at `key` ("the", "two", "red", "cup"), not a modifier ("close to")."""
-    categories = {str(t.categ()) for t in (*lexicon.entries.get(key, ()), *lexicon.later.get(key, ()))}
+    categories = _categories(lexicon, key)
     return bool(categories & {"NP", "N", "(NP/N)", "(N/N)"}) and not categories & set(_RELATION_CATEGORIES)
+
+
+def _categories(lexicon: Lexicon, key: str) -> set[str]:
+    """The categories of every entry of `key`, the ones added later included, as text."""
+    return {str(t.categ()) for t in (*lexicon.entries.get(key, ()), *lexicon.later.get(key, ()))}
 
 
 def _a_bare_description(lexicon: Lexicon, keys: list[str]) -> bool:
@@ -325,7 +330,7 @@ def _a_bare_description(lexicon: Lexicon, keys: list[str]) -> bool:
     nor an article right after the first word ("close the plate": a verb the robot lacks)."""
     if not keys or keys[0] in lexicon.verb_words or keys[0] in NOUN_PHRASE_OPENERS or set(keys[1:2]) & NOUN_PHRASE_OPENERS:
         return False
-    categories = {str(t.categ()) for t in (*lexicon.entries.get(keys[0], ()), *lexicon.later.get(keys[0], ()))}
+    categories = _categories(lexicon, keys[0])
     return bool(categories & {"N", "(N/N)"}) and not any(c.startswith("((S") or c.startswith("(VP") for c in categories)
 
 
