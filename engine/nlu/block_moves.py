@@ -390,7 +390,8 @@ _PLACE_HINT = r"(?:(?:to the |on the )?(?:left|right) of|above|below|under|benea
               r"next to|beside)"
 
 
-_NOT_A_PLACE = r"(?! (?:of|to|against|into|onto|on|next|beside|from|off|in|and)\b)"  # "push it up to the plate": a placement
+# "push it up to the plate", "slide it on the north side of the plate": a placement, not a direction
+_NOT_A_PLACE = r"(?! (?:of|to|against|into|onto|on|next|beside|from|off|in|and|(?:hand )?(?:side|edge|corner|end|part)s?)\b)"
 
 
 def _board_directions(text: str) -> str:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 from common.term_syntax import parse_term
 from engine.nlu import parse, resolve
@@ -68,6 +68,7 @@ def test_a_named_agent_is_a_reference_of_a_placement():
 @settings(max_examples=150, deadline=None)
 @given(st.sampled_from(VERBS), st.sampled_from(OBJECTS), st.sampled_from(PLACEMENTS), st.sampled_from(OBJECTS),
        st.sampled_from(["", "please ", "Simon, "]))
+@example("push", "knife", ("on the north side of", "in_front_of"), "knife", "")  # a slide's "north" is no direction here
 def test_any_verb_object_placement_and_reference_parse_in_order(verb, obj, placement, reference, prefix):
     phrase, relation = placement
     relation = relation_read(phrase, relation)  # "below and to the left of": the board's left, the robot's
