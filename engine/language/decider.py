@@ -177,6 +177,9 @@ def decider(commands: frozenset[str], settings: Settings):
             out.append(say(seq, elsewhere, body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
         if not parsed.ok or parsed.semantics is None:
+            if parsed.error.startswith("internal "):  # a fault of the parser's, not of the person's words
+                out.append(say(seq, generate.own_reading_fault(), body.speaker))
+                return out + unlearned.note(state, seq, body.speaker, None, out)
             if motion.moves_itself_in_part(body.text, body.speaker, robot_name, agents):  # "go through door on right"
                 out.append(say(seq, motion.cannot_move_itself(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -193,11 +196,11 @@ def decider(commands: frozenset[str], settings: Settings):
                 seq, body.speaker, body.text)  # "No, the drawer opens by pulling the handle."
             if described is not None:  # "a cup is an irregularly round object ...": kept as said
                 return out + described
-            remark = remarks.reply(body.text) if parsed.error[:9] != "internal " else None
+            remark = remarks.reply(body.text)
             if remark is not None:  # "well I didn't see a whole lot of the house": said back, nothing to do
                 out.append(say(seq, remark, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            cannot = unanswerable.reply(body.text, list(parsed.unknown_words)) if parsed.error[:9] != "internal " else None
+            cannot = unanswerable.reply(body.text, list(parsed.unknown_words))
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, settings, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             if cannot is None and (_refused_opening(nlu, state, seq, body, settings, commands, parsed, out)
@@ -353,8 +356,8 @@ def _agent_names(state, robot: str) -> tuple[tuple[str, str], ...]:
 
 
 def _not_understood(parsed) -> str:
-    """The parser's own sentence names what it did not understand; internal errors are not for the user."""
-    if parsed.error and not parsed.error.startswith("internal"):
+    """The parser's own sentence names what it did not understand."""
+    if parsed.error:
         return generate.sentence(parsed.error)
     if parsed.unknown_words:
         return generate.not_understood(parsed.unknown_words[0])

@@ -58,6 +58,11 @@ def cannot_answer() -> str:
     return "Sorry, I cannot answer that yet."
 
 
+def own_reading_fault() -> str:
+    """The reply when reading an utterance met a fault in the robot's own parser (the journal keeps its error)."""
+    return "Sorry, reading that met a fault of my own, not of your words; everything I had is kept, so please say it another way."
+
+
 def not_understood(word: str) -> str:
     """The reply for a word that was not understood."""
     return f"I did not understand '{word}'."
