@@ -33,9 +33,8 @@ the world steps: `start(actor, "goToLocation" | "grip" | "release", args) -> han
 from __future__ import annotations
 
 import math
-import tomllib
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
@@ -48,7 +47,11 @@ with warnings.catch_warnings():
 from schemas import inputs
 
 from .geometry import to_pose7, yaw_quat
-from .scene import SCENES_DIR, SceneError
+from .scene import SceneError
+from .rubble_scene import (  # noqa: F401 - the scene's data file, read without SAPIEN; callers take it here too
+    STOP_M, AT_M, GRIP_REACH_M, GO_TIMEOUT_NS, GRIP_TIMEOUT_NS, RELEASE_TIMEOUT_NS, RESET_NS, point_atom,
+    parse_point, ThingSpec, RobotSpec, PeopleSpec, RubblePhysics, RubbleScene, resolve_rubble_path, load_rubble_scene,
+)
 
 GO_TO = "Go to Location"
 GRIP = "Grip"
@@ -57,196 +60,6 @@ NO_COLLISION = [0, 0, 0, 0]  # robot and people are driven bodies: they push not
 REST_LINEAR_M_S = 0.01
 REST_ANGULAR_RAD_S = 0.05
 GRIP_STIFFNESS, GRIP_DAMPING = 1.0e4, 200.0  # acceleration mode: independent of the object's mass
-STOP_M = 0.8  # goToLocation stops this far from a thing (a point it reaches)
-AT_M = 1.0  # at(robot, place): this close
-GRIP_REACH_M = 2.0  # grip refuses what is further away than this
-GO_TIMEOUT_NS = 45_000_000_000
-GRIP_TIMEOUT_NS = 20_000_000_000
-RELEASE_TIMEOUT_NS = 3_000_000_000
-RESET_NS = 2_000_000_000  # a reset takes this long: what was read in the old scene is forgotten meanwhile
-
-
-def point_atom(x: float, y: float) -> str:
-    """A ground point as a term constant: xy_<x>_<y>, millimetres, 'm' for minus."""
-    def num(v: float) -> str:
-        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
-
-    return f"xy_{num(x)}_{num(y)}"
-
-
-def parse_point(word: str) -> tuple[float, float] | None:
-    """The point of an `xy_<x>_<y>` constant, or None."""
-    parts = word.split("_")
-    if len(parts) != 3 or parts[0] != "xy":
-        return None
-    try:
-        return tuple(-float(p[1:]) if p.startswith("m") else float(p) for p in parts[1:])  # type: ignore[return-value]
-    except ValueError:
-        return None
-
-
-# --- the scene data file ----------------------------------------------------------------------
-@dataclass(frozen=True)
-class ThingSpec:
-    """A person, a piece of rubble or a sign: id, network node name, tag, box size, ground pose."""
-
-    id: str
-    name: str
-    kind: str  # person | object | sign
-    type: str
-    colour: str
-    size: tuple[float, float, float]
-    pose: tuple[float, float, float]  # x, y, yaw (radians)
-    tag: str = ""
-    density: float = 1000.0
-    drop: float = 0.0
-
-
-@dataclass(frozen=True)
-class RobotSpec:
-    """The driven base and its gripper."""
-
-    id: str = "self"
-    name: str = "Simon"
-    pose: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    base_size: tuple[float, float, float] = (0.6, 0.45, 0.4)
-    gripper_size: tuple[float, float, float] = (0.08, 0.12, 0.06)
-    gripper_ahead: float = 0.4
-    gripper_height: float = 0.75
-    speed_m_s: float = 0.8
-    turn_rad_s: float = 3.0
-    reach_m: float = 0.55
-    grip_s: float = 2.0
-
-
-@dataclass(frozen=True)
-class PeopleSpec:
-    """How people look and behave when they hand over rubble."""
-
-    size: tuple[float, float, float] = (0.35, 0.4, 1.7)
-    hand_size: tuple[float, float, float] = (0.08, 0.08, 0.08)
-    hand_rest: tuple[float, float, float] = (0.0, -0.3, 0.9)
-    offer_m: float = 1.5
-    pickup_s: float = 1.5
-    hold_height: float = 0.75
-    offer_speed_m_s: float = 0.3
-    offer_at_m: float = 0.4
-    bystander_offset: tuple[float, float] = (-1.2, 1.0)
-
-
-@dataclass(frozen=True)
-class RubblePhysics:
-    timestep_ns: int = 5_000_000
-    control_tick_ns: int = 200_000_000
-    static_friction: float = 1.0
-    dynamic_friction: float = 0.8
-    restitution: float = 0.0
-    solver_position_iterations: int = 8
-    solver_velocity_iterations: int = 1
-    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
-
-
-@dataclass(frozen=True)
-class RubbleScene:
-    """The whole rubble scene as read from its data file."""
-
-    name: str
-    description: str
-    physics: RubblePhysics
-    ground_size: tuple[float, float, float]
-    robot: RobotSpec
-    people_behaviour: PeopleSpec
-    people: tuple[ThingSpec, ...]
-    objects: tuple[ThingSpec, ...]
-    signs: tuple[ThingSpec, ...]
-    offers: tuple[tuple[str, str], ...] = field(default_factory=tuple)  # (person id, object id)
-
-    def things(self) -> tuple[ThingSpec, ...]:
-        return self.people + self.objects + self.signs
-
-
-def _vec(v: Any, n: int, where: str) -> tuple[float, ...]:
-    if not isinstance(v, (list, tuple)) or len(v) != n:
-        raise SceneError(f"{where}: expected {n} numbers, got {v!r}")
-    return tuple(float(x) for x in v)
-
-
-def _ground_pose(v: Any, where: str) -> tuple[float, float, float]:
-    if not isinstance(v, (list, tuple)) or len(v) not in (2, 3):
-        raise SceneError(f"{where}: a pose is [x, y] or [x, y, yaw_degrees], got {v!r}")
-    yaw = math.radians(float(v[2])) if len(v) == 3 else 0.0
-    return (float(v[0]), float(v[1]), yaw)
-
-
-def _thing(d: dict, kind: str, default_size: tuple[float, float, float], where: str) -> ThingSpec:
-    if "id" not in d:
-        raise SceneError(f"{where}: an entry of [[{kind}]] lacks 'id'")
-    oid = str(d["id"])
-    size = _vec(d.get("size", default_size), 3, f"{where}: size of {oid}")
-    if min(size) <= 0:
-        raise SceneError(f"{where}: size of {oid} must be positive")
-    return ThingSpec(
-        id=oid, name=str(d.get("name", oid)), kind=kind, type=str(d.get("type", {"person": "human", "sign": "sign"}.get(kind, "rubble"))),
-        colour=str(d.get("colour", d.get("color", "grey"))), size=size,  # type: ignore[arg-type]
-        pose=_ground_pose(d.get("pose", [0.0, 0.0]), f"{where}: pose of {oid}"), tag=str(d.get("tag", "")),
-        density=float(d.get("density", 1000.0)), drop=float(d.get("drop", 0.0)),
-    )
-
-
-def resolve_rubble_path(path_or_name: str | Path) -> Path:
-    p = Path(path_or_name)
-    if p.suffix == ".toml" or p.exists():
-        return p
-    return SCENES_DIR / f"{path_or_name}.toml"
-
-
-def load_rubble_scene(path_or_name: str | Path = "rubble") -> RubbleScene:
-    """Read and validate a rubble scene data file (see scenes/rubble.toml)."""
-    path = resolve_rubble_path(path_or_name)
-    if not path.is_file():
-        raise SceneError(f"scene file not found: {path}")
-    with path.open("rb") as fh:
-        try:
-            data = tomllib.load(fh)
-        except tomllib.TOMLDecodeError as e:
-            raise SceneError(f"{path}: {e}") from e
-    where = str(path)
-    meta = data.get("scene", {})
-    phys = RubblePhysics(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in data.get("physics", {}).items()})
-    if phys.timestep_ns <= 0 or phys.control_tick_ns % phys.timestep_ns:
-        raise SceneError(f"{where}: control_tick_ns must be a positive multiple of timestep_ns")
-    r = dict(data.get("robot", {}))
-    robot = RobotSpec(**{k: (tuple(float(x) for x in v) if isinstance(v, list) else v) for k, v in r.items() if k != "pose"},
-                      pose=_ground_pose(r.get("pose", [0.0, 0.0]), f"{where}: robot pose"))
-    behaviour = data.get("people_behaviour", {})
-    entries = data.get("people", [])
-    pb = PeopleSpec(**{k: (tuple(float(x) for x in v) if isinstance(v, list) else float(v)) for k, v in behaviour.items()})
-    people = tuple(_thing(d, "person", pb.size, where) for d in entries)
-    objects = tuple(_thing(d, "object", (0.15, 0.15, 0.1), where) for d in data.get("objects", []))
-    signs = tuple(_thing(d, "sign", (0.08, 0.6, 1.4), where) for d in data.get("signs", []))
-    ids = [t.id for t in people + objects + signs] + [robot.id]
-    dup = sorted({i for i in ids if ids.count(i) > 1})
-    if dup:
-        raise SceneError(f"{where}: duplicate ids {dup}")
-    names = [t.name for t in people + objects + signs]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise SceneError(f"{where}: duplicate names {dup}")
-    tags = [t.tag for t in people + objects + signs if t.tag]
-    if len(set(tags)) != len(tags):
-        raise SceneError(f"{where}: a tag is used twice")
-    by_id = {t.id: t for t in people + objects + signs}
-    offers = []
-    for o in data.get("offers", []):
-        person, obj = str(o.get("person", "")), str(o.get("object", ""))
-        if by_id.get(person) is None or by_id[person].kind != "person" or by_id.get(obj) is None or by_id[obj].kind != "object":
-            raise SceneError(f"{where}: an offer names person {person!r} and object {obj!r}, which the scene lacks")
-        offers.append((person, obj))
-    return RubbleScene(
-        name=str(meta.get("name", path.stem)), description=str(meta.get("description", "")), physics=phys,
-        ground_size=_vec(data.get("ground", {}).get("size", [140.0, 140.0, 0.1]), 3, f"{where}: ground size"),  # type: ignore[arg-type]
-        robot=robot, people_behaviour=pb, people=people, objects=objects, signs=signs, offers=tuple(sorted(offers)),
-    )
 
 
 # --- plain states handed out ------------------------------------------------------------------

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Protocol
 
@@ -28,23 +28,16 @@ from engine.contexts.network import Network, NetworkState, activate, activation_
 from engine.contexts.ontology import default_ontology_path
 from engine.contexts.rfid import ReaderModel, read
 from studies.rubble import diagnosis, execution
+from studies.rubble.scenes import (  # noqa: F401 - the study's callers take the scenes here too
+    ALL_RUBBLE, GOAL, HUMANS, OTHER_GOAL, PERSON_M, REPORT_GOAL, SAFE_SIGN_M, SEED_HUMAN, SEED_RUBBLE, DemoSetup,
+    layout, plan_demos, victim_setup,
+)
 from studies.rubble.world import GRIP_S, SPEED_M_S, TICK_NS, World, make_world, tick
 
-GOAL = "Take the Rubble from Human"
-OTHER_GOAL = "Inspect Red Sign"
-REPORT_GOAL = "Report the Victim"  # its second context, "Report Victim", competes with "Get Rubble" (seed Fig. 9)
-HUMANS = ("David", "John", "Kate", "Mary")
-TEACHING_RUBBLE = ("Brick", "Stone1", "Stone2")
-ALL_RUBBLE = ("Brick", "Concrete", "Stone1", "Stone2")
 MAX_PHASE_TICKS = 1500
-# seed: every demonstration "with the same person and objects" (John, Stone1), as the seed ran
-# it; varied: a seeded person and rubble per demonstration.
-PROTOCOLS = ("seed", "varied")
 # explore: the tutor explores until the target is read (seed 001, IV); direct: straight to it;
 # paced: straight to it at the pace that takes the seed's read-outs per context (PACE_READOUTS).
 TUTORS = ("explore", "direct", "paced")
-SEED_HUMAN, SEED_RUBBLE = "John", "Stone1"  # "John picks up a piece of stone (Stone1)" (seed 001, IV)
-SEED_VICTIM = "Kate"  # the victim of the competing goal's demonstrations (the seed names none)
 SEED_TABLES = Path(__file__).with_name("seed001_tables.toml")
 
 
@@ -67,72 +60,6 @@ REQUEST = "Take the rubble from the human"  # the explicit request of the explic
 MAX_RUN_TICKS = 3000
 
 Progress = Callable[[str], None] | None
-
-
-@dataclass(frozen=True)
-class DemoSetup:
-    """One demonstration's scene: who hands over which rubble, where everything is, any bystander."""
-
-    human: str
-    rubble: str
-    positions: dict[str, tuple[float, float]] = field(default_factory=dict)
-    bystander: str | None = None
-    offers: bool = True  # the person hands the rubble over (False: a victim, who lies still)
-    robot: tuple[float, float] = (0.0, 0.0)  # where the robot starts
-
-
-# How far the person lies from the robot's start and the safe sign from the person (metres, a
-# guess): beyond the reader's range (4 m), so the tutor explores. The robot's top speed
-# (world.SPEED_M_S) is what these need to keep the seed's pace: the farthest person reached
-# (within NEAR_M) in 27 read-outs, the farthest sign in 23 from within NEAR_M of the person.
-PERSON_M = (5.5, 7.0)
-SAFE_SIGN_M = (5.0, 6.5)
-
-
-def layout(rng: np.random.Generator, human: str, rubble: str) -> dict[str, tuple[float, float]]:
-    """Seeded positions: the person PERSON_M away with the rubble at their feet, the safe sign
-    SAFE_SIGN_M beyond, the red sign behind."""
-    theta = float(rng.uniform(0.0, 2.0 * math.pi))
-    dh = float(rng.uniform(*PERSON_M))
-    hx, hy = dh * math.cos(theta), dh * math.sin(theta)
-    back = theta + math.pi + float(rng.uniform(-0.8, 0.8))
-    rx, ry = hx + 0.5 * math.cos(back), hy + 0.5 * math.sin(back)
-    away = theta + float(rng.uniform(-0.7, 0.7))
-    ds = float(rng.uniform(*SAFE_SIGN_M))
-    sx, sy = hx + ds * math.cos(away), hy + ds * math.sin(away)
-    behind = theta + math.pi + float(rng.uniform(-0.8, 0.8))
-    dr = float(rng.uniform(5.5, 7.5))
-    pos = {human: (hx, hy), rubble: (rx, ry), "Safe Sign": (sx, sy), "Red Sign": (dr * math.cos(behind), dr * math.sin(behind))}
-    # Everyone and everything else is far away, out of the reader's range.
-    spare = [n for n in HUMANS + ALL_RUBBLE if n not in pos]
-    for k, name in enumerate(spare):
-        pos[name] = (40.0 + 3.0 * k, 40.0)
-    return pos
-
-
-def plan_demos(rng: np.random.Generator, demos: int, protocol: str = "varied") -> list[DemoSetup]:
-    """The demonstrations' scenes. "seed": one seeded scene, the same person (John), rubble
-    (Stone1) and places in every demonstration, only the reader's noise differing; "varied": a
-    seeded person, (teaching) rubble and layout per demonstration."""
-    if protocol not in PROTOCOLS:
-        raise ValueError(f"unknown protocol {protocol!r} (one of {', '.join(PROTOCOLS)})")
-    if protocol == "seed":
-        same = DemoSetup(human=SEED_HUMAN, rubble=SEED_RUBBLE, positions=layout(rng, SEED_HUMAN, SEED_RUBBLE))
-        return [same] * demos
-    plans = []
-    for _ in range(demos):
-        human = HUMANS[int(rng.integers(len(HUMANS)))]
-        rubble = TEACHING_RUBBLE[int(rng.integers(len(TEACHING_RUBBLE)))]
-        plans.append(DemoSetup(human=human, rubble=rubble, positions=layout(rng, human, rubble)))
-    return plans
-
-
-def victim_setup(rng: np.random.Generator, protocol: str = "varied") -> DemoSetup:
-    """A scene of the competing goal: a person lying still (no rubble near them, nothing offered)."""
-    victim = SEED_VICTIM if protocol == "seed" else HUMANS[int(rng.integers(len(HUMANS)))]
-    positions = layout(rng, victim, "Concrete")
-    positions["Concrete"] = (40.0 + 3.0 * len(positions), 40.0)  # out of the reader's range
-    return DemoSetup(human=victim, rubble="Concrete", positions=positions, offers=False)
 
 
 class Stage(Protocol):

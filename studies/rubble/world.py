@@ -8,7 +8,7 @@ from dataclasses import dataclass, replace
 from engine.contexts.actions import GO_TO, GRIP, REACH_M, PrimitiveCall
 
 TICK_NS = 200_000_000  # one sensor read-out and one control step
-SPEED_M_S = 1.5  # a guess, at least what the layout needs to keep the seed's pace (experiment.PERSON_M)
+SPEED_M_S = 1.5  # a guess, at least what the layout needs to keep the seed's pace (scenes.PERSON_M)
 GRIP_S = 2.0  # closing the gripper round an object in reach takes this long
 OFFER_M = 1.5  # a person holding out rubble starts offering when the robot is this close
 OFFER_SPEED_M_S = 0.15
