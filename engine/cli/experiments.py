@@ -8,6 +8,11 @@
         beside the seed's), prime the robot with concrete and carry the selected goal out in the
         SAPIEN rubble scene (adapters/sim/scenes/rubble.toml) until the rubble lies at the safe
         sign; then ask for the goal explicitly beside a person (Find Human skipped).
+    teachbus experiment rubble --through-engine [--journals DIR] [--demos 4] [--seed 0] [--protocol seed|varied]
+        the same study through the engine's inputs (studies.rubble.through_engine): the protocol as
+        one session script (DIR/session.txt) that the tutor's and the person's client send over an
+        in-process bus, the kinematic rubble world as the bus adapter, one journal (DIR/journal),
+        the tables and outcomes read from it; the tutor drives straight to each target (direct).
     teachbus experiment transparency --task cleanup|door|both --teachers 18 --seed 1
             [--design seed|paired] [--rows] [--plot FIG17.png] [--json]
         seed 002: transparent against non-transparent teaching (studies.transparency.experiment):
@@ -86,9 +91,14 @@ def rubble(args: argparse.Namespace) -> int:
     if args.demos < 2:
         print(f"teachbus: context learning needs at least two demonstrations (got --demos {args.demos})", file=sys.stderr)
         return 2
+    if getattr(args, "through_engine", False):
+        return _rubble_through_engine(args)
+    if getattr(args, "journals", None) is not None:
+        print("teachbus: --journals is where --through-engine puts the session's journal; give both", file=sys.stderr)
+        return 2
     with _progress("rubble: demonstrations, then the reproduction", "steps") as advance:
         result = rubble_result(args.demos, args.seed, advance, protocol=getattr(args, "protocol", "seed"),
-                               tutor=getattr(args, "tutor", "explore"), network=getattr(args, "network", "ours"))
+                               tutor=getattr(args, "tutor", None) or "explore", network=getattr(args, "network", "ours"))
     if args.json:
         print(json.dumps(result, indent=2, allow_nan=False))
     else:
@@ -100,6 +110,36 @@ def rubble(args: argparse.Namespace) -> int:
         print(format_tables(result))
     outcome = result["outcome"]
     return 0 if outcome.get("rubble_at_safe_sign") else 1
+
+
+def _rubble_through_engine(args: argparse.Namespace) -> int:
+    """`teachbus experiment rubble --through-engine`: the study as a client of the engine's bus."""
+    from engine.cli.preflight import new_log_dir
+    from engine.contexts.rfid import seeded_reader
+    from studies.rubble import through_engine
+    from studies.rubble.tables import seed_tables
+
+    if getattr(args, "tutor", None) not in (None, through_engine.TUTOR) or getattr(args, "network", "ours") != "ours":
+        print("teachbus: through the engine the tutor drives straight to each target (--tutor direct) and the engine's "
+              "own network is used: the exploring and paced tutors decide at every read-out, and --network seed is "
+              "the library run's; leave out --through-engine for them", file=sys.stderr)
+        return 2
+    out_dir = args.journals or new_log_dir("rubble")
+    try:
+        result = through_engine.run(out_dir, args.demos, args.seed, getattr(args, "protocol", "seed"),
+                                    read=seeded_reader(args.seed))
+    except (RuntimeError, ValueError) as err:
+        print(f"teachbus: {err}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(result, indent=2, allow_nan=False))
+    else:
+        print(f"seed 001, 'Take the Rubble from Human' through the engine: {args.demos} demonstrations, seed {args.seed}, "
+              f"protocol {result['protocol']}, tutor {result['tutor']}, network {result['network']}; "
+              f"{result['simulation']} world on the bus")
+        print()
+        print(through_engine.format_result(result, seed_tables()))
+    return 0 if result["outcome"].get("rubble_at_safe_sign") else 1
 
 
 def positive_int(text: str) -> int:
@@ -126,11 +166,17 @@ def rubble_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="the random seed of the demonstrations and the world")
     p.add_argument("--protocol", choices=("seed", "varied"), default="seed",
                    help="seed: the same person and objects in every demonstration; varied: a new scene each time")
-    p.add_argument("--tutor", choices=("explore", "direct", "paced"), default="explore",
-                   help="explore: the tutor explores until the target is in the reader's range; direct: straight to it; "
-                        "paced: straight to it at the pace that takes the seed's read-outs per context (about 24)")
+    p.add_argument("--tutor", choices=("explore", "direct", "paced"), default=None,
+                   help="explore (the default): the tutor explores until the target is in the reader's range; direct: "
+                        "straight to it (the one tutor --through-engine has); paced: straight to it at the pace that takes "
+                        "the seed's read-outs per context (about 24)")
     p.add_argument("--network", choices=("ours", "seed"), default="ours",
                    help="ours: the engine's semantic network; seed: exactly the nodes of the seed's tables I-VI")
+    p.add_argument("--through-engine", action="store_true",
+                   help="run the study through the engine's inputs: one session script sent over an in-process bus, the "
+                        "kinematic rubble world as its adapter, one journal; the results read from the journal")
+    p.add_argument("--journals", type=Path, metavar="DIR",
+                   help="with --through-engine: where the journal and the script go (default: a new runs/rubble-<n>)")
     p.add_argument("--json", action="store_true", help="print the result as JSON (stdout holds only the JSON)")
 
 

@@ -30,15 +30,15 @@ from engine.contexts.rfid import ReaderModel, read
 from studies.rubble import diagnosis, execution
 from studies.rubble.scenes import (  # noqa: F401 - the study's callers take the scenes here too
     ALL_RUBBLE, GOAL, HUMANS, OTHER_GOAL, PERSON_M, REPORT_GOAL, SAFE_SIGN_M, SEED_HUMAN, SEED_RUBBLE, DemoSetup,
-    layout, plan_demos, victim_setup,
+    competing_scenes, explicit_scene, layout, plan_demos, reproduction_scene, victim_setup,
 )
+from studies.rubble.tables import SEED_TABLES, context_tables, seed_tables
 from studies.rubble.world import GRIP_S, SPEED_M_S, TICK_NS, World, make_world, tick
 
 MAX_PHASE_TICKS = 1500
 # explore: the tutor explores until the target is read (seed 001, IV); direct: straight to it;
 # paced: straight to it at the pace that takes the seed's read-outs per context (PACE_READOUTS).
 TUTORS = ("explore", "direct", "paced")
-SEED_TABLES = Path(__file__).with_name("seed001_tables.toml")
 
 
 def seed_readouts(path: Path = SEED_TABLES) -> dict[str, int]:
@@ -457,14 +457,12 @@ def teach_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
              + (f", {setup.bystander} in view throughout" if setup.bystander else ""))
     if other_goal:
         # The seed's protocol shows each goal twice in one scene; the varied one in two.
-        signs = plan_demos(rng, 2, protocol)
+        signs, victims = competing_scenes(rng, protocol)
         for k in range(2):
             state, stage = demonstrate_red_sign(net, state, signs[k], sensor_rng, reader, t, stage_factory, tutor)
             t = stage.time_ns + 1_000_000_000
             step(f"demonstration {k + 1}/2 of {OTHER_GOAL!r}")
-        victim = victim_setup(rng, protocol)
-        for k in range(2):
-            setup = victim if protocol == "seed" else victim_setup(rng, protocol)
+        for k, setup in enumerate(victims):
             state, stage = demonstrate_report(net, state, setup, sensor_rng, reader, t, stage_factory, tutor)
             t = stage.time_ns + 1_000_000_000
             step(f"demonstration {k + 1}/2 of {REPORT_GOAL!r}: {setup.human} found, reported at the red sign")
@@ -517,8 +515,8 @@ def run_rubble(demos: int = 4, seed: int = 0, progress: Progress = None, *,
     net, state, rng, t = taught.net, taught.state, taught.rng, taught.time_ns
 
     # Reproduction: a person (maybe never met) hands over a piece of concrete, never used in teaching.
-    human = HUMANS[int(rng.integers(len(HUMANS)))]
-    scene = DemoSetup(human=human, rubble="Concrete", positions=layout(rng, human, "Concrete"))
+    scene = reproduction_scene(rng)
+    human = scene.human
     fresh = initial_state(net, t)
     unprimed = inference.select_goal(net, state, fresh, t)
     primed_net = inference.prime(net, fresh, ["Concrete"], t)
@@ -569,24 +567,12 @@ def explicit_run(net: Network, state: LearningState, scene: DemoSetup, time_ns: 
     goal = inference.goal_from_request(state, REQUEST)
     if goal is None:
         return {"request": REQUEST, "goal": None}
-    hx, hy = scene.positions[scene.human]
-    d = math.hypot(hx, hy) or 1.0
-    robot = (hx - 0.8 * hx / d, hy - 0.8 * hy / d)  # 0.8 m short of the person, on the way from the start
-    near = DemoSetup(human=scene.human, rubble=scene.rubble, positions=scene.positions, robot=robot)
+    near = explicit_scene(scene)
+    robot = near.robot
     run = reproduce(net, state, goal, _world_for(near, time_ns), initial_state(net, time_ns), rng, reader,
                     explicit=True, look_ticks=3)
     return {"request": REQUEST, "robot_start": [round(robot[0], 3), round(robot[1], 3)],
             **rubble_outcome(run, scene.rubble)}
-
-
-def seed_tables() -> list[dict[str, Any]]:
-    """Seed 001's tables I-VI (seed001_tables.toml), per context: F crit and per node
-    BG, WG, T, BDF, WDF, TDF, F and weight."""
-    data = tomllib.loads(SEED_TABLES.read_text())
-    keys = ("BG", "WG", "T", "BDF", "WDF", "TDF", "F", "weight")
-    return [{"context": tb["context"], "tables": tb["tables"], "F_crit": tb["F_crit"],
-             "rows": {node: dict(zip(keys, values)) for node, values in tb["rows"].items()}}
-            for tb in data["table"]]
 
 
 def _stage_kind(factory: StageFactory, setup: DemoSetup, t: int) -> str:
@@ -611,60 +597,11 @@ def _selection_json(sel: inference.Selection) -> dict[str, Any]:
             "context_scores": {k: round(v, 6) for k, v in sel.context_scores}}
 
 
-ROMAN = ("I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X", "XI", "XII")
-
-
-def _seed_columns(seed: dict[str, Any] | None, node: str, keys: tuple[str, ...], width: int = 9) -> str:
-    """The seed's values of `node` (blank when the seed's table has no such node)."""
-    row = (seed or {}).get("rows", {}).get(node)
-    if row is None:
-        return "".join(f"{'':>{width}}" for _ in keys) if seed else ""
-    return "".join(f"{row[k]:>{width}.4g}" for k in keys)
-
-
-def _context_table_lines(tb: dict[str, Any], seed: dict[str, Any] | None) -> tuple[list[str], list[str]]:
-    """One context's ANOVA table and weight table, with the seed's columns when it has this context."""
-    ours = [r["node"] for r in tb["rows"]]
-    extra = [n for n in (seed or {}).get("rows", {}) if n not in ours]  # nodes only the seed's table has
-    by_node = {r["node"]: r for r in tb["rows"]}
-    head_seed = f"  |{'seed BG':>9}{'WG':>9}{'Cal. F':>9}" if seed else ""
-    anova = [f"{'Node':<11}{'BG':>10}{'WG':>10}{'T':>10}{'BDF':>5}{'WDF':>5}{'TDF':>5}{'Cal. F':>11}{'F crit':>8}  kept{head_seed}"]
-    weights = [f"{'Node':<11}{'Weight':>8}" + (f"  |{'seed':>8}" if seed else "")]
-    for node in ours + extra:
-        r = by_node.get(node)
-        seed_anova = f"  |{_seed_columns(seed, node, ('BG', 'WG', 'F'))}" if seed else ""
-        seed_weight = f"  |{_seed_columns(seed, node, ('weight',), 8)}" if seed else ""
-        if r is None:
-            anova.append(f"{node:<11}{'(not in our network or never active)':<69}{seed_anova}")
-            weights.append(f"{node:<11}{'—':>8}{seed_weight}")
-            continue
-        f = r["F"] if isinstance(r["F"], str) else f"{r['F']:.4g}"
-        anova.append(f"{node:<11} {r['BG']:>9.4g} {r['WG']:>9.4g} {r['T']:>9.4g}{r['BDF']:>5}{r['WDF']:>5}{r['TDF']:>5}"
-                     f" {f:>10}{r['F_crit']:>8.4g}  {'yes' if r['kept'] else 'NO ':<4}{seed_anova}")
-        weights.append(f"{node:<11}{r['weight']:>8.4f}{seed_weight}" + ("" if r["kept"] else "  (disconnected)"))
-    return anova, weights
-
-
 def format_tables(result: dict[str, Any]) -> str:
     """Plain-text tables I-VI (per context: ANOVA values, then weights) beside the seed's, the
     other goals' tables, goal selection (implicit and explicit) and the outcomes."""
     out: list[str] = []
-    seeds = {tb["context"]: tb for tb in result.get("seed_tables", [])}
-    n = 0
-    for tb in result["tables"]:
-        title = tb["context"].upper()
-        seed = seeds.get(tb["context"]) if tb["goal"] == GOAL else None
-        anova, weights = _context_table_lines(tb, seed)
-        beside = f"; seed: F crit {seed['F_crit']}, its table {seed['tables'][0]}" if seed else ""
-        out.append(f"TABLE {ROMAN[n] if n < len(ROMAN) else n + 1}  \"{title}\" CONTEXT LEARNING VALUES  "
-                   f"(goal {tb['goal']!r}, action {tb['action']!r}, samples {tb['samples']}{beside})")
-        out.extend(anova)
-        out.append("")
-        n += 1
-        out.append(f"TABLE {ROMAN[n] if n < len(ROMAN) else n + 1}  \"{title}\" WEIGHT VALUES  (object of attention: {tb['attention']})")
-        out.extend(weights)
-        out.append("")
-        n += 1
+    out.extend(context_tables(result["tables"], result.get("seed_tables", [])))
     out.append("GOALS")
     for g, seq in result["state"]["goals"].items():
         out.append(f"  {g}: {' -> '.join(seq)}")

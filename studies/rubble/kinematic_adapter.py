@@ -86,7 +86,8 @@ class KinematicRubbleWorld:
         self._next_job = 1
         self._running: int | None = None
         self._resetting: int | None = None
-        self.scenery = scenery
+        self.scenery, self.scenery_name = scenery, ""
+        self.laid_out: list[tuple[str, dict]] = []  # (name, snapshot) of each scene when the next was laid out
         self.world = self._laid_out(scenery, start_ns)
 
     @classmethod
@@ -138,13 +139,16 @@ class KinematicRubbleWorld:
         if job is not None and job.result is None:
             self._end(handle, Outcome(False, "cancelled"))
 
-    def reset(self, scenery: Scenery | None = None) -> None:
-        """The scene laid out afresh, as it was (or as `scenery` says), time going on; running actions fail."""
+    def reset(self, name: str | None = None) -> None:
+        """The scene laid out afresh, as it was (or as the named scenery says), time going on;
+        running actions fail. Laying out another scene keeps the one before in `laid_out`."""
         for handle in sorted(self._jobs):
             if self._jobs[handle].result is None:
                 self._jobs[handle].result = Outcome(False, "the scene was reset")
         self._running = None
-        self.scenery = scenery or self.scenery
+        if name is not None:
+            self.laid_out.append((self.scenery_name, self.snapshot()))
+            self.scenery, self.scenery_name = self.named[name], name
         self.world = self._laid_out(self.scenery, self.world.time_ns)
 
     def _begin(self, actor: str, primitive: str, args: list[str]) -> _Job:
@@ -153,7 +157,7 @@ class KinematicRubbleWorld:
 
         if actor in ("scene", "world"):
             if primitive == "lay_out" and len(args) == 1 and args[0] in self.named:
-                self.reset(self.named[args[0]])
+                self.reset(args[0])
             elif primitive == "lay_out":
                 return failed(f"the scene has no layout {' '.join(args) or '(none named)'}; it has "
                               f"{', '.join(sorted(self.named)) or 'none'}")

@@ -87,3 +87,32 @@ def victim_setup(rng: np.random.Generator, protocol: str = "varied") -> DemoSetu
     positions = layout(rng, victim, "Concrete")
     positions["Concrete"] = (40.0 + 3.0 * len(positions), 40.0)  # out of the reader's range
     return DemoSetup(human=victim, rubble="Concrete", positions=positions, offers=False)
+
+
+def competing_scenes(rng: np.random.Generator, protocol: str = "varied") -> tuple[list[DemoSetup], list[DemoSetup]]:
+    """The scenes of the competing goals' two demonstrations each: Inspect Red Sign's, then Report
+    the Victim's. The seed's protocol shows each goal twice in one scene; the varied one in two
+    (its first victim scene drawn and not shown, as the study has always drawn them)."""
+    signs = plan_demos(rng, 2, protocol)
+    victim = victim_setup(rng, protocol)
+    victims = [victim if protocol == "seed" else victim_setup(rng, protocol) for _ in range(2)]
+    return signs, victims
+
+
+def reproduction_scene(rng: np.random.Generator) -> DemoSetup:
+    """The reproduction's scene: a person (maybe never met) holds out a piece of concrete, never
+    used in teaching."""
+    human = HUMANS[int(rng.integers(len(HUMANS)))]
+    return DemoSetup(human=human, rubble="Concrete", positions=layout(rng, human, "Concrete"))
+
+
+EXPLICIT_START_M = 0.8  # the explicit run starts the robot this far short of the person
+
+
+def explicit_scene(scene: DemoSetup) -> DemoSetup:
+    """The explicit run's scene: `scene` with the robot EXPLICIT_START_M short of the person, on
+    the way from the start, so Find Human already holds."""
+    hx, hy = scene.positions[scene.human]
+    d = math.hypot(hx, hy) or 1.0
+    robot = (hx - EXPLICIT_START_M * hx / d, hy - EXPLICIT_START_M * hy / d)
+    return DemoSetup(human=scene.human, rubble=scene.rubble, positions=scene.positions, robot=robot)
