@@ -32,7 +32,7 @@ from adapters.sim.rubble_scene import (
 )
 from schemas import inputs
 from studies.rubble import world as kinematic
-from studies.rubble.world import GO_TO, GRIP, PrimitiveCall
+from studies.rubble.world import GO_TO, GRIP, Call
 
 Layout = Mapping[str, tuple[float, float]]  # network name -> ground position
 
@@ -201,10 +201,10 @@ class KinematicRubbleWorld:
             return _Job(primitive, thing, None, 0.0, now + GRIP_TIMEOUT_NS)
         return failed(f"I do not know how to {primitive}")
 
-    def _call(self, job: _Job) -> PrimitiveCall:
+    def _call(self, job: _Job) -> Call:
         if job.primitive == "goToLocation":
-            return PrimitiveCall(GO_TO, x=job.xy[0], y=job.xy[1], stop_m=job.stop_m)  # type: ignore[index]
-        return PrimitiveCall(GRIP, obj=job.target, close=job.primitive == "grip")
+            return Call(GO_TO, x=job.xy[0], y=job.xy[1], stop_m=job.stop_m)  # type: ignore[index]
+        return Call(GRIP, obj=job.target, close=job.primitive == "grip")
 
     def _progress(self, handle: int) -> None:
         """After a tick: is the running action done, or past its deadline?"""

@@ -1,11 +1,32 @@
-"""A small deterministic kinematic 2-D world for the rubble scenario (robot with gripper, people, rubble, signs)."""
+"""A small deterministic kinematic 2-D world for the rubble scenario (robot with gripper, people, rubble, signs).
+
+It is driven by calls of the seed's two primitives, "Go to Location" and "Grip" (`Call`): any
+object with the fields `primitive`, `x`, `y`, `stop_m`, `obj` and `close` will do, so the study's
+library run drives it with the engine's own `PrimitiveCall` while the world imports nothing of
+the engine (the names are the seed's, the same in `engine.contexts.actions`)."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import NamedTuple
 
-from engine.contexts.actions import GO_TO, GRIP, REACH_M, PrimitiveCall
+GO_TO = "Go to Location"  # the seed's primitives
+GRIP = "Grip"
+REACH_M = 0.5  # the gripper closes on what is this close
+STOP_M = 0.8  # Go to Location stops this far short of its target unless told otherwise
+
+
+class Call(NamedTuple):
+    """One control step of a primitive: where to go (and how far short to stop), or what to grip
+    (close) or let go of (open)."""
+
+    primitive: str
+    x: float | None = None
+    y: float | None = None
+    stop_m: float = STOP_M
+    obj: str | None = None
+    close: bool = True
 
 TICK_NS = 200_000_000  # one sensor read-out and one control step
 SPEED_M_S = 1.5  # a guess, at least what the layout needs to keep the seed's pace (scenes.PERSON_M)
@@ -92,7 +113,7 @@ def _held_out(world: World, obj: str) -> bool:
     return True
 
 
-def tick(world: World, call: PrimitiveCall | None) -> World:
+def tick(world: World, call: Call | None) -> World:
     """Execute one control step of a primitive (or none) and the scene's own rules; pure."""
     dt = TICK_NS / 1e9
     if call is not None and call.primitive == GO_TO and call.x is not None and call.y is not None:

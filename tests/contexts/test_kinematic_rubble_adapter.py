@@ -161,3 +161,15 @@ def test_any_request_starts_without_raising_and_a_failure_says_why(actor, primit
     world.step(2)
     result = world.result(handle)
     assert result is None or result.ok or result.reason
+
+
+def test_the_world_takes_the_engines_primitive_calls():
+    """The library run drives the kinematic world with the engine's own calls (`PrimitiveCall`):
+    the seed's primitive names, the gripper's reach and the stopping distance are the same in both."""
+    from engine.contexts import actions
+    from studies.rubble import world
+
+    assert (world.GO_TO, world.GRIP, world.REACH_M, world.STOP_M) == (actions.GO_TO, actions.GRIP, actions.REACH_M,
+                                                                      actions.STOP_M)
+    assert world.Call._fields == tuple(actions.PrimitiveCall.__struct_fields__)
+    assert world.Call(world.GO_TO).stop_m == actions.PrimitiveCall(actions.GO_TO).stop_m

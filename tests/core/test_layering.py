@@ -41,6 +41,12 @@ These hold for imports at any level, inside functions too.
   the standard library, nothing else (geometry is `common/placing_geometry.py`, the term parser
   `common/term_syntax.py`).
 
+- The studies drive the engine through its inputs (26.7): a study module takes from the engine
+  only `engine.cli.session`, `engine.settings` and `engine.shell` (an engine with its journal and
+  shell on a bus), directly or through other study modules; the modules that still call the
+  engine's libraries (the library runs, the seed-002 teacher model and metric) are listed with
+  why in `LIBRARY_RUNS`, and each must still need it.
+
 - The robot's words become a `said` event in one module only, `engine.wording.said`: no other
   module builds `events.Said`.
 
@@ -291,6 +297,54 @@ def test_studies_and_benches_sit_outside_the_subsystems():
              and ("bench" in path.stem or "experiment" in path.stem) and layer(_module_of(path)) != "commands"]
     assert not named, "a bench or a study outside tests/bench and studies/:\n" + "\n".join(named)
     assert any(m.startswith("studies.") for m in MODULES) and (ROOT / "tests" / "bench" / "run.py").is_file()
+
+
+# 26.7: the studies drive the engine through its inputs, as a client of the bus. From the engine a
+# study module takes only what starts an engine with its journal and shell on a bus; everything
+# else goes in as inputs and comes back as journaled events. The modules that still call the
+# engine's libraries directly, and why (each must still need it: the list only shrinks).
+ENGINE_FOR_STUDIES = ("engine.cli.session", "engine.settings", "engine.shell")
+LIBRARY_RUNS = {
+    "studies.rubble.experiment": "the library run: thousands of demonstrations with contexts.learning, "
+                                 "network and inference, no bus or journal (its figures are in docs/studies.md)",
+    "studies.rubble.execution": "the library run's own carrying out (contexts.actions, carrying, learning)",
+    "studies.rubble.diagnosis": "the library run's disconnected-node diagnosis over its Network",
+    "studies.transparency.experiment": "the library run of seed 002 (engine.transparency's learning, clarification, placement)",
+    "studies.transparency.teacher": "the teacher model reads the robot's questions with transparency.clarify and "
+                                    "words its beliefs with beliefs.describe",
+    "studies.transparency.task_spec": "a task file's goal in the tasks library's beliefs and relations",
+    "studies.transparency.measures": "the seed's goal-distance metric (transparency.distance) over a journal's plans",
+    "studies.transparency.scenes": "a task's scene from the relation models (transparency.relations)",
+    "studies.transparency.sessions": "the relation models' type, and the teacher model and Session of the library run",
+}
+THROUGH_ENGINE = ("studies.rubble.through_engine", "studies.rubble.sessions", "studies.rubble.kinematic_adapter")
+
+
+def _engine_internals(module: str) -> list[str]:
+    """The engine modules beyond ENGINE_FOR_STUDIES that `module` reaches through study modules
+    (at any level, inside functions too), as "study module -> engine module"."""
+    seen, todo, found = set(), [module], []
+    while todo:
+        current = todo.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        for target in sorted(GRAPH[current]):
+            if target.startswith("studies."):
+                todo.append(target)
+            elif layer(target) == "engine" and target not in ENGINE_FOR_STUDIES:
+                found.append(f"{current} -> {target}")
+    return sorted(found)
+
+
+def test_the_studies_drive_the_engine_through_its_inputs():
+    studies = sorted(m for m in MODULES if m.startswith("studies."))
+    assert set(THROUGH_ENGINE) <= set(studies)
+    wrong = {m: _engine_internals(m) for m in studies if m not in LIBRARY_RUNS and _engine_internals(m)}
+    assert not wrong, "a study calls the engine's deciders or libraries, not its inputs:\n" + "\n".join(
+        line for lines in wrong.values() for line in lines)
+    stale = [m for m in LIBRARY_RUNS if m not in MODULES or not _engine_internals(m)]
+    assert not stale, f"no longer calls the engine's libraries: drop it from LIBRARY_RUNS: {stale}"
 
 
 def _builds_said(module: str) -> list[int]:
