@@ -651,6 +651,12 @@ def bench_contexts(quick: bool) -> None:
         emit(dict(figure, figure=f"contexts_{figure.get('name', figure.get('figure', ''))}"))
 
 
+def bench_rubble_study(quick: bool) -> None:
+    from tests.bench.rubble_study import bench_figure
+
+    emit(bench_figure(rounds=1 if quick else 2, demos=2 if quick else 4))
+
+
 def bench_simulation(rounds: int = 3) -> None:
     """The handover session in SAPIEN with the engine in the loop (`run_local`: engine, simulation
     and script in one thread), simulated seconds per wall second, beside the simulator alone: the
@@ -790,7 +796,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="small sizes: checks that every figure runs")
     parser.add_argument("--only", action="append", default=[],
                         help="fold, replay, journal, ingest, ingest_processes, latency, latency_streaming, tls, memory, flood, "
-                             "flood_large, parse, corpus, external, contexts, sim, handover_trials, soak, state (soak and state "
+                             "flood_large, parse, corpus, external, contexts, rubble_study, sim, handover_trials, soak, state (soak and state "
                              "share one soak run), state_process, cold_start (TEACHBUS_BASELINE_TREE: an older commit's worktree beside it)")
     parser.add_argument("--soak-seconds", type=float, default=None,
                         help="simulated seconds of the soak, whose journal the state figure reads "
@@ -815,6 +821,7 @@ def main(argv: list[str] | None = None) -> int:
         "corpus": bench_corpus,
         "external": lambda: bench_external(q),
         "contexts": lambda: bench_contexts(q),
+        "rubble_study": lambda: bench_rubble_study(q),
         "sim": lambda: bench_simulation(2 if q else 3),
         "handover_trials": lambda: bench_handover_trials(10 if q else int(os.environ.get("TEACHBUS_TRIALS", "200"))),
         "soak": lambda: bench_soak(soak_s, state=not args.only or "state" in args.only, rounds=2 if q else 3),

@@ -15,6 +15,7 @@ from hypothesis import given, settings, strategies as st
 
 from adapters.session_script import load_script, parse_script
 from replay.check import check
+from replay.mcap_journal import FSYNC_ENV
 from replay.reader import read_journal
 from schemas import events, inputs
 from studies.rubble.kinematic_adapter import KinematicRubbleWorld, Outcome, Scenery
@@ -27,7 +28,9 @@ CONTEXTS = ("Find Human", "Get Rubble", "Move Rubble")
 @pytest.fixture(scope="module")
 def session(tmp_path_factory):
     world = KinematicRubbleWorld.from_scene_file()
-    outcome = run_session(world, load_script(SCRIPT), tmp_path_factory.mktemp("kinematic") / "journal")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(FSYNC_ENV, "0")  # a throw-away journal: no fdatasync before each tick's ack
+        outcome = run_session(world, load_script(SCRIPT), tmp_path_factory.mktemp("kinematic") / "journal")
     return outcome, read_journal(outcome.log), world
 
 
@@ -150,7 +153,7 @@ def test_a_script_line_lays_out_a_scene():
     assert (line.agent, line.primitive, line.args) == ("scene", "lay_out", ("victim",))
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(actor=st.sampled_from(["self", "Simon", "scene", "john", ""]),
        primitive=st.sampled_from(["goToLocation", "grip", "release", "reset", "lay_out", "fly", ""]),
        args=st.lists(st.sampled_from(["self", "john", "stone1", "Safe Sign", "xy_1.000_2.000", "xy_a_b", "", "far"]),

@@ -13,6 +13,7 @@ import pytest
 from adapters.session_script import parse_script
 from engine.cli import experiments
 from replay.check import check
+from replay.mcap_journal import FSYNC_ENV
 from replay.reader import read_journal
 from schemas import events, inputs
 from studies.rubble import scenes, through_engine
@@ -21,7 +22,9 @@ from studies.rubble import scenes, through_engine
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
     out = tmp_path_factory.mktemp("rubble-through-engine")
-    result = through_engine.run(out, demos=2, seed=0, other_goals=False)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(FSYNC_ENV, "0")  # a throw-away journal: no fdatasync before each tick's ack
+        result = through_engine.run(out, demos=2, seed=0, other_goals=False)
     return result, read_journal(result["journal"])
 
 
