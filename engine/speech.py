@@ -103,7 +103,7 @@ def _conditional_step_learned(state: State, seq: int, time_ns: int, event: event
         condition = learning.negation(condition)
     step = learning.first_step(event.definition)
     said = lesson_words.step_taught(event.taught_as, event.done, condition, phrases.verb(event.name),
-                                    generate.step_words(step.name, step.args))
+                                    generate.step_words(step.name, step.values()[1:]))
     return [say(seq, said, event.by)]
 
 

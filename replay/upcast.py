@@ -91,20 +91,40 @@ Version 6 to 7 (`SCHEMA_VERSION` 7; older records are first made version-6 ones)
   ("goToLocation(self,john)", "grip(self,stone1)", "goToLocation(self,xy_8.200_m3.000)"): the step of
   `context_step_chosen` and `context_preempted`, and `carrying_updated.carrying.step` ("" for none:
   left out); they are that goal's term now, as the goal_submitted beside them holds it.
+
+Version 7 to 8 (`SCHEMA_VERSION` 8; older records are first made version-7 ones):
+- a script step's actor and arguments were text, parsed again each time a goal ran the step; they are
+  terms now (`schemas.scripts.Step`: ?actor a variable, self a constant, the condition `tellCan` says
+  back a predicate), in each step of a script or a node (`action_learned`, `actions_loaded`,
+  `action_forgotten`, `step_learned`, `conditional_step_learned`, `step_retracted`), each bound step
+  (`action_selected.action`, `step_succeeded.step`, `step_failed.step`) and each frame's nodes in the
+  goal manager's snapshots (`goal_progressed.active`, `goal_stopped.active`). A name is the constant or
+  the variable its text is, as binding read it; a text with a parenthesis that reads as a predicate is
+  that predicate.
+- a frame's arguments and bindings were names only; a condition given to a step as its argument (the
+  robot's "I cannot grasp the cup: ..." answer to "Can you ...?") is its predicate now, no longer its text
+  parsed back to be said.
+- a point had three writers and two forms: seed 001's strolls and tele-operation wrote a ground point
+  xy_8.200_m3.000, the task learner's pointing xyz_0.450_m0.120_0.020, the placing frames xyz_0.45_m0.12_0.02;
+  one writer names every point now (`common.points`: xyz_8.2_m3_0, xyz_0.45_m0.12_0.02), and every
+  value of an older record that is a point's name in one of those forms (a term's constant, a step's
+  argument, a frame's value, a requested action's argument, a placement's location) is named so.
 """
 
 from __future__ import annotations
 
 import functools
+import re
 from typing import Any, Callable
 
 import msgspec
 
+from common.points import point_name
 from common.term_syntax import parse_term, try_parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
 from schemas.execution import TaughtStep, Teleoperation
 from schemas.scripts import Step
-from schemas.terms import Constant, Predicate, fact
+from schemas.terms import Constant, Predicate, atom, fact
 
 OLDEST = 2  # the oldest version read
 UPCAST = frozenset(range(OLDEST, SCHEMA_VERSION))  # the versions read through an `Upcaster`
@@ -458,6 +478,97 @@ def _carrying_step(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
             carrying["step"] = msgspec.to_builtins(_term(text))
 
 
+def _step_term(text: Any) -> Any:
+    """A step's actor or argument as version 7 wrote it (text) as its term: a condition's text form
+    (`tellCan`'s) its predicate, a name a constant or a variable (X, ?x), as binding read it."""
+    if not isinstance(text, str):
+        return text
+    term = try_parse_term(text) if _compound(text) else None
+    return msgspec.to_builtins(term if isinstance(term, Predicate) else atom(text))
+
+
+def _frame_value(text: Any) -> Any:
+    """A frame's value as version 7 held it (text): a condition's text form as its predicate, a name as it is."""
+    term = try_parse_term(text) if isinstance(text, str) and _compound(text) else None
+    return msgspec.to_builtins(term) if isinstance(term, Predicate) else text
+
+
+def _compound(text: str) -> bool:
+    """Whether a value's text may be a predicate's or a conjunction's, not a name."""
+    return "(" in text or "∧" in text
+
+
+def _step_node(node: Any) -> Any:
+    """A script node (an array, tag first) with its steps' actors and arguments as terms."""
+    if not isinstance(node, (list, tuple)) or not node:
+        return node
+    node = list(node)
+    if node[0] == "step" and len(node) >= 3:
+        return ["step", _step_term(node[1]), node[2]] + ([[_step_term(a) for a in node[3]]] if len(node) > 3 else [])
+    if node[0] == "if":
+        return node[:2] + [[_step_node(n) for n in branch] for branch in node[2:]]
+    if node[0] == "repeat" and len(node) > 1:
+        return ["repeat", [_step_node(n) for n in node[1]]] + node[2:]
+    return node
+
+
+def _step_nodes(*fields: str) -> Change:
+    """Fields that hold a script node, a bound step or a list of them (version 7: their steps in text)."""
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            if field in raw:
+                raw[field] = _step_node(raw[field])
+    return change
+
+
+def _script_steps(*fields: str) -> Change:
+    """Fields that hold a script or a list of scripts: each body's steps with terms."""
+    def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+        for field in fields:
+            value = raw.get(field)
+            for script in value if isinstance(value, list) else [value]:
+                if isinstance(script, dict) and "body" in script:
+                    script["body"] = [_step_node(n) for n in script["body"]]
+    return change
+
+
+def _frame_steps(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    """A goal's execution (version 7): each frame's nodes with terms, its values a condition's predicate."""
+    active = raw.get("active")
+    for frame in active.get("stack", ()) if isinstance(active, dict) else ():
+        if not isinstance(frame, dict):
+            continue
+        if "args" in frame:
+            frame["args"] = [_frame_value(a) for a in frame["args"]]
+        if isinstance(frame.get("bindings"), dict):
+            frame["bindings"] = {k: _frame_value(v) for k, v in frame["bindings"].items()}
+        if "nodes" in frame:
+            frame["nodes"] = [_step_node(n) for n in frame["nodes"]]
+
+
+_OLD_POINT = re.compile(r"(?:xy_(m?\d+(?:\.\d+)?)_(m?\d+(?:\.\d+)?)|xyz_(m?\d+(?:\.\d+)?)_(m?\d+(?:\.\d+)?)_(m?\d+(?:\.\d+)?))")
+
+
+def _old_number(text: str) -> float:
+    return -float(text[1:]) if text.startswith("m") else float(text)
+
+
+def _point_names(value: Any) -> Any:
+    """A record's plain values with every point named as version 7 named it (xy_8.200_m3.000,
+    xyz_0.450_m0.120_0.020, xyz_0.45_m0.12_0.02) named as today (`common.points`)."""
+    if isinstance(value, str):
+        found = _OLD_POINT.fullmatch(value) if value.startswith("xy") else None
+        if found is None:
+            return value
+        numbers = [_old_number(g) for g in found.groups() if g is not None]
+        return point_name(*numbers)
+    if isinstance(value, (list, tuple)):  # msgspec.to_builtins leaves a struct's tuples tuples
+        return [_point_names(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _point_names(v) for k, v in value.items()}
+    return value
+
+
 def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
     def change(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
         for field in fields:
@@ -497,6 +608,8 @@ class Upcaster:
             change = changes.get(kind) if version <= since else None
             if change is not None:
                 change(self, raw)
+        if version <= 7 and b"xy" in data:  # a point's name, or a text with one that a change above made a term
+            raw = _point_names(raw)
         return msgspec.convert(raw, events.Event)
 
     # --- version 2 to 3 ------------------------------------------------------------------
@@ -595,6 +708,19 @@ class Upcaster:
         "context_preempted": _terms("step"),
         "carrying_updated": _carrying_step,
     }
+    _changes_8: dict[str, Change] = {
+        "action_selected": _step_nodes("action"),
+        "step_succeeded": _step_nodes("step"),
+        "step_failed": _step_nodes("step"),
+        "step_learned": _step_nodes("definition"),
+        "conditional_step_learned": _step_nodes("definition"),
+        "step_retracted": _step_nodes("step"),
+        "action_learned": _script_steps("definition"),
+        "actions_loaded": _script_steps("definitions"),
+        "action_forgotten": _script_steps("script"),
+        "goal_progressed": _frame_steps,
+        "goal_stopped": _frame_steps,
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
@@ -605,4 +731,4 @@ class Upcaster:
 # (the last version a step's records were written with, its changes to them), oldest first
 _CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4),
                                                        (4, Upcaster._changes_5), (5, Upcaster._changes_6),
-                                                       (6, Upcaster._changes_7))
+                                                       (6, Upcaster._changes_7), (7, Upcaster._changes_8))

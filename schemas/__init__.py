@@ -22,6 +22,10 @@ or a taught step's (its condition a term) where it was a tag in text, and the ta
 Version 7 (2026-12-25): seed 001's carrying steps (the goal-manager goal a context's step submits:
 `context_step_chosen.step`, `context_preempted.step`, `carrying_updated.carrying.step`) are terms, no
 longer their text parsed again to submit them and printed again to find their goal id.
+
+Version 8 (2026-12-25): a script step's actor and arguments are terms (`schemas.scripts.Step`), no longer
+text parsed again each time a goal runs the step; a condition a step is given (what `tellCan` says back)
+travels as its predicate in the goal's frames.
 """
 
-SCHEMA_VERSION = 7
+SCHEMA_VERSION = 8

@@ -7,7 +7,7 @@ from typing import Literal, Union
 import msgspec
 
 from schemas.scripts import Node, Step
-from schemas.terms import Term
+from schemas.terms import Predicate, Term, atom
 
 WaitKind = Literal["action", "observe", "timer", "answer"]  # answer: a question to the teacher
 FrameKind = Literal["primitive", "script", "block", "operator"]
@@ -51,12 +51,17 @@ class Wait(msgspec.Struct, frozen=True, omit_defaults=True):
     on_false: ConditionRole | Literal[""] = ""  # the role of the condition being observed
 
 
+# A frame's bound argument: a value's name (an object, an agent, a place, a word), or a condition
+# a step was given as its argument (the one `tellCan` says back), kept as its term.
+Value = Union[str, Predicate]
+
+
 class Frame(msgspec.Struct, frozen=True, omit_defaults=True):
     kind: FrameKind
     name: str
     actor: str
-    args: tuple[str, ...]
-    bindings: dict[str, str] = {}
+    args: tuple[Value, ...]
+    bindings: dict[str, Value] = {}
     nodes: tuple[Node, ...] = ()
     pc: int = 0
     phase: Phase = "pre"
@@ -70,7 +75,23 @@ class Frame(msgspec.Struct, frozen=True, omit_defaults=True):
 
     @property
     def step(self) -> Step:
-        return Step(self.actor, self.name, self.args)
+        """The bound step the frame performs, its values as terms."""
+        return Step(atom(self.actor), self.name, tuple(value_term(a) for a in self.args))
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """The arguments as the robot names them: a value's name, a condition's text form."""
+        return tuple(map(str, self.args))
+
+
+def value_term(value: Value) -> Term:
+    """A frame's value as a term: a name is a constant (a variable, X or ?x, when it is written as one)."""
+    return atom(value) if isinstance(value, str) else value
+
+
+def bound_value(term: Term) -> Value:
+    """A step's argument, bound, as a frame holds it: a constant's or a variable's name, or a predicate."""
+    return term if isinstance(term, Predicate) else term.name
 
 
 class Active(msgspec.Struct, frozen=True, omit_defaults=True):

@@ -9,20 +9,34 @@ from typing import Union
 
 import msgspec
 
-from schemas.terms import Term
+from schemas.terms import Term, atom
 
 
 class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="step"):
-    actor: str
+    """A script's step, `?actor.graspObject(?object)`: its actor and arguments are terms (a
+    script's variables, constants, a condition told back: `tellCan`'s), bound by substitution."""
+
+    actor: Term
     name: str
-    args: tuple[str, ...] = ()
+    args: tuple[Term, ...] = ()
 
     def text(self) -> str:
-        return f"{self.actor}.{self.name}({','.join(self.args)})"
+        return f"{self.actor}.{self.name}({','.join(map(str, self.args))})"
 
     def seed_form(self) -> str:
         """'graspObject ?var_0 ?object': the seed's Learning State notation."""
-        return " ".join((self.name, self.actor) + self.args)
+        return " ".join((self.name, str(self.actor), *map(str, self.args)))
+
+    def values(self) -> tuple[str, ...]:
+        """The actor and the arguments in their text forms: a bound step's values, names and ids."""
+        return (str(self.actor), *map(str, self.args))
+
+
+def step(actor: Term | str, name: str, *args: Term | str) -> Step:
+    """A step; a name given as a string is the atom it is written as (?object a variable, cup a constant)."""
+    def term(value: Term | str) -> Term:
+        return atom(value) if isinstance(value, str) else value
+    return Step(term(actor), name, tuple(map(term, args)))
 
 
 class IfElse(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="if"):

@@ -49,7 +49,7 @@ from schemas import inputs
 from .geometry import to_pose7, yaw_quat
 from .scene import SceneError
 from .rubble_scene import (  # noqa: F401 - the scene's data file, read without SAPIEN; callers take it here too
-    STOP_M, AT_M, GRIP_REACH_M, GO_TIMEOUT_NS, GRIP_TIMEOUT_NS, RELEASE_TIMEOUT_NS, RESET_NS, point_atom,
+    STOP_M, AT_M, GRIP_REACH_M, GO_TIMEOUT_NS, GRIP_TIMEOUT_NS, RELEASE_TIMEOUT_NS, RESET_NS,
     parse_point, ThingSpec, RobotSpec, PeopleSpec, RubblePhysics, RubbleScene, resolve_rubble_path, load_rubble_scene,
 )
 
@@ -331,7 +331,7 @@ class RubbleWorld:
         it ends. Never raises: a bad request ends at once, failed, with the reason.
 
         The robot's (`actor` = the robot's id): `goToLocation <place>` (a thing by id, name or tag,
-        or a point `xy_<x>_<y>`, 'm' for minus), `grip <object>`, `release [<object>]`. The
+        or a point's name, `common.points`: xyz_8.2_m3_0), `grip <object>`, `release [<object>]`. The
         scene's (`actor` "scene" or "world"): `reset`, the scene built afresh as it was first
         built (the same placement and offers), time going on: the next demonstration's fresh scene
         (it ends `RESET_NS` later, so what the reader read in the old scene is forgotten)."""

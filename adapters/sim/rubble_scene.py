@@ -1,7 +1,7 @@
 """The rubble scene's data file (seed 001) read without SAPIEN: people, rubble and signs with
 their network names and RFID tags, the robot, the physics' clock, who hands over what; the
-distances and time limits of its actions; and the point constants (`xy_<x>_<y>`) its
-goToLocation takes. The SAPIEN world (`adapters.sim.rubble`) and the study's kinematic world
+distances and time limits of its actions; and the ground points its goToLocation takes (a point's
+name, `common.points`: xyz_8.2_m3_0). The SAPIEN world (`adapters.sim.rubble`) and the study's kinematic world
 (`studies.rubble.kinematic_adapter`) both build from it."""
 
 from __future__ import annotations
@@ -11,6 +11,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from common.points import point_of
 
 from .scene import SCENES_DIR, SceneError
 
@@ -23,23 +25,10 @@ RELEASE_TIMEOUT_NS = 3_000_000_000
 RESET_NS = 2_000_000_000  # a reset takes this long: what was read in the old scene is forgotten meanwhile
 
 
-def point_atom(x: float, y: float) -> str:
-    """A ground point as a term constant: xy_<x>_<y>, millimetres, 'm' for minus."""
-    def num(v: float) -> str:
-        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
-
-    return f"xy_{num(x)}_{num(y)}"
-
-
 def parse_point(word: str) -> tuple[float, float] | None:
-    """The point of an `xy_<x>_<y>` constant, or None."""
-    parts = word.split("_")
-    if len(parts) != 3 or parts[0] != "xy":
-        return None
-    try:
-        return tuple(-float(p[1:]) if p.startswith("m") else float(p) for p in parts[1:])  # type: ignore[return-value]
-    except ValueError:
-        return None
+    """The ground point a point's name (`common.points`) names, or None."""
+    point = point_of(word)
+    return None if point is None else point[:2]
 
 
 # --- the scene data file ----------------------------------------------------------------------

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from common.points import point_of
+
 from .states import ObserverSpec, PrimitiveSpec
 
 ARITY = {
@@ -79,15 +81,10 @@ def parse_point(text: str) -> np.ndarray | None:
 
 
 def parse_location(text: str) -> np.ndarray | None:
-    """ "x,y,z", "x,y" (z = 0) or a term-safe atom "xyz_<x>_<y>_<z>" ('m' marks a minus) as a point."""
-    if text.startswith("xyz_"):
-        parts = text[4:].split("_")
-        if len(parts) != 3:
-            return None
-        try:
-            return np.array([-float(v[1:]) if v.startswith("m") else float(v) for v in parts])
-        except ValueError:
-            return None
+    """ "x,y,z", "x,y" (z = 0) or a point's name (`common.points`: xyz_0.45_m0.12_0.01) as a point."""
+    named = point_of(text)
+    if named is not None:
+        return np.array(named)
     point = parse_point(text)
     if point is None and text.count(",") == 1:
         point = parse_point(text + ",0")

@@ -124,7 +124,8 @@ class Status:
 
     def _one(self, r) -> None:
         if isinstance(r, events.ActionSelected) and r.script:
-            self.performing.setdefault(r.goal_id, (r.action.actor, r.action.name, r.action.args))
+            actor, *args = r.action.values()
+            self.performing.setdefault(r.goal_id, (actor, r.action.name, tuple(args)))
         elif isinstance(r, (events.GoalSucceeded, events.GoalFailed)):  # a failure's reason is what the robot says
             self.performing.pop(r.goal_id, None)
         elif isinstance(r, events.ActionRequested):

@@ -27,7 +27,6 @@ from typing import Iterable
 
 import msgspec
 
-from common.term_syntax import try_parse_term
 from engine.cli.reading import UserError, tracked
 from engine.cli.reading import read as read_journal
 from engine.journal import Entry
@@ -137,7 +136,7 @@ class Journal:
             elif isinstance(r, events.ActionRequested) and r.goal_id in selected:
                 chosen = selected.pop(r.goal_id)
                 if len(chosen.action.args) == len(r.args):
-                    for ref, value in zip(chosen.action.args, r.args):
+                    for ref, value in zip(chosen.action.values()[1:], r.args):
                         if ref != value:
                             self.refs.setdefault(ref, value)
 
@@ -184,15 +183,6 @@ class Journal:
     def entity(self, value: str) -> str:
         grounded = self.refs.get(value)
         return f"{value} ({grounded})" if grounded and grounded != value else value
-
-
-def _step_parts(text: str) -> tuple[str, str, tuple[str, ...]]:
-    """'?actor.moveObject(?object,up)' -> ('?actor', 'moveObject', ('?object', 'up'))."""
-    actor, _, call = text.partition(".")
-    term = try_parse_term(call)
-    if isinstance(term, Predicate):
-        return actor, term.name, tuple(str(a) for a in term.args)
-    return actor, call, ()
 
 
 def _where(journal: Journal, seq: int) -> dict:
@@ -293,7 +283,7 @@ def _explain_conditional_step(journal: Journal, e: Entry) -> dict:
 
 def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     r: events.StepLearned = e.record
-    actor, name, args = r.definition.actor, r.definition.name, tuple(r.definition.args)
+    (actor, *args), name = r.definition.values(), r.definition.name
     goal_id = journal.goal_of_step(e)
     cause = journal.record(r.cause)
     if goal_id is not None:
@@ -311,7 +301,7 @@ def _explain_step(journal: Journal, state: dict, e: Entry) -> dict:
     for argument in r.arguments:  # where each name was first given, for the steps after this one
         if argument.rule in ("agent", "input"):
             state["named_at"].setdefault(argument.written, {"seq": e.seq, "step": number})
-    return {"seq": e.seq, "step": r.definition.text(), "seed_form": " ".join((name, actor) + args), "source": source,
+    return {"seq": e.seq, "step": r.definition.text(), "name": name, "seed_form": " ".join((name, actor, *args)), "source": source,
             "resolved": journal.resolution(source["utterance"]["seq"]) if source.get("utterance") else {},
             "args": explained, "rules": step_rules_text(r)}
 
@@ -408,7 +398,7 @@ def steps_of_others(journal: Journal) -> list[dict]:
 
     return [{"seq": e.seq, "goal_id": e.record.goal_id, "step": e.record.step.text(), "known": known(e.record)}
             for e in journal.entries
-            if isinstance(e.record, events.StepSucceeded) and e.record.step.actor != robot]
+            if isinstance(e.record, events.StepSucceeded) and str(e.record.step.actor) != robot]
 
 
 def explain(entries: list[Entry], action: str | None = None, metadata: dict[str, str] | None = None) -> dict:
@@ -442,7 +432,7 @@ def action_text(action: dict) -> list[str]:
     for i, step in enumerate(action["steps"], 1):
         src = step["source"]
         if src["kind"] == "sub-action":
-            origin = (f"the action {_step_parts(step['step'])[1]} learned at seq {src.get('learned_seq')}, "
+            origin = (f"the action {step['name']} learned at seq {src.get('learned_seq')}, "
                       f"ended by {_said(src)}")
         else:
             origin = f"{_said(src)} -> goal {src.get('goal', '?')}"

@@ -12,7 +12,7 @@ The object of attention is the perceived object (read by RFID within `ATTENTION_
 of the context's attention category that has the action's feature, preferring one the
 action's conditions apply to, then the most relevant to the context (its learned weights),
 then the nearest. When nothing fits, the robot strolls (a square spiral of waypoints, goals
-`goToLocation(<robot>,xy_<x>_<y>)`) until something does, at most `MAX_STROLLS` legs. A
+`goToLocation(<robot>,<a ground point's name>)`, `common.points`) until something does, at most `MAX_STROLLS` legs. A
 context is done when its last goal succeeded; a failed goal ends the goal, with its reason. A
 drive is cut short (`preemption`: the subsystem has the goal manager cancel its goal) when a
 re-check shows the context's effect holds, its object of attention is gone, or one turned up
@@ -29,6 +29,7 @@ from typing import NamedTuple
 
 import msgspec
 
+from common.points import point_name
 from engine.contexts.actions import ACTIONS, GO_TO, GRIP, Seen, Situation
 from engine.contexts.learning import Context, LearningState, unattended_refusal
 from engine.contexts.network import Network
@@ -66,15 +67,6 @@ def _step_chosen(c: Carrying, context: str, obj: str) -> events.ContextStepChose
 def entity(node: str) -> str:
     """A network node as a term constant the rubble adapter resolves: "Safe Sign" -> safe_sign."""
     return node.lower().replace(" ", "_")
-
-
-def point_atom(x: float, y: float) -> str:
-    """A ground point as a term constant: xy_<x>_<y>, millimetres, 'm' for minus (the rubble
-    adapter's `parse_point` reads it back)."""
-    def num(v: float) -> str:
-        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
-
-    return f"xy_{num(x)}_{num(y)}"
 
 
 def goal_of(primitive: str, robot: str, thing: str) -> Predicate:
@@ -232,7 +224,7 @@ def _next_step(net: Network, learning: LearningState, c: Carrying, situation: Si
     if math.hypot(wx - situation.x, wy - situation.y) <= 0.2:
         index += 1
         wx, wy = stroll_waypoint(anchor, index)
-    step = goal_of(GO, robot, point_atom(wx, wy))
+    step = goal_of(GO, robot, point_name(wx, wy))
     c = msgspec.structs.replace(c, phase="stroll", attention="", step=step, goal_id=0, stroll_anchor=anchor,
                                 stroll_index=index, strolls=c.strolls + 1)
     return Plan(c, step, notes + (_step_chosen(c, ctx.name, ""),), "")

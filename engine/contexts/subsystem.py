@@ -78,6 +78,7 @@ from typing import Any, get_args
 
 import msgspec
 
+from common.points import point_name
 from engine import fold
 from engine import world as world_
 from engine.contexts import carrying, inference, learning as learning_
@@ -183,7 +184,7 @@ def _teleop_goal(value: Contexts, call: PrimitiveCall, robot: str) -> Predicate 
         if call.obj is not None:
             return carrying.goal_of(name, robot, carrying.entity(call.obj))
         if call.x is not None and call.y is not None:
-            return carrying.goal_of(name, robot, carrying.point_atom(call.x, call.y))
+            return carrying.goal_of(name, robot, point_name(call.x, call.y))
         return None
     thing = call.obj if call.close else value.holding
     return carrying.goal_of(name, robot, carrying.entity(thing)) if thing else None

@@ -115,8 +115,9 @@ def robot_places(view: View) -> bool:
 
 def _step_words(step, params: tuple[str, ...]) -> str:
     """One learned step in words: ?actor.graspObject(?object) -> 'grasp the object'."""
-    who = "" if step.actor == "?actor" else ("you " if step.actor.startswith("?") else f"{step.actor} ")
-    return who + generate.step_words(step.name, step.args)
+    actor, *args = step.values()
+    who = "" if actor == "?actor" else ("you " if actor.startswith("?") else f"{actor} ")
+    return who + generate.step_words(step.name, args)
 
 
 def _node_words(node, params: tuple[str, ...]) -> str:

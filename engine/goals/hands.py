@@ -65,8 +65,9 @@ def can_nodes(actor: str, name: str, obj: str, preconditions: Sequence[str]) -> 
     """The check as script nodes: each precondition in turn (bound to the actor and the object);
     the first that fails is said, else yes."""
     bindings = {"?actor": atom(actor), "?object": atom(obj)}
-    nodes: tuple = (Step(actor, TELL_CAN, ("yes", name, obj, "true")),)
+    said = (Constant(name), atom(obj))
+    nodes: tuple = (Step(atom(actor), TELL_CAN, (Constant("yes"), *said, Constant("true"))),)
     for condition in reversed(tuple(preconditions)):
         bound = substitute(parse_term(condition), bindings)
-        nodes = (IfElse(bound, then=nodes, otherwise=(Step(actor, TELL_CAN, ("no", name, obj, str(bound))),)),)
+        nodes = (IfElse(bound, then=nodes, otherwise=(Step(atom(actor), TELL_CAN, (Constant("no"), *said, bound)),)),)
     return nodes

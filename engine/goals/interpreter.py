@@ -18,7 +18,7 @@ from engine.goals import conditions, hands, phrases, placing
 from engine.goals.scripts import IfElse, RepeatUntil, Script, Step
 from schemas import events
 from schemas.terms import Predicate, Term, atom, match, substitute
-from schemas.execution import Active, Frame, Wait
+from schemas.execution import Active, Frame, Value, Wait, bound_value, value_term
 
 OTHER_AGENT_EFFECTS = "until"  # another agent's effect: wait until it holds or the deadline
 OWN_EFFECTS = "now"  # the robot's own action has finished: its effects hold now or never
@@ -83,10 +83,12 @@ OPERATORS = {"say": 1, "wait": 1, hands.TELL_CAN: hands.TELL_CAN_ARITY}
 COMPARISONS = {"equal": lambda a, b: a == b, "different": lambda a, b: a != b}
 
 
-def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Frame | None:
-    """The frame that performs name(actor, *args): a learned script first, else a primitive,
-    else one of the engine's own operators."""
-    placed = placing.frame_for(ctx.robot, ctx.facts, ctx.ground, ctx.primitive(placing.PLACE) is not None, actor, name, args)
+def _frame_for(ctx: Context, actor: str, name: str, values: tuple[Value, ...]) -> Frame | None:
+    """The frame that performs name(actor, *values): a learned script first, else a primitive,
+    else one of the engine's own operators. A value that is a condition stays its term."""
+    args = values
+    placed = placing.frame_for(ctx.robot, ctx.facts, ctx.ground, ctx.primitive(placing.PLACE) is not None, actor, name,
+                               tuple(map(str, values)))
     if placed is not None and name not in ctx.scripts:
         return placed
     script = ctx.scripts.get(name)
@@ -96,7 +98,7 @@ def _frame_for(ctx: Context, actor: str, name: str, args: tuple[str, ...]) -> Fr
                      pre=script.pre, overall=script.overall, effects=script.effects)
     found = ctx.primitive(name)
     if name == hands.CAN and len(args) == 2 and actor == ctx.robot:
-        return _can_frame(ctx, actor, *args)
+        return _can_frame(ctx, actor, *map(str, args))
     if found is not None:
         adapter, spec = found
         if len(spec.args) == len(args) + 1:
@@ -125,8 +127,8 @@ def _select_by_effect(ctx: Context, goal: Predicate) -> Frame | None:
         for effect in script.effects:
             b = match(effect, goal)
             if b is not None and all(p in b for p in script.params):
-                values = tuple(str(b[p]) for p in script.params)
-                return _frame_for(ctx, values[0], name, values[1:])
+                values = tuple(bound_value(b[p]) for p in script.params)
+                return _frame_for(ctx, str(values[0]), name, values[1:])
     return None
 
 
@@ -136,8 +138,8 @@ def start(seq: int, ctx: Context, goal_id: int, goal: Term, by: str, next_reques
     if not isinstance(term, Predicate) or not term.args:
         run.emit(events.GoalFailed, goal_id=goal_id, reason=f"I cannot act on {goal}.", code="not_an_action")
         return Step_(None, run.out, run.next_request)
-    values = tuple(str(a) for a in term.args)
-    frame = _frame_for(ctx, values[0], term.name, values[1:]) or _select_by_effect(ctx, term)
+    values = tuple(bound_value(a) for a in term.args)
+    frame = _frame_for(ctx, str(values[0]), term.name, values[1:]) or _select_by_effect(ctx, term)
     if frame is None:
         run.emit(events.GoalFailed, goal_id=goal_id, reason=phrases.unknown_action(
             term.name, "do not" if ctx.teaching else "don't"), code="unknown_action")
@@ -169,7 +171,7 @@ def _ask_if_ambiguous(run: _Run, active: Active) -> Step_ | None:
     """When an argument of the top frame fits several objects, the goal waits for the teacher to
     say which (the goal manager asks the question); None when every argument is clear."""
     frame = active.stack[-1]
-    for value in frame.args:
+    for value in frame.names:
         if len(run.ctx.which(value)) > 1:
             wait = Wait(kind="answer", request_id=0, adapter="", deadline_ns=0, asked=value, other_agent=True)
             return Step_(msgspec.structs.replace(active, wait=wait), run.out, run.next_request)
@@ -206,12 +208,12 @@ def dropped(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
 # --- the machine -------------------------------------------------------------------------
 def _bind(frame: Frame, term: Term) -> Term:
     """A condition with the frame's variables replaced by their values."""
-    return substitute(term, {k: atom(v) for k, v in frame.bindings.items()})
+    return substitute(term, {k: value_term(v) for k, v in frame.bindings.items()})
 
 
-def _bind_value(frame: Frame, text: str) -> str:
+def _bind_value(frame: Frame, term: Term) -> Value:
     """A step's actor or argument with the frame's variables replaced by their values."""
-    return str(_bind(frame, parse_term(text)))
+    return bound_value(_bind(frame, term))
 
 
 def _grounded(ctx: Context, term: Term) -> Term | None:
@@ -274,7 +276,7 @@ def _preconditions(run: _Run, active: Active, frame: Frame) -> Active | Step_:
     if outcome is False:
         ctx = run.ctx
         condition = _bind(frame, frame.pre[frame.index])
-        reason = phrases.precondition_failed(ctx.describe, frame.name, _grounded(ctx, condition) or condition, frame.args)
+        reason = phrases.precondition_failed(ctx.describe, frame.name, _grounded(ctx, condition) or condition, frame.names)
         return _fail(run, active, reason, "precondition")
     return _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1))
 
@@ -355,7 +357,7 @@ def _start_watches(run: _Run, active: Active, frame: Frame) -> Active | Step_:
             run.emit(events.ConditionChecked, goal_id=active.goal_id, condition=grounded or bound, role="overall",
                      holds=recorded is not False, how="recorded" if recorded is not None else "assumed")
             if recorded is False:
-                return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, grounded or bound, frame.args), "overall_violated")
+                return _fail(run, active, phrases.precondition_failed(ctx.describe, frame.name, grounded or bound, frame.names), "overall_violated")
             continue
         rid = run.request_id()
         watches.append(rid)
@@ -371,7 +373,7 @@ def _perform(run: _Run, active: Active, frame: Frame) -> Active | Step_:
     if frame.actor != ctx.robot:
         return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
     args = []
-    for value in frame.args:
+    for value in frame.names:
         entity = ctx.ground(value)
         if entity is None:
             asking = _ask_if_ambiguous(run, active)
@@ -405,7 +407,7 @@ def _body(run: _Run, active: Active, frame: Frame) -> Active | Step_:
 def _call(run: _Run, active: Active, frame: Frame, node: Step) -> Active | Step_:
     """A step: the frame that performs it goes on top."""
     ctx = run.ctx
-    actor = _bind_value(frame, node.actor)
+    actor = str(_bind_value(frame, node.actor))
     args = tuple(_bind_value(frame, a) for a in node.args)
     child = _frame_for(ctx, actor, node.name, args)
     if child is None:
@@ -473,14 +475,14 @@ def _place(run: _Run, active: Active, frame: Frame) -> Active | Step_:
 
 def _say(run: _Run, active: Active, frame: Frame) -> Active:
     """say: the robot says the words (underscores are spaces)."""
-    run.emit(events.Said, text=frame.args[0].replace("_", " "))
+    run.emit(events.Said, text=str(frame.args[0]).replace("_", " "))
     return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
 
 
 def _tell_can(run: _Run, active: Active, frame: Frame) -> Active:
     """The answer of a checkCan: yes, or the condition that failed, as a refusal says it."""
-    verdict, name, obj, condition = frame.args  # a step's arguments are text: the condition parsed back
-    said = phrases.can_answer(run.ctx.describe, verdict == "yes", name, obj, parse_term(condition))
+    verdict, name, obj, condition = frame.args
+    said = phrases.can_answer(run.ctx.describe, verdict == "yes", str(name), str(obj), value_term(condition))
     run.emit(events.Said, text=said, to=active.by)
     return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
 
@@ -488,7 +490,7 @@ def _tell_can(run: _Run, active: Active, frame: Frame) -> Active:
 def _wait(run: _Run, active: Active, frame: Frame) -> Active | Step_:
     """wait: simulated seconds pass (the goal waits on a timer, idle)."""
     try:
-        seconds = float(frame.args[0])
+        seconds = float(str(frame.args[0]))
     except ValueError:
         return _fail(run, active, f"I cannot wait {frame.args[0]} seconds.", "bad_operator")
     done = msgspec.structs.replace(frame, phase="effects", index=0)
@@ -579,7 +581,7 @@ def cancel(seq: int, ctx: Context, active: Active, next_request: int) -> Step_:
     arm where it is at its next tick), and the goal ends as cancelled, not failed."""
     run = _Run(seq, ctx, active.goal_id, next_request)
     return _fail(run, active, phrases.stopped(ctx.describe, active.stack[-1].name if active.stack else "",
-                                              active.stack[-1].args if active.stack else ()), "cancelled")
+                                              active.stack[-1].names if active.stack else ()), "cancelled")
 
 
 def cut_short(seq: int, ctx: Context, active: Active, next_request: int, requester: str, reason: str) -> Step_:
@@ -613,7 +615,7 @@ def on_action_result(seq: int, ctx: Context, active: Active, request_id: int, ok
     active = msgspec.structs.replace(active, wait=None)
     frame = active.stack[-1]
     if not ok:
-        return _fail(run, active, phrases.action_failed(ctx.describe, frame.name, frame.args, reason), "action_failed")
+        return _fail(run, active, phrases.action_failed(ctx.describe, frame.name, frame.names, reason), "action_failed")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0)))
 
 
@@ -645,7 +647,7 @@ def _observed_effect(run: _Run, active: Active, frame: Frame, condition: Term, h
     """An effect, observed: recorded as a fact, and the next one; the goal fails if it does not hold."""
     ctx = run.ctx
     if not holds:
-        return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "effect_not_observed")
+        return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.names, ctx.robot), "effect_not_observed")
     _record_fact(run, condition, "observed")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
 
@@ -653,7 +655,7 @@ def _observed_effect(run: _Run, active: Active, frame: Frame, condition: Term, h
 def _observed_precondition(run: _Run, active: Active, frame: Frame, condition: Term, holds: bool) -> Step_:
     """A precondition, observed: the next one; the goal fails if it does not hold."""
     if not holds:
-        return _fail(run, active, phrases.precondition_failed(run.ctx.describe, frame.name, condition, frame.args), "precondition")
+        return _fail(run, active, phrases.precondition_failed(run.ctx.describe, frame.name, condition, frame.names), "precondition")
     return _advance(run, _replace_top(active, msgspec.structs.replace(frame, index=frame.index + 1)))
 
 
@@ -676,8 +678,8 @@ def on_tick(seq: int, ctx: Context, active: Active, next_request: int) -> Step_ 
     if wait.kind == "timer":
         return _advance(run, msgspec.structs.replace(active, wait=None))
     if wait.kind == "action":
-        return _fail(run, active, phrases.action_timed_out(ctx.describe, frame.name, frame.args), "timeout")
-    return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.args, ctx.robot), "timeout")
+        return _fail(run, active, phrases.action_timed_out(ctx.describe, frame.name, frame.names), "timeout")
+    return _fail(run, active, phrases.effect_not_observed(ctx.describe, frame.actor, frame.name, frame.names, ctx.robot), "timeout")
 
 
 def on_adapter_left(seq: int, ctx: Context, active: Active, adapter: str, next_request: int) -> Step_ | None:
@@ -686,4 +688,4 @@ def on_adapter_left(seq: int, ctx: Context, active: Active, adapter: str, next_r
         return None
     run = _Run(seq, ctx, active.goal_id, next_request)
     frame = active.stack[-1]
-    return _fail(run, active, phrases.adapter_gone(ctx.describe, adapter, frame.name, frame.args), "adapter_gone")
+    return _fail(run, active, phrases.adapter_gone(ctx.describe, adapter, frame.name, frame.names), "adapter_gone")

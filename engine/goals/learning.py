@@ -66,7 +66,7 @@ def generalise(ls: LearningState, actor: str, name: str, args: tuple[str, ...],
         names.append((new, value))
         written.append(new)
         rules.append((value, new, "agent" if value in agents else "input", holder is not None))
-    step = Step(actor=written[0], name=name, args=tuple(written[1:]))
+    step = Step(actor=atom(written[0]), name=name, args=tuple(map(atom, written[1:])))
     return Generalised(msgspec.structs.replace(ls, names=tuple(names), steps=ls.steps + (step,)), step, tuple(rules))
 
 
@@ -102,7 +102,7 @@ def without_last_step(ls: LearningState) -> LearningState:
 def _words(node: Node) -> set[str]:
     """The names a node uses: a step's actor and arguments; a block's condition's and steps'."""
     if isinstance(node, Step):
-        return {node.actor, *node.args}
+        return set(node.values())
     if isinstance(node, IfElse):
         inner = node.then + node.otherwise
         return {str(a) for a in atoms(node.condition)} | {w for n in inner for w in _words(n)}

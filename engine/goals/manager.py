@@ -301,10 +301,11 @@ def _learn_from(decision: _Decision, state, goal_id: int) -> None:
     if action is None:
         return
     purpose = learning.taught(record.purpose)
+    actor, *args = action.values()
     if purpose is not None:
-        _add_conditional_step(decision, state, purpose, action.actor, action.name, action.args, record.by)
+        _add_conditional_step(decision, state, purpose, actor, action.name, tuple(args), record.by)
     else:
-        _add_step(decision, state, action.actor, action.name, action.args)
+        _add_step(decision, state, actor, action.name, tuple(args))
 
 
 def _add_step(decision: _Decision, state, actor: str, name: str, args: tuple[str, ...]) -> None:
@@ -558,7 +559,7 @@ def _undo(decision: _Decision, state, time_ns: int, speaker: str, _arg: str = ""
     decision.emit(events.StepRetracted(cause=decision.seq, name=top.name, step=node, names=new_top.names))
     ctx = _context(decision.settings, state, decision.goals, time_ns, decision.new_groundings)
     step = learning.first_step(node)
-    shown = Step(actor=step.actor, name=step.name, args=tuple(top.value_of(a) or a for a in step.args))
+    shown = Step(actor=step.actor, name=step.name, args=tuple(atom(top.value_of(str(a)) or str(a)) for a in step.args))
     _say(decision, speaker, phrases.step_undone(shown, top.name, ctx.describe))
 
 

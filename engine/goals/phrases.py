@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Callable, Sequence
 
-from engine.goals.projection import PLACE, is_location
+from common.points import is_point
+from engine.goals.projection import PLACE
 from engine.wording import generate
 from schemas.terms import Predicate, Term
 
@@ -29,7 +30,7 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     """The arguments as said after the verb: placeObject's location is 'on the plate' or 'there'."""
     words = [describe(a) for a in args]
     if name == PLACE and len(args) == 2:  # placeObject <object> <object id (on it) | location atom>
-        words[1] = "there" if is_location(args[1]) else f"on {words[1]}"
+        words[1] = "there" if is_point(args[1]) else f"on {words[1]}"
     if name == LOOK and len(args) == 1 and not generate.is_direction(args[0]):  # look at the cup; look left
         words[0] = f"at {words[0]}"
     return words
@@ -170,7 +171,8 @@ def no_step_to_undo(name: str) -> str:
 def step_undone(step, name: str, describe: Describe | None = None) -> str:
     """'Ok, I took back the last step (point to the white plate) of how to poke.': the step as it
     was shown when `describe` names its values, else in its learned words ('the location')."""
-    said = verb_phrase(describe, step.name, step.args) if describe else generate.step_words(step.name, step.args)
+    args = step.values()[1:]
+    said = verb_phrase(describe, step.name, args) if describe else generate.step_words(step.name, args)
     return f"Ok, I took back the last step ({said}) of how to {verb(name)}."
 
 

@@ -33,7 +33,8 @@ import msgspec
 import numpy as np
 
 # the placements' record and names are the goals projection's (reading a journal needs no relation model)
-from engine.goals.projection import MOVE, PLACE, PLACEMENTS as SUBSYSTEM, PUT, Placements, is_location  # noqa: F401
+from common.points import is_point, name_of
+from engine.goals.projection import MOVE, PLACE, PLACEMENTS as SUBSYSTEM, PUT, Placements  # noqa: F401
 from engine.transparency import relations as rel
 from engine.transparency.placement import best_position
 from schemas import events
@@ -90,7 +91,7 @@ class Choice(NamedTuple):
 
     relation: str
     position: Point  # the object's centre as aimed at, in the scene frame
-    location: str  # placeObject's location: an object id (on it) or an xyz_ atom
+    location: str  # placeObject's location: an object id (on it) or a point's name (common.points)
     satisfied: bool  # the relation holds there by its model
     side: str  # the agent whose side and front were taken ("" for on, next to)
     scale: float
@@ -262,7 +263,7 @@ def _by_model(obj: str, relation: str, reference: str, bodies: Mapping[str, Body
                           {"object": (aim[0], aim[1], 0.0), "reference": start})
     xy = _from_view(aim, axes)
     position = (round(float(xy[0]), 3), round(float(xy[1]), 3), round(float(thing.position[2]), 3))
-    return Choice(relation, position, location_atom(position), bool(satisfied),
+    return Choice(relation, position, name_of(position), bool(satisfied),
                   viewer if relation in _SIDED or ref.agent else "", scale)
 
 
@@ -368,7 +369,7 @@ def _has_room(obj: str, xy: np.ndarray, bodies: Mapping[str, Body]) -> bool:
 def spoken(value: str) -> str | None:
     """Placing's constants in words ("next_to" -> "next to", "left_a_bit" -> "a bit left",
     a location atom -> "there"), or None for any other value."""
-    if is_location(value):
+    if is_point(value):
         return "there"
     if value in _WORDS:
         return _WORDS[value]
@@ -376,14 +377,6 @@ def spoken(value: str) -> str | None:
     if scale != 1.0:
         return f"{'a bit' if scale < 1 else 'a lot'} {direction}"
     return None
-
-
-def location_atom(p: Point) -> str:
-    """A point as the term-safe location the worlds read: xyz_0.45_m0.12_0.01 ('m': minus)."""
-    def num(v: float) -> str:
-        text = f"{abs(v):.3f}".rstrip("0").rstrip(".") or "0"
-        return ("m" + text) if v < 0 and text != "0" else text
-    return "xyz_" + "_".join(num(v) for v in p)
 
 
 def chosen_event(cause: int, goal_id: int, obj: str, reference: str, choice: Choice) -> events.PlacementChosen:

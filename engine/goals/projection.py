@@ -247,12 +247,7 @@ def state_view(goals: Goals) -> dict:
 # --- placing: the names of its actions, and every placement chosen (engine.goals.placing chooses) ---
 PUT = "putObject"
 MOVE = "moveObject"
-PLACE = "placeObject"  # the world's primitive: placeObject <object> <xyz_ atom | object id>
-
-
-def is_location(value: str) -> bool:
-    """A location atom (`placing.location_atom`), not an object id."""
-    return value.startswith("xyz_")
+PLACE = "placeObject"  # the world's primitive: placeObject <object> <a point's name (common.points) | object id>
 
 
 class Placements(msgspec.Struct, frozen=True):

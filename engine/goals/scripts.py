@@ -145,4 +145,6 @@ def _parse_step(line: str, n: int) -> Step:
     term = parse_term(call) if _ok_term(call) else None
     if not isinstance(term, Predicate):
         raise ScriptSyntaxError(f"line {n}: {call!r} is not name(args)")
-    return Step(actor=actor, name=term.name, args=tuple(str(a) for a in term.args))
+    if not _ok_term(actor):
+        raise ScriptSyntaxError(f"line {n}: the actor {actor!r} is not a name")
+    return Step(actor=parse_term(actor), name=term.name, args=term.args)

@@ -73,8 +73,8 @@ def _steps_of(name: str, args: tuple[str, ...], robot: str, scripts: dict, depth
         return
     binding = dict(zip(script.params, args))
     for step in _always(script.body):
-        actor = binding.get(step.actor, step.actor)
-        _steps_of(step.name, (actor,) + tuple(binding.get(a, a) for a in step.args), robot, scripts, depth - 1, out)
+        actor, *args = step.values()
+        _steps_of(step.name, tuple(binding.get(a, a) for a in (actor, *args)), robot, scripts, depth - 1, out)
 
 
 def _always(nodes) -> list[Step]:

@@ -16,7 +16,7 @@ placement) once, and returns what follows: one typed event per transition (`task
 `task_placement_chosen`, `task_goal_clarified`, `task_action_done`,
 `task_execution_finished`, `task_command_refused`), what the robot says (`said`), what its
 body does, as goals for the goal manager (`look(self,<object>)`,
-`pointTo(self,xyz_<x>_<y>_<z>)`, by "engine", announce "never", requester "tasks", purpose
+`pointTo(self,<the point's name>)` (`common.points`), by "engine", announce "never", requester "tasks", purpose
 "look" or "point"), and last, when the learner's state or where it pointed changed,
 `task_learner_updated` with the new state. The projection folds only that event, so reading
 a journal runs no learner. Clarifications are kept in order in the task and applied on top of
@@ -45,6 +45,7 @@ import functools
 import math
 from typing import Callable, get_args
 
+from common.points import name_of
 from engine import fold, language, world
 from engine.goals import descriptions
 from engine.settings import Settings
@@ -98,14 +99,6 @@ def ground(state, ref: str) -> str | None:
         return None
     found = descriptions.matches(objects, descriptions.from_words(description))
     return found[0] if len(found) == 1 else None
-
-
-def location_atom(p) -> str:
-    """A point as a term constant the sim's pointTo reads: xyz_<x>_<y>_<z>, 'm' for minus, mm."""
-    def num(v: float) -> str:
-        return ("m" if v < 0 else "") + f"{abs(float(v)):.3f}"
-
-    return "xyz_" + "_".join(num(v) for v in p)
 
 
 def phrase(task: str) -> str:
@@ -275,7 +268,7 @@ def _point(turn: _Turn, ls: LearningState, again: bool = False) -> tuple[float, 
     turn.emit(events.TaskPlacementChosen, task=ls.execution.task, object=action.object, position=position,
               satisfied=tuple(chosen.satisfied), unsatisfied=tuple(chosen.unsatisfied))
     turn.say("Put it here instead." if again else "Put it here.")
-    turn.act("pointTo", location_atom(position))
+    turn.act("pointTo", name_of(position))
     return position
 
 

@@ -70,7 +70,7 @@ def _check(context="Find Human", satisfied=False, attention=""):
 def test_which_results_cut_which_steps_short():
     nobody = Situation(x=0.0, y=0.0, holding=None, seen=())
     john = Situation(x=0.0, y=0.0, holding=None, seen=(Seen("John", 3.0, 0.0),))
-    stroll = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7)
+    stroll = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xyz_3_0_0)"), goal_id=7)
     reach = msgspec.structs.replace(stroll, phase="reach", attention="John", step=parse_term("goToLocation(self,john)"))
     grab = msgspec.structs.replace(reach, remaining=FIND[1:], phase="grab", attention="Stone1", step=parse_term("grip(self,stone1)"))
     assert carrying.preemption(stroll, _check(), nobody) == ""
@@ -120,7 +120,7 @@ def test_a_result_that_flickers_cuts_nothing_short(learned):
 
 
 def test_a_stroll_is_cut_short_when_the_object_of_attention_turns_up(learned):
-    c = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7,
+    c = Carrying(goal=GOAL, remaining=FIND, phase="stroll", step=parse_term("goToLocation(self,xyz_3_0_0)"), goal_id=7,
                  stroll_anchor=(0.0, 0.0))
     value = _value(learned, c)
     for k in range(3):
@@ -162,7 +162,7 @@ def _pursue(value, seq, time_ns, goal):
 def test_another_goal_asked_for_cuts_the_step_short_and_its_context_runs(learned):
     """Beside a person after Find Human, "Report the Victim" is asked for: Find Victim is already
     satisfied, so Report Victim, the context competing with Get Rubble (seed Fig. 9), runs."""
-    c = Carrying(goal=GOAL, remaining=FIND[1:], done=FIND[:1], phase="stroll", step=parse_term("goToLocation(self,xy_1.000_0.000)"),
+    c = Carrying(goal=GOAL, remaining=FIND[1:], done=FIND[:1], phase="stroll", step=parse_term("goToLocation(self,xyz_1_0_0)"),
                  goal_id=9, stroll_anchor=(0.0, 0.0))
     value = _value(learned, c)
     _, value = _read(value, 10, TICK, (0.0, 0.0), {"Kate": (0.8, 0.0)})

@@ -202,7 +202,7 @@ def test_check_reads_the_running_contexts_conditions(learned):
 
 def test_a_read_out_while_carrying_out_records_a_check_only_when_it_changes(learned):
     c = Carrying(goal=GOAL, remaining=("Find Human", "Get Rubble", "Move Rubble"), phase="stroll",
-                 step=parse_term("goToLocation(self,xy_3.000_0.000)"), goal_id=7)
+                 step=parse_term("goToLocation(self,xyz_3_0_0)"), goal_id=7)
     value = msgspec.structs.replace(contexts_view.initial(), learning=learned, carrying=c)
     out, value = _decide_and_fold(value, 10, 200_000_000, _read_out(1, 200_000_000, (0.0, 0.0), {}))
     checks = [e for e in out if isinstance(e, events.ContextChecked)]

@@ -89,9 +89,9 @@ def _run(world: KinematicRubbleWorld, handle: int, ticks: int = 400):
 
 def test_go_to_a_point_ends_there_and_at_holds():
     world = KinematicRubbleWorld(SCENERY)
-    assert _run(world, world.start("self", "goToLocation", ["self", "xy_1.500_m2.000"])).ok
+    assert _run(world, world.start("self", "goToLocation", ["self", "xyz_1.5_m2_0"])).ok
     assert world.robot_xy == pytest.approx((1.5, -2.0))
-    assert world.observe("at", ["self", "xy_1.500_m2.000"]) and not world.observe("at", ["self", "safe_sign"])
+    assert world.observe("at", ["self", "xyz_1.5_m2_0"]) and not world.observe("at", ["self", "safe_sign"])
 
 
 def test_grip_takes_what_a_person_holds_out_and_release_lets_it_go():
@@ -156,7 +156,7 @@ def test_a_script_line_lays_out_a_scene():
 @settings(max_examples=60, deadline=None)
 @given(actor=st.sampled_from(["self", "Simon", "scene", "john", ""]),
        primitive=st.sampled_from(["goToLocation", "grip", "release", "reset", "lay_out", "fly", ""]),
-       args=st.lists(st.sampled_from(["self", "john", "stone1", "Safe Sign", "xy_1.000_2.000", "xy_a_b", "", "far"]),
+       args=st.lists(st.sampled_from(["self", "john", "stone1", "Safe Sign", "xyz_1_2_0", "xyz_a_b_0", "", "far"]),
                      max_size=3))
 def test_any_request_starts_without_raising_and_a_failure_says_why(actor, primitive, args):
     world = KinematicRubbleWorld(SCENERY, named={"far": Scenery({"John": (20.0, 0.0)})})

@@ -24,6 +24,7 @@ from replay.check import check
 from replay.reader import read_journal
 from schemas import events, inputs
 from schemas.terms import pred
+from common.points import point_name
 from common.term_syntax import parse_term
 from tests.contexts.rubble_engine import asked_after_learning
 
@@ -126,7 +127,7 @@ def test_the_goals_contexts_run_in_order_as_goal_manager_goals(run):
     assert state["contexts"].carrying is None and state["contexts"].holding is None
     assert len(_events(read, events.GoalFailed)) == len(preempted)  # nothing failed; only steps cut short
     # Each context's stroll ends once what it looks for is read (John; the safe sign), not at its waypoint.
-    cut = [(r.context, r.because, r.attention, str(r.step).startswith("goToLocation(self,xy_")) for r in preempted.values()]
+    cut = [(r.context, r.because, r.attention, str(r.step).startswith("goToLocation(self,xyz_")) for r in preempted.values()]
     assert cut == [("Find Human", "attention_found", "John", True), ("Move Rubble", "attention_found", "Safe Sign", True)]
     for goal_id, r in preempted.items():
         after = [p for (cause, _), p in submitted.items() if cause > goal_id and p.record.purpose == "carry"]
@@ -275,7 +276,7 @@ def test_a_cancel_stops_the_robot_where_it_is_and_no_result_is_reported():
     from schemas import codec
 
     adapter._queue(codec.encode(events.ActionRequested(cause=1, request_id=5, goal_id=1, adapter="sim_rubble",
-                                                       actor="self", name="goToLocation", args=("xy_5.000_0.000",))))
+                                                       actor="self", name="goToLocation", args=("xyz_5_0_0",))))
     adapter.apply_requests()
     for _ in range(3):
         world.tick()
@@ -286,7 +287,7 @@ def test_a_cancel_stops_the_robot_where_it_is_and_no_result_is_reported():
     for _ in range(5):
         world.tick()
     assert world.robot_xy == moved and adapter._finished_actions() == []
-    h = world.start("self", "goToLocation", ["xy_0.000_0.000"])  # free for the next step at once
+    h = world.start("self", "goToLocation", ["xyz_0_0_0"])  # free for the next step at once
     assert world.result(h) is None
 
 
@@ -294,16 +295,16 @@ def test_a_cancel_stops_the_robot_where_it_is_and_no_result_is_reported():
 def test_the_rubble_scene_is_recognised_and_its_world_acts():
     assert rubble_adapter.is_rubble_scene("rubble") and not rubble_adapter.is_rubble_scene("handover")
     world = session.load_world("rubble", physics=False)  # the rubble world has no kinematic twin
-    from adapters.sim.rubble import parse_point, point_atom
+    from adapters.sim.rubble import parse_point
 
-    assert parse_point(point_atom(-1.25, 3.0)) == (-1.25, 3.0) == parse_point(carrying.point_atom(-1.25, 3.0))
+    assert parse_point(point_name(-1.25, 3.0)) == (-1.25, 3.0) and parse_point("stone1") is None
     bad = world.start("self", "grip", ["safe_sign"])
     assert world.result(bad).ok is False and "cannot grip" in world.result(bad).reason
-    h = world.start("self", "goToLocation", ["xy_2.000_m1.000"])
+    h = world.start("self", "goToLocation", [point_name(2.0, -1.0)])
     assert world.result(world.start("self", "grip", ["stone1"])).reason == "I am still doing goToLocation"
     while world.result(h) is None:
         world.tick()
-    assert world.result(h).ok and world.observe("at", ["self", "xy_2.000_m1.000"])
+    assert world.result(h).ok and world.observe("at", ["self", "xyz_2_m1_0"])
     far = world.start("self", "grip", ["stone1"])
     assert world.result(far) == type(world.result(far))(False, "Stone1 is out of my reach")
     assert world.result(world.start("self", "release", [])).reason == "I am not holding anything"

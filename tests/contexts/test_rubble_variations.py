@@ -164,7 +164,7 @@ def test_a_running_goal_is_not_given_up_for_one_that_would_not_run():
     learning = msgspec.structs.replace(learning, contexts=blinded)
     rubble = next(g for g in learning.goals if g.name == V.GOAL)
     running = Carrying(goal=V.GOAL, remaining=rubble.contexts, phase="stroll", goal_id=5,
-                       step=parse_term("goToLocation(self,xy_3.000_0.000)"))
+                       step=parse_term("goToLocation(self,xyz_3_0_0)"))
     robot = _asked_with_an_adapter(learning, V.REPORT_GOAL, running)
     assert robot == [events.Said(cause=1, text=f"I learned {report.contexts[0]} without anything to attend to; show it "
                                                "to me again.", to="tutor")]  # no preemption of the running goal

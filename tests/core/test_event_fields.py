@@ -209,7 +209,7 @@ def test_no_field_said_to_hold_words_holds_a_term_in_a_recorded_session(name):
 
 
 # the values inside events that hold a script or a goal's execution: their text fields are names
-NAMES_IN_VALUES = {Script: {"name", "params", "args"}, Step: {"actor", "name", "args"}, IfElse: set(),
+NAMES_IN_VALUES = {Script: {"name", "params", "args"}, Step: {"name"}, IfElse: set(),
                    RepeatUntil: set(), Frame: {"name", "actor", "args", "bindings", "adapter"},
                    Wait: {"adapter", "asked"},
                    Carrying: {"goal", "remaining", "done", "phase", "attention"}}

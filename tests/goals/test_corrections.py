@@ -85,7 +85,7 @@ def test_while_teaching_the_put_back_is_not_learned_as_a_step():
     table = Table.after("I will teach you how to tidy up.", "Grab the red block.", "No, I meant the blue one.",
                         "That is how you tidy up.")
     steps = table.engine.state["goals"].scripts["tidy"].body
-    assert [(s.name, s.args) for s in steps] == [("graspObject", ("the_blue_block",))]
+    assert [(s.name, s.values()[1:]) for s in steps] == [("graspObject", ("the_blue_block",))]
     assert table.replays()
 
 

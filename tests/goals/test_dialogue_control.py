@@ -52,7 +52,7 @@ def test_undo_takes_back_the_last_step_taught():
                    "Move it forward.", "That is how you wave the knife.")
     assert [r.step.text() for r in table.records(events.StepRetracted)] == ["?actor.moveObject(?object,up)"]
     script = table.engine.state["goals"].scripts["wave"]
-    assert [(s.name, s.args) for s in script.body] == [("graspObject", ("?object",)), ("moveObject", ("?object", "forward"))]
+    assert [(s.name, s.values()[1:]) for s in script.body] == [("graspObject", ("?object",)), ("moveObject", ("?object", "forward"))]
     assert table.replays()
 
 

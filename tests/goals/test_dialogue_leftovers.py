@@ -109,7 +109,7 @@ def test_forget_that_while_teaching_takes_back_the_last_step_in_either_order(mon
     table.line("Move it forward.")
     table.line("That is how you wave the knife.")
     script = table.engine.state["goals"].scripts["wave"]
-    assert [(s.name, s.args) for s in script.body] == [("graspObject", ("?object",)), ("moveObject", ("?object", "forward"))]
+    assert [(s.name, s.values()[1:]) for s in script.body] == [("graspObject", ("?object",)), ("moveObject", ("?object", "forward"))]
     assert table.replays()
 
 

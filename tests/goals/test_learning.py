@@ -33,7 +33,7 @@ def test_a_step_of_the_human_that_nothing_can_observe_is_assumed_and_explain_say
 
     taught = run_session(TEACH_PASS)
     s = run_session(ROLE_SWAP, knowledge=taught.log)
-    known = {e.record.step.text(): e.record.observed for e in s.events("step_succeeded") if e.record.step.actor == "human"}
+    known = {e.record.step.text(): e.record.observed for e in s.events("step_succeeded") if str(e.record.step.actor) == "human"}
     assert known["human.look(up)"] is False
     assert known["human.graspObject(object_0)"] is True  # touching and holding were observed
     report = explain.explain(s.read.entries)

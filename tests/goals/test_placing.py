@@ -10,6 +10,7 @@ from hypothesis import given, settings, strategies as st
 
 from adapters import tabletop
 from adapters.tabletop import TabletopWorld
+from common.points import name_of
 from engine.goals import placing
 from engine.transparency import relations as rel
 from schemas.tasks import Relation
@@ -45,7 +46,7 @@ def test_the_point_satisfies_the_relation_by_its_model_in_the_persons_frame(rela
     assert choice.satisfied
     positions = {"cup": _in_person_frame(choice.position), "plate": _in_person_frame(bodies["plate"].position)}
     assert rel.holds(MODELS, Relation(model, "cup", "plate"), positions)
-    assert placing.location_atom(choice.position) == choice.location
+    assert name_of(choice.position) == choice.location
 
 
 def test_left_is_the_persons_left_unless_the_robot_is_the_viewer():
@@ -165,7 +166,7 @@ def test_where_placing_sees_room_the_tabletop_world_finds_nothing_to_knock(x, y)
     for obj in ("cup", "blue_block", "knife"):
         point = (round(x, 3), round(y, 3), bodies[obj].position[2])
         if placing._has_room(obj, np.array(point[:2]), bodies):
-            reason = world._place_point("self", obj, placing.location_atom(point))
+            reason = world._place_point("self", obj, name_of(point))
             assert not (isinstance(reason, str) and "knocking" in reason), (obj, point, reason)
 
 
@@ -182,13 +183,6 @@ def test_wherever_the_objects_are_the_point_chosen_satisfies_the_relation(cup, p
     assert choice.satisfied
     again = placing.choose("cup", relation, "plate", bodies, side)
     assert again == choice  # the same inputs choose the same point (replay)
-
-
-def test_the_location_atom_is_a_term_the_worlds_read():
-    from adapters.sim.specs import parse_location
-
-    for p in [(0.45, -0.12, 0.01), (-0.3, 0.0, 0.0), (0.001, -0.0004, 0.2)]:
-        assert np.allclose(parse_location(placing.location_atom(p)), p, atol=0.0006)
 
 
 # --- sessions on the kinematic handover table ---------------------------------------------

@@ -91,7 +91,7 @@ def test_the_next_thing_while_teaching_is_a_step_and_takes_nothing_back():
     table.line("Now the cup.")
     table.line("That's all.")
     body = table.engine.state["goals"].scripts["tour"].body
-    assert [(s.name, s.args) for s in body] == [("pointTo", ("the_silver_knife",)), ("pointTo", ("the_blue_cup",))]
+    assert [(s.name, s.values()[1:]) for s in body] == [("pointTo", ("the_silver_knife",)), ("pointTo", ("the_blue_cup",))]
 
 
 @pytest.mark.parametrize("line", ["Here you go.", "You can have it.", "Here's the cup.", "Take the cup, here."])

@@ -11,7 +11,7 @@ from engine.goals import learning
 from engine.goals.projection import LearningState
 from schemas import codec, events
 from schemas.execution import TaughtStep
-from schemas.scripts import IfElse, Step
+from schemas.scripts import IfElse, step
 from schemas.terms import Constant, Predicate
 from tests.nlu.corpus import Table
 
@@ -45,7 +45,7 @@ def test_a_goal_taught_in_a_lesson_is_reached_now_said_back_and_seen_to_when_the
     table.line("That is how you store the cup.")
     [node] = _script(table).body
     assert node == IfElse(parse_term("not(related(on,?object,the_white_plate))"),
-                          then=(Step("?actor", "putObject", ("?object", "on", "the_white_plate")),))
+                          then=(step("?actor", "putObject", "?object", "on", "the_white_plate"),))
     assert _requested(table, "Store the knife.") == [("placeObject", ("knife", "plate"))]
     assert _requested(table, "Store the knife.") == [], "the goal holds already: nothing is moved"
     assert table.replays()
@@ -134,7 +134,7 @@ def test_a_quoted_say_step_is_learned_and_spoken_when_the_action_is_used():
     table = Table.after(LESSON)
     assert _said(table, 'Say "There is a fire." to the person.') == ['Ok, each time I store, I will say "There is a fire."']
     table.line("That is how you store the cup.")
-    assert _script(table).body == (Step("?actor", "say", ("There_is_a_fire.",)),)
+    assert _script(table).body == (step("?actor", "say", "There_is_a_fire."),)
     assert _said(table, "Store the knife.") == ["There is a fire.", "Ok."]
     assert _said(table, "Say goodbye to Ada.") == ["goodbye"], "outside a lesson the words are said at once"
     assert table.replays()
@@ -190,9 +190,9 @@ def test_a_step_purpose_reads_back_from_the_journal_as_written(condition, done, 
 @given(_CONDITIONS)
 def test_a_condition_under_a_step_names_every_input_and_agent_and_keeps_the_rest(condition):
     ls = LearningState(name="store", inputs=("self", "object_0"), names=(("?actor", "self"),))
-    step = Step("?actor", "look", ("up",))
-    stepped = msgspec.structs.replace(ls, steps=(step,))
-    after, node = learning.under_condition(stepped, step, condition, frozenset({"self", "human"}))
+    looked = step("?actor", "look", "up")
+    stepped = msgspec.structs.replace(ls, steps=(looked,))
+    after, node = learning.under_condition(stepped, looked, condition, frozenset({"self", "human"}))
     names = dict(after.names)
     written = [str(a) for a in node.condition.args]
     for value, word in zip((str(a) for a in condition.args), written):
@@ -200,7 +200,7 @@ def test_a_condition_under_a_step_names_every_input_and_agent_and_keeps_the_rest
             assert names[word] == value
         else:
             assert word == value
-    assert after.steps[-1] == node and node.then == (step,)
+    assert after.steps[-1] == node and node.then == (looked,)
 
 
 

@@ -10,7 +10,7 @@ from hypothesis import given, settings, strategies as st
 from engine.goals import learning
 from engine.nlu.lexicon import load
 from schemas import events
-from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.scripts import IfElse, RepeatUntil, Script, step as make_step
 from schemas.terms import pred
 from tests.nlu.corpus import Table
 
@@ -96,7 +96,7 @@ def _script(name: str, calls: list[tuple[str, str]]) -> Script:
     """A script whose body calls each name plainly, inside a repeat, or inside an if."""
     body = []
     for called, how in calls:
-        step = Step(actor="?actor", name=called)
+        step = make_step("?actor", called)
         body.append({"plain": step, "repeat": RepeatUntil(body=(step,), until=pred("done", "x")),
                      "if": IfElse(condition=pred("ready", "x"), then=(step,))}[how])
     return Script(name=name, params=("?actor",), args=("?actor",), effects=(), body=tuple(body))

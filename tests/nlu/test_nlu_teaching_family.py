@@ -8,7 +8,7 @@ from hypothesis import given, strategies as st
 
 from engine.language import correction_words, free_hand
 from schemas import events
-from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.scripts import IfElse, RepeatUntil, Script, step
 from schemas.terms import pred
 from tests.nlu.corpus import Table
 
@@ -181,8 +181,7 @@ def test_a_grasp_after_a_release_that_waits_puts_nothing_down():
 GOALS = st.lists(st.tuples(st.sampled_from(["graspObject", "releaseObject", "placeObject", "pointTo", "look", "carry"]),
                            st.sampled_from(["self", "human"]), st.sampled_from(["cup", "knife", "plate"])), max_size=8)
 CARRY = Script(name="carry", params=("?actor", "?object"), args=("?actor", "?object"), effects=(),
-               body=(Step(actor="?actor", name="graspObject", args=("?object",)),
-                     Step(actor="?actor", name="moveObject", args=("?object", "up"))))
+               body=(step("?actor", "graspObject", "?object"), step("?actor", "moveObject", "?object", "up")))
 
 
 @given(GOALS, st.sampled_from([None, "cup", "knife"]))
@@ -238,8 +237,8 @@ def test_an_alias_of_a_learned_action_is_asked_about_and_the_lesson_kept(line, v
 def test_a_lesson_begun_inside_another_says_so_and_both_are_kept(line, inner):
     table, mark, said = _said_after(("I will teach you how to stow the knife.", "Grab the knife."), line)
     assert said[0].startswith(f"I will learn how to {inner} as a step of how to stow")
-    for step in ("Look up.", "That's the end of the lesson.", "Move it up.", "We're through."):
-        table.line(step)
+    for next_line in ("Look up.", "That's the end of the lesson.", "Move it up.", "We're through."):
+        table.line(next_line)
     scripts = table.engine.state["goals"].scripts
     assert [s.name for s in scripts[inner].body] == ["look"]
     assert [s.name for s in scripts["stow"].body] == ["graspObject", inner, "moveObject"]
@@ -348,7 +347,7 @@ def test_wait_until_is_learned_as_a_step_that_waits_while_the_condition_does_not
     body = table.engine.state["goals"].scripts["serve"].body
     waiting, grasp = body
     assert isinstance(waiting, IfElse) and str(waiting.condition).startswith("not(related(on,")
-    assert isinstance(waiting.then[0], RepeatUntil) and waiting.then[0].body == (Step("?actor", "wait", ("1",)),)
+    assert isinstance(waiting.then[0], RepeatUntil) and waiting.then[0].body == (step("?actor", "wait", "1"),)
     assert grasp.name == "graspObject"
     mark = len(table.journal.entries)
     table.line("Serve the plate.")

@@ -1,6 +1,7 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
 version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; version 5, by
-57f3edf: tests/replay/version5/; version 6, by 1bc5ec2: tests/replay/version6/; kept as they were written) read as today's
+57f3edf: tests/replay/version5/; version 6, by 1bc5ec2: tests/replay/version6/; version 7, by 8df8eb5:
+tests/replay/version7/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -22,29 +23,40 @@ from engine.contexts import ontology
 from replay import check, upcast
 from replay.reader import read_journal
 from schemas import SCHEMA_VERSION, codec, events
-from engine.contexts.carrying import goal_of, point_atom
+from common.points import is_point, point_name, point_of
+from engine.contexts.carrying import goal_of
 from schemas.contexts import Carrying, ContextTable, NetworkState, NodeRow
 from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
 from schemas.commands import COMMAND_NAMES, Command
-from schemas.execution import TaughtStep, Teleoperation
-from schemas.terms import Constant, Predicate, fact
-from tests.core.test_terms import terms
+from schemas.execution import Active, Frame, TaughtStep, Teleoperation
+from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.terms import Constant, Predicate, Variable, atom, fact
+from tests.core.test_terms import terms as _any_terms
 
 cli = importlib.import_module("engine.cli.main")
+
+
+def _no_old_point(text: str) -> bool:
+    """Not a name versions 2-7 gave a point (xy_1_2, xyz_1_2_3): version 8 names those anew, for any record."""
+    return upcast._OLD_POINT.fullmatch(text) is None
+
+
+terms = _any_terms.filter(lambda t: "xy" not in str(t))  # no name that is an old point's (tested below)
 VERSION2 = Path(__file__).parent / "version2"
 VERSION3 = Path(__file__).parent / "version3"
 VERSION4 = Path(__file__).parent / "version4"
 VERSION5 = Path(__file__).parent / "version5"
 VERSION6 = Path(__file__).parent / "version6"
+VERSION7 = Path(__file__).parent / "version7"
 JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
             VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble",
             VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements",
-            VERSION6 / "handover", VERSION6 / "rubble")
+            VERSION6 / "handover", VERSION6 / "rubble", VERSION7 / "handover", VERSION7 / "cleanup", VERSION7 / "rubble")
 
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6"} and SCHEMA_VERSION == 7
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7"} and SCHEMA_VERSION == 8
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -93,8 +105,8 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
 
 
 @pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover",
-                                     VERSION5 / "statements", VERSION6 / "handover"],
-                         ids=["version2", "version3", "version4", "version5", "version6"])
+                                     VERSION5 / "statements", VERSION6 / "handover", VERSION7 / "handover"],
+                         ids=["version2", "version3", "version4", "version5", "version6", "version7"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -157,7 +169,7 @@ def test_an_unchanged_event_and_an_input_upcast_as_they_were():
     assert entry.record.v == SCHEMA_VERSION and b'"v":2' not in entry.data
 
 
-_names = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True)
+_names = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(_no_old_point)
 _edits = st.one_of(st.builds(Forget, object=_names), st.builds(OnlyConsider, object=_names),
                    st.builds(AlsoConsider, relation=st.builds(Relation, name=st.from_regex(r"[A-Z][a-z_]{0,8}", fullmatch=True),
                                                               a=_names, b=_names)))
@@ -300,16 +312,16 @@ def test_the_goal_managers_terms_upcast_from_their_text_forms(term, facts):
     assert changed.added == tuple(facts) and changed.removed == (term,)
 
 
-_actors = st.from_regex(r"[a-z?][a-z0-9_]{0,8}", fullmatch=True)  # an agent id or ?actor: no dot
-_values = st.from_regex(r"[a-z?][a-z0-9_.]{0,8}", fullmatch=True)  # xy_8.200_0.000
+_actors = st.from_regex(r"[a-z?][a-z0-9_]{0,8}", fullmatch=True).filter(_no_old_point)  # an agent id or ?actor
+_values = st.from_regex(r"[a-z?][a-z0-9_.]{0,8}", fullmatch=True).filter(_no_old_point)  # a name, a number
 
 
 @given(actor=_actors, name=_names, args=st.lists(_values, max_size=4).map(tuple))
 def test_a_bound_step_upcasts_from_its_text_form(actor, name, args):
     from schemas.scripts import Step
 
-    step = Step(actor, name, args)
-    raw = {"kind": "step_succeeded", "cause": 1, "goal_id": 2, "step": step.text(), "observed": True}
+    step = Step(atom(actor), name, tuple(map(atom, args)))
+    raw = {"kind": "step_succeeded", "cause": 1, "goal_id": 2, "step": f"{actor}.{name}({','.join(args)})", "observed": True}
     assert upcast.Upcaster().decode_event(_version4(raw), 4) == events.StepSucceeded(cause=1, goal_id=2, step=step,
                                                                                      observed=True)
 
@@ -344,7 +356,7 @@ def test_the_text_copies_of_learned_steps_and_actions_go_and_taken_back_steps_an
     assert caster.decode_event(_version4(v4), 4) == events.StepLearned(cause=1, name="pass_me", definition=step,
                                                                          args=("?object",))
     older = {k: v for k, v in v4.items() if k != "definition"}  # a record with the text alone
-    assert caster.decode_event(_version4(older), 4).definition == Step("self", "graspObject", ("?object",))
+    assert caster.decode_event(_version4(older), 4).definition == Step(Constant("self"), "graspObject", (Variable("?object"),))
     learned = caster.decode_event(_version4({"kind": "action_learned", "cause": 1, "name": "pass_me", "script": LEARNED}), 4)
     assert learned == events.ActionLearned(cause=1, name="pass_me", definition=script)
     assert msgspec.to_builtins(learned.definition) == definitions
@@ -419,15 +431,28 @@ def test_a_plan_upcasts_from_its_indented_text_to_the_plan_it_printed(objects, d
 
 # -- version 6 to 7: seed 001's carrying steps ---------------------------------------------------
 
-_entities = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True)  # a network node as a constant: safe_sign
-_points = st.builds(lambda x, y: point_atom(x, y), st.floats(-50, 50), st.floats(-50, 50))  # xy_8.200_m3.000
+_entities = st.from_regex(r"[a-z][a-z0-9_]{0,8}", fullmatch=True).filter(_no_old_point)  # a network node: safe_sign
+def _fixed(v: float) -> str:
+    return ("m" if v < 0 else "") + f"{abs(v):.3f}"
 
 
-@given(primitive=st.sampled_from(["goToLocation", "grip", "release"]), thing=st.one_of(_entities, _points),
+def version6_point(x: float, y: float) -> str:
+    """A ground point as versions 2-7 named it (engine/contexts/carrying.py at 8df8eb5): xy_8.200_m3.000."""
+    return f"xy_{_fixed(x)}_{_fixed(y)}"
+
+
+# a thing as version 6 named it, and as today names it (a point's name changed in version 8)
+_things = st.one_of(_entities.map(lambda e: (e, e)),
+                    st.tuples(st.floats(-50, 50), st.floats(-50, 50)).map(
+                        lambda p: (version6_point(*p), point_name(round(p[0], 3), round(p[1], 3)))))
+
+
+@given(primitive=st.sampled_from(["goToLocation", "grip", "release"]), things=_things,
        phase=st.sampled_from(["stroll", "reach", "grab", "carry", "release"]), goal_id=st.integers(1, 9999))
-def test_a_carrying_step_upcasts_from_its_text_to_the_goal_it_submits(primitive, thing, phase, goal_id):
-    step = goal_of(primitive, "self", thing)
-    text = f"{primitive}(self,{thing})"  # as version 6 wrote it (engine/contexts/carrying.py at 1bc5ec2)
+def test_a_carrying_step_upcasts_from_its_text_to_the_goal_it_submits(primitive, things, phase, goal_id):
+    written, today = things
+    step = goal_of(primitive, "self", today)
+    text = f"{primitive}(self,{written})"  # as version 6 wrote it (engine/contexts/carrying.py at 1bc5ec2)
     caster = upcast.Upcaster()
     chosen = {"kind": "context_step_chosen", "cause": 1, "goal": "g", "context": "c", "phase": phase, "object": "o",
               "step": text}
@@ -462,3 +487,84 @@ def test_the_version6_carrying_steps_read_as_the_goals_they_submitted():
     assert {c.phase for c in chosen} == {"stroll", "reach", "grab", "carry", "release"}
     preempted = [e.record.step for e in entries if isinstance(e.record, events.ContextPreempted)]
     assert preempted and set(preempted) <= set(submitted)
+
+
+# -- version 7 to 8: a script step's actor and arguments are terms; one name for a point ------------
+
+_step_terms = st.one_of(terms, st.builds(Predicate, _names, st.just(())))  # a condition may have no arguments
+
+
+def _as_version7(node) -> list:
+    """A script node as version 7 wrote it: a step's actor and arguments their text forms."""
+    if isinstance(node, Step):
+        return ["step", str(node.actor), node.name, [str(a) for a in node.args]]
+    return node
+
+
+@given(actor=st.one_of(_actors.map(atom)), name=_names, args=st.lists(_step_terms, max_size=4).map(tuple))
+def test_a_script_step_and_a_bound_step_upcast_from_their_text_to_terms(actor, name, args):
+    step = Step(actor, name, args)
+    caster = upcast.Upcaster()
+    learned = {"kind": "step_learned", "cause": 1, "name": "poke", "definition": _as_version7(step), "args": []}
+    assert caster.decode_event(msgspec.json.encode(learned), 7).definition == step
+    succeeded = {"kind": "step_succeeded", "cause": 1, "goal_id": 2, "step": _as_version7(step), "observed": True}
+    assert caster.decode_event(msgspec.json.encode(succeeded), 7).step == step
+    script = Script(name="poke", params=("?actor",), body=(IfElse(Predicate("ready", ()), then=(step,)),
+                                                            RepeatUntil(body=(step,), until=Predicate("done", ()))))
+    raw = msgspec.to_builtins(script)
+    raw["body"] = [["if", raw["body"][0][1], [_as_version7(step)]], ["repeat", [_as_version7(step)], raw["body"][1][2]]]
+    assert caster.decode_event(msgspec.json.encode({"kind": "action_learned", "cause": 1, "name": "poke",
+                                                    "definition": raw}), 7).definition == script
+
+
+def test_a_condition_a_frame_was_given_upcasts_to_its_predicate_and_a_name_stays_a_name():
+    condition = Predicate("holding", (Constant("self"), Constant("cup")))
+    told = Step(Constant("self"), "tellCan", (Constant("no"), Constant("graspObject"), Constant("cup"), condition))
+    frame = Frame(kind="operator", name="tellCan", actor="self", args=("no", "graspObject", "cup", condition),
+                  bindings={"?object": "cup"}, nodes=(told,))
+    active = Active(goal_id=3, goal=Predicate("askCan", (Constant("self"), Constant("graspObject"), Constant("cup"))),
+                    by="human", stack=(frame,))
+    raw = {"kind": "goal_progressed", "cause": 1, "goal_id": 3, "active": msgspec.to_builtins(active)}
+    written = raw["active"]["stack"][0]
+    written["args"], written["nodes"] = ["no", "graspObject", "cup", str(condition)], [_as_version7(told)]
+    upcast_ = upcast.Upcaster().decode_event(msgspec.json.encode(raw), 7)
+    assert upcast_.active == active and upcast_.active.stack[0].args[:3] == ("no", "graspObject", "cup")
+
+
+_metres = st.floats(-9.999, 9.999, allow_nan=False)
+
+
+def _stripped(v: float) -> str:  # engine/goals/placing.py's location_atom at 8df8eb5
+    text = f"{abs(v):.3f}".rstrip("0").rstrip(".") or "0"
+    return ("m" + text) if v < 0 and text != "0" else text
+
+
+@given(x=_metres, y=_metres, z=_metres)
+def test_a_point_named_in_any_of_version_7s_forms_is_named_as_today_wherever_it_is(x, y, z):
+    ground = point_name(round(x, 3), round(y, 3))
+    pointed = point_name(round(x, 3), round(y, 3), round(z, 3))
+    assert point_of(pointed) == pytest.approx((x, y, z), abs=0.0006)
+    caster = upcast.Upcaster()
+    stroll = {"kind": "goal_submitted", "cause": 1, "goal": ["p", "goToLocation", [["c", "self"], ["c", version6_point(x, y)]]],
+              "by": "engine"}
+    assert caster.decode_event(msgspec.json.encode(stroll), 7).goal == Predicate("goToLocation", (Constant("self"), Constant(ground)))
+    for written in (f"xyz_{_fixed(x)}_{_fixed(y)}_{_fixed(z)}", f"xyz_{_stripped(x)}_{_stripped(y)}_{_stripped(z)}"):
+        requested = {"kind": "action_requested", "cause": 1, "request_id": 1, "goal_id": 2, "adapter": "sim",
+                     "actor": "self", "name": "pointTo", "args": [written]}
+        assert caster.decode_event(msgspec.json.encode(requested), 7).args == (pointed,)
+    said = {"kind": "said", "cause": 1, "text": f"I went to {version6_point(x, y)}."}  # words are not renamed
+    assert caster.decode_event(msgspec.json.encode(said), 7).text == said["text"]
+
+
+def test_the_version7_journals_read_with_terms_in_their_steps_and_todays_point_names():
+    handover = read_journal(VERSION7 / "handover").entries
+    learned = [e.record.definition for e in handover if isinstance(e.record, events.StepLearned)]
+    assert learned and all(isinstance(s.actor, (Constant, Variable)) for s in learned)
+    assert any(isinstance(a, Variable) for s in learned for a in s.args)
+    rubble = read_journal(VERSION7 / "rubble").entries
+    strolls = [e.record.goal.args[1].name for e in rubble if isinstance(e.record, events.GoalSubmitted)
+               and e.record.goal.name == "goToLocation" and e.record.goal.args[1].name.startswith("xy")]
+    assert strolls and all(point_of(s) is not None and point_name(*point_of(s)) == s for s in strolls)
+    cleanup = read_journal(VERSION7 / "cleanup").entries
+    pointed = [e.record.args[-1] for e in cleanup if isinstance(e.record, events.ActionRequested) and e.record.name == "pointTo"]
+    assert pointed and all(is_point(p) and point_name(*point_of(p)) == p for p in pointed)  # written xyz_m0.053_m0.083_0.020

@@ -161,13 +161,7 @@ def test_commands_out_of_turn_are_refused(tasks_registered):
     assert _said(out) == ["I did not see anything move."]
 
 
-def test_location_atom_round_trip():
-    from adapters.sim.specs import parse_location
-
-    atom = tasks.location_atom((-0.1496, 0.1485, 0.02))
-    assert atom == "xyz_m0.150_0.148_0.020"
-    assert tuple(round(float(v), 3) for v in parse_location(atom)) == (-0.15, 0.148, 0.02)
-    assert parse_location("0.5,-0.1") is not None and parse_location("xyz_1_2") is None
+def test_the_task_views_initial_value_round_trips():
     assert msgspec.json.decode(msgspec.json.encode(task_view.initial()), type=task_view.Tasks) == task_view.initial()
 
 
