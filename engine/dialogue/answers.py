@@ -232,10 +232,10 @@ def doing(view: View) -> str:
     active = goals.active
     if active is not None and active.stack:
         frame = active.stack[-1]
-        words = " ".join([generate.ing(generate.verb(frame.name))] + [view.name(a) for a in frame.args])
+        words = " ".join([generate.ing(generate.verb(frame.name))] + [view.name(a) for a in frame.names])
         if active.wait is not None and active.wait.other_agent and frame.actor != view.robot:
             who = "you" if frame.actor == view.speaker else view.name(frame.actor)
-            return f"I am waiting for {who} to {' '.join([generate.verb(frame.name)] + [view.name(a) for a in frame.args])}."
+            return f"I am waiting for {who} to {' '.join([generate.verb(frame.name)] + [view.name(a) for a in frame.names])}."
         return f"I am {words}."
     if goals.learning:
         return f"I am learning how to {generate.verb(goals.learning[-1].name)}, and waiting for the next step."
