@@ -1,9 +1,10 @@
 """Reading a journal back, whole or damaged, and naming every damage by where it is.
 
-One read path, on the mcap library's reader API: each record is read by mcap's record types,
-each chunk decompressed (zstd, lz4, or none) and CRC-checked by `mcap.stream_reader`; what
-is ours is only the stepping from record to record, so that a damaged stretch can be named
-and stepped over (mcap's `StreamReader` stops at the first).
+One read path, on the mcap library's reader API: mcap's `StreamReader` walks the records
+(`replay.mcap_walk`), each chunk is decompressed (zstd, lz4, or none) and CRC-checked by mcap;
+what is ours is checking each record's head before mcap reads it, starting a new walk after a
+damaged stretch (so that it can be named and stepped over: `StreamReader` stops at the first),
+and unpacking the message records of an intact chunk (`replay.mcap_walk.chunk_records`).
 
 A file whose footer and summary are missing (a crash) is read record by record up to the
 last complete one, and then its pending file (the records flushed before their chunk was
@@ -43,25 +44,23 @@ field holds only its low 32 bits, see `replay.mcap_journal`).
 
 from __future__ import annotations
 
-import io
 import struct
 import zlib
 from pathlib import Path
 from typing import Iterator, NamedTuple
 
 import msgspec
-import zstandard
-from mcap.data_stream import ReadDataStream
-from mcap.exceptions import McapError
 from mcap.opcode import Opcode
-from mcap.records import (Attachment, AttachmentIndex, Channel, Chunk, ChunkIndex, DataEnd, Footer, Header,
-                          McapRecord, Message, MessageIndex, Metadata, MetadataIndex, Schema, Statistics,
-                          SummaryOffset)
+from mcap.records import (AttachmentIndex, Channel, Chunk, ChunkIndex, DataEnd, Header, McapRecord, Message, Metadata,
+                          MetadataIndex, Schema, Statistics, SummaryOffset)
 from mcap.stream_reader import CRCValidationError, StreamReader, breakup_chunk, get_chunk_data_stream
 
 from engine.fold import gc_paused
 from engine.journal import Entry
 from replay.decoding import RepeatedBodies
+from replay.mcap_walk import (MAGIC, MESSAGE_FIELDS_BYTES, OPCODES, RECORD_HEAD, UNREADABLE, Unread, as_message,
+                              channel_id_at, chunk_records, leading_metadata, record_at, records_as_far_as_they_read,
+                              walk)
 from replay.mcap_journal import (CHECKSUM_KEY, LIBRARY, METADATA_NAME, SCHEMA_VERSION_KEY, acknowledged_path,
                                  metadata_checksum, pending_path, read_acknowledged, segment_paths)
 from replay import upcast
@@ -286,119 +285,24 @@ def iter_raw(path: Path | str) -> Iterator[Message]:
                     yield record
 
 
-MAGIC = b"\x89MCAP0\r\n"
-_RECORD_HEAD = struct.Struct("<BQ")  # every MCAP record's opcode and length: where the next one starts
 _FRAME_HEAD = struct.Struct("<II")  # a pending frame's length and CRC-32 (`replay.mcap_journal.frame`)
 _FOOTER_BYTES = 9 + 8 + 8 + 4
-_FOOTER_HEAD = _RECORD_HEAD.pack(Opcode.FOOTER, _FOOTER_BYTES - 9)
-_OPCODES = frozenset(int(o) for o in Opcode)
-_MESSAGE_FIELDS_BYTES = 22
-_MESSAGE_FIELDS = struct.Struct("<HIQQ")  # a Message's channel_id, sequence, log_time, publish_time (as Message.read)
-# the records mcap reads from a stream of their fields (a Message needs its length too)
-_RECORD_TYPES = {Opcode.HEADER: Header, Opcode.FOOTER: Footer, Opcode.SCHEMA: Schema, Opcode.CHANNEL: Channel,
-                 Opcode.CHUNK: Chunk, Opcode.MESSAGE_INDEX: MessageIndex, Opcode.CHUNK_INDEX: ChunkIndex,
-                 Opcode.ATTACHMENT: Attachment, Opcode.ATTACHMENT_INDEX: AttachmentIndex,
-                 Opcode.STATISTICS: Statistics, Opcode.METADATA: Metadata, Opcode.METADATA_INDEX: MetadataIndex,
-                 Opcode.SUMMARY_OFFSET: SummaryOffset, Opcode.DATA_END: DataEnd}
-_INDEXES = frozenset({Opcode.MESSAGE_INDEX, Opcode.CHUNK_INDEX, Opcode.ATTACHMENT_INDEX, Opcode.METADATA_INDEX,
-                      Opcode.STATISTICS, Opcode.SUMMARY_OFFSET})
+_FOOTER_HEAD = RECORD_HEAD.pack(Opcode.FOOTER, _FOOTER_BYTES - 9)
 _SUMMARY_TYPES = (Schema, Channel, Statistics, ChunkIndex, AttachmentIndex, MetadataIndex, SummaryOffset)
-_UNREADABLE = (McapError, EOFError, ValueError, OverflowError, struct.error, UnicodeDecodeError, IndexError, KeyError,
-               zstandard.ZstdError, RuntimeError)  # lz4's errors are RuntimeErrors
-
-
-class _Exact(io.BytesIO):
-    """A record's bytes for mcap's readers: a field that runs past them raises, rather than
-    reading short (a damaged length)."""
-
-    def read(self, n: int = -1) -> bytes:
-        data = super().read(n)
-        if 0 <= n != len(data):
-            raise ValueError("a field runs past the end of its record")
-        return data
-
-
-def _record(opcode: int, body: bytes) -> McapRecord | None:
-    """The record `opcode` whose fields are `body`, read by mcap (None: an opcode it skips)."""
-    stream = ReadDataStream(_Exact(body))
-    if opcode == Opcode.MESSAGE:
-        return Message.read(stream, len(body))
-    kind = _RECORD_TYPES.get(opcode)
-    return None if kind is None else kind.read(stream)
-
-
-def _chunk_records(chunk: Chunk) -> list:
-    """The messages and channels of a chunk, its CRC checked (`CRCValidationError`): mcap
-    decompresses it and reads each channel; stepping from one record to the next is done here,
-    as at the top level (mcap's `breakup_chunk` reads every opcode and length field by field).
-    A message is a tuple of its fields, in `Message`'s order: most are taken as
-    they are, and only one the reader must name becomes a `Message` (`_as_message`)."""
-    stream, size = get_chunk_data_stream(chunk, validate_crc=True)
-    data = stream.read(size) if size else b""
-    buffer = io.BytesIO(data)
-    fields = ReadDataStream(buffer)
-    # A message's four fields are unpacked at once, as mcap's Message.read reads them one by one
-    # (a quarter of `teachbus state`'s time on a soak journal went to that).
-    unpack, unpack_message, seek = _RECORD_HEAD.unpack_from, _MESSAGE_FIELDS.unpack_from, buffer.seek
-    out: list = []
-    pos = 0
-    while pos < size:
-        opcode, length = unpack(data, pos)
-        end = pos + 9 + length
-        if end > size or (opcode == Opcode.MESSAGE and length < _MESSAGE_FIELDS_BYTES):
-            raise ValueError(f"the record at byte {pos} of the chunk's records does not fit in them")
-        if opcode == Opcode.MESSAGE:
-            out.append((*unpack_message(data, pos + 9), data[pos + 31:end]))
-        elif opcode == Opcode.CHANNEL:
-            seek(pos + 9)
-            out.append(Channel.read(fields))
-        pos = end
-    return out
-
-
-def _as_message(fields: tuple) -> Message:
-    """A chunk's message as `_chunk_records` gives it (channel, sequence, log time, publish
-    time, data), as mcap's record."""
-    channel_id, sequence, log_time, publish_time, data = fields
-    return Message(channel_id=channel_id, log_time=log_time, data=data, publish_time=publish_time, sequence=sequence)
-
-
-def _records_as_far_as_they_read(chunk: Chunk) -> list[McapRecord]:
-    """The records of a chunk that does not check out, read until one does not (for naming it)."""
-    try:
-        stream, size = get_chunk_data_stream(chunk, validate_crc=False)
-    except _UNREADABLE:
-        return []
-    out: list[McapRecord] = []
-    try:
-        while stream.count + 9 <= size:
-            opcode, length = stream.read1(), stream.read8()
-            if opcode not in _OPCODES or stream.count + length > size:
-                break
-            record = _record(opcode, stream.read(length))
-            if record is not None:
-                out.append(record)
-    except _UNREADABLE:
-        pass
-    return out
 
 
 def _leading_metadata(data: bytes) -> dict[str, str]:
     """The `teachbus` metadata of a segment, if it comes before the first message or chunk."""
-    pos = len(MAGIC) if data[:len(MAGIC)] == MAGIC else len(data)
-    try:
-        while pos + 9 <= len(data):
-            opcode, length = _RECORD_HEAD.unpack_from(data, pos)
-            if opcode in (Opcode.MESSAGE, Opcode.CHUNK):
-                break
-            if opcode == Opcode.METADATA:
-                record = _record(opcode, data[pos + 9:pos + 9 + length])
-                if record.name == METADATA_NAME:
-                    return dict(record.metadata)
-            pos += 9 + length
-    except _UNREADABLE:
-        pass  # damaged: `read_journal` says how
-    return {}
+    return leading_metadata(data, METADATA_NAME)
+
+
+def _problem(stop: Unread) -> str:
+    """What a data section's record that does not read is ("": the file stops inside it)."""
+    if stop.head_damaged:
+        return f"a record head at byte {stop.pos} is damaged"
+    if stop.cut:
+        return ""  # the file stops inside this record (a crash), unless an intact one follows
+    return f"the record at byte {stop.pos} is damaged ({stop.reason()})"
 
 
 # What a channel's topic says its messages are: engine inputs of one kind, events of one type,
@@ -504,31 +408,27 @@ class _Segment:
                       "and schema version cannot be trusted", None)
 
     def _read_records(self) -> Iterator[None]:
-        """The data section, to its DataEnd record (or to where the file stops: a crash)."""
-        data, size, pos = self.data, len(self.data), 8
-        while pos + 9 <= size:
-            opcode, length = _RECORD_HEAD.unpack_from(data, pos)
-            end = pos + 9 + length
-            problem = None
-            if opcode not in _OPCODES or (opcode == Opcode.MESSAGE and length < _MESSAGE_FIELDS_BYTES):
-                problem = f"a record head at byte {pos} is damaged"
-            elif end > size:
-                problem = ""  # the file stops inside this record (a crash), unless an intact one follows
-            elif opcode in _INDEXES:  # read by indexed readers, not here: the records themselves are the journal
-                pos = self.records_end = end
-                continue
-            else:
-                try:
-                    record = _record(opcode, data[pos + 9:end])
-                    if isinstance(record, DataEnd):
+        """The data section, to its DataEnd record (or to where the file stops: a crash): mcap
+        reads it (`replay.mcap_walk.walk`); where a record does not read, the damage is named and
+        a new walk starts at the next intact record."""
+        data, size, pos = self.data, len(self.data), len(MAGIC)
+        while True:
+            try:
+                for start, end, record in walk(data, pos, size):
+                    pos = start
+                    if type(record) is DataEnd:
                         self.data_end = end
                         return
-                    self._top_record(record, pos)
+                    if record is not None:
+                        self._top_record(record, start)
                     pos = self.records_end = end
-                    yield
-                    continue
-                except _UNREADABLE as err:
-                    problem = f"the record at byte {pos} is damaged ({str(err) or type(err).__name__})"
+                    if record is not None:
+                        yield
+                break
+            except Unread as stop:
+                problem = _problem(stop)
+            except UNREADABLE as err:  # a record mcap read that does not hold what it should
+                problem = f"the record at byte {pos} is damaged ({str(err) or type(err).__name__})"
             again = self._resync(pos + 1)
             if again is None:
                 if problem:
@@ -557,16 +457,14 @@ class _Segment:
         return min(candidates) if candidates else None
 
     def _intact_chunk_at(self, pos: int) -> bool:
-        data = self.data
-        opcode, length = _RECORD_HEAD.unpack_from(data, pos)
-        if opcode != Opcode.CHUNK or pos + 9 + length > len(data):
+        if self.data[pos] != Opcode.CHUNK:
             return False
         try:
-            chunk = _record(opcode, data[pos + 9:pos + 9 + length])
+            chunk = record_at(self.data, pos)
             if chunk.uncompressed_crc == 0:
                 return False  # nothing says it is a chunk rather than bytes that look like one
             get_chunk_data_stream(chunk, validate_crc=True)
-        except _UNREADABLE:
+        except (Unread, *UNREADABLE):
             return False
         return True
 
@@ -584,12 +482,12 @@ class _Segment:
         data, size = self.data, len(self.data)
         while True:
             pos = data.find(b"\x05", pos)
-            if pos < 0 or pos + 9 + _MESSAGE_FIELDS_BYTES > size:
+            if pos < 0 or pos + 9 + MESSAGE_FIELDS_BYTES > size:
                 return None
-            _, length = _RECORD_HEAD.unpack_from(data, pos)
+            _, length = RECORD_HEAD.unpack_from(data, pos)
             end = pos + 9 + length
-            if length >= _MESSAGE_FIELDS_BYTES and end <= size and (end == size or data[end] in _OPCODES):
-                if _record(Opcode.MESSAGE, data[pos + 9:end]).channel_id in self.kinds:
+            if length >= MESSAGE_FIELDS_BYTES and end <= size and (end == size or data[end] in OPCODES):
+                if channel_id_at(data, pos) in self.kinds:
                     return pos
             pos += 1
 
@@ -615,12 +513,12 @@ class _Segment:
                                          f"one in every chunk: its {{count}} records cannot be trusted and are skipped")
             return
         try:
-            records = _chunk_records(chunk)
+            records = chunk_records(chunk)
         except CRCValidationError:
             self._skip_chunk(chunk, pos, f"{where}{{held}} fails its CRC check (a byte in it changed): "
                                          "its {count} records are skipped")
             return
-        except _UNREADABLE as err:
+        except UNREADABLE as err:
             self._skip_chunk(chunk, pos, f"{where}{{held}} does not read ({str(err) or type(err).__name__}): "
                                          "its {count} records are skipped")
             return
@@ -656,12 +554,12 @@ class _Segment:
                     last = seq
                     continue
             self.last_seq, self.messages, taken = last, self.messages + taken, 0
-            self._message(_as_message(record), where, pos)
+            self._message(as_message(record), where, pos)
             last = self.last_seq
         self.last_seq, self.messages = last, self.messages + taken
 
     def _skip_chunk(self, chunk: Chunk, pos: int, what: str) -> None:
-        seqs = [r.publish_time for r in _records_as_far_as_they_read(chunk)
+        seqs = [r.publish_time for r in records_as_far_as_they_read(chunk)
                 if type(r) is Message and self.kinds.get(r.channel_id) is not _DERIVED]
         held = f" (records {seqs[0]} to {seqs[-1]}, as far as they read)" if seqs else ""
         self.note(what.format(held=held, count=len(seqs) or "unknown number of"), pos, len(chunk.data),
@@ -804,7 +702,7 @@ class _Segment:
             where = f"in the frame at byte {pos} of its pending file"
             try:
                 records = breakup_chunk(chunk)
-            except _UNREADABLE as err:
+            except UNREADABLE as err:
                 self.note(f"the frame at byte {pos} of its pending file {name} does not read ({err})", pos, length)
                 records = []
             for record in records:
@@ -837,9 +735,9 @@ class _Segment:
     def _summary_problem(self) -> str:
         data, size = self.data, len(self.data)
         at = size - len(MAGIC) - _FOOTER_BYTES
-        if at < self.data_end or data[at] != Opcode.FOOTER:
+        if at < self.data_end or data[at:at + RECORD_HEAD.size] != _FOOTER_HEAD:
             return "the footer is not where it belongs"
-        footer = _record(Opcode.FOOTER, data[at + 9:at + _FOOTER_BYTES])
+        footer = record_at(data, at)
         if not self.data_end <= footer.summary_start <= at or not footer.summary_start <= footer.summary_offset_start <= at:
             return f"the footer at byte {at} points outside the summary"
         if footer.summary_crc and zlib.crc32(data[footer.summary_start:at + _FOOTER_BYTES - 4]) != footer.summary_crc:
@@ -849,20 +747,19 @@ class _Segment:
         # statistics, and the chunk index (thousands of records in a long journal) need not be read
         pos = footer.summary_offset_start if footer.summary_crc else footer.summary_start
         try:
-            while pos < at:
-                opcode, length = _RECORD_HEAD.unpack_from(data, pos)
-                record = _record(opcode, data[pos + 9:pos + 9 + length]) if pos + 9 + length <= at else None
+            for start, pos, record in walk(data, pos, at, passed_over=frozenset()):
                 if not isinstance(record, _SUMMARY_TYPES):
-                    return f"the record at byte {pos} is no summary record"
+                    return f"the record at byte {start} is no summary record"
                 records.append(record)
-                pos += 9 + length
+            if pos != at:
+                return f"the record at byte {pos} is no summary record"
             statistics_at = [r for r in records if isinstance(r, SummaryOffset) and r.group_opcode == Opcode.STATISTICS]
             if statistics_at:
-                where = statistics_at[0].group_start
-                opcode, length = _RECORD_HEAD.unpack_from(data, where)
-                records.append(_record(opcode, data[where + 9:where + 9 + length]))
-        except _UNREADABLE as err:
-            return f"the record at byte {pos} does not read ({err})"
+                records.append(record_at(data, statistics_at[0].group_start, at))
+        except Unread as stop:
+            if stop.error is None:
+                return f"the record at byte {stop.pos} is no summary record"
+            return f"the record at byte {stop.pos} does not read ({stop.error})"
         indexed = sorted((r.chunk_start_offset, r.chunk_length) for r in records if isinstance(r, ChunkIndex))
         if self.chunks and indexed and [o for o, _ in indexed] != self.chunks:
             return "its chunk index does not match the chunks"
