@@ -398,10 +398,34 @@ def refused_measure(turn: Turn, refs: ReferenceState, resolution) -> bool:
     measures = [w for w in turn.heard.ignored if _measure(w)]
     if not measures or core is None or core.name in turn.commands or not checks.known_or_asked(turn, resolution.semantics):
         return False
+    if _beside_a_thing(core) or _measured_later(turn, core):  # "two spaces above the plate": the distance left out
+        return False
     turn.record(refs, turn.nlu.Resolution("failed", reason=f"no action takes a measure ('{measures[0]}')"))
     done = phrases.verb_phrase(context.describer(turn, refs), core.name, [str(a) for a in core.args[1:]])
     turn.say(generate.no_measure(done, measures[0]))
     return True
+
+
+def _beside_a_thing(core: Predicate) -> bool:
+    """Whether an action puts a thing by another ("above the plate"), where a distance said with it can be left out
+    and the relation still holds; a move's own distance ("two spaces to the left") would change the move."""
+    return (core.name == placing.PUT and len(core.args) == 4 and isinstance(core.args[2], Constant)
+            and core.args[2].name in (*placing.RELATIONS, placing.ROW, placing.COLUMN) and core.args[2].name != placing.ON)
+
+
+_MOVING = frozenset({placing.PUT, placing.MOVE})
+
+
+def _measured_later(turn: Turn, core: Predicate) -> bool:
+    """Whether a measure or distance said belongs to a later command of the utterance, the one that moves the
+    thing ("take the block and slide it two spaces left": the slide's, not the grasp's)."""
+    return core.name not in _MOVING and any(getattr(acts.core(part), "name", "") in _MOVING for part in turn.rest)
+
+
+def _a_distance(words: str) -> bool:
+    from engine.nlu import board_distances  # the parser's data, for deciding only
+
+    return board_distances.is_distance(words)
 
 
 def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, list]:
@@ -421,19 +445,22 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     directions = [] if beyond else [a.name.replace("_", " ") for a in extra]
     from engine.nlu import reasons  # the parser's data, for deciding only
 
-    set_aside = [w for w in turn.heard.ignored if not _courtesy(w) and not reasons.is_reason(w)]
+    later = [w for w in turn.heard.ignored if (_measure(w) or _a_distance(w)) and _measured_later(turn, core)]
+    set_aside = [w for w in turn.heard.ignored if not _courtesy(w) and not reasons.is_reason(w) and w not in later]
     why = [w for w in turn.heard.ignored if reasons.is_reason(w)][:1]
     manners = [w for w in set_aside if _manner(w)]
     unknown = [w for w in set_aside if not _manner(w) and _unknown_word(w)]
     places = [w for w in set_aside if not _manner(w) and w not in unknown and _a_place(w)]
-    ways = [w for w in set_aside if not _manner(w) and w not in unknown and w not in places]
+    distances = [w for w in set_aside if _beside_a_thing(core) and w not in unknown + places
+                 and (_measure(w) or _a_distance(w))]
+    ways = [w for w in set_aside if not _manner(w) and w not in unknown + places + distances]
     things, turn.things_left_out = turn.things_left_out, ()
-    left_out = directions + manners + ways + places + unknown + [f"the {noun}" for noun in things]
+    left_out = directions + manners + ways + places + distances + unknown + [f"the {noun}" for noun in things]
     taken, turn.taken_as = heard_corrections(turn.heard) + turn.taken_as, ()
     turn.heard = turn.heard._replace(corrected=())  # said once, with the first command
     if not left_out and not taken and not why:
         return resolution, []
-    turn.heard = turn.heard._replace(ignored=())  # said once, with the first command that leaves them out
+    turn.heard = turn.heard._replace(ignored=tuple(later))  # said once, with the first command that leaves them out
     kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
     act = resolution.semantics
     notes: list = [events.WordJudged(cause=turn.seq, word=words, judged="ignored", action=core.name, command=str(kept))
@@ -444,7 +471,8 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     if why:  # "as I do not know where it is": the person's reason, from the robot's side
         done = f"{done}, {remarks.said_back(why[0])}"
     notes.append(say(turn.seq, generate.leaving_out(done, generate.verb(kept.name), directions, manners, ways,
-                                                    unknown, things, places) if left_out else meaning.will(done), turn.speaker))
+                                                    unknown, things, places, distances)
+                         if left_out else meaning.will(done), turn.speaker))
     return msgspec.structs.replace(resolution, semantics=Predicate(act.name, act.args[:2] + (kept,))), notes
 
 

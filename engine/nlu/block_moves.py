@@ -99,6 +99,7 @@ _UNTIL_WORDS = frozenset({"until", "till", "til", "untill", "stopping", "ending"
 _BOARD_WORDS = frozenset({"up", "down", "north", "south", "east", "west", "upward", "upwards", "downward", "downwards",
                           "space", "square"})
 _VERB_WORDS = frozenset(PLACING_VERBS)
+DEGREE = _DEGREE  # for the board's other shapes (engine/nlu/board_distances.py)
 
 
 # "place X above Y now slide it left" ("now" is taken off before): a second command begins at "VERB it"
@@ -166,6 +167,16 @@ def _SECOND_PLACE(places: str) -> re.Pattern:
     # after a place and its thing: "and"/"but" [also] [it is] DEGREE PLACE the|a THING, to the command's end
     return re.compile(rf"(?<=[a-z]) ,? ?(?:and|but) (?:also |it is |is |be )?{_DEGREE}(?P<second>(?:{places}) (?:the|a|an) "
                       rf"(?:(?!then\b|and then\b)[a-z']+ ?)+?)(?=$| then\b| and then\b| ,)")
+
+
+def placement_pattern(placement_words: tuple[str, ...]) -> str:
+    """The placement phrases as one pattern (a phrase ending at a word's end)."""
+    return _placements(placement_words)
+
+
+def compiled(pattern: str) -> re.Pattern:
+    """A pattern compiled once (see `_re`)."""
+    return _re(pattern)
 
 
 @functools.lru_cache(maxsize=4)

@@ -7,7 +7,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import address_terms, block_moves, board_frame, dictionary, memo, periphery, reasons, requests, watching
+from engine.nlu import address_terms, block_moves, board_distances, board_frame, dictionary, memo, periphery, reasons, requests, watching
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -758,6 +758,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     board = board_frame.in_board_words(addressed)
+    addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)
@@ -767,6 +768,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed, said_why = reasons.set_aside(addressed, lexicon)
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
+    measures = distances + measures  # "two spaces above Y": the place beside Y, the distance said left out
     if not ws and measures and s.measure_alone:  # "Twenty degrees.", "another three feet": the last move again
         ws = [s.measure_alone]
     elif not ws:

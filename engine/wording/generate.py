@@ -104,18 +104,22 @@ def yes_or_no() -> str:
 
 def leaving_out(verb_phrase: str, verb_words: str, directions: Sequence[str], manners: Sequence[str],
                 ways: Sequence[str] = (), unknown: Sequence[str] = (), things: Sequence[str] = (),
-                places: Sequence[str] = ()) -> str:
+                places: Sequence[str] = (), distances: Sequence[str] = ()) -> str:
     """Done without the words its action does not take: 'I will raise the cup, leaving out 'up':
     raising takes no direction.' / '... leaving out 'quickly': I don't know how to do it quickly.'
     / '... leaving out 'with your left hand': I don't know how to do it that way.' (`ways`: other
     phrases set aside, an instrument or a means; `things`: nouns of things it has no word for, whose
     commands it set aside: "... leaving out the stapler: I do not know what a stapler is."; `places`: a
-    second place of a placement, "... leaving out 'behind the plate': I place a thing by one other at a time.")."""
-    quoted = ", ".join([f"'{w}'" for w in (*directions, *manners, *ways, *places, *unknown)] + [f"the {t}" for t in things])
+    second place of a placement, "... leaving out 'behind the plate': I place a thing by one other at a time.";
+    `distances`: a distance said with a place by a thing, "... leaving out 'two spaces': I put a thing right beside
+    another, not a distance from it.")."""
+    quoted = ", ".join([f"'{w}'" for w in (*directions, *manners, *ways, *places, *distances, *unknown)]
+                       + [f"the {t}" for t in things])
     reasons = ([f"{ing(verb_words)} takes no direction"] if directions else []) + (
         [f"I don't know how to do it {' '.join(manners)}"] if manners else []) + (
         ["I don't know how to do it that way"] if ways else []) + (
         ["I place a thing by one other at a time"] if places else []) + (
+        ["I put a thing right beside another, not a distance from it"] if distances else []) + (
         [f"I don't know what {_quoted_words(unknown)} {'means' if len(unknown) == 1 else 'mean'}"] if unknown else []) + (
         [f"I do not know what {_indefinite_noun(t)} is" for t in things])
     return f"I will {verb_phrase}, leaving out {quoted}: {'; '.join(reasons)}."
