@@ -68,7 +68,8 @@ def reply(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> st
     from engine.nlu.lexicon import load
 
     lexicon = load()
-    said = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
+    said = _without_board_restatements(utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name,
+                                                                   commas=True), lexicon)
     if not _may_name_elsewhere(said, lexicon):
         return None
     return refused(text, robot_name, kinds) or described(text, robot_name)
@@ -125,7 +126,7 @@ def _command_words(text: str, lexicon, robot_name: str) -> list[str]:
 
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
     ws = requests.without_frames(ws, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
-    ws = utterances.with_location_joined(ws, lexicon)  # "find my cup it should be in the kitchen"
+    ws = utterances.with_location_joined(_without_board_restatements(ws, lexicon), lexicon)  # "find my cup it should be in the kitchen"
     for frame in sorted(LET + ASKING, key=len, reverse=True):
         if tuple(ws[:len(frame)]) == frame:
             ws = ws[len(frame):]
@@ -135,6 +136,13 @@ def _command_words(text: str, lexicon, robot_name: str) -> list[str]:
     if len(ws) > 2 and ws[0] in SERIAL_GOING and ws[1] in lexicon.verb_words and ws[1] not in TOWARDS:
         ws = ws[1:]  # "let's go get my book in the living room": the getting is what is asked
     return ws
+
+
+def _without_board_restatements(ws: list[str], lexicon) -> list[str]:
+    """'put X above Y in the same vertical line': what restates a placement names no place (engine/nlu/board_adjuncts.py)."""
+    from engine.nlu import board_adjuncts
+
+    return board_adjuncts.without_restatements(ws, lexicon.placement_words)[0]
 
 
 def _a_verb(word: str, lexicon) -> bool:

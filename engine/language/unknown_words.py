@@ -417,15 +417,15 @@ _MOVING = frozenset({placing.PUT, placing.MOVE})
 
 
 def _measured_later(turn: Turn, core: Predicate) -> bool:
-    """Whether a measure or distance said belongs to a later command of the utterance, the one that moves the
-    thing ("take the block and slide it two spaces left": the slide's, not the grasp's)."""
+    """Whether a measure, a distance or a second place said belongs to a later command of the utterance, the one
+    that moves the thing ("take the block and slide it two spaces left": the slide's, not the grasp's)."""
     return core.name not in _MOVING and any(getattr(acts.core(part), "name", "") in _MOVING for part in turn.rest)
 
 
 def _a_distance(words: str) -> bool:
-    from engine.nlu import board_distances  # the parser's data, for deciding only
+    from engine.nlu import board_adjuncts, board_distances  # the parser's data, for deciding only
 
-    return board_distances.is_distance(words)
+    return board_distances.is_distance(words) or board_adjuncts.is_gap(words)
 
 
 def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, list]:
@@ -445,7 +445,7 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     directions = [] if beyond else [a.name.replace("_", " ") for a in extra]
     from engine.nlu import reasons  # the parser's data, for deciding only
 
-    later = [w for w in turn.heard.ignored if (_measure(w) or _a_distance(w)) and _measured_later(turn, core)]
+    later = [w for w in turn.heard.ignored if (_measure(w) or _a_distance(w) or _a_place(w)) and _measured_later(turn, core)]
     set_aside = [w for w in turn.heard.ignored if not _courtesy(w) and not reasons.is_reason(w) and w not in later]
     why = [w for w in turn.heard.ignored if reasons.is_reason(w)][:1]
     manners = [w for w in set_aside if _manner(w)]

@@ -89,7 +89,7 @@ _OPPOSITE = {"top": "bottom", "upper": "lower", "bottom": "top", "lower": "upper
 _UNIT_WORDS = frozenset({"length", "lengths", "space", "spaces", "width", "widths", "size", "sizes"})
 _DEGREE_WORDS = frozenset({"directly", "immediately", "just", "right", "exactly", "perfectly", "squarely", "direct",
                            "immediate", "very", "space", "spot", "slot", "position", "place", "square", "spaces",
-                           "spots", "slots", "positions", "places", "squares"})
+                           "spots", "slots", "positions", "places", "squares", "diagonally", "straight"})
 _GAP_WORDS = frozenset({"separated", "apart", "spaced", "space", "gap"})
 _GOAL_WORDS = frozenset({"should", "must", "needs", "need", "has", "have", "ought", "want", "like"})
 _TOLD_WORDS = frozenset({"moves", "placed", "moved", "positioned", "put"})  # "X moves to the left of Y"
@@ -97,9 +97,10 @@ _TOUCH_WORDS = frozenset({"touching", "touch", "touches", "against"})
 _CORNER_WORDS = frozenset({"corner", "corners", "edge", "edges", "side", "sides", "end"})
 _UNTIL_WORDS = frozenset({"until", "till", "til", "untill", "stopping", "ending", "coming"})
 _BOARD_WORDS = frozenset({"up", "down", "north", "south", "east", "west", "upward", "upwards", "downward", "downwards",
-                          "space", "square"})
+                          "space", "square", "spot", "spots"})
 _VERB_WORDS = frozenset(PLACING_VERBS)
 DEGREE = _DEGREE  # for the board's other shapes (engine/nlu/board_distances.py)
+PLACING_VERBS_SET = _VERB_WORDS
 
 
 # "place X above Y now slide it left" ("now" is taken off before): a second command begins at "VERB it"
@@ -213,7 +214,7 @@ def _without_degree_before(text: str, places: str) -> str:
     text = _re(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b").sub(r"\1 the \2", text)
     text = _re(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
                rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
-    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b").sub(
+    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right|diagonally|straight)( (?:{places}))\b").sub(
         lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
 
 
@@ -419,8 +420,8 @@ def _board_directions(text: str) -> str:
                    r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)").sub(
             lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
     # one board space: a small move ("slide it one space to the left"), or beside it ("one space left of Y")
-    text = _re(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
-    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square)\b").sub("a bit", text)
+    text = _re(rf"\b(?:one|a|1) (?:space|square|spot) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
+    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square|spot)\b").sub("a bit", text)
     return text
 
 

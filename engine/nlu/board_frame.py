@@ -38,7 +38,9 @@ _SIDES = tuple(re.compile(p) for p in (
     r"(?<=\bits bottom )(left|right)\b", r"(?<=\bits upper )(left|right)\b", r"(?<=\bits lower )(left|right)\b",
     r"(?<= and )(left|right)\b(?! \w+ (?!of\b))",
     r"(?<=\bslide )(left|right)\b", r"(?<=\bmove )(left|right)\b", r"(?<=\bpush )(left|right)\b",
-    r"(?<=\bblock )(left|right)\b(?= (?:until|till|one|a|by|and|then)\b|$)"))
+    r"(?<=\bblock )(left|right)\b(?= (?:until|till|one|a|by|and|then)\b|$)",
+    r"(?<=\bspace )(left|right)\b", r"(?<=\bspot )(left|right)\b", r"(?<=\bsquare )(left|right)\b",
+    r"(?<=\bslightly )(left|right)\b"))  # "slide it one spot right", "move it slightly left"
 # "right" as a degree, not a side: "right next to", "right on top of", "right above", "right here"
 DEGREE_RIGHT = re.compile(r"\bright(?= (?:next|on|onto|by|beside|above|below|under|beneath|underneath|against|at|in|"
                            r"into|behind|over|there|here|now|away|up|where|before|after|alongside)\b)")

@@ -7,7 +7,8 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import address_terms, block_moves, board_distances, board_frame, dictionary, memo, periphery, reasons, requests, watching
+from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, dictionary, memo, periphery,
+                        placement_order, reasons, requests, watching)
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -759,6 +760,8 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
     board = board_frame.in_board_words(addressed)
     addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
+    addressed, gaps, board_parts = board_adjuncts.without_restatements(addressed, lexicon.placement_words)
+    addressed = placement_order.as_said_in_order(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)
@@ -768,7 +771,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed, said_why = reasons.set_aside(addressed, lexicon)
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
-    measures = distances + measures  # "two spaces above Y": the place beside Y, the distance said left out
+    measures = distances + gaps + measures  # "two spaces above Y": the place beside Y, the distance said left out
     if not ws and measures and s.measure_alone:  # "Twenty degrees.", "another three feet": the last move again
         ws = [s.measure_alone]
     elif not ws:
@@ -781,7 +784,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     taken = sum(len(m.split()) for m in manner + measures)
     degree = degree_of(addressed, lexicon) if len(ws) + taken < len(addressed) else None
     out = Tokens(keys=[], degree=degree, manner=manner, measures=measures, reasons=said_why,
-                 places=[second_place] if second_place else [],
+                 places=([second_place] if second_place else []) + board_parts,
                  adverbs=unknown_adverbs(ws, lexicon, frozenset(names) | {robot_name.lower(), speaker.lower()}))
     i = 0
     name, spk = robot_name.lower(), speaker.lower()
