@@ -106,6 +106,7 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's
     text = typed_noun_phrases.placed_plural_with_the(lexicon, text)  # "put red ones on blue ones": the red ones
+    text = typed_noun_phrases.all_typed(lexicon, text)  # "remove all but left red block": all the things except it
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
     if first.ok and any(w in lexicon.confusables or w in lexicon.sound_alikes for w in (*first.inferred_verbs, *first.unknown_words)):
         first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort, first) or first  # "i cant see it"

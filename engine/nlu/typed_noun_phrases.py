@@ -14,7 +14,10 @@ tried as one of noun_phrases' readings when the words as said do not parse.
 - a colour for the thing after a rank: "remove the rightmost red", "the first blue", "the top reds"
   -> "the rightmost red one", "the top red ones";
 - a colour in the plural for the things, with no determiner: "remove reds and blue", "stack blues on
-  red" -> "remove the red ones and blue", ... (a colour alone in the singular is the lexicon's)."""
+  red" -> "remove the red ones and blue", ... (a colour alone in the singular is the lexicon's);
+- "all" typed for all the things, and "but" for "except" after it, before the first parse (`all_typed`): "remove
+  all", "move all", "remove all except sixth", "take away all blocks but left red block" -> "remove all the
+  things", ..., "remove all the things except the sixth one", "take away all the blocks except the left red block"."""
 
 from __future__ import annotations
 
@@ -41,7 +44,7 @@ def rewrites():
 
 _PLACING = ("put", "place", "set", "stack", "lay", "move", "pile")
 _PLACE = r"(?:on top of|on|onto|next to|beside|above|behind|in front of|left of|right of|to the left of|to the right of|near)"
-_VAGUE_PLURAL = r"(?:[a-z]+\s+){0,2}?(?:things|ones|items|objects)\b"
+_VAGUE_PLURAL = r"(?:[a-z]+\s+){0,2}?(?:things|ones|items|objects|pieces)\b"
 _PLACED_PLURAL = re.compile(r"^(?P<verb>(?:\w+\s+)?(?:" + "|".join(_PLACING) + r"))\s+(?P<thing>" + _VAGUE_PLURAL + r")\s+"
                             + _PLACE + r"\s+(?P<place>" + _VAGUE_PLURAL + r")?", re.IGNORECASE)
 _PLURAL_COLOUR = re.compile(r"\b([a-z]+)s\b(?!\s+(?:of|ones?)\b)", re.IGNORECASE)  # "blues": the blue ones
@@ -55,7 +58,7 @@ def placed_plural_with_the(lexicon: Lexicon, text: str) -> str:
     if not text.lower().startswith(_PLACING) and not any(f" {p} " in f" {text.lower()} " for p in _PLACING):
         return text
     text = _PLURAL_COLOUR.sub(lambda m: f"{m[1]} ones" if m[1].lower() in lexicon.colours else m.group(), text)
-    if not any(p in text.lower() for p in ("things", "ones", "items", "objects")):
+    if not any(p in text.lower() for p in ("things", "ones", "items", "objects", "pieces")):
         return text
     m = _PLACED_PLURAL.match(text)
     if m is None or m["thing"].split()[0].lower() in _COUNTED:
@@ -136,3 +139,43 @@ def _a_thing_follows(lexicon: Lexicon, ws: list[str]) -> bool:
         if w not in lexicon.adjectives and w not in RANKS:
             return False
     return False
+
+
+_ALL_ALONE = re.compile(r"\ball(?=\s*$|\s+(?:except|but)\b)", re.IGNORECASE)
+_ALL_PLURAL = re.compile(r"\ball\s+(?!the\b)(?P<np>(?:[a-z]+\s+){0,2}?(?:blocks|things|pieces|ones|objects|cubes))\b",
+                         re.IGNORECASE)
+_EXCEPT = re.compile(r"\b(?:except|but)\s+(?!the\b|a\b|an\b|for\b|not\b|it\b|them\b|one\b)(?P<np>[a-z0-9]+(?:\s+[a-z]+){0,2})\s*$",
+                     re.IGNORECASE)
+_PARTICLES = frozenset({"away", "off", "out", "up", "down"})
+
+
+def all_typed(lexicon: Lexicon, text: str) -> str:
+    """'remove all except sixth' -> 'remove all the things except the sixth one'; the text itself when "all" is not
+    typed as the object of a verb (said right after one) or "but" after it for "except"."""
+    if "all" not in text.lower().split():
+        return text
+    ws = text.split()
+    at = next((i for i, w in enumerate(ws) if w.lower() == "all"), 0)
+    before = ws[at - 1].lower() if at else ""
+    if not (before in lexicon.verb_words or before in _PARTICLES):
+        return text
+    out = _ALL_ALONE.sub("all the things", text, count=1)
+    out = _ALL_PLURAL.sub(lambda m: f"all the {m['np']}", out, count=1)
+    if out == text and not re.search(r"\ball the \w", out, re.IGNORECASE):
+        return text
+
+    def excepted(m: re.Match) -> str:
+        # a colour or a kind only: "all but red", "except blue block" (the exception is read as "that are not
+        # ..."; a rank or a side in it is not: "all the blocks that are not the left red block" excludes nothing)
+        said = m["np"].lower().split()
+        if not all(w in lexicon.colours or _a_kind(lexicon, w) for w in said):
+            return m.group()
+        return f"except the {m['np']}" + ("" if _a_kind(lexicon, said[-1]) else " one")
+    out = _EXCEPT.sub(excepted, out)
+    exception = re.search(r"\b(?:except|but)\s+(?P<rest>.*)$", out, re.IGNORECASE)
+    return text if exception and not exception["rest"].lower().startswith(("the ", "a ", "an ")) else out
+
+
+def _a_kind(lexicon: Lexicon, word: str) -> bool:
+    return (word not in lexicon.colours and word not in RANKS and word not in lexicon.adjectives and lexicon.knows(word)
+            and word not in lexicon.verb_words)

@@ -17,3 +17,13 @@ def relation_read(phrase: str, relation: str) -> str:
     if {"left", "right"} & set(ws) and board_frame.in_board_words(ws):
         return MIRRORED.get(relation, relation)
     return relation
+
+
+def done_and_said(line: str) -> tuple[list[str], list[str]]:
+    """The primitives asked of the world and the robot's replies when `line` is said on a fresh handover table."""
+    from tests.nlu.corpus import Table
+
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(line)
+    return [name for name, _ in table.requested(mark)], table.said(mark)

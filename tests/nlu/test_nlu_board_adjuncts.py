@@ -9,7 +9,7 @@ from hypothesis import given, settings, strategies as st
 from engine.nlu import board_adjuncts, placement_order
 from engine.nlu.lexicon import load
 from engine.nlu.utterances import strip_addressing, words
-from tests.nlu.corpus import Table
+from tests.nlu.board_words import done_and_said
 
 
 def _said(text: str) -> list[str]:
@@ -92,16 +92,12 @@ def test_any_words_give_words_and_never_an_error(ws):
 
 
 def test_a_placement_said_with_what_it_means_is_done_without_a_word_left_out():
-    table = Table()
-    mark = len(table.journal.entries)
-    table.line("Put the red block below and to the left of the blue block, with corners just touching.")
-    assert [name for name, _ in table.requested(mark)] == ["placeObject"]
-    assert not any("leaving out" in s for s in table.said(mark))
+    done, said = done_and_said("Put the red block below and to the left of the blue block, with corners just touching.")
+    assert done == ["placeObject"]
+    assert not any("leaving out" in s for s in said)
 
 
 def test_a_part_of_the_board_is_said_left_out_and_the_placement_done():
-    table = Table()
-    mark = len(table.journal.entries)
-    table.line("Place the red block under the blue block, in the bottom half of the board.")
-    assert [name for name, _ in table.requested(mark)] == ["placeObject"]
-    assert any("leaving out 'in the bottom half of the board'" in s for s in table.said(mark))
+    done, said = done_and_said("Place the red block under the blue block, in the bottom half of the board.")
+    assert done == ["placeObject"]
+    assert any("leaving out 'in the bottom half of the board'" in s for s in said)

@@ -9,7 +9,7 @@ from hypothesis import example, given, settings, strategies as st
 from engine.nlu import board_distances
 from engine.nlu.lexicon import load
 from engine.nlu.utterances import strip_addressing, words
-from tests.nlu.corpus import Table
+from tests.nlu.board_words import done_and_said
 
 
 def _apart(text: str) -> tuple[str, list[str]]:
@@ -60,25 +60,18 @@ def test_any_words_give_words_and_what_was_left_out_was_said(ws):
 
 
 def test_the_place_is_done_and_the_distance_said_left_out():
-    table = Table()
-    mark = len(table.journal.entries)
-    table.line("Place the red block six spots above the blue block.")
-    assert [name for name, _ in table.requested(mark)] == ["placeObject"]
-    assert any("leaving out 'six spots'" in s and "not a distance from it" in s for s in table.said(mark))
+    done, said = done_and_said("Place the red block six spots above the blue block.")
+    assert done == ["placeObject"]
+    assert any("leaving out 'six spots'" in s and "not a distance from it" in s for s in said)
 
 
 def test_a_distance_after_the_place_is_left_out_too():
-    table = Table()
-    mark = len(table.journal.entries)
-    table.line("Put the red block to the left of the blue block two spaces.")
-    assert [name for name, _ in table.requested(mark)] == ["placeObject"]
-    assert any("leaving out 'two spaces'" in s for s in table.said(mark))
+    done, said = done_and_said("Put the red block to the left of the blue block two spaces.")
+    assert done == ["placeObject"]
+    assert any("leaving out 'two spaces'" in s for s in said)
 
 
 def test_a_moves_own_distance_is_refused_and_said_of_the_move_not_the_grasp_before_it():
-    table = Table()
-    mark = len(table.journal.entries)
-    table.line("Take the red block and slide it two spaces to the left.")
-    said = table.said(mark)
+    done, said = done_and_said("Take the red block and slide it two spaces to the left.")
     assert any(s.startswith("I cannot move the red block left by 'two spaces'") for s in said), said
     assert not any("grasp the red block by" in s for s in said)

@@ -192,3 +192,34 @@ def test_a_noun_said_keeps_its_own_reading():
 def test_meeting_said_as_a_pleasure_is_met(text):
     said, requested = _done(text)
     assert requested == [] and said == ["Nice to meet you too! I am ready."]
+
+
+@pytest.mark.parametrize("said, read", [
+    ("remove all", "remove all the things"),
+    ("move all", "move all the things"),
+    ("remove all but red", "remove all the things except the red one"),
+    ("remove all blocks except blue block", "remove all the blocks except the blue block"),
+])
+def test_all_typed_for_all_the_things_and_but_for_except(said, read):
+    assert typed_noun_phrases.all_typed(load(), said) == read
+
+
+@pytest.mark.parametrize("said", [
+    "that is all", "all done", "is that all", "take away all blocks but left red block",  # a side or a rank in the
+    "remove all except sixth",  # exception is not excluded by the references: left as typed, not understood
+])
+def test_all_not_typed_as_a_verbs_object_or_with_an_exception_it_cannot_exclude_is_left_as_typed(said):
+    assert typed_noun_phrases.all_typed(load(), said) == said
+
+
+@given(st.lists(_WORDS | st.sampled_from(["all", "but", "except", "remove", "blocks", "red", "left"]),
+                min_size=1, max_size=8).map(" ".join))
+def test_all_typed_gives_text_with_every_word_typed_kept(text):
+    out = typed_noun_phrases.all_typed(load(), text)
+    assert set(text.split()) <= set(out.split())
+
+
+def test_a_piece_is_a_thing_whatever_its_kind():
+    said, requested = _done("put red pieces on top of blue pieces")
+    assert requested[-1][0] == "placeObject" and requested[-1][1][:2] == ("red_block", "blue_block"), said
+    assert _done("remove a red piece from left")[0] == ["Where should I put the red block?"]
