@@ -77,6 +77,10 @@ _SLID_INTO = {"left": "to the right of", "right": "to the left of", "to the left
               "back": "in front of", "down": "in front of", "downward": "in front of", "downwards": "in front of",
               "south": "in front of", "forward": "behind", "forwards": "behind", "towards you": "behind",
               "toward you": "behind"}
+# The side a block slid one way ends on once it is past another: the far side along its way.
+_FAR_SIDE = {"to the right of": "to the left of", "to the left of": "to the right of", "behind": "in front of",
+             "in front of": "behind"}
+_PAST = {way: _FAR_SIDE[side] for way, side in _SLID_INTO.items()}
 # A side of a thing on the board: its top is its side away from the robot (in front, as the person sees it).
 _VERTICAL_SIDE = {"top": "in front of", "upper": "in front of", "north": "in front of", "bottom": "behind",
                   "lower": "behind", "south": "behind"}
@@ -213,7 +217,7 @@ def _without_degree_before(text: str, places: str) -> str:
     the relation, its degree and its space said with it left out (a placement is adjacent anyway)."""
     text = _re(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b").sub(r"\1 the \2", text)
     text = _re(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
-               rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
+               rf"place|square)s? (?:that is |which is |that s )?(?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
     return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right|diagonally|straight)( (?:{places}))\b").sub(
         lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
 
@@ -335,7 +339,7 @@ def _relation_of(sides: list[str]) -> str | None:
 
 def _result_clause(text: str, places: str) -> str:
     """'move X so (that) it is above Y': put X above Y."""
-    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
+    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) (?:{_DIRECTION} )?so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
                rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$").sub(r"put \g<np> \g<rest>", text)
 
 
@@ -386,6 +390,9 @@ def _stopping_place(m: re.Match, places: str) -> str | None:
     placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(rest)
     if placed and not (aligned and not _re(rf"^{_DEGREE}(?:{places}) ").match(aligned.group("ref"))):
         return _place_at(thing, rest, places)
+    past = _re(r"^(?:just |well |completely )?(?:past|beyond|passed|clear of) (?P<ref>.+)$").match(rest)
+    if past and way in _PAST:  # "slide it down until it is past Y": on Y's far side along the way
+        return f"put {thing} {_PAST[way]} {past.group('ref')}"
     touched = _re(rf"^{_TOUCHING} (?P<ref>.+)$").match(rest)
     edge = _re(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$").match(touched.group("ref")) if touched else None
     if edge:

@@ -21,9 +21,10 @@ import re
 
 from engine.nlu import block_moves
 
-_WORDS = frozenset({"touching", "touch", "touches", "line", "aligned", "lined", "close", "near", "space", "gap", "room",
-                    "board", "page", "screen", "mat", "grid", "picture", "image", "contact", "up", "level", "even",
-                    "flush", "same", "square", "spot", "block", "blocks"})
+_WORDS = frozenset({"touching", "touch", "touches", "line", "aligned", "lined", "close", "near", "between", "board",
+                    "page", "screen", "mat", "grid", "picture", "image", "contact", "level", "even", "flush", "same",
+                    "sure", "ensure"})
+_LINED_WORDS = frozenset({"lined", "aligned", "line", "level", "even", "flush"})
 _END = r"(?=$| ,| then\b| and\b| \.)"
 _THEY = r"(?:both logos|both blocks|the logos|the blocks|the two blocks|the two|both|they|their logos|both of them)"
 _TOUCH = r"(?:touch(?:ing)?(?: each other)?|are touching|are in touch|in touch|in contact|meet|are meeting)"
@@ -39,11 +40,14 @@ _RESTATED = (
     rf",? (?:on|in|along|at) (?:the|a) same (?:horizontal |vertical |straight )?(?:line|row|column|level|axis)",
     rf",? (?:making sure|to make sure|ensuring|so that|so) (?:that )?(?:they|it|both) (?:are |is )?{_ALIGN}(?: with {_REF})?",
     rf",? keeping (?:it|them) {_ALIGN} with {_REF}",
+    rf",? (?:and )?(?:make sure|making sure|ensure|be sure) (?:that )?(?:it|they|both) (?:touch|touches|is touching|are touching"
+    rf"|is against it|are against each other)(?: (?:it|them|each other|{_REF}))?",
+    rf",? (?:but|and|yet) not (?:quite )?touching(?: (?:it|them|each other|{_REF}))?",  # the model's small gap
     rf",? as (?:close|near) (?:to {_REF} )?as (?:possible|you can|it can go)",
     rf",? (?:but |and )?(?:leave|leaving|with|keeping) (?:only )?(?:a |an )?(?:half(?: a)?|small|little|tiny|slight|bit of)"
     rf"(?: (?:a|block|blocks|bit|of))* (?:space|gap|room)(?: of space)? (?:between|in between)(?: them| the two| the blocks)?",
 )
-_GAP = (r"(?:a|an|one|two|three) (?:full |whole )?(?:(?:intervening|empty|open|free|blank) )*(?:block |blocks )?"
+_GAP = (r"(?:a|an|one|two|three|four|five|six|seven|eight|nine|ten|[0-9]+) (?:full |whole )?(?:(?:intervening|empty|open|free|blank) )*(?:block |blocks )?"
         r"(?:space|spaces|gap|square|spot|block)s?(?: of space)?")
 _GAP_LEFT_OUT = (rf",? (?:but |and )?(?:leave |leaving |with |keeping )?(?P<gap>{_GAP}) (?:in between|between)"
                  rf"(?: them| the two| the blocks)?(?: in between)?")
@@ -77,7 +81,8 @@ def without_restatements(ws: list[str], placement_words: tuple[str, ...]) -> tup
         text = block_moves.compiled(pattern + _END).sub(after_a_placement(None, ""), text)
     text = block_moves.compiled(_GAP_LEFT_OUT + _END).sub(after_a_placement(gaps, "gap"), text)
     text = block_moves.compiled(_BOARD_PART + _END).sub(after_a_placement(parts, "part"), text)
-    text = block_moves.compiled(_LINED_UP.format(places=places)).sub(r"\g<p> ", text)
+    if _LINED_WORDS.intersection(ws):
+        text = block_moves.compiled(_LINED_UP.format(places=places)).sub(r"\g<p> ", text)
     return (ws, [], []) if text == original else (text.split(), [f"{g} between them" for g in gaps], parts)
 
 

@@ -38,6 +38,8 @@ def _read(text: str) -> str:
     ("Put the cup in the empty spot to the immediate left of the plate.", "put the cup to the left of the plate"),
     ("The cup: directly beside the plate.", "put the cup beside the plate"),
     ("Slide the cup up one block-length.", "slide the cup forward a bit"),  # up the board: toward the person
+    ("Slide the cup left until it is past the plate.", "put the cup to the left of the plate"),  # its far side
+    ("Push the cup up until it is beyond the plate.", "put the cup in front of the plate"),
 ])
 def test_each_shape_is_read_as_the_placement_it_asks_for(text, read):
     assert _read(text) == read

@@ -35,6 +35,8 @@ def _ordered(text: str) -> str:
     ("Put the cup under the plate, as close to it as possible.", "put the cup under the plate"),
     ("Put the cup left of the plate, keeping it in line with the plate.", "put the cup left of the plate"),
     ("move the cup below the plate, but leave a half block space between them", "move the cup below the plate"),
+    ("Move the cup to the left of the plate, and make sure it touches.", "move the cup to the left of the plate"),
+    ("Place the cup to the left of the plate, but not touching it.", "place the cup to the left of the plate"),
     ("Move the cup directly to the left of and lined up with the plate.", "move the cup directly to the left of the plate"),
 ])
 def test_what_restates_a_placement_is_taken_out(text, read):
@@ -69,6 +71,15 @@ def test_without_a_placement_before_them_the_words_are_left_as_said(text):
     ("place the cup so its aligned with the plate", "place the cup so it is aligned with the plate"),
     ("put the cup left of the knife then slide it up into line with the plate",
      "put the cup left of the knife then slide it up until it is in line with the plate"),
+    ("Put the cup so that the plate is directly under it.", "put the cup above the plate"),
+    ("slide the cup straight down until it is past the plate", "slide the cup down until it is past the plate"),
+    ("take the cup and put directly behind the plate", "take the cup and put it directly behind the plate"),
+    ("put the cup lined up with and directly below the plate", "put the cup directly below the plate"),
+    ("Position the cup such that it is right of the plate", "position the cup so that it is right of the plate"),
+    ("Move the cup over to the left side of the plate.", "move the cup to the left side of the plate"),
+    ("Put the cup on the plate's left.", "put the cup to the left of the plate"),
+    ("Move the cup next to the plate on its left side.", "move the cup to the left of the plate"),
+    ("Place the cup so that it is touching the bottom of the plate.", "place the cup so that it is below the plate"),
 ])
 def test_a_place_said_in_another_order_is_said_verb_thing_place(text, read):
     assert _ordered(text) == read
