@@ -18,12 +18,13 @@ line" said otherwise stays for the grammar."""
 from __future__ import annotations
 
 import re
+from typing import Callable
 
-from engine.nlu import block_moves
+from engine.nlu import block_moves, board_distances
 
 _WORDS = frozenset({"touching", "touch", "touches", "line", "aligned", "lined", "close", "near", "between", "board",
                     "page", "screen", "mat", "grid", "picture", "image", "contact", "level", "even", "flush", "same",
-                    "sure", "ensure"})
+                    "sure", "ensure", "centered", "centred", "height", "no"})
 _LINED_WORDS = frozenset({"lined", "aligned", "line", "level", "even", "flush"})
 _END = r"(?=$| ,| then\b| and\b| \.)"
 _THEY = r"(?:both logos|both blocks|the logos|the blocks|the two blocks|the two|both|they|their logos|both of them)"
@@ -44,6 +45,10 @@ _RESTATED = (
     rf"|is against it|are against each other)(?: (?:it|them|each other|{_REF}))?",
     rf",? (?:but|and|yet) not (?:quite )?touching(?: (?:it|them|each other|{_REF}))?",  # the model's small gap
     rf",? as (?:close|near) (?:to {_REF} )?as (?:possible|you can|it can go)",
+    rf",? (?:and )?(?:centered|centred|centered up|right in the middle)(?: (?:under|below|above|over|on|beside|next to|"
+    rf"against|with) (?:it|them|{_REF}))?",
+    rf",? (?:at|on) the same (?:height|level)(?: as (?:it|{_REF}))?",
+    rf",? (?:with|leaving) no (?:space|gap|room)(?: (?:between|in between) (?:them|the two|the blocks))?",
     rf",? (?:but |and )?(?:leave|leaving|with|keeping) (?:only )?(?:a |an )?(?:half(?: a)?|small|little|tiny|slight|bit of)"
     rf"(?: (?:a|block|blocks|bit|of))* (?:space|gap|room)(?: of space)? (?:between|in between)(?: them| the two| the blocks)?",
 )
@@ -89,3 +94,34 @@ def without_restatements(ws: list[str], placement_words: tuple[str, ...]) -> tup
 def is_gap(words: str) -> bool:
     """Whether words set aside are a gap of a whole space or more ("one empty block space between them")."""
     return words.endswith(" between them") and block_moves.compiled(_GAP).fullmatch(words[:-len(" between them")]) is not None
+
+
+_GOES_ON = frozenset({"then", "and", "next", "now", "after", "afterwards", "finally", "lastly", "also", "please", "thanks",
+                      "thank", "ok", "okay", "do", "don't", "dont", "not"})
+_AWAY = block_moves.compiled(r"^(?:about |approximately |roughly |around |maybe |some )?(?P<d>.+?) (?:away|apart|away from it|"
+                             r"away from (?:the|a) [a-z]+(?: [a-z]+)?|off)$")
+
+
+def trailing_phrase(ws: list[str], said_text: str, placement_words: tuple[str, ...],
+                    is_verb: Callable[[str], bool]) -> tuple[list[str], list[str], list[str]]:
+    """A last phrase after a comma that says more of how a placement before it is done ("move X left of Y, about a block
+    away", "put X above Y, offset to the right by half a block"): the words without it, and what to say left out: a
+    distance of more than one unit (as a distance), any other phrase as said (its reason by its words: an unknown word,
+    a way of doing it). Nothing when the phrase has a verb (a command of its own) or no placement by a thing is before it."""
+    if "," not in said_text:
+        return ws, [], []
+    tail = re.findall(r"[a-z0-9']+", said_text.lower().rsplit(",", 1)[1])
+    if (not tail or len(tail) > 8 or len(tail) >= len(ws) or ws[-len(tail):] != tail or any(is_verb(w) for w in tail)
+            or tail[0] in _GOES_ON):  # "..., then up one space": a command of its own
+        return ws, [], []
+    before = " ".join(ws[:-len(tail)])
+    places = block_moves.placement_pattern(placement_words)
+    if not block_moves.compiled(rf"\b(?:{places}) (?:the|a|an|it|them)\b").search(before):
+        return ws, [], []
+    phrase = re.sub(r"^(?:but|and|yet|though) ", "", " ".join(tail))
+    away = _AWAY.match(phrase)
+    if away and board_distances.is_distance(away.group("d")):
+        return before.split(), [away.group("d")], []
+    if away and board_distances.is_one_unit(away.group("d")):
+        return before.split(), [], []
+    return before.split(), [], [phrase]

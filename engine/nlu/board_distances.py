@@ -95,3 +95,9 @@ def is_distance(words: str) -> bool:
     """Whether words set aside are a distance of more than one board unit ("two spaces", "a full two blocks")."""
     m = block_moves.compiled(rf"{_distance('n')}(?: (?:north|south|east|west))?").fullmatch(words)
     return m is not None and not re.fullmatch(_ONE, m.group("n"))
+
+
+def is_one_unit(words: str) -> bool:
+    """Whether words are one board unit or half of one ("a block", "one block width", "half a space")."""
+    m = block_moves.compiled(rf"{_distance('n')}").fullmatch(words)
+    return m is not None and re.fullmatch(_ONE, m.group("n")) is not None

@@ -761,6 +761,9 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     board = board_frame.in_board_words(addressed)
     addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, gaps, board_parts = board_adjuncts.without_restatements(addressed, lexicon.placement_words)
+    addressed, away, trailing = board_adjuncts.trailing_phrase(addressed, text, lexicon.placement_words,
+                                                               lambda w: w in lexicon.verb_words)
+    gaps, board_parts = gaps + away, board_parts + trailing
     addressed = placement_order.as_said_in_order(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,

@@ -112,3 +112,20 @@ def test_a_part_of_the_board_is_said_left_out_and_the_placement_done():
     done, said = done_and_said("Place the red block under the blue block, in the bottom half of the board.")
     assert done == ["placeObject"]
     assert any("leaving out 'in the bottom half of the board'" in s for s in said)
+
+
+@pytest.mark.parametrize("text, read, away, left_out", [
+    ("Move the cup to the left of the plate, about a block away.", "move the cup to the left of the plate", [], []),
+    ("Move the cup to the left of the plate, about two blocks away.", "move the cup to the left of the plate",
+     ["two blocks"], []),
+    ("Place the cup below the plate, but a little to the right.", "place the cup below the plate", [],
+     ["a little to the right"]),
+    ("Move the cup next to the plate, then up one space.", "move the cup next to the plate then up one space", [], []),
+    ("Grab the cup, the blue one.", "grab the cup the blue one", [], []),
+    ("Put the cup on the plate, then grab the knife.", "put the cup on the plate then grab the knife", [], []),
+])
+def test_a_last_phrase_after_a_placement_is_taken_out_to_be_said(text, read, away, left_out):
+    lexicon = load()
+    ws, distances, said = board_adjuncts.trailing_phrase(_said(text), text, lexicon.placement_words,
+                                                         lambda w: w in lexicon.verb_words)
+    assert (" ".join(ws), distances, said) == (read, away, left_out)
