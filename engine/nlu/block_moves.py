@@ -77,6 +77,10 @@ _SLID_INTO = {"left": "to the right of", "right": "to the left of", "to the left
               "back": "in front of", "down": "in front of", "downward": "in front of", "downwards": "in front of",
               "south": "in front of", "forward": "behind", "forwards": "behind", "towards you": "behind",
               "toward you": "behind"}
+# The side a block slid one way ends on once it is past another: the far side along its way.
+_FAR_SIDE = {"to the right of": "to the left of", "to the left of": "to the right of", "behind": "in front of",
+             "in front of": "behind"}
+_PAST = {way: _FAR_SIDE[side] for way, side in _SLID_INTO.items()}
 # A side of a thing on the board: its top is its side away from the robot (in front, as the person sees it).
 _VERTICAL_SIDE = {"top": "in front of", "upper": "in front of", "north": "in front of", "bottom": "behind",
                   "lower": "behind", "south": "behind"}
@@ -89,7 +93,7 @@ _OPPOSITE = {"top": "bottom", "upper": "lower", "bottom": "top", "lower": "upper
 _UNIT_WORDS = frozenset({"length", "lengths", "space", "spaces", "width", "widths", "size", "sizes"})
 _DEGREE_WORDS = frozenset({"directly", "immediately", "just", "right", "exactly", "perfectly", "squarely", "direct",
                            "immediate", "very", "space", "spot", "slot", "position", "place", "square", "spaces",
-                           "spots", "slots", "positions", "places", "squares"})
+                           "spots", "slots", "positions", "places", "squares", "diagonally", "straight"})
 _GAP_WORDS = frozenset({"separated", "apart", "spaced", "space", "gap"})
 _GOAL_WORDS = frozenset({"should", "must", "needs", "need", "has", "have", "ought", "want", "like"})
 _TOLD_WORDS = frozenset({"moves", "placed", "moved", "positioned", "put"})  # "X moves to the left of Y"
@@ -97,8 +101,10 @@ _TOUCH_WORDS = frozenset({"touching", "touch", "touches", "against"})
 _CORNER_WORDS = frozenset({"corner", "corners", "edge", "edges", "side", "sides", "end"})
 _UNTIL_WORDS = frozenset({"until", "till", "til", "untill", "stopping", "ending", "coming"})
 _BOARD_WORDS = frozenset({"up", "down", "north", "south", "east", "west", "upward", "upwards", "downward", "downwards",
-                          "space", "square"})
+                          "space", "square", "spot", "spots"})
 _VERB_WORDS = frozenset(PLACING_VERBS)
+DEGREE = _DEGREE  # for the board's other shapes (engine/nlu/board_distances.py)
+PLACING_VERBS_SET = _VERB_WORDS
 
 
 # "place X above Y now slide it left" ("now" is taken off before): a second command begins at "VERB it"
@@ -168,6 +174,16 @@ def _SECOND_PLACE(places: str) -> re.Pattern:
                       rf"(?:(?!then\b|and then\b)[a-z']+ ?)+?)(?=$| then\b| and then\b| ,)")
 
 
+def placement_pattern(placement_words: tuple[str, ...]) -> str:
+    """The placement phrases as one pattern (a phrase ending at a word's end)."""
+    return _placements(placement_words)
+
+
+def compiled(pattern: str) -> re.Pattern:
+    """A pattern compiled once (see `_re`)."""
+    return _re(pattern)
+
+
 @functools.lru_cache(maxsize=4)
 def _placements(placement_words: tuple[str, ...]) -> str:
     """A pattern of the placement phrases as a trie of their words (a long alternation is tried
@@ -201,8 +217,8 @@ def _without_degree_before(text: str, places: str) -> str:
     the relation, its degree and its space said with it left out (a placement is adjacent anyway)."""
     text = _re(r"\b(to|on|at) the (?:direct|immediate|exact|very) (left|right)\b").sub(r"\1 the \2", text)
     text = _re(rf"\b(?:in|into|to|at) (?:the |an |a )?(?:first |next )?(?:empty |open |free )?(?:space|spot|slot|position|"
-               rf"place|square)s? (?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
-    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right)( (?:{places}))\b").sub(
+               rf"place|square)s? (?:that is |which is |that s )?(?=(?:directly |immediately |just |right )?{places}\b)").sub("", text)
+    return _re(rf"\b(?:directly|immediately|just|exactly|perfectly|squarely|right|diagonally|straight)( (?:{places}))\b").sub(
         lambda m: m.group(1).lstrip() if not m.group(1).startswith(" of") else m.group(0), text)
 
 
@@ -323,7 +339,7 @@ def _relation_of(sides: list[str]) -> str | None:
 
 def _result_clause(text: str, places: str) -> str:
     """'move X so (that) it is above Y': put X above Y."""
-    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
+    return _re(rf"^(?:{_VERB}) (?P<np>it|(?:the )?(?:[a-z]+ ){0,3}?[a-z]+) (?:{_DIRECTION} )?so (?:that )?(?:it|(?P=np)) (?:is|sits|lies|ends up|will be|"
                rf"would be|stays)? ?{_DEGREE}(?P<rest>(?:{places}) .+)$").sub(r"put \g<np> \g<rest>", text)
 
 
@@ -374,6 +390,9 @@ def _stopping_place(m: re.Match, places: str) -> str | None:
     placed = _re(rf"^{_DEGREE}(?P<p>(?:{places}) .+)$").match(rest)
     if placed and not (aligned and not _re(rf"^{_DEGREE}(?:{places}) ").match(aligned.group("ref"))):
         return _place_at(thing, rest, places)
+    past = _re(r"^(?:just |well |completely )?(?:past|beyond|passed|clear of) (?P<ref>.+)$").match(rest)
+    if past and way in _PAST:  # "slide it down until it is past Y": on Y's far side along the way
+        return f"put {thing} {_PAST[way]} {past.group('ref')}"
     touched = _re(rf"^{_TOUCHING} (?P<ref>.+)$").match(rest)
     edge = _re(rf"^(?:the )?{_CORNER} of (?P<ref>.+)$").match(touched.group("ref")) if touched else None
     if edge:
@@ -408,8 +427,8 @@ def _board_directions(text: str) -> str:
                    r"(?=$| (?:one|two|a|by|slightly|a bit|a little)\b)").sub(
             lambda m: f"{m.group('head')}move it {m.group('degree') or ''}{_BOARD_UP[m.group('dir')]}", text)
     # one board space: a small move ("slide it one space to the left"), or beside it ("one space left of Y")
-    text = _re(rf"\b(?:one|a|1) (?:space|square) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
-    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square)\b").sub("a bit", text)
+    text = _re(rf"\b(?:one|a|1) (?:space|square|spot) (?=(?:directly |just |immediately )?{_PLACE_HINT})").sub("", text)
+    text = _re(r"\b(?:by )?(?:one|a|1) (?:space|square|spot)\b").sub("a bit", text)
     return text
 
 
