@@ -17,7 +17,7 @@ from common.term_syntax import parse_term
 from engine.goals import conditions, hands, phrases, placing
 from engine.goals.scripts import IfElse, RepeatUntil, Script, Step
 from schemas import events
-from schemas.terms import Predicate, Term, atom, match, substitute
+from schemas.terms import Predicate, Term, atom, match, pred, substitute
 from schemas.execution import Active, Frame, Wait
 
 OTHER_AGENT_EFFECTS = "until"  # another agent's effect: wait until it holds or the deadline
@@ -456,6 +456,11 @@ def _place(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         value = obj if entities[0] is None else reference
         return _ask_if_ambiguous(run, active) or _fail(run, active, phrases.cannot_find(ctx.describe(value)), "unknown_reference")
     bodies = ctx.bodies()
+    if relation == placing.ON and entities[1] == conditions.TABLE:  # a learned "the goal is that X is on the table"
+        table = _onto_the_table(run, active, frame, obj, entities[0], bodies)
+        if not isinstance(table, str):
+            return table
+        relation, entities[1] = placing.NEXT_TO, table
     side = active.by if active.by in bodies and active.by != ctx.robot else placing.PERSON
     choice = placing.choose(entities[0], relation, entities[1], bodies, side, scale, describe=ctx.describe)
     if isinstance(choice, str):
@@ -469,6 +474,24 @@ def _place(run: _Run, active: Active, frame: Frame) -> Active | Step_:
         return _fail(run, active, "I cannot put things down here.", "unknown_action")
     done = msgspec.structs.replace(frame, phase="effects", index=0)
     return msgspec.structs.replace(active, stack=active.stack[:-1] + (done, child))
+
+
+def _onto_the_table(run: _Run, active: Active, frame: Frame, obj: str, entity: str, bodies) -> Active | Step_ | str:
+    """Putting a thing on the table the things stand on, from where it is when the step runs: let go
+    of it when held, nothing when it is there already; resting on another thing, that thing's id
+    (the caller puts it beside that thing)."""
+    ctx = run.ctx
+    if pred("holding", ctx.robot, entity) in ctx.facts:
+        child = _frame_for(ctx, frame.actor, "releaseObject", (obj,))
+        if child is None:
+            return _fail(run, active, "I cannot put things down here.", "unknown_action")
+        done = msgspec.structs.replace(frame, phase="effects", index=0)
+        return msgspec.structs.replace(active, stack=active.stack[:-1] + (done, child))
+    support = next((other for other, body in bodies.items() if other != entity and not body.agent
+                    and placing.holds(entity, placing.ON, other, bodies, "")), None)
+    if support is None:
+        return _replace_top(active, msgspec.structs.replace(frame, phase="effects", index=0))
+    return support
 
 
 def _say(run: _Run, active: Active, frame: Frame) -> Active:

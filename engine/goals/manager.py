@@ -92,7 +92,7 @@ def _context(settings: Settings, state, goals: Goals, time_ns: int, new_groundin
         which=lambda value: _candidates(w, known, described, value),
         bodies=lambda: placing.bodies(w.objects, w.agents, robot),
         judge=lambda condition, side: conditions.holds(
-            condition, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), side),
+            condition, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), side, conditions.held_in(w.facts)),
     )
 
 

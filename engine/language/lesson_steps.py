@@ -28,7 +28,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, checks, context, goal_phrases
+from engine.language import acts, checks, context, goal_phrases, table_destination
 from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -67,6 +67,7 @@ _LISTENERS = frozenset({"me", "the person", "the human", "the user", "them", "hi
                         "the people", "us"})
 
 FIND = "findObject"  # the grammar's "if you see X, ...": look for it first
+SEEN = "seen"  # the parser's "it is there" ("on the table", "here"): no kind
 
 
 class Claim(NamedTuple):
@@ -179,6 +180,8 @@ def _reaching(turn: Turn, condition: Term) -> Term | None:
     robot = Constant("self")
     if not isinstance(condition, Predicate):
         return None
+    if table_destination.is_state(condition):  # "the goal is that the cup is on the table"
+        return table_destination.reaching(condition)
     if condition.name == "related" and condition.arity == 3 and str(condition.args[0]) in placing.RELATIONS:
         relation, obj, reference = condition.args
         return Predicate(placing.PUT, (robot, obj, relation, reference))
@@ -241,6 +244,7 @@ def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
 def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceState, Claim | _Unclear]:
     """A clause ("the cup is on the plate", "you are not holding the cup") as a resolved claim."""
     said = _TO_BE.sub(r"\1 is ", clause.strip(), count=1)  # "for the cup to be on the plate"
+    said = table_destination.said_as_a_state(said)  # "the cup is back on the tabletop"
     clause = _about_the_lesson_object(turn, refs, said)
     parsed = turn.nlu.parse(_sentence(clause), turn.speaker, turn.heard.robot_name, turn.heard.agents)
     negated = False
@@ -254,7 +258,8 @@ def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceStat
     if resolution.status != "resolved":
         return refs, _Unclear(resolution.question or generate.not_resolved(resolution.reason))
     turn.record(resolved_refs, resolution)
-    condition = _condition(conjuncts(resolution.semantics.args[2])[0].args[0])
+    claimed = conjuncts(resolution.semantics.args[2])[0].args[0]
+    condition = table_destination.as_state(claimed, clause) or _condition(claimed)  # "the cup is on the table"
     if condition is None:
         return refs, _Unclear(lesson_words.cannot_check(_from_the_robot(clause)))
     if negated:
@@ -284,7 +289,7 @@ def _condition(claim: Term) -> Term | None:
         return None if inner is None else _negated(inner)
     if claim.name in ("related", "hasProperty", "holding"):
         return claim
-    if claim.arity == 1:
+    if claim.arity == 1 and claim.name != SEEN:  # "the cup is here": that it is there, no kind to check
         return Predicate(conditions.KIND, (claim.args[0], Constant(claim.name)))
     return None
 
@@ -309,7 +314,8 @@ def _holds_now(turn: Turn, grounded: Term) -> bool | None:
         agent = robot if str(inner.args[0]) == "self" else str(inner.args[0])
         held = pred("holding", agent, inner.args[1]) in w.facts
         return held != negated
-    return conditions.holds(grounded, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), turn.speaker)
+    return conditions.holds(grounded, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), turn.speaker,
+                            conditions.held_in(w.facts))
 
 
 def _strip_not(term: Term) -> Term:

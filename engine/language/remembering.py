@@ -174,15 +174,22 @@ def decide(nlu, language, state, seq: int, speaker: str, said: Remembered, refs,
     return naming.say_all(seq, speaker, decided)
 
 
+# the words for any thing: "the small grey object" the robot cannot match is the one in focus
+_ANY_THING = frozenset({"object", "objects", "item", "items", "thing", "things", "one"})
+
+
 def _thing_meant(nlu, state, refs, speaker: str, robot_name: str, what: str) -> tuple[str | None, str]:
     """The thing described; a "this ..." the robot cannot match is the one in focus ("this small grey
-    object" of the cup just found), and "an object that is red ..." the one of that colour."""
+    object" of the cup just found), and "an object that is red ..." the one of that colour. A "the ..."
+    falls to the one in focus only when it says "object", "item" or "thing": "the current location",
+    "the answer" (Rosie's lessons) are no thing on the table, and naming the cup after them is wrong."""
     from engine.language import naming
 
     entity, why = naming.thing_described(nlu, state, refs, speaker, robot_name, what)
     if entity is not None or what == "it":
         return entity, why
-    if what.split()[0] in ("this", "that", "the"):
+    words = what.split()
+    if words[0] in ("this", "that") or words[0] == "the" and words[-1] in _ANY_THING:
         found, _ = naming.thing_described(nlu, state, refs, speaker, robot_name, "it")
         if found is not None:
             return found, ""

@@ -18,6 +18,12 @@ from where it is:
 
 With a relation said of the thing as well ("put the knife next to the cup on the table"), that
 relation is where it goes and "on the table" says where its landmark is (`landmark_first`).
+
+The table as a state ("the goal is that the cup is on the table", "if the knife is on the table,
+then ..."; Rosie's lessons): the parser reads "on the table" as "it is there" (`seen`), which a
+condition cannot check; a clause that says the table is the state related(on,X,table)
+(`as_state`), which engine/goals/conditions.py judges (no one holds X and it is on no other thing),
+and a goal of it is reached as putting it on the table is (`reaching`).
 """
 
 from __future__ import annotations
@@ -26,7 +32,7 @@ import re
 from typing import Callable, NamedTuple
 
 from engine import world as world_model
-from engine.goals import placing
+from engine.goals import conditions, placing
 from engine.language import acts
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, pred
 
@@ -36,6 +42,7 @@ WITHOUT_PLACE = frozenset({PUT, placing.MOVE})  # putObject(self,X), moveObject(
 TABLE_WORDS = frozenset({"table", "tabletop"})
 # "... the knife on the table", "... the cup back down onto the tabletop again": the place said last
 # (the end of the command: the utterance's end or the next clause)
+_NAMES_THE_TABLE = re.compile(r"\b(?:(?:back|down)\s+)?(?:on|onto|upon)\s+(?:the\s+)?(?:table\s+top|tabletop|table)\b", re.I)
 _SAID_LAST = re.compile(r"\b(?:(?:back|down)\s+){0,2}(?:on|onto|on\s+to)\s+the\s+(?:table|tabletop|table\s+top)"
                         r"(?:\s+(?:again|please|now|for\s+me))*(?=\s*(?:[.,;:!?]|\band\b|\bthen\b|$))", re.I)
 
@@ -144,3 +151,27 @@ def _resting_on(obj: str, world: world_model.World, robot: str, side: str) -> st
         if other != obj and placing.holds(obj, placing.ON, other, bodies, side):
             return other
     return None
+
+
+def as_state(claim: Term, clause: str) -> Term | None:
+    """'the cup is on the table' (the parser's claim seen(X)) as related(on,X,table); None when the
+    claim is not seen(X) or the clause does not say the table ('the cup is here')."""
+    if not (isinstance(claim, Predicate) and claim.name == "seen" and claim.arity == 1 and _NAMES_THE_TABLE.search(clause)):
+        return None
+    return Predicate(conditions.RELATED, (Constant(placing.ON), claim.args[0], Constant(conditions.TABLE)))
+
+
+def said_as_a_state(clause: str) -> str:
+    """ "the cup is back on the tabletop" as the lexicon has the state: "the cup is on the table"."""
+    return _NAMES_THE_TABLE.sub("on the table", clause)
+
+
+def is_state(condition: Term) -> bool:
+    return (isinstance(condition, Predicate) and condition.name == conditions.RELATED and condition.arity == 3
+            and str(condition.args[0]) == placing.ON and str(condition.args[2]) == conditions.TABLE)
+
+
+def reaching(condition: Term) -> Term:
+    """The step that makes 'X is on the table' true: putting X on the table, decided from where X is
+    when the step runs (engine/goals/interpreter.py: let go of it, or put it beside what it rests on)."""
+    return Predicate(PUT, (Constant("self"), condition.args[1], Constant(placing.ON), Constant(TABLE)))

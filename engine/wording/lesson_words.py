@@ -27,7 +27,8 @@ def condition(term: Term, describe: Describe) -> str:
 def _clause(term: Predicate, describe: Describe) -> tuple[str, str, str]:
     args = [str(a) for a in term.args]
     if term.name == "related" and len(args) == 3:
-        return _subject(args[1], describe) + (f"{RELATION_WORDS.get(args[0], args[0].replace('_', ' '))} {describe(args[2])}",)
+        where = "the table" if args[2] == "table" else describe(args[2])  # the table the things stand on
+        return _subject(args[1], describe) + (f"{RELATION_WORDS.get(args[0], args[0].replace('_', ' '))} {where}",)
     if term.name == "hasProperty" and len(args) == 2:
         return _subject(args[0], describe) + (args[1].replace("_", " "),)
     if term.name == "isA" and len(args) == 2:

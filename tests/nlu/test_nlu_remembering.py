@@ -97,3 +97,25 @@ def test_recognising_never_raises_and_a_name_is_words_of_the_utterance(text):
     if said is not None:
         assert set(said.name.split()) <= set(remembering.normalised(text).split())
         assert len(said.name.split()) <= remembering.MAX_NAME_WORDS
+
+
+@pytest.mark.parametrize("text, what", [
+    ("Remember the current location as the starting location.", "the current location"),
+    ("Remember the answer as the desired drink.", "the answer"),
+    ("Please remember the answer as the recipient.", "the answer"),
+])
+def test_a_description_of_no_thing_here_names_nothing_in_a_lesson(text, what):
+    """Rosie's lessons keep places and answers; "the ..." falls to the thing in focus (the cup the
+    lesson is about, just grasped) only when it says object, item or thing."""
+    table = Table.after("I will teach you how to tidy the cup.", "Grab the cup.")
+    mark = len(table.journal.entries)
+    table.line(text)
+    assert not _named(table, mark)
+    assert table.said(mark)[0] == f"Sorry, I cannot tell what to remember: I do not know what you mean by '{what}'."
+
+
+def test_the_object_said_of_the_thing_in_focus_is_named():
+    table = Table.after("Find the cup.")
+    mark = len(table.journal.entries)
+    table.line("remember the grey object as widget")
+    assert _named(table, mark) == [("widget", "cup")]
