@@ -35,6 +35,8 @@ _KEEPING = re.compile(r",?\s*\b(?P<words>always|at all times|all the time|from n
 # a verb of staying, said for the copula: "the cup stays on the plate" is "the cup is on the plate"
 _STAYING = re.compile(r"\b(?P<verb>stays|remains|keeps being|stay|remain|keep being)\b", re.I)
 _AS_COPULA = {"stays": "is", "remains": "is", "keeps being": "is", "stay": "are", "remain": "are", "keep being": "are"}
+# a verb of coming to be, said for the copula: "the cup ends up on the table" is the state reached
+_BECOMING = re.compile(r"\b(?:(?P<one>ends up|winds up|comes to rest|lands)|(?:end up|wind up|come to rest|land))\b", re.I)
 
 
 def kept(clause: str) -> tuple[str, str]:
@@ -51,6 +53,7 @@ def kept(clause: str) -> tuple[str, str]:
         return _AS_COPULA[match["verb"].lower()]
 
     state = _STAYING.sub(copula, _KEEPING.sub(dropped, clause))
+    state = _BECOMING.sub(lambda m: "is" if m["one"] else "are", state)
     return " ".join(state.split()), " ".join(words)
 
 

@@ -154,8 +154,12 @@ def _resting_on(obj: str, world: world_model.World, robot: str, side: str) -> st
 
 
 def as_state(claim: Term, clause: str) -> Term | None:
-    """'the cup is on the table' (the parser's claim seen(X)) as related(on,X,table); None when the
-    claim is not seen(X) or the clause does not say the table ('the cup is here')."""
+    """'the cup is on the table' (the parser's claim seen(X)) as related(on,X,table), 'the cup is not
+    on the table' (negated(seen(X))) as its not(...); None when the claim is neither or the clause does
+    not say the table ('the cup is here')."""
+    if isinstance(claim, Predicate) and claim.name == "negated" and claim.arity == 1:
+        state = as_state(claim.args[0], clause)
+        return None if state is None else Predicate(conditions.NOT, (state,))
     if not (isinstance(claim, Predicate) and claim.name == "seen" and claim.arity == 1 and _NAMES_THE_TABLE.search(clause)):
         return None
     return Predicate(conditions.RELATED, (Constant(placing.ON), claim.args[0], Constant(conditions.TABLE)))

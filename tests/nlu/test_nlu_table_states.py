@@ -14,7 +14,8 @@ from tests.nlu.test_nlu_table_destination import _said_after
 
 LESSON = ("I will teach you how to tidy the cup.",)
 GOALS = ("The goal is that the cup is on the table.", "The only goal is that the cup is on the table.",
-         "The goal is that the cup is on the tabletop.", "So the goal is that the cup is back on the table.")
+         "The goal is that the cup is on the tabletop.", "So the goal is that the cup is back on the table.",
+         "The aim is that the cup ends up on the table.")
 
 
 def _no_parser_word(table: Table, mark: int) -> None:
@@ -51,6 +52,8 @@ def test_a_condition_of_the_table_is_checked():
     assert table.said(mark) == ["The cup is not on the table, so I did not grab it."]
     table, mark = _said_after((), "If the knife is on the table, then grab it.")
     assert table.requested(mark) == [("graspObject", ("knife",))]
+    table, mark = _said_after(("Put the cup on the plate.",), "If the cup is not on the table, then grab it.")
+    assert table.requested(mark) == [("graspObject", ("cup",))]
 
 
 def test_a_taught_goal_of_the_table_is_reached_from_where_the_thing_is_when_it_runs():
