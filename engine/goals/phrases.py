@@ -10,6 +10,7 @@ from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
 LOOK = "look"  # look(self, <direction | thing>): a thing is looked "at"
+PUT, TABLE = "putObject", "table"  # putObject(self, X, on, table): the table the things stand on
 
 
 def verb(name: str) -> str:
@@ -32,6 +33,8 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
         words[1] = "there" if is_location(args[1]) else f"on {words[1]}"
     if name == LOOK and len(args) == 1 and not generate.is_direction(args[0]):  # look at the cup; look left
         words[0] = f"at {words[0]}"
+    if name == PUT and args and args[-1] == TABLE:  # "put the cup on the table"
+        words[-1] = "the table"
     return words
 
 

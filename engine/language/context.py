@@ -84,7 +84,10 @@ def describer(turn: Turn, refs: ReferenceState):
         if value == turn.speaker:
             return "you"
         agent = w.agents.get(value)
-        return (agent.name or value) if agent is not None else value.replace("_", " ")
+        if agent is not None:
+            return agent.name or value
+        words = refs.descriptions().get(value)  # a reference bound to nothing seen: its words, never its id
+        return generate.noun_phrase(words) if words else value.replace("_", " ")
 
     return describe
 

@@ -468,9 +468,17 @@ def _sentence(text: str) -> str:
     return text[:1].upper() + text[1:] + "."
 
 
+_SEQUENCE_WORD = re.compile(r"^(?:first|then|now|next|also|just)\s*,?\s+", re.I)
+
+
 def _as_said(text: str) -> str:
-    """A step as the robot repeats it: 'pick up the cup' (the person's words, lower-cased)."""
-    text = text.strip().rstrip(".!")
+    """A step as the robot repeats it: 'pick up the cup' (the person's words, lower-cased, a word of
+    order before it dropped: 'first move the knife'); a goal as what it is to see to ('see to it that
+    the knife is on the plate', not 'did not the goal is that ...')."""
+    text = _SEQUENCE_WORD.sub("", text.strip().rstrip(".!"))
+    goal = _form(text)
+    if goal is not None and goal[0] == "goal":
+        text = f"see to it that {goal[1]['goal']}"
     return text[:1].lower() + text[1:]
 
 

@@ -3,6 +3,8 @@ conditions taught as steps, quoted speech, and what the robot says of a lesson i
 
 from __future__ import annotations
 
+import pytest
+
 import msgspec
 from hypothesis import given, strategies as st
 
@@ -120,6 +122,26 @@ def test_an_if_outside_a_lesson_acts_only_when_its_condition_holds():
     assert table.requested(mark) == []
     assert table.said(mark) == ["The cup is not on the plate, so I did not point at the cup."]
     assert _requested(table, "If the cup is not on the plate, then point at the cup.") == [("pointTo", ("cup",))]
+
+
+@pytest.mark.parametrize("said, reply", [
+    ("If the knife is a block, then first point at the knife.", "The knife is not a block, so I did not point at the knife."),
+    ("If the knife is a block then the only goal is that the knife is on the plate.",
+     "The knife is not a block, so I did not see to it that the knife is on the plate."),
+])
+def test_a_step_not_done_outside_a_lesson_is_said_as_a_step(said, reply):
+    """Not 'so I did not first point ...' nor 'so I did not the only goal is that ...'."""
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(said)
+    assert table.said(mark) == [reply]
+
+
+def test_a_part_of_a_goal_about_things_not_seen_yet_is_said_by_their_words():
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line("The goal is that a blue block is on a red block and the blue block is below a red block.")
+    assert table.said(mark)[0] == "I cannot make it so that the blue block is below the red block, so I left that out of the goal."
 
 
 def test_a_condition_the_robot_cannot_check_is_refused_naming_it_and_the_lesson_is_kept():

@@ -91,3 +91,9 @@ def test_a_thing_on_another_or_held_is_never_on_the_table(x, y, z, rx, ry, held)
     on_the_table = conditions.on_the_table("a", bodies, frozenset({"a"} if held else ()))
     assert not (on_the_table and (held or placing.holds("a", placing.ON, "b", bodies, "")))
     assert on_the_table or held or placing.holds("a", placing.ON, "b", bodies, "")
+
+
+def test_a_later_command_to_the_table_proposes_it_in_words():
+    table, mark = _said_after((), "After five minutes, move the cup onto the table.")
+    assert table.said(mark) == ["I cannot do that after five minutes: I keep no clock to act by. "
+                                "Shall I put the cup on the table now?"]
