@@ -54,9 +54,15 @@ WAIT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?:until|t
 # someone (or something) to act, which the robot cannot watch for as a step
 WAIT_FOR = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?P<what>(?:for|while)\s+(?!a\s+(?:bit|"
                       r"moment|second|minute|while)\b).+?)" + _END, re.I)
-FOLLOWING = re.compile(r"^(?:please\s+)?do\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*"
+FOLLOWING = re.compile(r"^(?:please\s+)?(?:do|complete|perform|carry\s+out|execute)\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*"
                        r"(?:[.:!,-]+\s*(?P<tasks>\S.*?))?[.:!]*\s*$", re.I)
 INTERRUPT = re.compile(r"^(?:please\s+)?interrupt\s+(?P<what>.+?)" + _END, re.I)
+# "Repeat the following task for two times.", "repeat these steps until the cup is on the plate",
+# "repeat this three times" (Rosie's loops); "repeat that" alone is doing it again (the lexicon's)
+REPEAT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:repeat|loop)\s+(?:(?:the\s+)?(?:(?:following|next|these|"
+                    r"those|previous|last)(?:\s+\w+)?\s+(?:tasks?|steps?|things?|actions?)|(?:tasks?|steps?|things?|actions?)\s+"
+                    r"(?:above|before|so\s+far))(?P<how>\s+.+?)?|(?:this|these|that|it|them)(?:\s+steps?)?(?P<how_it>\s+(?:for\s+)?"
+                    r"(?:\w+|\d+)\s+times|\s+twice|\s+thrice|\s+(?:until|till|while|as\s+long\s+as)\s+.+?))" + _END, re.I)
 
 _AND = re.compile(r",?\s+and\s+(?=(?:the|a|an|you|i|it|this|that|my|your)\b)", re.I)
 _TO_BE = re.compile(r"^(.+?)\s+to\s+be\s+", re.I)
@@ -435,6 +441,12 @@ def _following(turn: Turn, match: re.Match) -> None:
     turn.say(lesson_words.following_tasks(generate.verb(lesson.name) if lesson else None))
 
 
+def _repeat(turn: Turn, match: re.Match) -> None:
+    """'Repeat the following task until ...': a loop over steps to come, which a lesson does not
+    learn (each step is learned to be done once); one sentence says so and the lesson goes on."""
+    turn.say(lesson_words.cannot_repeat())
+
+
 def _interrupt(turn: Turn, match: re.Match) -> None:
     what = match["what"].strip()
     goals = turn.state.goals
@@ -488,6 +500,6 @@ def _and(words) -> str:
 
 
 _FORMS = (("goal", GOAL), ("if", IF), ("say", SAY), ("say_unquoted", SAY_UNQUOTED), ("say_plain", SAY_PLAIN), ("ask", ASK), ("wait", WAIT),
-          ("wait_for", WAIT_FOR), ("following", FOLLOWING), ("interrupt", INTERRUPT))
+          ("wait_for", WAIT_FOR), ("following", FOLLOWING), ("interrupt", INTERRUPT), ("repeat", REPEAT))
 _HANDLERS = {"goal": _goal, "if": _if, "say": _say, "say_unquoted": _say_unquoted, "say_plain": _say, "ask": _ask, "wait": _wait,
-             "wait_for": _wait_for, "following": _following, "interrupt": _interrupt}
+             "wait_for": _wait_for, "following": _following, "interrupt": _interrupt, "repeat": _repeat}

@@ -148,6 +148,10 @@ def following_tasks(verb_words: str | None) -> str:
     return f"Ok, tell me the tasks one at a time{where}."
 
 
+def cannot_repeat() -> str:
+    return "Sorry, I cannot repeat steps yet: I do each step once, so tell me each one."
+
+
 def cannot_interrupt(what: str) -> str:
     return f"Sorry, I cannot interrupt '{what}': I am not doing it."
 

@@ -251,3 +251,21 @@ def test_looking_for_a_thing_only_for_an_action_it_has_not_got_is_not_done():
     table.say("If you see the knife, grab it.")
     assert table.settle()
     assert table.requested() == [("findObject", ("knife",)), ("graspObject", ("knife",))]
+
+
+@pytest.mark.parametrize("said", ["Repeat the following task for two times.", "Repeat these steps until the cup is on the plate.",
+                                  "Repeat this three times.", "Loop the steps above while the knife is on the table."])
+def test_a_loop_over_steps_is_refused_in_one_sentence_and_the_lesson_kept(said):
+    table = Table.after(LESSON, "Grab the cup.")
+    mark = len(table.journal.entries)
+    table.line(said)
+    assert table.said(mark)[0] == "Sorry, I cannot repeat steps yet: I do each step once, so tell me each one."
+    assert table.requested(mark) == []
+    assert table.engine.state["goals"].learning[-1].name == "store", "the lesson stays open"
+
+
+def test_repeating_what_was_just_done_is_still_doing_it_again():
+    table = Table.after("Point at the cup.")
+    mark = len(table.journal.entries)
+    table.line("Repeat that.")
+    assert table.requested(mark) == [("pointTo", ("cup",))]
