@@ -10,7 +10,7 @@ import msgspec
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
-                             destinations, focused, known, lessons, meant_thing, motion, naming, parallel_kind, pictures,
+                             destinations, focused, known, lessons, meant_thing, motion, named_stacks, naming, parallel_kind, pictures,
                              places, pronouns, quantified, retries,
                              roles, table_destination, taking_back, unable, unknown_actions, unknown_words)
 from engine.language.context import Turn
@@ -27,6 +27,7 @@ def commands_in_order(turn: Turn, refs: ReferenceState, parts: tuple[Term, ...],
     utterance's own commands (not ones an answer completes)."""
     mark = len(turn.out)
     parts = unknown_words.without_unknown_things(turn, parts) if said else parts  # "grab the stapler and the cup"
+    parts = named_stacks.stacked(parts) if said else parts  # "stack the red block and the blue block"
     for i, part in enumerate(parts):
         turn.rest = parts[i + 1:]
         turn.index = i if said else -1

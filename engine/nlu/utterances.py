@@ -202,11 +202,18 @@ def without_repairs(ws: list[str], lexicon: Lexicon) -> list[str]:
             while j < len(out) and out[j] == ",":  # a pause or two between ("a block, er, the blue block")
                 j += 1
             second = _repaired_span(out, j, lexicon)
-            if second is not None and (out[second - 1] == out[first - 1] or _broken_off(out[i + 1:first], lexicon)):
+            if second is not None and (out[second - 1] == out[first - 1] or _broken_off(out[i + 1:first], lexicon)) \
+                    and not _a_list_goes_on(out, j, second):
                 del out[i:j]
                 continue
         i += 1
     return out
+
+
+def _a_list_goes_on(ws: list[str], second: int, end: int) -> bool:
+    """ "the blue block, the red block and the plate": a list of things (its last joined by "and"),
+    not the first said again, when the second differs from the first after a comma and "and" follows."""
+    return ws[second - 1] == "," and end + 1 < len(ws) and ws[end] == "and" and ws[end + 1] in REPAIRED
 
 
 def _broken_off(said: list[str], lexicon: Lexicon) -> bool:
