@@ -28,7 +28,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, checks, context, goal_phrases, table_destination
+from engine.language import acts, checks, context, goal_phrases, table_destination, taking_back
 from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -171,6 +171,7 @@ def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> No
     lesson = _lesson(turn)
     if keeping:
         turn.say(goal_phrases.kept_note(keeping, generate.verb(lesson.name) if lesson else None))
+    mark = len(turn.out)
     for claim in reachable:
         holds = _holds_now(turn, claim.grounded)
         if lesson is None and holds:
@@ -179,6 +180,7 @@ def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> No
         purpose = TaughtStep(learning.GOAL, claim.condition, done=not holds) if lesson else ""
         turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=_reaching(turn, claim.condition),
                                              by=turn.speaker, purpose=purpose))
+    taking_back.put_down_first(turn, refs, mark)  # one hand: what it holds is set down first, never a step
 
 
 def _reaching(turn: Turn, condition: Term) -> Term | None:

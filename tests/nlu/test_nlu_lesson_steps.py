@@ -269,3 +269,13 @@ def test_repeating_what_was_just_done_is_still_doing_it_again():
     mark = len(table.journal.entries)
     table.line("Repeat that.")
     assert table.requested(mark) == [("pointTo", ("cup",))]
+
+
+def test_a_goal_that_needs_the_hand_puts_down_what_is_held_first_and_learns_only_the_goal():
+    table = Table.after(LESSON, "Grab the cup.")
+    mark = len(table.journal.entries)
+    table.line("The goal is that the knife is on the plate.")
+    assert table.requested(mark) == [("releaseObject", ("cup",)), ("placeObject", ("knife", "plate"))]
+    assert table.said(mark)[0] == "I will put the cup down first."
+    learned = table.records(events.StepLearned, mark) + table.records(events.ConditionalStepLearned, mark)
+    assert len(learned) == 1 and isinstance(learned[0], events.ConditionalStepLearned), learned
