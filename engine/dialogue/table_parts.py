@@ -61,7 +61,10 @@ def _placed(term: Term, tables: set[str]) -> Term:
 
 def _into_the_question(parts: list[Term]) -> list[Term] | None:
     """A part of the table said of a noun ("is there a cup in the middle of the table?") goes into
-    the question: whether something there fits. None when it cannot."""
+    the question: whether something there fits. None when it cannot (nothing but the table was said:
+    "where is the table?")."""
+    if not parts:
+        return None
     core, rest = parts[0], parts[1:]
     said = [p for p in rest if isinstance(p, Predicate) and p.name == TABLE_PART]
     if not said:

@@ -141,6 +141,40 @@ SEEING = frozenset({"look", "findObject", "pointTo"})  # actions that may be don
 SETTING = frozenset({"set", "lay", "clear", "prepare", "arrange", "tidy", "clean", "wipe"})
 
 
+ASKED_WHERE = frozenset({"askWhere", "askAbout"})  # "where is the table?", "describe the table"
+_FOUND = frozenset({"findObject", "pointTo"})
+_TABLE_WORDS = ("table", "tabletop")
+
+
+def the_table_asked_after(semantics) -> str | None:
+    """'Where is the table?', 'describe the table', 'find the table', 'point at the table': the
+    table is what the things stand on, not a thing the robot sees ('I do not see a table' was
+    wrong); said where it is. None for anything else."""
+    from engine.language import acts
+    from schemas.terms import Predicate, conjuncts
+
+    if not isinstance(semantics, Predicate) or semantics.arity != 3:
+        return None
+    parts = conjuncts(semantics.args[2])
+    core = parts[0]
+    asked = semantics.name == "QUESTION" and isinstance(core, Predicate) and core.name in ASKED_WHERE and core.arity == 1
+    found = acts.core(semantics) is not None and acts.core(semantics).name in _FOUND and core.arity == 2
+    if not (asked or found) or not any(Predicate(word, (core.args[-1],)) in parts[1:] for word in _TABLE_WORDS):
+        return None
+    return "The table is the one I work at, right in front of me: the things I see stand on it."
+
+
+def looked_at_the_table(semantics):
+    """'Look at the table': looking down at it (the table is no thing to turn to)."""
+    from engine.language import acts
+    from schemas.terms import Constant, Predicate, conjuncts
+
+    core = acts.core(semantics)
+    if core is None or core.name != "look" or core.arity != 2 or Predicate(TABLE, (core.args[1],)) not in conjuncts(semantics.args[2])[1:]:
+        return semantics
+    return Predicate(semantics.name, semantics.args[:2] + (Predicate("look", (core.args[0], Constant("down"))),))
+
+
 def table_itself(semantics, text: str, robot_name: str) -> str | None:
     """A command whose object is the table the robot works at ("grab the table", "set the table"),
     not a thing on it: the table is no object of its actions, so "I could not find a table" would
@@ -153,7 +187,7 @@ def table_itself(semantics, text: str, robot_name: str) -> str | None:
     core = acts.core(semantics)
     if core is None or core.arity != 2 or not isinstance(semantics, Predicate) or semantics.arity != 3 \
             or core.name in SEEING:
-        return None  # "look at the table", "find the table": looked at as before
+        return None  # "look at the table", "find the table": the_table_asked_after, looked_at_the_table
     thing = core.args[1]
     if Predicate(TABLE, (thing,)) not in conjuncts(semantics.args[2])[1:]:
         return None

@@ -138,6 +138,12 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     offered = unknown_words.grasp_offered(turn, refs, semantics)  # "fetch a cup from the table", no hand-over
     if offered is not None:
         return offered
+    the_table = places.the_table_asked_after(semantics)  # "where is the table?", "find the table"
+    if the_table is not None:
+        turn.record(refs, turn.nlu.Resolution("failed", reason="the table is what the things stand on"))
+        turn.say(the_table)
+        return refs, True
+    semantics = places.looked_at_the_table(semantics)  # "look at the table": down at it
     on_the_table = places.table_itself(semantics, turn.heard.text, turn.heard.robot_name)
     if on_the_table is not None:  # "set the table", "grab the table": the table is no thing on it
         turn.record(refs, turn.nlu.Resolution("failed", reason="the table is no object of an action"))

@@ -6,6 +6,7 @@ where the thing is when the step runs. The parser's "is there" never reaches a r
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from engine.goals import conditions, placing
@@ -97,3 +98,18 @@ def test_a_later_command_to_the_table_proposes_it_in_words():
     table, mark = _said_after((), "After five minutes, move the cup onto the table.")
     assert table.said(mark) == ["I cannot do that after five minutes: I keep no clock to act by. "
                                 "Shall I put the cup on the table now?"]
+
+
+@pytest.mark.parametrize("said", ["Where is the table?", "Describe the table.", "Find the table.", "Point at the table.",
+                                  "where's the tabletop"])
+def test_the_table_asked_after_is_said_where_it_is(said):
+    """It is what the things stand on: never 'I do not see a table', never silence ('where is the
+    table?' raised inside the decider: table_parts had nothing left of the question but the table)."""
+    table, mark = _said_after((), said)
+    assert table.said(mark) == ["The table is the one I work at, right in front of me: the things I see stand on it."]
+    assert table.requested(mark) == []
+
+
+def test_looking_at_the_table_looks_down():
+    table, mark = _said_after((), "Look at the table.")
+    assert table.requested(mark) == [("look", ("down",))]
