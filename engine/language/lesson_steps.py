@@ -28,7 +28,7 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unlearned
 from engine.goals import conditions, learning, placing
-from engine.language import acts, checks, context, goal_phrases
+from engine.language import acts, checks, context, goal_phrases, table_destination, taking_back
 from engine.language.goal_phrases import GOAL
 from engine.language.context import Heard, Turn
 from engine.language.turn import commands_in_order
@@ -54,9 +54,15 @@ WAIT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?:until|t
 # someone (or something) to act, which the robot cannot watch for as a step
 WAIT_FOR = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*wait\s+(?P<what>(?:for|while)\s+(?!a\s+(?:bit|"
                       r"moment|second|minute|while)\b).+?)" + _END, re.I)
-FOLLOWING = re.compile(r"^(?:please\s+)?do\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*"
+FOLLOWING = re.compile(r"^(?:please\s+)?(?:do|complete|perform|carry\s+out|execute)\s+(?:the\s+)?following\s*(?:tasks?|steps?|things?)?\s*"
                        r"(?:[.:!,-]+\s*(?P<tasks>\S.*?))?[.:!]*\s*$", re.I)
 INTERRUPT = re.compile(r"^(?:please\s+)?interrupt\s+(?P<what>.+?)" + _END, re.I)
+# "Repeat the following task for two times.", "repeat these steps until the cup is on the plate",
+# "repeat this three times" (Rosie's loops); "repeat that" alone is doing it again (the lexicon's)
+REPEAT = re.compile(r"^(?:(?:please|then|now|and|next|first)\s+)*(?:repeat|loop)\s+(?:(?:the\s+)?(?:(?:following|next|these|"
+                    r"those|previous|last)(?:\s+\w+)?\s+(?:tasks?|steps?|things?|actions?)|(?:tasks?|steps?|things?|actions?)\s+"
+                    r"(?:above|before|so\s+far))(?P<how>\s+.+?)?|(?:this|these|that|it|them)(?:\s+steps?)?(?P<how_it>\s+(?:for\s+)?"
+                    r"(?:\w+|\d+)\s+times|\s+twice|\s+thrice|\s+(?:until|till|while|as\s+long\s+as)\s+.+?))" + _END, re.I)
 
 _AND = re.compile(r",?\s+and\s+(?=(?:the|a|an|you|i|it|this|that|my|your)\b)", re.I)
 _TO_BE = re.compile(r"^(.+?)\s+to\s+be\s+", re.I)
@@ -67,6 +73,7 @@ _LISTENERS = frozenset({"me", "the person", "the human", "the user", "them", "hi
                         "the people", "us"})
 
 FIND = "findObject"  # the grammar's "if you see X, ...": look for it first
+SEEN = "seen"  # the parser's "it is there" ("on the table", "here"): no kind
 
 
 class Claim(NamedTuple):
@@ -164,6 +171,7 @@ def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> No
     lesson = _lesson(turn)
     if keeping:
         turn.say(goal_phrases.kept_note(keeping, generate.verb(lesson.name) if lesson else None))
+    mark = len(turn.out)
     for claim in reachable:
         holds = _holds_now(turn, claim.grounded)
         if lesson is None and holds:
@@ -172,6 +180,7 @@ def _goal(turn: Turn, match: re.Match, refs: ReferenceState | None = None) -> No
         purpose = TaughtStep(learning.GOAL, claim.condition, done=not holds) if lesson else ""
         turn.out.append(events.GoalSubmitted(cause=turn.seq, goal=_reaching(turn, claim.condition),
                                              by=turn.speaker, purpose=purpose))
+    taking_back.put_down_first(turn, refs, mark)  # one hand: what it holds is set down first, never a step
 
 
 def _reaching(turn: Turn, condition: Term) -> Term | None:
@@ -179,6 +188,8 @@ def _reaching(turn: Turn, condition: Term) -> Term | None:
     robot = Constant("self")
     if not isinstance(condition, Predicate):
         return None
+    if table_destination.is_state(condition):  # "the goal is that the cup is on the table"
+        return table_destination.reaching(condition)
     if condition.name == "related" and condition.arity == 3 and str(condition.args[0]) in placing.RELATIONS:
         relation, obj, reference = condition.args
         return Predicate(placing.PUT, (robot, obj, relation, reference))
@@ -241,6 +252,7 @@ def _step_said(turn: Turn, refs: ReferenceState, text: str) -> None:
 def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceState, Claim | _Unclear]:
     """A clause ("the cup is on the plate", "you are not holding the cup") as a resolved claim."""
     said = _TO_BE.sub(r"\1 is ", clause.strip(), count=1)  # "for the cup to be on the plate"
+    said = table_destination.said_as_a_state(said)  # "the cup is back on the tabletop"
     clause = _about_the_lesson_object(turn, refs, said)
     parsed = turn.nlu.parse(_sentence(clause), turn.speaker, turn.heard.robot_name, turn.heard.agents)
     negated = False
@@ -254,7 +266,8 @@ def _claim(turn: Turn, refs: ReferenceState, clause: str) -> tuple[ReferenceStat
     if resolution.status != "resolved":
         return refs, _Unclear(resolution.question or generate.not_resolved(resolution.reason))
     turn.record(resolved_refs, resolution)
-    condition = _condition(conjuncts(resolution.semantics.args[2])[0].args[0])
+    claimed = conjuncts(resolution.semantics.args[2])[0].args[0]
+    condition = table_destination.as_state(claimed, clause) or _condition(claimed)  # "the cup is on the table"
     if condition is None:
         return refs, _Unclear(lesson_words.cannot_check(_from_the_robot(clause)))
     if negated:
@@ -284,7 +297,7 @@ def _condition(claim: Term) -> Term | None:
         return None if inner is None else _negated(inner)
     if claim.name in ("related", "hasProperty", "holding"):
         return claim
-    if claim.arity == 1:
+    if claim.arity == 1 and claim.name != SEEN:  # "the cup is here": that it is there, no kind to check
         return Predicate(conditions.KIND, (claim.args[0], Constant(claim.name)))
     return None
 
@@ -309,7 +322,8 @@ def _holds_now(turn: Turn, grounded: Term) -> bool | None:
         agent = robot if str(inner.args[0]) == "self" else str(inner.args[0])
         held = pred("holding", agent, inner.args[1]) in w.facts
         return held != negated
-    return conditions.holds(grounded, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), turn.speaker)
+    return conditions.holds(grounded, w.objects, lambda: placing.bodies(w.objects, w.agents, robot), turn.speaker,
+                            conditions.held_in(w.facts))
 
 
 def _strip_not(term: Term) -> Term:
@@ -429,6 +443,12 @@ def _following(turn: Turn, match: re.Match) -> None:
     turn.say(lesson_words.following_tasks(generate.verb(lesson.name) if lesson else None))
 
 
+def _repeat(turn: Turn, match: re.Match) -> None:
+    """'Repeat the following task until ...': a loop over steps to come, which a lesson does not
+    learn (each step is learned to be done once); one sentence says so and the lesson goes on."""
+    turn.say(lesson_words.cannot_repeat())
+
+
 def _interrupt(turn: Turn, match: re.Match) -> None:
     what = match["what"].strip()
     goals = turn.state.goals
@@ -462,9 +482,17 @@ def _sentence(text: str) -> str:
     return text[:1].upper() + text[1:] + "."
 
 
+_SEQUENCE_WORD = re.compile(r"^(?:first|then|now|next|also|just)\s*,?\s+", re.I)
+
+
 def _as_said(text: str) -> str:
-    """A step as the robot repeats it: 'pick up the cup' (the person's words, lower-cased)."""
-    text = text.strip().rstrip(".!")
+    """A step as the robot repeats it: 'pick up the cup' (the person's words, lower-cased, a word of
+    order before it dropped: 'first move the knife'); a goal as what it is to see to ('see to it that
+    the knife is on the plate', not 'did not the goal is that ...')."""
+    text = _SEQUENCE_WORD.sub("", text.strip().rstrip(".!"))
+    goal = _form(text)
+    if goal is not None and goal[0] == "goal":
+        text = f"see to it that {goal[1]['goal']}"
     return text[:1].lower() + text[1:]
 
 
@@ -474,6 +502,6 @@ def _and(words) -> str:
 
 
 _FORMS = (("goal", GOAL), ("if", IF), ("say", SAY), ("say_unquoted", SAY_UNQUOTED), ("say_plain", SAY_PLAIN), ("ask", ASK), ("wait", WAIT),
-          ("wait_for", WAIT_FOR), ("following", FOLLOWING), ("interrupt", INTERRUPT))
+          ("wait_for", WAIT_FOR), ("following", FOLLOWING), ("interrupt", INTERRUPT), ("repeat", REPEAT))
 _HANDLERS = {"goal": _goal, "if": _if, "say": _say, "say_unquoted": _say_unquoted, "say_plain": _say, "ask": _ask, "wait": _wait,
-             "wait_for": _wait_for, "following": _following, "interrupt": _interrupt}
+             "wait_for": _wait_for, "following": _following, "interrupt": _interrupt, "repeat": _repeat}

@@ -3,6 +3,8 @@ conditions taught as steps, quoted speech, and what the robot says of a lesson i
 
 from __future__ import annotations
 
+import pytest
+
 import msgspec
 from hypothesis import given, strategies as st
 
@@ -122,6 +124,26 @@ def test_an_if_outside_a_lesson_acts_only_when_its_condition_holds():
     assert _requested(table, "If the cup is not on the plate, then point at the cup.") == [("pointTo", ("cup",))]
 
 
+@pytest.mark.parametrize("said, reply", [
+    ("If the knife is a block, then first point at the knife.", "The knife is not a block, so I did not point at the knife."),
+    ("If the knife is a block then the only goal is that the knife is on the plate.",
+     "The knife is not a block, so I did not see to it that the knife is on the plate."),
+])
+def test_a_step_not_done_outside_a_lesson_is_said_as_a_step(said, reply):
+    """Not 'so I did not first point ...' nor 'so I did not the only goal is that ...'."""
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(said)
+    assert table.said(mark) == [reply]
+
+
+def test_a_part_of_a_goal_about_things_not_seen_yet_is_said_by_their_words():
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line("The goal is that a blue block is on a red block and the blue block is below a red block.")
+    assert table.said(mark)[0] == "I cannot make it so that the blue block is below the red block, so I left that out of the goal."
+
+
 def test_a_condition_the_robot_cannot_check_is_refused_naming_it_and_the_lesson_is_kept():
     table = Table.after(LESSON, "Put the cup on the plate.")
     said = _said(table, "If the cup contains a liquid, then put the cup on the plate.")
@@ -229,3 +251,31 @@ def test_looking_for_a_thing_only_for_an_action_it_has_not_got_is_not_done():
     table.say("If you see the knife, grab it.")
     assert table.settle()
     assert table.requested() == [("findObject", ("knife",)), ("graspObject", ("knife",))]
+
+
+@pytest.mark.parametrize("said", ["Repeat the following task for two times.", "Repeat these steps until the cup is on the plate.",
+                                  "Repeat this three times.", "Loop the steps above while the knife is on the table."])
+def test_a_loop_over_steps_is_refused_in_one_sentence_and_the_lesson_kept(said):
+    table = Table.after(LESSON, "Grab the cup.")
+    mark = len(table.journal.entries)
+    table.line(said)
+    assert table.said(mark)[0] == "Sorry, I cannot repeat steps yet: I do each step once, so tell me each one."
+    assert table.requested(mark) == []
+    assert table.engine.state["goals"].learning[-1].name == "store", "the lesson stays open"
+
+
+def test_repeating_what_was_just_done_is_still_doing_it_again():
+    table = Table.after("Point at the cup.")
+    mark = len(table.journal.entries)
+    table.line("Repeat that.")
+    assert table.requested(mark) == [("pointTo", ("cup",))]
+
+
+def test_a_goal_that_needs_the_hand_puts_down_what_is_held_first_and_learns_only_the_goal():
+    table = Table.after(LESSON, "Grab the cup.")
+    mark = len(table.journal.entries)
+    table.line("The goal is that the knife is on the plate.")
+    assert table.requested(mark) == [("releaseObject", ("cup",)), ("placeObject", ("knife", "plate"))]
+    assert table.said(mark)[0] == "I will put the cup down first."
+    learned = table.records(events.StepLearned, mark) + table.records(events.ConditionalStepLearned, mark)
+    assert len(learned) == 1 and isinstance(learned[0], events.ConditionalStepLearned), learned
