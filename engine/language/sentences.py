@@ -36,6 +36,7 @@ def split(text: str) -> tuple[str, ...]:
     """The utterance's sentences as said (their own punctuation kept), empty ones left out; a
     request said after a statement with no stop between them a sentence of its own (`run_ons.marked`)."""
     text = run_ons.marked(text)  # "i would like a cup can you bring me one"
+    text = _dash_before_a_command(text)  # "there are five blue blocks - pick up the middle one"
     if not any(c in text for c in ".!?;\n"):
         return (text,)
     hidden = _QUOTED.sub(lambda m: "\0" * len(m.group()), text)  # no sentence ends inside quotes
@@ -56,6 +57,19 @@ def split(text: str) -> tuple[str, ...]:
     if len(out) > MOST:
         out = out[: MOST - 1] + [" ".join(out[MOST - 1:])]
     return block_moves.kept_still(tuple(out), load().placement_relations) if out else (text,)
+
+
+_DASH = re.compile(r"\s+[-\u2013\u2014]{1,2}\s+(?=(?:please\s+)?(\w+))", re.IGNORECASE)
+
+
+def _dash_before_a_command(text: str) -> str:
+    """'On your left there are five blocks - pick up the middle one': a dash before a command ends
+    the sentence before it, as a stop would; a dash before anything else ("the same colour - red")
+    is left."""
+    if "-" not in text and "\u2013" not in text and "\u2014" not in text:
+        return text
+    verbs = load().verb_words
+    return _DASH.sub(lambda m: ". " if m.group(1).lower() in verbs else m.group(0), text)
 
 
 def _a_pause(text: str, before: str, next_at: int) -> bool:
@@ -93,11 +107,25 @@ def as_one(parse: Callable[[str], object], sentences: tuple[str, ...], knows_act
     merged = partitives.restricted(partitives.described([p for _, parts in results for p in parts]))
     if not all(_a_command(p, knows_action) for p in merged):  # a domain with no command after it
         return None
+    merged = [_looking_first(p) if i < len(merged) - 1 else p for i, p in enumerate(merged)]
     return msgspec.structs.replace(
         first, semantics=merged[0], parts=merged,
         text_form=" ; ".join(r.text_form for r, _ in results),
         ignored_words=list(dict.fromkeys(w for r, _ in results for w in r.ignored_words)),
         corrected=list(dict.fromkeys(c for r, _ in results for c in r.corrected)))
+
+
+def _looking_first(term):
+    """A find before another command ("There are two blue blocks. Pick up the middle one."): its
+    thing marked as looked for first (references.LOOKING_FIRST), so that a count the table does not
+    hold is said, not a reason to stop; any other command as it is."""
+    from engine.nlu.references import LOOKING_FIRST
+    from schemas.terms import Variable, conj
+
+    core = acts.core(term)
+    if core is None or core.name != "findObject" or len(core.args) < 2 or not isinstance(core.args[1], Variable):
+        return term
+    return Predicate(term.name, (*term.args[:2], conj([term.args[2], Predicate(LOOKING_FIRST, (core.args[1],))])))
 
 
 def _a_command(term, knows_action: Callable[[str], bool]) -> bool:

@@ -116,7 +116,7 @@ def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...]
     if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or not state.focus:
         return frozenset()
     grounded = state.groundings()
-    if len(state.group) >= 2 and set(state.focus) <= set(state.group):
+    if state.group and set(state.focus) <= set(state.group):
         return frozenset(grounded[rid] for rid in state.group if rid in grounded)
     focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
     if focused is None or len(state.focus) > 1:
@@ -137,10 +137,12 @@ def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceSt
     return msgspec.structs.replace(state, group=together)
 
 
-def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]]) -> ReferenceState:
-    """The memory with the last group spoken of as one (for 'them', 'the rest'); unchanged when
-    the command spoke of none."""
-    several = [g for g in groups if len(g) >= 2]
+def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]],
+               seen_fewer: Iterable[tuple[str, ...]] = ()) -> ReferenceState:
+    """The memory with the last group spoken of as one (for 'them', 'the rest', 'the middle one');
+    unchanged when the command spoke of none. `seen_fewer`: groups said as more than are seen
+    ("find two blue blocks" with one in sight), a group even when one is seen."""
+    several = [g for g in groups if len(g) >= 2] + [g for g in seen_fewer if g]
     if not several:
         return state
     return msgspec.structs.replace(state, group=tuple(several[-1]))

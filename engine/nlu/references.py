@@ -33,12 +33,12 @@ from typing import Callable
 import msgspec
 
 from engine.nlu import grounding as grounding_
-from engine.nlu import partitives, positions, quantities
+from engine.nlu import partitives, positions, quantities, table_parts
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
 from schemas.references import Agent, Entity, Pending, Percept, ReferenceState
 
-SPATIAL = ("left", "right", "middle", "alone")
+SPATIAL = ("left", "right", "middle", "alone", "together")
 QUANTITY = ("every", "anyOf")  # "every cup", "both cups": each of them (count_N: that many; anyOf: any that many)
 EVERY = "every"
 PLURAL = "plural"  # "the cups": of that kind, one of them asked about when several are seen
@@ -179,6 +179,9 @@ def _descriptions(refs: list[Predicate], order: list[str]) -> list[tuple[str, st
 
 
 ALONE = "alone"  # "the block by itself", "the one on its own": the furthest from anything else in sight
+LOOKING_FIRST = "lookingFirst"  # lookingFirst(x): a find before another command (engine/language/sentences.py)
+TOGETHER = "together"  # "the touching blocks", "the blocks next to each other": each near another of them
+TOGETHER_M = 0.12  # things this close (centre to centre) are together: touching, or about a block apart
 
 
 def _alone_pick(state: ReferenceState, ids: list[str]) -> list[str]:
@@ -195,11 +198,21 @@ def _alone_pick(state: ReferenceState, ids: list[str]) -> list[str]:
     return [i for i in ids if apart.get(i) == best]
 
 
+def _together_pick(state: ReferenceState, ids: list[str]) -> list[str]:
+    """Of the candidates, those near another of them; one candidate is a group of one, kept."""
+    located = [p for i in ids if (p := _percept(state, i)) is not None]
+    if len(located) < 2:
+        return ids
+    return [p.id for p in located if any(q.id != p.id and grounding_.distance(p, q) <= TOGETHER_M for q in located)]
+
+
 def _spatial_pick(state: ReferenceState, ids: list[str], spatial: list[str]) -> list[str]:
-    """Keep the candidates (percept ids) that fit left/right/middle in the robot's frame, and those
-    standing alone when that is said."""
+    """Keep the candidates (percept ids) that fit left/right/middle in the robot's frame, those
+    standing alone, and those together with others of them, when that is said."""
     if ALONE in spatial:
         ids = _alone_pick(state, ids)
+    if TOGETHER in spatial:
+        ids = _together_pick(state, ids)
     for word in spatial:
         located = [(p.position[1], p.id) for i in ids if (p := _percept(state, i)) is not None]
         if len(located) < 2:
@@ -222,7 +235,7 @@ def _kind(props: tuple[str, ...]) -> tuple[str, ...]:
 
 
 def _is_marker(prop: str) -> bool:
-    return (prop in QUANTITY or prop in (PLURAL, SEEN, MEDIUM) or prop.startswith(("count_", RANK))
+    return (prop in QUANTITY or prop in (PLURAL, SEEN, MEDIUM, LOOKING_FIRST) or prop.startswith(("count_", RANK))
             or prop in _size_words())
 
 
@@ -509,6 +522,8 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         bound -= {p.id for p in state.percepts if p.holder == "self"}
     alike = [p for p in state.percepts if p.id not in bound and set(kind) <= _percept_props(p)]
     seen = _fitting(state, alike, props, fits, every, as_class=indefinite)
+    if not seen and TOGETHER in props and len(alike) >= 2:  # "the blocks touching each other", none of them is
+        return state, _Outcome("failed", reason=f"I see no {quantities.plural_of(_said_noun(_kind(props)))} together")
     if any_one:  # "put a small one on the plate" holding a small block: the one in hand
         seen = sorted(seen, key=lambda i: (getattr(_percept(state, i), "holder", "") != "self"))
     of_kind = [p.id for p in state.percepts if set(kind) <= _percept_props(p)] if fits is None else seen
@@ -780,7 +795,8 @@ def _run(
     in_sight: bool = False,
 ) -> tuple[ReferenceState, Resolution]:
     act = semantics if isinstance(semantics, Predicate) and semantics.name in ACTS and semantics.arity == 3 else None
-    content = partitives.place_of_put(partitives.added_as_put(_normalised(act.args[2] if act else semantics)))
+    content = table_parts.sides_as_parts(partitives.place_of_put(partitives.added_as_put(
+        _normalised(act.args[2] if act else semantics))))
     core, refs = split_content(content)
     limits = constraints(content)
     bindings = dict(prebound)
@@ -791,6 +807,7 @@ def _run(
     groups: dict[str, tuple[Percept, ...]] = {}  # "the group" of a part: what it names in sight, never a referent
     counts: dict[str, int] = {}  # how many of a group are said ("two cups to its left")
     names: dict[str, str] = {}  # a group's kind in words ("red block")
+    fewer: list[tuple[str, ...]] = []  # groups said with more than are seen ("find two blue blocks"): the ones seen
     for var, given, props in _descriptions(refs, _constrained_last(_ordered_variables(core, refs), limits)):
         if var in bindings:
             continue
@@ -806,7 +823,7 @@ def _run(
         if var not in described:
             return state, Resolution("failed", bindings=bindings, hypothesised=hypothesised, reason=f"{var} has no description to resolve")
         if not _said_a_noun(props):  # "put the red block on the blue one": a block
-            props = props + _noun_said_before(state, var, refs, limits, props)
+            props = props + (_noun_said_before(state, var, refs, limits, props) or _noun_of_its_group(var, refs, limits))
         fits = _fits(state, limits, var, bindings, speaker, groups, counts, names)
         if fits is None and in_sight and given == "definite":
             fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
@@ -815,6 +832,11 @@ def _run(
             state, given, props, _said_a_noun(props))  # "One is red and one is blue.": said of each, not one
         state, out = (_resolved_among(state, among, given, props, instruct, fits) if among else None) or _resolve_one(
             state, given, props, instruct=instruct, fits=fits)
+        if out.status == "failed" and instruct and (Variable(var) not in variables(core) or _looked_for(core, var, given, props)):
+            short = _landmark_as_seen(state, given, props, fits, out)
+            if short is not None:
+                state, out = short
+                fewer.append(out.group or (out.ref_id,))
         if out.group:
             each[var] = out.group
         if out.status == "ambiguous":
@@ -835,11 +857,36 @@ def _run(
     resolved_core = substitute(quantities.placed_by_itself(core, each), {v: Constant(i) for v, i in bindings.items()})
     resolved = Predicate(act.name, (act.args[0], act.args[1], resolved_core)) if act else resolved_core
     mentioned = [i for v in _ordered_variables(core, refs) if v in bindings for i in each.get(v, (bindings[v],))]
-    state = quantities.remembered(_attend(state, mentioned), each.values())
+    state = quantities.remembered(_attend(state, mentioned), each.values(), fewer)
     asked_back = act is not None and act.name == "QUESTION"  # a question asked back leaves the robot's own open
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,
         each=dict(sorted(each.items())), reason="; ".join(notes))
+
+
+def _looked_for(core: Term, var: str, given: str, props: tuple[str, ...]) -> bool:
+    """Whether `var` is what a find looks for any that many of ("find two blue blocks", "There are two
+    cups." before a command), or what a find before another command looks for ("Find the two blue
+    blocks. Pick up the one on the left."): what is seen of it is found, the count said. A definite
+    find alone ("Find the four spoons.") is answered with the count."""
+    return ((LOOKING_FIRST in props or given == "indefinite") and isinstance(core, Predicate)
+            and core.name == "findObject" and core.args[1:2] == (Variable(var),))
+
+
+def _landmark_as_seen(state: ReferenceState, given: str, props: tuple[str, ...], fits: "Fits | None",
+                      failed: _Outcome) -> tuple[ReferenceState, _Outcome] | None:
+    """'Pick up the blue block behind the two red blocks' with one red block in sight: a thing the
+    command's object is described by, said with more of it than the table holds (the speaker saw
+    another table), is the ones seen; the count is said as a note, not a reason to refuse. None
+    when none is seen, or the count was not what failed."""
+    said = quantities.count(props)
+    if said is None:
+        return None
+    uncounted = tuple(p for p in props if not p.startswith(quantities.COUNT) and p != quantities.ANY_OF)
+    after, out = _resolve_one(state, given, uncounted, instruct=True, fits=fits)
+    if out.status != "resolved" or out.hypothesised or len(out.group or (out.ref_id,)) >= said:
+        return None
+    return after, msgspec.structs.replace(out, note="; ".join(n for n in (out.note, failed.reason) if n))
 
 
 def _noun_said_before(state: ReferenceState, var: str, refs: list[Predicate], limits: list[Predicate],
@@ -869,12 +916,24 @@ def _noun_of_the_one(var: str, refs: list[Predicate], limits: list[Predicate]) -
     """The noun a group said by its number alone stands for ("one blue block with two in front of
     it": blocks): that of the thing it is said of."""
     of = next((c.args[1] for c in limits if Variable(var) in c.args[2:] and isinstance(c.args[1], Variable)), None)
+    return _nouns_of(of, refs)[:1]
+
+
+def _nouns_of(thing: Term | None, refs: list[Predicate]) -> tuple[str, ...]:
+    """The nouns said of `thing` ("blue_block" -> "block"), in order."""
     from engine.nlu.lexicon import load
 
     adjectives = load().adjectives
-    nouns = [r.name.rsplit("_", 1)[-1] for r in refs if r.args[0] == of and not _is_marker(r.name)
-             and r.name not in GIVENNESS and r.name not in adjectives and r.name not in SPATIAL]
-    return tuple(nouns[:1])
+    return tuple(r.name.rsplit("_", 1)[-1] for r in refs if r.args[0] == thing and not _is_marker(r.name)
+                 and r.name not in GIVENNESS and r.name not in adjectives and r.name not in SPATIAL)
+
+
+def _noun_of_its_group(var: str, refs: list[Predicate], limits: list[Predicate]) -> tuple[str, ...]:
+    """The noun "one" stands for when it is picked among a group ("the middle one among the
+    blocks", "the leftmost of the cups"): the group's."""
+    group = next((c.args[2] for c in map(_unwrapped, limits) if c.name == PART and len(c.args) == 3
+                  and str(c.args[0]) == "among" and c.args[1] == Variable(var)), None)
+    return _nouns_of(group, refs)[:1] if group is not None else ()
 
 
 def _group_said_back(state: ReferenceState, given: str, props: tuple[str, ...]) -> list[Percept]:

@@ -388,8 +388,13 @@ def ended(text: str) -> str:
 
 def taken_without(verb_phrase: str, why: str) -> str:
     """A thing described by what fits nothing in sight, taken as the only one of its kind: 'I will
-    pick up the blue block, the only one I see: none is left of the red block.'"""
-    return f"I will {verb_phrase}, the only one I see: {why}."
+    pick up the blue block, the only one I see: none is left of the red block.'; a thing it was
+    described by seen fewer times than said: '..., though I see only one red block, not two.'"""
+    notes = why.split("; ")
+    unfit, fewer = [n for n in notes if not n.startswith("I see ")], [n for n in notes if n.startswith("I see ")]
+    only = f", the only one I see: {'; '.join(unfit)}" if unfit else ""
+    though = f"{', and' if unfit else ', though'} {' and '.join(fewer)}" if fewer else ""
+    return f"I will {verb_phrase}{only}{though}."
 
 
 def taken_leaving_out(verb_phrase: str, modifier: str) -> str:
