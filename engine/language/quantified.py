@@ -116,6 +116,7 @@ def _replaced(term: Term, old: str, new: str) -> Term:
 _COUNTED = re.compile(r"^I see (?:only \w+ .+, not \w+|\w+ .+, not \w+|no other .+|nothing else)$")
 # "I see nothing above the red block", "I see no block on the plate": what its words say was
 # understood, and nothing in sight is so ("like that": what was said of it is not said back).
+_NONE_TOGETHER = re.compile(r"^I see no [\w ]+ together$")  # "the blocks touching each other": none of them is
 _NOTHING_SO = re.compile(r"^I see (?:nothing|no [\w ]+?) (?!like that$)(?:[a-z]+ )*(?:of|to|on|above|below|under|behind|"
                          r"near|between|beside|over|underneath|beneath) .+$")
 
@@ -124,4 +125,4 @@ def seen_otherwise(reason: str) -> str | None:
     """A reference that failed on what there is: how many ("the three cups": "I see only two cups,
     not three."; "the rest": "I see nothing else.") or nothing so placed ("remove above red blocks":
     "I see nothing above the red block."), said as what the robot sees; None for any other reason."""
-    return f"{reason}." if _COUNTED.match(reason) or _NOTHING_SO.match(reason) else None
+    return f"{reason}." if _COUNTED.match(reason) or _NOTHING_SO.match(reason) or _NONE_TOGETHER.match(reason) else None

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import re
 
+from engine.nlu import quantities
 from engine.nlu.lexicon import Lexicon
 
 _NUMBER = re.compile(r"^(two|three|four|five|six|seven|eight|nine|ten|\d+)$")
@@ -31,8 +32,19 @@ _PLACE_BEFORE = frozenset({"in", "at", "from", "to", "towards", "toward", "into"
 _SUPERLATIVE = re.compile(r"^(\w{3,}est|\w{3,}most|middle|first|second|third|fourth|fifth|last)$")
 
 
+_COMPOUND_GROUP = re.compile(r"\b(?P<det>the|a|that|this)\s+(?P<n>two|three|four|five|six|seven|eight|nine|ten|\d+)\s+"
+                             r"(?P<mod>(?:[a-z]+\s+)?)(?P<noun>[a-z]+?)(?:s|es)?\s+"
+                             r"(?P<group>cluster|group|grouping|row|line|pile|stack|set|formation|arrangement)\b",
+                             re.IGNORECASE)
+
+
 def as_among(lexicon: Lexicon, text: str) -> str:
-    """`text` with each partitive "of" after a thing picked from a group read as "among"."""
+    """`text` with each partitive "of" after a thing picked from a group read as "among", and a group
+    said as a compound ("the five blue block cluster") as the group of them ("the cluster of five
+    blue blocks")."""
+    if _COMPOUND_GROUP.search(text):
+        text = _COMPOUND_GROUP.sub(lambda m: f"{m['det']} {m['group']} of {m['n']} {m['mod']}"
+                                   f"{quantities.plural_of(m['noun'])}", text)
     if " of " not in text.lower():
         return text
     ws = text.split()

@@ -51,6 +51,8 @@ def _picked(text: str) -> str:
     ("Of the three blue blocks, pick the middle one of the three.", "Of the three blue blocks, pick the middle one."),
     ("grab the blue block that is the closest to you of the three blue blocks",
      "grab the blue block that is the closest to you among the three blue blocks"),
+    ("pick the block in the middle of the five blue block cluster", "pick the block in the middle of the cluster of five blue blocks"),
+    ("take the leftmost block of the two block group", "take the leftmost block among the group of two blocks"),
 ])
 def test_a_group_said_after_with_of_is_read_as_among(said, read):
     assert as_among(load(), said) == read
