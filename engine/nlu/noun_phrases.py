@@ -49,7 +49,24 @@ def correlatives(text: str) -> str:
         return text
     if "and" not in (w.lower().strip(",") for w in ws[at + 2:]):
         return text
-    return " ".join(ws[:at] + ws[at + 1:])
+    return _relation_said_twice(ws, at) or " ".join(ws[:at] + ws[at + 1:])
+
+
+# Relations that take "both X and Y" as two things the one is so related to ("the block touching both a
+# red block and a blue block"): said of each ("touching a red block and touching a blue block"), never
+# two things to act on.
+_RELATIONS_BEFORE_BOTH = (("touching",), ("near",), ("beside",), ("behind",), ("next", "to"), ("close", "to"),
+                          ("in", "front", "of"), ("adjacent", "to"), ("left", "of"), ("right", "of"))
+
+
+def _relation_said_twice(ws: list[str], at: int) -> str | None:
+    """'... touching both X and Y' -> '... touching X and touching Y'; None when no relation is before "both"."""
+    lowered = [w.lower().strip(",") for w in ws]
+    relation = next((r for r in _RELATIONS_BEFORE_BOTH if tuple(lowered[at - len(r):at]) == r), None)
+    if relation is None:
+        return None
+    joint = next(i for i in range(at + 2, len(ws)) if lowered[i] == "and")
+    return " ".join(ws[:at] + ws[at + 1:joint + 1] + list(relation) + ws[joint + 1:])
 
 
 def reading(lexicon: Lexicon, ws: list[str]) -> list[str] | None:

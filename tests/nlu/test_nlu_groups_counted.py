@@ -146,3 +146,12 @@ def test_the_grasp_by_a_miscounted_landmark_says_what_it_did_and_why():
 def test_none_of_a_group_together_is_said():
     replies, done = _session("Point at the blocks that are touching each other.")
     assert done == [] and "no blocks together" in replies[0]
+
+
+def test_related_to_both_of_two_things_is_one_thing_related_to_each():
+    r = parse("grab the cup near both the knife and the plate", "human")
+    assert r.ok and not r.parts  # one command, not a grasp of each
+    assert str(r.semantics).count("graspObject") == 1
+    assert _picked("grab the cup near both the red block and the blue block on the left") == "cup"
+    both = parse("point at both the cup and the knife", "human")  # "both" of the objects themselves: each
+    assert len(both.parts) == 2 and "knife" in str(both.parts[1])
