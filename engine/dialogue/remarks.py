@@ -46,8 +46,13 @@ def words(text: str) -> list[str]:
     return [w.lower() for w in said_words(text)]
 
 
+# Words English says twice in a row on purpose ("I know that that is the cup", "what it is is ...").
+_TWICE_ON_PURPOSE = frozenset({"that", "had", "is"})
+
+
 def said_words(text: str) -> list[str]:
-    """The words as said (their capitals kept: "on Sunday"), contractions written out."""
+    """The words as said (their capitals kept: "on Sunday"), contractions written out, a word typed
+    twice in a row once ("the module goes in in locker Z")."""
     out: list[str] = []
     for w in _SAID.findall(text.replace("\u2019", "'")):
         low = w.lower()
@@ -57,7 +62,7 @@ def said_words(text: str) -> list[str]:
         full = next((low[: -len(short)] + whole if short not in ("can't", "won't") else whole
                      for short, whole in _CONTRACTIONS if low.endswith(short)), None)
         out += full.split() if full is not None else [w]
-    return out
+    return [w for i, w in enumerate(out) if not i or w.lower() != out[i - 1].lower() or w.lower() in _TWICE_ON_PURPOSE]
 
 
 def _body(ws: list[str]) -> list[str]:

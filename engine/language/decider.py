@@ -12,7 +12,7 @@ from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, correction_words, corrections, explanations, focused,
                              grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
                              proposals, remembering, replies, roles, sentences, series, taking_back, taught_verbs,
-                             unknown_words, which_again, yes_no)
+                             unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
 from engine.language.turn import commands_in_order
@@ -152,6 +152,8 @@ def decider(commands: frozenset[str], settings: Settings):
             if pending is not None:  # "Which block?" "Nah, never mind.": a no to it
                 parsed = yes_no.answered_no(parsed, body.text, body.speaker, robot_name) or parsed
                 parsed = yes_no.answered_yes(nlu, parsed, body.text, body.speaker, robot_name, agents, pending) or parsed
+                parsed = which_answers.described(nlu, parsed, body.text, body.speaker, robot_name, agents,
+                                                 pending) or parsed  # "Which block?" "It's next to the plate."
                 if proposals.proposes(pending):  # "Do you mean the cup?" "Nope, the plate."
                     parsed = yes_no.answered_with_a_thing(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
             else:  # "No, wait, stop.", "No!" while the robot grasps what the speaker asked for
@@ -187,7 +189,7 @@ def decider(commands: frozenset[str], settings: Settings):
                 out.append(say(seq, pictures.cannot_take_pictures(), body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
             again = which_again.asked_again(nlu, _with_percepts(nlu, state.language.refs, state, settings.robot),
-                                            body.speaker, seq, body.text)
+                                            body.speaker, seq, body.text, tuple(parsed.unknown_words))
             if again:  # "Which block?" "It has a square symbol on it.": the question again
                 return out + again
             if _suggested_instead(nlu, state, seq, body, settings, commands, parsed, out):

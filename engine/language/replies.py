@@ -6,8 +6,8 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import (acknowledgements, acts, aliases, checks, context, corrections, focused, lessons, motion, projection,
-                             proposals, retries, taking_back)
+from engine.language import (acknowledgements, acts, aliases, checks, context, corrections, focused, lessons, motion,
+                             numbers_alone, place_alone, projection, proposals, retries, taking_back)
 from engine.language.context import Turn
 from engine.language.turn import command, commands_in_order, resolved
 from engine.wording import generate
@@ -90,6 +90,12 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
             refs, _ = command(turn, refs, corrected)
             taking_back.put_down_first(turn, refs, mark)
             return
+    if pending is None and place_alone.asked_what(turn, refs, content):  # "On the plate.": what goes there?
+        return
+    if pending is None and numbers_alone.counts_nothing(content):  # "four": a count of nothing said
+        turn.record(refs, turn.nlu.Resolution("failed", reason="a number said alone"))
+        turn.say(numbers_alone.of_what(turn.heard.text))
+        return
     refs, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker)
     refs = _asking_what_to_do(turn, refs, resolution, core)
     turn.record(refs, resolution)

@@ -34,7 +34,8 @@ def thing_it_lacks(turn: Turn, semantics: Term, description: tuple[str, ...]) ->
     if core is None or noun is None or not checks.known_or_asked(turn, semantics) or _a_part(turn, noun):
         return None
     verb = "look at" if core.name == "look" else generate.verb(core.name)
-    said = _said_through(turn, noun) or f"{verb} the {noun}"  # "put the red block in the bin", not "put the bin"
+    said = (_said_through(turn, noun) or _said_as_placed(turn, noun)
+            or f"{verb} the {noun}")  # "put the red block in the bin", not "put the bin"
     return generate.unknown_thing(said, noun, dictionary.lemma(noun, dictionary.NOUN))
 
 
@@ -48,6 +49,23 @@ def _said_through(turn: Turn, noun: str) -> str | None:
     if not ws or ws[0] not in load().verb_words or noun not in ws:
         return None
     return " ".join(w for w in ws[:ws.index(noun) + 1] if w not in ("me", "us"))
+
+
+_GOES = frozenset({"goes", "go", "belongs", "belong"})
+
+
+def _said_as_placed(turn: Turn, noun: str) -> str | None:
+    """'The red block goes in the cabinet' (where a thing goes, taken as its placement): "put the red
+    block in the cabinet", a word said twice in a row once; None when the words say no thing goes
+    somewhere before the noun."""
+    from engine.nlu import meant
+
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    goes = next((i for i, w in enumerate(ws) if w in _GOES), None)
+    if not goes or noun not in ws[goes + 1:]:
+        return None
+    said = ws[:goes] + ws[goes + 1:ws.index(noun, goes) + 1]
+    return " ".join(["put", *(w for i, w in enumerate(said) if not i or w != said[i - 1])])
 
 
 def _a_part(turn: Turn, noun: str) -> bool:

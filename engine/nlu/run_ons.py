@@ -33,6 +33,9 @@ def marked(text: str) -> str:
     when the statement says what is wanted and the request stands for it by a pronoun, the request
     alone with the thing said in the pronoun's place ("i need a cup can you get me one": "can you
     get me a cup"); the text itself for any other."""
+    wished = _wish_then_request(text)
+    if wished is not None:  # "i want to watch tv bring me the remote": the request; the wish its reason
+        return wished
     if " you" not in text.lower() or not _STATED.match(text):
         return text
     for m in _REQUEST.finditer(text):
@@ -40,17 +43,33 @@ def marked(text: str) -> str:
         last = before.rsplit(None, 1)[-1].lower() if before else ""
         if len(before.split()) >= 3 and last not in _NOT_A_BREAK and before[-1].isalnum():
             request = text[m.end():]
-            if _REASON.match(before):  # the request is what is asked; its reason needs no reply of its own
-                return request
+            if _REASON.match(before) and not (_WISH_SAID.match(before) and _STANDS_FOR.search(request)):
+                return request  # the request is what is asked; its reason needs no reply of its own
             return _wanted_in(before, request) or f"{before}. {request}"
     return text
 
 
 _WANTED = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:(?:i|we) (?:would like|would love|want|need)|i'd like|"
                      r"we'd like|there 's|there's|there is)\s+(?P<det>a|an|the|some|my|our|one)\s+(?P<rest>.+)$", re.IGNORECASE)
-# How the speaker is, said as the reason for the request after it ("i am thirsty can you bring me a cup").
-_REASON = re.compile(r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*(?:i am|i'm|i 'm|we are|we're)\s+(?:\w+\s+){0,2}?\w+$",
+# How the speaker is, or what they wish to do, said as the reason for the request after it ("i am
+# thirsty can you bring me a cup", "i want to jump in the shower can you turn it on").
+_OPENING = r"^(?:(?:robot|please|so|well|ok|okay|hey)\s+)*"
+_WISH = r"(?:i|we)(?:\s+would|\s*'d|\s+'d)?\s+(?:really\s+)?(?:like|love|want|need)\s+to\s+\w+"
+_REASON = re.compile(_OPENING + r"(?:(?:i am|i'm|i 'm|we are|we're)\s+(?:\w+\s+){0,2}?\w+|" + _WISH + r"\b.*)$",
                      re.IGNORECASE)
+_WISH_SAID = re.compile(_OPENING + _WISH, re.IGNORECASE)
+# A wish said first, then a handing over said as a command with no stop between them.
+_WISH_FIRST = re.compile(_OPENING + _WISH + r"\b.*?\s(?=(?:bring|get|fetch|pass|give|hand)\s+(?:me|us)\b)", re.IGNORECASE)
+
+
+def _wish_then_request(text: str) -> str | None:
+    """'i want to watch tv bring me the remote' -> 'bring me the remote'; None for other words."""
+    if " to " not in text.lower():
+        return None
+    m = _WISH_FIRST.match(text)
+    if m is None or " you " in f" {m.group(0).lower()}" or _STANDS_FOR.search(text[m.end():]):
+        return None  # "... can you bring me one": a run-on of a want; "bring it": what it is is in the wish
+    return text[m.end():]
 _STANDS_FOR = re.compile(r"\b(?P<pronoun>one|it|some)\b", re.IGNORECASE)
 
 
@@ -59,6 +78,8 @@ def _wanted_in(statement: str, request: str) -> str | None:
     pronoun; None when the statement names no thing so or the request has no such pronoun."""
     wanted = _WANTED.match(statement)
     pronoun = _STANDS_FOR.search(request)
+    if wanted is not None and pronoun is None and wanted["rest"].lower() in request.lower():
+        return request  # "i would like a cup can you get me a cup": one request, said twice
     if wanted is None or pronoun is None:
         return None
     det = wanted["det"].lower()

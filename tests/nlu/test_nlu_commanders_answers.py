@@ -1,0 +1,116 @@
+"""Commanders' and house users' shapes of the ninth session (docs/language/dialogue.md 17-21): a claim
+about "it" with a place answering which one, the which-question asked again naming the word it lacks,
+a number or a place said alone, a wish said before a request, where a thing goes said back whole."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, strategies as st
+
+from engine.dialogue import remarks
+from engine.language import numbers_alone
+from engine.nlu import run_ons
+from engine.nlu.parser import parse
+from tests.nlu import corpus
+
+HANDING_OVER = ("I will teach you how to pass me the knife.", "Grab the knife.", "Move it forward.", "I will grab the knife.",
+                "@human graspObject knife", "Release the knife.", "That is how you pass me the knife.",
+                "@human releaseObject knife")
+
+
+def _done(text: str, before: tuple[str, ...] = (), after: tuple[str, ...] = ()):
+    table = corpus.Table()
+    mark, _, settled = corpus.said_on(table, before, text, after)
+    assert settled, text
+    return table.said(mark), [":".join((name, *args)) for name, args in table.requested(mark)]
+
+
+@pytest.mark.parametrize("text, block", [
+    ("It's next to the plate.", "red_block"), ("it is on the left side", "blue_block"),
+    ("Its the one closest to the plate", "red_block"), ("Yes, it is beside the plate", "red_block"),
+])
+def test_a_claim_about_it_with_a_place_answers_which_one(text, block):
+    said, asked = _done(text, ("Grab the block.",))
+    assert said == ["Ok."] and asked[0].startswith(f"graspObject:{block}")
+
+
+def test_an_answer_with_a_word_it_lacks_says_the_word_and_asks_again():
+    said, asked = _done("It's on the top shelf.", ("Grab the block.",))
+    assert asked == [] and len(said) == 1
+    assert "'shelf'" in said[0] and said[0].endswith("Which block do you mean, the blue one or the red one?")
+
+
+def test_a_negated_claim_is_not_read_as_the_one_described():
+    said, asked = _done("No, it is not next to the plate", ("Grab the block.",))
+    assert not any(a.startswith("graspObject:red_block") for a in asked)
+
+
+@given(st.sampled_from(["two", "three", "four", "five", "ten", "4", "7"]), st.sampled_from(["", ".", "!"]))
+def test_a_number_alone_counts_nothing(number, stop):
+    result = parse(f"{number}{stop}", "human")
+    assert result.ok and numbers_alone.counts_nothing(result.semantics.args[2])
+    assert numbers_alone.of_what(f"{number}{stop}") == f"{number[:1].upper()}{number[1:]} of what?"
+
+
+@pytest.mark.parametrize("text", ["two blocks", "the red block", "two red ones", "the other one"])
+def test_a_count_of_a_kind_is_no_number_alone(text):
+    result = parse(text, "human")
+    assert not (result.ok and numbers_alone.counts_nothing(result.semantics.args[2]))
+
+
+def test_four_alone_asks_what_is_counted_not_about_a_thing_in_sight():
+    said, asked = _done("four")
+    assert said == ["Four of what?"] and asked == []
+
+
+def test_a_place_alone_asks_what_goes_there_and_the_answer_completes_the_placement():
+    said, asked = _done("on the plate")
+    assert said == ["What should I put on the plate?"] and asked == []
+    said, asked = _done("The knife.", ("On the plate.",))
+    assert said == ["Ok."] and len(asked) == 1 and asked[0].startswith("placeObject:knife:plate")
+
+
+def test_a_place_alone_after_a_placement_still_corrects_its_place():
+    said, asked = _done("on the plate", ("Put the cup on the knife.",))
+    assert asked and asked[0].startswith("placeObject:cup:plate")
+
+
+@pytest.mark.parametrize("wish", ["i want to watch tv", "i'd really like to read", "we need to leave soon",
+                                  "i would like to drink something"])
+@pytest.mark.parametrize("request_", ["bring me the cup", "get us the cup", "can you bring me the cup"])
+def test_a_wish_said_first_is_the_reason_of_the_request_after_it(wish, request_):
+    assert run_ons.marked(f"{wish} {request_}") == request_
+
+
+@pytest.mark.parametrize("text, marked", [
+    ("i want to see if you bring me the cup", "i want to see if you bring me the cup"),
+    ("i want you to bring me the cup", "i want you to bring me the cup"),
+    ("i want to go to bed", "i want to go to bed"),
+    ("i would like to read a magazine can you bring me one", "i would like to read a magazine. can you bring me one"),
+    ("i want to jump in the shower can you turn it on", "i want to jump in the shower. can you turn it on"),
+])
+def test_a_wish_whose_request_needs_it_or_is_no_request_is_kept(text, marked):
+    assert run_ons.marked(text) == marked
+
+
+def test_a_want_said_twice_is_one_handing_over():
+    said, asked = _done("i would like a cup can you get me a cup", HANDING_OVER, ("@human graspObject cup",))
+    assert [a.split(":")[0] for a in asked] == ["graspObject", "moveObject", "releaseObject"]
+
+
+def test_a_wish_then_a_handing_over_hands_it_over():
+    said, asked = _done("i want to watch tv bring me the cup", HANDING_OVER, ("@human graspObject cup",))
+    assert asked[0].startswith("graspObject:cup") and [a.split(":")[0] for a in asked][1:] == ["moveObject", "releaseObject"]
+
+
+def test_where_a_thing_goes_in_a_place_it_lacks_is_said_back_whole():
+    said, _ = _done("The red block goes in in the cabinet.")
+    assert said == ["I cannot put the red block in the cabinet: I do not know what a cabinet is."]
+
+
+@pytest.mark.parametrize("text, back", [
+    ("the module goes in in locker Z", "the module goes in locker Z"),
+    ("I know that that is the cup", "I know that that is the cup"),
+])
+def test_a_remark_gives_a_word_typed_twice_back_once(text, back):
+    assert " ".join(remarks.said_words(text)) == back
