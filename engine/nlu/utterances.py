@@ -136,9 +136,14 @@ def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
 def _broken_off_before(fragment: str, word: str, lexicon: Lexicon) -> bool:
     """Whether `fragment` is the start of `word` and no word of the lexicon ("cu" of "cup", "kn" of
     "knife", "poi" of "point": an English word too, but none a person says right before the word it begins)."""
+    if fragment == "i" and word in _BEGUN_WITH_I:  # "the door i in front of you": no "I" goes before "in"
+        return True
     return (len(fragment) < len(word) and word.startswith(fragment) and fragment.isalpha()
             and not lexicon.knows(fragment) and not lexicon.is_function_word(fragment)
             and fragment not in lexicon.phrases_start)
+
+
+_BEGUN_WITH_I = frozenset({"in", "into", "inside"})  # prepositions a broken-off "i" begins
 
 
 def _repeated(out: list[str], w: str) -> bool:

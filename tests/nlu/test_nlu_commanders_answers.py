@@ -114,3 +114,15 @@ def test_where_a_thing_goes_in_a_place_it_lacks_is_said_back_whole():
 ])
 def test_a_remark_gives_a_word_typed_twice_back_once(text, back):
     assert " ".join(remarks.said_words(text)) == back
+
+
+@pytest.mark.parametrize("text, kept", [
+    ("move in front of the door i in front of you", "move in front of the door in front of you"),
+    ("put the cup i into the plate", "put the cup into the plate"),
+    ("can i insert the cup", "can i insert the cup"),
+])
+def test_an_i_broken_off_before_in_is_dropped(text, kept):
+    from engine.nlu import utterances
+    from engine.nlu.lexicon import load
+
+    assert " ".join(utterances.words(text, load())) == kept
