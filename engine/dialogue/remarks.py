@@ -18,7 +18,7 @@ import re
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 _SAID = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
 _SENTENCE_END = re.compile(r"[.!?;]")
-MARKERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "hmm", "and", "but", "yeah", "actually", "anyway",
+MARKERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "hmm", "and", "but", "yeah", "actually", "anyway", "yes", "no",
                      "honestly", "like", "also", "plus", "sorry", "ah", "now", "alright", "see", "hey"})
 SUBJECTS = frozenset({"i", "we", "he", "she", "they", "it", "this", "that", "there", "everyone", "everybody",
                       "nobody", "somebody", "someone", "people", "these", "those"})
@@ -50,10 +50,15 @@ def words(text: str) -> list[str]:
 _TWICE_ON_PURPOSE = frozenset({"that", "had", "is"})
 
 
+# "its the top left shelf": "its" typed for "it's" when what follows is no noun it owns.
+_ITS_FOR_IT_IS = re.compile(r"^\s*its\s+(?=(?:the|a|an|not|on|in|at|near|by|under|behind|next)\b)", re.IGNORECASE)
+
+
 def said_words(text: str) -> list[str]:
     """The words as said (their capitals kept: "on Sunday"), contractions written out, a word typed
     twice in a row once ("the module goes in in locker Z")."""
     out: list[str] = []
+    text = _ITS_FOR_IT_IS.sub("it is ", text) if text.lstrip()[:4].lower() == "its " else text
     for w in _SAID.findall(text.replace("\u2019", "'")):
         low = w.lower()
         if low in _IS:
@@ -78,10 +83,27 @@ def _verb_at(ws: list[str]) -> int | None:
         return None
     if ws[0] in SUBJECTS and len(ws) > 1 and _verb_here(ws, 1):
         return _verb_after(ws, 1, ws[0] in SPEAKERS)
+    if _bare_plural(ws[0]) and len(ws) > 1 and _verb_here(["they", *ws[1:]], 1):  # "capacitors don't have screens"
+        return _verb_after(ws, 1, False)
     if ws[0] in DETERMINERS:  # "this plate belonged to ...", "my old friend made it"
         return next((i for i in (2, 3) if i < len(ws) and _verb_here(ws, i) and _verb_after(ws, i, False) is not None),
                     None)
     return None
+
+
+def _bare_plural(word: str) -> bool:
+    """A noun in the plural with no determiner, the subject of what is said of every such thing
+    ("Emitters have a pattern on the front", "modules are all the same colour"): not a word that
+    opens a remark otherwise, nor a verb's third person ("goes", "has")."""
+    from engine.nlu import morphology  # lemminflect's tables: the language decider's own NLU
+
+    if len(word) < 4 or not word.isalpha() or not word.endswith("s") or word.endswith("ss") or word in SUBJECTS \
+            or word in AUXILIARIES:
+        return False
+    lemmas = morphology.lemminflect_module().getAllLemmas(word)
+    if not lemmas:  # a word of the task's own ("capacitors", "optimizers"): lemminflect lacks it, as the robot does
+        return True
+    return "VERB" not in lemmas and "NOUN" in lemmas and lemmas["NOUN"] != (word,)
 
 
 def _verb_here(ws: list[str], i: int) -> bool:

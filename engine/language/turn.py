@@ -12,7 +12,7 @@ from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
                              destinations, focused, known, lessons, meant_thing, motion, naming, parallel_kind, pictures,
                              places, pronouns, quantified, retries,
-                             roles, table_destination, taking_back, unable, unknown_actions, unknown_words)
+                             roles, table_destination, taking_back, unable, unknown_actions, unknown_words, unmentioned)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -168,6 +168,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         # "stack the blocks": that it cannot stack is the answer, not which block
         turn.record(before, turn.nlu.Resolution("failed", reason="no known action to ask about"))
         turn.say(generate.unknown_action())
+        return before, False
+    if unmentioned.taken_as_a_remark(turn, before, semantics, resolution):  # "they are on the panel": of what?
         return before, False
     return resolved(turn, before, refs, resolution)
 

@@ -292,6 +292,16 @@ def refuse_unknown_verb(turn: Turn, refs: ReferenceState, verb: str) -> None:
     turn.say(generate.unknown_verb(verb))
 
 
+def _said_of_me(ws: list[str]) -> bool:
+    """'you found ten doorways', 'you saw two shoes': what the robot did, said to it, no command."""
+    from engine.nlu import morphology
+
+    if ws[:1] != ["you"] or len(ws) < 2:
+        return False
+    lemmas = morphology.lemminflect_module().getAllLemmas(ws[1]).get("VERB", ())
+    return any(lemma != ws[1] for lemma in lemmas)  # a past or a third person: "found" is find's too
+
+
 def refuse_unknown_thing(turn: Turn, refs: ReferenceState, unknown: list[str]) -> bool:
     """'Find the doorway.' (no parse, opened by a verb of the robot's, a noun it lacks): what it
     cannot do and why, naming the word ("I cannot find the doorway: I do not know what a
@@ -303,6 +313,10 @@ def refuse_unknown_thing(turn: Turn, refs: ReferenceState, unknown: list[str]) -
     lexicon = load()
     ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
     while ws and ws[0] in lexicon.settings.politeness:  # "please find the doorway"
+        ws = ws[1:]
+    if _said_of_me(ws):
+        return False
+    if ws[:1] == ["you"] and len(ws) > 1:  # "you grab the doorway": the command, said to "you"
         ws = ws[1:]
     if not ws or not (ws[0] in lexicon.verb_words or ws[0] in turn.commands):
         return False

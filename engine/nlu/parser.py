@@ -11,7 +11,8 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import dictionary, memo, noun_phrases, own_arm, partitives, readings, run_ons, shared_object, typed_noun_phrases
+from engine.nlu import (dictionary, fronted_turns, memo, noun_phrases, own_arm, partitives, readings, run_ons, shared_object,
+                        typed_noun_phrases)
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
@@ -104,6 +105,7 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     effort = Effort()
     text = noun_phrases.correlatives(text)  # "both the cup and the knife": the two, not two cups
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
+    text = fronted_turns.turn_after(text)  # "to your left turn thirty degrees": turn thirty degrees to your left
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's
     text = typed_noun_phrases.placed_plural_with_the(lexicon, text)  # "put red ones on blue ones": the red ones
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)

@@ -124,7 +124,8 @@ def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
     if not said:
         return 0
     last, commas = said[-1], len(out) - 1 - out[::-1].index(said[-1])
-    if w in lexicon.verb_words and last in lexicon.verb_words or w in lexicon.colours and last in lexicon.colours:
+    if (w in lexicon.verb_words and last in lexicon.verb_words and not lexicon.is_function_word(last)
+            or w in lexicon.colours and last in lexicon.colours):  # "can you um look": "you" is no verb repaired
         return len(out) - commas
     if w in REPAIRED and w in out:  # the noun phrase said just before the hesitation, nothing after it
         start = len(out) - 1 - out[::-1].index(w)

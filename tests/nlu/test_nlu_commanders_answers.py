@@ -126,3 +126,71 @@ def test_an_i_broken_off_before_in_is_dropped(text, kept):
     from engine.nlu.lexicon import load
 
     assert " ".join(utterances.words(text, load())) == kept
+
+
+@pytest.mark.parametrize("text, back", [
+    ("Capacitors don't have connectors", "I take it that capacitors do not have connectors; there is nothing for me to do."),
+    ("emitters have a pattern on the front",
+     "I take it that emitters have a pattern on the front; there is nothing for me to do."),
+    ("yes, but there are three objects that look like remotes",
+     "I take it that there are three objects that look like remotes; there is nothing for me to do."),
+])
+def test_what_is_said_of_every_thing_of_a_kind_it_lacks_is_taken_as_a_remark(text, back):
+    said, asked = _done(text)
+    assert said == [back] and asked == []
+
+
+@pytest.mark.parametrize("text", ["always do it", "let's go to the doorway", "news is good"])
+def test_a_word_ending_in_s_that_is_no_plural_opens_no_remark(text):
+    assert remarks.reply(text) is None
+
+
+@pytest.mark.parametrize("text", ["they are on the panel next to the cabinet", "it is the cabinet with brown doors",
+                                  "its the top left shelf"])
+def test_a_claim_about_a_pronoun_with_nothing_mentioned_is_a_remark(text):
+    said, asked = _done(text)
+    assert len(said) == 1 and said[0].startswith("I take it that ") and asked == []
+
+
+@pytest.mark.parametrize("text", ["grab it", "is it red?"])
+def test_a_command_or_question_with_such_a_pronoun_still_asks_what_it_is(text):
+    said, _ = _done(text)
+    assert said == ["Sorry, I do not know what you mean: nothing is in focus for 'it' to refer to."]
+
+
+def test_what_the_robot_did_said_to_it_is_no_command():
+    said, asked = _done("<X: you found ten doorways>")
+    assert asked == [] and not said[0].startswith("I cannot you")
+    said, _ = _done("you grab the doorway")
+    assert said == ["I cannot grab the doorway: I do not know what a doorway is."]
+
+
+@given(st.sampled_from(["", "and ", "okay ", "robot "]), st.sampled_from(["your", "the"]), st.sampled_from(["left", "right"]),
+       st.sampled_from(["turn", "rotate", "pivot", "look"]), st.sampled_from(["", " thirty degrees", " a little"]))
+def test_a_direction_said_before_a_turn_goes_after_it(opener, whose, side, verb, measure):
+    from engine.nlu import fronted_turns
+
+    said = f"{opener}to {whose} {side} {verb}{measure}"
+    assert fronted_turns.turn_after(said) == f"{opener}{verb}{measure} to {whose} {side}"
+
+
+@pytest.mark.parametrize("text", ["to your left turn right", "to the left of the cup put the knife", "turn to your left",
+                                  "go to the left"])
+def test_words_with_no_direction_said_first_are_kept(text):
+    from engine.nlu import fronted_turns
+
+    assert fronted_turns.turn_after(text) == text
+
+
+def test_a_fronted_direction_turns_the_gaze_that_way():
+    said, asked = _done("to your left turn thirty <pause> degrees")
+    assert asked == ["look:left"]
+
+
+@pytest.mark.parametrize("text, kept", [("can you um look left", "can you look left"),
+                                        ("grab uh find the cup", "find the cup")])
+def test_a_hesitation_after_you_repairs_no_verb(text, kept):
+    from engine.nlu import utterances
+    from engine.nlu.lexicon import load
+
+    assert " ".join(utterances.words(text, load())) == kept
