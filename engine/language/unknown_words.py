@@ -34,7 +34,8 @@ def thing_it_lacks(turn: Turn, semantics: Term, description: tuple[str, ...]) ->
     if core is None or noun is None or not checks.known_or_asked(turn, semantics) or _a_part(turn, noun):
         return None
     verb = "look at" if core.name == "look" else generate.verb(core.name)
-    said = _said_through(turn, noun) or f"{verb} the {noun}"  # "put the red block in the bin", not "put the bin"
+    said = (_said_through(turn, noun) or _said_as_placed(turn, noun)
+            or f"{verb} the {noun}")  # "put the red block in the bin", not "put the bin"
     return generate.unknown_thing(said, noun, dictionary.lemma(noun, dictionary.NOUN))
 
 
@@ -48,6 +49,23 @@ def _said_through(turn: Turn, noun: str) -> str | None:
     if not ws or ws[0] not in load().verb_words or noun not in ws:
         return None
     return " ".join(w for w in ws[:ws.index(noun) + 1] if w not in ("me", "us"))
+
+
+_GOES = frozenset({"goes", "go", "belongs", "belong"})
+
+
+def _said_as_placed(turn: Turn, noun: str) -> str | None:
+    """'The red block goes in the cabinet' (where a thing goes, taken as its placement): "put the red
+    block in the cabinet", a word said twice in a row once; None when the words say no thing goes
+    somewhere before the noun."""
+    from engine.nlu import meant
+
+    ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
+    goes = next((i for i, w in enumerate(ws) if w in _GOES), None)
+    if not goes or noun not in ws[goes + 1:]:
+        return None
+    said = ws[:goes] + ws[goes + 1:ws.index(noun, goes) + 1]
+    return " ".join(["put", *(w for i, w in enumerate(said) if not i or w != said[i - 1])])
 
 
 def _a_part(turn: Turn, noun: str) -> bool:
@@ -274,6 +292,16 @@ def refuse_unknown_verb(turn: Turn, refs: ReferenceState, verb: str) -> None:
     turn.say(generate.unknown_verb(verb))
 
 
+def _said_of_me(ws: list[str]) -> bool:
+    """'you found ten doorways', 'you saw two shoes': what the robot did, said to it, no command."""
+    from engine.nlu import morphology
+
+    if ws[:1] != ["you"] or len(ws) < 2:
+        return False
+    lemmas = morphology.lemminflect_module().getAllLemmas(ws[1]).get("VERB", ())
+    return any(lemma != ws[1] for lemma in lemmas)  # a past or a third person: "found" is find's too
+
+
 def refuse_unknown_thing(turn: Turn, refs: ReferenceState, unknown: list[str]) -> bool:
     """'Find the doorway.' (no parse, opened by a verb of the robot's, a noun it lacks): what it
     cannot do and why, naming the word ("I cannot find the doorway: I do not know what a
@@ -285,6 +313,10 @@ def refuse_unknown_thing(turn: Turn, refs: ReferenceState, unknown: list[str]) -
     lexicon = load()
     ws = meant.said_words(turn.heard.text, turn.heard.robot_name)
     while ws and ws[0] in lexicon.settings.politeness:  # "please find the doorway"
+        ws = ws[1:]
+    if _said_of_me(ws):
+        return False
+    if ws[:1] == ["you"] and len(ws) > 1:  # "you grab the doorway": the command, said to "you"
         ws = ws[1:]
     if not ws or not (ws[0] in lexicon.verb_words or ws[0] in turn.commands):
         return False

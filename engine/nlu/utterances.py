@@ -125,7 +125,8 @@ def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
     if not said:
         return 0
     last, commas = said[-1], len(out) - 1 - out[::-1].index(said[-1])
-    if w in lexicon.verb_words and last in lexicon.verb_words or w in lexicon.colours and last in lexicon.colours:
+    if (w in lexicon.verb_words and last in lexicon.verb_words and not lexicon.is_function_word(last)
+            or w in lexicon.colours and last in lexicon.colours):  # "can you um look": "you" is no verb repaired
         return len(out) - commas
     if w in REPAIRED and w in out:  # the noun phrase said just before the hesitation, nothing after it
         start = len(out) - 1 - out[::-1].index(w)
@@ -137,9 +138,14 @@ def _hesitated_over(out: list[str], w: str, lexicon: Lexicon) -> int:
 def _broken_off_before(fragment: str, word: str, lexicon: Lexicon) -> bool:
     """Whether `fragment` is the start of `word` and no word of the lexicon ("cu" of "cup", "kn" of
     "knife", "poi" of "point": an English word too, but none a person says right before the word it begins)."""
+    if fragment == "i" and word in _BEGUN_WITH_I:  # "the door i in front of you": no "I" goes before "in"
+        return True
     return (len(fragment) < len(word) and word.startswith(fragment) and fragment.isalpha()
             and not lexicon.knows(fragment) and not lexicon.is_function_word(fragment)
             and fragment not in lexicon.phrases_start)
+
+
+_BEGUN_WITH_I = frozenset({"in", "into", "inside"})  # prepositions a broken-off "i" begins
 
 
 def _repeated(out: list[str], w: str) -> bool:
