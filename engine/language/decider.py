@@ -9,9 +9,9 @@ import msgspec
 from engine import world
 from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
 from engine.goals import placing
-from engine.language import (acknowledgements, acts, attention, asides, correction_words, corrections, explanations, focused,
+from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
                              grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
-                             proposals, remembering, replies, roles, sentences, series, taking_back, taught_verbs,
+                             proposals, remembering, replies, retries, roles, sentences, series, taking_back, taught_verbs,
                              unknown_words, which_again, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
@@ -75,6 +75,7 @@ def decider(commands: frozenset[str], settings: Settings):
             return [say(seq, attention.reply(), body.speaker)]
         said = asides.joined_to_a_no(sentences.split(body.text))  # "No! The plate!": one correction
         said = asides.spliced(said, lambda text: _parses(state, body.speaker, text))
+        said = complaints.joined_to_what_follows(said, settings.robot_name)  # "That's not it. Take the knife."
         if len(said) > 1 and remembering.recognise(body.text, settings.robot_name,  # "This is a marble, remember it."
                                                    lambda verb: known.action_params(state, verb) is not None):
             said = (body.text,)
@@ -158,12 +159,17 @@ def decider(commands: frozenset[str], settings: Settings):
                 parsed = yes_no.stopping(state, parsed, body.text, body.speaker, robot_name) or parsed
             if (language.refs.pending is None and language.last_command
                     and not _particle_left_out(nlu, state, settings, seq, body, commands, parsed)):
-                # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
-                parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
-                acted_instead = correction_words.action_instead(nlu, parsed, body.text, body.speaker, robot_name, agents)
-                parsed = acted_instead or parsed  # "I said grab it.", "Not point, grab.": the last action corrected
-                parsed = series.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
-                                                  language.last_command) or parsed  # "The cup now.", "Next, the knife."
+                complained = _complained(nlu, state, parsed, body, robot_name, agents)  # "no that's not it"
+                if complained is not None:
+                    acted_instead = complained if complained.semantics.name == "INSTRUCT" \
+                        and acts.core_name(complained.semantics) != retries.MISTAKE else None  # "wrong, take the cup"
+                    parsed = complained
+                else:  # "Not the red one, the blue one." (but "Pick the cup." with pick up known is pick up)
+                    parsed = correction_words.reread(nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed
+                    acted_instead = correction_words.action_instead(nlu, parsed, body.text, body.speaker, robot_name, agents)
+                    parsed = acted_instead or parsed  # "I said grab it.", "Not point, grab.": the last action corrected
+                    parsed = series.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
+                                            language.last_command) or parsed  # "The cup now.", "Next, the knife."
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -245,6 +251,16 @@ def decider(commands: frozenset[str], settings: Settings):
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
     return decide, decide_left
+
+
+def _complained(nlu, state, parsed, body: inputs.Utterance, robot_name: str, agents):
+    """The parse of a complaint about what the robot just did as an instruction ("wrong you
+    donkey", "that's not what i meant", "no that's not it grab the cup"), or None (`complaints`)."""
+    last = state.language.last_command
+    if not (isinstance(last, Predicate) and last.name == "INSTRUCT") or not complaints.may_judge(parsed):
+        return None
+    teaching = bool(state.goals.learning) or known.task_execution(state) is not None
+    return complaints.reread(nlu, parsed, body.text, body.speaker, robot_name, agents, teaching)
 
 
 def _condition_marked(text: str) -> str:

@@ -12,7 +12,7 @@ from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
                              destinations, focused, known, lessons, meant_thing, motion, naming, parallel_kind, pictures,
                              places, pronouns, quantified, retries,
-                             roles, table_destination, taking_back, unable, unknown_actions, unknown_words)
+                             roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -79,6 +79,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     if acts.core_name(semantics) == acts.UNDO_STEP and taking_back.showing_a_task(turn):  # "undo that": the last clarification
         taking_back.take_back_clarification(turn)
         return refs, True
+    if acts.core_name(semantics) == acts.UNDO_STEP and (taken := undoing.taken_last(turn, refs)) is not None:
+        return undoing.put_back(turn, refs, taken)  # "Grab the red block." "Undo.": put down again
     if acts.core_name(semantics) == retries.MISTAKE:  # "You made a mistake, try again."
         return retries.mistake(turn, refs)
     if acts.core_name(semantics) == retries.NOT_NEEDED:  # "No, that is not needed."

@@ -167,6 +167,11 @@ def put_down_first(what: str) -> str:
     return f"I will put {what} down first."
 
 
+def put_down_again(what: str) -> str:
+    """'Undo.' right after it took a thing: that thing is put down again."""
+    return f"I will put {what} down again."
+
+
 def which_answer(direction: bool = False, place: bool = False) -> str:
     """A yes to a question that asks which one (or which way, or where)."""
     return "Which way?" if direction else "Where should I put it?" if place else "Which one do you mean?"

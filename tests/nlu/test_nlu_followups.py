@@ -121,8 +121,15 @@ def test_a_yes_or_an_okay_after_a_move_is_never_a_follow_up_and_is_answered_as_w
     _line(fresh, text)
     assert not said.follow_ups and not said.moves and not said.goals, text
     assert said.positions == held
-    assert moved.said()[-1:] == fresh.said()[-1:] and len(fresh.said()) == 1, (text, moved.said(), fresh.said())
+    assert len(fresh.said()) == 1, (text, fresh.said())
+    if text.lower().rstrip(".!") in _A_NO:  # a no to what it just did: what to do instead (engine/language/complaints.py)
+        assert moved.said()[-1:] == ["Sorry. What should I do instead?"], (text, moved.said())
+    else:
+        assert moved.said()[-1:] == fresh.said()[-1:], (text, moved.said(), fresh.said())
     assert moved.replays()
+
+
+_A_NO = ("no", "nope", "nah")
 
 
 def test_a_follow_up_with_no_move_before_it_asks_nothing_of_the_world_and_says_why():
