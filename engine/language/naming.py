@@ -107,9 +107,24 @@ def recognise(naming: Naming, text: str, knows) -> NamingSaid | None:
         return NamingSaid("kind", m.group("word").lower(), kind=kind, of=(m.group("of") or "").lower())
     m = _IS_THE.match(plain)
     parts = m.group("name").lower().split() if m else []
-    if m and not any(part in _NOT_NAMES for part in parts) and not all(knows(part) for part in parts):
+    if m and not any(part in _NOT_NAMES or _slip_of_a_question_word(part) for part in parts) \
+            and not all(knows(part) for part in parts):
         return NamingSaid("name", m.group("name").lower(), m.group("what"))
     return None
+
+
+def _slip_of_a_question_word(word: str) -> bool:
+    """'whre', 'wher', 'waht': a question word typed with a slip ("whre is the cup" asks where it
+    is; it names nothing). A real word is its own ("were", "hat")."""
+    from engine.nlu import dictionary, near_words  # the parser's data, for deciding only
+
+    if word in _NOT_NAMES or dictionary.is_english(word) or len(word) < 3:
+        return False
+    return any(near_words.edits(word, q) <= near_words.allowed_edits(word)
+               for q in _QUESTION_WORDS if q[0] == word[0])
+
+
+_QUESTION_WORDS = ("where", "what", "which", "who", "whose", "how", "why", "when")
 
 
 # ---- deciding -----------------------------------------------------------------------------------------

@@ -90,6 +90,7 @@ def _in_order(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
         moved = moved_particle(searched.text.split(), lexicon)
         bases[:0] = [searched] + ([Reading(" ".join(moved))] if moved is not None else [])
     named = _vocative_dropped(lexicon, ws)
+    as_said = ws  # "coud you grab the cup": a first word taken for a name may be a slip, spelt after
     if named is not None:  # "James, grab the cup": the person calls the robot by a name of their own
         bases.append(named)
         ws = named.text.split()
@@ -102,21 +103,14 @@ def _in_order(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
     late += [r for r, w in sounding if not lexicon.knows(w) and not lexicon.is_function_word(w)]
     sounding = [r for r, w in sounding if lexicon.knows(w) or lexicon.is_function_word(w)]
     yield from bases
-    for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
-        fixed = corrected(lexicon, confused.text.split() if confused else ws, names, vocabulary, alternative)
-        if fixed is None or alternative and fixed.text in {b.text for b in bases}:
-            break
-        # read first without a noun modified by a phrase, as said words are ("put the cup onn the
-        # plate": a placement, not "the cup on the plate" with no place to put it), then with it
-        moved = moved_particle(fixed.text.split(), lexicon)
-        spelt: list[Reading] = []
-        if moved is not None and utterances.particle_inside(fixed.text.split(), lexicon):
-            spelt.append(Reading(" ".join(moved), corrected=fixed.corrected, tier=0))  # "put the cup down on the plaet"
-        spelt += [fixed._replace(tier=0), fixed._replace(tier=1)]
-        if moved is not None:
-            spelt.append(Reading(" ".join(moved), corrected=fixed.corrected))
-        bases += spelt
-        yield from spelt
+    for said in [confused.text.split() if confused else ws] + ([as_said] if named is not None else []):
+        for alternative in range(TWO_LETTER_GUESSES):  # the next guesses differ only in a two-letter slip ("ot")
+            fixed = corrected(lexicon, said, names, vocabulary, alternative)
+            if fixed is None or alternative and fixed.text in {b.text for b in bases}:
+                break
+            spelt = _spelt(lexicon, fixed)
+            bases += spelt
+            yield from spelt
     respaced = _space_moved(lexicon, ws, names, vocabulary)
     if respaced is not None:
         bases.append(respaced)
@@ -277,6 +271,20 @@ def _as_said_back(lexicon: Lexicon, near: str) -> str:
     return base if base != near and base in lexicon.verb_words else near
 
 
+def _spelt(lexicon: Lexicon, fixed: Reading) -> list[Reading]:
+    """A spelling's readings: first without a noun modified by a phrase, as said words are ("put
+    the cup onn the plate": a placement, not "the cup on the plate" with no place to put it),
+    then with it; with a particle said after its object moved back to its verb."""
+    moved = moved_particle(fixed.text.split(), lexicon)
+    spelt: list[Reading] = []
+    if moved is not None and utterances.particle_inside(fixed.text.split(), lexicon):
+        spelt.append(Reading(" ".join(moved), corrected=fixed.corrected, tier=0))  # "put the cup down on the plaet"
+    spelt += [fixed._replace(tier=0), fixed._replace(tier=1)]
+    if moved is not None:
+        spelt.append(Reading(" ".join(moved), corrected=fixed.corrected))
+    return spelt
+
+
 def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tuple[str, ...],
               alternative: int = 0) -> Reading | None:
     """Each word the lexicon does not know replaced by the nearest known word (edits allowed by
@@ -398,10 +406,13 @@ def _two_letter_slip(lexicon: Lexicon, word: str, names: set[str]) -> bool:
 
 
 def two_letter_guesses(word: str, functions: tuple[str, ...]) -> list[str]:
-    """The function words of two letters one slip from a two-letter word, most likely first: its
-    letters swapped, then one letter changed keeping the last, then keeping the first."""
-    near = [f for f in functions if len(f) == 2 and OSA.distance(word, f) == 1]
-    return sorted(near, key=lambda f: (f != word[::-1], f[1] != word[1], f[0] != word[0], f))
+    """The function words one slip from a two-letter word, most likely first: of two letters, its
+    letters swapped, then a key struck beside the right one ("uo": up), then one letter changed
+    keeping the last, then keeping the first; then of three, one with a letter left out ("yu": you)."""
+    near = [f for f in functions if len(f) == 2 and OSA.distance(word, f) == 1
+            or len(f) == 3 and slip_kind(word, f) == 0]
+    return sorted(near, key=lambda f: (len(f) != 2, f != word[::-1], slip_kind(word, f), f[1] != word[1],
+                                       f[0] != word[0], f))
 
 
 def _is_known(lexicon: Lexicon, word: str, names: set[str]) -> bool:

@@ -5,12 +5,14 @@ back once."""
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from engine.nlu import dictionary, near_words, readings, suggest, wordnet
 from engine.nlu.lexicon import load
 from engine.nlu.parser import parse
 from engine.nlu.readings import run_together, two_letter_guesses
+from schemas import events
 from tests.nlu import corpus
 
 COMMANDS = ("grab the red block", "point at the white plate", "find the silver knife", "put the cup on the plate",
@@ -134,3 +136,30 @@ def test_grasb_is_said_back_as_grab():
     mark = len(table.journal.entries)
     table.say("grasb the cup")
     assert table.said(mark)[0] == "I will grasp the cup, taking 'grasb' to mean 'grab'."
+
+
+def test_a_two_letter_slip_is_guessed_by_the_key_beside_and_by_a_letter_left_out():
+    functions = load().function_words
+    assert two_letter_guesses("uo", functions)[0] == "up"  # o beside p
+    assert two_letter_guesses("yu", functions) == ["you"]
+
+
+@pytest.mark.parametrize("said, done", [
+    ("coud you grab the cup", [("graspObject", ("cup",))]),  # a slip first, not a name for the robot
+    ("can yu point at the knife", [("pointTo", ("knife",))]),
+    ("put the cup ot the plate", [("placeObject", ("cup", "plate"))]),
+])
+def test_a_slip_of_a_function_word_first_or_beside_a_pronoun_is_read_as_the_word(said, done):
+    table = corpus.Table()
+    mark = len(table.journal.entries)
+    assert table.line(said)
+    assert [(name, args[:len(want)]) for (name, args), (_, want) in zip(table.requested(mark), done)] == done
+
+
+@pytest.mark.parametrize("said", ["whre is the cup", "wat is the knife", "wher is the plate"])
+def test_a_question_word_slipped_names_nothing_and_is_answered(said):
+    table = corpus.Table()
+    mark = len(table.journal.entries)
+    assert table.line(said)
+    assert not table.records(events.ThingNamed, mark)
+    assert corpus.reply_class(table.said(mark)[-1]) == "answer"
