@@ -118,6 +118,18 @@ def _held_when_it_starts(state, robot: str, scripts: dict, entity, by: str) -> t
     return (hand,) if hand in state.world.objects else ()  # a description not yet grounded is no object
 
 
+def held_when_next_starts(state, robot: str, out: list, entity, by: str) -> tuple[str, ...]:
+    """What the robot will hold when the next goal `by` asks for starts: after the goals that run
+    and wait, and the goals of `out` (a turn's own, decided before it) have done their part."""
+    scripts = state.goals.scripts
+    holding = _held_when_it_starts(state, robot, scripts, entity, by)
+    hand = holding[0] if len(holding) == 1 else None
+    for event in out:
+        if isinstance(event, events.GoalSubmitted) and event.announce != "now":
+            hand = hand_after(event.goal, robot, scripts, hand, entity)
+    return (hand,) if hand else ()
+
+
 def put_down_first(state, robot: str, out: list, mark: int, entity, describe, said) -> None:
     """Before the first goal of `out[mark:]` that grasps with the robot's hand while it will
     hold something else when that goal starts (held now, or taken by a goal that runs or waits

@@ -10,9 +10,9 @@ import msgspec
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
-                             destinations, focused, known, lessons, meant_thing, motion, naming, parallel_kind, pictures,
-                             places, pronouns, quantified, retries,
-                             roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words)
+                             destinations, focused, free_hand, known, lessons, lifting, meant_thing, motion, naming,
+                             parallel_kind, pictures, places, pronouns, quantified, retries, roles, table_destination,
+                             taking_back, unable, undoing, unknown_actions, unknown_words)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -239,6 +239,10 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
                                               question=question, reason="an argument is missing"))
         turn.say(question)
         return refs, False
+    lifted = lifting.as_picked_up(resolution.semantics, turn.heard.text, lambda: free_hand.held_when_next_starts(
+        turn.state, turn.settings.robot, turn.out, context.entity(refs), turn.speaker), context.entity(refs))
+    if lifted is not resolution.semantics:  # "find the knife and lift it up": picked up
+        resolution = msgspec.structs.replace(resolution, semantics=lifted)
     own_frame = motion.in_own_frame(turn.state, turn.settings.robot, resolution.semantics, context.entity(refs))
     resolution = msgspec.structs.replace(resolution, semantics=destinations.as_placed(
         turn.state, own_frame, context.entity(refs)))  # "move the block to the plate": on it
