@@ -21,6 +21,9 @@ _TOWARD = (r"(?:(?:out|down|up|over|right|closer|all the way|slowly|carefully) )
 _THING = r"(?P<thing>(?:the|that|this|a|an|it)(?: [a-z0-9'-]+)*?)"
 _BY_BODY = rf"^{_VERB}(?: (?:your|the|its|my))? {_SIDE}(?:{'|'.join(sorted(BODY))})(?: out)? {_TOWARD} {_THING}$"
 _REACH = rf"^reach(?: (?:out|down|over|across))?(?: (?:to|for|towards|toward)) {_THING}$"
+# "go to the strawberry and pick it up": an arm goes to a thing only with its hand, on the way to acting on it
+_GOING = rf"^(?:go|move|come|head|get)(?: (?:over|down|up|right|straight))? (?:to|towards|toward|up to|near) {_THING}$"
+_GOING_FIRST = re.compile(r"^(?:please |now |first |ok |okay )?(?:go|move|come|head|get) ")
 _IN_A_DIRECTION = (rf"^(?P<verb>{_VERB})(?: (?:your|the))? {_SIDE}(?:{'|'.join(sorted(BODY))})"
                    r"(?: (?:to )?(?P<dir>up|upwards|down|downwards|inward|inwards|in|out|outward|left|right|forward|back))?"
                    r"(?= |$)")
@@ -36,7 +39,8 @@ def rewritten(text: str) -> tuple[str, tuple[str, ...]]:
     """The utterance with its own-arm clauses read (dropped, or said as pointing or a move of what is
     held), and the clauses set aside as how to act; the text as it was when it has none."""
     lowered = text.lower()
-    if not any(word in BODY for word in re.findall(r"[a-z]+", lowered)) and "reach" not in lowered:
+    if not any(word in BODY for word in re.findall(r"[a-z]+", lowered)) and "reach" not in lowered \
+            and _GOING_FIRST.match(lowered) is None:
         return text, ()  # most utterances
     clauses = [c.strip() for c in _CLAUSE_BREAK.split(re.sub(r"[.!?]+$", "", lowered.strip())) if c.strip()]
     clauses = [re.sub(r"^(?:please|now|first|ok|okay) ", "", c) for c in clauses]
@@ -46,7 +50,7 @@ def rewritten(text: str) -> tuple[str, tuple[str, ...]]:
     holding = False
     for i, clause in enumerate(clauses):
         later = clauses[i + 1:]
-        toward = re.match(_BY_BODY, clause) or re.match(_REACH, clause)
+        toward = re.match(_BY_BODY, clause) or re.match(_REACH, clause) or _going_to_act_on_it(clause, later)
         if toward:
             changed = True
             thing = toward.group("thing")
@@ -74,6 +78,16 @@ def rewritten(text: str) -> tuple[str, tuple[str, ...]]:
     if not changed or not out:
         return text, ()
     return " and ".join(out), tuple(aside)
+
+
+def _going_to_act_on_it(clause: str, later: list[str]) -> re.Match | None:
+    """'go to the cup' said first, the next clause an action on it ("and grab it"): the way to the
+    thing, as a reach is; said alone or before another thing's action it stays a move of its own (a
+    room is no thing on the table: the house's words are judged on the utterance as said)."""
+    going = re.match(_GOING, clause)
+    if going is None or not later or not _ACTS_ON.match(later[0]) or re.search(r"\bit\b", later[0]) is None:
+        return None
+    return going
 
 
 def _moves_in_a_direction(clause: str) -> list[tuple[str, str]]:

@@ -9,7 +9,7 @@ from hypothesis import given, strategies as st
 
 from engine.nlu import own_arm, shared_object
 from engine.nlu.lexicon import load
-from tests.nlu.corpus import Table
+from tests.nlu.corpus import Table, reply_class
 
 LEX = load()
 
@@ -69,3 +69,24 @@ def test_two_verbs_said_with_one_object_each_act_on_it(first, second, thing):
                                   "red and blue blocks"])
 def test_other_coordinations_are_left_as_said(text):
     assert shared_object.rewritten(text.split(), LEX) is None
+
+
+@pytest.mark.parametrize("text, grasped", [
+    ("go over to the plate and grab it", "plate"),
+    ("move towards the blue block and then take it", "blue_block"),
+    ("head to the knife and grip it", "knife"),
+])
+def test_going_to_a_thing_before_an_action_on_it_is_that_action(text, grasped):
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(text)
+    assert table.requested(mark) == [("graspObject", (grasped,))]
+
+
+@pytest.mark.parametrize("text", ["go to the cup", "go to the kitchen and grab it", "go to the plate and grab the knife"])
+def test_going_alone_or_to_a_room_or_before_another_things_action_stays_a_move_of_its_own(text):
+    table = Table()
+    mark = len(table.journal.entries)
+    table.line(text)
+    assert table.requested(mark) == []
+    assert reply_class(table.said(mark)[0]) == "refused"
