@@ -16,7 +16,8 @@ _LEAD = (r"^(?:(?:please|ok|okay|look|hey|so|now|and|robot|{name}|i want you to|
          r"|will you|would you|try to)\s+)*")
 _VERB = r"(?P<verb>remember|save|store|learn|memori[sz]e|keep)"
 _THING = r"(?P<what>(?:this|that|it|the|a|an|one|object|item|thing|detected|new)(?: [a-z0-9'-]+)*?)"
-_PLACE = r"(?:(?:to|in|into|inside|on) (?:your |the )?(?:memory|memories|database|mind|head|system|brain|storage))"
+_PLACE = (r"(?:(?:to|in|into|inside|on) (?:your |the )?(?:memory|memories|database|mind|head|system|brain|storage"
+          r"|hard drive|hard disk|disk|drive|files|records)|for (?:future|later|next) (?:tasks|use|time)|for later)")
 _NAMING = r"(?:it is|its called|its named|this is|that is|its name is|we call it|call it|you can call it|which is|here is)"
 # "remember this object it is a hammer", "save in your memory an object ... called an apple", "save it as widget"
 _ASKED = (_VERB + rf"(?: {_PLACE})?(?: {_THING})?(?: (?P<place>{_PLACE}))?"
@@ -37,6 +38,7 @@ _ARTICLE = re.compile(r"^(?:an?|the|my|our)\s+")
 _NAME_ENDS = frozenset({"the", "its", "it", "it's", "and", "with", "tag", "that", "which", "got", "please", "remember",
                         "save", "this", "in", "is", "ok", "okay", "thanks", "now", "so", "then", "but", "because"})
 MAX_NAME_WORDS = 4
+_GENERIC = frozenset({"this", "that", "it", "the", "a", "an", "one", "object", "item", "thing", "detected", "new"})
 _FILLERS = frozenset({"got", "it", "ok", "okay", "thanks", "thank", "you", "please", "remember", "that", "this"})
 
 
@@ -91,8 +93,9 @@ def _asks_to_remember(m: re.Match) -> bool:
     what = m.group("what") or ""
     if re.search(r"\b(?:is|are|was|were|how|to)\b", what):
         return False
-    if m.group("verb") in ("save", "store") and what and not (m.group("place") or m.group("as") or m.group("clause")):
-        return False  # "store the cup", "store the cup on the plate": putting it away, an action to learn
+    if m.group("verb") in ("save", "store") and what and not (m.group("place") or m.group("as") or m.group("clause")) \
+            and (m.group("verb") == "store" or not _GENERIC.issuperset(what.split())):
+        return False  # "store the cup", "save the knife": putting it away, an action to learn ("save this object": kept)
     return m.group("verb") != "keep" or bool(m.group("place")) and "mind" in m.group("place")
 
 

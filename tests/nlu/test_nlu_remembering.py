@@ -97,3 +97,12 @@ def test_recognising_never_raises_and_a_name_is_words_of_the_utterance(text):
     if said is not None:
         assert set(said.name.split()) <= set(remembering.normalised(text).split())
         assert len(said.name.split()) <= remembering.MAX_NAME_WORDS
+
+
+@pytest.mark.parametrize("text", ["save this object", "robot save the object for future tasks", "save into your hard drive",
+                                  "save the new item for later"])
+def test_saving_a_thing_said_by_no_kind_or_into_a_store_is_remembering_it(text):
+    table = Table.after("Find the plate.")
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert table.said(mark) == ["I know the plate already: I see it here. Tell me what to call it and I will use that name."]
