@@ -20,12 +20,14 @@ _LIFTING = re.compile(r"\b(?:lift|lifts|lifting|raise|raises|raising)\b", re.I)
 
 def as_picked_up(semantics: Term, text: str, held_then, entity) -> Term:
     """INSTRUCT(h,self,moveObject(self,X,up) ∧ ...) said with "lift" of a thing `held_then()` (what
-    the hand holds as the goal starts) does not hold -> INSTRUCT(h,self,pickUp(self,X) ∧ ...);
-    anything else as it is. `entity`: a reference id -> its object id."""
+    the hand holds as the goal starts) does not hold -> INSTRUCT(h,self,pickUp(self,X) ∧ ...), and
+    "lift X" (pickUp) of the thing it holds -> its move up ("grab the cup and lift it": not grasped
+    twice); anything else as it is. `entity`: a reference id -> its object id."""
     core = acts.core(semantics)
-    if not (isinstance(core, Predicate) and core.name == MOVE and core.arity == 3 and core.args[2] == Constant("up")):
+    up = isinstance(core, Predicate) and core.name == MOVE and core.arity == 3 and core.args[2] == Constant("up")
+    picked = isinstance(core, Predicate) and core.name == PICK_UP and core.arity == 2
+    if not (up or picked) or _LIFTING.search(text) is None or (entity(str(core.args[1])) in held_then()) != picked:
         return semantics
-    if _LIFTING.search(text) is None or entity(str(core.args[1])) in held_then():
-        return semantics
+    lifted = Predicate(MOVE, core.args[:2] + (Constant("up"),)) if picked else Predicate(PICK_UP, core.args[:2])
     _, *said = conjuncts(semantics.args[2])
-    return Predicate(semantics.name, semantics.args[:2] + (conj([Predicate(PICK_UP, core.args[:2]), *said]),))
+    return Predicate(semantics.name, semantics.args[:2] + (conj([lifted, *said]),))

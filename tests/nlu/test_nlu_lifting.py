@@ -42,3 +42,11 @@ def test_a_move_up_said_without_lifting_is_left_as_it_was():
     mark = len(table.journal.entries)
     table.line("move the plate up")
     assert ("graspObject", "plate") not in _done(table, mark)
+
+
+@pytest.mark.parametrize("text", ["grab the plate and lift it", "take the plate then raise it"])
+def test_lifting_a_thing_just_taken_raises_it_without_grasping_it_again(text):
+    table = Table.after(*PICK_UP)
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert _done(table, mark) == [("graspObject", "plate"), ("moveObject", "plate")]
