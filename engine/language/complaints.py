@@ -11,10 +11,10 @@ again", "you screwed up", "no it not what i want i want you to take the plum".
                | Subject? not (it | that | this)? (one)?               "not that one", "that is not it"
                | Subject? not (the)? (right | correct) (one)?          "that is not correct"
                | Subject? not the one (i Want)?                        "that's not the one i wanted"
-               | Subject? not what i Want                             "it not what i want", "not what i asked for"
     Subject   -> that is | that was | it is | it was | this is | it | that
     Want      -> meant | mean | wanted | want | asked for | asked | said | need | needed | had in mind
-    Robot     -> you (are | were) (wrong | mistaken | making a mistake) | you (made | make) a mistake
+    Robot     -> Subject? not what i Want                                 "it not what i want", "not what i asked for"
+               | you (are | were) (wrong | mistaken | making a mistake) | you (made | make) a mistake
                | you (messed | screwed | fucked) (it | that)? up | you (got | did) (it | that)? wrong | bad robot
     Insult    -> you? Curse* (idiot | fool | donkey | moron | dummy | robot | machine | bot)   "you fucking donkey"
     Retry     -> try again | again | try that again | (do | try) it again | one more time | once more | redo (it)?
@@ -37,7 +37,7 @@ from schemas.terms import Constant, Predicate
 
 OPENERS = frozenset({"no", "nope", "nah", "oh", "oops", "ugh", "hey", "argh", "damn", "hmm"})
 SUBJECTS = (("that", "is"), ("that", "was"), ("it", "is"), ("it", "was"), ("this", "is"), ("this", "was"),
-            ("it",), ("that",), ("you", "took"), ("you", "got"), ("you", "picked"), ("you", "grabbed"))
+            ("it",), ("that",))
 WANTS = (("meant",), ("mean",), ("wanted",), ("want",), ("asked", "for"), ("asked",), ("said",), ("need",),
          ("needed",), ("had", "in", "mind"), ("asked", "you", "for"), ("was", "asking", "for"))
 BAD = frozenset({"wrong", "incorrect"})
@@ -81,8 +81,8 @@ def read(words: list[str]) -> Complaint | None:
     while ws:
         thing = _thing_judged(ws)
         if thing is not None:
-            n, named = thing
-            judged, kind, ws = "thing", kind or named, _after_comma(ws[n:])
+            n, named, whom = thing
+            judged, kind, ws = judged if judged == "thing" else whom, kind or named, _after_comma(ws[n:])
             continue
         robot = next((n for n in (5, 4, 3, 2, 1) if tuple(ws[:n]) in ROBOT_JUDGEMENTS), 0)
         if robot:
@@ -104,8 +104,10 @@ def _after_comma(ws: list[str]) -> list[str]:
     return ws[1:] if ws[:1] == [","] else ws
 
 
-def _thing_judged(ws: list[str]) -> tuple[int, tuple[str, ...]] | None:
-    """(words taken, a kind named) when the words open by judging the thing taken; else None."""
+def _thing_judged(ws: list[str]) -> tuple[int, tuple[str, ...], str] | None:
+    """(words taken, a kind named, whom it judges) when the words open by judging what was done:
+    the thing taken ("that is not it"), or what the robot made of the words ("not what i meant":
+    it says no more than that the robot erred); else None."""
     for subject in (*SUBJECTS, ()):
         if tuple(ws[:len(subject)]) != subject:
             continue
@@ -118,24 +120,24 @@ def _thing_judged(ws: list[str]) -> tuple[int, tuple[str, ...]] | None:
                 at += 1
             elif ws[at:at + 1] and ws[at] not in ("you", ",", "try") and len(ws) > at and not subject:
                 kind, at = (ws[at],), at + 1  # "wrong block": the other block
-            return at, kind
+            return at, kind, "thing"
         if ws[at:at + 1] != ["not"] or ws[at - 1:at] in (["the"], ["a"]):
             continue
         at += 1
         if tuple(ws[at:at + 3]) == ("what", "i", ws[at + 2] if len(ws) > at + 2 else ""):
             want = next((w for w in WANTS if tuple(ws[at + 2:at + 2 + len(w)]) == w), None)
             if want is not None:  # "not what i meant"
-                return at + 2 + len(want), ()
+                return at + 2 + len(want), (), "robot"
             continue
         at += ws[at:at + 1] == ["the"]
         if ws[at:at + 1] and ws[at] in GOOD:  # "not (the) right one"
-            return at + 1 + (ws[at + 1:at + 2] != [] and ws[at + 1] in THINGS), ()
+            return at + 1 + (ws[at + 1:at + 2] != [] and ws[at + 1] in THINGS), (), "thing"
         if ws[at:at + 1] and ws[at] in ("it", "that", "this", "one"):  # "not it", "not that one", "not the one"
             at += 1 + (ws[at] in ("that", "this") and ws[at + 1:at + 2] == ["one"])
             if ws[at:at + 1] == ["i"]:
                 want = next((w for w in WANTS if tuple(ws[at + 1:at + 1 + len(w)]) == w), None)
                 at += 1 + len(want) if want else 0
-            return (at, ()) if subject or at == len(ws) or ws[at] in (",", "you") or ws[at] in CURSES else None
+            return (at, (), "thing") if subject or at == len(ws) or ws[at] in (",", "you") or ws[at] in CURSES else None
         return None
     return None
 

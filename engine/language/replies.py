@@ -6,7 +6,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import placing
-from engine.language import (acknowledgements, acts, aliases, checks, context, corrections, focused, lessons, motion, projection,
+from engine.language import (acknowledgements, acts, aliases, checks, context, contrasts, corrections, focused, lessons, motion, projection,
                              proposals, retries, taking_back)
 from engine.language.context import Turn
 from engine.language.turn import command, commands_in_order, resolved
@@ -37,8 +37,9 @@ def reply(turn: Turn, refs: ReferenceState, parsed, language: projection.Languag
                                                                      parsed.semantics.args[:2] + (content,)))
     if pending is not None and pending.properties == (retries.MISTAKE,) and retries.answer_to_mistake(turn, refs, content):
         return  # "What should I do instead?" "The blue one."
-    if pending is None and language.last_command and corrections.says_other(content):
-        content = corrections.as_correction(content)  # "The other one.", asked nothing: the last reference
+    if pending is None and language.last_command and (corrections.says_other(content)
+                                                      or contrasts.contrasts(language.last_command, content)):
+        content = corrections.as_correction(content)  # "The other one.", "Blue.", asked nothing: the last reference
     core = conjuncts(content)[0]
     if pending is not None and pending.candidates and isinstance(core, Predicate) and core.name == "correction":
         content = conj([core.args[0], *conjuncts(content)[1:]])  # "Which block?" "No, the red one.": its no an opener

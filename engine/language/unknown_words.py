@@ -459,7 +459,7 @@ def _beyond_the_lesson(turn: Turn, refs: ReferenceState, name: str, extra: tuple
 
 PASS, GRASP = "pass", "graspObject"
 FETCHING = frozenset({"fetch", "bring", "get", "retrieve", "collect"})  # a pick and bring, not a hand-over ("pass", "give")
-WANTING = frozenset({"want", "need", "like", "love"})
+WANTING = frozenset({"want", "need", "like", "love", "have"})  # "have": "can i have the cup" (as_asked_for)
 
 
 def _fetching_said(text: str, robot_name: str) -> bool:

@@ -1,7 +1,7 @@
 """Complaints about what the robot just did, as the users of a tabletop arm typed them
-(engine/language/complaints.py, engine/language/undoing.py; docs/language/aalborg.md): a judgement
-of the thing taken means the other one of its kind, a judgement of the robot alone makes it ask
-what to do instead, a command after either is the correction, and "undo" after a grasp puts the
+(engine/language/complaints.py, engine/language/undoing.py, engine/language/contrasts.py;
+docs/language/aalborg.md): a judgement of the thing taken means the other one of its kind, a
+judgement of the robot alone ("you screwed up", "not what i meant") makes it ask what to do instead, a command after either is the correction, and "undo" after a grasp puts the
 thing down again. Phrasings written for this test."""
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ def _requested(table: Table, mark: int) -> list[tuple[str, tuple[str, ...]]]:
 
 @pytest.mark.parametrize("text", [
     "nah that's not the one",
-    "that is not what i had in mind",
-    "it not what i need",
+    "that isn't the right one",
+    "not this one",
     "wrong thing you dummy",
     "no no, that was incorrect",
     "incorrect one, try once more",
@@ -48,7 +48,8 @@ def test_a_command_after_the_complaint_is_the_correction(text, grasped):
     assert _requested(table, mark) == [("releaseObject", ("red_block",)), ("graspObject", (grasped,))]
 
 
-@pytest.mark.parametrize("text", ["no", "you screwed it up", "you were wrong", "bad robot"])
+@pytest.mark.parametrize("text", ["no", "you screwed it up", "you were wrong", "bad robot", "that is not what i had in mind",
+                                  "it not what i need"])
 def test_the_robot_judged_alone_asks_what_to_do_instead_and_keeps_what_it_holds(text):
     table = Table.after("Grab the red block.")
     mark = len(table.journal.entries)
@@ -111,3 +112,21 @@ def test_reading_any_words_gives_a_complaint_or_none_and_never_raises(words):
 def test_words_with_no_judgement_are_no_complaint(words):
     if not {"no", "not", "wrong", "bad"} & set(words):
         assert complaints.read(words) is None
+
+
+@pytest.mark.parametrize("text", ["blue", "the blue one", "Blue block."])
+def test_a_colour_said_alone_against_the_last_commands_colour_is_the_thing_meant_instead(text):
+    table = Table.after("Grab the red block.")
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert _requested(table, mark) == SWAPPED
+
+
+@pytest.mark.parametrize("before, text", [("Grab the red block.", "the knife"), ("Grab the red block.", "red"),
+                                          ("Grab the cup.", "white")])
+def test_a_thing_of_another_kind_or_the_same_colour_said_alone_is_asked_about(before, text):
+    table = Table.after(before)
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert table.requested(mark) == []
+    assert table.said(mark)[-1].startswith("What should I do with")

@@ -29,3 +29,11 @@ def test_can_i_have_a_look_hands_nothing_over():
     mark = len(table.journal.entries)
     table.line("can i have a look")
     assert not table.requested(mark)
+
+
+def test_can_i_have_a_thing_before_handing_over_is_taught_offers_the_grasp():
+    table = Table()
+    mark = len(table.journal.entries)
+    assert table.line("can i have the knife")
+    assert table.said(mark) == ["I have not learned to bring things to you yet. Shall I grasp the knife?"]
+    assert table.requested(mark) == []
