@@ -4,6 +4,7 @@ again", "you screwed up", "no it not what i want i want you to take the plum".
 
     S -> Opener* Judgement+ Insult? Retry?          "no no that is wrong", "wrong one stupid robot",
                                                     "incorrect, try again", "that isn't it"
+       | Insult                                     "stupid", "you idiot", "stupid robot"
        | Opener* Judgement+ Insult? ,? Command      "that's not it grab the cup", "wrong, i want you to take the plate"
     Opener    -> no | nope | nah | oh | oops | ugh | hey
     Judgement -> Thing | Robot
@@ -23,7 +24,8 @@ Meanings, said right after the robot did what it was asked and while nothing is 
 a judgement of the thing (Thing) means the other one of its kind, as "wrong" alone does
 (`correction_words`: the robot puts what it holds down first); a judgement of the robot alone
 (Robot, or a bare "no") says it erred without saying in what, so the robot asks what to do instead
-(`retries.mistake`); a command after either is the correction itself ("No, grab the cup.").
+(`retries.mistake`), as an insult alone does (with nothing done before it, too: "stupid robot"); a
+command after either is the correction itself ("No, grab the cup.").
 A judgement while a step is being taught is left to the lesson's own undo.
 """
 
@@ -67,6 +69,7 @@ class Complaint(msgspec.Struct, frozen=True):
     judged: str
     kind: tuple[str, ...] = ()
     rest: tuple[str, ...] = ()
+    bare: bool = False  # a no and nothing else
 
 
 def read(words: list[str]) -> Complaint | None:
@@ -89,12 +92,13 @@ def read(words: list[str]) -> Complaint | None:
             judged, ws = judged or "robot", _after_comma(ws[robot:])
             continue
         insult = _insult(ws)
-        if insult and judged:
-            ws = _after_comma(ws[insult:])
+        if insult:  # "stupid robot" alone judges the robot
+            judged, ws = judged or "robot", _after_comma(ws[insult:])
             continue
         break
     if not judged:
-        return Complaint("robot") if opened and not ws and words.count("no") + words.count("nope") <= 2 else None
+        bare = opened and not ws and words.count("no") + words.count("nope") <= 2
+        return Complaint("robot", bare=True) if bare else None
     if tuple(ws) in RETRIES:
         ws = []
     return Complaint(judged, kind, tuple(ws))
@@ -149,7 +153,7 @@ def _insult(ws: list[str]) -> int:
     while ws[at + cursed:at + cursed + 1] and ws[at + cursed] in CURSES:
         cursed += 1
     end = at + cursed
-    if ws[end:end + 1] and ws[end] in INSULTS and (ws[end] not in ("robot", "machine", "bot") or cursed or at):
+    if ws[end:end + 1] and ws[end] in INSULTS and (ws[end] not in ("robot", "machine", "bot") or cursed):
         return end + 1
     return end if cursed and end == len(ws) else 0
 
@@ -175,13 +179,15 @@ def may_judge(parsed) -> bool:
     return isinstance(core, Constant) and core.name in (retries.MISTAKE, UNDO_STEP, DO_AGAIN)
 
 
-def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents, teaching: bool):
+def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents, teaching: bool, after_a_command: bool):
     """The parse of a complaint about what the robot just did, or None: the other one of the
     kind judged (as the reply 'the other one'), the question what to do instead, or the command
-    said after the complaint. `teaching`: a step is being taught (its undo is the lesson's)."""
+    said after the complaint. `teaching`: a step is being taught (its undo is the lesson's);
+    `after_a_command`: there is a command it judges (else only an insult or a judgement of the
+    robot is one, "stupid robot": the question what to do; a no alone answers nothing)."""
     words = correction_words.said_words(text, robot_name)
     complaint = read(words)
-    if complaint is None:
+    if complaint is None or not after_a_command and (complaint.bare or complaint.judged != "robot" or complaint.rest):
         return None
     if complaint.rest:
         command = nlu.parse(" ".join(complaint.rest), speaker, robot_name, agents)

@@ -170,6 +170,8 @@ def decider(commands: frozenset[str], settings: Settings):
                     parsed = acted_instead or parsed  # "I said grab it.", "Not point, grab.": the last action corrected
                     parsed = series.goes_on(nlu, parsed, body.text, body.speaker, robot_name, agents,
                                             language.last_command) or parsed  # "The cup now.", "Next, the knife."
+            elif language.refs.pending is None:  # "stupid robot", nothing done yet: what to do, asked
+                parsed = _complained(nlu, state, parsed, body, robot_name, agents) or parsed
         out: list = [events.UtteranceParsed(
             cause=seq, speaker=body.speaker, text=body.text, ok=parsed.ok, semantics=_meaning(parsed),
             error=parsed.error, inferred_verbs=tuple(parsed.inferred_verbs), unknown_words=tuple(parsed.unknown_words))]
@@ -256,11 +258,12 @@ def decider(commands: frozenset[str], settings: Settings):
 def _complained(nlu, state, parsed, body: inputs.Utterance, robot_name: str, agents):
     """The parse of a complaint about what the robot just did as an instruction ("wrong you
     donkey", "that's not what i meant", "no that's not it grab the cup"), or None (`complaints`)."""
-    last = state.language.last_command
-    if not (isinstance(last, Predicate) and last.name == "INSTRUCT") or not complaints.may_judge(parsed):
+    if not complaints.may_judge(parsed):
         return None
+    last = state.language.last_command
     teaching = bool(state.goals.learning) or known.task_execution(state) is not None
-    return complaints.reread(nlu, parsed, body.text, body.speaker, robot_name, agents, teaching)
+    return complaints.reread(nlu, parsed, body.text, body.speaker, robot_name, agents, teaching,
+                             isinstance(last, Predicate) and last.name == "INSTRUCT")
 
 
 def _condition_marked(text: str) -> str:

@@ -29,8 +29,9 @@ def mistake(turn: Turn, refs: ReferenceState) -> tuple[ReferenceState, bool]:
     asked = last if isinstance(last, Predicate) else Predicate("INSTRUCT", (Constant(turn.speaker), Constant("self"),
                                                                              Constant(MISTAKE)))
     refs = msgspec.structs.replace(refs, pending=Pending(asked, turn.speaker, "", (MISTAKE,), ()))
-    turn.record(refs, turn.nlu.Resolution("ambiguous", question=generate.what_instead(), reason="the last thing done was wrong"))
-    turn.say(generate.what_instead())
+    question = generate.what_instead(isinstance(last, Predicate))
+    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question, reason="the last thing done was wrong"))
+    turn.say(question)
     return refs, False
 
 

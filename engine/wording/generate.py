@@ -177,9 +177,9 @@ def which_answer(direction: bool = False, place: bool = False) -> str:
     return "Which way?" if direction else "Where should I put it?" if place else "Which one do you mean?"
 
 
-def what_instead() -> str:
-    """'You made a mistake': what the robot asks (engine/language/retries.py)."""
-    return "Sorry. What should I do instead?"
+def what_instead(done: bool = True) -> str:
+    """'You made a mistake.' (`done`: after a command; else an insult with nothing done yet): what to do asked."""
+    return "Sorry. What should I do instead?" if done else "Sorry. What should I do?"
 
 
 def doing_nothing_with(thing: str) -> str:

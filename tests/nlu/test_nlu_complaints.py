@@ -109,8 +109,8 @@ def test_reading_any_words_gives_a_complaint_or_none_and_never_raises(words):
 
 @settings(max_examples=200, deadline=None)
 @given(WORDS)
-def test_words_with_no_judgement_are_no_complaint(words):
-    if not {"no", "not", "wrong", "bad"} & set(words):
+def test_words_with_no_judgement_or_insult_are_no_complaint(words):
+    if not {"no", "not", "wrong", "bad", "fucking", "stupid"} & set(words):
         assert complaints.read(words) is None
 
 
@@ -130,3 +130,14 @@ def test_a_thing_of_another_kind_or_the_same_colour_said_alone_is_asked_about(be
     assert table.line(text)
     assert table.requested(mark) == []
     assert table.said(mark)[-1].startswith("What should I do with")
+
+
+@pytest.mark.parametrize("text", ["stupid", "you moron", "dumb robot"])
+def test_an_insult_alone_with_nothing_done_asks_what_to_do_and_a_no_alone_answers_nothing(text):
+    table = Table()
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert table.said(mark) == ["Sorry. What should I do?"]
+    mark = len(table.journal.entries)
+    table.line("no")
+    assert table.said(mark) != ["Sorry. What should I do?"]
