@@ -183,11 +183,12 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents, teachi
     """The parse of a complaint about what the robot just did, or None: the other one of the
     kind judged (as the reply 'the other one'), the question what to do instead, or the command
     said after the complaint. `teaching`: a step is being taught (its undo is the lesson's);
-    `after_a_command`: there is a command it judges (else only an insult or a judgement of the
-    robot is one, "stupid robot": the question what to do; a no alone answers nothing)."""
+    `after_a_command`: there is a command it judges (else a complaint judges what the robot is
+    doing or said, "that's not it", "stupid robot": the question what to do; a no alone answers
+    nothing)."""
     words = correction_words.said_words(text, robot_name)
     complaint = read(words)
-    if complaint is None or not after_a_command and (complaint.bare or complaint.judged != "robot" or complaint.rest):
+    if complaint is None or not after_a_command and complaint.bare:
         return None
     if complaint.rest:
         command = nlu.parse(" ".join(complaint.rest), speaker, robot_name, agents)
@@ -196,7 +197,7 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents, teachi
         return None
     if teaching:
         return None
-    if complaint.judged == "robot":
+    if complaint.judged == "robot" or not after_a_command:
         mistake = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(retries.MISTAKE)))
         return _as(parsed, mistake)
     said = correction_words.Correction((), ("that", *complaint.kind))

@@ -61,11 +61,13 @@ def test_the_robot_judged_alone_asks_what_to_do_instead_and_keeps_what_it_holds(
     assert _requested(table, mark) == SWAPPED
 
 
-def test_a_complaint_with_nothing_done_before_is_not_a_correction():
+@pytest.mark.parametrize("text", ["that's not what i meant", "no that is not it", "wrong, try again"])
+def test_a_complaint_with_nothing_done_before_corrects_nothing_and_asks_what_to_do(text):
     table = Table()
     mark = len(table.journal.entries)
-    table.line("that's not what i meant")
+    assert table.line(text)
     assert table.requested(mark) == []
+    assert table.said(mark) == ["Sorry. What should I do?"]
 
 
 def test_a_complaint_while_teaching_takes_back_the_step_as_before():
