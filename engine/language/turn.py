@@ -10,9 +10,10 @@ import msgspec
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
-                             destinations, focused, known, lessons, meant_thing, motion, named_stacks, naming, parallel_kind, pictures,
-                             places, pronouns, quantified, retries,
-                             roles, table_destination, taking_back, unable, unknown_actions, unknown_words, unmentioned)
+                             destinations, focused, free_hand, known, lessons, lifting, meant_thing, motion,
+                             named_stacks, naming, parallel_kind, pictures, places, pronouns, quantified, retries,
+                             roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words,
+                             unmentioned)
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -80,6 +81,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     if acts.core_name(semantics) == acts.UNDO_STEP and taking_back.showing_a_task(turn):  # "undo that": the last clarification
         taking_back.take_back_clarification(turn)
         return refs, True
+    if acts.core_name(semantics) == acts.UNDO_STEP and (taken := undoing.taken_last(turn, refs)) is not None:
+        return undoing.put_back(turn, refs, taken)  # "Grab the red block." "Undo.": put down again
     if acts.core_name(semantics) == retries.MISTAKE:  # "You made a mistake, try again."
         return retries.mistake(turn, refs)
     if acts.core_name(semantics) == retries.NOT_NEEDED:  # "No, that is not needed."
@@ -246,6 +249,10 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
                                               question=question, reason="an argument is missing"))
         turn.say(question)
         return refs, False
+    lifted = lifting.as_picked_up(resolution.semantics, turn.heard.text, lambda: free_hand.held_when_next_starts(
+        turn.state, turn.settings.robot, turn.out, context.entity(refs), turn.speaker), context.entity(refs))
+    if lifted is not resolution.semantics:  # "find the knife and lift it up": picked up
+        resolution = msgspec.structs.replace(resolution, semantics=lifted)
     own_frame = motion.in_own_frame(turn.state, turn.settings.robot, resolution.semantics, context.entity(refs))
     resolution = msgspec.structs.replace(resolution, semantics=destinations.as_placed(
         turn.state, own_frame, context.entity(refs)))  # "move the block to the plate": on it

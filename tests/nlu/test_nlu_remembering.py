@@ -119,3 +119,12 @@ def test_the_object_said_of_the_thing_in_focus_is_named():
     mark = len(table.journal.entries)
     table.line("remember the grey object as widget")
     assert _named(table, mark) == [("widget", "cup")]
+
+
+@pytest.mark.parametrize("text", ["save this object", "robot save the object for future tasks", "save into your hard drive",
+                                  "save the new item for later"])
+def test_saving_a_thing_said_by_no_kind_or_into_a_store_is_remembering_it(text):
+    table = Table.after("Find the plate.")
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert table.said(mark) == ["I know the plate already: I see it here. Tell me what to call it and I will use that name."]
