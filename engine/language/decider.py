@@ -3,6 +3,7 @@ command, each step recorded as an event. The NLU is imported here only, and only
 
 from __future__ import annotations
 
+import functools
 
 import msgspec
 
@@ -244,7 +245,24 @@ def decider(commands: frozenset[str], settings: Settings):
             commands_in_order(turn, refs, tuple(parsed.parts or [parsed.semantics]), said=True)
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 
-    return decide, decide_left
+    return _own_faults_said(decide, lambda record: record.body), _own_faults_said(decide_left, lambda event: event)
+
+
+def _own_faults_said(decide, heard):
+    """`decide`, with a fault of its own (an exception: a bug of ours) said to the speaker in one sentence and
+    journaled as the utterance's internal error, so that the person hears why nothing happens and the input
+    stays taken. `heard`: the utterance or the sentences left of the record decided on."""
+    @functools.wraps(decide)
+    def deciding(state, seq: int, time_ns: int, record) -> list:
+        try:
+            return decide(state, seq, time_ns, record)
+        except Exception as err:  # noqa: BLE001 - deciding is pure: a replay raises and says the same
+            body = heard(record)
+            text = getattr(body, "text", None) or " ".join(getattr(body, "sentences", ()))
+            error = f"internal decider error: {type(err).__name__}: {str(err)[:200]}"
+            return [events.UtteranceParsed(cause=seq, speaker=body.speaker, text=text, ok=False, error=error),
+                    say(seq, generate.own_deciding_fault(), body.speaker)]
+    return deciding
 
 
 def _condition_marked(text: str) -> str:

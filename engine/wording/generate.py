@@ -63,6 +63,11 @@ def own_reading_fault() -> str:
     return "Sorry, reading that met a fault of my own, not of your words; everything I had is kept, so please say it another way."
 
 
+def own_deciding_fault() -> str:
+    """The reply when deciding what to do with an utterance met a fault of the robot's own (the journal keeps it)."""
+    return "Sorry, working out what to do with that met a fault of my own, not of your words; everything I had is kept."
+
+
 def not_understood(word: str) -> str:
     """The reply for a word that was not understood."""
     return f"I did not understand '{word}'."

@@ -230,6 +230,17 @@ def said_on(table: Table, before: tuple[str, ...], text: str, after: tuple[str, 
     return mark, decide_ms, settled
 
 
+def own_fault(entries) -> str:
+    """The first fault of the engine's own among journal `entries` (a parser's or a decider's error, an input
+    rejected), or "": a bug said to the person as a fault is still a bug, never an expectation met."""
+    for e in entries:
+        if isinstance(e.record, events.UtteranceParsed) and e.record.error.startswith("internal "):
+            return e.record.error
+        if isinstance(e.record, events.InputRejected):
+            return e.record.reason
+    return ""
+
+
 def run_case(case: Case, settings: Settings = Settings(), cold: bool = False) -> Outcome:
     """A fresh table, the case's `before` lines, then its utterance; never raises. `cold`: the
     utterance is parsed afresh (the parser's cache is cleared first), as the bench measures it."""
@@ -240,8 +251,9 @@ def run_case(case: Case, settings: Settings = Settings(), cold: bool = False) ->
         replies = tuple(e.record.text for e in new if isinstance(e.record, events.Said))
         classed = tuple(r for r in replies if not _NOTE.match(r))
         requested = [e.record for e in new if isinstance(e.record, events.ActionRequested)]
+        problem = own_fault(new) or ("" if settled else "the engine did not settle")
         return Outcome(case, replies, tuple(reply_class(r) for r in classed), tuple(r.name for r in requested), decide_ms,
-                       "" if settled else "the engine did not settle", tuple(tuple(r.args) for r in requested))
+                       problem, tuple(tuple(r.args) for r in requested))
     except Exception as exc:  # noqa: BLE001 - a traceback is an outcome the corpus reports
         return Outcome(case, (), (), (), 0.0, f"{type(exc).__name__}: {exc}")
 

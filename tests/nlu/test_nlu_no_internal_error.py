@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from engine import nlu
 from engine.nlu import parser
+from schemas import events, inputs
 from tests.nlu import corpus
 from tests.nlu.external import harness
 
@@ -48,3 +49,23 @@ def test_a_fault_in_the_parser_is_said_as_the_robots_own_and_loses_nothing(monke
     table.say("Put it down.")
     table.settle()
     assert table.requested()[:len(grasped)] == grasped and len(table.requested()) > len(grasped)
+
+
+def test_a_fault_in_deciding_is_said_as_the_robots_own_and_the_input_kept(monkeypatch):
+    from engine.language import attention
+
+    table = corpus.Table()
+    since = len(table.journal.entries)
+
+    def broken(*args):
+        raise IndexError("a bug of ours")
+
+    monkeypatch.setattr(attention, "only_called", broken)
+    table.say("Grab the cup.")
+    table.settle()
+    new = table.journal.entries[since:]
+    assert corpus.own_fault(new) == "internal decider error: IndexError: a bug of ours"
+    said = [e.record.text for e in new if isinstance(e.record, events.Said)]
+    assert len(said) == 1 and "fault of my own" in said[0] and "IndexError" not in said[0]
+    assert any(isinstance(e.record, inputs.Input) and e.record.body.text == "Grab the cup." for e in new)
+    assert not any(isinstance(e.record, events.InputRejected) for e in new)  # taken, and its fault said

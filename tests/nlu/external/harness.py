@@ -167,7 +167,7 @@ def run_case(case: Case, cold: bool = False) -> Outcome:
         replies = tuple(table.said(mark))
         classes = {corpus.reply_class(r) for r in replies if not corpus._NOTE.match(r)}
         ran = Ran(replies, classes.pop() if len(classes) == 1 else "", tuple(table.requested(mark)), decide_ms,
-                  "" if settled else "the engine did not settle")
+                  corpus.own_fault(table.journal.entries[mark:]) or ("" if settled else "the engine did not settle"))
     except Exception as exc:  # noqa: BLE001 - a traceback is an outcome the harness reports
         ran = Ran((), "", (), 0.0, f"{type(exc).__name__}: {exc}")
     return Outcome(case, ran)
