@@ -232,12 +232,13 @@ def said_on(table: Table, before: tuple[str, ...], text: str, after: tuple[str, 
 
 def own_fault(entries) -> str:
     """The first fault of the engine's own among journal `entries` (a parser's or a decider's error, an input
-    rejected), or "": a bug said to the person as a fault is still a bug, never an expectation met."""
+    rejected because a decider raised), or "": a bug said to the person as a fault is still a bug, never an
+    expectation met."""
     for e in entries:
         if isinstance(e.record, events.UtteranceParsed) and e.record.error.startswith("internal "):
             return e.record.error
-        if isinstance(e.record, events.InputRejected):
-            return e.record.reason
+        if isinstance(e.record, events.InputRejected) and e.record.reason.startswith("deciding on record"):
+            return e.record.reason  # a decider raised (a late result of a cancelled request is no fault)
     return ""
 
 
