@@ -38,13 +38,21 @@ def _resolve(node: dict, defs: dict) -> dict:
 
 def _is_nested_array(prop: dict) -> bool:
     items = prop.get("items")
-    return prop.get("type") == "array" and isinstance(items, dict) and items.get("type") == "array"
+    return prop.get("type") == "array" and isinstance(items, dict) and (items.get("type") == "array"
+                                                                        or _words_or_arrays(items))
+
+
+def _words_or_arrays(prop: dict) -> bool:
+    """A union of a string and an array (a bound value: a name or a term): Foxglove reads one type only."""
+    types = {v.get("type") for v in prop.get("anyOf", ())}
+    return {"string", "array"} <= types
 
 
 def _leave_out_nested_arrays(obj: dict) -> None:
-    """Foxglove reads no array of arrays (pairs of names, a learner's samples): such a field is
-    left out of the schema it reads, and still arrives in the message, which stays valid."""
-    nested = [k for k, v in obj["properties"].items() if _is_nested_array(v)]
+    """Foxglove reads no array of arrays (pairs of names, a learner's samples) and no union of a string and
+    an array (a bound value): such a field is left out of the schema it reads, and still arrives in the
+    message, which stays valid."""
+    nested = [k for k, v in obj["properties"].items() if _is_nested_array(v) or _words_or_arrays(v)]
     if not nested:
         return
     obj["properties"] = {k: v for k, v in obj["properties"].items() if k not in nested}
@@ -116,7 +124,11 @@ def _normalise(node: dict, defs: dict, path: tuple[str, ...]) -> dict:
         else:
             out.setdefault("properties", {})  # a dict field: Foxglove still needs `properties`
         if isinstance(node.get("additionalProperties"), dict):
-            out["additionalProperties"] = _normalise(node["additionalProperties"], defs, path)
+            value = _normalise(node["additionalProperties"], defs, path)
+            if _words_or_arrays(value):  # left out, as nested arrays are: the messages stay valid
+                out.pop("additionalProperties", None)
+            else:
+                out["additionalProperties"] = value
     if out.get("type") == "array":
         if "prefixItems" in node:
             items = [_normalise(v, defs, path) for v in node["prefixItems"]]

@@ -48,6 +48,7 @@ def words(text: str) -> list[str]:
 
 # Words English says twice in a row on purpose ("I know that that is the cup", "what it is is ...").
 _TWICE_ON_PURPOSE = frozenset({"that", "had", "is"})
+_PUNCTUATION = re.compile(r"[,;:!?]|\.(?!\d)")
 
 
 # "its the top left shelf": "its" typed for "it's" when what follows is no noun it owns.
@@ -58,16 +59,20 @@ def said_words(text: str) -> list[str]:
     """The words as said (their capitals kept: "on Sunday"), contractions written out, a word typed
     twice in a row once ("the module goes in in locker Z")."""
     out: list[str] = []
+    after_a_mark: set[int] = set()  # "if you don't see it, it might be ...": a word again after a comma is no slip
     text = _ITS_FOR_IT_IS.sub("it is ", text) if text.lstrip()[:4].lower() == "its " else text
-    for w in _SAID.findall(text.replace("\u2019", "'")):
-        low = w.lower()
-        if low in _IS:
-            out += [low[:-2], "is"]
-            continue
-        full = next((low[: -len(short)] + whole if short not in ("can't", "won't") else whole
-                     for short, whole in _CONTRACTIONS if low.endswith(short)), None)
-        out += full.split() if full is not None else [w]
-    return [w for i, w in enumerate(out) if not i or w.lower() != out[i - 1].lower() or w.lower() in _TWICE_ON_PURPOSE]
+    for stretch in _PUNCTUATION.split(text.replace("\u2019", "'")):
+        after_a_mark.add(len(out))
+        for w in _SAID.findall(stretch):
+            low = w.lower()
+            if low in _IS:
+                out += [low[:-2], "is"]
+                continue
+            full = next((low[: -len(short)] + whole if short not in ("can't", "won't") else whole
+                         for short, whole in _CONTRACTIONS if low.endswith(short)), None)
+            out += full.split() if full is not None else [w]
+    return [w for i, w in enumerate(out)
+            if i in after_a_mark or w.lower() != out[i - 1].lower() or w.lower() in _TWICE_ON_PURPOSE]
 
 
 def _body(ws: list[str]) -> list[str]:

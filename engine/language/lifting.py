@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from engine.language import acts, free_hand
+from engine.language import acts
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 PICK_UP = "pickUp"

@@ -80,10 +80,10 @@ def test_put_alone_asks_what_and_then_where():
     assert table.replays()
 
 
-def test_a_place_said_when_nothing_was_asked_is_answered_so():
-    table = Table.after()
+def test_a_place_said_when_nothing_was_asked_asks_what_goes_there():
+    table = Table.after()  # talk (2026-12-25): a place alone is half a placement, not an answer to nothing
     table.line("On the plate.")
-    assert table.said() == ["I did not ask anything."]
+    assert table.said() == ["What should I put on the plate?"] and not table.requested()
 
 
 # --- "Forget that." while teaching an action ---------------------------------------------------

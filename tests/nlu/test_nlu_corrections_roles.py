@@ -37,7 +37,7 @@ def test_a_correction_while_teaching_takes_the_wrong_step_back(correction, kept)
     assert _requested(table, correction) == [kept]
     table.line("That's all.")
     [step] = table.engine.state["goals"].scripts["nod"].body
-    assert (step.name, step.args) == (kept[0], kept[1])
+    assert (step.name, step.values()[1:]) == (kept[0], kept[1])  # the args as terms (schema 8): their names
 
 
 def test_no_to_the_robots_own_question_drops_it():

@@ -54,6 +54,22 @@ JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", V
             VERSION6 / "handover", VERSION6 / "rubble", VERSION7 / "handover", VERSION7 / "cleanup", VERSION7 / "rubble")
 
 
+# An old journal that recorded a bug since mended diverges exactly where the mend decides otherwise, and
+# nowhere else: (path, sequence number, what today decides there).
+MENDED = {
+    # "If the knife is on the table, then grasp it." was learned as isA(object_0, seen) ("is a seen"); since
+    # s9-itl (2026-12-25) the condition is the table as a state, related(object_0, on, table)
+    VERSION5 / "statements": (91, '"related"'),
+}
+
+
+def _diverges_only_where_mended(path, result) -> bool:
+    if result.divergence is None:
+        return True
+    seq, today = MENDED.get(path, (None, None))
+    return result.divergence.seq == seq and today in check.describe(result.divergence)
+
+
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
     assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7"} and SCHEMA_VERSION == 8
@@ -68,7 +84,7 @@ def test_an_old_journal_reads_as_todays_records_and_is_decided_again_identically
         assert decoded == entry.record
         assert not entry.is_input or entry.record.v == SCHEMA_VERSION
     result = check.check(found.entries, found.metadata)
-    assert result.inputs > 0 and result.divergence is None, check.describe(result.divergence)
+    assert result.inputs > 0 and _diverges_only_where_mended(path, result), check.describe(result.divergence)
 
 
 def _rubble():
@@ -120,7 +136,8 @@ def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, 
     old = read_journal(old_log)
     assert not found.damaged and found.metadata["schema_version"] == str(SCHEMA_VERSION)
     assert found.entries[:len(old.entries)] == old.entries and len(found.entries) > len(old.entries)
-    assert check.check(found.entries, found.metadata).divergence is None
+    result = check.check(found.entries, found.metadata)
+    assert _diverges_only_where_mended(old_log, result), check.describe(result.divergence)
 
 
 # -- the upcasting of each changed field, for any value ------------------------------------
