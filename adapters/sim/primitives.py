@@ -222,12 +222,17 @@ def _arm_path(w: "World", vectors: list[np.ndarray]) -> list[np.ndarray] | None:
     return None
 
 
-def _move_robot(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
+def _moves_of_held(w: "World", actor: str, obj: str, direction: str) -> list[np.ndarray] | ActionResult:
+    """The displacements a moveObject of what `actor` holds may take (best first), or why it cannot."""
     bad = _held_check(w, actor, obj)
     if bad is not None:
         return bad
     v = _move_vector(w, actor, obj, direction)
-    vectors = v if isinstance(v, ActionResult) else _handed_vectors(w, actor, obj, direction, v)
+    return v if isinstance(v, ActionResult) else _handed_vectors(w, actor, obj, direction, v)
+
+
+def _move_robot(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
+    vectors = _moves_of_held(w, actor, obj, direction)
     if isinstance(vectors, ActionResult):
         return vectors
     line = _arm_path(w, vectors)
@@ -506,11 +511,7 @@ def _grasp_hand(w: "World", actor: str, obj: str) -> ActionResult | Steps:
 
 
 def _move_hand(w: "World", actor: str, obj: str, direction: str) -> ActionResult | Steps:
-    bad = _held_check(w, actor, obj)
-    if bad is not None:
-        return bad
-    v = _move_vector(w, actor, obj, direction)
-    vectors = v if isinstance(v, ActionResult) else _handed_vectors(w, actor, obj, direction, v)
+    vectors = _moves_of_held(w, actor, obj, direction)
     if isinstance(vectors, ActionResult):
         return vectors
     v = vectors[0]

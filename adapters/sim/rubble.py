@@ -51,6 +51,7 @@ from .scene import SceneError
 from .rubble_scene import (  # noqa: F401 - the scene's data file, read without SAPIEN; callers take it here too
     STOP_M, AT_M, GRIP_REACH_M, GO_TIMEOUT_NS, GRIP_TIMEOUT_NS, RELEASE_TIMEOUT_NS, RESET_NS,
     parse_point, ThingSpec, RobotSpec, PeopleSpec, RubblePhysics, RubbleScene, resolve_rubble_path, load_rubble_scene,
+    robot_request,
 )
 
 GO_TO = "Go to Location"
@@ -408,10 +409,26 @@ class RubbleWorld:
         if point is not None:
             return point
         thing = self.resolve(word)
-        if thing is None:
-            return None
+        return None if thing is None else self.where(thing)
+
+    def where(self, thing: str) -> tuple[float, float]:
+        """The ground position of a thing (by id)."""
         p = self.entities[thing].pose.p
         return (float(p[0]), float(p[1]))
+
+    def distance(self, thing: str) -> float:
+        """How far a thing (by id) is from the robot, on the ground."""
+        px, py, _ = self.position(thing)
+        return math.hypot(px - self.x, py - self.y)
+
+    @property
+    def held(self) -> str | None:
+        """The id of what the gripper holds."""
+        return self.holding
+
+    def grippable(self, thing: str) -> bool:
+        """Whether the gripper can take a thing (by id): a loose body, not a person or a sign."""
+        return thing in self.bodies_
 
     def _begin(self, actor: str, primitive: str, args: list[str]) -> _Job:
         def failed(reason: str) -> _Job:
@@ -422,46 +439,15 @@ class RubbleWorld:
                 return failed(f"the scene cannot {primitive}; it can reset")
             self.reset()
             return _Job(primitive, None, None, 0.0, self.time_ns + RESET_NS)
-        if self._id(actor) != self.spec.robot.id:
-            return failed(f"{actor} takes no commands here")
-        if args and self._id(args[0]) == self.spec.robot.id:
-            args = args[1:]  # the actor repeated as the first argument
-        if self._running is not None:
-            return failed(f"I am still doing {self._jobs[self._running].primitive}")
-        now = self.time_ns
-        if primitive == "goToLocation":
-            if len(args) != 1:
-                return failed("goToLocation needs a place")
-            point = parse_point(args[0])
-            thing = None if point is not None else self.resolve(args[0])
-            if point is None and thing is None:
-                return failed(f"I do not know where {args[0]} is")
-            xy = point or self._place(thing)  # type: ignore[arg-type]
-            stop = 0.0 if point is not None else STOP_M
-            self.set_command(GO_TO, x=xy[0], y=xy[1], stop_m=stop)
-            return _Job(primitive, thing, xy, stop, now + GO_TIMEOUT_NS)
-        if primitive == "grip":
-            if len(args) != 1:
-                return failed("grip needs an object")
-            thing = self.resolve(args[0])
-            if thing is None or thing not in self.bodies_:
-                return failed(f"I cannot grip {args[0]}")
-            if self.holding is not None:
-                return failed(f"I am already holding {self.name_of(self.holding)}")
-            px, py, _ = self.position(thing)
-            if math.hypot(px - self.x, py - self.y) > GRIP_REACH_M:
-                return failed(f"{self.name_of(thing)} is out of my reach")
-            self.set_command(GRIP, obj=thing, close=True)
-            return _Job(primitive, thing, None, 0.0, now + GRIP_TIMEOUT_NS)
-        if primitive == "release":
-            thing = self.resolve(args[0]) if args else self.holding
-            if self.holding is None:
-                return failed("I am not holding anything")
-            if thing != self.holding:
-                return failed(f"I am not holding {self.name_of(args[0]) if thing is None else self.name_of(thing)}")
-            self.set_command(GRIP, obj=thing, close=False)
-            return _Job(primitive, thing, None, 0.0, now + RELEASE_TIMEOUT_NS)
-        return failed(f"I do not know how to {primitive}")
+        running = self._jobs[self._running].primitive if self._running is not None else None
+        plan = robot_request(self, self.spec.robot, running, actor, primitive, args)
+        if isinstance(plan, str):
+            return failed(plan)
+        if plan.primitive == "goToLocation":
+            self.set_command(GO_TO, x=plan.xy[0], y=plan.xy[1], stop_m=plan.stop_m)  # type: ignore[index]
+        else:
+            self.set_command(GRIP, obj=plan.target, close=plan.primitive == "grip")
+        return _Job(plan.primitive, plan.target, plan.xy, plan.stop_m, self.time_ns + plan.timeout_ns)
 
     def _end(self, handle: int, outcome: ActionOutcome) -> None:
         self._jobs[handle].result = outcome

@@ -10,7 +10,7 @@ import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from common.points import point_of
 
@@ -193,3 +193,73 @@ def load_rubble_scene(path_or_name: str | Path = "rubble") -> RubbleScene:
         ground_size=_vec(data.get("ground", {}).get("size", [140.0, 140.0, 0.1]), 3, f"{where}: ground size"),  # type: ignore[arg-type]
         robot=robot, people_behaviour=pb, people=people, objects=objects, signs=signs, offers=tuple(sorted(offers)),
     )
+
+
+# --- a request to the robot -------------------------------------------------------------------
+class RubbleBody(Protocol):
+    """What the request checks ask of a rubble world (the SAPIEN one and the study's kinematic
+    one): things by a word, where they are, what the gripper holds, and their spoken names."""
+
+    @property
+    def held(self) -> str | None: ...  # what the gripper holds, by the world's key
+    def resolve(self, word: str) -> str | None: ...
+    def where(self, thing: str) -> tuple[float, float]: ...
+    def distance(self, thing: str) -> float: ...
+    def grippable(self, thing: str) -> bool: ...
+    def name_of(self, thing: str) -> str: ...
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A robot's action that passed the checks: its primitive, the thing it is about (the
+    world's key; None for a point), where it goes, how far short it stops, its time limit."""
+
+    primitive: str
+    target: str | None
+    xy: tuple[float, float] | None
+    stop_m: float
+    timeout_ns: int
+
+
+def robot_request(world: RubbleBody, robot: RobotSpec, running: str | None, actor: str, primitive: str,
+                  args: list[str]) -> Plan | str:
+    """The checks of a request to the robot (goToLocation <place>, grip <object>, release
+    [<object>]) that both rubble worlds make: the action to start, or why it cannot (a sentence
+    to say). `running` is the primitive the robot is still doing, if any."""
+    if actor not in (robot.id, robot.name):
+        return f"{actor} takes no commands here"
+    if args and args[0] in (robot.id, robot.name):
+        args = args[1:]  # the actor repeated as the first argument
+    if running is not None:
+        return f"I am still doing {running}"
+    if primitive == "goToLocation":
+        if len(args) != 1:
+            return "goToLocation needs a place"
+        point = parse_point(args[0])
+        thing = None if point is not None else world.resolve(args[0])
+        if point is None and thing is None:
+            return f"I do not know where {args[0]} is"
+        if point is not None:
+            return Plan(primitive, None, point, 0.0, GO_TIMEOUT_NS)
+        return Plan(primitive, thing, world.where(thing), STOP_M, GO_TIMEOUT_NS)  # type: ignore[arg-type]
+    holding = world.held
+    if primitive == "grip":
+        if len(args) != 1:
+            return "grip needs an object"
+        thing = world.resolve(args[0])
+        if thing is None or not world.grippable(thing):
+            return f"I cannot grip {args[0]}"
+        if holding is not None:
+            return f"I am already holding {world.name_of(holding)}"
+        if world.distance(thing) > GRIP_REACH_M:
+            return f"{world.name_of(thing)} is out of my reach"
+        return Plan(primitive, thing, None, 0.0, GRIP_TIMEOUT_NS)
+    if primitive == "release":
+        thing = world.resolve(args[0]) if args else holding
+        if holding is None:
+            return "I am not holding anything"
+        if thing != holding:
+            return f"I am not holding {world.name_of(args[0] if thing is None else thing)}"
+        return Plan(primitive, thing, None, 0.0, RELEASE_TIMEOUT_NS)
+    return f"I do not know how to {primitive}"
+

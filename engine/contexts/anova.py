@@ -5,24 +5,10 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-import msgspec
 import numpy as np
 from scipy.stats import f as f_dist
 
-
-class AnovaRow(msgspec.Struct, frozen=True):
-    """One row of the seed's tables I/III/V for a node."""
-
-    node: str
-    BG: float
-    WG: float
-    T: float
-    BDF: int
-    WDF: int
-    TDF: int
-    F: float
-    F_crit: float
-    significant: bool
+from schemas.contexts import NodeRow
 
 
 def critical_f(bdf: int, wdf: int, alpha: float = 0.05) -> float:
@@ -37,8 +23,9 @@ def f_ratio(bg: float, wg: float, bdf: int, wdf: int) -> float:
     return (bg / bdf) / (wg / wdf)
 
 
-def one_way(node: str, groups: Sequence[Sequence[float]], alpha: float = 0.05) -> AnovaRow:
-    """ANOVA of one node: groups[i] are its activation samples in demonstration i.
+def one_way(node: str, groups: Sequence[Sequence[float]], alpha: float = 0.05) -> NodeRow:
+    """ANOVA of one node: groups[i] are its activation samples in demonstration i; the row of the
+    seed's tables I/III/V, kept when F is not significant, its weight (equations 11-12) left 0.
 
     The seed's equations 4 and 6 print GT where the sum of squared activations belongs; T and
     WG here are the textbook sums (T = sum A^2 - GT^2/N, WG = sum over groups of eq. 2), which
@@ -63,7 +50,9 @@ def one_way(node: str, groups: Sequence[Sequence[float]], alpha: float = 0.05) -
         raise ValueError("ANOVA needs more samples than demonstrations")
     f_value = f_ratio(bg, wg, bdf, wdf)
     crit = critical_f(bdf, wdf, alpha)
-    return AnovaRow(node=node, BG=bg, WG=wg, T=t, BDF=bdf, WDF=wdf, TDF=bdf + wdf, F=f_value, F_crit=crit, significant=f_value > crit)
+    significant = f_value > crit
+    return NodeRow(node=node, BG=bg, WG=wg, T=t, BDF=bdf, WDF=wdf, TDF=bdf + wdf, F=f_value, F_crit=crit,
+                   significant=significant, kept=not significant, weight=0.0)
 
 
 def one_way_matrix(groups: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

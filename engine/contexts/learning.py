@@ -8,10 +8,10 @@ import msgspec
 import numpy as np
 
 from engine.contexts.actions import ACTIONS, PrimitiveCall, recognise_action
-from engine.contexts.anova import AnovaRow, critical_f, one_way
+from engine.contexts.anova import critical_f, one_way
 from engine.contexts.network import Network, Percepts, activate, initial_state
 from engine.contexts.projection import activated, context_begun, demonstration_started, end_demonstration  # noqa: F401 - studies and tests take it here
-from schemas.contexts import Context, Demonstration, Goal, LearningState, Segment
+from schemas.contexts import Context, Demonstration, Goal, LearningState, NodeRow, Segment
 
 
 class Command(msgspec.Struct, frozen=True):
@@ -94,17 +94,14 @@ def learn_context(net: Network, name: str, action: str, groups: list[np.ndarray]
     stacked = np.vstack(groups)
     connected = [i for i in range(len(net.names)) if np.any(stacked[:, i] > 0.0)]
     rows: list[dict[str, Any]] = []
-    anova: dict[int, AnovaRow] = {i: one_way(net.names[i], [g[:, i] for g in groups], alpha) for i in connected}
+    anova: dict[int, NodeRow] = {i: one_way(net.names[i], [g[:, i] for g in groups], alpha) for i in connected}
     kept_idx = [i for i in connected if not anova[i].significant]
     # Equations 11-12: N_xi = samples with activation > 0, mu_xi = mean activation in demo i.
     mass = {i: float(sum(np.count_nonzero(g[:, i] > 0) * g[:, i].mean() for g in groups)) for i in kept_idx}
     p = sum(mass.values())  # eq. 12 summed over the kept nodes, so a context's weights sum to 1
     weights = {net.names[i]: (mass[i] / p if p > 0 else 0.0) for i in kept_idx}
     for i in connected:
-        row = msgspec.structs.asdict(anova[i])
-        row["kept"] = not anova[i].significant
-        row["weight"] = weights.get(net.names[i], 0.0)
-        rows.append(row)
+        rows.append(msgspec.structs.asdict(msgspec.structs.replace(anova[i], weight=weights.get(net.names[i], 0.0))))
     total_n = int(stacked.shape[0])
     table = {
         "context": name,

@@ -39,8 +39,7 @@ def _objects(describe: Describe, name: str, args: Sequence[str]) -> list[str]:
     return words
 
 
-def unknown_action(name: str, variant: str = "don't") -> str:
-    return f"Sorry, I {variant} know how to do that."
+unknown_action = generate.unknown_action  # "Sorry, I don't know how to do that."
 
 
 def unknown_step(name: str) -> str:

@@ -27,9 +27,7 @@ from typing import Callable, Iterable, Mapping
 
 from adapters.client import AdapterClient
 from adapters.rubble_adapter import RubbleAdapter
-from adapters.sim.rubble_scene import (
-    AT_M, GO_TIMEOUT_NS, GRIP_REACH_M, GRIP_TIMEOUT_NS, RESET_NS, STOP_M, RubbleScene, load_rubble_scene, parse_point,
-)
+from adapters.sim.rubble_scene import AT_M, RESET_NS, RubbleScene, load_rubble_scene, parse_point, robot_request
 from schemas import inputs
 from studies.rubble import world as kinematic
 from studies.rubble.world import GO_TO, GRIP, Call
@@ -166,40 +164,11 @@ class KinematicRubbleWorld:
             else:
                 return failed(f"the scene cannot {primitive}; it can reset or lay_out")
             return _Job("reset", None, None, 0.0, self.time_ns + RESET_NS)
-        robot = self.spec.robot.id
-        if actor not in (robot, self.spec.robot.name):
-            return failed(f"{actor} takes no commands here")
-        if args and args[0] == robot:
-            args = args[1:]  # the actor repeated as the first argument
-        if self._running is not None:
-            return failed(f"I am still doing {self._jobs[self._running].primitive}")
-        now = self.time_ns
-        if primitive == "goToLocation":
-            if len(args) != 1:
-                return failed("goToLocation needs a place")
-            point = parse_point(args[0])
-            thing = None if point is not None else self.resolve(args[0])
-            if point is None and thing is None:
-                return failed(f"I do not know where {args[0]} is")
-            xy = point or self._where(thing)  # type: ignore[arg-type]
-            return _Job(primitive, thing, xy, 0.0 if point is not None else STOP_M, now + GO_TIMEOUT_NS)
-        if primitive == "grip":
-            thing = self.resolve(args[0]) if len(args) == 1 else None
-            if thing is None:
-                return failed(f"I cannot grip {args[0] if args else 'nothing'}")
-            if self.world.holding is not None:
-                return failed(f"I am already holding {self.world.holding}")
-            if self.world.distance(thing) > GRIP_REACH_M:
-                return failed(f"{thing} is out of my reach")
-            return _Job(primitive, thing, None, 0.0, now + GRIP_TIMEOUT_NS)
-        if primitive == "release":
-            thing = self.resolve(args[0]) if args else self.world.holding
-            if self.world.holding is None:
-                return failed("I am not holding anything")
-            if thing != self.world.holding:
-                return failed(f"I am not holding {args[0]}")
-            return _Job(primitive, thing, None, 0.0, now + GRIP_TIMEOUT_NS)
-        return failed(f"I do not know how to {primitive}")
+        running = self._jobs[self._running].primitive if self._running is not None else None
+        plan = robot_request(self, self.spec.robot, running, actor, primitive, args)
+        if isinstance(plan, str):
+            return failed(plan)
+        return _Job(plan.primitive, plan.target, plan.xy, plan.stop_m, self.time_ns + plan.timeout_ns)
 
     def _call(self, job: _Job) -> Call:
         if job.primitive == "goToLocation":
@@ -238,9 +207,23 @@ class KinematicRubbleWorld:
                 return name
         return None
 
-    def _where(self, name: str) -> tuple[float, float]:
+    def where(self, name: str) -> tuple[float, float]:
         b = self.world.body(name)
         return (b.x, b.y)
+
+    @property
+    def held(self) -> str | None:
+        """The network name of what the gripper holds."""
+        return self.world.holding
+
+    def distance(self, name: str) -> float:
+        return self.world.distance(name)
+
+    def grippable(self, name: str) -> bool:
+        return self._things[name].kind == "object"  # rubble: not a person or a sign
+
+    def name_of(self, name: str) -> str:
+        return name  # things are known by their network names here
 
     def observe(self, predicate: str, args: Iterable[str]) -> bool:
         """at(robot, place): within AT_M of it; holding(robot, object). Anything else is False."""
@@ -248,7 +231,7 @@ class KinematicRubbleWorld:
         if len(args) != 2 or args[0] != self.spec.robot.id:
             return False
         if predicate == "at":
-            where = parse_point(args[1]) or (self._where(self.resolve(args[1])) if self.resolve(args[1]) else None)
+            where = parse_point(args[1]) or (self.where(self.resolve(args[1])) if self.resolve(args[1]) else None)
             return where is not None and math.hypot(where[0] - self.world.x, where[1] - self.world.y) <= AT_M
         if predicate == "holding":
             return self.world.holding is not None and self.world.holding == self.resolve(args[1])
@@ -285,7 +268,7 @@ class KinematicRubbleWorld:
             t = by_tag.get(r.tag)
             if t is None:
                 continue
-            px, py = self._where(t.name)
+            px, py = self.where(t.name)
             d = math.hypot(px - x, py - y)
             ux, uy = ((px - x) / d, (py - y) / d) if d > 1e-9 else (1.0, 0.0)
             est = (x + ux * float(r.distance_m), y + uy * float(r.distance_m), t.size[2] / 2)

@@ -136,3 +136,21 @@ def test_rfid_percepts_are_valid_inputs():
     assert back.agents[0].kind == "robot" and back.agents[0].id == "self"
     for o, r in zip(sorted(back.objects, key=lambda o: o.id), sorted(reads, key=lambda r: r.tag)):
         assert math.hypot(o.pose[0] - 3.0, o.pose[1]) == pytest.approx(r.distance_m, abs=1e-5)
+
+
+@pytest.mark.parametrize("actor, primitive, args", [
+    ("self", "grip", []), ("self", "grip", ["Stone1"]), ("Simon", "grip", ["Simon", "Stone1"]),
+    ("self", "grip", ["John"]), ("self", "release", []), ("self", "goToLocation", ["nobody"]),
+    ("self", "goToLocation", []), ("John", "grip", ["Stone1"]), ("self", "wave", []),
+])
+def test_both_rubble_worlds_refuse_a_request_in_the_same_words(actor, primitive, args):
+    """The SAPIEN world and the study's kinematic one check a request to the robot alike
+    (`adapters.sim.rubble_scene.robot_request`): the same refusal, said the same way."""
+    from studies.rubble.kinematic_adapter import KinematicRubbleWorld, Scenery
+
+    layout = {"Stone1": (9.0, 0.0), "John": (9.5, 0.0)}
+    sapien_world = RubbleWorld(SPEC, placement=layout)
+    kinematic_world = KinematicRubbleWorld(Scenery(layout))
+    refused = [w.result(w.start(actor, primitive, args)) for w in (sapien_world, kinematic_world)]
+    assert refused[0] is not None and not refused[0].ok and refused[0].reason
+    assert (refused[1].ok, refused[1].reason) == (False, refused[0].reason)
