@@ -16,6 +16,8 @@ from engine import fold, intake
 from engine.journal import Entry, Journal
 from engine.names import NameCache
 from engine.settings import Settings
+from engine.wording.faults import own_handling_fault
+from engine.wording.said import say
 from schemas import SCHEMA_VERSION, codec, events, inputs
 from schemas.keys import input_key, input_keys  # re-exported: tests build keys with them
 
@@ -281,8 +283,9 @@ class Engine:
     def _cascade(self, first: Entry, entries: list[Entry]) -> str | None:
         """Run deciders on the input and on every event they produce, breadth first, appending
         what they journal to `entries`. A decider that raises stops the cascade with a journaled
-        rejection of the input (deciding is pure, so a replay raises and rejects the same);
-        returns its reason, or None when the cascade ran to its end."""
+        rejection of the input and the robot's one sentence saying so (deciding is pure, so a
+        replay raises, rejects and says the same); what was journaled before it is kept.
+        Returns the rejection's reason, or None when the cascade ran to its end."""
         limit = self.settings.limits.max_events_per_input
         produced = 0
         pending: deque[Entry] = deque([first])
@@ -300,6 +303,7 @@ class Engine:
                     entries.append(self._append(entry.time_ns, events.InputRejected(
                         cause=first.seq, source=first.record.source, key=input_key(self.settings.session, first.record.kind),
                         reason=reason)))
+                    entries.append(self._append(entry.time_ns, _fault_said(first)))
                     return reason
                 for event, data in decided:
                     produced += 1
@@ -337,6 +341,13 @@ def _decider_failure(seq: int, err: Exception) -> str:
     message = str(err)[:FAILURE_MESSAGE_CHARS]
     return f"deciding on record {seq} failed: {type(err).__name__}: {message}" if message else \
         f"deciding on record {seq} failed: {type(err).__name__}"
+
+
+def _fault_said(first: Entry) -> events.Said:
+    """The robot's sentence when deciding on the input `first` met a fault of its own: to the
+    speaker of an utterance, else to everyone."""
+    body = first.record.body
+    return say(first.seq, own_handling_fault(first.record.kind), body.speaker if isinstance(body, inputs.Utterance) else "")
 
 
 _SOURCE_FIELD = re.compile(rb'"source"\s*:\s*"([A-Za-z0-9_.\-?]{1,64})"')
