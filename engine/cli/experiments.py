@@ -23,7 +23,7 @@
         world, one journal per teacher and condition under DIR (default runs/transparency-<n>),
         the measures read from the journals.
     teachbus experiment transparency --calibrate [--teachers 18] [--seed 1000] [--out docs/calibration.txt]
-        fit the teacher model's free parameters (studies/transparency/teachers.toml) to the
+        fit the teacher model's free parameters (studies/teachers/teachers.toml) to the
         seed's clarification counts and re-demonstrations; prints the grid and the choice.
 
 A progress bar goes to stderr; with --json, stdout holds only the JSON document.
@@ -262,12 +262,12 @@ def transparency(args: argparse.Namespace) -> int:
 def _through_engine(tasks: tuple[str, ...], args: argparse.Namespace):
     """The session runner that teaches through the engine, or None (said why) for a task it cannot."""
     from engine.cli.preflight import new_log_dir
-    from studies.transparency import scenes, task_spec
+    from studies.transparency import experiment, task_spec
     from studies.transparency import sessions as study_sessions
 
     try:
         for task in tasks:
-            scenes.check_teachable(task_spec.load_task(task))
+            experiment.check_teachable(task_spec.load_task(task))
     except ValueError as err:
         print(f"teachbus: {err}", file=sys.stderr)
         return None

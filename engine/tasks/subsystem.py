@@ -46,13 +46,14 @@ import math
 from typing import Callable, get_args
 
 from common.points import name_of
+from common.relation_forms import normalised
 from engine import fold, language, world
 from engine.goals import descriptions
 from engine.settings import Settings
 from engine.tasks.projection import NAME, Tasks
 from engine.tasks.view import PROJECTION
 from engine.transparency import beliefs as beliefs_
-from engine.transparency import clarify, distance, learning, placement, plans, relations
+from engine.transparency import clarify, learning, placement, plans, relations
 from engine.transparency.learning import TransparencyError
 from engine.wording import generate
 from engine.wording.said import say
@@ -349,7 +350,7 @@ def _clarified(turn: _Turn, ls: LearningState, edit: GoalEdit, said: GoalEdit, r
               clarification=len(learning.task(new, new.execution.task).clarifications),
               before=tuple(before.objectives), after=tuple(after.objectives),
               goal=tuple(learning.learned_goal(new, new.execution.task)))
-    if distance.normalised(before.objectives) == distance.normalised(after.objectives):
+    if normalised(before.objectives) == normalised(after.objectives):
         turn.say(_unchanged(turn, edit))  # a restated sample would look like a change
     else:
         _explain(turn, new)

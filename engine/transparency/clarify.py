@@ -13,8 +13,7 @@ from typing import Callable, Mapping, Sequence, Union
 import msgspec
 import numpy as np
 
-from engine.transparency import relations as rel
-from engine.transparency.distance import normalise
+from common.relation_forms import RELATION_PHRASES, normalise
 from engine.transparency.relations import Relation
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, OnlyConsider, Retract
 
@@ -64,15 +63,6 @@ def sample_objectives(objectives: Sequence[Relation], rng: np.random.Generator, 
     return tuple(pool[i] for i in rng.choice(len(pool), size=k, replace=False))
 
 
-_PHRASE = {
-    rel.LEFT_OF: "to the left of",
-    rel.RIGHT_OF: "to the right of",
-    rel.TOP_OF: "on top of",
-    rel.BOTTOM_OF: "below",
-    rel.NEXT_TO: "next to",
-}
-
-
 def object_name(object_id: str) -> str:
     """Default spoken name of an id: 'tag_17' → 'tag 17', 'blue_block' → 'the blue block'."""
     if object_id.startswith("tag_"):
@@ -82,7 +72,7 @@ def object_name(object_id: str) -> str:
 
 def relation_word(name: str) -> str:
     """'Next_To' -> 'next to', as the belief sentence says it."""
-    return _PHRASE.get(name, name)
+    return RELATION_PHRASES.get(name, name)
 
 
 def relation_phrase(r: Relation, name: Callable[[str], str] = object_name) -> str:

@@ -25,7 +25,8 @@ import numpy as np
 from common.relation_models import (  # noqa: F401 - the models and their test, re-exported for the library's users
     BOTTOM_OF, DISTANCE, FEATURE_OF, LEFT_OF, NEXT_TO, POSITION, RELATION_NAMES, RIGHT_OF, THRESHOLD, TOP_OF,
     RelationModel, RelationModels, feature_value, holds, log_density, mahalanobis, true_relations)
-from schemas.tasks import Relation
+from common.relation_forms import parse_relation  # noqa: F401 - the library's users take it here
+from schemas.tasks import Relation  # noqa: F401 - the library's users take it here
 
 DATA_DIR = Path(__file__).parent / "relations_data"
 EXAMPLES_PATH = DATA_DIR / "examples.json"
@@ -46,17 +47,6 @@ class ExampleSet(msgspec.Struct, frozen=True):
     examples: tuple[Example, ...]
     seed: int = 0
     version: int = 1
-
-
-def parse_relation(text: str) -> Relation:
-    """Parse 'Left_Of(panel, tag_17)' into a Relation."""
-    name, _, rest = text.strip().partition("(")
-    if not rest.endswith(")"):
-        raise ValueError(f"not a relation: {text!r}")
-    args = [a.strip() for a in rest[:-1].split(",")]
-    if len(args) != 2 or not all(args):
-        raise ValueError(f"a relation has two referents: {text!r}")
-    return Relation(name.strip(), args[0], args[1])
 
 
 def fit(name: str, samples: np.ndarray) -> RelationModel:

@@ -9,18 +9,12 @@ from __future__ import annotations
 import re
 from typing import Callable, Iterable, Sequence
 
+from common.relation_forms import RELATION_PHRASES
 from schemas.directions import split_degree
 from schemas.terms import Predicate, Term
 
 Describe = Callable[[str], str]
 
-RELATION_PHRASES = {
-    "Next_To": "next to",
-    "Left_Of": "to the left of",
-    "Right_Of": "to the right of",
-    "Top_Of": "on top of",
-    "Bottom_Of": "below",
-}
 
 # How the robot names each known action (a person may use other words: the lexicon's). Any other
 # name is read as its words, goToLocation -> 'go to location' (tests/nlu/test_nlu_generate.py

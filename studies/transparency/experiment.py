@@ -36,7 +36,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import tomllib
 import warnings
 import zlib
 from pathlib import Path
@@ -46,17 +45,20 @@ import msgspec
 import numpy as np
 from scipy import stats
 
+from common.relation_forms import normalise, normalised
+from engine.transparency import beliefs as beliefs_
 from engine.transparency import clarify, demonstration, learning, placement, relations
-from engine.transparency.distance import goal_distance, normalise, normalised
 from engine.transparency.relations import Relation
+from studies.teachers.model import (Listener, Session, Table, Teacher, demonstrates_again, intended, load_model,
+                                    make_teacher, never_placed, placement_judgement, rearranged, step_target, times_missed,
+                                    understood, with_parameters, wrong_share)
 from studies.transparency import task_spec
+from studies.transparency.goal_distance import goal_distance
 
 Task = Literal["cleanup", "door"]
 Design = Literal["seed", "paired"]
 TASKS: tuple[Task, ...] = ("cleanup", "door")
-TEACHERS_PATH = Path(__file__).parent / "teachers.toml"
 _TASK_CODE = {"cleanup": 1, "door": 2}
-_SIDES = {"right": (1.0, 0.0), "left": (-1.0, 0.0), "above": (0.0, 1.0), "below": (0.0, -1.0)}
 
 # Tables 4 and 5, section 7.4.1 and 7.4.2 of the seed.
 SEED_RESULTS = {
@@ -67,137 +69,31 @@ SEED_RESULTS = {
 }
 
 
-# ---- the teacher model ---------------------------------------------------------------
-
-def load_model(path: str | Path = TEACHERS_PATH) -> dict:
-    """teachers.toml as {section: {parameter: value}} (numbers, or [low, high] ranges)."""
-    data = tomllib.loads(Path(path).read_text())
-    model = {"design": dict(data["design"])}
-    for section in ("demonstration", "ntt", "tt"):
-        model[section] = {name: entry["value"] for name, entry in data[section].items()}
-    return model
-
-
-def parameter_table(path: str | Path = TEACHERS_PATH) -> list[tuple[str, str, str, str]]:
-    """(parameter, value, kind, reason) rows: kind is source, calibrated or guess."""
-    data = tomllib.loads(Path(path).read_text())
-    rows = []
-    for section in ("demonstration", "ntt", "tt"):
-        for name, entry in data[section].items():
-            kind = next(k for k in ("source", "calibrated", "guess") if k in entry)
-            rows.append((f"{section}.{name}", str(entry["value"]), kind, " ".join(entry[kind].split())))
-    return rows
-
-
-def with_parameters(model: dict, **changes: float) -> dict:
-    """A copy of the model with some parameters replaced: with_parameters(m, tt__notice=1.0)."""
-    out = {section: dict(values) for section, values in model.items()}
-    for key, value in changes.items():
-        section, name = key.split("__")
-        if name not in out[section]:
-            raise KeyError(f"no parameter {section}.{name}")
-        out[section][name] = value
-    return out
-
-
-def _draw(value, rng: np.random.Generator) -> float:
-    """A teacher's own value of a parameter: the number, or a uniform draw from [low, high]."""
-    if isinstance(value, list):
-        return float(rng.uniform(value[0], value[1]))
-    return float(value)
-
-
-class Teacher(msgspec.Struct, frozen=True):
-    """One simulated participant (teachers.toml explains every trait)."""
-
-    index: int
-    next_to_distance: float
-    placement_noise: float
-    bump_rate: float
-    extra_move_rate: float
-    max_demonstrations: int
-    judge_next_to: float
-    judge_margin: float
-    again_above: float  # demonstrates again when more than this share of the goal looked wrong
-    notice: float
-    give_up: float
-    content: float  # moves on when a statement names every goal relation of the action
-    patience: int
-    misread: float
-    wrong_forget: float
-    re_add: float
-    add_missing: float
-    unknown_relation: float
-    only_consider: float
-    miss_rate: float
-    repeats: int
-    sides: tuple[str, ...] = ()  # per "next to" step, the side they put the object on
-
-
-def make_teacher(index: int, spec: task_spec.TaskSpec, rng: np.random.Generator, model: dict | None = None) -> Teacher:
-    """Draw a teacher's traits from the model."""
-    model = model or load_model()
-    demo, ntt, tt = model["demonstration"], model["ntt"], model["tt"]
-    drawn = {name: _draw(value, rng) for part in (demo, ntt, tt) for name, value in part.items()}
-    hard = rng.random() < drawn.pop("hard_to_recognise")
-    hard_rate = drawn.pop("hard_miss_rate")
-    if hard:
-        drawn["miss_rate"] = hard_rate
-    for name in ("max_demonstrations", "patience", "repeats"):
-        drawn[name] = int(round(drawn[name]))
-    sides = tuple(str(rng.choice(s.sides)) if s.sides else "" for s in spec.steps)
-    return Teacher(index=index, sides=sides, **drawn)
-
-
 # ---- the tabletop and demonstrating ----------------------------------------------------
 
-class Table:
-    """The kinematic tabletop: positions of the objects, heights kept."""
-
-    def __init__(self, spec: task_spec.TaskSpec, positions: dict[str, tuple[float, float, float]]):
-        self.spec = spec
-        self.positions = dict(positions)
-
-    def beliefs(self):
-        return self.spec.beliefs(self.positions)
-
-    def put(self, obj: str, x: float, y: float) -> None:
-        z = self.positions[obj][2]
-        self.positions[obj] = (float(np.clip(x, -0.9, 0.9)), float(np.clip(y, -0.6, 0.6)), z)
-
-    def put_by_hand(self, obj: str, xy, teacher: Teacher, rng: np.random.Generator) -> None:
-        self.put(obj, xy[0] + rng.normal(0, teacher.placement_noise), xy[1] + rng.normal(0, teacher.placement_noise))
-
-    def nudge(self, obj: str, rng: np.random.Generator, lo: float, hi: float) -> None:
-        r, theta = rng.uniform(lo, hi), rng.uniform(-math.pi, math.pi)
-        x, y, _ = self.positions[obj]
-        self.put(obj, x + r * math.cos(theta), y + r * math.sin(theta))
+def relation_models(spec: task_spec.TaskSpec) -> relations.RelationModels:
+    """The relation alphabet a task is learned and judged with (the engine's `relations` setting)."""
+    return relations.alphabet(spec.relations)
 
 
-def rearranged(spec: task_spec.TaskSpec, rng: np.random.Generator, noise: float) -> dict:
-    """The starting arrangement, as a person resets it by hand (movable objects jittered)."""
-    out = {}
-    for o in sorted(spec.objects, key=lambda o: o.id):
-        x, y, z = o.position
-        if not o.fixed and noise > 0:
-            x, y = x + rng.normal(0, noise), y + rng.normal(0, noise)
-        out[o.id] = (x, y, z)
-    return out
+def task_beliefs(spec: task_spec.TaskSpec, positions: dict[str, tuple[float, float, float]]) -> beliefs_.Beliefs:
+    """The task learner's beliefs of a task's table with its objects at `positions`."""
+    kinds = {o.id: {"type": o.type, "colour": o.colour, "shape": o.shape} for o in spec.objects}
+    return beliefs_.from_positions(positions, kinds)
 
 
-def step_target(step: task_spec.Step, side: str, distance: float, positions: dict) -> tuple[float, float]:
-    """Where a step puts its object: its target, or `distance` from the object it goes next to,
-    on `side` (right when none is said)."""
-    if step.target is not None:
-        return step.target
-    nx, ny = positions[step.near][:2]
-    dx, dy = _SIDES[side or "right"]
-    return nx + dx * distance, ny + dy * distance
+def beliefs_of(table: Table) -> beliefs_.Beliefs:
+    return task_beliefs(table.spec, table.positions)
 
 
-def intended(step: task_spec.Step, teacher: Teacher, side: str, table: Table) -> tuple[float, float]:
-    """Where the teacher means to put the step's object: its target, or next to by their own notion."""
-    return step_target(step, side, teacher.next_to_distance, table.positions)
+def check_teachable(spec: task_spec.TaskSpec) -> None:
+    """A task whose relation alphabet the engine does not have cannot be taught through it
+    (ValueError, saying why); any shipped alphabet is passed to the engine as its `relations`
+    setting."""
+    try:
+        relations.alphabet(spec.relations)
+    except ValueError as err:
+        raise ValueError(f"the task {spec.name!r} cannot be taught through the engine: {err}") from None
 
 
 def _demonstrate(
@@ -205,8 +101,8 @@ def _demonstrate(
     models: relations.RelationModels, rng: np.random.Generator, first: bool,
 ) -> learning.LearningState:
     """One demonstration, from "I want to teach you…"/"Let me show you again" to "That's it"."""
-    state = (learning.start_task(state, spec.name, table.beliefs()) if first
-             else learning.show_again(state, table.beliefs()))
+    state = (learning.start_task(state, spec.name, beliefs_of(table)) if first
+             else learning.show_again(state, beliefs_of(table)))
     steps = list(enumerate(spec.steps))
     if all(s.target is None for _, s in steps) and rng.random() < 0.5:
         steps.reverse()  # clean up can be done in either order
@@ -214,80 +110,22 @@ def _demonstrate(
     for i, step in steps:
         others = [o for o in movable if o != step.object]
         if others and rng.random() < teacher.extra_move_rate:
-            state = learning.begin_move(state, table.beliefs())
+            state = learning.begin_move(state, beliefs_of(table))
             table.nudge(str(rng.choice(others)), rng, 0.05, 0.20)
-            state, _ = learning.end_move(state, table.beliefs(), models)
-        state = learning.begin_move(state, table.beliefs())
+            state, _ = learning.end_move(state, beliefs_of(table), models)
+        state = learning.begin_move(state, beliefs_of(table))
         table.put_by_hand(step.object, intended(step, teacher, teacher.sides[i], table), teacher, rng)
         if others and rng.random() < teacher.bump_rate:
             table.nudge(str(rng.choice(others)), rng, 0.01, 0.06)
-        state, _ = learning.end_move(state, table.beliefs(), models)
-    return learning.end_demonstration(state, table.beliefs(), models)
+        state, _ = learning.end_move(state, beliefs_of(table), models)
+    return learning.end_demonstration(state, beliefs_of(table), models)
 
 
 def _distance(spec: task_spec.TaskSpec, state: learning.LearningState) -> int:
     return goal_distance(spec.expert_goal(), learning.learned_goal(state))
 
 
-class Session(msgspec.Struct, frozen=True):
-    """One teacher teaching one task in one condition."""
-
-    condition: str  # "NTT" or "TT"
-    distance: int
-    demonstrations: int
-    after_demonstrations: tuple[int, ...]  # task distance after each demonstration
-    clarifications: int = 0  # recognised goal edits (TT)
-    attempts: int = 0  # goal-edit utterances, recognised or not (TT)
-    looked_wrong: bool = False  # NTT: the first execution looked wrong to the teacher
-    wrong_share: float = 0.0  # NTT: the share of the goal's relations that looked wrong in the first execution
-    # TT, figure 17: per action, (objectives, action distance) before and after each clarification
-    curves: tuple[tuple[tuple[int, int], ...], ...] = ()
-
-
 # ---- non-transparent: the teacher's own judgement ------------------------------------------
-
-def looks_right(teacher: Teacher, r: Relation, positions: dict) -> bool:
-    """Whether relation r holds by the teacher's own spatial model."""
-    dx = positions[r.a][0] - positions[r.b][0]
-    dy = positions[r.a][1] - positions[r.b][1]
-    m = teacher.judge_margin
-    return {
-        relations.NEXT_TO: math.hypot(dx, dy) <= teacher.judge_next_to,
-        relations.LEFT_OF: dx < -m,
-        relations.RIGHT_OF: dx > m,
-        relations.TOP_OF: dy > m,
-        relations.BOTTOM_OF: dy < -m,
-    }[r.name]
-
-
-def placement_judgement(spec: task_spec.TaskSpec, teacher: Teacher, table: Table, obj: str,
-                        where: tuple[float, float, float], to_come: set[str]) -> tuple[int, int]:
-    """(wrong, judged): of obj's goal relations with objects already placed, how many the robot's
-    pointed place would not give it, by the teacher's own eyes, and how many they judged. An
-    object the task never moves is one wrong of one."""
-    if obj not in {s.object for s in spec.steps}:
-        return 1, 1  # the robot wants something moved that the task never moves
-    seen = dict(table.positions)
-    seen[obj] = where
-    judged = [looks_right(teacher, r, seen) for r in spec.expert_goal()
-              if obj in (r.a, r.b) and not ({r.a, r.b} - {obj}) & to_come]
-    return judged.count(False), len(judged)
-
-
-def never_placed(spec: task_spec.TaskSpec, to_come: set[str]) -> int:
-    """Goal relations of the objects the robot never asked to be moved: all of them look wrong."""
-    return sum(1 for r in spec.expert_goal() if {r.a, r.b} & to_come)
-
-
-def wrong_share(wrong: int, judged: int) -> float:
-    """The share of the goal's relations that looked wrong (0 when nothing was judged)."""
-    return wrong / judged if judged else 0.0
-
-
-def demonstrates_again(teacher: Teacher, share: float) -> bool:
-    """The teacher's rule: show it again when more of the goal looked wrong than they let pass."""
-    return share > teacher.again_above
-
 
 def _execute_ntt(state, spec, teacher, models, rng) -> tuple[learning.LearningState, float]:
     """'Will you show me how to <task>?' without transparency: place where pointed, judge it;
@@ -298,7 +136,7 @@ def _execute_ntt(state, spec, teacher, models, rng) -> tuple[learning.LearningSt
     wrong = judged = 0
     while (action := learning.current_action(state)) is not None:
         state = learning.apply_clarification(state, clarify.DidThat())
-        where = placement.placement(action, table.beliefs(), models).position
+        where = placement.placement(action, beliefs_of(table), models).position
         to_come.discard(action.object)
         w, j = placement_judgement(spec, teacher, table, action.object, where, to_come)
         wrong, judged = wrong + w, judged + j
@@ -327,78 +165,11 @@ def non_transparent(spec: task_spec.TaskSpec, teacher: Teacher, models: relation
 
 # ---- transparent: the dialogue -------------------------------------------------------------
 
-class Listener:
-    """A TT teacher's reaction to what the robot says about one action."""
-
-    def __init__(self, spec: task_spec.TaskSpec, teacher: Teacher, obj: str):
-        self.expert = normalised(spec.expert_goal())
-        self.obj = obj
-        self.mine = sorted(r for r in self.expert if obj in (r.a, r.b))  # the goal for this object
-        self.relevant = {obj} | {x for r in self.mine for x in (r.a, r.b)}
-        self.teacher = teacher
-        self.pending: list[clarify.GoalEdit] = []  # what they have decided to say next
-
-    def _heard_as_wrong(self, said, rng) -> list[Relation]:
-        """Each wrong objective is noticed with `notice`; each right one misread with `misread`."""
-        return [r for r in said
-                if (rng.random() < self.teacher.notice if normalise(r) not in self.expert
-                    else rng.random() < self.teacher.misread)]
-
-    def _forget_for(self, w: Relation, rng) -> clarify.GoalEdit:
-        """The forget (and what follows it) that the teacher means to drop objective w with."""
-        if self.obj in (w.a, w.b) and rng.random() < self.teacher.wrong_forget:
-            return clarify.Forget(self.obj)  # a wrong forget: the action's own object, not the other
-        unrelated = [x for x in (w.a, w.b) if x not in self.relevant]
-        if unrelated:
-            return clarify.Forget(unrelated[0])
-        other = w.b if w.a == self.obj else w.a
-        # A wrong relation between goal objects goes only with a forget; the goal relations
-        # lost with it are put back (or not).
-        if rng.random() < self.teacher.re_add:
-            self.pending = [clarify.AlsoConsider(r) for r in self.mine
-                            if other in (r.a, r.b) and r != normalise(w)]
-        return clarify.Forget(other)
-
-    def _add_missing(self, said, rng) -> clarify.GoalEdit | None:
-        if len(said) >= clarify.SAID_AT_MOST or rng.random() >= self.teacher.add_missing:
-            return None  # a long statement may leave things out; or they do not notice
-        heard = normalised(said)
-        missing = [r for r in self.mine if r not in heard]
-        return clarify.AlsoConsider(missing[0]) if missing else None
-
-    def heard_whole_goal(self, said: tuple[Relation, ...]) -> bool:
-        """Whether the statement names every goal relation of this action (none for a stray move)."""
-        return bool(self.mine) and set(self.mine) <= normalised(said)
-
-    def respond(self, said: tuple[Relation, ...], rng: np.random.Generator) -> clarify.GoalEdit | None:
-        """The next clarification, or None to move on."""
-        if self.pending:
-            return self.pending.pop(0)
-        if self.heard_whole_goal(said) and rng.random() < self.teacher.content:
-            return None  # they hear what they taught and let the rest be (7.4.2: "sufficient")
-        wrong = self._heard_as_wrong(said, rng)
-        if not wrong:
-            return self._add_missing(said, rng)
-        if not self.mine:  # the robot moves something the task never needed moved
-            return clarify.Forget(self.obj)
-        w = wrong[0]
-        if self.obj not in (w.a, w.b) and rng.random() < self.teacher.only_consider:
-            return clarify.OnlyConsider(self.obj)
-        return self._forget_for(w, rng)
-
-
 def _action_point(spec: task_spec.TaskSpec, state: learning.LearningState, obj: str) -> tuple[int, int]:
     """(number of objectives, distance to the expert's goal for obj) of the current action."""
     action = learning.current_action(state)
     expert = [r for r in spec.expert_goal() if obj in (r.a, r.b)]
     return len(normalised(action.objectives)), goal_distance(expert, action.objectives)
-
-
-def understood(reply: clarify.GoalEdit, teacher: Teacher, rng: np.random.Generator) -> bool:
-    """Recognised by the speech recogniser and within the robot's grammar, after repeats."""
-    if isinstance(reply, clarify.AlsoConsider) and rng.random() < teacher.unknown_relation:
-        return False  # a relation the robot has no model for: nothing can be added
-    return True
 
 
 def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, int, int, tuple]:
@@ -424,15 +195,6 @@ def _clarify_action(state, spec, teacher, rng) -> tuple[learning.LearningState, 
     return state, made, attempts, tuple(curve)
 
 
-def times_missed(teacher: Teacher, rng: np.random.Generator) -> tuple[int, bool]:
-    """How often the recogniser misses one reply the teacher says again up to `repeats`
-    times, and whether it was heard at last: one draw per saying."""
-    for misses in range(1 + teacher.repeats):
-        if rng.random() >= teacher.miss_rate:
-            return misses, True
-    return 1 + teacher.repeats, False
-
-
 def transparent(spec: task_spec.TaskSpec, teacher: Teacher, models: relations.RelationModels,
                 rng: np.random.Generator, place: bool = True) -> Session:
     """TT session: one demonstration, then the execution with the clarification dialogue.
@@ -454,7 +216,7 @@ def transparent(spec: task_spec.TaskSpec, teacher: Teacher, models: relations.Re
         made, attempts = made + m, attempts + a
         curves.append(curve)
         action = learning.current_action(state)
-        where = (placement.placement(action, table.beliefs(), models).position if place
+        where = (placement.placement(action, beliefs_of(table), models).position if place
                  else table.positions[action.object])
         table.put_by_hand(action.object, where, teacher, rng)
         state = learning.apply_clarification(state, clarify.MoveOn())
@@ -524,14 +286,14 @@ def relations_per_action(task: str, once: bool = False) -> list[int]:
     carried out exactly (no hand noise, no bumps), with the task's relation models; as the robot
     stores them, or (`once`) a relation and its converse counted once, as section 7.2 counts."""
     spec = task_spec.load_task(task)
-    models = spec.relation_models()
+    models = relation_models(spec)
     positions = dict(spec.initial_positions())
-    before = spec.beliefs(dict(positions))
+    before = task_beliefs(spec, dict(positions))
     counts = []
     for step in spec.steps:
         x, y = step_target(step, (step.sides or ("right",))[0], step.distance, positions)
         positions[step.object] = (x, y, positions[step.object][2])
-        after = spec.beliefs(dict(positions))
+        after = task_beliefs(spec, dict(positions))
         objectives = demonstration.observe_move(before, after, models).objectives
         counts.append(len(normalised(objectives)) if once else len(objectives))
         before = after
@@ -552,7 +314,7 @@ def perfect_demonstrations(task: str) -> Iterator[tuple[task_spec.TaskSpec, Tabl
     steps and, for a task whose steps may come in either order, both orders: the table after
     it and what the robot believes then, unclarified."""
     spec = task_spec.load_task(task)
-    models = spec.relation_models()
+    models = relation_models(spec)
     side_choices = [s.sides or ("",) for s in spec.steps]
     orders = [list(range(len(spec.steps)))]
     if len(spec.steps) > 1 and all(s.target is None for s in spec.steps):
@@ -560,13 +322,13 @@ def perfect_demonstrations(task: str) -> Iterator[tuple[task_spec.TaskSpec, Tabl
     for sides in itertools.product(*side_choices):
         for order in orders:
             table = Table(spec, dict(spec.initial_positions()))
-            state = learning.start_task(learning.LearningState(), spec.name, table.beliefs())
+            state = learning.start_task(learning.LearningState(), spec.name, beliefs_of(table))
             for i in order:
                 step = spec.steps[i]
-                state = learning.begin_move(state, table.beliefs())
+                state = learning.begin_move(state, beliefs_of(table))
                 table.put(step.object, *step_target(step, sides[i], step.distance, table.positions))
-                state, _ = learning.end_move(state, table.beliefs(), models)
-            yield spec, table, learning.end_demonstration(state, table.beliefs(), models)
+                state, _ = learning.end_move(state, beliefs_of(table), models)
+            yield spec, table, learning.end_demonstration(state, beliefs_of(table), models)
 
 
 def perfect_demonstration_distances(task: str, distance: Callable = goal_distance) -> list[int]:
@@ -605,7 +367,7 @@ def floor_breakdown(task: str) -> dict:
                 "held before the move": 0, "along the other axis": 0, "beyond reach": 0}
     for spec, table, state in perfect_demonstrations(task):
         ways += 1
-        models, expert = spec.relation_models(), normalised(spec.expert_goal())
+        models, expert = relation_models(spec), normalised(spec.expert_goal())
         learned = normalised(learning.learned_goal(state))
         for r in sorted(learned - expert):
             kind = _extraneous_kind(spec, r)
@@ -659,7 +421,7 @@ def run_rows(task: Task, teachers: int, seed: int, design: Design = "seed", mode
     """Every teacher's sessions in one task (only="NTT"/"TT" skips the other condition)."""
     model = model or load_model()
     spec = task_spec.load_task(task)
-    models, key, ntt_group = spec.relation_models(), seed_task_of(spec), ntt_group_of(spec)
+    models, key, ntt_group = relation_models(spec), seed_task_of(spec), ntt_group_of(spec)
     size_a, _ = group_sizes(teachers, model)
     rows = []
     for i in range(teachers):

@@ -12,11 +12,12 @@ from __future__ import annotations
 
 from typing import Iterable
 
+from common.relation_forms import normalised
 from schemas import events, inputs
-from engine.transparency.distance import goal_distance, normalised
-from engine.transparency.relations import Relation
+from schemas.tasks import Relation
+from studies.teachers.model import Session
 from studies.transparency import task_spec
-from studies.transparency.experiment import Session
+from studies.transparency.goal_distance import goal_distance
 
 EDIT_WORDS = ("forget", "also consider", "only consider")  # how a goal-edit utterance begins
 _GOAL_EVENTS = (events.TaskDemonstrationEnded, events.TaskExecutionStarted, events.TaskGoalClarified,

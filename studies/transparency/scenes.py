@@ -20,22 +20,10 @@ MARGIN_M = 0.15  # table beyond the outermost object
 ROBOT_REACH_M = 0.85
 
 
-def check_teachable(spec: task_spec.TaskSpec) -> None:
-    """A task whose relation alphabet the engine does not have cannot be taught through it
-    (ValueError, saying why); any shipped alphabet is passed to the engine as its `relations`
-    setting."""
-    from engine.transparency import relations
-
-    try:
-        relations.alphabet(spec.relations)
-    except ValueError as err:
-        raise ValueError(f"the task {spec.name!r} cannot be taught through the engine: {err}") from None
-
-
 def scene_for(spec: task_spec.TaskSpec, out_dir: Path) -> str:
     """A scene name or file for `spec`: its own scene, else one made from its objects and
-    written into `out_dir`."""
-    check_teachable(spec)
+    written into `out_dir` (the command line checks first that the engine has the task's
+    relation alphabet: `experiment.check_teachable`)."""
     if spec.name in SCENES:
         return SCENES[spec.name]
     path = Path(out_dir) / f"{spec.name}-scene.toml"

@@ -2,7 +2,7 @@
 
 For every teacher and condition: an engine (transparent for TT, not for NTT) on an in-process
 bus with its journal, the kinematic tabletop world of the task's scene in lockstep, and the
-teacher (`studies.transparency.teacher`, the study's teacher model) as an interactive
+teacher (`studies.teachers.spoken`, the study's teacher model) as an interactive
 runner (`adapters.teacher.TeacherRunner`): every utterance is a bus input that the parser and
 the dialogue answer, every move of the teacher's hands a body action in the world. The
 session's measures are then read back from its journal (`studies.transparency.measures`);
@@ -16,21 +16,22 @@ judgement the teacher keeps to itself) comes from the teacher.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
 from engine.cli.session import ENGINE_READY_TIMEOUT_S, engine_for_log, simulation_adapter
 from engine.settings import Settings
 from engine.shell import EngineShell
-from engine.transparency import relations
 from adapters import bus as buses
 from adapters.client import AdapterClient
 from adapters.teacher import TeacherRunner
+from common.relation_models import RelationModels
+from studies.teachers import spoken as study_teacher
+from studies.teachers.model import Session, Teacher
 from studies.transparency import measures as study_measures
 from studies.transparency import scenes
 from studies.transparency import task_spec
-from studies.transparency import teacher as study_teacher
-from studies.transparency.experiment import Session, SessionRunner, Teacher
 
 
 class SessionFailed(RuntimeError):
@@ -76,16 +77,17 @@ def run_session(out_dir: Path, condition: str, spec: task_spec.TaskSpec, teacher
 def _script_header(spec: task_spec.TaskSpec, teacher: Teacher, condition: str, scene: str) -> str:
     flag = "" if condition == "TT" else " --non-transparent"
     return (f"# Seed 002 study, {spec.name}, simulated teacher {teacher.index}, {condition}: the lines the teacher\n"
-            f"# decided as the robot answered (studies.transparency.teacher). As a fixed script:\n"
+            f"# decided as the robot answered (studies.teachers.spoken). As a fixed script:\n"
             f"#   teachbus run --scene {scene} --script THIS_FILE --local --world tabletop{flag}\n"
             + (f"# Learned with the relation alphabet {spec.relations!r} (the engine's setting `relations`,\n"
                f"# which `teachbus run` does not yet take: run so, it learns with models.json).\n"
                if spec.relations else ""))
 
 
-def through_engine(out_dir: Path) -> SessionRunner:
-    """A session runner for `experiment.run_rows` that teaches through the engine into `out_dir`."""
-    def session(condition: str, spec: task_spec.TaskSpec, teacher: Teacher, models: relations.RelationModels,
+def through_engine(out_dir: Path) -> Callable[..., Session]:
+    """A session runner for `experiment.run_rows` (its `SessionRunner`) that teaches through the
+    engine into `out_dir`; the task's relation alphabet goes to the engine as its setting."""
+    def session(condition: str, spec: task_spec.TaskSpec, teacher: Teacher, models: RelationModels,
                 rng: np.random.Generator) -> Session:
         return run_session(out_dir, condition, spec, teacher, rng)
 

@@ -1,4 +1,6 @@
-"""Task definitions (tasks/*.toml) and the kinematic tabletop of the experiment."""
+"""Task definitions (tasks/*.toml): a task's table, its expert goal and the teacher's steps.
+Nothing of the engine: the library run gives a task's table to the task learner as beliefs
+(`studies.transparency.experiment.task_beliefs`), the engine is told its relation alphabet."""
 
 from __future__ import annotations
 
@@ -7,9 +9,8 @@ from pathlib import Path
 
 import msgspec
 
-from engine.transparency import beliefs as beliefs_
-from engine.transparency import relations
-from engine.transparency.relations import Relation
+from common.relation_forms import parse_relation
+from schemas.tasks import Belief, Relation, describe
 
 TASKS_DIR = Path(__file__).parent / "tasks"
 
@@ -47,22 +48,13 @@ class TaskSpec(msgspec.Struct, frozen=True):
     seed_task: str = ""  # the seed's task this one stands for (cleanup | door): its values, group and teachers
     ntt_group: str = ""  # the seed's design: which group ("A" or "B") teaches this task without transparency
 
-    def relation_models(self) -> relations.RelationModels:
-        """The relation alphabet this task is learned and judged with (the engine's `relations` setting)."""
-        return relations.alphabet(self.relations)
-
     def expert_goal(self) -> tuple[Relation, ...]:
         """The expert goal as relations, sorted."""
-        return tuple(sorted(relations.parse_relation(g) for g in self.goal))
+        return tuple(sorted(parse_relation(g) for g in self.goal))
 
     def initial_positions(self) -> dict[str, tuple[float, float, float]]:
         """Object id → the expert's starting arrangement."""
         return {o.id: o.position for o in sorted(self.objects, key=lambda o: o.id)}
-
-    def beliefs(self, positions: dict[str, tuple[float, float, float]]) -> beliefs_.Beliefs:
-        """Beliefs for the table with objects at `positions`."""
-        kinds = {o.id: {"type": o.type, "colour": o.colour, "shape": o.shape} for o in self.objects}
-        return beliefs_.from_positions(positions, kinds)
 
     def movable(self) -> tuple[str, ...]:
         """Ids a teacher can pick up, sorted."""
@@ -70,7 +62,7 @@ class TaskSpec(msgspec.Struct, frozen=True):
 
     def names(self) -> dict[str, str]:
         """Id → spoken name."""
-        return {o.id: beliefs_.describe(beliefs_.Belief(o.id, o.type, o.colour, o.shape)) for o in self.objects}
+        return {o.id: describe(Belief(o.id, o.type, o.colour, o.shape)) for o in self.objects}
 
 
 def task_path(name: str | Path, directory: str | Path = TASKS_DIR) -> Path:

@@ -309,15 +309,12 @@ LIBRARY_RUNS = {
                                  "network and inference, no bus or journal (its figures are in docs/studies.md)",
     "studies.rubble.execution": "the library run's own carrying out (contexts.actions, carrying, learning)",
     "studies.rubble.diagnosis": "the library run's disconnected-node diagnosis over its Network",
-    "studies.transparency.experiment": "the library run of seed 002 (engine.transparency's learning, clarification, placement)",
-    "studies.transparency.teacher": "the teacher model reads the robot's questions with transparency.clarify and "
-                                    "words its beliefs with beliefs.describe",
-    "studies.transparency.task_spec": "a task file's goal in the tasks library's beliefs and relations",
-    "studies.transparency.measures": "the seed's goal-distance metric (transparency.distance) over a journal's plans",
-    "studies.transparency.scenes": "a task's scene from the relation models (transparency.relations)",
-    "studies.transparency.sessions": "the relation models' type, and the teacher model and Session of the library run",
+    "studies.transparency.experiment": "the library run of seed 002 (engine.transparency's learning, clarification, "
+                                       "placement), the harness of both its runs",
 }
-THROUGH_ENGINE = ("studies.rubble.through_engine", "studies.rubble.sessions", "studies.rubble.kinematic_adapter")
+THROUGH_ENGINE = ("studies.rubble.through_engine", "studies.rubble.sessions", "studies.rubble.kinematic_adapter",
+                  "studies.transparency.sessions", "studies.transparency.measures", "studies.teachers.spoken",
+                  "studies.teachers.model")
 
 
 def _engine_internals(module: str) -> list[str]:

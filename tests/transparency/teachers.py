@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from studies.transparency import experiment
+from studies.teachers import model as teacher_model
 from studies.transparency import task_spec as world
 
 IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_add=1.0, tt__add_missing=1.0,
@@ -13,8 +13,8 @@ IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_ad
 NEVER_AGAIN = dict(ntt__again_above=1.0)  # no share of the goal is more than all of it
 
 
-def simulated_teacher(task: str, index: int, **changes) -> tuple[world.TaskSpec, experiment.Teacher]:
+def simulated_teacher(task: str, index: int, **changes) -> tuple[world.TaskSpec, teacher_model.Teacher]:
     """Teacher `index` of the calibrated model for `task`, with some parameters changed."""
     spec = world.load_task(task)
-    model = experiment.with_parameters(experiment.load_model(), **changes)
-    return spec, experiment.make_teacher(index, spec, np.random.default_rng(index), model)
+    model = teacher_model.with_parameters(teacher_model.load_model(), **changes)
+    return spec, teacher_model.make_teacher(index, spec, np.random.default_rng(index), model)

@@ -79,7 +79,7 @@ def test_a_task_file_without_a_scene_is_taught_through_the_engine_in_one_made_fr
 
 
 def test_a_task_learned_with_the_seeds_alphabet_is_teachable_and_an_unknown_one_is_refused_with_its_reason():
-    scenes.check_teachable(task_spec.load_task("door_seed"))
+    experiment.check_teachable(task_spec.load_task("door_seed"))
     spec = msgspec.structs.replace(task_spec.load_task("door_seed"), relations="models_nowhere")
     with pytest.raises(ValueError, match="no relation alphabet 'models_nowhere'"):
-        scenes.check_teachable(spec)
+        experiment.check_teachable(spec)

@@ -20,7 +20,9 @@ from engine.tasks.projection import clarification_text
 from engine import app, subsystems, world
 from engine.cli.session import run_local
 from engine.settings import Settings
-from engine.transparency import distance, learning, relations
+from common.relation_forms import normalised
+from engine.transparency import learning, relations
+from studies.transparency.goal_distance import goal_distance
 from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
@@ -136,7 +138,7 @@ def test_a_clarification_that_changes_nothing_is_said_so_and_kept(case):
     s, before, records = _answer(case["line"])
     assert said(records) == [case["says"]]
     (clarified,) = of_kind(records, events.TaskGoalClarified)
-    assert distance.normalised(clarified.after) == distance.normalised(clarified.before)
+    assert normalised(clarified.after) == normalised(clarified.before)
     clarifications = learning.task(s.value.learning).clarifications
     assert len(clarifications) == len(learning.task(before).clarifications) + 1  # what was said is kept
 
@@ -205,7 +207,7 @@ def test_a_session_on_another_layout_does_what_a_person_expects(session, session
         assert started.goal == ended.goal
     if expect.get("distance_not_above"):
         shown = list(started.goal)
-        assert distance.goal_distance(spec.expert_goal(), learned) <= distance.goal_distance(spec.expert_goal(), shown)
+        assert goal_distance(spec.expert_goal(), learned) <= goal_distance(spec.expert_goal(), shown)
 
     result = check(read.entries, read.metadata)
     assert result.divergence is None, result.divergence
@@ -256,7 +258,7 @@ def test_on_another_layout_the_robot_keeps_the_learned_goal_and_places_each_obje
     assert not [t for t in said(out) if t.startswith("Sorry")], said(out)
     assert [r for r in SPEC.expert_goal() if not relations.holds(MODELS, r, s.positions)] == []
     after = learning.learned_goal(s.value.learning)
-    assert distance.goal_distance(SPEC.expert_goal(), after) < distance.goal_distance(SPEC.expert_goal(), learned)
+    assert goal_distance(SPEC.expert_goal(), after) < goal_distance(SPEC.expert_goal(), learned)
     assert check(s.engine.journal.entries, {}).divergence is None
 
 
@@ -278,8 +280,8 @@ def test_a_second_demonstration_on_another_layout_and_side_keeps_only_what_both_
     (ended,) = of_kind(out, events.TaskDemonstrationEnded)
     assert ended.demonstrations == 2 and ended.lost_moves == ()
     assert set(ended.dropped) == set(first) - set(second)
-    assert distance.normalised(SPEC.expert_goal()) <= distance.normalised(second)  # what both share stays
-    assert distance.goal_distance(SPEC.expert_goal(), second) < distance.goal_distance(SPEC.expert_goal(), first)
+    assert normalised(SPEC.expert_goal()) <= normalised(second)  # what both share stays
+    assert goal_distance(SPEC.expert_goal(), second) < goal_distance(SPEC.expert_goal(), first)
     sides = {r.name for r in second if r.name in (relations.LEFT_OF, relations.RIGHT_OF)}
     assert not sides, second  # the sides contradict each other, so neither is a goal
     assert check(s.engine.journal.entries, {}).divergence is None

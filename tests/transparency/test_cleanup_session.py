@@ -20,7 +20,9 @@ from engine.tasks.projection import clarification_text
 from engine import app, world
 from engine.cli.session import run_local
 from engine.settings import Settings
-from engine.transparency import distance, relations
+from common.relation_forms import normalised
+from engine.transparency import relations
+from studies.transparency.goal_distance import goal_distance
 from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
 from studies.transparency import task_spec as task_world
@@ -79,7 +81,7 @@ def _assert_session(outcome, read) -> None:
         assert relations.holds(models, r, positions), (r, positions)
     # The learned goal is the expert's (after normalising Next_To's symmetry).
     learned = tasks_view.learned_goal(state[tasks.NAME], "clean_up")
-    assert distance.goal_distance(spec.expert_goal(), learned) == 0, learned
+    assert goal_distance(spec.expert_goal(), learned) == 0, learned
     view = tasks_view.state_view(state[tasks.NAME])["tasks"]
     assert view["mode"] == "idle" and len(view["tasks"]["clean_up"]["demonstrations"]) == 2
 
@@ -160,8 +162,8 @@ def test_door_session_tabletop(tmp_path, tasks_registered):
     read = read_journal(outcome.log)
     state = app.fold_entries(read.entries)
     spec = task_world.load_task("door")
-    learned = set(distance.normalised(tasks_view.learned_goal(state[tasks.NAME], "build_a_door")))
-    assert distance.normalised(spec.expert_goal()) <= learned  # one demonstration: over-specific
+    learned = set(normalised(tasks_view.learned_goal(state[tasks.NAME], "build_a_door")))
+    assert normalised(spec.expert_goal()) <= learned  # one demonstration: over-specific
     positions = {oid: tuple(o.pose[:3]) for oid, o in state[world.NAME].objects.items()}
     models = relations.load_models()
     assert all(relations.holds(models, r, positions) for r in spec.expert_goal())

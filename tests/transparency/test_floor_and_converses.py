@@ -10,7 +10,7 @@ import json
 from hypothesis import given, strategies as st
 
 from engine.transparency import relations
-from engine.transparency.distance import goal_distance
+from studies.transparency.goal_distance import goal_distance
 from engine.transparency.relations import Relation
 from studies.transparency import experiment
 

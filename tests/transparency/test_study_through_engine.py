@@ -15,9 +15,9 @@ from studies.transparency import sessions as study_sessions
 from engine.cli.main import main
 from engine.transparency import clarify, relations
 from studies.transparency import experiment
-from studies.transparency import teacher as study_teacher
+from studies.teachers import spoken as study_teacher
 from studies.transparency import task_spec as world
-from engine.transparency.distance import goal_distance
+from studies.transparency.goal_distance import goal_distance
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events, inputs
@@ -151,7 +151,7 @@ def test_the_door_at_the_seeds_scale_is_learned_through_the_engine_with_the_seed
 
     spec, teacher = simulated_teacher("door_seed", 0, **NEVER_AGAIN)
     session = study_sessions.run_session(tmp_path, "NTT", spec, teacher, np.random.default_rng(3))
-    library = experiment.non_transparent(spec, teacher, spec.relation_models(), np.random.default_rng(3))
+    library = experiment.non_transparent(spec, teacher, experiment.relation_models(spec), np.random.default_rng(3))
     assert session.after_demonstrations == library.after_demonstrations
     log = study_sessions.journal_path(tmp_path, "door_seed", 0, "NTT")
     read = read_journal(log)

@@ -9,6 +9,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from engine.transparency import clarify, relations
+from studies.teachers import model as teacher_model
 from studies.transparency import experiment
 from tests.transparency.teachers import NEVER_AGAIN, simulated_teacher
 
@@ -17,7 +18,7 @@ MODELS = relations.load_models()
 
 def _first_share(task: str, index: int) -> float:
     spec, teacher = simulated_teacher(task, index, **NEVER_AGAIN)
-    return experiment.non_transparent(spec, teacher, spec.relation_models(), np.random.default_rng(index)).wrong_share
+    return experiment.non_transparent(spec, teacher, experiment.relation_models(spec), np.random.default_rng(index)).wrong_share
 
 
 def test_a_teacher_shows_it_again_exactly_when_more_of_the_goal_looked_wrong_than_they_let_pass():
@@ -25,7 +26,7 @@ def test_a_teacher_shows_it_again_exactly_when_more_of_the_goal_looked_wrong_tha
     assert 0 < share <= 1
     for threshold, demonstrations in ((share / 2, 2), (share, 1), (1.0, 1)):
         spec, teacher = simulated_teacher("cleanup", index, ntt__again_above=threshold)
-        session = experiment.non_transparent(spec, teacher, spec.relation_models(), np.random.default_rng(index))
+        session = experiment.non_transparent(spec, teacher, experiment.relation_models(spec), np.random.default_rng(index))
         assert session.wrong_share == share  # the first execution is the same whatever they then decide
         assert session.demonstrations == demonstrations
         assert session.looked_wrong
@@ -33,12 +34,12 @@ def test_a_teacher_shows_it_again_exactly_when_more_of_the_goal_looked_wrong_tha
 
 def test_a_placement_the_teacher_judges_right_adds_nothing_wrong_and_a_stray_object_is_all_wrong():
     spec, teacher = simulated_teacher("cleanup", 0)
-    table = experiment.Table(spec, dict(spec.initial_positions()))
+    table = teacher_model.Table(spec, dict(spec.initial_positions()))
     arch = table.positions["yellow_arch"]
     beside = (arch[0] + 0.05, arch[1], arch[2])
-    assert experiment.placement_judgement(spec, teacher, table, "yellow_block", beside, set()) == (0, 1)
-    assert experiment.placement_judgement(spec, teacher, table, "blue_block", beside, set()) == (1, 1)
-    assert experiment.wrong_share(0, 0) == 0.0
+    assert teacher_model.placement_judgement(spec, teacher, table, "yellow_block", beside, set()) == (0, 1)
+    assert teacher_model.placement_judgement(spec, teacher, table, "blue_block", beside, set()) == (1, 1)
+    assert teacher_model.wrong_share(0, 0) == 0.0
 
 
 @given(st.floats(0, 1), st.floats(0, 1), st.floats(0, 1), st.floats(0, 1))
@@ -94,10 +95,10 @@ def test_the_grid_is_searched_at_half_its_spacing_around_its_best_point_within_t
     assert experiment.refined_axes(axes, (1.0, 0.45, 0.8)) == ((0.975, 1.0), (0.375, 0.45, 0.525), (0.8,))
 
 
-def _listener(content: float) -> experiment.Listener:
+def _listener(content: float) -> teacher_model.Listener:
     spec, teacher = simulated_teacher("cleanup_seed", 0, tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0,
                                       tt__only_consider=0.0, tt__content=content)
-    return experiment.Listener(spec, teacher, "yellow_block")
+    return teacher_model.Listener(spec, teacher, "yellow_block")
 
 
 GOAL_HEARD = (relations.parse_relation("Next_To(yellow_arch, yellow_block)"),
@@ -113,3 +114,9 @@ def test_a_teacher_who_hears_the_whole_goal_of_the_action_lets_the_rest_be_with_
 def test_content_does_not_let_a_statement_pass_that_leaves_the_goal_out():
     wrong_only = GOAL_HEARD[1:]
     assert _listener(content=1.0).respond(wrong_only, np.random.default_rng(0)) == clarify.Forget("blue_block")
+
+
+def test_the_teachers_long_statement_is_the_longest_the_robot_makes():
+    """The teacher model knows that a statement of the robot's most objectives may leave goal
+    relations out: its own constant (it imports nothing of the engine) must be the robot's."""
+    assert teacher_model.LONG_STATEMENT == clarify.SAID_AT_MOST

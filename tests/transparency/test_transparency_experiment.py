@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from engine.transparency import relations
+from studies.teachers import model as teacher_model
 from studies.transparency import experiment
 from studies.transparency import task_spec as world
 from tests.transparency.teachers import IDEAL_TT, NEVER_AGAIN, simulated_teacher
@@ -25,7 +26,7 @@ def test_the_door_task_has_twenty_one_tags_and_the_expert_goal_of_table_3():
 
 
 def test_every_parameter_of_the_teacher_model_says_where_it_comes_from():
-    rows = experiment.parameter_table()
+    rows = teacher_model.parameter_table()
     names = {name for name, *_ in rows}
     assert {"ntt.again_above", "tt.misread", "tt.wrong_forget", "tt.unknown_relation", "tt.give_up",
             "demonstration.next_to_distance", "ntt.judge_next_to"} <= names
@@ -77,12 +78,12 @@ def test_the_teacher_judges_with_their_own_notion_of_next_to():
     near = relations.Relation(relations.NEXT_TO, "a", "b")
     just_inside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to - 0.001, 0.0, 0.0)}
     just_outside = {"a": (0.0, 0.0, 0.0), "b": (teacher.judge_next_to + 0.001, 0.0, 0.0)}
-    assert experiment.looks_right(teacher, near, just_inside)
-    assert not experiment.looks_right(teacher, near, just_outside)
+    assert teacher_model.looks_right(teacher, near, just_inside)
+    assert not teacher_model.looks_right(teacher, near, just_outside)
 
 
 def test_the_seed_design_has_counterbalanced_groups_with_one_condition_per_task():
-    model = experiment.load_model()
+    model = teacher_model.load_model()
     assert experiment.group_sizes(18, model) == (8, 10)
     door, cleanup = (experiment.ntt_group_of(world.load_task(t)) for t in ("door", "cleanup"))
     assert experiment.conditions(door, "A") == ("NTT",) and experiment.conditions(cleanup, "A") == ("TT",)
@@ -140,5 +141,5 @@ def test_a_teacher_without_errors_demonstrating_once_lands_on_the_perfect_demons
                  demonstration__extra_move_rate=0.0, demonstration__next_to_distance=0.10)
     for index in range(4):
         spec, teacher = simulated_teacher("cleanup", index, **exact)
-        session = experiment.non_transparent(spec, teacher, spec.relation_models(), np.random.default_rng(index))
+        session = experiment.non_transparent(spec, teacher, experiment.relation_models(spec), np.random.default_rng(index))
         assert session.demonstrations == 1 and session.distance in floor

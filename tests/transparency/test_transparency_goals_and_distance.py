@@ -1,6 +1,7 @@
 from hypothesis import given, strategies as st
 
-from engine.transparency.distance import goal_distance, normalise, normalised
+from common.relation_forms import normalise, normalised
+from studies.transparency.goal_distance import goal_distance
 from engine.transparency.goals import consistent_goals
 from engine.transparency.relations import Relation
 

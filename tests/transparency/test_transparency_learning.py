@@ -5,6 +5,7 @@ import pytest
 from engine.transparency import beliefs as bel
 from engine.transparency import clarify, learning, relations as rel
 from studies.transparency import task_spec as world
+from studies.transparency.experiment import task_beliefs
 from engine.transparency.relations import Relation
 
 MODELS = rel.load_models()
@@ -19,16 +20,16 @@ def _moved(positions, obj, xy):
 
 def _demonstrate(state, positions, first=True):
     """Yellow block to the right of the yellow arch, blue keystone to the right of the blue block."""
-    start = SPEC.beliefs(positions)
+    start = task_beliefs(SPEC, positions)
     state = learning.start_task(state, "cleanup", start) if first else learning.show_again(state, start)
     for obj, near in (("yellow_block", "yellow_arch"), ("blue_keystone", "blue_block")):
-        state = learning.begin_move(state, SPEC.beliefs(positions))
+        state = learning.begin_move(state, task_beliefs(SPEC, positions))
         nx, ny, _ = positions[near]
         positions = _moved(positions, obj, (nx + 0.1, ny))
-        state, seen = learning.end_move(state, SPEC.beliefs(positions), MODELS)
+        state, seen = learning.end_move(state, task_beliefs(SPEC, positions), MODELS)
         assert seen.object == obj
         assert Relation("Next_To", obj, near) in seen.objectives
-    return learning.end_demonstration(state, SPEC.beliefs(positions), MODELS), positions
+    return learning.end_demonstration(state, task_beliefs(SPEC, positions), MODELS), positions
 
 
 def test_a_demonstration_learns_each_move_and_its_changed_relations():
@@ -41,9 +42,9 @@ def test_a_demonstration_learns_each_move_and_its_changed_relations():
 
 def test_the_object_of_attention_is_the_one_that_changed_most():
     p = SPEC.initial_positions()
-    state = learning.begin_move(learning.start_task(learning.LearningState(), "cleanup", SPEC.beliefs(p)), SPEC.beliefs(p))
+    state = learning.begin_move(learning.start_task(learning.LearningState(), "cleanup", task_beliefs(SPEC, p)), task_beliefs(SPEC, p))
     bumped = _moved(_moved(p, "yellow_block", (-0.05, -0.05)), "blue_block", (-0.27, 0.15))
-    state, seen = learning.end_move(state, SPEC.beliefs(bumped), MODELS)
+    state, seen = learning.end_move(state, task_beliefs(SPEC, bumped), MODELS)
     assert seen.object == "yellow_block" and seen.moved == ("blue_block", "yellow_block")
 
 
@@ -113,7 +114,7 @@ def test_explain_goal_makes_the_thesis_sentence():
 
 def test_commands_out_of_turn_are_rejected():
     with pytest.raises(learning.InvalidTransition):
-        learning.begin_move(learning.LearningState(), SPEC.beliefs(SPEC.initial_positions()))
+        learning.begin_move(learning.LearningState(), task_beliefs(SPEC, SPEC.initial_positions()))
     with pytest.raises(learning.InvalidTransition):
         learning.apply_clarification(learning.LearningState(), clarify.MoveOn())
 

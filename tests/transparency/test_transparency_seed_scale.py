@@ -60,7 +60,7 @@ def test_the_doors_pieces_relate_to_nothing_before_they_are_moved():
     pieces' starting places: they start beyond every relation's reach of the door (side by side,
     so the panel is Left_Of the window there, which the window's move changes)."""
     spec = world.load_task("door_seed")
-    start = relations.true_relations(spec.relation_models(), spec.initial_positions())
+    start = relations.true_relations(experiment.relation_models(spec), spec.initial_positions())
     moved = {s.object for s in spec.steps}
     assert [r for r in start if {r.a, r.b} & moved] == [Relation("Left_Of", "panel", "window"), Relation("Right_Of", "window", "panel")]
 
@@ -72,7 +72,7 @@ def test_the_door_at_the_seeds_scale_changes_more_than_thirty_relations_per_acti
     positions = dict(spec.initial_positions())
     for step in spec.steps:
         positions[step.object] = (*step.target, positions[step.object][2])
-    models = spec.relation_models()
+    models = experiment.relation_models(spec)
     assert all(relations.holds(models, g, positions) for g in spec.expert_goal())
 
 

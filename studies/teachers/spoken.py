@@ -1,8 +1,8 @@
 """A simulated teacher of the seed 002 study who talks to the engine: lines of a session script,
 decided one at a time from what the robot said and where it pointed.
 
-The teacher model is the study's (`studies.transparency.experiment`: teachers.toml's traits,
-`Listener`, `placement_looks_right`); what changes is the channel. Instead of calling the
+The teacher model is the study's (`studies.teachers.model`: teachers.toml's traits,
+`Listener`, `placement_judgement`); what changes is the channel. Instead of calling the
 library's transitions, the teacher says the table 1 sentences ("I am moving an object", "Forget
 about tag 8", ...), moves objects with its hands (`@human placeObject <object> <x>,<y>`), and
 listens: "Pick up <object>." names the action, "I believe the objective is for ..." the
@@ -23,13 +23,11 @@ from typing import Generator, Mapping
 
 import numpy as np
 
-from engine.transparency import clarify
+from common.relation_forms import RELATION_PHRASES
+from schemas.tasks import Belief, Forget, GoalEdit, OnlyConsider, Relation, describe
+from studies.teachers.model import (Listener, Table, Teacher, demonstrates_again, intended, never_placed,
+                                    placement_judgement, rearranged, times_missed, understood, wrong_share)
 from studies.transparency import task_spec
-from engine.transparency.beliefs import Belief, describe
-from studies.transparency.experiment import (Listener, Table, Teacher, demonstrates_again, intended, never_placed,
-                                            placement_judgement, rearranged, times_missed, understood, wrong_share)
-from engine.transparency.relations import Relation
-from schemas.tasks import Forget, GoalEdit, OnlyConsider
 
 Heard = object  # duck-typed: .said (tuple[str]), .pointed (tuple of (x, y, z)), .table ({id: (x, y, z)})
 Lines = Generator[str | None, Heard, dict]
@@ -39,8 +37,7 @@ Lines = Generator[str | None, Heard, dict]
 UNKNOWN_RELATION_WORDS = {"Next_To": "touching", "Left_Of": "opposite", "Right_Of": "around",
                           "Top_Of": "inside", "Bottom_Of": "outside"}
 MISHEARD_WORD = "mmhm"  # what the recogniser makes of an utterance it misses
-_PHRASE_OF = dict(clarify._PHRASE)  # relation -> the words the robot says it with ("to the left of")
-_RELATION_OF = {phrase: name for name, phrase in _PHRASE_OF.items()}
+_RELATION_OF = {phrase: name for name, phrase in RELATION_PHRASES.items()}  # the robot's words for each relation
 _BELIEVE = "I believe the objective is for "
 _NOTHING = "I don't believe there is any objective."
 _PICK_UP = re.compile(r"^Pick up (?P<name>.+)\.$")
@@ -85,7 +82,7 @@ def say_edit(edit: GoalEdit, names: Mapping[str, str], known_relation: bool = Tr
     if isinstance(edit, OnlyConsider):
         return f"Only consider {names[edit.object]}"
     r = edit.relation
-    word = _PHRASE_OF[r.name] if known_relation else UNKNOWN_RELATION_WORDS[r.name]
+    word = RELATION_PHRASES[r.name] if known_relation else UNKNOWN_RELATION_WORDS[r.name]
     return f"Also consider {names[r.a]} {word} {names[r.b]}"
 
 
