@@ -122,6 +122,7 @@ import msgspec
 from common.points import point_name
 from common.term_syntax import parse_term, try_parse_term
 from schemas import SCHEMA_VERSION, codec, events, inputs
+from schemas.claims import FACT_CLAIMS
 from schemas.execution import TaughtStep, Teleoperation
 from schemas.scripts import Step
 from schemas.terms import Constant, Predicate, atom, fact
@@ -338,9 +339,8 @@ def _contexts_learned_pairs(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
     _pairs("not_learned", "goal", "reason")(upcaster, raw)
 
 
-# The claims the robot wrote as text itself: predicates over constants (engine/dialogue/perception.py,
-# descriptions.py, engine/language/counted.py); their constants were never parsed as terms.
-_FACT_CLAIMS = ("sees", "there", "told", "describes")
+# The claims the robot wrote as text itself (`schemas.claims`): predicates over constants; their
+# constants were never parsed as terms.
 
 
 def _claim(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
@@ -348,7 +348,7 @@ def _claim(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
     if not isinstance(text, str):
         return
     name, paren, rest = text.partition("(")
-    if name in _FACT_CLAIMS and paren and rest.endswith(")") and "(" not in rest:
+    if name in FACT_CLAIMS and paren and rest.endswith(")") and "(" not in rest:
         raw["claim"] = msgspec.to_builtins(fact(name, *rest[:-1].split(",")))
     else:
         raw["claim"] = msgspec.to_builtins(_term(text))

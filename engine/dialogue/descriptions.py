@@ -17,6 +17,7 @@ import re
 
 from engine.wording import generate
 from schemas import events
+from schemas.claims import DESCRIBES, TOLD
 from schemas.terms import Predicate, Term, conjuncts, fact
 
 _VAGUE = frozenset({"object", "thing", "item", "something"})
@@ -84,7 +85,7 @@ def told(seq: int, speaker: str, about: list[str], said: list[str], words: list[
     from engine.wording.said import say
 
     reply = f"I take your word that {' '.join(words)}; I cannot see that for myself."
-    claim = fact("told", _atom(about), _atom(said))
+    claim = fact(TOLD, _atom(about), _atom(said))
     return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
 
 
@@ -103,7 +104,7 @@ def kind_described(seq: int, speaker: str, article: str, kind_words: list[str], 
     else:
         reply = f"I take it that {said_kind} {generate.noun_phrase(tuple(_ordered(kept)), 'a')}" + (
             f", leaving out {_quoted(left)}, which I cannot see." if left else ".")
-    claim = fact("describes", _atom(kind_words), _atom(_ordered(kept)) if kept else "said")
+    claim = fact(DESCRIBES, _atom(kind_words), _atom(_ordered(kept)) if kept else "said")
     return [events.ClaimJudged(cause=seq, speaker=speaker, claim=claim, judged="believed"), say(seq, reply, speaker)]
 
 

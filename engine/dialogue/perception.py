@@ -13,6 +13,7 @@ from __future__ import annotations
 from engine.goals import descriptions as object_descriptions
 from engine.wording import generate
 from schemas import events
+from schemas.claims import SEES
 from schemas.terms import Constant, Predicate, Term, conjuncts, fact
 
 PERCEIVING = frozenset({"see", "saw", "seen", "sees", "count", "counted", "counts", "notice", "noticed", "spot",
@@ -48,7 +49,7 @@ def checked(seq: int, speaker: str, words: tuple[str, ...], number: int | None, 
 
     seen = [oid for oid in sorted(objects) if object_descriptions.fits_words(objects[oid], words)]
     kind = words or ("thing",)
-    claim = fact("sees", speaker, str(number) if number is not None else "some", "_".join(kind))
+    claim = fact(SEES, speaker, str(number) if number is not None else "some", "_".join(kind))
     if number is None:
         holds = bool(seen)
         reply = (f"Yes, I see {_listing(objects, seen)} too." if holds

@@ -13,6 +13,7 @@ from engine.language import context
 from engine.nlu import quantities
 from engine.wording import generate
 from schemas import events
+from schemas.claims import THERE
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, fact
 
 CLAIM, SEEN = "claim", "seen"
@@ -121,5 +122,5 @@ def _named(semantics: Predicate, other: Term, describe) -> str:
 
 def _claim(number: int | None, kind: str, where: str) -> Predicate:
     """The claim as a term: there(2,block,next_to_plate) ("" where no place was said)."""
-    return fact("there", str(number) if number is not None else "some", kind.replace(" ", "_"),
+    return fact(THERE, str(number) if number is not None else "some", kind.replace(" ", "_"),
                 where.strip().replace(" ", "_"))
