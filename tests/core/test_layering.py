@@ -44,7 +44,7 @@ These hold for imports at any level, inside functions too.
 - The studies drive the engine through its inputs (26.7): a study module takes from the engine
   only `engine.cli.session`, `engine.settings` and `engine.shell` (an engine with its journal and
   shell on a bus), directly or through other study modules; the modules that still call the
-  engine's libraries (the library runs, the seed-002 teacher model and metric) are listed with
+  engine's libraries (the library runs of seeds 001 and 002) are listed with
   why in `LIBRARY_RUNS`, and each must still need it.
 
 - The robot's words become a `said` event in one module only, `engine.wording.said`: no other
