@@ -21,11 +21,13 @@ _END = r"\s*[.!]*\s*$"
 _OPENER = r"(?:(?:so|and|now|ok|okay|well)\s*,?\s+)?"
 _DETERMINER = r"(?:the|my|your|our|its|their|this|that|(?:the|this|that|your|my|our)\s+(?:task|lesson|job)'s)"
 _SINGLING = r"(?:only|main|one|sole|single|real|actual|final|end|ultimate|whole|overall|primary|new|first)"
-_NOUN = r"(?:goal|aim|objective|target)"
+# (clauses, tenth session) what a person says is to come out of the task: "the end result should be ...",
+# "the idea is that ...", "the plan is to have ...": the goal by another name
+_NOUN = r"(?:goal|aim|objective|target|result|outcome|idea|plan|point|state|arrangement|configuration|setup|picture)"
 _OF = (r"(?:\s+(?:of|for|in)\s+(?:the|this|that|your|my|our)\s+(?:task|lesson|job|exercise|game|puzzle|activity)"
        r"|\s+of\s+\w+ing(?:\s+(?:the|a|an|it|them)(?:\s+\w+)?)?"
        r"|\s+(?:here|now|then|today))?")
-_BE = r"\s+(?:is|will\s+be|should\s+be)\s+"
+_BE = r"\s+(?:is|will\s+be|should\s+be|would\s+be|must\s+be|needs\s+to\s+be|has\s+to\s+be|ought\s+to\s+be)\s+"
 GOAL = re.compile(rf"^{_OPENER}{_DETERMINER}\s+(?:{_SINGLING}\s+)*{_NOUN}{_OF}{_BE}"
                   rf"(?:that\s+|for\s+|to\s+have\s+)?(?P<goal>.+?){_END}", re.I)
 
@@ -37,6 +39,23 @@ _STAYING = re.compile(r"\b(?P<verb>stays|remains|keeps being|stay|remain|keep be
 _AS_COPULA = {"stays": "is", "remains": "is", "keeps being": "is", "stay": "are", "remain": "are", "keep being": "are"}
 # a verb of coming to be, said for the copula: "the cup ends up on the table" is the state reached
 _BECOMING = re.compile(r"\b(?:(?P<one>ends up|winds up|comes to rest|lands)|(?:end up|wind up|come to rest|land))\b", re.I)
+
+
+# a goal said as a thing and its place with no verb ("to have the cup on the plate", "the knife on the plate"),
+# or with a verb of resting ("the cup sits on the plate"): the state "the cup is on the plate"
+_PLACE = (r"(?:on|in|into|onto|inside|next to|beside|behind|in front of|under|underneath|below|above|over|near|by"
+          r"|to the (?:left|right) of|left of|right of|close to|at|against|between|on top of)")
+_RESTING = re.compile(r"^(?P<np>.+?)\s+(?:sits|lies|rests|stands|sit|lie|rest|stand)\s+(?=" + _PLACE + r"\b)", re.I)
+_SMALL_CLAUSE = re.compile(r"^(?P<np>(?:the|a|an|my|your|this|that|it|its|both|all)\b(?:(?!\b(?:is|are|be|was|were|has|have|stays|"
+                           r"remains|ends|goes|go)\b).)*?)\s+(?P<place>" + _PLACE + r"\b.*)$", re.I)
+
+
+def as_state(clause: str) -> str:
+    """A goal's clause with its copula: 'the cup on the plate' and 'the cup sits on the plate' -> 'the cup
+    is on the plate'; a clause with a verb of its own as said."""
+    clause = _RESTING.sub(lambda m: f"{m['np']} is ", clause.strip(), count=1)
+    m = _SMALL_CLAUSE.match(clause)
+    return f"{m['np']} is {m['place']}" if m else clause
 
 
 def kept(clause: str) -> tuple[str, str]:
@@ -52,7 +71,7 @@ def kept(clause: str) -> tuple[str, str]:
         words.append(match["verb"].lower())
         return _AS_COPULA[match["verb"].lower()]
 
-    state = _STAYING.sub(copula, _KEEPING.sub(dropped, clause))
+    state = _STAYING.sub(copula, _KEEPING.sub(dropped, as_state(clause)))
     state = _BECOMING.sub(lambda m: "is" if m["one"] else "are", state)
     return " ".join(state.split()), " ".join(words)
 

@@ -122,10 +122,11 @@ def refused(text: str, robot_name: str, kinds: frozenset[str] = frozenset()) -> 
 def _command_words(text: str, lexicon, robot_name: str) -> list[str]:
     """The words of a command: addressing, politeness and a request's frame taken off ("can you",
     "I want you to"), and a "let's" said first."""
-    from engine.nlu import requests, utterances
+    from engine.nlu import reasons, requests, utterances
 
     ws = utterances.strip_addressing(utterances.words(text, lexicon), lexicon, robot_name, commas=True)
     ws = requests.without_frames(ws, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
+    ws = reasons.without_purpose(ws, lexicon)[0]  # "so as to make room": no room is a place said
     ws = utterances.with_location_joined(_without_board_restatements(ws, lexicon), lexicon)  # "find my cup it should be in the kitchen"
     for frame in sorted(LET + ASKING, key=len, reverse=True):
         if tuple(ws[:len(frame)]) == frame:

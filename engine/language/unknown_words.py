@@ -619,7 +619,7 @@ def _courtesy(words: str) -> bool:
     lexicon = load()
     settings = lexicon.settings
     return (words in settings.politeness or words in settings.discourse_markers or words in COURTESIES
-            or words in lexicon.particles)
+            or words in lexicon.particles or all(w in lexicon.standalone for w in words.split()))
 
 
 def _manner(words: str) -> bool:

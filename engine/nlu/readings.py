@@ -557,6 +557,8 @@ def set_aside(lexicon: Lexicon, reading: Reading, names: set[str]) -> Iterator[R
     for i in range(1, len(ws) - 1):  # one said last is missing its phrase ("wipe the table with")
         if lexicon.is_function_word(ws[i]) and not lexicon.knows(ws[i]) and ws[i] not in lexicon.phrases_start:
             yield _without(reading, ws, i, i + 1)
+    if len(ws) > 2 and ws[-1] in lexicon.standalone and not lexicon.knows(ws[-1]):  # "grab the knife anyway"
+        yield _without(reading, ws, len(ws) - 1, len(ws))
     openers = utterances.by_first_word(lexicon.adjunct_openers)
     for i in range(len(ws)):
         for opener in openers.get(ws[i], ()):

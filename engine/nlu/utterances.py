@@ -7,8 +7,9 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, dictionary, memo, periphery,
-                        placement_order, reasons, requests, watching)
+from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, degree_phrases,
+                        dictionary, memo, periphery, placement_order, reasons, requests, sequence_words, wanted_states,
+                        watching)
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -62,12 +63,24 @@ def _words_said(text: str, lexicon: Lexicon) -> list[str]:
     text = _SPACED_CONTRACTION.sub("", text) if " '" in text or " n'" in text else text
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
-    for w in _WORD.findall(text):
+    said = _WORD.findall(text)
+    i = 0
+    while i < len(said):
+        w = said[i]
+        i += 1
         if w in _DROPPED_PUNCT:
+            continue
+        spaced = lexicon.contractions.get(f"{w}'{said[i]}") if i < len(said) and said[i] in CONTRACTED_ENDS else None
+        if spaced:  # "don t", "it s", "you re": a contraction typed with a space for its apostrophe
+            out.extend(spaced)
+            i += 1
             continue
         misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
         out.extend(lexicon.contractions.get(w) or misplaced or (w,))
     return out
+
+
+CONTRACTED_ENDS = frozenset({"t", "s", "m", "d", "re", "ll", "ve"})  # what a contraction's apostrophe goes before
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -771,6 +784,9 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     # disfluencies taken out where the commas still are: ", no, the knife" is a repair
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
+    addressed = degree_phrases.as_named(sequence_words.in_order(addressed, lambda w: w in lexicon.verb_words,
+                                                                lambda words: words in lexicon.phrases), lexicon.degrees)
+    addressed, purpose = reasons.without_purpose(addressed, lexicon)
     board = board_frame.in_board_words(addressed)
     addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, gaps, board_parts = board_adjuncts.without_restatements(addressed, lexicon.placement_words)
@@ -778,6 +794,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
                                                                lambda w: w in lexicon.verb_words)
     gaps, board_parts = gaps + away, board_parts + trailing
     addressed = placement_order.as_said_in_order(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
+    addressed = wanted_states.as_wanted(addressed, block_moves.placement_pattern(lexicon.placement_words))
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)
@@ -785,6 +802,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
     addressed, said_why = reasons.set_aside(addressed, lexicon)
+    said_why = purpose + said_why
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
     measures = distances + gaps + measures  # "two spaces above Y": the place beside Y, the distance said left out
