@@ -46,8 +46,9 @@ _BECOMING = re.compile(r"\b(?:(?P<one>ends up|winds up|comes to rest|lands)|(?:e
 _PLACE = (r"(?:on|in|into|onto|inside|next to|beside|behind|in front of|under|underneath|below|above|over|near|by"
           r"|to the (?:left|right) of|left of|right of|close to|at|against|between|on top of)")
 _RESTING = re.compile(r"^(?P<np>.+?)\s+(?:sits|lies|rests|stands|sit|lie|rest|stand)\s+(?=" + _PLACE + r"\b)", re.I)
-_SMALL_CLAUSE = re.compile(r"^(?P<np>(?:the|a|an|my|your|this|that|it|its|both|all)\b(?:(?!\b(?:is|are|be|was|were|has|have|stays|"
-                           r"remains|ends|goes|go)\b).)*?)\s+(?P<place>" + _PLACE + r"\b.*)$", re.I)
+_SMALL_CLAUSE = re.compile(r"^(?P<np>(?:the|a|an|my|your|this|that|it|its|both|all)\b"
+                           r"(?:(?!\b(?:is|are|be|was|were|has|have|stays|remains|ends|goes|go)\b).)*?)"
+                           r"\s+(?P<place>" + _PLACE + r"\b.*)$", re.I)
 
 
 def as_state(clause: str) -> str:

@@ -22,7 +22,7 @@ from typing import Callable
 import msgspec
 
 from engine.language import acts
-from engine.nlu import block_moves, run_ons
+from engine.nlu import block_moves, restatements, run_ons
 from engine.nlu.lexicon import load
 from schemas.terms import Predicate
 
@@ -56,7 +56,7 @@ def split(text: str) -> tuple[str, ...]:
             out.append(p)
     if len(out) > MOST:
         out = out[: MOST - 1] + [" ".join(out[MOST - 1:])]
-    return block_moves.kept_still(tuple(out), load().placement_relations) if out else (text,)
+    return restatements.joined(block_moves.kept_still(tuple(out), load().placement_relations)) if out else (text,)
 
 
 _DASH = re.compile(r"\s+[-\u2013\u2014]{1,2}\s+(?=(?:please\s+)?(\w+))", re.IGNORECASE)

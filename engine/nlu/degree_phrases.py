@@ -27,7 +27,8 @@ _SMALL_DEGREE = re.compile(
     rf"\b(?:{_INTENSIFIER})*(?:(?:a|one) (?:(?:{'|'.join(SMALL)}) )*(?:{'|'.join(UNITS)})"
     rf"|(?:{'|'.join(SLIGHTLY)}))(?= (?:{'|'.join(AFTER)})\b|$)")
 _LARGE_DEGREE = re.compile(r"\b(?:all the way|as far as (?:possible|you can|it goes|it will go))\b")
-_CUES = frozenset(UNITS) | frozenset(s.split()[-1] for s in SLIGHTLY) | {"all", "far", "way"}
+_SLIGHT_SIDE = re.compile(r"\bto the slight(?:ly)? (left|right)\b")  # "move it up and to the slight left"
+_CUES = frozenset(UNITS) | {"slight"} | frozenset(s.split()[-1] for s in SLIGHTLY) | {"all", "far", "way"}
 
 
 def as_named(ws: list[str], named: Collection[tuple[str, ...]]) -> list[str]:
@@ -40,5 +41,5 @@ def as_named(ws: list[str], named: Collection[tuple[str, ...]]) -> list[str]:
     def small(m: re.Match) -> str:
         return m.group(0) if tuple(m.group(0).split()) in named else "a bit"
 
-    said = _LARGE_DEGREE.sub("a long way", _SMALL_DEGREE.sub(small, text))
+    said = _LARGE_DEGREE.sub("a long way", _SMALL_DEGREE.sub(small, _SLIGHT_SIDE.sub(r"a bit to the \1", text)))
     return said.split() if said != text else ws

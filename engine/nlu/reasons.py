@@ -22,7 +22,7 @@ from engine.nlu import dictionary
 OPENERS = (("because",), ("cause",), ("cos",), ("coz",), ("cuz",), ("since",), ("as",), ("so", "that"), ("so",),
            ("in", "order", "that"), ("given", "that"), ("seeing", "that"), ("now", "that"))
 SUBJECTS = frozenset({"i", "you", "we", "it", "they", "he", "she", "there", "this", "that", "the", "my", "your",
-                      "our", "its", "nobody", "someone", "somebody", "everyone", "these", "those"})
+                      "our", "its", "their", "both", "nobody", "someone", "somebody", "everyone", "these", "those"})
 _FIRST = frozenset(o[0] for o in OPENERS)
 NEXT = frozenset({"and", "then", "and_then"})
 
@@ -62,8 +62,7 @@ def without_purpose(ws: list[str], lexicon) -> tuple[list[str], list[str]]:
     if not _PURPOSE_FIRST.intersection(ws):  # most utterances: no purpose opened
         return ws, []
     said = _purpose_at(ws, 0, lexicon)
-    command = next((j for j in range(said + 2, len(ws)) if ws[j] in lexicon.verb_words
-                    and not lexicon.is_function_word(ws[j - 1]) and ws[j - 1] not in lexicon.verb_words), 0) if said else 0
+    command = 0 if not said else next((j for j in range(said + 2, len(ws)) if _a_command_at(ws, j, lexicon)), 0)
     if command:  # said first, to the command's verb: "to make space (,) push the block left"
         return ws[command:], [" ".join(ws[:command])]
     for i in range(3, len(ws) - 1):
@@ -74,6 +73,11 @@ def without_purpose(ws: list[str], lexicon) -> tuple[list[str], list[str]]:
                    len(ws))
         return ws[:i] + ws[end:], [" ".join(ws[i:end])]
     return ws, []
+
+
+def _a_command_at(ws: list[str], j: int, lexicon) -> bool:
+    """Whether a command's verb stands at word j, after a word of the clause before it ("to make space push ...")."""
+    return ws[j] in lexicon.verb_words and not lexicon.is_function_word(ws[j - 1]) and ws[j - 1] not in lexicon.verb_words
 
 
 def _purpose_at(ws: list[str], i: int, lexicon) -> int:

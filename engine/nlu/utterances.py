@@ -8,8 +8,8 @@ import re
 from dataclasses import dataclass, field
 
 from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, degree_phrases,
-                        dictionary, memo, periphery, placement_order, reasons, requests, sequence_words, wanted_states,
-                        watching)
+                        dictionary, memo, paths, periphery, placement_order, reasons, requests, sequence_words,
+                        wanted_states, watching)
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -766,6 +766,13 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
 _TOKENS = memo.TextMemo(256)
 
 
+def _moving_verb(word: str, lexicon: Lexicon) -> str | None:
+    """The verb of moving or placing (block_moves' placing verbs) that a word is a form of ("placed", "slid",
+    "moved" -> "place", "slide", "move"), or None."""
+    verb = dictionary.lemma(word, dictionary.VERB) if word.isalpha() else word
+    return verb if verb in block_moves.PLACING_VERBS_SET and verb in lexicon.verb_words else None
+
+
 def _tokens_or_error(text: str, lexicon: Lexicon, robot_name: str, speaker: str,
                      agents: tuple[tuple[str, str], ...]) -> Tokens | UtteranceError:
     try:
@@ -784,8 +791,8 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     # disfluencies taken out where the commas still are: ", no, the knife" is a repair
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
-    addressed = degree_phrases.as_named(sequence_words.in_order(addressed, lambda w: w in lexicon.verb_words,
-                                                                lambda words: words in lexicon.phrases), lexicon.degrees)
+    addressed = sequence_words.in_order(addressed, lambda w: w in lexicon.verb_words, lambda ws: ws in lexicon.phrases)
+    addressed = degree_phrases.as_named(addressed, lexicon.degrees)
     addressed, purpose = reasons.without_purpose(addressed, lexicon)
     board = board_frame.in_board_words(addressed)
     addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
@@ -795,6 +802,8 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     gaps, board_parts = gaps + away, board_parts + trailing
     addressed = placement_order.as_said_in_order(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed = wanted_states.as_wanted(addressed, block_moves.placement_pattern(lexicon.placement_words))
+    addressed = wanted_states.as_moved(addressed, lambda w: _moving_verb(w, lexicon))
+    addressed = paths.as_placed(addressed, block_moves.placement_pattern(lexicon.placement_words))
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)

@@ -9,7 +9,8 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, strategies as st
 
-from engine.nlu import block_moves, degree_phrases, reasons, sequence_words, utterances, wanted_states
+from engine.nlu import (block_moves, degree_phrases, paths, reasons, restatements, sequence_words, utterances,
+                        wanted_states)
 from engine.nlu.lexicon import load
 from schemas import events
 from tests.nlu import leaks
@@ -49,7 +50,8 @@ def test_a_sequence_phrase_said_first_is_dropped_unsaid(text):
 
 
 def test_a_pointing_said_again_with_also_points_at_both():
-    assert _requested(Table.after("Point at the cup and also at the knife.")) == [("pointTo", ("cup",)), ("pointTo", ("knife",))]
+    table = Table.after("Point at the cup and also at the knife.")
+    assert _requested(table) == [("pointTo", ("cup",)), ("pointTo", ("knife",))]
 
 
 def test_next_before_a_place_stays_a_place():
@@ -114,7 +116,8 @@ def test_a_frame_around_no_place_is_left_as_said():
 # --- degrees -----------------------------------------------------------------------------------------
 @pytest.mark.parametrize("said", ["a touch", "ever so slightly", "just a tiny bit", "a smidge", "a tad", "a hair"])
 def test_a_small_degree_in_any_words_is_a_bit(said):
-    assert degree_phrases.as_named(f"move the cup {said} to the left".split(), load().degrees) == "move the cup a bit to the left".split()
+    said_as = degree_phrases.as_named(f"move the cup {said} to the left".split(), load().degrees)
+    assert said_as == "move the cup a bit to the left".split()
 
 
 def test_a_degree_word_before_a_noun_is_no_degree():
@@ -170,3 +173,43 @@ def test_a_closed_adverb_said_last_is_set_aside_unsaid(text):
     assert _requested(table) == [("graspObject", ("knife",))]
     assert table.said() == ["Ok."]
     assert not table.records(events.WordJudged)
+
+
+# --- a wanted move said of the thing, the way there, a sentence of result --------------------------------------
+@pytest.mark.parametrize("said, command", [
+    ("the red block should be taken from above the blue block and placed next to the plate",
+     "place the red block next to the plate"),
+    ("the red block has to move down from the blue block", "move the red block down from the blue block"),
+    ("the cup should be put on the plate", "put the cup on the plate")])
+def test_a_move_wanted_of_the_thing_is_the_command_of_its_last_verb(said, command):
+    lex = load()
+    assert wanted_states.as_moved(said.split(), lambda w: utterances._moving_verb(w, lex)) == command.split()
+
+
+def test_a_move_told_in_the_past_stays_a_report():
+    lex = load()
+    ws = "the red block was moved next to the plate".split()
+    assert wanted_states.as_moved(ws, lambda w: utterances._moving_verb(w, lex)) == ws
+
+
+@pytest.mark.parametrize("said", ["move the red block up and place it beneath the blue block",
+                                  "slide the red block up left beside the blue block",
+                                  "push the red block right and then put it beneath the blue block"])
+def test_the_way_said_before_the_place_is_left_to_the_robot(said):
+    places = block_moves.placement_pattern(load().placement_words)
+    assert paths.as_placed(said.split(), places)[:4] == "put the red block".split()
+
+
+@pytest.mark.parametrize("said", ["move the cup left", "slide the cup left until it touches the plate",
+                                  "move the cup left of the plate"])
+def test_a_direction_alone_or_until_a_place_is_as_said(said):
+    assert paths.as_placed(said.split(), block_moves.placement_pattern(load().placement_words)) == said.split()
+
+
+def test_a_sentence_of_result_after_a_move_is_joined_to_it_and_others_are_not():
+    assert restatements.joined(("Move X right of Y.", "Their sides should touch.")) == (
+        "Move X right of Y, so that their sides should touch.",)
+    kept = ("Move X right of Y.", "It should then be moved left.")  # a move of its own
+    assert restatements.joined(kept) == kept
+    told = ("The cup is blue.", "It should be on the plate.")  # no move before it
+    assert restatements.joined(told) == told
