@@ -67,7 +67,7 @@ class Lexicon:
     # phrase: "the cup on the plate" would otherwise compete with "put the cup on the plate").
     later: dict[str, list[Token]] = field(default_factory=lambda: defaultdict(list))
     closed_class: frozenset[str] = frozenset()  # every function word (see [closed_class])
-    standalone: frozenset[str] = frozenset()  # the closed class's adverbs and discourse words: each complete alone
+    standalone: frozenset[str] = frozenset()  # the closed class's adverbs: each complete alone
     function_words: tuple[str, ...] = ()  # the closed class and politeness, sorted: what a typo of one is matched to
     adjectives: frozenset[str] = frozenset()  # the noun modifiers of [adjectives] ("red", "left")
     sizes: dict[str, tuple[str, bool, str]] = field(default_factory=dict)  # word -> (measure, more, degree)
@@ -357,7 +357,7 @@ def from_data(data: dict) -> Lexicon:
                               if any(str(t.categ()).endswith("/(S\\NP))") for t in tokens))
     closed = data.get("closed_class", {})
     lex.closed_class = frozenset(w for words in closed.values() for w in words)
-    lex.standalone = frozenset(closed.get("adverbs", ())) | frozenset(closed.get("discourse", ()))
+    lex.standalone = frozenset(closed.get("adverbs", ()))
     # a typo is matched to the words of the grammar's own classes, not to the adverbs ("spon" is no "soon")
     typed = frozenset(w for kind, words in closed.items() if kind != "adverbs" for w in words)
     lex.function_words = tuple(sorted(w for w in typed | set(lex.settings.politeness) if w.isalpha()))

@@ -36,7 +36,9 @@ _ONE = (rf"(?:(?:once|when|after|as soon as|now that) (?:{_SUBJECT} {_BE} )?{_DO
 _PHRASE = rf"(?:{_ONE})(?: ,? ?(?:{_ONE}))*"
 _FIRST = re.compile(rf"^(?P<phrase>{_PHRASE}) ?,? (?P<verb>[a-z]+)\b")
 _AFTER_A_JOIN = re.compile(rf"(?P<join> (?:and|,|, and)) (?P<phrase>{_PHRASE}) ?,? (?P<verb>[a-z]+)\b")
-_CUES = frozenset(ORDER_WORDS) | {"after", "following", "once", "when", "as", "for", "to", "at", "in", "soon"}
+# a word each sequence phrase has ("to begin", "in the end", "as a first step", "once that is done")
+_CUES = frozenset(ORDER_WORDS) | {"after", "following", "begin", "start", "finish", "end", "step", "task", "starters",
+                                  "soon", "done", "finished", "ready", "complete", "completed", "off"}
 AT_A_THING = frozenset({"at", "toward", "towards"})  # a pointing's or a look's thing, its verb left out
 _NOT_A_COMMAND = frozenset({"to", "of", "the", "a", "an", "it", "you", "i", "is", "are", "that", "this", "one"})
 

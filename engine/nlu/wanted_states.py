@@ -47,6 +47,8 @@ def _patterns(places: str) -> tuple[re.Pattern, ...]:
     last_place = rf"(?P<place>(?:{places}) (?:the|a|an|it)\b(?:(?!\b(?:{places})\b).)*?)"
     state = rf"(?P<np>(?:the|a|an|my|your|this|that|it|its|both|all)\b.*?) (?P<verb>{verbs}) (?P<place>(?:{places}) .+)"
     small = rf"(?P<np>(?:(?:the|a|an|my|your|this|that|both|all)(?: [a-z']+)+?|it|them)) (?P<place>(?:{places}) .+)"
+    # a causative's thing is one on the table ("have a pattern on the front" says what something has)
+    definite = rf"(?P<np>(?:the|this|that|my|your|both)(?: [a-z']+)+?|it|them) (?P<place>(?:{places}) .+)"
     about = "|".join(BRINGING_ABOUT)
     stance = "|".join(STANCES)
     return (
@@ -54,7 +56,7 @@ def _patterns(places: str) -> tuple[re.Pattern, ...]:
         re.compile(rf"^what (?:i|we) {_WANTING} (?:is|are) (?:for )?{state}$"),  # "what i want is for X to be P"
         re.compile(rf"^what (?:i|we) {_WANTING} (?:is|are) {small}$"),  # "what i want is the cup next to Y"
         re.compile(rf"^(?:{stance}) {state}$"),  # "preferably the blue block would sit left of the cup"
-        re.compile(rf"^(?:please )?(?:have|let) {small}$"),  # "have the blue block next to the knife"
+        re.compile(rf"^(?:please )?(?:have|let) {definite}$"),  # "have the blue block next to the knife"
         re.compile(rf"^(?:please )?(?:have|get|let) (?P<np>.+?) (?P<verb>to be|be) (?P<place>(?:{places}) .+)$"),
         re.compile(rf"^(?P<np>i|we) {_WANTING} (?P<place>(?:it|them) (?:{places}) .+)$"),  # "i would like it on Y"
         # a move told step by step, in the present: it ends where its last place says ("X moves left and then sits
@@ -88,10 +90,13 @@ def as_moved(ws: list[str], is_moving: Callable[[str], str | None]) -> list[str]
     to move down from Y", "X's top right corner should touch Y's bottom left corner") said as the command ("place X
     beside Y", "move X down from Y", "move X so that X's top right corner touches ..."); the same words when none
     is said. `is_moving`: the verb of moving or placing a word is a form of ("placed" -> "place"), or None."""
-    if not _MODAL_WORDS.intersection(ws) and not _PASSIVE_WORDS.intersection(ws[2:7]):
+    if not (_MODAL_WORDS.intersection(ws) or _PASSIVE_WORDS.intersection(ws[2:7])) or len(ws) < 4:
+        return ws
+    parts = _PART_WORDS.intersection(ws)
+    if not parts and not any(is_moving(w) for w in ws[2:8]):  # most statements: no part, no verb of moving
         return ws
     text = " ".join(ws)
-    part = _PART.match(text)
+    part = _PART.match(text) if parts else None
     if part and (part["np"] or part["of"]):
         thing = part["np"] or part["of"]
         return f"move {thing} so that {part['part']} {_PRESENT[part['verb']]} {part['rest']}".split()
@@ -105,6 +110,7 @@ def as_moved(ws: list[str], is_moving: Callable[[str], str | None]) -> list[str]
     return ws
 
 
+_PART_WORDS = frozenset({"corner", "corners", "edge", "edges", "side", "sides", "top", "bottom", "left", "right"})
 _MODAL_WORDS = frozenset({"should", "must", "needs", "need", "has", "have", "ought", "is"})
 _PASSIVE_WORDS = frozenset({"is", "are", "gets", "get"})
 
