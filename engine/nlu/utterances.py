@@ -640,6 +640,7 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
         said_before = _said_at(ws, i, before)
         i += len(said_before) if said_before is not None else 0
         n = _number_length(ws, i, numbers)
+        n += n > 0 and i + n + 1 < len(ws) and ws[i + n] in MORE and ws[i + n + 1] in units  # "thirty five more degrees"
         if n and i + n < len(ws) and ws[i + n] in units:
             n += 1 if i + n + 1 < len(ws) and ws[i + n + 1] == _ANGLE and ws[i + n].startswith("degree") else 0
             measures.append(" ".join(ws[start : i + n + 1]))
@@ -674,6 +675,7 @@ def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ..
 
 
 _HUNDREDS = frozenset({"hundred", "thousand"})
+MORE = frozenset({"more", "further", "additional", "extra", "other"})  # said between a measure's number and its unit
 _ANGLE = "angle"  # "a ninety degree angle": the measure's noun ("a five degree turn" keeps its turn, the action)
 
 
