@@ -104,9 +104,11 @@ def as_moved(ws: list[str], is_moving: Callable[[str], str | None]) -> list[str]
         m = pattern.match(text)
         said = m["rest"].split() if m else []
         verbs = [i for i, w in enumerate(said) if is_moving(w) and (i == 0 or said[i - 1] == "and")]
-        if m and verbs and verbs[0] == 0:
+        told = m is not None and pattern is _PASSIVE and not _MODAL_WORDS.intersection(text.split()[:8]) - {"is"}
+        if m and verbs and verbs[0] == 0 and not (told and len(verbs) == 1):  # "X is moved to Y": block_moves' own
             last = verbs[-1]
-            return [is_moving(said[last]), *m["np"].split(), *said[last + 1:]]
+            rest = said[last + 1:]
+            return [is_moving(said[last]), *m["np"].split(), *(rest[2:] if rest[:2] == ["to", "be"] else rest)]
     return ws
 
 
