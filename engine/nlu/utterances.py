@@ -7,8 +7,9 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, dictionary, memo, periphery,
-                        placement_order, reasons, requests, watching)
+from engine.nlu import (address_terms, block_moves, board_adjuncts, board_distances, board_frame, degree_phrases,
+                        dictionary, memo, paths, periphery, placement_order, reasons, requests, sequence_words,
+                        wanted_states, watching)
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.repairs import without_self_repairs
 
@@ -62,12 +63,24 @@ def _words_said(text: str, lexicon: Lexicon) -> list[str]:
     text = _SPACED_CONTRACTION.sub("", text) if " '" in text or " n'" in text else text
     text = _HYPHEN_DASH.sub(",", _IN_WORD_HYPHEN.sub(" ", text))  # "pick-up", "mess-hall": two words; a dash: a pause
     out: list[str] = []
-    for w in _WORD.findall(text):
+    said = _WORD.findall(text)
+    i = 0
+    while i < len(said):
+        w = said[i]
+        i += 1
         if w in _DROPPED_PUNCT:
+            continue
+        spaced = lexicon.contractions.get(f"{w}'{said[i]}") if i < len(said) and said[i] in CONTRACTED_ENDS else None
+        if spaced:  # "don t", "it s", "you re": a contraction typed with a space for its apostrophe
+            out.extend(spaced)
+            i += 1
             continue
         misplaced = lexicon.contraction_letters.get(w.replace("'", "")) if "'" in w else None  # "do'nt"
         out.extend(lexicon.contractions.get(w) or misplaced or (w,))
     return out
+
+
+CONTRACTED_ENDS = frozenset({"t", "s", "m", "d", "re", "ll", "ve"})  # what a contraction's apostrophe goes before
 
 
 def without_disfluencies(ws: list[str], lexicon: Lexicon) -> list[str]:
@@ -627,6 +640,7 @@ def without_measures(ws: list[str], lexicon: Lexicon) -> tuple[list[str], list[s
         said_before = _said_at(ws, i, before)
         i += len(said_before) if said_before is not None else 0
         n = _number_length(ws, i, numbers)
+        n += n > 0 and i + n + 1 < len(ws) and ws[i + n] in MORE and ws[i + n + 1] in units  # "thirty five more degrees"
         if n and i + n < len(ws) and ws[i + n] in units:
             n += 1 if i + n + 1 < len(ws) and ws[i + n + 1] == _ANGLE and ws[i + n].startswith("degree") else 0
             measures.append(" ".join(ws[start : i + n + 1]))
@@ -661,6 +675,7 @@ def _number_length(ws: list[str], i: int, numbers: dict[str, tuple[tuple[str, ..
 
 
 _HUNDREDS = frozenset({"hundred", "thousand"})
+MORE = frozenset({"more", "further", "additional", "extra", "other"})  # said between a measure's number and its unit
 _ANGLE = "angle"  # "a ninety degree angle": the measure's noun ("a five degree turn" keeps its turn, the action)
 
 
@@ -753,6 +768,13 @@ def tokenize(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agents:
 _TOKENS = memo.TextMemo(256)
 
 
+def _moving_verb(word: str, lexicon: Lexicon) -> str | None:
+    """The verb of moving or placing (block_moves' placing verbs) that a word is a form of ("placed", "slid",
+    "moved" -> "place", "slide", "move"), or None."""
+    verb = dictionary.lemma(word, dictionary.VERB) if word.isalpha() else word
+    return verb if verb in block_moves.PLACING_VERBS_SET and verb in lexicon.verb_words else None
+
+
 def _tokens_or_error(text: str, lexicon: Lexicon, robot_name: str, speaker: str,
                      agents: tuple[tuple[str, str], ...]) -> Tokens | UtteranceError:
     try:
@@ -771,6 +793,9 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     # disfluencies taken out where the commas still are: ", no, the knife" is a repair
     addressed = strip_addressing(words(text, lexicon), lexicon, robot_name)
     addressed = requests.without_frames(addressed, robot_name, lambda w: w in lexicon.verb_words or dictionary.is_verb(w))
+    addressed = sequence_words.in_order(addressed, lambda w: w in lexicon.verb_words, lambda ws: ws in lexicon.phrases)
+    addressed = degree_phrases.as_named(addressed, lexicon.degrees)
+    addressed, purpose = reasons.without_purpose(addressed, lexicon)
     board = board_frame.in_board_words(addressed)
     addressed, distances = board_distances.apart(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
     addressed, gaps, board_parts = board_adjuncts.without_restatements(addressed, lexicon.placement_words)
@@ -778,6 +803,9 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
                                                                lambda w: w in lexicon.verb_words)
     gaps, board_parts = gaps + away, board_parts + trailing
     addressed = placement_order.as_said_in_order(addressed, lexicon.placement_words, lambda w: w in lexicon.verb_words)
+    addressed = wanted_states.as_wanted(addressed, block_moves.placement_pattern(lexicon.placement_words))
+    addressed = wanted_states.as_moved(addressed, lambda w: _moving_verb(w, lexicon))
+    addressed = paths.as_placed(addressed, block_moves.placement_pattern(lexicon.placement_words))
     addressed, second_place = block_moves.without_second_place(addressed, lexicon.placement_words)
     addressed = block_moves.as_placements(board_frame.as_seen_by_the_person(addressed, board), lexicon.placement_words,
                                          lambda w: w in lexicon.verb_words, text)
@@ -785,6 +813,7 @@ def _tokenized(text: str, lexicon: Lexicon, robot_name: str, speaker: str, agent
     addressed = watching.as_search(addressed, lambda verb: watching.searching(verb, lexicon)) or addressed
     addressed = watching.as_scan(addressed) or addressed
     addressed, said_why = reasons.set_aside(addressed, lexicon)
+    said_why = purpose + said_why
     names = {n.lower(): i for n, i in agents}
     ws, measures = without_measures(addressed, lexicon)
     measures = distances + gaps + measures  # "two spaces above Y": the place beside Y, the distance said left out
