@@ -247,7 +247,18 @@ def _property(view, value: str, word: str) -> Judgement | None:
         return _size(view, oid, value, word, said)
     if word in SUPPORT_WORDS:
         return _supported(view, oid, said)
+    shape = _shape_of(word)
+    if shape:  # "is the cup square?": from its dimensions (engine/nlu/shapes.py)
+        from engine.nlu import shapes
+
+        return Judgement(shape in shapes.of_size(tuple(o.size)), said) if len(o.size) == 3 else Judgement(None, said)
     return Judgement(None, said)
+
+
+def _shape_of(word: str) -> str:
+    from engine.nlu.lexicon import load  # the language decider's own NLU; never read from a journal
+
+    return load().shapes.get(word, "")
 
 
 SUPPORT_WORDS = frozenset({"supported", "held up", "resting"})

@@ -217,6 +217,9 @@ def thing_described(nlu, state, refs, speaker: str, robot_name: str, what: str) 
     if len(parsed.parts or ()) > 1:
         return None, "a name is for one thing"
     after, resolution = nlu.resolve(refs, parsed.semantics, speaker)
+    tie = resolution.question.split(". Which ")[0] if resolution.status == "ambiguous" else ""
+    if tie and none_of_that_size(tie):  # "the biggest block" of two alike: the tie is why, not which one
+        return None, _lowered(tie)
     if resolution.status == "ambiguous":
         m = re.match(r"^Which (.+?) do you mean(.*)\?$", resolution.question)
         return None, (f"I do not know which {m.group(1)} you mean{m.group(2)}." if m else _lowered(resolution.question))

@@ -10,7 +10,8 @@ from __future__ import annotations
 from engine.language import acts, correction_words, corrections
 
 _OPENERS = frozenset({"yes", "yeah", "yep", "ok", "okay", "well", "oh", "ah", "so", ","})
-_IT_IS = (("it", "is"), ("it's",), ("its",), ("it", "'s"))
+_IT_IS = (("it", "is"), ("it's",), ("its",), ("it", "'s"),  # "that's the bottom right one": the thing asked about, too
+          ("that", "is"), ("that's",), ("thats",), ("that", "'s"), ("this", "is"), ("it", "would", "be"), ("that", "would", "be"))
 # What a place or a relation opens with, after "it is": read as "the one <them>".
 _PLACE_WORDS = frozenset({"on", "in", "at", "near", "next", "by", "behind", "beside", "under", "below", "above",
                           "closer", "nearer", "closest", "nearest", "farther", "further", "to", "left", "right",

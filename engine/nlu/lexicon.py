@@ -70,6 +70,7 @@ class Lexicon:
     function_words: tuple[str, ...] = ()  # the closed class and politeness, sorted: what a typo of one is matched to
     adjectives: frozenset[str] = frozenset()  # the noun modifiers of [adjectives] ("red", "left")
     sizes: dict[str, tuple[str, bool, str]] = field(default_factory=dict)  # word -> (measure, more, degree)
+    shapes: dict[str, str] = field(default_factory=dict)  # word (joined by "_") -> its shape's class ("square" -> "cubic")
     adjunct_openers: tuple[tuple[str, ...], ...] = ()  # words that open a phrase that may be set aside
     instrument_prefixes: tuple[tuple[str, ...], ...] = ()  # "use your": "use your left hand to ..."
     particles: frozenset[str] = frozenset()  # said last, set aside like an adjunct ("throw it away")
@@ -308,6 +309,7 @@ def from_data(data: dict) -> Lexicon:
         lex.add(adj, "Pred", f"\\x.hasProperty(x,{adj})", tier=1)
         lex.add(adj, "NP/N", _bare_np(adj), tier=1)
     _add_sizes(lex, data.get("sizes", {}))
+    _add_shapes(lex, data.get("shapes", {}))
     _add_predicates(lex, data.get("predicates", {}))
     _add_positions(lex, data.get("positions", {}), data.get("rows", {}))
     numbers = data.get("numbers", {})
@@ -399,6 +401,19 @@ def _add_joined_verbs(lex: Lexicon) -> None:
                 lex.contractions[joined] = parts
 
 
+def _add_shapes(lex: Lexicon, shapes: dict) -> None:
+    """Shape words, each a modifier ("the square block") and a predicate ("the block is square"),
+    grounded in the dimensions by their shape's class (engine/nlu/shapes.py)."""
+    for shape, words in sorted(shapes.items()):
+        for word in words:
+            prop = "_".join(word.split())  # "cube shaped": cube_shaped(x), said back as it was said
+            lex.shapes[prop] = shape
+            lex.adjectives |= {prop}
+            lex.add(word, "N/N", f"\\N x.(N(x) & {prop}(x))")
+            lex.add(word, "Pred", f"\\x.hasProperty(x,{prop})", tier=1)
+            lex.add(word, "NP/N", _bare_np(prop), tier=1)
+
+
 def _add_sizes(lex: Lexicon, sizes: dict) -> None:
     """Size words with their comparatives and superlatives (lemminflect's), each a modifier
     ("the bigger cup"), a noun ("the biggest") and a predicate ("the cup is big")."""
@@ -417,6 +432,10 @@ def _add_sizes(lex: Lexicon, sizes: dict) -> None:
                 lex.add(f"{form} of", "N/NP", f"\\Q x.({form}(x) & Q(\\y.part(among,x,y)))", tier=1)
             if degree == "comparative":  # "taller than the cup": than(taller,x,Y), a modifier too (reference family)
                 lex.add(f"{form} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)
+            if degree == "comparative" and form == morphology.comparative(word)[0]:  # "the more narrow cup": narrower
+                lex.add(f"more {word}", "N/N", f"\\N x.(N(x) & {form}(x))", tier=1)
+                lex.add(f"more {word}", "Pred", f"\\x.hasProperty(x,{form})", tier=1)
+                lex.add(f"more {word} than", "Pred/NP", f"\\Q x.Q(\\y.than({form},x,y))", tier=1)
             if degree == "superlative":
                 _add_superlative_phrases(lex, word, form, spec["measure"] == "distance",
                                          first=form == morphology.superlative(word)[0])

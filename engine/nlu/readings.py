@@ -11,7 +11,7 @@ from typing import Callable, Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect, noun_phrases, utterances
+from engine.nlu import dictionary, indirect, noun_phrases, size_senses, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import PARTICLES, moved_particle, strip_addressing, words
@@ -306,6 +306,8 @@ def corrected(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
             near = _nearest(w, choices, alternative=alternative, kind=lexicon.word_kind, wanted=wanted)  # "the rd block": red
         elif _is_known(lexicon, w, names) or w in scene:
             near = None
+        elif (sized := size_senses.size_word_meant(w, frozenset(lexicon.sizes))) is not None:
+            near = sized  # "the slimmest spoon": the thinnest (an English adjective, no slip: WordNet's sense)
         elif dictionary.is_verb(w):  # a verb of its own, to be learned ("bellow"), never a slip of "below"
             near = None
         elif dictionary.is_english(w):

@@ -26,6 +26,7 @@ in the robot's frame: +y is left, +x forward.
 
 from __future__ import annotations
 
+import functools
 import re
 
 from typing import Callable
@@ -33,7 +34,7 @@ from typing import Callable
 import msgspec
 
 from engine.nlu import grounding as grounding_
-from engine.nlu import partitives, positions, quantities, table_parts
+from engine.nlu import partitives, positions, quantities, shapes, table_parts
 from engine.nlu.semantics import GIVENNESS, constraints, split_content
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts, substitute, variables
 from schemas.references import Agent, Entity, Pending, Percept, ReferenceState
@@ -145,7 +146,16 @@ def _percept_props(p: Percept) -> set[str]:
         props.add(p.type.rsplit("_", 1)[-1])  # a "red_block" is also a "block"
     props |= {_plural(word) for word in list(props) if word and word != p.colour}  # "the blocks": each is one
     props.add("object")
-    return props
+    return props | _shape_words(p.size)  # "the square block", "the rectangular one"
+
+
+@functools.lru_cache(maxsize=256)
+def _shape_words(size: tuple[float, ...]) -> frozenset[str]:
+    """The lexicon's shape words that a thing of these dimensions fits (engine/nlu/shapes.py)."""
+    from engine.nlu.lexicon import load
+
+    fitting = shapes.of_size(size)
+    return frozenset(w for w, shape in load().shapes.items() if shape in fitting) if fitting else frozenset()
 
 
 def _plural(noun: str) -> str:
@@ -528,7 +538,9 @@ def _consult(state: ReferenceState, props: tuple[str, ...], fits: "Fits | None" 
         seen = sorted(seen, key=lambda i: (getattr(_percept(state, i), "holder", "") != "self"))
     of_kind = [p.id for p in state.percepts if set(kind) <= _percept_props(p)] if fits is None else seen
     none_of_that_size = "" if every or indefinite else _same_size(state, of_kind, props)
-    if none_of_that_size:  # "the large block" of two alike: said, not asked which
+    if none_of_that_size and instruct and len(of_kind) > 1:  # "grab the large block" of two alike: said, and asked which
+        return state, _Outcome("ambiguous", candidates=tuple(of_kind), note=none_of_that_size)
+    if none_of_that_size:  # "is the large block ...?" of two alike: said, not asked which
         return state, _Outcome("failed", reason=none_of_that_size)
     if fits is not None and not seen:
         return _nothing_fits(state, props, fits, alike if instruct else [], every)
@@ -803,6 +815,7 @@ def _run(
     hypothesised: list[str] = []
     each: dict[str, tuple[str, ...]] = {}
     notes: list[str] = []  # what of a description fitted nothing, its thing taken without it
+    unseen: list[str] = []  # things a description named that nothing in sight is ("beside the bowl")
     described = {r.args[0].name for r in refs}  # type: ignore[union-attr]
     groups: dict[str, tuple[Percept, ...]] = {}  # "the group" of a part: what it names in sight, never a referent
     counts: dict[str, int] = {}  # how many of a group are said ("two cups to its left")
@@ -837,14 +850,20 @@ def _run(
             if short is not None:
                 state, out = short
                 fewer.append(out.group or (out.ref_id,))
+        if instruct and _a_landmark_unseen(out, var, given, props, core, limits):
+            # "grab the knife beside the bowl" with no bowl in sight: the knife is picked without it (issue 27.4)
+            limits = [c for c in limits if Variable(var) not in c.args[2:]]
+            unseen.append(f"I see no {_said_noun(_kind(props))}")
+            continue
         if out.group:
             each[var] = out.group
         if out.status == "ambiguous":
             pending = Pending(semantics, speaker, var, props, out.candidates, tuple(sorted(bindings.items())))
             state = msgspec.structs.replace(state, pending=pending)
             asked = question(state, props, list(out.candidates))
+            said = "; ".join([*unseen, *([out.note] if out.note else [])])
             return state, Resolution(
-                "ambiguous", bindings=bindings, hypothesised=hypothesised, question=f"{out.note}. {asked}" if out.note else asked,
+                "ambiguous", bindings=bindings, hypothesised=hypothesised, question=f"{said[0].upper()}{said[1:]}. {asked}" if said else asked,
                 reason=f"{len(out.candidates)} things match '{' '.join(props)}'" + (f" ({out.note})" if out.note else ""),
             )
         if out.status == "failed":
@@ -861,7 +880,18 @@ def _run(
     asked_back = act is not None and act.name == "QUESTION"  # a question asked back leaves the robot's own open
     return msgspec.structs.replace(state, pending=state.pending if asked_back else None), Resolution(
         "resolved", semantics=resolved, bindings=dict(sorted(bindings.items())), hypothesised=hypothesised,
-        each=dict(sorted(each.items())), reason="; ".join(notes))
+        each=dict(sorted(each.items())), reason="; ".join([*notes, *unseen]))
+
+
+def _a_landmark_unseen(out: _Outcome, var: str, given: str, props: tuple[str, ...], core: Term,
+                       limits: list[Predicate]) -> bool:
+    """Whether `var` is only a thing another is described by ("the knife beside the bowl", "the block
+    behind a vase"), said as one seen (not "a cup" to be found) and of a kind nothing in sight is:
+    a modifier the robot cannot ground, which must not sink the command (issue 27.4)."""
+    return (out.status == "resolved" and out.hypothesised and given != "indefinite"
+            and Variable(var) not in variables(core) and any(Variable(var) in c.args[2:] for c in limits)
+            and table_parts.TABLE not in _kind(props)  # the table the robot stands at is seen, no percept ("the back of the table")
+            and not any(Variable(var) in c.args[2:] for c in map(_unwrapped, limits) if c.name == PART))
 
 
 def _looked_for(core: Term, var: str, given: str, props: tuple[str, ...]) -> bool:
@@ -1181,7 +1211,10 @@ def _question(state: ReferenceState, props: tuple[str, ...], candidates: list[st
     ps = [p for c in candidates if (p := _percept(state, c)) is not None]
     colours = {p.colour for p in ps}
     types = {p.type for p in ps} | {p.type.rsplit("_", 1)[-1] for p in ps}
-    noun = " ".join(_singular(k, types) for k in _kind(props) if k not in colours).replace("_", " ")
+    from engine.nlu.lexicon import load
+
+    shape_words = load().shapes  # "which square do you mean": a shape word names no kind
+    noun = " ".join(_singular(k, types) for k in _kind(props) if k not in colours and k not in shape_words).replace("_", " ")
     return ambiguity_question(noun or "one", [(p.colour, p.position, p.type) for p in ps])
 
 

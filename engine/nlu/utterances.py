@@ -258,11 +258,13 @@ def _one_particle_moved(ws: list[str], split: dict[tuple[str, str], tuple[str, .
         for j in range(i - 1):
             tail = split.get((ws[j], ws[i]))
             # a verb said with its particle already ("set down the knife on top of ...") takes no other
-            if tail is not None and not _opens_a_noun_phrase(ws, i + 1) and ws[j + 1] not in PARTICLES:
+            if tail is not None and not _opens_a_noun_phrase(ws, i + 1) and ws[j + 1] not in PARTICLES \
+                    and ws[i - 1] not in ARTICLES_AND_POSSESSIVES:  # "take the block in the back": a noun
                 return ws[: j + 1] + [ws[i], *tail] + ws[j + 1 : i] + ws[i + 1 :]
     return None
 
 
+ARTICLES_AND_POSSESSIVES = frozenset({"the", "a", "an", "my", "your", "its", "his", "her", "their", "our"})
 NOUN_PHRASE_OPENERS = frozenset({"the", "a", "an", "this", "that", "these", "those", "my", "your", "its", "it", "them",
                                  "me", "some", "any", "each", "every", "both", "all"})
 

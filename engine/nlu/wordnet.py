@@ -189,3 +189,42 @@ def _names(sense: Synset, word: str) -> bool:
     without a handle)")."""
     definition = re.sub(r'"[^"]*"', "", gloss(NOUN, sense.offset))
     return re.search(rf"\b{re.escape(word)}s?\b", definition) is not None
+
+
+ADJ = "adj"
+
+
+@functools.lru_cache(maxsize=2048)
+def adjective_heads(word: str, senses_read: int = 3) -> tuple[str, ...]:
+    """The head adjectives of a word's most frequent adjective senses, in WordNet's order: a head
+    sense is its own ("broad": wide), a satellite is said through the head it is similar to ("slim":
+    thin, "huge": large, "lanky": tall); () when WordNet lacks the word as an adjective."""
+    lemma = "_".join(word.lower().split())
+    line = _index_line(ADJ, lemma) if lemma and lemma.isascii() else None
+    if line is None:
+        return ()
+    fields = line.split()
+    offsets = fields[4 + int(fields[3]) + 2:][:int(fields[2])]
+    heads: list[str] = []
+    for offset in offsets[:senses_read]:
+        kind, words, similar = _adjective_synset(int(offset))
+        for head in (words if kind == "a" else tuple(_adjective_synset(s)[1][0] for s in similar)):
+            if head not in heads:
+                heads.append(head)
+    return tuple(heads)
+
+
+@functools.lru_cache(maxsize=4096)
+def _adjective_synset(offset: int) -> tuple[str, tuple[str, ...], tuple[int, ...]]:
+    """An adjective synset's type ('a' a head, 's' a satellite), its words and the heads it is similar to."""
+    data = _file(f"data.{ADJ}")
+    at = data.find(b"\n" + b"%08d " % offset, max(0, offset - 1))
+    if at < 0:
+        raise KeyError(f"no adjective synset at {offset}")
+    end = data.find(b"\n", at + 1)
+    fields = data[at + 1:end if end > 0 else len(data)].decode("ascii", "replace").split("|")[0].split()
+    count = int(fields[3], 16)
+    words = tuple(fields[4 + 2 * i].lower().replace("_", " ").split("(")[0] for i in range(count))
+    at_pointers = 4 + 2 * count
+    pointers = [fields[at_pointers + 1 + 4 * p: at_pointers + 3 + 4 * p] for p in range(int(fields[at_pointers]))]
+    return fields[2], words, tuple(int(target) for symbol, target in pointers if symbol == "&")
