@@ -2,23 +2,16 @@
 "no that's not it", "that's not what i meant", "wrong you fucking donkey", "incorrect, try
 again", "you screwed up", "no it not what i want i want you to take the plum".
 
-    S -> Opener* Judgement+ Insult? Retry?          "no no that is wrong", "wrong one stupid robot",
-                                                    "incorrect, try again", "that isn't it"
-       | Insult                                     "stupid", "you idiot", "stupid robot"
-       | Opener* Judgement+ Insult? ,? Command      "that's not it grab the cup", "wrong, i want you to take the plate"
+    S -> Opener* (Judgement | Insult)+ Retry?        "no no that is wrong", "wrong one stupid robot",
+                                                    "incorrect, try again", "that isn't it", "stupid robot"
+       | Opener* (Judgement | Insult)+ ,? Rest       "that's not it grab the cup", "wrong, i want you to take the plate",
+                                                    "that one's no good, the cup please", "wrong spot, behind the knife"
     Opener    -> no | nope | nah | oh | oops | ugh | hey
-    Judgement -> Thing | Robot
-    Thing     -> Subject? (the)? (wrong | incorrect) (one | thing)?     "wrong", "that is the wrong one"
-               | Subject? not (it | that | this)? (one)?               "not that one", "that is not it"
-               | Subject? not (the)? (right | correct) (one)?          "that is not correct"
-               | Subject? not the one (i Want)?                        "that's not the one i wanted"
-    Subject   -> that is | that was | it is | it was | this is | it | that
-    Want      -> meant | mean | wanted | want | asked for | asked | said | need | needed | had in mind
-    Robot     -> Subject? not what i Want                                 "it not what i want", "not what i asked for"
-               | you (are | were) (wrong | mistaken | making a mistake) | you (made | make) a mistake
-               | you (messed | screwed | fucked) (it | that)? up | you (got | did) (it | that)? wrong | bad robot
+    Judgement -> any clause saying the last deed was bad, read by its parts (`judgements`): "that is not
+                 the one i wanted", "you misunderstood me", "you didn't do what I asked", "this was a blunder"
     Insult    -> you? Curse* (idiot | fool | donkey | moron | dummy | robot | machine | bot)   "you fucking donkey"
-    Retry     -> try again | again | try that again | (do | try) it again | one more time | once more | redo (it)?
+    Retry     -> words of another go only (try, again, once, more, redo, please, instead ...): "try that again"
+    Rest      -> a command, or what is meant instead (a noun phrase, a place, "i need the knife": `correction_words`)
 
 Meanings, said right after the robot did what it was asked and while nothing is taught or asked:
 a judgement of the thing (Thing) means the other one of its kind, as "wrong" alone does
@@ -33,34 +26,20 @@ from __future__ import annotations
 
 import msgspec
 
-from engine.language import correction_words, retries
+from engine.language import correction_words, judgements, retries
 from engine.language.acts import UNDO_STEP
 from schemas.terms import Constant, Predicate
 
 OPENERS = frozenset({"no", "nope", "nah", "oh", "oops", "ugh", "hey", "argh", "damn", "hmm"})
-SUBJECTS = (("that", "is"), ("that", "was"), ("it", "is"), ("it", "was"), ("this", "is"), ("this", "was"),
-            ("it",), ("that",))
-WANTS = (("meant",), ("mean",), ("wanted",), ("want",), ("asked", "for"), ("asked",), ("said",), ("need",),
-         ("needed",), ("had", "in", "mind"), ("asked", "you", "for"), ("was", "asking", "for"))
-BAD = frozenset({"wrong", "incorrect"})
-GOOD = frozenset({"right", "correct"})
-THINGS = frozenset({"one", "thing", "object", "item"})
-ROBOT_JUDGEMENTS = frozenset({
-    ("you", "are", "wrong"), ("you", "were", "wrong"), ("you", "are", "mistaken"), ("you", "were", "mistaken"),
-    ("you", "are", "making", "a", "mistake"), ("you", "made", "a", "mistake"), ("you", "make", "a", "mistake"),
-    ("you", "made", "an", "error"), ("you", "messed", "up"), ("you", "messed", "it", "up"),
-    ("you", "messed", "that", "up"), ("you", "screwed", "up"), ("you", "screwed", "it", "up"),
-    ("you", "screwed", "that", "up"), ("you", "fucked", "up"), ("you", "fucked", "it", "up"),
-    ("you", "got", "it", "wrong"), ("you", "got", "that", "wrong"), ("you", "have", "got", "it", "wrong"),
-    ("you", "did", "it", "wrong"), ("you", "did", "that", "wrong"), ("you", "got", "wrong"), ("bad", "robot"),
-    ("bad",), ("mistake",), ("you", "failed"), ("that", "was", "a", "mistake"), ("that", "is", "a", "mistake")})
 CURSES = frozenset({"fucking", "stupid", "dumb", "silly", "bloody", "damn", "freaking", "useless", "dumbass", "idiotic"})
 INSULTS = frozenset({"idiot", "fool", "donkey", "moron", "dummy", "robot", "machine", "bot", "dumbass", "imbecile"})
 DO_AGAIN = "doAgain"  # the lexicon's "try again"
-RETRIES = frozenset({("try", "again"), ("again",), ("try", "that", "again"), ("try", "it", "again"),
-                     ("do", "it", "again"), ("one", "more", "time"), ("once", "more"), ("redo",), ("redo", "it"),
-                     ("try", "once", "more"), ("try", "one", "more", "time"), ("please",), ("please", "try", "again"),
-                     ("try", "again", "please"), ("instead",)})
+# Words of a retry said after a judgement, which ask for nothing but another go ("try that again",
+# "once more", "redo it please", "instead"); a rest made only of them, with one that asks for the go, is dropped.
+RETRY_WORDS = frozenset({"try", "again", "that", "it", "do", "redo", "one", "more", "time", "once", "please",
+                         "instead", "differently", "this", "go", "another", "have", "give", "a", "now"})
+RETRYING = frozenset({"again", "redo", "more", "instead", "differently", "try", "another", "please"})
+SOCIAL = frozenset({"sorry", "please", "thanks", "buddy", "mate", "pal", "dude", "man", "ok", "okay", "lol", "sir"})
 
 
 class Complaint(msgspec.Struct, frozen=True):
@@ -82,14 +61,12 @@ def read(words: list[str]) -> Complaint | None:
         ws, opened = _after_comma(ws[1:]), True
     judged, kind = "", ()
     while ws:
-        thing = _thing_judged(ws)
-        if thing is not None:
-            n, named, whom = thing
-            judged, kind, ws = judged if judged == "thing" else whom, kind or named, _after_comma(ws[n:])
-            continue
-        robot = next((n for n in (5, 4, 3, 2, 1) if tuple(ws[:n]) in ROBOT_JUDGEMENTS), 0)
-        if robot:
-            judged, ws = judged or "robot", _after_comma(ws[robot:])
+        found = judgements.read(ws)
+        if found is not None:  # "that is not it", "you misunderstood me", "that block is no good"
+            whom, ws = found.judged, _after_comma(ws[found.length:])
+            if ws[:1] and ws[0] in INSULTS:  # "bad robot": an adjective said of the robot
+                whom, ws = "robot" if found.length == 1 else whom, _after_comma(ws[1:])
+            judged, kind = judged if judged == "thing" else whom, kind or found.kind
             continue
         insult = _insult(ws)
         if insult:  # "stupid robot" alone judges the robot
@@ -99,51 +76,17 @@ def read(words: list[str]) -> Complaint | None:
     if not judged:
         bare = opened and not ws and words.count("no") + words.count("nope") <= 2
         return Complaint("robot", bare=True) if bare else None
-    if tuple(ws) in RETRIES:
+    while ws and ws[-1] in SOCIAL:  # "wrong one, sorry", "that's not it, thanks"
+        ws = ws[:-1]
+    while ws[-1:] == [","]:
+        ws = ws[:-1]
+    if ws and set(ws) <= RETRY_WORDS and set(ws) & RETRYING:
         ws = []
     return Complaint(judged, kind, tuple(ws))
 
 
 def _after_comma(ws: list[str]) -> list[str]:
     return ws[1:] if ws[:1] == [","] else ws
-
-
-def _thing_judged(ws: list[str]) -> tuple[int, tuple[str, ...], str] | None:
-    """(words taken, a kind named, whom it judges) when the words open by judging what was done:
-    the thing taken ("that is not it"), or what the robot made of the words ("not what i meant":
-    it says no more than that the robot erred); else None."""
-    for subject in (*SUBJECTS, ()):
-        if tuple(ws[:len(subject)]) != subject:
-            continue
-        at = len(subject)
-        at += ws[at:at + 1] in (["the"], ["a"])
-        if ws[at:at + 1] and ws[at] in BAD:  # "(that is) the wrong one", "wrong block"
-            at += 1
-            kind = ()
-            if ws[at:at + 1] and ws[at] in THINGS:
-                at += 1
-            elif ws[at:at + 1] and ws[at] not in ("you", ",", "try") and len(ws) > at and not subject:
-                kind, at = (ws[at],), at + 1  # "wrong block": the other block
-            return at, kind, "thing"
-        if ws[at:at + 1] != ["not"] or ws[at - 1:at] in (["the"], ["a"]):
-            continue
-        at += 1
-        if tuple(ws[at:at + 3]) == ("what", "i", ws[at + 2] if len(ws) > at + 2 else ""):
-            want = next((w for w in WANTS if tuple(ws[at + 2:at + 2 + len(w)]) == w), None)
-            if want is not None:  # "not what i meant"
-                return at + 2 + len(want), (), "robot"
-            continue
-        at += ws[at:at + 1] == ["the"]
-        if ws[at:at + 1] and ws[at] in GOOD:  # "not (the) right one"
-            return at + 1 + (ws[at + 1:at + 2] != [] and ws[at + 1] in THINGS), (), "thing"
-        if ws[at:at + 1] and ws[at] in ("it", "that", "this", "one"):  # "not it", "not that one", "not the one"
-            at += 1 + (ws[at] in ("that", "this") and ws[at + 1:at + 2] == ["one"])
-            if ws[at:at + 1] == ["i"]:
-                want = next((w for w in WANTS if tuple(ws[at + 1:at + 1 + len(w)]) == w), None)
-                at += 1 + len(want) if want else 0
-            return (at, (), "thing") if subject or at == len(ws) or ws[at] in (",", "you") or ws[at] in CURSES else None
-        return None
-    return None
 
 
 def _insult(ws: list[str]) -> int:
@@ -190,17 +133,37 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents, teachi
     complaint = read(words)
     if complaint is None or not after_a_command and complaint.bare:
         return None
+    if complaint.rest and _says_what_was_meant(list(complaint.rest)):  # "wrong one, I need the knife"
+        return None if teaching else _meant_instead(nlu, parsed, complaint.rest, speaker, robot_name, agents)
     if complaint.rest:
         command = nlu.parse(" ".join(complaint.rest), speaker, robot_name, agents)
         if command.ok and not command.unknown_words and not command.inferred_verbs and _instructs(command.semantics):
             return command
-        return None
+        return None if teaching else _meant_instead(nlu, parsed, complaint.rest, speaker, robot_name, agents)
     if teaching:
         return None
     if complaint.judged == "robot" or not after_a_command:
         mistake = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(retries.MISTAKE)))
         return _as(parsed, mistake)
     said = correction_words.Correction((), ("that", *complaint.kind))
+    reply = correction_words.as_reply(said, speaker, correction_words.noun_phrase(nlu, speaker, robot_name, agents))
+    return None if reply is None else _as(parsed, reply)
+
+
+def _says_what_was_meant(rest: list[str]) -> bool:
+    """Whether the words after a complaint open by saying what was meant ("I need the knife", "it
+    should have been the cup") or by switching to it ("go with the other block"), not by a command."""
+    said = judgements.meant(rest)
+    return said is not None and not said.action or correction_words.without_prefix(rest, correction_words.SWITCHES) is not None
+
+
+def _meant_instead(nlu, parsed, rest: tuple[str, ...], speaker: str, robot_name: str, agents):
+    """The parse of what a complaint says is meant instead, when that is no command: a thing or a
+    place ("that one's no good, the cup please", "wrong spot, behind the knife", "mistake! I need
+    the knife"), read as a correction opened by the complaint; else None."""
+    said = correction_words.read(["no", ",", *rest])  # the complaint opens the correction as a no does
+    if said is None:
+        return None
     reply = correction_words.as_reply(said, speaker, correction_words.noun_phrase(nlu, speaker, robot_name, agents))
     return None if reply is None else _as(parsed, reply)
 

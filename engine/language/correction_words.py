@@ -18,6 +18,7 @@ import re
 from typing import Callable, NamedTuple
 
 from engine.dialogue import followups
+from engine.language import judgements
 from engine.language.corrections import PLACE, noun_of
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
 
@@ -27,15 +28,10 @@ OPENERS = {("no",), ("nope",), ("nah",), ("oops",), ("whoops",), ("sorry",), ("w
            ("hold", "on"), ("oh", "no"), ("no", "wait"), ("or", "rather"), ("i", "am", "sorry"), ("correction",), ("rather",),
            ("scratch", "that"), ("well",), ("ah",), ("then",), ("err",), ("er",), ("erm",), ("instead",),
            ("let", "us"), ("hey",), ("whoa",)}
-# Said before the thing meant instead ("I meant to say the cup", "make that the plate").
-INTRODUCERS = {("i", "meant"), ("i", "mean"), ("i", "said"), ("i", "wanted"), ("i", "want"), ("i", "asked", "for"),
-               ("i", "was", "talking", "about"), ("i", "meant", "to", "say"), ("i", "wanted", "to", "say"),
-               ("i", "would", "meant"), ("i", "had", "meant"), ("i", "intended"), ("i", "was", "asking", "for"),
-               ("make", "that"), ("make", "it"), ("it", "should", "be"), ("i", "need"), ("i", "was", "pointing", "at"),
-               ("i", "was", "thinking", "of"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"),
-               ("i", "should", "have", "said"), ("i", "should", "have", "asked", "for"), ("i", "told", "you"),
-               ("i", "asked", "you", "for"), ("i", "did", "say"), ("i", "wanted", "you", "to", "take"),
-               ("i", "was", "after"), ("i", "meant", "to", "ask", "for")}
+# Said before the thing meant instead where the grammar of what was meant (`judgements.meant`: "I
+# meant", "I was hoping for", "I'd rather have", "it should have been", "I didn't ask for") does not reach.
+INTRODUCERS = {("make", "that"), ("make", "it"), ("what", "i", "meant", "was"), ("what", "i", "wanted", "was"),
+               ("i", "was", "after")}
 # Verbs said before the thing meant instead, a correction only after an opener, with "instead" or
 # of "the other one" ("Try the other one.", "No, use the cup."; "Take the cup." is a command).
 VERB_INTRODUCERS = {("try",), ("use",), ("take",), ("go", "for"), ("choose",), ("pick",), ("get",)}
@@ -78,6 +74,11 @@ def read(words: list[str]) -> Correction | None:
     introduced = without_prefix(words, INTRODUCERS)
     if introduced:
         words, opened = introduced, True
+    elif (said := judgements.meant(words)) is not None and not said.action and (said.back or opened):  # "I meant the cup"
+        rest = _words(words)[said.length:]
+        if said.polarity < 0 and rest:  # "I didn't ask for the red block": the other one of its kind
+            return Correction((), rest)
+        words, opened = list(rest), True
     by_verb = without_prefix(words, VERB_INTRODUCERS)
     if by_verb and (opened or instead or "other" in by_verb):
         words, opened = by_verb, True
@@ -145,11 +146,6 @@ def _as_wrong(words: list[str]) -> list[str]:
     return words
 
 
-# Said of the thing taken before the thing meant and a comma: "That's not it, the knife."
-_JUDGED = {("that", "is", "not", "it"), ("not", "it"), ("that", "is", "wrong"), ("that", "was", "wrong"),
-           ("that", "is", "not", "right"), ("not", "right"), ("no", "that", "is", "wrong"), ("that", "is", "not", "the", "one")}
-
-
 def _swapped(words: list[str]) -> Correction | None:
     """'swap it for the cup', 'exchange the plate for the knife', 'replace it with the cup':
     the thing after for/with meant instead of the one before it."""
@@ -171,14 +167,36 @@ def _judged_first(words: list[str]) -> list[str] | None:
         return None
     at = words.index(",")
     before, rest = words[:at], words[at + 1:]
-    if not rest or not (tuple(before) in _JUDGED or len(before) > 1 and _wrong(_as_wrong(before)) is not None):
+    if not rest or not (judgements.judges_all(_without_openers(before)) or len(before) > 1 and _wrong(_as_wrong(before)) is not None
+                        or _what_it_is(_without_openers(before)) and _back(rest)):
         return None
     return rest
 
 
+def _what_it_is(words: list[str]) -> bool:
+    """'that is a block', 'this is the red one': what the thing taken is, said before what was meant."""
+    return words[:1] in (["that"], ["this"], ["it"]) and words[1:2] in (["is"], ["was"]) and len(words) > 2 and "not" not in words
+
+
+def _back(words: list[str]) -> bool:
+    """Whether the words open by saying what was meant of the request before ("I asked for the cup")."""
+    said = judgements.meant(words)
+    return said is not None and said.back and not said.action
+
+
+def _without_openers(words: list[str]) -> list[str]:
+    """'no that is wrong' -> 'that is wrong'."""
+    while (rest := without_prefix(words, OPENERS)) is not None and rest:
+        words = rest
+    return words
+
+
 def _opened(words: list[str]) -> list[str] | None:
     """The words after an opener and its comma, or None (an opener that is also a description,
-    'wrong', counts only before a comma: "Wrong, the cup." but "Wrong cup.")."""
+    'wrong', counts only before a comma: "Wrong, the cup." but "Wrong cup."); a retry said before
+    the thing to retry with opens one too ("try again with the other block")."""
+    if (retry := judgements.retry_opening(words)) > 0:
+        return words[retry:]
     for n in (3, 2, 1):
         if tuple(words[:n]) in OPENERS and words[n:] and (words[n] == "," or tuple(words[:n]) not in COMMA_OPENERS):
             rest = words[n:]
@@ -282,6 +300,7 @@ def said_words(text: str, robot_name: str) -> list[str]:
     return [w for w in utterances.words(text, lexicon.load(), disfluent=True) if w not in fillers]
 
 
+_RETRY_TEXT = re.compile(r"\b(?:again|more|redo)\b", re.I)
 _SAID_BY_ME = re.compile(r"\bI\s+(?:said|meant|mean|asked|wanted|should|told|did|was|had|would|intended)\b", re.I)
 
 
@@ -296,7 +315,9 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     judged = parsed.ok and _judges_badly(parsed, text)  # "That's the wrong block.": no claim that it is a block
     said_by_me = parsed.ok and (_SAID_BY_ME.search(text) is not None  # "I asked for the cup, not the block."
                                 or _SWAP_TEXT.search(text) is not None)  # "Go for the knife.", "Switch to the cup."
-    if parsed.ok and not alone and not parsed.inferred_verbs and not judged and not said_by_me:
+    retried = parsed.ok and _RETRY_TEXT.search(text) is not None and judgements.retry_opening(
+        _without_openers([w for w in said_words(text, robot_name) if w != ","])) > 0  # "no, try again with the cup"
+    if parsed.ok and not alone and not parsed.inferred_verbs and not judged and not said_by_me and not retried:
         return None  # "Wrong block.": no verb to learn
     words = said_words(text, robot_name)
     if alone and words[:1] and words[0] in followups.CORRECTION_MARKERS:  # "Actually, the cup.": a follow-up
@@ -318,12 +339,10 @@ def reread(nlu, parsed, text: str, speaker: str, robot_name: str, agents):
 # have" + its participle), then the verb phrase meant, with the one not meant said beside it or
 # not ("grab it, not point at it", "not point, grab", "instead of pointing at it, grab it"). A verb
 # said alone acts on what the last command did ("Grab, not point.": grab it).
-ACTION_INTRODUCERS = {("i", "said"), ("i", "meant"), ("i", "mean"), ("i", "said", "to"), ("i", "meant", "to"),
-                      ("i", "asked", "you", "to"), ("i", "told", "you", "to"), ("i", "wanted", "you", "to"),
-                      ("i", "want", "you", "to"), ("what", "i", "said", "was"), ("i", "was", "asking", "you", "to"),
-                      ("i", "would", "like", "you", "to"), ("you", "were", "supposed", "to"), ("you", "had", "to"),
-                      ("you", "needed", "to"), ("you", "were", "meant", "to"), ("rather",),
-                      ("i", "said", "you", "should"), ("i", "meant", "you", "should")}
+# Beside the grammar of what was meant (`judgements.meant`: "I said", "I wanted you to", "you were
+# supposed to"), the openings it does not read.
+ACTION_INTRODUCERS = {("what", "i", "said", "was"), ("rather",), ("i", "said", "you", "should"),
+                      ("i", "meant", "you", "should")}
 PERFECT_INTRODUCERS = {("you", "should", "have"), ("you", "should", "have", "just"), ("you", "were", "to", "have"),
                        ("you", "ought", "to", "have")}
 _ACTION_CORRECTION = re.compile(r"\b(?:not|instead|rather|said|meant|mean|should|supposed|wrong|asked|told)\b", re.I)
@@ -347,6 +366,9 @@ def action_instead(nlu, parsed, text: str, speaker: str, robot_name: str, agents
 
         words, changed = [dictionary.lemma(perfect[0], dictionary.VERB)] + perfect[1:], True
     introduced = without_prefix(words, ACTION_INTRODUCERS)
+    said = None if introduced else judgements.meant(words)
+    if said is not None and said.polarity > 0:  # "I wanted you to grab it", "you were supposed to grab it"
+        introduced = [w for w in words if w != ","][said.length:]
     if introduced:
         words, changed = introduced, True
     meant = _meant_of_contrast(words)

@@ -13,7 +13,7 @@ from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
                              grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
                              proposals, remembering, replies, retries, roles, sentences, series, taking_back,
-                             taught_verbs, unknown_words, which_again, which_answers, yes_no)
+                             taught_verbs, undoing, unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
 from engine.language.turn import commands_in_order
@@ -147,6 +147,7 @@ def decider(commands: frozenset[str], settings: Settings):
             parsed = taught_verbs.parsed(state, nlu, naming.spelled_out(language.naming, state.world, body.text),
                                          body.speaker, robot_name, agents)  # "Stack up." with `stack` taught
             parsed = lessons.closing_parse(state, parsed, body.text, body.speaker, robot_name) or parsed  # "Lesson over."
+            parsed = undoing.undo_parse(parsed, body.text, body.speaker, robot_name) or parsed  # "undo last action"
             parsed = roles.reread(state, nlu, parsed, body.text, body.speaker, robot_name, agents) or parsed  # "Here you go."
             # "No, the other way.": the last move turned round
             parsed = followups.other_way(state, parsed, body.text, body.speaker, robot_name) or parsed

@@ -5,9 +5,7 @@ know how to do that." "I will teach you how to pick up the knife.")."""
 
 from __future__ import annotations
 
-import re
-
-from engine.language import acts, known
+from engine.language import acts, closings, known
 from engine.wording import generate, lesson_words
 from schemas.terms import Constant, Predicate, Term
 
@@ -16,52 +14,12 @@ CANCEL = "cancelActing"  # the goal manager's command that abandons the lesson o
 MOVE_ON = "moveOn"  # the task learner's "done", "I did that" (engine/transparency)
 
 
-# A lesson's end as people say it, read from the words (after openers such as "ok", "great", "and",
-# and before closers such as "now", "thanks"): "that's the end of the lesson", "we're through",
-# "lesson over", "that will be all", "you can stop learning now", "you know how to do it now".
-_OPENERS = r"(?:(?:ah|oh|ok|okay|great|good|alright|all right|right|so|and|perfect|excellent|well|yes|yeah|now|cool|nice|" \
-           r"awesome|good job|well done|thanks|thank you|there you go|there you have it|there|voila|that is right|" \
-           r"i think|i guess|i believe|i suppose|it looks like|looks like|it seems|seems like|so yeah|yeah so)\b ?)*"
-_CLOSERS = r"(?: (?:now|then|please|thanks|thank you|for now|for today|for this one|here|already))*"
-_WHAT = r"(?:that|this|it)"
-_IS = r"(?:is|was|will be|would be|should be|must be|is going to be)"
-_LESSON = r"(?:the|this|our|my|your|that) (?:lesson|task|demonstration|teaching|training|whole thing|action)"
-_ALL = (r"(?:all|it|everything|enough|the end|the whole thing|the whole lesson|the lesson|the whole task|"
-        r"the entire (?:thing|lesson|task)|all (?:of )?the steps|every step|the whole of it|the lot|"
-        r"all there is to it|all there is|all of it|the last step|the last one|the final step|"
-        r"how (?:you|we|to|one) do (?:it|that|this)|how (?:it|that|this) is done|the end of " + _LESSON + ")")
-_DONE = r"(?:done|finished|over|complete|completed|through|ended|at an end|all set)"
-# Verbs that end a thing, said of the lesson ("that completes the task", "this concludes our lesson").
-_ENDS = r"(?:completes|concludes|ends|finishes|wraps up|closes|is the end of|was the end of)"
-# Said of the robot having learned it ("now you have learned it", "you have mastered that").
-_LEARNED = r"(?:learned|learnt|got|mastered|understood|picked up)"
-_IT = r"(?:it|that|this|everything|all of it|the lesson|the task|how to do it|how it is done|what to do)"
-_CLOSING = re.compile(_OPENERS + r"(?:" + "|".join([
-    _WHAT + " " + _IS + " " + _ALL,
-    r"(?:i|we|you|" + _LESSON + r"|it|that) (?:am|are|is|were|was|have|has) (?:all |now |just |been )?" + _DONE
-    + r"(?: (?:with (?:it|that|this|the lesson|teaching|showing you)|(?:teaching|showing)(?: you)?(?: " + _IT + r")?))?",
-    _WHAT + " " + _ENDS + " (?:" + _LESSON + r"|it|things|everything|the lesson)",
-    r"(?:and )?(?:now )?you (?:have )?(?:now )?" + _LEARNED + " " + _IT,
-    r"(?:lesson|task|demonstration|teaching) (?:is )?" + _DONE,
-    r"(?:that is )?(?:the )?end of (?:" + _LESSON + r"|lesson|task|demonstration)",
-    r"(?:all |we are |i am )?" + _DONE,
-    r"you (?:can|may) stop (?:learning|now|here)",
-    r"(?:now )?you know how(?: to do (?:it|that|this))?",
-    r"(?:i|we) (?:have )?(?:shown|showed) you (?:everything|all of it|all|the whole thing)",
-    r"(?:that is )?(?:the )?end",
-    r"(?:there are )?no more steps|(?:there is )?nothing (?:more|else)(?: to (?:it|do|add|show you|learn))?",
-    _WHAT + r" (?:will|should|would) do(?: it)?",
-    r"(?:i am |we are )?(?:done|finished|through) (?:teaching|showing you|with (?:it|that|this|" + _LESSON + r"))",
-    r"(?:now |and now )?you know (?:how|what) to (?:do )?[a-z ]+",
-]) + r")" + _CLOSERS)
-
-
 def closes_in_words(state, words: list[str]) -> bool:
     """Whether the words end a lesson as people end one; never while the task learner is taught
     or shows a task (its "done" is its own)."""
     if known.teaching_a_task(state):
         return False
-    return _CLOSING.fullmatch(" ".join(w for w in words if w not in (",", "!", "."))) is not None
+    return closings.closes(words)
 
 
 def closing_parse(state, parsed, text: str, speaker: str, robot_name: str):

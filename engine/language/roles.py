@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 
 from engine import world
-from engine.language import acts, aliases, free_hand, known
+from engine.language import acts, aliases, free_hand, giving, known
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 HAND_OVER = "pass"  # the lexicon's action of handing something over ("hand", "give", "bring")
@@ -85,31 +85,23 @@ def _learned_hand_over(state) -> str | None:
     return next((name for name in aliases.group(HAND_OVER) if name in scripts), None)
 
 
-# The person's own hand-over in the shapes people give it, each said again as the grammar's "I
-# will hand you X" / "take X from me" before it is parsed once more: an offer asked ("can I hand you
-# the cup?"), an action about to be done ("I am about to give you the cup"), a turn announced
-# ("my turn: I will pass you the cup"), the particle "over" ("hand the cup over to you"), the robot's
-# taking said with any verb of taking ("grab the cup from me"), and, while the speaker holds a
-# thing, what people say as they hold it out ("here you go", "you can have it", "here's the cup").
+# The person's own hand-over in any words that make the person the giver and the robot the receiver,
+# said again as the grammar's "I will hand you X" before it is parsed once more (`giving`), after a
+# turn-taking opener ("get ready,", "heads up:", "my turn:"); and, while the speaker holds a thing,
+# what people say as they hold it out ("here you go", "you can have it", "here's the cup").
 _GIVING = r"(?:hand|give|pass|bring|offer|fetch)"
 _READY = r"(?:(?:ok|okay|alright|all right|so|now|right|get ready|ready|heads up|here|watch|look|attention|" \
          r"(?:now )?(?:it is )?my turn(?! to\b))\s*[,:;-]?\s+)*"
-_REWORDINGS = (
-    (re.compile(r"^(?:can|may|could|shall|should|might) (i|we) (" + _GIVING + r"\b.*)$"), r"\1 will \2"),
-    (re.compile(r"^(?:now )?(?:it is )?my turn to (" + _GIVING + r"\b.*)$"), r"i will \1"),
-    (re.compile(r"^(.*\b)(?:am|are|is) (?:about|ready|set) to (" + _GIVING + r"\b.*)$"), r"\1will \2"),
-    (re.compile(r"^(?:please )?(?:grab|get|receive|accept|collect|grasp|take hold of|catch) (.+?) from (me|my hand|\w+)$"),
-     r"take \1 from \2"),
-)
 _HELD_OUT = re.compile(r"^(?:here you go|here you are|there you go|here|you can have it|it is yours|this is for you|"
                        r"that is for you|here it is|for you|have it|go on take it)$")
 _HERE_IS = re.compile(r"^(?:here is|here are|this is) (.+?)(?: for you)?$|^take (.+?) here$")
-_ROLE_TEXT = re.compile(r"\b(?:hand|giv|pass|bring|offer|fetch)\w*|\b(?:from|here|yours|have it|for you)\b", re.I)
+_ROLE_TEXT = re.compile(r"\b(?:hand|giv|gave|pass|bring|brought|offer|fetch|toss|throw|threw|deliver|send|sent|slid|lend|lent|"
+                        r"present|transfer|chuck|provid|suppl)\w*|\b(?:from|here|yours|have it|for you)\b", re.I)
 
 
 def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents):
     """The parse of the person's hand-over as people word it, said again in the grammar's words
-    (`_REWORDINGS`), or None when the words are none of those shapes or the grammar takes them as
+    (`giving`), or None when the words are none of those shapes or the grammar takes them as
     they are (a hand-over stated or a thing taken from the speaker already)."""
     if _ROLE_TEXT.search(text) is None or parsed.ok and _hand_over_said(parsed.semantics):
         return None  # most utterances
@@ -117,11 +109,9 @@ def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents)
 
     said = " ".join(w for w in meant.said_words(text, robot_name) if w not in (",", ".", "!", "?", ";", ":", "-"))
     said = re.sub(r"^" + _READY, "", said)
-    said = re.sub(r"\b(" + _GIVING + r") (it|the \w+|that|this) over to\b", r"\1 \2 to", said)
-    said = re.sub(r"\b(" + _GIVING + r") over\b", r"\1", said)
-    said = re.sub(r"\bwill be (\w+ing)\b", lambda m: "will " + _lemma(m[1]), said)  # "Ada will be giving you"
-    for pattern, replacement in _REWORDINGS:
-        said = pattern.sub(replacement, said)
+    said = re.sub(r"\b(" + _GIVING + r") (it|the \w+|that|this) over to\b", r"\1 \2 to", said)  # "hand the cup over to me"
+    said = re.sub(r"\b(" + _GIVING + r") over\b", r"\1", said)  # "hand over the knife": the particle
+    said = giving.reworded(said.split(), agents) or said  # "you'll be getting the cup from me"
     if free_hand.held(state.world, speaker):  # "here you go" as the speaker holds the cup out
         plain = _plain(text)
         if _HELD_OUT.match(plain):
@@ -132,12 +122,6 @@ def reread(state, nlu, parsed, text: str, speaker: str, robot_name: str, agents)
         return None
     found = nlu.parse(said, speaker, robot_name, agents)
     return found if found.ok and _hand_over_said(found.semantics) else None
-
-
-def _lemma(verb: str) -> str:
-    from engine.nlu import dictionary
-
-    return dictionary.lemma(verb, dictionary.VERB)
 
 
 def _plain(text: str) -> str:

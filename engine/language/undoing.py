@@ -39,3 +39,38 @@ def put_back(turn: Turn, refs: ReferenceState, thing: str) -> tuple[ReferenceSta
 
 
 RELEASE = "releaseObject"
+
+
+# "Undo" as a verb phrase, read by its parts where the lexicon's phrases ("undo that", "undo the last
+# step") stop: a verb of undoing and what it undoes, the last deed said any way ("undo last action",
+# "revert your previous move", "reverse what you just did", "take back the last thing").
+UNDOING = frozenset({"undo", "reverse", "revert", "unwind", "rewind", "unmake"})
+LATEST = frozenset({"last", "previous", "latest", "recent", "final", "most"})
+DEEDS = frozenset({"step", "action", "move", "thing", "command", "one", "change", "motion", "movement", "deed", "grab",
+                   "grasp", "instruction", "operation", "task"})
+_AROUND = frozenset({"please", "now", "that", "it", "this", "the", "your", "my", "just", "again", "simon", "robot"})
+
+
+def undo_parse(parsed, text: str, speaker: str, robot_name: str):
+    """The parse of an undo the lexicon's phrases do not take ("undo last action"), or None (most utterances)."""
+    if parsed.ok:
+        return None
+    words = [w for w in text.lower().replace(",", " ").replace(".", " ").replace("!", " ").split() if w != robot_name.lower()]
+    verbs = [i for i, w in enumerate(words) if w in UNDOING or w == "take" and "back" in words[i + 1:]]
+    if len(verbs) != 1 or not _the_last_deed([w for w in words[verbs[0] + 1:] if w != "back"]) \
+            or not set(words[:verbs[0]]) <= _AROUND:
+        return None
+    import msgspec
+
+    from schemas.terms import Constant, Predicate
+
+    undo = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Constant(acts.UNDO_STEP)))
+    return msgspec.structs.replace(parsed, ok=True, semantics=undo, parts=[], error="", unknown_words=[],
+                                   inferred_verbs=[], understood="")
+
+
+def _the_last_deed(words: list[str]) -> bool:
+    """'last action', 'your previous move', 'what you just did', 'it': the robot's last deed."""
+    if words[:2] == ["what", "you"]:
+        return set(words[2:]) <= {"just", "did", "have", "done", "last", "did", "now", "please"}
+    return set(words) <= _AROUND | LATEST | DEEDS
