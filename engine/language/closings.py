@@ -170,7 +170,7 @@ def _predicate(ws: list[str], at: int, subject: str, copula: bool) -> int | None
     if subject == "teacher" and _lemma(w) in SHOWING and w != _lemma(w) and _word(ws, at + 1) == "you":  # "shown you all"
         return _object(ws, at + 2)
     if copula or subject == "none":
-        return _total(ws, at)
+        return None if w == "it" and not copula else _total(ws, at)  # "that's it", not "it" alone
     return None
 
 

@@ -275,8 +275,11 @@ def _verb_phrase(ws: list[str], at: int) -> _Predicate | None:
         relative = _relative(ws, end + 1)
         return None if relative is None else _Predicate(relative[0], relative[1], "robot")
     end += _word(ws, end) in ("at", "to", "up", "on", "for", "out", "in") and _word(ws, end + 1) in DETERMINERS
-    if ws[end:end + 1] and (ws[end] in DETERMINERS or ws[end] == "no"):  # "you took the wrong one", "pointing at the wrong object"
-        return _noun_phrase(ws, end)
+    if ws[end:end + 1] and (ws[end] in DETERMINERS or ws[end] == "no"):  # "you took the wrong block", "a mistake"
+        found = _noun_phrase(ws, end)
+        if found is not None and found.judged == "thing" and not found.kind:
+            return found._replace(judged="robot")  # "you grabbed the wrong one": it erred, in what it does not say
+        return found
     return None
 
 

@@ -24,6 +24,7 @@ def said(text: str) -> list[str]:
     ("that was never the one i wanted", "thing", ()),
     ("that one's no good", "thing", ()),
     ("you've lifted the wrong block", "thing", ("block",)),
+    ("you grabbed the wrong one", "robot", ()),
     ("you misunderstood me", "robot", ()),
     ("you didn't do what I asked", "robot", ()),
     ("this was a blunder", "robot", ()),
