@@ -215,6 +215,8 @@ def seeing(view: View, value: str) -> str:
     several = view.fitting(value)
     if several:
         return f"Yes, I see {_listing([view.name(o) for o in several])}."
+    if view.world.objects and not set(view.described.get(value, ())) - world_answers.VAGUE_KINDS - world_answers.NOT_KINDS:
+        return f"Yes, {seen(view)}"  # "can you see something?": what it sees, never the reference's id
     return f"No, I do not see {view.name(value)}."
 
 

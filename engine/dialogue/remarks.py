@@ -16,7 +16,7 @@ from __future__ import annotations
 import re
 
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
-_SAID = re.compile(r"[A-Za-z]+(?:'[A-Za-z]+)?")
+_SAID = re.compile(r"[A-Za-z0-9]+(?:'[A-Za-z]+)?")  # "the code for crate 3", "under C25": numbers kept
 _SENTENCE_END = re.compile(r"[.!?;]")
 MARKERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "hmm", "and", "but", "yeah", "actually", "anyway", "yes", "no",
                      "honestly", "like", "also", "plus", "sorry", "ah", "now", "alright", "see", "hey"})
@@ -75,9 +75,15 @@ def said_words(text: str) -> list[str]:
             if i in after_a_mark or w.lower() != out[i - 1].lower() or w.lower() in _TWICE_ON_PURPOSE]
 
 
+# Calling the robot before a remark ("robot I love you"): skipped only before a subject or a marker
+# ("robot rights are human rights" keeps its subject).
+VOCATIVES = frozenset({"robot", "bot"})
+
+
 def _body(ws: list[str]) -> list[str]:
     i = 0
-    while i < len(ws) and ws[i] in MARKERS:
+    while i < len(ws) and (ws[i] in MARKERS or ws[i] in VOCATIVES and i + 1 < len(ws)
+                           and (ws[i + 1] in SUBJECTS or ws[i + 1] in MARKERS)):
         i += 1
     return ws[i:]
 
@@ -201,13 +207,20 @@ def _without_advice(ws: list[str]) -> list[str]:
     return ws
 
 
+# Verbs whose object goes on with a bare verb ("let you know", "help you find it"): that "you" is "me".
+_OBJECT_BEFORE_A_VERB = frozenset({"let", "lets", "make", "makes", "made", "help", "helps", "helped", "see", "saw",
+                                   "watch", "watched", "hear", "heard", "have", "had", "bid"})
+
+
 def _from_my_side(ws: list[str], said: list[str]) -> list[str]:
     """The words from the robot's side (I -> you, my -> your, you -> I or me), the rest as said."""
     out: list[str] = []
     for i, w in enumerate(ws):
         if w == "you":
             following = ws[i + 1] if i + 1 < len(ws) else ""
-            out.append("I" if following in AUXILIARIES or _finite(following, "i") else "me")
+            before = ws[i - 1] if i else ""
+            object_of = before in _OBJECT_BEFORE_A_VERB or before.endswith("ing")  # "letting you know": me
+            out.append("I" if following in AUXILIARIES or _finite(following, "i") and not object_of else "me")
             continue
         mine = _PERSON.get(w, said[i])
         out.append(_AGREEING.get((out[-1] if out else "", mine), mine))
@@ -229,5 +242,21 @@ def said_of_the_speaker(semantics, text: str) -> str | None:
         return None
     state = begun.args[0]
     if not isinstance(state, Predicate) or state.arity != 1 or state.name.endswith("ing"):
+        return None
+    return reply(text)
+
+
+def the_speakers_own(semantics, text: str, inferred_verbs: tuple[str, ...], teaching: bool) -> str | None:
+    """'I adore your voice', 'we enjoy working with you', 'i apologize for not letting you know': the
+    parser reads the speaker's own verb as an action the speaker does (STATEMENT(s,self,V(s,...))); a
+    verb the robot does not know, said while nothing is taught (no step shown), is what the person
+    does or feels, a remark given back from the robot's side, not an action to be taught."""
+    from schemas.terms import Predicate, conjuncts
+
+    if teaching or not (isinstance(semantics, Predicate) and semantics.name == "STATEMENT" and semantics.arity == 3):
+        return None
+    done = conjuncts(semantics.args[2])[0]
+    if not (isinstance(done, Predicate) and done.arity >= 1 and done.name in inferred_verbs
+            and done.args[0] == semantics.args[0]):
         return None
     return reply(text)

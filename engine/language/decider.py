@@ -8,11 +8,11 @@ import functools
 import msgspec
 
 from engine import world
-from engine.dialogue import descriptions, followups, remarks, unanswerable, unlearned
+from engine.dialogue import descriptions, followups, offers, remarks, statements, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
                              grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
-                             proposals, remembering, replies, retries, roles, sentences, series, taking_back,
+                             promises, proposals, remembering, replies, retries, roles, sentences, series, taking_back,
                              taught_verbs, unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
@@ -182,8 +182,13 @@ def decider(commands: frozenset[str], settings: Settings):
             or grid_places.refused(body.text)  # "add red blocks on row two column one": a screen's place
         point = motion.compass_point(body.text) if elsewhere is None else None
         elsewhere = motion.no_compass(point) if point is not None else elsewhere  # "face west": it has no compass
-        if elsewhere is None and acknowledgements.progress_said(body.text, robot_name):  # "OK, almost done": no step
+        if elsewhere is None and (acknowledgements.progress_said(body.text, robot_name)  # "OK, almost done": no step
+                                  or promises.promised(body.text)):  # "okay i will do that": the person's own next step
             return out + [say(seq, generate.ok(), body.speaker)]
+        if elsewhere is None and offers.offered(body.text):  # "can I answer any questions for you?": what it needs
+            again = which_again.asked_again(nlu, _with_percepts(nlu, state.language.refs, state, settings.robot),
+                                            body.speaker, seq, opener=offers.ASKED_AGAIN)
+            return out + (again or [say(seq, offers.NO_QUESTION, body.speaker)])
         if elsewhere is not None:  # "take the cup to the dining room", "this is a bedroom": said in one sentence
             out.append(say(seq, elsewhere, body.speaker))
             return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -211,6 +216,9 @@ def decider(commands: frozenset[str], settings: Settings):
             if remark is not None:  # "well I didn't see a whole lot of the house": said back, nothing to do
                 out.append(say(seq, remark, body.speaker))
                 return out + unlearned.note(state, seq, body.speaker, None, out)
+            believed = statements.told(seq, body.speaker, body.text)
+            if believed is not None:  # "The code for crate 3 is 2580.": a belief kept, and said so
+                return out + believed
             cannot = unanswerable.reply(body.text, list(parsed.unknown_words))
             if cannot is None and _modifier_set_aside(nlu, state, seq, body, settings, commands, parsed, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
@@ -222,6 +230,10 @@ def decider(commands: frozenset[str], settings: Settings):
             out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
                            or _not_understood(parsed), body.speaker))  # "the way things are in the building"
             return out + unlearned.note(state, seq, body.speaker, None, out)
+        if acts.is_reply(parsed.semantics) and language.refs.pending is None and parsed.ignored_words:
+            believed = statements.told(seq, body.speaker, body.text)  # "The code for crate 3 is 2580.": not "the code"
+            if believed is not None:
+                return out + believed
         refs = _with_percepts(nlu, state.language.refs, state, settings.robot)
         if refs.pending is not None and refs.pending.candidates:  # "Which block?" "It's the blue one."
             answer = corrections.claim_as_answer(parsed.semantics)

@@ -112,7 +112,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         turn.record(refs, turn.nlu.Resolution("failed", reason="the robot cannot move itself"))
         turn.say(motion.cannot_move_itself(semantics))
         return refs, False
-    remark = remarks.said_of_the_speaker(semantics, turn.heard.text)
+    remark = remarks.said_of_the_speaker(semantics, turn.heard.text) or remarks.the_speakers_own(
+        semantics, turn.heard.text, turn.heard.inferred_verbs, bool(turn.state.goals.learning))
     if remark is not None:  # "I am tired": how the person is, nothing to do
         turn.record(refs, turn.nlu.Resolution("resolved", semantics=semantics, reason="a remark"))
         turn.say(remark)

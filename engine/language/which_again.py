@@ -13,11 +13,12 @@ import msgspec
 from engine.wording.said import say
 
 
-def asked_again(nlu, refs, speaker: str, seq: int, text: str = "", unknown: tuple[str, ...] = ()) -> list:
+def asked_again(nlu, refs, speaker: str, seq: int, text: str = "", unknown: tuple[str, ...] = (),
+                opener: str = "I cannot tell which one you mean from that.") -> list:
     """The events of asking the pending which-question again; [] when none is pending, its
     question cannot be put again (its references resolve otherwise now) or `text` asks a question.
     `unknown`: the answer's words the robot does not know ("It's on the top shelf.": 'shelf'), said
-    as why it cannot tell."""
+    as why it cannot tell; `opener`: what is said before the question."""
     pending = refs.pending
     if pending is None or len(pending.candidates) < 2 or text.rstrip().endswith("?"):
         return []
@@ -27,4 +28,4 @@ def asked_again(nlu, refs, speaker: str, seq: int, text: str = "", unknown: tupl
     if unknown:
         words = " or ".join(f"'{w}'" for w in unknown)
         return [say(seq, f"I do not know {words}, so I cannot tell which one you mean. {resolution.question}", speaker)]
-    return [say(seq, f"I cannot tell which one you mean from that. {resolution.question}", speaker)]
+    return [say(seq, f"{opener} {resolution.question}", speaker)]

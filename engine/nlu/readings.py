@@ -11,7 +11,7 @@ from typing import Callable, Iterator, NamedTuple
 from rapidfuzz import process
 from rapidfuzz.distance import OSA
 
-from engine.nlu import dictionary, indirect, noun_phrases, utterances
+from engine.nlu import dictionary, indirect, noun_phrases, question_forms, utterances
 from engine.nlu.lexicon import Lexicon
 from engine.nlu.near_words import allowed_edits
 from engine.nlu.utterances import PARTICLES, moved_particle, strip_addressing, words
@@ -62,6 +62,9 @@ def _in_order(lexicon: Lexicon, ws: list[str], names: set[str], vocabulary: tupl
         asked = indirect.direct(ws)  # "tell me what you see": "what do you see"
         if asked is not None:
             bases.append(Reading(" ".join(asked)))
+        plainer = question_forms.plainer(ws)  # "what can you see right now": "what can you see"
+        if plainer is not None:  # first: "what can you see right" would parse as a direction asked of
+            bases.insert(0, Reading(" ".join(plainer)))
         moved = moved_particle(ws, lexicon)
         if moved is not None:  # before the words as said when more follow it: "put the cup down on the plate"
             inside = utterances.particle_inside(ws, lexicon)  # its placement kept, as "put down the cup on the plate" is
