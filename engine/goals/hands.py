@@ -9,7 +9,7 @@ world's to refuse ("I am already holding the knife"), since only the world knows
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import NamedTuple
 
 from common.term_syntax import parse_term
@@ -26,22 +26,27 @@ class SecondHold(NamedTuple):
     wanted: str  # the other object a later command grasps while the first is still held
 
 
-def second_hold(goals: Sequence[Term], robot: str) -> SecondHold | None:
+def second_hold(goals: Sequence[Term], robot: str,
+                steps: Callable[[Term], Sequence[tuple[str, tuple[str, ...]]]] | None = None) -> SecondHold | None:
     """The first grasp the goals (in order) ask of `robot` while an earlier one still holds
-    another object, or None."""
+    another object, or None. `steps(goal)`: the primitive steps (name, args with the actor first)
+    a learned action always does ("pick up the blocks": each grasped and kept), so that one
+    judged by its steps; without it, or with none, a learned action may let go."""
     held = ""
     for term in goals:
         if not isinstance(term, Predicate) or not term.args or str(term.args[0]) != robot:
             continue
-        obj = str(term.args[1]) if term.arity >= 2 else ""
-        if term.name == GRASP and obj:
-            if held and held != obj:
-                return SecondHold(held, obj)
-            held = obj
-        elif term.name in LET_GO and obj == held:
-            held = ""
-        elif term.name not in KEEP_HOLD + LET_GO:
-            held = ""
+        done = list(steps(term)) if steps is not None and term.name not in KEEP_HOLD + LET_GO + (GRASP,) else []
+        for name, args in done or [(term.name, tuple(str(a) for a in term.args))]:
+            obj = args[1] if len(args) >= 2 else ""
+            if name == GRASP and obj:
+                if held and held != obj:
+                    return SecondHold(held, obj)
+                held = obj
+            elif name in LET_GO and obj == held:
+                held = ""
+            elif name not in KEEP_HOLD + LET_GO:
+                held = ""
     return None
 
 

@@ -44,9 +44,37 @@ def _every_in_sight(semantics: Predicate, thing: Variable) -> Predicate:
     return Predicate(semantics.name, (semantics.args[0], semantics.args[1], conj([core, *kept, *marks])))
 
 
+SEEING_ASKED, EXISTS_ASKED = "askSeeing", "askExists"
+
+
+def as_claim(semantics: Term) -> Term | None:
+    """'Do you see two blocks?', 'are there blocks on the table?', 'are there three cups near the
+    plate?': a question whether several things are there, as the claim that they are (judged the
+    same way, answered once for them all); None for any other utterance, and for one thing asked
+    after ("is there a cup?": answered with where it is)."""
+    if not (isinstance(semantics, Predicate) and semantics.name == "QUESTION" and semantics.arity == 3):
+        return None
+    core, *said = conjuncts(semantics.args[2])
+    thing = None
+    if isinstance(core, Predicate) and core.name == SEEING_ASKED and core.arity == 1:
+        thing = core.args[0]
+    elif isinstance(core, Predicate) and core.name == EXISTS_ASKED and core.arity == 1:
+        marks = conjuncts(core.args[0])
+        thing = next((m.args[0] for m in marks if isinstance(m, Predicate) and m.name == "asked" and m.arity == 1), None)
+        thing = thing if len(marks) == 2 and Predicate(SEEN, (thing,)) in marks else None
+    props = {p.name for p in said if isinstance(p, Predicate) and p.arity == 1 and p.args[0] == thing}
+    if not isinstance(thing, Variable) or not (quantities.PLURAL in props or quantities.count(props) is not None):
+        return None
+    claim = Predicate(CLAIM, (Predicate(SEEN, (thing,)),))
+    return Predicate("STATEMENT", (semantics.args[0], semantics.args[1], conj([claim, *said])))
+
+
 def judge(turn, refs, semantics: Term):
     """The memory after the claim was judged and said, or None when `semantics` is no claim that
-    things are there (or what they are said to be near is itself ambiguous: asked as usual)."""
+    things are there (or what they are said to be near is itself ambiguous: asked as usual). A
+    question whether they are there (`as_claim`) is answered so, "No" before a count corrected."""
+    asked = as_claim(semantics)
+    semantics = asked if asked is not None else semantics
     claimed = existence_claim(semantics)
     if claimed is None:
         return None
@@ -60,14 +88,18 @@ def judge(turn, refs, semantics: Term):
     counted = tuple(c for c in counted if c)
     if resolution.status == "failed":
         after = refs
+    elif counted:  # what the claim is about is in focus, not what only places it ("next to the plate")
+        after = msgspec.structs.replace(after, focus=counted, group=counted if len(counted) > 1 else after.group)
     turn.record(after, msgspec.structs.replace(resolution, status="resolved", reason="a claim that things are there"))
     describe, entity = context.describer(turn, after), context.entity(after)
     kind = _kind_words(semantics, thing)
     where = _where(semantics, thing, describe)
     holds = len(counted) == number if number is not None else bool(counted)
-    turn.out.append(events.ClaimJudged(cause=turn.seq, speaker=turn.speaker, claim=_claim(number, kind, where),
-                                       judged="agreed" if holds else "corrected", seen="" if holds else str(len(counted))))
-    turn.say(reply(number, kind, where, [describe(c) for c in counted]))
+    said = reply(number, kind, where, [describe(c) for c in counted])
+    if asked is None:
+        turn.out.append(events.ClaimJudged(cause=turn.seq, speaker=turn.speaker, claim=_claim(number, kind, where),
+                                           judged="agreed" if holds else "corrected", seen="" if holds else str(len(counted))))
+    turn.say(said if asked is None or said.startswith("Yes") else f"No, {said}")  # "No, I see only one cup, ..."
     return after if counted else refs
 
 
@@ -82,7 +114,7 @@ def reply(number: int | None, kind: str, where: str, named: list[str]) -> str:
         return f"Yes, I see {listing}{where}." if named else f"I do not see {generate.indefinite((kind,))}{where}."
     if len(named) == number:
         return f"Yes, I see {seen}: {listing}." if named else f"Yes, I see no {quantities.plural_of(kind)}{where}."
-    only = "only " if len(named) < number else ""
+    only = "only " if 0 < len(named) < number else ""  # "I see only one cup, not three", "I see no spoons, not three"
     return f"I see {only}{seen}, not {quantities.number(number)}" + (f": {listing}." if named else ".")
 
 

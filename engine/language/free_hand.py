@@ -33,7 +33,7 @@ def grasped_first(goal: Term, robot: str, scripts: dict, moves_held=lambda value
     """The object the goal makes the robot grasp before it lets go of anything, or None.
     `moves_held(value)`: whether a move of that object moves what the hand holds (a move of any
     other thing is a placement, which grasps it first: "move the cup to the left")."""
-    for name, args in _own_steps(goal, robot, scripts):
+    for name, args in own_steps(goal, robot, scripts):
         if name in (GRASP, placing.PUT):  # putting grasps its object first
             return args[1] if len(args) >= 2 else None
         if name == MOVE and len(args) >= 3 and not moves_held(args[1]) and split_degree(args[2])[0] in ALONG_THE_TABLE:
@@ -47,7 +47,7 @@ def hand_after(goal: Term, robot: str, scripts: dict, hand: str | None, entity=l
     """What the robot holds once `goal` has run, from what it holds before (`hand`): a grasp
     takes its object, a release or a placement empties the hand, a learned action does its
     steps in turn (as far as they always run); anything else leaves the hand as it was."""
-    for name, args in _own_steps(goal, robot, scripts):
+    for name, args in own_steps(goal, robot, scripts):
         if name == GRASP and len(args) >= 2:
             hand = entity(args[1])
         elif name in LET_GO:
@@ -55,7 +55,7 @@ def hand_after(goal: Term, robot: str, scripts: dict, hand: str | None, entity=l
     return hand
 
 
-def _own_steps(term: Term, robot: str, scripts: dict) -> list[tuple[str, tuple[str, ...]]]:
+def own_steps(term: Term, robot: str, scripts: dict) -> list[tuple[str, tuple[str, ...]]]:
     """The primitive steps (name, args with the actor first) the robot itself always does for a
     goal, in order: a learned action's steps, its own learned actions looked into in turn."""
     if not isinstance(term, Predicate):

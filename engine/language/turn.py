@@ -51,7 +51,7 @@ def _spoken_of_together(turn: Turn, refs: ReferenceState, mark: int, last: bool 
     from engine.nlu import quantities  # the NLU is imported to decide only
 
     resolved = [i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.ReferencesResolved)]
-    spoken = [rid for i in resolved for rid in turn.out[i].bindings.values()]
+    spoken = [rid for i in resolved for rid in quantities.acted_on(turn.out[i].semantics, turn.out[i].bindings)]
     grouped = quantities.spoken_together(refs, spoken)
     if last and resolved and grouped is not refs:
         i = resolved[-1]
@@ -66,7 +66,9 @@ def _one_hand(turn: Turn, refs: ReferenceState, mark: int) -> None:
     submitted = [i for i in range(mark, len(turn.out))
                  if isinstance(turn.out[i], events.GoalSubmitted) and turn.out[i].by == turn.speaker]
     robot = turn.settings.robot
-    both = hands.second_hold([turn.out[i].goal for i in submitted], robot)
+    scripts = turn.state.goals.scripts
+    both = hands.second_hold([turn.out[i].goal for i in submitted], robot,
+                             lambda goal: free_hand.own_steps(goal, robot, scripts))  # "pick up the blocks": as learned
     if both is None:
         return
     turn.out[:] = [e for i, e in enumerate(turn.out) if i not in submitted and not any(e is p for p in turn.plans)]

@@ -74,7 +74,15 @@ def _after_the_thing(text: str, start: int, is_verb: Callable[[str], bool]) -> b
     """Whether a distance comes after the moved thing ("put X two spaces above Y"), not as the thing itself
     ("put two blocks above Y", "stack a block on the plate")."""
     before = text[:start].split()
-    return bool(before) and not is_verb(before[-1]) and before[-1] not in ("then", "the", "all", "of")
+    return (bool(before) and not is_verb(before[-1]) and before[-1] not in _NO_THING_BEFORE
+            and before[-2:-1] not in (["there"], ["here"]))
+
+
+# Words after which a count and a unit ("two blocks", "a block") are the thing said, never a distance:
+# "point at a block next to the cup", "there are two blocks beside the plate" (the plurals' grammar).
+_NO_THING_BEFORE = frozenset({"then", "the", "all", "of", "at", "to", "for", "with", "from", "by", "about",
+                              "see", "there", "here", "there's", "here's", "saw", "are", "were", "has", "have",
+                              "had"})
 
 
 def _re_corners() -> re.Pattern:

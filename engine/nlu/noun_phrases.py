@@ -28,7 +28,7 @@ from engine.nlu.lexicon import Lexicon
 
 _EXCEPT = (("except", "for"), ("apart", "from"), ("other", "than"), ("but", "not"), ("save", "for"), ("except",),
            ("but",), ("besides",), ("excluding",))
-_UNIVERSAL = frozenset({"all", "every", "each", "everything", "both"})
+_UNIVERSAL = frozenset({"all", "every", "each", "everything", "both", "everyone"})
 _EXCEPT_OPENERS = frozenset(m[0] for m in _EXCEPT)
 _PRONOUNS = {"everything": ("every", "thing"), "anything": ("any", "thing"), "something": ("a", "thing"),
              "everyone": ("every", "thing")}
@@ -127,11 +127,68 @@ def _exception(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
         if ws[i - 1] == "all":  # "point at all but the red block": all the things
             ws = ws[:i] + ["the", "things"] + ws[i:]
             i += 2
+        if ws[i - 1] in _PLURAL_PRONOUNS:  # "all of them except the blue one": all of the ones that are not blue
+            ws = ws[:i - 1] + ["the", "ones"] + ws[i:]
+            i += 1
         verb = ["that", "are", "not"] if ws[i - 1].endswith("s") or "all" in ws[:i] else ["that", "is", "not"]
-        if len(rest) >= 2 and rest[0] in ("the", "this", "that") and rest[-1] in ("one", "ones") and len(rest) >= 3:
-            return ws[:i] + verb + rest[1:-1]  # "except the red one": that are not red
-        return ws[:i] + verb + rest
+        return ws[:i] + verb + _each_denied(rest)
     return None
+
+
+_PLURAL_PRONOUNS = frozenset({"them", "those", "these"})
+
+
+def _each_denied(rest: list[str]) -> list[str]:
+    """'the red one' -> 'red'; 'the cup and the spoon' -> 'the cup and not the spoon' (each one excepted)."""
+    parts: list[list[str]] = [[]]
+    for w in rest:
+        if w == "and" and parts[-1]:
+            parts.append([])
+        else:
+            parts[-1].append(w)
+    said = [p[1:-1] if len(p) >= 3 and p[0] in ("the", "this", "that") and p[-1] in ("one", "ones") else p for p in parts]
+    return [w for i, p in enumerate(said) for w in ((["and", "not"] if i else []) + p)]
+
+
+# Words that say "except" after a universal ("all the objects apart from the plate", "everything
+# other than the cup"); said of one thing ("the block apart from the others") they say where it is.
+_EXCEPT_AFTER_ALL = (("apart", "from"), ("aside", "from"), ("other", "than"), ("besides",), ("excluding",),
+                     ("save", "for"), ("but", "for"), ("with", "the", "exception", "of"), ("leaving", "out"))
+
+
+def exceptions_after_all(text: str) -> str:
+    """'point at all the objects apart from the plate' -> '... except the plate': after "all",
+    "every", "each", "everything" or "both", these words name what the universal leaves out."""
+    ws = text.split()
+    lowered = [w.lower() for w in ws]
+    first = next((i for i, w in enumerate(lowered) if w in _UNIVERSAL), None)
+    if first is None:
+        return text
+    for i in range(first + 1, len(ws)):
+        marker = next((m for m in (*_EXCEPT_AFTER_ALL, ("except",)) if tuple(lowered[i:i + len(m)]) == m), None)
+        if marker is None:
+            continue
+        group = ws[:i]
+        if lowered[i - 1] in _PRONOUNS:  # "everything except the cup": every thing (a noun the exception modifies)
+            group = ws[:i - 1] + list(_PRONOUNS[lowered[i - 1]])
+        elif lowered[i - 1] == "all":  # "point at all except the knife": all the things
+            group = ws[:i] + ["the", "things"]
+        rest = ws[i + len(marker):]
+        return " ".join(group + ["except"] + _each_excepted(rest))
+    return text
+
+
+_OPENERS = frozenset({"the", "a", "an", "this", "that", "these", "those"})
+
+
+def _each_excepted(rest: list[str]) -> list[str]:
+    """'the cup and the spoon on the plate' -> 'the cup except the spoon on the plate': each of
+    the noun phrases joined after "except" is excepted (an "and" before a determiner, no verb)."""
+    out = list(rest)
+    for j in range(1, len(out) - 1):
+        if out[j].lower() == "and" and out[j + 1].lower() in _OPENERS:
+            out[j] = "except"
+    return out
 
 
 def _split_coordination(lexicon: Lexicon, ws: list[str]) -> list[str] | None:

@@ -11,8 +11,8 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import (dictionary, fronted_turns, memo, noun_phrases, of_a_group, own_arm, partitives, readings, run_ons,
-                        shared_object, typed_noun_phrases)
+from engine.nlu import (dictionary, fronted_turns, memo, noun_phrases, of_a_group, own_arm, partitives, presentations,
+                        readings, run_ons, shared_object, typed_noun_phrases)
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
@@ -104,6 +104,8 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     the first that parses is taken, with what it changed."""
     effort = Effort()
     text = noun_phrases.correlatives(text)  # "both the cup and the knife": the two, not two cups
+    text = noun_phrases.exceptions_after_all(text)  # "all the objects apart from the plate": except the plate
+    text = presentations.as_existential(text)  # "On the left are two blocks.": there are two blocks on the left
     text = of_a_group.as_among(lexicon, text)  # "the middle one of the three blocks": one among them
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
     text = fronted_turns.turn_after(text)  # "to your left turn thirty degrees": turn thirty degrees to your left
@@ -391,9 +393,18 @@ def _with_verb_of(lexicon: Lexicon, text: str, previous: list[str], keys: list[s
         again = _parse_keys(lexicon, text, candidate, extra, unknown, speaker, effort)
         # an unknown verb is taken only as the command before it took it ("tidy the cup and the knife")
         new_verbs = set(again.inferred_verbs) - set(r.inferred_verbs) - set(prefix)
-        if again.ok and _is_act(again.semantics, "INSTRUCT") and not new_verbs:
+        if again.ok and (_is_act(again.semantics, "INSTRUCT") or _there_is(again.semantics)) and not new_verbs:
             return candidate, again
     return keys, r
+
+
+def _there_is(term: Term | None) -> bool:
+    """'There is a plate and two blocks': a claim that things are there, said again of the next noun phrase."""
+    from schemas.terms import Predicate, conjuncts
+
+    core = conjuncts(term.args[2])[0] if _is_act(term, "STATEMENT") and term.arity == 3 else None
+    return (isinstance(core, Predicate) and core.name == "claim" and core.arity == 1 and isinstance(core.args[0], Predicate)
+            and core.args[0].name == "seen")
 
 
 # The acts that may follow one another in one utterance: commands, courtesies, and statements

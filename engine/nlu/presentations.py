@@ -48,15 +48,17 @@ def _shapes() -> tuple[_Shape, ...]:
     from engine.nlu.lexicon import load
 
     relations = sorted((w for w in load().predicate_words if not w.startswith(("that ", "which "))), key=len, reverse=True)
-    place = (r"(?P<place>(?:" + "|".join(map(re.escape, relations))
+    place = (r"(?P<place>(?:(?:on|in|at|to) (?:the|your|my) (?:left|right|far|near|other|top|bottom|back|front)"
+             r"(?: hand)? (?:side|end|edge|corner|half|part) of\b|" + "|".join(map(re.escape, relations))
              + r"|on (?:the|your|my) (?:left|right|far side|near side)|in the (?:middle|centre|center|back|front)"
              r"|at the (?:back|front|end)|to (?:the|your|my) (?:left|right))\b[^,]*?)")
-    indefinite = r"(?P<what>(?:" + "|".join(map(re.escape, _NUMBERS)) + r")\s+[^,]+?)"
+    indefinite = r"(?P<what>(?:" + "|".join(map(re.escape, _NUMBERS)) + r"|\d+)\s+[^,]+?)"
     one = r"(?:the|a)\s+(?:one|thing)\b"
     return (
         _shape(rf"there\s*(?:is|are|'s)\s+(?P<what>.+?){_END}", "find {what}"),
         _shape(rf"{place}\s*,?\s+there\s*(?:is|are|'s)\s+(?P<what>.+?){_END}", "find {what} {place}"),
-        _shape(rf"{place}\s*,?\s+{_BE}\s+(?P<what>(?:the|a|an|two|three|some)\b.+?){_END}", "find {what} {place}"),
+        _shape(rf"{place}\s*,?\s+{_BE}\s+{indefinite}{_END}", "find {what} {place}"),
+        _shape(rf"{place}\s*,?\s+{_BE}\s+(?P<what>(?:the)\b.+?){_END}", "find {what} {place}"),
         _shape(rf"{indefinite}\s+{_BE}\s+{place}{_END}", "find {what} {place}"),
         _shape(rf"(?:i|we)\s+(?:can\s+)?(?:see|notice|spot)\s+(?P<what>.+?){_END}", "find {what}", True),
         _shape(rf"you(?:'ll| will| should| can)?\s+(?:see|notice|find)\s+(?P<what>.+?){_END}", "find {what}", True),
@@ -69,6 +71,22 @@ def _shapes() -> tuple[_Shape, ...]:
         _shape(rf"it(?:'s|\s+is)\s+(?P<what>the\s+(?:one|thing)\b.+?){_END}", "find {what}"),
         _shape(rf"i\s+{_MEANT}\s+(?P<what>the\s+.+?){_END}", "find {what}"),
     )
+
+
+_INVERTED = re.compile(r"^(?P<open>(?:(?:so|now|okay|ok|well|and|then)\s*,?\s+)*)(?P<place>(?:on|in|at|to|near|next to|beside|"
+                       r"behind|by|in front of|under|above|below|around)\s+\S.*?)\s*,?\s+(?P<be>is|are)\s+"
+                       r"(?P<what>(?:a|an|one|two|three|four|five|six|seven|eight|nine|ten|some|several|\d+)\s+[^,]+?)"
+                       r"(?P<end>[\s.!]*)$", re.I)
+
+
+def as_existential(sentence: str) -> str:
+    """'On the left side of the table are two blocks.' -> 'there are two blocks on the left side of the
+    table.': a locative said first with its subject after the verb (the inverted locative) is the claim
+    that such things are there; any other sentence as it is."""
+    m = _INVERTED.match(sentence.strip())
+    if m is None:
+        return sentence
+    return f"{m['open']}there {m['be'].lower()} {m['what']} {m['place'][0].lower()}{m['place'][1:]}{m['end']}"
 
 
 def presented(sentence: str, before_a_command: bool = True) -> str | None:

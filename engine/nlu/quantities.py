@@ -137,6 +137,17 @@ def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceSt
     return msgspec.structs.replace(state, group=together)
 
 
+def acted_on(semantics, bindings: dict[str, str]) -> list[str]:
+    """The reference ids an act is about, its core's ("find two blocks next to the plate": the
+    blocks, not the plate that only places them); every one bound when its core names none."""
+    from schemas.terms import atoms, conjuncts
+
+    core = conjuncts(semantics.args[2])[0] if isinstance(semantics, Predicate) and semantics.arity == 3 else None
+    named = {str(a) for a in atoms(core) if isinstance(a, Constant)} if core is not None else set()
+    about = [rid for rid in bindings.values() if rid in named]
+    return about or list(bindings.values())
+
+
 def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]],
                seen_fewer: Iterable[tuple[str, ...]] = ()) -> ReferenceState:
     """The memory with the last group spoken of as one (for 'them', 'the rest', 'the middle one');

@@ -43,6 +43,7 @@ QUANTITY = ("every", "anyOf")  # "every cup", "both cups": each of them (count_N
 EVERY = "every"
 PLURAL = "plural"  # "the cups": of that kind, one of them asked about when several are seen
 RELATED, HOLDING = "related", "holding"  # constraints a noun's modifiers put on it (see `_fits`)
+EXCEPT = "except"  # related(except,x,Y): "all the blocks except the red one": x is none of what Y names
 MOST, ANCHOR = "most", "anchor"  # "closest to you", "second from the left"; "the nearest cup to me" (from what)
 RANK = "rank_"  # "the second block from the left": rank_2(X)
 AROUND = "around"  # around(REL,x,Y): at least as many of Y as said stand in REL to x
@@ -358,7 +359,9 @@ class Fits(msgspec.Struct, frozen=True):
     around: tuple[tuple[str, tuple[Percept, ...], int], ...] = ()  # "that has two cups to its left": (relation, cups, 2)
     robot: positions.Anchor | None = None  # whose left and right a part of a group is said in
     unlike: tuple["Fits", ...] = ()  # "that is not on the plate": what it must not strictly fit
+    excepted: frozenset[str] = frozenset()  # "except the red one": the percept ids it must not be
     not_properties: tuple[str, ...] = ()  # "which are not red": properties it must not have
+    not_most: tuple[str, ...] = ()  # "the one that is not furthest away": superlatives it must not be the most of
     compared: tuple[tuple[str, bool, Percept | None], ...] = ()  # "taller than the cup": (measure, more, the cup)
     rows: tuple[tuple[str, positions.Anchor], ...] = ()  # "in the first row": (which, whose view)
     done: tuple[tuple[str, str], ...] = ()  # "that you moved": (the agent, the action) done to it
@@ -368,7 +371,7 @@ class Fits(msgspec.Struct, frozen=True):
     def _held(self, p: Percept) -> bool:
         """What is true of `p` whatever the relation models say: who holds it, what it is not, how
         it compares with another; and on the side of an agent said."""
-        return (all(p.holder == h for h in self.holders) and self._on_sides(p)
+        return (all(p.holder == h for h in self.holders) and self._on_sides(p) and p.id not in self.excepted
                 and not (self.not_properties and set(self.not_properties) & _percept_props(p))
                 and not any(u.strictly(p) for u in self.unlike if not u.ranks) and all(_exceeds(p, *c) for c in self.compared)
                 and all(positions.in_row(which, p, list(self.layout), a) for which, a in self.rows))
@@ -472,8 +475,66 @@ def _normalised(content: Term) -> Term:
     as a colour, an adjective or a size; the rest as said."""
     parts = conjuncts(content)
     known = _property_words()
-    kept = [Predicate(str(p.args[1]), (p.args[0],)) if _is_property(p, known) else p for p in parts[1:]]
+    kept = [Predicate(str(p.args[1]), (p.args[0],)) if _is_property(p, known) else _denied_kind(p) for p in parts[1:]]
+    kept = _exceptions_of_one(_not_among(kept))
     return conj([parts[0], *kept]) if kept != parts[1:] else content
+
+
+def _among_of(p: Term) -> Predicate | None:
+    return p if isinstance(p, Predicate) and p.name == PART and p.arity == 3 and str(p.args[0]) == "among" else None
+
+
+def _not_among(parts: list[Term]) -> list[Term]:
+    """'the block that is not part of that group', 'the thing which is not among them': x is none
+    of the group, as an exception says (related(except,x,GROUP)); read so as the chart leaves it,
+    negated(part(among,x,G)), or negated(part(x) ∧ part(among,x,G)), or "not part" denied alone
+    beside part(among,x,G)."""
+    out: list[Term] = []
+    denied_part = {str(p.args[0].args[0]) for p in parts if isinstance(p, Predicate) and p.name == NEGATED
+                   and isinstance(p.args[0], Predicate) and p.args[0] in (Predicate(PROPERTY, (p.args[0].args[0], Constant("part"))),
+                                                                          Predicate("part", p.args[0].args[:1]))}
+    for p in parts:
+        inner = p.args[0] if isinstance(p, Predicate) and p.name == NEGATED and p.arity == 1 else None
+        among = next(filter(None, map(_among_of, conjuncts(inner)))) if isinstance(inner, Predicate) and any(
+            map(_among_of, conjuncts(inner))) else None
+        if among is None and _among_of(p) is not None and str(p.args[1]) in denied_part:
+            among = p
+        if among is not None:
+            out.append(Predicate(RELATED, (Constant(EXCEPT), among.args[1], among.args[2])))
+        elif not (isinstance(inner, Predicate) and str(inner.args[0]) in denied_part and inner.name in (PROPERTY, "part")):
+            out.append(p)
+    return out if len(out) != len(parts) or out != parts else parts
+
+
+def _exceptions_of_one(parts: list[Term]) -> list[Term]:
+    """'every block except the cup except the spoon' (the spoon read as the cup's exception):
+    each exception of an exception is the first thing's (related(except,X,Z))."""
+    of = {str(p.args[2]): p.args[1] for p in parts if isinstance(p, Predicate) and _excepted(p)}
+    if not any(str(p.args[1]) in of for p in parts if isinstance(p, Predicate) and _excepted(p)):
+        return parts
+
+    def first(v: Term) -> Term:
+        seen = set()
+        while str(v) in of and str(v) not in seen:
+            seen.add(str(v))
+            v = of[str(v)]
+        return v
+    return [Predicate(RELATED, (p.args[0], first(p.args[1]), p.args[2])) if isinstance(p, Predicate) and _excepted(p)
+            else p for p in parts]
+
+
+_COUNTING_MARKS = frozenset({"plural", *QUANTITY, "definite", "indefinite"})
+
+
+def _denied_kind(p: Term) -> Term:
+    """negated(block(X) ∧ plural(X)) ("everything except the blocks") -> negated(block(X)): what
+    is denied is the kind, not how many; any other term as it is."""
+    if not (isinstance(p, Predicate) and p.name == NEGATED and p.arity == 1 and isinstance(p.args[0], Predicate)
+            and p.args[0].name == "and"):
+        return p
+    said = [c for c in conjuncts(p.args[0]) if not (isinstance(c, Predicate) and c.arity == 1 and
+                                                   (c.name in _COUNTING_MARKS or c.name.startswith("count_")))]
+    return Predicate(NEGATED, (said[0],)) if len(said) == 1 else p
 
 
 def _is_property(p: Term, known: frozenset[str]) -> bool:
@@ -596,6 +657,9 @@ def _fitting(state: ReferenceState, alike: list[Percept], props: tuple[str, ...]
     for unlike in (u for u in (fits.unlike if fits is not None else ()) if u.ranks):
         gone = set(unlike.picked(alike, 1, 1))  # "the yellow box that is not closest to you": of the yellow boxes
         seen = [i for i in seen if i not in gone]
+    for word in (fits.not_most if fits is not None else ()):  # "not the furthest": of the kind, all but the most
+        gone = set(_size_pick(state, [p.id for p in alike], (word,)))
+        seen = [i for i in seen if i not in gone or len(gone) == len(alike)]
     return seen
 
 
@@ -828,8 +892,9 @@ def _run(
         if fits is None and in_sight and given == "definite":
             fits = Fits(said="")  # every one of the kind in sight, not the one spoken of before
         instruct = act is not None and act.name == "INSTRUCT"
-        among = frozenset() if act is not None and act.name == "STATEMENT" else quantities.group_meant_by_one(
-            state, given, props, _said_a_noun(props))  # "One is red and one is blue.": said of each, not one
+        among = frozenset() if act is not None and act.name == "STATEMENT" or fits is not None and fits.excepted \
+            else quantities.group_meant_by_one(  # "One is red and one is blue.": said of each, not one
+                state, given, props, _said_a_noun(props))  # "the thing that is not part of that group": not among it
         state, out = (_resolved_among(state, among, given, props, instruct, fits) if among else None) or _resolve_one(
             state, given, props, instruct=instruct, fits=fits)
         if out.status == "failed" and instruct and (Variable(var) not in variables(core) or _looked_for(core, var, given, props)):
@@ -965,8 +1030,13 @@ def _constrained_last(order: list[str], limits: list[Predicate]) -> list[str]:
 def _only_a_group(var: str, core: Term, limits: list[Predicate]) -> bool:
     """Whether `var` is only the group a part is said of ("the left half of the group")."""
     said_of = [c for c in limits if Variable(var) in c.args[2:]]  # its own modifiers pick it ("the two cups nearest me")
-    return (bool(said_of) and all(c.name in (PART, AROUND) for c in said_of)
+    return (bool(said_of) and all(c.name in (PART, AROUND) or _excepted(c) for c in said_of)
             and Variable(var) not in variables(core))
+
+
+def _excepted(c: Predicate) -> bool:
+    """related(except,x,Y): Y is what an exception names ("except the red one"), all of it in sight."""
+    return c.name == RELATED and len(c.args) == 3 and str(c.args[0]) == EXCEPT
 
 
 def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: dict[str, str], speaker: str,
@@ -979,13 +1049,21 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
     related, holders, said, sides, ranks, anchor = [], [], [], [], [], None
     unlike: list[Fits] = []
     not_properties: list[str] = []
+    not_most: list[str] = []
     compared: list[tuple[str, bool, Percept | None]] = []
     rows: list[tuple[str, positions.Anchor]] = []
     done: list[tuple[str, str]] = []
     ends: list[tuple[Percept | None, str]] = []  # the two things of "between", in the order said
     parts: list[tuple[str, tuple[Percept, ...]]] = []
     around: list[tuple[str, tuple[Percept, ...], int]] = []
+    excepted: set[str] = set()
     for c in mine:
+        if _excepted(c):  # "except the red one": what the exception names, resolved on its own as a group
+            group = (groups or {}).get(str(c.args[2]), ())
+            excepted |= {p.id for p in group}
+            kind = (names or {}).get(str(c.args[2])) or "thing"
+            said.append(f"other than the {kind if len(group) < 2 else quantities.plural_of(kind)}")
+            continue
         if c.name == DID:
             deed = _unwrapped(c)
             agent = str(deed.args[0])
@@ -998,7 +1076,7 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
             inner = _unwrapped(c)
             if (inner.name == PROPERTY and inner.arity == 2) or inner.arity == 1:  # "not red", "not a block"
                 word = str(inner.args[1]) if inner.arity == 2 else inner.name
-                not_properties.append(word)
+                (not_most if _size_words().get(word, ("", False, ""))[2] == "superlative" else not_properties).append(word)
                 said.append(f"that is not {word.replace('_', ' ')}")
             elif (sub := _fits(state, [inner], var, bindings, speaker, groups, counts, names)) is not None:
                 unlike.append(sub)
@@ -1073,7 +1151,8 @@ def _fits(state: ReferenceState, limits: list[Predicate], var: str, bindings: di
     return Fits(tuple(related), tuple(holders), " and ".join(said) or "like that", tuple(sides), tuple(ranks), anchor,
                 between=pairs, parts=tuple(parts), around=tuple(around),
                 robot=_anchor(state, Constant(robot), bindings) if parts else None, unlike=tuple(unlike),
-                not_properties=tuple(not_properties), compared=tuple(compared), rows=tuple(rows),
+                excepted=frozenset(excepted),
+                not_properties=tuple(not_properties), not_most=tuple(not_most), compared=tuple(compared), rows=tuple(rows),
                 done=tuple(done), deeds=state.deeds if done else ())
 
 
