@@ -313,3 +313,36 @@ def _noun_follows(lexicon: Lexicon, ws: list[str]) -> bool:
 def _plural_noun(lexicon: Lexicon, word: str) -> bool:
     """'blocks', 'boxes': a plural of a noun of the lexicon."""
     return word.endswith("s") and any(lexicon.word_kind(stem) == "noun" for stem in (word[:-1], word[:-2]) if stem)
+
+
+_FLOATING = frozenset({"all", "both", "each"})
+_AFTER_FLOATING = frozenset({"the", "of", "these", "those", "my", "your", "his", "her", "its", "their", "our", "this",
+                             "that", "a", "an", "other", "others", "things", "objects", "blocks", "one", "ones", "together"})
+_BE_PLURAL = frozenset({"are", "were", "be", "they", "them", "these", "those", "we"})
+
+
+def floating_quantifiers(lexicon: Lexicon, text: str) -> str:
+    """'the blocks that are all next to the plate' -> '... that are next to the plate'; 'are they
+    both on the table?', 'put them all on the plate', 'the cups are each blue': a quantifier
+    floated after a plural or after "are" says of every one of them what a plural says already;
+    before a noun phrase ("are all the blocks red?", "all of them") it is the determiner, kept."""
+    ws = text.split()
+    lowered = [w.lower().strip(",.;:!?") for w in ws]
+    if not _FLOATING & set(lowered):
+        return text
+    out = [w for i, w in enumerate(ws) if not (
+        lowered[i] in _FLOATING and 0 < i < len(ws) - 1 and lowered[i + 1] not in _AFTER_FLOATING
+        and w == lowered[i] and (lowered[i - 1] in _BE_PLURAL or _plural_noun(lexicon, lowered[i - 1])))]
+    return " ".join(out) if len(out) != len(ws) else text
+
+
+def one_in_digits(text: str) -> str:
+    """'remove all except 1 red box', 'add 1 block' -> '... one red box': the digit 1 before a word and
+    after no determiner is the number one (after "the" or a noun it is a name: "the 1 block", "block 1")."""
+    if "1" not in text:
+        return text
+    ws = text.split()
+    out = [("one" if w == "1" and 0 < i < len(ws) - 1 and ws[i + 1][:1].isalpha()
+            and ws[i - 1].lower() not in ("the", "block", "box", "cube", "number", "row", "column", "layer") else w)
+           for i, w in enumerate(ws)]
+    return " ".join(out)

@@ -105,6 +105,8 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     effort = Effort()
     text = noun_phrases.correlatives(text)  # "both the cup and the knife": the two, not two cups
     text = noun_phrases.exceptions_after_all(text)  # "all the objects apart from the plate": except the plate
+    text = noun_phrases.one_in_digits(text)  # "except 1 red box": except one red box
+    text = noun_phrases.floating_quantifiers(lexicon, text)  # "the blocks that are all red": the blocks that are red
     text = presentations.as_existential(text)  # "On the left are two blocks.": there are two blocks on the left
     text = of_a_group.as_among(lexicon, text)  # "the middle one of the three blocks": one among them
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup

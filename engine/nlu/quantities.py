@@ -116,7 +116,7 @@ def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...]
     if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or not state.focus:
         return frozenset()
     grounded = state.groundings()
-    if state.group and set(state.focus) <= set(state.group):
+    if state.group and state.focus[0] in state.group:  # "two blocks near the plate": the plate only places them
         return frozenset(grounded[rid] for rid in state.group if rid in grounded)
     focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
     if focused is None or len(state.focus) > 1:

@@ -879,8 +879,10 @@ def _run(
             props = props if _kind(props) else props + _noun_of_the_one(var, refs, limits)  # "with two in front of it"
             alike = _group_said_back(state, given, props) or [  # "of the things on the table": of any kind
                 p for p in state.percepts if (_kind(props) or PLURAL in props) and set(_kind(props)) <= _percept_props(p)]
+            one = not (PLURAL in props or any(p in QUANTITY or p.startswith(quantities.COUNT) for p in props)) and all(
+                _excepted(c) for c in limits if Variable(var) in c.args[2:])  # "except the one closest to you": one
             picked = set(_fitting(state, alike, props, _fits(state, limits, var, bindings, speaker, groups, counts, names),
-                                  every=True))
+                                  every=not one))
             groups[var] = tuple(p for p in alike if p.id in picked)
             counts[var], names[var] = _count(props), _said(tuple(_singular(k, set(_kind(props))) for k in _kind(props)))
             continue
