@@ -104,3 +104,18 @@ def _group_after(lexicon: Lexicon, bare: list[str], j: int) -> str | None:
         if w.endswith("s") and any(lexicon.word_kind(stem) == "noun" for stem in (w[:-1], w[:-2]) if stem):
             return "a plural"
     return None
+
+
+_FRONTED_BY_NUMBER = re.compile(r"^(?P<of>of|among|amongst|out of|from)\s+(?P<det>the|those|these|all|both)?\s*"
+                                r"(?P<n>both|two|three|four|five|six|seven|eight|nine|ten|\d+)?\s*,\s*", re.IGNORECASE)
+
+
+def fronted_by_number(text: str) -> str:
+    """'Of those two, point at the one on the left', 'Among the three, grab the red one', 'Of both, ...':
+    a group said first by its number alone is the group just spoken of ("of those", "of them");
+    the text itself otherwise."""
+    m = _FRONTED_BY_NUMBER.match(text)
+    if m is None or not (m["n"] or m["det"] in ("both", "all")) or (m["det"] is None and m["n"] is None):
+        return text
+    back = m["det"].lower() if m["det"] and m["det"].lower() in ("those", "these") else "them"
+    return f"{m['of'].lower()} {back}, {text[m.end():]}"

@@ -108,7 +108,7 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     text = noun_phrases.one_in_digits(text)  # "except 1 red box": except one red box
     text = noun_phrases.floating_quantifiers(lexicon, text)  # "the blocks that are all red": the blocks that are red
     text = presentations.as_existential(text)  # "On the left are two blocks.": there are two blocks on the left
-    text = of_a_group.as_among(lexicon, text)  # "the middle one of the three blocks": one among them
+    text = of_a_group.as_among(lexicon, of_a_group.fronted_by_number(text))  # "the middle one of the three blocks"
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
     text = fronted_turns.turn_after(text)  # "to your left turn thirty degrees": turn thirty degrees to your left
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's

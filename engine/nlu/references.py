@@ -726,6 +726,9 @@ def _other(state: ReferenceState, props: tuple[str, ...]) -> tuple[ReferenceStat
         return state, _Outcome("failed", reason="nothing has been mentioned for 'the other one' to differ from")
     excluded = {p.id for p in focused}
     seen = [p.id for p in state.percepts if p.id not in excluded and kind <= _percept_props(p)]
+    coloured = set(_kind(props)) - said  # "the other blue block": another blue one, when one is
+    if coloured and len(seen) > 1:
+        seen = [i for i in seen if (p := _percept(state, i)) is not None and coloured <= _percept_props(p)] or seen
     if len(seen) == 1:
         state, rid = _new_entity(state, tuple(sorted(kind)), seen[0])
         return state, _Outcome("resolved", rid)
