@@ -117,6 +117,9 @@ def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...]
         return frozenset()
     grounded = state.groundings()
     if state.group and state.focus[0] in state.group:  # "two blocks near the plate": the plate only places them
+        focused = [p for p in state.percepts if p.id in {grounded.get(rid) for rid in state.focus}]
+        if len(focused) >= 2 and len({p.type for p in focused}) == 1:  # "a plate and two blocks": the blocks, said last
+            return frozenset(p.id for p in focused)
         return frozenset(grounded[rid] for rid in state.group if rid in grounded)
     focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
     if focused is None or len(state.focus) > 1:

@@ -495,8 +495,9 @@ def _not_among(parts: list[Term]) -> list[Term]:
                                                                           Predicate("part", p.args[0].args[:1]))}
     for p in parts:
         inner = p.args[0] if isinstance(p, Predicate) and p.name == NEGATED and p.arity == 1 else None
-        among = next(filter(None, map(_among_of, conjuncts(inner)))) if isinstance(inner, Predicate) and any(
-            map(_among_of, conjuncts(inner))) else None
+        said = conjuncts(inner) if isinstance(inner, Predicate) else ()
+        among = next(filter(None, map(_among_of, said)), None) if said and all(  # "not the biggest of them": among them
+            _among_of(c) is not None or (isinstance(c, Predicate) and c.arity == 1 and c.name == "part") for c in said) else None
         if among is None and _among_of(p) is not None and str(p.args[1]) in denied_part:
             among = p
         if among is not None:
