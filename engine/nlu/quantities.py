@@ -116,7 +116,10 @@ def group_meant_by_one(state: ReferenceState, given: str, props: tuple[str, ...]
     if said_a_noun or given not in ("definite", "indefinite") or OTHER in props or not state.focus:
         return frozenset()
     grounded = state.groundings()
-    if state.group and set(state.focus) <= set(state.group):
+    if state.group and state.focus[0] in state.group:  # "two blocks near the plate": the plate only places them
+        focused = [p for p in state.percepts if p.id in {grounded.get(rid) for rid in state.focus}]
+        if len(focused) >= 2 and len({p.type for p in focused}) == 1:  # "a plate and two blocks": the blocks, said last
+            return frozenset(p.id for p in focused)
         return frozenset(grounded[rid] for rid in state.group if rid in grounded)
     focused = next((p for p in state.percepts if p.id == grounded.get(state.focus[0])), None)
     if focused is None or len(state.focus) > 1:
@@ -135,6 +138,17 @@ def spoken_together(state: ReferenceState, spoken: Iterable[str]) -> ReferenceSt
     if len(together) < 2 or set(together) <= set(state.group):
         return state
     return msgspec.structs.replace(state, group=together)
+
+
+def acted_on(semantics, bindings: dict[str, str]) -> list[str]:
+    """The reference ids an act is about, its core's ("find two blocks next to the plate": the
+    blocks, not the plate that only places them); every one bound when its core names none."""
+    from schemas.terms import atoms, conjuncts
+
+    core = conjuncts(semantics.args[2])[0] if isinstance(semantics, Predicate) and semantics.arity == 3 else None
+    named = {str(a) for a in atoms(core) if isinstance(a, Constant)} if core is not None else set()
+    about = [rid for rid in bindings.values() if rid in named]
+    return about or list(bindings.values())
 
 
 def remembered(state: ReferenceState, groups: Iterable[tuple[str, ...]],
