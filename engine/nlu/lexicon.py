@@ -82,6 +82,7 @@ class Lexicon:
     measure_words: tuple[tuple[tuple[str, ...], ...], tuple[tuple[str, ...], ...], frozenset[str]] = ((), (), frozenset())
     words: tuple[str, ...] = ()  # every single word of the phrases, sorted
     phrases_start: frozenset[str] = frozenset()  # the first words of multi-word phrases ("look" of "look at")
+    phrases_begun: frozenset[tuple[str, str]] = frozenset()  # their first two words (("look", "at"))
     verb_words: frozenset[str] = frozenset()  # the first words of the verbs' phrases
     colours: frozenset[str] = frozenset()  # the colour words (the phrases marked colour_np)
     vp_takers: frozenset[str] = frozenset()  # keys with an entry that takes a command after it ("can you")
@@ -352,6 +353,7 @@ def from_data(data: dict) -> Lexicon:
     _add_noun_modifiers(lex)
     _add_held_participles(lex, data.get("verb", []))
     lex.phrases_start = frozenset(p[0] for p in lex.phrases if len(p) > 1)
+    lex.phrases_begun = frozenset(p[:2] for p in lex.phrases if len(p) > 1)
     lex.words = tuple(sorted({w for phrase in lex.phrases for w in phrase if w.isalpha()}))
     lex.verb_words = frozenset(w.split()[0] for words in lex.action_words.values() for w in words)
     _add_joined_verbs(lex)

@@ -155,7 +155,7 @@ def _broken_off_before(fragment: str, word: str, lexicon: Lexicon) -> bool:
         return True
     return (len(fragment) < len(word) and word.startswith(fragment) and fragment.isalpha()
             and not lexicon.knows(fragment) and not lexicon.is_function_word(fragment)
-            and fragment not in lexicon.phrases_start)
+            and (fragment, word) not in lexicon.phrases_begun)  # "re red" is begun again, "re do" a phrase
 
 
 _BEGUN_WITH_I = frozenset({"in", "into", "inside"})  # prepositions a broken-off "i" begins
