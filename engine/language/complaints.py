@@ -76,10 +76,8 @@ def read(words: list[str]) -> Complaint | None:
     if not judged:
         bare = opened and not ws and words.count("no") + words.count("nope") <= 2
         return Complaint("robot", bare=True) if bare else None
-    while ws and ws[-1] in SOCIAL:  # "wrong one, sorry", "that's not it, thanks"
-        ws = ws[:-1]
-    while ws[-1:] == [","]:
-        ws = ws[:-1]
+    if set(ws) <= SOCIAL | {","}:  # "wrong one, sorry", "that's not it, thanks": nothing after it
+        ws = []
     if ws and set(ws) <= RETRY_WORDS and set(ws) & RETRYING:
         ws = []
     return Complaint(judged, kind, tuple(ws))
