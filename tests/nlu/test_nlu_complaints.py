@@ -105,11 +105,8 @@ WORDS = st.lists(st.sampled_from(["no", "not", "that", "is", "it", "the", "one",
 def test_reading_any_words_gives_a_complaint_or_none_and_never_raises(words):
     complaint = complaints.read(words)
     assert complaint is None or complaint.judged in ("thing", "robot")
-    if complaint is not None and complaint.rest:  # what follows the judgement, less a last comma or thanks
-        tail = len(words)
-        while tail and (words[tail - 1] == "," or words[tail - 1] in complaints.SOCIAL):
-            tail -= 1
-        assert list(complaint.rest) == words[tail - len(complaint.rest):tail]
+    if complaint is not None and complaint.rest:
+        assert list(complaint.rest) == words[len(words) - len(complaint.rest):]
 
 
 @settings(max_examples=200, deadline=None)
