@@ -82,10 +82,11 @@ def without_restatements(ws: list[str], placement_words: tuple[str, ...]) -> tup
             return ""
         return taken
 
-    for pattern in _RESTATED:
-        text = block_moves.compiled(pattern + _END).sub(after_a_placement(None, ""), text)
-    text = block_moves.compiled(_GAP_LEFT_OUT + _END).sub(after_a_placement(gaps, "gap"), text)
-    text = block_moves.compiled(_BOARD_PART + _END).sub(after_a_placement(parts, "part"), text)
+    if placed.search(text):  # each phrase is taken out only after a placement by a thing: none, nothing to try
+        for pattern in _RESTATED:
+            text = block_moves.compiled(pattern + _END).sub(after_a_placement(None, ""), text)
+        text = block_moves.compiled(_GAP_LEFT_OUT + _END).sub(after_a_placement(gaps, "gap"), text)
+        text = block_moves.compiled(_BOARD_PART + _END).sub(after_a_placement(parts, "part"), text)
     if _LINED_WORDS.intersection(ws):
         text = block_moves.compiled(_LINED_UP.format(places=places)).sub(r"\g<p> ", text)
     return (ws, [], []) if text == original else (text.split(), [f"{g} between them" for g in gaps], parts)

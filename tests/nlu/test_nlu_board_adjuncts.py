@@ -129,3 +129,14 @@ def test_a_last_phrase_after_a_placement_is_taken_out_to_be_said(text, read, awa
     ws, distances, said = board_adjuncts.trailing_phrase(_said(text), text, lexicon.placement_words,
                                                          lambda w: w in lexicon.verb_words)
     assert (" ".join(ws), distances, said) == (read, away, left_out)
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.sampled_from(["now", "then", "please", "carefully", "next", "the", "green", "one"]), max_size=4),
+       st.sampled_from(["left of", "below", "to the right of", "above", "next to"]),
+       st.sampled_from([", with corners just touching", " on the same horizontal line", ", as close to it as possible",
+                        " so that they line up"]))
+def test_a_restatement_after_a_placement_is_taken_out_whatever_words_come_before(before, place, restated):
+    """The placement looked for once before any phrase is tried must find it wherever it is said."""
+    read, gaps, parts = _restated(f"{' '.join(before)} put the cup {place} the plate{restated}")
+    assert read.endswith(f"put the cup {place} the plate") and not gaps and not parts, read

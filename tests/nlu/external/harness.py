@@ -167,10 +167,17 @@ def run_case(case: Case, cold: bool = False) -> Outcome:
         replies = tuple(table.said(mark))
         classes = {corpus.reply_class(r) for r in replies if not corpus._NOTE.match(r)}
         ran = Ran(replies, classes.pop() if len(classes) == 1 else "", tuple(table.requested(mark)), decide_ms,
-                  corpus.own_fault(table.journal.entries[mark:]) or ("" if settled else "the engine did not settle"))
+                  _own_fault(table.journal.entries[mark:]) or ("" if settled else "the engine did not settle"))
     except Exception as exc:  # noqa: BLE001 - a traceback is an outcome the harness reports
         ran = Ran((), "", (), 0.0, f"{type(exc).__name__}: {exc}")
     return Outcome(case, ran)
+
+
+def _own_fault(entries) -> str:
+    """corpus.own_fault, or "" when the corpus is an older tree's that has none: the bench times that tree's engine
+    with this harness (timing.py), and without it every utterance there raised and was timed as 0 ms."""
+    fault = getattr(corpus, "own_fault", None)
+    return fault(entries) if fault is not None else ""
 
 
 def run(cases: list[Case], cold: bool = False) -> list[Outcome]:
