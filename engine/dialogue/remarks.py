@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import re
 
+from engine.dialogue import perception
+
 _WORD = re.compile(r"[a-z]+(?:'[a-z]+)?")
 _SAID = re.compile(r"[A-Za-z0-9]+(?:'[A-Za-z]+)?")  # "the code for crate 3", "under C25": numbers kept
 _SENTENCE_END = re.compile(r"[.!?;]")
@@ -258,5 +260,7 @@ def the_speakers_own(semantics, text: str, inferred_verbs: tuple[str, ...], teac
     done = conjuncts(semantics.args[2])[0]
     if not (isinstance(done, Predicate) and done.arity >= 1 and done.name in inferred_verbs
             and done.args[0] == semantics.args[0]):
+        return None
+    if perception.report(semantics, str(semantics.args[0])) is not None:  # "I see a knife": a claim it judges
         return None
     return reply(text)

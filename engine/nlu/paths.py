@@ -18,6 +18,7 @@ from engine.nlu import block_moves
 DIRECTIONS = ("up", "down", "left", "right", "forward", "forwards", "backward", "backwards", "back", "north", "south",
               "east", "west", "upward", "upwards", "downward", "downwards", "over", "across", "diagonally", "straight")
 _CUES = frozenset(DIRECTIONS)
+_SIDES = frozenset({"left", "right", "to", "above", "below", "north", "south", "east", "west"})  # a place's first words
 
 
 @functools.lru_cache(maxsize=4)
@@ -37,5 +38,10 @@ def as_placed(ws: list[str], places: str) -> list[str]:
         return ws
     m = _pattern(places).match(" ".join(ws))
     if m is None or " until " in m["place"] or m["np"].split()[-1] in _CUES:
+        return ws
+    way = " ".join(ws)[m.end("np"):m.start("place")]
+    if way.endswith(" and ") and m["place"].split()[0] in _SIDES:  # "down and right of Y": one diagonal place
+        return ws
+    if not way.endswith(" it ") and m["place"].split()[0] in ("to", "of"):  # "east to Y", "up to Y": the place itself
         return ws
     return f"put {m['np']} {m['place']}".split()

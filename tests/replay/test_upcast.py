@@ -56,10 +56,13 @@ JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", V
 
 # An old journal that recorded a bug since mended diverges exactly where the mend decides otherwise, and
 # nowhere else: (path, sequence number, what today decides there).
+# A check stops at the first divergence, so where a journal recorded two mended bugs the first is named.
 MENDED = {
-    # "If the knife is on the table, then grasp it." was learned as isA(object_0, seen) ("is a seen"); since
-    # s9-itl (2026-12-25) the condition is the table as a state, related(object_0, on, table)
-    VERSION5 / "statements": (91, '"related"'),
+    # seq 46: after "There are two knives next to the plate." the plate is no longer in focus: the group a
+    # turn spoke of is what it acts on, so a later "the closest one" is a knife (s10-plural, 2026-12-25);
+    # seq 91 (behind it): "If the knife is on the table, then grasp it." was learned as isA(object_0, seen)
+    # ("is a seen"); since s9-itl (2026-12-25) the condition is the table as a state, related(object_0, on, table)
+    VERSION5 / "statements": (46, "memory.focus"),
 }
 
 
