@@ -4,7 +4,9 @@ The halves are the earlier samples' (`tuning_*`, `reporting_*`); the fresh sampl
 reported apart (`fresh_tuning_*`, `fresh_reporting_*`, and the fresh reporting half by family), so
 the earlier figures stay comparable with the previous sessions' (harness.SAMPLES). `p99_ms` is over
 every corpus, the fresh sample's too; `earlier_p99_ms` leaves the fresh sample out, as the figure of
-the sessions before it was.
+the sessions before it was. An utterance whose run raised is not timed: `own_raised` and
+`external_raised` count them (they count in the shares as not as expected). `unseen_*` are the
+check draws' figures (tests/nlu/external/unseen/, as expected of all and by source; never a line).
 
 The previous commit is TEACHBUS_PREVIOUS_TREE when set (a checkout, e.g. a git worktree), else a
 temporary `git worktree add --detach` of HEAD~1, removed afterwards. Each tree is measured by
@@ -38,11 +40,12 @@ def _p99(samples: list[float]) -> float:
     return ordered[min(len(ordered) - 1, int(round(0.99 * (len(ordered) - 1))))] if ordered else 0.0
 
 
-def measure_tree(tree: Path, rounds: int) -> dict:
-    """timing.py's JSON for `tree`'s engine, on this tree's harness and utterances."""
+def measure_tree(tree: Path, rounds: int, unseen: bool = False) -> dict:
+    """timing.py's JSON for `tree`'s engine, on this tree's harness and utterances (`unseen`: the
+    check draws' figures too)."""
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(filter(None, [str(tree), os.environ.get("PYTHONPATH", "")])))
-    done = subprocess.run([sys.executable, str(Path(__file__).with_name("timing.py")), "--rounds", str(rounds)], cwd=tree,
-                          env=env, capture_output=True, text=True, timeout=3600)
+    argv = [sys.executable, str(Path(__file__).with_name("timing.py")), "--rounds", str(rounds)] + (["--unseen"] if unseen else [])
+    done = subprocess.run(argv, cwd=tree, env=env, capture_output=True, text=True, timeout=3600)
     if done.returncode != 0:
         raise RuntimeError(f"timing in {tree} failed: {done.stderr.strip().splitlines()[-1:] or done.returncode}")
     return json.loads(done.stdout)
@@ -77,9 +80,13 @@ def summary(measured: list[dict], samples: dict[str, str] | None = None) -> dict
     source it does not name is of the earlier samples."""
     samples = harness.sample_of_sources(harness.load()) if samples is None else samples
     own = _best_of(m["corpus"]["decide_ms"] for m in measured)
-    external_ms = _best_of({key: e["decide_ms"] for key, e in m["external"].items()} for m in measured)
-    external = {key: e for key, e in measured[-1]["external"].items() if key in external_ms}
+    external_ms = _best_of({key: e["decide_ms"] for key, e in m["external"].items() if e["decide_ms"] is not None}
+                           for m in measured)
+    in_every_run = set.intersection(*(set(m["external"]) for m in measured))
+    external = {key: e for key, e in measured[-1]["external"].items() if key in in_every_run}
     out = {"own_as_expected": round(measured[-1]["corpus"]["as_expected"], 4),
+           "own_raised": len(measured[-1]["corpus"].get("raised", {})),
+           "external_raised": sum(1 for key, e in external.items() if key not in external_ms),
            "p99_ms": round(_p99(list(own.values()) + list(external_ms.values())), 3),
            "own_p99_ms": round(_p99(list(own.values())), 3), "external_p99_ms": round(_p99(list(external_ms.values())), 3),
            "external_p99_ms_by_source": {source: round(_p99([ms for key, ms in external_ms.items()
@@ -97,7 +104,18 @@ def summary(measured: list[dict], samples: dict[str, str] | None = None) -> dict
     out["fresh_reporting_by_family"] = {family: [sum(e["as_expected"] for e in of), len(of)]
                                         for family in harness.FAMILIES
                                         if (of := [e for e in fresh_reporting if e["family"] == family])}
+    out.update(_unseen([m["unseen"] for m in measured if "unseen" in m]))
     return out
+
+
+def _unseen(figures: list[dict]) -> dict:
+    """The check draws' figures (timing.unseen_figures) of a tree's last run that has them."""
+    if not figures:
+        return {}
+    by_source = figures[-1]["by_source"]
+    return {"unseen_as_expected": sum(good for good, _ in by_source.values()),
+            "unseen_utterances": sum(n for _, n in by_source.values()), "unseen_by_source": by_source,
+            **({"unseen_unreadable": figures[-1]["unreadable"]} if figures[-1]["unreadable"] else {})}
 
 
 def _part(external: dict[str, dict], samples: dict[str, str], sample: str, half: str) -> list[dict]:
@@ -141,10 +159,10 @@ def bench_figure(runs: int = 2, rounds: int = 2) -> dict:
         trees = {"previous": previous, "new": HERE}
         measured: dict[str, list[dict]] = {"previous": [], "new": []}
         errors = {}
-        for _ in range(runs):
+        for run in range(runs):
             for name, tree in trees.items():
                 try:
-                    measured[name].append(measure_tree(tree, rounds))
+                    measured[name].append(measure_tree(tree, rounds, unseen=run == 0))
                 except (RuntimeError, ValueError, subprocess.SubprocessError) as err:
                     errors[name] = str(err)
     samples = harness.sample_of_sources(harness.load())
