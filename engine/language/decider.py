@@ -11,7 +11,7 @@ from engine import world
 from engine.dialogue import descriptions, followups, offers, remarks, statements, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
-                             grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
+                             grid_places, house, known, later, lesson_steps, lessons, motion, naming, partly_understood, pictures, places,
                              promises, proposals, remembering, replies, retries, roles, sentences, series, taking_back,
                              taught_verbs, undoing, unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
@@ -90,16 +90,17 @@ def decider(commands: frozenset[str], settings: Settings):
         return taught_verbs.parsed(state, nlu, spelled, speaker, settings.robot_name, _agent_names(state, settings.robot)).ok
 
     def decide_left(state, seq: int, time_ns: int, event: events.SentencesLeft) -> list:
-        out = decide_sentences(state, seq, time_ns, event.speaker, event.sentences, " ".join(event.sentences))
+        out = decide_sentences(state, seq, time_ns, event.speaker, event.sentences, " ".join(event.sentences), alone=False)
         if asides.command_said_before(state, event.cause):  # "Grab the cup. It is the blue one.": one reply
             return asides.judged_here(state, settings, seq, time_ns, out)
         return out
 
-    def decide_sentences(state, seq: int, time_ns: int, speaker: str, said: tuple[str, ...], text: str) -> list:
+    def decide_sentences(state, seq: int, time_ns: int, speaker: str, said: tuple[str, ...], text: str,
+                         alone: bool = True) -> list:
         """Sentences that are all commands as one turn; otherwise the first, then the rest as the
         next turn (`engine.language.sentences`)."""
         if len(said) == 1:
-            return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=said[0]))
+            return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=said[0]), alone=alone)
         from engine import nlu
 
         robot_name = settings.robot_name
@@ -113,14 +114,15 @@ def decider(commands: frozenset[str], settings: Settings):
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
         # "There is a cup on the left.": looked for first ("I see a cup." before a question is answered)
         first = sentences.presented(said[0], before_a_command=False) or said[0]
-        out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
+        out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first), alone=False)
         if asides.states(out) and asides.is_command(nlu.parse(
                 naming.spelled_out(naming_state, state.world, said[1]), speaker, robot_name, agents)):
             out = asides.judged_here(state, settings, seq, time_ns, out)  # "The cup is blue. Grab it.": one reply
         return out + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])]
 
-    def decide_text(state, seq: int, body: inputs.Utterance, parsed=None) -> list:
-        """One sentence's turn (`parsed`: its parse, when it was made already)."""
+    def decide_text(state, seq: int, body: inputs.Utterance, parsed=None, alone: bool = True) -> list:
+        """One sentence's turn (`parsed`: its parse, when it was made already; `alone`: the sentence is all
+        the person said, not one of several, whose replies would mix with what it asks or leaves out)."""
         from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
 
         robot_name = settings.robot_name
@@ -228,8 +230,10 @@ def decider(commands: frozenset[str], settings: Settings):
                                    or _refused_as_unknown_verb(nlu, state, seq, body, settings, commands, parsed, out)
                                    or _refused_as_unknown_thing(nlu, state, seq, body, settings, commands, parsed, out)):
                 return out + unlearned.note(state, seq, body.speaker, None, out)
-            out.append(say(seq, cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
-                           or _not_understood(parsed), body.speaker))  # "the way things are in the building"
+            elsewhere = cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
+            if elsewhere is None and alone and _read_in_part(nlu, state, seq, body, settings, commands, out):
+                return out + unlearned.note(state, seq, body.speaker, None, out)  # "take the knife nice and easy like"
+            out.append(say(seq, elsewhere or _not_understood(parsed), body.speaker))  # "the way things are in the building"
             return out + unlearned.note(state, seq, body.speaker, None, out)
         if acts.is_reply(parsed.semantics) and language.refs.pending is None and parsed.ignored_words:
             believed = statements.told(seq, body.speaker, body.text)  # "The code for crate 3 is 2580.": not "the code"
@@ -386,6 +390,22 @@ def _asked_about_the_thing(nlu, state, seq: int, body: inputs.Utterance, setting
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     turn.heard = Heard(body.text, settings.robot_name, _agent_names(state, settings.robot), (), (), 0)
     return focused.ask_about_the_thing(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parsed)
+
+
+def _read_in_part(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
+                  out: list) -> bool:
+    """'Grab the knife and then do the thing with the fork' (no parse): the largest part that reads as
+    commands done, what was left out said, or one question naming it (`partly_understood`)."""
+    turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
+    agents = _agent_names(state, settings.robot)
+    turn.heard = Heard(body.text, settings.robot_name, agents, (), (), 0)
+    naming_state = state.language.naming
+
+    def parse(text: str):
+        return taught_verbs.parsed(state, nlu, naming.spelled_out(naming_state, state.world, text), body.speaker,
+                                   settings.robot_name, agents)
+
+    return partly_understood.read_in_part(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parse)
 
 
 def _held(w: world.World) -> list[tuple[str, str]]:

@@ -82,12 +82,16 @@ def set_aside_modifier(turn, refs, text: str, unknown: tuple[str, ...] = ()) -> 
     """Done or asked, when `text` is a command whose object's description ends in words not
     understood (`unknown`: the words the lexicon lacks, which the command cannot hold); False
     (nothing said) otherwise."""
+    split = _command_and_modifier(turn, text, {w.lower() for w in unknown})
+    return split is not None and done_or_asked(turn, refs, *split)
+
+
+def done_or_asked(turn, refs, parsed, modifier: str) -> bool:
+    """A command understood without the words `modifier` that describe its thing: done on the one
+    of its kind in sight, the words said; asked which when several are; False (nothing said) when
+    none is in sight."""
     from engine.language.turn import commands_in_order, resolved  # the turn goes on (turn.py imports this module)
 
-    split = _command_and_modifier(turn, text, {w.lower() for w in unknown})
-    if split is None:
-        return False
-    parsed, modifier = split
     looked, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker, in_sight=True)
     if resolution.status == "ambiguous":
         question = generate.which_by(resolution.question, modifier)
