@@ -52,6 +52,7 @@ class Turn:
     taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
     things_left_out: tuple[str, ...] = ()  # nouns it does not know, of commands set aside: said with the first done
     cannot_do: tuple[str, ...] = ()  # actions it has not got, of commands set aside: said with the rest
+    line_left_out: tuple[str, ...] = ()  # sentences of the line set aside (engine/language/one_reply.py)
 
     def say(self, text: str) -> None:
         self.out.append(say(self.seq, text, self.speaker))

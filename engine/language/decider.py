@@ -11,8 +11,8 @@ from engine import world
 from engine.dialogue import descriptions, followups, offers, remarks, statements, unanswerable, unlearned
 from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
-                             grid_places, house, known, later, lesson_steps, lessons, motion, naming, pictures, places,
-                             promises, proposals, remembering, replies, retries, roles, sentences, series, taking_back,
+                             grid_places, house, known, later, lesson_steps, lessons, motion, naming, one_reply, pictures,
+                             places, promises, proposals, remembering, replies, retries, roles, sentences, series, taking_back,
                              taught_verbs, undoing, unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
 from engine.nlu import transcripts
@@ -105,12 +105,19 @@ def decider(commands: frozenset[str], settings: Settings):
         robot_name = settings.robot_name
         agents = _agent_names(state, settings.robot)
         naming_state = state.language.naming
-        together = sentences.as_one(
-            lambda s: taught_verbs.parsed(state, nlu, naming.spelled_out(naming_state, state.world, s), speaker, robot_name,
-                                          agents),
-            said, lambda name: known.action_params(state, name) is not None)
+        def parse(sentence: str):
+            spelled = naming.spelled_out(naming_state, state.world, sentence)
+            return taught_verbs.parsed(state, nlu, spelled, speaker, robot_name, agents)
+
+        def knows_action(name: str) -> bool:
+            return known.action_params(state, name) is not None
+
+        together = sentences.as_one(parse, said, knows_action)
         if together is not None:
             return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), together)
+        line = None if state.goals.learning else one_reply.foreseen(parse, said, knows_action, robot_name)
+        if line is not None:  # "Grab the knife. Twirl it gracefully.": one reply for the whole line
+            return decide_text(state, seq, inputs.Utterance(speaker=speaker, text=text), line.parsed, line)
         # "There is a cup on the left.": looked for first ("I see a cup." before a question is answered)
         first = sentences.presented(said[0], before_a_command=False) or said[0]
         out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
@@ -119,8 +126,9 @@ def decider(commands: frozenset[str], settings: Settings):
             out = asides.judged_here(state, settings, seq, time_ns, out)  # "The cup is blue. Grab it.": one reply
         return out + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])]
 
-    def decide_text(state, seq: int, body: inputs.Utterance, parsed=None) -> list:
-        """One sentence's turn (`parsed`: its parse, when it was made already)."""
+    def decide_text(state, seq: int, body: inputs.Utterance, parsed=None, line=None) -> list:
+        """One sentence's turn (`parsed`: its parse, when it was made already; `line`: how the line of
+        several sentences it merges was decided as a whole, `one_reply.foreseen`)."""
         from engine import nlu  # the parser (NLTK) is for deciding, never for reading a journal
 
         robot_name = settings.robot_name
@@ -264,7 +272,10 @@ def decider(commands: frozenset[str], settings: Settings):
                             tuple((said, meant) for said, meant in parsed.corrected))
         if acts.is_reply(parsed.semantics):
             replies.reply(turn, refs, parsed, state.language)
+        elif line is not None and line.unclear:  # nothing done before the part not understood is asked about
+            one_reply.ask(turn, refs, tuple(parsed.parts or [parsed.semantics]), line)
         else:
+            turn.line_left_out = line.left_out if line is not None else ()
             commands_in_order(turn, refs, tuple(parsed.parts or [parsed.semantics]), said=True)
         return out + unlearned.note(state, seq, body.speaker, parsed.semantics, out)
 

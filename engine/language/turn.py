@@ -11,7 +11,7 @@ from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
                              destinations, focused, free_hand, known, lessons, lifting, meant_thing, motion,
-                             named_stacks, naming, parallel_kind, pictures, places, pronouns, quantified, retries,
+                             named_stacks, naming, one_reply, parallel_kind, pictures, places, pronouns, quantified, retries,
                              roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words,
                              unmentioned)
 from engine.language.context import Turn
@@ -42,6 +42,7 @@ def commands_in_order(turn: Turn, refs: ReferenceState, parts: tuple[Term, ...],
     _one_hand(turn, refs, mark)
     taking_back.put_down_first(turn, refs, mark)
     unknown_actions.said_with_the_rest(turn, refs, mark)  # "I will grasp the cup; I do not know how to dance yet."
+    one_reply.said_with_the_rest(turn, refs, mark)  # "Grab the cup. Yesterday was exhausting.": what was left out
 
 
 def _spoken_of_together(turn: Turn, refs: ReferenceState, mark: int, last: bool = False) -> ReferenceState:
