@@ -121,9 +121,9 @@ def decider(commands: frozenset[str], settings: Settings):
         # "There is a cup on the left.": looked for first ("I see a cup." before a question is answered)
         first = sentences.presented(said[0], before_a_command=False) or said[0]
         out = decide_text(state, seq, inputs.Utterance(speaker=speaker, text=first))
-        if asides.states(out) and asides.is_command(nlu.parse(
-                naming.spelled_out(naming_state, state.world, said[1]), speaker, robot_name, agents)):
-            out = asides.judged_here(state, settings, seq, time_ns, out)  # "The cup is blue. Grab it.": one reply
+        if asides.is_command(parse(said[1])):  # "The cup is blue. Grab it.": one reply
+            out = asides.judged_here(state, settings, seq, time_ns, out) if asides.states(out) else asides.with_a_command(
+                out)  # "There's a cup on your table. Can you grab it?": what it agrees with needs no sentence
         return out + [events.SentencesLeft(cause=seq, speaker=speaker, sentences=said[1:])]
 
     def decide_text(state, seq: int, body: inputs.Utterance, parsed=None, line=None) -> list:

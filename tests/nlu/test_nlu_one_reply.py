@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from schemas import events
 from tests.nlu.corpus import Table, _NOTE, reply_class
 
 # A command beside a part set aside: (line, primitive done, the words named as left out).
@@ -112,3 +113,11 @@ def test_every_line_of_a_command_and_another_part_gets_one_reply_class(command, 
         assert requested == [] and said[-1].endswith("?"), (line, said)
     else:
         assert requested == [_COMMANDS[command]], (line, said)
+
+
+def test_a_part_already_true_beside_a_command_needs_no_sentence_of_its_own():
+    """'There's a cup on your table, can you grab it': agreed with, kept as judged, and the grasp's reply alone."""
+    table = Table()
+    said, requested = _said(table, "there’s a cup in the middle of your table can you grab it please")
+    assert said == ["Ok."] and requested == ["graspObject"], said
+    assert [c.judged for c in table.records(events.ClaimJudged)] == ["agreed"]
