@@ -35,8 +35,7 @@ _BACK = frozenset({"it", "its", "that", "this", "them", "they", "those", "these"
 _ASKING = frozenset({"what", "which", "where", "who", "whom", "whose", "why", "how", "when", "is", "are", "was", "were",
                      "do", "does", "did", "can", "could", "will", "would", "shall", "should", "may", "might", "have",
                      "has"})
-_OPENERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "and", "but", "then", "now", "next", "also", "please",
-                      "just"})
+_OPENERS = frozenset({"well", "so", "oh", "okay", "ok", "um", "uh", "and", "but", "then", "now", "also", "please", "just"})
 _MOST_WORDS = 10  # a part named in a reply: its first words, then "..."
 
 
@@ -77,8 +76,8 @@ def _part(parse, text: str, knows_action, robot_name: str) -> Part:
     r = parse(sentences.presented(text) or text)
     if r.ok and r.semantics is not None and sentences.as_one(parse, (text,), knows_action) is not None:
         return Part(text, DO, r)
-    if sentences.presented(text) is not None and r.ok and not r.unknown_words:  # "There is a cup on the left."
-        return Part(text, DO, r)  # looked for before the command
+    if sentences.presented(text) is not None:  # "There is a cup on the left.": looked for before the command
+        return Part(text, DO if r.ok and not r.unknown_words else OTHER, r)  # one not parsed: decided as said
     r = parse(text)
     name = getattr(r.semantics, "name", "")
     if r.ok and name == "SOCIAL":

@@ -85,9 +85,9 @@ def test_a_greeting_or_thanks_beside_a_command_needs_no_reply_of_its_own(line, d
     assert said == ["Ok."] and requested == [done]
 
 
-def test_a_description_a_later_it_may_name_is_asked_about_not_set_aside():
-    """'Over yonder rests a gleaming gadget. Grab it.': "it" may be the gadget, so nothing is done."""
-    said, requested = _said(Table(), "Over yonder rests a gleaming gadget. Grab it.")
+def test_a_remark_a_later_it_may_name_is_asked_about_not_set_aside():
+    """'My nephew polished something shiny. Grab it.': "it" may be what he polished, so nothing is done."""
+    said, requested = _said(Table(), "My nephew polished something shiny. Grab it.")
     assert requested == [] and _classes(said) == {"question"}, said
 
 
