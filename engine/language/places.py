@@ -43,12 +43,39 @@ def is_place(word: str, kinds: frozenset[int] = PLACE_KINDS) -> bool:
     return False
 
 
+# Locations that are parts of a thing ("the side of the block", "the far corner", "the top edge"):
+# WordNet files them under location too, but they are on this table, never a place it is not in.
+THING_PARTS = frozenset({
+    8630039,  # region: the extended spatial location of something (a side, a top, an edge, an end, a tip)
+    8497294,  # area (a corner, a centre, a middle)
+    8620061,  # point (a spot, a position, the left)
+})
+PART_SENSES = 2
+
+
+def thing_part(word: str) -> bool:
+    """Whether a noun names a part of a thing or a spot on the table, by one of its first senses
+    (not a room, a building, a passage, a road, an establishment or an entrance)."""
+    if not wordnet.available() or not word.isalpha() or is_place(word, BUILT_PLACES):
+        return False
+    lemma = dictionary.lemma(word, dictionary.NOUN)
+    for sense in wordnet.senses(lemma, wordnet.NOUN)[:PART_SENSES]:
+        up = {s.offset for s, _ in wordnet.hypernym_closure(wordnet.NOUN, sense, DEPTH)}
+        if sense.offset in THING_PARTS or sense.offset not in PLACE_KINDS and up & THING_PARTS and not up & REGIONS_ELSEWHERE:
+            return True
+    return False
+
+
+REGIONS_ELSEWHERE = frozenset({8574314})  # geographical area (a park, a city, a field)
+
+
 def place_named(text: str, unknown: list[str], robot_name: str) -> str | None:
     """The first place the utterance names among the words not understood, with the unknown
-    words said just before it ("conference room"); None when it names none."""
+    words said just before it ("conference room"); None when it names none. A part of a thing
+    ("surrounded on three sides", "by its edge") names no place: the line is read as it can be."""
     ws = said_words(text, robot_name)
     for i, w in enumerate(ws):
-        if w in unknown and is_place(w):
+        if w in unknown and is_place(w) and not thing_part(w):
             start = i
             while start > 0 and ws[start - 1] in unknown and dictionary.NOUN in dictionary.kinds(ws[start - 1]):
                 start -= 1

@@ -18,17 +18,21 @@ HELD = "holding(?actor,?object)"  # a primitive's precondition: its object in th
 GRASP = "graspObject"
 
 
-def held_instead(state, robot: str, said: Term, refs: ReferenceState, resolution, speaker: str):
+def held_instead(state, robot: str, said: Term, refs: ReferenceState, resolution, speaker: str,
+                 will_hold=None):
     """The resolution with "it" taken for the one object held by whoever the action needs it
     from (the robot, for an action with a precondition holding(?actor,?object); the speaker, for
-    a grasp: "here, take it"), when "it" was resolved to another one; as it was otherwise."""
+    a grasp: "here, take it"), when "it" was resolved to another one; as it was otherwise.
+    `will_hold()`: what the robot's hand will hold when this command starts ("Grab the knife and
+    put it on the plate." with the cup in hand: the knife, the cup put down first); what it
+    holds now without it."""
     if resolution.status != "resolved":
         return resolution
     found = _pronoun_object(state, robot, said, speaker)
     if found is None:
         return resolution
     pronoun, holder = found
-    held = free_hand.held(state.world, holder)
+    held = will_hold() if holder == robot and will_hold is not None else free_hand.held(state.world, holder)
     bound = resolution.bindings.get(pronoun)
     if len(held) != 1 or bound is None:
         return resolution

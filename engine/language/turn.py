@@ -165,7 +165,9 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
         return judged, True
     before = refs
     refs, resolution = turn.nlu.resolve(refs, semantics, turn.speaker)
-    resolution = pronouns.held_instead(turn.state, turn.settings.robot, semantics, refs, resolution, turn.speaker)
+    resolution = pronouns.held_instead(turn.state, turn.settings.robot, semantics, refs, resolution, turn.speaker,
+                                       lambda: free_hand.held_when_next_starts(
+                                           turn.state, turn.settings.robot, turn.out, context.entity(refs), turn.speaker))
     if resolution.status == "ambiguous":
         refs, resolution = _settled_by_the_task(turn, refs, resolution, semantics)
     if resolution.status == "ambiguous":
