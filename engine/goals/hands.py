@@ -1,6 +1,8 @@
 """The robot has one hand (the SAPIEN gripper and the kinematic tabletop alike): an utterance that
 asks it to hold a second thing before letting go of the first ("Grab the knife and the cup.") is
-refused up front, in one sentence, before anything moves, rather than done half and then refused.
+judged up front, before anything moves: what comes before the second hold is done, the second
+hold and what follows it are set aside, and one reply says both ("I will grasp the knife; I cannot
+hold the cup as well: I have one hand."; engine/language/turn.py `_one_hand`).
 
 Only what the words make certain is judged: a learned action may let go of something, so after
 one the hand is not judged again (another agent's action never frees the robot's hand). What the robot already holds is the
@@ -32,18 +34,27 @@ def second_hold(goals: Sequence[Term], robot: str,
     another object, or None. `steps(goal)`: the primitive steps (name, args with the actor first)
     a learned action always does ("pick up the blocks": each grasped and kept), so that one
     judged by its steps; without it, or with none, a learned action may let go."""
+    found = second_hold_at(goals, robot, steps)
+    return found[1] if found is not None else None
+
+
+def second_hold_at(goals: Sequence[Term], robot: str,
+                   steps: Callable[[Term], Sequence[tuple[str, tuple[str, ...]]]] | None = None,
+                   entity: Callable[[str], str] = lambda value: value) -> tuple[int, SecondHold] | None:
+    """`second_hold`, with the index in `goals` of the goal that grasps the second object.
+    `entity(value)`: the object a goal's value stands for (two references to one thing are one)."""
     held = ""
-    for term in goals:
+    for i, term in enumerate(goals):
         if not isinstance(term, Predicate) or not term.args or str(term.args[0]) != robot:
             continue
         done = list(steps(term)) if steps is not None and term.name not in KEEP_HOLD + LET_GO + (GRASP,) else []
         for name, args in done or [(term.name, tuple(str(a) for a in term.args))]:
             obj = args[1] if len(args) >= 2 else ""
             if name == GRASP and obj:
-                if held and held != obj:
-                    return SecondHold(held, obj)
+                if held and entity(held) != entity(obj):
+                    return i, SecondHold(held, obj)
                 held = obj
-            elif name in LET_GO and obj == held:
+            elif name in LET_GO and entity(obj) == entity(held):
                 held = ""
             elif name not in KEEP_HOLD + LET_GO:
                 held = ""

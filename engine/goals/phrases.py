@@ -92,8 +92,13 @@ def step_not_added(learning: str) -> str:
 
 
 def one_hand(describe: Describe, held: str, wanted: str) -> str:
-    """'Grab the knife and the cup.', refused before anything moves (`engine.goals.hands`)."""
+    """One goal that would hold two things at once, refused before anything moves (`engine.goals.hands`)."""
     return f"I cannot hold {describe(held)} and {describe(wanted)} at once: I have one hand."
+
+
+def one_hand_rest(doing: str, wanted: str) -> str:
+    """'Grab the knife and the cup.': the first done, the second set aside, said before anything moves."""
+    return f"I will {doing}; I cannot hold {wanted} as well: I have one hand."
 
 
 def stopped(describe: Describe, name: str, args: Sequence[str]) -> str:

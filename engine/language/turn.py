@@ -61,18 +61,31 @@ def _spoken_of_together(turn: Turn, refs: ReferenceState, mark: int, last: bool 
 
 
 def _one_hand(turn: Turn, refs: ReferenceState, mark: int) -> None:
-    """'Grab the knife and the cup.': the robot has one hand, so the turn's goals are not
-    submitted, and it says why in one sentence before anything moves (`engine.goals.hands`)."""
+    """'Grab the knife and the cup.': the robot has one hand, so what the turn asks before the
+    second hold is done, the second hold and what follows it are set aside, and one reply says
+    both before anything moves ("I will grasp the knife; I cannot hold the cup as well: I have
+    one hand."); a single goal that would hold two is refused in one sentence (`engine.goals.hands`)."""
     submitted = [i for i in range(mark, len(turn.out))
                  if isinstance(turn.out[i], events.GoalSubmitted) and turn.out[i].by == turn.speaker]
     robot = turn.settings.robot
     scripts = turn.state.goals.scripts
-    both = hands.second_hold([turn.out[i].goal for i in submitted], robot,
-                             lambda goal: free_hand.own_steps(goal, robot, scripts))  # "pick up the blocks": as learned
-    if both is None:
+    found = hands.second_hold_at([turn.out[i].goal for i in submitted], robot,
+                                 lambda goal: free_hand.own_steps(goal, robot, scripts),  # "pick up the blocks": as learned
+                                 context.entity(refs))  # "the blue block ... and a blue block": one thing
+    if found is None:
         return
-    turn.out[:] = [e for i, e in enumerate(turn.out) if i not in submitted and not any(e is p for p in turn.plans)]
-    turn.say(phrases.one_hand(context.describer(turn, refs), both.held, both.wanted))
+    at, both = found
+    describe = context.describer(turn, refs)
+    if at and describe(both.wanted) == describe(both.held):  # "the blue block in front of a red and a blue block"
+        del turn.out[submitted[at]]  # the one thing said twice (a description not yet grounded): held once
+        return
+    kept = [turn.out[i].goal for i in submitted[:at]]
+    turn.out[:] = [e for i, e in enumerate(turn.out) if i not in submitted[at:] and not any(e is p for p in turn.plans)]
+    if not kept:
+        turn.say(phrases.one_hand(describe, both.held, both.wanted))
+        return
+    doing = " and ".join(unknown_actions.doing(describe, g) for g in kept if isinstance(g, Predicate))
+    turn.say(phrases.one_hand_rest(doing, describe(both.wanted)))
 
 
 def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[ReferenceState, bool]:

@@ -36,9 +36,9 @@ def set_aside(turn, refs: ReferenceState, resolution) -> tuple[ReferenceState, b
         turn.cannot_do += (phrase,)
         return refs, True
     asked_refs, asked = turn.nlu.resolve(refs, turn.rest[0], turn.speaker)
-    doing = (_doing(context.describer(turn, asked_refs), acts.core(asked.semantics)) if asked.status == "resolved"
-             else "do the rest")
-    question = f"{_cannot(phrase)}. Shall I {doing} anyway?"
+    rest = (doing(context.describer(turn, asked_refs), acts.core(asked.semantics)) if asked.status == "resolved"
+            else "do the rest")
+    question = f"{_cannot(phrase)}. Shall I {rest} anyway?"
     pending = Pending(turn.rest[0], turn.speaker, "", (acts.PROPOSED,), (), rest=turn.rest[1:])
     turn.record(msgspec.structs.replace(refs, pending=pending),
                 turn.nlu.Resolution("ambiguous", question=question, reason=f"a later command needs '{core.name}'"))
@@ -60,11 +60,11 @@ def said_with_the_rest(turn, refs: ReferenceState, mark: int) -> None:
         turn.out[said[-1]] = msgspec.structs.replace(last, text=text)
         return
     goals = [e.goal for e in turn.out[mark:] if isinstance(e, events.GoalSubmitted) and e.by == turn.speaker]
-    doing = [_doing(context.describer(turn, refs), g) for g in goals if isinstance(g, Predicate)]
-    turn.say(f"I will {' and '.join(doing)}; {cannot}." if doing else f"{cannot}.")
+    done = [doing(context.describer(turn, refs), g) for g in goals if isinstance(g, Predicate)]
+    turn.say(f"I will {' and '.join(done)}; {cannot}." if done else f"{cannot}.")
 
 
-def _doing(describe, goal: Predicate) -> str:
+def doing(describe, goal: Predicate) -> str:
     """'grasp the cup', 'point to the knife', 'look at the plate', 'look up'."""
     if goal.arity == 2 and known.is_direction(str(goal.args[1])):
         return phrases.verb_phrase(describe, goal.name, [str(goal.args[1])])

@@ -66,3 +66,32 @@ def test_a_place_elsewhere_is_still_refused_in_one_sentence_that_keeps_what_it_h
     assert _done(table, mark) == []  # nothing put down, nothing taken
     assert table.line("Put it on the plate.")  # the cup is still in hand, and "it"
     assert _done(table, mark) == [("placeObject", "cup", "plate")]
+
+
+# --- a second arm it lacks: the first taken, the second set aside and said ------------------
+@pytest.mark.parametrize("text, first, second", [
+    ("Take hold of the red block and the plate.", "red_block", "the plate"),
+    ("Grab the cup, then grab the red block as well.", "cup", "the red block"),
+    ("Hold both the knife and the cup.", "knife", "the cup"),
+    ("Grasp the plate and the blue block.", "plate", "the blue block"),
+])
+def test_with_one_hand_the_first_is_taken_and_the_second_set_aside_and_said(text, first, second):
+    table = Table()
+    mark = len(table.journal.entries)
+    assert table.line(text)
+    assert _done(table, mark) == [("graspObject", first)]
+    said = table.said(mark)
+    assert said[0].startswith("I will grasp ") and said[0].endswith(f"; I cannot hold {second} as well: I have one hand.")
+    assert {reply_class(r) for r in said} == {"understood"}
+    mark = len(table.journal.entries)
+    assert table.line("Release it.")  # what it took is what it holds
+    assert _done(table, mark) == [("releaseObject", first)]
+    assert table.replays()
+
+
+def test_one_thing_said_twice_is_held_once():
+    table = Table()
+    mark = len(table.journal.entries)
+    assert table.line("Grab the blue block that is in front of a red and a blue block.")
+    assert _done(table, mark) == [("graspObject", "blue_block")]
+    assert not any("one hand" in r for r in table.said(mark))
