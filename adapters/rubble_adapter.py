@@ -42,17 +42,19 @@ from typing import Any, Callable, NamedTuple
 
 from adapters.client import AdapterClient
 from adapters.lockstep import LockstepAdapter
+from common.term_syntax import parse_term
 from schemas import inputs
 
 ADAPTER = "sim_rubble"
 READ_RANGE_M = 4.0
 
 PRIMITIVES = (
-    inputs.PrimitiveSpec(name="goToLocation", args=("?actor", "?place"), effects=("at(?actor,?place)",)),
-    inputs.PrimitiveSpec(name="grip", args=("?actor", "?object"), effects=("holding(?actor,?object)",)),
-    inputs.PrimitiveSpec(name="release", args=("?actor", "?object"), effects=("not(holding(?actor,?object))",)),
+    inputs.PrimitiveSpec(name="goToLocation", args=("?actor", "?place"), effects=(parse_term("at(?actor,?place)"),)),
+    inputs.PrimitiveSpec(name="grip", args=("?actor", "?object"), effects=(parse_term("holding(?actor,?object)"),)),
+    inputs.PrimitiveSpec(name="release", args=("?actor", "?object"),
+                         effects=(parse_term("not(holding(?actor,?object))"),)),
 )
-OBSERVERS = ("at(?x,?y)", "holding(?x,?y)")
+OBSERVERS = (parse_term("at(?x,?y)"), parse_term("holding(?x,?y)"))
 
 
 class _Read(NamedTuple):

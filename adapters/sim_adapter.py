@@ -17,7 +17,8 @@ from adapters.lockstep import LockstepAdapter, Watch
 from adapters.sim import reports
 from schemas import events, inputs
 from schemas.directions import split_degree
-from schemas.terms import Predicate
+from common.term_syntax import parse_term
+from schemas.terms import Predicate, Term
 
 ADAPTER = "sim"
 MOVE_THRESHOLD_M = 0.04  # an object counts as moved in a direction past 4 cm
@@ -70,8 +71,8 @@ class SimAdapter(LockstepAdapter):
         caps = self.world.capabilities()
         primitives = tuple(
             inputs.PrimitiveSpec(name=p.name, args=tuple(a if a.startswith("?") else f"?{a}" for a in _arg_names(p.args)),
-                                 preconditions=tuple(getattr(p, "preconditions", ()) or ()),
-                                 effects=EFFECTS.get(p.name, tuple(getattr(p, "effects", ()) or ())))
+                                 preconditions=advert_terms(getattr(p, "preconditions", ()) or ()),
+                                 effects=advert_terms(EFFECTS.get(p.name, getattr(p, "effects", ()) or ())))
             for p in caps.primitives
         )
         agents = tuple(self._agent_percepts())
@@ -80,7 +81,7 @@ class SimAdapter(LockstepAdapter):
         return inputs.Capabilities(
             adapter=ADAPTER,
             primitives=primitives,
-            observers=tuple(inputs.ObserverSpec(predicate=o) for o in OBSERVERS),
+            observers=tuple(inputs.ObserverSpec(predicate=o) for o in advert_terms(OBSERVERS)),
             consultants=(inputs.ConsultantSpec(name="object", types=object_types, properties=colours),),
             agents=agents,
         )
@@ -200,6 +201,11 @@ class SimAdapter(LockstepAdapter):
 
 def _pose7(pose) -> tuple[float, ...]:
     return tuple(round(float(x), 6) for x in pose)
+
+
+def advert_terms(texts) -> tuple[Term, ...]:
+    """The conditions a world writes as text (its specs, read by people), as the terms an advert carries."""
+    return tuple(map(parse_term, texts))
 
 
 def _arg_names(args) -> list[str]:

@@ -15,7 +15,7 @@ def state_json(state, registry: fold.Registry | None = None) -> dict:
     out = {
         "facts": sorted(map(str, w.facts)),
         "objects": {oid: {"type": o.type, "colour": o.colour, "position": list(o.pose[:3])} for oid, o in sorted(w.objects.items())},
-        "adapters": {name: {"primitives": [p.name for p in c.primitives], "observers": [o.predicate for o in c.observers]}
+        "adapters": {name: {"primitives": [p.name for p in c.primitives], "observers": [str(o.predicate) for o in c.observers]}
                      for name, c in sorted(w.adapters.items())},
         "clock_ns": state.intake.clock_ns,
     }

@@ -131,12 +131,7 @@ def _advertised(world: World, name: str) -> tuple[tuple[str, ...], tuple[Predica
     caps = world.adapters.get(name)
     if caps is None:
         return (), ()
-    return tuple(p.name for p in caps.primitives), observed_patterns(o.predicate for o in caps.observers)
-
-
-def observed_patterns(texts) -> tuple[Predicate, ...]:
-    """An adapter's observers as the predicates they observe; a text that is none observes nothing."""
-    return tuple(term for term in map(try_parse_term, texts) if isinstance(term, Predicate))
+    return tuple(p.name for p in caps.primitives), tuple(o.predicate for o in caps.observers)
 
 
 def _joined(state, seq: int, time_ns: int, record: inputs.Input) -> list:
@@ -191,8 +186,7 @@ def observer(world: World, predicate: str, arity: int) -> str | None:
     """The adapter that can observe `predicate` with that many arguments, if any."""
     for adapter in sorted(world.adapters):
         for spec in world.adapters[adapter].observers:
-            term = try_parse_term(spec.predicate)
-            if isinstance(term, Predicate) and term.name == predicate and term.arity == arity:
+            if spec.predicate.name == predicate and spec.predicate.arity == arity:
                 return adapter
     return None
 

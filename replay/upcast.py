@@ -109,6 +109,17 @@ Version 7 to 8 (`SCHEMA_VERSION` 8; older records are first made version-7 ones)
   one writer names every point now (`common.points`: xyz_8.2_m3_0, xyz_0.45_m0.12_0.02), and every
   value of an older record that is a point's name in one of those forms (a term's constant, a step's
   argument, a frame's value, a requested action's argument, a placement's location) is named so.
+
+Version 8 to 9 (`SCHEMA_VERSION` 9; older records are first made version-8 ones):
+- an input changed for the first time: an adapter's capability advert (`capabilities`) held its
+  primitives' `preconditions` and `effects` and each observer's `predicate` as their text
+  ("holding(?actor,?object)"), parsed where the goal manager used them; they are terms now. A
+  precondition or effect whose text is no term is a record that does not decode (the goal manager
+  could not have used it either); an observer whose text is no predicate is left out, as it observed
+  nothing (`adapter_joined.observers` left it out since version 5).
+- `word_judged.command` held a command's text (`str(core)`: what was carried out without a word, or
+  the command a renamed noun meant) or, for a suggestion about a verb, the words it asked about; a text
+  that is a predicate's is that term now, any other (words) is `reworded`.
 """
 
 from __future__ import annotations
@@ -580,6 +591,28 @@ def _relations(*fields: str) -> Callable[["Upcaster", dict[str, Any]], None]:
 Change = Callable[["Upcaster", dict[str, Any]], None]
 
 
+def _advert_terms(body: dict[str, Any]) -> None:
+    """A capability advert's body (version 8) with its conditions and observers as terms."""
+    for spec in body.get("primitives", ()):
+        for field in ("preconditions", "effects"):
+            if isinstance(spec, dict) and field in spec:
+                spec[field] = [_condition(text) for text in spec[field]]
+    if "observers" in body:
+        found = [try_parse_term(o.get("predicate")) if isinstance(o, dict) and isinstance(o.get("predicate"), str)
+                 else None for o in body["observers"]]
+        body["observers"] = [{"predicate": msgspec.to_builtins(t)} for t in found if isinstance(t, Predicate)]
+
+
+def _judged_command(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
+    """A judged word's command text (version 8): a predicate's text its term, any other its words."""
+    text = raw.pop("command", "")
+    term = try_parse_term(text) if isinstance(text, str) and text else None
+    if isinstance(term, Predicate):
+        raw["command"] = msgspec.to_builtins(term)
+    elif text:
+        raw["reworded"] = text
+
+
 class Upcaster:
     """One journal's reading of the segments of an earlier version: each record as today's type.
     It remembers, across the journal's segments, whether the network has been named yet."""
@@ -592,9 +625,16 @@ class Upcaster:
         return functools.partial(self.decode_input, version=version), functools.partial(self.decode_event, version=version)
 
     def decode_input(self, data: bytes, version: int = OLDEST) -> inputs.Input:
-        """An input of `version` (unchanged but for its version); another version is left as it
-        is, for the reader to refuse as a mixed journal."""
-        record = _input_decoder.decode(data)
+        """An input of `version` (a capability advert's conditions as terms, the rest unchanged but
+        for its version); another version is left as it is, for the reader to refuse as a mixed journal."""
+        if version <= 8 and b"capabilities" in data:
+            raw = _raw_decoder.decode(data)
+            body = raw.get("body") if isinstance(raw, dict) else None
+            if isinstance(body, dict) and body.get("kind") == "capabilities":
+                _advert_terms(body)
+            record = msgspec.convert(raw, inputs.Input)
+        else:
+            record = _input_decoder.decode(data)
         return msgspec.structs.replace(record, v=SCHEMA_VERSION) if record.v == version else record
 
     def decode_event(self, data: bytes, version: int = OLDEST) -> events.Base:
@@ -721,6 +761,9 @@ class Upcaster:
         "goal_progressed": _frame_steps,
         "goal_stopped": _frame_steps,
     }
+    _changes_9: dict[str, Change] = {
+        "word_judged": _judged_command,
+    }
 
     @staticmethod
     def encode(record: object) -> bytes:
@@ -731,4 +774,5 @@ class Upcaster:
 # (the last version a step's records were written with, its changes to them), oldest first
 _CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3), (3, Upcaster._changes_4),
                                                        (4, Upcaster._changes_5), (5, Upcaster._changes_6),
-                                                       (6, Upcaster._changes_7), (7, Upcaster._changes_8))
+                                                       (6, Upcaster._changes_7), (7, Upcaster._changes_8),
+                                                       (8, Upcaster._changes_9))

@@ -26,6 +26,11 @@ longer their text parsed again to submit them and printed again to find their go
 Version 8 (2026-12-25): a script step's actor and arguments are terms (`schemas.scripts.Step`), no longer
 text parsed again each time a goal runs the step; a condition a step is given (what `tellCan` says back)
 travels as its predicate in the goal's frames.
+
+Version 9 (2026-12-25): an adapter's capability advert (`inputs.Capabilities`) carries its primitives'
+preconditions and effects and its observers' predicates as terms, no longer their text parsed where the
+goal manager used them; `word_judged.command` is the command's term (its words, where a suggestion asked
+about words, are `word_judged.reworded`), no longer `str(core)`.
 """
 
-SCHEMA_VERSION = 8
+SCHEMA_VERSION = 9

@@ -110,14 +110,17 @@ WordJudgement = Literal["named", "suggested", "ignored"]
 class WordJudged(Base, tag="word_judged"):
     """What the language decider made of a word it could not use as said. `named`: a word it
     does not know and does not take for a verb ("qwerty": said so). `suggested`: a verb close
-    to the known `action` ("pick" for pick up, "grabb" for grab): it asked whether `command`
-    (the utterance reworded) was meant. `ignored`: a direction, degree or manner the action
-    does not take ("quickly"): `command` was carried out without it."""
+    to the known `action` ("pick" for pick up, "grabb" for grab): it asked whether the utterance
+    `reworded` was meant; or a noun close to a kind the scene has ("mug" for cup): it asked
+    whether `command`, the noun renamed, was meant. `ignored`: a direction, degree or manner the
+    action does not take ("quickly"): `command` was carried out without it. (Version 8 and before:
+    `command` held the command's text, or the words reworded.)"""
 
     word: str
     judged: WordJudgement
     action: str = ""
-    command: str = ""
+    command: Term | None = None  # moveObject(self,object_0,up), as the core of what was understood
+    reworded: str = ""  # the words asked about: "pick up the knife"
 
 
 FollowUpWay = Literal["repeat", "redirect", "correction"]

@@ -14,6 +14,7 @@ from typing import Annotated, Iterable, Iterator, Literal, Union
 import msgspec
 
 from schemas import SCHEMA_VERSION
+from schemas.terms import Predicate, Term
 
 # Names (sources, ids, types, colours, primitives) become atoms of logic terms, so they must
 # match NAME_PATTERN; `first_bad_name` checks that after decoding (a schema pattern would make
@@ -30,7 +31,6 @@ Size = tuple[Coordinate, Coordinate, Coordinate]
 INT_MAX = (1 << 63) - 1
 Count = Annotated[int, msgspec.Meta(ge=0, le=INT_MAX)]
 Names = Annotated[tuple[Name, ...], msgspec.Meta(max_length=64)]
-TermTexts = Annotated[tuple[TermText, ...], msgspec.Meta(max_length=64)]
 
 
 class Body(msgspec.Struct, frozen=True, tag_field="kind", forbid_unknown_fields=True, gc=False):
@@ -81,15 +81,22 @@ class ObservationResult(Body, tag="observation_result"):
     holds: bool
 
 
+# An advert's conditions are terms (`schemas.terms`: `["p","holding",[["v","?actor"],["v","?object"]]]`),
+# as the goal manager checks them; their names are checked as every name of an input is (`first_bad_name`),
+# and how deep they nest by `TERM_DEPTH` (version 8 and before: their text, parsed where used).
+Terms = Annotated[tuple[Term, ...], msgspec.Meta(max_length=64)]
+TERM_DEPTH = 8  # nested predicates in an advert's term: not(holding(?actor,?object)) is 2
+
+
 class PrimitiveSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
     name: Name
     args: Names  # "?actor", "?object", "?direction"
-    preconditions: TermTexts = ()
-    effects: TermTexts = ()
+    preconditions: Terms = ()  # holding(?actor,?object)
+    effects: Terms = ()  # not(holding(?actor,?object))
 
 
 class ObserverSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
-    predicate: TermText  # a predicate description, e.g. "touching(?x,?y)"
+    predicate: Predicate  # the facts it observes, as a pattern: touching(?x,?y)
 
 
 class ConsultantSpec(msgspec.Struct, frozen=True, forbid_unknown_fields=True, gc=False):
@@ -270,6 +277,10 @@ def _names(record: Input) -> Iterator[str]:
         for p in b.primitives:
             yield p.name
             yield from p.args
+            for term in p.preconditions + p.effects:
+                yield from _term_names(term)
+        for o in b.observers:
+            yield from _term_names(o.predicate)
         for a in b.agents:
             yield a.id
     elif isinstance(b, AdapterLeft):
@@ -283,6 +294,19 @@ def _names(record: Input) -> Iterator[str]:
     elif isinstance(b, Observed):
         yield from b.predicates
         yield from b.things
+
+
+def _term_names(term: Term, depth: int = 1) -> Iterator[str]:
+    """A term's names, predicates' too; a predicate below `TERM_DEPTH` others yields what is no name,
+    so that an input nesting deeper is refused, saying so."""
+    if not isinstance(term, Predicate):
+        yield term.name
+    elif depth > TERM_DEPTH:
+        yield f"{term.name}(...) nested more than {TERM_DEPTH} deep"
+    else:
+        yield term.name
+        for arg in term.args:
+            yield from _term_names(arg, depth + 1)
 
 
 def first_bad_name(record: Input) -> str | None:

@@ -12,7 +12,6 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import NamedTuple
 
-from common.term_syntax import parse_term
 from schemas.scripts import IfElse, Step
 from schemas.terms import Constant, Predicate, Term, atom, substitute
 
@@ -66,13 +65,13 @@ def can_goal(robot: str, action: Term) -> Predicate | None:
     return Predicate(CAN, (Constant(robot), Constant(action.name), action.args[1]))
 
 
-def can_nodes(actor: str, name: str, obj: str, preconditions: Sequence[str]) -> tuple:
+def can_nodes(actor: str, name: str, obj: str, preconditions: Sequence[Term]) -> tuple:
     """The check as script nodes: each precondition in turn (bound to the actor and the object);
     the first that fails is said, else yes."""
     bindings = {"?actor": atom(actor), "?object": atom(obj)}
     said = (Constant(name), atom(obj))
     nodes: tuple = (Step(atom(actor), TELL_CAN, (Constant("yes"), *said, Constant("true"))),)
     for condition in reversed(tuple(preconditions)):
-        bound = substitute(parse_term(condition), bindings)
+        bound = substitute(condition, bindings)
         nodes = (IfElse(bound, then=nodes, otherwise=(Step(atom(actor), TELL_CAN, (Constant("no"), *said, bound)),)),)
     return nodes

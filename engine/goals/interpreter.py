@@ -13,7 +13,6 @@ from typing import Callable, Mapping, NamedTuple
 
 import msgspec
 
-from common.term_syntax import parse_term
 from engine.goals import conditions, hands, phrases, placing
 from engine.goals.scripts import IfElse, RepeatUntil, Script, Step
 from schemas import events
@@ -104,7 +103,7 @@ def _frame_for(ctx: Context, actor: str, name: str, values: tuple[Value, ...]) -
         if len(spec.args) == len(args) + 1:
             bindings = dict(zip(spec.args, (actor,) + args))
             return Frame(kind="primitive", name=name, actor=actor, args=args, bindings=bindings,
-                         pre=tuple(map(parse_term, spec.preconditions)), effects=tuple(map(parse_term, spec.effects)),
+                         pre=spec.preconditions, effects=spec.effects,
                          adapter=adapter)
     if OPERATORS.get(name) == len(args):
         return Frame(kind="operator", name=name, actor=actor, args=args)

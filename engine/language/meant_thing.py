@@ -68,7 +68,7 @@ def asked(turn, before: ReferenceState, semantics: Term):
     pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (acts.PROPOSED,), (),
                                                               rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,
-                                      command=str(meant)))
+                                      command=meant))
     turn.record(pending, turn.nlu.Resolution("ambiguous", question=question, reason=f"'{noun}' is close to '{kind}'"))
     turn.say(question)
     return pending, False

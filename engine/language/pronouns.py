@@ -14,7 +14,7 @@ from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, Variable, conjuncts
 
 PRONOUN_MARKERS = ("inFocus",)  # what the parser writes for "it"
-HELD = "holding(?actor,?object)"  # a primitive's precondition: its object in the actor's hand
+HELD = Predicate("holding", (Variable("?actor"), Variable("?object")))  # a primitive's precondition: its object in the actor's hand
 GRASP = "graspObject"
 
 

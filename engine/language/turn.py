@@ -316,5 +316,5 @@ def _turned_by_measure(turn: Turn, refs: ReferenceState, resolution) -> list:
     turn.heard = turn.heard._replace(ignored=tuple(w for w in turn.heard.ignored if w not in measures))
     core = acts.core(resolution.semantics)
     done = phrases.verb_phrase(context.describer(turn, refs), core.name, [str(a) for a in core.args[1:]])
-    return [*(events.WordJudged(cause=turn.seq, word=m, judged="ignored", action=core.name, command=str(core))
+    return [*(events.WordJudged(cause=turn.seq, word=m, judged="ignored", action=core.name, command=core)
               for m in measures), say(turn.seq, motion.turned_by(done, measures), turn.speaker)]

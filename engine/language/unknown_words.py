@@ -403,7 +403,7 @@ def _ask_suggestion(turn: Turn, refs: ReferenceState, otherwise: tuple[Term, ...
     question = generate.did_you_mean(found.said)
     turn.out.append(events.WordJudged(cause=turn.seq, word=word, judged="suggested",
                                       action=action.name if action is not None else found.near.action,
-                                      command=found.said))
+                                      reworded=found.said))
     turn.record(refs, turn.nlu.Resolution("ambiguous", question=question,
                                           reason=f"'{word}' is close to '{found.near.phrase}'"))
     turn.say(question)
@@ -495,7 +495,7 @@ def leaving_out(turn: Turn, refs: ReferenceState, resolution) -> tuple[object, l
     turn.heard = turn.heard._replace(ignored=tuple(later))  # said once, with the first command that leaves them out
     kept = Predicate(core.name, core.args[: len(core.args) - len(extra)])
     act = resolution.semantics
-    notes: list = [events.WordJudged(cause=turn.seq, word=words, judged="ignored", action=core.name, command=str(kept))
+    notes: list = [events.WordJudged(cause=turn.seq, word=words, judged="ignored", action=core.name, command=kept)
                    for words in left_out]
     done = phrases.verb_phrase(context.describer(turn, refs), kept.name, [str(a) for a in kept.args[1:]])
     if taken:

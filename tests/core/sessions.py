@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
+from common.term_syntax import parse_term
 from schemas import inputs
 
 UTTERANCES = [
@@ -14,16 +15,21 @@ UTTERANCES = [
     "blorp the zig", "Find the plate", "", "the one on the left",
 ]
 
+
+def _terms(*texts: str) -> tuple:
+    return tuple(map(parse_term, texts))
+
+
 SIM_CAPABILITIES = inputs.Capabilities(
     adapter="sim",
     primitives=(
-        inputs.PrimitiveSpec("findObject", ("?actor", "?object"), (), ("visible(?object)",)),
-        inputs.PrimitiveSpec("graspObject", ("?actor", "?object"), (), ("touching(?actor,?object)", "holding(?actor,?object)")),
-        inputs.PrimitiveSpec("moveObject", ("?actor", "?object", "?direction"), ("holding(?actor,?object)",), ("moved(?actor,?object,?direction)",)),
-        inputs.PrimitiveSpec("releaseObject", ("?actor", "?object"), (), ("not(holding(?actor,?object))",)),
+        inputs.PrimitiveSpec("findObject", ("?actor", "?object"), (), _terms("visible(?object)")),
+        inputs.PrimitiveSpec("graspObject", ("?actor", "?object"), (), _terms("touching(?actor,?object)", "holding(?actor,?object)")),
+        inputs.PrimitiveSpec("moveObject", ("?actor", "?object", "?direction"), _terms("holding(?actor,?object)"), _terms("moved(?actor,?object,?direction)")),
+        inputs.PrimitiveSpec("releaseObject", ("?actor", "?object"), (), _terms("not(holding(?actor,?object))")),
         inputs.PrimitiveSpec("look", ("?actor", "?direction")),
     ),
-    observers=tuple(inputs.ObserverSpec(p) for p in ("touching(?x,?y)", "holding(?x,?y)", "moved(?a,?o,?d)", "visible(?x)")),
+    observers=tuple(inputs.ObserverSpec(p) for p in _terms("touching(?x,?y)", "holding(?x,?y)", "moved(?a,?o,?d)", "visible(?x)")),
     agents=(inputs.AgentPercept("self", "robot", "Simon", (0, 0, 0.5, 1, 0, 0, 0)),
             inputs.AgentPercept("human", "human", "Ada", (1, 0, 0.3, 1, 0, 0, 0))),
 )

@@ -15,7 +15,7 @@ import pytest
 
 from common.term_syntax import try_parse_term
 from replay.reader import read_journal
-from schemas import events
+from schemas import events, inputs
 from schemas.commands import Command
 from schemas.contexts import Carrying, Disconnected, NotLearned
 from schemas.execution import Frame, Wait
@@ -83,7 +83,7 @@ TEXT_FIELDS: dict[str, frozenset[str]] = {kind: frozenset(fields.split()) for ki
     "owner_told": "speaker owner objects",
     "context_checked": "goal context attention",
     "context_preempted": "goal context attention next_goal",
-    "word_judged": "word action command",  # `command`: the utterance reworded, in words
+    "word_judged": "word action reworded",  # `reworded`: the utterance reworded, in words
     "follow_up_resolved": "reason",
     "claim_judged": "speaker seen",
     "thing_named": "name entity speaker replaced",  # naming: a name given by the person, the object id it means
@@ -133,6 +133,7 @@ TYPED = {
     ("task_demonstration_ended", "plan"): Plan,
     ("context_step_chosen", "step"): Predicate,
     ("context_preempted", "step"): Predicate,
+    ("word_judged", "command"): Predicate,
 }
 
 PREVIOUS = Path(__file__).parents[1] / "replay" / "previous"
@@ -227,3 +228,17 @@ def test_a_command_names_only_what_a_subsystem_declares():
         msgspec.json.decode(msgspec.json.encode(raw), type=events.Event)
     with pytest.raises(ValueError):
         Command.of(Predicate("juggle", ()))
+
+
+# An adapter's capability advert (an input, schema 9): its text fields are names; its conditions are terms.
+ADVERT_NAMES = {inputs.PrimitiveSpec: {"name", "args"}, inputs.ObserverSpec: set()}
+ADVERT_TERMS = {(inputs.PrimitiveSpec, "preconditions"), (inputs.PrimitiveSpec, "effects"), (inputs.ObserverSpec, "predicate")}
+
+
+@pytest.mark.parametrize("value_type", ADVERT_NAMES, ids=lambda t: t.__name__)
+def test_an_adverts_conditions_are_terms_and_its_text_names(value_type):
+    assert _text_fields(value_type) == ADVERT_NAMES[value_type]
+    for owner, field in ADVERT_TERMS:
+        if owner is value_type:
+            info = next(f for f in mi.type_info(owner).fields if f.name == field)
+            assert "Predicate" in repr(info.type), f"{owner.__name__}.{field} is not a term: {info.type}"

@@ -1,7 +1,7 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
 version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; version 5, by
 57f3edf: tests/replay/version5/; version 6, by 1bc5ec2: tests/replay/version6/; version 7, by 8df8eb5:
-tests/replay/version7/; kept as they were written) read as today's
+tests/replay/version7/; version 8, by a397e0b: tests/replay/version8/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -22,7 +22,7 @@ from engine import app, views
 from engine.contexts import ontology
 from replay import check, upcast
 from replay.reader import read_journal
-from schemas import SCHEMA_VERSION, codec, events
+from schemas import SCHEMA_VERSION, codec, events, inputs
 from common.points import is_point, point_name, point_of
 from engine.contexts.carrying import goal_of
 from schemas.contexts import Carrying, ContextTable, NetworkState, NodeRow
@@ -30,7 +30,7 @@ from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
 from schemas.commands import COMMAND_NAMES, Command
 from schemas.execution import Active, Frame, TaughtStep, Teleoperation
 from schemas.scripts import IfElse, RepeatUntil, Script, Step
-from schemas.terms import Constant, Predicate, Variable, atom, fact
+from schemas.terms import Constant, Predicate, Term, Variable, atom, fact
 from tests.core.test_terms import terms as _any_terms
 
 cli = importlib.import_module("engine.cli.main")
@@ -48,10 +48,12 @@ VERSION4 = Path(__file__).parent / "version4"
 VERSION5 = Path(__file__).parent / "version5"
 VERSION6 = Path(__file__).parent / "version6"
 VERSION7 = Path(__file__).parent / "version7"
+VERSION8 = Path(__file__).parent / "version8"
 JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
             VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble",
             VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements",
-            VERSION6 / "handover", VERSION6 / "rubble", VERSION7 / "handover", VERSION7 / "cleanup", VERSION7 / "rubble")
+            VERSION6 / "handover", VERSION6 / "rubble", VERSION7 / "handover", VERSION7 / "cleanup", VERSION7 / "rubble",
+            VERSION8 / "handover", VERSION8 / "cleanup", VERSION8 / "rubble", VERSION8 / "words")
 
 
 # An old journal that recorded a bug since mended diverges exactly where the mend decides otherwise, and
@@ -75,7 +77,7 @@ def _diverges_only_where_mended(path, result) -> bool:
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7"} and SCHEMA_VERSION == 8
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7", "8"} and SCHEMA_VERSION == 9
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -124,8 +126,9 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
 
 
 @pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover",
-                                     VERSION5 / "statements", VERSION6 / "handover", VERSION7 / "handover"],
-                         ids=["version2", "version3", "version4", "version5", "version6", "version7"])
+                                     VERSION5 / "statements", VERSION6 / "handover", VERSION7 / "handover",
+                                     VERSION8 / "handover"],
+                         ids=["version2", "version3", "version4", "version5", "version6", "version7", "version8"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -588,3 +591,73 @@ def test_the_version7_journals_read_with_terms_in_their_steps_and_todays_point_n
     cleanup = read_journal(VERSION7 / "cleanup").entries
     pointed = [e.record.args[-1] for e in cleanup if isinstance(e.record, events.ActionRequested) and e.record.name == "pointTo"]
     assert pointed and all(is_point(p) and point_name(*point_of(p)) == p for p in pointed)  # written xyz_m0.053_m0.083_0.020
+
+
+# -- version 8 to 9: a capability advert's conditions and observers are terms; a judged word's command --
+
+def _as_version8_advert(advert: inputs.Capabilities, source: str = "sim", input_id: int = 1) -> bytes:
+    """An advert as version 8 wrote it: each precondition, effect and observer its text form."""
+    body = msgspec.to_builtins(advert)
+    for spec in body.get("primitives", ()):
+        for field in ("preconditions", "effects"):
+            if field in spec:
+                spec[field] = [str(msgspec.convert(t, Term)) for t in spec[field]]
+    for observer in body.get("observers", ()):
+        observer["predicate"] = str(msgspec.convert(observer["predicate"], Predicate))
+    return msgspec.json.encode({"source": source, "input_id": input_id, "body": body, "v": 8})
+
+
+_predicates = terms.filter(lambda t: isinstance(t, Predicate) and t.name != "and")
+_specs = st.builds(inputs.PrimitiveSpec, name=_names, args=st.lists(_names.map(lambda n: "?" + n), max_size=3).map(tuple),
+                   preconditions=st.lists(terms, max_size=3).map(tuple), effects=st.lists(terms, max_size=3).map(tuple))
+
+
+@given(primitives=st.lists(_specs, max_size=3).map(tuple), observed=st.lists(_predicates, max_size=4).map(tuple))
+def test_a_capability_advert_upcasts_from_its_text_to_terms(primitives, observed):
+    advert = inputs.Capabilities(adapter="sim", primitives=primitives,
+                                 observers=tuple(inputs.ObserverSpec(p) for p in observed))
+    record = upcast.Upcaster().decode_input(_as_version8_advert(advert), version=8)
+    assert record == inputs.Input(source="sim", input_id=1, body=advert)
+    assert codec.decode_input(codec.encode(record)) == record  # and it is an input today's engine takes
+
+
+def test_an_advert_observer_that_is_no_predicate_is_left_out_and_a_condition_that_is_no_term_does_not_decode():
+    body = {"kind": "capabilities", "adapter": "sim", "observers": [{"predicate": "touching(?x,?y)"},
+                                                                    {"predicate": "not a term"}, {"predicate": "visible"}]}
+    raw = {"source": "sim", "input_id": 1, "body": body, "v": 8}
+    record = upcast.Upcaster().decode_input(msgspec.json.encode(raw), version=8)
+    assert [str(o.predicate) for o in record.body.observers] == ["touching(?x,?y)"]
+    raw["body"] = {"kind": "capabilities", "adapter": "sim",
+                   "primitives": [{"name": "look", "args": ["?actor"], "preconditions": ["looking(?actor"]}]}
+    with pytest.raises(msgspec.ValidationError):
+        upcast.Upcaster().decode_input(msgspec.json.encode(raw), version=8)
+
+
+@given(command=_predicates, words=st.from_regex(r"[a-z]{1,8}( [a-z]{1,8}){0,4}", fullmatch=True),
+       judged=st.sampled_from(["suggested", "ignored"]))
+def test_a_judged_words_command_upcasts_to_its_term_and_words_stay_words(command, words, judged):
+    def judged_as(text: str) -> events.WordJudged:
+        raw = {"kind": "word_judged", "cause": 1, "word": "w", "judged": judged, "action": "look", "command": text}
+        return upcast.Upcaster().decode_event(msgspec.json.encode(raw), 8)
+
+    assert judged_as(str(command)) == events.WordJudged(cause=1, word="w", judged=judged, action="look", command=command)
+    assert judged_as(words) == events.WordJudged(cause=1, word="w", judged=judged, action="look", reworded=words)
+    assert judged_as("") == events.WordJudged(cause=1, word="w", judged=judged, action="look")
+
+
+def test_the_version8_journals_read_with_terms_in_their_adverts_and_judged_words():
+    handover = read_journal(VERSION8 / "handover").entries
+    adverts = [e.record.body for e in handover if e.is_input and isinstance(e.record.body, inputs.Capabilities)]
+    grasp = next(p for a in adverts for p in a.primitives if p.name == "graspObject")
+    assert grasp.preconditions == (Predicate("reachable", (Variable("?actor"), Variable("?object"))),)
+    assert Predicate("holding", (Variable("?actor"), Variable("?object"))) in grasp.effects
+    rubble = read_journal(VERSION8 / "rubble").entries
+    observers = [o.predicate for e in rubble if e.is_input and isinstance(e.record.body, inputs.Capabilities)
+                 for o in e.record.body.observers]
+    assert Predicate("at", (Variable("?x"), Variable("?y"))) in observers
+    judged = [e.record for e in read_journal(VERSION8 / "words").entries if isinstance(e.record, events.WordJudged)]
+    assert {w.judged for w in judged} == {"named", "suggested", "ignored"}
+    assert [w.reworded for w in judged if w.reworded] == ["pick up the cup"]
+    assert [str(w.command) for w in judged if w.judged == "ignored"] == ["moveObject(self,object_0,up)", "look(self,right)"]
+    mug = next(w for w in judged if w.word == "mug")
+    assert isinstance(mug.command, Predicate) and mug.command.name == "INSTRUCT"
