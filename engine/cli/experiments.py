@@ -184,7 +184,7 @@ def transparency_arguments(p: argparse.ArgumentParser) -> None:
     """The options of `teachbus experiment transparency`."""
     p.add_argument("--task", default="cleanup", metavar="NAME|FILE.toml",
                    help="which learning task: cleanup, door, both (at the --scale), another task of "
-                        "studies/transparency/tasks or a task file")
+                        "studies/tasks or a task file")
     p.add_argument("--teachers", type=positive_int, default=None,
                    help="how many simulated teachers (default: 18)")
     p.add_argument("--seed", type=int, default=None, help="the random seed (default: 0 for the study; for --calibrate the first of its ten seeds, 1000)")
@@ -226,7 +226,7 @@ def transparency(args: argparse.Namespace) -> int:
     seed = 0 if args.seed is None else args.seed
     scale = experiment.SCALES[getattr(args, "scale", "seed")]
     tasks = (scale["cleanup"], scale["door"]) if args.task == "both" else (scale.get(args.task, args.task),)
-    from studies.transparency import task_spec
+    from studies.tasks import spec as task_spec
 
     try:
         names = {task: task_spec.load_task(task).name for task in tasks}
@@ -262,7 +262,8 @@ def transparency(args: argparse.Namespace) -> int:
 def _through_engine(tasks: tuple[str, ...], args: argparse.Namespace):
     """The session runner that teaches through the engine, or None (said why) for a task it cannot."""
     from engine.cli.preflight import new_log_dir
-    from studies.transparency import experiment, task_spec
+    from studies.tasks import spec as task_spec
+    from studies.transparency import experiment
     from studies.transparency import sessions as study_sessions
 
     try:

@@ -1,4 +1,4 @@
-"""Task definitions (tasks/*.toml): a task's table, its expert goal and the teacher's steps.
+"""Task definitions (studies/tasks/*.toml): a task's table, its expert goal and the teacher's steps.
 Nothing of the engine: the library run gives a task's table to the task learner as beliefs
 (`studies.transparency.experiment.task_beliefs`), the engine is told its relation alphabet."""
 
@@ -12,7 +12,7 @@ import msgspec
 from common.relation_forms import parse_relation
 from schemas.tasks import Belief, Relation, describe
 
-TASKS_DIR = Path(__file__).parent / "tasks"
+TASKS_DIR = Path(__file__).parent
 
 
 class ObjectSpec(msgspec.Struct, frozen=True):
@@ -66,13 +66,13 @@ class TaskSpec(msgspec.Struct, frozen=True):
 
 
 def task_path(name: str | Path, directory: str | Path = TASKS_DIR) -> Path:
-    """tasks/<name>.toml for a name, or the file itself for a path ending in .toml."""
+    """studies/tasks/<name>.toml for a name, or the file itself for a path ending in .toml."""
     text = str(name)
     return Path(text) if text.endswith(".toml") else Path(directory) / f"{text}.toml"
 
 
 def load_task(name: str | Path, directory: str | Path = TASKS_DIR) -> TaskSpec:
-    """Read tasks/<name>.toml, or a task file (a path ending in .toml); a clear error for a bad one."""
+    """Read studies/tasks/<name>.toml, or a task file (a path ending in .toml); a clear error for a bad one."""
     path = task_path(name, directory)
     try:
         data = tomllib.loads(path.read_text())

@@ -18,7 +18,7 @@ import numpy as np
 from common.relation_forms import normalise, normalised
 from common.relation_models import BOTTOM_OF, LEFT_OF, NEXT_TO, RIGHT_OF, TOP_OF
 from schemas.tasks import AlsoConsider, Forget, GoalEdit, OnlyConsider, Relation
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 
 TEACHERS_PATH = Path(__file__).parent / "teachers.toml"
 LONG_STATEMENT = 5  # a statement this long may leave goal relations out: the robot states at most five (clarify.SAID_AT_MOST)

@@ -27,7 +27,7 @@ from common.relation_forms import RELATION_PHRASES
 from schemas.tasks import Belief, Forget, GoalEdit, OnlyConsider, Relation, describe
 from studies.teachers.model import (Listener, Table, Teacher, demonstrates_again, intended, never_placed,
                                     placement_judgement, rearranged, times_missed, understood, wrong_share)
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 
 Heard = object  # duck-typed: .said (tuple[str]), .pointed (tuple of (x, y, z)), .table ({id: (x, y, z)})
 Lines = Generator[str | None, Heard, dict]

@@ -52,7 +52,7 @@ from engine.transparency.relations import Relation
 from studies.teachers.model import (Listener, Session, Table, Teacher, demonstrates_again, intended, load_model,
                                     make_teacher, never_placed, placement_judgement, rearranged, step_target, times_missed,
                                     understood, with_parameters, wrong_share)
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 from studies.transparency.goal_distance import goal_distance
 
 Task = Literal["cleanup", "door"]

@@ -16,7 +16,7 @@ from common.relation_forms import normalised
 from schemas import events, inputs
 from schemas.tasks import Relation
 from studies.teachers.model import Session
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 from studies.transparency.goal_distance import goal_distance
 
 EDIT_WORDS = ("forget", "also consider", "only consider")  # how a goal-edit utterance begins

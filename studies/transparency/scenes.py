@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 
 # The task files that have a scene of their own laid out in their frame (adapters/sim/scenes/).
 SCENES = {"cleanup": "cleanup", "door": "door"}

@@ -31,7 +31,7 @@ from studies.teachers import spoken as study_teacher
 from studies.teachers.model import Session, Teacher
 from studies.transparency import measures as study_measures
 from studies.transparency import scenes
-from studies.transparency import task_spec
+from studies.tasks import spec as task_spec
 
 
 class SessionFailed(RuntimeError):

@@ -22,7 +22,8 @@ These hold for imports at any level, inside functions too.
   module loose in `engine/` counts as one of its own), counting imports inside functions too:
   a package that imports another only inside a function still needs it. From the bottom:
   `engine.wording` (schemas only), `engine.nlu`, `engine.goals`, `engine.dialogue`,
-  `engine.language`, then the subsystems that use them.
+  `engine.language`, then the subsystems that use them. The same holds among the studies' packages:
+  `studies.tasks`, `studies.teachers`, then the studies that run them.
 - No import cycles among the project's modules, counting module-level imports only (class
   bodies and `try` blocks included; imports inside functions and under `if TYPE_CHECKING:`
   are not, since they run after every module has loaded). `from p import x` imports the module
@@ -195,13 +196,14 @@ def _unit(module: str) -> str:
     return ".".join(parts[:2])
 
 
-def _package_edges() -> dict[tuple[str, str], list[str]]:
+def _package_edges(root: str = "engine") -> dict[tuple[str, str], list[str]]:
+    """The imports between the packages under `root` (engine, studies), at any level."""
     edges: dict[tuple[str, str], list[str]] = {}
     for module, targets in GRAPH.items():
-        if not module.startswith("engine."):
+        if not module.startswith(root + "."):
             continue
         for target, (line, _) in targets.items():
-            if target.startswith("engine.") and _unit(module) != _unit(target):
+            if target.startswith(root + ".") and _unit(module) != _unit(target):
                 edges.setdefault((_unit(module), _unit(target)), []).append(f"{MODULES[module].relative_to(ROOT)}:{line}")
     return edges
 
@@ -225,6 +227,17 @@ def test_no_cycle_among_the_engines_packages():
     edges = _package_edges()
     cycles = sorted(_cycle_edges(edges))
     assert not cycles, "imports that close a cycle among the engine's packages:\n" + "\n".join(
+        f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in cycles)
+
+
+def test_no_cycle_among_the_studies_packages():
+    """The studies' packages layer as the engine's do, from the bottom: `studies.tasks` (a task file and
+    how it reads), `studies.teachers` (the simulated teachers who carry a task out), then the studies
+    that run them (`studies.transparency`, `studies.rubble`)."""
+    edges = _package_edges("studies")
+    assert ("studies.teachers", "studies.tasks") in edges and ("studies.transparency", "studies.teachers") in edges
+    cycles = sorted(_cycle_edges(edges))
+    assert not cycles, "imports that close a cycle among the studies' packages:\n" + "\n".join(
         f"{a} -> {b}: {', '.join(edges[(a, b)])}" for a, b in cycles)
 
 

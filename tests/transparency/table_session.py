@@ -26,7 +26,7 @@ class TableObject(NamedTuple):
 
 
 def task_objects(spec) -> list[TableObject]:
-    """The objects of a task file (`studies.transparency.task_spec.load_task`) where it puts them."""
+    """The objects of a task file (`studies.tasks.spec.load_task`) where it puts them."""
     return [TableObject(o.id, o.type, o.colour, tuple(o.position)) for o in spec.objects]
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from studies.teachers import model as teacher_model
-from studies.transparency import task_spec as world
+from studies.tasks import spec as world
 
 IDEAL_TT = dict(tt__notice=1.0, tt__misread=0.0, tt__wrong_forget=0.0, tt__re_add=1.0, tt__add_missing=1.0,
                 tt__unknown_relation=0.0, tt__give_up=0.0, tt__content=0.0, tt__patience=1000, tt__miss_rate=0.0,

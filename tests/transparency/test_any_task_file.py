@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from replay.reader import read_journal
-from studies.transparency import experiment, scenes, task_spec
+from studies.tasks import spec as task_spec
+from studies.transparency import experiment, scenes
 from studies.transparency.sessions import journal_path, through_engine
 
 KINDS = (("cup", "red"), ("plate", "white"), ("block", "green"), ("spoon", "silver"), ("bowl", "blue"))

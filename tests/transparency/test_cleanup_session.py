@@ -25,7 +25,7 @@ from engine.transparency import relations
 from studies.transparency.goal_distance import goal_distance
 from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
-from studies.transparency import task_spec as task_world
+from studies.tasks import spec as task_world
 from replay.check import check
 from replay.reader import read_journal
 from schemas import events

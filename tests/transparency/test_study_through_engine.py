@@ -16,7 +16,7 @@ from engine.cli.main import main
 from engine.transparency import clarify, relations
 from studies.transparency import experiment
 from studies.teachers import spoken as study_teacher
-from studies.transparency import task_spec as world
+from studies.tasks import spec as world
 from studies.transparency.goal_distance import goal_distance
 from replay.check import check
 from replay.reader import read_journal

@@ -10,7 +10,7 @@ import pytest
 from engine.transparency import relations
 from studies.teachers import model as teacher_model
 from studies.transparency import experiment
-from studies.transparency import task_spec as world
+from studies.tasks import spec as world
 from tests.transparency.teachers import IDEAL_TT, NEVER_AGAIN, simulated_teacher
 
 

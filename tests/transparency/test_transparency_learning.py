@@ -4,7 +4,7 @@ import pytest
 
 from engine.transparency import beliefs as bel
 from engine.transparency import clarify, learning, relations as rel
-from studies.transparency import task_spec as world
+from studies.tasks import spec as world
 from studies.transparency.experiment import task_beliefs
 from engine.transparency.relations import Relation
 

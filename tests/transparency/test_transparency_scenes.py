@@ -8,7 +8,7 @@ import pytest
 
 from adapters.sim.scene import load_scene
 from adapters.tabletop import TabletopWorld
-from studies.transparency import task_spec as task_world
+from studies.tasks import spec as task_world
 
 
 @pytest.mark.parametrize("name", ["cleanup", "door"])

@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from engine.transparency import relations
 from studies.transparency import experiment
-from studies.transparency import task_spec as world
+from studies.tasks import spec as world
 from engine.transparency.relations import Relation
 from engine.transparency.relations_data import generate
 

@@ -12,7 +12,7 @@ from engine.transparency import learning
 from engine.tasks import projection as task_view
 from engine.tasks import view as tasks_view
 from engine.tasks import subsystem as tasks
-from studies.transparency import task_spec as task_world
+from studies.tasks import spec as task_world
 from schemas import events, inputs
 from schemas.commands import Command
 from schemas.tasks import Relation
