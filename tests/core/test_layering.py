@@ -323,7 +323,10 @@ LIBRARY_RUNS = {
     "studies.rubble.execution": "the library run's own carrying out (contexts.actions, carrying, learning)",
     "studies.rubble.diagnosis": "the library run's disconnected-node diagnosis over its Network",
     "studies.transparency.experiment": "the library run of seed 002 (engine.transparency's learning, clarification, "
-                                       "placement), the harness of both its runs",
+                                       "placement), the harness of both its runs: the calibration and the sensitivity "
+                                       "table run about 4,000 sessions a grid, 0.06 s each in the library against 0.36 s "
+                                       "and a journal each through the engine (docs/studies.md), and every table's floor "
+                                       "(19 perfect demonstrations, relations per action) calls the learner directly",
 }
 THROUGH_ENGINE = ("studies.rubble.through_engine", "studies.rubble.sessions", "studies.rubble.kinematic_adapter",
                   "studies.transparency.sessions", "studies.transparency.measures", "studies.teachers.spoken",
