@@ -17,15 +17,18 @@ text; as arrays, within 1 %.
 from __future__ import annotations
 
 import re
-from typing import Iterable, Iterator, Mapping, Union
+from typing import Annotated, Iterable, Iterator, Mapping, Union
 
 import msgspec
 
 AND = "and"
+# Bounds every term holds, so that an input carrying terms (an adapter's advert) is bounded as every
+# input is (tests/reliability/test_bounds.py): far above any term the engine writes.
+Name = Annotated[str, msgspec.Meta(max_length=4096)]
 
 
 class Constant(msgspec.Struct, frozen=True, array_like=True, tag="c"):
-    name: str
+    name: Name
 
     def __str__(self) -> str:
         return self.name
@@ -34,15 +37,15 @@ class Constant(msgspec.Struct, frozen=True, array_like=True, tag="c"):
 class Variable(msgspec.Struct, frozen=True, array_like=True, tag="v"):
     """A variable; `name` keeps its written form: '?actor' or 'X'."""
 
-    name: str
+    name: Name
 
     def __str__(self) -> str:
         return self.name
 
 
 class Predicate(msgspec.Struct, frozen=True, array_like=True, omit_defaults=True, tag="p"):
-    name: str
-    args: tuple["Term", ...] = ()
+    name: Name
+    args: Annotated[tuple["Term", ...], msgspec.Meta(max_length=4096)] = ()
 
     def __str__(self) -> str:
         if self.name == AND:
