@@ -1,1 +1,0 @@
-"""Task definitions: objects on the table and the expert goals of table 3."""
