@@ -29,7 +29,8 @@ QuestionName = Literal["askAbout", "askColour", "askHolder", "askHoldingThis", "
                        "askAbilities", "askDoing", "askDone", "askHolding", "askLearned", "askName", "askSeen",
                        "askSpeaker", "askWhereSelf", "askWhereSpeaker",
                        "askCan", "askCount", "askDid", "askExists", "askHow", "askIf", "askRelated", "askWhat",
-                       "askWhen", "askWhy"]
+                       "askWhen", "askWhy",
+                       "askEach"]  # one yes/no question of several things (engine/dialogue/together.py)
 # the dialogue (engine/dialogue/world_answers.py): a person's statement about the world
 StatementName = Literal["claim"]
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Callable
 
 from engine import world as world_
-from engine.dialogue import past, wh_answers, world_answers
+from engine.dialogue import past, together, wh_answers, world_answers
 from engine.wording import generate, lesson_words
 from schemas.scripts import IfElse
 from schemas.terms import Predicate, Term, conj, pred
@@ -333,7 +333,7 @@ PLAIN: dict[str, Callable[[View], str]] = {
     "askName": name, "askSpeaker": speaker, "askWhereSelf": where_self, "askWhereSpeaker": where_speaker,
     "askDone": past.done}
 WORLD_QUESTIONS = ("askCan", "askCount", "askDid", "askExists", "askHow", "askIf", "askRelated", "askWhat", "askWhen",
-                   "askWhy")
+                   "askWhy", together.ASKED)
 QUESTIONS = tuple(sorted(ABOUT_OBJECT)) + tuple(sorted(PLAIN)) + WORLD_QUESTIONS
 
 
@@ -366,6 +366,8 @@ def _world_question(view: View, term: Predicate) -> str | None:
         if some is not None:  # "is a block on the plate?", "is anything in your hand?": is there one
             return wh_answers.ask_exists(view, conj([Predicate(wh_answers.ASKED, (some,)), term.args[0]]))
         return world_answers.ask_if(view, term.args[0], told)
+    if term.name == together.ASKED:  # "are the blocks red?": askIf of each, answered once
+        return together.answered_once(term.args, lambda q: answer(q, view), view.name)
     if term.name == "askCan" and term.arity == 1:
         return world_answers.ask_can(view, term.args[0])
     if term.name == "askRelated" and term.arity in (2, 3):  # askRelated(on,plate_0[,cup])

@@ -7,7 +7,7 @@ from engine import world
 from engine.dialogue import descriptions, ownership, perception, rules
 from engine.goals import descriptions as object_descriptions
 from engine.goals import placing
-from engine.language import acts, aliases, context, known
+from engine.language import acts, aliases, context, known, quantified
 from engine.language.context import Turn
 from engine.wording import generate
 from schemas.references import Pending, ReferenceState
@@ -111,6 +111,14 @@ def answered_by_failure(turn: Turn, resolution) -> str | None:
     if not turn.asking or not resolution.reason.startswith("I see "):
         return None
     return generate.ended(f"No, {resolution.reason}")
+
+
+def refused_by_failure(turn: Turn, resolution) -> str | None:
+    """'Find the four spoons', 'point at the blocks on the plate', 'grab the other cup': a request whose
+    description fits nothing in sight is refused with what the robot sees ("I cannot do that: I see only one
+    spoon, not four."), never answered as a question nobody asked; a statement's is said as what it sees."""
+    seen = quantified.seen_otherwise(resolution.reason)
+    return f"I cannot do that: {seen}" if seen is not None and turn.requesting else seen
 
 
 def unseen_reply(turn: Turn, semantics: Term, description: tuple[str, ...]) -> str:

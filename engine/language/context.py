@@ -48,6 +48,7 @@ class Turn:
     index: int = -1  # the utterance's command being decided (-1: one that answers a question)
     judging: bool = True  # False once the person said an unknown verb was meant as said ("no")
     asking: bool = False  # the command being resolved is a question
+    requesting: bool = False  # the command being resolved is an instruction (a request of the robot)
     plans: list = field(default_factory=list)  # what it said it will do for each of a group, taken back if refused
     taken_as: tuple[tuple[str, str], ...] = ()  # (word said, known word taken for it): said with the command
     things_left_out: tuple[str, ...] = ()  # nouns it does not know, of commands set aside: said with the first done

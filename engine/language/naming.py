@@ -1,6 +1,7 @@
 """Names and word kinds a person teaches by talking (issue 27): "Call the biggest block
-'superblock'.", "It is called Rex.", "Shelf B is the top right one." give a thing a name that
-means it in any later command ("pick up superblock"); "Mauve is a colour.", "In-a-row is a
+'superblock'.", "It is called Rex.", "Rocky is the top right one." give a thing a name that
+means it in any later command ("pick up superblock"; "shelf B is the top right one", a label of a kind no
+thing on the table is, is a claim about what the robot cannot see); "Mauve is a colour.", "In-a-row is a
 relation.", "A widget is a kind of block." keep a new word with its kind, said back with what
 the robot can and cannot do with it. Each is kept as an event (`thing_named`, `word_taught`)
 and folded into the language projection; a name already used for another thing is asked about."""
@@ -80,7 +81,7 @@ def taught_in(naming: Naming, w: world.World, text: str) -> str:
 
 # ---- recognising a naming or a word's kind ----------------------------------------------------------
 class NamingSaid(NamedTuple):
-    way: str  # "name" | "kind" | "confirm"
+    way: str  # "name" | DESCRIBED | "kind" | "confirm" | "known"
     name: str
     what: str = ""  # the description of the thing named ("the biggest block", "it")
     kind: str = ""  # a word's kind: colour, relation, shape, kind (of `of`)
@@ -109,8 +110,22 @@ def recognise(naming: Naming, text: str, knows) -> NamingSaid | None:
     parts = m.group("name").lower().split() if m else []
     if m and not any(part in _NOT_NAMES or _slip_of_a_question_word(part) for part in parts) \
             and not all(knows(part) for part in parts):
-        return NamingSaid("name", m.group("name").lower(), m.group("what"))
+        return NamingSaid(DESCRIBED, m.group("name").lower(), m.group("what"))
     return None
+
+
+DESCRIBED = "described"  # "shelf B is the top right one": a name given by a definite description
+
+
+def _label_of_another_kind(name: str, w: world.World) -> bool:
+    """'shelf b', 'crate 2', 'locker y': a kind's word and a label, naming a thing of that kind; when no thing on
+    the table is of that kind it is a claim about something the robot cannot see (engine/dialogue/statements.py),
+    not a name for the thing described ("block a is the top right one" still names a block)."""
+    from engine.nlu import dictionary  # the parser's data, for deciding only
+
+    kind, *label = name.split()
+    return (len(label) == 1 and len(label[0]) <= 2 and dictionary.is_english(kind)
+            and kind not in {o.type for o in w.objects.values()})
 
 
 def _slip_of_a_question_word(word: str) -> bool:
@@ -196,6 +211,8 @@ def decide(nlu, language, state, seq: int, speaker: str, text: str, refs, knows,
         return out + say_all(seq, speaker, confirm(language.naming, w, seq, speaker))
     if said.way == "known":
         return out + [say(seq, f"Sorry, I cannot use '{said.name}' as a name: it is a word I already know.", speaker)]
+    if said.way == DESCRIBED and _label_of_another_kind(said.name, w):
+        return None
     if said.way == "kind":
         types = {o.type for o in w.objects.values()} | {"block", "cup", "plate", "knife", "spoon", "thing", "object"}
         return out + say_all(seq, speaker, teach_word(w, seq, speaker, said.name, said.kind, said.of, types))

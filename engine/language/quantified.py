@@ -10,6 +10,7 @@ from __future__ import annotations
 import re
 from typing import Callable
 
+from engine.dialogue import together
 from engine.goals import phrases, placing
 from engine.language import acts
 from engine.nlu import quantities
@@ -40,6 +41,21 @@ def for_each(resolution, nearest: Callable[[str, tuple[str, ...]], str] | None =
             continue
         commands = [_replaced(c, first, r) for c in commands for r in referents]
     return commands
+
+
+YES_NO = "askIf"
+
+
+def asked_together(commands: list[Term]) -> list[Term]:
+    """'Are the blocks red?', 'is every block on the table?': a yes/no question asked of each of several things is
+    one question (answered once: "No: the blue block is blue; the red block is red."); any other commands as they
+    are."""
+    if len(commands) < 2 or not all(isinstance(c, Predicate) and c.name == "QUESTION" and c.arity == 3
+                                    and isinstance(c.args[2], Predicate) and c.args[2].name == YES_NO
+                                    for c in commands):
+        return commands
+    first = commands[0]
+    return [Predicate(first.name, first.args[:2] + (Predicate(together.ASKED, tuple(c.args[2] for c in commands)),))]
 
 
 def _by(semantics: Term, referents: tuple[str, ...], i: int) -> str:

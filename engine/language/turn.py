@@ -10,7 +10,7 @@ import msgspec
 from engine.dialogue import remarks, rules, table_parts
 from engine.goals import hands, phrases
 from engine.language import (acknowledgements, acts, aliases, announcements, belongings, checks, context, corrections, counted,
-                             destinations, focused, free_hand, known, lessons, lifting, meant_thing, motion,
+                             destinations, done_once, focused, free_hand, known, lessons, lifting, meant_thing, motion,
                              named_stacks, naming, parallel_kind, pictures, places, pronouns, quantified, retries,
                              roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words,
                              unmentioned)
@@ -35,6 +35,7 @@ def commands_in_order(turn: Turn, refs: ReferenceState, parts: tuple[Term, ...],
         refs, going_on = command(turn, _spoken_of_together(turn, refs, mark) if i else refs, part)
         if not going_on:
             break
+    done_once.dropped_repeats(turn, mark)  # "grab the cup and give it to me": the grasp is the giving's own
     if len(parts) > 1:
         _spoken_of_together(turn, refs, mark, last=True)
         announcements.cover_every_goal(turn.out, mark, turn.plans, lambda core: quantified.verb_phrase(
@@ -158,6 +159,7 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     semantics = rules.with_anything(semantics)  # "don't break anything": no thing to look for
     semantics = table_parts.as_place(semantics)  # "is the cup in the middle of the table?"
     turn.asking = isinstance(semantics, Predicate) and semantics.name == "QUESTION"
+    turn.requesting = acts.instructed(semantics) is not None
     if checks.told_as_a_whole(turn, refs, semantics):  # "a mug is a white object", "I counted two blocks"
         return refs, True
     judged = counted.judge(turn, refs, semantics)  # "there are two blocks next to the plate"
@@ -221,8 +223,7 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     if resolution.status == "failed":
         turn.record(refs, resolution)
         turn.say(naming.none_of_that_size(resolution.reason) or checks.answered_by_failure(turn, resolution)
-                 or quantified.seen_otherwise(resolution.reason)
-                 or generate.not_resolved(resolution.reason))
+                 or checks.refused_by_failure(turn, resolution) or generate.not_resolved(resolution.reason))
         return refs, False
     unseen = checks.unseen(turn, refs, resolution)
     if unseen is not None:  # answered, then forgotten: it never becomes a referent
@@ -277,8 +278,8 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     nested = lessons.nested_note(turn.state, resolution.semantics, turn.speaker)
     if nested is not None:
         turn.say(nested)
-    each = [s for s in quantified.for_each(resolution, _nearest(turn, refs))  # "point at every block": once for each
-            if not checks.ruled(turn, refs, s)]  # a rule kept or lifted, or a request a rule forbids
+    each = quantified.asked_together([s for s in quantified.for_each(resolution, _nearest(turn, refs))  # once for each
+                                      if not checks.ruled(turn, refs, s)])  # a rule kept or lifted, or one forbidden
     planned = quantified.one_by_one(each, lambda core: quantified.verb_phrase(
         context.describer(turn, refs), core), lambda name: checks.robot_does(turn, name))
     if planned is not None:  # "I will point to the blue block, then point to the red block."

@@ -545,8 +545,8 @@ def as_asked_for(ws: list[str]) -> list[str]:
 # "Check if the cup is on the plate", "see whether the knife is red", "check that the spoon is on the
 # table": asking to find out whether something is so is asking whether it is (a yes/no question).
 FINDING_OUT = (("check", "if"), ("check", "whether"), ("check", "that"), ("see", "if"), ("see", "whether"),
-               ("find", "out", "if"), ("find", "out", "whether"), ("make", "sure"), ("make", "sure", "that"),
-               ("go", "check", "if"), ("go", "see", "if"))
+               ("find", "out", "if"), ("find", "out", "whether"), ("go", "check", "if"), ("go", "see", "if"))
+# ("make sure the cup is on the plate" is a request to bring it about: engine/nlu/wanted_states.py)
 COPULAS = frozenset({"is", "are"})
 
 

@@ -21,11 +21,11 @@ import re
 from typing import Callable
 
 BRINGING_ABOUT = ("ensure", "see to it", "see", "make it so", "make certain", "arrange it so", "arrange things so",
-                  "get it so", "set it up so", "fix it so")
+                  "get it so", "set it up so", "fix it so", "make sure", "be sure", "be certain")
 STANCES = ("ideally", "preferably", "hopefully", "eventually", "in the end", "at the end", "by the end", "optimally",
            "basically")
 _WANTING = r"(?:want|need|would like|would love|wish|prefer|am after|am looking for)"
-_CUES = frozenset({"ensure", "see", "make", "arrange", "get", "set", "fix", "what", "have", "let", "want", "like",
+_CUES = frozenset({"ensure", "see", "make", "be", "arrange", "get", "set", "fix", "what", "have", "let", "want", "like",
                    "ideally", "preferably", "hopefully", "eventually", "end", "optimally", "basically", "it", "them"})
 # the verb of a state's clause as the base form "should" takes: "the cup ends up next to the plate"
 _FINITE = {"is": "be", "are": "be", "sits": "sit", "lies": "lie", "rests": "rest", "stands": "stand",

@@ -132,9 +132,9 @@ def test_a_group_presented_with_more_than_is_seen_is_looked_for_and_its_one_take
     assert "only one blue block, not three" in replies[0]
 
 
-def test_a_find_alone_with_a_wrong_count_is_answered_and_nothing_done():
+def test_a_find_alone_with_a_wrong_count_is_refused_with_what_is_seen_and_nothing_done():
     replies, done = _session("Find the four spoons.")
-    assert done == [] and replies == ["I see only one spoon, not four."]
+    assert done == [] and replies == ["I cannot do that: I see only one spoon, not four."]
 
 
 def test_the_grasp_by_a_miscounted_landmark_says_what_it_did_and_why():

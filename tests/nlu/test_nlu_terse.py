@@ -85,7 +85,7 @@ def test_a_placement_between_two_things_is_refused_with_what_it_can_do(text):
 
 def test_a_relation_said_alone_is_the_things_so_placed():
     said, requested = _done("Remove above red blocks")
-    assert requested == [] and said == ["I see nothing above the red block."]
+    assert requested == [] and said == ["I cannot do that: I see nothing above the red block."]
 
 
 _COLOURS = sorted(w for w in ("red", "blue", "green", "white", "silver") if w in load().adjectives)
