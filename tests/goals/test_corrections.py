@@ -59,7 +59,7 @@ def test_the_other_one_is_of_the_kind_in_focus_but_not_the_thing_in_focus():
     mark = len(table.journal.entries)
     table.line("Point at the other cup.")  # there is one cup: said so, in words
     said = [e.record.text for e in table.journal.entries[mark:] if isinstance(e.record, events.Said)]
-    assert said == ["I see no other cup."] and not table.requested(mark)
+    assert said == ["I cannot do that: I see no other cup."] and not table.requested(mark)
     assert _replays(table)
 
 

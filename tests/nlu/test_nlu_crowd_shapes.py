@@ -215,8 +215,9 @@ def test_all_not_typed_as_a_verbs_object_or_with_an_exception_it_cannot_exclude_
 @given(st.lists(_WORDS | st.sampled_from(["all", "but", "except", "remove", "blocks", "red", "left"]),
                 min_size=1, max_size=8).map(" ".join))
 def test_all_typed_gives_text_with_every_word_typed_kept(text):
-    out = typed_noun_phrases.all_typed(load(), text)
-    assert set(text.split()) <= set(out.split())
+    out = typed_noun_phrases.all_typed(load(), text).split()
+    assert set(text.split()) - {"but"} <= set(out)
+    assert "but" in out or "but" not in text.split() or "except" in out  # "all but cup": "all the things except the cup"
 
 
 def test_a_piece_is_a_thing_whatever_its_kind():

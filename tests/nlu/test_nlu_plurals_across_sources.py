@@ -125,7 +125,13 @@ def test_floating_quantifiers_only_ever_drop_a_quantifier(text):
 @given(_WORDS)
 def test_a_quantifier_before_a_noun_phrase_is_kept(text):
     out = noun_phrases.floating_quantifiers(load(), text)
-    assert out.count("all the") == text.count("all the") and out.count("all of") == text.count("all of")
+    for before_a_phrase in ("all the", "all of"):  # words, not letters: "all them" is no "all the"
+        assert _phrases(out, before_a_phrase) == _phrases(text, before_a_phrase)
+
+
+def _phrases(text: str, phrase: str) -> int:
+    words, wanted = text.split(), phrase.split()
+    return sum(words[i:i + len(wanted)] == wanted for i in range(len(words)))
 
 
 @given(_WORDS)

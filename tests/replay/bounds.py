@@ -53,8 +53,18 @@ def value_at(t: mi.Type, pick: Callable[[], bool]) -> Any:
     raise TypeError(f"no bounds rule for {t!r}")
 
 
+_BUILDING: list[type] = []  # the structs being built, outermost first
+
+
 def struct_at(t: mi.StructType, pick: Callable[[], bool]):
-    return t.cls(**{f.name: value_at(f.type, pick) for f in t.fields})
+    """A struct inside one of its own kind (a term among a term's arguments) is built at its least, so a
+    recursive type at its most is one level deep, not endless."""
+    inner = _least if t.cls in _BUILDING else pick
+    _BUILDING.append(t.cls)
+    try:
+        return t.cls(**{f.name: value_at(f.type, inner) for f in t.fields})
+    finally:
+        _BUILDING.pop()
 
 
 def _least() -> bool:
