@@ -24,7 +24,7 @@ from typing import Callable, NamedTuple
 
 import msgspec
 
-from engine.language import acts, context, known, quantified, sentences
+from engine.language import acts, context, sentences, unknown_actions
 from schemas import events
 from schemas.references import Pending, ReferenceState
 
@@ -160,18 +160,9 @@ def _doing(turn, refs: ReferenceState, parts: tuple) -> str:
         refs, resolution = turn.nlu.resolve(refs, part, turn.speaker)
         core = acts.core(resolution.semantics) if resolution.status == "resolved" else None
         said = acts.core(part)
-        phrases.append(_phrase(context.describer(turn, refs), core) if core is not None
+        phrases.append(unknown_actions.doing(context.describer(turn, refs), core) if core is not None
                        else said.name.replace("_", " ") if said is not None else "do it")
     return " and then ".join(phrases)
-
-
-def _phrase(describe, core) -> str:
-    """'grasp the cup', 'look up'."""
-    if core.arity == 2 and known.is_direction(str(core.args[1])):
-        from engine.goals import phrases
-
-        return phrases.verb_phrase(describe, core.name, [str(core.args[1])])
-    return quantified.verb_phrase(describe, core)
 
 
 def said_with_the_rest(turn, refs: ReferenceState, mark: int) -> None:
@@ -189,5 +180,5 @@ def said_with_the_rest(turn, refs: ReferenceState, mark: int) -> None:
         turn.out[said[-1]] = msgspec.structs.replace(last, text=text)
         return
     goals = [e.goal for e in turn.out[mark:] if isinstance(e, events.GoalSubmitted) and e.by == turn.speaker]
-    doing = [_phrase(context.describer(turn, refs), g) for g in goals if hasattr(g, "arity")]
+    doing = [unknown_actions.doing(context.describer(turn, refs), g) for g in goals if hasattr(g, "arity")]
     turn.say(f"I will {' and then '.join(doing)}, {note}." if doing else f"I am {note}.")
