@@ -18,12 +18,9 @@ from __future__ import annotations
 
 import re
 
-import msgspec
-
-from engine.language import acts, checks, context, quantified
+from engine.language import acts, checks, context, proposals, quantified
 from engine.language.context import Heard, Turn
 from schemas import events
-from schemas.references import Pending
 
 _NUMBER = (r"(?:\d+|a|an|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|thirty|"
            r"forty|fifty|sixty|a\s+few|a\s+couple\s+of|several)")
@@ -73,10 +70,7 @@ def decide(nlu, state, settings, seq: int, text: str, speaker: str, commands: fr
     doing = (quantified.verb_phrase(context.describer(turn, resolved_refs), acts.core(resolution.semantics))
              if resolution.status == "resolved" and len(parts) == 1 else "do it")
     question = f"{cannot_keep(time_words)} Shall I {doing} now?"
-    pending = Pending(parts[0], speaker, "", (acts.PROPOSED,), (), rest=parts[1:])
-    turn.record(msgspec.structs.replace(refs, pending=pending),
-                nlu.Resolution("ambiguous", question=question, reason="a time the robot keeps no clock for"))
-    turn.say(question)
+    proposals.ask_to_do(turn, refs, parts, question, "a time the robot keeps no clock for")
     return out
 
 

@@ -24,9 +24,9 @@ from typing import Callable, NamedTuple
 
 import msgspec
 
-from engine.language import acts, context, sentences, unknown_actions
+from engine.language import acts, context, proposals, sentences, unknown_actions
 from schemas import events
-from schemas.references import Pending, ReferenceState
+from schemas.references import ReferenceState
 
 DO, SOCIAL, ASIDE, UNCLEAR, OTHER = "do", "social", "aside", "unclear", "other"
 _QUIET = frozenset({"greet", "howAreYou", "met", "thank", "praise", "listening", "obeying"})  # no reply of their own
@@ -147,10 +147,7 @@ def ask(turn, refs: ReferenceState, parts: tuple, line: Line) -> None:
     cannot = f"I do not know {line.unclear}" if line.unclear.startswith("how to ") else \
         f"I did not understand '{line.unclear}'"
     question = f"I can {doing}, but {cannot}. Shall I {doing}?"
-    pending = Pending(parts[0], turn.speaker, "", (acts.PROPOSED,), (), rest=tuple(parts[1:]))
-    turn.record(msgspec.structs.replace(refs, pending=pending), turn.nlu.Resolution(
-        "ambiguous", question=question, reason="a part of the line it did not understand"))
-    turn.say(question)
+    proposals.ask_to_do(turn, refs, parts, question, "a part of the line it did not understand")
 
 
 def _doing(turn, refs: ReferenceState, parts: tuple) -> str:

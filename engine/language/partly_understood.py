@@ -16,15 +16,14 @@ from __future__ import annotations
 
 from typing import Callable
 
-import msgspec
 
 from engine.goals import phrases
-from engine.language import acts, checks, context, focused
+from engine.language import acts, checks, context, focused, proposals
 from engine.language.context import Heard, Turn
 from engine.nlu import dictionary, partial_readings, reasons
 from engine.nlu.lexicon import load
 from engine.nlu.utterances import strip_addressing, words
-from schemas.references import Pending, ReferenceState
+from schemas.references import ReferenceState
 
 MOST_TRIED = 3  # the readings parsed at most: a bound on what a failure costs
 SILENT, MANNER, INSTRUMENT, REASON, DESCRIPTION, CONTENT = "silent", "manner", "instrument", "reason", "description", "content"
@@ -234,10 +233,7 @@ def _ask(turn: Turn, refs: ReferenceState, partial, parts, said) -> None:
     left = [" ".join(s) for s in said] or [" ".join(w for span in partial.left_out for w in span if w != ",")]
     quoted = " and ".join(f"'{w}'" for w in left)
     question = f"I did not follow {quoted}. Shall I {_what_would_be_done(turn, refs, partial, parts)}?"
-    asked = msgspec.structs.replace(refs, pending=Pending(parts[0], turn.speaker, "", (acts.PROPOSED,), (),
-                                                          rest=parts[1:]))  # a no drops it, the rest kept as it was
-    turn.record(asked, turn.nlu.Resolution("ambiguous", question=question, reason=f"{quoted} not understood"))
-    turn.say(question)
+    proposals.ask_to_do(turn, refs, parts, question, f"{quoted} not understood")  # a no keeps all as it was
 
 
 def _what_would_be_done(turn: Turn, refs: ReferenceState, partial, parts) -> str:

@@ -22,6 +22,15 @@ from schemas.terms import Constant, Predicate, Term, Variable, conjuncts
 KINDS = ((acts.PROPOSED,), (acts.SUGGESTION,))  # a thing or a part proposed; a verb proposed
 
 
+def ask_to_do(turn, refs: ReferenceState, parts, question: str, reason: str) -> None:
+    """Nothing done yet: `question` asked ("Shall I grasp the knife?"), the commands `parts` kept as a
+    proposal whose yes does them all and whose no drops them (`answered`)."""
+    pending = Pending(parts[0], turn.speaker, "", (acts.PROPOSED,), (), rest=tuple(parts[1:]))
+    turn.record(msgspec.structs.replace(refs, pending=pending),
+                turn.nlu.Resolution("ambiguous", question=question, reason=reason))
+    turn.say(question)
+
+
 def proposes(pending: Pending | None) -> bool:
     """Whether the pending question is one of the robot's proposals (a yes/no question)."""
     return pending is not None and pending.properties in KINDS

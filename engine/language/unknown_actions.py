@@ -14,9 +14,9 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import phrases
-from engine.language import acts, checks, context, known, quantified
+from engine.language import acts, checks, context, known, proposals, quantified
 from schemas import events
-from schemas.references import Pending, ReferenceState
+from schemas.references import ReferenceState
 from schemas.terms import Predicate
 
 
@@ -39,10 +39,7 @@ def set_aside(turn, refs: ReferenceState, resolution) -> tuple[ReferenceState, b
     rest = (doing(context.describer(turn, asked_refs), acts.core(asked.semantics)) if asked.status == "resolved"
             else "do the rest")
     question = f"{_cannot(phrase)}. Shall I {rest} anyway?"
-    pending = Pending(turn.rest[0], turn.speaker, "", (acts.PROPOSED,), (), rest=turn.rest[1:])
-    turn.record(msgspec.structs.replace(refs, pending=pending),
-                turn.nlu.Resolution("ambiguous", question=question, reason=f"a later command needs '{core.name}'"))
-    turn.say(question)
+    proposals.ask_to_do(turn, refs, turn.rest, question, f"a later command needs '{core.name}'")
     return refs, False
 
 
