@@ -42,19 +42,19 @@ from typing import Any, Callable, NamedTuple
 
 from adapters.client import AdapterClient
 from adapters.lockstep import LockstepAdapter
-from common.term_syntax import parse_term
 from schemas import inputs
+from schemas.terms import Predicate, pred
 
 ADAPTER = "sim_rubble"
 READ_RANGE_M = 4.0
 
 PRIMITIVES = (
-    inputs.PrimitiveSpec(name="goToLocation", args=("?actor", "?place"), effects=(parse_term("at(?actor,?place)"),)),
-    inputs.PrimitiveSpec(name="grip", args=("?actor", "?object"), effects=(parse_term("holding(?actor,?object)"),)),
+    inputs.PrimitiveSpec(name="goToLocation", args=("?actor", "?place"), effects=(pred("at", "?actor", "?place"),)),
+    inputs.PrimitiveSpec(name="grip", args=("?actor", "?object"), effects=(pred("holding", "?actor", "?object"),)),
     inputs.PrimitiveSpec(name="release", args=("?actor", "?object"),
-                         effects=(parse_term("not(holding(?actor,?object))"),)),
+                         effects=(pred("not", pred("holding", "?actor", "?object")),)),
 )
-OBSERVERS = (parse_term("at(?x,?y)"), parse_term("holding(?x,?y)"))
+OBSERVERS = (pred("at", "?x", "?y"), pred("holding", "?x", "?y"))
 
 
 class _Read(NamedTuple):
@@ -101,7 +101,7 @@ class RubbleAdapter(LockstepAdapter):
                  steps_per_period: int | None = None) -> None:
         super().__init__(world, client, steps_per_period or world.control_steps)
         self.read = read or exact_reader()
-        self._reported: tuple[str, ...] = ()  # the holding facts last sent (the gripper starts empty)
+        self._reported: tuple[Predicate, ...] = ()  # the holding facts last sent (the gripper starts empty)
 
     def capabilities(self) -> inputs.Capabilities:
         r = self.world.spec.robot
@@ -131,9 +131,9 @@ class RubbleAdapter(LockstepAdapter):
             self.client.send(inputs.Observed(predicates=("holding",), things=things, facts=facts),
                              time_ns=self.world.time_ns)
 
-    def _holding_facts(self) -> tuple[str, ...]:
+    def _holding_facts(self) -> tuple[Predicate, ...]:
         held = self.world.holding
-        return () if held is None else (f"holding({self.world.spec.robot.id},{held})",)
+        return () if held is None else (pred("holding", self.world.spec.robot.id, held),)
 
     def percepts(self) -> inputs.Percepts:
         """One RFID read-out, with the robot's base pose."""

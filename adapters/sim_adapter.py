@@ -17,8 +17,7 @@ from adapters.lockstep import LockstepAdapter, Watch
 from adapters.sim import reports
 from schemas import events, inputs
 from schemas.directions import split_degree
-from common.term_syntax import parse_term
-from schemas.terms import Predicate, Term
+from schemas.terms import Predicate, pred
 
 ADAPTER = "sim"
 MOVE_THRESHOLD_M = 0.04  # an object counts as moved in a direction past 4 cm
@@ -26,17 +25,17 @@ REST_M = 0.002  # ... once it moves less than this in a control period
 
 # What each primitive brings about, as the goal manager will check it through our observers.
 EFFECTS = {
-    "findObject": ("visible(?actor,?object)",),  # seen by the finder, or in its hand
-    "graspObject": ("touching(?actor,?object)", "holding(?actor,?object)"),
-    "moveObject": ("moved(?actor,?object,?direction)",),
-    "releaseObject": ("not(holding(?actor,?object))",),
+    "findObject": (pred("visible", "?actor", "?object"),),  # seen by the finder, or in its hand
+    "graspObject": (pred("touching", "?actor", "?object"), pred("holding", "?actor", "?object")),
+    "moveObject": (pred("moved", "?actor", "?object", "?direction"),),
+    "releaseObject": (pred("not", pred("holding", "?actor", "?object")),),
     "look": (),
     "pointTo": (),
 }
 # `reachable` settles a grasp's precondition by observation (both worlds judge it: the robot's
 # grasp planner, a person's arm's length), so a request out of reach is refused with that reason.
-OBSERVERS = ("touching(?x,?y)", "holding(?x,?y)", "moved(?actor,?object,?direction)", "visible(?x)", "visible(?x,?y)",
-             "reachable(?x,?y)", "places(?x)")
+OBSERVERS = (pred("touching", "?x", "?y"), pred("holding", "?x", "?y"), pred("moved", "?actor", "?object", "?direction"),
+             pred("visible", "?x"), pred("visible", "?x", "?y"), pred("reachable", "?x", "?y"), pred("places", "?x"))
 
 
 def _direction_vector(direction: str, facing: float) -> tuple[float, float, float] | None:
@@ -63,7 +62,7 @@ class SimAdapter(LockstepAdapter):
         self._move_start: dict[str, tuple[float, float, float]] = {}
         self._last_positions: dict[str, tuple[float, float, float]] = {}  # at the end of the last period
         self._body_actions: dict[int, inputs.BodyAction] = {}  # world handle -> the action as it started
-        self._reported: tuple[str, ...] | None = None  # the facts last reported as observed
+        self._reported: tuple[Predicate, ...] | None = None  # the facts last reported as observed
         self._failed_grasps: set[tuple[str, str]] = set()  # (agent, object) whose last grasp attempt failed
         self.facing = self._facings()
 
@@ -71,8 +70,8 @@ class SimAdapter(LockstepAdapter):
         caps = self.world.capabilities()
         primitives = tuple(
             inputs.PrimitiveSpec(name=p.name, args=tuple(a if a.startswith("?") else f"?{a}" for a in _arg_names(p.args)),
-                                 preconditions=advert_terms(getattr(p, "preconditions", ()) or ()),
-                                 effects=advert_terms(EFFECTS.get(p.name, getattr(p, "effects", ()) or ())))
+                                 preconditions=tuple(getattr(p, "preconditions", ()) or ()),
+                                 effects=tuple(EFFECTS.get(p.name, getattr(p, "effects", ()) or ())))
             for p in caps.primitives
         )
         agents = tuple(self._agent_percepts())
@@ -81,7 +80,7 @@ class SimAdapter(LockstepAdapter):
         return inputs.Capabilities(
             adapter=ADAPTER,
             primitives=primitives,
-            observers=tuple(inputs.ObserverSpec(predicate=o) for o in advert_terms(OBSERVERS)),
+            observers=tuple(inputs.ObserverSpec(predicate=o) for o in OBSERVERS),
             consultants=(inputs.ConsultantSpec(name="object", types=object_types, properties=colours),),
             agents=agents,
         )
@@ -201,11 +200,6 @@ class SimAdapter(LockstepAdapter):
 
 def _pose7(pose) -> tuple[float, ...]:
     return tuple(round(float(x), 6) for x in pose)
-
-
-def advert_terms(texts) -> tuple[Term, ...]:
-    """The conditions a world writes as text (its specs, read by people), as the terms an advert carries."""
-    return tuple(map(parse_term, texts))
 
 
 def _arg_names(args) -> list[str]:

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import msgspec
 
-from common.term_syntax import try_parse_term
 from engine.fold import SnapshotForm, Subsystem
 from schemas import events, inputs
 from schemas.terms import Predicate, Term
@@ -153,7 +152,7 @@ def _observed(state, seq: int, time_ns: int, record: inputs.Input) -> list:
 def belief_changes(world: World, report: inputs.Observed, seq: int) -> list:
     covered = frozenset(report.predicates)
     known = frozenset(report.things)
-    seen = {term for term in map(try_parse_term, report.facts) if _about(term, covered, known)}
+    seen = {term for term in report.facts if _about(term, covered, known)}
     removed = tuple(fact for fact in sorted(world.facts, key=fact_order) if fact not in seen and _about(fact, covered, known))
     added = tuple(fact for fact in sorted(seen, key=fact_order) if fact not in world.facts)
     if not removed and not added:
@@ -161,7 +160,7 @@ def belief_changes(world: World, report: inputs.Observed, seq: int) -> list:
     return [events.FactsChanged(cause=seq, added=added, removed=removed, how="observed")]
 
 
-def _about(term: Term | None, predicates: frozenset[str], things: frozenset[str]) -> bool:
+def _about(term: Term, predicates: frozenset[str], things: frozenset[str]) -> bool:
     """Whether a fact is one of `predicates` over `things` only (a report speaks for no other)."""
     return (isinstance(term, Predicate) and term.name in predicates and bool(term.args)
             and all(not isinstance(a, Predicate) and str(a) in things for a in term.args))

@@ -120,6 +120,11 @@ Version 8 to 9 (`SCHEMA_VERSION` 9; older records are first made version-8 ones)
 - `word_judged.command` held a command's text (`str(core)`: what was carried out without a word, or
   the command a renamed noun meant) or, for a suggestion about a verb, the words it asked about; a text
   that is a predicate's is that term now, any other (words) is `reworded`.
+
+Version 9 to 10 (`SCHEMA_VERSION` 10; older records are first made version-9 ones):
+- an observed report (`observed`, the world's facts that hold now) held its facts as text
+  ("holding(self,cup)"), parsed by the world's decider each time a report came; they are predicates now.
+  A text that is no predicate is left out: the decider took it for a fact about nothing it reported on.
 """
 
 from __future__ import annotations
@@ -603,6 +608,14 @@ def _advert_terms(body: dict[str, Any]) -> None:
         body["observers"] = [{"predicate": msgspec.to_builtins(t)} for t in found if isinstance(t, Predicate)]
 
 
+def _observed_terms(body: dict[str, Any]) -> None:
+    """An observed report's body (version 9) with its facts as predicates; a text that is no predicate
+    is left out, as the beliefs left it out (it was over no thing the report spoke for)."""
+    if isinstance(body.get("facts"), list):
+        found = [try_parse_term(text) if isinstance(text, str) else None for text in body["facts"]]
+        body["facts"] = [msgspec.to_builtins(t) for t in found if isinstance(t, Predicate)]
+
+
 def _judged_command(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
     """A judged word's command text (version 8): a predicate's text its term, any other its words."""
     text = raw.pop("command", "")
@@ -625,13 +638,17 @@ class Upcaster:
         return functools.partial(self.decode_input, version=version), functools.partial(self.decode_event, version=version)
 
     def decode_input(self, data: bytes, version: int = OLDEST) -> inputs.Input:
-        """An input of `version` (a capability advert's conditions as terms, the rest unchanged but
-        for its version); another version is left as it is, for the reader to refuse as a mixed journal."""
-        if version <= 8 and b"capabilities" in data:
+        """An input of `version` (a capability advert's conditions and an observed report's facts as
+        terms, the rest unchanged but for its version); another version is left as it is, for the
+        reader to refuse as a mixed journal."""
+        advert = version <= 8 and b"capabilities" in data
+        if advert or (version <= 9 and b"observed" in data):
             raw = _raw_decoder.decode(data)
             body = raw.get("body") if isinstance(raw, dict) else None
-            if isinstance(body, dict) and body.get("kind") == "capabilities":
+            if advert and isinstance(body, dict) and body.get("kind") == "capabilities":
                 _advert_terms(body)
+            if isinstance(body, dict) and body.get("kind") == "observed":
+                _observed_terms(body)
             record = msgspec.convert(raw, inputs.Input)
         else:
             record = _input_decoder.decode(data)

@@ -31,6 +31,9 @@ Version 9 (2026-12-25): an adapter's capability advert (`inputs.Capabilities`) c
 preconditions and effects and its observers' predicates as terms, no longer their text parsed where the
 goal manager used them; `word_judged.command` is the command's term (its words, where a suggestion asked
 about words, are `word_judged.reworded`), no longer `str(core)`.
+
+Version 10 (2026-12-25): an observed report (`inputs.Observed`) carries its facts as predicates, no longer
+their text parsed by the world's decider each time a report came.
 """
 
-SCHEMA_VERSION = 9
+SCHEMA_VERSION = 10

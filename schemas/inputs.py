@@ -21,7 +21,6 @@ from schemas.terms import Predicate, Term
 # every decode, replay included, four times slower).
 NAME_PATTERN = re.compile(r"[A-Za-z0-9_.\-?]+")
 Name = Annotated[str, msgspec.Meta(min_length=1, max_length=128)]
-TermText = Annotated[str, msgspec.Meta(min_length=1, max_length=512)]
 Text = Annotated[str, msgspec.Meta(max_length=4096)]
 Coordinate = Annotated[float, msgspec.Meta(ge=-1.0e4, le=1.0e4)]  # rejects NaN and infinities too
 Pose = tuple[Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate, Coordinate]
@@ -160,7 +159,9 @@ class Observed(Body, tag="observed"):
 
     predicates: Annotated[tuple[Name, ...], msgspec.Meta(max_length=16)]
     things: Annotated[tuple[Name, ...], msgspec.Meta(max_length=1024)] = ()
-    facts: Annotated[tuple[TermText, ...], msgspec.Meta(max_length=4096)] = ()
+    # predicates over the things, holding(self,cup); their names are checked as an advert's are
+    # (version 9 and before: their text, parsed where the beliefs were changed)
+    facts: Annotated[tuple[Predicate, ...], msgspec.Meta(max_length=4096)] = ()
 
 InputBody = Union[
     Utterance, Percepts, ActionResult, ObservationResult, Capabilities, AdapterLeft, Tick, TutorCommand, Knowledge,
@@ -294,6 +295,8 @@ def _names(record: Input) -> Iterator[str]:
     elif isinstance(b, Observed):
         yield from b.predicates
         yield from b.things
+        for term in b.facts:
+            yield from _term_names(term)
 
 
 def _term_names(term: Term, depth: int = 1) -> Iterator[str]:

@@ -9,6 +9,8 @@ world and the kinematic tabletop. No SAPIEN here.
 
 from __future__ import annotations
 
+from schemas.terms import Predicate, pred
+
 REPORTED = ("holding", "touching", "visible", "places")
 
 
@@ -17,8 +19,8 @@ def things(world) -> tuple[str, ...]:
     return tuple(sorted([a.id for a in world.agents()] + [o.id for o in world.objects()]))
 
 
-def observed_facts(world) -> tuple[str, ...]:
-    """The facts of `REPORTED` that hold now, sorted; any other such fact does not hold."""
+def observed_facts(world) -> tuple[Predicate, ...]:
+    """The facts of `REPORTED` that hold now, in the order of their text; any other such fact does not hold."""
     agents = [a.id for a in world.agents()]
     objects = [o.id for o in world.objects()]
     out = []
@@ -26,7 +28,7 @@ def observed_facts(world) -> tuple[str, ...]:
         for obj in objects:
             for predicate in ("holding", "touching", "visible"):
                 if world.observe(predicate, [agent, obj]):
-                    out.append(f"{predicate}({agent},{obj})")
-    out.extend(f"visible({obj})" for obj in objects if world.observe("visible", [obj]))
-    out.extend(f"places({agent})" for agent in agents if world.observe("places", [agent]))
-    return tuple(sorted(out))
+                    out.append(pred(predicate, agent, obj))
+    out.extend(pred("visible", obj) for obj in objects if world.observe("visible", [obj]))
+    out.extend(pred("places", agent) for agent in agents if world.observe("places", [agent]))
+    return tuple(sorted(out, key=str))

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from common.points import point_of
+from schemas.terms import pred
 
 from .states import ObserverSpec, PrimitiveSpec
 
@@ -23,27 +24,27 @@ ARITY = {
 }
 
 PRIMITIVES: tuple[PrimitiveSpec, ...] = (
-    PrimitiveSpec("findObject", (("?actor", "agent"), ("?object", "object")), (), ("visible(?actor,?object)",)),
+    PrimitiveSpec("findObject", (("?actor", "agent"), ("?object", "object")), (), (pred("visible", "?actor", "?object"),)),
     PrimitiveSpec(
         "graspObject",
         (("?actor", "agent"), ("?object", "object")),
-        ("reachable(?actor,?object)",),
-        ("touching(?actor,?object)", "holding(?actor,?object)"),
+        (pred("reachable", "?actor", "?object"),),
+        (pred("touching", "?actor", "?object"), pred("holding", "?actor", "?object")),
     ),
     PrimitiveSpec(
         "moveObject",
         (("?actor", "agent"), ("?object", "object"), ("?direction", "direction")),
-        ("holding(?actor,?object)",),
-        ("moved(?object,?direction)",),
+        (pred("holding", "?actor", "?object"),),
+        (pred("moved", "?object", "?direction"),),
     ),
     PrimitiveSpec(
         "releaseObject",
         (("?actor", "agent"), ("?object", "object")),
-        ("holding(?actor,?object)",),
-        ("not(holding(?actor,?object))",),
+        (pred("holding", "?actor", "?object"),),
+        (pred("not", pred("holding", "?actor", "?object")),),
     ),
-    PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), ("looking(?actor,?direction)",)),
-    PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), ("pointing(?actor,?location)",)),
+    PrimitiveSpec("look", (("?actor", "agent"), ("?direction", "direction")), (), (pred("looking", "?actor", "?direction"),)),
+    PrimitiveSpec("pointTo", (("?actor", "agent"), ("?location", "location")), (), (pred("pointing", "?actor", "?location"),)),
     # An agent puts an object down at an exact place; the location is "x,y", "x,y,z", an xyz_
     # atom, "pointed" (where another agent last pointed) or an object id (on top of it). People
     # always do it (seed 002: the teacher places what the robot points at); the robot only where
@@ -53,19 +54,19 @@ PRIMITIVES: tuple[PrimitiveSpec, ...] = (
 )
 
 OBSERVERS: tuple[ObserverSpec, ...] = (
-    ObserverSpec("touching(?x,?y)", "a body of agent/object/fixture ?x is in contact with one of ?y"),
-    ObserverSpec("holding(?actor,?object)", "?actor's gripper or hand holds ?object"),
+    ObserverSpec(pred("touching", "?x", "?y"), "a body of agent/object/fixture ?x is in contact with one of ?y"),
+    ObserverSpec(pred("holding", "?actor", "?object"), "?actor's gripper or hand holds ?object"),
     ObserverSpec(
-        "moved(?object,?direction)",
+        pred("moved", "?object", "?direction"),
         "?object moved >= 5 cm in ?direction (frame of the agent that last moved it) since that "
         "moveObject began or since its marked reference pose",
     ),
-    ObserverSpec("visible(?object)", "?object is in the robot's view and not occluded"),
-    ObserverSpec("visible(?actor,?object)", "?object is in ?actor's view and not occluded, or in ?actor's hand"),
-    ObserverSpec("reachable(?actor,?object)", "?actor could grasp ?object from where it is"),
-    ObserverSpec("looking(?actor,?direction)", "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
-    ObserverSpec("pointing(?actor,?location)", "?actor's last pointTo was at ?location and it has not moved since"),
-    ObserverSpec("places(?actor)", "?actor puts objects down at a place itself (placeObject) in this scene"),
+    ObserverSpec(pred("visible", "?object"), "?object is in the robot's view and not occluded"),
+    ObserverSpec(pred("visible", "?actor", "?object"), "?object is in ?actor's view and not occluded, or in ?actor's hand"),
+    ObserverSpec(pred("reachable", "?actor", "?object"), "?actor could grasp ?object from where it is"),
+    ObserverSpec(pred("looking", "?actor", "?direction"), "?actor's gaze is within 10 degrees of ?direction (word, id or x,y,z)"),
+    ObserverSpec(pred("pointing", "?actor", "?location"), "?actor's last pointTo was at ?location and it has not moved since"),
+    ObserverSpec(pred("places", "?actor"), "?actor puts objects down at a place itself (placeObject) in this scene"),
 )
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from schemas.terms import Predicate, Term
+
 Pose7 = tuple[float, float, float, float, float, float, float]  # x, y, z, qw, qx, qy, qz
 
 
@@ -38,19 +40,19 @@ class ActionResult:
 
 @dataclass(frozen=True)
 class PrimitiveSpec:
-    """A primitive's signature with its preconditions and effects as term texts."""
+    """A primitive's signature with its preconditions and effects as terms (`schemas.terms`)."""
 
     name: str
     args: tuple[tuple[str, str], ...]
-    preconditions: tuple[str, ...] = ()
-    effects: tuple[str, ...] = ()
+    preconditions: tuple[Term, ...] = ()
+    effects: tuple[Term, ...] = ()
 
 
 @dataclass(frozen=True)
 class ObserverSpec:
-    """An observable predicate such as "touching(?x,?y)" with a one-line description."""
+    """An observable predicate such as touching(?x,?y) with a one-line description."""
 
-    predicate: str
+    predicate: Predicate
     description: str
 
 

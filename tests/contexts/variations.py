@@ -33,6 +33,7 @@ from engine.contexts.rfid import seeded_reader
 from studies.rubble.world import World, make_world, tick
 from engine.settings import Settings
 from schemas import inputs
+from schemas.terms import pred
 
 PARAMS_FILE = Path(__file__).with_name("rubble_variations.toml")
 PARAMS = tomllib.loads(PARAMS_FILE.read_text())
@@ -170,7 +171,7 @@ class KinematicTeleop:
     def report(self) -> None:
         """What the world sees its gripper hold, when that changed (an `observed` input, as a world
         adapter sends it): a fresh scene empties the gripper."""
-        facts = () if self.world.holding is None else (f"holding(self,{entity(self.world.holding)})",)
+        facts = () if self.world.holding is None else (pred("holding", "self", entity(self.world.holding)),)
         if facts != self._reported:
             self._reported = facts
             things = ("self",) + tuple(sorted(entity(b.name) for b in self.world.bodies))

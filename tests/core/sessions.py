@@ -43,7 +43,7 @@ OBJECTS = (
 THINGS = ("self", "human", "knife", "plate", "cup")
 FACTS = ("holding(self,knife)", "holding(human,cup)", "touching(self,plate)", "visible(knife)", "visible(cup)")
 OBSERVED = st.lists(st.sampled_from(FACTS), max_size=4, unique=True).map(
-    lambda facts: ("sim", inputs.Observed(predicates=("holding", "touching", "visible"), things=THINGS, facts=tuple(facts))))
+    lambda facts: ("sim", inputs.Observed(predicates=("holding", "touching", "visible"), things=THINGS, facts=tuple(_terms(*facts)))))
 
 _bodies = st.one_of(
     OBSERVED,

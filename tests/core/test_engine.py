@@ -39,7 +39,7 @@ def test_a_snapshot_at_any_point_then_the_rest_equals_folding_everything(session
 
 
 def test_a_snapshot_of_a_world_that_holds_facts_reads_back_as_that_world():
-    seen = inputs.Observed(predicates=("holding", "visible"), things=THINGS, facts=("visible(cup)", "holding(self,knife)"))
+    seen = inputs.Observed(predicates=("holding", "visible"), things=THINGS, facts=(pred("visible", "cup"), pred("holding", "self", "knife")))
     session = [inputs.Input(source="sim", input_id=i, body=body, time_ns=0)
                for i, body in enumerate((SIM_CAPABILITIES, inputs.Percepts(objects=OBJECTS), seen), start=1)]
     engine, _ = run(session)

@@ -1,7 +1,8 @@
 """Journals of earlier schema versions (version 2, recorded by commit 178b446: tests/replay/version2/;
 version 3, recorded by 7654781: tests/replay/version3/; version 4, by 90e2bfc: tests/replay/version4/; version 5, by
 57f3edf: tests/replay/version5/; version 6, by 1bc5ec2: tests/replay/version6/; version 7, by 8df8eb5:
-tests/replay/version7/; version 8, by a397e0b: tests/replay/version8/; kept as they were written) read as today's
+tests/replay/version7/; version 8, by a397e0b: tests/replay/version8/; version 9, by afed107:
+tests/replay/version9/; kept as they were written) read as today's
 records through `replay.upcast`, and every reader answers as it did: the records are today's types,
 today's deciders decide them again identically (`replay --check`), a resumed old journal reads on,
 the node names of the seed-001 network come from the journal, not from today's file, and each
@@ -49,11 +50,13 @@ VERSION5 = Path(__file__).parent / "version5"
 VERSION6 = Path(__file__).parent / "version6"
 VERSION7 = Path(__file__).parent / "version7"
 VERSION8 = Path(__file__).parent / "version8"
+VERSION9 = Path(__file__).parent / "version9"
 JOURNALS = (VERSION2 / "handover", VERSION2 / "rubble", VERSION3 / "handover", VERSION3 / "cleanup",
             VERSION4 / "handover", VERSION4 / "cleanup", VERSION4 / "rubble",
             VERSION5 / "handover", VERSION5 / "cleanup", VERSION5 / "rubble", VERSION5 / "statements",
             VERSION6 / "handover", VERSION6 / "rubble", VERSION7 / "handover", VERSION7 / "cleanup", VERSION7 / "rubble",
-            VERSION8 / "handover", VERSION8 / "cleanup", VERSION8 / "rubble", VERSION8 / "words")
+            VERSION8 / "handover", VERSION8 / "cleanup", VERSION8 / "rubble", VERSION8 / "words",
+            VERSION9 / "handover", VERSION9 / "role_swap", VERSION9 / "rubble")
 
 
 # An old journal that recorded a bug since mended diverges exactly where the mend decides otherwise, and
@@ -77,7 +80,7 @@ def _diverges_only_where_mended(path, result) -> bool:
 
 def test_the_old_journals_are_of_the_versions_before():
     versions = {read_journal(path).metadata["schema_version"] for path in JOURNALS}
-    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7", "8"} and SCHEMA_VERSION == 9
+    assert versions == {str(v) for v in upcast.UPCAST} == {"2", "3", "4", "5", "6", "7", "8", "9"} and SCHEMA_VERSION == 10
 
 
 @pytest.mark.parametrize("path", JOURNALS, ids=lambda p: f"{p.parent.name}-{p.name}")
@@ -127,8 +130,8 @@ def test_reading_a_journal_reads_no_network_file(monkeypatch):
 
 @pytest.mark.parametrize("old_log", [VERSION2 / "handover", VERSION3 / "handover", VERSION4 / "handover",
                                      VERSION5 / "statements", VERSION6 / "handover", VERSION7 / "handover",
-                                     VERSION8 / "handover"],
-                         ids=["version2", "version3", "version4", "version5", "version6", "version7", "version8"])
+                                     VERSION8 / "handover", VERSION9 / "handover"],
+                         ids=["version2", "version3", "version4", "version5", "version6", "version7", "version8", "version9"])
 def test_a_resumed_old_journal_goes_on_in_a_segment_of_todays_version(tmp_path, capsys, old_log):
     log = tmp_path / "handover"
     shutil.copytree(old_log, log)
@@ -661,3 +664,37 @@ def test_the_version8_journals_read_with_terms_in_their_adverts_and_judged_words
     assert [str(w.command) for w in judged if w.judged == "ignored"] == ["moveObject(self,object_0,up)", "look(self,right)"]
     mug = next(w for w in judged if w.word == "mug")
     assert isinstance(mug.command, Predicate) and mug.command.name == "INSTRUCT"
+
+
+# -- version 9 to 10: an observed report's facts are predicates ----------------------------------
+
+def _as_version9_report(report: inputs.Observed, texts: tuple[str, ...] = ()) -> bytes:
+    """An observed report as version 9 wrote it: each fact its text form (and `texts`, text that is none)."""
+    body = msgspec.to_builtins(report) | {"facts": [str(f) for f in report.facts] + list(texts)}
+    return msgspec.json.encode({"source": "sim", "input_id": 3, "body": body, "time_ns": 5, "v": 9})
+
+
+_facts = st.builds(lambda name, args: Predicate(name, tuple(args)), _names, st.lists(_names.map(atom), min_size=1, max_size=3))
+
+
+@given(facts=st.lists(_facts, max_size=6, unique=True).map(tuple),
+       no_terms=st.lists(st.sampled_from(["holding(self,", "not a fact", "", "visible(cup))"]), max_size=2).map(tuple))
+def test_an_observed_reports_facts_upcast_from_their_text_to_predicates(facts, no_terms):
+    report = inputs.Observed(predicates=("holding", "visible"), things=("self", "cup"), facts=facts)
+    record = upcast.Upcaster().decode_input(_as_version9_report(report, no_terms), version=9)
+    assert record == inputs.Input(source="sim", input_id=3, body=report, time_ns=5)  # the text that is none left out
+    assert codec.decode_input(codec.encode(record)) == record
+
+
+def test_the_version9_journals_read_with_predicates_in_their_observed_reports_and_believe_as_before():
+    for name in ("handover", "role_swap", "rubble"):
+        read = read_journal(VERSION9 / name)
+        reports = [e.record.body for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Observed)]
+        assert reports and all(isinstance(f, Predicate) for r in reports for f in r.facts)
+        believed = app.fold_entries(read.entries).world.facts
+        observed = {f for e in read.entries if isinstance(e.record, events.FactsChanged) and e.record.how == "observed"
+                    for f in e.record.added}
+        assert observed and {f for f in believed if believed[f] == "observed"} <= observed
+    handover = [e.record.body for e in read_journal(VERSION9 / "handover").entries
+                if e.is_input and isinstance(e.record.body, inputs.Observed)]
+    assert Predicate("holding", (Constant("human"), Constant("plate"))) in handover[-1].facts

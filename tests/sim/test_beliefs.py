@@ -27,7 +27,7 @@ def _last_report(s) -> inputs.Observed:
 
 def test_after_the_handover_the_beliefs_are_what_the_simulation_sees(run_session):
     s = run_session(HANDOVER)
-    assert _covered(s.state["facts"]) == set(_last_report(s).facts)
+    assert _covered(s.state["facts"]) == set(map(str, _last_report(s).facts))
     # the human took the knife and put it down, the robot let go of both: none of it is still believed
     for stale in ("holding(human,knife)", "touching(human,knife)", "holding(self,knife)", "holding(self,plate)",
                   "touching(self,plate)"):
@@ -41,7 +41,7 @@ def test_after_the_handover_the_beliefs_are_what_the_simulation_sees(run_session
 def test_after_the_role_swap_the_beliefs_are_what_the_simulation_sees(run_session):
     taught = run_session(TEACH_PASS)
     s = run_session(ROLE_SWAP, knowledge=taught.log)
-    assert _covered(s.state["facts"]) == set(_last_report(s).facts)
+    assert _covered(s.state["facts"]) == set(map(str, _last_report(s).facts))
     assert "holding(human,spoon)" not in s.state["facts"] and "touching(human,spoon)" not in s.state["facts"]
 
 
@@ -68,7 +68,7 @@ FACT = st.builds(lambda p, a, b: f"{p}({a},{b})", st.sampled_from(REPORTED + ("m
 def test_a_report_leaves_believed_exactly_what_it_sees_of_what_it_speaks_for(believed, seen, things):
     seen = {f for f in seen if f.split("(", 1)[0] in REPORTED}
     before = world_subsystem.World(facts={parse_term(f): "assumed" for f in sorted(believed)})
-    report = inputs.Observed(predicates=REPORTED, things=tuple(sorted(things)), facts=tuple(sorted(seen)))
+    report = inputs.Observed(predicates=REPORTED, things=tuple(sorted(things)), facts=tuple(parse_term(f) for f in sorted(seen)))
     after = before
     for event in world_subsystem.belief_changes(before, report, seq=1):
         after = world_subsystem.FOLDS[type(event)](after, 2, 0, event)
