@@ -15,13 +15,11 @@ from __future__ import annotations
 import functools
 import re
 
-import msgspec
-
 from engine import world
-from engine.language import acts, context
+from engine.language import acts, context, proposals
 from engine.wording import generate
 from schemas import events
-from schemas.references import Pending, ReferenceState
+from schemas.references import ReferenceState
 from schemas.terms import Predicate, Term, Variable, conj, conjuncts
 
 MOST_STEPS = 4  # WordNet hypernym steps from the noun's sense and the kind's sense to a common one
@@ -65,13 +63,9 @@ def asked(turn, before: ReferenceState, semantics: Term):
     described = [p.name for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.args == (x,)
                  and p.name not in _MARKERS]
     question = generate.thing_meant(described, context.describer(turn, refs)(thing))
-    pending = msgspec.structs.replace(before, pending=Pending(meant, turn.speaker, "", (acts.PROPOSED,), (),
-                                                              rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,
                                       command=meant))
-    turn.record(pending, turn.nlu.Resolution("ambiguous", question=question, reason=f"'{noun}' is close to '{kind}'"))
-    turn.say(question)
-    return pending, False
+    return proposals.ask_to_do(turn, before, (meant,) + tuple(turn.rest), question, f"'{noun}' is close to '{kind}'"), False
 
 
 def _a_noun(lexicon, word: str) -> bool:

@@ -9,10 +9,8 @@ from __future__ import annotations
 
 import re
 
-import msgspec
-
 from engine import world
-from engine.language import acts
+from engine.language import acts, proposals
 from schemas.directions import split_degree
 from schemas.references import Pending
 from schemas.terms import Constant, Predicate, Term, Variable, conj, conjuncts
@@ -123,16 +121,15 @@ def measured_look(semantics: Term, measures: list[str]) -> bool:
     return acts.core_name(semantics) == LOOK and bool(measures)
 
 
-def asked_to_look(speaker: str, direction: str | None) -> Pending:
-    """The question `nothing_to_go_on` asks, pending: "yes" looks that way (a proposal), a side
-    answers "which way?" (a direction asked for)."""
-    if direction is None:
-        look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),))))
-        asked = Predicate(look.name, look.args[:2] + (Predicate(LOOK, (Constant("self"), Variable("D9"))),))
-        return Pending(asked, speaker, "D9", (acts.DIRECTION,), ())
-    look = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"),
-                                                                                        Constant(direction)))))
-    return Pending(look, speaker, "", (acts.PROPOSED,), ())
+def which_way_to_look(speaker: str) -> Pending:
+    """"Which way should I look?" pending: a side answers it (a direction asked for)."""
+    asked = Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"), Variable("D9")))))
+    return Pending(asked, speaker, "D9", (acts.DIRECTION,), ())
+
+
+def look_that_way(speaker: str, direction: str) -> Predicate:
+    """A look `direction`, as `speaker` would have asked for it."""
+    return Predicate("INSTRUCT", (Constant(speaker), Constant("self"), Predicate(LOOK, (Constant("self"), Constant(direction)))))
 
 
 def _side_words(direction: str) -> str:
@@ -156,11 +153,11 @@ def ask_instead(turn, refs, said: Term, measures: list[str]) -> bool:
     direction = _said_direction(said)
     if direction is None and not measures:
         return False
-    pending = asked_to_look(turn.speaker, direction)
-    question = nothing_to_go_on(direction)
-    turn.record(msgspec.structs.replace(refs, pending=pending),
-                turn.nlu.Resolution("ambiguous", question=question, reason="no move to go on with"))
-    turn.say(question)
+    question, reason = nothing_to_go_on(direction), "no move to go on with"
+    if direction is None:
+        proposals.ask(turn, refs, which_way_to_look(turn.speaker), question, reason)
+    else:  # "yes" looks that way
+        proposals.ask_to_do(turn, refs, (look_that_way(turn.speaker, direction),), question, reason)
     return True
 
 

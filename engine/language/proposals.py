@@ -22,13 +22,27 @@ from schemas.terms import Constant, Predicate, Term, Variable, conjuncts
 KINDS = ((acts.PROPOSED,), (acts.SUGGESTION,))  # a thing or a part proposed; a verb proposed
 
 
-def ask_to_do(turn, refs: ReferenceState, parts, question: str, reason: str) -> None:
+def ask(turn, refs: ReferenceState, pending: Pending, question: str, reason: str) -> ReferenceState:
+    """`question` asked, `pending` waiting for its answer, recorded as an ambiguous resolution for
+    `reason`; the references it leaves."""
+    asked = msgspec.structs.replace(refs, pending=pending)
+    turn.record(asked, turn.nlu.Resolution("ambiguous", question=question, reason=reason))
+    turn.say(question)
+    return asked
+
+
+def ask_to_do(turn, refs: ReferenceState, parts, question: str, reason: str) -> ReferenceState:
     """Nothing done yet: `question` asked ("Shall I grasp the knife?"), the commands `parts` kept as a
     proposal whose yes does them all and whose no drops them (`answered`)."""
-    pending = Pending(parts[0], turn.speaker, "", (acts.PROPOSED,), (), rest=tuple(parts[1:]))
-    turn.record(msgspec.structs.replace(refs, pending=pending),
-                turn.nlu.Resolution("ambiguous", question=question, reason=reason))
-    turn.say(question)
+    return ask(turn, refs, Pending(parts[0], turn.speaker, "", (acts.PROPOSED,), (), rest=tuple(parts[1:])),
+               question, reason)
+
+
+def ask_if_meant(turn, refs: ReferenceState, meant, otherwise, question: str, reason: str) -> ReferenceState:
+    """A known verb proposed for an unknown one ("Do you mean grab the cup?"): a yes does the commands
+    `meant`, a bare no the commands `otherwise` (the words as said), a drop neither (`answered`)."""
+    return ask(turn, refs, Pending(meant[0], turn.speaker, "", (acts.SUGGESTION,), (), rest=tuple(meant[1:]),
+                                   otherwise=tuple(otherwise)), question, reason)
 
 
 def proposes(pending: Pending | None) -> bool:

@@ -12,13 +12,13 @@ import msgspec
 from engine import world
 from engine.dialogue import remarks, unanswerable
 from engine.goals import phrases, placing
-from engine.language import acts, checks, context, known
+from engine.language import acts, checks, context, known, proposals
 from engine.language.context import Turn
 from engine.nlu import quantities
 from engine.wording import generate, meaning
 from engine.wording.said import say
 from schemas import events
-from schemas.references import Pending, ReferenceState
+from schemas.references import ReferenceState
 from schemas.terms import Constant, Predicate, Term, conj, conjuncts
 
 
@@ -182,11 +182,8 @@ def grasp_offered(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Re
     if ref is None:
         return None
     question = meaning.grasp_instead(phrases.verb_phrase(context.describer(turn, resolved_refs), GRASP, [ref]))
-    refs = msgspec.structs.replace(refs, pending=Pending(grasp, turn.speaker, "", (acts.PROPOSED,), (),
-                                                         rest=turn.rest))  # a no drops it, a thing said is taken
-    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question, reason="no hand-over is learned"))
-    turn.say(question)
-    return refs, False
+    # a no drops it, a thing said is taken
+    return proposals.ask_to_do(turn, refs, (grasp,) + tuple(turn.rest), question, "no hand-over is learned"), False
 
 
 def unparsed_by_meaning(turn: Turn, refs: ReferenceState, unknown: list[str]) -> bool:
@@ -398,16 +395,12 @@ def _reworded(turn: Turn, word: str):
 
 def _ask_suggestion(turn: Turn, refs: ReferenceState, otherwise: tuple[Term, ...], word: str, found, meant: tuple[Term, ...]):
     action = acts.core(meant[0])
-    pending = Pending(meant[0], turn.speaker, "", (acts.SUGGESTION,), (), rest=meant[1:], otherwise=otherwise)
-    refs = msgspec.structs.replace(refs, pending=pending)
     question = generate.did_you_mean(found.said)
     turn.out.append(events.WordJudged(cause=turn.seq, word=word, judged="suggested",
                                       action=action.name if action is not None else found.near.action,
                                       reworded=found.said))
-    turn.record(refs, turn.nlu.Resolution("ambiguous", question=question,
-                                          reason=f"'{word}' is close to '{found.near.phrase}'"))
-    turn.say(question)
-    return refs, False
+    return proposals.ask_if_meant(turn, refs, meant, otherwise, question,
+                                  f"'{word}' is close to '{found.near.phrase}'"), False
 
 
 def _verb_phrases(turn: Turn) -> tuple[tuple[str, str], ...]:
