@@ -21,7 +21,8 @@
         the same study with every session taught through the engine (studies.transparency.sessions):
         the teacher's utterances and moves as inputs, the parser, the dialogue, the tabletop
         world, one journal per teacher and condition under DIR (default runs/transparency-<n>),
-        the measures read from the journals.
+        the measures read from the journals; the floor's perfect demonstrations too
+        (studies.transparency.floor: DIR/<task>/perfect-NN.mcap).
     teachbus experiment transparency --calibrate [--teachers 18] [--seed 1000] [--out docs/calibration.txt]
         fit the teacher model's free parameters (studies/teachers/teachers.toml) to the
         seed's clarification counts and re-demonstrations; prints the grid and the choice.
@@ -242,7 +243,7 @@ def transparency(args: argparse.Namespace) -> int:
         engine_run = _through_engine(tasks, args)
         if engine_run is None:
             return 2
-        options["session"], journals = engine_run
+        options["session"], options["perfect"], journals = engine_run
     results = []
     for task in tasks:
         with _progress(f"transparency {task}: teachers", "teachers") as advance:
@@ -260,10 +261,11 @@ def transparency(args: argparse.Namespace) -> int:
 
 
 def _through_engine(tasks: tuple[str, ...], args: argparse.Namespace):
-    """The session runner that teaches through the engine, or None (said why) for a task it cannot."""
+    """The runners of the sessions and of the floor's perfect demonstrations that teach through the
+    engine, and where their journals go, or None (said why) for a task it cannot."""
     from engine.cli.preflight import new_log_dir
     from studies.tasks import spec as task_spec
-    from studies.transparency import experiment
+    from studies.transparency import experiment, floor
     from studies.transparency import sessions as study_sessions
 
     try:
@@ -273,7 +275,7 @@ def _through_engine(tasks: tuple[str, ...], args: argparse.Namespace):
         print(f"teachbus: {err}", file=sys.stderr)
         return None
     out_dir = args.journals or new_log_dir("transparency")
-    return study_sessions.through_engine(out_dir), out_dir
+    return study_sessions.through_engine(out_dir), floor.through_engine(out_dir), out_dir
 
 
 def _sensitivity(experiment, args: argparse.Namespace) -> int:

@@ -39,7 +39,7 @@ import math
 import warnings
 import zlib
 from pathlib import Path
-from typing import Callable, Iterator, Literal
+from typing import Callable, Literal, Sequence
 
 import msgspec
 import numpy as np
@@ -53,6 +53,7 @@ from studies.teachers.model import (Listener, Session, Table, Teacher, demonstra
                                     make_teacher, never_placed, placement_judgement, rearranged, step_target, times_missed,
                                     understood, with_parameters, wrong_share)
 from studies.tasks import spec as task_spec
+from studies.transparency import floor
 from studies.transparency.goal_distance import goal_distance
 
 Task = Literal["cleanup", "door"]
@@ -281,23 +282,41 @@ def teacher_rng(seed: int, task: Task, teacher: int) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, teacher, _task_code(task)]))
 
 
-def relations_per_action(task: str, once: bool = False) -> list[int]:
-    """Raw relations per action: how many relations each of the task's steps changes when
-    carried out exactly (no hand noise, no bumps), with the task's relation models; as the robot
-    stores them, or (`once`) a relation and its converse counted once, as section 7.2 counts."""
+# How the floor's perfect demonstrations are taught: task -> each one's learned goal, objectives and table.
+# The library's own (below) by default; `studies.transparency.floor.through_engine` teaches them through the engine.
+PerfectRunner = Callable[[str], Sequence[floor.Demonstrated]]
+
+
+def library_perfect(task: str) -> tuple[floor.Demonstrated, ...]:
+    """Every perfect demonstration of `task` (`floor.ways`) with the library's transitions called directly."""
     spec = task_spec.load_task(task)
     models = relation_models(spec)
-    positions = dict(spec.initial_positions())
-    before = task_beliefs(spec, dict(positions))
-    counts = []
-    for step in spec.steps:
-        x, y = step_target(step, (step.sides or ("right",))[0], step.distance, positions)
-        positions[step.object] = (x, y, positions[step.object][2])
-        after = task_beliefs(spec, dict(positions))
-        objectives = demonstration.observe_move(before, after, models).objectives
-        counts.append(len(normalised(objectives)) if once else len(objectives))
-        before = after
-    return counts
+    out = []
+    for way in floor.ways(spec):
+        table = Table(spec, dict(spec.initial_positions()))
+        state = learning.start_task(learning.LearningState(), spec.name, beliefs_of(table))
+        objectives = []
+        for i in way.order:
+            step = spec.steps[i]
+            state = learning.begin_move(state, beliefs_of(table))
+            table.put(step.object, *step_target(step, way.sides[i], step.distance, table.positions))
+            state, seen = learning.end_move(state, beliefs_of(table), models)
+            objectives.append(tuple(seen.objectives))
+        state = learning.end_demonstration(state, beliefs_of(table), models)
+        out.append(floor.Demonstrated(way, tuple(learning.learned_goal(state)), tuple(objectives), dict(table.positions)))
+    return tuple(out)
+
+
+def _per_action(demonstrated: floor.Demonstrated, once: bool) -> list[int]:
+    return [len(normalised(o)) if once else len(o) for o in demonstrated.objectives]
+
+
+def relations_per_action(task: str, once: bool = False, perfect: PerfectRunner = library_perfect) -> list[int]:
+    """Raw relations per action: how many relations each of the task's steps changes when
+    carried out exactly (no hand noise, no bumps; on the first side each "next to" step names, in
+    the task file's order), with the task's relation models; as the robot stores them, or (`once`) a
+    relation and its converse counted once, as section 7.2 counts."""
+    return _per_action(perfect(task)[0], once)
 
 
 def stored_goal_distance(expert, learned) -> int:
@@ -308,34 +327,15 @@ def stored_goal_distance(expert, learned) -> int:
     return len(e | p) - len(e & p)
 
 
-def perfect_demonstrations(task: str) -> Iterator[tuple[task_spec.TaskSpec, Table, learning.LearningState]]:
-    """Every demonstration without any error (each step exactly as the task file says, at its
-    distance, no bump, no extra move), over every side a teacher may choose for its "next to"
-    steps and, for a task whose steps may come in either order, both orders: the table after
-    it and what the robot believes then, unclarified."""
-    spec = task_spec.load_task(task)
-    models = relation_models(spec)
-    side_choices = [s.sides or ("",) for s in spec.steps]
-    orders = [list(range(len(spec.steps)))]
-    if len(spec.steps) > 1 and all(s.target is None for s in spec.steps):
-        orders.append(orders[0][::-1])
-    for sides in itertools.product(*side_choices):
-        for order in orders:
-            table = Table(spec, dict(spec.initial_positions()))
-            state = learning.start_task(learning.LearningState(), spec.name, beliefs_of(table))
-            for i in order:
-                step = spec.steps[i]
-                state = learning.begin_move(state, beliefs_of(table))
-                table.put(step.object, *step_target(step, sides[i], step.distance, table.positions))
-                state, _ = learning.end_move(state, beliefs_of(table), models)
-            yield spec, table, learning.end_demonstration(state, beliefs_of(table), models)
+def _distances(spec: task_spec.TaskSpec, demonstrated: Sequence[floor.Demonstrated], distance: Callable) -> list[int]:
+    return sorted(distance(spec.expert_goal(), d.goal) for d in demonstrated)
 
 
-def perfect_demonstration_distances(task: str, distance: Callable = goal_distance) -> list[int]:
-    """The floor of the goal distance: what each perfect demonstration (`perfect_demonstrations`)
-    gets, learned and unclarified, sorted."""
-    return sorted(distance(spec.expert_goal(), learning.learned_goal(state))
-                  for spec, _, state in perfect_demonstrations(task))
+def perfect_demonstration_distances(task: str, distance: Callable = goal_distance,
+                                    perfect: PerfectRunner = library_perfect) -> list[int]:
+    """The floor of the goal distance: what each perfect demonstration (`floor.ways`: every side of each
+    "next to" step, both orders where the steps may come in either) gets, learned and unclarified, sorted."""
+    return _distances(task_spec.load_task(task), perfect(task), distance)
 
 
 _AXES = ((relations.LEFT_OF, relations.RIGHT_OF), (relations.TOP_OF, relations.BOTTOM_OF))
@@ -354,7 +354,7 @@ def _extraneous_kind(spec: task_spec.TaskSpec, r: Relation) -> str:
     return "with a fixed object" if {r.a, r.b} & fixed else "with another movable object"
 
 
-def floor_breakdown(task: str) -> dict:
+def floor_breakdown(task: str, perfect: PerfectRunner = library_perfect) -> dict:
     """Where the floor comes from, as a mean over the perfect demonstrations: the learned goal's
     extraneous relations by whom they relate, the expert relations it lacks, and, for every pair
     of a moved object with another object (each pair once), which of its two possible directions
@@ -362,28 +362,32 @@ def floor_breakdown(task: str) -> dict:
     direction was not: it held before the move already (unchanged, so not an objective), the pair
     lies along the other axis (a direction holds on that one only), or no direction holds at all
     (beyond every direction's reach)."""
+    return _breakdown(task_spec.load_task(task), perfect(task))
+
+
+def _breakdown(spec: task_spec.TaskSpec, demonstrated: Sequence[floor.Demonstrated]) -> dict:
     ways, extraneous, missing = 0, {}, 0
     coverage = {"pairs": 0, "directions_learned": 0, "next_to_learned": 0,
                 "held before the move": 0, "along the other axis": 0, "beyond reach": 0}
-    for spec, table, state in perfect_demonstrations(task):
+    models, expert = relation_models(spec), normalised(spec.expert_goal())
+    for d in demonstrated:
         ways += 1
-        models, expert = relation_models(spec), normalised(spec.expert_goal())
-        learned = normalised(learning.learned_goal(state))
+        learned = normalised(d.goal)
         for r in sorted(learned - expert):
             kind = _extraneous_kind(spec, r)
             extraneous[kind] = extraneous.get(kind, 0) + 1
         missing += len(expert - learned)
-        now = normalised(relations.true_relations(models, table.positions))
+        now = normalised(relations.true_relations(models, d.table))
         moved = [s.object for s in spec.steps]
-        pairs = sorted({tuple(sorted((m, o))) for m in moved for o in table.positions if o != m})
+        pairs = sorted({tuple(sorted((m, o))) for m in moved for o in d.table if o != m})
         for a, b in pairs:
             coverage["pairs"] += 1
             coverage["next_to_learned"] += normalise(Relation(relations.NEXT_TO, a, b)) in learned
             directions = [_pair_directions(a, b, axis) for axis in _AXES]
-            for d in directions:
-                if d & learned:
+            for direction in directions:
+                if direction & learned:
                     coverage["directions_learned"] += 1
-                elif d & now:
+                elif direction & now:
                     coverage["held before the move"] += 1
                 elif any(other & now for other in directions):
                     coverage["along the other axis"] += 1
@@ -485,14 +489,17 @@ def _summary(values: list[int]) -> dict:
             "median": float(np.median(a)) if len(a) else None, "distances": list(values)}
 
 
-def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> dict:
-    """Tables 4/5, the clarification counts, the curves and the rows of one task."""
+def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int,
+              perfect: PerfectRunner = library_perfect) -> dict:
+    """Tables 4/5, the clarification counts, the curves, the floor (`perfect` teaches its perfect
+    demonstrations) and the rows of one task."""
     ntt = [r.ntt for r in rows if r.ntt is not None]
     tt = [r.tt for r in rows if r.tt is not None]
     d_ntt = np.array([s.distance for s in ntt], float)
     d_tt = np.array([s.distance for s in tt], float)
     summary_ntt, summary_tt = _summary([s.distance for s in ntt]), _summary([s.distance for s in tt])
     spec = task_spec.load_task(task)
+    demonstrated = perfect(task)
     return {
         "task": task, "task_name": spec.name, "design": design, "teachers": len(rows), "seed": seed,
         "ntt": summary_ntt, "tt": summary_tt,
@@ -511,20 +518,22 @@ def summarise(task: Task, rows: list[TeacherRow], design: Design, seed: int) -> 
         "seed_task": seed_task_of(spec),
         "ntt_group": ntt_group_of(spec) if design == "seed" else "",
         "seed_results": SEED_RESULTS.get(seed_task_of(spec)),
-        "raw_relations_per_action": relations_per_action(task),
-        "relations_per_action_once": relations_per_action(task, once=True),
-        "perfect_demonstration": _summary(perfect_demonstration_distances(task)),
-        "perfect_demonstration_stored": _summary(perfect_demonstration_distances(task, stored_goal_distance)),
-        "floor_breakdown": floor_breakdown(task),
+        "raw_relations_per_action": _per_action(demonstrated[0], once=False),
+        "relations_per_action_once": _per_action(demonstrated[0], once=True),
+        "perfect_demonstration": _summary(_distances(spec, demonstrated, goal_distance)),
+        "perfect_demonstration_stored": _summary(_distances(spec, demonstrated, stored_goal_distance)),
+        "floor_breakdown": _breakdown(spec, demonstrated),
         "rows": [msgspec.to_builtins(r) for r in rows],
     }
 
 
 def run_experiment(task: Task, teachers: int = 18, seed: int = 0, progress: Callable[[int, int], None] | None = None,
-                   design: Design = "seed", model: dict | None = None, session: SessionRunner = library_session) -> dict:
-    """Run the study for one task (the seed's design by default; `session` teaches each session)."""
+                   design: Design = "seed", model: dict | None = None, session: SessionRunner = library_session,
+                   perfect: PerfectRunner = library_perfect) -> dict:
+    """Run the study for one task (the seed's design by default; `session` teaches each session,
+    `perfect` the floor's perfect demonstrations)."""
     return summarise(task, run_rows(task, teachers, seed, design, model, progress=progress, session=session),
-                     design, seed)
+                     design, seed, perfect)
 
 
 # ---- calibration ----------------------------------------------------------------------

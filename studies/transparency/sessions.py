@@ -45,17 +45,29 @@ def journal_path(out_dir: Path, task: str, teacher: int, condition: str) -> Path
 def run_session(out_dir: Path, condition: str, spec: task_spec.TaskSpec, teacher: Teacher,
                 rng: np.random.Generator) -> Session:
     """One teacher's session through the engine, journaled; its measures read from the journal."""
-    from replay.reader import read_journal
-
     scene = scenes.scene_for(spec, out_dir)
     log = journal_path(out_dir, spec.name, teacher.index, condition)
-    log.parent.mkdir(parents=True, exist_ok=True)
-    settings = Settings(transparent=condition == "TT", relations=spec.relations)
-    hub = buses.LocalHub()
-    extra = {"scene": scene, "seed": "0", "study": f"seed 002, {spec.name}, teacher {teacher.index}, {condition}"}
-    engine = engine_for_log(settings, log, False, None, extra)
-    EngineShell(engine, buses.LocalBus(hub)).start(synchronous=True)
     conversation = study_teacher.Conversation(study_teacher.teach(spec, teacher, condition, rng))
+    study = f"seed 002, {spec.name}, teacher {teacher.index}, {condition}"
+    records = journaled_session(log, Settings(transparent=condition == "TT", relations=spec.relations), scene, study,
+                                conversation, _script_header(spec, teacher, condition, scene))
+    outcome = conversation.outcome
+    return study_measures.session_from_records(spec, condition, records, bool(outcome.get("looked_wrong")),
+                                               float(outcome.get("wrong_share", 0.0)))
+
+
+def journaled_session(log: Path, settings: Settings, scene: str, study: str, conversation, header: str) -> list:
+    """One session through the engine into the journal `log`: an engine and its shell on an in-process
+    bus, the kinematic tabletop of `scene` in lockstep, and `conversation` (its `respond` the teacher's
+    next line from what it heard, `outcome` set once it is over) as an interactive runner; the lines
+    said go beside the journal as a session script after `header`. The journal's records (inputs and
+    events, in order); `SessionFailed` when the session did not run to its end."""
+    from replay.reader import read_journal
+
+    log.parent.mkdir(parents=True, exist_ok=True)
+    hub = buses.LocalHub()
+    engine = engine_for_log(settings, log, False, None, {"scene": scene, "seed": "0", "study": study})
+    EngineShell(engine, buses.LocalBus(hub)).start(synchronous=True)
     try:
         bus = buses.LocalBus(hub)
         sim = simulation_adapter(bus, settings.session, scene, 0, False, ENGINE_READY_TIMEOUT_S)
@@ -65,13 +77,10 @@ def run_session(out_dir: Path, condition: str, spec: task_spec.TaskSpec, teacher
         result = runner.run()
     finally:
         engine.journal.close()
-    log.with_suffix(".txt").write_text(_script_header(spec, teacher, condition, scene) + runner.script())
+    log.with_suffix(".txt").write_text(header + runner.script())
     if not result.completed or conversation.outcome is None:
         raise SessionFailed(f"{log}: {result.problem or 'the teacher did not finish'}")
-    records = [e.record for e in read_journal(engine.journal.path).entries]
-    outcome = conversation.outcome
-    return study_measures.session_from_records(spec, condition, records, bool(outcome.get("looked_wrong")),
-                                               float(outcome.get("wrong_share", 0.0)))
+    return [e.record for e in read_journal(engine.journal.path).entries]
 
 
 def _script_header(spec: task_spec.TaskSpec, teacher: Teacher, condition: str, scene: str) -> str:

@@ -323,13 +323,16 @@ LIBRARY_RUNS = {
     "studies.rubble.execution": "the library run's own carrying out (contexts.actions, carrying, learning)",
     "studies.rubble.diagnosis": "the library run's disconnected-node diagnosis over its Network",
     "studies.transparency.experiment": "the library run of seed 002 (engine.transparency's learning, clarification, "
-                                       "placement), the harness of both its runs: the calibration and the sensitivity "
-                                       "table run about 4,000 sessions a grid, 0.06 s each in the library against 0.36 s "
-                                       "and a journal each through the engine (docs/studies.md), and every table's floor "
-                                       "(19 perfect demonstrations, relations per action) calls the learner directly",
+                                       "placement), the harness of both its runs: the calibration grid and the "
+                                       "sensitivity table run about 4,000 sessions a grid, each with its table's floor, "
+                                       "0.06 s a session in the library against 0.36 s and a journal each through the "
+                                       "engine (docs/studies.md); through the engine (--through-engine) the sessions "
+                                       "and the floor's 19 perfect demonstrations (studies.transparency.floor) are "
+                                       "taught as journaled sessions, the figures the same",
 }
 THROUGH_ENGINE = ("studies.rubble.through_engine", "studies.rubble.sessions", "studies.rubble.kinematic_adapter",
-                  "studies.transparency.sessions", "studies.transparency.measures", "studies.teachers.spoken",
+                  "studies.transparency.sessions", "studies.transparency.measures", "studies.transparency.floor",
+                  "studies.teachers.spoken",
                   "studies.teachers.model")
 
 
