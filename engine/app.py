@@ -12,6 +12,7 @@ from engine.core import Engine
 from engine.journal import Entry, Journal, MemoryJournal
 from engine.settings import Settings
 from schemas import SCHEMA_VERSION, inputs
+from schemas.scripts import Script
 
 METADATA_SETTINGS = "settings"
 
@@ -68,16 +69,39 @@ def fold_entries(entries: list[Entry], upto: int | None = None):
     return registry.fold(registry.initial(), ((e.seq, e.time_ns, e.record) for e in chosen))
 
 
-def learned_scripts(state) -> tuple[str, ...]:
+def learned_definitions(state) -> tuple[Script, ...]:
+    """The actions learned in `state`, in name order."""
     from engine.goals import projection
-    from schemas.scripts import to_text
 
     goals: projection.Goals = state.goals
-    return tuple(to_text(s) for _, s in sorted(goals.scripts.items()))
+    return tuple(s for _, s in sorted(goals.scripts.items()))
 
 
-def knowledge_input(origin: str, scripts: tuple[str, ...], input_id: int) -> inputs.Input:
+def learned_scripts(state) -> tuple[str, ...]:
+    """The actions learned in `state` in their text form (an .asl file's), in name order."""
+    from schemas.scripts import to_text
+
+    return tuple(map(to_text, learned_definitions(state)))
+
+
+def knowledge_input(origin: str, scripts: tuple[Script, ...], input_id: int) -> inputs.Input:
     return inputs.Input(source="engine", input_id=input_id, body=inputs.Knowledge(origin=origin, scripts=scripts))
+
+
+def read_scripts(texts: tuple[str, ...], origin: str) -> tuple[tuple[Script, ...], list[str]]:
+    """Scripts in their text form (another engine's answer) as scripts: the ones that parse, and for
+    each that does not, why, in a sentence."""
+    from engine.goals.scripts import parse_script
+
+    scripts, refused = [], []
+    for text in texts:
+        try:
+            scripts.append(parse_script(text))
+        except ValueError as err:
+            refused.append(f"a script from {origin} was not learned: {err}")
+        except RecursionError:
+            refused.append(f"a script from {origin} was not learned: nested too deeply")
+    return tuple(scripts), refused
 
 
 def knowledge_answer(engine: Engine) -> bytes:

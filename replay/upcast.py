@@ -125,6 +125,10 @@ Version 9 to 10 (`SCHEMA_VERSION` 10; older records are first made version-9 one
 - an observed report (`observed`, the world's facts that hold now) held its facts as text
   ("holding(self,cup)"), parsed by the world's decider each time a report came; they are predicates now.
   A text that is no predicate is left out: the decider took it for a fact about nothing it reported on.
+- a knowledge input (`knowledge`, the actions a session starts with or imports) held its scripts' text,
+  parsed by the goal manager's decider; they are `schemas.scripts.Script`s now, read where they came from
+  (an .asl file, a journal, another engine's answer). A text that is no script is left out: its rejection,
+  journaled beside it, is then the one record such a journal's check does not decide again.
 """
 
 from __future__ import annotations
@@ -616,6 +620,20 @@ def _observed_terms(body: dict[str, Any]) -> None:
         body["facts"] = [msgspec.to_builtins(t) for t in found if isinstance(t, Predicate)]
 
 
+def _knowledge_scripts(body: dict[str, Any]) -> None:
+    """A knowledge input's body (version 9) with its scripts' text as scripts; a text that is no script is
+    left out (the decider of its time journaled its rejection beside it, which today's decider does not
+    decide again: such a text came only from another engine's answer, and is refused as it is read now)."""
+    if isinstance(body.get("scripts"), list):
+        scripts = []
+        for text in body["scripts"]:
+            try:
+                scripts.append(_script(text))
+            except (msgspec.ValidationError, RecursionError):
+                continue
+        body["scripts"] = scripts
+
+
 def _judged_command(upcaster: "Upcaster", raw: dict[str, Any]) -> None:
     """A judged word's command text (version 8): a predicate's text its term, any other its words."""
     text = raw.pop("command", "")
@@ -642,13 +660,16 @@ class Upcaster:
         terms, the rest unchanged but for its version); another version is left as it is, for the
         reader to refuse as a mixed journal."""
         advert = version <= 8 and b"capabilities" in data
-        if advert or (version <= 9 and b"observed" in data):
+        if advert or (version <= 9 and (b"observed" in data or b"knowledge" in data)):
             raw = _raw_decoder.decode(data)
             body = raw.get("body") if isinstance(raw, dict) else None
-            if advert and isinstance(body, dict) and body.get("kind") == "capabilities":
+            kind = body.get("kind") if isinstance(body, dict) else None
+            if advert and kind == "capabilities":
                 _advert_terms(body)
-            if isinstance(body, dict) and body.get("kind") == "observed":
+            if kind == "observed":
                 _observed_terms(body)
+            if kind == "knowledge":
+                _knowledge_scripts(body)
             record = msgspec.convert(raw, inputs.Input)
         else:
             record = _input_decoder.decode(data)

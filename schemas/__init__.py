@@ -33,7 +33,9 @@ goal manager used them; `word_judged.command` is the command's term (its words, 
 about words, are `word_judged.reworded`), no longer `str(core)`.
 
 Version 10 (2026-12-25): an observed report (`inputs.Observed`) carries its facts as predicates, no longer
-their text parsed by the world's decider each time a report came.
+their text parsed by the world's decider each time a report came; a knowledge input (`inputs.Knowledge`)
+its scripts as `schemas.scripts.Script`s, read where they came from, no longer their text parsed by the
+goal manager's decider.
 """
 
 SCHEMA_VERSION = 10

@@ -14,6 +14,7 @@ from typing import Annotated, Iterable, Iterator, Literal, Union
 import msgspec
 
 from schemas import SCHEMA_VERSION
+from schemas.scripts import Script
 from schemas.terms import Predicate, Term
 
 # Names (sources, ids, types, colours, primitives) become atoms of logic terms, so they must
@@ -132,12 +133,13 @@ class TutorCommand(Body, tag="tutor_command"):
 
 
 class Knowledge(Body, tag="knowledge"):
-    """Action scripts learned elsewhere: an earlier session's journal, or another robot."""
+    """Action scripts learned elsewhere: an earlier session's journal, an .asl file, or another robot;
+    read where they came from (version 9 and before: their text, parsed by the goal manager's decider)."""
 
     origin: Text
     # made by the engine only (from a file or another engine's answer, never taken from the bus),
     # so bounded by what a journal record holds well rather than by `max_input_bytes`
-    scripts: Annotated[tuple[Annotated[str, msgspec.Meta(max_length=1 << 18)], ...], msgspec.Meta(max_length=4096)] = ()
+    scripts: Annotated[tuple[Script, ...], msgspec.Meta(max_length=4096)] = ()
 
 
 

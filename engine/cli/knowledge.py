@@ -8,29 +8,24 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from schemas.scripts import Script
 
-def load(path: Path) -> tuple[str, ...]:
+
+def load(path: Path) -> tuple[Script, ...]:
     """Learned scripts from a file: action scripts in their text form (.asl), or a journal
     (the fold of its records: no decider runs)."""
     from engine import app
-    from engine.goals.scripts import parse_scripts, to_text
+    from engine.goals.scripts import parse_scripts
     from replay.reader import read_journal
 
     path = Path(path)
     if path.suffix == ".asl":
-        return tuple(to_text(s) for s in parse_scripts(path.read_text()))
+        return tuple(parse_scripts(path.read_text()))
     read = read_journal(path)
-    return app.learned_scripts(app.fold_entries(read.entries))
+    return app.learned_definitions(app.fold_entries(read.entries))
 
 
-def names(scripts: tuple[str, ...]) -> list[str]:
-    """The actions' names, in the order the scripts come."""
-    from engine.goals.scripts import parse_scripts
-
-    return [s.name for s in parse_scripts("\n".join(scripts))]
-
-
-def loaded(scripts: tuple[str, ...]) -> str:
+def loaded(scripts: tuple[Script, ...]) -> str:
     """What a knowledge file gave, for a person: "2 actions: pass, pickUp"."""
-    found = names(scripts)
+    found = [s.name for s in scripts]
     return f"{len(found)} action{'' if len(found) == 1 else 's'}: {', '.join(found)}"

@@ -25,6 +25,7 @@ from engine import app
 from engine.settings import Settings
 from engine.shell import EngineShell
 from schemas import events, keys
+from schemas.scripts import Script
 
 ENGINE_READY_TIMEOUT_S = 30.0
 # how soon a peer tries again to reach an engine that went away (a crash, a restart)
@@ -113,7 +114,7 @@ def engine_for_log(settings: Settings, log: Path, resume: bool, knowledge: Path 
     return engine
 
 
-def knowledge_or_nothing(path: Path) -> tuple[str, ...] | None:
+def knowledge_or_nothing(path: Path) -> tuple[Script, ...] | None:
     """`knowledge.load`, or None with one line on stderr when the file cannot be read: a bad
     knowledge file must not keep the engine from starting (nor print a traceback)."""
     from engine.cli import knowledge
@@ -549,7 +550,7 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAI
     actions were learned from it. What came of it is one line to the person who started the
     engine (`tell`, stderr by default): how many were imported, or why nothing was (no answer in
     `timeout_s`, an answer that holds no action or cannot be read), and each script not learned
-    with its reason. Only an answer with scripts is journaled; the engine goes on either way."""
+    with its reason. Only the scripts that parse are journaled; the engine goes on either way."""
     tell = tell or (lambda line: print(f"teachbus engine: {line}", file=sys.stderr, flush=True))
     answers = bus.query(keys.knowledge_key(session), timeout_s)
     if not answers:
@@ -557,20 +558,22 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAI
              f"with --connect?); nothing imported, this engine starts without its actions")
         return 0
     try:
-        scripts = app.scripts_from_answers(answers)
+        texts = app.scripts_from_answers(answers)
     except RecursionError:
         tell(f"the answer of session {session} is nested too deeply; nothing imported")
         return 0
-    if not scripts:
+    if not texts:
         tell(f"session {session} answered, but with no action this engine can read; nothing imported")
         return 0
-    mark = engine.state.intake.sources.get("engine")
-    outcome = engine.accept_input(app.knowledge_input(f"the robot of session {session}", scripts, (mark.high if mark else 0) + 1))
-    engine.journal.flush()
-    records = [entry.record for entry in outcome.entries]
-    loaded = [s.name for r in records if isinstance(r, events.ActionsLoaded) for s in r.definitions]
-    refused = [r.reason for r in records if isinstance(r, events.InputRejected)]
-    tell(f"imported {len(loaded)} of {len(scripts)} actions from session {session}" + (f": {', '.join(loaded)}" if loaded else ""))
+    origin = f"the robot of session {session}"
+    scripts, refused = app.read_scripts(texts, origin)
+    loaded: list[str] = []
+    if scripts:
+        mark = engine.state.intake.sources.get("engine")
+        outcome = engine.accept_input(app.knowledge_input(origin, scripts, (mark.high if mark else 0) + 1))
+        engine.journal.flush()
+        loaded = [s.name for e in outcome.entries if isinstance(e.record, events.ActionsLoaded) for s in e.record.definitions]
+    tell(f"imported {len(loaded)} of {len(texts)} actions from session {session}" + (f": {', '.join(loaded)}" if loaded else ""))
     for reason in refused:
         tell(reason)
     return len(loaded)

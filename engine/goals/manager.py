@@ -21,7 +21,7 @@ from engine.fold import Subsystem
 from engine.goals import conditions, descriptions, interpreter, learning, phrases, placing, projection
 from engine.goals.interpreter import Active, Context
 from engine.goals.projection import NAME, GoalRecord, Goals  # noqa: F401 - read by the goals' other users as manager.*
-from engine.goals.scripts import Script, Step, parse_script
+from engine.goals.scripts import Step
 from engine.settings import Settings
 from engine.wording import generate
 from engine.wording.said import say
@@ -440,21 +440,10 @@ _decide_left = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_a
 
 
 def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-    """Parse the scripts of a knowledge input once: the ones that parse are loaded."""
-    out: list = []
-    loaded: list[Script] = []
-    for text in record.body.scripts:
-        try:
-            loaded.append(parse_script(text))
-        except ValueError as err:
-            out.append(events.InputRejected(cause=seq, source=record.source, key="knowledge",
-                                            reason=f"a script from {record.body.origin} was not learned: {err}"))
-        except RecursionError:
-            out.append(events.InputRejected(cause=seq, source=record.source, key="knowledge",
-                                            reason=f"a script from {record.body.origin} was not learned: nested too deeply"))
-    if loaded:
-        out.insert(0, events.ActionsLoaded(cause=seq, origin=record.body.origin, definitions=tuple(loaded)))
-    return out
+    """The scripts of a knowledge input (read where they came from: `app.read_scripts`) loaded."""
+    if not record.body.scripts:
+        return []
+    return [events.ActionsLoaded(cause=seq, origin=record.body.origin, definitions=record.body.scripts)]
 
 
 # --- a goal cut short by the subsystem that submitted it (seed 001's contexts pre-empt a step) ---

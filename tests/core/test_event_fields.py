@@ -244,15 +244,13 @@ def test_an_adverts_conditions_are_terms_and_its_text_names(value_type):
             assert "Predicate" in repr(info.type), f"{owner.__name__}.{field} is not a term: {info.type}"
 
 
-# Every input body's text fields (schema 10): words, names or ids; an observed report's facts are terms.
-# `knowledge.scripts` is the one structure still sent as text: action scripts as people write them (an
-# .asl file) or as another engine answers, parsed once by the goal manager's decider, which journals the
-# typed definitions (`actions_loaded`) and rejects, in the journal, a script that does not parse.
+# Every input body's text fields (schema 10): words, names or ids; an observed report's facts are terms,
+# a knowledge input's scripts are scripts.
 INPUT_TEXT_FIELDS = {inputs.Utterance: {"speaker", "text"}, inputs.ObjectPercept: {"id", "type", "colour"},
                      inputs.AgentPercept: {"id", "kind", "name"}, inputs.LinkPose: {"name"},
                      inputs.ActionResult: {"reason"}, inputs.ConsultantSpec: {"name", "types", "properties"},
                      inputs.Capabilities: {"adapter"}, inputs.AdapterLeft: {"adapter"},
-                     inputs.TutorCommand: {"command", "args"}, inputs.Knowledge: {"origin", "scripts"},
+                     inputs.TutorCommand: {"command", "args"}, inputs.Knowledge: {"origin"},
                      inputs.BodyAction: {"agent", "primitive", "args", "reason"},
                      inputs.Observed: {"predicates", "things"}, inputs.Percepts: set(), inputs.Tick: set(),
                      inputs.ObservationResult: set()}
@@ -263,7 +261,8 @@ def test_an_inputs_text_fields_are_words_names_or_ids(body_type):
     assert _text_fields(body_type) == INPUT_TEXT_FIELDS[body_type]
 
 
-def test_every_input_body_is_named_and_an_observed_reports_facts_are_predicates():
+def test_every_input_body_is_named_and_an_observed_reports_facts_are_predicates_and_knowledge_scripts():
     assert set(inputs.InputBody.__args__) <= set(INPUT_TEXT_FIELDS)
-    info = next(f for f in mi.type_info(inputs.Observed).fields if f.name == "facts")
-    assert not _holds_text(info.type) and "Predicate" in repr(info.type)
+    for owner, field, expected in ((inputs.Observed, "facts", "Predicate"), (inputs.Knowledge, "scripts", "Script")):
+        info = next(f for f in mi.type_info(owner).fields if f.name == field)
+        assert not _holds_text(info.type) and expected in repr(info.type), f"{owner.__name__}.{field}: {info.type}"

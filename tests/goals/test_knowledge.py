@@ -59,7 +59,7 @@ def test_a_second_robot_imports_what_the_first_was_taught_over_zenoh(run_session
     read = read_journal(tmp_path / "second")
     knowledge = [e.record.body for e in read.entries if e.is_input and e.record.kind == "knowledge"]
     assert knowledge and knowledge[0].origin == "the robot of session first"
-    assert sorted(parse_scripts("\n".join(knowledge[0].scripts)), key=lambda s: s.name)[0].name == "pass"
+    assert sorted(knowledge[0].scripts, key=lambda s: s.name)[0].name == "pass"
 
 
 # --- `--import-from`: what came of the question is said to the person who started the engine ---
@@ -98,6 +98,7 @@ def test_an_import_says_what_it_learned_and_what_it_did_not():
     scripts = ("action pass(?actor,?object)\n  args ?actor ?object\n  ?actor.graspObject(?object)\nend\n",
                "action broken(?actor\nend\n")  # the second cannot be read
     imported, told, knowledge = _ask(json.dumps({"scripts": list(scripts)}).encode())
-    assert imported == 1 and knowledge[0].scripts == scripts and knowledge[0].origin == "the robot of session other"
+    assert imported == 1 and knowledge[0].origin == "the robot of session other"
+    assert [s.name for s in knowledge[0].scripts] == ["pass"]  # the one that parses, as a script
     assert told[0] == "imported 1 of 2 actions from session other: pass"
     assert len(told) == 2 and "a script from the robot of session other was not learned" in told[1]

@@ -7,6 +7,7 @@ from __future__ import annotations
 from hypothesis import given, settings, strategies as st
 
 from engine import app
+from engine.goals.scripts import parse_scripts
 from schemas import events, inputs
 from tests.nlu.corpus import Table
 
@@ -23,7 +24,7 @@ end
 
 def _table(scripts: str, scene: str = "handover") -> Table:
     table = Table(scene=scene)
-    table.send(inputs.Knowledge(origin="test", scripts=(scripts,)), source="loader")
+    table.send(inputs.Knowledge(origin="test", scripts=tuple(parse_scripts(scripts))), source="loader")
     return table
 
 

@@ -15,6 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from engine import app
+from engine.goals.scripts import parse_scripts
 from engine.journal import Entry, MemoryJournal, entry_for
 from engine.settings import Settings
 from replay.mcap_journal import McapJournal
@@ -74,7 +75,7 @@ def test_knowledge_the_engine_takes_is_journaled_as_records_the_reader_reads(scr
     assert len(scripts) == 300 or len(scripts[0]) > 20_000
     journal = MemoryJournal()
     engine = app.fresh_engine(Settings(), journal)
-    engine.accept_input(app.knowledge_input("taught.asl", scripts, input_id=1))
+    engine.accept_input(app.knowledge_input("taught.asl", tuple(parse_scripts("".join(scripts))), input_id=1))
     learned = app.learned_scripts(engine.state)
     read = _written_and_read(journal.entries)
     assert read.damage == [] and read.entries == journal.entries

@@ -30,7 +30,7 @@ from schemas.contexts import Carrying, ContextTable, NetworkState, NodeRow
 from schemas.tasks import AlsoConsider, Forget, OnlyConsider, Relation
 from schemas.commands import COMMAND_NAMES, Command
 from schemas.execution import Active, Frame, TaughtStep, Teleoperation
-from schemas.scripts import IfElse, RepeatUntil, Script, Step
+from schemas.scripts import IfElse, RepeatUntil, Script, Step, to_text
 from schemas.terms import Constant, Predicate, Term, Variable, atom, fact
 from tests.core.test_terms import terms as _any_terms
 
@@ -698,3 +698,41 @@ def test_the_version9_journals_read_with_predicates_in_their_observed_reports_an
     handover = [e.record.body for e in read_journal(VERSION9 / "handover").entries
                 if e.is_input and isinstance(e.record.body, inputs.Observed)]
     assert Predicate("holding", (Constant("human"), Constant("plate"))) in handover[-1].facts
+
+
+# -- version 9 to 10: a knowledge input's scripts are scripts ------------------------------------
+
+_params = st.lists(_names.map(lambda n: "?" + n), min_size=1, max_size=3, unique=True)
+
+
+@st.composite
+def _scripts(draw) -> Script:
+    params = tuple(draw(_params))
+    steps = draw(st.lists(st.builds(lambda name, args: Step(Variable(params[0]), name, tuple(args)), _names,
+                                    st.lists(st.sampled_from(params).map(Variable) | _names.map(Constant), max_size=2)),
+                          min_size=1, max_size=3))
+    effects = draw(st.lists(st.builds(lambda name, p: Predicate(name, (Variable(p),)), _names, st.sampled_from(params)),
+                            max_size=2))
+    return Script(name=draw(_names), params=params, args=params, effects=tuple(effects), body=tuple(steps))
+
+
+def _as_version9_knowledge(scripts, texts: tuple[str, ...] = ()) -> bytes:
+    """A knowledge input as version 9 wrote it: each script its text form (and `texts`, text that is none)."""
+    body = {"kind": "knowledge", "origin": "taught.asl", "scripts": [to_text(s) for s in scripts] + list(texts)}
+    return msgspec.json.encode({"source": "engine", "input_id": 1, "body": body, "v": 9})
+
+
+@given(scripts=st.lists(_scripts(), max_size=3).map(tuple),
+       no_scripts=st.lists(st.sampled_from(["action broken(?actor\nend\n", "", "not a script"]), max_size=2).map(tuple))
+def test_a_knowledge_inputs_scripts_upcast_from_their_text_to_scripts(scripts, no_scripts):
+    record = upcast.Upcaster().decode_input(_as_version9_knowledge(scripts, no_scripts), version=9)
+    assert record.body == inputs.Knowledge(origin="taught.asl", scripts=scripts)  # the text that is none left out
+    assert codec.decode_input(codec.encode(record)) == record
+
+
+def test_the_version9_role_swap_starts_from_the_scripts_the_handover_learned():
+    knowledge = [e.record.body for e in read_journal(VERSION9 / "role_swap").entries
+                 if e.is_input and isinstance(e.record.body, inputs.Knowledge)]
+    learned = app.fold_entries(read_journal(VERSION9 / "handover").entries).goals.scripts
+    assert len(knowledge) == 1 and knowledge[0].scripts and all(isinstance(s, Script) for s in knowledge[0].scripts)
+    assert {s.name: s for s in knowledge[0].scripts} == learned
