@@ -103,9 +103,18 @@ def _kind(parts: list[Predicate]) -> str:
 
 def _plural(noun: str) -> str:
     head, _, last = noun.rpartition(" ")
+    if _said_plural(last):  # a word it does not know, said in the plural ("how many doorways"): not again
+        return noun
     last = last[:-1] + "ies" if last.endswith("y") and last[-2:-1] not in "aeiou" else (
         last + "es" if last.endswith(("s", "x", "ch", "sh")) else last + "s")
     return f"{head} {last}".strip()
+
+
+def _said_plural(word: str) -> bool:
+    """'doorways', 'helmets': a noun said in the plural (its lemma is another word); not 'glass'."""
+    from engine.nlu import dictionary
+
+    return word.endswith("s") and dictionary.lemma(word, dictionary.NOUN) != word
 
 
 def _fitting(view, parts: list[Predicate]) -> list[str]:

@@ -18,7 +18,7 @@ import re
 import msgspec
 
 from engine import world
-from engine.language import acts, context
+from engine.language import acts, context, described_thing
 from engine.wording import generate
 from schemas import events
 from schemas.references import Pending, ReferenceState
@@ -36,9 +36,10 @@ containerful quantity will hold much her there where must consisting two several
 such other etc when""".split())
 
 
-def asked(turn, before: ReferenceState, semantics: Term):
+def asked(turn, before: ReferenceState, semantics: Term, failed: bool = False):
     """(references, False) once "Do you mean the cup?" is asked for a command whose one thing the
-    robot lacks is close to one in sight; None when no such thing is (the failure is said)."""
+    robot lacks is close to one in sight; None when no such thing is (the failure is said). `failed`:
+    the description fitted nothing (described_thing.after_a_failure says when that is asked about)."""
     from engine.nlu.lexicon import load  # the parser's data, for deciding only
 
     core = acts.core(semantics)
@@ -47,18 +48,22 @@ def asked(turn, before: ReferenceState, semantics: Term):
     lexicon = load()
     w: world.World = turn.state.world
     kinds = tuple(sorted({o.type for o in w.objects.values() if o.type}))
-    unknown = [p for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.arity == 1
-               and isinstance(p.args[0], Variable) and p.name.isalpha() and p.name not in kinds
-               and p.name not in _MARKERS + _VACUOUS and _a_noun(lexicon, p.name)]
+    named = [p for p in conjuncts(semantics.args[2])[1:] if isinstance(p, Predicate) and p.arity == 1
+             and isinstance(p.args[0], Variable) and p.name.isalpha() and p.name not in kinds
+             and p.name not in _MARKERS + _VACUOUS]
+    unknown = [p for p in named if _a_noun(lexicon, p.name)] or [p for p in named if described_thing.a_new_word(turn, lexicon, p.name)]
     if len(unknown) != 1:
         return None
     noun = unknown[0].name
-    kind = closest_kind(noun, kinds)
-    if kind is None:
+    if failed and not described_thing.after_a_failure(turn, lexicon, semantics, unknown[0]):
         return None
-    meant = _renamed(semantics, noun, kind)
-    refs, resolution = turn.nlu.resolve(before, meant, turn.speaker)
-    thing = resolution.bindings.get(str(unknown[0].args[0])) if resolution.status == "resolved" else None
+    kind = None if failed else closest_kind(noun, kinds)
+    if kind is None:  # "the red gizmo": the one thing its colour, size or place picks out (described_thing)
+        meant, refs, thing = described_thing.picked(turn, before, semantics, unknown[0])
+    else:
+        meant = _renamed(semantics, noun, kind)
+        refs, resolution = turn.nlu.resolve(before, meant, turn.speaker)
+        thing = resolution.bindings.get(str(unknown[0].args[0])) if resolution.status == "resolved" else None
     if thing is None:  # "the red mug", no red cup: nothing to ask about
         return None
     x = unknown[0].args[0]
@@ -69,7 +74,8 @@ def asked(turn, before: ReferenceState, semantics: Term):
                                                               rest=turn.rest))
     turn.out.append(events.WordJudged(cause=turn.seq, word=noun, judged="suggested", action=core.name,
                                       command=meant))
-    turn.record(pending, turn.nlu.Resolution("ambiguous", question=question, reason=f"'{noun}' is close to '{kind}'"))
+    turn.record(pending, turn.nlu.Resolution("ambiguous", question=question,
+                                             reason=f"'{noun}' is close to '{kind}'" if kind else f"'{noun}' is not a kind I see"))
     turn.say(question)
     return pending, False
 

@@ -195,6 +195,8 @@ def command(turn: Turn, refs: ReferenceState, semantics: Term) -> tuple[Referenc
     if (resolution.hypothesised and resolution.status == "resolved" and checks.unseen(turn, refs, resolution) is not None
             and (meant := meant_thing.asked(turn, before, semantics)) is not None):
         return meant  # "Grab the mug.": "I do not see a mug. Do you mean the cup?"
+    if resolution.status == "failed" and (meant := meant_thing.asked(turn, before, semantics, failed=True)) is not None:
+        return meant  # "Take the red doodad closest to you.": "... Do you mean the red block?"
     if resolution.status == "ambiguous" and not checks.known_or_asked(turn, semantics):
         # "stack the blocks": that it cannot stack is the answer, not which block
         turn.record(before, turn.nlu.Resolution("failed", reason="no known action to ask about"))

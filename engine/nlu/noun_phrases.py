@@ -23,7 +23,7 @@ so before the first parse (`correlatives`).
 
 from __future__ import annotations
 
-from engine.nlu import typed_noun_phrases
+from engine.nlu import bare_attributes, typed_noun_phrases
 from engine.nlu.lexicon import Lexicon
 
 _EXCEPT = (("except", "for"), ("apart", "from"), ("other", "than"), ("but", "not"), ("save", "for"), ("except",),
@@ -74,7 +74,8 @@ def reading(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     out = list(ws)
     ranked_first, ranked_after = typed_noun_phrases.rewrites()  # "remove first block", "the rightmost red" (as typed)
     for rewrite in (_pronouns_split, _free_relative, _counted_partitive, _exception, _split_coordination, _dislocated,
-                    *ranked_first, _row_end, *ranked_after, _relation_only, _colour_for_the_thing):
+                    *ranked_first, _row_end, *ranked_after, _relation_only,
+                    *bare_attributes.rewrites(), _colour_for_the_thing):  # bare_attributes: "remove red on left"
         out = rewrite(lexicon, out) or out
     return out if out != ws else None
 
@@ -246,8 +247,9 @@ def _row_end(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
         after = ws[i + len(end):]
         with_noun = bool(after) and (after[0] in lexicon.adjectives or _singular(lexicon, after[0]) is not None
                                      or after[0] in ("one", "ones"))
-        if end[-1] == "end" and not with_noun:
-            continue  # "on the left end": a place, as the lexicon has it
+        far_place = end[0] == "far" and i >= 2 and ws[i - 1] == "the" and ws[i - 2] in _PLACE_PREPOSITIONS
+        if (end[-1] == "end" or far_place) and not with_noun:
+            continue  # "on the left end", "on the far left": a place, as the lexicon has it
         before = ws[:i] if i and ws[i - 1] in _DETERMINERS else [*ws[:i], "the"]
         return before + [_ENDS[end]] + (after if with_noun else ["one", *after])
     return None

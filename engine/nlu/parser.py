@@ -11,8 +11,8 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import (colour_nouns, degree_words, dictionary, fronted_turns, memo, noun_phrases, of_a_group, own_arm,
-                        partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
+from engine.nlu import (bare_attributes, centre_words, colour_nouns, degree_words, dictionary, fronted_turns, memo, noun_phrases,
+                        of_a_group, own_arm, partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
@@ -116,6 +116,8 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's
     text = typed_noun_phrases.placed_plural_with_the(lexicon, text)  # "put red ones on blue ones": the red ones
     text = typed_noun_phrases.all_typed(lexicon, text)  # "remove all but left red block": all the things except it
+    text = bare_attributes.without_more(lexicon, text)  # "add four more red blocks": four red blocks
+    text = centre_words.as_nearest_the_middle(lexicon, text)  # "the one most in the center": closest to the middle
     first = _parse_said(lexicon, text, speaker, robot_name, agents, effort)
     if first.ok and any(w in lexicon.confusables or w in lexicon.sound_alikes for w in (*first.inferred_verbs, *first.unknown_words)):
         first = _as_sounded(lexicon, text, speaker, robot_name, agents, effort, first) or first  # "i cant see it"
