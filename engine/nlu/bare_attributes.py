@@ -5,7 +5,7 @@ words as said do not parse.
 - a colour or a size with no determiner, after a verb, a preposition, "and" or a comma, with no noun
   after it, is the thing of that colour ("remove red on left", "put red on the middle") -> "the red one";
   a side typed right after it is where that one is: "remove red left", "grab big middle", "remove red
-  right end" -> "the red one on the left", "the big one in the middle", "the red one at the right end";
+  right end" -> "the red one on the left", "the big one in the middle", "the red one on the right end";
 - a side typed without its determiner after a preposition is the side: "on left", "to right side",
   "in middle" -> "on the left", ...;
 - a colour after a side, with no noun after it: "the left red", "take right blue" -> "the left red one";
@@ -85,14 +85,15 @@ def side_with_the(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
 
 def attribute_as_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     """'remove red on the left' -> 'remove the red one on the left'; 'remove red left' -> 'remove the
-    red one on the left'; 'remove red right end' -> 'remove the red one at the right end'. Only before a
+    red one on the left'; 'remove red right end' -> 'remove the red one on the right end'; not before a thing of
+    that side ("stack red on right red": on the right red one). Only before a
     side: the lexicon reads a colour alone as the thing ("put red on blue"), not with a modifier after it."""
     out: list[str] = []
     i = 0
     while i < len(ws):
         w = ws[i]
         after = ws[i + 1:]
-        if not (_attribute(lexicon, w) and _opened(lexicon, ws, i) and _side_follows(after)):
+        if not (_attribute(lexicon, w) and _opened(lexicon, ws, i) and _side_follows(lexicon, after)):
             out.append(w)
             i += 1
             continue
@@ -100,7 +101,7 @@ def attribute_as_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
         i += 1
         if after[0] in SIDES:  # a side typed right after the thing: where it is
             if after[1:2] == ["end"]:
-                out += ["at", "the", after[0], "end"]
+                out += ["on", "the", after[0], "end"]
                 i += 2
             else:
                 out += [SIDES[after[0]], "the", after[0]]
@@ -108,12 +109,15 @@ def attribute_as_thing(lexicon: Lexicon, ws: list[str]) -> list[str] | None:
     return out if out != ws else None
 
 
-def _side_follows(ws: list[str]) -> bool:
+def _side_follows(lexicon: Lexicon, ws: list[str]) -> bool:
     """Whether the words open with a side, said alone ("left") or after a preposition ("on the far left")."""
     at = 1 if ws[:1] and ws[0] in _PLACE_PREPOSITIONS else 0
     at += ws[at:at + 1] == ["the"]
     at += ws[at:at + 1] in (["far"], ["very"])
-    return at < len(ws) and ws[at] in SIDES and (at > 0 or len(ws) == 1 or ws[1] not in ("of",))
+    if at >= len(ws) or ws[at] not in SIDES:
+        return False
+    after = ws[at + 1:at + 2]
+    return not after or after[0] not in ("of",) and not _attribute(lexicon, after[0]) and not _noun_or_one(lexicon, after[0])
 
 
 def colour_after_side(lexicon: Lexicon, ws: list[str]) -> list[str] | None:

@@ -36,7 +36,8 @@ def test_a_side_after_the_bare_colour_is_where_it_is():
     assert bare_attributes.attribute_as_thing(lexicon, "remove red left".split()) == "remove the red one on the left".split()
     assert bare_attributes.attribute_as_thing(lexicon, "remove red middle".split()) == "remove the red one in the middle".split()
     assert (bare_attributes.attribute_as_thing(lexicon, "remove blue right end".split())
-            == "remove the blue one at the right end".split())
+            == "remove the blue one on the right end".split())
+    assert bare_attributes.attribute_as_thing(lexicon, "stack red on right blue".split()) is None  # a thing of that side
 
 
 def test_a_colour_alone_before_a_place_stays_the_lexicons():
