@@ -1,20 +1,20 @@
 """A thing named by an attribute alone, as people type it (docs/language/attribute_things.md): each a
 rewrite of the words into a noun phrase the lexicon has, tried as one of noun_phrases' readings when the
-words as said do not parse.
+words as said do not parse (`without_more` before the first parse).
 
-- a colour or a size with no determiner, after a verb, a preposition, "and" or a comma, with no noun
-  after it, is the thing of that colour ("remove red on left", "put red on the middle") -> "the red one";
-  a side typed right after it is where that one is: "remove red left", "grab big middle", "remove red
-  right end" -> "the red one on the left", "the big one in the middle", "the red one on the right end";
+- a colour or a size with no determiner, after a verb, a preposition, "and" or a comma, before a side,
+  is the thing of that colour there: "remove red on left", "remove red left", "grab big middle", "remove
+  red right end" -> "the red one on the left", "the big one in the middle", "the red one on the right
+  end" (before anything else a colour alone is the lexicon's own noun phrase: "put red on blue");
 - a side typed without its determiner after a preposition is the side: "on left", "to right side",
-  "in middle" -> "on the left", ...;
+  "in middle" -> "on the left", ...; "on the middle" is "in the middle";
 - a colour after a side, with no noun after it: "the left red", "take right blue" -> "the left red one";
 - "how many" with no noun after it is of things: "how many are there?", "how many are blue?", "how
   many do you see?" -> "how many things are there?", ... (of a group just spoken of, "how many of them
   are red?", is not read: the count is of all in sight);
-- a count relative to what is there, "N more" / "N more of": "add four more red blocks", "make two
-  more" -> "add four red blocks", "make two": the robot makes nothing, and says so of the things as
-  of any it is asked to add; what is there already is not counted in (engine/language: makeObject).
+- a count relative to what is there, "N more" before a thing: "add four more red blocks" -> "add four
+  red blocks": the robot makes nothing, and says so as of any thing it is asked to add; what is there
+  already is not counted in.
 """
 
 from __future__ import annotations
@@ -54,8 +54,8 @@ def _opened(lexicon: Lexicon, ws: list[str], i: int) -> bool:
 
 
 def without_more(lexicon: Lexicon, text: str) -> str:
-    """'add four more red blocks' -> 'add four red blocks': "more" after a count, before a thing or at
-    the end, read before the first parse (a reading would take the thing's place for its modifier:
+    """'add four more red blocks' -> 'add four red blocks': "more" after a count, before a thing, read
+    before the first parse (a reading would take the thing's place for its modifier:
     "put two more red blocks on the plate"); the text itself when there is none."""
     if " more" not in text.lower():
         return text

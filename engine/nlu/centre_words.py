@@ -34,7 +34,8 @@ _BEFORE_NOUN = re.compile(r"\b(?:most\s+(?:central|centrally\s+(?:placed|located
 def as_nearest_the_middle(lexicon: Lexicon, text: str) -> str:
     """The text with the thing most in the centre said as the one closest to the middle of the table;
     the text itself when it says no centre."""
-    if not GUARD.intersection(re.findall(r"[a-z]+", text.lower())):
+    lowered = text.lower()
+    if "cent" not in lowered and "middl" not in lowered or not GUARD.intersection(re.findall(r"[a-z]+", lowered)):
         return text
     text = _before_the_noun(lexicon, text)
     for pattern in _SAID_AFTER:
