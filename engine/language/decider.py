@@ -12,7 +12,7 @@ from engine.dialogue import descriptions, followups, offers, remarks, statements
 from engine.goals import placing
 from engine.language import (acknowledgements, acts, attention, asides, complaints, correction_words, corrections, explanations, focused,
                              grid_places, house, known, later, lesson_steps, lessons, motion, naming, one_reply,
-                             partly_understood, pictures, places, promises, proposals, remembering, replies, retries, roles,
+                             partly_understood, focused_question, pictures, places, promises, proposals, remembering, replies, retries, roles,
                              sentences, series, taking_back,
                              taught_verbs, undoing, unknown_words, which_again, which_answers, yes_no)
 from engine.language.context import Heard, Turn
@@ -242,6 +242,8 @@ def decider(commands: frozenset[str], settings: Settings):
             elsewhere = cannot or places.reply(body.text, list(parsed.unknown_words), robot_name)
             if elsewhere is None and alone and _read_in_part(nlu, state, seq, body, settings, commands, out):
                 return out + unlearned.note(state, seq, body.speaker, None, out)  # "take the knife nice and easy like"
+            if elsewhere is None and alone and _asked_what_was_understood(nlu, state, seq, body, settings, commands, out):
+                return out + unlearned.note(state, seq, body.speaker, None, out)  # "put red upper middle"
             out.append(say(seq, elsewhere or _not_understood(parsed), body.speaker))  # "the way things are in the building"
             return out + unlearned.note(state, seq, body.speaker, None, out)
         if acts.is_reply(parsed.semantics) and language.refs.pending is None and parsed.ignored_words:
@@ -408,6 +410,14 @@ def _read_in_part(nlu, state, seq: int, body: inputs.Utterance, settings: Settin
                   out: list) -> bool:
     """'Grab the knife and then do the thing with the fork' (no parse): the largest part that reads as
     commands done, what was left out said, or one question naming it (`partly_understood`)."""
+    turn, parse = _turn_and_parse(nlu, state, seq, body, settings, commands, out)
+    return partly_understood.read_in_part(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parse)
+
+
+def _turn_and_parse(nlu, state, seq: int, body: inputs.Utterance, settings: Settings, commands: frozenset[str],
+                    out: list):
+    """The turn of a line heard as no command yet, and the decider's parse of a text (taught verbs and names
+    included): what a reading of part of the line is made with."""
     turn = Turn(nlu, state, settings, seq, body.speaker, commands, out)
     agents = _agent_names(state, settings.robot)
     turn.heard = Heard(body.text, settings.robot_name, agents, (), (), 0)
@@ -417,7 +427,15 @@ def _read_in_part(nlu, state, seq: int, body: inputs.Utterance, settings: Settin
         return taught_verbs.parsed(state, nlu, naming.spelled_out(naming_state, state.world, text), body.speaker,
                                    settings.robot_name, agents)
 
-    return partly_understood.read_in_part(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parse)
+    return turn, parse
+
+
+def _asked_what_was_understood(nlu, state, seq: int, body: inputs.Utterance, settings: Settings,
+                               commands: frozenset[str], out: list) -> bool:
+    """'put red upper middle' (no reading at all, no part of it a command): one focused question about
+    the things and verbs understood, or the only reading done (`focused_question`)."""
+    turn, parse = _turn_and_parse(nlu, state, seq, body, settings, commands, out)
+    return focused_question.answered(turn, _with_percepts(nlu, state.language.refs, state, settings.robot), parse)
 
 
 def _held(w: world.World) -> list[tuple[str, str]]:
