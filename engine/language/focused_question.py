@@ -111,7 +111,11 @@ def _command(found: understood_parts.Understood, verb_said: str) -> str | None:
     verb = found.of(VERB)[0]
     after = [p for p in found.parts if p.span[0] >= verb.span[1]]
     thing = next((p for p in after if p.kind == THING), None)
-    if thing is None or not _nothing_between(found.words[verb.span[1]:thing.span[0]]):
+    if thing is None:  # "remove middle row": the verb alone, when all else is a place or a way ("Remove what?")
+        alone = all(p.kind in (PLACE, WAY) for p in after) and not any(understood_parts.unknown(w, load())
+                                                                         for w in found.left_out)
+        return _verb_said(verb_said, found) if alone else None
+    if not _nothing_between(found.words[verb.span[1]:thing.span[0]]):
         return None  # "make sure the red block ...": the thing is not what the verb acts on
     said = [_verb_said(verb_said, found)]
     if after and after[0].kind == SPEAKER and verb.head.split()[0] in _TO_THE_SPEAKER:

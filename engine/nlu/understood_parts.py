@@ -135,25 +135,22 @@ def _thing(ws, i, lexicon, nouns) -> Part | None:
     if ws[i] in PRONOUNS:
         return Part(THING, (i, i + 1), (ws[i],), "it")
     j = i + 1 if ws[i] in DETERMINERS else i
-    unknown: list[str] = []
+    lacked: list[str] = []
     colour_at = None
     while j < len(ws):
         w = ws[j]
         if _is_noun(w, lexicon, nouns):
-            return Part(THING, (i, j + 1), ws[i:j + 1], w, tuple(unknown))
+            return Part(THING, (i, j + 1), ws[i:j + 1], w, tuple(lacked))
         if w in lexicon.colours:
             colour_at = j
-        elif not (_is_modifier(w, lexicon) or _unknown(w, lexicon)):
+        elif not (_is_modifier(w, lexicon) or unknown(w, lexicon)):
             break
-        if _unknown(w, lexicon):
-            unknown.append(w)
+        if unknown(w, lexicon):
+            lacked.append(w)
         j += 1
-    if colour_at is None:
+    if colour_at is None or lacked:  # "the wotsit red": no noun to tell what the unknown word is
         return None
     end = colour_at + 1  # a colour said alone: the thing ends there ("red" of "put red middle")
-    known = tuple(w for w in ws[i:end] if not _unknown(w, lexicon))
-    if unknown and any(w not in known for w in ws[i:end]):
-        return None  # "the wotsit red": no noun to tell what the unknown word is
     return Part(THING, (i, end), ws[i:end], "")
 
 
@@ -165,7 +162,8 @@ def _is_modifier(word: str, lexicon) -> bool:
     return word in lexicon.adjectives or word in lexicon.sizes or lexicon.word_kind(word) == "modifier"
 
 
-def _unknown(word: str, lexicon) -> bool:
+def unknown(word: str, lexicon) -> bool:
+    """A word of letters the lexicon lacks ("wotsit")."""
     return word.isalpha() and not lexicon.knows(word) and not lexicon.is_function_word(word)
 
 

@@ -37,6 +37,12 @@ TAUGHT_VERB = (("pick uh the red block wotsit", "red block"), ("pick the cup erm
 ONLY_READING = (("grab the blinkin cup", "graspObject", "blinkin"), ("take the flippin knife", "graspObject", "flippin"),
                 ("grasp the dratted plate", "graspObject", "dratted"), ("grab erm the wotsit cup", "graspObject", "wotsit"),
                 ("grasp the stinkin red block", "graspObject", "stinkin"))
+# (said, the verb the question names): a verb and places, no thing, every word known
+VERB_ALONE = (("remove over on the left side", "emove"), ("put down at the bottom end", "ut"),
+              ("grasp at the top end", "rasp"), ("remove middle row", "emove"))
+# The fifth phrasing written: "lift up" alone reads as no command (nor does its action's "pick up"), so the
+# line is said not understood as before (a limit, named in docs/language/partial.md).
+VERB_ALONE_UNREAD = "lift up from the far corner"
 # (said, a word it names): nothing understood at all
 NOTHING = (("florp the wibbly grommet sideways", "grommet"), ("blorf zib zab", "blorf"),
            ("zibble zobble the flanges", "flanges"), ("gloop glorp", "glorp"), ("snazzlefrump wibbly gronkle", "gronkle"))
@@ -70,6 +76,21 @@ def test_a_taught_verb_and_a_thing_are_asked_about_naming_them():
     for said, thing in TAUGHT_VERB:
         question = _one_question(*_turn(_table(*PICK_UP_TAUGHT), said), said)
         assert thing in question, (said, question)
+
+
+def test_a_verb_with_places_and_no_thing_asks_what_naming_the_verb():
+    for said, verb in VERB_ALONE:
+        question = _one_question(*_turn(_table(), said), said)
+        assert verb in question, (said, question)
+    replies, done = _turn(_table(), VERB_ALONE_UNREAD)
+    assert done == [] and len(replies) == 1 and replies[0].startswith("I did not understand"), replies
+
+
+def test_the_answer_to_what_does_it_on_the_thing_named():
+    table = _table()
+    _one_question(*_turn(table, "grasp at the top end"), "")
+    replies, done = _turn(table, "the red block")
+    assert done == ["graspObject"] and table.requested()[-1][1][:1] == ("red_block",), (replies, table.requested())
 
 
 def test_the_only_reading_is_done_and_what_was_left_out_said():
