@@ -121,8 +121,9 @@ def _command(found: understood_parts.Understood, verb_said: str) -> str | None:
     if after and after[0].kind == SPEAKER and verb.head.split()[0] in _TO_THE_SPEAKER:
         said.append("me")
     said.append(thing.text)
+    particle = verb.head.split()[-1] if len(verb.head.split()) > len(verb.words) else None
     way = next((p for p in after if p.kind == WAY and p.span[0] >= thing.span[1]), None)
-    if way is not None and not found.of(PLACE):
+    if way is not None and not found.of(PLACE) and way.words[0] != particle:  # "pick the cup up": its particle
         said.append(way.words[0])
     return " ".join(said)
 
@@ -186,7 +187,8 @@ def _says_nothing(span: tuple[str, ...]) -> bool:
 
 
 def _only_reading(found) -> bool:
-    """One verb, one thing, no place: nothing understood that the command leaves out."""
+    """One verb, one thing, no place and at most one way (its own, or the verb's particle said after the
+    thing): nothing understood that the command leaves out."""
     return len(found.of(VERB)) == 1 and len(found.of(THING)) == 1 and not found.of(PLACE) and len(found.of(WAY)) <= 1
 
 
