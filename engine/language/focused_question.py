@@ -112,8 +112,8 @@ def _command(found: understood_parts.Understood, verb_said: str) -> str | None:
     after = [p for p in found.parts if p.span[0] >= verb.span[1]]
     thing = next((p for p in after if p.kind == THING), None)
     if thing is None:  # "remove middle row": the verb alone, when all else is a place or a way ("Remove what?")
-        alone = all(p.kind in (PLACE, WAY) for p in after) and not any(understood_parts.unknown(w, load())
-                                                                         for w in found.left_out)
+        alone = all(p.kind in (PLACE, WAY) for p in after) and not found.of(THING) and not any(
+            understood_parts.unknown(w, load()) for w in found.left_out)  # not "knife grab": its thing said first
         return _verb_said(verb_said, found) if alone else None
     if not _nothing_between(found.words[verb.span[1]:thing.span[0]]):
         return None  # "make sure the red block ...": the thing is not what the verb acts on
