@@ -22,7 +22,7 @@ from typing import Callable
 import msgspec
 
 from engine.language import acts
-from engine.nlu import block_moves, restatements, run_ons
+from engine.nlu import block_moves, restatements, run_on_statements, run_ons
 from engine.nlu.lexicon import load
 from schemas.terms import Predicate
 
@@ -36,6 +36,7 @@ def split(text: str) -> tuple[str, ...]:
     """The utterance's sentences as said (their own punctuation kept), empty ones left out; a
     request said after a statement with no stop between them a sentence of its own (`run_ons.marked`)."""
     text = run_ons.marked(text)  # "i would like a cup can you bring me one"
+    text = run_on_statements.marked(text)  # "the cup is dirty put it on the plate": told, then commanded
     text = _dash_before_a_command(text)  # "there are five blue blocks - pick up the middle one"
     if not any(c in text for c in ".!?;\n"):
         return (text,)

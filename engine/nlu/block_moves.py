@@ -420,6 +420,9 @@ def _board_directions(text: str) -> str:
     slid = "(?:" + "|".join(SLIDING_VERBS) + ")"
     text = _re(rf"(?P<head>\b{slid}(?: it| {_NP})?(?: (?:a bit|a little|slightly|a little bit))? )"
                rf"(?P<dir>up|upward|upwards|north|down|downward|downwards|south|east|west)\b{_NOT_A_PLACE}").sub(board, text)
+    # (clausegram) "move the red block south", "move it east": the compass is the board's, whatever the verb of moving
+    text = _re(rf"(?P<head>\bmove (?:it|{_NP})(?: (?:a bit|a little|slightly|a little bit))? )(?P<dir>north|south|east|west)\b"
+               rf"{_NOT_A_PLACE}").sub(board, text)
     text = _re(rf"(?P<head>\b{_VERB}(?: it| {_NP})? )(?P<dir>up|upward|upwards|north|down|downward|downwards|south)"
                rf"(?= (?:by )?(?:one|two|three|four|five|a|half a|an|[0-9]+) (?:spaces?|squares?|rows?)\b)").sub(board, text)
     if _re(rf"^{_VERB}\b").match(text):  # "..., then up one space", "and then slightly down": the block again

@@ -7,6 +7,8 @@ article ("the way to the plate")."""
 
 from __future__ import annotations
 
+import re
+
 from engine.nlu.lexicon import Lexicon
 
 # ("a bit", "a little", "slightly" are the lexicon's degree_modifiers, written on a move's direction:
@@ -40,3 +42,19 @@ def without_degrees(lexicon: Lexicon, text: str) -> str:
         out.append(ws[i])
         i += 1
     return " ".join(out)
+
+
+# "move it over a smidge to the right": "over" is the particle of the move, said before its degree; the move
+# is "move it a smidge to the right" (docs/language/clauses.md section 5)
+_OVER_BEFORE_DEGREE = re.compile(
+    r"\bover\s+(?=(?:just\s+|only\s+|ever\s+so\s+)?(?:(?:a|one)\s+(?:(?:tiny|little|wee|teeny|small)\s+)*"
+    r"(?:bit|touch|smidge|smidgen|smidgeon|tad|hair|notch|fraction|jot|skosh|little)\b|slightly\b|barely\b))",
+    re.IGNORECASE)
+
+
+def without_over_before_degree(text: str) -> str:
+    """'move it over a touch to the right' -> 'move it a touch to the right'; the text itself when no
+    "over" is said before a degree."""
+    if " over " not in text.lower():
+        return text  # most utterances: no "over" at all
+    return _OVER_BEFORE_DEGREE.sub("", text)

@@ -11,8 +11,8 @@ from nltk.ccg.combinator import BackwardApplication, BackwardCombinator, Forward
 from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
-from engine.nlu import (colour_nouns, degree_words, dictionary, fronted_turns, memo, noun_phrases, of_a_group, own_arm,
-                        partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
+from engine.nlu import (colour_nouns, compass_words, degree_words, dictionary, fronted_turns, memo, noun_phrases,
+                        of_a_group, own_arm, partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
@@ -110,8 +110,10 @@ def parse_with(lexicon: Lexicon, text: str, speaker: str, robot_name: str,
     text = presentations.as_existential(text)  # "On the left are two blocks.": there are two blocks on the left
     text = of_a_group.as_among(lexicon, of_a_group.fronted_by_number(text))  # "the middle one of the three blocks"
     text = run_ons.for_me(text)  # "get a cup for me": get me a cup
+    text = compass_words.as_compass_points(text)  # "turn towards the east": turn east
     text = fronted_turns.turn_after(text)  # "to your left turn thirty degrees": turn thirty degrees to your left
     text = degree_words.without_degrees(lexicon, text)  # "pretty close to you": close to you
+    text = degree_words.without_over_before_degree(text)  # "move it over a smidge to the right": a smidge
     text = colour_nouns.as_adjectives(lexicon, text)  # "the block whose colour is red": the block that is red
     text = typed_noun_phrases.without_shades(lexicon, text)  # "remove light red block": our colours are the scene's
     text = typed_noun_phrases.placed_plural_with_the(lexicon, text)  # "put red ones on blue ones": the red ones
