@@ -8,15 +8,9 @@ from __future__ import annotations
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from engine.nlu import parse
+from tests.nlu.forms import form as _form
 from engine.nlu.compass_words import as_compass_points
 from tests.nlu import corpus
-
-
-def _form(text: str) -> str:
-    r = parse(text, "human")
-    assert r.ok, f"{text!r}: {r.error}"
-    return r.text_form
 
 
 @pytest.mark.parametrize("said, plain", [

@@ -6,13 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from engine.nlu import parse
-
-
-def _form(text: str) -> str:
-    r = parse(text, "human")
-    assert r.ok, f"{text!r}: {r.error}"
-    return r.text_form
+from tests.nlu.forms import form as _form
 
 
 @pytest.mark.parametrize("said, plain", [

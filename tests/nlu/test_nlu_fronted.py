@@ -6,15 +6,9 @@ from __future__ import annotations
 
 import pytest
 
-from engine.nlu import parse
+from tests.nlu.forms import form as _form
 from engine.nlu.fronted_turns import turn_after
 from tests.nlu import corpus
-
-
-def _form(text: str) -> str:
-    r = parse(text, "human")
-    assert r.ok, f"{text!r}: {r.error}"
-    return r.text_form
 
 
 @pytest.mark.parametrize("said, plain", [
