@@ -12,8 +12,7 @@ from nltk.ccg.lexicon import Token
 from nltk.sem.logic import ApplicationExpression, ConstantExpression, Expression, Variable
 
 from engine.nlu import (bare_attributes, centre_words, colour_nouns, compass_words, degree_words, dictionary, fronted_turns, memo,
-                        noun_phrases,
-                        of_a_group, own_arm, partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
+                        noun_phrases, of_a_group, own_arm, partitives, presentations, readings, run_ons, shared_object, typed_noun_phrases)
 from engine.nlu.lexicon import Lexicon, load, role_of_unknown, without_verbs
 from engine.nlu.semantics import SemanticsError, to_term
 from engine.nlu.utterances import NOUN_PHRASE_OPENERS, UtteranceError, tokenize
