@@ -7,7 +7,7 @@ from __future__ import annotations
 import msgspec
 
 from engine.goals import phrases
-from engine.language import acknowledgements, acts, context
+from engine.language import acknowledgements, acts, checks, context, promised
 from engine.wording import generate
 from engine.wording.said import say
 from schemas import events
@@ -92,6 +92,9 @@ def done_or_asked(turn, refs, parsed, modifier: str) -> bool:
     none is in sight."""
     from engine.language.turn import commands_in_order, resolved  # the turn goes on (turn.py imports this module)
 
+    if not checks.known_or_asked(turn, parsed.semantics):  # an action it lacks: the seed's one refusal, as said alone
+        commands_in_order(turn, refs, (parsed.semantics,), said=True)
+        return True
     looked, resolution = turn.nlu.resolve(refs, parsed.semantics, turn.speaker, in_sight=True)
     if resolution.status == "ambiguous":
         question = generate.which_by(resolution.question, modifier)
@@ -102,7 +105,7 @@ def done_or_asked(turn, refs, parsed, modifier: str) -> bool:
     mark = len(turn.out)
     commands_in_order(turn, refs, (parsed.semantics,), said=True)
     done = next((i for i in range(mark, len(turn.out)) if isinstance(turn.out[i], events.ReferencesResolved)), None)
-    if done is not None and turn.out[done].status == "resolved":
+    if done is not None and turn.out[done].status == "resolved" and promised.may_promise(turn, looked, resolution.semantics):
         core = acts.core(parsed.semantics)
         phrase = phrases.verb_phrase(context.describer(turn, looked), core.name, [str(a) for a in acts.core(resolution.semantics).args[1:]])
         turn.out.insert(done + 1, say(turn.seq, generate.taken_leaving_out(phrase, modifier), turn.speaker))

@@ -239,13 +239,18 @@ def _ask(turn: Turn, refs: ReferenceState, partial, parts, said) -> None:
 def _what_would_be_done(turn: Turn, refs: ReferenceState, partial, parts) -> str:
     """The command as the robot would do it ("grasp the silver knife"); the words kept, from the robot's
     side, when there are several or its thing is not one in sight."""
-    if len(parts) == 1:
-        resolved_refs, resolution = turn.nlu.resolve(refs, parts[0], turn.speaker)
-        core = acts.core(resolution.semantics) if resolution.status == "resolved" else None
-        seen = {e.ref_id for e in resolved_refs.entities if e.percept is not None} | {turn.speaker, "self"}
-        if core is not None and set(resolution.bindings.values()) <= seen:
-            return phrases.verb_phrase(context.describer(turn, resolved_refs), core.name, [str(a) for a in core.args[1:]])
-    return " ".join(_FROM_THE_ROBOT.get(w, w) for w in partial.text.split()).replace(", and ", " and ")
+    doings, named = [], set()
+    for part in parts:  # "grasp the blue block and put it down": each in turn, "it" for a thing named before
+        refs, resolution = turn.nlu.resolve(refs, part, turn.speaker)
+        core = acts.core(resolution.semantics) if resolution.status != "failed" else None
+        seen = {e.ref_id for e in refs.entities if e.percept is not None} | {turn.speaker, "self"}
+        if core is None or not set(resolution.bindings.values()) <= seen:
+            return " ".join(_FROM_THE_ROBOT.get(w, w) for w in partial.text.split()).replace(", and ", " and ")
+        describe = context.describer(turn, refs)
+        args = [str(a) for a in core.args[1:]]
+        doings.append(phrases.verb_phrase(lambda a: "it" if a in named else describe(a), core.name, args))
+        named |= set(args)
+    return " and ".join(doings)
 
 
 _FROM_THE_ROBOT = {"me": "you", "my": "your", "mine": "yours", "you": "I", "your": "my", "i": "you"}

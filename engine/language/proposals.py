@@ -62,6 +62,9 @@ def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> Non
         turn.record(cleared, turn.nlu.Resolution("failed", reason=reason))
         turn.say(generate.dropped_question(generate.verb(acts.core(pending.semantics).name)))
         return
+    if pointed_back(content):  # "yeah, that one": the one proposed, as a yes
+        commands_in_order(turn, cleared, (pending.semantics,) + pending.rest)
+        return
     described = isinstance(core, Variable) or isinstance(core, Predicate) and core.name == "correction"
     instead = corrections.corrected(pending.semantics, content) if described else None
     if instead is None:
@@ -69,6 +72,14 @@ def answered(turn, refs: ReferenceState, pending: Pending, content: Term) -> Non
         turn.say(generate.yes_or_no())
         return
     commands_in_order(turn, cleared, (instead,) + pending.rest)
+
+
+def pointed_back(content: Term) -> bool:
+    """Whether an answer names a thing only by pointing back to one given ("that one", "this one",
+    "that"): no kind or property of its own, so the thing the question proposed."""
+    thing, *said = conjuncts(content)
+    return (isinstance(thing, Variable) and bool(said)
+            and all(isinstance(p, Predicate) and p.args == (thing,) and p.name in _PRONOUN_MARKS for p in said))
 
 
 def on_it(semantics: Term, proposed: Term) -> bool:

@@ -14,6 +14,7 @@ from engine.language import (acknowledgements, acts, aliases, announcements, bel
                              named_stacks, naming, one_reply, parallel_kind, pictures, places, pronouns, quantified, retries,
                              roles, table_destination, taking_back, unable, undoing, unknown_actions, unknown_words,
                              unmentioned)
+from engine.language import promised
 from engine.language.context import Turn
 from engine.wording import generate
 from engine.wording.said import say
@@ -287,10 +288,12 @@ def resolved(turn: Turn, before: ReferenceState, refs: ReferenceState, resolutio
     if aside is not None:
         return aside
     turn.record(refs, resolution)
-    turn.out.extend(left_out)
-    taken = focused.taken_without(turn, refs, resolution)  # "... the only one I see: none is left of the cup."
-    if taken is not None:
-        turn.say(taken)
+    promising = promised.may_promise(turn, refs, resolution.semantics)  # else one refusal, no "I will ..." before it
+    turn.out.extend(e for e in left_out if promising or not isinstance(e, events.Said))
+    if promising:
+        taken = focused.taken_without(turn, refs, resolution)  # "... the only one I see: none is left of the cup."
+        if taken is not None:
+            turn.say(taken)
     nested = lessons.nested_note(turn.state, resolution.semantics, turn.speaker)
     if nested is not None:
         turn.say(nested)
