@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from engine import world
 from engine.language import acts, checks, context, free_hand
+from schemas.directions import split_degree
 from schemas.terms import Predicate, Term
 
 HOLDING = "holding"
@@ -24,7 +25,7 @@ def _not_in_hand(turn, refs, semantics: Term) -> bool:
     hold when the command starts (what it holds, after the goals that run or wait)."""
     core = acts.core(semantics)
     found = world.primitive(turn.state.world, core.name) if core is not None else None
-    if found is None:
+    if found is None or _along_the_table(core):
         return False
     spec = found[1]
     needs = [str(p.args[1]) for p in spec.preconditions
@@ -38,3 +39,10 @@ def _not_in_hand(turn, refs, semantics: Term) -> bool:
     thing = entity(str(core.args[index]))
     held = free_hand.held_when_next_starts(turn.state, turn.settings.robot, turn.out, entity, turn.speaker)
     return thing in turn.state.world.objects and thing not in held
+
+
+def _along_the_table(core: Predicate) -> bool:
+    """A move left, right, forward ... of a thing not in hand is a placement along the table, which
+    grasps it first (`free_hand.grasped_first`): it needs nothing in hand."""
+    return (core.name == free_hand.MOVE and core.arity >= 3
+            and split_degree(str(core.args[2]))[0] in free_hand.ALONG_THE_TABLE)
