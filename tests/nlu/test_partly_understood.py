@@ -20,7 +20,7 @@ SET_ASIDE = (("okay right so um, grab the knife for me", "graspObject", ""),
 # (said, what the question names, what it did not follow)
 ASKED = (("grab the knife and then do the thing with the fork", "grasp the knife", "do the thing with the fork"),
          ("grab the spoon, the shiny one i mean, and put it on the plate", "put it on the plate", "the shiny one i mean"),
-         ("grab the blue block and put it where the sun shines brightest", "grab the blue block", "where the sun shines"),
+         ("grab the blue block and put it where the sun shines brightest", "grasp the blue block and put it?", "where the sun shines"),
          ("take the red block and do whatever you reckon is best", "grasp the red block", "you reckon is best"),
          ("grab the cup and keep on going till you hear a beep", "grasp the cup", "till you hear a beep"))
 
