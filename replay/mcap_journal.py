@@ -53,6 +53,7 @@ tens of microseconds a message).
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import struct
 import sys
@@ -136,8 +137,20 @@ def next_segment(directory: Path) -> Path:
 
 def _schema_for_topic(topic: str) -> tuple[str, bytes]:
     if topic.startswith("in/"):
-        return "teachbus.Input", schema_bytes(foxglove_schema(export.input_schema()))
-    kind = topic.split("/", 1)[1]
+        return _input_schema()
+    return _event_schema(topic.split("/", 1)[1])
+
+
+# A schema depends only on the record's type, so each is made once a process: a new journal (a
+# generated trial's, a test's) wrote its two dozen schemas again, a third of a tabletop trial's CPU
+# once inputs held terms (2026-12-25, twelfth session, docs/performance.md).
+@functools.cache
+def _input_schema() -> tuple[str, bytes]:
+    return "teachbus.Input", schema_bytes(foxglove_schema(export.input_schema()))
+
+
+@functools.cache
+def _event_schema(kind: str) -> tuple[str, bytes]:
     event_type = next(t for t in events.EVENT_TYPES if t.__struct_config__.tag == kind)
     return f"teachbus.{event_type.__name__}", schema_bytes(foxglove_schema(export.event_schema(event_type)))
 

@@ -20,6 +20,7 @@ writes into every journal segment so that a log found on a disk explains itself.
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 from pathlib import Path
@@ -71,13 +72,20 @@ def lexicon_version(path: Path = LEXICON_PATH) -> str:
     except OSError:
         return ""
     digest = "sha256:" + hashlib.sha256(data).hexdigest()[:16]
+    declared = _declared_version(digest, data)
+    return f"{declared} ({digest})" if declared else digest
+
+
+@functools.lru_cache(maxsize=8)
+def _declared_version(digest: str, data: bytes) -> str | None:
+    """The `[settings] version` of a lexicon's bytes, parsed once per content (`digest`): each new
+    journal asked again, and parsing the 160 KB lexicon took 20 ms of a tabletop trial's 0.3 s of CPU."""
     try:
         import tomllib
 
-        declared = tomllib.loads(data.decode()).get("settings", {}).get("version")
+        return tomllib.loads(data.decode()).get("settings", {}).get("version")
     except (ValueError, UnicodeDecodeError):
-        declared = None
-    return f"{declared} ({digest})" if declared else digest
+        return None
 
 
 def _scene_file(scene: str) -> Path | None:
