@@ -84,24 +84,20 @@ def learned_scripts(state) -> tuple[str, ...]:
     return tuple(map(to_text, learned_definitions(state)))
 
 
-def knowledge_input(origin: str, scripts: tuple[Script, ...], input_id: int) -> inputs.Input:
-    return inputs.Input(source="engine", input_id=input_id, body=inputs.Knowledge(origin=origin, scripts=scripts))
+def knowledge_input(origin: str, scripts: tuple[Script, ...], input_id: int,
+                    unread: tuple[inputs.UnreadScript, ...] = ()) -> inputs.Input:
+    return inputs.Input(source="engine", input_id=input_id,
+                        body=inputs.Knowledge(origin=origin, scripts=scripts, unread=unread))
 
 
-def read_scripts(texts: tuple[str, ...], origin: str) -> tuple[tuple[Script, ...], list[str]]:
-    """Scripts in their text form (another engine's answer) as scripts: the ones that parse, and for
-    each that does not, why, in a sentence."""
-    from engine.goals.scripts import parse_script
+def read_scripts(texts: tuple[str, ...]) -> tuple[tuple[Script, ...], tuple[inputs.UnreadScript, ...]]:
+    """Scripts in their text form (another engine's answer) as scripts: the ones that parse, and each
+    that does not with why (both journaled: the goal manager rejects the unread ones)."""
+    from engine.goals.scripts import read_script
 
-    scripts, refused = [], []
-    for text in texts:
-        try:
-            scripts.append(parse_script(text))
-        except ValueError as err:
-            refused.append(f"a script from {origin} was not learned: {err}")
-        except RecursionError:
-            refused.append(f"a script from {origin} was not learned: nested too deeply")
-    return tuple(scripts), refused
+    read = [(text, read_script(text)) for text in texts]
+    return (tuple(s for _, s in read if not isinstance(s, str)),
+            tuple(inputs.UnreadScript(text, why) for text, why in read if isinstance(why, str)))
 
 
 def knowledge_answer(engine: Engine) -> bytes:

@@ -621,17 +621,15 @@ def _observed_terms(body: dict[str, Any]) -> None:
 
 
 def _knowledge_scripts(body: dict[str, Any]) -> None:
-    """A knowledge input's body (version 9) with its scripts' text as scripts; a text that is no script is
-    left out (the decider of its time journaled its rejection beside it, which today's decider does not
-    decide again: such a text came only from another engine's answer, and is refused as it is read now)."""
+    """A knowledge input's body (version 9) with its scripts' text as scripts, and each text that is no
+    script kept as unread with why, as the decider of its time read it (so its rejection is decided again)."""
+    from engine.goals.scripts import read_script
+
     if isinstance(body.get("scripts"), list):
-        scripts = []
-        for text in body["scripts"]:
-            try:
-                scripts.append(_script(text))
-            except (msgspec.ValidationError, RecursionError):
-                continue
-        body["scripts"] = scripts
+        read = [(text, read_script(text) if isinstance(text, str) else "not a script's text") for text in body["scripts"]]
+        body["scripts"] = [msgspec.to_builtins(s) for _, s in read if not isinstance(s, str)]
+        body["unread"] = [{"text": text if isinstance(text, str) else "", "reason": why}
+                          for text, why in read if isinstance(why, str)]
 
 
 def _judged_command(upcaster: "Upcaster", raw: dict[str, Any]) -> None:

@@ -132,6 +132,14 @@ class TutorCommand(Body, tag="tutor_command"):
     args: Annotated[tuple[Name, ...], msgspec.Meta(max_length=16)] = ()
 
 
+class UnreadScript(msgspec.Struct, frozen=True):
+    """A script's text that did not parse where it came from (another engine's answer), kept with why:
+    the goal manager journals its rejection."""
+
+    text: Annotated[str, msgspec.Meta(max_length=1 << 18)]
+    reason: Text
+
+
 class Knowledge(Body, tag="knowledge"):
     """Action scripts learned elsewhere: an earlier session's journal, an .asl file, or another robot;
     read where they came from (version 9 and before: their text, parsed by the goal manager's decider)."""
@@ -140,6 +148,7 @@ class Knowledge(Body, tag="knowledge"):
     # made by the engine only (from a file or another engine's answer, never taken from the bus),
     # so bounded by what a journal record holds well rather than by `max_input_bytes`
     scripts: Annotated[tuple[Script, ...], msgspec.Meta(max_length=4096)] = ()
+    unread: Annotated[tuple[UnreadScript, ...], msgspec.Meta(max_length=4096)] = ()
 
 
 

@@ -5,11 +5,15 @@ form's parser is `engine.goals.scripts`."""
 
 from __future__ import annotations
 
-from typing import Union
+from typing import Annotated, Union
 
 import msgspec
 
-from schemas.terms import Term, atom
+from schemas.terms import Name, Term, atom
+
+# Bounds every script holds, so that an input carrying scripts (a knowledge input) is bounded as every
+# input is (tests/reliability/test_bounds.py): far above any script the engine writes.
+_MOST = msgspec.Meta(max_length=4096)
 
 
 class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="step"):
@@ -17,8 +21,8 @@ class Step(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag
     script's variables, constants, a condition told back: `tellCan`'s), bound by substitution."""
 
     actor: Term
-    name: str
-    args: tuple[Term, ...] = ()
+    name: Name
+    args: Annotated[tuple[Term, ...], _MOST] = ()
 
     def text(self) -> str:
         return f"{self.actor}.{self.name}({','.join(map(str, self.args))})"
@@ -41,12 +45,12 @@ def step(actor: Term | str, name: str, *args: Term | str) -> Step:
 
 class IfElse(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="if"):
     condition: Term
-    then: tuple["Node", ...] = ()
-    otherwise: tuple["Node", ...] = ()
+    then: Annotated[tuple["Node", ...], _MOST] = ()
+    otherwise: Annotated[tuple["Node", ...], _MOST] = ()
 
 
 class RepeatUntil(msgspec.Struct, frozen=True, omit_defaults=True, array_like=True, tag="repeat"):
-    body: tuple["Node", ...]
+    body: Annotated[tuple["Node", ...], _MOST]
     until: Term
 
 
@@ -54,13 +58,13 @@ Node = Union[Step, IfElse, RepeatUntil]
 
 
 class Script(msgspec.Struct, frozen=True, omit_defaults=True):
-    name: str
-    params: tuple[str, ...]
-    args: tuple[str, ...] = ()
-    pre: tuple[Term, ...] = ()  # conditions and effects over the parameters: holding(?actor,?object)
-    overall: tuple[Term, ...] = ()
-    effects: tuple[Term, ...] = ()
-    body: tuple[Node, ...] = ()
+    name: Name
+    params: Annotated[tuple[Name, ...], _MOST]
+    args: Annotated[tuple[Name, ...], _MOST] = ()
+    pre: Annotated[tuple[Term, ...], _MOST] = ()  # conditions and effects over the parameters: holding(?actor,?object)
+    overall: Annotated[tuple[Term, ...], _MOST] = ()
+    effects: Annotated[tuple[Term, ...], _MOST] = ()
+    body: Annotated[tuple[Node, ...], _MOST] = ()
 
     def signature(self) -> str:
         return f"{self.name}({','.join(self.params)})"

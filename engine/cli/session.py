@@ -550,7 +550,7 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAI
     actions were learned from it. What came of it is one line to the person who started the
     engine (`tell`, stderr by default): how many were imported, or why nothing was (no answer in
     `timeout_s`, an answer that holds no action or cannot be read), and each script not learned
-    with its reason. Only the scripts that parse are journaled; the engine goes on either way."""
+    with its reason. Each script is journaled, read or not; the engine goes on either way."""
     tell = tell or (lambda line: print(f"teachbus engine: {line}", file=sys.stderr, flush=True))
     answers = bus.query(keys.knowledge_key(session), timeout_s)
     if not answers:
@@ -566,13 +566,13 @@ def import_knowledge(engine, bus, session: str, timeout_s: float = KNOWLEDGE_WAI
         tell(f"session {session} answered, but with no action this engine can read; nothing imported")
         return 0
     origin = f"the robot of session {session}"
-    scripts, refused = app.read_scripts(texts, origin)
-    loaded: list[str] = []
-    if scripts:
-        mark = engine.state.intake.sources.get("engine")
-        outcome = engine.accept_input(app.knowledge_input(origin, scripts, (mark.high if mark else 0) + 1))
-        engine.journal.flush()
-        loaded = [s.name for e in outcome.entries if isinstance(e.record, events.ActionsLoaded) for s in e.record.definitions]
+    scripts, unread = app.read_scripts(texts)
+    mark = engine.state.intake.sources.get("engine")
+    outcome = engine.accept_input(app.knowledge_input(origin, scripts, (mark.high if mark else 0) + 1, unread))
+    engine.journal.flush()
+    records = [entry.record for entry in outcome.entries]
+    loaded = [s.name for r in records if isinstance(r, events.ActionsLoaded) for s in r.definitions]
+    refused = [r.reason for r in records if isinstance(r, events.InputRejected)]
     tell(f"imported {len(loaded)} of {len(texts)} actions from session {session}" + (f": {', '.join(loaded)}" if loaded else ""))
     for reason in refused:
         tell(reason)

@@ -440,10 +440,13 @@ _decide_left = _while_active(lambda seq, ctx, active, rec, nxt: interpreter.on_a
 
 
 def _decide_knowledge(state, seq: int, time_ns: int, record: inputs.Input) -> list:
-    """The scripts of a knowledge input (read where they came from: `app.read_scripts`) loaded."""
-    if not record.body.scripts:
-        return []
-    return [events.ActionsLoaded(cause=seq, origin=record.body.origin, definitions=record.body.scripts)]
+    """The scripts of a knowledge input (read where they came from: `app.read_scripts`) loaded, and
+    each that could not be read rejected with its reason."""
+    body: inputs.Knowledge = record.body
+    loaded = [events.ActionsLoaded(cause=seq, origin=body.origin, definitions=body.scripts)] if body.scripts else []
+    return loaded + [events.InputRejected(cause=seq, source=record.source, key="knowledge",
+                                          reason=f"a script from {body.origin} was not learned: {unread.reason}")
+                     for unread in body.unread]
 
 
 # --- a goal cut short by the subsystem that submitted it (seed 001's contexts pre-empt a step) ---

@@ -59,6 +59,16 @@ def parse_script(text: str) -> Script:
     return scripts[0]
 
 
+def read_script(text: str) -> Script | str:
+    """One script's text form as its Script, or why it is none ("line 3: ...", "nested too deeply")."""
+    try:
+        return parse_script(text)
+    except ValueError as err:
+        return str(err)
+    except RecursionError:
+        return "nested too deeply"
+
+
 def _term(text: str, line: int) -> Term:
     try:
         return parse_term(text)

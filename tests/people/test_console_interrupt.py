@@ -78,7 +78,7 @@ def test_wait_typed_while_the_robot_grasps_stops_it_before_the_grasp_ends(tmp_pa
     assert not [e for e in entries if isinstance(e.record, events.GoalSucceeded)]
     assert [e.record.request_id for e in entries if isinstance(e.record, events.ActionCancelled)] == [requested.request_id]
     observed = [e.record.body.facts for e in entries if e.is_input and isinstance(e.record.body, inputs.Observed)]
-    assert observed and not [f for facts in observed for f in facts if f.startswith("holding(")], "the world never held the knife"
+    assert observed and not [f for facts in observed for f in facts if f.name == "holding"], "the world never held the knife"
 
 
 def test_only_a_line_typed_as_the_robot_acts_may_go_in_before_the_lines_typed_ahead_of_it():

@@ -131,7 +131,7 @@ def test_an_imported_answer_nested_too_deeply_is_rejected_and_the_engine_goes_on
     assert "Traceback" not in said, said
     read = read_journal(log)
     knowledge = [e for e in read.entries if e.is_input and isinstance(e.record.body, inputs.Knowledge)]
-    assert len(knowledge) == 1 and len(knowledge[0].record.body.scripts) == 2
+    assert len(knowledge) == 1 and len(knowledge[0].record.body.unread) == 2  # both kept, with why
     reasons = [e.record.reason for e in read.entries if isinstance(e.record, events.InputRejected)]
     assert len(reasons) == 2 and all("nest more than 32 deep" in r for r in reasons), reasons
     assert check(read.entries, read.metadata).divergence is None

@@ -726,7 +726,9 @@ def _as_version9_knowledge(scripts, texts: tuple[str, ...] = ()) -> bytes:
        no_scripts=st.lists(st.sampled_from(["action broken(?actor\nend\n", "", "not a script"]), max_size=2).map(tuple))
 def test_a_knowledge_inputs_scripts_upcast_from_their_text_to_scripts(scripts, no_scripts):
     record = upcast.Upcaster().decode_input(_as_version9_knowledge(scripts, no_scripts), version=9)
-    assert record.body == inputs.Knowledge(origin="taught.asl", scripts=scripts)  # the text that is none left out
+    assert record.body.origin == "taught.asl" and record.body.scripts == scripts
+    # the text that is none kept with why, so that the rejection its decider journaled is decided again
+    assert tuple(u.text for u in record.body.unread) == no_scripts and all(u.reason for u in record.body.unread)
     assert codec.decode_input(codec.encode(record)) == record
 
 
