@@ -62,7 +62,7 @@ class SimAdapter(LockstepAdapter):
         self._move_start: dict[str, tuple[float, float, float]] = {}
         self._last_positions: dict[str, tuple[float, float, float]] = {}  # at the end of the last period
         self._body_actions: dict[int, inputs.BodyAction] = {}  # world handle -> the action as it started
-        self._reported: tuple[Predicate, ...] | None = None  # the facts last reported as observed
+        self._reported: tuple[tuple[str, ...], ...] | None = None  # the facts last reported as observed (reports.observed_keys)
         self._failed_grasps: set[tuple[str, str]] = set()  # (agent, object) whose last grasp attempt failed
         self.facing = self._facings()
 
@@ -139,11 +139,11 @@ class SimAdapter(LockstepAdapter):
 
     def _after_reports(self) -> None:
         self._last_positions = {o.id: tuple(o.pose[:3]) for o in self.world.objects()}
-        facts = reports.observed_facts(self.world)
-        if facts != self._reported:  # beliefs follow the world: say what changed
-            self._reported = facts
-            self.client.send(inputs.Observed(predicates=reports.REPORTED, things=reports.things(self.world), facts=facts),
-                             time_ns=self.world.time_ns)
+        seen = reports.observed_keys(self.world)
+        if seen != self._reported:  # beliefs follow the world: say what changed
+            self._reported = seen
+            self.client.send(inputs.Observed(predicates=reports.REPORTED, things=reports.things(self.world),
+                                             facts=reports.as_facts(seen)), time_ns=self.world.time_ns)
 
     def _holds(self, w: Watch) -> bool:
         if w.predicate.name == "moved":

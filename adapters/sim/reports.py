@@ -21,6 +21,12 @@ def things(world) -> tuple[str, ...]:
 
 def observed_facts(world) -> tuple[Predicate, ...]:
     """The facts of `REPORTED` that hold now, in the order of their text; any other such fact does not hold."""
+    return as_facts(observed_keys(world))
+
+
+def observed_keys(world) -> tuple[tuple[str, ...], ...]:
+    """The same facts as (name, *args) in the same order: cheap to compare every control period, so the
+    terms are built only when what is seen changed (`as_facts`)."""
     agents = [a.id for a in world.agents()]
     objects = [o.id for o in world.objects()]
     out = []
@@ -28,7 +34,16 @@ def observed_facts(world) -> tuple[Predicate, ...]:
         for obj in objects:
             for predicate in ("holding", "touching", "visible"):
                 if world.observe(predicate, [agent, obj]):
-                    out.append(pred(predicate, agent, obj))
-    out.extend(pred("visible", obj) for obj in objects if world.observe("visible", [obj]))
-    out.extend(pred("places", agent) for agent in agents if world.observe("places", [agent]))
-    return tuple(sorted(out, key=str))
+                    out.append((predicate, agent, obj))
+    out.extend(("visible", obj) for obj in objects if world.observe("visible", [obj]))
+    out.extend(("places", agent) for agent in agents if world.observe("places", [agent]))
+    return tuple(sorted(out, key=_text))
+
+
+def as_facts(keys: tuple[tuple[str, ...], ...]) -> tuple[Predicate, ...]:
+    return tuple(pred(*key) for key in keys)
+
+
+def _text(key: tuple[str, ...]) -> str:
+    """A key's fact as its predicate prints: holding(self,cup)."""
+    return f"{key[0]}({','.join(key[1:])})"
