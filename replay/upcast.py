@@ -158,6 +158,7 @@ V2_NODE_NAMES = ("Brick", "Color", "Concrete", "David", "Explorable", "Graspable
 
 _raw_decoder = msgspec.json.Decoder()
 _input_decoder = msgspec.json.Decoder(inputs.Input)
+_event_decoder = msgspec.json.Decoder(events.Event)
 
 
 def _json_text(raw: dict[str, Any], field: str) -> None:
@@ -650,8 +651,11 @@ class Upcaster:
         self.network_named = False
 
     def decoders(self, version: int) -> tuple[Callable[[bytes], inputs.Input], Callable[[bytes], events.Base]]:
-        """How a segment of `version` (one of `UPCAST`) decodes its inputs and its events."""
-        return functools.partial(self.decode_input, version=version), functools.partial(self.decode_event, version=version)
+        """How a segment of `version` (one of `UPCAST`) decodes its inputs and its events: a version whose
+        events no change touches (9: only inputs changed) decodes them as today's, without the raw pass."""
+        events_as_today = version > EVENTS_LAST_CHANGED
+        return (functools.partial(self.decode_input, version=version),
+                _event_decoder.decode if events_as_today else functools.partial(self.decode_event, version=version))
 
     def decode_input(self, data: bytes, version: int = OLDEST) -> inputs.Input:
         """An input of `version` (a capability advert's conditions and an observed report's facts as
@@ -812,3 +816,5 @@ _CHANGES: tuple[tuple[int, dict[str, Change]], ...] = ((2, Upcaster._changes_3),
                                                        (4, Upcaster._changes_5), (5, Upcaster._changes_6),
                                                        (6, Upcaster._changes_7), (7, Upcaster._changes_8),
                                                        (8, Upcaster._changes_9))
+# the last version whose events a change above (or the point names of version 7) rewrites
+EVENTS_LAST_CHANGED = max(8, *(since for since, _ in _CHANGES))

@@ -738,3 +738,26 @@ def test_the_version9_role_swap_starts_from_the_scripts_the_handover_learned():
     learned = app.fold_entries(read_journal(VERSION9 / "handover").entries).goals.scripts
     assert len(knowledge) == 1 and knowledge[0].scripts and all(isinstance(s, Script) for s in knowledge[0].scripts)
     assert {s.name: s for s in knowledge[0].scripts} == learned
+
+
+def test_a_version9_segments_events_are_read_as_todays_and_decode_as_the_upcast_would():
+    """Version 9 to 10 changed only inputs, so a version-9 segment's events skip the raw pass (five to
+    seven times faster to read); each decodes to what the upcast of every change would give."""
+    from mcap.reader import make_reader
+
+    _, decode_event = upcast.Upcaster().decoders(9)
+    assert decode_event == upcast._event_decoder.decode
+    compared = 0
+    for segment in sorted(VERSION9.glob("*/segment-*.mcap")):
+        with open(segment, "rb") as f:
+            for _, channel, message in make_reader(f).iter_messages():
+                if channel.topic.split("/")[-1] in ("inputs", "input"):
+                    continue
+                try:
+                    slow = upcast.Upcaster().decode_event(message.data, version=9)
+                except msgspec.ValidationError:
+                    continue
+                assert decode_event(message.data) == slow, (segment, message.sequence)
+                compared += 1
+    assert compared > 1000
+    assert upcast.Upcaster().decoders(8)[1] != upcast._event_decoder.decode  # version 8's events still change
