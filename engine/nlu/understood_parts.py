@@ -7,8 +7,9 @@ robot did not follow it can say (engine/language/focused_question.py)."""
 
 from __future__ import annotations
 
-import functools
 from typing import NamedTuple, Sequence
+
+from engine.nlu.utterances import once_per_lexicon
 
 VERB, THING, SPEAKER, WAY, PLACE = "verb", "thing", "speaker", "way", "place"
 #: Words a noun phrase opens with; they belong to the thing, not to what is left out.
@@ -93,22 +94,12 @@ def find(words: Sequence[str], lexicon, nouns: frozenset[str], taught: Sequence[
     return Understood(ws, tuple(parts))
 
 
-def _of_the_lexicon(make):
-    """`make(lexicon)` made once for each lexicon (a lexicon is a value, not hashable: kept by identity)."""
-    made: dict[int, tuple[object, object]] = {}
-
-    @functools.wraps(make)
-    def once(lexicon):
-        kept = made.get(id(lexicon))
-        if kept is None or kept[0] is not lexicon:
-            kept = made[id(lexicon)] = (lexicon, make(lexicon))
-        return kept[1]
-    return once
-
-
-@_of_the_lexicon
 def _verb_phrases(lexicon) -> frozenset[tuple[str, ...]]:
-    """Every phrase the lexicon names an action with, as words."""
+    """Every phrase the lexicon names an action with, as words (made once per lexicon)."""
+    return once_per_lexicon(_make_verb_phrases, lexicon)
+
+
+def _make_verb_phrases(lexicon) -> frozenset[tuple[str, ...]]:
     return frozenset(tuple(p.split()) for said in lexicon.action_words.values() for p in said)
 
 
@@ -178,10 +169,13 @@ def _place(ws, i, lexicon) -> Part | None:
     return None
 
 
-@_of_the_lexicon
 def _placements(lexicon) -> frozenset[str]:
     """The lexicon's place phrases without those that are a single function word ("to", "on"): said
-    alone they place nothing ("put it on" is a verb's particle)."""
+    alone they place nothing ("put it on" is a verb's particle). Made once per lexicon."""
+    return once_per_lexicon(_make_placements, lexicon)
+
+
+def _make_placements(lexicon) -> frozenset[str]:
     said = set(lexicon.placement_words) | set(lexicon.predicate_words)
     return frozenset(p for p in said if " " in p or not lexicon.is_function_word(p))
 
@@ -191,8 +185,11 @@ def ends_a_place(word: str, lexicon) -> bool:
     return word in _place_ends(lexicon)
 
 
-@_of_the_lexicon
 def _place_ends(lexicon) -> frozenset[str]:
+    return once_per_lexicon(_make_place_ends, lexicon)
+
+
+def _make_place_ends(lexicon) -> frozenset[str]:
     return frozenset(p.split()[-1] for p in (*lexicon.placement_words, *lexicon.predicate_words))
 
 
